@@ -1,0 +1,155 @@
+//! Typed errors: `Copy`, carrying numbers, never strings (no allocation), each
+//! with a stable code for the C ABI.
+
+use core::fmt;
+
+/// Which input a [`Error`] is about.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Field {
+    /// The start position `p1`.
+    StartPosition,
+    /// The end position `p2`.
+    EndPosition,
+    /// The start velocity `v1`.
+    StartVelocity,
+    /// The end velocity `v2`.
+    EndVelocity,
+    /// The velocity limit.
+    MaxVelocity,
+    /// The acceleration limit.
+    MaxAcceleration,
+    /// The jerk limit.
+    MaxJerk,
+    /// A sampling period.
+    Period,
+}
+
+impl Field {
+    /// The name users see in messages (matches the Python keyword arguments).
+    pub const fn name(self) -> &'static str {
+        match self {
+            Field::StartPosition => "p1",
+            Field::EndPosition => "p2",
+            Field::StartVelocity => "v1",
+            Field::EndVelocity => "v2",
+            Field::MaxVelocity => "vmax",
+            Field::MaxAcceleration => "amax",
+            Field::MaxJerk => "jmax",
+            Field::Period => "dt",
+        }
+    }
+}
+
+/// Everything that can go wrong, with the numbers needed to act on it.
+///
+/// ```
+/// use jerkplan::{plan_segment, Error, Limits, Shape};
+/// let lim = Limits::new(1.0, 1.0, 1.0).unwrap();
+/// // From rest, 0.01 units of distance cannot reach a speed of 0.5.
+/// match plan_segment(0.0, 0.01, 0.0, 0.5, &lim, Shape::Sine) {
+///     Err(Error::Infeasible { reachable_end_speed, .. }) => assert!(reachable_end_speed < 0.5),
+///     other => panic!("{other:?}"),
+/// }
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum Error {
+    /// An input is NaN or infinite.
+    NotFinite {
+        /// Which input.
+        field: Field,
+    },
+    /// A limit (or a period) is zero or negative.
+    NotPositive {
+        /// Which input.
+        field: Field,
+        /// Its value.
+        value: f64,
+    },
+    /// A boundary speed exceeds what the shape may use of the velocity limit
+    /// (for `Sine`, slightly less than `vmax`: see [`crate::Shape::usable_max_velocity`]).
+    SpeedAboveLimit {
+        /// Which input.
+        field: Field,
+        /// Its value.
+        value: f64,
+        /// The largest accepted magnitude.
+        limit: f64,
+    },
+    /// A boundary velocity points away from the target: the segment would
+    /// have to reverse, which a single segment never does.
+    VelocityAwayFromTarget {
+        /// Which input.
+        field: Field,
+        /// Its value.
+        value: f64,
+    },
+    /// Even the direct velocity ramp `v1 → v2` needs more distance than
+    /// `|p2 − p1|` (SPEC §4).
+    Infeasible {
+        /// The distance the direct ramp needs.
+        needed_distance: f64,
+        /// The distance requested, `|p2 − p1|`.
+        distance: f64,
+        /// The end speed reachable within `distance` nearest to the request:
+        /// the largest reachable when speeding up, the lowest reached by
+        /// slowing down continuously from `v1` when slowing down.
+        reachable_end_speed: f64,
+    },
+    /// The numbers are so far apart that a result would overflow or
+    /// underflow `f64` (e.g. a jerk limit of 1e-300 with a distance of 1e300).
+    OutOfRange,
+}
+
+impl Error {
+    /// Stable numeric code (used by the C ABI; never reused).
+    pub const fn code(&self) -> i32 {
+        match self {
+            Error::NotFinite { .. } => 1,
+            Error::NotPositive { .. } => 2,
+            Error::SpeedAboveLimit { .. } => 3,
+            Error::VelocityAwayFromTarget { .. } => 4,
+            Error::Infeasible { .. } => 5,
+            Error::OutOfRange => 6,
+        }
+    }
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            Error::NotFinite { field } => write!(f, "{} must be finite", field.name()),
+            Error::NotPositive { field, value } => {
+                write!(f, "{} must be positive, got {value}", field.name())
+            }
+            Error::SpeedAboveLimit {
+                field,
+                value,
+                limit,
+            } => write!(
+                f,
+                "{} = {value} exceeds the usable velocity limit {limit}",
+                field.name()
+            ),
+            Error::VelocityAwayFromTarget { field, value } => {
+                write!(f, "{} = {value} points away from the target", field.name())
+            }
+            Error::Infeasible {
+                needed_distance,
+                distance,
+                reachable_end_speed,
+            } => write!(
+                f,
+                "infeasible: the velocity change needs a distance of {needed_distance}, \
+                 only {distance} is available; the reachable end speed is {reachable_end_speed}"
+            ),
+            Error::OutOfRange => write!(f, "the request's numbers overflow f64"),
+        }
+    }
+}
+
+#[cfg(feature = "std")]
+extern crate std;
+
+#[cfg(feature = "std")]
+impl std::error::Error for Error {}

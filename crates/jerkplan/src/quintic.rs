@@ -1,0 +1,161 @@
+//! One quintic piece, eq. 1 in local time `τ = t − t0` (eq. 13 with `t1 = 0`:
+//! `b0 = x1, b1 = v1, b2 = a1/2`), its evaluation, and the analytic extrema
+//! of its velocity, acceleration and jerk over the piece.
+
+use libm::{fabs, sqrt};
+
+/// Position, velocity, acceleration and jerk at one instant.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct State {
+    /// Position.
+    pub p: f64,
+    /// Velocity.
+    pub v: f64,
+    /// Acceleration.
+    pub a: f64,
+    /// Jerk.
+    pub j: f64,
+}
+
+/// `p(τ) = b0 + b1·τ + … + b5·τ⁵` on `τ ∈ [0, duration]`, starting at `t0`.
+///
+/// ```
+/// use jerkplan::Quintic;
+/// // p = τ³ on [0, 2]: p(1) = 1, v(1) = 3, a(1) = 6, j = 6.
+/// let q = Quintic::new(0.0, 2.0, [0.0, 0.0, 0.0, 1.0, 0.0, 0.0]);
+/// let s = q.at_local(1.0);
+/// assert_eq!((s.p, s.v, s.a, s.j), (1.0, 3.0, 6.0, 6.0));
+/// assert_eq!(q.max_abs_velocity(), 12.0);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Quintic {
+    /// Start time of the piece within its trajectory.
+    pub t0: f64,
+    /// Length of the piece in time.
+    pub duration: f64,
+    /// `b0..b5` in local time.
+    pub coefficients: [f64; 6],
+}
+
+impl Quintic {
+    /// A piece from its start time, duration and local coefficients.
+    pub const fn new(t0: f64, duration: f64, coefficients: [f64; 6]) -> Self {
+        Quintic {
+            t0,
+            duration,
+            coefficients,
+        }
+    }
+
+    /// The state at local time `tau` (Horner form; no clamping).
+    pub fn at_local(&self, tau: f64) -> State {
+        let [b0, b1, b2, b3, b4, b5] = self.coefficients;
+        State {
+            p: b0 + tau * (b1 + tau * (b2 + tau * (b3 + tau * (b4 + tau * b5)))),
+            v: b1 + tau * (2.0 * b2 + tau * (3.0 * b3 + tau * (4.0 * b4 + tau * 5.0 * b5))),
+            a: 2.0 * b2 + tau * (6.0 * b3 + tau * (12.0 * b4 + tau * 20.0 * b5)),
+            j: 6.0 * b3 + tau * (24.0 * b4 + tau * 60.0 * b5),
+        }
+    }
+
+    /// The largest |jerk| on the piece: jerk is quadratic, so the endpoints
+    /// and the vertex.
+    pub fn max_abs_jerk(&self) -> f64 {
+        let [_, _, _, b3, b4, b5] = self.coefficients;
+        let j = |t: f64| fabs(6.0 * b3 + t * (24.0 * b4 + t * 60.0 * b5));
+        let mut m = j(0.0).max(j(self.duration));
+        if b5 != 0.0 {
+            // j' = 24 b4 + 120 b5 τ = 0.
+            let t = -24.0 * b4 / (120.0 * b5);
+            if t > 0.0 && t < self.duration {
+                m = m.max(j(t));
+            }
+        }
+        m
+    }
+
+    /// The largest |acceleration| on the piece: at the endpoints and at the
+    /// real roots of the (quadratic) jerk inside it.
+    pub fn max_abs_acceleration(&self) -> f64 {
+        let [_, _, b2, b3, b4, b5] = self.coefficients;
+        let a = |t: f64| fabs(2.0 * b2 + t * (6.0 * b3 + t * (12.0 * b4 + t * 20.0 * b5)));
+        let mut m = a(0.0).max(a(self.duration));
+        for t in quadratic_roots(60.0 * b5, 24.0 * b4, 6.0 * b3)
+            .into_iter()
+            .flatten()
+        {
+            if t > 0.0 && t < self.duration {
+                m = m.max(a(t));
+            }
+        }
+        m
+    }
+
+    /// The largest |velocity| on the piece: at the endpoints and at the real
+    /// roots of the (cubic) acceleration, found by bisection inside each
+    /// interval where the acceleration is monotone (between jerk roots).
+    pub fn max_abs_velocity(&self) -> f64 {
+        let [_, b1, b2, b3, b4, b5] = self.coefficients;
+        let v = |t: f64| fabs(b1 + t * (2.0 * b2 + t * (3.0 * b3 + t * (4.0 * b4 + t * 5.0 * b5))));
+        let acc = |t: f64| 2.0 * b2 + t * (6.0 * b3 + t * (12.0 * b4 + t * 20.0 * b5));
+        let h = self.duration;
+        let mut knots = [0.0, h, h, h];
+        let mut n = 1;
+        for t in quadratic_roots(60.0 * b5, 24.0 * b4, 6.0 * b3)
+            .into_iter()
+            .flatten()
+        {
+            if t > 0.0 && t < h {
+                knots[n] = t;
+                n += 1;
+            }
+        }
+        if n == 3 && knots[1] > knots[2] {
+            knots.swap(1, 2);
+        }
+        knots[n] = h;
+        let mut m = v(0.0).max(v(h));
+        for w in knots[..=n].windows(2) {
+            let (mut lo, mut hi) = (w[0], w[1]);
+            let (flo, fhi) = (acc(lo), acc(hi));
+            if flo == 0.0 || fhi == 0.0 || (flo < 0.0) == (fhi < 0.0) {
+                m = m.max(v(lo)).max(v(hi));
+                continue;
+            }
+            // 80 halvings: far below one ulp of any interval in a double.
+            for _ in 0..80 {
+                let mid = 0.5 * (lo + hi);
+                if mid <= lo || mid >= hi {
+                    break;
+                }
+                if (acc(mid) < 0.0) == (flo < 0.0) {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            m = m.max(v(lo)).max(v(hi));
+        }
+        m
+    }
+}
+
+/// Real roots of `a·x² + b·x + c` (numerically stable form), `None` where
+/// there is none.
+fn quadratic_roots(a: f64, b: f64, c: f64) -> [Option<f64>; 2] {
+    if a == 0.0 {
+        return if b == 0.0 {
+            [None, None]
+        } else {
+            [Some(-c / b), None]
+        };
+    }
+    let disc = b * b - 4.0 * a * c;
+    if disc < 0.0 {
+        return [None, None];
+    }
+    let q = -0.5 * (b + if b < 0.0 { -sqrt(disc) } else { sqrt(disc) });
+    let r1 = q / a;
+    let r2 = if q != 0.0 { c / q } else { r1 };
+    [Some(r1), Some(r2)]
+}

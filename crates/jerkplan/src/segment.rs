@@ -1,0 +1,512 @@
+//! The one-dimensional segment between two way points (thesis §3.3–3.5,
+//! SPEC §4): velocity ramp `v1 → v_peak`, cruise at `v_peak`, velocity ramp
+//! `v_peak → v2`; each ramp is 0 to 3 quintics, the cruise one, so at most 7
+//! quintics joined at 8 control points, with `a = 0` at both way points.
+//!
+//! `D < 0` is planned as the mirror image of `|D|` (every coefficient times
+//! `σ = −1`). `v2 < v1` needs no special treatment: every shape's velocity
+//! ramp is symmetric in time, so building the ramp `v_peak → v2` directly
+//! gives the time-reverse of the thesis's swapped `v2 → v1` plan.
+
+use crate::error::{Error, Field};
+use crate::limits::Limits;
+use crate::peak;
+use crate::quintic::{Quintic, State};
+use crate::ramp::RampKinematics;
+use crate::shape::{Shape, ShapeData};
+use crate::tolerance::DISTANCE_RELATIVE;
+use libm::fabs;
+
+/// Most quintics in a segment: 3 per velocity ramp and one cruise.
+pub const MAX_PIECES: usize = 7;
+
+/// A quintic control point (thesis §2.1): the end conditions shared by two
+/// adjacent quintics.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ControlPoint {
+    /// Time from the segment's start.
+    pub t: f64,
+    /// Position.
+    pub p: f64,
+    /// Velocity.
+    pub v: f64,
+    /// Acceleration.
+    pub a: f64,
+}
+
+/// Which limits a segment reaches (the thesis §5.1 cases), named after what
+/// they reach.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Case {
+    /// `p1 = p2`, `v1 = v2`: nothing to do, a zero-length trajectory.
+    Empty,
+    /// `v1 = v2 = v_peak`: one linear piece (thesis case 3).
+    Linear,
+    /// A ramp reaches `amax` and the cruise is at `vmax`.
+    ReachesAmaxAndVmax,
+    /// Cruises at `vmax`, no ramp reaches `amax`.
+    ReachesVmax,
+    /// A ramp reaches `amax`, the peak velocity is below `vmax`.
+    ReachesAmax,
+    /// Neither limit is reached: short, jerk-limited moves.
+    ReachesNeither,
+}
+
+/// A planned segment: up to 7 quintics, evaluated at any time.
+///
+/// ```
+/// use jerkplan::{plan_segment, Limits, Shape};
+/// let lim = Limits::new(1.0, 2.0, 10.0).unwrap();
+/// let seg = plan_segment(0.0, 3.0, 0.0, 0.0, &lim, Shape::ConstantJerk).unwrap();
+/// let end = seg.at(seg.duration());
+/// assert!((end.p - 3.0).abs() < 1e-12 && end.v.abs() < 1e-12);
+/// assert!(seg.control_points().len() <= 8);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Segment {
+    pieces: [Quintic; MAX_PIECES],
+    n_pieces: usize,
+    points: [ControlPoint; MAX_PIECES + 1],
+    duration: f64,
+    v_peak: f64,
+    case: Case,
+    shape: Shape,
+    iterations: u32,
+}
+
+/// Plans the fastest trajectory of `shape`'s family from `(p1, v1)` to
+/// `(p2, v2)`, at rest acceleration at both ends, under `limits`.
+///
+/// Velocities are signed along the axis; a non-zero velocity must point
+/// towards `p2` (a segment never reverses).
+///
+/// ```
+/// use jerkplan::{plan_segment, Case, Limits, Shape};
+/// // Thesis §5.1 limits (mm, s); 300 mm from rest to rest reaches both limits.
+/// let lim = Limits::new(444.5, 2540.0, 79760.0).unwrap();
+/// let seg = plan_segment(0.0, 300.0, 0.0, 0.0, &lim, Shape::Sine).unwrap();
+/// assert_eq!(seg.case(), Case::ReachesAmaxAndVmax);
+/// assert!(seg.duration() > 300.0 / 444.5);
+/// ```
+pub fn plan_segment(
+    p1: f64,
+    p2: f64,
+    v1: f64,
+    v2: f64,
+    limits: &Limits,
+    shape: Shape,
+) -> Result<Segment, Error> {
+    for (value, field) in [
+        (p1, Field::StartPosition),
+        (p2, Field::EndPosition),
+        (v1, Field::StartVelocity),
+        (v2, Field::EndVelocity),
+    ] {
+        if !value.is_finite() {
+            return Err(Error::NotFinite { field });
+        }
+    }
+    let v_usable = shape.usable_max_velocity(limits);
+    for (value, field) in [(v1, Field::StartVelocity), (v2, Field::EndVelocity)] {
+        if fabs(value) > v_usable {
+            return Err(Error::SpeedAboveLimit {
+                field,
+                value,
+                limit: v_usable,
+            });
+        }
+    }
+    let d = p2 - p1;
+    if !d.is_finite() {
+        return Err(Error::OutOfRange);
+    }
+    if d == 0.0 && v1 == v2 {
+        return Ok(Segment::empty(p1, v1, shape));
+    }
+    // Direction of travel σ; with D = 0 the velocities give it (and the
+    // request is then infeasible below).
+    let sigma = if d > 0.0 || (d == 0.0 && (v1 > 0.0 || v2 > 0.0)) {
+        1.0
+    } else {
+        -1.0
+    };
+    let (u1, u2) = (sigma * v1, sigma * v2);
+    if u1 < 0.0 {
+        return Err(Error::VelocityAwayFromTarget {
+            field: Field::StartVelocity,
+            value: v1,
+        });
+    }
+    if u2 < 0.0 {
+        return Err(Error::VelocityAwayFromTarget {
+            field: Field::EndVelocity,
+            value: v2,
+        });
+    }
+    let data = shape.data();
+    let a_usable = shape.usable_max_acceleration(limits.max_acceleration());
+    let k = RampKinematics::new(data.c, a_usable, limits.max_jerk());
+    let dist = fabs(d);
+
+    // SPEC §4 feasibility: the direct ramp u1 → u2 must fit in |D|.
+    let direct = k.distance(u1, u2);
+    if !direct.is_finite() || !k.t_max.is_finite() {
+        return Err(Error::OutOfRange);
+    }
+    if direct > dist * (1.0 + DISTANCE_RELATIVE) {
+        return Err(Error::Infeasible {
+            needed_distance: direct,
+            distance: dist,
+            reachable_end_speed: sigma * reachable_end_speed(&k, u1, u2, dist),
+        });
+    }
+
+    // Peak velocity: vmax if both ramps fit, else the exact root of S = D.
+    let at_vmax = k.distance(u1, v_usable) + k.distance(v_usable, u2);
+    let (v_peak, iterations) = if at_vmax <= dist {
+        (v_usable, 0)
+    } else if direct >= dist {
+        (u1.max(u2), 0)
+    } else {
+        peak::solve(&k, u1, u2, v_usable, dist)
+    };
+    let s_peak = k.distance(u1, v_peak) + k.distance(v_peak, u2);
+    let t_cruise = if v_peak > 0.0 {
+        (dist - s_peak).max(0.0) / v_peak
+    } else {
+        0.0
+    };
+
+    let mut b = Builder {
+        seg: Segment::empty(p1, v1, shape),
+        data,
+        p1,
+        sigma,
+        t: 0.0,
+        x: 0.0,
+        u: u1,
+        a: 0.0,
+        out_of_range: false,
+    };
+    b.seg.n_pieces = 0;
+    let reached_amax_1 = b.velocity_ramp(&k, u1, v_peak);
+    b.cruise(t_cruise);
+    let reached_amax_2 = b.velocity_ramp(&k, v_peak, u2);
+    if b.out_of_range {
+        return Err(Error::OutOfRange);
+    }
+    let mut seg = b.seg;
+    seg.duration = b.t;
+    seg.v_peak = sigma * v_peak;
+    seg.iterations = iterations;
+    // Exact end conditions (SPEC §7): the accumulated template values differ
+    // from (p2, v2) by round-off only.
+    if let Some(last) = seg.points.get_mut(seg.n_pieces) {
+        *last = ControlPoint {
+            t: b.t,
+            p: p2,
+            v: v2,
+            a: 0.0,
+        };
+    }
+    let reached_amax = reached_amax_1 || reached_amax_2;
+    let reached_vmax = v_peak >= v_usable;
+    seg.case = if seg.n_pieces == 1 && u1 == v_peak && u2 == v_peak {
+        Case::Linear
+    } else {
+        match (reached_amax, reached_vmax) {
+            (true, true) => Case::ReachesAmaxAndVmax,
+            (false, true) => Case::ReachesVmax,
+            (true, false) => Case::ReachesAmax,
+            (false, false) => Case::ReachesNeither,
+        }
+    };
+    if !seg.is_finite() {
+        return Err(Error::OutOfRange);
+    }
+    Ok(seg)
+}
+
+/// For an infeasible request: the largest end speed reachable when speeding
+/// up, or the lowest reached by slowing continuously when slowing down
+/// (the ramp distance is not monotone in the end speed there), by bisection
+/// on `dist(u1 → v) ≤ dist` (64 halvings).
+fn reachable_end_speed(k: &RampKinematics, u1: f64, u2: f64, dist: f64) -> f64 {
+    // Invariant: dist(u1 → ok) ≤ dist < dist(u1 → bad); ok = u1 always fits.
+    let (mut ok, mut bad) = (u1, u2);
+    for _ in 0..64 {
+        let mid = 0.5 * (ok + bad);
+        if mid == ok || mid == bad {
+            break;
+        }
+        if k.distance(u1, mid) <= dist {
+            ok = mid;
+        } else {
+            bad = mid;
+        }
+    }
+    ok
+}
+
+/// Accumulates pieces in distance coordinates `x` along the direction `σ`.
+struct Builder {
+    seg: Segment,
+    data: ShapeData,
+    p1: f64,
+    sigma: f64,
+    /// Time, distance, speed and acceleration along σ at the current end.
+    t: f64,
+    x: f64,
+    u: f64,
+    a: f64,
+    out_of_range: bool,
+}
+
+impl Builder {
+    /// Appends a piece whose local coefficients along σ are `c` (b1 = u and
+    /// b0 from `x` are added here), and advances the template state.
+    fn push(&mut self, h: f64, c: [f64; 4], dx: f64, du: f64, a_end: f64) {
+        let s = self.sigma;
+        let i = self.seg.n_pieces;
+        let Some(piece) = self.seg.pieces.get_mut(i) else {
+            // Unreachable by construction (≤ 3 + 1 + 3 pieces); refuse
+            // rather than panic.
+            self.out_of_range = true;
+            return;
+        };
+        *piece = Quintic::new(
+            self.t,
+            h,
+            [
+                self.p1 + s * self.x,
+                s * self.u,
+                s * c[0],
+                s * c[1],
+                s * c[2],
+                s * c[3],
+            ],
+        );
+        self.t += h;
+        self.x += dx;
+        self.u += du;
+        self.a = a_end;
+        self.seg.n_pieces = i + 1;
+        if let Some(pt) = self.seg.points.get_mut(i + 1) {
+            *pt = ControlPoint {
+                t: self.t,
+                p: self.p1 + s * self.x,
+                v: s * self.u,
+                a: s * self.a,
+            };
+        }
+    }
+
+    /// The velocity ramp `va → vb` (≤ 3 quintics); returns whether it
+    /// reaches the acceleration limit.
+    fn velocity_ramp(&mut self, k: &RampKinematics, va: f64, vb: f64) -> bool {
+        let dv = vb - va;
+        if dv == 0.0 {
+            return false;
+        }
+        let pulse = k.pulse(fabs(dv));
+        let h = pulse.t_ramp;
+        if !(h > 0.0) || !h.is_finite() {
+            // The velocity changes but the ramp time underflows: the
+            // numbers are out of f64's range for this request.
+            self.out_of_range = true;
+            return false;
+        }
+        let acc = if dv > 0.0 {
+            pulse.a_peak
+        } else {
+            -pulse.a_peak
+        };
+        let [c3, c4, c5] = self.data.quintic;
+        let k_up = self.data.k_up;
+        let u = self.u;
+        // Ramp up 0 → acc (module docs of `shape`).
+        self.push(
+            h,
+            [
+                0.0,
+                acc * c3 / h,
+                acc * c4 / (h * h),
+                acc * c5 / (h * h * h),
+            ],
+            u * h + k_up * acc * h * h,
+            0.5 * acc * h,
+            acc,
+        );
+        if pulse.t_cruise > 0.0 {
+            let tc = pulse.t_cruise;
+            let u = self.u;
+            self.push(
+                tc,
+                [0.5 * acc, 0.0, 0.0, 0.0],
+                u * tc + 0.5 * acc * tc * tc,
+                acc * tc,
+                acc,
+            );
+        }
+        // Ramp down acc → 0: the time-mirror of the ramp up (SPEC §3).
+        let u = self.u;
+        self.push(
+            h,
+            [
+                0.5 * acc,
+                -acc * c3 / h,
+                -acc * c4 / (h * h),
+                -acc * c5 / (h * h * h),
+            ],
+            u * h + (0.5 - k_up) * acc * h * h,
+            0.5 * acc * h,
+            0.0,
+        );
+        pulse.t_cruise > 0.0 || pulse.a_peak >= k.a_max
+    }
+
+    /// The velocity cruise (one linear piece), if it has a length.
+    fn cruise(&mut self, tc: f64) {
+        if tc > 0.0 {
+            let u = self.u;
+            self.push(tc, [0.0; 4], u * tc, 0.0, 0.0);
+        }
+    }
+}
+
+impl Segment {
+    /// The zero-length trajectory at `p` with velocity `v`: one piece of
+    /// zero duration, two equal control points.
+    fn empty(p: f64, v: f64, shape: Shape) -> Segment {
+        let cp = ControlPoint {
+            t: 0.0,
+            p,
+            v,
+            a: 0.0,
+        };
+        let mut points = [cp; MAX_PIECES + 1];
+        points[1] = cp;
+        Segment {
+            pieces: [Quintic::new(0.0, 0.0, [p, v, 0.0, 0.0, 0.0, 0.0]); MAX_PIECES],
+            n_pieces: 1,
+            points,
+            duration: 0.0,
+            v_peak: v,
+            case: Case::Empty,
+            shape,
+            iterations: 0,
+        }
+    }
+
+    fn is_finite(&self) -> bool {
+        self.duration.is_finite()
+            && self
+                .pieces()
+                .iter()
+                .all(|q| q.duration.is_finite() && q.coefficients.iter().all(|c| c.is_finite()))
+            && self
+                .control_points()
+                .iter()
+                .all(|c| c.t.is_finite() && c.p.is_finite() && c.v.is_finite() && c.a.is_finite())
+    }
+
+    /// Total duration `T`.
+    pub fn duration(&self) -> f64 {
+        self.duration
+    }
+
+    /// The quintics, in time order (1 to 7).
+    pub fn pieces(&self) -> &[Quintic] {
+        self.pieces.get(..self.n_pieces).unwrap_or(&[])
+    }
+
+    /// The control points `(t, p, v, a)`, 2 to 8 of them; the first and the
+    /// last are the way points exactly.
+    pub fn control_points(&self) -> &[ControlPoint] {
+        self.points.get(..=self.n_pieces).unwrap_or(&[])
+    }
+
+    /// The peak velocity (signed), exact root of `S(v) = D` (SPEC §4).
+    pub fn peak_velocity(&self) -> f64 {
+        self.v_peak
+    }
+
+    /// Which limits the segment reaches.
+    pub fn case(&self) -> Case {
+        self.case
+    }
+
+    /// The shape it was planned with.
+    pub fn shape(&self) -> Shape {
+        self.shape
+    }
+
+    /// Iterations the peak-velocity solve took (0 when not needed).
+    pub fn solver_iterations(&self) -> u32 {
+        self.iterations
+    }
+
+    /// Index of the piece that holds time `t ∈ [0, T]` (the later one at a
+    /// control point).
+    pub(crate) fn piece_index(&self, t: f64) -> usize {
+        let pieces = self.pieces();
+        let mut i = pieces.len().saturating_sub(1);
+        while i > 0 && pieces.get(i).is_some_and(|q| t < q.t0) {
+            i -= 1;
+        }
+        i
+    }
+
+    /// The state at time `t` from the segment's start. Outside `[0, T]` the
+    /// time is clamped: the start or end way point with its velocity, zero
+    /// acceleration and zero jerk. A NaN time is taken as 0.
+    ///
+    /// ```
+    /// use jerkplan::{plan_segment, Limits, Shape};
+    /// let lim = Limits::new(1.0, 1.0, 1.0).unwrap();
+    /// let seg = plan_segment(0.0, 1.0, 0.0, 0.0, &lim, Shape::Smooth).unwrap();
+    /// assert_eq!(seg.at(-5.0).p, 0.0);
+    /// assert_eq!(seg.at(1e9).p, 1.0);
+    /// ```
+    pub fn at(&self, t: f64) -> State {
+        self.at_piece(t, self.piece_index(t))
+    }
+
+    /// `at` with a known piece index (the sampler's hint).
+    pub(crate) fn at_piece(&self, t: f64, i: usize) -> State {
+        let pts = self.control_points();
+        if !(t > 0.0) || t >= self.duration {
+            let end = if t >= self.duration && t > 0.0 {
+                pts.last()
+            } else {
+                pts.first()
+            };
+            let Some(cp) = end.copied() else {
+                return State::default();
+            };
+            // Exactly at 0 or T: the one-sided jerk of the piece.
+            let j = if t == 0.0 || t == self.duration {
+                let q = if t == 0.0 {
+                    self.pieces().first()
+                } else {
+                    self.pieces().last()
+                };
+                q.map_or(0.0, |q| {
+                    q.at_local(if t == 0.0 { 0.0 } else { q.duration }).j
+                })
+            } else {
+                0.0
+            };
+            return State {
+                p: cp.p,
+                v: cp.v,
+                a: 0.0,
+                j,
+            };
+        }
+        match self.pieces().get(i) {
+            Some(q) => q.at_local(t - q.t0),
+            None => State::default(),
+        }
+    }
+}

@@ -1,0 +1,245 @@
+//! Hand-computed cases with the thesis §5.1 limits (mm, s).
+
+mod common;
+
+use common::check_segment;
+use core::f64::consts::PI;
+use jerkplan::{plan_segment, Case, Error, Field, Limits, Shape};
+
+fn thesis() -> Limits {
+    Limits::new(444.5, 2540.0, 79760.0).unwrap()
+}
+
+#[test]
+fn thesis_figure_cases_every_shape() {
+    let lim = thesis();
+    // Rest to rest. With constant jerk: T_max = 2540/79760 = 31.8 ms, a full
+    // acceleration pulse gains 2540·0.0318 = 80.9 mm/s, so reaching 444.5
+    // takes 0.175 + 0.0318 s and 38.9 mm each way: 300 mm reaches both
+    // limits, 50 mm only amax, 5 mm neither (a pulse to amax and back
+    // from rest needs 2·amax·T_max² = 5.1 mm per direction).
+    for shape in Shape::ALL {
+        for (d, case) in [
+            (300.0, Case::ReachesAmaxAndVmax),
+            (50.0, Case::ReachesAmax),
+            (5.0, Case::ReachesNeither),
+        ] {
+            let seg = plan_segment(0.0, d, 0.0, 0.0, &lim, shape).unwrap();
+            assert_eq!(seg.case(), case, "{shape:?} {d}");
+            check_segment(&seg, 0.0, d, 0.0, 0.0, &lim, 200);
+        }
+    }
+}
+
+#[test]
+fn constant_jerk_rest_to_rest_closed_form() {
+    // Classic S-curve with vmax reached: T = D/v + v/a + a/j.
+    let lim = thesis();
+    let seg = plan_segment(0.0, 300.0, 0.0, 0.0, &lim, Shape::ConstantJerk).unwrap();
+    let t = 300.0 / 444.5 + 444.5 / 2540.0 + 2540.0 / 79760.0;
+    assert!(
+        (seg.duration() - t).abs() < 1e-12 * t,
+        "{} vs {t}",
+        seg.duration()
+    );
+    assert_eq!(seg.control_points().len(), 8);
+    // Neither limit reached, rest to rest: four jerk phases of T each with
+    // D = 2·j·T³ → T = (D/(2j))^(1/3), total 4T.
+    let seg = plan_segment(0.0, 5.0, 0.0, 0.0, &lim, Shape::ConstantJerk).unwrap();
+    let tj = (5.0_f64 / (2.0 * 79760.0)).cbrt();
+    assert!((seg.duration() - 4.0 * tj).abs() < 1e-12);
+    assert_eq!(seg.control_points().len(), 5);
+}
+
+#[test]
+fn sine_ramp_time_is_eq_2() {
+    // The sine shape plans with amax/(1 + 4.8923e-4): dt_max = π·a/(2j).
+    let lim = thesis();
+    let seg = plan_segment(0.0, 300.0, 0.0, 0.0, &lim, Shape::Sine).unwrap();
+    let a = Shape::Sine.usable_max_acceleration(2540.0);
+    let dt_max = PI * a / (2.0 * 79760.0);
+    let first = seg.pieces()[0];
+    assert!((first.duration - dt_max).abs() < 1e-15);
+    // Its end speed is va = a·dt_max/2 (eq. 3).
+    let cp = seg.control_points()[1];
+    assert!((cp.v - a * dt_max / 2.0).abs() < 1e-12);
+    assert!((cp.a - a).abs() < 1e-12);
+}
+
+#[test]
+fn linear_when_both_speeds_are_the_cruise() {
+    let lim = thesis();
+    let v = Shape::Smooth.usable_max_velocity(&lim);
+    let seg = plan_segment(1.0, 101.0, v, v, &lim, Shape::Smooth).unwrap();
+    assert_eq!(seg.case(), Case::Linear);
+    assert_eq!(seg.pieces().len(), 1);
+    assert!((seg.duration() - 100.0 / v).abs() < 1e-12);
+    let c = seg.pieces()[0].coefficients;
+    assert_eq!(&c[2..], &[0.0; 4]);
+}
+
+#[test]
+fn empty_segment() {
+    let lim = thesis();
+    for v in [0.0, 10.0] {
+        let seg = plan_segment(3.0, 3.0, v, v, &lim, Shape::Sine).unwrap();
+        assert_eq!(seg.case(), Case::Empty);
+        assert_eq!(seg.duration(), 0.0);
+        assert_eq!(seg.control_points().len(), 2);
+        let s: Vec<_> = seg.samples(0.001).unwrap().collect();
+        assert_eq!(s.len(), 1);
+        assert_eq!(s[0].state.p, 3.0);
+    }
+}
+
+#[test]
+fn mirror_and_time_reversal() {
+    let lim = thesis();
+    for shape in Shape::ALL {
+        let fwd = plan_segment(0.0, 40.0, 100.0, 20.0, &lim, shape).unwrap();
+        let mir = plan_segment(0.0, -40.0, -100.0, -20.0, &lim, shape).unwrap();
+        let rev = plan_segment(0.0, 40.0, 20.0, 100.0, &lim, shape).unwrap();
+        assert_eq!(fwd.duration(), mir.duration());
+        assert!((fwd.duration() - rev.duration()).abs() < 1e-13);
+        check_segment(&fwd, 0.0, 40.0, 100.0, 20.0, &lim, 100);
+        check_segment(&mir, 0.0, -40.0, -100.0, -20.0, &lim, 100);
+        let t_end = fwd.duration();
+        for k in 0..=50 {
+            let t = t_end * k as f64 / 50.0;
+            let (f, m, r) = (fwd.at(t), mir.at(t), rev.at(t_end - t));
+            assert!((f.p + m.p).abs() < 1e-12 && (f.v + m.v).abs() < 1e-12);
+            // Time reversal: p_rev(T − t) = D − p(t), same speed.
+            assert!((r.p - (40.0 - f.p)).abs() < 1e-9, "{shape:?} t={t}");
+            assert!((r.v - f.v).abs() < 1e-8);
+        }
+    }
+}
+
+#[test]
+fn infeasible_requests_carry_the_reachable_bound() {
+    let lim = thesis();
+    // From rest, 1 mm cannot reach 400 mm/s.
+    match plan_segment(0.0, 1.0, 0.0, 400.0, &lim, Shape::ConstantJerk) {
+        Err(Error::Infeasible {
+            needed_distance,
+            distance,
+            reachable_end_speed,
+        }) => {
+            assert_eq!(distance, 1.0);
+            assert!(needed_distance > 1.0);
+            // The bound is reachable and tight.
+            let ok = plan_segment(
+                0.0,
+                1.0,
+                0.0,
+                reachable_end_speed,
+                &lim,
+                Shape::ConstantJerk,
+            );
+            assert!(ok.is_ok());
+            assert!(plan_segment(
+                0.0,
+                1.0,
+                0.0,
+                reachable_end_speed * 1.001,
+                &lim,
+                Shape::ConstantJerk
+            )
+            .is_err());
+        }
+        other => panic!("{other:?}"),
+    }
+    // Cannot stop from 400 mm/s in 1 mm, also mirrored.
+    assert!(matches!(
+        plan_segment(0.0, -1.0, -400.0, 0.0, &lim, Shape::Sine),
+        Err(Error::Infeasible { reachable_end_speed, .. }) if reachable_end_speed < 0.0
+    ));
+    assert_eq!(
+        plan_segment(0.0, 1.0, -5.0, 0.0, &lim, Shape::Sine),
+        Err(Error::VelocityAwayFromTarget {
+            field: Field::StartVelocity,
+            value: -5.0
+        })
+    );
+    assert!(matches!(
+        plan_segment(0.0, 1.0, 0.0, -5.0, &lim, Shape::Sine),
+        Err(Error::VelocityAwayFromTarget {
+            field: Field::EndVelocity,
+            ..
+        })
+    ));
+    assert!(matches!(
+        plan_segment(0.0, 1.0, 500.0, 0.0, &lim, Shape::Sine),
+        Err(Error::SpeedAboveLimit {
+            field: Field::StartVelocity,
+            ..
+        })
+    ));
+    // D = 0 with a speed change: no distance for it.
+    assert!(matches!(
+        plan_segment(2.0, 2.0, 0.0, 10.0, &lim, Shape::Smooth),
+        Err(Error::Infeasible { distance, .. }) if distance == 0.0
+    ));
+    assert_eq!(
+        plan_segment(f64::NAN, 1.0, 0.0, 0.0, &lim, Shape::Sine),
+        Err(Error::NotFinite {
+            field: Field::StartPosition
+        })
+    );
+    assert!(matches!(
+        Limits::new(1.0, 0.0, 1.0),
+        Err(Error::NotPositive {
+            field: Field::MaxAcceleration,
+            ..
+        })
+    ));
+    assert!(matches!(
+        Limits::new(f64::INFINITY, 1.0, 1.0),
+        Err(Error::NotFinite {
+            field: Field::MaxVelocity
+        })
+    ));
+}
+
+#[test]
+fn sine_boundary_speed_headroom() {
+    // vmax itself is refused for sine (its quintic would overshoot it by
+    // 8.1e-6·A·T), the usable limit is accepted and never exceeded.
+    let lim = thesis();
+    assert!(matches!(
+        plan_segment(0.0, 100.0, 444.5, 0.0, &lim, Shape::Sine),
+        Err(Error::SpeedAboveLimit { .. })
+    ));
+    let v = Shape::Sine.usable_max_velocity(&lim);
+    let seg = plan_segment(0.0, 100.0, v, 0.0, &lim, Shape::Sine).unwrap();
+    check_segment(&seg, 0.0, 100.0, v, 0.0, &lim, 400);
+    assert!(plan_segment(0.0, 100.0, 444.5, 0.0, &lim, Shape::Smooth).is_ok());
+}
+
+#[test]
+fn sampler_ticks_and_final_instant() {
+    let lim = thesis();
+    let seg = plan_segment(0.0, 50.0, 0.0, 0.0, &lim, Shape::Sine).unwrap();
+    let dt = 0.001;
+    let s: Vec<_> = seg.samples(dt).unwrap().collect();
+    assert_eq!(s.len() as u64, seg.sample_count(dt).unwrap());
+    for (k, x) in s[..s.len() - 1].iter().enumerate() {
+        assert_eq!(x.t, k as f64 * dt);
+        assert!(x.t < seg.duration());
+        assert_eq!(x.state, seg.at(x.t));
+    }
+    assert_eq!(s.last().unwrap().t, seg.duration());
+    assert!(matches!(
+        seg.samples(0.0),
+        Err(Error::NotPositive {
+            field: Field::Period,
+            ..
+        })
+    ));
+    assert!(matches!(
+        seg.samples(f64::NAN),
+        Err(Error::NotFinite {
+            field: Field::Period
+        })
+    ));
+}

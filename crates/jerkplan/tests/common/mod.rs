@@ -1,0 +1,124 @@
+//! Shared checks of the SPEC §7 promises on a planned segment.
+#![allow(dead_code)]
+
+use jerkplan::tolerance::LIMIT_RELATIVE;
+use jerkplan::{Limits, Segment};
+
+/// What a check found: the worst ratios to the limits and the worst
+/// discontinuities, for reporting.
+#[derive(Debug, Default, Clone, Copy)]
+pub struct Report {
+    pub v_ratio: f64,
+    pub a_ratio: f64,
+    pub j_ratio: f64,
+}
+
+impl Report {
+    pub fn merge(&mut self, o: Report) {
+        self.v_ratio = self.v_ratio.max(o.v_ratio);
+        self.a_ratio = self.a_ratio.max(o.a_ratio);
+        self.j_ratio = self.j_ratio.max(o.j_ratio);
+    }
+}
+
+/// Checks limits by the analytic extrema of every quintic and by `dense`
+/// samples per piece, continuity of p, v, a at every control point, and the
+/// exact end conditions. Panics with the failing numbers.
+pub fn check_segment(
+    seg: &Segment,
+    p1: f64,
+    p2: f64,
+    v1: f64,
+    v2: f64,
+    lim: &Limits,
+    dense: usize,
+) -> Report {
+    let (vm, am, jm) = (lim.max_velocity(), lim.max_acceleration(), lim.max_jerk());
+    let mut r = Report::default();
+    let scale_p = p1
+        .abs()
+        .max(p2.abs())
+        .max((p2 - p1).abs())
+        .max(f64::MIN_POSITIVE);
+    let pieces = seg.pieces();
+    assert!(
+        !pieces.is_empty() && pieces.len() <= 7,
+        "{} pieces",
+        pieces.len()
+    );
+    let cps = seg.control_points();
+    assert_eq!(cps.len(), pieces.len() + 1);
+    for (i, q) in pieces.iter().enumerate() {
+        assert!(q.duration >= 0.0 && q.duration.is_finite());
+        // Analytic extrema.
+        r.v_ratio = r.v_ratio.max(q.max_abs_velocity() / vm);
+        r.a_ratio = r.a_ratio.max(q.max_abs_acceleration() / am);
+        r.j_ratio = r.j_ratio.max(q.max_abs_jerk() / jm);
+        // Dense samples.
+        for k in 0..=dense {
+            let tau = q.duration * k as f64 / dense as f64;
+            let s = q.at_local(tau);
+            r.v_ratio = r.v_ratio.max(s.v.abs() / vm);
+            r.a_ratio = r.a_ratio.max(s.a.abs() / am);
+            r.j_ratio = r.j_ratio.max(s.j.abs() / jm);
+        }
+        // Continuity: the end of this piece is the next control point.
+        let end = q.at_local(q.duration);
+        let cp = cps[i + 1];
+        let vs = vm.max(v1.abs()).max(v2.abs());
+        assert!(
+            (end.p - cp.p).abs() <= 1e-12 * scale_p + 1e-9 * vs * seg.duration(),
+            "p jump at control point {}: {} vs {} ({seg:?})",
+            i + 1,
+            end.p,
+            cp.p
+        );
+        assert!(
+            (end.v - cp.v).abs() <= 1e-9 * vs,
+            "v jump at {}: {} vs {}",
+            i + 1,
+            end.v,
+            cp.v
+        );
+        assert!(
+            (end.a - cp.a).abs() <= 1e-9 * am,
+            "a jump at {}: {} vs {}",
+            i + 1,
+            end.a,
+            cp.a
+        );
+        // And the start of the next piece is the same control point.
+        if let Some(n) = pieces.get(i + 1) {
+            let s = n.at_local(0.0);
+            assert!((s.p - cp.p).abs() <= 1e-12 * scale_p);
+            assert_eq!(s.v, cp.v);
+            assert_eq!(s.a, cp.a);
+            assert!((n.t0 - cp.t).abs() <= 1e-12 * seg.duration());
+        }
+    }
+    let tol = 1.0 + LIMIT_RELATIVE;
+    assert!(r.v_ratio <= tol, "velocity {} x vmax: {seg:?}", r.v_ratio);
+    assert!(
+        r.a_ratio <= tol,
+        "acceleration {} x amax: {seg:?}",
+        r.a_ratio
+    );
+    assert!(r.j_ratio <= tol, "jerk {} x jmax: {seg:?}", r.j_ratio);
+    // End conditions.
+    let first = cps[0];
+    let last = *cps.last().unwrap();
+    assert_eq!((first.t, first.p, first.v, first.a), (0.0, p1, v1, 0.0));
+    assert_eq!((last.p, last.v, last.a), (p2, v2, 0.0));
+    assert_eq!(last.t, seg.duration());
+    let end = seg.at(seg.duration());
+    assert_eq!((end.p, end.v, end.a), (p2, v2, 0.0));
+    // The last quintic itself lands on the way point to round-off.
+    let q = pieces
+        .last()
+        .unwrap()
+        .at_local(pieces.last().unwrap().duration);
+    assert!((q.p - p2).abs() <= 1e-12 * scale_p, "p(T) {} vs {p2}", q.p);
+    assert!((q.v - v2).abs() <= 1e-9 * vm, "v(T) {} vs {v2}", q.v);
+    assert!(q.a.abs() <= 1e-9 * am, "a(T) {}", q.a);
+    r
+}
