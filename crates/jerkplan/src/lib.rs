@@ -25,6 +25,9 @@
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
 #![deny(clippy::panic, clippy::unwrap_used, clippy::expect_used)]
+// `!(x > 0.0)` is deliberate throughout: it is true for NaN, which is the
+// point of writing it that way.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod error;
 pub mod limits;
