@@ -11,7 +11,7 @@ cargo fmt --all --check
 cargo clippy --workspace --all-targets -- -D warnings
 
 echo "== Rust tests (release: the property tests run 100,000+ cases per shape)"
-cargo test --release --workspace
+cargo test --release
 
 if [ -f pyproject.toml ]; then
   echo "== Python package and CLI"
