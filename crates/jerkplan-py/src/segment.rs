@@ -1,0 +1,285 @@
+//! `plan_segment` and the `Segment` it returns: the core's segment behind a
+//! Python object, its control points and pieces as numpy arrays and plain
+//! objects.
+
+use crate::errors;
+use crate::limits::Limits;
+use crate::samples::{self, Samples};
+use jerkplan::{Case, Field, Shape};
+use numpy::{PyArray1, PyArray2, PyArrayMethods};
+use pyo3::prelude::*;
+
+/// Plans the fastest jerk-bounded trajectory of a shape's family between two
+/// way points in one dimension (thesis §3.3–3.5).
+///
+/// Args:
+///     p1, p2: start and end position.
+///     v1, v2: start and end velocity, signed along the axis; a non-zero
+///         velocity must point towards ``p2`` and be within ``vmax``.
+///     limits: a :class:`Limits` (required).
+///     shape: the acceleration template, ``"sine"`` (the thesis's, default),
+///         ``"smooth"`` (jerk-continuous) or ``"constant-jerk"``
+///         (the seven-phase S-curve, time-optimal).
+///
+/// Returns:
+///     A :class:`Segment`: at most 7 quintics joined at 2 to 8 control
+///     points, at rest acceleration at both ends.
+///
+/// Raises:
+///     ValueError: a NaN or infinite input, a speed above the limit or
+///         pointing away from the target, an unknown shape; the message names
+///         the argument and its value.
+///     InfeasibleError: (a ValueError) the velocity change does not fit in
+///         ``|p2 - p1|``; ``.reachable_end_speed`` says what does.
+///
+/// Example (thesis §5.1 limits, mm and s):
+///
+/// >>> import jerkplan as jp
+/// >>> lim = jp.Limits(vmax=444.5, amax=2540.0, jmax=79760.0)
+/// >>> seg = jp.plan_segment(0.0, 300.0, limits=lim, shape="sine")
+/// >>> seg.case
+/// 'reaches-amax-and-vmax'
+/// >>> round(seg.duration, 4)
+/// 0.9
+/// >>> p, v, a, j = seg.at(seg.duration)
+/// >>> p, v
+/// (300.0, 0.0)
+/// >>> s = seg.sample(0.001)
+/// >>> bool(abs(s.v).max() <= lim.vmax)
+/// True
+#[pyfunction]
+#[pyo3(signature = (p1, p2, v1 = 0.0, v2 = 0.0, limits = None, shape = "sine"))]
+pub fn plan_segment(
+    py: Python<'_>,
+    p1: f64,
+    p2: f64,
+    v1: f64,
+    v2: f64,
+    limits: Option<PyRef<'_, Limits>>,
+    shape: &str,
+) -> PyResult<Segment> {
+    let limits = limits
+        .map(|l| l.inner)
+        .ok_or_else(|| errors::missing_argument("plan_segment", "limits"))?;
+    let shape = parse_shape(py, shape)?;
+    jerkplan::plan_segment(p1, p2, v1, v2, &limits, shape)
+        .map(|inner| Segment { inner, limits })
+        .map_err(|e| {
+            errors::to_py(py, e, |f| match f {
+                Field::StartPosition => p1,
+                Field::EndPosition => p2,
+                Field::StartVelocity => v1,
+                Field::EndVelocity => v2,
+                Field::MaxVelocity => limits.max_velocity(),
+                Field::MaxAcceleration => limits.max_acceleration(),
+                Field::MaxJerk => limits.max_jerk(),
+                _ => f64::NAN,
+            })
+        })
+}
+
+/// `Shape::from_name`, or a `ValueError` listing the names.
+pub fn parse_shape(py: Python<'_>, name: &str) -> PyResult<Shape> {
+    Shape::from_name(name).ok_or_else(|| {
+        let names: Vec<String> = Shape::ALL
+            .iter()
+            .map(|s| format!("'{}'", s.name()))
+            .collect();
+        errors::value_error(
+            py,
+            "shape",
+            format!("shape must be one of {}, got '{name}'", names.join(", ")),
+        )
+    })
+}
+
+/// The thesis §5.1 case as a name: what the segment reaches.
+fn case_name(case: Case) -> &'static str {
+    match case {
+        Case::Empty => "empty",
+        Case::Linear => "linear",
+        Case::ReachesAmaxAndVmax => "reaches-amax-and-vmax",
+        Case::ReachesVmax => "reaches-vmax",
+        Case::ReachesAmax => "reaches-amax",
+        Case::ReachesNeither => "reaches-neither",
+    }
+}
+
+/// A planned one-dimensional segment (returned by :func:`plan_segment`).
+///
+/// >>> import jerkplan as jp
+/// >>> lim = jp.Limits(vmax=1.0, amax=2.0, jmax=10.0)
+/// >>> seg = jp.plan_segment(0.0, 3.0, limits=lim, shape="constant-jerk")
+/// >>> seg.control_points.shape[1]
+/// 4
+/// >>> [p.kind for p in seg.pieces][:2]
+/// ['acceleration-ramp-up', 'acceleration-cruise']
+#[pyclass(frozen, module = "jerkplan._jerkplan")]
+pub struct Segment {
+    inner: jerkplan::Segment,
+    limits: jerkplan::Limits,
+}
+
+#[pymethods]
+impl Segment {
+    /// Total duration in seconds.
+    #[getter]
+    fn duration(&self) -> f64 {
+        self.inner.duration()
+    }
+
+    /// The control points as a numpy array of shape ``(n, 4)``, columns
+    /// ``t, p, v, a``; ``2 <= n <= 8``; the first and last rows are the way
+    /// points exactly.
+    #[getter]
+    fn control_points<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let cps = self.inner.control_points();
+        let flat: Vec<f64> = cps.iter().flat_map(|c| [c.t, c.p, c.v, c.a]).collect();
+        PyArray1::from_vec(py, flat).reshape([cps.len(), 4])
+    }
+
+    /// The quintic pieces in time order, each a :class:`Piece`.
+    #[getter]
+    fn pieces(&self) -> Vec<Piece> {
+        let cps = self.inner.control_points();
+        self.inner
+            .pieces()
+            .iter()
+            .zip(cps.windows(2))
+            .map(|(q, w)| Piece {
+                kind: piece_kind(self.inner.case(), w[0].a, w[1].a),
+                start: q.t0,
+                end: q.t0 + q.duration,
+                coefficients: q.coefficients,
+            })
+            .collect()
+    }
+
+    /// Which limits the segment reaches: ``"reaches-amax-and-vmax"``,
+    /// ``"reaches-vmax"``, ``"reaches-amax"``, ``"reaches-neither"``,
+    /// ``"linear"`` (one constant-velocity piece) or ``"empty"``.
+    #[getter]
+    fn case(&self) -> &'static str {
+        case_name(self.inner.case())
+    }
+
+    /// The peak velocity (signed): the exact root of S(v) = D (SPEC §4).
+    #[getter]
+    fn peak_velocity(&self) -> f64 {
+        self.inner.peak_velocity()
+    }
+
+    /// The shape it was planned with, by name.
+    #[getter]
+    fn shape(&self) -> &'static str {
+        self.inner.shape().name()
+    }
+
+    /// The limits it was planned under.
+    #[getter]
+    fn limits(&self) -> Limits {
+        Limits { inner: self.limits }
+    }
+
+    /// The state ``(p, v, a, j)`` at time ``t`` (seconds from the start).
+    ///
+    /// Outside ``[0, duration]`` the time is clamped: the way point with its
+    /// velocity, zero acceleration and jerk. ``t`` must be finite.
+    ///
+    /// >>> import jerkplan as jp
+    /// >>> seg = jp.plan_segment(0, 1, limits=jp.Limits(1, 1, 1), shape="smooth")
+    /// >>> seg.at(-5.0)
+    /// (0.0, 0.0, 0.0, 0.0)
+    fn at(&self, py: Python<'_>, t: f64) -> PyResult<(f64, f64, f64, f64)> {
+        errors::require_finite(py, "t", t)?;
+        let s = self.inner.at(t);
+        Ok((s.p, s.v, s.a, s.j))
+    }
+
+    /// Samples every ``dt`` seconds: ``t = k*dt`` for every ``k*dt <
+    /// duration``, then ``t = duration``. The arrays are built in the core
+    /// (one allocation each, filled in Rust with the GIL released).
+    ///
+    /// >>> import jerkplan as jp
+    /// >>> seg = jp.plan_segment(0, 1, limits=jp.Limits(1, 1, 1))
+    /// >>> s = seg.sample(0.01)
+    /// >>> float(s.t[1]), bool(s.t[-1] == seg.duration), len(s) == seg.sample_count(0.01)
+    /// (0.01, True, True)
+    fn sample(&self, py: Python<'_>, dt: f64) -> PyResult<Samples> {
+        samples::sample(py, &self.inner, dt)
+    }
+
+    /// How many samples :meth:`sample` returns for ``dt``.
+    fn sample_count(&self, py: Python<'_>, dt: f64) -> PyResult<u64> {
+        self.inner
+            .sample_count(dt)
+            .map_err(|e| errors::to_py(py, e, |_| dt))
+    }
+
+    fn __repr__(&self, py: Python<'_>) -> String {
+        let cps = self.inner.control_points();
+        let (first, last) = (cps.first().copied(), cps.last().copied());
+        let (first, last) = (first.unwrap_or_default(), last.unwrap_or_default());
+        format!(
+            "Segment(shape='{}', case='{}', p1={}, p2={}, v1={}, v2={}, duration={})",
+            self.shape(),
+            self.case(),
+            errors::repr(py, first.p),
+            errors::repr(py, last.p),
+            errors::repr(py, first.v),
+            errors::repr(py, last.v),
+            errors::repr(py, self.duration())
+        )
+    }
+}
+
+/// What a piece does, read off the accelerations at its control points
+/// (exact: the core writes them as the ramp's peak and 0).
+fn piece_kind(case: Case, a_start: f64, a_end: f64) -> &'static str {
+    if case == Case::Empty {
+        "empty"
+    } else if a_start == 0.0 && a_end == 0.0 {
+        "velocity-cruise"
+    } else if a_start == a_end {
+        "acceleration-cruise"
+    } else if a_end.abs() > a_start.abs() {
+        "acceleration-ramp-up"
+    } else {
+        "acceleration-ramp-down"
+    }
+}
+
+/// One quintic piece of a :class:`Segment`.
+///
+/// ``kind`` is ``"acceleration-ramp-up"`` (|a| rises from 0),
+/// ``"acceleration-cruise"`` (constant acceleration),
+/// ``"acceleration-ramp-down"`` (|a| falls to 0), ``"velocity-cruise"``
+/// (constant velocity) or ``"empty"``. ``start`` and ``end`` are times from
+/// the segment's start; ``coefficients`` are b0..b5 of
+/// ``p(tau) = b0 + b1*tau + ... + b5*tau**5`` in local time ``tau = t - start``.
+#[pyclass(frozen, get_all, module = "jerkplan._jerkplan")]
+#[derive(Clone)]
+pub struct Piece {
+    kind: &'static str,
+    start: f64,
+    end: f64,
+    coefficients: [f64; 6],
+}
+
+#[pymethods]
+impl Piece {
+    /// ``end - start``.
+    #[getter]
+    fn duration(&self) -> f64 {
+        self.end - self.start
+    }
+
+    fn __repr__(&self, py: Python<'_>) -> String {
+        format!(
+            "Piece(kind='{}', start={}, end={})",
+            self.kind,
+            errors::repr(py, self.start),
+            errors::repr(py, self.end)
+        )
+    }
+}
