@@ -22,6 +22,30 @@ pub enum Field {
     MaxJerk,
     /// A sampling period.
     Period,
+    /// A way point's coordinates (paths).
+    Waypoint,
+    /// A way point's tightness (paths).
+    Tightness,
+    /// A way point's requested speed (paths).
+    Speed,
+    /// A per-axis velocity limit.
+    AxisMaxVelocity,
+    /// A per-axis acceleration limit.
+    AxisMaxAcceleration,
+    /// A per-axis jerk limit.
+    AxisMaxJerk,
+    /// A way point's orientation quaternion.
+    Orientation,
+    /// The angular velocity limit.
+    MaxAngularVelocity,
+    /// The angular acceleration limit.
+    MaxAngularAcceleration,
+    /// The angular jerk limit.
+    MaxAngularJerk,
+    /// The dimension of a path's way points.
+    Dimension,
+    /// Caller-provided storage.
+    Storage,
 }
 
 impl Field {
@@ -36,6 +60,18 @@ impl Field {
             Field::MaxAcceleration => "amax",
             Field::MaxJerk => "jmax",
             Field::Period => "dt",
+            Field::Waypoint => "points",
+            Field::Tightness => "tightness",
+            Field::Speed => "speeds",
+            Field::AxisMaxVelocity => "vmax",
+            Field::AxisMaxAcceleration => "amax",
+            Field::AxisMaxJerk => "jmax",
+            Field::Orientation => "orientations",
+            Field::MaxAngularVelocity => "angular vmax",
+            Field::MaxAngularAcceleration => "angular amax",
+            Field::MaxAngularJerk => "angular jmax",
+            Field::Dimension => "dimension",
+            Field::Storage => "storage",
         }
     }
 }
@@ -96,6 +132,42 @@ pub enum Error {
         /// slowing down continuously from `v1` when slowing down.
         reachable_end_speed: f64,
     },
+    /// An element of a per-way-point or per-axis input is NaN or infinite.
+    NotFiniteAt {
+        /// Which input.
+        field: Field,
+        /// Index of the way point (or axis).
+        index: usize,
+    },
+    /// An element that must be positive (a per-axis limit) or non-negative
+    /// (a tightness, a speed) is not.
+    OutOfDomainAt {
+        /// Which input.
+        field: Field,
+        /// Index of the way point (or axis).
+        index: usize,
+        /// Its value.
+        value: f64,
+    },
+    /// Way point `index` equals way point `index − 1`.
+    RepeatedWaypoint {
+        /// Index of the second of the two.
+        index: usize,
+    },
+    /// A path needs at least two way points.
+    TooFewWaypoints {
+        /// How many were given.
+        count: usize,
+    },
+    /// An input slice has the wrong length.
+    WrongLength {
+        /// Which input.
+        field: Field,
+        /// The length it must have.
+        expected: usize,
+        /// The length it has.
+        actual: usize,
+    },
     /// The numbers are so far apart that a result would overflow or
     /// underflow `f64` (e.g. a jerk limit of 1e-300 with a distance of 1e300).
     OutOfRange,
@@ -111,6 +183,11 @@ impl Error {
             Error::VelocityAwayFromTarget { .. } => 4,
             Error::Infeasible { .. } => 5,
             Error::OutOfRange => 6,
+            Error::NotFiniteAt { .. } => 7,
+            Error::OutOfDomainAt { .. } => 8,
+            Error::RepeatedWaypoint { .. } => 9,
+            Error::TooFewWaypoints { .. } => 10,
+            Error::WrongLength { .. } => 11,
         }
     }
 }
@@ -144,6 +221,36 @@ impl fmt::Display for Error {
                  only {distance} is available; the reachable end speed is {reachable_end_speed}"
             ),
             Error::OutOfRange => write!(f, "the request's numbers overflow f64"),
+            Error::NotFiniteAt { field, index } => {
+                write!(f, "{}[{index}] must be finite", field.name())
+            }
+            Error::OutOfDomainAt {
+                field,
+                index,
+                value,
+            } => match field {
+                Field::Tightness | Field::Speed => {
+                    write!(f, "{}[{index}] must not be negative, got {value}", field.name())
+                }
+                _ => write!(f, "{}[{index}] must be positive, got {value}", field.name()),
+            },
+            Error::RepeatedWaypoint { index } => write!(
+                f,
+                "way point {index} repeats way point {}",
+                index.saturating_sub(1)
+            ),
+            Error::TooFewWaypoints { count } => {
+                write!(f, "a path needs at least two way points, got {count}")
+            }
+            Error::WrongLength {
+                field,
+                expected,
+                actual,
+            } => write!(
+                f,
+                "{} has length {actual}, expected {expected}",
+                field.name()
+            ),
         }
     }
 }

@@ -29,8 +29,10 @@
 // point of writing it that way.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+pub mod blend;
 pub mod error;
 pub mod limits;
+pub mod path;
 mod peak;
 pub mod quintic;
 mod ramp;

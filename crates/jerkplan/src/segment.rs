@@ -170,7 +170,27 @@ pub fn plan_segment(
     } else {
         peak::solve(&k, u1, u2, v_usable, dist)
     };
-    let s_peak = k.distance(u1, v_peak) + k.distance(v_peak, u2);
+    let (mut v_peak, v_lo) = (v_peak, u1.max(u2));
+    let mut s_peak = k.distance(u1, v_peak) + k.distance(v_peak, u2);
+    // v_peak is a double: where S is steep (near v_lo, a ramp of a one-ulp
+    // velocity change at high speed still covers distance), the nearest
+    // double to the root can overshoot D by far more than round-off, and
+    // the last control point would then jump (found by
+    // `tests/properties.rs`: v1 ≈ v2 = 7.68, D = 1e-3 jumped by 1.5e-5).
+    // Step down by 1, 2, 4, … ulps (positive doubles order like their bits;
+    // at most 64 steps, then v_lo, where S = direct ≤ D) until the ramps
+    // fit; the cruise at v_peak covers the rest, and the duration grows by
+    // the relative size of the step only (dT/dv = −Σ dur/(4v) per ramp).
+    let root_bits = v_peak.to_bits();
+    let mut shift = 0;
+    while s_peak > dist && v_peak > v_lo {
+        v_peak = match root_bits.checked_sub(1u64 << shift) {
+            Some(b) if shift < 63 => f64::from_bits(b).max(v_lo),
+            _ => v_lo,
+        };
+        s_peak = k.distance(u1, v_peak) + k.distance(v_peak, u2);
+        shift += 1;
+    }
     let t_cruise = if v_peak > 0.0 {
         (dist - s_peak).max(0.0) / v_peak
     } else {
@@ -248,6 +268,29 @@ fn reachable_end_speed(k: &RampKinematics, u1: f64, u2: f64, dist: f64) -> f64 {
     ok
 }
 
+/// The highest speed `v ∈ [w, cap]` whose direct ramp to (or from) `w`
+/// fits in `length` under `limits` and `shape`: the feasibility test the
+/// path planner's look-ahead passes use (SPEC §5). The ramp distance is
+/// symmetric in its two speeds, so one function serves both passes.
+pub(crate) fn max_speed_within(
+    limits: &Limits,
+    shape: Shape,
+    w: f64,
+    cap: f64,
+    length: f64,
+) -> f64 {
+    let k = RampKinematics::new(
+        shape.data().c,
+        shape.usable_max_acceleration(limits.max_acceleration()),
+        limits.max_jerk(),
+    );
+    if cap <= w || k.distance(w, cap) <= length {
+        cap.max(w)
+    } else {
+        reachable_end_speed(&k, w, cap, length)
+    }
+}
+
 /// Accumulates pieces in distance coordinates `x` along the direction `σ`.
 struct Builder {
     seg: Segment,
@@ -322,17 +365,22 @@ impl Builder {
             -pulse.a_peak
         };
         let [c3, c4, c5] = self.data.quintic;
+        let b = [acc * c3 / h, acc * c4 / (h * h), acc * c5 / (h * h * h)];
+        // A coefficient the shape needs (c ≠ 0) must be a normal f64: with
+        // h³ overflowing, or acc/h³ underflowing, b4 and b5 became 0 and the
+        // quintic no longer joined its control points (found by
+        // `tests/no_panic.rs`: jmax = 1.2e-190, D = 1.8e308 gave v < 0).
+        let lost = |b: f64, c: f64| c != 0.0 && !(fabs(b) >= f64::MIN_POSITIVE);
+        if lost(b[0], c3) || lost(b[1], c4) || lost(b[2], c5) {
+            self.out_of_range = true;
+            return false;
+        }
         let k_up = self.data.k_up;
         let u = self.u;
         // Ramp up 0 → acc (module docs of `shape`).
         self.push(
             h,
-            [
-                0.0,
-                acc * c3 / h,
-                acc * c4 / (h * h),
-                acc * c5 / (h * h * h),
-            ],
+            [0.0, b[0], b[1], b[2]],
             u * h + k_up * acc * h * h,
             0.5 * acc * h,
             acc,
@@ -352,12 +400,7 @@ impl Builder {
         let u = self.u;
         self.push(
             h,
-            [
-                0.5 * acc,
-                -acc * c3 / h,
-                -acc * c4 / (h * h),
-                -acc * c5 / (h * h * h),
-            ],
+            [0.5 * acc, -b[0], -b[1], -b[2]],
             u * h + (0.5 - k_up) * acc * h * h,
             0.5 * acc * h,
             0.0,
@@ -399,11 +442,23 @@ impl Segment {
     }
 
     fn is_finite(&self) -> bool {
+        // The derivative coefficients too, not only b0..b5: a jerk limit near
+        // f64::MAX gives a finite b3 whose jerk 6·b3 overflows to ±inf
+        // (found by `tests/no_panic.rs`). 2·b2, 6·b3, 24·b4, 60·b5 are the
+        // largest multiples `Quintic::at_local` forms.
+        let derivatives_finite = |q: &Quintic| {
+            let [_, _, b2, b3, b4, b5] = q.coefficients;
+            (2.0 * b2).is_finite()
+                && (6.0 * b3).is_finite()
+                && (24.0 * b4).is_finite()
+                && (60.0 * b5).is_finite()
+        };
         self.duration.is_finite()
-            && self
-                .pieces()
-                .iter()
-                .all(|q| q.duration.is_finite() && q.coefficients.iter().all(|c| c.is_finite()))
+            && self.pieces().iter().all(|q| {
+                q.duration.is_finite()
+                    && q.coefficients.iter().all(|c| c.is_finite())
+                    && derivatives_finite(q)
+            })
             && self
                 .control_points()
                 .iter()
@@ -508,5 +563,63 @@ impl Segment {
             Some(q) => q.at_local(t - q.t0),
             None => State::default(),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Regression (found by `tests/no_panic.rs`): ramps 1e166 long made
+    /// `h³` overflow, so b4 = b5 = 0 and the sine quintic no longer joined
+    /// its control points (negative velocity on a forward move). Now refused.
+    #[test]
+    fn lost_ramp_coefficients_are_out_of_range() {
+        let lim = Limits::new(9.40131898213205e171, 1.0, 1.2327091206286318e-190)
+            .unwrap_or_else(|_| unreachable!());
+        let r = plan_segment(
+            -1.7976931348623157e308,
+            -7.3e-4,
+            11.18,
+            1.0,
+            &lim,
+            Shape::Sine,
+        );
+        assert_eq!(r, Err(Error::OutOfRange));
+    }
+
+    /// Regression (found by `tests/properties.rs`): v1 ≈ v2 at speed with the
+    /// direct ramp needing almost all of D put v_peak one ulp above v2, whose
+    /// 1-ulp ramp alone covered 1.5 % of D: the last control point jumped.
+    #[test]
+    fn peak_velocity_one_ulp_above_does_not_overshoot() {
+        let lim = Limits::new(10.0, 1.0, 1e-3).unwrap_or_else(|_| unreachable!());
+        let (p1, p2, v1, v2) = (0.001, 0.002, 7.6801092829501965, 7.680109282954435);
+        for shape in Shape::ALL {
+            let Ok(seg) = plan_segment(p1, p2, v1, v2, &lim, shape) else {
+                continue;
+            };
+            let q = seg.pieces()[seg.pieces().len() - 1];
+            let end = q.at_local(q.duration);
+            assert!((end.p - p2).abs() <= 1e-15, "{shape:?}: {} vs {p2}", end.p);
+            assert!((end.v - v2).abs() <= 1e-12, "{shape:?}: {} vs {v2}", end.v);
+        }
+    }
+
+    /// Regression (found by `tests/no_panic.rs`): a jerk limit of f64::MAX
+    /// left b3 finite but made the jerk 6·b3 overflow to -inf. Now refused.
+    #[test]
+    fn jerk_overflow_is_out_of_range() {
+        let lim = Limits::new(1.2166375691282221e304, 4.830536919709834e304, f64::MAX)
+            .unwrap_or_else(|_| unreachable!());
+        let r = plan_segment(
+            2.2250738585072014e-308,
+            -3.445849689638504e-57,
+            -1.0,
+            -3.165158354274348e-72,
+            &lim,
+            Shape::ConstantJerk,
+        );
+        assert_eq!(r, Err(Error::OutOfRange));
     }
 }

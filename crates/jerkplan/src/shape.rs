@@ -47,6 +47,8 @@ pub(crate) struct ShapeData {
     pub overshoot_a: f64,
     /// Excess of the quintic's velocity beyond its end speed, in units of `A·T`.
     pub overshoot_v: f64,
+    /// Retrograde position dip of a ramp from rest, in units of `A·T²`.
+    pub dip_p: f64,
 }
 
 impl Shape {
@@ -64,6 +66,7 @@ impl Shape {
                 // and 8.1e-6·A·T.
                 overshoot_a: 4.892_301_0e-4,
                 overshoot_v: 8.119_800_6e-6,
+                dip_p: 1.711_505_6e-7,
             },
             // k = 3/20 makes c3 = 0, c4 = 1/4, c5 = −1/10: a'' = 3s² − 2s³.
             Shape::Smooth => ShapeData {
@@ -72,6 +75,7 @@ impl Shape {
                 quintic: [0.0, 0.25, -0.1],
                 overshoot_a: 0.0,
                 overshoot_v: 0.0,
+                dip_p: 0.0,
             },
             // k = 1/6 makes the quintic the cubic s³/6.
             Shape::ConstantJerk => ShapeData {
@@ -80,6 +84,7 @@ impl Shape {
                 quintic: [1.0 / 6.0, 0.0, 0.0],
                 overshoot_a: 0.0,
                 overshoot_v: 0.0,
+                dip_p: 0.0,
             },
         }
     }
@@ -133,6 +138,28 @@ impl Shape {
         let a = self.usable_max_acceleration(limits.max_acceleration());
         let at_max = d.c * a * (a / limits.max_jerk());
         limits.max_velocity() - d.overshoot_v * at_max.min(limits.max_velocity())
+    }
+
+    /// The largest retrograde motion of a ramp from (or to) rest, in
+    /// distance units: the sine quintic starts with a small negative jerk,
+    /// so a start from rest first moves backwards by `1.7116e-7·A·T²`
+    /// (and a stop overshoots the target by as much before settling on it).
+    /// `A` is at most the usable `amax` and at most `sqrt(vmax·jmax/c)`.
+    /// Zero for `Smooth` and `ConstantJerk`.
+    ///
+    /// ```
+    /// use jerkplan::{Limits, Shape};
+    /// let lim = Limits::new(444.5, 2540.0, 79760.0).unwrap();
+    /// assert!(Shape::Sine.retrograde_dip(&lim) < 1e-6);
+    /// assert_eq!(Shape::Smooth.retrograde_dip(&lim), 0.0);
+    /// ```
+    pub fn retrograde_dip(self, limits: &crate::Limits) -> f64 {
+        let d = self.data();
+        let j = limits.max_jerk();
+        let a = self
+            .usable_max_acceleration(limits.max_acceleration())
+            .min(libm::sqrt(limits.max_velocity() * j / d.c));
+        d.dip_p * d.c * d.c * a * (a / j) * (a / j)
     }
 
     /// The name used by the bindings and file formats: `sine`, `smooth`,

@@ -1,0 +1,74 @@
+//! The Lloyd–Hayward blend around an interior way point (thesis eqs. 20–23,
+//! SPEC §5).
+//!
+//! The path leaves the incoming line at `p1a = p1 − ε·u1` and joins the
+//! outgoing one at `p1b = p1 + ε·u2`, at speed `s` and zero acceleration at
+//! both ends, in time `2τ = 2ε/s`. With `σ = (t − t_start)/(2τ)`:
+//!
+//! `x(σ) = p1a + 2ε·u1·σ + v_d·f(σ)`, `v_d = 2ε(u2 − u1)`,
+//! `f = α(σ)(σ − 1/2) − k·β(σ)`, `α = 6σ⁵ − 15σ⁴ + 10σ³`, `β = σ³(σ − 1)³`,
+//!
+//! so `f = (k−5)σ³ + (35/2 − 3k)σ⁴ + (3k − 18)σ⁵ + (6 − k)σ⁶`, and
+//! velocity `s(u1 + (u2 − u1)f')`, acceleration `(s²/2ε)(u2 − u1)f''`, jerk
+//! `(s³/4ε²)(u2 − u1)f'''`. `|u2 − u1| = 2 sin(φ/2)` for a turn of `φ`.
+
+use libm::{cbrt, sqrt};
+
+/// A blend polynomial: `k` and the bounds of eqs. 24 and 27 it implies.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BlendShape {
+    /// `f`'s coefficients of `σ³..σ⁶`.
+    f: [f64; 4],
+    /// `max |f''|` on `[0, 1]`.
+    pub max_f2: f64,
+    /// `max |f'''|` on `[0, 1]`.
+    pub max_f3: f64,
+    /// `f(1/2)`: the blend passes `4·f(1/2)·ε·sin(φ/2)` inside the corner.
+    pub f_half: f64,
+}
+
+impl BlendShape {
+    /// `k = 15/2`: the thesis's blend (eqs. 24, 27 exact). `max|f''| = 5/4`,
+    /// `max|f'''| = 15` at σ = 0 and 1, so jerk jumps at the blend's ends.
+    pub const THESIS: BlendShape = BlendShape {
+        f: [2.5, -5.0, 4.5, -1.5],
+        max_f2: 1.25,
+        max_f3: 15.0,
+        f_half: 0.117_187_5,
+    };
+
+    /// `k = 5`: `f'' = 30σ²(σ − 1)²`, zero jerk at both ends (jerk-continuous
+    /// with straight lines), `max|f''| = 15/8`, `max|f'''| = 10/√3`.
+    pub const SMOOTH: BlendShape = BlendShape {
+        f: [0.0, 2.5, -3.0, 1.0],
+        max_f2: 1.875,
+        max_f3: 5.773_502_691_896_258,
+        f_half: 0.078_125,
+    };
+
+    /// `f`, `f'`, `f''`, `f'''` at `σ`.
+    pub fn eval(&self, s: f64) -> [f64; 4] {
+        let [c3, c4, c5, c6] = self.f;
+        let s2 = s * s;
+        [
+            s2 * s * (c3 + s * (c4 + s * (c5 + s * c6))),
+            s2 * (3.0 * c3 + s * (4.0 * c4 + s * (5.0 * c5 + s * 6.0 * c6))),
+            s * (6.0 * c3 + s * (12.0 * c4 + s * (20.0 * c5 + s * 30.0 * c6))),
+            6.0 * c3 + s * (24.0 * c4 + s * (60.0 * c5 + s * 120.0 * c6)),
+        ]
+    }
+
+    /// The highest blend speed whose acceleration and jerk stay within
+    /// `a_max`, `j_max` when `|Δu|` (the turn's `|u2 − u1|`, in norm or per
+    /// axis) is `du` (eqs. 26, 28 in component or norm form):
+    /// `(s²/2ε)·du·max|f''| ≤ a_max`, `(s³/4ε²)·du·max|f'''| ≤ j_max`.
+    /// Infinite when `du = 0` (no turn).
+    pub fn speed_cap(&self, eps: f64, du: f64, a_max: f64, j_max: f64) -> f64 {
+        if !(du > 0.0) {
+            return f64::INFINITY;
+        }
+        let by_a = sqrt(2.0 * eps * a_max / (du * self.max_f2));
+        let by_j = cbrt(4.0 * eps * eps * j_max / (du * self.max_f3));
+        by_a.min(by_j)
+    }
+}

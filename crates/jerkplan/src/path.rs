@@ -1,0 +1,588 @@
+//! Paths through many way points in `d` dimensions (thesis ch. 4, SPEC §5):
+//! straight lines (eq. 14, `p(t) = ps + u·q(t)` with `q` a 1-D
+//! [`Segment`]) joined around each interior way point by a
+//! [`crate::blend`] that starts `ε` before and ends `ε` after it.
+//!
+//! The planner does bounded work per way point and allocates nothing: the
+//! caller provides one [`WaypointPlan`] slot per way point.
+//!
+//! Steps (each a function below): geometry and per-piece limits → effective
+//! tightness (clamped so blends never overlap; 0 at a reversal) → way-point
+//! speeds (request, `vmax`, blend caps of eqs. 26 and 28) → backward and
+//! forward passes until every straight piece can change speed within its
+//! length → 1-D segments and piece times.
+
+use crate::blend::BlendShape;
+use crate::error::{Error, Field};
+use crate::limits::{check_positive, Limits};
+use crate::segment::{max_speed_within, plan_segment, Segment};
+use crate::shape::Shape;
+use libm::{fabs, sqrt};
+
+/// `|u1 + u2|` below this (relative to 2) counts as an exact 180° reversal:
+/// the path must stop there (SPEC §5).
+pub const REVERSAL_TOLERANCE: f64 = 1e-12;
+
+/// Limits of a path: on the norms of v, a, j (Cartesian), or per axis (joint
+/// space).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum PathLimits<'a> {
+    /// `|v| ≤ vmax`, `|a| ≤ amax`, `|j| ≤ jmax` in the Euclidean norm.
+    Norm(Limits),
+    /// `|v_k| ≤ vmax[k]` etc. for every axis `k`.
+    PerAxis(AxisLimits<'a>),
+}
+
+/// Per-axis limits, validated in their constructor.
+///
+/// ```
+/// use jerkplan::path::AxisLimits;
+/// let v = [1.0, 2.0];
+/// let a = [10.0, 10.0];
+/// let j = [100.0, 50.0];
+/// assert!(AxisLimits::new(&v, &a, &j).is_ok());
+/// assert!(AxisLimits::new(&v, &a, &[100.0]).is_err());
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AxisLimits<'a> {
+    v: &'a [f64],
+    a: &'a [f64],
+    j: &'a [f64],
+}
+
+impl<'a> AxisLimits<'a> {
+    /// Three slices of one length, every value finite and positive.
+    pub fn new(max_velocity: &'a [f64], max_acceleration: &'a [f64], max_jerk: &'a [f64]) -> Result<Self, Error> {
+        let n = max_velocity.len();
+        for (s, field) in [
+            (max_velocity, Field::AxisMaxVelocity),
+            (max_acceleration, Field::AxisMaxAcceleration),
+            (max_jerk, Field::AxisMaxJerk),
+        ] {
+            if s.len() != n {
+                return Err(Error::WrongLength { field, expected: n, actual: s.len() });
+            }
+            for (index, &value) in s.iter().enumerate() {
+                if !value.is_finite() {
+                    return Err(Error::NotFiniteAt { field, index });
+                }
+                if value <= 0.0 {
+                    return Err(Error::OutOfDomainAt { field, index, value });
+                }
+            }
+        }
+        Ok(AxisLimits { v: max_velocity, a: max_acceleration, j: max_jerk })
+    }
+
+    /// Number of axes.
+    pub fn len(&self) -> usize {
+        self.v.len()
+    }
+
+    /// Whether there are no axes.
+    pub fn is_empty(&self) -> bool {
+        self.v.is_empty()
+    }
+
+    /// The largest path limits along unit direction `u` that keep every
+    /// axis within its own: `min_k vmax_k/|u_k|` and so on (SPEC §5).
+    fn along(&self, u: impl Iterator<Item = f64> + Clone) -> Result<Limits, Error> {
+        let min_ratio = |lim: &[f64]| {
+            u.clone()
+                .zip(lim.iter())
+                .filter(|(uk, _)| *uk != 0.0)
+                .map(|(uk, l)| l / fabs(uk))
+                .fold(f64::INFINITY, f64::min)
+        };
+        let l = Limits::new(min_ratio(self.v), min_ratio(self.a), min_ratio(self.j));
+        l.map_err(|_| Error::OutOfRange)
+    }
+}
+
+/// Options of a path: tightness, speeds, shape.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PathOptions<'a> {
+    /// Default tightness `ε` of every interior way point (distance units).
+    pub tightness: f64,
+    /// Optional tightness per way point (length `n`; first and last unused).
+    pub tightness_per_waypoint: Option<&'a [f64]>,
+    /// Optional requested speed per way point, absolute (distance units per
+    /// second, in the norm or along the path for per-axis limits);
+    /// `f64::INFINITY` means "as fast as allowed". First and last unused:
+    /// a path starts and ends at rest.
+    pub speeds: Option<&'a [f64]>,
+    /// Ramp shape of the straight pieces; `Smooth` also selects the
+    /// jerk-continuous blend (`k = 5`), the others the thesis's (`k = 15/2`).
+    pub shape: Shape,
+}
+
+impl Default for PathOptions<'_> {
+    fn default() -> Self {
+        PathOptions { tightness: 0.0, tightness_per_waypoint: None, speeds: None, shape: Shape::Sine }
+    }
+}
+
+/// What the planner decided for one way point, and the straight piece that
+/// leaves it. The caller provides one per way point.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct WaypointPlan {
+    /// `|p_{i+1} − p_i|` (0 for the last way point).
+    length: f64,
+    /// Limits along the outgoing line.
+    limits: Option<Limits>,
+    /// Effective tightness.
+    eps: f64,
+    /// Planned speed at the way point.
+    speed: f64,
+    /// Start time of the blend (or of the line when there is no blend).
+    t0: f64,
+    /// Duration of the blend, `2ε/s` (0 without one).
+    blend_duration: f64,
+    /// The blend polynomial chosen for this corner.
+    blend: Option<BlendShape>,
+    /// Start time of the outgoing straight piece.
+    line_t0: f64,
+    /// The outgoing straight piece's 1-D profile, from `p_i + ε_i·u_i`.
+    line: Option<Segment>,
+}
+
+impl WaypointPlan {
+    /// Effective tightness `ε` (0: the path stops exactly at the way point).
+    pub fn effective_tightness(&self) -> f64 {
+        self.eps
+    }
+
+    /// Planned speed through the way point (0 at both ends and at stops).
+    pub fn speed(&self) -> f64 {
+        self.speed
+    }
+}
+
+/// What a piece of a path is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum PieceKind {
+    /// A straight line with a 1-D profile.
+    Line,
+    /// A blend around an interior way point.
+    Blend,
+}
+
+/// One piece of a path in time.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PathPiece {
+    /// Line or blend.
+    pub kind: PieceKind,
+    /// The way point it belongs to (a blend's corner, a line's start).
+    pub waypoint: usize,
+    /// Start time.
+    pub start: f64,
+    /// End time.
+    pub end: f64,
+}
+
+/// A planned path: a view of the way points and the caller's plan slots.
+#[derive(Clone, Copy, Debug)]
+pub struct Path<'a> {
+    points: &'a [f64],
+    dim: usize,
+    plans: &'a [WaypointPlan],
+    duration: f64,
+}
+
+/// Plans a path through `points` (flat, `n·dim` coordinates, way point
+/// after way point), filling `storage[..n]`.
+///
+/// ```
+/// use jerkplan::path::{plan_path, PathLimits, PathOptions, WaypointPlan};
+/// use jerkplan::Limits;
+/// // An L-shaped 2-D path with a blend of tightness 0.1 at the corner.
+/// let pts = [0.0, 0.0, 1.0, 0.0, 1.0, 1.0];
+/// let lim = PathLimits::Norm(Limits::new(1.0, 5.0, 50.0).unwrap());
+/// let opts = PathOptions { tightness: 0.1, ..Default::default() };
+/// let mut slots = [WaypointPlan::default(); 3];
+/// let path = plan_path(&pts, 2, &lim, &opts, &mut slots).unwrap();
+/// assert!(path.waypoint(1).unwrap().speed() > 0.0);
+/// let mut p = [0.0; 2];
+/// path.at(path.duration(), &mut p, &mut [0.0; 2], &mut [0.0; 2], &mut [0.0; 2]);
+/// assert_eq!(p, [1.0, 1.0]);
+/// ```
+pub fn plan_path<'a>(
+    points: &'a [f64],
+    dim: usize,
+    limits: &PathLimits<'_>,
+    options: &PathOptions<'_>,
+    storage: &'a mut [WaypointPlan],
+) -> Result<Path<'a>, Error> {
+    let n = validate(points, dim, limits, options, storage.len())?;
+    let plans = storage.get_mut(..n).ok_or(Error::WrongLength { field: Field::Storage, expected: n, actual: 0 })?;
+    let shape = options.shape;
+    geometry(points, dim, limits, plans)?;
+    tightness_and_caps(points, dim, limits, options, plans);
+    look_ahead(shape, plans);
+    let duration = segments_and_times(shape, plans)?;
+    Ok(Path { points, dim, plans, duration })
+}
+
+/// Checks every input once; returns the number of way points.
+fn validate(
+    points: &[f64],
+    dim: usize,
+    limits: &PathLimits<'_>,
+    options: &PathOptions<'_>,
+    capacity: usize,
+) -> Result<usize, Error> {
+    if dim == 0 {
+        return Err(Error::OutOfDomainAt { field: Field::Dimension, index: 0, value: 0.0 });
+    }
+    if points.len() % dim != 0 {
+        return Err(Error::WrongLength { field: Field::Waypoint, expected: (points.len() / dim + 1) * dim, actual: points.len() });
+    }
+    let n = points.len() / dim;
+    if n < 2 {
+        return Err(Error::TooFewWaypoints { count: n });
+    }
+    if let Some(index) = points.iter().position(|x| !x.is_finite()) {
+        return Err(Error::NotFiniteAt { field: Field::Waypoint, index: index / dim });
+    }
+    if capacity < n {
+        return Err(Error::WrongLength { field: Field::Storage, expected: n, actual: capacity });
+    }
+    if let PathLimits::PerAxis(axes) = limits {
+        if axes.len() != dim {
+            return Err(Error::WrongLength { field: Field::AxisMaxVelocity, expected: dim, actual: axes.len() });
+        }
+    }
+    if !options.tightness.is_finite() {
+        return Err(Error::NotFinite { field: Field::Tightness });
+    }
+    if options.tightness < 0.0 {
+        return Err(Error::NotPositive { field: Field::Tightness, value: options.tightness });
+    }
+    for (slice, field) in [(options.tightness_per_waypoint, Field::Tightness), (options.speeds, Field::Speed)] {
+        let Some(s) = slice else { continue };
+        if s.len() != n {
+            return Err(Error::WrongLength { field, expected: n, actual: s.len() });
+        }
+        for (index, &value) in s.iter().enumerate() {
+            // A requested speed may be +inf ("no request"); nothing else.
+            if value.is_nan() || (value.is_infinite() && field == Field::Tightness) {
+                return Err(Error::NotFiniteAt { field, index });
+            }
+            if value < 0.0 {
+                return Err(Error::OutOfDomainAt { field, index, value });
+            }
+        }
+    }
+    Ok(n)
+}
+
+/// Coordinates of way point `i` (empty when out of range: never panics).
+fn point(points: &[f64], dim: usize, i: usize) -> &[f64] {
+    points.get(i * dim..(i + 1) * dim).unwrap_or(&[])
+}
+
+/// `|p_{i+1} − p_i|`, scaled so that neither overflow nor underflow loses it.
+fn distance(a: &[f64], b: &[f64]) -> f64 {
+    let m = a.iter().zip(b).map(|(x, y)| fabs(y - x)).fold(0.0, f64::max);
+    if m == 0.0 || !m.is_finite() {
+        return m;
+    }
+    m * sqrt(a.iter().zip(b).map(|(x, y)| ((y - x) / m) * ((y - x) / m)).sum::<f64>())
+}
+
+/// Unit direction from way point `i` to `i + 1`, component `k`.
+fn direction<'p>(points: &'p [f64], dim: usize, plans: &[WaypointPlan], i: usize) -> impl Iterator<Item = f64> + Clone + 'p {
+    let len = plans.get(i).map_or(1.0, |p| p.length);
+    let (a, b) = (point(points, dim, i), point(points, dim, i + 1));
+    a.iter().zip(b).map(move |(x, y)| (y - x) / len)
+}
+
+/// Lengths and the limits along each straight piece.
+fn geometry(points: &[f64], dim: usize, limits: &PathLimits<'_>, plans: &mut [WaypointPlan]) -> Result<(), Error> {
+    let n = plans.len();
+    for i in 0..n {
+        let length = if i + 1 < n { distance(point(points, dim, i), point(points, dim, i + 1)) } else { 0.0 };
+        if i + 1 < n && length == 0.0 {
+            return Err(Error::RepeatedWaypoint { index: i + 1 });
+        }
+        if !length.is_finite() {
+            return Err(Error::OutOfRange);
+        }
+        let slot = plans.get_mut(i).ok_or(Error::OutOfRange)?;
+        *slot = WaypointPlan { length, ..WaypointPlan::default() };
+    }
+    for i in 0..n.saturating_sub(1) {
+        let lim = match limits {
+            PathLimits::Norm(l) => *l,
+            PathLimits::PerAxis(axes) => axes.along(direction(points, dim, plans, i))?,
+        };
+        if let Some(slot) = plans.get_mut(i) {
+            slot.limits = Some(lim);
+        }
+    }
+    Ok(())
+}
+
+/// The blend polynomials a shape may use. `Smooth` promises jerk
+/// continuity, so only `k = 5`; the others take, per corner, whichever of
+/// `k = 15/2` (lower acceleration) and `k = 5` (lower jerk) allows the
+/// higher speed: both meet every limit exactly, and at small tightness the
+/// thesis's blend is jerk-bound (its jerk is 15·s³/(4ε²)·|Δu| at its ends).
+fn blend_choices(shape: Shape) -> &'static [BlendShape] {
+    match shape {
+        Shape::Smooth => &[BlendShape::SMOOTH],
+        Shape::Sine | Shape::ConstantJerk => &[BlendShape::THESIS, BlendShape::SMOOTH],
+    }
+}
+
+/// Effective tightness, blend and speed cap of every interior way point.
+fn tightness_and_caps(
+    points: &[f64],
+    dim: usize,
+    limits: &PathLimits<'_>,
+    options: &PathOptions<'_>,
+    plans: &mut [WaypointPlan],
+) {
+    let n = plans.len();
+    for i in 1..n.saturating_sub(1) {
+        let get = |s: Option<&[f64]>, default: f64| s.and_then(|s| s.get(i).copied()).unwrap_or(default);
+        let requested_eps = get(options.tightness_per_waypoint, options.tightness);
+        let requested_speed = get(options.speeds, f64::INFINITY);
+        let (prev, this) = match (plans.get(i - 1), plans.get(i)) {
+            (Some(a), Some(b)) => (*a, *b),
+            _ => continue,
+        };
+        let u1 = direction(points, dim, plans, i - 1);
+        let u2 = direction(points, dim, plans, i);
+        // |u2 − u1| = 2 sin(φ/2) straight from the difference: accurate for
+        // nearly collinear corners; |u1 + u2| likewise for reversals.
+        let du: f64 = sqrt(u1.clone().zip(u2.clone()).map(|(a, b)| (b - a) * (b - a)).sum::<f64>());
+        let su: f64 = sqrt(u1.clone().zip(u2.clone()).map(|(a, b)| (b + a) * (b + a)).sum::<f64>());
+        let mut eps = requested_eps.min(0.5 * prev.length).min(0.5 * this.length);
+        if su <= 2.0 * REVERSAL_TOLERANCE {
+            eps = 0.0;
+        }
+        let (Some(lim_in), Some(lim_out)) = (prev.limits, this.limits) else { continue };
+        let mut cap = requested_speed
+            .min(options.shape.usable_max_velocity(&lim_in))
+            .min(options.shape.usable_max_velocity(&lim_out));
+        let blend_cap = |blend: &BlendShape| match limits {
+            PathLimits::Norm(l) => blend.speed_cap(eps, du, l.max_acceleration(), l.max_jerk()),
+            PathLimits::PerAxis(axes) => u1
+                .clone()
+                .zip(u2.clone())
+                .enumerate()
+                .map(|(k, (a, b))| {
+                    let am = axes.a.get(k).copied().unwrap_or(f64::INFINITY);
+                    let jm = axes.j.get(k).copied().unwrap_or(f64::INFINITY);
+                    blend.speed_cap(eps, fabs(b - a), am, jm)
+                })
+                .fold(f64::INFINITY, f64::min),
+        };
+        let mut best: Option<(BlendShape, f64)> = None;
+        for b in blend_choices(options.shape) {
+            let c = blend_cap(b);
+            if best.is_none_or(|(_, bc)| c > bc) {
+                best = Some((*b, c));
+            }
+        }
+        match best {
+            Some((b, c)) if eps > 0.0 => {
+                cap = cap.min(c);
+                if let Some(slot) = plans.get_mut(i) {
+                    slot.blend = Some(b);
+                }
+            }
+            _ => cap = 0.0,
+        }
+        if let Some(slot) = plans.get_mut(i) {
+            slot.eps = eps;
+            slot.speed = cap.max(0.0);
+        }
+    }
+}
+
+/// Length of straight piece `i` between the blends at its two ends.
+fn line_length(plans: &[WaypointPlan], i: usize) -> f64 {
+    match (plans.get(i), plans.get(i + 1)) {
+        (Some(a), Some(b)) => (a.length - a.eps - b.eps).max(0.0),
+        _ => 0.0,
+    }
+}
+
+/// Backward then forward pass (SPEC §5): lower way-point speeds until every
+/// straight piece can change speed within its length.
+fn look_ahead(shape: Shape, plans: &mut [WaypointPlan]) {
+    let n = plans.len();
+    let lim = |plans: &[WaypointPlan], i: usize| plans.get(i).and_then(|p| p.limits);
+    for i in (0..n.saturating_sub(1)).rev() {
+        let (Some(l), Some(next)) = (lim(plans, i), plans.get(i + 1).map(|p| p.speed)) else { continue };
+        let len = line_length(plans, i);
+        if let Some(slot) = plans.get_mut(i) {
+            slot.speed = max_speed_within(&l, shape, next, slot.speed, len).min(slot.speed);
+        }
+    }
+    for i in 0..n.saturating_sub(1) {
+        let (Some(l), Some(here)) = (lim(plans, i), plans.get(i).map(|p| p.speed)) else { continue };
+        let len = line_length(plans, i);
+        if let Some(slot) = plans.get_mut(i + 1) {
+            slot.speed = max_speed_within(&l, shape, here, slot.speed, len).min(slot.speed);
+        }
+    }
+    // A blend at zero speed would take forever: stop at the corner instead
+    // (a larger straight piece only makes the speeds more feasible).
+    for slot in plans.iter_mut() {
+        if slot.speed <= 0.0 {
+            slot.speed = 0.0;
+            slot.eps = 0.0;
+            slot.blend = None;
+        }
+    }
+}
+
+/// Plans every straight piece and lays the pieces out in time.
+fn segments_and_times(shape: Shape, plans: &mut [WaypointPlan]) -> Result<f64, Error> {
+    let n = plans.len();
+    let mut t = 0.0;
+    for i in 0..n {
+        let len = line_length(plans, i);
+        let next_speed = plans.get(i + 1).map_or(0.0, |p| p.speed);
+        let Some(slot) = plans.get_mut(i) else { break };
+        slot.t0 = t;
+        if slot.eps > 0.0 && slot.speed > 0.0 {
+            slot.blend_duration = 2.0 * slot.eps / slot.speed;
+            t += slot.blend_duration;
+        }
+        slot.line_t0 = t;
+        if let (true, Some(l)) = (i + 1 < n, slot.limits) {
+            let seg = plan_segment(0.0, len, slot.speed, next_speed, &l, shape)?;
+            t += seg.duration();
+            slot.line = Some(seg);
+        }
+    }
+    if !t.is_finite() {
+        return Err(Error::OutOfRange);
+    }
+    Ok(t)
+}
+
+impl<'a> Path<'a> {
+    /// Total duration.
+    pub fn duration(&self) -> f64 {
+        self.duration
+    }
+
+    /// Dimension of the way points.
+    pub fn dim(&self) -> usize {
+        self.dim
+    }
+
+    /// Number of way points.
+    pub fn len(&self) -> usize {
+        self.plans.len()
+    }
+
+    /// Never true: a path has at least two way points.
+    pub fn is_empty(&self) -> bool {
+        self.plans.is_empty()
+    }
+
+    /// What the planner decided for way point `i`.
+    pub fn waypoint(&self, i: usize) -> Option<&WaypointPlan> {
+        self.plans.get(i)
+    }
+
+    /// The pieces in time order.
+    pub fn pieces(&self) -> impl Iterator<Item = PathPiece> + '_ {
+        self.plans.iter().enumerate().flat_map(|(i, w)| {
+            let blend = (w.blend_duration > 0.0).then_some(PathPiece {
+                kind: PieceKind::Blend,
+                waypoint: i,
+                start: w.t0,
+                end: w.line_t0,
+            });
+            let line = w.line.map(|s| PathPiece {
+                kind: PieceKind::Line,
+                waypoint: i,
+                start: w.line_t0,
+                end: w.line_t0 + s.duration(),
+            });
+            blend.into_iter().chain(line)
+        })
+    }
+
+    /// Index of the way point whose blend or outgoing line holds `t`.
+    fn locate(&self, t: f64) -> usize {
+        // Binary search over start times: O(log n), no allocation.
+        let last = self.plans.len().saturating_sub(2);
+        let (mut lo, mut hi) = (0usize, last);
+        while lo < hi {
+            let mid = (lo + hi).div_ceil(2);
+            if self.plans.get(mid).is_some_and(|w| w.t0 <= t) {
+                lo = mid;
+            } else {
+                hi = mid - 1;
+            }
+        }
+        lo
+    }
+
+    /// Position, velocity, acceleration and jerk at time `t`, written into
+    /// the first `dim` elements of each slice (shorter slices get what
+    /// fits). Outside `[0, T]` the path is at rest at its ends; a NaN time
+    /// is taken as 0. Returns the piece that holds `t`.
+    pub fn at(&self, t: f64, p: &mut [f64], v: &mut [f64], a: &mut [f64], j: &mut [f64]) -> Option<PathPiece> {
+        let n = self.plans.len();
+        let t = if t.is_nan() { 0.0 } else { t };
+        if !(t > 0.0) || t >= self.duration {
+            let i = if t > 0.0 { n.saturating_sub(1) } else { 0 };
+            let q = point(self.points, self.dim, i);
+            for (k, out) in p.iter_mut().take(self.dim).enumerate() {
+                *out = q.get(k).copied().unwrap_or(0.0);
+            }
+            for s in [v, a, j] {
+                s.iter_mut().take(self.dim).for_each(|x| *x = 0.0);
+            }
+            return None;
+        }
+        let i = self.locate(t);
+        let w = self.plans.get(i)?;
+        let corner = point(self.points, self.dim, i);
+        if let (true, Some(blend)) = (t < w.line_t0 && i > 0, w.blend) {
+            // Blend around way point i (SPEC §5, eqs. 20–23).
+            let (eps, s) = (w.eps, w.speed);
+            let sigma = ((t - w.t0) / w.blend_duration).clamp(0.0, 1.0);
+            let [f0, f1, f2, f3] = blend.eval(sigma);
+            let u1 = direction(self.points, self.dim, self.plans, i - 1);
+            let u2 = direction(self.points, self.dim, self.plans, i);
+            let (ca, cj) = (s * s / (2.0 * eps), s * s * s / (4.0 * eps * eps));
+            let outs = p.iter_mut().zip(v.iter_mut()).zip(a.iter_mut()).zip(j.iter_mut());
+            for ((((op, ov), oa), oj), ((c, a1), b1)) in outs.zip(corner.iter().zip(u1).zip(u2)) {
+                let du = b1 - a1;
+                // x1(σ) = p1a + 2ε·u1·σ with p1a = p1 − ε·u1.
+                *op = c + eps * a1 * (2.0 * sigma - 1.0) + 2.0 * eps * du * f0;
+                *ov = s * (a1 + du * f1);
+                *oa = ca * du * f2;
+                *oj = cj * du * f3;
+            }
+            return Some(PathPiece { kind: PieceKind::Blend, waypoint: i, start: w.t0, end: w.line_t0 });
+        }
+        let seg = w.line?;
+        let q = seg.at(t - w.line_t0);
+        let u = direction(self.points, self.dim, self.plans, i);
+        let outs = p.iter_mut().zip(v.iter_mut()).zip(a.iter_mut()).zip(j.iter_mut());
+        for ((((op, ov), oa), oj), (c, uk)) in outs.zip(corner.iter().zip(u)) {
+            *op = c + uk * (w.eps + q.p);
+            *ov = uk * q.v;
+            *oa = uk * q.a;
+            *oj = uk * q.j;
+        }
+        Some(PathPiece { kind: PieceKind::Line, waypoint: i, start: w.line_t0, end: w.line_t0 + seg.duration() })
+    }
+}
+
+/// Checks `value` is a usable positive limit (shared with orientation).
+#[allow(dead_code)]
+pub(crate) fn positive(value: f64, field: Field) -> Result<(), Error> {
+    check_positive(value, field)
+}

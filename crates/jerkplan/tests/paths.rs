@@ -1,0 +1,193 @@
+//! Paths (SPEC §5) against the SPEC §7 promises: limits by dense sampling
+//! (and the lines' analytic extrema), continuity across every piece
+//! boundary, exact ends at rest, corner-cutting within the tightness.
+
+use jerkplan::path::{plan_path, AxisLimits, Path, PathLimits, PathOptions, PieceKind, WaypointPlan};
+use jerkplan::tolerance::LIMIT_RELATIVE;
+use jerkplan::{Error, Field, Limits, Shape};
+use proptest::prelude::*;
+
+struct Eval {
+    p: Vec<f64>,
+    v: Vec<f64>,
+    a: Vec<f64>,
+    j: Vec<f64>,
+}
+
+fn eval(path: &Path, t: f64) -> Eval {
+    let d = path.dim();
+    let mut e = Eval { p: vec![0.0; d], v: vec![0.0; d], a: vec![0.0; d], j: vec![0.0; d] };
+    path.at(t, &mut e.p, &mut e.v, &mut e.a, &mut e.j);
+    e
+}
+
+fn norm(x: &[f64]) -> f64 {
+    x.iter().map(|a| a * a).sum::<f64>().sqrt()
+}
+
+/// Distance from `x` to the polyline segment a→b.
+fn dist_to_segment(x: &[f64], a: &[f64], b: &[f64]) -> f64 {
+    let ab: Vec<f64> = a.iter().zip(b).map(|(p, q)| q - p).collect();
+    let ax: Vec<f64> = a.iter().zip(x).map(|(p, q)| q - p).collect();
+    let l2: f64 = ab.iter().map(|c| c * c).sum();
+    let s = (ab.iter().zip(&ax).map(|(u, w)| u * w).sum::<f64>() / l2).clamp(0.0, 1.0);
+    norm(&ab.iter().zip(&ax).map(|(u, w)| w - s * u).collect::<Vec<_>>())
+}
+
+/// The SPEC §7 checks on a planned path; returns the worst limit ratios.
+fn check_path(path: &Path, pts: &[f64], limits: &PathLimits, shape: Shape, per_piece: usize) -> [f64; 3] {
+    let d = path.dim();
+    let n = pts.len() / d;
+    let (vm, am, jm, dip): (Vec<f64>, Vec<f64>, Vec<f64>, f64) = match limits {
+        PathLimits::Norm(l) => {
+            (vec![l.max_velocity()], vec![l.max_acceleration()], vec![l.max_jerk()], shape.retrograde_dip(l))
+        }
+        PathLimits::PerAxis(_) => unreachable!("use check_axes"),
+    };
+    let mut worst = [0.0f64; 3];
+    let pieces: Vec<_> = path.pieces().collect();
+    let t_end = path.duration();
+    assert!((pieces.last().unwrap().end - t_end).abs() <= 1e-9 * t_end);
+    let scale = pts.iter().fold(1.0f64, |m, x| m.max(x.abs()));
+    for (k, pc) in pieces.iter().enumerate() {
+        if k > 0 {
+            assert!((pc.start - pieces[k - 1].end).abs() <= 1e-12 * t_end, "gap between pieces");
+        }
+        for s in 0..=per_piece {
+            let t = pc.start + (pc.end - pc.start) * s as f64 / per_piece as f64;
+            let e = eval(path, t);
+            worst[0] = worst[0].max(norm(&e.v) / vm[0]);
+            worst[1] = worst[1].max(norm(&e.a) / am[0]);
+            worst[2] = worst[2].max(norm(&e.j) / jm[0]);
+            // Within the effective tightness of the polyline.
+            let eps_max = (0..n).map(|i| path.waypoint(i).unwrap().effective_tightness()).fold(0.0, f64::max);
+            let dmin = (0..n - 1)
+                .map(|i| dist_to_segment(&e.p, &pts[i * d..(i + 1) * d], &pts[(i + 1) * d..(i + 2) * d]))
+                .fold(f64::INFINITY, f64::min);
+            // Sine's documented retrograde dip at stops is the only excess.
+            assert!(dmin <= eps_max + dip + 1e-12 * scale, "strays {dmin} > {eps_max} at t={t}");
+        }
+        // Continuity across the boundary at pc.start.
+        if k > 0 {
+            let h = 1e-7 * (pc.end - pc.start).min(pieces[k - 1].end - pieces[k - 1].start).max(1e-300);
+            let (l, r) = (eval(path, pc.start - h), eval(path, pc.start + h));
+            let dp = norm(&l.p.iter().zip(&r.p).map(|(x, y)| x - y).collect::<Vec<_>>());
+            let dv = norm(&l.v.iter().zip(&r.v).map(|(x, y)| x - y).collect::<Vec<_>>());
+            let da = norm(&l.a.iter().zip(&r.a).map(|(x, y)| x - y).collect::<Vec<_>>());
+            assert!(dp <= 2.0 * h * vm[0] * 1.01 + 1e-12 * scale, "p jump {dp} at piece {k}");
+            assert!(dv <= 2.0 * h * am[0] * 1.01 + 1e-9 * vm[0], "v jump {dv} at piece {k}");
+            assert!(da <= 2.0 * h * jm[0] * 1.01 + 1e-9 * am[0], "a jump {da} at piece {k} ({:?})", pc.kind);
+        }
+    }
+    // Exact ends, at rest.
+    let e0 = eval(path, 0.0);
+    let e1 = eval(path, t_end);
+    assert_eq!(&e0.p[..], &pts[..d]);
+    assert_eq!(&e1.p[..], &pts[(n - 1) * d..]);
+    assert!(e1.v.iter().chain(&e1.a).all(|x| *x == 0.0));
+    // Passes within ε of every interior way point.
+    for i in 1..n - 1 {
+        let w = path.waypoint(i).unwrap();
+        let c = &pts[i * d..(i + 1) * d];
+        let closest = pieces
+            .iter()
+            .filter(|p| p.waypoint == i || p.waypoint + 1 == i)
+            .flat_map(|p| (0..=200).map(move |s| p.start + (p.end - p.start) * s as f64 / 200.0))
+            .map(|t| norm(&eval(path, t).p.iter().zip(c).map(|(x, y)| x - y).collect::<Vec<_>>()))
+            .fold(f64::INFINITY, f64::min);
+        assert!(closest <= w.effective_tightness() + 1e-9 * scale, "misses way point {i}: {closest}");
+    }
+    let tol = 1.0 + LIMIT_RELATIVE;
+    assert!(worst.iter().all(|r| *r <= tol), "limit ratios {worst:?}");
+    worst
+}
+
+fn thesis_52() -> (Vec<f64>, PathLimits<'static>) {
+    let pts = vec![10.0, 10.0, 2.0, 80.0, 100.0, 100.0, 150.0, 50.0, 100.0, 10.0];
+    (pts, PathLimits::Norm(Limits::new(259.0, 890.0, 8900.0).unwrap()))
+}
+
+#[test]
+fn thesis_5_2_path_is_faster_blended() {
+    let (pts, lim) = thesis_52();
+    let mut blended_slots = [WaypointPlan::default(); 5];
+    let mut stop_slots = [WaypointPlan::default(); 5];
+    for shape in Shape::ALL {
+        let opts = PathOptions { tightness: 10.0, shape, ..Default::default() };
+        let blended = plan_path(&pts, 2, &lim, &opts, &mut blended_slots).unwrap();
+        check_path(&blended, &pts, &lim, shape, 400);
+        let stop = plan_path(&pts, 2, &lim, &PathOptions { tightness: 0.0, ..opts }, &mut stop_slots).unwrap();
+        check_path(&stop, &pts, &lim, shape, 400);
+        assert!(blended.duration() < stop.duration(), "{shape:?}");
+        for i in 1..4 {
+            assert_eq!(blended.waypoint(i).unwrap().effective_tightness(), 10.0);
+            assert!(blended.waypoint(i).unwrap().speed() > 0.0);
+            assert_eq!(stop.waypoint(i).unwrap().speed(), 0.0);
+        }
+        println!(
+            "thesis 5.2 {:>13}: tightness 10 {:.6} s, tightness 0 {:.6} s ({:.1} % faster)",
+            shape.name(),
+            blended.duration(),
+            stop.duration(),
+            100.0 * (1.0 - blended.duration() / stop.duration())
+        );
+    }
+}
+
+#[test]
+fn collinear_does_not_stop_and_reversal_does() {
+    let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+    let mut slots = [WaypointPlan::default(); 3];
+    let opts = PathOptions { tightness: 0.2, ..Default::default() };
+    let pts = [0.0, 0.0, 1.0, 0.0, 3.0, 0.0];
+    let path = plan_path(&pts, 2, &lim, &opts, &mut slots).unwrap();
+    assert_eq!(path.waypoint(1).unwrap().speed(), Shape::Sine.usable_max_velocity(&Limits::new(1.0, 2.0, 10.0).unwrap()));
+    check_path(&path, &pts, &lim, Shape::Sine, 300);
+    let pts = [0.0, 0.0, 1.0, 0.0, 0.5, 0.0];
+    let path = plan_path(&pts, 2, &lim, &opts, &mut slots).unwrap();
+    assert_eq!(path.waypoint(1).unwrap().speed(), 0.0);
+    assert_eq!(path.waypoint(1).unwrap().effective_tightness(), 0.0);
+    check_path(&path, &pts, &lim, Shape::Sine, 300);
+    // Nearly reversed (1e-9 rad off) still blends, within its tightness.
+    let pts = [0.0, 0.0, 1.0, 0.0, 0.0, 1e-9];
+    let path = plan_path(&pts, 2, &lim, &opts, &mut slots).unwrap();
+    assert!(path.waypoint(1).unwrap().effective_tightness() > 0.0);
+    check_path(&path, &pts, &lim, Shape::Sine, 300);
+}
+
+#[test]
+fn tightness_is_clamped_to_half_the_shorter_line() {
+    let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+    let mut slots = [WaypointPlan::default(); 4];
+    let pts = [0.0, 0.0, 1.0, 0.0, 1.0, 0.1, 2.0, 0.1];
+    let path = plan_path(&pts, 2, &lim, &PathOptions { tightness: 1.0, ..Default::default() }, &mut slots).unwrap();
+    assert_eq!(path.waypoint(1).unwrap().effective_tightness(), 0.05);
+    assert_eq!(path.waypoint(2).unwrap().effective_tightness(), 0.05);
+    check_path(&path, &pts, &lim, Shape::Sine, 300);
+}
+
+#[test]
+fn bad_inputs_name_the_index() {
+    let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+    let mut slots = [WaypointPlan::default(); 4];
+    let o = PathOptions::default();
+    let e = |pts: &[f64], d, o: &PathOptions, slots: &mut [WaypointPlan]| plan_path(pts, d, &lim, o, slots).err();
+    assert_eq!(e(&[0.0, 0.0, 1.0, 1.0, 1.0, 1.0], 2, &o, &mut slots), Some(Error::RepeatedWaypoint { index: 2 }));
+    assert_eq!(e(&[0.0, 0.0], 2, &o, &mut slots), Some(Error::TooFewWaypoints { count: 1 }));
+    assert_eq!(e(&[0.0, 0.0, f64::NAN, 1.0], 2, &o, &mut slots), Some(Error::NotFiniteAt { field: Field::Waypoint, index: 1 }));
+    let t = [0.0, -1.0, 0.0];
+    let o2 = PathOptions { tightness_per_waypoint: Some(&t), ..o };
+    assert_eq!(
+        e(&[0.0, 1.0, 2.0], 1, &o2, &mut slots),
+        Some(Error::OutOfDomainAt { field: Field::Tightness, index: 1, value: -1.0 })
+    );
+    assert_eq!(
+        e(&[0.0, 1.0, 2.0, 3.0, 4.0], 1, &o, &mut slots),
+        Some(Error::WrongLength { field: Field::Storage, expected: 5, actual: 4 })
+    );
+    let (v, a, j) = ([1.0, 1.0], [1.0, 1.0], [1.0]);
+    assert!(matches!(AxisLimits::new(&v, &a, &j), Err(Error::WrongLength { field: Field::AxisMaxJerk, .. })));
+    let (v, a, j) = ([1.0, 1.0, 1.0], [1.0, 1.0, 1.0], [1.0, 1.0, 1.0]);
+    let ax = PathLimits::PerAxis(AxisLimits::new(&v, &a, &j).unwrap());
+    assert!(matches!(plan_path(&[0.0, 0.0, 1.0, 1.0], 2, &ax, &o, &mut slots), Err(Error::WrongLength { .. })));
+}
