@@ -48,13 +48,17 @@ impl Quintic {
     }
 
     /// The state at local time `tau` (Horner form; no clamping).
+    ///
+    /// The derivative factors multiply the coefficients, never `tau`:
+    /// `tau * 5.0 * b5` would overflow to `inf · 0 = NaN` on a cruise piece
+    /// longer than ~3.6e307 (found by `tests/no_panic.rs`).
     pub fn at_local(&self, tau: f64) -> State {
         let [b0, b1, b2, b3, b4, b5] = self.coefficients;
         State {
             p: b0 + tau * (b1 + tau * (b2 + tau * (b3 + tau * (b4 + tau * b5)))),
-            v: b1 + tau * (2.0 * b2 + tau * (3.0 * b3 + tau * (4.0 * b4 + tau * 5.0 * b5))),
-            a: 2.0 * b2 + tau * (6.0 * b3 + tau * (12.0 * b4 + tau * 20.0 * b5)),
-            j: 6.0 * b3 + tau * (24.0 * b4 + tau * 60.0 * b5),
+            v: b1 + tau * (2.0 * b2 + tau * (3.0 * b3 + tau * (4.0 * b4 + tau * (5.0 * b5)))),
+            a: 2.0 * b2 + tau * (6.0 * b3 + tau * (12.0 * b4 + tau * (20.0 * b5))),
+            j: 6.0 * b3 + tau * (24.0 * b4 + tau * (60.0 * b5)),
         }
     }
 
@@ -62,7 +66,7 @@ impl Quintic {
     /// and the vertex.
     pub fn max_abs_jerk(&self) -> f64 {
         let [_, _, _, b3, b4, b5] = self.coefficients;
-        let j = |t: f64| fabs(6.0 * b3 + t * (24.0 * b4 + t * 60.0 * b5));
+        let j = |t: f64| fabs(6.0 * b3 + t * (24.0 * b4 + t * (60.0 * b5)));
         let mut m = j(0.0).max(j(self.duration));
         if b5 != 0.0 {
             // j' = 24 b4 + 120 b5 τ = 0.
@@ -78,7 +82,7 @@ impl Quintic {
     /// real roots of the (quadratic) jerk inside it.
     pub fn max_abs_acceleration(&self) -> f64 {
         let [_, _, b2, b3, b4, b5] = self.coefficients;
-        let a = |t: f64| fabs(2.0 * b2 + t * (6.0 * b3 + t * (12.0 * b4 + t * 20.0 * b5)));
+        let a = |t: f64| fabs(2.0 * b2 + t * (6.0 * b3 + t * (12.0 * b4 + t * (20.0 * b5))));
         let mut m = a(0.0).max(a(self.duration));
         for t in quadratic_roots(60.0 * b5, 24.0 * b4, 6.0 * b3)
             .into_iter()
@@ -96,8 +100,9 @@ impl Quintic {
     /// interval where the acceleration is monotone (between jerk roots).
     pub fn max_abs_velocity(&self) -> f64 {
         let [_, b1, b2, b3, b4, b5] = self.coefficients;
-        let v = |t: f64| fabs(b1 + t * (2.0 * b2 + t * (3.0 * b3 + t * (4.0 * b4 + t * 5.0 * b5))));
-        let acc = |t: f64| 2.0 * b2 + t * (6.0 * b3 + t * (12.0 * b4 + t * 20.0 * b5));
+        let v =
+            |t: f64| fabs(b1 + t * (2.0 * b2 + t * (3.0 * b3 + t * (4.0 * b4 + t * (5.0 * b5)))));
+        let acc = |t: f64| 2.0 * b2 + t * (6.0 * b3 + t * (12.0 * b4 + t * (20.0 * b5)));
         let h = self.duration;
         let mut knots = [0.0, h, h, h];
         let mut n = 1;
@@ -158,4 +163,23 @@ fn quadratic_roots(a: f64, b: f64, c: f64) -> [Option<f64>; 2] {
     let r1 = q / a;
     let r2 = if q != 0.0 { c / q } else { r1 };
     [Some(r1), Some(r2)]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Regression: a cruise piece (`b2..b5 = 0`) longer than ~3.6e307 gave
+    /// NaN velocity, acceleration and jerk because `tau * 5.0` overflowed
+    /// before meeting the zero `b5` (`inf · 0`).
+    #[test]
+    fn huge_cruise_stays_finite() {
+        let q = Quintic::new(0.0, 1.7e308, [-1e3, -1.0, 0.0, 0.0, 0.0, 0.0]);
+        let s = q.at_local(9e307);
+        assert_eq!((s.v, s.a, s.j), (-1.0, 0.0, 0.0));
+        assert_eq!(s.p, -1e3 - 9e307);
+        assert_eq!(q.max_abs_velocity(), 1.0);
+        assert_eq!(q.max_abs_acceleration(), 0.0);
+        assert_eq!(q.max_abs_jerk(), 0.0);
+    }
 }

@@ -117,7 +117,10 @@ pub fn plan_segment(
         }
     }
     let d = p2 - p1;
-    if !d.is_finite() {
+    // Headroom of 2 on the positions: a quintic evaluated within a few ulps
+    // of f64::MAX rounds to ±inf (found by `tests/no_panic.rs`: p2 = f64::MIN
+    // gave p = -inf just before the end).
+    if !d.is_finite() || !(2.0 * fabs(p1).max(fabs(p2))).is_finite() {
         return Err(Error::OutOfRange);
     }
     if d == 0.0 && v1 == v2 {
@@ -593,17 +596,37 @@ mod tests {
     /// 1-ulp ramp alone covered 1.5 % of D: the last control point jumped.
     #[test]
     fn peak_velocity_one_ulp_above_does_not_overshoot() {
-        let lim = Limits::new(10.0, 1.0, 1e-3).unwrap_or_else(|_| unreachable!());
-        let (p1, p2, v1, v2) = (0.001, 0.002, 7.6801092829501965, 7.680109282954435);
-        for shape in Shape::ALL {
-            let Ok(seg) = plan_segment(p1, p2, v1, v2, &lim, shape) else {
-                continue;
-            };
-            let q = seg.pieces()[seg.pieces().len() - 1];
-            let end = q.at_local(q.duration);
-            assert!((end.p - p2).abs() <= 1e-15, "{shape:?}: {} vs {p2}", end.p);
-            assert!((end.v - v2).abs() <= 1e-12, "{shape:?}: {} vs {v2}", end.v);
-        }
+        // The shrunk proptest case: the reachable end speed of an infeasible
+        // request, planned again.
+        let vmax = libm::pow(10.0, -3.0 + 6.0 * 0.8396092370544641);
+        let amax = libm::pow(10.0, -3.0 + 6.0 * 0.4995928750547139);
+        let lim = Limits::new(vmax, amax, 1e-3).unwrap_or_else(|_| unreachable!());
+        let (p1, p2, v1) = (0.0, 1e-3, vmax * 0.07042258740200692);
+        let Err(Error::Infeasible {
+            reachable_end_speed: v2,
+            ..
+        }) = plan_segment(p1, p2, v1, 0.7 * vmax, &lim, Shape::ConstantJerk)
+        else {
+            unreachable!()
+        };
+        let seg = plan_segment(p1, p2, v1, v2, &lim, Shape::ConstantJerk)
+            .unwrap_or_else(|_| unreachable!());
+        let q = seg.pieces()[seg.pieces().len() - 1];
+        let end = q.at_local(q.duration);
+        assert!((end.p - p2).abs() <= 1e-15, "{} vs {p2}", end.p);
+        assert!((end.v - v2).abs() <= 1e-12, "{} vs {v2}", end.v);
+    }
+
+    /// Regression (found by `tests/no_panic.rs`): positions at f64::MIN
+    /// evaluated to -inf just before the end. Now refused.
+    #[test]
+    fn positions_without_headroom_are_out_of_range() {
+        let lim = Limits::new(1e300, 3.6e291, 3.2e197).unwrap_or_else(|_| unreachable!());
+        let r = plan_segment(-3.5e-187, f64::MIN, -7.9e23, -5e-324, &lim, Shape::Smooth);
+        assert_eq!(r, Err(Error::OutOfRange));
+        let lim = Limits::new(1.0, 1.0, 1.0).unwrap_or_else(|_| unreachable!());
+        assert!(plan_segment(-1e308, 5e307, 0.0, 0.0, &lim, Shape::Smooth).is_err());
+        assert!(plan_segment(-1e307, 1e307, 0.0, 0.0, &lim, Shape::Smooth).is_ok());
     }
 
     /// Regression (found by `tests/no_panic.rs`): a jerk limit of f64::MAX
