@@ -52,7 +52,11 @@ pub struct AxisLimits<'a> {
 
 impl<'a> AxisLimits<'a> {
     /// Three slices of one length, every value finite and positive.
-    pub fn new(max_velocity: &'a [f64], max_acceleration: &'a [f64], max_jerk: &'a [f64]) -> Result<Self, Error> {
+    pub fn new(
+        max_velocity: &'a [f64],
+        max_acceleration: &'a [f64],
+        max_jerk: &'a [f64],
+    ) -> Result<Self, Error> {
         let n = max_velocity.len();
         for (s, field) in [
             (max_velocity, Field::AxisMaxVelocity),
@@ -60,23 +64,50 @@ impl<'a> AxisLimits<'a> {
             (max_jerk, Field::AxisMaxJerk),
         ] {
             if s.len() != n {
-                return Err(Error::WrongLength { field, expected: n, actual: s.len() });
+                return Err(Error::WrongLength {
+                    field,
+                    expected: n,
+                    actual: s.len(),
+                });
             }
             for (index, &value) in s.iter().enumerate() {
                 if !value.is_finite() {
                     return Err(Error::NotFiniteAt { field, index });
                 }
                 if value <= 0.0 {
-                    return Err(Error::OutOfDomainAt { field, index, value });
+                    return Err(Error::OutOfDomainAt {
+                        field,
+                        index,
+                        value,
+                    });
                 }
             }
         }
-        Ok(AxisLimits { v: max_velocity, a: max_acceleration, j: max_jerk })
+        Ok(AxisLimits {
+            v: max_velocity,
+            a: max_acceleration,
+            j: max_jerk,
+        })
     }
 
     /// Number of axes.
     pub fn len(&self) -> usize {
         self.v.len()
+    }
+
+    /// Velocity limit per axis.
+    pub fn max_velocity(&self) -> &'a [f64] {
+        self.v
+    }
+
+    /// Acceleration limit per axis.
+    pub fn max_acceleration(&self) -> &'a [f64] {
+        self.a
+    }
+
+    /// Jerk limit per axis.
+    pub fn max_jerk(&self) -> &'a [f64] {
+        self.j
     }
 
     /// Whether there are no axes.
@@ -118,7 +149,12 @@ pub struct PathOptions<'a> {
 
 impl Default for PathOptions<'_> {
     fn default() -> Self {
-        PathOptions { tightness: 0.0, tightness_per_waypoint: None, speeds: None, shape: Shape::Sine }
+        PathOptions {
+            tightness: 0.0,
+            tightness_per_waypoint: None,
+            speeds: None,
+            shape: Shape::Sine,
+        }
     }
 }
 
@@ -214,13 +250,22 @@ pub fn plan_path<'a>(
     storage: &'a mut [WaypointPlan],
 ) -> Result<Path<'a>, Error> {
     let n = validate(points, dim, limits, options, storage.len())?;
-    let plans = storage.get_mut(..n).ok_or(Error::WrongLength { field: Field::Storage, expected: n, actual: 0 })?;
+    let plans = storage.get_mut(..n).ok_or(Error::WrongLength {
+        field: Field::Storage,
+        expected: n,
+        actual: 0,
+    })?;
     let shape = options.shape;
     geometry(points, dim, limits, plans)?;
     tightness_and_caps(points, dim, limits, options, plans);
     look_ahead(shape, plans);
     let duration = segments_and_times(shape, plans)?;
-    Ok(Path { points, dim, plans, duration })
+    Ok(Path {
+        points,
+        dim,
+        plans,
+        duration,
+    })
 }
 
 /// Checks every input once; returns the number of way points.
@@ -232,36 +277,67 @@ fn validate(
     capacity: usize,
 ) -> Result<usize, Error> {
     if dim == 0 {
-        return Err(Error::OutOfDomainAt { field: Field::Dimension, index: 0, value: 0.0 });
+        return Err(Error::OutOfDomainAt {
+            field: Field::Dimension,
+            index: 0,
+            value: 0.0,
+        });
     }
     if points.len() % dim != 0 {
-        return Err(Error::WrongLength { field: Field::Waypoint, expected: (points.len() / dim + 1) * dim, actual: points.len() });
+        return Err(Error::WrongLength {
+            field: Field::Waypoint,
+            expected: (points.len() / dim + 1) * dim,
+            actual: points.len(),
+        });
     }
     let n = points.len() / dim;
     if n < 2 {
         return Err(Error::TooFewWaypoints { count: n });
     }
     if let Some(index) = points.iter().position(|x| !x.is_finite()) {
-        return Err(Error::NotFiniteAt { field: Field::Waypoint, index: index / dim });
+        return Err(Error::NotFiniteAt {
+            field: Field::Waypoint,
+            index: index / dim,
+        });
     }
     if capacity < n {
-        return Err(Error::WrongLength { field: Field::Storage, expected: n, actual: capacity });
+        return Err(Error::WrongLength {
+            field: Field::Storage,
+            expected: n,
+            actual: capacity,
+        });
     }
     if let PathLimits::PerAxis(axes) = limits {
         if axes.len() != dim {
-            return Err(Error::WrongLength { field: Field::AxisMaxVelocity, expected: dim, actual: axes.len() });
+            return Err(Error::WrongLength {
+                field: Field::AxisMaxVelocity,
+                expected: dim,
+                actual: axes.len(),
+            });
         }
     }
     if !options.tightness.is_finite() {
-        return Err(Error::NotFinite { field: Field::Tightness });
+        return Err(Error::NotFinite {
+            field: Field::Tightness,
+        });
     }
     if options.tightness < 0.0 {
-        return Err(Error::NotPositive { field: Field::Tightness, value: options.tightness });
+        return Err(Error::NotPositive {
+            field: Field::Tightness,
+            value: options.tightness,
+        });
     }
-    for (slice, field) in [(options.tightness_per_waypoint, Field::Tightness), (options.speeds, Field::Speed)] {
+    for (slice, field) in [
+        (options.tightness_per_waypoint, Field::Tightness),
+        (options.speeds, Field::Speed),
+    ] {
         let Some(s) = slice else { continue };
         if s.len() != n {
-            return Err(Error::WrongLength { field, expected: n, actual: s.len() });
+            return Err(Error::WrongLength {
+                field,
+                expected: n,
+                actual: s.len(),
+            });
         }
         for (index, &value) in s.iter().enumerate() {
             // A requested speed may be +inf ("no request"); nothing else.
@@ -269,7 +345,11 @@ fn validate(
                 return Err(Error::NotFiniteAt { field, index });
             }
             if value < 0.0 {
-                return Err(Error::OutOfDomainAt { field, index, value });
+                return Err(Error::OutOfDomainAt {
+                    field,
+                    index,
+                    value,
+                });
             }
         }
     }
@@ -283,25 +363,48 @@ fn point(points: &[f64], dim: usize, i: usize) -> &[f64] {
 
 /// `|p_{i+1} − p_i|`, scaled so that neither overflow nor underflow loses it.
 fn distance(a: &[f64], b: &[f64]) -> f64 {
-    let m = a.iter().zip(b).map(|(x, y)| fabs(y - x)).fold(0.0, f64::max);
+    let m = a
+        .iter()
+        .zip(b)
+        .map(|(x, y)| fabs(y - x))
+        .fold(0.0, f64::max);
     if m == 0.0 || !m.is_finite() {
         return m;
     }
-    m * sqrt(a.iter().zip(b).map(|(x, y)| ((y - x) / m) * ((y - x) / m)).sum::<f64>())
+    m * sqrt(
+        a.iter()
+            .zip(b)
+            .map(|(x, y)| ((y - x) / m) * ((y - x) / m))
+            .sum::<f64>(),
+    )
 }
 
 /// Unit direction from way point `i` to `i + 1`, component `k`.
-fn direction<'p>(points: &'p [f64], dim: usize, plans: &[WaypointPlan], i: usize) -> impl Iterator<Item = f64> + Clone + 'p {
+fn direction<'p>(
+    points: &'p [f64],
+    dim: usize,
+    plans: &[WaypointPlan],
+    i: usize,
+) -> impl Iterator<Item = f64> + Clone + 'p {
     let len = plans.get(i).map_or(1.0, |p| p.length);
     let (a, b) = (point(points, dim, i), point(points, dim, i + 1));
     a.iter().zip(b).map(move |(x, y)| (y - x) / len)
 }
 
 /// Lengths and the limits along each straight piece.
-fn geometry(points: &[f64], dim: usize, limits: &PathLimits<'_>, plans: &mut [WaypointPlan]) -> Result<(), Error> {
+fn geometry(
+    points: &[f64],
+    dim: usize,
+    limits: &PathLimits<'_>,
+    plans: &mut [WaypointPlan],
+) -> Result<(), Error> {
     let n = plans.len();
     for i in 0..n {
-        let length = if i + 1 < n { distance(point(points, dim, i), point(points, dim, i + 1)) } else { 0.0 };
+        let length = if i + 1 < n {
+            distance(point(points, dim, i), point(points, dim, i + 1))
+        } else {
+            0.0
+        };
         if i + 1 < n && length == 0.0 {
             return Err(Error::RepeatedWaypoint { index: i + 1 });
         }
@@ -309,7 +412,10 @@ fn geometry(points: &[f64], dim: usize, limits: &PathLimits<'_>, plans: &mut [Wa
             return Err(Error::OutOfRange);
         }
         let slot = plans.get_mut(i).ok_or(Error::OutOfRange)?;
-        *slot = WaypointPlan { length, ..WaypointPlan::default() };
+        *slot = WaypointPlan {
+            length,
+            ..WaypointPlan::default()
+        };
     }
     for i in 0..n.saturating_sub(1) {
         let lim = match limits {
@@ -345,7 +451,8 @@ fn tightness_and_caps(
 ) {
     let n = plans.len();
     for i in 1..n.saturating_sub(1) {
-        let get = |s: Option<&[f64]>, default: f64| s.and_then(|s| s.get(i).copied()).unwrap_or(default);
+        let get =
+            |s: Option<&[f64]>, default: f64| s.and_then(|s| s.get(i).copied()).unwrap_or(default);
         let requested_eps = get(options.tightness_per_waypoint, options.tightness);
         let requested_speed = get(options.speeds, f64::INFINITY);
         let (prev, this) = match (plans.get(i - 1), plans.get(i)) {
@@ -356,13 +463,25 @@ fn tightness_and_caps(
         let u2 = direction(points, dim, plans, i);
         // |u2 − u1| = 2 sin(φ/2) straight from the difference: accurate for
         // nearly collinear corners; |u1 + u2| likewise for reversals.
-        let du: f64 = sqrt(u1.clone().zip(u2.clone()).map(|(a, b)| (b - a) * (b - a)).sum::<f64>());
-        let su: f64 = sqrt(u1.clone().zip(u2.clone()).map(|(a, b)| (b + a) * (b + a)).sum::<f64>());
+        let du: f64 = sqrt(
+            u1.clone()
+                .zip(u2.clone())
+                .map(|(a, b)| (b - a) * (b - a))
+                .sum::<f64>(),
+        );
+        let su: f64 = sqrt(
+            u1.clone()
+                .zip(u2.clone())
+                .map(|(a, b)| (b + a) * (b + a))
+                .sum::<f64>(),
+        );
         let mut eps = requested_eps.min(0.5 * prev.length).min(0.5 * this.length);
         if su <= 2.0 * REVERSAL_TOLERANCE {
             eps = 0.0;
         }
-        let (Some(lim_in), Some(lim_out)) = (prev.limits, this.limits) else { continue };
+        let (Some(lim_in), Some(lim_out)) = (prev.limits, this.limits) else {
+            continue;
+        };
         let mut cap = requested_speed
             .min(options.shape.usable_max_velocity(&lim_in))
             .min(options.shape.usable_max_velocity(&lim_out));
@@ -416,14 +535,18 @@ fn look_ahead(shape: Shape, plans: &mut [WaypointPlan]) {
     let n = plans.len();
     let lim = |plans: &[WaypointPlan], i: usize| plans.get(i).and_then(|p| p.limits);
     for i in (0..n.saturating_sub(1)).rev() {
-        let (Some(l), Some(next)) = (lim(plans, i), plans.get(i + 1).map(|p| p.speed)) else { continue };
+        let (Some(l), Some(next)) = (lim(plans, i), plans.get(i + 1).map(|p| p.speed)) else {
+            continue;
+        };
         let len = line_length(plans, i);
         if let Some(slot) = plans.get_mut(i) {
             slot.speed = max_speed_within(&l, shape, next, slot.speed, len).min(slot.speed);
         }
     }
     for i in 0..n.saturating_sub(1) {
-        let (Some(l), Some(here)) = (lim(plans, i), plans.get(i).map(|p| p.speed)) else { continue };
+        let (Some(l), Some(here)) = (lim(plans, i), plans.get(i).map(|p| p.speed)) else {
+            continue;
+        };
         let len = line_length(plans, i);
         if let Some(slot) = plans.get_mut(i + 1) {
             slot.speed = max_speed_within(&l, shape, here, slot.speed, len).min(slot.speed);
@@ -531,7 +654,14 @@ impl<'a> Path<'a> {
     /// the first `dim` elements of each slice (shorter slices get what
     /// fits). Outside `[0, T]` the path is at rest at its ends; a NaN time
     /// is taken as 0. Returns the piece that holds `t`.
-    pub fn at(&self, t: f64, p: &mut [f64], v: &mut [f64], a: &mut [f64], j: &mut [f64]) -> Option<PathPiece> {
+    pub fn at(
+        &self,
+        t: f64,
+        p: &mut [f64],
+        v: &mut [f64],
+        a: &mut [f64],
+        j: &mut [f64],
+    ) -> Option<PathPiece> {
         let n = self.plans.len();
         let t = if t.is_nan() { 0.0 } else { t };
         if !(t > 0.0) || t >= self.duration {
@@ -556,7 +686,11 @@ impl<'a> Path<'a> {
             let u1 = direction(self.points, self.dim, self.plans, i - 1);
             let u2 = direction(self.points, self.dim, self.plans, i);
             let (ca, cj) = (s * s / (2.0 * eps), s * s * s / (4.0 * eps * eps));
-            let outs = p.iter_mut().zip(v.iter_mut()).zip(a.iter_mut()).zip(j.iter_mut());
+            let outs = p
+                .iter_mut()
+                .zip(v.iter_mut())
+                .zip(a.iter_mut())
+                .zip(j.iter_mut());
             for ((((op, ov), oa), oj), ((c, a1), b1)) in outs.zip(corner.iter().zip(u1).zip(u2)) {
                 let du = b1 - a1;
                 // x1(σ) = p1a + 2ε·u1·σ with p1a = p1 − ε·u1.
@@ -565,19 +699,33 @@ impl<'a> Path<'a> {
                 *oa = ca * du * f2;
                 *oj = cj * du * f3;
             }
-            return Some(PathPiece { kind: PieceKind::Blend, waypoint: i, start: w.t0, end: w.line_t0 });
+            return Some(PathPiece {
+                kind: PieceKind::Blend,
+                waypoint: i,
+                start: w.t0,
+                end: w.line_t0,
+            });
         }
         let seg = w.line?;
         let q = seg.at(t - w.line_t0);
         let u = direction(self.points, self.dim, self.plans, i);
-        let outs = p.iter_mut().zip(v.iter_mut()).zip(a.iter_mut()).zip(j.iter_mut());
+        let outs = p
+            .iter_mut()
+            .zip(v.iter_mut())
+            .zip(a.iter_mut())
+            .zip(j.iter_mut());
         for ((((op, ov), oa), oj), (c, uk)) in outs.zip(corner.iter().zip(u)) {
             *op = c + uk * (w.eps + q.p);
             *ov = uk * q.v;
             *oa = uk * q.a;
             *oj = uk * q.j;
         }
-        Some(PathPiece { kind: PieceKind::Line, waypoint: i, start: w.line_t0, end: w.line_t0 + seg.duration() })
+        Some(PathPiece {
+            kind: PieceKind::Line,
+            waypoint: i,
+            start: w.line_t0,
+            end: w.line_t0 + seg.duration(),
+        })
     }
 }
 

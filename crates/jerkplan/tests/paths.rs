@@ -2,7 +2,9 @@
 //! (and the lines' analytic extrema), continuity across every piece
 //! boundary, exact ends at rest, corner-cutting within the tightness.
 
-use jerkplan::path::{plan_path, AxisLimits, Path, PathLimits, PathOptions, PieceKind, WaypointPlan};
+use jerkplan::path::{
+    plan_path, AxisLimits, Path, PathLimits, PathOptions, PieceKind, WaypointPlan,
+};
 use jerkplan::tolerance::LIMIT_RELATIVE;
 use jerkplan::{Error, Field, Limits, Shape};
 use proptest::prelude::*;
@@ -16,7 +18,12 @@ struct Eval {
 
 fn eval(path: &Path, t: f64) -> Eval {
     let d = path.dim();
-    let mut e = Eval { p: vec![0.0; d], v: vec![0.0; d], a: vec![0.0; d], j: vec![0.0; d] };
+    let mut e = Eval {
+        p: vec![0.0; d],
+        v: vec![0.0; d],
+        a: vec![0.0; d],
+        j: vec![0.0; d],
+    };
     path.at(t, &mut e.p, &mut e.v, &mut e.a, &mut e.j);
     e
 }
@@ -31,19 +38,76 @@ fn dist_to_segment(x: &[f64], a: &[f64], b: &[f64]) -> f64 {
     let ax: Vec<f64> = a.iter().zip(x).map(|(p, q)| q - p).collect();
     let l2: f64 = ab.iter().map(|c| c * c).sum();
     let s = (ab.iter().zip(&ax).map(|(u, w)| u * w).sum::<f64>() / l2).clamp(0.0, 1.0);
-    norm(&ab.iter().zip(&ax).map(|(u, w)| w - s * u).collect::<Vec<_>>())
+    norm(
+        &ab.iter()
+            .zip(&ax)
+            .map(|(u, w)| w - s * u)
+            .collect::<Vec<_>>(),
+    )
+}
+
+/// Limits as the checks see them: norms (one entry) or per axis.
+struct Bounds {
+    per_axis: bool,
+    v: Vec<f64>,
+    a: Vec<f64>,
+    j: Vec<f64>,
+}
+
+impl Bounds {
+    fn of(limits: &PathLimits, dim: usize) -> Bounds {
+        match limits {
+            PathLimits::Norm(l) => Bounds {
+                per_axis: false,
+                v: vec![l.max_velocity()],
+                a: vec![l.max_acceleration()],
+                j: vec![l.max_jerk()],
+            },
+            PathLimits::PerAxis(ax) => Bounds {
+                per_axis: true,
+                v: (0..dim).map(|k| ax.max_velocity()[k]).collect(),
+                a: (0..dim).map(|k| ax.max_acceleration()[k]).collect(),
+                j: (0..dim).map(|k| ax.max_jerk()[k]).collect(),
+            },
+        }
+    }
+
+    /// Worst ratio of `x` to the bound `b`.
+    fn ratio(&self, x: &[f64], b: &[f64]) -> f64 {
+        if self.per_axis {
+            x.iter()
+                .zip(b)
+                .map(|(x, b)| x.abs() / b)
+                .fold(0.0, f64::max)
+        } else {
+            norm(x) / b[0]
+        }
+    }
+
+    /// A bound on the norm, for continuity slack.
+    fn scale(b: &[f64]) -> f64 {
+        b.iter().map(|x| x * x).sum::<f64>().sqrt()
+    }
 }
 
 /// The SPEC §7 checks on a planned path; returns the worst limit ratios.
-fn check_path(path: &Path, pts: &[f64], limits: &PathLimits, shape: Shape, per_piece: usize) -> [f64; 3] {
+fn check_path(
+    path: &Path,
+    pts: &[f64],
+    limits: &PathLimits,
+    shape: Shape,
+    per_piece: usize,
+) -> [f64; 3] {
     let d = path.dim();
     let n = pts.len() / d;
-    let (vm, am, jm, dip): (Vec<f64>, Vec<f64>, Vec<f64>, f64) = match limits {
-        PathLimits::Norm(l) => {
-            (vec![l.max_velocity()], vec![l.max_acceleration()], vec![l.max_jerk()], shape.retrograde_dip(l))
-        }
-        PathLimits::PerAxis(_) => unreachable!("use check_axes"),
-    };
+    let b = Bounds::of(limits, d);
+    let (vm, am, jm) = (
+        [Bounds::scale(&b.v)],
+        [Bounds::scale(&b.a)],
+        [Bounds::scale(&b.j)],
+    );
+    // Sine's retrograde dip, for the largest limits any line can get.
+    let dip = shape.retrograde_dip(&Limits::new(vm[0], am[0], jm[0]).unwrap());
     let mut worst = [0.0f64; 3];
     let pieces: Vec<_> = path.pieces().collect();
     let t_end = path.duration();
@@ -51,32 +115,59 @@ fn check_path(path: &Path, pts: &[f64], limits: &PathLimits, shape: Shape, per_p
     let scale = pts.iter().fold(1.0f64, |m, x| m.max(x.abs()));
     for (k, pc) in pieces.iter().enumerate() {
         if k > 0 {
-            assert!((pc.start - pieces[k - 1].end).abs() <= 1e-12 * t_end, "gap between pieces");
+            assert!(
+                (pc.start - pieces[k - 1].end).abs() <= 1e-12 * t_end,
+                "gap between pieces"
+            );
         }
         for s in 0..=per_piece {
             let t = pc.start + (pc.end - pc.start) * s as f64 / per_piece as f64;
             let e = eval(path, t);
-            worst[0] = worst[0].max(norm(&e.v) / vm[0]);
-            worst[1] = worst[1].max(norm(&e.a) / am[0]);
-            worst[2] = worst[2].max(norm(&e.j) / jm[0]);
+            worst[0] = worst[0].max(b.ratio(&e.v, &b.v));
+            worst[1] = worst[1].max(b.ratio(&e.a, &b.a));
+            worst[2] = worst[2].max(b.ratio(&e.j, &b.j));
             // Within the effective tightness of the polyline.
-            let eps_max = (0..n).map(|i| path.waypoint(i).unwrap().effective_tightness()).fold(0.0, f64::max);
+            let eps_max = (0..n)
+                .map(|i| path.waypoint(i).unwrap().effective_tightness())
+                .fold(0.0, f64::max);
             let dmin = (0..n - 1)
-                .map(|i| dist_to_segment(&e.p, &pts[i * d..(i + 1) * d], &pts[(i + 1) * d..(i + 2) * d]))
+                .map(|i| {
+                    dist_to_segment(
+                        &e.p,
+                        &pts[i * d..(i + 1) * d],
+                        &pts[(i + 1) * d..(i + 2) * d],
+                    )
+                })
                 .fold(f64::INFINITY, f64::min);
             // Sine's documented retrograde dip at stops is the only excess.
-            assert!(dmin <= eps_max + dip + 1e-12 * scale, "strays {dmin} > {eps_max} at t={t}");
+            assert!(
+                dmin <= eps_max + dip + 1e-12 * scale,
+                "strays {dmin} > {eps_max} at t={t}"
+            );
         }
         // Continuity across the boundary at pc.start.
         if k > 0 {
-            let h = 1e-7 * (pc.end - pc.start).min(pieces[k - 1].end - pieces[k - 1].start).max(1e-300);
+            let h = 1e-7
+                * (pc.end - pc.start)
+                    .min(pieces[k - 1].end - pieces[k - 1].start)
+                    .max(1e-300);
             let (l, r) = (eval(path, pc.start - h), eval(path, pc.start + h));
             let dp = norm(&l.p.iter().zip(&r.p).map(|(x, y)| x - y).collect::<Vec<_>>());
             let dv = norm(&l.v.iter().zip(&r.v).map(|(x, y)| x - y).collect::<Vec<_>>());
             let da = norm(&l.a.iter().zip(&r.a).map(|(x, y)| x - y).collect::<Vec<_>>());
-            assert!(dp <= 2.0 * h * vm[0] * 1.01 + 1e-12 * scale, "p jump {dp} at piece {k}");
-            assert!(dv <= 2.0 * h * am[0] * 1.01 + 1e-9 * vm[0], "v jump {dv} at piece {k}");
-            assert!(da <= 2.0 * h * jm[0] * 1.01 + 1e-9 * am[0], "a jump {da} at piece {k} ({:?})", pc.kind);
+            assert!(
+                dp <= 2.0 * h * vm[0] * 1.01 + 1e-12 * scale,
+                "p jump {dp} at piece {k}"
+            );
+            assert!(
+                dv <= 2.0 * h * am[0] * 1.01 + 1e-9 * vm[0],
+                "v jump {dv} at piece {k}"
+            );
+            assert!(
+                da <= 2.0 * h * jm[0] * 1.01 + 1e-9 * am[0],
+                "a jump {da} at piece {k} ({:?})",
+                pc.kind
+            );
         }
     }
     // Exact ends, at rest.
@@ -93,9 +184,21 @@ fn check_path(path: &Path, pts: &[f64], limits: &PathLimits, shape: Shape, per_p
             .iter()
             .filter(|p| p.waypoint == i || p.waypoint + 1 == i)
             .flat_map(|p| (0..=200).map(move |s| p.start + (p.end - p.start) * s as f64 / 200.0))
-            .map(|t| norm(&eval(path, t).p.iter().zip(c).map(|(x, y)| x - y).collect::<Vec<_>>()))
+            .map(|t| {
+                norm(
+                    &eval(path, t)
+                        .p
+                        .iter()
+                        .zip(c)
+                        .map(|(x, y)| x - y)
+                        .collect::<Vec<_>>(),
+                )
+            })
             .fold(f64::INFINITY, f64::min);
-        assert!(closest <= w.effective_tightness() + 1e-9 * scale, "misses way point {i}: {closest}");
+        assert!(
+            closest <= w.effective_tightness() + 1e-9 * scale,
+            "misses way point {i}: {closest}"
+        );
     }
     let tol = 1.0 + LIMIT_RELATIVE;
     assert!(worst.iter().all(|r| *r <= tol), "limit ratios {worst:?}");
@@ -103,8 +206,13 @@ fn check_path(path: &Path, pts: &[f64], limits: &PathLimits, shape: Shape, per_p
 }
 
 fn thesis_52() -> (Vec<f64>, PathLimits<'static>) {
-    let pts = vec![10.0, 10.0, 2.0, 80.0, 100.0, 100.0, 150.0, 50.0, 100.0, 10.0];
-    (pts, PathLimits::Norm(Limits::new(259.0, 890.0, 8900.0).unwrap()))
+    let pts = vec![
+        10.0, 10.0, 2.0, 80.0, 100.0, 100.0, 150.0, 50.0, 100.0, 10.0,
+    ];
+    (
+        pts,
+        PathLimits::Norm(Limits::new(259.0, 890.0, 8900.0).unwrap()),
+    )
 }
 
 #[test]
@@ -113,12 +221,28 @@ fn thesis_5_2_path_is_faster_blended() {
     let mut blended_slots = [WaypointPlan::default(); 5];
     let mut stop_slots = [WaypointPlan::default(); 5];
     for shape in Shape::ALL {
-        let opts = PathOptions { tightness: 10.0, shape, ..Default::default() };
+        let opts = PathOptions {
+            tightness: 10.0,
+            shape,
+            ..Default::default()
+        };
         let blended = plan_path(&pts, 2, &lim, &opts, &mut blended_slots).unwrap();
         check_path(&blended, &pts, &lim, shape, 400);
-        let stop = plan_path(&pts, 2, &lim, &PathOptions { tightness: 0.0, ..opts }, &mut stop_slots).unwrap();
+        let stop = plan_path(
+            &pts,
+            2,
+            &lim,
+            &PathOptions {
+                tightness: 0.0,
+                ..opts
+            },
+            &mut stop_slots,
+        )
+        .unwrap();
         check_path(&stop, &pts, &lim, shape, 400);
         assert!(blended.duration() < stop.duration(), "{shape:?}");
+        let blends = |p: &Path| p.pieces().filter(|x| x.kind == PieceKind::Blend).count();
+        assert_eq!((blends(&blended), blends(&stop)), (3, 0));
         for i in 1..4 {
             assert_eq!(blended.waypoint(i).unwrap().effective_tightness(), 10.0);
             assert!(blended.waypoint(i).unwrap().speed() > 0.0);
@@ -138,10 +262,16 @@ fn thesis_5_2_path_is_faster_blended() {
 fn collinear_does_not_stop_and_reversal_does() {
     let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
     let mut slots = [WaypointPlan::default(); 3];
-    let opts = PathOptions { tightness: 0.2, ..Default::default() };
+    let opts = PathOptions {
+        tightness: 0.2,
+        ..Default::default()
+    };
     let pts = [0.0, 0.0, 1.0, 0.0, 3.0, 0.0];
     let path = plan_path(&pts, 2, &lim, &opts, &mut slots).unwrap();
-    assert_eq!(path.waypoint(1).unwrap().speed(), Shape::Sine.usable_max_velocity(&Limits::new(1.0, 2.0, 10.0).unwrap()));
+    assert_eq!(
+        path.waypoint(1).unwrap().speed(),
+        Shape::Sine.usable_max_velocity(&Limits::new(1.0, 2.0, 10.0).unwrap())
+    );
     check_path(&path, &pts, &lim, Shape::Sine, 300);
     let pts = [0.0, 0.0, 1.0, 0.0, 0.5, 0.0];
     let path = plan_path(&pts, 2, &lim, &opts, &mut slots).unwrap();
@@ -160,7 +290,17 @@ fn tightness_is_clamped_to_half_the_shorter_line() {
     let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
     let mut slots = [WaypointPlan::default(); 4];
     let pts = [0.0, 0.0, 1.0, 0.0, 1.0, 0.1, 2.0, 0.1];
-    let path = plan_path(&pts, 2, &lim, &PathOptions { tightness: 1.0, ..Default::default() }, &mut slots).unwrap();
+    let path = plan_path(
+        &pts,
+        2,
+        &lim,
+        &PathOptions {
+            tightness: 1.0,
+            ..Default::default()
+        },
+        &mut slots,
+    )
+    .unwrap();
     assert_eq!(path.waypoint(1).unwrap().effective_tightness(), 0.05);
     assert_eq!(path.waypoint(2).unwrap().effective_tightness(), 0.05);
     check_path(&path, &pts, &lim, Shape::Sine, 300);
@@ -171,23 +311,146 @@ fn bad_inputs_name_the_index() {
     let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
     let mut slots = [WaypointPlan::default(); 4];
     let o = PathOptions::default();
-    let e = |pts: &[f64], d, o: &PathOptions, slots: &mut [WaypointPlan]| plan_path(pts, d, &lim, o, slots).err();
-    assert_eq!(e(&[0.0, 0.0, 1.0, 1.0, 1.0, 1.0], 2, &o, &mut slots), Some(Error::RepeatedWaypoint { index: 2 }));
-    assert_eq!(e(&[0.0, 0.0], 2, &o, &mut slots), Some(Error::TooFewWaypoints { count: 1 }));
-    assert_eq!(e(&[0.0, 0.0, f64::NAN, 1.0], 2, &o, &mut slots), Some(Error::NotFiniteAt { field: Field::Waypoint, index: 1 }));
+    let e = |pts: &[f64], d, o: &PathOptions, slots: &mut [WaypointPlan]| {
+        plan_path(pts, d, &lim, o, slots).err()
+    };
+    assert_eq!(
+        e(&[0.0, 0.0, 1.0, 1.0, 1.0, 1.0], 2, &o, &mut slots),
+        Some(Error::RepeatedWaypoint { index: 2 })
+    );
+    assert_eq!(
+        e(&[0.0, 0.0], 2, &o, &mut slots),
+        Some(Error::TooFewWaypoints { count: 1 })
+    );
+    assert_eq!(
+        e(&[0.0, 0.0, f64::NAN, 1.0], 2, &o, &mut slots),
+        Some(Error::NotFiniteAt {
+            field: Field::Waypoint,
+            index: 1
+        })
+    );
     let t = [0.0, -1.0, 0.0];
-    let o2 = PathOptions { tightness_per_waypoint: Some(&t), ..o };
+    let o2 = PathOptions {
+        tightness_per_waypoint: Some(&t),
+        ..o
+    };
     assert_eq!(
         e(&[0.0, 1.0, 2.0], 1, &o2, &mut slots),
-        Some(Error::OutOfDomainAt { field: Field::Tightness, index: 1, value: -1.0 })
+        Some(Error::OutOfDomainAt {
+            field: Field::Tightness,
+            index: 1,
+            value: -1.0
+        })
     );
     assert_eq!(
         e(&[0.0, 1.0, 2.0, 3.0, 4.0], 1, &o, &mut slots),
-        Some(Error::WrongLength { field: Field::Storage, expected: 5, actual: 4 })
+        Some(Error::WrongLength {
+            field: Field::Storage,
+            expected: 5,
+            actual: 4
+        })
     );
     let (v, a, j) = ([1.0, 1.0], [1.0, 1.0], [1.0]);
-    assert!(matches!(AxisLimits::new(&v, &a, &j), Err(Error::WrongLength { field: Field::AxisMaxJerk, .. })));
+    assert!(matches!(
+        AxisLimits::new(&v, &a, &j),
+        Err(Error::WrongLength {
+            field: Field::AxisMaxJerk,
+            ..
+        })
+    ));
     let (v, a, j) = ([1.0, 1.0, 1.0], [1.0, 1.0, 1.0], [1.0, 1.0, 1.0]);
     let ax = PathLimits::PerAxis(AxisLimits::new(&v, &a, &j).unwrap());
-    assert!(matches!(plan_path(&[0.0, 0.0, 1.0, 1.0], 2, &ax, &o, &mut slots), Err(Error::WrongLength { .. })));
+    assert!(matches!(
+        plan_path(&[0.0, 0.0, 1.0, 1.0], 2, &ax, &o, &mut slots),
+        Err(Error::WrongLength { .. })
+    ));
+}
+
+/// Log-uniform in [lo, hi].
+fn log_uniform(lo: f64, hi: f64) -> impl Strategy<Value = f64> {
+    (lo.ln()..hi.ln()).prop_map(f64::exp)
+}
+
+#[derive(Debug, Clone)]
+struct RandomPath {
+    dim: usize,
+    pts: Vec<f64>,
+    tight: Vec<f64>,
+    speeds: Vec<f64>,
+    v: Vec<f64>,
+    a: Vec<f64>,
+    j: Vec<f64>,
+    per_axis: bool,
+    shape: Shape,
+}
+
+fn random_path() -> impl Strategy<Value = RandomPath> {
+    (
+        prop::sample::select(vec![2usize, 3, 6, 7]),
+        2usize..9,
+        log_uniform(1e-2, 1e2),
+        any::<bool>(),
+        0usize..3,
+    )
+        .prop_flat_map(|(dim, n, scale, per_axis, shape)| {
+            let shape = Shape::ALL[shape];
+            (
+                prop::collection::vec(-1.0f64..1.0, n * dim),
+                // Tightness: exact 0 on purpose, otherwise up to the scale.
+                prop::collection::vec(prop_oneof![Just(0.0), 0.0..scale], n),
+                prop::collection::vec(prop_oneof![Just(f64::INFINITY), 0.0..2.0 * scale], n),
+                prop::collection::vec(log_uniform(0.1, 10.0), dim),
+                prop::collection::vec(log_uniform(0.1, 10.0), dim),
+                prop::collection::vec(log_uniform(0.1, 10.0), dim),
+            )
+                .prop_map(move |(pts, tight, speeds, v, a, j)| RandomPath {
+                    dim,
+                    pts: pts.iter().map(|x| x * scale).collect(),
+                    tight,
+                    speeds,
+                    v: v.iter().map(|x| x * scale).collect(),
+                    a: a.iter().map(|x| x * scale * 5.0).collect(),
+                    j: j.iter().map(|x| x * scale * 50.0).collect(),
+                    per_axis,
+                    shape,
+                })
+        })
+}
+
+fn cases(default: u32) -> u32 {
+    std::env::var("JERKPLAN_PATH_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(default)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: cases(3000), ..ProptestConfig::default() })]
+
+    /// Random 2-, 3-, 6- and 7-D paths, both limit kinds, all shapes, random
+    /// tightness including 0 and random speed requests.
+    #[test]
+    fn random_paths_keep_every_promise(r in random_path()) {
+        let axes = AxisLimits::new(&r.v, &r.a, &r.j).unwrap();
+        let lim = if r.per_axis {
+            PathLimits::PerAxis(axes)
+        } else {
+            PathLimits::Norm(Limits::new(r.v[0], r.a[0], r.j[0]).unwrap())
+        };
+        let n = r.pts.len() / r.dim;
+        let opts = PathOptions {
+            tightness: 0.0,
+            tightness_per_waypoint: Some(&r.tight),
+            speeds: Some(&r.speeds),
+            shape: r.shape,
+        };
+        let mut slots = vec![WaypointPlan::default(); n];
+        let path = plan_path(&r.pts, r.dim, &lim, &opts, &mut slots).unwrap();
+        check_path(&path, &r.pts, &lim, r.shape, 64);
+        for i in 1..n - 1 {
+            let w = path.waypoint(i).unwrap();
+            prop_assert!(w.effective_tightness() <= r.tight[i]);
+            prop_assert!(w.speed() <= r.speeds[i]);
+        }
+    }
 }
