@@ -230,7 +230,11 @@ impl fmt::Display for Error {
                 value,
             } => match field {
                 Field::Tightness | Field::Speed => {
-                    write!(f, "{}[{index}] must not be negative, got {value}", field.name())
+                    write!(
+                        f,
+                        "{}[{index}] must not be negative, got {value}",
+                        field.name()
+                    )
                 }
                 _ => write!(f, "{}[{index}] must be positive, got {value}", field.name()),
             },

@@ -32,6 +32,7 @@
 pub mod blend;
 pub mod error;
 pub mod limits;
+pub mod orientation;
 pub mod path;
 mod peak;
 pub mod quintic;

@@ -14,7 +14,8 @@
 
 use crate::blend::BlendShape;
 use crate::error::{Error, Field};
-use crate::limits::{check_positive, Limits};
+use crate::limits::Limits;
+use crate::orientation::{plan_rotations, AngularState, Orientations, RotationPlan};
 use crate::segment::{max_speed_within, plan_segment, Segment};
 use crate::shape::Shape;
 use libm::{fabs, sqrt};
@@ -176,6 +177,8 @@ pub struct WaypointPlan {
     blend_duration: f64,
     /// The blend polynomial chosen for this corner.
     blend: Option<BlendShape>,
+    /// Stop here so that a long rotation can be synchronised (SPEC §5).
+    force_stop: bool,
     /// Start time of the outgoing straight piece.
     line_t0: f64,
     /// The outgoing straight piece's 1-D profile, from `p_i + ε_i·u_i`.
@@ -222,6 +225,7 @@ pub struct Path<'a> {
     points: &'a [f64],
     dim: usize,
     plans: &'a [WaypointPlan],
+    rotations: Option<&'a [RotationPlan]>,
     duration: f64,
 }
 
@@ -249,23 +253,148 @@ pub fn plan_path<'a>(
     options: &PathOptions<'_>,
     storage: &'a mut [WaypointPlan],
 ) -> Result<Path<'a>, Error> {
+    plan(points, dim, limits, options, storage, None)
+}
+
+/// [`plan_path`] with an orientation per way point: fills `rotations[..n]`
+/// too. A rotation that needs longer than its section of translation makes
+/// the translation stop at the section's two way points (the thesis: "the
+/// position motion should slow or stop at the way point") and, if still
+/// needed, stretches that straight piece in time so both arrive together;
+/// shorter rotations are stretched to the translation's time.
+///
+/// ```
+/// use jerkplan::orientation::{Orientations, RotationPlan};
+/// use jerkplan::path::{plan_path_oriented, PathLimits, PathOptions, WaypointPlan};
+/// use jerkplan::Limits;
+/// let pts = [0.0, 0.0, 0.0, 1.0, 0.0, 0.0];
+/// // A quarter turn about z on the way.
+/// let h = core::f64::consts::FRAC_1_SQRT_2;
+/// let q = [1.0, 0.0, 0.0, 0.0, h, 0.0, 0.0, h];
+/// let o = Orientations { quaternions: &q, limits: Limits::new(1.0, 5.0, 50.0).unwrap() };
+/// let lim = PathLimits::Norm(Limits::new(1.0, 5.0, 50.0).unwrap());
+/// let (mut slots, mut rots) = ([WaypointPlan::default(); 2], [RotationPlan::default(); 2]);
+/// let path = plan_path_oriented(&pts, 3, &lim, &PathOptions::default(), &o, &mut slots, &mut rots).unwrap();
+/// let end = path.orientation_at(path.duration()).unwrap();
+/// assert!((end.q[0] - h).abs() < 1e-12 && (end.q[3] - h).abs() < 1e-12);
+/// ```
+pub fn plan_path_oriented<'a>(
+    points: &'a [f64],
+    dim: usize,
+    limits: &PathLimits<'_>,
+    options: &PathOptions<'_>,
+    orientations: &Orientations<'_>,
+    storage: &'a mut [WaypointPlan],
+    rotations: &'a mut [RotationPlan],
+) -> Result<Path<'a>, Error> {
+    plan(points, dim, limits, options, storage, Some((orientations, rotations)))
+}
+
+fn plan<'a>(
+    points: &'a [f64],
+    dim: usize,
+    limits: &PathLimits<'_>,
+    options: &PathOptions<'_>,
+    storage: &'a mut [WaypointPlan],
+    orientation: Option<(&Orientations<'_>, &'a mut [RotationPlan])>,
+) -> Result<Path<'a>, Error> {
     let n = validate(points, dim, limits, options, storage.len())?;
-    let plans = storage.get_mut(..n).ok_or(Error::WrongLength {
-        field: Field::Storage,
-        expected: n,
-        actual: 0,
-    })?;
+    let plans = storage
+        .get_mut(..n)
+        .ok_or(Error::WrongLength { field: Field::Storage, expected: n, actual: 0 })?;
     let shape = options.shape;
     geometry(points, dim, limits, plans)?;
-    tightness_and_caps(points, dim, limits, options, plans);
-    look_ahead(shape, plans);
-    let duration = segments_and_times(shape, plans)?;
-    Ok(Path {
-        points,
-        dim,
-        plans,
-        duration,
-    })
+    let rotations = match orientation {
+        Some((o, r)) => {
+            let capacity = r.len();
+            let r = r
+                .get_mut(..n)
+                .ok_or(Error::WrongLength { field: Field::Storage, expected: n, actual: capacity })?;
+            plan_rotations(o, shape, r)?;
+            Some(r)
+        }
+        None => None,
+    };
+    // Each round either finishes or forces at least one more stop, so at
+    // most n rounds; in practice one or two (SPEC §5 synchronisation).
+    let mut duration = 0.0;
+    for _ in 0..=n {
+        tightness_and_caps(points, dim, limits, options, plans);
+        look_ahead(shape, plans);
+        plan_lines(shape, plans)?;
+        duration = layout(plans);
+        let Some(r) = rotations.as_deref() else { break };
+        if !force_stops_for_rotations(plans, r) {
+            stretch_lines_for_rotations(plans, r);
+            duration = layout(plans);
+            break;
+        }
+    }
+    if !duration.is_finite() {
+        return Err(Error::OutOfRange);
+    }
+    let rotations = rotations.map(|r| {
+        for i in 0..n {
+            let (t0, t1) = (pass_time(plans, i), pass_time(plans, i + 1));
+            if let Some(rot) = r.get_mut(i) {
+                rot.t0 = t0;
+                let need = rot.min_duration();
+                rot.stretch = if need > 0.0 && i + 1 < n { ((t1 - t0) / need).max(1.0) } else { 1.0 };
+            }
+        }
+        &*r
+    });
+    Ok(Path { points, dim, plans, rotations, duration })
+}
+
+/// When the translation passes way point `i`: the middle of its blend, or
+/// the instant it stops there.
+fn pass_time(plans: &[WaypointPlan], i: usize) -> f64 {
+    plans.get(i).map_or(f64::INFINITY, |w| w.t0 + 0.5 * w.blend_duration)
+}
+
+/// Whether way point `i` is a stop (the ends always are).
+fn stops_at(plans: &[WaypointPlan], i: usize) -> bool {
+    i == 0 || i + 1 >= plans.len() || plans.get(i).is_some_and(|w| w.eps == 0.0)
+}
+
+/// Marks the ends of every section whose rotation is longer than its
+/// translation as stops; returns whether it marked any new one.
+fn force_stops_for_rotations(plans: &mut [WaypointPlan], r: &[RotationPlan]) -> bool {
+    let mut changed = false;
+    for i in 0..plans.len().saturating_sub(1) {
+        let need = r.get(i).map_or(0.0, |x| x.min_duration());
+        if need <= pass_time(plans, i + 1) - pass_time(plans, i) {
+            continue;
+        }
+        for k in [i, i + 1] {
+            if !stops_at(plans, k) {
+                if let Some(w) = plans.get_mut(k) {
+                    w.force_stop = true;
+                    changed = true;
+                }
+            }
+        }
+    }
+    changed
+}
+
+/// With both ends of a section at rest, its translation is one rest-to-rest
+/// line: stretch it in time (limits only drop, by λ, λ², λ³) to the
+/// rotation's duration.
+fn stretch_lines_for_rotations(plans: &mut [WaypointPlan], r: &[RotationPlan]) {
+    for i in 0..plans.len().saturating_sub(1) {
+        let need = r.get(i).map_or(0.0, |x| x.min_duration());
+        if let Some(w) = plans.get_mut(i) {
+            if let Some(line) = w.line {
+                if need > line.duration() && w.blend_duration == 0.0 {
+                    // line.duration() > 0: both ends stop, so the line is
+                    // the whole polyline edge (repeated points are refused).
+                    w.line = Some(line.time_scaled(need / line.duration()).unwrap_or(line));
+                }
+            }
+        }
+    }
 }
 
 /// Checks every input once; returns the number of way points.
@@ -476,7 +605,7 @@ fn tightness_and_caps(
                 .sum::<f64>(),
         );
         let mut eps = requested_eps.min(0.5 * prev.length).min(0.5 * this.length);
-        if su <= 2.0 * REVERSAL_TOLERANCE {
+        if su <= 2.0 * REVERSAL_TOLERANCE || this.force_stop {
             eps = 0.0;
         }
         let (Some(lim_in), Some(lim_out)) = (prev.limits, this.limits) else {
@@ -563,30 +692,32 @@ fn look_ahead(shape: Shape, plans: &mut [WaypointPlan]) {
     }
 }
 
-/// Plans every straight piece and lays the pieces out in time.
-fn segments_and_times(shape: Shape, plans: &mut [WaypointPlan]) -> Result<f64, Error> {
+/// Plans every straight piece's 1-D profile.
+fn plan_lines(shape: Shape, plans: &mut [WaypointPlan]) -> Result<(), Error> {
     let n = plans.len();
-    let mut t = 0.0;
     for i in 0..n {
         let len = line_length(plans, i);
         let next_speed = plans.get(i + 1).map_or(0.0, |p| p.speed);
         let Some(slot) = plans.get_mut(i) else { break };
-        slot.t0 = t;
-        if slot.eps > 0.0 && slot.speed > 0.0 {
-            slot.blend_duration = 2.0 * slot.eps / slot.speed;
-            t += slot.blend_duration;
-        }
-        slot.line_t0 = t;
+        slot.line = None;
         if let (true, Some(l)) = (i + 1 < n, slot.limits) {
-            let seg = plan_segment(0.0, len, slot.speed, next_speed, &l, shape)?;
-            t += seg.duration();
-            slot.line = Some(seg);
+            slot.line = Some(plan_segment(0.0, len, slot.speed, next_speed, &l, shape)?);
         }
     }
-    if !t.is_finite() {
-        return Err(Error::OutOfRange);
+    Ok(())
+}
+
+/// Lays the blends and lines out in time; returns the total duration.
+fn layout(plans: &mut [WaypointPlan]) -> f64 {
+    let mut t = 0.0;
+    for slot in plans.iter_mut() {
+        slot.t0 = t;
+        slot.blend_duration = if slot.eps > 0.0 && slot.speed > 0.0 { 2.0 * slot.eps / slot.speed } else { 0.0 };
+        t += slot.blend_duration;
+        slot.line_t0 = t;
+        t += slot.line.map_or(0.0, |l| l.duration());
     }
-    Ok(t)
+    t
 }
 
 impl<'a> Path<'a> {
@@ -632,6 +763,41 @@ impl<'a> Path<'a> {
             });
             blend.into_iter().chain(line)
         })
+    }
+
+    /// Orientation, angular velocity, acceleration and jerk (world frame)
+    /// at time `t`; `None` without orientations. At rest outside `[0, T]`.
+    pub fn orientation_at(&self, t: f64) -> Option<AngularState> {
+        let r = self.rotations?;
+        let n = r.len();
+        let t = if t.is_nan() { 0.0 } else { t };
+        if !(t > 0.0) {
+            return r.first().map(RotationPlan::rest);
+        }
+        if t >= self.duration {
+            return r.last().map(RotationPlan::rest);
+        }
+        // Last section that starts at or before t (binary search).
+        let (mut lo, mut hi) = (0usize, n.saturating_sub(2));
+        while lo < hi {
+            let mid = (lo + hi).div_ceil(2);
+            if r.get(mid).is_some_and(|x| x.t0 <= t) {
+                lo = mid;
+            } else {
+                hi = mid - 1;
+            }
+        }
+        let rot = r.get(lo)?;
+        let tau = t - rot.t0;
+        if tau >= rot.stretch * rot.min_duration() {
+            return r.get(lo + 1).map(RotationPlan::rest);
+        }
+        Some(rot.at(tau))
+    }
+
+    /// The rotation plan of section `i` (way point `i` to `i + 1`).
+    pub fn rotation(&self, i: usize) -> Option<&RotationPlan> {
+        self.rotations.and_then(|r| r.get(i))
     }
 
     /// Index of the way point whose blend or outgoing line holds `t`.
@@ -727,10 +893,4 @@ impl<'a> Path<'a> {
             end: w.line_t0 + seg.duration(),
         })
     }
-}
-
-/// Checks `value` is a usable positive limit (shared with orientation).
-#[allow(dead_code)]
-pub(crate) fn positive(value: f64, field: Field) -> Result<(), Error> {
-    check_positive(value, field)
 }

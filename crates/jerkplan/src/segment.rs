@@ -489,6 +489,42 @@ impl Segment {
         self.v_peak
     }
 
+    /// The same motion run `lambda` (≥ 1, finite) times slower: every
+    /// velocity divides by λ, acceleration by λ², jerk by λ³, so the limits
+    /// still hold. `None` for λ < 1 or non-finite λ.
+    ///
+    /// ```
+    /// use jerkplan::{plan_segment, Limits, Shape};
+    /// let lim = Limits::new(1.0, 1.0, 1.0).unwrap();
+    /// let seg = plan_segment(0.0, 1.0, 0.0, 0.0, &lim, Shape::Smooth).unwrap();
+    /// let slow = seg.time_scaled(2.0).unwrap();
+    /// assert_eq!(slow.duration(), 2.0 * seg.duration());
+    /// assert_eq!(slow.at(slow.duration() / 2.0).p, seg.at(seg.duration() / 2.0).p);
+    /// ```
+    pub fn time_scaled(&self, lambda: f64) -> Option<Segment> {
+        if !(lambda >= 1.0) || !lambda.is_finite() {
+            return None;
+        }
+        let mut s = *self;
+        for q in s.pieces.iter_mut() {
+            q.t0 *= lambda;
+            q.duration *= lambda;
+            let mut f = 1.0;
+            for c in q.coefficients.iter_mut() {
+                *c /= f;
+                f *= lambda;
+            }
+        }
+        for c in s.points.iter_mut() {
+            c.t *= lambda;
+            c.v /= lambda;
+            c.a /= lambda * lambda;
+        }
+        s.duration *= lambda;
+        s.v_peak /= lambda;
+        Some(s)
+    }
+
     /// Which limits the segment reaches.
     pub fn case(&self) -> Case {
         self.case

@@ -150,7 +150,9 @@ impl Shape {
     /// ```
     /// use jerkplan::{Limits, Shape};
     /// let lim = Limits::new(444.5, 2540.0, 79760.0).unwrap();
-    /// assert!(Shape::Sine.retrograde_dip(&lim) < 1e-6);
+    /// // About a micrometre with the thesis limits (mm): 1.7e-7·A·T².
+    /// let dip = Shape::Sine.retrograde_dip(&lim);
+    /// assert!(dip > 1e-6 && dip < 1.2e-6);
     /// assert_eq!(Shape::Smooth.retrograde_dip(&lim), 0.0);
     /// ```
     pub fn retrograde_dip(self, limits: &crate::Limits) -> f64 {

@@ -454,3 +454,114 @@ proptest! {
         }
     }
 }
+
+mod orientation {
+    use super::*;
+    use jerkplan::orientation::{multiply, Orientations, RotationPlan};
+    use jerkplan::path::plan_path_oriented;
+
+    fn random_unit(seed: &[f64]) -> [f64; 4] {
+        let n = seed.iter().map(|x| x * x).sum::<f64>().sqrt().max(1e-12);
+        [seed[0] / n, seed[1] / n, seed[2] / n, seed[3] / n]
+    }
+
+    fn dot(a: &[f64; 4], b: &[f64]) -> f64 {
+        a.iter().zip(b).map(|(x, y)| x * y).sum()
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: cases(500), ..ProptestConfig::default() })]
+
+        /// Angular limits, unit norm, continuity, the way-point orientations
+        /// reached when the translation passes them, and dq/dt = ½ ω ⊗ q.
+        #[test]
+        fn rotations_keep_limits_and_arrive_with_the_translation(
+            n in 2usize..7,
+            pts in prop::collection::vec(-1.0f64..1.0, 21),
+            quats in prop::collection::vec(-1.0f64..1.0, 28),
+            ang in (log_uniform(0.1, 10.0), log_uniform(0.1, 10.0), log_uniform(0.1, 100.0)),
+            tight in 0.0f64..0.3,
+            shape in 0usize..3,
+        ) {
+            let shape = Shape::ALL[shape];
+            let pts = &pts[..3 * n];
+            let q: Vec<f64> = quats.chunks(4).take(n).flat_map(random_unit).collect();
+            let alim = Limits::new(ang.0, ang.1, ang.2).unwrap();
+            let o = Orientations { quaternions: &q, limits: alim };
+            let lim = PathLimits::Norm(Limits::new(1.0, 5.0, 50.0).unwrap());
+            let opts = PathOptions { tightness: tight, shape, ..Default::default() };
+            let mut slots = vec![WaypointPlan::default(); n];
+            let mut rots = vec![RotationPlan::default(); n];
+            let Ok(path) = plan_path_oriented(pts, 3, &lim, &opts, &o, &mut slots, &mut rots) else {
+                // Only repeated random points may fail; they are ~impossible.
+                return Ok(());
+            };
+            check_path(&path, pts, &lim, shape, 32);
+            let t_end = path.duration();
+            let m = 2000;
+            let mut prev = path.orientation_at(0.0).unwrap();
+            prop_assert!((dot(&prev.q, &q[..4]).abs() - 1.0).abs() < 1e-12);
+            let tol = 1.0 + LIMIT_RELATIVE;
+            for k in 1..=m {
+                let t = t_end * k as f64 / m as f64;
+                let s = path.orientation_at(t).unwrap();
+                let nq = s.q.iter().map(|x| x * x).sum::<f64>().sqrt();
+                prop_assert!((nq - 1.0).abs() < 1e-12);
+                prop_assert!(norm(&s.w) <= alim.max_velocity() * tol, "omega {}", norm(&s.w));
+                prop_assert!(norm(&s.dw) <= alim.max_acceleration() * tol);
+                prop_assert!(norm(&s.ddw) <= alim.max_jerk() * tol);
+                // Continuity of q between samples: |Δq| ≤ |ω|max·dt/2 (+ slack).
+                let dq: f64 = s.q.iter().zip(&prev.q).map(|(a, b)| (a - b) * (a - b)).sum::<f64>().sqrt();
+                prop_assert!(dq <= 0.5 * alim.max_velocity() * t_end / m as f64 * 1.01 + 1e-12, "q jumps by {dq}");
+                prev = s;
+            }
+            // Each way point's orientation is reached when the translation
+            // passes it (mid-blend or stop), at rest.
+            for i in 1..n {
+                let w = path.waypoint(i).unwrap();
+                let pass = path.pieces().find(|p| p.waypoint == i).map(|p| {
+                    if p.kind == PieceKind::Blend { 0.5 * (p.start + p.end) } else { p.start }
+                }).unwrap_or(t_end);
+                let s = path.orientation_at(pass).unwrap();
+                prop_assert!((dot(&s.q, &q[4 * i..4 * i + 4]).abs() - 1.0).abs() < 1e-9,
+                    "way point {i} not reached at {pass} (eps {})", w.effective_tightness());
+                prop_assert!(norm(&s.w) < 1e-6 * alim.max_velocity());
+            }
+            // dq/dt = ½ ω ⊗ q (world-frame ω), by central differences.
+            for k in 1..50 {
+                let t = t_end * k as f64 / 50.0;
+                let h = 1e-6 * t_end;
+                let (a, b, c) = (path.orientation_at(t - h).unwrap(), path.orientation_at(t + h).unwrap(), path.orientation_at(t).unwrap());
+                let expect = multiply(&[0.0, 0.5 * c.w[0], 0.5 * c.w[1], 0.5 * c.w[2]], &c.q);
+                for d in 0..4 {
+                    let fd = (b.q[d] - a.q[d]) / (2.0 * h);
+                    prop_assert!((fd - expect[d]).abs() <= 1e-4 * alim.max_velocity() + 1e-3 * alim.max_acceleration() * h,
+                        "dq/dt {fd} vs {}", expect[d]);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn slow_rotation_slows_the_translation() {
+        // Half a turn about z over 0.1 m with slow angular limits: the
+        // translation must wait for the rotation.
+        let pts = [0.0, 0.0, 0.0, 0.1, 0.0, 0.0, 0.1, 0.1, 0.0];
+        let q = [1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
+        let alim = Limits::new(0.5, 1.0, 5.0).unwrap();
+        let o = Orientations { quaternions: &q, limits: alim };
+        let lim = PathLimits::Norm(Limits::new(1.0, 5.0, 50.0).unwrap());
+        let opts = PathOptions { tightness: 0.02, ..Default::default() };
+        let (mut s1, mut r1) = (vec![WaypointPlan::default(); 3], vec![RotationPlan::default(); 3]);
+        let mut s2 = vec![WaypointPlan::default(); 3];
+        let with = plan_path_oriented(&pts, 3, &lim, &opts, &o, &mut s1, &mut r1).unwrap();
+        let without = plan_path(&pts, 3, &lim, &opts, &mut s2).unwrap();
+        let rot = with.rotation(0).unwrap().min_duration();
+        assert!(rot > without.duration());
+        // Section 0 now stops at way point 1 and takes exactly the rotation's time.
+        assert_eq!(with.waypoint(1).unwrap().speed(), 0.0);
+        let line0 = with.pieces().next().unwrap();
+        assert!((line0.end - line0.start - rot).abs() < 1e-12 * rot);
+        check_path(&with, &pts, &lim, Shape::Sine, 200);
+    }
+}

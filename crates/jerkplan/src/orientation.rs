@@ -1,0 +1,181 @@
+//! Orientation along a path (thesis end of ch. 4, SPEC §5): unit quaternions
+//! `(w, x, y, z)` at way points; between two, the relative rotation's
+//! axis-angle (shortest way) follows a rest-to-rest 1-D [`Segment`] under
+//! angular limits. The rotation stops at each way point, when the
+//! translation passes it (the middle of its blend).
+//!
+//! Why blending is not used for orientation (thesis): matching end
+//! conditions through the non-linear rotation group is costly; a
+//! rest-to-rest rotation about one fixed axis per section is exact and
+//! cheap, and its angular velocity, acceleration and jerk are the axis
+//! times the 1-D profile's derivatives.
+
+use crate::error::{Error, Field};
+use crate::limits::Limits;
+use crate::segment::{plan_segment, Segment};
+use crate::shape::Shape;
+use libm::{atan2, cos, sin, sqrt};
+
+/// A unit quaternion `[w, x, y, z]`.
+pub type Quaternion = [f64; 4];
+
+/// Hamilton product `a ⊗ b`.
+pub fn multiply(a: &Quaternion, b: &Quaternion) -> Quaternion {
+    let [aw, ax, ay, az] = *a;
+    let [bw, bx, by, bz] = *b;
+    [
+        aw * bw - ax * bx - ay * by - az * bz,
+        aw * bx + ax * bw + ay * bz - az * by,
+        aw * by - ax * bz + ay * bw + az * bx,
+        aw * bz + ax * by - ay * bx + az * bw,
+    ]
+}
+
+/// The conjugate (the inverse of a unit quaternion).
+pub fn conjugate(q: &Quaternion) -> Quaternion {
+    [q[0], -q[1], -q[2], -q[3]]
+}
+
+/// Rotates vector `v` by unit quaternion `q`.
+pub fn rotate(q: &Quaternion, v: [f64; 3]) -> [f64; 3] {
+    let p = multiply(&multiply(q, &[0.0, v[0], v[1], v[2]]), &conjugate(q));
+    [p[1], p[2], p[3]]
+}
+
+/// Axis and angle `θ ∈ [0, π]` of a unit quaternion with `w ≥ 0`:
+/// `θ = 2·atan2(|v|, w)` is accurate for small and large angles alike
+/// (unlike `2·acos(w)`). The axis is `x` for the identity.
+pub fn axis_angle(q: &Quaternion) -> ([f64; 3], f64) {
+    let s = sqrt(q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    if s == 0.0 {
+        return ([1.0, 0.0, 0.0], 0.0);
+    }
+    ([q[1] / s, q[2] / s, q[3] / s], 2.0 * atan2(s, q[0]))
+}
+
+/// Orientations of a path's way points and the angular limits.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Orientations<'a> {
+    /// `n·4` numbers: one quaternion `(w, x, y, z)` per way point. Need not
+    /// be normalised; must not be zero.
+    pub quaternions: &'a [f64],
+    /// Limits on the angular velocity, acceleration and jerk (radians).
+    pub limits: Limits,
+}
+
+/// One section's rotation, from way point `i` to `i + 1`.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct RotationPlan {
+    /// Orientation at way point `i`, normalised and sign-aligned with the
+    /// previous one (so the relative rotation is the shortest way).
+    q: Quaternion,
+    /// Rotation axis in the world frame (`R(q_i)·n`).
+    axis: [f64; 3],
+    /// Rotation axis in the frame of `q_i`.
+    axis_local: [f64; 3],
+    /// The rest-to-rest angle profile `0 → θ`, its minimum-time plan.
+    angle: Option<Segment>,
+    /// Start time of the section (when the translation passes way point i).
+    pub(crate) t0: f64,
+    /// Time stretch: the profile runs over `λ·duration` so the rotation
+    /// arrives together with the translation (`λ ≥ 1`).
+    pub(crate) stretch: f64,
+}
+
+impl RotationPlan {
+    /// Minimum duration of this section's rotation.
+    pub fn min_duration(&self) -> f64 {
+        self.angle.map_or(0.0, |s| s.duration())
+    }
+
+    /// The rotation angle of the section (radians).
+    pub fn angle(&self) -> f64 {
+        self.angle.map_or(0.0, |s| s.control_points().last().map_or(0.0, |c| c.p))
+    }
+}
+
+/// Normalises and sign-aligns the quaternions and plans each section's
+/// minimum-time rotation.
+pub(crate) fn plan_rotations(o: &Orientations<'_>, shape: Shape, rotations: &mut [RotationPlan]) -> Result<(), Error> {
+    let n = rotations.len();
+    if o.quaternions.len() != 4 * n {
+        return Err(Error::WrongLength { field: Field::Orientation, expected: 4 * n, actual: o.quaternions.len() });
+    }
+    let mut prev: Option<Quaternion> = None;
+    for i in 0..n {
+        let raw = o.quaternions.get(4 * i..4 * i + 4).unwrap_or(&[]);
+        let mut q = [0.0; 4];
+        for (d, s) in q.iter_mut().zip(raw) {
+            if !s.is_finite() {
+                return Err(Error::NotFiniteAt { field: Field::Orientation, index: i });
+            }
+            *d = *s;
+        }
+        let m = q.iter().fold(0.0f64, |m, x| m.max(libm::fabs(*x)));
+        if m == 0.0 {
+            return Err(Error::OutOfDomainAt { field: Field::Orientation, index: i, value: 0.0 });
+        }
+        // Scale first: no overflow or underflow in the norm.
+        let norm = m * sqrt(q.iter().map(|x| (x / m) * (x / m)).sum::<f64>());
+        q.iter_mut().for_each(|x| *x /= norm);
+        if let Some(p) = prev {
+            // q and −q are one orientation: pick the one nearer the previous.
+            if p.iter().zip(&q).map(|(a, b)| a * b).sum::<f64>() < 0.0 {
+                q.iter_mut().for_each(|x| *x = -*x);
+            }
+            if let Some(slot) = rotations.get_mut(i - 1) {
+                let rel = multiply(&conjugate(&p), &q);
+                let (axis_local, theta) = axis_angle(&rel);
+                slot.axis_local = axis_local;
+                slot.axis = rotate(&p, axis_local);
+                slot.angle = Some(plan_segment(0.0, theta, 0.0, 0.0, &o.limits, shape)?);
+            }
+        }
+        if let Some(slot) = rotations.get_mut(i) {
+            *slot = RotationPlan { q, ..RotationPlan::default() };
+            slot.stretch = 1.0;
+        }
+        prev = Some(q);
+    }
+    Ok(())
+}
+
+/// Orientation, angular velocity, acceleration and jerk (world frame).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct AngularState {
+    /// Unit quaternion `(w, x, y, z)`.
+    pub q: Quaternion,
+    /// Angular velocity.
+    pub w: [f64; 3],
+    /// Angular acceleration.
+    pub dw: [f64; 3],
+    /// Angular jerk.
+    pub ddw: [f64; 3],
+}
+
+impl RotationPlan {
+    /// The state at time `tau ∈ [0, λ·duration]` after the section's start.
+    pub(crate) fn at(&self, tau: f64) -> AngularState {
+        let Some(seg) = self.angle else {
+            return AngularState { q: self.q, ..AngularState::default() };
+        };
+        let l = self.stretch;
+        let s = seg.at(tau / l);
+        let (v, a, j) = (s.v / l, s.a / (l * l), s.j / (l * l * l));
+        let h = 0.5 * s.p;
+        let n = self.axis_local;
+        let r = [cos(h), n[0] * sin(h), n[1] * sin(h), n[2] * sin(h)];
+        let ax = self.axis;
+        AngularState {
+            q: multiply(&self.q, &r),
+            w: [ax[0] * v, ax[1] * v, ax[2] * v],
+            dw: [ax[0] * a, ax[1] * a, ax[2] * a],
+            ddw: [ax[0] * j, ax[1] * j, ax[2] * j],
+        }
+    }
+
+    /// The orientation at this section's start, at rest.
+    pub(crate) fn rest(&self) -> AngularState {
+        AngularState { q: self.q, ..AngularState::default() }
+    }
+}
