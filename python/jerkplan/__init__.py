@@ -1,0 +1,49 @@
+"""jerkplan: real-time, jerk-bounded trajectories (Macfarlane & Croft).
+
+The planning is done by the Rust core (``jerkplan._jerkplan``); this package
+gives it a Python face, file formats (:mod:`jerkplan.io`), plots
+(:mod:`jerkplan.plot`) and the ``jerkplan`` command line (:mod:`jerkplan.cli`).
+
+Example (thesis §5.1 limits, mm and s)::
+
+    >>> import jerkplan as jp
+    >>> lim = jp.Limits(vmax=444.5, amax=2540.0, jmax=79760.0)
+    >>> seg = jp.plan_segment(0.0, 300.0, v1=0.0, v2=0.0, limits=lim, shape="sine")
+    >>> seg.case
+    'reaches-amax-and-vmax'
+    >>> s = seg.sample(0.001)
+    >>> bool(abs(s.a).max() <= lim.amax)
+    True
+
+Every bad input raises ``ValueError`` whose message names the argument and
+the value; :class:`InfeasibleError` (a ``ValueError``) carries the reachable
+bound of a request that cannot be met.
+"""
+
+from jerkplan._jerkplan import (
+    LIMIT_RELATIVE,
+    MAX_CONTROL_POINTS,
+    MAX_SAMPLES,
+    SHAPES,
+    InfeasibleError,
+    Limits,
+    Piece,
+    Samples,
+    Segment,
+    __version__,
+    plan_segment,
+)
+
+__all__ = [
+    "LIMIT_RELATIVE",
+    "MAX_CONTROL_POINTS",
+    "MAX_SAMPLES",
+    "SHAPES",
+    "InfeasibleError",
+    "Limits",
+    "Piece",
+    "Samples",
+    "Segment",
+    "__version__",
+    "plan_segment",
+]

@@ -1,0 +1,144 @@
+"""Every bad input raises ValueError (or InfeasibleError) naming the argument
+and the value; no Rust panic (PanicException) ever reaches Python."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+import jerkplan as jp
+
+NAN, INF = math.nan, math.inf
+
+
+@pytest.mark.parametrize("name", ["p1", "p2", "v1", "v2"])
+@pytest.mark.parametrize("value", [NAN, INF, -INF])
+def test_non_finite_inputs(lim51, name, value):
+    args = {"p1": 0.0, "p2": 10.0, "v1": 0.0, "v2": 0.0}
+    args[name] = value
+    with pytest.raises(ValueError) as info:
+        jp.plan_segment(limits=lim51, **args)
+    assert name in str(info.value)
+    assert repr(value) in str(info.value)
+    assert info.value.field == name
+    assert not isinstance(info.value, jp.InfeasibleError)
+
+
+@pytest.mark.parametrize("name", ["vmax", "amax", "jmax"])
+@pytest.mark.parametrize("value", [0.0, -1.0, -0.0, NAN, INF, -INF])
+def test_bad_limits(name, value):
+    args = {"vmax": 1.0, "amax": 2.0, "jmax": 3.0}
+    args[name] = value
+    with pytest.raises(ValueError, match=name) as info:
+        jp.Limits(**args)
+    assert repr(value) in str(info.value)
+
+
+@pytest.mark.parametrize("shape", ["", "Sine", "cubic", "constant jerk", "sine "])
+def test_unknown_shape(lim51, shape):
+    with pytest.raises(ValueError, match="shape must be one of") as info:
+        jp.plan_segment(0, 1, limits=lim51, shape=shape)
+    assert repr(shape) in str(info.value)
+
+
+def test_constant_jerk_alias(lim51):
+    assert jp.plan_segment(0, 1, limits=lim51, shape="constant_jerk").shape == "constant-jerk"
+
+
+@pytest.mark.parametrize("dt", [0.0, -0.001, -0.0, NAN, INF, -INF])
+def test_bad_dt(lim51, dt):
+    seg = jp.plan_segment(0, 1, limits=lim51)
+    for call in (seg.sample, seg.sample_count):
+        with pytest.raises(ValueError, match="dt") as info:
+            call(dt)
+        assert repr(dt) in str(info.value)
+
+
+def test_too_many_samples(lim51):
+    seg = jp.plan_segment(0, 300, limits=lim51)
+    with pytest.raises(ValueError, match=r"dt = 1e-12 gives .* MAX_SAMPLES"):
+        seg.sample(1e-12)
+
+
+@pytest.mark.parametrize("t", [NAN, INF, -INF])
+def test_bad_time(lim51, t):
+    seg = jp.plan_segment(0, 1, limits=lim51)
+    with pytest.raises(ValueError, match="t must be finite"):
+        seg.at(t)
+
+
+def test_speed_above_limit(lim51):
+    with pytest.raises(ValueError, match=r"v1 = 500\.0 exceeds") as info:
+        jp.plan_segment(0, 100, v1=500.0, limits=lim51)
+    assert info.value.field == "v1"
+
+
+def test_velocity_away_from_target(lim51):
+    with pytest.raises(ValueError, match=r"v2 = -1\.0 points away from the target"):
+        jp.plan_segment(0, 100, v2=-1.0, limits=lim51)
+
+
+def test_infeasible_carries_the_reachable_bound(lim51):
+    with pytest.raises(jp.InfeasibleError) as info:
+        jp.plan_segment(0.0, 1.0, v1=0.0, v2=400.0, limits=lim51, shape="smooth")
+    e = info.value
+    assert isinstance(e, ValueError)
+    assert 0 < e.reachable_end_speed < 400.0
+    assert e.distance == 1.0 and e.needed_distance > 1.0
+    assert "reachable end speed" in str(e) and repr(e.reachable_end_speed) in str(e)
+    # The bound is actually reachable.
+    seg = jp.plan_segment(0.0, 1.0, v2=e.reachable_end_speed, limits=lim51, shape="smooth")
+    assert seg.at(seg.duration)[1] == e.reachable_end_speed
+
+
+def test_missing_limits():
+    with pytest.raises(TypeError, match="limits"):
+        jp.plan_segment(0, 1)
+
+
+def test_wrong_types(lim51):
+    with pytest.raises(TypeError):
+        jp.plan_segment("0", 1, limits=lim51)
+    with pytest.raises(TypeError):
+        jp.plan_segment(0, 1, limits=(1, 2, 3))
+
+
+def test_out_of_range(lim51):
+    with pytest.raises(ValueError):
+        jp.plan_segment(-1.7e308, 1.7e308, limits=lim51)
+
+
+extreme = st.one_of(
+    st.floats(allow_nan=True, allow_infinity=True),
+    st.sampled_from([0.0, -0.0, 5e-324, 1e-300, 1e300, 1.7976931348623157e308]),
+)
+
+
+@settings(max_examples=1500, deadline=None)
+@given(
+    p1=extreme,
+    p2=extreme,
+    v1=extreme,
+    v2=extreme,
+    vmax=extreme,
+    amax=extreme,
+    jmax=extreme,
+    shape=st.sampled_from([*jp.SHAPES, "bogus"]),
+    dt=extreme,
+)
+def test_no_input_panics_or_crashes(p1, p2, v1, v2, vmax, amax, jmax, shape, dt):
+    """Anything at all: a result or a ValueError, never a PanicException
+    (which is a BaseException, so it would escape the except below)."""
+    try:
+        lim = jp.Limits(vmax, amax, jmax)
+        seg = jp.plan_segment(p1, p2, v1, v2, limits=lim, shape=shape)
+        seg.at(0.5)
+        seg.control_points  # noqa: B018
+        if seg.sample_count(dt) <= 10_000:
+            s = seg.sample(dt)
+            assert all(math.isfinite(x) for x in s.p)
+    except ValueError:
+        pass
