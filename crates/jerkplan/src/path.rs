@@ -287,7 +287,14 @@ pub fn plan_path_oriented<'a>(
     storage: &'a mut [WaypointPlan],
     rotations: &'a mut [RotationPlan],
 ) -> Result<Path<'a>, Error> {
-    plan(points, dim, limits, options, storage, Some((orientations, rotations)))
+    plan(
+        points,
+        dim,
+        limits,
+        options,
+        storage,
+        Some((orientations, rotations)),
+    )
 }
 
 fn plan<'a>(
@@ -299,17 +306,21 @@ fn plan<'a>(
     orientation: Option<(&Orientations<'_>, &'a mut [RotationPlan])>,
 ) -> Result<Path<'a>, Error> {
     let n = validate(points, dim, limits, options, storage.len())?;
-    let plans = storage
-        .get_mut(..n)
-        .ok_or(Error::WrongLength { field: Field::Storage, expected: n, actual: 0 })?;
+    let plans = storage.get_mut(..n).ok_or(Error::WrongLength {
+        field: Field::Storage,
+        expected: n,
+        actual: 0,
+    })?;
     let shape = options.shape;
     geometry(points, dim, limits, plans)?;
     let rotations = match orientation {
         Some((o, r)) => {
             let capacity = r.len();
-            let r = r
-                .get_mut(..n)
-                .ok_or(Error::WrongLength { field: Field::Storage, expected: n, actual: capacity })?;
+            let r = r.get_mut(..n).ok_or(Error::WrongLength {
+                field: Field::Storage,
+                expected: n,
+                actual: capacity,
+            })?;
             plan_rotations(o, shape, r)?;
             Some(r)
         }
@@ -339,18 +350,30 @@ fn plan<'a>(
             if let Some(rot) = r.get_mut(i) {
                 rot.t0 = t0;
                 let need = rot.min_duration();
-                rot.stretch = if need > 0.0 && i + 1 < n { ((t1 - t0) / need).max(1.0) } else { 1.0 };
+                rot.stretch = if need > 0.0 && i + 1 < n {
+                    ((t1 - t0) / need).max(1.0)
+                } else {
+                    1.0
+                };
             }
         }
         &*r
     });
-    Ok(Path { points, dim, plans, rotations, duration })
+    Ok(Path {
+        points,
+        dim,
+        plans,
+        rotations,
+        duration,
+    })
 }
 
 /// When the translation passes way point `i`: the middle of its blend, or
 /// the instant it stops there.
 fn pass_time(plans: &[WaypointPlan], i: usize) -> f64 {
-    plans.get(i).map_or(f64::INFINITY, |w| w.t0 + 0.5 * w.blend_duration)
+    plans
+        .get(i)
+        .map_or(f64::INFINITY, |w| w.t0 + 0.5 * w.blend_duration)
 }
 
 /// Whether way point `i` is a stop (the ends always are).
@@ -385,9 +408,14 @@ fn force_stops_for_rotations(plans: &mut [WaypointPlan], r: &[RotationPlan]) -> 
 fn stretch_lines_for_rotations(plans: &mut [WaypointPlan], r: &[RotationPlan]) {
     for i in 0..plans.len().saturating_sub(1) {
         let need = r.get(i).map_or(0.0, |x| x.min_duration());
+        // Only a section that stops at both ends is its line alone; the
+        // others already take at least `need` (force_stops_for_rotations).
+        if !(stops_at(plans, i) && stops_at(plans, i + 1)) {
+            continue;
+        }
         if let Some(w) = plans.get_mut(i) {
             if let Some(line) = w.line {
-                if need > line.duration() && w.blend_duration == 0.0 {
+                if need > line.duration() {
                     // line.duration() > 0: both ends stop, so the line is
                     // the whole polyline edge (repeated points are refused).
                     w.line = Some(line.time_scaled(need / line.duration()).unwrap_or(line));
@@ -712,7 +740,11 @@ fn layout(plans: &mut [WaypointPlan]) -> f64 {
     let mut t = 0.0;
     for slot in plans.iter_mut() {
         slot.t0 = t;
-        slot.blend_duration = if slot.eps > 0.0 && slot.speed > 0.0 { 2.0 * slot.eps / slot.speed } else { 0.0 };
+        slot.blend_duration = if slot.eps > 0.0 && slot.speed > 0.0 {
+            2.0 * slot.eps / slot.speed
+        } else {
+            0.0
+        };
         t += slot.blend_duration;
         slot.line_t0 = t;
         t += slot.line.map_or(0.0, |l| l.duration());

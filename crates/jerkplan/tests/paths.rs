@@ -445,7 +445,15 @@ proptest! {
             shape: r.shape,
         };
         let mut slots = vec![WaypointPlan::default(); n];
-        let path = plan_path(&r.pts, r.dim, &lim, &opts, &mut slots).unwrap();
+        let path = match plan_path(&r.pts, r.dim, &lim, &opts, &mut slots) {
+            Ok(p) => p,
+            // Shrinking can make neighbours equal: that must be the error.
+            Err(Error::RepeatedWaypoint { index }) => {
+                prop_assert_eq!(&r.pts[(index - 1) * r.dim..index * r.dim], &r.pts[index * r.dim..(index + 1) * r.dim]);
+                return Ok(());
+            }
+            Err(e) => return Err(TestCaseError::fail(format!("{e}"))),
+        };
         check_path(&path, &r.pts, &lim, r.shape, 64);
         for i in 1..n - 1 {
             let w = path.waypoint(i).unwrap();
@@ -492,9 +500,13 @@ mod orientation {
             let opts = PathOptions { tightness: tight, shape, ..Default::default() };
             let mut slots = vec![WaypointPlan::default(); n];
             let mut rots = vec![RotationPlan::default(); n];
-            let Ok(path) = plan_path_oriented(pts, 3, &lim, &opts, &o, &mut slots, &mut rots) else {
-                // Only repeated random points may fail; they are ~impossible.
-                return Ok(());
+            let path = match plan_path_oriented(pts, 3, &lim, &opts, &o, &mut slots, &mut rots) {
+                Ok(p) => p,
+                Err(Error::RepeatedWaypoint { index }) => {
+                    prop_assert_eq!(&pts[(index - 1) * 3..index * 3], &pts[index * 3..(index + 1) * 3]);
+                    return Ok(());
+                }
+                Err(e) => return Err(TestCaseError::fail(format!("{e}"))),
             };
             check_path(&path, pts, &lim, shape, 32);
             let t_end = path.duration();
@@ -549,10 +561,19 @@ mod orientation {
         let pts = [0.0, 0.0, 0.0, 0.1, 0.0, 0.0, 0.1, 0.1, 0.0];
         let q = [1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
         let alim = Limits::new(0.5, 1.0, 5.0).unwrap();
-        let o = Orientations { quaternions: &q, limits: alim };
+        let o = Orientations {
+            quaternions: &q,
+            limits: alim,
+        };
         let lim = PathLimits::Norm(Limits::new(1.0, 5.0, 50.0).unwrap());
-        let opts = PathOptions { tightness: 0.02, ..Default::default() };
-        let (mut s1, mut r1) = (vec![WaypointPlan::default(); 3], vec![RotationPlan::default(); 3]);
+        let opts = PathOptions {
+            tightness: 0.02,
+            ..Default::default()
+        };
+        let (mut s1, mut r1) = (
+            vec![WaypointPlan::default(); 3],
+            vec![RotationPlan::default(); 3],
+        );
         let mut s2 = vec![WaypointPlan::default(); 3];
         let with = plan_path_oriented(&pts, 3, &lim, &opts, &o, &mut s1, &mut r1).unwrap();
         let without = plan_path(&pts, 3, &lim, &opts, &mut s2).unwrap();
