@@ -90,16 +90,25 @@ impl RotationPlan {
 
     /// The rotation angle of the section (radians).
     pub fn angle(&self) -> f64 {
-        self.angle.map_or(0.0, |s| s.control_points().last().map_or(0.0, |c| c.p))
+        self.angle
+            .map_or(0.0, |s| s.control_points().last().map_or(0.0, |c| c.p))
     }
 }
 
 /// Normalises and sign-aligns the quaternions and plans each section's
 /// minimum-time rotation.
-pub(crate) fn plan_rotations(o: &Orientations<'_>, shape: Shape, rotations: &mut [RotationPlan]) -> Result<(), Error> {
+pub(crate) fn plan_rotations(
+    o: &Orientations<'_>,
+    shape: Shape,
+    rotations: &mut [RotationPlan],
+) -> Result<(), Error> {
     let n = rotations.len();
     if o.quaternions.len() != 4 * n {
-        return Err(Error::WrongLength { field: Field::Orientation, expected: 4 * n, actual: o.quaternions.len() });
+        return Err(Error::WrongLength {
+            field: Field::Orientation,
+            expected: 4 * n,
+            actual: o.quaternions.len(),
+        });
     }
     let mut prev: Option<Quaternion> = None;
     for i in 0..n {
@@ -107,13 +116,20 @@ pub(crate) fn plan_rotations(o: &Orientations<'_>, shape: Shape, rotations: &mut
         let mut q = [0.0; 4];
         for (d, s) in q.iter_mut().zip(raw) {
             if !s.is_finite() {
-                return Err(Error::NotFiniteAt { field: Field::Orientation, index: i });
+                return Err(Error::NotFiniteAt {
+                    field: Field::Orientation,
+                    index: i,
+                });
             }
             *d = *s;
         }
         let m = q.iter().fold(0.0f64, |m, x| m.max(libm::fabs(*x)));
         if m == 0.0 {
-            return Err(Error::OutOfDomainAt { field: Field::Orientation, index: i, value: 0.0 });
+            return Err(Error::OutOfDomainAt {
+                field: Field::Orientation,
+                index: i,
+                value: 0.0,
+            });
         }
         // Scale first: no overflow or underflow in the norm.
         let norm = m * sqrt(q.iter().map(|x| (x / m) * (x / m)).sum::<f64>());
@@ -132,7 +148,10 @@ pub(crate) fn plan_rotations(o: &Orientations<'_>, shape: Shape, rotations: &mut
             }
         }
         if let Some(slot) = rotations.get_mut(i) {
-            *slot = RotationPlan { q, ..RotationPlan::default() };
+            *slot = RotationPlan {
+                q,
+                ..RotationPlan::default()
+            };
             slot.stretch = 1.0;
         }
         prev = Some(q);
@@ -157,7 +176,10 @@ impl RotationPlan {
     /// The state at time `tau ∈ [0, λ·duration]` after the section's start.
     pub(crate) fn at(&self, tau: f64) -> AngularState {
         let Some(seg) = self.angle else {
-            return AngularState { q: self.q, ..AngularState::default() };
+            return AngularState {
+                q: self.q,
+                ..AngularState::default()
+            };
         };
         let l = self.stretch;
         let s = seg.at(tau / l);
@@ -176,6 +198,9 @@ impl RotationPlan {
 
     /// The orientation at this section's start, at rest.
     pub(crate) fn rest(&self) -> AngularState {
-        AngularState { q: self.q, ..AngularState::default() }
+        AngularState {
+            q: self.q,
+            ..AngularState::default()
+        }
     }
 }
