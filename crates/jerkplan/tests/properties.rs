@@ -65,6 +65,8 @@ struct Stats {
     infeasible: u64,
     worst: Report,
     iterations: u32,
+    /// Plans whose peak solve needed more than 16 iterations.
+    over_16_iterations: u64,
     hardest: Option<Request>,
     worst_v: Option<Request>,
 }
@@ -80,6 +82,9 @@ fn check_request(shape: Shape, r: &Request, stats: &mut Stats) -> Result<(), Tes
                 stats.worst_v = Some(*r);
             }
             stats.worst.merge(rep);
+            if seg.solver_iterations() > 16 {
+                stats.over_16_iterations += 1;
+            }
             if seg.solver_iterations() > stats.iterations || stats.hardest.is_none() {
                 stats.iterations = stats.iterations.max(seg.solver_iterations());
                 stats.hardest = Some(*r);
@@ -134,8 +139,8 @@ fn run_shape(shape: Shape) {
     });
     let s = stats.into_inner();
     println!(
-        "{shape:?}: {} feasible + {} infeasible of {} cases; worst v/vmax {:.15}, a/amax {:.15}, \
-         j/jmax {:.15}; worst solver iterations {} at {:?}; worst v at {:?}",
+        "{shape:?}: {} feasible + {} infeasible of {} cases; worst v/vmax {:.17}, a/amax {:.17}, \
+         j/jmax {:.17}; worst solver iterations {} ({} plans > 16) at {:?}; worst v at {:?}",
         s.feasible,
         s.infeasible,
         case_count(),
@@ -143,6 +148,7 @@ fn run_shape(shape: Shape) {
         s.worst.a_ratio,
         s.worst.j_ratio,
         s.iterations,
+        s.over_16_iterations,
         s.hardest,
         s.worst_v,
     );
@@ -203,7 +209,7 @@ fn boundary_grid() {
             }
         }
         println!(
-            "{shape:?} grid: {} feasible + {} infeasible; worst v {:.15} a {:.15} j {:.15}; iterations {}",
+            "{shape:?} grid: {} feasible + {} infeasible; worst v {:.17} a {:.17} j {:.17}; iterations {}",
             stats.feasible,
             stats.infeasible,
             stats.worst.v_ratio,
