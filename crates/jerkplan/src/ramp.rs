@@ -71,6 +71,29 @@ impl RampKinematics {
         0.5 * (va + vb) * self.duration(libm::fabs(vb - va))
     }
 
+    /// `duration(w + dw) − duration(w)` for `w, dw ≥ 0`, without the
+    /// cancellation of the plain difference (the peak solve needs the excess
+    /// distance of a tiny extra velocity change accurately).
+    pub fn duration_increase(&self, w: f64, dw: f64) -> f64 {
+        let w2 = w + dw;
+        let pulse = |a: f64, b: f64| {
+            // 2·sqrt(c/j)·(sqrt(b) − sqrt(a)) = 2·sqrt(c/j)·(b − a)/(sqrt(b) + sqrt(a)).
+            let den = sqrt(b) + sqrt(a);
+            if den > 0.0 {
+                2.0 * self.sqrt_c_over_j * (b - a) / den
+            } else {
+                0.0
+            }
+        };
+        if w >= self.dv_min {
+            dw / self.a_max
+        } else if w2 <= self.dv_min {
+            pulse(w, w2)
+        } else {
+            pulse(w, self.dv_min) + (w2 - self.dv_min) / self.a_max
+        }
+    }
+
     /// `d(duration)/dw · x` for `w ≥ x² ≥ 0`, finite at `w = 0` (the peak
     /// solve's change of variable `v = v_lo + x²` needs exactly this).
     pub fn duration_slope_times(&self, w: f64, x: f64) -> f64 {

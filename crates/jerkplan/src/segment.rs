@@ -14,7 +14,7 @@ use crate::peak;
 use crate::quintic::{Quintic, State};
 use crate::ramp::RampKinematics;
 use crate::shape::{Shape, ShapeData};
-use crate::tolerance::DISTANCE_RELATIVE;
+use crate::tolerance::{DISTANCE_RELATIVE, PIECE_DURATION_RELATIVE};
 use libm::fabs;
 
 /// Most quintics in a segment: 3 per velocity ramp and one cruise.
@@ -52,6 +52,49 @@ pub enum Case {
     ReachesNeither,
 }
 
+impl Case {
+    /// A stable name for bindings and files: `empty`, `linear`,
+    /// `reaches-amax-and-vmax`, `reaches-vmax`, `reaches-amax`,
+    /// `reaches-neither`.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Case::Empty => "empty",
+            Case::Linear => "linear",
+            Case::ReachesAmaxAndVmax => "reaches-amax-and-vmax",
+            Case::ReachesVmax => "reaches-vmax",
+            Case::ReachesAmax => "reaches-amax",
+            Case::ReachesNeither => "reaches-neither",
+        }
+    }
+}
+
+/// What one quintic of a segment does (thesis §3.1 terms).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum PieceKind {
+    /// |a| rises from 0 to the ramp's peak.
+    AccelerationRampUp,
+    /// Constant acceleration at `amax` (a sustained pulse's cruise).
+    AccelerationCruise,
+    /// |a| falls from the peak to 0.
+    AccelerationRampDown,
+    /// Constant velocity.
+    #[default]
+    VelocityCruise,
+}
+
+impl PieceKind {
+    /// `acceleration-ramp-up`, `acceleration-cruise`,
+    /// `acceleration-ramp-down`, `velocity-cruise`.
+    pub const fn name(self) -> &'static str {
+        match self {
+            PieceKind::AccelerationRampUp => "acceleration-ramp-up",
+            PieceKind::AccelerationCruise => "acceleration-cruise",
+            PieceKind::AccelerationRampDown => "acceleration-ramp-down",
+            PieceKind::VelocityCruise => "velocity-cruise",
+        }
+    }
+}
+
 /// A planned segment: up to 7 quintics, evaluated at any time.
 ///
 /// ```
@@ -65,6 +108,7 @@ pub enum Case {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Segment {
     pieces: [Quintic; MAX_PIECES],
+    kinds: [PieceKind; MAX_PIECES],
     n_pieces: usize,
     points: [ControlPoint; MAX_PIECES + 1],
     duration: f64,
@@ -165,40 +209,37 @@ pub fn plan_segment(
     }
 
     // Peak velocity: vmax if both ramps fit, else the exact root of S = D.
+    // The two ramps' velocity changes are kept as computed (not as
+    // differences of a rounded v_peak: S is steep near v_lo, and a one-ulp
+    // error in v_peak could move the end point by far more than round-off).
+    let v_lo = u1.max(u2);
     let at_vmax = k.distance(u1, v_usable) + k.distance(v_usable, u2);
-    let (v_peak, iterations) = if at_vmax <= dist {
-        (v_usable, 0)
+    let (v_peak, dv1, dv2, s_peak, iterations) = if at_vmax <= dist {
+        (v_usable, v_usable - u1, u2 - v_usable, at_vmax, 0)
     } else if direct >= dist {
-        (u1.max(u2), 0)
+        (v_lo, v_lo - u1, u2 - v_lo, direct, 0)
     } else {
-        peak::solve(&k, u1, u2, v_usable, dist)
-    };
-    let (mut v_peak, v_lo) = (v_peak, u1.max(u2));
-    let mut s_peak = k.distance(u1, v_peak) + k.distance(v_peak, u2);
-    // v_peak is a double: where S is steep (near v_lo, a ramp of a one-ulp
-    // velocity change at high speed still covers distance), the nearest
-    // double to the root can overshoot D by far more than round-off, and
-    // the last control point would then jump (found by
-    // `tests/properties.rs`: v1 ≈ v2 = 7.68, D = 1e-3 jumped by 1.5e-5).
-    // Step down by 1, 2, 4, … ulps (positive doubles order like their bits;
-    // at most 64 steps, then v_lo, where S = direct ≤ D) until the ramps
-    // fit; the cruise at v_peak covers the rest, and the duration grows by
-    // the relative size of the step only (dT/dv = −Σ dur/(4v) per ramp).
-    let root_bits = v_peak.to_bits();
-    let mut shift = 0;
-    while s_peak > dist && v_peak > v_lo {
-        v_peak = match root_bits.checked_sub(1u64 << shift) {
-            Some(b) if shift < 63 => f64::from_bits(b).max(v_lo),
-            _ => v_lo,
+        let pk = peak::solve(&k, u1, u2, v_usable, dist, direct);
+        let (w_hi, w_lo) = (pk.x * pk.x, pk.x * pk.x + (v_lo - u1.min(u2)));
+        let (dv1, dv2) = if u1 >= u2 {
+            (w_hi, -w_lo)
+        } else {
+            (w_lo, -w_hi)
         };
-        s_peak = k.distance(u1, v_peak) + k.distance(v_peak, u2);
-        shift += 1;
-    }
-    let t_cruise = if v_peak > 0.0 {
+        (v_lo + w_hi, dv1, dv2, pk.distance, pk.iterations)
+    };
+    let mut t_cruise = if v_peak > 0.0 {
         (dist - s_peak).max(0.0) / v_peak
     } else {
         0.0
     };
+    // A cruise this short is the root's round-off, not a phase of the
+    // motion: dropping it moves the end by that round-off only, which the
+    // exact last control point absorbs.
+    let t_ramps = k.duration(fabs(dv1)) + k.duration(fabs(dv2));
+    if t_cruise <= PIECE_DURATION_RELATIVE * t_ramps {
+        t_cruise = 0.0;
+    }
 
     let mut b = Builder {
         seg: Segment::empty(p1, v1, shape),
@@ -212,9 +253,9 @@ pub fn plan_segment(
         out_of_range: false,
     };
     b.seg.n_pieces = 0;
-    let reached_amax_1 = b.velocity_ramp(&k, u1, v_peak);
+    let reached_amax_1 = b.velocity_ramp(&k, dv1);
     b.cruise(t_cruise);
-    let reached_amax_2 = b.velocity_ramp(&k, v_peak, u2);
+    let reached_amax_2 = b.velocity_ramp(&k, dv2);
     if b.out_of_range {
         return Err(Error::OutOfRange);
     }
@@ -347,10 +388,10 @@ impl Builder {
         }
     }
 
-    /// The velocity ramp `va → vb` (≤ 3 quintics); returns whether it
+    /// The velocity ramp by `dv` from the current speed (≤ 3 quintics);
+    /// returns whether it
     /// reaches the acceleration limit.
-    fn velocity_ramp(&mut self, k: &RampKinematics, va: f64, vb: f64) -> bool {
-        let dv = vb - va;
+    fn velocity_ramp(&mut self, k: &RampKinematics, dv: f64) -> bool {
         if dv == 0.0 {
             return false;
         }
@@ -434,6 +475,7 @@ impl Segment {
         points[1] = cp;
         Segment {
             pieces: [Quintic::new(0.0, 0.0, [p, v, 0.0, 0.0, 0.0, 0.0]); MAX_PIECES],
+            kinds: [PieceKind::VelocityCruise; MAX_PIECES],
             n_pieces: 1,
             points,
             duration: 0.0,
@@ -476,6 +518,11 @@ impl Segment {
     /// The quintics, in time order (1 to 7).
     pub fn pieces(&self) -> &[Quintic] {
         self.pieces.get(..self.n_pieces).unwrap_or(&[])
+    }
+
+    /// What each quintic does, in the order of [`Segment::pieces`].
+    pub fn piece_kinds(&self) -> &[PieceKind] {
+        self.kinds.get(..self.n_pieces).unwrap_or(&[])
     }
 
     /// The control points `(t, p, v, a)`, 2 to 8 of them; the first and the

@@ -11,8 +11,9 @@ pub const LIMIT_RELATIVE: f64 = 1e-9;
 /// excess (pure round-off) is absorbed by the last piece.
 pub const DISTANCE_RELATIVE: f64 = 1e-12;
 
-/// Pieces shorter than this fraction of the whole duration are dropped: they
-/// only occur as round-off remainders of the peak-velocity solve (SPEC §4).
+/// A velocity cruise shorter than this fraction of the ramps' duration is
+/// dropped: it only occurs as the round-off remainder of the peak-velocity
+/// solve (SPEC §4).
 pub const PIECE_DURATION_RELATIVE: f64 = 1e-13;
 
 /// Convergence of the peak-velocity iteration, relative to the bracket.
@@ -20,6 +21,6 @@ pub const ROOT_RELATIVE: f64 = 4.0 * f64::EPSILON;
 
 /// Hard cap on iterations of the peak-velocity solve (safeguarded Newton,
 /// every failed Newton step is a bisection, so 64 halvings of the bracket
-/// exhaust a double's mantissa). See [`crate::peak`] for the measured worst
-/// case.
+/// exhaust a double's mantissa). The measured worst case is 8 (see the
+/// peak module's docs).
 pub const ROOT_MAX_ITERATIONS: u32 = 64;

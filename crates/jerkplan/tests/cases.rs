@@ -243,3 +243,24 @@ fn sampler_ticks_and_final_instant() {
         })
     ));
 }
+
+#[test]
+fn tiny_distances_keep_full_precision() {
+    // Rest to rest, neither limit reached: T = 4·(D/(2j))^(1/3) with
+    // constant jerk. The peak solve works on ln(sqrt(v_peak)), so a root of
+    // 1e-150 converges as fast as one of 1.
+    let lim = Limits::new(1.0, 1.0, 1.0).unwrap();
+    for d in [1e-300, 1e-100, 1e-20, 1e-6] {
+        let seg = plan_segment(0.0, d, 0.0, 0.0, &lim, Shape::ConstantJerk).unwrap();
+        let t = 4.0 * (d / 2.0_f64).cbrt();
+        assert!(
+            (seg.duration() - t).abs() <= 1e-12 * t,
+            "D = {d}: {} vs {t}",
+            seg.duration()
+        );
+        assert_eq!(seg.control_points().len(), 5, "D = {d}");
+        assert_eq!(seg.control_points()[0].p, 0.0);
+        assert!(seg.solver_iterations() <= 8);
+        check_segment(&seg, 0.0, d, 0.0, 0.0, &lim, 50);
+    }
+}

@@ -545,10 +545,10 @@ mod orientation {
                 let h = 1e-6 * t_end;
                 let (a, b, c) = (path.orientation_at(t - h).unwrap(), path.orientation_at(t + h).unwrap(), path.orientation_at(t).unwrap());
                 let expect = multiply(&[0.0, 0.5 * c.w[0], 0.5 * c.w[1], 0.5 * c.w[2]], &c.q);
-                for d in 0..4 {
-                    let fd = (b.q[d] - a.q[d]) / (2.0 * h);
-                    prop_assert!((fd - expect[d]).abs() <= 1e-4 * alim.max_velocity() + 1e-3 * alim.max_acceleration() * h,
-                        "dq/dt {fd} vs {}", expect[d]);
+                for ((qb, qa), e) in b.q.iter().zip(&a.q).zip(&expect) {
+                    let fd = (qb - qa) / (2.0 * h);
+                    prop_assert!((fd - e).abs() <= 1e-4 * alim.max_velocity() + 1e-3 * alim.max_acceleration() * h,
+                        "dq/dt {fd} vs {e}");
                 }
             }
         }
