@@ -46,5 +46,5 @@ pub use error::{Error, Field};
 pub use limits::Limits;
 pub use quintic::{Quintic, State};
 pub use sampling::{Sample, Samples};
-pub use segment::{plan_segment, Case, ControlPoint, Segment};
+pub use segment::{plan_segment, Case, ControlPoint, Phase, Segment};
 pub use shape::Shape;

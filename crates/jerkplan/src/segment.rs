@@ -70,7 +70,7 @@ impl Case {
 
 /// What one quintic of a segment does (thesis §3.1 terms).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
-pub enum PieceKind {
+pub enum Phase {
     /// |a| rises from 0 to the ramp's peak.
     AccelerationRampUp,
     /// Constant acceleration at `amax` (a sustained pulse's cruise).
@@ -82,15 +82,15 @@ pub enum PieceKind {
     VelocityCruise,
 }
 
-impl PieceKind {
+impl Phase {
     /// `acceleration-ramp-up`, `acceleration-cruise`,
     /// `acceleration-ramp-down`, `velocity-cruise`.
     pub const fn name(self) -> &'static str {
         match self {
-            PieceKind::AccelerationRampUp => "acceleration-ramp-up",
-            PieceKind::AccelerationCruise => "acceleration-cruise",
-            PieceKind::AccelerationRampDown => "acceleration-ramp-down",
-            PieceKind::VelocityCruise => "velocity-cruise",
+            Phase::AccelerationRampUp => "acceleration-ramp-up",
+            Phase::AccelerationCruise => "acceleration-cruise",
+            Phase::AccelerationRampDown => "acceleration-ramp-down",
+            Phase::VelocityCruise => "velocity-cruise",
         }
     }
 }
@@ -108,7 +108,7 @@ impl PieceKind {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Segment {
     pieces: [Quintic; MAX_PIECES],
-    kinds: [PieceKind; MAX_PIECES],
+    kinds: [Phase; MAX_PIECES],
     n_pieces: usize,
     points: [ControlPoint; MAX_PIECES + 1],
     duration: f64,
@@ -352,7 +352,7 @@ struct Builder {
 impl Builder {
     /// Appends a piece whose local coefficients along σ are `c` (b1 = u and
     /// b0 from `x` are added here), and advances the template state.
-    fn push(&mut self, h: f64, c: [f64; 4], dx: f64, du: f64, a_end: f64) {
+    fn push(&mut self, phase: Phase, h: f64, c: [f64; 4], dx: f64, du: f64, a_end: f64) {
         let s = self.sigma;
         let i = self.seg.n_pieces;
         let Some(piece) = self.seg.pieces.get_mut(i) else {
@@ -377,6 +377,9 @@ impl Builder {
         self.x += dx;
         self.u += du;
         self.a = a_end;
+        if let Some(k) = self.seg.kinds.get_mut(i) {
+            *k = phase;
+        }
         self.seg.n_pieces = i + 1;
         if let Some(pt) = self.seg.points.get_mut(i + 1) {
             *pt = ControlPoint {
@@ -423,6 +426,7 @@ impl Builder {
         let u = self.u;
         // Ramp up 0 → acc (module docs of `shape`).
         self.push(
+            Phase::AccelerationRampUp,
             h,
             [0.0, b[0], b[1], b[2]],
             u * h + k_up * acc * h * h,
@@ -433,6 +437,7 @@ impl Builder {
             let tc = pulse.t_cruise;
             let u = self.u;
             self.push(
+                Phase::AccelerationCruise,
                 tc,
                 [0.5 * acc, 0.0, 0.0, 0.0],
                 u * tc + 0.5 * acc * tc * tc,
@@ -443,6 +448,7 @@ impl Builder {
         // Ramp down acc → 0: the time-mirror of the ramp up (SPEC §3).
         let u = self.u;
         self.push(
+            Phase::AccelerationRampDown,
             h,
             [0.5 * acc, -b[0], -b[1], -b[2]],
             u * h + (0.5 - k_up) * acc * h * h,
@@ -456,7 +462,7 @@ impl Builder {
     fn cruise(&mut self, tc: f64) {
         if tc > 0.0 {
             let u = self.u;
-            self.push(tc, [0.0; 4], u * tc, 0.0, 0.0);
+            self.push(Phase::VelocityCruise, tc, [0.0; 4], u * tc, 0.0, 0.0);
         }
     }
 }
@@ -475,7 +481,7 @@ impl Segment {
         points[1] = cp;
         Segment {
             pieces: [Quintic::new(0.0, 0.0, [p, v, 0.0, 0.0, 0.0, 0.0]); MAX_PIECES],
-            kinds: [PieceKind::VelocityCruise; MAX_PIECES],
+            kinds: [Phase::VelocityCruise; MAX_PIECES],
             n_pieces: 1,
             points,
             duration: 0.0,
@@ -520,8 +526,9 @@ impl Segment {
         self.pieces.get(..self.n_pieces).unwrap_or(&[])
     }
 
-    /// What each quintic does, in the order of [`Segment::pieces`].
-    pub fn piece_kinds(&self) -> &[PieceKind] {
+    /// What each quintic does (thesis §3.1 terms), in the order of
+    /// [`Segment::pieces`].
+    pub fn phases(&self) -> &[Phase] {
         self.kinds.get(..self.n_pieces).unwrap_or(&[])
     }
 

@@ -264,3 +264,34 @@ fn tiny_distances_keep_full_precision() {
         check_segment(&seg, 0.0, d, 0.0, 0.0, &lim, 50);
     }
 }
+
+#[test]
+fn phases_name_each_quintic() {
+    use jerkplan::Phase::*;
+    let lim = thesis();
+    // Both limits reached: ramp up, hold amax, ramp down, cruise, and back.
+    let seg = plan_segment(0.0, 300.0, 0.0, 0.0, &lim, Shape::Sine).unwrap();
+    assert_eq!(
+        seg.phases(),
+        &[
+            AccelerationRampUp,
+            AccelerationCruise,
+            AccelerationRampDown,
+            VelocityCruise,
+            AccelerationRampUp,
+            AccelerationCruise,
+            AccelerationRampDown
+        ]
+    );
+    assert_eq!(seg.case().name(), "reaches-amax-and-vmax");
+    let seg = plan_segment(0.0, 5.0, 0.0, 0.0, &lim, Shape::Sine).unwrap();
+    assert_eq!(
+        seg.phases(),
+        &[
+            AccelerationRampUp,
+            AccelerationRampDown,
+            AccelerationRampUp,
+            AccelerationRampDown
+        ]
+    );
+}
