@@ -753,6 +753,49 @@ fn layout(plans: &mut [WaypointPlan]) -> f64 {
 }
 
 impl<'a> Path<'a> {
+    /// Rebuilds the view of a path planned earlier into `plans` (and
+    /// `rotations`) from the same `points`: for owners of the storage, such
+    /// as bindings, that keep the slots and need the path again without
+    /// re-planning. Only the lengths are checked; slots that did not come
+    /// from [`plan_path`] with these points give a meaningless (but finite
+    /// and panic-free) path.
+    pub fn from_parts(
+        points: &'a [f64],
+        dim: usize,
+        plans: &'a [WaypointPlan],
+        rotations: Option<&'a [RotationPlan]>,
+    ) -> Result<Path<'a>, Error> {
+        let n = plans.len();
+        if n < 2 {
+            return Err(Error::TooFewWaypoints { count: n });
+        }
+        if dim == 0 || points.len() != n * dim {
+            return Err(Error::WrongLength {
+                field: Field::Waypoint,
+                expected: n * dim,
+                actual: points.len(),
+            });
+        }
+        if let Some(r) = rotations {
+            if r.len() != n {
+                return Err(Error::WrongLength {
+                    field: Field::Orientation,
+                    expected: n,
+                    actual: r.len(),
+                });
+            }
+        }
+        // The layout leaves the total duration as the last slot's start.
+        let duration = plans.last().map_or(0.0, |w| w.t0);
+        Ok(Path {
+            points,
+            dim,
+            plans,
+            rotations,
+            duration,
+        })
+    }
+
     /// Total duration.
     pub fn duration(&self) -> f64 {
         self.duration

@@ -586,3 +586,21 @@ mod orientation {
         check_path(&with, &pts, &lim, Shape::Sine, 200);
     }
 }
+
+#[test]
+fn from_parts_rebuilds_the_same_path() {
+    let (pts, lim) = thesis_52();
+    let mut slots = vec![WaypointPlan::default(); 5];
+    let opts = PathOptions {
+        tightness: 10.0,
+        ..Default::default()
+    };
+    let (t_end, mid) = {
+        let path = plan_path(&pts, 2, &lim, &opts, &mut slots).unwrap();
+        (path.duration(), eval(&path, 1.3).p)
+    };
+    let again = Path::from_parts(&pts, 2, &slots, None).unwrap();
+    assert_eq!(again.duration(), t_end);
+    assert_eq!(eval(&again, 1.3).p, mid);
+    assert!(Path::from_parts(&pts[..8], 2, &slots, None).is_err());
+}
