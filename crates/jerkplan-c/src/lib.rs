@@ -1,0 +1,72 @@
+//! # jerkplan-c — the C ABI of jerkplan
+//!
+//! `libjerkplan.{a,so}` and `include/jerkplan.h` (generated from this crate
+//! by cbindgen: see `tests/header.rs`). The binding translates; the
+//! mathematics is in the core crate only.
+//!
+//! Conventions, the same for every function:
+//!
+//! - Fallible functions return a [`jp_status`]: `JP_OK` (0), one code per
+//!   core error (its `Error::code()` number), or the binding's own (100 and
+//!   up: NULL pointer, bad handle, buffer too small, invalid argument,
+//!   panic). `jp_status_name` names any code.
+//! - The planners write a message into a caller-supplied `char *msg,
+//!   size_t msg_len`: always NUL-terminated, truncated at a UTF-8
+//!   character boundary, empty on success; `msg` may be NULL.
+//! - Every export runs behind a panic boundary (`std::panic::catch_unwind`;
+//!   the library must be built with `panic = "unwind"`, cargo's default),
+//!   checks every pointer for NULL and alignment, and checks handles for
+//!   their kind. Results go through output pointers, written only after
+//!   the checks.
+//! - Handles (`jp_segment`, `jp_path`) are opaque, created and freed by the
+//!   library, immutable after planning (safe to share between threads).
+//! - Arrays the caller fills in (`jp_segment_control_points`,
+//!   `jp_segment_sample`, `jp_path_pieces`) take `buf, cap, size_t *n`:
+//!   `*n` is set to the full count; `buf == NULL, cap == 0` is a count
+//!   query; `cap < *n` is `JP_BUFFER_TOO_SMALL` and writes nothing.
+//!
+//! The pipeline reads off the modules: [`limits`] → [`segment`] (SPEC §4)
+//! → [`path`] (SPEC §5); [`status`] holds the codes.
+//!
+//! The streaming planner (the core's online planner, being written) will
+//! get its own module here, `stream`, with a `jp_stream` handle following
+//! the same conventions; it is not wrapped yet.
+#![deny(missing_docs)]
+#![deny(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
+#![cfg_attr(
+    not(test),
+    deny(clippy::unwrap_used, clippy::expect_used, clippy::panic)
+)]
+// The C names (`jp_segment`, `JP_OK`) are the API.
+#![allow(non_camel_case_types)]
+
+mod boundary;
+mod handle;
+pub mod limits;
+pub mod path;
+pub mod segment;
+pub mod status;
+
+use core::ffi::{c_char, CStr};
+
+pub use limits::{jp_limits, jp_shape};
+pub use path::{
+    jp_angular_state, jp_limits_kind, jp_path, jp_path_limits, jp_path_piece, jp_piece_kind,
+    jp_waypoint_info,
+};
+pub use segment::{jp_control_point, jp_sample, jp_segment, jp_state};
+pub use status::jp_status;
+
+/// `CARGO_PKG_VERSION`, NUL-terminated.
+const VERSION: &CStr =
+    match CStr::from_bytes_with_nul(concat!(env!("CARGO_PKG_VERSION"), "\0").as_bytes()) {
+        Ok(v) => v,
+        Err(_) => c"unknown",
+    };
+
+/// The library's version, `"MAJOR.MINOR.PATCH"`. Never NULL; the string is
+/// static.
+#[no_mangle]
+pub extern "C" fn jp_version() -> *const c_char {
+    VERSION.as_ptr()
+}

@@ -1,0 +1,250 @@
+//! One-dimensional segments between two way points (SPEC §4): plan,
+//! evaluate, control points, fixed-period samples.
+
+use core::ffi::c_char;
+
+use jerkplan::{plan_segment, Segment};
+
+use crate::boundary::{fill_array, guard, guard_status, write_out, Failure};
+use crate::handle::{self, HandleKind};
+use crate::limits::{self, jp_limits};
+use crate::status::jp_status;
+
+/// A planned 1-D segment: at most seven quintics. Created by
+/// `jp_segment_plan`, freed by `jp_segment_free`. Immutable: any number of
+/// threads may evaluate one handle at once.
+pub struct jp_segment {
+    _opaque: [u8; 0],
+}
+
+impl HandleKind for Segment {
+    type Opaque = jp_segment;
+    const TAG: u64 = u64::from_le_bytes(*b"jpsegmnt");
+}
+
+/// Position, velocity, acceleration and jerk at one instant.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct jp_state {
+    /// Position.
+    pub p: f64,
+    /// Velocity.
+    pub v: f64,
+    /// Acceleration.
+    pub a: f64,
+    /// Jerk.
+    pub j: f64,
+}
+
+/// A quintic control point: the end conditions shared by two adjacent
+/// quintics (thesis §2.1).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct jp_control_point {
+    /// Time from the segment's start.
+    pub t: f64,
+    /// Position.
+    pub p: f64,
+    /// Velocity.
+    pub v: f64,
+    /// Acceleration.
+    pub a: f64,
+}
+
+/// One set-point of a fixed-period sampling.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct jp_sample {
+    /// Time from the start: `k·dt`, or the duration for the last sample.
+    pub t: f64,
+    /// Position.
+    pub p: f64,
+    /// Velocity.
+    pub v: f64,
+    /// Acceleration.
+    pub a: f64,
+    /// Jerk.
+    pub j: f64,
+}
+
+/// Plans the fastest trajectory of `shape`'s family from `(p1, v1)` to
+/// `(p2, v2)` under `limits`, at zero acceleration at both ends.
+///
+/// Velocities are signed along the axis; a non-zero one must point towards
+/// `p2`. On success `*out` is a new handle (free it with
+/// `jp_segment_free`) and `msg` holds an empty string; on failure `*out` is
+/// NULL and `msg` says why (`JP_INFEASIBLE`: the needed distance and the
+/// reachable end speed).
+///
+/// `shape` is a `jp_shape`. `msg` may be NULL (no message); otherwise it is
+/// written with at most `msg_len` bytes, always NUL-terminated.
+///
+/// # Safety
+/// `out` is NULL or valid for a write of one pointer; `msg` is NULL or
+/// valid for writes of `msg_len` bytes.
+#[no_mangle]
+#[allow(clippy::too_many_arguments)] // the C signature mirrors the core's
+pub unsafe extern "C" fn jp_segment_plan(
+    p1: f64,
+    p2: f64,
+    v1: f64,
+    v2: f64,
+    limits: jp_limits,
+    shape: i32,
+    out: *mut *mut jp_segment,
+    msg: *mut c_char,
+    msg_len: usize,
+) -> jp_status {
+    guard(msg, msg_len, || {
+        // SAFETY: `out` is NULL or writable (contract); NULL is refused.
+        unsafe { write_out(out, "out is NULL", core::ptr::null_mut()) }?;
+        let limits = limits.to_core()?;
+        let segment = plan_segment(p1, p2, v1, v2, &limits, limits::shape(shape)?)?;
+        // SAFETY: checked non-NULL and aligned just above.
+        unsafe { out.write(handle::into_handle(segment)) };
+        Ok(())
+    })
+}
+
+/// Frees a segment. NULL is ignored, and so is a handle of another kind.
+///
+/// # Safety
+/// `segment` is NULL or a handle from `jp_segment_plan` not yet freed; it
+/// is not used afterwards.
+#[no_mangle]
+pub unsafe extern "C" fn jp_segment_free(segment: *mut jp_segment) {
+    let _ = guard_status(|| {
+        // SAFETY: forwarded contract.
+        unsafe { handle::free::<Segment>(segment) };
+        Ok(())
+    });
+}
+
+/// The segment behind a handle, for the accessors.
+///
+/// # Safety
+/// As [`handle::borrow`].
+unsafe fn get<'a>(segment: *const jp_segment) -> Result<&'a Segment, Failure> {
+    // SAFETY: forwarded contract.
+    unsafe { handle::borrow::<Segment>(segment) }
+}
+
+/// The segment's duration, in `*duration`.
+///
+/// # Safety
+/// `segment` is NULL or a live handle; `duration` is NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn jp_segment_duration(
+    segment: *const jp_segment,
+    duration: *mut f64,
+) -> jp_status {
+    guard_status(|| {
+        // SAFETY: forwarded contracts.
+        unsafe { write_out(duration, "duration is NULL", get(segment)?.duration()) }
+    })
+}
+
+/// The state at time `t` from the segment's start, in `*state`. Outside
+/// `[0, duration]` the time is clamped (at rest at the ends, zero
+/// acceleration and jerk); a NaN time is taken as 0.
+///
+/// # Safety
+/// `segment` is NULL or a live handle; `state` is NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn jp_segment_at(
+    segment: *const jp_segment,
+    t: f64,
+    state: *mut jp_state,
+) -> jp_status {
+    guard_status(|| {
+        // SAFETY: forwarded contract.
+        let s = unsafe { get(segment) }?.at(t);
+        let value = jp_state {
+            p: s.p,
+            v: s.v,
+            a: s.a,
+            j: s.j,
+        };
+        // SAFETY: forwarded contract.
+        unsafe { write_out(state, "state is NULL", value) }
+    })
+}
+
+/// The control points `(t, p, v, a)`, 2 to 8 of them; the first and the
+/// last are the way points exactly.
+///
+/// `*n` is always set to the number of control points. `buf == NULL` with
+/// `cap == 0` only asks for that number (`JP_OK`); `cap < *n` is
+/// `JP_BUFFER_TOO_SMALL` and writes nothing. A buffer of 8 always suffices.
+///
+/// # Safety
+/// `segment` is NULL or a live handle; `buf` is NULL or valid for writes of
+/// `cap` elements; `n` is NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn jp_segment_control_points(
+    segment: *const jp_segment,
+    buf: *mut jp_control_point,
+    cap: usize,
+    n: *mut usize,
+) -> jp_status {
+    guard_status(|| {
+        // SAFETY: forwarded contract.
+        let points = unsafe { get(segment) }?.control_points();
+        let elements = points.iter().map(|c| jp_control_point {
+            t: c.t,
+            p: c.p,
+            v: c.v,
+            a: c.a,
+        });
+        // SAFETY: forwarded contract.
+        unsafe { fill_array(buf, cap, n, points.len(), elements) }
+    })
+}
+
+/// Set-points every `dt` (finite, > 0): `t = k·dt` for every `k·dt` below
+/// the duration, then `t = duration` last. Times are a tick count times
+/// `dt`, never a running sum.
+///
+/// `*n` is always set to the number of samples (or `SIZE_MAX` with
+/// `JP_OUT_OF_RANGE` when it does not fit in memory). `buf == NULL` with
+/// `cap == 0` only asks for that number (`JP_OK`); `cap < *n` is
+/// `JP_BUFFER_TOO_SMALL` and writes nothing. A bad `dt` is
+/// `JP_NOT_FINITE` or `JP_NOT_POSITIVE`, with `*n` untouched.
+///
+/// # Safety
+/// `segment` is NULL or a live handle; `buf` is NULL or valid for writes of
+/// `cap` elements; `n` is NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn jp_segment_sample(
+    segment: *const jp_segment,
+    dt: f64,
+    buf: *mut jp_sample,
+    cap: usize,
+    n: *mut usize,
+) -> jp_status {
+    guard_status(|| {
+        // SAFETY: forwarded contract.
+        let segment = unsafe { get(segment) }?;
+        let count = segment.sample_count(dt)?;
+        let count = match usize::try_from(count) {
+            Ok(c) if c <= isize::MAX as usize / core::mem::size_of::<jp_sample>() => c,
+            _ => {
+                // SAFETY: forwarded contract.
+                unsafe { write_out(n, "n (the element count) is NULL", usize::MAX) }?;
+                return Err(Failure::Binding(
+                    jp_status::JP_OUT_OF_RANGE,
+                    "the number of samples does not fit in memory: use a larger dt",
+                ));
+            }
+        };
+        let elements = segment.samples(dt)?.map(|s| jp_sample {
+            t: s.t,
+            p: s.state.p,
+            v: s.state.v,
+            a: s.state.a,
+            j: s.state.j,
+        });
+        // SAFETY: forwarded contract.
+        unsafe { fill_array(buf, cap, n, count, elements) }
+    })
+}

@@ -1,0 +1,195 @@
+//! Status codes: `JP_OK`, one per core [`jerkplan::Error`] variant with the
+//! number of [`jerkplan::Error::code`], and the binding's own from 100 on.
+
+use core::ffi::{c_char, CStr};
+
+use jerkplan::Error;
+
+/// The result of every fallible `jp_` function. Codes are stable and never
+/// reused: 1 to 99 are the core's `Error::code()` numbers, 100 and up are
+/// the C binding's own.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum jp_status {
+    /// Success.
+    JP_OK = 0,
+    /// An input is NaN or infinite.
+    JP_NOT_FINITE = 1,
+    /// A limit, a period or the tightness is zero or negative.
+    JP_NOT_POSITIVE = 2,
+    /// A boundary speed exceeds the usable velocity limit of the shape.
+    JP_SPEED_ABOVE_LIMIT = 3,
+    /// A boundary velocity points away from the target.
+    JP_VELOCITY_AWAY_FROM_TARGET = 4,
+    /// The velocity change does not fit in the distance; the message gives
+    /// the needed distance and the reachable end speed.
+    JP_INFEASIBLE = 5,
+    /// The numbers would overflow or underflow a double (also: a sample
+    /// count larger than `size_t`).
+    JP_OUT_OF_RANGE = 6,
+    /// An element of an array (way point, per-axis limit, ...) is NaN or
+    /// infinite; the message names its index.
+    JP_NOT_FINITE_AT = 7,
+    /// An element of an array is out of its domain (negative tightness or
+    /// speed, non-positive per-axis limit, zero quaternion, dimension 0).
+    JP_OUT_OF_DOMAIN_AT = 8,
+    /// A way point repeats the previous one; the message names its index.
+    JP_REPEATED_WAYPOINT = 9,
+    /// A path needs at least two way points.
+    JP_TOO_FEW_WAYPOINTS = 10,
+    /// An array or a dimension has the wrong length.
+    JP_WRONG_LENGTH = 11,
+    /// A core error this version of the binding has no code for (the
+    /// message says what it is).
+    JP_OTHER_CORE_ERROR = 99,
+    /// A required pointer argument is NULL.
+    JP_NULL_POINTER = 100,
+    /// A handle is not of the expected kind (a `jp_path` passed as a
+    /// `jp_segment`, or, as far as it can be detected, one already freed).
+    JP_BAD_HANDLE = 101,
+    /// The caller's array is too small; `*n` holds the number needed.
+    JP_BUFFER_TOO_SMALL = 102,
+    /// An argument has no meaning: an unknown shape or limits kind, an
+    /// index out of range, a misaligned pointer, no orientations.
+    JP_INVALID_ARGUMENT = 103,
+    /// A panic was caught at the boundary (a bug in jerkplan: please report
+    /// it with the message).
+    JP_PANIC = 104,
+}
+
+impl jp_status {
+    /// Every status, for iteration in tests.
+    pub const ALL: [jp_status; 18] = [
+        jp_status::JP_OK,
+        jp_status::JP_NOT_FINITE,
+        jp_status::JP_NOT_POSITIVE,
+        jp_status::JP_SPEED_ABOVE_LIMIT,
+        jp_status::JP_VELOCITY_AWAY_FROM_TARGET,
+        jp_status::JP_INFEASIBLE,
+        jp_status::JP_OUT_OF_RANGE,
+        jp_status::JP_NOT_FINITE_AT,
+        jp_status::JP_OUT_OF_DOMAIN_AT,
+        jp_status::JP_REPEATED_WAYPOINT,
+        jp_status::JP_TOO_FEW_WAYPOINTS,
+        jp_status::JP_WRONG_LENGTH,
+        jp_status::JP_OTHER_CORE_ERROR,
+        jp_status::JP_NULL_POINTER,
+        jp_status::JP_BAD_HANDLE,
+        jp_status::JP_BUFFER_TOO_SMALL,
+        jp_status::JP_INVALID_ARGUMENT,
+        jp_status::JP_PANIC,
+    ];
+
+    /// The status of a core error: the one whose number is its `code()`.
+    pub fn from_core(e: &Error) -> jp_status {
+        let code = e.code();
+        jp_status::ALL
+            .into_iter()
+            .find(|s| *s as i32 == code && code != 0 && code < 99)
+            .unwrap_or(jp_status::JP_OTHER_CORE_ERROR)
+    }
+
+    /// The enumerator's name, NUL-terminated.
+    pub const fn name(self) -> &'static CStr {
+        match self {
+            jp_status::JP_OK => c"JP_OK",
+            jp_status::JP_NOT_FINITE => c"JP_NOT_FINITE",
+            jp_status::JP_NOT_POSITIVE => c"JP_NOT_POSITIVE",
+            jp_status::JP_SPEED_ABOVE_LIMIT => c"JP_SPEED_ABOVE_LIMIT",
+            jp_status::JP_VELOCITY_AWAY_FROM_TARGET => c"JP_VELOCITY_AWAY_FROM_TARGET",
+            jp_status::JP_INFEASIBLE => c"JP_INFEASIBLE",
+            jp_status::JP_OUT_OF_RANGE => c"JP_OUT_OF_RANGE",
+            jp_status::JP_NOT_FINITE_AT => c"JP_NOT_FINITE_AT",
+            jp_status::JP_OUT_OF_DOMAIN_AT => c"JP_OUT_OF_DOMAIN_AT",
+            jp_status::JP_REPEATED_WAYPOINT => c"JP_REPEATED_WAYPOINT",
+            jp_status::JP_TOO_FEW_WAYPOINTS => c"JP_TOO_FEW_WAYPOINTS",
+            jp_status::JP_WRONG_LENGTH => c"JP_WRONG_LENGTH",
+            jp_status::JP_OTHER_CORE_ERROR => c"JP_OTHER_CORE_ERROR",
+            jp_status::JP_NULL_POINTER => c"JP_NULL_POINTER",
+            jp_status::JP_BAD_HANDLE => c"JP_BAD_HANDLE",
+            jp_status::JP_BUFFER_TOO_SMALL => c"JP_BUFFER_TOO_SMALL",
+            jp_status::JP_INVALID_ARGUMENT => c"JP_INVALID_ARGUMENT",
+            jp_status::JP_PANIC => c"JP_PANIC",
+        }
+    }
+}
+
+/// The name of a status code (`"JP_INFEASIBLE"` for 5), or
+/// `"JP_UNKNOWN_STATUS"` for a number that is no `jp_status`. Never NULL;
+/// the string is static.
+#[no_mangle]
+pub extern "C" fn jp_status_name(code: i32) -> *const c_char {
+    // Cannot panic: a search in a constant array.
+    jp_status::ALL
+        .into_iter()
+        .find(|s| *s as i32 == code)
+        .map_or(c"JP_UNKNOWN_STATUS", jp_status::name)
+        .as_ptr()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use jerkplan::Field;
+
+    /// Every core variant maps to the status with its number (a new core
+    /// variant must get its enumerator here, or it falls back to
+    /// `JP_OTHER_CORE_ERROR`).
+    #[test]
+    fn core_errors_map_to_their_codes() {
+        let f = Field::MaxJerk;
+        let all = [
+            Error::NotFinite { field: f },
+            Error::NotPositive {
+                field: f,
+                value: 0.0,
+            },
+            Error::SpeedAboveLimit {
+                field: f,
+                value: 2.0,
+                limit: 1.0,
+            },
+            Error::VelocityAwayFromTarget {
+                field: f,
+                value: 1.0,
+            },
+            Error::Infeasible {
+                needed_distance: 1.0,
+                distance: 0.5,
+                reachable_end_speed: 0.1,
+            },
+            Error::OutOfRange,
+            Error::NotFiniteAt { field: f, index: 1 },
+            Error::OutOfDomainAt {
+                field: f,
+                index: 1,
+                value: -1.0,
+            },
+            Error::RepeatedWaypoint { index: 1 },
+            Error::TooFewWaypoints { count: 1 },
+            Error::WrongLength {
+                field: f,
+                expected: 2,
+                actual: 1,
+            },
+        ];
+        for e in all {
+            let s = jp_status::from_core(&e);
+            assert_ne!(s, jp_status::JP_OTHER_CORE_ERROR, "{e:?}");
+            assert_eq!(s as i32, e.code(), "{e:?}");
+        }
+    }
+
+    #[test]
+    fn names_match_enumerators_and_unknown_codes_have_one() {
+        for s in jp_status::ALL {
+            // SAFETY: jp_status_name returns a static NUL-terminated string.
+            let name = unsafe { CStr::from_ptr(jp_status_name(s as i32)) };
+            assert_eq!(name, s.name());
+            assert!(format!("{s:?}") == name.to_str().unwrap());
+        }
+        // SAFETY: as above.
+        let unknown = unsafe { CStr::from_ptr(jp_status_name(12345)) };
+        assert_eq!(unknown, c"JP_UNKNOWN_STATUS");
+    }
+}
