@@ -59,7 +59,7 @@ pub enum jp_status {
 
 impl jp_status {
     /// Every status, for iteration in tests.
-    pub const ALL: [jp_status; 18] = [
+    pub(crate) const ALL: [jp_status; 18] = [
         jp_status::JP_OK,
         jp_status::JP_NOT_FINITE,
         jp_status::JP_NOT_POSITIVE,

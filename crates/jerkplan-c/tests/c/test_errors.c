@@ -1,0 +1,405 @@
+/*
+ * The C ABI's error paths, one by one, and two success paths (thesis §5.1
+ * segment, §5.2 path). Compiled with -Wall -Wextra -Wpedantic -Werror.
+ * Prints "N passed, N failed" last; exits non-zero on any failure.
+ *
+ * JP_PANIC and JP_OTHER_CORE_ERROR cannot be produced from any input (the
+ * core has no reachable panic, and every core error has its code): here
+ * only their names are checked; the panic boundary itself is tested in Rust
+ * (crates/jerkplan-c/src/boundary.rs, a_panic_becomes_jp_panic...).
+ */
+#include <float.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "jerkplan.h"
+
+static int passed = 0;
+static int failed = 0;
+
+#define CHECK(cond)                                                       \
+  do {                                                                    \
+    if (cond) {                                                           \
+      ++passed;                                                           \
+    } else {                                                              \
+      ++failed;                                                           \
+      fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond); \
+    }                                                                     \
+  } while (0)
+
+/* A call's status is `want`; its name is printed on a mismatch. */
+#define CHECK_STATUS(call, want)                                             \
+  do {                                                                       \
+    jp_status got_ = (call);                                                 \
+    if (got_ == (want)) {                                                    \
+      ++passed;                                                              \
+    } else {                                                                 \
+      ++failed;                                                              \
+      fprintf(stderr, "%s:%d: %s returned %s, expected %s (msg: %s)\n",      \
+              __FILE__, __LINE__, #call, jp_status_name(got_),               \
+              jp_status_name(want), msg);                                    \
+    }                                                                        \
+  } while (0)
+
+static char msg[256];
+
+static const jp_limits THESIS_5_1 = {444.5, 2540.0, 79760.0};
+static const double PATH_5_2[10] = {10, 10, 2, 80, 100, 100, 150, 50, 100, 10};
+
+static int contains(const char *haystack, const char *needle) {
+  return strstr(haystack, needle) != NULL;
+}
+
+static int within(double value, double limit) {
+  return fabs(value) <= limit * (1.0 + 1e-9);
+}
+
+static void status_names(void) {
+  CHECK(strcmp(jp_status_name(JP_OK), "JP_OK") == 0);
+  CHECK(strcmp(jp_status_name(JP_INFEASIBLE), "JP_INFEASIBLE") == 0);
+  CHECK(strcmp(jp_status_name(JP_PANIC), "JP_PANIC") == 0);
+  CHECK(strcmp(jp_status_name(JP_OTHER_CORE_ERROR), "JP_OTHER_CORE_ERROR") == 0);
+  CHECK(strcmp(jp_status_name(12345), "JP_UNKNOWN_STATUS") == 0);
+  CHECK(strcmp(jp_status_name(-1), "JP_UNKNOWN_STATUS") == 0);
+  /* Stable numbers: the core's Error::code() and the binding's own. */
+  CHECK(JP_NOT_FINITE == 1 && JP_INFEASIBLE == 5 && JP_WRONG_LENGTH == 11);
+  CHECK(JP_NULL_POINTER == 100 && JP_PANIC == 104);
+  CHECK(jp_version() != NULL && jp_version()[0] >= '0' && jp_version()[0] <= '9');
+}
+
+/* §5.1: 300 mm from rest to rest reaches amax and vmax. */
+static void segment_success(void) {
+  jp_segment *seg = NULL;
+  double duration = 0.0;
+  size_t n = 0;
+  jp_control_point cps[8];
+  jp_control_point one[1];
+  jp_state end;
+  jp_sample *samples;
+  size_t i;
+  int limits_hold = 1;
+
+  msg[0] = 'x';
+  CHECK_STATUS(jp_segment_plan(0.0, 300.0, 0.0, 0.0, THESIS_5_1, JP_SHAPE_SINE, &seg,
+                               msg, sizeof msg),
+               JP_OK);
+  CHECK(seg != NULL);
+  CHECK(msg[0] == '\0');
+  CHECK_STATUS(jp_segment_duration(seg, &duration), JP_OK);
+  CHECK(duration > 300.0 / 444.5 && duration < 1.0);
+
+  /* Count query, too small, then the real thing. */
+  CHECK_STATUS(jp_segment_control_points(seg, NULL, 0, &n), JP_OK);
+  CHECK(n >= 2 && n <= 8);
+  n = 0;
+  CHECK_STATUS(jp_segment_control_points(seg, one, 1, &n), JP_BUFFER_TOO_SMALL);
+  CHECK(n >= 2 && n <= 8);
+  CHECK_STATUS(jp_segment_control_points(seg, cps, 8, &n), JP_OK);
+  CHECK(cps[0].t == 0.0 && cps[0].p == 0.0);
+  CHECK(cps[n - 1].p == 300.0 && cps[n - 1].v == 0.0 && cps[n - 1].t == duration);
+
+  CHECK_STATUS(jp_segment_at(seg, duration, &end), JP_OK);
+  CHECK(fabs(end.p - 300.0) < 1e-9 && fabs(end.v) < 1e-9);
+
+  /* 1 kHz set-points: count query, too small, fill; the limits hold. */
+  CHECK_STATUS(jp_segment_sample(seg, 0.001, NULL, 0, &n), JP_OK);
+  CHECK(n == (size_t)ceil(duration / 0.001) + 1 || n == (size_t)ceil(duration / 0.001));
+  samples = (jp_sample *)malloc(n * sizeof *samples);
+  CHECK(samples != NULL);
+  if (samples != NULL) {
+    size_t need = n;
+    CHECK_STATUS(jp_segment_sample(seg, 0.001, samples, need - 1, &n), JP_BUFFER_TOO_SMALL);
+    CHECK(n == need);
+    CHECK_STATUS(jp_segment_sample(seg, 0.001, samples, need, &n), JP_OK);
+    CHECK(samples[0].t == 0.0 && samples[1].t == 0.001);
+    CHECK(samples[n - 1].t == duration && samples[n - 1].p == 300.0);
+    for (i = 0; i < n; ++i) {
+      if (!within(samples[i].v, 444.5) || !within(samples[i].a, 2540.0) ||
+          !within(samples[i].j, 79760.0)) {
+        limits_hold = 0;
+      }
+    }
+    CHECK(limits_hold);
+    free(samples);
+  }
+
+  /* Errors of the accessors. */
+  CHECK_STATUS(jp_segment_sample(seg, 0.0, NULL, 0, &n), JP_NOT_POSITIVE);
+  CHECK_STATUS(jp_segment_sample(seg, NAN, NULL, 0, &n), JP_NOT_FINITE);
+  CHECK_STATUS(jp_segment_sample(seg, 1e-300, NULL, 0, &n), JP_OUT_OF_RANGE);
+  CHECK(n == SIZE_MAX);
+  CHECK_STATUS(jp_segment_sample(seg, 0.001, NULL, 5, &n), JP_NULL_POINTER);
+  CHECK_STATUS(jp_segment_sample(seg, 0.001, NULL, 0, NULL), JP_NULL_POINTER);
+  CHECK_STATUS(jp_segment_control_points(seg, cps, 8, NULL), JP_NULL_POINTER);
+  CHECK_STATUS(jp_segment_duration(seg, NULL), JP_NULL_POINTER);
+  CHECK_STATUS(jp_segment_at(seg, 0.0, NULL), JP_NULL_POINTER);
+  CHECK_STATUS(jp_segment_duration(NULL, &duration), JP_NULL_POINTER);
+  CHECK_STATUS(jp_segment_at(NULL, 0.0, &end), JP_NULL_POINTER);
+  jp_segment_free(seg);
+  jp_segment_free(NULL);
+}
+
+static void segment_errors(void) {
+  jp_segment *seg = (jp_segment *)&seg; /* must be reset to NULL */
+  jp_limits bad = THESIS_5_1;
+  const char *at;
+  double reachable;
+  char small[8];
+
+  CHECK_STATUS(jp_segment_plan(NAN, 1.0, 0.0, 0.0, THESIS_5_1, JP_SHAPE_SINE, &seg, msg,
+                               sizeof msg),
+               JP_NOT_FINITE);
+  CHECK(seg == NULL);
+  CHECK(contains(msg, "p1 must be finite"));
+
+  bad.max_acceleration = -1.0;
+  CHECK_STATUS(jp_segment_plan(0.0, 1.0, 0.0, 0.0, bad, JP_SHAPE_SINE, &seg, msg, sizeof msg),
+               JP_NOT_POSITIVE);
+  CHECK(contains(msg, "amax must be positive, got -1"));
+
+  CHECK_STATUS(jp_segment_plan(0.0, 300.0, 500.0, 0.0, THESIS_5_1, JP_SHAPE_SINE, &seg, msg,
+                               sizeof msg),
+               JP_SPEED_ABOVE_LIMIT);
+  CHECK(contains(msg, "v1 = 500"));
+
+  CHECK_STATUS(jp_segment_plan(0.0, 300.0, -10.0, 0.0, THESIS_5_1, JP_SHAPE_SINE, &seg, msg,
+                               sizeof msg),
+               JP_VELOCITY_AWAY_FROM_TARGET);
+  CHECK(contains(msg, "points away from the target"));
+
+  /* From rest, 1 mm cannot reach 400 mm/s: the message gives the bound. */
+  CHECK_STATUS(jp_segment_plan(0.0, 1.0, 0.0, 400.0, THESIS_5_1, JP_SHAPE_SINE, &seg, msg,
+                               sizeof msg),
+               JP_INFEASIBLE);
+  CHECK(seg == NULL);
+  at = strstr(msg, "the reachable end speed is ");
+  CHECK(at != NULL);
+  if (at != NULL) {
+    reachable = strtod(at + strlen("the reachable end speed is "), NULL);
+    CHECK(reachable > 0.0 && reachable < 400.0);
+    /* ...and it is reachable. */
+    CHECK_STATUS(jp_segment_plan(0.0, 1.0, 0.0, reachable * (1.0 - 1e-9), THESIS_5_1,
+                                 JP_SHAPE_SINE, &seg, msg, sizeof msg),
+                 JP_OK);
+    jp_segment_free(seg);
+    seg = NULL;
+  }
+
+  CHECK_STATUS(jp_segment_plan(-1e308, 1e308, 0.0, 0.0, THESIS_5_1, JP_SHAPE_SINE, &seg, msg,
+                               sizeof msg),
+               JP_OUT_OF_RANGE);
+
+  CHECK_STATUS(jp_segment_plan(0.0, 1.0, 0.0, 0.0, THESIS_5_1, 7, &seg, msg, sizeof msg),
+               JP_INVALID_ARGUMENT);
+  CHECK(contains(msg, "shape") && contains(msg, "got 7"));
+
+  CHECK_STATUS(jp_segment_plan(0.0, 1.0, 0.0, 0.0, THESIS_5_1, JP_SHAPE_SINE, NULL, msg,
+                               sizeof msg),
+               JP_NULL_POINTER);
+  CHECK(contains(msg, "out"));
+
+  /* Messages: truncated, always terminated; NULL or length 0 is fine. */
+  memset(small, 'x', sizeof small);
+  CHECK_STATUS(jp_segment_plan(0.0, 1.0, 0.0, 400.0, THESIS_5_1, JP_SHAPE_SINE, &seg, small,
+                               sizeof small),
+               JP_INFEASIBLE);
+  CHECK(small[sizeof small - 1] == '\0' && strlen(small) == sizeof small - 1);
+  CHECK(strncmp(small, "infeasi", 7) == 0);
+  memset(small, 'x', sizeof small);
+  CHECK_STATUS(jp_segment_plan(0.0, 1.0, 0.0, 400.0, THESIS_5_1, JP_SHAPE_SINE, &seg, small, 1),
+               JP_INFEASIBLE);
+  CHECK(small[0] == '\0' && small[1] == 'x');
+  CHECK_STATUS(jp_segment_plan(0.0, 1.0, 0.0, 400.0, THESIS_5_1, JP_SHAPE_SINE, &seg, small, 0),
+               JP_INFEASIBLE);
+  CHECK(small[0] == '\0' && small[1] == 'x');
+  CHECK_STATUS(jp_segment_plan(0.0, 1.0, 0.0, 400.0, THESIS_5_1, JP_SHAPE_SINE, &seg, NULL, 99),
+               JP_INFEASIBLE);
+}
+
+static jp_path_limits norm_limits(double v, double a, double j) {
+  jp_path_limits l;
+  memset(&l, 0, sizeof l);
+  l.kind = JP_LIMITS_NORM;
+  l.norm.max_velocity = v;
+  l.norm.max_acceleration = a;
+  l.norm.max_jerk = j;
+  return l;
+}
+
+static jp_status plan_2d(const double *points, size_t n, const jp_path_limits *limits,
+                         double tightness, const double *speeds, jp_path **out) {
+  return jp_path_plan(points, n, 2, limits, tightness, NULL, speeds, JP_SHAPE_SINE, NULL, NULL,
+                      out, msg, sizeof msg);
+}
+
+/* §5.2: five way points in 2-D, tightness 10. */
+static void path_success(void) {
+  const jp_path_limits lim = norm_limits(259.0, 890.0, 8900.0);
+  jp_path *path = NULL;
+  double duration = 0.0, t;
+  size_t n = 0, dim = 0, i, k;
+  jp_waypoint_info info;
+  jp_path_piece pieces[16];
+  jp_angular_state rot;
+  double p[2], v[2], a[2], j[2];
+  int limits_hold = 1, contiguous = 1;
+
+  CHECK_STATUS(plan_2d(PATH_5_2, 5, &lim, 10.0, NULL, &path), JP_OK);
+  CHECK(path != NULL && msg[0] == '\0');
+  CHECK_STATUS(jp_path_duration(path, &duration), JP_OK);
+  CHECK(duration > 0.0);
+  CHECK_STATUS(jp_path_dimension(path, &dim), JP_OK);
+  CHECK(dim == 2);
+  CHECK_STATUS(jp_path_waypoint_count(path, &n), JP_OK);
+  CHECK(n == 5);
+
+  /* Every interior way point keeps its tightness (all lines > 20 long). */
+  for (i = 1; i < 4; ++i) {
+    CHECK_STATUS(jp_path_waypoint_info(path, i, &info), JP_OK);
+    CHECK(info.effective_tightness == 10.0 && info.speed > 0.0 && info.speed <= 259.0);
+  }
+  CHECK_STATUS(jp_path_waypoint_info(path, 0, &info), JP_OK);
+  CHECK(info.speed == 0.0);
+  CHECK_STATUS(jp_path_waypoint_info(path, 5, &info), JP_INVALID_ARGUMENT);
+  CHECK_STATUS(jp_path_waypoint_info(path, 1, NULL), JP_NULL_POINTER);
+
+  /* Four lines and three blends, back to back. */
+  CHECK_STATUS(jp_path_pieces(path, NULL, 0, &n), JP_OK);
+  CHECK(n == 7);
+  CHECK_STATUS(jp_path_pieces(path, pieces, 3, &n), JP_BUFFER_TOO_SMALL);
+  CHECK(n == 7);
+  CHECK_STATUS(jp_path_pieces(path, pieces, 16, &n), JP_OK);
+  CHECK(pieces[0].kind == JP_PIECE_LINE && pieces[1].kind == JP_PIECE_BLEND);
+  CHECK(pieces[1].waypoint == 1 && pieces[6].end == duration);
+  for (i = 1; i < n; ++i) {
+    if (pieces[i].start != pieces[i - 1].end) {
+      contiguous = 0;
+    }
+  }
+  CHECK(contiguous);
+
+  CHECK_STATUS(jp_path_at(path, 0.0, p, v, a, j, 2), JP_OK);
+  CHECK(p[0] == 10.0 && p[1] == 10.0 && v[0] == 0.0);
+  CHECK_STATUS(jp_path_at(path, duration, p, NULL, NULL, NULL, 2), JP_OK);
+  CHECK(p[0] == 100.0 && p[1] == 10.0);
+  for (k = 0; (t = (double)k * 0.001) < duration; ++k) {
+    if (jp_path_at(path, t, p, v, a, j, 2) != JP_OK) {
+      limits_hold = 0;
+    }
+    if (!within(hypot(v[0], v[1]), 259.0) || !within(hypot(a[0], a[1]), 890.0) ||
+        !within(hypot(j[0], j[1]), 8900.0)) {
+      limits_hold = 0;
+    }
+  }
+  CHECK(limits_hold);
+
+  CHECK_STATUS(jp_path_at(path, 0.5, p, v, a, j, 3), JP_WRONG_LENGTH);
+  CHECK_STATUS(jp_path_orientation_at(path, 0.5, &rot), JP_INVALID_ARGUMENT);
+  CHECK_STATUS(jp_path_duration(NULL, &duration), JP_NULL_POINTER);
+  CHECK_STATUS(jp_path_duration(path, NULL), JP_NULL_POINTER);
+
+  /* A handle of the other kind is refused, and not freed. */
+  CHECK_STATUS(jp_segment_duration((const jp_segment *)path, &t), JP_BAD_HANDLE);
+  jp_segment_free((jp_segment *)path);
+  CHECK_STATUS(jp_path_duration(path, &t), JP_OK);
+  jp_path_free(path);
+  jp_path_free(NULL);
+}
+
+static void path_errors(void) {
+  const jp_path_limits lim = norm_limits(259.0, 890.0, 8900.0);
+  jp_path_limits axes;
+  jp_path *path = (jp_path *)&path;
+  double pts[10];
+  double speeds[5] = {0, 100, -1, 100, 0};
+  const double vmax[2] = {259, 259}, amax[2] = {890, 890}, jmax[2] = {8900, 0};
+  const double jmax_ok[2] = {8900, 8900};
+  const double line3[6] = {0, 0, 0, 100, 0, 0};
+  const double quats[8] = {1, 0, 0, 0, 0.7071067811865476, 0, 0, 0.7071067811865476};
+  const jp_limits angular = {1.0, 5.0, 50.0};
+  jp_angular_state rot;
+  double duration;
+
+  memcpy(pts, PATH_5_2, sizeof pts);
+  pts[5] = NAN;
+  CHECK_STATUS(plan_2d(pts, 5, &lim, 10.0, NULL, &path), JP_NOT_FINITE_AT);
+  CHECK(path == NULL);
+  CHECK(contains(msg, "points[2]"));
+
+  CHECK_STATUS(plan_2d(PATH_5_2, 5, &lim, 10.0, speeds, &path), JP_OUT_OF_DOMAIN_AT);
+  CHECK(contains(msg, "speeds[2]"));
+  CHECK_STATUS(jp_path_plan(PATH_5_2, 5, 0, &lim, 10.0, NULL, NULL, JP_SHAPE_SINE, NULL, NULL,
+                            &path, msg, sizeof msg),
+               JP_OUT_OF_DOMAIN_AT);
+
+  memcpy(pts, PATH_5_2, sizeof pts);
+  pts[4] = pts[2];
+  pts[5] = pts[3];
+  CHECK_STATUS(plan_2d(pts, 5, &lim, 10.0, NULL, &path), JP_REPEATED_WAYPOINT);
+  CHECK(contains(msg, "way point 2 repeats way point 1"));
+
+  CHECK_STATUS(plan_2d(PATH_5_2, 1, &lim, 10.0, NULL, &path), JP_TOO_FEW_WAYPOINTS);
+  CHECK_STATUS(plan_2d(PATH_5_2, 5, &lim, INFINITY, NULL, &path), JP_NOT_FINITE);
+  CHECK_STATUS(plan_2d(PATH_5_2, 5, &lim, -1.0, NULL, &path), JP_NOT_POSITIVE);
+  {
+    const jp_path_limits bad = norm_limits(0.0, 890.0, 8900.0);
+    CHECK_STATUS(plan_2d(PATH_5_2, 5, &bad, 10.0, NULL, &path), JP_NOT_POSITIVE);
+    CHECK(contains(msg, "vmax"));
+  }
+
+  /* Per-axis limits: NULL arrays, a zero limit, then a success. */
+  memset(&axes, 0, sizeof axes);
+  axes.kind = JP_LIMITS_PER_AXIS;
+  CHECK_STATUS(plan_2d(PATH_5_2, 5, &axes, 10.0, NULL, &path), JP_NULL_POINTER);
+  CHECK(contains(msg, "axis_max_velocity"));
+  axes.axis_max_velocity = vmax;
+  axes.axis_max_acceleration = amax;
+  axes.axis_max_jerk = jmax;
+  CHECK_STATUS(plan_2d(PATH_5_2, 5, &axes, 10.0, NULL, &path), JP_OUT_OF_DOMAIN_AT);
+  CHECK(contains(msg, "jmax[1]"));
+  axes.axis_max_jerk = jmax_ok;
+  CHECK_STATUS(plan_2d(PATH_5_2, 5, &axes, 10.0, NULL, &path), JP_OK);
+  jp_path_free(path);
+  axes.kind = 5;
+  CHECK_STATUS(plan_2d(PATH_5_2, 5, &axes, 10.0, NULL, &path), JP_INVALID_ARGUMENT);
+  CHECK(contains(msg, "got 5"));
+
+  CHECK_STATUS(plan_2d(NULL, 5, &lim, 10.0, NULL, &path), JP_NULL_POINTER);
+  CHECK(contains(msg, "points"));
+  CHECK_STATUS(plan_2d(PATH_5_2, 5, NULL, 10.0, NULL, &path), JP_NULL_POINTER);
+  CHECK_STATUS(plan_2d(PATH_5_2, 5, &lim, 10.0, NULL, NULL), JP_NULL_POINTER);
+  CHECK_STATUS(jp_path_plan(PATH_5_2, SIZE_MAX, 2, &lim, 10.0, NULL, NULL, JP_SHAPE_SINE, NULL,
+                            NULL, &path, msg, sizeof msg),
+               JP_INVALID_ARGUMENT);
+  CHECK_STATUS(jp_path_plan(PATH_5_2, 5, 2, &lim, 10.0, NULL, NULL, -1, NULL, NULL, &path, msg,
+                            sizeof msg),
+               JP_INVALID_ARGUMENT);
+
+  /* Orientations: angular limits are required; a quarter turn about z. */
+  CHECK_STATUS(jp_path_plan(line3, 2, 3, &lim, 0.0, NULL, NULL, JP_SHAPE_SMOOTH, quats, NULL,
+                            &path, msg, sizeof msg),
+               JP_NULL_POINTER);
+  CHECK(contains(msg, "angular_limits"));
+  CHECK_STATUS(jp_path_plan(line3, 2, 3, &lim, 0.0, NULL, NULL, JP_SHAPE_SMOOTH, quats,
+                            &angular, &path, msg, sizeof msg),
+               JP_OK);
+  CHECK_STATUS(jp_path_duration(path, &duration), JP_OK);
+  CHECK_STATUS(jp_path_orientation_at(path, duration, &rot), JP_OK);
+  CHECK(fabs(rot.q[0] - 0.7071067811865476) < 1e-12 && fabs(rot.q[3] - 0.7071067811865476) < 1e-12);
+  CHECK(rot.angular_velocity[2] == 0.0);
+  CHECK_STATUS(jp_path_orientation_at(path, 0.5 * duration, NULL), JP_NULL_POINTER);
+  jp_path_free(path);
+}
+
+int main(void) {
+  status_names();
+  segment_success();
+  segment_errors();
+  path_success();
+  path_errors();
+  printf("jerkplan C ABI (%s): %d passed, %d failed\n", jp_version(), passed, failed);
+  printf("%d passed, %d failed\n", passed, failed);
+  return failed == 0 ? 0 : 1;
+}
