@@ -10,6 +10,7 @@
 
 mod errors;
 mod limits;
+mod path;
 mod samples;
 mod segment;
 
@@ -24,6 +25,7 @@ fn _jerkplan(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<segment::Piece>()?;
     m.add_class::<samples::Samples>()?;
     m.add_function(wrap_pyfunction!(segment::plan_segment, m)?)?;
+    path::register(m)?;
     m.add("InfeasibleError", py.get_type::<errors::InfeasibleError>())?;
     let shapes: Vec<&str> = jerkplan::Shape::ALL.iter().map(|s| s.name()).collect();
     m.add("SHAPES", pyo3::types::PyTuple::new(py, shapes)?)?;

@@ -93,18 +93,6 @@ pub fn parse_shape(py: Python<'_>, name: &str) -> PyResult<Shape> {
     })
 }
 
-/// The thesis §5.1 case as a name: what the segment reaches.
-fn case_name(case: Case) -> &'static str {
-    match case {
-        Case::Empty => "empty",
-        Case::Linear => "linear",
-        Case::ReachesAmaxAndVmax => "reaches-amax-and-vmax",
-        Case::ReachesVmax => "reaches-vmax",
-        Case::ReachesAmax => "reaches-amax",
-        Case::ReachesNeither => "reaches-neither",
-    }
-}
-
 /// A planned one-dimensional segment (returned by :func:`plan_segment`).
 ///
 /// >>> import jerkplan as jp
@@ -141,13 +129,14 @@ impl Segment {
     /// The quintic pieces in time order, each a :class:`Piece`.
     #[getter]
     fn pieces(&self) -> Vec<Piece> {
-        let cps = self.inner.control_points();
+        // An empty segment's one zero-length piece does nothing: "empty".
+        let empty = self.inner.case() == Case::Empty;
         self.inner
             .pieces()
             .iter()
-            .zip(cps.windows(2))
-            .map(|(q, w)| Piece {
-                kind: piece_kind(self.inner.case(), w[0].a, w[1].a),
+            .zip(self.inner.phases())
+            .map(|(q, phase)| Piece {
+                kind: if empty { "empty" } else { phase.name() },
                 start: q.t0,
                 end: q.t0 + q.duration,
                 coefficients: q.coefficients,
@@ -160,7 +149,7 @@ impl Segment {
     /// ``"linear"`` (one constant-velocity piece) or ``"empty"``.
     #[getter]
     fn case(&self) -> &'static str {
-        case_name(self.inner.case())
+        self.inner.case().name()
     }
 
     /// The peak velocity (signed): the exact root of S(v) = D (SPEC §4).
@@ -230,22 +219,6 @@ impl Segment {
             errors::repr(py, last.v),
             errors::repr(py, self.duration())
         )
-    }
-}
-
-/// What a piece does, read off the accelerations at its control points
-/// (exact: the core writes them as the ramp's peak and 0).
-fn piece_kind(case: Case, a_start: f64, a_end: f64) -> &'static str {
-    if case == Case::Empty {
-        "empty"
-    } else if a_start == 0.0 && a_end == 0.0 {
-        "velocity-cruise"
-    } else if a_start == a_end {
-        "acceleration-cruise"
-    } else if a_end.abs() > a_start.abs() {
-        "acceleration-ramp-up"
-    } else {
-        "acceleration-ramp-down"
     }
 }
 
