@@ -1,0 +1,19 @@
+# The C test against the installed package (find_package), twice: linked
+# statically (jerkplan::static) and dynamically (jerkplan::shared).
+# run_c_tests.sh configures it with CMAKE_PREFIX_PATH at the install.
+cmake_minimum_required(VERSION 3.16)
+project(jerkplan_c_tests LANGUAGES C)
+
+find_package(jerkplan REQUIRED)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+
+enable_testing()
+foreach(kind static shared)
+  add_executable(test_errors_${kind} test_errors.c)
+  target_compile_options(test_errors_${kind} PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  target_link_libraries(test_errors_${kind} PRIVATE jerkplan::${kind} m)
+  add_test(NAME test_errors_${kind} COMMAND test_errors_${kind})
+endforeach()
