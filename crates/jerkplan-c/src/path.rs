@@ -4,10 +4,9 @@
 //! The core plans into slots the caller provides and returns a `Path` that
 //! borrows them and the way points. Here the library is the caller: the
 //! handle owns copies of the way points and the `WaypointPlan` /
-//! `RotationPlan` slots (heap, allocated once per plan), and the `Path`
-//! that borrows them. The core has no way to rebuild a `Path` from filled
-//! slots, so the handle keeps the borrowing `Path` next to the storage it
-//! borrows (see [`Storage`]).
+//! `RotationPlan` slots (heap, allocated once per plan), and every accessor
+//! rebuilds the borrowing view with `Path::from_parts` (O(1), no
+//! re-planning).
 
 use core::ffi::c_char;
 
@@ -109,48 +108,12 @@ pub struct jp_angular_state {
     pub angular_jerk: [f64; 3],
 }
 
-/// The heap storage a [`Path`] borrows: way points, plan slots, rotation
-/// slots (empty without orientations). Raw pointers from `Box::into_raw`,
-/// freed in `Drop`, so that no `Box` is moved while the `Path` borrows its
-/// contents.
-struct Storage {
-    points: *mut [f64],
-    plans: *mut [WaypointPlan],
-    rotations: *mut [RotationPlan],
-}
-
-impl Storage {
-    fn new(points: &[f64], n: usize, oriented: bool) -> Storage {
-        let rotations = if oriented { n } else { 0 };
-        Storage {
-            points: Box::into_raw(Box::<[f64]>::from(points)),
-            plans: Box::into_raw(vec![WaypointPlan::default(); n].into_boxed_slice()),
-            rotations: Box::into_raw(vec![RotationPlan::default(); rotations].into_boxed_slice()),
-        }
-    }
-}
-
-impl Drop for Storage {
-    fn drop(&mut self) {
-        // SAFETY: the three pointers came from Box::into_raw in `new` and
-        // are freed only here; the `Path` that borrowed them is dropped
-        // before (it is a field declared before `storage` in `PathHandle`,
-        // or already gone when planning failed) and has no destructor.
-        unsafe {
-            drop(Box::from_raw(self.points));
-            drop(Box::from_raw(self.plans));
-            drop(Box::from_raw(self.rotations));
-        }
-    }
-}
-
-/// What a `jp_path` points to.
+/// What a `jp_path` points to: the storage the core planned into.
 struct PathHandle {
-    /// Borrows `storage` (not really `'static`: it never leaves the handle,
-    /// every accessor ties it to `&self`). Declared first: dropped first.
-    path: Path<'static>,
-    /// Owned only to be freed after `path`.
-    _storage: Storage,
+    points: Box<[f64]>,
+    dim: usize,
+    plans: Box<[WaypointPlan]>,
+    rotations: Option<Box<[RotationPlan]>>,
 }
 
 impl HandleKind for PathHandle {
@@ -159,8 +122,15 @@ impl HandleKind for PathHandle {
 }
 
 impl PathHandle {
-    fn path(&self) -> &Path<'_> {
-        &self.path
+    /// The planned path, a view of the storage.
+    fn path(&self) -> Result<Path<'_>, Failure> {
+        let rotations = self.rotations.as_deref();
+        Ok(Path::from_parts(
+            &self.points,
+            self.dim,
+            &self.plans,
+            rotations,
+        )?)
     }
 }
 
@@ -268,25 +238,23 @@ pub unsafe extern "C" fn jp_path_plan(
                 })
             }
         };
-        let storage = Storage::new(points, n, orientations.is_some());
-        // SAFETY: the storage's allocations live as long as the handle
-        // that will own `storage`, longer than every use of `path` (see
-        // `PathHandle`); nothing else refers to them. If planning fails,
-        // `path` never exists and `storage` frees them on return.
-        let (points, plans, rotations): (&'static [f64], _, _) = unsafe {
-            (
-                &*storage.points,
-                &mut *storage.plans,
-                &mut *storage.rotations,
-            )
-        };
-        let path = match orientations {
-            None => plan_path(points, dim, &limits, &options, plans)?,
-            Some(o) => plan_path_oriented(points, dim, &limits, &options, &o, plans, rotations)?,
-        };
+        let mut plans = vec![WaypointPlan::default(); n].into_boxed_slice();
+        let mut rotations = orientations
+            .is_some()
+            .then(|| vec![RotationPlan::default(); n].into_boxed_slice());
+        match (orientations, rotations.as_deref_mut()) {
+            (Some(o), Some(r)) => {
+                plan_path_oriented(points, dim, &limits, &options, &o, &mut plans, r)?;
+            }
+            _ => {
+                plan_path(points, dim, &limits, &options, &mut plans)?;
+            }
+        }
         let h = handle::into_handle(PathHandle {
-            path,
-            _storage: storage,
+            points: Box::from(points),
+            dim,
+            plans,
+            rotations,
         });
         // SAFETY: `out` checked non-NULL and aligned above.
         unsafe { out.write(h) };
@@ -325,7 +293,7 @@ unsafe fn get<'a>(path: *const jp_path) -> Result<&'a PathHandle, Failure> {
 pub unsafe extern "C" fn jp_path_duration(path: *const jp_path, duration: *mut f64) -> jp_status {
     guard_status(|| {
         // SAFETY: forwarded contracts.
-        unsafe { write_out(duration, "duration is NULL", get(path)?.path().duration()) }
+        unsafe { write_out(duration, "duration is NULL", get(path)?.path()?.duration()) }
     })
 }
 
@@ -337,7 +305,7 @@ pub unsafe extern "C" fn jp_path_duration(path: *const jp_path, duration: *mut f
 pub unsafe extern "C" fn jp_path_dimension(path: *const jp_path, dim: *mut usize) -> jp_status {
     guard_status(|| {
         // SAFETY: forwarded contracts.
-        unsafe { write_out(dim, "dim is NULL", get(path)?.path().dim()) }
+        unsafe { write_out(dim, "dim is NULL", get(path)?.path()?.dim()) }
     })
 }
 
@@ -349,7 +317,7 @@ pub unsafe extern "C" fn jp_path_dimension(path: *const jp_path, dim: *mut usize
 pub unsafe extern "C" fn jp_path_waypoint_count(path: *const jp_path, n: *mut usize) -> jp_status {
     guard_status(|| {
         // SAFETY: forwarded contracts.
-        unsafe { write_out(n, "n is NULL", get(path)?.path().len()) }
+        unsafe { write_out(n, "n is NULL", get(path)?.path()?.len()) }
     })
 }
 
@@ -373,7 +341,7 @@ pub unsafe extern "C" fn jp_path_at(
 ) -> jp_status {
     guard_status(|| {
         // SAFETY: forwarded contract.
-        let path = unsafe { get(path) }?.path();
+        let path = unsafe { get(path) }?.path()?;
         if dim != path.dim() {
             return Err(Error::WrongLength {
                 field: Field::Dimension,
@@ -410,7 +378,7 @@ pub unsafe extern "C" fn jp_path_orientation_at(
 ) -> jp_status {
     guard_status(|| {
         // SAFETY: forwarded contract.
-        let path = unsafe { get(path) }?.path();
+        let path = unsafe { get(path) }?.path()?;
         let s = path.orientation_at(t).ok_or(Failure::Binding(
             jp_status::JP_INVALID_ARGUMENT,
             "the path was planned without orientations",
@@ -444,7 +412,7 @@ pub unsafe extern "C" fn jp_path_pieces(
 ) -> jp_status {
     guard_status(|| {
         // SAFETY: forwarded contract.
-        let path = unsafe { get(path) }?.path();
+        let path = unsafe { get(path) }?.path()?;
         let pieces = path.pieces().map(|q| jp_path_piece {
             kind: match q.kind {
                 PieceKind::Line => jp_piece_kind::JP_PIECE_LINE,
@@ -473,7 +441,7 @@ pub unsafe extern "C" fn jp_path_waypoint_info(
 ) -> jp_status {
     guard_status(|| {
         // SAFETY: forwarded contract.
-        let path = unsafe { get(path) }?.path();
+        let path = unsafe { get(path) }?.path()?;
         let w = path.waypoint(index).ok_or(Failure::Binding(
             jp_status::JP_INVALID_ARGUMENT,
             "index is past the last way point",
