@@ -168,6 +168,14 @@ pub enum Error {
         /// The length it has.
         actual: usize,
     },
+    /// The stream's window of way points is full: push again once the arm
+    /// has passed one (back-pressure; nothing is dropped).
+    WindowFull {
+        /// The window's capacity in way points (the restart point included).
+        capacity: usize,
+    },
+    /// The stream is stopping: way points are refused until it is at rest.
+    Stopping,
     /// The numbers are so far apart that a result would overflow or
     /// underflow `f64` (e.g. a jerk limit of 1e-300 with a distance of 1e300).
     OutOfRange,
@@ -188,6 +196,8 @@ impl Error {
             Error::RepeatedWaypoint { .. } => 9,
             Error::TooFewWaypoints { .. } => 10,
             Error::WrongLength { .. } => 11,
+            Error::WindowFull { .. } => 12,
+            Error::Stopping => 13,
         }
     }
 }
@@ -221,6 +231,11 @@ impl fmt::Display for Error {
                  only {distance} is available; the reachable end speed is {reachable_end_speed}"
             ),
             Error::OutOfRange => write!(f, "the request's numbers overflow f64"),
+            Error::WindowFull { capacity } => write!(
+                f,
+                "the stream's window of {capacity} way points is full; push again once the arm passes one"
+            ),
+            Error::Stopping => write!(f, "the stream is stopping; push again once it is at rest"),
             Error::NotFiniteAt { field, index } => {
                 write!(f, "{}[{index}] must be finite", field.name())
             }

@@ -40,6 +40,7 @@ mod ramp;
 pub mod sampling;
 pub mod segment;
 pub mod shape;
+pub mod stream;
 pub mod tolerance;
 
 pub use error::{Error, Field};

@@ -164,25 +164,25 @@ impl Default for PathOptions<'_> {
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct WaypointPlan {
     /// `|p_{i+1} − p_i|` (0 for the last way point).
-    length: f64,
+    pub(crate) length: f64,
     /// Limits along the outgoing line.
-    limits: Option<Limits>,
+    pub(crate) limits: Option<Limits>,
     /// Effective tightness.
-    eps: f64,
+    pub(crate) eps: f64,
     /// Planned speed at the way point.
-    speed: f64,
+    pub(crate) speed: f64,
     /// Start time of the blend (or of the line when there is no blend).
-    t0: f64,
+    pub(crate) t0: f64,
     /// Duration of the blend, `2ε/s` (0 without one).
-    blend_duration: f64,
+    pub(crate) blend_duration: f64,
     /// The blend polynomial chosen for this corner.
-    blend: Option<BlendShape>,
+    pub(crate) blend: Option<BlendShape>,
     /// Stop here so that a long rotation can be synchronised (SPEC §5).
-    force_stop: bool,
+    pub(crate) force_stop: bool,
     /// Start time of the outgoing straight piece.
-    line_t0: f64,
+    pub(crate) line_t0: f64,
     /// The outgoing straight piece's 1-D profile, from `p_i + ε_i·u_i`.
-    line: Option<Segment>,
+    pub(crate) line: Option<Segment>,
 }
 
 impl WaypointPlan {
@@ -253,7 +253,25 @@ pub fn plan_path<'a>(
     options: &PathOptions<'_>,
     storage: &'a mut [WaypointPlan],
 ) -> Result<Path<'a>, Error> {
-    plan(points, dim, limits, options, storage, None)
+    plan(points, dim, limits, options, storage, None, 0.0)
+}
+
+/// [`plan_path`] for a path that continues a motion (the stream's re-plan,
+/// SPEC §1): it starts at `points[0]` with speed `start_speed` along the
+/// first line (acceleration zero), which the look-ahead may not lower, and
+/// way point 1's tightness may use the whole first line (the line is the
+/// rest of a previous one, whose earlier blend is already behind). Fails
+/// with `Error::Infeasible` when the first line cannot bring `start_speed`
+/// to the speed the rest of the path allows.
+pub(crate) fn plan_path_continuing<'a>(
+    points: &'a [f64],
+    dim: usize,
+    limits: &PathLimits<'_>,
+    options: &PathOptions<'_>,
+    start_speed: f64,
+    storage: &'a mut [WaypointPlan],
+) -> Result<Path<'a>, Error> {
+    plan(points, dim, limits, options, storage, None, start_speed)
 }
 
 /// [`plan_path`] with an orientation per way point: fills `rotations[..n]`
@@ -294,6 +312,7 @@ pub fn plan_path_oriented<'a>(
         options,
         storage,
         Some((orientations, rotations)),
+        0.0,
     )
 }
 
@@ -304,6 +323,7 @@ fn plan<'a>(
     options: &PathOptions<'_>,
     storage: &'a mut [WaypointPlan],
     orientation: Option<(&Orientations<'_>, &'a mut [RotationPlan])>,
+    start_speed: f64,
 ) -> Result<Path<'a>, Error> {
     let n = validate(points, dim, limits, options, storage.len())?;
     let plans = storage.get_mut(..n).ok_or(Error::WrongLength {
@@ -329,9 +349,17 @@ fn plan<'a>(
     // Each round either finishes or forces at least one more stop, so at
     // most n rounds; in practice one or two (SPEC §5 synchronisation).
     let mut duration = 0.0;
+    if !(start_speed >= 0.0) || !start_speed.is_finite() {
+        return Err(Error::NotFinite {
+            field: Field::Speed,
+        });
+    }
+    if let Some(first) = plans.first_mut() {
+        first.speed = start_speed;
+    }
     for _ in 0..=n {
-        tightness_and_caps(points, dim, limits, options, plans);
-        look_ahead(shape, plans);
+        tightness_and_caps(points, dim, limits, options, start_speed > 0.0, plans);
+        look_ahead(shape, start_speed > 0.0, plans);
         plan_lines(shape, plans)?;
         duration = layout(plans);
         let Some(r) = rotations.as_deref() else { break };
@@ -604,6 +632,7 @@ fn tightness_and_caps(
     dim: usize,
     limits: &PathLimits<'_>,
     options: &PathOptions<'_>,
+    continuing: bool,
     plans: &mut [WaypointPlan],
 ) {
     let n = plans.len();
@@ -632,7 +661,14 @@ fn tightness_and_caps(
                 .map(|(a, b)| (b + a) * (b + a))
                 .sum::<f64>(),
         );
-        let mut eps = requested_eps.min(0.5 * prev.length).min(0.5 * this.length);
+        // Half of each adjacent line, so blends never overlap; a continued
+        // path's first line has no blend at its start.
+        let before = if continuing && i == 1 {
+            prev.length
+        } else {
+            0.5 * prev.length
+        };
+        let mut eps = requested_eps.min(before).min(0.5 * this.length);
         if su <= 2.0 * REVERSAL_TOLERANCE || this.force_stop {
             eps = 0.0;
         }
@@ -688,10 +724,13 @@ fn line_length(plans: &[WaypointPlan], i: usize) -> f64 {
 
 /// Backward then forward pass (SPEC §5): lower way-point speeds until every
 /// straight piece can change speed within its length.
-fn look_ahead(shape: Shape, plans: &mut [WaypointPlan]) {
+fn look_ahead(shape: Shape, fixed_start: bool, plans: &mut [WaypointPlan]) {
     let n = plans.len();
     let lim = |plans: &[WaypointPlan], i: usize| plans.get(i).and_then(|p| p.limits);
-    for i in (0..n.saturating_sub(1)).rev() {
+    // A continued path's start speed is the arm's: never lowered (the first
+    // line's plan reports it if the rest cannot be reached from it).
+    let first = usize::from(fixed_start);
+    for i in (first..n.saturating_sub(1)).rev() {
         let (Some(l), Some(next)) = (lim(plans, i), plans.get(i + 1).map(|p| p.speed)) else {
             continue;
         };
@@ -876,7 +915,7 @@ impl<'a> Path<'a> {
     }
 
     /// Index of the way point whose blend or outgoing line holds `t`.
-    fn locate(&self, t: f64) -> usize {
+    pub(crate) fn locate(&self, t: f64) -> usize {
         // Binary search over start times: O(log n), no allocation.
         let last = self.plans.len().saturating_sub(2);
         let (mut lo, mut hi) = (0usize, last);

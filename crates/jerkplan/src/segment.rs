@@ -254,6 +254,10 @@ pub fn plan_segment(
     };
     b.seg.n_pieces = 0;
     let reached_amax_1 = b.velocity_ramp(&k, dv1);
+    // The ramp's pieces sum to v_peak up to round-off; the cruise (and the
+    // control point before it) run at v_peak exactly, never an ulp above
+    // the usable limit.
+    b.settle_speed(v_peak);
     b.cruise(t_cruise);
     let reached_amax_2 = b.velocity_ramp(&k, dv2);
     if b.out_of_range {
@@ -333,6 +337,17 @@ pub(crate) fn max_speed_within(
     } else {
         reachable_end_speed(&k, w, cap, length)
     }
+}
+
+/// Distance the direct ramp from speed `v` to rest takes (the stream's
+/// stop).
+pub(crate) fn stop_distance(limits: &Limits, shape: Shape, v: f64) -> f64 {
+    let k = RampKinematics::new(
+        shape.data().c,
+        shape.usable_max_acceleration(limits.max_acceleration()),
+        limits.max_jerk(),
+    );
+    k.distance(v, 0.0)
 }
 
 /// Accumulates pieces in distance coordinates `x` along the direction `σ`.
@@ -456,6 +471,15 @@ impl Builder {
             0.0,
         );
         pulse.t_cruise > 0.0 || pulse.a_peak >= k.a_max
+    }
+
+    /// Replaces the accumulated speed by its exact value `u` (along σ) at
+    /// the current end, where the acceleration is zero.
+    fn settle_speed(&mut self, u: f64) {
+        self.u = u;
+        if let Some(cp) = self.seg.points.get_mut(self.seg.n_pieces) {
+            cp.v = self.sigma * u;
+        }
     }
 
     /// The velocity cruise (one linear piece), if it has a length.

@@ -1,0 +1,347 @@
+//! The streaming planner against the SPEC §7 promises and the offline path.
+
+use jerkplan::path::{plan_path, PathLimits, PathOptions, WaypointPlan};
+use jerkplan::stream::{ArrayBuffers, PushOutcome, Status, Stream, StreamLimits};
+use jerkplan::tolerance::LIMIT_RELATIVE;
+use jerkplan::{Error, Limits, Shape};
+use proptest::prelude::*;
+
+const DT: f64 = 0.001;
+
+fn norm(x: &[f64]) -> f64 {
+    x.iter().map(|a| a * a).sum::<f64>().sqrt()
+}
+
+/// Checks one set-point against the limits and the previous one
+/// (continuity of p, v, a: their change over a tick is bounded by the next
+/// derivative's limit).
+struct Checker {
+    lim: Limits,
+    prev: Option<[Vec<f64>; 3]>,
+    worst: [f64; 3],
+}
+
+impl Checker {
+    fn new(lim: Limits) -> Self {
+        Checker {
+            lim,
+            prev: None,
+            worst: [0.0; 3],
+        }
+    }
+
+    fn check(&mut self, p: &[f64], v: &[f64], a: &[f64], j: &[f64], t: f64) {
+        let tol = 1.0 + LIMIT_RELATIVE;
+        let (vm, am, jm) = (
+            self.lim.max_velocity(),
+            self.lim.max_acceleration(),
+            self.lim.max_jerk(),
+        );
+        self.worst[0] = self.worst[0].max(norm(v) / vm);
+        self.worst[1] = self.worst[1].max(norm(a) / am);
+        self.worst[2] = self.worst[2].max(norm(j) / jm);
+        assert!(norm(v) <= vm * tol, "|v| = {} at t = {t}", norm(v));
+        assert!(norm(a) <= am * tol, "|a| = {} at t = {t}", norm(a));
+        assert!(norm(j) <= jm * tol, "|j| = {} at t = {t}", norm(j));
+        if let Some([pp, pv, pa]) = &self.prev {
+            // Trapezoid consistency over one tick: with |j| ≤ jmax, a is
+            // jmax-Lipschitz, so |Δv − dt·(a + a')/2| ≤ jmax·dt²/4 and
+            // |Δp − dt·(v + v')/2| ≤ jmax·dt³/12. A jump in p or v at a
+            // re-plan, however small against vmax·dt, breaks these.
+            let res = |x: &[f64], xp: &[f64], d: &[f64], dp: &[f64]| {
+                norm(
+                    &x.iter()
+                        .zip(xp)
+                        .zip(d.iter().zip(dp))
+                        .map(|((x, xp), (d, dp))| x - xp - 0.5 * DT * (d + dp))
+                        .collect::<Vec<_>>(),
+                )
+            };
+            let scale = p.iter().fold(1.0f64, |m, x| m.max(x.abs()));
+            let rp = res(p, pp, v, pv);
+            let rv = res(v, pv, a, pa);
+            assert!(
+                rp <= jm * DT * DT * DT / 12.0 * tol + 1e-13 * scale + 1e-12 * vm * DT,
+                "p jumps ({rp}) at t = {t}"
+            );
+            assert!(
+                rv <= jm * DT * DT / 4.0 * tol + 1e-12 * vm,
+                "v jumps ({rv}) at t = {t}"
+            );
+            let da = norm(&a.iter().zip(pa).map(|(x, y)| x - y).collect::<Vec<_>>());
+            assert!(
+                da <= jm * DT * tol + 1e-9 * am,
+                "a jumps by {da} at t = {t}"
+            );
+        }
+        self.prev = Some([p.to_vec(), v.to_vec(), a.to_vec()]);
+    }
+}
+
+#[test]
+fn all_pushed_first_equals_the_offline_path() {
+    let pts = [
+        10.0, 10.0, 2.0, 80.0, 100.0, 100.0, 150.0, 50.0, 100.0, 10.0,
+    ];
+    let lim = Limits::new(259.0, 890.0, 8900.0).unwrap();
+    for shape in Shape::ALL {
+        let mut s = Stream::new(
+            ArrayBuffers::<2, 8>::new(),
+            StreamLimits::Norm(lim),
+            DT,
+            shape,
+            10.0,
+            &pts[..2],
+        )
+        .unwrap();
+        for w in pts[2..].chunks(2) {
+            s.push(w, None, None).unwrap();
+        }
+        let mut slots = [WaypointPlan::default(); 5];
+        let opts = PathOptions {
+            tightness: 10.0,
+            shape,
+            ..Default::default()
+        };
+        let path = plan_path(&pts, 2, &PathLimits::Norm(lim), &opts, &mut slots).unwrap();
+        assert_eq!(s.time_to_end(), path.duration());
+        let (mut p, mut v, mut a, mut j) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+        let (mut q, mut qv, mut qa, mut qj) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+        let mut k = 0u64;
+        loop {
+            let sp = s.next(&mut p, &mut v, &mut a, &mut j);
+            assert_eq!(sp.t, k as f64 * DT);
+            path.at(sp.t, &mut q, &mut qv, &mut qa, &mut qj);
+            assert_eq!((p, v, a, j), (q, qv, qa, qj), "{shape:?} t = {}", sp.t);
+            k += 1;
+            if sp.status == Status::Done {
+                break;
+            }
+        }
+        assert_eq!(p, [100.0, 10.0]);
+    }
+}
+
+/// Runs a stream to rest, pushing `pts` one by one whenever at most `ahead`
+/// way points are queued; returns the outcomes.
+fn just_in_time<const D: usize>(
+    pts: &[f64],
+    lim: Limits,
+    shape: Shape,
+    tight: f64,
+    ahead: usize,
+) -> Vec<PushOutcome> {
+    let dim = D;
+    let mut s = Stream::new(
+        ArrayBuffers::<D, 8>::new(),
+        StreamLimits::Norm(lim),
+        DT,
+        shape,
+        tight,
+        &pts[..dim],
+    )
+    .unwrap();
+    let mut next = 1;
+    let n = pts.len() / dim;
+    let mut c = Checker::new(lim);
+    let mut outcomes = vec![];
+    let (mut p, mut v, mut a, mut j) = ([0.0; 3], [0.0; 3], [0.0; 3], [0.0; 3]);
+    for _ in 0..10_000_000 {
+        while next < n && s.queued() <= ahead {
+            outcomes.push(
+                s.push(&pts[next * dim..(next + 1) * dim], None, None)
+                    .unwrap(),
+            );
+            next += 1;
+        }
+        let sp = s.next(&mut p[..dim], &mut v[..dim], &mut a[..dim], &mut j[..dim]);
+        c.check(&p[..dim], &v[..dim], &a[..dim], &j[..dim], sp.t);
+        if sp.status == Status::Done && next == n {
+            break;
+        }
+    }
+    assert_eq!(
+        &p[..dim],
+        &pts[(n - 1) * dim..],
+        "does not end at the last way point"
+    );
+    assert!(v.iter().chain(&a).all(|x| *x == 0.0));
+    outcomes
+}
+
+#[test]
+fn pushed_just_in_time_keeps_every_promise() {
+    let pts = [
+        10.0, 10.0, 2.0, 80.0, 100.0, 100.0, 150.0, 50.0, 100.0, 10.0,
+    ];
+    let lim = Limits::new(259.0, 890.0, 8900.0).unwrap();
+    for shape in Shape::ALL {
+        // One way point ahead: every push re-plans a moving arm.
+        let o = just_in_time::<2>(&pts, lim, shape, 10.0, 1);
+        assert_eq!(o[0], PushOutcome::FromRest);
+        // Only the very last push may find the arm at rest.
+        let o = just_in_time::<2>(&pts, lim, shape, 10.0, 0);
+        assert!(o.len() == 4);
+    }
+}
+
+#[test]
+fn late_way_point_stops_then_goes_on() {
+    let lim = Limits::new(1.0, 5.0, 50.0).unwrap();
+    let mut s = Stream::new(
+        ArrayBuffers::<2, 8>::new(),
+        StreamLimits::Norm(lim),
+        DT,
+        Shape::Sine,
+        0.2,
+        &[0.0, 0.0],
+    )
+    .unwrap();
+    s.push(&[1.0, 0.0], None, None).unwrap();
+    let (mut p, mut v, mut a, mut j) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+    let mut c = Checker::new(lim);
+    // Run until the arm is in its final deceleration (speed falling, 0.05 s left).
+    while s.time_to_end() > 0.05 {
+        let sp = s.next(&mut p, &mut v, &mut a, &mut j);
+        c.check(&p, &v, &a, &j, sp.t);
+    }
+    let o = s.push(&[1.0, 1.0], None, None).unwrap();
+    assert!(matches!(o, PushOutcome::StopsAtPrevious(_)), "{o:?}");
+    let mut min_dist_to_corner = f64::INFINITY;
+    loop {
+        let sp = s.next(&mut p, &mut v, &mut a, &mut j);
+        c.check(&p, &v, &a, &j, sp.t);
+        min_dist_to_corner = min_dist_to_corner.min(norm(&[p[0] - 1.0, p[1]]));
+        if sp.status == Status::Done {
+            break;
+        }
+    }
+    // It stops there (set-points are 1 ms apart, so within a hair of it).
+    assert!(
+        min_dist_to_corner < 1e-9,
+        "the arm must reach the corner it was stopping at: {min_dist_to_corner}"
+    );
+    assert_eq!(p, [1.0, 1.0]);
+}
+
+#[test]
+fn full_window_refuses_and_drops_nothing() {
+    let lim = Limits::new(1.0, 5.0, 50.0).unwrap();
+    let mut s = Stream::new(
+        ArrayBuffers::<1, 4>::new(),
+        StreamLimits::Norm(lim),
+        DT,
+        Shape::Smooth,
+        0.1,
+        &[0.0],
+    )
+    .unwrap();
+    for x in [1.0, 2.0, 3.0] {
+        s.push(&[x], None, None).unwrap();
+    }
+    assert_eq!(
+        s.push(&[4.0], None, None),
+        Err(Error::WindowFull { capacity: 4 })
+    );
+    let (mut p, mut v, mut a, mut j) = ([0.0], [0.0], [0.0], [0.0]);
+    let mut pushed = false;
+    loop {
+        let sp = s.next(&mut p, &mut v, &mut a, &mut j);
+        if !pushed && s.push(&[4.0], None, None).is_ok() {
+            pushed = true;
+        }
+        if sp.status == Status::Done && pushed {
+            break;
+        }
+    }
+    assert_eq!(p, [4.0]);
+}
+
+#[test]
+fn stop_comes_to_rest_on_the_path_and_can_go_on() {
+    let lim = Limits::new(1.0, 5.0, 50.0).unwrap();
+    for shape in Shape::ALL {
+        for stop_at in [5u64, 100, 700, 1300, 2100] {
+            let mut s = Stream::new(
+                ArrayBuffers::<2, 8>::new(),
+                StreamLimits::Norm(lim),
+                DT,
+                shape,
+                0.2,
+                &[0.0, 0.0],
+            )
+            .unwrap();
+            for w in [[1.0, 0.0], [1.0, 1.0], [2.0, 1.0]] {
+                s.push(&w, None, None).unwrap();
+            }
+            let (mut p, mut v, mut a, mut j) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+            let mut c = Checker::new(lim);
+            for _ in 0..stop_at {
+                let sp = s.next(&mut p, &mut v, &mut a, &mut j);
+                c.check(&p, &v, &a, &j, sp.t);
+            }
+            let planned_end = s.time() + s.time_to_end();
+            s.stop().unwrap();
+            assert!(s.time() + s.time_to_end() <= planned_end + 1e-12);
+            assert_eq!(
+                s.push(&[0.0, 5.0], None, None)
+                    .err()
+                    .filter(|_| s.status() != Status::Done),
+                Some(Error::Stopping).filter(|_| s.status() != Status::Done)
+            );
+            loop {
+                let sp = s.next(&mut p, &mut v, &mut a, &mut j);
+                c.check(&p, &v, &a, &j, sp.t);
+                // On the polyline (0,0)-(1,0)-(1,1)-(2,1) within the tightness.
+                let on = p[1].abs() <= 0.2 + 1e-6
+                    || (p[0] - 1.0).abs() <= 0.2 + 1e-6
+                    || (p[1] - 1.0).abs() <= 0.2 + 1e-6;
+                assert!(on, "left the path at {p:?}");
+                if sp.status == Status::Done {
+                    break;
+                }
+            }
+            assert_eq!(norm(&v), 0.0);
+            // And it goes on from where it stopped.
+            let here = p;
+            assert_eq!(
+                s.push(&[here[0], here[1] + 0.5], None, None),
+                Ok(PushOutcome::FromRest)
+            );
+            loop {
+                let sp = s.next(&mut p, &mut v, &mut a, &mut j);
+                c.check(&p, &v, &a, &j, sp.t);
+                if sp.status == Status::Done {
+                    break;
+                }
+            }
+            assert_eq!(p, [here[0], here[1] + 0.5]);
+        }
+    }
+}
+
+fn log_uniform(lo: f64, hi: f64) -> impl Strategy<Value = f64> {
+    (lo.ln()..hi.ln()).prop_map(f64::exp)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 300, ..ProptestConfig::default() })]
+
+    /// Random 3-D way points pushed at random moments (0 to 2 ahead), every
+    /// shape: limits, continuity, exact end at rest.
+    #[test]
+    fn random_streams_keep_every_promise(
+        pts in prop::collection::vec(-1.0f64..1.0, 6..24),
+        tight in prop_oneof![Just(0.0), 0.0f64..0.3],
+        ahead in 0usize..3,
+        shape in 0usize..3,
+        scale in log_uniform(0.1, 10.0),
+    ) {
+        let n = pts.len() / 3;
+        let pts: Vec<f64> = pts[..3 * n].iter().map(|x| x * scale).collect();
+        // Repeated consecutive points are refused by the path planner.
+        prop_assume!((1..n).all(|i| pts[3 * i..3 * i + 3] != pts[3 * i - 3..3 * i]));
+        let lim = Limits::new(scale, 5.0 * scale, 50.0 * scale).unwrap();
+        just_in_time::<3>(&pts, lim, Shape::ALL[shape], tight * scale, ahead);
+    }
+}
