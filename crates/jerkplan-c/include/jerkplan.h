@@ -62,6 +62,11 @@ typedef enum jp_status {
   JP_TOO_FEW_WAYPOINTS = 10,
   // An array or a dimension has the wrong length.
   JP_WRONG_LENGTH = 11,
+  // The streaming planner's window of way points is full (back-pressure;
+  // not returned by any function yet: the stream is not wrapped).
+  JP_WINDOW_FULL = 12,
+  // The streaming planner is stopping (not returned by any function yet).
+  JP_STOPPING = 13,
   // A core error this version of the binding has no code for (the
   // message says what it is).
   JP_OTHER_CORE_ERROR = 99,

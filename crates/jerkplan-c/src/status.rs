@@ -39,6 +39,11 @@ pub enum jp_status {
     JP_TOO_FEW_WAYPOINTS = 10,
     /// An array or a dimension has the wrong length.
     JP_WRONG_LENGTH = 11,
+    /// The streaming planner's window of way points is full (back-pressure;
+    /// not returned by any function yet: the stream is not wrapped).
+    JP_WINDOW_FULL = 12,
+    /// The streaming planner is stopping (not returned by any function yet).
+    JP_STOPPING = 13,
     /// A core error this version of the binding has no code for (the
     /// message says what it is).
     JP_OTHER_CORE_ERROR = 99,
@@ -59,7 +64,7 @@ pub enum jp_status {
 
 impl jp_status {
     /// Every status, for iteration in tests.
-    pub(crate) const ALL: [jp_status; 18] = [
+    pub(crate) const ALL: [jp_status; 20] = [
         jp_status::JP_OK,
         jp_status::JP_NOT_FINITE,
         jp_status::JP_NOT_POSITIVE,
@@ -72,6 +77,8 @@ impl jp_status {
         jp_status::JP_REPEATED_WAYPOINT,
         jp_status::JP_TOO_FEW_WAYPOINTS,
         jp_status::JP_WRONG_LENGTH,
+        jp_status::JP_WINDOW_FULL,
+        jp_status::JP_STOPPING,
         jp_status::JP_OTHER_CORE_ERROR,
         jp_status::JP_NULL_POINTER,
         jp_status::JP_BAD_HANDLE,
@@ -104,6 +111,8 @@ impl jp_status {
             jp_status::JP_REPEATED_WAYPOINT => c"JP_REPEATED_WAYPOINT",
             jp_status::JP_TOO_FEW_WAYPOINTS => c"JP_TOO_FEW_WAYPOINTS",
             jp_status::JP_WRONG_LENGTH => c"JP_WRONG_LENGTH",
+            jp_status::JP_WINDOW_FULL => c"JP_WINDOW_FULL",
+            jp_status::JP_STOPPING => c"JP_STOPPING",
             jp_status::JP_OTHER_CORE_ERROR => c"JP_OTHER_CORE_ERROR",
             jp_status::JP_NULL_POINTER => c"JP_NULL_POINTER",
             jp_status::JP_BAD_HANDLE => c"JP_BAD_HANDLE",
@@ -172,6 +181,8 @@ mod tests {
                 expected: 2,
                 actual: 1,
             },
+            Error::WindowFull { capacity: 8 },
+            Error::Stopping,
         ];
         for e in all {
             let s = jp_status::from_core(&e);

@@ -4,8 +4,9 @@
  * Prints "N passed, N failed" last; exits non-zero on any failure.
  *
  * JP_PANIC and JP_OTHER_CORE_ERROR cannot be produced from any input (the
- * core has no reachable panic, and every core error has its code): here
- * only their names are checked; the panic boundary itself is tested in Rust
+ * core has no reachable panic, and every core error has its code), nor
+ * JP_WINDOW_FULL and JP_STOPPING (the streaming planner is not wrapped
+ * yet): here only their names and numbers are checked; the panic boundary itself is tested in Rust
  * (crates/jerkplan-c/src/boundary.rs, a_panic_becomes_jp_panic...).
  */
 #include <float.h>
@@ -65,6 +66,8 @@ static void status_names(void) {
   CHECK(strcmp(jp_status_name(-1), "JP_UNKNOWN_STATUS") == 0);
   /* Stable numbers: the core's Error::code() and the binding's own. */
   CHECK(JP_NOT_FINITE == 1 && JP_INFEASIBLE == 5 && JP_WRONG_LENGTH == 11);
+  CHECK(JP_WINDOW_FULL == 12 && JP_STOPPING == 13);
+  CHECK(strcmp(jp_status_name(JP_WINDOW_FULL), "JP_WINDOW_FULL") == 0);
   CHECK(JP_NULL_POINTER == 100 && JP_PANIC == 104);
   CHECK(jp_version() != NULL && jp_version()[0] >= '0' && jp_version()[0] <= '9');
 }
