@@ -1,6 +1,5 @@
 # Thesis §5.2: a 2-D path through five way points, blended at the interior
 # ones with tightness 10. Units: mm and s.
-# (Needs paths in the core; until then jerkplan says they are not available.)
 limits: {vmax: 259, amax: 890, jmax: 8900}
 shape: sine
 tightness: 10

@@ -15,9 +15,19 @@ Example (thesis §5.1 limits, mm and s)::
     >>> bool(abs(s.a).max() <= lim.amax)
     True
 
+Paths through many way points in any number of dimensions (thesis §5.2)::
+
+    >>> path = jp.plan_path([[10, 10], [2, 80], [100, 100], [150, 50], [100, 10]],
+    ...                     jp.Limits(vmax=259.0, amax=890.0, jmax=8900.0), tightness=10.0)
+    >>> [p.kind for p in path.pieces][:3]
+    ['straight', 'blend', 'straight']
+    >>> s = path.sample(0.001)
+    >>> s.p.shape[1], s.p[-1].tolist()
+    (2, [100.0, 10.0])
+
 Every bad input raises ``ValueError`` whose message names the argument and
-the value; :class:`InfeasibleError` (a ``ValueError``) carries the reachable
-bound of a request that cannot be met.
+the value (and, for one way point's value, its index); :class:`InfeasibleError`
+(a ``ValueError``) carries the reachable bound of a request that cannot be met.
 """
 
 from jerkplan._jerkplan import (
@@ -25,12 +35,17 @@ from jerkplan._jerkplan import (
     MAX_CONTROL_POINTS,
     MAX_SAMPLES,
     SHAPES,
+    AxisLimits,
     InfeasibleError,
     Limits,
+    Path,
+    PathPiece,
+    PathSamples,
     Piece,
     Samples,
     Segment,
     __version__,
+    plan_path,
     plan_segment,
 )
 
@@ -39,11 +54,16 @@ __all__ = [
     "MAX_CONTROL_POINTS",
     "MAX_SAMPLES",
     "SHAPES",
+    "AxisLimits",
     "InfeasibleError",
     "Limits",
+    "Path",
+    "PathPiece",
+    "PathSamples",
     "Piece",
     "Samples",
     "Segment",
     "__version__",
+    "plan_path",
     "plan_segment",
 ]

@@ -16,7 +16,7 @@ from pathlib import Path
 
 from jerkplan import __version__
 from jerkplan.io import InputError, load_request, write_csv, write_json
-from jerkplan.plan import NotAvailableError, plan
+from jerkplan.plan import plan
 from jerkplan.plot import PLOT_FORMATS
 
 EXIT_OK = 0
@@ -30,6 +30,7 @@ thesis's figures.
 examples:
   jerkplan demo --out figures
   jerkplan plan examples/01-reaches-amax-and-vmax.yaml --csv out.csv --plot out.png
+  jerkplan plan examples/04-path-5.2.yaml --json path.json --plot path.png
 """
 
 PLAN_HELP = """\
@@ -38,20 +39,29 @@ its pieces and control points (JSON) and a plot (PNG, SVG or PDF). Without an
 output option it prints a summary.
 
 input file (YAML or JSON):
-  limits: {vmax: 444.5, amax: 2540, jmax: 79760}   # required
+  limits: {vmax: 444.5, amax: 2540, jmax: 79760}   # limits on the norms, or:
+  # axis_limits: {vmax: [1, 2], amax: [5, 5], jmax: [50, 20]}  # one per axis
   shape: sine                  # optional: sine (default), smooth, constant-jerk
   tightness: 10                # optional default for interior way points (paths)
   waypoints:                   # at least two
     - {p: 0, v: 0}             # 1-D: p a number, v an optional velocity
     - {p: 300}
-  # n-D: p a list, all of one length; optional `speed` and `tightness`
-  # at interior way points
+  # A 1-D file with two way points is a segment; anything else is a path:
+  # p a list (all of one length), optional `speed` (absolute, units/s) and
+  # `tightness` at interior way points, optional `q: [w, x, y, z]` at every
+  # way point with top-level `angular_limits: {vmax: .., amax: .., jmax: ..}`
+  # (radians).
 
 outputs:
-  CSV   header t,p0..,v0..,a0..,j0.., one row per sample at t = k*dt and the
-        final instant, floats in full (round-trip) precision
+  CSV   header t,p0..,v0..,a0..,j0.. (plus q0..q3,w0..w2 with orientations),
+        one row per sample at t = k*dt and the final instant, floats in full
+        (round-trip) precision
   JSON  duration, shape, case, limits, pieces (kind, start, end) and the
-        control points
+        control points (for a path: the states where its pieces meet), and
+        for paths the way points, effective tightness and way-point speeds
+  plot  p, v, a, j against t (for a path per axis, with |v|, |a|, |j| against
+        norm limits); for a 2-D or 3-D path also the path itself, straight
+        parts and blends in different colours
   Output files are written completely or not at all.
 
 example:
@@ -63,7 +73,7 @@ DEMO_HELP = """\
 Writes the thesis's chapter 5 figures as PNG files: the three §5.1 cases
 (reaches amax and vmax / amax only / neither; vmax 444.5 mm/s, amax 2540
 mm/s², jmax 79760 mm/s³), each with the three shapes side by side, and the
-§5.2 path once paths exist.
+§5.2 path (tightness 10, with the tightness-0 polyline for comparison).
 
 example:
   jerkplan demo --out jerkplan-demo
@@ -157,12 +167,7 @@ def cmd_plan(args: argparse.Namespace) -> int:
     traj = plan(request)
     progress = not args.no_progress
     n = traj.sample_count(args.dt)
-    print(
-        f"{args.input}: {traj.kind}, {traj.dimension}-D, shape {traj.shape}"
-        + (f", {traj.case}" if traj.case else "")
-        + f", duration {traj.duration!r} s, {len(traj.pieces)} pieces, "
-        f"{len(traj.control_points)} control points"
-    )
+    print(f"{args.input}: {traj.summary()}")
     if args.csv:
         try:
             rows = write_csv(args.csv, traj, args.dt, progress=progress)
@@ -215,8 +220,6 @@ def main(argv: Sequence[str] | None = None) -> int:
 
         status = EXIT_FAILED if isinstance(e.__cause__, InfeasibleError) else EXIT_BAD_INPUT
         return _fail(str(e), status)
-    except NotAvailableError as e:
-        return _fail(str(e), EXIT_FAILED)
     except OSError as e:
         where = e.filename or ""
         return _fail(f"{where}: cannot write: {e.strerror or e}", EXIT_FAILED)

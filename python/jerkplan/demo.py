@@ -2,23 +2,24 @@
 
 §5.1: three point-to-point moves under vmax = 444.5 mm/s, amax = 2540 mm/s²,
 jmax = 79760 mm/s³, one figure per case with the three shapes side by side.
-§5.2: the 2-D path through five way points (drawn once paths exist in the
-core; until then the figure is skipped with a note). The same requests are in
-the repository's ``examples/`` folder.
+§5.2: the 2-D path through five way points with tightness 10, straight parts
+and blends in different colours, beside the tightness-0 polyline (which stops
+at every way point) for comparison. The same requests are in the
+repository's ``examples/`` folder.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from jerkplan._jerkplan import SHAPES, Limits, plan_segment
 from jerkplan.io import Request, Waypoint
-from jerkplan.plan import NotAvailableError, plan_path
+from jerkplan.plan import plan_path_request
 from jerkplan.plot import save_figure, shapes_figure, trajectory_figure
 from jerkplan.progress import bar
-from jerkplan.trajectory import SegmentTrajectory
+from jerkplan.trajectory import PathTrajectory, SegmentTrajectory
 
 DEFAULT_OUT = "jerkplan-demo"
 
@@ -82,15 +83,37 @@ def path_request() -> Request:
     )
 
 
-def path_figure():
-    """The §5.2 figure, or ``None`` while the core has no paths."""
-    try:
-        traj = plan_path(path_request())
-    except NotAvailableError:
-        return None
-    return trajectory_figure(
-        traj, title="Thesis §5.2: path through five way points, tightness 10", units="mm"
+def path_trajectories() -> tuple[PathTrajectory, PathTrajectory]:
+    """The §5.2 path with tightness 10, and with tightness 0 (the polyline)."""
+    request = path_request()
+    blended = plan_path_request(request)
+    polyline = plan_path_request(replace(request, tightness=0.0))
+    return blended, polyline
+
+
+def path_durations() -> tuple[float, float]:
+    """Durations of the §5.2 path with tightness 10 and with tightness 0."""
+    blended, polyline = path_trajectories()
+    return blended.duration, polyline.duration
+
+
+def path_figure(say: Callable[[str], None] | None = None):
+    """The §5.2 figure: the path beside p, v, a, j (blends shaded), with the
+    tightness-0 polyline drawn for comparison; ``say`` gets both durations."""
+    blended, polyline = path_trajectories()
+    if say is not None:
+        say(
+            f"§5.2 path: {blended.duration:.4f} s with tightness {TIGHTNESS_5_2:g}, "
+            f"{polyline.duration:.4f} s with tightness 0 (stopping at every way point)"
+        )
+    lim = blended.limits
+    title = (
+        f"Thesis §5.2: path through five way points, tightness {TIGHTNESS_5_2:g} mm, "
+        f"sine shape: {blended.duration:.3f} s (tightness 0: {polyline.duration:.3f} s)\n"
+        f"vmax {lim.vmax:g} mm/s, amax {lim.amax:g} mm/s², jmax {lim.jmax:g} mm/s³ "
+        f"on the norms"
     )
+    return trajectory_figure(blended, title=title, units="mm", compare=polyline)
 
 
 def run_demo(
@@ -104,17 +127,13 @@ def run_demo(
     jobs: list[tuple[str, Callable[[], object]]] = [
         (c.file, lambda c=c: case_figure(c)) for c in CASES_5_1
     ]
-    jobs.append((PATH_FILE, path_figure))
+    jobs.append((PATH_FILE, lambda: path_figure(say)))
     written: list[Path] = []
     with bar(total=len(jobs), desc="demo figures", unit="figure", enable=progress) as pb:
         for name, make in jobs:
-            fig = make()
-            if fig is None:
-                say(f"skipped {name}: paths are not available yet in the core")
-            else:
-                target = out / name
-                save_figure(fig, target)
-                written.append(target)
-                say(f"wrote {target}")
+            target = out / name
+            save_figure(make(), target)
+            written.append(target)
+            say(f"wrote {target}")
             pb.update(1)
     return written

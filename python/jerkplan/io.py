@@ -2,14 +2,18 @@
 
 Input (see ``jerkplan plan --help``)::
 
-    limits: {vmax: 444.5, amax: 2540, jmax: 79760}   # required
+    limits: {vmax: 444.5, amax: 2540, jmax: 79760}   # on the norms; or instead
+    # axis_limits: {vmax: [..], amax: [..], jmax: [..]}  one value per axis
     shape: sine                                       # optional, default sine
     tightness: 10                                     # optional, paths only
+    angular_limits: {vmax: 1, amax: 5, jmax: 50}      # with orientations q
     waypoints:                                        # at least two
       - {p: 0, v: 0}     # 1-D: p a number, v an optional velocity
       - {p: 300}
-    # n-D: p a list, all of one length; optional `speed` and `tightness`
-    # at interior way points
+    # n-D: p a list, all of one length; optional `speed` (absolute, units/s)
+    # and `tightness` at interior way points; optional `q: [w, x, y, z]` at
+    # every way point or none. A 1-D file with two way points (and no q) is
+    # a segment, anything else a path.
 
 Every problem raises :class:`InputError`, whose one-line message names the
 file, the field (``limits.vmax``, ``waypoints[2].p[1]``) and what is wrong.
@@ -32,13 +36,13 @@ from typing import IO, Any
 
 import numpy as np
 
-from jerkplan._jerkplan import SHAPES, Limits
+from jerkplan._jerkplan import SHAPES, AxisLimits, Limits
 from jerkplan.trajectory import Trajectory
 
 INPUT_SUFFIXES = (".yaml", ".yml", ".json")
-TOP_LEVEL_KEYS = ("limits", "shape", "tightness", "waypoints")
+TOP_LEVEL_KEYS = ("limits", "axis_limits", "angular_limits", "shape", "tightness", "waypoints")
 LIMIT_KEYS = ("vmax", "amax", "jmax")
-WAYPOINT_KEYS = ("p", "v", "speed", "tightness")
+WAYPOINT_KEYS = ("p", "v", "speed", "tightness", "q")
 
 
 class InputError(ValueError):
@@ -60,6 +64,7 @@ class Waypoint:
     v: float | None = None
     speed: float | None = None
     tightness: float | None = None
+    q: tuple[float, float, float, float] | None = None
 
 
 @dataclass(frozen=True)
@@ -67,14 +72,24 @@ class Request:
     """A validated input file."""
 
     source: str
-    limits: Limits
+    limits: Limits | AxisLimits
     shape: str
     waypoints: tuple[Waypoint, ...]
     tightness: float | None = None
+    angular_limits: Limits | None = None
 
     @property
     def dimension(self) -> int:
         return len(self.waypoints[0].p)
+
+    @property
+    def oriented(self) -> bool:
+        return self.waypoints[0].q is not None
+
+    @property
+    def limits_field(self) -> str:
+        """The file's key the limits came from."""
+        return "axis_limits" if isinstance(self.limits, AxisLimits) else "limits"
 
 
 def load_request(path: str | os.PathLike[str]) -> Request:
@@ -126,7 +141,15 @@ def parse_request(data: Any, source: str = "<input>") -> Request:
             source, None, f"expected a mapping with 'limits' and 'waypoints', got {_kind(data)}"
         )
     _check_keys(data, TOP_LEVEL_KEYS, source, None)
-    limits = _parse_limits(data.get("limits"), source)
+    if "limits" in data and "axis_limits" in data:
+        raise InputError(
+            source, "axis_limits", "give either limits (on the norms) or axis_limits, not both"
+        )
+    axis_values = None
+    if "axis_limits" in data:
+        axis_values = _parse_axis_limits(data["axis_limits"], source)
+    else:
+        limits = _parse_limits(data.get("limits"), source)
     shape = data.get("shape", "sine")
     if not isinstance(shape, str) or shape not in (*SHAPES, "constant_jerk"):
         names = ", ".join(repr(s) for s in SHAPES)
@@ -135,7 +158,30 @@ def parse_request(data: Any, source: str = "<input>") -> Request:
     if "tightness" in data:
         tightness = _non_negative(data["tightness"], source, "tightness")
     waypoints = _parse_waypoints(data.get("waypoints"), source)
-    return Request(source, limits, shape, waypoints, tightness)
+    dim = len(waypoints[0].p)
+    if axis_values is not None:
+        for key, values in zip(LIMIT_KEYS, axis_values):
+            if len(values) != dim:
+                raise InputError(
+                    source,
+                    f"axis_limits.{key}",
+                    f"has {len(values)} value{'s' if len(values) != 1 else ''}, "
+                    f"the way points have {dim} coordinate{'s' if dim != 1 else ''}",
+                )
+        limits = AxisLimits(*axis_values)
+    oriented = waypoints[0].q is not None
+    angular = None
+    if "angular_limits" in data:
+        if not oriented:
+            raise InputError(
+                source, "angular_limits", "given, but no way point has an orientation q"
+            )
+        angular = _parse_limits(data["angular_limits"], source, "angular_limits")
+    elif oriented:
+        raise InputError(
+            source, "angular_limits", "missing (needed with orientations q; give vmax, amax, jmax)"
+        )
+    return Request(source, limits, shape, waypoints, tightness, angular)
 
 
 def _kind(x: Any) -> str:
@@ -186,20 +232,45 @@ def _non_negative(x: Any, source: str, field: str) -> float:
     return value
 
 
-def _parse_limits(x: Any, source: str) -> Limits:
+def _parse_limits(x: Any, source: str, name: str = "limits") -> Limits:
     if x is None:
-        raise InputError(source, "limits", "missing (give vmax, amax and jmax)")
+        more = " or axis_limits" if name == "limits" else ""
+        raise InputError(source, name, f"missing (give vmax, amax and jmax{more})")
     if not isinstance(x, Mapping):
         raise InputError(
-            source, "limits", f"must be a mapping with vmax, amax and jmax, got {_kind(x)}"
+            source, name, f"must be a mapping with vmax, amax and jmax, got {_kind(x)}"
         )
-    _check_keys(x, LIMIT_KEYS, source, "limits")
+    _check_keys(x, LIMIT_KEYS, source, name)
     values = []
     for key in LIMIT_KEYS:
         if key not in x:
-            raise InputError(source, f"limits.{key}", "missing")
-        values.append(_positive(x[key], source, f"limits.{key}"))
+            raise InputError(source, f"{name}.{key}", "missing")
+        values.append(_positive(x[key], source, f"{name}.{key}"))
     return Limits(*values)
+
+
+def _parse_axis_limits(x: Any, source: str) -> list[list[float]]:
+    """``axis_limits``: vmax, amax, jmax, each a list with one positive
+    number per axis (lengths checked against the way points later)."""
+    if not isinstance(x, Mapping):
+        raise InputError(
+            source,
+            "axis_limits",
+            f"must be a mapping with vmax, amax and jmax lists, got {_kind(x)}",
+        )
+    _check_keys(x, LIMIT_KEYS, source, "axis_limits")
+    values = []
+    for key in LIMIT_KEYS:
+        field = f"axis_limits.{key}"
+        if key not in x:
+            raise InputError(source, field, "missing")
+        v = x[key]
+        if not isinstance(v, list) or not v:
+            raise InputError(
+                source, field, f"must be a list of numbers, one per axis, got {_kind(v)}"
+            )
+        values.append([_positive(c, source, f"{field}[{k}]") for k, c in enumerate(v)])
+    return values
 
 
 def _parse_waypoints(x: Any, source: str) -> tuple[Waypoint, ...]:
@@ -212,6 +283,7 @@ def _parse_waypoints(x: Any, source: str) -> tuple[Waypoint, ...]:
     points: list[Waypoint] = []
     first_dim: int | None = None
     first_is_list = False
+    first_has_q = False
     last = len(x) - 1
     for i, w in enumerate(x):
         where = f"waypoints[{i}]"
@@ -230,13 +302,23 @@ def _parse_waypoints(x: Any, source: str) -> tuple[Waypoint, ...]:
                 f"mixed dimensions: {_describe(p, is_list)} here, "
                 f"but {_describe_dim(first_dim, first_is_list)} in waypoints[0].p",
             )
-        v = speed = tightness = None
+        v = speed = tightness = q = None
+        if i == 0:
+            first_has_q = "q" in w
+        elif ("q" in w) != first_has_q:
+            missing = where if first_has_q else "waypoints[0]"
+            raise InputError(
+                source, f"{missing}.q", "missing (give q at every way point or at none)"
+            )
+        if "q" in w:
+            q = _parse_quaternion(w["q"], source, f"{where}.q")
         if "v" in w:
-            if is_list and len(p) > 1:
+            if (is_list and len(p) > 1) or len(x) > 2 or "q" in w:
                 raise InputError(
                     source,
                     f"{where}.v",
-                    "v is for 1-D way points; give the path speed as 'speed'",
+                    "v is for 1-D segments between two way points; "
+                    "give a path's speed as 'speed' at interior way points",
                 )
             v = _number(w["v"], source, f"{where}.v")
         for key in ("speed", "tightness"):
@@ -250,8 +332,17 @@ def _parse_waypoints(x: Any, source: str) -> tuple[Waypoint, ...]:
             speed = _non_negative(w["speed"], source, f"{where}.speed")
         if "tightness" in w:
             tightness = _non_negative(w["tightness"], source, f"{where}.tightness")
-        points.append(Waypoint(p, v, speed, tightness))
+        points.append(Waypoint(p, v, speed, tightness, q))
     return tuple(points)
+
+
+def _parse_quaternion(x: Any, source: str, field: str) -> tuple[float, float, float, float]:
+    if not isinstance(x, list) or len(x) != 4:
+        raise InputError(source, field, f"must be a list [w, x, y, z], got {_kind(x)}")
+    w, qx, qy, qz = (_number(c, source, f"{field}[{k}]") for k, c in enumerate(x))
+    if w == qx == qy == qz == 0.0:
+        raise InputError(source, field, "must not be the zero quaternion")
+    return (w, qx, qy, qz)
 
 
 def _parse_position(x: Any, source: str, field: str) -> tuple[tuple[float, ...], bool]:
@@ -301,9 +392,13 @@ def _umask() -> int:
     return mask
 
 
-def csv_header(dimension: int) -> list[str]:
-    """``t, p0..p{d-1}, v0.., a0.., j0..``."""
-    return ["t"] + [f"{q}{k}" for q in "pvaj" for k in range(dimension)]
+def csv_header(dimension: int, oriented: bool = False) -> list[str]:
+    """``t, p0..p{d-1}, v0.., a0.., j0..``, then ``q0..q3, w0..w2`` (the
+    orientation ``w, x, y, z`` and the angular velocity) when oriented."""
+    names = ["t"] + [f"{q}{k}" for q in "pvaj" for k in range(dimension)]
+    if oriented:
+        names += [f"q{k}" for k in range(4)] + [f"w{k}" for k in range(3)]
+    return names
 
 
 def write_csv(
@@ -318,13 +413,15 @@ def write_csv(
     from jerkplan.progress import bar
 
     s = trajectory.sample(dt)
-    table = np.column_stack([s.t, s.p, s.v, s.a, s.j])
+    oriented = s.q is not None and s.w is not None
+    columns = [s.t, s.p, s.v, s.a, s.j] + ([s.q, s.w] if oriented else [])
+    table = np.column_stack(columns)
     n = table.shape[0]
     with (
         atomic_write(path) as f,
         bar(total=n, desc=f"writing {Path(path).name}", unit="row", enable=progress) as pb,
     ):
-        f.write(",".join(csv_header(trajectory.dimension)) + "\n")
+        f.write(",".join(csv_header(trajectory.dimension, oriented)) + "\n")
         for start in range(0, n, chunk):
             rows = table[start : start + chunk].tolist()
             f.write("\n".join(",".join(map(repr, row)) for row in rows))
@@ -342,10 +439,12 @@ def read_csv(path: str | os.PathLike[str]) -> dict[str, np.ndarray]:
 
 
 def trajectory_document(trajectory: Trajectory) -> dict[str, Any]:
-    """The JSON output as a plain dictionary."""
+    """The JSON output as a plain dictionary. Paths add their way points,
+    effective tightness and way-point speeds, per-axis limits as
+    ``axis_limits`` (lists), and ``angular_limits`` when oriented."""
     lim = trajectory.limits
     cp = trajectory.control_points
-    return {
+    doc: dict[str, Any] = {
         "format": "jerkplan-trajectory",
         "version": 1,
         "source": trajectory.source,
@@ -353,7 +452,6 @@ def trajectory_document(trajectory: Trajectory) -> dict[str, Any]:
         "dimension": trajectory.dimension,
         "shape": trajectory.shape,
         "case": trajectory.case,
-        "limits": {"vmax": lim.vmax, "amax": lim.amax, "jmax": lim.jmax},
         "duration": trajectory.duration,
         "pieces": [
             {"kind": p.kind, "start": p.start, "end": p.end, **p.extra} for p in trajectory.pieces
@@ -365,6 +463,22 @@ def trajectory_document(trajectory: Trajectory) -> dict[str, Any]:
             "a": cp.a.tolist(),
         },
     }
+    key = "axis_limits" if isinstance(lim, AxisLimits) else "limits"
+    doc[key] = _limits_document(lim)
+    angular = getattr(trajectory, "angular_limits", None)
+    if angular is not None:
+        doc["angular_limits"] = _limits_document(angular)
+    for name in ("waypoints", "effective_tightness", "waypoint_speeds"):
+        value = getattr(trajectory, name, None)
+        if value is not None:
+            doc[name] = np.asarray(value).tolist()
+    return doc
+
+
+def _limits_document(lim: Limits | AxisLimits) -> dict[str, Any]:
+    if isinstance(lim, AxisLimits):
+        return {k: getattr(lim, k).tolist() for k in LIMIT_KEYS}
+    return {k: getattr(lim, k) for k in LIMIT_KEYS}
 
 
 def write_json(path: str | os.PathLike[str], trajectory: Trajectory) -> None:

@@ -1,11 +1,13 @@
 """From a validated input file to a trajectory: the routing between the
-core's planners."""
+core's planners, and the core's errors mapped back to the file's fields."""
 
 from __future__ import annotations
 
-from jerkplan._jerkplan import plan_segment
+import re
+
+from jerkplan._jerkplan import AxisLimits, Limits, plan_path, plan_segment
 from jerkplan.io import InputError, Request
-from jerkplan.trajectory import SegmentTrajectory, Trajectory
+from jerkplan.trajectory import PathTrajectory, SegmentTrajectory, Trajectory
 
 #: How the core names an argument of ``plan_segment`` → the input file's field.
 SEGMENT_FIELDS = {
@@ -19,40 +21,94 @@ SEGMENT_FIELDS = {
     "shape": "shape",
 }
 
+#: A per-way-point argument of ``plan_path`` → the way point's key in the file.
+PATH_WAYPOINT_KEYS = {
+    "points": "p",
+    "tightness": "tightness",
+    "speeds": "speed",
+    "orientations": "q",
+}
 
-class NotAvailableError(Exception):
-    """The request needs a planner the core does not have yet."""
+#: A whole argument of ``plan_path`` → the file's field.
+PATH_FIELDS = {
+    "points": "waypoints",
+    "tightness": "tightness",
+    "angular_limits": "angular_limits",
+    "shape": "shape",
+}
 
 
 def plan(request: Request) -> Trajectory:
-    """Plans a request: a 1-D file with two way points is one segment,
-    anything else is a path. Core errors become :class:`InputError` naming
-    the file's field."""
-    if request.dimension == 1 and len(request.waypoints) == 2:
+    """Plans a request: a 1-D file with two way points (and no
+    orientations) is one segment, anything else is a path. Core errors
+    become :class:`InputError` naming the file's field."""
+    if request.dimension == 1 and len(request.waypoints) == 2 and not request.oriented:
         return plan_two_point_segment(request)
-    return plan_path(request)
+    return plan_path_request(request)
 
 
 def plan_two_point_segment(request: Request) -> SegmentTrajectory:
     w1, w2 = request.waypoints
+    limits = request.limits
+    fields = dict(SEGMENT_FIELDS)
+    if isinstance(limits, AxisLimits):
+        # One axis: its limits are the segment's.
+        limits = Limits(float(limits.vmax[0]), float(limits.amax[0]), float(limits.jmax[0]))
+        fields.update({k: f"axis_limits.{k}[0]" for k in ("vmax", "amax", "jmax")})
     try:
         seg = plan_segment(
             w1.p[0],
             w2.p[0],
             v1=w1.v or 0.0,
             v2=w2.v or 0.0,
-            limits=request.limits,
+            limits=limits,
             shape=request.shape,
         )
     except ValueError as e:
-        field = SEGMENT_FIELDS.get(getattr(e, "field", None) or "")
+        field = fields.get(getattr(e, "field", None) or "")
         raise InputError(request.source, field, str(e)) from e
     return SegmentTrajectory(seg, source=request.source)
 
 
-def plan_path(request: Request) -> Trajectory:
+def plan_path_request(request: Request) -> PathTrajectory:
     """Paths through more than two way points, or in more than one dimension
-    (SPEC §5). The one place to wire the core's path planner in."""
-    raise NotAvailableError(
-        f"{request.source}: paths through more than two way points are not available yet"
-    )
+    (SPEC §5)."""
+    ws = request.waypoints
+    default = request.tightness or 0.0
+    tightness: float | list[float] = default
+    if any(w.tightness is not None for w in ws):
+        tightness = [default if w.tightness is None else w.tightness for w in ws]
+    speeds = [w.speed for w in ws] if any(w.speed is not None for w in ws) else None
+    orientations = [w.q for w in ws] if request.oriented else None
+    try:
+        path = plan_path(
+            [w.p for w in ws],
+            request.limits,
+            tightness=tightness,
+            speeds=speeds,
+            shape=request.shape,
+            orientations=orientations,
+            angular_limits=request.angular_limits,
+        )
+    except ValueError as e:
+        raise InputError(request.source, path_field(e, request), file_words(str(e))) from e
+    return PathTrajectory(path, source=request.source)
+
+
+def path_field(e: ValueError, request: Request) -> str | None:
+    """The input file's field a ``plan_path`` error is about."""
+    field = getattr(e, "field", None)
+    index = getattr(e, "index", None)
+    if index is not None and field in PATH_WAYPOINT_KEYS:
+        return f"waypoints[{index}].{PATH_WAYPOINT_KEYS[field]}"
+    if index is not None and field in ("vmax", "amax", "jmax"):
+        return f"axis_limits.{field}[{index}]"
+    if field == "limits":
+        return request.limits_field
+    return PATH_FIELDS.get(field or "")
+
+
+def file_words(message: str) -> str:
+    """The API's names in a message as the file's: ``points[3]`` is
+    ``waypoints[3]``."""
+    return re.sub(r"\bpoints\[(\d+)\]", r"waypoints[\1]", message)

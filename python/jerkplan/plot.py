@@ -1,6 +1,8 @@
 """Engineering plots of trajectories: p, v, a, j stacked against t, the limits
-as dashed lines, the control points marked; for 2-D and 3-D paths the path
-itself, straight parts and blends in different colours (thesis §5.2).
+as dashed lines, the control points marked; for paths one line per axis,
+the blends shaded, and against limits on the norms also |v|, |a|, |j|; for
+2-D and 3-D paths the path itself, straight parts and blends in different
+colours, the way points marked (thesis §5.2).
 
 Figures are built with :class:`matplotlib.figure.Figure` directly (no pyplot,
 no global state, no display needed).
@@ -16,6 +18,7 @@ import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
+from jerkplan._jerkplan import AxisLimits
 from jerkplan.io import atomic_write
 from jerkplan.trajectory import SampleTable, Trajectory
 
@@ -29,6 +32,9 @@ SHAPE_COLOURS = {"sine": "#1f77b4", "smooth": "#2ca02c", "constant-jerk": "#d627
 AXIS_COLOURS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b", "#e377c2")
 PIECE_COLOURS = {"straight": "#1f77b4", "blend": "#ff7f0e"}
 LIMIT_STYLE = {"color": "#555555", "linestyle": (0, (5, 3)), "linewidth": 1.0, "zorder": 1}
+NORM_COLOUR = "#222222"
+COMPARE_STYLE = {"color": "#8c8c8c", "linestyle": (0, (4, 2)), "linewidth": 1.2}
+AXIS_NAMES = ("x", "y", "z")
 
 
 def _labels(units: str | None) -> list[str]:
@@ -48,9 +54,14 @@ def _draw_stack(
     traj: Trajectory,
     colours: Sequence[str],
     names: Sequence[str] | None = None,
+    compare: Trajectory | None = None,
 ) -> None:
-    """Draws p, v, a, j (one line per axis) and the control points into four
-    stacked axes, with the limits dashed."""
+    """Draws p, v, a, j (one line per axis) into four stacked axes, with the
+    limits dashed: a segment's control points marked; a path's blends
+    shaded, and its norms |v|, |a|, |j| drawn against norm limits."""
+    if traj.kind == "path":
+        _draw_path_stack(axes, traj, colours, names, compare)
+        return
     s = plot_samples(traj)
     cp = traj.control_points
     lim = traj.limits
@@ -83,6 +94,91 @@ def _draw_stack(
         bound = bounds[row]
         if bound is not None:
             _draw_bounds(ax, series[row], bound, bound_names[row])
+
+
+def _draw_path_stack(
+    axes: Sequence[Axes],
+    traj: Trajectory,
+    colours: Sequence[str],
+    names: Sequence[str] | None,
+    compare: Trajectory | None,
+) -> None:
+    s = plot_samples(traj)
+    lim = traj.limits
+    series = (s.p, s.v, s.a, s.j)
+    keys = (None, "vmax", "amax", "jmax")
+    per_axis = isinstance(lim, AxisLimits)
+    norms = not per_axis and traj.dimension > 1
+    other = plot_samples(compare) if compare is not None else None
+    for row, ax in enumerate(axes):
+        for piece in traj.pieces:
+            if piece.kind == "blend":
+                ax.axvspan(piece.start, piece.end, color=PIECE_COLOURS["blend"], alpha=0.09, lw=0)
+        data = series[row]
+        for k in range(traj.dimension):
+            ax.plot(s.t, data[:, k], color=colours[k % len(colours)], lw=1.4, zorder=3)
+        key = keys[row]
+        if key is None:
+            continue
+        if per_axis:
+            _draw_axis_bounds(ax, data, getattr(lim, key), colours, key)
+            continue
+        drawn = data
+        if norms:
+            norm = np.linalg.norm(data, axis=1)
+            ax.plot(s.t, norm, color=NORM_COLOUR, lw=1.8, zorder=4)
+            drawn = np.concatenate([data.ravel(), norm])
+            if other is not None:
+                cnorm = np.linalg.norm((other.p, other.v, other.a, other.j)[row], axis=1)
+                ax.plot(other.t, cnorm, zorder=2, **COMPARE_STYLE)
+                drawn = np.concatenate([drawn, cnorm])
+        _draw_bounds(ax, drawn, getattr(lim, key), key)
+    # One legend for the stack, in the position row.
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+
+    handles = [
+        Line2D([], [], color=colours[k % len(colours)], lw=1.4, label=names[k] if names else "p")
+        for k in range(traj.dimension)
+    ]
+    if norms:
+        handles.append(Line2D([], [], color=NORM_COLOUR, lw=1.8, label="norm |v|, |a|, |j|"))
+        if other is not None:
+            handles.append(Line2D([], [], label="norm, tightness 0", **COMPARE_STYLE))
+    if any(p.kind == "blend" for p in traj.pieces):
+        handles.append(Patch(color=PIECE_COLOURS["blend"], alpha=0.2, label="blends"))
+    axes[0].legend(
+        handles=handles, fontsize=8, loc="upper left", frameon=False, ncol=min(len(handles), 6)
+    )
+
+
+def _draw_axis_bounds(
+    ax: Axes, data: np.ndarray, bounds: np.ndarray, colours: Sequence[str], name: str
+) -> None:
+    """Per-axis limits: ``±bound`` of each axis dashed in the axis's colour."""
+    for k, bound in enumerate(bounds):
+        for sign in (1.0, -1.0):
+            ax.axhline(
+                sign * bound,
+                color=colours[k % len(colours)],
+                linestyle=(0, (5, 3)),
+                linewidth=0.9,
+                alpha=0.75,
+                zorder=1,
+            )
+    ax.annotate(
+        f"±{name} per axis",
+        xy=(1.0, 1.0),
+        xycoords="axes fraction",
+        xytext=(-3, -3),
+        textcoords="offset points",
+        ha="right",
+        va="top",
+        fontsize=7.5,
+        color="#555555",
+    )
+    top = max(float(np.max(np.abs(data), initial=0.0)), float(np.max(bounds)))
+    ax.set_ylim(-1.15 * top, 1.15 * top)
 
 
 def _draw_bounds(ax: Axes, data: np.ndarray, bound: float, name: str) -> None:
@@ -119,12 +215,28 @@ def _style(ax: Axes) -> None:
     ax.margins(x=0.01)
 
 
-def trajectory_figure(traj: Trajectory, title: str | None = None, units: str | None = None):
-    """p, v, a, j of one trajectory; for 2-D and 3-D, the path beside them."""
-    spatial = traj.dimension in (2, 3)
-    fig = Figure(figsize=(12.5 if spatial else 8.0, 8.5), layout="constrained")
+def _axis_names(traj: Trajectory) -> list[str] | None:
+    if traj.dimension == 1:
+        return None
+    if traj.dimension <= 3:
+        return list(AXIS_NAMES[: traj.dimension])
+    return [f"axis {k}" for k in range(traj.dimension)]
+
+
+def trajectory_figure(
+    traj: Trajectory,
+    title: str | None = None,
+    units: str | None = None,
+    compare: Trajectory | None = None,
+    compare_label: str = "tightness 0",
+):
+    """p, v, a, j of one trajectory; for 2-D and 3-D, the path beside them.
+    ``compare`` (a second path through the same way points, such as the
+    tightness-0 polyline) is drawn thin and grey in the path and the norms."""
+    spatial = traj.dimension in (2, 3) and traj.kind == "path"
+    fig = Figure(figsize=(14.0 if spatial else 8.0, 8.5), layout="constrained")
     if spatial:
-        grid = fig.add_gridspec(4, 2, width_ratios=(1.15, 1.0))
+        grid = fig.add_gridspec(4, 2, width_ratios=(1.0, 1.05))
         axes = [fig.add_subplot(grid[r, 0]) for r in range(4)]
         projection = "3d" if traj.dimension == 3 else None
         path_ax = fig.add_subplot(grid[:, 1], projection=projection)
@@ -133,18 +245,19 @@ def trajectory_figure(traj: Trajectory, title: str | None = None, units: str | N
         path_ax = None
     for ax in axes[1:]:
         ax.sharex(axes[0])
-    names = [f"axis {k}" for k in range(traj.dimension)] if traj.dimension > 1 else None
-    _draw_stack(axes, traj, AXIS_COLOURS if names else [SHAPE_COLOURS.get(traj.shape, "C0")], names)
+    names = _axis_names(traj)
+    colours = AXIS_COLOURS if names else [SHAPE_COLOURS.get(traj.shape, "C0")]
+    _draw_stack(axes, traj, colours, names, compare)
     for ax, label in zip(axes, _labels(units)):
         _style(ax)
         ax.set_ylabel(label)
     for ax in axes[:-1]:
         ax.tick_params(labelbottom=False)
     axes[-1].set_xlabel("t [s]")
-    if names:
-        axes[0].legend(fontsize=8, loc="best", frameon=False)
+    if names and traj.kind != "path":
+        axes[0].legend(fontsize=8, loc="best", frameon=False, ncol=min(len(names), 4))
     if path_ax is not None:
-        draw_path(path_ax, traj, units)
+        draw_path(path_ax, traj, units, compare, compare_label)
     case = f", {traj.case}" if traj.case else ""
     fig.suptitle(
         title
@@ -155,9 +268,26 @@ def trajectory_figure(traj: Trajectory, title: str | None = None, units: str | N
     return fig
 
 
-def draw_path(ax: Axes, traj: Trajectory, units: str | None = None) -> None:
-    """The path in space (2-D or 3-D), each piece coloured by its kind."""
+def draw_path(
+    ax: Axes,
+    traj: Trajectory,
+    units: str | None = None,
+    compare: Trajectory | None = None,
+    compare_label: str = "tightness 0",
+) -> None:
+    """The path in space (2-D or 3-D), each piece coloured by its kind, the
+    way points marked (in 2-D labelled p1, p2, ... with a circle of radius
+    ε, the effective tightness, where a blend leaves and joins the lines)."""
     s = plot_samples(traj)
+    dim = traj.dimension
+    waypoints = getattr(traj, "waypoints", None)
+    if compare is not None:
+        c = plot_samples(compare)
+        label = f"{compare_label} ({compare.duration:.3f} s)"
+        ax.plot(*[c.p[:, k] for k in range(dim)], label=label, zorder=2, **COMPARE_STYLE)
+    elif waypoints is not None:
+        w = np.asarray(waypoints, dtype=float)
+        ax.plot(*[w[:, k] for k in range(dim)], "k--", linewidth=0.7, alpha=0.5)
     seen: set[str] = set()
     for piece in traj.pieces:
         inside = (s.t >= piece.start) & (s.t <= piece.end)
@@ -169,26 +299,65 @@ def draw_path(ax: Axes, traj: Trajectory, units: str | None = None) -> None:
         colour = PIECE_COLOURS.get(piece.kind, "#7f7f7f")
         label = None if piece.kind in seen else piece.kind
         seen.add(piece.kind)
-        coords = [s.p[idx, k] for k in range(traj.dimension)]
-        ax.plot(*coords, color=colour, linewidth=2.0, label=label, solid_capstyle="round")
-    waypoints = getattr(traj, "waypoints", None)
+        coords = [s.p[idx, k] for k in range(dim)]
+        ax.plot(*coords, color=colour, lw=2.2, label=label, solid_capstyle="round", zorder=3)
     if waypoints is not None:
         w = np.asarray(waypoints, dtype=float)
-        ax.plot(*[w[:, k] for k in range(traj.dimension)], "k--", linewidth=0.7, alpha=0.5)
-        ax.plot(*[w[:, k] for k in range(traj.dimension)], "ks", markersize=5, label="way points")
-        if traj.dimension == 2:
+        ax.plot(
+            *[w[:, k] for k in range(dim)],
+            linestyle="none",
+            marker="s",
+            markersize=5.5,
+            color="black",
+            label="way points",
+            zorder=5,
+        )
+        eps = getattr(traj, "effective_tightness", None)
+        if dim == 2:
+            from matplotlib.patches import Circle
+
             for i, (x, y) in enumerate(w):
-                ax.annotate(f"p{i + 1}", (x, y), xytext=(5, 5), textcoords="offset points")
+                ax.annotate(f"p{i + 1}", (x, y), xytext=(6, 6), textcoords="offset points")
+                if eps is not None and eps[i] > 0:
+                    ring = Circle((x, y), eps[i], fill=False, lw=0.7, ec="#999999", ls=":")
+                    ax.add_patch(ring)
     unit = f" [{units}]" if units else ""
     ax.set_xlabel(f"x{unit}")
     ax.set_ylabel(f"y{unit}")
-    if traj.dimension == 3:
+    if dim == 3:
         ax.set_zlabel(f"z{unit}")
     else:
         ax.set_aspect("equal", adjustable="datalim")
         _style(ax)
-    ax.set_title("path", fontsize=10)
-    ax.legend(fontsize=8, frameon=False)
+    ax.set_title(f"path ({traj.duration:.3f} s)", fontsize=10)
+    ax.legend(fontsize=8, frameon=False, loc="upper right")
+    if dim == 2 and compare is not None and waypoints is not None and eps is not None:
+        _zoom_on_blend(ax, s, traj, np.asarray(waypoints, dtype=float), np.asarray(eps))
+
+
+def _zoom_on_blend(ax: Axes, s: SampleTable, traj: Trajectory, w: np.ndarray, eps: np.ndarray):
+    """An inset magnifying the blend with the largest tightness (the first
+    of equals) against the polyline, low in a 2-D path plot (placed for the
+    thesis §5.2 path, whose lower middle is empty)."""
+    if not np.any(eps > 0):
+        return
+    i = int(np.argmax(eps))
+    r = 1.6 * float(eps[i])
+    inset = ax.inset_axes((0.24, 0.02, 0.28, 0.28))
+    inset.plot(w[:, 0], w[:, 1], **COMPARE_STYLE)
+    for piece in traj.pieces:
+        idx = np.flatnonzero((s.t >= piece.start) & (s.t <= piece.end))
+        if idx.size:
+            idx = np.arange(max(idx[0] - 1, 0), min(idx[-1] + 2, len(s.t)))
+            colour = PIECE_COLOURS.get(piece.kind, "#7f7f7f")
+            inset.plot(s.p[idx, 0], s.p[idx, 1], color=colour, lw=2.0)
+    inset.plot(*w[i], "ks", markersize=5)
+    inset.set_xlim(w[i, 0] - r, w[i, 0] + r)
+    inset.set_ylim(w[i, 1] - r, w[i, 1] + r)
+    inset.set_aspect("equal")
+    inset.tick_params(labelsize=6.5)
+    inset.set_title(f"p{i + 1}, ε = {eps[i]:g}", fontsize=7.5)
+    ax.indicate_inset_zoom(inset, edgecolor="#777777")
 
 
 def shapes_figure(trajs: Sequence[Trajectory], title: str, units: str | None = None):

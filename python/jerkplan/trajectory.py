@@ -2,9 +2,9 @@
 trajectory in ``d`` dimensions, whatever planned it.
 
 :class:`SegmentTrajectory` wraps a core :class:`~jerkplan.Segment` (1-D, two
-way points). A path (n-D, many way points) will be another
-:class:`Trajectory` with pieces of kind ``"straight"`` and ``"blend"``.
-Arrays are shaped ``(samples, axes)``, also for one axis.
+way points); :class:`PathTrajectory` wraps a core :class:`~jerkplan.Path`
+(n-D, many way points), whose pieces are of kind ``"straight"`` and
+``"blend"``. Arrays are shaped ``(samples, axes)``, also for one axis.
 """
 
 from __future__ import annotations
@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from jerkplan._jerkplan import Limits, Segment
+from jerkplan._jerkplan import AxisLimits, Limits, Path, Segment
 
 
 @dataclass(frozen=True)
@@ -43,13 +43,16 @@ class ControlPoints:
 
 @dataclass(frozen=True)
 class SampleTable:
-    """``t`` shaped ``(n,)``; ``p, v, a, j`` shaped ``(n, d)``."""
+    """``t`` shaped ``(n,)``; ``p, v, a, j`` shaped ``(n, d)``; with
+    orientations ``q`` ``(n, 4)`` and ``w`` ``(n, 3)``, else ``None``."""
 
     t: np.ndarray
     p: np.ndarray
     v: np.ndarray
     a: np.ndarray
     j: np.ndarray
+    q: np.ndarray | None = None
+    w: np.ndarray | None = None
 
     def __len__(self) -> int:
         return len(self.t)
@@ -62,8 +65,9 @@ class Trajectory(abc.ABC):
     kind: str
     dimension: int
     shape: str
-    limits: Limits
+    limits: Limits | AxisLimits
     case: str | None
+    oriented: bool = False
     duration: float
     pieces: list[PieceSpan]
     control_points: ControlPoints
@@ -75,6 +79,15 @@ class Trajectory(abc.ABC):
     @abc.abstractmethod
     def sample_count(self, dt: float) -> int:
         """How many rows :meth:`sample` returns."""
+
+    def summary(self) -> str:
+        """One line for the command line."""
+        case = f", {self.case}" if self.case else ""
+        return (
+            f"{self.kind}, {self.dimension}-D, shape {self.shape}{case}, "
+            f"duration {self.duration!r} s, {len(self.pieces)} pieces, "
+            f"{len(self.control_points)} control points"
+        )
 
 
 class SegmentTrajectory(Trajectory):
@@ -110,3 +123,52 @@ class SegmentTrajectory(Trajectory):
 
     def sample_count(self, dt: float) -> int:
         return self.segment.sample_count(dt)
+
+
+class PathTrajectory(Trajectory):
+    """A path through way points in ``d`` dimensions (SPEC §5).
+
+    Its control points are the states at the pieces' boundaries (where a
+    straight piece and a blend meet), its pieces carry their way point.
+    """
+
+    kind = "path"
+    case = None
+
+    def __init__(self, path: Path, source: str = "") -> None:
+        self.path = path
+        self.source = source
+        self.dimension = path.dim
+        self.shape = path.shape
+        self.limits = path.limits
+        self.angular_limits = path.angular_limits
+        self.oriented = path.angular_limits is not None
+        self.duration = path.duration
+        self.waypoints = path.waypoints
+        self.effective_tightness = path.effective_tightness
+        self.waypoint_speeds = path.waypoint_speeds
+        pieces = path.pieces
+        self.pieces = [PieceSpan(p.kind, p.start, p.end, {"waypoint": p.waypoint}) for p in pieces]
+        times = [0.0, *(p.end for p in pieces)] if pieces else [0.0]
+        states = [path.at(t) for t in times]
+        self.control_points = ControlPoints(
+            np.asarray(times),
+            *(np.array([s[k] for s in states]).reshape(len(times), -1) for k in range(3)),
+        )
+
+    def sample(self, dt: float) -> SampleTable:
+        s = self.path.sample(dt)
+        return SampleTable(s.t, s.p, s.v, s.a, s.j, s.q, s.w)
+
+    def sample_count(self, dt: float) -> int:
+        return self.path.sample_count(dt)
+
+    def summary(self) -> str:
+        kinds = [p.kind for p in self.pieces]
+        limits = "per-axis" if isinstance(self.limits, AxisLimits) else "norm"
+        oriented = ", with orientations" if self.oriented else ""
+        return (
+            f"path, {self.dimension}-D, {len(self.waypoints)} way points, shape {self.shape}, "
+            f"{limits} limits{oriented}, duration {self.duration!r} s, "
+            f"{kinds.count('straight')} straight pieces and {kinds.count('blend')} blends"
+        )
