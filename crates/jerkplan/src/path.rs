@@ -932,8 +932,10 @@ impl<'a> Path<'a> {
 
     /// Position, velocity, acceleration and jerk at time `t`, written into
     /// the first `dim` elements of each slice (shorter slices get what
-    /// fits). Outside `[0, T]` the path is at rest at its ends; a NaN time
-    /// is taken as 0. Returns the piece that holds `t`.
+    /// fits). After `T` the path is at rest at its end; before 0 it holds
+    /// its start state (position and velocity, zero acceleration and
+    /// jerk); a NaN time is taken as 0. Returns the piece that holds `t`
+    /// (`None` outside `[0, T)`).
     pub fn at(
         &self,
         t: f64,
@@ -944,9 +946,8 @@ impl<'a> Path<'a> {
     ) -> Option<PathPiece> {
         let n = self.plans.len();
         let t = if t.is_nan() { 0.0 } else { t };
-        if !(t > 0.0) || t >= self.duration {
-            let i = if t > 0.0 { n.saturating_sub(1) } else { 0 };
-            let q = point(self.points, self.dim, i);
+        if t >= self.duration && t > 0.0 {
+            let q = point(self.points, self.dim, n.saturating_sub(1));
             for (k, out) in p.iter_mut().take(self.dim).enumerate() {
                 *out = q.get(k).copied().unwrap_or(0.0);
             }
@@ -954,6 +955,22 @@ impl<'a> Path<'a> {
                 s.iter_mut().take(self.dim).for_each(|x| *x = 0.0);
             }
             return None;
+        }
+        if t < 0.0 {
+            // Before the start: the start state, held (a continued path
+            // starts moving, so this is not "at rest" in general).
+            let piece = self.at(0.0, p, v, a, j);
+            for s in [a, j] {
+                s.iter_mut().take(self.dim).for_each(|x| *x = 0.0);
+            }
+            return piece
+                .map(|_| PathPiece {
+                    kind: PieceKind::Line,
+                    waypoint: 0,
+                    start: 0.0,
+                    end: 0.0,
+                })
+                .and(None);
         }
         let i = self.locate(t);
         let w = self.plans.get(i)?;

@@ -237,14 +237,38 @@ pub struct SetPoint {
 struct Plan {
     window: usize,
     n: usize,
-    t0: f64,
+    /// Start time as `k0·period + offset`, `0 ≤ offset < period`: path-local
+    /// times are then small differences, exact to their own ulps however
+    /// long the stream has run (an absolute f64 time would carry errors of
+    /// 1e-12 s after a few hours).
+    k0: u64,
+    offset: f64,
     duration: f64,
     start_speed: f64,
 }
 
 impl Plan {
-    fn end(&self) -> f64 {
-        self.t0 + self.duration
+    /// Path-local time of tick `k`.
+    fn local(&self, k: u64, dt: f64) -> f64 {
+        let dk = if k >= self.k0 {
+            (k - self.k0) as f64
+        } else {
+            -((self.k0 - k) as f64)
+        };
+        dk * dt - self.offset
+    }
+
+    /// Whether the path is over at tick `k`.
+    fn over(&self, k: u64, dt: f64) -> bool {
+        self.local(k, dt) >= self.duration
+    }
+
+    /// `(k0, offset)` of the instant `tau` after this path's start.
+    fn later(&self, tau: f64, dt: f64) -> (u64, f64) {
+        let total = self.offset + tau.max(0.0);
+        let whole = libm::floor(total / dt);
+        let offset = (total - whole * dt).clamp(0.0, dt);
+        (self.k0.saturating_add(whole as u64), offset)
     }
 }
 
@@ -435,7 +459,8 @@ impl<B: StreamBuffers> Stream<B> {
             active: Plan {
                 window: 0,
                 n: 1,
-                t0: 0.0,
+                k0: 0,
+                offset: 0.0,
                 duration: 0.0,
                 start_speed: 0.0,
             },
@@ -467,14 +492,15 @@ impl<B: StreamBuffers> Stream<B> {
 
     /// Time left until the end of the known motion (0 at rest).
     pub fn time_to_end(&self) -> f64 {
-        (self.last_plan().end() - self.time()).max(0.0)
+        let p = self.last_plan();
+        (p.duration - p.local(self.tick, self.period)).max(0.0)
     }
 
     /// Way points of the known motion not yet passed (a blended way point
     /// counts as passed at the middle of its blend).
     pub fn queued(&mut self) -> usize {
         let p = self.last_plan();
-        let tau = self.time() - p.t0;
+        let tau = p.local(self.tick, self.period);
         let [w0, w1] = self.buf.windows();
         let w = if p.window == 0 { w0 } else { w1 };
         w.plans
@@ -487,7 +513,7 @@ impl<B: StreamBuffers> Stream<B> {
 
     /// What the stream is doing at [`Stream::time`].
     pub fn status(&self) -> Status {
-        if self.time() >= self.last_plan().end() {
+        if self.last_plan().over(self.tick, self.period) {
             Status::Done
         } else if self.stopping {
             Status::Stopping
@@ -534,7 +560,6 @@ impl<B: StreamBuffers> Stream<B> {
             return Err(Error::Stopping);
         }
         self.stopping = false;
-        let now = self.time();
         let capacity = self.buf.capacity();
         let (limits, shape) = (self.limits, self.shape);
 
@@ -570,7 +595,7 @@ impl<B: StreamBuffers> Stream<B> {
         }
 
         let active = self.active;
-        let tau_now = now - active.t0;
+        let tau_now = active.local(self.tick, self.period);
         let src_i = active.window;
         let dst_i = 1 - src_i;
         let [w0, w1] = self.buf.windows();
@@ -644,10 +669,12 @@ impl<B: StreamBuffers> Stream<B> {
         } else if late {
             outcome = PushOutcome::StopsAtPrevious(LateReason::Decelerating);
         }
+        let (k0, offset) = active.later(r.tau, self.period);
         self.pending = Some(Plan {
             window: dst_i,
             n,
-            t0: active.t0 + r.tau,
+            k0,
+            offset,
             duration,
             start_speed: r.speed,
         });
@@ -658,36 +685,32 @@ impl<B: StreamBuffers> Stream<B> {
     /// zero-acceleration instant (at most one ramp or blend away), the arm
     /// decelerates on the line it is on, or — if the line is too short — on
     /// the first later line long enough, following the path's blends until
-    /// then. Way points beyond the stop are discarded; returns how many.
+    /// then. Way points beyond the stop are discarded (also those of a
+    /// re-plan not yet started); returns how many.
     pub fn stop(&mut self) -> Result<usize, Error> {
         if self.status() == Status::Done || self.stopping {
             return Ok(0);
         }
         let dim = self.buf.dim();
-        let now = self.time();
         let (limits, shape) = (self.limits, self.shape);
-        let base = self.last_plan();
-        let from_pending = self.pending.is_some();
+        let queued = self.queued();
+        // The stop is planned on the active path: a pending path (not yet
+        // started) is dropped, and its window takes the stop. The active
+        // path's next restart instant comes no later than the pending
+        // path's start, which was one of them.
+        self.pending = None;
+        let base = self.active;
         let src_i = base.window;
-        let dst_i = if from_pending { src_i } else { 1 - src_i };
+        let dst_i = 1 - src_i;
         let [w0, w1] = self.buf.windows();
         let (src, mut dst) = if src_i == 0 { (w0, w1) } else { (w1, w0) };
         let plans = src.plans.get(..base.n).unwrap_or(&[]);
-        let r = if from_pending {
-            // The pending path has not started: stop from its start.
-            Some(Restart {
-                tau: 0.0,
-                next: 1,
-                on_point: base.start_speed == 0.0,
-                speed: base.start_speed,
-            })
-        } else {
-            find_restart(plans, now - base.t0)
-        };
-        let Some(r) = r.filter(|r| r.next < base.n) else {
+        let Some(r) =
+            find_restart(plans, base.local(self.tick, self.period)).filter(|r| r.next < base.n)
+        else {
             // Already in the final deceleration: that is the stop.
             self.stopping = true;
-            return Ok(0);
+            return Ok(queued.saturating_sub(1));
         };
         let pts = src.points.get(..base.n * dim).unwrap_or(&[]);
         let path = Path::from_parts(pts, dim, plans, None)?;
@@ -723,9 +746,9 @@ impl<B: StreamBuffers> Stream<B> {
                 break;
             }
             if line + 2 >= base.n {
-                // The planned motion already stops at its last way point.
+                // The active path already stops at its last way point.
                 self.stopping = true;
-                return Ok(0);
+                return Ok(queued.saturating_sub(1));
             }
             line += 1;
             let w = plans.get(line).ok_or(Error::OutOfRange)?;
@@ -799,24 +822,28 @@ impl<B: StreamBuffers> Stream<B> {
         } else {
             0.0
         };
+        let (k0, offset) = base.later(r.tau, self.period);
         self.pending = Some(Plan {
             window: dst_i,
             n,
-            t0: base.t0 + r.tau,
+            k0,
+            offset,
             duration,
             start_speed: r.speed,
         });
         self.stopping = true;
-        Ok(base.n.saturating_sub(line + 1))
+        // Kept: the corners passed on the way to the stop.
+        Ok(queued.saturating_sub(line - first))
     }
 
     /// The set-point for the next tick, written into the first `dim`
     /// elements of each slice; returns its time, status and piece.
     pub fn next(&mut self, p: &mut [f64], v: &mut [f64], a: &mut [f64], j: &mut [f64]) -> SetPoint {
         let t = self.time();
+        let k = self.tick;
         self.tick = self.tick.saturating_add(1);
         if let Some(pend) = self.pending {
-            if t >= pend.t0 {
+            if pend.local(k, self.period) >= 0.0 {
                 self.active = pend;
                 self.pending = None;
             }
@@ -825,7 +852,7 @@ impl<B: StreamBuffers> Stream<B> {
         let active = self.active;
         let [w0, w1] = self.buf.windows();
         let w = if active.window == 0 { w0 } else { w1 };
-        let tau = t - active.t0;
+        let tau = active.local(k, self.period);
         let pts = w.points.get(..active.n * dim).unwrap_or(&[]);
         let plans = w.plans.get(..active.n).unwrap_or(&[]);
         self.piece = None;
@@ -851,13 +878,13 @@ impl<B: StreamBuffers> Stream<B> {
         }
         SetPoint {
             t,
-            status: self.status_at(t),
+            status: self.status_at(k),
             piece: self.piece,
         }
     }
 
-    fn status_at(&self, t: f64) -> Status {
-        if t >= self.last_plan().end() {
+    fn status_at(&self, k: u64) -> Status {
+        if self.last_plan().over(k, self.period) {
             Status::Done
         } else if self.stopping {
             Status::Stopping
