@@ -10,8 +10,11 @@ rustup component list --installed 2>/dev/null | grep -q rustfmt || rustup compon
 cargo fmt --all --check
 cargo clippy --workspace --all-targets -- -D warnings
 
-echo "== Rust tests (release: the property tests run 100,000+ cases per shape)"
+echo "== Rust tests (release: property tests, Ruckig reference, a simulated day of streaming)"
 cargo test --release
+
+echo "== C ABI: header drift, C error test, C++ examples (CMake package and pkg-config)"
+bash crates/jerkplan-c/run_c_tests.sh
 
 if [ -f pyproject.toml ]; then
   echo "== Python package and CLI"
