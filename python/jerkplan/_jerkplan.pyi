@@ -1,5 +1,6 @@
 """Type stubs of the native module ``jerkplan._jerkplan`` (Rust, PyO3)."""
 
+from collections.abc import Sequence
 from typing import Literal, final
 
 import numpy as np
@@ -21,7 +22,9 @@ PieceKind = Literal[
     "velocity-cruise",
     "empty",
 ]
+PathPieceKind = Literal["straight", "blend"]
 FloatArray = npt.NDArray[np.float64]
+ArrayLike = npt.ArrayLike
 
 SHAPES: tuple[str, ...]
 MAX_SAMPLES: int
@@ -118,4 +121,118 @@ def plan_segment(
     """Plans the fastest jerk-bounded segment from ``(p1, v1)`` to ``(p2, v2)``.
 
     ``limits`` is required (``None`` raises ``TypeError``).
+    """
+
+@final
+class AxisLimits:
+    """Per-axis velocity, acceleration and jerk limits, one value per axis, all finite and > 0."""
+
+    def __new__(
+        cls, vmax: Sequence[float], amax: Sequence[float], jmax: Sequence[float]
+    ) -> AxisLimits: ...
+    @property
+    def vmax(self) -> FloatArray:
+        """Shape ``(dim,)``."""
+    @property
+    def amax(self) -> FloatArray: ...
+    @property
+    def jmax(self) -> FloatArray: ...
+    @property
+    def dim(self) -> int: ...
+    def __eq__(self, other: object) -> bool: ...
+    def __getnewargs__(self) -> tuple[list[float], list[float], list[float]]: ...
+
+@final
+class PathPiece:
+    """A straight piece (leaving way point ``waypoint``) or a blend (around it)."""
+
+    @property
+    def kind(self) -> PathPieceKind: ...
+    @property
+    def waypoint(self) -> int: ...
+    @property
+    def start(self) -> float: ...
+    @property
+    def end(self) -> float: ...
+    @property
+    def duration(self) -> float: ...
+
+@final
+class PathSamples:
+    """``t`` ``(n,)``; ``p, v, a, j`` ``(n, dim)``; ``q`` ``(n, 4)`` and
+    ``w, dw, ddw`` ``(n, 3)`` with orientations, else ``None``."""
+
+    @property
+    def dt(self) -> float: ...
+    @property
+    def dim(self) -> int: ...
+    @property
+    def t(self) -> FloatArray: ...
+    @property
+    def p(self) -> FloatArray: ...
+    @property
+    def v(self) -> FloatArray: ...
+    @property
+    def a(self) -> FloatArray: ...
+    @property
+    def j(self) -> FloatArray: ...
+    @property
+    def q(self) -> FloatArray | None: ...
+    @property
+    def w(self) -> FloatArray | None: ...
+    @property
+    def dw(self) -> FloatArray | None: ...
+    @property
+    def ddw(self) -> FloatArray | None: ...
+    def __len__(self) -> int: ...
+
+@final
+class Path:
+    """A planned path: straight lines joined by blends, at rest at both ends."""
+
+    @property
+    def duration(self) -> float: ...
+    @property
+    def dim(self) -> int: ...
+    @property
+    def waypoints(self) -> FloatArray:
+        """Shape ``(n, dim)``."""
+    @property
+    def effective_tightness(self) -> FloatArray:
+        """Shape ``(n,)``: the tightness after clamping; 0 at stops and at the ends."""
+    @property
+    def waypoint_speeds(self) -> FloatArray:
+        """Shape ``(n,)``, distance units per second; 0 at stops and at the ends."""
+    @property
+    def pieces(self) -> list[PathPiece]: ...
+    @property
+    def shape(self) -> ShapeName: ...
+    @property
+    def limits(self) -> Limits | AxisLimits: ...
+    @property
+    def angular_limits(self) -> Limits | None: ...
+    def at(self, t: float) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+        """``(p, v, a, j)``, each shape ``(dim,)``; at rest outside ``[0, duration]``."""
+    def orientation_at(
+        self, t: float
+    ) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray] | None:
+        """``(q, w, dw, ddw)``, shapes ``(4,)`` and ``(3,)``; ``None`` without orientations."""
+    def sample(self, dt: float) -> PathSamples: ...
+    def sample_count(self, dt: float) -> int: ...
+
+def plan_path(
+    points: ArrayLike,
+    limits: Limits | AxisLimits,
+    tightness: float | Sequence[float] = 0.0,
+    speeds: Sequence[float | None] | None = None,
+    shape: ShapeName | str = "sine",
+    orientations: ArrayLike | None = None,
+    angular_limits: Limits | None = None,
+) -> Path:
+    """Plans a path through ``points`` (shape ``(n, d)``; a 1-D sequence is ``n`` points in 1-D).
+
+    ``speeds`` are absolute (distance units per second); ``None``/NaN entries
+    mean no request. ``orientations`` are ``(n, 4)`` quaternions ``(w, x, y, z)``
+    and need ``angular_limits`` (radians). Bad input raises ``ValueError``
+    naming the argument and, per way point, the index.
     """
