@@ -12,8 +12,10 @@
  *   (wrong kind: JP_BAD_HANDLE), and catches panics (JP_PANIC). Results are
  *   written only once the checks have passed; a planner sets *out to NULL
  *   on any failure.
- * - Handles are opaque, created and freed by the library, immutable after
- *   planning: one handle may be evaluated from many threads at once.
+ * - Handles are opaque, created and freed by the library. A jp_segment or
+ *   jp_path is immutable after planning: one handle may be evaluated from
+ *   many threads at once. A jp_stream changes with every call: one thread
+ *   at a time.
  * - Arrays the caller provides for results take (buf, cap, size_t *n): *n
  *   is set to the full count; buf == NULL with cap == 0 is a count query;
  *   cap < *n is JP_BUFFER_TOO_SMALL and writes nothing.
@@ -29,6 +31,9 @@
 
 #include <stddef.h>
 #include <stdint.h>
+
+// `jp_setpoint.piece_kind` at rest: no piece holds the set-point.
+#define JP_NO_PIECE -1
 
 // The result of every fallible `jp_` function. Codes are stable and never
 // reused: 1 to 99 are the core's `Error::code()` numbers, 100 and up are
@@ -62,10 +67,10 @@ typedef enum jp_status {
   JP_TOO_FEW_WAYPOINTS = 10,
   // An array or a dimension has the wrong length.
   JP_WRONG_LENGTH = 11,
-  // The streaming planner's window of way points is full (back-pressure;
-  // not returned by any function yet: the stream is not wrapped).
+  // The streaming planner's window of way points is full (back-pressure:
+  // push again once the arm has passed a way point).
   JP_WINDOW_FULL = 12,
-  // The streaming planner is stopping (not returned by any function yet).
+  // The streaming planner is stopping: no push until it is at rest.
   JP_STOPPING = 13,
   // A core error this version of the binding has no code for (the
   // message says what it is).
@@ -114,6 +119,32 @@ typedef enum jp_limits_kind {
   JP_LIMITS_PER_AXIS = 1,
 } jp_limits_kind;
 
+// What `jp_stream_push` did with a way point (written as an `int32_t`).
+typedef enum jp_push_outcome {
+  // The previous last way point is now blended (or passed) on the way to
+  // the new one.
+  JP_PUSH_BLENDED = 0,
+  // The arm was at rest: a new motion starts from where it is.
+  JP_PUSH_FROM_REST = 1,
+  // Too late to blend: the arm is already in its last deceleration into
+  // the previous way point; it stops there, then goes on.
+  JP_PUSH_STOPS_AT_PREVIOUS_DECELERATING = 2,
+  // Too late to blend: from the arm's speed the blend the new way point
+  // asks for cannot be reached; it stops at the previous way point, then
+  // goes on.
+  JP_PUSH_STOPS_AT_PREVIOUS_CANNOT_REACH_BLEND = 3,
+} jp_push_outcome;
+
+// What a stream is doing (written as an `int32_t`).
+typedef enum jp_stream_state {
+  // At rest at the last way point; nothing left to do.
+  JP_STREAM_DONE = 0,
+  // Following the path.
+  JP_STREAM_MOVING = 1,
+  // Following a `jp_stream_stop` to rest.
+  JP_STREAM_STOPPING = 2,
+} jp_stream_state;
+
 // A planned path. Created by `jp_path_plan`, freed by `jp_path_free`; owns
 // copies of the way points and every per-way-point plan. Immutable: any
 // number of threads may evaluate one handle at once.
@@ -123,6 +154,11 @@ typedef struct jp_path jp_path;
 // `jp_segment_plan`, freed by `jp_segment_free`. Immutable: any number of
 // threads may evaluate one handle at once.
 typedef struct jp_segment jp_segment;
+
+// A streaming planner. Created by `jp_stream_new`, freed by
+// `jp_stream_free`; owns its way-point windows. Not thread-safe: use one
+// handle from one thread at a time.
+typedef struct jp_stream jp_stream;
 
 // Velocity, acceleration and jerk limits (strictly positive, finite),
 // passed by value. Checked by the core (`JP_NOT_FINITE`, `JP_NOT_POSITIVE`).
@@ -220,6 +256,22 @@ typedef struct jp_sample {
   // Jerk.
   double j;
 } jp_sample;
+
+// What `jp_stream_next` returns besides the state it writes.
+typedef struct jp_setpoint {
+  // Time of the set-point: `k·period` for the k-th call since
+  // `jp_stream_new` (a tick count times the period, no drift).
+  double t;
+  // The stream's state at `t`, a `jp_stream_state`.
+  int32_t status;
+  // The piece of the active path holding `t`: a `jp_piece_kind`, or
+  // `JP_NO_PIECE` at rest.
+  int32_t piece_kind;
+  // The way point that piece belongs to (a blend's corner, a line's
+  // start), counted in the active plan: every re-plan numbers from 0, its
+  // start point. 0 at rest.
+  size_t piece_waypoint;
+} jp_setpoint;
 
 #ifdef __cplusplus
 extern "C" {
@@ -429,6 +481,139 @@ enum jp_status jp_segment_sample(const struct jp_segment *segment,
 // `"JP_UNKNOWN_STATUS"` for a number that is no `jp_status`. Never NULL;
 // the string is static.
 const char *jp_status_name(int32_t code);
+
+// A stream at rest at `start` (`dim` coordinates), emitting one set-point
+// per `period` through `jp_stream_next`.
+//
+// - `dim`: 1 to 16 (`JP_WRONG_LENGTH` otherwise).
+// - `capacity`: way points per window, the re-plan's start point
+//   included (≥ 2): at most `capacity − 1` way points ahead of the arm are
+//   known at once; a push beyond that is `JP_WINDOW_FULL`. A push re-plans
+//   over the window, so its work grows with `capacity`.
+// - `limits`: in norm or per axis (`jp_path_limits`; per-axis arrays of
+//   `dim` values).
+// - `period` > 0; `shape`: a `jp_shape`; `default_tightness` ≥ 0: the
+//   blend size of way points pushed without one.
+//
+// The library allocates both windows here, once; no later call allocates.
+// On success `*out` is a new handle (free it with `jp_stream_free`) and
+// `msg` holds an empty string; on failure `*out` is NULL and `msg` says
+// why (at most `msg_len` bytes, NUL-terminated; `msg` may be NULL).
+//
+// # Safety
+// `limits` is NULL or points to a valid struct whose per-axis arrays (when
+// used) have `dim` elements; `start` is NULL or valid for reads of `dim`
+// doubles; `out` is NULL or writable; `msg` is NULL or valid for writes of
+// `msg_len` bytes.
+enum jp_status jp_stream_new(size_t dim,
+                             size_t capacity,
+                             const struct jp_path_limits *limits,
+                             double period,
+                             int32_t shape,
+                             double default_tightness,
+                             const double *start,
+                             struct jp_stream **out,
+                             char *msg,
+                             size_t msg_len);
+
+// Frees a stream. NULL is ignored, and so is a handle of another kind.
+//
+// # Safety
+// `s` is NULL or a handle from `jp_stream_new` not yet freed; it is not
+// used afterwards.
+void jp_stream_free(struct jp_stream *s);
+
+// Adds a way point (`dim` coordinates, the stream's dimension) at the end
+// of the motion; the part not yet executed is re-planned from the next
+// zero-acceleration instant.
+//
+// - `speed`: the requested speed through it (absolute, ≥ 0; `INFINITY` or
+//   NaN: as fast as allowed).
+// - `tightness`: its blend size (≥ 0; NaN: the stream's default).
+// - `outcome`: NULL, or where the `jp_push_outcome` goes.
+//
+// Refused, with nothing changed: `JP_WINDOW_FULL` when `capacity − 1` way
+// points are already ahead of the arm (push again once it has passed
+// one), `JP_STOPPING` while a `jp_stream_stop` is under way, and bad
+// input (`JP_WRONG_LENGTH`, `JP_NOT_FINITE_AT`, `JP_OUT_OF_DOMAIN_AT`,
+// `JP_REPEATED_WAYPOINT`, ...). `msg` as for `jp_stream_new`.
+//
+// # Safety
+// `s` is NULL or a live handle not in use by another thread; `point` is
+// NULL or valid for reads of `dim` doubles; `outcome` is NULL or writable;
+// `msg` is NULL or valid for writes of `msg_len` bytes.
+enum jp_status jp_stream_push(struct jp_stream *s,
+                              const double *point,
+                              size_t dim,
+                              double speed,
+                              double tightness,
+                              int32_t *outcome,
+                              char *msg,
+                              size_t msg_len);
+
+// The set-point of the next tick: position, velocity, acceleration and
+// jerk, `dim` values each (`dim` must be the stream's, else
+// `JP_WRONG_LENGTH`), and in `*out` its time, state and piece. Any of
+// `p`, `v`, `a`, `j`, `out` may be NULL (not wanted). Call it once per
+// period: every call advances the stream's clock by one tick.
+//
+// The real-time call: bounded work, no allocation, no lock.
+//
+// # Safety
+// `s` is NULL or a live handle not in use by another thread; each of `p`,
+// `v`, `a`, `j` is NULL or valid for writes of `dim` doubles; `out` is
+// NULL or writable.
+enum jp_status jp_stream_next(struct jp_stream *s,
+                              double *p,
+                              double *v,
+                              double *a,
+                              double *j,
+                              size_t dim,
+                              struct jp_setpoint *out);
+
+// The quickest jerk-bounded stop along the current path, from the next
+// zero-acceleration instant (SPEC §7: the limits hold through it). The
+// way points beyond the stop are discarded; their number goes to
+// `*discarded` (NULL: not wanted). Pushes are refused (`JP_STOPPING`)
+// until the arm is at rest; stopping a stream at rest or already stopping
+// does nothing (0 discarded).
+//
+// # Safety
+// `s` is NULL or a live handle not in use by another thread; `discarded`
+// is NULL or writable.
+enum jp_status jp_stream_stop(struct jp_stream *s, size_t *discarded);
+
+// What the stream is doing at the time of its next set-point, a
+// `jp_stream_state`, in `*state`.
+//
+// # Safety
+// `s` is NULL or a live handle not being changed by another thread;
+// `state` is NULL or writable.
+enum jp_status jp_stream_status(const struct jp_stream *s, int32_t *state);
+
+// Time left until the end of the known motion (0 at rest), from the next
+// set-point's time, in `*t`.
+//
+// # Safety
+// `s` is NULL or a live handle not being changed by another thread; `t`
+// is NULL or writable.
+enum jp_status jp_stream_time_to_end(const struct jp_stream *s, double *t);
+
+// Way points of the known motion not yet passed, in `*n` (a blended way
+// point counts as passed at the middle of its blend).
+//
+// # Safety
+// `s` is NULL or a live handle not in use by another thread; `n` is NULL
+// or writable.
+enum jp_status jp_stream_queued(struct jp_stream *s, size_t *n);
+
+// Time of the next set-point, `k·period` after `k` calls of
+// `jp_stream_next`, in `*t`.
+//
+// # Safety
+// `s` is NULL or a live handle not being changed by another thread; `t`
+// is NULL or writable.
+enum jp_status jp_stream_time(const struct jp_stream *s, double *t);
 
 #ifdef __cplusplus
 }  // extern "C"

@@ -253,6 +253,17 @@ pub(crate) fn output<T>(ptr: *mut T, what: &'static str) -> Result<*mut T, Failu
     Ok(ptr)
 }
 
+/// Checks an optional output pointer: NULL is `None` (not wanted), else it
+/// must be aligned. Checked before the export changes anything, so that a
+/// bad pointer leaves the handle as it was.
+pub(crate) fn optional_out<T>(ptr: *mut T) -> Result<Option<*mut T>, Failure> {
+    if ptr.is_null() {
+        return Ok(None);
+    }
+    sliceable(ptr.cast_const(), 1)?;
+    Ok(Some(ptr))
+}
+
 /// Writes `value` through an output pointer (NULL-checked, aligned).
 ///
 /// # Safety

@@ -1,5 +1,5 @@
 //! Opaque handles: a `Box` of `Tagged<T>` whose first field is a magic
-//! number per handle kind. C sees only `jp_segment *` / `jp_path *`.
+//! number per handle kind. C sees only `jp_segment *`, `jp_path *`, `jp_stream *`.
 //!
 //! The tag makes a handle of the wrong kind (a `jp_path *` cast to a
 //! `jp_segment *`) a `JP_BAD_HANDLE` instead of a misread: every handle is
@@ -52,6 +52,22 @@ pub(crate) unsafe fn borrow<'a, T: HandleKind>(h: *const T::Opaque) -> Result<&'
     }
     // SAFETY: the tag says this allocation is a live Tagged<T>.
     Ok(unsafe { &(*tagged).value })
+}
+
+/// The value behind a handle, mutably (for handles that change state:
+/// `jp_stream`), with the checks of [`borrow`].
+///
+/// # Safety
+/// As [`borrow`], and no other reference to the value is live for `'a`
+/// (the caller does not use one handle from two threads at once).
+pub(crate) unsafe fn borrow_mut<'a, T: HandleKind>(
+    h: *mut T::Opaque,
+) -> Result<&'a mut T, Failure> {
+    // SAFETY: forwarded contract; checks NULL, alignment and the tag.
+    unsafe { borrow::<T>(h) }?;
+    // SAFETY: the tag says this allocation is a live Tagged<T>, and the
+    // caller promises the access is exclusive.
+    Ok(unsafe { &mut (*h.cast::<Tagged<T>>()).value })
 }
 
 /// Frees a handle; NULL and handles of another kind are ignored.

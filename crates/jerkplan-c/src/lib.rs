@@ -18,19 +18,18 @@
 //!   checks every pointer for NULL and alignment, and checks handles for
 //!   their kind. Results go through output pointers, written only after
 //!   the checks.
-//! - Handles (`jp_segment`, `jp_path`) are opaque, created and freed by the
-//!   library, immutable after planning (safe to share between threads).
+//! - Handles (`jp_segment`, `jp_path`, `jp_stream`) are opaque, created
+//!   and freed by the library. Segments and paths are immutable after
+//!   planning (safe to share between threads); a stream changes with every
+//!   push and set-point, so one thread at a time uses it.
 //! - Arrays the caller fills in (`jp_segment_control_points`,
 //!   `jp_segment_sample`, `jp_path_pieces`) take `buf, cap, size_t *n`:
 //!   `*n` is set to the full count; `buf == NULL, cap == 0` is a count
 //!   query; `cap < *n` is `JP_BUFFER_TOO_SMALL` and writes nothing.
 //!
 //! The pipeline reads off the modules: [`limits`] → [`segment`] (SPEC §4)
-//! → [`path`] (SPEC §5); [`status`] holds the codes.
-//!
-//! The streaming planner (the core's online planner, being written) will
-//! get its own module here, `stream`, with a `jp_stream` handle following
-//! the same conventions; it is not wrapped yet.
+//! → [`path`] (SPEC §5) → [`stream`] (the online planner: way points in,
+//! one set-point per period out); [`status`] holds the codes.
 #![deny(missing_docs)]
 #![deny(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 #![cfg_attr(
@@ -46,6 +45,7 @@ pub mod limits;
 pub mod path;
 pub mod segment;
 pub mod status;
+pub mod stream;
 
 use core::ffi::{c_char, CStr};
 
@@ -56,6 +56,7 @@ pub use path::{
 };
 pub use segment::{jp_control_point, jp_sample, jp_segment, jp_state};
 pub use status::jp_status;
+pub use stream::{jp_push_outcome, jp_setpoint, jp_stream, jp_stream_state, JP_NO_PIECE};
 
 /// `CARGO_PKG_VERSION`, NUL-terminated.
 const VERSION: &CStr =

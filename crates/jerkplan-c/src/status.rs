@@ -39,10 +39,10 @@ pub enum jp_status {
     JP_TOO_FEW_WAYPOINTS = 10,
     /// An array or a dimension has the wrong length.
     JP_WRONG_LENGTH = 11,
-    /// The streaming planner's window of way points is full (back-pressure;
-    /// not returned by any function yet: the stream is not wrapped).
+    /// The streaming planner's window of way points is full (back-pressure:
+    /// push again once the arm has passed a way point).
     JP_WINDOW_FULL = 12,
-    /// The streaming planner is stopping (not returned by any function yet).
+    /// The streaming planner is stopping: no push until it is at rest.
     JP_STOPPING = 13,
     /// A core error this version of the binding has no code for (the
     /// message says what it is).

@@ -1,0 +1,528 @@
+//! The streaming (online) planner (thesis ch. 2; the core's
+//! `jerkplan::stream`): way points pushed while the arm moves, one
+//! set-point per period out.
+//!
+//! The core plans into storage the caller provides (a `StreamBuffers`).
+//! Here the library is the caller: [`HeapBuffers`] holds both windows on
+//! the heap, sized once by `jp_stream_new` from the runtime `dim` and
+//! `capacity`, and owned by the handle. Nothing else allocates: a push
+//! re-plans inside the windows, and `jp_stream_next` (the real-time call)
+//! only evaluates.
+//!
+//! Unlike `jp_segment` and `jp_path`, a `jp_stream` changes with every
+//! call: one handle must not be used from two threads at once (it may move
+//! between threads).
+
+use core::ffi::c_char;
+
+use jerkplan::path::{PieceKind, WaypointPlan};
+use jerkplan::stream::{
+    LateReason, PushOutcome, Status, Stream, StreamBuffers, StreamLimits, Window, MAX_STREAM_AXES,
+};
+use jerkplan::{Error, Field};
+
+use crate::boundary::{
+    guard, guard_status, input, input_ref, optional_out, optional_output, write_out, Failure,
+};
+use crate::handle::{self, HandleKind};
+use crate::limits;
+use crate::path::{jp_path_limits, jp_piece_kind};
+use crate::status::jp_status;
+
+/// A streaming planner. Created by `jp_stream_new`, freed by
+/// `jp_stream_free`; owns its way-point windows. Not thread-safe: use one
+/// handle from one thread at a time.
+pub struct jp_stream {
+    _opaque: [u8; 0],
+}
+
+/// What `jp_stream_push` did with a way point (written as an `int32_t`).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum jp_push_outcome {
+    /// The previous last way point is now blended (or passed) on the way to
+    /// the new one.
+    JP_PUSH_BLENDED = 0,
+    /// The arm was at rest: a new motion starts from where it is.
+    JP_PUSH_FROM_REST = 1,
+    /// Too late to blend: the arm is already in its last deceleration into
+    /// the previous way point; it stops there, then goes on.
+    JP_PUSH_STOPS_AT_PREVIOUS_DECELERATING = 2,
+    /// Too late to blend: from the arm's speed the blend the new way point
+    /// asks for cannot be reached; it stops at the previous way point, then
+    /// goes on.
+    JP_PUSH_STOPS_AT_PREVIOUS_CANNOT_REACH_BLEND = 3,
+}
+
+/// What a stream is doing (written as an `int32_t`).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum jp_stream_state {
+    /// At rest at the last way point; nothing left to do.
+    JP_STREAM_DONE = 0,
+    /// Following the path.
+    JP_STREAM_MOVING = 1,
+    /// Following a `jp_stream_stop` to rest.
+    JP_STREAM_STOPPING = 2,
+}
+
+/// `jp_setpoint.piece_kind` at rest: no piece holds the set-point.
+pub const JP_NO_PIECE: i32 = -1;
+
+/// What `jp_stream_next` returns besides the state it writes.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct jp_setpoint {
+    /// Time of the set-point: `k·period` for the k-th call since
+    /// `jp_stream_new` (a tick count times the period, no drift).
+    pub t: f64,
+    /// The stream's state at `t`, a `jp_stream_state`.
+    pub status: i32,
+    /// The piece of the active path holding `t`: a `jp_piece_kind`, or
+    /// `JP_NO_PIECE` at rest.
+    pub piece_kind: i32,
+    /// The way point that piece belongs to (a blend's corner, a line's
+    /// start), counted in the active plan: every re-plan numbers from 0, its
+    /// start point. 0 at rest.
+    pub piece_waypoint: usize,
+}
+
+/// The stream's storage: two windows of `capacity` way points of `dim`
+/// coordinates, on the heap. Sized once; never reallocated.
+#[derive(Debug)]
+pub(crate) struct HeapBuffers {
+    dim: usize,
+    capacity: usize,
+    points: [Box<[f64]>; 2],
+    tightness: [Box<[f64]>; 2],
+    speeds: [Box<[f64]>; 2],
+    plans: [Box<[WaypointPlan]>; 2],
+}
+
+/// `n` copies of `x` on the heap; an allocation failure is an error, not
+/// an abort.
+fn filled<T: Clone>(n: usize, x: T) -> Result<Box<[T]>, Failure> {
+    let mut v = Vec::new();
+    v.try_reserve_exact(n).map_err(|_| {
+        Failure::Binding(
+            jp_status::JP_INVALID_ARGUMENT,
+            "capacity is too large: the way-point windows cannot be allocated",
+        )
+    })?;
+    v.resize(n, x);
+    Ok(v.into_boxed_slice())
+}
+
+impl HeapBuffers {
+    pub(crate) fn new(dim: usize, capacity: usize) -> Result<Self, Failure> {
+        let coordinates = capacity.checked_mul(dim).ok_or(Failure::Binding(
+            jp_status::JP_INVALID_ARGUMENT,
+            "capacity·dim overflows size_t",
+        ))?;
+        Ok(HeapBuffers {
+            dim,
+            capacity,
+            points: [filled(coordinates, 0.0)?, filled(coordinates, 0.0)?],
+            tightness: [filled(capacity, 0.0)?, filled(capacity, 0.0)?],
+            speeds: [
+                filled(capacity, f64::INFINITY)?,
+                filled(capacity, f64::INFINITY)?,
+            ],
+            plans: [
+                filled(capacity, WaypointPlan::default())?,
+                filled(capacity, WaypointPlan::default())?,
+            ],
+        })
+    }
+}
+
+impl StreamBuffers for HeapBuffers {
+    fn dim(&self) -> usize {
+        self.dim
+    }
+
+    fn capacity(&self) -> usize {
+        self.capacity
+    }
+
+    fn windows(&mut self) -> [Window<'_>; 2] {
+        let [p0, p1] = &mut self.points;
+        let [t0, t1] = &mut self.tightness;
+        let [s0, s1] = &mut self.speeds;
+        let [w0, w1] = &mut self.plans;
+        [
+            Window {
+                points: p0,
+                tightness: t0,
+                speeds: s0,
+                plans: w0,
+            },
+            Window {
+                points: p1,
+                tightness: t1,
+                speeds: s1,
+                plans: w1,
+            },
+        ]
+    }
+}
+
+impl HandleKind for Stream<HeapBuffers> {
+    type Opaque = jp_stream;
+    const TAG: u64 = u64::from_le_bytes(*b"jpstream");
+}
+
+/// The stream behind a handle, for reading.
+///
+/// # Safety
+/// As [`handle::borrow`].
+unsafe fn get<'a>(s: *const jp_stream) -> Result<&'a Stream<HeapBuffers>, Failure> {
+    // SAFETY: forwarded contract.
+    unsafe { handle::borrow::<Stream<HeapBuffers>>(s) }
+}
+
+/// The stream behind a handle, for a call that changes it.
+///
+/// # Safety
+/// As [`handle::borrow_mut`].
+unsafe fn get_mut<'a>(s: *mut jp_stream) -> Result<&'a mut Stream<HeapBuffers>, Failure> {
+    // SAFETY: forwarded contract.
+    unsafe { handle::borrow_mut::<Stream<HeapBuffers>>(s) }
+}
+
+fn state(s: Status) -> jp_stream_state {
+    match s {
+        Status::Done => jp_stream_state::JP_STREAM_DONE,
+        Status::Moving => jp_stream_state::JP_STREAM_MOVING,
+        Status::Stopping => jp_stream_state::JP_STREAM_STOPPING,
+    }
+}
+
+fn outcome(o: PushOutcome) -> jp_push_outcome {
+    match o {
+        PushOutcome::Blended => jp_push_outcome::JP_PUSH_BLENDED,
+        PushOutcome::FromRest => jp_push_outcome::JP_PUSH_FROM_REST,
+        PushOutcome::StopsAtPrevious(LateReason::Decelerating) => {
+            jp_push_outcome::JP_PUSH_STOPS_AT_PREVIOUS_DECELERATING
+        }
+        PushOutcome::StopsAtPrevious(LateReason::CannotReachBlend) => {
+            jp_push_outcome::JP_PUSH_STOPS_AT_PREVIOUS_CANNOT_REACH_BLEND
+        }
+    }
+}
+
+/// A stream at rest at `start` (`dim` coordinates), emitting one set-point
+/// per `period` through `jp_stream_next`.
+///
+/// - `dim`: 1 to 16 (`JP_WRONG_LENGTH` otherwise).
+/// - `capacity`: way points per window, the re-plan's start point
+///   included (≥ 2): at most `capacity − 1` way points ahead of the arm are
+///   known at once; a push beyond that is `JP_WINDOW_FULL`. A push re-plans
+///   over the window, so its work grows with `capacity`.
+/// - `limits`: in norm or per axis (`jp_path_limits`; per-axis arrays of
+///   `dim` values).
+/// - `period` > 0; `shape`: a `jp_shape`; `default_tightness` ≥ 0: the
+///   blend size of way points pushed without one.
+///
+/// The library allocates both windows here, once; no later call allocates.
+/// On success `*out` is a new handle (free it with `jp_stream_free`) and
+/// `msg` holds an empty string; on failure `*out` is NULL and `msg` says
+/// why (at most `msg_len` bytes, NUL-terminated; `msg` may be NULL).
+///
+/// # Safety
+/// `limits` is NULL or points to a valid struct whose per-axis arrays (when
+/// used) have `dim` elements; `start` is NULL or valid for reads of `dim`
+/// doubles; `out` is NULL or writable; `msg` is NULL or valid for writes of
+/// `msg_len` bytes.
+#[no_mangle]
+#[allow(clippy::too_many_arguments)] // the C signature mirrors the core's
+pub unsafe extern "C" fn jp_stream_new(
+    dim: usize,
+    capacity: usize,
+    limits: *const jp_path_limits,
+    period: f64,
+    shape: i32,
+    default_tightness: f64,
+    start: *const f64,
+    out: *mut *mut jp_stream,
+    msg: *mut c_char,
+    msg_len: usize,
+) -> jp_status {
+    guard(msg, msg_len, || {
+        // SAFETY: `out` is NULL or writable (contract); NULL is refused.
+        unsafe { write_out(out, "out is NULL", core::ptr::null_mut()) }?;
+        // The core checks the dimension too, but only once the storage
+        // exists: refuse a huge one before allocating `capacity·dim`.
+        if dim > MAX_STREAM_AXES {
+            return Err(Error::WrongLength {
+                field: Field::Dimension,
+                expected: MAX_STREAM_AXES,
+                actual: dim,
+            }
+            .into());
+        }
+        // SAFETY: forwarded contract.
+        let limits = unsafe { input_ref(limits, "limits is NULL") }?;
+        let limits = match limits.kind {
+            0 => StreamLimits::Norm(limits.norm.to_core()?),
+            1 => {
+                let (v, a, j) = (
+                    limits.axis_max_velocity,
+                    limits.axis_max_acceleration,
+                    limits.axis_max_jerk,
+                );
+                // SAFETY: forwarded contract: each per-axis array has dim
+                // elements.
+                let v = unsafe { input(v, dim, "limits->axis_max_velocity is NULL") }?;
+                // SAFETY: as above.
+                let a = unsafe { input(a, dim, "limits->axis_max_acceleration is NULL") }?;
+                // SAFETY: as above.
+                let j = unsafe { input(j, dim, "limits->axis_max_jerk is NULL") }?;
+                StreamLimits::per_axis(v, a, j)?
+            }
+            k => {
+                return Err(Failure::InvalidValue(
+                    "limits->kind must be a jp_limits_kind (0 or 1)",
+                    i64::from(k),
+                ))
+            }
+        };
+        let shape = limits::shape(shape)?;
+        // SAFETY: forwarded contract: `start` has dim elements.
+        let start = unsafe { input(start, dim, "start is NULL") }?;
+        let buffers = HeapBuffers::new(dim, capacity)?;
+        let stream = Stream::new(buffers, limits, period, shape, default_tightness, start)?;
+        let h = handle::into_handle(stream);
+        // SAFETY: `out` checked non-NULL and aligned above.
+        unsafe { out.write(h) };
+        Ok(())
+    })
+}
+
+/// Frees a stream. NULL is ignored, and so is a handle of another kind.
+///
+/// # Safety
+/// `s` is NULL or a handle from `jp_stream_new` not yet freed; it is not
+/// used afterwards.
+#[no_mangle]
+pub unsafe extern "C" fn jp_stream_free(s: *mut jp_stream) {
+    let _ = guard_status(|| {
+        // SAFETY: forwarded contract.
+        unsafe { handle::free::<Stream<HeapBuffers>>(s) };
+        Ok(())
+    });
+}
+
+/// Adds a way point (`dim` coordinates, the stream's dimension) at the end
+/// of the motion; the part not yet executed is re-planned from the next
+/// zero-acceleration instant.
+///
+/// - `speed`: the requested speed through it (absolute, ≥ 0; `INFINITY` or
+///   NaN: as fast as allowed).
+/// - `tightness`: its blend size (≥ 0; NaN: the stream's default).
+/// - `outcome`: NULL, or where the `jp_push_outcome` goes.
+///
+/// Refused, with nothing changed: `JP_WINDOW_FULL` when `capacity − 1` way
+/// points are already ahead of the arm (push again once it has passed
+/// one), `JP_STOPPING` while a `jp_stream_stop` is under way, and bad
+/// input (`JP_WRONG_LENGTH`, `JP_NOT_FINITE_AT`, `JP_OUT_OF_DOMAIN_AT`,
+/// `JP_REPEATED_WAYPOINT`, ...). `msg` as for `jp_stream_new`.
+///
+/// # Safety
+/// `s` is NULL or a live handle not in use by another thread; `point` is
+/// NULL or valid for reads of `dim` doubles; `outcome` is NULL or writable;
+/// `msg` is NULL or valid for writes of `msg_len` bytes.
+#[no_mangle]
+pub unsafe extern "C" fn jp_stream_push(
+    s: *mut jp_stream,
+    point: *const f64,
+    dim: usize,
+    speed: f64,
+    tightness: f64,
+    outcome: *mut i32,
+    msg: *mut c_char,
+    msg_len: usize,
+) -> jp_status {
+    guard(msg, msg_len, || {
+        // SAFETY: forwarded contract.
+        let stream = unsafe { get_mut(s) }?;
+        // SAFETY: forwarded contract: `point` has dim elements (the core
+        // checks dim against the stream's).
+        let point = unsafe { input(point, dim, "point is NULL") }?;
+        let outcome = optional_out(outcome)?;
+        let speed = (!speed.is_nan()).then_some(speed);
+        let tightness = (!tightness.is_nan()).then_some(tightness);
+        let done = self::outcome(stream.push(point, speed, tightness)?);
+        if let Some(ptr) = outcome {
+            // SAFETY: non-NULL and aligned (checked), writable (contract).
+            unsafe { ptr.write(done as i32) };
+        }
+        Ok(())
+    })
+}
+
+/// The set-point of the next tick: position, velocity, acceleration and
+/// jerk, `dim` values each (`dim` must be the stream's, else
+/// `JP_WRONG_LENGTH`), and in `*out` its time, state and piece. Any of
+/// `p`, `v`, `a`, `j`, `out` may be NULL (not wanted). Call it once per
+/// period: every call advances the stream's clock by one tick.
+///
+/// The real-time call: bounded work, no allocation, no lock.
+///
+/// # Safety
+/// `s` is NULL or a live handle not in use by another thread; each of `p`,
+/// `v`, `a`, `j` is NULL or valid for writes of `dim` doubles; `out` is
+/// NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn jp_stream_next(
+    s: *mut jp_stream,
+    p: *mut f64,
+    v: *mut f64,
+    a: *mut f64,
+    j: *mut f64,
+    dim: usize,
+    out: *mut jp_setpoint,
+) -> jp_status {
+    guard_status(|| {
+        // SAFETY: forwarded contract.
+        let stream = unsafe { get_mut(s) }?;
+        if dim != stream.dim() {
+            return Err(Error::WrongLength {
+                field: Field::Dimension,
+                expected: stream.dim(),
+                actual: dim,
+            }
+            .into());
+        }
+        let out = optional_out(out)?;
+        // SAFETY: forwarded contracts (dim doubles each).
+        let (p, v, a, j) = unsafe {
+            (
+                optional_output(p, dim)?,
+                optional_output(v, dim)?,
+                optional_output(a, dim)?,
+                optional_output(j, dim)?,
+            )
+        };
+        // Outputs not wanted (NULL: empty, as dim ≥ 1) go to the stack.
+        let mut scratch = [[0.0; MAX_STREAM_AXES]; 4];
+        let [sp, sv, sa, sj] = &mut scratch;
+        let set = stream.next(
+            or_scratch(p, sp),
+            or_scratch(v, sv),
+            or_scratch(a, sa),
+            or_scratch(j, sj),
+        );
+        if let Some(ptr) = out {
+            let (piece_kind, piece_waypoint) = match set.piece {
+                Some(q) => (
+                    match q.kind {
+                        PieceKind::Line => jp_piece_kind::JP_PIECE_LINE,
+                        PieceKind::Blend => jp_piece_kind::JP_PIECE_BLEND,
+                    } as i32,
+                    q.waypoint,
+                ),
+                None => (JP_NO_PIECE, 0),
+            };
+            let value = jp_setpoint {
+                t: set.t,
+                status: state(set.status) as i32,
+                piece_kind,
+                piece_waypoint,
+            };
+            // SAFETY: non-NULL and aligned (checked), writable (contract).
+            unsafe { ptr.write(value) };
+        }
+        Ok(())
+    })
+}
+
+/// `out` if the caller wants it, else the spare buffer.
+fn or_scratch<'a>(out: &'a mut [f64], spare: &'a mut [f64]) -> &'a mut [f64] {
+    if out.is_empty() {
+        spare
+    } else {
+        out
+    }
+}
+
+/// The quickest jerk-bounded stop along the current path, from the next
+/// zero-acceleration instant (SPEC §7: the limits hold through it). The
+/// way points beyond the stop are discarded; their number goes to
+/// `*discarded` (NULL: not wanted). Pushes are refused (`JP_STOPPING`)
+/// until the arm is at rest; stopping a stream at rest or already stopping
+/// does nothing (0 discarded).
+///
+/// # Safety
+/// `s` is NULL or a live handle not in use by another thread; `discarded`
+/// is NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn jp_stream_stop(s: *mut jp_stream, discarded: *mut usize) -> jp_status {
+    guard_status(|| {
+        // SAFETY: forwarded contract.
+        let stream = unsafe { get_mut(s) }?;
+        let discarded = optional_out(discarded)?;
+        let n = stream.stop()?;
+        if let Some(ptr) = discarded {
+            // SAFETY: non-NULL and aligned (checked), writable (contract).
+            unsafe { ptr.write(n) };
+        }
+        Ok(())
+    })
+}
+
+/// What the stream is doing at the time of its next set-point, a
+/// `jp_stream_state`, in `*state`.
+///
+/// # Safety
+/// `s` is NULL or a live handle not being changed by another thread;
+/// `state` is NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn jp_stream_status(s: *const jp_stream, state: *mut i32) -> jp_status {
+    guard_status(|| {
+        // SAFETY: forwarded contracts.
+        unsafe { write_out(state, "state is NULL", self::state(get(s)?.status()) as i32) }
+    })
+}
+
+/// Time left until the end of the known motion (0 at rest), from the next
+/// set-point's time, in `*t`.
+///
+/// # Safety
+/// `s` is NULL or a live handle not being changed by another thread; `t`
+/// is NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn jp_stream_time_to_end(s: *const jp_stream, t: *mut f64) -> jp_status {
+    guard_status(|| {
+        // SAFETY: forwarded contracts.
+        unsafe { write_out(t, "t is NULL", get(s)?.time_to_end()) }
+    })
+}
+
+/// Way points of the known motion not yet passed, in `*n` (a blended way
+/// point counts as passed at the middle of its blend).
+///
+/// # Safety
+/// `s` is NULL or a live handle not in use by another thread; `n` is NULL
+/// or writable.
+#[no_mangle]
+pub unsafe extern "C" fn jp_stream_queued(s: *mut jp_stream, n: *mut usize) -> jp_status {
+    guard_status(|| {
+        // SAFETY: forwarded contracts.
+        unsafe { write_out(n, "n is NULL", get_mut(s)?.queued()) }
+    })
+}
+
+/// Time of the next set-point, `k·period` after `k` calls of
+/// `jp_stream_next`, in `*t`.
+///
+/// # Safety
+/// `s` is NULL or a live handle not being changed by another thread; `t`
+/// is NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn jp_stream_time(s: *const jp_stream, t: *mut f64) -> jp_status {
+    guard_status(|| {
+        // SAFETY: forwarded contracts.
+        unsafe { write_out(t, "t is NULL", get(s)?.time()) }
+    })
+}
