@@ -526,3 +526,257 @@ pub unsafe extern "C" fn jp_stream_time(s: *const jp_stream, t: *mut f64) -> jp_
         unsafe { write_out(t, "t is NULL", get(s)?.time()) }
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::limits::jp_limits;
+    use crate::path::jp_limits_kind;
+    use core::cell::Cell;
+    use jerkplan::stream::ArrayBuffers;
+    use jerkplan::{Limits, Shape};
+    use std::alloc::{GlobalAlloc, Layout, System};
+
+    /// Counts the allocations of the current thread (tests run in
+    /// parallel threads; each looks at its own).
+    struct Counting;
+    thread_local! {
+        static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+    }
+
+    // SAFETY: forwards every call unchanged to the system allocator.
+    unsafe impl GlobalAlloc for Counting {
+        unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+            let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
+            // SAFETY: forwarded contract.
+            unsafe { System.alloc(layout) }
+        }
+        unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+            // SAFETY: forwarded contract.
+            unsafe { System.dealloc(ptr, layout) }
+        }
+    }
+
+    #[global_allocator]
+    static GLOBAL: Counting = Counting;
+
+    fn allocations() -> usize {
+        ALLOCATIONS.with(Cell::get)
+    }
+
+    const PATH_5_2: [f64; 10] = [
+        10.0, 10.0, 2.0, 80.0, 100.0, 100.0, 150.0, 50.0, 100.0, 10.0,
+    ];
+
+    fn new_5_2(capacity: usize) -> *mut jp_stream {
+        let limits = jp_path_limits {
+            kind: jp_limits_kind::JP_LIMITS_NORM as i32,
+            norm: jp_limits {
+                max_velocity: 259.0,
+                max_acceleration: 890.0,
+                max_jerk: 8900.0,
+            },
+            axis_max_velocity: core::ptr::null(),
+            axis_max_acceleration: core::ptr::null(),
+            axis_max_jerk: core::ptr::null(),
+        };
+        let mut s = core::ptr::null_mut();
+        // SAFETY: valid pointers of the documented lengths.
+        let st = unsafe {
+            jp_stream_new(
+                2,
+                capacity,
+                &limits,
+                0.001,
+                0,
+                10.0,
+                PATH_5_2.as_ptr(),
+                &mut s,
+                core::ptr::null_mut(),
+                0,
+            )
+        };
+        assert_eq!(st, jp_status::JP_OK);
+        s
+    }
+
+    /// The handle is the core's stream, translated: pushes arriving late
+    /// (while the arm moves) give the same outcomes and bit-identical
+    /// set-points as `Stream<ArrayBuffers>`.
+    #[test]
+    fn the_handle_is_the_core_stream() {
+        let s = new_5_2(8);
+        let lim = StreamLimits::Norm(Limits::new(259.0, 890.0, 8900.0).unwrap());
+        let mut core_stream = Stream::new(
+            ArrayBuffers::<2, 8>::new(),
+            lim,
+            0.001,
+            Shape::Sine,
+            10.0,
+            &PATH_5_2[..2],
+        )
+        .unwrap();
+        let (mut p, mut v, mut a, mut j) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+        let (mut q, mut qv, mut qa, mut qj) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+        let mut next = 1;
+        let mut outcomes = vec![];
+        for _ in 0..100_000 {
+            let mut left = 0.0;
+            // SAFETY: live handle, writable output.
+            let st = unsafe { jp_stream_time_to_end(s, &mut left) };
+            assert_eq!(st, jp_status::JP_OK);
+            assert_eq!(left, core_stream.time_to_end());
+            if next < 5 && left <= 0.3 {
+                let w = &PATH_5_2[2 * next..2 * next + 2];
+                let mut o = -1;
+                // SAFETY: live handle, 2 doubles, writable outcome.
+                let st = unsafe {
+                    jp_stream_push(
+                        s,
+                        w.as_ptr(),
+                        2,
+                        f64::NAN,
+                        f64::NAN,
+                        &mut o,
+                        core::ptr::null_mut(),
+                        0,
+                    )
+                };
+                assert_eq!(st, jp_status::JP_OK);
+                assert_eq!(o, outcome(core_stream.push(w, None, None).unwrap()) as i32);
+                outcomes.push(o);
+                next += 1;
+            }
+            let mut sp = jp_setpoint {
+                t: -1.0,
+                status: -1,
+                piece_kind: -2,
+                piece_waypoint: 99,
+            };
+            // SAFETY: live handle, 2 doubles each, writable set-point.
+            let st = unsafe {
+                jp_stream_next(
+                    s,
+                    p.as_mut_ptr(),
+                    v.as_mut_ptr(),
+                    a.as_mut_ptr(),
+                    j.as_mut_ptr(),
+                    2,
+                    &mut sp,
+                )
+            };
+            assert_eq!(st, jp_status::JP_OK);
+            let core_sp = core_stream.next(&mut q, &mut qv, &mut qa, &mut qj);
+            assert_eq!((p, v, a, j), (q, qv, qa, qj));
+            assert_eq!(sp.t, core_sp.t);
+            assert_eq!(sp.status, state(core_sp.status) as i32);
+            match core_sp.piece {
+                None => assert_eq!((sp.piece_kind, sp.piece_waypoint), (JP_NO_PIECE, 0)),
+                Some(x) => assert_eq!(sp.piece_waypoint, x.waypoint),
+            }
+            if next == 5 && sp.status == jp_stream_state::JP_STREAM_DONE as i32 {
+                break;
+            }
+        }
+        assert_eq!(p, [100.0, 10.0]);
+        assert_eq!(outcomes.len(), 4);
+        assert_eq!(outcomes[0], jp_push_outcome::JP_PUSH_FROM_REST as i32);
+        // SAFETY: live handle, freed once.
+        unsafe { jp_stream_free(s) };
+    }
+
+    /// `jp_stream_next` is the real-time call: it allocates nothing, also
+    /// across re-plans and with outputs left NULL.
+    #[test]
+    fn next_does_not_allocate() {
+        let s = new_5_2(4);
+        let (mut p, mut v, mut a, mut j) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+        let mut sp = jp_setpoint {
+            t: 0.0,
+            status: 0,
+            piece_kind: 0,
+            piece_waypoint: 0,
+        };
+        let mut ticks = 0usize;
+        let mut next = 1;
+        loop {
+            let mut left = 0.0;
+            // SAFETY: live handle, writable output.
+            unsafe { jp_stream_time_to_end(s, &mut left) };
+            if next < 5 && left <= 0.05 {
+                let w = &PATH_5_2[2 * next..2 * next + 2];
+                // SAFETY: live handle, 2 doubles; outcome and msg not wanted.
+                let st = unsafe {
+                    jp_stream_push(
+                        s,
+                        w.as_ptr(),
+                        2,
+                        f64::NAN,
+                        f64::NAN,
+                        core::ptr::null_mut(),
+                        core::ptr::null_mut(),
+                        0,
+                    )
+                };
+                assert_eq!(st, jp_status::JP_OK);
+                next += 1;
+            }
+            let before = allocations();
+            // SAFETY: live handle, 2 doubles each (or NULL), writable out.
+            let st = unsafe {
+                if ticks % 2 == 0 {
+                    jp_stream_next(
+                        s,
+                        p.as_mut_ptr(),
+                        v.as_mut_ptr(),
+                        a.as_mut_ptr(),
+                        j.as_mut_ptr(),
+                        2,
+                        &mut sp,
+                    )
+                } else {
+                    let null = core::ptr::null_mut();
+                    jp_stream_next(s, p.as_mut_ptr(), null, null, null, 2, null.cast())
+                }
+            };
+            assert_eq!(
+                allocations(),
+                before,
+                "jp_stream_next allocated at tick {ticks}"
+            );
+            assert_eq!(st, jp_status::JP_OK);
+            ticks += 1;
+            if next == 5 && sp.status == jp_stream_state::JP_STREAM_DONE as i32 && ticks % 2 == 1 {
+                break;
+            }
+            assert!(ticks < 100_000);
+        }
+        assert_eq!(p, [100.0, 10.0]);
+        // SAFETY: live handle, freed once.
+        unsafe { jp_stream_free(s) };
+        // The counter does count.
+        let before = allocations();
+        drop(std::hint::black_box(vec![0u8; 16]));
+        assert_eq!(allocations(), before + 1);
+    }
+
+    #[test]
+    fn storage_is_sized_from_dim_and_capacity() {
+        let mut b = HeapBuffers::new(3, 5).unwrap();
+        assert_eq!((b.dim(), b.capacity()), (3, 5));
+        let [w0, w1] = b.windows();
+        assert_eq!((w0.points.len(), w1.points.len()), (15, 15));
+        assert_eq!(
+            (w0.plans.len(), w1.speeds.len(), w1.tightness.len()),
+            (5, 5, 5)
+        );
+        assert_eq!(
+            HeapBuffers::new(16, usize::MAX).unwrap_err().status(),
+            jp_status::JP_INVALID_ARGUMENT
+        );
+        assert_eq!(
+            HeapBuffers::new(1, usize::MAX / 2).unwrap_err().status(),
+            jp_status::JP_INVALID_ARGUMENT
+        );
+    }
+}
