@@ -206,18 +206,161 @@ def test_infeasible_says_what_is_reachable(tmp_path, cli):
 
 
 @pytest.mark.parametrize(
-    "waypoints",
-    ["[{p: 0}, {p: 1}, {p: 2}]", "[{p: [0, 0]}, {p: [1, 1]}]"],
-    ids=["1-D-three-points", "2-D"],
+    ("waypoints", "dim", "pieces"),
+    [
+        ("[{p: 0}, {p: 1}, {p: 2}]", 1, 3),
+        ("[{p: [0, 0]}, {p: [1, 1]}]", 2, 1),
+        ("[{p: [0, 0, 0]}, {p: [1, 0, 0], speed: 0.5, tightness: 0.2}, {p: [1, 1, 1]}]", 3, 3),
+    ],
+    ids=["1-D-three-points", "2-D-two-points", "3-D"],
 )
-def test_paths_not_available_yet(tmp_path, cli, waypoints):
-    src = write(tmp_path, f"limits: {{vmax: 1, amax: 2, jmax: 3}}\nwaypoints: {waypoints}\n")
-    assert_one_line_error(
-        cli("plan", str(src)),
-        str(src),
-        "paths through more than two way points are not available yet",
-        status=1,
+def test_paths_plan(tmp_path, cli, waypoints, dim, pieces):
+    src = write(tmp_path, f"limits: {{vmax: 1, amax: 2, jmax: 3}}\ntightness: 0.3\n"
+                f"waypoints: {waypoints}\n")  # fmt: skip
+    csv, js = tmp_path / "o.csv", tmp_path / "o.json"
+    r = cli("plan", str(src), "--csv", str(csv), "--json", str(js), "--dt", "0.01")
+    assert r.returncode == 0, r.stderr
+    assert f"path, {dim}-D" in r.stdout
+    header = csv.read_text().splitlines()[0].split(",")
+    assert header == ["t"] + [f"{q}{k}" for q in "pvaj" for k in range(dim)]
+    doc = json.loads(js.read_text())
+    assert doc["kind"] == "path" and doc["dimension"] == dim and len(doc["pieces"]) == pieces
+    assert {p["kind"] for p in doc["pieces"]} <= {"straight", "blend"}
+
+
+def test_thesis_path_writes_all_outputs(tmp_path, cli, examples):
+    out = {k: tmp_path / f"out.{k}" for k in ("csv", "json", "png")}
+    r = cli("plan", str(examples / "04-path-5.2.yaml"), "--csv", str(out["csv"]),
+            "--json", str(out["json"]), "--plot", str(out["png"]))  # fmt: skip
+    assert r.returncode == 0, r.stderr
+    assert "path, 2-D, 5 way points" in r.stdout and "3 blends" in r.stdout
+    assert out["png"].read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    header = out["csv"].read_text().splitlines()[0]
+    assert header == "t,p0,p1,v0,v1,a0,a1,j0,j1"
+    doc = json.loads(out["json"].read_text())
+    assert doc["effective_tightness"] == [0.0, 10.0, 10.0, 10.0, 0.0]
+    assert len(doc["waypoint_speeds"]) == 5 and doc["waypoints"][0] == [10.0, 10.0]
+    assert [p["kind"] for p in doc["pieces"]][:2] == ["straight", "blend"]
+    assert doc["limits"] == {"vmax": 259.0, "amax": 890.0, "jmax": 8900.0}
+
+
+def test_axis_limits_and_orientations(tmp_path, cli):
+    src = write(
+        tmp_path,
+        """\
+axis_limits: {vmax: [1, 2, 1], amax: [5, 5, 5], jmax: [50, 50, 20]}
+angular_limits: {vmax: 1, amax: 2, jmax: 10}
+tightness: 0.1
+waypoints:
+  - {p: [0, 0, 0], q: [1, 0, 0, 0]}
+  - {p: [1, 0, 0], q: [0.7071067811865476, 0, 0, 0.7071067811865476]}
+  - {p: [1, 1, 0], q: [0, 0, 0, 1]}
+""",
     )
+    csv, js, png = tmp_path / "o.csv", tmp_path / "o.json", tmp_path / "o.png"
+    r = cli("plan", str(src), "--csv", str(csv), "--json", str(js), "--plot", str(png))
+    assert r.returncode == 0, r.stderr
+    assert "per-axis limits, with orientations" in r.stdout
+    header = csv.read_text().splitlines()[0].split(",")
+    assert header[-7:] == ["q0", "q1", "q2", "q3", "w0", "w1", "w2"] and len(header) == 20
+    doc = json.loads(js.read_text())
+    assert doc["axis_limits"]["jmax"] == [50.0, 50.0, 20.0] and "limits" not in doc
+    assert doc["angular_limits"] == {"vmax": 1.0, "amax": 2.0, "jmax": 10.0}
+
+
+LIM = "limits: {vmax: 1, amax: 2, jmax: 3}\n"
+# (file text, what the one-line error must contain)
+BAD_PATH_FILES = {
+    "repeated-waypoint": (
+        LIM + "waypoints: [{p: [0, 0]}, {p: [1, 1]}, {p: [1, 1]}]\n",
+        ["waypoints[2].p", "waypoints[2] repeats waypoints[1]"],
+    ),
+    "repeated-1-D": (
+        LIM + "waypoints: [{p: 0}, {p: 1}, {p: 1}]\n",
+        ["waypoints[2].p", "repeats"],
+    ),
+    "negative-speed": (
+        LIM + "waypoints: [{p: [0, 0]}, {p: [1, 1], speed: -1}, {p: [2, 0]}]\n",
+        ["waypoints[1].speed", "must be zero or positive"],
+    ),
+    "negative-tightness": (
+        LIM + "waypoints: [{p: [0, 0]}, {p: [1, 1], tightness: -1}, {p: [2, 0]}]\n",
+        ["waypoints[1].tightness", "must be zero or positive"],
+    ),
+    "negative-default-tightness": (
+        LIM + "tightness: -2\nwaypoints: [{p: [0, 0]}, {p: [1, 1]}]\n",
+        ["tightness", "must be zero or positive"],
+    ),
+    "v-on-a-path": (
+        LIM + "waypoints: [{p: 0}, {p: 1, v: 0.5}, {p: 2}]\n",
+        ["waypoints[1].v", "give a path's speed as 'speed'"],
+    ),
+    "both-limits": (
+        LIM + "axis_limits: {vmax: [1], amax: [1], jmax: [1]}\nwaypoints: [{p: 0}, {p: 1}]\n",
+        ["axis_limits", "not both"],
+    ),
+    "axis-limits-length": (
+        "axis_limits: {vmax: [1, 1], amax: [1, 1], jmax: [1]}\n"
+        "waypoints: [{p: [0, 0]}, {p: [1, 1]}]\n",
+        ["axis_limits.jmax", "has 1 value, the way points have 2 coordinates"],
+    ),
+    "axis-limit-negative": (
+        "axis_limits: {vmax: [1, -1], amax: [1, 1], jmax: [1, 1]}\n"
+        "waypoints: [{p: [0, 0]}, {p: [1, 1]}]\n",
+        ["axis_limits.vmax[1]", "must be positive"],
+    ),
+    "axis-limits-not-a-list": (
+        "axis_limits: {vmax: 1, amax: [1], jmax: [1]}\nwaypoints: [{p: [0]}, {p: [1]}]\n",
+        ["axis_limits.vmax", "must be a list of numbers"],
+    ),
+    "no-limits-at-all": (
+        "waypoints: [{p: [0, 0]}, {p: [1, 1]}]\n",
+        ["limits", "missing", "axis_limits"],
+    ),
+    "q-at-some": (
+        LIM + "angular_limits: {vmax: 1, amax: 1, jmax: 1}\n"
+        "waypoints: [{p: [0, 0], q: [1, 0, 0, 0]}, {p: [1, 1]}]\n",
+        ["waypoints[1].q", "every way point or at none"],
+    ),
+    "q-zero": (
+        LIM + "angular_limits: {vmax: 1, amax: 1, jmax: 1}\n"
+        "waypoints: [{p: [0, 0], q: [1, 0, 0, 0]}, {p: [1, 1], q: [0, 0, 0, 0]}]\n",
+        ["waypoints[1].q", "zero quaternion"],
+    ),
+    "q-three-numbers": (
+        LIM + "angular_limits: {vmax: 1, amax: 1, jmax: 1}\n"
+        "waypoints: [{p: [0, 0], q: [1, 0, 0]}, {p: [1, 1], q: [1, 0, 0, 0]}]\n",
+        ["waypoints[0].q", "[w, x, y, z]"],
+    ),
+    "q-nan": (
+        LIM + "angular_limits: {vmax: 1, amax: 1, jmax: 1}\n"
+        "waypoints: [{p: [0, 0], q: [1, 0, 0, .nan]}, {p: [1, 1], q: [1, 0, 0, 0]}]\n",
+        ["waypoints[0].q[3]", "finite"],
+    ),
+    "angular-limits-missing": (
+        LIM + "waypoints: [{p: [0, 0], q: [1, 0, 0, 0]}, {p: [1, 1], q: [1, 0, 0, 0]}]\n",
+        ["angular_limits", "missing"],
+    ),
+    "angular-limits-without-q": (
+        LIM + "angular_limits: {vmax: 1, amax: 1, jmax: 1}\nwaypoints: [{p: 0}, {p: 1}]\n",
+        ["angular_limits", "no way point has an orientation"],
+    ),
+    "angular-limit-zero": (
+        LIM + "angular_limits: {vmax: 1, amax: 0, jmax: 1}\n"
+        "waypoints: [{p: [0, 0], q: [1, 0, 0, 0]}, {p: [1, 1], q: [1, 0, 0, 0]}]\n",
+        ["angular_limits.amax", "must be positive"],
+    ),
+}
+
+
+@pytest.mark.parametrize("name", BAD_PATH_FILES)
+def test_bad_path_files(tmp_path, cli, name):
+    text, needles = BAD_PATH_FILES[name]
+    src = write(tmp_path, text)
+    out = tmp_path / "out.csv"
+    r = cli("plan", str(src), "--csv", str(out))
+    assert_one_line_error(r, str(src), *needles, status=2)
+    assert not out.exists()
 
 
 def test_thesis_path_example_is_valid_input(examples):

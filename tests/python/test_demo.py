@@ -1,5 +1,6 @@
-"""``jerkplan demo`` in a temporary folder writes valid PNGs; the path figure
-hook and the plots of n-D trajectories."""
+"""``jerkplan demo`` in a temporary folder writes valid PNGs (the §5.1 cases
+and the §5.2 path) and prints the §5.2 durations; the plots of n-D
+trajectories."""
 
 from __future__ import annotations
 
@@ -20,10 +21,10 @@ def test_demo_writes_pngs(tmp_path, cli):
     assert r.returncode == 0, r.stderr
     assert "Traceback" not in r.stderr
     names = sorted(p.name for p in out.iterdir())
-    expected = sorted(c.file for c in demo.CASES_5_1)
-    if hasattr(jp, "plan_path"):
-        expected = sorted([*expected, demo.PATH_FILE])
-    assert names == expected
+    assert names == sorted([*(c.file for c in demo.CASES_5_1), "5.2-path.png"])
+    blended, polyline = demo.path_durations()
+    assert blended < polyline
+    assert f"{blended:.4f} s with tightness 10, {polyline:.4f} s with tightness 0" in r.stdout
     for name in names:
         path = out / name
         assert path.read_bytes()[:8] == PNG
@@ -94,6 +95,29 @@ def test_path_figure_draws(tmp_path, suffix):
     assert (tmp_path / f"path{suffix}").stat().st_size > 1000
 
 
-def test_path_hook_skips_until_paths_exist():
-    fig = demo.path_figure()
-    assert (fig is None) == (not hasattr(jp, "plan_path"))
+def test_path_figure_colours_pieces_and_compares():
+    said: list[str] = []
+    fig = demo.path_figure(say=said.append)
+    path_ax = fig.axes[4]
+    colours = {line.get_color() for line in path_ax.get_lines()}
+    assert {"#1f77b4", "#ff7f0e", "#8c8c8c"} <= colours  # straight, blend, polyline
+    labels = path_ax.get_legend_handles_labels()[1]
+    assert "straight" in labels and "blend" in labels and "way points" in labels
+    assert len(said) == 1 and "tightness 0" in said[0]
+
+
+@pytest.mark.parametrize("dim", [1, 2, 3, 6])
+@pytest.mark.parametrize("per_axis", [False, True])
+def test_plots_of_real_paths(tmp_path, dim, per_axis):
+    from jerkplan.plot import save_figure, trajectory_figure
+    from jerkplan.trajectory import PathTrajectory
+
+    rng = np.random.default_rng(dim)
+    pts = rng.uniform(-10, 10, size=(4, dim))
+    lim = jp.AxisLimits([5] * dim, [20] * dim, [200] * dim) if per_axis else jp.Limits(5, 20, 200)
+    traj = PathTrajectory(jp.plan_path(pts, lim, tightness=1.0), source="random")
+    assert len(traj.control_points) == len(traj.pieces) + 1
+    fig = trajectory_figure(traj, units="m")
+    assert len(fig.axes) >= (5 if dim in (2, 3) else 4)
+    save_figure(fig, tmp_path / "p.png")
+    assert (tmp_path / "p.png").read_bytes()[:8] == PNG

@@ -98,3 +98,66 @@ def test_atomic_write_leaves_nothing_on_error(tmp_path):
         raise RuntimeError("boom")
     assert target.read_text() == "keep"
     assert [p.name for p in tmp_path.iterdir()] == ["x.txt"]
+
+
+@pytest.fixture
+def path_traj():
+    from jerkplan.trajectory import PathTrajectory
+
+    h = 0.5**0.5
+    path = jp.plan_path(
+        [[0, 0, 0], [1.5, 0, 0.25], [1.5, 1, 0], [0, 1, 1]],
+        jp.AxisLimits([1, 2, 1.5], [5, 5, 8], [50, 40, 60]),
+        tightness=[0, 0.3, 0.1, 0],
+        speeds=[None, 0.8, None, None],
+        shape="smooth",
+        orientations=[[1, 0, 0, 0], [h, 0, 0, h], [h, h, 0, 0], [1, 0, 0, 0]],
+        angular_limits=jp.Limits(2, 4, 20),
+    )
+    return PathTrajectory(path, source="test")
+
+
+def test_path_csv_round_trip_is_exact(tmp_path, path_traj):
+    path = tmp_path / "p.csv"
+    dt = 0.0013
+    rows = write_csv(path, path_traj, dt, progress=False)
+    back = read_csv(path)
+    s = path_traj.path.sample(dt)
+    assert list(back) == csv_header(3, oriented=True)
+    assert list(back)[-7:] == ["q0", "q1", "q2", "q3", "w0", "w1", "w2"]
+    assert rows == len(s) == len(back["t"])
+    np.testing.assert_array_equal(back["t"], s.t)
+    for name, table in (("p", s.p), ("v", s.v), ("a", s.a), ("j", s.j), ("w", s.w)):
+        for k in range(table.shape[1]):
+            np.testing.assert_array_equal(back[f"{name}{k}"], table[:, k])
+    for k in range(4):
+        np.testing.assert_array_equal(back[f"q{k}"], s.q[:, k])
+
+
+def test_path_json_round_trip(tmp_path, path_traj):
+    out = tmp_path / "p.json"
+    write_json(out, path_traj)
+    doc = read_json(out)
+    p = path_traj.path
+    assert doc["kind"] == "path" and doc["dimension"] == 3 and doc["case"] is None
+    assert doc["duration"] == p.duration and doc["shape"] == "smooth"
+    assert doc["axis_limits"] == {"vmax": [1.0, 2.0, 1.5], "amax": [5.0, 5.0, 8.0],
+                                  "jmax": [50.0, 40.0, 60.0]}  # fmt: skip
+    assert doc["angular_limits"] == {"vmax": 2.0, "amax": 4.0, "jmax": 20.0}
+    assert [(q["kind"], q["waypoint"], q["start"], q["end"]) for q in doc["pieces"]] == [
+        (q.kind, q.waypoint, q.start, q.end) for q in p.pieces
+    ]
+    assert doc["effective_tightness"] == p.effective_tightness.tolist()
+    assert doc["waypoint_speeds"] == p.waypoint_speeds.tolist()
+    assert doc["waypoints"] == p.waypoints.tolist()
+    # The control points are the states where the pieces meet.
+    cp = doc["control_points"]
+    assert cp["t"] == [0.0, *(q.end for q in p.pieces)]
+    for k, t in enumerate(cp["t"]):
+        assert cp["p"][k] == p.at(t)[0].tolist()
+    json.loads(out.read_text())  # strict JSON
+
+
+def test_path_example_plans(examples):
+    t = plan(load_request(examples / "04-path-5.2.yaml"))
+    assert t.kind == "path" and [p.kind for p in t.pieces].count("blend") == 3
