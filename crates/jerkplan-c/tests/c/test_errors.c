@@ -3,11 +3,15 @@
  * segment, §5.2 path). Compiled with -Wall -Wextra -Wpedantic -Werror.
  * Prints "N passed, N failed" last; exits non-zero on any failure.
  *
+ * The streaming planner's: JP_WINDOW_FULL from more pushes than the
+ * window holds, JP_STOPPING from a push during a stop, and its argument
+ * errors; its success path is the §5.2 path pushed way point by way point.
+ *
  * JP_PANIC and JP_OTHER_CORE_ERROR cannot be produced from any input (the
- * core has no reachable panic, and every core error has its code), nor
- * JP_WINDOW_FULL and JP_STOPPING (the streaming planner is not wrapped
- * yet): here only their names and numbers are checked; the panic boundary itself is tested in Rust
- * (crates/jerkplan-c/src/boundary.rs, a_panic_becomes_jp_panic...).
+ * core has no reachable panic, and every core error has its code): here
+ * only their names and numbers are checked; the panic boundary itself is
+ * tested in Rust (crates/jerkplan-c/src/boundary.rs,
+ * a_panic_becomes_jp_panic...).
  */
 #include <float.h>
 #include <math.h>
@@ -396,12 +400,318 @@ static void path_errors(void) {
   jp_path_free(path);
 }
 
+static jp_status stream_2d(size_t capacity, const jp_path_limits *limits, double period,
+                           jp_stream **out) {
+  return jp_stream_new(2, capacity, limits, period, JP_SHAPE_SINE, 10.0, PATH_5_2, out, msg,
+                       sizeof msg);
+}
+
+static jp_status push_2d(jp_stream *s, const double *point, int32_t *outcome) {
+  return jp_stream_push(s, point, 2, NAN, NAN, outcome, msg, sizeof msg);
+}
+
+/* Runs a stream for at most `ticks` set-points, or until it is done; checks
+ * every set-point's time (k·period) and limits (259, 890, 8900 on the norms,
+ * or per axis). Returns the ticks run. */
+static size_t run_stream(jp_stream *s, size_t ticks, int per_axis, double *p,
+                         int *limits_hold, int *pieces_seen) {
+  double v[2], a[2], j[2], t0 = 0.0;
+  jp_setpoint sp;
+  size_t k, tick0;
+  CHECK_STATUS(jp_stream_time(s, &t0), JP_OK);
+  tick0 = (size_t)(t0 / 0.001 + 0.5);
+  for (k = 0; k < ticks; ++k) {
+    /* t is the tick count times the period, never a running sum. */
+    if (jp_stream_next(s, p, v, a, j, 2, &sp) != JP_OK || sp.t != (double)(tick0 + k) * 0.001) {
+      *limits_hold = 0;
+    }
+    if (per_axis ? !within(v[0], 259.0) || !within(v[1], 259.0) || !within(a[0], 890.0) ||
+                       !within(a[1], 890.0) || !within(j[0], 8900.0) || !within(j[1], 8900.0)
+                 : !within(hypot(v[0], v[1]), 259.0) || !within(hypot(a[0], a[1]), 890.0) ||
+                       !within(hypot(j[0], j[1]), 8900.0)) {
+      *limits_hold = 0;
+    }
+    if (sp.piece_kind == JP_PIECE_LINE) {
+      *pieces_seen |= 1;
+    } else if (sp.piece_kind == JP_PIECE_BLEND) {
+      *pieces_seen |= 2;
+    } else if (sp.piece_kind == JP_NO_PIECE) {
+      *pieces_seen |= 4;
+    }
+    if (sp.status == JP_STREAM_DONE) {
+      return k + 1;
+    }
+  }
+  return k;
+}
+
+/* §5.2 streamed: the first way point at rest, the others while moving. */
+static void stream_success(void) {
+  const jp_path_limits lim = norm_limits(259.0, 890.0, 8900.0);
+  jp_stream *s = NULL;
+  int32_t outcome = -1, state = -1;
+  size_t queued = 99, discarded = 99, i, ticks = 0;
+  double p[2] = {0, 0}, v[2], t = -1.0, left = -1.0;
+  jp_setpoint sp;
+  int limits_hold = 1, pieces = 0;
+
+  msg[0] = 'x';
+  CHECK_STATUS(stream_2d(8, &lim, 0.001, &s), JP_OK);
+  CHECK(s != NULL && msg[0] == '\0');
+  CHECK_STATUS(jp_stream_status(s, &state), JP_OK);
+  CHECK(state == JP_STREAM_DONE);
+  CHECK_STATUS(jp_stream_queued(s, &queued), JP_OK);
+  CHECK(queued == 0);
+  CHECK_STATUS(jp_stream_time_to_end(s, &left), JP_OK);
+  CHECK(left == 0.0);
+
+  /* At rest, before any push: the start point, no piece. */
+  CHECK_STATUS(jp_stream_next(s, p, v, NULL, NULL, 2, &sp), JP_OK);
+  CHECK(p[0] == 10.0 && p[1] == 10.0 && v[0] == 0.0 && v[1] == 0.0);
+  CHECK(sp.t == 0.0 && sp.status == JP_STREAM_DONE && sp.piece_kind == JP_NO_PIECE);
+
+  CHECK_STATUS(push_2d(s, PATH_5_2 + 2, &outcome), JP_OK);
+  CHECK(outcome == JP_PUSH_FROM_REST && msg[0] == '\0');
+  CHECK_STATUS(jp_stream_status(s, &state), JP_OK);
+  CHECK(state == JP_STREAM_MOVING);
+  CHECK_STATUS(jp_stream_time_to_end(s, &left), JP_OK);
+  CHECK(left > 0.0);
+  /* The second before the motion starts (it extends the plan not yet
+   * started), the others 0.2 s apart while moving: in time to blend. */
+  for (i = 2; i < 5; ++i) {
+    if (i > 2) {
+      ticks += run_stream(s, 200, 0, p, &limits_hold, &pieces);
+    }
+    CHECK_STATUS(push_2d(s, PATH_5_2 + 2 * i, &outcome), JP_OK);
+    CHECK(outcome == JP_PUSH_BLENDED);
+  }
+  CHECK_STATUS(jp_stream_queued(s, &queued), JP_OK);
+  CHECK(queued >= 1 && queued <= 4);
+  ticks += run_stream(s, 100000, 0, p, &limits_hold, &pieces);
+  CHECK(limits_hold);
+  CHECK(pieces == 7); /* lines, blends, and rest at the end */
+  CHECK(p[0] == 100.0 && p[1] == 10.0);
+  CHECK_STATUS(jp_stream_time(s, &t), JP_OK);
+  CHECK(t == (double)(ticks + 1) * 0.001); /* +1: the call at rest first */
+  CHECK_STATUS(jp_stream_status(s, &state), JP_OK);
+  CHECK(state == JP_STREAM_DONE);
+  CHECK_STATUS(jp_stream_stop(s, &discarded), JP_OK); /* at rest: nothing to do */
+  CHECK(discarded == 0);
+
+  /* At rest again: the next push starts from rest. */
+  {
+    const double back[2] = {10, 10};
+    CHECK_STATUS(push_2d(s, back, NULL), JP_OK);
+    CHECK_STATUS(jp_stream_stop(s, NULL), JP_OK);
+  }
+
+  /* Too late to blend, both ways. 0.2 s into the first line the arm is
+   * too fast to slow to the sharp corner's blend speed in the 25 mm left
+   * before the blend: it stops at (2, 80). Within 50 ms of that stop it is
+   * in its last deceleration. */
+  {
+    jp_stream *late = NULL;
+    CHECK_STATUS(stream_2d(8, &lim, 0.001, &late), JP_OK);
+    CHECK_STATUS(push_2d(late, PATH_5_2 + 2, &outcome), JP_OK);
+    run_stream(late, 200, 0, p, &limits_hold, &pieces);
+    CHECK_STATUS(push_2d(late, PATH_5_2 + 4, &outcome), JP_OK);
+    CHECK(outcome == JP_PUSH_STOPS_AT_PREVIOUS_CANNOT_REACH_BLEND);
+    for (i = 0; i < 100000; ++i) {
+      if (jp_stream_time_to_end(late, &left) != JP_OK || left <= 0.05) {
+        break;
+      }
+      run_stream(late, 1, 0, p, &limits_hold, &pieces);
+    }
+    CHECK(left > 0.0);
+    CHECK_STATUS(push_2d(late, PATH_5_2 + 6, &outcome), JP_OK);
+    CHECK(outcome == JP_PUSH_STOPS_AT_PREVIOUS_DECELERATING);
+    run_stream(late, 100000, 0, p, &limits_hold, &pieces);
+    CHECK(limits_hold);
+    CHECK(p[0] == 150.0 && p[1] == 50.0);
+    jp_stream_free(late);
+  }
+
+  /* A handle of another kind is refused, and not freed. */
+  CHECK_STATUS(jp_path_duration((const jp_path *)s, &t), JP_BAD_HANDLE);
+  jp_path_free((jp_path *)s);
+  CHECK_STATUS(jp_stream_time(s, &t), JP_OK);
+  jp_stream_free(s);
+  jp_stream_free(NULL);
+}
+
+static void stream_errors(void) {
+  const jp_path_limits lim = norm_limits(259.0, 890.0, 8900.0);
+  jp_path_limits axes;
+  const double vmax[2] = {259, 259}, amax[2] = {890, 0}, jmax[2] = {8900, 8900};
+  const double amax_ok[2] = {890, 890};
+  double start17[17] = {0};
+  double bad[2] = {50, NAN};
+  const double far[2] = {500, 500};
+  jp_stream *s = (jp_stream *)&s; /* must be reset to NULL */
+  jp_path *path = NULL;
+  jp_setpoint sp;
+  int32_t outcome = -1, state = -1;
+  size_t discarded = 99, k;
+  double p[3], t;
+  int limits_hold = 1, pieces = 0;
+
+  /* jp_stream_new: every argument. */
+  CHECK_STATUS(stream_2d(8, &lim, 0.0, &s), JP_NOT_POSITIVE);
+  CHECK(s == NULL);
+  CHECK(contains(msg, "dt must be positive"));
+  CHECK_STATUS(stream_2d(8, &lim, -0.001, &s), JP_NOT_POSITIVE);
+  CHECK_STATUS(stream_2d(8, &lim, NAN, &s), JP_NOT_FINITE);
+  CHECK_STATUS(stream_2d(1, &lim, 0.001, &s), JP_WRONG_LENGTH);
+  CHECK(contains(msg, "storage"));
+  CHECK_STATUS(stream_2d(SIZE_MAX, &lim, 0.001, &s), JP_INVALID_ARGUMENT);
+  CHECK(contains(msg, "overflows"));
+  CHECK_STATUS(stream_2d(SIZE_MAX / 64, &lim, 0.001, &s), JP_INVALID_ARGUMENT);
+  CHECK(contains(msg, "cannot be allocated"));
+  CHECK_STATUS(jp_stream_new(0, 8, &lim, 0.001, JP_SHAPE_SINE, 10.0, start17, &s, msg,
+                             sizeof msg),
+               JP_WRONG_LENGTH);
+  CHECK(contains(msg, "dimension"));
+  CHECK_STATUS(jp_stream_new(17, 8, &lim, 0.001, JP_SHAPE_SINE, 10.0, start17, &s, msg,
+                             sizeof msg),
+               JP_WRONG_LENGTH);
+  CHECK(contains(msg, "dimension"));
+  CHECK_STATUS(jp_stream_new(16, 8, &lim, 0.001, JP_SHAPE_SINE, 10.0, start17, &s, msg,
+                             sizeof msg),
+               JP_OK);
+  jp_stream_free(s);
+  CHECK_STATUS(jp_stream_new(2, 8, &lim, 0.001, JP_SHAPE_SINE, -1.0, PATH_5_2, &s, msg,
+                             sizeof msg),
+               JP_NOT_POSITIVE);
+  CHECK_STATUS(jp_stream_new(2, 8, &lim, 0.001, JP_SHAPE_SINE, INFINITY, PATH_5_2, &s, msg,
+                             sizeof msg),
+               JP_NOT_FINITE);
+  CHECK_STATUS(jp_stream_new(2, 8, &lim, 0.001, 3, 10.0, PATH_5_2, &s, msg, sizeof msg),
+               JP_INVALID_ARGUMENT);
+  CHECK(contains(msg, "shape") && contains(msg, "got 3"));
+  CHECK_STATUS(jp_stream_new(2, 8, &lim, 0.001, JP_SHAPE_SINE, 10.0, bad, &s, msg, sizeof msg),
+               JP_NOT_FINITE_AT);
+  CHECK(contains(msg, "[1]"));
+  CHECK_STATUS(jp_stream_new(2, 8, &lim, 0.001, JP_SHAPE_SINE, 10.0, NULL, &s, msg, sizeof msg),
+               JP_NULL_POINTER);
+  CHECK(contains(msg, "start"));
+  CHECK_STATUS(stream_2d(8, NULL, 0.001, &s), JP_NULL_POINTER);
+  CHECK(contains(msg, "limits"));
+  CHECK_STATUS(stream_2d(8, &lim, 0.001, NULL), JP_NULL_POINTER);
+  {
+    const jp_path_limits zero = norm_limits(259.0, 890.0, 0.0);
+    CHECK_STATUS(stream_2d(8, &zero, 0.001, &s), JP_NOT_POSITIVE);
+    CHECK(contains(msg, "jmax"));
+  }
+  memset(&axes, 0, sizeof axes);
+  axes.kind = JP_LIMITS_PER_AXIS;
+  CHECK_STATUS(stream_2d(8, &axes, 0.001, &s), JP_NULL_POINTER);
+  CHECK(contains(msg, "axis_max_velocity"));
+  axes.axis_max_velocity = vmax;
+  axes.axis_max_acceleration = amax;
+  axes.axis_max_jerk = jmax;
+  CHECK_STATUS(stream_2d(8, &axes, 0.001, &s), JP_OUT_OF_DOMAIN_AT);
+  CHECK(contains(msg, "amax[1]"));
+  axes.kind = 2;
+  CHECK_STATUS(stream_2d(8, &axes, 0.001, &s), JP_INVALID_ARGUMENT);
+  CHECK(contains(msg, "got 2"));
+  axes.kind = JP_LIMITS_PER_AXIS;
+  axes.axis_max_acceleration = amax_ok;
+
+  /* Per axis, capacity 3: the start point and two more way points fit,
+   * the third push is back-pressure, and the window is left as it was. */
+  CHECK_STATUS(stream_2d(3, &axes, 0.001, &s), JP_OK);
+  CHECK_STATUS(push_2d(s, PATH_5_2 + 2, &outcome), JP_OK);
+  CHECK(outcome == JP_PUSH_FROM_REST);
+  CHECK_STATUS(push_2d(s, PATH_5_2 + 4, &outcome), JP_OK);
+  outcome = -1;
+  CHECK_STATUS(push_2d(s, PATH_5_2 + 6, &outcome), JP_WINDOW_FULL);
+  CHECK(outcome == -1);
+  CHECK(contains(msg, "window of 3 way points is full"));
+
+  /* Bad way points. */
+  CHECK_STATUS(jp_stream_push(s, PATH_5_2, 3, NAN, NAN, &outcome, msg, sizeof msg),
+               JP_WRONG_LENGTH);
+  CHECK_STATUS(jp_stream_push(s, bad, 2, NAN, NAN, &outcome, msg, sizeof msg),
+               JP_NOT_FINITE_AT);
+  CHECK(contains(msg, "[1]"));
+  CHECK_STATUS(jp_stream_push(s, far, 2, -1.0, NAN, &outcome, msg, sizeof msg),
+               JP_OUT_OF_DOMAIN_AT);
+  CHECK(contains(msg, "-1"));
+  CHECK_STATUS(jp_stream_push(s, far, 2, NAN, -2.0, &outcome, msg, sizeof msg),
+               JP_OUT_OF_DOMAIN_AT);
+  CHECK_STATUS(jp_stream_push(s, far, 2, NAN, INFINITY, &outcome, msg, sizeof msg),
+               JP_OUT_OF_DOMAIN_AT);
+  CHECK_STATUS(jp_stream_push(s, NULL, 2, NAN, NAN, &outcome, msg, sizeof msg),
+               JP_NULL_POINTER);
+  CHECK(contains(msg, "point"));
+  CHECK_STATUS(jp_stream_push(NULL, far, 2, NAN, NAN, &outcome, msg, sizeof msg),
+               JP_NULL_POINTER);
+
+  /* The other calls: wrong dimension, NULL handle or output. */
+  CHECK_STATUS(jp_stream_next(s, p, NULL, NULL, NULL, 3, &sp), JP_WRONG_LENGTH);
+  CHECK_STATUS(jp_stream_time(s, &t), JP_OK);
+  CHECK(t == 0.0); /* the refused call did not tick */
+  CHECK_STATUS(jp_stream_next(NULL, p, NULL, NULL, NULL, 2, &sp), JP_NULL_POINTER);
+  CHECK_STATUS(jp_stream_status(s, NULL), JP_NULL_POINTER);
+  CHECK_STATUS(jp_stream_status(NULL, &state), JP_NULL_POINTER);
+  CHECK_STATUS(jp_stream_time_to_end(s, NULL), JP_NULL_POINTER);
+  CHECK_STATUS(jp_stream_queued(s, NULL), JP_NULL_POINTER);
+  CHECK_STATUS(jp_stream_time(s, NULL), JP_NULL_POINTER);
+  CHECK_STATUS(jp_stream_stop(NULL, &discarded), JP_NULL_POINTER);
+
+  /* Moving: stop, and every push is refused until the arm is at rest. */
+  run_stream(s, 300, 1, p, &limits_hold, &pieces);
+  CHECK_STATUS(jp_stream_stop(s, &discarded), JP_OK);
+  CHECK(discarded <= 2);
+  CHECK_STATUS(jp_stream_status(s, &state), JP_OK);
+  CHECK(state == JP_STREAM_STOPPING);
+  CHECK_STATUS(push_2d(s, far, &outcome), JP_STOPPING);
+  CHECK(contains(msg, "stopping"));
+  CHECK_STATUS(jp_stream_stop(s, &discarded), JP_OK);
+  CHECK(discarded == 0);
+  for (k = 0; k < 100 && state == JP_STREAM_STOPPING; ++k) {
+    run_stream(s, 1, 1, p, &limits_hold, &pieces);
+    CHECK_STATUS(jp_stream_status(s, &state), JP_OK);
+    if (state == JP_STREAM_STOPPING) {
+      CHECK_STATUS(push_2d(s, far, &outcome), JP_STOPPING);
+    }
+  }
+  run_stream(s, 100000, 1, p, &limits_hold, &pieces);
+  CHECK(limits_hold);
+  CHECK_STATUS(jp_stream_status(s, &state), JP_OK);
+  CHECK(state == JP_STREAM_DONE);
+  CHECK_STATUS(push_2d(s, far, &outcome), JP_OK);
+  CHECK(outcome == JP_PUSH_FROM_REST);
+
+  /* At rest where the stop left it: that very point repeats it. */
+  {
+    double here[2];
+    jp_stream *s2 = NULL;
+    CHECK_STATUS(stream_2d(4, &lim, 0.001, &s2), JP_OK);
+    here[0] = PATH_5_2[0];
+    here[1] = PATH_5_2[1];
+    CHECK_STATUS(push_2d(s2, here, &outcome), JP_REPEATED_WAYPOINT);
+    jp_stream_free(s2);
+  }
+
+  /* Handles of another kind. */
+  CHECK_STATUS(plan_2d(PATH_5_2, 5, &lim, 10.0, NULL, &path), JP_OK);
+  CHECK_STATUS(jp_stream_next((jp_stream *)path, p, NULL, NULL, NULL, 2, &sp), JP_BAD_HANDLE);
+  CHECK_STATUS(push_2d((jp_stream *)path, far, &outcome), JP_BAD_HANDLE);
+  jp_stream_free((jp_stream *)path);
+  CHECK_STATUS(jp_path_duration(path, &t), JP_OK);
+  jp_path_free(path);
+  jp_stream_free(s);
+}
+
 int main(void) {
   status_names();
   segment_success();
   segment_errors();
   path_success();
   path_errors();
+  stream_success();
+  stream_errors();
   printf("jerkplan C ABI (%s): %d passed, %d failed\n", jp_version(), passed, failed);
   printf("%d passed, %d failed\n", passed, failed);
   return failed == 0 ? 0 : 1;
