@@ -418,7 +418,9 @@ static size_t run_stream(jp_stream *s, size_t ticks, int per_axis, double *p,
   double v[2], a[2], j[2], t0 = 0.0;
   jp_setpoint sp;
   size_t k, tick0;
-  CHECK_STATUS(jp_stream_time(s, &t0), JP_OK);
+  if (jp_stream_time(s, &t0) != JP_OK) {
+    *limits_hold = 0;
+  }
   tick0 = (size_t)(t0 / 0.001 + 0.5);
   for (k = 0; k < ticks; ++k) {
     /* t is the tick count times the period, never a running sum. */
