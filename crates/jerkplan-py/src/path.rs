@@ -230,6 +230,17 @@ fn numbers(
     Ok(out)
 }
 
+/// A shape as Python writes it: `()`, `(3,)`, `(2, 2, 2)`.
+fn tuple(shape: &[usize]) -> String {
+    match shape {
+        [n] => format!("({n},)"),
+        _ => {
+            let items: Vec<String> = shape.iter().map(|n| n.to_string()).collect();
+            format!("({})", items.join(", "))
+        }
+    }
+}
+
 fn type_name(obj: &Bound<'_, PyAny>) -> String {
     obj.get_type()
         .name()
@@ -264,7 +275,7 @@ fn matrix(
     let (n, d) = match shape.as_slice() {
         [n] if cols.is_none_or(|c| c == 1) => (*n, 1),
         [n, d] => (*n, *d),
-        _ => return Err(bad(format!("got shape {shape:?}"))),
+        _ => return Err(bad(format!("got shape {}", tuple(&shape)))),
     };
     if rows.is_some_and(|r| r != n) || cols.is_some_and(|c| c != d) {
         return Err(bad(format!("got shape ({n}, {d})")));
