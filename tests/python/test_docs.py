@@ -59,3 +59,14 @@ def test_stub_names_exist_at_runtime():
 def test_py_typed_is_installed():
     assert STUB.exists()
     assert STUB.with_name("py.typed").exists()
+
+
+def test_path_help_is_useful():
+    doc = jp.plan_path.__doc__
+    assert "Example" in doc and ">>>" in doc and "absolute" in doc and "index" in doc
+    assert jp.plan_path.__text_signature__ == (
+        '(points, limits, tightness=0.0, speeds=None, shape="sine", orientations=None, '
+        "angular_limits=None)"
+    )
+    for cls in (jp.Path, jp.PathPiece, jp.PathSamples, jp.AxisLimits):
+        assert cls.__doc__
