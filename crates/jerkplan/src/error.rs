@@ -206,9 +206,13 @@ impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match *self {
             Error::NotFinite { field } => write!(f, "{} must be finite", field.name()),
-            Error::NotPositive { field, value } => {
-                write!(f, "{} must be positive, got {value}", field.name())
-            }
+            Error::NotPositive { field, value } => match field {
+                // Zero is a valid tightness (stop at the way point).
+                Field::Tightness | Field::Speed => {
+                    write!(f, "{} must not be negative, got {value}", field.name())
+                }
+                _ => write!(f, "{} must be positive, got {value}", field.name()),
+            },
             Error::SpeedAboveLimit {
                 field,
                 value,

@@ -16,13 +16,22 @@ use crate::blend::BlendShape;
 use crate::error::{Error, Field};
 use crate::limits::Limits;
 use crate::orientation::{plan_rotations, AngularState, Orientations, RotationPlan};
-use crate::segment::{max_speed_within, plan_segment, Segment};
+use crate::segment::{max_speed_within, plan_segment, reachable_speed_towards, Segment};
 use crate::shape::Shape;
 use libm::{fabs, sqrt};
 
 /// `|u1 + u2|` below this (relative to 2) counts as an exact 180° reversal:
 /// the path must stop there (SPEC §5).
 pub const REVERSAL_TOLERANCE: f64 = 1e-12;
+
+/// `|u2 − u1|` at or below this counts as collinear: the path passes the
+/// way point without a blend and without stopping (the direction changes
+/// by at most this, relative: round-off).
+pub const COLLINEAR_TOLERANCE: f64 = 1e-12;
+
+/// A way-point speed below this fraction of `vmax` is a stop (see
+/// [`PathOptions::speeds`]).
+pub const SPEED_FLOOR_RELATIVE: f64 = 1e-12;
 
 /// Limits of a path: on the norms of v, a, j (Cartesian), or per axis (joint
 /// space).
@@ -140,8 +149,9 @@ pub struct PathOptions<'a> {
     pub tightness_per_waypoint: Option<&'a [f64]>,
     /// Optional requested speed per way point, absolute (distance units per
     /// second, in the norm or along the path for per-axis limits);
-    /// `f64::INFINITY` means "as fast as allowed". First and last unused:
-    /// a path starts and ends at rest.
+    /// `f64::INFINITY` means "as fast as allowed"; below
+    /// [`SPEED_FLOOR_RELATIVE`]·vmax, a stop. First and last unused: a path
+    /// starts and ends at rest.
     pub speeds: Option<&'a [f64]>,
     /// Ramp shape of the straight pieces; `Smooth` also selects the
     /// jerk-continuous blend (`k = 5`), the others the thesis's (`k = 15/2`).
@@ -406,7 +416,7 @@ fn pass_time(plans: &[WaypointPlan], i: usize) -> f64 {
 
 /// Whether way point `i` is a stop (the ends always are).
 fn stops_at(plans: &[WaypointPlan], i: usize) -> bool {
-    i == 0 || i + 1 >= plans.len() || plans.get(i).is_some_and(|w| w.eps == 0.0)
+    i == 0 || i + 1 >= plans.len() || plans.get(i).is_some_and(|w| w.speed == 0.0)
 }
 
 /// Marks the ends of every section whose rotation is longer than its
@@ -678,6 +688,17 @@ fn tightness_and_caps(
         let mut cap = requested_speed
             .min(options.shape.usable_max_velocity(&lim_in))
             .min(options.shape.usable_max_velocity(&lim_out));
+        let floor = SPEED_FLOOR_RELATIVE * options.shape.usable_max_velocity(&lim_in);
+        if du <= COLLINEAR_TOLERANCE && !this.force_stop {
+            // Collinear (SPEC §5): no blend and no stop; the two lines meet
+            // at the way point at the same speed and zero acceleration.
+            if let Some(slot) = plans.get_mut(i) {
+                slot.eps = 0.0;
+                slot.blend = None;
+                slot.speed = if cap > floor { cap } else { 0.0 };
+            }
+            continue;
+        }
         let blend_cap = |blend: &BlendShape| match limits {
             PathLimits::Norm(l) => blend.speed_cap(eps, du, l.max_acceleration(), l.max_jerk()),
             PathLimits::PerAxis(axes) => u1
@@ -699,7 +720,9 @@ fn tightness_and_caps(
             }
         }
         match best {
-            Some((b, c)) if eps > 0.0 => {
+            // A request below the floor is a stop (a blend would take
+            // 2ε/s: practically forever, and past f64 for subnormal s).
+            Some((b, c)) if eps > 0.0 && cap.min(c) > floor => {
                 cap = cap.min(c);
                 if let Some(slot) = plans.get_mut(i) {
                     slot.blend = Some(b);
@@ -745,7 +768,15 @@ fn look_ahead(shape: Shape, fixed_start: bool, plans: &mut [WaypointPlan]) {
         };
         let len = line_length(plans, i);
         if let Some(slot) = plans.get_mut(i + 1) {
-            slot.speed = max_speed_within(&l, shape, here, slot.speed, len).min(slot.speed);
+            slot.speed = if fixed_start && i == 0 {
+                // The backward pass could not lower the fixed start, so
+                // the first line may have to slow down more than it can:
+                // then blend at the highest lower speed it can reach.
+                reachable_speed_towards(&l, shape, here, slot.speed, len)
+            } else {
+                max_speed_within(&l, shape, here, slot.speed, len)
+            }
+            .min(slot.speed);
         }
     }
     // A blend at zero speed would take forever: stop at the corner instead

@@ -339,6 +339,49 @@ pub(crate) fn max_speed_within(
     }
 }
 
+/// For a path that starts moving at `v0` (the stream's re-plan): the
+/// highest end speed `≤ target` reachable by a direct ramp within `length`.
+/// Speeding up: the usual bound. Slowing down: the ramp distance is not
+/// monotone in the end speed (a pulse's duration grows like the square root
+/// of the change, SPEC §4), so slowing to `target` may not fit although
+/// stopping does; then the feasible end speeds next to rest form an
+/// interval `[0, s*]`, and `s*` is found by bisection (64 halvings). If not
+/// even stopping fits, `target` is returned (the segment planner then
+/// reports the request as infeasible).
+pub(crate) fn reachable_speed_towards(
+    limits: &Limits,
+    shape: Shape,
+    v0: f64,
+    target: f64,
+    length: f64,
+) -> f64 {
+    if target >= v0 {
+        return max_speed_within(limits, shape, v0, target, length);
+    }
+    let k = RampKinematics::new(
+        shape.data().c,
+        shape.usable_max_acceleration(limits.max_acceleration()),
+        limits.max_jerk(),
+    );
+    if k.distance(v0, target) <= length || k.distance(v0, 0.0) > length {
+        return target;
+    }
+    // Invariant: dist(v0 → ok) ≤ length < dist(v0 → bad), ok < bad.
+    let (mut ok, mut bad) = (0.0, target);
+    for _ in 0..64 {
+        let mid = 0.5 * (ok + bad);
+        if mid == ok || mid == bad {
+            break;
+        }
+        if k.distance(v0, mid) <= length {
+            ok = mid;
+        } else {
+            bad = mid;
+        }
+    }
+    ok
+}
+
 /// Distance the direct ramp from speed `v` to rest takes (the stream's
 /// stop).
 pub(crate) fn stop_distance(limits: &Limits, shape: Shape, v: f64) -> f64 {
@@ -758,5 +801,32 @@ mod tests {
             Shape::ConstantJerk,
         );
         assert_eq!(r, Err(Error::OutOfRange));
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod reachable_tests {
+    use super::*;
+
+    /// Slowing from v0 = 1 by w takes (2 − w)·sqrt(c·w/j) (pulses), which
+    /// peaks at w = 2/3. With room for 97 % of the peak, slowing to 1/3 does
+    /// not fit but stopping does, and so do speeds just above rest.
+    #[test]
+    fn reachable_speed_towards_finds_the_lower_interval() {
+        let lim = Limits::new(10.0, 1e6, 1.0).unwrap();
+        let shape = Shape::ConstantJerk;
+        let f = |w: f64| (2.0 - w) * (w / 1.0_f64).sqrt();
+        let length = 0.97 * f(2.0 / 3.0);
+        assert!(f(1.0) <= length);
+        let s = reachable_speed_towards(&lim, shape, 1.0, 1.0 / 3.0, length);
+        assert!(s > 0.0 && s < 1.0 / 3.0, "{s}");
+        let d = stop_distance(&lim, shape, 1.0); // sanity: same kinematics
+        assert!((d - f(1.0)).abs() < 1e-12);
+        let k = RampKinematics::new(1.0, 1e6, 1.0);
+        assert!(k.distance(1.0, s) <= length);
+        assert!(k.distance(1.0, s * 1.001) > length);
+        // Speeding up is the usual bound; a feasible target is kept.
+        assert_eq!(reachable_speed_towards(&lim, shape, 1.0, 1.0, length), 1.0);
     }
 }

@@ -307,7 +307,10 @@ fn find_restart(plans: &[WaypointPlan], tau_now: f64) -> Option<Restart> {
         let cps = line.control_points();
         for (k, cp) in cps.iter().enumerate() {
             let last = k + 1 == cps.len();
-            if cp.a != 0.0 || (last && blend_follows) {
+            // A line's end is a restart only where the arm stops: before a
+            // blend its geometry must stay as planned, and at a collinear
+            // pass-through the next line starts at the same instant.
+            if cp.a != 0.0 || (last && (blend_follows || cp.v != 0.0)) {
                 continue;
             }
             let tau = w.line_t0 + cp.t;
@@ -793,15 +796,20 @@ impl<B: StreamBuffers> Stream<B> {
             // Distance along the edge from way point `line`. Past a corner,
             // the last line is at least the corner's blend distance long, so
             // the planner keeps that blend (its clamp is half the line).
+            // The stop point's coordinates round by an ulp of their
+            // magnitude, so the new line may come out that much shorter
+            // than `stop_len`: lengthen it by a margin above that.
+            let scale = a.iter().chain(b).fold(0.0f64, |m, x| m.max(libm::fabs(*x)));
+            let stop_len = stop_len * (1.0 + 1e-9) + 64.0 * f64::EPSILON * scale;
             let along = if line == first {
                 libm::sqrt(
                     a.iter()
                         .zip(&x0)
                         .map(|(p, x)| (x - p) * (x - p))
                         .sum::<f64>(),
-                ) + stop_len * (1.0 + 1e-12)
+                ) + stop_len
             } else {
-                w.eps + (stop_len * (1.0 + 1e-12)).max(w.eps)
+                w.eps + stop_len.max(w.eps)
             };
             let frac = (along / w.length).min(1.0);
             let mut xs = [0.0; MAX_STREAM_AXES];

@@ -604,3 +604,39 @@ fn from_parts_rebuilds_the_same_path() {
     assert_eq!(eval(&again, 1.3).p, mid);
     assert!(Path::from_parts(&pts[..8], 2, &slots, None).is_err());
 }
+
+#[test]
+fn collinear_passes_through_even_at_tightness_zero_and_tiny_speeds_stop() {
+    let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+    let mut slots = [WaypointPlan::default(); 3];
+    let pts = [0.0, 1.0, 3.0];
+    let path = plan_path(
+        &pts,
+        1,
+        &lim,
+        &PathOptions {
+            shape: Shape::Smooth,
+            ..Default::default()
+        },
+        &mut slots,
+    )
+    .unwrap();
+    assert_eq!(path.waypoint(1).unwrap().speed(), 1.0);
+    assert_eq!(
+        path.pieces().filter(|p| p.kind == PieceKind::Blend).count(),
+        0
+    );
+    check_path(&path, &pts, &lim, Shape::Smooth, 200);
+    // A subnormal speed request is a stop, not an overflow.
+    let speeds = [f64::INFINITY, 5e-324, f64::INFINITY];
+    let pts2 = [0.0, 0.0, 1.0, 0.0, 1.0, 1.0];
+    let mut slots = [WaypointPlan::default(); 3];
+    let opts = PathOptions {
+        tightness: 0.1,
+        speeds: Some(&speeds),
+        ..Default::default()
+    };
+    let path = plan_path(&pts2, 2, &lim, &opts, &mut slots).unwrap();
+    assert_eq!(path.waypoint(1).unwrap().speed(), 0.0);
+    check_path(&path, &pts2, &lim, Shape::Sine, 200);
+}
