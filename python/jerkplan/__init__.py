@@ -25,15 +25,31 @@ Paths through many way points in any number of dimensions (thesis §5.2)::
     >>> s.p.shape[1], s.p[-1].tolist()
     (2, [100.0, 10.0])
 
+Way points streamed to a controller while the arm moves (thesis ch. 2)::
+
+    >>> s = jp.Stream(jp.Limits(vmax=259.0, amax=890.0, jmax=8900.0), 0.001,
+    ...               start=[10, 10], tightness=10.0)
+    >>> s.push([2, 80]), s.push([100, 100])
+    ('from-rest', 'blended')
+    >>> sp = s.next()  # one set-point per period: sp.t, sp.p, sp.v, sp.a, sp.j
+    >>> out = s.take(10_000, until_done=True)  # many at once, as numpy arrays
+    >>> str(out.status[-1]), out.p[-1].tolist()
+    ('done', [100.0, 100.0])
+
 Every bad input raises ``ValueError`` whose message names the argument and
 the value (and, for one way point's value, its index); :class:`InfeasibleError`
 (a ``ValueError``) carries the reachable bound of a request that cannot be met.
+A stream refuses a push it cannot take now with :class:`WindowFullError` or
+:class:`StoppingError` (``RuntimeError`` subclasses: the point is fine, the
+stream's state is not; push it again later).
 """
 
 from jerkplan._jerkplan import (
     LIMIT_RELATIVE,
     MAX_CONTROL_POINTS,
     MAX_SAMPLES,
+    MAX_STREAM_AXES,
+    MAX_STREAM_CAPACITY,
     SHAPES,
     AxisLimits,
     InfeasibleError,
@@ -44,6 +60,11 @@ from jerkplan._jerkplan import (
     Piece,
     Samples,
     Segment,
+    SetPoint,
+    StoppingError,
+    Stream,
+    StreamSamples,
+    WindowFullError,
     __version__,
     plan_path,
     plan_segment,
@@ -53,6 +74,8 @@ __all__ = [
     "LIMIT_RELATIVE",
     "MAX_CONTROL_POINTS",
     "MAX_SAMPLES",
+    "MAX_STREAM_AXES",
+    "MAX_STREAM_CAPACITY",
     "SHAPES",
     "AxisLimits",
     "InfeasibleError",
@@ -63,6 +86,11 @@ __all__ = [
     "Piece",
     "Samples",
     "Segment",
+    "SetPoint",
+    "StoppingError",
+    "Stream",
+    "StreamSamples",
+    "WindowFullError",
     "__version__",
     "plan_path",
     "plan_segment",

@@ -236,3 +236,112 @@ def plan_path(
     and need ``angular_limits`` (radians). Bad input raises ``ValueError``
     naming the argument and, per way point, the index.
     """
+
+MAX_STREAM_AXES: int
+MAX_STREAM_CAPACITY: int
+StatusName = Literal["done", "moving", "stopping"]
+PushOutcome = Literal[
+    "blended",
+    "from-rest",
+    "stops-at-previous:decelerating",
+    "stops-at-previous:cannot-reach-blend",
+]
+
+class WindowFullError(RuntimeError):
+    """``capacity - 1`` way points are already ahead of the arm; push again later."""
+
+    capacity: int
+
+class StoppingError(RuntimeError):
+    """A ``Stream.stop()`` is under way; push again once the stream is ``"done"``."""
+
+@final
+class SetPoint:
+    """One set-point: ``t = k*period``, ``status``, ``p, v, a, j`` shaped ``(dim,)``."""
+
+    @property
+    def t(self) -> float: ...
+    @property
+    def status(self) -> StatusName: ...
+    @property
+    def p(self) -> FloatArray: ...
+    @property
+    def v(self) -> FloatArray: ...
+    @property
+    def a(self) -> FloatArray: ...
+    @property
+    def j(self) -> FloatArray: ...
+    @property
+    def piece(self) -> PathPiece | None:
+        """The active plan's piece (numbered and timed from the plan's start)."""
+
+@final
+class StreamSamples:
+    """``t`` ``(n,)``; ``p, v, a, j`` ``(n, dim)``; ``status`` ``(n,)`` of str."""
+
+    @property
+    def dt(self) -> float: ...
+    @property
+    def dim(self) -> int: ...
+    @property
+    def t(self) -> FloatArray: ...
+    @property
+    def p(self) -> FloatArray: ...
+    @property
+    def v(self) -> FloatArray: ...
+    @property
+    def a(self) -> FloatArray: ...
+    @property
+    def j(self) -> FloatArray: ...
+    @property
+    def status(self) -> npt.NDArray[np.str_]: ...
+    def __len__(self) -> int: ...
+
+class Stream:
+    """A streaming planner: push way points while the arm moves, one set-point per period out."""
+
+    def __new__(
+        cls,
+        limits: Limits | AxisLimits,
+        period: float,
+        *,
+        start: Sequence[float] | FloatArray,
+        shape: ShapeName | str = "sine",
+        capacity: int = 16,
+        tightness: float = 0.0,
+    ) -> Stream: ...
+    def push(
+        self,
+        point: Sequence[float] | FloatArray,
+        speed: float | None = None,
+        tightness: float | None = None,
+    ) -> PushOutcome:
+        """Raises ``WindowFullError``, ``StoppingError`` or ``ValueError`` (nothing changed)."""
+    def next(self) -> SetPoint:
+        """The next period's set-point; advances the clock by one period."""
+    def take(self, n: int, until_done: bool = False) -> StreamSamples:
+        """``n`` set-points at once (fewer with ``until_done``, which ends on the first ``"done"``)."""
+    def stop(self) -> int:
+        """Quickest jerk-bounded stop along the path; returns the number of way points discarded."""
+    @property
+    def status(self) -> StatusName: ...
+    @property
+    def time(self) -> float: ...
+    @property
+    def time_to_end(self) -> float: ...
+    @property
+    def queued(self) -> int: ...
+    @property
+    def period(self) -> float: ...
+    @property
+    def dim(self) -> int: ...
+    @property
+    def capacity(self) -> int: ...
+    @property
+    def current_piece(self) -> PathPiece | None: ...
+    @property
+    def shape(self) -> ShapeName: ...
+    @property
+    def tightness(self) -> float: ...
+    @property
+    def limits(self) -> Limits | AxisLimits: ...

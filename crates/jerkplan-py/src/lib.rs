@@ -13,6 +13,7 @@ mod limits;
 mod path;
 mod samples;
 mod segment;
+mod stream;
 
 use pyo3::prelude::*;
 
@@ -26,6 +27,7 @@ fn _jerkplan(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<samples::Samples>()?;
     m.add_function(wrap_pyfunction!(segment::plan_segment, m)?)?;
     path::register(m)?;
+    stream::register(m)?;
     m.add("InfeasibleError", py.get_type::<errors::InfeasibleError>())?;
     let shapes: Vec<&str> = jerkplan::Shape::ALL.iter().map(|s| s.name()).collect();
     m.add("SHAPES", pyo3::types::PyTuple::new(py, shapes)?)?;

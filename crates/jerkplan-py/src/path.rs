@@ -39,6 +39,11 @@ pub struct AxisLimits {
 }
 
 impl AxisLimits {
+    /// The limits per axis: velocity, acceleration, jerk.
+    pub(crate) fn values(&self) -> (&[f64], &[f64], &[f64]) {
+        (&self.v, &self.a, &self.j)
+    }
+
     /// The core's view (validated in the constructor, so this cannot fail).
     fn inner(&self) -> PyResult<jerkplan::path::AxisLimits<'_>> {
         jerkplan::path::AxisLimits::new(&self.v, &self.a, &self.j)
@@ -166,7 +171,12 @@ fn axis_error(py: Python<'_>, err: Error, lists: &[&Vec<f64>; 3]) -> PyErr {
 /// A `ValueError` about element `index` of argument `field`: its `field`
 /// and `index` attributes say which (the command line maps them back to
 /// the file's way points).
-fn indexed_error(py: Python<'_>, field: &'static str, index: usize, message: String) -> PyErr {
+pub(crate) fn indexed_error(
+    py: Python<'_>,
+    field: &'static str,
+    index: usize,
+    message: String,
+) -> PyErr {
     let err = errors::value_error(py, field, message);
     match err.value(py).setattr("index", index) {
         Ok(()) => err,
@@ -176,7 +186,7 @@ fn indexed_error(py: Python<'_>, field: &'static str, index: usize, message: Str
 
 /// A sequence of numbers (not text). With `none_is_inf`, `None` and NaN
 /// elements become `+inf` (a speed without a request).
-fn numbers(
+pub(crate) fn numbers(
     py: Python<'_>,
     obj: &Bound<'_, PyAny>,
     name: &'static str,
@@ -241,7 +251,7 @@ fn tuple(shape: &[usize]) -> String {
     }
 }
 
-fn type_name(obj: &Bound<'_, PyAny>) -> String {
+pub(crate) fn type_name(obj: &Bound<'_, PyAny>) -> String {
     obj.get_type()
         .name()
         .map_or_else(|_| "?".into(), |n| n.to_string())
@@ -759,6 +769,17 @@ pub struct PathPiece {
     waypoint: usize,
     start: f64,
     end: f64,
+}
+
+impl From<jerkplan::path::PathPiece> for PathPiece {
+    fn from(p: jerkplan::path::PathPiece) -> Self {
+        PathPiece {
+            kind: piece_kind(p.kind),
+            waypoint: p.waypoint,
+            start: p.start,
+            end: p.end,
+        }
+    }
 }
 
 #[pymethods]
