@@ -1,0 +1,470 @@
+"""jp.Stream: the core's streaming planner through Python.
+
+Pushed all at once it is the planned path, bit for bit; pushed one by one
+at random moments every set-point stays within the limits, p, v, a stay
+continuous from tick to tick, and the motion ends at rest exactly at the
+last way point; late pushes, a full window, stop() and every bad input
+behave as documented.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import strategies as st
+
+import jerkplan as jp
+
+SLACK = 1.0 + 1e-9  # SPEC §7: limits hold to 1e-9 relative
+PATH_52 = [[10.0, 10.0], [2.0, 80.0], [100.0, 100.0], [150.0, 50.0], [100.0, 10.0]]
+LIM_52 = jp.Limits(vmax=259.0, amax=890.0, jmax=8900.0)
+# The core's message for a re-plan whose start speed is above the new line's
+# limit (see test_core_bug_restart_speed_one_ulp_above_line_limit).
+CORE_BUG_ULP = "exceeds the usable velocity limit"
+OUTCOMES = {
+    "blended",
+    "from-rest",
+    "stops-at-previous:decelerating",
+    "stops-at-previous:cannot-reach-blend",
+}
+
+
+def stream_52(**kw) -> jp.Stream:
+    args = {"start": PATH_52[0], "tightness": 10.0, "capacity": 8, **kw}
+    return jp.Stream(LIM_52, 0.001, **args)
+
+
+def run_to_rest(s: jp.Stream, limit: int = 10_000_000) -> jp.StreamSamples:
+    out = s.take(limit, until_done=True)
+    assert out.status[-1] == "done"
+    return out
+
+
+def concat(parts: list[jp.StreamSamples]) -> dict[str, np.ndarray]:
+    return {k: np.concatenate([getattr(x, k) for x in parts]) for k in "tpvaj"}
+
+
+def check_motion(x: dict[str, np.ndarray], limits, dt: float) -> None:
+    """Limits (norm or per axis), and p, v, a continuous tick to tick."""
+    v, a, j, p = x["v"], x["a"], x["j"], x["p"]
+    assert np.isfinite(np.stack([p, v, a, j])).all()
+    if isinstance(limits, jp.Limits):
+        vmax, jmax = (np.full(p.shape[1], x) for x in (limits.vmax, limits.jmax))
+        for arr, m in ((v, limits.vmax), (a, limits.amax), (j, limits.jmax)):
+            assert np.linalg.norm(arr, axis=1).max() <= m * SLACK
+    else:
+        vmax, jmax = limits.vmax, limits.jmax
+        for arr, m in ((v, vmax), (a, limits.amax), (j, jmax)):
+            assert (np.abs(arr) <= m * SLACK).all()
+    # Trapezoid rule with |a'| <= jmax and |v''| <= jmax, per component
+    # (a component of a norm-bounded vector is bounded by the norm).
+    dv = np.diff(v, axis=0) - dt * (a[1:] + a[:-1]) / 2
+    assert (np.abs(dv) <= jmax * dt**2 / 4 * SLACK + 1e-12 * vmax).all()
+    dp = np.diff(p, axis=0) - dt * (v[1:] + v[:-1]) / 2
+    scale = np.abs(p).max()
+    assert (np.abs(dp) <= jmax * dt**3 / 12 * SLACK + 1e-13 * scale + 1e-12 * vmax * dt).all()
+
+
+# -- strategies --------------------------------------------------------------
+
+coordinate = st.one_of(st.integers(-20, 20).map(float), st.floats(-20.0, 20.0))
+
+
+@st.composite
+def waypoints(draw, min_points: int = 2, max_points: int = 6) -> np.ndarray:
+    d = draw(st.integers(1, 4))
+    n = draw(st.integers(min_points, max_points))
+    pts = [draw(st.lists(coordinate, min_size=d, max_size=d))]
+    while len(pts) < n:
+        q = draw(st.lists(coordinate, min_size=d, max_size=d))
+        if q == pts[-1]:
+            # Neighbours must differ: move one coordinate (exact zeros and
+            # repeats stay likely elsewhere).
+            q[0] += 1.0
+        pts.append(q)
+    return np.array(pts, dtype=float)
+
+
+@st.composite
+def limits_for(draw, d: int):
+    pos = st.floats(0.5, 20.0)
+    if draw(st.booleans()):
+        return jp.Limits(draw(pos), draw(pos) * 2, draw(pos) * 20)
+    return jp.AxisLimits(
+        vmax=[draw(pos) for _ in range(d)],
+        amax=[draw(pos) * 2 for _ in range(d)],
+        jmax=[draw(pos) * 20 for _ in range(d)],
+    )
+
+
+# No request, a stop, or a speed (not so slow that a path takes hours).
+speed = st.one_of(st.none(), st.just(0.0), st.floats(0.05, 30.0), st.just(math.inf))
+shapes = st.sampled_from(["sine", "smooth", "constant-jerk"])
+tightness = st.one_of(st.just(0.0), st.floats(0.0, 5.0))
+periods = st.sampled_from([0.01, 0.005, 0.02])
+FAST = settings(
+    max_examples=200,
+    deadline=None,
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.large_base_example],
+)
+
+
+# -- pushed all at once: the planned path --------------------------------------
+
+
+@FAST
+@given(data=st.data(), pts=waypoints(), shape=shapes, eps=tightness, dt=periods)
+def test_all_pushed_first_is_plan_path(data, pts, shape, eps, dt):
+    lim = data.draw(limits_for(pts.shape[1]))
+    speeds = data.draw(st.lists(speed, min_size=len(pts), max_size=len(pts)))
+    speeds[0] = speeds[-1] = None
+    path = jp.plan_path(pts, lim, tightness=eps, speeds=speeds, shape=shape)
+    s = jp.Stream(lim, dt, start=pts[0], shape=shape, capacity=len(pts), tightness=eps)
+    outcomes = [s.push(q, speed=v) for q, v in zip(pts[1:], speeds[1:])]
+    assert outcomes[0] == "from-rest"
+    assert set(outcomes) <= OUTCOMES
+    assert s.queued == len(pts) - 1
+    assert s.time_to_end == path.duration
+    ref = path.sample(dt)
+    out = s.take(len(ref))
+    # Same t = k·dt except the last (the path's final instant, the stream's
+    # next tick at or past it); every state bit for bit.
+    np.testing.assert_array_equal(out.t[:-1], ref.t[:-1])
+    for k in "pvaj":
+        np.testing.assert_array_equal(getattr(out, k), getattr(ref, k), err_msg=k)
+    assert out.status[-1] == "done" and set(out.status[:-1]) == {"moving"}
+    assert s.status == "done" and s.time_to_end == 0.0 and s.queued == 0
+    # At rest it repeats the last way point.
+    sp = s.next()
+    assert sp.p.tolist() == pts[-1].tolist() and sp.piece is None
+    assert not sp.v.any() and not sp.a.any() and not sp.j.any()
+
+
+def test_52_all_pushed_first():
+    path = jp.plan_path(PATH_52, LIM_52, tightness=10.0)
+    s = stream_52()
+    assert [s.push(q) for q in PATH_52[1:]] == ["from-rest"] + ["blended"] * 3
+    ref = path.sample(0.001)
+    out = s.take(len(ref))
+    np.testing.assert_array_equal(out.p, ref.p)
+    np.testing.assert_array_equal(out.v, ref.v)
+    assert out.p[-1].tolist() == [100.0, 10.0]
+
+
+# -- pushed one by one, at random moments ------------------------------------
+
+
+@FAST
+@given(
+    data=st.data(),
+    pts=waypoints(min_points=2, max_points=7),
+    shape=shapes,
+    eps=tightness,
+    dt=periods,
+    capacity=st.integers(2, 5),
+)
+def test_random_pushes_stay_within_limits(data, pts, shape, eps, dt, capacity):
+    lim = data.draw(limits_for(pts.shape[1]))
+    s = jp.Stream(lim, dt, start=pts[0], shape=shape, capacity=capacity, tightness=eps)
+    parts = []
+    for q in pts[1:]:
+        wait = data.draw(st.one_of(st.just(0), st.integers(0, 400)))
+        parts.append(s.take(wait))
+        per_point_eps = data.draw(st.one_of(st.none(), tightness))
+        for _ in range(100_000):
+            try:
+                outcome = s.push(q, tightness=per_point_eps)
+                break
+            except jp.WindowFullError as e:
+                assert e.capacity == capacity
+                assert s.queued == capacity - 1
+                parts.append(s.take(10))
+            except ValueError as e:
+                # A known core bug (test_core_bug_restart_speed_one_ulp_above_line_limit):
+                # drop the case until it is fixed, keep looking for others.
+                assume(CORE_BUG_ULP not in str(e))
+                raise
+        else:
+            pytest.fail("the window never freed")
+        assert outcome in OUTCOMES
+    parts.append(run_to_rest(s))
+    x = concat(parts)
+    np.testing.assert_array_equal(x["t"], np.arange(len(x["t"])) * dt)
+    check_motion(x, lim, dt)
+    # Ends at rest, exactly at the last way point.
+    assert x["p"][-1].tolist() == pts[-1].tolist()
+    assert not x["v"][-1].any() and not x["a"][-1].any()
+    assert s.status == "done" and s.queued == 0 and s.current_piece is None
+
+
+def test_pushes_while_moving_blend():
+    s = stream_52()
+    assert s.push(PATH_52[1]) == "from-rest"
+    parts = []
+    for q in PATH_52[2:]:
+        parts.append(s.take(200))
+        assert s.status == "moving"
+        assert s.push(q) == "blended" or q == PATH_52[2]
+    parts.append(run_to_rest(s))
+    x = concat(parts)
+    check_motion(x, LIM_52, 0.001)
+    assert x["p"][-1].tolist() == [100.0, 10.0]
+
+
+# -- late pushes ---------------------------------------------------------------
+
+
+def test_late_pushes_stop_at_previous():
+    # 0.2 s into the first line the arm is too fast to slow to the sharp
+    # corner's blend speed before the blend: it stops at (2, 80). Within
+    # 50 ms of a stop it is in its last deceleration.
+    s = stream_52()
+    assert s.push(PATH_52[1]) == "from-rest"
+    parts = [s.take(200)]
+    assert s.push(PATH_52[2]) == "stops-at-previous:cannot-reach-blend"
+    while s.time_to_end > 0.05:
+        parts.append(s.take(1))
+    assert s.time_to_end > 0.0 and s.status == "moving"
+    assert s.push(PATH_52[3]) == "stops-at-previous:decelerating"
+    parts.append(run_to_rest(s))
+    x = concat(parts)
+    check_motion(x, LIM_52, 0.001)
+    assert x["p"][-1].tolist() == [150.0, 50.0]
+    # It did stop at each corner (between two ticks: the set-point nearest
+    # the corner is within a tick's creep of it, nearly at rest).
+    speed = np.linalg.norm(x["v"], axis=1)
+    for corner in PATH_52[1:3]:
+        gap = np.linalg.norm(x["p"] - corner, axis=1)
+        k = gap.argmin()
+        assert gap[k] < 1e-4 and speed[k] < 1.0
+
+
+def test_push_at_rest_starts_from_rest():
+    s = stream_52()
+    s.push(PATH_52[1])
+    run_to_rest(s)
+    assert s.push(PATH_52[2]) == "from-rest"
+    assert run_to_rest(s).p[-1].tolist() == PATH_52[2]
+
+
+# -- the window ----------------------------------------------------------------
+
+
+def test_full_window_raises_and_changes_nothing():
+    s = stream_52(capacity=3)
+    s.push(PATH_52[1])
+    s.push(PATH_52[2])
+    before = (s.time_to_end, s.queued)
+    with pytest.raises(jp.WindowFullError, match=r"capacity = 3") as e:
+        s.push(PATH_52[3])
+    assert isinstance(e.value, RuntimeError) and not isinstance(e.value, ValueError)
+    assert e.value.capacity == 3
+    assert (s.time_to_end, s.queued) == before
+    # Once the arm has passed a way point, the same push goes through.
+    while s.queued == 2:
+        s.take(10)
+    assert s.push(PATH_52[3]) in OUTCOMES
+    assert run_to_rest(s).p[-1].tolist() == PATH_52[3]
+
+
+# -- stop ----------------------------------------------------------------------
+
+
+def test_stop_comes_to_rest_and_a_later_push_continues():
+    s = stream_52()
+    for q in PATH_52[1:]:
+        s.push(q)
+    parts = [s.take(300)]
+    assert s.queued == 4
+    discarded = s.stop()
+    assert isinstance(discarded, int) and 0 <= discarded <= 4
+    assert s.status == "stopping"
+    assert s.stop() == 0  # already stopping
+    with pytest.raises(jp.StoppingError, match="stopping") as e:
+        s.push([0.0, 0.0])
+    assert isinstance(e.value, RuntimeError)
+    stop = run_to_rest(s)
+    parts.append(stop)
+    assert s.status == "done" and s.time_to_end == 0.0
+    assert s.stop() == 0  # at rest
+    rest = stop.p[-1].tolist()
+    assert not stop.v[-1].any() and not stop.a[-1].any()
+    # It stopped early: the motion pushed would have taken much longer.
+    assert stop.t[-1] < jp.plan_path(PATH_52, LIM_52, tightness=10.0).duration
+    assert rest != PATH_52[-1]
+    assert s.push(PATH_52[-1]) == "from-rest"
+    parts.append(run_to_rest(s))
+    x = concat(parts)
+    check_motion(x, LIM_52, 0.001)
+    assert x["p"][-1].tolist() == PATH_52[-1]
+
+
+# -- set-points and properties -----------------------------------------------
+
+
+def test_next_and_properties():
+    s = stream_52(shape="smooth")
+    assert (s.dim, s.capacity, s.period, s.shape, s.tightness) == (2, 8, 0.001, "smooth", 10.0)
+    assert s.limits == LIM_52
+    assert (s.status, s.time, s.time_to_end, s.queued, s.current_piece) == ("done", 0, 0, 0, None)
+    sp = s.next()  # at rest at the start
+    assert (sp.t, sp.status, sp.p.tolist(), sp.piece) == (0.0, "done", PATH_52[0], None)
+    assert s.time == 0.001
+    s.push(PATH_52[1])
+    s.push(PATH_52[2])
+    assert s.status == "moving" and s.queued == 2 and s.time_to_end > 0
+    sp = s.next()
+    assert sp.t == 0.001 and sp.status == "moving" and sp.p.shape == (2,)
+    assert sp.piece.kind == "straight" and sp.piece.waypoint == 0
+    assert s.current_piece.kind == "straight"
+    assert "SetPoint(t=0.001, status='moving'" in repr(sp)
+    assert repr(s).startswith("Stream(dim=2, capacity=8, period=0.001, shape='smooth'")
+    out = s.take(0)
+    assert len(out) == 0 and out.p.shape == (0, 2) and out.status.shape == (0,)
+    out = s.take(3)
+    assert out.t.tolist() == [k * 0.001 for k in (2, 3, 4)] and out.dim == 2 and out.dt == 0.001
+    assert repr(out) == "StreamSamples(n=3, dim=2, dt=0.001)"
+    kinds = {p.kind for p in [s.next().piece for _ in range(3000)] if p is not None}
+    assert kinds == {"straight", "blend"}
+
+
+def test_per_axis_stream_and_numpy_input():
+    lim = jp.AxisLimits(vmax=[1.0, 2.0, 0.5], amax=[5.0, 5.0, 5.0], jmax=[50.0, 80.0, 20.0])
+    s = jp.Stream(lim, 0.002, start=np.zeros(3), tightness=0.1)
+    assert s.limits == lim
+    assert s.push(np.array([1.0, 0.5, 0.2])) == "from-rest"
+    assert s.push((1, 1, 1), speed=0.3, tightness=0.05) == "blended"
+    x = concat([run_to_rest(s)])
+    check_motion(x, lim, 0.002)
+    assert x["p"][-1].tolist() == [1.0, 1.0, 1.0]
+
+
+def test_speed_request_lowers_the_speed():
+    lim = jp.Limits(1.0, 5.0, 50.0)
+    fast, slow = (jp.Stream(lim, 0.01, start=[0.0, 0.0], tightness=0.2) for _ in range(2))
+    fast.push([2.0, 0.0])
+    fast.push([2.0, 2.0])
+    slow.push([2.0, 0.0], speed=0.1)
+    slow.push([2.0, 2.0])
+    assert slow.time_to_end > fast.time_to_end
+
+
+# -- bad input -----------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "field", "message"),
+    [
+        ({"period": 0.0}, "period", "period must be positive, got 0.0"),
+        ({"period": -1.0}, "period", "period must be positive, got -1.0"),
+        ({"period": math.nan}, "period", "period must be finite, got nan"),
+        ({"period": math.inf}, "period", "period must be finite, got inf"),
+        ({"tightness": -1.0}, "tightness", "tightness must not be negative, got -1.0"),
+        ({"tightness": math.nan}, "tightness", "tightness must be finite, got nan"),
+        ({"tightness": math.inf}, "tightness", "tightness must be finite, got inf"),
+        ({"capacity": 1}, "capacity", "capacity must be 2 to 100000, got 1"),
+        ({"capacity": -5}, "capacity", "capacity must be 2 to 100000, got -5"),
+        ({"capacity": 10**6}, "capacity", "capacity must be 2 to 100000, got 1000000"),
+        ({"start": []}, "start", "start must have 1 to 16 coordinates, got 0"),
+        ({"start": [0.0] * 17}, "start", "start must have 1 to 16 coordinates, got 17"),
+        ({"start": [0.0, math.nan]}, "start", "start[1] must be finite, got nan"),
+        ({"start": [math.inf, 0.0]}, "start", "start[0] must be finite, got inf"),
+        ({"start": "ab"}, "start", "start must be a sequence of numbers, got str"),
+        ({"start": 3.0}, "start", "start must be a sequence of numbers, got float"),
+        ({"start": [0.0, "x"]}, "start", "start[1] must be a number, got 'x'"),
+        ({"shape": "square"}, "shape", "shape must be one of 'sine', 'smooth'"),
+        (
+            {"limits": jp.AxisLimits([1.0], [1.0], [1.0])},
+            "limits",
+            "limits has 1 axes, but start has 2 coordinates",
+        ),
+    ],
+)
+def test_bad_constructor_arguments(kwargs, field, message):
+    args = {"limits": LIM_52, "period": 0.001, "start": [0.0, 0.0], **kwargs}
+    with pytest.raises(ValueError) as e:
+        jp.Stream(args.pop("limits"), args.pop("period"), **args)
+    assert message in str(e.value)
+    assert e.value.field == field
+
+
+def test_bad_constructor_types():
+    with pytest.raises(TypeError, match="limits must be a Limits or an AxisLimits, got tuple"):
+        jp.Stream((1.0, 1.0, 1.0), 0.001, start=[0.0])
+    with pytest.raises(TypeError):
+        jp.Stream(LIM_52, 0.001)  # start is required
+    with pytest.raises(TypeError):
+        jp.Stream(LIM_52, 0.001, [0.0])  # start is keyword-only
+    per_axis_17 = jp.AxisLimits([1.0] * 17, [1.0] * 17, [1.0] * 17)
+    with pytest.raises(ValueError, match="start must have 1 to 16 coordinates, got 17"):
+        jp.Stream(per_axis_17, 0.001, start=[0.0] * 17)
+
+
+@pytest.mark.parametrize(
+    ("args", "kwargs", "field", "message"),
+    [
+        (([1.0],), {}, "point", "point has 1 coordinates, the stream has 2"),
+        (([1.0, 2.0, 3.0],), {}, "point", "point has 3 coordinates, the stream has 2"),
+        (([1.0, math.nan],), {}, "point", "point[1] must be finite, got nan"),
+        (([-math.inf, 1.0],), {}, "point", "point[0] must be finite, got -inf"),
+        (("ab",), {}, "point", "point must be a sequence of numbers, got str"),
+        (([[1.0, 2.0]],), {}, "point", "point[0] must be a number, got [1.0, 2.0]"),
+        (([10.0, 10.0],), {}, "point", "point [10.0, 10.0] repeats the previous way point"),
+        (([1.0, 2.0],), {"speed": -1.0}, "speed", "speed must be >= 0"),
+        (([1.0, 2.0],), {"speed": math.nan}, "speed", "got nan"),
+        (([1.0, 2.0],), {"tightness": -0.5}, "tightness", "tightness must be finite and >= 0"),
+        (([1.0, 2.0],), {"tightness": math.nan}, "tightness", "got nan"),
+        (([1.0, 2.0],), {"tightness": math.inf}, "tightness", "got inf"),
+    ],
+)
+def test_bad_push_arguments(args, kwargs, field, message):
+    s = stream_52()
+    with pytest.raises(ValueError) as e:
+        s.push(*args, **kwargs)
+    assert message in str(e.value)
+    assert e.value.field == field
+    # Nothing changed: still at rest, and a good push works.
+    assert s.status == "done" and s.queued == 0
+    assert s.push([1.0, 2.0]) == "from-rest"
+
+
+def test_repeated_point_while_moving_is_refused():
+    s = stream_52()
+    s.push(PATH_52[1])
+    s.take(100)
+    with pytest.raises(ValueError, match=r"point \[2.0, 80.0\] repeats the previous way point"):
+        s.push(PATH_52[1])
+    assert s.push(PATH_52[2]) in OUTCOMES
+
+
+def test_bad_take_arguments():
+    s = stream_52()
+    for n in (-1, 10**12):
+        with pytest.raises(ValueError, match="n must be 0 to") as e:
+            s.take(n)
+        assert e.value.field == "n"
+    with pytest.raises(TypeError):
+        s.take(1.5)
+    assert s.time == 0.0  # nothing emitted
+
+
+# -- known core bug ------------------------------------------------------------
+
+
+@pytest.mark.xfail(
+    strict=True,
+    raises=ValueError,
+    reason="core bug: with per-axis limits a push re-plans from a cruise at the old "
+    "line's limit, and the new line (from the restart point, same direction up to "
+    "rounding) comes out with a limit one ulp lower: plan_path_continuing refuses "
+    "v1 = 1.4142135623730951 > 1.414213562373095",
+)
+def test_core_bug_restart_speed_one_ulp_above_line_limit():
+    lim = jp.AxisLimits(vmax=[1.0, 1.0, 1.0], amax=[2.0, 2.0, 1.0], jmax=[20.0, 20.0, 10.0])
+    s = jp.Stream(lim, 0.01, start=[0.0, 1.0, 0.0], shape="smooth", capacity=3)
+    assert s.push([0.0, -1.0, 2.0]) == "from-rest"
+    s.take(1)
+    assert s.push([0.0, 0.0, 0.0]) in OUTCOMES
