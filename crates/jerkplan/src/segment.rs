@@ -191,8 +191,7 @@ pub fn plan_segment(
         });
     }
     let data = shape.data();
-    let a_usable = shape.usable_max_acceleration(limits.max_acceleration());
-    let k = RampKinematics::new(data.c, a_usable, limits.max_jerk());
+    let k = kinematics(limits, shape);
     let dist = fabs(d);
 
     // SPEC §4 feasibility: the direct ramp u1 → u2 must fit in |D|.
@@ -316,6 +315,16 @@ fn reachable_end_speed(k: &RampKinematics, u1: f64, u2: f64, dist: f64) -> f64 {
     ok
 }
 
+/// The ramp kinematics `shape` plans with under `limits` (its usable
+/// acceleration, SPEC §3 compensation).
+fn kinematics(limits: &Limits, shape: Shape) -> RampKinematics {
+    RampKinematics::new(
+        shape.data().c,
+        shape.usable_max_acceleration(limits.max_acceleration()),
+        limits.max_jerk(),
+    )
+}
+
 /// The highest speed `v ∈ [w, cap]` whose direct ramp to (or from) `w`
 /// fits in `length` under `limits` and `shape`: the feasibility test the
 /// path planner's look-ahead passes use (SPEC §5). The ramp distance is
@@ -327,11 +336,7 @@ pub(crate) fn max_speed_within(
     cap: f64,
     length: f64,
 ) -> f64 {
-    let k = RampKinematics::new(
-        shape.data().c,
-        shape.usable_max_acceleration(limits.max_acceleration()),
-        limits.max_jerk(),
-    );
+    let k = kinematics(limits, shape);
     if cap <= w || k.distance(w, cap) <= length {
         cap.max(w)
     } else {
@@ -358,11 +363,7 @@ pub(crate) fn reachable_speed_towards(
     if target >= v0 {
         return max_speed_within(limits, shape, v0, target, length);
     }
-    let k = RampKinematics::new(
-        shape.data().c,
-        shape.usable_max_acceleration(limits.max_acceleration()),
-        limits.max_jerk(),
-    );
+    let k = kinematics(limits, shape);
     if k.distance(v0, target) <= length || k.distance(v0, 0.0) > length {
         return target;
     }
@@ -385,11 +386,7 @@ pub(crate) fn reachable_speed_towards(
 /// Distance the direct ramp from speed `v` to rest takes (the stream's
 /// stop).
 pub(crate) fn stop_distance(limits: &Limits, shape: Shape, v: f64) -> f64 {
-    let k = RampKinematics::new(
-        shape.data().c,
-        shape.usable_max_acceleration(limits.max_acceleration()),
-        limits.max_jerk(),
-    );
+    let k = kinematics(limits, shape);
     k.distance(v, 0.0)
 }
 
