@@ -100,25 +100,52 @@ impl<const D: usize, const N: usize> StreamBuffers for ArrayBuffers<D, N> {
     }
 
     fn windows(&mut self) -> [Window<'_>; 2] {
-        let [p0, p1] = &mut self.points;
-        let [t0, t1] = &mut self.tightness;
-        let [s0, s1] = &mut self.speeds;
-        let [w0, w1] = &mut self.plans;
-        [
-            Window {
-                points: p0.as_flattened_mut(),
-                tightness: t0,
-                speeds: s0,
-                plans: w0,
-            },
-            Window {
-                points: p1.as_flattened_mut(),
-                tightness: t1,
-                speeds: s1,
-                plans: w1,
-            },
-        ]
+        split_windows(
+            self.points.as_flattened_mut().as_flattened_mut(),
+            self.tightness.as_flattened_mut(),
+            self.speeds.as_flattened_mut(),
+            self.plans.as_flattened_mut(),
+        )
     }
+}
+
+/// Two windows from flat storage: each slice's first half is window 0, its
+/// second half window 1 (`points` holds `2·capacity·dim` numbers, the others
+/// `2·capacity`). For [`StreamBuffers`] implementations over owned storage,
+/// such as bindings' `Vec`s.
+///
+/// ```
+/// use jerkplan::path::WaypointPlan;
+/// use jerkplan::stream::split_windows;
+/// let (mut p, mut t, mut s) = ([0.0; 12], [0.0; 4], [0.0; 4]);
+/// let mut w = [WaypointPlan::default(); 4];
+/// let [a, b] = split_windows(&mut p, &mut t, &mut s, &mut w);
+/// assert_eq!((a.points.len(), b.plans.len()), (6, 2));
+/// ```
+pub fn split_windows<'a>(
+    points: &'a mut [f64],
+    tightness: &'a mut [f64],
+    speeds: &'a mut [f64],
+    plans: &'a mut [WaypointPlan],
+) -> [Window<'a>; 2] {
+    let (p0, p1) = points.split_at_mut(points.len() / 2);
+    let (t0, t1) = tightness.split_at_mut(tightness.len() / 2);
+    let (s0, s1) = speeds.split_at_mut(speeds.len() / 2);
+    let (w0, w1) = plans.split_at_mut(plans.len() / 2);
+    [
+        Window {
+            points: p0,
+            tightness: t0,
+            speeds: s0,
+            plans: w0,
+        },
+        Window {
+            points: p1,
+            tightness: t1,
+            speeds: s1,
+            plans: w1,
+        },
+    ]
 }
 
 /// Limits of a stream: path norms, or per axis (held by value).
