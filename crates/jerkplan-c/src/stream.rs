@@ -17,7 +17,8 @@ use core::ffi::c_char;
 
 use jerkplan::path::{PieceKind, WaypointPlan};
 use jerkplan::stream::{
-    LateReason, PushOutcome, Status, Stream, StreamBuffers, StreamLimits, Window, MAX_STREAM_AXES,
+    split_windows, LateReason, PushOutcome, Status, Stream, StreamBuffers, StreamLimits, Window,
+    MAX_STREAM_AXES,
 };
 use jerkplan::{Error, Field};
 
@@ -88,15 +89,16 @@ pub struct jp_setpoint {
 }
 
 /// The stream's storage: two windows of `capacity` way points of `dim`
-/// coordinates, on the heap. Sized once; never reallocated.
+/// coordinates, on the heap, each buffer holding both windows (the core's
+/// `split_windows` halves them). Sized once; never reallocated.
 #[derive(Debug)]
 pub(crate) struct HeapBuffers {
     dim: usize,
     capacity: usize,
-    points: [Box<[f64]>; 2],
-    tightness: [Box<[f64]>; 2],
-    speeds: [Box<[f64]>; 2],
-    plans: [Box<[WaypointPlan]>; 2],
+    points: Box<[f64]>,
+    tightness: Box<[f64]>,
+    speeds: Box<[f64]>,
+    plans: Box<[WaypointPlan]>,
 }
 
 /// `n` copies of `x` on the heap; an allocation failure is an error, not
@@ -115,23 +117,19 @@ fn filled<T: Clone>(n: usize, x: T) -> Result<Box<[T]>, Failure> {
 
 impl HeapBuffers {
     pub(crate) fn new(dim: usize, capacity: usize) -> Result<Self, Failure> {
-        let coordinates = capacity.checked_mul(dim).ok_or(Failure::Binding(
+        let overflow = Failure::Binding(
             jp_status::JP_INVALID_ARGUMENT,
             "capacity·dim overflows size_t",
-        ))?;
+        );
+        let slots = capacity.checked_mul(2).ok_or(overflow)?;
+        let coordinates = slots.checked_mul(dim).ok_or(overflow)?;
         Ok(HeapBuffers {
             dim,
             capacity,
-            points: [filled(coordinates, 0.0)?, filled(coordinates, 0.0)?],
-            tightness: [filled(capacity, 0.0)?, filled(capacity, 0.0)?],
-            speeds: [
-                filled(capacity, f64::INFINITY)?,
-                filled(capacity, f64::INFINITY)?,
-            ],
-            plans: [
-                filled(capacity, WaypointPlan::default())?,
-                filled(capacity, WaypointPlan::default())?,
-            ],
+            points: filled(coordinates, 0.0)?,
+            tightness: filled(slots, 0.0)?,
+            speeds: filled(slots, f64::INFINITY)?,
+            plans: filled(slots, WaypointPlan::default())?,
         })
     }
 }
@@ -146,24 +144,12 @@ impl StreamBuffers for HeapBuffers {
     }
 
     fn windows(&mut self) -> [Window<'_>; 2] {
-        let [p0, p1] = &mut self.points;
-        let [t0, t1] = &mut self.tightness;
-        let [s0, s1] = &mut self.speeds;
-        let [w0, w1] = &mut self.plans;
-        [
-            Window {
-                points: p0,
-                tightness: t0,
-                speeds: s0,
-                plans: w0,
-            },
-            Window {
-                points: p1,
-                tightness: t1,
-                speeds: s1,
-                plans: w1,
-            },
-        ]
+        split_windows(
+            &mut self.points,
+            &mut self.tightness,
+            &mut self.speeds,
+            &mut self.plans,
+        )
     }
 }
 
