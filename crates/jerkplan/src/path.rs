@@ -356,9 +356,6 @@ fn plan<'a>(
         }
         None => None,
     };
-    // Each round either finishes or forces at least one more stop, so at
-    // most n rounds; in practice one or two (SPEC §5 synchronisation).
-    let mut duration = 0.0;
     if !(start_speed >= 0.0) || !start_speed.is_finite() {
         return Err(Error::NotFinite {
             field: Field::Speed,
@@ -367,6 +364,9 @@ fn plan<'a>(
     if let Some(first) = plans.first_mut() {
         first.speed = start_speed;
     }
+    // Each round either finishes or forces at least one more stop, so at
+    // most n rounds; in practice one or two (SPEC §5 synchronisation).
+    let mut duration = 0.0;
     for _ in 0..=n {
         tightness_and_caps(points, dim, limits, options, start_speed > 0.0, plans);
         look_ahead(shape, start_speed > 0.0, plans);
