@@ -320,7 +320,7 @@ class Stream:
     def next(self) -> SetPoint:
         """The next period's set-point; advances the clock by one period."""
     def take(self, n: int, until_done: bool = False) -> StreamSamples:
-        """``n`` set-points at once (fewer with ``until_done``, which ends on the first ``"done"``)."""
+        """``n`` set-points at once; ``until_done`` ends on the first ``"done"``."""
     def stop(self) -> int:
         """Quickest jerk-bounded stop along the path; returns the number of way points discarded."""
     @property
