@@ -15,7 +15,8 @@ use crate::samples::MAX_SAMPLES;
 use crate::segment::parse_shape;
 use jerkplan::path::WaypointPlan;
 use jerkplan::stream::{
-    LateReason, PushOutcome, Status, StreamBuffers, StreamLimits, Window, MAX_STREAM_AXES,
+    split_windows, LateReason, PushOutcome, Status, StreamBuffers, StreamLimits, Window,
+    MAX_STREAM_AXES,
 };
 use jerkplan::{Error, Field, Shape};
 use numpy::ndarray::Array2;
@@ -50,15 +51,17 @@ pyo3::create_exception!(
 );
 
 /// The stream's storage: two windows of `capacity` way points of `dim`
-/// coordinates, in `Vec`s sized once and never reallocated.
+/// coordinates, each `Vec` holding both (window 0 its first half, window 1
+/// its second, split by the core's [`split_windows`]); sized once, never
+/// reallocated.
 #[derive(Debug)]
 struct VecBuffers {
     dim: usize,
     capacity: usize,
-    points: [Vec<f64>; 2],
-    tightness: [Vec<f64>; 2],
-    speeds: [Vec<f64>; 2],
-    plans: [Vec<WaypointPlan>; 2],
+    points: Vec<f64>,
+    tightness: Vec<f64>,
+    speeds: Vec<f64>,
+    plans: Vec<WaypointPlan>,
 }
 
 /// `n` copies of `x`; an allocation failure is a `ValueError` about
@@ -69,7 +72,7 @@ fn filled<T: Clone>(py: Python<'_>, n: usize, x: T) -> PyResult<Vec<T>> {
         errors::value_error(
             py,
             "capacity",
-            format!("capacity = {n} is too large: the way-point windows cannot be allocated"),
+            "capacity is too large: the way-point windows cannot be allocated".into(),
         )
     })?;
     v.resize(n, x);
@@ -79,21 +82,15 @@ fn filled<T: Clone>(py: Python<'_>, n: usize, x: T) -> PyResult<Vec<T>> {
 impl VecBuffers {
     fn new(py: Python<'_>, dim: usize, capacity: usize) -> PyResult<Self> {
         // dim ≤ MAX_STREAM_AXES and capacity ≤ MAX_STREAM_CAPACITY (checked
-        // by the caller): the product fits.
-        let coordinates = capacity * dim;
+        // by the caller): the products fit.
+        let slots = 2 * capacity;
         Ok(VecBuffers {
             dim,
             capacity,
-            points: [filled(py, coordinates, 0.0)?, filled(py, coordinates, 0.0)?],
-            tightness: [filled(py, capacity, 0.0)?, filled(py, capacity, 0.0)?],
-            speeds: [
-                filled(py, capacity, f64::INFINITY)?,
-                filled(py, capacity, f64::INFINITY)?,
-            ],
-            plans: [
-                filled(py, capacity, WaypointPlan::default())?,
-                filled(py, capacity, WaypointPlan::default())?,
-            ],
+            points: filled(py, slots * dim, 0.0)?,
+            tightness: filled(py, slots, 0.0)?,
+            speeds: filled(py, slots, f64::INFINITY)?,
+            plans: filled(py, slots, WaypointPlan::default())?,
         })
     }
 }
@@ -108,24 +105,12 @@ impl StreamBuffers for VecBuffers {
     }
 
     fn windows(&mut self) -> [Window<'_>; 2] {
-        let [p0, p1] = &mut self.points;
-        let [t0, t1] = &mut self.tightness;
-        let [s0, s1] = &mut self.speeds;
-        let [w0, w1] = &mut self.plans;
-        [
-            Window {
-                points: p0,
-                tightness: t0,
-                speeds: s0,
-                plans: w0,
-            },
-            Window {
-                points: p1,
-                tightness: t1,
-                speeds: s1,
-                plans: w1,
-            },
-        ]
+        split_windows(
+            &mut self.points,
+            &mut self.tightness,
+            &mut self.speeds,
+            &mut self.plans,
+        )
     }
 }
 
