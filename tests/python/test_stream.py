@@ -24,6 +24,9 @@ LIM_52 = jp.Limits(vmax=259.0, amax=890.0, jmax=8900.0)
 # The core's message for a re-plan whose start speed is above the new line's
 # limit (see test_core_bug_restart_speed_one_ulp_above_line_limit).
 CORE_BUG_ULP = "exceeds the usable velocity limit"
+# ... and for a push after a collinear pass-through that re-plans from the
+# pass-through point (test_core_bug_restart_at_collinear_pass_through).
+CORE_BUG_REPEAT = "repeats the previous way point"
 OUTCOMES = {
     "blended",
     "from-rest",
@@ -70,7 +73,12 @@ def check_motion(x: dict[str, np.ndarray], limits, dt: float) -> None:
 
 # -- strategies --------------------------------------------------------------
 
-coordinate = st.one_of(st.integers(-20, 20).map(float), st.floats(-20.0, 20.0))
+# Integers (exact zeros, collinear and reversing points likely) and reals
+# to 1e-6 (no neighbours 1e-300 apart: plan_path refuses those too, with
+# the same typed OutOfRange error).
+coordinate = st.one_of(
+    st.integers(-20, 20).map(float), st.floats(-20.0, 20.0).map(lambda x: round(x, 6))
+)
 
 
 @st.composite
@@ -183,9 +191,10 @@ def test_random_pushes_stay_within_limits(data, pts, shape, eps, dt, capacity):
                 assert s.queued == capacity - 1
                 parts.append(s.take(10))
             except ValueError as e:
-                # A known core bug (test_core_bug_restart_speed_one_ulp_above_line_limit):
-                # drop the case until it is fixed, keep looking for others.
-                assume(CORE_BUG_ULP not in str(e))
+                # Known core bugs (the strict xfail tests test_core_bug_*): drop
+                # the case until they are fixed, keep looking for others. The
+                # points here never repeat their neighbour.
+                assume(CORE_BUG_ULP not in str(e) and CORE_BUG_REPEAT not in str(e))
                 raise
         else:
             pytest.fail("the window never freed")
@@ -468,3 +477,21 @@ def test_core_bug_restart_speed_one_ulp_above_line_limit():
     assert s.push([0.0, -1.0, 2.0]) == "from-rest"
     s.take(1)
     assert s.push([0.0, 0.0, 0.0]) in OUTCOMES
+
+
+@pytest.mark.xfail(
+    strict=True,
+    raises=ValueError,
+    match="repeats the previous way point",
+    reason="core bug: after a collinear pass-through (-1 -> 0 -> 1) a push one tick "
+    "later is refused with RepeatedWaypoint { index: 1 } although the new point "
+    "differs from the last",
+)
+def test_core_bug_restart_at_collinear_pass_through():
+    lim = jp.AxisLimits(vmax=[2.0], amax=[2.0], jmax=[20.0])
+    s = jp.Stream(lim, 0.01, start=[-1.0], shape="smooth", capacity=4)
+    assert s.push([0.0]) == "from-rest"
+    assert s.push([1.0]) == "blended"
+    s.take(1)
+    assert s.push([0.0]) in OUTCOMES
+    assert run_to_rest(s).p[-1].tolist() == [0.0]
