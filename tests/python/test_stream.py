@@ -482,7 +482,6 @@ def test_core_bug_restart_speed_one_ulp_above_line_limit():
 @pytest.mark.xfail(
     strict=True,
     raises=ValueError,
-    match="repeats the previous way point",
     reason="core bug: after a collinear pass-through (-1 -> 0 -> 1) a push one tick "
     "later is refused with RepeatedWaypoint { index: 1 } although the new point "
     "differs from the last",
