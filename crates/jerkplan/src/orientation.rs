@@ -88,6 +88,11 @@ impl RotationPlan {
         self.angle.map_or(0.0, |s| s.duration())
     }
 
+    /// The section's start orientation (normalised, sign-aligned).
+    pub fn start(&self) -> Quaternion {
+        self.q
+    }
+
     /// The rotation angle of the section (radians).
     pub fn angle(&self) -> f64 {
         self.angle

@@ -189,6 +189,8 @@ pub struct WaypointPlan {
     pub(crate) blend: Option<BlendShape>,
     /// Stop here so that a long rotation can be synchronised (SPEC §5).
     pub(crate) force_stop: bool,
+    /// The outgoing line is stretched in time for a rotation.
+    pub(crate) stretched: bool,
     /// Start time of the outgoing straight piece.
     pub(crate) line_t0: f64,
     /// The outgoing straight piece's 1-D profile, from `p_i + ε_i·u_i`.
@@ -263,7 +265,7 @@ pub fn plan_path<'a>(
     options: &PathOptions<'_>,
     storage: &'a mut [WaypointPlan],
 ) -> Result<Path<'a>, Error> {
-    plan(points, dim, limits, options, storage, None, 0.0)
+    plan(points, dim, limits, options, storage, None, 0.0, None)
 }
 
 /// [`plan_path`] for a path that continues a motion (the stream's re-plan,
@@ -281,7 +283,46 @@ pub(crate) fn plan_path_continuing<'a>(
     start_speed: f64,
     storage: &'a mut [WaypointPlan],
 ) -> Result<Path<'a>, Error> {
-    plan(points, dim, limits, options, storage, None, start_speed)
+    plan(
+        points,
+        dim,
+        limits,
+        options,
+        storage,
+        None,
+        start_speed,
+        None,
+    )
+}
+
+/// [`plan_path_continuing`] with orientations. `carried`, if given, is the
+/// rotation already in progress on the first line (section 0), with its
+/// start time and stretch relative to this path: it is kept as it is
+/// (the caller pins the first line so that the arm still passes way point
+/// 1 when that rotation ends), and the sections after it are planned and
+/// synchronised as in [`plan_path_oriented`].
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn plan_path_oriented_continuing<'a>(
+    points: &'a [f64],
+    dim: usize,
+    limits: &PathLimits<'_>,
+    options: &PathOptions<'_>,
+    orientations: &Orientations<'_>,
+    start_speed: f64,
+    carried: Option<RotationPlan>,
+    storage: &'a mut [WaypointPlan],
+    rotations: &'a mut [RotationPlan],
+) -> Result<Path<'a>, Error> {
+    plan(
+        points,
+        dim,
+        limits,
+        options,
+        storage,
+        Some((orientations, rotations)),
+        start_speed,
+        carried,
+    )
 }
 
 /// [`plan_path`] with an orientation per way point: fills `rotations[..n]`
@@ -323,9 +364,11 @@ pub fn plan_path_oriented<'a>(
         storage,
         Some((orientations, rotations)),
         0.0,
+        None,
     )
 }
 
+#[allow(clippy::too_many_arguments)]
 fn plan<'a>(
     points: &'a [f64],
     dim: usize,
@@ -334,6 +377,7 @@ fn plan<'a>(
     storage: &'a mut [WaypointPlan],
     orientation: Option<(&Orientations<'_>, &'a mut [RotationPlan])>,
     start_speed: f64,
+    carried: Option<RotationPlan>,
 ) -> Result<Path<'a>, Error> {
     let n = validate(points, dim, limits, options, storage.len())?;
     let plans = storage.get_mut(..n).ok_or(Error::WrongLength {
@@ -352,6 +396,9 @@ fn plan<'a>(
                 actual: capacity,
             })?;
             plan_rotations(o, shape, r)?;
+            if let (Some(c), Some(first)) = (carried, r.first_mut()) {
+                *first = c;
+            }
             Some(r)
         }
         None => None,
@@ -362,7 +409,18 @@ fn plan<'a>(
         });
     }
     if let Some(first) = plans.first_mut() {
-        first.speed = start_speed;
+        // A continued path's first line is the rest of a previous one, whose
+        // direction (and so its per-axis limits) the new geometry repeats
+        // only to round-off: a start speed an ulp or so above this line's
+        // usable limit is that round-off, not a request.
+        let usable = first
+            .limits
+            .map_or(f64::INFINITY, |l| shape.usable_max_velocity(&l));
+        first.speed = if start_speed > usable && start_speed <= usable * (1.0 + 1e-12) {
+            usable
+        } else {
+            start_speed
+        };
     }
     // Each round either finishes or forces at least one more stop, so at
     // most n rounds; in practice one or two (SPEC §5 synchronisation).
@@ -373,8 +431,8 @@ fn plan<'a>(
         plan_lines(shape, plans)?;
         duration = layout(plans);
         let Some(r) = rotations.as_deref() else { break };
-        if !force_stops_for_rotations(plans, r) {
-            stretch_lines_for_rotations(plans, r);
+        if !force_stops_for_rotations(plans, r, usize::from(carried.is_some())) {
+            stretch_lines_for_rotations(plans, r, usize::from(carried.is_some()));
             duration = layout(plans);
             break;
         }
@@ -383,7 +441,8 @@ fn plan<'a>(
         return Err(Error::OutOfRange);
     }
     let rotations = rotations.map(|r| {
-        for i in 0..n {
+        // A carried section keeps its own timing.
+        for i in usize::from(carried.is_some())..n {
             let (t0, t1) = (pass_time(plans, i), pass_time(plans, i + 1));
             if let Some(rot) = r.get_mut(i) {
                 rot.t0 = t0;
@@ -421,9 +480,9 @@ fn stops_at(plans: &[WaypointPlan], i: usize) -> bool {
 
 /// Marks the ends of every section whose rotation is longer than its
 /// translation as stops; returns whether it marked any new one.
-fn force_stops_for_rotations(plans: &mut [WaypointPlan], r: &[RotationPlan]) -> bool {
+fn force_stops_for_rotations(plans: &mut [WaypointPlan], r: &[RotationPlan], first: usize) -> bool {
     let mut changed = false;
-    for i in 0..plans.len().saturating_sub(1) {
+    for i in first..plans.len().saturating_sub(1) {
         let need = r.get(i).map_or(0.0, |x| x.min_duration());
         if need <= pass_time(plans, i + 1) - pass_time(plans, i) {
             continue;
@@ -443,8 +502,8 @@ fn force_stops_for_rotations(plans: &mut [WaypointPlan], r: &[RotationPlan]) -> 
 /// With both ends of a section at rest, its translation is one rest-to-rest
 /// line: stretch it in time (limits only drop, by λ, λ², λ³) to the
 /// rotation's duration.
-fn stretch_lines_for_rotations(plans: &mut [WaypointPlan], r: &[RotationPlan]) {
-    for i in 0..plans.len().saturating_sub(1) {
+fn stretch_lines_for_rotations(plans: &mut [WaypointPlan], r: &[RotationPlan], first: usize) {
+    for i in first..plans.len().saturating_sub(1) {
         let need = r.get(i).map_or(0.0, |x| x.min_duration());
         // Only a section that stops at both ends is its line alone; the
         // others already take at least `need` (force_stops_for_rotations).
@@ -457,6 +516,7 @@ fn stretch_lines_for_rotations(plans: &mut [WaypointPlan], r: &[RotationPlan]) {
                     // line.duration() > 0: both ends stop, so the line is
                     // the whole polyline edge (repeated points are refused).
                     w.line = Some(line.time_scaled(need / line.duration()).unwrap_or(line));
+                    w.stretched = true;
                 }
             }
         }
@@ -798,6 +858,7 @@ fn plan_lines(shape: Shape, plans: &mut [WaypointPlan]) -> Result<(), Error> {
         let next_speed = plans.get(i + 1).map_or(0.0, |p| p.speed);
         let Some(slot) = plans.get_mut(i) else { break };
         slot.line = None;
+        slot.stretched = false;
         if let (true, Some(l)) = (i + 1 < n, slot.limits) {
             slot.line = Some(plan_segment(0.0, len, slot.speed, next_speed, &l, shape)?);
         }
@@ -916,10 +977,10 @@ impl<'a> Path<'a> {
         let r = self.rotations?;
         let n = r.len();
         let t = if t.is_nan() { 0.0 } else { t };
-        if !(t > 0.0) {
+        if t < 0.0 {
             return r.first().map(RotationPlan::rest);
         }
-        if t >= self.duration {
+        if t >= self.motion_end() {
             return r.last().map(RotationPlan::rest);
         }
         // Last section that starts at or before t (binary search).
@@ -938,6 +999,16 @@ impl<'a> Path<'a> {
             return r.get(lo + 1).map(RotationPlan::rest);
         }
         Some(rot.at(tau))
+    }
+
+    /// When translation and rotation are both over: the duration, or later
+    /// when the last section's rotation outlasts it (a stream's stop lets a
+    /// rotation in progress finish with the arm at rest).
+    pub fn motion_end(&self) -> f64 {
+        self.rotations
+            .and_then(|r| r.get(r.len().saturating_sub(2)))
+            .map_or(self.duration, |x| x.t0 + x.stretch * x.min_duration())
+            .max(self.duration)
     }
 
     /// The rotation plan of section `i` (way point `i` to `i + 1`).

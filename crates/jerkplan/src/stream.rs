@@ -22,9 +22,10 @@
 
 use crate::error::{Error, Field};
 use crate::limits::{check_positive, Limits};
+use crate::orientation::{AngularState, Orientations, RotationPlan};
 use crate::path::{
-    plan_path, plan_path_continuing, AxisLimits, Path, PathLimits, PathOptions, PathPiece,
-    WaypointPlan,
+    plan_path, plan_path_continuing, plan_path_oriented, plan_path_oriented_continuing, AxisLimits,
+    Path, PathLimits, PathOptions, PathPiece, WaypointPlan,
 };
 use crate::segment::stop_distance;
 use crate::shape::Shape;
@@ -46,6 +47,16 @@ pub struct Window<'a> {
     pub plans: &'a mut [WaypointPlan],
 }
 
+/// Orientation storage of one window: a quaternion `(w, x, y, z)` per way
+/// point (`4·capacity` numbers) and the rotation slots.
+#[derive(Debug)]
+pub struct OrientationWindow<'a> {
+    /// Quaternions, way point after way point, as pushed.
+    pub quaternions: &'a mut [f64],
+    /// The planner's rotation slots.
+    pub rotations: &'a mut [RotationPlan],
+}
+
 /// The caller's storage for a stream: two windows of equal capacity.
 pub trait StreamBuffers {
     /// Dimension of the way points.
@@ -54,6 +65,11 @@ pub trait StreamBuffers {
     fn capacity(&self) -> usize;
     /// Both windows at once (disjoint).
     fn windows(&mut self) -> [Window<'_>; 2];
+    /// Both windows with their orientation storage, for
+    /// [`Stream::new_oriented`]. The default has none.
+    fn windows_oriented(&mut self) -> ([Window<'_>; 2], Option<[OrientationWindow<'_>; 2]>) {
+        (self.windows(), None)
+    }
 }
 
 /// Fixed-capacity storage: `N` way points of dimension `D` per window.
@@ -107,6 +123,76 @@ impl<const D: usize, const N: usize> StreamBuffers for ArrayBuffers<D, N> {
             self.plans.as_flattened_mut(),
         )
     }
+}
+
+/// Fixed-capacity storage with orientations: [`ArrayBuffers`] plus a
+/// quaternion and a rotation slot per way point.
+#[derive(Clone, Debug)]
+pub struct OrientedArrayBuffers<const D: usize, const N: usize> {
+    base: ArrayBuffers<D, N>,
+    quaternions: [[[f64; 4]; N]; 2],
+    rotations: [[RotationPlan; N]; 2],
+}
+
+impl<const D: usize, const N: usize> OrientedArrayBuffers<D, N> {
+    /// Zeroed storage.
+    pub fn new() -> Self {
+        OrientedArrayBuffers {
+            base: ArrayBuffers::new(),
+            quaternions: [[[0.0; 4]; N]; 2],
+            rotations: [[RotationPlan::default(); N]; 2],
+        }
+    }
+}
+
+impl<const D: usize, const N: usize> Default for OrientedArrayBuffers<D, N> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl<const D: usize, const N: usize> StreamBuffers for OrientedArrayBuffers<D, N> {
+    fn dim(&self) -> usize {
+        D
+    }
+
+    fn capacity(&self) -> usize {
+        N
+    }
+
+    fn windows(&mut self) -> [Window<'_>; 2] {
+        self.base.windows()
+    }
+
+    fn windows_oriented(&mut self) -> ([Window<'_>; 2], Option<[OrientationWindow<'_>; 2]>) {
+        (
+            self.base.windows(),
+            Some(split_orientation_windows(
+                self.quaternions.as_flattened_mut().as_flattened_mut(),
+                self.rotations.as_flattened_mut(),
+            )),
+        )
+    }
+}
+
+/// Two orientation windows from flat storage (halves, as
+/// [`split_windows`]).
+pub fn split_orientation_windows<'a>(
+    quaternions: &'a mut [f64],
+    rotations: &'a mut [RotationPlan],
+) -> [OrientationWindow<'a>; 2] {
+    let (q0, q1) = quaternions.split_at_mut(quaternions.len() / 2);
+    let (r0, r1) = rotations.split_at_mut(rotations.len() / 2);
+    [
+        OrientationWindow {
+            quaternions: q0,
+            rotations: r0,
+        },
+        OrientationWindow {
+            quaternions: q1,
+            rotations: r1,
+        },
+    ]
 }
 
 /// Two windows from flat storage: each slice's first half is window 0, its
@@ -270,8 +356,11 @@ struct Plan {
     /// 1e-12 s after a few hours).
     k0: u64,
     offset: f64,
+    /// Motion end (translation, or a rotation outlasting it).
     duration: f64,
     start_speed: f64,
+    /// Section 0's rotation was carried over from the previous path.
+    carried: bool,
 }
 
 impl Plan {
@@ -332,12 +421,24 @@ fn find_restart(plans: &[WaypointPlan], tau_now: f64) -> Option<Restart> {
         let Some(line) = w.line else { continue };
         let blend_follows = plans.get(i + 1).is_some_and(|x| x.blend_duration > 0.0);
         let cps = line.control_points();
+        let length = cps.last().map_or(0.0, |c| c.p);
         for (k, cp) in cps.iter().enumerate() {
             let last = k + 1 == cps.len();
-            // A line's end is a restart only where the arm stops: before a
-            // blend its geometry must stay as planned, and at a collinear
-            // pass-through the next line starts at the same instant.
-            if cp.a != 0.0 || (last && (blend_follows || cp.v != 0.0)) {
+            // A line's end is a restart only where no blend follows (its
+            // geometry must stay as planned): a stop, or a collinear
+            // pass-through, where the arm is at way point i + 1 itself.
+            if cp.a != 0.0 || (last && blend_follows) {
+                continue;
+            }
+            // A control point a round-off cruise away from the line's end
+            // (the line reaches its end speed just in time) is the end.
+            if !last && length - cp.p <= 1e-12 * length {
+                continue;
+            }
+            // A line stretched in time for a rotation is not re-planned
+            // midway (a fresh plan from there would arrive early, and the
+            // rotation in progress with it): only its final stop counts.
+            if w.stretched && !last {
                 continue;
             }
             let tau = w.line_t0 + cp.t;
@@ -345,12 +446,12 @@ fn find_restart(plans: &[WaypointPlan], tau_now: f64) -> Option<Restart> {
                 continue;
             }
             return Some(if last {
-                // A stop at way point i + 1.
+                // At way point i + 1: a stop, or passing through.
                 Restart {
                     tau,
                     next: i + 2,
                     on_point: true,
-                    speed: 0.0,
+                    speed: cp.v.abs(),
                 }
             } else if k == 0 && cp.v == 0.0 {
                 // At rest at way point i (a start or a stop).
@@ -373,16 +474,40 @@ fn find_restart(plans: &[WaypointPlan], tau_now: f64) -> Option<Restart> {
     None
 }
 
+/// Why a window could not be planned.
+enum PlanError {
+    Core(Error),
+    /// A carried rotation's section no longer ends when the arm passes way
+    /// point 1 (the first corner changed): the caller falls back to a stop.
+    PinBroken,
+}
+
+impl From<Error> for PlanError {
+    fn from(e: Error) -> Self {
+        PlanError::Core(e)
+    }
+}
+
+/// Orientation context of a re-plan: the window's orientation storage,
+/// the angular limits and the rotation carried into section 0.
+struct Orient<'w, 'a> {
+    window: &'w mut OrientationWindow<'a>,
+    limits: Limits,
+    carried: Option<RotationPlan>,
+}
+
 /// Plans `window[..n]` (requests in its tightness and speeds), starting at
-/// `start_speed`; returns the duration.
+/// `start_speed`; returns when the motion ends (translation, or a rotation
+/// outlasting it).
 fn plan_window(
     limits: &StreamLimits,
     shape: Shape,
     dim: usize,
     w: &mut Window<'_>,
+    orient: Option<&mut Orient<'_, '_>>,
     n: usize,
     start_speed: f64,
-) -> Result<f64, Error> {
+) -> Result<f64, PlanError> {
     let lim = limits.path_limits()?;
     let pts = w.points.get(..n * dim).ok_or(Error::OutOfRange)?;
     let opts = PathOptions {
@@ -392,12 +517,47 @@ fn plan_window(
         shape,
     };
     let plans = w.plans.get_mut(..n).ok_or(Error::OutOfRange)?;
-    let path = if start_speed > 0.0 {
-        plan_path_continuing(pts, dim, &lim, &opts, start_speed, plans)?
-    } else {
-        plan_path(pts, dim, &lim, &opts, plans)?
+    let Some(o) = orient else {
+        let path = if start_speed > 0.0 {
+            plan_path_continuing(pts, dim, &lim, &opts, start_speed, plans)?
+        } else {
+            plan_path(pts, dim, &lim, &opts, plans)?
+        };
+        return Ok(path.duration());
     };
-    Ok(path.duration())
+    let q = o.window.quaternions.get(..4 * n).ok_or(Error::OutOfRange)?;
+    let rots = o.window.rotations.get_mut(..n).ok_or(Error::OutOfRange)?;
+    let orientations = Orientations {
+        quaternions: q,
+        limits: o.limits,
+    };
+    let path = if start_speed > 0.0 || o.carried.is_some() {
+        plan_path_oriented_continuing(
+            pts,
+            dim,
+            &lim,
+            &opts,
+            &orientations,
+            start_speed,
+            o.carried,
+            plans,
+            rots,
+        )?
+    } else {
+        plan_path_oriented(pts, dim, &lim, &opts, &orientations, plans, rots)?
+    };
+    if let (Some(c), true) = (o.carried, n > 2) {
+        // The carried rotation ends when the arm was to pass way point 1;
+        // the pinned first corner must keep it so.
+        let end = c.t0 + c.stretch * c.min_duration();
+        let pass = path
+            .waypoint(1)
+            .map_or(f64::NAN, |w| w.t0 + 0.5 * w.blend_duration);
+        if !(libm::fabs(pass - end) <= 1e-9 * path.duration().max(1e-300)) {
+            return Err(PlanError::PinBroken);
+        }
+    }
+    Ok(path.motion_end())
 }
 
 /// A streaming planner over caller-provided storage.
@@ -417,6 +577,8 @@ fn plan_window(
 pub struct Stream<B: StreamBuffers> {
     buf: B,
     limits: StreamLimits,
+    /// Angular limits: the stream carries orientations.
+    angular: Option<Limits>,
     shape: Shape,
     tightness: f64,
     period: f64,
@@ -425,14 +587,95 @@ pub struct Stream<B: StreamBuffers> {
     pending: Option<Plan>,
     stopping: bool,
     piece: Option<PathPiece>,
+    orientation: Option<AngularState>,
+}
+
+/// The two windows of a re-plan: source (being executed or extended) and
+/// destination, with their orientation storage when the stream has it.
+struct Pair<'a> {
+    src: Window<'a>,
+    dst: Window<'a>,
+    osrc: Option<OrientationWindow<'a>>,
+    odst: Option<OrientationWindow<'a>>,
+}
+
+fn pair<B: StreamBuffers>(buf: &mut B, src: usize) -> Pair<'_> {
+    let ([w0, w1], o) = buf.windows_oriented();
+    let (src_w, dst_w) = if src == 0 { (w0, w1) } else { (w1, w0) };
+    let (osrc, odst) = match o {
+        Some([o0, o1]) if src == 0 => (Some(o0), Some(o1)),
+        Some([o0, o1]) => (Some(o1), Some(o0)),
+        None => (None, None),
+    };
+    Pair {
+        src: src_w,
+        dst: dst_w,
+        osrc,
+        odst,
+    }
 }
 
 impl<B: StreamBuffers> Stream<B> {
     /// A stream at rest at `start`, emitting a set-point every `period`;
     /// `tightness` is the default for way points pushed without one.
     pub fn new(
+        buffers: B,
+        limits: StreamLimits,
+        period: f64,
+        shape: Shape,
+        tightness: f64,
+        start: &[f64],
+    ) -> Result<Self, Error> {
+        Self::build(buffers, limits, None, period, shape, tightness, start)
+    }
+
+    /// A stream that also carries orientations (SPEC §5): at rest at
+    /// `start` with orientation `start_q` (a quaternion `(w, x, y, z)`,
+    /// normalised here), under `angular_limits`. Way points are then pushed
+    /// with [`Stream::push_oriented`]; the buffers must provide orientation
+    /// storage ([`OrientedArrayBuffers`]).
+    #[allow(clippy::too_many_arguments)]
+    pub fn new_oriented(
+        buffers: B,
+        limits: StreamLimits,
+        angular_limits: Limits,
+        period: f64,
+        shape: Shape,
+        tightness: f64,
+        start: &[f64],
+        start_q: &[f64; 4],
+    ) -> Result<Self, Error> {
+        let mut s = Self::build(
+            buffers,
+            limits,
+            Some(angular_limits),
+            period,
+            shape,
+            tightness,
+            start,
+        )?;
+        check_quaternion(start_q)?;
+        let (_, o) = s.buf.windows_oriented();
+        let Some([o0, _]) = o else {
+            return Err(Error::WrongLength {
+                field: Field::Orientation,
+                expected: 4,
+                actual: 0,
+            });
+        };
+        write_quaternion(o0.quaternions, 0, start_q);
+        // A one-point plan: at rest in this orientation.
+        s.orientation = Some(AngularState {
+            q: normalised(start_q),
+            ..AngularState::default()
+        });
+        Ok(s)
+    }
+
+    fn build(
         mut buffers: B,
         limits: StreamLimits,
+        angular: Option<Limits>,
         period: f64,
         shape: Shape,
         tightness: f64,
@@ -482,6 +725,7 @@ impl<B: StreamBuffers> Stream<B> {
         Ok(Stream {
             buf: buffers,
             limits,
+            angular,
             shape,
             tightness,
             period,
@@ -493,10 +737,12 @@ impl<B: StreamBuffers> Stream<B> {
                 offset: 0.0,
                 duration: 0.0,
                 start_speed: 0.0,
+                carried: false,
             },
             pending: None,
             stopping: false,
             piece: None,
+            orientation: None,
         })
     }
 
@@ -513,6 +759,11 @@ impl<B: StreamBuffers> Stream<B> {
     /// Dimension of the way points.
     pub fn dim(&self) -> usize {
         self.buf.dim()
+    }
+
+    /// Way points per window (the re-plan start point included).
+    pub fn capacity(&self) -> usize {
+        self.buf.capacity()
     }
 
     /// The path that will be executed last (pending, else active).
@@ -543,13 +794,7 @@ impl<B: StreamBuffers> Stream<B> {
 
     /// What the stream is doing at [`Stream::time`].
     pub fn status(&self) -> Status {
-        if self.last_plan().over(self.tick, self.period) {
-            Status::Done
-        } else if self.stopping {
-            Status::Stopping
-        } else {
-            Status::Moving
-        }
+        self.status_at(self.tick)
     }
 
     /// The piece the last set-point came from.
@@ -557,14 +802,62 @@ impl<B: StreamBuffers> Stream<B> {
         self.piece
     }
 
+    /// Orientation, angular velocity, acceleration and jerk of the last
+    /// set-point (`None` for a stream without orientations).
+    pub fn orientation(&self) -> Option<AngularState> {
+        self.orientation
+    }
+
     /// Adds a way point at the end of the motion (`speed`: requested speed
     /// through it, absolute; `tightness`: its blend distance, default the
     /// stream's). Refused when the window is full ([`Error::WindowFull`]) or
     /// while stopping ([`Error::Stopping`]); nothing is ever dropped or
-    /// reordered.
+    /// reordered. A stream with orientations takes [`Stream::push_oriented`].
     pub fn push(
         &mut self,
         point: &[f64],
+        speed: Option<f64>,
+        tightness: Option<f64>,
+    ) -> Result<PushOutcome, Error> {
+        if self.angular.is_some() {
+            return Err(Error::WrongLength {
+                field: Field::Orientation,
+                expected: 4,
+                actual: 0,
+            });
+        }
+        self.push_inner(point, None, speed, tightness)
+    }
+
+    /// [`Stream::push`] with the orientation `q` (a quaternion `(w, x, y,
+    /// z)`) to reach at the way point. The rotation toward it starts when
+    /// the arm passes the previous way point and ends when it passes this
+    /// one; a rotation in progress is never changed by a re-plan, so the
+    /// first corner after the re-plan point keeps its planned timing (if
+    /// that corner is the previous last way point, the arm stops there:
+    /// [`LateReason::CannotReachBlend`]).
+    pub fn push_oriented(
+        &mut self,
+        point: &[f64],
+        q: &[f64; 4],
+        speed: Option<f64>,
+        tightness: Option<f64>,
+    ) -> Result<PushOutcome, Error> {
+        if self.angular.is_none() {
+            return Err(Error::WrongLength {
+                field: Field::Orientation,
+                expected: 0,
+                actual: 4,
+            });
+        }
+        check_quaternion(q)?;
+        self.push_inner(point, Some(q), speed, tightness)
+    }
+
+    fn push_inner(
+        &mut self,
+        point: &[f64],
+        q: Option<&[f64; 4]>,
         speed: Option<f64>,
         tightness: Option<f64>,
     ) -> Result<PushOutcome, Error> {
@@ -591,7 +884,7 @@ impl<B: StreamBuffers> Stream<B> {
         }
         self.stopping = false;
         let capacity = self.buf.capacity();
-        let (limits, shape) = (self.limits, self.shape);
+        let (limits, shape, angular) = (self.limits, self.shape, self.angular);
 
         if let Some(pending) = self.pending {
             // Not started: extend it in place from its own start.
@@ -599,19 +892,59 @@ impl<B: StreamBuffers> Stream<B> {
             if n > capacity {
                 return Err(Error::WindowFull { capacity });
             }
-            let [w0, w1] = self.buf.windows();
-            let mut w = if pending.window == 0 { w0 } else { w1 };
+            // Same window on both sides: `dst` is the pending one.
+            let Pair {
+                src: _,
+                dst: mut w,
+                osrc: _,
+                odst: mut ow,
+            } = pair(&mut self.buf, 1 - pending.window);
             write_waypoint(&mut w, dim, pending.n, point, tight, speed);
-            let (duration, outcome) =
-                match plan_with_fallback(&limits, shape, dim, &mut w, n, pending.start_speed) {
-                    Ok(x) => x,
-                    Err(e) => {
-                        // Re-plan the previous list (it was feasible) so the
-                        // slots match `pending` again, and refuse the point.
-                        plan_window(&limits, shape, dim, &mut w, pending.n, pending.start_speed)?;
-                        return Err(e);
-                    }
-                };
+            let carried = match (&mut ow, q) {
+                (Some(o), Some(q)) => {
+                    write_quaternion(o.quaternions, pending.n, q);
+                    pending
+                        .carried
+                        .then(|| o.rotations.first().copied())
+                        .flatten()
+                }
+                _ => None,
+            };
+            let mut orient = match (ow.as_mut(), angular) {
+                (Some(window), Some(limits)) => Some(Orient {
+                    window,
+                    limits,
+                    carried,
+                }),
+                _ => None,
+            };
+            let planned = plan_with_fallback(
+                &limits,
+                shape,
+                dim,
+                &mut w,
+                orient.as_mut(),
+                n,
+                pending.start_speed,
+            );
+            let (duration, outcome) = match planned {
+                Ok(x) => x,
+                Err(e) => {
+                    // Re-plan the previous list (it was feasible) so the
+                    // slots match `pending` again, and refuse the point.
+                    plan_window(
+                        &limits,
+                        shape,
+                        dim,
+                        &mut w,
+                        orient.as_mut(),
+                        pending.n,
+                        pending.start_speed,
+                    )
+                    .map_err(|_| e)?;
+                    return Err(e);
+                }
+            };
             self.pending = Some(Plan {
                 n,
                 duration,
@@ -628,8 +961,12 @@ impl<B: StreamBuffers> Stream<B> {
         let tau_now = active.local(self.tick, self.period);
         let src_i = active.window;
         let dst_i = 1 - src_i;
-        let [w0, w1] = self.buf.windows();
-        let (src, mut dst) = if src_i == 0 { (w0, w1) } else { (w1, w0) };
+        let Pair {
+            src,
+            mut dst,
+            osrc,
+            mut odst,
+        } = pair(&mut self.buf, src_i);
         let at_rest = active.n < 2 || tau_now >= active.duration;
         let restart = if at_rest {
             None
@@ -670,6 +1007,30 @@ impl<B: StreamBuffers> Stream<B> {
             path.at(r.tau, x, v, a, j);
         }
         write_meta(&mut dst, 0, 0.0, f64::INFINITY);
+        // With orientations, a restart on a line carries the rotation in
+        // progress on it (section r.next − 1), re-timed to the new start.
+        let carried = match (&osrc, r.on_point) {
+            (Some(o), false) => o.rotations.get(r.next - 1).copied().map(|mut c| {
+                c.t0 -= r.tau;
+                c
+            }),
+            _ => None,
+        };
+        if let (Some(os), Some(od)) = (&osrc, &mut odst) {
+            // Way point 0's orientation: the carried section's start, or
+            // the way point the arm rests at.
+            // Aligned as the running plan has it, so q does not flip sign.
+            let k = r.next.saturating_sub(1);
+            let q0 = match (carried, active.n >= 2) {
+                (Some(c), _) => c.start(),
+                (None, true) => os
+                    .rotations
+                    .get(k)
+                    .map_or(quaternion_at(os.quaternions, k), |x| x.start()),
+                (None, false) => quaternion_at(os.quaternions, k),
+            };
+            write_quaternion(od.quaternions, 0, &q0);
+        }
         for (m, k) in (r.next..active.n).enumerate() {
             let i = m + 1;
             for d in 0..dim {
@@ -679,25 +1040,49 @@ impl<B: StreamBuffers> Stream<B> {
                 }
             }
             let mut t = src.tightness.get(k).copied().unwrap_or(0.0);
-            // The next corner keeps the blend it was planned with, so the arm's
-            // speed can still reach it; the old last way point asks anew.
-            if i == 1 && r.speed > 0.0 && k + 1 < active.n {
-                t = src.plans.get(k).map_or(t, |w| w.eps);
+            let mut sp = src.speeds.get(k).copied().unwrap_or(f64::INFINITY);
+            if i == 1 && r.speed > 0.0 {
+                let planned = src.plans.get(k);
+                if k + 1 < active.n {
+                    // The next corner keeps the blend it was planned with,
+                    // so the arm's speed can still reach it.
+                    t = planned.map_or(t, |w| w.eps);
+                }
+                if carried.is_some() {
+                    // And its speed: the carried rotation ends when the arm
+                    // was to pass it (at the previous last way point: a stop).
+                    sp = planned.map_or(sp, |w| w.speed);
+                    if k + 1 == active.n {
+                        t = 0.0;
+                    }
+                }
             }
-            write_meta(
-                &mut dst,
-                i,
-                t,
-                src.speeds.get(k).copied().unwrap_or(f64::INFINITY),
-            );
+            write_meta(&mut dst, i, t, sp);
+            if let (Some(os), Some(od)) = (&osrc, &mut odst) {
+                write_quaternion(od.quaternions, i, &quaternion_at(os.quaternions, k));
+            }
         }
         write_waypoint(&mut dst, dim, n - 1, point, tight, speed);
+        if let (Some(od), Some(q)) = (&mut odst, q) {
+            write_quaternion(od.quaternions, n - 1, q);
+        }
+        let mut orient = match (odst.as_mut(), angular) {
+            (Some(window), Some(limits)) => Some(Orient {
+                window,
+                limits,
+                carried,
+            }),
+            _ => None,
+        };
         let (duration, mut outcome) =
-            plan_with_fallback(&limits, shape, dim, &mut dst, n, r.speed)?;
+            plan_with_fallback(&limits, shape, dim, &mut dst, orient.as_mut(), n, r.speed)?;
+        let pinned_stop = carried.is_some() && r.next + 1 == active.n && n >= 3;
         if at_rest {
             outcome = PushOutcome::FromRest;
         } else if late {
             outcome = PushOutcome::StopsAtPrevious(LateReason::Decelerating);
+        } else if pinned_stop {
+            outcome = PushOutcome::StopsAtPrevious(LateReason::CannotReachBlend);
         }
         let (k0, offset) = active.later(r.tau, self.period);
         self.pending = Some(Plan {
@@ -707,6 +1092,7 @@ impl<B: StreamBuffers> Stream<B> {
             offset,
             duration,
             start_speed: r.speed,
+            carried: carried.is_some(),
         });
         Ok(outcome)
     }
@@ -716,13 +1102,15 @@ impl<B: StreamBuffers> Stream<B> {
     /// decelerates on the line it is on, or — if the line is too short — on
     /// the first later line long enough, following the path's blends until
     /// then. Way points beyond the stop are discarded (also those of a
-    /// re-plan not yet started); returns how many.
+    /// re-plan not yet started); returns how many. With orientations, a
+    /// rotation in progress finishes (to the next way point's orientation)
+    /// with the arm at rest if the translation stops first.
     pub fn stop(&mut self) -> Result<usize, Error> {
         if self.status() == Status::Done || self.stopping {
             return Ok(0);
         }
         let dim = self.buf.dim();
-        let (limits, shape) = (self.limits, self.shape);
+        let (limits, shape, angular) = (self.limits, self.shape, self.angular);
         let queued = self.queued();
         // The stop is planned on the active path: a pending path (not yet
         // started) is dropped, and its window takes the stop. The active
@@ -732,8 +1120,12 @@ impl<B: StreamBuffers> Stream<B> {
         let base = self.active;
         let src_i = base.window;
         let dst_i = 1 - src_i;
-        let [w0, w1] = self.buf.windows();
-        let (src, mut dst) = if src_i == 0 { (w0, w1) } else { (w1, w0) };
+        let Pair {
+            src,
+            mut dst,
+            osrc,
+            mut odst,
+        } = pair(&mut self.buf, src_i);
         let plans = src.plans.get(..base.n).unwrap_or(&[]);
         let Some(r) =
             find_restart(plans, base.local(self.tick, self.period)).filter(|r| r.next < base.n)
@@ -788,7 +1180,22 @@ impl<B: StreamBuffers> Stream<B> {
         // The new path: the restart point, the corners passed (their planned
         // blends and speeds as requests, so the motion up to the stop is the
         // one already planned), and the stop point.
+        let carried = match (&osrc, r.on_point) {
+            (Some(o), false) => o.rotations.get(first).copied().map(|mut c| {
+                c.t0 -= r.tau;
+                c
+            }),
+            _ => None,
+        };
+        let aligned = |k: usize| -> [f64; 4] {
+            osrc.as_ref().map_or([1.0, 0.0, 0.0, 0.0], |o| {
+                o.rotations
+                    .get(k)
+                    .map_or(quaternion_at(o.quaternions, k), |x| x.start())
+            })
+        };
         let mut n = 0;
+        let q0 = carried.map_or_else(|| aligned(first), |c| c.start());
         put(
             &mut dst,
             dim,
@@ -797,12 +1204,18 @@ impl<B: StreamBuffers> Stream<B> {
             0.0,
             f64::INFINITY,
         );
+        if let Some(od) = &mut odst {
+            write_quaternion(od.quaternions, 0, &q0);
+        }
         for k in first + 1..=line {
             let w = plans.get(k).ok_or(Error::OutOfRange)?;
             let pk = src
                 .points
                 .get(k * dim..(k + 1) * dim)
                 .ok_or(Error::OutOfRange)?;
+            if let Some(od) = &mut odst {
+                write_quaternion(od.quaternions, n, &aligned(k));
+            }
             if v == 0.0 && k == line {
                 // Stops exactly at this corner: it is the last way point.
                 put(&mut dst, dim, &mut n, pk, 0.0, f64::INFINITY);
@@ -843,6 +1256,16 @@ impl<B: StreamBuffers> Stream<B> {
             for ((o, pa), pb) in xs.iter_mut().zip(a).zip(b) {
                 *o = pa + (pb - pa) * frac;
             }
+            if let Some(od) = &mut odst {
+                // On the first line the rotation in progress goes on to the
+                // next way point's orientation; past a corner, none starts.
+                let qs = if line == first && carried.is_some() {
+                    aligned(first + 1)
+                } else {
+                    aligned(line)
+                };
+                write_quaternion(od.quaternions, n, &qs);
+            }
             put(
                 &mut dst,
                 dim,
@@ -852,8 +1275,21 @@ impl<B: StreamBuffers> Stream<B> {
                 f64::INFINITY,
             );
         }
+        let mut orient = match (odst.as_mut(), angular) {
+            (Some(window), Some(limits)) => Some(Orient {
+                window,
+                limits,
+                carried,
+            }),
+            _ => None,
+        };
         let duration = if n >= 2 {
-            plan_window(&limits, shape, dim, &mut dst, n, r.speed)?
+            plan_window(&limits, shape, dim, &mut dst, orient.as_mut(), n, r.speed).map_err(
+                |e| match e {
+                    PlanError::Core(e) => e,
+                    PlanError::PinBroken => Error::OutOfRange,
+                },
+            )?
         } else {
             0.0
         };
@@ -865,6 +1301,7 @@ impl<B: StreamBuffers> Stream<B> {
             offset,
             duration,
             start_speed: r.speed,
+            carried: carried.is_some(),
         });
         self.stopping = true;
         // Kept: the corners passed on the way to the stop.
@@ -872,7 +1309,8 @@ impl<B: StreamBuffers> Stream<B> {
     }
 
     /// The set-point for the next tick, written into the first `dim`
-    /// elements of each slice; returns its time, status and piece.
+    /// elements of each slice; returns its time, status and piece. With
+    /// orientations, [`Stream::orientation`] then holds its orientation.
     pub fn next(&mut self, p: &mut [f64], v: &mut [f64], a: &mut [f64], j: &mut [f64]) -> SetPoint {
         let t = self.time();
         let k = self.tick;
@@ -885,26 +1323,41 @@ impl<B: StreamBuffers> Stream<B> {
         }
         let dim = self.buf.dim();
         let active = self.active;
-        let [w0, w1] = self.buf.windows();
+        let ([w0, w1], o) = self.buf.windows_oriented();
         let w = if active.window == 0 { w0 } else { w1 };
+        let ow = o.map(|[o0, o1]| if active.window == 0 { o0 } else { o1 });
         let tau = active.local(k, self.period);
         let pts = w.points.get(..active.n * dim).unwrap_or(&[]);
         let plans = w.plans.get(..active.n).unwrap_or(&[]);
+        let rots = match (&ow, self.angular) {
+            (Some(o), Some(_)) => o.rotations.get(..active.n),
+            _ => None,
+        };
         self.piece = None;
-        match Path::from_parts(pts, dim, plans, None) {
-            Ok(path) if tau < active.duration => {
-                self.piece = path.at(tau, p, v, a, j);
-            }
+        match Path::from_parts(pts, dim, plans, rots) {
             Ok(path) => {
-                path.at(path.duration(), p, v, a, j);
+                if tau < path.duration() {
+                    self.piece = path.at(tau, p, v, a, j);
+                } else {
+                    path.at(path.duration(), p, v, a, j);
+                }
+                if rots.is_some() {
+                    self.orientation = path.orientation_at(tau);
+                }
             }
             Err(_) => {
-                // One way point: at rest there.
+                // One way point: at rest there, in its orientation.
                 for (o, x) in p.iter_mut().zip(pts) {
                     *o = *x;
                 }
                 for s in [v, a, j] {
                     s.iter_mut().take(dim).for_each(|x| *x = 0.0);
+                }
+                if let (Some(o), Some(_)) = (&ow, self.angular) {
+                    self.orientation = Some(AngularState {
+                        q: normalised(&quaternion_at(o.quaternions, 0)),
+                        ..AngularState::default()
+                    });
                 }
             }
         }
@@ -937,31 +1390,82 @@ fn plan_with_fallback(
     shape: Shape,
     dim: usize,
     w: &mut Window<'_>,
+    mut orient: Option<&mut Orient<'_, '_>>,
     n: usize,
     start_speed: f64,
 ) -> Result<(f64, PushOutcome), Error> {
-    match plan_window(limits, shape, dim, w, n, start_speed) {
-        Ok(d) => Ok((d, PushOutcome::Blended)),
-        Err(first) if n >= 3 => {
-            let k = n - 2;
-            let old = w.tightness.get(k).copied().unwrap_or(0.0);
+    let first = match plan_window(limits, shape, dim, w, orient.as_deref_mut(), n, start_speed) {
+        Ok(d) => return Ok((d, PushOutcome::Blended)),
+        Err(e) => e,
+    };
+    // Neither a core error nor a broken pin should survive the fallback; if
+    // one does, it is reported (a broken pin as out of range: it means the
+    // numbers cannot reproduce the plan already running).
+    let first = match first {
+        PlanError::Core(e) => e,
+        PlanError::PinBroken => Error::OutOfRange,
+    };
+    if n < 3 {
+        return Err(first);
+    }
+    let k = n - 2;
+    let old = w.tightness.get(k).copied().unwrap_or(0.0);
+    if let Some(t) = w.tightness.get_mut(k) {
+        *t = 0.0;
+    }
+    match plan_window(limits, shape, dim, w, orient, n, start_speed) {
+        Ok(d) => Ok((
+            d,
+            PushOutcome::StopsAtPrevious(LateReason::CannotReachBlend),
+        )),
+        Err(_) => {
             if let Some(t) = w.tightness.get_mut(k) {
-                *t = 0.0;
+                *t = old;
             }
-            match plan_window(limits, shape, dim, w, n, start_speed) {
-                Ok(d) => Ok((
-                    d,
-                    PushOutcome::StopsAtPrevious(LateReason::CannotReachBlend),
-                )),
-                Err(_) => {
-                    if let Some(t) = w.tightness.get_mut(k) {
-                        *t = old;
-                    }
-                    Err(first)
-                }
-            }
+            Err(first)
         }
-        Err(e) => Err(e),
+    }
+}
+
+/// A usable quaternion: finite, not zero.
+fn check_quaternion(q: &[f64; 4]) -> Result<(), Error> {
+    if q.iter().any(|x| !x.is_finite()) {
+        return Err(Error::NotFiniteAt {
+            field: Field::Orientation,
+            index: 0,
+        });
+    }
+    if q.iter().all(|x| *x == 0.0) {
+        return Err(Error::OutOfDomainAt {
+            field: Field::Orientation,
+            index: 0,
+            value: 0.0,
+        });
+    }
+    Ok(())
+}
+
+/// `q / |q|` (scaled first, as the path planner does).
+fn normalised(q: &[f64; 4]) -> [f64; 4] {
+    let m = q.iter().fold(0.0f64, |m, x| m.max(libm::fabs(*x)));
+    if m == 0.0 {
+        return [1.0, 0.0, 0.0, 0.0];
+    }
+    let n = m * libm::sqrt(q.iter().map(|x| (x / m) * (x / m)).sum::<f64>());
+    [q[0] / n, q[1] / n, q[2] / n, q[3] / n]
+}
+
+fn quaternion_at(qs: &[f64], i: usize) -> [f64; 4] {
+    let mut q = [1.0, 0.0, 0.0, 0.0];
+    if let Some(s) = qs.get(4 * i..4 * i + 4) {
+        q.copy_from_slice(s);
+    }
+    q
+}
+
+fn write_quaternion(qs: &mut [f64], i: usize, q: &[f64; 4]) {
+    if let Some(s) = qs.get_mut(4 * i..4 * i + 4) {
+        s.copy_from_slice(q);
     }
 }
 

@@ -325,7 +325,10 @@ fn log_uniform(lo: f64, hi: f64) -> impl Strategy<Value = f64> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 300, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig {
+        cases: std::env::var("JERKPLAN_STREAM_CASES").ok().and_then(|s| s.parse().ok()).unwrap_or(300),
+        ..ProptestConfig::default()
+    })]
 
     /// Random 3-D way points pushed at random moments (0 to 2 ahead), every
     /// shape: limits, continuity, exact end at rest.
@@ -344,4 +347,45 @@ proptest! {
         let lim = Limits::new(scale, 5.0 * scale, 50.0 * scale).unwrap();
         just_in_time::<3>(&pts, lim, Shape::ALL[shape], tight * scale, ahead);
     }
+}
+
+#[test]
+fn regressions_found_through_the_python_binding() {
+    let (mut p, mut v, mut a, mut j) = ([0.0; 3], [0.0; 3], [0.0; 3], [0.0; 3]);
+    // A re-plan after a collinear pass-through: the line reaches the
+    // pass-through speed just in time, so its last-but-one control point
+    // sat a round-off cruise before the way point (RepeatedWaypoint).
+    let lim = StreamLimits::per_axis(&[2.0], &[2.0], &[20.0]).unwrap();
+    for dt in [0.001, 0.01] {
+        let mut s = Stream::new(
+            ArrayBuffers::<1, 8>::new(),
+            lim,
+            dt,
+            Shape::Smooth,
+            0.0,
+            &[-1.0],
+        )
+        .unwrap();
+        s.push(&[0.0], None, None).unwrap();
+        s.push(&[1.0], None, None).unwrap();
+        s.next(&mut p[..1], &mut v[..1], &mut a[..1], &mut j[..1]);
+        assert!(s.push(&[0.0], None, None).is_ok(), "dt = {dt}");
+    }
+    // Per-axis limits: the continued first line's direction repeats the old
+    // one only to round-off, so the arm's speed came out an ulp above its
+    // usable limit (SpeedAboveLimit).
+    let lim =
+        StreamLimits::per_axis(&[1.0, 1.0, 1.0], &[2.0, 2.0, 1.0], &[20.0, 20.0, 10.0]).unwrap();
+    let mut s = Stream::new(
+        ArrayBuffers::<3, 8>::new(),
+        lim,
+        0.01,
+        Shape::Smooth,
+        0.0,
+        &[0.0, 1.0, 0.0],
+    )
+    .unwrap();
+    s.push(&[0.0, -1.0, 2.0], None, None).unwrap();
+    s.next(&mut p, &mut v, &mut a, &mut j);
+    assert!(s.push(&[0.0, 0.0, 0.0], None, None).is_ok());
 }

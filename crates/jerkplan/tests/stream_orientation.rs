@@ -1,0 +1,259 @@
+//! Streaming with orientations: equality with the offline oriented path,
+//! and the SPEC §7 promises on every set-point of random streams (angular
+//! limits, unit quaternions, continuity of q and ω, exact final pose).
+
+use jerkplan::orientation::{Orientations, RotationPlan};
+use jerkplan::path::{plan_path_oriented, PathLimits, PathOptions, WaypointPlan};
+use jerkplan::stream::{OrientedArrayBuffers, PushOutcome, Status, Stream, StreamLimits};
+use jerkplan::tolerance::LIMIT_RELATIVE;
+use jerkplan::{Limits, Shape};
+use proptest::prelude::*;
+
+const DT: f64 = 0.001;
+
+fn norm(x: &[f64]) -> f64 {
+    x.iter().map(|a| a * a).sum::<f64>().sqrt()
+}
+
+fn unit(q: [f64; 4]) -> [f64; 4] {
+    let n = norm(&q);
+    [q[0] / n, q[1] / n, q[2] / n, q[3] / n]
+}
+
+fn same_orientation(a: &[f64; 4], b: &[f64; 4]) -> bool {
+    let d: f64 = a.iter().zip(b).map(|(x, y)| x * y).sum();
+    (d.abs() - 1.0).abs() < 1e-9
+}
+
+#[test]
+fn all_pushed_first_equals_the_offline_oriented_path() {
+    let pts = [0.0, 0.0, 0.0, 0.3, 0.0, 0.0, 0.3, 0.3, 0.0, 0.0, 0.3, 0.1];
+    let h = std::f64::consts::FRAC_1_SQRT_2;
+    let qs = [
+        1.0, 0.0, 0.0, 0.0, h, 0.0, 0.0, h, 0.0, 0.0, 0.0, 1.0, h, h, 0.0, 0.0,
+    ];
+    let lim = Limits::new(1.0, 5.0, 50.0).unwrap();
+    let alim = Limits::new(2.0, 10.0, 100.0).unwrap();
+    for shape in Shape::ALL {
+        let mut s = Stream::new_oriented(
+            OrientedArrayBuffers::<3, 8>::new(),
+            StreamLimits::Norm(lim),
+            alim,
+            DT,
+            shape,
+            0.05,
+            &pts[..3],
+            &[1.0, 0.0, 0.0, 0.0],
+        )
+        .unwrap();
+        for i in 1..4 {
+            let q: [f64; 4] = qs[4 * i..4 * i + 4].try_into().unwrap();
+            s.push_oriented(&pts[3 * i..3 * i + 3], &q, None, None)
+                .unwrap();
+        }
+        let (mut slots, mut rots) = ([WaypointPlan::default(); 4], [RotationPlan::default(); 4]);
+        let o = Orientations {
+            quaternions: &qs,
+            limits: alim,
+        };
+        let opts = PathOptions {
+            tightness: 0.05,
+            shape,
+            ..Default::default()
+        };
+        let path = plan_path_oriented(
+            &pts,
+            3,
+            &PathLimits::Norm(lim),
+            &opts,
+            &o,
+            &mut slots,
+            &mut rots,
+        )
+        .unwrap();
+        let (mut p, mut v, mut a, mut j) = ([0.0; 3], [0.0; 3], [0.0; 3], [0.0; 3]);
+        let (mut q, mut qv, mut qa, mut qj) = ([0.0; 3], [0.0; 3], [0.0; 3], [0.0; 3]);
+        loop {
+            let sp = s.next(&mut p, &mut v, &mut a, &mut j);
+            path.at(sp.t, &mut q, &mut qv, &mut qa, &mut qj);
+            assert_eq!((p, v, a, j), (q, qv, qa, qj), "{shape:?} t = {}", sp.t);
+            assert_eq!(
+                s.orientation(),
+                path.orientation_at(sp.t),
+                "{shape:?} t = {}",
+                sp.t
+            );
+            if sp.status == Status::Done {
+                break;
+            }
+        }
+        assert!(same_orientation(
+            &s.orientation().unwrap().q,
+            &[h, h, 0.0, 0.0]
+        ));
+    }
+}
+
+struct Angular {
+    lim: Limits,
+    prev: Option<([f64; 4], [f64; 3], [f64; 3])>,
+}
+
+impl Angular {
+    fn check(&mut self, st: &jerkplan::orientation::AngularState, t: f64) {
+        let tol = 1.0 + LIMIT_RELATIVE;
+        let (wm, am, jm) = (
+            self.lim.max_velocity(),
+            self.lim.max_acceleration(),
+            self.lim.max_jerk(),
+        );
+        assert!((norm(&st.q) - 1.0).abs() < 1e-12, "|q| at t = {t}");
+        assert!(norm(&st.w) <= wm * tol, "|w| {} at t = {t}", norm(&st.w));
+        assert!(norm(&st.dw) <= am * tol, "|dw| {} at t = {t}", norm(&st.dw));
+        assert!(
+            norm(&st.ddw) <= jm * tol,
+            "|ddw| {} at t = {t}",
+            norm(&st.ddw)
+        );
+        if let Some((q, w, dw)) = self.prev {
+            // |Δq| ≤ |ω|max·dt/2; ω trapezoid-consistent with dω (|ddω| ≤ jm).
+            let dq = norm(&[
+                st.q[0] - q[0],
+                st.q[1] - q[1],
+                st.q[2] - q[2],
+                st.q[3] - q[3],
+            ]);
+            assert!(
+                dq <= 0.5 * wm * DT * tol + 1e-12,
+                "q jumps by {dq} at t = {t}"
+            );
+            let rw = norm(&[0, 1, 2].map(|d| st.w[d] - w[d] - 0.5 * DT * (st.dw[d] + dw[d])));
+            assert!(
+                rw <= jm * DT * DT / 4.0 * tol + 1e-12 * wm,
+                "w jumps ({rw}) at t = {t}"
+            );
+        }
+        self.prev = Some((st.q, st.w, st.dw));
+    }
+}
+
+fn run_stream(
+    pts: &[f64],
+    qs: &[[f64; 4]],
+    shape: Shape,
+    tight: f64,
+    ahead: usize,
+    stop_at: Option<u64>,
+) -> Vec<PushOutcome> {
+    let lim = Limits::new(1.0, 5.0, 50.0).unwrap();
+    let alim = Limits::new(1.5, 6.0, 60.0).unwrap();
+    let mut s = Stream::new_oriented(
+        OrientedArrayBuffers::<3, 8>::new(),
+        StreamLimits::Norm(lim),
+        alim,
+        DT,
+        shape,
+        tight,
+        &pts[..3],
+        &qs[0],
+    )
+    .unwrap();
+    let n = pts.len() / 3;
+    let mut next = 1;
+    let mut ang = Angular {
+        lim: alim,
+        prev: None,
+    };
+    let (mut p, mut v, mut a, mut j) = ([0.0; 3], [0.0; 3], [0.0; 3], [0.0; 3]);
+    let (mut pp, mut pv, mut pa) = ([0.0; 3], [0.0; 3], [0.0; 3]);
+    let tol = 1.0 + LIMIT_RELATIVE;
+    let mut outcomes = vec![];
+    let mut stopped = false;
+    for k in 0..2_000_000u64 {
+        while !stopped && next < n && s.queued() <= ahead {
+            outcomes.push(
+                s.push_oriented(&pts[3 * next..3 * next + 3], &qs[next], None, None)
+                    .unwrap(),
+            );
+            next += 1;
+        }
+        if stop_at == Some(k) && s.status() == Status::Moving {
+            s.stop().unwrap();
+            stopped = true;
+        }
+        let sp = s.next(&mut p, &mut v, &mut a, &mut j);
+        assert!(
+            norm(&v) <= tol && norm(&a) <= 5.0 * tol && norm(&j) <= 50.0 * tol,
+            "limits at {}",
+            sp.t
+        );
+        if k > 0 {
+            let rp = norm(&[0, 1, 2].map(|d| p[d] - pp[d] - 0.5 * DT * (v[d] + pv[d])));
+            let rv = norm(&[0, 1, 2].map(|d| v[d] - pv[d] - 0.5 * DT * (a[d] + pa[d])));
+            assert!(
+                rp <= 50.0 * DT * DT * DT / 12.0 * tol + 1e-13,
+                "p jumps ({rp}) at {}",
+                sp.t
+            );
+            assert!(
+                rv <= 50.0 * DT * DT / 4.0 * tol + 1e-12,
+                "v jumps ({rv}) at {}",
+                sp.t
+            );
+        }
+        (pp, pv, pa) = (p, v, a);
+        ang.check(&s.orientation().unwrap(), sp.t);
+        if sp.status == Status::Done && (next == n || stopped) {
+            break;
+        }
+    }
+    let end = s.orientation().unwrap();
+    assert_eq!((norm(&end.w), norm(&v)), (0.0, 0.0), "ends at rest");
+    if !stopped {
+        assert_eq!(&p[..], &pts[3 * (n - 1)..]);
+        assert!(
+            same_orientation(&end.q, &unit(qs[n - 1])),
+            "final orientation"
+        );
+    } else {
+        // A stop ends in one of the way points' orientations.
+        assert!(
+            qs.iter().any(|q| same_orientation(&end.q, &unit(*q))),
+            "stop orientation {:?}",
+            end.q
+        );
+    }
+    outcomes
+}
+
+fn cases(default: u32) -> u32 {
+    std::env::var("JERKPLAN_STREAM_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(default)
+}
+
+fn quat() -> impl Strategy<Value = [f64; 4]> {
+    prop::array::uniform4(-1.0f64..1.0).prop_filter("non-zero", |q| norm(q) > 0.1)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: cases(200), ..ProptestConfig::default() })]
+
+    /// Random 3-D way points and orientations pushed at random moments,
+    /// every shape, with and without a stop.
+    #[test]
+    fn random_oriented_streams_keep_every_promise(
+        pts in prop::collection::vec(-0.5f64..0.5, 9..21),
+        qs in prop::collection::vec(quat(), 7),
+        tight in prop_oneof![Just(0.0), 0.0f64..0.1],
+        ahead in 0usize..3,
+        shape in 0usize..3,
+        stop_at in prop_oneof![Just(None), (0u64..3000).prop_map(Some)],
+    ) {
+        let n = pts.len() / 3;
+        let pts = &pts[..3 * n];
+        prop_assume!((1..n).all(|i| pts[3 * i..3 * i + 3] != pts[3 * i - 3..3 * i]));
+        run_stream(pts, &qs[..n], Shape::ALL[shape], tight, ahead, stop_at);
+    }
+}
