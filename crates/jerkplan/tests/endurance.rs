@@ -8,7 +8,7 @@
 //! Hours from `JERKPLAN_ENDURANCE_HOURS` (default 24; run in release:
 //! `cargo test --release --test endurance -- --nocapture`).
 
-use jerkplan::stream::{ArrayBuffers, Status, Stream, StreamLimits};
+use jerkplan::stream::{OrientedArrayBuffers, Status, Stream, StreamLimits};
 use jerkplan::tolerance::LIMIT_RELATIVE;
 use jerkplan::{Limits, Shape};
 use std::alloc::{GlobalAlloc, Layout, System};
@@ -53,26 +53,41 @@ fn a_day_at_one_kilohertz() {
         .ok()
         .and_then(|s| s.parse().ok())
         .unwrap_or(24.0);
-    // The day is shared by the three shapes, a third each.
+    // The day is shared by the three shapes, a third each; half of each
+    // third streams orientations too.
     for (i, shape) in Shape::ALL.into_iter().enumerate() {
-        run(hours / 3.0, shape, 0x9E37_79B9_7F4A_7C15 ^ i as u64);
+        for oriented in [false, true] {
+            let seed = 0x9E37_79B9_7F4A_7C15 ^ (2 * i + usize::from(oriented)) as u64;
+            run(hours / 6.0, shape, oriented, seed);
+        }
     }
 }
 
-fn run(hours: f64, shape: Shape, seed: u64) {
+fn run(hours: f64, shape: Shape, oriented: bool, seed: u64) {
     let dt = 0.001;
     let ticks = (hours * 3600.0 / dt) as u64;
     let lim = Limits::new(0.5, 2.0, 20.0).unwrap();
-    let mut s = Stream::new(
-        ArrayBuffers::<3, 16>::new(),
-        StreamLimits::Norm(lim),
-        dt,
-        shape,
-        0.02,
-        &[0.0; 3],
-    )
+    let alim = Limits::new(1.0, 4.0, 40.0).unwrap();
+    let buffers = OrientedArrayBuffers::<3, 16>::new();
+    let limits = StreamLimits::Norm(lim);
+    let mut s = if oriented {
+        Stream::new_oriented(
+            buffers,
+            limits,
+            alim,
+            dt,
+            shape,
+            0.02,
+            &[0.0; 3],
+            &[1.0, 0.0, 0.0, 0.0],
+        )
+    } else {
+        Stream::new(buffers, limits, dt, shape, 0.02, &[0.0; 3])
+    }
     .unwrap();
     let mut rng = Rng(seed);
+    let mut target_q = [1.0, 0.0, 0.0, 0.0];
+    let mut prev_q: Option<[f64; 4]> = None;
     let (mut p, mut v, mut a, mut j) = ([0.0; 3], [0.0; 3], [0.0; 3], [0.0; 3]);
     let (mut pp, mut pv, mut pa) = ([0.0; 3], [0.0; 3], [0.0; 3]);
     let tol = 1.0 + LIMIT_RELATIVE;
@@ -92,7 +107,19 @@ fn run(hours: f64, shape: Shape, seed: u64) {
                 rng.next() * 2.0 - 1.0,
                 rng.next() * 0.5,
             ];
-            match s.push(&w, None, Some(rng.next() * 0.05)) {
+            let q = [
+                rng.next() - 0.5,
+                rng.next() - 0.5,
+                rng.next() - 0.5,
+                rng.next() - 0.5,
+            ];
+            let tight = Some(rng.next() * 0.05);
+            let pushed = if oriented {
+                s.push_oriented(&w, &q, None, tight)
+            } else {
+                s.push(&w, None, tight)
+            };
+            match pushed {
                 Ok(o) => {
                     pushes += 1;
                     late += u64::from(matches!(
@@ -100,6 +127,8 @@ fn run(hours: f64, shape: Shape, seed: u64) {
                         jerkplan::stream::PushOutcome::StopsAtPrevious(_)
                     ));
                     target = w;
+                    let n = (q.iter().map(|x| x * x).sum::<f64>()).sqrt();
+                    target_q = q.map(|x| x / n);
                     stopped_somewhere = false;
                 }
                 Err(_) => refused += 1,
@@ -144,6 +173,28 @@ fn run(hours: f64, shape: Shape, seed: u64) {
                 );
             }
         }
+        if let Some(o) = s.orientation() {
+            let tol = 1.0 + LIMIT_RELATIVE;
+            let (w, dw, ddw) = (norm3(&o.w), norm3(&o.dw), norm3(&o.ddw));
+            assert!(
+                w <= alim.max_velocity() * tol
+                    && dw <= alim.max_acceleration() * tol
+                    && ddw <= alim.max_jerk() * tol,
+                "angular limits at t = {}",
+                sp.t
+            );
+            let nq = (o.q.iter().map(|x| x * x).sum::<f64>()).sqrt();
+            assert!((nq - 1.0).abs() < 1e-12, "|q| at t = {}", sp.t);
+            if let Some(pq) = prev_q {
+                let dq = (0..4).map(|d| (o.q[d] - pq[d]).powi(2)).sum::<f64>().sqrt();
+                assert!(
+                    dq <= 0.5 * alim.max_velocity() * dt * tol + 1e-12,
+                    "q jumps by {dq} at t = {}",
+                    sp.t
+                );
+            }
+            prev_q = Some(o.q);
+        }
         let done = sp.status == Status::Done;
         if done && !was_done {
             rests += 1;
@@ -151,6 +202,14 @@ fn run(hours: f64, shape: Shape, seed: u64) {
             if !stopped_somewhere {
                 // No drift: exactly the last way point pushed.
                 assert_eq!(p, target, "at rest at t = {}", sp.t);
+                if let Some(o) = s.orientation() {
+                    let d: f64 = o.q.iter().zip(&target_q).map(|(a, b)| a * b).sum();
+                    assert!(
+                        (d.abs() - 1.0).abs() < 1e-9 && norm3(&o.w) == 0.0,
+                        "orientation at rest at t = {}",
+                        sp.t
+                    );
+                }
             }
         }
         was_done = done;
@@ -158,8 +217,9 @@ fn run(hours: f64, shape: Shape, seed: u64) {
     }
     let allocations = ALLOCATIONS.load(Ordering::Relaxed) - allocations_before;
     println!(
-        "{shape:?}, {hours} h at 1 kHz: {ticks} set-points, {pushes} pushes ({refused} refused: window full or stopping, {late} too late to blend), \
+        "{shape:?}{}, {hours} h at 1 kHz: {ticks} set-points, {pushes} pushes ({refused} refused: window full or stopping, {late} too late to blend), \
          {stops} stops, {rests} rests; worst |v|/vmax {:.12}, |a|/amax {:.12}, |j|/jmax {:.12}; {allocations} allocations",
+        if oriented { " with orientations" } else { "" },
         worst[0], worst[1], worst[2]
     );
     assert_eq!(allocations, 0, "the streaming loop must not allocate");
