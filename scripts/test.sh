@@ -14,6 +14,7 @@ cargo build -p jerkplan --no-default-features
 
 echo "== Rust tests (release: property tests, Ruckig reference, a simulated day of streaming)"
 cargo test --release
+cargo run --quiet --release -p jerkplan --example 01_segment >/dev/null
 
 echo "== C ABI: header drift, C error test, C++ examples (CMake package and pkg-config)"
 bash crates/jerkplan-c/run_c_tests.sh
