@@ -516,6 +516,35 @@ enum jp_status jp_stream_new(size_t dim,
                              char *msg,
                              size_t msg_len);
 
+// `jp_stream_new` with orientations (SPEC §5): the stream starts at rest
+// at `start` in the orientation `start_q`, a quaternion `(w, x, y, z)` of
+// 4 doubles (need not be normalised; finite and not zero), and its
+// rotations obey `angular_limits` (on the norms of the angular velocity,
+// acceleration and jerk, radians). Way points are then pushed with
+// `jp_stream_push_oriented` (`jp_stream_push` is `JP_WRONG_LENGTH`), and
+// `jp_stream_orientation` gives the orientation of the last set-point.
+//
+// The other arguments, the allocation (here: also a quaternion and a
+// rotation slot per way point, once) and `out`, `msg` as for
+// `jp_stream_new`. A NaN or infinite `start_q` is `JP_NOT_FINITE_AT`, a
+// zero one `JP_OUT_OF_DOMAIN_AT`.
+//
+// # Safety
+// As `jp_stream_new`; `angular_limits` is NULL or points to a valid
+// struct; `start_q` is NULL or valid for reads of 4 doubles.
+enum jp_status jp_stream_new_oriented(size_t dim,
+                                      size_t capacity,
+                                      const struct jp_path_limits *limits,
+                                      const struct jp_limits *angular_limits,
+                                      double period,
+                                      int32_t shape,
+                                      double default_tightness,
+                                      const double *start,
+                                      const double *start_q,
+                                      struct jp_stream **out,
+                                      char *msg,
+                                      size_t msg_len);
+
 // Frees a stream. NULL is ignored, and so is a handle of another kind.
 //
 // # Safety
@@ -536,7 +565,9 @@ void jp_stream_free(struct jp_stream *s);
 // points are already ahead of the arm (push again once it has passed
 // one), `JP_STOPPING` while a `jp_stream_stop` is under way, and bad
 // input (`JP_WRONG_LENGTH`, `JP_NOT_FINITE_AT`, `JP_OUT_OF_DOMAIN_AT`,
-// `JP_REPEATED_WAYPOINT`, ...). `msg` as for `jp_stream_new`.
+// `JP_REPEATED_WAYPOINT`, ...). A stream from `jp_stream_new_oriented`
+// takes `jp_stream_push_oriented`: here it is `JP_WRONG_LENGTH` (no
+// orientation given). `msg` as for `jp_stream_new`.
 //
 // # Safety
 // `s` is NULL or a live handle not in use by another thread; `point` is
@@ -550,6 +581,51 @@ enum jp_status jp_stream_push(struct jp_stream *s,
                               int32_t *outcome,
                               char *msg,
                               size_t msg_len);
+
+// `jp_stream_push` for a stream from `jp_stream_new_oriented`, with the
+// orientation `q` to reach at the way point: a quaternion `(w, x, y, z)`
+// of 4 doubles (need not be normalised). The rotation toward it starts
+// when the arm passes the previous way point and ends when it passes this
+// one; a rotation in progress is never changed by a re-plan (so a push
+// may make the arm stop at the previous way point:
+// `JP_PUSH_STOPS_AT_PREVIOUS_CANNOT_REACH_BLEND`).
+//
+// Refused, with nothing changed, as `jp_stream_push`, and also: a NaN or
+// infinite `q` (`JP_NOT_FINITE_AT`), a zero one (`JP_OUT_OF_DOMAIN_AT`),
+// `q` NULL (`JP_NULL_POINTER`), a stream without orientations
+// (`JP_WRONG_LENGTH`).
+//
+// # Safety
+// As `jp_stream_push`; `q` is NULL or valid for reads of 4 doubles.
+enum jp_status jp_stream_push_oriented(struct jp_stream *s,
+                                       const double *point,
+                                       size_t dim,
+                                       const double *q,
+                                       double speed,
+                                       double tightness,
+                                       int32_t *outcome,
+                                       char *msg,
+                                       size_t msg_len);
+
+// The orientation of the last set-point (`jp_stream_next`; before the
+// first call, the start orientation at rest): the unit quaternion `(w, x,
+// y, z)` in `q[4]`, the angular velocity, acceleration and jerk (world
+// frame, radians) in `w[3]`, `dw[3]`, `ddw[3]`. Any output may be NULL
+// (not wanted). `JP_INVALID_ARGUMENT` for a stream created without
+// orientations (`jp_stream_new`); nothing is written then.
+//
+// Real-time like `jp_stream_next`: no allocation, no lock; it does not
+// advance the stream.
+//
+// # Safety
+// `s` is NULL or a live handle not being changed by another thread; `q`
+// is NULL or valid for writes of 4 doubles, each of `w`, `dw`, `ddw` NULL
+// or valid for writes of 3.
+enum jp_status jp_stream_orientation(const struct jp_stream *s,
+                                     double *q,
+                                     double *w,
+                                     double *dw,
+                                     double *ddw);
 
 // The set-point of the next tick: position, velocity, acceleration and
 // jerk, `dim` values each (`dim` must be the stream's, else

@@ -4,10 +4,11 @@
 //!
 //! The core plans into storage the caller provides (a `StreamBuffers`).
 //! Here the library is the caller: [`HeapBuffers`] holds both windows on
-//! the heap, sized once by `jp_stream_new` from the runtime `dim` and
-//! `capacity`, and owned by the handle. Nothing else allocates: a push
-//! re-plans inside the windows, and `jp_stream_next` (the real-time call)
-//! only evaluates.
+//! the heap, sized once by `jp_stream_new` (or `jp_stream_new_oriented`,
+//! which adds a quaternion and a rotation slot per way point) from the
+//! runtime `dim` and `capacity`, and owned by the handle. Nothing else
+//! allocates: a push re-plans inside the windows, and `jp_stream_next`
+//! (the real-time call) and `jp_stream_orientation` only evaluate.
 //!
 //! Unlike `jp_segment` and `jp_path`, a `jp_stream` changes with every
 //! call: one handle must not be used from two threads at once (it may move
@@ -15,18 +16,19 @@
 
 use core::ffi::c_char;
 
+use jerkplan::orientation::RotationPlan;
 use jerkplan::path::{PieceKind, WaypointPlan};
 use jerkplan::stream::{
-    split_windows, LateReason, PushOutcome, Status, Stream, StreamBuffers, StreamLimits, Window,
-    MAX_STREAM_AXES,
+    split_orientation_windows, split_windows, LateReason, OrientationWindow, PushOutcome, Status,
+    Stream, StreamBuffers, StreamLimits, Window, MAX_STREAM_AXES,
 };
-use jerkplan::{Error, Field};
+use jerkplan::{Error, Field, Shape};
 
 use crate::boundary::{
     guard, guard_status, input, input_ref, optional_out, optional_output, write_out, Failure,
 };
 use crate::handle::{self, HandleKind};
-use crate::limits;
+use crate::limits::{self, jp_limits};
 use crate::path::{jp_path_limits, jp_piece_kind};
 use crate::status::jp_status;
 
@@ -90,7 +92,8 @@ pub struct jp_setpoint {
 
 /// The stream's storage: two windows of `capacity` way points of `dim`
 /// coordinates, on the heap, each buffer holding both windows (the core's
-/// `split_windows` halves them). Sized once; never reallocated.
+/// `split_windows` halves them), and for an oriented stream their
+/// orientation storage. Sized once; never reallocated.
 #[derive(Debug)]
 pub(crate) struct HeapBuffers {
     dim: usize,
@@ -99,6 +102,17 @@ pub(crate) struct HeapBuffers {
     tightness: Box<[f64]>,
     speeds: Box<[f64]>,
     plans: Box<[WaypointPlan]>,
+    /// Only for `jp_stream_new_oriented`.
+    orientation: Option<HeapOrientation>,
+}
+
+/// Orientation storage of both windows: `2·capacity` quaternions `(w, x,
+/// y, z)` and rotation slots (the core's `split_orientation_windows`
+/// halves them).
+#[derive(Debug)]
+struct HeapOrientation {
+    quaternions: Box<[f64]>,
+    rotations: Box<[RotationPlan]>,
 }
 
 /// `n` copies of `x` on the heap; an allocation failure is an error, not
@@ -116,13 +130,23 @@ fn filled<T: Clone>(n: usize, x: T) -> Result<Box<[T]>, Failure> {
 }
 
 impl HeapBuffers {
-    pub(crate) fn new(dim: usize, capacity: usize) -> Result<Self, Failure> {
+    /// Storage for `capacity` way points of `dim` coordinates per window;
+    /// with `oriented`, also a quaternion and a rotation slot per way point.
+    pub(crate) fn new(dim: usize, capacity: usize, oriented: bool) -> Result<Self, Failure> {
         let overflow = Failure::Binding(
             jp_status::JP_INVALID_ARGUMENT,
             "capacity·dim overflows size_t",
         );
         let slots = capacity.checked_mul(2).ok_or(overflow)?;
         let coordinates = slots.checked_mul(dim).ok_or(overflow)?;
+        let orientation = if oriented {
+            Some(HeapOrientation {
+                quaternions: filled(slots.checked_mul(4).ok_or(overflow)?, 0.0)?,
+                rotations: filled(slots, RotationPlan::default())?,
+            })
+        } else {
+            None
+        };
         Ok(HeapBuffers {
             dim,
             capacity,
@@ -130,6 +154,7 @@ impl HeapBuffers {
             tightness: filled(slots, 0.0)?,
             speeds: filled(slots, f64::INFINITY)?,
             plans: filled(slots, WaypointPlan::default())?,
+            orientation,
         })
     }
 }
@@ -150,6 +175,20 @@ impl StreamBuffers for HeapBuffers {
             &mut self.speeds,
             &mut self.plans,
         )
+    }
+
+    fn windows_oriented(&mut self) -> ([Window<'_>; 2], Option<[OrientationWindow<'_>; 2]>) {
+        let windows = split_windows(
+            &mut self.points,
+            &mut self.tightness,
+            &mut self.speeds,
+            &mut self.plans,
+        );
+        let orientation = self
+            .orientation
+            .as_mut()
+            .map(|o| split_orientation_windows(&mut o.quaternions, &mut o.rotations));
+        (windows, orientation)
     }
 }
 
@@ -235,53 +274,179 @@ pub unsafe extern "C" fn jp_stream_new(
     msg_len: usize,
 ) -> jp_status {
     guard(msg, msg_len, || {
+        // SAFETY: forwarded contract.
+        unsafe {
+            new_stream(
+                dim,
+                capacity,
+                limits,
+                shape,
+                start,
+                false,
+                out,
+                |b, l, shape, x| Stream::new(b, l, period, shape, default_tightness, x),
+            )
+        }
+    })
+}
+
+/// `jp_stream_new` with orientations (SPEC §5): the stream starts at rest
+/// at `start` in the orientation `start_q`, a quaternion `(w, x, y, z)` of
+/// 4 doubles (need not be normalised; finite and not zero), and its
+/// rotations obey `angular_limits` (on the norms of the angular velocity,
+/// acceleration and jerk, radians). Way points are then pushed with
+/// `jp_stream_push_oriented` (`jp_stream_push` is `JP_WRONG_LENGTH`), and
+/// `jp_stream_orientation` gives the orientation of the last set-point.
+///
+/// The other arguments, the allocation (here: also a quaternion and a
+/// rotation slot per way point, once) and `out`, `msg` as for
+/// `jp_stream_new`. A NaN or infinite `start_q` is `JP_NOT_FINITE_AT`, a
+/// zero one `JP_OUT_OF_DOMAIN_AT`.
+///
+/// # Safety
+/// As `jp_stream_new`; `angular_limits` is NULL or points to a valid
+/// struct; `start_q` is NULL or valid for reads of 4 doubles.
+#[no_mangle]
+#[allow(clippy::too_many_arguments)] // the C signature mirrors the core's
+pub unsafe extern "C" fn jp_stream_new_oriented(
+    dim: usize,
+    capacity: usize,
+    limits: *const jp_path_limits,
+    angular_limits: *const jp_limits,
+    period: f64,
+    shape: i32,
+    default_tightness: f64,
+    start: *const f64,
+    start_q: *const f64,
+    out: *mut *mut jp_stream,
+    msg: *mut c_char,
+    msg_len: usize,
+) -> jp_status {
+    guard(msg, msg_len, || {
         // SAFETY: `out` is NULL or writable (contract); NULL is refused.
         unsafe { write_out(out, "out is NULL", core::ptr::null_mut()) }?;
-        // The core checks the dimension too, but only once the storage
-        // exists: refuse a huge one before allocating `capacity·dim`.
-        if dim > MAX_STREAM_AXES {
-            return Err(Error::WrongLength {
-                field: Field::Dimension,
-                expected: MAX_STREAM_AXES,
-                actual: dim,
-            }
-            .into());
-        }
         // SAFETY: forwarded contract.
-        let limits = unsafe { input_ref(limits, "limits is NULL") }?;
-        let limits = match limits.kind {
-            0 => StreamLimits::Norm(limits.norm.to_core()?),
-            1 => {
-                let (v, a, j) = (
-                    limits.axis_max_velocity,
-                    limits.axis_max_acceleration,
-                    limits.axis_max_jerk,
-                );
-                // SAFETY: forwarded contract: each per-axis array has dim
-                // elements.
-                let v = unsafe { input(v, dim, "limits->axis_max_velocity is NULL") }?;
-                // SAFETY: as above.
-                let a = unsafe { input(a, dim, "limits->axis_max_acceleration is NULL") }?;
-                // SAFETY: as above.
-                let j = unsafe { input(j, dim, "limits->axis_max_jerk is NULL") }?;
-                StreamLimits::per_axis(v, a, j)?
-            }
-            k => {
-                return Err(Failure::InvalidValue(
-                    "limits->kind must be a jp_limits_kind (0 or 1)",
-                    i64::from(k),
-                ))
-            }
-        };
-        let shape = limits::shape(shape)?;
-        // SAFETY: forwarded contract: `start` has dim elements.
-        let start = unsafe { input(start, dim, "start is NULL") }?;
-        let buffers = HeapBuffers::new(dim, capacity)?;
-        let stream = Stream::new(buffers, limits, period, shape, default_tightness, start)?;
-        let h = handle::into_handle(stream);
-        // SAFETY: `out` checked non-NULL and aligned above.
-        unsafe { out.write(h) };
-        Ok(())
+        let angular = unsafe { input_ref(angular_limits, "angular_limits is NULL") }?;
+        // SAFETY: forwarded contract: `start_q` has 4 elements.
+        let start_q = unsafe { quaternion(start_q, "start_q is NULL") }?;
+        let angular = angular.to_core()?;
+        // SAFETY: forwarded contract.
+        unsafe {
+            new_stream(
+                dim,
+                capacity,
+                limits,
+                shape,
+                start,
+                true,
+                out,
+                |b, l, shape, x| {
+                    Stream::new_oriented(
+                        b,
+                        l,
+                        angular,
+                        period,
+                        shape,
+                        default_tightness,
+                        x,
+                        &start_q,
+                    )
+                },
+            )
+        }
+    })
+}
+
+/// A caller's quaternion `(w, x, y, z)`, copied.
+///
+/// # Safety
+/// `q` is NULL or valid for reads of 4 doubles.
+unsafe fn quaternion(q: *const f64, what: &'static str) -> Result<[f64; 4], Failure> {
+    // SAFETY: forwarded contract.
+    let q = unsafe { input(q, 4, what) }?;
+    let mut out = [0.0; 4];
+    out.copy_from_slice(q);
+    Ok(out)
+}
+
+/// The body shared by `jp_stream_new` and `jp_stream_new_oriented`:
+/// clears `*out`, checks the dimension before allocating, converts the
+/// limits and the shape, reads `start`, allocates the storage (with
+/// orientation storage when `oriented`) and lets `make` build the core
+/// stream.
+///
+/// # Safety
+/// As `jp_stream_new`.
+#[allow(clippy::too_many_arguments)] // the common arguments of both exports
+unsafe fn new_stream(
+    dim: usize,
+    capacity: usize,
+    limits: *const jp_path_limits,
+    shape: i32,
+    start: *const f64,
+    oriented: bool,
+    out: *mut *mut jp_stream,
+    make: impl FnOnce(HeapBuffers, StreamLimits, Shape, &[f64]) -> Result<Stream<HeapBuffers>, Error>,
+) -> Result<(), Failure> {
+    // SAFETY: `out` is NULL or writable (contract); NULL is refused.
+    unsafe { write_out(out, "out is NULL", core::ptr::null_mut()) }?;
+    // The core checks the dimension too, but only once the storage
+    // exists: refuse a huge one before allocating `capacity·dim`.
+    if dim > MAX_STREAM_AXES {
+        return Err(Error::WrongLength {
+            field: Field::Dimension,
+            expected: MAX_STREAM_AXES,
+            actual: dim,
+        }
+        .into());
+    }
+    // SAFETY: forwarded contract.
+    let limits = unsafe { stream_limits(limits, dim) }?;
+    let shape = limits::shape(shape)?;
+    // SAFETY: forwarded contract: `start` has dim elements.
+    let start = unsafe { input(start, dim, "start is NULL") }?;
+    let buffers = HeapBuffers::new(dim, capacity, oriented)?;
+    let stream = make(buffers, limits, shape, start)?;
+    let h = handle::into_handle(stream);
+    // SAFETY: `out` checked non-NULL and aligned above.
+    unsafe { out.write(h) };
+    Ok(())
+}
+
+/// The core's stream limits from a C `jp_path_limits` of `dim` axes.
+///
+/// # Safety
+/// `limits` is NULL or points to a valid struct whose per-axis arrays
+/// (when used) have `dim` elements.
+unsafe fn stream_limits(
+    limits: *const jp_path_limits,
+    dim: usize,
+) -> Result<StreamLimits, Failure> {
+    // SAFETY: forwarded contract.
+    let limits = unsafe { input_ref(limits, "limits is NULL") }?;
+    Ok(match limits.kind {
+        0 => StreamLimits::Norm(limits.norm.to_core()?),
+        1 => {
+            let (v, a, j) = (
+                limits.axis_max_velocity,
+                limits.axis_max_acceleration,
+                limits.axis_max_jerk,
+            );
+            // SAFETY: forwarded contract: each per-axis array has dim
+            // elements.
+            let v = unsafe { input(v, dim, "limits->axis_max_velocity is NULL") }?;
+            // SAFETY: as above.
+            let a = unsafe { input(a, dim, "limits->axis_max_acceleration is NULL") }?;
+            // SAFETY: as above.
+            let j = unsafe { input(j, dim, "limits->axis_max_jerk is NULL") }?;
+            StreamLimits::per_axis(v, a, j)?
+        }
+        k => {
+            return Err(Failure::InvalidValue(
+                "limits->kind must be a jp_limits_kind (0 or 1)",
+                i64::from(k),
+            ))
+        }
     })
 }
 
@@ -312,7 +477,9 @@ pub unsafe extern "C" fn jp_stream_free(s: *mut jp_stream) {
 /// points are already ahead of the arm (push again once it has passed
 /// one), `JP_STOPPING` while a `jp_stream_stop` is under way, and bad
 /// input (`JP_WRONG_LENGTH`, `JP_NOT_FINITE_AT`, `JP_OUT_OF_DOMAIN_AT`,
-/// `JP_REPEATED_WAYPOINT`, ...). `msg` as for `jp_stream_new`.
+/// `JP_REPEATED_WAYPOINT`, ...). A stream from `jp_stream_new_oriented`
+/// takes `jp_stream_push_oriented`: here it is `JP_WRONG_LENGTH` (no
+/// orientation given). `msg` as for `jp_stream_new`.
 ///
 /// # Safety
 /// `s` is NULL or a live handle not in use by another thread; `point` is
@@ -342,6 +509,100 @@ pub unsafe extern "C" fn jp_stream_push(
         if let Some(ptr) = outcome {
             // SAFETY: non-NULL and aligned (checked), writable (contract).
             unsafe { ptr.write(done as i32) };
+        }
+        Ok(())
+    })
+}
+
+/// `jp_stream_push` for a stream from `jp_stream_new_oriented`, with the
+/// orientation `q` to reach at the way point: a quaternion `(w, x, y, z)`
+/// of 4 doubles (need not be normalised). The rotation toward it starts
+/// when the arm passes the previous way point and ends when it passes this
+/// one; a rotation in progress is never changed by a re-plan (so a push
+/// may make the arm stop at the previous way point:
+/// `JP_PUSH_STOPS_AT_PREVIOUS_CANNOT_REACH_BLEND`).
+///
+/// Refused, with nothing changed, as `jp_stream_push`, and also: a NaN or
+/// infinite `q` (`JP_NOT_FINITE_AT`), a zero one (`JP_OUT_OF_DOMAIN_AT`),
+/// `q` NULL (`JP_NULL_POINTER`), a stream without orientations
+/// (`JP_WRONG_LENGTH`).
+///
+/// # Safety
+/// As `jp_stream_push`; `q` is NULL or valid for reads of 4 doubles.
+#[no_mangle]
+#[allow(clippy::too_many_arguments)] // the C signature mirrors the core's
+pub unsafe extern "C" fn jp_stream_push_oriented(
+    s: *mut jp_stream,
+    point: *const f64,
+    dim: usize,
+    q: *const f64,
+    speed: f64,
+    tightness: f64,
+    outcome: *mut i32,
+    msg: *mut c_char,
+    msg_len: usize,
+) -> jp_status {
+    guard(msg, msg_len, || {
+        // SAFETY: forwarded contract.
+        let stream = unsafe { get_mut(s) }?;
+        // SAFETY: forwarded contract: `point` has dim elements (the core
+        // checks dim against the stream's).
+        let point = unsafe { input(point, dim, "point is NULL") }?;
+        // SAFETY: forwarded contract: `q` has 4 elements.
+        let q = unsafe { quaternion(q, "q is NULL") }?;
+        let outcome = optional_out(outcome)?;
+        let speed = (!speed.is_nan()).then_some(speed);
+        let tightness = (!tightness.is_nan()).then_some(tightness);
+        let done = self::outcome(stream.push_oriented(point, &q, speed, tightness)?);
+        if let Some(ptr) = outcome {
+            // SAFETY: non-NULL and aligned (checked), writable (contract).
+            unsafe { ptr.write(done as i32) };
+        }
+        Ok(())
+    })
+}
+
+/// The orientation of the last set-point (`jp_stream_next`; before the
+/// first call, the start orientation at rest): the unit quaternion `(w, x,
+/// y, z)` in `q[4]`, the angular velocity, acceleration and jerk (world
+/// frame, radians) in `w[3]`, `dw[3]`, `ddw[3]`. Any output may be NULL
+/// (not wanted). `JP_INVALID_ARGUMENT` for a stream created without
+/// orientations (`jp_stream_new`); nothing is written then.
+///
+/// Real-time like `jp_stream_next`: no allocation, no lock; it does not
+/// advance the stream.
+///
+/// # Safety
+/// `s` is NULL or a live handle not being changed by another thread; `q`
+/// is NULL or valid for writes of 4 doubles, each of `w`, `dw`, `ddw` NULL
+/// or valid for writes of 3.
+#[no_mangle]
+pub unsafe extern "C" fn jp_stream_orientation(
+    s: *const jp_stream,
+    q: *mut f64,
+    w: *mut f64,
+    dw: *mut f64,
+    ddw: *mut f64,
+) -> jp_status {
+    guard_status(|| {
+        // SAFETY: forwarded contract.
+        let state = unsafe { get(s) }?.orientation().ok_or(Failure::Binding(
+            jp_status::JP_INVALID_ARGUMENT,
+            "the stream was created without orientations (jp_stream_new)",
+        ))?;
+        // SAFETY: forwarded contracts (4, 3, 3, 3 doubles).
+        let outputs = unsafe {
+            [
+                (optional_output(q, 4)?, &state.q[..]),
+                (optional_output(w, 3)?, &state.w[..]),
+                (optional_output(dw, 3)?, &state.dw[..]),
+                (optional_output(ddw, 3)?, &state.ddw[..]),
+            ]
+        };
+        for (out, value) in outputs {
+            if !out.is_empty() {
+                out.copy_from_slice(value);
+            }
         }
         Ok(())
     })
@@ -516,7 +777,7 @@ pub unsafe extern "C" fn jp_stream_time(s: *const jp_stream, t: *mut f64) -> jp_
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::limits::jp_limits;
+    use crate::limits::{jp_limits, jp_shape};
     use crate::path::jp_limits_kind;
     use core::cell::Cell;
     use jerkplan::stream::ArrayBuffers;
@@ -748,7 +1009,7 @@ mod tests {
 
     #[test]
     fn storage_is_sized_from_dim_and_capacity() {
-        let mut b = HeapBuffers::new(3, 5).unwrap();
+        let mut b = HeapBuffers::new(3, 5, false).unwrap();
         assert_eq!((b.dim(), b.capacity()), (3, 5));
         let [w0, w1] = b.windows();
         assert_eq!((w0.points.len(), w1.points.len()), (15, 15));
@@ -757,12 +1018,338 @@ mod tests {
             (5, 5, 5)
         );
         assert_eq!(
-            HeapBuffers::new(16, usize::MAX).unwrap_err().status(),
+            HeapBuffers::new(16, usize::MAX, false)
+                .unwrap_err()
+                .status(),
             jp_status::JP_INVALID_ARGUMENT
         );
         assert_eq!(
-            HeapBuffers::new(1, usize::MAX / 2).unwrap_err().status(),
+            HeapBuffers::new(1, usize::MAX / 2, false)
+                .unwrap_err()
+                .status(),
             jp_status::JP_INVALID_ARGUMENT
         );
+        // Without orientations, no orientation storage.
+        assert!(b.windows_oriented().1.is_none());
+        let mut b = HeapBuffers::new(3, 5, true).unwrap();
+        let ([w0, w1], o) = b.windows_oriented();
+        assert_eq!((w0.points.len(), w1.plans.len()), (15, 5));
+        let [o0, o1] = o.unwrap();
+        assert_eq!((o0.quaternions.len(), o1.quaternions.len()), (20, 20));
+        assert_eq!((o0.rotations.len(), o1.rotations.len()), (5, 5));
+        // 2·4·capacity quaternion numbers overflow before 2·dim·capacity.
+        assert_eq!(
+            HeapBuffers::new(1, usize::MAX / 4, true)
+                .unwrap_err()
+                .status(),
+            jp_status::JP_INVALID_ARGUMENT
+        );
+    }
+
+    /// A 3-D square with a lift, and an orientation per way point: a
+    /// quarter turn about z, a half turn, a quarter turn about y, a quarter
+    /// turn about x given in the other hemisphere (−q), back to the start.
+    const SQUARE: [f64; 18] = [
+        0.0, 0.0, 0.0, 0.3, 0.0, 0.0, 0.3, 0.3, 0.0, 0.0, 0.3, 0.1, 0.0, 0.0, 0.1, 0.2, 0.1, 0.0,
+    ];
+    const H: f64 = core::f64::consts::FRAC_1_SQRT_2;
+    const TURNS: [[f64; 4]; 6] = [
+        [1.0, 0.0, 0.0, 0.0],
+        [H, 0.0, 0.0, H],
+        [0.0, 0.0, 0.0, 1.0],
+        [0.0, H, 0.0, H],
+        [-H, -H, 0.0, 0.0],
+        [1.0, 0.0, 0.0, 0.0],
+    ];
+
+    fn new_square(capacity: usize, start_q: &[f64; 4]) -> *mut jp_stream {
+        let limits = jp_path_limits {
+            kind: jp_limits_kind::JP_LIMITS_NORM as i32,
+            norm: jp_limits {
+                max_velocity: 1.0,
+                max_acceleration: 5.0,
+                max_jerk: 50.0,
+            },
+            axis_max_velocity: core::ptr::null(),
+            axis_max_acceleration: core::ptr::null(),
+            axis_max_jerk: core::ptr::null(),
+        };
+        let angular = jp_limits {
+            max_velocity: 2.0,
+            max_acceleration: 10.0,
+            max_jerk: 100.0,
+        };
+        let mut s = core::ptr::null_mut();
+        // SAFETY: valid pointers of the documented lengths.
+        let st = unsafe {
+            jp_stream_new_oriented(
+                3,
+                capacity,
+                &limits,
+                &angular,
+                0.001,
+                jp_shape::JP_SHAPE_SMOOTH as i32,
+                0.05,
+                SQUARE.as_ptr(),
+                start_q.as_ptr(),
+                &mut s,
+                core::ptr::null_mut(),
+                0,
+            )
+        };
+        assert_eq!(st, jp_status::JP_OK);
+        s
+    }
+
+    /// Runs the square through a handle and through the core's
+    /// `Stream<OrientedArrayBuffers>` side by side, pushing the next way
+    /// point whenever at most `lead` seconds of known motion are left (and
+    /// again every tick while it is refused); asserts equal statuses and
+    /// outcomes, bit-identical set-points and orientations. Returns the
+    /// push statuses and outcomes seen, and the final orientation.
+    fn oriented_side_by_side(
+        turns: &[[f64; 4]; 6],
+        lead: f64,
+    ) -> (Vec<(jp_status, i32)>, [f64; 4]) {
+        use jerkplan::stream::OrientedArrayBuffers;
+        let s = new_square(8, &turns[0]);
+        let lim = StreamLimits::Norm(Limits::new(1.0, 5.0, 50.0).unwrap());
+        let alim = Limits::new(2.0, 10.0, 100.0).unwrap();
+        let mut core_stream = Stream::new_oriented(
+            OrientedArrayBuffers::<3, 8>::new(),
+            lim,
+            alim,
+            0.001,
+            Shape::Smooth,
+            0.05,
+            &SQUARE[..3],
+            &turns[0],
+        )
+        .unwrap();
+        let (mut p, mut v, mut a, mut j) = ([0.0; 3], [0.0; 3], [0.0; 3], [0.0; 3]);
+        let (mut x, mut xv, mut xa, mut xj) = ([0.0; 3], [0.0; 3], [0.0; 3], [0.0; 3]);
+        let (mut q, mut w, mut dw, mut ddw) = ([0.0; 4], [0.0; 3], [0.0; 3], [0.0; 3]);
+        // Before any set-point: at rest in the start orientation.
+        // SAFETY: live handle, outputs of 4, 3, 3, 3 doubles.
+        let st = unsafe {
+            jp_stream_orientation(
+                s,
+                q.as_mut_ptr(),
+                w.as_mut_ptr(),
+                dw.as_mut_ptr(),
+                ddw.as_mut_ptr(),
+            )
+        };
+        assert_eq!(st, jp_status::JP_OK);
+        assert_eq!((q, w), (turns[0], [0.0; 3]));
+        let mut pushes = vec![];
+        let mut next = 1;
+        for _ in 0..100_000 {
+            if next < 6 && (next == 1 || core_stream.time_to_end() <= lead) {
+                let pt = &SQUARE[3 * next..3 * next + 3];
+                // A push without orientation is refused, nothing changed.
+                // SAFETY: live handle, 3 doubles.
+                let st = unsafe {
+                    jp_stream_push(
+                        s,
+                        pt.as_ptr(),
+                        3,
+                        f64::NAN,
+                        f64::NAN,
+                        core::ptr::null_mut(),
+                        core::ptr::null_mut(),
+                        0,
+                    )
+                };
+                assert_eq!(st, jp_status::JP_WRONG_LENGTH);
+                let mut o = -1;
+                // SAFETY: live handle, 3 and 4 doubles, writable outcome.
+                let st = unsafe {
+                    jp_stream_push_oriented(
+                        s,
+                        pt.as_ptr(),
+                        3,
+                        turns[next].as_ptr(),
+                        f64::NAN,
+                        f64::NAN,
+                        &mut o,
+                        core::ptr::null_mut(),
+                        0,
+                    )
+                };
+                match core_stream.push_oriented(pt, &turns[next], None, None) {
+                    Ok(want) => {
+                        assert_eq!((st, o), (jp_status::JP_OK, outcome(want) as i32));
+                        next += 1;
+                    }
+                    Err(e) => assert_eq!((st, o), (jp_status::from_core(&e), -1)),
+                }
+                pushes.push((st, o));
+            }
+            let mut sp = jp_setpoint {
+                t: -1.0,
+                status: -1,
+                piece_kind: -2,
+                piece_waypoint: 99,
+            };
+            // SAFETY: live handle, 3 doubles each, writable set-point.
+            let st = unsafe {
+                jp_stream_next(
+                    s,
+                    p.as_mut_ptr(),
+                    v.as_mut_ptr(),
+                    a.as_mut_ptr(),
+                    j.as_mut_ptr(),
+                    3,
+                    &mut sp,
+                )
+            };
+            assert_eq!(st, jp_status::JP_OK);
+            let core_sp = core_stream.next(&mut x, &mut xv, &mut xa, &mut xj);
+            assert_eq!((p, v, a, j), (x, xv, xa, xj), "t = {}", sp.t);
+            assert_eq!((sp.t, sp.status), (core_sp.t, state(core_sp.status) as i32));
+            // SAFETY: live handle, outputs of 4, 3, 3, 3 doubles.
+            let st = unsafe {
+                jp_stream_orientation(
+                    s,
+                    q.as_mut_ptr(),
+                    w.as_mut_ptr(),
+                    dw.as_mut_ptr(),
+                    ddw.as_mut_ptr(),
+                )
+            };
+            assert_eq!(st, jp_status::JP_OK);
+            let o = core_stream.orientation().unwrap();
+            assert_eq!((q, w, dw, ddw), (o.q, o.w, o.dw, o.ddw), "t = {}", sp.t);
+            if next == 6 && sp.status == jp_stream_state::JP_STREAM_DONE as i32 {
+                break;
+            }
+        }
+        assert_eq!(
+            (p, v, w),
+            ([0.2, 0.1, 0.0], [0.0; 3], [0.0; 3]),
+            "lead {lead}"
+        );
+        // SAFETY: live handle, freed once.
+        unsafe { jp_stream_free(s) };
+        (pushes, q)
+    }
+
+    /// The oriented handle is the core's oriented stream, translated: way
+    /// points pushed before the motion starts and while the arm moves give
+    /// the same statuses and outcomes, bit-identical set-points and
+    /// bit-identical orientations as `Stream<OrientedArrayBuffers>`.
+    #[test]
+    fn the_oriented_handle_is_the_core_stream() {
+        let mut seen = std::collections::HashSet::new();
+        for lead in [10.0, 0.3, 0.02] {
+            let (pushes, q) = oriented_side_by_side(&TURNS, lead);
+            assert!(pushes.iter().all(|(st, _)| *st == jp_status::JP_OK));
+            seen.extend(pushes.into_iter().map(|(_, o)| o));
+            // Back at the start orientation (up to the sign of q).
+            let dot: f64 = q.iter().zip(&TURNS[0]).map(|(a, b)| a * b).sum();
+            assert!((dot.abs() - 1.0).abs() < 1e-12, "lead {lead}: {q:?}");
+        }
+        let want = [
+            jp_push_outcome::JP_PUSH_FROM_REST as i32,
+            jp_push_outcome::JP_PUSH_BLENDED as i32,
+            jp_push_outcome::JP_PUSH_STOPS_AT_PREVIOUS_DECELERATING as i32,
+        ];
+        assert!(want.iter().all(|o| seen.contains(o)), "seen {seen:?}");
+        // One orientation for every way point (zero rotations): where the
+        // core refuses a push while the arm moves (today it does here,
+        // with JP_OUT_OF_RANGE, until the arm is in its last
+        // deceleration), the handle refuses it with the same status and
+        // both streams go on alike.
+        let (pushes, q) = oriented_side_by_side(&[TURNS[0]; 6], 1.0);
+        assert!(pushes.iter().any(|(st, _)| *st == jp_status::JP_OK));
+        assert_eq!(q, TURNS[0]);
+    }
+
+    /// `jp_stream_next` and `jp_stream_orientation` allocate nothing on an
+    /// oriented stream, across re-plans and with outputs left NULL; a
+    /// stream without orientations says so.
+    #[test]
+    fn oriented_next_and_orientation_do_not_allocate() {
+        let s = new_square(4, &TURNS[0]);
+        let (mut p, mut q, mut w) = ([0.0; 3], [0.0; 4], [0.0; 3]);
+        let mut sp = jp_setpoint {
+            t: 0.0,
+            status: 0,
+            piece_kind: 0,
+            piece_waypoint: 0,
+        };
+        let null: *mut f64 = core::ptr::null_mut();
+        let (mut ticks, mut next) = (0usize, 1);
+        loop {
+            let mut left = 0.0;
+            // SAFETY: live handle, writable output.
+            unsafe { jp_stream_time_to_end(s, &mut left) };
+            if next < 6 && left <= 0.05 {
+                let pt = &SQUARE[3 * next..3 * next + 3];
+                // SAFETY: live handle, 3 and 4 doubles; outputs not wanted.
+                let st = unsafe {
+                    jp_stream_push_oriented(
+                        s,
+                        pt.as_ptr(),
+                        3,
+                        TURNS[next].as_ptr(),
+                        f64::NAN,
+                        f64::NAN,
+                        null.cast(),
+                        null.cast(),
+                        0,
+                    )
+                };
+                assert_eq!(st, jp_status::JP_OK);
+                next += 1;
+            }
+            let before = allocations();
+            // SAFETY: live handle, 3 doubles (or NULL), writable out; 4 and
+            // 3 doubles (or NULL) for the orientation.
+            let (st, so) = unsafe {
+                let st = jp_stream_next(s, p.as_mut_ptr(), null, null, null, 3, &mut sp);
+                let so = if ticks % 2 == 0 {
+                    jp_stream_orientation(s, q.as_mut_ptr(), w.as_mut_ptr(), null, null)
+                } else {
+                    jp_stream_orientation(s, null, null, null, null)
+                };
+                (st, so)
+            };
+            assert_eq!(allocations(), before, "allocated at tick {ticks}");
+            assert_eq!((st, so), (jp_status::JP_OK, jp_status::JP_OK));
+            ticks += 1;
+            if next == 6 && sp.status == jp_stream_state::JP_STREAM_DONE as i32 && ticks % 2 == 1 {
+                break;
+            }
+            assert!(ticks < 100_000);
+        }
+        assert_eq!((p, q, w), ([0.2, 0.1, 0.0], [1.0, 0.0, 0.0, 0.0], [0.0; 3]));
+        // SAFETY: live handle, freed once.
+        unsafe { jp_stream_free(s) };
+
+        // Without orientations: a clear status, nothing written.
+        let s = new_5_2(4);
+        q = [7.0; 4];
+        // SAFETY: live handle, 4 doubles.
+        let st = unsafe { jp_stream_orientation(s, q.as_mut_ptr(), null, null, null) };
+        assert_eq!((st, q), (jp_status::JP_INVALID_ARGUMENT, [7.0; 4]));
+        // SAFETY: live handle, 2 and 4 doubles.
+        let st = unsafe {
+            jp_stream_push_oriented(
+                s,
+                PATH_5_2[2..].as_ptr(),
+                2,
+                TURNS[1].as_ptr(),
+                f64::NAN,
+                f64::NAN,
+                null.cast(),
+                null.cast(),
+                0,
+            )
+        };
+        assert_eq!(st, jp_status::JP_WRONG_LENGTH);
+        // SAFETY: live handle, freed once.
+        unsafe { jp_stream_free(s) };
     }
 }
