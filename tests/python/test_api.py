@@ -198,13 +198,9 @@ def test_random_requests_keep_limits_and_end_conditions(lim, p1, distance, f1, f
     check_samples(seg, lim, p1, p2, v1, v2, dt)
 
 
-@pytest.mark.xfail(
-    reason="core working tree (pieces dropped by PIECE_DURATION_RELATIVE) returns one "
-    "control point, at p2, for |p2 - p1| <= 1e-300",
-    strict=False,
-)
 @pytest.mark.parametrize("distance", [5e-324, 1e-300])
 def test_tiny_distance_is_a_proper_segment(distance):
+    # (Once a core bug: the peak solve returned one control point, at p2.)
     seg = jp.plan_segment(0.0, distance, limits=jp.Limits(1, 1, 1), shape="sine")
     cp = seg.control_points
     assert cp.shape[0] >= 2

@@ -208,7 +208,8 @@ def test_infeasible_says_what_is_reachable(tmp_path, cli):
 @pytest.mark.parametrize(
     ("waypoints", "dim", "pieces"),
     [
-        ("[{p: 0}, {p: 1}, {p: 2}]", 1, 3),
+        # Collinear: the middle way point is passed through, no blend.
+        ("[{p: 0}, {p: 1}, {p: 2}]", 1, 2),
         ("[{p: [0, 0]}, {p: [1, 1]}]", 2, 1),
         ("[{p: [0, 0, 0]}, {p: [1, 0, 0], speed: 0.5, tightness: 0.2}, {p: [1, 1, 1]}]", 3, 3),
     ],
@@ -226,6 +227,17 @@ def test_paths_plan(tmp_path, cli, waypoints, dim, pieces):
     doc = json.loads(js.read_text())
     assert doc["kind"] == "path" and doc["dimension"] == dim and len(doc["pieces"]) == pieces
     assert {p["kind"] for p in doc["pieces"]} <= {"straight", "blend"}
+    if dim == 1:
+        # Collinear way points pass through without a blend or a stop: the
+        # arm is moving at the middle one and at every sample in between.
+        assert [p["kind"] for p in doc["pieces"]] == ["straight", "straight"]
+        assert doc["waypoint_speeds"][0] == doc["waypoint_speeds"][2] == 0.0
+        assert doc["waypoint_speeds"][1] > 0.0
+        assert doc["control_points"]["v"][1] == [doc["waypoint_speeds"][1]]
+        # (Away from the ends: the sine shape's quintic dips 8e-6·Δv below
+        # its start speed there, Shape::velocity_overshoot.)
+        v = [float(row.split(",")[2]) for row in csv.read_text().splitlines()[1:]]
+        assert min(v[len(v) // 4 : 3 * len(v) // 4]) > 0.5 * doc["waypoint_speeds"][1]
 
 
 def test_thesis_path_writes_all_outputs(tmp_path, cli, examples):

@@ -159,17 +159,6 @@ BAD = {
         None,
         "without orientations",
     ),
-    # A subnormal speed makes the blend's time 2ε/s overflow: a typed refusal.
-    "subnormal-speed": (
-        {
-            "points": [[0, 0], [0, 1], [0, 0], [0, 1], [1, 0]],
-            "tightness": 1.0,
-            "speeds": [None, None, None, 5e-324, None],
-        },
-        None,
-        None,
-        "overflow",
-    ),
 }
 
 
@@ -183,6 +172,21 @@ def test_bad_inputs_name_argument_and_index(name):
     assert words in str(e), str(e)
     assert e.field == field
     assert getattr(e, "index", None) == index
+
+
+@pytest.mark.parametrize("request_speed", [5e-324, 1e-300, 1e-13])
+def test_sub_floor_speed_is_a_stop_not_an_error(request_speed):
+    # A requested speed below SPEED_FLOOR_RELATIVE (1e-12) of the usable vmax
+    # (a blend at it would take 2ε/s, beyond any f64) is a stop there.
+    pts = [[0, 0], [0, 1], [0, 0], [0, 1], [1, 0]]
+    free = jp.plan_path(pts, LIM, tightness=1.0)
+    assert free.waypoint_speeds[3] > 0.0  # unrequested, the corner blends
+    path = jp.plan_path(pts, LIM, tightness=1.0, speeds=[None, None, None, request_speed, None])
+    assert path.waypoint_speeds[3] == 0.0 and path.effective_tightness[3] == 0.0
+    assert all(p.waypoint != 3 for p in path.pieces if p.kind == "blend")
+    t = next(p.start for p in path.pieces if p.kind == "straight" and p.waypoint == 3)
+    p, v, a, _ = path.at(t)
+    assert p.tolist() == [0.0, 1.0] and not v.any() and not a.any()
 
 
 @pytest.mark.parametrize(

@@ -237,9 +237,15 @@ def path_requests(draw):
             st.lists(st.floats(0.0, 50.0), min_size=n, max_size=n),
         )
     )
-    # (A subnormal request overflows the blend time: the core refuses it with
-    # OutOfRange, tested in test_path_errors.)
-    speed = st.one_of(st.none(), st.just(math.nan), st.just(0.0), st.floats(1e-3, 600.0))
+    # Requests below the speed floor (1e-12 of the usable vmax, subnormal
+    # ones too) are stops.
+    speed = st.one_of(
+        st.none(),
+        st.just(math.nan),
+        st.just(0.0),
+        st.sampled_from([5e-324, 1e-300]),
+        st.floats(1e-3, 600.0),
+    )
     speeds = draw(st.one_of(st.none(), st.lists(speed, min_size=n, max_size=n)))
     shape = draw(st.sampled_from(jp.SHAPES))
     return points, lim, tightness, speeds, shape

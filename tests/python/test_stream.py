@@ -13,7 +13,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import jerkplan as jp
@@ -21,12 +21,6 @@ import jerkplan as jp
 SLACK = 1.0 + 1e-9  # SPEC §7: limits hold to 1e-9 relative
 PATH_52 = [[10.0, 10.0], [2.0, 80.0], [100.0, 100.0], [150.0, 50.0], [100.0, 10.0]]
 LIM_52 = jp.Limits(vmax=259.0, amax=890.0, jmax=8900.0)
-# The core's message for a re-plan whose start speed is above the new line's
-# limit (see test_core_bug_restart_speed_one_ulp_above_line_limit).
-CORE_BUG_ULP = "exceeds the usable velocity limit"
-# ... and for a push after a collinear pass-through that re-plans from the
-# pass-through point (test_core_bug_restart_at_collinear_pass_through).
-CORE_BUG_REPEAT = "repeats the previous way point"
 OUTCOMES = {
     "blended",
     "from-rest",
@@ -190,12 +184,6 @@ def test_random_pushes_stay_within_limits(data, pts, shape, eps, dt, capacity):
                 assert e.capacity == capacity
                 assert s.queued == capacity - 1
                 parts.append(s.take(10))
-            except ValueError as e:
-                # Known core bugs (the strict xfail tests test_core_bug_*): drop
-                # the case until they are fixed, keep looking for others. The
-                # points here never repeat their neighbour.
-                assume(CORE_BUG_ULP not in str(e) and CORE_BUG_REPEAT not in str(e))
-                raise
         else:
             pytest.fail("the window never freed")
         assert outcome in OUTCOMES
@@ -460,37 +448,37 @@ def test_bad_take_arguments():
     assert s.time == 0.0  # nothing emitted
 
 
-# -- known core bug ------------------------------------------------------------
+# -- regressions (core bugs, fixed) --------------------------------------------
 
 
-@pytest.mark.xfail(
-    strict=True,
-    raises=ValueError,
-    reason="core bug: with per-axis limits a push re-plans from a cruise at the old "
-    "line's limit, and the new line (from the restart point, same direction up to "
-    "rounding) comes out with a limit one ulp lower: plan_path_continuing refuses "
-    "v1 = 1.4142135623730951 > 1.414213562373095",
-)
-def test_core_bug_restart_speed_one_ulp_above_line_limit():
+def test_restart_at_a_per_axis_line_limit():
+    # A push re-plans from a cruise at the old line's per-axis limit; the new
+    # line (from the restart point, same direction up to rounding) once came
+    # out with a limit one ulp lower, and plan_path_continuing refused
+    # v1 = 1.4142135623730951 > 1.414213562373095.
     lim = jp.AxisLimits(vmax=[1.0, 1.0, 1.0], amax=[2.0, 2.0, 1.0], jmax=[20.0, 20.0, 10.0])
     s = jp.Stream(lim, 0.01, start=[0.0, 1.0, 0.0], shape="smooth", capacity=3)
     assert s.push([0.0, -1.0, 2.0]) == "from-rest"
-    s.take(1)
+    parts = [s.take(1)]
     assert s.push([0.0, 0.0, 0.0]) in OUTCOMES
+    parts.append(run_to_rest(s))
+    x = concat(parts)
+    check_motion(x, lim, 0.01)
+    assert x["p"][-1].tolist() == [0.0, 0.0, 0.0]
 
 
-@pytest.mark.xfail(
-    strict=True,
-    raises=ValueError,
-    reason="core bug: after a collinear pass-through (-1 -> 0 -> 1) a push one tick "
-    "later is refused with RepeatedWaypoint { index: 1 } although the new point "
-    "differs from the last",
-)
-def test_core_bug_restart_at_collinear_pass_through():
+def test_push_after_a_collinear_pass_through():
+    # -1 -> 0 -> 1 passes 0 without a blend; a push one tick later once
+    # re-planned from the pass-through point and was refused with
+    # RepeatedWaypoint { index: 1 }, although it differs from the last.
     lim = jp.AxisLimits(vmax=[2.0], amax=[2.0], jmax=[20.0])
     s = jp.Stream(lim, 0.01, start=[-1.0], shape="smooth", capacity=4)
     assert s.push([0.0]) == "from-rest"
     assert s.push([1.0]) == "blended"
-    s.take(1)
+    parts = [s.take(1)]
     assert s.push([0.0]) in OUTCOMES
-    assert run_to_rest(s).p[-1].tolist() == [0.0]
+    parts.append(run_to_rest(s))
+    x = concat(parts)
+    check_motion(x, lim, 0.01)
+    assert x["p"][-1].tolist() == [0.0]
+    assert x["p"][:, 0].max() > 0.99  # it went to 1 first (at rest there between ticks)
