@@ -6,6 +6,10 @@
  * The streaming planner's: JP_WINDOW_FULL from more pushes than the
  * window holds, JP_STOPPING from a push during a stop, and its argument
  * errors; its success path is the §5.2 path pushed way point by way point.
+ * With orientations: a 3-D square pushed with a quaternion per way point
+ * while the arm moves, the angular limits checked on |w|, |dw|, |ddw| at
+ * every set-point; and the errors of a push without orientation, NaN or
+ * zero quaternions, NULLs and the wrong kind of stream.
  *
  * JP_PANIC and JP_OTHER_CORE_ERROR cannot be produced from any input (the
  * core has no reachable panic, and every core error has its code): here
@@ -706,6 +710,172 @@ static void stream_errors(void) {
   jp_stream_free(s);
 }
 
+/* A 3-D square with a lift; an orientation per way point (the last in the
+ * other hemisphere, -q). Limits 1, 5, 50 on the translation's norms, 2, 10,
+ * 100 on the rotation's (rad/s, rad/s^2, rad/s^3). */
+static const double SQUARE[18] = {0, 0, 0, 0.3, 0, 0, 0.3, 0.3, 0, 0, 0.3, 0.1, 0, 0, 0.1,
+                                  0.2, 0.1, 0};
+#define H_ 0.7071067811865476
+static const double TURNS[6][4] = {{1, 0, 0, 0},  {H_, 0, 0, H_}, {0, 0, 0, 1},
+                                   {0, H_, 0, H_}, {H_, H_, 0, 0}, {-1, 0, 0, 0}};
+static const jp_limits ANGULAR = {2.0, 10.0, 100.0};
+
+static jp_status stream_oriented_3d(size_t capacity, const jp_limits *angular,
+                                    const double *start_q, jp_stream **out) {
+  const jp_path_limits lim = norm_limits(1.0, 5.0, 50.0);
+  return jp_stream_new_oriented(3, capacity, &lim, angular, 0.001, JP_SHAPE_SMOOTH, 0.05, SQUARE,
+                                start_q, out, msg, sizeof msg);
+}
+
+static double norm3(const double *x) { return sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]); }
+
+/* The square streamed with orientations: the first way point at rest, the
+ * others whenever at most 0.3 s of known motion is left. */
+static void stream_oriented_success(void) {
+  jp_stream *s = NULL;
+  double p[3], v[3], a[3], j[3], q[4] = {0, 0, 0, 0}, w[3] = {9, 9, 9}, dw[3], ddw[3];
+  double left = 0.0, dot;
+  jp_setpoint sp;
+  int32_t outcome = -1;
+  size_t next = 1, k;
+  int limits_hold = 1, angular_hold = 1, unit = 1, rotated = 0, outcomes = 0;
+
+  msg[0] = 'x';
+  CHECK_STATUS(stream_oriented_3d(8, &ANGULAR, TURNS[0], &s), JP_OK);
+  CHECK(s != NULL && msg[0] == '\0');
+  /* Before any set-point: at rest in the start orientation. */
+  CHECK_STATUS(jp_stream_orientation(s, q, w, dw, ddw), JP_OK);
+  CHECK(q[0] == 1.0 && q[1] == 0.0 && q[2] == 0.0 && q[3] == 0.0);
+  CHECK(w[0] == 0.0 && w[1] == 0.0 && w[2] == 0.0 && ddw[2] == 0.0);
+  CHECK_STATUS(jp_stream_orientation(s, NULL, NULL, NULL, NULL), JP_OK);
+
+  for (k = 0; k < 100000; ++k) {
+    if (next < 6 && (next == 1 || left <= 0.3)) {
+      CHECK_STATUS(jp_stream_push_oriented(s, SQUARE + 3 * next, 3, TURNS[next], NAN, NAN,
+                                           &outcome, msg, sizeof msg),
+                   JP_OK);
+      outcomes |= 1 << outcome;
+      ++next;
+    }
+    if (jp_stream_next(s, p, v, a, j, 3, &sp) != JP_OK ||
+        jp_stream_orientation(s, q, w, dw, ddw) != JP_OK ||
+        jp_stream_time_to_end(s, &left) != JP_OK) {
+      limits_hold = 0;
+    }
+    if (!within(norm3(v), 1.0) || !within(norm3(a), 5.0) || !within(norm3(j), 50.0)) {
+      limits_hold = 0;
+    }
+    if (!within(norm3(w), ANGULAR.max_velocity) ||
+        !within(norm3(dw), ANGULAR.max_acceleration) || !within(norm3(ddw), ANGULAR.max_jerk)) {
+      angular_hold = 0;
+    }
+    if (fabs(sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]) - 1.0) > 1e-12) {
+      unit = 0;
+    }
+    if (norm3(w) > 0.5 * ANGULAR.max_velocity) {
+      rotated = 1;
+    }
+    if (next == 6 && sp.status == JP_STREAM_DONE) {
+      break;
+    }
+  }
+  CHECK(limits_hold);
+  CHECK(angular_hold);
+  CHECK(unit);
+  CHECK(rotated); /* the rotations really ran */
+  CHECK(outcomes & (1 << JP_PUSH_FROM_REST));
+  CHECK(p[0] == 0.2 && p[1] == 0.1 && p[2] == 0.0 && norm3(v) == 0.0);
+  /* At rest in the last orientation (q and -q are the same). */
+  dot = q[0] * TURNS[5][0] + q[1] * TURNS[5][1] + q[2] * TURNS[5][2] + q[3] * TURNS[5][3];
+  CHECK(fabs(fabs(dot) - 1.0) < 1e-12);
+  CHECK(norm3(w) == 0.0 && norm3(dw) == 0.0);
+  jp_stream_free(s);
+}
+
+static void stream_oriented_errors(void) {
+  const jp_path_limits lim = norm_limits(259.0, 890.0, 8900.0);
+  const jp_limits zero_jerk = {2.0, 10.0, 0.0};
+  const double nan_q[4] = {1, 0, NAN, 0}, zero_q[4] = {0, 0, 0, 0};
+  double q[4] = {7, 7, 7, 7}, t;
+  jp_stream *s = (jp_stream *)&s; /* must be reset to NULL */
+  jp_stream *plain = NULL;
+  jp_path *path = NULL;
+  int32_t outcome = -1;
+
+  /* jp_stream_new_oriented: its own arguments (the others as jp_stream_new). */
+  CHECK_STATUS(stream_oriented_3d(8, NULL, TURNS[0], &s), JP_NULL_POINTER);
+  CHECK(s == NULL && contains(msg, "angular_limits"));
+  s = (jp_stream *)&s;
+  CHECK_STATUS(stream_oriented_3d(8, &ANGULAR, NULL, &s), JP_NULL_POINTER);
+  CHECK(s == NULL && contains(msg, "start_q"));
+  CHECK_STATUS(stream_oriented_3d(8, &ANGULAR, nan_q, &s), JP_NOT_FINITE_AT);
+  CHECK(contains(msg, "orientations"));
+  CHECK_STATUS(stream_oriented_3d(8, &ANGULAR, zero_q, &s), JP_OUT_OF_DOMAIN_AT);
+  CHECK(contains(msg, "orientations"));
+  CHECK_STATUS(stream_oriented_3d(8, &zero_jerk, TURNS[0], &s), JP_NOT_POSITIVE);
+  CHECK(contains(msg, "jmax"));
+  CHECK_STATUS(stream_oriented_3d(1, &ANGULAR, TURNS[0], &s), JP_WRONG_LENGTH);
+  CHECK_STATUS(stream_oriented_3d(SIZE_MAX / 4, &ANGULAR, TURNS[0], &s), JP_INVALID_ARGUMENT);
+  CHECK_STATUS(stream_oriented_3d(8, &ANGULAR, TURNS[0], NULL), JP_NULL_POINTER);
+  CHECK(s == NULL);
+
+  /* Pushes on an oriented stream: an orientation is required and must be
+   * usable; a refused push changes nothing. */
+  CHECK_STATUS(stream_oriented_3d(4, &ANGULAR, TURNS[0], &s), JP_OK);
+  CHECK_STATUS(jp_stream_push(s, SQUARE + 3, 3, NAN, NAN, &outcome, msg, sizeof msg),
+               JP_WRONG_LENGTH);
+  CHECK(outcome == -1 && contains(msg, "orientations"));
+  CHECK_STATUS(jp_stream_push_oriented(s, SQUARE + 3, 3, nan_q, NAN, NAN, &outcome, msg,
+                                       sizeof msg),
+               JP_NOT_FINITE_AT);
+  CHECK(outcome == -1 && contains(msg, "orientations"));
+  CHECK_STATUS(jp_stream_push_oriented(s, SQUARE + 3, 3, zero_q, NAN, NAN, &outcome, msg,
+                                       sizeof msg),
+               JP_OUT_OF_DOMAIN_AT);
+  CHECK_STATUS(jp_stream_push_oriented(s, SQUARE + 3, 3, NULL, NAN, NAN, &outcome, msg,
+                                       sizeof msg),
+               JP_NULL_POINTER);
+  CHECK(contains(msg, "q is NULL"));
+  CHECK_STATUS(jp_stream_push_oriented(s, NULL, 3, TURNS[1], NAN, NAN, &outcome, msg,
+                                       sizeof msg),
+               JP_NULL_POINTER);
+  CHECK(contains(msg, "point"));
+  CHECK_STATUS(jp_stream_push_oriented(s, SQUARE + 3, 2, TURNS[1], NAN, NAN, &outcome, msg,
+                                       sizeof msg),
+               JP_WRONG_LENGTH);
+  CHECK_STATUS(jp_stream_push_oriented(NULL, SQUARE + 3, 3, TURNS[1], NAN, NAN, &outcome, msg,
+                                       sizeof msg),
+               JP_NULL_POINTER);
+  CHECK(outcome == -1);
+  CHECK_STATUS(jp_stream_time_to_end(s, &t), JP_OK);
+  CHECK(t == 0.0); /* nothing was queued */
+  CHECK_STATUS(jp_stream_push_oriented(s, SQUARE + 3, 3, TURNS[1], NAN, NAN, &outcome, msg,
+                                       sizeof msg),
+               JP_OK);
+  CHECK(outcome == JP_PUSH_FROM_REST && msg[0] == '\0');
+  CHECK_STATUS(jp_stream_orientation(NULL, q, NULL, NULL, NULL), JP_NULL_POINTER);
+
+  /* A stream without orientations: no oriented push, no orientation. */
+  CHECK_STATUS(stream_2d(4, &lim, 0.001, &plain), JP_OK);
+  CHECK_STATUS(jp_stream_push_oriented(plain, PATH_5_2 + 2, 2, TURNS[1], NAN, NAN, &outcome,
+                                       msg, sizeof msg),
+               JP_WRONG_LENGTH);
+  CHECK(contains(msg, "orientations"));
+  CHECK_STATUS(jp_stream_orientation(plain, q, NULL, NULL, NULL), JP_INVALID_ARGUMENT);
+  CHECK(q[0] == 7.0 && q[3] == 7.0); /* nothing written */
+
+  /* A handle of another kind. */
+  CHECK_STATUS(plan_2d(PATH_5_2, 5, &lim, 10.0, NULL, &path), JP_OK);
+  CHECK_STATUS(jp_stream_orientation((const jp_stream *)path, q, NULL, NULL, NULL),
+               JP_BAD_HANDLE);
+  CHECK_STATUS(jp_stream_push_oriented((jp_stream *)path, SQUARE + 3, 3, TURNS[1], NAN, NAN,
+                                       &outcome, msg, sizeof msg),
+               JP_BAD_HANDLE);
+  jp_path_free(path);
+  jp_stream_free(plain);
+  jp_stream_free(s);
+}
+
 int main(void) {
   status_names();
   segment_success();
@@ -714,6 +884,8 @@ int main(void) {
   path_errors();
   stream_success();
   stream_errors();
+  stream_oriented_success();
+  stream_oriented_errors();
   printf("jerkplan C ABI (%s): %d passed, %d failed\n", jp_version(), passed, failed);
   printf("%d passed, %d failed\n", passed, failed);
   return failed == 0 ? 0 : 1;
