@@ -257,7 +257,8 @@ class StoppingError(RuntimeError):
 
 @final
 class SetPoint:
-    """One set-point: ``t = k*period``, ``status``, ``p, v, a, j`` shaped ``(dim,)``."""
+    """One set-point: ``t = k*period``, ``status``, ``p, v, a, j`` shaped ``(dim,)``;
+    ``q`` ``(4,)`` and ``w, dw, ddw`` ``(3,)`` with orientations, else ``None``."""
 
     @property
     def t(self) -> float: ...
@@ -274,10 +275,19 @@ class SetPoint:
     @property
     def piece(self) -> PathPiece | None:
         """The active plan's piece (numbered and timed from the plan's start)."""
+    @property
+    def q(self) -> FloatArray | None: ...
+    @property
+    def w(self) -> FloatArray | None: ...
+    @property
+    def dw(self) -> FloatArray | None: ...
+    @property
+    def ddw(self) -> FloatArray | None: ...
 
 @final
 class StreamSamples:
-    """``t`` ``(n,)``; ``p, v, a, j`` ``(n, dim)``; ``status`` ``(n,)`` of str."""
+    """``t`` ``(n,)``; ``p, v, a, j`` ``(n, dim)``; ``status`` ``(n,)`` of str;
+    ``q`` ``(n, 4)`` and ``w, dw, ddw`` ``(n, 3)`` with orientations, else ``None``."""
 
     @property
     def dt(self) -> float: ...
@@ -295,6 +305,14 @@ class StreamSamples:
     def j(self) -> FloatArray: ...
     @property
     def status(self) -> npt.NDArray[np.str_]: ...
+    @property
+    def q(self) -> FloatArray | None: ...
+    @property
+    def w(self) -> FloatArray | None: ...
+    @property
+    def dw(self) -> FloatArray | None: ...
+    @property
+    def ddw(self) -> FloatArray | None: ...
     def __len__(self) -> int: ...
 
 class Stream:
@@ -309,14 +327,22 @@ class Stream:
         shape: ShapeName | str = "sine",
         capacity: int = 16,
         tightness: float = 0.0,
-    ) -> Stream: ...
+        start_orientation: Sequence[float] | FloatArray | None = None,
+        angular_limits: Limits | None = None,
+    ) -> Stream:
+        """With ``start_orientation`` ``(w, x, y, z)`` and ``angular_limits`` (radians)
+        the stream also carries orientations."""
     def push(
         self,
         point: Sequence[float] | FloatArray,
         speed: float | None = None,
         tightness: float | None = None,
+        orientation: Sequence[float] | FloatArray | None = None,
     ) -> PushOutcome:
-        """Raises ``WindowFullError``, ``StoppingError`` or ``ValueError`` (nothing changed)."""
+        """Raises ``WindowFullError``, ``StoppingError`` or ``ValueError`` (nothing changed).
+
+        ``orientation`` ``(w, x, y, z)`` is required on a stream with orientations,
+        refused on others."""
     def next(self) -> SetPoint:
         """The next period's set-point; advances the clock by one period."""
     def take(self, n: int, until_done: bool = False) -> StreamSamples:
@@ -345,3 +371,5 @@ class Stream:
     def tightness(self) -> float: ...
     @property
     def limits(self) -> Limits | AxisLimits: ...
+    @property
+    def angular_limits(self) -> Limits | None: ...

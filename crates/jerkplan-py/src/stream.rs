@@ -6,17 +6,19 @@
 //! The core plans into storage its caller provides (a `StreamBuffers`).
 //! Here the binding is the caller: [`VecBuffers`] holds both windows in
 //! `Vec`s sized once, in the constructor, from the runtime dimension and
-//! capacity. A push re-plans inside them; `next` only evaluates.
+//! capacity (and, for a stream with orientations, their quaternions and
+//! rotation slots). A push re-plans inside them; `next` only evaluates.
 
 use crate::errors;
 use crate::limits::Limits;
 use crate::path::{indexed_error, numbers, type_name, AxisLimits, PathPiece};
 use crate::samples::MAX_SAMPLES;
 use crate::segment::parse_shape;
+use jerkplan::orientation::{AngularState, RotationPlan};
 use jerkplan::path::WaypointPlan;
 use jerkplan::stream::{
-    split_windows, LateReason, PushOutcome, Status, StreamBuffers, StreamLimits, Window,
-    MAX_STREAM_AXES,
+    split_orientation_windows, split_windows, LateReason, OrientationWindow, PushOutcome, Status,
+    StreamBuffers, StreamLimits, Window, MAX_STREAM_AXES,
 };
 use jerkplan::{Error, Field, Shape};
 use numpy::ndarray::Array2;
@@ -62,6 +64,10 @@ struct VecBuffers {
     tightness: Vec<f64>,
     speeds: Vec<f64>,
     plans: Vec<WaypointPlan>,
+    /// With orientations: a quaternion per way point (`2·4·capacity`
+    /// numbers) and a rotation slot (`2·capacity`), halved the same way by
+    /// [`split_orientation_windows`].
+    orientation: Option<(Vec<f64>, Vec<RotationPlan>)>,
 }
 
 /// `n` copies of `x`; an allocation failure is a `ValueError` about
@@ -80,10 +86,18 @@ fn filled<T: Clone>(py: Python<'_>, n: usize, x: T) -> PyResult<Vec<T>> {
 }
 
 impl VecBuffers {
-    fn new(py: Python<'_>, dim: usize, capacity: usize) -> PyResult<Self> {
+    fn new(py: Python<'_>, dim: usize, capacity: usize, oriented: bool) -> PyResult<Self> {
         // dim ≤ MAX_STREAM_AXES and capacity ≤ MAX_STREAM_CAPACITY (checked
         // by the caller): the products fit.
         let slots = 2 * capacity;
+        let orientation = if oriented {
+            Some((
+                filled(py, 4 * slots, 0.0)?,
+                filled(py, slots, RotationPlan::default())?,
+            ))
+        } else {
+            None
+        };
         Ok(VecBuffers {
             dim,
             capacity,
@@ -91,6 +105,7 @@ impl VecBuffers {
             tightness: filled(py, slots, 0.0)?,
             speeds: filled(py, slots, f64::INFINITY)?,
             plans: filled(py, slots, WaypointPlan::default())?,
+            orientation,
         })
     }
 }
@@ -111,6 +126,20 @@ impl StreamBuffers for VecBuffers {
             &mut self.speeds,
             &mut self.plans,
         )
+    }
+
+    fn windows_oriented(&mut self) -> ([Window<'_>; 2], Option<[OrientationWindow<'_>; 2]>) {
+        let orientation = self
+            .orientation
+            .as_mut()
+            .map(|(q, r)| split_orientation_windows(q, r));
+        let windows = split_windows(
+            &mut self.points,
+            &mut self.tightness,
+            &mut self.speeds,
+            &mut self.plans,
+        );
+        (windows, orientation)
     }
 }
 
@@ -182,13 +211,21 @@ fn list(py: Python<'_>, x: &[f64]) -> String {
 ///         work grows with ``capacity``.
 ///     tightness: the blend size ``ε`` (distance units, >= 0) of way points
 ///         pushed without one; 0 stops at each.
+///     start_orientation: with ``angular_limits``, the stream also carries
+///         orientations (SPEC §5): the arm's orientation now, a quaternion
+///         ``(w, x, y, z)`` (finite, not zero; normalised by the core). Every
+///         :meth:`push` then takes an ``orientation``, and set-points carry
+///         ``q``, ``w``, ``dw``, ``ddw``.
+///     angular_limits: a :class:`Limits` in radians (on the norms of the
+///         angular velocity, acceleration and jerk), required with (and only
+///         with) ``start_orientation``.
 ///
 /// The storage is allocated here, once: no later call allocates in the core.
 ///
 /// Raises:
 ///     ValueError: a bad argument, named in the message (and in the
 ///         exception's ``field`` attribute).
-///     TypeError: ``limits`` of the wrong type.
+///     TypeError: ``limits`` or ``angular_limits`` of the wrong type.
 ///
 /// Example (thesis §5.2 limits, mm and s, a 1 kHz controller):
 ///
@@ -203,10 +240,22 @@ fn list(py: Python<'_>, x: &[f64]) -> String {
 /// >>> out = s.take(100_000, until_done=True)
 /// >>> str(out.status[-1]), out.p[-1].tolist()
 /// ('done', [100.0, 100.0])
+///
+/// With orientations (a quarter turn about z on the way; radians):
+///
+/// >>> s = jp.Stream(jp.Limits(1.0, 5.0, 50.0), 0.001, start=[0.0, 0.0, 0.0],
+/// ...               start_orientation=[1, 0, 0, 0], angular_limits=jp.Limits(2.0, 10.0, 100.0))
+/// >>> s.push([0.3, 0.0, 0.0], orientation=[0.5**0.5, 0, 0, 0.5**0.5])
+/// 'from-rest'
+/// >>> out = s.take(100_000, until_done=True)
+/// >>> out.q.shape[1], out.w.shape[1], [round(x, 12) for x in out.q[-1].tolist()]
+/// (4, 3, [0.707106781187, 0.0, 0.0, 0.707106781187])
 #[pyclass(module = "jerkplan._jerkplan")]
 pub struct Stream {
     inner: CoreStream,
     limits: OwnedLimits,
+    /// Angular limits: the stream carries orientations.
+    angular_limits: Option<Limits>,
     shape: Shape,
     tightness: f64,
     capacity: usize,
@@ -218,11 +267,41 @@ impl Stream {
     }
 }
 
-/// Translates an error of the core's `Stream::new`: the argument by its
-/// Python name, the caller's value quoted.
-fn new_error(py: Python<'_>, err: Error, period: f64, tightness: f64, start: &[f64]) -> PyErr {
+/// Translates an error of the core's `Stream::new` (or `new_oriented`,
+/// `start_q` the start orientation): the argument by its Python name, the
+/// caller's value quoted.
+fn new_error(
+    py: Python<'_>,
+    err: Error,
+    period: f64,
+    tightness: f64,
+    start: &[f64],
+    start_q: &[f64],
+) -> PyErr {
     let r = |x: f64| errors::repr(py, x);
     match err {
+        Error::NotFiniteAt {
+            field: Field::Orientation,
+            ..
+        } => errors::value_error(
+            py,
+            "start_orientation",
+            format!(
+                "start_orientation must be finite, got {}",
+                list(py, start_q)
+            ),
+        ),
+        Error::OutOfDomainAt {
+            field: Field::Orientation,
+            ..
+        } => errors::value_error(
+            py,
+            "start_orientation",
+            format!(
+                "start_orientation must not be the zero quaternion, got {}",
+                list(py, start_q)
+            ),
+        ),
         Error::NotFinite {
             field: Field::Period,
         } => errors::value_error(
@@ -299,17 +378,70 @@ fn new_error(py: Python<'_>, err: Error, period: f64, tightness: f64, start: &[f
     }
 }
 
-/// Translates an error of the core's `push`.
+/// A quaternion `(w, x, y, z)`: four numbers (finite and not zero is the
+/// core's check).
+fn quaternion(py: Python<'_>, obj: &Bound<'_, PyAny>, name: &'static str) -> PyResult<[f64; 4]> {
+    let q = numbers(py, obj, name, false)?;
+    <[f64; 4]>::try_from(q.as_slice()).map_err(|_| {
+        errors::value_error(
+            py,
+            name,
+            format!(
+                "{name} must be a quaternion of 4 numbers (w, x, y, z), got {}",
+                q.len()
+            ),
+        )
+    })
+}
+
+/// Translates an error of the core's `push` (or `push_oriented`, with the
+/// orientation `q`).
 fn push_error(
     py: Python<'_>,
     err: Error,
     point: &[f64],
+    q: Option<&[f64; 4]>,
     speed: Option<f64>,
     tightness: Option<f64>,
     dim: usize,
 ) -> PyErr {
     let r = |x: f64| errors::repr(py, x);
+    let q = q.map_or(&[][..], |q| &q[..]);
     match err {
+        // `push` routes by the stream's kind (checked first), so the core's
+        // refusal of the wrong kind of push is only translated for safety.
+        Error::WrongLength {
+            field: Field::Orientation,
+            expected,
+            ..
+        } => errors::value_error(
+            py,
+            "orientation",
+            if expected == 0 {
+                "orientation is given, but the stream has no orientations".into()
+            } else {
+                "the stream carries orientations: push needs an orientation".into()
+            },
+        ),
+        Error::NotFiniteAt {
+            field: Field::Orientation,
+            ..
+        } => errors::value_error(
+            py,
+            "orientation",
+            format!("orientation must be finite, got {}", list(py, q)),
+        ),
+        Error::OutOfDomainAt {
+            field: Field::Orientation,
+            ..
+        } => errors::value_error(
+            py,
+            "orientation",
+            format!(
+                "orientation must not be the zero quaternion, got {}",
+                list(py, q)
+            ),
+        ),
         Error::WindowFull { capacity } => {
             let ahead = capacity.saturating_sub(1);
             let e = WindowFullError::new_err(format!(
@@ -388,9 +520,10 @@ fn push_error(
 impl Stream {
     #[new]
     #[pyo3(
-        signature = (limits, period, *, start, shape = "sine", capacity = 16, tightness = 0.0),
-        text_signature = "(limits, period, *, start, shape=\"sine\", capacity=16, tightness=0.0)"
+        signature = (limits, period, *, start, shape = "sine", capacity = 16, tightness = 0.0, start_orientation = None, angular_limits = None),
+        text_signature = "(limits, period, *, start, shape=\"sine\", capacity=16, tightness=0.0, start_orientation=None, angular_limits=None)"
     )]
+    #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
         limits: &Bound<'_, PyAny>,
@@ -399,6 +532,8 @@ impl Stream {
         shape: &str,
         capacity: i64,
         tightness: f64,
+        start_orientation: Option<&Bound<'_, PyAny>>,
+        angular_limits: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
         let start = numbers(py, start, "start", false)?;
         let dim = start.len();
@@ -415,6 +550,7 @@ impl Stream {
                 period,
                 tightness,
                 &start,
+                &[],
             ));
         }
         let capacity = match usize::try_from(capacity) {
@@ -444,10 +580,11 @@ impl Stream {
                     period,
                     tightness,
                     &start,
+                    &[],
                 ));
             }
             let core = StreamLimits::per_axis(v, acc, j)
-                .map_err(|e| new_error(py, e, period, tightness, &start))?;
+                .map_err(|e| new_error(py, e, period, tightness, &start, &[]))?;
             (OwnedLimits::PerAxis(a), core)
         } else {
             return Err(PyTypeError::new_err(format!(
@@ -456,12 +593,59 @@ impl Stream {
             )));
         };
         let shape = parse_shape(py, shape)?;
-        let buffers = VecBuffers::new(py, dim, capacity)?;
-        let inner = CoreStream::new(buffers, core_limits, period, shape, tightness, &start)
-            .map_err(|e| new_error(py, e, period, tightness, &start))?;
+        let orientation = match (
+            start_orientation.filter(|q| !q.is_none()),
+            angular_limits.filter(|l| !l.is_none()),
+        ) {
+            (Some(q), Some(l)) => {
+                let lim = *l
+                    .cast::<Limits>()
+                    .map_err(|_| {
+                        PyTypeError::new_err(format!(
+                            "angular_limits must be a Limits, got {}",
+                            type_name(l)
+                        ))
+                    })?
+                    .get();
+                Some((quaternion(py, q, "start_orientation")?, lim))
+            }
+            (Some(_), None) => {
+                return Err(errors::value_error(
+                    py,
+                    "angular_limits",
+                    "angular_limits (a Limits, in radians) is required with start_orientation"
+                        .into(),
+                ))
+            }
+            (None, Some(_)) => {
+                return Err(errors::value_error(
+                    py,
+                    "angular_limits",
+                    "angular_limits is given without start_orientation".into(),
+                ))
+            }
+            (None, None) => None,
+        };
+        let buffers = VecBuffers::new(py, dim, capacity, orientation.is_some())?;
+        let inner = match &orientation {
+            Some((q, lim)) => CoreStream::new_oriented(
+                buffers,
+                core_limits,
+                lim.inner,
+                period,
+                shape,
+                tightness,
+                &start,
+                q,
+            ),
+            None => CoreStream::new(buffers, core_limits, period, shape, tightness, &start),
+        };
+        let start_q = orientation.as_ref().map_or(&[][..], |(q, _)| &q[..]);
+        let inner = inner.map_err(|e| new_error(py, e, period, tightness, &start, start_q))?;
         Ok(Stream {
             inner,
             limits: owned,
+            angular_limits: orientation.map(|(_, l)| l),
             shape,
             tightness,
             capacity,
@@ -488,6 +672,14 @@ impl Stream {
     ///     speed: requested speed through it (absolute, distance units per
     ///         second, >= 0); ``None`` or ``inf``: as fast as allowed.
     ///     tightness: its blend size (>= 0); ``None``: the stream's default.
+    ///     orientation: the orientation to reach at the way point, a
+    ///         quaternion ``(w, x, y, z)`` (finite, not zero): required on a
+    ///         stream made with ``start_orientation``, refused on others. The
+    ///         rotation toward it starts when the arm passes the previous way
+    ///         point and ends when it passes this one; a rotation in progress
+    ///         is never changed by a re-plan (if the first corner after the
+    ///         re-plan point is the previous last way point, the arm stops
+    ///         there: ``"stops-at-previous:cannot-reach-blend"``).
     ///
     /// Raises:
     ///     WindowFullError: ``capacity - 1`` way points are already ahead of
@@ -509,31 +701,66 @@ impl Stream {
     /// Traceback (most recent call last):
     ///     ...
     /// ValueError: point has 2 coordinates, the stream has 1
-    #[pyo3(signature = (point, speed = None, tightness = None))]
+    #[pyo3(signature = (point, speed = None, tightness = None, orientation = None))]
     fn push(
         &mut self,
         py: Python<'_>,
         point: &Bound<'_, PyAny>,
         speed: Option<f64>,
         tightness: Option<f64>,
+        orientation: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<&'static str> {
         let point = numbers(py, point, "point", false)?;
         let dim = self.dims();
-        self.inner
-            .push(&point, speed, tightness)
+        let q = match (
+            orientation.filter(|q| !q.is_none()),
+            self.angular_limits.is_some(),
+        ) {
+            (Some(q), true) => Some(quaternion(py, q, "orientation")?),
+            (None, false) => None,
+            (None, true) => {
+                return Err(errors::value_error(
+                    py,
+                    "orientation",
+                    "the stream carries orientations (made with start_orientation): push \
+                     needs orientation=(w, x, y, z)"
+                        .into(),
+                ))
+            }
+            (Some(_), false) => {
+                return Err(errors::value_error(
+                    py,
+                    "orientation",
+                    "orientation is given, but the stream has no orientations (make it with \
+                     start_orientation and angular_limits)"
+                        .into(),
+                ))
+            }
+        };
+        let pushed = match &q {
+            Some(q) => self.inner.push_oriented(&point, q, speed, tightness),
+            None => self.inner.push(&point, speed, tightness),
+        };
+        pushed
             .map(outcome_name)
-            .map_err(|e| push_error(py, e, &point, speed, tightness, dim))
+            .map_err(|e| push_error(py, e, &point, q.as_ref(), speed, tightness, dim))
     }
 
     /// The set-point of the next period, a :class:`SetPoint` (``t``,
-    /// ``status``, ``p``, ``v``, ``a``, ``j``, ``piece``). Every call
-    /// advances the stream's clock by one period; at rest it repeats the
-    /// last way point with zero velocity, acceleration and jerk.
+    /// ``status``, ``p``, ``v``, ``a``, ``j``, ``piece``; with orientations
+    /// also ``q``, ``w``, ``dw``, ``ddw``). Every call advances the stream's
+    /// clock by one period; at rest it repeats the last way point (and its
+    /// orientation) with zero velocity, acceleration and jerk.
     fn next(&mut self, py: Python<'_>) -> SetPoint {
         let d = self.dims();
         let (mut p, mut v, mut a, mut j) = (vec![0.0; d], vec![0.0; d], vec![0.0; d], vec![0.0; d]);
         let sp = self.inner.next(&mut p, &mut v, &mut a, &mut j);
+        let row = |x: &[f64]| PyArray1::from_slice(py, x).unbind();
         SetPoint {
+            orientation: self
+                .inner
+                .orientation()
+                .map(|s| [row(&s.q), row(&s.w), row(&s.dw), row(&s.ddw)]),
             t: sp.t,
             status: status_name(sp.status),
             p: PyArray1::from_vec(py, p).unbind(),
@@ -546,9 +773,9 @@ impl Stream {
 
     /// The next ``n`` set-points at once (as ``n`` calls of :meth:`next`),
     /// into numpy arrays allocated once and filled in Rust with the GIL
-    /// released: a :class:`StreamSamples`. With ``until_done=True`` it stops
-    /// after the first set-point whose status is ``"done"`` (so at most
-    /// ``n``).
+    /// released: a :class:`StreamSamples` (with orientations, also ``q``,
+    /// ``w``, ``dw``, ``ddw``). With ``until_done=True`` it stops after the
+    /// first set-point whose status is ``"done"`` (so at most ``n``).
     ///
     /// >>> import jerkplan as jp
     /// >>> s = jp.Stream(jp.Limits(1.0, 5.0, 50.0), 0.01, start=[0.0, 0.0])
@@ -560,7 +787,9 @@ impl Stream {
     #[pyo3(signature = (n, until_done = false))]
     fn take(&mut self, py: Python<'_>, n: i64, until_done: bool) -> PyResult<StreamSamples> {
         let d = self.dims();
-        let columns = 1 + 4 * d as u64;
+        let oriented = self.angular_limits.is_some();
+        // q (4) and w, dw, ddw (3 each) with orientations.
+        let columns = 1 + 4 * d as u64 + if oriented { 13 } else { 0 };
         let cap = (5 * MAX_SAMPLES / columns).max(1);
         let n = match u64::try_from(n) {
             Ok(k) if k <= cap => {
@@ -579,7 +808,7 @@ impl Stream {
         };
         let stream = &mut self.inner;
         let cols = py.detach(move || {
-            let mut c = StreamColumns::new(n, d);
+            let mut c = StreamColumns::new(n, d, oriented);
             let mut row = [[0.0; MAX_STREAM_AXES]; 4];
             for _ in 0..n {
                 let [p, v, a, j] = &mut row;
@@ -591,6 +820,9 @@ impl Stream {
                 c.a.extend_from_slice(a);
                 c.j.extend_from_slice(j);
                 c.status.push(status_code(sp.status));
+                if let (Some(o), Some(s)) = (c.orientation.as_mut(), stream.orientation()) {
+                    o.push(&s);
+                }
                 if until_done && sp.status == Status::Done {
                     break;
                 }
@@ -681,6 +913,13 @@ impl Stream {
         self.tightness
     }
 
+    /// The angular limits (radians), or ``None`` when the stream has no
+    /// orientations.
+    #[getter]
+    fn angular_limits(&self) -> Option<Limits> {
+        self.angular_limits
+    }
+
     /// The limits: a :class:`Limits` or an :class:`AxisLimits`.
     #[getter]
     fn limits(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
@@ -692,11 +931,16 @@ impl Stream {
 
     fn __repr__(&self, py: Python<'_>) -> String {
         format!(
-            "Stream(dim={}, capacity={}, period={}, shape='{}', status='{}', time={})",
+            "Stream(dim={}, capacity={}, period={}, shape='{}'{}, status='{}', time={})",
             self.dims(),
             self.capacity(),
             errors::repr(py, self.inner.period()),
             self.shape.name(),
+            if self.angular_limits.is_some() {
+                ", oriented"
+            } else {
+                ""
+            },
             self.status(),
             errors::repr(py, self.inner.time())
         )
@@ -707,7 +951,10 @@ impl Stream {
 /// the stream's ``status`` then (``"done"``, ``"moving"``, ``"stopping"``),
 /// the state ``p``, ``v``, ``a``, ``j`` (numpy arrays of shape ``(dim,)``)
 /// and the ``piece`` of the active path it came from (a :class:`PathPiece`,
-/// ``None`` at rest).
+/// ``None`` at rest). With orientations also ``q`` (the unit quaternion
+/// ``(w, x, y, z)``, shape ``(4,)``) and the angular velocity, acceleration
+/// and jerk ``w``, ``dw``, ``ddw`` (world frame, shape ``(3,)``); otherwise
+/// those are ``None``.
 #[pyclass(frozen, module = "jerkplan._jerkplan")]
 pub struct SetPoint {
     t: f64,
@@ -717,6 +964,17 @@ pub struct SetPoint {
     a: Py<PyArray1<f64>>,
     j: Py<PyArray1<f64>>,
     piece: Option<PathPiece>,
+    /// q, w, dw, ddw.
+    orientation: Option<[Py<PyArray1<f64>>; 4]>,
+}
+
+impl SetPoint {
+    fn angular(&self, py: Python<'_>, k: usize) -> Option<Py<PyArray1<f64>>> {
+        self.orientation
+            .as_ref()
+            .and_then(|o| o.get(k))
+            .map(|x| x.clone_ref(py))
+    }
 }
 
 #[pymethods]
@@ -756,17 +1014,65 @@ impl SetPoint {
     fn piece(&self) -> Option<PathPiece> {
         self.piece.clone()
     }
+    /// Orientation ``(w, x, y, z)``, a unit quaternion, shape ``(4,)``, or
+    /// ``None``.
+    #[getter]
+    fn q(&self, py: Python<'_>) -> Option<Py<PyArray1<f64>>> {
+        self.angular(py, 0)
+    }
+    /// Angular velocity (world frame), shape ``(3,)``, or ``None``.
+    #[getter]
+    fn w(&self, py: Python<'_>) -> Option<Py<PyArray1<f64>>> {
+        self.angular(py, 1)
+    }
+    /// Angular acceleration, shape ``(3,)``, or ``None``.
+    #[getter]
+    fn dw(&self, py: Python<'_>) -> Option<Py<PyArray1<f64>>> {
+        self.angular(py, 2)
+    }
+    /// Angular jerk, shape ``(3,)``, or ``None``.
+    #[getter]
+    fn ddw(&self, py: Python<'_>) -> Option<Py<PyArray1<f64>>> {
+        self.angular(py, 3)
+    }
 
     fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
         let row =
             |x: &Py<PyArray1<f64>>| -> PyResult<String> { Ok(x.bind(py).repr()?.to_string()) };
+        let q = match self.orientation.as_ref().and_then(|o| o.first()) {
+            Some(q) => format!(", q={}", row(q)?),
+            None => String::new(),
+        };
         Ok(format!(
-            "SetPoint(t={}, status='{}', p={}, v={})",
+            "SetPoint(t={}, status='{}', p={}, v={}{q})",
             errors::repr(py, self.t),
             self.status,
             row(&self.p)?,
             row(&self.v)?
         ))
+    }
+}
+
+/// Orientation columns of [`StreamColumns`]: q (4 per set-point), w, dw,
+/// ddw (3 each).
+struct OrientationColumns([Vec<f64>; 4]);
+
+impl OrientationColumns {
+    fn new(n: usize) -> Self {
+        OrientationColumns([
+            Vec::with_capacity(4 * n),
+            Vec::with_capacity(3 * n),
+            Vec::with_capacity(3 * n),
+            Vec::with_capacity(3 * n),
+        ])
+    }
+
+    fn push(&mut self, s: &AngularState) {
+        let [q, w, dw, ddw] = &mut self.0;
+        q.extend_from_slice(&s.q);
+        w.extend_from_slice(&s.w);
+        dw.extend_from_slice(&s.dw);
+        ddw.extend_from_slice(&s.ddw);
     }
 }
 
@@ -777,10 +1083,11 @@ struct StreamColumns {
     a: Vec<f64>,
     j: Vec<f64>,
     status: Vec<u8>,
+    orientation: Option<OrientationColumns>,
 }
 
 impl StreamColumns {
-    fn new(n: usize, d: usize) -> Self {
+    fn new(n: usize, d: usize, oriented: bool) -> Self {
         let v = || Vec::with_capacity(n * d);
         StreamColumns {
             t: Vec::with_capacity(n),
@@ -789,15 +1096,26 @@ impl StreamColumns {
             a: v(),
             j: v(),
             status: Vec::with_capacity(n),
+            orientation: oriented.then(|| OrientationColumns::new(n)),
         }
     }
 
     fn into_samples(self, py: Python<'_>, dt: f64, d: usize) -> PyResult<StreamSamples> {
         let n = self.t.len();
-        let shaped = |x: Vec<f64>| -> PyResult<Py<PyArray2<f64>>> {
-            Array2::from_shape_vec((n, d), x)
+        let shaped_as = |x: Vec<f64>, cols: usize| -> PyResult<Py<PyArray2<f64>>> {
+            Array2::from_shape_vec((n, cols), x)
                 .map(|a| a.into_pyarray(py).unbind())
                 .map_err(|e| PyRuntimeError::new_err(e.to_string()))
+        };
+        let shaped = |x: Vec<f64>| shaped_as(x, d);
+        let orientation = match self.orientation {
+            Some(OrientationColumns([q, w, dw, ddw])) => Some([
+                shaped_as(q, 4)?,
+                shaped_as(w, 3)?,
+                shaped_as(dw, 3)?,
+                shaped_as(ddw, 3)?,
+            ]),
+            None => None,
         };
         // Codes to names in numpy (one vectorised take): an array of str.
         let codes = PyArray1::from_vec(py, self.status);
@@ -815,13 +1133,17 @@ impl StreamColumns {
             a: shaped(self.a)?,
             j: shaped(self.j)?,
             status,
+            orientation,
         })
     }
 }
 
 /// Set-points from :meth:`Stream.take`: ``t`` shaped ``(n,)``; ``p, v, a,
 /// j`` shaped ``(n, dim)``; ``status`` an array of ``n`` strings
-/// (``"done"``, ``"moving"``, ``"stopping"``).
+/// (``"done"``, ``"moving"``, ``"stopping"``); with orientations also ``q``
+/// ``(n, 4)`` (unit quaternions ``w, x, y, z``) and ``w, dw, ddw`` ``(n,
+/// 3)`` (angular velocity, acceleration, jerk, world frame), otherwise those
+/// are ``None``.
 #[pyclass(frozen, module = "jerkplan._jerkplan")]
 pub struct StreamSamples {
     dt: f64,
@@ -833,6 +1155,17 @@ pub struct StreamSamples {
     a: Py<PyArray2<f64>>,
     j: Py<PyArray2<f64>>,
     status: Py<PyAny>,
+    /// q, w, dw, ddw.
+    orientation: Option<[Py<PyArray2<f64>>; 4]>,
+}
+
+impl StreamSamples {
+    fn angular(&self, py: Python<'_>, k: usize) -> Option<Py<PyArray2<f64>>> {
+        self.orientation
+            .as_ref()
+            .and_then(|o| o.get(k))
+            .map(|x| x.clone_ref(py))
+    }
 }
 
 #[pymethods]
@@ -877,6 +1210,26 @@ impl StreamSamples {
     fn status(&self, py: Python<'_>) -> Py<PyAny> {
         self.status.clone_ref(py)
     }
+    /// Orientations ``(w, x, y, z)``, shape ``(n, 4)``, or ``None``.
+    #[getter]
+    fn q(&self, py: Python<'_>) -> Option<Py<PyArray2<f64>>> {
+        self.angular(py, 0)
+    }
+    /// Angular velocities (world frame), shape ``(n, 3)``, or ``None``.
+    #[getter]
+    fn w(&self, py: Python<'_>) -> Option<Py<PyArray2<f64>>> {
+        self.angular(py, 1)
+    }
+    /// Angular accelerations, shape ``(n, 3)``, or ``None``.
+    #[getter]
+    fn dw(&self, py: Python<'_>) -> Option<Py<PyArray2<f64>>> {
+        self.angular(py, 2)
+    }
+    /// Angular jerks, shape ``(n, 3)``, or ``None``.
+    #[getter]
+    fn ddw(&self, py: Python<'_>) -> Option<Py<PyArray2<f64>>> {
+        self.angular(py, 3)
+    }
 
     fn __len__(&self) -> usize {
         self.len
@@ -884,10 +1237,15 @@ impl StreamSamples {
 
     fn __repr__(&self, py: Python<'_>) -> String {
         format!(
-            "StreamSamples(n={}, dim={}, dt={})",
+            "StreamSamples(n={}, dim={}, dt={}{})",
             self.len,
             self.dim,
-            errors::repr(py, self.dt)
+            errors::repr(py, self.dt),
+            if self.orientation.is_some() {
+                ", oriented"
+            } else {
+                ""
+            }
         )
     }
 }
