@@ -255,6 +255,9 @@ impl fmt::Display for Error {
                         field.name()
                     )
                 }
+                Field::Orientation => {
+                    write!(f, "{}[{index}] must not be the zero quaternion", field.name())
+                }
                 _ => write!(f, "{}[{index}] must be positive, got {value}", field.name()),
             },
             Error::RepeatedWaypoint { index } => write!(
@@ -265,6 +268,19 @@ impl fmt::Display for Error {
             Error::TooFewWaypoints { count } => {
                 write!(f, "a path needs at least two way points, got {count}")
             }
+            Error::WrongLength {
+                field: Field::Orientation,
+                expected: 4,
+                actual: 0,
+            } => write!(
+                f,
+                "this stream carries orientations: push with one (a quaternion w, x, y, z)"
+            ),
+            Error::WrongLength {
+                field: Field::Orientation,
+                expected: 0,
+                actual: 4,
+            } => write!(f, "this stream has no orientations: push without one"),
             Error::WrongLength {
                 field,
                 expected,

@@ -337,7 +337,9 @@ pub(crate) fn max_speed_within(
     length: f64,
 ) -> f64 {
     let k = kinematics(limits, shape);
-    if cap <= w || k.distance(w, cap) <= length {
+    // The segment planner accepts a direct ramp within DISTANCE_RELATIVE of
+    // the length (round-off of the geometry): so does this test.
+    if cap <= w || k.distance(w, cap) <= length * (1.0 + DISTANCE_RELATIVE) {
         cap.max(w)
     } else {
         reachable_end_speed(&k, w, cap, length)
@@ -364,7 +366,8 @@ pub(crate) fn reachable_speed_towards(
         return max_speed_within(limits, shape, v0, target, length);
     }
     let k = kinematics(limits, shape);
-    if k.distance(v0, target) <= length || k.distance(v0, 0.0) > length {
+    let length_ok = length * (1.0 + DISTANCE_RELATIVE);
+    if k.distance(v0, target) <= length_ok || k.distance(v0, 0.0) > length_ok {
         return target;
     }
     // Invariant: dist(v0 → ok) ≤ length < dist(v0 → bad), ok < bad.
@@ -374,7 +377,7 @@ pub(crate) fn reachable_speed_towards(
         if mid == ok || mid == bad {
             break;
         }
-        if k.distance(v0, mid) <= length {
+        if k.distance(v0, mid) <= length_ok {
             ok = mid;
         } else {
             bad = mid;
@@ -821,7 +824,7 @@ mod reachable_tests {
         let d = stop_distance(&lim, shape, 1.0); // sanity: same kinematics
         assert!((d - f(1.0)).abs() < 1e-12);
         let k = RampKinematics::new(1.0, 1e6, 1.0);
-        assert!(k.distance(1.0, s) <= length);
+        assert!(k.distance(1.0, s) <= length * (1.0 + DISTANCE_RELATIVE));
         assert!(k.distance(1.0, s * 1.001) > length);
         // Speeding up is the usual bound; a feasible target is kept.
         assert_eq!(reachable_speed_towards(&lim, shape, 1.0, 1.0, length), 1.0);

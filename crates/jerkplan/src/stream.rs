@@ -1009,11 +1009,17 @@ impl<B: StreamBuffers> Stream<B> {
         write_meta(&mut dst, 0, 0.0, f64::INFINITY);
         // With orientations, a restart on a line carries the rotation in
         // progress on it (section r.next − 1), re-timed to the new start.
+        // (A section without rotation needs no carrying: it is at rest.)
         let carried = match (&osrc, r.on_point) {
-            (Some(o), false) => o.rotations.get(r.next - 1).copied().map(|mut c| {
-                c.t0 -= r.tau;
-                c
-            }),
+            (Some(o), false) => o
+                .rotations
+                .get(r.next - 1)
+                .copied()
+                .filter(|c| c.min_duration() > 0.0)
+                .map(|mut c| {
+                    c.t0 -= r.tau;
+                    c
+                }),
             _ => None,
         };
         if let (Some(os), Some(od)) = (&osrc, &mut odst) {
@@ -1181,10 +1187,15 @@ impl<B: StreamBuffers> Stream<B> {
         // blends and speeds as requests, so the motion up to the stop is the
         // one already planned), and the stop point.
         let carried = match (&osrc, r.on_point) {
-            (Some(o), false) => o.rotations.get(first).copied().map(|mut c| {
-                c.t0 -= r.tau;
-                c
-            }),
+            (Some(o), false) => o
+                .rotations
+                .get(first)
+                .copied()
+                .filter(|c| c.min_duration() > 0.0)
+                .map(|mut c| {
+                    c.t0 -= r.tau;
+                    c
+                }),
             _ => None,
         };
         let aligned = |k: usize| -> [f64; 4] {

@@ -250,10 +250,95 @@ proptest! {
         ahead in 0usize..3,
         shape in 0usize..3,
         stop_at in prop_oneof![Just(None), (0u64..3000).prop_map(Some)],
+        repeat in prop::collection::vec(any::<bool>(), 7),
     ) {
         let n = pts.len() / 3;
         let pts = &pts[..3 * n];
+        // Consecutive equal orientations on purpose (zero-angle sections).
+        let mut qs = qs;
+        for i in 1..qs.len() {
+            if repeat[i] {
+                qs[i] = qs[i - 1];
+            }
+        }
         prop_assume!((1..n).all(|i| pts[3 * i..3 * i + 3] != pts[3 * i - 3..3 * i]));
         run_stream(pts, &qs[..n], Shape::ALL[shape], tight, ahead, stop_at);
     }
+}
+
+#[test]
+fn equal_orientations_at_consecutive_way_points_still_blend() {
+    // Found by the C binding's tests: a zero-angle section was "carried"
+    // across a re-plan and its pin check failed (OutOfRange on every push).
+    let id = [1.0, 0.0, 0.0, 0.0];
+    let lim = StreamLimits::Norm(Limits::new(1.0, 5.0, 50.0).unwrap());
+    let alim = Limits::new(1.5, 6.0, 60.0).unwrap();
+    let mut s = Stream::new_oriented(
+        OrientedArrayBuffers::<3, 8>::new(),
+        lim,
+        alim,
+        DT,
+        Shape::Smooth,
+        0.05,
+        &[0.0; 3],
+        &id,
+    )
+    .unwrap();
+    s.push_oriented(&[1.0, 0.0, 0.0], &id, None, None).unwrap();
+    let (mut p, mut v, mut a, mut j) = ([0.0; 3], [0.0; 3], [0.0; 3], [0.0; 3]);
+    for _ in 0..300 {
+        s.next(&mut p, &mut v, &mut a, &mut j);
+    }
+    assert_eq!(
+        s.push_oriented(&[1.0, 1.0, 0.0], &id, None, None),
+        Ok(PushOutcome::Blended)
+    );
+    // And through the whole run checker, pushing one ahead.
+    let pts = [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 1.0, 0.0, 2.0, 1.0, 0.0];
+    let outcomes = run_stream(&pts, &[id; 4], Shape::Smooth, 0.05, 1, None);
+    assert!(outcomes.contains(&PushOutcome::Blended), "{outcomes:?}");
+}
+
+/// Regression: the first line of a re-plan is the rest of the old one, so
+/// its deceleration to the pinned corner speed fits only to round-off; the
+/// look-ahead then took the lower reachable interval (a near-stop) and the
+/// carried rotation's pin broke (OutOfRange).
+#[test]
+fn pinned_corner_reached_to_round_off() {
+    let pts = [
+        0.0,
+        0.0,
+        0.0,
+        -0.08814527028318962,
+        -0.3292278502179161,
+        0.0,
+        -0.21052238305391147,
+        -0.32371191942882716,
+        -0.22889250594511387,
+        0.0476492931973003,
+        0.0,
+        -0.44413899175815275,
+        0.0,
+        0.0,
+        0.0,
+    ];
+    let q1 = [
+        -0.22469260773300143,
+        0.7472073808987529,
+        -0.8716046606124912,
+        -0.9994079670509094,
+    ];
+    let qs = [
+        [
+            0.0,
+            0.35161801422009803,
+            0.49737804712867745,
+            0.42078710994304597,
+        ],
+        q1,
+        q1,
+        q1,
+        [0.0, 0.0, 0.0, -0.6156652785201029],
+    ];
+    run_stream(&pts, &qs, Shape::Smooth, 0.053815358150657626, 2, None);
 }
