@@ -4,7 +4,8 @@ Pushed all at once it is the planned path, bit for bit; pushed one by one
 at random moments every set-point stays within the limits, p, v, a stay
 continuous from tick to tick, and the motion ends at rest exactly at the
 last way point; late pushes, a full window, stop() and every bad input
-behave as documented.
+behave as documented. With orientations the same holds for q, w, dw, ddw
+(SPEC §5, §7).
 """
 
 from __future__ import annotations
@@ -482,3 +483,364 @@ def test_push_after_a_collinear_pass_through():
     check_motion(x, lim, 0.01)
     assert x["p"][-1].tolist() == [0.0]
     assert x["p"][:, 0].max() > 0.99  # it went to 1 first (at rest there between ticks)
+
+
+# -- orientations --------------------------------------------------------------
+
+H = math.sqrt(0.5)
+PATH_Q = [[0.0, 0.0, 0.0], [0.3, 0.0, 0.0], [0.3, 0.3, 0.0], [0.0, 0.3, 0.1]]
+Q = [[1.0, 0.0, 0.0, 0.0], [H, 0.0, 0.0, H], [0.0, 0.0, 0.0, 1.0], [H, H, 0.0, 0.0]]
+LIM_Q = jp.Limits(1.0, 5.0, 50.0)
+ALIM_Q = jp.Limits(2.0, 10.0, 100.0)
+ANGULAR = ("q", "w", "dw", "ddw")
+
+
+def oriented(**kw) -> jp.Stream:
+    args = {
+        "period": 0.001,
+        "start": PATH_Q[0],
+        "start_orientation": Q[0],
+        "angular_limits": ALIM_Q,
+        "tightness": 0.05,
+        "capacity": 8,
+        **kw,
+    }
+    return jp.Stream(LIM_Q, **args)
+
+
+def oriented_to_rest(s: jp.Stream) -> jp.StreamSamples:
+    # (26 numbers a set-point: take() allows fewer than run_to_rest's default.)
+    return run_to_rest(s, 1_000_000)
+
+
+def concat_oriented(parts: list[jp.StreamSamples]) -> dict[str, np.ndarray]:
+    return {k: np.concatenate([getattr(x, k) for x in parts]) for k in ("t", *"pvaj", *ANGULAR)}
+
+
+def same_orientation(a, b) -> bool:
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    return abs(abs(a @ b) / np.linalg.norm(a) / np.linalg.norm(b) - 1.0) < 1e-9
+
+
+def check_orientation(x: dict[str, np.ndarray], alim: jp.Limits, dt: float) -> None:
+    """Angular limits, unit quaternions, and q moving at most |w|max·dt/2."""
+    q, w, dw, ddw = (x[k] for k in ANGULAR)
+    assert q.shape[1] == 4 and w.shape[1] == dw.shape[1] == ddw.shape[1] == 3
+    assert np.isfinite(np.hstack([q, w, dw, ddw])).all()
+    for arr, m in ((w, alim.vmax), (dw, alim.amax), (ddw, alim.jmax)):
+        assert np.linalg.norm(arr, axis=1).max() <= m * SLACK
+    assert (np.abs(np.linalg.norm(q, axis=1) - 1.0) <= 1e-12).all()
+    # |dq/dt| = |w|/2 for a unit quaternion (and the core keeps q's sign).
+    dq = np.linalg.norm(np.diff(q, axis=0), axis=1)
+    assert (dq <= 0.5 * alim.vmax * dt * SLACK + 1e-12).all()
+
+
+def test_oriented_all_pushed_first_is_plan_path():
+    for shape in jp.SHAPES:
+        path = jp.plan_path(
+            PATH_Q, LIM_Q, tightness=0.05, shape=shape, orientations=Q, angular_limits=ALIM_Q
+        )
+        s = oriented(shape=shape)
+        assert [s.push(x, orientation=q) for x, q in zip(PATH_Q[1:], Q[1:])] == (
+            ["from-rest"] + ["blended"] * 2
+        )
+        assert s.time_to_end == path.duration
+        ref = path.sample(0.001)
+        out = s.take(len(ref))
+        np.testing.assert_array_equal(out.t[:-1], ref.t[:-1])
+        for k in (*"pvaj", *ANGULAR):
+            np.testing.assert_array_equal(getattr(out, k), getattr(ref, k), err_msg=k)
+        assert out.status[-1] == "done"
+        assert same_orientation(out.q[-1], Q[-1]) and not out.w[-1].any()
+        # One set-point, as next() gives it: the same numbers.
+        sp = s.next()
+        assert sp.q.tolist() == out.q[-1].tolist() and not sp.w.any()
+        assert not sp.dw.any() and not sp.ddw.any()
+
+
+# Quaternions with exact zeros, repeats (no turn), half turns and random ones;
+# not near zero (the core refuses only exactly zero).
+quaternion = st.one_of(
+    st.sampled_from([[1.0, 0, 0, 0], [0, 1.0, 0, 0], [0, 0, 0, -1.0], [H, 0, H, 0]]),
+    st.lists(st.integers(-1, 1).map(float), min_size=4, max_size=4).filter(any),
+    st.lists(st.floats(-1.0, 1.0), min_size=4, max_size=4).filter(
+        lambda q: np.linalg.norm(q) > 0.1
+    ),
+)
+
+
+@FAST
+@given(data=st.data(), pts=waypoints(), shape=shapes, eps=tightness, dt=periods)
+def test_oriented_all_pushed_first_is_plan_path_random(data, pts, shape, eps, dt):
+    lim = data.draw(limits_for(pts.shape[1]))
+    pos = st.floats(0.5, 20.0)
+    alim = jp.Limits(data.draw(pos), data.draw(pos) * 2, data.draw(pos) * 20)
+    qs = data.draw(st.lists(quaternion, min_size=len(pts), max_size=len(pts)))
+    speeds = data.draw(st.lists(speed, min_size=len(pts), max_size=len(pts)))
+    speeds[0] = speeds[-1] = None
+    path = jp.plan_path(
+        pts, lim, tightness=eps, speeds=speeds, shape=shape, orientations=qs, angular_limits=alim
+    )
+    s = jp.Stream(
+        lim,
+        dt,
+        start=pts[0],
+        shape=shape,
+        capacity=len(pts),
+        tightness=eps,
+        start_orientation=qs[0],
+        angular_limits=alim,
+    )
+    outcomes = [s.push(x, speed=v, orientation=q) for x, v, q in zip(pts[1:], speeds[1:], qs[1:])]
+    assert outcomes[0] == "from-rest" and set(outcomes) <= OUTCOMES
+    # The stream ends at the core's Path::motion_end, which for a rotation
+    # outlasting the translation (the last line stretched for it) is
+    # recomputed from the rotation plan and may differ from the path's
+    # duration in the last bits.
+    assert math.isclose(s.time_to_end, path.duration, rel_tol=4 * 2**-52)
+    ref = path.sample(dt)
+    out = s.take(len(ref))
+    # Same t = k·dt except the last: there the path's state at the stream's
+    # time (its rotation may end a few ulps after path.duration, see above).
+    np.testing.assert_array_equal(out.t[:-1], ref.t[:-1])
+    last = (*path.at(out.t[-1]), *path.orientation_at(out.t[-1]))
+    for k, end in zip((*"pvaj", *ANGULAR), last):
+        want = np.vstack([getattr(ref, k)[:-1], end])
+        np.testing.assert_array_equal(getattr(out, k), want, err_msg=k)
+    assert out.status[-1] == "done"
+
+
+@settings(
+    max_examples=100,
+    deadline=None,
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.large_base_example],
+)
+@given(
+    data=st.data(),
+    pts=waypoints(min_points=2, max_points=6),
+    shape=shapes,
+    eps=tightness,
+    dt=periods,
+    capacity=st.integers(2, 5),
+)
+def test_random_oriented_pushes_keep_every_promise(data, pts, shape, eps, dt, capacity):
+    lim = data.draw(limits_for(pts.shape[1]))
+    pos = st.floats(0.5, 20.0)
+    alim = jp.Limits(data.draw(pos), data.draw(pos) * 2, data.draw(pos) * 20)
+    qs = data.draw(st.lists(quaternion, min_size=len(pts), max_size=len(pts)))
+    s = jp.Stream(
+        lim,
+        dt,
+        start=pts[0],
+        shape=shape,
+        capacity=capacity,
+        tightness=eps,
+        start_orientation=qs[0],
+        angular_limits=alim,
+    )
+    stop_after = data.draw(st.one_of(st.none(), st.integers(1, len(pts) - 1)))
+    parts = []
+    for i, (x, q) in enumerate(zip(pts[1:], qs[1:]), start=1):
+        parts.append(s.take(data.draw(st.one_of(st.just(0), st.integers(0, 400)))))
+        for _ in range(100_000):
+            try:
+                outcome = s.push(x, orientation=q, tightness=data.draw(st.none() | tightness))
+                break
+            except jp.WindowFullError:
+                assert s.queued == capacity - 1
+                parts.append(s.take(10))
+        else:
+            pytest.fail("the window never freed")
+        assert outcome in OUTCOMES
+        if i == stop_after:
+            parts.append(s.take(data.draw(st.integers(0, 200))))
+            s.stop()
+            break
+    parts.append(oriented_to_rest(s))
+    x = concat_oriented(parts)
+    np.testing.assert_array_equal(x["t"], np.arange(len(x["t"])) * dt)
+    check_motion(x, lim, dt)
+    check_orientation(x, alim, dt)
+    # Ends at rest: exactly at the last way point in its orientation, or
+    # (stopped) in one of the way points' orientations.
+    assert not x["v"][-1].any() and not x["w"][-1].any() and not x["dw"][-1].any()
+    if stop_after is None:
+        assert x["p"][-1].tolist() == pts[-1].tolist()
+        assert same_orientation(x["q"][-1], qs[-1])
+    else:
+        assert any(same_orientation(x["q"][-1], q) for q in qs[: stop_after + 1])
+    sp = s.next()
+    assert sp.q.tolist() == x["q"][-1].tolist() and s.status == "done"
+
+
+def test_oriented_pushes_while_moving_and_properties():
+    s = oriented()
+    assert s.angular_limits == ALIM_Q and "oriented" in repr(s)
+    sp = s.next()  # at rest, in the start orientation
+    assert sp.q.tolist() == Q[0] and sp.w.tolist() == [0.0] * 3 and "q=array" in repr(sp)
+    assert s.push(PATH_Q[1], orientation=np.array(Q[1])) == "from-rest"
+    parts = []
+    for x, q in zip(PATH_Q[2:], Q[2:]):
+        parts.append(s.take(150))
+        assert s.push(x, orientation=tuple(q)) in OUTCOMES
+    parts.append(oriented_to_rest(s))
+    assert "oriented" in repr(parts[0]) and parts[0].q.shape == (150, 4)
+    x = concat_oriented(parts)
+    check_motion(x, LIM_Q, 0.001)
+    check_orientation(x, ALIM_Q, 0.001)
+    assert x["p"][-1].tolist() == PATH_Q[-1] and same_orientation(x["q"][-1], Q[-1])
+    # A quaternion is normalised, and -q is the same orientation.
+    s.push(PATH_Q[0], orientation=[-2.0, 0.0, 0.0, 0.0])
+    end = oriented_to_rest(s)
+    assert same_orientation(end.q[-1], Q[0])
+    check_orientation(concat_oriented([end]), ALIM_Q, 0.001)
+
+
+def test_non_oriented_stream_has_no_orientation_arrays():
+    s = stream_52()
+    assert s.angular_limits is None and "oriented" not in repr(s)
+    s.push(PATH_52[1])
+    sp, out = s.next(), s.take(3)
+    assert (sp.q, sp.w, sp.dw, sp.ddw) == (None, None, None, None)
+    assert (out.q, out.w, out.dw, out.ddw) == (None, None, None, None)
+    assert "oriented" not in repr(out) and "q=" not in repr(sp)
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "field", "message"),
+    [
+        (
+            {"angular_limits": None},
+            "angular_limits",
+            "angular_limits (a Limits, in radians) is required with start_orientation",
+        ),
+        (
+            {"start_orientation": None},
+            "angular_limits",
+            "angular_limits is given without start_orientation",
+        ),
+        (
+            {"start_orientation": [0, 0, 0, 0]},
+            "start_orientation",
+            "start_orientation must not be the zero quaternion, got [0.0, 0.0, 0.0, 0.0]",
+        ),
+        (
+            {"start_orientation": [1, math.nan, 0, 0]},
+            "start_orientation",
+            "start_orientation must be finite, got [1.0, nan, 0.0, 0.0]",
+        ),
+        (
+            {"start_orientation": [1, 0, 0]},
+            "start_orientation",
+            "start_orientation must be a quaternion of 4 numbers (w, x, y, z), got 3",
+        ),
+        (
+            {"start_orientation": "wxyz"},
+            "start_orientation",
+            "start_orientation must be a sequence of numbers, got str",
+        ),
+        ({"period": 0.0}, "period", "period must be positive, got 0.0"),
+    ],
+)
+def test_bad_oriented_constructor_arguments(kwargs, field, message):
+    with pytest.raises(ValueError) as e:
+        oriented(**kwargs)
+    assert message in str(e.value)
+    assert e.value.field == field
+
+
+def test_bad_oriented_constructor_types():
+    with pytest.raises(TypeError, match="angular_limits must be a Limits, got tuple"):
+        oriented(angular_limits=(1.0, 1.0, 1.0))
+    axis = jp.AxisLimits([1.0] * 3, [1.0] * 3, [1.0] * 3)
+    with pytest.raises(TypeError, match="angular_limits must be a Limits, got AxisLimits"):
+        oriented(angular_limits=axis)
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "field", "message"),
+    [
+        ({}, "orientation", "the stream carries orientations (made with start_orientation)"),
+        ({"orientation": None}, "orientation", "push needs orientation=(w, x, y, z)"),
+        (
+            {"orientation": [0.0, 0.0, 0.0, 0.0]},
+            "orientation",
+            "orientation must not be the zero quaternion, got [0.0, 0.0, 0.0, 0.0]",
+        ),
+        (
+            {"orientation": [1.0, 0.0, math.inf, 0.0]},
+            "orientation",
+            "orientation must be finite, got [1.0, 0.0, inf, 0.0]",
+        ),
+        (
+            {"orientation": [1.0] * 5},
+            "orientation",
+            "orientation must be a quaternion of 4 numbers (w, x, y, z), got 5",
+        ),
+        ({"orientation": 1.0}, "orientation", "orientation must be a sequence of numbers"),
+        ({"orientation": [1, "x", 0, 0]}, "orientation", "orientation[1] must be a number"),
+        # The point is still checked first, as without orientations.
+        ({"point": [1.0], "orientation": [1, 0, 0, 0]}, "point", "point has 1 coordinates"),
+        ({"point": PATH_Q[0], "orientation": Q[1]}, "point", "repeats the previous way point"),
+        ({"speed": -1.0, "orientation": Q[1]}, "speed", "speed must be >= 0"),
+    ],
+)
+def test_bad_oriented_push_arguments(kwargs, field, message):
+    s = oriented()
+    args = {"point": PATH_Q[1], **kwargs}
+    with pytest.raises(ValueError) as e:
+        s.push(**args)
+    assert message in str(e.value)
+    assert e.value.field == field
+    # Nothing changed: still at rest, and a good push works.
+    assert s.status == "done" and s.queued == 0
+    assert s.push(PATH_Q[1], orientation=Q[1]) == "from-rest"
+
+
+def test_orientation_on_a_plain_stream_is_refused():
+    s = stream_52()
+    with pytest.raises(ValueError, match="orientation is given, but the stream has no") as e:
+        s.push(PATH_52[1], orientation=[1.0, 0.0, 0.0, 0.0])
+    assert e.value.field == "orientation"
+    assert s.status == "done" and s.queued == 0
+    assert s.push(PATH_52[1], orientation=None) == "from-rest"
+
+
+def test_oriented_full_window_and_stop():
+    s = oriented(capacity=3)
+    s.push(PATH_Q[1], orientation=Q[1])
+    s.push(PATH_Q[2], orientation=Q[2])
+    with pytest.raises(jp.WindowFullError):
+        s.push(PATH_Q[3], orientation=Q[3])
+    parts = [s.take(300)]
+    s.stop()
+    with pytest.raises(jp.StoppingError):
+        s.push(PATH_Q[3], orientation=Q[3])
+    parts.append(oriented_to_rest(s))
+    x = concat_oriented(parts)
+    check_motion(x, LIM_Q, 0.001)
+    check_orientation(x, ALIM_Q, 0.001)
+    assert any(same_orientation(x["q"][-1], q) for q in Q[:3])
+    assert s.push(PATH_Q[3], orientation=Q[3]) == "from-rest"
+    end = oriented_to_rest(s)
+    assert end.p[-1].tolist() == PATH_Q[3] and same_orientation(end.q[-1], Q[3])
+
+
+# -- regression (core bug, fixed) --------------------------------------------
+
+
+@pytest.mark.parametrize("same", [[1.0, 0.0, 0.0, 0.0], [-2.0, 0.0, 0.0, 0.0]])
+def test_push_on_a_section_without_rotation(same):
+    # Equal orientations (up to sign and scale) at both ends of the section
+    # the arm is on: the re-plan once carried its zero-angle rotation, which
+    # "ended" at its start and never at the pinned first corner, and every
+    # push while moving was refused with OutOfRange.
+    s = oriented()
+    assert s.push(PATH_Q[1], orientation=same) == "from-rest"
+    parts = [s.take(10)]
+    assert s.push(PATH_Q[2], orientation=Q[2]) in OUTCOMES
+    parts.append(oriented_to_rest(s))
+    x = concat_oriented(parts)
+    check_motion(x, LIM_Q, 0.001)
+    check_orientation(x, ALIM_Q, 0.001)
+    assert x["p"][-1].tolist() == PATH_Q[2] and same_orientation(x["q"][-1], Q[2])
