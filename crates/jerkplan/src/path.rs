@@ -1005,10 +1005,17 @@ impl<'a> Path<'a> {
     /// when the last section's rotation outlasts it (a stream's stop lets a
     /// rotation in progress finish with the arm at rest).
     pub fn motion_end(&self) -> f64 {
-        self.rotations
+        let rotation_end = self
+            .rotations
             .and_then(|r| r.get(r.len().saturating_sub(2)))
-            .map_or(self.duration, |x| x.t0 + x.stretch * x.min_duration())
-            .max(self.duration)
+            .map_or(self.duration, |x| x.t0 + x.stretch * x.min_duration());
+        // A last section stretched to the translation's end matches it only
+        // to round-off: that is the same instant, and the end is at rest.
+        if rotation_end <= self.duration * (1.0 + 1e-12) {
+            self.duration
+        } else {
+            rotation_end
+        }
     }
 
     /// The rotation plan of section `i` (way point `i` to `i + 1`).

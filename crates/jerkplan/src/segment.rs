@@ -220,12 +220,20 @@ pub fn plan_segment(
     } else {
         let pk = peak::solve(&k, u1, u2, v_usable, dist, direct);
         let (w_hi, w_lo) = (pk.x * pk.x, pk.x * pk.x + (v_lo - u1.min(u2)));
-        let (dv1, dv2) = if u1 >= u2 {
-            (w_hi, -w_lo)
+        if w_hi <= f64::EPSILON * v_lo {
+            // The peak rises above v_lo by less than an ulp of it: no ramp
+            // a double can represent (its quintic's coefficients would
+            // overflow); cruising at v_lo covers the distance to round-off
+            // (found by a 1e-151 line between collinear way points).
+            (v_lo, v_lo - u1, u2 - v_lo, direct, pk.iterations)
         } else {
-            (w_lo, -w_hi)
-        };
-        (v_lo + w_hi, dv1, dv2, pk.distance, pk.iterations)
+            let (dv1, dv2) = if u1 >= u2 {
+                (w_hi, -w_lo)
+            } else {
+                (w_lo, -w_hi)
+            };
+            (v_lo + w_hi, dv1, dv2, pk.distance, pk.iterations)
+        }
     };
     let mut t_cruise = if v_peak > 0.0 {
         (dist - s_peak).max(0.0) / v_peak

@@ -640,3 +640,22 @@ fn collinear_passes_through_even_at_tightness_zero_and_tiny_speeds_stop() {
     assert_eq!(path.waypoint(1).unwrap().speed(), 0.0);
     check_path(&path, &pts2, &lim, Shape::Sine, 200);
 }
+
+#[test]
+fn collinear_pass_through_a_tiny_line() {
+    // Found by the Python binding's random paths: a 1e-151 line between
+    // collinear way points, passed at speed, asked for a speed bump below
+    // an ulp of that speed (its quintic overflowed: OutOfRange).
+    let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+    let pts = [1.0, 1e-151, 0.0, -1.0];
+    for shape in Shape::ALL {
+        let mut slots = [WaypointPlan::default(); 4];
+        let opts = PathOptions {
+            shape,
+            ..Default::default()
+        };
+        let path = plan_path(&pts, 1, &lim, &opts, &mut slots).unwrap();
+        assert!(path.waypoint(1).unwrap().speed() > 0.0);
+        check_path(&path, &pts, &lim, shape, 100);
+    }
+}
