@@ -258,10 +258,6 @@ def test_random_paths_keep_limits_rest_and_tightness(req):
     try:
         path = jp.plan_path(points, lim, tightness=tightness, speeds=speeds, shape=shape)
     except ValueError as e:
-        # Known core bug (test_core_bug_collinear_pass_through_a_tiny_line):
-        # drop the case until it is fixed, keep looking for others.
-        gaps = np.abs(np.diff(points, axis=0)).max(axis=1)  # (a 2-norm would underflow)
-        assume(not (CORE_BUG_TINY in str(e) and ((gaps > 0) & (gaps < 1e-100)).any()))
         # Hypothesis repeats points on purpose: refused by index.
         assert "repeats" in str(e) and e.field == "points"
         assume(False)
@@ -273,22 +269,13 @@ def test_random_paths_keep_limits_rest_and_tightness(req):
                 assert got <= want
 
 
-# ------------------------------------------------------------ known core bug
+# ---------------------------------------------------- a fixed core bug
 
-# The core's message for test_core_bug_collinear_pass_through_a_tiny_line.
-CORE_BUG_TINY = "overflow f64"
-
-
-@pytest.mark.xfail(
-    strict=True,
-    raises=ValueError,
-    reason="core bug: collinear way points pass through at speed (10e9c84), and a "
-    "line shorter than about 1e-107 between two of them is then traversed in ~1e-151 s; "
-    "the sine and smooth quintics over it overflow: OutOfRange ('the request's numbers "
-    "overflow f64'). Constant jerk plans it, and so does a stop there (a reversal).",
-)
-@pytest.mark.parametrize("shape", ["sine", "smooth"])
-def test_core_bug_collinear_pass_through_a_tiny_line(shape):
+# Collinear way points pass through at speed; a line shorter than about
+# 1e-107 between two of them once asked the core for a speed bump below an
+# ulp of that speed, whose quintic overflowed (OutOfRange). Now a cruise.
+@pytest.mark.parametrize("shape", jp.SHAPES)
+def test_collinear_pass_through_a_tiny_line(shape):
     path = jp.plan_path([[1.0], [1e-151], [0.0], [-1.0]], jp.Limits(4.0, 10.0, 100.0), shape=shape)
     assert path.waypoints[:, 0].tolist() == [1.0, 1e-151, 0.0, -1.0]
     p, v, _, _ = path.at(path.duration)
