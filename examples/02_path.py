@@ -4,7 +4,7 @@ Way points (10, 10), (2, 80), (100, 100), (150, 50), (100, 10) mm under vmax
 259 mm/s, amax 890 mm/s², jmax 8900 mm/s³ on the norms. Planned with
 tightness 10 mm (blends around the corners) and 0 (a stop at each corner);
 prints both durations and, for tightness 10, the pieces and the speeds
-through the way points. Mirrored by ``examples/c/01_path.cpp``::
+through the way points. Mirrored by ``examples/c/02_path.cpp``::
 
     python3 examples/02_path.py
 """

@@ -1,5 +1,5 @@
 """Example 03 (Python): the thesis §5.2 path streamed to a 1 kHz controller,
-with the way points arriving late. Mirrored by ``examples/c/02_stream.cpp``.
+with the way points arriving late. Mirrored by ``examples/c/03_stream.cpp``.
 
 A simulated control loop asks the stream for one set-point per millisecond.
 The way points (10, 10), (2, 80), (100, 100), (150, 50), (100, 10) are not

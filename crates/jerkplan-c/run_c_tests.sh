@@ -3,9 +3,9 @@
 # scratch prefix, and runs against that install:
 #   1. tests/c/test_errors.c via CMake find_package, static and shared;
 #   2. the same test via pkg-config and plain cc (the .pc file);
-#   3. examples/c/01_path.cpp via CMake find_package (the README's two
+#   3. examples/c/01_segment.cpp and 02_path.cpp via CMake find_package (the README's two
 #      lines), run, and its CSV checked;
-#   4. examples/c/02_stream.cpp (same build), run with two lead times,
+#   4. examples/c/03_stream.cpp (same build), run with two lead times,
 #      its CSV, summary and exit status checked.
 # All C and C++ is compiled with -Wall -Wextra -Wpedantic -Werror. Exits
 # non-zero on any failure.
@@ -42,31 +42,33 @@ cc -std=c11 -Wall -Wextra -Wpedantic -Werror "$crate/tests/c/test_errors.c" \
   -o "$build/test_errors_pkgconfig"
 "$build/test_errors_pkgconfig"
 
-echo "== C++ example 01_path (CMake find_package, jerkplan::jerkplan)"
+echo "== C++ examples 01_segment, 02_path (CMake find_package, jerkplan::jerkplan)"
 cmake -S "$root/examples/c" -B "$build/example" -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
 cmake --build "$build/example"
-"$build/example/01_path" >"$build/01_path.csv" 2>"$build/01_path.log"
+"$build/example/01_segment" >"$build/01_segment.txt"
+grep -q "^control points (8):$" "$build/01_segment.txt"
+"$build/example/02_path" >"$build/02_path.csv" 2>"$build/02_path.log"
 # Header, one row per millisecond, the final instant last at (100, 10).
-rows="$(wc -l <"$build/01_path.csv")"
-head -n 1 "$build/01_path.csv" | grep -qx 't,x,y,vx,vy,ax,ay,jx,jy'
-tail -n 1 "$build/01_path.csv" | awk -F, '{ exit !($2 == 100 && $3 == 10 && $4 == 0 && $5 == 0) }'
-duration="$(sed -n 's/^duration \([0-9.]*\) s.*/\1/p' "$build/01_path.log")"
+rows="$(wc -l <"$build/02_path.csv")"
+head -n 1 "$build/02_path.csv" | grep -qx 't,x,y,vx,vy,ax,ay,jx,jy'
+tail -n 1 "$build/02_path.csv" | awk -F, '{ exit !($2 == 100 && $3 == 10 && $4 == 0 && $5 == 0) }'
+duration="$(sed -n 's/^duration \([0-9.]*\) s.*/\1/p' "$build/02_path.log")"
 awk -v r="$rows" -v d="$duration" 'BEGIN { n = int(d * 1000); if (n < d * 1000) n++; exit !(r == n + 2) }'
-echo "01_path: $((rows - 1)) set-points over ${duration} s, ends at rest at (100, 10)"
+echo "02_path: $((rows - 1)) set-points over ${duration} s, ends at rest at (100, 10)"
 
-echo "== C++ example 02_stream (same build): way points pushed 50 ms before the end, then 1 s"
+echo "== C++ example 03_stream (same build): way points pushed 50 ms before the end, then 1 s"
 # The example itself fails (exit 1) on a limit broken by more than 1e-9
 # relative or an end away from rest at (100, 10); here also the CSV and the
 # outcomes: 50 ms is inside every last deceleration (the arm stops at each
 # way point), 1 s lets two corners blend.
-"$build/example/02_stream" >"$build/02_stream.csv" 2>"$build/02_stream.log"
-cat "$build/02_stream.log"
-head -n 1 "$build/02_stream.csv" | grep -qx 't,p0,p1,v0,v1,a0,a1,j0,j1'
-tail -n 1 "$build/02_stream.csv" | awk -F, '{ exit !($2 == 100 && $3 == 10 && $4 == 0 && $5 == 0) }'
-rows="$(wc -l <"$build/02_stream.csv")"
-grep -q "^02_stream: lead 0.05 s, $((rows - 1)) set-points; pushes: 1 from rest, 0 blended, 3 stop (decelerating), 0 stop (cannot reach blend);.* at rest$" \
-  "$build/02_stream.log"
-"$build/example/02_stream" 1 >/dev/null 2>"$build/02_stream_1s.log"
-cat "$build/02_stream_1s.log"
-grep -q "pushes: 1 from rest, [1-3] blended, .* at rest$" "$build/02_stream_1s.log"
+"$build/example/03_stream" >"$build/03_stream.csv" 2>"$build/03_stream.log"
+cat "$build/03_stream.log"
+head -n 1 "$build/03_stream.csv" | grep -qx 't,p0,p1,v0,v1,a0,a1,j0,j1'
+tail -n 1 "$build/03_stream.csv" | awk -F, '{ exit !($2 == 100 && $3 == 10 && $4 == 0 && $5 == 0) }'
+rows="$(wc -l <"$build/03_stream.csv")"
+grep -q "^03_stream: lead 0.05 s, $((rows - 1)) set-points; pushes: 1 from rest, 0 blended, 3 stop (decelerating), 0 stop (cannot reach blend);.* at rest$" \
+  "$build/03_stream.log"
+"$build/example/03_stream" 1 >/dev/null 2>"$build/03_stream_1s.log"
+cat "$build/03_stream_1s.log"
+grep -q "pushes: 1 from rest, [1-3] blended, .* at rest$" "$build/03_stream_1s.log"
 echo "C ABI tests passed"

@@ -1,4 +1,5 @@
-// Example 01 (C++17): the thesis §5.2 path through the C ABI.
+// Example 02 (C++17): the thesis §5.2 path through the C ABI (mirrors
+// examples/02_path.py).
 //
 // Five way points in the plane, vmax 259 mm/s, amax 890 mm/s², jmax
 // 8900 mm/s³ on the norms, tightness 10 mm. Prints the set-points at 1 kHz

@@ -1,5 +1,6 @@
-// Example 02 (C++17): the thesis §5.2 path streamed to a 1 kHz controller
-// through the C ABI, with the way points arriving late.
+// Example 03 (C++17): the thesis §5.2 path streamed to a 1 kHz controller
+// through the C ABI, with the way points arriving late (mirrors
+// examples/03_stream.py).
 //
 // A simulated control loop calls jp_stream_next once per millisecond. The
 // way points (10,10), (2,80), (100,100), (150,50), (100,10) are not known
@@ -126,7 +127,7 @@ int main(int argc, char **argv) {
   const bool at_rest = sp.status == JP_STREAM_DONE && p[0] == goal[0] && p[1] == goal[1] &&
                        norm(v) == 0.0 && norm(a) == 0.0;
   std::fprintf(stderr,
-               "02_stream: lead %g s, %ld set-points; pushes: %ld from rest, %ld blended, %ld "
+               "03_stream: lead %g s, %ld set-points; pushes: %ld from rest, %ld blended, %ld "
                "stop (decelerating), %ld stop (cannot reach blend); worst |v|/vmax %.9f, "
                "|a|/amax %.9f, |j|/jmax %.9f; final (%.9g, %.9g)%s\n",
                lead, setpoints, outcomes[JP_PUSH_FROM_REST], outcomes[JP_PUSH_BLENDED],
@@ -134,7 +135,7 @@ int main(int argc, char **argv) {
                outcomes[JP_PUSH_STOPS_AT_PREVIOUS_CANNOT_REACH_BLEND], worst[0], worst[1],
                worst[2], p[0], p[1], at_rest ? " at rest" : " NOT AT REST");
   if (!within_limits) {
-    std::fprintf(stderr, "02_stream: a set-point exceeds a limit by more than 1e-9 relative\n");
+    std::fprintf(stderr, "03_stream: a set-point exceeds a limit by more than 1e-9 relative\n");
   }
   return within_limits && at_rest ? 0 : 1;
 }
