@@ -447,8 +447,11 @@ fn plan<'a>(
             if let Some(rot) = r.get_mut(i) {
                 rot.t0 = t0;
                 let need = rot.min_duration();
-                rot.stretch = if need > 0.0 && i + 1 < n {
-                    ((t1 - t0) / need).max(1.0)
+                // A rotation so small that stretching it overflows (a
+                // subnormal duration) is left unstretched: it is over at once.
+                let stretch = (t1 - t0) / need;
+                rot.stretch = if need > 0.0 && i + 1 < n && stretch.is_finite() {
+                    stretch.max(1.0)
                 } else {
                     1.0
                 };
@@ -554,6 +557,11 @@ fn validate(
             field: Field::Waypoint,
             index: index / dim,
         });
+    }
+    // Headroom of 2 on the coordinates, as for segments: a point on a line
+    // or blend near f64::MAX would round to ±inf.
+    if points.iter().any(|x| !(2.0 * x).is_finite()) {
+        return Err(Error::OutOfRange);
     }
     if capacity < n {
         return Err(Error::WrongLength {

@@ -682,6 +682,11 @@ impl<B: StreamBuffers> Stream<B> {
         start: &[f64],
     ) -> Result<Self, Error> {
         check_positive(period, Field::Period)?;
+        // t = k·period must stay finite for every tick count k: u64::MAX
+        // ticks of at most 9e288 each.
+        if !(period * u64::MAX as f64).is_finite() {
+            return Err(Error::OutOfRange);
+        }
         if !tightness.is_finite() {
             return Err(Error::NotFinite {
                 field: Field::Tightness,
