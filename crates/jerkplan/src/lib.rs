@@ -6,9 +6,13 @@
 //! eight control points, shaped by an acceleration template ([`Shape`]),
 //! near time-optimal under velocity, acceleration and jerk limits.
 //!
-//! The pipeline reads off the modules: [`limits`] → [`shape`] → ramp (one
-//! velocity ramp) → peak (the exact peak velocity) → [`segment`] (the case
-//! analysis of thesis §3.5) → [`quintic`] → [`sampling`].
+//! The pipeline of SPEC §1 reads off the modules: [`limits`] → [`shape`] →
+//! ramp (one velocity ramp) → peak (the exact peak velocity) → [`segment`]
+//! (the case analysis of thesis §3.5) → [`quintic`] → [`sampling`]; through
+//! many way points, [`path`] (straight lines, effective tightness,
+//! look-ahead speed passes) with [`blend`] (eqs. 20–23) and [`orientation`];
+//! online, [`stream`] (way points pushed while the arm moves, set-points at
+//! a fixed period). Tolerances are named in [`tolerance`].
 //!
 //! `no_std`, no heap allocation, no `unsafe`, and no panic reachable from
 //! any input: every failure is a typed [`Error`].
