@@ -307,14 +307,21 @@ pub fn plan_segment(
 /// (the ramp distance is not monotone in the end speed there), by bisection
 /// on `dist(u1 → v) ≤ dist` (64 halvings).
 fn reachable_end_speed(k: &RampKinematics, u1: f64, u2: f64, dist: f64) -> f64 {
-    // Invariant: dist(u1 → ok) ≤ dist < dist(u1 → bad); ok = u1 always fits.
-    let (mut ok, mut bad) = (u1, u2);
+    // ok = u1 always fits (zero distance).
+    bisect_end_speed(k, u1, u1, u2, dist)
+}
+
+/// The end speed between `ok` and `bad` where the direct ramp from `v0`
+/// stops fitting in `length`, by bisection (at most 64 halvings, bounded
+/// work). Invariant: `dist(v0 → ok) ≤ length < dist(v0 → bad)`; returns
+/// the fitting side.
+fn bisect_end_speed(k: &RampKinematics, v0: f64, mut ok: f64, mut bad: f64, length: f64) -> f64 {
     for _ in 0..64 {
         let mid = 0.5 * (ok + bad);
         if mid == ok || mid == bad {
             break;
         }
-        if k.distance(u1, mid) <= dist {
+        if k.distance(v0, mid) <= length {
             ok = mid;
         } else {
             bad = mid;
@@ -378,20 +385,8 @@ pub(crate) fn reachable_speed_towards(
     if k.distance(v0, target) <= length_ok || k.distance(v0, 0.0) > length_ok {
         return target;
     }
-    // Invariant: dist(v0 → ok) ≤ length < dist(v0 → bad), ok < bad.
-    let (mut ok, mut bad) = (0.0, target);
-    for _ in 0..64 {
-        let mid = 0.5 * (ok + bad);
-        if mid == ok || mid == bad {
-            break;
-        }
-        if k.distance(v0, mid) <= length_ok {
-            ok = mid;
-        } else {
-            bad = mid;
-        }
-    }
-    ok
+    // Stopping fits, `target` does not: the boundary of [0, s*].
+    bisect_end_speed(&k, v0, 0.0, target, length_ok)
 }
 
 /// Distance the direct ramp from speed `v` to rest takes (the stream's

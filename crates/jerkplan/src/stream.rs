@@ -1015,18 +1015,7 @@ impl<B: StreamBuffers> Stream<B> {
         // With orientations, a restart on a line carries the rotation in
         // progress on it (section r.next − 1), re-timed to the new start.
         // (A section without rotation needs no carrying: it is at rest.)
-        let carried = match (&osrc, r.on_point) {
-            (Some(o), false) => o
-                .rotations
-                .get(r.next - 1)
-                .copied()
-                .filter(|c| c.min_duration() > 0.0)
-                .map(|mut c| {
-                    c.t0 -= r.tau;
-                    c
-                }),
-            _ => None,
-        };
+        let carried = osrc.as_ref().and_then(|o| carried_rotation(o, &r));
         if let (Some(os), Some(od)) = (&osrc, &mut odst) {
             // Way point 0's orientation: the carried section's start, or
             // the way point the arm rests at.
@@ -1034,10 +1023,7 @@ impl<B: StreamBuffers> Stream<B> {
             let k = r.next.saturating_sub(1);
             let q0 = match (carried, active.n >= 2) {
                 (Some(c), _) => c.start(),
-                (None, true) => os
-                    .rotations
-                    .get(k)
-                    .map_or(quaternion_at(os.quaternions, k), |x| x.start()),
+                (None, true) => planned_quaternion(os, k),
                 (None, false) => quaternion_at(os.quaternions, k),
             };
             write_quaternion(od.quaternions, 0, &q0);
@@ -1191,24 +1177,10 @@ impl<B: StreamBuffers> Stream<B> {
         // The new path: the restart point, the corners passed (their planned
         // blends and speeds as requests, so the motion up to the stop is the
         // one already planned), and the stop point.
-        let carried = match (&osrc, r.on_point) {
-            (Some(o), false) => o
-                .rotations
-                .get(first)
-                .copied()
-                .filter(|c| c.min_duration() > 0.0)
-                .map(|mut c| {
-                    c.t0 -= r.tau;
-                    c
-                }),
-            _ => None,
-        };
-        let aligned = |k: usize| -> [f64; 4] {
-            osrc.as_ref().map_or([1.0, 0.0, 0.0, 0.0], |o| {
-                o.rotations
-                    .get(k)
-                    .map_or(quaternion_at(o.quaternions, k), |x| x.start())
-            })
+        let carried = osrc.as_ref().and_then(|o| carried_rotation(o, &r));
+        let aligned = |k: usize| {
+            osrc.as_ref()
+                .map_or([1.0, 0.0, 0.0, 0.0], |o| planned_quaternion(o, k))
         };
         let mut n = 0;
         let q0 = carried.map_or_else(|| aligned(first), |c| c.start());
@@ -1441,6 +1413,31 @@ fn plan_with_fallback(
             Err(first)
         }
     }
+}
+
+/// The rotation in progress at a restart on a line (section `r.next − 1`),
+/// re-timed to start relative to the new path; `None` at a way point (the
+/// rotation is at rest there) and for a section without rotation (nothing
+/// to carry, and no pin needed).
+fn carried_rotation(o: &OrientationWindow<'_>, r: &Restart) -> Option<RotationPlan> {
+    if r.on_point {
+        return None;
+    }
+    let mut c = o.rotations.get(r.next.checked_sub(1)?).copied()?;
+    if !(c.min_duration() > 0.0) {
+        return None;
+    }
+    c.t0 -= r.tau;
+    Some(c)
+}
+
+/// Way point `k`'s orientation as the planned path has it (normalised and
+/// sign-aligned with its predecessors, so q never flips sign across a
+/// re-plan); the pushed quaternion if the slot was never planned.
+fn planned_quaternion(o: &OrientationWindow<'_>, k: usize) -> [f64; 4] {
+    o.rotations
+        .get(k)
+        .map_or(quaternion_at(o.quaternions, k), |x| x.start())
 }
 
 /// A usable quaternion: finite, not zero.
