@@ -15,6 +15,10 @@ Input (see ``jerkplan plan --help``)::
     # every way point or none. A 1-D file with two way points (and no q) is
     # a segment, anything else a path.
 
+YAML numbers follow YAML 1.2's core schema (``8e4``, ``1E-3``, ``.5``,
+``-2.``, ``+1``; ``010`` is ten), not PyYAML's YAML 1.1; quoted numbers are
+text and refused where a number is needed.
+
 Every problem raises :class:`InputError`, whose one-line message names the
 file, the field (``limits.vmax``, ``waypoints[2].p[1]``) and what is wrong.
 
@@ -28,11 +32,12 @@ import contextlib
 import json
 import math
 import os
+import re
 import tempfile
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import IO, Any
+from typing import IO, Any, ClassVar
 
 import numpy as np
 
@@ -126,12 +131,84 @@ def _parse_text(text: str, suffix: str, source: str) -> Any:
     import yaml
 
     try:
-        return yaml.safe_load(text)
+        # A SafeLoader subclass: no arbitrary objects, as with yaml.safe_load.
+        return yaml.load(text, Loader=_yaml_loader())
+    except ValueError as e:
+        # An explicitly tagged scalar that is no number (`!!int abc`).
+        raise InputError(source, None, f"malformed YAML: {e}") from None
     except yaml.YAMLError as e:
         mark = getattr(e, "problem_mark", None)
         where = f"line {mark.line + 1}, column {mark.column + 1}" if mark else None
         problem = getattr(e, "problem", None) or str(e).splitlines()[0]
         raise InputError(source, where, f"malformed YAML: {problem}") from None
+
+
+# Numbers are read by YAML 1.2's core schema
+# (https://yaml.org/spec/1.2.2/#1023-core-schema), not PyYAML's YAML 1.1:
+# 1.1's float needs a "." and a signed exponent, so `8e4`, `1E-3` and
+# `8.9e3` stayed text, and 1.1 reads `010` as octal 8, `1:30` as 90 and
+# `1_000` as 1000. Only plain (unquoted) scalars are resolved: a quoted
+# "8e4" is text, and refused where a number is needed.
+_YAML12_INT = re.compile(r"^(?:[-+]?[0-9]+|0o[0-7]+|0x[0-9a-fA-F]+)$")
+_YAML12_FLOAT = re.compile(
+    r"^(?:[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)(?:[eE][-+]?[0-9]+)?"
+    r"|[-+]?\.(?:inf|Inf|INF)|\.(?:nan|NaN|NAN))$"
+)
+_INT_TAG = "tag:yaml.org,2002:int"
+_FLOAT_TAG = "tag:yaml.org,2002:float"
+_LOADER: Any = None
+
+
+def _yaml_loader() -> Any:
+    """PyYAML's ``SafeLoader`` with YAML 1.2 core-schema numbers.
+
+    Integers: ``12``, ``+1``, ``-3``, ``010`` (ten), ``0o17``, ``0x1F``.
+    Floats: ``8e4``, ``1E-3``, ``8.9e+3``, ``.5``, ``-2.``, ``.inf``, ``.nan``
+    (the last two are numbers, refused later as not finite). Anything else is
+    text (``1_000``, ``1:30``, ``8 e4``), which a number field refuses.
+    Everything else (strings, booleans, null, mappings) is read as by
+    ``yaml.safe_load``; the loader constructs no arbitrary objects.
+    """
+    global _LOADER
+    if _LOADER is None:
+        import yaml
+
+        class Loader(yaml.SafeLoader):
+            # The 1.1 resolvers minus int and float (a per-class copy: the
+            # shared SafeLoader is left as it is).
+            yaml_implicit_resolvers: ClassVar[dict[Any, list[Any]]] = {
+                first: [(tag, rx) for tag, rx in rules if tag not in (_INT_TAG, _FLOAT_TAG)]
+                for first, rules in yaml.SafeLoader.yaml_implicit_resolvers.items()
+            }
+
+        Loader.add_implicit_resolver(_INT_TAG, _YAML12_INT, list("-+0123456789"))
+        Loader.add_implicit_resolver(_FLOAT_TAG, _YAML12_FLOAT, list("-+.0123456789"))
+        Loader.add_constructor(_INT_TAG, _construct_yaml12_int)
+        Loader.add_constructor(_FLOAT_TAG, _construct_yaml12_float)
+        _LOADER = Loader
+    return _LOADER
+
+
+def _construct_yaml12_int(loader: Any, node: Any) -> int:
+    text = loader.construct_scalar(node)
+    if text.startswith("0o"):
+        return int(text[2:], 8)
+    if text.startswith("0x"):
+        return int(text[2:], 16)
+    # Base 10 even with leading zeros (YAML 1.2; 1.1 read `010` as 8). An
+    # explicit `!!int` tag on something else raises ValueError, reported as
+    # malformed YAML by the caller.
+    return int(text, 10)
+
+
+def _construct_yaml12_float(loader: Any, node: Any) -> float:
+    text = loader.construct_scalar(node)
+    lowered = text.lower()
+    if lowered.endswith(".inf"):
+        return -math.inf if text.startswith("-") else math.inf
+    if lowered == ".nan":
+        return math.nan
+    return float(text)
 
 
 def parse_request(data: Any, source: str = "<input>") -> Request:
