@@ -26,11 +26,14 @@
 //! rest and moving) and `JERKPLAN_SEED`. Figures print with `--nocapture`:
 //!
 //! ```text
-//! cargo test --release -p jerkplan --test ruckig_reference -- --nocapture
+//! cargo test --release -p jerkplan-reference --test ruckig_reference -- --nocapture
 //! ```
 
+// The core crate's shared test helpers, included (not copied): the same
+// `check_segment` and request generator as its property tests.
+#[path = "../../jerkplan/tests/common/mod.rs"]
 mod common;
-#[path = "common/requests.rs"]
+#[path = "../../jerkplan/tests/common/requests.rs"]
 mod requests;
 
 use common::check_segment;

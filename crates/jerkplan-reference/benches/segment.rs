@@ -3,16 +3,17 @@
 //! `calculate` on the same inputs, in one run:
 //!
 //! ```text
-//! cargo bench -p jerkplan --bench segment
+//! cargo bench -p jerkplan-reference --bench segment
 //! ```
 //!
 //! Criterion reports the mean over its samples; the worst case over the
 //! inputs is measured separately below (each input planned `REPEAT` times in
 //! a row, the slowest input's mean reported) and printed as `worst-case`.
-//! Inputs: 256 random feasible requests per shape (tests/common/requests.rs,
-//! seed 1) and the 16 of 20,000 needing the most peak-solver iterations.
+//! Inputs: 256 random feasible requests per shape
+//! (crates/jerkplan/tests/common/requests.rs, seed 1) and the 16 of 20,000
+//! needing the most peak-solver iterations.
 
-#[path = "../tests/common/requests.rs"]
+#[path = "../../jerkplan/tests/common/requests.rs"]
 mod requests;
 
 use criterion::{criterion_group, Criterion, Throughput};
