@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Runs every test of jerkplan: formatting and lints, the Rust tests (unit,
-# property, Ruckig reference checks), and, when the Python package is
-# present, its pytest suite. Installs what it needs first.
+# property, Ruckig reference checks in crates/jerkplan-reference), the C
+# ABI tests, and the Python package's pytest suite. Installs what it needs
+# first; Python packages go into the project's virtual environment (.venv,
+# scripts/venv.sh), never into the system's Python.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -13,6 +15,8 @@ cargo clippy --workspace --all-targets -- -D warnings
 cargo build -p jerkplan --no-default-features
 
 echo "== Rust tests (release: property tests, Ruckig reference, a simulated day of streaming)"
+# The workspace's default members: the core, the C ABI and
+# jerkplan-reference (the Ruckig comparison: tests/ruckig_reference.rs).
 cargo test --release
 cargo run --quiet --release -p jerkplan --example 01_segment >/dev/null
 
@@ -21,8 +25,9 @@ bash crates/jerkplan-c/run_c_tests.sh
 
 if [ -f pyproject.toml ]; then
   echo "== Python package and CLI"
-  python3 -m pip install --quiet --upgrade pip >/dev/null 2>&1 || true
-  python3 -m pip install --quiet ".[test]"
-  ruff check python tests/python
-  python3 -m pytest -q tests/python
+  . scripts/venv.sh
+  jerkplan_venv
+  python -m pip install --quiet --disable-pip-version-check ".[test]"
+  python -m ruff check python tests/python
+  python -m pytest -q tests/python
 fi
