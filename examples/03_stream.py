@@ -31,7 +31,7 @@ import jerkplan as jp
 POINTS = [[10.0, 10.0], [2.0, 80.0], [100.0, 100.0], [150.0, 50.0], [100.0, 10.0]]
 VMAX, AMAX, JMAX = 259.0, 890.0, 8900.0
 PERIOD = 0.001  # 1 kHz
-SLACK = 1.0 + 1e-9  # SPEC §7: limits hold to 1e-9 relative
+SLACK = 1.0 + 1e-9  # design §7: limits hold to 1e-9 relative
 
 
 def lead_seconds(text: str) -> float:

@@ -60,7 +60,7 @@ int main(int argc, char **argv) {
 
   constexpr std::size_t n = 5, dim = 2, capacity = 8;
   constexpr double vmax = 259.0, amax = 890.0, jmax = 8900.0, tightness = 10.0, dt = 0.001;
-  constexpr double slack = 1.0 + 1e-9;  // SPEC §7: limits hold to 1e-9 relative
+  constexpr double slack = 1.0 + 1e-9;  // design §7: limits hold to 1e-9 relative
   const std::array<double, n * dim> points = {10, 10, 2, 80, 100, 100, 150, 50, 100, 10};
   jp_path_limits limits{};
   limits.kind = JP_LIMITS_NORM;

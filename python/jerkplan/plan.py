@@ -72,7 +72,7 @@ def plan_two_point_segment(request: Request) -> SegmentTrajectory:
 
 def plan_path_request(request: Request) -> PathTrajectory:
     """Paths through more than two way points, or in more than one dimension
-    (SPEC §5)."""
+    (design §5)."""
     ws = request.waypoints
     default = request.tightness or 0.0
     tightness: float | list[float] = default

@@ -126,7 +126,7 @@ class SegmentTrajectory(Trajectory):
 
 
 class PathTrajectory(Trajectory):
-    """A path through way points in ``d`` dimensions (SPEC §5).
+    """A path through way points in ``d`` dimensions (design §5).
 
     Its control points are the states at the pieces' boundaries (where a
     straight piece and a blend meet), its pieces carry their way point.

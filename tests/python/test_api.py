@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 
 import jerkplan as jp
 
-SLACK = 1.0 + jp.LIMIT_RELATIVE  # SPEC §7: relative 1e-9
+SLACK = 1.0 + jp.LIMIT_RELATIVE  # design §7: relative 1e-9
 
 # (distance in mm, the case each shape must report) for the §5.1 limits.
 CASES_5_1 = [
@@ -34,7 +34,7 @@ def check_samples(seg: jp.Segment, lim: jp.Limits, p1, p2, v1, v2, dt) -> jp.Sam
     np.testing.assert_array_equal(s.t[:-1], k * dt)
     assert s.t[-1] == seg.duration
     assert len(s) == 1 or s.t[-2] < seg.duration
-    # End conditions exactly (SPEC §7).
+    # End conditions exactly (design §7).
     assert (s.p[0], s.v[0], s.a[0]) == (p1, v1, 0.0)
     assert (s.p[-1], s.v[-1], s.a[-1]) == (p2, v2, 0.0)
     return s
@@ -187,7 +187,7 @@ def test_random_requests_keep_limits_and_end_conditions(lim, p1, distance, f1, f
         assert e.needed_distance > e.distance >= 0
         return
     except ValueError as e:
-        # Only the sine shape's usable speed is below vmax (SPEC §3); speeds
+        # Only the sine shape's usable speed is below vmax (design §3); speeds
         # like 1e-303 over no distance overflow the ramp time: a typed refusal.
         assume("exceeds the usable velocity limit" not in str(e))
         assume("overflow" not in str(e))

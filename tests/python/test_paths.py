@@ -1,4 +1,4 @@
-"""Paths through the Python API (SPEC §5, §7): the thesis §5.2 path, and
+"""Paths through the Python API (design §5, §7): the thesis §5.2 path, and
 hypothesis-generated 2-, 3-, 6- and 7-D paths under both kinds of limits and
 every shape, checked on their samples."""
 
@@ -14,7 +14,7 @@ from hypothesis import strategies as st
 
 import jerkplan as jp
 
-SLACK = 1.0 + jp.LIMIT_RELATIVE  # SPEC §7: relative 1e-9
+SLACK = 1.0 + jp.LIMIT_RELATIVE  # design §7: relative 1e-9
 PTS_5_2 = [[10, 10], [2, 80], [100, 100], [150, 50], [100, 10]]
 LIM_5_2 = jp.Limits(vmax=259.0, amax=890.0, jmax=8900.0)
 
@@ -33,7 +33,7 @@ def polyline_distance(p: np.ndarray, w: np.ndarray) -> np.ndarray:
 
 
 def sine_dip(lim, dim: int) -> float:
-    """The sine shape's documented retrograde dip (SPEC §3: position dips by
+    """The sine shape's documented retrograde dip (design §3: position dips by
     1.7e-7·A·T² at a ramp's end, T = πA/(2J)), bounded over every direction a
     straight piece may take: along a line A ≤ √d·max amax, J ≥ min jmax."""
     if isinstance(lim, jp.AxisLimits):
@@ -45,7 +45,7 @@ def sine_dip(lim, dim: int) -> float:
 
 
 def check_path(path: jp.Path, points, lim, dt: float) -> jp.PathSamples:
-    """SPEC §7 on the samples: finite, within the limits, from rest at the
+    """design §7 on the samples: finite, within the limits, from rest at the
     first way point to rest at the last, within the effective tightness of
     the polyline; the sampling rule of segments."""
     w = np.asarray(points, dtype=float).reshape(len(points), -1)

@@ -5,7 +5,7 @@ at random moments every set-point stays within the limits, p, v, a stay
 continuous from tick to tick, and the motion ends at rest exactly at the
 last way point; late pushes, a full window, stop() and every bad input
 behave as documented. With orientations the same holds for q, w, dw, ddw
-(SPEC §5, §7).
+(design §5, §7).
 """
 
 from __future__ import annotations
@@ -19,7 +19,7 @@ from hypothesis import strategies as st
 
 import jerkplan as jp
 
-SLACK = 1.0 + 1e-9  # SPEC §7: limits hold to 1e-9 relative
+SLACK = 1.0 + 1e-9  # design §7: limits hold to 1e-9 relative
 PATH_52 = [[10.0, 10.0], [2.0, 80.0], [100.0, 100.0], [150.0, 50.0], [100.0, 10.0]]
 LIM_52 = jp.Limits(vmax=259.0, amax=890.0, jmax=8900.0)
 OUTCOMES = {

@@ -20,7 +20,7 @@
  *   is set to the full count; buf == NULL with cap == 0 is a count query;
  *   cap < *n is JP_BUFFER_TOO_SMALL and writes nothing.
  *
- * Units are the caller's (SPEC: mm and s in the thesis's examples);
+ * Units are the caller's (mm and s in the thesis's examples, design §6);
  * orientations are in radians.
  */
 
@@ -98,7 +98,7 @@ typedef enum jp_piece_kind {
   JP_PIECE_BLEND = 1,
 } jp_piece_kind;
 
-// The acceleration template of the velocity ramps (SPEC §3). Functions
+// The acceleration template of the velocity ramps (design §3). Functions
 // take it as an `int32_t`, so that an out-of-range number is an error
 // (`JP_INVALID_ARGUMENT`), not undefined behaviour.
 typedef enum jp_shape {
@@ -516,7 +516,7 @@ enum jp_status jp_stream_new(size_t dim,
                              char *msg,
                              size_t msg_len);
 
-// `jp_stream_new` with orientations (SPEC §5): the stream starts at rest
+// `jp_stream_new` with orientations (design §5): the stream starts at rest
 // at `start` in the orientation `start_q`, a quaternion `(w, x, y, z)` of
 // 4 doubles (need not be normalised; finite and not zero), and its
 // rotations obey `angular_limits` (on the norms of the angular velocity,
@@ -648,7 +648,7 @@ enum jp_status jp_stream_next(struct jp_stream *s,
                               struct jp_setpoint *out);
 
 // The quickest jerk-bounded stop along the current path, from the next
-// zero-acceleration instant (SPEC §7: the limits hold through it). The
+// zero-acceleration instant (design §7: the limits hold through it). The
 // way points beyond the stop are discarded; their number goes to
 // `*discarded` (NULL: not wanted). Pushes are refused (`JP_STOPPING`)
 // until the arm is at rest; stopping a stream at rest or already stopping

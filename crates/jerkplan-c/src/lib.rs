@@ -27,8 +27,8 @@
 //!   `*n` is set to the full count; `buf == NULL, cap == 0` is a count
 //!   query; `cap < *n` is `JP_BUFFER_TOO_SMALL` and writes nothing.
 //!
-//! The pipeline reads off the modules: [`limits`] → [`segment`] (SPEC §4)
-//! → [`path`] (SPEC §5) → [`stream`] (the online planner: way points in,
+//! The pipeline reads off the modules: [`limits`] → [`segment`] (design §4)
+//! → [`path`] (design §5) → [`stream`] (the online planner: way points in,
 //! one set-point per period out); [`status`] holds the codes.
 #![deny(missing_docs)]
 #![deny(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]

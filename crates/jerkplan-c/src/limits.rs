@@ -28,7 +28,7 @@ impl jp_limits {
     }
 }
 
-/// The acceleration template of the velocity ramps (SPEC §3). Functions
+/// The acceleration template of the velocity ramps (design §3). Functions
 /// take it as an `int32_t`, so that an out-of-range number is an error
 /// (`JP_INVALID_ARGUMENT`), not undefined behaviour.
 #[repr(C)]

@@ -1,4 +1,4 @@
-//! Paths through many way points in `dim` dimensions (SPEC §5): straight
+//! Paths through many way points in `dim` dimensions (design §5): straight
 //! lines joined by blends, optional orientations.
 //!
 //! The core plans into slots the caller provides and returns a `Path` that

@@ -1,4 +1,4 @@
-//! One-dimensional segments between two way points (SPEC §4): plan,
+//! One-dimensional segments between two way points (design §4): plan,
 //! evaluate, control points, fixed-period samples.
 
 use core::ffi::c_char;

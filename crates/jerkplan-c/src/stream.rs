@@ -290,7 +290,7 @@ pub unsafe extern "C" fn jp_stream_new(
     })
 }
 
-/// `jp_stream_new` with orientations (SPEC §5): the stream starts at rest
+/// `jp_stream_new` with orientations (design §5): the stream starts at rest
 /// at `start` in the orientation `start_q`, a quaternion `(w, x, y, z)` of
 /// 4 doubles (need not be normalised; finite and not zero), and its
 /// rotations obey `angular_limits` (on the norms of the angular velocity,
@@ -694,7 +694,7 @@ fn or_scratch<'a>(out: &'a mut [f64], spare: &'a mut [f64]) -> &'a mut [f64] {
 }
 
 /// The quickest jerk-bounded stop along the current path, from the next
-/// zero-acceleration instant (SPEC §7: the limits hold through it). The
+/// zero-acceleration instant (design §7: the limits hold through it). The
 /// way points beyond the stop are discarded; their number goes to
 /// `*discarded` (NULL: not wanted). Pushes are refused (`JP_STOPPING`)
 /// until the arm is at rest; stopping a stream at rest or already stopping

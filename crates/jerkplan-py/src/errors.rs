@@ -11,7 +11,7 @@ pyo3::create_exception!(
     _jerkplan,
     InfeasibleError,
     PyValueError,
-    "The request cannot be met within its distance (SPEC §4).\n\n\
+    "The request cannot be met within its distance (design §4).\n\n\
      A subclass of ValueError. Attributes: ``reachable_end_speed`` (the end \
      speed reachable within the distance, nearest to the request), \
      ``needed_distance`` (what the direct velocity ramp v1 → v2 needs) and \

@@ -152,7 +152,7 @@ impl Segment {
         self.inner.case().name()
     }
 
-    /// The peak velocity (signed): the exact root of S(v) = D (SPEC §4).
+    /// The peak velocity (signed): the exact root of S(v) = D (design §4).
     #[getter]
     fn peak_velocity(&self) -> f64 {
         self.inner.peak_velocity()

@@ -191,7 +191,7 @@ fn list(py: Python<'_>, x: &[f64]) -> String {
 /// period. The motion known so far always ends at rest at the last way point
 /// pushed; a push re-plans the part not yet executed from the next instant
 /// of zero acceleration, so position, velocity and acceleration stay
-/// continuous and the limits hold across re-plans (SPEC §7).
+/// continuous and the limits hold across re-plans (design §7).
 ///
 /// Args:
 ///     limits: a :class:`Limits` (on the norms of v, a, j) or an
@@ -212,7 +212,7 @@ fn list(py: Python<'_>, x: &[f64]) -> String {
 ///     tightness: the blend size ``ε`` (distance units, >= 0) of way points
 ///         pushed without one; 0 stops at each.
 ///     start_orientation: with ``angular_limits``, the stream also carries
-///         orientations (SPEC §5): the arm's orientation now, a quaternion
+///         orientations (design §5): the arm's orientation now, a quaternion
 ///         ``(w, x, y, z)`` (finite, not zero; normalised by the core). Every
 ///         :meth:`push` then takes an ``orientation``, and set-points carry
 ///         ``q``, ``w``, ``dw``, ``ddw``.

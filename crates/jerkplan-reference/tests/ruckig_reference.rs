@@ -1,10 +1,10 @@
 //! Ruckig (the time-optimal reference, crate `ruckig` 0.19, C++ via cxx) on
 //! the same 1-DoF requests, zero boundary accelerations.
 //!
-//! - `ConstantJerk` durations equal Ruckig's within 1e-9 relative (SPEC §3).
+//! - `ConstantJerk` durations equal Ruckig's within 1e-9 relative (design §3).
 //! - `Sine` and `Smooth` stay within their expected worst duration ratios:
 //!   rest to rest (π/2)^(1/3) ≈ 1.162 and 1.5^(1/3) ≈ 1.145 (short
-//!   jerk-limited moves, SPEC §3); with moving endpoints a pure velocity
+//!   jerk-limited moves, design §3); with moving endpoints a pure velocity
 //!   change costs up to sqrt(c) (sqrt(π/2) ≈ 1.253, sqrt(1.5) ≈ 1.225): a
 //!   shape of ramp factor c has the durations of constant jerk at jmax/c, and
 //!   a jerk-limited velocity change takes a time ∝ jmax^(-1/2).

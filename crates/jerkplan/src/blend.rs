@@ -1,5 +1,5 @@
 //! The Lloyd–Hayward blend around an interior way point (thesis eqs. 20–23,
-//! SPEC §5).
+//! design §5).
 //!
 //! The path leaves the incoming line at `p1a = p1 − ε·u1` and joins the
 //! outgoing one at `p1b = p1 + ε·u2`, at speed `s` and zero acceleration at

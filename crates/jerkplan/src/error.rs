@@ -121,7 +121,7 @@ pub enum Error {
         value: f64,
     },
     /// Even the direct velocity ramp `v1 → v2` needs more distance than
-    /// `|p2 − p1|` (SPEC §4).
+    /// `|p2 − p1|` (design §4).
     Infeasible {
         /// The distance the direct ramp needs.
         needed_distance: f64,

@@ -1,12 +1,19 @@
 //! # jerkplan — real-time, jerk-bounded trajectories
 //!
-//! The core of jerkplan: Macfarlane & Croft's planner (as restated in the
-//! thesis in `shared/seed/`, with the gaps filled in `SPEC.md`). Between two
-//! way points it plans a cascade of at most seven quintics joined at at most
-//! eight control points, shaped by an acceleration template ([`Shape`]),
-//! near time-optimal under velocity, acceleration and jerk limits.
+//! The core of jerkplan: Macfarlane & Croft's planner ("Jerk-bounded
+//! manipulator trajectory planning: design for real-time applications",
+//! IEEE T-RA 19(1), 2003) with Lloyd & Hayward's blend (IJRR 12(4), 1993).
+//! Between two way points it plans a cascade of at most seven quintics
+//! joined at at most eight control points, shaped by an acceleration
+//! template ([`Shape`]), near time-optimal under velocity, acceleration and
+//! jerk limits.
 //!
-//! The pipeline of SPEC §1 reads off the modules: [`limits`] → [`shape`] →
+//! The mathematics, with every constant and how each promise is checked, is
+//! in the repository's `docs/design.md`; "design §n" in these docs and the
+//! comments cites its sections, "eq. n" and "thesis §n" the equations and
+//! sections of the thesis that restates the method (design.md, references).
+//!
+//! The pipeline of design §1 reads off the modules: [`limits`] → [`shape`] →
 //! ramp (one velocity ramp) → peak (the exact peak velocity) → [`segment`]
 //! (the case analysis of thesis §3.5) → [`quintic`] → [`sampling`]; through
 //! many way points, [`path`] (straight lines, effective tightness,

@@ -1,4 +1,4 @@
-//! Orientation along a path (thesis end of ch. 4, SPEC §5): unit quaternions
+//! Orientation along a path (thesis end of ch. 4, design §5): unit quaternions
 //! `(w, x, y, z)` at way points; between two, the relative rotation's
 //! axis-angle (shortest way) follows a rest-to-rest 1-D [`Segment`] under
 //! angular limits. The rotation stops at each way point, when the

@@ -1,4 +1,4 @@
-//! Paths through many way points in `d` dimensions (thesis ch. 4, SPEC §5):
+//! Paths through many way points in `d` dimensions (thesis ch. 4, design §5):
 //! straight lines (eq. 14, `p(t) = ps + u·q(t)` with `q` a 1-D
 //! [`Segment`]) joined around each interior way point by a
 //! [`crate::blend`] that starts `ε` before and ends `ε` after it.
@@ -21,7 +21,7 @@ use crate::shape::Shape;
 use libm::{fabs, sqrt};
 
 /// `|u1 + u2|` below this (relative to 2) counts as an exact 180° reversal:
-/// the path must stop there (SPEC §5).
+/// the path must stop there (design §5).
 pub const REVERSAL_TOLERANCE: f64 = 1e-12;
 
 /// `|u2 − u1|` at or below this counts as collinear: the path passes the
@@ -126,7 +126,7 @@ impl<'a> AxisLimits<'a> {
     }
 
     /// The largest path limits along unit direction `u` that keep every
-    /// axis within its own: `min_k vmax_k/|u_k|` and so on (SPEC §5).
+    /// axis within its own: `min_k vmax_k/|u_k|` and so on (design §5).
     fn along(&self, u: impl Iterator<Item = f64> + Clone) -> Result<Limits, Error> {
         let min_ratio = |lim: &[f64]| {
             u.clone()
@@ -187,7 +187,7 @@ pub struct WaypointPlan {
     pub(crate) blend_duration: f64,
     /// The blend polynomial chosen for this corner.
     pub(crate) blend: Option<BlendShape>,
-    /// Stop here so that a long rotation can be synchronised (SPEC §5).
+    /// Stop here so that a long rotation can be synchronised (design §5).
     pub(crate) force_stop: bool,
     /// The outgoing line is stretched in time for a rotation.
     pub(crate) stretched: bool,
@@ -269,7 +269,7 @@ pub fn plan_path<'a>(
 }
 
 /// [`plan_path`] for a path that continues a motion (the stream's re-plan,
-/// SPEC §1): it starts at `points[0]` with speed `start_speed` along the
+/// design §1): it starts at `points[0]` with speed `start_speed` along the
 /// first line (acceleration zero), which the look-ahead may not lower, and
 /// way point 1's tightness may use the whole first line (the line is the
 /// rest of a previous one, whose earlier blend is already behind). Fails
@@ -423,7 +423,7 @@ fn plan<'a>(
         };
     }
     // Each round either finishes or forces at least one more stop, so at
-    // most n rounds; in practice one or two (SPEC §5 synchronisation).
+    // most n rounds; in practice one or two (design §5 synchronisation).
     let mut duration = 0.0;
     for _ in 0..=n {
         tightness_and_caps(points, dim, limits, options, start_speed > 0.0, plans);
@@ -758,7 +758,7 @@ fn tightness_and_caps(
             .min(options.shape.usable_max_velocity(&lim_out));
         let floor = SPEED_FLOOR_RELATIVE * options.shape.usable_max_velocity(&lim_in);
         if du <= COLLINEAR_TOLERANCE && !this.force_stop {
-            // Collinear (SPEC §5): no blend and no stop; the two lines meet
+            // Collinear (design §5): no blend and no stop; the two lines meet
             // at the way point at the same speed and zero acceleration.
             if let Some(slot) = plans.get_mut(i) {
                 slot.eps = 0.0;
@@ -813,7 +813,7 @@ fn line_length(plans: &[WaypointPlan], i: usize) -> f64 {
     }
 }
 
-/// Backward then forward pass (SPEC §5): lower way-point speeds until every
+/// Backward then forward pass (design §5): lower way-point speeds until every
 /// straight piece can change speed within its length.
 fn look_ahead(shape: Shape, fixed_start: bool, plans: &mut [WaypointPlan]) {
     let n = plans.len();
@@ -1093,7 +1093,7 @@ impl<'a> Path<'a> {
         let w = self.plans.get(i)?;
         let corner = point(self.points, self.dim, i);
         if let (true, Some(blend)) = (t < w.line_t0 && i > 0, w.blend) {
-            // Blend around way point i (SPEC §5, eqs. 20–23).
+            // Blend around way point i (design §5, eqs. 20–23).
             let (eps, s) = (w.eps, w.speed);
             let sigma = ((t - w.t0) / w.blend_duration).clamp(0.0, 1.0);
             let [f0, f1, f2, f3] = blend.eval(sigma);

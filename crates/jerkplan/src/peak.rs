@@ -1,4 +1,4 @@
-//! The exact peak velocity of a segment (SPEC §4): the root of
+//! The exact peak velocity of a segment (design §4): the root of
 //! `S(v) = dist(v1 → v) + dist(v → v2) = D` on `[max(v1, v2), vmax]`.
 //!
 //! The thesis (case 2b) avoids this quartic with a template estimate; we

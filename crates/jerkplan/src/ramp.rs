@@ -1,4 +1,4 @@
-//! One velocity ramp `va → vb` (SPEC §2–§3, thesis §3.3–3.4): an acceleration
+//! One velocity ramp `va → vb` (design §2–§3, thesis §3.3–3.4): an acceleration
 //! pulse (peak below `amax`) or a sustained pulse (cruise at `amax`).
 //!
 //! For a velocity change `w = |vb − va|` and the shape's ramp factor `c`:
@@ -8,7 +8,7 @@
 //! `A_p = sqrt(w·jmax/c)` with `T = c·A_p/jmax` (eqs. 8–11 for sine); above
 //! it, an acceleration cruise of `(w − dV_min)/amax` is inserted. Every
 //! shape's ramp is symmetric about the line from its start to its end, so its
-//! distance is `(va + vb)/2 · duration` (SPEC §3).
+//! distance is `(va + vb)/2 · duration` (design §3).
 
 use libm::sqrt;
 

@@ -1,4 +1,4 @@
-//! Fixed-period sampling (SPEC §1, set-point generator): `t = k·dt` as a tick
+//! Fixed-period sampling (design §1, set-point generator): `t = k·dt` as a tick
 //! count times the period — never a running sum, so nothing drifts — and
 //! always the final instant `T` last.
 

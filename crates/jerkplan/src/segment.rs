@@ -1,5 +1,5 @@
 //! The one-dimensional segment between two way points (thesis §3.3–3.5,
-//! SPEC §4): velocity ramp `v1 → v_peak`, cruise at `v_peak`, velocity ramp
+//! design §4): velocity ramp `v1 → v_peak`, cruise at `v_peak`, velocity ramp
 //! `v_peak → v2`; each ramp is 0 to 3 quintics, the cruise one, so at most 7
 //! quintics joined at 8 control points, with `a = 0` at both way points.
 //!
@@ -194,7 +194,7 @@ pub fn plan_segment(
     let k = kinematics(limits, shape);
     let dist = fabs(d);
 
-    // SPEC §4 feasibility: the direct ramp u1 → u2 must fit in |D|.
+    // design §4 feasibility: the direct ramp u1 → u2 must fit in |D|.
     let direct = k.distance(u1, u2);
     if !direct.is_finite() || !k.t_max.is_finite() {
         return Err(Error::OutOfRange);
@@ -274,7 +274,7 @@ pub fn plan_segment(
     seg.duration = b.t;
     seg.v_peak = sigma * v_peak;
     seg.iterations = iterations;
-    // Exact end conditions (SPEC §7): the accumulated template values differ
+    // Exact end conditions (design §7): the accumulated template values differ
     // from (p2, v2) by round-off only.
     if let Some(last) = seg.points.get_mut(seg.n_pieces) {
         *last = ControlPoint {
@@ -331,7 +331,7 @@ fn bisect_end_speed(k: &RampKinematics, v0: f64, mut ok: f64, mut bad: f64, leng
 }
 
 /// The ramp kinematics `shape` plans with under `limits` (its usable
-/// acceleration, SPEC §3 compensation).
+/// acceleration, design §3 compensation).
 fn kinematics(limits: &Limits, shape: Shape) -> RampKinematics {
     RampKinematics::new(
         shape.data().c,
@@ -342,7 +342,7 @@ fn kinematics(limits: &Limits, shape: Shape) -> RampKinematics {
 
 /// The highest speed `v ∈ [w, cap]` whose direct ramp to (or from) `w`
 /// fits in `length` under `limits` and `shape`: the feasibility test the
-/// path planner's look-ahead passes use (SPEC §5). The ramp distance is
+/// path planner's look-ahead passes use (design §5). The ramp distance is
 /// symmetric in its two speeds, so one function serves both passes.
 pub(crate) fn max_speed_within(
     limits: &Limits,
@@ -365,7 +365,7 @@ pub(crate) fn max_speed_within(
 /// highest end speed `≤ target` reachable by a direct ramp within `length`.
 /// Speeding up: the usual bound. Slowing down: the ramp distance is not
 /// monotone in the end speed (a pulse's duration grows like the square root
-/// of the change, SPEC §4), so slowing to `target` may not fit although
+/// of the change, design §4), so slowing to `target` may not fit although
 /// stopping does; then the feasible end speeds next to rest form an
 /// interval `[0, s*]`, and `s*` is found by bisection (64 halvings). If not
 /// even stopping fits, `target` is returned (the segment planner then
@@ -506,7 +506,7 @@ impl Builder {
                 acc,
             );
         }
-        // Ramp down acc → 0: the time-mirror of the ramp up (SPEC §3).
+        // Ramp down acc → 0: the time-mirror of the ramp up (design §3).
         let u = self.u;
         self.push(
             Phase::AccelerationRampDown,
@@ -608,7 +608,7 @@ impl Segment {
         self.points.get(..=self.n_pieces).unwrap_or(&[])
     }
 
-    /// The peak velocity (signed), exact root of `S(v) = D` (SPEC §4).
+    /// The peak velocity (signed), exact root of `S(v) = D` (design §4).
     pub fn peak_velocity(&self) -> f64 {
         self.v_peak
     }

@@ -1,4 +1,4 @@
-//! Acceleration ramp shapes (SPEC §3). A shape is data — its ramp-time
+//! Acceleration ramp shapes (design §3). A shape is data — its ramp-time
 //! factor, its distance coefficient and its normalised quintic — read by the
 //! one planner in [`crate::segment`]; there is no planner per shape.
 //!
@@ -31,7 +31,7 @@ pub enum Shape {
     ConstantJerk,
 }
 
-/// `1/4 − 1/π²`: the sine template's ramp-up distance coefficient (SPEC §3).
+/// `1/4 − 1/π²`: the sine template's ramp-up distance coefficient (design §3).
 const SINE_K: f64 = 0.25 - 1.0 / (PI * PI);
 
 /// The numbers that define a shape for the planner.
@@ -62,7 +62,7 @@ impl Shape {
                 k_up: SINE_K,
                 quintic: [10.0 * SINE_K - 1.5, 2.5 - 15.0 * SINE_K, 6.0 * SINE_K - 1.0],
                 // Measured on the quintic above by its analytic extrema (test
-                // `sine_overshoot_constants`), rounded up: SPEC §3's 0.049 %
+                // `sine_overshoot_constants`), rounded up: design §3's 0.049 %
                 // and 8.1e-6·A·T.
                 overshoot_a: 4.892_301_0e-4,
                 overshoot_v: 8.119_800_6e-6,

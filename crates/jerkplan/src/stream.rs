@@ -1,4 +1,4 @@
-//! Online planning (thesis ch. 2, Fig. 1; SPEC §1): way points arrive while
+//! Online planning (thesis ch. 2, Fig. 1; design §1): way points arrive while
 //! the arm moves, set-points leave at a fixed period, and the planned motion
 //! always ends at rest at the last way point received.
 //!
@@ -629,7 +629,7 @@ impl<B: StreamBuffers> Stream<B> {
         Self::build(buffers, limits, None, period, shape, tightness, start)
     }
 
-    /// A stream that also carries orientations (SPEC §5): at rest at
+    /// A stream that also carries orientations (design §5): at rest at
     /// `start` with orientation `start_q` (a quaternion `(w, x, y, z)`,
     /// normalised here), under `angular_limits`. Way points are then pushed
     /// with [`Stream::push_oriented`]; the buffers must provide orientation

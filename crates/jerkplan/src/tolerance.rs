@@ -1,19 +1,19 @@
 //! Named tolerances: every comparison with a slack in the crate uses one of
 //! these, and the README quotes the same numbers.
 
-/// Relative slack by which a sample may exceed a limit (SPEC §7: "relative
+/// Relative slack by which a sample may exceed a limit (design §7: "relative
 /// 1e-9"). The planner itself aims at zero excess; this is what tests allow
 /// for floating-point evaluation of the polynomials.
 pub const LIMIT_RELATIVE: f64 = 1e-9;
 
-/// Relative slack on the distance feasibility test (SPEC §4): a request whose
+/// Relative slack on the distance feasibility test (design §4): a request whose
 /// direct ramp needs at most `|D|·(1 + DISTANCE_RELATIVE)` is accepted, and the
 /// excess (pure round-off) is absorbed by the last piece.
 pub const DISTANCE_RELATIVE: f64 = 1e-12;
 
 /// A velocity cruise shorter than this fraction of the ramps' duration is
 /// dropped: it only occurs as the round-off remainder of the peak-velocity
-/// solve (SPEC §4).
+/// solve (design §4).
 pub const PIECE_DURATION_RELATIVE: f64 = 1e-13;
 
 /// Convergence of the peak-velocity iteration, relative to the bracket.

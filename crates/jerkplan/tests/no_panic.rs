@@ -1,4 +1,4 @@
-//! Bad input never panics and never yields a non-finite number (SPEC §7):
+//! Bad input never panics and never yields a non-finite number (design §7):
 //! random f64 bit patterns, weighted towards the special values (NaN, ±inf,
 //! ±0, subnormals, 1e±300, the extremes of f64), through every public entry
 //! point. Count and seed as in `properties.rs` (`JERKPLAN_CASES`,

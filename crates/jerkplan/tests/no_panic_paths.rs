@@ -1,4 +1,4 @@
-//! Bad input never panics and never yields a non-finite number (SPEC §7),
+//! Bad input never panics and never yields a non-finite number (design §7),
 //! for paths and streams: garbage way points, tightness, speeds, limits,
 //! orientations and pushes, then every output checked finite. Count from
 //! `JERKPLAN_CASES` (default 200,000 paths and 20,000 streams).

@@ -1,4 +1,4 @@
-//! Paths (SPEC §5) against the SPEC §7 promises: limits by dense sampling
+//! Paths (design §5) against the design §7 promises: limits by dense sampling
 //! (and the lines' analytic extrema), continuity across every piece
 //! boundary, exact ends at rest, corner-cutting within the tightness.
 
@@ -90,7 +90,7 @@ impl Bounds {
     }
 }
 
-/// The SPEC §7 checks on a planned path; returns the worst limit ratios.
+/// The design §7 checks on a planned path; returns the worst limit ratios.
 fn check_path(
     path: &Path,
     pts: &[f64],

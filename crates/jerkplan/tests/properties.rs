@@ -1,4 +1,4 @@
-//! Seeded random invariants (SPEC §7) over every shape.
+//! Seeded random invariants (design §7) over every shape.
 //!
 //! Count and seed from the environment: `JERKPLAN_CASES` (or proptest's own
 //! `PROPTEST_CASES`) random requests per shape, default 100,000 in a release

@@ -1,4 +1,4 @@
-//! The streaming planner against the SPEC §7 promises and the offline path.
+//! The streaming planner against the design §7 promises and the offline path.
 
 use jerkplan::path::{plan_path, PathLimits, PathOptions, WaypointPlan};
 use jerkplan::stream::{ArrayBuffers, PushOutcome, Status, Stream, StreamLimits};

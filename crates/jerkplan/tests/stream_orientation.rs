@@ -1,5 +1,5 @@
 //! Streaming with orientations: equality with the offline oriented path,
-//! and the SPEC §7 promises on every set-point of random streams (angular
+//! and the design §7 promises on every set-point of random streams (angular
 //! limits, unit quaternions, continuity of q and ω, exact final pose).
 
 use jerkplan::orientation::{Orientations, RotationPlan};

@@ -1,4 +1,4 @@
-//! Shared checks of the SPEC §7 promises on a planned segment.
+//! Shared checks of the design §7 promises on a planned segment.
 #![allow(dead_code)]
 
 use jerkplan::tolerance::LIMIT_RELATIVE;
