@@ -20,18 +20,10 @@ use crate::segment::{max_speed_within, plan_segment, reachable_speed_towards, Se
 use crate::shape::Shape;
 use libm::{fabs, sqrt};
 
-/// `|u1 + u2|` below this (relative to 2) counts as an exact 180° reversal:
-/// the path must stop there (SPEC §5).
-pub const REVERSAL_TOLERANCE: f64 = 1e-12;
-
-/// `|u2 − u1|` at or below this counts as collinear: the path passes the
-/// way point without a blend and without stopping (the direction changes
-/// by at most this, relative: round-off).
-pub const COLLINEAR_TOLERANCE: f64 = 1e-12;
-
-/// A way-point speed below this fraction of `vmax` is a stop (see
-/// [`PathOptions::speeds`]).
-pub const SPEED_FLOOR_RELATIVE: f64 = 1e-12;
+// The path's tolerances, named (with why their values) in `tolerance` and
+// re-exported here where paths have always offered them.
+pub use crate::tolerance::{COLLINEAR_TOLERANCE, REVERSAL_TOLERANCE, SPEED_FLOOR_RELATIVE};
+use crate::tolerance::{CONTINUED_SPEED_RELATIVE, ROTATION_END_RELATIVE};
 
 /// Limits of a path: on the norms of v, a, j (Cartesian), or per axis (joint
 /// space).
@@ -416,11 +408,12 @@ fn plan<'a>(
         let usable = first
             .limits
             .map_or(f64::INFINITY, |l| shape.usable_max_velocity(&l));
-        first.speed = if start_speed > usable && start_speed <= usable * (1.0 + 1e-12) {
-            usable
-        } else {
-            start_speed
-        };
+        first.speed =
+            if start_speed > usable && start_speed <= usable * (1.0 + CONTINUED_SPEED_RELATIVE) {
+                usable
+            } else {
+                start_speed
+            };
     }
     // Each round either finishes or forces at least one more stop, so at
     // most n rounds; in practice one or two (SPEC §5 synchronisation).
@@ -1019,7 +1012,7 @@ impl<'a> Path<'a> {
             .map_or(self.duration, |x| x.t0 + x.stretch * x.min_duration());
         // A last section stretched to the translation's end matches it only
         // to round-off: that is the same instant, and the end is at rest.
-        if rotation_end <= self.duration * (1.0 + 1e-12) {
+        if rotation_end <= self.duration * (1.0 + ROTATION_END_RELATIVE) {
             self.duration
         } else {
             rotation_end

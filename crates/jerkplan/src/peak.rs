@@ -16,7 +16,7 @@
 //! boundary grid.
 
 use crate::ramp::RampKinematics;
-use crate::tolerance::{ROOT_MAX_ITERATIONS, ROOT_RELATIVE};
+use crate::tolerance::{ROOT_MAX_ITERATIONS, ROOT_RELATIVE, ROOT_RESIDUAL};
 
 /// `dS/dx` at `v = v_lo + x²`. The velocity changes are formed as `x²`
 /// and `x² + δ`, never as `v − v_a`: that difference loses all digits of a
@@ -93,7 +93,7 @@ pub(crate) fn solve(k: &RampKinematics, v1: f64, v2: f64, v_hi: f64, d: f64, dir
         // Converged: E matches d − direct to a few ulps (the cruise, or the
         // last piece at round-off level, takes up the rest). E itself is a
         // sum of a few rounded terms, so g cannot resolve much below this.
-        if libm::fabs(g) <= 4.0 * ROOT_RELATIVE {
+        if libm::fabs(g) <= ROOT_RESIDUAL {
             break;
         }
         if g < 0.0 {

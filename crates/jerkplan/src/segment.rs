@@ -14,7 +14,7 @@ use crate::peak;
 use crate::quintic::{Quintic, State};
 use crate::ramp::RampKinematics;
 use crate::shape::{Shape, ShapeData};
-use crate::tolerance::{DISTANCE_RELATIVE, PIECE_DURATION_RELATIVE};
+use crate::tolerance::{DISTANCE_RELATIVE, PEAK_RISE_RELATIVE, PIECE_DURATION_RELATIVE};
 use libm::fabs;
 
 /// Most quintics in a segment: 3 per velocity ramp and one cruise.
@@ -220,7 +220,7 @@ pub fn plan_segment(
     } else {
         let pk = peak::solve(&k, u1, u2, v_usable, dist, direct);
         let (w_hi, w_lo) = (pk.x * pk.x, pk.x * pk.x + (v_lo - u1.min(u2)));
-        if w_hi <= f64::EPSILON * v_lo {
+        if w_hi <= PEAK_RISE_RELATIVE * v_lo {
             // The peak rises above v_lo by less than an ulp of it: no ramp
             // a double can represent (its quintic's coefficients would
             // overflow); cruising at v_lo covers the distance to round-off

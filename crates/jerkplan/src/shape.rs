@@ -49,6 +49,10 @@ pub(crate) struct ShapeData {
     pub overshoot_v: f64,
     /// Retrograde position dip of a ramp from rest, in units of `A·T²`.
     pub dip_p: f64,
+    /// Peak jerk of the ramp quintic, in units of `j_max`.
+    pub jerk_peak: f64,
+    /// Jerk of the ramp quintic at both its ends, in units of `j_max`.
+    pub jerk_ends: f64,
 }
 
 impl Shape {
@@ -62,11 +66,15 @@ impl Shape {
                 k_up: SINE_K,
                 quintic: [10.0 * SINE_K - 1.5, 2.5 - 15.0 * SINE_K, 6.0 * SINE_K - 1.0],
                 // Measured on the quintic above by its analytic extrema (test
-                // `sine_overshoot_constants`), rounded up: SPEC §3's 0.049 %
-                // and 8.1e-6·A·T.
+                // `sine_overshoot_constants` recomputes them), rounded up in
+                // magnitude at the eighth digit: SPEC §3's 0.049 %, 8.1e-6·A·T,
+                // 1.7e-7·A·T², and a jerk peaking at 0.980·jmax that is
+                // −0.0505·jmax at both ends of the ramp.
                 overshoot_a: 4.892_301_0e-4,
                 overshoot_v: 8.119_800_6e-6,
                 dip_p: 1.711_505_6e-7,
+                jerk_peak: 0.980_162_41,
+                jerk_ends: -0.050_465_498,
             },
             // k = 3/20 makes c3 = 0, c4 = 1/4, c5 = −1/10: a'' = 3s² − 2s³.
             Shape::Smooth => ShapeData {
@@ -76,6 +84,9 @@ impl Shape {
                 overshoot_a: 0.0,
                 overshoot_v: 0.0,
                 dip_p: 0.0,
+                // Jerk 6s(1 − s)·A/T, 1.5·A/T = jmax at s = 1/2, 0 at the ends.
+                jerk_peak: 1.0,
+                jerk_ends: 0.0,
             },
             // k = 1/6 makes the quintic the cubic s³/6.
             Shape::ConstantJerk => ShapeData {
@@ -85,6 +96,9 @@ impl Shape {
                 overshoot_a: 0.0,
                 overshoot_v: 0.0,
                 dip_p: 0.0,
+                // Constant jerk A/T = jmax throughout.
+                jerk_peak: 1.0,
+                jerk_ends: 1.0,
             },
         }
     }
@@ -106,6 +120,31 @@ impl Shape {
     /// This is also the retrograde velocity dip of a sine start from rest.
     pub const fn velocity_overshoot(self) -> f64 {
         self.data().overshoot_v
+    }
+
+    /// The peak jerk of a ramp's quintic relative to `jmax` (sine:
+    /// 0.98016241; smooth and constant-jerk: 1).
+    ///
+    /// ```
+    /// use jerkplan::Shape;
+    /// assert!(Shape::Sine.peak_jerk_ratio() < 1.0);
+    /// assert_eq!(Shape::ConstantJerk.peak_jerk_ratio(), 1.0);
+    /// ```
+    pub const fn peak_jerk_ratio(self) -> f64 {
+        self.data().jerk_peak
+    }
+
+    /// The jerk of a ramp's quintic at both its ends, relative to `jmax`
+    /// (sine: −0.050465498, so the jerk jumps by up to 0.101·jmax where two
+    /// ramps meet at a control point; smooth: 0; constant-jerk: 1).
+    ///
+    /// ```
+    /// use jerkplan::Shape;
+    /// assert!(Shape::Sine.end_jerk_ratio().abs() < 0.051);
+    /// assert_eq!(Shape::Smooth.end_jerk_ratio(), 0.0);
+    /// ```
+    pub const fn end_jerk_ratio(self) -> f64 {
+        self.data().jerk_ends
     }
 
     /// The acceleration the planner plans with: `amax / (1 + overshoot)`.
@@ -181,6 +220,153 @@ impl Shape {
             "smooth" => Some(Shape::Smooth),
             "constant-jerk" | "constant_jerk" => Some(Shape::ConstantJerk),
             _ => None,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// How far a constant in [`Shape::data`] may lie above what it records:
+    /// they are rounded up in magnitude at the eighth significant digit.
+    const ROUNDED_UP_RELATIVE: f64 = 1e-7;
+    /// Round-off of evaluating the normalised quintic (coefficients below 1,
+    /// `s` in `[0, 1]`): a few ulps of 1.
+    const EVALUATION: f64 = 8.0 * f64::EPSILON;
+
+    /// Roots in `[0, 1]` of `a·s² + b·s + c` (stable form; `a = 0` linear).
+    fn roots_in_unit(a: f64, b: f64, c: f64) -> [Option<f64>; 2] {
+        let unit = |s: f64| (0.0..=1.0).contains(&s).then_some(s);
+        if a == 0.0 {
+            return [(b != 0.0).then(|| -c / b).and_then(unit), None];
+        }
+        let disc = b * b - 4.0 * a * c;
+        if disc < 0.0 {
+            return [None, None];
+        }
+        let q = -0.5 * (b + libm::copysign(libm::sqrt(disc), b));
+        let r1 = if q != 0.0 { c / q } else { 0.0 };
+        [unit(q / a), unit(r1)]
+    }
+
+    /// Extremes `(min, max)` over `s ∈ [0, 1]` of a polynomial `f` whose
+    /// derivative is the quadratic `d2·s² + d1·s + d0`: at the ends or at the
+    /// derivative's roots.
+    fn extremes(f: impl Fn(f64) -> f64, d2: f64, d1: f64, d0: f64) -> (f64, f64) {
+        let mut at = [Some(0.0), Some(1.0), None, None];
+        let [r0, r1] = roots_in_unit(d2, d1, d0);
+        at[2] = r0;
+        at[3] = r1;
+        at.iter()
+            .flatten()
+            .map(|&s| f(s))
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| {
+                (lo.min(x), hi.max(x))
+            })
+    }
+
+    /// `recorded` is `computed` rounded up in magnitude at the eighth digit.
+    fn assert_recorded(what: &str, shape: Shape, recorded: f64, computed: f64) {
+        let excess = if computed < 0.0 {
+            computed - recorded
+        } else {
+            recorded - computed
+        };
+        assert!(
+            excess >= -EVALUATION && excess <= ROUNDED_UP_RELATIVE * computed.abs() + EVALUATION,
+            "{shape:?} {what}: shape.rs has {recorded:e}, the quintic gives {computed:e}"
+        );
+    }
+
+    /// The overshoot and jerk constants in [`Shape::data`] are those of the
+    /// ramp quintic itself, recomputed here by its analytic extrema (the
+    /// roots of its derivatives, quadratics on the quintic's unit ramp
+    /// `x(s) = c3·s³ + c4·s⁴ + c5·s⁵`, `v = 0`, `A = T = 1`) and checked by
+    /// dense sampling: changing a constant or the quintic fails this.
+    #[test]
+    fn sine_overshoot_constants() {
+        for shape in Shape::ALL {
+            let d = shape.data();
+            let [c3, c4, c5] = d.quintic;
+            let x = |s: f64| s * s * s * (c3 + s * (c4 + s * c5));
+            let v = |s: f64| s * s * (3.0 * c3 + s * (4.0 * c4 + s * 5.0 * c5));
+            let a = |s: f64| s * (6.0 * c3 + s * (12.0 * c4 + s * 20.0 * c5));
+            let j = |s: f64| 6.0 * c3 + s * (24.0 * c4 + s * 60.0 * c5);
+            // The quintic is the ramp: x(1) = k, x'(1) = 1/2, x''(1) = 1
+            // (module docs), with sine's k = 1/4 − 1/π² (SPEC §3).
+            for (what, got, want) in [
+                ("x(1)", x(1.0), d.k_up),
+                ("v(1)", v(1.0), 0.5),
+                ("a(1)", a(1.0), 1.0),
+            ] {
+                assert!(
+                    (got - want).abs() <= EVALUATION,
+                    "{shape:?} {what} = {got}, want {want}"
+                );
+            }
+            if shape == Shape::Sine {
+                assert!((d.k_up - (0.25 - 1.0 / (PI * PI))).abs() <= EVALUATION);
+            }
+            // x' = v, x'' = a, x''' = j, x'''' = 24·c4 + 120·c5·s.
+            let (_, a_max) = extremes(a, 60.0 * c5, 24.0 * c4, 6.0 * c3);
+            let (v_min, _) = extremes(v, 20.0 * c5, 12.0 * c4, 6.0 * c3);
+            let (x_min, _) = extremes(x, 5.0 * c5, 4.0 * c4, 3.0 * c3);
+            let (j_lo, j_hi) = extremes(j, 0.0, 120.0 * c5, 24.0 * c4);
+            // Jerk in units of jmax: x'''·(A/T)/jmax with jmax = c·A/T.
+            let (j_lo, j_hi) = (j_lo / d.c, j_hi / d.c);
+            let (j0, j1) = (j(0.0) / d.c, j(1.0) / d.c);
+            assert!(
+                (j0 - j1).abs() <= EVALUATION,
+                "{shape:?}: ramp ends' jerk {j0} ≠ {j1}"
+            );
+            assert_recorded(
+                "acceleration overshoot",
+                shape,
+                d.overshoot_a,
+                (a_max - 1.0).max(0.0),
+            );
+            assert_recorded(
+                "velocity overshoot",
+                shape,
+                d.overshoot_v,
+                (-v_min).max(0.0),
+            );
+            assert_recorded("position dip", shape, d.dip_p, (-x_min).max(0.0));
+            assert_recorded("peak jerk", shape, d.jerk_peak, j_hi.max(-j_lo));
+            assert_recorded("end jerk", shape, d.jerk_ends, j0);
+            // The acceleration dips below zero near s = 0 by as much as it
+            // overshoots A near s = 1 (SPEC §3: "dips 0.049 %·A").
+            let (a_min, _) = extremes(a, 60.0 * c5, 24.0 * c4, 6.0 * c3);
+            assert!(((-a_min).max(0.0) - (a_max - 1.0).max(0.0)).abs() <= EVALUATION);
+
+            // Dense sampling finds no more than the analytic extrema (and
+            // comes within the grid's resolution of them).
+            const SAMPLES: u32 = 200_000;
+            let grid = |f: &dyn Fn(f64) -> f64| {
+                (0..=SAMPLES)
+                    .map(|i| f(f64::from(i) / f64::from(SAMPLES)))
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), y| {
+                        (lo.min(y), hi.max(y))
+                    })
+            };
+            // A step of h = 1/SAMPLES misses an extremum by at most
+            // max|f''|·h²/8; every f'' here is below 100.
+            let miss = 100.0 / (8.0 * f64::from(SAMPLES) * f64::from(SAMPLES)) + EVALUATION;
+            for (what, (lo, hi), (glo, ghi)) in [
+                ("a", (a_min, a_max), grid(&a)),
+                ("v", (v_min, v(1.0)), grid(&v)),
+                ("x", (x_min, x(1.0)), grid(&x)),
+            ] {
+                assert!(
+                    glo >= lo - EVALUATION && glo <= lo + miss,
+                    "{shape:?} min {what}"
+                );
+                assert!(
+                    ghi <= hi + EVALUATION && ghi >= hi - miss,
+                    "{shape:?} max {what}"
+                );
+            }
         }
     }
 }

@@ -29,6 +29,7 @@ use crate::path::{
 };
 use crate::segment::stop_distance;
 use crate::shape::Shape;
+use crate::tolerance::{LINE_END_RELATIVE, PIN_RELATIVE, STOP_LENGTH_RELATIVE, STOP_POINT_ULPS};
 
 /// Most axes a stream with per-axis limits can have.
 pub const MAX_STREAM_AXES: usize = 16;
@@ -432,7 +433,7 @@ fn find_restart(plans: &[WaypointPlan], tau_now: f64) -> Option<Restart> {
             }
             // A control point a round-off cruise away from the line's end
             // (the line reaches its end speed just in time) is the end.
-            if !last && length - cp.p <= 1e-12 * length {
+            if !last && length - cp.p <= LINE_END_RELATIVE * length {
                 continue;
             }
             // A line stretched in time for a rotation is not re-planned
@@ -553,7 +554,7 @@ fn plan_window(
         let pass = path
             .waypoint(1)
             .map_or(f64::NAN, |w| w.t0 + 0.5 * w.blend_duration);
-        if !(libm::fabs(pass - end) <= 1e-9 * path.duration().max(1e-300)) {
+        if !(libm::fabs(pass - end) <= PIN_RELATIVE * path.duration().max(f64::MIN_POSITIVE)) {
             return Err(PlanError::PinBroken);
         }
     }
@@ -1228,7 +1229,7 @@ impl<B: StreamBuffers> Stream<B> {
             // magnitude, so the new line may come out that much shorter
             // than `stop_len`: lengthen it by a margin above that.
             let scale = a.iter().chain(b).fold(0.0f64, |m, x| m.max(libm::fabs(*x)));
-            let stop_len = stop_len * (1.0 + 1e-9) + 64.0 * f64::EPSILON * scale;
+            let stop_len = stop_len * (1.0 + STOP_LENGTH_RELATIVE) + STOP_POINT_ULPS * scale;
             let along = if line == first {
                 libm::sqrt(
                     a.iter()
