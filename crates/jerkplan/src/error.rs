@@ -176,6 +176,15 @@ pub enum Error {
     },
     /// The stream is stopping: way points are refused until it is at rest.
     Stopping,
+    /// Storage for `capacity` way points of `dim` coordinates (per stream
+    /// window, or a whole path) does not fit in memory: its length overflows
+    /// `usize`, or the allocator refused it.
+    StorageTooLarge {
+        /// Way points asked for.
+        capacity: usize,
+        /// Their dimension.
+        dim: usize,
+    },
     /// The numbers are so far apart that a result would overflow or
     /// underflow `f64` (e.g. a jerk limit of 1e-300 with a distance of 1e300).
     OutOfRange,
@@ -198,6 +207,7 @@ impl Error {
             Error::WrongLength { .. } => 11,
             Error::WindowFull { .. } => 12,
             Error::Stopping => 13,
+            Error::StorageTooLarge { .. } => 14,
         }
     }
 }
@@ -240,6 +250,11 @@ impl fmt::Display for Error {
                 "the stream's window of {capacity} way points is full; push again once the arm passes one"
             ),
             Error::Stopping => write!(f, "the stream is stopping; push again once it is at rest"),
+            Error::StorageTooLarge { capacity, dim } => write!(
+                f,
+                "capacity {capacity} is too large: storage for {capacity} way points of {dim} \
+                 coordinates cannot be allocated"
+            ),
             Error::NotFiniteAt { field, index } => {
                 write!(f, "{}[{index}] must be finite", field.name())
             }

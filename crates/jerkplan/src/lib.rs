@@ -12,10 +12,13 @@
 //! many way points, [`path`] (straight lines, effective tightness,
 //! look-ahead speed passes) with [`blend`] (eqs. 20–23) and [`orientation`];
 //! online, [`stream`] (way points pushed while the arm moves, set-points at
-//! a fixed period). Tolerances are named in [`tolerance`].
+//! a fixed period), working in [`storage`] whose owner is a type parameter
+//! (fixed arrays, the caller's slices, or the heap with the `alloc`
+//! feature). Tolerances are named in [`tolerance`].
 //!
-//! `no_std`, no heap allocation, no `unsafe`, and no panic reachable from
-//! any input: every failure is a typed [`Error`].
+//! `no_std`, no heap allocation (the `alloc` feature, implied by the default
+//! `std`, only adds heap-owned storage for the bindings), no `unsafe`, and no
+//! panic reachable from any input: every failure is a typed [`Error`].
 //!
 //! ```
 //! use jerkplan::{plan_segment, Limits, Shape};
@@ -33,6 +36,9 @@
 // point of writing it that way.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+#[cfg(feature = "alloc")]
+extern crate alloc;
+
 pub mod blend;
 pub mod error;
 pub mod limits;
@@ -44,6 +50,7 @@ mod ramp;
 pub mod sampling;
 pub mod segment;
 pub mod shape;
+pub mod storage;
 pub mod stream;
 pub mod tolerance;
 

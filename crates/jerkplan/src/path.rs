@@ -917,15 +917,26 @@ impl<'a> Path<'a> {
                 });
             }
         }
+        Ok(Self::from_planned(points, dim, plans, rotations))
+    }
+
+    /// The view of storage a planner filled (its lengths are right by
+    /// construction: [`crate::storage::PlannedPath`]).
+    pub(crate) fn from_planned(
+        points: &'a [f64],
+        dim: usize,
+        plans: &'a [WaypointPlan],
+        rotations: Option<&'a [RotationPlan]>,
+    ) -> Path<'a> {
         // The layout leaves the total duration as the last slot's start.
         let duration = plans.last().map_or(0.0, |w| w.t0);
-        Ok(Path {
+        Path {
             points,
             dim,
             plans,
             rotations,
             duration,
-        })
+        }
     }
 
     /// Total duration.

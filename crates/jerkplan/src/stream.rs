@@ -16,9 +16,10 @@
 //!
 //! Time is a tick count times the period (`t = k·dt`, `k: u64`): nothing
 //! drifts however long it runs. Storage is the caller's (a
-//! [`StreamBuffers`]; [`ArrayBuffers`] is a fixed capacity chosen at compile
-//! time), so the stream allocates nothing; every call does bounded work
-//! (a re-plan is one path plan over at most the window's capacity).
+//! [`StreamBuffers`], in practice a [`crate::storage::StreamStorage`]:
+//! [`ArrayBuffers`] is a fixed capacity chosen at compile time), so the
+//! stream allocates nothing; every call does bounded work (a re-plan is one
+//! path plan over at most the window's capacity).
 
 use crate::error::{Error, Field};
 use crate::limits::{check_positive, Limits};
@@ -29,6 +30,8 @@ use crate::path::{
 };
 use crate::segment::stop_distance;
 use crate::shape::Shape;
+use crate::storage::StreamSizes;
+pub use crate::storage::{ArrayBuffers, OrientedArrayBuffers};
 use crate::tolerance::{LINE_END_RELATIVE, PIN_RELATIVE, STOP_LENGTH_RELATIVE, STOP_POINT_ULPS};
 
 /// Most axes a stream with per-axis limits can have.
@@ -59,11 +62,25 @@ pub struct OrientationWindow<'a> {
 }
 
 /// The caller's storage for a stream: two windows of equal capacity.
+/// [`StreamStorage`] implements it over any [`Memory`] (fixed arrays, the
+/// caller's slices, the heap); implement it yourself only for a layout of
+/// your own. [`Stream::new`] checks `dim` and `capacity` with
+/// [`StreamSizes::new`]; every access is bounds-checked regardless.
+///
+/// [`StreamStorage`]: crate::storage::StreamStorage
+/// [`Memory`]: crate::storage::Memory
 pub trait StreamBuffers {
     /// Dimension of the way points.
     fn dim(&self) -> usize;
     /// Way points per window (the re-plan start point included).
     fn capacity(&self) -> usize;
+    /// Whether [`StreamBuffers::windows_oriented`] gives orientation
+    /// storage. The default has none.
+    fn oriented(&self) -> bool {
+        false
+    }
+    /// The planner's slots of both windows, to read.
+    fn plans(&self) -> [&[WaypointPlan]; 2];
     /// Both windows at once (disjoint).
     fn windows(&mut self) -> [Window<'_>; 2];
     /// Both windows with their orientation storage, for
@@ -71,168 +88,6 @@ pub trait StreamBuffers {
     fn windows_oriented(&mut self) -> ([Window<'_>; 2], Option<[OrientationWindow<'_>; 2]>) {
         (self.windows(), None)
     }
-}
-
-/// Fixed-capacity storage: `N` way points of dimension `D` per window.
-///
-/// ```
-/// use jerkplan::stream::{ArrayBuffers, StreamBuffers};
-/// let mut b = ArrayBuffers::<3, 16>::new();
-/// assert_eq!((b.dim(), b.capacity()), (3, 16));
-/// assert_eq!(b.windows()[1].points.len(), 48);
-/// ```
-#[derive(Clone, Debug)]
-pub struct ArrayBuffers<const D: usize, const N: usize> {
-    points: [[[f64; D]; N]; 2],
-    tightness: [[f64; N]; 2],
-    speeds: [[f64; N]; 2],
-    plans: [[WaypointPlan; N]; 2],
-}
-
-impl<const D: usize, const N: usize> ArrayBuffers<D, N> {
-    /// Zeroed storage.
-    pub fn new() -> Self {
-        ArrayBuffers {
-            points: [[[0.0; D]; N]; 2],
-            tightness: [[0.0; N]; 2],
-            speeds: [[f64::INFINITY; N]; 2],
-            plans: [[WaypointPlan::default(); N]; 2],
-        }
-    }
-}
-
-impl<const D: usize, const N: usize> Default for ArrayBuffers<D, N> {
-    fn default() -> Self {
-        Self::new()
-    }
-}
-
-impl<const D: usize, const N: usize> StreamBuffers for ArrayBuffers<D, N> {
-    fn dim(&self) -> usize {
-        D
-    }
-
-    fn capacity(&self) -> usize {
-        N
-    }
-
-    fn windows(&mut self) -> [Window<'_>; 2] {
-        split_windows(
-            self.points.as_flattened_mut().as_flattened_mut(),
-            self.tightness.as_flattened_mut(),
-            self.speeds.as_flattened_mut(),
-            self.plans.as_flattened_mut(),
-        )
-    }
-}
-
-/// Fixed-capacity storage with orientations: [`ArrayBuffers`] plus a
-/// quaternion and a rotation slot per way point.
-#[derive(Clone, Debug)]
-pub struct OrientedArrayBuffers<const D: usize, const N: usize> {
-    base: ArrayBuffers<D, N>,
-    quaternions: [[[f64; 4]; N]; 2],
-    rotations: [[RotationPlan; N]; 2],
-}
-
-impl<const D: usize, const N: usize> OrientedArrayBuffers<D, N> {
-    /// Zeroed storage.
-    pub fn new() -> Self {
-        OrientedArrayBuffers {
-            base: ArrayBuffers::new(),
-            quaternions: [[[0.0; 4]; N]; 2],
-            rotations: [[RotationPlan::default(); N]; 2],
-        }
-    }
-}
-
-impl<const D: usize, const N: usize> Default for OrientedArrayBuffers<D, N> {
-    fn default() -> Self {
-        Self::new()
-    }
-}
-
-impl<const D: usize, const N: usize> StreamBuffers for OrientedArrayBuffers<D, N> {
-    fn dim(&self) -> usize {
-        D
-    }
-
-    fn capacity(&self) -> usize {
-        N
-    }
-
-    fn windows(&mut self) -> [Window<'_>; 2] {
-        self.base.windows()
-    }
-
-    fn windows_oriented(&mut self) -> ([Window<'_>; 2], Option<[OrientationWindow<'_>; 2]>) {
-        (
-            self.base.windows(),
-            Some(split_orientation_windows(
-                self.quaternions.as_flattened_mut().as_flattened_mut(),
-                self.rotations.as_flattened_mut(),
-            )),
-        )
-    }
-}
-
-/// Two orientation windows from flat storage (halves, as
-/// [`split_windows`]).
-pub fn split_orientation_windows<'a>(
-    quaternions: &'a mut [f64],
-    rotations: &'a mut [RotationPlan],
-) -> [OrientationWindow<'a>; 2] {
-    let (q0, q1) = quaternions.split_at_mut(quaternions.len() / 2);
-    let (r0, r1) = rotations.split_at_mut(rotations.len() / 2);
-    [
-        OrientationWindow {
-            quaternions: q0,
-            rotations: r0,
-        },
-        OrientationWindow {
-            quaternions: q1,
-            rotations: r1,
-        },
-    ]
-}
-
-/// Two windows from flat storage: each slice's first half is window 0, its
-/// second half window 1 (`points` holds `2·capacity·dim` numbers, the others
-/// `2·capacity`). For [`StreamBuffers`] implementations over owned storage,
-/// such as bindings' `Vec`s.
-///
-/// ```
-/// use jerkplan::path::WaypointPlan;
-/// use jerkplan::stream::split_windows;
-/// let (mut p, mut t, mut s) = ([0.0; 12], [0.0; 4], [0.0; 4]);
-/// let mut w = [WaypointPlan::default(); 4];
-/// let [a, b] = split_windows(&mut p, &mut t, &mut s, &mut w);
-/// assert_eq!((a.points.len(), b.plans.len()), (6, 2));
-/// ```
-pub fn split_windows<'a>(
-    points: &'a mut [f64],
-    tightness: &'a mut [f64],
-    speeds: &'a mut [f64],
-    plans: &'a mut [WaypointPlan],
-) -> [Window<'a>; 2] {
-    let (p0, p1) = points.split_at_mut(points.len() / 2);
-    let (t0, t1) = tightness.split_at_mut(tightness.len() / 2);
-    let (s0, s1) = speeds.split_at_mut(speeds.len() / 2);
-    let (w0, w1) = plans.split_at_mut(plans.len() / 2);
-    [
-        Window {
-            points: p0,
-            tightness: t0,
-            speeds: s0,
-            plans: w0,
-        },
-        Window {
-            points: p1,
-            tightness: t1,
-            speeds: s1,
-            plans: w1,
-        },
-    ]
 }
 
 /// Limits of a stream: path norms, or per axis (held by value).
@@ -699,21 +554,7 @@ impl<B: StreamBuffers> Stream<B> {
                 value: tightness,
             });
         }
-        let dim = buffers.dim();
-        if dim == 0 || dim > MAX_STREAM_AXES {
-            return Err(Error::WrongLength {
-                field: Field::Dimension,
-                expected: MAX_STREAM_AXES,
-                actual: dim,
-            });
-        }
-        if buffers.capacity() < 2 {
-            return Err(Error::WrongLength {
-                field: Field::Storage,
-                expected: 2,
-                actual: buffers.capacity(),
-            });
-        }
+        let dim = StreamSizes::new(buffers.dim(), buffers.capacity(), buffers.oriented())?.dim;
         if let StreamLimits::PerAxis { n, .. } = limits {
             if n != dim {
                 return Err(Error::WrongLength {
@@ -785,12 +626,12 @@ impl<B: StreamBuffers> Stream<B> {
 
     /// Way points of the known motion not yet passed (a blended way point
     /// counts as passed at the middle of its blend).
-    pub fn queued(&mut self) -> usize {
+    pub fn queued(&self) -> usize {
         let p = self.last_plan();
         let tau = p.local(self.tick, self.period);
-        let [w0, w1] = self.buf.windows();
-        let w = if p.window == 0 { w0 } else { w1 };
-        w.plans
+        let [w0, w1] = self.buf.plans();
+        let plans = if p.window == 0 { w0 } else { w1 };
+        plans
             .get(1..p.n)
             .unwrap_or(&[])
             .iter()
