@@ -72,6 +72,9 @@ typedef enum jp_status {
   JP_WINDOW_FULL = 12,
   // The streaming planner is stopping: no push until it is at rest.
   JP_STOPPING = 13,
+  // The storage asked for (a stream's `capacity` way points of `dim`
+  // coordinates, or a path's) overflows `size_t` or cannot be allocated.
+  JP_STORAGE_TOO_LARGE = 14,
   // A core error this version of the binding has no code for (the
   // message says what it is).
   JP_OTHER_CORE_ERROR = 99,

@@ -3,18 +3,16 @@
 //!
 //! The core plans into slots the caller provides and returns a `Path` that
 //! borrows them and the way points. Here the library is the caller: the
-//! handle owns copies of the way points and the `WaypointPlan` /
-//! `RotationPlan` slots (heap, allocated once per plan), and every accessor
-//! rebuilds the borrowing view with `Path::from_parts` (O(1), no
+//! handle is the core's `PlannedPath` (copies of the way points and the
+//! per-way-point slots, on the heap, allocated once per plan), and every
+//! accessor takes its borrowing view with `PlannedPath::path` (O(1), no
 //! re-planning).
 
 use core::ffi::c_char;
 
-use jerkplan::orientation::{Orientations, RotationPlan};
-use jerkplan::path::{
-    plan_path, plan_path_oriented, AxisLimits, Path, PathLimits, PathOptions, PieceKind,
-    WaypointPlan,
-};
+use jerkplan::orientation::Orientations;
+use jerkplan::path::{AxisLimits, PathLimits, PathOptions, PieceKind};
+use jerkplan::storage::PlannedPath;
 use jerkplan::{Error, Field};
 
 use crate::boundary::{
@@ -108,30 +106,10 @@ pub struct jp_angular_state {
     pub angular_jerk: [f64; 3],
 }
 
-/// What a `jp_path` points to: the storage the core planned into.
-struct PathHandle {
-    points: Box<[f64]>,
-    dim: usize,
-    plans: Box<[WaypointPlan]>,
-    rotations: Option<Box<[RotationPlan]>>,
-}
-
-impl HandleKind for PathHandle {
+/// What a `jp_path` points to: the core's path with its own storage.
+impl HandleKind for PlannedPath {
     type Opaque = jp_path;
     const TAG: u64 = u64::from_le_bytes(*b"jppath\0\0");
-}
-
-impl PathHandle {
-    /// The planned path, a view of the storage.
-    fn path(&self) -> Result<Path<'_>, Failure> {
-        let rotations = self.rotations.as_deref();
-        Ok(Path::from_parts(
-            &self.points,
-            self.dim,
-            &self.plans,
-            rotations,
-        )?)
-    }
 }
 
 /// Plans a path through `n` way points of `dim` coordinates each
@@ -238,24 +216,8 @@ pub unsafe extern "C" fn jp_path_plan(
                 })
             }
         };
-        let mut plans = vec![WaypointPlan::default(); n].into_boxed_slice();
-        let mut rotations = orientations
-            .is_some()
-            .then(|| vec![RotationPlan::default(); n].into_boxed_slice());
-        match (orientations, rotations.as_deref_mut()) {
-            (Some(o), Some(r)) => {
-                plan_path_oriented(points, dim, &limits, &options, &o, &mut plans, r)?;
-            }
-            _ => {
-                plan_path(points, dim, &limits, &options, &mut plans)?;
-            }
-        }
-        let h = handle::into_handle(PathHandle {
-            points: Box::from(points),
-            dim,
-            plans,
-            rotations,
-        });
+        let planned = PlannedPath::plan(points, dim, &limits, &options, orientations.as_ref())?;
+        let h = handle::into_handle(planned);
         // SAFETY: `out` checked non-NULL and aligned above.
         unsafe { out.write(h) };
         Ok(())
@@ -271,7 +233,7 @@ pub unsafe extern "C" fn jp_path_plan(
 pub unsafe extern "C" fn jp_path_free(path: *mut jp_path) {
     let _ = guard_status(|| {
         // SAFETY: forwarded contract.
-        unsafe { handle::free::<PathHandle>(path) };
+        unsafe { handle::free::<PlannedPath>(path) };
         Ok(())
     });
 }
@@ -280,9 +242,9 @@ pub unsafe extern "C" fn jp_path_free(path: *mut jp_path) {
 ///
 /// # Safety
 /// As [`handle::borrow`].
-unsafe fn get<'a>(path: *const jp_path) -> Result<&'a PathHandle, Failure> {
+unsafe fn get<'a>(path: *const jp_path) -> Result<&'a PlannedPath, Failure> {
     // SAFETY: forwarded contract.
-    unsafe { handle::borrow::<PathHandle>(path) }
+    unsafe { handle::borrow::<PlannedPath>(path) }
 }
 
 /// The path's total duration, in `*duration`.
@@ -293,7 +255,7 @@ unsafe fn get<'a>(path: *const jp_path) -> Result<&'a PathHandle, Failure> {
 pub unsafe extern "C" fn jp_path_duration(path: *const jp_path, duration: *mut f64) -> jp_status {
     guard_status(|| {
         // SAFETY: forwarded contracts.
-        unsafe { write_out(duration, "duration is NULL", get(path)?.path()?.duration()) }
+        unsafe { write_out(duration, "duration is NULL", get(path)?.path().duration()) }
     })
 }
 
@@ -305,7 +267,7 @@ pub unsafe extern "C" fn jp_path_duration(path: *const jp_path, duration: *mut f
 pub unsafe extern "C" fn jp_path_dimension(path: *const jp_path, dim: *mut usize) -> jp_status {
     guard_status(|| {
         // SAFETY: forwarded contracts.
-        unsafe { write_out(dim, "dim is NULL", get(path)?.path()?.dim()) }
+        unsafe { write_out(dim, "dim is NULL", get(path)?.path().dim()) }
     })
 }
 
@@ -317,7 +279,7 @@ pub unsafe extern "C" fn jp_path_dimension(path: *const jp_path, dim: *mut usize
 pub unsafe extern "C" fn jp_path_waypoint_count(path: *const jp_path, n: *mut usize) -> jp_status {
     guard_status(|| {
         // SAFETY: forwarded contracts.
-        unsafe { write_out(n, "n is NULL", get(path)?.path()?.len()) }
+        unsafe { write_out(n, "n is NULL", get(path)?.path().len()) }
     })
 }
 
@@ -341,7 +303,7 @@ pub unsafe extern "C" fn jp_path_at(
 ) -> jp_status {
     guard_status(|| {
         // SAFETY: forwarded contract.
-        let path = unsafe { get(path) }?.path()?;
+        let path = unsafe { get(path) }?.path();
         if dim != path.dim() {
             return Err(Error::WrongLength {
                 field: Field::Dimension,
@@ -378,7 +340,7 @@ pub unsafe extern "C" fn jp_path_orientation_at(
 ) -> jp_status {
     guard_status(|| {
         // SAFETY: forwarded contract.
-        let path = unsafe { get(path) }?.path()?;
+        let path = unsafe { get(path) }?.path();
         let s = path.orientation_at(t).ok_or(Failure::Binding(
             jp_status::JP_INVALID_ARGUMENT,
             "the path was planned without orientations",
@@ -412,7 +374,7 @@ pub unsafe extern "C" fn jp_path_pieces(
 ) -> jp_status {
     guard_status(|| {
         // SAFETY: forwarded contract.
-        let path = unsafe { get(path) }?.path()?;
+        let path = unsafe { get(path) }?.path();
         let pieces = path.pieces().map(|q| jp_path_piece {
             kind: match q.kind {
                 PieceKind::Line => jp_piece_kind::JP_PIECE_LINE,
@@ -441,7 +403,7 @@ pub unsafe extern "C" fn jp_path_waypoint_info(
 ) -> jp_status {
     guard_status(|| {
         // SAFETY: forwarded contract.
-        let path = unsafe { get(path) }?.path()?;
+        let path = unsafe { get(path) }?.path();
         let w = path.waypoint(index).ok_or(Failure::Binding(
             jp_status::JP_INVALID_ARGUMENT,
             "index is past the last way point",

@@ -2,13 +2,13 @@
 //! `jerkplan::stream`): way points pushed while the arm moves, one
 //! set-point per period out.
 //!
-//! The core plans into storage the caller provides (a `StreamBuffers`).
-//! Here the library is the caller: [`HeapBuffers`] holds both windows on
-//! the heap, sized once by `jp_stream_new` (or `jp_stream_new_oriented`,
-//! which adds a quaternion and a rotation slot per way point) from the
-//! runtime `dim` and `capacity`, and owned by the handle. Nothing else
-//! allocates: a push re-plans inside the windows, and `jp_stream_next`
-//! (the real-time call) and `jp_stream_orientation` only evaluate.
+//! The core plans into storage the caller provides. Here the library is the
+//! caller: the core's [`HeapBuffers`] holds both windows on the heap, sized
+//! once by `jp_stream_new` (or `jp_stream_new_oriented`, which adds a
+//! quaternion and a rotation slot per way point) from the runtime `dim` and
+//! `capacity`, and owned by the handle. Nothing else allocates: a push
+//! re-plans inside the windows, and `jp_stream_next` (the real-time call)
+//! and `jp_stream_orientation` only evaluate.
 //!
 //! Unlike `jp_segment` and `jp_path`, a `jp_stream` changes with every
 //! call: one handle must not be used from two threads at once (it may move
@@ -16,12 +16,9 @@
 
 use core::ffi::c_char;
 
-use jerkplan::orientation::RotationPlan;
-use jerkplan::path::{PieceKind, WaypointPlan};
-use jerkplan::stream::{
-    split_orientation_windows, split_windows, LateReason, OrientationWindow, PushOutcome, Status,
-    Stream, StreamBuffers, StreamLimits, Window, MAX_STREAM_AXES,
-};
+use jerkplan::path::PieceKind;
+use jerkplan::storage::HeapBuffers;
+use jerkplan::stream::{LateReason, PushOutcome, Status, Stream, StreamLimits, MAX_STREAM_AXES};
 use jerkplan::{Error, Field, Shape};
 
 use crate::boundary::{
@@ -88,108 +85,6 @@ pub struct jp_setpoint {
     /// start), counted in the active plan: every re-plan numbers from 0, its
     /// start point. 0 at rest.
     pub piece_waypoint: usize,
-}
-
-/// The stream's storage: two windows of `capacity` way points of `dim`
-/// coordinates, on the heap, each buffer holding both windows (the core's
-/// `split_windows` halves them), and for an oriented stream their
-/// orientation storage. Sized once; never reallocated.
-#[derive(Debug)]
-pub(crate) struct HeapBuffers {
-    dim: usize,
-    capacity: usize,
-    points: Box<[f64]>,
-    tightness: Box<[f64]>,
-    speeds: Box<[f64]>,
-    plans: Box<[WaypointPlan]>,
-    /// Only for `jp_stream_new_oriented`.
-    orientation: Option<HeapOrientation>,
-}
-
-/// Orientation storage of both windows: `2·capacity` quaternions `(w, x,
-/// y, z)` and rotation slots (the core's `split_orientation_windows`
-/// halves them).
-#[derive(Debug)]
-struct HeapOrientation {
-    quaternions: Box<[f64]>,
-    rotations: Box<[RotationPlan]>,
-}
-
-/// `n` copies of `x` on the heap; an allocation failure is an error, not
-/// an abort.
-fn filled<T: Clone>(n: usize, x: T) -> Result<Box<[T]>, Failure> {
-    let mut v = Vec::new();
-    v.try_reserve_exact(n).map_err(|_| {
-        Failure::Binding(
-            jp_status::JP_INVALID_ARGUMENT,
-            "capacity is too large: the way-point windows cannot be allocated",
-        )
-    })?;
-    v.resize(n, x);
-    Ok(v.into_boxed_slice())
-}
-
-impl HeapBuffers {
-    /// Storage for `capacity` way points of `dim` coordinates per window;
-    /// with `oriented`, also a quaternion and a rotation slot per way point.
-    pub(crate) fn new(dim: usize, capacity: usize, oriented: bool) -> Result<Self, Failure> {
-        let overflow = Failure::Binding(
-            jp_status::JP_INVALID_ARGUMENT,
-            "capacity·dim overflows size_t",
-        );
-        let slots = capacity.checked_mul(2).ok_or(overflow)?;
-        let coordinates = slots.checked_mul(dim).ok_or(overflow)?;
-        let orientation = if oriented {
-            Some(HeapOrientation {
-                quaternions: filled(slots.checked_mul(4).ok_or(overflow)?, 0.0)?,
-                rotations: filled(slots, RotationPlan::default())?,
-            })
-        } else {
-            None
-        };
-        Ok(HeapBuffers {
-            dim,
-            capacity,
-            points: filled(coordinates, 0.0)?,
-            tightness: filled(slots, 0.0)?,
-            speeds: filled(slots, f64::INFINITY)?,
-            plans: filled(slots, WaypointPlan::default())?,
-            orientation,
-        })
-    }
-}
-
-impl StreamBuffers for HeapBuffers {
-    fn dim(&self) -> usize {
-        self.dim
-    }
-
-    fn capacity(&self) -> usize {
-        self.capacity
-    }
-
-    fn windows(&mut self) -> [Window<'_>; 2] {
-        split_windows(
-            &mut self.points,
-            &mut self.tightness,
-            &mut self.speeds,
-            &mut self.plans,
-        )
-    }
-
-    fn windows_oriented(&mut self) -> ([Window<'_>; 2], Option<[OrientationWindow<'_>; 2]>) {
-        let windows = split_windows(
-            &mut self.points,
-            &mut self.tightness,
-            &mut self.speeds,
-            &mut self.plans,
-        );
-        let orientation = self
-            .orientation
-            .as_mut()
-            .map(|o| split_orientation_windows(&mut o.quaternions, &mut o.rotations));
-        (windows, orientation)
-    }
 }
 
 impl HandleKind for Stream<HeapBuffers> {
@@ -390,22 +285,14 @@ unsafe fn new_stream(
 ) -> Result<(), Failure> {
     // SAFETY: `out` is NULL or writable (contract); NULL is refused.
     unsafe { write_out(out, "out is NULL", core::ptr::null_mut()) }?;
-    // The core checks the dimension too, but only once the storage
-    // exists: refuse a huge one before allocating `capacity·dim`.
-    if dim > MAX_STREAM_AXES {
-        return Err(Error::WrongLength {
-            field: Field::Dimension,
-            expected: MAX_STREAM_AXES,
-            actual: dim,
-        }
-        .into());
-    }
+    // The core sizes the storage (dimension and capacity checked once, in
+    // `StreamSizes::new`) before anything of `dim` elements is read.
+    let buffers = HeapBuffers::new(dim, capacity, oriented)?;
     // SAFETY: forwarded contract.
     let limits = unsafe { stream_limits(limits, dim) }?;
     let shape = limits::shape(shape)?;
     // SAFETY: forwarded contract: `start` has dim elements.
     let start = unsafe { input(start, dim, "start is NULL") }?;
-    let buffers = HeapBuffers::new(dim, capacity, oriented)?;
     let stream = make(buffers, limits, shape, start)?;
     let h = handle::into_handle(stream);
     // SAFETY: `out` checked non-NULL and aligned above.
@@ -1005,45 +892,6 @@ mod tests {
         let before = allocations();
         drop(std::hint::black_box(vec![0u8; 16]));
         assert_eq!(allocations(), before + 1);
-    }
-
-    #[test]
-    fn storage_is_sized_from_dim_and_capacity() {
-        let mut b = HeapBuffers::new(3, 5, false).unwrap();
-        assert_eq!((b.dim(), b.capacity()), (3, 5));
-        let [w0, w1] = b.windows();
-        assert_eq!((w0.points.len(), w1.points.len()), (15, 15));
-        assert_eq!(
-            (w0.plans.len(), w1.speeds.len(), w1.tightness.len()),
-            (5, 5, 5)
-        );
-        assert_eq!(
-            HeapBuffers::new(16, usize::MAX, false)
-                .unwrap_err()
-                .status(),
-            jp_status::JP_INVALID_ARGUMENT
-        );
-        assert_eq!(
-            HeapBuffers::new(1, usize::MAX / 2, false)
-                .unwrap_err()
-                .status(),
-            jp_status::JP_INVALID_ARGUMENT
-        );
-        // Without orientations, no orientation storage.
-        assert!(b.windows_oriented().1.is_none());
-        let mut b = HeapBuffers::new(3, 5, true).unwrap();
-        let ([w0, w1], o) = b.windows_oriented();
-        assert_eq!((w0.points.len(), w1.plans.len()), (15, 5));
-        let [o0, o1] = o.unwrap();
-        assert_eq!((o0.quaternions.len(), o1.quaternions.len()), (20, 20));
-        assert_eq!((o0.rotations.len(), o1.rotations.len()), (5, 5));
-        // 2·4·capacity quaternion numbers overflow before 2·dim·capacity.
-        assert_eq!(
-            HeapBuffers::new(1, usize::MAX / 4, true)
-                .unwrap_err()
-                .status(),
-            jp_status::JP_INVALID_ARGUMENT
-        );
     }
 
     /// A 3-D square with a lift, and an orientation per way point: a

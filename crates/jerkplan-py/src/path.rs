@@ -8,8 +8,9 @@ use crate::errors;
 use crate::limits::Limits;
 use crate::samples::MAX_SAMPLES;
 use crate::segment::parse_shape;
-use jerkplan::orientation::{Orientations, RotationPlan};
+use jerkplan::orientation::Orientations;
 use jerkplan::path::{PathLimits, PathOptions, PieceKind, WaypointPlan};
+use jerkplan::storage::PlannedPath;
 use jerkplan::{Error, Field, Shape};
 use numpy::ndarray::{Array1, Array2};
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
@@ -314,10 +315,9 @@ enum OwnedLimits {
 /// ([1.0, 1.0], [0.0, 0.0])
 #[pyclass(frozen, module = "jerkplan._jerkplan")]
 pub struct Path {
-    points: Vec<f64>,
+    /// The core's path with its own storage.
+    planned: PlannedPath,
     dim: usize,
-    plans: Vec<WaypointPlan>,
-    rotations: Option<Vec<RotationPlan>>,
     limits: OwnedLimits,
     angular_limits: Option<jerkplan::Limits>,
     shape: Shape,
@@ -325,18 +325,12 @@ pub struct Path {
 
 impl Path {
     /// The core's view of the owned storage (never re-plans).
-    fn view(&self) -> PyResult<jerkplan::path::Path<'_>> {
-        jerkplan::path::Path::from_parts(
-            &self.points,
-            self.dim,
-            &self.plans,
-            self.rotations.as_deref(),
-        )
-        .map_err(|e| PyRuntimeError::new_err(format!("a planned path lost its storage: {e}")))
+    fn view(&self) -> jerkplan::path::Path<'_> {
+        self.planned.path()
     }
 
     fn per_waypoint(&self, py: Python<'_>, f: impl Fn(&WaypointPlan) -> f64) -> Py<PyArray1<f64>> {
-        let x: Vec<f64> = self.plans.iter().map(f).collect();
+        let x: Vec<f64> = self.planned.plans().iter().map(f).collect();
         PyArray1::from_vec(py, x).unbind()
     }
 }
@@ -346,7 +340,7 @@ impl Path {
     /// Total duration in seconds.
     #[getter]
     fn duration(&self) -> PyResult<f64> {
-        Ok(self.view()?.duration())
+        Ok(self.view().duration())
     }
 
     /// Dimension of the way points.
@@ -358,8 +352,8 @@ impl Path {
     /// The way points, a numpy array of shape ``(n, dim)``.
     #[getter]
     fn waypoints<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let n = self.plans.len();
-        let a = Array2::from_shape_vec((n, self.dim), self.points.clone())
+        let n = self.planned.plans().len();
+        let a = Array2::from_shape_vec((n, self.dim), self.planned.points().to_vec())
             .map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
         Ok(a.into_pyarray(py))
     }
@@ -385,7 +379,7 @@ impl Path {
     #[getter]
     fn pieces(&self) -> PyResult<Vec<PathPiece>> {
         Ok(self
-            .view()?
+            .view()
             .pieces()
             .map(|p| PathPiece {
                 kind: piece_kind(p.kind),
@@ -440,7 +434,7 @@ impl Path {
         errors::require_finite(py, "t", t)?;
         let d = self.dim;
         let (mut p, mut v, mut a, mut j) = (vec![0.0; d], vec![0.0; d], vec![0.0; d], vec![0.0; d]);
-        self.view()?.at(t, &mut p, &mut v, &mut a, &mut j);
+        self.view().at(t, &mut p, &mut v, &mut a, &mut j);
         Ok((
             PyArray1::from_vec(py, p),
             PyArray1::from_vec(py, v),
@@ -467,7 +461,7 @@ impl Path {
         )>,
     > {
         errors::require_finite(py, "t", t)?;
-        Ok(self.view()?.orientation_at(t).map(|s| {
+        Ok(self.view().orientation_at(t).map(|s| {
             (
                 PyArray1::from_slice(py, &s.q),
                 PyArray1::from_slice(py, &s.w),
@@ -489,8 +483,8 @@ impl Path {
     /// (True, True, True)
     fn sample(&self, py: Python<'_>, dt: f64) -> PyResult<PathSamples> {
         let n = self.checked_count(py, dt)?;
-        let view = self.view()?;
-        let (d, oriented) = (self.dim, self.rotations.is_some());
+        let view = self.view();
+        let (d, oriented) = (self.dim, self.planned.rotations().is_some());
         let ticks = n - 1;
         let cols = py.detach(move || {
             let mut c = PathColumns::new(n, d, oriented);
@@ -525,7 +519,7 @@ impl Path {
     /// How many samples :meth:`sample` returns for ``dt``.
     fn sample_count(&self, py: Python<'_>, dt: f64) -> PyResult<u64> {
         check_period(py, dt)?;
-        let ticks = jerkplan::sampling::tick_count(self.view()?.duration(), dt);
+        let ticks = jerkplan::sampling::tick_count(self.view().duration(), dt);
         Ok(ticks.saturating_add(1))
     }
 
@@ -534,13 +528,13 @@ impl Path {
             OwnedLimits::Norm(_) => "norm",
             OwnedLimits::PerAxis(_) => "per-axis",
         };
-        let duration = self.view().map_or(f64::NAN, |v| v.duration());
+        let duration = self.view().duration();
         format!(
             "Path(dim={}, waypoints={}, shape='{}', limits='{kind}'{}, duration={})",
             self.dim,
-            self.plans.len(),
+            self.planned.plans().len(),
             self.shape.name(),
-            if self.rotations.is_some() {
+            if self.planned.rotations().is_some() {
                 ", oriented"
             } else {
                 ""
@@ -555,7 +549,13 @@ impl Path {
     fn checked_count(&self, py: Python<'_>, dt: f64) -> PyResult<usize> {
         let n = self.sample_count(py, dt)?;
         // Numbers per sample; a segment's 5 columns may fill MAX_SAMPLES rows.
-        let columns = 1 + 4 * self.dim as u64 + if self.rotations.is_some() { 13 } else { 0 };
+        let columns = 1
+            + 4 * self.dim as u64
+            + if self.planned.rotations().is_some() {
+                13
+            } else {
+                0
+            };
         let cap = (5 * MAX_SAMPLES / columns).max(1);
         if n > cap {
             return Err(errors::value_error(
@@ -566,7 +566,7 @@ impl Path {
                      each more than MAX_SAMPLES = {MAX_SAMPLES} segment samples take; \
                      use a larger dt",
                     errors::repr(py, dt),
-                    errors::repr(py, self.view()?.duration())
+                    errors::repr(py, self.view().duration())
                 ),
             ));
         }
@@ -957,10 +957,6 @@ pub fn plan_path(
         speeds: speeds.as_deref(),
         shape,
     };
-    let mut plans = vec![WaypointPlan::default(); n];
-    let mut rotations = orientation
-        .as_ref()
-        .map(|_| vec![RotationPlan::default(); n]);
     let result = {
         let axis_view;
         let path_limits = match &owned {
@@ -970,27 +966,11 @@ pub fn plan_path(
                 PathLimits::PerAxis(axis_view)
             }
         };
-        match (&orientation, rotations.as_mut()) {
-            (Some((q, lim)), Some(r)) => {
-                let o = Orientations {
-                    quaternions: q,
-                    limits: *lim,
-                };
-                jerkplan::path::plan_path_oriented(
-                    &pts,
-                    dim,
-                    &path_limits,
-                    &options,
-                    &o,
-                    &mut plans,
-                    r,
-                )
-                .map(|_| ())
-            }
-            _ => {
-                jerkplan::path::plan_path(&pts, dim, &path_limits, &options, &mut plans).map(|_| ())
-            }
-        }
+        let o = orientation.as_ref().map(|(q, lim)| Orientations {
+            quaternions: q,
+            limits: *lim,
+        });
+        PlannedPath::plan(&pts, dim, &path_limits, &options, o.as_ref())
     };
     let context = Context {
         points: &pts,
@@ -1003,12 +983,10 @@ pub fn plan_path(
             OwnedLimits::Norm(_) => 0,
         },
     };
-    result.map_err(|e| path_error(py, e, &context))?;
+    let planned = result.map_err(|e| path_error(py, e, &context))?;
     Ok(Path {
-        points: pts,
+        planned,
         dim,
-        plans,
-        rotations,
         limits: owned,
         angular_limits: orientation.map(|(_, l)| l),
         shape,

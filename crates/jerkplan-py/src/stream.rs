@@ -3,23 +3,20 @@
 //! moves; set-points come out one period at a time (`next`) or many at once
 //! into numpy arrays (`take`, for simulation).
 //!
-//! The core plans into storage its caller provides (a `StreamBuffers`).
-//! Here the binding is the caller: [`VecBuffers`] holds both windows in
-//! `Vec`s sized once, in the constructor, from the runtime dimension and
-//! capacity (and, for a stream with orientations, their quaternions and
-//! rotation slots). A push re-plans inside them; `next` only evaluates.
+//! The core plans into storage its caller provides. Here the binding is the
+//! caller: the core's [`HeapBuffers`] holds both windows on the heap, sized
+//! once, in the constructor, from the runtime dimension and capacity (and,
+//! for a stream with orientations, their quaternions and rotation slots).
+//! A push re-plans inside them; `next` only evaluates.
 
 use crate::errors;
 use crate::limits::Limits;
 use crate::path::{indexed_error, numbers, type_name, AxisLimits, PathPiece};
 use crate::samples::MAX_SAMPLES;
 use crate::segment::parse_shape;
-use jerkplan::orientation::{AngularState, RotationPlan};
-use jerkplan::path::WaypointPlan;
-use jerkplan::stream::{
-    split_orientation_windows, split_windows, LateReason, OrientationWindow, PushOutcome, Status,
-    StreamBuffers, StreamLimits, Window, MAX_STREAM_AXES,
-};
+use jerkplan::orientation::AngularState;
+use jerkplan::storage::HeapBuffers;
+use jerkplan::stream::{LateReason, PushOutcome, Status, StreamLimits, MAX_STREAM_AXES};
 use jerkplan::{Error, Field, Shape};
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1, PyArray2};
@@ -52,98 +49,7 @@ pyo3::create_exception!(
      the stop is over is accepted, and the motion goes on from there."
 );
 
-/// The stream's storage: two windows of `capacity` way points of `dim`
-/// coordinates, each `Vec` holding both (window 0 its first half, window 1
-/// its second, split by the core's [`split_windows`]); sized once, never
-/// reallocated.
-#[derive(Debug)]
-struct VecBuffers {
-    dim: usize,
-    capacity: usize,
-    points: Vec<f64>,
-    tightness: Vec<f64>,
-    speeds: Vec<f64>,
-    plans: Vec<WaypointPlan>,
-    /// With orientations: a quaternion per way point (`2·4·capacity`
-    /// numbers) and a rotation slot (`2·capacity`), halved the same way by
-    /// [`split_orientation_windows`].
-    orientation: Option<(Vec<f64>, Vec<RotationPlan>)>,
-}
-
-/// `n` copies of `x`; an allocation failure is a `ValueError` about
-/// `capacity`, not an abort.
-fn filled<T: Clone>(py: Python<'_>, n: usize, x: T) -> PyResult<Vec<T>> {
-    let mut v = Vec::new();
-    v.try_reserve_exact(n).map_err(|_| {
-        errors::value_error(
-            py,
-            "capacity",
-            "capacity is too large: the way-point windows cannot be allocated".into(),
-        )
-    })?;
-    v.resize(n, x);
-    Ok(v)
-}
-
-impl VecBuffers {
-    fn new(py: Python<'_>, dim: usize, capacity: usize, oriented: bool) -> PyResult<Self> {
-        // dim ≤ MAX_STREAM_AXES and capacity ≤ MAX_STREAM_CAPACITY (checked
-        // by the caller): the products fit.
-        let slots = 2 * capacity;
-        let orientation = if oriented {
-            Some((
-                filled(py, 4 * slots, 0.0)?,
-                filled(py, slots, RotationPlan::default())?,
-            ))
-        } else {
-            None
-        };
-        Ok(VecBuffers {
-            dim,
-            capacity,
-            points: filled(py, slots * dim, 0.0)?,
-            tightness: filled(py, slots, 0.0)?,
-            speeds: filled(py, slots, f64::INFINITY)?,
-            plans: filled(py, slots, WaypointPlan::default())?,
-            orientation,
-        })
-    }
-}
-
-impl StreamBuffers for VecBuffers {
-    fn dim(&self) -> usize {
-        self.dim
-    }
-
-    fn capacity(&self) -> usize {
-        self.capacity
-    }
-
-    fn windows(&mut self) -> [Window<'_>; 2] {
-        split_windows(
-            &mut self.points,
-            &mut self.tightness,
-            &mut self.speeds,
-            &mut self.plans,
-        )
-    }
-
-    fn windows_oriented(&mut self) -> ([Window<'_>; 2], Option<[OrientationWindow<'_>; 2]>) {
-        let orientation = self
-            .orientation
-            .as_mut()
-            .map(|(q, r)| split_orientation_windows(q, r));
-        let windows = split_windows(
-            &mut self.points,
-            &mut self.tightness,
-            &mut self.speeds,
-            &mut self.plans,
-        );
-        (windows, orientation)
-    }
-}
-
-type CoreStream = jerkplan::stream::Stream<VecBuffers>;
+type CoreStream = jerkplan::stream::Stream<HeapBuffers>;
 
 /// The names of [`Status`], indexed by [`status_code`].
 const STATUS_NAMES: [&str; 3] = ["done", "moving", "stopping"];
@@ -356,6 +262,8 @@ fn new_error(
                  got {actual}"
             ),
         ),
+        // The allocator refused the windows (capacity is capped above).
+        Error::StorageTooLarge { .. } => errors::value_error(py, "capacity", err.to_string()),
         Error::WrongLength {
             field: Field::Dimension | Field::Waypoint,
             actual,
@@ -626,7 +534,9 @@ impl Stream {
             }
             (None, None) => None,
         };
-        let buffers = VecBuffers::new(py, dim, capacity, orientation.is_some())?;
+        let start_q = orientation.as_ref().map_or(&[][..], |(q, _)| &q[..]);
+        let error = |e| new_error(py, e, period, tightness, &start, start_q);
+        let buffers = HeapBuffers::new(dim, capacity, orientation.is_some()).map_err(error)?;
         let inner = match &orientation {
             Some((q, lim)) => CoreStream::new_oriented(
                 buffers,
@@ -640,8 +550,7 @@ impl Stream {
             ),
             None => CoreStream::new(buffers, core_limits, period, shape, tightness, &start),
         };
-        let start_q = orientation.as_ref().map_or(&[][..], |(q, _)| &q[..]);
-        let inner = inner.map_err(|e| new_error(py, e, period, tightness, &start, start_q))?;
+        let inner = inner.map_err(error)?;
         Ok(Stream {
             inner,
             limits: owned,
@@ -870,7 +779,7 @@ impl Stream {
     /// Way points of the known motion not yet passed (a blended way point
     /// counts as passed at the middle of its blend).
     #[getter]
-    fn queued(&mut self) -> usize {
+    fn queued(&self) -> usize {
         self.inner.queued()
     }
 

@@ -569,9 +569,12 @@ static void stream_errors(void) {
   CHECK_STATUS(stream_2d(8, &lim, NAN, &s), JP_NOT_FINITE);
   CHECK_STATUS(stream_2d(1, &lim, 0.001, &s), JP_WRONG_LENGTH);
   CHECK(contains(msg, "storage"));
-  CHECK_STATUS(stream_2d(SIZE_MAX, &lim, 0.001, &s), JP_INVALID_ARGUMENT);
-  CHECK(contains(msg, "overflows"));
-  CHECK_STATUS(stream_2d(SIZE_MAX / 64, &lim, 0.001, &s), JP_INVALID_ARGUMENT);
+  /* Storage sizes are the core's (StreamSizes::new): 2·capacity·dim
+     overflows size_t; the slots of SIZE_MAX / 64 way points overflow the
+     largest allocation. */
+  CHECK_STATUS(stream_2d(SIZE_MAX, &lim, 0.001, &s), JP_STORAGE_TOO_LARGE);
+  CHECK(contains(msg, "too large"));
+  CHECK_STATUS(stream_2d(SIZE_MAX / 64, &lim, 0.001, &s), JP_STORAGE_TOO_LARGE);
   CHECK(contains(msg, "cannot be allocated"));
   CHECK_STATUS(jp_stream_new(0, 8, &lim, 0.001, JP_SHAPE_SINE, 10.0, start17, &s, msg,
                              sizeof msg),
@@ -815,7 +818,7 @@ static void stream_oriented_errors(void) {
   CHECK_STATUS(stream_oriented_3d(8, &zero_jerk, TURNS[0], &s), JP_NOT_POSITIVE);
   CHECK(contains(msg, "jmax"));
   CHECK_STATUS(stream_oriented_3d(1, &ANGULAR, TURNS[0], &s), JP_WRONG_LENGTH);
-  CHECK_STATUS(stream_oriented_3d(SIZE_MAX / 4, &ANGULAR, TURNS[0], &s), JP_INVALID_ARGUMENT);
+  CHECK_STATUS(stream_oriented_3d(SIZE_MAX / 4, &ANGULAR, TURNS[0], &s), JP_STORAGE_TOO_LARGE);
   CHECK_STATUS(stream_oriented_3d(8, &ANGULAR, TURNS[0], NULL), JP_NULL_POINTER);
   CHECK(s == NULL);
 
