@@ -684,7 +684,7 @@ enum jp_status jp_stream_time_to_end(const struct jp_stream *s, double *t);
 // # Safety
 // `s` is NULL or a live handle not in use by another thread; `n` is NULL
 // or writable.
-enum jp_status jp_stream_queued(struct jp_stream *s, size_t *n);
+enum jp_status jp_stream_queued(const struct jp_stream *s, size_t *n);
 
 // Time of the next set-point, `k·period` after `k` calls of
 // `jp_stream_next`, in `*t`.

@@ -640,10 +640,10 @@ pub unsafe extern "C" fn jp_stream_time_to_end(s: *const jp_stream, t: *mut f64)
 /// `s` is NULL or a live handle not in use by another thread; `n` is NULL
 /// or writable.
 #[no_mangle]
-pub unsafe extern "C" fn jp_stream_queued(s: *mut jp_stream, n: *mut usize) -> jp_status {
+pub unsafe extern "C" fn jp_stream_queued(s: *const jp_stream, n: *mut usize) -> jp_status {
     guard_status(|| {
         // SAFETY: forwarded contracts.
-        unsafe { write_out(n, "n is NULL", get_mut(s)?.queued()) }
+        unsafe { write_out(n, "n is NULL", get(s)?.queued()) }
     })
 }
 
