@@ -15,7 +15,7 @@ use crate::path::{indexed_error, numbers, type_name, AxisLimits, PathPiece};
 use crate::samples::MAX_SAMPLES;
 use crate::segment::parse_shape;
 use jerkplan::orientation::AngularState;
-use jerkplan::storage::HeapBuffers;
+use jerkplan::storage::{HeapBuffers, StreamSizes};
 use jerkplan::stream::{LateReason, PushOutcome, Status, StreamLimits, MAX_STREAM_AXES};
 use jerkplan::{Error, Field, Shape};
 use numpy::ndarray::Array2;
@@ -445,22 +445,6 @@ impl Stream {
     ) -> PyResult<Self> {
         let start = numbers(py, start, "start", false)?;
         let dim = start.len();
-        // The core checks these too, but only once the storage exists:
-        // refuse a huge one before allocating `capacity·dim`.
-        if dim == 0 || dim > MAX_STREAM_AXES {
-            return Err(new_error(
-                py,
-                Error::WrongLength {
-                    field: Field::Dimension,
-                    expected: MAX_STREAM_AXES,
-                    actual: dim,
-                },
-                period,
-                tightness,
-                &start,
-                &[],
-            ));
-        }
         let capacity = match usize::try_from(capacity) {
             Ok(c) if (2..=MAX_STREAM_CAPACITY).contains(&c) => c,
             _ => {
@@ -471,6 +455,10 @@ impl Stream {
                 ))
             }
         };
+        // The core's sizing check (the storage is made below, with it):
+        // the dimension is known good before the limits are read with it.
+        StreamSizes::new(dim, capacity, false)
+            .map_err(|e| new_error(py, e, period, tightness, &start, &[]))?;
         let (owned, core_limits) = if let Ok(l) = limits.cast::<Limits>() {
             let l = *l.get();
             (OwnedLimits::Norm(l), StreamLimits::Norm(l.inner))
