@@ -76,6 +76,8 @@ def test_licence_files(name, needle):
     assert needle in text
     if name == "LICENSE-MIT":
         assert "Copyright (c) the jerkplan developers" in text
+    # The published crate carries them too (cargo package follows the links).
+    assert (REPO / "crates" / "jerkplan" / name).read_text() == text
 
 
 def test_every_crate_inherits_the_metadata():
