@@ -41,7 +41,7 @@ jerkplan_venv() {
       "$venv/bin/python" - "$venv" <<'EOF'
 # Fetch the newest pip wheel listed by PyPI's JSON API, check its SHA-256,
 # and run pip from the wheel to install that same wheel into this venv.
-import hashlib, json, os, subprocess, sys, tempfile, urllib.request
+import hashlib, json, os, subprocess, sys, tempfile, urllib.parse, urllib.request
 
 index = os.environ.get("JERKPLAN_PYPI_JSON", "https://pypi.org/pypi/pip/json")
 with urllib.request.urlopen(index, timeout=60) as r:
@@ -50,7 +50,8 @@ wheels = [u for u in meta["urls"] if u["packagetype"] == "bdist_wheel"]
 if not wheels:
     sys.exit("error: PyPI lists no pip wheel")
 w = wheels[0]
-with urllib.request.urlopen(w["url"], timeout=120) as r:
+# A mirror may list the file relative to the index page.
+with urllib.request.urlopen(urllib.parse.urljoin(index, w["url"]), timeout=120) as r:
     data = r.read()
 if hashlib.sha256(data).hexdigest() != w["digests"]["sha256"]:
     sys.exit("error: the pip wheel's SHA-256 does not match PyPI's")
