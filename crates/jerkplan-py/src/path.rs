@@ -329,6 +329,11 @@ impl Path {
         self.planned.path()
     }
 
+    /// Whether the path carries orientations.
+    fn oriented(&self) -> bool {
+        self.planned.rotations().is_some()
+    }
+
     fn per_waypoint(&self, py: Python<'_>, f: impl Fn(&WaypointPlan) -> f64) -> Py<PyArray1<f64>> {
         let x: Vec<f64> = self.planned.plans().iter().map(f).collect();
         PyArray1::from_vec(py, x).unbind()
@@ -484,7 +489,7 @@ impl Path {
     fn sample(&self, py: Python<'_>, dt: f64) -> PyResult<PathSamples> {
         let n = self.checked_count(py, dt)?;
         let view = self.view();
-        let (d, oriented) = (self.dim, self.planned.rotations().is_some());
+        let (d, oriented) = (self.dim, self.oriented());
         let ticks = n - 1;
         let cols = py.detach(move || {
             let mut c = PathColumns::new(n, d, oriented);
@@ -534,11 +539,7 @@ impl Path {
             self.dim,
             self.planned.plans().len(),
             self.shape.name(),
-            if self.planned.rotations().is_some() {
-                ", oriented"
-            } else {
-                ""
-            },
+            if self.oriented() { ", oriented" } else { "" },
             errors::repr(py, duration)
         )
     }
@@ -549,13 +550,7 @@ impl Path {
     fn checked_count(&self, py: Python<'_>, dt: f64) -> PyResult<usize> {
         let n = self.sample_count(py, dt)?;
         // Numbers per sample; a segment's 5 columns may fill MAX_SAMPLES rows.
-        let columns = 1
-            + 4 * self.dim as u64
-            + if self.planned.rotations().is_some() {
-                13
-            } else {
-                0
-            };
+        let columns = 1 + 4 * self.dim as u64 + if self.oriented() { 13 } else { 0 };
         let cap = (5 * MAX_SAMPLES / columns).max(1);
         if n > cap {
             return Err(errors::value_error(

@@ -8,10 +8,10 @@
 //!   orientations, quaternions and rotation slots). `M` is the [`Memory`]:
 //!   [`Arrays<D, N>`] and [`OrientedArrays<D, N>`] (fixed arrays inside the
 //!   value: no heap, sized at compile time), [`Slices`] (the caller's
-//!   slices), or, with the `alloc` feature, [`Heap`] (boxed slices sized
+//!   slices), or, with the `alloc` feature, `Heap` (boxed slices sized
 //!   once at run time: what the Python and C bindings use).
-//! - With `alloc`, [`PlannedPath`] owns a planned path's way points and
-//!   slots and hands out its [`Path`] view.
+//! - With `alloc`, `PlannedPath` owns a planned path's way points and
+//!   slots and hands out its [`Path`](crate::path::Path) view.
 //!
 //! Sizes are checked once, by [`StreamSizes::new`] (dimension × capacity,
 //! with a typed error), which every constructor and [`Stream::new`] use.
@@ -114,7 +114,7 @@ impl<T> Slots<T> for alloc::vec::Vec<T> {
 
 /// Who owns a [`StreamStorage`]'s memory: the container of each of its
 /// buffers. Implemented by [`Arrays`], [`OrientedArrays`], [`Slices`] and
-/// (with `alloc`) [`Heap`]; never instantiated.
+/// (with `alloc`) `Heap`; never instantiated.
 pub trait Memory {
     /// Coordinates of both windows (`2·capacity·dim`).
     type Points: Slots<f64>;
@@ -167,7 +167,7 @@ impl<'a> Memory for Slices<'a> {
     type Rotations = &'a mut [RotationPlan];
 }
 
-/// Boxed slices, allocated once by [`StreamStorage::<Heap>::new`] and never
+/// Boxed slices, allocated once by `StreamStorage::<Heap>::new` and never
 /// reallocated.
 #[cfg(feature = "alloc")]
 #[derive(Clone, Copy, Debug)]
