@@ -1,5 +1,7 @@
 //! Named tolerances: every comparison with a slack in the crate uses one of
 //! these, and the README quotes the same numbers. Each says why its value.
+//! The test `tests/tolerances_named.rs` fails if code elsewhere writes a
+//! small literal (`1e-12`) or `f64::EPSILON` instead.
 //!
 //! ```
 //! use jerkplan::tolerance::{LIMIT_RELATIVE, ROOT_RELATIVE};
