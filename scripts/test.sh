@@ -9,8 +9,10 @@ echo "== rustfmt, clippy"
 rustup component list --installed 2>/dev/null | grep -q rustfmt || rustup component add rustfmt clippy
 cargo fmt --all --check
 cargo clippy --workspace --all-targets -- -D warnings
-# The core without its optional `std` feature: no_std is real, not nominal.
+# The core without its optional `std` feature: no_std is real, not nominal;
+# and with only `alloc` (heap storage for the bindings, still no_std).
 cargo build -p jerkplan --no-default-features
+cargo build -p jerkplan --no-default-features --features alloc
 
 echo "== Rust tests (release: property tests, Ruckig reference, a simulated day of streaming)"
 cargo test --release
