@@ -127,6 +127,11 @@ pub trait Memory {
     type Quaternions: Slots<f64>;
     /// The rotation slots (`2·capacity`, or none).
     type Rotations: Slots<RotationPlan>;
+    /// The sizes when the types fix them (fixed arrays): the stream's code
+    /// then sees compile-time constants (its dimension loops and, without
+    /// orientations, no orientation branch at all), as fast as a storage
+    /// type of its own. `None`: known at run time only.
+    const FIXED: Option<StreamSizes> = None;
 }
 
 /// Fixed arrays inside the storage: `N` way points of dimension `D` per
@@ -140,6 +145,7 @@ impl<const D: usize, const N: usize> Memory for Arrays<D, N> {
     type Plans = [[WaypointPlan; N]; 2];
     type Quaternions = [f64; 0];
     type Rotations = [RotationPlan; 0];
+    const FIXED: Option<StreamSizes> = Some(fixed_sizes(D, N, 0));
 }
 
 /// Fixed arrays inside the storage, with orientations: [`Arrays`] plus a
@@ -153,6 +159,7 @@ impl<const D: usize, const N: usize> Memory for OrientedArrays<D, N> {
     type Plans = [[WaypointPlan; N]; 2];
     type Quaternions = [[[f64; 4]; N]; 2];
     type Rotations = [[RotationPlan; N]; 2];
+    const FIXED: Option<StreamSizes> = Some(fixed_sizes(D, N, 8 * N));
 }
 
 /// The caller's slices, borrowed for `'a`.
@@ -361,12 +368,12 @@ impl<M: Memory> StreamStorage<M> {
 
     /// The validated lengths.
     pub fn sizes(&self) -> StreamSizes {
-        self.sizes
+        M::FIXED.unwrap_or(self.sizes)
     }
 
     /// Whether there is orientation storage.
     pub fn oriented(&self) -> bool {
-        self.sizes.oriented()
+        self.sizes().oriented()
     }
 }
 
@@ -469,15 +476,15 @@ fn filled<T: Clone>(n: usize, x: T) -> Option<alloc::boxed::Box<[T]>> {
 
 impl<M: Memory> StreamBuffers for StreamStorage<M> {
     fn dim(&self) -> usize {
-        self.sizes.dim
+        self.sizes().dim
     }
 
     fn capacity(&self) -> usize {
-        self.sizes.capacity
+        self.sizes().capacity
     }
 
     fn oriented(&self) -> bool {
-        self.sizes.oriented()
+        self.sizes().oriented()
     }
 
     fn plans(&self) -> [&[WaypointPlan]; 2] {
@@ -496,7 +503,7 @@ impl<M: Memory> StreamBuffers for StreamStorage<M> {
     }
 
     fn windows_oriented(&mut self) -> ([Window<'_>; 2], Option<[OrientationWindow<'_>; 2]>) {
-        let orientation = self.sizes.oriented().then(|| {
+        let orientation = self.sizes().oriented().then(|| {
             split_orientation_windows(self.quaternions.slots_mut(), self.rotations.slots_mut())
         });
         let windows = split_windows(
