@@ -14,6 +14,10 @@ pub enum Field {
     StartVelocity,
     /// The end velocity `v2`.
     EndVelocity,
+    /// The start acceleration `a1`.
+    StartAcceleration,
+    /// The start jerk `j1`.
+    StartJerk,
     /// The velocity limit.
     MaxVelocity,
     /// The acceleration limit.
@@ -56,6 +60,8 @@ impl Field {
             Field::EndPosition => "p2",
             Field::StartVelocity => "v1",
             Field::EndVelocity => "v2",
+            Field::StartAcceleration => "a1",
+            Field::StartJerk => "j1",
             Field::MaxVelocity => "vmax",
             Field::MaxAcceleration => "amax",
             Field::MaxJerk => "jmax",
@@ -81,9 +87,11 @@ impl Field {
 /// ```
 /// use jerkplan::{plan_segment, Error, Limits, Shape};
 /// let lim = Limits::new(1.0, 1.0, 1.0).unwrap();
-/// // From rest, 0.01 units of distance cannot reach a speed of 0.5.
-/// match plan_segment(0.0, 0.01, 0.0, 0.5, &lim, Shape::Sine) {
-///     Err(Error::Infeasible { reachable_end_speed, .. }) => assert!(reachable_end_speed < 0.5),
+/// // A target speed above the limit is refused, naming the argument.
+/// match plan_segment(0.0, 1.0, 0.0, 1.5, 0.0, &lim, Shape::Sine) {
+///     Err(Error::SpeedAboveLimit { field, limit, .. }) => {
+///         assert_eq!((field.name(), limit), ("v2", 1.0))
+///     }
 ///     other => panic!("{other:?}"),
 /// }
 /// ```

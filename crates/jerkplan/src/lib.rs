@@ -20,7 +20,7 @@
 //! ```
 //! use jerkplan::{plan_segment, Limits, Shape};
 //! let lim = Limits::new(1.0, 2.0, 10.0).unwrap();
-//! let seg = plan_segment(0.0, 1.0, 0.0, 0.0, &lim, Shape::Sine).unwrap();
+//! let seg = plan_segment(0.0, 1.0, 0.0, 0.0, 0.0, &lim, Shape::Sine).unwrap();
 //! for s in seg.samples(0.001).unwrap() {
 //!     assert!(s.state.v.abs() <= 1.0 * (1.0 + 1e-9));
 //! }
@@ -33,6 +33,7 @@
 // point of writing it that way.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+mod anystate;
 pub mod blend;
 pub mod error;
 pub mod limits;
@@ -51,5 +52,5 @@ pub use error::{Error, Field};
 pub use limits::Limits;
 pub use quintic::{Quintic, State};
 pub use sampling::{Sample, Samples};
-pub use segment::{plan_segment, Case, ControlPoint, Phase, Segment};
+pub use segment::{plan_segment, plan_segment_from, Case, ControlPoint, Phase, Segment};
 pub use shape::Shape;

@@ -149,7 +149,7 @@ pub(crate) fn plan_rotations(
                 let (axis_local, theta) = axis_angle(&rel);
                 slot.axis_local = axis_local;
                 slot.axis = rotate(&p, axis_local);
-                slot.angle = Some(plan_segment(0.0, theta, 0.0, 0.0, &o.limits, shape)?);
+                slot.angle = Some(plan_segment(0.0, theta, 0.0, 0.0, 0.0, &o.limits, shape)?);
             }
         }
         if let Some(slot) = rotations.get_mut(i) {

@@ -16,7 +16,7 @@ use crate::blend::BlendShape;
 use crate::error::{Error, Field};
 use crate::limits::Limits;
 use crate::orientation::{plan_rotations, AngularState, Orientations, RotationPlan};
-use crate::segment::{max_speed_within, plan_segment, reachable_speed_towards, Segment};
+use crate::segment::{max_speed_within, plan_monotone, reachable_speed_towards, Segment};
 use crate::shape::Shape;
 use libm::{fabs, sqrt};
 
@@ -868,7 +868,11 @@ fn plan_lines(shape: Shape, plans: &mut [WaypointPlan]) -> Result<(), Error> {
         slot.line = None;
         slot.stretched = false;
         if let (true, Some(l)) = (i + 1 < n, slot.limits) {
-            slot.line = Some(plan_segment(0.0, len, slot.speed, next_speed, &l, shape)?);
+            // The monotone segment (SPEC §4), not the any-state one: a line
+            // that cannot make its speed change must be reported
+            // (`Error::Infeasible`, the stream's re-plan relies on it), never
+            // planned as an overshoot past its way point and back.
+            slot.line = Some(plan_monotone(0.0, len, slot.speed, next_speed, &l, shape)?);
         }
     }
     Ok(())

@@ -43,7 +43,7 @@ pub fn tick_count(duration: f64, dt: f64) -> u64 {
 /// ```
 /// use jerkplan::{plan_segment, Limits, Shape};
 /// let lim = Limits::new(1.0, 1.0, 1.0).unwrap();
-/// let seg = plan_segment(0.0, 1.0, 0.0, 0.0, &lim, Shape::Sine).unwrap();
+/// let seg = plan_segment(0.0, 1.0, 0.0, 0.0, 0.0, &lim, Shape::Sine).unwrap();
 /// let samples: Vec<_> = seg.samples(0.01).unwrap().collect();
 /// assert_eq!(samples[1].t, 0.01);
 /// assert_eq!(samples.last().unwrap().t, seg.duration());

@@ -8,6 +8,7 @@
 //! ramp is symmetric in time, so building the ramp `v_peak → v2` directly
 //! gives the time-reverse of the thesis's swapped `v2 → v1` plan.
 
+use crate::anystate;
 use crate::error::{Error, Field};
 use crate::limits::Limits;
 use crate::peak;
@@ -17,8 +18,11 @@ use crate::shape::{Shape, ShapeData};
 use crate::tolerance::{DISTANCE_RELATIVE, PIECE_DURATION_RELATIVE};
 use libm::fabs;
 
-/// Most quintics in a segment: 3 per velocity ramp and one cruise.
-pub const MAX_PIECES: usize = 7;
+/// Most quintics in a segment: the thesis's 3 per velocity ramp and one
+/// cruise (7), plus, from any state, a start-jerk release, a brake (ramp and
+/// hold, twice for a start beyond both sides of a limit) and the ramp
+/// `a1 → 0` before the first velocity ramp (13).
+pub const MAX_PIECES: usize = 13;
 
 /// A quintic control point (thesis §2.1): the end conditions shared by two
 /// adjacent quintics.
@@ -50,12 +54,15 @@ pub enum Case {
     ReachesAmax,
     /// Neither limit is reached: short, jerk-limited moves.
     ReachesNeither,
+    /// The velocity changes sign (beyond the thesis, SPEC §8): a reversal,
+    /// or an overshoot of the target and a return to it.
+    Reverses,
 }
 
 impl Case {
     /// A stable name for bindings and files: `empty`, `linear`,
     /// `reaches-amax-and-vmax`, `reaches-vmax`, `reaches-amax`,
-    /// `reaches-neither`.
+    /// `reaches-neither`, `reverses`.
     pub const fn name(self) -> &'static str {
         match self {
             Case::Empty => "empty",
@@ -64,6 +71,7 @@ impl Case {
             Case::ReachesVmax => "reaches-vmax",
             Case::ReachesAmax => "reaches-amax",
             Case::ReachesNeither => "reaches-neither",
+            Case::Reverses => "reverses",
         }
     }
 }
@@ -80,13 +88,21 @@ pub enum Phase {
     /// Constant velocity.
     #[default]
     VelocityCruise,
+    /// Constant jerk `∓jmax` (then a hold at `∓amax`) bringing a start
+    /// outside the limits inside them (SPEC §8).
+    Brake,
+    /// `Smooth` from a start with jerk: the jerk ramps linearly to zero.
+    StartJerkRelease,
 }
 
 impl Phase {
     /// `acceleration-ramp-up`, `acceleration-cruise`,
-    /// `acceleration-ramp-down`, `velocity-cruise`.
+    /// `acceleration-ramp-down`, `velocity-cruise`, `brake`,
+    /// `start-jerk-release`.
     pub const fn name(self) -> &'static str {
         match self {
+            Phase::Brake => "brake",
+            Phase::StartJerkRelease => "start-jerk-release",
             Phase::AccelerationRampUp => "acceleration-ramp-up",
             Phase::AccelerationCruise => "acceleration-cruise",
             Phase::AccelerationRampDown => "acceleration-ramp-down",
@@ -100,7 +116,7 @@ impl Phase {
 /// ```
 /// use jerkplan::{plan_segment, Limits, Shape};
 /// let lim = Limits::new(1.0, 2.0, 10.0).unwrap();
-/// let seg = plan_segment(0.0, 3.0, 0.0, 0.0, &lim, Shape::ConstantJerk).unwrap();
+/// let seg = plan_segment(0.0, 3.0, 0.0, 0.0, 0.0, &lim, Shape::ConstantJerk).unwrap();
 /// let end = seg.at(seg.duration());
 /// assert!((end.p - 3.0).abs() < 1e-12 && end.v.abs() < 1e-12);
 /// assert!(seg.control_points().len() <= 8);
@@ -118,21 +134,105 @@ pub struct Segment {
     iterations: u32,
 }
 
-/// Plans the fastest trajectory of `shape`'s family from `(p1, v1)` to
-/// `(p2, v2)`, at rest acceleration at both ends, under `limits`.
+/// Plans the fastest trajectory of `shape`'s family from `(p1, v1, a1)` to
+/// `(p2, v2)` at zero end acceleration, under `limits`: the `j1 = 0` case of
+/// [`plan_segment_from`].
 ///
-/// Velocities are signed along the axis; a non-zero velocity must point
-/// towards `p2` (a segment never reverses).
+/// Velocities and the acceleration are signed along the axis. Any start is
+/// planned: moves that must reverse or overshoot and come back, a target
+/// velocity of the other sign, `p1 = p2` with `v1 ≠ 0`. A start outside the
+/// limits (`|v1| > vmax`, `|a1| > amax`, or a velocity that will pass
+/// `vmax` however fast the acceleration is taken to zero) is first braked
+/// into them with constant jerk (the quickest jerk-bounded brake); from then
+/// on the limits hold. Requests the thesis's monotone segment plans (`a1 =
+/// 0`, no reversal, SPEC §4) are planned exactly as it does.
 ///
 /// ```
 /// use jerkplan::{plan_segment, Case, Limits, Shape};
 /// // Thesis §5.1 limits (mm, s); 300 mm from rest to rest reaches both limits.
 /// let lim = Limits::new(444.5, 2540.0, 79760.0).unwrap();
-/// let seg = plan_segment(0.0, 300.0, 0.0, 0.0, &lim, Shape::Sine).unwrap();
+/// let seg = plan_segment(0.0, 300.0, 0.0, 0.0, 0.0, &lim, Shape::Sine).unwrap();
 /// assert_eq!(seg.case(), Case::ReachesAmaxAndVmax);
 /// assert!(seg.duration() > 300.0 / 444.5);
+/// // Moving away from the target at full speed and accelerating: it
+/// // brakes, comes back, and ends exactly at rest on the target.
+/// let back = plan_segment(0.0, 10.0, -444.5, 0.0, -1000.0, &lim, Shape::Sine).unwrap();
+/// assert_eq!(back.case(), Case::Reverses);
+/// assert_eq!(back.at(back.duration()).p, 10.0);
 /// ```
 pub fn plan_segment(
+    p1: f64,
+    p2: f64,
+    v1: f64,
+    v2: f64,
+    a1: f64,
+    limits: &Limits,
+    shape: Shape,
+) -> Result<Segment, Error> {
+    let start = State {
+        p: p1,
+        v: v1,
+        a: a1,
+        j: 0.0,
+    };
+    plan_segment_from(&start, p2, v2, limits, shape)
+}
+
+/// Plans from a full start state `(p, v, a, j)` to `(p2, v2)` at zero end
+/// acceleration (SPEC §8). The start jerk matters only to `Smooth`, which
+/// stays jerk-continuous: it first releases `j` to zero with a linear jerk
+/// ramp at the snap `6·jmax²/(c²·amax)` (`c` = 1.5; the snap of its own
+/// full ramp to `amax`). `Sine` and `ConstantJerk` start their first ramp
+/// at once (a jerk step within `±jmax`). The design (regimes, roots, the
+/// brake) is in the `anystate` module's docs.
+///
+/// ```
+/// use jerkplan::{plan_segment_from, Limits, Shape, State};
+/// let lim = Limits::new(1.0, 2.0, 10.0).unwrap();
+/// let start = State { p: 0.0, v: 0.5, a: 1.0, j: 4.0 };
+/// let seg = plan_segment_from(&start, 0.0, 0.0, &lim, Shape::Smooth).unwrap();
+/// let s = seg.at(0.0);
+/// assert_eq!((s.p, s.v, s.a, s.j), (0.0, 0.5, 1.0, 4.0));
+/// assert_eq!(seg.at(seg.duration()).p, 0.0);
+/// ```
+pub fn plan_segment_from(
+    start: &State,
+    p2: f64,
+    v2: f64,
+    limits: &Limits,
+    shape: Shape,
+) -> Result<Segment, Error> {
+    for (value, field) in [
+        (start.p, Field::StartPosition),
+        (p2, Field::EndPosition),
+        (start.v, Field::StartVelocity),
+        (v2, Field::EndVelocity),
+        (start.a, Field::StartAcceleration),
+        (start.j, Field::StartJerk),
+    ] {
+        if !value.is_finite() {
+            return Err(Error::NotFinite { field });
+        }
+    }
+    let j1 = if shape == Shape::Smooth { start.j } else { 0.0 };
+    if start.a == 0.0 && j1 == 0.0 {
+        match plan_monotone(start.p, p2, start.v, v2, limits, shape) {
+            Err(
+                Error::SpeedAboveLimit { .. }
+                | Error::VelocityAwayFromTarget { .. }
+                | Error::Infeasible { .. },
+            ) => {}
+            other => return other,
+        }
+    }
+    plan_any(start, j1, p2, v2, limits, shape)
+}
+
+/// The thesis's monotone segment (SPEC §4): `(p1, v1)` to `(p2, v2)` at zero
+/// acceleration at both ends, never reversing; refuses (`Infeasible`,
+/// `VelocityAwayFromTarget`, `SpeedAboveLimit` beyond the usable speed) what
+/// it cannot do. The path planner's lines use it directly.
+pub(crate) fn plan_monotone(
     p1: f64,
     p2: f64,
     v1: f64,
@@ -140,16 +240,6 @@ pub fn plan_segment(
     limits: &Limits,
     shape: Shape,
 ) -> Result<Segment, Error> {
-    for (value, field) in [
-        (p1, Field::StartPosition),
-        (p2, Field::EndPosition),
-        (v1, Field::StartVelocity),
-        (v2, Field::EndVelocity),
-    ] {
-        if !value.is_finite() {
-            return Err(Error::NotFinite { field });
-        }
-    }
     let v_usable = shape.usable_max_velocity(limits);
     for (value, field) in [(v1, Field::StartVelocity), (v2, Field::EndVelocity)] {
         if fabs(value) > v_usable {
@@ -300,6 +390,336 @@ pub fn plan_segment(
         return Err(Error::OutOfRange);
     }
     Ok(seg)
+}
+
+/// The any-state plan (module `anystate`): jerk release (`Smooth`), brake,
+/// then the fastest candidate of the regime enumeration, built in the
+/// user's units.
+fn plan_any(
+    start: &State,
+    j1: f64,
+    p2: f64,
+    v2: f64,
+    limits: &Limits,
+    shape: Shape,
+) -> Result<Segment, Error> {
+    let data = shape.data();
+    let c = data.c;
+    let j_max = limits.max_jerk();
+    let a_max = shape.usable_max_acceleration(limits.max_acceleration());
+    // The usable velocity of SPEC §3's compensation covers the sine
+    // quintic's overshoot for ramps changing the speed by up to vmax; from
+    // any state a pulse may change it by up to 2·vmax (a reversal).
+    let v_max = limits.max_velocity()
+        - data.overshoot_v * (c * a_max * (a_max / j_max)).min(2.0 * limits.max_velocity());
+    if fabs(v2) > limits.max_velocity() {
+        return Err(Error::SpeedAboveLimit {
+            field: Field::EndVelocity,
+            value: v2,
+            limit: limits.max_velocity(),
+        });
+    }
+    if !(2.0 * fabs(start.p).max(fabs(p2))).is_finite() || !(p2 - start.p).is_finite() {
+        return Err(Error::OutOfRange);
+    }
+    let mut b = AnyBuilder::new(start, shape);
+    // Smooth: release the start jerk at the stated snap (jerk-continuous).
+    if j1 != 0.0 {
+        let tau = fabs(j1) / anystate::start_snap(limits.max_acceleration(), j_max);
+        let st = b.state;
+        b.push(
+            Phase::StartJerkRelease,
+            Quintic::new(
+                b.t,
+                tau,
+                [st.p, st.v, 0.5 * st.a, j1 / 6.0, -j1 / (24.0 * tau), 0.0],
+            ),
+        );
+    }
+    // Brake into the limits (at most one pass each way: a start that is
+    // beyond one limit after the other has no plan inside both, and then the
+    // second brake is as quick as braking can be).
+    for _ in 0..2 {
+        let st = b.state;
+        let v_r = st.v + c * st.a * fabs(st.a) / (2.0 * j_max);
+        let dir = if st.a > a_max || st.v > v_max || v_r > v_max {
+            1.0
+        } else if st.a < -a_max || st.v < -v_max || v_r < -v_max {
+            -1.0
+        } else {
+            break;
+        };
+        b.brake(dir, a_max, v_max, j_max, c);
+    }
+    // Normalised units (module `anystate`): time a/j, speed a²/j, distance a³/j².
+    let t_u = a_max / j_max;
+    let v_u = a_max * t_u;
+    let x_u = v_u * t_u;
+    let st = b.state;
+    let variant_first = shape == Shape::Sine && st.a != 0.0;
+    let variant_last = shape == Shape::Sine && fabs(v2) > v_max;
+    let req = anystate::Request {
+        v1: st.v / v_u,
+        a1: (st.a / a_max).clamp(-1.0, 1.0),
+        v2: v2 / v_u,
+        d: (p2 - st.p) / x_u,
+        v_max: v_max / v_u,
+        variant_first,
+        variant_last,
+    };
+    if ![req.v1, req.v2, req.d, req.v_max, t_u, x_u].iter().all(|x| x.is_finite()) {
+        return Err(Error::OutOfRange);
+    }
+    let Some(sol) = anystate::solve(&data, &req) else {
+        return Err(Error::OutOfRange);
+    };
+    let pl = sol.plan;
+    let (q_first, _) = anystate::template(shape, variant_first);
+    let (q_mid, _) = anystate::template(shape, false);
+    let (q_last, _) = anystate::template(shape, variant_last);
+    let a1 = st.a;
+    let cont = pl.s1 * a1 > 0.0;
+    if pl.dip {
+        // The dip family: a1 → a3 → A1 (hold) → 0 at v2 (module `anystate`).
+        let a3 = pl.s1 * pl.a3 * a_max;
+        let peak = pl.s1 * pl.alpha1 * a_max;
+        b.ramp(a1, a3, c, j_max, q_first);
+        b.ramp(a3, peak, c, j_max, q_first);
+        b.hold(pl.h1 * t_u);
+        b.ramp(peak, 0.0, c, j_max, q_first);
+    } else if !cont && a1 != 0.0 {
+        b.ramp(a1, 0.0, c, j_max, q_first);
+    }
+    if !pl.dip {
+        let peak1 = pl.s1 * pl.alpha1 * a_max;
+        b.ramp(b.state.a, peak1, c, j_max, if cont { q_first } else { q_mid });
+        b.hold(pl.h1 * t_u);
+        b.ramp(peak1, 0.0, c, j_max, if cont { q_first } else { q_mid });
+        b.cruise(pl.t_cruise * t_u);
+        let peak2 = pl.s2 * pl.alpha2 * a_max;
+        b.ramp(0.0, peak2, c, j_max, q_mid);
+        b.hold(pl.h2 * t_u);
+        b.ramp(peak2, 0.0, c, j_max, q_last);
+    }
+    if b.out_of_range {
+        return Err(Error::OutOfRange);
+    }
+    let mut seg = b.seg;
+    if seg.n_pieces == 0 {
+        return Ok(Segment::empty(p2, v2, shape));
+    }
+    seg.duration = b.t;
+    seg.v_peak = pl.v_p * v_u;
+    seg.iterations = sol.iterations;
+    if let Some(last) = seg.points.get_mut(seg.n_pieces) {
+        *last = ControlPoint {
+            t: b.t,
+            p: p2,
+            v: v2,
+            a: 0.0,
+        };
+    }
+    let pts = seg.control_points();
+    let reverses = pts.iter().any(|p| p.v > 0.0) && pts.iter().any(|p| p.v < 0.0);
+    let reached_amax = pl.h1 > 0.0 || pl.h2 > 0.0;
+    let reached_vmax = pl.t_cruise > 0.0;
+    seg.case = if reverses {
+        Case::Reverses
+    } else {
+        match (reached_amax, reached_vmax) {
+            (true, true) => Case::ReachesAmaxAndVmax,
+            (false, true) => Case::ReachesVmax,
+            (true, false) => Case::ReachesAmax,
+            (false, false) => Case::ReachesNeither,
+        }
+    };
+    if !seg.is_finite() {
+        return Err(Error::OutOfRange);
+    }
+    Ok(seg)
+}
+
+/// Accumulates absolute pieces of an any-state plan; each piece's end state
+/// is its own quintic evaluated at its end, so p, v, a are continuous by
+/// construction.
+struct AnyBuilder {
+    seg: Segment,
+    t: f64,
+    state: State,
+    out_of_range: bool,
+}
+
+impl AnyBuilder {
+    fn new(start: &State, shape: Shape) -> AnyBuilder {
+        let mut seg = Segment::empty(start.p, start.v, shape);
+        seg.n_pieces = 0;
+        if let Some(cp) = seg.points.get_mut(0) {
+            cp.a = start.a;
+        }
+        AnyBuilder {
+            seg,
+            t: 0.0,
+            state: State {
+                p: start.p,
+                v: start.v,
+                a: start.a,
+                j: 0.0,
+            },
+            out_of_range: false,
+        }
+    }
+
+    fn push(&mut self, phase: Phase, q: Quintic) {
+        if !(q.duration > 0.0) {
+            return;
+        }
+        let i = self.seg.n_pieces;
+        let (Some(piece), Some(kind)) = (self.seg.pieces.get_mut(i), self.seg.kinds.get_mut(i))
+        else {
+            // Unreachable by construction (MAX_PIECES counts them); refuse
+            // rather than panic.
+            self.out_of_range = true;
+            return;
+        };
+        *piece = q;
+        *kind = phase;
+        let end = q.at_local(q.duration);
+        self.t += q.duration;
+        self.state = end;
+        self.seg.n_pieces = i + 1;
+        if let Some(pt) = self.seg.points.get_mut(i + 1) {
+            *pt = ControlPoint {
+                t: self.t,
+                p: end.p,
+                v: end.v,
+                a: end.a,
+            };
+        }
+    }
+
+    /// The shape's ramp `a → b` (duration `c·|b − a|/jmax`, SPEC §3).
+    fn ramp(&mut self, a: f64, b: f64, c: f64, j_max: f64, quintic: [f64; 3]) {
+        let h = c * fabs(b - a) / j_max;
+        if !(h > 0.0) {
+            return;
+        }
+        if !h.is_finite() {
+            self.out_of_range = true;
+            return;
+        }
+        let st = self.state;
+        let phase = if fabs(b) > fabs(a) {
+            Phase::AccelerationRampUp
+        } else {
+            Phase::AccelerationRampDown
+        };
+        self.push(
+            phase,
+            anystate::ramp_quintic(self.t, h, st.p, st.v, a, b, quintic),
+        );
+        // The template ends at b exactly; the quintic's evaluation rounds.
+        if self.seg.n_pieces > 0 {
+            self.state.a = b;
+            if let Some(pt) = self.seg.points.get_mut(self.seg.n_pieces) {
+                pt.a = b;
+            }
+        }
+    }
+
+    /// A hold at the current acceleration (`amax` reached).
+    fn hold(&mut self, h: f64) {
+        let st = self.state;
+        self.push(
+            Phase::AccelerationCruise,
+            Quintic::new(self.t, h, [st.p, st.v, 0.5 * st.a, 0.0, 0.0, 0.0]),
+        );
+    }
+
+    /// The velocity cruise.
+    fn cruise(&mut self, h: f64) {
+        let st = self.state;
+        self.push(
+            Phase::VelocityCruise,
+            Quintic::new(self.t, h, [st.p, st.v, 0.0, 0.0, 0.0, 0.0]),
+        );
+    }
+
+    /// The quickest jerk-bounded brake back inside the limits, towards
+    /// `−dir`: jerk `−dir·jmax` until the acceleration is `−dir·amax`, then a
+    /// hold there, ending at the first instant where `|a| ≤ amax` and both
+    /// the velocity and the speed the direct ramp to zero acceleration would
+    /// end at (`v + c·a·|a|/(2 jmax)`) are within `±vmax`. That condition
+    /// once true stays true along the brake, so the instant is found by
+    /// bisection (64 halvings: bounded work).
+    fn brake(&mut self, dir: f64, a_max: f64, v_max: f64, j_max: f64, c: f64) {
+        let st = self.state;
+        // The acceleration moves linearly to −dir·amax (jerk −dir·jmax, or
+        // +dir·jmax when it is beyond −dir·amax already: a start beyond
+        // both a velocity and the opposite acceleration limit), then holds.
+        let a_brake = -dir * a_max;
+        let jerk = if st.a > a_brake { -j_max } else { j_max };
+        let t_a = fabs(st.a - a_brake) / j_max;
+        let at = |t: f64| -> State {
+            let tr = t.min(t_a);
+            let q = Quintic::new(0.0, tr, [st.p, st.v, 0.5 * st.a, jerk / 6.0, 0.0, 0.0]);
+            let s = q.at_local(tr);
+            if t <= t_a {
+                s
+            } else {
+                let h = t - t_a;
+                let a = -dir * a_max;
+                State {
+                    p: s.p + s.v * h + 0.5 * a * h * h,
+                    v: s.v + a * h,
+                    a,
+                    j: 0.0,
+                }
+            }
+        };
+        let ok = |s: &State| {
+            let v_r = s.v + c * s.a * fabs(s.a) / (2.0 * j_max);
+            dir * s.a <= a_max && dir * s.v <= v_max && dir * v_r <= v_max
+        };
+        let end_ramp = at(t_a);
+        let mut hi = t_a + ((dir * end_ramp.v - v_max) / a_max).max(0.0);
+        if !ok(&at(hi)) {
+            // Round-off at the hold's end: a last ulp of hold.
+            hi *= 1.0 + 4.0 * f64::EPSILON;
+        }
+        let mut lo = 0.0;
+        for _ in 0..64 {
+            let mid = 0.5 * (lo + hi);
+            if !(mid > lo && mid < hi) {
+                break;
+            }
+            if ok(&at(mid)) {
+                hi = mid;
+            } else {
+                lo = mid;
+            }
+        }
+        let tr = hi.min(t_a);
+        self.push(
+            Phase::Brake,
+            Quintic::new(self.t, tr, [st.p, st.v, 0.5 * st.a, jerk / 6.0, 0.0, 0.0]),
+        );
+        if hi > t_a {
+            let a = a_brake;
+            if self.seg.n_pieces > 0 {
+                // The ramp's end, exactly at the limit it ramped to.
+                self.state.a = a;
+                if let Some(pt) = self.seg.points.get_mut(self.seg.n_pieces) {
+                    pt.a = a;
+                }
+            }
+            let a = self.state.a;
+            let s = self.state;
+            self.push(
+                Phase::Brake,
+                Quintic::new(self.t, hi - t_a, [s.p, s.v, 0.5 * a, 0.0, 0.0, 0.0]),
+            );
+        }
+    }
 }
 
 /// For an infeasible request: the largest end speed reachable when speeding
@@ -620,7 +1040,7 @@ impl Segment {
     /// ```
     /// use jerkplan::{plan_segment, Limits, Shape};
     /// let lim = Limits::new(1.0, 1.0, 1.0).unwrap();
-    /// let seg = plan_segment(0.0, 1.0, 0.0, 0.0, &lim, Shape::Smooth).unwrap();
+    /// let seg = plan_segment(0.0, 1.0, 0.0, 0.0, 0.0, &lim, Shape::Smooth).unwrap();
     /// let slow = seg.time_scaled(2.0).unwrap();
     /// assert_eq!(slow.duration(), 2.0 * seg.duration());
     /// assert_eq!(slow.at(slow.duration() / 2.0).p, seg.at(seg.duration() / 2.0).p);
@@ -676,13 +1096,13 @@ impl Segment {
     }
 
     /// The state at time `t` from the segment's start. Outside `[0, T]` the
-    /// time is clamped: the start or end way point with its velocity, zero
-    /// acceleration and zero jerk. A NaN time is taken as 0.
+    /// time is clamped: the start state (its acceleration included) or the
+    /// end way point (zero acceleration), with zero jerk. A NaN time is taken as 0.
     ///
     /// ```
     /// use jerkplan::{plan_segment, Limits, Shape};
     /// let lim = Limits::new(1.0, 1.0, 1.0).unwrap();
-    /// let seg = plan_segment(0.0, 1.0, 0.0, 0.0, &lim, Shape::Smooth).unwrap();
+    /// let seg = plan_segment(0.0, 1.0, 0.0, 0.0, 0.0, &lim, Shape::Smooth).unwrap();
     /// assert_eq!(seg.at(-5.0).p, 0.0);
     /// assert_eq!(seg.at(1e9).p, 1.0);
     /// ```
@@ -718,7 +1138,7 @@ impl Segment {
             return State {
                 p: cp.p,
                 v: cp.v,
-                a: 0.0,
+                a: cp.a,
                 j,
             };
         }
@@ -745,6 +1165,7 @@ mod tests {
             -7.3e-4,
             11.18,
             1.0,
+            0.0,
             &lim,
             Shape::Sine,
         );
@@ -765,11 +1186,11 @@ mod tests {
         let Err(Error::Infeasible {
             reachable_end_speed: v2,
             ..
-        }) = plan_segment(p1, p2, v1, 0.7 * vmax, &lim, Shape::ConstantJerk)
+        }) = plan_monotone(p1, p2, v1, 0.7 * vmax, &lim, Shape::ConstantJerk)
         else {
             unreachable!()
         };
-        let seg = plan_segment(p1, p2, v1, v2, &lim, Shape::ConstantJerk)
+        let seg = plan_segment(p1, p2, v1, v2, 0.0, &lim, Shape::ConstantJerk)
             .unwrap_or_else(|_| unreachable!());
         let q = seg.pieces()[seg.pieces().len() - 1];
         let end = q.at_local(q.duration);
@@ -782,11 +1203,11 @@ mod tests {
     #[test]
     fn positions_without_headroom_are_out_of_range() {
         let lim = Limits::new(1e300, 3.6e291, 3.2e197).unwrap_or_else(|_| unreachable!());
-        let r = plan_segment(-3.5e-187, f64::MIN, -7.9e23, -5e-324, &lim, Shape::Smooth);
+        let r = plan_segment(-3.5e-187, f64::MIN, -7.9e23, -5e-324, 0.0, &lim, Shape::Smooth);
         assert_eq!(r, Err(Error::OutOfRange));
         let lim = Limits::new(1.0, 1.0, 1.0).unwrap_or_else(|_| unreachable!());
-        assert!(plan_segment(-1e308, 5e307, 0.0, 0.0, &lim, Shape::Smooth).is_err());
-        assert!(plan_segment(-1e307, 1e307, 0.0, 0.0, &lim, Shape::Smooth).is_ok());
+        assert!(plan_segment(-1e308, 5e307, 0.0, 0.0, 0.0, &lim, Shape::Smooth).is_err());
+        assert!(plan_segment(-1e307, 1e307, 0.0, 0.0, 0.0, &lim, Shape::Smooth).is_ok());
     }
 
     /// Regression (found by `tests/no_panic.rs`): a jerk limit of f64::MAX
@@ -800,6 +1221,7 @@ mod tests {
             -3.445849689638504e-57,
             -1.0,
             -3.165158354274348e-72,
+            0.0,
             &lim,
             Shape::ConstantJerk,
         );

@@ -122,3 +122,105 @@ pub fn check_segment(
     assert!(q.a.abs() <= 1e-9 * am, "a(T) {}", q.a);
     r
 }
+
+/// [`check_segment`] for an any-state request (SPEC §8): the first control
+/// point is the start state `(p1, v1, a1)`, the last `(p2, v2, 0)`; limits
+/// by analytic extrema and `dense` samples per piece on every piece but a
+/// brake's (a start outside the limits is only brought inside by it), where
+/// velocity and acceleration must not grow beyond the start's instead;
+/// continuity of p, v, a at every control point.
+#[allow(clippy::too_many_arguments)]
+pub fn check_any(
+    seg: &Segment,
+    p1: f64,
+    p2: f64,
+    v1: f64,
+    v2: f64,
+    a1: f64,
+    lim: &Limits,
+    dense: usize,
+) -> Report {
+    let r = (p1, p2, v1, v2, a1, lim);
+    let (vm, am, jm) = (lim.max_velocity(), lim.max_acceleration(), lim.max_jerk());
+    let mut rep = Report::default();
+    let scale_p = p1
+        .abs()
+        .max(p2.abs())
+        .max((p2 - p1).abs())
+        .max(f64::MIN_POSITIVE);
+    let pieces = seg.pieces();
+    let phases = seg.phases();
+    assert!(!pieces.is_empty() && pieces.len() <= jerkplan::segment::MAX_PIECES);
+    let cps = seg.control_points();
+    assert_eq!(cps.len(), pieces.len() + 1);
+    let vs = vm.max(v1.abs()).max(v2.abs());
+    let as_ = am.max(a1.abs());
+    // The speed scale of position round-off: every speed the plan passes.
+    let tol = 1.0 + LIMIT_RELATIVE;
+    for (i, q) in pieces.iter().enumerate() {
+        // Only the empty segment (nothing to do) has a zero-length piece.
+        assert!(
+            (q.duration > 0.0 || seg.case() == jerkplan::Case::Empty) && q.duration.is_finite(),
+            "{seg:?}"
+        );
+        let brake = phases[i] == jerkplan::Phase::Brake;
+        let (vl, al) = if brake { (vs, as_) } else { (vm, am) };
+        let mut v = q.max_abs_velocity() / vl;
+        let mut a = q.max_abs_acceleration() / al;
+        let mut j = q.max_abs_jerk() / jm;
+        for k in 0..=dense {
+            let s = q.at_local(q.duration * k as f64 / dense as f64);
+            v = v.max(s.v.abs() / vl);
+            a = a.max(s.a.abs() / al);
+            j = j.max(s.j.abs() / jm);
+        }
+        assert!(v <= tol, "piece {i}: velocity {v} x limit: {r:?} {seg:?}");
+        assert!(a <= tol, "piece {i}: acceleration {a} x limit: {r:?} {seg:?}");
+        assert!(j <= tol, "piece {i}: jerk {j} x jmax: {r:?} {seg:?}");
+        if !brake {
+            rep.v_ratio = rep.v_ratio.max(v);
+            rep.a_ratio = rep.a_ratio.max(a);
+            rep.j_ratio = rep.j_ratio.max(j);
+        }
+        let end = q.at_local(q.duration);
+        let cp = cps[i + 1];
+        assert!(
+            (end.p - cp.p).abs() <= 1e-12 * scale_p + 1e-9 * vs * seg.duration(),
+            "p jump at control point {}: {} vs {} ({r:?} {seg:?})",
+            i + 1,
+            end.p,
+            cp.p
+        );
+        assert!(
+            (end.v - cp.v).abs() <= 1e-9 * vs,
+            "v jump at {}: {} vs {} ({r:?} {seg:?})",
+            i + 1,
+            end.v,
+            cp.v
+        );
+        assert!(
+            (end.a - cp.a).abs() <= 1e-9 * as_,
+            "a jump at {}: {} vs {} ({r:?} {seg:?})",
+            i + 1,
+            end.a,
+            cp.a
+        );
+        if let Some(n) = pieces.get(i + 1) {
+            let s = n.at_local(0.0);
+            assert!((s.p - cp.p).abs() <= 1e-12 * scale_p);
+            assert_eq!(s.v, cp.v);
+            assert_eq!(s.a, cp.a);
+            assert!((n.t0 - cp.t).abs() <= 1e-12 * seg.duration());
+        }
+    }
+    let first = cps[0];
+    assert_eq!((first.t, first.p, first.v, first.a), (0.0, p1, v1, a1));
+    let s0 = seg.at(0.0);
+    assert_eq!((s0.p, s0.v, s0.a), (p1, v1, a1));
+    let last = *cps.last().unwrap();
+    assert_eq!((last.p, last.v, last.a), (p2, v2, 0.0));
+    assert_eq!(last.t, seg.duration());
+    let end = seg.at(seg.duration());
+    assert_eq!((end.p, end.v, end.a), (p2, v2, 0.0));
+    rep
+}

@@ -8,13 +8,14 @@
 
 use jerkplan::{Limits, Shape};
 
-/// One planning request: `plan_segment(p1, p2, v1, v2, &limits, shape)`.
+/// One planning request: `plan_segment(p1, p2, v1, v2, a1, &limits, shape)`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Request {
     pub p1: f64,
     pub p2: f64,
     pub v1: f64,
     pub v2: f64,
+    pub a1: f64,
     pub limits: Limits,
 }
 
@@ -65,6 +66,47 @@ pub fn make_request(shape: Shape, raw: Raw) -> Request {
         p2: p1 + sign * d,
         v1: sign * v1,
         v2: sign * v2,
+        a1: 0.0,
+        limits,
+    }
+}
+
+/// An any-state request (SPEC §8): the limits and distance as
+/// [`make_request`], but `v1`, `v2` and `a1` of either sign and independent
+/// of the direction of travel, each an exact zero, exactly the limit, or a
+/// uniform fraction of it (selectors `s[1]`, `s[2]`, and `s[0] / 16` for
+/// `a1`). With `outside`, the start may also lie beyond the limits (up to
+/// twice `vmax` and `amax`): the brake's cases.
+pub fn make_anystate_request(raw: Raw, outside: bool) -> Request {
+    let (u, s) = raw;
+    let vmax = log_scale(u[0]);
+    let amax = log_scale(u[1]);
+    let jmax = log_scale(u[2]);
+    let limits = Limits::new(vmax, amax, jmax).expect("limits in range");
+    let d = if s[0] % 16 == 0 { 0.0 } else { log_scale(u[3]) };
+    let sign = if s[3] % 2 == 0 { 1.0 } else { -1.0 };
+    let reach = if outside { 2.0 } else { 1.0 };
+    let value = |sel: u8, x: f64, limit: f64| match sel % 8 {
+        0 => 0.0,
+        1 => limit,
+        2 => -limit,
+        3 => limit * 10f64.powf(-6.0 * x) * if sel & 8 == 0 { 1.0 } else { -1.0 },
+        _ => limit * reach * (2.0 * x - 1.0),
+    };
+    let v1 = value(s[1], u[4], vmax);
+    let v2 = value(s[2], u[5], vmax).clamp(-vmax, vmax);
+    let a1 = value(s[0] / 16, u[7], amax);
+    let p1 = match s[3] / 2 % 4 {
+        0 => 0.0,
+        1 => -log_scale(u[6]),
+        _ => log_scale(u[6]),
+    };
+    Request {
+        p1,
+        p2: p1 + sign * d,
+        v1,
+        v2,
+        a1,
         limits,
     }
 }
@@ -122,5 +164,6 @@ pub fn hardest(shape: Shape, n: usize, pool: usize, seed: u64) -> Vec<Request> {
 }
 
 pub fn plan(shape: Shape, r: &Request) -> Result<jerkplan::Segment, jerkplan::Error> {
-    jerkplan::plan_segment(r.p1, r.p2, r.v1, r.v2, &r.limits, shape)
+    jerkplan::plan_segment(r.p1, r.p2, r.v1, r.v2, r.a1, &r.limits, shape)
 }
+

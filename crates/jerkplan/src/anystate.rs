@@ -1,0 +1,912 @@
+//! A segment from any start state `(p1, v1, a1)` to any target `(p2, v2, 0)`
+//! (SPEC §8, beyond the thesis): reversals, overshoot-and-return, a start
+//! acceleration, a start outside the limits. Rest-to-rest and the other
+//! requests the thesis's monotone segment plans ([`crate::segment`]) never
+//! come here: their plans stay bit-for-bit the thesis's.
+//!
+//! # One algebra for every shape
+//!
+//! A ramp of a shape from acceleration `a` to `b` is the shape's template
+//! scaled to the change `b − a` (SPEC §3): it lasts `T = c·|b − a|/jmax`,
+//! changes the velocity by `(a + b)/2·T` (the template is point-symmetric)
+//! and moves `v·T + (m_a·a + m_b·b)·T²` with `m_a + m_b = 1/2`, `m_b` being
+//! the shape's ramp-up distance coefficient `k` (constant-jerk 1/6, sine
+//! 1/4 − 1/π², smooth 0.15). So a shape is the pair `(c, m_b)` and one
+//! algorithm serves the three.
+//!
+//! # The profile
+//!
+//! `[brake] + part 1 + [cruise at ±vmax] + part 2`, where
+//! - the **brake** (only for a start outside the limits: `|a1| > amax`, or a
+//!   velocity that is, or will be, beyond `±vmax` even when the acceleration
+//!   is taken to zero at once) is the quickest jerk-bounded one, constant
+//!   jerk `∓jmax` (a ramp towards `∓amax`, then a hold there), as Ruckig's
+//!   brake pre-trajectory (`src/ruckig/brake.cpp`), and ends at the first
+//!   instant from which the limits can hold;
+//! - **part 1** takes `(v1, a1)` to `(v_p, 0)`: if the peak acceleration `A1`
+//!   has the sign of `a1` ("continue") it is the ramp `a1 → A1`, a hold at
+//!   `A1` (only at `|A1| = amax`) and the ramp `A1 → 0`; otherwise it is the
+//!   ramp `a1 → 0` followed by the velocity ramp `0 → A1 → 0` (for
+//!   constant-jerk the two ramps of one jerk sign are one straight line, so
+//!   nothing is lost; for the other shapes each ramp stays a whole template,
+//!   so the acceleration never crosses zero inside a template, and the
+//!   sine quintic's overshoot, relative to a ramp's change, stays within the
+//!   compensation SPEC §3 makes for changes up to `amax`);
+//! - **part 2** is the velocity ramp `v_p → v2` (`0 → A2 → 0`, hold at `A2`
+//!   only at `amax`).
+//!
+//! With the signs of `A1`, `A2` free this is Ruckig's UDDU and UDUD profile
+//! families for a zero target acceleration (`position-third-step1.cpp`);
+//! joining the two parts at zero acceleration loses nothing for
+//! constant-jerk: by Feldbaum's theorem the unconstrained time-optimal triple
+//! integrator switches at most twice, and with a zero target acceleration one
+//! of its switches (or the velocity cruise) sits at `a = 0`.
+//!
+//! # The regimes, and why they are complete
+//!
+//! Part 1 is a function of `v_p` alone: `v_p − v_r` (with `v_r = v1 +
+//! c·a1·|a1|/(2 jmax)` the speed where the direct ramp `a1 → 0` ends) fixes
+//! the sign `s1` of `A1`, and the velocity change `s1·(v_p − u0) =
+//! c·(α² − a0²/2)/jmax + α·h1` (`α = |A1|`; continue: `u0 = v1`,
+//! `a0 = |a1|`; otherwise `u0 = v_r`, `a0 = 0`) is increasing in `α`, then in
+//! the hold `h1` once `α = amax`. Part 2 likewise: `s2·(v2 − v_p) =
+//! c·α2²/jmax + α2·h2`. So the whole profile is a function of the junction
+//! speed `v_p ∈ [−vmax, vmax]`, and a plan is a root of `S(v_p) = D`
+//! (`S` the distance of both parts; with `|v_p| = vmax` a cruise of
+//! `(D − S)/v_p ≥ 0` also plans). `S` is not monotone (SPEC §4): the
+//! breakpoints `v_r`, the two speeds where `A1` saturates, `v2` and
+//! `v2 ± c·amax²/jmax` cut `[−vmax, vmax]` into at most 7 intervals, each in
+//! one regime (signs of `A1`, `A2`, each saturated or not), and in each
+//! regime `S − D` is a polynomial of a natural parameter:
+//!
+//! | part 1 | part 2 | parameter | polynomial |
+//! |---|---|---|---|
+//! | pulse | pulse | `α1` | `(D − S1)² − W·R²`, degree 6 (`α2 = sqrt(W)`, `S2 = α2·R`) |
+//! | pulse | sustained | `α1` | degree 4 |
+//! | sustained | pulse | `α2` | degree 4 |
+//! | sustained | sustained | `v_p` | degree 2 |
+//!
+//! All real roots in the interval are found ([`roots_in`]: isolation by the
+//! roots of the derivatives, then a safeguarded Newton in each monotone
+//! piece, capped at [`ROOT_MAX_ITERATIONS`] each), the squaring's spurious
+//! roots dropped by the sign of `R`, and the fastest candidate, cruise
+//! candidates at `±vmax` included, is planned. Every plan of the family is
+//! one of these candidates, so the fastest of them is the fastest of the
+//! family: for constant-jerk the time-optimal (checked against Ruckig in
+//! `tests/ruckig_anystate.rs`).
+//!
+//! # Shape details
+//!
+//! - `sine`: the ramps of a pulse that starts at a non-zero acceleration
+//!   (`a1 → 0`, `a1 → A1 → 0`, the dip family's three), whose `A·T` may
+//!   exceed the speed they change, and the last ramp when `|v2|` is above
+//!   the usable velocity ([`crate::Shape::usable_max_velocity`]), use
+//!   the zero-end-jerk variant of the ramp quintic: the same duration
+//!   `c·|Δa|/jmax` with the `3s² − 2s³` acceleration profile (`m_b` = 0.15,
+//!   peak jerk `1.5/c·jmax` = 0.955 jmax). Its acceleration and velocity are
+//!   monotone, so a start at `vmax` or at `amax` stays inside the limits,
+//!   which the thesis quintic (overshooting by 8.1e-6·A·T) would not.
+//! - `smooth`: a start jerk `j1` is first released to zero with a linear
+//!   jerk ramp at the snap [`start_snap`] `= 6·jmax²/(c²·amax)` (8/3 of
+//!   `jmax²/amax`), the snap of the smooth template's own full ramp, so the
+//!   profile is jerk-continuous from the start state on.
+//! - The brake is constant jerk for every shape (it is the quickest): a
+//!   start outside the limits jumps in jerk, within `±jmax`.
+
+use crate::quintic::Quintic;
+use crate::shape::{Shape, ShapeData};
+use crate::tolerance::ROOT_MAX_ITERATIONS;
+use core::ops::{Add, Mul, Sub};
+use libm::{fabs, sqrt};
+
+/// Degree bound of the regime polynomials (the pulse–pulse one is sextic).
+const N: usize = 7;
+
+/// A polynomial of degree ≤ 6, coefficients lowest first. Products beyond
+/// degree 6 never occur in the regimes above (their degrees are listed in the
+/// module docs); the truncation is there only so that the type stays `Copy`
+/// and fixed-size.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Poly(pub [f64; N]);
+
+impl Poly {
+    const X: Poly = Poly([0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
+
+    fn eval(&self, x: f64) -> f64 {
+        self.0.iter().rev().fold(0.0, |acc, &c| acc * x + c)
+    }
+
+    fn derivative(&self) -> Poly {
+        let mut d = [0.0; N];
+        for (i, slot) in d.iter_mut().enumerate().take(N - 1) {
+            *slot = self.0.get(i + 1).copied().unwrap_or(0.0) * (i + 1) as f64;
+        }
+        Poly(d)
+    }
+
+    fn degree(&self) -> usize {
+        self.0.iter().rposition(|&c| c != 0.0).unwrap_or(0)
+    }
+}
+
+impl From<f64> for Poly {
+    fn from(c: f64) -> Poly {
+        let mut p = [0.0; N];
+        p[0] = c;
+        Poly(p)
+    }
+}
+
+impl Add for Poly {
+    type Output = Poly;
+    fn add(self, o: Poly) -> Poly {
+        let mut p = self.0;
+        for (a, b) in p.iter_mut().zip(o.0) {
+            *a += b;
+        }
+        Poly(p)
+    }
+}
+
+impl Sub for Poly {
+    type Output = Poly;
+    fn sub(self, o: Poly) -> Poly {
+        let mut p = self.0;
+        for (a, b) in p.iter_mut().zip(o.0) {
+            *a -= b;
+        }
+        Poly(p)
+    }
+}
+
+impl Mul for Poly {
+    type Output = Poly;
+    fn mul(self, o: Poly) -> Poly {
+        let mut p = [0.0; N];
+        for (i, &a) in self.0.iter().enumerate() {
+            if a == 0.0 {
+                continue;
+            }
+            for (j, &b) in o.0.iter().enumerate() {
+                if let Some(slot) = p.get_mut(i + j) {
+                    *slot += a * b;
+                }
+            }
+        }
+        Poly(p)
+    }
+}
+
+/// What the distance formulas are evaluated in: `f64` for a candidate,
+/// [`Poly`] for a regime's equation (the same formulas, so the equation and
+/// the plan cannot disagree).
+trait Num: Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + From<f64> {}
+impl<T: Copy + Add<Output = T> + Sub<Output = T> + Mul<Output = T> + From<f64>> Num for T {}
+
+/// `p + q·sqrt(w)`: the dip family's quantities with its peak
+/// `α = sqrt(w)` (all non-constant values share one `w`; a constant has
+/// `w = 0`).
+#[derive(Clone, Copy, Debug)]
+struct Ext {
+    p: Poly,
+    q: Poly,
+    w: Poly,
+}
+
+const ZERO: Poly = Poly([0.0; N]);
+
+impl From<f64> for Ext {
+    fn from(c: f64) -> Ext {
+        Ext {
+            p: Poly::from(c),
+            q: ZERO,
+            w: ZERO,
+        }
+    }
+}
+
+impl Add for Ext {
+    type Output = Ext;
+    fn add(self, o: Ext) -> Ext {
+        let w = if self.w != ZERO { self.w } else { o.w };
+        Ext {
+            p: self.p + o.p,
+            q: self.q + o.q,
+            w,
+        }
+    }
+}
+
+impl Sub for Ext {
+    type Output = Ext;
+    fn sub(self, o: Ext) -> Ext {
+        let w = if self.w != ZERO { self.w } else { o.w };
+        Ext {
+            p: self.p - o.p,
+            q: self.q - o.q,
+            w,
+        }
+    }
+}
+
+impl Mul for Ext {
+    type Output = Ext;
+    fn mul(self, o: Ext) -> Ext {
+        let w = if self.w != ZERO { self.w } else { o.w };
+        Ext {
+            p: self.p * o.p + self.q * o.q * w,
+            q: self.p * o.q + self.q * o.p,
+            w,
+        }
+    }
+}
+
+fn k<T: Num>(x: f64) -> T {
+    T::from(x)
+}
+
+/// The snap a `smooth` start jerk is released with: the peak snap
+/// `6·A/T²` of the smooth template's full ramp to `amax`
+/// (`T = c·amax/jmax`), i.e. `6·jmax²/(c²·amax)`.
+pub(crate) fn start_snap(a_max: f64, j_max: f64) -> f64 {
+    6.0 * j_max * (j_max / (1.5 * 1.5 * a_max))
+}
+
+/// The normalised problem: units where the usable `amax` and `jmax` are 1
+/// (time `amax/jmax`, speed `amax²/jmax`, distance `amax³/jmax²`), so the
+/// polynomials are well scaled whatever the user's units.
+#[derive(Clone, Copy, Debug)]
+struct Problem {
+    c: f64,
+    /// `m_b` of the shape's ramps.
+    m: f64,
+    /// `m_b` of the ramps touching a moving start (sine variant, see docs).
+    m_first: f64,
+    /// `m_b` of the last ramp.
+    m_last: f64,
+    v1: f64,
+    a1: f64,
+    v2: f64,
+    d: f64,
+    v_max: f64,
+    /// Duration and distance of the ramp `a1 → 0`, and its end speed `v_r`.
+    t_pre: f64,
+    x_pre: f64,
+    v_r: f64,
+}
+
+/// One candidate plan, normalised: part 1 (sign, `|A1|`, hold), cruise,
+/// part 2.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub(crate) struct Plan {
+    pub s1: f64,
+    pub alpha1: f64,
+    pub h1: f64,
+    pub v_p: f64,
+    pub t_cruise: f64,
+    pub s2: f64,
+    pub alpha2: f64,
+    pub h2: f64,
+    pub duration: f64,
+    /// The dip family (module docs): part 1 alone, `a1 → s1·a3 → s1·alpha1
+    /// → 0`, with `|a3| ≤ |a1|` of the sign of `a1`, and `v_p = v2`.
+    pub dip: bool,
+    pub a3: f64,
+}
+
+impl Problem {
+    /// Part 1 for sign `s1`: distance, end speed `v_p` and duration, for a
+    /// peak `|A1| = alpha` and a hold `h` at it.
+    fn part1<T: Num>(&self, s1: f64, alpha: T, h: T) -> (T, T, T) {
+        let c = self.c;
+        let cont = s1 * self.a1 > 0.0;
+        let (u0, a0, x0, t0, m1) = if cont {
+            (self.v1, fabs(self.a1), 0.0, 0.0, self.m_first)
+        } else {
+            (self.v_r, 0.0, self.x_pre, self.t_pre, self.m)
+        };
+        // Ramp s1·a0 → s1·alpha.
+        let t1 = (alpha - k(a0)) * k(c);
+        let mut x = k::<T>(x0)
+            + k::<T>(u0) * t1
+            + (k::<T>(s1 * (0.5 - m1) * a0) + alpha * k(s1 * m1)) * t1 * t1;
+        let mut u = k::<T>(u0) + (k::<T>(a0) + alpha) * t1 * k(0.5 * s1);
+        // Hold at s1·alpha.
+        x = x + u * h + alpha * h * h * k(0.5 * s1);
+        u = u + alpha * h * k(s1);
+        // Ramp s1·alpha → 0; after a continued pulse it is the variant too
+        // (its A·T may exceed the speed change, see the module docs).
+        let m3 = if cont { self.m_first } else { self.m };
+        let t3 = alpha * k(c);
+        x = x + u * t3 + alpha * t3 * t3 * k(s1 * (0.5 - m3));
+        u = u + alpha * t3 * k(0.5 * s1);
+        (x, u, k::<T>(t0) + t1 + h + t3)
+    }
+
+    /// Part 2, the velocity ramp `v_p → v2` of sign `s2`, peak `alpha`,
+    /// hold `h`: distance and duration.
+    fn part2<T: Num>(&self, s2: f64, v_p: T, alpha: T, h: T) -> (T, T) {
+        let c = self.c;
+        let t5 = alpha * k(c);
+        let mut x = v_p * t5 + alpha * t5 * t5 * k(s2 * self.m);
+        let mut u = v_p + alpha * t5 * k(0.5 * s2);
+        x = x + u * h + alpha * h * h * k(0.5 * s2);
+        u = u + alpha * h * k(s2);
+        x = x + u * t5 + alpha * t5 * t5 * k(s2 * (0.5 - self.m_last));
+        (x, t5 + t5 + h)
+    }
+
+    /// The dip family: ramp `a1 → σ·b3` (`b3 ≤ |a1|`), ramp `σ·b3 → σ·alpha`,
+    /// hold `h`, ramp `σ·alpha → 0` ending the segment; distance, end speed
+    /// and duration.
+    fn dip<T: Num>(&self, b3: T, alpha: T, h: T) -> (T, T, T) {
+        let c = self.c;
+        let sg = if self.a1 > 0.0 { 1.0 } else { -1.0 };
+        let b1 = fabs(self.a1);
+        let mf = self.m_first;
+        let ta = (k::<T>(b1) - b3) * k(c);
+        let mut x = k::<T>(self.v1) * ta + (k::<T>(sg * (0.5 - mf) * b1) + b3 * k(sg * mf)) * ta * ta;
+        let mut u = k::<T>(self.v1) + (k::<T>(b1) + b3) * ta * k(0.5 * sg);
+        let t1 = (alpha - b3) * k(c);
+        x = x + u * t1 + (b3 * k(sg * (0.5 - mf)) + alpha * k(sg * mf)) * t1 * t1;
+        u = u + (b3 + alpha) * t1 * k(0.5 * sg);
+        x = x + u * h + alpha * h * h * k(0.5 * sg);
+        u = u + alpha * h * k(sg);
+        let t3 = alpha * k(c);
+        x = x + u * t3 + alpha * t3 * t3 * k(sg * (0.5 - mf));
+        u = u + alpha * t3 * k(0.5 * sg);
+        (x, u, ta + t1 + h + t3)
+    }
+
+    /// Part 1's start speed and start peak for sign `s1`.
+    fn part1_base(&self, s1: f64) -> (f64, f64) {
+        if s1 * self.a1 > 0.0 {
+            (self.v1, fabs(self.a1))
+        } else {
+            (self.v_r, 0.0)
+        }
+    }
+
+    /// `|A1|` reaching `v_p` without a hold: `c·(α² − a0²/2) = s1·(v_p − u0)`.
+    fn alpha1_of(&self, s1: f64, v_p: f64) -> f64 {
+        let (u0, a0) = self.part1_base(s1);
+        sqrt((s1 * (v_p - u0) / self.c + 0.5 * a0 * a0).max(a0 * a0))
+    }
+
+    /// Part 1 (peak, hold) reaching `v_p` of sign `s1`.
+    fn part1_of(&self, s1: f64, v_p: f64, v_sat: f64) -> (f64, f64) {
+        if s1 * (v_p - v_sat) >= 0.0 {
+            (1.0, s1 * (v_p - v_sat))
+        } else {
+            (self.alpha1_of(s1, v_p).min(1.0), 0.0)
+        }
+    }
+
+    /// Part 2 (sign, peak, hold) from `v_p` to `v2`.
+    fn part2_of(&self, v_p: f64) -> (f64, f64, f64) {
+        let s2 = if self.v2 >= v_p { 1.0 } else { -1.0 };
+        let w = s2 * (self.v2 - v_p);
+        if w >= self.c {
+            (s2, 1.0, w - self.c)
+        } else {
+            (s2, sqrt(w / self.c), 0.0)
+        }
+    }
+
+    /// The candidate's distance (its residual against `D` decides whether
+    /// it is a plan) and its duration.
+    fn evaluate(&self, p: &mut Plan) -> f64 {
+        if p.dip {
+            let (x, _, t) = self.dip(p.a3, p.alpha1, p.h1);
+            p.duration = t;
+            return x;
+        }
+        let (x1, u, t1) = self.part1(p.s1, p.alpha1, p.h1);
+        let (x2, t2) = self.part2(p.s2, p.v_p, p.alpha2, p.h2);
+        p.duration = t1 + p.t_cruise + t2;
+        // v_p itself is kept as the root gave it (not u, which rounds
+        // differently): the two differ by round-off.
+        let _ = u;
+        x1 + p.v_p * p.t_cruise + x2
+    }
+}
+
+/// Result of the any-state solve, normalised.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Solution {
+    pub plan: Plan,
+    pub iterations: u32,
+}
+
+/// The normalised inputs of [`solve`].
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Request {
+    pub v1: f64,
+    pub a1: f64,
+    pub v2: f64,
+    pub d: f64,
+    pub v_max: f64,
+    /// Whether the sine variant is used for the first ramps and the last.
+    pub variant_first: bool,
+    pub variant_last: bool,
+}
+
+/// `m_b` (the ramp-up distance coefficient) of the zero-end-jerk variant.
+pub(crate) const VARIANT_K: f64 = 0.15;
+/// Its normalised quintic (the smooth shape's).
+pub(crate) const VARIANT_QUINTIC: [f64; 3] = [0.0, 0.25, -0.1];
+
+/// Finds the fastest plan of the family for a normalised request whose start
+/// is inside the limits (`|a1| ≤ 1`, `|v_r| ≤ v_max` up to round-off).
+pub(crate) fn solve(data: &ShapeData, r: &Request) -> Option<Solution> {
+    let c = data.c;
+    let m_first = if r.variant_first { VARIANT_K } else { data.k_up };
+    let m_last = if r.variant_last { VARIANT_K } else { data.k_up };
+    let t_pre = c * fabs(r.a1);
+    let pb = Problem {
+        c,
+        m: data.k_up,
+        m_first,
+        m_last,
+        v1: r.v1,
+        a1: r.a1,
+        v2: r.v2,
+        d: r.d,
+        v_max: r.v_max,
+        t_pre,
+        x_pre: r.v1 * t_pre + (0.5 - m_first) * r.a1 * t_pre * t_pre,
+        v_r: r.v1 + 0.5 * r.a1 * t_pre,
+    };
+    let mut best: Option<Plan> = None;
+    let mut iterations = 0u32;
+    let consider = |mut p: Plan, best: &mut Option<Plan>| {
+        let x = pb.evaluate(&mut p);
+        // The distance scale of round-off: D and every speed times the
+        // duration (and the part of the distance the acceleration makes).
+        // The squared equations lose relative precision on motions much
+        // smaller than the limits' scale, so the limit speed too: an end
+        // miss of 1e-12·vmax·T is far below what a sampled trajectory shows.
+        let scale = fabs(pb.d)
+            + p.duration * (fabs(r.v1) + fabs(r.v2) + fabs(p.v_p) + fabs(r.a1) * p.duration);
+        let ok = p.duration.is_finite()
+            && fabs(x - pb.d) <= 1e-10 * scale + 1e-12 * r.v_max * p.duration;
+        #[cfg(feature = "std")]
+        if option_env!("JP_DEBUG").is_some() {
+            extern crate std;
+            std::eprintln!("cand {p:?} x {x} d {} scale {scale} ok {ok}", pb.d);
+        }
+        if ok && best.is_none_or(|b| p.duration < b.duration) {
+            *best = Some(p);
+        }
+    };
+    let vm = pb.v_max;
+    for s1 in [1.0, -1.0] {
+        let (u0, _) = pb.part1_base(s1);
+        let (_, v_sat1, _) = pb.part1(s1, 1.0, 0.0);
+        // Part 1's speed ranges: pulse between v_r and v_sat1, sustained
+        // beyond v_sat1 (in the direction s1).
+        let (p_lo, p_hi, q_lo, q_hi) = if s1 > 0.0 {
+            (pb.v_r, v_sat1, v_sat1, f64::INFINITY)
+        } else {
+            (v_sat1, pb.v_r, f64::NEG_INFINITY, v_sat1)
+        };
+        let _ = u0;
+        for s2 in [1.0, -1.0] {
+            // Part 2's: pulse within c of v2, sustained beyond.
+            let (r_lo, r_hi, t_lo, t_hi) = if s2 > 0.0 {
+                (r.v2 - c, r.v2, f64::NEG_INFINITY, r.v2 - c)
+            } else {
+                (r.v2, r.v2 + c, r.v2 + c, f64::INFINITY)
+            };
+            for sat1 in [false, true] {
+                let (a_lo, a_hi) = if sat1 { (q_lo, q_hi) } else { (p_lo, p_hi) };
+                for sat2 in [false, true] {
+                    let (b_lo, b_hi) = if sat2 { (t_lo, t_hi) } else { (r_lo, r_hi) };
+                    let lo = a_lo.max(b_lo).max(-vm);
+                    let hi = a_hi.min(b_hi).min(vm);
+                    if !(lo <= hi) {
+                        continue;
+                    }
+                    let mut roots = [0.0; 6];
+                    let (n, it) = regime_roots(&pb, s1, s2, sat1, sat2, v_sat1, lo, hi, &mut roots);
+                    iterations += it;
+                    for &tau in roots.iter().take(n) {
+                        if let Some(p) = plan_at(&pb, s1, s2, sat1, sat2, v_sat1, tau) {
+                            consider(p, &mut best);
+                        }
+                    }
+                }
+            }
+        }
+    }
+    // Cruise candidates at ±vmax: both parts fixed by v_p, the cruise takes
+    // the rest of D if it is of the right sign.
+    for v_p in [vm, -vm] {
+        let s1 = if v_p >= pb.v_r { 1.0 } else { -1.0 };
+        let (_, v_sat1, _) = pb.part1(s1, 1.0, 0.0);
+        let (alpha1, h1) = pb.part1_of(s1, v_p, v_sat1);
+        let (s2, alpha2, h2) = pb.part2_of(v_p);
+        let mut p = Plan {
+            s1,
+            alpha1,
+            h1,
+            v_p,
+            t_cruise: 0.0,
+            s2,
+            alpha2,
+            h2,
+            duration: 0.0,
+            dip: false,
+            a3: 0.0,
+        };
+        let x = pb.evaluate(&mut p);
+        let tc = (pb.d - x) / v_p;
+        if tc > 0.0 && tc.is_finite() {
+            p.t_cruise = tc;
+            consider(p, &mut best);
+        }
+    }
+    if pb.a1 != 0.0 {
+        iterations += dip_candidates(&pb, &mut |p| consider(p, &mut best));
+    }
+    best.map(|plan| Solution { plan, iterations })
+}
+
+/// The dip family's candidates (module docs): parameter `b3 ∈ [0, |a1|]`;
+/// with a pulse `α² = K + b3²` (`K` from the end speed), squared as in the
+/// pulse–pulse regime; sustained, the hold is a quadratic in `b3`.
+/// Returns the iterations spent.
+fn dip_candidates(pb: &Problem, consider: &mut dyn FnMut(Plan)) -> u32 {
+    let c = pb.c;
+    let sg = if pb.a1 > 0.0 { 1.0 } else { -1.0 };
+    let b1 = fabs(pb.a1);
+    let kk = sg * (pb.v2 - pb.v1) / c - 0.5 * b1 * b1;
+    let x = Poly::X;
+    let mut iterations = 0;
+    let plan = |b3: f64, alpha: f64, h: f64| Plan {
+        s1: sg,
+        alpha1: alpha,
+        h1: h,
+        v_p: pb.v2,
+        dip: true,
+        a3: b3,
+        ..Plan::default()
+    };
+    // Pulse: α = sqrt(W), W = K + b3².
+    let w = Poly::from(kk) + x * x;
+    let alpha = Ext {
+        p: ZERO,
+        q: Poly::from(1.0),
+        w,
+    };
+    let b3 = Ext {
+        p: x,
+        q: ZERO,
+        w: ZERO,
+    };
+    let (e, _, _) = pb.dip(b3, alpha, Ext::from(0.0));
+    let rest = Poly::from(pb.d) - e.p;
+    let g = rest * rest - w * e.q * e.q;
+    let mut roots = [0.0; 6];
+    let (n, it) = roots_in(&g, 0.0, b1, &mut roots);
+    iterations += it;
+    for &r in roots.iter().take(n) {
+        let wr = w.eval(r);
+        let al = sqrt(wr.max(0.0));
+        if rest.eval(r) * e.q.eval(r) >= 0.0 && al >= r && al <= 1.0 {
+            consider(plan(r, al, 0.0));
+        }
+    }
+    // Sustained: α = 1, h = σ(v2 − v1) − c(b1²/2 + 1 − b3²).
+    let h = x * x * Poly::from(c) + Poly::from(sg * (pb.v2 - pb.v1) - c * (0.5 * b1 * b1 + 1.0));
+    let (xs, _, _) = pb.dip(x, Poly::from(1.0), h);
+    let g = Poly::from(pb.d) - xs;
+    let (n, it) = roots_in(&g, 0.0, b1, &mut roots);
+    iterations += it;
+    for &r in roots.iter().take(n) {
+        let hr = h.eval(r);
+        if hr >= 0.0 {
+            consider(plan(r, 1.0, hr));
+        }
+    }
+    iterations
+}
+
+/// The roots (parameter values) of one regime's equation on the speed
+/// interval `[lo, hi]` of `v_p`; returns how many and the iterations.
+#[allow(clippy::too_many_arguments)]
+fn regime_roots(
+    pb: &Problem,
+    s1: f64,
+    s2: f64,
+    sat1: bool,
+    sat2: bool,
+    v_sat1: f64,
+    lo: f64,
+    hi: f64,
+    out: &mut [f64; 6],
+) -> (usize, u32) {
+    let c = pb.c;
+    let x = Poly::X;
+    let d = Poly::from(pb.d);
+    let alpha2_of = |v_p: f64| sqrt((s2 * (pb.v2 - v_p) / c).max(0.0));
+    match (sat1, sat2) {
+        (false, false) => {
+            // Parameter α1; α2 = sqrt(W), S2 = α2·R (module docs).
+            let (x1, v_p, _) = pb.part1(s1, x, Poly::from(0.0));
+            let w = (Poly::from(pb.v2) - v_p) * Poly::from(s2 / c);
+            let r = v_p * Poly::from(2.0 * c)
+                + w * Poly::from(s2 * c * c * (1.0 + pb.m - pb.m_last));
+            let e = d - x1;
+            let g = e * e - w * r * r;
+            let (a, b) = (pb.alpha1_of(s1, lo), pb.alpha1_of(s1, hi));
+            roots_in(&g, a.min(b), a.max(b), out)
+        }
+        (false, true) => {
+            let (x1, v_p, _) = pb.part1(s1, x, Poly::from(0.0));
+            let h2 = (Poly::from(pb.v2) - v_p) * Poly::from(s2) - Poly::from(c);
+            let (x2, _) = pb.part2(s2, v_p, Poly::from(1.0), h2);
+            let g = d - x1 - x2;
+            let (a, b) = (pb.alpha1_of(s1, lo), pb.alpha1_of(s1, hi));
+            roots_in(&g, a.min(b), a.max(b), out)
+        }
+        (true, false) => {
+            // Parameter α2: v_p = v2 − s2·c·α2².
+            let v_p = Poly::from(pb.v2) - x * x * Poly::from(s2 * c);
+            let h1 = (v_p - Poly::from(v_sat1)) * Poly::from(s1);
+            let (x1, _, _) = pb.part1(s1, Poly::from(1.0), h1);
+            let (x2, _) = pb.part2(s2, v_p, x, Poly::from(0.0));
+            let g = d - x1 - x2;
+            let (a, b) = (alpha2_of(lo), alpha2_of(hi));
+            roots_in(&g, a.min(b), a.max(b), out)
+        }
+        (true, true) => {
+            let h1 = (x - Poly::from(v_sat1)) * Poly::from(s1);
+            let h2 = (Poly::from(pb.v2) - x) * Poly::from(s2) - Poly::from(c);
+            let (x1, _, _) = pb.part1(s1, Poly::from(1.0), h1);
+            let (x2, _) = pb.part2(s2, x, Poly::from(1.0), h2);
+            let g = d - x1 - x2;
+            roots_in(&g, lo, hi, out)
+        }
+    }
+}
+
+/// The candidate of a regime at parameter `tau`, `None` if it falls outside
+/// the regime (a spurious root of the squared pulse–pulse equation, or a
+/// speed beyond `vmax`).
+fn plan_at(
+    pb: &Problem,
+    s1: f64,
+    s2: f64,
+    sat1: bool,
+    sat2: bool,
+    v_sat1: f64,
+    tau: f64,
+) -> Option<Plan> {
+    let c = pb.c;
+    let (alpha1, h1, v_p, alpha2, h2) = match (sat1, sat2) {
+        (false, false) => {
+            let (x1, v_p, _) = pb.part1(s1, tau, 0.0);
+            let w = s2 * (pb.v2 - v_p) / c;
+            let r = 2.0 * c * v_p + s2 * c * c * (1.0 + pb.m - pb.m_last) * w;
+            // α2·R = D − S1 with α2 ≥ 0: the squaring's other branch is not
+            // a plan.
+            if (pb.d - x1) * r < 0.0 {
+                return None;
+            }
+            (tau, 0.0, v_p, sqrt(w.max(0.0)), 0.0)
+        }
+        (false, true) => {
+            let (_, v_p, _) = pb.part1(s1, tau, 0.0);
+            (tau, 0.0, v_p, 1.0, (s2 * (pb.v2 - v_p) - c).max(0.0))
+        }
+        (true, false) => {
+            let v_p = pb.v2 - s2 * c * tau * tau;
+            (1.0, (s1 * (v_p - v_sat1)).max(0.0), v_p, tau, 0.0)
+        }
+        (true, true) => (
+            1.0,
+            (s1 * (tau - v_sat1)).max(0.0),
+            tau,
+            1.0,
+            (s2 * (pb.v2 - tau) - c).max(0.0),
+        ),
+    };
+    if !(fabs(v_p) <= pb.v_max * (1.0 + 1e-12)) || !(alpha2 <= 1.0 + 1e-12) {
+        return None;
+    }
+    Some(Plan {
+        s1,
+        alpha1: alpha1.min(1.0),
+        h1,
+        v_p: v_p.clamp(-pb.v_max, pb.v_max),
+        t_cruise: 0.0,
+        s2,
+        alpha2: alpha2.min(1.0),
+        h2,
+        duration: 0.0,
+        dip: false,
+        a3: 0.0,
+    })
+}
+
+/// All real roots of `p` in `[lo, hi]`, ascending, and the iterations
+/// spent: the roots of `p'` (recursively, down to a line) cut `[lo, hi]`
+/// into pieces where `p` is monotone, and each piece with a sign change
+/// holds one root, found by safeguarded Newton ([`monotone_root`], at most
+/// [`ROOT_MAX_ITERATIONS`] steps). A critical point where `p` vanishes to
+/// round-off (a double root: `S` touching `D`) counts as a root. Work: at
+/// most 21 root searches for a sextic.
+pub(crate) fn roots_in(p: &Poly, lo: f64, hi: f64, out: &mut [f64; 6]) -> (usize, u32) {
+    let n = p.degree();
+    if n == 0 || !(lo <= hi) {
+        return (0, 0);
+    }
+    // derivs[i] = p^(i), up to the constant p^(n).
+    let mut derivs = [Poly([0.0; N]); N + 1];
+    derivs[0] = *p;
+    for i in 1..=n {
+        let prev = derivs[i - 1];
+        derivs[i] = prev.derivative();
+    }
+    let mut iterations = 0;
+    // Roots of the current level; start with p^(n−1), a line.
+    let mut roots = [0.0; 6];
+    let mut count = 0;
+    for level in (0..n).rev() {
+        let q = &derivs[level];
+        let mut next = [0.0; 6];
+        let mut m = 0;
+        let mut a = lo;
+        let mut fa = q.eval(a);
+        // Round-off of q at x, for the double-root test: the size of its
+        // largest term there.
+        let tiny = |x: f64| {
+            let mut size: f64 = 0.0;
+            let mut xi = 1.0;
+            for c in q.0 {
+                size = size.max(fabs(c) * xi);
+                xi *= fabs(x);
+            }
+            64.0 * f64::EPSILON * size
+        };
+        let push = |x: f64, next: &mut [f64; 6], m: &mut usize| {
+            if *m < 6 && (*m == 0 || next.get(*m - 1).is_none_or(|&l| x > l)) {
+                if let Some(s) = next.get_mut(*m) {
+                    *s = x;
+                }
+                *m += 1;
+            }
+        };
+        if fa == 0.0 {
+            push(a, &mut next, &mut m);
+        }
+        for i in 0..=count {
+            let b = if i < count { roots[i] } else { hi };
+            if !(b > a) {
+                continue;
+            }
+            let fb = q.eval(b);
+            if fb == 0.0 {
+                push(b, &mut next, &mut m);
+            } else if fa != 0.0 && (fa < 0.0) != (fb < 0.0) {
+                let (x, it) = monotone_root(q, &derivs[level + 1], a, b, fa);
+                iterations += it;
+                push(x, &mut next, &mut m);
+            } else if level == 0 && i < count && fabs(fb) <= tiny(b) {
+                // A critical point of p where p vanishes to round-off.
+                push(b, &mut next, &mut m);
+            }
+            a = b;
+            fa = fb;
+        }
+        roots = next;
+        count = m;
+    }
+    *out = roots;
+    (count, iterations)
+}
+
+/// The root of `q` on `[a, b]` where `q` is monotone and changes sign
+/// (`fa = q(a)`), by Newton's method kept inside the bracket (a step that
+/// leaves it, or does not halve the bracket's residual, is a bisection).
+fn monotone_root(q: &Poly, dq: &Poly, mut a: f64, mut b: f64, fa: f64) -> (f64, u32) {
+    let neg_at_a = fa < 0.0;
+    let mut x = 0.5 * (a + b);
+    let mut it = 0;
+    while it < ROOT_MAX_ITERATIONS {
+        it += 1;
+        let f = q.eval(x);
+        if f == 0.0 {
+            return (x, it);
+        }
+        if (f < 0.0) == neg_at_a {
+            a = x;
+        } else {
+            b = x;
+        }
+        let df = dq.eval(x);
+        let newton = x - f / df;
+        let next = if newton > a && newton < b && df != 0.0 {
+            newton
+        } else {
+            0.5 * (a + b)
+        };
+        if fabs(next - x) <= 2.0 * f64::EPSILON * fabs(x) || b - a <= 2.0 * f64::EPSILON * fabs(x)
+        {
+            return (next, it);
+        }
+        x = next;
+    }
+    (x, it)
+}
+
+/// Coefficients of a ramp quintic from acceleration `a` to `b` over `h`
+/// (template `quintic` = c3, c4, c5 of SPEC §3's normalised ramp up),
+/// starting at position `x`, speed `u`.
+pub(crate) fn ramp_quintic(
+    t0: f64,
+    h: f64,
+    x: f64,
+    u: f64,
+    a: f64,
+    b: f64,
+    quintic: [f64; 3],
+) -> Quintic {
+    let da = b - a;
+    let [c3, c4, c5] = quintic;
+    Quintic::new(
+        t0,
+        h,
+        [
+            x,
+            u,
+            0.5 * a,
+            da * c3 / h,
+            da * c4 / (h * h),
+            da * c5 / (h * h * h),
+        ],
+    )
+}
+
+/// `(c3, c4, c5)` and `m_b` of the ramps of `shape`, or of the variant.
+pub(crate) fn template(shape: Shape, variant: bool) -> ([f64; 3], f64) {
+    if variant {
+        (VARIANT_QUINTIC, VARIANT_K)
+    } else {
+        let d = shape.data();
+        (d.quintic, d.k_up)
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+
+    /// (x − 1)(x − 2)(x − 3) = x³ − 6x² + 11x − 6: three roots.
+    #[test]
+    fn cubic_roots() {
+        let p = Poly([-6.0, 11.0, -6.0, 1.0, 0.0, 0.0, 0.0]);
+        let mut out = [0.0; 6];
+        let (n, _) = roots_in(&p, 0.0, 10.0, &mut out);
+        assert_eq!(n, 3);
+        for (r, e) in out.iter().zip([1.0, 2.0, 3.0]) {
+            assert!((r - e).abs() < 1e-14, "{r}");
+        }
+        let (n, _) = roots_in(&p, 1.5, 2.5, &mut out);
+        assert_eq!((n, (out[0] - 2.0).abs() < 1e-14), (1, true));
+    }
+
+    /// (x − 1)²(x + 1) has a double root at 1: found as a critical point.
+    #[test]
+    fn double_root() {
+        // (x² − 2x + 1)(x + 1) = x³ − x² − x + 1.
+        let p = Poly([1.0, -1.0, -1.0, 1.0, 0.0, 0.0, 0.0]);
+        let mut out = [0.0; 6];
+        let (n, _) = roots_in(&p, 0.0, 3.0, &mut out);
+        assert_eq!(n, 1);
+        assert!((out[0] - 1.0).abs() < 1e-7);
+    }
+}
+

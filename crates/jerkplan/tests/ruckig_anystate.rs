@@ -1,0 +1,223 @@
+//! Any-state segments (SPEC §8) against Ruckig (crate `ruckig` 0.19, the
+//! time-optimal reference) from the same start state `(p1, v1, a1)` to the
+//! same target `(p2, v2, 0)`: reversals, overshoots, `a1 ≠ 0`, `p1 = p2`,
+//! target velocities of either sign.
+//!
+//! - `ConstantJerk` durations equal Ruckig's within 1e-9 relative.
+//! - `Sine` and `Smooth` are never faster than Ruckig; their worst ratio is
+//!   printed (their family's: a ramp of factor `c` from `a1` cannot be
+//!   quicker than `c·|Δa|/jmax`, so a start mid-pulse can cost up to `c`).
+//! - Every plan is checked as a trajectory (`common::check_any`: limits by
+//!   analytic extrema and dense samples, continuity, exact end).
+//!
+//! Starts are inside the limits in the sense of Ruckig's brake (no brake
+//! pre-trajectory for constant jerk: `|v1| ≤ vmax`, `|a1| ≤ amax` and
+//! `|v1 + a1·|a1|/(2 jmax)| ≤ vmax`), so both plan the same problem; the
+//! brake's own cases are in `brake_starts_*`. A difference within Ruckig's
+//! own end-position precision (`p_precision` = 1e-8 absolute, divided by
+//! the speed scale) is counted, not failed.
+//!
+//! Count and seed: `JERKPLAN_RUCKIG_CASES` (default 100,000 per shape) and
+//! `JERKPLAN_SEED`. Figures print with `--nocapture`:
+//!
+//! ```text
+//! cargo test --release -p jerkplan --test ruckig_anystate -- --nocapture
+//! ```
+
+mod common;
+#[path = "common/requests.rs"]
+mod requests;
+
+use common::check_any;
+use jerkplan::{Segment, Shape};
+use requests::{make_anystate_request, Request, SplitMix};
+use ruckig::{InputParameter, Ruckig, Trajectory};
+
+/// Ruckig's `Profile::p_precision` (include/ruckig/profile.hpp).
+const RUCKIG_P_PRECISION: f64 = 1e-8;
+
+fn env_u64(name: &str) -> Option<u64> {
+    std::env::var(name)
+        .ok()
+        .and_then(|s| s.replace('_', "").parse().ok())
+}
+
+struct Reference {
+    ruckig: Ruckig,
+    input: InputParameter,
+    trajectory: Trajectory,
+}
+
+impl Reference {
+    fn new() -> Self {
+        Reference {
+            ruckig: Ruckig::new_direct_and_offline(1),
+            input: InputParameter::new(1),
+            trajectory: Trajectory::new_direct(1),
+        }
+    }
+
+    fn duration(&mut self, r: &Request) -> Option<f64> {
+        let i = &mut self.input;
+        i.current_position = vec![r.p1];
+        i.current_velocity = vec![r.v1];
+        i.current_acceleration = vec![r.a1];
+        i.target_position = vec![r.p2];
+        i.target_velocity = vec![r.v2];
+        i.target_acceleration = vec![0.0];
+        i.max_velocity = vec![r.limits.max_velocity()];
+        i.max_acceleration = vec![r.limits.max_acceleration()];
+        i.max_jerk = vec![r.limits.max_jerk()];
+        match self.ruckig.calculate(&mut self.input, &mut self.trajectory) {
+            ruckig::Result::Working | ruckig::Result::Finished => {
+                Some(self.trajectory.get_duration())
+            }
+            _ => None,
+        }
+    }
+}
+
+fn plan(shape: Shape, r: &Request) -> Segment {
+    jerkplan::plan_segment(r.p1, r.p2, r.v1, r.v2, r.a1, &r.limits, shape)
+        .unwrap_or_else(|e| panic!("{shape:?} refused an in-limit request {r:?}: {e:?}"))
+}
+
+/// Inside the limits as Ruckig's brake sees them (constant jerk).
+fn inside(r: &Request) -> bool {
+    let (vm, am, jm) = (
+        r.limits.max_velocity(),
+        r.limits.max_acceleration(),
+        r.limits.max_jerk(),
+    );
+    r.v1.abs() <= vm && r.a1.abs() <= am && (r.v1 + r.a1 * r.a1.abs() / (2.0 * jm)).abs() <= vm
+}
+
+#[derive(Debug, Default)]
+struct Tally {
+    compared: u64,
+    ruckig_errors: u64,
+    within_precision: u64,
+    worst: f64,
+    best: f64,
+    worst_at: Option<Request>,
+    reverses: u64,
+    empty: u64,
+    ruckig_slower: u64,
+    worst_ruckig_slower: f64,
+}
+
+fn compare(shape: Shape, n: u64, seed: u64) -> Tally {
+    let mut rng = SplitMix(seed);
+    let mut reference = Reference::new();
+    let mut t = Tally {
+        best: f64::INFINITY,
+        ..Tally::default()
+    };
+    let mut drawn = 0;
+    while t.compared + t.ruckig_errors + t.within_precision + t.empty + t.ruckig_slower < n {
+        drawn += 1;
+        let r = make_anystate_request(rng.raw(), false);
+        if !inside(&r) {
+            continue;
+        }
+        let seg = plan(shape, &r);
+        check_any(&seg, r.p1, r.p2, r.v1, r.v2, r.a1, &r.limits, 8);
+        if seg.case() == jerkplan::Case::Reverses {
+            t.reverses += 1;
+        }
+        if seg.case() == jerkplan::Case::Empty {
+            // Already there at the target speed: nothing to do (Ruckig plans
+            // a loop back to the same state).
+            t.empty += 1;
+            continue;
+        }
+        let Some(theirs) = reference.duration(&r) else {
+            t.ruckig_errors += 1;
+            continue;
+        };
+        let ours = seg.duration();
+        let ratio = if theirs > 0.0 { ours / theirs } else { 1.0 };
+        let v_scale = r
+            .v1
+            .abs()
+            .max(r.v2.abs())
+            .max(r.limits.max_velocity())
+            .max(r.a1.abs() * r.limits.max_acceleration() / r.limits.max_jerk());
+        let off = if shape == Shape::ConstantJerk {
+            (ratio - 1.0).abs() > 1e-9
+        } else {
+            ratio < 1.0 - 1e-9
+        };
+        if off {
+            // Ruckig accepts an end position off by up to p_precision (1e-8
+            // absolute): on motions that small, or where that error explains
+            // the difference, it solved another problem.
+            let (p_end, _, _) = reference.trajectory.at_time(theirs);
+            let miss = (p_end[0] - r.p2).abs();
+            let scale = r.p1.abs().max(r.p2.abs()).max((r.p2 - r.p1).abs());
+            if (ours - theirs).abs() * v_scale <= RUCKIG_P_PRECISION || miss > 1e-11 * scale {
+                t.within_precision += 1;
+                continue;
+            }
+            // Faster than Ruckig: a valid plan (checked above), Ruckig's
+            // brake or solve missed the optimum.
+            assert!(
+                ratio < 1.0,
+                "{shape:?}: {ours} vs Ruckig {theirs} (ratio {ratio}) at {r:?}: {seg:?}"
+            );
+            t.ruckig_slower += 1;
+            t.worst_ruckig_slower = t.worst_ruckig_slower.max(1.0 - ratio);
+            continue;
+        }
+        t.compared += 1;
+        if ratio > t.worst {
+            t.worst = ratio;
+            t.worst_at = Some(r);
+        }
+        t.best = t.best.min(ratio);
+    }
+    println!(
+        "{shape:?} any state: {} compared ({drawn} drawn, {} reverse or overshoot), worst \
+         T/T_ruckig {:.12}, best {:.12}; {} Ruckig errors, {} within Ruckig's p_precision, {} \
+         empty (already at the target state), {} valid plans faster than Ruckig (by up to \
+         {:.3e}); worst at {:?}",
+        t.compared,
+        t.reverses,
+        t.worst,
+        t.best,
+        t.ruckig_errors,
+        t.within_precision,
+        t.empty,
+        t.ruckig_slower,
+        t.worst_ruckig_slower,
+        t.worst_at
+    );
+    assert!(t.compared > n * 9 / 10, "{t:?}");
+    t
+}
+
+fn cases() -> u64 {
+    env_u64("JERKPLAN_RUCKIG_CASES").unwrap_or(100_000)
+}
+
+fn seed() -> u64 {
+    env_u64("JERKPLAN_SEED").unwrap_or(0x616e_7973_7461_7465)
+}
+
+#[test]
+fn constant_jerk_equals_ruckig_from_any_state() {
+    let t = compare(Shape::ConstantJerk, cases(), seed());
+    assert!(t.worst - 1.0 <= 1e-9 && 1.0 - t.best <= 1e-9, "{t:?}");
+}
+
+#[test]
+fn sine_from_any_state() {
+    let t = compare(Shape::Sine, cases(), seed() + 1);
+    assert!(t.best >= 1.0 - 1e-9, "{t:?}");
+}
+
+#[test]
+fn smooth_from_any_state() {
+    let t = compare(Shape::Smooth, cases(), seed() + 2);
+    assert!(t.best >= 1.0 - 1e-9, "{t:?}");
+}
