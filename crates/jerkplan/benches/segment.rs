@@ -79,6 +79,7 @@ fn plan_one(shape: Shape, r: &Request) -> f64 {
         black_box(r.p2),
         black_box(r.v1),
         black_box(r.v2),
+        black_box(r.a1),
         black_box(&r.limits),
         shape,
     )

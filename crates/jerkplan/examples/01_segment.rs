@@ -11,7 +11,7 @@ use jerkplan::{plan_segment, Error, Limits, Shape};
 
 fn main() -> Result<(), Error> {
     let limits = Limits::new(444.5, 2540.0, 79760.0)?;
-    let seg = plan_segment(0.0, 300.0, 0.0, 0.0, &limits, Shape::Sine)?;
+    let seg = plan_segment(0.0, 300.0, 0.0, 0.0, 0.0, &limits, Shape::Sine)?;
     println!("case: {}", seg.case().name());
     println!("duration: {:.9} s", seg.duration());
     println!("peak velocity: {:.9} mm/s", seg.peak_velocity());

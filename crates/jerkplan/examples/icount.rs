@@ -24,7 +24,7 @@ use std::hint::black_box;
 
 #[inline(never)]
 fn plan_once(r: &Request, shape: Shape) -> Option<Segment> {
-    plan_segment(r.p1, r.p2, r.v1, r.v2, &r.limits, shape).ok()
+    plan_segment(r.p1, r.p2, r.v1, r.v2, r.a1, &r.limits, shape).ok()
 }
 
 fn main() {

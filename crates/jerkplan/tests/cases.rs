@@ -24,7 +24,7 @@ fn thesis_figure_cases_every_shape() {
             (50.0, Case::ReachesAmax),
             (5.0, Case::ReachesNeither),
         ] {
-            let seg = plan_segment(0.0, d, 0.0, 0.0, &lim, shape).unwrap();
+            let seg = plan_segment(0.0, d, 0.0, 0.0, 0.0, &lim, shape).unwrap();
             assert_eq!(seg.case(), case, "{shape:?} {d}");
             check_segment(&seg, 0.0, d, 0.0, 0.0, &lim, 200);
         }
@@ -35,7 +35,7 @@ fn thesis_figure_cases_every_shape() {
 fn constant_jerk_rest_to_rest_closed_form() {
     // Classic S-curve with vmax reached: T = D/v + v/a + a/j.
     let lim = thesis();
-    let seg = plan_segment(0.0, 300.0, 0.0, 0.0, &lim, Shape::ConstantJerk).unwrap();
+    let seg = plan_segment(0.0, 300.0, 0.0, 0.0, 0.0, &lim, Shape::ConstantJerk).unwrap();
     let t = 300.0 / 444.5 + 444.5 / 2540.0 + 2540.0 / 79760.0;
     assert!(
         (seg.duration() - t).abs() < 1e-12 * t,
@@ -45,7 +45,7 @@ fn constant_jerk_rest_to_rest_closed_form() {
     assert_eq!(seg.control_points().len(), 8);
     // Neither limit reached, rest to rest: four jerk phases of T each with
     // D = 2·j·T³ → T = (D/(2j))^(1/3), total 4T.
-    let seg = plan_segment(0.0, 5.0, 0.0, 0.0, &lim, Shape::ConstantJerk).unwrap();
+    let seg = plan_segment(0.0, 5.0, 0.0, 0.0, 0.0, &lim, Shape::ConstantJerk).unwrap();
     let tj = (5.0_f64 / (2.0 * 79760.0)).cbrt();
     assert!((seg.duration() - 4.0 * tj).abs() < 1e-12);
     assert_eq!(seg.control_points().len(), 5);
@@ -55,7 +55,7 @@ fn constant_jerk_rest_to_rest_closed_form() {
 fn sine_ramp_time_is_eq_2() {
     // The sine shape plans with amax/(1 + 4.8923e-4): dt_max = π·a/(2j).
     let lim = thesis();
-    let seg = plan_segment(0.0, 300.0, 0.0, 0.0, &lim, Shape::Sine).unwrap();
+    let seg = plan_segment(0.0, 300.0, 0.0, 0.0, 0.0, &lim, Shape::Sine).unwrap();
     let a = Shape::Sine.usable_max_acceleration(2540.0);
     let dt_max = PI * a / (2.0 * 79760.0);
     let first = seg.pieces()[0];
@@ -70,7 +70,7 @@ fn sine_ramp_time_is_eq_2() {
 fn linear_when_both_speeds_are_the_cruise() {
     let lim = thesis();
     let v = Shape::Smooth.usable_max_velocity(&lim);
-    let seg = plan_segment(1.0, 101.0, v, v, &lim, Shape::Smooth).unwrap();
+    let seg = plan_segment(1.0, 101.0, v, v, 0.0, &lim, Shape::Smooth).unwrap();
     assert_eq!(seg.case(), Case::Linear);
     assert_eq!(seg.pieces().len(), 1);
     assert!((seg.duration() - 100.0 / v).abs() < 1e-12);
@@ -82,7 +82,7 @@ fn linear_when_both_speeds_are_the_cruise() {
 fn empty_segment() {
     let lim = thesis();
     for v in [0.0, 10.0] {
-        let seg = plan_segment(3.0, 3.0, v, v, &lim, Shape::Sine).unwrap();
+        let seg = plan_segment(3.0, 3.0, v, v, 0.0, &lim, Shape::Sine).unwrap();
         assert_eq!(seg.case(), Case::Empty);
         assert_eq!(seg.duration(), 0.0);
         assert_eq!(seg.control_points().len(), 2);
@@ -96,9 +96,9 @@ fn empty_segment() {
 fn mirror_and_time_reversal() {
     let lim = thesis();
     for shape in Shape::ALL {
-        let fwd = plan_segment(0.0, 40.0, 100.0, 20.0, &lim, shape).unwrap();
-        let mir = plan_segment(0.0, -40.0, -100.0, -20.0, &lim, shape).unwrap();
-        let rev = plan_segment(0.0, 40.0, 20.0, 100.0, &lim, shape).unwrap();
+        let fwd = plan_segment(0.0, 40.0, 100.0, 20.0, 0.0, &lim, shape).unwrap();
+        let mir = plan_segment(0.0, -40.0, -100.0, -20.0, 0.0, &lim, shape).unwrap();
+        let rev = plan_segment(0.0, 40.0, 20.0, 100.0, 0.0, &lim, shape).unwrap();
         assert_eq!(fwd.duration(), mir.duration());
         assert!((fwd.duration() - rev.duration()).abs() < 1e-13);
         check_segment(&fwd, 0.0, 40.0, 100.0, 20.0, &lim, 100);
@@ -119,7 +119,7 @@ fn mirror_and_time_reversal() {
 fn infeasible_requests_carry_the_reachable_bound() {
     let lim = thesis();
     // From rest, 1 mm cannot reach 400 mm/s.
-    match plan_segment(0.0, 1.0, 0.0, 400.0, &lim, Shape::ConstantJerk) {
+    match plan_segment(0.0, 1.0, 0.0, 400.0, 0.0, &lim, Shape::ConstantJerk) {
         Err(Error::Infeasible {
             needed_distance,
             distance,
@@ -133,6 +133,7 @@ fn infeasible_requests_carry_the_reachable_bound() {
                 1.0,
                 0.0,
                 reachable_end_speed,
+                0.0,
                 &lim,
                 Shape::ConstantJerk,
             );
@@ -142,6 +143,7 @@ fn infeasible_requests_carry_the_reachable_bound() {
                 1.0,
                 0.0,
                 reachable_end_speed * 1.001,
+                0.0,
                 &lim,
                 Shape::ConstantJerk
             )
@@ -151,25 +153,25 @@ fn infeasible_requests_carry_the_reachable_bound() {
     }
     // Cannot stop from 400 mm/s in 1 mm, also mirrored.
     assert!(matches!(
-        plan_segment(0.0, -1.0, -400.0, 0.0, &lim, Shape::Sine),
+        plan_segment(0.0, -1.0, -400.0, 0.0, 0.0, &lim, Shape::Sine),
         Err(Error::Infeasible { reachable_end_speed, .. }) if reachable_end_speed < 0.0
     ));
     assert_eq!(
-        plan_segment(0.0, 1.0, -5.0, 0.0, &lim, Shape::Sine),
+        plan_segment(0.0, 1.0, -5.0, 0.0, 0.0, &lim, Shape::Sine),
         Err(Error::VelocityAwayFromTarget {
             field: Field::StartVelocity,
             value: -5.0
         })
     );
     assert!(matches!(
-        plan_segment(0.0, 1.0, 0.0, -5.0, &lim, Shape::Sine),
+        plan_segment(0.0, 1.0, 0.0, -5.0, 0.0, &lim, Shape::Sine),
         Err(Error::VelocityAwayFromTarget {
             field: Field::EndVelocity,
             ..
         })
     ));
     assert!(matches!(
-        plan_segment(0.0, 1.0, 500.0, 0.0, &lim, Shape::Sine),
+        plan_segment(0.0, 1.0, 500.0, 0.0, 0.0, &lim, Shape::Sine),
         Err(Error::SpeedAboveLimit {
             field: Field::StartVelocity,
             ..
@@ -177,11 +179,11 @@ fn infeasible_requests_carry_the_reachable_bound() {
     ));
     // D = 0 with a speed change: no distance for it.
     assert!(matches!(
-        plan_segment(2.0, 2.0, 0.0, 10.0, &lim, Shape::Smooth),
+        plan_segment(2.0, 2.0, 0.0, 10.0, 0.0, &lim, Shape::Smooth),
         Err(Error::Infeasible { distance, .. }) if distance == 0.0
     ));
     assert_eq!(
-        plan_segment(f64::NAN, 1.0, 0.0, 0.0, &lim, Shape::Sine),
+        plan_segment(f64::NAN, 1.0, 0.0, 0.0, 0.0, &lim, Shape::Sine),
         Err(Error::NotFinite {
             field: Field::StartPosition
         })
@@ -207,19 +209,19 @@ fn sine_boundary_speed_headroom() {
     // 8.1e-6·A·T), the usable limit is accepted and never exceeded.
     let lim = thesis();
     assert!(matches!(
-        plan_segment(0.0, 100.0, 444.5, 0.0, &lim, Shape::Sine),
+        plan_segment(0.0, 100.0, 444.5, 0.0, 0.0, &lim, Shape::Sine),
         Err(Error::SpeedAboveLimit { .. })
     ));
     let v = Shape::Sine.usable_max_velocity(&lim);
-    let seg = plan_segment(0.0, 100.0, v, 0.0, &lim, Shape::Sine).unwrap();
+    let seg = plan_segment(0.0, 100.0, v, 0.0, 0.0, &lim, Shape::Sine).unwrap();
     check_segment(&seg, 0.0, 100.0, v, 0.0, &lim, 400);
-    assert!(plan_segment(0.0, 100.0, 444.5, 0.0, &lim, Shape::Smooth).is_ok());
+    assert!(plan_segment(0.0, 100.0, 444.5, 0.0, 0.0, &lim, Shape::Smooth).is_ok());
 }
 
 #[test]
 fn sampler_ticks_and_final_instant() {
     let lim = thesis();
-    let seg = plan_segment(0.0, 50.0, 0.0, 0.0, &lim, Shape::Sine).unwrap();
+    let seg = plan_segment(0.0, 50.0, 0.0, 0.0, 0.0, &lim, Shape::Sine).unwrap();
     let dt = 0.001;
     let s: Vec<_> = seg.samples(dt).unwrap().collect();
     assert_eq!(s.len() as u64, seg.sample_count(dt).unwrap());
@@ -251,7 +253,7 @@ fn tiny_distances_keep_full_precision() {
     // 1e-150 converges as fast as one of 1.
     let lim = Limits::new(1.0, 1.0, 1.0).unwrap();
     for d in [1e-300, 1e-100, 1e-20, 1e-6] {
-        let seg = plan_segment(0.0, d, 0.0, 0.0, &lim, Shape::ConstantJerk).unwrap();
+        let seg = plan_segment(0.0, d, 0.0, 0.0, 0.0, &lim, Shape::ConstantJerk).unwrap();
         let t = 4.0 * (d / 2.0_f64).cbrt();
         assert!(
             (seg.duration() - t).abs() <= 1e-12 * t,
@@ -270,7 +272,7 @@ fn phases_name_each_quintic() {
     use jerkplan::Phase::*;
     let lim = thesis();
     // Both limits reached: ramp up, hold amax, ramp down, cruise, and back.
-    let seg = plan_segment(0.0, 300.0, 0.0, 0.0, &lim, Shape::Sine).unwrap();
+    let seg = plan_segment(0.0, 300.0, 0.0, 0.0, 0.0, &lim, Shape::Sine).unwrap();
     assert_eq!(
         seg.phases(),
         &[
@@ -284,7 +286,7 @@ fn phases_name_each_quintic() {
         ]
     );
     assert_eq!(seg.case().name(), "reaches-amax-and-vmax");
-    let seg = plan_segment(0.0, 5.0, 0.0, 0.0, &lim, Shape::Sine).unwrap();
+    let seg = plan_segment(0.0, 5.0, 0.0, 0.0, 0.0, &lim, Shape::Sine).unwrap();
     assert_eq!(
         seg.phases(),
         &[

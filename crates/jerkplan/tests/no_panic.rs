@@ -158,7 +158,7 @@ fn garbage_never_panics_nor_yields_nan() {
                 "{shape:?} p1={p1:e} p2={p2:e} v1={:e} v2={:e} {lim:?}",
                 v[0], v[1]
             );
-            match plan_segment(p1, p2, v[0], v[1], &lim, shape) {
+            match plan_segment(p1, p2, v[0], v[1], 0.0, &lim, shape) {
                 Ok(seg) => {
                     ok_plans += 1;
                     check_ok_segment(&seg, &mut rng, &what);

@@ -154,8 +154,13 @@ fn compare(shape: Shape, n: u64, seed: u64) -> Tally {
             // the difference, it solved another problem.
             let (p_end, _, _) = reference.trajectory.at_time(theirs);
             let miss = (p_end[0] - r.p2).abs();
-            let scale = r.p1.abs().max(r.p2.abs()).max((r.p2 - r.p1).abs());
-            if (ours - theirs).abs() * v_scale <= RUCKIG_P_PRECISION || miss > 1e-11 * scale {
+            // The motion's own distance scale (not the positions': a move of
+            // 1e-12 at p = 0.1 is all round-off to Ruckig).
+            let motion = (r.p2 - r.p1).abs()
+                + theirs * (r.v1.abs() + r.v2.abs() + r.a1.abs() * theirs);
+            let float = 1e-12 * r.p1.abs().max(r.p2.abs());
+            if (ours - theirs).abs() * v_scale <= RUCKIG_P_PRECISION || miss > 1e-9 * motion + float
+            {
                 t.within_precision += 1;
                 continue;
             }
