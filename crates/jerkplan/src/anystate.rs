@@ -470,11 +470,7 @@ pub(crate) fn solve(data: &ShapeData, r: &Request) -> Option<Solution> {
             + p.duration * (fabs(r.v1) + fabs(r.v2) + fabs(p.v_p) + fabs(r.a1) * p.duration);
         let ok = p.duration.is_finite()
             && fabs(x - pb.d) <= 1e-10 * scale + 1e-12 * r.v_max * p.duration;
-        #[cfg(feature = "std")]
-        if option_env!("JP_DEBUG").is_some() {
-            extern crate std;
-            std::eprintln!("cand {p:?} x {x} d {} scale {scale} ok {ok}", pb.d);
-        }
+
         if ok && best.is_none_or(|b| p.duration < b.duration) {
             *best = Some(p);
         }
@@ -519,31 +515,38 @@ pub(crate) fn solve(data: &ShapeData, r: &Request) -> Option<Solution> {
             }
         }
     }
-    // Cruise candidates at ±vmax: both parts fixed by v_p, the cruise takes
-    // the rest of D if it is of the right sign.
-    for v_p in [vm, -vm] {
+    let plan_of = |v_p: f64| {
         let s1 = if v_p >= pb.v_r { 1.0 } else { -1.0 };
         let (_, v_sat1, _) = pb.part1(s1, 1.0, 0.0);
         let (alpha1, h1) = pb.part1_of(s1, v_p, v_sat1);
         let (s2, alpha2, h2) = pb.part2_of(v_p);
-        let mut p = Plan {
+        Plan {
             s1,
             alpha1,
             h1,
             v_p,
-            t_cruise: 0.0,
             s2,
             alpha2,
             h2,
-            duration: 0.0,
-            dip: false,
-            a3: 0.0,
-        };
+            ..Plan::default()
+        }
+    };
+    // Cruise candidates at ±vmax: both parts fixed by v_p, the cruise takes
+    // the rest of D if it is of the right sign.
+    for v_p in [vm, -vm] {
+        let mut p = plan_of(v_p);
         let x = pb.evaluate(&mut p);
         let tc = (pb.d - x) / v_p;
         if tc > 0.0 && tc.is_finite() {
             p.t_cruise = tc;
             consider(p, &mut best);
+        }
+    }
+    // The breakpoints themselves (a root there, e.g. v_p = v2 within
+    // round-off of D, is where the squared equations are least precise).
+    for v_p in [pb.v_r, pb.v2, pb.v2 - c, pb.v2 + c] {
+        if fabs(v_p) <= vm {
+            consider(plan_of(v_p), &mut best);
         }
     }
     if pb.a1 != 0.0 {
@@ -909,4 +912,3 @@ mod tests {
         assert!((out[0] - 1.0).abs() < 1e-7);
     }
 }
-

@@ -16,7 +16,7 @@ use crate::quintic::{Quintic, State};
 use crate::ramp::RampKinematics;
 use crate::shape::{Shape, ShapeData};
 use crate::tolerance::{DISTANCE_RELATIVE, PIECE_DURATION_RELATIVE};
-use libm::fabs;
+use libm::{fabs, sqrt};
 
 /// Most quintics in a segment: the thesis's 3 per velocity ramp and one
 /// cruise (7), plus, from any state, a start-jerk release, a brake (ramp and
@@ -217,10 +217,14 @@ pub fn plan_segment_from(
     let j1 = if shape == Shape::Smooth { start.j } else { 0.0 };
     if start.a == 0.0 && j1 == 0.0 {
         match plan_monotone(start.p, p2, start.v, v2, limits, shape) {
+            // What the monotone segment refuses, the any-state planner
+            // plans (OutOfRange too: the monotone one gives up on some
+            // round-off-level ramps the other does not need).
             Err(
                 Error::SpeedAboveLimit { .. }
                 | Error::VelocityAwayFromTarget { .. }
-                | Error::Infeasible { .. },
+                | Error::Infeasible { .. }
+                | Error::OutOfRange,
             ) => {}
             other => return other,
         }
@@ -436,20 +440,28 @@ fn plan_any(
             ),
         );
     }
-    // Brake into the limits (at most one pass each way: a start that is
-    // beyond one limit after the other has no plan inside both, and then the
-    // second brake is as quick as braking can be).
-    for _ in 0..2 {
-        let st = b.state;
-        let v_r = st.v + c * st.a * fabs(st.a) / (2.0 * j_max);
-        let dir = if st.a > a_max || st.v > v_max || v_r > v_max {
-            1.0
-        } else if st.a < -a_max || st.v < -v_max || v_r < -v_max {
-            -1.0
+    // Brake into the limits (SPEC §8), with constant jerk (the quickest):
+    // first an acceleration beyond ±amax back to it, then, if the speed the
+    // shape's ramp to zero acceleration would end at is beyond ±vmax, the
+    // constant-jerk velocity ramp to (±vmax, 0) (Ruckig's velocity brake,
+    // `brake.cpp`), or only the ramp to zero acceleration when constant
+    // jerk keeps that speed inside.
+    let st = b.state;
+    if fabs(st.a) > a_max {
+        let target = if st.a > 0.0 { a_max } else { -a_max };
+        b.brake_ramp(target, j_max);
+    }
+    let st = b.state;
+    let reach = |s: &State, c: f64| s.v + c * s.a * fabs(s.a) / (2.0 * j_max);
+    let r_shape = reach(&st, c);
+    if fabs(st.v) > v_max || fabs(r_shape) > v_max {
+        let r_cj = reach(&st, 1.0);
+        if fabs(r_cj) <= v_max && fabs(st.v) <= v_max {
+            b.brake_ramp(0.0, j_max);
         } else {
-            break;
-        };
-        b.brake(dir, a_max, v_max, j_max, c);
+            let target = if st.v + r_cj > 0.0 { v_max } else { -v_max };
+            b.brake_to_speed(target, a_max, j_max);
+        }
     }
     // Normalised units (module `anystate`): time a/j, speed a²/j, distance a³/j².
     let t_u = a_max / j_max;
@@ -644,81 +656,48 @@ impl AnyBuilder {
         );
     }
 
-    /// The quickest jerk-bounded brake back inside the limits, towards
-    /// `−dir`: jerk `−dir·jmax` until the acceleration is `−dir·amax`, then a
-    /// hold there, ending at the first instant where `|a| ≤ amax` and both
-    /// the velocity and the speed the direct ramp to zero acceleration would
-    /// end at (`v + c·a·|a|/(2 jmax)`) are within `±vmax`. That condition
-    /// once true stays true along the brake, so the instant is found by
-    /// bisection (64 halvings: bounded work).
-    fn brake(&mut self, dir: f64, a_max: f64, v_max: f64, j_max: f64, c: f64) {
+    /// A constant-jerk brake piece taking the acceleration to `target`.
+    fn brake_ramp(&mut self, target: f64, j_max: f64) {
         let st = self.state;
-        // The acceleration moves linearly to −dir·amax (jerk −dir·jmax, or
-        // +dir·jmax when it is beyond −dir·amax already: a start beyond
-        // both a velocity and the opposite acceleration limit), then holds.
-        let a_brake = -dir * a_max;
-        let jerk = if st.a > a_brake { -j_max } else { j_max };
-        let t_a = fabs(st.a - a_brake) / j_max;
-        let at = |t: f64| -> State {
-            let tr = t.min(t_a);
-            let q = Quintic::new(0.0, tr, [st.p, st.v, 0.5 * st.a, jerk / 6.0, 0.0, 0.0]);
-            let s = q.at_local(tr);
-            if t <= t_a {
-                s
-            } else {
-                let h = t - t_a;
-                let a = -dir * a_max;
-                State {
-                    p: s.p + s.v * h + 0.5 * a * h * h,
-                    v: s.v + a * h,
-                    a,
-                    j: 0.0,
-                }
-            }
-        };
-        let ok = |s: &State| {
-            let v_r = s.v + c * s.a * fabs(s.a) / (2.0 * j_max);
-            dir * s.a <= a_max && dir * s.v <= v_max && dir * v_r <= v_max
-        };
-        let end_ramp = at(t_a);
-        let mut hi = t_a + ((dir * end_ramp.v - v_max) / a_max).max(0.0);
-        if !ok(&at(hi)) {
-            // Round-off at the hold's end: a last ulp of hold.
-            hi *= 1.0 + 4.0 * f64::EPSILON;
-        }
-        let mut lo = 0.0;
-        for _ in 0..64 {
-            let mid = 0.5 * (lo + hi);
-            if !(mid > lo && mid < hi) {
-                break;
-            }
-            if ok(&at(mid)) {
-                hi = mid;
-            } else {
-                lo = mid;
-            }
-        }
-        let tr = hi.min(t_a);
+        let h = fabs(target - st.a) / j_max;
+        let jerk = if target > st.a { j_max } else { -j_max };
         self.push(
             Phase::Brake,
-            Quintic::new(self.t, tr, [st.p, st.v, 0.5 * st.a, jerk / 6.0, 0.0, 0.0]),
+            Quintic::new(self.t, h, [st.p, st.v, 0.5 * st.a, jerk / 6.0, 0.0, 0.0]),
         );
-        if hi > t_a {
-            let a = a_brake;
-            if self.seg.n_pieces > 0 {
-                // The ramp's end, exactly at the limit it ramped to.
-                self.state.a = a;
-                if let Some(pt) = self.seg.points.get_mut(self.seg.n_pieces) {
-                    pt.a = a;
-                }
+        if self.seg.n_pieces > 0 {
+            self.state.a = target;
+            if let Some(pt) = self.seg.points.get_mut(self.seg.n_pieces) {
+                pt.a = target;
             }
-            let a = self.state.a;
-            let s = self.state;
-            self.push(
-                Phase::Brake,
-                Quintic::new(self.t, hi - t_a, [s.p, s.v, 0.5 * a, 0.0, 0.0, 0.0]),
-            );
         }
+    }
+
+    /// The constant-jerk velocity ramp from the current state to
+    /// `(v_target, 0)`: the acceleration goes to the peak `A` (the speed
+    /// change fixes it, SPEC §3 with `c = 1` from a moving start: `v_target −
+    /// v = (A² − a²/2)/jmax` continuing, `A²/jmax` after `a → 0`), holds at
+    /// `amax` if that is reached, and returns to zero.
+    fn brake_to_speed(&mut self, v_target: f64, a_max: f64, j_max: f64) {
+        let st = self.state;
+        let r_cj = st.v + st.a * fabs(st.a) / (2.0 * j_max);
+        let sg = if v_target >= r_cj { 1.0 } else { -1.0 };
+        let dv = sg * (v_target - r_cj);
+        // Continuing (a of the sign sg) or after a → 0.
+        let a0 = if sg * st.a > 0.0 { fabs(st.a) } else { 0.0 };
+        if a0 == 0.0 && st.a != 0.0 {
+            self.brake_ramp(0.0, j_max);
+        }
+        // dv = (A² − a0²)/jmax (from r_cj, the reach of a0 counted in it).
+        let peak = sqrt(dv * j_max + a0 * a0).min(a_max);
+        let hold = (dv - (peak * peak - a0 * a0) / j_max).max(0.0) / peak.max(f64::MIN_POSITIVE);
+        self.brake_ramp(sg * peak, j_max);
+        let st = self.state;
+        self.push(
+            Phase::Brake,
+            Quintic::new(self.t, hold, [st.p, st.v, 0.5 * st.a, 0.0, 0.0, 0.0]),
+        );
+        self.brake_ramp(0.0, j_max);
     }
 }
 

@@ -15,11 +15,11 @@ mod common;
 #[path = "common/requests.rs"]
 mod requests;
 
-use common::{check_segment, Report};
-use jerkplan::{Error, Shape};
+use common::{check_any, Report};
+use jerkplan::{Case, Shape};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
-use requests::{make_request, plan, Raw, Request};
+use requests::{make_anystate_request, make_request, plan, Raw, Request};
 use std::cell::RefCell;
 
 /// Dense samples per piece in the big run, on top of the analytic extrema
@@ -61,8 +61,10 @@ fn raw() -> impl Strategy<Value = Raw> {
 
 #[derive(Default, Debug)]
 struct Stats {
+    /// Plans of the thesis's monotone segment.
     feasible: u64,
-    infeasible: u64,
+    /// Plans from any state: a1 ≠ 0, reversals, overshoots, brakes.
+    anystate: u64,
     worst: Report,
     iterations: u32,
     /// Plans whose peak solve needed more than 16 iterations.
@@ -71,13 +73,19 @@ struct Stats {
     worst_v: Option<Request>,
 }
 
-/// Plans one request and checks it; infeasible requests must name a
-/// reachable end speed that itself plans and checks.
+/// Plans one request and checks it (limits by analytic extrema and dense
+/// samples, continuity, exact end): every request with in-limit speeds plans
+/// (SPEC §8), the ones the thesis's monotone segment cannot do by the
+/// any-state planner (reversals, overshoot and return).
 fn check_request(shape: Shape, r: &Request, stats: &mut Stats) -> Result<(), TestCaseError> {
     match plan(shape, r) {
         Ok(seg) => {
-            let rep = check_segment(&seg, r.p1, r.p2, r.v1, r.v2, &r.limits, DENSE);
-            stats.feasible += 1;
+            let rep = check_any(&seg, r.p1, r.p2, r.v1, r.v2, r.a1, &r.limits, DENSE);
+            if seg.phases().len() > 7 || seg.case() == Case::Reverses || r.a1 != 0.0 {
+                stats.anystate += 1;
+            } else {
+                stats.feasible += 1;
+            }
             if rep.v_ratio > stats.worst.v_ratio {
                 stats.worst_v = Some(*r);
             }
@@ -90,59 +98,36 @@ fn check_request(shape: Shape, r: &Request, stats: &mut Stats) -> Result<(), Tes
                 stats.hardest = Some(*r);
             }
         }
-        Err(Error::Infeasible {
-            needed_distance,
-            distance,
-            reachable_end_speed,
-        }) => {
-            stats.infeasible += 1;
-            prop_assert!(needed_distance > distance, "{r:?}");
-            prop_assert!(
-                reachable_end_speed.is_finite() && reachable_end_speed * r.v1 >= 0.0,
-                "{r:?} → {reachable_end_speed}"
-            );
-            let seg = plan(
-                shape,
-                &Request {
-                    v2: reachable_end_speed,
-                    ..*r
-                },
-            );
-            let seg = seg.map_err(|e| {
-                TestCaseError::fail(format!(
-                    "{r:?}: reachable end speed {reachable_end_speed} refused: {e:?}"
-                ))
-            })?;
-            let rep = check_segment(
-                &seg,
-                r.p1,
-                r.p2,
-                r.v1,
-                reachable_end_speed,
-                &r.limits,
-                DENSE,
-            );
-            stats.worst.merge(rep);
-        }
-        Err(e) => prop_assert!(false, "{shape:?} {r:?}: unexpected {e:?}"),
+        Err(e) => prop_assert!(false, "{shape:?} {r:?}: refused: {e:?}"),
     }
     Ok(())
 }
 
 fn run_shape(shape: Shape) {
+    run_kind(shape, None);
+}
+
+/// `kind`: `None` for the thesis's requests (monotone ones and the
+/// overshoots among them), `Some(outside)` for any-state requests (starts
+/// beyond the limits too with `outside`).
+fn run_kind(shape: Shape, kind: Option<bool>) {
     let stats = RefCell::new(Stats::default());
     let mut runner = runner(shape);
     let result = runner.run(&raw(), |raw| {
-        let r = make_request(shape, raw);
+        let r = match kind {
+            None => make_request(shape, raw),
+            Some(outside) => make_anystate_request(raw, outside),
+        };
         // check_segment panics with its numbers; proptest reports the input.
         check_request(shape, &r, &mut stats.borrow_mut())
     });
     let s = stats.into_inner();
     println!(
-        "{shape:?}: {} feasible + {} infeasible of {} cases; worst v/vmax {:.17}, a/amax {:.17}, \
-         j/jmax {:.17}; worst solver iterations {} ({} plans > 16) at {:?}; worst v at {:?}",
+        "{shape:?} ({kind:?}): {} monotone + {} any-state plans of {} cases, none refused; worst \
+         v/vmax {:.17}, a/amax {:.17}, j/jmax {:.17}; worst solver iterations {} ({} plans > 16) \
+         at {:?}; worst v at {:?}",
         s.feasible,
-        s.infeasible,
+        s.anystate,
         case_count(),
         s.worst.v_ratio,
         s.worst.a_ratio,
@@ -155,7 +140,32 @@ fn run_shape(shape: Shape) {
     if let Err(e) = result {
         panic!("{shape:?}: {e}");
     }
-    assert!(s.feasible > 0 && s.infeasible > 0, "{s:?}");
+    assert!(s.feasible + s.anystate == u64::from(case_count()), "{s:?}");
+    assert!(s.anystate > 0, "{s:?}");
+}
+
+#[test]
+fn anystate_requests_sine() {
+    run_kind(Shape::Sine, Some(false));
+}
+
+#[test]
+fn anystate_requests_smooth() {
+    run_kind(Shape::Smooth, Some(false));
+}
+
+#[test]
+fn anystate_requests_constant_jerk() {
+    run_kind(Shape::ConstantJerk, Some(false));
+}
+
+/// Starts beyond the limits (up to twice vmax and amax): braked with
+/// constant jerk, then the limits hold (`check_any` exempts the brake).
+#[test]
+fn anystate_starts_outside_the_limits() {
+    for shape in Shape::ALL {
+        run_kind(shape, Some(true));
+    }
 }
 
 #[test]
@@ -196,6 +206,7 @@ fn boundary_grid() {
                                         p2: 1.0 + sign * d,
                                         v1: sign * v1,
                                         v2: sign * v2,
+                                        a1: 0.0,
                                         limits,
                                     };
                                     if let Err(e) = check_request(shape, &r, &mut stats) {
@@ -209,9 +220,9 @@ fn boundary_grid() {
             }
         }
         println!(
-            "{shape:?} grid: {} feasible + {} infeasible; worst v {:.17} a {:.17} j {:.17}; iterations {}",
+            "{shape:?} grid: {} monotone + {} any-state plans; worst v {:.17} a {:.17} j {:.17}; iterations {}",
             stats.feasible,
-            stats.infeasible,
+            stats.anystate,
             stats.worst.v_ratio,
             stats.worst.a_ratio,
             stats.worst.j_ratio,

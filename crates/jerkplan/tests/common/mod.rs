@@ -127,7 +127,8 @@ pub fn check_segment(
 /// point is the start state `(p1, v1, a1)`, the last `(p2, v2, 0)`; limits
 /// by analytic extrema and `dense` samples per piece on every piece but a
 /// brake's (a start outside the limits is only brought inside by it), where
-/// velocity and acceleration must not grow beyond the start's instead;
+/// the acceleration must not grow beyond the start's, nor the speed beyond
+/// `|v1| + a1²/(2 jmax)`;
 /// continuity of p, v, a at every control point.
 #[allow(clippy::too_many_arguments)]
 pub fn check_any(
@@ -155,6 +156,9 @@ pub fn check_any(
     assert_eq!(cps.len(), pieces.len() + 1);
     let vs = vm.max(v1.abs()).max(v2.abs());
     let as_ = am.max(a1.abs());
+    // What a brake cannot avoid: the speed still grows while the
+    // acceleration is taken to zero at jmax.
+    let v_brake = vs.max(v1.abs() + a1 * a1 / (2.0 * jm));
     // The speed scale of position round-off: every speed the plan passes.
     let tol = 1.0 + LIMIT_RELATIVE;
     for (i, q) in pieces.iter().enumerate() {
@@ -164,7 +168,13 @@ pub fn check_any(
             "{seg:?}"
         );
         let brake = phases[i] == jerkplan::Phase::Brake;
-        let (vl, al) = if brake { (vs, as_) } else { (vm, am) };
+        // After a brake, the speed it ends at is its round-off, relative to
+        // the speed it swung through (a brake far outside the limits).
+        let (vl, al) = if brake {
+            (v_brake, as_)
+        } else {
+            (vm + 1e-12 * v_brake, am)
+        };
         let mut v = q.max_abs_velocity() / vl;
         let mut a = q.max_abs_acceleration() / al;
         let mut j = q.max_abs_jerk() / jm;
