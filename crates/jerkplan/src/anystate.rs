@@ -345,7 +345,8 @@ impl Problem {
         let b1 = fabs(self.a1);
         let mf = self.m_first;
         let ta = (k::<T>(b1) - b3) * k(c);
-        let mut x = k::<T>(self.v1) * ta + (k::<T>(sg * (0.5 - mf) * b1) + b3 * k(sg * mf)) * ta * ta;
+        let mut x =
+            k::<T>(self.v1) * ta + (k::<T>(sg * (0.5 - mf) * b1) + b3 * k(sg * mf)) * ta * ta;
         let mut u = k::<T>(self.v1) + (k::<T>(b1) + b3) * ta * k(0.5 * sg);
         let t1 = (alpha - b3) * k(c);
         x = x + u * t1 + (b3 * k(sg * (0.5 - mf)) + alpha * k(sg * mf)) * t1 * t1;
@@ -440,7 +441,11 @@ pub(crate) const VARIANT_QUINTIC: [f64; 3] = [0.0, 0.25, -0.1];
 /// is inside the limits (`|a1| ≤ 1`, `|v_r| ≤ v_max` up to round-off).
 pub(crate) fn solve(data: &ShapeData, r: &Request) -> Option<Solution> {
     let c = data.c;
-    let m_first = if r.variant_first { VARIANT_K } else { data.k_up };
+    let m_first = if r.variant_first {
+        VARIANT_K
+    } else {
+        data.k_up
+    };
     let m_last = if r.variant_last { VARIANT_K } else { data.k_up };
     let t_pre = c * fabs(r.a1);
     let pb = Problem {
@@ -638,8 +643,8 @@ fn regime_roots(
             // Parameter α1; α2 = sqrt(W), S2 = α2·R (module docs).
             let (x1, v_p, _) = pb.part1(s1, x, Poly::from(0.0));
             let w = (Poly::from(pb.v2) - v_p) * Poly::from(s2 / c);
-            let r = v_p * Poly::from(2.0 * c)
-                + w * Poly::from(s2 * c * c * (1.0 + pb.m - pb.m_last));
+            let r =
+                v_p * Poly::from(2.0 * c) + w * Poly::from(s2 * c * c * (1.0 + pb.m - pb.m_last));
             let e = d - x1;
             let g = e * e - w * r * r;
             let (a, b) = (pb.alpha1_of(s1, lo), pb.alpha1_of(s1, hi));
@@ -784,8 +789,13 @@ pub(crate) fn roots_in(p: &Poly, lo: f64, hi: f64, out: &mut [f64; 6]) -> (usize
         if fa == 0.0 {
             push(a, &mut next, &mut m);
         }
-        for i in 0..=count {
-            let b = if i < count { roots[i] } else { hi };
+        // The knots: this level's critical points, then the interval's end.
+        let knots = roots
+            .iter()
+            .take(count)
+            .copied()
+            .chain(core::iter::once(hi));
+        for (i, b) in knots.enumerate() {
             if !(b > a) {
                 continue;
             }
@@ -835,8 +845,7 @@ fn monotone_root(q: &Poly, dq: &Poly, mut a: f64, mut b: f64, fa: f64) -> (f64, 
         } else {
             0.5 * (a + b)
         };
-        if fabs(next - x) <= 2.0 * f64::EPSILON * fabs(x) || b - a <= 2.0 * f64::EPSILON * fabs(x)
-        {
+        if fabs(next - x) <= 2.0 * f64::EPSILON * fabs(x) || b - a <= 2.0 * f64::EPSILON * fabs(x) {
             return (next, it);
         }
         x = next;

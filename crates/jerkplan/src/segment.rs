@@ -479,7 +479,10 @@ fn plan_any(
         variant_first,
         variant_last,
     };
-    if ![req.v1, req.v2, req.d, req.v_max, t_u, x_u].iter().all(|x| x.is_finite()) {
+    if ![req.v1, req.v2, req.d, req.v_max, t_u, x_u]
+        .iter()
+        .all(|x| x.is_finite())
+    {
         return Err(Error::OutOfRange);
     }
     let Some(sol) = anystate::solve(&data, &req) else {
@@ -504,7 +507,13 @@ fn plan_any(
     }
     if !pl.dip {
         let peak1 = pl.s1 * pl.alpha1 * a_max;
-        b.ramp(b.state.a, peak1, c, j_max, if cont { q_first } else { q_mid });
+        b.ramp(
+            b.state.a,
+            peak1,
+            c,
+            j_max,
+            if cont { q_first } else { q_mid },
+        );
         b.hold(pl.h1 * t_u);
         b.ramp(peak1, 0.0, c, j_max, if cont { q_first } else { q_mid });
         b.cruise(pl.t_cruise * t_u);
@@ -583,6 +592,26 @@ impl AnyBuilder {
 
     fn push(&mut self, phase: Phase, q: Quintic) {
         if !(q.duration > 0.0) {
+            return;
+        }
+        // Every evaluation of the piece (Horner's partial sums of p, v, a,
+        // j) is bounded by these sums: far below f64::MAX they cannot
+        // overflow (an overshoot from 1e156 mm/s travels beyond f64's
+        // range, found by `tests/no_panic.rs`).
+        let h = q.duration;
+        let mut powers = [1.0f64; 6];
+        for k in 1..6 {
+            powers[k] = powers[k - 1] * h;
+        }
+        let mut sums = [0.0f64; 4];
+        for (d, sum) in sums.iter_mut().enumerate() {
+            for (k, &b) in q.coefficients.iter().enumerate().skip(d) {
+                // k!/(k−d)! ≤ 60 for every derivative d ≤ 3 of a quintic.
+                *sum += 60.0 * fabs(b) * powers[k - d];
+            }
+        }
+        if !sums.iter().all(|s| *s <= f64::MAX / 8.0) {
+            self.out_of_range = true;
             return;
         }
         let i = self.seg.n_pieces;
@@ -1182,7 +1211,15 @@ mod tests {
     #[test]
     fn positions_without_headroom_are_out_of_range() {
         let lim = Limits::new(1e300, 3.6e291, 3.2e197).unwrap_or_else(|_| unreachable!());
-        let r = plan_segment(-3.5e-187, f64::MIN, -7.9e23, -5e-324, 0.0, &lim, Shape::Smooth);
+        let r = plan_segment(
+            -3.5e-187,
+            f64::MIN,
+            -7.9e23,
+            -5e-324,
+            0.0,
+            &lim,
+            Shape::Smooth,
+        );
         assert_eq!(r, Err(Error::OutOfRange));
         let lim = Limits::new(1.0, 1.0, 1.0).unwrap_or_else(|_| unreachable!());
         assert!(plan_segment(-1e308, 5e307, 0.0, 0.0, 0.0, &lim, Shape::Smooth).is_err());

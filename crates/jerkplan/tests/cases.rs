@@ -2,7 +2,7 @@
 
 mod common;
 
-use common::check_segment;
+use common::{check_any, check_segment};
 use core::f64::consts::PI;
 use jerkplan::{plan_segment, Case, Error, Field, Limits, Shape};
 
@@ -115,77 +115,63 @@ fn mirror_and_time_reversal() {
     }
 }
 
+/// Requests the thesis's monotone segment refused (SPEC §4) now plan from
+/// any state (SPEC §8), every shape, and keep the SPEC §7 promises.
 #[test]
-fn infeasible_requests_carry_the_reachable_bound() {
+fn formerly_refused_requests_plan() {
     let lim = thesis();
-    // From rest, 1 mm cannot reach 400 mm/s.
-    match plan_segment(0.0, 1.0, 0.0, 400.0, 0.0, &lim, Shape::ConstantJerk) {
-        Err(Error::Infeasible {
-            needed_distance,
-            distance,
-            reachable_end_speed,
-        }) => {
-            assert_eq!(distance, 1.0);
-            assert!(needed_distance > 1.0);
-            // The bound is reachable and tight.
-            let ok = plan_segment(
-                0.0,
-                1.0,
-                0.0,
-                reachable_end_speed,
-                0.0,
-                &lim,
-                Shape::ConstantJerk,
-            );
-            assert!(ok.is_ok());
-            assert!(plan_segment(
-                0.0,
-                1.0,
-                0.0,
-                reachable_end_speed * 1.001,
-                0.0,
-                &lim,
-                Shape::ConstantJerk
-            )
-            .is_err());
+    let cases = [
+        // From rest, 1 mm cannot reach 400 mm/s: pass the target, come back.
+        (0.0, 1.0, 0.0, 400.0, 0.0),
+        // Cannot stop from 400 mm/s in 1 mm (mirrored): overshoot, return.
+        (0.0, -1.0, -400.0, 0.0, 0.0),
+        // Moving away from the target: reverse.
+        (0.0, 1.0, -5.0, 0.0, 0.0),
+        // A target velocity of the other sign.
+        (0.0, 1.0, 0.0, -5.0, 0.0),
+        // D = 0 with a speed change, and D = 0 while moving.
+        (2.0, 2.0, 0.0, 10.0, 0.0),
+        (2.0, 2.0, 100.0, 0.0, 0.0),
+        // A start above vmax: braked into the limit first.
+        (0.0, 1.0, 500.0, 0.0, 0.0),
+        // vmax itself (sine: above its usable speed).
+        (0.0, 100.0, 444.5, 0.0, 0.0),
+        (0.0, 100.0, 0.0, 444.5, 0.0),
+        // A start acceleration, at and beyond amax.
+        (0.0, 100.0, 200.0, -444.5, 2540.0),
+        (0.0, 10.0, 100.0, 0.0, -3000.0),
+    ];
+    for shape in Shape::ALL {
+        for (p1, p2, v1, v2, a1) in cases {
+            let seg = plan_segment(p1, p2, v1, v2, a1, &lim, shape)
+                .unwrap_or_else(|e| panic!("{shape:?} {p1} {p2} {v1} {v2} {a1}: {e:?}"));
+            check_any(&seg, p1, p2, v1, v2, a1, &lim, 400);
         }
-        other => panic!("{other:?}"),
     }
-    // Cannot stop from 400 mm/s in 1 mm, also mirrored.
+}
+
+/// What is still refused: a target speed beyond vmax (no plan can end
+/// there inside the limits), non-finite input, bad limits.
+#[test]
+fn remaining_refusals() {
+    let lim = thesis();
     assert!(matches!(
-        plan_segment(0.0, -1.0, -400.0, 0.0, 0.0, &lim, Shape::Sine),
-        Err(Error::Infeasible { reachable_end_speed, .. }) if reachable_end_speed < 0.0
-    ));
-    assert_eq!(
-        plan_segment(0.0, 1.0, -5.0, 0.0, 0.0, &lim, Shape::Sine),
-        Err(Error::VelocityAwayFromTarget {
-            field: Field::StartVelocity,
-            value: -5.0
-        })
-    );
-    assert!(matches!(
-        plan_segment(0.0, 1.0, 0.0, -5.0, 0.0, &lim, Shape::Sine),
-        Err(Error::VelocityAwayFromTarget {
+        plan_segment(0.0, 1.0, 0.0, 500.0, 0.0, &lim, Shape::Sine),
+        Err(Error::SpeedAboveLimit {
             field: Field::EndVelocity,
             ..
         })
-    ));
-    assert!(matches!(
-        plan_segment(0.0, 1.0, 500.0, 0.0, 0.0, &lim, Shape::Sine),
-        Err(Error::SpeedAboveLimit {
-            field: Field::StartVelocity,
-            ..
-        })
-    ));
-    // D = 0 with a speed change: no distance for it.
-    assert!(matches!(
-        plan_segment(2.0, 2.0, 0.0, 10.0, 0.0, &lim, Shape::Smooth),
-        Err(Error::Infeasible { distance, .. }) if distance == 0.0
     ));
     assert_eq!(
         plan_segment(f64::NAN, 1.0, 0.0, 0.0, 0.0, &lim, Shape::Sine),
         Err(Error::NotFinite {
             field: Field::StartPosition
+        })
+    );
+    assert_eq!(
+        plan_segment(0.0, 1.0, 0.0, 0.0, f64::INFINITY, &lim, Shape::Sine),
+        Err(Error::NotFinite {
+            field: Field::StartAcceleration
         })
     );
     assert!(matches!(
@@ -205,17 +191,45 @@ fn infeasible_requests_carry_the_reachable_bound() {
 
 #[test]
 fn sine_boundary_speed_headroom() {
-    // vmax itself is refused for sine (its quintic would overshoot it by
-    // 8.1e-6·A·T), the usable limit is accepted and never exceeded.
+    // The usable limit (vmax less the quintic's 8.1e-6·A·T overshoot) is
+    // planned by the thesis's segment and never exceeded; vmax itself is
+    // planned from any state, its ramps near vmax by the zero-end-jerk
+    // variant quintic (module `anystate`), and never exceeded either.
     let lim = thesis();
-    assert!(matches!(
-        plan_segment(0.0, 100.0, 444.5, 0.0, 0.0, &lim, Shape::Sine),
-        Err(Error::SpeedAboveLimit { .. })
-    ));
     let v = Shape::Sine.usable_max_velocity(&lim);
     let seg = plan_segment(0.0, 100.0, v, 0.0, 0.0, &lim, Shape::Sine).unwrap();
     check_segment(&seg, 0.0, 100.0, v, 0.0, &lim, 400);
+    let seg = plan_segment(0.0, 100.0, 444.5, 0.0, 0.0, &lim, Shape::Sine).unwrap();
+    check_any(&seg, 0.0, 100.0, 444.5, 0.0, 0.0, &lim, 400);
     assert!(plan_segment(0.0, 100.0, 444.5, 0.0, 0.0, &lim, Shape::Smooth).is_ok());
+}
+
+/// A smooth start with jerk: the profile starts from the full state and is
+/// jerk-continuous (the start jerk released at the stated snap).
+#[test]
+fn smooth_starts_from_a_jerk() {
+    let lim = thesis();
+    let start = jerkplan::State {
+        p: 0.0,
+        v: 100.0,
+        a: 1000.0,
+        j: 50_000.0,
+    };
+    let seg = jerkplan::plan_segment_from(&start, 50.0, 0.0, &lim, Shape::Smooth).unwrap();
+    assert_eq!(seg.phases()[0], jerkplan::Phase::StartJerkRelease);
+    let s0 = seg.at(0.0);
+    assert_eq!((s0.p, s0.v, s0.a, s0.j), (0.0, 100.0, 1000.0, 50_000.0));
+    check_any(&seg, 0.0, 50.0, 100.0, 0.0, 1000.0, &lim, 400);
+    // Jerk-continuous: at every control point both sides agree.
+    let pieces = seg.pieces();
+    for w in pieces.windows(2) {
+        let end = w[0].at_local(w[0].duration).j;
+        let next = w[1].at_local(0.0).j;
+        assert!(
+            (end - next).abs() <= 1e-6 * lim.max_jerk(),
+            "{end} vs {next}"
+        );
+    }
 }
 
 #[test]

@@ -153,12 +153,18 @@ fn garbage_never_panics_nor_yields_nan() {
             let sign = if p2 >= p1 { 1.0 } else { -1.0 };
             v = [sign * vu * rng.unit(), sign * vu * rng.unit()];
         }
+        // A start acceleration: garbage, zero, or within the limit.
+        let a1 = match rng.next_u64() % 3 {
+            0 => garbage(&mut rng),
+            1 => 0.0,
+            _ => lim.max_acceleration() * (2.0 * rng.unit() - 1.0),
+        };
         for shape in Shape::ALL {
             let what = format!(
-                "{shape:?} p1={p1:e} p2={p2:e} v1={:e} v2={:e} {lim:?}",
+                "{shape:?} p1={p1:e} p2={p2:e} v1={:e} v2={:e} a1={a1:e} {lim:?}",
                 v[0], v[1]
             );
-            match plan_segment(p1, p2, v[0], v[1], 0.0, &lim, shape) {
+            match plan_segment(p1, p2, v[0], v[1], a1, &lim, shape) {
                 Ok(seg) => {
                     ok_plans += 1;
                     check_ok_segment(&seg, &mut rng, &what);

@@ -137,12 +137,11 @@ fn compare(shape: Shape, n: u64, seed: u64) -> Tally {
         };
         let ours = seg.duration();
         let ratio = if theirs > 0.0 { ours / theirs } else { 1.0 };
-        let v_scale = r
-            .v1
-            .abs()
-            .max(r.v2.abs())
-            .max(r.limits.max_velocity())
-            .max(r.a1.abs() * r.limits.max_acceleration() / r.limits.max_jerk());
+        let v_scale =
+            r.v1.abs()
+                .max(r.v2.abs())
+                .max(r.limits.max_velocity())
+                .max(r.a1.abs() * r.limits.max_acceleration() / r.limits.max_jerk());
         let off = if shape == Shape::ConstantJerk {
             (ratio - 1.0).abs() > 1e-9
         } else {
@@ -156,8 +155,8 @@ fn compare(shape: Shape, n: u64, seed: u64) -> Tally {
             let miss = (p_end[0] - r.p2).abs();
             // The motion's own distance scale (not the positions': a move of
             // 1e-12 at p = 0.1 is all round-off to Ruckig).
-            let motion = (r.p2 - r.p1).abs()
-                + theirs * (r.v1.abs() + r.v2.abs() + r.a1.abs() * theirs);
+            let motion =
+                (r.p2 - r.p1).abs() + theirs * (r.v1.abs() + r.v2.abs() + r.a1.abs() * theirs);
             let float = 1e-12 * r.p1.abs().max(r.p2.abs());
             if (ours - theirs).abs() * v_scale <= RUCKIG_P_PRECISION || miss > 1e-9 * motion + float
             {

@@ -156,6 +156,19 @@ fn compare(shape: Shape, rest_to_rest: bool) -> Tally {
     // usable vmax does (Sine).
     for r in requests(shape, rest_to_rest, n, seed) {
         let (ours, v_scale) = match plan(shape, &r) {
+            // What the monotone segment refused is now planned from any
+            // state (overshoot and return, SPEC §8): compared in
+            // `tests/ruckig_anystate.rs`, counted as before here.
+            // (The thesis's segment never reverses and peaks at or above
+            // both boundary speeds.)
+            Ok(seg)
+                if seg.case() == jerkplan::Case::Reverses
+                    || seg.pieces().len() > 7
+                    || seg.peak_velocity().abs() < r.v1.abs().max(r.v2.abs()) =>
+            {
+                tally.skipped_infeasible += 1;
+                continue;
+            }
             Ok(seg) => (
                 seg.duration(),
                 r.v1.abs().max(r.v2.abs()).max(seg.peak_velocity().abs()),

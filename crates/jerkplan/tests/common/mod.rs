@@ -185,7 +185,10 @@ pub fn check_any(
             j = j.max(s.j.abs() / jm);
         }
         assert!(v <= tol, "piece {i}: velocity {v} x limit: {r:?} {seg:?}");
-        assert!(a <= tol, "piece {i}: acceleration {a} x limit: {r:?} {seg:?}");
+        assert!(
+            a <= tol,
+            "piece {i}: acceleration {a} x limit: {r:?} {seg:?}"
+        );
         assert!(j <= tol, "piece {i}: jerk {j} x jmax: {r:?} {seg:?}");
         if !brake {
             rep.v_ratio = rep.v_ratio.max(v);

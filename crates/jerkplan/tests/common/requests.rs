@@ -166,4 +166,3 @@ pub fn hardest(shape: Shape, n: usize, pool: usize, seed: u64) -> Vec<Request> {
 pub fn plan(shape: Shape, r: &Request) -> Result<jerkplan::Segment, jerkplan::Error> {
     jerkplan::plan_segment(r.p1, r.p2, r.v1, r.v2, r.a1, &r.limits, shape)
 }
-
