@@ -150,7 +150,8 @@ typedef enum jp_stream_state {
 // number of threads may evaluate one handle at once.
 typedef struct jp_path jp_path;
 
-// A planned 1-D segment: at most seven quintics. Created by
+// A planned 1-D segment: at most seven quintics from rest acceleration,
+// up to 13 from any state. Created by
 // `jp_segment_plan`, freed by `jp_segment_free`. Immutable: any number of
 // threads may evaluate one handle at once.
 typedef struct jp_segment jp_segment;
@@ -397,14 +398,16 @@ enum jp_status jp_path_waypoint_info(const struct jp_path *path,
                                      size_t index,
                                      struct jp_waypoint_info *info);
 
-// Plans the fastest trajectory of `shape`'s family from `(p1, v1)` to
-// `(p2, v2)` under `limits`, at zero acceleration at both ends.
+// Plans the fastest trajectory of `shape`'s family from any start state
+// `(p1, v1, a1)` to `(p2, v2)` at zero end acceleration under `limits`
+// (SPEC §8): reversals and overshoot-and-return included; a start outside
+// the limits is first braked into them (constant jerk). The thesis's
+// requests (`a1 = 0`, monotone) are planned as the thesis does.
 //
-// Velocities are signed along the axis; a non-zero one must point towards
-// `p2`. On success `*out` is a new handle (free it with
-// `jp_segment_free`) and `msg` holds an empty string; on failure `*out` is
-// NULL and `msg` says why (`JP_INFEASIBLE`: the needed distance and the
-// reachable end speed).
+// Velocities and the acceleration are signed along the axis. On success
+// `*out` is a new handle (free it with `jp_segment_free`) and `msg` holds
+// an empty string; on failure `*out` is NULL and `msg` says why (a
+// non-finite input, `|v2|` above vmax, numbers out of range).
 //
 // `shape` is a `jp_shape`. `msg` may be NULL (no message); otherwise it is
 // written with at most `msg_len` bytes, always NUL-terminated.
@@ -416,11 +419,28 @@ enum jp_status jp_segment_plan(double p1,
                                double p2,
                                double v1,
                                double v2,
+                               double a1,
                                struct jp_limits limits,
                                int32_t shape,
                                struct jp_segment **out,
                                char *msg,
                                size_t msg_len);
+
+// `jp_segment_plan` from a full start state `(p, v, a, j)`: the start jerk
+// is used by `JP_SHAPE_SMOOTH`, which stays jerk-continuous (it releases
+// `j` to zero at the snap `6·jmax²/(c²·amax)`, c = 1.5); the other shapes
+// ignore it.
+//
+// # Safety
+// As `jp_segment_plan`.
+enum jp_status jp_segment_plan_from(struct jp_state start,
+                                    double p2,
+                                    double v2,
+                                    struct jp_limits limits,
+                                    int32_t shape,
+                                    struct jp_segment **out,
+                                    char *msg,
+                                    size_t msg_len);
 
 // Frees a segment. NULL is ignored, and so is a handle of another kind.
 //

@@ -3,14 +3,15 @@
 
 use core::ffi::c_char;
 
-use jerkplan::{plan_segment, Segment};
+use jerkplan::{plan_segment, plan_segment_from, Segment};
 
 use crate::boundary::{fill_array, guard, guard_status, write_out, Failure};
 use crate::handle::{self, HandleKind};
 use crate::limits::{self, jp_limits};
 use crate::status::jp_status;
 
-/// A planned 1-D segment: at most seven quintics. Created by
+/// A planned 1-D segment: at most seven quintics from rest acceleration,
+/// up to 13 from any state. Created by
 /// `jp_segment_plan`, freed by `jp_segment_free`. Immutable: any number of
 /// threads may evaluate one handle at once.
 pub struct jp_segment {
@@ -67,14 +68,16 @@ pub struct jp_sample {
     pub j: f64,
 }
 
-/// Plans the fastest trajectory of `shape`'s family from `(p1, v1)` to
-/// `(p2, v2)` under `limits`, at zero acceleration at both ends.
+/// Plans the fastest trajectory of `shape`'s family from any start state
+/// `(p1, v1, a1)` to `(p2, v2)` at zero end acceleration under `limits`
+/// (SPEC §8): reversals and overshoot-and-return included; a start outside
+/// the limits is first braked into them (constant jerk). The thesis's
+/// requests (`a1 = 0`, monotone) are planned as the thesis does.
 ///
-/// Velocities are signed along the axis; a non-zero one must point towards
-/// `p2`. On success `*out` is a new handle (free it with
-/// `jp_segment_free`) and `msg` holds an empty string; on failure `*out` is
-/// NULL and `msg` says why (`JP_INFEASIBLE`: the needed distance and the
-/// reachable end speed).
+/// Velocities and the acceleration are signed along the axis. On success
+/// `*out` is a new handle (free it with `jp_segment_free`) and `msg` holds
+/// an empty string; on failure `*out` is NULL and `msg` says why (a
+/// non-finite input, `|v2|` above vmax, numbers out of range).
 ///
 /// `shape` is a `jp_shape`. `msg` may be NULL (no message); otherwise it is
 /// written with at most `msg_len` bytes, always NUL-terminated.
@@ -89,6 +92,7 @@ pub unsafe extern "C" fn jp_segment_plan(
     p2: f64,
     v1: f64,
     v2: f64,
+    a1: f64,
     limits: jp_limits,
     shape: i32,
     out: *mut *mut jp_segment,
@@ -99,7 +103,42 @@ pub unsafe extern "C" fn jp_segment_plan(
         // SAFETY: `out` is NULL or writable (contract); NULL is refused.
         unsafe { write_out(out, "out is NULL", core::ptr::null_mut()) }?;
         let limits = limits.to_core()?;
-        let segment = plan_segment(p1, p2, v1, v2, &limits, limits::shape(shape)?)?;
+        let segment = plan_segment(p1, p2, v1, v2, a1, &limits, limits::shape(shape)?)?;
+        // SAFETY: checked non-NULL and aligned just above.
+        unsafe { out.write(handle::into_handle(segment)) };
+        Ok(())
+    })
+}
+
+/// `jp_segment_plan` from a full start state `(p, v, a, j)`: the start jerk
+/// is used by `JP_SHAPE_SMOOTH`, which stays jerk-continuous (it releases
+/// `j` to zero at the snap `6·jmax²/(c²·amax)`, c = 1.5); the other shapes
+/// ignore it.
+///
+/// # Safety
+/// As `jp_segment_plan`.
+#[no_mangle]
+pub unsafe extern "C" fn jp_segment_plan_from(
+    start: jp_state,
+    p2: f64,
+    v2: f64,
+    limits: jp_limits,
+    shape: i32,
+    out: *mut *mut jp_segment,
+    msg: *mut c_char,
+    msg_len: usize,
+) -> jp_status {
+    guard(msg, msg_len, || {
+        // SAFETY: `out` is NULL or writable (contract); NULL is refused.
+        unsafe { write_out(out, "out is NULL", core::ptr::null_mut()) }?;
+        let limits = limits.to_core()?;
+        let state = jerkplan::State {
+            p: start.p,
+            v: start.v,
+            a: start.a,
+            j: start.j,
+        };
+        let segment = plan_segment_from(&state, p2, v2, &limits, limits::shape(shape)?)?;
         // SAFETY: checked non-NULL and aligned just above.
         unsafe { out.write(handle::into_handle(segment)) };
         Ok(())

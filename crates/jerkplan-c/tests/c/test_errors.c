@@ -93,7 +93,7 @@ static void segment_success(void) {
   int limits_hold = 1;
 
   msg[0] = 'x';
-  CHECK_STATUS(jp_segment_plan(0.0, 300.0, 0.0, 0.0, THESIS_5_1, JP_SHAPE_SINE, &seg,
+  CHECK_STATUS(jp_segment_plan(0.0, 300.0, 0.0, 0.0, 0.0, THESIS_5_1, JP_SHAPE_SINE, &seg,
                                msg, sizeof msg),
                JP_OK);
   CHECK(seg != NULL);
@@ -155,78 +155,90 @@ static void segment_success(void) {
 static void segment_errors(void) {
   jp_segment *seg = (jp_segment *)&seg; /* must be reset to NULL */
   jp_limits bad = THESIS_5_1;
-  const char *at;
-  double reachable;
+  size_t i;
   char small[8];
 
-  CHECK_STATUS(jp_segment_plan(NAN, 1.0, 0.0, 0.0, THESIS_5_1, JP_SHAPE_SINE, &seg, msg,
+  CHECK_STATUS(jp_segment_plan(NAN, 1.0, 0.0, 0.0, 0.0, THESIS_5_1, JP_SHAPE_SINE, &seg, msg,
                                sizeof msg),
                JP_NOT_FINITE);
   CHECK(seg == NULL);
   CHECK(contains(msg, "p1 must be finite"));
 
   bad.max_acceleration = -1.0;
-  CHECK_STATUS(jp_segment_plan(0.0, 1.0, 0.0, 0.0, bad, JP_SHAPE_SINE, &seg, msg, sizeof msg),
+  CHECK_STATUS(jp_segment_plan(0.0, 1.0, 0.0, 0.0, 0.0, bad, JP_SHAPE_SINE, &seg, msg, sizeof msg),
                JP_NOT_POSITIVE);
   CHECK(contains(msg, "amax must be positive, got -1"));
 
-  CHECK_STATUS(jp_segment_plan(0.0, 300.0, 500.0, 0.0, THESIS_5_1, JP_SHAPE_SINE, &seg, msg,
+  /* Any start state plans (SPEC §8): above vmax (braked first), moving away
+     from the target, a target speed the direct ramp cannot reach (overshoot
+     and return), a start acceleration. */
+  {
+    const double starts[][5] = {{0.0, 300.0, 500.0, 0.0, 0.0},
+                                {0.0, 300.0, -10.0, 0.0, 0.0},
+                                {0.0, 1.0, 0.0, 400.0, 0.0},
+                                {0.0, 10.0, 100.0, 0.0, -2540.0}};
+    for (i = 0; i < sizeof starts / sizeof starts[0]; i++) {
+      jp_state s_end;
+      double d = 0.0;
+      CHECK_STATUS(jp_segment_plan(starts[i][0], starts[i][1], starts[i][2], starts[i][3],
+                                   starts[i][4], THESIS_5_1, JP_SHAPE_SINE, &seg, msg,
+                                   sizeof msg),
+                   JP_OK);
+      CHECK_STATUS(jp_segment_duration(seg, &d), JP_OK);
+      CHECK_STATUS(jp_segment_at(seg, d, &s_end), JP_OK);
+      CHECK(s_end.p == starts[i][1] && s_end.v == starts[i][3] && s_end.a == 0.0);
+      jp_segment_free(seg);
+      seg = NULL;
+    }
+  }
+  /* What is still refused: a target speed above vmax, with its value. */
+  CHECK_STATUS(jp_segment_plan(0.0, 1.0, 0.0, 500.0, 0.0, THESIS_5_1, JP_SHAPE_SINE, &seg, msg,
                                sizeof msg),
                JP_SPEED_ABOVE_LIMIT);
-  CHECK(contains(msg, "v1 = 500"));
-
-  CHECK_STATUS(jp_segment_plan(0.0, 300.0, -10.0, 0.0, THESIS_5_1, JP_SHAPE_SINE, &seg, msg,
-                               sizeof msg),
-               JP_VELOCITY_AWAY_FROM_TARGET);
-  CHECK(contains(msg, "points away from the target"));
-
-  /* From rest, 1 mm cannot reach 400 mm/s: the message gives the bound. */
-  CHECK_STATUS(jp_segment_plan(0.0, 1.0, 0.0, 400.0, THESIS_5_1, JP_SHAPE_SINE, &seg, msg,
-                               sizeof msg),
-               JP_INFEASIBLE);
   CHECK(seg == NULL);
-  at = strstr(msg, "the reachable end speed is ");
-  CHECK(at != NULL);
-  if (at != NULL) {
-    reachable = strtod(at + strlen("the reachable end speed is "), NULL);
-    CHECK(reachable > 0.0 && reachable < 400.0);
-    /* ...and it is reachable. */
-    CHECK_STATUS(jp_segment_plan(0.0, 1.0, 0.0, reachable * (1.0 - 1e-9), THESIS_5_1,
-                                 JP_SHAPE_SINE, &seg, msg, sizeof msg),
+  CHECK(contains(msg, "v2 = 500"));
+  /* A smooth start with jerk, from the full state. */
+  {
+    jp_state start = {0.0, 100.0, 1000.0, 50000.0};
+    jp_state s0;
+    CHECK_STATUS(jp_segment_plan_from(start, 50.0, 0.0, THESIS_5_1, JP_SHAPE_SMOOTH, &seg, msg,
+                                      sizeof msg),
                  JP_OK);
+    CHECK_STATUS(jp_segment_at(seg, 0.0, &s0), JP_OK);
+    CHECK(s0.a == 1000.0 && s0.j == 50000.0);
     jp_segment_free(seg);
     seg = NULL;
   }
 
-  CHECK_STATUS(jp_segment_plan(-1e308, 1e308, 0.0, 0.0, THESIS_5_1, JP_SHAPE_SINE, &seg, msg,
+  CHECK_STATUS(jp_segment_plan(-1e308, 1e308, 0.0, 0.0, 0.0, THESIS_5_1, JP_SHAPE_SINE, &seg, msg,
                                sizeof msg),
                JP_OUT_OF_RANGE);
 
-  CHECK_STATUS(jp_segment_plan(0.0, 1.0, 0.0, 0.0, THESIS_5_1, 7, &seg, msg, sizeof msg),
+  CHECK_STATUS(jp_segment_plan(0.0, 1.0, 0.0, 0.0, 0.0, THESIS_5_1, 7, &seg, msg, sizeof msg),
                JP_INVALID_ARGUMENT);
   CHECK(contains(msg, "shape") && contains(msg, "got 7"));
 
-  CHECK_STATUS(jp_segment_plan(0.0, 1.0, 0.0, 0.0, THESIS_5_1, JP_SHAPE_SINE, NULL, msg,
+  CHECK_STATUS(jp_segment_plan(0.0, 1.0, 0.0, 0.0, 0.0, THESIS_5_1, JP_SHAPE_SINE, NULL, msg,
                                sizeof msg),
                JP_NULL_POINTER);
   CHECK(contains(msg, "out"));
 
   /* Messages: truncated, always terminated; NULL or length 0 is fine. */
   memset(small, 'x', sizeof small);
-  CHECK_STATUS(jp_segment_plan(0.0, 1.0, 0.0, 400.0, THESIS_5_1, JP_SHAPE_SINE, &seg, small,
+  CHECK_STATUS(jp_segment_plan(0.0, 1.0, 0.0, 500.0, 0.0, THESIS_5_1, JP_SHAPE_SINE, &seg, small,
                                sizeof small),
-               JP_INFEASIBLE);
+               JP_SPEED_ABOVE_LIMIT);
   CHECK(small[sizeof small - 1] == '\0' && strlen(small) == sizeof small - 1);
-  CHECK(strncmp(small, "infeasi", 7) == 0);
+  CHECK(strncmp(small, "v2 = 50", 7) == 0);
   memset(small, 'x', sizeof small);
-  CHECK_STATUS(jp_segment_plan(0.0, 1.0, 0.0, 400.0, THESIS_5_1, JP_SHAPE_SINE, &seg, small, 1),
-               JP_INFEASIBLE);
+  CHECK_STATUS(jp_segment_plan(0.0, 1.0, 0.0, 500.0, 0.0, THESIS_5_1, JP_SHAPE_SINE, &seg, small, 1),
+               JP_SPEED_ABOVE_LIMIT);
   CHECK(small[0] == '\0' && small[1] == 'x');
-  CHECK_STATUS(jp_segment_plan(0.0, 1.0, 0.0, 400.0, THESIS_5_1, JP_SHAPE_SINE, &seg, small, 0),
-               JP_INFEASIBLE);
+  CHECK_STATUS(jp_segment_plan(0.0, 1.0, 0.0, 500.0, 0.0, THESIS_5_1, JP_SHAPE_SINE, &seg, small, 0),
+               JP_SPEED_ABOVE_LIMIT);
   CHECK(small[0] == '\0' && small[1] == 'x');
-  CHECK_STATUS(jp_segment_plan(0.0, 1.0, 0.0, 400.0, THESIS_5_1, JP_SHAPE_SINE, &seg, NULL, 99),
-               JP_INFEASIBLE);
+  CHECK_STATUS(jp_segment_plan(0.0, 1.0, 0.0, 500.0, 0.0, THESIS_5_1, JP_SHAPE_SINE, &seg, NULL, 99),
+               JP_SPEED_ABOVE_LIMIT);
 }
 
 static jp_path_limits norm_limits(double v, double a, double j) {
