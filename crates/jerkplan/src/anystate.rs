@@ -113,7 +113,13 @@ impl Poly {
     const X: Poly = Poly([0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
 
     fn eval(&self, x: f64) -> f64 {
-        self.0.iter().rev().fold(0.0, |acc, &c| acc * x + c)
+        let n = self.len();
+        self.0.iter().take(n).rev().fold(0.0, |acc, &c| acc * x + c)
+    }
+
+    /// Number of coefficients up to the last non-zero one (0 for zero).
+    fn len(&self) -> usize {
+        self.0.iter().rposition(|&c| c != 0.0).map_or(0, |i| i + 1)
     }
 
     fn derivative(&self) -> Poly {
@@ -163,11 +169,12 @@ impl Mul for Poly {
     type Output = Poly;
     fn mul(self, o: Poly) -> Poly {
         let mut p = [0.0; N];
-        for (i, &a) in self.0.iter().enumerate() {
+        let nb = o.len();
+        for (i, &a) in self.0.iter().enumerate().take(self.len()) {
             if a == 0.0 {
                 continue;
             }
-            for (j, &b) in o.0.iter().enumerate() {
+            for (j, &b) in o.0.iter().enumerate().take(nb) {
                 if let Some(slot) = p.get_mut(i + j) {
                     *slot += a * b;
                 }
@@ -412,6 +419,20 @@ impl Problem {
     }
 }
 
+/// One regime of the enumeration (module docs) and a lower bound on the
+/// durations of its plans.
+#[derive(Clone, Copy, Debug, Default)]
+struct Regime {
+    s1: f64,
+    s2: f64,
+    sat1: bool,
+    sat2: bool,
+    v_sat1: f64,
+    lo: f64,
+    hi: f64,
+    bound: f64,
+}
+
 /// Result of the any-state solve, normalised.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Solution {
@@ -426,6 +447,9 @@ pub(crate) struct Request {
     pub a1: f64,
     pub v2: f64,
     pub d: f64,
+    /// The round-off `D` itself carries (`p2 − p1` of two positions):
+    /// a plan missing `D` by that much misses nothing.
+    pub d_round: f64,
     pub v_max: f64,
     /// Whether the sine variant is used for the first ramps and the last.
     pub variant_first: bool,
@@ -468,21 +492,23 @@ pub(crate) fn solve(data: &ShapeData, r: &Request) -> Option<Solution> {
         let x = pb.evaluate(&mut p);
         // The distance scale of round-off: D and every speed times the
         // duration (and the part of the distance the acceleration makes).
-        // The squared equations lose relative precision on motions much
-        // smaller than the limits' scale, so the limit speed too: an end
-        // miss of 1e-12·vmax·T is far below what a sampled trajectory shows.
         let scale = fabs(pb.d)
             + p.duration * (fabs(r.v1) + fabs(r.v2) + fabs(p.v_p) + fabs(r.a1) * p.duration);
-        let ok = p.duration.is_finite()
-            && fabs(x - pb.d) <= 1e-10 * scale + 1e-12 * r.v_max * p.duration;
+        let ok = p.duration.is_finite() && fabs(x - pb.d) <= 1e-10 * scale + r.d_round;
 
         if ok && best.is_none_or(|b| p.duration < b.duration) {
             *best = Some(p);
         }
     };
     let vm = pb.v_max;
+    // The regimes with a non-empty speed interval, each with a lower bound
+    // on its plans' durations: part 1's duration grows with |v_p − v_r| and
+    // part 2's with |v2 − v_p|, so the interval's points nearest v_r and v2
+    // bound them. Regimes are solved in the order of their bounds, and the
+    // rest skipped once a plan is as fast as the next bound.
+    let mut regimes = [Regime::default(); 16];
+    let mut n_regimes = 0;
     for s1 in [1.0, -1.0] {
-        let (u0, _) = pb.part1_base(s1);
         let (_, v_sat1, _) = pb.part1(s1, 1.0, 0.0);
         // Part 1's speed ranges: pulse between v_r and v_sat1, sustained
         // beyond v_sat1 (in the direction s1).
@@ -491,7 +517,6 @@ pub(crate) fn solve(data: &ShapeData, r: &Request) -> Option<Solution> {
         } else {
             (v_sat1, pb.v_r, f64::NEG_INFINITY, v_sat1)
         };
-        let _ = u0;
         for s2 in [1.0, -1.0] {
             // Part 2's: pulse within c of v2, sustained beyond.
             let (r_lo, r_hi, t_lo, t_hi) = if s2 > 0.0 {
@@ -508,18 +533,31 @@ pub(crate) fn solve(data: &ShapeData, r: &Request) -> Option<Solution> {
                     if !(lo <= hi) {
                         continue;
                     }
-                    let mut roots = [0.0; 6];
-                    let (n, it) = regime_roots(&pb, s1, s2, sat1, sat2, v_sat1, lo, hi, &mut roots);
-                    iterations += it;
-                    for &tau in roots.iter().take(n) {
-                        if let Some(p) = plan_at(&pb, s1, s2, sat1, sat2, v_sat1, tau) {
-                            consider(p, &mut best);
-                        }
+                    let near1 = pb.v_r.clamp(lo, hi);
+                    let near2 = pb.v2.clamp(lo, hi);
+                    let (alpha1, h1) = pb.part1_of(s1, near1, v_sat1);
+                    let (_, _, t1) = pb.part1(s1, alpha1, h1);
+                    let (_, alpha2, h2) = pb.part2_of(near2);
+                    let bound = t1 + 2.0 * c * alpha2 + h2;
+                    if let Some(slot) = regimes.get_mut(n_regimes) {
+                        *slot = Regime {
+                            s1,
+                            s2,
+                            sat1,
+                            sat2,
+                            v_sat1,
+                            lo,
+                            hi,
+                            bound,
+                        };
+                        n_regimes += 1;
                     }
                 }
             }
         }
     }
+    let regimes = regimes.get_mut(..n_regimes).unwrap_or(&mut []);
+    regimes.sort_unstable_by(|a, b| a.bound.total_cmp(&b.bound));
     let plan_of = |v_p: f64| {
         let s1 = if v_p >= pb.v_r { 1.0 } else { -1.0 };
         let (_, v_sat1, _) = pb.part1(s1, 1.0, 0.0);
@@ -554,10 +592,64 @@ pub(crate) fn solve(data: &ShapeData, r: &Request) -> Option<Solution> {
             consider(plan_of(v_p), &mut best);
         }
     }
-    if pb.a1 != 0.0 {
+    // A bound no faster plan can beat, with a margin far below any
+    // tolerance on durations (the bounds are computed as the plans are).
+    let beaten =
+        |bound: f64, best: &Option<Plan>| best.is_some_and(|b| bound >= b.duration * (1.0 + 1e-12));
+    for g in regimes.iter() {
+        if beaten(g.bound, &best) {
+            break;
+        }
+        let mut roots = [0.0; 6];
+        let (n, it) = regime_roots(
+            &pb, g.s1, g.s2, g.sat1, g.sat2, g.v_sat1, g.lo, g.hi, &mut roots,
+        );
+        iterations += it;
+        for &tau in roots.iter().take(n) {
+            if let Some(p) = polish(&pb, g, tau, &mut iterations) {
+                consider(p, &mut best);
+            }
+        }
+    }
+    // The dip family lasts at least c·|a1| (its ramps a1 → a3 and A → 0).
+    if pb.a1 != 0.0 && !beaten(c * fabs(pb.a1), &best) {
         iterations += dip_candidates(&pb, &mut |p| consider(p, &mut best));
     }
     best.map(|plan| Solution { plan, iterations })
+}
+
+/// The candidate at a regime root `tau`, the root refined by secant steps
+/// on the distance computed as the plan is (at most 8): the regime
+/// polynomials' coefficients lose relative precision on motions far smaller
+/// than the limits' scale (a start acceleration of 1e-5·amax from rest),
+/// the plan's own formulas do not.
+fn polish(pb: &Problem, g: &Regime, tau: f64, iterations: &mut u32) -> Option<Plan> {
+    let at = |t: f64| -> Option<(Plan, f64)> {
+        let mut p = plan_at(pb, g.s1, g.s2, g.sat1, g.sat2, g.v_sat1, t)?;
+        let x = pb.evaluate(&mut p);
+        Some((p, x - pb.d))
+    };
+    let (mut p, mut f) = at(tau)?;
+    let (mut t0, mut t1) = (tau, tau * (1.0 + 1e-7) + 1e-300);
+    let (_, mut f0) = (p, f);
+    let mut f1 = at(t1).map_or(f64::NAN, |(_, f)| f);
+    for _ in 0..8 {
+        if f == 0.0 || !(f1 != f0) || !f1.is_finite() {
+            break;
+        }
+        *iterations += 1;
+        let t2 = t1 - f1 * (t1 - t0) / (f1 - f0);
+        let Some((p2, f2)) = at(t2) else { break };
+        if fabs(f2) < fabs(f) {
+            p = p2;
+            f = f2;
+        }
+        (t0, f0, t1, f1) = (t1, f1, t2, f2);
+        if fabs(t1 - t0) <= 4.0 * f64::EPSILON * fabs(t1) {
+            break;
+        }
+    }
+    Some(p)
 }
 
 /// The dip family's candidates (module docs): parameter `b3 ∈ [0, |a1|]`;

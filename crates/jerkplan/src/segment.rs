@@ -475,6 +475,7 @@ fn plan_any(
         a1: (st.a / a_max).clamp(-1.0, 1.0),
         v2: v2 / v_u,
         d: (p2 - st.p) / x_u,
+        d_round: 4.0 * f64::EPSILON * fabs(p2).max(fabs(st.p)) / x_u,
         v_max: v_max / v_u,
         variant_first,
         variant_last,

@@ -104,6 +104,7 @@ struct Tally {
     empty: u64,
     ruckig_slower: u64,
     worst_ruckig_slower: f64,
+    ruckig_slower_at: Option<Request>,
 }
 
 fn compare(shape: Shape, n: u64, seed: u64) -> Tally {
@@ -170,7 +171,10 @@ fn compare(shape: Shape, n: u64, seed: u64) -> Tally {
                 "{shape:?}: {ours} vs Ruckig {theirs} (ratio {ratio}) at {r:?}: {seg:?}"
             );
             t.ruckig_slower += 1;
-            t.worst_ruckig_slower = t.worst_ruckig_slower.max(1.0 - ratio);
+            if 1.0 - ratio > t.worst_ruckig_slower {
+                t.worst_ruckig_slower = 1.0 - ratio;
+                t.ruckig_slower_at = Some(r);
+            }
             continue;
         }
         t.compared += 1;
@@ -184,7 +188,7 @@ fn compare(shape: Shape, n: u64, seed: u64) -> Tally {
         "{shape:?} any state: {} compared ({drawn} drawn, {} reverse or overshoot), worst \
          T/T_ruckig {:.12}, best {:.12}; {} Ruckig errors, {} within Ruckig's p_precision, {} \
          empty (already at the target state), {} valid plans faster than Ruckig (by up to \
-         {:.3e}); worst at {:?}",
+         {:.3e}, at {:?}); worst at {:?}",
         t.compared,
         t.reverses,
         t.worst,
@@ -194,6 +198,7 @@ fn compare(shape: Shape, n: u64, seed: u64) -> Tally {
         t.empty,
         t.ruckig_slower,
         t.worst_ruckig_slower,
+        t.ruckig_slower_at,
         t.worst_at
     );
     assert!(t.compared > n * 9 / 10, "{t:?}");
