@@ -1,6 +1,8 @@
-//! Plans the hardest inputs (most peak-solver iterations among 20,000 random
-//! feasible requests per shape, tests/common/requests.rs, seed 1) for
-//! instruction counting under callgrind:
+//! Plans the hardest inputs (most solver iterations among 20,000 random
+//! feasible requests per shape, tests/common/requests.rs, seed 1), then the
+//! hardest any-state requests (SPEC §8: `make_anystate_request`, in-limit
+//! starts, most root-finder iterations among 20,000, seed 2; shape indices
+//! 3, 4, 5), for instruction counting under callgrind:
 //!
 //! ```text
 //! cargo build --release -p jerkplan --example icount
@@ -19,7 +21,7 @@
 mod requests;
 
 use jerkplan::{plan_segment, Segment, Shape};
-use requests::{hardest, Request};
+use requests::{hardest, make_anystate_request, Request, SplitMix};
 use std::hint::black_box;
 
 #[inline(never)]
@@ -27,13 +29,36 @@ fn plan_once(r: &Request, shape: Shape) -> Option<Segment> {
     plan_segment(r.p1, r.p2, r.v1, r.v2, r.a1, &r.limits, shape).ok()
 }
 
+/// The `n` any-state requests needing the most root-finder iterations among
+/// `pool` random in-limit ones.
+fn hardest_anystate(shape: Shape, n: usize, pool: usize, seed: u64) -> Vec<Request> {
+    let mut rng = SplitMix(seed);
+    let mut all = Vec::with_capacity(pool);
+    while all.len() < pool {
+        let r = make_anystate_request(rng.raw(), false);
+        if let Some(seg) = plan_once(&r, shape) {
+            all.push((seg.solver_iterations(), r));
+        }
+    }
+    all.sort_by_key(|x| std::cmp::Reverse(x.0));
+    all.into_iter().take(n).map(|(_, r)| r).collect()
+}
+
 fn main() {
     let one: Option<(usize, usize)> = std::env::var("JERKPLAN_ICOUNT_ONE").ok().and_then(|s| {
         let (a, b) = s.split_once(',')?;
         Some((a.parse().ok()?, b.parse().ok()?))
     });
-    for (si, shape) in Shape::ALL.into_iter().enumerate() {
-        let hard = hardest(shape, 8, 20_000, 1);
+    let sets = Shape::ALL
+        .into_iter()
+        .map(|shape| (shape, false))
+        .chain(Shape::ALL.into_iter().map(|shape| (shape, true)));
+    for (si, (shape, anystate)) in sets.enumerate() {
+        let hard = if anystate {
+            hardest_anystate(shape, 8, 20_000, 2)
+        } else {
+            hardest(shape, 8, 20_000, 1)
+        };
         for (i, r) in hard.iter().enumerate() {
             if one.is_some_and(|o| o != (si, i)) {
                 continue;

@@ -168,16 +168,23 @@ impl Sub for Poly {
 impl Mul for Poly {
     type Output = Poly;
     fn mul(self, o: Poly) -> Poly {
-        let mut p = [0.0; N];
-        let nb = o.len();
-        for (i, &a) in self.0.iter().enumerate().take(self.len()) {
-            if a == 0.0 {
-                continue;
+        let (na, nb) = (self.len(), o.len());
+        // Most products in the distance formulas are by constants: scale.
+        if na <= 1 || nb <= 1 {
+            let (k, mut p) = if na <= 1 {
+                (self.0[0], o)
+            } else {
+                (o.0[0], self)
+            };
+            for c in p.0.iter_mut() {
+                *c *= k;
             }
-            for (j, &b) in o.0.iter().enumerate().take(nb) {
-                if let Some(slot) = p.get_mut(i + j) {
-                    *slot += a * b;
-                }
+            return p;
+        }
+        let mut p = [0.0; N];
+        for (i, &a) in self.0.iter().enumerate().take(na) {
+            for (j, &b) in o.0.iter().enumerate().take(nb.min(N - i)) {
+                p[i + j] += a * b;
             }
         }
         Poly(p)
