@@ -117,8 +117,14 @@ def plan_segment(
     v2: float = 0.0,
     limits: Limits | None = None,
     shape: ShapeName | str = "sine",
+    *,
+    a1: float = 0.0,
+    j1: float = 0.0,
 ) -> Segment:
-    """Plans the fastest jerk-bounded segment from ``(p1, v1)`` to ``(p2, v2)``.
+    """Plans the fastest jerk-bounded segment from any state ``(p1, v1, a1)``
+    (``j1``: a start jerk, used by ``"smooth"``) to ``(p2, v2)`` at zero end
+    acceleration: reversals and overshoots included, a start outside the
+    limits braked into them first.
 
     ``limits`` is required (``None`` raises ``TypeError``).
     """

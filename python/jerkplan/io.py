@@ -8,8 +8,8 @@ Input (see ``jerkplan plan --help``)::
     tightness: 10                                     # optional, paths only
     angular_limits: {vmax: 1, amax: 5, jmax: 50}      # with orientations q
     waypoints:                                        # at least two
-      - {p: 0, v: 0}     # 1-D: p a number, v an optional velocity
-      - {p: 300}
+      - {p: 0, v: 0}     # 1-D: p a number, v an optional velocity;
+      - {p: 300}         # the first may carry a start acceleration `a`
     # n-D: p a list, all of one length; optional `speed` (absolute, units/s)
     # and `tightness` at interior way points; optional `q: [w, x, y, z]` at
     # every way point or none. A 1-D file with two way points (and no q) is
@@ -42,7 +42,7 @@ from jerkplan.trajectory import Trajectory
 INPUT_SUFFIXES = (".yaml", ".yml", ".json")
 TOP_LEVEL_KEYS = ("limits", "axis_limits", "angular_limits", "shape", "tightness", "waypoints")
 LIMIT_KEYS = ("vmax", "amax", "jmax")
-WAYPOINT_KEYS = ("p", "v", "speed", "tightness", "q")
+WAYPOINT_KEYS = ("p", "v", "a", "speed", "tightness", "q")
 
 
 class InputError(ValueError):
@@ -65,6 +65,7 @@ class Waypoint:
     speed: float | None = None
     tightness: float | None = None
     q: tuple[float, float, float, float] | None = None
+    a: float | None = None
 
 
 @dataclass(frozen=True)
@@ -302,7 +303,7 @@ def _parse_waypoints(x: Any, source: str) -> tuple[Waypoint, ...]:
                 f"mixed dimensions: {_describe(p, is_list)} here, "
                 f"but {_describe_dim(first_dim, first_is_list)} in waypoints[0].p",
             )
-        v = speed = tightness = q = None
+        v = speed = tightness = q = a = None
         if i == 0:
             first_has_q = "q" in w
         elif ("q" in w) != first_has_q:
@@ -321,6 +322,15 @@ def _parse_waypoints(x: Any, source: str) -> tuple[Waypoint, ...]:
                     "give a path's speed as 'speed' at interior way points",
                 )
             v = _number(w["v"], source, f"{where}.v")
+        if "a" in w:
+            if (is_list and len(p) > 1) or len(x) > 2 or "q" in w or i != 0:
+                raise InputError(
+                    source,
+                    f"{where}.a",
+                    "a is the start acceleration of a 1-D segment: "
+                    "give it at the first of two way points only",
+                )
+            a = _number(w["a"], source, f"{where}.a")
         for key in ("speed", "tightness"):
             if key in w and i in (0, last):
                 raise InputError(
@@ -332,7 +342,7 @@ def _parse_waypoints(x: Any, source: str) -> tuple[Waypoint, ...]:
             speed = _non_negative(w["speed"], source, f"{where}.speed")
         if "tightness" in w:
             tightness = _non_negative(w["tightness"], source, f"{where}.tightness")
-        points.append(Waypoint(p, v, speed, tightness, q))
+        points.append(Waypoint(p, v, speed, tightness, q, a))
     return tuple(points)
 
 

@@ -15,6 +15,7 @@ SEGMENT_FIELDS = {
     "p2": "waypoints[1].p",
     "v1": "waypoints[0].v",
     "v2": "waypoints[1].v",
+    "a1": "waypoints[0].a",
     "vmax": "limits.vmax",
     "amax": "limits.amax",
     "jmax": "limits.jmax",
@@ -61,6 +62,7 @@ def plan_two_point_segment(request: Request) -> SegmentTrajectory:
             w2.p[0],
             v1=w1.v or 0.0,
             v2=w2.v or 0.0,
+            a1=w1.a or 0.0,
             limits=limits,
             shape=request.shape,
         )

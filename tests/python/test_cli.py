@@ -174,9 +174,14 @@ BAD_FILES = {
         ["waypoints[0].speed", "interior"],
     ),
     "speed-above-limit": (
-        "limits: {vmax: 1, amax: 2, jmax: 3}\nwaypoints: [{p: 0, v: 2}, {p: 10}]\n",
+        "limits: {vmax: 1, amax: 2, jmax: 3}\nwaypoints: [{p: 0}, {p: 10, v: 2}]\n",
         ".yaml",
-        ["waypoints[0].v", "v1 = 2.0 exceeds"],
+        ["waypoints[1].v", "v2 = 2.0 exceeds"],
+    ),
+    "start-acceleration-not-first": (
+        "limits: {vmax: 1, amax: 2, jmax: 3}\nwaypoints: [{p: 0}, {p: 10, a: 1}]\n",
+        ".yaml",
+        ["waypoints[1].a", "first of two way points"],
     ),
     "empty-file": ("", ".yaml", ["expected a mapping", "nothing"]),
     "wrong-suffix": (GOOD, ".txt", ["unsupported file type '.txt'"]),
@@ -198,11 +203,15 @@ def test_missing_file(tmp_path, cli):
     assert_one_line_error(cli("plan", str(src)), str(src), "no such file", status=2)
 
 
-def test_infeasible_says_what_is_reachable(tmp_path, cli):
+def test_any_start_state_plans(tmp_path, cli):
+    # Once refused (1 mm cannot reach 400 mm/s), now an overshoot and return;
+    # the first way point may carry a start acceleration (SPEC §8).
     src = write(tmp_path, "limits: {vmax: 444.5, amax: 2540, jmax: 79760}\n"
-                "waypoints: [{p: 0}, {p: 1, v: 400}]\n")  # fmt: skip
-    line = assert_one_line_error(cli("plan", str(src)), str(src), "waypoints[1].v", status=1)
-    assert "infeasible" in line and "reachable end speed is" in line
+                "waypoints: [{p: 0, v: -100, a: 2000}, {p: 1, v: 400}]\n")  # fmt: skip
+    out = tmp_path / "out.csv"
+    r = cli("plan", str(src), "--csv", str(out))
+    assert r.returncode == 0, r.stderr
+    assert out.exists()
 
 
 @pytest.mark.parametrize(

@@ -71,27 +71,33 @@ def test_bad_time(lim51, t):
 
 
 def test_speed_above_limit(lim51):
-    with pytest.raises(ValueError, match=r"v1 = 500\.0 exceeds") as info:
-        jp.plan_segment(0, 100, v1=500.0, limits=lim51)
-    assert info.value.field == "v1"
+    # A target speed beyond vmax is the one speed still refused (a start
+    # beyond it is braked into the limit, SPEC §8).
+    with pytest.raises(ValueError, match=r"v2 = 500\.0 exceeds") as info:
+        jp.plan_segment(0, 100, v2=500.0, limits=lim51)
+    assert info.value.field == "v2"
 
 
-def test_velocity_away_from_target(lim51):
-    with pytest.raises(ValueError, match=r"v2 = -1\.0 points away from the target"):
-        jp.plan_segment(0, 100, v2=-1.0, limits=lim51)
+def test_formerly_refused_requests_plan(lim51):
+    # Start above vmax, a target velocity of the other sign, a speed change
+    # the direct ramp cannot make in 1 mm, a start acceleration: all plan and
+    # end exactly on the target (SPEC §8).
+    for kwargs in (
+        dict(p1=0.0, p2=100.0, v1=500.0),
+        dict(p1=0.0, p2=100.0, v2=-1.0),
+        dict(p1=0.0, p2=1.0, v2=400.0, shape="smooth"),
+        dict(p1=0.0, p2=10.0, v1=-400.0, a1=-1000.0),
+    ):
+        seg = jp.plan_segment(limits=lim51, **kwargs)
+        p, v, a, _ = seg.at(seg.duration)
+        assert (p, v, a) == (kwargs["p2"], kwargs.get("v2", 0.0), 0.0)
+        assert seg.at(0.0)[2] == kwargs.get("a1", 0.0)
 
 
-def test_infeasible_carries_the_reachable_bound(lim51):
-    with pytest.raises(jp.InfeasibleError) as info:
-        jp.plan_segment(0.0, 1.0, v1=0.0, v2=400.0, limits=lim51, shape="smooth")
-    e = info.value
-    assert isinstance(e, ValueError)
-    assert 0 < e.reachable_end_speed < 400.0
-    assert e.distance == 1.0 and e.needed_distance > 1.0
-    assert "reachable end speed" in str(e) and repr(e.reachable_end_speed) in str(e)
-    # The bound is actually reachable.
-    seg = jp.plan_segment(0.0, 1.0, v2=e.reachable_end_speed, limits=lim51, shape="smooth")
-    assert seg.at(seg.duration)[1] == e.reachable_end_speed
+def test_smooth_start_jerk(lim51):
+    seg = jp.plan_segment(0.0, 50.0, v1=100.0, limits=lim51, shape="smooth", a1=1000.0, j1=5e4)
+    assert seg.at(0.0) == (0.0, 100.0, 1000.0, 5e4)
+    assert seg.pieces[0].kind == "start-jerk-release"
 
 
 def test_missing_limits():

@@ -9,28 +9,32 @@ use jerkplan::{Case, Field, Shape};
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
 
-/// Plans the fastest jerk-bounded trajectory of a shape's family between two
-/// way points in one dimension (thesis §3.3–3.5).
+/// Plans the fastest jerk-bounded trajectory of a shape's family in one
+/// dimension from any start state ``(p1, v1, a1)`` (and, for ``"smooth"``,
+/// a start jerk ``j1``) to ``(p2, v2)`` at zero end acceleration (thesis
+/// §3.3–3.5; beyond it, SPEC §8: reversals, overshoot and return, a start
+/// outside the limits, which is first braked into them).
 ///
 /// Args:
 ///     p1, p2: start and end position.
-///     v1, v2: start and end velocity, signed along the axis; a non-zero
-///         velocity must point towards ``p2`` and be within ``vmax``.
+///     v1, v2: start and end velocity, signed along the axis; ``|v2|`` at most
+///         ``vmax``.
+///     a1: start acceleration (signed; keyword-only, so that the thesis's
+///         positional ``(p1, p2, v1, v2, limits, shape)`` still works).
+///     j1: start jerk (keyword-only); only ``"smooth"`` uses it (it stays jerk-continuous),
+///         the other shapes start their first ramp at once.
 ///     limits: a :class:`Limits` (required).
 ///     shape: the acceleration template, ``"sine"`` (the thesis's, default),
 ///         ``"smooth"`` (jerk-continuous) or ``"constant-jerk"``
 ///         (the seven-phase S-curve, time-optimal).
 ///
 /// Returns:
-///     A :class:`Segment`: at most 7 quintics joined at 2 to 8 control
-///     points, at rest acceleration at both ends.
+///     A :class:`Segment`: the thesis's at most 7 quintics (8 control
+///     points) from rest acceleration, up to 13 from any state.
 ///
 /// Raises:
-///     ValueError: a NaN or infinite input, a speed above the limit or
-///         pointing away from the target, an unknown shape; the message names
-///         the argument and its value.
-///     InfeasibleError: (a ValueError) the velocity change does not fit in
-///         ``|p2 - p1|``; ``.reachable_end_speed`` says what does.
+///     ValueError: a NaN or infinite input, a target speed above ``vmax``, an
+///         unknown shape; the message names the argument and its value.
 ///
 /// Example (thesis §5.1 limits, mm and s):
 ///
@@ -47,8 +51,12 @@ use pyo3::prelude::*;
 /// >>> s = seg.sample(0.001)
 /// >>> bool(abs(s.v).max() <= lim.vmax)
 /// True
+/// >>> back = jp.plan_segment(0.0, 10.0, v1=-400.0, a1=-1000.0, limits=lim)
+/// >>> back.case, back.at(back.duration)[0]
+/// ('reverses', 10.0)
 #[pyfunction]
-#[pyo3(signature = (p1, p2, v1 = 0.0, v2 = 0.0, limits = None, shape = "sine"))]
+#[pyo3(signature = (p1, p2, v1 = 0.0, v2 = 0.0, limits = None, shape = "sine", *, a1 = 0.0, j1 = 0.0))]
+#[allow(clippy::too_many_arguments)]
 pub fn plan_segment(
     py: Python<'_>,
     p1: f64,
@@ -57,12 +65,20 @@ pub fn plan_segment(
     v2: f64,
     limits: Option<PyRef<'_, Limits>>,
     shape: &str,
+    a1: f64,
+    j1: f64,
 ) -> PyResult<Segment> {
     let limits = limits
         .map(|l| l.inner)
         .ok_or_else(|| errors::missing_argument("plan_segment", "limits"))?;
     let shape = parse_shape(py, shape)?;
-    jerkplan::plan_segment(p1, p2, v1, v2, &limits, shape)
+    let start = jerkplan::State {
+        p: p1,
+        v: v1,
+        a: a1,
+        j: j1,
+    };
+    jerkplan::plan_segment_from(&start, p2, v2, &limits, shape)
         .map(|inner| Segment { inner, limits })
         .map_err(|e| {
             errors::to_py(py, e, |f| match f {
@@ -70,6 +86,8 @@ pub fn plan_segment(
                 Field::EndPosition => p2,
                 Field::StartVelocity => v1,
                 Field::EndVelocity => v2,
+                Field::StartAcceleration => a1,
+                Field::StartJerk => j1,
                 Field::MaxVelocity => limits.max_velocity(),
                 Field::MaxAcceleration => limits.max_acceleration(),
                 Field::MaxJerk => limits.max_jerk(),
