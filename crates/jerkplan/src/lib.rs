@@ -30,7 +30,7 @@
 //! ```
 //! use jerkplan::{plan_segment, Limits, Shape};
 //! let lim = Limits::new(1.0, 2.0, 10.0).unwrap();
-//! let seg = plan_segment(0.0, 1.0, 0.0, 0.0, &lim, Shape::Sine).unwrap();
+//! let seg = plan_segment(0.0, 1.0, 0.0, 0.0, 0.0, &lim, Shape::Sine).unwrap();
 //! for s in seg.samples(0.001).unwrap() {
 //!     assert!(s.state.v.abs() <= 1.0 * (1.0 + 1e-9));
 //! }
@@ -46,6 +46,7 @@
 #[cfg(feature = "alloc")]
 extern crate alloc;
 
+mod anystate;
 pub mod blend;
 pub mod error;
 pub mod limits;
@@ -65,5 +66,5 @@ pub use error::{Error, Field};
 pub use limits::Limits;
 pub use quintic::{Quintic, State};
 pub use sampling::{Sample, Samples};
-pub use segment::{plan_segment, Case, ControlPoint, Phase, Segment};
+pub use segment::{plan_segment, plan_segment_from, Case, ControlPoint, Phase, Segment};
 pub use shape::Shape;

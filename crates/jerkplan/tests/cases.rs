@@ -2,7 +2,7 @@
 
 mod common;
 
-use common::check_segment;
+use common::{check_any, check_segment};
 use core::f64::consts::PI;
 use jerkplan::{plan_segment, Case, Error, Field, Limits, Shape};
 
@@ -24,7 +24,7 @@ fn thesis_figure_cases_every_shape() {
             (50.0, Case::ReachesAmax),
             (5.0, Case::ReachesNeither),
         ] {
-            let seg = plan_segment(0.0, d, 0.0, 0.0, &lim, shape).unwrap();
+            let seg = plan_segment(0.0, d, 0.0, 0.0, 0.0, &lim, shape).unwrap();
             assert_eq!(seg.case(), case, "{shape:?} {d}");
             check_segment(&seg, 0.0, d, 0.0, 0.0, &lim, 200);
         }
@@ -35,7 +35,7 @@ fn thesis_figure_cases_every_shape() {
 fn constant_jerk_rest_to_rest_closed_form() {
     // Classic S-curve with vmax reached: T = D/v + v/a + a/j.
     let lim = thesis();
-    let seg = plan_segment(0.0, 300.0, 0.0, 0.0, &lim, Shape::ConstantJerk).unwrap();
+    let seg = plan_segment(0.0, 300.0, 0.0, 0.0, 0.0, &lim, Shape::ConstantJerk).unwrap();
     let t = 300.0 / 444.5 + 444.5 / 2540.0 + 2540.0 / 79760.0;
     assert!(
         (seg.duration() - t).abs() < 1e-12 * t,
@@ -45,7 +45,7 @@ fn constant_jerk_rest_to_rest_closed_form() {
     assert_eq!(seg.control_points().len(), 8);
     // Neither limit reached, rest to rest: four jerk phases of T each with
     // D = 2·j·T³ → T = (D/(2j))^(1/3), total 4T.
-    let seg = plan_segment(0.0, 5.0, 0.0, 0.0, &lim, Shape::ConstantJerk).unwrap();
+    let seg = plan_segment(0.0, 5.0, 0.0, 0.0, 0.0, &lim, Shape::ConstantJerk).unwrap();
     let tj = (5.0_f64 / (2.0 * 79760.0)).cbrt();
     assert!((seg.duration() - 4.0 * tj).abs() < 1e-12);
     assert_eq!(seg.control_points().len(), 5);
@@ -55,7 +55,7 @@ fn constant_jerk_rest_to_rest_closed_form() {
 fn sine_ramp_time_is_eq_2() {
     // The sine shape plans with amax/(1 + 4.8923e-4): dt_max = π·a/(2j).
     let lim = thesis();
-    let seg = plan_segment(0.0, 300.0, 0.0, 0.0, &lim, Shape::Sine).unwrap();
+    let seg = plan_segment(0.0, 300.0, 0.0, 0.0, 0.0, &lim, Shape::Sine).unwrap();
     let a = Shape::Sine.usable_max_acceleration(2540.0);
     let dt_max = PI * a / (2.0 * 79760.0);
     let first = seg.pieces()[0];
@@ -70,7 +70,7 @@ fn sine_ramp_time_is_eq_2() {
 fn linear_when_both_speeds_are_the_cruise() {
     let lim = thesis();
     let v = Shape::Smooth.usable_max_velocity(&lim);
-    let seg = plan_segment(1.0, 101.0, v, v, &lim, Shape::Smooth).unwrap();
+    let seg = plan_segment(1.0, 101.0, v, v, 0.0, &lim, Shape::Smooth).unwrap();
     assert_eq!(seg.case(), Case::Linear);
     assert_eq!(seg.pieces().len(), 1);
     assert!((seg.duration() - 100.0 / v).abs() < 1e-12);
@@ -82,7 +82,7 @@ fn linear_when_both_speeds_are_the_cruise() {
 fn empty_segment() {
     let lim = thesis();
     for v in [0.0, 10.0] {
-        let seg = plan_segment(3.0, 3.0, v, v, &lim, Shape::Sine).unwrap();
+        let seg = plan_segment(3.0, 3.0, v, v, 0.0, &lim, Shape::Sine).unwrap();
         assert_eq!(seg.case(), Case::Empty);
         assert_eq!(seg.duration(), 0.0);
         assert_eq!(seg.control_points().len(), 2);
@@ -96,9 +96,9 @@ fn empty_segment() {
 fn mirror_and_time_reversal() {
     let lim = thesis();
     for shape in Shape::ALL {
-        let fwd = plan_segment(0.0, 40.0, 100.0, 20.0, &lim, shape).unwrap();
-        let mir = plan_segment(0.0, -40.0, -100.0, -20.0, &lim, shape).unwrap();
-        let rev = plan_segment(0.0, 40.0, 20.0, 100.0, &lim, shape).unwrap();
+        let fwd = plan_segment(0.0, 40.0, 100.0, 20.0, 0.0, &lim, shape).unwrap();
+        let mir = plan_segment(0.0, -40.0, -100.0, -20.0, 0.0, &lim, shape).unwrap();
+        let rev = plan_segment(0.0, 40.0, 20.0, 100.0, 0.0, &lim, shape).unwrap();
         assert_eq!(fwd.duration(), mir.duration());
         assert!((fwd.duration() - rev.duration()).abs() < 1e-13);
         check_segment(&fwd, 0.0, 40.0, 100.0, 20.0, &lim, 100);
@@ -115,75 +115,63 @@ fn mirror_and_time_reversal() {
     }
 }
 
+/// Requests the thesis's monotone segment refused (design §4) now plan from
+/// any state (design §8), every shape, and keep the design §7 promises.
 #[test]
-fn infeasible_requests_carry_the_reachable_bound() {
+fn formerly_refused_requests_plan() {
     let lim = thesis();
-    // From rest, 1 mm cannot reach 400 mm/s.
-    match plan_segment(0.0, 1.0, 0.0, 400.0, &lim, Shape::ConstantJerk) {
-        Err(Error::Infeasible {
-            needed_distance,
-            distance,
-            reachable_end_speed,
-        }) => {
-            assert_eq!(distance, 1.0);
-            assert!(needed_distance > 1.0);
-            // The bound is reachable and tight.
-            let ok = plan_segment(
-                0.0,
-                1.0,
-                0.0,
-                reachable_end_speed,
-                &lim,
-                Shape::ConstantJerk,
-            );
-            assert!(ok.is_ok());
-            assert!(plan_segment(
-                0.0,
-                1.0,
-                0.0,
-                reachable_end_speed * 1.001,
-                &lim,
-                Shape::ConstantJerk
-            )
-            .is_err());
+    let cases = [
+        // From rest, 1 mm cannot reach 400 mm/s: pass the target, come back.
+        (0.0, 1.0, 0.0, 400.0, 0.0),
+        // Cannot stop from 400 mm/s in 1 mm (mirrored): overshoot, return.
+        (0.0, -1.0, -400.0, 0.0, 0.0),
+        // Moving away from the target: reverse.
+        (0.0, 1.0, -5.0, 0.0, 0.0),
+        // A target velocity of the other sign.
+        (0.0, 1.0, 0.0, -5.0, 0.0),
+        // D = 0 with a speed change, and D = 0 while moving.
+        (2.0, 2.0, 0.0, 10.0, 0.0),
+        (2.0, 2.0, 100.0, 0.0, 0.0),
+        // A start above vmax: braked into the limit first.
+        (0.0, 1.0, 500.0, 0.0, 0.0),
+        // vmax itself (sine: above its usable speed).
+        (0.0, 100.0, 444.5, 0.0, 0.0),
+        (0.0, 100.0, 0.0, 444.5, 0.0),
+        // A start acceleration, at and beyond amax.
+        (0.0, 100.0, 200.0, -444.5, 2540.0),
+        (0.0, 10.0, 100.0, 0.0, -3000.0),
+    ];
+    for shape in Shape::ALL {
+        for (p1, p2, v1, v2, a1) in cases {
+            let seg = plan_segment(p1, p2, v1, v2, a1, &lim, shape)
+                .unwrap_or_else(|e| panic!("{shape:?} {p1} {p2} {v1} {v2} {a1}: {e:?}"));
+            check_any(&seg, p1, p2, v1, v2, a1, &lim, 400);
         }
-        other => panic!("{other:?}"),
     }
-    // Cannot stop from 400 mm/s in 1 mm, also mirrored.
+}
+
+/// What is still refused: a target speed beyond vmax (no plan can end
+/// there inside the limits), non-finite input, bad limits.
+#[test]
+fn remaining_refusals() {
+    let lim = thesis();
     assert!(matches!(
-        plan_segment(0.0, -1.0, -400.0, 0.0, &lim, Shape::Sine),
-        Err(Error::Infeasible { reachable_end_speed, .. }) if reachable_end_speed < 0.0
-    ));
-    assert_eq!(
-        plan_segment(0.0, 1.0, -5.0, 0.0, &lim, Shape::Sine),
-        Err(Error::VelocityAwayFromTarget {
-            field: Field::StartVelocity,
-            value: -5.0
-        })
-    );
-    assert!(matches!(
-        plan_segment(0.0, 1.0, 0.0, -5.0, &lim, Shape::Sine),
-        Err(Error::VelocityAwayFromTarget {
+        plan_segment(0.0, 1.0, 0.0, 500.0, 0.0, &lim, Shape::Sine),
+        Err(Error::SpeedAboveLimit {
             field: Field::EndVelocity,
             ..
         })
     ));
-    assert!(matches!(
-        plan_segment(0.0, 1.0, 500.0, 0.0, &lim, Shape::Sine),
-        Err(Error::SpeedAboveLimit {
-            field: Field::StartVelocity,
-            ..
-        })
-    ));
-    // D = 0 with a speed change: no distance for it.
-    assert!(matches!(
-        plan_segment(2.0, 2.0, 0.0, 10.0, &lim, Shape::Smooth),
-        Err(Error::Infeasible { distance, .. }) if distance == 0.0
-    ));
     assert_eq!(
-        plan_segment(f64::NAN, 1.0, 0.0, 0.0, &lim, Shape::Sine),
+        plan_segment(f64::NAN, 1.0, 0.0, 0.0, 0.0, &lim, Shape::Sine),
         Err(Error::NotFinite {
             field: Field::StartPosition
+        })
+    );
+    assert_eq!(
+        plan_segment(0.0, 1.0, 0.0, 0.0, f64::INFINITY, &lim, Shape::Sine),
+        Err(Error::NotFinite {
+            field: Field::StartAcceleration
         })
     );
     assert!(matches!(
@@ -203,23 +191,51 @@ fn infeasible_requests_carry_the_reachable_bound() {
 
 #[test]
 fn sine_boundary_speed_headroom() {
-    // vmax itself is refused for sine (its quintic would overshoot it by
-    // 8.1e-6·A·T), the usable limit is accepted and never exceeded.
+    // The usable limit (vmax less the quintic's 8.1e-6·A·T overshoot) is
+    // planned by the thesis's segment and never exceeded; vmax itself is
+    // planned from any state, its ramps near vmax by the zero-end-jerk
+    // variant quintic (module `anystate`), and never exceeded either.
     let lim = thesis();
-    assert!(matches!(
-        plan_segment(0.0, 100.0, 444.5, 0.0, &lim, Shape::Sine),
-        Err(Error::SpeedAboveLimit { .. })
-    ));
     let v = Shape::Sine.usable_max_velocity(&lim);
-    let seg = plan_segment(0.0, 100.0, v, 0.0, &lim, Shape::Sine).unwrap();
+    let seg = plan_segment(0.0, 100.0, v, 0.0, 0.0, &lim, Shape::Sine).unwrap();
     check_segment(&seg, 0.0, 100.0, v, 0.0, &lim, 400);
-    assert!(plan_segment(0.0, 100.0, 444.5, 0.0, &lim, Shape::Smooth).is_ok());
+    let seg = plan_segment(0.0, 100.0, 444.5, 0.0, 0.0, &lim, Shape::Sine).unwrap();
+    check_any(&seg, 0.0, 100.0, 444.5, 0.0, 0.0, &lim, 400);
+    assert!(plan_segment(0.0, 100.0, 444.5, 0.0, 0.0, &lim, Shape::Smooth).is_ok());
+}
+
+/// A smooth start with jerk: the profile starts from the full state and is
+/// jerk-continuous (the start jerk released at the stated snap).
+#[test]
+fn smooth_starts_from_a_jerk() {
+    let lim = thesis();
+    let start = jerkplan::State {
+        p: 0.0,
+        v: 100.0,
+        a: 1000.0,
+        j: 50_000.0,
+    };
+    let seg = jerkplan::plan_segment_from(&start, 50.0, 0.0, &lim, Shape::Smooth).unwrap();
+    assert_eq!(seg.phases()[0], jerkplan::Phase::StartJerkRelease);
+    let s0 = seg.at(0.0);
+    assert_eq!((s0.p, s0.v, s0.a, s0.j), (0.0, 100.0, 1000.0, 50_000.0));
+    check_any(&seg, 0.0, 50.0, 100.0, 0.0, 1000.0, &lim, 400);
+    // Jerk-continuous: at every control point both sides agree.
+    let pieces = seg.pieces();
+    for w in pieces.windows(2) {
+        let end = w[0].at_local(w[0].duration).j;
+        let next = w[1].at_local(0.0).j;
+        assert!(
+            (end - next).abs() <= 1e-6 * lim.max_jerk(),
+            "{end} vs {next}"
+        );
+    }
 }
 
 #[test]
 fn sampler_ticks_and_final_instant() {
     let lim = thesis();
-    let seg = plan_segment(0.0, 50.0, 0.0, 0.0, &lim, Shape::Sine).unwrap();
+    let seg = plan_segment(0.0, 50.0, 0.0, 0.0, 0.0, &lim, Shape::Sine).unwrap();
     let dt = 0.001;
     let s: Vec<_> = seg.samples(dt).unwrap().collect();
     assert_eq!(s.len() as u64, seg.sample_count(dt).unwrap());
@@ -251,7 +267,7 @@ fn tiny_distances_keep_full_precision() {
     // 1e-150 converges as fast as one of 1.
     let lim = Limits::new(1.0, 1.0, 1.0).unwrap();
     for d in [1e-300, 1e-100, 1e-20, 1e-6] {
-        let seg = plan_segment(0.0, d, 0.0, 0.0, &lim, Shape::ConstantJerk).unwrap();
+        let seg = plan_segment(0.0, d, 0.0, 0.0, 0.0, &lim, Shape::ConstantJerk).unwrap();
         let t = 4.0 * (d / 2.0_f64).cbrt();
         assert!(
             (seg.duration() - t).abs() <= 1e-12 * t,
@@ -270,7 +286,7 @@ fn phases_name_each_quintic() {
     use jerkplan::Phase::*;
     let lim = thesis();
     // Both limits reached: ramp up, hold amax, ramp down, cruise, and back.
-    let seg = plan_segment(0.0, 300.0, 0.0, 0.0, &lim, Shape::Sine).unwrap();
+    let seg = plan_segment(0.0, 300.0, 0.0, 0.0, 0.0, &lim, Shape::Sine).unwrap();
     assert_eq!(
         seg.phases(),
         &[
@@ -284,7 +300,7 @@ fn phases_name_each_quintic() {
         ]
     );
     assert_eq!(seg.case().name(), "reaches-amax-and-vmax");
-    let seg = plan_segment(0.0, 5.0, 0.0, 0.0, &lim, Shape::Sine).unwrap();
+    let seg = plan_segment(0.0, 5.0, 0.0, 0.0, 0.0, &lim, Shape::Sine).unwrap();
     assert_eq!(
         seg.phases(),
         &[
