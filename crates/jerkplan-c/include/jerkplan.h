@@ -72,6 +72,9 @@ typedef enum jp_status {
   JP_WINDOW_FULL = 12,
   // The streaming planner is stopping: no push until it is at rest.
   JP_STOPPING = 13,
+  // A limit is outside the range the planner can plan with; the message
+  // names it and gives the range.
+  JP_LIMIT_OUT_OF_RANGE = 14,
   // A core error this version of the binding has no code for (the
   // message says what it is).
   JP_OTHER_CORE_ERROR = 99,

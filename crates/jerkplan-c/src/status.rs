@@ -44,6 +44,9 @@ pub enum jp_status {
     JP_WINDOW_FULL = 12,
     /// The streaming planner is stopping: no push until it is at rest.
     JP_STOPPING = 13,
+    /// A limit is outside the range the planner can plan with; the message
+    /// names it and gives the range.
+    JP_LIMIT_OUT_OF_RANGE = 14,
     /// A core error this version of the binding has no code for (the
     /// message says what it is).
     JP_OTHER_CORE_ERROR = 99,
@@ -64,7 +67,7 @@ pub enum jp_status {
 
 impl jp_status {
     /// Every status, for iteration in tests.
-    pub(crate) const ALL: [jp_status; 20] = [
+    pub(crate) const ALL: [jp_status; 21] = [
         jp_status::JP_OK,
         jp_status::JP_NOT_FINITE,
         jp_status::JP_NOT_POSITIVE,
@@ -79,6 +82,7 @@ impl jp_status {
         jp_status::JP_WRONG_LENGTH,
         jp_status::JP_WINDOW_FULL,
         jp_status::JP_STOPPING,
+        jp_status::JP_LIMIT_OUT_OF_RANGE,
         jp_status::JP_OTHER_CORE_ERROR,
         jp_status::JP_NULL_POINTER,
         jp_status::JP_BAD_HANDLE,
@@ -113,6 +117,7 @@ impl jp_status {
             jp_status::JP_WRONG_LENGTH => c"JP_WRONG_LENGTH",
             jp_status::JP_WINDOW_FULL => c"JP_WINDOW_FULL",
             jp_status::JP_STOPPING => c"JP_STOPPING",
+            jp_status::JP_LIMIT_OUT_OF_RANGE => c"JP_LIMIT_OUT_OF_RANGE",
             jp_status::JP_OTHER_CORE_ERROR => c"JP_OTHER_CORE_ERROR",
             jp_status::JP_NULL_POINTER => c"JP_NULL_POINTER",
             jp_status::JP_BAD_HANDLE => c"JP_BAD_HANDLE",
@@ -183,6 +188,12 @@ mod tests {
             },
             Error::WindowFull { capacity: 8 },
             Error::Stopping,
+            Error::LimitOutOfRange {
+                field: f,
+                value: 1e150,
+                min: 1.0,
+                max: 2.0,
+            },
         ];
         for e in all {
             let s = jp_status::from_core(&e);

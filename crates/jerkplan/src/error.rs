@@ -179,6 +179,18 @@ pub enum Error {
     /// The numbers are so far apart that a result would overflow or
     /// underflow `f64` (e.g. a jerk limit of 1e-300 with a distance of 1e300).
     OutOfRange,
+    /// A limit is outside the range the planner can plan with, given the
+    /// limits checked before it (see [`crate::Limits::new`]).
+    LimitOutOfRange {
+        /// Which limit.
+        field: Field,
+        /// Its value.
+        value: f64,
+        /// The smallest value accepted (with the limits before it).
+        min: f64,
+        /// The largest value accepted.
+        max: f64,
+    },
 }
 
 impl Error {
@@ -198,6 +210,7 @@ impl Error {
             Error::WrongLength { .. } => 11,
             Error::WindowFull { .. } => 12,
             Error::Stopping => 13,
+            Error::LimitOutOfRange { .. } => 14,
         }
     }
 }
@@ -235,6 +248,17 @@ impl fmt::Display for Error {
                  only {distance} is available; the reachable end speed is {reachable_end_speed}"
             ),
             Error::OutOfRange => write!(f, "the request's numbers overflow f64"),
+            Error::LimitOutOfRange {
+                field,
+                value,
+                min,
+                max,
+            } => write!(
+                f,
+                "{} = {value:e} is outside the range the planner can plan with, \
+                 [{min:e}, {max:e}] with the limits before it",
+                field.name()
+            ),
             Error::WindowFull { capacity } => write!(
                 f,
                 "the stream's window of {capacity} way points is full; push again once the arm passes one"

@@ -135,7 +135,7 @@ impl<'a> AxisLimits<'a> {
                 .map(|(uk, l)| l / fabs(uk))
                 .fold(f64::INFINITY, f64::min)
         };
-        let l = Limits::new(min_ratio(self.v), min_ratio(self.a), min_ratio(self.j));
+        let l = Limits::positive(min_ratio(self.v), min_ratio(self.a), min_ratio(self.j));
         l.map_err(|_| Error::OutOfRange)
     }
 }

@@ -738,7 +738,7 @@ mod tests {
     /// its control points (negative velocity on a forward move). Now refused.
     #[test]
     fn lost_ramp_coefficients_are_out_of_range() {
-        let lim = Limits::new(9.40131898213205e171, 1.0, 1.2327091206286318e-190)
+        let lim = Limits::positive(9.40131898213205e171, 1.0, 1.2327091206286318e-190)
             .unwrap_or_else(|_| unreachable!());
         let r = plan_segment(
             -1.7976931348623157e308,
@@ -781,7 +781,7 @@ mod tests {
     /// evaluated to -inf just before the end. Now refused.
     #[test]
     fn positions_without_headroom_are_out_of_range() {
-        let lim = Limits::new(1e300, 3.6e291, 3.2e197).unwrap_or_else(|_| unreachable!());
+        let lim = Limits::positive(1e300, 3.6e291, 3.2e197).unwrap_or_else(|_| unreachable!());
         let r = plan_segment(-3.5e-187, f64::MIN, -7.9e23, -5e-324, &lim, Shape::Smooth);
         assert_eq!(r, Err(Error::OutOfRange));
         let lim = Limits::new(1.0, 1.0, 1.0).unwrap_or_else(|_| unreachable!());
@@ -793,7 +793,7 @@ mod tests {
     /// left b3 finite but made the jerk 6·b3 overflow to -inf. Now refused.
     #[test]
     fn jerk_overflow_is_out_of_range() {
-        let lim = Limits::new(1.2166375691282221e304, 4.830536919709834e304, f64::MAX)
+        let lim = Limits::positive(1.2166375691282221e304, 4.830536919709834e304, f64::MAX)
             .unwrap_or_else(|_| unreachable!());
         let r = plan_segment(
             2.2250738585072014e-308,

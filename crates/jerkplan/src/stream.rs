@@ -573,7 +573,9 @@ fn plan_window(
 /// while s.next(&mut p, &mut v, &mut a, &mut j).status != Status::Done {}
 /// assert_eq!(p, [1.0, 1.0]);
 /// ```
-#[derive(Debug)]
+// Clone (with clonable buffers): a copy resumes exactly where the original
+// is, giving bit-identical set-points (the Python binding's `copy.copy`).
+#[derive(Clone, Debug)]
 pub struct Stream<B: StreamBuffers> {
     buf: B,
     limits: StreamLimits,
