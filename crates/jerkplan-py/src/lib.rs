@@ -10,6 +10,8 @@
 
 mod errors;
 mod limits;
+mod number;
+mod output;
 mod path;
 mod samples;
 mod segment;
@@ -29,6 +31,9 @@ fn _jerkplan(m: &Bound<'_, PyModule>) -> PyResult<()> {
     path::register(m)?;
     stream::register(m)?;
     m.add("InfeasibleError", py.get_type::<errors::InfeasibleError>())?;
+    let warning = py.get_type::<output::JerkplanWarning>();
+    warning.setattr("__module__", "jerkplan")?;
+    m.add("JerkplanWarning", warning)?;
     let shapes: Vec<&str> = jerkplan::Shape::ALL.iter().map(|s| s.name()).collect();
     m.add("SHAPES", pyo3::types::PyTuple::new(py, shapes)?)?;
     m.add("MAX_SAMPLES", samples::MAX_SAMPLES)?;

@@ -1,13 +1,17 @@
 //! `Limits`: the core's validated limits as an immutable Python object.
 
 use crate::errors;
-use jerkplan::Field;
+use crate::number::number;
+use jerkplan::{Error, Field};
 use pyo3::prelude::*;
 
 /// Velocity, acceleration and jerk limits, all finite and > 0.
 ///
-/// Validated once, here; a ``ValueError`` names the offending limit and its
-/// value.
+/// Validated once, here, by the core: a ``ValueError`` names the offending
+/// limit and its value; also when a limit is outside the range the planner
+/// can plan with given the ones before it (``vmax``, then ``amax``, then
+/// ``jmax``; every derived quantity such as ``amax**2/jmax`` and
+/// ``jmax**3/amax**2`` within 1e-100 to 1e100), with that range.
 ///
 /// >>> import jerkplan as jp
 /// >>> lim = jp.Limits(vmax=444.5, amax=2540.0, jmax=79760.0)
@@ -17,6 +21,10 @@ use pyo3::prelude::*;
 /// Traceback (most recent call last):
 ///     ...
 /// ValueError: amax must be positive, got -2.0
+/// >>> jp.Limits(1, 2, jmax=1e150)
+/// Traceback (most recent call last):
+///     ...
+/// ValueError: jmax = 1e150 is outside the range the planner can plan with, [7.368062997280773e-34, 3.419951893353394e33] with the limits before it
 #[pyclass(frozen, eq, module = "jerkplan._jerkplan")]
 #[derive(Clone, Copy, PartialEq)]
 pub struct Limits {
@@ -27,15 +35,26 @@ pub struct Limits {
 impl Limits {
     #[new]
     #[pyo3(signature = (vmax, amax, jmax))]
-    fn new(py: Python<'_>, vmax: f64, amax: f64, jmax: f64) -> PyResult<Self> {
+    fn new(
+        py: Python<'_>,
+        vmax: &Bound<'_, PyAny>,
+        amax: &Bound<'_, PyAny>,
+        jmax: &Bound<'_, PyAny>,
+    ) -> PyResult<Self> {
+        let vmax = number(py, vmax, "vmax")?;
+        let amax = number(py, amax, "amax")?;
+        let jmax = number(py, jmax, "jmax")?;
         jerkplan::Limits::new(vmax, amax, jmax)
             .map(|inner| Limits { inner })
-            .map_err(|e| {
-                errors::to_py(py, e, |f| match f {
+            .map_err(|e| match e {
+                Error::LimitOutOfRange { field, .. } => {
+                    errors::value_error(py, field.name(), e.to_string())
+                }
+                _ => errors::to_py(py, e, |f| match f {
                     Field::MaxVelocity => vmax,
                     Field::MaxAcceleration => amax,
                     _ => jmax,
-                })
+                }),
             })
     }
 

@@ -6,6 +6,8 @@
 
 use crate::errors;
 use crate::limits::Limits;
+use crate::number::{self, number};
+use crate::output::{self, unsigned_zero, unsigned_zeros};
 use crate::samples::MAX_SAMPLES;
 use crate::segment::parse_shape;
 use jerkplan::orientation::{Orientations, RotationPlan};
@@ -13,9 +15,9 @@ use jerkplan::path::{PathLimits, PathOptions, PieceKind, WaypointPlan};
 use jerkplan::{Error, Field, Shape};
 use numpy::ndarray::{Array1, Array2};
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
-use pyo3::exceptions::{PyRuntimeError, PyTypeError, PyValueError};
+use pyo3::exceptions::{PyOverflowError, PyRuntimeError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::PyString;
+use pyo3::types::{PyFloat, PyInt, PyString};
 
 /// Per-axis velocity, acceleration and jerk limits (joint space): one value
 /// per axis in each, all finite and > 0, the three of one length.
@@ -215,8 +217,18 @@ pub(crate) fn numbers(
             out.push(f64::INFINITY);
             continue;
         }
-        let x = item
-            .extract::<f64>()
+        let x = match item.extract::<f64>() {
+            Err(e) if e.is_instance_of::<PyOverflowError>(py) => {
+                let what = format!("{name}[{index}]");
+                let err = number::too_large(py, name, &what, &item);
+                return Err(match err.value(py).setattr("index", index) {
+                    Ok(()) => err,
+                    Err(e) => e,
+                });
+            }
+            x => x,
+        };
+        let x = x
             .ok()
             .filter(|_| !item.is_instance_of::<PyString>())
             .ok_or_else(|| {
@@ -275,6 +287,9 @@ fn matrix(
         .call_method1("asarray", (obj,))
         .map_err(|e| bad(format!("got {} ({e})", type_name(obj))))?;
     let kind: String = array.getattr("dtype")?.getattr("kind")?.extract()?;
+    if kind == "O" {
+        too_large_element(py, &array, name)?;
+    }
     if !"biuf".contains(kind.as_str()) || kind.len() != 1 {
         let dtype = array.getattr("dtype")?.str()?.to_string();
         return Err(bad(format!("got an array of {dtype}")));
@@ -292,6 +307,39 @@ fn matrix(
     }
     let ro = array.readonly();
     Ok((ro.as_array().iter().copied().collect(), n, d))
+}
+
+/// An object array (numpy's result for an `int` beyond a double, such as
+/// `10**400`): the first such element as a `ValueError` naming it
+/// (`points[2][1]`), with the way point's `index`; `Ok` when there is none
+/// (the array is then refused for its dtype).
+fn too_large_element(py: Python<'_>, array: &Bound<'_, PyAny>, name: &'static str) -> PyResult<()> {
+    let shape: Vec<usize> = array.getattr("shape")?.extract()?;
+    let cols = match shape.as_slice() {
+        [_, d] => (*d).max(1),
+        _ => 1,
+    };
+    for (k, item) in array.call_method0("ravel")?.try_iter()?.enumerate() {
+        let item = item?;
+        if item.is_instance_of::<pyo3::types::PyInt>()
+            && item
+                .extract::<f64>()
+                .is_err_and(|e| e.is_instance_of::<PyOverflowError>(py))
+        {
+            let (i, j) = (k / cols, k % cols);
+            let what = if shape.len() == 2 {
+                format!("{name}[{i}][{j}]")
+            } else {
+                format!("{name}[{i}]")
+            };
+            let err = number::too_large(py, name, &what, &item);
+            return Err(match err.value(py).setattr("index", i) {
+                Ok(()) => err,
+                Err(e) => e,
+            });
+        }
+    }
+    Ok(())
 }
 
 /// The kind of limits a path was planned under, owned.
@@ -321,9 +369,98 @@ pub struct Path {
     limits: OwnedLimits,
     angular_limits: Option<jerkplan::Limits>,
     shape: Shape,
+    /// The user's index of every planned way point (repeats merged).
+    source: Vec<usize>,
+    /// What was asked, for pickling.
+    request: PathRequest,
 }
 
 impl Path {
+    /// The user's per-way-point values as planned (merged like the
+    /// points), or `fill` everywhere when none were given.
+    fn applied(&self, values: Option<&[f64]>, fill: f64) -> Vec<f64> {
+        let m = self.plans.len();
+        let mut out: Vec<f64> = match values {
+            Some(v) => {
+                let mut out = Vec::with_capacity(m);
+                for (k, &i) in self.source.iter().enumerate() {
+                    let end = self.source.get(k + 1).copied().unwrap_or(i + 1);
+                    let run = v.get(i..end).unwrap_or(&[]);
+                    out.push(run.iter().copied().fold(f64::INFINITY, f64::min));
+                }
+                out
+            }
+            None => vec![fill; m],
+        };
+        out.iter_mut().for_each(|x| {
+            if x.is_nan() {
+                *x = f64::INFINITY;
+            }
+        });
+        out
+    }
+
+    /// The requested tightness per planned way point, 0 at the ends.
+    fn requested_tightness(&self) -> Vec<f64> {
+        let r = &self.request;
+        let mut t = self.applied(r.tight_each.as_deref(), r.tightness);
+        let m = t.len();
+        for k in [0, m.saturating_sub(1)] {
+            if let Some(x) = t.get_mut(k) {
+                *x = 0.0;
+            }
+        }
+        t
+    }
+
+    /// What changed of what the caller gave, as one `JerkplanWarning` each.
+    fn warn_changes(&self, py: Python<'_>) -> PyResult<()> {
+        let n = self.request.points.len() / self.dim.max(1);
+        let merged: Vec<usize> = (0..n).filter(|i| !self.source.contains(i)).collect();
+        if !merged.is_empty() {
+            output::warn(
+                py,
+                &format!(
+                    "points {merged:?} repeat the way point before them and were merged into it (Path.merged_waypoints; Path.source_indices maps the planned way points to yours)"
+                ),
+            )?;
+        }
+        if let Some(s) = &self.request.speeds {
+            for i in [0, n.saturating_sub(1)] {
+                if let Some(&x) = s.get(i).filter(|x| x.is_finite() && **x != 0.0) {
+                    output::warn(
+                        py,
+                        &format!(
+                            "speeds[{i}] = {} is ignored: a path starts and ends at rest (Path.speeds holds the speeds used)",
+                            errors::repr(py, x)
+                        ),
+                    )?;
+                }
+            }
+        }
+        let asked = self.requested_tightness();
+        let clamped: Vec<usize> = self
+            .plans
+            .iter()
+            .zip(&asked)
+            .enumerate()
+            .filter(|(_, (w, &a))| {
+                let e = w.effective_tightness();
+                e > 0.0 && e < a
+            })
+            .map(|(k, _)| self.source.get(k).copied().unwrap_or(k))
+            .collect();
+        if !clamped.is_empty() {
+            output::warn(
+                py,
+                &format!(
+                    "tightness clamped at way points {clamped:?} to half of an adjacent line, so that neighbouring blends do not overlap (Path.effective_tightness holds the values used)"
+                ),
+            )?;
+        }
+        Ok(())
+    }
+
     /// The core's view of the owned storage (never re-plans).
     fn view(&self) -> PyResult<jerkplan::path::Path<'_>> {
         jerkplan::path::Path::from_parts(
@@ -336,7 +473,7 @@ impl Path {
     }
 
     fn per_waypoint(&self, py: Python<'_>, f: impl Fn(&WaypointPlan) -> f64) -> Py<PyArray1<f64>> {
-        let x: Vec<f64> = self.plans.iter().map(f).collect();
+        let x: Vec<f64> = self.plans.iter().map(|w| unsigned_zero(f(w))).collect();
         PyArray1::from_vec(py, x).unbind()
     }
 }
@@ -379,6 +516,101 @@ impl Path {
     #[getter]
     fn waypoint_speeds(&self, py: Python<'_>) -> Py<PyArray1<f64>> {
         self.per_waypoint(py, WaypointPlan::speed)
+    }
+
+    /// The requested speed through every planned way point, shape ``(n,)``,
+    /// as the planner used it: ``inf`` where none was requested (``None``,
+    /// NaN), 0 at both ends (a path starts and ends at rest: a speed given
+    /// there is ignored, with a :class:`JerkplanWarning`), the lowest of a
+    /// run of merged repeats. The planned speeds are
+    /// :attr:`waypoint_speeds` (never above these).
+    ///
+    /// >>> import warnings, jerkplan as jp
+    /// >>> with warnings.catch_warnings(record=True) as w:
+    /// ...     warnings.simplefilter("always")
+    /// ...     path = jp.plan_path([[0, 0], [1, 0], [1, 1]], jp.Limits(1, 5, 50),
+    /// ...                         speeds=[0.5, 0.2, None])
+    /// >>> path.speeds.tolist(), [str(x.message)[:26] for x in w]
+    /// ([0.0, 0.2, 0.0], ['speeds[0] = 0.5 is ignored'])
+    #[getter]
+    fn speeds(&self, py: Python<'_>) -> Py<PyArray1<f64>> {
+        let mut s = self.applied(self.request.speeds.as_deref(), f64::INFINITY);
+        let m = s.len();
+        for k in [0, m.saturating_sub(1)] {
+            if let Some(x) = s.get_mut(k) {
+                *x = 0.0;
+            }
+        }
+        PyArray1::from_vec(py, s).unbind()
+    }
+
+    /// The requested tightness of every planned way point, shape ``(n,)``,
+    /// 0 at both ends (unused there); :attr:`effective_tightness` is what
+    /// the planner made of it.
+    #[getter]
+    fn tightness(&self, py: Python<'_>) -> Py<PyArray1<f64>> {
+        PyArray1::from_vec(py, self.requested_tightness()).unbind()
+    }
+
+    /// The user's indices of the way points merged into the one before
+    /// them (consecutive repeats: same coordinates, and same orientation
+    /// when oriented), a list, empty when none were.
+    ///
+    /// >>> import warnings, jerkplan as jp
+    /// >>> with warnings.catch_warnings():
+    /// ...     warnings.simplefilter("ignore", jp.JerkplanWarning)
+    /// ...     path = jp.plan_path([[0, 0], [1, 0], [1, 0], [1, 1]], jp.Limits(1, 5, 50))
+    /// >>> path.merged_waypoints, path.source_indices.tolist(), len(path.waypoints)
+    /// ([2], [0, 1, 3], 3)
+    #[getter]
+    fn merged_waypoints(&self) -> Vec<usize> {
+        let n = self.request.points.len() / self.dim.max(1);
+        (0..n).filter(|i| !self.source.contains(i)).collect()
+    }
+
+    /// For every planned way point (:attr:`waypoints`, the indices of
+    /// :attr:`pieces`), the index of the caller's way point it is, shape
+    /// ``(n,)``: ``0, 1, ..., n-1`` unless repeats were merged.
+    #[getter]
+    fn source_indices<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<u64>> {
+        let s: Vec<u64> = self.source.iter().map(|&i| i as u64).collect();
+        PyArray1::from_vec(py, s)
+    }
+
+    /// Pickling (and ``copy``): re-planned from the request as given, which
+    /// gives a bit-identical path (the planner is deterministic); no
+    /// warning is repeated.
+    ///
+    /// >>> import pickle, jerkplan as jp
+    /// >>> path = jp.plan_path([[0, 0], [1, 0], [1, 1]], jp.Limits(1, 5, 50), tightness=0.1)
+    /// >>> pickle.loads(pickle.dumps(path)).duration == path.duration
+    /// True
+    fn __reduce__(&self, py: Python<'_>) -> PyResult<(Py<PyAny>, Py<PyAny>)> {
+        let r = &self.request;
+        let f = py
+            .import("jerkplan._jerkplan")?
+            .getattr("_restore_path")?
+            .unbind();
+        let limits = match &r.limits {
+            OwnedLimits::Norm(l) => Py::new(py, Limits { inner: *l })?.into_any(),
+            OwnedLimits::PerAxis(a) => Py::new(py, a.clone())?.into_any(),
+        };
+        let orientation = match &r.orientation {
+            Some((q, l)) => Some((q.clone(), Py::new(py, Limits { inner: *l })?)),
+            None => None,
+        };
+        let args = (
+            r.points.clone(),
+            r.dim,
+            limits,
+            r.tightness,
+            r.tight_each.clone(),
+            r.speeds.clone(),
+            r.shape.name(),
+            orientation,
+        )
+            .into_pyobject(py)?;
+        Ok((f, args.into_any().unbind()))
     }
 
     /// The pieces in time order, each a :class:`PathPiece`.
@@ -430,17 +662,21 @@ impl Path {
     fn at<'py>(
         &self,
         py: Python<'py>,
-        t: f64,
+        t: &Bound<'_, PyAny>,
     ) -> PyResult<(
         Bound<'py, PyArray1<f64>>,
         Bound<'py, PyArray1<f64>>,
         Bound<'py, PyArray1<f64>>,
         Bound<'py, PyArray1<f64>>,
     )> {
+        let t = number(py, t, "t")?;
         errors::require_finite(py, "t", t)?;
         let d = self.dim;
         let (mut p, mut v, mut a, mut j) = (vec![0.0; d], vec![0.0; d], vec![0.0; d], vec![0.0; d]);
         self.view()?.at(t, &mut p, &mut v, &mut a, &mut j);
+        for x in [&mut p, &mut v, &mut a, &mut j] {
+            unsigned_zeros(x);
+        }
         Ok((
             PyArray1::from_vec(py, p),
             PyArray1::from_vec(py, v),
@@ -457,7 +693,7 @@ impl Path {
     fn orientation_at<'py>(
         &self,
         py: Python<'py>,
-        t: f64,
+        t: &Bound<'_, PyAny>,
     ) -> PyResult<
         Option<(
             Bound<'py, PyArray1<f64>>,
@@ -466,15 +702,17 @@ impl Path {
             Bound<'py, PyArray1<f64>>,
         )>,
     > {
+        let t = number(py, t, "t")?;
         errors::require_finite(py, "t", t)?;
-        Ok(self.view()?.orientation_at(t).map(|s| {
-            (
-                PyArray1::from_slice(py, &s.q),
-                PyArray1::from_slice(py, &s.w),
-                PyArray1::from_slice(py, &s.dw),
-                PyArray1::from_slice(py, &s.ddw),
-            )
-        }))
+        let row = |x: &[f64]| {
+            let mut x = x.to_vec();
+            unsigned_zeros(&mut x);
+            PyArray1::from_vec(py, x)
+        };
+        Ok(self
+            .view()?
+            .orientation_at(t)
+            .map(|s| (row(&s.q), row(&s.w), row(&s.dw), row(&s.ddw))))
     }
 
     /// Samples every ``dt`` seconds, with the rule of
@@ -487,7 +725,8 @@ impl Path {
     /// >>> s = path.sample(0.01)
     /// >>> s.p.shape == (len(s), 3), bool(s.t[-1] == path.duration), s.q is None
     /// (True, True, True)
-    fn sample(&self, py: Python<'_>, dt: f64) -> PyResult<PathSamples> {
+    fn sample(&self, py: Python<'_>, dt: &Bound<'_, PyAny>) -> PyResult<PathSamples> {
+        let dt = number(py, dt, "dt")?;
         let n = self.checked_count(py, dt)?;
         let view = self.view()?;
         let (d, oriented) = (self.dim, self.rotations.is_some());
@@ -523,10 +762,8 @@ impl Path {
     }
 
     /// How many samples :meth:`sample` returns for ``dt``.
-    fn sample_count(&self, py: Python<'_>, dt: f64) -> PyResult<u64> {
-        check_period(py, dt)?;
-        let ticks = jerkplan::sampling::tick_count(self.view()?.duration(), dt);
-        Ok(ticks.saturating_add(1))
+    fn sample_count(&self, py: Python<'_>, dt: &Bound<'_, PyAny>) -> PyResult<u64> {
+        self.count(py, number(py, dt, "dt")?)
     }
 
     fn __repr__(&self, py: Python<'_>) -> String {
@@ -552,8 +789,14 @@ impl Path {
 
 impl Path {
     /// The sample count for `dt`, refused beyond what fits in memory.
+    fn count(&self, py: Python<'_>, dt: f64) -> PyResult<u64> {
+        check_period(py, dt)?;
+        let ticks = jerkplan::sampling::tick_count(self.view()?.duration(), dt);
+        Ok(ticks.saturating_add(1))
+    }
+
     fn checked_count(&self, py: Python<'_>, dt: f64) -> PyResult<usize> {
-        let n = self.sample_count(py, dt)?;
+        let n = self.count(py, dt)?;
         // Numbers per sample; a segment's 5 columns may fill MAX_SAMPLES rows.
         let columns = 1 + 4 * self.dim as u64 + if self.rotations.is_some() { 13 } else { 0 };
         let cap = (5 * MAX_SAMPLES / columns).max(1);
@@ -618,8 +861,14 @@ impl PathColumns {
         }
     }
 
-    fn into_samples(self, py: Python<'_>, dt: f64, d: usize) -> PyResult<PathSamples> {
+    fn into_samples(mut self, py: Python<'_>, dt: f64, d: usize) -> PyResult<PathSamples> {
         let n = self.t.len();
+        for x in [&mut self.p, &mut self.v, &mut self.a, &mut self.j] {
+            unsigned_zeros(x);
+        }
+        for x in self.orientation.iter_mut().flatten() {
+            unsigned_zeros(x);
+        }
         let shaped = |x: Vec<f64>, cols: usize| -> PyResult<Py<PyArray2<f64>>> {
             Array2::from_shape_vec((n, cols), x)
                 .map(|a| a.into_pyarray(py).unbind())
@@ -908,6 +1157,9 @@ pub fn plan_path(
     let (tight, tight_each) = match tightness {
         None => (0.0, None),
         Some(t) if t.is_none() => (0.0, None),
+        Some(t) if t.is_instance_of::<PyInt>() || t.is_instance_of::<PyFloat>() => {
+            (number(py, t, "tightness")?, None)
+        }
         Some(t) => match t.extract::<f64>() {
             Ok(x) if !t.is_instance_of::<PyString>() => (x, None),
             _ => (0.0, Some(numbers(py, t, "tightness", false)?)),
@@ -951,33 +1203,181 @@ pub fn plan_path(
         }
         (None, _) => None,
     };
-    let options = PathOptions {
+    let request = PathRequest {
+        points: pts,
+        dim,
+        limits: owned,
         tightness: tight,
-        tightness_per_waypoint: tight_each.as_deref(),
-        speeds: speeds.as_deref(),
+        tight_each,
+        speeds,
+        shape,
+        orientation,
+    };
+    plan_request(py, request, true)
+}
+
+/// What `plan_path` was given, parsed (not yet merged): a `Path` keeps it,
+/// so that pickling re-plans it (bit-identical: the planner is
+/// deterministic).
+#[derive(Clone)]
+struct PathRequest {
+    points: Vec<f64>,
+    dim: usize,
+    limits: OwnedLimits,
+    tightness: f64,
+    tight_each: Option<Vec<f64>>,
+    speeds: Option<Vec<f64>>,
+    shape: Shape,
+    /// Quaternions (4 per way point) and the angular limits.
+    orientation: Option<(Vec<f64>, jerkplan::Limits)>,
+}
+
+/// The request with consecutive repeated way points merged (same
+/// coordinates, and same quaternion when oriented): the user's index of
+/// every kept way point, and the merged request's per-way-point values —
+/// the smallest speed and tightness of each run of repeats (a request only
+/// ever lowers a speed or a blend).
+struct Merged {
+    source: Vec<usize>,
+    points: Vec<f64>,
+    tight_each: Option<Vec<f64>>,
+    speeds: Option<Vec<f64>>,
+    quaternions: Option<Vec<f64>>,
+}
+
+fn merge_repeats(r: &PathRequest, n: usize) -> Merged {
+    let d = r.dim;
+    let row = |x: &[f64], i: usize, w: usize| x.get(i * w..(i + 1) * w).unwrap_or(&[]).to_vec();
+    let quats = r.orientation.as_ref().map(|(q, _)| q.as_slice());
+    let mut m = Merged {
+        source: Vec::with_capacity(n),
+        points: Vec::with_capacity(r.points.len()),
+        tight_each: r.tight_each.as_ref().map(|_| Vec::with_capacity(n)),
+        speeds: r.speeds.as_ref().map(|_| Vec::with_capacity(n)),
+        quaternions: quats.map(|_| Vec::with_capacity(4 * n)),
+    };
+    for i in 0..n {
+        let p = row(&r.points, i, d);
+        let repeat = m.source.last().is_some_and(|&k| {
+            row(&r.points, k, d) == p && quats.is_none_or(|q| row(q, k, 4) == row(q, i, 4))
+        });
+        let at = |x: &Option<Vec<f64>>| x.as_ref().and_then(|v| v.get(i).copied());
+        if repeat {
+            if let (Some(t), Some(x)) = (m.tight_each.as_mut(), at(&r.tight_each)) {
+                if let Some(last) = t.last_mut() {
+                    *last = last.min(x);
+                }
+            }
+            if let (Some(s), Some(x)) = (m.speeds.as_mut(), at(&r.speeds)) {
+                if let Some(last) = s.last_mut() {
+                    *last = last.min(x);
+                }
+            }
+            continue;
+        }
+        m.source.push(i);
+        m.points.extend_from_slice(&p);
+        if let (Some(t), Some(x)) = (m.tight_each.as_mut(), at(&r.tight_each)) {
+            t.push(x);
+        }
+        if let (Some(s), Some(x)) = (m.speeds.as_mut(), at(&r.speeds)) {
+            s.push(x);
+        }
+        if let (Some(o), Some(q)) = (m.quaternions.as_mut(), quats) {
+            o.extend_from_slice(&row(q, i, 4));
+        }
+    }
+    m
+}
+
+/// The index of a core error about the merged way points, as the user's.
+fn unmerged(err: Error, source: &[usize]) -> Error {
+    let user = |i: usize| source.get(i).copied().unwrap_or(i);
+    match err {
+        Error::NotFiniteAt { field, index } => Error::NotFiniteAt {
+            field,
+            index: user(index),
+        },
+        Error::OutOfDomainAt {
+            field,
+            index,
+            value,
+        } => Error::OutOfDomainAt {
+            field,
+            index: user(index),
+            value,
+        },
+        Error::RepeatedWaypoint { index } => Error::RepeatedWaypoint { index: user(index) },
+        other => other,
+    }
+}
+
+/// Plans a parsed request: merges repeated way points, plans in the core,
+/// and (with `warn`) tells the user with a :class:`JerkplanWarning` what was
+/// changed of what they gave: merged way points, end speeds ignored (a
+/// path starts and ends at rest), tightness clamped to half a line.
+fn plan_request(py: Python<'_>, request: PathRequest, warn: bool) -> PyResult<Path> {
+    let (dim, shape) = (request.dim, request.shape);
+    let n = request.points.len() / dim.max(1);
+    let context = Context {
+        points: &request.points,
+        dim,
+        tightness: request.tightness,
+        tight_each: request.tight_each.as_deref(),
+        speeds: request.speeds.as_deref(),
+        axes: match &request.limits {
+            OwnedLimits::PerAxis(a) => a.v.len(),
+            OwnedLimits::Norm(_) => 0,
+        },
+    };
+    // Lengths against the user's way points, before merging changes n.
+    for (field, values) in [
+        (Field::Tightness, &request.tight_each),
+        (Field::Speed, &request.speeds),
+    ] {
+        if let Some(v) = values.as_ref().filter(|v| v.len() != n) {
+            let err = Error::WrongLength {
+                field,
+                expected: n,
+                actual: v.len(),
+            };
+            return Err(path_error(py, err, &context));
+        }
+    }
+    let merged = merge_repeats(&request, n);
+    let m = merged.source.len();
+    let options = PathOptions {
+        tightness: request.tightness,
+        tightness_per_waypoint: merged.tight_each.as_deref(),
+        speeds: merged.speeds.as_deref(),
         shape,
     };
-    let mut plans = vec![WaypointPlan::default(); n];
-    let mut rotations = orientation
+    let mut plans = vec![WaypointPlan::default(); m];
+    let mut rotations = request
+        .orientation
         .as_ref()
-        .map(|_| vec![RotationPlan::default(); n]);
+        .map(|_| vec![RotationPlan::default(); m]);
     let result = {
         let axis_view;
-        let path_limits = match &owned {
+        let path_limits = match &request.limits {
             OwnedLimits::Norm(l) => PathLimits::Norm(*l),
             OwnedLimits::PerAxis(a) => {
                 axis_view = a.inner()?;
                 PathLimits::PerAxis(axis_view)
             }
         };
-        match (&orientation, rotations.as_mut()) {
-            (Some((q, lim)), Some(r)) => {
+        match (
+            &request.orientation,
+            &merged.quaternions,
+            rotations.as_mut(),
+        ) {
+            (Some((_, lim)), Some(q), Some(r)) => {
                 let o = Orientations {
                     quaternions: q,
                     limits: *lim,
                 };
                 jerkplan::path::plan_path_oriented(
-                    &pts,
+                    &merged.points,
                     dim,
                     &path_limits,
                     &options,
@@ -987,32 +1387,59 @@ pub fn plan_path(
                 )
                 .map(|_| ())
             }
-            _ => {
-                jerkplan::path::plan_path(&pts, dim, &path_limits, &options, &mut plans).map(|_| ())
-            }
+            _ => jerkplan::path::plan_path(&merged.points, dim, &path_limits, &options, &mut plans)
+                .map(|_| ()),
         }
     };
-    let context = Context {
-        points: &pts,
-        dim,
-        tightness: tight,
-        tight_each: tight_each.as_deref(),
-        speeds: speeds.as_deref(),
-        axes: match &owned {
-            OwnedLimits::PerAxis(a) => a.v.len(),
-            OwnedLimits::Norm(_) => 0,
-        },
-    };
-    result.map_err(|e| path_error(py, e, &context))?;
-    Ok(Path {
-        points: pts,
+    result.map_err(|e| path_error(py, unmerged(e, &merged.source), &context))?;
+    let path = Path {
+        points: merged.points,
         dim,
         plans,
         rotations,
-        limits: owned,
-        angular_limits: orientation.map(|(_, l)| l),
+        limits: request.limits.clone(),
+        angular_limits: request.orientation.as_ref().map(|(_, l)| *l),
         shape,
-    })
+        source: merged.source,
+        request,
+    };
+    if warn {
+        path.warn_changes(py)?;
+    }
+    Ok(path)
+}
+
+/// Re-plans a pickled :class:`Path` (its ``__reduce__``), without the
+/// warnings the first planning gave.
+#[pyfunction]
+#[allow(clippy::too_many_arguments)]
+fn _restore_path(
+    py: Python<'_>,
+    points: Vec<f64>,
+    dim: usize,
+    limits: &Bound<'_, PyAny>,
+    tightness: f64,
+    tight_each: Option<Vec<f64>>,
+    speeds: Option<Vec<f64>>,
+    shape: &str,
+    orientation: Option<(Vec<f64>, PyRef<'_, Limits>)>,
+) -> PyResult<Path> {
+    let limits = if let Ok(l) = limits.cast::<Limits>() {
+        OwnedLimits::Norm(l.get().inner)
+    } else {
+        OwnedLimits::PerAxis(limits.cast::<AxisLimits>()?.get().clone())
+    };
+    let request = PathRequest {
+        points,
+        dim,
+        limits,
+        tightness,
+        tight_each,
+        speeds,
+        shape: parse_shape(py, shape)?,
+        orientation: orientation.map(|(q, l)| (q, l.inner)),
+    };
+    plan_request(py, request, false)
 }
 
 /// What a path error message needs to quote the caller's values.
@@ -1155,5 +1582,6 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PathPiece>()?;
     m.add_class::<PathSamples>()?;
     m.add_function(pyo3::wrap_pyfunction!(plan_path, m)?)?;
+    m.add_function(pyo3::wrap_pyfunction!(_restore_path, m)?)?;
     Ok(())
 }

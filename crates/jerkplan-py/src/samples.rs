@@ -2,6 +2,7 @@
 //! one allocation per array, with the GIL released.
 
 use crate::errors;
+use crate::output::unsigned_zeros;
 use numpy::PyArray1;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -109,6 +110,9 @@ pub fn sample(py: Python<'_>, segment: &jerkplan::Segment, dt: f64) -> PyResult<
             c.v.push(s.state.v);
             c.a.push(s.state.a);
             c.j.push(s.state.j);
+        }
+        for x in [&mut c.p, &mut c.v, &mut c.a, &mut c.j] {
+            unsigned_zeros(x);
         }
         c
     });

@@ -4,6 +4,8 @@
 
 use crate::errors;
 use crate::limits::Limits;
+use crate::number::{number, optional_number};
+use crate::output::{unsigned_zero, unsigned_zeros};
 use crate::samples::{self, Samples};
 use jerkplan::{Case, Field, Shape};
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
@@ -48,22 +50,33 @@ use pyo3::prelude::*;
 /// >>> bool(abs(s.v).max() <= lim.vmax)
 /// True
 #[pyfunction]
-#[pyo3(signature = (p1, p2, v1 = 0.0, v2 = 0.0, limits = None, shape = "sine"))]
+#[pyo3(
+    signature = (p1, p2, v1 = None, v2 = None, limits = None, shape = "sine"),
+    text_signature = "(p1, p2, v1=0.0, v2=0.0, limits=None, shape=\"sine\")"
+)]
 pub fn plan_segment(
     py: Python<'_>,
-    p1: f64,
-    p2: f64,
-    v1: f64,
-    v2: f64,
+    p1: &Bound<'_, PyAny>,
+    p2: &Bound<'_, PyAny>,
+    v1: Option<&Bound<'_, PyAny>>,
+    v2: Option<&Bound<'_, PyAny>>,
     limits: Option<PyRef<'_, Limits>>,
     shape: &str,
 ) -> PyResult<Segment> {
+    let p1 = number(py, p1, "p1")?;
+    let p2 = number(py, p2, "p2")?;
+    let v1 = optional_number(py, v1, "v1")?.unwrap_or(0.0);
+    let v2 = optional_number(py, v2, "v2")?.unwrap_or(0.0);
     let limits = limits
         .map(|l| l.inner)
         .ok_or_else(|| errors::missing_argument("plan_segment", "limits"))?;
     let shape = parse_shape(py, shape)?;
     jerkplan::plan_segment(p1, p2, v1, v2, &limits, shape)
-        .map(|inner| Segment { inner, limits })
+        .map(|inner| Segment {
+            inner,
+            limits,
+            request: [p1, p2, v1, v2],
+        })
         .map_err(|e| {
             errors::to_py(py, e, |f| match f {
                 Field::StartPosition => p1,
@@ -106,6 +119,9 @@ pub fn parse_shape(py: Python<'_>, name: &str) -> PyResult<Shape> {
 pub struct Segment {
     inner: jerkplan::Segment,
     limits: jerkplan::Limits,
+    /// `p1, p2, v1, v2` as given: pickling re-plans from them (the planner
+    /// is deterministic, so the copy is bit-identical).
+    request: [f64; 4],
 }
 
 #[pymethods]
@@ -122,7 +138,8 @@ impl Segment {
     #[getter]
     fn control_points<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let cps = self.inner.control_points();
-        let flat: Vec<f64> = cps.iter().flat_map(|c| [c.t, c.p, c.v, c.a]).collect();
+        let mut flat: Vec<f64> = cps.iter().flat_map(|c| [c.t, c.p, c.v, c.a]).collect();
+        unsigned_zeros(&mut flat);
         PyArray1::from_vec(py, flat).reshape([cps.len(), 4])
     }
 
@@ -179,10 +196,16 @@ impl Segment {
     /// >>> seg = jp.plan_segment(0, 1, limits=jp.Limits(1, 1, 1), shape="smooth")
     /// >>> seg.at(-5.0)
     /// (0.0, 0.0, 0.0, 0.0)
-    fn at(&self, py: Python<'_>, t: f64) -> PyResult<(f64, f64, f64, f64)> {
+    fn at(&self, py: Python<'_>, t: &Bound<'_, PyAny>) -> PyResult<(f64, f64, f64, f64)> {
+        let t = number(py, t, "t")?;
         errors::require_finite(py, "t", t)?;
         let s = self.inner.at(t);
-        Ok((s.p, s.v, s.a, s.j))
+        Ok((
+            unsigned_zero(s.p),
+            unsigned_zero(s.v),
+            unsigned_zero(s.a),
+            unsigned_zero(s.j),
+        ))
     }
 
     /// Samples every ``dt`` seconds: ``t = k*dt`` for every ``k*dt <
@@ -194,15 +217,35 @@ impl Segment {
     /// >>> s = seg.sample(0.01)
     /// >>> float(s.t[1]), bool(s.t[-1] == seg.duration), len(s) == seg.sample_count(0.01)
     /// (0.01, True, True)
-    fn sample(&self, py: Python<'_>, dt: f64) -> PyResult<Samples> {
-        samples::sample(py, &self.inner, dt)
+    fn sample(&self, py: Python<'_>, dt: &Bound<'_, PyAny>) -> PyResult<Samples> {
+        samples::sample(py, &self.inner, number(py, dt, "dt")?)
     }
 
     /// How many samples :meth:`sample` returns for ``dt``.
-    fn sample_count(&self, py: Python<'_>, dt: f64) -> PyResult<u64> {
+    fn sample_count(&self, py: Python<'_>, dt: &Bound<'_, PyAny>) -> PyResult<u64> {
+        let dt = number(py, dt, "dt")?;
         self.inner
             .sample_count(dt)
             .map_err(|e| errors::to_py(py, e, |_| dt))
+    }
+
+    /// Pickling (and ``copy``): re-planned from the request, which gives
+    /// a bit-identical segment (the planner is deterministic).
+    ///
+    /// >>> import copy, pickle, jerkplan as jp
+    /// >>> seg = jp.plan_segment(0.0, 3.0, limits=jp.Limits(1.0, 2.0, 10.0))
+    /// >>> again = pickle.loads(pickle.dumps(seg))
+    /// >>> again.duration == seg.duration, copy.deepcopy(seg).case == seg.case
+    /// (True, True)
+    fn __reduce__(&self, py: Python<'_>) -> PyResult<(Py<PyAny>, Py<PyAny>)> {
+        let [p1, p2, v1, v2] = self.request;
+        let f = py
+            .import("jerkplan._jerkplan")?
+            .getattr("plan_segment")?
+            .unbind();
+        let limits = Py::new(py, Limits { inner: self.limits })?;
+        let args = (p1, p2, v1, v2, limits, self.shape()).into_pyobject(py)?;
+        Ok((f, args.into_any().unbind()))
     }
 
     fn __repr__(&self, py: Python<'_>) -> String {

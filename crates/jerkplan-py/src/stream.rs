@@ -11,6 +11,8 @@
 
 use crate::errors;
 use crate::limits::Limits;
+use crate::number::{integer, number, optional_number};
+use crate::output::unsigned_zeros;
 use crate::path::{indexed_error, numbers, type_name, AxisLimits, PathPiece};
 use crate::samples::MAX_SAMPLES;
 use crate::segment::parse_shape;
@@ -56,7 +58,7 @@ pyo3::create_exception!(
 /// coordinates, each `Vec` holding both (window 0 its first half, window 1
 /// its second, split by the core's [`split_windows`]); sized once, never
 /// reallocated.
-#[derive(Debug)]
+#[derive(Clone, Debug)]
 struct VecBuffers {
     dim: usize,
     capacity: usize,
@@ -175,6 +177,7 @@ fn outcome_name(o: PushOutcome) -> &'static str {
 }
 
 /// The limits a stream was made with, to hand back.
+#[derive(Clone)]
 enum OwnedLimits {
     Norm(Limits),
     PerAxis(AxisLimits),
@@ -259,12 +262,143 @@ pub struct Stream {
     shape: Shape,
     tightness: f64,
     capacity: usize,
+    /// The constructor's `start` and `start_orientation`, and every call
+    /// that changed the stream since, for pickling: replaying them on a new
+    /// stream gives the same state, bit for bit (the core is deterministic
+    /// and keeps time as a tick count).
+    start: Vec<f64>,
+    start_orientation: Option<[f64; 4]>,
+    history: Vec<Event>,
+}
+
+/// One call that changed a [`Stream`] (failed calls change nothing and
+/// are not kept). Runs of set-points are one event.
+#[derive(Clone, Debug)]
+enum Event {
+    Push {
+        point: Vec<f64>,
+        speed: Option<f64>,
+        tightness: Option<f64>,
+        orientation: Option<[f64; 4]>,
+    },
+    Ticks(u64),
+    Stop,
+}
+
+impl Event {
+    /// As plain Python data: `("push", point, speed, tightness,
+    /// orientation)`, `("ticks", n)`, `("stop",)`.
+    fn to_py(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
+        Ok(match self {
+            Event::Push {
+                point,
+                speed,
+                tightness,
+                orientation,
+            } => ("push", point.clone(), *speed, *tightness, *orientation)
+                .into_pyobject(py)?
+                .into_any()
+                .unbind(),
+            Event::Ticks(n) => ("ticks", *n).into_pyobject(py)?.into_any().unbind(),
+            Event::Stop => ("stop",).into_pyobject(py)?.into_any().unbind(),
+        })
+    }
 }
 
 impl Stream {
     fn dims(&self) -> usize {
         self.inner.dim()
     }
+
+    /// Records `n` set-points taken (one event per run).
+    fn ticked(&mut self, n: u64) {
+        if n == 0 {
+            return;
+        }
+        match self.history.last_mut() {
+            Some(Event::Ticks(k)) => *k = k.saturating_add(n),
+            _ => self.history.push(Event::Ticks(n)),
+        }
+    }
+
+    /// Replays a pickled history (`_restore_stream`).
+    fn replay(&mut self, py: Python<'_>, history: &Bound<'_, PyAny>) -> PyResult<()> {
+        let corrupt = |what: &str| PyValueError::new_err(format!("not a Stream's history: {what}"));
+        for event in history.try_iter()? {
+            let event = event?;
+            let kind: String = event.get_item(0)?.extract()?;
+            match kind.as_str() {
+                "push" => {
+                    let point: Vec<f64> = event.get_item(1)?.extract()?;
+                    let speed: Option<f64> = event.get_item(2)?.extract()?;
+                    let tightness: Option<f64> = event.get_item(3)?.extract()?;
+                    let q: Option<[f64; 4]> = event.get_item(4)?.extract()?;
+                    let pushed = match &q {
+                        Some(q) => self.inner.push_oriented(&point, q, speed, tightness),
+                        None => self.inner.push(&point, speed, tightness),
+                    };
+                    pushed.map_err(|e| corrupt(&e.to_string()))?;
+                    self.history.push(Event::Push {
+                        point,
+                        speed,
+                        tightness,
+                        orientation: q,
+                    });
+                }
+                "ticks" => {
+                    let n: u64 = event.get_item(1)?.extract()?;
+                    let d = self.dims();
+                    let stream = &mut self.inner;
+                    py.detach(|| {
+                        let mut row = [[0.0; MAX_STREAM_AXES]; 4];
+                        let [p, v, a, j] = &mut row;
+                        for _ in 0..n {
+                            stream.next(&mut p[..d], &mut v[..d], &mut a[..d], &mut j[..d]);
+                        }
+                    });
+                    self.ticked(n);
+                }
+                "stop" => {
+                    self.inner.stop().map_err(|e| corrupt(&e.to_string()))?;
+                    self.history.push(Event::Stop);
+                }
+                other => return Err(corrupt(&format!("unknown event {other:?}"))),
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Unpickles a :class:`Stream` (its ``__reduce__``): a new stream from the
+/// constructor's arguments, then every recorded push, stop and run of
+/// set-points replayed, in order.
+#[pyfunction]
+#[allow(clippy::too_many_arguments)]
+fn _restore_stream(
+    py: Python<'_>,
+    limits: &Bound<'_, PyAny>,
+    period: &Bound<'_, PyAny>,
+    start: &Bound<'_, PyAny>,
+    shape: &str,
+    capacity: Option<&Bound<'_, PyAny>>,
+    tightness: Option<&Bound<'_, PyAny>>,
+    start_orientation: Option<&Bound<'_, PyAny>>,
+    angular_limits: Option<&Bound<'_, PyAny>>,
+    history: &Bound<'_, PyAny>,
+) -> PyResult<Stream> {
+    let mut s = Stream::new(
+        py,
+        limits,
+        period,
+        start,
+        shape,
+        capacity,
+        tightness,
+        start_orientation,
+        angular_limits,
+    )?;
+    s.replay(py, history)?;
+    Ok(s)
 }
 
 /// Translates an error of the core's `Stream::new` (or `new_oriented`,
@@ -520,21 +654,27 @@ fn push_error(
 impl Stream {
     #[new]
     #[pyo3(
-        signature = (limits, period, *, start, shape = "sine", capacity = 16, tightness = 0.0, start_orientation = None, angular_limits = None),
+        signature = (limits, period, *, start, shape = "sine", capacity = None, tightness = None, start_orientation = None, angular_limits = None),
         text_signature = "(limits, period, *, start, shape=\"sine\", capacity=16, tightness=0.0, start_orientation=None, angular_limits=None)"
     )]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
         limits: &Bound<'_, PyAny>,
-        period: f64,
+        period: &Bound<'_, PyAny>,
         start: &Bound<'_, PyAny>,
         shape: &str,
-        capacity: i64,
-        tightness: f64,
+        capacity: Option<&Bound<'_, PyAny>>,
+        tightness: Option<&Bound<'_, PyAny>>,
         start_orientation: Option<&Bound<'_, PyAny>>,
         angular_limits: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
+        let period = number(py, period, "period")?;
+        let capacity = match capacity.filter(|c| !c.is_none()) {
+            Some(c) => integer(py, c, "capacity")?,
+            None => 16,
+        };
+        let tightness = optional_number(py, tightness, "tightness")?.unwrap_or(0.0);
         let start = numbers(py, start, "start", false)?;
         let dim = start.len();
         // The core checks these too, but only once the storage exists:
@@ -645,10 +785,13 @@ impl Stream {
         Ok(Stream {
             inner,
             limits: owned,
+            start_orientation: orientation.as_ref().map(|(q, _)| *q),
             angular_limits: orientation.map(|(_, l)| l),
             shape,
             tightness,
             capacity,
+            start,
+            history: Vec::new(),
         })
     }
 
@@ -706,10 +849,12 @@ impl Stream {
         &mut self,
         py: Python<'_>,
         point: &Bound<'_, PyAny>,
-        speed: Option<f64>,
-        tightness: Option<f64>,
+        speed: Option<&Bound<'_, PyAny>>,
+        tightness: Option<&Bound<'_, PyAny>>,
         orientation: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<&'static str> {
+        let speed = optional_number(py, speed, "speed")?;
+        let tightness = optional_number(py, tightness, "tightness")?;
         let point = numbers(py, point, "point", false)?;
         let dim = self.dims();
         let q = match (
@@ -741,9 +886,16 @@ impl Stream {
             Some(q) => self.inner.push_oriented(&point, q, speed, tightness),
             None => self.inner.push(&point, speed, tightness),
         };
-        pushed
+        let outcome = pushed
             .map(outcome_name)
-            .map_err(|e| push_error(py, e, &point, q.as_ref(), speed, tightness, dim))
+            .map_err(|e| push_error(py, e, &point, q.as_ref(), speed, tightness, dim))?;
+        self.history.push(Event::Push {
+            point,
+            speed,
+            tightness,
+            orientation: q,
+        });
+        Ok(outcome)
     }
 
     /// The set-point of the next period, a :class:`SetPoint` (``t``,
@@ -755,7 +907,15 @@ impl Stream {
         let d = self.dims();
         let (mut p, mut v, mut a, mut j) = (vec![0.0; d], vec![0.0; d], vec![0.0; d], vec![0.0; d]);
         let sp = self.inner.next(&mut p, &mut v, &mut a, &mut j);
-        let row = |x: &[f64]| PyArray1::from_slice(py, x).unbind();
+        self.ticked(1);
+        for x in [&mut p, &mut v, &mut a, &mut j] {
+            unsigned_zeros(x);
+        }
+        let row = |x: &[f64]| {
+            let mut x = x.to_vec();
+            unsigned_zeros(&mut x);
+            PyArray1::from_vec(py, x).unbind()
+        };
         SetPoint {
             orientation: self
                 .inner
@@ -785,7 +945,13 @@ impl Stream {
     /// >>> out.t.tolist(), out.p.shape, out.status.tolist()
     /// ([0.0, 0.01, 0.02, 0.03, 0.04], (5, 2), ['moving', 'moving', 'moving', 'moving', 'moving'])
     #[pyo3(signature = (n, until_done = false))]
-    fn take(&mut self, py: Python<'_>, n: i64, until_done: bool) -> PyResult<StreamSamples> {
+    fn take(
+        &mut self,
+        py: Python<'_>,
+        n: &Bound<'_, PyAny>,
+        until_done: bool,
+    ) -> PyResult<StreamSamples> {
+        let n = integer(py, n, "n")?;
         let d = self.dims();
         let oriented = self.angular_limits.is_some();
         // q (4) and w, dw, ddw (3 each) with orientations.
@@ -829,6 +995,7 @@ impl Stream {
             }
             c
         });
+        self.ticked(cols.t.len() as u64);
         cols.into_samples(py, self.inner.period(), d)
     }
 
@@ -841,9 +1008,81 @@ impl Stream {
     /// rest; then a push continues from where it stopped. At rest or already
     /// stopping it does nothing and returns 0.
     fn stop(&mut self, py: Python<'_>) -> PyResult<usize> {
-        self.inner
+        let dropped = self
+            .inner
             .stop()
-            .map_err(|e| errors::to_py(py, e, |_| f64::NAN))
+            .map_err(|e| errors::to_py(py, e, |_| f64::NAN))?;
+        self.history.push(Event::Stop);
+        Ok(dropped)
+    }
+
+    /// An independent copy that resumes exactly where this stream is: the
+    /// same set-points, bit for bit, for the same later calls.
+    ///
+    /// >>> import copy, jerkplan as jp
+    /// >>> s = jp.Stream(jp.Limits(1.0, 5.0, 50.0), 0.01, start=[0.0])
+    /// >>> s.push([1.0]), len(s.take(10))
+    /// ('from-rest', 10)
+    /// >>> c = copy.copy(s)
+    /// >>> bool((c.take(50).p == s.take(50).p).all()), c.time == s.time
+    /// (True, True)
+    fn __copy__(&self) -> Stream {
+        Stream {
+            inner: self.inner.clone(),
+            limits: self.limits.clone(),
+            angular_limits: self.angular_limits,
+            shape: self.shape,
+            tightness: self.tightness,
+            capacity: self.capacity,
+            start: self.start.clone(),
+            start_orientation: self.start_orientation,
+            history: self.history.clone(),
+        }
+    }
+
+    /// As :meth:`__copy__` (a stream holds no Python objects to copy deeper).
+    fn __deepcopy__(&self, _memo: &Bound<'_, PyAny>) -> Stream {
+        self.__copy__()
+    }
+
+    /// Pickling: the constructor's arguments and the history of pushes,
+    /// stops and runs of set-points (one entry per run, however long), which
+    /// unpickling replays: the restored stream resumes exactly where this one
+    /// was, bit for bit. Its size grows with the pushes and stops, not with
+    /// the set-points; unpickling takes the time of the set-points replayed
+    /// (the core's ``next``, about 70 ns each).
+    ///
+    /// >>> import pickle, jerkplan as jp
+    /// >>> s = jp.Stream(jp.Limits(1.0, 5.0, 50.0), 0.01, start=[0.0])
+    /// >>> s.push([1.0]), len(s.take(10))
+    /// ('from-rest', 10)
+    /// >>> r = pickle.loads(pickle.dumps(s))
+    /// >>> r.time == s.time, bool((r.take(50).p == s.take(50).p).all())
+    /// (True, True)
+    fn __reduce__(&self, py: Python<'_>) -> PyResult<(Py<PyAny>, Py<PyAny>)> {
+        let f = py
+            .import("jerkplan._jerkplan")?
+            .getattr("_restore_stream")?
+            .unbind();
+        let limits = self.limits(py)?;
+        let history: Vec<Py<PyAny>> = self
+            .history
+            .iter()
+            .map(|e| e.to_py(py))
+            .collect::<PyResult<_>>()?;
+        let args = (
+            limits,
+            self.inner.period(),
+            self.start.clone(),
+            self.shape.name(),
+            self.capacity,
+            self.tightness,
+            self.start_orientation,
+            self.angular_limits,
+            history,
+        )
+            .into_pyobject(py)?;
+        Ok((f, args.into_any().unbind()))
     }
 
     /// What the stream is doing at :attr:`time`: ``"done"`` (at rest at the
@@ -1100,8 +1339,16 @@ impl StreamColumns {
         }
     }
 
-    fn into_samples(self, py: Python<'_>, dt: f64, d: usize) -> PyResult<StreamSamples> {
+    fn into_samples(mut self, py: Python<'_>, dt: f64, d: usize) -> PyResult<StreamSamples> {
         let n = self.t.len();
+        for x in [&mut self.p, &mut self.v, &mut self.a, &mut self.j] {
+            unsigned_zeros(x);
+        }
+        if let Some(OrientationColumns(o)) = self.orientation.as_mut() {
+            for x in o {
+                unsigned_zeros(x);
+            }
+        }
         let shaped_as = |x: Vec<f64>, cols: usize| -> PyResult<Py<PyArray2<f64>>> {
             Array2::from_shape_vec((n, cols), x)
                 .map(|a| a.into_pyarray(py).unbind())
@@ -1254,6 +1501,7 @@ impl StreamSamples {
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
     m.add_class::<Stream>()?;
+    m.add_function(pyo3::wrap_pyfunction!(_restore_stream, m)?)?;
     m.add_class::<SetPoint>()?;
     m.add_class::<StreamSamples>()?;
     // Shown as `jerkplan.WindowFullError`, where users import it from.
