@@ -11,6 +11,10 @@
 #include <cstdio>
 #include <memory>
 
+// -0.0 as 0.0 (x + 0.0 changes nothing else, IEEE 754): the CSV shows no
+// "-0" for a rest reached from a negative velocity.
+static double z(double x) { return x + 0.0; }
+
 namespace {
 
 // The library owns the handle; unique_ptr frees it.
@@ -80,8 +84,8 @@ int main() {
     if ((s = jp_path_at(path.get(), t, p.data(), v.data(), a.data(), j.data(), dim)) != JP_OK) {
       return fail("jp_path_at", s);
     }
-    std::printf("%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", t, p[0], p[1], v[0], v[1], a[0],
-                a[1], j[0], j[1]);
+    std::printf("%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", t, z(p[0]), z(p[1]), z(v[0]),
+                z(v[1]), z(a[0]), z(a[1]), z(j[0]), z(j[1]));
     if (last) {
       break;
     }

@@ -23,6 +23,10 @@
 #include <cstdlib>
 #include <memory>
 
+// -0.0 as 0.0 (x + 0.0 changes nothing else, IEEE 754): the CSV shows no
+// "-0" for a rest reached from a negative velocity.
+static double z(double x) { return x + 0.0; }
+
 namespace {
 
 // The library owns the handle; unique_ptr frees it.
@@ -108,8 +112,8 @@ int main(int argc, char **argv) {
       return fail("jp_stream_next", s);
     }
     ++setpoints;
-    std::printf("%.3f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", sp.t, p[0], p[1], v[0], v[1],
-                a[0], a[1], j[0], j[1]);
+    std::printf("%.3f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", sp.t, z(p[0]), z(p[1]), z(v[0]),
+                z(v[1]), z(a[0]), z(a[1]), z(j[0]), z(j[1]));
     const std::array<double, 3> ratio = {norm(v) / vmax, norm(a) / amax, norm(j) / jmax};
     for (std::size_t i = 0; i < ratio.size(); ++i) {
       worst[i] = std::fmax(worst[i], ratio[i]);

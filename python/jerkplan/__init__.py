@@ -41,7 +41,12 @@ the value (and, for one way point's value, its index); :class:`InfeasibleError`
 (a ``ValueError``) carries the reachable bound of a request that cannot be met.
 A stream refuses a push it cannot take now with :class:`WindowFullError` or
 :class:`StoppingError` (``RuntimeError`` subclasses: the point is fine, the
-stream's state is not; push it again later).
+stream's state is not; push it again later). A value the planner changed or
+ignored (repeated way points merged, a speed at a path's end, a tightness
+clamped to half a line) is said with a :class:`JerkplanWarning` (a
+``UserWarning``), and the returned object's fields hold what was used.
+:class:`Segment`, :class:`Path` and :class:`Stream` pickle and copy; a
+restored stream resumes bit for bit where the original was.
 """
 
 from jerkplan._jerkplan import (
@@ -53,6 +58,7 @@ from jerkplan._jerkplan import (
     SHAPES,
     AxisLimits,
     InfeasibleError,
+    JerkplanWarning,
     Limits,
     Path,
     PathPiece,
@@ -79,6 +85,7 @@ __all__ = [
     "SHAPES",
     "AxisLimits",
     "InfeasibleError",
+    "JerkplanWarning",
     "Limits",
     "Path",
     "PathPiece",

@@ -415,7 +415,9 @@ def write_csv(
     s = trajectory.sample(dt)
     oriented = s.q is not None and s.w is not None
     columns = [s.t, s.p, s.v, s.a, s.j] + ([s.q, s.w] if oriented else [])
-    table = np.column_stack(columns)
+    # + 0.0 turns -0.0 into 0.0 and changes nothing else (IEEE 754): a CSV
+    # shows no "-0.0" at rest.
+    table = np.column_stack(columns) + 0.0
     n = table.shape[0]
     with (
         atomic_write(path) as f,
@@ -475,6 +477,17 @@ def trajectory_document(trajectory: Trajectory) -> dict[str, Any]:
     return doc
 
 
+def unsigned_zeros(x: Any) -> Any:
+    """``x`` (nested lists, dicts, floats) with every ``-0.0`` as ``0.0``."""
+    if isinstance(x, float):
+        return x + 0.0
+    if isinstance(x, list):
+        return [unsigned_zeros(v) for v in x]
+    if isinstance(x, dict):
+        return {k: unsigned_zeros(v) for k, v in x.items()}
+    return x
+
+
 def _limits_document(lim: Limits | AxisLimits) -> dict[str, Any]:
     if isinstance(lim, AxisLimits):
         return {k: getattr(lim, k).tolist() for k in LIMIT_KEYS}
@@ -483,7 +496,7 @@ def _limits_document(lim: Limits | AxisLimits) -> dict[str, Any]:
 
 def write_json(path: str | os.PathLike[str], trajectory: Trajectory) -> None:
     """Writes :func:`trajectory_document` (floats in full precision)."""
-    doc = trajectory_document(trajectory)
+    doc = unsigned_zeros(trajectory_document(trajectory))
     with atomic_write(path) as f:
         json.dump(doc, f, indent=2, allow_nan=False)
         f.write("\n")

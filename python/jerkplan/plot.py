@@ -25,11 +25,31 @@ from jerkplan.trajectory import SampleTable, Trajectory
 #: Plot formats ``--plot`` accepts, by file suffix.
 PLOT_FORMATS = {".png": "png", ".svg": "svg", ".pdf": "pdf"}
 
-#: Samples per trajectory drawn (the plot's own period is duration / this).
+#: Samples per trajectory at least (the plot's own period is duration / this).
 PLOT_SAMPLES = 4000
 
+#: Samples per piece at least, so that the shortest blends and ramps are
+#: resolved (their peaks are what the plot must show) ...
+SAMPLES_PER_PIECE = 64
+
+#: ... but no more numbers than this are sampled for one plot.
+MAX_PLOT_NUMBERS = 20_000_000
+
+#: Columns drawn per axis: each keeps the min and max of its samples (an
+#: envelope), so peaks stay visible however many samples fall in a pixel.
+PLOT_COLUMNS = 2000
+
+#: Way points labelled (and their tightness drawn) in a 2-D path plot.
+MAX_LABELLED_WAYPOINTS = 60
+
 SHAPE_COLOURS = {"sine": "#1f77b4", "smooth": "#2ca02c", "constant-jerk": "#d62728"}
-AXIS_COLOURS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b", "#e377c2")
+#: matplotlib's tab10: axis k gets colour k % 10 and line style k // 10,
+#: so 40 axes are told apart.
+AXIS_COLOURS = (
+    "#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
+    "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf",
+)  # fmt: skip
+AXIS_LINESTYLES = ("-", "--", "-.", ":")
 PIECE_COLOURS = {"straight": "#1f77b4", "blend": "#ff7f0e"}
 LIMIT_STYLE = {"color": "#555555", "linestyle": (0, (5, 3)), "linewidth": 1.0, "zorder": 1}
 NORM_COLOUR = "#222222"
@@ -43,10 +63,77 @@ def _labels(units: str | None) -> list[str]:
     return [f"p [{units}]", f"v [{units}/s]", f"a [{units}/s²]", f"j [{units}/s³]"]
 
 
+def axis_style(colours: Sequence[str], k: int) -> tuple[str, str]:
+    """Colour and line style of axis ``k``: the colours cycle, and each
+    cycle gets the next line style."""
+    n = len(colours)
+    return colours[k % n], AXIS_LINESTYLES[(k // n) % len(AXIS_LINESTYLES)]
+
+
 def plot_samples(traj: Trajectory) -> SampleTable:
-    """Dense samples for drawing: ``PLOT_SAMPLES`` over the duration."""
-    dt = traj.duration / PLOT_SAMPLES if traj.duration > 0 else 1.0
-    return traj.sample(dt)
+    """Dense samples for drawing: ``PLOT_SAMPLES``, or ``SAMPLES_PER_PIECE``
+    per piece, over the duration (at most ``MAX_PLOT_NUMBERS`` numbers)."""
+    if traj.duration <= 0:
+        return traj.sample(1.0)
+    per_sample = 1 + 4 * traj.dimension
+    n = max(PLOT_SAMPLES, SAMPLES_PER_PIECE * len(traj.pieces))
+    n = max(2, min(n, MAX_PLOT_NUMBERS // per_sample))
+    return traj.sample(traj.duration / n)
+
+
+def envelope(t: np.ndarray, y: np.ndarray, columns: int = PLOT_COLUMNS):
+    """At most ``2 * columns`` points of ``(t, y)`` (``y`` shaped ``(n,)`` or
+    ``(n, d)``) that draw like all of them: per column of equal sample
+    count, its minimum and its maximum in time order. Short series are
+    returned as they are."""
+    n = len(t)
+    if n <= 2 * columns:
+        return t, y
+    per = -(-n // columns)  # ceil
+    pad = per * columns - n
+    idx = np.concatenate([np.arange(n), np.full(pad, n - 1)]).reshape(columns, per)
+    y2 = y.reshape(n, -1)
+    out_t = np.empty((columns * 2, y2.shape[1]))
+    out_y = np.empty((columns * 2, y2.shape[1]))
+    for k in range(y2.shape[1]):
+        block = y2[idx, k]
+        lo, hi = np.argmin(block, axis=1), np.argmax(block, axis=1)
+        first = np.minimum(lo, hi)
+        second = np.maximum(lo, hi)
+        rows = np.arange(columns)
+        pick = np.stack([idx[rows, first], idx[rows, second]], axis=1).ravel()
+        out_t[:, k] = t[pick]
+        out_y[:, k] = y2[pick, k]
+    if y.ndim == 1:
+        return out_t[:, 0], out_y[:, 0]
+    return out_t, out_y
+
+
+def _plot_axes(ax: Axes, t: np.ndarray, data: np.ndarray, colours: Sequence[str], **kw) -> None:
+    """One decimated line per column of ``data`` (``(n, d)``)."""
+    for k in range(data.shape[1]):
+        te, ye = envelope(t, data[:, k])
+        colour, style = axis_style(colours, k)
+        ax.plot(te, ye, color=colour, linestyle=style, **kw)
+
+
+def _shade_blends(ax: Axes, traj: Trajectory) -> None:
+    """The blends' time spans shaded, as one collection (fast for many)."""
+    from matplotlib.collections import PolyCollection
+
+    spans = [(p.start, p.end) for p in traj.pieces if p.kind == "blend"]
+    if not spans:
+        return
+    verts = [[(a, 0.0), (a, 1.0), (b, 1.0), (b, 0.0)] for a, b in spans]
+    ax.add_collection(
+        PolyCollection(
+            verts,
+            facecolors=PIECE_COLOURS["blend"],
+            alpha=0.09,
+            linewidths=0,
+            transform=ax.get_xaxis_transform(),
+        )
+    )
 
 
 def _draw_stack(
@@ -71,9 +158,10 @@ def _draw_stack(
     bound_names = (None, "vmax", "amax", "jmax")
     for row, ax in enumerate(axes):
         for k in range(traj.dimension):
-            colour = colours[k % len(colours)]
+            colour, style = axis_style(colours, k)
             label = names[k] if names else None
-            ax.plot(s.t, series[row][:, k], color=colour, linewidth=1.6, label=label, zorder=3)
+            te, ye = envelope(s.t, series[row][:, k])
+            ax.plot(te, ye, color=colour, ls=style, linewidth=1.6, label=label, zorder=3)
             pts = points[row]
             if pts is not None:
                 ax.plot(
@@ -111,12 +199,9 @@ def _draw_path_stack(
     norms = not per_axis and traj.dimension > 1
     other = plot_samples(compare) if compare is not None else None
     for row, ax in enumerate(axes):
-        for piece in traj.pieces:
-            if piece.kind == "blend":
-                ax.axvspan(piece.start, piece.end, color=PIECE_COLOURS["blend"], alpha=0.09, lw=0)
+        _shade_blends(ax, traj)
         data = series[row]
-        for k in range(traj.dimension):
-            ax.plot(s.t, data[:, k], color=colours[k % len(colours)], lw=1.4, zorder=3)
+        _plot_axes(ax, s.t, data, colours, lw=1.4, zorder=3)
         key = keys[row]
         if key is None:
             continue
@@ -126,11 +211,11 @@ def _draw_path_stack(
         drawn = data
         if norms:
             norm = np.linalg.norm(data, axis=1)
-            ax.plot(s.t, norm, color=NORM_COLOUR, lw=1.8, zorder=4)
+            ax.plot(*envelope(s.t, norm), color=NORM_COLOUR, lw=1.8, zorder=4)
             drawn = np.concatenate([data.ravel(), norm])
             if other is not None:
                 cnorm = np.linalg.norm((other.p, other.v, other.a, other.j)[row], axis=1)
-                ax.plot(other.t, cnorm, zorder=2, **COMPARE_STYLE)
+                ax.plot(*envelope(other.t, cnorm), zorder=2, **COMPARE_STYLE)
                 drawn = np.concatenate([drawn, cnorm])
         _draw_bounds(ax, drawn, getattr(lim, key), key)
     # One legend for the stack, in the position row.
@@ -138,7 +223,14 @@ def _draw_path_stack(
     from matplotlib.patches import Patch
 
     handles = [
-        Line2D([], [], color=colours[k % len(colours)], lw=1.4, label=names[k] if names else "p")
+        Line2D(
+            [],
+            [],
+            color=axis_style(colours, k)[0],
+            ls=axis_style(colours, k)[1],
+            lw=1.4,
+            label=names[k] if names else "p",
+        )
         for k in range(traj.dimension)
     ]
     if norms:
@@ -160,7 +252,7 @@ def _draw_axis_bounds(
         for sign in (1.0, -1.0):
             ax.axhline(
                 sign * bound,
-                color=colours[k % len(colours)],
+                color=axis_style(colours, k)[0],
                 linestyle=(0, (5, 3)),
                 linewidth=0.9,
                 alpha=0.75,
@@ -276,7 +368,8 @@ def draw_path(
     compare_label: str = "tightness 0",
 ) -> None:
     """The path in space (2-D or 3-D), each piece coloured by its kind, the
-    way points marked (in 2-D labelled p1, p2, ... with a circle of radius
+    way points marked (in 2-D, up to ``MAX_LABELLED_WAYPOINTS``, labelled
+    p0, p1, ... as the API numbers them, with a circle of radius
     ε, the effective tightness, where a blend leaves and joins the lines)."""
     s = plot_samples(traj)
     dim = traj.dimension
@@ -288,19 +381,7 @@ def draw_path(
     elif waypoints is not None:
         w = np.asarray(waypoints, dtype=float)
         ax.plot(*[w[:, k] for k in range(dim)], "k--", linewidth=0.7, alpha=0.5)
-    seen: set[str] = set()
-    for piece in traj.pieces:
-        inside = (s.t >= piece.start) & (s.t <= piece.end)
-        # Include the neighbouring samples so the colours join up.
-        idx = np.flatnonzero(inside)
-        if idx.size == 0:
-            continue
-        idx = np.arange(max(idx[0] - 1, 0), min(idx[-1] + 2, len(s.t)))
-        colour = PIECE_COLOURS.get(piece.kind, "#7f7f7f")
-        label = None if piece.kind in seen else piece.kind
-        seen.add(piece.kind)
-        coords = [s.p[idx, k] for k in range(dim)]
-        ax.plot(*coords, color=colour, lw=2.2, label=label, solid_capstyle="round", zorder=3)
+    _draw_pieces_in_space(ax, s, traj, lw=2.2, label=True)
     if waypoints is not None:
         w = np.asarray(waypoints, dtype=float)
         ax.plot(
@@ -313,11 +394,12 @@ def draw_path(
             zorder=5,
         )
         eps = getattr(traj, "effective_tightness", None)
-        if dim == 2:
+        if dim == 2 and len(w) <= MAX_LABELLED_WAYPOINTS:
             from matplotlib.patches import Circle
 
+            # Labelled from 0, as the API numbers way points (PathPiece.waypoint).
             for i, (x, y) in enumerate(w):
-                ax.annotate(f"p{i + 1}", (x, y), xytext=(6, 6), textcoords="offset points")
+                ax.annotate(f"p{i}", (x, y), xytext=(6, 6), textcoords="offset points")
                 if eps is not None and eps[i] > 0:
                     ring = Circle((x, y), eps[i], fill=False, lw=0.7, ec="#999999", ls=":")
                     ax.add_patch(ring)
@@ -335,6 +417,38 @@ def draw_path(
         _zoom_on_blend(ax, s, traj, np.asarray(waypoints, dtype=float), np.asarray(eps))
 
 
+def _draw_pieces_in_space(ax: Axes, s: SampleTable, traj: Trajectory, lw: float, label: bool):
+    """The path's samples, one line per piece kind (straight, blend), each
+    sample coloured by the kind of the piece it falls in, runs joined to
+    their neighbours; other kinds' samples are gaps (NaN). Vectorised: two
+    lines however many pieces."""
+    if not traj.pieces:
+        return
+    ends = np.array([p.end for p in traj.pieces])
+    kinds = [p.kind for p in traj.pieces]
+    which = np.minimum(np.searchsorted(ends, s.t, side="left"), len(kinds) - 1)
+    sample_kind = np.asarray(kinds, dtype=object)[which]
+    step = max(1, len(s.t) // (20 * PLOT_COLUMNS))
+    for kind in dict.fromkeys(kinds):
+        mask = sample_kind == kind
+        # Include the neighbouring samples so the colours join up.
+        grown = mask.copy()
+        grown[1:] |= mask[:-1]
+        grown[:-1] |= mask[1:]
+        coords = []
+        for k in range(s.p.shape[1]):
+            c = np.where(grown, s.p[:, k], np.nan)
+            coords.append(c[::step] if step > 1 else c)
+        ax.plot(
+            *coords,
+            color=PIECE_COLOURS.get(kind, "#7f7f7f"),
+            lw=lw,
+            label=kind if label else None,
+            solid_capstyle="round",
+            zorder=3,
+        )
+
+
 def _zoom_on_blend(ax: Axes, s: SampleTable, traj: Trajectory, w: np.ndarray, eps: np.ndarray):
     """An inset magnifying the blend with the largest tightness (the first
     of equals) against the polyline, low in a 2-D path plot (placed for the
@@ -345,18 +459,13 @@ def _zoom_on_blend(ax: Axes, s: SampleTable, traj: Trajectory, w: np.ndarray, ep
     r = 1.6 * float(eps[i])
     inset = ax.inset_axes((0.24, 0.02, 0.28, 0.28))
     inset.plot(w[:, 0], w[:, 1], **COMPARE_STYLE)
-    for piece in traj.pieces:
-        idx = np.flatnonzero((s.t >= piece.start) & (s.t <= piece.end))
-        if idx.size:
-            idx = np.arange(max(idx[0] - 1, 0), min(idx[-1] + 2, len(s.t)))
-            colour = PIECE_COLOURS.get(piece.kind, "#7f7f7f")
-            inset.plot(s.p[idx, 0], s.p[idx, 1], color=colour, lw=2.0)
+    _draw_pieces_in_space(inset, s, traj, lw=2.0, label=False)
     inset.plot(*w[i], "ks", markersize=5)
     inset.set_xlim(w[i, 0] - r, w[i, 0] + r)
     inset.set_ylim(w[i, 1] - r, w[i, 1] + r)
     inset.set_aspect("equal")
     inset.tick_params(labelsize=6.5)
-    inset.set_title(f"p{i + 1}, ε = {eps[i]:g}", fontsize=7.5)
+    inset.set_title(f"p{i}, ε = {eps[i]:g}", fontsize=7.5)
     ax.indicate_inset_zoom(inset, edgecolor="#777777")
 
 

@@ -283,14 +283,6 @@ waypoints:
 LIM = "limits: {vmax: 1, amax: 2, jmax: 3}\n"
 # (file text, what the one-line error must contain)
 BAD_PATH_FILES = {
-    "repeated-waypoint": (
-        LIM + "waypoints: [{p: [0, 0]}, {p: [1, 1]}, {p: [1, 1]}]\n",
-        ["waypoints[2].p", "waypoints[2] repeats waypoints[1]"],
-    ),
-    "repeated-1-D": (
-        LIM + "waypoints: [{p: 0}, {p: 1}, {p: 1}]\n",
-        ["waypoints[2].p", "repeats"],
-    ),
     "negative-speed": (
         LIM + "waypoints: [{p: [0, 0]}, {p: [1, 1], speed: -1}, {p: [2, 0]}]\n",
         ["waypoints[1].speed", "must be zero or positive"],
@@ -411,3 +403,18 @@ def test_bad_output_paths(tmp_path, cli, examples):
 def test_unknown_command_is_one_line(cli):
     assert_one_line_error(cli("frobnicate"), "invalid choice", status=2)
     assert_one_line_error(cli("plan"), "INPUT", status=2)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        LIM + "waypoints: [{p: [0, 0]}, {p: [1, 1]}, {p: [1, 1]}]\n",
+        LIM + "waypoints: [{p: 0}, {p: 1}, {p: 1}]\n",
+    ],
+)
+def test_repeated_way_points_are_merged_with_a_warning(tmp_path, cli, text):
+    # A legal request is planned (issue 11, item 4): the repeat is merged and
+    # the JerkplanWarning says so on stderr.
+    r = cli("plan", str(write(tmp_path, text)))
+    assert r.returncode == 0, r.stderr
+    assert "JerkplanWarning" in r.stderr and "merged" in r.stderr

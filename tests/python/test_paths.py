@@ -271,6 +271,7 @@ def test_random_paths_keep_limits_rest_and_tightness(req):
 
 # ---------------------------------------------------- a fixed core bug
 
+
 # Collinear way points pass through at speed; a line shorter than about
 # 1e-107 between two of them once asked the core for a speed bump below an
 # ulp of that speed, whose quintic overflowed (OutOfRange). Now a cruise.
