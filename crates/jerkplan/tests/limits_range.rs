@@ -9,7 +9,6 @@
 mod common;
 
 #[path = "common/requests.rs"]
-#[allow(dead_code)]
 mod requests;
 
 use jerkplan::limits::{acceleration_range, jerk_range, DERIVED_MAX, DERIVED_MIN};
