@@ -75,6 +75,9 @@ typedef enum jp_status {
   // A limit is outside the range the planner can plan with; the message
   // names it and gives the range.
   JP_LIMIT_OUT_OF_RANGE = 14,
+  // A per-axis limit is outside the range the planner can plan with; the
+  // message names it, its axis and the range.
+  JP_LIMIT_OUT_OF_RANGE_AT = 15,
   // A core error this version of the binding has no code for (the
   // message says what it is).
   JP_OTHER_CORE_ERROR = 99,

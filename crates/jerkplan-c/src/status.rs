@@ -47,6 +47,9 @@ pub enum jp_status {
     /// A limit is outside the range the planner can plan with; the message
     /// names it and gives the range.
     JP_LIMIT_OUT_OF_RANGE = 14,
+    /// A per-axis limit is outside the range the planner can plan with; the
+    /// message names it, its axis and the range.
+    JP_LIMIT_OUT_OF_RANGE_AT = 15,
     /// A core error this version of the binding has no code for (the
     /// message says what it is).
     JP_OTHER_CORE_ERROR = 99,
@@ -67,7 +70,7 @@ pub enum jp_status {
 
 impl jp_status {
     /// Every status, for iteration in tests.
-    pub(crate) const ALL: [jp_status; 21] = [
+    pub(crate) const ALL: [jp_status; 22] = [
         jp_status::JP_OK,
         jp_status::JP_NOT_FINITE,
         jp_status::JP_NOT_POSITIVE,
@@ -83,6 +86,7 @@ impl jp_status {
         jp_status::JP_WINDOW_FULL,
         jp_status::JP_STOPPING,
         jp_status::JP_LIMIT_OUT_OF_RANGE,
+        jp_status::JP_LIMIT_OUT_OF_RANGE_AT,
         jp_status::JP_OTHER_CORE_ERROR,
         jp_status::JP_NULL_POINTER,
         jp_status::JP_BAD_HANDLE,
@@ -118,6 +122,7 @@ impl jp_status {
             jp_status::JP_WINDOW_FULL => c"JP_WINDOW_FULL",
             jp_status::JP_STOPPING => c"JP_STOPPING",
             jp_status::JP_LIMIT_OUT_OF_RANGE => c"JP_LIMIT_OUT_OF_RANGE",
+            jp_status::JP_LIMIT_OUT_OF_RANGE_AT => c"JP_LIMIT_OUT_OF_RANGE_AT",
             jp_status::JP_OTHER_CORE_ERROR => c"JP_OTHER_CORE_ERROR",
             jp_status::JP_NULL_POINTER => c"JP_NULL_POINTER",
             jp_status::JP_BAD_HANDLE => c"JP_BAD_HANDLE",
@@ -190,6 +195,13 @@ mod tests {
             Error::Stopping,
             Error::LimitOutOfRange {
                 field: f,
+                value: 1e150,
+                min: 1.0,
+                max: 2.0,
+            },
+            Error::LimitOutOfRangeAt {
+                field: f,
+                index: 1,
                 value: 1e150,
                 min: 1.0,
                 max: 2.0,

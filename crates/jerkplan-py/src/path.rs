@@ -20,9 +20,12 @@ use pyo3::prelude::*;
 use pyo3::types::{PyFloat, PyInt, PyString};
 
 /// Per-axis velocity, acceleration and jerk limits (joint space): one value
-/// per axis in each, all finite and > 0, the three of one length.
+/// per axis in each, all finite and > 0, the three of one length, and each
+/// axis's three within the range the planner can plan with (the rule of
+/// :class:`Limits`, axis by axis).
 ///
-/// Validated once, here; a ``ValueError`` names the list and the axis.
+/// Validated once, here, by the core; a ``ValueError`` names the list and
+/// the axis (and the range).
 ///
 /// >>> import jerkplan as jp
 /// >>> lim = jp.AxisLimits(vmax=[1.0, 2.0], amax=[10.0, 10.0], jmax=[100.0, 50.0])
@@ -32,6 +35,10 @@ use pyo3::types::{PyFloat, PyInt, PyString};
 /// Traceback (most recent call last):
 ///     ...
 /// ValueError: amax[1] must be positive, got -1.0
+/// >>> jp.AxisLimits(vmax=[1.0, 2.0], amax=[10.0, 10.0], jmax=[100.0, 1e150])
+/// Traceback (most recent call last):
+///     ...
+/// ValueError: jmax[1] = 1e150 is outside the range the planner can plan with, [...] with axis 1's limits before it
 #[pyclass(frozen, eq, module = "jerkplan._jerkplan")]
 #[derive(Clone, PartialEq)]
 pub struct AxisLimits {
@@ -154,6 +161,10 @@ fn axis_error(py: Python<'_>, err: Error, lists: &[&Vec<f64>; 3]) -> PyErr {
                 errors::repr(py, value)
             ),
         ),
+        // The core's message names the limit, the axis and the range.
+        Error::LimitOutOfRangeAt { field, index, .. } => {
+            indexed_error(py, field.name(), index, err.to_string())
+        }
         Error::WrongLength {
             field,
             expected,
@@ -416,12 +427,21 @@ impl Path {
     /// What changed of what the caller gave, as one `JerkplanWarning` each.
     fn warn_changes(&self, py: Python<'_>) -> PyResult<()> {
         let n = self.request.points.len() / self.dim.max(1);
-        let merged: Vec<usize> = (0..n).filter(|i| !self.source.contains(i)).collect();
-        if !merged.is_empty() {
+        let merged = merged_indices(&self.source, n);
+        if self.plans.len() == 1 {
             output::warn(
                 py,
                 &format!(
-                    "points {merged:?} repeat the way point before them and were merged into it (Path.merged_waypoints; Path.source_indices maps the planned way points to yours)"
+                    "all {n} way points are equal: the path stays at rest at points[0] (duration 0; Path.merged_waypoints lists the {} merged into it)",
+                    merged.len()
+                ),
+            )?;
+        } else if !merged.is_empty() {
+            output::warn(
+                py,
+                &format!(
+                    "{} repeat the way point before them and were merged into it (Path.merged_waypoints lists them all; Path.source_indices maps the planned way points to yours)",
+                    index_summary("points", &merged)
                 ),
             )?;
         }
@@ -454,7 +474,8 @@ impl Path {
             output::warn(
                 py,
                 &format!(
-                    "tightness clamped at way points {clamped:?} to half of an adjacent line, so that neighbouring blends do not overlap (Path.effective_tightness holds the values used)"
+                    "tightness clamped at {} to half of an adjacent line, so that neighbouring blends do not overlap (Path.effective_tightness holds the values used)",
+                    index_summary("way points", &clamped)
                 ),
             )?;
         }
@@ -564,8 +585,7 @@ impl Path {
     /// ([2], [0, 1, 3], 3)
     #[getter]
     fn merged_waypoints(&self) -> Vec<usize> {
-        let n = self.request.points.len() / self.dim.max(1);
-        (0..n).filter(|i| !self.source.contains(i)).collect()
+        merged_indices(&self.source, self.request.points.len() / self.dim.max(1))
     }
 
     /// For every planned way point (:attr:`waypoints`, the indices of
@@ -1061,7 +1081,11 @@ impl PathPiece {
 /// Args:
 ///     points: the way points, an array of shape ``(n, d)``, ``n >= 2``,
 ///         ``d >= 1`` (a 1-D sequence of numbers is ``n`` points in 1-D).
-///         Neighbours must differ.
+///         Consecutive repeats (same coordinates, and same orientation)
+///         are merged into the first of them, with a
+///         :class:`JerkplanWarning` (:attr:`Path.merged_waypoints`); when
+///         all are equal, the path stays at rest at ``points[0]`` (duration
+///         0).
 ///     limits: a :class:`Limits` (on the norms ``|v|``, ``|a|``, ``|j|``,
 ///         Cartesian) or an :class:`AxisLimits` (per axis, joint space; ``d``
 ///         values each). Required.
@@ -1108,10 +1132,12 @@ impl PathPiece {
 /// >>> s = path.sample(0.001)
 /// >>> bool((abs(s.v) ** 2).sum(axis=1).max() ** 0.5 <= lim.vmax * (1 + 1e-9))
 /// True
-/// >>> jp.plan_path([[0, 0], [0, 0]], lim)
-/// Traceback (most recent call last):
-///     ...
-/// ValueError: points[1] repeats points[0]: [0.0, 0.0]
+/// >>> import warnings
+/// >>> with warnings.catch_warnings(record=True) as w:
+/// ...     warnings.simplefilter("always")
+/// ...     rest = jp.plan_path([[0, 0], [0, 0]], lim)
+/// >>> rest.duration, rest.merged_waypoints, str(w[0].message)[:40]
+/// (0.0, [1], 'all 2 way points are equal: the path sta')
 #[pyfunction]
 #[pyo3(
     signature = (points, limits, tightness = None, speeds = None, shape = "sine", orientations = None, angular_limits = None),
@@ -1290,6 +1316,40 @@ fn merge_repeats(r: &PathRequest, n: usize) -> Merged {
     m
 }
 
+/// The user's indices `0..n` that are not in `source` (sorted, as
+/// `merge_repeats` builds it): the merged way points, in O(n).
+fn merged_indices(source: &[usize], n: usize) -> Vec<usize> {
+    let mut kept = source.iter().peekable();
+    (0..n)
+        .filter(|i| {
+            if kept.peek() == Some(&i) {
+                kept.next();
+                false
+            } else {
+                true
+            }
+        })
+        .collect()
+}
+
+/// How many indices a warning lists before it says "and N more": a warning
+/// is a line for a person, the full list is in the returned `Path`.
+const WARNING_INDICES: usize = 5;
+
+/// `"{what} [3, 7]"`, or for long lists `"1204 {what} (the first 5: [3, 7,
+/// 9, 12, 15], ...)"`.
+fn index_summary(what: &str, indices: &[usize]) -> String {
+    match indices.get(..WARNING_INDICES) {
+        Some(first) if indices.len() > WARNING_INDICES => {
+            format!(
+                "{} {what} (the first {WARNING_INDICES}: {first:?}, ...)",
+                indices.len()
+            )
+        }
+        _ => format!("{what} {indices:?}"),
+    }
+}
+
 /// The index of a core error about the merged way points, as the user's.
 fn unmerged(err: Error, source: &[usize]) -> Error {
     let user = |i: usize| source.get(i).copied().unwrap_or(i);
@@ -1357,7 +1417,46 @@ fn plan_request(py: Python<'_>, request: PathRequest, warn: bool) -> PyResult<Pa
         .orientation
         .as_ref()
         .map(|_| vec![RotationPlan::default(); m]);
-    let result = {
+    let result = if m == 1 && n >= 2 {
+        // Every way point equals the first: the path counterpart of a
+        // segment from p to p, planned as a path at rest there (one slot,
+        // duration 0; `Path::from_parts`), the merge reported like any
+        // other. The user's request is checked as the planner checks any
+        // (finite points, tightness, speeds, axes), with the user's indices.
+        let axis_view;
+        let path_limits = match &request.limits {
+            OwnedLimits::Norm(l) => PathLimits::Norm(*l),
+            OwnedLimits::PerAxis(a) => {
+                axis_view = a.inner()?;
+                PathLimits::PerAxis(axis_view)
+            }
+        };
+        let user_options = PathOptions {
+            tightness: request.tightness,
+            tightness_per_waypoint: request.tight_each.as_deref(),
+            speeds: request.speeds.as_deref(),
+            shape,
+        };
+        match jerkplan::path::validate(&request.points, dim, &path_limits, &user_options, n).and(
+            Ok((
+                &request.orientation,
+                &merged.quaternions,
+                rotations.as_mut(),
+            )),
+        ) {
+            Err(e) => Err(e),
+            Ok((Some((_, lim)), Some(q), Some(r))) => {
+                let o = Orientations {
+                    quaternions: q,
+                    limits: *lim,
+                };
+                jerkplan::orientation::RotationPlan::at_rest(&o).map(|slot| {
+                    r.iter_mut().for_each(|x| *x = slot);
+                })
+            }
+            Ok(_) => Ok(()),
+        }
+    } else {
         let axis_view;
         let path_limits = match &request.limits {
             OwnedLimits::Norm(l) => PathLimits::Norm(*l),

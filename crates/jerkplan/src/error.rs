@@ -191,6 +191,22 @@ pub enum Error {
         /// The largest value accepted.
         max: f64,
     },
+    /// A per-axis limit is outside the range the planner can plan with,
+    /// given that axis's limits checked before it (see
+    /// [`crate::path::AxisLimits::new`]: the rule of [`crate::Limits::new`],
+    /// axis by axis).
+    LimitOutOfRangeAt {
+        /// Which limit.
+        field: Field,
+        /// The axis.
+        index: usize,
+        /// Its value.
+        value: f64,
+        /// The smallest value accepted (with the axis's limits before it).
+        min: f64,
+        /// The largest value accepted.
+        max: f64,
+    },
 }
 
 impl Error {
@@ -211,6 +227,7 @@ impl Error {
             Error::WindowFull { .. } => 12,
             Error::Stopping => 13,
             Error::LimitOutOfRange { .. } => 14,
+            Error::LimitOutOfRangeAt { .. } => 15,
         }
     }
 }
@@ -257,6 +274,18 @@ impl fmt::Display for Error {
                 f,
                 "{} = {value:e} is outside the range the planner can plan with, \
                  [{min:e}, {max:e}] with the limits before it",
+                field.name()
+            ),
+            Error::LimitOutOfRangeAt {
+                field,
+                index,
+                value,
+                min,
+                max,
+            } => write!(
+                f,
+                "{}[{index}] = {value:e} is outside the range the planner can plan with, \
+                 [{min:e}, {max:e}] with axis {index}'s limits before it",
                 field.name()
             ),
             Error::WindowFull { capacity } => write!(

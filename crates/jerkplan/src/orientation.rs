@@ -83,6 +83,25 @@ pub struct RotationPlan {
 }
 
 impl RotationPlan {
+    /// The one rotation slot of a path at rest at a single way point with
+    /// the orientation `o.quaternions` (one quaternion, normalised here; the
+    /// limits are not used: nothing rotates). With one point and one
+    /// `WaypointPlan::default()`, [`crate::path::Path::from_parts`] gives
+    /// that path (a binding's merge of way points that are all equal).
+    ///
+    /// ```
+    /// use jerkplan::orientation::{Orientations, RotationPlan};
+    /// use jerkplan::Limits;
+    /// let o = Orientations { quaternions: &[2.0, 0.0, 0.0, 0.0], limits: Limits::new(1.0, 1.0, 1.0).unwrap() };
+    /// assert_eq!(RotationPlan::at_rest(&o).unwrap().start(), [1.0, 0.0, 0.0, 0.0]);
+    /// ```
+    pub fn at_rest(o: &Orientations<'_>) -> Result<RotationPlan, Error> {
+        let mut slots = [RotationPlan::default()];
+        plan_rotations(o, Shape::Sine, &mut slots)?;
+        let [slot] = slots;
+        Ok(slot)
+    }
+
     /// Minimum duration of this section's rotation.
     pub fn min_duration(&self) -> f64 {
         self.angle.map_or(0.0, |s| s.duration())

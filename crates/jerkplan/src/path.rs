@@ -14,7 +14,7 @@
 
 use crate::blend::BlendShape;
 use crate::error::{Error, Field};
-use crate::limits::Limits;
+use crate::limits::{acceleration_range, jerk_range, Limits, DERIVED_MAX, DERIVED_MIN};
 use crate::orientation::{plan_rotations, AngularState, Orientations, RotationPlan};
 use crate::segment::{max_speed_within, plan_segment, reachable_speed_towards, Segment};
 use crate::shape::Shape;
@@ -52,6 +52,11 @@ pub enum PathLimits<'a> {
 /// let j = [100.0, 50.0];
 /// assert!(AxisLimits::new(&v, &a, &j).is_ok());
 /// assert!(AxisLimits::new(&v, &a, &[100.0]).is_err());
+/// // Axis 1's jerk limit is beyond what its acceleration limit allows.
+/// assert!(matches!(
+///     AxisLimits::new(&v, &a, &[100.0, 1e150]),
+///     Err(jerkplan::Error::LimitOutOfRangeAt { index: 1, .. })
+/// ));
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct AxisLimits<'a> {
@@ -61,7 +66,10 @@ pub struct AxisLimits<'a> {
 }
 
 impl<'a> AxisLimits<'a> {
-    /// Three slices of one length, every value finite and positive.
+    /// Three slices of one length, every value finite and positive, and
+    /// each axis's limits within the range [`Limits::new`] accepts (the same
+    /// rule, axis by axis: [`Error::LimitOutOfRangeAt`] names the limit, the
+    /// axis and the range).
     pub fn new(
         max_velocity: &'a [f64],
         max_acceleration: &'a [f64],
@@ -89,6 +97,28 @@ impl<'a> AxisLimits<'a> {
                         field,
                         index,
                         value,
+                    });
+                }
+            }
+        }
+        // Each axis under the rule of `Limits::new` (vmax, then amax given
+        // it, then jmax given amax): the limits along any line are these
+        // divided by direction cosines, and an axis's own ramp is planned
+        // from its own limits when the path runs along it.
+        let axes = max_velocity.iter().zip(max_acceleration).zip(max_jerk);
+        for (index, ((&v, &a), &j)) in axes.enumerate() {
+            for (field, value, (min, max)) in [
+                (Field::AxisMaxVelocity, v, (DERIVED_MIN, DERIVED_MAX)),
+                (Field::AxisMaxAcceleration, a, acceleration_range(v)),
+                (Field::AxisMaxJerk, j, jerk_range(a)),
+            ] {
+                if !(min..=max).contains(&value) {
+                    return Err(Error::LimitOutOfRangeAt {
+                        field,
+                        index,
+                        value,
+                        min,
+                        max,
                     });
                 }
             }
@@ -526,8 +556,21 @@ fn stretch_lines_for_rotations(plans: &mut [WaypointPlan], r: &[RotationPlan], f
     }
 }
 
-/// Checks every input once; returns the number of way points.
-fn validate(
+/// Checks every input of [`plan_path`] but the repeats (and the
+/// orientations), as it does, with `capacity` slots; returns the number of
+/// way points. For bindings that merge repeated way points: the user's
+/// request, checked before the merge, gets the errors (and indices) the
+/// planner would give it.
+///
+/// ```
+/// use jerkplan::path::{validate, PathLimits, PathOptions};
+/// use jerkplan::{Error, Limits};
+/// let lim = PathLimits::Norm(Limits::new(1.0, 5.0, 50.0).unwrap());
+/// let opts = PathOptions { tightness: -1.0, ..Default::default() };
+/// assert_eq!(validate(&[0.0, 0.0], 1, &lim, &Default::default(), 2), Ok(2));
+/// assert!(matches!(validate(&[0.0, 1.0], 1, &lim, &opts, 2), Err(Error::NotPositive { .. })));
+/// ```
+pub fn validate(
     points: &[f64],
     dim: usize,
     limits: &PathLimits<'_>,
@@ -898,6 +941,21 @@ impl<'a> Path<'a> {
     /// re-planning. Only the lengths are checked; slots that did not come
     /// from [`plan_path`] with these points give a meaningless (but finite
     /// and panic-free) path.
+    ///
+    /// One slot (`WaypointPlan::default()`) and one point is a path at rest
+    /// at that point, of duration 0: what a binding that merges repeated
+    /// way points plans for a request whose way points are all equal (the
+    /// path counterpart of a segment from `p` to `p`; [`plan_path`] itself
+    /// refuses repeats).
+    ///
+    /// ```
+    /// use jerkplan::path::{Path, WaypointPlan};
+    /// let slot = [WaypointPlan::default()];
+    /// let path = Path::from_parts(&[1.0, 2.0], 2, &slot, None).unwrap();
+    /// let (mut p, mut v) = ([0.0; 2], [9.0; 2]);
+    /// path.at(0.0, &mut p, &mut v, &mut [0.0; 2], &mut [0.0; 2]);
+    /// assert_eq!((path.duration(), p, v), (0.0, [1.0, 2.0], [0.0, 0.0]));
+    /// ```
     pub fn from_parts(
         points: &'a [f64],
         dim: usize,
@@ -905,7 +963,7 @@ impl<'a> Path<'a> {
         rotations: Option<&'a [RotationPlan]>,
     ) -> Result<Path<'a>, Error> {
         let n = plans.len();
-        if n < 2 {
+        if n == 0 {
             return Err(Error::TooFewWaypoints { count: n });
         }
         if dim == 0 || points.len() != n * dim {
@@ -950,7 +1008,8 @@ impl<'a> Path<'a> {
         self.plans.len()
     }
 
-    /// Never true: a path has at least two way points.
+    /// Never true: a path has at least one way point (two when planned
+    /// by [`plan_path`]).
     pub fn is_empty(&self) -> bool {
         self.plans.is_empty()
     }
@@ -1063,7 +1122,9 @@ impl<'a> Path<'a> {
     ) -> Option<PathPiece> {
         let n = self.plans.len();
         let t = if t.is_nan() { 0.0 } else { t };
-        if t >= self.duration && t > 0.0 {
+        // A one-way-point path (`from_parts`) has no piece: at rest at its
+        // point at every time, 0 included.
+        if t >= self.duration && (t > 0.0 || n < 2) {
             let q = point(self.points, self.dim, n.saturating_sub(1));
             for (k, out) in p.iter_mut().take(self.dim).enumerate() {
                 *out = q.get(k).copied().unwrap_or(0.0);
