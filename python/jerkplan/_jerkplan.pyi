@@ -1,7 +1,7 @@
 """Type stubs of the native module ``jerkplan._jerkplan`` (Rust, PyO3)."""
 
 from collections.abc import Sequence
-from typing import Literal, final
+from typing import Any, Literal, final
 
 import numpy as np
 import numpy.typing as npt
@@ -31,6 +31,11 @@ MAX_SAMPLES: int
 MAX_CONTROL_POINTS: int
 LIMIT_RELATIVE: float
 __version__: str
+
+class JerkplanWarning(UserWarning):
+    """A value the caller gave was changed or ignored by the planner: repeated
+    way points merged, an end speed ignored, a tightness clamped. The returned
+    object's fields give the values used."""
 
 class InfeasibleError(ValueError):
     """The request cannot be met within its distance (a ``ValueError``)."""
@@ -109,6 +114,8 @@ class Segment:
         """``(p, v, a, j)`` at time ``t``, clamped to ``[0, duration]``."""
     def sample(self, dt: float) -> Samples: ...
     def sample_count(self, dt: float) -> int: ...
+    def __reduce__(self) -> tuple[Any, tuple[Any, ...]]:
+        """Pickles the request; unpickling re-plans it (bit-identical)."""
 
 def plan_segment(
     p1: float,
@@ -204,6 +211,18 @@ class Path:
     def waypoint_speeds(self) -> FloatArray:
         """Shape ``(n,)``, distance units per second; 0 at stops and at the ends."""
     @property
+    def speeds(self) -> FloatArray:
+        """Shape ``(n,)``: the requested speeds as used (``inf``: none; 0 at the ends)."""
+    @property
+    def tightness(self) -> FloatArray:
+        """Shape ``(n,)``: the requested tightness, 0 at the ends."""
+    @property
+    def merged_waypoints(self) -> list[int]:
+        """The caller's indices of way points merged into the one before them."""
+    @property
+    def source_indices(self) -> npt.NDArray[np.uint64]:
+        """Shape ``(n,)``: the caller's index of every planned way point."""
+    @property
     def pieces(self) -> list[PathPiece]: ...
     @property
     def shape(self) -> ShapeName: ...
@@ -219,6 +238,8 @@ class Path:
         """``(q, w, dw, ddw)``, shapes ``(4,)`` and ``(3,)``; ``None`` without orientations."""
     def sample(self, dt: float) -> PathSamples: ...
     def sample_count(self, dt: float) -> int: ...
+    def __reduce__(self) -> tuple[Any, tuple[Any, ...]]:
+        """Pickles the request; unpickling re-plans it (bit-identical, no warning)."""
 
 def plan_path(
     points: ArrayLike,
@@ -234,7 +255,9 @@ def plan_path(
     ``speeds`` are absolute (distance units per second); ``None``/NaN entries
     mean no request. ``orientations`` are ``(n, 4)`` quaternions ``(w, x, y, z)``
     and need ``angular_limits`` (radians). Bad input raises ``ValueError``
-    naming the argument and, per way point, the index.
+    naming the argument and, per way point, the index. Consecutive repeated
+    way points are merged (with a ``JerkplanWarning``); all equal: a path at
+    rest of duration 0.
     """
 
 MAX_STREAM_AXES: int
@@ -373,3 +396,9 @@ class Stream:
     def limits(self) -> Limits | AxisLimits: ...
     @property
     def angular_limits(self) -> Limits | None: ...
+    def __copy__(self) -> Stream:
+        """An independent copy that resumes exactly where this stream is."""
+    def __deepcopy__(self, memo: object) -> Stream: ...
+    def __reduce__(self) -> tuple[Any, tuple[Any, ...]]:
+        """Pickles the construction and the history of pushes, stops and ticks;
+        unpickling replays it (bit-identical), in time linear in the ticks."""

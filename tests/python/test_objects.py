@@ -95,6 +95,52 @@ def test_repeated_way_points_are_merged_and_reported():
     assert np.array_equal(path.sample(0.01).p, same.sample(0.01).p)
 
 
+@pytest.mark.parametrize("oriented", [False, True])
+def test_all_equal_way_points_plan_a_path_at_rest(oriented):
+    extra = {"orientations": [[0, 0, 0, 2]] * 3, "angular_limits": LIM} if oriented else {}
+    with pytest.warns(jp.JerkplanWarning, match=r"^all 3 way points are equal"):
+        path = jp.plan_path([[1, 2]] * 3, LIM, speeds=[None, 0.5, None], **extra)
+    assert path.duration == 0.0 and path.pieces == []
+    assert path.merged_waypoints == [1, 2] and path.source_indices.tolist() == [0]
+    assert path.waypoints.tolist() == [[1.0, 2.0]] and path.speeds.tolist() == [0.0]
+    for t in (-1.0, 0.0, 2.0):
+        p, v, a, j = path.at(t)
+        assert p.tolist() == [1.0, 2.0] and not (v.any() or a.any() or j.any())
+    s = path.sample(0.01)
+    assert len(s) == 1 and s.p.tolist() == [[1.0, 2.0]]
+    if oriented:
+        assert path.orientation_at(0.0)[0].tolist() == [0.0, 0.0, 0.0, 1.0]
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        back = pickle.loads(pickle.dumps(path))
+    assert back.waypoints.tolist() == [[1.0, 2.0]] and back.duration == 0.0
+    # Like a segment from p to p.
+    assert jp.plan_segment(1, 1, limits=LIM).duration == 0.0
+
+
+def test_axis_limits_outside_the_planners_range_name_the_axis():
+    with pytest.raises(ValueError) as e:
+        jp.AxisLimits(vmax=[1, 1], amax=[2, 2], jmax=[20, 1e150])
+    assert (e.value.field, e.value.index) == ("jmax", 1)
+    assert str(e.value).startswith("jmax[1] = 1e150 is outside the range")
+    # The same range as Limits for that axis.
+    with pytest.raises(ValueError) as one:
+        jp.Limits(1, 2, 1e150)
+    assert str(e.value).split("[")[2].split("]")[0] == str(one.value).split("[")[1].split("]")[0]
+
+
+def test_long_index_lists_in_warnings_are_shortened():
+    pts = np.repeat(np.cumsum(np.random.default_rng(3).uniform(-1, 1, (200, 2)), axis=0), 2, axis=0)
+    with warnings.catch_warnings(record=True) as w:
+        warnings.simplefilter("always")
+        path = jp.plan_path(pts, LIM, tightness=50.0)
+    messages = [str(x.message) for x in w]
+    assert messages[0].startswith("200 points (the first 5: [1, 3, 5, 7, 9], ...) repeat")
+    assert any(m.startswith("tightness clamped at 198 way points (the first 5") for m in messages)
+    assert all(len(m) < 300 for m in messages)
+    assert path.merged_waypoints == list(range(1, 400, 2))
+
+
 def test_a_repeat_with_another_orientation_is_still_refused():
     q = [[1, 0, 0, 0], [1, 0, 0, 0], [0, 0, 0, 1]]
     with pytest.raises(ValueError, match=r"points\[2\] repeats points\[1\]"):

@@ -20,11 +20,30 @@ Q = [[1, 0, 0, 0]] * 3
 
 # name: (keyword arguments over the defaults, field, index, words in the message)
 BAD = {
-    "repeated-point": (
-        {"points": [[0, 0], [1, 1], [1, 1]]},
+    # A repeat in the same orientation is merged (test_objects.py); in
+    # another, the path would have to turn on the spot: refused.
+    "repeated-point-turning": (
+        {
+            "points": [[0, 0], [1, 1], [1, 1]],
+            "orientations": [[1, 0, 0, 0], [1, 0, 0, 0], [0, 0, 0, 1]],
+            "angular_limits": LIM,
+        },
         "points",
         2,
         "points[2] repeats points[1]",
+    ),
+    # All equal is planned at rest, after the checks any path gets.
+    "all-equal-infinite": (
+        {"points": [[INF, 0], [INF, 0]]},
+        "points",
+        0,
+        "points[0] must be finite",
+    ),
+    "all-equal-bad-tightness": (
+        {"points": [[1, 1], [1, 1], [1, 1]], "tightness": [0, -1, 0]},
+        "tightness",
+        1,
+        "tightness[1] must not be negative",
     ),
     "nan-point": (
         {"points": [[0, 0], [NAN, 1], [2, 2]]},

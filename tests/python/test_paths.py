@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import math
 import pickle
+import warnings
 
 import numpy as np
 import pytest
@@ -255,16 +256,24 @@ def path_requests(draw):
 @given(req=path_requests())
 def test_random_paths_keep_limits_rest_and_tightness(req):
     points, lim, tightness, speeds, shape = req
-    try:
+    # Hypothesis repeats points on purpose: merged, with a warning.
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", jp.JerkplanWarning)
         path = jp.plan_path(points, lim, tightness=tightness, speeds=speeds, shape=shape)
-    except ValueError as e:
-        # Hypothesis repeats points on purpose: refused by index.
-        assert "repeats" in str(e) and e.field == "points"
-        assume(False)
+    kept = path.source_indices
+    np.testing.assert_array_equal(path.waypoints, np.asarray(points, dtype=float)[kept])
+    if len(kept) == 1:
+        # All equal: at rest at the point, like a segment from p to p.
+        assert path.duration == 0.0 and path.pieces == [] and len(path.sample(0.01)) == 1
+        for t in (-1.0, 0.0, 1.0):
+            p, v, a, j = path.at(t)
+            assert p.tolist() == list(path.waypoints[0]) and not (v.any() or a.any() or j.any())
+        return
     assume(path.sample_count(path.duration / 1500) < 5000)
-    check_path(path, points, lim, path.duration / 1500)
+    check_path(path, path.waypoints, lim, path.duration / 1500)
     if speeds is not None:
-        for got, want in zip(path.waypoint_speeds, speeds):
+        for got, i in zip(path.waypoint_speeds, kept):
+            want = speeds[i]  # a merged run plans the lowest of its speeds
             if want is not None and not math.isnan(want):
                 assert got <= want
 

@@ -484,12 +484,25 @@ impl Path {
 
     /// The core's view of the owned storage (never re-plans).
     fn view(&self) -> PyResult<jerkplan::path::Path<'_>> {
-        jerkplan::path::Path::from_parts(
-            &self.points,
-            self.dim,
-            &self.plans,
-            self.rotations.as_deref(),
-        )
+        // One planned way point: all the user's were equal (merged).
+        let rest = <&[WaypointPlan; 1]>::try_from(self.plans.as_slice());
+        match rest {
+            Ok(slot) => {
+                let rotation = match self.rotations.as_deref() {
+                    Some(r) => Some(<&[RotationPlan; 1]>::try_from(r).map_err(|_| {
+                        PyRuntimeError::new_err("a planned path lost its rotation slot")
+                    })?),
+                    None => None,
+                };
+                jerkplan::path::Path::at_rest(&self.points, slot, rotation)
+            }
+            Err(_) => jerkplan::path::Path::from_parts(
+                &self.points,
+                self.dim,
+                &self.plans,
+                self.rotations.as_deref(),
+            ),
+        }
         .map_err(|e| PyRuntimeError::new_err(format!("a planned path lost its storage: {e}")))
     }
 
@@ -1420,7 +1433,7 @@ fn plan_request(py: Python<'_>, request: PathRequest, warn: bool) -> PyResult<Pa
     let result = if m == 1 && n >= 2 {
         // Every way point equals the first: the path counterpart of a
         // segment from p to p, planned as a path at rest there (one slot,
-        // duration 0; `Path::from_parts`), the merge reported like any
+        // duration 0; `Path::at_rest`), the merge reported like any
         // other. The user's request is checked as the planner checks any
         // (finite points, tightness, speeds, axes), with the user's indices.
         let axis_view;

@@ -86,8 +86,8 @@ impl RotationPlan {
     /// The one rotation slot of a path at rest at a single way point with
     /// the orientation `o.quaternions` (one quaternion, normalised here; the
     /// limits are not used: nothing rotates). With one point and one
-    /// `WaypointPlan::default()`, [`crate::path::Path::from_parts`] gives
-    /// that path (a binding's merge of way points that are all equal).
+    /// `WaypointPlan::default()`, [`crate::path::Path::at_rest`] gives that
+    /// path (a binding's merge of way points that are all equal).
     ///
     /// ```
     /// use jerkplan::orientation::{Orientations, RotationPlan};

@@ -941,21 +941,6 @@ impl<'a> Path<'a> {
     /// re-planning. Only the lengths are checked; slots that did not come
     /// from [`plan_path`] with these points give a meaningless (but finite
     /// and panic-free) path.
-    ///
-    /// One slot (`WaypointPlan::default()`) and one point is a path at rest
-    /// at that point, of duration 0: what a binding that merges repeated
-    /// way points plans for a request whose way points are all equal (the
-    /// path counterpart of a segment from `p` to `p`; [`plan_path`] itself
-    /// refuses repeats).
-    ///
-    /// ```
-    /// use jerkplan::path::{Path, WaypointPlan};
-    /// let slot = [WaypointPlan::default()];
-    /// let path = Path::from_parts(&[1.0, 2.0], 2, &slot, None).unwrap();
-    /// let (mut p, mut v) = ([0.0; 2], [9.0; 2]);
-    /// path.at(0.0, &mut p, &mut v, &mut [0.0; 2], &mut [0.0; 2]);
-    /// assert_eq!((path.duration(), p, v), (0.0, [1.0, 2.0], [0.0, 0.0]));
-    /// ```
     pub fn from_parts(
         points: &'a [f64],
         dim: usize,
@@ -963,7 +948,7 @@ impl<'a> Path<'a> {
         rotations: Option<&'a [RotationPlan]>,
     ) -> Result<Path<'a>, Error> {
         let n = plans.len();
-        if n == 0 {
+        if n < 2 {
             return Err(Error::TooFewWaypoints { count: n });
         }
         if dim == 0 || points.len() != n * dim {
@@ -993,6 +978,43 @@ impl<'a> Path<'a> {
         })
     }
 
+    /// A path at rest at one point (`dim` coordinates) at every time, of
+    /// duration 0 and no piece, with the orientation of `rotation` (from
+    /// [`RotationPlan::at_rest`]) if given: what a binding that merges
+    /// repeated way points plans for a request whose way points are all
+    /// equal (the path counterpart of a segment from `p` to `p`;
+    /// [`plan_path`] itself refuses repeats). `slot` is the one way point's
+    /// plan, which this view borrows.
+    ///
+    /// ```
+    /// use jerkplan::path::{Path, WaypointPlan};
+    /// let slot = [WaypointPlan::default()];
+    /// let path = Path::at_rest(&[1.0, 2.0], &slot, None).unwrap();
+    /// let (mut p, mut v) = ([0.0; 2], [9.0; 2]);
+    /// path.at(0.0, &mut p, &mut v, &mut [0.0; 2], &mut [0.0; 2]);
+    /// assert_eq!((path.duration(), p, v), (0.0, [1.0, 2.0], [0.0, 0.0]));
+    /// ```
+    pub fn at_rest(
+        point: &'a [f64],
+        slot: &'a [WaypointPlan; 1],
+        rotation: Option<&'a [RotationPlan; 1]>,
+    ) -> Result<Path<'a>, Error> {
+        if point.is_empty() {
+            return Err(Error::OutOfDomainAt {
+                field: Field::Dimension,
+                index: 0,
+                value: 0.0,
+            });
+        }
+        Ok(Path {
+            points: point,
+            dim: point.len(),
+            plans: slot,
+            rotations: rotation.map(|r| r.as_slice()),
+            duration: 0.0,
+        })
+    }
+
     /// Total duration.
     pub fn duration(&self) -> f64 {
         self.duration
@@ -1008,8 +1030,8 @@ impl<'a> Path<'a> {
         self.plans.len()
     }
 
-    /// Never true: a path has at least one way point (two when planned
-    /// by [`plan_path`]).
+    /// Never true: a path has at least one way point (two unless made by
+    /// [`Path::at_rest`]).
     pub fn is_empty(&self) -> bool {
         self.plans.is_empty()
     }
@@ -1122,8 +1144,8 @@ impl<'a> Path<'a> {
     ) -> Option<PathPiece> {
         let n = self.plans.len();
         let t = if t.is_nan() { 0.0 } else { t };
-        // A one-way-point path (`from_parts`) has no piece: at rest at its
-        // point at every time, 0 included.
+        // A one-way-point path (`Path::at_rest`) has no piece: at rest at
+        // its point at every time, 0 included.
         if t >= self.duration && (t > 0.0 || n < 2) {
             let q = point(self.points, self.dim, n.saturating_sub(1));
             for (k, out) in p.iter_mut().take(self.dim).enumerate() {

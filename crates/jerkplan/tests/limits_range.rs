@@ -107,3 +107,63 @@ fn jerk_of_1e150_is_refused_naming_jmax() {
     assert!(min <= 1e-33);
     assert!(Limits::new(444.5, 2540.0, 79760.0).is_ok());
 }
+
+/// Per-axis limits follow the same rule, axis by axis: random axes, each
+/// accepted or refused exactly as `Limits::new` treats that axis's three
+/// limits, and a refusal names the first such axis, its limit and the
+/// same range.
+#[test]
+fn axis_limits_follow_the_rule_of_limits_new_axis_by_axis() {
+    use jerkplan::path::AxisLimits;
+    let mut rng = SplitMix(0x11_0006);
+    let (mut accepted, mut refused) = (0usize, 0usize);
+    for _ in 0..cases() / 10 {
+        let mut lims = [[0.0f64; 3]; 3];
+        for axis in lims.iter_mut() {
+            let v = 10f64.powf(-100.0 + 200.0 * rng.unit());
+            let a = v * 10f64.powf(-60.0 + 120.0 * rng.unit());
+            let j = a * 10f64.powf(-60.0 + 120.0 * rng.unit());
+            *axis = [v, a, j];
+        }
+        let (v, a, j) = (lims.map(|l| l[0]), lims.map(|l| l[1]), lims.map(|l| l[2]));
+        let first_bad = lims
+            .iter()
+            .position(|l| Limits::new(l[0], l[1], l[2]).is_err());
+        match (AxisLimits::new(&v, &a, &j), first_bad) {
+            (Ok(_), None) => accepted += 1,
+            (
+                Err(Error::LimitOutOfRangeAt {
+                    field,
+                    index,
+                    value,
+                    min,
+                    max,
+                }),
+                Some(bad),
+            ) => {
+                refused += 1;
+                assert_eq!(index, bad);
+                let l = lims[bad];
+                let Err(Error::LimitOutOfRange {
+                    field: f1,
+                    value: v1,
+                    min: lo,
+                    max: hi,
+                }) = Limits::new(l[0], l[1], l[2])
+                else {
+                    panic!("axis {bad}: {l:?}")
+                };
+                let same = match field {
+                    Field::AxisMaxVelocity => Field::MaxVelocity,
+                    Field::AxisMaxAcceleration => Field::MaxAcceleration,
+                    Field::AxisMaxJerk => Field::MaxJerk,
+                    other => panic!("unexpected field {other:?}"),
+                };
+                assert_eq!((same, value, min, max), (f1, v1, lo, hi));
+            }
+            (r, bad) => panic!("{lims:?}: {r:?}, first axis Limits::new refuses: {bad:?}"),
+        }
+    }
+    println!("axis limits: {accepted} accepted, {refused} refused");
+    assert!(accepted > 0 && refused > 0);
+}
