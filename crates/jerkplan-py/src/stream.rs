@@ -1050,7 +1050,7 @@ impl Stream {
     /// unpickling replays: the restored stream resumes exactly where this one
     /// was, bit for bit. Its size grows with the pushes and stops, not with
     /// the set-points; unpickling takes the time of the set-points replayed
-    /// (the core's ``next``, about 70 ns each).
+    /// (about 0.3 µs each: 0.30 s for a million ticks, measured).
     ///
     /// >>> import pickle, jerkplan as jp
     /// >>> s = jp.Stream(jp.Limits(1.0, 5.0, 50.0), 0.01, start=[0.0])
