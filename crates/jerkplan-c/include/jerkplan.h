@@ -75,6 +75,12 @@ typedef enum jp_status {
   // The storage asked for (a stream's `capacity` way points of `dim`
   // coordinates, or a path's) overflows `size_t` or cannot be allocated.
   JP_STORAGE_TOO_LARGE = 14,
+  // A limit is outside the range the planner can plan with; the message
+  // names it and gives the range.
+  JP_LIMIT_OUT_OF_RANGE = 15,
+  // A per-axis limit is outside the range the planner can plan with; the
+  // message names it, its axis and the range.
+  JP_LIMIT_OUT_OF_RANGE_AT = 16,
   // A core error this version of the binding has no code for (the
   // message says what it is).
   JP_OTHER_CORE_ERROR = 99,

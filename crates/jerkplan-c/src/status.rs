@@ -47,6 +47,12 @@ pub enum jp_status {
     /// The storage asked for (a stream's `capacity` way points of `dim`
     /// coordinates, or a path's) overflows `size_t` or cannot be allocated.
     JP_STORAGE_TOO_LARGE = 14,
+    /// A limit is outside the range the planner can plan with; the message
+    /// names it and gives the range.
+    JP_LIMIT_OUT_OF_RANGE = 15,
+    /// A per-axis limit is outside the range the planner can plan with; the
+    /// message names it, its axis and the range.
+    JP_LIMIT_OUT_OF_RANGE_AT = 16,
     /// A core error this version of the binding has no code for (the
     /// message says what it is).
     JP_OTHER_CORE_ERROR = 99,
@@ -67,7 +73,7 @@ pub enum jp_status {
 
 impl jp_status {
     /// Every status, for iteration in tests.
-    pub(crate) const ALL: [jp_status; 21] = [
+    pub(crate) const ALL: [jp_status; 23] = [
         jp_status::JP_OK,
         jp_status::JP_NOT_FINITE,
         jp_status::JP_NOT_POSITIVE,
@@ -83,6 +89,8 @@ impl jp_status {
         jp_status::JP_WINDOW_FULL,
         jp_status::JP_STOPPING,
         jp_status::JP_STORAGE_TOO_LARGE,
+        jp_status::JP_LIMIT_OUT_OF_RANGE,
+        jp_status::JP_LIMIT_OUT_OF_RANGE_AT,
         jp_status::JP_OTHER_CORE_ERROR,
         jp_status::JP_NULL_POINTER,
         jp_status::JP_BAD_HANDLE,
@@ -118,6 +126,8 @@ impl jp_status {
             jp_status::JP_WINDOW_FULL => c"JP_WINDOW_FULL",
             jp_status::JP_STOPPING => c"JP_STOPPING",
             jp_status::JP_STORAGE_TOO_LARGE => c"JP_STORAGE_TOO_LARGE",
+            jp_status::JP_LIMIT_OUT_OF_RANGE => c"JP_LIMIT_OUT_OF_RANGE",
+            jp_status::JP_LIMIT_OUT_OF_RANGE_AT => c"JP_LIMIT_OUT_OF_RANGE_AT",
             jp_status::JP_OTHER_CORE_ERROR => c"JP_OTHER_CORE_ERROR",
             jp_status::JP_NULL_POINTER => c"JP_NULL_POINTER",
             jp_status::JP_BAD_HANDLE => c"JP_BAD_HANDLE",
@@ -191,6 +201,19 @@ mod tests {
             Error::StorageTooLarge {
                 capacity: usize::MAX,
                 dim: 1,
+            },
+            Error::LimitOutOfRange {
+                field: f,
+                value: 1e150,
+                min: 1.0,
+                max: 2.0,
+            },
+            Error::LimitOutOfRangeAt {
+                field: f,
+                index: 1,
+                value: 1e150,
+                min: 1.0,
+                max: 2.0,
             },
         ];
         for e in all {

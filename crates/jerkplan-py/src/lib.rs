@@ -10,6 +10,8 @@
 
 mod errors;
 mod limits;
+mod number;
+mod output;
 mod path;
 mod samples;
 mod segment;
@@ -26,9 +28,13 @@ fn _jerkplan(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<segment::Piece>()?;
     m.add_class::<samples::Samples>()?;
     m.add_function(wrap_pyfunction!(segment::plan_segment, m)?)?;
+    m.add_function(wrap_pyfunction!(segment::_restore_segment, m)?)?;
     path::register(m)?;
     stream::register(m)?;
     m.add("InfeasibleError", py.get_type::<errors::InfeasibleError>())?;
+    let warning = py.get_type::<output::JerkplanWarning>();
+    warning.setattr("__module__", "jerkplan")?;
+    m.add("JerkplanWarning", warning)?;
     let shapes: Vec<&str> = jerkplan::Shape::ALL.iter().map(|s| s.name()).collect();
     m.add("SHAPES", pyo3::types::PyTuple::new(py, shapes)?)?;
     m.add("MAX_SAMPLES", samples::MAX_SAMPLES)?;

@@ -196,6 +196,34 @@ pub enum Error {
     /// The numbers are so far apart that a result would overflow or
     /// underflow `f64` (e.g. a jerk limit of 1e-300 with a distance of 1e300).
     OutOfRange,
+    /// A limit is outside the range the planner can plan with, given the
+    /// limits checked before it (see [`crate::Limits::new`]).
+    LimitOutOfRange {
+        /// Which limit.
+        field: Field,
+        /// Its value.
+        value: f64,
+        /// The smallest value accepted (with the limits before it).
+        min: f64,
+        /// The largest value accepted.
+        max: f64,
+    },
+    /// A per-axis limit is outside the range the planner can plan with,
+    /// given that axis's limits checked before it (see
+    /// [`crate::path::AxisLimits::new`]: the rule of [`crate::Limits::new`],
+    /// axis by axis).
+    LimitOutOfRangeAt {
+        /// Which limit.
+        field: Field,
+        /// The axis.
+        index: usize,
+        /// Its value.
+        value: f64,
+        /// The smallest value accepted (with the axis's limits before it).
+        min: f64,
+        /// The largest value accepted.
+        max: f64,
+    },
 }
 
 impl Error {
@@ -216,6 +244,8 @@ impl Error {
             Error::WindowFull { .. } => 12,
             Error::Stopping => 13,
             Error::StorageTooLarge { .. } => 14,
+            Error::LimitOutOfRange { .. } => 15,
+            Error::LimitOutOfRangeAt { .. } => 16,
         }
     }
 }
@@ -253,6 +283,29 @@ impl fmt::Display for Error {
                  only {distance} is available; the reachable end speed is {reachable_end_speed}"
             ),
             Error::OutOfRange => write!(f, "the request's numbers overflow f64"),
+            Error::LimitOutOfRange {
+                field,
+                value,
+                min,
+                max,
+            } => write!(
+                f,
+                "{} = {value:e} is outside the range the planner can plan with, \
+                 [{min:e}, {max:e}] with the limits before it",
+                field.name()
+            ),
+            Error::LimitOutOfRangeAt {
+                field,
+                index,
+                value,
+                min,
+                max,
+            } => write!(
+                f,
+                "{}[{index}] = {value:e} is outside the range the planner can plan with, \
+                 [{min:e}, {max:e}] with axis {index}'s limits before it",
+                field.name()
+            ),
             Error::WindowFull { capacity } => write!(
                 f,
                 "the stream's window of {capacity} way points is full; push again once the arm passes one"

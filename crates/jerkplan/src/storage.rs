@@ -310,6 +310,29 @@ pub type OrientedArrayBuffers<const D: usize, const N: usize> = StreamStorage<Or
 #[cfg(feature = "alloc")]
 pub type HeapBuffers = StreamStorage<Heap>;
 
+// Clone where the memory is (arrays, the heap): a copied stream resumes
+// exactly where the original is (the Python binding's `copy.copy`).
+impl<M: Memory> Clone for StreamStorage<M>
+where
+    M::Points: Clone,
+    M::PerWaypoint: Clone,
+    M::Plans: Clone,
+    M::Quaternions: Clone,
+    M::Rotations: Clone,
+{
+    fn clone(&self) -> Self {
+        StreamStorage {
+            sizes: self.sizes,
+            points: self.points.clone(),
+            tightness: self.tightness.clone(),
+            speeds: self.speeds.clone(),
+            plans: self.plans.clone(),
+            quaternions: self.quaternions.clone(),
+            rotations: self.rotations.clone(),
+        }
+    }
+}
+
 impl<M: Memory> core::fmt::Debug for StreamStorage<M> {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         // The numbers are the planner's business; the layout is what a
@@ -626,6 +649,38 @@ impl PlannedPath {
             dim,
             plans,
             rotations,
+        })
+    }
+
+    /// Takes ownership of a path a binding planned into storage of its own:
+    /// `plans` as [`crate::path::plan_path`] (or `plan_path_oriented`, with
+    /// `rotations`) left them, or one slot at rest as
+    /// [`crate::path::Path::at_rest`] takes it (`points` then one way
+    /// point). Checked as [`crate::path::Path::from_parts`] checks, so
+    /// [`PlannedPath::path`] stays infallible.
+    pub fn from_parts(
+        points: alloc::vec::Vec<f64>,
+        dim: usize,
+        plans: alloc::vec::Vec<WaypointPlan>,
+        rotations: Option<alloc::vec::Vec<RotationPlan>>,
+    ) -> Result<Self, Error> {
+        match (<&[WaypointPlan; 1]>::try_from(plans.as_slice()), rotations.as_deref()) {
+            (Ok(slot), None) => crate::path::Path::at_rest(&points, slot, None).map(|_| ())?,
+            (Ok(slot), Some(r)) => {
+                let r = <&[RotationPlan; 1]>::try_from(r).map_err(|_| Error::WrongLength {
+                    field: Field::Orientation,
+                    expected: 1,
+                    actual: r.len(),
+                })?;
+                crate::path::Path::at_rest(&points, slot, Some(r)).map(|_| ())?
+            }
+            (Err(_), r) => crate::path::Path::from_parts(&points, dim, &plans, r).map(|_| ())?,
+        }
+        Ok(PlannedPath {
+            points: points.into_boxed_slice(),
+            dim,
+            plans: plans.into_boxed_slice(),
+            rotations: rotations.map(alloc::vec::Vec::into_boxed_slice),
         })
     }
 
