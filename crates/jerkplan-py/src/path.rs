@@ -460,7 +460,8 @@ impl Path {
         }
         let asked = self.requested_tightness();
         let clamped: Vec<usize> = self
-            .plans
+            .planned
+            .plans()
             .iter()
             .zip(&asked)
             .enumerate()
@@ -488,7 +489,12 @@ impl Path {
     }
 
     fn per_waypoint(&self, py: Python<'_>, f: impl Fn(&WaypointPlan) -> f64) -> Py<PyArray1<f64>> {
-        let x: Vec<f64> = self.planned.plans().iter().map(|w| unsigned_zero(f(w))).collect();
+        let x: Vec<f64> = self
+            .planned
+            .plans()
+            .iter()
+            .map(|w| unsigned_zero(f(w)))
+            .collect();
         PyArray1::from_vec(py, x).unbind()
     }
 }
@@ -812,7 +818,13 @@ impl Path {
     fn checked_count(&self, py: Python<'_>, dt: f64) -> PyResult<usize> {
         let n = self.count(py, dt)?;
         // Numbers per sample; a segment's 5 columns may fill MAX_SAMPLES rows.
-        let columns = 1 + 4 * self.dim as u64 + if self.planned.rotations().is_some() { 13 } else { 0 };
+        let columns = 1
+            + 4 * self.dim as u64
+            + if self.planned.rotations().is_some() {
+                13
+            } else {
+                0
+            };
         let cap = (5 * MAX_SAMPLES / columns).max(1);
         if n > cap {
             return Err(errors::value_error(

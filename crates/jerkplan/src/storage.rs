@@ -664,7 +664,10 @@ impl PlannedPath {
         plans: alloc::vec::Vec<WaypointPlan>,
         rotations: Option<alloc::vec::Vec<RotationPlan>>,
     ) -> Result<Self, Error> {
-        match (<&[WaypointPlan; 1]>::try_from(plans.as_slice()), rotations.as_deref()) {
+        match (
+            <&[WaypointPlan; 1]>::try_from(plans.as_slice()),
+            rotations.as_deref(),
+        ) {
             (Ok(slot), None) => crate::path::Path::at_rest(&points, slot, None).map(|_| ())?,
             (Ok(slot), Some(r)) => {
                 let r = <&[RotationPlan; 1]>::try_from(r).map_err(|_| Error::WrongLength {

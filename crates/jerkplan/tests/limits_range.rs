@@ -52,7 +52,7 @@ fn accepted_limits_plan_and_refused_ones_name_the_limit() {
                 for scale in [1e-6, 1e-3, 1.0, 1e3, 1e6] {
                     for shape in Shape::ALL {
                         let d = natural * scale;
-                        let seg = plan_segment(0.0, d, 0.0, 0.0, &lim, shape);
+                        let seg = plan_segment(0.0, d, 0.0, 0.0, 0.0, &lim, shape);
                         let seg = seg.unwrap_or_else(|e| {
                             panic!("Limits({v:e}, {a:e}, {j:e}) accepted, D = {d:e} {shape:?}: {e}")
                         });
