@@ -5,6 +5,14 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+# Debian packages (valgrind): as root directly, else through sudo.
+apt_install() {
+  local sudo=()
+  [ "$(id -u)" -eq 0 ] || sudo=(sudo)
+  "${sudo[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq "$@" >/dev/null
+}
+
 echo "== rustfmt, clippy"
 rustup component list --installed 2>/dev/null | grep -q rustfmt || rustup component add rustfmt clippy
 cargo fmt --all --check
@@ -16,8 +24,9 @@ echo "== Rust tests (release: property tests, Ruckig reference, a simulated day 
 cargo test --release
 cargo run --quiet --release -p jerkplan --example 01_segment >/dev/null
 
-echo "== C ABI: header drift, C error test, C++ examples (CMake package and pkg-config)"
-bash crates/jerkplan-c/run_c_tests.sh
+echo "== C ABI: header drift, C error test, C++ examples (CMake package and pkg-config), under valgrind memcheck"
+command -v valgrind >/dev/null || apt_install valgrind
+JERKPLAN_MEMCHECK=1 bash crates/jerkplan-c/run_c_tests.sh
 
 if [ -f pyproject.toml ]; then
   echo "== Python package and CLI"

@@ -17,3 +17,10 @@ foreach(kind static shared)
   target_link_libraries(test_errors_${kind} PRIVATE jerkplan::${kind} m)
   add_test(NAME test_errors_${kind} COMMAND test_errors_${kind})
 endforeach()
+
+# The memcheck run's negative control (not a ctest: it passes on its own;
+# run_c_tests.sh expects valgrind to fail it). -Wno-maybe-uninitialized:
+# its uninitialised read is the point.
+add_executable(memcheck_canary memcheck_canary.c)
+target_compile_options(memcheck_canary PRIVATE -Wall -Wextra -Wpedantic -Werror -Wno-maybe-uninitialized)
+target_link_libraries(memcheck_canary PRIVATE jerkplan::static)
