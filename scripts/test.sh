@@ -28,6 +28,20 @@ echo "== C ABI: header drift, C error test, C++ examples (CMake package and pkg-
 command -v valgrind >/dev/null || apt_install valgrind
 JERKPLAN_MEMCHECK=1 bash crates/jerkplan-c/run_c_tests.sh
 
+echo "== fuzzing: each target of fuzz/ for ${JERKPLAN_FUZZ_SECONDS:-25} s (docs/fuzzing.md)"
+# libFuzzer needs a nightly toolchain and cargo-fuzz. A machine without
+# them gets them (rustup, cargo install): skipping would let CI pass
+# without fuzzing. JERKPLAN_SKIP_FUZZ=1 skips on purpose (an offline
+# machine), and says so.
+if [ "${JERKPLAN_SKIP_FUZZ:-0}" = 1 ]; then
+  echo "SKIPPED: fuzzing (JERKPLAN_SKIP_FUZZ=1)"
+else
+  rustup run nightly rustc --version >/dev/null 2>&1 ||
+    rustup toolchain install nightly --profile minimal
+  command -v cargo-fuzz >/dev/null || cargo install cargo-fuzz --locked
+  bash scripts/fuzz.sh "${JERKPLAN_FUZZ_SECONDS:-25}"
+fi
+
 if [ -f pyproject.toml ]; then
   echo "== Python package and CLI"
   python3 -m pip install --quiet --upgrade pip >/dev/null 2>&1 || true

@@ -243,10 +243,7 @@ impl MsgBuf {
             assert_eq!(nul, Some(0), "msg not empty on success");
         } else {
             let nul = nul.unwrap_or(0);
-            assert!(
-                core::str::from_utf8(&text[..nul]).is_ok(),
-                "msg not UTF-8"
-            );
+            assert!(core::str::from_utf8(&text[..nul]).is_ok(), "msg not UTF-8");
         }
     }
 }
@@ -261,7 +258,9 @@ fn c_limits(l: &[Num; 3]) -> jp_limits {
 
 fuzz_target!(|input: Input| {
     // SAFETY: a static NUL-terminated string.
-    assert!(!unsafe { CStr::from_ptr(jp_version()) }.to_bytes().is_empty());
+    assert!(!unsafe { CStr::from_ptr(jp_version()) }
+        .to_bytes()
+        .is_empty());
     let mut w = World::default();
     for op in &input.ops {
         // SAFETY: every pointer passed below is NULL or valid for the
@@ -302,7 +301,11 @@ unsafe fn step(w: &mut World, op: &Op) {
             let lim = c_limits(limits);
             let mut out: *mut jp_segment = 1 as *mut jp_segment; // must be overwritten
             let mut m = MsgBuf::new(msg);
-            let outp = if *out_null { null_mut() } else { &mut out as *mut _ };
+            let outp = if *out_null {
+                null_mut()
+            } else {
+                &mut out as *mut _
+            };
             let s = known(jp_segment_plan(
                 p1.get(),
                 p2.get(),
@@ -322,13 +325,15 @@ unsafe fn step(w: &mut World, op: &Op) {
             // The binding only translates: the core decides the same, with
             // the same code (limits first, then the shape, then the plan).
             let code = i32::from(*sh % 4);
-            let core = Limits::new(lim.max_velocity, lim.max_acceleration, lim.max_jerk)
-                .map(|l| {
-                    (code >= 0 && code < 3).then(|| {
-                        let shape = jerkplan::Shape::ALL[code as usize];
-                        (l, plan_segment(p1.get(), p2.get(), v1.get(), v2.get(), &l, shape))
-                    })
-                });
+            let core = Limits::new(lim.max_velocity, lim.max_acceleration, lim.max_jerk).map(|l| {
+                (code >= 0 && code < 3).then(|| {
+                    let shape = jerkplan::Shape::ALL[code as usize];
+                    (
+                        l,
+                        plan_segment(p1.get(), p2.get(), v1.get(), v2.get(), &l, shape),
+                    )
+                })
+            });
             match (s, core) {
                 (jp_status::JP_OK, Ok(Some((l, Ok(seg))))) => {
                     assert!(!out.is_null());
@@ -491,7 +496,11 @@ unsafe fn step(w: &mut World, op: &Op) {
             let ang = angular.as_ref().map(c_limits);
             let mut out: *mut jp_path = 1 as *mut jp_path;
             let mut m = MsgBuf::new(msg);
-            let outp = if *out_null { null_mut() } else { &mut out as *mut _ };
+            let outp = if *out_null {
+                null_mut()
+            } else {
+                &mut out as *mut _
+            };
             let s = known(jp_path_plan(
                 if pts.is_empty() { null() } else { pts.as_ptr() },
                 n_passed,
@@ -541,14 +550,26 @@ unsafe fn step(w: &mut World, op: &Op) {
             assert_eq!(jp_path_dimension(h, &mut dd), jp_status::JP_OK);
             assert_eq!(jp_path_waypoint_count(h, &mut nw), jp_status::JP_OK);
             assert!(d.is_finite() && d >= 0.0 && dd == dim && nw * dim == pts.len());
-            let k = if matches!(dl, Len::Huge) { dim } else { dl.of(dim) };
+            let k = if matches!(dl, Len::Huge) {
+                dim
+            } else {
+                dl.of(dim)
+            };
             let mut bufs = [vec![0.0; k], vec![0.0; k], vec![0.0; k], vec![0.0; k]];
             let ptrs: Vec<*mut f64> = bufs
                 .iter_mut()
                 .zip(null_outputs)
                 .map(|(b, z)| if *z { null_mut() } else { b.as_mut_ptr() })
                 .collect();
-            let s = known(jp_path_at(h, t.get(), ptrs[0], ptrs[1], ptrs[2], ptrs[3], k));
+            let s = known(jp_path_at(
+                h,
+                t.get(),
+                ptrs[0],
+                ptrs[1],
+                ptrs[2],
+                ptrs[3],
+                k,
+            ));
             if k != dim {
                 assert_eq!(s, jp_status::JP_WRONG_LENGTH);
             } else {
@@ -583,7 +604,10 @@ unsafe fn step(w: &mut World, op: &Op) {
                 assert!(o.q.iter().all(|x| x.is_finite()), "{o:?}");
             }
             let mut count = 0usize;
-            assert_eq!(jp_path_pieces(h, null_mut(), 0, &mut count), jp_status::JP_OK);
+            assert_eq!(
+                jp_path_pieces(h, null_mut(), 0, &mut count),
+                jp_status::JP_OK
+            );
             let c = cap.of(count).min(2 * MAX_POINTS + 1);
             let mut pieces = vec![
                 jp_path_piece {
@@ -611,7 +635,11 @@ unsafe fn step(w: &mut World, op: &Op) {
             };
             let i = usize::from(*index) % (nw + 2);
             let s = known(jp_path_waypoint_info(h, i, &mut info));
-            assert_eq!(s == jp_status::JP_OK, i < nw, "waypoint_info({i}) of {nw}: {s:?}");
+            assert_eq!(
+                s == jp_status::JP_OK,
+                i < nw,
+                "waypoint_info({i}) of {nw}: {s:?}"
+            );
         }
         Op::StreamNew {
             dim,
@@ -710,16 +738,33 @@ unsafe fn step(w: &mut World, op: &Op) {
         } => {
             let Some(st) = pick(&w.streams, *which) else {
                 let mut m = MsgBuf::new(msg);
-                let s = jp_stream_push(null_mut(), null(), 0, 0.0, 0.0, null_mut(), m.ptr(), m.len());
+                let s = jp_stream_push(
+                    null_mut(),
+                    null(),
+                    0,
+                    0.0,
+                    0.0,
+                    null_mut(),
+                    m.ptr(),
+                    m.len(),
+                );
                 assert_eq!(s, jp_status::JP_NULL_POINTER);
                 m.check(s);
                 return;
             };
-            let k = if matches!(dl, Len::Huge) { st.dim } else { dl.of(st.dim) };
+            let k = if matches!(dl, Len::Huge) {
+                st.dim
+            } else {
+                dl.of(st.dim)
+            };
             let mut p: Vec<f64> = point.iter().map(|x| x.get()).collect();
             p.resize(k.max(MAX_DIM), 0.0);
             let mut outcome = -1i32;
-            let oc = if *outcome_null { null_mut() } else { &mut outcome as *mut i32 };
+            let oc = if *outcome_null {
+                null_mut()
+            } else {
+                &mut outcome as *mut i32
+            };
             let mut m = MsgBuf::new(msg);
             let s = known(match q {
                 None => jp_stream_push(
@@ -761,7 +806,11 @@ unsafe fn step(w: &mut World, op: &Op) {
             let Some(st) = pick(&w.streams, *which) else {
                 return;
             };
-            let k = if matches!(dl, Len::Huge) { st.dim } else { dl.of(st.dim) };
+            let k = if matches!(dl, Len::Huge) {
+                st.dim
+            } else {
+                dl.of(st.dim)
+            };
             for _ in 0..=*ticks {
                 let mut bufs = [vec![0.0; k], vec![0.0; k], vec![0.0; k], vec![0.0; k]];
                 let ptrs: Vec<*mut f64> = bufs
@@ -775,7 +824,11 @@ unsafe fn step(w: &mut World, op: &Op) {
                     piece_kind: -2,
                     piece_waypoint: 0,
                 };
-                let spp = if null_outputs[4] { null_mut() } else { &mut sp as *mut _ };
+                let spp = if null_outputs[4] {
+                    null_mut()
+                } else {
+                    &mut sp as *mut _
+                };
                 let s = known(jp_stream_next(
                     st.h, ptrs[0], ptrs[1], ptrs[2], ptrs[3], k, spp,
                 ));
@@ -802,11 +855,18 @@ unsafe fn step(w: &mut World, op: &Op) {
             discarded_null,
         } => {
             let Some(st) = pick(&w.streams, *which) else {
-                assert_eq!(jp_stream_stop(null_mut(), null_mut()), jp_status::JP_NULL_POINTER);
+                assert_eq!(
+                    jp_stream_stop(null_mut(), null_mut()),
+                    jp_status::JP_NULL_POINTER
+                );
                 return;
             };
             let mut d = usize::MAX;
-            let dp = if *discarded_null { null_mut() } else { &mut d as *mut usize };
+            let dp = if *discarded_null {
+                null_mut()
+            } else {
+                &mut d as *mut usize
+            };
             let s = known(jp_stream_stop(st.h, dp));
             if s == jp_status::JP_OK && !*discarded_null {
                 assert!(d < usize::MAX);
@@ -845,11 +905,17 @@ unsafe fn step(w: &mut World, op: &Op) {
                 jp_stream_free(h.cast());
             }
             if let Some((h, _, _)) = pick(&w.paths, *which) {
-                assert_eq!(jp_segment_duration(h.cast(), &mut d), jp_status::JP_BAD_HANDLE);
+                assert_eq!(
+                    jp_segment_duration(h.cast(), &mut d),
+                    jp_status::JP_BAD_HANDLE
+                );
                 jp_segment_free(h.cast());
             }
             if let Some(st) = pick(&w.streams, *which) {
-                assert_eq!(jp_path_pieces(st.h.cast(), null_mut(), 0, &mut n), jp_status::JP_BAD_HANDLE);
+                assert_eq!(
+                    jp_path_pieces(st.h.cast(), null_mut(), 0, &mut n),
+                    jp_status::JP_BAD_HANDLE
+                );
             }
         }
         Op::Free { kind, which } => match kind % 3 {

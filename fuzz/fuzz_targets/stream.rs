@@ -188,7 +188,12 @@ impl<const D: usize> Checker<D> {
         let sp = s.next(&mut p, &mut v, &mut a, &mut j);
         let at = || format!("t = {}: p {p:?} v {v:?} a {a:?} j {j:?}", sp.t);
         assert!(
-            sp.t.is_finite() && p.iter().chain(&v).chain(&a).chain(&j).all(|x| x.is_finite()),
+            sp.t.is_finite()
+                && p.iter()
+                    .chain(&v)
+                    .chain(&a)
+                    .chain(&j)
+                    .all(|x| x.is_finite()),
             "non-finite set-point at {}",
             at()
         );
@@ -202,8 +207,7 @@ impl<const D: usize> Checker<D> {
         let cur: [[f64; 3]; D] = core::array::from_fn(|i| [p[i], v[i], a[i]]);
         if let Some(prev) = &self.prev {
             assert!(
-                self.bounds
-                    .continuous(prev, &cur, self.period, self.scale),
+                self.bounds.continuous(prev, &cur, self.period, self.scale),
                 "jump from {prev:?} at {}",
                 at()
             );

@@ -218,7 +218,11 @@ pub fn check_segment(seg: &Segment, lim: &Limits, start: [f64; 3], end: [f64; 2]
     };
     let mut last = None;
     for s in it.take(usize::from(samples) + 2) {
-        assert!(s.t.is_finite() && finite(&s.state), "sample {s:?}: {}", what());
+        assert!(
+            s.t.is_finite() && finite(&s.state),
+            "sample {s:?}: {}",
+            what()
+        );
         let st = s.state;
         assert!(
             st.v.abs() <= vb && st.a.abs() <= ab && st.j.abs() <= jb,
@@ -343,17 +347,27 @@ pub fn check_path(
         path.motion_end(),
         what()
     );
-    assert!(path.motion_end() >= t_end, "motion end before T: {}", what());
+    assert!(
+        path.motion_end() >= t_end,
+        "motion end before T: {}",
+        what()
+    );
     let b = Bounds::of(limits, dim);
     let ang = angular.map(Bounds::norm);
-    let (mut p, mut v, mut a, mut j) = (vec![0.0; dim], vec![0.0; dim], vec![0.0; dim], vec![
-        0.0;
-        dim
-    ]);
+    let (mut p, mut v, mut a, mut j) = (
+        vec![0.0; dim],
+        vec![0.0; dim],
+        vec![0.0; dim],
+        vec![0.0; dim],
+    );
     let mut check_at = |t: f64| {
         path.at(t, &mut p, &mut v, &mut a, &mut j);
         assert!(
-            p.iter().chain(&v).chain(&a).chain(&j).all(|x| x.is_finite()),
+            p.iter()
+                .chain(&v)
+                .chain(&a)
+                .chain(&j)
+                .all(|x| x.is_finite()),
             "non-finite at t = {t}: p {p:?} v {v:?} a {a:?} j {j:?}: {}",
             what()
         );
@@ -403,7 +417,12 @@ pub fn check_path(
 /// An orientation sample: a unit quaternion, angular velocity,
 /// acceleration and jerk finite and within the angular limits (norms).
 pub fn check_angular(s: &AngularState, ang: &Bounds, t: f64) {
-    let finite = s.q.iter().chain(&s.w).chain(&s.dw).chain(&s.ddw).all(|x| x.is_finite());
+    let finite =
+        s.q.iter()
+            .chain(&s.w)
+            .chain(&s.dw)
+            .chain(&s.ddw)
+            .all(|x| x.is_finite());
     assert!(finite, "non-finite orientation at t = {t}: {s:?}");
     assert!(
         (norm(&s.q) - 1.0).abs() <= 1e-12,

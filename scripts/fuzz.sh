@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Runs every fuzz target of fuzz/ for SECONDS each (default 25), after
+# replaying fuzz/regressions/<target>/ (inputs that once failed, since
+# fixed). Any crash, panic, failed SPEC §7 check, leak or timeout fails the
+# run; libFuzzer then names the input it saved under
+# fuzz/artifacts/<target>/. The corpus grows in fuzz/corpus/<target>/ and
+# is reused by the next run. Prints executions per target.
+#
+# Usage: scripts/fuzz.sh [SECONDS [TARGET...]]
+# Environment: CARGO_TARGET_DIR (the fuzz build has its own flags; default
+# fuzz/target), JERKPLAN_FUZZ_ARGS (more libFuzzer flags).
+set -euo pipefail
+cd "$(dirname "$0")/../fuzz"
+seconds="${1:-25}"
+shift || true
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=(segment path stream c_abi)
+
+cargo +nightly fuzz build "${targets[@]}"
+for t in "${targets[@]}"; do
+  mkdir -p "corpus/$t"
+  seeds=()
+  [ -d "regressions/$t" ] && seeds=("regressions/$t")
+  log="$(mktemp)"
+  # -timeout: one input may take at most 10 s (bounded work, SPEC §7);
+  # -rss_limit_mb: the planners allocate nothing per input in the core.
+  if ! cargo +nightly fuzz run "$t" "corpus/$t" "${seeds[@]}" -- \
+    -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+    ${JERKPLAN_FUZZ_ARGS:-} >"$log" 2>&1; then
+    tail -n 60 "$log" >&2
+    echo "fuzz target $t FAILED (input saved under fuzz/artifacts/$t/; docs/fuzzing.md)" >&2
+    rm -f "$log"
+    exit 1
+  fi
+  runs="$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)"
+  cov="$(grep -o 'cov: [0-9]*' "$log" | tail -n 1)"
+  echo "fuzz $t: ${runs:-?} executions in ${seconds} s, ${cov:-cov: ?}, corpus $(ls "corpus/$t" | wc -l) inputs, no failure"
+  rm -f "$log"
+done
