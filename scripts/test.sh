@@ -39,6 +39,8 @@ else
   rustup run nightly rustc --version >/dev/null 2>&1 ||
     rustup toolchain install nightly --profile minimal
   command -v cargo-fuzz >/dev/null || cargo install cargo-fuzz --locked
+  cargo fmt --manifest-path fuzz/Cargo.toml --all --check
+  cargo +nightly clippy --manifest-path fuzz/Cargo.toml --all-targets -- -D warnings
   bash scripts/fuzz.sh "${JERKPLAN_FUZZ_SECONDS:-25}"
 fi
 

@@ -72,6 +72,9 @@ struct Msg {
     len: u8,
 }
 
+// One operation per input byte run: a boxed variant would only add an
+// allocation per operation.
+#[allow(clippy::large_enum_variant)]
 #[derive(Arbitrary, Debug)]
 enum Op {
     SegmentPlan {
@@ -299,7 +302,8 @@ unsafe fn step(w: &mut World, op: &Op) {
             msg,
         } => {
             let lim = c_limits(limits);
-            let mut out: *mut jp_segment = 1 as *mut jp_segment; // must be overwritten
+            // Not NULL, so that the ABI clearing it on failure is seen.
+            let mut out: *mut jp_segment = core::ptr::dangling_mut();
             let mut m = MsgBuf::new(msg);
             let outp = if *out_null {
                 null_mut()
@@ -326,7 +330,7 @@ unsafe fn step(w: &mut World, op: &Op) {
             // the same code (limits first, then the shape, then the plan).
             let code = i32::from(*sh % 4);
             let core = Limits::new(lim.max_velocity, lim.max_acceleration, lim.max_jerk).map(|l| {
-                (code >= 0 && code < 3).then(|| {
+                (0..3).contains(&code).then(|| {
                     let shape = jerkplan::Shape::ALL[code as usize];
                     (
                         l,
@@ -494,7 +498,7 @@ unsafe fn step(w: &mut World, op: &Op) {
             let qs: Option<Vec<f64>> =
                 orientations.map(|q| q[..n].iter().flat_map(|q| q.map(Num::get)).collect());
             let ang = angular.as_ref().map(c_limits);
-            let mut out: *mut jp_path = 1 as *mut jp_path;
+            let mut out: *mut jp_path = core::ptr::dangling_mut();
             let mut m = MsgBuf::new(msg);
             let outp = if *out_null {
                 null_mut()

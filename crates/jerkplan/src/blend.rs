@@ -67,8 +67,12 @@ impl BlendShape {
         if !(du > 0.0) {
             return f64::INFINITY;
         }
-        let by_a = sqrt(2.0 * eps * a_max / (du * self.max_f2));
-        let by_j = cbrt(4.0 * eps * eps * j_max / (du * self.max_f3));
+        // Root by root: ε·a_max and ε²·j_max overflow for numbers the caps
+        // themselves can hold (found by `fuzz/`: ε = 4e299 with limits of
+        // 1e300 gave an infinite cap, and a blend at 1.45·jmax).
+        let by_a = sqrt(eps) * sqrt(a_max) * sqrt(2.0 / (du * self.max_f2));
+        let ce = cbrt(eps);
+        let by_j = ce * ce * cbrt(j_max) * cbrt(4.0 / (du * self.max_f3));
         by_a.min(by_j)
     }
 }

@@ -136,9 +136,12 @@ pub(crate) fn plan_rotations(
                 value: 0.0,
             });
         }
-        // Scale first: no overflow or underflow in the norm.
-        let norm = m * sqrt(q.iter().map(|x| (x / m) * (x / m)).sum::<f64>());
-        q.iter_mut().for_each(|x| *x /= norm);
+        // Scale first: no overflow or underflow in the norm. Divide by m
+        // and the root in [1, 2] separately: their product |q| overflows
+        // for components near f64::MAX (found by `fuzz/`: path target,
+        // q = (MAX, MAX, MAX, 1e12) became (0, 0, 0, 0)).
+        let root = sqrt(q.iter().map(|x| (x / m) * (x / m)).sum::<f64>());
+        q.iter_mut().for_each(|x| *x = (*x / m) / root);
         if let Some(p) = prev {
             // q and −q are one orientation: pick the one nearer the previous.
             if p.iter().zip(&q).map(|(a, b)| a * b).sum::<f64>() < 0.0 {

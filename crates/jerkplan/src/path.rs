@@ -1099,7 +1099,12 @@ impl<'a> Path<'a> {
             let [f0, f1, f2, f3] = blend.eval(sigma);
             let u1 = direction(self.points, self.dim, self.plans, i - 1);
             let u2 = direction(self.points, self.dim, self.plans, i);
-            let (ca, cj) = (s * s / (2.0 * eps), s * s * s / (4.0 * eps * eps));
+            // s²/(2ε) and s³/(4ε²) (eqs. 24, 27) through the rate r = s/ε:
+            // s² itself overflows for s above 1e154, although the
+            // acceleration is within its limit (found by `fuzz/`: a stream
+            // at 3e299 per second through a 4e299 blend gave a = −inf).
+            let r = s / eps;
+            let (ca, cj) = (0.5 * s * r, 0.25 * s * r * r);
             let outs = p
                 .iter_mut()
                 .zip(v.iter_mut())

@@ -196,7 +196,11 @@ pub fn plan_segment(
 
     // SPEC §4 feasibility: the direct ramp u1 → u2 must fit in |D|.
     let direct = k.distance(u1, u2);
-    if !direct.is_finite() || !k.t_max.is_finite() {
+    // dV_min = amax·T_max (eq. 7) underflowing to 0 (amax and jmax near
+    // the subnormals) makes a zero velocity change a full pulse of T_max:
+    // every cruise then lost 2·v·T_max and missed p2 (found by `fuzz/`:
+    // amax = 5e-324 put the last quintic 7e-5 short of p2).
+    if !direct.is_finite() || !k.t_max.is_finite() || !(k.dv_min > 0.0) {
         return Err(Error::OutOfRange);
     }
     if direct > dist * (1.0 + DISTANCE_RELATIVE) {

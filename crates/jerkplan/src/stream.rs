@@ -1464,8 +1464,9 @@ fn normalised(q: &[f64; 4]) -> [f64; 4] {
     if m == 0.0 {
         return [1.0, 0.0, 0.0, 0.0];
     }
-    let n = m * libm::sqrt(q.iter().map(|x| (x / m) * (x / m)).sum::<f64>());
-    [q[0] / n, q[1] / n, q[2] / n, q[3] / n]
+    // m and the root (in [1, 2]) apart: m·root overflows near f64::MAX.
+    let root = libm::sqrt(q.iter().map(|x| (x / m) * (x / m)).sum::<f64>());
+    q.map(|x| (x / m) / root)
 }
 
 fn quaternion_at(qs: &[f64], i: usize) -> [f64; 4] {

@@ -1,0 +1,135 @@
+//! Inputs the fuzz targets (`fuzz/`, docs/fuzzing.md) found, fixed in the
+//! core and pinned here, each with the promise it broke (SPEC §7).
+
+use jerkplan::orientation::{Orientations, RotationPlan};
+use jerkplan::path::{plan_path_oriented, PathLimits, PathOptions, PieceKind, WaypointPlan};
+use jerkplan::stream::{OrientedArrayBuffers, Stream, StreamLimits};
+use jerkplan::{Limits, Shape};
+
+/// Euclidean norm, scaled: the numbers here reach 1e300.
+fn norm(q: &[f64]) -> f64 {
+    let m = q.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    if m == 0.0 {
+        return 0.0;
+    }
+    m * q.iter().map(|x| (x / m) * (x / m)).sum::<f64>().sqrt()
+}
+
+/// fuzz/regressions/path/crash-915e86ea…: a quaternion with components
+/// near f64::MAX was normalised by m·root with m = f64::MAX, which
+/// overflows to inf, and became (0, 0, 0, 0): a path whose orientation is
+/// not a rotation.
+#[test]
+fn huge_quaternion_components_normalise_to_a_unit_quaternion() {
+    let pts = [-200.0, 1e12, 0.1, 0.1, 0.1, 0.1, 1e12, 0.1];
+    let big = f64::MAX;
+    let quats = [1e-300, 0.1, 0.1, 0.1, big, big, big, 1e12];
+    let lim = PathLimits::Norm(Limits::new(1e12, 0.1, 0.1).unwrap());
+    let o = Orientations {
+        quaternions: &quats,
+        limits: Limits::new(1e12, 1e12, 0.1).unwrap(),
+    };
+    let opts = PathOptions {
+        tightness: 1e12,
+        ..Default::default()
+    };
+    let (mut slots, mut rots) = ([WaypointPlan::default(); 2], [RotationPlan::default(); 2]);
+    let path = plan_path_oriented(&pts, 4, &lim, &opts, &o, &mut slots, &mut rots).unwrap();
+    for t in [0.0, 0.5 * path.motion_end(), path.motion_end()] {
+        let s = path.orientation_at(t).unwrap();
+        assert!((norm(&s.q) - 1.0).abs() <= 1e-12, "q({t}) = {:?}", s.q);
+    }
+    // The last way point's orientation, (1, 1, 1, 1e12/MAX)/√3, at the end.
+    let end = path.orientation_at(path.motion_end()).unwrap().q;
+    let want = 1.0 / 3f64.sqrt();
+    assert!(
+        end[..3].iter().all(|x| (x.abs() - want).abs() <= 1e-12),
+        "{end:?}"
+    );
+}
+
+/// The stream's own normalisation had the same overflow: a start
+/// orientation with components near f64::MAX.
+#[test]
+fn stream_start_orientation_near_f64_max_is_a_unit_quaternion() {
+    let big = f64::MAX;
+    let s = Stream::new_oriented(
+        OrientedArrayBuffers::<1, 4>::new(),
+        StreamLimits::Norm(Limits::new(1.0, 1.0, 1.0).unwrap()),
+        Limits::new(1.0, 1.0, 1.0).unwrap(),
+        0.001,
+        Shape::Sine,
+        0.0,
+        &[0.0],
+        &[big, big, 0.0, 0.0],
+    )
+    .unwrap();
+    let q = s.orientation().unwrap().q;
+    assert!((norm(&q) - 1.0).abs() <= 1e-12, "{q:?}");
+}
+
+/// fuzz/regressions/segment/crash-a06d5c50…: with amax = 5e-324 the full
+/// pulse's velocity change amax·T_max underflowed to 0, so the cruise at
+/// v1 = v2 was shortened by two phantom ramps of T_max each, and its
+/// quintic ended 7.4e-5 before p2, where the last control point (exact by
+/// construction) was: a jump in p. Now refused as out of range; and the
+/// same request with sane limits lands its last quintic on p2.
+#[test]
+fn underflowing_pulse_is_refused_not_a_jump() {
+    use jerkplan::{plan_segment, Error};
+    let (p1, p2) = (-1.0, -1936.2030029296875);
+    let lim = Limits::new(6.0, 5e-324, 1.328e-319).unwrap();
+    assert_eq!(
+        plan_segment(p1, p2, -1.0, -1.0, &lim, Shape::Sine).unwrap_err(),
+        Error::OutOfRange
+    );
+    let lim = Limits::new(6.0, 1.0, 1.0).unwrap();
+    let seg = plan_segment(p1, p2, -1.0, -1.0, &lim, Shape::Sine).unwrap();
+    let q = seg.pieces()[seg.pieces().len() - 1];
+    assert!((q.at_local(q.duration).p - p2).abs() <= 1e-12 * p2.abs());
+}
+
+/// fuzz/regressions/stream/crash-d1ef509d…: a blend's acceleration and
+/// jerk factors s²/(2ε) and s³/(4ε²) overflowed in s² at s = 3e299 per
+/// second although the acceleration itself was within amax = 1e300: the
+/// stream emitted a = −inf and j = NaN mid-blend. Behind it, the blend's
+/// speed caps (eqs. 26, 28) overflowed in ε·amax and ε²·jmax to +inf, so
+/// nothing capped the blend speed: with finite factors the jerk was then
+/// 1.45·jmax. Both fixed; the limits now hold through the blend.
+#[test]
+fn fast_wide_blend_has_finite_acceleration_and_jerk() {
+    let lim = Limits::new(1e300, 1e300, 1e300).unwrap();
+    let mut s = Stream::new(
+        OrientedArrayBuffers::<3, 6>::new(),
+        StreamLimits::Norm(lim),
+        1.0,
+        Shape::Sine,
+        1e300,
+        &[1e12, 10.0, -1e300],
+    )
+    .unwrap();
+    s.push(&[1e300, 1e300, 1e300], None, None).unwrap();
+    s.push(&[1e12, 1e12, 1e12], Some(1.9998931884765625), Some(10.0))
+        .unwrap();
+    let (mut p, mut v, mut a, mut j) = ([0.0; 3], [0.0; 3], [0.0; 3], [0.0; 3]);
+    let mut blended = 0;
+    for _ in 0..12 {
+        let sp = s.next(&mut p, &mut v, &mut a, &mut j);
+        blended += usize::from(sp.piece.is_some_and(|pc| pc.kind == PieceKind::Blend));
+        assert!(
+            p.iter()
+                .chain(&v)
+                .chain(&a)
+                .chain(&j)
+                .all(|x| x.is_finite()),
+            "t = {}: p {p:?} v {v:?} a {a:?} j {j:?}",
+            sp.t
+        );
+        let (na, nj) = (norm(&a), norm(&j));
+        assert!(
+            na <= 1e300 * (1.0 + 1e-9) && nj <= 1e300 * (1.0 + 1e-9),
+            "|a| {na}, |j| {nj}"
+        );
+    }
+    assert!(blended >= 2, "the set-points cross the blend");
+}
