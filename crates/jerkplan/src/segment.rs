@@ -271,7 +271,11 @@ pub fn plan_segment(
     b.settle_speed(v_peak);
     b.cruise(t_cruise);
     let reached_amax_2 = b.velocity_ramp(&k, dv2);
-    if b.out_of_range {
+    // p1 ≠ p2 (or v1 ≠ v2) with no piece left: every phase's duration
+    // underflowed (1e-300 at 1.8e156 per second takes 6e-457 s). Writing
+    // the exact end below would then move the start itself (found by
+    // `fuzz/`: the first control point became p2).
+    if b.out_of_range || b.seg.n_pieces == 0 {
         return Err(Error::OutOfRange);
     }
     let mut seg = b.seg;
@@ -477,7 +481,12 @@ impl Builder {
             -pulse.a_peak
         };
         let [c3, c4, c5] = self.data.quintic;
-        let b = [acc * c3 / h, acc * c4 / (h * h), acc * c5 / (h * h * h)];
+        // Divided by h one at a time: h³ is subnormal (a dozen significant
+        // bits) for h below 2.8e-103 although every b is a normal number
+        // (found by `fuzz/`: a 2.2e-308 move under jmax = 1e12 broke the
+        // jerk limit by 8.9e-5). No intermediate is smaller than acc·c or
+        // the result, so this never loses more than the old h·h·h.
+        let b = [acc * c3 / h, acc * c4 / h / h, acc * c5 / h / h / h];
         // A coefficient the shape needs (c ≠ 0) must be a normal f64: with
         // h³ overflowing, or acc/h³ underflowing, b4 and b5 became 0 and the
         // quintic no longer joined its control points (found by

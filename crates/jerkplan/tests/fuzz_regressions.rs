@@ -133,3 +133,33 @@ fn fast_wide_blend_has_finite_acceleration_and_jerk() {
     }
     assert!(blended >= 2, "the set-points cross the blend");
 }
+
+/// fuzz/regressions/segment/crash-df9b604d…: 1e-300 to 5e-324 at
+/// −1.75e156 per second takes 6e-457 s, below f64: the plan had no piece,
+/// and writing the exact end into its only control point moved the start
+/// to p2. Now out of range.
+#[test]
+fn a_move_shorter_than_any_duration_is_refused() {
+    use jerkplan::{plan_segment, Error};
+    let lim = Limits::new(1.753489880837805e156, 3.0, 10.0).unwrap();
+    let v = -1.75346312470559e156;
+    let r = plan_segment(1e-300, 5e-324, v, v, &lim, Shape::Smooth);
+    assert_eq!(r.unwrap_err(), Error::OutOfRange);
+}
+
+/// fuzz/regressions/path/crash-4b8f48ed…: a 1-D path over 2.2e-308 under
+/// jmax = 1e12 has ramps of 2.6e-107 s; their quintic's b5 = acc·c5/h³ went
+/// through h³ = 1.7e-320, a subnormal with a dozen significant bits, and
+/// the jerk reached 1.0000889·jmax.
+#[test]
+fn tiny_ramps_keep_the_jerk_limit() {
+    use jerkplan::plan_segment;
+    let lim = Limits::new(0.1, 0.1, 1e12).unwrap();
+    for shape in Shape::ALL {
+        let seg = plan_segment(0.0, 2.225073856489667e-308, 0.0, 0.0, &lim, shape).unwrap();
+        for q in seg.pieces() {
+            let j = q.max_abs_jerk();
+            assert!(j <= 1e12 * (1.0 + 1e-9), "{shape:?}: |j| {j:e}");
+        }
+    }
+}
