@@ -152,6 +152,10 @@ pub fn check_segment(seg: &Segment, lim: &Limits, start: [f64; 3], end: [f64; 2]
         .abs()
         .max(end[0].abs())
         .max((end[0] - start[0]).abs());
+    // The continuity slack: from finite numbers only (vb is infinite for
+    // vmax = f64::MAX, and ∞·0 would be NaN for an empty segment).
+    let vs = lim.max_velocity().max(start[1].abs()).max(end[1].abs());
+    let slack_p = 1e-12 * scale_p + 1e-9 * vs * t_end;
     for (i, q) in pieces.iter().enumerate() {
         assert!(
             q.t0.is_finite()
@@ -176,9 +180,9 @@ pub fn check_segment(seg: &Segment, lim: &Limits, start: [f64; 3], end: [f64; 2]
         let e = q.at_local(q.duration);
         let cp = cps[i + 1];
         assert!(
-            (e.p - cp.p).abs() <= 1e-12 * scale_p + 1e-9 * vb * t_end
-                && (e.v - cp.v).abs() <= 1e-9 * vb
-                && (e.a - cp.a).abs() <= 1e-9 * ab,
+            (e.p - cp.p).abs() <= slack_p
+                && (e.v - cp.v).abs() <= 1e-9 * vs
+                && (e.a - cp.a).abs() <= 1e-9 * lim.max_acceleration().max(start[2].abs()),
             "piece {i} ends at {e:?}, control point {cp:?}: {}",
             what()
         );

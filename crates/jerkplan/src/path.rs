@@ -459,13 +459,20 @@ fn plan<'a>(
         }
         &*r
     });
-    Ok(Path {
+    let path = Path {
         points,
         dim,
         plans,
         rotations,
         duration,
-    })
+    };
+    // A rotation can outlast a finite translation beyond f64 (found by
+    // `fuzz/`: an angular velocity limit of 2.2e-308 rad/s gave a motion
+    // end of +inf): the same refusal as a translation that long.
+    if !path.motion_end().is_finite() {
+        return Err(Error::OutOfRange);
+    }
+    Ok(path)
 }
 
 /// When the translation passes way point `i`: the middle of its blend, or

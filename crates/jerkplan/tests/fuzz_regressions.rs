@@ -163,3 +163,56 @@ fn tiny_ramps_keep_the_jerk_limit() {
         }
     }
 }
+
+/// fuzz/regressions/path/crash-f7517f01…: an angular velocity limit of
+/// 2.2e-308 rad/s makes a rotation outlast any f64 time: the path was
+/// returned with a motion end of +inf. Now out of range, like a
+/// translation that long.
+#[test]
+fn a_rotation_longer_than_f64_time_is_refused() {
+    use jerkplan::Error;
+    let pts = [
+        -2.0,
+        -0.013725433349609375,
+        2.220446049250313e-16,
+        2.2250738585072014e-308,
+        -5e-324,
+    ];
+    let tiny = 2.2250738585072014e-308;
+    let quats = [
+        2.0,
+        2.0,
+        1165.2069091796875,
+        1e-300, //
+        0.1,
+        tiny,
+        tiny,
+        3.6446967203624184e88, //
+        6.0,
+        6.0,
+        6.0,
+        6.0, //
+        6.0,
+        6.0,
+        6.0,
+        tiny, //
+        2.0,
+        2.0,
+        2.0,
+        1165.2069091796875,
+    ];
+    let o = Orientations {
+        quaternions: &quats,
+        limits: Limits::new(tiny, 2.0, 2.220446049250313e-16).unwrap(),
+    };
+    let lim = PathLimits::Norm(Limits::new(6.0, 6.0, 6.0).unwrap());
+    let opts = PathOptions {
+        tightness: 6.0,
+        ..Default::default()
+    };
+    let (mut slots, mut rots) = ([WaypointPlan::default(); 5], [RotationPlan::default(); 5]);
+    match plan_path_oriented(&pts, 1, &lim, &opts, &o, &mut slots, &mut rots) {
+        Ok(path) => assert!(path.motion_end().is_finite(), "{}", path.motion_end()),
+        Err(e) => assert_eq!(e, Error::OutOfRange),
+    }
+}
