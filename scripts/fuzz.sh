@@ -7,10 +7,13 @@
 # is reused by the next run. Prints executions per target.
 #
 # Usage: scripts/fuzz.sh [SECONDS [TARGET...]]
-# Environment: CARGO_TARGET_DIR (the fuzz build has its own flags; default
-# fuzz/target), JERKPLAN_FUZZ_ARGS (more libFuzzer flags).
+# Environment: JERKPLAN_FUZZ_TARGET_DIR (cargo's target directory for the
+# fuzz build, which has its own flags and toolchain: default fuzz/target,
+# whatever CARGO_TARGET_DIR says), JERKPLAN_FUZZ_ARGS (more libFuzzer
+# flags).
 set -euo pipefail
 cd "$(dirname "$0")/../fuzz"
+export CARGO_TARGET_DIR="${JERKPLAN_FUZZ_TARGET_DIR:-$PWD/target}"
 seconds="${1:-25}"
 shift || true
 targets=("$@")

@@ -40,7 +40,8 @@ else
     rustup toolchain install nightly --profile minimal
   command -v cargo-fuzz >/dev/null || cargo install cargo-fuzz --locked
   cargo fmt --manifest-path fuzz/Cargo.toml --all --check
-  cargo +nightly clippy --manifest-path fuzz/Cargo.toml --all-targets -- -D warnings
+  CARGO_TARGET_DIR="${JERKPLAN_FUZZ_TARGET_DIR:-$PWD/fuzz/target}" \
+    cargo +nightly clippy --manifest-path fuzz/Cargo.toml --all-targets -- -D warnings
   bash scripts/fuzz.sh "${JERKPLAN_FUZZ_SECONDS:-25}"
 fi
 
