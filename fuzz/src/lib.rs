@@ -15,6 +15,13 @@ use jerkplan::{Error, Limits, Segment, Shape, State};
 /// The SPEC §7 slack on every limit: a sample may exceed it by this factor.
 pub const LIMIT_FACTOR: f64 = 1.0 + LIMIT_RELATIVE;
 
+/// An absolute floor under the relative continuity slacks: four of the
+/// smallest subnormals. Limits such as vmax = 5e-324 are valid, and at the
+/// bottom of f64 a relative slack rounds to 0 while values still differ by
+/// one subnormal step (found by the segment target: v = 5e-324 against a
+/// control point's 0 under vmax = 5e-324).
+const SUBNORMAL_FLOOR: f64 = 4.0 * 5e-324;
+
 /// Values a planner must survive, drawn exactly (random bits almost never
 /// hit them): NaN, infinities, signed zeros, subnormals, the extremes of
 /// f64, and the round numbers plans are made of.
@@ -155,7 +162,7 @@ pub fn check_segment(seg: &Segment, lim: &Limits, start: [f64; 3], end: [f64; 2]
     // The continuity slack: from finite numbers only (vb is infinite for
     // vmax = f64::MAX, and ∞·0 would be NaN for an empty segment).
     let vs = lim.max_velocity().max(start[1].abs()).max(end[1].abs());
-    let slack_p = 1e-12 * scale_p + 1e-9 * vs * t_end;
+    let slack_p = 1e-12 * scale_p + 1e-9 * vs * t_end + SUBNORMAL_FLOOR;
     for (i, q) in pieces.iter().enumerate() {
         assert!(
             q.t0.is_finite()
@@ -181,8 +188,9 @@ pub fn check_segment(seg: &Segment, lim: &Limits, start: [f64; 3], end: [f64; 2]
         let cp = cps[i + 1];
         assert!(
             (e.p - cp.p).abs() <= slack_p
-                && (e.v - cp.v).abs() <= 1e-9 * vs
-                && (e.a - cp.a).abs() <= 1e-9 * lim.max_acceleration().max(start[2].abs()),
+                && (e.v - cp.v).abs() <= 1e-9 * vs + SUBNORMAL_FLOOR
+                && (e.a - cp.a).abs()
+                    <= 1e-9 * lim.max_acceleration().max(start[2].abs()) + SUBNORMAL_FLOOR,
             "piece {i} ends at {e:?}, control point {cp:?}: {}",
             what()
         );
@@ -323,9 +331,9 @@ impl Bounds {
                     .collect::<Vec<_>>(),
             )
         };
-        d(0) <= Self::step(&self.v, dt) + 1e-12 * scale
-            && d(1) <= Self::step(&self.a, dt) + 1e-9 * norm(&self.v)
-            && d(2) <= Self::step(&self.j, dt) + 1e-9 * norm(&self.a)
+        d(0) <= Self::step(&self.v, dt) + 1e-12 * scale + SUBNORMAL_FLOOR
+            && d(1) <= Self::step(&self.a, dt) + 1e-9 * norm(&self.v) + SUBNORMAL_FLOOR
+            && d(2) <= Self::step(&self.j, dt) + 1e-9 * norm(&self.a) + SUBNORMAL_FLOOR
     }
 }
 
