@@ -12,14 +12,26 @@ use jerkplan::stream::{OrientedArrayBuffers, Status, Stream, StreamLimits};
 use jerkplan::tolerance::LIMIT_RELATIVE;
 use jerkplan::{Limits, Shape};
 use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 struct Counting;
 static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
 
+thread_local! {
+    /// Set on the thread that runs the streaming loop: only its own
+    /// allocations count. The test harness's threads allocate now and then
+    /// while it runs (its channel waits), which under load made the count
+    /// 2 or 4 at random. `const`, no destructor: reading it never
+    /// allocates, so the allocator may.
+    static COUNTED: Cell<bool> = const { Cell::new(false) };
+}
+
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        if COUNTED.with(Cell::get) {
+            ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        }
         // SAFETY: forwarded unchanged to the system allocator.
         unsafe { System.alloc(layout) }
     }
@@ -96,6 +108,7 @@ fn run(hours: f64, shape: Shape, oriented: bool, seed: u64) {
     let mut stopped_somewhere = false;
     let (mut pushes, mut refused, mut stops, mut rests, mut late) = (0u64, 0u64, 0u64, 0u64, 0u64);
     let mut worst = [0.0f64; 3];
+    COUNTED.with(|c| c.set(true));
     let allocations_before = ALLOCATIONS.load(Ordering::Relaxed);
     let mut was_done = true;
     for k in 0..ticks {
@@ -216,6 +229,7 @@ fn run(hours: f64, shape: Shape, oriented: bool, seed: u64) {
         (pp, pv, pa) = (p, v, a);
     }
     let allocations = ALLOCATIONS.load(Ordering::Relaxed) - allocations_before;
+    COUNTED.with(|c| c.set(false));
     println!(
         "{shape:?}{}, {hours} h at 1 kHz: {ticks} set-points, {pushes} pushes ({refused} refused: window full or stopping, {late} too late to blend), \
          {stops} stops, {rests} rests; worst |v|/vmax {:.12}, |a|/amax {:.12}, |j|/jmax {:.12}; {allocations} allocations",
