@@ -275,7 +275,13 @@ pub fn plan_segment(
     // underflowed (1e-300 at 1.8e156 per second takes 6e-457 s). Writing
     // the exact end below would then move the start itself (found by
     // `fuzz/`: the first control point became p2).
-    if b.out_of_range || b.seg.n_pieces == 0 {
+    //
+    // A subnormal piece duration has a few significant bits only: p moves
+    // by v·(its round-off), far beyond the end's relative precision (found
+    // by `fuzz/`: a cruise of 3.0e-318 s at 1.2e6 per second ended
+    // 1.2e-318 from p2, 3e-7 of the distance).
+    let subnormal = |q: &Quintic| q.duration > 0.0 && q.duration < f64::MIN_POSITIVE;
+    if b.out_of_range || b.seg.n_pieces == 0 || b.seg.pieces().iter().any(subnormal) {
         return Err(Error::OutOfRange);
     }
     let mut seg = b.seg;

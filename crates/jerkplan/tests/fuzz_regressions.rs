@@ -216,3 +216,23 @@ fn a_rotation_longer_than_f64_time_is_refused() {
         Err(e) => assert_eq!(e, Error::OutOfRange),
     }
 }
+
+/// fuzz/regressions/segment/crash-4b3f94c8…: a cruise of 3.0e-318 s, a
+/// subnormal duration with about ten significant bits, ended 1.2e-318 from
+/// p2, 3e-7 of the distance. Now out of range.
+#[test]
+fn a_subnormal_piece_duration_is_refused() {
+    use jerkplan::{plan_segment, Error};
+    let l = 1709793.0908203125;
+    let lim = Limits::new(l, l, l).unwrap();
+    let v = 1213599.322596565;
+    let r = plan_segment(
+        1.2903606755e-314,
+        3.64282754517e-312,
+        v,
+        v,
+        &lim,
+        Shape::Sine,
+    );
+    assert_eq!(r.unwrap_err(), Error::OutOfRange);
+}
