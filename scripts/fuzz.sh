@@ -19,7 +19,9 @@ shift || true
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(segment path stream c_abi)
 
-cargo +nightly fuzz build "${targets[@]}"
+for t in "${targets[@]}"; do
+  cargo +nightly fuzz build "$t"
+done
 for t in "${targets[@]}"; do
   mkdir -p "corpus/$t"
   seeds=()

@@ -200,7 +200,16 @@ pub fn plan_segment(
     // the subnormals) makes a zero velocity change a full pulse of T_max:
     // every cruise then lost 2·v·T_max and missed p2 (found by `fuzz/`:
     // amax = 5e-324 put the last quintic 7e-5 short of p2).
-    if !direct.is_finite() || !k.t_max.is_finite() || !(k.dv_min > 0.0) {
+    // A subnormal usable amax or jmax has too few significant bits for the
+    // relative 1e-9 of SPEC §7 (found by `fuzz/`: amax = 2.7e-317 was
+    // exceeded by 1.5e-6).
+    let subnormal = |x: f64| !(x >= f64::MIN_POSITIVE);
+    if !direct.is_finite()
+        || !k.t_max.is_finite()
+        || !(k.dv_min > 0.0)
+        || subnormal(k.a_max)
+        || subnormal(limits.max_jerk())
+    {
         return Err(Error::OutOfRange);
     }
     if direct > dist * (1.0 + DISTANCE_RELATIVE) {

@@ -236,3 +236,17 @@ fn a_subnormal_piece_duration_is_refused() {
     );
     assert_eq!(r.unwrap_err(), Error::OutOfRange);
 }
+
+/// fuzz/regressions/segment/crash-f0eaa12e…: a subnormal acceleration
+/// limit has a few significant bits; the plan exceeded it by 1.5e-6. Now
+/// out of range, as a subnormal jerk limit is.
+#[test]
+fn subnormal_acceleration_or_jerk_limits_are_refused() {
+    use jerkplan::{plan_segment, Error};
+    let lim = Limits::new(12.47650146484375, 2.719843e-317, 1.1395117436693e-311).unwrap();
+    let r = plan_segment(0.00016705780029296875, 5.0, 1e-300, 0.0, &lim, Shape::Sine);
+    assert_eq!(r.unwrap_err(), Error::OutOfRange);
+    let lim = Limits::new(1.0, 1.0, 1e-310).unwrap();
+    let r = plan_segment(0.0, 5.0, 0.0, 0.0, &lim, Shape::Smooth);
+    assert_eq!(r.unwrap_err(), Error::OutOfRange);
+}
