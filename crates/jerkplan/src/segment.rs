@@ -200,13 +200,14 @@ pub fn plan_segment(
     // the subnormals) makes a zero velocity change a full pulse of T_max:
     // every cruise then lost 2·v·T_max and missed p2 (found by `fuzz/`:
     // amax = 5e-324 put the last quintic 7e-5 short of p2).
-    // A subnormal usable amax or jmax has too few significant bits for the
-    // relative 1e-9 of SPEC §7 (found by `fuzz/`: amax = 2.7e-317 was
-    // exceeded by 1.5e-6).
+    // A subnormal usable vmax, amax or jmax has too few significant bits
+    // for the relative 1e-9 of SPEC §7 (found by `fuzz/`: amax = 2.7e-317
+    // was exceeded by 1.5e-6, vmax = 5.4e-323 by one subnormal step).
     let subnormal = |x: f64| !(x >= f64::MIN_POSITIVE);
     if !direct.is_finite()
         || !k.t_max.is_finite()
         || !(k.dv_min > 0.0)
+        || subnormal(v_usable)
         || subnormal(k.a_max)
         || subnormal(limits.max_jerk())
     {

@@ -249,4 +249,16 @@ fn subnormal_acceleration_or_jerk_limits_are_refused() {
     let lim = Limits::new(1.0, 1.0, 1e-310).unwrap();
     let r = plan_segment(0.0, 5.0, 0.0, 0.0, &lim, Shape::Smooth);
     assert_eq!(r.unwrap_err(), Error::OutOfRange);
+    // fuzz/regressions/segment/crash-603e5a9b…: vmax = 5.4e-323, and the
+    // cruise ran at 6e-323.
+    let lim = Limits::new(5.4e-323, 3.0, 3.0).unwrap();
+    let r = plan_segment(
+        -5e-324,
+        2.2250738585072014e-308,
+        4e-323,
+        3.5e-323,
+        &lim,
+        Shape::Sine,
+    );
+    assert_eq!(r.unwrap_err(), Error::OutOfRange);
 }
