@@ -203,7 +203,10 @@ pub fn plan_segment(
     // A subnormal usable vmax, amax or jmax has too few significant bits
     // for the relative 1e-9 of SPEC §7 (found by `fuzz/`: amax = 2.7e-317
     // was exceeded by 1.5e-6, vmax = 5.4e-323 by one subnormal step).
-    let subnormal = |x: f64| !(x >= f64::MIN_POSITIVE);
+    // Headroom of a full mantissa above the subnormals: a limit at
+    // MIN_POSITIVE itself was exceeded by 3.6e-8 (its evaluation is
+    // subnormal arithmetic).
+    let subnormal = |x: f64| !(x >= f64::MIN_POSITIVE / f64::EPSILON);
     if !direct.is_finite()
         || !k.t_max.is_finite()
         || !(k.dv_min > 0.0)

@@ -262,3 +262,16 @@ fn subnormal_acceleration_or_jerk_limits_are_refused() {
     );
     assert_eq!(r.unwrap_err(), Error::OutOfRange);
 }
+
+/// fuzz/regressions/segment/crash-410a4965…: jmax = f64::MIN_POSITIVE
+/// itself, exceeded by 3.6e-8 (its evaluation is subnormal arithmetic).
+/// Limits need a full mantissa of headroom above the subnormals.
+#[test]
+fn limits_at_the_subnormal_boundary_are_refused() {
+    use jerkplan::{plan_segment, Error};
+    let t = f64::MIN_POSITIVE;
+    let lim = Limits::new(t, 0.00015239410400390627, t).unwrap();
+    let v = 1.1081571299410484e-308;
+    let r = plan_segment(-5e-324, 0.0, v, v, &lim, Shape::Sine);
+    assert_eq!(r.unwrap_err(), Error::OutOfRange);
+}
