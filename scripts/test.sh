@@ -7,6 +7,14 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+# Debian packages (valgrind): as root directly, else through sudo.
+apt_install() {
+  local sudo=()
+  [ "$(id -u)" -eq 0 ] || sudo=(sudo)
+  "${sudo[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq "$@" >/dev/null
+}
+
 echo "== rustfmt, clippy"
 rustup component list --installed 2>/dev/null | grep -q rustfmt || rustup component add rustfmt clippy
 cargo fmt --all --check
@@ -22,8 +30,26 @@ echo "== Rust tests (release: property tests, Ruckig reference, a simulated day 
 cargo test --release
 cargo run --quiet --release -p jerkplan --example 01_segment >/dev/null
 
-echo "== C ABI: header drift, C error test, C++ examples (CMake package and pkg-config)"
-bash crates/jerkplan-c/run_c_tests.sh
+echo "== C ABI: header drift, C error test, C++ examples (CMake package and pkg-config), under valgrind memcheck"
+command -v valgrind >/dev/null || apt_install valgrind
+JERKPLAN_MEMCHECK=1 bash crates/jerkplan-c/run_c_tests.sh
+
+echo "== fuzzing: each target of fuzz/ for ${JERKPLAN_FUZZ_SECONDS:-25} s (docs/fuzzing.md)"
+# libFuzzer needs a nightly toolchain and cargo-fuzz. A machine without
+# them gets them (rustup, cargo install): skipping would let CI pass
+# without fuzzing. JERKPLAN_SKIP_FUZZ=1 skips on purpose (an offline
+# machine), and says so.
+if [ "${JERKPLAN_SKIP_FUZZ:-0}" = 1 ]; then
+  echo "SKIPPED: fuzzing (JERKPLAN_SKIP_FUZZ=1)"
+else
+  rustup run nightly rustc --version >/dev/null 2>&1 ||
+    rustup toolchain install nightly --profile minimal
+  command -v cargo-fuzz >/dev/null || cargo install cargo-fuzz --locked
+  cargo fmt --manifest-path fuzz/Cargo.toml --all --check
+  CARGO_TARGET_DIR="${JERKPLAN_FUZZ_TARGET_DIR:-$PWD/fuzz/target}" \
+    cargo +nightly clippy --manifest-path fuzz/Cargo.toml --all-targets -- -D warnings
+  bash scripts/fuzz.sh "${JERKPLAN_FUZZ_SECONDS:-25}"
+fi
 
 if [ -f pyproject.toml ]; then
   echo "== Python package and CLI"

@@ -482,13 +482,20 @@ fn plan<'a>(
         }
         &*r
     });
-    Ok(Path {
+    let path = Path {
         points,
         dim,
         plans,
         rotations,
         duration,
-    })
+    };
+    // A rotation can outlast a finite translation beyond f64 (found by
+    // `fuzz/`: an angular velocity limit of 2.2e-308 rad/s gave a motion
+    // end of +inf): the same refusal as a translation that long.
+    if !path.motion_end().is_finite() {
+        return Err(Error::OutOfRange);
+    }
+    Ok(path)
 }
 
 /// When the translation passes way point `i`: the middle of its blend, or
@@ -1190,7 +1197,12 @@ impl<'a> Path<'a> {
             let [f0, f1, f2, f3] = blend.eval(sigma);
             let u1 = direction(self.points, self.dim, self.plans, i - 1);
             let u2 = direction(self.points, self.dim, self.plans, i);
-            let (ca, cj) = (s * s / (2.0 * eps), s * s * s / (4.0 * eps * eps));
+            // s²/(2ε) and s³/(4ε²) (eqs. 24, 27) through the rate r = s/ε:
+            // s² itself overflows for s above 1e154, although the
+            // acceleration is within its limit (found by `fuzz/`: a stream
+            // at 3e299 per second through a 4e299 blend gave a = −inf).
+            let r = s / eps;
+            let (ca, cj) = (0.5 * s * r, 0.25 * s * r * r);
             let outs = p
                 .iter_mut()
                 .zip(v.iter_mut())

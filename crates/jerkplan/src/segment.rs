@@ -290,7 +290,24 @@ pub(crate) fn plan_monotone(
 
     // design §4 feasibility: the direct ramp u1 → u2 must fit in |D|.
     let direct = k.distance(u1, u2);
-    if !direct.is_finite() || !k.t_max.is_finite() {
+    // dV_min = amax·T_max (eq. 7) underflowing to 0 (amax and jmax near
+    // the subnormals) makes a zero velocity change a full pulse of T_max:
+    // every cruise then lost 2·v·T_max and missed p2 (found by `fuzz/`:
+    // amax = 5e-324 put the last quintic 7e-5 short of p2).
+    // A subnormal usable vmax, amax or jmax has too few significant bits
+    // for the relative 1e-9 of SPEC §7 (found by `fuzz/`: amax = 2.7e-317
+    // was exceeded by 1.5e-6, vmax = 5.4e-323 by one subnormal step).
+    // Headroom of a full mantissa above the subnormals: a limit at
+    // MIN_POSITIVE itself was exceeded by 3.6e-8 (its evaluation is
+    // subnormal arithmetic).
+    let subnormal = |x: f64| !(x >= f64::MIN_POSITIVE / f64::EPSILON);
+    if !direct.is_finite()
+        || !k.t_max.is_finite()
+        || !(k.dv_min > 0.0)
+        || subnormal(v_usable)
+        || subnormal(k.a_max)
+        || subnormal(limits.max_jerk())
+    {
         return Err(Error::OutOfRange);
     }
     if direct > dist * (1.0 + DISTANCE_RELATIVE) {
@@ -361,7 +378,17 @@ pub(crate) fn plan_monotone(
     b.settle_speed(v_peak);
     b.cruise(t_cruise);
     let reached_amax_2 = b.velocity_ramp(&k, dv2);
-    if b.out_of_range {
+    // p1 ≠ p2 (or v1 ≠ v2) with no piece left: every phase's duration
+    // underflowed (1e-300 at 1.8e156 per second takes 6e-457 s). Writing
+    // the exact end below would then move the start itself (found by
+    // `fuzz/`: the first control point became p2).
+    //
+    // A subnormal piece duration has a few significant bits only: p moves
+    // by v·(its round-off), far beyond the end's relative precision (found
+    // by `fuzz/`: a cruise of 3.0e-318 s at 1.2e6 per second ended
+    // 1.2e-318 from p2, 3e-7 of the distance).
+    let subnormal = |q: &Quintic| q.duration > 0.0 && q.duration < f64::MIN_POSITIVE;
+    if b.out_of_range || b.seg.n_pieces == 0 || b.seg.pieces().iter().any(subnormal) {
         return Err(Error::OutOfRange);
     }
     let mut seg = b.seg;
@@ -902,7 +929,12 @@ impl Builder {
             -pulse.a_peak
         };
         let [c3, c4, c5] = self.data.quintic;
-        let b = [acc * c3 / h, acc * c4 / (h * h), acc * c5 / (h * h * h)];
+        // Divided by h one at a time: h³ is subnormal (a dozen significant
+        // bits) for h below 2.8e-103 although every b is a normal number
+        // (found by `fuzz/`: a 2.2e-308 move under jmax = 1e12 broke the
+        // jerk limit by 8.9e-5). No intermediate is smaller than acc·c or
+        // the result, so this never loses more than the old h·h·h.
+        let b = [acc * c3 / h, acc * c4 / h / h, acc * c5 / h / h / h];
         // A coefficient the shape needs (c ≠ 0) must be a normal f64: with
         // h³ overflowing, or acc/h³ underflowing, b4 and b5 became 0 and the
         // quintic no longer joined its control points (found by

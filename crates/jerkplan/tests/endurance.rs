@@ -19,11 +19,11 @@ struct Counting;
 static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
 
 thread_local! {
-    // Only the streaming loop's own thread is counted: the test harness's
-    // main thread may still be allocating (its bookkeeping for the test it
-    // just started) while the loop runs; that was 4 allocations when run
-    // with a nearly empty environment (`env -i`), 0 otherwise. A `const`
-    // thread-local without destructor: reading it never allocates.
+    /// Set on the thread that runs the streaming loop: only its own
+    /// allocations count. The test harness's threads allocate now and then
+    /// while it runs (its channel waits), which under load made the count
+    /// 2 or 4 at random. `const`, no destructor: reading it never
+    /// allocates, so the allocator may.
     static COUNTED: Cell<bool> = const { Cell::new(false) };
 }
 
