@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs every fuzz target of fuzz/ for SECONDS each (default 25), after
 # replaying fuzz/regressions/<target>/ (inputs that once failed, since
-# fixed). Any crash, panic, failed SPEC §7 check, leak or timeout fails the
+# fixed). Any crash, panic, failed design §7 check, leak or timeout fails the
 # run; libFuzzer then names the input it saved under
 # fuzz/artifacts/<target>/. The corpus grows in fuzz/corpus/<target>/ and
 # is reused by the next run. Prints executions per target.
@@ -27,7 +27,7 @@ for t in "${targets[@]}"; do
   seeds=()
   [ -d "regressions/$t" ] && seeds=("regressions/$t")
   log="$(mktemp)"
-  # -timeout: one input may take at most 10 s (bounded work, SPEC §7);
+  # -timeout: one input may take at most 10 s (bounded work, design §7);
   # -rss_limit_mb: the planners allocate nothing per input in the core.
   if ! cargo +nightly fuzz run "$t" "corpus/$t" "${seeds[@]}" -- \
     -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \

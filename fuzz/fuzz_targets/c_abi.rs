@@ -82,6 +82,7 @@ enum Op {
         p2: Num,
         v1: Num,
         v2: Num,
+        a1: Num,
         limits: [Num; 3],
         shape: i8,
         out_null: bool,
@@ -296,6 +297,7 @@ unsafe fn step(w: &mut World, op: &Op) {
             p2,
             v1,
             v2,
+            a1,
             limits,
             shape: sh,
             out_null,
@@ -315,6 +317,7 @@ unsafe fn step(w: &mut World, op: &Op) {
                 p2.get(),
                 v1.get(),
                 v2.get(),
+                a1.get(),
                 lim,
                 i32::from(*sh % 4),
                 outp,
@@ -334,7 +337,7 @@ unsafe fn step(w: &mut World, op: &Op) {
                     let shape = jerkplan::Shape::ALL[code as usize];
                     (
                         l,
-                        plan_segment(p1.get(), p2.get(), v1.get(), v2.get(), &l, shape),
+                        plan_segment(p1.get(), p2.get(), v1.get(), v2.get(), a1.get(), &l, shape),
                     )
                 })
             });

@@ -1,7 +1,7 @@
-//! The path planner (SPEC §5): `plan_path` and `plan_path_oriented` on
+//! The path planner (design §5): `plan_path` and `plan_path_oriented` on
 //! arbitrary way points (1 to 4 axes, 0 to 8 points), limits in norm or per
 //! axis, tightness (one or per way point), speeds, shapes and quaternions.
-//! No panic, finite refusals, and on every path that succeeds the SPEC §7
+//! No panic, finite refusals, and on every path that succeeds the design §7
 //! promises (`jerkplan_fuzz::check_path`).
 #![no_main]
 

@@ -1,5 +1,5 @@
-//! The segment planner (SPEC §4) on arbitrary f64 inputs and shapes: no
-//! panic, finite refusals, and on every plan that succeeds the SPEC §7
+//! The segment planner (design §4) on arbitrary f64 inputs and shapes: no
+//! panic, finite refusals, and on every plan that succeeds the design §7
 //! promises (`jerkplan_fuzz::check_segment`).
 #![no_main]
 
@@ -38,14 +38,13 @@ fuzz_target!(|input: Input| {
     };
     let shape = shape(input.shape);
     let mut s = input.scalars.map(Num::get);
-    s[A1] = 0.0; // issue 8: delete this line and pass s[A1] to plan_segment
     if let Some(f) = input.feasible_speeds {
         let vu = shape.usable_max_velocity(&lim);
         let sign = if s[P2] >= s[P1] { 1.0 } else { -1.0 };
         s[V1] = sign * vu * f64::from(f[0]) / 65536.0;
         s[V2] = sign * vu * f64::from(f[1]) / 65536.0;
     }
-    match plan_segment(s[P1], s[P2], s[V1], s[V2], &lim, shape) {
+    match plan_segment(s[P1], s[P2], s[V1], s[V2], s[A1], &lim, shape) {
         Ok(seg) => check_segment(
             &seg,
             &lim,

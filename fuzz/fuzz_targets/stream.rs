@@ -1,7 +1,7 @@
 //! The streaming planner: arbitrary sequences of new / push / next / stop,
 //! with or without orientations, limits in norm or per axis, 1 to 3 axes.
 //! No panic, finite refusals and set-points, and at every set-point the
-//! SPEC §7 promises: within the limits, p, v, a continuous from one
+//! design §7 promises: within the limits, p, v, a continuous from one
 //! set-point to the next, and at rest exactly on the last way point pushed
 //! when the stream is done (anywhere on the path after a stop).
 #![no_main]

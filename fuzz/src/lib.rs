@@ -1,10 +1,10 @@
-//! What the fuzz targets share: how they draw numbers, and the SPEC §7
+//! What the fuzz targets share: how they draw numbers, and the design §7
 //! checks they make on every plan that succeeds.
 //!
 //! Every check panics with the failing numbers, which libFuzzer reports as
 //! a crash with the input that caused it (docs/fuzzing.md). A planner
 //! error is never a failure in itself — refusing is allowed — but its
-//! numbers must be finite (SPEC §7: "never a NaN in the output").
+//! numbers must be finite (design §7: "never a NaN in the output").
 
 use arbitrary::{Arbitrary, Result, Unstructured};
 use jerkplan::orientation::AngularState;
@@ -12,7 +12,7 @@ use jerkplan::path::{Path, PathLimits};
 use jerkplan::tolerance::LIMIT_RELATIVE;
 use jerkplan::{Error, Limits, Segment, Shape, State};
 
-/// The SPEC §7 slack on every limit: a sample may exceed it by this factor.
+/// The design §7 slack on every limit: a sample may exceed it by this factor.
 pub const LIMIT_FACTOR: f64 = 1.0 + LIMIT_RELATIVE;
 
 /// An absolute floor under the relative continuity slacks: four of the
@@ -98,7 +98,7 @@ pub fn shape(b: u8) -> Shape {
     Shape::ALL[usize::from(b) % Shape::ALL.len()]
 }
 
-/// A refusal carries finite numbers only (SPEC §7).
+/// A refusal carries finite numbers only (design §7).
 pub fn check_error(e: &Error) {
     let text = format!("{e}");
     assert!(!text.is_empty());
@@ -129,14 +129,14 @@ fn norm(x: &[f64]) -> f64 {
     m * x.iter().map(|c| (c / m) * (c / m)).sum::<f64>().sqrt()
 }
 
-/// The SPEC §7 promises on a planned segment that starts at `start` =
+/// The design §7 promises on a planned segment that starts at `start` =
 /// (p, v, a) and was asked to end at `end` = (p, v), at rest acceleration:
 /// finite everywhere; at most 7 quintics joined at control points where
 /// p, v, a are continuous; |v|, |a|, |j| within the limits (relative
 /// [`LIMIT_RELATIVE`]) at every sample and at the analytic extrema of every
 /// quintic; the end state exact at `T` and at the last sample.
 ///
-/// A start beyond a limit (a planner that brakes into it first, SPEC §8)
+/// A start beyond a limit (a planner that brakes into it first, design §8)
 /// raises that bound to the start's own magnitude.
 pub fn check_segment(seg: &Segment, lim: &Limits, start: [f64; 3], end: [f64; 2], samples: u16) {
     let what = || format!("start {start:?} end {end:?} {lim:?} {seg:?}");
@@ -182,7 +182,7 @@ pub fn check_segment(seg: &Segment, lim: &Limits, start: [f64; 3], end: [f64; 2]
             "piece {i} extrema |v| {v}, |a| {a}, |j| {j}: {}",
             what()
         );
-        // Continuity: piece i ends at control point i + 1 (SPEC §7), to
+        // Continuity: piece i ends at control point i + 1 (design §7), to
         // the round-off of evaluating a quintic over its duration.
         let e = q.at_local(q.duration);
         let cp = cps[i + 1];
@@ -202,7 +202,7 @@ pub fn check_segment(seg: &Segment, lim: &Limits, start: [f64; 3], end: [f64; 2]
             what()
         );
     }
-    // The end conditions exactly (SPEC §7), and the start as given.
+    // The end conditions exactly (design §7), and the start as given.
     let (first, last) = (cps[0], cps[cps.len() - 1]);
     assert!(
         (first.t, first.p, first.v, first.a) == (0.0, start[0], start[1], start[2]),
@@ -305,7 +305,7 @@ impl Bounds {
         }
     }
 
-    /// Whether v, a, j are within the limits (SPEC §7, relative
+    /// Whether v, a, j are within the limits (design §7, relative
     /// [`LIMIT_RELATIVE`]).
     pub fn holds(&self, v: &[f64], a: &[f64], j: &[f64]) -> bool {
         self.within(v, &self.v) && self.within(a, &self.a) && self.within(j, &self.j)
@@ -313,7 +313,7 @@ impl Bounds {
 
     /// The largest change of x over `dt` whose derivative is bounded by
     /// `b` (the norm of the per-axis bounds, or the norm bound): for the
-    /// continuity checks of a stream (SPEC §7: p, v, a continuous).
+    /// continuity checks of a stream (design §7: p, v, a continuous).
     fn step(b: &[f64], dt: f64) -> f64 {
         norm(b) * dt * LIMIT_FACTOR
     }
@@ -337,7 +337,7 @@ impl Bounds {
     }
 }
 
-/// The SPEC §7 promises on a planned path through `pts` (`dim` per way
+/// The design §7 promises on a planned path through `pts` (`dim` per way
 /// point): finite everywhere; within the limits at `per_piece + 1` samples
 /// of every piece (and the angular limits on its orientation, when
 /// `angular` is given); starting at the first way point; at `T` exactly on
@@ -408,7 +408,7 @@ pub fn check_path(
     if path.motion_end() > t_end {
         check_at(0.5 * (t_end + path.motion_end()));
     }
-    // Exact ends (SPEC §7).
+    // Exact ends (design §7).
     path.at(0.0, &mut p, &mut v, &mut a, &mut j);
     assert!(p[..] == pts[..dim], "starts at {p:?}: {}", what());
     path.at(t_end, &mut p, &mut v, &mut a, &mut j);

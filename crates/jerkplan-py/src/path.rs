@@ -1,5 +1,5 @@
 //! `plan_path`, `AxisLimits` and the `Path` they give: the core's paths
-//! (SPEC §5) behind Python objects. The `Path` owns the way points and the
+//! (design §5) behind Python objects. The `Path` owns the way points and the
 //! planner's slots and rebuilds the core's view of them with
 //! [`jerkplan::path::Path::from_parts`] on every call: nothing is planned
 //! twice, nothing is computed here.
@@ -757,7 +757,7 @@ impl Path {
                 (vec![0.0; d], vec![0.0; d], vec![0.0; d], vec![0.0; d]);
             for k in 0..n {
                 // t = k·dt as a tick count times the period, the final
-                // instant last (the core's sampling rule, SPEC §1).
+                // instant last (the core's sampling rule, design §1).
                 let t = if k < ticks {
                     k as f64 * dt
                 } else {
@@ -1077,7 +1077,7 @@ impl PathPiece {
 }
 
 /// Plans a jerk-bounded path through way points in any number of dimensions
-/// (thesis ch. 4, SPEC §5): straight lines, each with a 1-D profile, joined
+/// (thesis ch. 4, design §5): straight lines, each with a 1-D profile, joined
 /// around every interior way point by a blend that leaves the incoming line
 /// ``ε`` (the tightness) before the point and joins the outgoing one ``ε``
 /// after it. The path starts and ends at rest; speeds through the way points

@@ -295,7 +295,7 @@ pub(crate) fn plan_monotone(
     // every cruise then lost 2·v·T_max and missed p2 (found by `fuzz/`:
     // amax = 5e-324 put the last quintic 7e-5 short of p2).
     // A subnormal usable vmax, amax or jmax has too few significant bits
-    // for the relative 1e-9 of SPEC §7 (found by `fuzz/`: amax = 2.7e-317
+    // for the relative 1e-9 of design §7 (found by `fuzz/`: amax = 2.7e-317
     // was exceeded by 1.5e-6, vmax = 5.4e-323 by one subnormal step).
     // Headroom of a full mantissa above the subnormals: a limit at
     // MIN_POSITIVE itself was exceeded by 3.6e-8 (its evaluation is

@@ -1,5 +1,5 @@
 //! Inputs the fuzz targets (`fuzz/`, docs/fuzzing.md) found, fixed in the
-//! core and pinned here, each with the promise it broke (SPEC §7).
+//! core and pinned here, each with the promise it broke (design §7).
 
 use jerkplan::orientation::{Orientations, RotationPlan};
 use jerkplan::path::{plan_path_oriented, PathLimits, PathOptions, PieceKind, WaypointPlan};

@@ -2,7 +2,7 @@
 //! seeded random limits, log-uniform over 1e±300, either refused with
 //! `LimitOutOfRange` naming a limit outside the range it reports, or every
 //! rest-to-rest request over a distance within 1e±6 of `vmax²/amax` plans
-//! in every shape, and within the limits (SPEC §7).
+//! in every shape, and within the limits (design §7).
 //!
 //! `JERKPLAN_LIMITS_CASES` sets the number of random limits (default 20,000).
 
@@ -88,7 +88,7 @@ fn accepted_limits_plan_and_refused_ones_name_the_limit() {
     assert!(accepted > 0 && refused > 0);
 }
 
-/// The example, and the thesis limits (SPEC §5.1) well inside.
+/// The example, and the thesis limits (design §5.1) well inside.
 #[test]
 fn jerk_of_1e150_is_refused_naming_jmax() {
     let r = Limits::new(1.0, 2.0, 1e150);
