@@ -3,7 +3,9 @@
 
 use core::fmt;
 
-/// Which input a [`Error`] is about.
+/// Which input an [`Error`] is about: the caller's argument, by the name
+/// all three APIs give it (Rust parameter, Python keyword, C parameter; see
+/// [`Field::name`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Field {
     /// The start position `p1`.
@@ -20,11 +22,11 @@ pub enum Field {
     MaxAcceleration,
     /// The jerk limit.
     MaxJerk,
-    /// A sampling period.
+    /// A sampling period: of `samples`/`sample` and of a stream's ticks.
     Period,
     /// A way point's coordinates (paths).
     Waypoint,
-    /// A way point's tightness (paths).
+    /// A way point's tightness (paths), or a stream's or a pushed point's.
     Tightness,
     /// A way point's requested speed (paths).
     Speed,
@@ -46,10 +48,33 @@ pub enum Field {
     Dimension,
     /// Caller-provided storage.
     Storage,
+    /// The limits as a whole (per-axis limits of the wrong number of axes).
+    Limits,
+    /// The way point given to a stream's `push`.
+    Point,
+    /// The requested speed given to a stream's `push`.
+    PointSpeed,
+    /// The orientation given to a stream's `push`.
+    PointOrientation,
+    /// A stream's start position.
+    Start,
+    /// A stream's start orientation.
+    StartOrientation,
+    /// A stream's window size, in way points.
+    Capacity,
 }
 
 impl Field {
-    /// The name users see in messages (matches the Python keyword arguments).
+    /// The argument's name as every API spells it: the Rust parameter, the
+    /// Python keyword and the C parameter (the limits' own fields are named
+    /// by their symbols `vmax`, `amax`, `jmax`, which are Python's keywords
+    /// and the C struct's `max_velocity`, ... documented as such).
+    ///
+    /// ```
+    /// use jerkplan::Field;
+    /// assert_eq!(Field::Period.name(), "period");
+    /// assert_eq!(Field::PointSpeed.name(), "speed");
+    /// ```
     pub const fn name(self) -> &'static str {
         match self {
             Field::StartPosition => "p1",
@@ -59,7 +84,7 @@ impl Field {
             Field::MaxVelocity => "vmax",
             Field::MaxAcceleration => "amax",
             Field::MaxJerk => "jmax",
-            Field::Period => "dt",
+            Field::Period => "period",
             Field::Waypoint => "points",
             Field::Tightness => "tightness",
             Field::Speed => "speeds",
@@ -70,8 +95,48 @@ impl Field {
             Field::MaxAngularVelocity => "angular vmax",
             Field::MaxAngularAcceleration => "angular amax",
             Field::MaxAngularJerk => "angular jmax",
-            Field::Dimension => "dimension",
+            Field::Dimension => "dim",
             Field::Storage => "storage",
+            Field::Limits => "limits",
+            Field::Point => "point",
+            Field::PointSpeed => "speed",
+            Field::PointOrientation => "orientation",
+            Field::Start => "start",
+            Field::StartOrientation => "start_orientation",
+            Field::Capacity => "capacity",
+        }
+    }
+
+    /// Whether the input is a quaternion (its domain: finite, not zero).
+    const fn is_quaternion(self) -> bool {
+        matches!(
+            self,
+            Field::Orientation | Field::PointOrientation | Field::StartOrientation
+        )
+    }
+
+    /// Whether zero is in the input's domain (tightness 0 stops at the
+    /// way point; a speed of 0 is a stop).
+    const fn may_be_zero(self) -> bool {
+        matches!(self, Field::Tightness | Field::Speed | Field::PointSpeed)
+    }
+}
+
+/// A number as Python's `repr` writes it (`nan`, `inf`, `-2.0`, `0.001`):
+/// the messages quote the caller's values the same way in every binding.
+struct Num(f64);
+
+impl fmt::Display for Num {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let x = self.0;
+        if x.is_nan() {
+            f.write_str("nan")
+        } else if x.is_infinite() {
+            f.write_str(if x > 0.0 { "inf" } else { "-inf" })
+        } else {
+            // Rust's Debug is the shortest round-trip form, with ".0" on
+            // integers, as Python's repr.
+            write!(f, "{x:?}")
         }
     }
 }
@@ -179,6 +244,18 @@ pub enum Error {
     /// The numbers are so far apart that a result would overflow or
     /// underflow `f64` (e.g. a jerk limit of 1e-300 with a distance of 1e300).
     OutOfRange,
+    /// Sampling at `period` gives more samples than the caller's cap (a
+    /// binding's memory bound: see [`crate::sampling::checked_sample_count`]).
+    TooManySamples {
+        /// The period asked for.
+        period: f64,
+        /// The samples it gives ([`crate::sampling::sample_count`]).
+        count: u64,
+        /// The most the caller accepts.
+        cap: u64,
+    },
+    /// The way point pushed to a stream equals the previous one.
+    RepeatsPrevious,
 }
 
 impl Error {
@@ -198,89 +275,256 @@ impl Error {
             Error::WrongLength { .. } => 11,
             Error::WindowFull { .. } => 12,
             Error::Stopping => 13,
+            Error::TooManySamples { .. } => 14,
+            Error::RepeatsPrevious => 15,
+        }
+    }
+
+    /// Stable kebab-case name of the kind of error (the C constant is
+    /// `JP_` and this in capitals, `-` as `_`: `JP_NOT_FINITE`).
+    ///
+    /// ```
+    /// use jerkplan::Error;
+    /// assert_eq!(Error::OutOfRange.name(), "out-of-range");
+    /// ```
+    pub const fn name(&self) -> &'static str {
+        match self {
+            Error::NotFinite { .. } => "not-finite",
+            Error::NotPositive { .. } => "not-positive",
+            Error::SpeedAboveLimit { .. } => "speed-above-limit",
+            Error::VelocityAwayFromTarget { .. } => "velocity-away-from-target",
+            Error::Infeasible { .. } => "infeasible",
+            Error::OutOfRange => "out-of-range",
+            Error::NotFiniteAt { .. } => "not-finite-at",
+            Error::OutOfDomainAt { .. } => "out-of-domain-at",
+            Error::RepeatedWaypoint { .. } => "repeated-waypoint",
+            Error::TooFewWaypoints { .. } => "too-few-waypoints",
+            Error::WrongLength { .. } => "wrong-length",
+            Error::WindowFull { .. } => "window-full",
+            Error::Stopping => "stopping",
+            Error::TooManySamples { .. } => "too-many-samples",
+            Error::RepeatsPrevious => "repeats-previous",
+        }
+    }
+
+    /// The argument the error is about, if one (bindings expose it, e.g.
+    /// as the Python exception's `field`).
+    ///
+    /// ```
+    /// use jerkplan::{Error, Field};
+    /// assert_eq!(Error::RepeatedWaypoint { index: 2 }.field(), Some(Field::Waypoint));
+    /// ```
+    pub const fn field(&self) -> Option<Field> {
+        match *self {
+            Error::NotFinite { field }
+            | Error::NotPositive { field, .. }
+            | Error::SpeedAboveLimit { field, .. }
+            | Error::VelocityAwayFromTarget { field, .. }
+            | Error::NotFiniteAt { field, .. }
+            | Error::OutOfDomainAt { field, .. }
+            | Error::WrongLength { field, .. } => Some(field),
+            Error::Infeasible { .. } => Some(Field::EndVelocity),
+            Error::RepeatedWaypoint { .. } | Error::TooFewWaypoints { .. } => Some(Field::Waypoint),
+            Error::TooManySamples { .. } => Some(Field::Period),
+            Error::RepeatsPrevious => Some(Field::Point),
+            Error::WindowFull { .. } | Error::Stopping | Error::OutOfRange => None,
+        }
+    }
+
+    /// The element of [`Error::field`] it is about (a way point's or an
+    /// axis's index), if one.
+    pub const fn index(&self) -> Option<usize> {
+        match *self {
+            Error::NotFiniteAt { index, .. }
+            | Error::OutOfDomainAt { index, .. }
+            | Error::RepeatedWaypoint { index } => Some(index),
+            _ => None,
         }
     }
 }
 
+/// The final human message: the argument by its name (and index), the
+/// caller's value, and what its domain is. Bindings pass it through.
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match *self {
-            Error::NotFinite { field } => write!(f, "{} must be finite", field.name()),
-            Error::NotPositive { field, value } => match field {
-                // Zero is a valid tightness (stop at the way point).
-                Field::Tightness | Field::Speed => {
-                    write!(f, "{} must not be negative, got {value}", field.name())
-                }
-                _ => write!(f, "{} must be positive, got {value}", field.name()),
-            },
+            Error::NotFinite { field } if field.is_quaternion() => write!(
+                f,
+                "{} must be a quaternion (w, x, y, z) of finite numbers",
+                field.name()
+            ),
+            Error::NotFinite { field } => {
+                write!(f, "{} must be finite, not NaN or infinite", field.name())
+            }
+            Error::NotPositive { field, .. } if field.is_quaternion() => {
+                write!(f, "{} must not be the zero quaternion", field.name())
+            }
+            Error::NotPositive { field, value } if field.may_be_zero() && value.is_nan() => {
+                write!(f, "{} must be a number >= 0, got nan", field.name())
+            }
+            Error::NotPositive { field, value } if field.may_be_zero() => write!(
+                f,
+                "{} must not be negative, got {}",
+                field.name(),
+                Num(value)
+            ),
+            Error::NotPositive { field, value } => {
+                write!(f, "{} must be positive, got {}", field.name(), Num(value))
+            }
             Error::SpeedAboveLimit {
                 field,
                 value,
                 limit,
             } => write!(
                 f,
-                "{} = {value} exceeds the usable velocity limit {limit}",
-                field.name()
+                "{} = {} exceeds the usable velocity limit {} (its magnitude must be at most that)",
+                field.name(),
+                Num(value),
+                Num(limit)
             ),
-            Error::VelocityAwayFromTarget { field, value } => {
-                write!(f, "{} = {value} points away from the target", field.name())
-            }
+            Error::VelocityAwayFromTarget { field, value } => write!(
+                f,
+                "{} = {} points away from the target (from p1 to p2); a segment never reverses",
+                field.name(),
+                Num(value)
+            ),
             Error::Infeasible {
                 needed_distance,
                 distance,
                 reachable_end_speed,
             } => write!(
                 f,
-                "infeasible: the velocity change needs a distance of {needed_distance}, \
-                 only {distance} is available; the reachable end speed is {reachable_end_speed}"
+                "infeasible: going from v1 to v2 needs a distance of {}, only {} is available; \
+                 the reachable end speed is {}",
+                Num(needed_distance),
+                Num(distance),
+                Num(reachable_end_speed)
             ),
             Error::OutOfRange => write!(f, "the request's numbers overflow f64"),
-            Error::WindowFull { capacity } => write!(
+            Error::WindowFull { capacity } => {
+                let ahead = capacity.saturating_sub(1);
+                write!(
+                    f,
+                    "the stream's window is full: capacity = {capacity} holds the re-plan's \
+                     start point and {ahead} way point{} ahead of the arm; push again once the \
+                     arm has passed one",
+                    if ahead == 1 { "" } else { "s" }
+                )
+            }
+            Error::Stopping => write!(
                 f,
-                "the stream's window of {capacity} way points is full; push again once the arm passes one"
+                "the stream is stopping (stop was called): push again once it is at rest \
+                 (status 'done')"
             ),
-            Error::Stopping => write!(f, "the stream is stopping; push again once it is at rest"),
+            Error::NotFiniteAt { field, index } if field.is_quaternion() => write!(
+                f,
+                "{}[{index}] must be a quaternion (w, x, y, z) of finite numbers",
+                field.name()
+            ),
             Error::NotFiniteAt { field, index } => {
                 write!(f, "{}[{index}] must be finite", field.name())
             }
+            Error::OutOfDomainAt { field, index, .. } if field.is_quaternion() => {
+                write!(f, "{}[{index}] must not be the zero quaternion", field.name())
+            }
+            Error::OutOfDomainAt {
+                field: Field::Dimension,
+                ..
+            } => write!(f, "dim must be at least 1 (coordinates per way point)"),
             Error::OutOfDomainAt {
                 field,
                 index,
                 value,
-            } => match field {
-                Field::Tightness | Field::Speed => {
-                    write!(
-                        f,
-                        "{}[{index}] must not be negative, got {value}",
-                        field.name()
-                    )
-                }
-                Field::Orientation => {
-                    write!(f, "{}[{index}] must not be the zero quaternion", field.name())
-                }
-                _ => write!(f, "{}[{index}] must be positive, got {value}", field.name()),
-            },
+            } if field.may_be_zero() => write!(
+                f,
+                "{}[{index}] must not be negative, got {}",
+                field.name(),
+                Num(value)
+            ),
+            Error::OutOfDomainAt {
+                field,
+                index,
+                value,
+            } => write!(
+                f,
+                "{}[{index}] must be positive, got {}",
+                field.name(),
+                Num(value)
+            ),
             Error::RepeatedWaypoint { index } => write!(
                 f,
-                "way point {index} repeats way point {}",
+                "points[{index}] repeats points[{}]: neighbours must differ",
                 index.saturating_sub(1)
             ),
             Error::TooFewWaypoints { count } => {
-                write!(f, "a path needs at least two way points, got {count}")
+                write!(f, "points: a path needs at least two way points, got {count}")
             }
-            Error::WrongLength {
-                field: Field::Orientation,
-                expected: 4,
-                actual: 0,
-            } => write!(
+            Error::RepeatsPrevious => write!(
                 f,
-                "this stream carries orientations: push with one (a quaternion w, x, y, z)"
+                "point repeats the previous way point: neighbours must differ"
+            ),
+            Error::TooManySamples { period, count, cap } => write!(
+                f,
+                "period = {} gives {count} samples, more than the {cap} one call may \
+                 return: use a larger period",
+                Num(period)
             ),
             Error::WrongLength {
-                field: Field::Orientation,
-                expected: 0,
-                actual: 4,
-            } => write!(f, "this stream has no orientations: push without one"),
+                field: Field::PointOrientation,
+                expected: 4,
+                ..
+            } => write!(
+                f,
+                "this stream carries orientations: push with an orientation (a quaternion w, x, y, z)"
+            ),
+            Error::WrongLength {
+                field: Field::PointOrientation,
+                ..
+            } => write!(f, "orientation is given, but the stream has no orientations"),
+            Error::WrongLength {
+                field: Field::Start,
+                expected,
+                actual,
+            } => write!(
+                f,
+                "start must have 1 to {expected} coordinates (dim), got {actual}"
+            ),
+            Error::WrongLength {
+                field: Field::Dimension,
+                expected,
+                actual,
+            } => write!(f, "dim = {actual}, expected {expected}"),
+            Error::WrongLength {
+                field: Field::Capacity,
+                expected,
+                actual,
+            } => write!(
+                f,
+                "capacity must be at least {expected} (the re-plan's start point and one way \
+                 point), got {actual}"
+            ),
+            Error::WrongLength {
+                field: Field::Limits,
+                expected,
+                actual,
+            } => write!(
+                f,
+                "limits has {actual} axes, but the way points have {expected} coordinates"
+            ),
+            Error::WrongLength {
+                field: Field::Point,
+                expected,
+                actual,
+            } => write!(f, "point has {actual} coordinates, the stream has {expected}"),
+            Error::WrongLength {
+                field: field @ (Field::Tightness | Field::Speed),
+                expected,
+                actual,
+            } => write!(
+                f,
+                "{} has length {actual}, expected one per way point ({expected})",
+                field.name()
+            ),
             Error::WrongLength {
                 field,
                 expected,
@@ -299,3 +543,90 @@ extern crate std;
 
 #[cfg(feature = "std")]
 impl std::error::Error for Error {}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_are_quoted_as_python_writes_them() {
+        let mut buf = [0u8; 64];
+        let cases = [
+            (f64::NAN, "nan"),
+            (f64::INFINITY, "inf"),
+            (f64::NEG_INFINITY, "-inf"),
+            (-2.0, "-2.0"),
+            (0.001, "0.001"),
+        ];
+        for (x, want) in cases {
+            let mut w = Buf(&mut buf, 0);
+            fmt::write(&mut w, format_args!("{}", Num(x))).unwrap();
+            let n = w.1;
+            assert_eq!(core::str::from_utf8(&buf[..n]).unwrap(), want);
+        }
+    }
+
+    #[test]
+    fn messages_name_the_argument_and_quote_the_value() {
+        let mut buf = [0u8; 256];
+        let cases: [(Error, &str); 5] = [
+            (
+                Error::NotPositive {
+                    field: Field::Period,
+                    value: -1.0,
+                },
+                "period must be positive, got -1.0",
+            ),
+            (
+                Error::OutOfDomainAt {
+                    field: Field::Speed,
+                    index: 3,
+                    value: -0.5,
+                },
+                "speeds[3] must not be negative, got -0.5",
+            ),
+            (
+                Error::NotPositive {
+                    field: Field::PointSpeed,
+                    value: f64::NAN,
+                },
+                "speed must be a number >= 0, got nan",
+            ),
+            (
+                Error::RepeatedWaypoint { index: 3 },
+                "points[3] repeats points[2]: neighbours must differ",
+            ),
+            (
+                Error::TooManySamples {
+                    period: 1e-9,
+                    count: 47_500_001,
+                    cap: 27_777_777,
+                },
+                "period = 1e-9 gives 47500001 samples, more than the 27777777 one call may \
+                 return: use a larger period",
+            ),
+        ];
+        for (e, want) in cases {
+            let mut w = Buf(&mut buf, 0);
+            fmt::write(&mut w, format_args!("{e}")).unwrap();
+            let n = w.1;
+            assert_eq!(core::str::from_utf8(&buf[..n]).unwrap(), want);
+        }
+    }
+
+    /// A fixed buffer as a `fmt::Write` (the crate is `no_std`).
+    struct Buf<'a>(&'a mut [u8], usize);
+
+    impl fmt::Write for Buf<'_> {
+        fn write_str(&mut self, s: &str) -> fmt::Result {
+            let end = self.1 + s.len();
+            self.0
+                .get_mut(self.1..end)
+                .ok_or(fmt::Error)?
+                .copy_from_slice(s.as_bytes());
+            self.1 = end;
+            Ok(())
+        }
+    }
+}

@@ -50,6 +50,6 @@ pub mod tolerance;
 pub use error::{Error, Field};
 pub use limits::Limits;
 pub use quintic::{Quintic, State};
-pub use sampling::{Sample, Samples};
+pub use sampling::{PathSample, PathSamples, Sample, SampleTimes, Samples};
 pub use segment::{plan_segment, Case, ControlPoint, Phase, Segment};
 pub use shape::Shape;

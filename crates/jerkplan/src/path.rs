@@ -218,6 +218,24 @@ pub enum PieceKind {
     Blend,
 }
 
+impl PieceKind {
+    /// Every kind, in the order of their C numbers.
+    pub const ALL: [PieceKind; 2] = [PieceKind::Line, PieceKind::Blend];
+
+    /// The stable name every binding uses: `line`, `blend`.
+    ///
+    /// ```
+    /// use jerkplan::path::PieceKind;
+    /// assert_eq!(PieceKind::Line.name(), "line");
+    /// ```
+    pub const fn name(self) -> &'static str {
+        match self {
+            PieceKind::Line => "line",
+            PieceKind::Blend => "blend",
+        }
+    }
+}
+
 /// One piece of a path in time.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PathPiece {
@@ -573,7 +591,7 @@ fn validate(
     if let PathLimits::PerAxis(axes) = limits {
         if axes.len() != dim {
             return Err(Error::WrongLength {
-                field: Field::AxisMaxVelocity,
+                field: Field::Limits,
                 expected: dim,
                 actual: axes.len(),
             });

@@ -53,6 +53,16 @@ pub enum Case {
 }
 
 impl Case {
+    /// Every case.
+    pub const ALL: [Case; 6] = [
+        Case::Empty,
+        Case::Linear,
+        Case::ReachesAmaxAndVmax,
+        Case::ReachesVmax,
+        Case::ReachesAmax,
+        Case::ReachesNeither,
+    ];
+
     /// A stable name for bindings and files: `empty`, `linear`,
     /// `reaches-amax-and-vmax`, `reaches-vmax`, `reaches-amax`,
     /// `reaches-neither`.
@@ -83,6 +93,14 @@ pub enum Phase {
 }
 
 impl Phase {
+    /// Every phase.
+    pub const ALL: [Phase; 4] = [
+        Phase::AccelerationRampUp,
+        Phase::AccelerationCruise,
+        Phase::AccelerationRampDown,
+        Phase::VelocityCruise,
+    ];
+
     /// `acceleration-ramp-up`, `acceleration-cruise`,
     /// `acceleration-ramp-down`, `velocity-cruise`.
     pub const fn name(self) -> &'static str {

@@ -27,6 +27,7 @@ use crate::path::{
     plan_path, plan_path_continuing, plan_path_oriented, plan_path_oriented_continuing, AxisLimits,
     Path, PathLimits, PathOptions, PathPiece, WaypointPlan,
 };
+use crate::sampling::is_end;
 use crate::segment::stop_distance;
 use crate::shape::Shape;
 
@@ -322,6 +323,49 @@ pub enum LateReason {
     CannotReachBlend,
 }
 
+impl LateReason {
+    /// The stable name: `decelerating`, `cannot-reach-blend`.
+    pub const fn name(self) -> &'static str {
+        match self {
+            LateReason::Decelerating => "decelerating",
+            LateReason::CannotReachBlend => "cannot-reach-blend",
+        }
+    }
+}
+
+impl PushOutcome {
+    /// Every outcome, in the order of their C numbers.
+    pub const ALL: [PushOutcome; 4] = [
+        PushOutcome::Blended,
+        PushOutcome::FromRest,
+        PushOutcome::StopsAtPrevious(LateReason::Decelerating),
+        PushOutcome::StopsAtPrevious(LateReason::CannotReachBlend),
+    ];
+
+    /// The stable name every binding uses: `blended`, `from-rest`,
+    /// `stops-at-previous-decelerating`,
+    /// `stops-at-previous-cannot-reach-blend` (`stops-at-previous-` and the
+    /// [`LateReason::name`]).
+    ///
+    /// ```
+    /// use jerkplan::stream::{LateReason, PushOutcome};
+    /// let late = PushOutcome::StopsAtPrevious(LateReason::CannotReachBlend);
+    /// assert_eq!(late.name(), "stops-at-previous-cannot-reach-blend");
+    /// ```
+    pub const fn name(self) -> &'static str {
+        match self {
+            PushOutcome::Blended => "blended",
+            PushOutcome::FromRest => "from-rest",
+            PushOutcome::StopsAtPrevious(LateReason::Decelerating) => {
+                "stops-at-previous-decelerating"
+            }
+            PushOutcome::StopsAtPrevious(LateReason::CannotReachBlend) => {
+                "stops-at-previous-cannot-reach-blend"
+            }
+        }
+    }
+}
+
 /// What the stream is doing.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Status {
@@ -331,6 +375,25 @@ pub enum Status {
     Moving,
     /// Following a [`Stream::stop`] to rest.
     Stopping,
+}
+
+impl Status {
+    /// Every status, in the order of their C numbers.
+    pub const ALL: [Status; 3] = [Status::Done, Status::Moving, Status::Stopping];
+
+    /// The stable name every binding uses: `done`, `moving`, `stopping`.
+    ///
+    /// ```
+    /// use jerkplan::stream::Status;
+    /// assert_eq!(Status::Stopping.name(), "stopping");
+    /// ```
+    pub const fn name(self) -> &'static str {
+        match self {
+            Status::Done => "done",
+            Status::Moving => "moving",
+            Status::Stopping => "stopping",
+        }
+    }
 }
 
 /// What [`Stream::next`] returns besides the state it writes.
@@ -374,9 +437,11 @@ impl Plan {
         dk * dt - self.offset
     }
 
-    /// Whether the path is over at tick `k`.
+    /// Whether the path is over at tick `k`: the sampling rule's end, a
+    /// tick within `ε·dt` before the motion's end counting as the end
+    /// ([`crate::sampling::is_end`]).
     fn over(&self, k: u64, dt: f64) -> bool {
-        self.local(k, dt) >= self.duration
+        is_end(self.local(k, dt), self.duration, dt)
     }
 
     /// `(k0, offset)` of the instant `tau` after this path's start.
@@ -654,7 +719,7 @@ impl<B: StreamBuffers> Stream<B> {
             tightness,
             start,
         )?;
-        check_quaternion(start_q)?;
+        check_quaternion(start_q, Field::StartOrientation)?;
         let (_, o) = s.buf.windows_oriented();
         let Some([o0, _]) = o else {
             return Err(Error::WrongLength {
@@ -701,14 +766,14 @@ impl<B: StreamBuffers> Stream<B> {
         let dim = buffers.dim();
         if dim == 0 || dim > MAX_STREAM_AXES {
             return Err(Error::WrongLength {
-                field: Field::Dimension,
+                field: Field::Start,
                 expected: MAX_STREAM_AXES,
                 actual: dim,
             });
         }
         if buffers.capacity() < 2 {
             return Err(Error::WrongLength {
-                field: Field::Storage,
+                field: Field::Capacity,
                 expected: 2,
                 actual: buffers.capacity(),
             });
@@ -716,13 +781,13 @@ impl<B: StreamBuffers> Stream<B> {
         if let StreamLimits::PerAxis { n, .. } = limits {
             if n != dim {
                 return Err(Error::WrongLength {
-                    field: Field::AxisMaxVelocity,
+                    field: Field::Limits,
                     expected: dim,
                     actual: n,
                 });
             }
         }
-        check_point(start, dim)?;
+        check_point(start, dim, Field::Start, Field::Dimension)?;
         let [w0, _] = buffers.windows();
         for (d, s) in w0.points.iter_mut().zip(start) {
             *d = *s;
@@ -779,6 +844,9 @@ impl<B: StreamBuffers> Stream<B> {
     /// Time left until the end of the known motion (0 at rest).
     pub fn time_to_end(&self) -> f64 {
         let p = self.last_plan();
+        if p.over(self.tick, self.period) {
+            return 0.0;
+        }
         (p.duration - p.local(self.tick, self.period)).max(0.0)
     }
 
@@ -826,12 +894,13 @@ impl<B: StreamBuffers> Stream<B> {
     ) -> Result<PushOutcome, Error> {
         if self.angular.is_some() {
             return Err(Error::WrongLength {
-                field: Field::Orientation,
+                field: Field::PointOrientation,
                 expected: 4,
                 actual: 0,
             });
         }
         self.push_inner(point, None, speed, tightness)
+            .map_err(repeats_previous)
     }
 
     /// [`Stream::push`] with the orientation `q` (a quaternion `(w, x, y,
@@ -850,13 +919,14 @@ impl<B: StreamBuffers> Stream<B> {
     ) -> Result<PushOutcome, Error> {
         if self.angular.is_none() {
             return Err(Error::WrongLength {
-                field: Field::Orientation,
+                field: Field::PointOrientation,
                 expected: 0,
                 actual: 4,
             });
         }
-        check_quaternion(q)?;
+        check_quaternion(q, Field::PointOrientation)?;
         self.push_inner(point, Some(q), speed, tightness)
+            .map_err(repeats_previous)
     }
 
     fn push_inner(
@@ -867,20 +937,23 @@ impl<B: StreamBuffers> Stream<B> {
         tightness: Option<f64>,
     ) -> Result<PushOutcome, Error> {
         let dim = self.buf.dim();
-        check_point(point, dim)?;
+        check_point(point, dim, Field::Point, Field::Point)?;
         let speed = speed.unwrap_or(f64::INFINITY);
         if speed.is_nan() || speed < 0.0 {
-            return Err(Error::OutOfDomainAt {
-                field: Field::Speed,
-                index: 0,
+            return Err(Error::NotPositive {
+                field: Field::PointSpeed,
                 value: speed,
             });
         }
         let tight = tightness.unwrap_or(self.tightness);
-        if !tight.is_finite() || tight < 0.0 {
-            return Err(Error::OutOfDomainAt {
+        if !tight.is_finite() {
+            return Err(Error::NotFinite {
                 field: Field::Tightness,
-                index: 0,
+            });
+        }
+        if tight < 0.0 {
+            return Err(Error::NotPositive {
+                field: Field::Tightness,
                 value: tight,
             });
         }
@@ -972,7 +1045,7 @@ impl<B: StreamBuffers> Stream<B> {
             osrc,
             mut odst,
         } = pair(&mut self.buf, src_i);
-        let at_rest = active.n < 2 || tau_now >= active.duration;
+        let at_rest = active.n < 2 || is_end(tau_now, active.duration, self.period);
         let restart = if at_rest {
             None
         } else {
@@ -1324,7 +1397,7 @@ impl<B: StreamBuffers> Stream<B> {
         self.piece = None;
         match Path::from_parts(pts, dim, plans, rots) {
             Ok(path) => {
-                if tau < path.duration() {
+                if !is_end(tau, path.duration(), self.period) {
                     self.piece = path.at(tau, p, v, a, j);
                 } else {
                     path.at(path.duration(), p, v, a, j);
@@ -1349,7 +1422,7 @@ impl<B: StreamBuffers> Stream<B> {
                 }
             }
         }
-        if self.stopping && self.pending.is_none() && tau >= active.duration {
+        if self.stopping && self.pending.is_none() && is_end(tau, active.duration, self.period) {
             self.stopping = false;
         }
         SetPoint {
@@ -1440,20 +1513,23 @@ fn planned_quaternion(o: &OrientationWindow<'_>, k: usize) -> [f64; 4] {
         .map_or(quaternion_at(o.quaternions, k), |x| x.start())
 }
 
-/// A usable quaternion: finite, not zero.
-fn check_quaternion(q: &[f64; 4]) -> Result<(), Error> {
+/// A re-plan's repeated way point is the pushed point repeating the one
+/// before it (the queued ones were checked when they were pushed): say so
+/// in the caller's words, not by an index into the internal window.
+fn repeats_previous(e: Error) -> Error {
+    match e {
+        Error::RepeatedWaypoint { .. } => Error::RepeatsPrevious,
+        other => other,
+    }
+}
+
+/// A usable quaternion: finite, not zero; errors name `field`.
+fn check_quaternion(q: &[f64; 4], field: Field) -> Result<(), Error> {
     if q.iter().any(|x| !x.is_finite()) {
-        return Err(Error::NotFiniteAt {
-            field: Field::Orientation,
-            index: 0,
-        });
+        return Err(Error::NotFinite { field });
     }
     if q.iter().all(|x| *x == 0.0) {
-        return Err(Error::OutOfDomainAt {
-            field: Field::Orientation,
-            index: 0,
-            value: 0.0,
-        });
+        return Err(Error::NotPositive { field, value: 0.0 });
     }
     Ok(())
 }
@@ -1482,19 +1558,18 @@ fn write_quaternion(qs: &mut [f64], i: usize, q: &[f64; 4]) {
     }
 }
 
-fn check_point(point: &[f64], dim: usize) -> Result<(), Error> {
+/// `dim` finite coordinates; errors name `field` (`start` or `point`) and
+/// the coordinate's index, or `length` (its length's name) for a wrong one.
+fn check_point(point: &[f64], dim: usize, field: Field, length: Field) -> Result<(), Error> {
     if point.len() != dim {
         return Err(Error::WrongLength {
-            field: Field::Waypoint,
+            field: length,
             expected: dim,
             actual: point.len(),
         });
     }
     if let Some(index) = point.iter().position(|x| !x.is_finite()) {
-        return Err(Error::NotFiniteAt {
-            field: Field::Waypoint,
-            index,
-        });
+        return Err(Error::NotFiniteAt { field, index });
     }
     Ok(())
 }

@@ -24,3 +24,10 @@ pub const ROOT_RELATIVE: f64 = 4.0 * f64::EPSILON;
 /// exhaust a double's mantissa). The measured worst case is 8 (see the
 /// peak module's docs).
 pub const ROOT_MAX_ITERATIONS: u32 = 64;
+
+/// The sampling rule's `ε` ([`crate::sampling`]): a tick `k·period` closer
+/// than `ε·period` to the end `T` is not sampled — `T` itself is, and the
+/// last interval is then at least `(1 − ε)·period`. Without it,
+/// `T/10` as the period can give ten ticks and `T` 2.2e-16 s apart (the
+/// tenth tick rounds just below `T`), which breaks finite differences.
+pub const SAMPLE_END_RELATIVE: f64 = 1e-9;
