@@ -18,8 +18,8 @@ struct SegmentDeleter {
 };
 using SegmentPtr = std::unique_ptr<jp_segment, SegmentDeleter>;
 
-int fail(const char *what, jp_status s, const char *msg = "") {
-  std::fprintf(stderr, "%s: %s %s\n", what, jp_status_name(s), msg);
+int fail(const char *what, jp_error s, const char *msg = "") {
+  std::fprintf(stderr, "%s: %s %s\n", what, jp_error_name(s), msg);
   return 1;
 }
 
@@ -28,7 +28,7 @@ int fail(const char *what, jp_status s, const char *msg = "") {
 int main() {
   std::array<char, 256> msg{};
   jp_segment *raw = nullptr;
-  jp_status s = jp_segment_plan(0.0, 300.0, 0.0, 0.0, jp_limits{444.5, 2540.0, 79760.0},
+  jp_error s = jp_segment_plan(0.0, 300.0, 0.0, 0.0, jp_limits{444.5, 2540.0, 79760.0},
                                 JP_SHAPE_SINE, &raw, msg.data(), msg.size());
   if (s != JP_OK) {
     return fail("jp_segment_plan", s, msg.data());

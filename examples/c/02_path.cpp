@@ -10,6 +10,7 @@
 #include <array>
 #include <cstdio>
 #include <memory>
+#include <vector>
 
 namespace {
 
@@ -19,8 +20,8 @@ struct PathDeleter {
 };
 using PathPtr = std::unique_ptr<jp_path, PathDeleter>;
 
-int fail(const char *what, jp_status s, const char *msg = "") {
-  std::fprintf(stderr, "%s: %s %s\n", what, jp_status_name(s), msg);
+int fail(const char *what, jp_error s, const char *msg = "") {
+  std::fprintf(stderr, "%s: %s %s\n", what, jp_error_name(s), msg);
   return 1;
 }
 
@@ -35,7 +36,7 @@ int main() {
 
   std::array<char, 256> msg{};
   jp_path *raw = nullptr;
-  jp_status s = jp_path_plan(points.data(), n, dim, &limits, 10.0, nullptr, nullptr,
+  jp_error s = jp_path_plan(points.data(), n, dim, &limits, 10.0, nullptr, nullptr,
                              JP_SHAPE_SINE, nullptr, nullptr, &raw, msg.data(), msg.size());
   if (s != JP_OK) {
     return fail("jp_path_plan", s, msg.data());
@@ -66,25 +67,25 @@ int main() {
                  info.effective_tightness, info.speed);
   }
 
-  // 1 kHz: t = k·dt (a tick count times the period, never a running sum),
-  // then the final instant.
-  constexpr double dt = 0.001;
+  // 1 kHz, by the core's sampling rule (t = k·period, then the final
+  // instant): a count query, then one call fills the caller's arrays.
+  constexpr double period = 0.001;
+  std::size_t samples = 0;
+  if ((s = jp_path_sample(path.get(), period, nullptr, nullptr, nullptr, nullptr, nullptr, dim,
+                          0, &samples)) != JP_OK) {
+    return fail("jp_path_sample", s);
+  }
+  std::vector<double> t(samples), p(samples * dim), v(samples * dim), a(samples * dim),
+      j(samples * dim);
+  if ((s = jp_path_sample(path.get(), period, t.data(), p.data(), v.data(), a.data(), j.data(),
+                          dim, samples, &samples)) != JP_OK) {
+    return fail("jp_path_sample", s);
+  }
   std::printf("t,x,y,vx,vy,ax,ay,jx,jy\n");
-  std::array<double, dim> p{}, v{}, a{}, j{};
-  for (long k = 0;; ++k) {
-    double t = static_cast<double>(k) * dt;
-    const bool last = t >= duration;
-    if (last) {
-      t = duration;
-    }
-    if ((s = jp_path_at(path.get(), t, p.data(), v.data(), a.data(), j.data(), dim)) != JP_OK) {
-      return fail("jp_path_at", s);
-    }
-    std::printf("%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", t, p[0], p[1], v[0], v[1], a[0],
-                a[1], j[0], j[1]);
-    if (last) {
-      break;
-    }
+  for (std::size_t k = 0; k < samples; ++k) {
+    const std::size_t r = k * dim;
+    std::printf("%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", t[k], p[r], p[r + 1], v[r],
+                v[r + 1], a[r], a[r + 1], j[r], j[r + 1]);
   }
   return 0;
 }

@@ -31,8 +31,8 @@ struct StreamDeleter {
 };
 using StreamPtr = std::unique_ptr<jp_stream, StreamDeleter>;
 
-int fail(const char *what, jp_status s, const char *msg = "") {
-  std::fprintf(stderr, "%s: %s %s\n", what, jp_status_name(s), msg);
+int fail(const char *what, jp_error s, const char *msg = "") {
+  std::fprintf(stderr, "%s: %s %s\n", what, jp_error_name(s), msg);
   return 2;
 }
 
@@ -68,7 +68,7 @@ int main(int argc, char **argv) {
 
   std::array<char, 256> msg{};
   jp_stream *raw = nullptr;
-  jp_status s = jp_stream_new(dim, capacity, &limits, dt, JP_SHAPE_SINE, tightness,
+  jp_error s = jp_stream_new(dim, capacity, &limits, dt, JP_SHAPE_SINE, tightness,
                               points.data(), &raw, msg.data(), msg.size());
   if (s != JP_OK) {
     return fail("jp_stream_new", s, msg.data());
@@ -118,13 +118,13 @@ int main(int argc, char **argv) {
         within_limits = false;
       }
     }
-    if (next == n && sp.status == JP_STREAM_DONE) {
+    if (next == n && sp.status == JP_MOTION_DONE) {
       break;
     }
   }
 
   const double *goal = &points[(n - 1) * dim];
-  const bool at_rest = sp.status == JP_STREAM_DONE && p[0] == goal[0] && p[1] == goal[1] &&
+  const bool at_rest = sp.status == JP_MOTION_DONE && p[0] == goal[0] && p[1] == goal[1] &&
                        norm(v) == 0.0 && norm(a) == 0.0;
   std::fprintf(stderr,
                "03_stream: lead %g s, %ld set-points; pushes: %ld from rest, %ld blended, %ld "

@@ -2,9 +2,9 @@
  * jerkplan: real-time, jerk-bounded trajectory planning. The C ABI.
  *
  * Conventions, the same for every function:
- * - Fallible functions return a jp_status: JP_OK (0), one code per core
+ * - Fallible functions return a jp_error: JP_OK (0), one code per core
  *   error (1-99, the core's Error::code()), or the binding's own (100 and
- *   up). jp_status_name() names any code.
+ *   up). jp_error_name() names any code.
  * - The planners write a message into a caller-supplied `char *msg,
  *   size_t msg_len`: always NUL-terminated (when msg_len > 0), truncated
  *   safely, empty on success; msg may be NULL.
@@ -35,10 +35,11 @@
 // `jp_setpoint.piece_kind` at rest: no piece holds the set-point.
 #define JP_NO_PIECE -1
 
-// The result of every fallible `jp_` function. Codes are stable and never
-// reused: 1 to 99 are the core's `Error::code()` numbers, 100 and up are
-// the C binding's own.
-typedef enum jp_status {
+// The error code every fallible `jp_` function returns (`JP_OK`: none).
+// Codes are stable and never reused: 1 to 99 are the core's
+// `Error::code()` numbers (named `JP_` + the core's `Error::name()`),
+// 100 and up are the C binding's own.
+typedef enum jp_error {
   // Success.
   JP_OK = 0,
   // An input is NaN or infinite.
@@ -72,6 +73,11 @@ typedef enum jp_status {
   JP_WINDOW_FULL = 12,
   // The streaming planner is stopping: no push until it is at rest.
   JP_STOPPING = 13,
+  // A sampling would give more samples than the caller accepts (the
+  // message says the count and the cap).
+  JP_TOO_MANY_SAMPLES = 14,
+  // The pushed way point equals the previous one.
+  JP_REPEATS_PREVIOUS = 15,
   // A core error this version of the binding has no code for (the
   // message says what it is).
   JP_OTHER_CORE_ERROR = 99,
@@ -88,7 +94,7 @@ typedef enum jp_status {
   // A panic was caught at the boundary (a bug in jerkplan: please report
   // it with the message).
   JP_PANIC = 104,
-} jp_status;
+} jp_error;
 
 // What a piece of a path is.
 typedef enum jp_piece_kind {
@@ -136,14 +142,14 @@ typedef enum jp_push_outcome {
 } jp_push_outcome;
 
 // What a stream is doing (written as an `int32_t`).
-typedef enum jp_stream_state {
+typedef enum jp_motion_status {
   // At rest at the last way point; nothing left to do.
-  JP_STREAM_DONE = 0,
+  JP_MOTION_DONE = 0,
   // Following the path.
-  JP_STREAM_MOVING = 1,
+  JP_MOTION_MOVING = 1,
   // Following a `jp_stream_stop` to rest.
-  JP_STREAM_STOPPING = 2,
-} jp_stream_state;
+  JP_MOTION_STOPPING = 2,
+} jp_motion_status;
 
 // A planned path. Created by `jp_path_plan`, freed by `jp_path_free`; owns
 // copies of the way points and every per-way-point plan. Immutable: any
@@ -262,7 +268,7 @@ typedef struct jp_setpoint {
   // Time of the set-point: `k·period` for the k-th call since
   // `jp_stream_new` (a tick count times the period, no drift).
   double t;
-  // The stream's state at `t`, a `jp_stream_state`.
+  // The stream's state at `t`, a `jp_motion_status`.
   int32_t status;
   // The piece of the active path holding `t`: a `jp_piece_kind`, or
   // `JP_NO_PIECE` at rest.
@@ -280,6 +286,11 @@ extern "C" {
 // The library's version, `"MAJOR.MINOR.PATCH"`. Never NULL; the string is
 // static.
 const char *jp_version(void);
+
+// The name of an error code (`"JP_INFEASIBLE"` for 5), or
+// `"JP_UNKNOWN_ERROR"` for a number that is no `jp_error`. Never NULL;
+// the string is static.
+const char *jp_error_name(int32_t code);
 
 // Plans a path through `n` way points of `dim` coordinates each
 // (`points[n·dim]`, way point after way point), starting and ending at
@@ -308,19 +319,19 @@ const char *jp_version(void);
 // above; `limits` and `angular_limits` are NULL or point to valid structs
 // whose per-axis arrays (when used) have `dim` elements; `out` is NULL or
 // writable; `msg` is NULL or valid for writes of `msg_len` bytes.
-enum jp_status jp_path_plan(const double *points,
-                            size_t n,
-                            size_t dim,
-                            const struct jp_path_limits *limits,
-                            double tightness,
-                            const double *tightness_per_waypoint,
-                            const double *speeds,
-                            int32_t shape,
-                            const double *orientations,
-                            const struct jp_limits *angular_limits,
-                            struct jp_path **out,
-                            char *msg,
-                            size_t msg_len);
+enum jp_error jp_path_plan(const double *points,
+                           size_t n,
+                           size_t dim,
+                           const struct jp_path_limits *limits,
+                           double tightness,
+                           const double *tightness_per_waypoint,
+                           const double *speeds,
+                           int32_t shape,
+                           const double *orientations,
+                           const struct jp_limits *angular_limits,
+                           struct jp_path **out,
+                           char *msg,
+                           size_t msg_len);
 
 // Frees a path. NULL is ignored, and so is a handle of another kind.
 //
@@ -333,19 +344,19 @@ void jp_path_free(struct jp_path *path);
 //
 // # Safety
 // `path` is NULL or a live handle; `duration` is NULL or writable.
-enum jp_status jp_path_duration(const struct jp_path *path, double *duration);
+enum jp_error jp_path_duration(const struct jp_path *path, double *duration);
 
 // The dimension of the path's way points, in `*dim`.
 //
 // # Safety
 // `path` is NULL or a live handle; `dim` is NULL or writable.
-enum jp_status jp_path_dimension(const struct jp_path *path, size_t *dim);
+enum jp_error jp_path_dimension(const struct jp_path *path, size_t *dim);
 
 // The number of way points, in `*n`.
 //
 // # Safety
 // `path` is NULL or a live handle; `n` is NULL or writable.
-enum jp_status jp_path_waypoint_count(const struct jp_path *path, size_t *n);
+enum jp_error jp_path_waypoint_count(const struct jp_path *path, size_t *n);
 
 // Position, velocity, acceleration and jerk at time `t`, `dim` values each
 // (`dim` must be the path's, else `JP_WRONG_LENGTH`). Any of `p`, `v`,
@@ -355,13 +366,13 @@ enum jp_status jp_path_waypoint_count(const struct jp_path *path, size_t *n);
 // # Safety
 // `path` is NULL or a live handle; each of `p`, `v`, `a`, `j` is NULL or
 // valid for writes of `dim` doubles.
-enum jp_status jp_path_at(const struct jp_path *path,
-                          double t,
-                          double *p,
-                          double *v,
-                          double *a,
-                          double *j,
-                          size_t dim);
+enum jp_error jp_path_at(const struct jp_path *path,
+                         double t,
+                         double *p,
+                         double *v,
+                         double *a,
+                         double *j,
+                         size_t dim);
 
 // Orientation, angular velocity, acceleration and jerk at time `t`, in
 // `*state`; at rest outside `[0, duration]`. `JP_INVALID_ARGUMENT` for a
@@ -369,9 +380,9 @@ enum jp_status jp_path_at(const struct jp_path *path,
 //
 // # Safety
 // `path` is NULL or a live handle; `state` is NULL or writable.
-enum jp_status jp_path_orientation_at(const struct jp_path *path,
-                                      double t,
-                                      struct jp_angular_state *state);
+enum jp_error jp_path_orientation_at(const struct jp_path *path,
+                                     double t,
+                                     struct jp_angular_state *state);
 
 // The pieces (lines and blends) in time order.
 //
@@ -382,10 +393,10 @@ enum jp_status jp_path_orientation_at(const struct jp_path *path,
 // # Safety
 // `path` is NULL or a live handle; `buf` is NULL or valid for writes of
 // `cap` elements; `n` is NULL or writable.
-enum jp_status jp_path_pieces(const struct jp_path *path,
-                              struct jp_path_piece *buf,
-                              size_t cap,
-                              size_t *n);
+enum jp_error jp_path_pieces(const struct jp_path *path,
+                             struct jp_path_piece *buf,
+                             size_t cap,
+                             size_t *n);
 
 // What the planner decided for way point `index`: its effective tightness
 // and planned speed, in `*info`. `JP_INVALID_ARGUMENT` for an index past
@@ -393,9 +404,38 @@ enum jp_status jp_path_pieces(const struct jp_path *path,
 //
 // # Safety
 // `path` is NULL or a live handle; `info` is NULL or writable.
-enum jp_status jp_path_waypoint_info(const struct jp_path *path,
-                                     size_t index,
-                                     struct jp_waypoint_info *info);
+enum jp_error jp_path_waypoint_info(const struct jp_path *path,
+                                    size_t index,
+                                    struct jp_waypoint_info *info);
+
+// Samples the path every `period` (finite, > 0) by the core's one
+// sampling rule (as `jp_segment_sample`: `t = k·period` below
+// `T − ε·period`, then `T` last): sample `k`'s time goes to `t[k]` and its
+// position, velocity, acceleration and jerk to `p`, `v`, `a`, `j` at
+// `[k·dim .. (k + 1)·dim]` (row after row). Any of `t`, `p`, `v`, `a`, `j`
+// may be NULL (not wanted); `dim` must be the path's (`JP_WRONG_LENGTH`).
+//
+// `*n` is always set to the number of samples (or `SIZE_MAX` with
+// `JP_TOO_MANY_SAMPLES` when they could not be in memory). `cap` is the
+// number of samples the arrays hold: `cap == 0` with every array NULL only
+// asks for `*n` (`JP_OK`); `cap < *n` is `JP_BUFFER_TOO_SMALL` and writes
+// nothing. A bad `period` is `JP_NOT_FINITE` or `JP_NOT_POSITIVE`, with
+// `*n` untouched.
+//
+// # Safety
+// `path` is NULL or a live handle; `t` is NULL or valid for writes of
+// `cap` doubles; each of `p`, `v`, `a`, `j` is NULL or valid for writes of
+// `cap·dim` doubles; `n` is NULL or writable.
+enum jp_error jp_path_sample(const struct jp_path *path,
+                             double period,
+                             double *t,
+                             double *p,
+                             double *v,
+                             double *a,
+                             double *j,
+                             size_t dim,
+                             size_t cap,
+                             size_t *n);
 
 // Plans the fastest trajectory of `shape`'s family from `(p1, v1)` to
 // `(p2, v2)` under `limits`, at zero acceleration at both ends.
@@ -412,15 +452,15 @@ enum jp_status jp_path_waypoint_info(const struct jp_path *path,
 // # Safety
 // `out` is NULL or valid for a write of one pointer; `msg` is NULL or
 // valid for writes of `msg_len` bytes.
-enum jp_status jp_segment_plan(double p1,
-                               double p2,
-                               double v1,
-                               double v2,
-                               struct jp_limits limits,
-                               int32_t shape,
-                               struct jp_segment **out,
-                               char *msg,
-                               size_t msg_len);
+enum jp_error jp_segment_plan(double p1,
+                              double p2,
+                              double v1,
+                              double v2,
+                              struct jp_limits limits,
+                              int32_t shape,
+                              struct jp_segment **out,
+                              char *msg,
+                              size_t msg_len);
 
 // Frees a segment. NULL is ignored, and so is a handle of another kind.
 //
@@ -433,7 +473,7 @@ void jp_segment_free(struct jp_segment *segment);
 //
 // # Safety
 // `segment` is NULL or a live handle; `duration` is NULL or writable.
-enum jp_status jp_segment_duration(const struct jp_segment *segment, double *duration);
+enum jp_error jp_segment_duration(const struct jp_segment *segment, double *duration);
 
 // The state at time `t` from the segment's start, in `*state`. Outside
 // `[0, duration]` the time is clamped (at rest at the ends, zero
@@ -441,7 +481,7 @@ enum jp_status jp_segment_duration(const struct jp_segment *segment, double *dur
 //
 // # Safety
 // `segment` is NULL or a live handle; `state` is NULL or writable.
-enum jp_status jp_segment_at(const struct jp_segment *segment, double t, struct jp_state *state);
+enum jp_error jp_segment_at(const struct jp_segment *segment, double t, struct jp_state *state);
 
 // The control points `(t, p, v, a)`, 2 to 8 of them; the first and the
 // last are the way points exactly.
@@ -453,34 +493,30 @@ enum jp_status jp_segment_at(const struct jp_segment *segment, double t, struct 
 // # Safety
 // `segment` is NULL or a live handle; `buf` is NULL or valid for writes of
 // `cap` elements; `n` is NULL or writable.
-enum jp_status jp_segment_control_points(const struct jp_segment *segment,
-                                         struct jp_control_point *buf,
-                                         size_t cap,
-                                         size_t *n);
+enum jp_error jp_segment_control_points(const struct jp_segment *segment,
+                                        struct jp_control_point *buf,
+                                        size_t cap,
+                                        size_t *n);
 
-// Set-points every `dt` (finite, > 0): `t = k·dt` for every `k·dt` below
-// the duration, then `t = duration` last. Times are a tick count times
-// `dt`, never a running sum.
+// Set-points every `period` (finite, > 0), by the core's one sampling
+// rule: `t = k·period` for every `k·period < T − ε·period` (`ε` = 1e-9,
+// `SAMPLE_END_RELATIVE`), then `t = T` last; so `period = T/10` gives 11
+// samples. Times are a tick count times `period`, never a running sum.
 //
 // `*n` is always set to the number of samples (or `SIZE_MAX` with
-// `JP_OUT_OF_RANGE` when it does not fit in memory). `buf == NULL` with
-// `cap == 0` only asks for that number (`JP_OK`); `cap < *n` is
-// `JP_BUFFER_TOO_SMALL` and writes nothing. A bad `dt` is
+// `JP_TOO_MANY_SAMPLES` when it does not fit in memory). `buf == NULL`
+// with `cap == 0` only asks for that number (`JP_OK`); `cap < *n` is
+// `JP_BUFFER_TOO_SMALL` and writes nothing. A bad `period` is
 // `JP_NOT_FINITE` or `JP_NOT_POSITIVE`, with `*n` untouched.
 //
 // # Safety
 // `segment` is NULL or a live handle; `buf` is NULL or valid for writes of
 // `cap` elements; `n` is NULL or writable.
-enum jp_status jp_segment_sample(const struct jp_segment *segment,
-                                 double dt,
-                                 struct jp_sample *buf,
-                                 size_t cap,
-                                 size_t *n);
-
-// The name of a status code (`"JP_INFEASIBLE"` for 5), or
-// `"JP_UNKNOWN_STATUS"` for a number that is no `jp_status`. Never NULL;
-// the string is static.
-const char *jp_status_name(int32_t code);
+enum jp_error jp_segment_sample(const struct jp_segment *segment,
+                                double period,
+                                struct jp_sample *buf,
+                                size_t cap,
+                                size_t *n);
 
 // A stream at rest at `start` (`dim` coordinates), emitting one set-point
 // per `period` through `jp_stream_next`.
@@ -492,7 +528,7 @@ const char *jp_status_name(int32_t code);
 //   over the window, so its work grows with `capacity`.
 // - `limits`: in norm or per axis (`jp_path_limits`; per-axis arrays of
 //   `dim` values).
-// - `period` > 0; `shape`: a `jp_shape`; `default_tightness` ≥ 0: the
+// - `period` > 0; `shape`: a `jp_shape`; `tightness` ≥ 0: the
 //   blend size of way points pushed without one.
 //
 // The library allocates both windows here, once; no later call allocates.
@@ -505,19 +541,19 @@ const char *jp_status_name(int32_t code);
 // used) have `dim` elements; `start` is NULL or valid for reads of `dim`
 // doubles; `out` is NULL or writable; `msg` is NULL or valid for writes of
 // `msg_len` bytes.
-enum jp_status jp_stream_new(size_t dim,
-                             size_t capacity,
-                             const struct jp_path_limits *limits,
-                             double period,
-                             int32_t shape,
-                             double default_tightness,
-                             const double *start,
-                             struct jp_stream **out,
-                             char *msg,
-                             size_t msg_len);
+enum jp_error jp_stream_new(size_t dim,
+                            size_t capacity,
+                            const struct jp_path_limits *limits,
+                            double period,
+                            int32_t shape,
+                            double tightness,
+                            const double *start,
+                            struct jp_stream **out,
+                            char *msg,
+                            size_t msg_len);
 
 // `jp_stream_new` with orientations (SPEC §5): the stream starts at rest
-// at `start` in the orientation `start_q`, a quaternion `(w, x, y, z)` of
+// at `start` in the orientation `start_orientation`, a quaternion `(w, x, y, z)` of
 // 4 doubles (need not be normalised; finite and not zero), and its
 // rotations obey `angular_limits` (on the norms of the angular velocity,
 // acceleration and jerk, radians). Way points are then pushed with
@@ -526,24 +562,24 @@ enum jp_status jp_stream_new(size_t dim,
 //
 // The other arguments, the allocation (here: also a quaternion and a
 // rotation slot per way point, once) and `out`, `msg` as for
-// `jp_stream_new`. A NaN or infinite `start_q` is `JP_NOT_FINITE_AT`, a
-// zero one `JP_OUT_OF_DOMAIN_AT`.
+// `jp_stream_new`. A NaN or infinite `start_orientation` is
+// `JP_NOT_FINITE`, a zero one `JP_NOT_POSITIVE`.
 //
 // # Safety
 // As `jp_stream_new`; `angular_limits` is NULL or points to a valid
-// struct; `start_q` is NULL or valid for reads of 4 doubles.
-enum jp_status jp_stream_new_oriented(size_t dim,
-                                      size_t capacity,
-                                      const struct jp_path_limits *limits,
-                                      const struct jp_limits *angular_limits,
-                                      double period,
-                                      int32_t shape,
-                                      double default_tightness,
-                                      const double *start,
-                                      const double *start_q,
-                                      struct jp_stream **out,
-                                      char *msg,
-                                      size_t msg_len);
+// struct; `start_orientation` is NULL or valid for reads of 4 doubles.
+enum jp_error jp_stream_new_oriented(size_t dim,
+                                     size_t capacity,
+                                     const struct jp_path_limits *limits,
+                                     const struct jp_limits *angular_limits,
+                                     double period,
+                                     int32_t shape,
+                                     double tightness,
+                                     const double *start,
+                                     const double *start_orientation,
+                                     struct jp_stream **out,
+                                     char *msg,
+                                     size_t msg_len);
 
 // Frees a stream. NULL is ignored, and so is a handle of another kind.
 //
@@ -564,8 +600,8 @@ void jp_stream_free(struct jp_stream *s);
 // Refused, with nothing changed: `JP_WINDOW_FULL` when `capacity − 1` way
 // points are already ahead of the arm (push again once it has passed
 // one), `JP_STOPPING` while a `jp_stream_stop` is under way, and bad
-// input (`JP_WRONG_LENGTH`, `JP_NOT_FINITE_AT`, `JP_OUT_OF_DOMAIN_AT`,
-// `JP_REPEATED_WAYPOINT`, ...). A stream from `jp_stream_new_oriented`
+// input (`JP_WRONG_LENGTH`, `JP_NOT_FINITE_AT`, `JP_NOT_POSITIVE`,
+// `JP_REPEATS_PREVIOUS`, ...; the message names the argument). A stream from `jp_stream_new_oriented`
 // takes `jp_stream_push_oriented`: here it is `JP_WRONG_LENGTH` (no
 // orientation given). `msg` as for `jp_stream_new`.
 //
@@ -573,17 +609,17 @@ void jp_stream_free(struct jp_stream *s);
 // `s` is NULL or a live handle not in use by another thread; `point` is
 // NULL or valid for reads of `dim` doubles; `outcome` is NULL or writable;
 // `msg` is NULL or valid for writes of `msg_len` bytes.
-enum jp_status jp_stream_push(struct jp_stream *s,
-                              const double *point,
-                              size_t dim,
-                              double speed,
-                              double tightness,
-                              int32_t *outcome,
-                              char *msg,
-                              size_t msg_len);
+enum jp_error jp_stream_push(struct jp_stream *s,
+                             const double *point,
+                             size_t dim,
+                             double speed,
+                             double tightness,
+                             int32_t *outcome,
+                             char *msg,
+                             size_t msg_len);
 
 // `jp_stream_push` for a stream from `jp_stream_new_oriented`, with the
-// orientation `q` to reach at the way point: a quaternion `(w, x, y, z)`
+// `orientation` to reach at the way point: a quaternion `(w, x, y, z)`
 // of 4 doubles (need not be normalised). The rotation toward it starts
 // when the arm passes the previous way point and ends when it passes this
 // one; a rotation in progress is never changed by a re-plan (so a push
@@ -591,21 +627,23 @@ enum jp_status jp_stream_push(struct jp_stream *s,
 // `JP_PUSH_STOPS_AT_PREVIOUS_CANNOT_REACH_BLEND`).
 //
 // Refused, with nothing changed, as `jp_stream_push`, and also: a NaN or
-// infinite `q` (`JP_NOT_FINITE_AT`), a zero one (`JP_OUT_OF_DOMAIN_AT`),
-// `q` NULL (`JP_NULL_POINTER`), a stream without orientations
+// infinite `orientation` (`JP_NOT_FINITE`), a zero one
+// (`JP_NOT_POSITIVE`), `orientation` NULL (`JP_NULL_POINTER`), a stream
+// without orientations
 // (`JP_WRONG_LENGTH`).
 //
 // # Safety
-// As `jp_stream_push`; `q` is NULL or valid for reads of 4 doubles.
-enum jp_status jp_stream_push_oriented(struct jp_stream *s,
-                                       const double *point,
-                                       size_t dim,
-                                       const double *q,
-                                       double speed,
-                                       double tightness,
-                                       int32_t *outcome,
-                                       char *msg,
-                                       size_t msg_len);
+// As `jp_stream_push`; `orientation` is NULL or valid for reads of 4
+// doubles.
+enum jp_error jp_stream_push_oriented(struct jp_stream *s,
+                                      const double *point,
+                                      size_t dim,
+                                      const double *orientation,
+                                      double speed,
+                                      double tightness,
+                                      int32_t *outcome,
+                                      char *msg,
+                                      size_t msg_len);
 
 // The orientation of the last set-point (`jp_stream_next`; before the
 // first call, the start orientation at rest): the unit quaternion `(w, x,
@@ -621,11 +659,11 @@ enum jp_status jp_stream_push_oriented(struct jp_stream *s,
 // `s` is NULL or a live handle not being changed by another thread; `q`
 // is NULL or valid for writes of 4 doubles, each of `w`, `dw`, `ddw` NULL
 // or valid for writes of 3.
-enum jp_status jp_stream_orientation(const struct jp_stream *s,
-                                     double *q,
-                                     double *w,
-                                     double *dw,
-                                     double *ddw);
+enum jp_error jp_stream_orientation(const struct jp_stream *s,
+                                    double *q,
+                                    double *w,
+                                    double *dw,
+                                    double *ddw);
 
 // The set-point of the next tick: position, velocity, acceleration and
 // jerk, `dim` values each (`dim` must be the stream's, else
@@ -639,13 +677,13 @@ enum jp_status jp_stream_orientation(const struct jp_stream *s,
 // `s` is NULL or a live handle not in use by another thread; each of `p`,
 // `v`, `a`, `j` is NULL or valid for writes of `dim` doubles; `out` is
 // NULL or writable.
-enum jp_status jp_stream_next(struct jp_stream *s,
-                              double *p,
-                              double *v,
-                              double *a,
-                              double *j,
-                              size_t dim,
-                              struct jp_setpoint *out);
+enum jp_error jp_stream_next(struct jp_stream *s,
+                             double *p,
+                             double *v,
+                             double *a,
+                             double *j,
+                             size_t dim,
+                             struct jp_setpoint *out);
 
 // The quickest jerk-bounded stop along the current path, from the next
 // zero-acceleration instant (SPEC §7: the limits hold through it). The
@@ -657,15 +695,15 @@ enum jp_status jp_stream_next(struct jp_stream *s,
 // # Safety
 // `s` is NULL or a live handle not in use by another thread; `discarded`
 // is NULL or writable.
-enum jp_status jp_stream_stop(struct jp_stream *s, size_t *discarded);
+enum jp_error jp_stream_stop(struct jp_stream *s, size_t *discarded);
 
 // What the stream is doing at the time of its next set-point, a
-// `jp_stream_state`, in `*state`.
+// `jp_motion_status`, in `*state`.
 //
 // # Safety
 // `s` is NULL or a live handle not being changed by another thread;
 // `state` is NULL or writable.
-enum jp_status jp_stream_status(const struct jp_stream *s, int32_t *state);
+enum jp_error jp_stream_status(const struct jp_stream *s, int32_t *state);
 
 // Time left until the end of the known motion (0 at rest), from the next
 // set-point's time, in `*t`.
@@ -673,7 +711,7 @@ enum jp_status jp_stream_status(const struct jp_stream *s, int32_t *state);
 // # Safety
 // `s` is NULL or a live handle not being changed by another thread; `t`
 // is NULL or writable.
-enum jp_status jp_stream_time_to_end(const struct jp_stream *s, double *t);
+enum jp_error jp_stream_time_to_end(const struct jp_stream *s, double *t);
 
 // Way points of the known motion not yet passed, in `*n` (a blended way
 // point counts as passed at the middle of its blend).
@@ -681,7 +719,7 @@ enum jp_status jp_stream_time_to_end(const struct jp_stream *s, double *t);
 // # Safety
 // `s` is NULL or a live handle not in use by another thread; `n` is NULL
 // or writable.
-enum jp_status jp_stream_queued(struct jp_stream *s, size_t *n);
+enum jp_error jp_stream_queued(struct jp_stream *s, size_t *n);
 
 // Time of the next set-point, `k·period` after `k` calls of
 // `jp_stream_next`, in `*t`.
@@ -689,7 +727,7 @@ enum jp_status jp_stream_queued(struct jp_stream *s, size_t *n);
 // # Safety
 // `s` is NULL or a live handle not being changed by another thread; `t`
 // is NULL or writable.
-enum jp_status jp_stream_time(const struct jp_stream *s, double *t);
+enum jp_error jp_stream_time(const struct jp_stream *s, double *t);
 
 #ifdef __cplusplus
 }  // extern "C"

@@ -12,7 +12,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use jerkplan::Error;
 
-use crate::status::jp_status;
+use crate::error::jp_error;
 
 /// Why an export did not succeed.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -20,7 +20,7 @@ pub(crate) enum Failure {
     /// A typed error of the core, with its own code and message.
     Core(Error),
     /// An error of the binding: status and a fixed message.
-    Binding(jp_status, &'static str),
+    Binding(jp_error, &'static str),
     /// `JP_INVALID_ARGUMENT` about an integer argument, with its value.
     InvalidValue(&'static str, i64),
 }
@@ -32,17 +32,17 @@ impl From<Error> for Failure {
 }
 
 impl Failure {
-    pub(crate) fn status(&self) -> jp_status {
+    pub(crate) fn status(&self) -> jp_error {
         match self {
-            Failure::Core(e) => jp_status::from_core(e),
+            Failure::Core(e) => jp_error::from_core(e),
             Failure::Binding(s, _) => *s,
-            Failure::InvalidValue(..) => jp_status::JP_INVALID_ARGUMENT,
+            Failure::InvalidValue(..) => jp_error::JP_INVALID_ARGUMENT,
         }
     }
 
     /// `JP_NULL_POINTER` naming the argument.
     pub(crate) const fn null(what: &'static str) -> Self {
-        Failure::Binding(jp_status::JP_NULL_POINTER, what)
+        Failure::Binding(jp_error::JP_NULL_POINTER, what)
     }
 }
 
@@ -64,13 +64,13 @@ pub(crate) fn guard(
     msg: *mut c_char,
     msg_len: usize,
     body: impl FnOnce() -> Result<(), Failure>,
-) -> jp_status {
+) -> jp_error {
     let result = catch_unwind(AssertUnwindSafe(body));
     // SAFETY: the caller of the export promises `msg` is NULL or valid for
     // `msg_len` bytes (documented on every export that takes one).
     let mut out = unsafe { MessageBuffer::new(msg, msg_len) };
     match result {
-        Ok(Ok(())) => jp_status::JP_OK,
+        Ok(Ok(())) => jp_error::JP_OK,
         Ok(Err(failure)) => {
             // Truncation is the buffer's business, not an error.
             let _ = write!(out, "{failure}");
@@ -86,13 +86,13 @@ pub(crate) fn guard(
             // A payload whose destructor panics again must not unwind
             // into C.
             let _ = catch_unwind(AssertUnwindSafe(move || drop(payload)));
-            jp_status::JP_PANIC
+            jp_error::JP_PANIC
         }
     }
 }
 
 /// [`guard`] for exports without a message buffer.
-pub(crate) fn guard_status(body: impl FnOnce() -> Result<(), Failure>) -> jp_status {
+pub(crate) fn guard_status(body: impl FnOnce() -> Result<(), Failure>) -> jp_error {
     guard(core::ptr::null_mut(), 0, body)
 }
 
@@ -157,14 +157,14 @@ impl Write for MessageBuffer {
 fn sliceable<T>(ptr: *const T, count: usize) -> Result<(), Failure> {
     if !ptr.is_aligned() {
         return Err(Failure::Binding(
-            jp_status::JP_INVALID_ARGUMENT,
+            jp_error::JP_INVALID_ARGUMENT,
             "a pointer is not aligned for its type",
         ));
     }
     match count.checked_mul(size_of::<T>()) {
         Some(bytes) if bytes <= isize::MAX as usize => Ok(()),
         _ => Err(Failure::Binding(
-            jp_status::JP_INVALID_ARGUMENT,
+            jp_error::JP_INVALID_ARGUMENT,
             "an array length is larger than any buffer can be",
         )),
     }
@@ -307,7 +307,7 @@ pub(crate) unsafe fn fill_array<T>(
     sliceable(buf.cast_const(), cap)?;
     if cap < count {
         return Err(Failure::Binding(
-            jp_status::JP_BUFFER_TOO_SMALL,
+            jp_error::JP_BUFFER_TOO_SMALL,
             "buffer too small: *n holds the number of elements needed",
         ));
     }
@@ -323,7 +323,7 @@ pub(crate) unsafe fn fill_array<T>(
 mod tests {
     use super::*;
 
-    fn message(len: usize, body: impl FnOnce() -> Result<(), Failure>) -> (jp_status, Vec<u8>) {
+    fn message(len: usize, body: impl FnOnce() -> Result<(), Failure>) -> (jp_error, Vec<u8>) {
         let mut buf = vec![0xAAu8; len + 4];
         let s = guard(buf.as_mut_ptr().cast(), len, body);
         (s, buf)
@@ -332,7 +332,7 @@ mod tests {
     #[test]
     fn a_panic_becomes_jp_panic_with_its_message() {
         let (s, buf) = message(128, || panic!("boom {}", 42));
-        assert_eq!(s, jp_status::JP_PANIC);
+        assert_eq!(s, jp_error::JP_PANIC);
         let text = core::ffi::CStr::from_bytes_until_nul(&buf).unwrap();
         assert_eq!(
             text.to_str().unwrap(),
@@ -343,9 +343,9 @@ mod tests {
     #[test]
     fn messages_truncate_at_char_boundaries_and_stay_terminated() {
         // "é" is two bytes; with room for 2 text bytes "aé" must become "a".
-        let body = || Err(Failure::Binding(jp_status::JP_INVALID_ARGUMENT, "aé!"));
+        let body = || Err(Failure::Binding(jp_error::JP_INVALID_ARGUMENT, "aé!"));
         let (s, buf) = message(3, body);
-        assert_eq!(s, jp_status::JP_INVALID_ARGUMENT);
+        assert_eq!(s, jp_error::JP_INVALID_ARGUMENT);
         assert_eq!(&buf[..2], b"a\0");
         assert_eq!(&buf[3..], &[0xAA; 4], "wrote past msg_len");
         let (_, buf) = message(1, body);
@@ -359,7 +359,7 @@ mod tests {
     #[test]
     fn success_leaves_an_empty_string() {
         let (s, buf) = message(8, || Ok(()));
-        assert_eq!(s, jp_status::JP_OK);
+        assert_eq!(s, jp_error::JP_OK);
         assert_eq!(buf[0], 0);
     }
 }

@@ -1,16 +1,20 @@
-//! Status codes: `JP_OK`, one per core [`jerkplan::Error`] variant with the
-//! number of [`jerkplan::Error::code`], and the binding's own from 100 on.
+//! Error codes (`jp_error`): `JP_OK`, one per core [`jerkplan::Error`]
+//! variant with the number of [`jerkplan::Error::code`] and the name of
+//! [`jerkplan::Error::name`] (`JP_` and the name in capitals), and the
+//! binding's own from 100 on. "Status" in this ABI is the stream's motion
+//! status (`jp_motion_status`), never an error code.
 
 use core::ffi::{c_char, CStr};
 
 use jerkplan::Error;
 
-/// The result of every fallible `jp_` function. Codes are stable and never
-/// reused: 1 to 99 are the core's `Error::code()` numbers, 100 and up are
-/// the C binding's own.
+/// The error code every fallible `jp_` function returns (`JP_OK`: none).
+/// Codes are stable and never reused: 1 to 99 are the core's
+/// `Error::code()` numbers (named `JP_` + the core's `Error::name()`),
+/// 100 and up are the C binding's own.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum jp_status {
+pub enum jp_error {
     /// Success.
     JP_OK = 0,
     /// An input is NaN or infinite.
@@ -44,6 +48,11 @@ pub enum jp_status {
     JP_WINDOW_FULL = 12,
     /// The streaming planner is stopping: no push until it is at rest.
     JP_STOPPING = 13,
+    /// A sampling would give more samples than the caller accepts (the
+    /// message says the count and the cap).
+    JP_TOO_MANY_SAMPLES = 14,
+    /// The pushed way point equals the previous one.
+    JP_REPEATS_PREVIOUS = 15,
     /// A core error this version of the binding has no code for (the
     /// message says what it is).
     JP_OTHER_CORE_ERROR = 99,
@@ -62,145 +71,110 @@ pub enum jp_status {
     JP_PANIC = 104,
 }
 
-impl jp_status {
+impl jp_error {
     /// Every status, for iteration in tests.
-    pub(crate) const ALL: [jp_status; 20] = [
-        jp_status::JP_OK,
-        jp_status::JP_NOT_FINITE,
-        jp_status::JP_NOT_POSITIVE,
-        jp_status::JP_SPEED_ABOVE_LIMIT,
-        jp_status::JP_VELOCITY_AWAY_FROM_TARGET,
-        jp_status::JP_INFEASIBLE,
-        jp_status::JP_OUT_OF_RANGE,
-        jp_status::JP_NOT_FINITE_AT,
-        jp_status::JP_OUT_OF_DOMAIN_AT,
-        jp_status::JP_REPEATED_WAYPOINT,
-        jp_status::JP_TOO_FEW_WAYPOINTS,
-        jp_status::JP_WRONG_LENGTH,
-        jp_status::JP_WINDOW_FULL,
-        jp_status::JP_STOPPING,
-        jp_status::JP_OTHER_CORE_ERROR,
-        jp_status::JP_NULL_POINTER,
-        jp_status::JP_BAD_HANDLE,
-        jp_status::JP_BUFFER_TOO_SMALL,
-        jp_status::JP_INVALID_ARGUMENT,
-        jp_status::JP_PANIC,
+    pub(crate) const ALL: [jp_error; 22] = [
+        jp_error::JP_OK,
+        jp_error::JP_NOT_FINITE,
+        jp_error::JP_NOT_POSITIVE,
+        jp_error::JP_SPEED_ABOVE_LIMIT,
+        jp_error::JP_VELOCITY_AWAY_FROM_TARGET,
+        jp_error::JP_INFEASIBLE,
+        jp_error::JP_OUT_OF_RANGE,
+        jp_error::JP_NOT_FINITE_AT,
+        jp_error::JP_OUT_OF_DOMAIN_AT,
+        jp_error::JP_REPEATED_WAYPOINT,
+        jp_error::JP_TOO_FEW_WAYPOINTS,
+        jp_error::JP_WRONG_LENGTH,
+        jp_error::JP_WINDOW_FULL,
+        jp_error::JP_STOPPING,
+        jp_error::JP_TOO_MANY_SAMPLES,
+        jp_error::JP_REPEATS_PREVIOUS,
+        jp_error::JP_OTHER_CORE_ERROR,
+        jp_error::JP_NULL_POINTER,
+        jp_error::JP_BAD_HANDLE,
+        jp_error::JP_BUFFER_TOO_SMALL,
+        jp_error::JP_INVALID_ARGUMENT,
+        jp_error::JP_PANIC,
     ];
 
     /// The status of a core error: the one whose number is its `code()`.
-    pub fn from_core(e: &Error) -> jp_status {
+    pub fn from_core(e: &Error) -> jp_error {
         let code = e.code();
-        jp_status::ALL
+        jp_error::ALL
             .into_iter()
             .find(|s| *s as i32 == code && code != 0 && code < 99)
-            .unwrap_or(jp_status::JP_OTHER_CORE_ERROR)
+            .unwrap_or(jp_error::JP_OTHER_CORE_ERROR)
     }
 
     /// The enumerator's name, NUL-terminated.
     pub const fn name(self) -> &'static CStr {
         match self {
-            jp_status::JP_OK => c"JP_OK",
-            jp_status::JP_NOT_FINITE => c"JP_NOT_FINITE",
-            jp_status::JP_NOT_POSITIVE => c"JP_NOT_POSITIVE",
-            jp_status::JP_SPEED_ABOVE_LIMIT => c"JP_SPEED_ABOVE_LIMIT",
-            jp_status::JP_VELOCITY_AWAY_FROM_TARGET => c"JP_VELOCITY_AWAY_FROM_TARGET",
-            jp_status::JP_INFEASIBLE => c"JP_INFEASIBLE",
-            jp_status::JP_OUT_OF_RANGE => c"JP_OUT_OF_RANGE",
-            jp_status::JP_NOT_FINITE_AT => c"JP_NOT_FINITE_AT",
-            jp_status::JP_OUT_OF_DOMAIN_AT => c"JP_OUT_OF_DOMAIN_AT",
-            jp_status::JP_REPEATED_WAYPOINT => c"JP_REPEATED_WAYPOINT",
-            jp_status::JP_TOO_FEW_WAYPOINTS => c"JP_TOO_FEW_WAYPOINTS",
-            jp_status::JP_WRONG_LENGTH => c"JP_WRONG_LENGTH",
-            jp_status::JP_WINDOW_FULL => c"JP_WINDOW_FULL",
-            jp_status::JP_STOPPING => c"JP_STOPPING",
-            jp_status::JP_OTHER_CORE_ERROR => c"JP_OTHER_CORE_ERROR",
-            jp_status::JP_NULL_POINTER => c"JP_NULL_POINTER",
-            jp_status::JP_BAD_HANDLE => c"JP_BAD_HANDLE",
-            jp_status::JP_BUFFER_TOO_SMALL => c"JP_BUFFER_TOO_SMALL",
-            jp_status::JP_INVALID_ARGUMENT => c"JP_INVALID_ARGUMENT",
-            jp_status::JP_PANIC => c"JP_PANIC",
+            jp_error::JP_OK => c"JP_OK",
+            jp_error::JP_NOT_FINITE => c"JP_NOT_FINITE",
+            jp_error::JP_NOT_POSITIVE => c"JP_NOT_POSITIVE",
+            jp_error::JP_SPEED_ABOVE_LIMIT => c"JP_SPEED_ABOVE_LIMIT",
+            jp_error::JP_VELOCITY_AWAY_FROM_TARGET => c"JP_VELOCITY_AWAY_FROM_TARGET",
+            jp_error::JP_INFEASIBLE => c"JP_INFEASIBLE",
+            jp_error::JP_OUT_OF_RANGE => c"JP_OUT_OF_RANGE",
+            jp_error::JP_NOT_FINITE_AT => c"JP_NOT_FINITE_AT",
+            jp_error::JP_OUT_OF_DOMAIN_AT => c"JP_OUT_OF_DOMAIN_AT",
+            jp_error::JP_REPEATED_WAYPOINT => c"JP_REPEATED_WAYPOINT",
+            jp_error::JP_TOO_FEW_WAYPOINTS => c"JP_TOO_FEW_WAYPOINTS",
+            jp_error::JP_WRONG_LENGTH => c"JP_WRONG_LENGTH",
+            jp_error::JP_WINDOW_FULL => c"JP_WINDOW_FULL",
+            jp_error::JP_STOPPING => c"JP_STOPPING",
+            jp_error::JP_TOO_MANY_SAMPLES => c"JP_TOO_MANY_SAMPLES",
+            jp_error::JP_REPEATS_PREVIOUS => c"JP_REPEATS_PREVIOUS",
+            jp_error::JP_OTHER_CORE_ERROR => c"JP_OTHER_CORE_ERROR",
+            jp_error::JP_NULL_POINTER => c"JP_NULL_POINTER",
+            jp_error::JP_BAD_HANDLE => c"JP_BAD_HANDLE",
+            jp_error::JP_BUFFER_TOO_SMALL => c"JP_BUFFER_TOO_SMALL",
+            jp_error::JP_INVALID_ARGUMENT => c"JP_INVALID_ARGUMENT",
+            jp_error::JP_PANIC => c"JP_PANIC",
         }
     }
 }
 
-/// The name of a status code (`"JP_INFEASIBLE"` for 5), or
-/// `"JP_UNKNOWN_STATUS"` for a number that is no `jp_status`. Never NULL;
+/// The name of an error code (`"JP_INFEASIBLE"` for 5), or
+/// `"JP_UNKNOWN_ERROR"` for a number that is no `jp_error`. Never NULL;
 /// the string is static.
 #[no_mangle]
-pub extern "C" fn jp_status_name(code: i32) -> *const c_char {
+pub extern "C" fn jp_error_name(code: i32) -> *const c_char {
     // Cannot panic: a search in a constant array.
-    jp_status::ALL
+    jp_error::ALL
         .into_iter()
         .find(|s| *s as i32 == code)
-        .map_or(c"JP_UNKNOWN_STATUS", jp_status::name)
+        .map_or(c"JP_UNKNOWN_ERROR", jp_error::name)
         .as_ptr()
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use jerkplan::Field;
 
-    /// Every core variant maps to the status with its number (a new core
+    /// Every core variant maps to the code with its number (a new core
     /// variant must get its enumerator here, or it falls back to
     /// `JP_OTHER_CORE_ERROR`).
     #[test]
     fn core_errors_map_to_their_codes() {
-        let f = Field::MaxJerk;
-        let all = [
-            Error::NotFinite { field: f },
-            Error::NotPositive {
-                field: f,
-                value: 0.0,
-            },
-            Error::SpeedAboveLimit {
-                field: f,
-                value: 2.0,
-                limit: 1.0,
-            },
-            Error::VelocityAwayFromTarget {
-                field: f,
-                value: 1.0,
-            },
-            Error::Infeasible {
-                needed_distance: 1.0,
-                distance: 0.5,
-                reachable_end_speed: 0.1,
-            },
-            Error::OutOfRange,
-            Error::NotFiniteAt { field: f, index: 1 },
-            Error::OutOfDomainAt {
-                field: f,
-                index: 1,
-                value: -1.0,
-            },
-            Error::RepeatedWaypoint { index: 1 },
-            Error::TooFewWaypoints { count: 1 },
-            Error::WrongLength {
-                field: f,
-                expected: 2,
-                actual: 1,
-            },
-            Error::WindowFull { capacity: 8 },
-            Error::Stopping,
-        ];
-        for e in all {
-            let s = jp_status::from_core(&e);
-            assert_ne!(s, jp_status::JP_OTHER_CORE_ERROR, "{e:?}");
+        for e in crate::conformance::core_errors() {
+            let s = jp_error::from_core(&e);
+            assert_ne!(s, jp_error::JP_OTHER_CORE_ERROR, "{e:?}");
             assert_eq!(s as i32, e.code(), "{e:?}");
         }
     }
 
     #[test]
     fn names_match_enumerators_and_unknown_codes_have_one() {
-        for s in jp_status::ALL {
-            // SAFETY: jp_status_name returns a static NUL-terminated string.
-            let name = unsafe { CStr::from_ptr(jp_status_name(s as i32)) };
+        for s in jp_error::ALL {
+            // SAFETY: jp_error_name returns a static NUL-terminated string.
+            let name = unsafe { CStr::from_ptr(jp_error_name(s as i32)) };
             assert_eq!(name, s.name());
             assert!(format!("{s:?}") == name.to_str().unwrap());
         }
         // SAFETY: as above.
-        let unknown = unsafe { CStr::from_ptr(jp_status_name(12345)) };
-        assert_eq!(unknown, c"JP_UNKNOWN_STATUS");
+        let unknown = unsafe { CStr::from_ptr(jp_error_name(12345)) };
+        assert_eq!(unknown, c"JP_UNKNOWN_ERROR");
     }
 }

@@ -9,7 +9,7 @@
 //! reads freed memory and cannot be guaranteed: it is the caller's bug.
 
 use crate::boundary::Failure;
-use crate::status::jp_status;
+use crate::error::jp_error;
 
 /// A value behind a magic tag.
 #[repr(C)]
@@ -46,7 +46,7 @@ pub(crate) unsafe fn borrow<'a, T: HandleKind>(h: *const T::Opaque) -> Result<&'
     // pointer is one (alignment checked first).
     if !tagged.is_aligned() || unsafe { tagged.cast::<u64>().read() } != T::TAG {
         return Err(Failure::Binding(
-            jp_status::JP_BAD_HANDLE,
+            jp_error::JP_BAD_HANDLE,
             "the handle is not of this kind, or was already freed",
         ));
     }

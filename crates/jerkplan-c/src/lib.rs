@@ -6,10 +6,10 @@
 //!
 //! Conventions, the same for every function:
 //!
-//! - Fallible functions return a [`jp_status`]: `JP_OK` (0), one code per
+//! - Fallible functions return a [`jp_error`]: `JP_OK` (0), one code per
 //!   core error (its `Error::code()` number), or the binding's own (100 and
 //!   up: NULL pointer, bad handle, buffer too small, invalid argument,
-//!   panic). `jp_status_name` names any code.
+//!   panic). `jp_error_name` names any code.
 //! - The planners write a message into a caller-supplied `char *msg,
 //!   size_t msg_len`: always NUL-terminated, truncated at a UTF-8
 //!   character boundary, empty on success; `msg` may be NULL.
@@ -29,7 +29,10 @@
 //!
 //! The pipeline reads off the modules: [`limits`] → [`segment`] (SPEC §4)
 //! → [`path`] (SPEC §5) → [`stream`] (the online planner: way points in,
-//! one set-point per period out); [`status`] holds the codes.
+//! one set-point per period out); [`error`] holds the error codes. Every
+//! C enumerator is `JP_` + a prefix + the core's `name()` of the value in
+//! capitals (`JP_PIECE_LINE` is `PieceKind::Line`, "line"), checked by a
+//! test.
 #![deny(missing_docs)]
 #![deny(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 #![cfg_attr(
@@ -40,23 +43,25 @@
 #![allow(non_camel_case_types)]
 
 mod boundary;
+#[cfg(test)]
+mod conformance;
+pub mod error;
 mod handle;
 pub mod limits;
 pub mod path;
 pub mod segment;
-pub mod status;
 pub mod stream;
 
 use core::ffi::{c_char, CStr};
 
+pub use error::jp_error;
 pub use limits::{jp_limits, jp_shape};
 pub use path::{
     jp_angular_state, jp_limits_kind, jp_path, jp_path_limits, jp_path_piece, jp_piece_kind,
     jp_waypoint_info,
 };
 pub use segment::{jp_control_point, jp_sample, jp_segment, jp_state};
-pub use status::jp_status;
-pub use stream::{jp_push_outcome, jp_setpoint, jp_stream, jp_stream_state, JP_NO_PIECE};
+pub use stream::{jp_motion_status, jp_push_outcome, jp_setpoint, jp_stream, JP_NO_PIECE};
 
 /// `CARGO_PKG_VERSION`, NUL-terminated.
 const VERSION: &CStr =

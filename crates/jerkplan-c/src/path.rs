@@ -21,9 +21,9 @@ use crate::boundary::{
     fill_array, guard, guard_status, input, input_ref, optional_input, optional_output, write_out,
     Failure,
 };
+use crate::error::jp_error;
 use crate::handle::{self, HandleKind};
 use crate::limits::{self, jp_limits};
-use crate::status::jp_status;
 
 /// A planned path. Created by `jp_path_plan`, freed by `jp_path_free`; owns
 /// copies of the way points and every per-way-point plan. Immutable: any
@@ -67,6 +67,14 @@ pub enum jp_piece_kind {
     JP_PIECE_LINE = 0,
     /// A blend around an interior way point.
     JP_PIECE_BLEND = 1,
+}
+
+/// The C kind of a core piece (named `JP_PIECE_` + `PieceKind::name()`).
+pub(crate) fn piece_kind(k: PieceKind) -> jp_piece_kind {
+    match k {
+        PieceKind::Line => jp_piece_kind::JP_PIECE_LINE,
+        PieceKind::Blend => jp_piece_kind::JP_PIECE_BLEND,
+    }
 }
 
 /// One piece of a path in time.
@@ -177,11 +185,11 @@ pub unsafe extern "C" fn jp_path_plan(
     out: *mut *mut jp_path,
     msg: *mut c_char,
     msg_len: usize,
-) -> jp_status {
+) -> jp_error {
     guard(msg, msg_len, || {
         // SAFETY: `out` is NULL or writable (contract); NULL is refused.
         unsafe { write_out(out, "out is NULL", core::ptr::null_mut()) }?;
-        let too_many = Failure::Binding(jp_status::JP_INVALID_ARGUMENT, "n·dim overflows size_t");
+        let too_many = Failure::Binding(jp_error::JP_INVALID_ARGUMENT, "n·dim overflows size_t");
         let coordinates = n.checked_mul(dim).ok_or(too_many)?;
         let quaternions = n.checked_mul(4).ok_or(too_many)?;
         // SAFETY: forwarded contract: `points` has n·dim elements.
@@ -290,7 +298,7 @@ unsafe fn get<'a>(path: *const jp_path) -> Result<&'a PathHandle, Failure> {
 /// # Safety
 /// `path` is NULL or a live handle; `duration` is NULL or writable.
 #[no_mangle]
-pub unsafe extern "C" fn jp_path_duration(path: *const jp_path, duration: *mut f64) -> jp_status {
+pub unsafe extern "C" fn jp_path_duration(path: *const jp_path, duration: *mut f64) -> jp_error {
     guard_status(|| {
         // SAFETY: forwarded contracts.
         unsafe { write_out(duration, "duration is NULL", get(path)?.path()?.duration()) }
@@ -302,7 +310,7 @@ pub unsafe extern "C" fn jp_path_duration(path: *const jp_path, duration: *mut f
 /// # Safety
 /// `path` is NULL or a live handle; `dim` is NULL or writable.
 #[no_mangle]
-pub unsafe extern "C" fn jp_path_dimension(path: *const jp_path, dim: *mut usize) -> jp_status {
+pub unsafe extern "C" fn jp_path_dimension(path: *const jp_path, dim: *mut usize) -> jp_error {
     guard_status(|| {
         // SAFETY: forwarded contracts.
         unsafe { write_out(dim, "dim is NULL", get(path)?.path()?.dim()) }
@@ -314,7 +322,7 @@ pub unsafe extern "C" fn jp_path_dimension(path: *const jp_path, dim: *mut usize
 /// # Safety
 /// `path` is NULL or a live handle; `n` is NULL or writable.
 #[no_mangle]
-pub unsafe extern "C" fn jp_path_waypoint_count(path: *const jp_path, n: *mut usize) -> jp_status {
+pub unsafe extern "C" fn jp_path_waypoint_count(path: *const jp_path, n: *mut usize) -> jp_error {
     guard_status(|| {
         // SAFETY: forwarded contracts.
         unsafe { write_out(n, "n is NULL", get(path)?.path()?.len()) }
@@ -338,7 +346,7 @@ pub unsafe extern "C" fn jp_path_at(
     a: *mut f64,
     j: *mut f64,
     dim: usize,
-) -> jp_status {
+) -> jp_error {
     guard_status(|| {
         // SAFETY: forwarded contract.
         let path = unsafe { get(path) }?.path()?;
@@ -375,12 +383,12 @@ pub unsafe extern "C" fn jp_path_orientation_at(
     path: *const jp_path,
     t: f64,
     state: *mut jp_angular_state,
-) -> jp_status {
+) -> jp_error {
     guard_status(|| {
         // SAFETY: forwarded contract.
         let path = unsafe { get(path) }?.path()?;
         let s = path.orientation_at(t).ok_or(Failure::Binding(
-            jp_status::JP_INVALID_ARGUMENT,
+            jp_error::JP_INVALID_ARGUMENT,
             "the path was planned without orientations",
         ))?;
         let value = jp_angular_state {
@@ -409,15 +417,12 @@ pub unsafe extern "C" fn jp_path_pieces(
     buf: *mut jp_path_piece,
     cap: usize,
     n: *mut usize,
-) -> jp_status {
+) -> jp_error {
     guard_status(|| {
         // SAFETY: forwarded contract.
         let path = unsafe { get(path) }?.path()?;
         let pieces = path.pieces().map(|q| jp_path_piece {
-            kind: match q.kind {
-                PieceKind::Line => jp_piece_kind::JP_PIECE_LINE,
-                PieceKind::Blend => jp_piece_kind::JP_PIECE_BLEND,
-            },
+            kind: piece_kind(q.kind),
             waypoint: q.waypoint,
             start: q.start,
             end: q.end,
@@ -438,12 +443,12 @@ pub unsafe extern "C" fn jp_path_waypoint_info(
     path: *const jp_path,
     index: usize,
     info: *mut jp_waypoint_info,
-) -> jp_status {
+) -> jp_error {
     guard_status(|| {
         // SAFETY: forwarded contract.
         let path = unsafe { get(path) }?.path()?;
         let w = path.waypoint(index).ok_or(Failure::Binding(
-            jp_status::JP_INVALID_ARGUMENT,
+            jp_error::JP_INVALID_ARGUMENT,
             "index is past the last way point",
         ))?;
         let value = jp_waypoint_info {
@@ -453,4 +458,98 @@ pub unsafe extern "C" fn jp_path_waypoint_info(
         // SAFETY: forwarded contract.
         unsafe { write_out(info, "info is NULL", value) }
     })
+}
+
+/// Samples the path every `period` (finite, > 0) by the core's one
+/// sampling rule (as `jp_segment_sample`: `t = k·period` below
+/// `T − ε·period`, then `T` last): sample `k`'s time goes to `t[k]` and its
+/// position, velocity, acceleration and jerk to `p`, `v`, `a`, `j` at
+/// `[k·dim .. (k + 1)·dim]` (row after row). Any of `t`, `p`, `v`, `a`, `j`
+/// may be NULL (not wanted); `dim` must be the path's (`JP_WRONG_LENGTH`).
+///
+/// `*n` is always set to the number of samples (or `SIZE_MAX` with
+/// `JP_TOO_MANY_SAMPLES` when they could not be in memory). `cap` is the
+/// number of samples the arrays hold: `cap == 0` with every array NULL only
+/// asks for `*n` (`JP_OK`); `cap < *n` is `JP_BUFFER_TOO_SMALL` and writes
+/// nothing. A bad `period` is `JP_NOT_FINITE` or `JP_NOT_POSITIVE`, with
+/// `*n` untouched.
+///
+/// # Safety
+/// `path` is NULL or a live handle; `t` is NULL or valid for writes of
+/// `cap` doubles; each of `p`, `v`, `a`, `j` is NULL or valid for writes of
+/// `cap·dim` doubles; `n` is NULL or writable.
+#[no_mangle]
+#[allow(clippy::too_many_arguments)] // one output array per quantity
+pub unsafe extern "C" fn jp_path_sample(
+    path: *const jp_path,
+    period: f64,
+    t: *mut f64,
+    p: *mut f64,
+    v: *mut f64,
+    a: *mut f64,
+    j: *mut f64,
+    dim: usize,
+    cap: usize,
+    n: *mut usize,
+) -> jp_error {
+    guard_status(|| {
+        // SAFETY: forwarded contract.
+        let path = unsafe { get(path) }?.path()?;
+        if dim != path.dim() {
+            return Err(Error::WrongLength {
+                field: Field::Dimension,
+                expected: path.dim(),
+                actual: dim,
+            }
+            .into());
+        }
+        let per_sample = dim.saturating_mul(4).saturating_add(1);
+        // SAFETY: forwarded contract.
+        let count = unsafe {
+            crate::segment::count_that_fits::<f64>(path.duration(), period, per_sample, n)
+        }?;
+        // SAFETY: forwarded contract.
+        unsafe { write_out(n, "n (the element count) is NULL", count) }?;
+        let wanted = [t, p, v, a, j].iter().any(|x| !x.is_null());
+        if cap == 0 && !wanted {
+            return Ok(());
+        }
+        if cap < count {
+            return Err(Failure::Binding(
+                jp_error::JP_BUFFER_TOO_SMALL,
+                "buffer too small: *n holds the number of samples needed",
+            ));
+        }
+        // count·dim fits: count_that_fits bounded count·(4·dim + 1) doubles.
+        let rows = count * dim;
+        // SAFETY: forwarded contracts: t holds cap ≥ count doubles, the
+        // others cap·dim ≥ rows.
+        let (ts, ps, vs, as_, js) = unsafe {
+            (
+                optional_output(t, count)?,
+                optional_output(p, rows)?,
+                optional_output(v, rows)?,
+                optional_output(a, rows)?,
+                optional_output(j, rows)?,
+            )
+        };
+        for (k, s) in path.samples(period)?.enumerate().take(count) {
+            if let Some(x) = ts.get_mut(k) {
+                *x = s.t;
+            }
+            s.state(
+                row(ps, k, dim),
+                row(vs, k, dim),
+                row(as_, k, dim),
+                row(js, k, dim),
+            );
+        }
+        Ok(())
+    })
+}
+
+/// Row `k` of `dim` values of a row-major array; an empty array (a NULL
+/// output) gives an empty row, which `Path::at` leaves alone.
+fn row(s: &mut [f64], k: usize, dim: usize) -> &mut [f64] {
+    s.get_mut(k * dim..(k + 1) * dim).unwrap_or(&mut [])
 }

@@ -3,12 +3,12 @@
 
 use core::ffi::c_char;
 
-use jerkplan::{plan_segment, Segment};
+use jerkplan::{plan_segment, sampling, Error, Segment};
 
 use crate::boundary::{fill_array, guard, guard_status, write_out, Failure};
+use crate::error::jp_error;
 use crate::handle::{self, HandleKind};
 use crate::limits::{self, jp_limits};
-use crate::status::jp_status;
 
 /// A planned 1-D segment: at most seven quintics. Created by
 /// `jp_segment_plan`, freed by `jp_segment_free`. Immutable: any number of
@@ -94,7 +94,7 @@ pub unsafe extern "C" fn jp_segment_plan(
     out: *mut *mut jp_segment,
     msg: *mut c_char,
     msg_len: usize,
-) -> jp_status {
+) -> jp_error {
     guard(msg, msg_len, || {
         // SAFETY: `out` is NULL or writable (contract); NULL is refused.
         unsafe { write_out(out, "out is NULL", core::ptr::null_mut()) }?;
@@ -137,7 +137,7 @@ unsafe fn get<'a>(segment: *const jp_segment) -> Result<&'a Segment, Failure> {
 pub unsafe extern "C" fn jp_segment_duration(
     segment: *const jp_segment,
     duration: *mut f64,
-) -> jp_status {
+) -> jp_error {
     guard_status(|| {
         // SAFETY: forwarded contracts.
         unsafe { write_out(duration, "duration is NULL", get(segment)?.duration()) }
@@ -155,7 +155,7 @@ pub unsafe extern "C" fn jp_segment_at(
     segment: *const jp_segment,
     t: f64,
     state: *mut jp_state,
-) -> jp_status {
+) -> jp_error {
     guard_status(|| {
         // SAFETY: forwarded contract.
         let s = unsafe { get(segment) }?.at(t);
@@ -186,7 +186,7 @@ pub unsafe extern "C" fn jp_segment_control_points(
     buf: *mut jp_control_point,
     cap: usize,
     n: *mut usize,
-) -> jp_status {
+) -> jp_error {
     guard_status(|| {
         // SAFETY: forwarded contract.
         let points = unsafe { get(segment) }?.control_points();
@@ -201,14 +201,15 @@ pub unsafe extern "C" fn jp_segment_control_points(
     })
 }
 
-/// Set-points every `dt` (finite, > 0): `t = k·dt` for every `k·dt` below
-/// the duration, then `t = duration` last. Times are a tick count times
-/// `dt`, never a running sum.
+/// Set-points every `period` (finite, > 0), by the core's one sampling
+/// rule: `t = k·period` for every `k·period < T − ε·period` (`ε` = 1e-9,
+/// `SAMPLE_END_RELATIVE`), then `t = T` last; so `period = T/10` gives 11
+/// samples. Times are a tick count times `period`, never a running sum.
 ///
 /// `*n` is always set to the number of samples (or `SIZE_MAX` with
-/// `JP_OUT_OF_RANGE` when it does not fit in memory). `buf == NULL` with
-/// `cap == 0` only asks for that number (`JP_OK`); `cap < *n` is
-/// `JP_BUFFER_TOO_SMALL` and writes nothing. A bad `dt` is
+/// `JP_TOO_MANY_SAMPLES` when it does not fit in memory). `buf == NULL`
+/// with `cap == 0` only asks for that number (`JP_OK`); `cap < *n` is
+/// `JP_BUFFER_TOO_SMALL` and writes nothing. A bad `period` is
 /// `JP_NOT_FINITE` or `JP_NOT_POSITIVE`, with `*n` untouched.
 ///
 /// # Safety
@@ -217,27 +218,17 @@ pub unsafe extern "C" fn jp_segment_control_points(
 #[no_mangle]
 pub unsafe extern "C" fn jp_segment_sample(
     segment: *const jp_segment,
-    dt: f64,
+    period: f64,
     buf: *mut jp_sample,
     cap: usize,
     n: *mut usize,
-) -> jp_status {
+) -> jp_error {
     guard_status(|| {
         // SAFETY: forwarded contract.
         let segment = unsafe { get(segment) }?;
-        let count = segment.sample_count(dt)?;
-        let count = match usize::try_from(count) {
-            Ok(c) if c <= isize::MAX as usize / core::mem::size_of::<jp_sample>() => c,
-            _ => {
-                // SAFETY: forwarded contract.
-                unsafe { write_out(n, "n (the element count) is NULL", usize::MAX) }?;
-                return Err(Failure::Binding(
-                    jp_status::JP_OUT_OF_RANGE,
-                    "the number of samples does not fit in memory: use a larger dt",
-                ));
-            }
-        };
-        let elements = segment.samples(dt)?.map(|s| jp_sample {
+        // SAFETY: forwarded contract.
+        let count = unsafe { count_that_fits::<jp_sample>(segment.duration(), period, 1, n) }?;
+        let elements = segment.samples(period)?.map(|s| jp_sample {
             t: s.t,
             p: s.state.p,
             v: s.state.v,
@@ -247,4 +238,29 @@ pub unsafe extern "C" fn jp_segment_sample(
         // SAFETY: forwarded contract.
         unsafe { fill_array(buf, cap, n, count, elements) }
     })
+}
+
+/// The core's sample count for `duration` at `period`, refused (with
+/// `*n = SIZE_MAX`) when `per_sample` elements of `T` each could not be
+/// one array in memory.
+///
+/// # Safety
+/// `n` is NULL or writable.
+pub(crate) unsafe fn count_that_fits<T>(
+    duration: f64,
+    period: f64,
+    per_sample: usize,
+    n: *mut usize,
+) -> Result<usize, Failure> {
+    let bytes = core::mem::size_of::<T>().saturating_mul(per_sample).max(1);
+    let cap = (isize::MAX as usize / bytes) as u64;
+    match sampling::checked_sample_count(duration, period, cap) {
+        Ok(c) => usize::try_from(c).map_err(|_| Failure::Core(Error::OutOfRange)),
+        Err(e @ Error::TooManySamples { .. }) => {
+            // SAFETY: forwarded contract.
+            unsafe { write_out(n, "n (the element count) is NULL", usize::MAX) }?;
+            Err(e.into())
+        }
+        Err(e) => Err(e.into()),
+    }
 }

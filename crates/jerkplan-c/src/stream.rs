@@ -17,7 +17,7 @@
 use core::ffi::c_char;
 
 use jerkplan::orientation::RotationPlan;
-use jerkplan::path::{PieceKind, WaypointPlan};
+use jerkplan::path::WaypointPlan;
 use jerkplan::stream::{
     split_orientation_windows, split_windows, LateReason, OrientationWindow, PushOutcome, Status,
     Stream, StreamBuffers, StreamLimits, Window, MAX_STREAM_AXES,
@@ -27,10 +27,10 @@ use jerkplan::{Error, Field, Shape};
 use crate::boundary::{
     guard, guard_status, input, input_ref, optional_out, optional_output, write_out, Failure,
 };
+use crate::error::jp_error;
 use crate::handle::{self, HandleKind};
 use crate::limits::{self, jp_limits};
-use crate::path::{jp_path_limits, jp_piece_kind};
-use crate::status::jp_status;
+use crate::path::{jp_path_limits, piece_kind};
 
 /// A streaming planner. Created by `jp_stream_new`, freed by
 /// `jp_stream_free`; owns its way-point windows. Not thread-safe: use one
@@ -60,13 +60,13 @@ pub enum jp_push_outcome {
 /// What a stream is doing (written as an `int32_t`).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum jp_stream_state {
+pub enum jp_motion_status {
     /// At rest at the last way point; nothing left to do.
-    JP_STREAM_DONE = 0,
+    JP_MOTION_DONE = 0,
     /// Following the path.
-    JP_STREAM_MOVING = 1,
+    JP_MOTION_MOVING = 1,
     /// Following a `jp_stream_stop` to rest.
-    JP_STREAM_STOPPING = 2,
+    JP_MOTION_STOPPING = 2,
 }
 
 /// `jp_setpoint.piece_kind` at rest: no piece holds the set-point.
@@ -79,7 +79,7 @@ pub struct jp_setpoint {
     /// Time of the set-point: `k·period` for the k-th call since
     /// `jp_stream_new` (a tick count times the period, no drift).
     pub t: f64,
-    /// The stream's state at `t`, a `jp_stream_state`.
+    /// The stream's state at `t`, a `jp_motion_status`.
     pub status: i32,
     /// The piece of the active path holding `t`: a `jp_piece_kind`, or
     /// `JP_NO_PIECE` at rest.
@@ -121,7 +121,7 @@ fn filled<T: Clone>(n: usize, x: T) -> Result<Box<[T]>, Failure> {
     let mut v = Vec::new();
     v.try_reserve_exact(n).map_err(|_| {
         Failure::Binding(
-            jp_status::JP_INVALID_ARGUMENT,
+            jp_error::JP_INVALID_ARGUMENT,
             "capacity is too large: the way-point windows cannot be allocated",
         )
     })?;
@@ -134,7 +134,7 @@ impl HeapBuffers {
     /// with `oriented`, also a quaternion and a rotation slot per way point.
     pub(crate) fn new(dim: usize, capacity: usize, oriented: bool) -> Result<Self, Failure> {
         let overflow = Failure::Binding(
-            jp_status::JP_INVALID_ARGUMENT,
+            jp_error::JP_INVALID_ARGUMENT,
             "capacity·dim overflows size_t",
         );
         let slots = capacity.checked_mul(2).ok_or(overflow)?;
@@ -215,15 +215,17 @@ unsafe fn get_mut<'a>(s: *mut jp_stream) -> Result<&'a mut Stream<HeapBuffers>, 
     unsafe { handle::borrow_mut::<Stream<HeapBuffers>>(s) }
 }
 
-fn state(s: Status) -> jp_stream_state {
+/// The C number of a core status (named `JP_MOTION_` + `Status::name()`).
+pub(crate) fn state(s: Status) -> jp_motion_status {
     match s {
-        Status::Done => jp_stream_state::JP_STREAM_DONE,
-        Status::Moving => jp_stream_state::JP_STREAM_MOVING,
-        Status::Stopping => jp_stream_state::JP_STREAM_STOPPING,
+        Status::Done => jp_motion_status::JP_MOTION_DONE,
+        Status::Moving => jp_motion_status::JP_MOTION_MOVING,
+        Status::Stopping => jp_motion_status::JP_MOTION_STOPPING,
     }
 }
 
-fn outcome(o: PushOutcome) -> jp_push_outcome {
+/// The C number of a push outcome (named `JP_PUSH_` + `PushOutcome::name()`).
+pub(crate) fn outcome(o: PushOutcome) -> jp_push_outcome {
     match o {
         PushOutcome::Blended => jp_push_outcome::JP_PUSH_BLENDED,
         PushOutcome::FromRest => jp_push_outcome::JP_PUSH_FROM_REST,
@@ -246,7 +248,7 @@ fn outcome(o: PushOutcome) -> jp_push_outcome {
 ///   over the window, so its work grows with `capacity`.
 /// - `limits`: in norm or per axis (`jp_path_limits`; per-axis arrays of
 ///   `dim` values).
-/// - `period` > 0; `shape`: a `jp_shape`; `default_tightness` ≥ 0: the
+/// - `period` > 0; `shape`: a `jp_shape`; `tightness` ≥ 0: the
 ///   blend size of way points pushed without one.
 ///
 /// The library allocates both windows here, once; no later call allocates.
@@ -267,12 +269,12 @@ pub unsafe extern "C" fn jp_stream_new(
     limits: *const jp_path_limits,
     period: f64,
     shape: i32,
-    default_tightness: f64,
+    tightness: f64,
     start: *const f64,
     out: *mut *mut jp_stream,
     msg: *mut c_char,
     msg_len: usize,
-) -> jp_status {
+) -> jp_error {
     guard(msg, msg_len, || {
         // SAFETY: forwarded contract.
         unsafe {
@@ -284,14 +286,14 @@ pub unsafe extern "C" fn jp_stream_new(
                 start,
                 false,
                 out,
-                |b, l, shape, x| Stream::new(b, l, period, shape, default_tightness, x),
+                |b, l, shape, x| Stream::new(b, l, period, shape, tightness, x),
             )
         }
     })
 }
 
 /// `jp_stream_new` with orientations (SPEC §5): the stream starts at rest
-/// at `start` in the orientation `start_q`, a quaternion `(w, x, y, z)` of
+/// at `start` in the orientation `start_orientation`, a quaternion `(w, x, y, z)` of
 /// 4 doubles (need not be normalised; finite and not zero), and its
 /// rotations obey `angular_limits` (on the norms of the angular velocity,
 /// acceleration and jerk, radians). Way points are then pushed with
@@ -300,12 +302,12 @@ pub unsafe extern "C" fn jp_stream_new(
 ///
 /// The other arguments, the allocation (here: also a quaternion and a
 /// rotation slot per way point, once) and `out`, `msg` as for
-/// `jp_stream_new`. A NaN or infinite `start_q` is `JP_NOT_FINITE_AT`, a
-/// zero one `JP_OUT_OF_DOMAIN_AT`.
+/// `jp_stream_new`. A NaN or infinite `start_orientation` is
+/// `JP_NOT_FINITE`, a zero one `JP_NOT_POSITIVE`.
 ///
 /// # Safety
 /// As `jp_stream_new`; `angular_limits` is NULL or points to a valid
-/// struct; `start_q` is NULL or valid for reads of 4 doubles.
+/// struct; `start_orientation` is NULL or valid for reads of 4 doubles.
 #[no_mangle]
 #[allow(clippy::too_many_arguments)] // the C signature mirrors the core's
 pub unsafe extern "C" fn jp_stream_new_oriented(
@@ -315,20 +317,20 @@ pub unsafe extern "C" fn jp_stream_new_oriented(
     angular_limits: *const jp_limits,
     period: f64,
     shape: i32,
-    default_tightness: f64,
+    tightness: f64,
     start: *const f64,
-    start_q: *const f64,
+    start_orientation: *const f64,
     out: *mut *mut jp_stream,
     msg: *mut c_char,
     msg_len: usize,
-) -> jp_status {
+) -> jp_error {
     guard(msg, msg_len, || {
         // SAFETY: `out` is NULL or writable (contract); NULL is refused.
         unsafe { write_out(out, "out is NULL", core::ptr::null_mut()) }?;
         // SAFETY: forwarded contract.
         let angular = unsafe { input_ref(angular_limits, "angular_limits is NULL") }?;
-        // SAFETY: forwarded contract: `start_q` has 4 elements.
-        let start_q = unsafe { quaternion(start_q, "start_q is NULL") }?;
+        // SAFETY: forwarded contract: `start_orientation` has 4 elements.
+        let start_q = unsafe { quaternion(start_orientation, "start_orientation is NULL") }?;
         let angular = angular.to_core()?;
         // SAFETY: forwarded contract.
         unsafe {
@@ -341,16 +343,7 @@ pub unsafe extern "C" fn jp_stream_new_oriented(
                 true,
                 out,
                 |b, l, shape, x| {
-                    Stream::new_oriented(
-                        b,
-                        l,
-                        angular,
-                        period,
-                        shape,
-                        default_tightness,
-                        x,
-                        &start_q,
-                    )
+                    Stream::new_oriented(b, l, angular, period, shape, tightness, x, &start_q)
                 },
             )
         }
@@ -394,7 +387,7 @@ unsafe fn new_stream(
     // exists: refuse a huge one before allocating `capacity·dim`.
     if dim > MAX_STREAM_AXES {
         return Err(Error::WrongLength {
-            field: Field::Dimension,
+            field: Field::Start,
             expected: MAX_STREAM_AXES,
             actual: dim,
         }
@@ -476,8 +469,8 @@ pub unsafe extern "C" fn jp_stream_free(s: *mut jp_stream) {
 /// Refused, with nothing changed: `JP_WINDOW_FULL` when `capacity − 1` way
 /// points are already ahead of the arm (push again once it has passed
 /// one), `JP_STOPPING` while a `jp_stream_stop` is under way, and bad
-/// input (`JP_WRONG_LENGTH`, `JP_NOT_FINITE_AT`, `JP_OUT_OF_DOMAIN_AT`,
-/// `JP_REPEATED_WAYPOINT`, ...). A stream from `jp_stream_new_oriented`
+/// input (`JP_WRONG_LENGTH`, `JP_NOT_FINITE_AT`, `JP_NOT_POSITIVE`,
+/// `JP_REPEATS_PREVIOUS`, ...; the message names the argument). A stream from `jp_stream_new_oriented`
 /// takes `jp_stream_push_oriented`: here it is `JP_WRONG_LENGTH` (no
 /// orientation given). `msg` as for `jp_stream_new`.
 ///
@@ -495,7 +488,7 @@ pub unsafe extern "C" fn jp_stream_push(
     outcome: *mut i32,
     msg: *mut c_char,
     msg_len: usize,
-) -> jp_status {
+) -> jp_error {
     guard(msg, msg_len, || {
         // SAFETY: forwarded contract.
         let stream = unsafe { get_mut(s) }?;
@@ -515,7 +508,7 @@ pub unsafe extern "C" fn jp_stream_push(
 }
 
 /// `jp_stream_push` for a stream from `jp_stream_new_oriented`, with the
-/// orientation `q` to reach at the way point: a quaternion `(w, x, y, z)`
+/// `orientation` to reach at the way point: a quaternion `(w, x, y, z)`
 /// of 4 doubles (need not be normalised). The rotation toward it starts
 /// when the arm passes the previous way point and ends when it passes this
 /// one; a rotation in progress is never changed by a re-plan (so a push
@@ -523,33 +516,35 @@ pub unsafe extern "C" fn jp_stream_push(
 /// `JP_PUSH_STOPS_AT_PREVIOUS_CANNOT_REACH_BLEND`).
 ///
 /// Refused, with nothing changed, as `jp_stream_push`, and also: a NaN or
-/// infinite `q` (`JP_NOT_FINITE_AT`), a zero one (`JP_OUT_OF_DOMAIN_AT`),
-/// `q` NULL (`JP_NULL_POINTER`), a stream without orientations
+/// infinite `orientation` (`JP_NOT_FINITE`), a zero one
+/// (`JP_NOT_POSITIVE`), `orientation` NULL (`JP_NULL_POINTER`), a stream
+/// without orientations
 /// (`JP_WRONG_LENGTH`).
 ///
 /// # Safety
-/// As `jp_stream_push`; `q` is NULL or valid for reads of 4 doubles.
+/// As `jp_stream_push`; `orientation` is NULL or valid for reads of 4
+/// doubles.
 #[no_mangle]
 #[allow(clippy::too_many_arguments)] // the C signature mirrors the core's
 pub unsafe extern "C" fn jp_stream_push_oriented(
     s: *mut jp_stream,
     point: *const f64,
     dim: usize,
-    q: *const f64,
+    orientation: *const f64,
     speed: f64,
     tightness: f64,
     outcome: *mut i32,
     msg: *mut c_char,
     msg_len: usize,
-) -> jp_status {
+) -> jp_error {
     guard(msg, msg_len, || {
         // SAFETY: forwarded contract.
         let stream = unsafe { get_mut(s) }?;
         // SAFETY: forwarded contract: `point` has dim elements (the core
         // checks dim against the stream's).
         let point = unsafe { input(point, dim, "point is NULL") }?;
-        // SAFETY: forwarded contract: `q` has 4 elements.
-        let q = unsafe { quaternion(q, "q is NULL") }?;
+        // SAFETY: forwarded contract: `orientation` has 4 elements.
+        let q = unsafe { quaternion(orientation, "orientation is NULL") }?;
         let outcome = optional_out(outcome)?;
         let speed = (!speed.is_nan()).then_some(speed);
         let tightness = (!tightness.is_nan()).then_some(tightness);
@@ -583,11 +578,11 @@ pub unsafe extern "C" fn jp_stream_orientation(
     w: *mut f64,
     dw: *mut f64,
     ddw: *mut f64,
-) -> jp_status {
+) -> jp_error {
     guard_status(|| {
         // SAFETY: forwarded contract.
         let state = unsafe { get(s) }?.orientation().ok_or(Failure::Binding(
-            jp_status::JP_INVALID_ARGUMENT,
+            jp_error::JP_INVALID_ARGUMENT,
             "the stream was created without orientations (jp_stream_new)",
         ))?;
         // SAFETY: forwarded contracts (4, 3, 3, 3 doubles).
@@ -629,7 +624,7 @@ pub unsafe extern "C" fn jp_stream_next(
     j: *mut f64,
     dim: usize,
     out: *mut jp_setpoint,
-) -> jp_status {
+) -> jp_error {
     guard_status(|| {
         // SAFETY: forwarded contract.
         let stream = unsafe { get_mut(s) }?;
@@ -662,13 +657,7 @@ pub unsafe extern "C" fn jp_stream_next(
         );
         if let Some(ptr) = out {
             let (piece_kind, piece_waypoint) = match set.piece {
-                Some(q) => (
-                    match q.kind {
-                        PieceKind::Line => jp_piece_kind::JP_PIECE_LINE,
-                        PieceKind::Blend => jp_piece_kind::JP_PIECE_BLEND,
-                    } as i32,
-                    q.waypoint,
-                ),
+                Some(q) => (piece_kind(q.kind) as i32, q.waypoint),
                 None => (JP_NO_PIECE, 0),
             };
             let value = jp_setpoint {
@@ -704,7 +693,7 @@ fn or_scratch<'a>(out: &'a mut [f64], spare: &'a mut [f64]) -> &'a mut [f64] {
 /// `s` is NULL or a live handle not in use by another thread; `discarded`
 /// is NULL or writable.
 #[no_mangle]
-pub unsafe extern "C" fn jp_stream_stop(s: *mut jp_stream, discarded: *mut usize) -> jp_status {
+pub unsafe extern "C" fn jp_stream_stop(s: *mut jp_stream, discarded: *mut usize) -> jp_error {
     guard_status(|| {
         // SAFETY: forwarded contract.
         let stream = unsafe { get_mut(s) }?;
@@ -719,13 +708,13 @@ pub unsafe extern "C" fn jp_stream_stop(s: *mut jp_stream, discarded: *mut usize
 }
 
 /// What the stream is doing at the time of its next set-point, a
-/// `jp_stream_state`, in `*state`.
+/// `jp_motion_status`, in `*state`.
 ///
 /// # Safety
 /// `s` is NULL or a live handle not being changed by another thread;
 /// `state` is NULL or writable.
 #[no_mangle]
-pub unsafe extern "C" fn jp_stream_status(s: *const jp_stream, state: *mut i32) -> jp_status {
+pub unsafe extern "C" fn jp_stream_status(s: *const jp_stream, state: *mut i32) -> jp_error {
     guard_status(|| {
         // SAFETY: forwarded contracts.
         unsafe { write_out(state, "state is NULL", self::state(get(s)?.status()) as i32) }
@@ -739,7 +728,7 @@ pub unsafe extern "C" fn jp_stream_status(s: *const jp_stream, state: *mut i32) 
 /// `s` is NULL or a live handle not being changed by another thread; `t`
 /// is NULL or writable.
 #[no_mangle]
-pub unsafe extern "C" fn jp_stream_time_to_end(s: *const jp_stream, t: *mut f64) -> jp_status {
+pub unsafe extern "C" fn jp_stream_time_to_end(s: *const jp_stream, t: *mut f64) -> jp_error {
     guard_status(|| {
         // SAFETY: forwarded contracts.
         unsafe { write_out(t, "t is NULL", get(s)?.time_to_end()) }
@@ -753,7 +742,7 @@ pub unsafe extern "C" fn jp_stream_time_to_end(s: *const jp_stream, t: *mut f64)
 /// `s` is NULL or a live handle not in use by another thread; `n` is NULL
 /// or writable.
 #[no_mangle]
-pub unsafe extern "C" fn jp_stream_queued(s: *mut jp_stream, n: *mut usize) -> jp_status {
+pub unsafe extern "C" fn jp_stream_queued(s: *mut jp_stream, n: *mut usize) -> jp_error {
     guard_status(|| {
         // SAFETY: forwarded contracts.
         unsafe { write_out(n, "n is NULL", get_mut(s)?.queued()) }
@@ -767,7 +756,7 @@ pub unsafe extern "C" fn jp_stream_queued(s: *mut jp_stream, n: *mut usize) -> j
 /// `s` is NULL or a live handle not being changed by another thread; `t`
 /// is NULL or writable.
 #[no_mangle]
-pub unsafe extern "C" fn jp_stream_time(s: *const jp_stream, t: *mut f64) -> jp_status {
+pub unsafe extern "C" fn jp_stream_time(s: *const jp_stream, t: *mut f64) -> jp_error {
     guard_status(|| {
         // SAFETY: forwarded contracts.
         unsafe { write_out(t, "t is NULL", get(s)?.time()) }
@@ -843,7 +832,7 @@ mod tests {
                 0,
             )
         };
-        assert_eq!(st, jp_status::JP_OK);
+        assert_eq!(st, jp_error::JP_OK);
         s
     }
 
@@ -871,7 +860,7 @@ mod tests {
             let mut left = 0.0;
             // SAFETY: live handle, writable output.
             let st = unsafe { jp_stream_time_to_end(s, &mut left) };
-            assert_eq!(st, jp_status::JP_OK);
+            assert_eq!(st, jp_error::JP_OK);
             assert_eq!(left, core_stream.time_to_end());
             if next < 5 && left <= 0.3 {
                 let w = &PATH_5_2[2 * next..2 * next + 2];
@@ -889,7 +878,7 @@ mod tests {
                         0,
                     )
                 };
-                assert_eq!(st, jp_status::JP_OK);
+                assert_eq!(st, jp_error::JP_OK);
                 assert_eq!(o, outcome(core_stream.push(w, None, None).unwrap()) as i32);
                 outcomes.push(o);
                 next += 1;
@@ -912,7 +901,7 @@ mod tests {
                     &mut sp,
                 )
             };
-            assert_eq!(st, jp_status::JP_OK);
+            assert_eq!(st, jp_error::JP_OK);
             let core_sp = core_stream.next(&mut q, &mut qv, &mut qa, &mut qj);
             assert_eq!((p, v, a, j), (q, qv, qa, qj));
             assert_eq!(sp.t, core_sp.t);
@@ -921,7 +910,7 @@ mod tests {
                 None => assert_eq!((sp.piece_kind, sp.piece_waypoint), (JP_NO_PIECE, 0)),
                 Some(x) => assert_eq!(sp.piece_waypoint, x.waypoint),
             }
-            if next == 5 && sp.status == jp_stream_state::JP_STREAM_DONE as i32 {
+            if next == 5 && sp.status == jp_motion_status::JP_MOTION_DONE as i32 {
                 break;
             }
         }
@@ -965,7 +954,7 @@ mod tests {
                         0,
                     )
                 };
-                assert_eq!(st, jp_status::JP_OK);
+                assert_eq!(st, jp_error::JP_OK);
                 next += 1;
             }
             let before = allocations();
@@ -991,9 +980,9 @@ mod tests {
                 before,
                 "jp_stream_next allocated at tick {ticks}"
             );
-            assert_eq!(st, jp_status::JP_OK);
+            assert_eq!(st, jp_error::JP_OK);
             ticks += 1;
-            if next == 5 && sp.status == jp_stream_state::JP_STREAM_DONE as i32 && ticks % 2 == 1 {
+            if next == 5 && sp.status == jp_motion_status::JP_MOTION_DONE as i32 && ticks % 2 == 1 {
                 break;
             }
             assert!(ticks < 100_000);
@@ -1021,13 +1010,13 @@ mod tests {
             HeapBuffers::new(16, usize::MAX, false)
                 .unwrap_err()
                 .status(),
-            jp_status::JP_INVALID_ARGUMENT
+            jp_error::JP_INVALID_ARGUMENT
         );
         assert_eq!(
             HeapBuffers::new(1, usize::MAX / 2, false)
                 .unwrap_err()
                 .status(),
-            jp_status::JP_INVALID_ARGUMENT
+            jp_error::JP_INVALID_ARGUMENT
         );
         // Without orientations, no orientation storage.
         assert!(b.windows_oriented().1.is_none());
@@ -1042,7 +1031,7 @@ mod tests {
             HeapBuffers::new(1, usize::MAX / 4, true)
                 .unwrap_err()
                 .status(),
-            jp_status::JP_INVALID_ARGUMENT
+            jp_error::JP_INVALID_ARGUMENT
         );
     }
 
@@ -1097,7 +1086,7 @@ mod tests {
                 0,
             )
         };
-        assert_eq!(st, jp_status::JP_OK);
+        assert_eq!(st, jp_error::JP_OK);
         s
     }
 
@@ -1107,10 +1096,7 @@ mod tests {
     /// again every tick while it is refused); asserts equal statuses and
     /// outcomes, bit-identical set-points and orientations. Returns the
     /// push statuses and outcomes seen, and the final orientation.
-    fn oriented_side_by_side(
-        turns: &[[f64; 4]; 6],
-        lead: f64,
-    ) -> (Vec<(jp_status, i32)>, [f64; 4]) {
+    fn oriented_side_by_side(turns: &[[f64; 4]; 6], lead: f64) -> (Vec<(jp_error, i32)>, [f64; 4]) {
         use jerkplan::stream::OrientedArrayBuffers;
         let s = new_square(8, &turns[0]);
         let lim = StreamLimits::Norm(Limits::new(1.0, 5.0, 50.0).unwrap());
@@ -1140,7 +1126,7 @@ mod tests {
                 ddw.as_mut_ptr(),
             )
         };
-        assert_eq!(st, jp_status::JP_OK);
+        assert_eq!(st, jp_error::JP_OK);
         assert_eq!((q, w), (turns[0], [0.0; 3]));
         let mut pushes = vec![];
         let mut next = 1;
@@ -1161,7 +1147,7 @@ mod tests {
                         0,
                     )
                 };
-                assert_eq!(st, jp_status::JP_WRONG_LENGTH);
+                assert_eq!(st, jp_error::JP_WRONG_LENGTH);
                 let mut o = -1;
                 // SAFETY: live handle, 3 and 4 doubles, writable outcome.
                 let st = unsafe {
@@ -1179,10 +1165,10 @@ mod tests {
                 };
                 match core_stream.push_oriented(pt, &turns[next], None, None) {
                     Ok(want) => {
-                        assert_eq!((st, o), (jp_status::JP_OK, outcome(want) as i32));
+                        assert_eq!((st, o), (jp_error::JP_OK, outcome(want) as i32));
                         next += 1;
                     }
-                    Err(e) => assert_eq!((st, o), (jp_status::from_core(&e), -1)),
+                    Err(e) => assert_eq!((st, o), (jp_error::from_core(&e), -1)),
                 }
                 pushes.push((st, o));
             }
@@ -1204,7 +1190,7 @@ mod tests {
                     &mut sp,
                 )
             };
-            assert_eq!(st, jp_status::JP_OK);
+            assert_eq!(st, jp_error::JP_OK);
             let core_sp = core_stream.next(&mut x, &mut xv, &mut xa, &mut xj);
             assert_eq!((p, v, a, j), (x, xv, xa, xj), "t = {}", sp.t);
             assert_eq!((sp.t, sp.status), (core_sp.t, state(core_sp.status) as i32));
@@ -1218,10 +1204,10 @@ mod tests {
                     ddw.as_mut_ptr(),
                 )
             };
-            assert_eq!(st, jp_status::JP_OK);
+            assert_eq!(st, jp_error::JP_OK);
             let o = core_stream.orientation().unwrap();
             assert_eq!((q, w, dw, ddw), (o.q, o.w, o.dw, o.ddw), "t = {}", sp.t);
-            if next == 6 && sp.status == jp_stream_state::JP_STREAM_DONE as i32 {
+            if next == 6 && sp.status == jp_motion_status::JP_MOTION_DONE as i32 {
                 break;
             }
         }
@@ -1244,7 +1230,7 @@ mod tests {
         let mut seen = std::collections::HashSet::new();
         for lead in [10.0, 0.3, 0.02] {
             let (pushes, q) = oriented_side_by_side(&TURNS, lead);
-            assert!(pushes.iter().all(|(st, _)| *st == jp_status::JP_OK));
+            assert!(pushes.iter().all(|(st, _)| *st == jp_error::JP_OK));
             seen.extend(pushes.into_iter().map(|(_, o)| o));
             // Back at the start orientation (up to the sign of q).
             let dot: f64 = q.iter().zip(&TURNS[0]).map(|(a, b)| a * b).sum();
@@ -1262,7 +1248,7 @@ mod tests {
         // deceleration), the handle refuses it with the same status and
         // both streams go on alike.
         let (pushes, q) = oriented_side_by_side(&[TURNS[0]; 6], 1.0);
-        assert!(pushes.iter().any(|(st, _)| *st == jp_status::JP_OK));
+        assert!(pushes.iter().any(|(st, _)| *st == jp_error::JP_OK));
         assert_eq!(q, TURNS[0]);
     }
 
@@ -1301,7 +1287,7 @@ mod tests {
                         0,
                     )
                 };
-                assert_eq!(st, jp_status::JP_OK);
+                assert_eq!(st, jp_error::JP_OK);
                 next += 1;
             }
             let before = allocations();
@@ -1317,9 +1303,9 @@ mod tests {
                 (st, so)
             };
             assert_eq!(allocations(), before, "allocated at tick {ticks}");
-            assert_eq!((st, so), (jp_status::JP_OK, jp_status::JP_OK));
+            assert_eq!((st, so), (jp_error::JP_OK, jp_error::JP_OK));
             ticks += 1;
-            if next == 6 && sp.status == jp_stream_state::JP_STREAM_DONE as i32 && ticks % 2 == 1 {
+            if next == 6 && sp.status == jp_motion_status::JP_MOTION_DONE as i32 && ticks % 2 == 1 {
                 break;
             }
             assert!(ticks < 100_000);
@@ -1333,7 +1319,7 @@ mod tests {
         q = [7.0; 4];
         // SAFETY: live handle, 4 doubles.
         let st = unsafe { jp_stream_orientation(s, q.as_mut_ptr(), null, null, null) };
-        assert_eq!((st, q), (jp_status::JP_INVALID_ARGUMENT, [7.0; 4]));
+        assert_eq!((st, q), (jp_error::JP_INVALID_ARGUMENT, [7.0; 4]));
         // SAFETY: live handle, 2 and 4 doubles.
         let st = unsafe {
             jp_stream_push_oriented(
@@ -1348,7 +1334,7 @@ mod tests {
                 0,
             )
         };
-        assert_eq!(st, jp_status::JP_WRONG_LENGTH);
+        assert_eq!(st, jp_error::JP_WRONG_LENGTH);
         // SAFETY: live handle, freed once.
         unsafe { jp_stream_free(s) };
     }

@@ -1,9 +1,14 @@
-//! The core's typed [`jerkplan::Error`] as Python exceptions: `ValueError`
-//! whose message names the argument and its value, and `InfeasibleError`
-//! (a `ValueError`) carrying the reachable bound as attributes.
+//! The core's typed [`jerkplan::Error`] as Python exceptions, one mapping by
+//! the kind of error: the message is the core's own (it names the argument,
+//! its index and value), passed through unchanged. Bad input is a
+//! `ValueError`, an infeasible request an `InfeasibleError` (a
+//! `ValueError` carrying the reachable bound), a stream that cannot take a
+//! push now a `WindowFullError` or `StoppingError` (`RuntimeError`s).
+//! Every exception from the core has the attributes `field` (the
+//! argument's name, or `None`) and, for one element of it, `index`.
 
-use jerkplan::{Error, Field};
-use pyo3::exceptions::{PyTypeError, PyValueError};
+use jerkplan::Error;
+use pyo3::exceptions::{PyRuntimeError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyFloat;
 
@@ -18,6 +23,28 @@ pyo3::create_exception!(
      ``distance`` (``|p2 - p1|``)."
 );
 
+pyo3::create_exception!(
+    _jerkplan,
+    WindowFullError,
+    PyRuntimeError,
+    "The stream's window is full: ``capacity - 1`` way points are already \
+     ahead of the arm (:meth:`Stream.push`).\n\n\
+     A subclass of RuntimeError, not ValueError: the point is fine, the \
+     stream's state refuses it for now (back-pressure; nothing is dropped). \
+     Push it again once the arm has passed a way point (:attr:`Stream.queued` \
+     went down). Attribute: ``capacity``."
+);
+
+pyo3::create_exception!(
+    _jerkplan,
+    StoppingError,
+    PyRuntimeError,
+    "The stream is carrying out :meth:`Stream.stop`: way points are refused \
+     until the arm is at rest (:attr:`Stream.status` is ``\"done\"``).\n\n\
+     A subclass of RuntimeError, not ValueError: the same point pushed once \
+     the stop is over is accepted, and the motion goes on from there."
+);
+
 /// Python's `repr` of a float (`nan`, `inf`, `1e-300`), for messages.
 pub fn repr(py: Python<'_>, x: f64) -> String {
     PyFloat::new(py, x)
@@ -26,8 +53,9 @@ pub fn repr(py: Python<'_>, x: f64) -> String {
         .unwrap_or_else(|_| format!("{x:?}"))
 }
 
-/// `ValueError("{name} must be finite, got nan")` and friends, for values
-/// checked in the binding itself (times, periods).
+/// `ValueError("t must be finite, got nan")`, for the one value the binding
+/// checks itself (an evaluation time: the core takes a NaN time as 0, the
+/// Python API refuses it).
 pub fn require_finite(py: Python<'_>, name: &'static str, x: f64) -> PyResult<()> {
     if x.is_finite() {
         Ok(())
@@ -40,8 +68,9 @@ pub fn require_finite(py: Python<'_>, name: &'static str, x: f64) -> PyResult<()
     }
 }
 
-/// A `ValueError` about the argument `field`, with its `field` attribute set
-/// (as [`to_py`] sets it).
+/// A `ValueError` about the argument `field` (its `field` attribute set, as
+/// [`to_py`] sets it), for what only Python can get wrong: an object of the
+/// wrong kind or shape.
 pub fn value_error(py: Python<'_>, field: &'static str, message: String) -> PyErr {
     let err = PyValueError::new_err(message);
     match err.value(py).setattr("field", field) {
@@ -55,85 +84,47 @@ pub fn missing_argument(function: &str, name: &str) -> PyErr {
     PyTypeError::new_err(format!("{function}() missing required argument '{name}'"))
 }
 
-/// Translates a core error. `value_of` returns the caller's value of a
-/// field, so that every message names the argument *and* its value. The
-/// exception's `field` attribute is the argument's name (`None` when the
-/// error is about no single argument), for callers that map it back to
-/// their own input, as the command line does to a file's fields.
-pub fn to_py(py: Python<'_>, err: Error, value_of: impl Fn(Field) -> f64) -> PyErr {
-    let r = |x: f64| repr(py, x);
-    let (err, field) = match err {
-        Error::NotFinite { field } => (
-            PyValueError::new_err(format!(
-                "{} must be finite, got {}",
-                field.name(),
-                r(value_of(field))
-            )),
-            Some(field),
-        ),
-        Error::NotPositive { field, value } => (
-            PyValueError::new_err(format!(
-                "{} must be positive, got {}",
-                field.name(),
-                r(value)
-            )),
-            Some(field),
-        ),
-        Error::SpeedAboveLimit {
-            field,
-            value,
-            limit,
-        } => (
-            PyValueError::new_err(format!(
-                "{} = {} exceeds the usable velocity limit {} (its magnitude must be at most that)",
-                field.name(),
-                r(value),
-                r(limit)
-            )),
-            Some(field),
-        ),
-        Error::VelocityAwayFromTarget { field, value } => (
-            PyValueError::new_err(format!(
-                "{} = {} points away from the target (from p1 = {} to p2 = {}); \
-                 a segment never reverses",
-                field.name(),
-                r(value),
-                r(value_of(Field::StartPosition)),
-                r(value_of(Field::EndPosition))
-            )),
-            Some(field),
-        ),
+/// A core error as its Python exception, with the core's message.
+pub fn to_py(py: Python<'_>, err: Error) -> PyErr {
+    let message = err.to_string();
+    let (exception, attrs): (PyErr, &[(&str, f64)]) = match err {
         Error::Infeasible {
             needed_distance,
             distance,
             reachable_end_speed,
-        } => {
-            let err = InfeasibleError::new_err(format!(
-                "infeasible: going from v1 = {} to v2 = {} needs a distance of {}, \
-                 only {} is available; the reachable end speed is {}",
-                r(value_of(Field::StartVelocity)),
-                r(value_of(Field::EndVelocity)),
-                r(needed_distance),
-                r(distance),
-                r(reachable_end_speed)
-            ));
-            let attrs = [
+        } => (
+            InfeasibleError::new_err(message),
+            &[
                 ("needed_distance", needed_distance),
                 ("distance", distance),
                 ("reachable_end_speed", reachable_end_speed),
-            ];
-            for (name, x) in attrs {
-                if let Err(e) = err.value(py).setattr(name, x) {
-                    return e;
-                }
-            }
-            (err, Some(Field::EndVelocity))
-        }
-        // OutOfRange and any variant added later: the core's own words.
-        other => (PyValueError::new_err(other.to_string()), None),
+            ],
+        ),
+        Error::WindowFull { .. } => (WindowFullError::new_err(message), &[]),
+        Error::Stopping => (StoppingError::new_err(message), &[]),
+        _ => (PyValueError::new_err(message), &[]),
     };
-    if let Err(e) = err.value(py).setattr("field", field.map(Field::name)) {
-        return e;
+    let value = exception.value(py);
+    let set = || -> PyResult<()> {
+        for (name, x) in attrs {
+            value.setattr(*name, *x)?;
+        }
+        if let Error::WindowFull { capacity } = err {
+            value.setattr("capacity", capacity)?;
+        }
+        value.setattr("field", err.field().map(jerkplan::Field::name))?;
+        if let Some(index) = err.index() {
+            value.setattr("index", index)?;
+        }
+        Ok(())
+    };
+    match set() {
+        Ok(()) => exception,
+        Err(e) => e,
     }
-    err
+}
+
+/// `map_err` of every core call: `.map_err(errors::core(py))`.
+pub fn core(py: Python<'_>) -> impl Fn(Error) -> PyErr + '_ {
+    move |e| to_py(py, e)
 }

@@ -31,7 +31,23 @@ fn _jerkplan(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("InfeasibleError", py.get_type::<errors::InfeasibleError>())?;
     let shapes: Vec<&str> = jerkplan::Shape::ALL.iter().map(|s| s.name()).collect();
     m.add("SHAPES", pyo3::types::PyTuple::new(py, shapes)?)?;
-    m.add("MAX_SAMPLES", samples::MAX_SAMPLES)?;
+    m.add("MAX_SAMPLE_VALUES", samples::MAX_SAMPLE_VALUES)?;
+    // The core's names, for `Literal` types and checks: every string the
+    // binding returns is one of these (tests/python/test_names.py).
+    let names = |v: Vec<&'static str>| pyo3::types::PyTuple::new(py, v);
+    m.add(
+        "CASES",
+        names(jerkplan::Case::ALL.iter().map(|c| c.name()).collect())?,
+    )?;
+    let mut kinds: Vec<&str> = jerkplan::Phase::ALL.iter().map(|p| p.name()).collect();
+    kinds.push(jerkplan::Case::Empty.name());
+    m.add("SEGMENT_PIECE_KINDS", names(kinds)?)?;
+    let path_kinds = jerkplan::path::PieceKind::ALL.iter().map(|k| k.name());
+    m.add("PATH_PIECE_KINDS", names(path_kinds.collect())?)?;
+    let statuses = jerkplan::stream::Status::ALL.iter().map(|s| s.name());
+    m.add("STATUSES", names(statuses.collect())?)?;
+    let outcomes = jerkplan::stream::PushOutcome::ALL.iter().map(|o| o.name());
+    m.add("PUSH_OUTCOMES", names(outcomes.collect())?)?;
     m.add("LIMIT_RELATIVE", jerkplan::tolerance::LIMIT_RELATIVE)?;
     m.add("MAX_CONTROL_POINTS", jerkplan::segment::MAX_PIECES + 1)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;

@@ -1,7 +1,6 @@
 //! `Limits`: the core's validated limits as an immutable Python object.
 
 use crate::errors;
-use jerkplan::Field;
 use pyo3::prelude::*;
 
 /// Velocity, acceleration and jerk limits, all finite and > 0.
@@ -30,13 +29,7 @@ impl Limits {
     fn new(py: Python<'_>, vmax: f64, amax: f64, jmax: f64) -> PyResult<Self> {
         jerkplan::Limits::new(vmax, amax, jmax)
             .map(|inner| Limits { inner })
-            .map_err(|e| {
-                errors::to_py(py, e, |f| match f {
-                    Field::MaxVelocity => vmax,
-                    Field::MaxAcceleration => amax,
-                    _ => jmax,
-                })
-            })
+            .map_err(errors::core(py))
     }
 
     /// The velocity limit.

@@ -6,14 +6,14 @@
 
 use crate::errors;
 use crate::limits::Limits;
-use crate::samples::MAX_SAMPLES;
+use crate::samples::{self, Samples};
 use crate::segment::parse_shape;
 use jerkplan::orientation::{Orientations, RotationPlan};
-use jerkplan::path::{PathLimits, PathOptions, PieceKind, WaypointPlan};
-use jerkplan::{Error, Field, Shape};
-use numpy::ndarray::{Array1, Array2};
+use jerkplan::path::{PathLimits, PathOptions, WaypointPlan};
+use jerkplan::Shape;
+use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
-use pyo3::exceptions::{PyRuntimeError, PyTypeError, PyValueError};
+use pyo3::exceptions::{PyRuntimeError, PyTypeError};
 use pyo3::prelude::*;
 use pyo3::types::PyString;
 
@@ -73,7 +73,7 @@ impl AxisLimits {
         }
         match jerkplan::path::AxisLimits::new(&v, &a, &j) {
             Ok(_) => Ok(AxisLimits { v, a, j }),
-            Err(e) => Err(axis_error(py, e, &[&v, &a, &j])),
+            Err(e) => Err(errors::to_py(py, e)),
         }
     }
 
@@ -116,55 +116,6 @@ impl AxisLimits {
 
     fn __getnewargs__(&self) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
         (self.v.clone(), self.a.clone(), self.j.clone())
-    }
-}
-
-/// An `AxisLimits` constructor error: the core's field (`vmax`, `amax`,
-/// `jmax`) is the argument, its index the axis.
-fn axis_error(py: Python<'_>, err: Error, lists: &[&Vec<f64>; 3]) -> PyErr {
-    let list = |f: Field| match f {
-        Field::AxisMaxVelocity => lists[0],
-        Field::AxisMaxAcceleration => lists[1],
-        _ => lists[2],
-    };
-    match err {
-        Error::NotFiniteAt { field, index } => indexed_error(
-            py,
-            field.name(),
-            index,
-            format!(
-                "{}[{index}] must be finite, got {}",
-                field.name(),
-                errors::repr(py, list(field).get(index).copied().unwrap_or(f64::NAN))
-            ),
-        ),
-        Error::OutOfDomainAt {
-            field,
-            index,
-            value,
-        } => indexed_error(
-            py,
-            field.name(),
-            index,
-            format!(
-                "{}[{index}] must be positive, got {}",
-                field.name(),
-                errors::repr(py, value)
-            ),
-        ),
-        Error::WrongLength {
-            field,
-            expected,
-            actual,
-        } => errors::value_error(
-            py,
-            field.name(),
-            format!(
-                "{} has {actual} axes, vmax has {expected}: give one value per axis in each",
-                field.name()
-            ),
-        ),
-        other => errors::to_py(py, other, |_| f64::NAN),
     }
 }
 
@@ -308,7 +259,7 @@ enum OwnedLimits {
 /// >>> import jerkplan as jp
 /// >>> path = jp.plan_path([[0, 0], [1, 0], [1, 1]], jp.Limits(1, 5, 50), tightness=0.1)
 /// >>> [(p.kind, p.waypoint) for p in path.pieces]
-/// [('straight', 0), ('blend', 1), ('straight', 1)]
+/// [('line', 0), ('blend', 1), ('line', 1)]
 /// >>> p, v, a, j = path.at(path.duration)
 /// >>> p.tolist(), v.tolist()
 /// ([1.0, 1.0], [0.0, 0.0])
@@ -388,7 +339,7 @@ impl Path {
             .view()?
             .pieces()
             .map(|p| PathPiece {
-                kind: piece_kind(p.kind),
+                kind: p.kind.name(),
                 waypoint: p.waypoint,
                 start: p.start,
                 end: p.end,
@@ -477,56 +428,26 @@ impl Path {
         }))
     }
 
-    /// Samples every ``dt`` seconds, with the rule of
-    /// :meth:`Segment.sample`: ``t = k*dt`` for every ``k*dt < duration``,
-    /// then ``t = duration``. Returns :class:`PathSamples`, arrays shaped
-    /// ``(samples, axes)``, filled in Rust with the GIL released.
+    /// Samples every ``period`` seconds by the core's one rule (as
+    /// :meth:`Segment.sample`: ``t = k*period`` below ``duration -
+    /// eps*period``, then ``t = duration``). Returns :class:`Samples`,
+    /// arrays shaped ``(samples, axes)``, filled in Rust with the GIL
+    /// released; at most ``MAX_SAMPLE_VALUES`` numbers (``1 + 4*dim`` per
+    /// sample, 13 more with orientations) per call.
     ///
     /// >>> import jerkplan as jp
     /// >>> path = jp.plan_path([[0, 0, 0], [1, 0, 0], [1, 1, 1]], jp.Limits(1, 5, 50))
     /// >>> s = path.sample(0.01)
     /// >>> s.p.shape == (len(s), 3), bool(s.t[-1] == path.duration), s.q is None
     /// (True, True, True)
-    fn sample(&self, py: Python<'_>, dt: f64) -> PyResult<PathSamples> {
-        let n = self.checked_count(py, dt)?;
-        let view = self.view()?;
-        let (d, oriented) = (self.dim, self.rotations.is_some());
-        let ticks = n - 1;
-        let cols = py.detach(move || {
-            let mut c = PathColumns::new(n, d, oriented);
-            let (mut p, mut v, mut a, mut j) =
-                (vec![0.0; d], vec![0.0; d], vec![0.0; d], vec![0.0; d]);
-            for k in 0..n {
-                // t = k·dt as a tick count times the period, the final
-                // instant last (the core's sampling rule, SPEC §1).
-                let t = if k < ticks {
-                    k as f64 * dt
-                } else {
-                    view.duration()
-                };
-                view.at(t, &mut p, &mut v, &mut a, &mut j);
-                c.t.push(t);
-                c.p.extend_from_slice(&p);
-                c.v.extend_from_slice(&v);
-                c.a.extend_from_slice(&a);
-                c.j.extend_from_slice(&j);
-                if let (Some(o), Some(s)) = (c.orientation.as_mut(), view.orientation_at(t)) {
-                    o[0].extend_from_slice(&s.q);
-                    o[1].extend_from_slice(&s.w);
-                    o[2].extend_from_slice(&s.dw);
-                    o[3].extend_from_slice(&s.ddw);
-                }
-            }
-            c
-        });
-        cols.into_samples(py, dt, d)
+    fn sample(&self, py: Python<'_>, period: f64) -> PyResult<Samples> {
+        samples::sample_path(py, self.view()?, period, self.rotations.is_some())
     }
 
-    /// How many samples :meth:`sample` returns for ``dt``.
-    fn sample_count(&self, py: Python<'_>, dt: f64) -> PyResult<u64> {
-        check_period(py, dt)?;
-        let ticks = jerkplan::sampling::tick_count(self.view()?.duration(), dt);
-        Ok(ticks.saturating_add(1))
+    /// How many samples :meth:`sample` gives for ``period`` (the core's
+    /// count).
+    fn sample_count(&self, py: Python<'_>, period: f64) -> PyResult<u64> {
+        self.view()?.sample_count(period).map_err(errors::core(py))
     }
 
     fn __repr__(&self, py: Python<'_>) -> String {
@@ -550,215 +471,7 @@ impl Path {
     }
 }
 
-impl Path {
-    /// The sample count for `dt`, refused beyond what fits in memory.
-    fn checked_count(&self, py: Python<'_>, dt: f64) -> PyResult<usize> {
-        let n = self.sample_count(py, dt)?;
-        // Numbers per sample; a segment's 5 columns may fill MAX_SAMPLES rows.
-        let columns = 1 + 4 * self.dim as u64 + if self.rotations.is_some() { 13 } else { 0 };
-        let cap = (5 * MAX_SAMPLES / columns).max(1);
-        if n > cap {
-            return Err(errors::value_error(
-                py,
-                "dt",
-                format!(
-                    "dt = {} gives {n} samples over a duration of {}, with {columns} numbers \
-                     each more than MAX_SAMPLES = {MAX_SAMPLES} segment samples take; \
-                     use a larger dt",
-                    errors::repr(py, dt),
-                    errors::repr(py, self.view()?.duration())
-                ),
-            ));
-        }
-        usize::try_from(n).map_err(|_| PyValueError::new_err("too many samples"))
-    }
-}
-
-/// `dt` finite and > 0, worded as the core words it for segments.
-fn check_period(py: Python<'_>, dt: f64) -> PyResult<()> {
-    errors::require_finite(py, "dt", dt)?;
-    if dt > 0.0 {
-        Ok(())
-    } else {
-        Err(errors::value_error(
-            py,
-            "dt",
-            format!("dt must be positive, got {}", errors::repr(py, dt)),
-        ))
-    }
-}
-
-struct PathColumns {
-    t: Vec<f64>,
-    p: Vec<f64>,
-    v: Vec<f64>,
-    a: Vec<f64>,
-    j: Vec<f64>,
-    /// q (4 per sample), w, dw, ddw (3 each).
-    orientation: Option<[Vec<f64>; 4]>,
-}
-
-impl PathColumns {
-    fn new(n: usize, d: usize, oriented: bool) -> Self {
-        let v = || Vec::with_capacity(n * d);
-        PathColumns {
-            t: Vec::with_capacity(n),
-            p: v(),
-            v: v(),
-            a: v(),
-            j: v(),
-            orientation: oriented.then(|| {
-                [
-                    Vec::with_capacity(4 * n),
-                    Vec::with_capacity(3 * n),
-                    Vec::with_capacity(3 * n),
-                    Vec::with_capacity(3 * n),
-                ]
-            }),
-        }
-    }
-
-    fn into_samples(self, py: Python<'_>, dt: f64, d: usize) -> PyResult<PathSamples> {
-        let n = self.t.len();
-        let shaped = |x: Vec<f64>, cols: usize| -> PyResult<Py<PyArray2<f64>>> {
-            Array2::from_shape_vec((n, cols), x)
-                .map(|a| a.into_pyarray(py).unbind())
-                .map_err(|e| PyRuntimeError::new_err(e.to_string()))
-        };
-        let orientation = match self.orientation {
-            Some([q, w, dw, ddw]) => Some([
-                shaped(q, 4)?,
-                shaped(w, 3)?,
-                shaped(dw, 3)?,
-                shaped(ddw, 3)?,
-            ]),
-            None => None,
-        };
-        Ok(PathSamples {
-            dt,
-            dim: d,
-            len: n,
-            t: Array1::from_vec(self.t).into_pyarray(py).unbind(),
-            p: shaped(self.p, d)?,
-            v: shaped(self.v, d)?,
-            a: shaped(self.a, d)?,
-            j: shaped(self.j, d)?,
-            orientation,
-        })
-    }
-}
-
-/// Samples of a path at a fixed period: ``t`` shaped ``(n,)``; ``p, v, a,
-/// j`` shaped ``(n, dim)``; with orientations also ``q`` ``(n, 4)`` (unit
-/// quaternions ``w, x, y, z``) and ``w, dw, ddw`` ``(n, 3)`` (angular
-/// velocity, acceleration, jerk, world frame), otherwise those are ``None``.
-#[pyclass(frozen, module = "jerkplan._jerkplan")]
-pub struct PathSamples {
-    dt: f64,
-    dim: usize,
-    len: usize,
-    t: Py<PyArray1<f64>>,
-    p: Py<PyArray2<f64>>,
-    v: Py<PyArray2<f64>>,
-    a: Py<PyArray2<f64>>,
-    j: Py<PyArray2<f64>>,
-    orientation: Option<[Py<PyArray2<f64>>; 4]>,
-}
-
-impl PathSamples {
-    fn angular(&self, py: Python<'_>, k: usize) -> Option<Py<PyArray2<f64>>> {
-        self.orientation
-            .as_ref()
-            .and_then(|o| o.get(k))
-            .map(|x| x.clone_ref(py))
-    }
-}
-
-#[pymethods]
-impl PathSamples {
-    /// The sampling period.
-    #[getter]
-    fn dt(&self) -> f64 {
-        self.dt
-    }
-    /// Dimension of the positions.
-    #[getter]
-    fn dim(&self) -> usize {
-        self.dim
-    }
-    /// Times, seconds from the start, shape ``(n,)``.
-    #[getter]
-    fn t(&self, py: Python<'_>) -> Py<PyArray1<f64>> {
-        self.t.clone_ref(py)
-    }
-    /// Positions, shape ``(n, dim)``.
-    #[getter]
-    fn p(&self, py: Python<'_>) -> Py<PyArray2<f64>> {
-        self.p.clone_ref(py)
-    }
-    /// Velocities, shape ``(n, dim)``.
-    #[getter]
-    fn v(&self, py: Python<'_>) -> Py<PyArray2<f64>> {
-        self.v.clone_ref(py)
-    }
-    /// Accelerations, shape ``(n, dim)``.
-    #[getter]
-    fn a(&self, py: Python<'_>) -> Py<PyArray2<f64>> {
-        self.a.clone_ref(py)
-    }
-    /// Jerks, shape ``(n, dim)``.
-    #[getter]
-    fn j(&self, py: Python<'_>) -> Py<PyArray2<f64>> {
-        self.j.clone_ref(py)
-    }
-    /// Orientations ``(w, x, y, z)``, shape ``(n, 4)``, or ``None``.
-    #[getter]
-    fn q(&self, py: Python<'_>) -> Option<Py<PyArray2<f64>>> {
-        self.angular(py, 0)
-    }
-    /// Angular velocities (world frame), shape ``(n, 3)``, or ``None``.
-    #[getter]
-    fn w(&self, py: Python<'_>) -> Option<Py<PyArray2<f64>>> {
-        self.angular(py, 1)
-    }
-    /// Angular accelerations, shape ``(n, 3)``, or ``None``.
-    #[getter]
-    fn dw(&self, py: Python<'_>) -> Option<Py<PyArray2<f64>>> {
-        self.angular(py, 2)
-    }
-    /// Angular jerks, shape ``(n, 3)``, or ``None``.
-    #[getter]
-    fn ddw(&self, py: Python<'_>) -> Option<Py<PyArray2<f64>>> {
-        self.angular(py, 3)
-    }
-
-    fn __len__(&self) -> usize {
-        self.len
-    }
-
-    fn __repr__(&self, py: Python<'_>) -> String {
-        format!(
-            "PathSamples(n={}, dim={}, dt={}{})",
-            self.len,
-            self.dim,
-            errors::repr(py, self.dt),
-            if self.orientation.is_some() {
-                ", oriented"
-            } else {
-                ""
-            }
-        )
-    }
-}
-
-fn piece_kind(kind: PieceKind) -> &'static str {
-    match kind {
-        PieceKind::Line => "straight",
-        PieceKind::Blend => "blend",
-    }
-}
-
-/// One piece of a :class:`Path` in time: ``kind`` is ``"straight"`` (a line
+/// One piece of a :class:`Path` in time: ``kind`` is ``"line"`` (a line
 /// with a 1-D profile, leaving way point ``waypoint``) or ``"blend"`` (the
 /// curve around interior way point ``waypoint``); ``start`` and ``end`` are
 /// times from the path's start.
@@ -774,7 +487,7 @@ pub struct PathPiece {
 impl From<jerkplan::path::PathPiece> for PathPiece {
     fn from(p: jerkplan::path::PathPiece) -> Self {
         PathPiece {
-            kind: piece_kind(p.kind),
+            kind: p.kind.name(),
             waypoint: p.waypoint,
             start: p.start,
             end: p.end,
@@ -843,7 +556,7 @@ impl PathPiece {
 ///     ValueError: any bad input; the message names the argument and, for
 ///         one way point's value, its index (``points[3] repeats
 ///         points[2]``), also given as the exception's ``field`` and
-///         ``index`` attributes.
+///         ``index`` attributes (the core's message, passed through).
 ///     TypeError: ``limits`` or ``angular_limits`` of the wrong type.
 ///
 /// Example (thesis §5.2, mm and s):
@@ -862,7 +575,7 @@ impl PathPiece {
 /// >>> jp.plan_path([[0, 0], [0, 0]], lim)
 /// Traceback (most recent call last):
 ///     ...
-/// ValueError: points[1] repeats points[0]: [0.0, 0.0]
+/// ValueError: points[1] repeats points[0]: neighbours must differ
 #[pyfunction]
 #[pyo3(
     signature = (points, limits, tightness = None, speeds = None, shape = "sine", orientations = None, angular_limits = None),
@@ -992,18 +705,7 @@ pub fn plan_path(
             }
         }
     };
-    let context = Context {
-        points: &pts,
-        dim,
-        tightness: tight,
-        tight_each: tight_each.as_deref(),
-        speeds: speeds.as_deref(),
-        axes: match &owned {
-            OwnedLimits::PerAxis(a) => a.v.len(),
-            OwnedLimits::Norm(_) => 0,
-        },
-    };
-    result.map_err(|e| path_error(py, e, &context))?;
+    result.map_err(errors::core(py))?;
     Ok(Path {
         points: pts,
         dim,
@@ -1015,145 +717,11 @@ pub fn plan_path(
     })
 }
 
-/// What a path error message needs to quote the caller's values.
-struct Context<'a> {
-    points: &'a [f64],
-    dim: usize,
-    tightness: f64,
-    tight_each: Option<&'a [f64]>,
-    speeds: Option<&'a [f64]>,
-    axes: usize,
-}
-
-impl Context<'_> {
-    fn point(&self, py: Python<'_>, i: usize) -> String {
-        let row = self
-            .points
-            .get(i * self.dim..(i + 1) * self.dim)
-            .unwrap_or(&[]);
-        let items: Vec<String> = row.iter().map(|&x| errors::repr(py, x)).collect();
-        format!("[{}]", items.join(", "))
-    }
-
-    fn element(&self, field: Field, i: usize) -> f64 {
-        let s = match field {
-            Field::Tightness => self.tight_each,
-            Field::Speed => self.speeds,
-            _ => None,
-        };
-        s.and_then(|s| s.get(i).copied()).unwrap_or(f64::NAN)
-    }
-}
-
-/// The argument of `plan_path` a core field is about.
-fn argument(field: Field) -> &'static str {
-    match field {
-        Field::Waypoint | Field::Dimension => "points",
-        Field::Tightness => "tightness",
-        Field::Speed => "speeds",
-        Field::AxisMaxVelocity | Field::AxisMaxAcceleration | Field::AxisMaxJerk => "limits",
-        Field::Orientation => "orientations",
-        Field::MaxAngularVelocity | Field::MaxAngularAcceleration | Field::MaxAngularJerk => {
-            "angular_limits"
-        }
-        other => other.name(),
-    }
-}
-
-/// Translates a core path error: the argument by name, the way point by
-/// index, the caller's value quoted.
-fn path_error(py: Python<'_>, err: Error, c: &Context<'_>) -> PyErr {
-    let r = |x: f64| errors::repr(py, x);
-    match err {
-        Error::NotFiniteAt { field, index } => {
-            let arg = argument(field);
-            let value = match field {
-                Field::Waypoint => c.point(py, index),
-                Field::Orientation => "a non-finite quaternion".into(),
-                _ => r(c.element(field, index)),
-            };
-            indexed_error(
-                py,
-                arg,
-                index,
-                format!("{arg}[{index}] must be finite, got {value}"),
-            )
-        }
-        Error::OutOfDomainAt {
-            field,
-            index,
-            value,
-        } => {
-            let arg = argument(field);
-            let message = match field {
-                Field::Orientation => {
-                    format!("{arg}[{index}] must not be the zero quaternion")
-                }
-                Field::Dimension => {
-                    "points must have at least one coordinate per way point".to_string()
-                }
-                _ => format!("{arg}[{index}] must not be negative, got {}", r(value)),
-            };
-            indexed_error(py, arg, index, message)
-        }
-        Error::RepeatedWaypoint { index } => indexed_error(
-            py,
-            "points",
-            index,
-            format!(
-                "points[{index}] repeats points[{}]: {}",
-                index.saturating_sub(1),
-                c.point(py, index)
-            ),
-        ),
-        Error::TooFewWaypoints { count } => errors::value_error(
-            py,
-            "points",
-            format!("points: a path needs at least two way points, got {count}"),
-        ),
-        Error::WrongLength {
-            field,
-            expected,
-            actual,
-        } => {
-            let arg = argument(field);
-            let message = match field {
-                Field::AxisMaxVelocity | Field::AxisMaxAcceleration | Field::AxisMaxJerk => {
-                    format!(
-                        "limits has {} axes, but the points have {} coordinates",
-                        c.axes, c.dim
-                    )
-                }
-                Field::Tightness | Field::Speed => {
-                    format!("{arg} has length {actual}, expected one per way point ({expected})")
-                }
-                _ => format!("{arg} has length {actual}, expected {expected}"),
-            };
-            errors::value_error(py, arg, message)
-        }
-        Error::NotFinite { field } => errors::value_error(
-            py,
-            argument(field),
-            format!("{} must be finite, got {}", argument(field), r(c.tightness)),
-        ),
-        Error::NotPositive {
-            field: Field::Tightness,
-            value,
-        } => errors::value_error(
-            py,
-            "tightness",
-            format!("tightness must not be negative, got {}", r(value)),
-        ),
-        other => errors::to_py(py, other, |_| f64::NAN),
-    }
-}
-
 /// For the module: registers the classes and the function.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<AxisLimits>()?;
     m.add_class::<Path>()?;
     m.add_class::<PathPiece>()?;
-    m.add_class::<PathSamples>()?;
     m.add_function(pyo3::wrap_pyfunction!(plan_path, m)?)?;
     Ok(())
 }

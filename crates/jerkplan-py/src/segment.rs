@@ -5,7 +5,7 @@
 use crate::errors;
 use crate::limits::Limits;
 use crate::samples::{self, Samples};
-use jerkplan::{Case, Field, Shape};
+use jerkplan::{Case, Shape};
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
 
@@ -64,18 +64,7 @@ pub fn plan_segment(
     let shape = parse_shape(py, shape)?;
     jerkplan::plan_segment(p1, p2, v1, v2, &limits, shape)
         .map(|inner| Segment { inner, limits })
-        .map_err(|e| {
-            errors::to_py(py, e, |f| match f {
-                Field::StartPosition => p1,
-                Field::EndPosition => p2,
-                Field::StartVelocity => v1,
-                Field::EndVelocity => v2,
-                Field::MaxVelocity => limits.max_velocity(),
-                Field::MaxAcceleration => limits.max_acceleration(),
-                Field::MaxJerk => limits.max_jerk(),
-                _ => f64::NAN,
-            })
-        })
+        .map_err(errors::core(py))
 }
 
 /// `Shape::from_name`, or a `ValueError` listing the names.
@@ -136,7 +125,11 @@ impl Segment {
             .iter()
             .zip(self.inner.phases())
             .map(|(q, phase)| Piece {
-                kind: if empty { "empty" } else { phase.name() },
+                kind: if empty {
+                    Case::Empty.name()
+                } else {
+                    phase.name()
+                },
                 start: q.t0,
                 end: q.t0 + q.duration,
                 coefficients: q.coefficients,
@@ -185,24 +178,29 @@ impl Segment {
         Ok((s.p, s.v, s.a, s.j))
     }
 
-    /// Samples every ``dt`` seconds: ``t = k*dt`` for every ``k*dt <
-    /// duration``, then ``t = duration``. The arrays are built in the core
-    /// (one allocation each, filled in Rust with the GIL released).
+    /// Samples every ``period`` seconds by the core's one rule: ``t =
+    /// k*period`` for every ``k*period < duration - eps*period`` (``eps`` =
+    /// 1e-9), then ``t = duration`` exactly; so ``duration / 10`` gives 11
+    /// samples. The arrays are built in the core (one allocation each,
+    /// filled in Rust with the GIL released). A call returns at most
+    /// ``MAX_SAMPLE_VALUES`` numbers (5 per sample here); beyond that it
+    /// raises ``ValueError`` saying the count and the cap.
     ///
     /// >>> import jerkplan as jp
     /// >>> seg = jp.plan_segment(0, 1, limits=jp.Limits(1, 1, 1))
     /// >>> s = seg.sample(0.01)
     /// >>> float(s.t[1]), bool(s.t[-1] == seg.duration), len(s) == seg.sample_count(0.01)
     /// (0.01, True, True)
-    fn sample(&self, py: Python<'_>, dt: f64) -> PyResult<Samples> {
-        samples::sample(py, &self.inner, dt)
+    /// >>> len(seg.sample(seg.duration / 10))
+    /// 11
+    fn sample(&self, py: Python<'_>, period: f64) -> PyResult<Samples> {
+        samples::sample(py, &self.inner, period)
     }
 
-    /// How many samples :meth:`sample` returns for ``dt``.
-    fn sample_count(&self, py: Python<'_>, dt: f64) -> PyResult<u64> {
-        self.inner
-            .sample_count(dt)
-            .map_err(|e| errors::to_py(py, e, |_| dt))
+    /// How many samples :meth:`sample` gives for ``period`` (the core's
+    /// count; :meth:`sample` refuses beyond its cap).
+    fn sample_count(&self, py: Python<'_>, period: f64) -> PyResult<u64> {
+        self.inner.sample_count(period).map_err(errors::core(py))
     }
 
     fn __repr__(&self, py: Python<'_>) -> String {

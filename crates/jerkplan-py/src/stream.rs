@@ -11,46 +11,23 @@
 
 use crate::errors;
 use crate::limits::Limits;
-use crate::path::{indexed_error, numbers, type_name, AxisLimits, PathPiece};
-use crate::samples::MAX_SAMPLES;
+use crate::path::{numbers, type_name, AxisLimits, PathPiece};
+use crate::samples::{self, Columns, Samples, MAX_SAMPLE_VALUES};
 use crate::segment::parse_shape;
-use jerkplan::orientation::{AngularState, RotationPlan};
+use jerkplan::orientation::RotationPlan;
 use jerkplan::path::WaypointPlan;
 use jerkplan::stream::{
-    split_orientation_windows, split_windows, LateReason, OrientationWindow, PushOutcome, Status,
+    split_orientation_windows, split_windows, OrientationWindow, PushOutcome, Status,
     StreamBuffers, StreamLimits, Window, MAX_STREAM_AXES,
 };
 use jerkplan::{Error, Field, Shape};
-use numpy::ndarray::Array2;
-use numpy::{IntoPyArray, PyArray1, PyArray2};
-use pyo3::exceptions::{PyRuntimeError, PyTypeError, PyValueError};
+use numpy::PyArray1;
+use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 
 /// Largest window a stream may have. A push re-plans the whole window, so
 /// its work grows with the capacity; beyond this the constructor refuses.
 pub const MAX_STREAM_CAPACITY: usize = 100_000;
-
-pyo3::create_exception!(
-    _jerkplan,
-    WindowFullError,
-    PyRuntimeError,
-    "The stream's window is full: ``capacity - 1`` way points are already \
-     ahead of the arm (:meth:`Stream.push`).\n\n\
-     A subclass of RuntimeError, not ValueError: the point is fine, the \
-     stream's state refuses it for now (back-pressure; nothing is dropped). \
-     Push it again once the arm has passed a way point (:attr:`Stream.queued` \
-     went down). Attribute: ``capacity``."
-);
-
-pyo3::create_exception!(
-    _jerkplan,
-    StoppingError,
-    PyRuntimeError,
-    "The stream is carrying out :meth:`Stream.stop`: way points are refused \
-     until the arm is at rest (:attr:`Stream.status` is ``\"done\"``).\n\n\
-     A subclass of RuntimeError, not ValueError: the same point pushed once \
-     the stop is over is accepted, and the motion goes on from there."
-);
 
 /// The stream's storage: two windows of `capacity` way points of `dim`
 /// coordinates, each `Vec` holding both (window 0 its first half, window 1
@@ -145,45 +122,10 @@ impl StreamBuffers for VecBuffers {
 
 type CoreStream = jerkplan::stream::Stream<VecBuffers>;
 
-/// The names of [`Status`], indexed by [`status_code`].
-const STATUS_NAMES: [&str; 3] = ["done", "moving", "stopping"];
-
-fn status_code(s: Status) -> u8 {
-    match s {
-        Status::Done => 0,
-        Status::Moving => 1,
-        Status::Stopping => 2,
-    }
-}
-
-fn status_name(s: Status) -> &'static str {
-    STATUS_NAMES
-        .get(usize::from(status_code(s)))
-        .copied()
-        .unwrap_or("moving")
-}
-
-fn outcome_name(o: PushOutcome) -> &'static str {
-    match o {
-        PushOutcome::Blended => "blended",
-        PushOutcome::FromRest => "from-rest",
-        PushOutcome::StopsAtPrevious(LateReason::Decelerating) => "stops-at-previous:decelerating",
-        PushOutcome::StopsAtPrevious(LateReason::CannotReachBlend) => {
-            "stops-at-previous:cannot-reach-blend"
-        }
-    }
-}
-
 /// The limits a stream was made with, to hand back.
 enum OwnedLimits {
     Norm(Limits),
     PerAxis(AxisLimits),
-}
-
-/// A list of numbers as Python writes it, for messages.
-fn list(py: Python<'_>, x: &[f64]) -> String {
-    let items: Vec<String> = x.iter().map(|&y| errors::repr(py, y)).collect();
-    format!("[{}]", items.join(", "))
 }
 
 /// A streaming planner (thesis ch. 2): way points are pushed while the arm
@@ -267,117 +209,6 @@ impl Stream {
     }
 }
 
-/// Translates an error of the core's `Stream::new` (or `new_oriented`,
-/// `start_q` the start orientation): the argument by its Python name, the
-/// caller's value quoted.
-fn new_error(
-    py: Python<'_>,
-    err: Error,
-    period: f64,
-    tightness: f64,
-    start: &[f64],
-    start_q: &[f64],
-) -> PyErr {
-    let r = |x: f64| errors::repr(py, x);
-    match err {
-        Error::NotFiniteAt {
-            field: Field::Orientation,
-            ..
-        } => errors::value_error(
-            py,
-            "start_orientation",
-            format!(
-                "start_orientation must be finite, got {}",
-                list(py, start_q)
-            ),
-        ),
-        Error::OutOfDomainAt {
-            field: Field::Orientation,
-            ..
-        } => errors::value_error(
-            py,
-            "start_orientation",
-            format!(
-                "start_orientation must not be the zero quaternion, got {}",
-                list(py, start_q)
-            ),
-        ),
-        Error::NotFinite {
-            field: Field::Period,
-        } => errors::value_error(
-            py,
-            "period",
-            format!("period must be finite, got {}", r(period)),
-        ),
-        Error::NotPositive {
-            field: Field::Period,
-            value,
-        } => errors::value_error(
-            py,
-            "period",
-            format!("period must be positive, got {}", r(value)),
-        ),
-        Error::NotFinite {
-            field: Field::Tightness,
-        } => errors::value_error(
-            py,
-            "tightness",
-            format!("tightness must be finite, got {}", r(tightness)),
-        ),
-        Error::NotPositive {
-            field: Field::Tightness,
-            value,
-        } => errors::value_error(
-            py,
-            "tightness",
-            format!("tightness must not be negative, got {}", r(value)),
-        ),
-        Error::NotFiniteAt {
-            field: Field::Waypoint,
-            index,
-        } => indexed_error(
-            py,
-            "start",
-            index,
-            format!(
-                "start[{index}] must be finite, got {}",
-                r(start.get(index).copied().unwrap_or(f64::NAN))
-            ),
-        ),
-        Error::WrongLength {
-            field: Field::Storage,
-            actual,
-            ..
-        } => errors::value_error(
-            py,
-            "capacity",
-            format!(
-                "capacity must be at least 2 (the re-plan's start point and one way point), \
-                 got {actual}"
-            ),
-        ),
-        Error::WrongLength {
-            field: Field::Dimension | Field::Waypoint,
-            actual,
-            ..
-        } => errors::value_error(
-            py,
-            "start",
-            format!("start must have 1 to {MAX_STREAM_AXES} coordinates, got {actual}"),
-        ),
-        Error::WrongLength {
-            field: Field::AxisMaxVelocity | Field::AxisMaxAcceleration | Field::AxisMaxJerk,
-            expected,
-            actual,
-        } => errors::value_error(
-            py,
-            "limits",
-            format!("limits has {actual} axes, but start has {expected} coordinates"),
-        ),
-        other => errors::to_py(py, other, |_| f64::NAN),
-    }
-}
-
 /// A quaternion `(w, x, y, z)`: four numbers (finite and not zero is the
 /// core's check).
 fn quaternion(py: Python<'_>, obj: &Bound<'_, PyAny>, name: &'static str) -> PyResult<[f64; 4]> {
@@ -392,128 +223,6 @@ fn quaternion(py: Python<'_>, obj: &Bound<'_, PyAny>, name: &'static str) -> PyR
             ),
         )
     })
-}
-
-/// Translates an error of the core's `push` (or `push_oriented`, with the
-/// orientation `q`).
-fn push_error(
-    py: Python<'_>,
-    err: Error,
-    point: &[f64],
-    q: Option<&[f64; 4]>,
-    speed: Option<f64>,
-    tightness: Option<f64>,
-    dim: usize,
-) -> PyErr {
-    let r = |x: f64| errors::repr(py, x);
-    let q = q.map_or(&[][..], |q| &q[..]);
-    match err {
-        // `push` routes by the stream's kind (checked first), so the core's
-        // refusal of the wrong kind of push is only translated for safety.
-        Error::WrongLength {
-            field: Field::Orientation,
-            expected,
-            ..
-        } => errors::value_error(
-            py,
-            "orientation",
-            if expected == 0 {
-                "orientation is given, but the stream has no orientations".into()
-            } else {
-                "the stream carries orientations: push needs an orientation".into()
-            },
-        ),
-        Error::NotFiniteAt {
-            field: Field::Orientation,
-            ..
-        } => errors::value_error(
-            py,
-            "orientation",
-            format!("orientation must be finite, got {}", list(py, q)),
-        ),
-        Error::OutOfDomainAt {
-            field: Field::Orientation,
-            ..
-        } => errors::value_error(
-            py,
-            "orientation",
-            format!(
-                "orientation must not be the zero quaternion, got {}",
-                list(py, q)
-            ),
-        ),
-        Error::WindowFull { capacity } => {
-            let ahead = capacity.saturating_sub(1);
-            let e = WindowFullError::new_err(format!(
-                "the stream's window is full: capacity = {capacity} holds the re-plan's start \
-                 point and {ahead} way point{} ahead of the arm; push again once the arm has \
-                 passed one",
-                if ahead == 1 { "" } else { "s" }
-            ));
-            match e.value(py).setattr("capacity", capacity) {
-                Ok(()) => e,
-                Err(x) => x,
-            }
-        }
-        Error::Stopping => StoppingError::new_err(
-            "the stream is stopping (stop() was called): push again once it is at rest \
-             (status 'done')",
-        ),
-        Error::WrongLength { actual, .. } => errors::value_error(
-            py,
-            "point",
-            format!("point has {actual} coordinates, the stream has {dim}"),
-        ),
-        Error::NotFiniteAt {
-            field: Field::Waypoint,
-            index,
-        } => indexed_error(
-            py,
-            "point",
-            index,
-            format!(
-                "point[{index}] must be finite, got {}",
-                r(point.get(index).copied().unwrap_or(f64::NAN))
-            ),
-        ),
-        Error::OutOfDomainAt {
-            field: Field::Speed,
-            value,
-            ..
-        } => errors::value_error(
-            py,
-            "speed",
-            format!(
-                "speed must be >= 0 (inf or None: as fast as allowed), got {}",
-                r(value)
-            ),
-        ),
-        Error::OutOfDomainAt {
-            field: Field::Tightness,
-            value,
-            ..
-        } => errors::value_error(
-            py,
-            "tightness",
-            format!(
-                "tightness must be finite and >= 0 (None: the stream's default), got {}",
-                r(value)
-            ),
-        ),
-        Error::RepeatedWaypoint { .. } => errors::value_error(
-            py,
-            "point",
-            format!(
-                "point {} repeats the previous way point: neighbours must differ",
-                list(py, point)
-            ),
-        ),
-        other => errors::to_py(py, other, |f| match f {
-            Field::Speed => speed.unwrap_or(f64::INFINITY),
-            Field::Tightness => tightness.unwrap_or(f64::NAN),
-            _ => f64::NAN,
-        }),
-    }
 }
 
 #[pymethods]
@@ -540,17 +249,13 @@ impl Stream {
         // The core checks these too, but only once the storage exists:
         // refuse a huge one before allocating `capacity·dim`.
         if dim == 0 || dim > MAX_STREAM_AXES {
-            return Err(new_error(
+            return Err(errors::to_py(
                 py,
                 Error::WrongLength {
-                    field: Field::Dimension,
+                    field: Field::Start,
                     expected: MAX_STREAM_AXES,
                     actual: dim,
                 },
-                period,
-                tightness,
-                &start,
-                &[],
             ));
         }
         let capacity = match usize::try_from(capacity) {
@@ -570,21 +275,16 @@ impl Stream {
             let a = a.get().clone();
             let (v, acc, j) = a.values();
             if v.len() != dim {
-                return Err(new_error(
+                return Err(errors::to_py(
                     py,
                     Error::WrongLength {
-                        field: Field::AxisMaxVelocity,
+                        field: Field::Limits,
                         expected: dim,
                         actual: v.len(),
                     },
-                    period,
-                    tightness,
-                    &start,
-                    &[],
                 ));
             }
-            let core = StreamLimits::per_axis(v, acc, j)
-                .map_err(|e| new_error(py, e, period, tightness, &start, &[]))?;
+            let core = StreamLimits::per_axis(v, acc, j).map_err(errors::core(py))?;
             (OwnedLimits::PerAxis(a), core)
         } else {
             return Err(PyTypeError::new_err(format!(
@@ -640,8 +340,7 @@ impl Stream {
             ),
             None => CoreStream::new(buffers, core_limits, period, shape, tightness, &start),
         };
-        let start_q = orientation.as_ref().map_or(&[][..], |(q, _)| &q[..]);
-        let inner = inner.map_err(|e| new_error(py, e, period, tightness, &start, start_q))?;
+        let inner = inner.map_err(errors::core(py))?;
         Ok(Stream {
             inner,
             limits: owned,
@@ -659,10 +358,10 @@ impl Stream {
     ///   starts from there.
     /// - ``"blended"``: the previous last way point is now blended (or
     ///   passed) on the way to this one.
-    /// - ``"stops-at-previous:decelerating"``: too late to blend, the arm is
+    /// - ``"stops-at-previous-decelerating"``: too late to blend, the arm is
     ///   already in its last deceleration into the previous way point; it
     ///   stops there, then goes on.
-    /// - ``"stops-at-previous:cannot-reach-blend"``: too late to blend, from
+    /// - ``"stops-at-previous-cannot-reach-blend"``: too late to blend, from
     ///   the arm's speed the blend cannot be reached in the remaining
     ///   distance; it stops at the previous way point, then goes on.
     ///
@@ -679,7 +378,7 @@ impl Stream {
     ///         point and ends when it passes this one; a rotation in progress
     ///         is never changed by a re-plan (if the first corner after the
     ///         re-plan point is the previous last way point, the arm stops
-    ///         there: ``"stops-at-previous:cannot-reach-blend"``).
+    ///         there: ``"stops-at-previous-cannot-reach-blend"``).
     ///
     /// Raises:
     ///     WindowFullError: ``capacity - 1`` way points are already ahead of
@@ -711,39 +410,17 @@ impl Stream {
         orientation: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<&'static str> {
         let point = numbers(py, point, "point", false)?;
-        let dim = self.dims();
-        let q = match (
-            orientation.filter(|q| !q.is_none()),
-            self.angular_limits.is_some(),
-        ) {
-            (Some(q), true) => Some(quaternion(py, q, "orientation")?),
-            (None, false) => None,
-            (None, true) => {
-                return Err(errors::value_error(
-                    py,
-                    "orientation",
-                    "the stream carries orientations (made with start_orientation): push \
-                     needs orientation=(w, x, y, z)"
-                        .into(),
-                ))
-            }
-            (Some(_), false) => {
-                return Err(errors::value_error(
-                    py,
-                    "orientation",
-                    "orientation is given, but the stream has no orientations (make it with \
-                     start_orientation and angular_limits)"
-                        .into(),
-                ))
-            }
+        let q = match orientation.filter(|q| !q.is_none()) {
+            Some(q) => Some(quaternion(py, q, "orientation")?),
+            None => None,
         };
+        // The core refuses the wrong kind of push for the kind of stream,
+        // in its own words.
         let pushed = match &q {
             Some(q) => self.inner.push_oriented(&point, q, speed, tightness),
             None => self.inner.push(&point, speed, tightness),
         };
-        pushed
-            .map(outcome_name)
-            .map_err(|e| push_error(py, e, &point, q.as_ref(), speed, tightness, dim))
+        pushed.map(PushOutcome::name).map_err(errors::core(py))
     }
 
     /// The set-point of the next period, a :class:`SetPoint` (``t``,
@@ -762,7 +439,7 @@ impl Stream {
                 .orientation()
                 .map(|s| [row(&s.q), row(&s.w), row(&s.dw), row(&s.ddw)]),
             t: sp.t,
-            status: status_name(sp.status),
+            status: sp.status.name(),
             p: PyArray1::from_vec(py, p).unbind(),
             v: PyArray1::from_vec(py, v).unbind(),
             a: PyArray1::from_vec(py, a).unbind(),
@@ -773,7 +450,7 @@ impl Stream {
 
     /// The next ``n`` set-points at once (as ``n`` calls of :meth:`next`),
     /// into numpy arrays allocated once and filled in Rust with the GIL
-    /// released: a :class:`StreamSamples` (with orientations, also ``q``,
+    /// released: a :class:`Samples` with a ``status`` column (with orientations, also ``q``,
     /// ``w``, ``dw``, ``ddw``). With ``until_done=True`` it stops after the
     /// first set-point whose status is ``"done"`` (so at most ``n``).
     ///
@@ -785,51 +462,42 @@ impl Stream {
     /// >>> out.t.tolist(), out.p.shape, out.status.tolist()
     /// ([0.0, 0.01, 0.02, 0.03, 0.04], (5, 2), ['moving', 'moving', 'moving', 'moving', 'moving'])
     #[pyo3(signature = (n, until_done = false))]
-    fn take(&mut self, py: Python<'_>, n: i64, until_done: bool) -> PyResult<StreamSamples> {
+    fn take(&mut self, py: Python<'_>, n: i64, until_done: bool) -> PyResult<Samples> {
         let d = self.dims();
         let oriented = self.angular_limits.is_some();
-        // q (4) and w, dw, ddw (3 each) with orientations.
-        let columns = 1 + 4 * d as u64 + if oriented { 13 } else { 0 };
-        let cap = (5 * MAX_SAMPLES / columns).max(1);
+        // The one cap of every sampling call (MAX_SAMPLE_VALUES numbers).
+        let cap = samples::max_samples(d, oriented);
         let n = match u64::try_from(n) {
-            Ok(k) if k <= cap => {
-                usize::try_from(k).map_err(|_| PyValueError::new_err("n does not fit in memory"))?
-            }
+            Ok(k) if k <= cap => usize::try_from(k).unwrap_or(0),
             _ => {
                 return Err(errors::value_error(
                     py,
                     "n",
                     format!(
-                        "n must be 0 to {cap} (set-points of {columns} numbers each, as many \
-                         as MAX_SAMPLES = {MAX_SAMPLES} segment samples take), got {n}"
+                        "n must be 0 to {cap} (the set-points of {d} axes one call may return: \
+                         MAX_SAMPLE_VALUES = {MAX_SAMPLE_VALUES} numbers), got {n}"
                     ),
                 ))
             }
         };
         let stream = &mut self.inner;
         let cols = py.detach(move || {
-            let mut c = StreamColumns::new(n, d, oriented);
+            let mut c = Columns::new(n, d, oriented, true);
             let mut row = [[0.0; MAX_STREAM_AXES]; 4];
             for _ in 0..n {
                 let [p, v, a, j] = &mut row;
                 let (p, v, a, j) = (&mut p[..d], &mut v[..d], &mut a[..d], &mut j[..d]);
                 let sp = stream.next(p, v, a, j);
-                c.t.push(sp.t);
-                c.p.extend_from_slice(p);
-                c.v.extend_from_slice(v);
-                c.a.extend_from_slice(a);
-                c.j.extend_from_slice(j);
-                c.status.push(status_code(sp.status));
-                if let (Some(o), Some(s)) = (c.orientation.as_mut(), stream.orientation()) {
-                    o.push(&s);
-                }
+                c.push(sp.t, p, v, a, j);
+                c.push_status(sp.status);
+                c.push_orientation(stream.orientation().as_ref());
                 if until_done && sp.status == Status::Done {
                     break;
                 }
             }
             c
         });
-        cols.into_samples(py, self.inner.period(), d)
+        cols.into_samples(py, self.inner.period(), false)
     }
 
     /// The quickest jerk-bounded stop along the current path: from the next
@@ -841,9 +509,7 @@ impl Stream {
     /// rest; then a push continues from where it stopped. At rest or already
     /// stopping it does nothing and returns 0.
     fn stop(&mut self, py: Python<'_>) -> PyResult<usize> {
-        self.inner
-            .stop()
-            .map_err(|e| errors::to_py(py, e, |_| f64::NAN))
+        self.inner.stop().map_err(errors::core(py))
     }
 
     /// What the stream is doing at :attr:`time`: ``"done"`` (at rest at the
@@ -851,7 +517,7 @@ impl Stream {
     /// :meth:`stop`).
     #[getter]
     fn status(&self) -> &'static str {
-        status_name(self.inner.status())
+        self.inner.status().name()
     }
 
     /// Time of the next set-point, ``k * period`` after ``k`` set-points.
@@ -1053,214 +719,16 @@ impl SetPoint {
     }
 }
 
-/// Orientation columns of [`StreamColumns`]: q (4 per set-point), w, dw,
-/// ddw (3 each).
-struct OrientationColumns([Vec<f64>; 4]);
-
-impl OrientationColumns {
-    fn new(n: usize) -> Self {
-        OrientationColumns([
-            Vec::with_capacity(4 * n),
-            Vec::with_capacity(3 * n),
-            Vec::with_capacity(3 * n),
-            Vec::with_capacity(3 * n),
-        ])
-    }
-
-    fn push(&mut self, s: &AngularState) {
-        let [q, w, dw, ddw] = &mut self.0;
-        q.extend_from_slice(&s.q);
-        w.extend_from_slice(&s.w);
-        dw.extend_from_slice(&s.dw);
-        ddw.extend_from_slice(&s.ddw);
-    }
-}
-
-struct StreamColumns {
-    t: Vec<f64>,
-    p: Vec<f64>,
-    v: Vec<f64>,
-    a: Vec<f64>,
-    j: Vec<f64>,
-    status: Vec<u8>,
-    orientation: Option<OrientationColumns>,
-}
-
-impl StreamColumns {
-    fn new(n: usize, d: usize, oriented: bool) -> Self {
-        let v = || Vec::with_capacity(n * d);
-        StreamColumns {
-            t: Vec::with_capacity(n),
-            p: v(),
-            v: v(),
-            a: v(),
-            j: v(),
-            status: Vec::with_capacity(n),
-            orientation: oriented.then(|| OrientationColumns::new(n)),
-        }
-    }
-
-    fn into_samples(self, py: Python<'_>, dt: f64, d: usize) -> PyResult<StreamSamples> {
-        let n = self.t.len();
-        let shaped_as = |x: Vec<f64>, cols: usize| -> PyResult<Py<PyArray2<f64>>> {
-            Array2::from_shape_vec((n, cols), x)
-                .map(|a| a.into_pyarray(py).unbind())
-                .map_err(|e| PyRuntimeError::new_err(e.to_string()))
-        };
-        let shaped = |x: Vec<f64>| shaped_as(x, d);
-        let orientation = match self.orientation {
-            Some(OrientationColumns([q, w, dw, ddw])) => Some([
-                shaped_as(q, 4)?,
-                shaped_as(w, 3)?,
-                shaped_as(dw, 3)?,
-                shaped_as(ddw, 3)?,
-            ]),
-            None => None,
-        };
-        // Codes to names in numpy (one vectorised take): an array of str.
-        let codes = PyArray1::from_vec(py, self.status);
-        let names = py
-            .import("numpy")?
-            .call_method1("asarray", (STATUS_NAMES.to_vec(),))?;
-        let status = names.call_method1("take", (codes,))?.unbind();
-        Ok(StreamSamples {
-            dt,
-            dim: d,
-            len: n,
-            t: PyArray1::from_vec(py, self.t).unbind(),
-            p: shaped(self.p)?,
-            v: shaped(self.v)?,
-            a: shaped(self.a)?,
-            j: shaped(self.j)?,
-            status,
-            orientation,
-        })
-    }
-}
-
-/// Set-points from :meth:`Stream.take`: ``t`` shaped ``(n,)``; ``p, v, a,
-/// j`` shaped ``(n, dim)``; ``status`` an array of ``n`` strings
-/// (``"done"``, ``"moving"``, ``"stopping"``); with orientations also ``q``
-/// ``(n, 4)`` (unit quaternions ``w, x, y, z``) and ``w, dw, ddw`` ``(n,
-/// 3)`` (angular velocity, acceleration, jerk, world frame), otherwise those
-/// are ``None``.
-#[pyclass(frozen, module = "jerkplan._jerkplan")]
-pub struct StreamSamples {
-    dt: f64,
-    dim: usize,
-    len: usize,
-    t: Py<PyArray1<f64>>,
-    p: Py<PyArray2<f64>>,
-    v: Py<PyArray2<f64>>,
-    a: Py<PyArray2<f64>>,
-    j: Py<PyArray2<f64>>,
-    status: Py<PyAny>,
-    /// q, w, dw, ddw.
-    orientation: Option<[Py<PyArray2<f64>>; 4]>,
-}
-
-impl StreamSamples {
-    fn angular(&self, py: Python<'_>, k: usize) -> Option<Py<PyArray2<f64>>> {
-        self.orientation
-            .as_ref()
-            .and_then(|o| o.get(k))
-            .map(|x| x.clone_ref(py))
-    }
-}
-
-#[pymethods]
-impl StreamSamples {
-    /// The set-point period.
-    #[getter]
-    fn dt(&self) -> f64 {
-        self.dt
-    }
-    /// Number of coordinates.
-    #[getter]
-    fn dim(&self) -> usize {
-        self.dim
-    }
-    /// Times, ``k * period``, shape ``(n,)``.
-    #[getter]
-    fn t(&self, py: Python<'_>) -> Py<PyArray1<f64>> {
-        self.t.clone_ref(py)
-    }
-    /// Positions, shape ``(n, dim)``.
-    #[getter]
-    fn p(&self, py: Python<'_>) -> Py<PyArray2<f64>> {
-        self.p.clone_ref(py)
-    }
-    /// Velocities, shape ``(n, dim)``.
-    #[getter]
-    fn v(&self, py: Python<'_>) -> Py<PyArray2<f64>> {
-        self.v.clone_ref(py)
-    }
-    /// Accelerations, shape ``(n, dim)``.
-    #[getter]
-    fn a(&self, py: Python<'_>) -> Py<PyArray2<f64>> {
-        self.a.clone_ref(py)
-    }
-    /// Jerks, shape ``(n, dim)``.
-    #[getter]
-    fn j(&self, py: Python<'_>) -> Py<PyArray2<f64>> {
-        self.j.clone_ref(py)
-    }
-    /// The stream's status at each set-point, a numpy array of ``n`` str.
-    #[getter]
-    fn status(&self, py: Python<'_>) -> Py<PyAny> {
-        self.status.clone_ref(py)
-    }
-    /// Orientations ``(w, x, y, z)``, shape ``(n, 4)``, or ``None``.
-    #[getter]
-    fn q(&self, py: Python<'_>) -> Option<Py<PyArray2<f64>>> {
-        self.angular(py, 0)
-    }
-    /// Angular velocities (world frame), shape ``(n, 3)``, or ``None``.
-    #[getter]
-    fn w(&self, py: Python<'_>) -> Option<Py<PyArray2<f64>>> {
-        self.angular(py, 1)
-    }
-    /// Angular accelerations, shape ``(n, 3)``, or ``None``.
-    #[getter]
-    fn dw(&self, py: Python<'_>) -> Option<Py<PyArray2<f64>>> {
-        self.angular(py, 2)
-    }
-    /// Angular jerks, shape ``(n, 3)``, or ``None``.
-    #[getter]
-    fn ddw(&self, py: Python<'_>) -> Option<Py<PyArray2<f64>>> {
-        self.angular(py, 3)
-    }
-
-    fn __len__(&self) -> usize {
-        self.len
-    }
-
-    fn __repr__(&self, py: Python<'_>) -> String {
-        format!(
-            "StreamSamples(n={}, dim={}, dt={}{})",
-            self.len,
-            self.dim,
-            errors::repr(py, self.dt),
-            if self.orientation.is_some() {
-                ", oriented"
-            } else {
-                ""
-            }
-        )
-    }
-}
-
 /// For the module: the classes, exceptions and constants.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
     m.add_class::<Stream>()?;
     m.add_class::<SetPoint>()?;
-    m.add_class::<StreamSamples>()?;
     // Shown as `jerkplan.WindowFullError`, where users import it from.
-    let window_full = py.get_type::<WindowFullError>();
+    let window_full = py.get_type::<errors::WindowFullError>();
     window_full.setattr("__module__", "jerkplan")?;
     m.add("WindowFullError", window_full)?;
-    let stopping = py.get_type::<StoppingError>();
+    let stopping = py.get_type::<errors::StoppingError>();
     stopping.setattr("__module__", "jerkplan")?;
     m.add("StoppingError", stopping)?;
     m.add("MAX_STREAM_AXES", MAX_STREAM_AXES)?;

@@ -159,6 +159,8 @@ pub enum Error {
     NotFinite {
         /// Which input.
         field: Field,
+        /// Its value (for a quaternion, its first non-finite component).
+        value: f64,
     },
     /// A limit (or a period) is zero or negative.
     NotPositive {
@@ -203,6 +205,9 @@ pub enum Error {
         field: Field,
         /// Index of the way point (or axis).
         index: usize,
+        /// Its value (of a way point or quaternion: the first non-finite
+        /// coordinate).
+        value: f64,
     },
     /// An element that must be positive (a per-axis limit) or non-negative
     /// (a tightness, a speed) is not.
@@ -316,7 +321,7 @@ impl Error {
     /// ```
     pub const fn field(&self) -> Option<Field> {
         match *self {
-            Error::NotFinite { field }
+            Error::NotFinite { field, .. }
             | Error::NotPositive { field, .. }
             | Error::SpeedAboveLimit { field, .. }
             | Error::VelocityAwayFromTarget { field, .. }
@@ -348,13 +353,14 @@ impl Error {
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match *self {
-            Error::NotFinite { field } if field.is_quaternion() => write!(
+            Error::NotFinite { field, value } if field.is_quaternion() => write!(
                 f,
-                "{} must be a quaternion (w, x, y, z) of finite numbers",
-                field.name()
+                "{} must be a quaternion (w, x, y, z) of finite numbers, got a component {}",
+                field.name(),
+                Num(value)
             ),
-            Error::NotFinite { field } => {
-                write!(f, "{} must be finite, not NaN or infinite", field.name())
+            Error::NotFinite { field, value } => {
+                write!(f, "{} must be finite, got {}", field.name(), Num(value))
             }
             Error::NotPositive { field, .. } if field.is_quaternion() => {
                 write!(f, "{} must not be the zero quaternion", field.name())
@@ -416,14 +422,36 @@ impl fmt::Display for Error {
                 "the stream is stopping (stop was called): push again once it is at rest \
                  (status 'done')"
             ),
-            Error::NotFiniteAt { field, index } if field.is_quaternion() => write!(
+            Error::NotFiniteAt {
+                field,
+                index,
+                value,
+            } if field.is_quaternion() => write!(
                 f,
-                "{}[{index}] must be a quaternion (w, x, y, z) of finite numbers",
-                field.name()
+                "{}[{index}] must be a quaternion (w, x, y, z) of finite numbers, got a \
+                 component {}",
+                field.name(),
+                Num(value)
             ),
-            Error::NotFiniteAt { field, index } => {
-                write!(f, "{}[{index}] must be finite", field.name())
-            }
+            Error::NotFiniteAt {
+                field: Field::Waypoint,
+                index,
+                value,
+            } => write!(
+                f,
+                "points[{index}] must be finite, got a coordinate {}",
+                Num(value)
+            ),
+            Error::NotFiniteAt {
+                field,
+                index,
+                value,
+            } => write!(
+                f,
+                "{}[{index}] must be finite, got {}",
+                field.name(),
+                Num(value)
+            ),
             Error::OutOfDomainAt { field, index, .. } if field.is_quaternion() => {
                 write!(f, "{}[{index}] must not be the zero quaternion", field.name())
             }

@@ -51,7 +51,7 @@ impl Limits {
 /// Finite and strictly positive, or the matching error.
 pub(crate) fn check_positive(value: f64, field: Field) -> Result<(), Error> {
     if !value.is_finite() {
-        Err(Error::NotFinite { field })
+        Err(Error::NotFinite { field, value })
     } else if value <= 0.0 {
         Err(Error::NotPositive { field, value })
     } else {

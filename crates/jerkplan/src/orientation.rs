@@ -124,6 +124,7 @@ pub(crate) fn plan_rotations(
                 return Err(Error::NotFiniteAt {
                     field: Field::Orientation,
                     index: i,
+                    value: *s,
                 });
             }
             *d = *s;

@@ -82,7 +82,11 @@ impl<'a> AxisLimits<'a> {
             }
             for (index, &value) in s.iter().enumerate() {
                 if !value.is_finite() {
-                    return Err(Error::NotFiniteAt { field, index });
+                    return Err(Error::NotFiniteAt {
+                        field,
+                        index,
+                        value,
+                    });
                 }
                 if value <= 0.0 {
                     return Err(Error::OutOfDomainAt {
@@ -424,6 +428,7 @@ fn plan<'a>(
     if !(start_speed >= 0.0) || !start_speed.is_finite() {
         return Err(Error::NotFinite {
             field: Field::Speed,
+            value: start_speed,
         });
     }
     if let Some(first) = plans.first_mut() {
@@ -570,10 +575,11 @@ fn validate(
     if n < 2 {
         return Err(Error::TooFewWaypoints { count: n });
     }
-    if let Some(index) = points.iter().position(|x| !x.is_finite()) {
+    if let Some((index, &value)) = points.iter().enumerate().find(|(_, x)| !x.is_finite()) {
         return Err(Error::NotFiniteAt {
             field: Field::Waypoint,
             index: index / dim,
+            value,
         });
     }
     // Headroom of 2 on the coordinates, as for segments: a point on a line
@@ -600,6 +606,7 @@ fn validate(
     if !options.tightness.is_finite() {
         return Err(Error::NotFinite {
             field: Field::Tightness,
+            value: options.tightness,
         });
     }
     if options.tightness < 0.0 {
@@ -623,7 +630,11 @@ fn validate(
         for (index, &value) in s.iter().enumerate() {
             // A requested speed may be +inf ("no request"); nothing else.
             if value.is_nan() || (value.is_infinite() && field == Field::Tightness) {
-                return Err(Error::NotFiniteAt { field, index });
+                return Err(Error::NotFiniteAt {
+                    field,
+                    index,
+                    value,
+                });
             }
             if value < 0.0 {
                 return Err(Error::OutOfDomainAt {

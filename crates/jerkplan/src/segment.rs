@@ -165,7 +165,7 @@ pub fn plan_segment(
         (v2, Field::EndVelocity),
     ] {
         if !value.is_finite() {
-            return Err(Error::NotFinite { field });
+            return Err(Error::NotFinite { field, value });
         }
     }
     let v_usable = shape.usable_max_velocity(limits);

@@ -755,6 +755,7 @@ impl<B: StreamBuffers> Stream<B> {
         if !tightness.is_finite() {
             return Err(Error::NotFinite {
                 field: Field::Tightness,
+                value: tightness,
             });
         }
         if tightness < 0.0 {
@@ -949,6 +950,7 @@ impl<B: StreamBuffers> Stream<B> {
         if !tight.is_finite() {
             return Err(Error::NotFinite {
                 field: Field::Tightness,
+                value: tight,
             });
         }
         if tight < 0.0 {
@@ -1525,8 +1527,8 @@ fn repeats_previous(e: Error) -> Error {
 
 /// A usable quaternion: finite, not zero; errors name `field`.
 fn check_quaternion(q: &[f64; 4], field: Field) -> Result<(), Error> {
-    if q.iter().any(|x| !x.is_finite()) {
-        return Err(Error::NotFinite { field });
+    if let Some(&value) = q.iter().find(|x| !x.is_finite()) {
+        return Err(Error::NotFinite { field, value });
     }
     if q.iter().all(|x| *x == 0.0) {
         return Err(Error::NotPositive { field, value: 0.0 });
@@ -1568,8 +1570,12 @@ fn check_point(point: &[f64], dim: usize, field: Field, length: Field) -> Result
             actual: point.len(),
         });
     }
-    if let Some(index) = point.iter().position(|x| !x.is_finite()) {
-        return Err(Error::NotFiniteAt { field, index });
+    if let Some((index, &value)) = point.iter().enumerate().find(|(_, x)| !x.is_finite()) {
+        return Err(Error::NotFiniteAt {
+            field,
+            index,
+            value,
+        });
     }
     Ok(())
 }

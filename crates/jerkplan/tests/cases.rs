@@ -180,12 +180,13 @@ fn infeasible_requests_carry_the_reachable_bound() {
         plan_segment(2.0, 2.0, 0.0, 10.0, &lim, Shape::Smooth),
         Err(Error::Infeasible { distance, .. }) if distance == 0.0
     ));
-    assert_eq!(
+    assert!(matches!(
         plan_segment(f64::NAN, 1.0, 0.0, 0.0, &lim, Shape::Sine),
         Err(Error::NotFinite {
-            field: Field::StartPosition
-        })
-    );
+            field: Field::StartPosition,
+            value,
+        }) if value.is_nan()
+    ));
     assert!(matches!(
         Limits::new(1.0, 0.0, 1.0),
         Err(Error::NotPositive {
@@ -196,7 +197,8 @@ fn infeasible_requests_carry_the_reachable_bound() {
     assert!(matches!(
         Limits::new(f64::INFINITY, 1.0, 1.0),
         Err(Error::NotFinite {
-            field: Field::MaxVelocity
+            field: Field::MaxVelocity,
+            value: f64::INFINITY,
         })
     ));
 }
@@ -239,7 +241,8 @@ fn sampler_ticks_and_final_instant() {
     assert!(matches!(
         seg.samples(f64::NAN),
         Err(Error::NotFinite {
-            field: Field::Period
+            field: Field::Period,
+            ..
         })
     ));
 }

@@ -322,13 +322,14 @@ fn bad_inputs_name_the_index() {
         e(&[0.0, 0.0], 2, &o, &mut slots),
         Some(Error::TooFewWaypoints { count: 1 })
     );
-    assert_eq!(
+    assert!(matches!(
         e(&[0.0, 0.0, f64::NAN, 1.0], 2, &o, &mut slots),
         Some(Error::NotFiniteAt {
             field: Field::Waypoint,
-            index: 1
-        })
-    );
+            index: 1,
+            value,
+        }) if value.is_nan()
+    ));
     let t = [0.0, -1.0, 0.0];
     let o2 = PathOptions {
         tightness_per_waypoint: Some(&t),

@@ -41,14 +41,14 @@ static int failed = 0;
 /* A call's status is `want`; its name is printed on a mismatch. */
 #define CHECK_STATUS(call, want)                                             \
   do {                                                                       \
-    jp_status got_ = (call);                                                 \
+    jp_error got_ = (call);                                                 \
     if (got_ == (want)) {                                                    \
       ++passed;                                                              \
     } else {                                                                 \
       ++failed;                                                              \
       fprintf(stderr, "%s:%d: %s returned %s, expected %s (msg: %s)\n",      \
-              __FILE__, __LINE__, #call, jp_status_name(got_),               \
-              jp_status_name(want), msg);                                    \
+              __FILE__, __LINE__, #call, jp_error_name(got_),               \
+              jp_error_name(want), msg);                                    \
     }                                                                        \
   } while (0)
 
@@ -65,17 +65,17 @@ static int within(double value, double limit) {
   return fabs(value) <= limit * (1.0 + 1e-9);
 }
 
-static void status_names(void) {
-  CHECK(strcmp(jp_status_name(JP_OK), "JP_OK") == 0);
-  CHECK(strcmp(jp_status_name(JP_INFEASIBLE), "JP_INFEASIBLE") == 0);
-  CHECK(strcmp(jp_status_name(JP_PANIC), "JP_PANIC") == 0);
-  CHECK(strcmp(jp_status_name(JP_OTHER_CORE_ERROR), "JP_OTHER_CORE_ERROR") == 0);
-  CHECK(strcmp(jp_status_name(12345), "JP_UNKNOWN_STATUS") == 0);
-  CHECK(strcmp(jp_status_name(-1), "JP_UNKNOWN_STATUS") == 0);
+static void error_names(void) {
+  CHECK(strcmp(jp_error_name(JP_OK), "JP_OK") == 0);
+  CHECK(strcmp(jp_error_name(JP_INFEASIBLE), "JP_INFEASIBLE") == 0);
+  CHECK(strcmp(jp_error_name(JP_PANIC), "JP_PANIC") == 0);
+  CHECK(strcmp(jp_error_name(JP_OTHER_CORE_ERROR), "JP_OTHER_CORE_ERROR") == 0);
+  CHECK(strcmp(jp_error_name(12345), "JP_UNKNOWN_ERROR") == 0);
+  CHECK(strcmp(jp_error_name(-1), "JP_UNKNOWN_ERROR") == 0);
   /* Stable numbers: the core's Error::code() and the binding's own. */
   CHECK(JP_NOT_FINITE == 1 && JP_INFEASIBLE == 5 && JP_WRONG_LENGTH == 11);
   CHECK(JP_WINDOW_FULL == 12 && JP_STOPPING == 13);
-  CHECK(strcmp(jp_status_name(JP_WINDOW_FULL), "JP_WINDOW_FULL") == 0);
+  CHECK(strcmp(jp_error_name(JP_WINDOW_FULL), "JP_WINDOW_FULL") == 0);
   CHECK(JP_NULL_POINTER == 100 && JP_PANIC == 104);
   CHECK(jp_version() != NULL && jp_version()[0] >= '0' && jp_version()[0] <= '9');
 }
@@ -136,10 +136,19 @@ static void segment_success(void) {
     free(samples);
   }
 
+  /* The sampling rule: a tenth of the duration gives 11 samples, the last
+   * interval a whole period (not 2.2e-16 s). */
+  {
+    jp_sample tenth[12];
+    CHECK_STATUS(jp_segment_sample(seg, duration / 10, tenth, 12, &n), JP_OK);
+    CHECK(n == 11);
+    CHECK(tenth[10].t == duration && tenth[10].t - tenth[9].t > 0.99 * duration / 10);
+  }
+
   /* Errors of the accessors. */
   CHECK_STATUS(jp_segment_sample(seg, 0.0, NULL, 0, &n), JP_NOT_POSITIVE);
   CHECK_STATUS(jp_segment_sample(seg, NAN, NULL, 0, &n), JP_NOT_FINITE);
-  CHECK_STATUS(jp_segment_sample(seg, 1e-300, NULL, 0, &n), JP_OUT_OF_RANGE);
+  CHECK_STATUS(jp_segment_sample(seg, 1e-300, NULL, 0, &n), JP_TOO_MANY_SAMPLES);
   CHECK(n == SIZE_MAX);
   CHECK_STATUS(jp_segment_sample(seg, 0.001, NULL, 5, &n), JP_NULL_POINTER);
   CHECK_STATUS(jp_segment_sample(seg, 0.001, NULL, 0, NULL), JP_NULL_POINTER);
@@ -239,7 +248,7 @@ static jp_path_limits norm_limits(double v, double a, double j) {
   return l;
 }
 
-static jp_status plan_2d(const double *points, size_t n, const jp_path_limits *limits,
+static jp_error plan_2d(const double *points, size_t n, const jp_path_limits *limits,
                          double tightness, const double *speeds, jp_path **out) {
   return jp_path_plan(points, n, 2, limits, tightness, NULL, speeds, JP_SHAPE_SINE, NULL, NULL,
                       out, msg, sizeof msg);
@@ -319,6 +328,41 @@ static void path_success(void) {
   jp_path_free(NULL);
 }
 
+/* jp_path_sample: the core's rule (T/10 gives 11 samples), count query,
+ * too small, rows of dim values that jp_path_at reproduces, errors. */
+static void path_sampling(void) {
+  const jp_path_limits lim = norm_limits(259.0, 890.0, 8900.0);
+  jp_path *path = NULL;
+  double duration = 0.0, t[11], p[22], v[22], q[2], w[2];
+  size_t n = 0, k;
+  int same = 1;
+  CHECK_STATUS(plan_2d(PATH_5_2, 5, &lim, 10.0, NULL, &path), JP_OK);
+  CHECK_STATUS(jp_path_duration(path, &duration), JP_OK);
+  CHECK_STATUS(jp_path_sample(path, duration / 10, NULL, NULL, NULL, NULL, NULL, 2, 0, &n),
+               JP_OK);
+  CHECK(n == 11);
+  CHECK_STATUS(jp_path_sample(path, duration / 10, t, p, v, NULL, NULL, 2, 10, &n),
+               JP_BUFFER_TOO_SMALL);
+  CHECK_STATUS(jp_path_sample(path, duration / 10, t, p, v, NULL, NULL, 2, 11, &n), JP_OK);
+  CHECK(t[0] == 0.0 && t[10] == duration && p[20] == 100.0 && p[21] == 10.0);
+  for (k = 0; k < n; ++k) {
+    CHECK_STATUS(jp_path_at(path, t[k], q, w, NULL, NULL, 2), JP_OK);
+    if (q[0] != p[2 * k] || q[1] != p[2 * k + 1] || w[0] != v[2 * k] || w[1] != v[2 * k + 1]) {
+      same = 0;
+    }
+  }
+  CHECK(same);
+  CHECK_STATUS(jp_path_sample(path, duration / 10, t, p, v, NULL, NULL, 3, 11, &n),
+               JP_WRONG_LENGTH);
+  CHECK_STATUS(jp_path_sample(path, -1.0, t, p, v, NULL, NULL, 2, 11, &n), JP_NOT_POSITIVE);
+  CHECK_STATUS(jp_path_sample(path, 1e-300, NULL, NULL, NULL, NULL, NULL, 2, 0, &n),
+               JP_TOO_MANY_SAMPLES);
+  CHECK(n == SIZE_MAX);
+  CHECK_STATUS(jp_path_sample(NULL, 0.1, NULL, NULL, NULL, NULL, NULL, 2, 0, &n),
+               JP_NULL_POINTER);
+  jp_path_free(path);
+}
+
 static void path_errors(void) {
   const jp_path_limits lim = norm_limits(259.0, 890.0, 8900.0);
   jp_path_limits axes;
@@ -349,7 +393,7 @@ static void path_errors(void) {
   pts[4] = pts[2];
   pts[5] = pts[3];
   CHECK_STATUS(plan_2d(pts, 5, &lim, 10.0, NULL, &path), JP_REPEATED_WAYPOINT);
-  CHECK(contains(msg, "way point 2 repeats way point 1"));
+  CHECK(contains(msg, "points[2] repeats points[1]"));
 
   CHECK_STATUS(plan_2d(PATH_5_2, 1, &lim, 10.0, NULL, &path), JP_TOO_FEW_WAYPOINTS);
   CHECK_STATUS(plan_2d(PATH_5_2, 5, &lim, INFINITY, NULL, &path), JP_NOT_FINITE);
@@ -404,13 +448,13 @@ static void path_errors(void) {
   jp_path_free(path);
 }
 
-static jp_status stream_2d(size_t capacity, const jp_path_limits *limits, double period,
+static jp_error stream_2d(size_t capacity, const jp_path_limits *limits, double period,
                            jp_stream **out) {
   return jp_stream_new(2, capacity, limits, period, JP_SHAPE_SINE, 10.0, PATH_5_2, out, msg,
                        sizeof msg);
 }
 
-static jp_status push_2d(jp_stream *s, const double *point, int32_t *outcome) {
+static jp_error push_2d(jp_stream *s, const double *point, int32_t *outcome) {
   return jp_stream_push(s, point, 2, NAN, NAN, outcome, msg, sizeof msg);
 }
 
@@ -444,7 +488,7 @@ static size_t run_stream(jp_stream *s, size_t ticks, int per_axis, double *p,
     } else if (sp.piece_kind == JP_NO_PIECE) {
       *pieces_seen |= 4;
     }
-    if (sp.status == JP_STREAM_DONE) {
+    if (sp.status == JP_MOTION_DONE) {
       return k + 1;
     }
   }
@@ -465,7 +509,7 @@ static void stream_success(void) {
   CHECK_STATUS(stream_2d(8, &lim, 0.001, &s), JP_OK);
   CHECK(s != NULL && msg[0] == '\0');
   CHECK_STATUS(jp_stream_status(s, &state), JP_OK);
-  CHECK(state == JP_STREAM_DONE);
+  CHECK(state == JP_MOTION_DONE);
   CHECK_STATUS(jp_stream_queued(s, &queued), JP_OK);
   CHECK(queued == 0);
   CHECK_STATUS(jp_stream_time_to_end(s, &left), JP_OK);
@@ -474,12 +518,12 @@ static void stream_success(void) {
   /* At rest, before any push: the start point, no piece. */
   CHECK_STATUS(jp_stream_next(s, p, v, NULL, NULL, 2, &sp), JP_OK);
   CHECK(p[0] == 10.0 && p[1] == 10.0 && v[0] == 0.0 && v[1] == 0.0);
-  CHECK(sp.t == 0.0 && sp.status == JP_STREAM_DONE && sp.piece_kind == JP_NO_PIECE);
+  CHECK(sp.t == 0.0 && sp.status == JP_MOTION_DONE && sp.piece_kind == JP_NO_PIECE);
 
   CHECK_STATUS(push_2d(s, PATH_5_2 + 2, &outcome), JP_OK);
   CHECK(outcome == JP_PUSH_FROM_REST && msg[0] == '\0');
   CHECK_STATUS(jp_stream_status(s, &state), JP_OK);
-  CHECK(state == JP_STREAM_MOVING);
+  CHECK(state == JP_MOTION_MOVING);
   CHECK_STATUS(jp_stream_time_to_end(s, &left), JP_OK);
   CHECK(left > 0.0);
   /* The second before the motion starts (it extends the plan not yet
@@ -500,7 +544,7 @@ static void stream_success(void) {
   CHECK_STATUS(jp_stream_time(s, &t), JP_OK);
   CHECK(t == (double)(ticks + 1) * 0.001); /* +1: the call at rest first */
   CHECK_STATUS(jp_stream_status(s, &state), JP_OK);
-  CHECK(state == JP_STREAM_DONE);
+  CHECK(state == JP_MOTION_DONE);
   CHECK_STATUS(jp_stream_stop(s, &discarded), JP_OK); /* at rest: nothing to do */
   CHECK(discarded == 0);
 
@@ -564,11 +608,11 @@ static void stream_errors(void) {
   /* jp_stream_new: every argument. */
   CHECK_STATUS(stream_2d(8, &lim, 0.0, &s), JP_NOT_POSITIVE);
   CHECK(s == NULL);
-  CHECK(contains(msg, "dt must be positive"));
+  CHECK(contains(msg, "period must be positive, got 0.0"));
   CHECK_STATUS(stream_2d(8, &lim, -0.001, &s), JP_NOT_POSITIVE);
   CHECK_STATUS(stream_2d(8, &lim, NAN, &s), JP_NOT_FINITE);
   CHECK_STATUS(stream_2d(1, &lim, 0.001, &s), JP_WRONG_LENGTH);
-  CHECK(contains(msg, "storage"));
+  CHECK(contains(msg, "capacity must be at least 2"));
   CHECK_STATUS(stream_2d(SIZE_MAX, &lim, 0.001, &s), JP_INVALID_ARGUMENT);
   CHECK(contains(msg, "overflows"));
   CHECK_STATUS(stream_2d(SIZE_MAX / 64, &lim, 0.001, &s), JP_INVALID_ARGUMENT);
@@ -576,11 +620,11 @@ static void stream_errors(void) {
   CHECK_STATUS(jp_stream_new(0, 8, &lim, 0.001, JP_SHAPE_SINE, 10.0, start17, &s, msg,
                              sizeof msg),
                JP_WRONG_LENGTH);
-  CHECK(contains(msg, "dimension"));
+  CHECK(contains(msg, "start must have 1 to 16 coordinates (dim)"));
   CHECK_STATUS(jp_stream_new(17, 8, &lim, 0.001, JP_SHAPE_SINE, 10.0, start17, &s, msg,
                              sizeof msg),
                JP_WRONG_LENGTH);
-  CHECK(contains(msg, "dimension"));
+  CHECK(contains(msg, "start must have 1 to 16 coordinates (dim)"));
   CHECK_STATUS(jp_stream_new(16, 8, &lim, 0.001, JP_SHAPE_SINE, 10.0, start17, &s, msg,
                              sizeof msg),
                JP_OK);
@@ -632,7 +676,7 @@ static void stream_errors(void) {
   outcome = -1;
   CHECK_STATUS(push_2d(s, PATH_5_2 + 6, &outcome), JP_WINDOW_FULL);
   CHECK(outcome == -1);
-  CHECK(contains(msg, "window of 3 way points is full"));
+  CHECK(contains(msg, "capacity = 3"));
 
   /* Bad way points. */
   CHECK_STATUS(jp_stream_push(s, PATH_5_2, 3, NAN, NAN, &outcome, msg, sizeof msg),
@@ -641,12 +685,14 @@ static void stream_errors(void) {
                JP_NOT_FINITE_AT);
   CHECK(contains(msg, "[1]"));
   CHECK_STATUS(jp_stream_push(s, far, 2, -1.0, NAN, &outcome, msg, sizeof msg),
-               JP_OUT_OF_DOMAIN_AT);
-  CHECK(contains(msg, "-1"));
+               JP_NOT_POSITIVE);
+  CHECK(contains(msg, "speed must not be negative, got -1.0"));
   CHECK_STATUS(jp_stream_push(s, far, 2, NAN, -2.0, &outcome, msg, sizeof msg),
-               JP_OUT_OF_DOMAIN_AT);
+               JP_NOT_POSITIVE);
+  CHECK(contains(msg, "tightness must not be negative, got -2.0"));
   CHECK_STATUS(jp_stream_push(s, far, 2, NAN, INFINITY, &outcome, msg, sizeof msg),
-               JP_OUT_OF_DOMAIN_AT);
+               JP_NOT_FINITE);
+  CHECK(contains(msg, "tightness must be finite"));
   CHECK_STATUS(jp_stream_push(s, NULL, 2, NAN, NAN, &outcome, msg, sizeof msg),
                JP_NULL_POINTER);
   CHECK(contains(msg, "point"));
@@ -670,22 +716,22 @@ static void stream_errors(void) {
   CHECK_STATUS(jp_stream_stop(s, &discarded), JP_OK);
   CHECK(discarded <= 2);
   CHECK_STATUS(jp_stream_status(s, &state), JP_OK);
-  CHECK(state == JP_STREAM_STOPPING);
+  CHECK(state == JP_MOTION_STOPPING);
   CHECK_STATUS(push_2d(s, far, &outcome), JP_STOPPING);
   CHECK(contains(msg, "stopping"));
   CHECK_STATUS(jp_stream_stop(s, &discarded), JP_OK);
   CHECK(discarded == 0);
-  for (k = 0; k < 100 && state == JP_STREAM_STOPPING; ++k) {
+  for (k = 0; k < 100 && state == JP_MOTION_STOPPING; ++k) {
     run_stream(s, 1, 1, p, &limits_hold, &pieces);
     CHECK_STATUS(jp_stream_status(s, &state), JP_OK);
-    if (state == JP_STREAM_STOPPING) {
+    if (state == JP_MOTION_STOPPING) {
       CHECK_STATUS(push_2d(s, far, &outcome), JP_STOPPING);
     }
   }
   run_stream(s, 100000, 1, p, &limits_hold, &pieces);
   CHECK(limits_hold);
   CHECK_STATUS(jp_stream_status(s, &state), JP_OK);
-  CHECK(state == JP_STREAM_DONE);
+  CHECK(state == JP_MOTION_DONE);
   CHECK_STATUS(push_2d(s, far, &outcome), JP_OK);
   CHECK(outcome == JP_PUSH_FROM_REST);
 
@@ -696,7 +742,7 @@ static void stream_errors(void) {
     CHECK_STATUS(stream_2d(4, &lim, 0.001, &s2), JP_OK);
     here[0] = PATH_5_2[0];
     here[1] = PATH_5_2[1];
-    CHECK_STATUS(push_2d(s2, here, &outcome), JP_REPEATED_WAYPOINT);
+    CHECK_STATUS(push_2d(s2, here, &outcome), JP_REPEATS_PREVIOUS);
     jp_stream_free(s2);
   }
 
@@ -720,7 +766,7 @@ static const double TURNS[6][4] = {{1, 0, 0, 0},  {H_, 0, 0, H_}, {0, 0, 0, 1},
                                    {0, H_, 0, H_}, {H_, H_, 0, 0}, {-1, 0, 0, 0}};
 static const jp_limits ANGULAR = {2.0, 10.0, 100.0};
 
-static jp_status stream_oriented_3d(size_t capacity, const jp_limits *angular,
+static jp_error stream_oriented_3d(size_t capacity, const jp_limits *angular,
                                     const double *start_q, jp_stream **out) {
   const jp_path_limits lim = norm_limits(1.0, 5.0, 50.0);
   return jp_stream_new_oriented(3, capacity, &lim, angular, 0.001, JP_SHAPE_SMOOTH, 0.05, SQUARE,
@@ -775,7 +821,7 @@ static void stream_oriented_success(void) {
     if (norm3(w) > 0.5 * ANGULAR.max_velocity) {
       rotated = 1;
     }
-    if (next == 6 && sp.status == JP_STREAM_DONE) {
+    if (next == 6 && sp.status == JP_MOTION_DONE) {
       break;
     }
   }
@@ -807,11 +853,11 @@ static void stream_oriented_errors(void) {
   CHECK(s == NULL && contains(msg, "angular_limits"));
   s = (jp_stream *)&s;
   CHECK_STATUS(stream_oriented_3d(8, &ANGULAR, NULL, &s), JP_NULL_POINTER);
-  CHECK(s == NULL && contains(msg, "start_q"));
-  CHECK_STATUS(stream_oriented_3d(8, &ANGULAR, nan_q, &s), JP_NOT_FINITE_AT);
-  CHECK(contains(msg, "orientations"));
-  CHECK_STATUS(stream_oriented_3d(8, &ANGULAR, zero_q, &s), JP_OUT_OF_DOMAIN_AT);
-  CHECK(contains(msg, "orientations"));
+  CHECK(s == NULL && contains(msg, "start_orientation"));
+  CHECK_STATUS(stream_oriented_3d(8, &ANGULAR, nan_q, &s), JP_NOT_FINITE);
+  CHECK(contains(msg, "start_orientation must be a quaternion"));
+  CHECK_STATUS(stream_oriented_3d(8, &ANGULAR, zero_q, &s), JP_NOT_POSITIVE);
+  CHECK(contains(msg, "start_orientation must not be the zero quaternion"));
   CHECK_STATUS(stream_oriented_3d(8, &zero_jerk, TURNS[0], &s), JP_NOT_POSITIVE);
   CHECK(contains(msg, "jmax"));
   CHECK_STATUS(stream_oriented_3d(1, &ANGULAR, TURNS[0], &s), JP_WRONG_LENGTH);
@@ -827,15 +873,15 @@ static void stream_oriented_errors(void) {
   CHECK(outcome == -1 && contains(msg, "orientations"));
   CHECK_STATUS(jp_stream_push_oriented(s, SQUARE + 3, 3, nan_q, NAN, NAN, &outcome, msg,
                                        sizeof msg),
-               JP_NOT_FINITE_AT);
-  CHECK(outcome == -1 && contains(msg, "orientations"));
+               JP_NOT_FINITE);
+  CHECK(outcome == -1 && contains(msg, "orientation must be a quaternion"));
   CHECK_STATUS(jp_stream_push_oriented(s, SQUARE + 3, 3, zero_q, NAN, NAN, &outcome, msg,
                                        sizeof msg),
-               JP_OUT_OF_DOMAIN_AT);
+               JP_NOT_POSITIVE);
   CHECK_STATUS(jp_stream_push_oriented(s, SQUARE + 3, 3, NULL, NAN, NAN, &outcome, msg,
                                        sizeof msg),
                JP_NULL_POINTER);
-  CHECK(contains(msg, "q is NULL"));
+  CHECK(contains(msg, "orientation is NULL"));
   CHECK_STATUS(jp_stream_push_oriented(s, NULL, 3, TURNS[1], NAN, NAN, &outcome, msg,
                                        sizeof msg),
                JP_NULL_POINTER);
@@ -877,10 +923,11 @@ static void stream_oriented_errors(void) {
 }
 
 int main(void) {
-  status_names();
+  error_names();
   segment_success();
   segment_errors();
   path_success();
+  path_sampling();
   path_errors();
   stream_success();
   stream_errors();
