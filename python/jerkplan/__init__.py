@@ -20,7 +20,7 @@ Paths through many way points in any number of dimensions (thesis §5.2)::
     >>> path = jp.plan_path([[10, 10], [2, 80], [100, 100], [150, 50], [100, 10]],
     ...                     jp.Limits(vmax=259.0, amax=890.0, jmax=8900.0), tightness=10.0)
     >>> [p.kind for p in path.pieces][:3]
-    ['straight', 'blend', 'straight']
+    ['line', 'blend', 'line']
     >>> s = path.sample(0.001)
     >>> s.p.shape[1], s.p[-1].tolist()
     (2, [100.0, 10.0])
@@ -36,34 +36,43 @@ Way points streamed to a controller while the arm moves (thesis ch. 2)::
     >>> str(out.status[-1]), out.p[-1].tolist()
     ('done', [100.0, 100.0])
 
-Every bad input raises ``ValueError`` whose message names the argument and
-the value (and, for one way point's value, its index); :class:`InfeasibleError`
+Every bad input raises ``ValueError`` whose message (the core's own, the same
+in Rust and C) names the argument and the value (and, for one way point's
+value, its index, also as the ``field`` and ``index`` attributes);
+:class:`InfeasibleError`
 (a ``ValueError``) carries the reachable bound of a request that cannot be met.
 A stream refuses a push it cannot take now with :class:`WindowFullError` or
 :class:`StoppingError` (``RuntimeError`` subclasses: the point is fine, the
 stream's state is not; push it again later).
+
+Names are the core's, the same in every binding: piece kinds
+(:data:`PATH_PIECE_KINDS`, :data:`SEGMENT_PIECE_KINDS`), stream statuses
+(:data:`STATUSES`), push outcomes (:data:`PUSH_OUTCOMES`), shapes and cases.
 """
 
 from jerkplan._jerkplan import (
+    CASES,
     LIMIT_RELATIVE,
     MAX_CONTROL_POINTS,
-    MAX_SAMPLES,
+    MAX_SAMPLE_VALUES,
     MAX_STREAM_AXES,
     MAX_STREAM_CAPACITY,
+    PATH_PIECE_KINDS,
+    PUSH_OUTCOMES,
+    SEGMENT_PIECE_KINDS,
     SHAPES,
+    STATUSES,
     AxisLimits,
     InfeasibleError,
     Limits,
     Path,
     PathPiece,
-    PathSamples,
     Piece,
     Samples,
     Segment,
     SetPoint,
     StoppingError,
     Stream,
-    StreamSamples,
     WindowFullError,
     __version__,
     plan_path,
@@ -71,25 +80,28 @@ from jerkplan._jerkplan import (
 )
 
 __all__ = [
+    "CASES",
     "LIMIT_RELATIVE",
     "MAX_CONTROL_POINTS",
-    "MAX_SAMPLES",
+    "MAX_SAMPLE_VALUES",
     "MAX_STREAM_AXES",
     "MAX_STREAM_CAPACITY",
+    "PATH_PIECE_KINDS",
+    "PUSH_OUTCOMES",
+    "SEGMENT_PIECE_KINDS",
     "SHAPES",
+    "STATUSES",
     "AxisLimits",
     "InfeasibleError",
     "Limits",
     "Path",
     "PathPiece",
-    "PathSamples",
     "Piece",
     "Samples",
     "Segment",
     "SetPoint",
     "StoppingError",
     "Stream",
-    "StreamSamples",
     "WindowFullError",
     "__version__",
     "plan_path",

@@ -22,12 +22,19 @@ PieceKind = Literal[
     "velocity-cruise",
     "empty",
 ]
-PathPieceKind = Literal["straight", "blend"]
+PathPieceKind = Literal["line", "blend"]
 FloatArray = npt.NDArray[np.float64]
 ArrayLike = npt.ArrayLike
 
+# The core's names (each Literal above and below equals one of these:
+# tests/python/test_names.py).
 SHAPES: tuple[str, ...]
-MAX_SAMPLES: int
+CASES: tuple[str, ...]
+SEGMENT_PIECE_KINDS: tuple[str, ...]
+PATH_PIECE_KINDS: tuple[str, ...]
+STATUSES: tuple[str, ...]
+PUSH_OUTCOMES: tuple[str, ...]
+MAX_SAMPLE_VALUES: int
 MAX_CONTROL_POINTS: int
 LIMIT_RELATIVE: float
 __version__: str
@@ -70,10 +77,16 @@ class Piece:
 
 @final
 class Samples:
-    """Fixed-period samples: equal-length arrays, ``t = k*dt`` then the final instant."""
+    """Fixed-period samples of a segment, a path or a stream: ``t`` ``(n,)``
+    (``k*period`` then the final instant); ``p, v, a, j`` ``(n,)`` for a
+    segment, ``(n, dim)`` otherwise; ``status`` of a stream's set-points;
+    ``q`` ``(n, 4)`` and ``w, dw, ddw`` ``(n, 3)`` with orientations; what a
+    trajectory does not have is ``None``."""
 
     @property
-    def dt(self) -> float: ...
+    def period(self) -> float: ...
+    @property
+    def dim(self) -> int: ...
     @property
     def t(self) -> FloatArray: ...
     @property
@@ -84,6 +97,16 @@ class Samples:
     def a(self) -> FloatArray: ...
     @property
     def j(self) -> FloatArray: ...
+    @property
+    def status(self) -> npt.NDArray[np.str_] | None: ...
+    @property
+    def q(self) -> FloatArray | None: ...
+    @property
+    def w(self) -> FloatArray | None: ...
+    @property
+    def dw(self) -> FloatArray | None: ...
+    @property
+    def ddw(self) -> FloatArray | None: ...
     def __len__(self) -> int: ...
 
 @final
@@ -107,8 +130,8 @@ class Segment:
     def limits(self) -> Limits: ...
     def at(self, t: float) -> tuple[float, float, float, float]:
         """``(p, v, a, j)`` at time ``t``, clamped to ``[0, duration]``."""
-    def sample(self, dt: float) -> Samples: ...
-    def sample_count(self, dt: float) -> int: ...
+    def sample(self, period: float) -> Samples: ...
+    def sample_count(self, period: float) -> int: ...
 
 def plan_segment(
     p1: float,
@@ -144,7 +167,7 @@ class AxisLimits:
 
 @final
 class PathPiece:
-    """A straight piece (leaving way point ``waypoint``) or a blend (around it)."""
+    """A line (leaving way point ``waypoint``) or a blend (around it)."""
 
     @property
     def kind(self) -> PathPieceKind: ...
@@ -156,35 +179,6 @@ class PathPiece:
     def end(self) -> float: ...
     @property
     def duration(self) -> float: ...
-
-@final
-class PathSamples:
-    """``t`` ``(n,)``; ``p, v, a, j`` ``(n, dim)``; ``q`` ``(n, 4)`` and
-    ``w, dw, ddw`` ``(n, 3)`` with orientations, else ``None``."""
-
-    @property
-    def dt(self) -> float: ...
-    @property
-    def dim(self) -> int: ...
-    @property
-    def t(self) -> FloatArray: ...
-    @property
-    def p(self) -> FloatArray: ...
-    @property
-    def v(self) -> FloatArray: ...
-    @property
-    def a(self) -> FloatArray: ...
-    @property
-    def j(self) -> FloatArray: ...
-    @property
-    def q(self) -> FloatArray | None: ...
-    @property
-    def w(self) -> FloatArray | None: ...
-    @property
-    def dw(self) -> FloatArray | None: ...
-    @property
-    def ddw(self) -> FloatArray | None: ...
-    def __len__(self) -> int: ...
 
 @final
 class Path:
@@ -217,8 +211,8 @@ class Path:
         self, t: float
     ) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray] | None:
         """``(q, w, dw, ddw)``, shapes ``(4,)`` and ``(3,)``; ``None`` without orientations."""
-    def sample(self, dt: float) -> PathSamples: ...
-    def sample_count(self, dt: float) -> int: ...
+    def sample(self, period: float) -> Samples: ...
+    def sample_count(self, period: float) -> int: ...
 
 def plan_path(
     points: ArrayLike,
@@ -243,8 +237,8 @@ StatusName = Literal["done", "moving", "stopping"]
 PushOutcome = Literal[
     "blended",
     "from-rest",
-    "stops-at-previous:decelerating",
-    "stops-at-previous:cannot-reach-blend",
+    "stops-at-previous-decelerating",
+    "stops-at-previous-cannot-reach-blend",
 ]
 
 class WindowFullError(RuntimeError):
@@ -284,37 +278,6 @@ class SetPoint:
     @property
     def ddw(self) -> FloatArray | None: ...
 
-@final
-class StreamSamples:
-    """``t`` ``(n,)``; ``p, v, a, j`` ``(n, dim)``; ``status`` ``(n,)`` of str;
-    ``q`` ``(n, 4)`` and ``w, dw, ddw`` ``(n, 3)`` with orientations, else ``None``."""
-
-    @property
-    def dt(self) -> float: ...
-    @property
-    def dim(self) -> int: ...
-    @property
-    def t(self) -> FloatArray: ...
-    @property
-    def p(self) -> FloatArray: ...
-    @property
-    def v(self) -> FloatArray: ...
-    @property
-    def a(self) -> FloatArray: ...
-    @property
-    def j(self) -> FloatArray: ...
-    @property
-    def status(self) -> npt.NDArray[np.str_]: ...
-    @property
-    def q(self) -> FloatArray | None: ...
-    @property
-    def w(self) -> FloatArray | None: ...
-    @property
-    def dw(self) -> FloatArray | None: ...
-    @property
-    def ddw(self) -> FloatArray | None: ...
-    def __len__(self) -> int: ...
-
 class Stream:
     """A streaming planner: push way points while the arm moves, one set-point per period out."""
 
@@ -345,7 +308,7 @@ class Stream:
         refused on others."""
     def next(self) -> SetPoint:
         """The next period's set-point; advances the clock by one period."""
-    def take(self, n: int, until_done: bool = False) -> StreamSamples:
+    def take(self, n: int, until_done: bool = False) -> Samples:
         """``n`` set-points at once; ``until_done`` ends on the first ``"done"``."""
     def stop(self) -> int:
         """Quickest jerk-bounded stop along the path; returns the number of way points discarded."""

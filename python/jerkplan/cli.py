@@ -54,18 +54,18 @@ input file (YAML or JSON):
 
 outputs:
   CSV   header t,p0..,v0..,a0..,j0.. (plus q0..q3,w0..w2 with orientations),
-        one row per sample at t = k*dt and the final instant, floats in full
+        one row per sample at t = k*period and the final instant, floats in full
         (round-trip) precision
   JSON  duration, shape, case, limits, pieces (kind, start, end) and the
         control points (for a path: the states where its pieces meet), and
         for paths the way points, effective tightness and way-point speeds
   plot  p, v, a, j against t (for a path per axis, with |v|, |a|, |j| against
-        norm limits); for a 2-D or 3-D path also the path itself, straight
-        parts and blends in different colours
+        norm limits); for a 2-D or 3-D path also the path itself, lines and
+        blends in different colours
   Output files are written completely or not at all.
 
 example:
-  jerkplan plan examples/01-reaches-amax-and-vmax.yaml --dt 0.001 \\
+  jerkplan plan examples/01-reaches-amax-and-vmax.yaml --period 0.001 \\
       --csv case1.csv --json case1.json --plot case1.png
 """
 
@@ -118,11 +118,13 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("input", metavar="INPUT", help="input file, .yaml, .yml or .json")
     p.add_argument(
+        "--period",
         "--dt",
+        dest="period",
         type=_positive_float,
         default=0.001,
         metavar="SECONDS",
-        help="sampling period of the CSV (default 0.001)",
+        help="sampling period of the CSV (default 0.001; --dt is the old name)",
     )
     p.add_argument("--csv", metavar="OUT.csv", help="write the samples as CSV")
     p.add_argument("--json", metavar="OUT.json", help="write pieces and control points as JSON")
@@ -166,16 +168,17 @@ def cmd_plan(args: argparse.Namespace) -> int:
     request = load_request(args.input)
     traj = plan(request)
     progress = not args.no_progress
-    n = traj.sample_count(args.dt)
+    n = traj.sample_count(args.period)
     print(f"{args.input}: {traj.summary()}")
     if args.csv:
         try:
-            rows = write_csv(args.csv, traj, args.dt, progress=progress)
+            rows = write_csv(args.csv, traj, args.period, progress=progress)
         except ValueError as e:
-            raise UsageError(f"--dt {args.dt!r}: {e}") from None
-        print(f"wrote {args.csv} ({rows} samples at dt = {args.dt!r} s)")
+            # The core's message names the period and says the count and the cap.
+            raise UsageError(f"--period: {e}") from None
+        print(f"wrote {args.csv} ({rows} samples at period = {args.period!r} s)")
     elif n > 0:
-        print(f"{n} samples at dt = {args.dt!r} s (write them with --csv)")
+        print(f"{n} samples at period = {args.period!r} s (write them with --csv)")
     if args.json:
         write_json(args.json, traj)
         print(f"wrote {args.json}")

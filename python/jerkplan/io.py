@@ -404,15 +404,15 @@ def csv_header(dimension: int, oriented: bool = False) -> list[str]:
 def write_csv(
     path: str | os.PathLike[str],
     trajectory: Trajectory,
-    dt: float,
+    period: float,
     progress: bool = True,
     chunk: int = 20_000,
 ) -> int:
-    """Writes the samples at period ``dt`` as CSV with full float precision
+    """Writes the samples at ``period`` as CSV with full float precision
     (shortest round-trip form); returns the number of rows."""
     from jerkplan.progress import bar
 
-    s = trajectory.sample(dt)
+    s = trajectory.sample(period)
     oriented = s.q is not None and s.w is not None
     columns = [s.t, s.p, s.v, s.a, s.j] + ([s.q, s.w] if oriented else [])
     table = np.column_stack(columns)

@@ -1,9 +1,8 @@
 """From a validated input file to a trajectory: the routing between the
-core's planners, and the core's errors mapped back to the file's fields."""
+core's planners, and the core's errors mapped back to the file's fields
+(by the exception's ``field`` and ``index``; the message is the core's)."""
 
 from __future__ import annotations
-
-import re
 
 from jerkplan._jerkplan import AxisLimits, Limits, plan_path, plan_segment
 from jerkplan.io import InputError, Request
@@ -91,7 +90,7 @@ def plan_path_request(request: Request) -> PathTrajectory:
             angular_limits=request.angular_limits,
         )
     except ValueError as e:
-        raise InputError(request.source, path_field(e, request), file_words(str(e))) from e
+        raise InputError(request.source, path_field(e, request), str(e)) from e
     return PathTrajectory(path, source=request.source)
 
 
@@ -106,9 +105,3 @@ def path_field(e: ValueError, request: Request) -> str | None:
     if field == "limits":
         return request.limits_field
     return PATH_FIELDS.get(field or "")
-
-
-def file_words(message: str) -> str:
-    """The API's names in a message as the file's: ``points[3]`` is
-    ``waypoints[3]``."""
-    return re.sub(r"\bpoints\[(\d+)\]", r"waypoints[\1]", message)

@@ -30,7 +30,7 @@ PLOT_SAMPLES = 4000
 
 SHAPE_COLOURS = {"sine": "#1f77b4", "smooth": "#2ca02c", "constant-jerk": "#d62728"}
 AXIS_COLOURS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b", "#e377c2")
-PIECE_COLOURS = {"straight": "#1f77b4", "blend": "#ff7f0e"}
+PIECE_COLOURS = {"line": "#1f77b4", "blend": "#ff7f0e"}
 LIMIT_STYLE = {"color": "#555555", "linestyle": (0, (5, 3)), "linewidth": 1.0, "zorder": 1}
 NORM_COLOUR = "#222222"
 COMPARE_STYLE = {"color": "#8c8c8c", "linestyle": (0, (4, 2)), "linewidth": 1.2}
@@ -45,8 +45,8 @@ def _labels(units: str | None) -> list[str]:
 
 def plot_samples(traj: Trajectory) -> SampleTable:
     """Dense samples for drawing: ``PLOT_SAMPLES`` over the duration."""
-    dt = traj.duration / PLOT_SAMPLES if traj.duration > 0 else 1.0
-    return traj.sample(dt)
+    period = traj.duration / PLOT_SAMPLES if traj.duration > 0 else 1.0
+    return traj.sample(period)
 
 
 def _draw_stack(

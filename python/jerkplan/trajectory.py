@@ -3,7 +3,7 @@ trajectory in ``d`` dimensions, whatever planned it.
 
 :class:`SegmentTrajectory` wraps a core :class:`~jerkplan.Segment` (1-D, two
 way points); :class:`PathTrajectory` wraps a core :class:`~jerkplan.Path`
-(n-D, many way points), whose pieces are of kind ``"straight"`` and
+(n-D, many way points), whose pieces are of kind ``"line"`` and
 ``"blend"``. Arrays are shaped ``(samples, axes)``, also for one axis.
 """
 
@@ -73,11 +73,11 @@ class Trajectory(abc.ABC):
     control_points: ControlPoints
 
     @abc.abstractmethod
-    def sample(self, dt: float) -> SampleTable:
-        """Samples at ``t = k*dt`` and the final instant, built in the core."""
+    def sample(self, period: float) -> SampleTable:
+        """Samples at ``t = k*period`` and the final instant, built in the core."""
 
     @abc.abstractmethod
-    def sample_count(self, dt: float) -> int:
+    def sample_count(self, period: float) -> int:
         """How many rows :meth:`sample` returns."""
 
     def summary(self) -> str:
@@ -115,14 +115,14 @@ class SegmentTrajectory(Trajectory):
         cp = segment.control_points
         self.control_points = ControlPoints(cp[:, 0], cp[:, 1:2], cp[:, 2:3], cp[:, 3:4])
 
-    def sample(self, dt: float) -> SampleTable:
-        s = self.segment.sample(dt)
+    def sample(self, period: float) -> SampleTable:
+        s = self.segment.sample(period)
         return SampleTable(
             s.t, s.p.reshape(-1, 1), s.v.reshape(-1, 1), s.a.reshape(-1, 1), s.j.reshape(-1, 1)
         )
 
-    def sample_count(self, dt: float) -> int:
-        return self.segment.sample_count(dt)
+    def sample_count(self, period: float) -> int:
+        return self.segment.sample_count(period)
 
 
 class PathTrajectory(Trajectory):
@@ -156,12 +156,12 @@ class PathTrajectory(Trajectory):
             *(np.array([s[k] for s in states]).reshape(len(times), -1) for k in range(3)),
         )
 
-    def sample(self, dt: float) -> SampleTable:
-        s = self.path.sample(dt)
+    def sample(self, period: float) -> SampleTable:
+        s = self.path.sample(period)
         return SampleTable(s.t, s.p, s.v, s.a, s.j, s.q, s.w)
 
-    def sample_count(self, dt: float) -> int:
-        return self.path.sample_count(dt)
+    def sample_count(self, period: float) -> int:
+        return self.path.sample_count(period)
 
     def summary(self) -> str:
         kinds = [p.kind for p in self.pieces]
@@ -170,5 +170,5 @@ class PathTrajectory(Trajectory):
         return (
             f"path, {self.dimension}-D, {len(self.waypoints)} way points, shape {self.shape}, "
             f"{limits} limits{oriented}, duration {self.duration!r} s, "
-            f"{kinds.count('straight')} straight pieces and {kinds.count('blend')} blends"
+            f"{kinds.count('line')} lines and {kinds.count('blend')} blends"
         )

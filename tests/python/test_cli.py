@@ -226,11 +226,11 @@ def test_paths_plan(tmp_path, cli, waypoints, dim, pieces):
     assert header == ["t"] + [f"{q}{k}" for q in "pvaj" for k in range(dim)]
     doc = json.loads(js.read_text())
     assert doc["kind"] == "path" and doc["dimension"] == dim and len(doc["pieces"]) == pieces
-    assert {p["kind"] for p in doc["pieces"]} <= {"straight", "blend"}
+    assert {p["kind"] for p in doc["pieces"]} <= {"line", "blend"}
     if dim == 1:
         # Collinear way points pass through without a blend or a stop: the
         # arm is moving at the middle one and at every sample in between.
-        assert [p["kind"] for p in doc["pieces"]] == ["straight", "straight"]
+        assert [p["kind"] for p in doc["pieces"]] == ["line", "line"]
         assert doc["waypoint_speeds"][0] == doc["waypoint_speeds"][2] == 0.0
         assert doc["waypoint_speeds"][1] > 0.0
         assert doc["control_points"]["v"][1] == [doc["waypoint_speeds"][1]]
@@ -252,7 +252,7 @@ def test_thesis_path_writes_all_outputs(tmp_path, cli, examples):
     doc = json.loads(out["json"].read_text())
     assert doc["effective_tightness"] == [0.0, 10.0, 10.0, 10.0, 0.0]
     assert len(doc["waypoint_speeds"]) == 5 and doc["waypoints"][0] == [10.0, 10.0]
-    assert [p["kind"] for p in doc["pieces"]][:2] == ["straight", "blend"]
+    assert [p["kind"] for p in doc["pieces"]][:2] == ["line", "blend"]
     assert doc["limits"] == {"vmax": 259.0, "amax": 890.0, "jmax": 8900.0}
 
 
@@ -285,7 +285,7 @@ LIM = "limits: {vmax: 1, amax: 2, jmax: 3}\n"
 BAD_PATH_FILES = {
     "repeated-waypoint": (
         LIM + "waypoints: [{p: [0, 0]}, {p: [1, 1]}, {p: [1, 1]}]\n",
-        ["waypoints[2].p", "waypoints[2] repeats waypoints[1]"],
+        ["waypoints[2].p", "points[2] repeats points[1]"],
     ),
     "repeated-1-D": (
         LIM + "waypoints: [{p: 0}, {p: 1}, {p: 1}]\n",
@@ -393,7 +393,7 @@ def test_too_many_samples_keeps_existing_output(tmp_path, cli, examples):
     out.write_text("old contents\n")
     r = cli("plan", str(examples / "01-reaches-amax-and-vmax.yaml"), "--dt", "1e-12",
             "--csv", str(out))  # fmt: skip
-    assert_one_line_error(r, "--dt", "MAX_SAMPLES", status=2)
+    assert_one_line_error(r, "--period", "one call may return", status=2)
     assert out.read_text() == "old contents\n"
     assert [p.name for p in tmp_path.iterdir()] == ["out.csv"]
 

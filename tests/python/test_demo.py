@@ -55,7 +55,7 @@ def test_demo_cases_hit_their_case():
 
 
 class FakePath(Trajectory):
-    """A 2-D stand-in for the core's future paths: two straights and a blend."""
+    """A 2-D stand-in for the core's future paths: two lines and a blend."""
 
     kind = "path"
     dimension = 2
@@ -67,8 +67,8 @@ class FakePath(Trajectory):
         self.limits = jp.Limits(259, 890, 8900)
         self.duration = 3.0
         self.waypoints = [(0.0, 0.0), (100.0, 0.0), (100.0, 100.0)]
-        self.pieces = [PieceSpan("straight", 0, 1), PieceSpan("blend", 1, 2),
-                       PieceSpan("straight", 2, 3)]  # fmt: skip
+        self.pieces = [PieceSpan("line", 0, 1), PieceSpan("blend", 1, 2),
+                       PieceSpan("line", 2, 3)]  # fmt: skip
         t = np.array([0.0, 1.0, 2.0, 3.0])
         p = np.array([[0, 0], [90, 0], [100, 10], [100, 100.0]])
         self.control_points = ControlPoints(t, p, np.zeros_like(p), np.zeros_like(p))
@@ -90,7 +90,7 @@ def test_path_figure_draws(tmp_path, suffix):
 
     fig = trajectory_figure(FakePath(), units="mm")
     colours = {line.get_color() for line in fig.axes[-1].get_lines()}
-    assert {"#1f77b4", "#ff7f0e"} <= colours  # straight and blend differ
+    assert {"#1f77b4", "#ff7f0e"} <= colours  # line and blend differ
     save_figure(fig, tmp_path / f"path{suffix}")
     assert (tmp_path / f"path{suffix}").stat().st_size > 1000
 
@@ -100,9 +100,9 @@ def test_path_figure_colours_pieces_and_compares():
     fig = demo.path_figure(say=said.append)
     path_ax = fig.axes[4]
     colours = {line.get_color() for line in path_ax.get_lines()}
-    assert {"#1f77b4", "#ff7f0e", "#8c8c8c"} <= colours  # straight, blend, polyline
+    assert {"#1f77b4", "#ff7f0e", "#8c8c8c"} <= colours  # line, blend, polyline
     labels = path_ax.get_legend_handles_labels()[1]
-    assert "straight" in labels and "blend" in labels and "way points" in labels
+    assert "line" in labels and "blend" in labels and "way points" in labels
     assert len(said) == 1 and "tightness 0" in said[0]
 
 

@@ -68,5 +68,5 @@ def test_path_help_is_useful():
         '(points, limits, tightness=0.0, speeds=None, shape="sine", orientations=None, '
         "angular_limits=None)"
     )
-    for cls in (jp.Path, jp.PathPiece, jp.PathSamples, jp.AxisLimits):
+    for cls in (jp.Path, jp.PathPiece, jp.AxisLimits):
         assert cls.__doc__

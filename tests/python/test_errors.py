@@ -48,19 +48,36 @@ def test_constant_jerk_alias(lim51):
     assert jp.plan_segment(0, 1, limits=lim51, shape="constant_jerk").shape == "constant-jerk"
 
 
-@pytest.mark.parametrize("dt", [0.0, -0.001, -0.0, NAN, INF, -INF])
-def test_bad_dt(lim51, dt):
+@pytest.mark.parametrize("period", [0.0, -0.001, -0.0, NAN, INF, -INF])
+def test_bad_period(lim51, period):
     seg = jp.plan_segment(0, 1, limits=lim51)
     for call in (seg.sample, seg.sample_count):
-        with pytest.raises(ValueError, match="dt") as info:
-            call(dt)
-        assert repr(dt) in str(info.value)
+        with pytest.raises(ValueError, match="period must be") as info:
+            call(period)
+        assert repr(period) in str(info.value) and info.value.field == "period"
 
 
-def test_too_many_samples(lim51):
+def test_too_many_samples_says_the_count_and_the_cap(lim51):
     seg = jp.plan_segment(0, 300, limits=lim51)
-    with pytest.raises(ValueError, match=r"dt = 1e-12 gives .* MAX_SAMPLES"):
+    count, cap = seg.sample_count(1e-12), jp.MAX_SAMPLE_VALUES // 5
+    with pytest.raises(ValueError) as info:
         seg.sample(1e-12)
+    assert str(info.value) == (
+        f"period = 1e-12 gives {count} samples, more than the {cap} one call may return: "
+        "use a larger period"
+    )
+    assert info.value.field == "period"
+
+
+def test_a_tenth_of_the_duration_gives_eleven_samples(lim51):
+    # The core's rule: k*period below T - eps*period, then T; no sample
+    # 2.2e-16 s before the last one.
+    for d in (1.0, 3.0, 300.0, 0.123):
+        seg = jp.plan_segment(0, d, limits=lim51)
+        s = seg.sample(seg.duration / 10)
+        assert len(s) == 11 == seg.sample_count(seg.duration / 10)
+        assert s.t[-1] == seg.duration
+        assert (s.t[1:] - s.t[:-1]).min() > 0.99 * seg.duration / 10
 
 
 @pytest.mark.parametrize("t", [NAN, INF, -INF])

@@ -55,16 +55,16 @@ def test_02_path():
     assert d10 < d0
     assert f"tightness 10: duration {d10:.9f} s" in r.stdout
     assert f"tightness 0:  duration {d0:.9f} s" in r.stdout
-    assert r.stdout.count("  blend ") == 3 and r.stdout.count("  straight ") == 4
+    assert r.stdout.count("  blend ") == 3 and r.stdout.count("  line ") == 4
 
 
 @pytest.mark.parametrize(
     ("lead", "pushes"),
     [
-        ([], "pushes: 1 from-rest, 3 stops-at-previous:decelerating"),
+        ([], "pushes: 1 from-rest, 3 stops-at-previous-decelerating"),
         (
             ["1.0"],
-            "pushes: 2 blended, 1 from-rest, 1 stops-at-previous:cannot-reach-blend",
+            "pushes: 2 blended, 1 from-rest, 1 stops-at-previous-cannot-reach-blend",
         ),
     ],
 )

@@ -30,7 +30,7 @@ BAD = {
         {"points": [[0, 0], [NAN, 1], [2, 2]]},
         "points",
         1,
-        "points[1] must be finite, got [nan, 1.0]",
+        "points[1] must be finite, got a coordinate nan",
     ),
     "inf-point": ({"points": [[0, 0], [1, 1], [2, -INF]]}, "points", 2, "points[2] must be finite"),
     "one-point": ({"points": [[0, 0]]}, "points", None, "at least two way points, got 1"),
@@ -115,7 +115,7 @@ BAD = {
         {"limits": jp.AxisLimits([1] * 3, [1] * 3, [1] * 3)},
         "limits",
         None,
-        "limits has 3 axes, but the points have 2 coordinates",
+        "limits has 3 axes, but the way points have 2 coordinates",
     ),
     "orientation-shape": (
         {"orientations": [[1, 0, 0, 0]] * 2, "angular_limits": LIM},
@@ -139,7 +139,7 @@ BAD = {
         {"orientations": [[1, 0, 0, 0], [1, 0, 0, 0], [NAN, 0, 0, 0]], "angular_limits": LIM},
         "orientations",
         2,
-        "orientations[2] must be finite",
+        "orientations[2] must be a quaternion (w, x, y, z) of finite numbers, got a component nan",
     ),
     "orientation-text": (
         {"orientations": "up", "angular_limits": LIM},
@@ -184,7 +184,7 @@ def test_sub_floor_speed_is_a_stop_not_an_error(request_speed):
     path = jp.plan_path(pts, LIM, tightness=1.0, speeds=[None, None, None, request_speed, None])
     assert path.waypoint_speeds[3] == 0.0 and path.effective_tightness[3] == 0.0
     assert all(p.waypoint != 3 for p in path.pieces if p.kind == "blend")
-    t = next(p.start for p in path.pieces if p.kind == "straight" and p.waypoint == 3)
+    t = next(p.start for p in path.pieces if p.kind == "line" and p.waypoint == 3)
     p, v, a, _ = path.at(t)
     assert p.tolist() == [0.0, 1.0] and not v.any() and not a.any()
 
@@ -228,19 +228,26 @@ def test_bad_axis_limits(kwargs, field, index, words):
     assert info.value.field == field and getattr(info.value, "index", None) == index
 
 
-@pytest.mark.parametrize("dt", [0.0, -0.001, -0.0, NAN, INF, -INF])
-def test_bad_dt(dt):
+@pytest.mark.parametrize("period", [0.0, -0.001, -0.0, NAN, INF, -INF])
+def test_bad_period(period):
     path = jp.plan_path(PTS, LIM, tightness=0.1)
     for call in (path.sample, path.sample_count):
-        with pytest.raises(ValueError, match="dt must be") as info:
-            call(dt)
-        assert repr(dt) in str(info.value) and info.value.field == "dt"
+        with pytest.raises(ValueError, match="period must be") as info:
+            call(period)
+        assert repr(period) in str(info.value) and info.value.field == "period"
 
 
-def test_too_many_samples():
+def test_too_many_samples_says_the_count_and_the_cap():
+    # One cap for every sampling: MAX_SAMPLE_VALUES numbers, 1 + 4*dim per
+    # sample; the message says the count sample_count gives and that cap.
     path = jp.plan_path(PTS, LIM, tightness=0.1)
-    with pytest.raises(ValueError, match=r"dt = 1e-12 gives .* MAX_SAMPLES"):
+    count, cap = path.sample_count(1e-12), jp.MAX_SAMPLE_VALUES // (1 + 4 * path.dim)
+    words = rf"^period = 1e-12 gives {count} samples, more than the {cap} one call may return"
+    with pytest.raises(ValueError, match=words):
         path.sample(1e-12)
+    # Just below the cap is accepted (the count, not a second rule, decides).
+    period = path.duration / (cap - 2)
+    assert path.sample_count(period) <= cap
 
 
 @pytest.mark.parametrize("t", [NAN, INF, -INF])

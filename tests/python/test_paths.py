@@ -44,7 +44,7 @@ def sine_dip(lim, dim: int) -> float:
     return 2e-7 * a * t * t
 
 
-def check_path(path: jp.Path, points, lim, dt: float) -> jp.PathSamples:
+def check_path(path: jp.Path, points, lim, dt: float) -> jp.Samples:
     """SPEC §7 on the samples: finite, within the limits, from rest at the
     first way point to rest at the last, within the effective tightness of
     the polyline; the sampling rule of segments."""
@@ -88,8 +88,8 @@ def test_thesis_5_2_path():
     assert path.angular_limits is None
     np.testing.assert_array_equal(path.effective_tightness, [0, 10, 10, 10, 0])
     kinds = [(p.kind, p.waypoint) for p in path.pieces]
-    assert kinds == [("straight", 0), ("blend", 1), ("straight", 1), ("blend", 2),
-                     ("straight", 2), ("blend", 3), ("straight", 3)]  # fmt: skip
+    assert kinds == [("line", 0), ("blend", 1), ("line", 1), ("blend", 2),
+                     ("line", 2), ("blend", 3), ("line", 3)]  # fmt: skip
     pieces = path.pieces
     assert pieces[0].start == 0.0 and pieces[-1].end == path.duration
     for a, b in zip(pieces, pieces[1:]):
@@ -98,7 +98,7 @@ def test_thesis_5_2_path():
     assert s.q is None and s.w is None and s.dw is None and s.ddw is None
     # Blending saves time against stopping at every way point.
     polyline = jp.plan_path(PTS_5_2, LIM_5_2, tightness=0.0)
-    assert [p.kind for p in polyline.pieces] == ["straight"] * 4
+    assert [p.kind for p in polyline.pieces] == ["line"] * 4
     assert not np.any(polyline.waypoint_speeds)
     assert path.duration < polyline.duration
     check_path(polyline, PTS_5_2, LIM_5_2, 0.001)
@@ -204,7 +204,7 @@ def test_repr_and_pieces():
     path = jp.plan_path(PTS_5_2, LIM_5_2, tightness=10.0)
     assert repr(path).startswith("Path(dim=2, waypoints=5, shape='sine', limits='norm'")
     assert repr(path.pieces[1]).startswith("PathPiece(kind='blend', waypoint=1,")
-    assert repr(path.sample(0.1)).startswith("PathSamples(n=")
+    assert repr(path.sample(0.1)).startswith("Samples(n=")
 
 
 # ------------------------------------------------------------ random paths

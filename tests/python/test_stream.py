@@ -25,8 +25,8 @@ LIM_52 = jp.Limits(vmax=259.0, amax=890.0, jmax=8900.0)
 OUTCOMES = {
     "blended",
     "from-rest",
-    "stops-at-previous:decelerating",
-    "stops-at-previous:cannot-reach-blend",
+    "stops-at-previous-decelerating",
+    "stops-at-previous-cannot-reach-blend",
 }
 
 
@@ -35,13 +35,13 @@ def stream_52(**kw) -> jp.Stream:
     return jp.Stream(LIM_52, 0.001, **args)
 
 
-def run_to_rest(s: jp.Stream, limit: int = 10_000_000) -> jp.StreamSamples:
+def run_to_rest(s: jp.Stream, limit: int = 10_000_000) -> jp.Samples:
     out = s.take(limit, until_done=True)
     assert out.status[-1] == "done"
     return out
 
 
-def concat(parts: list[jp.StreamSamples]) -> dict[str, np.ndarray]:
+def concat(parts: list[jp.Samples]) -> dict[str, np.ndarray]:
     return {k: np.concatenate([getattr(x, k) for x in parts]) for k in "tpvaj"}
 
 
@@ -222,11 +222,11 @@ def test_late_pushes_stop_at_previous():
     s = stream_52()
     assert s.push(PATH_52[1]) == "from-rest"
     parts = [s.take(200)]
-    assert s.push(PATH_52[2]) == "stops-at-previous:cannot-reach-blend"
+    assert s.push(PATH_52[2]) == "stops-at-previous-cannot-reach-blend"
     while s.time_to_end > 0.05:
         parts.append(s.take(1))
     assert s.time_to_end > 0.0 and s.status == "moving"
-    assert s.push(PATH_52[3]) == "stops-at-previous:decelerating"
+    assert s.push(PATH_52[3]) == "stops-at-previous-decelerating"
     parts.append(run_to_rest(s))
     x = concat(parts)
     check_motion(x, LIM_52, 0.001)
@@ -316,17 +316,17 @@ def test_next_and_properties():
     assert s.status == "moving" and s.queued == 2 and s.time_to_end > 0
     sp = s.next()
     assert sp.t == 0.001 and sp.status == "moving" and sp.p.shape == (2,)
-    assert sp.piece.kind == "straight" and sp.piece.waypoint == 0
-    assert s.current_piece.kind == "straight"
+    assert sp.piece.kind == "line" and sp.piece.waypoint == 0
+    assert s.current_piece.kind == "line"
     assert "SetPoint(t=0.001, status='moving'" in repr(sp)
     assert repr(s).startswith("Stream(dim=2, capacity=8, period=0.001, shape='smooth'")
     out = s.take(0)
     assert len(out) == 0 and out.p.shape == (0, 2) and out.status.shape == (0,)
     out = s.take(3)
-    assert out.t.tolist() == [k * 0.001 for k in (2, 3, 4)] and out.dim == 2 and out.dt == 0.001
-    assert repr(out) == "StreamSamples(n=3, dim=2, dt=0.001)"
+    assert out.t.tolist() == [k * 0.001 for k in (2, 3, 4)] and out.dim == 2 and out.period == 0.001
+    assert repr(out) == "Samples(n=3, dim=2, period=0.001)"
     kinds = {p.kind for p in [s.next().piece for _ in range(3000)] if p is not None}
-    assert kinds == {"straight", "blend"}
+    assert kinds == {"line", "blend"}
 
 
 def test_per_axis_stream_and_numpy_input():
@@ -377,7 +377,7 @@ def test_speed_request_lowers_the_speed():
         (
             {"limits": jp.AxisLimits([1.0], [1.0], [1.0])},
             "limits",
-            "limits has 1 axes, but start has 2 coordinates",
+            "limits has 1 axes, but the way points have 2 coordinates",
         ),
     ],
 )
@@ -410,10 +410,10 @@ def test_bad_constructor_types():
         (([-math.inf, 1.0],), {}, "point", "point[0] must be finite, got -inf"),
         (("ab",), {}, "point", "point must be a sequence of numbers, got str"),
         (([[1.0, 2.0]],), {}, "point", "point[0] must be a number, got [1.0, 2.0]"),
-        (([10.0, 10.0],), {}, "point", "point [10.0, 10.0] repeats the previous way point"),
-        (([1.0, 2.0],), {"speed": -1.0}, "speed", "speed must be >= 0"),
+        (([10.0, 10.0],), {}, "point", "point repeats the previous way point"),
+        (([1.0, 2.0],), {"speed": -1.0}, "speed", "speed must not be negative, got -1.0"),
         (([1.0, 2.0],), {"speed": math.nan}, "speed", "got nan"),
-        (([1.0, 2.0],), {"tightness": -0.5}, "tightness", "tightness must be finite and >= 0"),
+        (([1.0, 2.0],), {"tightness": -0.5}, "tightness", "tightness must not be negative"),
         (([1.0, 2.0],), {"tightness": math.nan}, "tightness", "got nan"),
         (([1.0, 2.0],), {"tightness": math.inf}, "tightness", "got inf"),
     ],
@@ -433,7 +433,7 @@ def test_repeated_point_while_moving_is_refused():
     s = stream_52()
     s.push(PATH_52[1])
     s.take(100)
-    with pytest.raises(ValueError, match=r"point \[2.0, 80.0\] repeats the previous way point"):
+    with pytest.raises(ValueError, match=r"point repeats the previous way point"):
         s.push(PATH_52[1])
     assert s.push(PATH_52[2]) in OUTCOMES
 
@@ -508,12 +508,12 @@ def oriented(**kw) -> jp.Stream:
     return jp.Stream(LIM_Q, **args)
 
 
-def oriented_to_rest(s: jp.Stream) -> jp.StreamSamples:
+def oriented_to_rest(s: jp.Stream) -> jp.Samples:
     # (26 numbers a set-point: take() allows fewer than run_to_rest's default.)
     return run_to_rest(s, 1_000_000)
 
 
-def concat_oriented(parts: list[jp.StreamSamples]) -> dict[str, np.ndarray]:
+def concat_oriented(parts: list[jp.Samples]) -> dict[str, np.ndarray]:
     return {k: np.concatenate([getattr(x, k) for x in parts]) for k in ("t", *"pvaj", *ANGULAR)}
 
 
@@ -722,12 +722,13 @@ def test_non_oriented_stream_has_no_orientation_arrays():
         (
             {"start_orientation": [0, 0, 0, 0]},
             "start_orientation",
-            "start_orientation must not be the zero quaternion, got [0.0, 0.0, 0.0, 0.0]",
+            "start_orientation must not be the zero quaternion",
         ),
         (
             {"start_orientation": [1, math.nan, 0, 0]},
             "start_orientation",
-            "start_orientation must be finite, got [1.0, nan, 0.0, 0.0]",
+            "start_orientation must be a quaternion (w, x, y, z) of finite numbers, got a "
+            "component nan",
         ),
         (
             {"start_orientation": [1, 0, 0]},
@@ -760,17 +761,17 @@ def test_bad_oriented_constructor_types():
 @pytest.mark.parametrize(
     ("kwargs", "field", "message"),
     [
-        ({}, "orientation", "the stream carries orientations (made with start_orientation)"),
-        ({"orientation": None}, "orientation", "push needs orientation=(w, x, y, z)"),
+        ({}, "orientation", "this stream carries orientations: push with an orientation"),
+        ({"orientation": None}, "orientation", "(a quaternion w, x, y, z)"),
         (
             {"orientation": [0.0, 0.0, 0.0, 0.0]},
             "orientation",
-            "orientation must not be the zero quaternion, got [0.0, 0.0, 0.0, 0.0]",
+            "orientation must not be the zero quaternion",
         ),
         (
             {"orientation": [1.0, 0.0, math.inf, 0.0]},
             "orientation",
-            "orientation must be finite, got [1.0, 0.0, inf, 0.0]",
+            "orientation must be a quaternion (w, x, y, z) of finite numbers, got a component inf",
         ),
         (
             {"orientation": [1.0] * 5},
@@ -782,7 +783,7 @@ def test_bad_oriented_constructor_types():
         # The point is still checked first, as without orientations.
         ({"point": [1.0], "orientation": [1, 0, 0, 0]}, "point", "point has 1 coordinates"),
         ({"point": PATH_Q[0], "orientation": Q[1]}, "point", "repeats the previous way point"),
-        ({"speed": -1.0, "orientation": Q[1]}, "speed", "speed must be >= 0"),
+        ({"speed": -1.0, "orientation": Q[1]}, "speed", "speed must not be negative"),
     ],
 )
 def test_bad_oriented_push_arguments(kwargs, field, message):

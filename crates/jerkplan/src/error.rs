@@ -515,7 +515,7 @@ impl fmt::Display for Error {
                 actual,
             } => write!(
                 f,
-                "start must have 1 to {expected} coordinates (dim), got {actual}"
+                "start must have 1 to {expected} coordinates, got {actual}"
             ),
             Error::WrongLength {
                 field: Field::Dimension,
@@ -544,6 +544,15 @@ impl fmt::Display for Error {
                 expected,
                 actual,
             } => write!(f, "point has {actual} coordinates, the stream has {expected}"),
+            Error::WrongLength {
+                field: field @ (Field::AxisMaxAcceleration | Field::AxisMaxJerk),
+                expected,
+                actual,
+            } => write!(
+                f,
+                "{} has {actual} axes, vmax has {expected}: give one value per axis in each",
+                field.name()
+            ),
             Error::WrongLength {
                 field: field @ (Field::Tightness | Field::Speed),
                 expected,

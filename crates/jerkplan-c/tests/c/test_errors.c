@@ -620,11 +620,11 @@ static void stream_errors(void) {
   CHECK_STATUS(jp_stream_new(0, 8, &lim, 0.001, JP_SHAPE_SINE, 10.0, start17, &s, msg,
                              sizeof msg),
                JP_WRONG_LENGTH);
-  CHECK(contains(msg, "start must have 1 to 16 coordinates (dim)"));
+  CHECK(contains(msg, "start must have 1 to 16 coordinates"));
   CHECK_STATUS(jp_stream_new(17, 8, &lim, 0.001, JP_SHAPE_SINE, 10.0, start17, &s, msg,
                              sizeof msg),
                JP_WRONG_LENGTH);
-  CHECK(contains(msg, "start must have 1 to 16 coordinates (dim)"));
+  CHECK(contains(msg, "start must have 1 to 16 coordinates"));
   CHECK_STATUS(jp_stream_new(16, 8, &lim, 0.001, JP_SHAPE_SINE, 10.0, start17, &s, msg,
                              sizeof msg),
                JP_OK);
