@@ -75,6 +75,7 @@ from jerkplan._jerkplan import (
     Stream,
     WindowFullError,
     __version__,
+    max_samples,
     plan_path,
     plan_segment,
 )
@@ -104,6 +105,7 @@ __all__ = [
     "Stream",
     "WindowFullError",
     "__version__",
+    "max_samples",
     "plan_path",
     "plan_segment",
 ]

@@ -35,6 +35,9 @@ PATH_PIECE_KINDS: tuple[str, ...]
 STATUSES: tuple[str, ...]
 PUSH_OUTCOMES: tuple[str, ...]
 MAX_SAMPLE_VALUES: int
+
+def max_samples(dim: int, oriented: bool = False) -> int:
+    """The most samples one ``sample``/``take`` call returns for ``dim`` axes."""
 MAX_CONTROL_POINTS: int
 LIMIT_RELATIVE: float
 __version__: str

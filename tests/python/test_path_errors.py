@@ -242,6 +242,7 @@ def test_too_many_samples_says_the_count_and_the_cap():
     # sample; the message says the count sample_count gives and that cap.
     path = jp.plan_path(PTS, LIM, tightness=0.1)
     count, cap = path.sample_count(1e-12), jp.MAX_SAMPLE_VALUES // (1 + 4 * path.dim)
+    assert cap == jp.max_samples(path.dim)
     words = rf"^period = 1e-12 gives {count} samples, more than the {cap} one call may return"
     with pytest.raises(ValueError, match=words):
         path.sample(1e-12)

@@ -44,7 +44,8 @@ typedef enum jp_error {
   JP_OK = 0,
   // An input is NaN or infinite.
   JP_NOT_FINITE = 1,
-  // A limit, a period or the tightness is zero or negative.
+  // A limit or a period is zero or negative, a tightness or a speed
+  // negative, a quaternion zero.
   JP_NOT_POSITIVE = 2,
   // A boundary speed exceeds the usable velocity limit of the shape.
   JP_SPEED_ABOVE_LIMIT = 3,
@@ -53,8 +54,7 @@ typedef enum jp_error {
   // The velocity change does not fit in the distance; the message gives
   // the needed distance and the reachable end speed.
   JP_INFEASIBLE = 5,
-  // The numbers would overflow or underflow a double (also: a sample
-  // count larger than `size_t`).
+  // The numbers would overflow or underflow a double.
   JP_OUT_OF_RANGE = 6,
   // An element of an array (way point, per-axis limit, ...) is NaN or
   // infinite; the message names its index.
@@ -251,7 +251,7 @@ typedef struct jp_control_point {
 
 // One set-point of a fixed-period sampling.
 typedef struct jp_sample {
-  // Time from the start: `k·dt`, or the duration for the last sample.
+  // Time from the start: `k·period`, or the duration for the last sample.
   double t;
   // Position.
   double p;
@@ -601,9 +601,10 @@ void jp_stream_free(struct jp_stream *s);
 // points are already ahead of the arm (push again once it has passed
 // one), `JP_STOPPING` while a `jp_stream_stop` is under way, and bad
 // input (`JP_WRONG_LENGTH`, `JP_NOT_FINITE_AT`, `JP_NOT_POSITIVE`,
-// `JP_REPEATS_PREVIOUS`, ...; the message names the argument). A stream from `jp_stream_new_oriented`
-// takes `jp_stream_push_oriented`: here it is `JP_WRONG_LENGTH` (no
-// orientation given). `msg` as for `jp_stream_new`.
+// `JP_REPEATS_PREVIOUS`, ...; the message names the argument). A stream
+// from `jp_stream_new_oriented` takes `jp_stream_push_oriented`: here it
+// is `JP_WRONG_LENGTH` (no orientation given). `msg` as for
+// `jp_stream_new`.
 //
 // # Safety
 // `s` is NULL or a live handle not in use by another thread; `point` is

@@ -19,7 +19,8 @@ pub enum jp_error {
     JP_OK = 0,
     /// An input is NaN or infinite.
     JP_NOT_FINITE = 1,
-    /// A limit, a period or the tightness is zero or negative.
+    /// A limit or a period is zero or negative, a tightness or a speed
+    /// negative, a quaternion zero.
     JP_NOT_POSITIVE = 2,
     /// A boundary speed exceeds the usable velocity limit of the shape.
     JP_SPEED_ABOVE_LIMIT = 3,
@@ -28,8 +29,7 @@ pub enum jp_error {
     /// The velocity change does not fit in the distance; the message gives
     /// the needed distance and the reachable end speed.
     JP_INFEASIBLE = 5,
-    /// The numbers would overflow or underflow a double (also: a sample
-    /// count larger than `size_t`).
+    /// The numbers would overflow or underflow a double.
     JP_OUT_OF_RANGE = 6,
     /// An element of an array (way point, per-axis limit, ...) is NaN or
     /// infinite; the message names its index.

@@ -55,7 +55,7 @@ pub struct jp_control_point {
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct jp_sample {
-    /// Time from the start: `k·dt`, or the duration for the last sample.
+    /// Time from the start: `k·period`, or the duration for the last sample.
     pub t: f64,
     /// Position.
     pub p: f64,

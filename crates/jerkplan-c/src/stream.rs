@@ -470,9 +470,10 @@ pub unsafe extern "C" fn jp_stream_free(s: *mut jp_stream) {
 /// points are already ahead of the arm (push again once it has passed
 /// one), `JP_STOPPING` while a `jp_stream_stop` is under way, and bad
 /// input (`JP_WRONG_LENGTH`, `JP_NOT_FINITE_AT`, `JP_NOT_POSITIVE`,
-/// `JP_REPEATS_PREVIOUS`, ...; the message names the argument). A stream from `jp_stream_new_oriented`
-/// takes `jp_stream_push_oriented`: here it is `JP_WRONG_LENGTH` (no
-/// orientation given). `msg` as for `jp_stream_new`.
+/// `JP_REPEATS_PREVIOUS`, ...; the message names the argument). A stream
+/// from `jp_stream_new_oriented` takes `jp_stream_push_oriented`: here it
+/// is `JP_WRONG_LENGTH` (no orientation given). `msg` as for
+/// `jp_stream_new`.
 ///
 /// # Safety
 /// `s` is NULL or a live handle not in use by another thread; `point` is

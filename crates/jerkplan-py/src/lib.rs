@@ -32,6 +32,7 @@ fn _jerkplan(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let shapes: Vec<&str> = jerkplan::Shape::ALL.iter().map(|s| s.name()).collect();
     m.add("SHAPES", pyo3::types::PyTuple::new(py, shapes)?)?;
     m.add("MAX_SAMPLE_VALUES", samples::MAX_SAMPLE_VALUES)?;
+    m.add_function(wrap_pyfunction!(samples::py_max_samples, m)?)?;
     // The core's names, for `Literal` types and checks: every string the
     // binding returns is one of these (tests/python/test_names.py).
     let names = |v: Vec<&'static str>| pyo3::types::PyTuple::new(py, v);

@@ -26,6 +26,20 @@ pub fn max_samples(dim: usize, oriented: bool) -> u64 {
     (MAX_SAMPLE_VALUES / per_sample).max(1)
 }
 
+/// The most samples one sampling call returns for a trajectory of ``dim``
+/// axes (with orientations or not): ``MAX_SAMPLE_VALUES`` over the numbers
+/// per sample (``1 + 4*dim``, 13 more with orientations). ``sample`` and
+/// ``take`` refuse beyond it, saying the count and this cap.
+///
+/// >>> import jerkplan as jp
+/// >>> jp.max_samples(1) == jp.MAX_SAMPLE_VALUES // 5
+/// True
+#[pyfunction]
+#[pyo3(name = "max_samples", signature = (dim, oriented = false))]
+pub fn py_max_samples(dim: usize, oriented: bool) -> u64 {
+    max_samples(dim, oriented)
+}
+
 /// The core's sample count over `duration` at `period`, refused beyond the
 /// cap for `dim` axes; as a `usize` for the allocations.
 pub fn checked_count(
