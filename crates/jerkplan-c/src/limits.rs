@@ -26,6 +26,15 @@ impl jp_limits {
             self.max_jerk,
         )?)
     }
+
+    /// As angular limits: errors name `angular_limits.vmax` and so on.
+    pub(crate) fn to_core_angular(self) -> Result<Limits, Failure> {
+        Ok(Limits::angular(
+            self.max_velocity,
+            self.max_acceleration,
+            self.max_jerk,
+        )?)
+    }
 }
 
 /// The acceleration template of the velocity ramps (SPEC §3). Functions

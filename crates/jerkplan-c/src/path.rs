@@ -242,7 +242,7 @@ pub unsafe extern "C" fn jp_path_plan(
                 let l = unsafe { input_ref(angular_limits, what) }?;
                 Some(Orientations {
                     quaternions,
-                    limits: l.to_core()?,
+                    limits: l.to_core_angular()?,
                 })
             }
         };

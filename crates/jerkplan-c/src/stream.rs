@@ -331,7 +331,7 @@ pub unsafe extern "C" fn jp_stream_new_oriented(
         let angular = unsafe { input_ref(angular_limits, "angular_limits is NULL") }?;
         // SAFETY: forwarded contract: `start_orientation` has 4 elements.
         let start_q = unsafe { quaternion(start_orientation, "start_orientation is NULL") }?;
-        let angular = angular.to_core()?;
+        let angular = angular.to_core_angular()?;
         // SAFETY: forwarded contract.
         unsafe {
             new_stream(

@@ -1,6 +1,7 @@
 //! Path planning time per way point for 10, 1,000 and 100,000 way points
 //! (linear growth expected: bounded work per way point), and sampling time
-//! per set-point, on random 3-D paths (norm limits, sine, tightness 0.05):
+//! per set-point (by `at` in a loop, and by the core's `Path::samples`), on
+//! random 3-D paths (norm limits, sine, tightness 0.05):
 //!
 //! ```text
 //! cargo bench -p jerkplan --bench path
@@ -60,6 +61,16 @@ fn bench(c: &mut Criterion) {
         b.iter(|| {
             for k in 0..count {
                 path.at(k as f64 * dt, &mut p, &mut v, &mut a, &mut j);
+            }
+            black_box(p)
+        })
+    });
+    // The core's sampler (the one sampling rule, what the bindings use).
+    g.bench_function("samples(), every 1 ms over a 1,000-way-point path", |b| {
+        let (mut p, mut v, mut a, mut j) = ([0.0; 3], [0.0; 3], [0.0; 3], [0.0; 3]);
+        b.iter(|| {
+            for s in path.samples(black_box(dt)).into_iter().flatten() {
+                s.state(&mut p, &mut v, &mut a, &mut j);
             }
             black_box(p)
         })

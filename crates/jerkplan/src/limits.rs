@@ -32,6 +32,23 @@ impl Limits {
         })
     }
 
+    /// [`Limits::new`] for angular limits (radians): the same checks, with
+    /// errors about `angular_limits.vmax` (and `amax`, `jmax`), so that a
+    /// binding that takes both kinds of limits as plain numbers names the
+    /// one that is wrong.
+    ///
+    /// ```
+    /// use jerkplan::Limits;
+    /// let e = Limits::angular(1.0, 0.0, 1.0).unwrap_err();
+    /// assert_eq!(e.to_string(), "angular_limits.amax must be positive, got 0.0");
+    /// ```
+    pub fn angular(max_velocity: f64, max_acceleration: f64, max_jerk: f64) -> Result<Self, Error> {
+        check_positive(max_velocity, Field::MaxAngularVelocity)?;
+        check_positive(max_acceleration, Field::MaxAngularAcceleration)?;
+        check_positive(max_jerk, Field::MaxAngularJerk)?;
+        Limits::new(max_velocity, max_acceleration, max_jerk)
+    }
+
     /// The velocity limit.
     pub const fn max_velocity(&self) -> f64 {
         self.v_max

@@ -437,6 +437,14 @@ static void path_errors(void) {
                             &path, msg, sizeof msg),
                JP_NULL_POINTER);
   CHECK(contains(msg, "angular_limits"));
+  {
+    /* The angular limits' own names, not the translation's. */
+    const jp_limits slow = {-1.0, 5.0, 50.0};
+    CHECK_STATUS(jp_path_plan(line3, 2, 3, &lim, 0.0, NULL, NULL, JP_SHAPE_SMOOTH, quats, &slow,
+                              &path, msg, sizeof msg),
+                 JP_NOT_POSITIVE);
+    CHECK(contains(msg, "angular_limits.vmax must be positive, got -1.0"));
+  }
   CHECK_STATUS(jp_path_plan(line3, 2, 3, &lim, 0.0, NULL, NULL, JP_SHAPE_SMOOTH, quats,
                             &angular, &path, msg, sizeof msg),
                JP_OK);
@@ -859,7 +867,7 @@ static void stream_oriented_errors(void) {
   CHECK_STATUS(stream_oriented_3d(8, &ANGULAR, zero_q, &s), JP_NOT_POSITIVE);
   CHECK(contains(msg, "start_orientation must not be the zero quaternion"));
   CHECK_STATUS(stream_oriented_3d(8, &zero_jerk, TURNS[0], &s), JP_NOT_POSITIVE);
-  CHECK(contains(msg, "jmax"));
+  CHECK(contains(msg, "angular_limits.jmax must be positive, got 0.0"));
   CHECK_STATUS(stream_oriented_3d(1, &ANGULAR, TURNS[0], &s), JP_WRONG_LENGTH);
   CHECK_STATUS(stream_oriented_3d(SIZE_MAX / 4, &ANGULAR, TURNS[0], &s), JP_INVALID_ARGUMENT);
   CHECK_STATUS(stream_oriented_3d(8, &ANGULAR, TURNS[0], NULL), JP_NULL_POINTER);
