@@ -50,7 +50,7 @@ AXIS_COLOURS = (
     "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf",
 )  # fmt: skip
 AXIS_LINESTYLES = ("-", "--", "-.", ":")
-PIECE_COLOURS = {"straight": "#1f77b4", "blend": "#ff7f0e"}
+PIECE_COLOURS = {"line": "#1f77b4", "blend": "#ff7f0e"}
 LIMIT_STYLE = {"color": "#555555", "linestyle": (0, (5, 3)), "linewidth": 1.0, "zorder": 1}
 NORM_COLOUR = "#222222"
 COMPARE_STYLE = {"color": "#8c8c8c", "linestyle": (0, (4, 2)), "linewidth": 1.2}

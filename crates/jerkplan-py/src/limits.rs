@@ -2,7 +2,6 @@
 
 use crate::errors;
 use crate::number::number;
-use jerkplan::{Error, Field};
 use pyo3::prelude::*;
 
 /// Velocity, acceleration and jerk limits, all finite and > 0.
@@ -46,16 +45,7 @@ impl Limits {
         let jmax = number(py, jmax, "jmax")?;
         jerkplan::Limits::new(vmax, amax, jmax)
             .map(|inner| Limits { inner })
-            .map_err(|e| match e {
-                Error::LimitOutOfRange { field, .. } => {
-                    errors::value_error(py, field.name(), e.to_string())
-                }
-                _ => errors::to_py(py, e, |f| match f {
-                    Field::MaxVelocity => vmax,
-                    Field::MaxAcceleration => amax,
-                    _ => jmax,
-                }),
-            })
+            .map_err(errors::core(py))
     }
 
     /// The velocity limit.

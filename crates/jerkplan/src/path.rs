@@ -82,7 +82,11 @@ impl<'a> AxisLimits<'a> {
             }
             for (index, &value) in s.iter().enumerate() {
                 if !value.is_finite() {
-                    return Err(Error::NotFiniteAt { field, index });
+                    return Err(Error::NotFiniteAt {
+                        field,
+                        index,
+                        value,
+                    });
                 }
                 if value <= 0.0 {
                     return Err(Error::OutOfDomainAt {
@@ -238,6 +242,24 @@ pub enum PieceKind {
     Line,
     /// A blend around an interior way point.
     Blend,
+}
+
+impl PieceKind {
+    /// Every kind, in the order of their C numbers.
+    pub const ALL: [PieceKind; 2] = [PieceKind::Line, PieceKind::Blend];
+
+    /// The stable name every binding uses: `line`, `blend`.
+    ///
+    /// ```
+    /// use jerkplan::path::PieceKind;
+    /// assert_eq!(PieceKind::Line.name(), "line");
+    /// ```
+    pub const fn name(self) -> &'static str {
+        match self {
+            PieceKind::Line => "line",
+            PieceKind::Blend => "blend",
+        }
+    }
 }
 
 /// One piece of a path in time.
@@ -428,6 +450,7 @@ fn plan<'a>(
     if !(start_speed >= 0.0) || !start_speed.is_finite() {
         return Err(Error::NotFinite {
             field: Field::Speed,
+            value: start_speed,
         });
     }
     if let Some(first) = plans.first_mut() {
@@ -595,10 +618,11 @@ pub fn validate(
     if n < 2 {
         return Err(Error::TooFewWaypoints { count: n });
     }
-    if let Some(index) = points.iter().position(|x| !x.is_finite()) {
+    if let Some((index, &value)) = points.iter().enumerate().find(|(_, x)| !x.is_finite()) {
         return Err(Error::NotFiniteAt {
             field: Field::Waypoint,
             index: index / dim,
+            value,
         });
     }
     // Headroom of 2 on the coordinates, as for segments: a point on a line
@@ -616,7 +640,7 @@ pub fn validate(
     if let PathLimits::PerAxis(axes) = limits {
         if axes.len() != dim {
             return Err(Error::WrongLength {
-                field: Field::AxisMaxVelocity,
+                field: Field::Limits,
                 expected: dim,
                 actual: axes.len(),
             });
@@ -625,6 +649,7 @@ pub fn validate(
     if !options.tightness.is_finite() {
         return Err(Error::NotFinite {
             field: Field::Tightness,
+            value: options.tightness,
         });
     }
     if options.tightness < 0.0 {
@@ -648,7 +673,11 @@ pub fn validate(
         for (index, &value) in s.iter().enumerate() {
             // A requested speed may be +inf ("no request"); nothing else.
             if value.is_nan() || (value.is_infinite() && field == Field::Tightness) {
-                return Err(Error::NotFiniteAt { field, index });
+                return Err(Error::NotFiniteAt {
+                    field,
+                    index,
+                    value,
+                });
             }
             if value < 0.0 {
                 return Err(Error::OutOfDomainAt {

@@ -60,6 +60,17 @@ pub enum Case {
 }
 
 impl Case {
+    /// Every case.
+    pub const ALL: [Case; 7] = [
+        Case::Empty,
+        Case::Linear,
+        Case::ReachesAmaxAndVmax,
+        Case::ReachesVmax,
+        Case::ReachesAmax,
+        Case::ReachesNeither,
+        Case::Reverses,
+    ];
+
     /// A stable name for bindings and files: `empty`, `linear`,
     /// `reaches-amax-and-vmax`, `reaches-vmax`, `reaches-amax`,
     /// `reaches-neither`, `reverses`.
@@ -96,6 +107,16 @@ pub enum Phase {
 }
 
 impl Phase {
+    /// Every phase.
+    pub const ALL: [Phase; 6] = [
+        Phase::AccelerationRampUp,
+        Phase::AccelerationCruise,
+        Phase::AccelerationRampDown,
+        Phase::VelocityCruise,
+        Phase::Brake,
+        Phase::StartJerkRelease,
+    ];
+
     /// `acceleration-ramp-up`, `acceleration-cruise`,
     /// `acceleration-ramp-down`, `velocity-cruise`, `brake`,
     /// `start-jerk-release`.
@@ -211,7 +232,7 @@ pub fn plan_segment_from(
         (start.j, Field::StartJerk),
     ] {
         if !value.is_finite() {
-            return Err(Error::NotFinite { field });
+            return Err(Error::NotFinite { field, value });
         }
     }
     let j1 = if shape == Shape::Smooth { start.j } else { 0.0 };

@@ -227,15 +227,17 @@ impl StreamSizes {
     /// an allocator).
     pub fn new(dim: usize, capacity: usize, oriented: bool) -> Result<Self, Error> {
         if dim == 0 || dim > MAX_STREAM_AXES {
+            // Named as corewords' stream does: the dimension is the start
+            // point's coordinate count, the window's size is `capacity`.
             return Err(Error::WrongLength {
-                field: Field::Dimension,
+                field: Field::Start,
                 expected: MAX_STREAM_AXES,
                 actual: dim,
             });
         }
         if capacity < 2 {
             return Err(Error::WrongLength {
-                field: Field::Storage,
+                field: Field::Capacity,
                 expected: 2,
                 actual: capacity,
             });

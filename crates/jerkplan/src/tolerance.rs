@@ -111,3 +111,10 @@ pub const STOP_LENGTH_RELATIVE: f64 = 1e-9;
 /// line of up to [`crate::stream::MAX_STREAM_AXES`] (16) axes sums them: 64
 /// ulps covers 16 axes with a factor 4 to spare.
 pub const STOP_POINT_ULPS: f64 = 64.0 * f64::EPSILON;
+
+/// The sampling rule's `ε` ([`crate::sampling`]): a tick `k·period` closer
+/// than `ε·period` to the end `T` is not sampled — `T` itself is, and the
+/// last interval is then at least `(1 − ε)·period`. Without it,
+/// `T/10` as the period can give ten ticks and `T` 2.2e-16 s apart (the
+/// tenth tick rounds just below `T`), which breaks finite differences.
+pub const SAMPLE_END_RELATIVE: f64 = 1e-9;

@@ -162,16 +162,18 @@ fn remaining_refusals() {
             ..
         })
     ));
-    assert_eq!(
+    assert!(matches!(
         plan_segment(f64::NAN, 1.0, 0.0, 0.0, 0.0, &lim, Shape::Sine),
         Err(Error::NotFinite {
-            field: Field::StartPosition
-        })
-    );
+            field: Field::StartPosition,
+            value,
+        }) if value.is_nan()
+    ));
     assert_eq!(
         plan_segment(0.0, 1.0, 0.0, 0.0, f64::INFINITY, &lim, Shape::Sine),
         Err(Error::NotFinite {
-            field: Field::StartAcceleration
+            field: Field::StartAcceleration,
+            value: f64::INFINITY,
         })
     );
     assert!(matches!(
@@ -184,7 +186,8 @@ fn remaining_refusals() {
     assert!(matches!(
         Limits::new(f64::INFINITY, 1.0, 1.0),
         Err(Error::NotFinite {
-            field: Field::MaxVelocity
+            field: Field::MaxVelocity,
+            value: f64::INFINITY,
         })
     ));
 }
@@ -255,7 +258,8 @@ fn sampler_ticks_and_final_instant() {
     assert!(matches!(
         seg.samples(f64::NAN),
         Err(Error::NotFinite {
-            field: Field::Period
+            field: Field::Period,
+            ..
         })
     ));
 }
