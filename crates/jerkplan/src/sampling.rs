@@ -321,7 +321,7 @@ mod tests {
         let lim = Limits::new(444.5, 2540.0, 79760.0).unwrap();
         for shape in Shape::ALL {
             for d in [1.0, 3.0, 300.0, 0.123] {
-                let seg = plan_segment(0.0, d, 0.0, 0.0, &lim, shape).unwrap();
+                let seg = plan_segment(0.0, d, 0.0, 0.0, 0.0, &lim, shape).unwrap();
                 let dt = seg.duration() / 10.0;
                 let mut n = 0u64;
                 let mut last = -1.0;

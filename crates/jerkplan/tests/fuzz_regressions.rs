@@ -80,11 +80,11 @@ fn underflowing_pulse_is_refused_not_a_jump() {
     let (p1, p2) = (-1.0, -1936.2030029296875);
     let lim = Limits::new(6.0, 5e-324, 1.328e-319).unwrap();
     assert_eq!(
-        plan_segment(p1, p2, -1.0, -1.0, &lim, Shape::Sine).unwrap_err(),
+        plan_segment(p1, p2, -1.0, -1.0, 0.0, &lim, Shape::Sine).unwrap_err(),
         Error::OutOfRange
     );
     let lim = Limits::new(6.0, 1.0, 1.0).unwrap();
-    let seg = plan_segment(p1, p2, -1.0, -1.0, &lim, Shape::Sine).unwrap();
+    let seg = plan_segment(p1, p2, -1.0, -1.0, 0.0, &lim, Shape::Sine).unwrap();
     let q = seg.pieces()[seg.pieces().len() - 1];
     assert!((q.at_local(q.duration).p - p2).abs() <= 1e-12 * p2.abs());
 }
@@ -143,7 +143,7 @@ fn a_move_shorter_than_any_duration_is_refused() {
     use jerkplan::{plan_segment, Error};
     let lim = Limits::new(1.753489880837805e156, 3.0, 10.0).unwrap();
     let v = -1.75346312470559e156;
-    let r = plan_segment(1e-300, 5e-324, v, v, &lim, Shape::Smooth);
+    let r = plan_segment(1e-300, 5e-324, v, v, 0.0, &lim, Shape::Smooth);
     assert_eq!(r.unwrap_err(), Error::OutOfRange);
 }
 
@@ -156,7 +156,7 @@ fn tiny_ramps_keep_the_jerk_limit() {
     use jerkplan::plan_segment;
     let lim = Limits::new(0.1, 0.1, 1e12).unwrap();
     for shape in Shape::ALL {
-        let seg = plan_segment(0.0, 2.225073856489667e-308, 0.0, 0.0, &lim, shape).unwrap();
+        let seg = plan_segment(0.0, 2.225073856489667e-308, 0.0, 0.0, 0.0, &lim, shape).unwrap();
         for q in seg.pieces() {
             let j = q.max_abs_jerk();
             assert!(j <= 1e12 * (1.0 + 1e-9), "{shape:?}: |j| {j:e}");
@@ -231,6 +231,7 @@ fn a_subnormal_piece_duration_is_refused() {
         3.64282754517e-312,
         v,
         v,
+        0.0,
         &lim,
         Shape::Sine,
     );
@@ -244,10 +245,18 @@ fn a_subnormal_piece_duration_is_refused() {
 fn subnormal_acceleration_or_jerk_limits_are_refused() {
     use jerkplan::{plan_segment, Error};
     let lim = Limits::new(12.47650146484375, 2.719843e-317, 1.1395117436693e-311).unwrap();
-    let r = plan_segment(0.00016705780029296875, 5.0, 1e-300, 0.0, &lim, Shape::Sine);
+    let r = plan_segment(
+        0.00016705780029296875,
+        5.0,
+        1e-300,
+        0.0,
+        0.0,
+        &lim,
+        Shape::Sine,
+    );
     assert_eq!(r.unwrap_err(), Error::OutOfRange);
     let lim = Limits::new(1.0, 1.0, 1e-310).unwrap();
-    let r = plan_segment(0.0, 5.0, 0.0, 0.0, &lim, Shape::Smooth);
+    let r = plan_segment(0.0, 5.0, 0.0, 0.0, 0.0, &lim, Shape::Smooth);
     assert_eq!(r.unwrap_err(), Error::OutOfRange);
     // fuzz/regressions/segment/crash-603e5a9b…: vmax = 5.4e-323, and the
     // cruise ran at 6e-323.
@@ -257,6 +266,7 @@ fn subnormal_acceleration_or_jerk_limits_are_refused() {
         2.2250738585072014e-308,
         4e-323,
         3.5e-323,
+        0.0,
         &lim,
         Shape::Sine,
     );
@@ -272,6 +282,6 @@ fn limits_at_the_subnormal_boundary_are_refused() {
     let t = f64::MIN_POSITIVE;
     let lim = Limits::new(t, 0.00015239410400390627, t).unwrap();
     let v = 1.1081571299410484e-308;
-    let r = plan_segment(-5e-324, 0.0, v, v, &lim, Shape::Sine);
+    let r = plan_segment(-5e-324, 0.0, v, v, 0.0, &lim, Shape::Sine);
     assert_eq!(r.unwrap_err(), Error::OutOfRange);
 }
