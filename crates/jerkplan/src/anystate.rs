@@ -95,7 +95,11 @@
 
 use crate::quintic::Quintic;
 use crate::shape::{Shape, ShapeData};
-use crate::tolerance::ROOT_MAX_ITERATIONS;
+use crate::tolerance::{
+    ANYSTATE_ACCEPT_RELATIVE, ANYSTATE_BOUND_RELATIVE, ANYSTATE_BOUND_SLACK, ANYSTATE_SECANT_FLOOR,
+    ANYSTATE_SECANT_STEP, ANYSTATE_SECANT_ULPS, POLYNOMIAL_ZERO_ULPS, ROOT_MAX_ITERATIONS,
+    ROOT_STEP_ULPS,
+};
 use core::ops::{Add, Mul, Sub};
 use libm::{fabs, sqrt};
 
@@ -501,7 +505,8 @@ pub(crate) fn solve(data: &ShapeData, r: &Request) -> Option<Solution> {
         // duration (and the part of the distance the acceleration makes).
         let scale = fabs(pb.d)
             + p.duration * (fabs(r.v1) + fabs(r.v2) + fabs(p.v_p) + fabs(r.a1) * p.duration);
-        let ok = p.duration.is_finite() && fabs(x - pb.d) <= 1e-10 * scale + r.d_round;
+        let ok = p.duration.is_finite()
+            && fabs(x - pb.d) <= ANYSTATE_ACCEPT_RELATIVE * scale + r.d_round;
 
         if ok && best.is_none_or(|b| p.duration < b.duration) {
             *best = Some(p);
@@ -601,8 +606,9 @@ pub(crate) fn solve(data: &ShapeData, r: &Request) -> Option<Solution> {
     }
     // A bound no faster plan can beat, with a margin far below any
     // tolerance on durations (the bounds are computed as the plans are).
-    let beaten =
-        |bound: f64, best: &Option<Plan>| best.is_some_and(|b| bound >= b.duration * (1.0 + 1e-12));
+    let beaten = |bound: f64, best: &Option<Plan>| {
+        best.is_some_and(|b| bound >= b.duration * (1.0 + ANYSTATE_BOUND_RELATIVE))
+    };
     for g in regimes.iter() {
         if beaten(g.bound, &best) {
             break;
@@ -637,7 +643,10 @@ fn polish(pb: &Problem, g: &Regime, tau: f64, iterations: &mut u32) -> Option<Pl
         Some((p, x - pb.d))
     };
     let (mut p, mut f) = at(tau)?;
-    let (mut t0, mut t1) = (tau, tau * (1.0 + 1e-7) + 1e-300);
+    let (mut t0, mut t1) = (
+        tau,
+        tau * (1.0 + ANYSTATE_SECANT_STEP) + ANYSTATE_SECANT_FLOOR,
+    );
     let (_, mut f0) = (p, f);
     let mut f1 = at(t1).map_or(f64::NAN, |(_, f)| f);
     for _ in 0..8 {
@@ -652,7 +661,7 @@ fn polish(pb: &Problem, g: &Regime, tau: f64, iterations: &mut u32) -> Option<Pl
             f = f2;
         }
         (t0, f0, t1, f1) = (t1, f1, t2, f2);
-        if fabs(t1 - t0) <= 4.0 * f64::EPSILON * fabs(t1) {
+        if fabs(t1 - t0) <= ANYSTATE_SECANT_ULPS * fabs(t1) {
             break;
         }
     }
@@ -819,7 +828,9 @@ fn plan_at(
             (s2 * (pb.v2 - tau) - c).max(0.0),
         ),
     };
-    if !(fabs(v_p) <= pb.v_max * (1.0 + 1e-12)) || !(alpha2 <= 1.0 + 1e-12) {
+    if !(fabs(v_p) <= pb.v_max * (1.0 + ANYSTATE_BOUND_SLACK))
+        || !(alpha2 <= 1.0 + ANYSTATE_BOUND_SLACK)
+    {
         return None;
     }
     Some(Plan {
@@ -875,7 +886,7 @@ pub(crate) fn roots_in(p: &Poly, lo: f64, hi: f64, out: &mut [f64; 6]) -> (usize
                 size = size.max(fabs(c) * xi);
                 xi *= fabs(x);
             }
-            64.0 * f64::EPSILON * size
+            POLYNOMIAL_ZERO_ULPS * size
         };
         let push = |x: f64, next: &mut [f64; 6], m: &mut usize| {
             if *m < 6 && (*m == 0 || next.get(*m - 1).is_none_or(|&l| x > l)) {
@@ -944,7 +955,7 @@ fn monotone_root(q: &Poly, dq: &Poly, mut a: f64, mut b: f64, fa: f64) -> (f64, 
         } else {
             0.5 * (a + b)
         };
-        if fabs(next - x) <= 2.0 * f64::EPSILON * fabs(x) || b - a <= 2.0 * f64::EPSILON * fabs(x) {
+        if fabs(next - x) <= ROOT_STEP_ULPS * fabs(x) || b - a <= ROOT_STEP_ULPS * fabs(x) {
             return (next, it);
         }
         x = next;

@@ -99,16 +99,9 @@ impl Limits {
     }
 }
 
-/// Smallest magnitude [`Limits::new`] accepts for the limits and for the
-/// quantities derived from them alone. 1e-100 leaves 200 decades below it
-/// before a double's smallest normal number (2.2e-308): room for a
-/// request's own distances and speeds, and for the products of the planner
-/// (the quintic's coefficients reach `jmax³/amax²` times such factors).
-pub const DERIVED_MIN: f64 = 1e-100;
-
-/// Largest magnitude [`Limits::new`] accepts for the limits and the
-/// quantities derived from them (200 decades below `f64::MAX`, 1.8e308).
-pub const DERIVED_MAX: f64 = 1e100;
+// The range of the limits and their derived quantities, named (with why
+// their values) in `tolerance` and re-exported here beside `Limits::new`.
+pub use crate::tolerance::{DERIVED_MAX, DERIVED_MIN};
 
 /// The acceleration limits that keep `amax`, `vmax/amax` and `vmax²/amax`
 /// within `[DERIVED_MIN, DERIVED_MAX]` (for `vmax` within it, never empty).

@@ -15,7 +15,10 @@ use crate::peak;
 use crate::quintic::{Quintic, State};
 use crate::ramp::RampKinematics;
 use crate::shape::{Shape, ShapeData};
-use crate::tolerance::{DISTANCE_RELATIVE, PEAK_RISE_RELATIVE, PIECE_DURATION_RELATIVE};
+use crate::tolerance::{
+    ANYSTATE_DISTANCE_ULPS, DISTANCE_RELATIVE, LIMIT_NORMAL_MIN, PEAK_RISE_RELATIVE,
+    PIECE_DURATION_RELATIVE,
+};
 use libm::{fabs, sqrt};
 
 /// Most quintics in a segment: the thesis's 3 per velocity ramp and one
@@ -300,7 +303,7 @@ pub(crate) fn plan_monotone(
     // Headroom of a full mantissa above the subnormals: a limit at
     // MIN_POSITIVE itself was exceeded by 3.6e-8 (its evaluation is
     // subnormal arithmetic).
-    let subnormal = |x: f64| !(x >= f64::MIN_POSITIVE / f64::EPSILON);
+    let subnormal = |x: f64| !(x >= LIMIT_NORMAL_MIN);
     if !direct.is_finite()
         || !k.t_max.is_finite()
         || !(k.dv_min > 0.0)
@@ -502,7 +505,7 @@ fn plan_any(
         a1: (st.a / a_max).clamp(-1.0, 1.0),
         v2: v2 / v_u,
         d: (p2 - st.p) / x_u,
-        d_round: 4.0 * f64::EPSILON * fabs(p2).max(fabs(st.p)) / x_u,
+        d_round: ANYSTATE_DISTANCE_ULPS * fabs(p2).max(fabs(st.p)) / x_u,
         v_max: v_max / v_u,
         variant_first,
         variant_last,

@@ -111,3 +111,70 @@ pub const STOP_LENGTH_RELATIVE: f64 = 1e-9;
 /// line of up to [`crate::stream::MAX_STREAM_AXES`] (16) axes sums them: 64
 /// ulps covers 16 axes with a factor 4 to spare.
 pub const STOP_POINT_ULPS: f64 = 64.0 * f64::EPSILON;
+
+// ---- Segments from any state (design §8, `anystate`) ----------------------
+
+/// Round-off of a segment's distance `p2 − p1`, in ulps of the larger
+/// position: the subtraction and the scaling to unit limits each round by
+/// an ulp; 4 leaves room for both and for the start state's own rounding.
+pub const ANYSTATE_DISTANCE_ULPS: f64 = 4.0 * f64::EPSILON;
+
+/// A candidate plan is accepted when its distance matches `D` to this
+/// fraction of the motion's distance scale (D plus every speed times the
+/// duration): the regime's polynomial root is exact to a few ulps, but the
+/// plan's distance is summed over up to 13 pieces whose terms cancel
+/// (overshoot and return), which costs up to ~1e-13 of the scale; 1e-10
+/// leaves room for that, and the last control point is then set exactly.
+pub const ANYSTATE_ACCEPT_RELATIVE: f64 = 1e-10;
+
+/// A regime whose duration lower bound is within this fraction above the
+/// best plan found cannot beat it (the bounds are computed as the plans are,
+/// so they agree to round-off; far below any duration tolerance).
+pub const ANYSTATE_BOUND_RELATIVE: f64 = 1e-12;
+
+/// The secant polish of a regime's root starts from `τ` and `τ·(1 + this)`:
+/// a step far above the root's round-off (so the secant slope is not noise)
+/// and far below the root's distance to the regime's ends.
+pub const ANYSTATE_SECANT_STEP: f64 = 1e-7;
+
+/// And from `τ = 0` a step of this (any positive number far below every
+/// root's scale, yet a normal double).
+pub const ANYSTATE_SECANT_FLOOR: f64 = 1e-300;
+
+/// The secant polish stops when two iterates are within this many ulps of
+/// each other: the root is then as exact as a double holds it.
+pub const ANYSTATE_SECANT_ULPS: f64 = 4.0 * f64::EPSILON;
+
+/// A junction speed may exceed `vmax` (and a regime's saturation fraction
+/// 1) by this fraction: the speeds are computed from the root and agree with
+/// their bounds to a few ulps; the final plan is then checked against the
+/// limits exactly.
+pub const ANYSTATE_BOUND_SLACK: f64 = 1e-12;
+
+/// A polynomial's value below this many ulps of the size of its terms is
+/// zero (root isolation in `anystate`): the evaluation's round-off, Horner
+/// over degree ≤ 6 with coefficients of mixed signs, stays within it.
+pub const POLYNOMIAL_ZERO_ULPS: f64 = 64.0 * f64::EPSILON;
+
+/// Newton/bisection on an isolated root stops when the step, or the
+/// bracket, is within this many ulps of the root.
+pub const ROOT_STEP_ULPS: f64 = 2.0 * f64::EPSILON;
+
+// ---- Limits (design §7) -----------------------------------------------------
+
+/// Smallest magnitude [`crate::Limits::new`] accepts for the limits and for the
+/// quantities derived from them alone. 1e-100 leaves 200 decades below it
+/// before a double's smallest normal number (2.2e-308): room for a
+/// request's own distances and speeds, and for the products of the planner
+/// (the quintic's coefficients reach `jmax³/amax²` times such factors).
+pub const DERIVED_MIN: f64 = 1e-100;
+
+/// Largest magnitude [`crate::Limits::new`] accepts for the limits and the
+/// quantities derived from them (200 decades below `f64::MAX`, 1.8e308).
+pub const DERIVED_MAX: f64 = 1e100;
+
+/// A usable limit below this is refused: a subnormal limit has too few
+/// significant bits for the relative [`LIMIT_RELATIVE`] of design §7 (found by
+/// `fuzz/`), so a full mantissa of headroom above the subnormals,
+/// `MIN_POSITIVE / EPSILON` (about 1e-292).
+pub const LIMIT_NORMAL_MIN: f64 = f64::MIN_POSITIVE / f64::EPSILON;
