@@ -145,10 +145,10 @@ pub const ANYSTATE_SECANT_FLOOR: f64 = 1e-300;
 /// each other: the root is then as exact as a double holds it.
 pub const ANYSTATE_SECANT_ULPS: f64 = 4.0 * f64::EPSILON;
 
-/// A junction speed may exceed `vmax` (and a regime's saturation fraction
-/// 1) by this fraction: the speeds are computed from the root and agree with
-/// their bounds to a few ulps; the final plan is then checked against the
-/// limits exactly.
+/// A junction speed may exceed `vmax`, and a regime's saturation fraction
+/// its bound of one, by this fraction: the speeds are computed from the root
+/// and agree with their bounds to a few ulps; the final plan is then checked
+/// against the limits exactly.
 pub const ANYSTATE_BOUND_SLACK: f64 = 1e-12;
 
 /// A polynomial's value below this many ulps of the size of its terms is
