@@ -20,7 +20,7 @@
 int main(void) {
   jp_limits lim = {444.5, 2540.0, 79760.0};
   jp_segment *seg = NULL;
-  if (jp_segment_plan(0.0, 300.0, 0.0, 0.0, lim, JP_SHAPE_SINE, &seg, NULL, 0) != JP_OK) {
+  if (jp_segment_plan(0.0, 300.0, 0.0, 0.0, 0.0, lim, JP_SHAPE_SINE, &seg, NULL, 0) != JP_OK) {
     return 1;
   }
   seg = NULL; /* defect 1: the handle is lost, never freed */
