@@ -166,8 +166,11 @@ impl jerkplan::storage::Memory for VecMemory {
 
 #[test]
 fn sizes_are_checked_once_with_typed_errors() {
+    // The dimension is the start point's coordinate count, and the error
+    // names the argument the Python stream takes (`start`, as corewords'
+    // stream does); the window's size is `capacity`.
     let dim_error = |dim| Error::WrongLength {
-        field: Field::Dimension,
+        field: Field::Start,
         expected: MAX_STREAM_AXES,
         actual: dim,
     };
@@ -176,7 +179,7 @@ fn sizes_are_checked_once_with_typed_errors() {
     assert_eq!(
         StreamSizes::new(3, 1, false),
         Err(Error::WrongLength {
-            field: Field::Storage,
+            field: Field::Capacity,
             expected: 2,
             actual: 1
         })
