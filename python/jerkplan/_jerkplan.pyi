@@ -14,8 +14,11 @@ CaseName = Literal[
     "reaches-vmax",
     "reaches-amax",
     "reaches-neither",
+    "reverses",
 ]
 PieceKind = Literal[
+    "brake",
+    "start-jerk-release",
     "acceleration-ramp-up",
     "acceleration-cruise",
     "acceleration-ramp-down",

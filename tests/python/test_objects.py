@@ -37,7 +37,7 @@ def quiet():
         (lambda: jp.plan_segment(HUGE, 1, limits=LIM), "p1"),
         (lambda: jp.plan_segment(0, 1, v2=-HUGE, limits=LIM), "v2"),
         (lambda: jp.plan_segment(0, 1, limits=LIM).at(HUGE), "t"),
-        (lambda: jp.plan_segment(0, 1, limits=LIM).sample(HUGE), "dt"),
+        (lambda: jp.plan_segment(0, 1, limits=LIM).sample(HUGE), "period"),
         (lambda: jp.plan_path([[0, 0], [1, HUGE]], LIM), "points"),
         (lambda: jp.plan_path([0, HUGE], LIM), "points"),
         (lambda: jp.plan_path([[0, 0], [1, 1]], LIM, tightness=HUGE), "tightness"),
