@@ -32,7 +32,7 @@ def test_no_reference_outside_the_repository():
         f"{p.relative_to(REPO)}: {m.group(0)}"
         for p in repo_text_files()
         if p.resolve() != me
-        for m in re.finditer(r"shared/(?:SPEC|seed)\S*|design §\d", p.read_text(errors="replace"))
+        for m in re.finditer(r"shared/(?:SPEC|seed)\S*|SPEC §\d", p.read_text(errors="replace"))
     ]
     assert offenders == []
 
