@@ -37,8 +37,11 @@ if [ "${JERKPLAN_MEMCHECK:-0}" = 1 ]; then
     echo "JERKPLAN_MEMCHECK=1 but valgrind is not installed" >&2
     exit 1
   }
+  # One suppression, explained in the file: an optimiser artefact in
+  # Stream::next at opt-level 3 (0 errors at opt-level 0).
   memcheck=(valgrind --error-exitcode=99 --leak-check=full
-    --errors-for-leak-kinds=definite,indirect --show-leak-kinds=definite,indirect)
+    --errors-for-leak-kinds=definite,indirect --show-leak-kinds=definite,indirect
+    --suppressions="$crate/tests/c/memcheck.supp")
   echo "== every program below runs under: ${memcheck[*]}"
 fi
 run() {
