@@ -131,25 +131,36 @@ fn norm(x: &[f64]) -> f64 {
 
 /// The design §7 promises on a planned segment that starts at `start` =
 /// (p, v, a) and was asked to end at `end` = (p, v), at rest acceleration:
-/// finite everywhere; at most 7 quintics joined at control points where
+/// finite everywhere; at most `MAX_PIECES` quintics (7 from the thesis's
+/// states, up to 13 with a brake and a start-jerk release) joined at control points where
 /// p, v, a are continuous; |v|, |a|, |j| within the limits (relative
 /// [`LIMIT_RELATIVE`]) at every sample and at the analytic extrema of every
 /// quintic; the end state exact at `T` and at the last sample.
 ///
 /// A start beyond a limit (a planner that brakes into it first, design §8)
-/// raises that bound to the start's own magnitude.
+/// raises that bound to the start's own magnitude; a start whose speed and
+/// acceleration carry it beyond vmax whatever the jerk does (|v1 + a1·|a1|/(2 jmax)|,
+/// the constant-jerk brake's unavoidable peak) raises the velocity bound to that.
 pub fn check_segment(seg: &Segment, lim: &Limits, start: [f64; 3], end: [f64; 2], samples: u16) {
     let what = || format!("start {start:?} end {end:?} {lim:?} {seg:?}");
     let t_end = seg.duration();
     assert!(t_end.is_finite() && t_end >= 0.0, "duration: {}", what());
     assert!(seg.peak_velocity().is_finite(), "peak: {}", what());
-    let vb = lim.max_velocity().max(start[1].abs()).max(end[1].abs()) * LIMIT_FACTOR;
+    let carried = start[1] + start[2] * start[2].abs() / (2.0 * lim.max_jerk());
+    let vb = lim
+        .max_velocity()
+        .max(start[1].abs())
+        .max(carried.abs())
+        .max(end[1].abs())
+        * LIMIT_FACTOR;
     let ab = lim.max_acceleration().max(start[2].abs()) * LIMIT_FACTOR;
     let jb = lim.max_jerk() * LIMIT_FACTOR;
     let pieces = seg.pieces();
     let cps = seg.control_points();
     assert!(
-        !pieces.is_empty() && pieces.len() <= 7 && cps.len() == pieces.len() + 1,
+        !pieces.is_empty()
+            && pieces.len() <= jerkplan::segment::MAX_PIECES
+            && cps.len() == pieces.len() + 1,
         "{} pieces, {} control points: {}",
         pieces.len(),
         cps.len(),
