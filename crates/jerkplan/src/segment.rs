@@ -16,8 +16,8 @@ use crate::quintic::{Quintic, State};
 use crate::ramp::RampKinematics;
 use crate::shape::{Shape, ShapeData};
 use crate::tolerance::{
-    ANYSTATE_DISTANCE_ULPS, DISTANCE_RELATIVE, LIMIT_NORMAL_MIN, PEAK_RISE_RELATIVE,
-    PIECE_DURATION_RELATIVE,
+    ANYSTATE_DISTANCE_ULPS, ANYSTATE_END_RELATIVE, DISTANCE_RELATIVE, LIMIT_NORMAL_MIN,
+    PEAK_RISE_RELATIVE, PIECE_DURATION_RELATIVE,
 };
 use libm::{fabs, sqrt};
 
@@ -563,6 +563,20 @@ fn plan_any(
     seg.duration = b.t;
     seg.v_peak = pl.v_p * v_u;
     seg.iterations = sol.iterations;
+    // The accumulated end must be (p2, v2) to round-off of the motion's
+    // scale before the exact values replace it: a plan whose excursion is so
+    // large that f64 cannot bring it back to p2 (found by `fuzz/`: a start
+    // acceleration 1.6e10 × amax braked over 1.6e10 s travelled 6e37 and
+    // missed p2 = −1.3e-13 by as much) is out of range, not a jump.
+    let cps = seg.control_points();
+    let v_scale = cps.iter().fold(fabs(v2), |m, c| m.max(fabs(c.v)));
+    // Positions and the travel (speed × duration) set the round-off scale.
+    let scale = cps.iter().fold(fabs(p2), |m, c| m.max(fabs(c.p))) + v_scale * b.t;
+    if !(fabs(b.state.p - p2) <= ANYSTATE_END_RELATIVE * scale)
+        || !(fabs(b.state.v - v2) <= ANYSTATE_END_RELATIVE * v_scale)
+    {
+        return Err(Error::OutOfRange);
+    }
     if let Some(last) = seg.points.get_mut(seg.n_pieces) {
         *last = ControlPoint {
             t: b.t,

@@ -127,6 +127,13 @@ pub const ANYSTATE_DISTANCE_ULPS: f64 = 4.0 * f64::EPSILON;
 /// leaves room for that, and the last control point is then set exactly.
 pub const ANYSTATE_ACCEPT_RELATIVE: f64 = 1e-10;
 
+/// An any-state plan's accumulated end may differ from the exact `(p2, v2)`
+/// by this fraction of the motion's largest position (speed) before the
+/// exact values replace it: the accumulation over up to 13 pieces rounds by
+/// a few ulps of the scale each, far below 1e-9 ([`LIMIT_RELATIVE`]); more
+/// means f64 cannot represent the plan (refused as out of range).
+pub const ANYSTATE_END_RELATIVE: f64 = 1e-9;
+
 /// A regime whose duration lower bound is within this fraction above the
 /// best plan found cannot beat it (the bounds are computed as the plans are,
 /// so they agree to round-off; far below any duration tolerance).
