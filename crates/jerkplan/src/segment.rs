@@ -570,11 +570,35 @@ fn plan_any(
     // missed p2 = −1.3e-13 by as much) is out of range, not a jump.
     let cps = seg.control_points();
     let v_scale = cps.iter().fold(fabs(v2), |m, c| m.max(fabs(c.v)));
-    // Positions and the travel (speed × duration) set the round-off scale.
-    let scale = cps.iter().fold(fabs(p2), |m, c| m.max(fabs(c.p))) + v_scale * b.t;
-    if !(fabs(b.state.p - p2) <= ANYSTATE_END_RELATIVE * scale)
-        || !(fabs(b.state.v - v2) <= ANYSTATE_END_RELATIVE * v_scale)
-    {
+    // Round-off scale: the positions before the end, and the travel (each
+    // piece's larger end speed times its duration).
+    let before = cps.get(..seg.n_pieces).unwrap_or(&[]);
+    let travel: f64 = seg
+        .pieces()
+        .iter()
+        .zip(cps.iter().zip(cps.iter().skip(1)))
+        .map(|(q, (a, b))| fabs(a.v).max(fabs(b.v)) * q.duration)
+        .sum();
+    let scale = before.iter().fold(fabs(p2), |m, c| m.max(fabs(c.p))) + travel;
+    // Each piece, evaluated at its end, must reach the next control point
+    // (the last one: (p2, v2)): its own quintic far from its start (a
+    // duration of 1e52 s) can round beyond the plan.
+    let joins = seg
+        .pieces()
+        .iter()
+        .zip(cps.iter().skip(1))
+        .enumerate()
+        .all(|(i, (q, c))| {
+            let end = q.at_local(q.duration);
+            let (p, v) = if i + 1 == seg.n_pieces {
+                (p2, v2)
+            } else {
+                (c.p, c.v)
+            };
+            fabs(end.p - p) <= ANYSTATE_END_RELATIVE * scale
+                && fabs(end.v - v) <= ANYSTATE_END_RELATIVE * v_scale
+        });
+    if !joins {
         return Err(Error::OutOfRange);
     }
     if let Some(last) = seg.points.get_mut(seg.n_pieces) {
