@@ -558,7 +558,14 @@ fn plan_any(
     }
     let mut seg = b.seg;
     if seg.n_pieces == 0 {
-        return Ok(Segment::empty(p2, v2, shape));
+        // No piece: the start is the end, or every piece's duration
+        // underflowed and the start cannot move to the end (found by
+        // `fuzz/`: p1 = 3.3e-316, p2 = 0 jumped): out of range, not a jump.
+        return if start.p == p2 && start.v == v2 {
+            Ok(Segment::empty(p2, v2, shape))
+        } else {
+            Err(Error::OutOfRange)
+        };
     }
     seg.duration = b.t;
     seg.v_peak = pl.v_p * v_u;
