@@ -561,7 +561,7 @@ fn plan_any(
         // No piece: the start is the end, or every piece's duration
         // underflowed and the start cannot move to the end (found by
         // `fuzz/`: p1 = 3.3e-316, p2 = 0 jumped): out of range, not a jump.
-        return if start.p == p2 && start.v == v2 {
+        return if start.p == p2 && start.v == v2 && start.a == 0.0 {
             Ok(Segment::empty(p2, v2, shape))
         } else {
             Err(Error::OutOfRange)
