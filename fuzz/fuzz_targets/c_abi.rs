@@ -349,9 +349,9 @@ unsafe fn step(w: &mut World, op: &Op) {
                         p: 0.0,
                         v: 0.0,
                         a: 0.0,
-                    }; 8];
+                    }; jerkplan::segment::MAX_PIECES + 1];
                     let mut n = 0usize;
-                    let st = jp_segment_control_points(out, cps.as_mut_ptr(), 8, &mut n);
+                    let st = jp_segment_control_points(out, cps.as_mut_ptr(), cps.len(), &mut n);
                     assert_eq!(st, jp_status::JP_OK);
                     let want = seg.control_points();
                     assert_eq!(n, want.len());

@@ -13,9 +13,10 @@ const P1: usize = 0;
 const P2: usize = 1;
 const V1: usize = 2;
 const V2: usize = 3;
-/// The start acceleration issue 8 adds to `plan_segment`: drawn already,
-/// checked as the first control point's acceleration, and zeroed (the
-/// planner's start acceleration today) on the line marked below.
+/// The start acceleration: drawn always, passed to the planner only with
+/// `JERKPLAN_FUZZ_ANYSTATE=1` (the any-state planner of design §8, whose
+/// open findings are in `fuzz/open/segment/`, docs/fuzzing.md); otherwise 0,
+/// the thesis's states, which the CI run fuzzes.
 const A1: usize = 4;
 
 #[derive(Arbitrary, Debug)]
@@ -38,6 +39,9 @@ fuzz_target!(|input: Input| {
     };
     let shape = shape(input.shape);
     let mut s = input.scalars.map(Num::get);
+    if std::env::var_os("JERKPLAN_FUZZ_ANYSTATE").is_none() {
+        s[A1] = 0.0;
+    }
     if let Some(f) = input.feasible_speeds {
         let vu = shape.usable_max_velocity(&lim);
         let sign = if s[P2] >= s[P1] { 1.0 } else { -1.0 };
