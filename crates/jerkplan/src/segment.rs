@@ -16,8 +16,8 @@ use crate::quintic::{Quintic, State};
 use crate::ramp::RampKinematics;
 use crate::shape::{Shape, ShapeData};
 use crate::tolerance::{
-    ANYSTATE_DISTANCE_ULPS, DISTANCE_RELATIVE, LIMIT_NORMAL_MIN, PEAK_RISE_RELATIVE,
-    PIECE_DURATION_RELATIVE,
+    ANYSTATE_DISTANCE_ULPS, ANYSTATE_END_RELATIVE, DISTANCE_RELATIVE, LIMIT_NORMAL_MIN,
+    PEAK_RISE_RELATIVE, PIECE_DURATION_RELATIVE,
 };
 use libm::{fabs, sqrt};
 
@@ -579,11 +579,56 @@ fn plan_any(
     }
     let mut seg = b.seg;
     if seg.n_pieces == 0 {
-        return Ok(Segment::empty(p2, v2, shape));
+        // No piece: the start is the end, or every piece's duration
+        // underflowed and the start cannot move to the end (found by
+        // `fuzz/`: p1 = 3.3e-316, p2 = 0 jumped): out of range, not a jump.
+        return if start.p == p2 && start.v == v2 && start.a == 0.0 {
+            Ok(Segment::empty(p2, v2, shape))
+        } else {
+            Err(Error::OutOfRange)
+        };
     }
     seg.duration = b.t;
     seg.v_peak = pl.v_p * v_u;
     seg.iterations = sol.iterations;
+    // The accumulated end must be (p2, v2) to round-off of the motion's
+    // scale before the exact values replace it: a plan whose excursion is so
+    // large that f64 cannot bring it back to p2 (found by `fuzz/`: a start
+    // acceleration 1.6e10 × amax braked over 1.6e10 s travelled 6e37 and
+    // missed p2 = −1.3e-13 by as much) is out of range, not a jump.
+    let cps = seg.control_points();
+    let v_scale = cps.iter().fold(fabs(v2), |m, c| m.max(fabs(c.v)));
+    // Round-off scale: the positions before the end, and the travel (each
+    // piece's larger end speed times its duration).
+    let before = cps.get(..seg.n_pieces).unwrap_or(&[]);
+    let travel: f64 = seg
+        .pieces()
+        .iter()
+        .zip(cps.iter().zip(cps.iter().skip(1)))
+        .map(|(q, (a, b))| fabs(a.v).max(fabs(b.v)) * q.duration)
+        .sum();
+    let scale = before.iter().fold(fabs(p2), |m, c| m.max(fabs(c.p))) + travel;
+    // Each piece, evaluated at its end, must reach the next control point
+    // (the last one: (p2, v2)): its own quintic far from its start (a
+    // duration of 1e52 s) can round beyond the plan.
+    let joins = seg
+        .pieces()
+        .iter()
+        .zip(cps.iter().skip(1))
+        .enumerate()
+        .all(|(i, (q, c))| {
+            let end = q.at_local(q.duration);
+            let (p, v) = if i + 1 == seg.n_pieces {
+                (p2, v2)
+            } else {
+                (c.p, c.v)
+            };
+            fabs(end.p - p) <= ANYSTATE_END_RELATIVE * scale
+                && fabs(end.v - v) <= ANYSTATE_END_RELATIVE * v_scale
+        });
+    if !joins {
+        return Err(Error::OutOfRange);
+    }
     if let Some(last) = seg.points.get_mut(seg.n_pieces) {
         *last = ControlPoint {
             t: b.t,
