@@ -22,13 +22,13 @@ use core::ptr::{null, null_mut};
 
 use arbitrary::Arbitrary;
 use jerkplan::{plan_segment, Limits};
+use jerkplan_c::error::jp_error_name;
 use jerkplan_c::path::{jp_path_plan, *};
 use jerkplan_c::segment::*;
-use jerkplan_c::status::jp_status_name;
 use jerkplan_c::stream::*;
 use jerkplan_c::{
-    jp_angular_state, jp_control_point, jp_limits, jp_path, jp_path_limits, jp_path_piece,
-    jp_sample, jp_segment, jp_setpoint, jp_state, jp_status, jp_stream, jp_version,
+    jp_angular_state, jp_control_point, jp_error, jp_limits, jp_path, jp_path_limits,
+    jp_path_piece, jp_sample, jp_segment, jp_setpoint, jp_state, jp_stream, jp_version,
     jp_waypoint_info,
 };
 use jerkplan_fuzz::{Bounds, Num};
@@ -196,8 +196,8 @@ fn pick<T>(v: &[T], which: u8) -> Option<&T> {
 /// No export may end in its panic boundary (the core never panics; under
 /// libFuzzer a panic aborts before the boundary catches it anyway, so this
 /// also guards a build where it would be caught).
-fn known(s: jp_status) -> jp_status {
-    assert!(s != jp_status::JP_PANIC, "a panic reached the C boundary");
+fn known(s: jp_error) -> jp_error {
+    assert!(s != jp_error::JP_PANIC, "a panic reached the C boundary");
     s
 }
 
@@ -231,7 +231,7 @@ impl MsgBuf {
 
     /// NUL-terminated within `len`, nothing written past it, empty on
     /// success.
-    fn check(&self, s: jp_status) {
+    fn check(&self, s: jp_error) {
         if self.null || self.len == 0 {
             assert!(self.buf.iter().all(|b| *b == CANARY), "msg written");
             return;
@@ -243,7 +243,7 @@ impl MsgBuf {
             self.buf[self.len..].iter().all(|b| *b == CANARY),
             "msg written past msg_len"
         );
-        if s == jp_status::JP_OK {
+        if s == jp_error::JP_OK {
             assert_eq!(nul, Some(0), "msg not empty on success");
         } else {
             let nul = nul.unwrap_or(0);
@@ -326,7 +326,7 @@ unsafe fn step(w: &mut World, op: &Op) {
             ));
             m.check(s);
             if *out_null {
-                assert_eq!(s, jp_status::JP_NULL_POINTER);
+                assert_eq!(s, jp_error::JP_NULL_POINTER);
                 return;
             }
             // The binding only translates: the core decides the same, with
@@ -342,7 +342,7 @@ unsafe fn step(w: &mut World, op: &Op) {
                 })
             });
             match (s, core) {
-                (jp_status::JP_OK, Ok(Some((l, Ok(seg))))) => {
+                (jp_error::JP_OK, Ok(Some((l, Ok(seg))))) => {
                     assert!(!out.is_null());
                     let mut cps = [jp_control_point {
                         t: 0.0,
@@ -352,7 +352,7 @@ unsafe fn step(w: &mut World, op: &Op) {
                     }; jerkplan::segment::MAX_PIECES + 1];
                     let mut n = 0usize;
                     let st = jp_segment_control_points(out, cps.as_mut_ptr(), cps.len(), &mut n);
-                    assert_eq!(st, jp_status::JP_OK);
+                    assert_eq!(st, jp_error::JP_OK);
                     let want = seg.control_points();
                     assert_eq!(n, want.len());
                     for (c, k) in cps[..n].iter().zip(want) {
@@ -363,11 +363,11 @@ unsafe fn step(w: &mut World, op: &Op) {
                     }
                     w.segments.push((out, l));
                 }
-                (s, Err(e) | Ok(Some((_, Err(e))))) if s != jp_status::JP_OK => {
+                (s, Err(e) | Ok(Some((_, Err(e))))) if s != jp_error::JP_OK => {
                     assert!(out.is_null(), "*out not NULL on failure");
-                    assert_eq!(s, jp_status::from_core(&e), "{e:?}");
+                    assert_eq!(s, jp_error::from_core(&e), "{e:?}");
                 }
-                (jp_status::JP_INVALID_ARGUMENT, Ok(None)) => {
+                (jp_error::JP_INVALID_ARGUMENT, Ok(None)) => {
                     assert!(out.is_null(), "*out not NULL on failure");
                 }
                 (s, core) => panic!("C says {s:?}, the core says {core:?}"),
@@ -385,16 +385,16 @@ unsafe fn step(w: &mut World, op: &Op) {
                 let mut d = 0.0;
                 assert_eq!(
                     jp_segment_duration(null(), &mut d),
-                    jp_status::JP_NULL_POINTER
+                    jp_error::JP_NULL_POINTER
                 );
                 return;
             };
             let mut d = f64::NAN;
-            assert_eq!(jp_segment_duration(h, &mut d), jp_status::JP_OK);
+            assert_eq!(jp_segment_duration(h, &mut d), jp_error::JP_OK);
             assert!(d.is_finite() && d >= 0.0);
             assert_eq!(
                 jp_segment_duration(h, null_mut()),
-                jp_status::JP_NULL_POINTER
+                jp_error::JP_NULL_POINTER
             );
             let mut st = jp_state {
                 p: 0.0,
@@ -402,7 +402,7 @@ unsafe fn step(w: &mut World, op: &Op) {
                 a: 0.0,
                 j: 0.0,
             };
-            assert_eq!(jp_segment_at(h, t.get(), &mut st), jp_status::JP_OK);
+            assert_eq!(jp_segment_at(h, t.get(), &mut st), jp_error::JP_OK);
             let b = Bounds::norm(&lim);
             assert!(
                 [st.p, st.v, st.a, st.j].iter().all(|x| x.is_finite())
@@ -418,7 +418,7 @@ unsafe fn step(w: &mut World, op: &Op) {
             };
             let mut count = 0usize;
             let s = known(jp_segment_sample(h, dt, null_mut(), 0, &mut count));
-            if s != jp_status::JP_OK || count > 4096 {
+            if s != jp_error::JP_OK || count > 4096 {
                 return;
             }
             let right = count;
@@ -442,11 +442,11 @@ unsafe fn step(w: &mut World, op: &Op) {
             let s = known(jp_segment_sample(h, dt, ptr, cap, &mut n));
             assert_eq!(n, right, "count query and fill disagree");
             match (buf_null, cap >= right) {
-                (true, _) if cap == 0 => assert_eq!(s, jp_status::JP_OK),
-                (true, _) => assert_eq!(s, jp_status::JP_NULL_POINTER),
-                (false, false) => assert_eq!(s, jp_status::JP_BUFFER_TOO_SMALL),
+                (true, _) if cap == 0 => assert_eq!(s, jp_error::JP_OK),
+                (true, _) => assert_eq!(s, jp_error::JP_NULL_POINTER),
+                (false, false) => assert_eq!(s, jp_error::JP_BUFFER_TOO_SMALL),
                 (false, true) => {
-                    assert_eq!(s, jp_status::JP_OK);
+                    assert_eq!(s, jp_error::JP_OK);
                     for x in &buf[..n] {
                         assert!(
                             [x.t, x.p, x.v, x.a, x.j].iter().all(|x| x.is_finite())
@@ -525,13 +525,13 @@ unsafe fn step(w: &mut World, op: &Op) {
             ));
             m.check(s);
             if *out_null {
-                assert_eq!(s, jp_status::JP_NULL_POINTER);
+                assert_eq!(s, jp_error::JP_NULL_POINTER);
                 return;
             }
             if n_passed != n {
-                assert_eq!(s, jp_status::JP_INVALID_ARGUMENT, "huge n accepted");
+                assert_eq!(s, jp_error::JP_INVALID_ARGUMENT, "huge n accepted");
             }
-            if s == jp_status::JP_OK {
+            if s == jp_error::JP_OK {
                 assert!(!out.is_null());
                 w.paths.push((out, pts, dim));
             } else {
@@ -548,14 +548,14 @@ unsafe fn step(w: &mut World, op: &Op) {
         } => {
             let Some((h, pts, dim)) = pick(&w.paths, *which) else {
                 let mut d = 0.0;
-                assert_eq!(jp_path_duration(null(), &mut d), jp_status::JP_NULL_POINTER);
+                assert_eq!(jp_path_duration(null(), &mut d), jp_error::JP_NULL_POINTER);
                 return;
             };
             let (h, dim) = (*h, *dim);
             let (mut d, mut dd, mut nw) = (f64::NAN, 0usize, 0usize);
-            assert_eq!(jp_path_duration(h, &mut d), jp_status::JP_OK);
-            assert_eq!(jp_path_dimension(h, &mut dd), jp_status::JP_OK);
-            assert_eq!(jp_path_waypoint_count(h, &mut nw), jp_status::JP_OK);
+            assert_eq!(jp_path_duration(h, &mut d), jp_error::JP_OK);
+            assert_eq!(jp_path_dimension(h, &mut dd), jp_error::JP_OK);
+            assert_eq!(jp_path_waypoint_count(h, &mut nw), jp_error::JP_OK);
             assert!(d.is_finite() && d >= 0.0 && dd == dim && nw * dim == pts.len());
             let k = if matches!(dl, Len::Huge) {
                 dim
@@ -578,9 +578,9 @@ unsafe fn step(w: &mut World, op: &Op) {
                 k,
             ));
             if k != dim {
-                assert_eq!(s, jp_status::JP_WRONG_LENGTH);
+                assert_eq!(s, jp_error::JP_WRONG_LENGTH);
             } else {
-                assert_eq!(s, jp_status::JP_OK);
+                assert_eq!(s, jp_error::JP_OK);
                 assert!(bufs.iter().flatten().all(|x| x.is_finite()), "{bufs:?}");
                 // Exactly on the last way point from the duration on.
                 let s = jp_path_at(
@@ -592,7 +592,7 @@ unsafe fn step(w: &mut World, op: &Op) {
                     null_mut(),
                     dim,
                 );
-                assert_eq!(s, jp_status::JP_OK);
+                assert_eq!(s, jp_error::JP_OK);
                 assert!(
                     bufs[0][..] == pts[pts.len() - dim..] && bufs[1].iter().all(|v| *v == 0.0),
                     "at the end: {:?} vs {:?}",
@@ -607,13 +607,13 @@ unsafe fn step(w: &mut World, op: &Op) {
                 angular_jerk: [0.0; 3],
             };
             let s = known(jp_path_orientation_at(h, t.get(), &mut o));
-            if s == jp_status::JP_OK {
+            if s == jp_error::JP_OK {
                 assert!(o.q.iter().all(|x| x.is_finite()), "{o:?}");
             }
             let mut count = 0usize;
             assert_eq!(
                 jp_path_pieces(h, null_mut(), 0, &mut count),
-                jp_status::JP_OK
+                jp_error::JP_OK
             );
             let c = cap.of(count).min(2 * MAX_POINTS + 1);
             let mut pieces = vec![
@@ -629,12 +629,12 @@ unsafe fn step(w: &mut World, op: &Op) {
             let s = known(jp_path_pieces(h, pieces.as_mut_ptr(), c, &mut got));
             assert_eq!(got, count);
             if c >= count {
-                assert_eq!(s, jp_status::JP_OK);
+                assert_eq!(s, jp_error::JP_OK);
                 for p in &pieces[..count] {
                     assert!(p.start.is_finite() && p.end >= p.start && p.waypoint < nw);
                 }
             } else {
-                assert_eq!(s, jp_status::JP_BUFFER_TOO_SMALL);
+                assert_eq!(s, jp_error::JP_BUFFER_TOO_SMALL);
             }
             let mut info = jp_waypoint_info {
                 effective_tightness: 0.0,
@@ -643,7 +643,7 @@ unsafe fn step(w: &mut World, op: &Op) {
             let i = usize::from(*index) % (nw + 2);
             let s = known(jp_path_waypoint_info(h, i, &mut info));
             assert_eq!(
-                s == jp_status::JP_OK,
+                s == jp_error::JP_OK,
                 i < nw,
                 "waypoint_info({i}) of {nw}: {s:?}"
             );
@@ -712,7 +712,7 @@ unsafe fn step(w: &mut World, op: &Op) {
                 ),
             });
             m.check(s);
-            if s != jp_status::JP_OK {
+            if s != jp_error::JP_OK {
                 assert!(out.is_null(), "*out not NULL on failure");
                 return;
             }
@@ -755,7 +755,7 @@ unsafe fn step(w: &mut World, op: &Op) {
                     m.ptr(),
                     m.len(),
                 );
-                assert_eq!(s, jp_status::JP_NULL_POINTER);
+                assert_eq!(s, jp_error::JP_NULL_POINTER);
                 m.check(s);
                 return;
             };
@@ -798,9 +798,9 @@ unsafe fn step(w: &mut World, op: &Op) {
             });
             m.check(s);
             if k != st.dim || st.oriented != q.is_some() {
-                assert_ne!(s, jp_status::JP_OK, "wrong dimension or kind accepted");
+                assert_ne!(s, jp_error::JP_OK, "wrong dimension or kind accepted");
             }
-            if s == jp_status::JP_OK && !*outcome_null {
+            if s == jp_error::JP_OK && !*outcome_null {
                 assert!((0..=3).contains(&outcome), "outcome {outcome}");
             }
         }
@@ -840,10 +840,10 @@ unsafe fn step(w: &mut World, op: &Op) {
                     st.h, ptrs[0], ptrs[1], ptrs[2], ptrs[3], k, spp,
                 ));
                 if k != st.dim {
-                    assert_eq!(s, jp_status::JP_WRONG_LENGTH);
+                    assert_eq!(s, jp_error::JP_WRONG_LENGTH);
                     return;
                 }
-                assert_eq!(s, jp_status::JP_OK);
+                assert_eq!(s, jp_error::JP_OK);
                 assert!(bufs.iter().flatten().all(|x| x.is_finite()), "{bufs:?}");
                 // Outputs not wanted are zeros here: the bound holds for them.
                 assert!(
@@ -864,7 +864,7 @@ unsafe fn step(w: &mut World, op: &Op) {
             let Some(st) = pick(&w.streams, *which) else {
                 assert_eq!(
                     jp_stream_stop(null_mut(), null_mut()),
-                    jp_status::JP_NULL_POINTER
+                    jp_error::JP_NULL_POINTER
                 );
                 return;
             };
@@ -875,7 +875,7 @@ unsafe fn step(w: &mut World, op: &Op) {
                 &mut d as *mut usize
             };
             let s = known(jp_stream_stop(st.h, dp));
-            if s == jp_status::JP_OK && !*discarded_null {
+            if s == jp_error::JP_OK && !*discarded_null {
                 assert!(d < usize::MAX);
             }
         }
@@ -884,10 +884,10 @@ unsafe fn step(w: &mut World, op: &Op) {
                 return;
             };
             let (mut state, mut tte, mut q, mut t) = (-1i32, f64::NAN, usize::MAX, f64::NAN);
-            assert_eq!(jp_stream_status(st.h, &mut state), jp_status::JP_OK);
-            assert_eq!(jp_stream_time_to_end(st.h, &mut tte), jp_status::JP_OK);
-            assert_eq!(jp_stream_queued(st.h, &mut q), jp_status::JP_OK);
-            assert_eq!(jp_stream_time(st.h, &mut t), jp_status::JP_OK);
+            assert_eq!(jp_stream_status(st.h, &mut state), jp_error::JP_OK);
+            assert_eq!(jp_stream_time_to_end(st.h, &mut tte), jp_error::JP_OK);
+            assert_eq!(jp_stream_queued(st.h, &mut q), jp_error::JP_OK);
+            assert_eq!(jp_stream_time(st.h, &mut t), jp_error::JP_OK);
             assert!((0..=2).contains(&state) && tte.is_finite() && tte >= 0.0 && t.is_finite());
             let mut o = [[0.0; 4]; 4];
             let s = known(jp_stream_orientation(
@@ -897,7 +897,7 @@ unsafe fn step(w: &mut World, op: &Op) {
                 o[2].as_mut_ptr(),
                 o[3].as_mut_ptr(),
             ));
-            assert_eq!(s == jp_status::JP_OK, st.oriented, "{s:?}");
+            assert_eq!(s == jp_error::JP_OK, st.oriented, "{s:?}");
             assert!(o.iter().flatten().all(|x| x.is_finite()));
         }
         Op::WrongKind { which } => {
@@ -905,8 +905,8 @@ unsafe fn step(w: &mut World, op: &Op) {
             let mut n = 0usize;
             if let Some((h, _)) = pick(&w.segments, *which) {
                 let as_path = h.cast::<jp_path>();
-                assert_eq!(jp_path_duration(as_path, &mut d), jp_status::JP_BAD_HANDLE);
-                assert_eq!(jp_stream_queued(h.cast(), &mut n), jp_status::JP_BAD_HANDLE);
+                assert_eq!(jp_path_duration(as_path, &mut d), jp_error::JP_BAD_HANDLE);
+                assert_eq!(jp_stream_queued(h.cast(), &mut n), jp_error::JP_BAD_HANDLE);
                 // Freeing through the wrong kind is ignored.
                 jp_path_free(as_path);
                 jp_stream_free(h.cast());
@@ -914,14 +914,14 @@ unsafe fn step(w: &mut World, op: &Op) {
             if let Some((h, _, _)) = pick(&w.paths, *which) {
                 assert_eq!(
                     jp_segment_duration(h.cast(), &mut d),
-                    jp_status::JP_BAD_HANDLE
+                    jp_error::JP_BAD_HANDLE
                 );
                 jp_segment_free(h.cast());
             }
             if let Some(st) = pick(&w.streams, *which) {
                 assert_eq!(
                     jp_path_pieces(st.h.cast(), null_mut(), 0, &mut n),
-                    jp_status::JP_BAD_HANDLE
+                    jp_error::JP_BAD_HANDLE
                 );
             }
         }
@@ -947,7 +947,7 @@ unsafe fn step(w: &mut World, op: &Op) {
         },
         Op::StatusName(code) => {
             // Any int: a static NUL-terminated name.
-            let name = CStr::from_ptr(jp_status_name(*code));
+            let name = CStr::from_ptr(jp_error_name(*code));
             assert!(name.to_bytes().starts_with(b"JP_"));
         }
     }
