@@ -83,6 +83,18 @@ pub fn plan_segment(
         .map(|l| l.inner)
         .ok_or_else(|| errors::missing_argument("plan_segment", "limits"))?;
     let shape = parse_shape(py, shape)?;
+    plan(py, [p1, p2, v1, v2, a1, j1], limits, shape)
+}
+
+/// Plans the request `[p1, p2, v1, v2, a1, j1]` (kept for pickling): the
+/// one place `plan_segment` and `_restore_segment` call the core.
+fn plan(
+    py: Python<'_>,
+    request: [f64; 6],
+    limits: jerkplan::Limits,
+    shape: Shape,
+) -> PyResult<Segment> {
+    let [p1, p2, v1, v2, a1, j1] = request;
     let start = jerkplan::State {
         p: p1,
         v: v1,
@@ -93,7 +105,7 @@ pub fn plan_segment(
         .map(|inner| Segment {
             inner,
             limits,
-            request: [p1, p2, v1, v2, a1, j1],
+            request,
         })
         .map_err(errors::core(py))
 }
@@ -334,17 +346,5 @@ pub fn _restore_segment(
 ) -> PyResult<Segment> {
     let limits = limits.inner;
     let shape = parse_shape(py, shape)?;
-    let start = jerkplan::State {
-        p: p1,
-        v: v1,
-        a: a1,
-        j: j1,
-    };
-    jerkplan::plan_segment_from(&start, p2, v2, &limits, shape)
-        .map(|inner| Segment {
-            inner,
-            limits,
-            request: [p1, p2, v1, v2, a1, j1],
-        })
-        .map_err(errors::core(py))
+    plan(py, [p1, p2, v1, v2, a1, j1], limits, shape)
 }
