@@ -309,6 +309,50 @@ pub(crate) struct Plan {
 }
 
 impl Problem {
+    fn new(data: &ShapeData, r: &Request) -> Problem {
+        let c = data.c;
+        let m_first = if r.variant_first {
+            VARIANT_K
+        } else {
+            data.k_up
+        };
+        let m_last = if r.variant_last { VARIANT_K } else { data.k_up };
+        let t_pre = c * fabs(r.a1);
+        Problem {
+            c,
+            m: data.k_up,
+            m_first,
+            m_last,
+            v1: r.v1,
+            a1: r.a1,
+            v2: r.v2,
+            d: r.d,
+            v_max: r.v_max,
+            t_pre,
+            x_pre: r.v1 * t_pre + (0.5 - m_first) * r.a1 * t_pre * t_pre,
+            v_r: r.v1 + 0.5 * r.a1 * t_pre,
+        }
+    }
+
+    /// The candidate whose junction speed is `v_p` (no cruise): part 1 to
+    /// `v_p`, part 2 from it to `v2`.
+    fn plan_of(&self, v_p: f64) -> Plan {
+        let s1 = if v_p >= self.v_r { 1.0 } else { -1.0 };
+        let (_, v_sat1, _) = self.part1(s1, 1.0, 0.0);
+        let (alpha1, h1) = self.part1_of(s1, v_p, v_sat1);
+        let (s2, alpha2, h2) = self.part2_of(v_p);
+        Plan {
+            s1,
+            alpha1,
+            h1,
+            v_p,
+            s2,
+            alpha2,
+            h2,
+            ..Plan::default()
+        }
+    }
+
     /// Part 1 for sign `s1`: distance, end speed `v_p` and duration, for a
     /// peak `|A1| = alpha` and a hold `h` at it.
     fn part1<T: Num>(&self, s1: f64, alpha: T, h: T) -> (T, T, T) {
@@ -472,27 +516,7 @@ pub(crate) const VARIANT_QUINTIC: [f64; 3] = [0.0, 0.25, -0.1];
 /// is inside the limits (`|a1| ≤ 1`, `|v_r| ≤ v_max` up to round-off).
 pub(crate) fn solve(data: &ShapeData, r: &Request) -> Option<Solution> {
     let c = data.c;
-    let m_first = if r.variant_first {
-        VARIANT_K
-    } else {
-        data.k_up
-    };
-    let m_last = if r.variant_last { VARIANT_K } else { data.k_up };
-    let t_pre = c * fabs(r.a1);
-    let pb = Problem {
-        c,
-        m: data.k_up,
-        m_first,
-        m_last,
-        v1: r.v1,
-        a1: r.a1,
-        v2: r.v2,
-        d: r.d,
-        v_max: r.v_max,
-        t_pre,
-        x_pre: r.v1 * t_pre + (0.5 - m_first) * r.a1 * t_pre * t_pre,
-        v_r: r.v1 + 0.5 * r.a1 * t_pre,
-    };
+    let pb = Problem::new(data, r);
     let mut best: Option<Plan> = None;
     let mut iterations = 0u32;
     let consider = |mut p: Plan, best: &mut Option<Plan>| {
@@ -565,22 +589,7 @@ pub(crate) fn solve(data: &ShapeData, r: &Request) -> Option<Solution> {
     }
     let regimes = regimes.get_mut(..n_regimes).unwrap_or(&mut []);
     regimes.sort_unstable_by(|a, b| a.bound.total_cmp(&b.bound));
-    let plan_of = |v_p: f64| {
-        let s1 = if v_p >= pb.v_r { 1.0 } else { -1.0 };
-        let (_, v_sat1, _) = pb.part1(s1, 1.0, 0.0);
-        let (alpha1, h1) = pb.part1_of(s1, v_p, v_sat1);
-        let (s2, alpha2, h2) = pb.part2_of(v_p);
-        Plan {
-            s1,
-            alpha1,
-            h1,
-            v_p,
-            s2,
-            alpha2,
-            h2,
-            ..Plan::default()
-        }
-    };
+    let plan_of = |v_p: f64| pb.plan_of(v_p);
     // Cruise candidates at ±vmax: both parts fixed by v_p, the cruise takes
     // the rest of D if it is of the right sign.
     for v_p in [vm, -vm] {
@@ -623,6 +632,32 @@ pub(crate) fn solve(data: &ShapeData, r: &Request) -> Option<Solution> {
         iterations += dip_candidates(&pb, &mut |p| consider(p, &mut best));
     }
     best.map(|plan| Solution { plan, iterations })
+}
+
+/// The quickest stop of the family from a normalised start `(v1, a1)`
+/// (inside the limits): part 1 alone to `v_p = 0`, i.e. the ramp
+/// `a1 → A1 → 0` with a hold at `amax` when `|A1|` saturates, or the ramp
+/// `a1 → 0` then the pulse `0 → A1 → 0` when `a1` overshoots rest (module
+/// docs). The velocity change of a ramp `a → b` is `(a + b)/2·c·|b − a|`, so
+/// `A1` is closed-form ([`Problem::part1_of`]). Returns the normalised
+/// distance and duration, the plan the any-state planner makes for the
+/// target `(p1 + distance, 0)` when it is the fastest of its family (for
+/// constant-jerk it is: the time-optimal stop switches at most twice).
+pub(crate) fn quickest_stop(data: &ShapeData, v1: f64, a1: f64, variant_first: bool) -> (f64, f64) {
+    let r = Request {
+        v1,
+        a1,
+        v2: 0.0,
+        d: 0.0,
+        d_round: 0.0,
+        v_max: f64::INFINITY,
+        variant_first,
+        variant_last: false,
+    };
+    let pb = Problem::new(data, &r);
+    let mut p = pb.plan_of(0.0);
+    let x = pb.evaluate(&mut p);
+    (x, p.duration)
 }
 
 /// The candidate at a regime root `tau`, the root refined by secant steps

@@ -16,7 +16,9 @@ use crate::blend::BlendShape;
 use crate::error::{Error, Field};
 use crate::limits::Limits;
 use crate::orientation::{plan_rotations, AngularState, Orientations, RotationPlan};
-use crate::segment::{max_speed_within, plan_monotone, reachable_speed_towards, Segment};
+use crate::segment::{
+    max_speed_within, plan_monotone, plan_segment, reachable_speed_towards, Case, Segment,
+};
 use crate::shape::Shape;
 use libm::{fabs, sqrt};
 
@@ -257,22 +259,26 @@ pub fn plan_path<'a>(
     options: &PathOptions<'_>,
     storage: &'a mut [WaypointPlan],
 ) -> Result<Path<'a>, Error> {
-    plan(points, dim, limits, options, storage, None, 0.0, None)
+    plan(points, dim, limits, options, storage, None, 0.0, 0.0, None)
 }
 
 /// [`plan_path`] for a path that continues a motion (the stream's re-plan,
 /// design §1): it starts at `points[0]` with speed `start_speed` along the
-/// first line (acceleration zero), which the look-ahead may not lower, and
-/// way point 1's tightness may use the whole first line (the line is the
-/// rest of a previous one, whose earlier blend is already behind). Fails
-/// with `Error::Infeasible` when the first line cannot bring `start_speed`
-/// to the speed the rest of the path allows.
+/// first line and acceleration `start_accel` along it, which the
+/// look-ahead may not lower, and way point 1's tightness may use the whole
+/// first line (the line is the rest of a previous one, whose earlier blend
+/// is already behind). A non-zero `start_accel` (the stream's stop from the
+/// next tick) plans the first line with the any-state segment
+/// ([`crate::segment::plan_segment`]); it must not reverse. Fails with
+/// `Error::Infeasible` when the first line cannot bring the start state to
+/// the speed the rest of the path allows.
 pub(crate) fn plan_path_continuing<'a>(
     points: &'a [f64],
     dim: usize,
     limits: &PathLimits<'_>,
     options: &PathOptions<'_>,
     start_speed: f64,
+    start_accel: f64,
     storage: &'a mut [WaypointPlan],
 ) -> Result<Path<'a>, Error> {
     plan(
@@ -283,6 +289,7 @@ pub(crate) fn plan_path_continuing<'a>(
         storage,
         None,
         start_speed,
+        start_accel,
         None,
     )
 }
@@ -301,6 +308,7 @@ pub(crate) fn plan_path_oriented_continuing<'a>(
     options: &PathOptions<'_>,
     orientations: &Orientations<'_>,
     start_speed: f64,
+    start_accel: f64,
     carried: Option<RotationPlan>,
     storage: &'a mut [WaypointPlan],
     rotations: &'a mut [RotationPlan],
@@ -313,6 +321,7 @@ pub(crate) fn plan_path_oriented_continuing<'a>(
         storage,
         Some((orientations, rotations)),
         start_speed,
+        start_accel,
         carried,
     )
 }
@@ -356,6 +365,7 @@ pub fn plan_path_oriented<'a>(
         storage,
         Some((orientations, rotations)),
         0.0,
+        0.0,
         None,
     )
 }
@@ -369,6 +379,7 @@ fn plan<'a>(
     storage: &'a mut [WaypointPlan],
     orientation: Option<(&Orientations<'_>, &'a mut [RotationPlan])>,
     start_speed: f64,
+    start_accel: f64,
     carried: Option<RotationPlan>,
 ) -> Result<Path<'a>, Error> {
     let n = validate(points, dim, limits, options, storage.len())?;
@@ -400,6 +411,11 @@ fn plan<'a>(
             field: Field::Speed,
         });
     }
+    if !start_accel.is_finite() {
+        return Err(Error::NotFinite {
+            field: Field::StartAcceleration,
+        });
+    }
     if let Some(first) = plans.first_mut() {
         // A continued path's first line is the rest of a previous one, whose
         // direction (and so its per-axis limits) the new geometry repeats
@@ -421,7 +437,7 @@ fn plan<'a>(
     for _ in 0..=n {
         tightness_and_caps(points, dim, limits, options, start_speed > 0.0, plans);
         look_ahead(shape, start_speed > 0.0, plans);
-        plan_lines(shape, plans)?;
+        plan_lines(shape, start_accel, plans)?;
         duration = layout(plans);
         let Some(r) = rotations.as_deref() else { break };
         if !force_stops_for_rotations(plans, r, usize::from(carried.is_some())) {
@@ -851,8 +867,9 @@ fn look_ahead(shape: Shape, fixed_start: bool, plans: &mut [WaypointPlan]) {
     }
 }
 
-/// Plans every straight piece's 1-D profile.
-fn plan_lines(shape: Shape, plans: &mut [WaypointPlan]) -> Result<(), Error> {
+/// Plans every straight piece's 1-D profile; the first starts at
+/// acceleration `a1` (zero but for a stream's stop from the next tick).
+fn plan_lines(shape: Shape, a1: f64, plans: &mut [WaypointPlan]) -> Result<(), Error> {
     let n = plans.len();
     for i in 0..n {
         let len = line_length(plans, i);
@@ -865,7 +882,27 @@ fn plan_lines(shape: Shape, plans: &mut [WaypointPlan]) -> Result<(), Error> {
             // that cannot make its speed change must be reported
             // (`Error::Infeasible`, the stream's re-plan relies on it), never
             // planned as an overshoot past its way point and back.
-            slot.line = Some(plan_monotone(0.0, len, slot.speed, next_speed, &l, shape)?);
+            slot.line = Some(if i == 0 && a1 != 0.0 {
+                // From a moving start (the stream's stop, issue 8): the
+                // any-state segment, which must not reverse either (the
+                // arm would leave the line backwards or overshoot its end).
+                let seg = plan_segment(0.0, len, slot.speed, next_speed, a1, &l, shape)?;
+                if seg.case() == Case::Reverses {
+                    // The distance the reversing plan's excursion covers.
+                    let reach = seg
+                        .control_points()
+                        .iter()
+                        .fold(0.0f64, |m, c| m.max(fabs(c.p)));
+                    return Err(Error::Infeasible {
+                        needed_distance: reach,
+                        distance: len,
+                        reachable_end_speed: next_speed,
+                    });
+                }
+                seg
+            } else {
+                plan_monotone(0.0, len, slot.speed, next_speed, &l, shape)?
+            });
         }
     }
     Ok(())

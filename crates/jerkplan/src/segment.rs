@@ -818,11 +818,38 @@ pub(crate) fn reachable_speed_towards(
     bisect_end_speed(&k, v0, 0.0, target, length_ok)
 }
 
-/// Distance the direct ramp from speed `v` to rest takes (the stream's
-/// stop).
-pub(crate) fn stop_distance(limits: &Limits, shape: Shape, v: f64) -> f64 {
-    let k = kinematics(limits, shape);
-    k.distance(v, 0.0)
+/// The quickest stop of `shape` from speed `v ≥ 0` and acceleration `a`
+/// (both along the motion, inside the limits): `(distance, duration)`.
+///
+/// At `a = 0` it is the thesis's velocity ramp `v → 0` (design §2–§3, the
+/// monotone segment's own kinematics, so a stop planned there fits
+/// exactly). Otherwise it is the any-state planner's part 1 to rest
+/// (module `anystate`: the ramp `a → A → 0`, held at `amax` when it
+/// saturates; a ramp `a → b` lasts `c·|b − a|/jmax` and changes the speed
+/// by `(a + b)/2·T`), built with the same usable acceleration and sine
+/// variant as [`plan_segment`], which therefore plans this very profile
+/// for the target `(p + distance, 0)`. For `constant-jerk` it is the
+/// time-optimal stop (Ruckig's velocity interface to `(0, 0)`).
+pub(crate) fn stop_distance_from(limits: &Limits, shape: Shape, v: f64, a: f64) -> (f64, f64) {
+    if a == 0.0 {
+        let k = kinematics(limits, shape);
+        return (k.distance(v, 0.0), k.duration(fabs(v)));
+    }
+    let data = shape.data();
+    let j_max = limits.max_jerk();
+    let a_max = shape.usable_max_acceleration(limits.max_acceleration());
+    // The normalised units of `plan_any`: time a/j, speed a²/j, distance a³/j².
+    let t_u = a_max / j_max;
+    let v_u = a_max * t_u;
+    let x_u = v_u * t_u;
+    let variant_first = shape == Shape::Sine;
+    let (x, t) = anystate::quickest_stop(
+        &data,
+        v / v_u,
+        (a / a_max).clamp(-1.0, 1.0),
+        variant_first,
+    );
+    (x * x_u, t * t_u)
 }
 
 /// Accumulates pieces in distance coordinates `x` along the direction `σ`.
@@ -1263,7 +1290,7 @@ mod reachable_tests {
         assert!(f(1.0) <= length);
         let s = reachable_speed_towards(&lim, shape, 1.0, 1.0 / 3.0, length);
         assert!(s > 0.0 && s < 1.0 / 3.0, "{s}");
-        let d = stop_distance(&lim, shape, 1.0); // sanity: same kinematics
+        let d = stop_distance_from(&lim, shape, 1.0, 0.0).0; // sanity: same kinematics
         assert!((d - f(1.0)).abs() < 1e-12);
         let k = RampKinematics::new(1.0, 1e6, 1.0);
         assert!(k.distance(1.0, s) <= length * (1.0 + DISTANCE_RELATIVE));

@@ -28,7 +28,7 @@ use crate::path::{
     plan_path, plan_path_continuing, plan_path_oriented, plan_path_oriented_continuing, AxisLimits,
     Path, PathLimits, PathOptions, PathPiece, WaypointPlan,
 };
-use crate::segment::stop_distance;
+use crate::segment::stop_distance_from;
 use crate::shape::Shape;
 use crate::storage::StreamSizes;
 pub use crate::storage::{ArrayBuffers, OrientedArrayBuffers};
@@ -215,6 +215,9 @@ struct Plan {
     /// Motion end (translation, or a rotation outlasting it).
     duration: f64,
     start_speed: f64,
+    /// Acceleration along the first line at the start: zero but for a stop
+    /// planned from the next tick on a line (issue 8).
+    start_accel: f64,
     /// Section 0's rotation was carried over from the previous path.
     carried: bool,
 }
@@ -255,6 +258,9 @@ struct Restart {
     on_point: bool,
     /// Speed along the line there.
     speed: f64,
+    /// Acceleration along the line there (zero at the control points
+    /// [`find_restart`] gives).
+    accel: f64,
 }
 
 /// The earliest zero-acceleration instant at or after `tau_now` from which
@@ -308,6 +314,7 @@ fn find_restart(plans: &[WaypointPlan], tau_now: f64) -> Option<Restart> {
                     next: i + 2,
                     on_point: true,
                     speed: cp.v.abs(),
+                    accel: 0.0,
                 }
             } else if k == 0 && cp.v == 0.0 {
                 // At rest at way point i (a start or a stop).
@@ -316,6 +323,7 @@ fn find_restart(plans: &[WaypointPlan], tau_now: f64) -> Option<Restart> {
                     next: i + 1,
                     on_point: true,
                     speed: 0.0,
+                    accel: 0.0,
                 }
             } else {
                 Restart {
@@ -323,9 +331,39 @@ fn find_restart(plans: &[WaypointPlan], tau_now: f64) -> Option<Restart> {
                     next: i + 1,
                     on_point: false,
                     speed: cp.v,
+                    accel: 0.0,
                 }
             });
         }
+    }
+    None
+}
+
+/// The restart at path-local time `tau` itself (the next tick) when the arm
+/// is then on a line piece, moving: not in a blend (its curve must stay as
+/// planned), not on a line stretched in time for a rotation (see
+/// [`find_restart`]), and with a speed `> 0` along the line. Its speed and
+/// acceleration are the line's own profile at `tau` (`Path::at` there is
+/// this state times the line's direction).
+fn tick_restart(plans: &[WaypointPlan], tau: f64) -> Option<Restart> {
+    let n = plans.len();
+    for (i, w) in plans.iter().enumerate().take(n.saturating_sub(1)) {
+        let Some(line) = w.line else { continue };
+        let local = tau - w.line_t0;
+        if !(local >= 0.0 && local < line.duration()) {
+            continue;
+        }
+        if w.stretched {
+            return None;
+        }
+        let s = line.at(local);
+        return (s.v > 0.0 && s.v.is_finite() && s.a.is_finite()).then_some(Restart {
+            tau,
+            next: i + 1,
+            on_point: false,
+            speed: s.v,
+            accel: s.a,
+        });
     }
     None
 }
@@ -353,7 +391,7 @@ struct Orient<'w, 'a> {
 }
 
 /// Plans `window[..n]` (requests in its tightness and speeds), starting at
-/// `start_speed`; returns when the motion ends (translation, or a rotation
+/// `start = (speed, acceleration)` along the first line; returns when the motion ends (translation, or a rotation
 /// outlasting it).
 fn plan_window(
     limits: &StreamLimits,
@@ -362,8 +400,9 @@ fn plan_window(
     w: &mut Window<'_>,
     orient: Option<&mut Orient<'_, '_>>,
     n: usize,
-    start_speed: f64,
+    start: (f64, f64),
 ) -> Result<f64, PlanError> {
+    let (start_speed, start_accel) = start;
     let lim = limits.path_limits()?;
     let pts = w.points.get(..n * dim).ok_or(Error::OutOfRange)?;
     let opts = PathOptions {
@@ -375,7 +414,7 @@ fn plan_window(
     let plans = w.plans.get_mut(..n).ok_or(Error::OutOfRange)?;
     let Some(o) = orient else {
         let path = if start_speed > 0.0 {
-            plan_path_continuing(pts, dim, &lim, &opts, start_speed, plans)?
+            plan_path_continuing(pts, dim, &lim, &opts, start_speed, start_accel, plans)?
         } else {
             plan_path(pts, dim, &lim, &opts, plans)?
         };
@@ -395,6 +434,7 @@ fn plan_window(
             &opts,
             &orientations,
             start_speed,
+            start_accel,
             o.carried,
             plans,
             rots,
@@ -584,6 +624,7 @@ impl<B: StreamBuffers> Stream<B> {
                 offset: 0.0,
                 duration: 0.0,
                 start_speed: 0.0,
+                start_accel: 0.0,
                 carried: false,
             },
             pending: None,
@@ -772,7 +813,7 @@ impl<B: StreamBuffers> Stream<B> {
                 &mut w,
                 orient.as_mut(),
                 n,
-                pending.start_speed,
+                (pending.start_speed, pending.start_accel),
             );
             let (duration, outcome) = match planned {
                 Ok(x) => x,
@@ -786,7 +827,7 @@ impl<B: StreamBuffers> Stream<B> {
                         &mut w,
                         orient.as_mut(),
                         pending.n,
-                        pending.start_speed,
+                        (pending.start_speed, pending.start_accel),
                     )
                     .map_err(|_| e)?;
                     return Err(e);
@@ -827,6 +868,7 @@ impl<B: StreamBuffers> Stream<B> {
             next: active.n,
             on_point: true,
             speed: 0.0,
+            accel: 0.0,
         });
         // The restart is the final rest at the previous last way point: the
         // arm is already decelerating into it.
@@ -914,7 +956,7 @@ impl<B: StreamBuffers> Stream<B> {
             _ => None,
         };
         let (duration, mut outcome) =
-            plan_with_fallback(&limits, shape, dim, &mut dst, orient.as_mut(), n, r.speed)?;
+            plan_with_fallback(&limits, shape, dim, &mut dst, orient.as_mut(), n, (r.speed, r.accel))?;
         let pinned_stop = carried.is_some() && r.next + 1 == active.n && n >= 3;
         if at_rest {
             outcome = PushOutcome::FromRest;
@@ -931,6 +973,7 @@ impl<B: StreamBuffers> Stream<B> {
             offset,
             duration,
             start_speed: r.speed,
+            start_accel: r.accel,
             carried: carried.is_some(),
         });
         Ok(outcome)
@@ -948,8 +991,6 @@ impl<B: StreamBuffers> Stream<B> {
         if self.status() == Status::Done || self.stopping {
             return Ok(0);
         }
-        let dim = self.buf.dim();
-        let (limits, shape, angular) = (self.limits, self.shape, self.angular);
         let queued = self.queued();
         // The stop is planned on the active path: a pending path (not yet
         // started) is dropped, and its window takes the stop. The active
@@ -957,6 +998,41 @@ impl<B: StreamBuffers> Stream<B> {
         // path's start, which was one of them.
         self.pending = None;
         let base = self.active;
+        let tau_next = base.local(self.tick, self.period);
+        // Issue 8: on a line at the next tick, brake from there, from the
+        // arm's full state (speed and acceleration along the line). If the
+        // quickest stop does not fit on the line (before its blend, or its
+        // end way point), or its plan fails, today's stop follows.
+        let src_plans = self.buf.plans()[base.window].get(..base.n).unwrap_or(&[]);
+        if let Some(r) = tick_restart(src_plans, tau_next) {
+            if let Ok(kept) = self.stop_from(base, r, true, queued) {
+                return Ok(kept);
+            }
+        }
+        let src_plans = self.buf.plans()[base.window].get(..base.n).unwrap_or(&[]);
+        let Some(r) = find_restart(src_plans, tau_next).filter(|r| r.next < base.n) else {
+            // Already in the final deceleration: that is the stop.
+            self.stopping = true;
+            return Ok(queued.saturating_sub(1));
+        };
+        self.stop_from(base, r, false, queued)
+    }
+
+    /// The stop from restart `r` of the active path `base`: on the line
+    /// `r` is on if the quickest stop fits there, else on the first later
+    /// line long enough (following the path's blends). `at_tick`: `r` is
+    /// the next tick itself ([`tick_restart`]); then only its line is tried
+    /// (an `Err` and nothing changed otherwise), and the new path starts at
+    /// that tick exactly.
+    fn stop_from(
+        &mut self,
+        base: Plan,
+        r: Restart,
+        at_tick: bool,
+        queued: usize,
+    ) -> Result<usize, Error> {
+        let dim = self.buf.dim();
+        let (limits, shape, angular) = (self.limits, self.shape, self.angular);
         let src_i = base.window;
         let dst_i = 1 - src_i;
         let Pair {
@@ -966,13 +1042,6 @@ impl<B: StreamBuffers> Stream<B> {
             mut odst,
         } = pair(&mut self.buf, src_i);
         let plans = src.plans.get(..base.n).unwrap_or(&[]);
-        let Some(r) =
-            find_restart(plans, base.local(self.tick, self.period)).filter(|r| r.next < base.n)
-        else {
-            // Already in the final deceleration: that is the stop.
-            self.stopping = true;
-            return Ok(queued.saturating_sub(1));
-        };
         let pts = src.points.get(..base.n * dim).unwrap_or(&[]);
         let path = Path::from_parts(pts, dim, plans, None)?;
         let mut x0 = [0.0; MAX_STREAM_AXES];
@@ -999,12 +1068,19 @@ impl<B: StreamBuffers> Stream<B> {
         let mut stop_len = 0.0;
         while v > 0.0 {
             let w = plans.get(line).ok_or(Error::OutOfRange)?;
+            // On the restart's own line from its acceleration there (zero
+            // but at a tick restart), on later lines from a corner's blend
+            // end (zero acceleration).
+            let a = if line == first { r.accel } else { 0.0 };
             let need = w
                 .limits
-                .map_or(f64::INFINITY, |l| stop_distance(&l, shape, v));
+                .map_or(f64::INFINITY, |l| stop_distance_from(&l, shape, v, a).0);
             if need <= rem {
                 stop_len = need;
                 break;
+            }
+            if at_tick {
+                return Err(Error::OutOfRange);
             }
             if line + 2 >= base.n {
                 // The active path already stops at its last way point.
@@ -1114,7 +1190,7 @@ impl<B: StreamBuffers> Stream<B> {
             _ => None,
         };
         let duration = if n >= 2 {
-            plan_window(&limits, shape, dim, &mut dst, orient.as_mut(), n, r.speed).map_err(
+            plan_window(&limits, shape, dim, &mut dst, orient.as_mut(), n, (r.speed, r.accel)).map_err(
                 |e| match e {
                     PlanError::Core(e) => e,
                     PlanError::PinBroken => Error::OutOfRange,
@@ -1123,7 +1199,14 @@ impl<B: StreamBuffers> Stream<B> {
         } else {
             0.0
         };
-        let (k0, offset) = base.later(r.tau, self.period);
+        // A tick restart starts at that tick exactly (its local time is
+        // `tau_next`; recomputing it from `r.tau` could round to the tick
+        // before, and the old path would run one tick too long).
+        let (k0, offset) = if at_tick {
+            (self.tick, 0.0)
+        } else {
+            base.later(r.tau, self.period)
+        };
         self.pending = Some(Plan {
             window: dst_i,
             n,
@@ -1131,6 +1214,7 @@ impl<B: StreamBuffers> Stream<B> {
             offset,
             duration,
             start_speed: r.speed,
+            start_accel: r.accel,
             carried: carried.is_some(),
         });
         self.stopping = true;
@@ -1222,9 +1306,9 @@ fn plan_with_fallback(
     w: &mut Window<'_>,
     mut orient: Option<&mut Orient<'_, '_>>,
     n: usize,
-    start_speed: f64,
+    start: (f64, f64),
 ) -> Result<(f64, PushOutcome), Error> {
-    let first = match plan_window(limits, shape, dim, w, orient.as_deref_mut(), n, start_speed) {
+    let first = match plan_window(limits, shape, dim, w, orient.as_deref_mut(), n, start) {
         Ok(d) => return Ok((d, PushOutcome::Blended)),
         Err(e) => e,
     };
@@ -1243,7 +1327,7 @@ fn plan_with_fallback(
     if let Some(t) = w.tightness.get_mut(k) {
         *t = 0.0;
     }
-    match plan_window(limits, shape, dim, w, orient, n, start_speed) {
+    match plan_window(limits, shape, dim, w, orient, n, start) {
         Ok(d) => Ok((
             d,
             PushOutcome::StopsAtPrevious(LateReason::CannotReachBlend),
