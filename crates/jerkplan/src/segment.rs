@@ -843,12 +843,8 @@ pub(crate) fn stop_distance_from(limits: &Limits, shape: Shape, v: f64, a: f64) 
     let v_u = a_max * t_u;
     let x_u = v_u * t_u;
     let variant_first = shape == Shape::Sine;
-    let (x, t) = anystate::quickest_stop(
-        &data,
-        v / v_u,
-        (a / a_max).clamp(-1.0, 1.0),
-        variant_first,
-    );
+    let (x, t) =
+        anystate::quickest_stop(&data, v / v_u, (a / a_max).clamp(-1.0, 1.0), variant_first);
     (x * x_u, t * t_u)
 }
 

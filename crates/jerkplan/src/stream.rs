@@ -955,8 +955,15 @@ impl<B: StreamBuffers> Stream<B> {
             }),
             _ => None,
         };
-        let (duration, mut outcome) =
-            plan_with_fallback(&limits, shape, dim, &mut dst, orient.as_mut(), n, (r.speed, r.accel))?;
+        let (duration, mut outcome) = plan_with_fallback(
+            &limits,
+            shape,
+            dim,
+            &mut dst,
+            orient.as_mut(),
+            n,
+            (r.speed, r.accel),
+        )?;
         let pinned_stop = carried.is_some() && r.next + 1 == active.n && n >= 3;
         if at_rest {
             outcome = PushOutcome::FromRest;
@@ -1190,12 +1197,19 @@ impl<B: StreamBuffers> Stream<B> {
             _ => None,
         };
         let duration = if n >= 2 {
-            plan_window(&limits, shape, dim, &mut dst, orient.as_mut(), n, (r.speed, r.accel)).map_err(
-                |e| match e {
-                    PlanError::Core(e) => e,
-                    PlanError::PinBroken => Error::OutOfRange,
-                },
-            )?
+            plan_window(
+                &limits,
+                shape,
+                dim,
+                &mut dst,
+                orient.as_mut(),
+                n,
+                (r.speed, r.accel),
+            )
+            .map_err(|e| match e {
+                PlanError::Core(e) => e,
+                PlanError::PinBroken => Error::OutOfRange,
+            })?
         } else {
             0.0
         };

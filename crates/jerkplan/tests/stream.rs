@@ -1,6 +1,6 @@
 //! The streaming planner against the design §7 promises and the offline path.
 
-use jerkplan::path::{plan_path, PathLimits, PathOptions, WaypointPlan};
+use jerkplan::path::{plan_path, PathLimits, PathOptions, PieceKind, WaypointPlan};
 use jerkplan::stream::{ArrayBuffers, PushOutcome, Status, Stream, StreamLimits};
 use jerkplan::tolerance::LIMIT_RELATIVE;
 use jerkplan::{Error, Limits, Shape};
@@ -388,4 +388,143 @@ fn regressions_found_through_the_python_binding() {
     s.push(&[0.0, -1.0, 2.0], None, None).unwrap();
     s.next(&mut p, &mut v, &mut a, &mut j);
     assert!(s.push(&[0.0, 0.0, 0.0], None, None).is_ok());
+}
+
+/// A small deterministic generator (xorshift64*) for the loop below: the
+/// cases are many and their count of "on a line" stops is asserted, which
+/// proptest's shrinking would not help with.
+struct Rng(u64);
+
+impl Rng {
+    fn uniform(&mut self) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        (self.0.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// One random `D`-dimensional stream (all way points pushed first, so the
+/// stream is the offline path) stopped at a random tick. Returns whether
+/// the next tick was on a line with room for any stop (then braking from
+/// that tick was asserted).
+fn stop_on_a_line_case<const D: usize>(rng: &mut Rng, shape: Shape) -> bool {
+    let scale = 0.1 * 100f64.powf(rng.uniform());
+    let lim = Limits::new(scale, 5.0 * scale, 50.0 * scale).unwrap();
+    let n = 2 + (rng.uniform() * 5.0) as usize;
+    let pts: Vec<f64> = (0..n * D)
+        .map(|_| (6.0 * rng.uniform() - 3.0) * scale)
+        .collect();
+    let tight = if rng.uniform() < 0.3 {
+        0.0
+    } else {
+        0.3 * scale * rng.uniform()
+    };
+    let mut s = Stream::new(
+        ArrayBuffers::<D, 8>::new(),
+        StreamLimits::Norm(lim),
+        DT,
+        shape,
+        tight,
+        &pts[..D],
+    )
+    .unwrap();
+    for w in pts[D..].chunks(D) {
+        s.push(w, None, None).unwrap();
+    }
+    let mut slots = vec![WaypointPlan::default(); n];
+    let opts = PathOptions {
+        tightness: tight,
+        shape,
+        ..Default::default()
+    };
+    let path = plan_path(&pts, D, &PathLimits::Norm(lim), &opts, &mut slots).unwrap();
+    let stop_tick = (rng.uniform() * path.duration() / DT) as u64;
+    let (mut p, mut v, mut a, mut j) = ([0.0; D], [0.0; D], [0.0; D], [0.0; D]);
+    let mut c = Checker::new(lim);
+    for _ in 0..=stop_tick {
+        let sp = s.next(&mut p, &mut v, &mut a, &mut j);
+        c.check(&p, &v, &a, &j, sp.t);
+    }
+    if s.status() == Status::Done {
+        return false;
+    }
+    // The arm's state at the stop() call, and where the next tick is.
+    let (v_stop, t_stop) = (norm(&v), s.time() - DT);
+    let a_along = v.iter().zip(&a).map(|(v, a)| v * a).sum::<f64>() / v_stop.max(f64::MIN_POSITIVE);
+    let t_next = s.time();
+    let (mut q, mut qv, mut qa, mut qj) = ([0.0; D], [0.0; D], [0.0; D], [0.0; D]);
+    let piece = path.at(t_next, &mut q, &mut qv, &mut qa, &mut qj);
+    let mut e = [0.0; D];
+    let room = piece.filter(|x| x.kind == PieceKind::Line).map(|x| {
+        path.at(x.end, &mut e, &mut qv, &mut qa, &mut qj);
+        norm(&q.iter().zip(&e).map(|(x, y)| x - y).collect::<Vec<_>>())
+    });
+    // A generous bound on any shape's quickest stop from the state at the
+    // next tick (c ≤ π/2: take |a| to zero, a full pulse to −amax and back,
+    // the speed at amax) and the distance it may cover at vmax.
+    let (am, jm) = (lim.max_acceleration(), lim.max_jerk());
+    let t_bound = core::f64::consts::FRAC_PI_2 * (am + 2.0 * am) / jm + v_stop / am + 2.0 * DT;
+    let on_line = room.is_some_and(|r| r >= lim.max_velocity() * t_bound) && v_stop > 0.05 * scale;
+    s.stop().unwrap();
+    let mut speeds = vec![];
+    loop {
+        let sp = s.next(&mut p, &mut v, &mut a, &mut j);
+        c.check(&p, &v, &a, &j, sp.t);
+        speeds.push(norm(&v));
+        if sp.status == Status::Done {
+            break;
+        }
+    }
+    assert!(v.iter().chain(&a).all(|x| *x == 0.0), "not at rest");
+    if on_line {
+        let t_rest = s.time() - DT - t_stop;
+        assert!(
+            t_rest <= t_bound,
+            "{shape:?} {D}-D: rest {t_rest} s after stop() at {t_stop} s (bound {t_bound})"
+        );
+        if a_along <= 0.0 {
+            // Braking begins on the next tick: from there the speed never
+            // rises, and within 12 ticks it has fallen by more than that
+            // rise tolerance. The tolerance is round-off but for `sine`, whose
+            // ramp quintic starts with a velocity overshoot of 8.1e-6·A·T
+            // (design §3; A ≤ amax, T = π/2·A/jmax): bounded here by 1e-5.
+            // Plus the round-off of the new line's direction (1e-12·v).
+            let rise = 1e-12 * v_stop
+                + if shape == Shape::Sine {
+                    1e-5 * am * core::f64::consts::FRAC_PI_2 * am / jm
+                } else {
+                    0.0
+                };
+            let first = &speeds[..12.min(speeds.len())];
+            let falls = first.windows(2).all(|w| w[1] <= w[0] + rise) && first[0] <= v_stop + rise;
+            assert!(
+                falls && first.last().is_some_and(|x| *x < v_stop - rise),
+                "{shape:?} {D}-D: speed {v_stop} (a {a_along}) then {first:?} after stop() at {t_stop} s"
+            );
+        }
+    }
+    on_line
+}
+
+#[test]
+fn stop_on_a_line_brakes_from_the_next_tick() {
+    let mut rng = Rng(0x9E37_79B9_7F4A_7C15);
+    let mut on_line = 0;
+    let cases = 700;
+    for i in 0..cases {
+        let shape = Shape::ALL[i % 3];
+        on_line += usize::from(match i / 3 % 7 {
+            0 => stop_on_a_line_case::<1>(&mut rng, shape),
+            1 => stop_on_a_line_case::<2>(&mut rng, shape),
+            2 => stop_on_a_line_case::<3>(&mut rng, shape),
+            3 => stop_on_a_line_case::<4>(&mut rng, shape),
+            4 => stop_on_a_line_case::<5>(&mut rng, shape),
+            5 => stop_on_a_line_case::<6>(&mut rng, shape),
+            _ => stop_on_a_line_case::<7>(&mut rng, shape),
+        });
+    }
+    // The bound must have been exercised, not skipped.
+    assert!(on_line >= cases / 10, "only {on_line} stops on a line");
+    eprintln!("on a line: {on_line} of {cases}");
 }
