@@ -75,31 +75,41 @@ def stream_stop(limits, start, goal, shape, t_stop):
 
 def one_axis() -> str:
     lim = jp.Limits(**THESIS)
-    rows = ["| shape | stop() at (s) | speed there (mm/s) | jerkplan: to rest (s) | jerkplan: distance (mm) "
-            "| Ruckig: to rest (s) | Ruckig: distance (mm) | time ratio |",
-            "|---|---|---|---|---|---|---|---|"]
+    rows = [
+        "| shape | stop() at (s) | speed there (mm/s) "
+        "| jerkplan: to rest (s) | jerkplan: distance (mm) "
+        "| Ruckig: to rest (s) | Ruckig: distance (mm) | time ratio |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
     for shape in ("sine", "smooth", "constant-jerk"):
         for t_stop in STOP_TIMES:
             (p, v, a), t_rest, dist = stream_stop(lim, [0.0], [300.0], shape, t_stop)
             rt, rd = ruckig_stop(p, v, a, [THESIS["vmax"]], [THESIS["amax"]], [THESIS["jmax"]])
             ratio = t_rest / rt if rt > 0 else float("nan")
-            rows.append(f"| {shape} | {t_stop:g} | {v[0]:.1f} | {t_rest:.3f} | {dist[0]:.2f} | {rt:.3f} "
-                        f"| {rd[0]:.2f} | {ratio:.3f} |")
+            rows.append(
+                f"| {shape} | {t_stop:g} | {v[0]:.1f} | {t_rest:.3f} | {dist[0]:.2f} "
+                f"| {rt:.3f} "
+                f"| {rd[0]:.2f} | {ratio:.3f} |"
+            )
     return "\n".join(rows)
 
 
 def seven_joints() -> str:
     lim = jp.AxisLimits(ARM_V, ARM_A, ARM_J)
-    rows = ["| shape | jerkplan: to rest (s) | jerkplan: largest joint travel (rad) "
-            "| Ruckig (phase-synchronised, on the line): to rest (s) | travel (rad) "
-            "| Ruckig (each joint alone): to rest (s) | travel (rad) |",
-            "|---|---|---|---|---|---|---|"]
+    rows = [
+        "| shape | jerkplan: to rest (s) | jerkplan: largest joint travel (rad) "
+        "| Ruckig (phase-synchronised, on the line): to rest (s) | travel (rad) "
+        "| Ruckig (each joint alone): to rest (s) | travel (rad) |",
+        "|---|---|---|---|---|---|---|",
+    ]
     for shape in ("sine", "smooth", "constant-jerk"):
         (p, v, a), t_rest, dist = stream_stop(lim, ARM_START, ARM_GOAL, shape, ARM_STOP_AT)
         rt_p, rd_p = ruckig_stop(p, v, a, ARM_V, ARM_A, ARM_J, Synchronization.Phase)
         rt_n, rd_n = ruckig_stop(p, v, a, ARM_V, ARM_A, ARM_J, Synchronization.No)
-        rows.append(f"| {shape} | {t_rest:.3f} | {np.abs(dist).max():.3f} | {rt_p:.3f} | "
-                    f"{np.abs(rd_p).max():.3f} | {rt_n:.3f} | {np.abs(rd_n).max():.3f} |")
+        rows.append(
+            f"| {shape} | {t_rest:.3f} | {np.abs(dist).max():.3f} | {rt_p:.3f} | "
+            f"{np.abs(rd_p).max():.3f} | {rt_n:.3f} | {np.abs(rd_n).max():.3f} |"
+        )
     return "\n".join(rows)
 
 

@@ -271,6 +271,33 @@ def test_full_window_raises_and_changes_nothing():
 # -- stop ----------------------------------------------------------------------
 
 
+@pytest.mark.parametrize("shape", ["sine", "smooth", "constant-jerk"])
+@pytest.mark.parametrize("t_stop", [0.05, 0.2, 0.35, 0.6, 1.0])
+def test_stop_on_a_line_brakes_from_the_next_tick(shape, t_stop):
+    """Issue 8: 0 -> 300 mm at the thesis limits; stop() during the ramp or
+    the cruise brakes from the next tick, not from the ramp's or cruise's end."""
+    lim = jp.Limits(vmax=259.0, amax=890.0, jmax=8900.0)
+    s = jp.Stream(lim, 0.001, start=[0.0], shape=shape)
+    s.push([300.0])
+    before = s.take(round(t_stop / 0.001))
+    v0, a0 = before.v[-1, 0], before.a[-1, 0]
+    s.stop()
+    stop = run_to_rest(s)
+    x = concat([before, stop])
+    check_motion(x, lim, 0.001)
+    assert not stop.v[-1].any() and not stop.a[-1].any()
+    # A generous bound on any shape's quickest stop from that state (a ramp
+    # of |a| to zero, a pulse to -amax and back, the speed at amax: c <= pi/2).
+    bound = math.pi / 2 * 3 * lim.amax / lim.jmax + v0 / lim.amax + 0.002
+    assert stop.t[-1] - before.t[-1] <= bound
+    assert stop.p[-1, 0] < 300.0
+    if a0 <= 0.0:
+        # On the cruise: the speed falls within a few ticks (the sine
+        # quintic's start overshoot, 8.1e-6·A·T, allowed).
+        rise = 1e-5 * math.pi / 2 * lim.amax**2 / lim.jmax if shape == "sine" else 1e-12 * v0
+        assert (np.diff(stop.v[:12, 0]) <= rise).all() and stop.v[11, 0] < v0 - rise
+
+
 def test_stop_comes_to_rest_and_a_later_push_continues():
     s = stream_52()
     for q in PATH_52[1:]:
