@@ -368,6 +368,38 @@ fn tick_restart(plans: &[WaypointPlan], tau: f64) -> Option<Restart> {
     None
 }
 
+/// Whether, for a tick restart `r` on line `r.next − 1`, the stop from that
+/// line's next zero-acceleration restart ([`find_restart`]) reaches rest
+/// sooner than the quickest stop from `r` itself: the restart lies on the
+/// same line and its stop fits there, or the line already comes to rest at
+/// its end way point. Durations from `r.tau`.
+fn later_stop_is_quicker(plans: &[WaypointPlan], shape: Shape, r: &Restart) -> bool {
+    let i = r.next - 1;
+    let Some(w) = plans.get(i) else { return false };
+    let (Some(line), Some(lim)) = (w.line, w.limits) else {
+        return false;
+    };
+    let (_, t_now) = stop_distance_from(&lim, shape, r.speed, r.accel);
+    let Some(later) = find_restart(plans, r.tau) else {
+        return false;
+    };
+    let length = line.control_points().last().map_or(0.0, |c| c.p);
+    let t_later = if later.next == r.next && !later.on_point {
+        let (need, t) = stop_distance_from(&lim, shape, later.speed, 0.0);
+        let rem = length - line.at(later.tau - w.line_t0).p;
+        if need > rem {
+            return false;
+        }
+        later.tau - r.tau + t
+    } else if later.next == r.next + 1 && later.on_point && later.speed == 0.0 {
+        // The line stops at its end way point anyway.
+        later.tau - r.tau
+    } else {
+        return false;
+    };
+    t_later < t_now
+}
+
 /// Why a window could not be planned.
 enum PlanError {
     Core(Error),
@@ -1010,8 +1042,14 @@ impl<B: StreamBuffers> Stream<B> {
         // arm's full state (speed and acceleration along the line). If the
         // quickest stop does not fit on the line (before its blend, or its
         // end way point), or its plan fails, today's stop follows.
+        // Where the stop from the next zero-acceleration point (today's)
+        // is the quicker one — the sine and smooth stops from a non-zero
+        // acceleration keep whole templates (module `anystate`), so late in
+        // a ramp finishing it can win — that one is kept.
         let src_plans = self.buf.plans()[base.window].get(..base.n).unwrap_or(&[]);
-        if let Some(r) = tick_restart(src_plans, tau_next) {
+        if let Some(r) = tick_restart(src_plans, tau_next)
+            .filter(|r| !later_stop_is_quicker(src_plans, self.shape, r))
+        {
             if let Ok(kept) = self.stop_from(base, r, true, queued) {
                 return Ok(kept);
             }
