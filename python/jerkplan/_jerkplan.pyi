@@ -354,7 +354,10 @@ class Stream:
     def take(self, n: int, until_done: bool = False) -> StreamSamples:
         """``n`` set-points at once; ``until_done`` ends on the first ``"done"``."""
     def stop(self) -> int:
-        """Quickest jerk-bounded stop along the path; returns the number of way points discarded."""
+        """Quickest jerk-bounded stop along the path; returns the number of way points discarded.
+
+        On a line, braking starts at the next tick (from the arm's speed and
+        acceleration); in a blend, once the blend has ended."""
     @property
     def status(self) -> StatusName: ...
     @property

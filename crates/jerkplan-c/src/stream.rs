@@ -580,8 +580,10 @@ fn or_scratch<'a>(out: &'a mut [f64], spare: &'a mut [f64]) -> &'a mut [f64] {
     }
 }
 
-/// The quickest jerk-bounded stop along the current path, from the next
-/// zero-acceleration instant (design §7: the limits hold through it). The
+/// The quickest jerk-bounded stop along the current path: from the next
+/// tick when it is on a line piece (braking from the arm's speed and
+/// acceleration there), else from the next zero-acceleration instant (a
+/// blend is finished first); the limits hold through it (design §7). The
 /// way points beyond the stop are discarded; their number goes to
 /// `*discarded` (NULL: not wanted). Pushes are refused (`JP_STOPPING`)
 /// until the arm is at rest; stopping a stream at rest or already stopping

@@ -729,9 +729,11 @@ impl Stream {
         cols.into_samples(py, self.inner.period(), d)
     }
 
-    /// The quickest jerk-bounded stop along the current path: from the next
-    /// zero-acceleration instant (at most one ramp or blend away), the arm
-    /// decelerates on the line it is on, or on the first later line long
+    /// The quickest jerk-bounded stop along the current path. On a line,
+    /// the arm brakes from the next tick (from its speed and acceleration
+    /// there) when that stop fits on the line and is the quicker; else, from
+    /// the next zero-acceleration instant (at most one ramp or blend away),
+    /// it decelerates on the line it is on, or on the first later line long
     /// enough, following the path's blends until then; the limits hold
     /// throughout. Returns how many way points were discarded (those beyond
     /// the stop). Pushes raise :class:`StoppingError` until the arm is at

@@ -1018,7 +1018,12 @@ impl<B: StreamBuffers> Stream<B> {
         Ok(outcome)
     }
 
-    /// The quickest jerk-bounded stop along the current path: from the next
+    /// The quickest jerk-bounded stop along the current path. When the next
+    /// tick is on a line piece (not a blend, not a line stretched for a
+    /// rotation) and the quickest stop from the arm's speed and
+    /// acceleration there fits before the line's blend or end way point,
+    /// the arm brakes from that tick (p, v, a continuous; issue 8), unless
+    /// the stop below reaches rest sooner. Otherwise, from the next
     /// zero-acceleration instant (at most one ramp or blend away), the arm
     /// decelerates on the line it is on, or — if the line is too short — on
     /// the first later line long enough, following the path's blends until
