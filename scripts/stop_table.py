@@ -59,7 +59,8 @@ def ruckig_stop(p, v, a, vmax, amax, jmax, sync=Synchronization.No):
 
 def stream_stop(limits, start, goal, shape, t_stop):
     """Runs a stream to ``t_stop``, stops, runs to rest; returns the state at the
-    stop tick, the time from stop() to rest and the displacement meanwhile."""
+    stop tick, the time from stop() to rest, the displacement meanwhile, and
+    the state at the next tick (where the stop begins) with the time from it."""
     s = jp.Stream(limits, DT, start=start, shape=shape)
     s.push(goal)
     sp = s.next()
@@ -67,10 +68,11 @@ def stream_stop(limits, start, goal, shape, t_stop):
         sp = s.next()
     state = (np.array(sp.p), np.array(sp.v), np.array(sp.a))
     s.stop()
-    last = sp
+    nxt = last = s.next()
     while s.status != "done":
         last = s.next()
-    return state, last.t - sp.t, np.array(last.p) - state[0]
+    after = (np.array(nxt.p), np.array(nxt.v), np.array(nxt.a))
+    return state, last.t - sp.t, np.array(last.p) - state[0], after, last.t - nxt.t
 
 
 def one_axis() -> str:
@@ -78,18 +80,25 @@ def one_axis() -> str:
     rows = [
         "| shape | stop() at (s) | speed there (mm/s) "
         "| jerkplan: to rest (s) | jerkplan: distance (mm) "
-        "| Ruckig: to rest (s) | Ruckig: distance (mm) | time ratio |",
-        "|---|---|---|---|---|---|---|---|",
+        "| Ruckig: to rest (s) | Ruckig: distance (mm) | time ratio "
+        "| from the next tick: jerkplan / Ruckig (s) |",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
     for shape in ("sine", "smooth", "constant-jerk"):
         for t_stop in STOP_TIMES:
-            (p, v, a), t_rest, dist = stream_stop(lim, [0.0], [300.0], shape, t_stop)
-            rt, rd = ruckig_stop(p, v, a, [THESIS["vmax"]], [THESIS["amax"]], [THESIS["jmax"]])
+            (p, v, a), t_rest, dist, after, t_after = stream_stop(
+                lim, [0.0], [300.0], shape, t_stop
+            )
+            limits = ([THESIS["vmax"]], [THESIS["amax"]], [THESIS["jmax"]])
+            rt, rd = ruckig_stop(p, v, a, *limits)
+            # From the state the stop starts at (one tick later): jerkplan's
+            # time is whole ticks, so it may round Ruckig's down or up.
+            rt_after, _ = ruckig_stop(*after, *limits)
             ratio = t_rest / rt if rt > 0 else float("nan")
             rows.append(
                 f"| {shape} | {t_stop:g} | {v[0]:.1f} | {t_rest:.3f} | {dist[0]:.2f} "
                 f"| {rt:.3f} "
-                f"| {rd[0]:.2f} | {ratio:.3f} |"
+                f"| {rd[0]:.2f} | {ratio:.3f} | {t_after:.3f} / {rt_after:.4f} |"
             )
     return "\n".join(rows)
 
@@ -103,7 +112,7 @@ def seven_joints() -> str:
         "|---|---|---|---|---|---|---|",
     ]
     for shape in ("sine", "smooth", "constant-jerk"):
-        (p, v, a), t_rest, dist = stream_stop(lim, ARM_START, ARM_GOAL, shape, ARM_STOP_AT)
+        (p, v, a), t_rest, dist, _, _ = stream_stop(lim, ARM_START, ARM_GOAL, shape, ARM_STOP_AT)
         rt_p, rd_p = ruckig_stop(p, v, a, ARM_V, ARM_A, ARM_J, Synchronization.Phase)
         rt_n, rd_n = ruckig_stop(p, v, a, ARM_V, ARM_A, ARM_J, Synchronization.No)
         rows.append(
