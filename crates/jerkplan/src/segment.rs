@@ -1294,4 +1294,49 @@ mod reachable_tests {
         // Speeding up is the usual bound; a feasible target is kept.
         assert_eq!(reachable_speed_towards(&lim, shape, 1.0, 1.0, length), 1.0);
     }
+
+    /// The quickest stop's closed form (`stop_distance_from`, part 1 of the
+    /// any-state profile to rest) is the plan the any-state planner makes
+    /// for its end point: same duration, no reversal, rest exactly there.
+    /// Starts over a grid of speeds and accelerations of both signs.
+    #[test]
+    fn quickest_stop_is_what_the_planner_plans() {
+        let lim = Limits::new(259.0, 890.0, 8900.0).unwrap();
+        let mut checked = 0;
+        for shape in Shape::ALL {
+            let a_max = shape.usable_max_acceleration(lim.max_acceleration());
+            for iv in 1..=8 {
+                for ia in -8..=8 {
+                    let v = 0.9 * lim.max_velocity() * f64::from(iv) / 8.0;
+                    let a = 0.99 * a_max * f64::from(ia) / 8.0;
+                    let (d, t) = stop_distance_from(&lim, shape, v, a);
+                    // Inside the limits as a planned line's state is: the
+                    // shape's ramp of `a` to zero ends below vmax (else the
+                    // planner brakes first, which the closed form leaves out).
+                    let reach = v + shape.data().c * a * fabs(a) / (2.0 * lim.max_jerk());
+                    if !(d > 0.0) || reach > 0.95 * lim.max_velocity() {
+                        continue;
+                    }
+                    let Ok(seg) = plan_segment(0.0, d, v, 0.0, a, &lim, shape) else {
+                        // A stop that ends below rest (a strong deceleration
+                        // at a low speed) comes back: the planner's case.
+                        continue;
+                    };
+                    if seg.case() == Case::Reverses {
+                        continue;
+                    }
+                    let end = seg.at(seg.duration());
+                    assert_eq!((end.p, end.v, end.a), (d, 0.0, 0.0));
+                    assert!(
+                        fabs(seg.duration() - t) <= 1e-9 * t,
+                        "{shape:?} v {v} a {a}: planned {} closed form {t}",
+                        seg.duration()
+                    );
+                    checked += 1;
+                }
+            }
+        }
+        // Most of the 408 starts are checked, not skipped.
+        assert!(checked >= 300, "{checked}");
+    }
 }
