@@ -914,11 +914,34 @@ pub(crate) fn reachable_speed_towards(
     bisect_end_speed(&k, v0, 0.0, target, length_ok)
 }
 
-/// Distance the direct ramp from speed `v` to rest takes (the stream's
-/// stop).
-pub(crate) fn stop_distance(limits: &Limits, shape: Shape, v: f64) -> f64 {
-    let k = kinematics(limits, shape);
-    k.distance(v, 0.0)
+/// The quickest stop of `shape` from speed `v ≥ 0` and acceleration `a`
+/// (both along the motion, inside the limits): `(distance, duration)`.
+///
+/// At `a = 0` it is the thesis's velocity ramp `v → 0` (design §2–§3, the
+/// monotone segment's own kinematics, so a stop planned there fits
+/// exactly). Otherwise it is the any-state planner's part 1 to rest
+/// (module `anystate`: the ramp `a → A → 0`, held at `amax` when it
+/// saturates; a ramp `a → b` lasts `c·|b − a|/jmax` and changes the speed
+/// by `(a + b)/2·T`), built with the same usable acceleration and sine
+/// variant as [`plan_segment`], which therefore plans this very profile
+/// for the target `(p + distance, 0)`. For `constant-jerk` it is the
+/// time-optimal stop (Ruckig's velocity interface to `(0, 0)`).
+pub(crate) fn stop_distance_from(limits: &Limits, shape: Shape, v: f64, a: f64) -> (f64, f64) {
+    if a == 0.0 {
+        let k = kinematics(limits, shape);
+        return (k.distance(v, 0.0), k.duration(fabs(v)));
+    }
+    let data = shape.data();
+    let j_max = limits.max_jerk();
+    let a_max = shape.usable_max_acceleration(limits.max_acceleration());
+    // The normalised units of `plan_any`: time a/j, speed a²/j, distance a³/j².
+    let t_u = a_max / j_max;
+    let v_u = a_max * t_u;
+    let x_u = v_u * t_u;
+    let variant_first = shape == Shape::Sine;
+    let (x, t) =
+        anystate::quickest_stop(&data, v / v_u, (a / a_max).clamp(-1.0, 1.0), variant_first);
+    (x * x_u, t * t_u)
 }
 
 /// Accumulates pieces in distance coordinates `x` along the direction `σ`.
@@ -1364,12 +1387,57 @@ mod reachable_tests {
         assert!(f(1.0) <= length);
         let s = reachable_speed_towards(&lim, shape, 1.0, 1.0 / 3.0, length);
         assert!(s > 0.0 && s < 1.0 / 3.0, "{s}");
-        let d = stop_distance(&lim, shape, 1.0); // sanity: same kinematics
+        let d = stop_distance_from(&lim, shape, 1.0, 0.0).0; // sanity: same kinematics
         assert!((d - f(1.0)).abs() < 1e-12);
         let k = RampKinematics::new(1.0, 1e6, 1.0);
         assert!(k.distance(1.0, s) <= length * (1.0 + DISTANCE_RELATIVE));
         assert!(k.distance(1.0, s * 1.001) > length);
         // Speeding up is the usual bound; a feasible target is kept.
         assert_eq!(reachable_speed_towards(&lim, shape, 1.0, 1.0, length), 1.0);
+    }
+
+    /// The quickest stop's closed form (`stop_distance_from`, part 1 of the
+    /// any-state profile to rest) is the plan the any-state planner makes
+    /// for its end point: same duration, no reversal, rest exactly there.
+    /// Starts over a grid of speeds and accelerations of both signs.
+    #[test]
+    fn quickest_stop_is_what_the_planner_plans() {
+        let lim = Limits::new(259.0, 890.0, 8900.0).unwrap();
+        let mut checked = 0;
+        for shape in Shape::ALL {
+            let a_max = shape.usable_max_acceleration(lim.max_acceleration());
+            for iv in 1..=8 {
+                for ia in -8..=8 {
+                    let v = 0.9 * lim.max_velocity() * f64::from(iv) / 8.0;
+                    let a = 0.99 * a_max * f64::from(ia) / 8.0;
+                    let (d, t) = stop_distance_from(&lim, shape, v, a);
+                    // Inside the limits as a planned line's state is: the
+                    // shape's ramp of `a` to zero ends below vmax (else the
+                    // planner brakes first, which the closed form leaves out).
+                    let reach = v + shape.data().c * a * fabs(a) / (2.0 * lim.max_jerk());
+                    if !(d > 0.0) || reach > 0.95 * lim.max_velocity() {
+                        continue;
+                    }
+                    let Ok(seg) = plan_segment(0.0, d, v, 0.0, a, &lim, shape) else {
+                        // A stop that ends below rest (a strong deceleration
+                        // at a low speed) comes back: the planner's case.
+                        continue;
+                    };
+                    if seg.case() == Case::Reverses {
+                        continue;
+                    }
+                    let end = seg.at(seg.duration());
+                    assert_eq!((end.p, end.v, end.a), (d, 0.0, 0.0));
+                    assert!(
+                        fabs(seg.duration() - t) <= 1e-9 * t,
+                        "{shape:?} v {v} a {a}: planned {} closed form {t}",
+                        seg.duration()
+                    );
+                    checked += 1;
+                }
+            }
+        }
+        // Most of the 408 starts are checked, not skipped.
+        assert!(checked >= 300, "{checked}");
     }
 }

@@ -29,7 +29,7 @@ use crate::path::{
     Path, PathLimits, PathOptions, PathPiece, WaypointPlan,
 };
 use crate::sampling::is_end;
-use crate::segment::stop_distance;
+use crate::segment::stop_distance_from;
 use crate::shape::Shape;
 use crate::storage::StreamSizes;
 pub use crate::storage::{ArrayBuffers, OrientedArrayBuffers};
@@ -278,6 +278,9 @@ struct Plan {
     /// Motion end (translation, or a rotation outlasting it).
     duration: f64,
     start_speed: f64,
+    /// Acceleration along the first line at the start: zero but for a stop
+    /// planned from the next tick on a line (issue 8).
+    start_accel: f64,
     /// Section 0's rotation was carried over from the previous path.
     carried: bool,
 }
@@ -320,6 +323,9 @@ struct Restart {
     on_point: bool,
     /// Speed along the line there.
     speed: f64,
+    /// Acceleration along the line there (zero at the control points
+    /// [`find_restart`] gives).
+    accel: f64,
 }
 
 /// The earliest zero-acceleration instant at or after `tau_now` from which
@@ -373,6 +379,7 @@ fn find_restart(plans: &[WaypointPlan], tau_now: f64) -> Option<Restart> {
                     next: i + 2,
                     on_point: true,
                     speed: cp.v.abs(),
+                    accel: 0.0,
                 }
             } else if k == 0 && cp.v == 0.0 {
                 // At rest at way point i (a start or a stop).
@@ -381,6 +388,7 @@ fn find_restart(plans: &[WaypointPlan], tau_now: f64) -> Option<Restart> {
                     next: i + 1,
                     on_point: true,
                     speed: 0.0,
+                    accel: 0.0,
                 }
             } else {
                 Restart {
@@ -388,11 +396,73 @@ fn find_restart(plans: &[WaypointPlan], tau_now: f64) -> Option<Restart> {
                     next: i + 1,
                     on_point: false,
                     speed: cp.v,
+                    accel: 0.0,
                 }
             });
         }
     }
     None
+}
+
+/// The restart at path-local time `tau` itself (the next tick) when the arm
+/// is then on a line piece, moving: not in a blend (its curve must stay as
+/// planned), not on a line stretched in time for a rotation (see
+/// [`find_restart`]), and with a speed `> 0` along the line. Its speed and
+/// acceleration are the line's own profile at `tau` (`Path::at` there is
+/// this state times the line's direction).
+fn tick_restart(plans: &[WaypointPlan], tau: f64) -> Option<Restart> {
+    let n = plans.len();
+    for (i, w) in plans.iter().enumerate().take(n.saturating_sub(1)) {
+        let Some(line) = w.line else { continue };
+        let local = tau - w.line_t0;
+        if !(local >= 0.0 && local < line.duration()) {
+            continue;
+        }
+        if w.stretched {
+            return None;
+        }
+        let s = line.at(local);
+        return (s.v > 0.0 && s.v.is_finite() && s.a.is_finite()).then_some(Restart {
+            tau,
+            next: i + 1,
+            on_point: false,
+            speed: s.v,
+            accel: s.a,
+        });
+    }
+    None
+}
+
+/// Whether, for a tick restart `r` on line `r.next − 1`, the stop from that
+/// line's next zero-acceleration restart ([`find_restart`]) reaches rest
+/// sooner than the quickest stop from `r` itself: the restart lies on the
+/// same line and its stop fits there, or the line already comes to rest at
+/// its end way point. Durations from `r.tau`.
+fn later_stop_is_quicker(plans: &[WaypointPlan], shape: Shape, r: &Restart) -> bool {
+    let i = r.next - 1;
+    let Some(w) = plans.get(i) else { return false };
+    let (Some(line), Some(lim)) = (w.line, w.limits) else {
+        return false;
+    };
+    let (_, t_now) = stop_distance_from(&lim, shape, r.speed, r.accel);
+    let Some(later) = find_restart(plans, r.tau) else {
+        return false;
+    };
+    let length = line.control_points().last().map_or(0.0, |c| c.p);
+    let t_later = if later.next == r.next && !later.on_point {
+        let (need, t) = stop_distance_from(&lim, shape, later.speed, 0.0);
+        let rem = length - line.at(later.tau - w.line_t0).p;
+        if need > rem {
+            return false;
+        }
+        later.tau - r.tau + t
+    } else if later.next == r.next + 1 && later.on_point && later.speed == 0.0 {
+        // The line stops at its end way point anyway.
+        later.tau - r.tau
+    } else {
+        return false;
+    };
+    t_later < t_now
 }
 
 /// Why a window could not be planned.
@@ -418,7 +488,7 @@ struct Orient<'w, 'a> {
 }
 
 /// Plans `window[..n]` (requests in its tightness and speeds), starting at
-/// `start_speed`; returns when the motion ends (translation, or a rotation
+/// `start = (speed, acceleration)` along the first line; returns when the motion ends (translation, or a rotation
 /// outlasting it).
 fn plan_window(
     limits: &StreamLimits,
@@ -427,8 +497,9 @@ fn plan_window(
     w: &mut Window<'_>,
     orient: Option<&mut Orient<'_, '_>>,
     n: usize,
-    start_speed: f64,
+    start: (f64, f64),
 ) -> Result<f64, PlanError> {
+    let (start_speed, start_accel) = start;
     let lim = limits.path_limits()?;
     let pts = w.points.get(..n * dim).ok_or(Error::OutOfRange)?;
     let opts = PathOptions {
@@ -440,7 +511,7 @@ fn plan_window(
     let plans = w.plans.get_mut(..n).ok_or(Error::OutOfRange)?;
     let Some(o) = orient else {
         let path = if start_speed > 0.0 {
-            plan_path_continuing(pts, dim, &lim, &opts, start_speed, plans)?
+            plan_path_continuing(pts, dim, &lim, &opts, start_speed, start_accel, plans)?
         } else {
             plan_path(pts, dim, &lim, &opts, plans)?
         };
@@ -460,6 +531,7 @@ fn plan_window(
             &opts,
             &orientations,
             start_speed,
+            start_accel,
             o.carried,
             plans,
             rots,
@@ -652,6 +724,7 @@ impl<B: StreamBuffers> Stream<B> {
                 offset: 0.0,
                 duration: 0.0,
                 start_speed: 0.0,
+                start_accel: 0.0,
                 carried: false,
             },
             pending: None,
@@ -849,7 +922,7 @@ impl<B: StreamBuffers> Stream<B> {
                 &mut w,
                 orient.as_mut(),
                 n,
-                pending.start_speed,
+                (pending.start_speed, pending.start_accel),
             );
             let (duration, outcome) = match planned {
                 Ok(x) => x,
@@ -863,7 +936,7 @@ impl<B: StreamBuffers> Stream<B> {
                         &mut w,
                         orient.as_mut(),
                         pending.n,
-                        pending.start_speed,
+                        (pending.start_speed, pending.start_accel),
                     )
                     .map_err(|_| e)?;
                     return Err(e);
@@ -904,6 +977,7 @@ impl<B: StreamBuffers> Stream<B> {
             next: active.n,
             on_point: true,
             speed: 0.0,
+            accel: 0.0,
         });
         // The restart is the final rest at the previous last way point: the
         // arm is already decelerating into it.
@@ -990,8 +1064,15 @@ impl<B: StreamBuffers> Stream<B> {
             }),
             _ => None,
         };
-        let (duration, mut outcome) =
-            plan_with_fallback(&limits, shape, dim, &mut dst, orient.as_mut(), n, r.speed)?;
+        let (duration, mut outcome) = plan_with_fallback(
+            &limits,
+            shape,
+            dim,
+            &mut dst,
+            orient.as_mut(),
+            n,
+            (r.speed, r.accel),
+        )?;
         let pinned_stop = carried.is_some() && r.next + 1 == active.n && n >= 3;
         if at_rest {
             outcome = PushOutcome::FromRest;
@@ -1008,12 +1089,18 @@ impl<B: StreamBuffers> Stream<B> {
             offset,
             duration,
             start_speed: r.speed,
+            start_accel: r.accel,
             carried: carried.is_some(),
         });
         Ok(outcome)
     }
 
-    /// The quickest jerk-bounded stop along the current path: from the next
+    /// The quickest jerk-bounded stop along the current path. When the next
+    /// tick is on a line piece (not a blend, not a line stretched for a
+    /// rotation) and the quickest stop from the arm's speed and
+    /// acceleration there fits before the line's blend or end way point,
+    /// the arm brakes from that tick (p, v, a continuous; issue 8), unless
+    /// the stop below reaches rest sooner. Otherwise, from the next
     /// zero-acceleration instant (at most one ramp or blend away), the arm
     /// decelerates on the line it is on, or — if the line is too short — on
     /// the first later line long enough, following the path's blends until
@@ -1025,8 +1112,6 @@ impl<B: StreamBuffers> Stream<B> {
         if self.status() == Status::Done || self.stopping {
             return Ok(0);
         }
-        let dim = self.buf.dim();
-        let (limits, shape, angular) = (self.limits, self.shape, self.angular);
         let queued = self.queued();
         // The stop is planned on the active path: a pending path (not yet
         // started) is dropped, and its window takes the stop. The active
@@ -1034,6 +1119,47 @@ impl<B: StreamBuffers> Stream<B> {
         // path's start, which was one of them.
         self.pending = None;
         let base = self.active;
+        let tau_next = base.local(self.tick, self.period);
+        // Issue 8: on a line at the next tick, brake from there, from the
+        // arm's full state (speed and acceleration along the line). If the
+        // quickest stop does not fit on the line (before its blend, or its
+        // end way point), or its plan fails, today's stop follows.
+        // Where the stop from the next zero-acceleration point (today's)
+        // is the quicker one — the sine and smooth stops from a non-zero
+        // acceleration keep whole templates (module `anystate`), so late in
+        // a ramp finishing it can win — that one is kept.
+        let src_plans = self.buf.plans()[base.window].get(..base.n).unwrap_or(&[]);
+        if let Some(r) = tick_restart(src_plans, tau_next)
+            .filter(|r| !later_stop_is_quicker(src_plans, self.shape, r))
+        {
+            if let Ok(kept) = self.stop_from(base, r, true, queued) {
+                return Ok(kept);
+            }
+        }
+        let src_plans = self.buf.plans()[base.window].get(..base.n).unwrap_or(&[]);
+        let Some(r) = find_restart(src_plans, tau_next).filter(|r| r.next < base.n) else {
+            // Already in the final deceleration: that is the stop.
+            self.stopping = true;
+            return Ok(queued.saturating_sub(1));
+        };
+        self.stop_from(base, r, false, queued)
+    }
+
+    /// The stop from restart `r` of the active path `base`: on the line
+    /// `r` is on if the quickest stop fits there, else on the first later
+    /// line long enough (following the path's blends). `at_tick`: `r` is
+    /// the next tick itself ([`tick_restart`]); then only its line is tried
+    /// (an `Err` and nothing changed otherwise), and the new path starts at
+    /// that tick exactly.
+    fn stop_from(
+        &mut self,
+        base: Plan,
+        r: Restart,
+        at_tick: bool,
+        queued: usize,
+    ) -> Result<usize, Error> {
+        let dim = self.buf.dim();
+        let (limits, shape, angular) = (self.limits, self.shape, self.angular);
         let src_i = base.window;
         let dst_i = 1 - src_i;
         let Pair {
@@ -1043,13 +1169,6 @@ impl<B: StreamBuffers> Stream<B> {
             mut odst,
         } = pair(&mut self.buf, src_i);
         let plans = src.plans.get(..base.n).unwrap_or(&[]);
-        let Some(r) =
-            find_restart(plans, base.local(self.tick, self.period)).filter(|r| r.next < base.n)
-        else {
-            // Already in the final deceleration: that is the stop.
-            self.stopping = true;
-            return Ok(queued.saturating_sub(1));
-        };
         let pts = src.points.get(..base.n * dim).unwrap_or(&[]);
         let path = Path::from_parts(pts, dim, plans, None)?;
         let mut x0 = [0.0; MAX_STREAM_AXES];
@@ -1076,12 +1195,19 @@ impl<B: StreamBuffers> Stream<B> {
         let mut stop_len = 0.0;
         while v > 0.0 {
             let w = plans.get(line).ok_or(Error::OutOfRange)?;
+            // On the restart's own line from its acceleration there (zero
+            // but at a tick restart), on later lines from a corner's blend
+            // end (zero acceleration).
+            let a = if line == first { r.accel } else { 0.0 };
             let need = w
                 .limits
-                .map_or(f64::INFINITY, |l| stop_distance(&l, shape, v));
+                .map_or(f64::INFINITY, |l| stop_distance_from(&l, shape, v, a).0);
             if need <= rem {
                 stop_len = need;
                 break;
+            }
+            if at_tick {
+                return Err(Error::OutOfRange);
             }
             if line + 2 >= base.n {
                 // The active path already stops at its last way point.
@@ -1191,16 +1317,30 @@ impl<B: StreamBuffers> Stream<B> {
             _ => None,
         };
         let duration = if n >= 2 {
-            plan_window(&limits, shape, dim, &mut dst, orient.as_mut(), n, r.speed).map_err(
-                |e| match e {
-                    PlanError::Core(e) => e,
-                    PlanError::PinBroken => Error::OutOfRange,
-                },
-            )?
+            plan_window(
+                &limits,
+                shape,
+                dim,
+                &mut dst,
+                orient.as_mut(),
+                n,
+                (r.speed, r.accel),
+            )
+            .map_err(|e| match e {
+                PlanError::Core(e) => e,
+                PlanError::PinBroken => Error::OutOfRange,
+            })?
         } else {
             0.0
         };
-        let (k0, offset) = base.later(r.tau, self.period);
+        // A tick restart starts at that tick exactly (its local time is
+        // `tau_next`; recomputing it from `r.tau` could round to the tick
+        // before, and the old path would run one tick too long).
+        let (k0, offset) = if at_tick {
+            (self.tick, 0.0)
+        } else {
+            base.later(r.tau, self.period)
+        };
         self.pending = Some(Plan {
             window: dst_i,
             n,
@@ -1208,6 +1348,7 @@ impl<B: StreamBuffers> Stream<B> {
             offset,
             duration,
             start_speed: r.speed,
+            start_accel: r.accel,
             carried: carried.is_some(),
         });
         self.stopping = true;
@@ -1299,9 +1440,9 @@ fn plan_with_fallback(
     w: &mut Window<'_>,
     mut orient: Option<&mut Orient<'_, '_>>,
     n: usize,
-    start_speed: f64,
+    start: (f64, f64),
 ) -> Result<(f64, PushOutcome), Error> {
-    let first = match plan_window(limits, shape, dim, w, orient.as_deref_mut(), n, start_speed) {
+    let first = match plan_window(limits, shape, dim, w, orient.as_deref_mut(), n, start) {
         Ok(d) => return Ok((d, PushOutcome::Blended)),
         Err(e) => e,
     };
@@ -1320,7 +1461,7 @@ fn plan_with_fallback(
     if let Some(t) = w.tightness.get_mut(k) {
         *t = 0.0;
     }
-    match plan_window(limits, shape, dim, w, orient, n, start_speed) {
+    match plan_window(limits, shape, dim, w, orient, n, start) {
         Ok(d) => Ok((
             d,
             PushOutcome::StopsAtPrevious(LateReason::CannotReachBlend),
