@@ -467,6 +467,7 @@ fn plan<'a>(
     if !start_accel.is_finite() {
         return Err(Error::NotFinite {
             field: Field::StartAcceleration,
+            value: start_accel,
         });
     }
     if let Some(first) = plans.first_mut() {

@@ -1610,6 +1610,7 @@ mod end_rule_tests {
             offset: 0.0,
             duration,
             start_speed: 0.0,
+            start_accel: 0.0,
             carried: false,
         }
     }
