@@ -1020,8 +1020,12 @@ pub(crate) fn ramp_quintic(
             u,
             0.5 * a,
             da * c3 / h,
-            da * c4 / (h * h),
-            da * c5 / (h * h * h),
+            // Divided by h one at a time: h³ of a ramp of 1e-108 s is
+            // subnormal (a few bits) and h² may be too, while each quotient
+            // is a normal number (fuzz/regressions/segment/crash-c57c7184…;
+            // the same as the monotone ramps of segment.rs, design §7.1).
+            da * c4 / h / h,
+            da * c5 / h / h / h,
         ],
     )
 }

@@ -303,3 +303,75 @@ fn limits_at_the_subnormal_boundary_are_refused() {
     let r = plan_segment(-5e-324, 0.0, v, v, 0.0, &lim, Shape::Sine);
     assert_eq!(r.unwrap_err(), Error::OutOfRange);
 }
+
+/// fuzz/regressions/segment/crash-c57c7184… (any-state): a start
+/// acceleration of −8.7e-97 under jmax = 1e12 is released by a ramp of
+/// 1.4e-108 s, whose h³ = 2.5e-324 is subnormal; b5 = Δa·c5/h³ lost half
+/// its value and the ramp's jerk reached 1.86·jmax. The ramp quintic now
+/// divides by h one at a time (`anystate::ramp_quintic`).
+#[test]
+fn a_tiny_start_acceleration_release_keeps_the_jerk_limit() {
+    use jerkplan::plan_segment;
+    let lim = limits_or_refused!(1.210696456288809e50, 1e12, 1e12);
+    let seg = plan_segment(
+        3.303323329276e-312,
+        7.66e-322,
+        -2.0,
+        0.00010026092529296876,
+        -8.681755703351249e-97,
+        &lim,
+        Shape::Sine,
+    )
+    .unwrap();
+    for (i, q) in seg.pieces().iter().enumerate() {
+        let j = q.max_abs_jerk();
+        assert!(j <= 1e12 * (1.0 + 1e-9), "piece {i}: |j| {j:e}");
+    }
+    let end = seg.at(seg.duration());
+    assert_eq!(
+        (end.p, end.v, end.a),
+        (7.66e-322, 0.00010026092529296876, 0.0)
+    );
+}
+
+/// fuzz/regressions/segment/crash-999ac8a0… (any-state): from −5e-324 to
+/// 3.2e-313 at v1 = v2 = a1 = 1698, every limit 1698, sine. The plan had a
+/// cruise of 1.9e-316 s (a subnormal duration) and ended 80 subnormal steps
+/// off p2; planned again, each promise of design §7 holds, or the request is
+/// refused as out of range like every other subnormal duration.
+#[test]
+fn a_subnormal_cruise_from_a_moving_start_ends_exactly_or_is_refused() {
+    use jerkplan::{plan_segment, Error};
+    let l = 1698.028564453125;
+    let lim = limits_or_refused!(l, l, l);
+    let (p1, p2) = (-5e-324, 3.18299368645e-313);
+    match plan_segment(p1, p2, l, l, l, &lim, Shape::Sine) {
+        Ok(seg) => {
+            let cps = seg.control_points();
+            let (first, last) = (cps[0], cps[cps.len() - 1]);
+            assert_eq!((first.p, first.v, first.a), (p1, l, l));
+            assert_eq!((last.p, last.v, last.a), (p2, l, 0.0));
+            // The fuzz target's continuity slack (fuzz/src/lib.rs): the
+            // plan brakes and reverses, so its pieces travel ~vmax·T.
+            let slack = 1e-12 * p2 + 1e-9 * l * seg.duration() + 4.0 * 5e-324;
+            for (i, q) in seg.pieces().iter().enumerate() {
+                let e = q.at_local(q.duration);
+                let d = (e.p - cps[i + 1].p).abs();
+                assert!(d <= slack, "piece {i} ends {d:e} from its control point");
+                let (v, a, j) = (
+                    q.max_abs_velocity(),
+                    q.max_abs_acceleration(),
+                    q.max_abs_jerk(),
+                );
+                // The start's speed and acceleration carry it beyond vmax
+                // (|v1| + a1²/(2 jmax), design §8's brake).
+                let vb = (l + l * l / (2.0 * l)) * (1.0 + 1e-9);
+                assert!(
+                    v <= vb && a <= l * (1.0 + 1e-9) && j <= l * (1.0 + 1e-9),
+                    "piece {i}"
+                );
+            }
+        }
+        Err(e) => assert_eq!(e, Error::OutOfRange),
+    }
+}
