@@ -31,7 +31,7 @@ use jerkplan_c::{
     jp_path_piece, jp_sample, jp_segment, jp_setpoint, jp_state, jp_stream, jp_version,
     jp_waypoint_info,
 };
-use jerkplan_fuzz::{Bounds, Num};
+use jerkplan_fuzz::{segment_bounds, Bounds, Num};
 use libfuzzer_sys::fuzz_target;
 
 const MAX_POINTS: usize = 6;
@@ -184,7 +184,10 @@ struct LiveStream {
 
 #[derive(Default)]
 struct World {
-    segments: Vec<(*mut jp_segment, Limits)>,
+    /// Live segments and the bounds their states keep
+    /// (`jerkplan_fuzz::segment_bounds`: the limits, raised to a start
+    /// beyond them).
+    segments: Vec<(*mut jp_segment, Bounds)>,
     paths: Vec<(*mut jp_path, Vec<f64>, usize)>,
     streams: Vec<LiveStream>,
 }
@@ -361,7 +364,16 @@ unsafe fn step(w: &mut World, op: &Op) {
                             "C control point {c:?} vs core {k:?}"
                         );
                     }
-                    w.segments.push((out, l));
+                    // A start beyond the limits (design §8: the any-state
+                    // planner brakes it back inside) is a state the
+                    // segment holds at t <= 0 (`jp_segment_at` clamps t to
+                    // [0, T], as the core's `Segment::at` does) and passes
+                    // through while braking: the bounds are raised to it,
+                    // as for the core's segments (fuzz/regressions/c_abi/
+                    // crash-8045aeff…: v1 = −14.6 under vmax = 7).
+                    let [vb, ab, jb] = segment_bounds(&l, [p1.get(), v1.get(), a1.get()], v2.get());
+                    w.segments
+                        .push((out, Bounds::per_axis(&[vb], &[ab], &[jb])));
                 }
                 (s, Err(e) | Ok(Some((_, Err(e))))) if s != jp_error::JP_OK => {
                     assert!(out.is_null(), "*out not NULL on failure");
@@ -380,7 +392,7 @@ unsafe fn step(w: &mut World, op: &Op) {
             cap,
             buf_null,
         } => {
-            let Some(&(h, lim)) = pick(&w.segments, *which) else {
+            let Some((h, b)) = pick(&w.segments, *which).map(|(h, b)| (*h, b.clone())) else {
                 // NULL handle: refused.
                 let mut d = 0.0;
                 assert_eq!(
@@ -403,7 +415,6 @@ unsafe fn step(w: &mut World, op: &Op) {
                 j: 0.0,
             };
             assert_eq!(jp_segment_at(h, t.get(), &mut st), jp_error::JP_OK);
-            let b = Bounds::norm(&lim);
             assert!(
                 [st.p, st.v, st.a, st.j].iter().all(|x| x.is_finite())
                     && b.holds(&[st.v], &[st.a], &[st.j]),

@@ -13,10 +13,9 @@ const P1: usize = 0;
 const P2: usize = 1;
 const V1: usize = 2;
 const V2: usize = 3;
-/// The start acceleration: drawn always, passed to the planner only with
-/// `JERKPLAN_FUZZ_ANYSTATE=1` (the any-state planner of design §8, whose
-/// open findings are in `fuzz/open/segment/`, docs/fuzzing.md); otherwise 0,
-/// the thesis's states, which the CI run fuzzes.
+/// The start acceleration, passed to the planner (the any-state planner of
+/// design §8, docs/anystate.md); with `JERKPLAN_FUZZ_THESIS=1` it is 0, the
+/// thesis's states only (docs/fuzzing.md).
 const A1: usize = 4;
 
 #[derive(Arbitrary, Debug)]
@@ -39,7 +38,7 @@ fuzz_target!(|input: Input| {
     };
     let shape = shape(input.shape);
     let mut s = input.scalars.map(Num::get);
-    if std::env::var_os("JERKPLAN_FUZZ_ANYSTATE").is_none() {
+    if std::env::var_os("JERKPLAN_FUZZ_THESIS").is_some() {
         s[A1] = 0.0;
     }
     if let Some(f) = input.feasible_speeds {

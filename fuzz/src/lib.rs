@@ -129,6 +129,25 @@ fn norm(x: &[f64]) -> f64 {
     m * x.iter().map(|c| (c / m) * (c / m)).sum::<f64>().sqrt()
 }
 
+/// The bounds on |v|, |a|, |j| that a segment from `start` = (p, v, a) to
+/// the end speed `end_v` keeps (before the [`LIMIT_FACTOR`] slack). The
+/// limits, except where the start itself lies beyond them: the any-state
+/// planner (design §8, docs/anystate.md) first brakes such a start back
+/// inside, so |a| is bounded by the start's |a1| and |v| by the start's
+/// |v1| or, when its acceleration carries it further whatever the jerk
+/// does, by |v1 + a1·|a1|/(2 jmax)| (the constant-jerk brake's unavoidable
+/// peak).
+pub fn segment_bounds(lim: &Limits, start: [f64; 3], end_v: f64) -> [f64; 3] {
+    let carried = start[1] + start[2] * start[2].abs() / (2.0 * lim.max_jerk());
+    let vb = lim
+        .max_velocity()
+        .max(start[1].abs())
+        .max(carried.abs())
+        .max(end_v.abs());
+    let ab = lim.max_acceleration().max(start[2].abs());
+    [vb, ab, lim.max_jerk()]
+}
+
 /// The design §7 promises on a planned segment that starts at `start` =
 /// (p, v, a) and was asked to end at `end` = (p, v), at rest acceleration:
 /// finite everywhere; at most `MAX_PIECES` quintics (7 from the thesis's
@@ -146,15 +165,7 @@ pub fn check_segment(seg: &Segment, lim: &Limits, start: [f64; 3], end: [f64; 2]
     let t_end = seg.duration();
     assert!(t_end.is_finite() && t_end >= 0.0, "duration: {}", what());
     assert!(seg.peak_velocity().is_finite(), "peak: {}", what());
-    let carried = start[1] + start[2] * start[2].abs() / (2.0 * lim.max_jerk());
-    let vb = lim
-        .max_velocity()
-        .max(start[1].abs())
-        .max(carried.abs())
-        .max(end[1].abs())
-        * LIMIT_FACTOR;
-    let ab = lim.max_acceleration().max(start[2].abs()) * LIMIT_FACTOR;
-    let jb = lim.max_jerk() * LIMIT_FACTOR;
+    let [vb, ab, jb] = segment_bounds(lim, start, end[1]).map(|b| b * LIMIT_FACTOR);
     let pieces = seg.pieces();
     let cps = seg.control_points();
     assert!(
