@@ -1010,23 +1010,19 @@ pub(crate) fn ramp_quintic(
     b: f64,
     quintic: [f64; 3],
 ) -> Quintic {
-    let da = b - a;
+    // The jerk scale Δa/h (about jmax/c) first, times the template's c,
+    // then divided by h one at a time: each step is a normal number where
+    // Δa·c (a subnormal Δa·c3, a start acceleration of 4.9e-320 under jmax
+    // = 2.2e-16: the jerk 2e-4 over) or h², h³ (a ramp of 1.4e-108 s: h³
+    // subnormal, 1.86·jmax) lose their bits (fuzz/regressions/segment/;
+    // design §7.1, the limits are hard). The c before the divisions: a zero
+    // c4, c5 (constant jerk) stays 0 where jerk/h/h overflows.
+    let jerk = (b - a) / h;
     let [c3, c4, c5] = quintic;
     Quintic::new(
         t0,
         h,
-        [
-            x,
-            u,
-            0.5 * a,
-            da * c3 / h,
-            // Divided by h one at a time: h³ of a ramp of 1e-108 s is
-            // subnormal (a few bits) and h² may be too, while each quotient
-            // is a normal number (fuzz/regressions/segment/crash-c57c7184…;
-            // the same as the monotone ramps of segment.rs, design §7.1).
-            da * c4 / h / h,
-            da * c5 / h / h / h,
-        ],
+        [x, u, 0.5 * a, jerk * c3, jerk * c4 / h, jerk * c5 / h / h],
     )
 }
 

@@ -574,7 +574,14 @@ fn plan_any(
         b.hold(pl.h2 * t_u);
         b.ramp(peak2, 0.0, c, j_max, q_last);
     }
-    if b.out_of_range {
+    // A subnormal piece duration has too few significant bits for its
+    // quintic (its coefficients divide by it) and for the limits (design
+    // §7.1), as in the monotone segment: a start acceleration of 4e-310
+    // under jmax = 1.3e6 is released in 3e-316 s, and its jerk exceeded
+    // jmax by 4.4e-9 (fuzz/regressions/segment/crash-521aa938…). Out of
+    // range.
+    let subnormal = |q: &Quintic| q.duration > 0.0 && q.duration < f64::MIN_POSITIVE;
+    if b.out_of_range || b.seg.pieces().iter().any(subnormal) {
         return Err(Error::OutOfRange);
     }
     let mut seg = b.seg;
@@ -737,7 +744,10 @@ impl AnyBuilder {
 
     /// The shape's ramp `a → b` (duration `c·|b − a|/jmax`, design §3).
     fn ramp(&mut self, a: f64, b: f64, c: f64, j_max: f64, quintic: [f64; 3]) {
-        let h = c * fabs(b - a) / j_max;
+        // Divided first: c·|b − a| of a subnormal start acceleration is a
+        // subnormal product (a dozen bits), and the jerk |b − a|/h then
+        // missed jmax/c by 2e-4 (fuzz/regressions/segment/crash-004f276e…).
+        let h = c * (fabs(b - a) / j_max);
         if !(h > 0.0) {
             return;
         }

@@ -375,3 +375,51 @@ fn a_subnormal_cruise_from_a_moving_start_ends_exactly_or_is_refused() {
         Err(e) => assert_eq!(e, Error::OutOfRange),
     }
 }
+
+/// fuzz/regressions/segment/crash-004f276e… (any-state): a start
+/// acceleration of 4.9e-320 (subnormal, a dozen significant bits) under
+/// limits of 2.2e-16. Its ramp's duration c·|Δa|/jmax went through the
+/// subnormal product c·|Δa| and its jerk Δa·c3/h through Δa·c3: the jerk
+/// exceeded jmax by 2e-4. Both are now divided first (`AnyBuilder::ramp`,
+/// `anystate::ramp_quintic`).
+#[test]
+fn a_subnormal_start_acceleration_keeps_the_jerk_limit() {
+    use jerkplan::plan_segment;
+    let l = 2.220446049250313e-16;
+    let lim = limits_or_refused!(l, l, l);
+    let seg = plan_segment(
+        -1.125152587890625e-5,
+        -0.001274322509765625,
+        -5.834024127508719e-17,
+        -1.637009755181551e-16,
+        4.932e-320,
+        &lim,
+        Shape::ConstantJerk,
+    )
+    .unwrap();
+    assert_eq!(seg.control_points()[0].a, 4.932e-320);
+    for (i, q) in seg.pieces().iter().enumerate() {
+        let j = q.max_abs_jerk();
+        assert!(j <= l * (1.0 + 1e-9), "piece {i}: |j| {j:e}");
+    }
+}
+
+/// fuzz/regressions/segment/crash-521aa938… (any-state): a start
+/// acceleration of 4.0e-310 under jmax = 1.3e6 is released in 3.1e-316 s,
+/// a subnormal duration; the release's jerk exceeded jmax by 4.4e-9. A
+/// subnormal piece duration is out of range, as in the monotone segment.
+#[test]
+fn a_subnormal_release_duration_is_refused() {
+    use jerkplan::{plan_segment, Error};
+    let lim = limits_or_refused!(1707031.25, 1709640.5029296875, 1290344.23828125);
+    let r = plan_segment(
+        3.303323329276e-312,
+        1.35807730644e-312,
+        6.39805222676775e-99,
+        1002.1209716796875,
+        4.03568163014604e-310,
+        &lim,
+        Shape::ConstantJerk,
+    );
+    assert_eq!(r.unwrap_err(), Error::OutOfRange);
+}
