@@ -9,7 +9,7 @@
 use arbitrary::{Arbitrary, Result, Unstructured};
 use jerkplan::orientation::AngularState;
 use jerkplan::path::{Path, PathLimits};
-use jerkplan::tolerance::LIMIT_RELATIVE;
+use jerkplan::tolerance::{ANYSTATE_END_RELATIVE, LIMIT_RELATIVE};
 use jerkplan::{Error, Limits, Segment, Shape, State};
 
 /// The design §7 slack on every limit: a sample may exceed it by this factor.
@@ -184,7 +184,27 @@ pub fn check_segment(seg: &Segment, lim: &Limits, start: [f64; 3], end: [f64; 2]
     // The continuity slack: from finite numbers only (vb is infinite for
     // vmax = f64::MAX, and ∞·0 would be NaN for an empty segment).
     let vs = lim.max_velocity().max(start[1].abs()).max(end[1].abs());
-    let slack_p = 1e-12 * scale_p + 1e-9 * vs * t_end + SUBNORMAL_FLOOR;
+    // A start braked from beyond the limits (design §8) travels further
+    // than vmax·T: its brake reaches |v1 + a1·|a1|/(2 jmax)|, which may be
+    // 1e23 for a1 = 1e12 under jmax = 3 (fuzz/regressions/segment/
+    // crash-254b332f…: a 3.8e34 s plan travelling 1e35). The any-state
+    // planner keeps its pieces joined to ANYSTATE_END_RELATIVE (1e-9) of
+    // the motion's scale, the largest position it reaches plus its travel
+    // (each piece's larger end speed times its duration), and refuses
+    // what f64 cannot join so (design §7.2): the same scale here, from the
+    // control points (finite, checked below).
+    let excursion = cps.iter().fold(0.0f64, |m, c| m.max(c.p.abs()));
+    let travel: f64 = pieces
+        .iter()
+        .zip(cps.iter().zip(cps.iter().skip(1)))
+        .map(|(q, (a, b))| a.v.abs().max(b.v.abs()) * q.duration)
+        .sum();
+    let motion = (vs * t_end).max(excursion + travel);
+    // And the speeds to ANYSTATE_END_RELATIVE of the largest speed the
+    // plan reaches (the brake's, crash-a78ec346…: 2.6e29 for a1 = −100
+    // under jmax = 1.9e-26).
+    let v_scale = cps.iter().fold(vs, |m, c| m.max(c.v.abs()));
+    let slack_p = 1e-12 * scale_p + ANYSTATE_END_RELATIVE * motion + SUBNORMAL_FLOOR;
     for (i, q) in pieces.iter().enumerate() {
         assert!(
             q.t0.is_finite()
@@ -210,7 +230,7 @@ pub fn check_segment(seg: &Segment, lim: &Limits, start: [f64; 3], end: [f64; 2]
         let cp = cps[i + 1];
         assert!(
             (e.p - cp.p).abs() <= slack_p
-                && (e.v - cp.v).abs() <= 1e-9 * vs + SUBNORMAL_FLOOR
+                && (e.v - cp.v).abs() <= ANYSTATE_END_RELATIVE * v_scale + SUBNORMAL_FLOOR
                 && (e.a - cp.a).abs()
                     <= 1e-9 * lim.max_acceleration().max(start[2].abs()) + SUBNORMAL_FLOOR,
             "piece {i} ends at {e:?}, control point {cp:?}: {}",
