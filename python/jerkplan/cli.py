@@ -18,6 +18,7 @@ from jerkplan import __version__
 from jerkplan.io import InputError, load_request, write_csv, write_json
 from jerkplan.plan import plan
 from jerkplan.plot import PLOT_FORMATS
+from jerkplan.progress import Steps
 
 EXIT_OK = 0
 EXIT_FAILED = 1
@@ -129,7 +130,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--csv", metavar="OUT.csv", help="write the samples as CSV")
     p.add_argument("--json", metavar="OUT.json", help="write pieces and control points as JSON")
     p.add_argument("--plot", metavar="OUT.png|.svg|.pdf", help="write a plot of p, v, a, j")
-    p.add_argument("--no-progress", action="store_true", help="never show a progress bar")
+    p.add_argument(
+        "--no-progress",
+        action="store_true",
+        help="never show progress (the CSV's bar, the plot's steps; stderr, a terminal only)",
+    )
 
     d = sub.add_parser(
         "demo",
@@ -165,9 +170,14 @@ def cmd_plan(args: argparse.Namespace) -> int:
     _check_output(args.csv, "--csv")
     _check_output(args.json, "--json")
     _check_output(args.plot, "--plot", tuple(PLOT_FORMATS))
-    request = load_request(args.input)
-    traj = plan(request)
     progress = not args.no_progress
+    # Reading and planning tens of thousands of way points takes seconds:
+    # said on stderr once it runs longer than STEPS_DELAY (a terminal only).
+    with Steps(args.input, 2, enable=progress) as steps:
+        steps.step("reading")
+        request = load_request(args.input)
+        steps.step(f"planning {len(request.waypoints):,} way points")
+        traj = plan(request)
     n = traj.sample_count(args.period)
     print(f"{args.input}: {traj.summary()}")
     if args.csv:
@@ -183,9 +193,9 @@ def cmd_plan(args: argparse.Namespace) -> int:
         write_json(args.json, traj)
         print(f"wrote {args.json}")
     if args.plot:
-        from jerkplan.plot import save_figure, trajectory_figure
+        from jerkplan.plot import write_plot
 
-        save_figure(trajectory_figure(traj), args.plot)
+        write_plot(traj, args.plot, progress=progress)
         print(f"wrote {args.plot}")
     return EXIT_OK
 

@@ -113,7 +113,8 @@ def path_figure(say: Callable[[str], None] | None = None):
         f"vmax {lim.vmax:g} mm/s, amax {lim.amax:g} mm/s², jmax {lim.jmax:g} mm/s³ "
         f"on the norms"
     )
-    return trajectory_figure(blended, title=title, units="mm", compare=polyline)
+    # The demo's own bar counts the figures: no second progress line.
+    return trajectory_figure(blended, title=title, units="mm", compare=polyline, progress=False)
 
 
 def run_demo(
@@ -132,7 +133,7 @@ def run_demo(
     with bar(total=len(jobs), desc="demo figures", unit="figure", enable=progress) as pb:
         for name, make in jobs:
             target = out / name
-            save_figure(make(), target)
+            save_figure(make(), target, progress=False)
             written.append(target)
             say(f"wrote {target}")
             pb.update(1)

@@ -20,6 +20,7 @@ from matplotlib.figure import Figure
 
 from jerkplan._jerkplan import AxisLimits
 from jerkplan.io import atomic_write
+from jerkplan.progress import Steps
 from jerkplan.trajectory import SampleTable, Trajectory
 
 #: Plot formats ``--plot`` accepts, by file suffix.
@@ -41,6 +42,12 @@ PLOT_COLUMNS = 2000
 
 #: Way points labelled (and their tightness drawn) in a 2-D path plot.
 MAX_LABELLED_WAYPOINTS = 60
+
+#: A plot of at least this many samples shows its progress on stderr from
+#: the start (a terminal only; ``progress=False`` never): 200,000 samples
+#: take about a second to sample, draw and render. Smaller plots show it
+#: only if they still run longer than ``progress.STEPS_DELAY``.
+PLOT_SAMPLES_WITH_PROGRESS = 200_000
 
 SHAPE_COLOURS = {"sine": "#1f77b4", "smooth": "#2ca02c", "constant-jerk": "#d62728"}
 #: matplotlib's tab10: axis k gets colour k % 10 and line style k // 10,
@@ -70,15 +77,30 @@ def axis_style(colours: Sequence[str], k: int) -> tuple[str, str]:
     return colours[k % n], AXIS_LINESTYLES[(k // n) % len(AXIS_LINESTYLES)]
 
 
-def plot_samples(traj: Trajectory) -> SampleTable:
-    """Dense samples for drawing: ``PLOT_SAMPLES``, or ``SAMPLES_PER_PIECE``
-    per piece, over the duration (at most ``MAX_PLOT_NUMBERS`` numbers)."""
+def plot_period(traj: Trajectory) -> float:
+    """The sampling period of a plot: ``PLOT_SAMPLES``, or
+    ``SAMPLES_PER_PIECE`` per piece, over the duration (at most
+    ``MAX_PLOT_NUMBERS`` numbers)."""
     if traj.duration <= 0:
-        return traj.sample(1.0)
+        return 1.0
     per_sample = 1 + 4 * traj.dimension
     n = max(PLOT_SAMPLES, SAMPLES_PER_PIECE * len(traj.pieces))
     n = max(2, min(n, MAX_PLOT_NUMBERS // per_sample))
-    return traj.sample(traj.duration / n)
+    return traj.duration / n
+
+
+def plot_sample_count(traj: Trajectory) -> int:
+    """How many samples a plot of ``traj`` draws from (before the envelope)."""
+    return traj.sample_count(plot_period(traj))
+
+
+def plot_samples(traj: Trajectory) -> SampleTable:
+    """Dense samples for drawing, at :func:`plot_period`."""
+    return traj.sample(plot_period(traj))
+
+
+def _no_step(what: str) -> None:
+    """The step callback when nobody watches."""
 
 
 def envelope(t: np.ndarray, y: np.ndarray, columns: int = PLOT_COLUMNS):
@@ -142,14 +164,18 @@ def _draw_stack(
     colours: Sequence[str],
     names: Sequence[str] | None = None,
     compare: Trajectory | None = None,
+    samples: SampleTable | None = None,
+    step=_no_step,
 ) -> None:
     """Draws p, v, a, j (one line per axis) into four stacked axes, with the
     limits dashed: a segment's control points marked; a path's blends
-    shaded, and its norms |v|, |a|, |j| drawn against norm limits."""
+    shaded, and its norms |v|, |a|, |j| drawn against norm limits.
+    ``samples`` are ``plot_samples(traj)`` when already made; ``step`` is
+    told of each row before it is drawn."""
     if traj.kind == "path":
-        _draw_path_stack(axes, traj, colours, names, compare)
+        _draw_path_stack(axes, traj, colours, names, compare, samples, step)
         return
-    s = plot_samples(traj)
+    s = samples if samples is not None else plot_samples(traj)
     cp = traj.control_points
     lim = traj.limits
     series = (s.p, s.v, s.a, s.j)
@@ -157,6 +183,7 @@ def _draw_stack(
     bounds = (None, lim.vmax, lim.amax, lim.jmax)
     bound_names = (None, "vmax", "amax", "jmax")
     for row, ax in enumerate(axes):
+        step(f"drawing {'pvaj'[row]}")
         for k in range(traj.dimension):
             colour, style = axis_style(colours, k)
             label = names[k] if names else None
@@ -190,8 +217,10 @@ def _draw_path_stack(
     colours: Sequence[str],
     names: Sequence[str] | None,
     compare: Trajectory | None,
+    samples: SampleTable | None = None,
+    step=_no_step,
 ) -> None:
-    s = plot_samples(traj)
+    s = samples if samples is not None else plot_samples(traj)
     lim = traj.limits
     series = (s.p, s.v, s.a, s.j)
     keys = (None, "vmax", "amax", "jmax")
@@ -199,6 +228,7 @@ def _draw_path_stack(
     norms = not per_axis and traj.dimension > 1
     other = plot_samples(compare) if compare is not None else None
     for row, ax in enumerate(axes):
+        step(f"drawing {'pvaj'[row]}")
         _shade_blends(ax, traj)
         data = series[row]
         _plot_axes(ax, s.t, data, colours, lw=1.4, zorder=3)
@@ -315,17 +345,99 @@ def _axis_names(traj: Trajectory) -> list[str] | None:
     return [f"axis {k}" for k in range(traj.dimension)]
 
 
+def _spatial(traj: Trajectory) -> bool:
+    """Whether the plot draws the path itself beside p, v, a, j."""
+    return traj.dimension in (2, 3) and traj.kind == "path"
+
+
+def _figure_steps(traj: Trajectory) -> int:
+    """Steps of :func:`trajectory_figure`: sampling, four rows, the path."""
+    return 5 + int(_spatial(traj))
+
+
+def _plot_steps(traj: Trajectory, what: str, extra: int, enable: bool) -> Steps:
+    """The progress line of a plot of ``traj`` (``extra`` steps after the
+    figure's own): from the start for ``PLOT_SAMPLES_WITH_PROGRESS``
+    samples or more."""
+    n = plot_sample_count(traj)
+    return Steps(
+        f"{what} ({n:,} samples)",
+        _figure_steps(traj) + extra,
+        enable=enable,
+        large=n >= PLOT_SAMPLES_WITH_PROGRESS,
+    )
+
+
 def trajectory_figure(
     traj: Trajectory,
     title: str | None = None,
     units: str | None = None,
     compare: Trajectory | None = None,
     compare_label: str = "tightness 0",
+    progress: bool = True,
 ):
     """p, v, a, j of one trajectory; for 2-D and 3-D, the path beside them.
     ``compare`` (a second path through the same way points, such as the
-    tightness-0 polyline) is drawn thin and grey in the path and the norms."""
-    spatial = traj.dimension in (2, 3) and traj.kind == "path"
+    tightness-0 polyline) is drawn thin and grey in the path and the norms.
+
+    With ``progress`` (the default), a plot of
+    ``PLOT_SAMPLES_WITH_PROGRESS`` samples or more, or one that runs longer
+    than ``progress.STEPS_DELAY``, reports its steps on one line of stderr
+    when stderr is a terminal (:class:`jerkplan.progress.Steps`); the line
+    is erased when the figure is done. :func:`write_plot` reports the
+    rendering too.
+
+    >>> import jerkplan as jp
+    >>> from jerkplan.trajectory import SegmentTrajectory
+    >>> seg = jp.plan_segment(0.0, 1.0, limits=jp.Limits(1.0, 2.0, 10.0))
+    >>> fig = trajectory_figure(SegmentTrajectory(seg), progress=False)
+    >>> len(fig.axes)
+    4
+    """
+    with _plot_steps(traj, "figure", 0, progress) as steps:
+        return _trajectory_figure(traj, title, units, compare, compare_label, steps)
+
+
+def write_plot(
+    traj: Trajectory,
+    path: str | os.PathLike[str],
+    title: str | None = None,
+    units: str | None = None,
+    compare: Trajectory | None = None,
+    compare_label: str = "tightness 0",
+    dpi: int = 150,
+    progress: bool = True,
+) -> None:
+    """:func:`trajectory_figure` saved to ``path`` (:func:`save_figure`),
+    with one progress line for both (the command line's ``--plot``): the
+    sampling, each row drawn, and matplotlib's rendering, whose clock keeps
+    running while it renders. Shown as :func:`trajectory_figure` says.
+
+    >>> import os, tempfile
+    >>> import jerkplan as jp
+    >>> from jerkplan.trajectory import SegmentTrajectory
+    >>> seg = jp.plan_segment(0.0, 1.0, limits=jp.Limits(1.0, 2.0, 10.0))
+    >>> out = os.path.join(tempfile.mkdtemp(), "seg.png")
+    >>> write_plot(SegmentTrajectory(seg), out, progress=False)
+    >>> os.path.getsize(out) > 0
+    True
+    """
+    fmt = _plot_format(path)
+    with _plot_steps(traj, f"plot {Path(path).name}", 1, progress) as steps:
+        fig = _trajectory_figure(traj, title, units, compare, compare_label, steps)
+        steps.step(f"rendering {fmt.upper()}")
+        _save(fig, path, fmt, dpi)
+
+
+def _trajectory_figure(
+    traj: Trajectory,
+    title: str | None,
+    units: str | None,
+    compare: Trajectory | None,
+    compare_label: str,
+    steps: Steps,
+):
+    spatial = _spatial(traj)
     fig = Figure(figsize=(14.0 if spatial else 8.0, 8.5), layout="constrained")
     if spatial:
         grid = fig.add_gridspec(4, 2, width_ratios=(1.0, 1.05))
@@ -339,7 +451,10 @@ def trajectory_figure(
         ax.sharex(axes[0])
     names = _axis_names(traj)
     colours = AXIS_COLOURS if names else [SHAPE_COLOURS.get(traj.shape, "C0")]
-    _draw_stack(axes, traj, colours, names, compare)
+    steps.step("sampling")
+    # Sampled once for the stack and the path (the largest cost of a plot).
+    samples = plot_samples(traj)
+    _draw_stack(axes, traj, colours, names, compare, samples, steps.step)
     for ax, label in zip(axes, _labels(units)):
         _style(ax)
         ax.set_ylabel(label)
@@ -349,7 +464,8 @@ def trajectory_figure(
     if names and traj.kind != "path":
         axes[0].legend(fontsize=8, loc="best", frameon=False, ncol=min(len(names), 4))
     if path_ax is not None:
-        draw_path(path_ax, traj, units, compare, compare_label)
+        steps.step("drawing the path")
+        draw_path(path_ax, traj, units, compare, compare_label, samples)
     case = f", {traj.case}" if traj.case else ""
     fig.suptitle(
         title
@@ -366,12 +482,14 @@ def draw_path(
     units: str | None = None,
     compare: Trajectory | None = None,
     compare_label: str = "tightness 0",
+    samples: SampleTable | None = None,
 ) -> None:
     """The path in space (2-D or 3-D), each piece coloured by its kind, the
     way points marked (in 2-D, up to ``MAX_LABELLED_WAYPOINTS``, labelled
     p0, p1, ... as the API numbers them, with a circle of radius
-    ε, the effective tightness, where a blend leaves and joins the lines)."""
-    s = plot_samples(traj)
+    ε, the effective tightness, where a blend leaves and joins the lines).
+    ``samples`` are ``plot_samples(traj)`` when already made."""
+    s = samples if samples is not None else plot_samples(traj)
     dim = traj.dimension
     waypoints = getattr(traj, "waypoints", None)
     if compare is not None:
@@ -491,11 +609,26 @@ def shapes_figure(trajs: Sequence[Trajectory], title: str, units: str | None = N
     return fig
 
 
-def save_figure(fig: Figure, path: str | os.PathLike[str], dpi: int = 150) -> None:
-    """Saves by the suffix's format (.png, .svg, .pdf), atomically."""
+def _plot_format(path: str | os.PathLike[str]) -> str:
     suffix = Path(path).suffix.lower()
     fmt = PLOT_FORMATS.get(suffix)
     if fmt is None:
         raise ValueError(f"unsupported plot format '{suffix}' (use {', '.join(PLOT_FORMATS)})")
+    return fmt
+
+
+def _save(fig: Figure, path: str | os.PathLike[str], fmt: str, dpi: int) -> None:
     with atomic_write(path, "wb") as f:
         fig.savefig(f, format=fmt, dpi=dpi)
+
+
+def save_figure(
+    fig: Figure, path: str | os.PathLike[str], dpi: int = 150, progress: bool = True
+) -> None:
+    """Saves by the suffix's format (.png, .svg, .pdf), atomically. With
+    ``progress``, rendering that runs longer than ``progress.STEPS_DELAY``
+    shows a line with its clock on stderr (a terminal only)."""
+    fmt = _plot_format(path)
+    with Steps(f"saving {Path(path).name}", 1, enable=progress) as steps:
+        steps.step(f"rendering {fmt.upper()}")
+        _save(fig, path, fmt, dpi)
