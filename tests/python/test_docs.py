@@ -9,12 +9,14 @@ from pathlib import Path
 import pytest
 
 import jerkplan as jp
-from jerkplan import _jerkplan
+from jerkplan import _jerkplan, plot, progress
 
 STUB = Path(jp.__file__).with_name("_jerkplan.pyi")
 
 
-@pytest.mark.parametrize("module", [_jerkplan, jp], ids=["native", "package"])
+@pytest.mark.parametrize(
+    "module", [_jerkplan, jp, plot, progress], ids=["native", "package", "plot", "progress"]
+)
 def test_doctests(module):
     finder = doctest.DocTestFinder(exclude_empty=True)
     tests = finder.find(module, module.__name__)
