@@ -48,15 +48,9 @@ else
   cargo fmt --manifest-path fuzz/Cargo.toml --all --check
   CARGO_TARGET_DIR="${JERKPLAN_FUZZ_TARGET_DIR:-$PWD/fuzz/target}" \
     cargo +nightly clippy --manifest-path fuzz/Cargo.toml --all-targets -- -D warnings
-  # The segment and C ABI targets find open edge cases of the any-state
-  # planner, and checks of theirs that predate it, within seconds
-  # (fuzz/open/, docs/fuzzing.md): CI replays their regressions and
-  # explores path and stream; the long run covers all four.
-  bash scripts/fuzz.sh "${JERKPLAN_FUZZ_SECONDS:-25}" path stream
-  for t in segment c_abi; do
-    (cd fuzz && CARGO_TARGET_DIR="${JERKPLAN_FUZZ_TARGET_DIR:-$PWD/target}" \
-      cargo +nightly fuzz run "$t" "regressions/$t" -- -runs=0)
-  done
+  # All four targets, each after replaying its fuzz/regressions/ (the
+  # segment target with start accelerations: the any-state planner).
+  bash scripts/fuzz.sh "${JERKPLAN_FUZZ_SECONDS:-25}"
 fi
 
 if [ -f pyproject.toml ]; then
