@@ -45,12 +45,25 @@ pub fn rotate(q: &Quaternion, v: [f64; 3]) -> [f64; 3] {
 /// Axis and angle `θ ∈ [0, π]` of a unit quaternion with `w ≥ 0`:
 /// `θ = 2·atan2(|v|, w)` is accurate for small and large angles alike
 /// (unlike `2·acos(w)`). The axis is `x` for the identity.
+///
+/// ```
+/// use jerkplan::orientation::axis_angle;
+/// let (axis, theta) = axis_angle(&[1.0, 0.0, 2.44e-162, 0.0]);
+/// assert_eq!(axis, [0.0, 1.0, 0.0]);
+/// assert_eq!(theta, 4.88e-162);
+/// ```
 pub fn axis_angle(q: &Quaternion) -> ([f64; 3], f64) {
-    let s = sqrt(q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-    if s == 0.0 {
+    // |v| scaled by its largest component: a component below 1.5e-154
+    // squares to a subnormal (2.44e-162 to 5e-324, one significant bit),
+    // and the axis then had a length of 1.1, which broke the angular jerk
+    // limit by as much (found by `fuzz/`: path target, design §7.1).
+    let m = libm::fabs(q[1]).max(libm::fabs(q[2])).max(libm::fabs(q[3]));
+    if m == 0.0 {
         return ([1.0, 0.0, 0.0], 0.0);
     }
-    ([q[1] / s, q[2] / s, q[3] / s], 2.0 * atan2(s, q[0]))
+    let (x, y, z) = (q[1] / m, q[2] / m, q[3] / m);
+    let root = sqrt(x * x + y * y + z * z);
+    ([x / root, y / root, z / root], 2.0 * atan2(m * root, q[0]))
 }
 
 /// Orientations of a path's way points and the angular limits.

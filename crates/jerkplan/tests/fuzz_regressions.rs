@@ -423,3 +423,23 @@ fn a_subnormal_release_duration_is_refused() {
     );
     assert_eq!(r.unwrap_err(), Error::OutOfRange);
 }
+
+/// fuzz/regressions/path/crash-3059f30b…: two orientations 4.9e-162 rad
+/// apart. The rotation's axis was v/|v| with |v|² = (2.44e-162)² rounding
+/// to the subnormal 5e-324: the axis had a length of 1.0995 and the angular
+/// jerk exceeded its limit by as much. |v| is now scaled by its largest
+/// component.
+#[test]
+fn a_tiny_rotation_has_a_unit_axis() {
+    use jerkplan::orientation::axis_angle;
+    for v in [2.44e-162, 1e-200, 3e-308, 1e-160] {
+        let (axis, theta) = axis_angle(&[1.0, 0.0, -v, 0.0]);
+        assert_eq!(axis, [0.0, -1.0, 0.0], "v = {v:e}");
+        assert_eq!(theta, 2.0 * v);
+        let (axis, _) = axis_angle(&[1.0, v, v, 0.0]);
+        assert!(
+            (norm(&axis) - 1.0).abs() <= 4.0 * f64::EPSILON,
+            "v = {v:e}: {axis:?}"
+        );
+    }
+}
