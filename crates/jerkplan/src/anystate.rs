@@ -116,14 +116,11 @@ pub(crate) struct Poly(pub [f64; N]);
 impl Poly {
     const X: Poly = Poly([0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
 
+    /// Horner over all seven coefficients, branch-free: leading zeros give
+    /// exact zeros at any finite `x` (every evaluation point is finite).
+    #[inline]
     fn eval(&self, x: f64) -> f64 {
-        let n = self.len();
-        self.0.iter().take(n).rev().fold(0.0, |acc, &c| acc * x + c)
-    }
-
-    /// Number of coefficients up to the last non-zero one (0 for zero).
-    fn len(&self) -> usize {
-        self.0.iter().rposition(|&c| c != 0.0).map_or(0, |i| i + 1)
+        self.0.iter().rev().fold(0.0, |acc, &c| acc * x + c)
     }
 
     fn derivative(&self) -> Poly {
@@ -171,24 +168,19 @@ impl Sub for Poly {
 
 impl Mul for Poly {
     type Output = Poly;
+    /// The product truncated at degree 6, branch-free: the 28 products of
+    /// the triangle `i + j ≤ 6` (a zero coefficient adds an exact zero), so
+    /// that the compiler unrolls it; scanning for the degrees first cost
+    /// more than the products it saved.
+    #[inline]
     fn mul(self, o: Poly) -> Poly {
-        let (na, nb) = (self.len(), o.len());
-        // Most products in the distance formulas are by constants: scale.
-        if na <= 1 || nb <= 1 {
-            let (k, mut p) = if na <= 1 {
-                (self.0[0], o)
-            } else {
-                (o.0[0], self)
-            };
-            for c in p.0.iter_mut() {
-                *c *= k;
-            }
-            return p;
-        }
+        let (a, b) = (self.0, o.0);
         let mut p = [0.0; N];
-        for (i, &a) in self.0.iter().enumerate().take(na) {
-            for (j, &b) in o.0.iter().enumerate().take(nb.min(N - i)) {
-                p[i + j] += a * b;
+        for (i, &ai) in a.iter().enumerate() {
+            for (j, &bj) in b.iter().enumerate().take(N - i) {
+                if let Some(s) = p.get_mut(i + j) {
+                    *s += ai * bj;
+                }
             }
         }
         Poly(p)
@@ -197,9 +189,89 @@ impl Mul for Poly {
 
 /// What the distance formulas are evaluated in: `f64` for a candidate,
 /// [`Poly`] for a regime's equation (the same formulas, so the equation and
-/// the plan cannot disagree).
-trait Num: Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + From<f64> {}
-impl<T: Copy + Add<Output = T> + Sub<Output = T> + Mul<Output = T> + From<f64>> Num for T {}
+/// the plan cannot disagree). The operations with an `f64` are there for
+/// speed: a constant factor scales a polynomial instead of being multiplied
+/// as one (the products were most of a plan's work, design §8).
+trait Num:
+    Copy
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Add<f64, Output = Self>
+    + Sub<f64, Output = Self>
+    + Mul<f64, Output = Self>
+    + From<f64>
+{
+}
+impl<
+        T: Copy
+            + Add<Output = T>
+            + Sub<Output = T>
+            + Mul<Output = T>
+            + Add<f64, Output = T>
+            + Sub<f64, Output = T>
+            + Mul<f64, Output = T>
+            + From<f64>,
+    > Num for T
+{
+}
+
+impl Add<f64> for Poly {
+    type Output = Poly;
+    #[inline]
+    fn add(mut self, x: f64) -> Poly {
+        self.0[0] += x;
+        self
+    }
+}
+
+impl Sub<f64> for Poly {
+    type Output = Poly;
+    #[inline]
+    fn sub(mut self, x: f64) -> Poly {
+        self.0[0] -= x;
+        self
+    }
+}
+
+impl Mul<f64> for Poly {
+    type Output = Poly;
+    #[inline]
+    fn mul(mut self, x: f64) -> Poly {
+        for c in self.0.iter_mut() {
+            *c *= x;
+        }
+        self
+    }
+}
+
+impl Add<f64> for Ext {
+    type Output = Ext;
+    #[inline]
+    fn add(mut self, x: f64) -> Ext {
+        self.p = self.p + x;
+        self
+    }
+}
+
+impl Sub<f64> for Ext {
+    type Output = Ext;
+    #[inline]
+    fn sub(mut self, x: f64) -> Ext {
+        self.p = self.p - x;
+        self
+    }
+}
+
+impl Mul<f64> for Ext {
+    type Output = Ext;
+    #[inline]
+    fn mul(mut self, x: f64) -> Ext {
+        self.p = self.p * x;
+        self.q = self.q * x;
+        self
+    }
+}
 
 /// `p + q·sqrt(w)`: the dip family's quantities with its peak
 /// `α = sqrt(w)` (all non-constant values share one `w`; a constant has
@@ -249,6 +321,7 @@ impl Sub for Ext {
 
 impl Mul for Ext {
     type Output = Ext;
+    #[inline]
     fn mul(self, o: Ext) -> Ext {
         let w = if self.w != ZERO { self.w } else { o.w };
         Ext {
@@ -257,10 +330,6 @@ impl Mul for Ext {
             w,
         }
     }
-}
-
-fn k<T: Num>(x: f64) -> T {
-    T::from(x)
 }
 
 /// The snap a `smooth` start jerk is released with: the peak snap
@@ -342,7 +411,7 @@ impl Problem {
     /// `v_p`, part 2 from it to `v2`.
     fn plan_of(&self, v_p: f64) -> Plan {
         let s1 = if v_p >= self.v_r { 1.0 } else { -1.0 };
-        let (_, v_sat1, _) = self.part1(s1, 1.0, 0.0);
+        let (_, v_sat1, _) = self.part1(s1, 1.0, Some(0.0));
         let (alpha1, h1) = self.part1_of(s1, v_p, v_sat1);
         let (s2, alpha2, h2) = self.part2_of(v_p);
         Plan {
@@ -359,7 +428,7 @@ impl Problem {
 
     /// Part 1 for sign `s1`: distance, end speed `v_p` and duration, for a
     /// peak `|A1| = alpha` and a hold `h` at it.
-    fn part1<T: Num>(&self, s1: f64, alpha: T, h: T) -> (T, T, T) {
+    fn part1<T: Num>(&self, s1: f64, alpha: T, h: Option<T>) -> (T, T, T) {
         let c = self.c;
         let cont = s1 * self.a1 > 0.0;
         let (u0, a0, x0, t0, m1) = if cont {
@@ -368,57 +437,67 @@ impl Problem {
             (self.v_r, 0.0, self.x_pre, self.t_pre, self.m)
         };
         // Ramp s1·a0 → s1·alpha.
-        let t1 = (alpha - k(a0)) * k(c);
-        let mut x = k::<T>(x0)
-            + k::<T>(u0) * t1
-            + (k::<T>(s1 * (0.5 - m1) * a0) + alpha * k(s1 * m1)) * t1 * t1;
-        let mut u = k::<T>(u0) + (k::<T>(a0) + alpha) * t1 * k(0.5 * s1);
-        // Hold at s1·alpha.
-        x = x + u * h + alpha * h * h * k(0.5 * s1);
-        u = u + alpha * h * k(s1);
+        let t1 = (alpha - a0) * c;
+        let mut x = t1 * u0 + x0 + (alpha * (s1 * m1) + s1 * (0.5 - m1) * a0) * t1 * t1;
+        let mut u = (alpha + a0) * t1 * (0.5 * s1) + u0;
+        // Hold at s1·alpha (`None`: none, and no products by zero).
+        let mut t = t1 + t0;
+        if let Some(h) = h {
+            x = x + u * h + alpha * h * h * (0.5 * s1);
+            u = u + alpha * h * s1;
+            t = t + h;
+        }
         // Ramp s1·alpha → 0; after a continued pulse it is the variant too
         // (its A·T may exceed the speed change, see the module docs).
         let m3 = if cont { self.m_first } else { self.m };
-        let t3 = alpha * k(c);
-        x = x + u * t3 + alpha * t3 * t3 * k(s1 * (0.5 - m3));
-        u = u + alpha * t3 * k(0.5 * s1);
-        (x, u, k::<T>(t0) + t1 + h + t3)
+        let t3 = alpha * c;
+        x = x + u * t3 + alpha * t3 * t3 * (s1 * (0.5 - m3));
+        u = u + alpha * t3 * (0.5 * s1);
+        (x, u, t + t3)
     }
 
     /// Part 2, the velocity ramp `v_p → v2` of sign `s2`, peak `alpha`,
     /// hold `h`: distance and duration.
-    fn part2<T: Num>(&self, s2: f64, v_p: T, alpha: T, h: T) -> (T, T) {
+    fn part2<T: Num>(&self, s2: f64, v_p: T, alpha: T, h: Option<T>) -> (T, T) {
         let c = self.c;
-        let t5 = alpha * k(c);
-        let mut x = v_p * t5 + alpha * t5 * t5 * k(s2 * self.m);
-        let mut u = v_p + alpha * t5 * k(0.5 * s2);
-        x = x + u * h + alpha * h * h * k(0.5 * s2);
-        u = u + alpha * h * k(s2);
-        x = x + u * t5 + alpha * t5 * t5 * k(s2 * (0.5 - self.m_last));
-        (x, t5 + t5 + h)
+        let t5 = alpha * c;
+        let mut x = v_p * t5 + alpha * t5 * t5 * (s2 * self.m);
+        let mut u = v_p + alpha * t5 * (0.5 * s2);
+        let mut t = t5 + t5;
+        if let Some(h) = h {
+            x = x + u * h + alpha * h * h * (0.5 * s2);
+            u = u + alpha * h * s2;
+            t = t + h;
+        }
+        x = x + u * t5 + alpha * t5 * t5 * (s2 * (0.5 - self.m_last));
+        (x, t)
     }
 
     /// The dip family: ramp `a1 → σ·b3` (`b3 ≤ |a1|`), ramp `σ·b3 → σ·alpha`,
     /// hold `h`, ramp `σ·alpha → 0` ending the segment; distance, end speed
     /// and duration.
-    fn dip<T: Num>(&self, b3: T, alpha: T, h: T) -> (T, T, T) {
+    fn dip<T: Num>(&self, b3: T, alpha: T, h: Option<T>) -> (T, T, T) {
         let c = self.c;
         let sg = if self.a1 > 0.0 { 1.0 } else { -1.0 };
         let b1 = fabs(self.a1);
         let mf = self.m_first;
-        let ta = (k::<T>(b1) - b3) * k(c);
-        let mut x =
-            k::<T>(self.v1) * ta + (k::<T>(sg * (0.5 - mf) * b1) + b3 * k(sg * mf)) * ta * ta;
-        let mut u = k::<T>(self.v1) + (k::<T>(b1) + b3) * ta * k(0.5 * sg);
-        let t1 = (alpha - b3) * k(c);
-        x = x + u * t1 + (b3 * k(sg * (0.5 - mf)) + alpha * k(sg * mf)) * t1 * t1;
-        u = u + (b3 + alpha) * t1 * k(0.5 * sg);
-        x = x + u * h + alpha * h * h * k(0.5 * sg);
-        u = u + alpha * h * k(sg);
-        let t3 = alpha * k(c);
-        x = x + u * t3 + alpha * t3 * t3 * k(sg * (0.5 - mf));
-        u = u + alpha * t3 * k(0.5 * sg);
-        (x, u, ta + t1 + h + t3)
+        // (b1 − b3)·c, negated exactly.
+        let ta = (b3 - b1) * (-c);
+        let mut x = ta * self.v1 + (b3 * (sg * mf) + sg * (0.5 - mf) * b1) * ta * ta;
+        let mut u = (b3 + b1) * ta * (0.5 * sg) + self.v1;
+        let t1 = (alpha - b3) * c;
+        x = x + u * t1 + (b3 * (sg * (0.5 - mf)) + alpha * (sg * mf)) * t1 * t1;
+        u = u + (b3 + alpha) * t1 * (0.5 * sg);
+        let mut t = ta + t1;
+        if let Some(h) = h {
+            x = x + u * h + alpha * h * h * (0.5 * sg);
+            u = u + alpha * h * sg;
+            t = t + h;
+        }
+        let t3 = alpha * c;
+        x = x + u * t3 + alpha * t3 * t3 * (sg * (0.5 - mf));
+        u = u + alpha * t3 * (0.5 * sg);
+        (x, u, t + t3)
     }
 
     /// Part 1's start speed and start peak for sign `s1`.
@@ -460,12 +539,12 @@ impl Problem {
     /// it is a plan) and its duration.
     fn evaluate(&self, p: &mut Plan) -> f64 {
         if p.dip {
-            let (x, _, t) = self.dip(p.a3, p.alpha1, p.h1);
+            let (x, _, t) = self.dip(p.a3, p.alpha1, Some(p.h1));
             p.duration = t;
             return x;
         }
-        let (x1, u, t1) = self.part1(p.s1, p.alpha1, p.h1);
-        let (x2, t2) = self.part2(p.s2, p.v_p, p.alpha2, p.h2);
+        let (x1, u, t1) = self.part1(p.s1, p.alpha1, Some(p.h1));
+        let (x2, t2) = self.part2(p.s2, p.v_p, p.alpha2, Some(p.h2));
         p.duration = t1 + p.t_cruise + t2;
         // v_p itself is kept as the root gave it (not u, which rounds
         // differently): the two differ by round-off.
@@ -545,7 +624,7 @@ pub(crate) fn solve(data: &ShapeData, r: &Request) -> Option<Solution> {
     let mut regimes = [Regime::default(); 16];
     let mut n_regimes = 0;
     for s1 in [1.0, -1.0] {
-        let (_, v_sat1, _) = pb.part1(s1, 1.0, 0.0);
+        let (_, v_sat1, _) = pb.part1(s1, 1.0, Some(0.0));
         // Part 1's speed ranges: pulse between v_r and v_sat1, sustained
         // beyond v_sat1 (in the direction s1).
         let (p_lo, p_hi, q_lo, q_hi) = if s1 > 0.0 {
@@ -572,7 +651,7 @@ pub(crate) fn solve(data: &ShapeData, r: &Request) -> Option<Solution> {
                     let near1 = pb.v_r.clamp(lo, hi);
                     let near2 = pb.v2.clamp(lo, hi);
                     let (alpha1, h1) = pb.part1_of(s1, near1, v_sat1);
-                    let (_, _, t1) = pb.part1(s1, alpha1, h1);
+                    let (_, _, t1) = pb.part1(s1, alpha1, Some(h1));
                     let (_, alpha2, h2) = pb.part2_of(near2);
                     let bound = t1 + 2.0 * c * alpha2 + h2;
                     if let Some(slot) = regimes.get_mut(n_regimes) {
@@ -633,9 +712,10 @@ pub(crate) fn solve(data: &ShapeData, r: &Request) -> Option<Solution> {
             }
         }
     }
-    // The dip family lasts at least c·|a1| (its ramps a1 → a3 and A → 0).
-    if pb.a1 != 0.0 && !beaten(c * fabs(pb.a1), &best) {
-        iterations += dip_candidates(&pb, &mut |p| consider(p, &mut best));
+    if let Some(bound) = dip_bound(&pb) {
+        if !beaten(bound, &best) {
+            iterations += dip_candidates(&pb, &mut |p| consider(p, &mut best));
+        }
     }
     best.map(|plan| Solution { plan, iterations })
 }
@@ -703,6 +783,29 @@ fn polish(pb: &Problem, g: &Regime, tau: f64, iterations: &mut u32) -> Option<Pl
     Some(p)
 }
 
+/// A lower bound on the dip family's durations, `None` when it has no plan
+/// (design §8). With `K = σ(v2 − v1)/c − b1²/2` (`dip_candidates`) the
+/// end speed fixes the peak: a pulse has `α² = K + b3²`, so `α ≥ b3` needs
+/// `K ≥ 0`, and lasts `c·(b1 + 2α − 2·b3)`, decreasing in `b3`; a sustained
+/// peak holds `h = c·(b3² + K − 1) ≥ 0` (impossible for `K < 0`, as
+/// `b3 ≤ b1 ≤ 1`) and lasts `c·(b1 + K + (1 − b3)²)`, decreasing too. Both
+/// are least at `b3 = b1`, whatever the distance.
+fn dip_bound(pb: &Problem) -> Option<f64> {
+    let c = pb.c;
+    let sg = if pb.a1 > 0.0 { 1.0 } else { -1.0 };
+    let b1 = fabs(pb.a1);
+    let kk = sg * (pb.v2 - pb.v1) / c - 0.5 * b1 * b1;
+    if pb.a1 == 0.0 || !(kk >= 0.0) {
+        return None;
+    }
+    let w = kk + b1 * b1;
+    Some(if w <= 1.0 {
+        c * (2.0 * sqrt(w) - b1)
+    } else {
+        c * (b1 + kk + (1.0 - b1) * (1.0 - b1))
+    })
+}
+
 /// The dip family's candidates (module docs): parameter `b3 ∈ [0, |a1|]`;
 /// with a pulse `α² = K + b3²` (`K` from the end speed), squared as in the
 /// pulse–pulse regime; sustained, the hold is a quadratic in `b3`.
@@ -735,7 +838,7 @@ fn dip_candidates(pb: &Problem, consider: &mut dyn FnMut(Plan)) -> u32 {
         q: ZERO,
         w: ZERO,
     };
-    let (e, _, _) = pb.dip(b3, alpha, Ext::from(0.0));
+    let (e, _, _) = pb.dip(b3, alpha, None);
     let rest = Poly::from(pb.d) - e.p;
     let g = rest * rest - w * e.q * e.q;
     let mut roots = [0.0; 6];
@@ -749,8 +852,8 @@ fn dip_candidates(pb: &Problem, consider: &mut dyn FnMut(Plan)) -> u32 {
         }
     }
     // Sustained: α = 1, h = σ(v2 − v1) − c(b1²/2 + 1 − b3²).
-    let h = x * x * Poly::from(c) + Poly::from(sg * (pb.v2 - pb.v1) - c * (0.5 * b1 * b1 + 1.0));
-    let (xs, _, _) = pb.dip(x, Poly::from(1.0), h);
+    let h = x * x * c + Poly::from(sg * (pb.v2 - pb.v1) - c * (0.5 * b1 * b1 + 1.0));
+    let (xs, _, _) = pb.dip(x, Poly::from(1.0), Some(h));
     let g = Poly::from(pb.d) - xs;
     let (n, it) = roots_in(&g, 0.0, b1, &mut roots);
     iterations += it;
@@ -784,38 +887,37 @@ fn regime_roots(
     match (sat1, sat2) {
         (false, false) => {
             // Parameter α1; α2 = sqrt(W), S2 = α2·R (module docs).
-            let (x1, v_p, _) = pb.part1(s1, x, Poly::from(0.0));
-            let w = (Poly::from(pb.v2) - v_p) * Poly::from(s2 / c);
-            let r =
-                v_p * Poly::from(2.0 * c) + w * Poly::from(s2 * c * c * (1.0 + pb.m - pb.m_last));
+            let (x1, v_p, _) = pb.part1(s1, x, None);
+            let w = (Poly::from(pb.v2) - v_p) * (s2 / c);
+            let r = v_p * (2.0 * c) + w * (s2 * c * c * (1.0 + pb.m - pb.m_last));
             let e = d - x1;
             let g = e * e - w * r * r;
             let (a, b) = (pb.alpha1_of(s1, lo), pb.alpha1_of(s1, hi));
             roots_in(&g, a.min(b), a.max(b), out)
         }
         (false, true) => {
-            let (x1, v_p, _) = pb.part1(s1, x, Poly::from(0.0));
-            let h2 = (Poly::from(pb.v2) - v_p) * Poly::from(s2) - Poly::from(c);
-            let (x2, _) = pb.part2(s2, v_p, Poly::from(1.0), h2);
+            let (x1, v_p, _) = pb.part1(s1, x, None);
+            let h2 = (Poly::from(pb.v2) - v_p) * s2 - c;
+            let (x2, _) = pb.part2(s2, v_p, Poly::from(1.0), Some(h2));
             let g = d - x1 - x2;
             let (a, b) = (pb.alpha1_of(s1, lo), pb.alpha1_of(s1, hi));
             roots_in(&g, a.min(b), a.max(b), out)
         }
         (true, false) => {
             // Parameter α2: v_p = v2 − s2·c·α2².
-            let v_p = Poly::from(pb.v2) - x * x * Poly::from(s2 * c);
-            let h1 = (v_p - Poly::from(v_sat1)) * Poly::from(s1);
-            let (x1, _, _) = pb.part1(s1, Poly::from(1.0), h1);
-            let (x2, _) = pb.part2(s2, v_p, x, Poly::from(0.0));
+            let v_p = Poly::from(pb.v2) - x * x * (s2 * c);
+            let h1 = (v_p - Poly::from(v_sat1)) * s1;
+            let (x1, _, _) = pb.part1(s1, Poly::from(1.0), Some(h1));
+            let (x2, _) = pb.part2(s2, v_p, x, None);
             let g = d - x1 - x2;
             let (a, b) = (alpha2_of(lo), alpha2_of(hi));
             roots_in(&g, a.min(b), a.max(b), out)
         }
         (true, true) => {
-            let h1 = (x - Poly::from(v_sat1)) * Poly::from(s1);
-            let h2 = (Poly::from(pb.v2) - x) * Poly::from(s2) - Poly::from(c);
-            let (x1, _, _) = pb.part1(s1, Poly::from(1.0), h1);
-            let (x2, _) = pb.part2(s2, x, Poly::from(1.0), h2);
+            let h1 = (x - Poly::from(v_sat1)) * s1;
+            let h2 = (Poly::from(pb.v2) - x) * s2 - c;
+            let (x1, _, _) = pb.part1(s1, Poly::from(1.0), Some(h1));
+            let (x2, _) = pb.part2(s2, x, Poly::from(1.0), Some(h2));
             let g = d - x1 - x2;
             roots_in(&g, lo, hi, out)
         }
@@ -837,7 +939,7 @@ fn plan_at(
     let c = pb.c;
     let (alpha1, h1, v_p, alpha2, h2) = match (sat1, sat2) {
         (false, false) => {
-            let (x1, v_p, _) = pb.part1(s1, tau, 0.0);
+            let (x1, v_p, _) = pb.part1(s1, tau, Some(0.0));
             let w = s2 * (pb.v2 - v_p) / c;
             let r = 2.0 * c * v_p + s2 * c * c * (1.0 + pb.m - pb.m_last) * w;
             // α2·R = D − S1 with α2 ≥ 0: the squaring's other branch is not
@@ -848,7 +950,7 @@ fn plan_at(
             (tau, 0.0, v_p, sqrt(w.max(0.0)), 0.0)
         }
         (false, true) => {
-            let (_, v_p, _) = pb.part1(s1, tau, 0.0);
+            let (_, v_p, _) = pb.part1(s1, tau, Some(0.0));
             (tau, 0.0, v_p, 1.0, (s2 * (pb.v2 - v_p) - c).max(0.0))
         }
         (true, false) => {

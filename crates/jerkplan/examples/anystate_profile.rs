@@ -1,0 +1,63 @@
+//! Plans random in-limit any-state requests (design §8) for profiling
+//! under callgrind or perf: `JERKPLAN_PROFILE_SHAPE` (0 sine, 1 smooth,
+//! 2 constant-jerk, default 2), `JERKPLAN_PROFILE_N` requests (default
+//! 2,000), seed 1 as in the `anystate` bench.
+//!
+//! ```text
+//! cargo build --release -p jerkplan --example anystate_profile
+//! valgrind --tool=callgrind --toggle-collect='anystate_profile::plan_once*' \
+//!     --callgrind-out-file=/tmp/any.out target/release/examples/anystate_profile
+//! callgrind_annotate --inclusive=yes /tmp/any.out | head -40
+//! ```
+//!
+//! It prints the number of plans and the total solver iterations.
+
+#[path = "../tests/common/requests.rs"]
+mod requests;
+
+use jerkplan::{plan_segment, Segment, Shape};
+use requests::{make_anystate_request, Request, SplitMix};
+use std::hint::black_box;
+
+#[inline(never)]
+fn plan_once(r: &Request, shape: Shape) -> Option<Segment> {
+    plan_segment(r.p1, r.p2, r.v1, r.v2, r.a1, &r.limits, shape).ok()
+}
+
+/// Inside the limits as Ruckig's brake sees them (the bench's inputs).
+fn inside(r: &Request) -> bool {
+    let (vm, am, jm) = (
+        r.limits.max_velocity(),
+        r.limits.max_acceleration(),
+        r.limits.max_jerk(),
+    );
+    r.v1.abs() <= vm && r.a1.abs() <= am && (r.v1 + r.a1 * r.a1.abs() / (2.0 * jm)).abs() <= vm
+}
+
+fn main() {
+    let var = |name: &str, default: usize| {
+        std::env::var(name)
+            .ok()
+            .and_then(|s| s.parse().ok())
+            .unwrap_or(default)
+    };
+    let shape = Shape::ALL[var("JERKPLAN_PROFILE_SHAPE", 2).min(2)];
+    let n = var("JERKPLAN_PROFILE_N", 2_000);
+    let mut rng = SplitMix(1);
+    let (mut planned, mut iterations, mut worst) = (0, 0u64, 0u32);
+    while planned < n {
+        let r = make_anystate_request(rng.raw(), false);
+        if !inside(&r) || r.p1 == r.p2 {
+            continue;
+        }
+        planned += 1;
+        if let Some(s) = black_box(plan_once(black_box(&r), shape)) {
+            iterations += u64::from(s.solver_iterations());
+            worst = worst.max(s.solver_iterations());
+        }
+    }
+    println!(
+        "{}: {planned} plans, {iterations} solver iterations (worst {worst})",
+        shape.name()
+    );
+}
