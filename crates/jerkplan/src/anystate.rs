@@ -994,7 +994,7 @@ fn plan_at(
 /// most 21 root searches for a sextic.
 pub(crate) fn roots_in(p: &Poly, lo: f64, hi: f64, out: &mut [f64; 6]) -> (usize, u32) {
     let n = p.degree();
-    if n == 0 || !(lo <= hi) {
+    if n == 0 || !(lo <= hi) || rootless(p, lo, hi) {
         return (0, 0);
     }
     // derivs[i] = p^(i), up to the constant p^(n).
@@ -1065,6 +1065,41 @@ pub(crate) fn roots_in(p: &Poly, lo: f64, hi: f64, out: &mut [f64; 6]) -> (usize
     }
     *out = roots;
     (count, iterations)
+}
+
+/// Whether `p` provably has no root in `[lo, hi]`: in the Taylor
+/// expansion at the midpoint `m`, `p(m + r·t) = Σ b_k·t^k` (`r` the
+/// half-width, `|t| ≤ 1`), the constant term outweighs all the others and
+/// their round-off. Most regimes have no root (~85 % of those solved on
+/// random requests, design §8): this costs one Taylor shift (21
+/// multiply-adds for a sextic) instead of the isolation's root searches.
+fn rootless(p: &Poly, lo: f64, hi: f64) -> bool {
+    let m = 0.5 * (lo + hi);
+    let r = 0.5 * (hi - lo);
+    // Taylor shift by repeated synthetic division: b[k] = p^(k)(m)/k!.
+    let mut b = p.0;
+    for k in 0..N {
+        for i in (k..N - 1).rev() {
+            let hi_c = b.get(i + 1).copied().unwrap_or(0.0);
+            if let Some(c) = b.get_mut(i) {
+                *c += m * hi_c;
+            }
+        }
+    }
+    // Round-off of p(m): the size of its largest term there.
+    let mut size: f64 = 0.0;
+    let mut mi = 1.0;
+    for c in p.0 {
+        size = size.max(fabs(c) * mi);
+        mi *= fabs(m);
+    }
+    let mut rest = 0.0;
+    let mut rk = 1.0;
+    for &bk in b.iter().skip(1) {
+        rk *= r;
+        rest += fabs(bk) * rk;
+    }
+    fabs(b[0]) > rest * (1.0 + POLYNOMIAL_ZERO_ULPS) + POLYNOMIAL_ZERO_ULPS * size
 }
 
 /// The root of `q` on `[a, b]` where `q` is monotone and changes sign
