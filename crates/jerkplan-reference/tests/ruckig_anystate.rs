@@ -107,7 +107,25 @@ struct Tally {
     ruckig_slower: u64,
     worst_ruckig_slower: f64,
     ruckig_slower_at: Option<Request>,
+    /// Compared requests above the shape's family ratio (design §3:
+    /// (π/2)^(1/3) for sine, 1.5^(1/3) for smooth), and the worst of them.
+    above_family: u64,
+    worst_list: Vec<(f64, Request, jerkplan::Case)>,
 }
+
+/// The family ratio of design §3 (1 for constant jerk), with a margin for
+/// the duration's round-off.
+fn family_ratio(shape: Shape) -> f64 {
+    let c: f64 = match shape {
+        Shape::Sine => std::f64::consts::FRAC_PI_2,
+        Shape::Smooth => 1.5,
+        _ => 1.0,
+    };
+    c.cbrt() * (1.0 + 1e-9)
+}
+
+/// How many of the worst requests are printed.
+const WORST_LISTED: usize = 12;
 
 fn compare(shape: Shape, n: u64, seed: u64) -> Tally {
     let mut rng = SplitMix(seed);
@@ -180,6 +198,12 @@ fn compare(shape: Shape, n: u64, seed: u64) -> Tally {
             continue;
         }
         t.compared += 1;
+        if ratio > family_ratio(shape) {
+            t.above_family += 1;
+            t.worst_list.push((ratio, r, seg.case()));
+            t.worst_list.sort_by(|a, b| b.0.total_cmp(&a.0));
+            t.worst_list.truncate(WORST_LISTED);
+        }
         if ratio > t.worst {
             t.worst = ratio;
             t.worst_at = Some(r);
@@ -203,6 +227,17 @@ fn compare(shape: Shape, n: u64, seed: u64) -> Tally {
         t.ruckig_slower_at,
         t.worst_at
     );
+    if shape != Shape::ConstantJerk {
+        println!(
+            "{shape:?}: {} of {} compared above the family ratio {:.10}; the worst:",
+            t.above_family,
+            t.compared,
+            family_ratio(shape)
+        );
+        for (ratio, r, case) in &t.worst_list {
+            println!("  {ratio:.6e} {case:?} {r:?}");
+        }
+    }
     assert!(t.compared > n * 9 / 10, "{t:?}");
     t
 }
