@@ -720,6 +720,30 @@ pub(crate) fn solve(data: &ShapeData, r: &Request) -> Option<Solution> {
     best.map(|plan| Solution { plan, iterations })
 }
 
+/// The sine plan from a start above the usable speed (design §8): the
+/// direct ramp `a1 → 0` to `v_r`, a cruise at `v_r`, then part 2 to `v2`,
+/// every ramp the zero-end-jerk variant (`r.variant_first` and
+/// `r.variant_last` set), whose speed is monotone, so `|v| ≤ max(|v_r|,
+/// |v1|, |v2|)` holds without the usable speed's margin. `None` when the
+/// cruise would be negative (the distance is shorter than the ramps'), and
+/// the caller brakes to the usable speed instead.
+pub(crate) fn top_cruise(data: &ShapeData, r: &Request) -> Option<Solution> {
+    let mut pb = Problem::new(data, r);
+    pb.m = VARIANT_K;
+    let mut p = pb.plan_of(pb.v_r);
+    let x = pb.evaluate(&mut p);
+    let tc = (pb.d - x) / pb.v_r;
+    if !(tc >= 0.0 && tc.is_finite()) {
+        return None;
+    }
+    p.t_cruise = tc;
+    let _ = pb.evaluate(&mut p);
+    Some(Solution {
+        plan: p,
+        iterations: 0,
+    })
+}
+
 /// The quickest stop of the family from a normalised start `(v1, a1)`
 /// (inside the limits): part 1 alone to `v_p = 0`, i.e. the ramp
 /// `a1 → A1 → 0` with a hold at `amax` when `|A1|` saturates, or the ramp

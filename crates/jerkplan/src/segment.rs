@@ -497,31 +497,11 @@ fn plan_any(
     // constant-jerk velocity ramp to (±vmax, 0) (Ruckig's velocity brake,
     // `brake.cpp`), or only the ramp to zero acceleration when constant
     // jerk keeps that speed inside.
-    let st = b.state;
-    if fabs(st.a) > a_max {
-        let target = if st.a > 0.0 { a_max } else { -a_max };
-        b.brake_ramp(target, j_max);
-    }
-    let st = b.state;
-    let reach = |s: &State, c: f64| s.v + c * s.a * fabs(s.a) / (2.0 * j_max);
-    let r_shape = reach(&st, c);
-    if fabs(st.v) > v_max || fabs(r_shape) > v_max {
-        let r_cj = reach(&st, 1.0);
-        if fabs(r_cj) <= v_max && fabs(st.v) <= v_max {
-            b.brake_ramp(0.0, j_max);
-        } else {
-            let target = if st.v + r_cj > 0.0 { v_max } else { -v_max };
-            b.brake_to_speed(target, a_max, j_max);
-        }
-    }
     // Normalised units (module `anystate`): time a/j, speed a²/j, distance a³/j².
     let t_u = a_max / j_max;
     let v_u = a_max * t_u;
     let x_u = v_u * t_u;
-    let st = b.state;
-    let variant_first = shape == Shape::Sine && st.a != 0.0;
-    let variant_last = shape == Shape::Sine && fabs(v2) > v_max;
-    let req = anystate::Request {
+    let request = |st: &State, variant_first: bool, variant_last: bool| anystate::Request {
         v1: st.v / v_u,
         a1: (st.a / a_max).clamp(-1.0, 1.0),
         v2: v2 / v_u,
@@ -531,18 +511,81 @@ fn plan_any(
         variant_first,
         variant_last,
     };
-    if ![req.v1, req.v2, req.d, req.v_max, t_u, x_u]
-        .iter()
-        .all(|x| x.is_finite())
-    {
-        return Err(Error::OutOfRange);
-    }
-    let Some(sol) = anystate::solve(&data, &req) else {
-        return Err(Error::OutOfRange);
+    let finite = |r: &anystate::Request| {
+        [r.v1, r.v2, r.d, r.v_max, t_u, x_u]
+            .iter()
+            .all(|x| x.is_finite())
     };
+    let reach = |s: &State, c: f64| s.v + c * s.a * fabs(s.a) / (2.0 * j_max);
+    // Sine above its usable speed but inside the limit (design §8): braking
+    // down to the usable speed first can force a reversal that a cruise at
+    // the start's speed avoids (a start at vmax with a distance just a
+    // cruise long was 2.3e10 times Ruckig's duration). The cruise plan is
+    // tried first, every ramp of it the monotone variant quintic, so the
+    // speed stays within the start's and the end's.
+    let st = b.state;
+    let v_lim = limits.max_velocity();
+    let r_shape = reach(&st, c);
+    let top = if shape == Shape::Sine
+        && fabs(st.a) <= a_max
+        && (fabs(st.v) > v_max || fabs(r_shape) > v_max)
+        && fabs(st.v) <= v_lim
+        && fabs(r_shape) <= v_lim
+    {
+        let req = request(&st, true, true);
+        if finite(&req) {
+            anystate::top_cruise(&data, &req)
+        } else {
+            None
+        }
+    } else {
+        None
+    };
+    let mut braked = b;
+    let st = braked.state;
+    if fabs(st.a) > a_max {
+        let target = if st.a > 0.0 { a_max } else { -a_max };
+        braked.brake_ramp(target, j_max);
+    }
+    let st = braked.state;
+    let r_shape = reach(&st, c);
+    if fabs(st.v) > v_max || fabs(r_shape) > v_max {
+        let r_cj = reach(&st, 1.0);
+        if fabs(r_cj) <= v_max && fabs(st.v) <= v_max {
+            braked.brake_ramp(0.0, j_max);
+        } else {
+            let target = if st.v + r_cj > 0.0 { v_max } else { -v_max };
+            braked.brake_to_speed(target, a_max, j_max);
+        }
+    }
+    let st = braked.state;
+    let variant_first = shape == Shape::Sine && st.a != 0.0;
+    let variant_last = shape == Shape::Sine && fabs(v2) > v_max;
+    let req = request(&st, variant_first, variant_last);
+    let regular = if finite(&req) {
+        anystate::solve(&data, &req)
+    } else {
+        None
+    };
+    // The faster of the two (the cruise is not always: a long part 2 from
+    // above the usable speed can lose to braking first).
+    let duration = |b: &AnyBuilder, s: &anystate::Solution| b.t + s.plan.duration * t_u;
+    let (sol, variant_first, variant_mid, variant_last) = match (top, regular) {
+        (Some(t), Some(r)) if duration(&b, &t) > duration(&braked, &r) => {
+            b = braked;
+            (r, variant_first, false, variant_last)
+        }
+        (Some(t), _) => (t, true, true, true),
+        (None, Some(r)) => {
+            b = braked;
+            (r, variant_first, false, variant_last)
+        }
+        (None, None) => return Err(Error::OutOfRange),
+    };
+    let st = b.state;
     let pl = sol.plan;
     let (q_first, _) = anystate::template(shape, variant_first);
-    let (q_mid, _) = anystate::template(shape, false);
+    let (q_mid, _) = anystate::template(shape, variant_mid);
     let (q_last, _) = anystate::template(shape, variant_last);
     let a1 = st.a;
     let cont = pl.s1 * a1 > 0.0;
@@ -660,6 +703,7 @@ fn plan_any(
 /// Accumulates absolute pieces of an any-state plan; each piece's end state
 /// is its own quintic evaluated at its end, so p, v, a are continuous by
 /// construction.
+#[derive(Clone, Copy)]
 struct AnyBuilder {
     seg: Segment,
     t: f64,
