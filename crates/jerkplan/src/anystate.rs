@@ -216,6 +216,11 @@ impl<
 {
 }
 
+/// A [`Num`] that also takes values of the simpler `A` (`f64` or itself):
+/// the formulas' constant peaks stay scalars.
+trait Mixed<A>: Num + From<A> + Add<A, Output = Self> + Mul<A, Output = Self> {}
+impl<A, T: Num + From<A> + Add<A, Output = T> + Mul<A, Output = T>> Mixed<A> for T {}
+
 impl Add<f64> for Poly {
     type Output = Poly;
     #[inline]
@@ -427,8 +432,10 @@ impl Problem {
     }
 
     /// Part 1 for sign `s1`: distance, end speed `v_p` and duration, for a
-    /// peak `|A1| = alpha` and a hold `h` at it.
-    fn part1<T: Num>(&self, s1: f64, alpha: T, h: Option<T>) -> (T, T, T) {
+    /// peak `|A1| = alpha` and a hold `h` at it. The peak may be of a
+    /// simpler type than the result (a saturated peak is the constant 1:
+    /// its products are then scalings, design §8).
+    fn part1<A: Num, T: Mixed<A>>(&self, s1: f64, alpha: A, h: Option<T>) -> (T, T, T) {
         let c = self.c;
         let cont = s1 * self.a1 > 0.0;
         let (u0, a0, x0, t0, m1) = if cont {
@@ -438,13 +445,13 @@ impl Problem {
         };
         // Ramp s1·a0 → s1·alpha.
         let t1 = (alpha - a0) * c;
-        let mut x = t1 * u0 + x0 + (alpha * (s1 * m1) + s1 * (0.5 - m1) * a0) * t1 * t1;
-        let mut u = (alpha + a0) * t1 * (0.5 * s1) + u0;
+        let mut x = T::from(t1 * u0 + x0 + (alpha * (s1 * m1) + s1 * (0.5 - m1) * a0) * t1 * t1);
+        let mut u = T::from((alpha + a0) * t1 * (0.5 * s1) + u0);
         // Hold at s1·alpha (`None`: none, and no products by zero).
-        let mut t = t1 + t0;
+        let mut t = T::from(t1 + t0);
         if let Some(h) = h {
-            x = x + u * h + alpha * h * h * (0.5 * s1);
-            u = u + alpha * h * s1;
+            x = x + u * h + h * alpha * h * (0.5 * s1);
+            u = u + h * alpha * s1;
             t = t + h;
         }
         // Ramp s1·alpha → 0; after a continued pulse it is the variant too
@@ -458,15 +465,15 @@ impl Problem {
 
     /// Part 2, the velocity ramp `v_p → v2` of sign `s2`, peak `alpha`,
     /// hold `h`: distance and duration.
-    fn part2<T: Num>(&self, s2: f64, v_p: T, alpha: T, h: Option<T>) -> (T, T) {
+    fn part2<A: Num, T: Mixed<A>>(&self, s2: f64, v_p: T, alpha: A, h: Option<T>) -> (T, T) {
         let c = self.c;
         let t5 = alpha * c;
         let mut x = v_p * t5 + alpha * t5 * t5 * (s2 * self.m);
         let mut u = v_p + alpha * t5 * (0.5 * s2);
-        let mut t = t5 + t5;
+        let mut t = T::from(t5 + t5);
         if let Some(h) = h {
-            x = x + u * h + alpha * h * h * (0.5 * s2);
-            u = u + alpha * h * s2;
+            x = x + u * h + h * alpha * h * (0.5 * s2);
+            u = u + h * alpha * s2;
             t = t + h;
         }
         x = x + u * t5 + alpha * t5 * t5 * (s2 * (0.5 - self.m_last));
@@ -911,7 +918,7 @@ fn regime_roots(
     match (sat1, sat2) {
         (false, false) => {
             // Parameter α1; α2 = sqrt(W), S2 = α2·R (module docs).
-            let (x1, v_p, _) = pb.part1(s1, x, None);
+            let (x1, v_p, _) = pb.part1::<Poly, Poly>(s1, x, None);
             let w = (Poly::from(pb.v2) - v_p) * (s2 / c);
             let r = v_p * (2.0 * c) + w * (s2 * c * c * (1.0 + pb.m - pb.m_last));
             let e = d - x1;
@@ -920,9 +927,9 @@ fn regime_roots(
             roots_in(&g, a.min(b), a.max(b), out)
         }
         (false, true) => {
-            let (x1, v_p, _) = pb.part1(s1, x, None);
+            let (x1, v_p, _) = pb.part1::<Poly, Poly>(s1, x, None);
             let h2 = (Poly::from(pb.v2) - v_p) * s2 - c;
-            let (x2, _) = pb.part2(s2, v_p, Poly::from(1.0), Some(h2));
+            let (x2, _) = pb.part2(s2, v_p, 1.0, Some(h2));
             let g = d - x1 - x2;
             let (a, b) = (pb.alpha1_of(s1, lo), pb.alpha1_of(s1, hi));
             roots_in(&g, a.min(b), a.max(b), out)
@@ -931,7 +938,7 @@ fn regime_roots(
             // Parameter α2: v_p = v2 − s2·c·α2².
             let v_p = Poly::from(pb.v2) - x * x * (s2 * c);
             let h1 = (v_p - Poly::from(v_sat1)) * s1;
-            let (x1, _, _) = pb.part1(s1, Poly::from(1.0), Some(h1));
+            let (x1, _, _) = pb.part1(s1, 1.0, Some(h1));
             let (x2, _) = pb.part2(s2, v_p, x, None);
             let g = d - x1 - x2;
             let (a, b) = (alpha2_of(lo), alpha2_of(hi));
@@ -940,8 +947,8 @@ fn regime_roots(
         (true, true) => {
             let h1 = (x - Poly::from(v_sat1)) * s1;
             let h2 = (Poly::from(pb.v2) - x) * s2 - c;
-            let (x1, _, _) = pb.part1(s1, Poly::from(1.0), Some(h1));
-            let (x2, _) = pb.part2(s2, x, Poly::from(1.0), Some(h2));
+            let (x1, _, _) = pb.part1(s1, 1.0, Some(h1));
+            let (x2, _) = pb.part2(s2, x, 1.0, Some(h2));
             let g = d - x1 - x2;
             roots_in(&g, lo, hi, out)
         }
