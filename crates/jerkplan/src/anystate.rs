@@ -329,9 +329,21 @@ impl Mul for Ext {
     #[inline]
     fn mul(self, o: Ext) -> Ext {
         let w = if self.w != ZERO { self.w } else { o.w };
+        // Most factors have no square-root part (the dip's b3 and its
+        // durations): skip the products by zero.
+        let (q, oq) = (self.q != ZERO, o.q != ZERO);
         Ext {
-            p: self.p * o.p + self.q * o.q * w,
-            q: self.p * o.q + self.q * o.p,
+            p: if q && oq {
+                self.p * o.p + self.q * o.q * w
+            } else {
+                self.p * o.p
+            },
+            q: match (q, oq) {
+                (true, true) => self.p * o.q + self.q * o.p,
+                (false, true) => self.p * o.q,
+                (true, false) => self.q * o.p,
+                (false, false) => ZERO,
+            },
             w,
         }
     }

@@ -541,24 +541,25 @@ fn plan_any(
     } else {
         None
     };
-    let mut braked = b;
-    let st = braked.state;
+    // The cruise plan keeps the unbraked start (a copy, made only then).
+    let unbraked = top.map(|t| (b, t));
+    let st = b.state;
     if fabs(st.a) > a_max {
         let target = if st.a > 0.0 { a_max } else { -a_max };
-        braked.brake_ramp(target, j_max);
+        b.brake_ramp(target, j_max);
     }
-    let st = braked.state;
+    let st = b.state;
     let r_shape = reach(&st, c);
     if fabs(st.v) > v_max || fabs(r_shape) > v_max {
         let r_cj = reach(&st, 1.0);
         if fabs(r_cj) <= v_max && fabs(st.v) <= v_max {
-            braked.brake_ramp(0.0, j_max);
+            b.brake_ramp(0.0, j_max);
         } else {
             let target = if st.v + r_cj > 0.0 { v_max } else { -v_max };
-            braked.brake_to_speed(target, a_max, j_max);
+            b.brake_to_speed(target, a_max, j_max);
         }
     }
-    let st = braked.state;
+    let st = b.state;
     let variant_first = shape == Shape::Sine && st.a != 0.0;
     let variant_last = shape == Shape::Sine && fabs(v2) > v_max;
     let req = request(&st, variant_first, variant_last);
@@ -570,16 +571,16 @@ fn plan_any(
     // The faster of the two (the cruise is not always: a long part 2 from
     // above the usable speed can lose to braking first).
     let duration = |b: &AnyBuilder, s: &anystate::Solution| b.t + s.plan.duration * t_u;
-    let (sol, variant_first, variant_mid, variant_last) = match (top, regular) {
-        (Some(t), Some(r)) if duration(&b, &t) > duration(&braked, &r) => {
-            b = braked;
-            (r, variant_first, false, variant_last)
+    let (sol, variant_first, variant_mid, variant_last) = match (unbraked, regular) {
+        (Some((ub, t)), Some(r)) if duration(&ub, &t) <= duration(&b, &r) => {
+            b = ub;
+            (t, true, true, true)
         }
-        (Some(t), _) => (t, true, true, true),
-        (None, Some(r)) => {
-            b = braked;
-            (r, variant_first, false, variant_last)
+        (Some((ub, t)), None) => {
+            b = ub;
+            (t, true, true, true)
         }
+        (_, Some(r)) => (r, variant_first, false, variant_last),
         (None, None) => return Err(Error::OutOfRange),
     };
     let st = b.state;
