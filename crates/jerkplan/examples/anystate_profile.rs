@@ -1,7 +1,18 @@
 //! Plans random in-limit any-state requests (design §8) for profiling
 //! under callgrind or perf: `JERKPLAN_PROFILE_SHAPE` (0 sine, 1 smooth,
 //! 2 constant-jerk, default 2), `JERKPLAN_PROFILE_N` requests (default
-//! 2,000), seed 1 as in the `anystate` bench.
+//! 2,000), seed 1 as in the `anystate` bench. With
+//! `JERKPLAN_PROFILE_HARDEST=<i>` it instead plans only the `i`-th (0..15)
+//! of the 16 requests needing the most solver iterations among 20,000
+//! (seed 2, as the bench's "hardest"; ranked outside `plan_once`), so
+//! callgrind's `I refs` is that one plan's instruction count:
+//!
+//! ```text
+//! for i in $(seq 0 15); do JERKPLAN_PROFILE_SHAPE=2 JERKPLAN_PROFILE_HARDEST=$i \
+//!   valgrind --tool=callgrind --toggle-collect='anystate_profile::plan_once*' \
+//!   --callgrind-out-file=/dev/null target/release/examples/anystate_profile 2>&1 | grep 'I   refs'
+//! done
+//! ```
 //!
 //! ```text
 //! cargo build --release -p jerkplan --example anystate_profile
@@ -43,6 +54,31 @@ fn main() {
     };
     let shape = Shape::ALL[var("JERKPLAN_PROFILE_SHAPE", 2).min(2)];
     let n = var("JERKPLAN_PROFILE_N", 2_000);
+    if let Some(i) = std::env::var("JERKPLAN_PROFILE_HARDEST")
+        .ok()
+        .and_then(|s| s.parse::<usize>().ok())
+    {
+        let mut rng = SplitMix(2);
+        let mut pool = Vec::new();
+        while pool.len() < 20_000 {
+            let r = make_anystate_request(rng.raw(), false);
+            if inside(&r) && r.p1 != r.p2 {
+                let it = plan_segment(r.p1, r.p2, r.v1, r.v2, r.a1, &r.limits, shape)
+                    .map_or(0, |s| s.solver_iterations());
+                pool.push((it, r));
+            }
+        }
+        pool.sort_by_key(|x| std::cmp::Reverse(x.0));
+        if let Some((it, r)) = pool.get(i.min(15)) {
+            let seg = black_box(plan_once(black_box(r), shape));
+            println!(
+                "{} hardest {i}: {it} solver iterations, {:?} ({r:?})",
+                shape.name(),
+                seg.map(|s| s.case())
+            );
+        }
+        return;
+    }
     let mut rng = SplitMix(1);
     let (mut planned, mut iterations, mut worst) = (0, 0u64, 0u32);
     while planned < n {
