@@ -75,6 +75,19 @@
 //! family: for constant-jerk the time-optimal (checked against Ruckig in
 //! `crates/jerkplan-reference/tests/ruckig_anystate.rs`).
 //!
+//! # Work (design §8)
+//!
+//! About 85 % of the regimes solved on random requests have no root. A
+//! regime whose polynomial provably stays off zero on its interval
+//! ([`rootless`]: one Taylor shift to the midpoint) skips the isolation.
+//! The formulas take `f64` constants as scalars (a constant factor scales a
+//! polynomial; a saturated peak is the scalar 1), products are branch-free,
+//! and the dip family is tried only when its lower bound ([`dip_bound`])
+//! is not beaten. Hard cap: at most 16 regimes and 2 dip polynomials, each
+//! at most 21 root searches of at most [`ROOT_MAX_ITERATIONS`] steps, and
+//! at most 8 secant steps per polished root (≤ 6 per regime): 24,960
+//! solver iterations per plan; the worst measured is in `docs/anystate.md`.
+//!
 //! # Shape details
 //!
 //! - `sine`: the ramps of a pulse that starts at a non-zero acceleration
@@ -92,6 +105,12 @@
 //!   profile is jerk-continuous from the start state on.
 //! - The brake is constant jerk for every shape (it is the quickest): a
 //!   start outside the limits jumps in jerk, within `±jmax`.
+//! - `sine` from a start above its usable speed but inside `vmax`
+//!   ([`top_cruise`]): the ramp `a1 → 0`, a cruise at the speed it ends
+//!   at, then part 2, every ramp the variant (monotone speed), competes
+//!   with the brake to the usable speed followed by the regimes; the
+//!   faster is planned. (Braking first forced a reversal on a start at
+//!   `vmax` whose distance is a short cruise.)
 
 use crate::quintic::Quintic;
 use crate::shape::{Shape, ShapeData};
