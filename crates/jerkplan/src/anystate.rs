@@ -666,6 +666,174 @@ pub(crate) fn quickest_stop(data: &ShapeData, v1: f64, a1: f64, variant_first: b
     (x, p.duration)
 }
 
+/// Most candidates [`candidates`] keeps: 2 cruises, 4 breakpoints, up to
+/// 6 roots in each of at most 16 regimes and of the dip family's two
+/// equations would be more, but distinct plans of the family are few
+/// (Ruckig's step 1 finds at most 5 valid profiles); the rest are the same
+/// plan found twice, merged.
+pub(crate) const MAX_CANDIDATES: usize = 8;
+
+/// Every plan of the family for a normalised request (not only the
+/// fastest, as [`solve`] returns): the valid profiles of Ruckig's step 1
+/// (`position_third_step1.cpp`), from which the blocked durations follow
+/// (`block.hpp`, design §9). The same enumeration as [`solve`] without its
+/// early exit: the cruises at `±vmax`, the breakpoints, every regime's
+/// roots (polished), the dip family. Two candidates with the same junction
+/// speed and duration (to `same` relative) are one plan. Returns the count
+/// (at most [`MAX_CANDIDATES`], sorted by duration) and the iterations.
+pub(crate) fn candidates(
+    data: &ShapeData,
+    r: &Request,
+    same: f64,
+    out: &mut [Plan; MAX_CANDIDATES],
+) -> (usize, u32) {
+    let c = data.c;
+    let pb = Problem::new(data, r);
+    let mut n = 0usize;
+    let mut iterations = 0u32;
+    let consider = |mut p: Plan, out: &mut [Plan; MAX_CANDIDATES], n: &mut usize| {
+        let x = pb.evaluate(&mut p);
+        let scale = fabs(pb.d)
+            + p.duration * (fabs(r.v1) + fabs(r.v2) + fabs(p.v_p) + fabs(r.a1) * p.duration);
+        let ok = p.duration.is_finite()
+            && fabs(x - pb.d) <= ANYSTATE_ACCEPT_RELATIVE * scale + r.d_round;
+        if !ok {
+            return;
+        }
+        let v_scale = pb.v_max + fabs(r.v1) + fabs(r.v2);
+        let dup = out.iter().take(*n).any(|q| {
+            fabs(q.duration - p.duration) <= same * p.duration.max(q.duration)
+                && fabs(q.v_p - p.v_p) <= same * v_scale
+                && q.dip == p.dip
+        });
+        if dup {
+            return;
+        }
+        // Full: keep the fastest (the slowest is dropped).
+        let slot = if *n < MAX_CANDIDATES {
+            *n += 1;
+            *n - 1
+        } else {
+            let Some((i, slowest)) = out
+                .iter()
+                .enumerate()
+                .max_by(|a, b| a.1.duration.total_cmp(&b.1.duration))
+            else {
+                return;
+            };
+            if slowest.duration <= p.duration {
+                return;
+            }
+            i
+        };
+        if let Some(s) = out.get_mut(slot) {
+            *s = p;
+        }
+    };
+    let vm = pb.v_max;
+    for v_p in [vm, -vm] {
+        let mut p = pb.plan_of(v_p);
+        let x = pb.evaluate(&mut p);
+        let tc = (pb.d - x) / v_p;
+        if tc > 0.0 && tc.is_finite() {
+            p.t_cruise = tc;
+            consider(p, out, &mut n);
+        }
+    }
+    for v_p in [pb.v_r, pb.v2, pb.v2 - c, pb.v2 + c] {
+        if fabs(v_p) <= vm {
+            consider(pb.plan_of(v_p), out, &mut n);
+        }
+    }
+    for s1 in [1.0, -1.0] {
+        let (_, v_sat1, _) = pb.part1(s1, 1.0, 0.0);
+        let (p_lo, p_hi, q_lo, q_hi) = if s1 > 0.0 {
+            (pb.v_r, v_sat1, v_sat1, f64::INFINITY)
+        } else {
+            (v_sat1, pb.v_r, f64::NEG_INFINITY, v_sat1)
+        };
+        for s2 in [1.0, -1.0] {
+            let (r_lo, r_hi, t_lo, t_hi) = if s2 > 0.0 {
+                (r.v2 - c, r.v2, f64::NEG_INFINITY, r.v2 - c)
+            } else {
+                (r.v2, r.v2 + c, r.v2 + c, f64::INFINITY)
+            };
+            for sat1 in [false, true] {
+                let (a_lo, a_hi) = if sat1 { (q_lo, q_hi) } else { (p_lo, p_hi) };
+                for sat2 in [false, true] {
+                    let (b_lo, b_hi) = if sat2 { (t_lo, t_hi) } else { (r_lo, r_hi) };
+                    let lo = a_lo.max(b_lo).max(-vm);
+                    let hi = a_hi.min(b_hi).min(vm);
+                    if !(lo <= hi) {
+                        continue;
+                    }
+                    let g = Regime {
+                        s1,
+                        s2,
+                        sat1,
+                        sat2,
+                        v_sat1,
+                        lo,
+                        hi,
+                        bound: 0.0,
+                    };
+                    let mut roots = [0.0; 6];
+                    let (k, it) = regime_roots(&pb, s1, s2, sat1, sat2, v_sat1, lo, hi, &mut roots);
+                    iterations += it;
+                    for &tau in roots.iter().take(k) {
+                        if let Some(p) = polish(&pb, &g, tau, &mut iterations) {
+                            consider(p, out, &mut n);
+                        }
+                    }
+                }
+            }
+        }
+    }
+    if pb.a1 != 0.0 {
+        let mut dips = [Plan::default(); 4];
+        let mut n_dips = 0usize;
+        iterations += dip_candidates(&pb, &mut |p| {
+            if let Some(s) = dips.get_mut(n_dips) {
+                *s = p;
+                n_dips += 1;
+            }
+        });
+        for p in dips.iter().take(n_dips) {
+            consider(*p, out, &mut n);
+        }
+    }
+    if let Some(found) = out.get_mut(..n) {
+        found.sort_unstable_by(|a, b| a.duration.total_cmp(&b.duration));
+    }
+    (n, iterations)
+}
+
+/// The plan of the family whose junction speed is `v_p`, with a cruise at
+/// `v_p` taking the rest of the distance (`t_cruise = (D − S(v_p))/v_p`,
+/// which may be negative: then no plan cruises at `v_p`), duration
+/// included: the timed planner's family (design §9: a lower cruise speed).
+/// At `v_p = 0` the cruise is 0 (its length is then free).
+pub(crate) fn cruise_plan(data: &ShapeData, r: &Request, v_p: f64) -> Plan {
+    let pb = Problem::new(data, r);
+    let mut p = pb.plan_of(v_p);
+    let x = pb.evaluate(&mut p);
+    let tc = if v_p == 0.0 { 0.0 } else { (pb.d - x) / v_p };
+    p.t_cruise = tc;
+    p.duration += tc;
+    p
+}
+
+/// Velocity control (design §9): part 1 alone, from the start to `v2` at
+/// zero acceleration, position free (`d` unused); the plan and its
+/// distance. For constant-jerk the time-optimal velocity change (one jerk
+/// switch at most, as Ruckig's `velocity_third_step1.cpp`).
+pub(crate) fn velocity_plan(data: &ShapeData, r: &Request) -> (Plan, f64) {
+    let pb = Problem::new(data, r);
+    let mut p = pb.plan_of(r.v2);
+    let x = pb.evaluate(&mut p);
+    (p, x)
+}
+
 /// The candidate at a regime root `tau`, the root refined by secant steps
 /// on the distance computed as the plan is (at most 8): the regime
 /// polynomials' coefficients lose relative precision on motions far smaller

@@ -66,6 +66,8 @@ pub enum Field {
     StartOrientation,
     /// A stream's window size, in way points.
     Capacity,
+    /// A prescribed duration (timed plans, design §9).
+    Duration,
 }
 
 impl Field {
@@ -110,6 +112,7 @@ impl Field {
             Field::Start => "start",
             Field::StartOrientation => "start_orientation",
             Field::Capacity => "capacity",
+            Field::Duration => "duration",
         }
     }
 
@@ -306,6 +309,14 @@ pub enum Error {
     },
     /// The way point pushed to a stream equals the previous one.
     RepeatsPrevious,
+    /// A prescribed duration is below the shortest the request can take
+    /// (timed plans, design §9).
+    DurationBelowMinimum {
+        /// The duration asked for.
+        value: f64,
+        /// The shortest duration reachable.
+        minimum: f64,
+    },
 }
 
 impl Error {
@@ -330,6 +341,7 @@ impl Error {
             Error::LimitOutOfRangeAt { .. } => 16,
             Error::TooManySamples { .. } => 17,
             Error::RepeatsPrevious => 18,
+            Error::DurationBelowMinimum { .. } => 19,
         }
     }
 
@@ -360,6 +372,7 @@ impl Error {
             Error::LimitOutOfRangeAt { .. } => "limit-out-of-range-at",
             Error::TooManySamples { .. } => "too-many-samples",
             Error::RepeatsPrevious => "repeats-previous",
+            Error::DurationBelowMinimum { .. } => "duration-below-minimum",
         }
     }
 
@@ -385,6 +398,7 @@ impl Error {
             Error::RepeatedWaypoint { .. } | Error::TooFewWaypoints { .. } => Some(Field::Waypoint),
             Error::TooManySamples { .. } => Some(Field::Period),
             Error::RepeatsPrevious => Some(Field::Point),
+            Error::DurationBelowMinimum { .. } => Some(Field::Duration),
             // The storage asked for is sized by the window's (or path's)
             // way-point count: the caller's `capacity`.
             Error::StorageTooLarge { .. } => Some(Field::Capacity),
@@ -464,6 +478,12 @@ impl fmt::Display for Error {
                 Num(reachable_end_speed)
             ),
             Error::OutOfRange => write!(f, "the request's numbers overflow f64"),
+            Error::DurationBelowMinimum { value, minimum } => write!(
+                f,
+                "duration = {} is below the shortest duration the request can take, {}",
+                Num(value),
+                Num(minimum)
+            ),
             Error::LimitOutOfRange {
                 field,
                 value,

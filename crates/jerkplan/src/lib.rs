@@ -60,7 +60,9 @@ pub mod segment;
 pub mod shape;
 pub mod storage;
 pub mod stream;
+pub mod timed;
 pub mod tolerance;
+pub mod velocity;
 
 pub use error::{Error, Field};
 pub use limits::Limits;
@@ -68,3 +70,5 @@ pub use quintic::{Quintic, State};
 pub use sampling::{PathSample, PathSamples, Sample, SampleTimes, Samples};
 pub use segment::{plan_segment, plan_segment_from, Case, ControlPoint, Phase, Segment};
 pub use shape::Shape;
+pub use timed::{plan_segment_timed, reachable_durations, Reachable};
+pub use velocity::{plan_velocity, plan_velocity_timed, reachable_velocity_durations};

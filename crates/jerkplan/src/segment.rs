@@ -156,6 +156,8 @@ pub struct Segment {
     case: Case,
     shape: Shape,
     iterations: u32,
+    /// The prescribed duration of a timed plan (design §9), if one.
+    requested: Option<f64>,
 }
 
 /// Plans the fastest trajectory of `shape`'s family from `(p1, v1, a1)` to
@@ -458,6 +460,49 @@ fn plan_any(
     limits: &Limits,
     shape: Shape,
 ) -> Result<Segment, Error> {
+    plan_any_with(start, j1, p2, v2, limits, shape, &mut |pr| {
+        anystate::solve(pr.data, &pr.request)
+            .map(|s| (s, p2))
+            .ok_or(Error::OutOfRange)
+    })
+}
+
+/// What an any-state solver is given once the start is inside the limits
+/// (after the jerk release and the brake of [`plan_any_with`]).
+pub(crate) struct Prepared<'a> {
+    /// The shape's constants.
+    pub data: &'a ShapeData,
+    /// The normalised request (module `anystate`).
+    pub request: anystate::Request,
+    /// Duration of the jerk release and brake before the solver's plan.
+    pub t_prefix: f64,
+    /// Position where the solver's plan starts.
+    pub p_start: f64,
+    /// The normalised units: time `a/j` and distance `a³/j²`.
+    pub t_u: f64,
+    /// Distance unit.
+    pub x_u: f64,
+}
+
+/// A solver for [`plan_any_with`]: the normalised plan to build, and the
+/// end position it reaches (the request's `p2`, or, with the position free,
+/// where the plan ends).
+pub(crate) type Solver<'s> =
+    &'s mut dyn FnMut(&Prepared) -> Result<(anystate::Solution, f64), Error>;
+
+/// [`plan_any`] with the normalised plan chosen by `solve` (the timed and
+/// velocity planners, design §9): the same validation, release, brake,
+/// build and end checks. With the position free, `p2` is the start
+/// position (only checked for range) and `solve` says where the plan ends.
+pub(crate) fn plan_any_with(
+    start: &State,
+    j1: f64,
+    p2: f64,
+    v2: f64,
+    limits: &Limits,
+    shape: Shape,
+    solve: Solver,
+) -> Result<Segment, Error> {
     let data = shape.data();
     let c = data.c;
     let j_max = limits.max_jerk();
@@ -537,9 +582,17 @@ fn plan_any(
     {
         return Err(Error::OutOfRange);
     }
-    let Some(sol) = anystate::solve(&data, &req) else {
+    let (sol, p2) = solve(&Prepared {
+        data: &data,
+        request: req,
+        t_prefix: b.t,
+        p_start: st.p,
+        t_u,
+        x_u,
+    })?;
+    if !p2.is_finite() {
         return Err(Error::OutOfRange);
-    };
+    }
     let pl = sol.plan;
     let (q_first, _) = anystate::template(shape, variant_first);
     let (q_mid, _) = anystate::template(shape, false);
@@ -640,7 +693,8 @@ fn plan_any(
     let pts = seg.control_points();
     let reverses = pts.iter().any(|p| p.v > 0.0) && pts.iter().any(|p| p.v < 0.0);
     let reached_amax = pl.h1 > 0.0 || pl.h2 > 0.0;
-    let reached_vmax = pl.t_cruise > 0.0;
+    // A timed plan (design §9) may cruise below vmax.
+    let reached_vmax = pl.t_cruise > 0.0 && fabs(pl.v_p) >= req.v_max;
     seg.case = if reverses {
         Case::Reverses
     } else {
@@ -1112,7 +1166,69 @@ impl Segment {
             case: Case::Empty,
             shape,
             iterations: 0,
+            requested: None,
         }
+    }
+
+    /// Marks a timed plan (design §9): the duration it was asked for, and
+    /// the one it ends at (reached to round-off by the planner, then made
+    /// exact). The difference, at most a fraction `TIMED_DURATION_RELATIVE`
+    /// of the duration, goes to the longest piece (at least 1/13 of the
+    /// duration, so its end state moves by a relative 1.3e-11 at most) and
+    /// the later pieces start that much later.
+    pub(crate) fn set_timed(&mut self, requested: f64, duration: f64) {
+        self.requested = Some(requested);
+        let delta = duration - self.duration;
+        if self.n_pieces == 0 || !(duration > 0.0) || delta == 0.0 {
+            return;
+        }
+        let n = self.n_pieces;
+        let longest = self
+            .pieces()
+            .iter()
+            .enumerate()
+            .max_by(|a, b| a.1.duration.total_cmp(&b.1.duration))
+            .map_or(0, |(i, _)| i);
+        for (i, q) in self.pieces.iter_mut().enumerate().take(n) {
+            if i == longest {
+                q.duration = (q.duration + delta).max(0.0);
+            } else if i > longest {
+                q.t0 += delta;
+            }
+        }
+        for cp in self.points.iter_mut().take(n + 1).skip(longest + 1) {
+            cp.t += delta;
+        }
+        if let Some(cp) = self.points.get_mut(n) {
+            cp.t = duration;
+        }
+        self.duration = duration;
+    }
+
+    /// The prescribed duration this plan was asked for
+    /// ([`crate::plan_segment_timed`], [`crate::plan_velocity_timed`]), or
+    /// `None` for a time-optimal plan. The plan's [`Segment::duration`] is
+    /// that value exactly, or, where the shape cannot end then (a blocked
+    /// interval, design §9), the next duration it can end at
+    /// ([`crate::timed::Reachable::next_reachable`]).
+    ///
+    /// ```
+    /// use jerkplan::{plan_segment_timed, Limits, Shape, State};
+    /// let lim = Limits::new(1.0, 2.0, 10.0).unwrap();
+    /// let start = State::default();
+    /// let seg = plan_segment_timed(&start, 1.0, 0.0, &lim, Shape::ConstantJerk, 5.0).unwrap();
+    /// assert_eq!(seg.requested_duration(), Some(5.0));
+    /// assert_eq!(seg.duration(), 5.0);
+    /// assert!(!seg.duration_moved());
+    /// ```
+    pub fn requested_duration(&self) -> Option<f64> {
+        self.requested
+    }
+
+    /// Whether a timed plan ends later than it was asked to (its prescribed
+    /// duration is blocked, design §9); `false` for a time-optimal plan.
+    pub fn duration_moved(&self) -> bool {
+        self.requested.is_some_and(|t| self.duration != t)
     }
 
     fn is_finite(&self) -> bool {
@@ -1199,6 +1315,7 @@ impl Segment {
         }
         s.duration *= lambda;
         s.v_peak /= lambda;
+        s.requested = s.requested.map(|t| t * lambda);
         Some(s)
     }
 

@@ -192,3 +192,29 @@ pub const DERIVED_MAX: f64 = 1e100;
 /// `fuzz/`), so a full mantissa of headroom above the subnormals,
 /// `MIN_POSITIVE / EPSILON` (about 1e-292).
 pub const LIMIT_NORMAL_MIN: f64 = f64::MIN_POSITIVE / f64::EPSILON;
+
+// ---- Prescribed durations (design §9, `timed`) ------------------------------
+
+/// Two plans of the family whose durations and junction speeds agree to
+/// this fraction are one plan (found twice: at a breakpoint and as a root,
+/// or in two adjacent regimes). Their values come from the same formulas
+/// at roots exact to a few ulps, so 1e-9 is far above their round-off; a
+/// blocked interval narrower than it changes a synchronised duration by
+/// less than the 1e-9 to which it is compared with Ruckig.
+pub const CANDIDATE_SAME_RELATIVE: f64 = 1e-9;
+
+/// A timed plan's duration is accepted when within this fraction of the
+/// prescribed one, and then made exact (the last piece absorbs the
+/// difference): the bisection on the cruise speed ends at a few ulps of the
+/// speed, which moves the duration by a few ulps of it, far below 1e-12.
+pub const TIMED_DURATION_RELATIVE: f64 = 1e-12;
+
+/// Hard cap on the bisection halvings of a timed plan's cruise speed: a
+/// bracket of speeds `[0, vmax]` halved 128 times reaches a relative 1e-12
+/// at a cruise speed 1e-26·vmax (a duration 1e26 times the minimum).
+pub const TIMED_MAX_ITERATIONS: u32 = 128;
+
+/// Sub-intervals of a cruise-speed interval searched for a sign change of
+/// the duration's residual before the bisection (the duration need not be
+/// monotone in the cruise speed).
+pub const TIMED_SUBDIVISIONS: usize = 8;

@@ -1,0 +1,387 @@
+//! A prescribed duration for one axis (design §9): the any-state segment of
+//! design §8 stretched to end exactly at a given time `T`, by the shape's
+//! own means — a lower cruise speed between the two velocity ramps — never
+//! by scaling time (which would change the start state).
+//!
+//! Note for callers building on this module (the n-axis call): the names
+//! are those of the issue's sketch — [`Reachable`] (`minimum`, `blocked`),
+//! [`reachable_durations`], [`plan_segment_timed`]; a duration below the
+//! minimum is [`Error::DurationBelowMinimum`] (code 19, field
+//! [`crate::Field::Duration`]); a timed segment tells whether it was moved
+//! to the next reachable duration by [`Segment::duration_moved`] (and
+//! [`Segment::requested_duration`]).
+//!
+//! # Which durations a request can end at
+//!
+//! The family's plans with no cruise below `vmax` (the roots of design §8's
+//! regime enumeration, the cruises at `±vmax`, the dip family) are, for
+//! constant-jerk, Ruckig's valid profiles of step 1
+//! (`src/ruckig/position_third_step1.cpp`); from their durations, sorted
+//! and with duplicates merged, Ruckig's rule (`include/ruckig/block.hpp`,
+//! `Block::calculate_block`) gives the reachable set `[t0, ∞)` minus:
+//! - one plan: nothing;
+//! - two: `(t0, t1)` (the fastest is a double root: only `t0` itself and
+//!   `[t1, ∞)` can be reached);
+//! - three: `(t1, t2)` (the two slower plans bound the gap between the
+//!   fast family and the slow one);
+//! - more (Ruckig: "only due to numerical issues"): the fastest three are
+//!   used.
+//!
+//! A brake or a `smooth` jerk release before the plan (design §8) shifts
+//! every duration by its own.
+//!
+//! # Reaching a duration
+//!
+//! [`plan_segment_timed`] takes `T' = next_reachable(T)`. If a plan of the
+//! family already lasts `T'` it is used. Otherwise the plan cruises at a
+//! junction speed `v_p` below `vmax`: part 1 to `v_p`, a cruise of
+//! `(D − S(v_p))/v_p`, part 2 (design §8's parts); its duration `T(v_p)` is
+//! continuous on every interval between the family's junction speeds, `0`
+//! and `±vmax` where the cruise is not negative, and grows without bound
+//! towards `v_p = 0`. Each such interval is cut into
+//! [`TIMED_SUBDIVISIONS`] pieces; the first piece where `T(v_p) − T'`
+//! changes sign is bisected, at most [`TIMED_MAX_ITERATIONS`] halvings,
+//! until the duration is within [`TIMED_DURATION_RELATIVE`] of `T'`; then
+//! the duration is made exactly `T'`. Bounded work: at most
+//! `(3 + MAX_CANDIDATES)·TIMED_SUBDIVISIONS + TIMED_MAX_ITERATIONS`
+//! evaluations of a plan, each a few dozen flops. Should no interval reach
+//! `T'` (not seen in the tests), the next slower plan of the family is
+//! taken, and the segment says it was moved.
+
+use crate::anystate::{self, Plan, Request, Solution, MAX_CANDIDATES};
+use crate::error::{Error, Field};
+use crate::limits::Limits;
+use crate::quintic::State;
+use crate::segment::{plan_any_with, Prepared, Segment};
+use crate::shape::{Shape, ShapeData};
+use crate::tolerance::{
+    CANDIDATE_SAME_RELATIVE, TIMED_DURATION_RELATIVE, TIMED_MAX_ITERATIONS, TIMED_SUBDIVISIONS,
+};
+use libm::fabs;
+
+/// The durations a 1-D any-state request can end at: `[minimum, ∞)` minus
+/// at most one open interval `(lo, hi)` (Ruckig's "blocked intervals",
+/// design §9). Both ends of the blocked interval are reachable.
+///
+/// ```
+/// use jerkplan::{reachable_durations, Limits, Shape, State};
+/// let lim = Limits::new(1.0, 1.0, 1.0).unwrap();
+/// // Rest to rest: every duration from the minimum on.
+/// let r = reachable_durations(&State::default(), 1.0, 0.0, &lim, Shape::ConstantJerk).unwrap();
+/// assert!(r.blocked.is_none());
+/// assert_eq!(r.next_reachable(10.0), 10.0);
+/// assert_eq!(r.next_reachable(0.0), r.minimum);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Reachable {
+    /// The shortest duration (the time-optimal plan's, design §8).
+    pub minimum: f64,
+    /// Durations strictly between these two cannot be reached.
+    pub blocked: Option<(f64, f64)>,
+}
+
+impl Reachable {
+    /// The smallest reachable duration at or above `t`: `t` itself if it is
+    /// reachable, the minimum below it (or for a NaN `t`), the blocked
+    /// interval's upper end inside it.
+    ///
+    /// ```
+    /// use jerkplan::timed::Reachable;
+    /// let r = Reachable { minimum: 1.0, blocked: Some((2.0, 3.0)) };
+    /// assert_eq!(r.next_reachable(0.5), 1.0);
+    /// assert_eq!(r.next_reachable(1.5), 1.5);
+    /// assert_eq!(r.next_reachable(2.5), 3.0);
+    /// assert_eq!(r.next_reachable(2.0), 2.0);
+    /// ```
+    pub fn next_reachable(&self, t: f64) -> f64 {
+        if !(t > self.minimum) {
+            return self.minimum;
+        }
+        match self.blocked {
+            Some((lo, hi)) if t > lo && t < hi => hi,
+            _ => t,
+        }
+    }
+
+    /// Whether a plan can end at exactly `t`.
+    ///
+    /// ```
+    /// use jerkplan::timed::Reachable;
+    /// let r = Reachable { minimum: 1.0, blocked: Some((2.0, 3.0)) };
+    /// assert!(r.contains(1.0) && r.contains(3.0) && !r.contains(2.5) && !r.contains(0.5));
+    /// ```
+    pub fn contains(&self, t: f64) -> bool {
+        t >= self.minimum && self.next_reachable(t) == t
+    }
+
+    /// The reachable set of a list of the family's plan durations, sorted
+    /// ascending and distinct (module docs, Ruckig's `calculate_block`).
+    fn of_durations(durations: &[f64]) -> Option<Reachable> {
+        let (&t0, rest) = durations.split_first()?;
+        let blocked = match rest {
+            [] => None,
+            [t1] => Some((t0, *t1)),
+            [t1, t2, ..] => Some((*t1, *t2)),
+        };
+        Some(Reachable {
+            minimum: t0,
+            blocked,
+        })
+    }
+}
+
+/// Rejects non-finite inputs as `plan_segment_from` does, and returns the
+/// start jerk the shape keeps (only `Smooth` starts from it).
+fn checked(start: &State, p2: f64, v2: f64, shape: Shape) -> Result<f64, Error> {
+    for (value, field) in [
+        (start.p, Field::StartPosition),
+        (p2, Field::EndPosition),
+        (start.v, Field::StartVelocity),
+        (v2, Field::EndVelocity),
+        (start.a, Field::StartAcceleration),
+        (start.j, Field::StartJerk),
+    ] {
+        if !value.is_finite() {
+            return Err(Error::NotFinite { field, value });
+        }
+    }
+    Ok(if shape == Shape::Smooth { start.j } else { 0.0 })
+}
+
+/// The family's plans (normalised) and the reachable set in the user's
+/// units.
+fn family(pr: &Prepared) -> Result<([Plan; MAX_CANDIDATES], usize, u32, Reachable), Error> {
+    let mut plans = [Plan::default(); MAX_CANDIDATES];
+    let (n, iterations) =
+        anystate::candidates(pr.data, &pr.request, CANDIDATE_SAME_RELATIVE, &mut plans);
+    let mut durations = [0.0; MAX_CANDIDATES];
+    for (d, p) in durations.iter_mut().zip(plans.iter().take(n)) {
+        *d = pr.t_prefix + p.duration * pr.t_u;
+    }
+    let reachable =
+        Reachable::of_durations(durations.get(..n).unwrap_or(&[])).ok_or(Error::OutOfRange)?;
+    Ok((plans, n, iterations, reachable))
+}
+
+/// The durations `plan_segment_timed` can end at for this request: the
+/// minimum (the time-optimal plan of design §8's any-state family) and the
+/// blocked interval, if one (design §9). For `ConstantJerk` both equal
+/// Ruckig's (same start state, target acceleration 0).
+///
+/// ```
+/// use jerkplan::{reachable_durations, Limits, Shape, State};
+/// let lim = Limits::new(1.0, 1.0, 1.0).unwrap();
+/// // Fast towards a target just ahead: stop past it and come back, or ...
+/// let start = State { p: 0.0, v: 1.0, a: 0.0, j: 0.0 };
+/// let r = reachable_durations(&start, 0.9, 0.0, &lim, Shape::ConstantJerk).unwrap();
+/// assert!(r.minimum > 0.0 && r.contains(r.minimum));
+/// ```
+pub fn reachable_durations(
+    start: &State,
+    p2: f64,
+    v2: f64,
+    limits: &Limits,
+    shape: Shape,
+) -> Result<Reachable, Error> {
+    let j1 = checked(start, p2, v2, shape)?;
+    let mut found = None;
+    plan_any_with(start, j1, p2, v2, limits, shape, &mut |pr| {
+        let (plans, n, iterations, reachable) = family(pr)?;
+        found = Some(reachable);
+        let plan = *plans
+            .get(..n)
+            .and_then(|p| p.first())
+            .ok_or(Error::OutOfRange)?;
+        Ok((Solution { plan, iterations }, p2))
+    })?;
+    found.ok_or(Error::OutOfRange)
+}
+
+/// Plans from `start` to `(p2, v2)` at zero end acceleration, ending exactly
+/// at `next_reachable(duration)` of [`reachable_durations`] (design §9):
+/// `duration` itself unless it falls in the blocked interval, then that
+/// interval's end (the segment says so: [`Segment::duration_moved`]). A
+/// duration below the minimum is [`Error::DurationBelowMinimum`] (one below
+/// it by at most a relative `TIMED_DURATION_RELATIVE` is the minimum:
+/// round-off of a caller's own arithmetic). The start state is kept exactly,
+/// the end state is exact and the limits hold: the duration is reached by a
+/// lower cruise speed between the ramps, never by scaling time.
+///
+/// ```
+/// use jerkplan::{plan_segment_timed, Limits, Shape, State};
+/// let lim = Limits::new(1.0, 2.0, 10.0).unwrap();
+/// let start = State { p: 0.0, v: 0.5, a: 1.0, j: 0.0 };
+/// let seg = plan_segment_timed(&start, 2.0, 0.0, &lim, Shape::Sine, 8.0).unwrap();
+/// assert_eq!(seg.duration(), 8.0);
+/// let end = seg.at(8.0);
+/// assert_eq!((end.p, end.v, end.a), (2.0, 0.0, 0.0));
+/// assert_eq!(seg.at(0.0).a, 1.0);
+/// ```
+pub fn plan_segment_timed(
+    start: &State,
+    p2: f64,
+    v2: f64,
+    limits: &Limits,
+    shape: Shape,
+    duration: f64,
+) -> Result<Segment, Error> {
+    let j1 = checked(start, p2, v2, shape)?;
+    if !duration.is_finite() {
+        return Err(Error::NotFinite {
+            field: Field::Duration,
+            value: duration,
+        });
+    }
+    let mut target = duration;
+    let mut seg = plan_any_with(start, j1, p2, v2, limits, shape, &mut |pr| {
+        let (plans, n, iterations, reachable) = family(pr)?;
+        if duration < reachable.minimum * (1.0 - TIMED_DURATION_RELATIVE) {
+            return Err(Error::DurationBelowMinimum {
+                value: duration,
+                minimum: reachable.minimum,
+            });
+        }
+        target = reachable.next_reachable(duration);
+        let plans = plans.get(..n).unwrap_or(&[]);
+        let tau = (target - pr.t_prefix) / pr.t_u;
+        let (plan, it) = timed_plan(pr.data, &pr.request, plans, tau).ok_or(Error::OutOfRange)?;
+        if !(fabs(plan.duration - tau) <= TIMED_DURATION_RELATIVE * tau) {
+            // Fallback of the module docs: the plan's own duration.
+            target = pr.t_prefix + plan.duration * pr.t_u;
+        }
+        Ok((
+            Solution {
+                plan,
+                iterations: iterations + it,
+            },
+            p2,
+        ))
+    })?;
+    seg.set_timed(duration, target);
+    Ok(seg)
+}
+
+/// The normalised plan lasting `tau` (module docs), and the iterations; or
+/// the fastest plan of `plans` slower than `tau` when no cruise reaches it.
+fn timed_plan(data: &ShapeData, r: &Request, plans: &[Plan], tau: f64) -> Option<(Plan, u32)> {
+    let close = |d: f64| fabs(d - tau) <= TIMED_DURATION_RELATIVE * tau;
+    if let Some(p) = plans.iter().find(|p| close(p.duration)) {
+        return Some((*p, 0));
+    }
+    // A plan of the family that is at rest at its junction with the whole
+    // distance done may wait there as long as it likes.
+    if let Some(p) = plans
+        .iter()
+        .find(|p| !p.dip && p.v_p == 0.0 && p.t_cruise == 0.0 && p.duration < tau)
+    {
+        let mut q = *p;
+        q.t_cruise = tau - p.duration;
+        q.duration = tau;
+        return Some((q, 0));
+    }
+    // The junction speeds bounding the intervals of the cruise family.
+    let vm = r.v_max;
+    let mut knots = [0.0; MAX_CANDIDATES + 3];
+    let mut k = 0;
+    for v in [-vm, 0.0, vm]
+        .into_iter()
+        .chain(plans.iter().filter(|p| !p.dip).map(|p| p.v_p))
+    {
+        if let Some(s) = knots.get_mut(k) {
+            *s = v.clamp(-vm, vm);
+            k += 1;
+        }
+    }
+    let knots = knots.get_mut(..k).unwrap_or(&mut []);
+    knots.sort_unstable_by(f64::total_cmp);
+    // Residual T(v_p) − tau of the cruise family, +inf where the cruise
+    // would be negative (not a plan) or at v_p = 0 (an infinite cruise).
+    let residual = |v: f64| -> (f64, Plan) {
+        let p = anystate::cruise_plan(data, r, v);
+        if v == 0.0 || !(p.t_cruise >= 0.0) || !p.duration.is_finite() {
+            (f64::INFINITY, p)
+        } else {
+            (p.duration - tau, p)
+        }
+    };
+    let mut iterations = 0u32;
+    for w in knots.windows(2) {
+        let &[lo, hi] = w else {
+            continue;
+        };
+        if !(hi > lo) {
+            continue;
+        }
+        let mid = 0.5 * (lo + hi);
+        if !(anystate::cruise_plan(data, r, mid).t_cruise >= 0.0) {
+            continue;
+        }
+        // Scan the interval for a sign change of the residual (ends
+        // included: a root's residual is its duration's, a cruise's free
+        // end at 0 is +inf).
+        let at = |i: usize| lo + (hi - lo) * (i as f64) / (TIMED_SUBDIVISIONS as f64);
+        let end_value = |v: f64| {
+            if v == 0.0 {
+                f64::INFINITY
+            } else {
+                let p = anystate::cruise_plan(data, r, v);
+                p.duration.max(p.duration - p.t_cruise) - tau
+            }
+        };
+        let mut a = lo;
+        let mut fa = end_value(lo);
+        for i in 1..=TIMED_SUBDIVISIONS {
+            let b = if i == TIMED_SUBDIVISIONS { hi } else { at(i) };
+            let fb = if i == TIMED_SUBDIVISIONS {
+                end_value(hi)
+            } else {
+                residual(b).0
+            };
+            if (fa < 0.0) != (fb < 0.0) {
+                let (p, it) = bisect(&residual, a, b, fa < 0.0, tau);
+                iterations += it;
+                if let Some(p) = p {
+                    return Some((p, iterations));
+                }
+            }
+            a = b;
+            fa = fb;
+        }
+    }
+    plans
+        .iter()
+        .filter(|p| p.duration > tau)
+        .min_by(|a, b| a.duration.total_cmp(&b.duration))
+        .map(|p| (*p, iterations))
+}
+
+/// Bisection of `residual` on `[a, b]` where it is negative at `a` exactly
+/// when `neg_at_a` (and not at `b`), at most [`TIMED_MAX_ITERATIONS`]
+/// halvings; the plan once its duration is within
+/// [`TIMED_DURATION_RELATIVE`] of `tau`.
+fn bisect(
+    residual: &dyn Fn(f64) -> (f64, Plan),
+    mut a: f64,
+    mut b: f64,
+    neg_at_a: bool,
+    tau: f64,
+) -> (Option<Plan>, u32) {
+    let mut it = 0;
+    while it < TIMED_MAX_ITERATIONS {
+        it += 1;
+        let m = 0.5 * (a + b);
+        let (f, p) = residual(m);
+        if fabs(f) <= TIMED_DURATION_RELATIVE * tau {
+            return (Some(p), it);
+        }
+        if !(m > a.min(b) && m < a.max(b)) {
+            break;
+        }
+        if (f < 0.0) == neg_at_a {
+            a = m;
+        } else {
+            b = m;
+        }
+    }
+    (None, it)
+}
