@@ -834,6 +834,15 @@ pub(crate) fn velocity_plan(data: &ShapeData, r: &Request) -> (Plan, f64) {
     (p, x)
 }
 
+/// The plan of the family at junction speed `v_p` without a cruise, and its
+/// distance `S(v_p)` (module docs).
+pub(crate) fn plan_at_speed(data: &ShapeData, r: &Request, v_p: f64) -> (Plan, f64) {
+    let pb = Problem::new(data, r);
+    let mut p = pb.plan_of(v_p);
+    let x = pb.evaluate(&mut p);
+    (p, x)
+}
+
 /// The candidate at a regime root `tau`, the root refined by secant steps
 /// on the distance computed as the plan is (at most 8): the regime
 /// polynomials' coefficients lose relative precision on motions far smaller

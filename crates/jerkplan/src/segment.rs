@@ -1172,10 +1172,14 @@ impl Segment {
 
     /// Marks a timed plan (design §9): the duration it was asked for, and
     /// the one it ends at (reached to round-off by the planner, then made
-    /// exact). The difference, at most a fraction `TIMED_DURATION_RELATIVE`
-    /// of the duration, goes to the longest piece (at least 1/13 of the
-    /// duration, so its end state moves by a relative 1.3e-11 at most) and
-    /// the later pieces start that much later.
+    /// exact). The difference goes to the velocity cruise (if it is less
+    /// than half of it), and the later pieces start that much later: at the
+    /// cruise speed it covers no more than the plan's distance round-off
+    /// (see the `timed` module). Otherwise the plan is one of the family
+    /// whose duration is within
+    /// `TIMED_DURATION_RELATIVE` of the duration: only the end time moves
+    /// (the last piece, evaluated up to that much past its end, stays
+    /// within round-off of the end state, which is exact from then on).
     pub(crate) fn set_timed(&mut self, requested: f64, duration: f64) {
         self.requested = Some(requested);
         let delta = duration - self.duration;
@@ -1183,21 +1187,26 @@ impl Segment {
             return;
         }
         let n = self.n_pieces;
-        let longest = self
+        let cruise = self
             .pieces()
             .iter()
+            .zip(self.phases())
             .enumerate()
-            .max_by(|a, b| a.1.duration.total_cmp(&b.1.duration))
-            .map_or(0, |(i, _)| i);
-        for (i, q) in self.pieces.iter_mut().enumerate().take(n) {
-            if i == longest {
-                q.duration = (q.duration + delta).max(0.0);
-            } else if i > longest {
-                q.t0 += delta;
+            .filter(|(_, (_, k))| **k == Phase::VelocityCruise)
+            .max_by(|a, b| a.1 .0.duration.total_cmp(&b.1 .0.duration))
+            .filter(|(_, (q, _))| q.duration + delta > 0.5 * q.duration)
+            .map(|(i, _)| i);
+        if let Some(c) = cruise {
+            for (i, q) in self.pieces.iter_mut().enumerate().take(n) {
+                if i == c {
+                    q.duration += delta;
+                } else if i > c {
+                    q.t0 += delta;
+                }
             }
-        }
-        for cp in self.points.iter_mut().take(n + 1).skip(longest + 1) {
-            cp.t += delta;
+            for cp in self.points.iter_mut().take(n + 1).skip(c + 1) {
+                cp.t += delta;
+            }
         }
         if let Some(cp) = self.points.get_mut(n) {
             cp.t = duration;

@@ -55,7 +55,8 @@ use crate::quintic::State;
 use crate::segment::{plan_any_with, Prepared, Segment};
 use crate::shape::{Shape, ShapeData};
 use crate::tolerance::{
-    CANDIDATE_SAME_RELATIVE, TIMED_DURATION_RELATIVE, TIMED_MAX_ITERATIONS, TIMED_SUBDIVISIONS,
+    ANYSTATE_ACCEPT_RELATIVE, CANDIDATE_SAME_RELATIVE, TIMED_DURATION_RELATIVE,
+    TIMED_MAX_ITERATIONS, TIMED_SUBDIVISIONS,
 };
 use libm::fabs;
 
@@ -244,8 +245,12 @@ pub fn plan_segment_timed(
         target = reachable.next_reachable(duration);
         let plans = plans.get(..n).unwrap_or(&[]);
         let tau = (target - pr.t_prefix) / pr.t_u;
-        let (plan, it) = timed_plan(pr.data, &pr.request, plans, tau).ok_or(Error::OutOfRange)?;
-        if !(fabs(plan.duration - tau) <= TIMED_DURATION_RELATIVE * tau) {
+        if !tau.is_finite() {
+            return Err(Error::OutOfRange);
+        }
+        let (plan, it, exact) =
+            timed_plan(pr.data, &pr.request, plans, tau).ok_or(Error::OutOfRange)?;
+        if !exact {
             // Fallback of the module docs: the plan's own duration.
             target = pr.t_prefix + plan.duration * pr.t_u;
         }
@@ -261,23 +266,34 @@ pub fn plan_segment_timed(
     Ok(seg)
 }
 
-/// The normalised plan lasting `tau` (module docs), and the iterations; or
-/// the fastest plan of `plans` slower than `tau` when no cruise reaches it.
-fn timed_plan(data: &ShapeData, r: &Request, plans: &[Plan], tau: f64) -> Option<(Plan, u32)> {
+/// The normalised plan lasting `tau` (module docs), the iterations, and
+/// `true`; or the fastest plan of `plans` slower than `tau` and `false`
+/// when no cruise reaches it.
+fn timed_plan(
+    data: &ShapeData,
+    r: &Request,
+    plans: &[Plan],
+    tau: f64,
+) -> Option<(Plan, u32, bool)> {
     let close = |d: f64| fabs(d - tau) <= TIMED_DURATION_RELATIVE * tau;
     if let Some(p) = plans.iter().find(|p| close(p.duration)) {
-        return Some((*p, 0));
+        return Some((*p, 0, true));
     }
-    // A plan of the family that is at rest at its junction with the whole
-    // distance done may wait there as long as it likes.
-    if let Some(p) = plans
-        .iter()
-        .find(|p| !p.dip && p.v_p == 0.0 && p.t_cruise == 0.0 && p.duration < tau)
-    {
-        let mut q = *p;
-        q.t_cruise = tau - p.duration;
+    // The distance round-off a plan is accepted with (design §8), for a
+    // distance error `x`.
+    let within = |x: f64, p: &Plan| {
+        let scale = fabs(r.d)
+            + p.duration * (fabs(r.v1) + fabs(r.v2) + fabs(p.v_p) + fabs(r.a1) * p.duration);
+        fabs(x) <= ANYSTATE_ACCEPT_RELATIVE * scale + r.d_round
+    };
+    // The plan that comes to rest at its junction having done the whole
+    // distance (S(0) = D) may wait there as long as it likes.
+    let (rest, x_rest) = anystate::plan_at_speed(data, r, 0.0);
+    if rest.duration < tau && within(x_rest - r.d, &rest) {
+        let mut q = rest;
+        q.t_cruise = tau - rest.duration;
         q.duration = tau;
-        return Some((q, 0));
+        return Some((q, 0, true));
     }
     // The junction speeds bounding the intervals of the cruise family.
     let vm = r.v_max;
@@ -304,6 +320,11 @@ fn timed_plan(data: &ShapeData, r: &Request, plans: &[Plan], tau: f64) -> Option
             (p.duration - tau, p)
         }
     };
+    // A duration error `f` whose cruise covers `|f·v_p|` within the
+    // distance round-off is no error: the distance itself is not known
+    // better (a reversal whose ramps travel 1e19 times the distance). The
+    // duration is then made exact in the cruise.
+    let accepted = |f: f64, p: &Plan| within(f * p.v_p, p);
     let mut iterations = 0u32;
     for w in knots.windows(2) {
         let &[lo, hi] = w else {
@@ -312,10 +333,11 @@ fn timed_plan(data: &ShapeData, r: &Request, plans: &[Plan], tau: f64) -> Option
         if !(hi > lo) {
             continue;
         }
-        let mid = 0.5 * (lo + hi);
-        if !(anystate::cruise_plan(data, r, mid).t_cruise >= 0.0) {
-            continue;
-        }
+        // Not only where the cruise is positive at the interval's middle:
+        // a root of `S(v_p) = D` the enumeration missed (a plan slower than
+        // the minimum, at round-off of a much larger scale) bounds a valid
+        // part inside the interval; the invalid part's +inf residual keeps
+        // the bisection on the valid side of a sign change.
         // Scan the interval for a sign change of the residual (ends
         // included: a root's residual is its duration's, a cruise's free
         // end at 0 is +inf).
@@ -338,10 +360,10 @@ fn timed_plan(data: &ShapeData, r: &Request, plans: &[Plan], tau: f64) -> Option
                 residual(b).0
             };
             if (fa < 0.0) != (fb < 0.0) {
-                let (p, it) = bisect(&residual, a, b, fa < 0.0, tau);
+                let (p, it) = bisect(&residual, &accepted, a, b, fa < 0.0, tau);
                 iterations += it;
                 if let Some(p) = p {
-                    return Some((p, iterations));
+                    return Some((p, iterations, true));
                 }
             }
             a = b;
@@ -352,27 +374,34 @@ fn timed_plan(data: &ShapeData, r: &Request, plans: &[Plan], tau: f64) -> Option
         .iter()
         .filter(|p| p.duration > tau)
         .min_by(|a, b| a.duration.total_cmp(&b.duration))
-        .map(|p| (*p, iterations))
+        .map(|p| (*p, iterations, false))
 }
 
 /// Bisection of `residual` on `[a, b]` where it is negative at `a` exactly
 /// when `neg_at_a` (and not at `b`), at most [`TIMED_MAX_ITERATIONS`]
 /// halvings; the plan once its duration is within
-/// [`TIMED_DURATION_RELATIVE`] of `tau`.
+/// [`TIMED_DURATION_RELATIVE`] of `tau`, or, when the bracket collapses
+/// first, the best plan if the rest of its duration error is round-off of
+/// its distance (`accepted`).
 fn bisect(
     residual: &dyn Fn(f64) -> (f64, Plan),
+    accepted: &dyn Fn(f64, &Plan) -> bool,
     mut a: f64,
     mut b: f64,
     neg_at_a: bool,
     tau: f64,
 ) -> (Option<Plan>, u32) {
     let mut it = 0;
+    let mut best: Option<(f64, Plan)> = None;
     while it < TIMED_MAX_ITERATIONS {
         it += 1;
         let m = 0.5 * (a + b);
         let (f, p) = residual(m);
         if fabs(f) <= TIMED_DURATION_RELATIVE * tau {
             return (Some(p), it);
+        }
+        if f.is_finite() && best.is_none_or(|(g, _)| fabs(f) < fabs(g)) {
+            best = Some((f, p));
         }
         if !(m > a.min(b) && m < a.max(b)) {
             break;
@@ -383,5 +412,5 @@ fn bisect(
             b = m;
         }
     }
-    (None, it)
+    (best.filter(|(f, p)| accepted(*f, p)).map(|(_, p)| p), it)
 }
