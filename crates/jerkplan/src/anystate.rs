@@ -678,8 +678,8 @@ pub(crate) const MAX_CANDIDATES: usize = 8;
 /// (`position_third_step1.cpp`), from which the blocked durations follow
 /// (`block.hpp`, design §9). The same enumeration as [`solve`] without its
 /// early exit: the cruises at `±vmax`, the breakpoints, every regime's
-/// roots (polished), the dip family. Two candidates with the same junction
-/// speed and duration (to `same` relative) are one plan. Returns the count
+/// roots (polished), the dip family. Two candidates with the same duration
+/// (to `same` relative) are one plan. Returns the count
 /// (at most [`MAX_CANDIDATES`], sorted by duration) and the iterations.
 pub(crate) fn candidates(
     data: &ShapeData,
@@ -700,12 +700,14 @@ pub(crate) fn candidates(
         if !ok {
             return;
         }
-        let v_scale = pb.v_max + fabs(r.v1) + fabs(r.v2);
-        let dup = out.iter().take(*n).any(|q| {
-            fabs(q.duration - p.duration) <= same * p.duration.max(q.duration)
-                && fabs(q.v_p - p.v_p) <= same * v_scale
-                && q.dip == p.dip
-        });
+        // By duration alone: the same plan has two junction speeds where a
+        // part is empty (a reversal from vmax to −vmax is part 2 after an
+        // empty part 1 at v_p = vmax, and part 1 before an empty part 2 at
+        // −vmax).
+        let dup = out
+            .iter()
+            .take(*n)
+            .any(|q| fabs(q.duration - p.duration) <= same * p.duration.max(q.duration));
         if dup {
             return;
         }

@@ -155,13 +155,66 @@ fn family(pr: &Prepared) -> Result<([Plan; MAX_CANDIDATES], usize, u32, Reachabl
     let mut plans = [Plan::default(); MAX_CANDIDATES];
     let (n, iterations) =
         anystate::candidates(pr.data, &pr.request, CANDIDATE_SAME_RELATIVE, &mut plans);
+    // Ruckig's step 1 counts the profiles of its UDDU control signs only
+    // (`position_third_step1.cpp`: every `check<ControlSigns::UDDU, ...>`),
+    // so the blocked interval is taken over those; with a target velocity
+    // of zero it returns after the first profile: "There is no blocked
+    // interval when vf==0 && af==0".
     let mut durations = [0.0; MAX_CANDIDATES];
-    for (d, p) in durations.iter_mut().zip(plans.iter().take(n)) {
-        *d = pr.t_prefix + p.duration * pr.t_u;
+    let mut m = 0;
+    for p in plans.iter().take(n) {
+        if pr.request.v2 == 0.0 && m == 1 {
+            break;
+        }
+        // The fastest is Ruckig's minimum whatever its signs (a phase of
+        // round-off length may add a run).
+        if m == 0 || jerk_runs(&pr.request, p) <= 3 {
+            if let Some(d) = durations.get_mut(m) {
+                *d = pr.t_prefix + p.duration * pr.t_u;
+                m += 1;
+            }
+        }
     }
     let reachable =
-        Reachable::of_durations(durations.get(..n).unwrap_or(&[])).ok_or(Error::OutOfRange)?;
+        Reachable::of_durations(durations.get(..m).unwrap_or(&[])).ok_or(Error::OutOfRange)?;
     Ok((plans, n, iterations, reachable))
+}
+
+/// How many runs of one jerk sign a plan of the family has (ramps up and
+/// down of design §8's parts; a ramp `a → b` has the sign of `b − a`):
+/// Ruckig's UDDU profiles (jerk `+, −, −, +` or its mirror) have at most
+/// three, the UDUD ones (`+, −, +, −`) four.
+fn jerk_runs(r: &Request, p: &Plan) -> usize {
+    let mut signs = [0.0f64; 6];
+    let mut k = 0;
+    let mut push = |from: f64, to: f64| {
+        if to != from {
+            if let Some(s) = signs.get_mut(k) {
+                *s = if to > from { 1.0 } else { -1.0 };
+                k += 1;
+            }
+        }
+    };
+    if p.dip {
+        let sg = if r.a1 > 0.0 { 1.0 } else { -1.0 };
+        push(r.a1, sg * p.a3);
+        push(sg * p.a3, sg * p.alpha1);
+        push(sg * p.alpha1, 0.0);
+    } else {
+        let peak1 = p.s1 * p.alpha1;
+        if p.s1 * r.a1 <= 0.0 {
+            push(r.a1, 0.0);
+            push(0.0, peak1);
+        } else {
+            push(r.a1, peak1);
+        }
+        push(peak1, 0.0);
+        let peak2 = p.s2 * p.alpha2;
+        push(0.0, peak2);
+        push(peak2, 0.0);
+    }
+    let signs = signs.get(..k).unwrap_or(&[]);
+    1 + signs.windows(2).filter(|w| w.first() != w.get(1)).count()
 }
 
 /// The durations `plan_segment_timed` can end at for this request: the

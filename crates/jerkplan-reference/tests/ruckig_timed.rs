@@ -1,0 +1,355 @@
+//! Prescribed durations and velocity control (design §9) against Ruckig
+//! (crate `ruckig` 0.19), constant-jerk, starts inside the limits as
+//! Ruckig's brake sees them:
+//!
+//! - **Synchronised durations**: 1 to 7 random any-state axes; the
+//!   smallest `T ≥ max(minimum)` not blocked on any axis (from
+//!   [`jerkplan::reachable_durations`]) against Ruckig's n-DoF duration
+//!   (`Synchronization::Time`, target acceleration 0), within 1e-9
+//!   relative.
+//! - **1-D blocked intervals**: each random request with a blocked interval
+//!   `(lo, hi)` is paired with a rest-to-rest axis whose minimum `t*` is
+//!   drawn inside it (and one drawn in `(minimum, lo)`): Ruckig's 2-DoF
+//!   duration must be `hi` (then `t*`).
+//! - **Velocity control**: [`jerkplan::plan_velocity`] durations against
+//!   Ruckig's velocity interface (`ControlInterface::Velocity`).
+//!
+//! As in `ruckig_anystate.rs`, a difference explained by Ruckig's own
+//! end-position precision (`p_precision` = 1e-8) is counted, not failed;
+//! Ruckig errors are counted. Count and seed: `JERKPLAN_RUCKIG_CASES`
+//! (default 20,000 per test) and `JERKPLAN_SEED`:
+//!
+//! ```text
+//! cargo test --release -p jerkplan-reference --test ruckig_timed -- --nocapture
+//! ```
+
+#[path = "../../jerkplan/tests/common/requests.rs"]
+mod requests;
+
+use jerkplan::{plan_velocity, reachable_durations, Limits, Reachable, Shape, State};
+use requests::{make_anystate_request, Request, SplitMix};
+use ruckig::{ControlInterface, InputParameter, Ruckig, Trajectory};
+
+/// Ruckig's `Profile::p_precision` (include/ruckig/profile.hpp).
+const RUCKIG_P_PRECISION: f64 = 1e-8;
+
+fn env_u64(name: &str) -> Option<u64> {
+    std::env::var(name)
+        .ok()
+        .and_then(|s| s.replace('_', "").parse().ok())
+}
+
+fn cases() -> u64 {
+    env_u64("JERKPLAN_RUCKIG_CASES").unwrap_or(20_000)
+}
+
+fn seed() -> u64 {
+    env_u64("JERKPLAN_SEED").unwrap_or(9)
+}
+
+/// Inside the limits as Ruckig's brake sees them (constant jerk).
+fn inside(r: &Request) -> bool {
+    let (vm, am, jm) = (
+        r.limits.max_velocity(),
+        r.limits.max_acceleration(),
+        r.limits.max_jerk(),
+    );
+    r.v1.abs() <= vm && r.a1.abs() <= am && (r.v1 + r.a1 * r.a1.abs() / (2.0 * jm)).abs() <= vm
+}
+
+/// A start exactly at a limit: where Ruckig's step 1 decides by its own
+/// tolerances whether a profile touching the limit is valid (counted
+/// apart in the blocked-interval comparison).
+fn at_limit(r: &Request) -> bool {
+    let (vm, am) = (r.limits.max_velocity(), r.limits.max_acceleration());
+    r.v1.abs() == vm || r.v2.abs() == vm || r.a1.abs() == am
+}
+
+fn start(r: &Request) -> State {
+    State {
+        p: r.p1,
+        v: r.v1,
+        a: r.a1,
+        j: 0.0,
+    }
+}
+
+/// Ruckig's duration for the axes `rs` (position or velocity interface).
+fn ruckig_duration(rs: &[Request], velocity: bool) -> Option<(f64, Trajectory)> {
+    let n = rs.len();
+    let mut ruckig = Ruckig::new_direct_and_offline(n);
+    let mut i = InputParameter::new(n);
+    let mut traj = Trajectory::new_direct(n);
+    if velocity {
+        i.control_interface = ControlInterface::Velocity;
+    }
+    i.current_position = rs.iter().map(|r| r.p1).collect();
+    i.current_velocity = rs.iter().map(|r| r.v1).collect();
+    i.current_acceleration = rs.iter().map(|r| r.a1).collect();
+    i.target_position = rs.iter().map(|r| r.p2).collect();
+    i.target_velocity = rs.iter().map(|r| r.v2).collect();
+    i.target_acceleration = vec![0.0; n];
+    i.max_velocity = rs.iter().map(|r| r.limits.max_velocity()).collect();
+    i.max_acceleration = rs.iter().map(|r| r.limits.max_acceleration()).collect();
+    i.max_jerk = rs.iter().map(|r| r.limits.max_jerk()).collect();
+    match ruckig.calculate(&mut i, &mut traj) {
+        ruckig::Result::Working | ruckig::Result::Finished => Some((traj.get_duration(), traj)),
+        _ => None,
+    }
+}
+
+/// The synchronised duration of design §9: the smallest `T` at or above
+/// every axis's minimum that no axis blocks (each pass moves `T` to an
+/// interval's end, so at most one pass per axis and one to confirm).
+fn synchronised(reach: &[Reachable]) -> f64 {
+    let mut t = reach.iter().map(|r| r.minimum).fold(0.0, f64::max);
+    for _ in 0..=reach.len() {
+        let next = reach.iter().map(|r| r.next_reachable(t)).fold(t, f64::max);
+        if next == t {
+            break;
+        }
+        t = next;
+    }
+    t
+}
+
+/// Whether a difference is Ruckig's end-position precision (as in
+/// `ruckig_anystate.rs`): the time difference times the speed scale within
+/// `p_precision`, or Ruckig's end missing a target beyond round-off.
+fn within_precision(rs: &[Request], ours: f64, theirs: f64, traj: &Trajectory) -> bool {
+    let (p_end, _, _) = traj.at_time(theirs);
+    rs.iter().zip(&p_end).any(|(r, p)| {
+        let v_scale =
+            r.v1.abs()
+                .max(r.v2.abs())
+                .max(r.limits.max_velocity())
+                .max(r.a1.abs() * r.limits.max_acceleration() / r.limits.max_jerk());
+        let motion = (r.p2 - r.p1).abs() + theirs * (r.v1.abs() + r.v2.abs() + r.a1.abs() * theirs);
+        let float = 1e-12 * r.p1.abs().max(r.p2.abs());
+        (ours - theirs).abs() * v_scale <= RUCKIG_P_PRECISION
+            || (p - r.p2).abs() > 1e-9 * motion + float
+    })
+}
+
+#[derive(Debug, Default)]
+struct Tally {
+    compared: u64,
+    blocked_axes: u64,
+    moved_by_block: u64,
+    ruckig_errors: u64,
+    within_precision: u64,
+    worst: f64,
+    worst_at: Option<Vec<Request>>,
+}
+
+fn draw_inside(rng: &mut SplitMix) -> Request {
+    loop {
+        let r = make_anystate_request(rng.raw(), false);
+        if inside(&r) && !(r.p1 == r.p2 && r.v1 == r.v2 && r.a1 == 0.0) {
+            return r;
+        }
+    }
+}
+
+#[test]
+fn synchronised_durations_equal_ruckigs() {
+    let mut rng = SplitMix(seed());
+    let mut t = Tally::default();
+    let mut off = Vec::new();
+    for k in 0..cases() {
+        let n = 1 + (k % 7) as usize;
+        let rs: Vec<Request> = (0..n).map(|_| draw_inside(&mut rng)).collect();
+        let reach: Vec<Reachable> = rs
+            .iter()
+            .map(|r| {
+                reachable_durations(&start(r), r.p2, r.v2, &r.limits, Shape::ConstantJerk)
+                    .unwrap_or_else(|e| panic!("{e}: {r:?}"))
+            })
+            .collect();
+        t.blocked_axes += reach.iter().filter(|r| r.blocked.is_some()).count() as u64;
+        let ours = synchronised(&reach);
+        if ours > reach.iter().map(|r| r.minimum).fold(0.0, f64::max) {
+            t.moved_by_block += 1;
+        }
+        let Some((theirs, traj)) = ruckig_duration(&rs, false) else {
+            t.ruckig_errors += 1;
+            continue;
+        };
+        let rel = (ours - theirs).abs() / theirs.max(f64::MIN_POSITIVE);
+        if rel > 1e-9 {
+            if within_precision(&rs, ours, theirs, &traj) {
+                t.within_precision += 1;
+                continue;
+            }
+            off.push((rel, ours, theirs, rs.clone(), reach.clone()));
+            continue;
+        }
+        t.compared += 1;
+        if rel > t.worst {
+            t.worst = rel;
+            t.worst_at = Some(rs);
+        }
+    }
+    println!(
+        "synchronised (1-7 axes, constant-jerk): {} compared within 1e-9, worst relative {:.3e}; \
+         {} axes with a blocked interval, {} requests moved by one; {} Ruckig errors, {} within \
+         Ruckig's p_precision, {} off",
+        t.compared,
+        t.worst,
+        t.blocked_axes,
+        t.moved_by_block,
+        t.ruckig_errors,
+        t.within_precision,
+        off.len()
+    );
+    for o in off.iter().take(5) {
+        println!("  off: {o:?}");
+    }
+    assert!(
+        off.is_empty(),
+        "{} synchronised durations differ",
+        off.len()
+    );
+}
+
+/// A rest-to-rest axis whose constant-jerk minimum is `t`: with amax and
+/// vmax out of reach the profile is jerk-limited only, four phases of
+/// `t/4` at ±jmax: peak acceleration `jmax·t/4`, peak speed
+/// `jmax·(t/4)²`, distance `2·jmax·(t/4)³`.
+fn partner(t: f64) -> Request {
+    let j = 1.0;
+    let q = t / 4.0;
+    Request {
+        p1: 0.0,
+        p2: 2.0 * j * q * q * q,
+        v1: 0.0,
+        v2: 0.0,
+        a1: 0.0,
+        limits: Limits::new(4.0 * j * q * q, 2.0 * j * q, j).unwrap(),
+    }
+}
+
+#[test]
+fn blocked_intervals_equal_ruckigs() {
+    let mut rng = SplitMix(seed() ^ 0xb10c);
+    let (mut with_block, mut inside_ok, mut below_ok, mut errors, mut precision) =
+        (0u64, 0u64, 0u64, 0u64, 0u64);
+    let mut worst: f64 = 0.0;
+    let mut off = Vec::new();
+    let mut off_at_limit = Vec::new();
+    let mut drawn = 0u64;
+    while with_block < cases() / 10 && drawn < 200 * cases() {
+        drawn += 1;
+        let r = draw_inside(&mut rng);
+        let reach = reachable_durations(&start(&r), r.p2, r.v2, &r.limits, Shape::ConstantJerk)
+            .unwrap_or_else(|e| panic!("{e}: {r:?}"));
+        let Some((lo, hi)) = reach.blocked else {
+            continue;
+        };
+        // Intervals narrower than the comparison's 1e-9 cannot be seen.
+        if hi - lo <= 1e-6 * hi {
+            continue;
+        }
+        with_block += 1;
+        for (t_star, want, below) in [
+            (lo + (hi - lo) * (0.05 + 0.9 * rng.unit()), hi, false),
+            (
+                reach.minimum + (lo - reach.minimum) * rng.unit(),
+                f64::NAN,
+                true,
+            ),
+        ] {
+            if below && !(lo > reach.minimum * (1.0 + 1e-6)) {
+                continue;
+            }
+            let want = if below { t_star } else { want };
+            let b = partner(t_star);
+            let axes = [r, b];
+            let Some((theirs, traj)) = ruckig_duration(&axes, false) else {
+                errors += 1;
+                continue;
+            };
+            let rel = (theirs - want).abs() / want;
+            if rel > 1e-9 {
+                if within_precision(&axes, want, theirs, &traj) {
+                    precision += 1;
+                } else if at_limit(&r) {
+                    off_at_limit.push((rel, want, theirs, t_star, reach, r));
+                } else {
+                    off.push((rel, want, theirs, t_star, reach, r));
+                }
+                continue;
+            }
+            worst = worst.max(rel);
+            if below {
+                below_ok += 1;
+            } else {
+                inside_ok += 1;
+            }
+        }
+    }
+    println!(
+        "blocked intervals (constant-jerk, 1-D): {with_block} requests with an interval wider \
+         than 1e-6 ({drawn} drawn); Ruckig's 2-DoF duration is the interval's end for {inside_ok} \
+         partners inside it and the partner's own for {below_ok} below it, worst relative \
+         {worst:.3e}; {errors} Ruckig errors, {precision} within Ruckig's p_precision, {} off \
+         with a boundary speed or the start acceleration exactly at its limit (|v1| or |v2| = vmax, |a1| = amax), {} off",
+        off_at_limit.len(),
+        off.len()
+    );
+    for o in off.iter().chain(&off_at_limit).take(5) {
+        println!("  off: {o:?}");
+    }
+    assert!(with_block > 0);
+    assert!(off.is_empty(), "{} blocked intervals differ", off.len());
+}
+
+#[test]
+fn velocity_control_durations_equal_ruckigs() {
+    let mut rng = SplitMix(seed() ^ 0x7e1);
+    let (mut compared, mut errors, mut precision) = (0u64, 0u64, 0u64);
+    let mut worst: f64 = 0.0;
+    let mut off = Vec::new();
+    for k in 0..cases() {
+        let mut r = draw_inside(&mut rng);
+        if k % 3 == 0 {
+            // The stop.
+            r.v2 = 0.0;
+        }
+        let seg = plan_velocity(&start(&r), r.v2, &r.limits, Shape::ConstantJerk)
+            .unwrap_or_else(|e| panic!("{e}: {r:?}"));
+        if seg.duration() == 0.0 {
+            continue;
+        }
+        let Some((theirs, _)) = ruckig_duration(&[r], true) else {
+            errors += 1;
+            continue;
+        };
+        let ours = seg.duration();
+        let rel = (ours - theirs).abs() / theirs.max(f64::MIN_POSITIVE);
+        if rel > 1e-9 {
+            // Ruckig's velocity interface has no position precision; its
+            // velocity precision (`v_precision` = 1e-8) times the time
+            // scale is the analogue.
+            let a_scale = r.limits.max_acceleration().max(r.a1.abs());
+            if (ours - theirs).abs() * a_scale <= 1e-8 {
+                precision += 1;
+            } else {
+                off.push((rel, ours, theirs, r));
+            }
+            continue;
+        }
+        compared += 1;
+        worst = worst.max(rel);
+    }
+    println!(
+        "velocity control (constant-jerk, 1 of 3 a stop): {compared} compared within 1e-9, worst \
+         relative {worst:.3e}; {errors} Ruckig errors, {precision} within Ruckig's v_precision, {} \
+         off",
+        off.len()
+    );
+    for o in off.iter().take(5) {
+        println!("  off: {o:?}");
+    }
+    assert!(off.is_empty(), "{} velocity durations differ", off.len());
+}
