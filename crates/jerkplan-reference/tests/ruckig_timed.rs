@@ -259,7 +259,7 @@ fn blocked_intervals_equal_ruckigs() {
                 true,
             ),
         ] {
-            if below && !(lo > reach.minimum * (1.0 + 1e-6)) {
+            if below && lo <= reach.minimum * (1.0 + 1e-6) {
                 continue;
             }
             let want = if below { t_star } else { want };
