@@ -87,6 +87,9 @@ typedef enum jp_error {
   JP_TOO_MANY_SAMPLES = 17,
   // The pushed way point equals the previous one.
   JP_REPEATS_PREVIOUS = 18,
+  // A prescribed duration is below the shortest the request can take;
+  // the message names `duration` and the minimum.
+  JP_DURATION_BELOW_MINIMUM = 19,
   // A core error this version of the binding has no code for (the
   // message says what it is).
   JP_OTHER_CORE_ERROR = 99,
@@ -490,6 +493,27 @@ enum jp_error jp_segment_plan_from(struct jp_state start,
                                    struct jp_segment **out,
                                    char *msg,
                                    size_t msg_len);
+
+// `jp_segment_plan_from` ending exactly at `duration` seconds (design §9):
+// the same request stretched by a lower cruise speed between the ramps
+// (never by scaling time, so the start state is kept), or, where the shape
+// cannot end then (a blocked interval), at the next duration it can end
+// at; `*moved` (if not NULL) is then 1, else 0. A `duration` below the
+// shortest the request can take is `JP_DURATION_BELOW_MINIMUM` (the
+// message names `duration` and the minimum).
+//
+// # Safety
+// As `jp_segment_plan`; `moved` is NULL or valid for a write of one `int`.
+enum jp_error jp_segment_plan_timed(struct jp_state start,
+                                    double p2,
+                                    double v2,
+                                    struct jp_limits limits,
+                                    int32_t shape,
+                                    double duration,
+                                    struct jp_segment **out,
+                                    int *moved,
+                                    char *msg,
+                                    size_t msg_len);
 
 // Frees a segment. NULL is ignored, and so is a handle of another kind.
 //

@@ -70,7 +70,7 @@ fn c_constants_are_the_core_names() {
 
 /// Every variant of the core's error (a new one must be added here, where
 /// the check above then asks for its C constant).
-pub(crate) fn core_errors() -> [Error; 18] {
+pub(crate) fn core_errors() -> [Error; 19] {
     let f = Field::MaxJerk;
     [
         Error::NotFinite {
@@ -138,5 +138,9 @@ pub(crate) fn core_errors() -> [Error; 18] {
             cap: 9,
         },
         Error::RepeatsPrevious,
+        Error::DurationBelowMinimum {
+            value: 1.0,
+            minimum: 2.0,
+        },
     ]
 }

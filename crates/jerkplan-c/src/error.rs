@@ -62,6 +62,9 @@ pub enum jp_error {
     JP_TOO_MANY_SAMPLES = 17,
     /// The pushed way point equals the previous one.
     JP_REPEATS_PREVIOUS = 18,
+    /// A prescribed duration is below the shortest the request can take;
+    /// the message names `duration` and the minimum.
+    JP_DURATION_BELOW_MINIMUM = 19,
     /// A core error this version of the binding has no code for (the
     /// message says what it is).
     JP_OTHER_CORE_ERROR = 99,
@@ -82,7 +85,7 @@ pub enum jp_error {
 
 impl jp_error {
     /// Every status, for iteration in tests.
-    pub(crate) const ALL: [jp_error; 25] = [
+    pub(crate) const ALL: [jp_error; 26] = [
         jp_error::JP_OK,
         jp_error::JP_NOT_FINITE,
         jp_error::JP_NOT_POSITIVE,
@@ -102,6 +105,7 @@ impl jp_error {
         jp_error::JP_LIMIT_OUT_OF_RANGE_AT,
         jp_error::JP_TOO_MANY_SAMPLES,
         jp_error::JP_REPEATS_PREVIOUS,
+        jp_error::JP_DURATION_BELOW_MINIMUM,
         jp_error::JP_OTHER_CORE_ERROR,
         jp_error::JP_NULL_POINTER,
         jp_error::JP_BAD_HANDLE,
@@ -141,6 +145,7 @@ impl jp_error {
             jp_error::JP_LIMIT_OUT_OF_RANGE_AT => c"JP_LIMIT_OUT_OF_RANGE_AT",
             jp_error::JP_TOO_MANY_SAMPLES => c"JP_TOO_MANY_SAMPLES",
             jp_error::JP_REPEATS_PREVIOUS => c"JP_REPEATS_PREVIOUS",
+            jp_error::JP_DURATION_BELOW_MINIMUM => c"JP_DURATION_BELOW_MINIMUM",
             jp_error::JP_OTHER_CORE_ERROR => c"JP_OTHER_CORE_ERROR",
             jp_error::JP_NULL_POINTER => c"JP_NULL_POINTER",
             jp_error::JP_BAD_HANDLE => c"JP_BAD_HANDLE",

@@ -1,7 +1,7 @@
 //! One-dimensional segments between two way points (design §4): plan,
 //! evaluate, control points, fixed-period samples.
 
-use core::ffi::c_char;
+use core::ffi::{c_char, c_int};
 
 use jerkplan::{plan_segment, plan_segment_from, sampling, Error, Segment};
 
@@ -139,6 +139,53 @@ pub unsafe extern "C" fn jp_segment_plan_from(
             j: start.j,
         };
         let segment = plan_segment_from(&state, p2, v2, &limits, limits::shape(shape)?)?;
+        // SAFETY: checked non-NULL and aligned just above.
+        unsafe { out.write(handle::into_handle(segment)) };
+        Ok(())
+    })
+}
+
+/// `jp_segment_plan_from` ending exactly at `duration` seconds (design §9):
+/// the same request stretched by a lower cruise speed between the ramps
+/// (never by scaling time, so the start state is kept), or, where the shape
+/// cannot end then (a blocked interval), at the next duration it can end
+/// at; `*moved` (if not NULL) is then 1, else 0. A `duration` below the
+/// shortest the request can take is `JP_DURATION_BELOW_MINIMUM` (the
+/// message names `duration` and the minimum).
+///
+/// # Safety
+/// As `jp_segment_plan`; `moved` is NULL or valid for a write of one `int`.
+#[no_mangle]
+#[allow(clippy::too_many_arguments)] // the C signature mirrors the core's
+pub unsafe extern "C" fn jp_segment_plan_timed(
+    start: jp_state,
+    p2: f64,
+    v2: f64,
+    limits: jp_limits,
+    shape: i32,
+    duration: f64,
+    out: *mut *mut jp_segment,
+    moved: *mut c_int,
+    msg: *mut c_char,
+    msg_len: usize,
+) -> jp_error {
+    guard(msg, msg_len, || {
+        // SAFETY: `out` is NULL or writable (contract); NULL is refused.
+        unsafe { write_out(out, "out is NULL", core::ptr::null_mut()) }?;
+        let limits = limits.to_core()?;
+        let state = jerkplan::State {
+            p: start.p,
+            v: start.v,
+            a: start.a,
+            j: start.j,
+        };
+        let segment =
+            jerkplan::plan_segment_timed(&state, p2, v2, &limits, limits::shape(shape)?, duration)?;
+        if !moved.is_null() {
+            let flag = c_int::from(segment.duration_moved());
+            // SAFETY: non-NULL, so writable (contract); alignment checked.
+            unsafe { write_out(moved, "moved is misaligned", flag) }?;
+        }
         // SAFETY: checked non-NULL and aligned just above.
         unsafe { out.write(handle::into_handle(segment)) };
         Ok(())

@@ -218,6 +218,28 @@ static void segment_errors(void) {
     jp_segment_free(seg);
     seg = NULL;
   }
+  /* A prescribed duration: ends exactly then; below the minimum it is
+   * refused, naming `duration`. */
+  {
+    jp_state start = {0.0, 100.0, 1000.0, 0.0};
+    jp_state s_end;
+    double d = 0.0;
+    int moved = -1;
+    CHECK_STATUS(jp_segment_plan_timed(start, 300.0, 0.0, THESIS_5_1, JP_SHAPE_CONSTANT_JERK, 3.0,
+                                       &seg, &moved, msg, sizeof msg),
+                 JP_OK);
+    CHECK_STATUS(jp_segment_duration(seg, &d), JP_OK);
+    CHECK(d == 3.0 && moved == 0);
+    CHECK_STATUS(jp_segment_at(seg, 3.0, &s_end), JP_OK);
+    CHECK(s_end.p == 300.0 && s_end.v == 0.0 && s_end.a == 0.0);
+    jp_segment_free(seg);
+    seg = NULL;
+    CHECK_STATUS(jp_segment_plan_timed(start, 300.0, 0.0, THESIS_5_1, JP_SHAPE_CONSTANT_JERK, 0.1,
+                                       &seg, NULL, msg, sizeof msg),
+                 JP_DURATION_BELOW_MINIMUM);
+    CHECK(seg == NULL);
+    CHECK(contains(msg, "duration = 0.1"));
+  }
 
   CHECK_STATUS(jp_segment_plan(-1e308, 1e308, 0.0, 0.0, 0.0, THESIS_5_1, JP_SHAPE_SINE, &seg, msg,
                                sizeof msg),
