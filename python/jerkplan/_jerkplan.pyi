@@ -127,6 +127,12 @@ class Segment:
     @property
     def duration(self) -> float: ...
     @property
+    def requested_duration(self) -> float | None:
+        """The ``duration`` asked of :func:`plan_segment` (``None``: time-optimal)."""
+    @property
+    def duration_moved(self) -> bool:
+        """Whether it ends later than ``requested_duration`` (a blocked interval)."""
+    @property
     def control_points(self) -> FloatArray:
         """Shape ``(n, 4)``, columns ``t, p, v, a``."""
     @property
@@ -156,11 +162,16 @@ def plan_segment(
     *,
     a1: float = 0.0,
     j1: float = 0.0,
+    duration: float | None = None,
 ) -> Segment:
     """Plans the fastest jerk-bounded segment from any state ``(p1, v1, a1)``
     (``j1``: a start jerk, used by ``"smooth"``) to ``(p2, v2)`` at zero end
     acceleration: reversals and overshoots included, a start outside the
     limits braked into them first.
+
+    With ``duration`` it ends exactly then (a lower cruise speed, never a
+    time scaling), or at the next duration the shape can end at
+    (``duration_moved``); below the minimum: ``ValueError``.
 
     ``limits`` is required (``None`` raises ``TypeError``).
     """

@@ -205,3 +205,34 @@ def test_tiny_distance_is_a_proper_segment(distance):
     cp = seg.control_points
     assert cp.shape[0] >= 2
     assert cp[0, 1] == 0.0 and cp[-1, 1] == distance
+
+
+@pytest.mark.parametrize("shape", ["sine", "smooth", "constant-jerk"])
+def test_prescribed_duration(lim51, shape):
+    # 300 mm from a moving, accelerating start, stretched to 2 s (the
+    # minimum is about 0.9 s): it ends exactly then, at the target, within
+    # the limits, from the exact start state (design §9).
+    seg = jp.plan_segment(0.0, 300.0, v1=100.0, a1=1000.0, limits=lim51, shape=shape, duration=2.0)
+    assert seg.duration == 2.0 and seg.requested_duration == 2.0
+    assert not seg.duration_moved
+    assert seg.at(0.0)[:3] == (0.0, 100.0, 1000.0)
+    assert seg.at(2.0)[:3] == (300.0, 0.0, 0.0)
+    s = seg.sample(0.001)
+    assert np.max(np.abs(s.v)) <= lim51.vmax * SLACK
+    assert np.max(np.abs(s.a)) <= lim51.amax * SLACK
+    assert np.max(np.abs(s.j)) <= lim51.jmax * SLACK
+    # Pickling keeps the prescribed duration.
+    import pickle
+
+    again = pickle.loads(pickle.dumps(seg))
+    assert again.duration == 2.0 and again.requested_duration == 2.0
+    # Time-optimal: no prescribed duration.
+    assert jp.plan_segment(0.0, 300.0, limits=lim51, shape=shape).requested_duration is None
+
+
+def test_prescribed_duration_below_minimum(lim51):
+    with pytest.raises(ValueError, match=r"duration = 0\.1 is below") as e:
+        jp.plan_segment(0.0, 300.0, limits=lim51, duration=0.1)
+    assert e.value.field == "duration"
+    with pytest.raises(ValueError, match="duration must be finite"):
+        jp.plan_segment(0.0, 300.0, limits=lim51, duration=math.nan)

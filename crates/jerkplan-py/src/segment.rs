@@ -29,6 +29,12 @@ use pyo3::prelude::*;
 ///     shape: the acceleration template, ``"sine"`` (the thesis's, default),
 ///         ``"smooth"`` (jerk-continuous) or ``"constant-jerk"``
 ///         (the seven-phase S-curve, time-optimal).
+///     duration: a prescribed duration in seconds (keyword-only; design §9):
+///         the segment then ends exactly at it, by a lower cruise speed
+///         between its ramps (never by scaling time), or, where the shape
+///         cannot end then (Ruckig's blocked intervals), at the next duration
+///         it can end at: ``duration_moved`` says so. Below the minimum it
+///         raises ``ValueError`` (``field == "duration"``).
 ///
 /// Returns:
 ///     A :class:`Segment`: the thesis's at most 7 quintics (8 control
@@ -56,10 +62,13 @@ use pyo3::prelude::*;
 /// >>> back = jp.plan_segment(0.0, 10.0, v1=-400.0, a1=-1000.0, limits=lim)
 /// >>> back.case, back.at(back.duration)[0]
 /// ('reverses', 10.0)
+/// >>> slow = jp.plan_segment(0.0, 300.0, limits=lim, duration=2.0)
+/// >>> slow.duration, slow.duration_moved, slow.at(2.0)[:2]
+/// (2.0, False, (300.0, 0.0))
 #[pyfunction]
 #[pyo3(
-    signature = (p1, p2, v1 = None, v2 = None, limits = None, shape = "sine", *, a1 = None, j1 = None),
-    text_signature = "(p1, p2, v1=0.0, v2=0.0, limits=None, shape=\"sine\", *, a1=0.0, j1=0.0)"
+    signature = (p1, p2, v1 = None, v2 = None, limits = None, shape = "sine", *, a1 = None, j1 = None, duration = None),
+    text_signature = "(p1, p2, v1=0.0, v2=0.0, limits=None, shape=\"sine\", *, a1=0.0, j1=0.0, duration=None)"
 )]
 #[allow(clippy::too_many_arguments)]
 pub fn plan_segment(
@@ -72,6 +81,7 @@ pub fn plan_segment(
     shape: &str,
     a1: Option<&Bound<'_, PyAny>>,
     j1: Option<&Bound<'_, PyAny>>,
+    duration: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<Segment> {
     let p1 = number(py, p1, "p1")?;
     let p2 = number(py, p2, "p2")?;
@@ -79,18 +89,21 @@ pub fn plan_segment(
     let v2 = optional_number(py, v2, "v2")?.unwrap_or(0.0);
     let a1 = optional_number(py, a1, "a1")?.unwrap_or(0.0);
     let j1 = optional_number(py, j1, "j1")?.unwrap_or(0.0);
+    let duration = optional_number(py, duration, "duration")?;
     let limits = limits
         .map(|l| l.inner)
         .ok_or_else(|| errors::missing_argument("plan_segment", "limits"))?;
     let shape = parse_shape(py, shape)?;
-    plan(py, [p1, p2, v1, v2, a1, j1], limits, shape)
+    plan(py, [p1, p2, v1, v2, a1, j1], duration, limits, shape)
 }
 
-/// Plans the request `[p1, p2, v1, v2, a1, j1]` (kept for pickling): the
-/// one place `plan_segment` and `_restore_segment` call the core.
+/// Plans the request `[p1, p2, v1, v2, a1, j1]` and prescribed duration
+/// (kept for pickling): the one place `plan_segment` and `_restore_segment`
+/// call the core.
 fn plan(
     py: Python<'_>,
     request: [f64; 6],
+    duration: Option<f64>,
     limits: jerkplan::Limits,
     shape: Shape,
 ) -> PyResult<Segment> {
@@ -101,13 +114,16 @@ fn plan(
         a: a1,
         j: j1,
     };
-    jerkplan::plan_segment_from(&start, p2, v2, &limits, shape)
-        .map(|inner| Segment {
-            inner,
-            limits,
-            request,
-        })
-        .map_err(errors::core(py))
+    match duration {
+        None => jerkplan::plan_segment_from(&start, p2, v2, &limits, shape),
+        Some(t) => jerkplan::plan_segment_timed(&start, p2, v2, &limits, shape, t),
+    }
+    .map(|inner| Segment {
+        inner,
+        limits,
+        request,
+    })
+    .map_err(errors::core(py))
 }
 
 /// `Shape::from_name`, or a `ValueError` listing the names.
@@ -149,6 +165,20 @@ impl Segment {
     #[getter]
     fn duration(&self) -> f64 {
         self.inner.duration()
+    }
+
+    /// The ``duration`` it was asked for (``None``: time-optimal).
+    #[getter]
+    fn requested_duration(&self) -> Option<f64> {
+        self.inner.requested_duration()
+    }
+
+    /// Whether it ends later than the ``duration`` asked for, which the
+    /// shape cannot end at (a blocked interval, design §9): it then ends at
+    /// the next duration it can.
+    #[getter]
+    fn duration_moved(&self) -> bool {
+        self.inner.duration_moved()
     }
 
     /// The control points as a numpy array of shape ``(n, 4)``, columns
@@ -267,12 +297,13 @@ impl Segment {
     /// (True, True)
     fn __reduce__(&self, py: Python<'_>) -> PyResult<(Py<PyAny>, Py<PyAny>)> {
         let [p1, p2, v1, v2, a1, j1] = self.request;
+        let duration = self.inner.requested_duration();
         let f = py
             .import("jerkplan._jerkplan")?
             .getattr("_restore_segment")?
             .unbind();
         let limits = Py::new(py, Limits { inner: self.limits })?;
-        let args = (p1, p2, v1, v2, a1, j1, limits, self.shape()).into_pyobject(py)?;
+        let args = (p1, p2, v1, v2, a1, j1, limits, self.shape(), duration).into_pyobject(py)?;
         Ok((f, args.into_any().unbind()))
     }
 
@@ -329,9 +360,10 @@ impl Piece {
 }
 
 /// Re-plans a pickled :class:`Segment` (its ``__reduce__``): every argument
-/// of :func:`plan_segment` by position, the start acceleration and jerk
-/// included.
+/// of :func:`plan_segment` by position, the start acceleration and jerk and
+/// the prescribed duration included.
 #[pyfunction]
+#[pyo3(signature = (p1, p2, v1, v2, a1, j1, limits, shape, duration = None))]
 #[allow(clippy::too_many_arguments)]
 pub fn _restore_segment(
     py: Python<'_>,
@@ -343,8 +375,9 @@ pub fn _restore_segment(
     j1: f64,
     limits: PyRef<'_, Limits>,
     shape: &str,
+    duration: Option<f64>,
 ) -> PyResult<Segment> {
     let limits = limits.inner;
     let shape = parse_shape(py, shape)?;
-    plan(py, [p1, p2, v1, v2, a1, j1], limits, shape)
+    plan(py, [p1, p2, v1, v2, a1, j1], duration, limits, shape)
 }
