@@ -15,17 +15,17 @@
 //!
 //! The family's plans with no cruise below `vmax` (the roots of design §8's
 //! regime enumeration, the cruises at `±vmax`, the dip family) are, for
-//! constant-jerk, Ruckig's valid profiles of step 1
-//! (`src/ruckig/position_third_step1.cpp`); from their durations, sorted
-//! and with duplicates merged, Ruckig's rule (`include/ruckig/block.hpp`,
-//! `Block::calculate_block`) gives the reachable set `[t0, ∞)` minus:
+//! constant-jerk, Ruckig's step-1 profiles (`src/ruckig/position_third_step1.cpp`).
+//! Ruckig counts those of its UDDU control signs only (at most three runs
+//! of one jerk sign), and only the fastest for a zero target velocity
+//! ("There is no blocked interval when vf==0 && af==0"); from their
+//! durations, sorted and with duplicates merged, its rule
+//! (`include/ruckig/block.hpp`, `Block::calculate_block`) gives the
+//! reachable set `[t0, ∞)` minus:
 //! - one plan: nothing;
-//! - two: `(t0, t1)` (the fastest is a double root: only `t0` itself and
-//!   `[t1, ∞)` can be reached);
-//! - three: `(t1, t2)` (the two slower plans bound the gap between the
-//!   fast family and the slow one);
-//! - more (Ruckig: "only due to numerical issues"): the fastest three are
-//!   used.
+//! - two: `(t0, t1)` (only `t0` itself and `[t1, ∞)` can be reached);
+//! - three or more: `(t1, t2)` (the two slower plans bound the gap between
+//!   the fast family and the slow one).
 //!
 //! A brake or a `smooth` jerk release before the plan (design §8) shifts
 //! every duration by its own.
@@ -33,20 +33,25 @@
 //! # Reaching a duration
 //!
 //! [`plan_segment_timed`] takes `T' = next_reachable(T)`. If a plan of the
-//! family already lasts `T'` it is used. Otherwise the plan cruises at a
-//! junction speed `v_p` below `vmax`: part 1 to `v_p`, a cruise of
-//! `(D − S(v_p))/v_p`, part 2 (design §8's parts); its duration `T(v_p)` is
-//! continuous on every interval between the family's junction speeds, `0`
-//! and `±vmax` where the cruise is not negative, and grows without bound
-//! towards `v_p = 0`. Each such interval is cut into
-//! [`TIMED_SUBDIVISIONS`] pieces; the first piece where `T(v_p) − T'`
-//! changes sign is bisected, at most [`TIMED_MAX_ITERATIONS`] halvings,
-//! until the duration is within [`TIMED_DURATION_RELATIVE`] of `T'`; then
-//! the duration is made exactly `T'`. Bounded work: at most
-//! `(3 + MAX_CANDIDATES)·TIMED_SUBDIVISIONS + TIMED_MAX_ITERATIONS`
-//! evaluations of a plan, each a few dozen flops. Should no interval reach
-//! `T'` (not seen in the tests), the next slower plan of the family is
-//! taken, and the segment says it was moved.
+//! family already lasts `T'` it is used; if the plan at rest at its
+//! junction has done the whole distance, it waits there. Otherwise the plan
+//! cruises at a junction speed `v_p` below `vmax`: part 1 to `v_p`, a
+//! cruise of `(D − S(v_p))/v_p`, part 2 (design §8's parts); its duration
+//! `T(v_p)` is continuous on every interval between the family's junction
+//! speeds, `0` and `±vmax` where the cruise is not negative, and grows
+//! without bound towards `v_p = 0`. Each such interval is cut into
+//! [`TIMED_SUBDIVISIONS`] pieces; where `T(v_p) − T'` (+∞ where the cruise
+//! would be negative) changes sign it is bisected, at most
+//! [`TIMED_MAX_ITERATIONS`] halvings, until the duration is within
+//! [`TIMED_DURATION_RELATIVE`] of `T'` (or its error is round-off of the
+//! plan's distance, see [`bisect`]); then the duration is made exactly
+//! `T'`. Bounded work: at most `(MAX_CANDIDATES + 2)·TIMED_SUBDIVISIONS`
+//! bisections of at most 128 halvings, each one plan evaluation. Should no
+//! interval reach `T'` (Ruckig's step 2 also lowers an acceleration
+//! plateau below `amax`, which this family does not: measured at 3 in
+//! 10,000 prescribed durations, design §9), the next slower plan of the
+//! family is taken and the segment says it moved; with none slower, the
+//! request is out of range.
 
 use crate::anystate::{self, Plan, Request, Solution, MAX_CANDIDATES};
 use crate::error::{Error, Field};
