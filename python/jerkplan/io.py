@@ -6,6 +6,7 @@ Input (see ``jerkplan plan --help``)::
     # axis_limits: {vmax: [..], amax: [..], jmax: [..]}  one value per axis
     shape: sine                                       # optional, default sine
     tightness: 10                                     # optional, paths only
+    duration: 2.0                                     # optional, segments only
     angular_limits: {vmax: 1, amax: 5, jmax: 50}      # with orientations q
     waypoints:                                        # at least two
       - {p: 0, v: 0}     # 1-D: p a number, v an optional velocity;
@@ -13,7 +14,9 @@ Input (see ``jerkplan plan --help``)::
     # n-D: p a list, all of one length; optional `speed` (absolute, units/s)
     # and `tightness` at interior way points; optional `q: [w, x, y, z]` at
     # every way point or none. A 1-D file with two way points (and no q) is
-    # a segment, anything else a path.
+    # a segment, anything else a path. A segment's `duration` (s) makes it
+    # end exactly then, or at the next duration its shape can end at
+    # (design §9).
 
 YAML numbers follow YAML 1.2's core schema (``8e4``, ``1E-3``, ``.5``,
 ``-2.``, ``+1``; ``010`` is ten), not PyYAML's YAML 1.1; quoted numbers are
@@ -45,7 +48,15 @@ from jerkplan._jerkplan import SHAPES, AxisLimits, Limits
 from jerkplan.trajectory import Trajectory
 
 INPUT_SUFFIXES = (".yaml", ".yml", ".json")
-TOP_LEVEL_KEYS = ("limits", "axis_limits", "angular_limits", "shape", "tightness", "waypoints")
+TOP_LEVEL_KEYS = (
+    "limits",
+    "axis_limits",
+    "angular_limits",
+    "shape",
+    "tightness",
+    "duration",
+    "waypoints",
+)
 LIMIT_KEYS = ("vmax", "amax", "jmax")
 WAYPOINT_KEYS = ("p", "v", "a", "speed", "tightness", "q")
 
@@ -83,6 +94,7 @@ class Request:
     waypoints: tuple[Waypoint, ...]
     tightness: float | None = None
     angular_limits: Limits | None = None
+    duration: float | None = None
 
     @property
     def dimension(self) -> int:
@@ -237,6 +249,11 @@ def parse_request(data: Any, source: str = "<input>") -> Request:
         tightness = _non_negative(data["tightness"], source, "tightness")
     waypoints = _parse_waypoints(data.get("waypoints"), source)
     dim = len(waypoints[0].p)
+    duration = None
+    if "duration" in data:
+        duration = _number(data["duration"], source, "duration")
+        if dim != 1 or len(waypoints) != 2 or waypoints[0].q is not None:
+            raise InputError(source, "duration", "is for 1-D segments between two way points")
     if axis_values is not None:
         for key, values in zip(LIMIT_KEYS, axis_values):
             if len(values) != dim:
@@ -259,7 +276,7 @@ def parse_request(data: Any, source: str = "<input>") -> Request:
         raise InputError(
             source, "angular_limits", "missing (needed with orientations q; give vmax, amax, jmax)"
         )
-    return Request(source, limits, shape, waypoints, tightness, angular)
+    return Request(source, limits, shape, waypoints, tightness, angular, duration)
 
 
 def _kind(x: Any) -> str:

@@ -19,6 +19,7 @@ SEGMENT_FIELDS = {
     "amax": "limits.amax",
     "jmax": "limits.jmax",
     "shape": "shape",
+    "duration": "duration",
 }
 
 #: A per-way-point argument of ``plan_path`` → the way point's key in the file.
@@ -64,6 +65,7 @@ def plan_two_point_segment(request: Request) -> SegmentTrajectory:
             a1=w1.a or 0.0,
             limits=limits,
             shape=request.shape,
+            duration=request.duration,
         )
     except ValueError as e:
         field = fields.get(getattr(e, "field", None) or "")

@@ -214,6 +214,24 @@ def test_any_start_state_plans(tmp_path, cli):
     assert out.exists()
 
 
+def test_segment_duration(tmp_path, cli):
+    # A prescribed duration (design §9): the CSV's last row is at it, at the
+    # target; below the minimum, a one-line error naming the field.
+    src = write(tmp_path, "limits: {vmax: 444.5, amax: 2540, jmax: 79760}\n"
+                "duration: 2.0\nwaypoints: [{p: 0, v: 100, a: 1000}, {p: 300}]\n")  # fmt: skip
+    out = tmp_path / "out.csv"
+    r = cli("plan", str(src), "--csv", str(out))
+    assert r.returncode == 0, r.stderr
+    last = out.read_text().strip().splitlines()[-1].split(",")
+    assert float(last[0]) == 2.0 and float(last[1]) == 300.0
+    src = write(tmp_path, "limits: {vmax: 444.5, amax: 2540, jmax: 79760}\n"
+                "duration: 0.1\nwaypoints: [{p: 0}, {p: 300}]\n", "short.yaml")  # fmt: skip
+    assert_one_line_error(cli("plan", str(src)), str(src), "duration", "below", status=2)
+    src = write(tmp_path, "limits: {vmax: 1, amax: 1, jmax: 1}\n"
+                "duration: 2.0\nwaypoints: [{p: [0, 0]}, {p: [1, 1]}]\n", "path.yaml")  # fmt: skip
+    assert_one_line_error(cli("plan", str(src)), str(src), "duration", "1-D segments", status=2)
+
+
 @pytest.mark.parametrize(
     ("waypoints", "dim", "pieces"),
     [

@@ -16,7 +16,11 @@
 //!
 //! As in `ruckig_anystate.rs`, a difference explained by Ruckig's own
 //! end-position precision (`p_precision` = 1e-8) is counted, not failed;
-//! Ruckig errors are counted. Count and seed: `JERKPLAN_RUCKIG_CASES`
+//! Ruckig errors are counted (the synchronised test says how many are its
+//! refusal of durations beyond 7.6e3 s, which log-uniform limits often need). Blocked intervals of
+//! starts exactly at a limit (`|v1|` or `|v2| = vmax`, `|a1| = amax`) are
+//! counted apart: there Ruckig's own tolerances decide whether a profile
+//! touching the limit is valid. Count and seed: `JERKPLAN_RUCKIG_CASES`
 //! (default 20,000 per test) and `JERKPLAN_SEED`:
 //!
 //! ```text
@@ -32,6 +36,9 @@ use ruckig::{ControlInterface, InputParameter, Ruckig, Trajectory};
 
 /// Ruckig's `Profile::p_precision` (include/ruckig/profile.hpp).
 const RUCKIG_P_PRECISION: f64 = 1e-8;
+
+/// The longest trajectory Ruckig returns (`calculator_target.hpp`).
+const RUCKIG_MAX_DURATION: f64 = 7.6e3;
 
 fn env_u64(name: &str) -> Option<u64> {
     std::env::var(name)
@@ -59,7 +66,7 @@ fn inside(r: &Request) -> bool {
 
 /// A start exactly at a limit: where Ruckig's step 1 decides by its own
 /// tolerances whether a profile touching the limit is valid (counted
-/// apart in the blocked-interval comparison).
+/// apart in the comparisons of blocked intervals).
 fn at_limit(r: &Request) -> bool {
     let (vm, am) = (r.limits.max_velocity(), r.limits.max_acceleration());
     r.v1.abs() == vm || r.v2.abs() == vm || r.a1.abs() == am
@@ -137,6 +144,7 @@ struct Tally {
     blocked_axes: u64,
     moved_by_block: u64,
     ruckig_errors: u64,
+    ruckig_too_long: u64,
     within_precision: u64,
     worst: f64,
     worst_at: Option<Vec<Request>>,
@@ -156,6 +164,7 @@ fn synchronised_durations_equal_ruckigs() {
     let mut rng = SplitMix(seed());
     let mut t = Tally::default();
     let mut off = Vec::new();
+    let mut off_at_limit = Vec::new();
     for k in 0..cases() {
         let n = 1 + (k % 7) as usize;
         let rs: Vec<Request> = (0..n).map(|_| draw_inside(&mut rng)).collect();
@@ -173,6 +182,11 @@ fn synchronised_durations_equal_ruckigs() {
         }
         let Some((theirs, traj)) = ruckig_duration(&rs, false) else {
             t.ruckig_errors += 1;
+            // Ruckig refuses durations beyond 7.6e3 s
+            // (`calculator_target.hpp`: ErrorTrajectoryDuration).
+            if ours > RUCKIG_MAX_DURATION {
+                t.ruckig_too_long += 1;
+            }
             continue;
         };
         let rel = (ours - theirs).abs() / theirs.max(f64::MIN_POSITIVE);
@@ -181,7 +195,11 @@ fn synchronised_durations_equal_ruckigs() {
                 t.within_precision += 1;
                 continue;
             }
-            off.push((rel, ours, theirs, rs.clone(), reach.clone()));
+            if rs.iter().any(at_limit) {
+                off_at_limit.push((rel, ours, theirs, rs.clone(), reach.clone()));
+            } else {
+                off.push((rel, ours, theirs, rs.clone(), reach.clone()));
+            }
             continue;
         }
         t.compared += 1;
@@ -192,17 +210,21 @@ fn synchronised_durations_equal_ruckigs() {
     }
     println!(
         "synchronised (1-7 axes, constant-jerk): {} compared within 1e-9, worst relative {:.3e}; \
-         {} axes with a blocked interval, {} requests moved by one; {} Ruckig errors, {} within \
-         Ruckig's p_precision, {} off",
+         {} axes with a blocked interval, {} requests moved by one; {} Ruckig errors ({} of them \
+         longer than Ruckig's 7.6e3 s), {} within \
+         Ruckig's p_precision, {} off with an axis whose boundary speed or start acceleration is \
+         exactly at its limit, {} off",
         t.compared,
         t.worst,
         t.blocked_axes,
         t.moved_by_block,
         t.ruckig_errors,
+        t.ruckig_too_long,
         t.within_precision,
+        off_at_limit.len(),
         off.len()
     );
-    for o in off.iter().take(5) {
+    for o in off.iter().chain(&off_at_limit).take(5) {
         println!("  off: {o:?}");
     }
     assert!(
