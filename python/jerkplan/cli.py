@@ -43,6 +43,8 @@ input file (YAML or JSON):
   # axis_limits: {vmax: [1, 2], amax: [5, 5], jmax: [50, 20]}  # one per axis
   shape: sine                  # optional: sine (default), smooth, constant-jerk
   tightness: 10                # optional default for interior way points (paths)
+  duration: 2.0                # optional (segments): end exactly then, or at the
+                               # next duration the shape can end at
   waypoints:                   # at least two
     - {p: 0, v: 0}             # 1-D: p a number, v an optional velocity
     - {p: 300}
