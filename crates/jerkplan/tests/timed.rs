@@ -317,3 +317,49 @@ fn wild_inputs_never_panic() {
     }
     println!("wild inputs: {n} requests, {ok} plans");
 }
+
+/// The same through proptest's `f64` strategy (every class of double:
+/// normal, subnormal, zero, infinite, NaN, both signs) for every argument,
+/// limits included: an error or a finite plan, never a panic.
+#[test]
+fn proptest_wild_inputs_never_panic() {
+    use proptest::num::f64::ANY;
+    use proptest::prelude::*;
+    use proptest::test_runner::{Config, TestRunner};
+    let cases = env_u64("JERKPLAN_TIMED_CASES").unwrap_or(20_000) as u32;
+    let mut runner = TestRunner::new(Config {
+        cases,
+        failure_persistence: None,
+        ..Config::default()
+    });
+    let inputs = (
+        prop::array::uniform4(ANY),
+        prop::array::uniform3(ANY),
+        prop::array::uniform3(ANY),
+        0usize..3,
+    );
+    runner
+        .run(&inputs, |([p, v, a, j], [p2, v2, t], [vm, am, jm], k)| {
+            // Limits out of their range are refused by `Limits::new`; the
+            // request is then tried under unit limits.
+            let lim = Limits::new(vm.abs(), am.abs(), jm.abs())
+                .or_else(|_| Limits::new(1.0, 1.0, 1.0))
+                .map_err(|e| TestCaseError::fail(e.to_string()))?;
+            let shape = SHAPES[k];
+            let start = State { p, v, a, j };
+            for seg in [
+                plan_segment_timed(&start, p2, v2, &lim, shape, t),
+                plan_velocity_timed(&start, v2, &lim, shape, t),
+            ]
+            .into_iter()
+            .flatten()
+            {
+                prop_assert!(seg.duration().is_finite());
+                let end = seg.at(seg.duration());
+                prop_assert!(end.p.is_finite() && end.v.is_finite());
+            }
+            let _ = reachable_durations(&start, p2, v2, &lim, shape);
+            Ok(())
+        })
+        .unwrap_or_else(|e| panic!("{e}"));
+}
