@@ -48,8 +48,8 @@
 //! `T'`. Bounded work: at most `(MAX_CANDIDATES + 2)·TIMED_SUBDIVISIONS`
 //! bisections of at most 128 halvings, each one plan evaluation. Should no
 //! interval reach `T'` (Ruckig's step 2 also lowers an acceleration
-//! plateau below `amax`, which this family does not: measured at 3 in
-//! 10,000 prescribed durations, design §9), the next slower plan of the
+//! plateau below `amax`, which this family does not: measured at 3 to 5
+//! in 10,000 prescribed durations, design §9), the next slower plan of the
 //! family is taken and the segment says it moved; with none slower, the
 //! request is out of range.
 
