@@ -45,13 +45,20 @@
 //! [`TIMED_MAX_ITERATIONS`] halvings, until the duration is within
 //! [`TIMED_DURATION_RELATIVE`] of `T'` (or its error is round-off of the
 //! plan's distance, see [`bisect`]); then the duration is made exactly
-//! `T'`. Bounded work: at most `(MAX_CANDIDATES + 2)·TIMED_SUBDIVISIONS`
-//! bisections of at most 128 halvings, each one plan evaluation. Should no
-//! interval reach `T'` (Ruckig's step 2 also lowers an acceleration
-//! plateau below `amax`, which this family does not: measured at 3 to 5
-//! in 10,000 prescribed durations, design §9), the next slower plan of the
-//! family is taken and the segment says it moved; with none slower, the
-//! request is out of range.
+//! `T'`. Should no interval reach `T'` (Ruckig's step 2 also lowers the
+//! jerk and acceleration plateaus), the time-optimal plan under a lower
+//! jerk limit `λ·jmax` is sought whose duration is `T'`: it grows as `λ`
+//! falls, so `λ` is bracketed by halvings and bisected (at most
+//! [`TIMED_MAX_ITERATIONS`] each), only for starts that need no brake
+//! under the lower jerk either (a brake at a lower jerk would swing further
+//! beyond the limits) and no `smooth` start jerk. Its plans keep the true
+//! limits and the start state. Bounded work: at most
+//! `(MAX_CANDIDATES + 2)·TIMED_SUBDIVISIONS` bisections of at most 128
+//! halvings, each one plan evaluation, then at most 256 any-state solves.
+//! Should neither reach `T'` (measured at 4, 12 and 7 in 43,000 prescribed
+//! durations for constant-jerk, sine and smooth, design §9), the next
+//! slower plan of the family is taken and the segment says it moved; with
+//! none slower, the request is out of range.
 
 use crate::anystate::{self, Plan, Request, Solution, MAX_CANDIDATES};
 use crate::error::{Error, Field};
@@ -291,24 +298,128 @@ pub fn plan_segment_timed(
             value: duration,
         });
     }
+    let first = match attempt(start, j1, p2, v2, limits, shape, duration, None) {
+        Ok((mut seg, target, true)) => {
+            seg.set_timed(duration, target);
+            return Ok(seg);
+        }
+        Ok(found) => Some(found),
+        // No plan at all of the family (module docs): tried below too.
+        Err(Error::OutOfRange) => None,
+        Err(e) => return Err(e),
+    };
+    // A lower jerk limit (what Ruckig's step 2 also lowers, its
+    // `jMax`-reduced profiles): the time-optimal duration grows as the jerk
+    // limit falls, so a bisection on the factor `λ` of `jmax` finds the
+    // limit whose fastest plan lasts `T'`; that plan keeps the true limits.
+    // At most TIMED_MAX_ITERATIONS halvings to bracket and as many to
+    // bisect, each one any-state solve.
+    let wanted = reachable_durations(start, p2, v2, limits, shape)?.next_reachable(duration);
+    // Only where the start needs no brake under the lower jerk either: a
+    // brake at a lower jerk would swing further beyond the limits than the
+    // quickest one (design §8).
+    let c = shape.data().c;
+    let a_usable = shape.usable_max_acceleration(limits.max_acceleration());
+    let v_usable = shape.usable_max_velocity(limits);
+    let inside = |lambda: f64| {
+        let j = lambda * limits.max_jerk();
+        fabs(start.a) <= a_usable
+            && fabs(start.v) <= v_usable
+            && fabs(start.v + c * start.a * fabs(start.a) / (2.0 * j)) <= v_usable
+            && start.j == 0.0
+    };
+    let minimum_at = |lambda: f64| -> Option<(f64, Limits)> {
+        if !inside(lambda) {
+            return None;
+        }
+        let lower = Limits::new(
+            limits.max_velocity(),
+            limits.max_acceleration(),
+            lambda * limits.max_jerk(),
+        )
+        .ok()?;
+        let r = reachable_durations(start, p2, v2, &lower, shape).ok()?;
+        Some((r.minimum, lower))
+    };
+    let (mut fast, mut slow) = (1.0f64, 0.5f64);
+    let mut bracketed = false;
+    for _ in 0..TIMED_MAX_ITERATIONS {
+        match minimum_at(slow) {
+            Some((t, _)) if t >= wanted => {
+                bracketed = true;
+                break;
+            }
+            Some(_) => {
+                fast = slow;
+                slow *= 0.5;
+            }
+            None => break,
+        }
+    }
+    if bracketed {
+        for _ in 0..TIMED_MAX_ITERATIONS {
+            let mid = 0.5 * (fast + slow);
+            let Some((t, lower)) = minimum_at(mid) else {
+                break;
+            };
+            if fabs(t - wanted) <= TIMED_DURATION_RELATIVE * wanted {
+                if let Ok((mut seg, target, true)) =
+                    attempt(start, j1, p2, v2, &lower, shape, duration, Some(wanted))
+                {
+                    seg.set_timed(duration, target);
+                    return Ok(seg);
+                }
+                break;
+            }
+            if !(mid < fast && mid > slow) {
+                break;
+            }
+            if t < wanted {
+                fast = mid;
+            } else {
+                slow = mid;
+            }
+        }
+    }
+    let (mut seg, target, _) = first.ok_or(Error::OutOfRange)?;
+    seg.set_timed(duration, target);
+    Ok(seg)
+}
+
+/// One search of [`plan_segment_timed`] under `limits`: the plan, the
+/// duration it ends at, and whether that is the one asked for (`wanted`,
+/// or `next_reachable(duration)` of this family when `None`).
+#[allow(clippy::too_many_arguments)]
+fn attempt(
+    start: &State,
+    j1: f64,
+    p2: f64,
+    v2: f64,
+    limits: &Limits,
+    shape: Shape,
+    duration: f64,
+    wanted: Option<f64>,
+) -> Result<(Segment, f64, bool), Error> {
     let mut target = duration;
-    let mut seg = plan_any_with(start, j1, p2, v2, limits, shape, &mut |pr| {
+    let mut exact = false;
+    let seg = plan_any_with(start, j1, p2, v2, limits, shape, &mut |pr| {
         let (plans, n, iterations, reachable) = family(pr)?;
-        if duration < reachable.minimum * (1.0 - TIMED_DURATION_RELATIVE) {
+        if wanted.is_none() && duration < reachable.minimum * (1.0 - TIMED_DURATION_RELATIVE) {
             return Err(Error::DurationBelowMinimum {
                 value: duration,
                 minimum: reachable.minimum,
             });
         }
-        target = reachable.next_reachable(duration);
+        target = wanted.unwrap_or_else(|| reachable.next_reachable(duration));
         let plans = plans.get(..n).unwrap_or(&[]);
         let tau = (target - pr.t_prefix) / pr.t_u;
-        if !tau.is_finite() {
+        if !tau.is_finite() || !(tau >= 0.0) {
             return Err(Error::OutOfRange);
         }
-        let (plan, it, exact) =
+        let (plan, it, found) =
             timed_plan(pr.data, &pr.request, plans, tau).ok_or(Error::OutOfRange)?;
-        if !exact {
+        exact = found;
+        if !found {
             // Fallback of the module docs: the plan's own duration.
             target = pr.t_prefix + plan.duration * pr.t_u;
         }
@@ -320,8 +431,7 @@ pub fn plan_segment_timed(
             p2,
         ))
     })?;
-    seg.set_timed(duration, target);
-    Ok(seg)
+    Ok((seg, target, exact))
 }
 
 /// The normalised plan lasting `tau` (module docs), the iterations, and

@@ -199,7 +199,7 @@ fn random_timed_requests_end_exactly() {
         }
         println!("{shape:?}: {c:?}");
         // Prescribed durations end at exactly next_reachable(T) but for
-        // the fallback of design §9, measured at 12, 23 and 17 of about
+        // the fallback of design §9, measured at 4, 12 and 7 of about
         // 43,000 (constant-jerk, sine, smooth; default seed and count);
         // fail beyond 1 in 1,000.
         assert!(c.fallback * 1000 <= c.timed, "{shape:?}: {c:?}");
