@@ -32,7 +32,7 @@ def test_help_is_useful():
     doc = jp.plan_segment.__doc__
     assert "Example" in doc and ">>>" in doc and "a1" in doc
     assert jp.plan_segment.__text_signature__ == (
-        '(p1, p2, v1=0.0, v2=0.0, limits=None, shape="sine", *, a1=0.0, j1=0.0)'
+        '(p1, p2, v1=0.0, v2=0.0, limits=None, shape="sine", *, a1=0.0, j1=0.0, duration=None)'
     )
     for cls in (jp.Limits, jp.Segment, jp.Samples, jp.Piece, jp.InfeasibleError):
         assert cls.__doc__
