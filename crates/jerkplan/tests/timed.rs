@@ -144,12 +144,13 @@ fn random_timed_requests_end_exactly() {
                 c.refused += 1;
                 continue;
             };
-            // The minimum is the any-state planner's own duration.
+            // The minimum is the any-state family's (design §9): for
+            // constant-jerk the time-optimal duration `plan_segment` gives
+            // too; for sine and smooth, where `plan_segment` plans the
+            // thesis's monotone segment, their difference is printed.
             if let Ok(seg) = plan_segment_from(&start, r.p2, r.v2, &r.limits, shape) {
                 let rel = (reach.minimum - seg.duration()).abs() / seg.duration().max(1e-300);
-                if shape == Shape::ConstantJerk {
-                    c.worst_minimum_vs_segment = c.worst_minimum_vs_segment.max(rel);
-                }
+                c.worst_minimum_vs_segment = c.worst_minimum_vs_segment.max(rel);
             }
             let mut durations = vec![reach.minimum, reach.minimum * (1.0 + 3.0 * rng.unit())];
             if i % 8 == 0 {
