@@ -156,6 +156,8 @@ pub struct Segment {
     case: Case,
     shape: Shape,
     iterations: u32,
+    /// The prescribed duration of a timed plan (design §9), if one.
+    requested: Option<f64>,
 }
 
 /// Plans the fastest trajectory of `shape`'s family from `(p1, v1, a1)` to
@@ -458,6 +460,77 @@ fn plan_any(
     limits: &Limits,
     shape: Shape,
 ) -> Result<Segment, Error> {
+    plan_any_inner(
+        start,
+        j1,
+        p2,
+        v2,
+        limits,
+        shape,
+        &mut |pr| {
+            anystate::solve(pr.data, &pr.request)
+                .map(|s| (s, p2))
+                .ok_or(Error::OutOfRange)
+        },
+        true,
+    )
+}
+
+/// What an any-state solver is given once the start is inside the limits
+/// (after the jerk release and the brake of [`plan_any_with`]).
+pub(crate) struct Prepared<'a> {
+    /// The shape's constants.
+    pub data: &'a ShapeData,
+    /// The normalised request (module `anystate`).
+    pub request: anystate::Request,
+    /// Duration of the jerk release and brake before the solver's plan.
+    pub t_prefix: f64,
+    /// Position where the solver's plan starts.
+    pub p_start: f64,
+    /// The normalised units: time `a/j` and distance `a³/j²`.
+    pub t_u: f64,
+    /// Distance unit.
+    pub x_u: f64,
+}
+
+/// A solver for [`plan_any_with`]: the normalised plan to build, and the
+/// end position it reaches (the request's `p2`, or, with the position free,
+/// where the plan ends).
+pub(crate) type Solver<'s> =
+    &'s mut dyn FnMut(&Prepared) -> Result<(anystate::Solution, f64), Error>;
+
+/// [`plan_any`] with the normalised plan chosen by `solve` (the timed and
+/// velocity planners, design §9): the same validation, release, brake,
+/// build and end checks. With the position free, `p2` is the start
+/// position (only checked for range) and `solve` says where the plan ends.
+pub(crate) fn plan_any_with(
+    start: &State,
+    j1: f64,
+    p2: f64,
+    v2: f64,
+    limits: &Limits,
+    shape: Shape,
+    solve: Solver,
+) -> Result<Segment, Error> {
+    plan_any_inner(start, j1, p2, v2, limits, shape, solve, false)
+}
+
+/// [`plan_any_with`], and with `sine_cruise` the `Sine` start above its
+/// usable speed may also keep its speed (the cruise plan of
+/// `anystate::top_cruise`, design §8) when that is faster. Only the
+/// minimum-time plan takes it: the timed and velocity solvers plan from the
+/// braked start (`timed` accounts for the cruise plan's duration itself).
+#[allow(clippy::too_many_arguments)]
+fn plan_any_inner(
+    start: &State,
+    j1: f64,
+    p2: f64,
+    v2: f64,
+    limits: &Limits,
+    shape: Shape,
+    solve: Solver,
+    sine_cruise: bool,
+) -> Result<Segment, Error> {
     let data = shape.data();
     let c = data.c;
     let j_max = limits.max_jerk();
@@ -526,7 +599,8 @@ fn plan_any(
     let st = b.state;
     let v_lim = limits.max_velocity();
     let r_shape = reach(&st, c);
-    let top = if shape == Shape::Sine
+    let top = if sine_cruise
+        && shape == Shape::Sine
         && fabs(st.a) <= a_max
         && (fabs(st.v) > v_max || fabs(r_shape) > v_max)
         && fabs(st.v) <= v_lim
@@ -563,26 +637,37 @@ fn plan_any(
     let variant_first = shape == Shape::Sine && st.a != 0.0;
     let variant_last = shape == Shape::Sine && fabs(v2) > v_max;
     let req = request(&st, variant_first, variant_last);
-    let regular = if finite(&req) {
-        anystate::solve(&data, &req)
-    } else {
-        None
-    };
-    // The faster of the two (the cruise is not always: a long part 2 from
+    // The solver's plan from the braked start; then the faster of it and
+    // the cruise plan (the cruise is not always faster: a long part 2 from
     // above the usable speed can lose to braking first).
-    let duration = |b: &AnyBuilder, s: &anystate::Solution| b.t + s.plan.duration * t_u;
-    let (sol, variant_first, variant_mid, variant_last) = match (unbraked, regular) {
-        (Some((ub, t)), Some(r)) if duration(&ub, &t) <= duration(&b, &r) => {
-            b = ub;
-            (t, true, true, true)
-        }
-        (Some((ub, t)), None) => {
-            b = ub;
-            (t, true, true, true)
-        }
-        (_, Some(r)) => (r, variant_first, false, variant_last),
-        (None, None) => return Err(Error::OutOfRange),
+    let regular = if finite(&req) {
+        solve(&Prepared {
+            data: &data,
+            request: req,
+            t_prefix: b.t,
+            p_start: st.p,
+            t_u,
+            x_u,
+        })
+    } else {
+        Err(Error::OutOfRange)
     };
+    let duration = |b: &AnyBuilder, s: &anystate::Solution| b.t + s.plan.duration * t_u;
+    let (sol, p2, variant_first, variant_mid, variant_last) = match (unbraked, regular) {
+        (Some((ub, t)), Ok((r, _))) if duration(&ub, &t) <= duration(&b, &r) => {
+            b = ub;
+            (t, p2, true, true, true)
+        }
+        (Some((ub, t)), Err(_)) => {
+            b = ub;
+            (t, p2, true, true, true)
+        }
+        (_, Ok((r, end))) => (r, end, variant_first, false, variant_last),
+        (None, Err(e)) => return Err(e),
+    };
+    if !p2.is_finite() {
+        return Err(Error::OutOfRange);
+    }
     let st = b.state;
     let pl = sol.plan;
     let (q_first, _) = anystate::template(shape, variant_first);
@@ -691,7 +776,8 @@ fn plan_any(
     let pts = seg.control_points();
     let reverses = pts.iter().any(|p| p.v > 0.0) && pts.iter().any(|p| p.v < 0.0);
     let reached_amax = pl.h1 > 0.0 || pl.h2 > 0.0;
-    let reached_vmax = pl.t_cruise > 0.0;
+    // A timed plan (design §9) may cruise below vmax.
+    let reached_vmax = pl.t_cruise > 0.0 && fabs(pl.v_p) >= req.v_max;
     seg.case = if reverses {
         Case::Reverses
     } else {
@@ -1167,7 +1253,78 @@ impl Segment {
             case: Case::Empty,
             shape,
             iterations: 0,
+            requested: None,
         }
+    }
+
+    /// Marks a timed plan (design §9): the duration it was asked for, and
+    /// the one it ends at (reached to round-off by the planner, then made
+    /// exact). The difference goes to the velocity cruise (if it is less
+    /// than half of it), and the later pieces start that much later: at the
+    /// cruise speed it covers no more than the plan's distance round-off
+    /// (see the `timed` module). Otherwise the plan is one of the family
+    /// whose duration is within
+    /// `TIMED_DURATION_RELATIVE` of the duration: only the end time moves
+    /// (the last piece, evaluated up to that much past its end, stays
+    /// within round-off of the end state, which is exact from then on).
+    pub(crate) fn set_timed(&mut self, requested: f64, duration: f64) {
+        self.requested = Some(requested);
+        let delta = duration - self.duration;
+        if self.n_pieces == 0 || !(duration > 0.0) || delta == 0.0 {
+            return;
+        }
+        let n = self.n_pieces;
+        let cruise = self
+            .pieces()
+            .iter()
+            .zip(self.phases())
+            .enumerate()
+            .filter(|(_, (_, k))| **k == Phase::VelocityCruise)
+            .max_by(|a, b| a.1 .0.duration.total_cmp(&b.1 .0.duration))
+            .filter(|(_, (q, _))| q.duration + delta > 0.5 * q.duration)
+            .map(|(i, _)| i);
+        if let Some(c) = cruise {
+            for (i, q) in self.pieces.iter_mut().enumerate().take(n) {
+                if i == c {
+                    q.duration += delta;
+                } else if i > c {
+                    q.t0 += delta;
+                }
+            }
+            for cp in self.points.iter_mut().take(n + 1).skip(c + 1) {
+                cp.t += delta;
+            }
+        }
+        if let Some(cp) = self.points.get_mut(n) {
+            cp.t = duration;
+        }
+        self.duration = duration;
+    }
+
+    /// The prescribed duration this plan was asked for
+    /// ([`crate::plan_segment_timed`], [`crate::plan_velocity_timed`]), or
+    /// `None` for a time-optimal plan. The plan's [`Segment::duration`] is
+    /// that value exactly, or, where the shape cannot end then (a blocked
+    /// interval, design §9), the next duration it can end at
+    /// ([`crate::timed::Reachable::next_reachable`]).
+    ///
+    /// ```
+    /// use jerkplan::{plan_segment_timed, Limits, Shape, State};
+    /// let lim = Limits::new(1.0, 2.0, 10.0).unwrap();
+    /// let start = State::default();
+    /// let seg = plan_segment_timed(&start, 1.0, 0.0, &lim, Shape::ConstantJerk, 5.0).unwrap();
+    /// assert_eq!(seg.requested_duration(), Some(5.0));
+    /// assert_eq!(seg.duration(), 5.0);
+    /// assert!(!seg.duration_moved());
+    /// ```
+    pub fn requested_duration(&self) -> Option<f64> {
+        self.requested
+    }
+
+    /// Whether a timed plan ends later than it was asked to (its prescribed
+    /// duration is blocked, design §9); `false` for a time-optimal plan.
+    pub fn duration_moved(&self) -> bool {
+        self.requested.is_some_and(|t| self.duration != t)
     }
 
     fn is_finite(&self) -> bool {
@@ -1254,6 +1411,7 @@ impl Segment {
         }
         s.duration *= lambda;
         s.v_peak /= lambda;
+        s.requested = s.requested.map(|t| t * lambda);
         Some(s)
     }
 
