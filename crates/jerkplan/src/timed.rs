@@ -359,7 +359,9 @@ pub fn plan_segment_timed(
                     minimum: d,
                 });
             }
-            if duration <= d * (1.0 + TIMED_DURATION_RELATIVE) {
+            // Above `d` is the blocked interval (`with_cruise`), so only up
+            // to `d` itself (below it by round-off: the minimum, moved).
+            if duration <= d {
                 top.set_timed(duration, d);
                 return Ok(top);
             }
