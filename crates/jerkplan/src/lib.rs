@@ -50,6 +50,7 @@ mod anystate;
 pub mod blend;
 pub mod error;
 pub mod limits;
+pub mod motion;
 pub mod orientation;
 pub mod path;
 mod peak;

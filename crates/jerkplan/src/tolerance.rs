@@ -218,3 +218,13 @@ pub const TIMED_MAX_ITERATIONS: u32 = 128;
 /// the duration's residual before the bisection (the duration need not be
 /// monotone in the cruise speed).
 pub const TIMED_SUBDIVISIONS: usize = 8;
+
+// ---- Motions of many axes (design §10, `motion`) ---------------------------
+
+/// `sync = Phase` moves along one straight line in joint space only when
+/// the start velocity, start acceleration and target velocity lie on the
+/// line of the displacement: each vector's component off the line may be
+/// this fraction of its length. The unit direction is normalised to a few
+/// ulps, so its own round-off is far below; 1e-12 is the path's
+/// [`COLLINEAR_TOLERANCE`], for the same reason.
+pub const PHASE_COLLINEAR_RELATIVE: f64 = 1e-12;
