@@ -25,6 +25,14 @@ Paths through many way points in any number of dimensions (thesis §5.2)::
     >>> s.p.shape[1], s.p[-1].tolist()
     (2, [100.0, 10.0])
 
+Many axes from any state to any state, every axis arriving together
+(a 7-joint arm from where it is, moving, to a target)::
+
+    >>> m = jp.plan_motion([0.0, 0.5], [1.0, -0.5], v1=[0.2, 0.3],
+    ...                    limits=jp.Limits(vmax=1.0, amax=2.0, jmax=10.0))
+    >>> m.sample(0.01).p.shape[1], m.at(m.duration)[0].tolist()
+    (2, [1.0, -0.5])
+
 Way points streamed to a controller while the arm moves (thesis ch. 2)::
 
     >>> s = jp.Stream(jp.Limits(vmax=259.0, amax=890.0, jmax=8900.0), 0.001,
@@ -67,10 +75,12 @@ from jerkplan._jerkplan import (
     SEGMENT_PIECE_KINDS,
     SHAPES,
     STATUSES,
+    SYNCS,
     AxisLimits,
     InfeasibleError,
     JerkplanWarning,
     Limits,
+    Motion,
     Path,
     PathPiece,
     Piece,
@@ -82,6 +92,7 @@ from jerkplan._jerkplan import (
     WindowFullError,
     __version__,
     max_samples,
+    plan_motion,
     plan_path,
     plan_segment,
 )
@@ -98,10 +109,12 @@ __all__ = [
     "SEGMENT_PIECE_KINDS",
     "SHAPES",
     "STATUSES",
+    "SYNCS",
     "AxisLimits",
     "InfeasibleError",
     "JerkplanWarning",
     "Limits",
+    "Motion",
     "Path",
     "PathPiece",
     "Piece",
@@ -113,6 +126,7 @@ __all__ = [
     "WindowFullError",
     "__version__",
     "max_samples",
+    "plan_motion",
     "plan_path",
     "plan_segment",
 ]

@@ -26,6 +26,7 @@ PieceKind = Literal[
     "empty",
 ]
 PathPieceKind = Literal["line", "blend"]
+SyncName = Literal["time", "phase", "none"]
 FloatArray = npt.NDArray[np.float64]
 ArrayLike = npt.ArrayLike
 
@@ -37,6 +38,7 @@ SEGMENT_PIECE_KINDS: tuple[str, ...]
 PATH_PIECE_KINDS: tuple[str, ...]
 STATUSES: tuple[str, ...]
 PUSH_OUTCOMES: tuple[str, ...]
+SYNCS: tuple[str, ...]
 MAX_SAMPLE_VALUES: int
 
 def max_samples(dim: int, oriented: bool = False) -> int:
@@ -380,3 +382,66 @@ class Stream:
     def __reduce__(self) -> tuple[Any, tuple[Any, ...]]:
         """Pickles the construction and the history of pushes, stops and ticks;
         unpickling replays it (bit-identical), in time linear in the ticks."""
+
+@final
+class Motion:
+    """A planned motion of ``axes`` axes (design §10), from :func:`plan_motion`."""
+
+    @property
+    def duration(self) -> float: ...
+    @property
+    def axis_durations(self) -> FloatArray:
+        """Each axis's own minimum duration, shape ``(axes,)``."""
+    @property
+    def axis_ends(self) -> FloatArray:
+        """When each axis reaches its target, shape ``(axes,)``."""
+    @property
+    def axes(self) -> int: ...
+    @property
+    def sync(self) -> SyncName:
+        """The sync planned: ``"time"`` where ``"phase"`` was asked of a non-collinear request."""
+    @property
+    def velocity_control(self) -> bool: ...
+    @property
+    def shape(self) -> ShapeName: ...
+    @property
+    def solver_iterations(self) -> int: ...
+    def at(self, t: float) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+        """``(p, v, a, j)`` at time ``t``, each shape ``(axes,)``."""
+    def sample(self, period: float) -> Samples:
+        """``t`` shape ``(n,)``; ``p, v, a, j`` shape ``(n, axes)``."""
+    def sample_count(self, period: float) -> int: ...
+    def __reduce__(self) -> tuple[Any, tuple[Any, ...]]:
+        """Pickles the request; unpickling re-plans it (bit-identical)."""
+
+def plan_motion(
+    p1: ArrayLike,
+    p2: ArrayLike | None = None,
+    v1: ArrayLike | None = None,
+    v2: ArrayLike | None = None,
+    a1: ArrayLike | None = None,
+    limits: Limits | AxisLimits | None = None,
+    shape: ShapeName | str = "sine",
+    sync: SyncName | str = "time",
+    duration: float | None = None,
+    *,
+    target_velocity: ArrayLike | None = None,
+) -> Motion:
+    """Plans ``n`` axes from any state ``(p1, v1, a1)`` to ``(p2, v2)`` per axis
+    (position control) or to ``target_velocity`` (velocity control; give it
+    instead of ``p2`` and ``v2``), synchronised by ``sync``; ``None``: zeros.
+
+    ``limits`` is required: a :class:`Limits` (every axis) or an :class:`AxisLimits`.
+    """
+
+def _restore_motion(
+    p1: Sequence[float],
+    p2: Sequence[float] | None,
+    v1: Sequence[float],
+    v2: Sequence[float],
+    a1: Sequence[float],
+    limits: Limits | AxisLimits,
+    shape: str,
+    sync: str,
+    duration: float | None,
+) -> Motion: ...

@@ -24,6 +24,7 @@ LITERALS = {
     "PathPieceKind": "PATH_PIECE_KINDS",
     "StatusName": "STATUSES",
     "PushOutcome": "PUSH_OUTCOMES",
+    "SyncName": "SYNCS",
 }
 
 

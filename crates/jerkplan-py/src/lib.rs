@@ -10,6 +10,7 @@
 
 mod errors;
 mod limits;
+mod motion;
 mod number;
 mod output;
 mod path;
@@ -31,6 +32,7 @@ fn _jerkplan(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(segment::_restore_segment, m)?)?;
     path::register(m)?;
     stream::register(m)?;
+    motion::register(m)?;
     m.add("InfeasibleError", py.get_type::<errors::InfeasibleError>())?;
     let warning = py.get_type::<output::JerkplanWarning>();
     warning.setattr("__module__", "jerkplan")?;

@@ -127,7 +127,10 @@ impl Field {
     /// Whether zero is in the input's domain (tightness 0 stops at the
     /// way point; a speed of 0 is a stop).
     const fn may_be_zero(self) -> bool {
-        matches!(self, Field::Tightness | Field::Speed | Field::PointSpeed)
+        matches!(
+            self,
+            Field::Tightness | Field::Speed | Field::PointSpeed | Field::Duration
+        )
     }
 }
 
