@@ -160,6 +160,11 @@ typedef enum jp_motion_status {
   JP_MOTION_STOPPING = 2,
 } jp_motion_status;
 
+// A planned motion of up to 16 axes. Created by `jp_motion_plan`, freed by
+// `jp_motion_free`. Immutable: any number of threads may evaluate one
+// handle at once.
+typedef struct jp_motion jp_motion;
+
 // A planned path. Created by `jp_path_plan`, freed by `jp_path_free`; owns
 // copies of the way points and every per-way-point plan. Immutable: any
 // number of threads may evaluate one handle at once.
@@ -301,6 +306,120 @@ const char *jp_version(void);
 // `"JP_UNKNOWN_ERROR"` for a number that is no `jp_error`. Never NULL;
 // the string is static.
 const char *jp_error_name(int32_t code);
+
+// Plans a motion of `axes` axes (1 to 16) from `(p1, v1, a1)` per axis
+// (`axes` values each) to a target (design §10):
+//
+// - position control: `p2` non-NULL, with target velocities `v2` (NULL:
+//   zeros), reached at zero acceleration;
+// - velocity control: `p2` NULL, `v2` the target velocities (NULL: zeros,
+//   an emergency stop), reached as fast as the limits allow wherever that
+//   leaves the positions.
+//
+// `v1` and `a1` may be NULL (zeros). `limits` holds `limits_len` structs:
+// 1 (the same for every axis) or `axes` (one per axis). `shape` is a
+// `jp_shape`, `sync` a `jp_sync`. `duration` is a prescribed duration (≥
+// 0; 0 for none): the motion takes the smallest reachable duration at or
+// above it.
+//
+// On success `*out` is a new handle (free it with `jp_motion_free`) and
+// `msg` holds an empty string; on failure `*out` is NULL and `msg` says
+// why, naming the argument and the axis (`v1[2] must be finite, got nan`).
+//
+// # Safety
+// Every non-NULL array is valid for reads of `axes` doubles (`limits` of
+// `limits_len` structs); `out` is NULL or writable; `msg` is NULL or valid
+// for writes of `msg_len` bytes.
+enum jp_error jp_motion_plan(size_t axes,
+                             const double *p1,
+                             const double *v1,
+                             const double *a1,
+                             const double *p2,
+                             const double *v2,
+                             const struct jp_limits *limits,
+                             size_t limits_len,
+                             int32_t shape,
+                             int32_t sync_kind,
+                             double duration,
+                             struct jp_motion **out,
+                             char *msg,
+                             size_t msg_len);
+
+// Frees a motion. NULL is ignored, and so is a handle of another kind.
+//
+// # Safety
+// `motion` is NULL or a handle from `jp_motion_plan` not yet freed; it is
+// not used afterwards.
+void jp_motion_free(struct jp_motion *motion);
+
+// The motion's duration, in `*duration`.
+//
+// # Safety
+// `motion` is NULL or a live handle; `duration` is NULL or writable.
+enum jp_error jp_motion_duration(const struct jp_motion *motion, double *duration);
+
+// The number of axes, in `*axes`.
+//
+// # Safety
+// `motion` is NULL or a live handle; `axes` is NULL or writable.
+enum jp_error jp_motion_axes(const struct jp_motion *motion, size_t *axes);
+
+// The synchronisation planned (a `jp_sync`), in `*sync`: the one asked
+// for, except `JP_SYNC_PHASE` on a request that is not collinear, planned
+// as `JP_SYNC_TIME`.
+//
+// # Safety
+// `motion` is NULL or a live handle; `sync` is NULL or writable.
+enum jp_error jp_motion_sync(const struct jp_motion *motion, int32_t *sync);
+
+// Each axis's own minimum duration (what it would take alone), `*n` of
+// them (the axis count), by the fill-an-array protocol (`buf == NULL,
+// cap == 0` asks for the count; `cap < *n` is `JP_BUFFER_TOO_SMALL`).
+//
+// # Safety
+// `motion` is NULL or a live handle; `buf` is NULL or valid for writes of
+// `cap` doubles; `n` is NULL or writable.
+enum jp_error jp_motion_axis_durations(const struct jp_motion *motion,
+                                       double *buf,
+                                       size_t cap,
+                                       size_t *n);
+
+// Position, velocity, acceleration and jerk of every axis at time `t`,
+// `axes` values each (`axes` must be the motion's, else
+// `JP_WRONG_LENGTH`). Any of `p`, `v`, `a`, `j` may be NULL. An axis that
+// has ended goes on at its target velocity until the duration; outside
+// `[0, duration]` the time is clamped; a NaN time is taken as 0.
+//
+// # Safety
+// `motion` is NULL or a live handle; each of `p`, `v`, `a`, `j` is NULL or
+// valid for writes of `axes` doubles.
+enum jp_error jp_motion_at(const struct jp_motion *motion,
+                           double t,
+                           double *p,
+                           double *v,
+                           double *a,
+                           double *j,
+                           size_t axes);
+
+// Samples every `period` by the core's one rule (as `jp_segment_sample`):
+// `t` (NULL or `cap` doubles) and row-major `p`, `v`, `a`, `j` (NULL or
+// `cap·axes` doubles each, sample after sample). `*n` is set to the number
+// of samples; with every array NULL and `cap == 0` that is all;
+// `cap < *n` is `JP_BUFFER_TOO_SMALL` and writes nothing.
+//
+// # Safety
+// `motion` is NULL or a live handle; the arrays as above; `n` is NULL or
+// writable.
+enum jp_error jp_motion_sample(const struct jp_motion *motion,
+                               double period,
+                               double *t,
+                               double *p,
+                               double *v,
+                               double *a,
+                               double *j,
+                               size_t axes,
+                               size_t cap,
+                               size_t *n);
 
 // Plans a path through `n` way points of `dim` coordinates each
 // (`points[n·dim]`, way point after way point), starting and ending at

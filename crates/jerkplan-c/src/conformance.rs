@@ -62,6 +62,9 @@ fn c_constants_are_the_core_names() {
     for s in Status::ALL {
         check(&h, "MOTION_", s.name(), state(s) as i64);
     }
+    for s in jerkplan::motion::Sync::ALL {
+        check(&h, "SYNC_", s.name(), crate::motion::sync_code(s) as i64);
+    }
     for e in core_errors() {
         check(&h, "", e.name(), jp_error::from_core(&e) as i64);
         assert_eq!(jp_error::from_core(&e) as i32, e.code());

@@ -28,8 +28,8 @@
 //!   query; `cap < *n` is `JP_BUFFER_TOO_SMALL` and writes nothing.
 //!
 //! The pipeline reads off the modules: [`limits`] → [`segment`] (design §4)
-//! → [`path`] (design §5) → [`stream`] (the online planner: way points in,
-//! one set-point per period out); [`error`] holds the error codes. Every
+//! → [`motion`] (many axes, design §10) → [`path`] (design §5) → [`stream`]
+//! (the online planner: way points in, one set-point per period out); [`error`] holds the error codes. Every
 //! C enumerator is `JP_` + a prefix + the core's `name()` of the value in
 //! capitals (`JP_PIECE_LINE` is `PieceKind::Line`, "line"), checked by a
 //! test.
@@ -48,6 +48,7 @@ mod conformance;
 pub mod error;
 mod handle;
 pub mod limits;
+pub mod motion;
 pub mod path;
 pub mod segment;
 pub mod stream;
@@ -56,6 +57,7 @@ use core::ffi::{c_char, CStr};
 
 pub use error::jp_error;
 pub use limits::{jp_limits, jp_shape};
+pub use motion::{jp_motion, jp_sync};
 pub use path::{
     jp_angular_state, jp_limits_kind, jp_path, jp_path_limits, jp_path_piece, jp_piece_kind,
     jp_waypoint_info,

@@ -7,7 +7,7 @@
 //!
 //! Inputs: 256 random 7-axis any-state requests (each axis as
 //! `ruckig_anystate`'s: `make_anystate_request`, in-limit starts, its own
-//! limits; seed 1), position control, `Sync::Time`. Criterion reports
+//! limits; seed 1) that both planners plan, position control, `Sync::Time`. Criterion reports
 //! means; the `per-input` lines give, over the inputs (each planned
 //! `REPEAT` times in a row), the median and the worst ns per plan for us
 //! (every shape) and for Ruckig (constant jerk), and the most solver
@@ -46,6 +46,7 @@ type Motion7 = [[f64; AXES]; 8];
 fn inputs() -> Vec<Motion7> {
     let mut rng = SplitMix(SEED);
     let mut out = Vec::with_capacity(INPUTS);
+    let mut rk = RuckigRef::new();
     while out.len() < INPUTS {
         let mut m = [[0.0; AXES]; 8];
         let mut k = 0;
@@ -71,7 +72,11 @@ fn inputs() -> Vec<Motion7> {
             }
             k += 1;
         }
-        out.push(m);
+        // Only requests both plan (Ruckig refuses durations beyond 7.6e3 s,
+        // which jerk limits down to 1e-3 give).
+        if rk.calculate(&m).is_some() && ours(Shape::ConstantJerk, &m).0 > 0.0 {
+            out.push(m);
+        }
     }
     out
 }
@@ -116,7 +121,7 @@ impl RuckigRef {
 
     /// Sets up the input (the wrapper copies it into C++ on every call)
     /// and calculates: what one Ruckig plan costs through the crate.
-    fn calculate(&mut self, m: &Motion7) -> f64 {
+    fn calculate(&mut self, m: &Motion7) -> Option<f64> {
         let i = &mut self.input;
         i.current_position.copy_from_slice(&m[0]);
         i.current_velocity.copy_from_slice(&m[1]);
@@ -127,8 +132,12 @@ impl RuckigRef {
         i.max_velocity.copy_from_slice(&m[5]);
         i.max_acceleration.copy_from_slice(&m[6]);
         i.max_jerk.copy_from_slice(&m[7]);
-        let _ = self.ruckig.calculate(&mut self.input, &mut self.trajectory);
-        self.trajectory.get_duration()
+        match self.ruckig.calculate(&mut self.input, &mut self.trajectory) {
+            ruckig::Result::Working | ruckig::Result::Finished => {
+                Some(self.trajectory.get_duration())
+            }
+            _ => None,
+        }
     }
 }
 
@@ -149,7 +158,7 @@ fn bench_plans(c: &mut Criterion) {
     g.bench_function("ruckig", |b| {
         b.iter(|| {
             i = (i + 1) % reqs.len();
-            rk.calculate(black_box(&reqs[i]))
+            rk.calculate(black_box(&reqs[i])).unwrap_or(0.0)
         })
     });
     g.finish();
@@ -182,7 +191,7 @@ fn per_input_report() {
     let mut rk = RuckigRef::new();
     let (t_med, t_max) = median_max(
         reqs.iter()
-            .map(|m| ns_per_call(|| rk.calculate(m)))
+            .map(|m| ns_per_call(|| rk.calculate(m).unwrap_or(0.0)))
             .collect(),
     );
     for shape in Shape::ALL {
@@ -204,7 +213,7 @@ fn per_input_report() {
     // The durations, side by side (constant jerk equals Ruckig's).
     let ratios: Vec<f64> = reqs
         .iter()
-        .map(|m| ours(Shape::ConstantJerk, m).0 / rk.calculate(m))
+        .map(|m| ours(Shape::ConstantJerk, m).0 / rk.calculate(m).unwrap_or(f64::NAN))
         .collect();
     let (lo, hi) = ratios.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), &r| {
         (lo.min(r), hi.max(r))
