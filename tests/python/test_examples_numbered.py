@@ -28,6 +28,7 @@ def test_every_numbered_example_is_tested():
         "01_segment.py",
         "02_path.py",
         "03_stream.py",
+        "05_iiwa.py",
     ]
 
 
@@ -82,3 +83,16 @@ def test_03_stream(lead, pushes):
 def test_03_stream_refuses_a_bad_lead():
     r = run("03_stream.py", "--", "-1")
     assert r.returncode == 2 and "lead must be finite and >= 0" in r.stderr
+
+
+def test_05_iiwa_small_and_headless():
+    pytest.importorskip("pybullet")
+    r = run("05_iiwa.py", "--scale", "0.2", "--switch", "0.3")
+    assert r.returncode == 0, r.stdout + r.stderr
+    out = r.stdout
+    assert out.startswith("7 joints from kuka_iiwa/model.urdf:")
+    assert "motion 2: -> second, sync time" in out
+    assert "within the URDF position range: True; ends exactly on second: True" in out
+    error = float(out.split("tracking error: max ")[1].split()[0])
+    # A small motion tracked by pybullet's position control (0.005 rad here).
+    assert 0.0 < error < 0.05
