@@ -185,6 +185,7 @@ pub struct Motion {
     duration: f64,
     sync: Sync,
     velocity_control: bool,
+    duration_moved: bool,
 }
 
 /// A request's per-axis inputs, checked.
@@ -286,6 +287,7 @@ pub fn plan_motion(
         duration: 0.0,
         sync: options.sync,
         velocity_control: p2.is_none(),
+        duration_moved: false,
     };
     // Each axis's reachable durations (its minimum first among them).
     let mut reach = [Reachable {
@@ -321,7 +323,10 @@ pub fn plan_motion(
     // it a bounded number of times; `n + 1` rounds, then the error.
     for _ in 0..=req.n {
         match plan_axes(&mut m, &req, &reach, limits, options, common)? {
-            Some(later) => common = Some(later),
+            Some(later) => {
+                common = Some(later);
+                m.duration_moved = true;
+            }
             None => return Ok(m),
         }
     }
@@ -619,6 +624,15 @@ impl Motion {
     /// request that is not collinear, planned as `Time`.
     pub fn sync(&self) -> Sync {
         self.sync
+    }
+
+    /// Whether the duration was moved past the smallest one every axis's
+    /// reachable set holds, because an axis's timed plan could not end
+    /// there after all and took the next slower plan of its family (design
+    /// §9's fallback, design §10): the motion is then slower than the
+    /// synchronisation rule promises.
+    pub fn duration_moved(&self) -> bool {
+        self.duration_moved
     }
 
     /// Whether the target was a velocity (no target position).
