@@ -160,6 +160,22 @@ typedef enum jp_motion_status {
   JP_MOTION_STOPPING = 2,
 } jp_motion_status;
 
+// How the axes of a motion are timed against each other. Functions take
+// it as an `int32_t` (an out-of-range number is `JP_INVALID_ARGUMENT`).
+typedef enum jp_sync {
+  // Every axis ends at the same instant: the smallest duration at or
+  // above every axis's minimum and the prescribed one that every axis
+  // reaches exactly.
+  JP_SYNC_TIME = 0,
+  // Where the request is collinear, a straight line in joint space (the
+  // limits projected on it); otherwise `JP_SYNC_TIME`, which
+  // `jp_motion_sync` then reports.
+  JP_SYNC_PHASE = 1,
+  // Every axis on its own minimum; one that ends early goes on at its
+  // target velocity.
+  JP_SYNC_NONE = 2,
+} jp_sync;
+
 // A planned motion of up to 16 axes. Created by `jp_motion_plan`, freed by
 // `jp_motion_free`. Immutable: any number of threads may evaluate one
 // handle at once.
