@@ -29,7 +29,14 @@ fn main() -> Result<(), jerkplan::Error> {
         p2: &FIRST,
         v2: &[],
     };
-    let m1 = plan_motion(&[0.0; 7], &[], &[], &to_first, &limits, options(Sync::Phase))?;
+    let m1 = plan_motion(
+        &[0.0; 7],
+        &[],
+        &[],
+        &to_first,
+        &limits,
+        options(Sync::Phase),
+    )?;
     let t_switch = 0.5 * m1.duration();
     let (mut p, mut v, mut a, mut j) = ([0.0; 7], [0.0; 7], [0.0; 7], [0.0; 7]);
     m1.at(t_switch, &mut p, &mut v, &mut a, &mut j);
@@ -43,7 +50,11 @@ fn main() -> Result<(), jerkplan::Error> {
         v2: &[],
     };
     let m2 = plan_motion(&p, &v, &a, &to_second, &limits, options(Sync::Time))?;
-    let alone: Vec<String> = m2.axis_durations().iter().map(|t| format!("{t:.3}")).collect();
+    let alone: Vec<String> = m2
+        .axis_durations()
+        .iter()
+        .map(|t| format!("{t:.3}"))
+        .collect();
     println!(
         "motion 2: sync {}, {:.6} s (each joint alone: {})",
         m2.sync().name(),
