@@ -75,4 +75,24 @@ impl BlendShape {
         let by_j = ce * ce * cbrt(j_max) * cbrt(4.0 / (du * self.max_f3));
         by_a.min(by_j)
     }
+
+    /// The smallest tightness whose [`BlendShape::speed_cap`] allows speed
+    /// `s` (the inverse of eqs. 26 and 28): `ε ≥ s²·du·max|f''|/(2 a_max)`
+    /// and `ε ≥ sqrt(s³·du·max|f'''|/(4 j_max))`. 0 when `du = 0`.
+    ///
+    /// ```
+    /// use jerkplan::blend::BlendShape;
+    /// let b = BlendShape::THESIS;
+    /// let s = b.speed_cap(10.0, 1.2, 890.0, 8900.0);
+    /// let eps = b.tightness_for(s, 1.2, 890.0, 8900.0);
+    /// assert!((eps - 10.0).abs() < 1e-12);
+    /// ```
+    pub fn tightness_for(&self, s: f64, du: f64, a_max: f64, j_max: f64) -> f64 {
+        if !(du > 0.0) {
+            return 0.0;
+        }
+        let by_a = s * s * du * self.max_f2 / (2.0 * a_max);
+        let by_j = sqrt(s * s * s * du * self.max_f3 / (4.0 * j_max));
+        by_a.max(by_j)
+    }
 }

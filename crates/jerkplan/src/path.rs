@@ -197,6 +197,44 @@ impl Default for PathOptions<'_> {
     }
 }
 
+/// What the path does at a way point: the faster of what it can do there
+/// (issue 10, item 1). The ends of a path are always `Stop`.
+///
+/// ```
+/// use jerkplan::path::{plan_path, CornerChoice, PathLimits, PathOptions, WaypointPlan};
+/// use jerkplan::Limits;
+/// // A straight line through a middle point, then a right-angle corner.
+/// let pts = [0.0, 0.0, 1.0, 0.0, 2.0, 0.0, 2.0, 1.0];
+/// let lim = PathLimits::Norm(Limits::new(1.0, 5.0, 50.0).unwrap());
+/// let opts = PathOptions { tightness: 0.2, ..Default::default() };
+/// let mut slots = [WaypointPlan::default(); 4];
+/// let path = plan_path(&pts, 2, &lim, &opts, &mut slots).unwrap();
+/// let c: Vec<_> = (0..4).map(|i| path.waypoint(i).unwrap().corner().name()).collect();
+/// assert_eq!(c, ["stop", "pass", "blend", "stop"]);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum CornerChoice {
+    /// A blend around the way point (thesis eqs. 20–23).
+    Blend,
+    /// Straight through, without a blend and without stopping: collinear
+    /// way points (design §5).
+    Pass,
+    /// The path stops exactly at the way point.
+    #[default]
+    Stop,
+}
+
+impl CornerChoice {
+    /// A stable name for bindings and files: `blend`, `pass`, `stop`.
+    pub const fn name(self) -> &'static str {
+        match self {
+            CornerChoice::Blend => "blend",
+            CornerChoice::Pass => "pass",
+            CornerChoice::Stop => "stop",
+        }
+    }
+}
+
 /// What the planner decided for one way point, and the straight piece that
 /// leaves it. The caller provides one per way point.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -221,8 +259,17 @@ pub struct WaypointPlan {
     pub(crate) stretched: bool,
     /// Start time of the outgoing straight piece.
     pub(crate) line_t0: f64,
-    /// The outgoing straight piece's 1-D profile, from `p_i + ε_i·u_i`.
+    /// The outgoing straight piece's 1-D profile, from `p_i + ε_i·u_i`
+    /// (inside a collinear chain: its window of the chain's one segment).
     pub(crate) line: Option<Segment>,
+    /// Collinear, passed inside a chain planned as one segment: its speed
+    /// is the chain's at the instant it passes (not a look-ahead node).
+    pub(crate) chained: bool,
+    /// What the path does here.
+    pub(crate) corner: CornerChoice,
+    /// An upper bound on the effective tightness from [`fit_tightness`]:
+    /// the tightness the planned speed needs.
+    pub(crate) fit: Option<f64>,
 }
 
 impl WaypointPlan {
@@ -234,6 +281,11 @@ impl WaypointPlan {
     /// Planned speed through the way point (0 at both ends and at stops).
     pub fn speed(&self) -> f64 {
         self.speed
+    }
+
+    /// Blend, pass or stop: what the path does at this way point.
+    pub fn corner(&self) -> CornerChoice {
+        self.corner
     }
 }
 
@@ -489,10 +541,7 @@ fn plan<'a>(
     // most n rounds; in practice one or two (design §5 synchronisation).
     let mut duration = 0.0;
     for _ in 0..=n {
-        tightness_and_caps(points, dim, limits, options, start_speed > 0.0, plans);
-        look_ahead(shape, start_speed > 0.0, plans);
-        plan_lines(shape, start_accel, plans)?;
-        duration = layout(plans);
+        duration = plan_fastest(points, dim, limits, options, start_speed > 0.0, start_accel, plans)?;
         let Some(r) = rotations.as_deref() else { break };
         if !force_stops_for_rotations(plans, r, usize::from(carried.is_some())) {
             stretch_lines_for_rotations(plans, r, usize::from(carried.is_some()));
@@ -536,6 +585,102 @@ fn plan<'a>(
         return Err(Error::OutOfRange);
     }
     Ok(path)
+}
+
+/// The per-corner choice step (issue 10, item 1): plans the translation
+/// with each corner's own choice ([`CornerMode::Chosen`]: the faster of a
+/// blend at `min(requested, best)` tightness, fitted to its speed by
+/// [`fit_tightness`], and a stop) and with a stop at every corner, and
+/// keeps the faster (ties: the choices). Hence, by construction, never
+/// slower than stopping at every way point. Bounded work: at most three
+/// look-ahead passes and two line plans of O(n) each, and per corner
+/// [`CORNER_SEARCH_ITERATIONS`] + 3 costings of two segments each.
+/// Returns the duration.
+fn plan_fastest(
+    points: &[f64],
+    dim: usize,
+    limits: &PathLimits<'_>,
+    options: &PathOptions<'_>,
+    continuing: bool,
+    start_accel: f64,
+    plans: &mut [WaypointPlan],
+) -> Result<f64, Error> {
+    let shape = options.shape;
+    let run = |mode: CornerMode, plans: &mut [WaypointPlan]| {
+        for w in plans.iter_mut() {
+            w.fit = None;
+        }
+        tightness_and_caps(points, dim, limits, options, continuing, mode, plans);
+        look_ahead(shape, continuing, plans);
+        if mode == CornerMode::Chosen && fit_tightness(points, dim, limits, plans) {
+            tightness_and_caps(points, dim, limits, options, continuing, mode, plans);
+            look_ahead(shape, continuing, plans);
+        }
+        plan_lines(shape, start_accel, plans).map(|()| layout(plans))
+    };
+    let chosen = run(CornerMode::Chosen, plans);
+    // Without a blend every corner already stops or passes: nothing to
+    // compare.
+    if chosen.is_ok() && !plans.iter().any(|w| w.blend.is_some()) {
+        return chosen;
+    }
+    // A continued path may not be able to stop where it could blend (its
+    // start speed is fixed): then stopping is not an option.
+    match (chosen, run(CornerMode::Stop, plans)) {
+        (Ok(c), Ok(s)) if s < c => Ok(s),
+        (Ok(_), _) => run(CornerMode::Chosen, plans),
+        (Err(_), Ok(s)) => Ok(s),
+        (Err(e), Err(_)) => Err(e),
+    }
+}
+
+/// Where the look-ahead left a blended corner slower than its blend allows
+/// (the lines around it are too short to reach the blend's speed), the
+/// blend is longer than that speed needs: bounds its tightness by
+/// [`BlendShape::tightness_for`] the planned speed, which gives the lines
+/// the rest (at the same corner speed, since the cap at the fitted
+/// tightness is that speed). Returns whether any corner was bounded.
+fn fit_tightness(
+    points: &[f64],
+    dim: usize,
+    limits: &PathLimits<'_>,
+    plans: &mut [WaypointPlan],
+) -> bool {
+    let mut changed = false;
+    for i in 1..plans.len().saturating_sub(1) {
+        let Some(w) = plans.get(i).copied() else {
+            continue;
+        };
+        let Some(b) = w.blend else { continue };
+        if !(w.eps > 0.0 && w.speed > 0.0) {
+            continue;
+        }
+        let u1 = direction(points, dim, plans, i - 1);
+        let u2 = direction(points, dim, plans, i);
+        let need = match limits {
+            PathLimits::Norm(l) => {
+                let du = sqrt(u1.zip(u2).map(|(a, b)| (b - a) * (b - a)).sum::<f64>());
+                b.tightness_for(w.speed, du, l.max_acceleration(), l.max_jerk())
+            }
+            PathLimits::PerAxis(axes) => u1
+                .zip(u2)
+                .enumerate()
+                .map(|(k, (x, y))| {
+                    let am = axes.a.get(k).copied().unwrap_or(f64::INFINITY);
+                    let jm = axes.j.get(k).copied().unwrap_or(f64::INFINITY);
+                    b.tightness_for(w.speed, fabs(y - x), am, jm)
+                })
+                .fold(0.0, f64::max),
+        };
+        // Only a real shrink: at the cap itself `need` is `ε` to round-off.
+        if need < w.eps * (1.0 - 1e-9) {
+            if let Some(slot) = plans.get_mut(i) {
+                slot.fit = Some(need);
+                changed = true;
+            }
+        }
+    }
+    changed
 }
 
 /// When the translation passes way point `i`: the middle of its blend, or
@@ -793,13 +938,101 @@ fn blend_choices(shape: Shape) -> &'static [BlendShape] {
     }
 }
 
-/// Effective tightness, blend and speed cap of every interior way point.
+/// How [`tightness_and_caps`] picks each corner's effective tightness.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum CornerMode {
+    /// Per corner, `min(requested, best)` with the best tightness of
+    /// [`best_tightness`], or a stop where that is faster, by
+    /// [`corner_cost`].
+    Chosen,
+    /// Every corner that is not collinear stops (tightness 0).
+    Stop,
+}
+
+/// Golden-section steps of the search for a corner's best tightness
+/// ([`best_tightness`]): the bracket shrinks to `0.618^20 ≈ 6.6e-5` of the
+/// corner's room.
+pub const CORNER_SEARCH_ITERATIONS: u32 = 20;
+
+/// The tightness in `(0, room]` that minimises `cost` (a corner's time
+/// taken alone, [`corner_cost`]), by golden-section search over the whole
+/// room: it depends on the geometry, the limits and the speed request only,
+/// not on the requested tightness, so `min(requested, best)` grows with the
+/// request and reaches the best and stays there. Exact for a cost that
+/// decreases then increases in `ε` (the blend gets faster with ε until the
+/// lines around it get too short); otherwise a local minimum. Bounded work:
+/// [`CORNER_SEARCH_ITERATIONS`] + 2 evaluations of `cost`.
+fn best_tightness(room: f64, cost: impl Fn(f64) -> f64) -> f64 {
+    const INV_PHI: f64 = 0.618_033_988_749_894_9;
+    let (mut lo, mut hi) = (0.0, room);
+    let (mut x1, mut x2) = (hi - INV_PHI * (hi - lo), lo + INV_PHI * (hi - lo));
+    let (mut f1, mut f2) = (cost(x1), cost(x2));
+    for _ in 0..CORNER_SEARCH_ITERATIONS {
+        if f1 <= f2 {
+            hi = x2;
+            (x2, f2) = (x1, f1);
+            x1 = hi - INV_PHI * (hi - lo);
+            f1 = cost(x1);
+        } else {
+            lo = x1;
+            (x1, f1) = (x2, f2);
+            x2 = lo + INV_PHI * (hi - lo);
+            f2 = cost(x2);
+        }
+    }
+    // The room itself is a candidate too (a cost still falling at the end
+    // of the bracket): the tightness the thesis would take there.
+    let (x, f) = if f1 <= f2 { (x1, f1) } else { (x2, f2) };
+    if cost(room) <= f {
+        room
+    } else {
+        x
+    }
+}
+
+/// Time of one corner taken alone: from rest at the way point before, through
+/// a blend of tightness `eps` at speed cap `s` (or a stop when `eps = 0`),
+/// to rest at the way point after (the neighbours' own choices are not
+/// known yet, so each corner is costed between stops). The speed is first
+/// lowered to what the two lines can reach from and to rest (design §5
+/// look-ahead).
+#[allow(clippy::too_many_arguments)]
+fn corner_cost(
+    shape: Shape,
+    lim_in: &Limits,
+    lim_out: &Limits,
+    len_in: f64,
+    len_out: f64,
+    eps: f64,
+    s: f64,
+) -> f64 {
+    let (l1, l2) = ((len_in - eps).max(0.0), (len_out - eps).max(0.0));
+    let s = if eps > 0.0 {
+        max_speed_within(lim_in, shape, 0.0, s, l1)
+            .min(max_speed_within(lim_out, shape, 0.0, s, l2))
+            .min(s)
+    } else {
+        0.0
+    };
+    if eps > 0.0 && !(s > 0.0) {
+        return f64::INFINITY;
+    }
+    let line = |l: f64, v1: f64, v2: f64, lim: &Limits| {
+        plan_monotone(0.0, l, v1, v2, lim, shape).map_or(f64::INFINITY, |g| g.duration())
+    };
+    let blend = if eps > 0.0 { 2.0 * eps / s } else { 0.0 };
+    line(l1, 0.0, s, lim_in) + blend + line(l2, s, 0.0, lim_out)
+}
+
+/// Effective tightness, blend and speed cap of every interior way point,
+/// and which collinear way points are chained.
 fn tightness_and_caps(
     points: &[f64],
     dim: usize,
     limits: &PathLimits<'_>,
     options: &PathOptions<'_>,
     continuing: bool,
+    mode: CornerMode,
     plans: &mut [WaypointPlan],
 ) {
     let n = plans.len();
@@ -812,6 +1045,11 @@ fn tightness_and_caps(
             (Some(a), Some(b)) => (*a, *b),
             _ => continue,
         };
+        // A previous mode's decisions are not this one's.
+        if let Some(slot) = plans.get_mut(i) {
+            slot.blend = None;
+            slot.chained = false;
+        }
         let u1 = direction(points, dim, plans, i - 1);
         let u2 = direction(points, dim, plans, i);
         // |u2 − u1| = 2 sin(φ/2) straight from the difference: accurate for
@@ -835,28 +1073,35 @@ fn tightness_and_caps(
         } else {
             0.5 * prev.length
         };
-        let mut eps = requested_eps.min(before).min(0.5 * this.length);
+        let room = before.min(0.5 * this.length);
+        let requested_eps = requested_eps.min(this.fit.unwrap_or(f64::INFINITY));
+        let mut eps = requested_eps.min(room);
         if su <= 2.0 * REVERSAL_TOLERANCE || this.force_stop {
             eps = 0.0;
         }
         let (Some(lim_in), Some(lim_out)) = (prev.limits, this.limits) else {
             continue;
         };
-        let mut cap = requested_speed
-            .min(options.shape.usable_max_velocity(&lim_in))
+        let usable = options
+            .shape
+            .usable_max_velocity(&lim_in)
             .min(options.shape.usable_max_velocity(&lim_out));
+        let mut cap = requested_speed.min(usable);
         let floor = SPEED_FLOOR_RELATIVE * options.shape.usable_max_velocity(&lim_in);
         if du <= COLLINEAR_TOLERANCE && !this.force_stop {
-            // Collinear (design §5): no blend and no stop; the two lines meet
-            // at the way point at the same speed and zero acceleration.
+            // Collinear (design §5): no blend and no stop. Without a request
+            // below the line's limit the way point is inside a chain that is
+            // planned as one segment (issue 10, item 3); with one, the two
+            // lines meet there at the requested speed and zero acceleration.
             if let Some(slot) = plans.get_mut(i) {
                 slot.eps = 0.0;
                 slot.blend = None;
                 slot.speed = if cap > floor { cap } else { 0.0 };
+                slot.chained = requested_speed >= usable;
             }
             continue;
         }
-        let blend_cap = |blend: &BlendShape| match limits {
+        let blend_cap = |blend: &BlendShape, eps: f64| match limits {
             PathLimits::Norm(l) => blend.speed_cap(eps, du, l.max_acceleration(), l.max_jerk()),
             PathLimits::PerAxis(axes) => u1
                 .clone()
@@ -869,23 +1114,54 @@ fn tightness_and_caps(
                 })
                 .fold(f64::INFINITY, f64::min),
         };
-        let mut best: Option<(BlendShape, f64)> = None;
-        for b in blend_choices(options.shape) {
-            let c = blend_cap(b);
-            if best.is_none_or(|(_, bc)| c > bc) {
-                best = Some((*b, c));
+        // The blend polynomial and speed at tightness `e`, if it moves at all.
+        let blend_at = |e: f64| {
+            let mut best: Option<(BlendShape, f64)> = None;
+            for b in blend_choices(options.shape) {
+                let c = blend_cap(b, e);
+                if best.is_none_or(|(_, bc)| c > bc) {
+                    best = Some((*b, c));
+                }
             }
-        }
-        match best {
             // A request below the floor is a stop (a blend would take
             // 2ε/s: practically forever, and past f64 for subnormal s).
-            Some((b, c)) if eps > 0.0 && cap.min(c) > floor => {
-                cap = cap.min(c);
+            best.map(|(b, c)| (e, b, cap.min(c)))
+                .filter(|(e, _, c)| *e > 0.0 && *c > floor)
+        };
+        let choice = match mode {
+            CornerMode::Stop => None,
+            CornerMode::Chosen if eps > 0.0 => {
+                let (l_in, l_out) = (prev.length, this.length);
+                let cost = |e: f64| match blend_at(e) {
+                    Some((e, _, s)) => {
+                        corner_cost(options.shape, &lim_in, &lim_out, l_in, l_out, e, s)
+                    }
+                    None => f64::INFINITY,
+                };
+                let stop = corner_cost(options.shape, &lim_in, &lim_out, l_in, l_out, 0.0, 0.0);
+                let e = eps.min(best_tightness(room, cost));
+                // Blend only where it beats stopping (ties: blend, the
+                // thesis's choice).
+                if cost(e) <= stop {
+                    blend_at(e)
+                } else {
+                    None
+                }
+            }
+            CornerMode::Chosen => None,
+        };
+        match choice {
+            Some((e, b, c)) => {
+                eps = e;
+                cap = c;
                 if let Some(slot) = plans.get_mut(i) {
                     slot.blend = Some(b);
                 }
             }
-            _ => cap = 0.0,
+            None => {
+                eps = 0.0;
+                cap = 0.0;
+            }
         }
         if let Some(slot) = plans.get_mut(i) {
             slot.eps = eps;
@@ -902,44 +1178,88 @@ fn line_length(plans: &[WaypointPlan], i: usize) -> f64 {
     }
 }
 
+/// The look-ahead nodes after way point `a`: the next way point that is
+/// not inside a collinear chain (the last way point never is).
+fn next_node(plans: &[WaypointPlan], a: usize) -> usize {
+    let mut b = a + 1;
+    while b + 1 < plans.len() && plans.get(b).is_some_and(|w| w.chained) {
+        b += 1;
+    }
+    b
+}
+
+/// Length and limits of the straight motion from node `a` to node `b`: one
+/// line, or a collinear chain of lines planned as one segment. The chain's
+/// lines share their direction to round-off (COLLINEAR_TOLERANCE), so
+/// their per-axis limits agree to round-off too; the smallest of each
+/// limit is used, so that every line's own holds.
+fn chain(plans: &[WaypointPlan], a: usize, b: usize) -> (f64, Option<Limits>) {
+    let mut length = 0.0;
+    let mut lim: Option<Limits> = None;
+    for k in a..b {
+        length += line_length(plans, k);
+        let l = plans.get(k).and_then(|w| w.limits);
+        lim = match (lim, l) {
+            (Some(x), Some(y)) => Limits::new(
+                x.max_velocity().min(y.max_velocity()),
+                x.max_acceleration().min(y.max_acceleration()),
+                x.max_jerk().min(y.max_jerk()),
+            )
+            .ok(),
+            (None, y) => y,
+            (x, None) => x,
+        };
+    }
+    (length, lim)
+}
+
 /// Backward then forward pass (design §5): lower way-point speeds until every
-/// straight piece can change speed within its length.
+/// straight piece can change speed within its length. A collinear chain is
+/// one straight piece from its first way point to its last (issue 10,
+/// item 3): the way points inside it are not nodes of the passes.
 fn look_ahead(shape: Shape, fixed_start: bool, plans: &mut [WaypointPlan]) {
     let n = plans.len();
-    let lim = |plans: &[WaypointPlan], i: usize| plans.get(i).and_then(|p| p.limits);
     // A continued path's start speed is the arm's: never lowered (the first
     // line's plan reports it if the rest cannot be reached from it).
     let first = usize::from(fixed_start);
-    for i in (first..n.saturating_sub(1)).rev() {
-        let (Some(l), Some(next)) = (lim(plans, i), plans.get(i + 1).map(|p| p.speed)) else {
+    let mut b = n.saturating_sub(1);
+    for a in (first..n.saturating_sub(1)).rev() {
+        if a > 0 && plans.get(a).is_some_and(|w| w.chained) {
+            continue;
+        }
+        let (len, l) = chain(plans, a, b);
+        let (Some(l), Some(next)) = (l, plans.get(b).map(|p| p.speed)) else {
+            b = a;
             continue;
         };
-        let len = line_length(plans, i);
-        if let Some(slot) = plans.get_mut(i) {
+        if let Some(slot) = plans.get_mut(a) {
             slot.speed = max_speed_within(&l, shape, next, slot.speed, len).min(slot.speed);
         }
+        b = a;
     }
-    for i in 0..n.saturating_sub(1) {
-        let (Some(l), Some(here)) = (lim(plans, i), plans.get(i).map(|p| p.speed)) else {
-            continue;
-        };
-        let len = line_length(plans, i);
-        if let Some(slot) = plans.get_mut(i + 1) {
-            slot.speed = if fixed_start && i == 0 {
-                // The backward pass could not lower the fixed start, so
-                // the first line may have to slow down more than it can:
-                // then blend at the highest lower speed it can reach.
-                reachable_speed_towards(&l, shape, here, slot.speed, len)
-            } else {
-                max_speed_within(&l, shape, here, slot.speed, len)
+    let mut a = 0;
+    while a + 1 < n {
+        let b = next_node(plans, a);
+        let (len, l) = chain(plans, a, b);
+        if let (Some(l), Some(here)) = (l, plans.get(a).map(|p| p.speed)) {
+            if let Some(slot) = plans.get_mut(b) {
+                slot.speed = if fixed_start && a == 0 {
+                    // The backward pass could not lower the fixed start, so
+                    // the first line may have to slow down more than it can:
+                    // then blend at the highest lower speed it can reach.
+                    reachable_speed_towards(&l, shape, here, slot.speed, len)
+                } else {
+                    max_speed_within(&l, shape, here, slot.speed, len)
+                }
+                .min(slot.speed);
             }
-            .min(slot.speed);
         }
+        a = b;
     }
     // A blend at zero speed would take forever: stop at the corner instead
     // (a larger straight piece only makes the speeds more feasible).
     for slot in plans.iter_mut() {
-        if slot.speed <= 0.0 {
+        if slot.speed <= 0.0 && !slot.chained {
             slot.speed = 0.0;
             slot.eps = 0.0;
             slot.blend = None;
@@ -948,42 +1268,79 @@ fn look_ahead(shape: Shape, fixed_start: bool, plans: &mut [WaypointPlan]) {
 }
 
 /// Plans every straight piece's 1-D profile; the first starts at
-/// acceleration `a1` (zero but for a stream's stop from the next tick).
+/// acceleration `a1` (zero but for a stream's stop from the next tick). A
+/// collinear chain from node `a` to node `b` is one segment over its total
+/// length (issue 10, item 3: it runs at the speed the geometry allows, not
+/// from zero acceleration at every way point); each line of the chain gets
+/// the window of that segment between the instants it passes its two way
+/// points (the 1-D position inverted, [`Segment::time_at_position`]:
+/// bounded work per way point), and each way point inside the chain the
+/// segment's speed there.
 fn plan_lines(shape: Shape, a1: f64, plans: &mut [WaypointPlan]) -> Result<(), Error> {
     let n = plans.len();
-    for i in 0..n {
-        let len = line_length(plans, i);
-        let next_speed = plans.get(i + 1).map_or(0.0, |p| p.speed);
-        let Some(slot) = plans.get_mut(i) else { break };
-        slot.line = None;
-        slot.stretched = false;
-        if let (true, Some(l)) = (i + 1 < n, slot.limits) {
-            // The monotone segment (design §4), not the any-state one: a line
-            // that cannot make its speed change must be reported
-            // (`Error::Infeasible`, the stream's re-plan relies on it), never
-            // planned as an overshoot past its way point and back.
-            slot.line = Some(if i == 0 && a1 != 0.0 {
-                // From a moving start (the stream's stop, issue 8): the
-                // any-state segment, which must not reverse either (the
-                // arm would leave the line backwards or overshoot its end).
-                let seg = plan_segment(0.0, len, slot.speed, next_speed, a1, &l, shape)?;
-                if seg.case() == Case::Reverses {
-                    // The distance the reversing plan's excursion covers.
-                    let reach = seg
-                        .control_points()
-                        .iter()
-                        .fold(0.0f64, |m, c| m.max(fabs(c.p)));
-                    return Err(Error::Infeasible {
-                        needed_distance: reach,
-                        distance: len,
-                        reachable_end_speed: next_speed,
-                    });
-                }
-                seg
-            } else {
-                plan_monotone(0.0, len, slot.speed, next_speed, &l, shape)?
-            });
+    let mut a = 0;
+    while a + 1 < n {
+        let b = next_node(plans, a);
+        let next_speed = plans.get(b).map_or(0.0, |p| p.speed);
+        let (len, l) = chain(plans, a, b);
+        let here = plans.get(a).map_or(0.0, |p| p.speed);
+        let Some(l) = l else { break };
+        // The monotone segment (design §4), not the any-state one: a line
+        // that cannot make its speed change must be reported
+        // (`Error::Infeasible`, the stream's re-plan relies on it), never
+        // planned as an overshoot past its way point and back.
+        let seg = if a == 0 && a1 != 0.0 {
+            // From a moving start (the stream's stop, issue 8): the
+            // any-state segment, which must not reverse either (the arm
+            // would leave the line backwards or overshoot its end).
+            let seg = plan_segment(0.0, len, here, next_speed, a1, &l, shape)?;
+            if seg.case() == Case::Reverses {
+                // The distance the reversing plan's excursion covers.
+                let reach = seg
+                    .control_points()
+                    .iter()
+                    .fold(0.0f64, |m, c| m.max(fabs(c.p)));
+                return Err(Error::Infeasible {
+                    needed_distance: reach,
+                    distance: len,
+                    reachable_end_speed: next_speed,
+                });
+            }
+            seg
+        } else {
+            plan_monotone(0.0, len, here, next_speed, &l, shape)?
+        };
+        if b == a + 1 {
+            if let Some(slot) = plans.get_mut(a) {
+                slot.line = Some(seg);
+                slot.stretched = false;
+            }
+            a = b;
+            continue;
         }
+        let (mut offset, mut t_from) = (0.0, 0.0);
+        for k in a..b {
+            let to = offset + line_length(plans, k);
+            let t_to = if k + 1 == b {
+                seg.duration()
+            } else {
+                seg.time_at_position(to).max(t_from)
+            };
+            let window = seg.window(t_from, t_to, offset);
+            if let Some(slot) = plans.get_mut(k) {
+                slot.line = Some(window);
+                slot.stretched = false;
+                if k > a {
+                    slot.speed = window.control_points().first().map_or(0.0, |c| c.v);
+                }
+            }
+            (offset, t_from) = (to, t_to);
+        }
+        a = b;
+    }
+    if let Some(last) = plans.last_mut() {
+        last.line = None;
+        last.stretched = false;
     }
     Ok(())
 }
@@ -1001,6 +1358,17 @@ fn layout(plans: &mut [WaypointPlan]) -> f64 {
         t += slot.blend_duration;
         slot.line_t0 = t;
         t += slot.line.map_or(0.0, |l| l.duration());
+        slot.corner = if slot.blend_duration > 0.0 {
+            CornerChoice::Blend
+        } else if slot.speed > 0.0 {
+            CornerChoice::Pass
+        } else {
+            CornerChoice::Stop
+        };
+    }
+    // The ends: a path starts (a continued one: moving on) and ends at rest.
+    if let Some(last) = plans.last_mut() {
+        last.corner = CornerChoice::Stop;
     }
     t
 }

@@ -1282,6 +1282,152 @@ impl Segment {
     }
 }
 
+/// Windows of a segment: a collinear chain of way points is one segment
+/// over the chain's length (design §5, "collinear points need no blend and no
+/// stop"), cut at the instants it passes each intermediate way point.
+impl Segment {
+    /// The time in `[0, T]` at which the profile first reaches position `x`
+    /// (`p(t) = x`, positions from the start). Positions are non-decreasing
+    /// along the direction of travel up to sine's documented retrograde dip
+    /// ([`Shape::retrograde_dip`]), so the control point bracketing `x` is
+    /// found by a scan (≤ 8) and the quintic's root by bisection in at most
+    /// [`crate::tolerance::ROOT_MAX_ITERATIONS`] halvings: bounded work.
+    pub(crate) fn time_at_position(&self, x: f64) -> f64 {
+        let pts = self.control_points();
+        let (Some(first), Some(last)) = (pts.first(), pts.last()) else {
+            return 0.0;
+        };
+        // Along the direction of travel σ (a segment never reverses).
+        let sigma = if last.p >= first.p { 1.0 } else { -1.0 };
+        let target = sigma * (x - first.p);
+        if !(target > 0.0) {
+            return 0.0;
+        }
+        if target >= sigma * (last.p - first.p) {
+            return self.duration;
+        }
+        let pieces = self.pieces();
+        let mut i = 0;
+        while i + 1 < pieces.len()
+            && pts
+                .get(i + 1)
+                .is_some_and(|c| sigma * (c.p - first.p) < target)
+        {
+            i += 1;
+        }
+        let Some(q) = pieces.get(i) else {
+            return 0.0;
+        };
+        let f = |tau: f64| sigma * (q.at_local(tau).p - first.p) - target;
+        let (mut lo, mut hi) = (0.0, q.duration);
+        for _ in 0..crate::tolerance::ROOT_MAX_ITERATIONS {
+            let mid = 0.5 * (lo + hi);
+            if mid <= lo || mid >= hi {
+                break;
+            }
+            if f(mid) < 0.0 {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        (q.t0 + hi).clamp(0.0, self.duration)
+    }
+
+    /// The part of the profile between times `t_from ≤ t_to` (clamped to
+    /// `[0, T]`) as a segment of its own: time from `t_from`, positions from
+    /// `p_from`. Each quintic cut at `t_from` is re-expanded about its new
+    /// origin (a Taylor shift of eq. 1's coefficients: exact up to
+    /// round-off), so `window(t0, t1, p0).at(t − t0).p = at(t).p − p0`.
+    /// A cut's end control points carry the acceleration there (not zero).
+    pub(crate) fn window(&self, t_from: f64, t_to: f64, p_from: f64) -> Segment {
+        let t_from = t_from.clamp(0.0, self.duration);
+        let t_to = t_to.clamp(t_from, self.duration);
+        let state_at = |t: f64| {
+            // Exact control points where the cut meets one.
+            let exact = self.control_points().iter().find(|c| c.t == t).copied();
+            exact.unwrap_or_else(|| {
+                let s = self.at(t);
+                ControlPoint {
+                    t,
+                    p: s.p,
+                    v: s.v,
+                    a: s.a,
+                }
+            })
+        };
+        if t_to <= t_from {
+            let c = state_at(t_from);
+            let mut s = Segment::empty(c.p - p_from, c.v, self.shape);
+            s.case = self.case;
+            return s;
+        }
+        let mut out = *self;
+        out.n_pieces = 0;
+        out.duration = t_to - t_from;
+        for (q, kind) in self.pieces().iter().zip(self.phases()) {
+            let (lo, hi) = (q.t0.max(t_from), (q.t0 + q.duration).min(t_to));
+            if !(hi > lo) {
+                continue;
+            }
+            let d = lo - q.t0;
+            let b = q.coefficients;
+            // b'_m = Σ_{r ≥ m} C(r, m)·b_r·d^(r−m): Horner per coefficient.
+            let mut c = [0.0; 6];
+            for (m, cm) in c.iter_mut().enumerate() {
+                let mut acc = 0.0;
+                for r in (m..6).rev() {
+                    acc = acc * d + binomial(r, m) * b.get(r).copied().unwrap_or(0.0);
+                }
+                *cm = acc;
+            }
+            c[0] -= p_from;
+            let k = out.n_pieces;
+            let (Some(slot), Some(phase)) = (out.pieces.get_mut(k), out.kinds.get_mut(k)) else {
+                break;
+            };
+            *slot = Quintic::new(lo - t_from, hi - lo, c);
+            *phase = *kind;
+            if let Some(cp) = out.points.get_mut(k) {
+                let s = state_at(lo);
+                *cp = ControlPoint {
+                    t: lo - t_from,
+                    p: s.p - p_from,
+                    v: s.v,
+                    a: s.a,
+                };
+            }
+            out.n_pieces += 1;
+        }
+        if let Some(cp) = out.points.get_mut(out.n_pieces) {
+            let s = state_at(t_to);
+            *cp = ControlPoint {
+                t: t_to - t_from,
+                p: s.p - p_from,
+                v: s.v,
+                a: s.a,
+            };
+        }
+        out
+    }
+}
+
+/// `C(r, m)` for `r ≤ 5` (the quintic's Taylor shift).
+fn binomial(r: usize, m: usize) -> f64 {
+    const ROWS: [[f64; 6]; 6] = [
+        [1.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        [1.0, 1.0, 0.0, 0.0, 0.0, 0.0],
+        [1.0, 2.0, 1.0, 0.0, 0.0, 0.0],
+        [1.0, 3.0, 3.0, 1.0, 0.0, 0.0],
+        [1.0, 4.0, 6.0, 4.0, 1.0, 0.0],
+        [1.0, 5.0, 10.0, 10.0, 5.0, 1.0],
+    ];
+    ROWS.get(r)
+        .and_then(|row| row.get(m))
+        .copied()
+        .unwrap_or(0.0)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -3,7 +3,7 @@
 //! boundary, exact ends at rest, corner-cutting within the tightness.
 
 use jerkplan::path::{
-    plan_path, AxisLimits, Path, PathLimits, PathOptions, PieceKind, WaypointPlan,
+    plan_path, AxisLimits, CornerChoice, Path, PathLimits, PathOptions, PieceKind, WaypointPlan,
 };
 use jerkplan::tolerance::LIMIT_RELATIVE;
 use jerkplan::{Error, Field, Limits, Shape};
@@ -242,11 +242,27 @@ fn thesis_5_2_path_is_faster_blended() {
         check_path(&stop, &pts, &lim, shape, 400);
         assert!(blended.duration() < stop.duration(), "{shape:?}");
         let blends = |p: &Path| p.pieces().filter(|x| x.kind == PieceKind::Blend).count();
-        assert_eq!((blends(&blended), blends(&stop)), (3, 0));
+        // Sine and smooth keep the thesis's three blends at ε = 10; with
+        // constant-jerk ramps stopping at p2 and p4 is faster (2.7281 s
+        // against 2.7420 s for three blends), so the planner stops there.
+        let expect: [f64; 3] = match shape {
+            Shape::ConstantJerk => [0.0, 10.0, 0.0],
+            _ => [10.0; 3],
+        };
+        let blended_count = expect.iter().filter(|e| **e > 0.0).count();
+        assert_eq!((blends(&blended), blends(&stop)), (blended_count, 0));
         for i in 1..4 {
-            assert_eq!(blended.waypoint(i).unwrap().effective_tightness(), 10.0);
-            assert!(blended.waypoint(i).unwrap().speed() > 0.0);
+            let w = blended.waypoint(i).unwrap();
+            assert_eq!(w.effective_tightness(), expect[i - 1]);
+            assert_eq!(w.speed() > 0.0, expect[i - 1] > 0.0);
+            let c = if expect[i - 1] > 0.0 {
+                CornerChoice::Blend
+            } else {
+                CornerChoice::Stop
+            };
+            assert_eq!(w.corner(), c);
             assert_eq!(stop.waypoint(i).unwrap().speed(), 0.0);
+            assert_eq!(stop.waypoint(i).unwrap().corner(), CornerChoice::Stop);
         }
         println!(
             "thesis 5.2 {:>13}: tightness 10 {:.6} s, tightness 0 {:.6} s ({:.1} % faster)",
@@ -658,5 +674,295 @@ fn collinear_pass_through_a_tiny_line() {
         let path = plan_path(&pts, 1, &lim, &opts, &mut slots).unwrap();
         assert!(path.waypoint(1).unwrap().speed() > 0.0);
         check_path(&path, &pts, &lim, shape, 100);
+    }
+}
+
+// ---- Issue 10, item 1: never slower than stopping, and monotone ----------
+
+/// Round-off allowed on "not longer" comparisons of two path durations:
+/// the two plans differ in how their lines are cut, so their sums of piece
+/// durations agree to a few ulps of the total at best.
+const DURATION_ROUND_OFF: f64 = 1e-12;
+
+fn duration_of(pts: &[f64], dim: usize, lim: &PathLimits, shape: Shape, tightness: f64) -> f64 {
+    let mut slots = vec![WaypointPlan::default(); pts.len() / dim];
+    let opts = PathOptions {
+        tightness,
+        shape,
+        ..Default::default()
+    };
+    plan_path(pts, dim, lim, &opts, &mut slots)
+        .unwrap()
+        .duration()
+}
+
+/// The thesis §5.2 path at tightness 0..30: never slower than stopping at
+/// every way point, not longer for a larger tightness, and at tightness 10
+/// the thesis's blends (ε = 10 at every corner) unless a faster choice
+/// exists. Prints the sweep (`--nocapture`).
+#[test]
+fn thesis_5_2_sweep_is_monotone_and_never_slower_than_stopping() {
+    let (pts, lim) = thesis_52();
+    let sweep: Vec<f64> = (0..=60).map(|k| 0.5 * k as f64).collect();
+    let mut failures = Vec::new();
+    for shape in Shape::ALL {
+        let stop = duration_of(&pts, 2, &lim, shape, 0.0);
+        let mut prev = f64::INFINITY;
+        let mut line = String::new();
+        for &t in &sweep {
+            let mut slots = [WaypointPlan::default(); 5];
+            let opts = PathOptions {
+                tightness: t,
+                shape,
+                ..Default::default()
+            };
+            let path = plan_path(&pts, 2, &lim, &opts, &mut slots).unwrap();
+            check_path(&path, &pts, &lim, shape, 100);
+            let d = path.duration();
+            if d > stop * (1.0 + DURATION_ROUND_OFF) {
+                failures.push(format!("{shape:?} t={t}: {d} > stop {stop}"));
+            }
+            if d > prev * (1.0 + DURATION_ROUND_OFF) {
+                failures.push(format!("{shape:?} t={t}: {d} > {prev}"));
+            }
+            prev = d;
+            let c: String = (1..4)
+                .map(|i| {
+                    let w = path.waypoint(i).unwrap();
+                    format!("{}{:.3}", &w.corner().name()[..1], w.effective_tightness())
+                })
+                .collect::<Vec<_>>()
+                .join(",");
+            if t == t.floor() && (t as u32) % 2 == 0 {
+                line += &format!("\n  t={t:>4}: {d:.4} s [{c}]");
+            }
+        }
+        println!("thesis 5.2 {} (stop {stop:.4} s):{line}", shape.name());
+    }
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: cases(1500), ..ProptestConfig::default() })]
+
+    /// Random 2-D..7-D paths (norm and per-axis limits, all three shapes)
+    /// at two tightnesses `t1 < t2`: neither is slower than stopping at
+    /// every way point (guaranteed by construction, to
+    /// [`DURATION_ROUND_OFF`]), and both keep every design §7 promise.
+    /// Monotonicity in the tightness is measured, not guaranteed: see
+    /// `larger_tightness_is_longer_only_rarely_and_slightly`.
+    #[test]
+    fn tightness_is_never_slower_than_stopping(
+        r in random_path(),
+        dim in 2usize..8,
+        t in (0.0f64..1.0, 0.0f64..1.0),
+    ) {
+        // Re-cut the random coordinates to any dimension 2..7.
+        let n = r.pts.len() / dim;
+        prop_assume!(n >= 2);
+        let pts = &r.pts[..n * dim];
+        let extent = pts.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let (t1, t2) = (t.0.min(t.1) * extent, t.0.max(t.1) * extent);
+        let v: Vec<f64> = (0..dim).map(|k| r.v[k % r.v.len()]).collect();
+        let a: Vec<f64> = (0..dim).map(|k| r.a[k % r.a.len()]).collect();
+        let j: Vec<f64> = (0..dim).map(|k| r.j[k % r.j.len()]).collect();
+        let axes = AxisLimits::new(&v, &a, &j).unwrap();
+        let lim = if r.per_axis {
+            PathLimits::PerAxis(axes)
+        } else {
+            PathLimits::Norm(Limits::new(v[0], a[0], j[0]).unwrap())
+        };
+        let mut durations = [0.0; 3];
+        for (d, tight) in durations.iter_mut().zip([0.0, t1, t2]) {
+            let mut slots = vec![WaypointPlan::default(); n];
+            let opts = PathOptions { tightness: tight, shape: r.shape, ..Default::default() };
+            let path = match plan_path(pts, dim, &lim, &opts, &mut slots) {
+                Ok(p) => p,
+                Err(Error::RepeatedWaypoint { .. }) => return Ok(()),
+                Err(e) => return Err(TestCaseError::fail(format!("{e}"))),
+            };
+            check_path(&path, pts, &lim, r.shape, 16);
+            for i in 0..n {
+                let w = path.waypoint(i).unwrap();
+                let expect = if w.effective_tightness() > 0.0 {
+                    CornerChoice::Blend
+                } else if w.speed() > 0.0 {
+                    CornerChoice::Pass
+                } else {
+                    CornerChoice::Stop
+                };
+                prop_assert_eq!(w.corner(), expect);
+            }
+            *d = path.duration();
+        }
+        let [stop, d1, d2] = durations;
+        let slack = 1.0 + DURATION_ROUND_OFF;
+        prop_assert!(d1 <= stop * slack, "t1 = {t1}: {d1} > stop {stop}");
+        prop_assert!(d2 <= stop * slack, "t2 = {t2}: {d2} > stop {stop}");
+    }
+}
+
+/// Monotonicity in the tightness, measured over seeded random 2-D..7-D
+/// paths (3..8 way points, both limit kinds, all shapes, tightness pairs
+/// `t1 < t2` up to the extent): the planner's per-corner choice makes each
+/// corner's tightness `min(t, best)` with a best that does not depend on
+/// `t`, but corners share lines, so the path's duration is not monotone by
+/// construction. Asserts the measured bounds (at most 1 % of the pairs
+/// longer at `t2`, by at most 5 %; measured 23 of 4,000 and 3.8 % with the
+/// default seed, against 1,470 of 4,000 and 40 % with the thesis's rule of
+/// blending every corner at the requested tightness) and prints them.
+/// `JERKPLAN_PATH_CASES` sets the number of pairs.
+#[test]
+fn larger_tightness_is_longer_only_rarely_and_slightly() {
+    struct Rng(u64);
+    impl Rng {
+        fn unit(&mut self) -> f64 {
+            // xorshift64: reproducible without a dependency.
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 7;
+            self.0 ^= self.0 << 17;
+            (self.0 >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+    let mut r = Rng(0x9E37_79B9_7F4A_7C15);
+    let (mut longer, mut worst, mut total) = (0usize, 1.0f64, 0usize);
+    for _ in 0..cases(4000) {
+        let dim = 2 + (r.unit() * 6.0) as usize;
+        let n = 3 + (r.unit() * 6.0) as usize;
+        let pts: Vec<f64> = (0..n * dim).map(|_| 2.0 * r.unit() - 1.0).collect();
+        let per_axis = r.unit() < 0.5;
+        let shape = Shape::ALL[(r.unit() * 3.0) as usize];
+        let log = |r: &mut Rng| 10f64.powf(2.0 * r.unit() - 1.0);
+        let v: Vec<f64> = (0..dim).map(|_| log(&mut r)).collect();
+        let a: Vec<f64> = (0..dim).map(|_| 5.0 * log(&mut r)).collect();
+        let j: Vec<f64> = (0..dim).map(|_| 50.0 * log(&mut r)).collect();
+        let axes = AxisLimits::new(&v, &a, &j).unwrap();
+        let lim = if per_axis {
+            PathLimits::PerAxis(axes)
+        } else {
+            PathLimits::Norm(Limits::new(v[0], a[0], j[0]).unwrap())
+        };
+        let (x, y) = (r.unit(), r.unit());
+        let d1 = duration_of(&pts, dim, &lim, shape, x.min(y));
+        let d2 = duration_of(&pts, dim, &lim, shape, x.max(y));
+        let stop = duration_of(&pts, dim, &lim, shape, 0.0);
+        assert!(d1.max(d2) <= stop * (1.0 + DURATION_ROUND_OFF));
+        total += 1;
+        if d2 > d1 * (1.0 + DURATION_ROUND_OFF) {
+            longer += 1;
+            worst = worst.max(d2 / d1);
+        }
+    }
+    println!(
+        "tightness pairs {total}: {longer} longer at the larger tightness, worst ratio {worst:.6}"
+    );
+    assert!(longer as f64 <= 0.01 * total as f64, "{longer} of {total}");
+    assert!(worst <= 1.05, "worst ratio {worst}");
+}
+
+// ---- Issue 10, item 3 (part): collinear chains as one segment ------------
+
+/// `m + 1` points evenly along the line from `a` to `b`.
+fn line_points(a: &[f64], b: &[f64], m: usize) -> Vec<f64> {
+    (0..=m)
+        .flat_map(|k| {
+            let s = k as f64 / m as f64;
+            a.iter().zip(b).map(move |(x, y)| x + s * (y - x))
+        })
+        .collect()
+}
+
+/// A straight line given as 1,001 collinear points runs within 1.001× of
+/// the same line as one segment (it was 5× slower when each of its 1,000
+/// lines started and ended at zero acceleration), ends exactly, keeps the
+/// limits (norm and per axis), and passes every way point on time: the
+/// pieces meet at the way points.
+#[test]
+fn a_line_of_1001_collinear_points_runs_as_one_segment() {
+    let (a, b) = ([0.25, -1.0, 0.5], [1.25, 1.0, 2.5]);
+    let pts = line_points(&a, &b, 1000);
+    let (v, acc, j) = ([1.0, 0.7, 2.0], [2.0, 1.5, 4.0], [10.0, 8.0, 30.0]);
+    let in_norm = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+    let per_axis = PathLimits::PerAxis(AxisLimits::new(&v, &acc, &j).unwrap());
+    for lim in [in_norm, per_axis] {
+        for shape in Shape::ALL {
+            let one = duration_of(&line_points(&a, &b, 1), 3, &lim, shape, 0.0);
+            let mut slots = vec![WaypointPlan::default(); 1001];
+            let opts = PathOptions {
+                tightness: 0.1,
+                shape,
+                ..Default::default()
+            };
+            let path = plan_path(&pts, 3, &lim, &opts, &mut slots).unwrap();
+            let ratio = path.duration() / one;
+            println!(
+                "1,001-point line {:>13} {}: {:.6} s against {:.6} s as one segment ({ratio:.8})",
+                shape.name(),
+                if matches!(lim, PathLimits::Norm(_)) {
+                    "norm"
+                } else {
+                    "per-axis"
+                },
+                path.duration(),
+                one
+            );
+            assert!(ratio <= 1.001, "{shape:?}: {ratio}");
+            assert!(
+                ratio >= 1.0 - 1e-9,
+                "{shape:?}: faster than one segment? {ratio}"
+            );
+            for i in 1..1000 {
+                let w = path.waypoint(i).unwrap();
+                assert_eq!(w.corner(), CornerChoice::Pass);
+                assert!(w.speed() > 0.0);
+            }
+            check_path(&path, &pts, &lim, shape, 4);
+            // Each interior way point is where the path is when its piece
+            // starts (its pass time).
+            let pieces: Vec<_> = path.pieces().collect();
+            assert_eq!(pieces.len(), 1000);
+            for pc in &pieces[1..] {
+                let e = eval(&path, pc.start);
+                let q = &pts[pc.waypoint * 3..pc.waypoint * 3 + 3];
+                let miss = norm(&e.p.iter().zip(q).map(|(x, y)| x - y).collect::<Vec<_>>());
+                assert!(
+                    miss <= 1e-12 * 3.0,
+                    "way point {} missed by {miss}",
+                    pc.waypoint
+                );
+            }
+        }
+    }
+}
+
+/// Requested speeds inside a collinear chain: a request below the line's
+/// limit splits the chain there (the two parts meet at that speed and zero
+/// acceleration, as before); without one, the chain is one segment. The
+/// speed passing each way point never exceeds its request.
+#[test]
+fn requested_speeds_inside_a_collinear_chain_are_honoured() {
+    let (a, b) = ([0.0, 0.0], [4.0, 3.0]);
+    let pts = line_points(&a, &b, 10);
+    let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+    let mut speeds = vec![f64::INFINITY; 11];
+    speeds[4] = 0.3;
+    speeds[7] = 5.0; // above vmax: no request, the chain goes on
+    for shape in Shape::ALL {
+        let mut slots = vec![WaypointPlan::default(); 11];
+        let opts = PathOptions {
+            speeds: Some(&speeds),
+            shape,
+            ..Default::default()
+        };
+        let path = plan_path(&pts, 2, &lim, &opts, &mut slots).unwrap();
+        check_path(&path, &pts, &lim, shape, 16);
+        for i in 1..10 {
+            let w = path.waypoint(i).unwrap();
+            assert!(w.speed() <= speeds[i] * (1.0 + 1e-12), "{i}: {}", w.speed());
+            assert_eq!(w.corner(), CornerChoice::Pass);
+        }
+        assert!((path.waypoint(4).unwrap().speed() - 0.3).abs() <= 1e-12);
+        let free = duration_of(&pts, 2, &lim, shape, 0.0);
+        assert!(path.duration() > free);
     }
 }
