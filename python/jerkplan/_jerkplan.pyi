@@ -26,6 +26,7 @@ PieceKind = Literal[
     "empty",
 ]
 PathPieceKind = Literal["line", "blend"]
+CornerName = Literal["blend", "pass", "stop"]
 FloatArray = npt.NDArray[np.float64]
 ArrayLike = npt.ArrayLike
 
@@ -228,6 +229,9 @@ class Path:
     @property
     def source_indices(self) -> npt.NDArray[np.uint64]:
         """Shape ``(n,)``: the caller's index of every planned way point."""
+    @property
+    def corners(self) -> list[CornerName]:
+        """Per way point: ``"blend"``, ``"pass"`` or ``"stop"`` (the ends stop)."""
     @property
     def pieces(self) -> list[PathPiece]: ...
     @property

@@ -561,6 +561,9 @@ def trajectory_document(trajectory: Trajectory) -> dict[str, Any]:
         value = getattr(trajectory, name, None)
         if value is not None:
             doc[name] = np.asarray(value).tolist()
+    corners = getattr(trajectory, "corners", None)
+    if corners is not None:
+        doc["corners"] = list(corners)
     return doc
 
 

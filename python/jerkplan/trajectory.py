@@ -147,6 +147,7 @@ class PathTrajectory(Trajectory):
         self.waypoints = path.waypoints
         self.effective_tightness = path.effective_tightness
         self.waypoint_speeds = path.waypoint_speeds
+        self.corners = path.corners
         pieces = path.pieces
         self.pieces = [PieceSpan(p.kind, p.start, p.end, {"waypoint": p.waypoint}) for p in pieces]
         times = [0.0, *(p.end for p in pieces)] if pieces else [0.0]

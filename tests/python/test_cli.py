@@ -260,6 +260,7 @@ def test_thesis_path_writes_all_outputs(tmp_path, cli, examples):
     assert header == "t,p0,p1,v0,v1,a0,a1,j0,j1"
     doc = json.loads(out["json"].read_text())
     assert doc["effective_tightness"] == [0.0, 10.0, 10.0, 10.0, 0.0]
+    assert doc["corners"] == ["stop", "blend", "blend", "blend", "stop"]
     assert len(doc["waypoint_speeds"]) == 5 and doc["waypoints"][0] == [10.0, 10.0]
     assert [p["kind"] for p in doc["pieces"]][:2] == ["line", "blend"]
     assert doc["limits"] == {"vmax": 259.0, "amax": 890.0, "jmax": 8900.0}

@@ -88,6 +88,7 @@ def test_thesis_5_2_path():
     assert (path.dim, path.shape, path.limits) == (2, "sine", LIM_5_2)
     assert path.angular_limits is None
     np.testing.assert_array_equal(path.effective_tightness, [0, 10, 10, 10, 0])
+    assert path.corners == ["stop", "blend", "blend", "blend", "stop"]
     kinds = [(p.kind, p.waypoint) for p in path.pieces]
     assert kinds == [("line", 0), ("blend", 1), ("line", 1), ("blend", 2),
                      ("line", 2), ("blend", 3), ("line", 3)]  # fmt: skip
@@ -290,3 +291,29 @@ def test_collinear_pass_through_a_tiny_line(shape):
     assert path.waypoints[:, 0].tolist() == [1.0, 1e-151, 0.0, -1.0]
     p, v, _, _ = path.at(path.duration)
     assert p.tolist() == [-1.0] and not v.any()
+
+
+@pytest.mark.parametrize("shape", jp.SHAPES)
+def test_never_slower_than_stopping_and_the_choice_is_reported(shape):
+    """Issue 10, item 1: at small tightness the planner stops where a slow
+    blend would lose time, and says so per way point."""
+    stop = jp.plan_path(PTS_5_2, LIM_5_2, tightness=0.0, shape=shape)
+    assert stop.corners == ["stop"] * 5
+    for t in (0.1, 1.0, 10.0, 30.0):
+        path = jp.plan_path(PTS_5_2, LIM_5_2, tightness=t, shape=shape)
+        assert path.duration <= stop.duration * (1 + 1e-12)
+        eps = path.effective_tightness
+        assert path.corners[0] == path.corners[-1] == "stop"
+        assert [c == "blend" for c in path.corners] == [e > 0 for e in eps]
+
+
+def test_a_collinear_chain_is_one_segment():
+    """Issue 10, item 3 (part): 1,001 collinear points within 1.001x of one
+    segment, passed without stopping."""
+    lim = jp.Limits(vmax=1.0, amax=2.0, jmax=10.0)
+    pts = np.linspace([0.0, 0.0], [3.0, 4.0], 1001)
+    one = jp.plan_path(pts[[0, -1]], lim)
+    chain = jp.plan_path(pts, lim)
+    assert chain.duration <= one.duration * 1.001
+    assert chain.corners[1:-1] == ["pass"] * 999
+    np.testing.assert_array_equal(chain.at(chain.duration)[0], pts[-1])

@@ -580,6 +580,15 @@ impl Path {
         Ok((f, args.into_any().unbind()))
     }
 
+    /// What the path does at every way point, by name: ``"blend"``,
+    /// ``"pass"`` (collinear: straight through without stopping) or
+    /// ``"stop"`` (always at both ends); the planner takes the faster of
+    /// blending and stopping at each corner.
+    #[getter]
+    fn corners(&self) -> Vec<&'static str> {
+        self.planned.plans().iter().map(|w| w.corner().name()).collect()
+    }
+
     /// The pieces in time order, each a :class:`PathPiece`.
     #[getter]
     fn pieces(&self) -> PyResult<Vec<PathPiece>> {

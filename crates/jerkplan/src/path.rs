@@ -612,7 +612,7 @@ fn plan_fastest(
         }
         tightness_and_caps(points, dim, limits, options, continuing, mode, plans);
         look_ahead(shape, continuing, plans);
-        if mode == CornerMode::Chosen && fit_tightness(points, dim, limits, plans) {
+        if mode == CornerMode::Chosen && fit_tightness(points, dim, limits, continuing, plans) {
             tightness_and_caps(points, dim, limits, options, continuing, mode, plans);
             look_ahead(shape, continuing, plans);
         }
@@ -644,10 +644,12 @@ fn fit_tightness(
     points: &[f64],
     dim: usize,
     limits: &PathLimits<'_>,
+    continuing: bool,
     plans: &mut [WaypointPlan],
 ) -> bool {
     let mut changed = false;
-    for i in 1..plans.len().saturating_sub(1) {
+    // A continued path's first corner is pinned (see tightness_and_caps).
+    for i in (1 + usize::from(continuing))..plans.len().saturating_sub(1) {
         let Some(w) = plans.get(i).copied() else {
             continue;
         };
@@ -1128,7 +1130,13 @@ fn tightness_and_caps(
             best.map(|(b, c)| (e, b, cap.min(c)))
                 .filter(|(e, _, c)| *e > 0.0 && *c > floor)
         };
+        // A continued path's first corner is the one the arm is already
+        // heading into (the stream re-plans from a line whose speed was
+        // planned for it, and may pin its pass time to a rotation): it
+        // keeps the requested blend, as the thesis plans it.
+        let pinned = continuing && i == 1;
         let choice = match mode {
+            _ if pinned => blend_at(eps),
             CornerMode::Stop => None,
             CornerMode::Chosen if eps > 0.0 => {
                 let (l_in, l_out) = (prev.length, this.length);
