@@ -134,7 +134,8 @@ def justblend_rows() -> list[Row]:
         s = tr.samples(SAMPLE_PERIOD)
         check_limits(f"justblend {r}", s.qd, s.qdd, True)
         setting = "stops" if r is None else f"radius {r:g}"
-        rows.append(Row("justblend s-curve", "per-axis", setting, tr.duration(), corner_deviation(s.q)))
+        deviation = corner_deviation(s.q)
+        rows.append(Row("justblend s-curve", "per-axis", setting, tr.duration(), deviation))
     return rows
 
 

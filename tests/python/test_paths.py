@@ -139,8 +139,10 @@ def test_one_dimensional_list_and_numpy_inputs():
 
 def test_per_waypoint_tightness_and_speeds():
     lim = LIM_5_2
-    path = jp.plan_path(PTS_5_2, lim, tightness=[0, 5, 0, 20, 0])
-    np.testing.assert_array_equal(path.effective_tightness, [0, 5, 0, 20, 0])
+    # (At tightness 5 the corner at p2 would stop: a blend there is slower.)
+    path = jp.plan_path(PTS_5_2, lim, tightness=[0, 15, 0, 20, 0])
+    np.testing.assert_array_equal(path.effective_tightness, [0, 15, 0, 20, 0])
+    assert path.corners == ["stop", "blend", "stop", "blend", "stop"]
     assert path.waypoint_speeds[2] == 0.0  # tightness 0: a stop
     free = jp.plan_path(PTS_5_2, lim, tightness=10.0)
     asked = jp.plan_path(PTS_5_2, lim, tightness=10.0, speeds=[None, 30.0, math.nan, 0.0, None])

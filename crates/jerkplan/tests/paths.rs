@@ -244,7 +244,7 @@ fn thesis_5_2_path_is_faster_blended() {
         let blends = |p: &Path| p.pieces().filter(|x| x.kind == PieceKind::Blend).count();
         // Sine and smooth keep the thesis's three blends at ε = 10; with
         // constant-jerk ramps stopping at p2 and p4 is faster (2.7281 s
-        // against 2.7420 s for three blends), so the planner stops there.
+        // against 2.7424 s for three blends), so the planner stops there.
         let expect: [f64; 3] = match shape {
             Shape::ConstantJerk => [0.0, 10.0, 0.0],
             _ => [10.0; 3],
@@ -956,9 +956,9 @@ fn requested_speeds_inside_a_collinear_chain_are_honoured() {
         };
         let path = plan_path(&pts, 2, &lim, &opts, &mut slots).unwrap();
         check_path(&path, &pts, &lim, shape, 16);
-        for i in 1..10 {
+        for (i, request) in speeds.iter().enumerate().take(10).skip(1) {
             let w = path.waypoint(i).unwrap();
-            assert!(w.speed() <= speeds[i] * (1.0 + 1e-12), "{i}: {}", w.speed());
+            assert!(w.speed() <= request * (1.0 + 1e-12), "{i}: {}", w.speed());
             assert_eq!(w.corner(), CornerChoice::Pass);
         }
         assert!((path.waypoint(4).unwrap().speed() - 0.3).abs() <= 1e-12);
