@@ -158,7 +158,10 @@ def test_per_waypoint_tightness_and_speeds():
 
 def test_large_tightness_is_clamped():
     path = jp.plan_path([[0, 0], [1, 0], [1, 4]], jp.Limits(1, 5, 50), tightness=100.0)
-    assert path.effective_tightness.tolist() == [0.0, 0.5, 0.0]  # half the shorter line
+    # At most half the shorter line; the planner may take less where that
+    # is faster (issue 10: the corner's best tightness).
+    eps = path.effective_tightness.tolist()
+    assert eps[0] == eps[2] == 0.0 and 0.0 < eps[1] <= 0.5
 
 
 def test_reversal_stops():

@@ -270,6 +270,8 @@ pub struct WaypointPlan {
     /// An upper bound on the effective tightness from [`fit_tightness`]:
     /// the tightness the planned speed needs.
     pub(crate) fit: Option<f64>,
+    /// The corner's best tightness ([`best_tightness`]), once found.
+    pub(crate) best: Option<f64>,
 }
 
 impl WaypointPlan {
@@ -630,9 +632,18 @@ fn plan_fastest(
         (Ok(c), Ok(s)) if s < c => Ok(s),
         (Ok(_), _) => run(CornerMode::Chosen, plans),
         (Err(_), Ok(s)) => Ok(s),
+        // A continued path starts at the arm's speed on a line planned for
+        // the running plan's corners; where a new choice downstream asks
+        // for a speed the first line can no longer reach, the thesis's rule
+        // (which the stream planned with before) is the last resort.
+        (Err(e), Err(_)) if continuing => run(CornerMode::Requested, plans).map_err(|_| e),
         (Err(e), Err(_)) => Err(e),
     }
 }
+
+/// The smallest relative shortening of a blend's tightness that
+/// [`fit_tightness`] applies.
+pub const FIT_MIN_SHRINK: f64 = 1e-3;
 
 /// Where the look-ahead left a blended corner slower than its blend allows
 /// (the lines around it are too short to reach the blend's speed), the
@@ -674,10 +685,17 @@ fn fit_tightness(
                 })
                 .fold(0.0, f64::max),
         };
-        // Only a real shrink: at the cap itself `need` is `ε` to round-off.
-        if need < w.eps * (1.0 - 1e-9) {
+        // Only a real shrink (FIT_MIN_SHRINK): a tightness shortened by a
+        // hair leaves its lines a hair of extra room, which they spend on
+        // a pulse of a few ulps of speed just before the blend; a stream
+        // re-planning from that pulse's start would have to reproduce it
+        // from a position known only to round-off.
+        if need < w.eps * (1.0 - FIT_MIN_SHRINK) {
             if let Some(slot) = plans.get_mut(i) {
-                slot.fit = Some(need);
+                // Rounded up, so that the cap at the fitted tightness is
+                // never an ulp below the planned speed (a stream re-plans
+                // from the arm's state with that cap as its target).
+                slot.fit = Some((need * (1.0 + 4.0 * f64::EPSILON)).min(w.eps));
                 changed = true;
             }
         }
@@ -943,6 +961,11 @@ fn blend_choices(shape: Shape) -> &'static [BlendShape] {
 /// How [`tightness_and_caps`] picks each corner's effective tightness.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum CornerMode {
+    /// The thesis's rule: every corner blends at the requested tightness
+    /// (clamped so that blends never overlap). Only a fallback for a
+    /// continued path that neither other mode can plan (see
+    /// [`plan_fastest`]).
+    Requested,
     /// Per corner, `min(requested, best)` with the best tightness of
     /// [`best_tightness`], or a stop where that is faster, by
     /// [`corner_cost`].
@@ -952,9 +975,9 @@ enum CornerMode {
 }
 
 /// Golden-section steps of the search for a corner's best tightness
-/// ([`best_tightness`]): the bracket shrinks to `0.618^20 ≈ 6.6e-5` of the
+/// ([`best_tightness`]): the bracket shrinks to `0.618^14 ≈ 1.2e-3` of the
 /// corner's room.
-pub const CORNER_SEARCH_ITERATIONS: u32 = 20;
+pub const CORNER_SEARCH_ITERATIONS: u32 = 14;
 
 /// The tightness in `(0, room]` that minimises `cost` (a corner's time
 /// taken alone, [`corner_cost`]), by golden-section search over the whole
@@ -990,6 +1013,33 @@ fn best_tightness(room: f64, cost: impl Fn(f64) -> f64) -> f64 {
     } else {
         x
     }
+}
+
+/// A best tightness whose blend speed is within [`FIT_MIN_SHRINK`] of the
+/// lines' own speed limit sits on the cost's plateau just short of the
+/// tightness that reaches that limit: moved up to that tightness (the
+/// smallest `e ≤ room` with `speed_ratio(e) ≥ 1`, by bisection, at most 64
+/// halvings), so that the lines cruise into the blend instead of slowing
+/// by a few ulps of speed just before it (a stream re-planning from such a
+/// pulse would have to reproduce it from a position known to round-off).
+fn snap_to_full_speed(best: f64, room: f64, speed_ratio: impl Fn(f64) -> f64) -> f64 {
+    let r = speed_ratio(best);
+    if r >= 1.0 || r < 1.0 - FIT_MIN_SHRINK || speed_ratio(room) < 1.0 {
+        return best;
+    }
+    let (mut lo, mut hi) = (best, room);
+    for _ in 0..64 {
+        let mid = 0.5 * (lo + hi);
+        if mid <= lo || mid >= hi {
+            break;
+        }
+        if speed_ratio(mid) >= 1.0 {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    hi
 }
 
 /// Time of one corner taken alone: from rest at the way point before, through
@@ -1137,6 +1187,7 @@ fn tightness_and_caps(
         let pinned = continuing && i == 1;
         let choice = match mode {
             _ if pinned => blend_at(eps),
+            CornerMode::Requested => blend_at(eps),
             CornerMode::Stop => None,
             CornerMode::Chosen if eps > 0.0 => {
                 let (l_in, l_out) = (prev.length, this.length);
@@ -1147,7 +1198,17 @@ fn tightness_and_caps(
                     None => f64::INFINITY,
                 };
                 let stop = corner_cost(options.shape, &lim_in, &lim_out, l_in, l_out, 0.0, 0.0);
-                let e = eps.min(best_tightness(room, cost));
+                // Found once per plan: it depends on neither the request nor
+                // the fit nor the rotation rounds.
+                let best = this.best.unwrap_or_else(|| {
+                    snap_to_full_speed(best_tightness(room, cost), room, |e| {
+                        blend_at(e).map_or(0.0, |(_, _, s)| s / cap)
+                    })
+                });
+                if let Some(slot) = plans.get_mut(i) {
+                    slot.best = Some(best);
+                }
+                let e = eps.min(best);
                 // Blend only where it beats stopping (ties: blend, the
                 // thesis's choice).
                 if cost(e) <= stop {
