@@ -1024,7 +1024,7 @@ fn best_tightness(room: f64, cost: impl Fn(f64) -> f64) -> f64 {
 /// pulse would have to reproduce it from a position known to round-off).
 fn snap_to_full_speed(best: f64, room: f64, speed_ratio: impl Fn(f64) -> f64) -> f64 {
     let r = speed_ratio(best);
-    if r >= 1.0 || r < 1.0 - FIT_MIN_SHRINK || speed_ratio(room) < 1.0 {
+    if !(1.0 - FIT_MIN_SHRINK..1.0).contains(&r) || speed_ratio(room) < 1.0 {
         return best;
     }
     let (mut lo, mut hi) = (best, room);
