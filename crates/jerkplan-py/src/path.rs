@@ -586,7 +586,11 @@ impl Path {
     /// blending and stopping at each corner.
     #[getter]
     fn corners(&self) -> Vec<&'static str> {
-        self.planned.plans().iter().map(|w| w.corner().name()).collect()
+        self.planned
+            .plans()
+            .iter()
+            .map(|w| w.corner().name())
+            .collect()
     }
 
     /// The pieces in time order, each a :class:`PathPiece`.

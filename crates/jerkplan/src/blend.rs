@@ -95,4 +95,20 @@ impl BlendShape {
         let by_j = sqrt(s * s * s * du * self.max_f3 / (4.0 * j_max));
         by_a.max(by_j)
     }
+
+    /// `[A, B]` of this blend's [`BlendShape::tightness_for`] at a turn
+    /// `du` under `a_max` and `j_max`: `ε(s) = max(A·s², B·s^1.5)` with
+    /// `A = du·max|f''|/(2 a_max)` (eq. 26) and `B = sqrt(du·max|f'''|/(4
+    /// j_max))` (eq. 28). The path planner keeps them per corner, so that a
+    /// blend's tightness can follow its planned speed without its geometry.
+    /// `[0, 0]` when `du = 0`.
+    pub(crate) fn need_coefficients(&self, du: f64, a_max: f64, j_max: f64) -> [f64; 2] {
+        if !(du > 0.0) {
+            return [0.0, 0.0];
+        }
+        [
+            du * self.max_f2 / (2.0 * a_max),
+            sqrt(du * self.max_f3 / (4.0 * j_max)),
+        ]
+    }
 }

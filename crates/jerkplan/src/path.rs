@@ -17,15 +17,18 @@ use crate::error::{Error, Field};
 use crate::limits::{acceleration_range, jerk_range, Limits, DERIVED_MAX, DERIVED_MIN};
 use crate::orientation::{plan_rotations, AngularState, Orientations, RotationPlan};
 use crate::segment::{
-    max_speed_within, plan_monotone, plan_segment, reachable_speed_towards, Case, Segment,
+    max_speed_within, monotone_duration, plan_monotone, plan_segment, ramp_distance,
+    reachable_speed_towards, Case, Segment,
 };
 use crate::shape::Shape;
-use libm::{fabs, sqrt};
+use libm::{cbrt, fabs, sqrt};
 
 // The path's tolerances, named (with why their values) in `tolerance` and
 // re-exported here where paths have always offered them.
+use crate::tolerance::{
+    BEST_SPEED_STEPS, CONTINUED_SPEED_RELATIVE, FIT_MIN_SHRINK, FIT_ROUND_UP, ROTATION_END_RELATIVE,
+};
 pub use crate::tolerance::{COLLINEAR_TOLERANCE, REVERSAL_TOLERANCE, SPEED_FLOOR_RELATIVE};
-use crate::tolerance::{CONTINUED_SPEED_RELATIVE, ROTATION_END_RELATIVE};
 
 /// Limits of a path: on the norms of v, a, j (Cartesian), or per axis (joint
 /// space).
@@ -267,9 +270,19 @@ pub struct WaypointPlan {
     pub(crate) chained: bool,
     /// What the path does here.
     pub(crate) corner: CornerChoice,
-    /// An upper bound on the effective tightness from [`fit_tightness`]:
-    /// the tightness the planned speed needs.
-    pub(crate) fit: Option<f64>,
+    /// A blend whose tightness follows its planned speed (issue 10): the
+    /// look-ahead gives it the smallest tightness that speed needs,
+    /// [`tightness_at`], up to `eps_max`.
+    pub(crate) flexible: bool,
+    /// The largest tightness of a flexible blend (its speed cap's).
+    pub(crate) eps_max: f64,
+    /// `need(v) = max(A·v², B·v^1.5)` of a flexible blend, `[A, B]` per
+    /// blend polynomial of [`blend_choices`] (the inverse of eqs. 26 and
+    /// 28, per axis the largest).
+    pub(crate) need: [[f64; 2]; 2],
+    /// The outgoing line's duration from rest to rest, once costed
+    /// ([`rest_time`]).
+    pub(crate) rest: Option<f64>,
     /// The corner's best tightness ([`best_tightness`]), once found.
     pub(crate) best: Option<f64>,
 }
@@ -543,7 +556,15 @@ fn plan<'a>(
     // most n rounds; in practice one or two (design §5 synchronisation).
     let mut duration = 0.0;
     for _ in 0..=n {
-        duration = plan_fastest(points, dim, limits, options, start_speed > 0.0, start_accel, plans)?;
+        duration = plan_fastest(
+            points,
+            dim,
+            limits,
+            options,
+            start_speed > 0.0,
+            start_accel,
+            plans,
+        )?;
         let Some(r) = rotations.as_deref() else { break };
         if !force_stops_for_rotations(plans, r, usize::from(carried.is_some())) {
             stretch_lines_for_rotations(plans, r, usize::from(carried.is_some()));
@@ -591,13 +612,15 @@ fn plan<'a>(
 
 /// The per-corner choice step (issue 10, item 1): plans the translation
 /// with each corner's own choice ([`CornerMode::Chosen`]: the faster of a
-/// blend at `min(requested, best)` tightness, fitted to its speed by
-/// [`fit_tightness`], and a stop) and with a stop at every corner, and
-/// keeps the faster (ties: the choices). Hence, by construction, never
-/// slower than stopping at every way point. Bounded work: at most three
-/// look-ahead passes and two line plans of O(n) each, and per corner
-/// [`CORNER_SEARCH_ITERATIONS`] + 3 costings of two segments each.
-/// Returns the duration.
+/// blend whose tightness follows its speed, up to the requested one, and a
+/// stop, [`tightness_and_caps`]) and costs it against a stop at every
+/// corner ([`stop_duration`]), and keeps the faster (ties: the choices).
+/// Hence, by construction, never slower than stopping at every way point.
+/// Bounded work, O(n): one costing pass of the stops (durations only), one
+/// look-ahead and one line plan for the choices, and per
+/// corner at most [`BEST_SPEED_STEPS`] + 1 tests of a speed
+/// ([`best_tightness`]) and four line durations ([`corner_cost`]); the stop
+/// plan itself only where it is the faster. Returns the duration.
 fn plan_fastest(
     points: &[f64],
     dim: usize,
@@ -608,99 +631,77 @@ fn plan_fastest(
     plans: &mut [WaypointPlan],
 ) -> Result<f64, Error> {
     let shape = options.shape;
-    let run = |mode: CornerMode, plans: &mut [WaypointPlan]| {
-        for w in plans.iter_mut() {
-            w.fit = None;
-        }
+    let prepare = |mode: CornerMode, plans: &mut [WaypointPlan]| {
         tightness_and_caps(points, dim, limits, options, continuing, mode, plans);
         look_ahead(shape, continuing, plans);
-        if mode == CornerMode::Chosen && fit_tightness(points, dim, limits, continuing, plans) {
-            tightness_and_caps(points, dim, limits, options, continuing, mode, plans);
-            look_ahead(shape, continuing, plans);
-        }
+    };
+    let run = |mode: CornerMode, plans: &mut [WaypointPlan]| {
+        prepare(mode, plans);
         plan_lines(shape, start_accel, plans).map(|()| layout(plans))
     };
-    let chosen = run(CornerMode::Chosen, plans);
-    // Without a blend every corner already stops or passes: nothing to
-    // compare.
-    if chosen.is_ok() && !plans.iter().any(|w| w.blend.is_some()) {
-        return chosen;
-    }
-    // A continued path may not be able to stop where it could blend (its
-    // start speed is fixed): then stopping is not an option.
-    match (chosen, run(CornerMode::Stop, plans)) {
-        (Ok(c), Ok(s)) if s < c => Ok(s),
-        (Ok(_), _) => run(CornerMode::Chosen, plans),
-        (Err(_), Ok(s)) => Ok(s),
+    // The stops' duration first (its speeds are overwritten below); `None`
+    // where a continued path cannot stop where it could blend (its start
+    // speed is fixed).
+    prepare(CornerMode::Stop, plans);
+    let stop = stop_duration(shape, start_accel, plans);
+    match (run(CornerMode::Chosen, plans), stop) {
+        (Ok(c), Some(s)) if s < c => match run(CornerMode::Stop, plans) {
+            // The costing and the plan sum the same durations in another
+            // order: at a near tie, the plan decides.
+            Ok(s) if s < c => Ok(s),
+            _ => run(CornerMode::Chosen, plans),
+        },
+        (Ok(c), _) => Ok(c),
+        (Err(e), Some(_)) => run(CornerMode::Stop, plans).map_err(|_| e),
         // A continued path starts at the arm's speed on a line planned for
         // the running plan's corners; where a new choice downstream asks
         // for a speed the first line can no longer reach, the thesis's rule
         // (which the stream planned with before) is the last resort.
-        (Err(e), Err(_)) if continuing => run(CornerMode::Requested, plans).map_err(|_| e),
-        (Err(e), Err(_)) => Err(e),
+        (Err(e), None) if continuing => run(CornerMode::Requested, plans).map_err(|_| e),
+        (Err(e), None) => Err(e),
     }
 }
 
-/// The smallest relative shortening of a blend's tightness that
-/// [`fit_tightness`] applies.
-pub const FIT_MIN_SHRINK: f64 = 1e-3;
-
-/// Where the look-ahead left a blended corner slower than its blend allows
-/// (the lines around it are too short to reach the blend's speed), the
-/// blend is longer than that speed needs: bounds its tightness by
-/// [`BlendShape::tightness_for`] the planned speed, which gives the lines
-/// the rest (at the same corner speed, since the cap at the fitted
-/// tightness is that speed). Returns whether any corner was bounded.
-fn fit_tightness(
-    points: &[f64],
-    dim: usize,
-    limits: &PathLimits<'_>,
-    continuing: bool,
-    plans: &mut [WaypointPlan],
-) -> bool {
-    let mut changed = false;
-    // A continued path's first corner is pinned (see tightness_and_caps).
-    for i in (1 + usize::from(continuing))..plans.len().saturating_sub(1) {
-        let Some(w) = plans.get(i).copied() else {
-            continue;
-        };
-        let Some(b) = w.blend else { continue };
-        if !(w.eps > 0.0 && w.speed > 0.0) {
-            continue;
+/// The duration [`plan_lines`] and [`layout`] would give the way points'
+/// current speeds and tightnesses, from line durations alone
+/// ([`monotone_duration`]; the first line from a moving start by its
+/// any-state plan): `None` where a line cannot be planned. Visits the same
+/// nodes and chains as [`plan_lines`].
+fn stop_duration(shape: Shape, a1: f64, plans: &mut [WaypointPlan]) -> Option<f64> {
+    let n = plans.len();
+    let mut t = 0.0;
+    let mut a = 0;
+    while a + 1 < n {
+        let b = next_node(plans, a);
+        let (len, l) = chain(plans, a, b);
+        let l = l?;
+        let w = *plans.get(a)?;
+        let next_speed = plans.get(b).map_or(0.0, |p| p.speed);
+        let from_rest = b == a + 1 && w.speed == 0.0 && next_speed == 0.0 && w.eps == 0.0;
+        if w.eps > 0.0 && w.speed > 0.0 {
+            t += 2.0 * w.eps / w.speed;
         }
-        let u1 = direction(points, dim, plans, i - 1);
-        let u2 = direction(points, dim, plans, i);
-        let need = match limits {
-            PathLimits::Norm(l) => {
-                let du = sqrt(u1.zip(u2).map(|(a, b)| (b - a) * (b - a)).sum::<f64>());
-                b.tightness_for(w.speed, du, l.max_acceleration(), l.max_jerk())
+        t += if a == 0 && a1 != 0.0 {
+            let seg = plan_segment(0.0, len, w.speed, next_speed, a1, &l, shape).ok()?;
+            if seg.case() == Case::Reverses {
+                return None;
             }
-            PathLimits::PerAxis(axes) => u1
-                .zip(u2)
-                .enumerate()
-                .map(|(k, (x, y))| {
-                    let am = axes.a.get(k).copied().unwrap_or(f64::INFINITY);
-                    let jm = axes.j.get(k).copied().unwrap_or(f64::INFINITY);
-                    b.tightness_for(w.speed, fabs(y - x), am, jm)
-                })
-                .fold(0.0, f64::max),
+            seg.duration()
+        } else {
+            // A whole line from rest to rest: the corners' costing shares it.
+            let d = if from_rest && plans.get(b).is_some_and(|p| p.eps == 0.0) {
+                rest_time(plans, a, shape)
+            } else {
+                monotone_duration(len, w.speed, next_speed, &l, shape)
+            };
+            if !d.is_finite() {
+                return None;
+            }
+            d
         };
-        // Only a real shrink (FIT_MIN_SHRINK): a tightness shortened by a
-        // hair leaves its lines a hair of extra room, which they spend on
-        // a pulse of a few ulps of speed just before the blend; a stream
-        // re-planning from that pulse's start would have to reproduce it
-        // from a position known only to round-off.
-        if need < w.eps * (1.0 - FIT_MIN_SHRINK) {
-            if let Some(slot) = plans.get_mut(i) {
-                // Rounded up, so that the cap at the fitted tightness is
-                // never an ulp below the planned speed (a stream re-plans
-                // from the arm's state with that cap as its target).
-                slot.fit = Some((need * (1.0 + 4.0 * f64::EPSILON)).min(w.eps));
-                changed = true;
-            }
-        }
+        a = b;
     }
-    changed
+    Some(t)
 }
 
 /// When the translation passes way point `i`: the middle of its blend, or
@@ -974,72 +975,140 @@ enum CornerMode {
     Stop,
 }
 
-/// Golden-section steps of the search for a corner's best tightness
-/// ([`best_tightness`]): the bracket shrinks to `0.618^14 ≈ 1.2e-3` of the
-/// corner's room.
-pub const CORNER_SEARCH_ITERATIONS: u32 = 14;
-
-/// The tightness in `(0, room]` that minimises `cost` (a corner's time
-/// taken alone, [`corner_cost`]), by golden-section search over the whole
-/// room: it depends on the geometry, the limits and the speed request only,
-/// not on the requested tightness, so `min(requested, best)` grows with the
-/// request and reaches the best and stays there. Exact for a cost that
-/// decreases then increases in `ε` (the blend gets faster with ε until the
-/// lines around it get too short); otherwise a local minimum. Bounded work:
-/// [`CORNER_SEARCH_ITERATIONS`] + 2 evaluations of `cost`.
-fn best_tightness(room: f64, cost: impl Fn(f64) -> f64) -> f64 {
-    const INV_PHI: f64 = 0.618_033_988_749_894_9;
-    let (mut lo, mut hi) = (0.0, room);
-    let (mut x1, mut x2) = (hi - INV_PHI * (hi - lo), lo + INV_PHI * (hi - lo));
-    let (mut f1, mut f2) = (cost(x1), cost(x2));
-    for _ in 0..CORNER_SEARCH_ITERATIONS {
-        if f1 <= f2 {
-            hi = x2;
-            (x2, f2) = (x1, f1);
-            x1 = hi - INV_PHI * (hi - lo);
-            f1 = cost(x1);
-        } else {
-            lo = x1;
-            (x1, f1) = (x2, f2);
-            x2 = lo + INV_PHI * (hi - lo);
-            f2 = cost(x2);
-        }
-    }
-    // The room itself is a candidate too (a cost still falling at the end
-    // of the bracket): the tightness the thesis would take there.
-    let (x, f) = if f1 <= f2 { (x1, f1) } else { (x2, f2) };
-    if cost(room) <= f {
-        room
+/// The smallest tightness at which one of a corner's blends allows speed
+/// `v` (`need = [[A, B]; 2]` per blend of [`blend_choices`],
+/// [`BlendShape::need_coefficients`]), and which blend that is (ties: the
+/// first, as the caps' choice).
+fn need_of(need: &[[f64; 2]; 2], v: f64) -> (f64, usize) {
+    let at = |[a, b]: [f64; 2]| (a * v * v).max(b * v * sqrt(v));
+    let (e0, e1) = (at(need[0]), at(need[1]));
+    if e1 < e0 {
+        (e1, 1)
     } else {
-        x
+        (e0, 0)
     }
 }
 
-/// A best tightness whose blend speed is within [`FIT_MIN_SHRINK`] of the
-/// lines' own speed limit sits on the cost's plateau just short of the
-/// tightness that reaches that limit: moved up to that tightness (the
-/// smallest `e ≤ room` with `speed_ratio(e) ≥ 1`, by bisection, at most 64
-/// halvings), so that the lines cruise into the blend instead of slowing
-/// by a few ulps of speed just before it (a stream re-planning from such a
-/// pulse would have to reproduce it from a position known to round-off).
-fn snap_to_full_speed(best: f64, room: f64, speed_ratio: impl Fn(f64) -> f64) -> f64 {
-    let r = speed_ratio(best);
-    if !(1.0 - FIT_MIN_SHRINK..1.0).contains(&r) || speed_ratio(room) < 1.0 {
-        return best;
+/// The tightness way point `w` blends with at speed `v`: its own for a
+/// fixed blend; for a flexible one (issue 10) the smallest its speed
+/// needs, [`need_of`] rounded up by [`FIT_ROUND_UP`] (so that the cap at it
+/// is never an ulp below `v`), or its largest when that is shorter by less
+/// than [`FIT_MIN_SHRINK`]. Never decreasing in `v`.
+fn tightness_at(w: &WaypointPlan, v: f64) -> f64 {
+    if !w.flexible {
+        return w.eps;
     }
-    let (mut lo, mut hi) = (best, room);
+    let need = need_of(&w.need, v).0 * (1.0 + FIT_ROUND_UP);
+    if need >= (1.0 - FIT_MIN_SHRINK) * w.eps_max {
+        w.eps_max
+    } else {
+        need
+    }
+}
+
+/// The highest speed `v ≤ cap` (from `w ≥ 0` at the line's other end)
+/// whose direct ramp fits in the line, `base − tightness_at(slot, v)` long
+/// (`base`: the line without this way point's blend). A fixed blend's
+/// tightness does not depend on `v`: the look-ahead's usual test
+/// ([`max_speed_within`]). A flexible one's shortens as `v` falls, which
+/// lengthens the line: the fitting speeds still form an interval (the ramp
+/// grows and the line shrinks with `v`), whose top is found by bisection
+/// from the speed that fits at the current tightness (at most 64 halvings,
+/// bounded work, as [`max_speed_within`]'s own).
+fn flexible_speed(
+    l: &Limits,
+    shape: Shape,
+    w: f64,
+    cap: f64,
+    base: f64,
+    slot: &WaypointPlan,
+) -> f64 {
+    let fixed = max_speed_within(l, shape, w, cap, (base - slot.eps).max(0.0)).min(cap);
+    if !slot.flexible || fixed >= cap {
+        return fixed;
+    }
+    // Without the segment planner's slack (DISTANCE_RELATIVE): the line's
+    // length is summed again in another order when it is planned.
+    let fits = |v: f64| ramp_distance(l, shape, w, v) <= base - tightness_at(slot, v);
+    let (mut lo, mut hi) = (fixed, cap);
     for _ in 0..64 {
         let mid = 0.5 * (lo + hi);
         if mid <= lo || mid >= hi {
             break;
         }
-        if speed_ratio(mid) >= 1.0 {
-            hi = mid;
-        } else {
+        if fits(mid) {
             lo = mid;
+        } else {
+            hi = mid;
         }
     }
-    hi
+    lo
+}
+
+/// A corner's best tightness (issue 10, item 1): the tightness of the
+/// fastest blend the corner can reach taken alone, between stops at the
+/// way points before and after it. That is the highest speed `v ≤ cap`
+/// whose blend fits, `need(v) ≤ room`, and which the two lines can reach
+/// from and down to rest beside it, `dist_in(v) ≤ len_in − need(v)` and
+/// `dist_out(v) ≤ len_out − need(v)` (`need`: the smallest tightness that
+/// allows `v`, the inverse of eqs. 26 and 28; `dist`: the ramp distance of
+/// design §3); `need` of it. Each side of those tests grows with `v`, so
+/// the speeds that pass form an interval `[0, v*]`: `cap` itself when it
+/// passes (one test: the lines then cruise into the blend at the lines'
+/// own speed, no pulse before it), else `v*` by bisection to
+/// `2^-BEST_SPEED_STEPS` of `cap`, from below. A larger tightness only
+/// lowers the speed the lines reach there and lengthens the blend, so the
+/// best depends on the geometry, the limits and the speed request only,
+/// not on the requested tightness: `min(requested, best)` grows with the
+/// request (monotone), reaches the best and stays there. Bounded work:
+/// at most [`BEST_SPEED_STEPS`] + 1 tests, each a few square roots.
+fn best_tightness(
+    cap: f64,
+    room: f64,
+    need: impl Fn(f64) -> f64,
+    fits: impl Fn(f64, f64) -> bool,
+) -> f64 {
+    let passes = |v: f64| {
+        let e = need(v);
+        e <= room && fits(v, e)
+    };
+    if !(cap > 0.0) {
+        return 0.0;
+    }
+    if passes(cap) {
+        return need(cap);
+    }
+    let (mut lo, mut hi) = (0.0, cap);
+    for _ in 0..BEST_SPEED_STEPS {
+        let mid = 0.5 * (lo + hi);
+        if passes(mid) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    if lo > 0.0 {
+        need(lo)
+    } else {
+        0.0
+    }
+}
+
+/// Line `i`'s duration from rest to rest over its whole length (a stop at
+/// both of its way points, [`monotone_duration`]), costed once per plan:
+/// both corners beside it and the stop plan's costing use it.
+fn rest_time(plans: &mut [WaypointPlan], i: usize, shape: Shape) -> f64 {
+    let Some(w) = plans.get_mut(i) else {
+        return f64::INFINITY;
+    };
+    if let Some(t) = w.rest {
+        return t;
+    }
+    let t = w.limits.map_or(f64::INFINITY, |l| {
+        monotone_duration(w.length, 0.0, 0.0, &l, shape)
+    });
+    w.rest = Some(t);
+    t
 }
 
 /// Time of one corner taken alone: from rest at the way point before, through
@@ -1047,7 +1116,8 @@ fn snap_to_full_speed(best: f64, room: f64, speed_ratio: impl Fn(f64) -> f64) ->
 /// to rest at the way point after (the neighbours' own choices are not
 /// known yet, so each corner is costed between stops). The speed is first
 /// lowered to what the two lines can reach from and to rest (design §5
-/// look-ahead).
+/// look-ahead). Line durations only ([`monotone_duration`]): no profile is
+/// built.
 #[allow(clippy::too_many_arguments)]
 fn corner_cost(
     shape: Shape,
@@ -1069,11 +1139,10 @@ fn corner_cost(
     if eps > 0.0 && !(s > 0.0) {
         return f64::INFINITY;
     }
-    let line = |l: f64, v1: f64, v2: f64, lim: &Limits| {
-        plan_monotone(0.0, l, v1, v2, lim, shape).map_or(f64::INFINITY, |g| g.duration())
-    };
     let blend = if eps > 0.0 { 2.0 * eps / s } else { 0.0 };
-    line(l1, 0.0, s, lim_in) + blend + line(l2, s, 0.0, lim_out)
+    monotone_duration(l1, 0.0, s, lim_in, shape)
+        + blend
+        + monotone_duration(l2, s, 0.0, lim_out, shape)
 }
 
 /// Effective tightness, blend and speed cap of every interior way point,
@@ -1101,6 +1170,7 @@ fn tightness_and_caps(
         if let Some(slot) = plans.get_mut(i) {
             slot.blend = None;
             slot.chained = false;
+            slot.flexible = false;
         }
         let u1 = direction(points, dim, plans, i - 1);
         let u2 = direction(points, dim, plans, i);
@@ -1126,7 +1196,6 @@ fn tightness_and_caps(
             0.5 * prev.length
         };
         let room = before.min(0.5 * this.length);
-        let requested_eps = requested_eps.min(this.fit.unwrap_or(f64::INFINITY));
         let mut eps = requested_eps.min(room);
         if su <= 2.0 * REVERSAL_TOLERANCE || this.force_stop {
             eps = 0.0;
@@ -1191,28 +1260,66 @@ fn tightness_and_caps(
             CornerMode::Stop => None,
             CornerMode::Chosen if eps > 0.0 => {
                 let (l_in, l_out) = (prev.length, this.length);
-                let cost = |e: f64| match blend_at(e) {
-                    Some((e, _, s)) => {
-                        corner_cost(options.shape, &lim_in, &lim_out, l_in, l_out, e, s)
+                let coefficients = |b: &BlendShape| match limits {
+                    PathLimits::Norm(l) => {
+                        b.need_coefficients(du, l.max_acceleration(), l.max_jerk())
                     }
-                    None => f64::INFINITY,
+                    PathLimits::PerAxis(axes) => u1.clone().zip(u2.clone()).enumerate().fold(
+                        [0.0, 0.0],
+                        |[p, q]: [f64; 2], (k, (x, y))| {
+                            let am = axes.a.get(k).copied().unwrap_or(f64::INFINITY);
+                            let jm = axes.j.get(k).copied().unwrap_or(f64::INFINITY);
+                            let [pk, qk] = b.need_coefficients(fabs(y - x), am, jm);
+                            [p.max(pk), q.max(qk)]
+                        },
+                    ),
                 };
-                let stop = corner_cost(options.shape, &lim_in, &lim_out, l_in, l_out, 0.0, 0.0);
+                let choices = blend_choices(options.shape);
+                let need = [choices.first(), choices.last()]
+                    .map(|b| b.map_or([f64::INFINITY; 2], coefficients));
+                let fits = |v: f64, e: f64| {
+                    ramp_distance(&lim_in, options.shape, 0.0, v) <= l_in - e
+                        && ramp_distance(&lim_out, options.shape, v, 0.0) <= l_out - e
+                };
                 // Found once per plan: it depends on neither the request nor
-                // the fit nor the rotation rounds.
-                let best = this.best.unwrap_or_else(|| {
-                    snap_to_full_speed(best_tightness(room, cost), room, |e| {
-                        blend_at(e).map_or(0.0, |(_, _, s)| s / cap)
-                    })
+                // the rotation rounds.
+                let best = this
+                    .best
+                    .unwrap_or_else(|| best_tightness(cap, room, |v| need_of(&need, v).0, fits));
+                let stop =
+                    rest_time(plans, i - 1, options.shape) + rest_time(plans, i, options.shape);
+                // The caps of eqs. 26 and 28 from the same coefficients: one
+                // root of each kind per blend polynomial instead of one per
+                // axis (`ε/A` and `ε/B` overflow only for caps above any
+                // usable speed, as `BlendShape::speed_cap` guards).
+                let blend_at = |e: f64| {
+                    let mut top: Option<(BlendShape, f64)> = None;
+                    for (b, [pa, pb]) in choices.iter().zip(need) {
+                        let r = cbrt(e / pb);
+                        let c = sqrt(e / pa).min(r * r);
+                        if top.is_none_or(|(_, tc)| c > tc) {
+                            top = Some((*b, c));
+                        }
+                    }
+                    top.map(|(b, c)| (e, b, cap.min(c)))
+                        .filter(|(e, _, c)| *e > 0.0 && *c > floor)
+                };
+                // Blend where, taken alone at its best tightness, the corner
+                // is faster blended than stopped (ties: blend, the thesis's
+                // choice): a choice that does not depend on the request.
+                // Then with the requested tightness as its largest, the
+                // look-ahead shortening it to what its speed needs.
+                let blend = blend_at(room.min(best)).is_some_and(|(e, _, s)| {
+                    corner_cost(options.shape, &lim_in, &lim_out, l_in, l_out, e, s) <= stop
                 });
                 if let Some(slot) = plans.get_mut(i) {
                     slot.best = Some(best);
+                    slot.flexible = blend;
+                    slot.eps_max = eps;
+                    slot.need = need;
                 }
-                let e = eps.min(best);
-                // Blend only where it beats stopping (ties: blend, the
-                // thesis's choice).
-                if cost(e) <= stop {
-                    blend_at(e)
+                if blend {
+                    blend_at(eps)
                 } else {
                     None
                 }
@@ -1302,7 +1409,10 @@ fn look_ahead(shape: Shape, fixed_start: bool, plans: &mut [WaypointPlan]) {
             continue;
         };
         if let Some(slot) = plans.get_mut(a) {
-            slot.speed = max_speed_within(&l, shape, next, slot.speed, len).min(slot.speed);
+            // A flexible blend's tightness follows the speed (issue 10):
+            // the line without it is `len + ε`.
+            slot.speed = flexible_speed(&l, shape, next, slot.speed, len + slot.eps, slot);
+            slot.eps = tightness_at(slot, slot.speed);
         }
         b = a;
     }
@@ -1316,22 +1426,28 @@ fn look_ahead(shape: Shape, fixed_start: bool, plans: &mut [WaypointPlan]) {
                     // The backward pass could not lower the fixed start, so
                     // the first line may have to slow down more than it can:
                     // then blend at the highest lower speed it can reach.
-                    reachable_speed_towards(&l, shape, here, slot.speed, len)
+                    reachable_speed_towards(&l, shape, here, slot.speed, len).min(slot.speed)
                 } else {
-                    max_speed_within(&l, shape, here, slot.speed, len)
-                }
-                .min(slot.speed);
+                    flexible_speed(&l, shape, here, slot.speed, len + slot.eps, slot)
+                };
+                slot.eps = tightness_at(slot, slot.speed);
             }
         }
         a = b;
     }
     // A blend at zero speed would take forever: stop at the corner instead
-    // (a larger straight piece only makes the speeds more feasible).
+    // (a larger straight piece only makes the speeds more feasible). A
+    // flexible blend takes the polynomial that needs the least tightness
+    // at its speed.
     for slot in plans.iter_mut() {
         if slot.speed <= 0.0 && !slot.chained {
             slot.speed = 0.0;
             slot.eps = 0.0;
             slot.blend = None;
+            slot.flexible = false;
+        } else if slot.flexible && slot.eps < slot.eps_max {
+            let k = need_of(&slot.need, slot.speed).1;
+            slot.blend = blend_choices(shape).get(k).or(slot.blend.as_ref()).copied();
         }
     }
 }

@@ -865,6 +865,61 @@ fn kinematics(limits: &Limits, shape: Shape) -> RampKinematics {
     )
 }
 
+/// The distance of the direct ramp between speeds `va, vb ≥ 0` under
+/// `limits` and `shape` (design §3: `(va + vb)/2 · duration`): what a
+/// corner's line must have room for to reach a blend's speed from rest.
+pub(crate) fn ramp_distance(limits: &Limits, shape: Shape, va: f64, vb: f64) -> f64 {
+    kinematics(limits, shape).distance(va, vb)
+}
+
+/// The duration [`plan_monotone`] gives a line of `length ≥ 0` from speed
+/// `u1 ≥ 0` to `u2 ≥ 0`, without building its profile (the same peak
+/// velocity, design §4: `vmax` if both ramps fit, else the root of `S = D`
+/// by [`peak::solve`]; a cruise at the peak for the rest): the path
+/// planner's per-corner costing (issue 10) needs only durations, and the
+/// pieces are most of a plan's cost. `f64::INFINITY` where
+/// [`plan_monotone`] would refuse (a speed above the usable limit, a ramp
+/// that does not fit). Agrees with the planned segment's duration to
+/// round-off (the segment sums its pieces).
+pub(crate) fn monotone_duration(
+    length: f64,
+    u1: f64,
+    u2: f64,
+    limits: &Limits,
+    shape: Shape,
+) -> f64 {
+    let v_usable = shape.usable_max_velocity(limits);
+    if !(length >= 0.0 && length.is_finite() && u1 >= 0.0 && u2 >= 0.0)
+        || u1 > v_usable
+        || u2 > v_usable
+    {
+        return f64::INFINITY;
+    }
+    let k = kinematics(limits, shape);
+    let direct = k.distance(u1, u2);
+    if !(direct <= length * (1.0 + DISTANCE_RELATIVE)) || !(k.dv_min > 0.0) {
+        return f64::INFINITY;
+    }
+    let v_lo = u1.max(u2);
+    let at_vmax = k.distance(u1, v_usable) + k.distance(v_usable, u2);
+    let (v_peak, w1, w2, s_peak) = if at_vmax <= length {
+        (v_usable, v_usable - u1, v_usable - u2, at_vmax)
+    } else if direct >= length {
+        (v_lo, v_lo - u1, v_lo - u2, direct)
+    } else {
+        let pk = peak::solve(&k, u1, u2, v_usable, length, direct);
+        let (w_hi, w_lo) = (pk.x * pk.x, pk.x * pk.x + (v_lo - u1.min(u2)));
+        let (w1, w2) = if u1 >= u2 { (w_hi, w_lo) } else { (w_lo, w_hi) };
+        (v_lo + w_hi, w1, w2, pk.distance)
+    };
+    let t_cruise = if v_peak > 0.0 {
+        (length - s_peak).max(0.0) / v_peak
+    } else {
+        0.0
+    };
+    k.duration(w1) + k.duration(w2) + t_cruise
+}
+
 /// The highest speed `v ∈ [w, cap]` whose direct ramp to (or from) `w`
 /// fits in `length` under `limits` and `shape`: the feasibility test the
 /// path planner's look-ahead passes use (design §5). The ramp distance is

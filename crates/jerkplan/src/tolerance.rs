@@ -192,3 +192,27 @@ pub const DERIVED_MAX: f64 = 1e100;
 /// `fuzz/`), so a full mantissa of headroom above the subnormals,
 /// `MIN_POSITIVE / EPSILON` (about 1e-292).
 pub const LIMIT_NORMAL_MIN: f64 = f64::MIN_POSITIVE / f64::EPSILON;
+
+// ---- Corners (issue 10: the per-corner choice of design §5) ----------------
+
+/// The smallest relative shortening of a blend's tightness that the fit to
+/// its planned speed applies: a tightness shortened by a hair leaves its
+/// lines a hair of extra room, which they spend on a pulse of a few ulps of
+/// speed just before the blend; a stream re-planning from that pulse's
+/// start would have to reproduce it from a position known only to
+/// round-off. 1e-3 of a blend's length is far above round-off and costs at
+/// most that fraction of the blend's time.
+pub const FIT_MIN_SHRINK: f64 = 1e-3;
+
+/// A fitted tightness is rounded up by this many ulps, so that the speed
+/// cap at it (a square or cube root of it) is never an ulp below the
+/// planned speed (a stream re-plans from the arm's state with that cap as
+/// its target).
+pub const FIT_ROUND_UP: f64 = 4.0 * f64::EPSILON;
+
+/// Halvings of the bisection for a corner's best speed (the path module's
+/// best tightness): the speed found is within `2^-12 ≈ 2.4e-4` of the
+/// corner's speed cap below the exact one, so its blend is at most that
+/// fraction slower than the fastest between stops; more halvings cost more
+/// than they save.
+pub const BEST_SPEED_STEPS: u32 = 12;

@@ -242,25 +242,15 @@ fn thesis_5_2_path_is_faster_blended() {
         check_path(&stop, &pts, &lim, shape, 400);
         assert!(blended.duration() < stop.duration(), "{shape:?}");
         let blends = |p: &Path| p.pieces().filter(|x| x.kind == PieceKind::Blend).count();
-        // Sine and smooth keep the thesis's three blends at ε = 10; with
-        // constant-jerk ramps stopping at p2 and p4 is faster (2.7281 s
-        // against 2.7424 s for three blends), so the planner stops there.
-        let expect: [f64; 3] = match shape {
-            Shape::ConstantJerk => [0.0, 10.0, 0.0],
-            _ => [10.0; 3],
-        };
-        let blended_count = expect.iter().filter(|e| **e > 0.0).count();
-        assert_eq!((blends(&blended), blends(&stop)), (blended_count, 0));
+        // Every shape keeps the thesis's three blends at ε = 10 (each
+        // corner, taken alone at its best tightness, blends faster than it
+        // stops).
+        assert_eq!((blends(&blended), blends(&stop)), (3, 0));
         for i in 1..4 {
             let w = blended.waypoint(i).unwrap();
-            assert_eq!(w.effective_tightness(), expect[i - 1]);
-            assert_eq!(w.speed() > 0.0, expect[i - 1] > 0.0);
-            let c = if expect[i - 1] > 0.0 {
-                CornerChoice::Blend
-            } else {
-                CornerChoice::Stop
-            };
-            assert_eq!(w.corner(), c);
+            assert_eq!(w.effective_tightness(), 10.0);
+            assert!(w.speed() > 0.0);
+            assert_eq!(w.corner(), CornerChoice::Blend);
             assert_eq!(stop.waypoint(i).unwrap().speed(), 0.0);
             assert_eq!(stop.waypoint(i).unwrap().corner(), CornerChoice::Stop);
         }
