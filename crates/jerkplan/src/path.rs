@@ -17,7 +17,7 @@ use crate::error::{Error, Field};
 use crate::limits::{acceleration_range, jerk_range, Limits, DERIVED_MAX, DERIVED_MIN};
 use crate::orientation::{plan_rotations, AngularState, Orientations, RotationPlan};
 use crate::segment::{
-    max_speed_within, monotone_duration, plan_monotone, plan_segment, ramp_distance,
+    max_speed_within, monotone_duration, plan_monotone, plan_segment, ramp_kinematics,
     reachable_speed_towards, Case, Segment,
 };
 use crate::shape::Shape;
@@ -632,33 +632,78 @@ fn plan_fastest(
 ) -> Result<f64, Error> {
     let shape = options.shape;
     let prepare = |mode: CornerMode, plans: &mut [WaypointPlan]| {
-        tightness_and_caps(points, dim, limits, options, continuing, mode, plans);
+        let collinear = tightness_and_caps(points, dim, limits, options, continuing, mode, plans);
         look_ahead(shape, continuing, plans);
+        collinear
     };
     let run = |mode: CornerMode, plans: &mut [WaypointPlan]| {
-        prepare(mode, plans);
-        plan_lines(shape, start_accel, plans).map(|()| layout(plans))
+        let collinear = prepare(mode, plans);
+        plan_lines(shape, start_accel, plans).map(|()| (layout(plans), collinear))
     };
-    // The stops' duration first (its speeds are overwritten below); `None`
-    // where a continued path cannot stop where it could blend (its start
-    // speed is fixed).
-    prepare(CornerMode::Stop, plans);
-    let stop = stop_duration(shape, start_accel, plans);
-    match (run(CornerMode::Chosen, plans), stop) {
-        (Ok(c), Some(s)) if s < c => match run(CornerMode::Stop, plans) {
-            // The costing and the plan sum the same durations in another
-            // order: at a near tie, the plan decides.
-            Ok(s) if s < c => Ok(s),
-            _ => run(CornerMode::Chosen, plans),
-        },
+    // A path from rest with no collinear way point stops at every interior
+    // way point in the stop plan: its duration is the sum of the lines'
+    // rest-to-rest durations, which the corners' choice costs anyway.
+    // Otherwise (a continued path, which may not be able to stop where it
+    // could blend: `None`; collinear passes; chains) the stop plan's own
+    // speeds are costed, [`stop_duration`], before the choice is planned.
+    let simple = !continuing && start_accel == 0.0;
+    let early_stop = if simple {
+        None
+    } else {
+        prepare(CornerMode::Stop, plans);
+        Some(stop_duration(shape, start_accel, plans))
+    };
+    let chosen = run(CornerMode::Chosen, plans);
+    let stop = match (early_stop, &chosen) {
+        (Some(s), _) => s,
+        (None, Ok((_, false))) => {
+            let mut t = 0.0;
+            for i in 0..plans.len().saturating_sub(1) {
+                t += rest_time(plans, i, shape);
+            }
+            t.is_finite().then_some(t)
+        }
+        // Collinear passes, or no plan to keep: the stop plan's own costing.
+        (None, _) => {
+            prepare(CornerMode::Stop, plans);
+            let s = stop_duration(shape, start_accel, plans);
+            if chosen.is_ok() && s.is_some() {
+                // Restores the choice's plan for the comparison below.
+                return match run(CornerMode::Chosen, plans) {
+                    Ok((c, _)) if s.is_some_and(|s| s < c) => keep_stop(c, &run, plans),
+                    other => other.map(|(c, _)| c),
+                };
+            }
+            s
+        }
+    };
+    match (chosen.map(|(c, _)| c), stop) {
+        (Ok(c), Some(s)) if s < c => keep_stop(c, &run, plans),
         (Ok(c), _) => Ok(c),
-        (Err(e), Some(_)) => run(CornerMode::Stop, plans).map_err(|_| e),
+        (Err(e), Some(_)) => run(CornerMode::Stop, plans).map(|(s, _)| s).map_err(|_| e),
         // A continued path starts at the arm's speed on a line planned for
         // the running plan's corners; where a new choice downstream asks
         // for a speed the first line can no longer reach, the thesis's rule
         // (which the stream planned with before) is the last resort.
-        (Err(e), None) if continuing => run(CornerMode::Requested, plans).map_err(|_| e),
+        (Err(e), None) if continuing => run(CornerMode::Requested, plans)
+            .map(|(d, _)| d)
+            .map_err(|_| e),
         (Err(e), None) => Err(e),
+    }
+}
+
+/// Plans the stop at every corner where its costing beat the choice's
+/// duration `chosen`; the costing and the plan sum the same durations in
+/// another order, so at a near tie the plan decides (and the choice is
+/// planned again).
+fn keep_stop(
+    chosen: f64,
+    run: &impl Fn(CornerMode, &mut [WaypointPlan]) -> Result<(f64, bool), Error>,
+    plans: &mut [WaypointPlan],
+) -> Result<f64, Error> {
+    match run(CornerMode::Stop, plans) {
+        Ok((s, _)) if s < chosen => Ok(s),
+        _ => run(CornerMode::Chosen, plans).map(|(c, _)| c),
     }
 }
 
@@ -1029,7 +1074,8 @@ fn flexible_speed(
     }
     // Without the segment planner's slack (DISTANCE_RELATIVE): the line's
     // length is summed again in another order when it is planned.
-    let fits = |v: f64| ramp_distance(l, shape, w, v) <= base - tightness_at(slot, v);
+    let k = ramp_kinematics(l, shape);
+    let fits = |v: f64| k.distance(w, v) <= base - tightness_at(slot, v);
     let (mut lo, mut hi) = (fixed, cap);
     for _ in 0..64 {
         let mid = 0.5 * (lo + hi);
@@ -1146,7 +1192,8 @@ fn corner_cost(
 }
 
 /// Effective tightness, blend and speed cap of every interior way point,
-/// and which collinear way points are chained.
+/// and which collinear way points are chained. Returns whether any way
+/// point is collinear (passed straight, in every mode).
 fn tightness_and_caps(
     points: &[f64],
     dim: usize,
@@ -1155,8 +1202,9 @@ fn tightness_and_caps(
     continuing: bool,
     mode: CornerMode,
     plans: &mut [WaypointPlan],
-) {
+) -> bool {
     let n = plans.len();
+    let mut collinear = false;
     for i in 1..n.saturating_sub(1) {
         let get =
             |s: Option<&[f64]>, default: f64| s.and_then(|s| s.get(i).copied()).unwrap_or(default);
@@ -1220,6 +1268,7 @@ fn tightness_and_caps(
                 slot.speed = if cap > floor { cap } else { 0.0 };
                 slot.chained = requested_speed >= usable;
             }
+            collinear = true;
             continue;
         }
         let blend_cap = |blend: &BlendShape, eps: f64| match limits {
@@ -1277,9 +1326,12 @@ fn tightness_and_caps(
                 let choices = blend_choices(options.shape);
                 let need = [choices.first(), choices.last()]
                     .map(|b| b.map_or([f64::INFINITY; 2], coefficients));
+                let (k_in, k_out) = (
+                    ramp_kinematics(&lim_in, options.shape),
+                    ramp_kinematics(&lim_out, options.shape),
+                );
                 let fits = |v: f64, e: f64| {
-                    ramp_distance(&lim_in, options.shape, 0.0, v) <= l_in - e
-                        && ramp_distance(&lim_out, options.shape, v, 0.0) <= l_out - e
+                    k_in.distance(0.0, v) <= l_in - e && k_out.distance(v, 0.0) <= l_out - e
                 };
                 // Found once per plan: it depends on neither the request nor
                 // the rotation rounds.
@@ -1344,6 +1396,7 @@ fn tightness_and_caps(
             slot.speed = cap.max(0.0);
         }
     }
+    collinear
 }
 
 /// Length of straight piece `i` between the blends at its two ends.

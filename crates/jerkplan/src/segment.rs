@@ -865,11 +865,12 @@ fn kinematics(limits: &Limits, shape: Shape) -> RampKinematics {
     )
 }
 
-/// The distance of the direct ramp between speeds `va, vb ≥ 0` under
-/// `limits` and `shape` (design §3: `(va + vb)/2 · duration`): what a
-/// corner's line must have room for to reach a blend's speed from rest.
-pub(crate) fn ramp_distance(limits: &Limits, shape: Shape, va: f64, vb: f64) -> f64 {
-    kinematics(limits, shape).distance(va, vb)
+/// The ramp kinematics `shape` plans with under `limits`, for the path
+/// planner's tests of the direct ramp between two speeds (design §3:
+/// distance `(va + vb)/2 · duration`): what a corner's line must have room
+/// for to reach a blend's speed.
+pub(crate) fn ramp_kinematics(limits: &Limits, shape: Shape) -> RampKinematics {
+    kinematics(limits, shape)
 }
 
 /// The duration [`plan_monotone`] gives a line of `length ≥ 0` from speed
