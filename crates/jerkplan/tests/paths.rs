@@ -686,10 +686,9 @@ fn duration_of(pts: &[f64], dim: usize, lim: &PathLimits, shape: Shape, tightnes
         .duration()
 }
 
-/// The thesis §5.2 path at tightness 0..30: never slower than stopping at
-/// every way point, not longer for a larger tightness, and at tightness 10
-/// the thesis's blends (ε = 10 at every corner) unless a faster choice
-/// exists. Prints the sweep (`--nocapture`).
+/// The thesis §5.2 path at tightness 0..30 in steps of 0.5, every shape:
+/// never slower than stopping at every way point and not longer for a
+/// larger tightness. Prints the sweep (`--nocapture`).
 #[test]
 fn thesis_5_2_sweep_is_monotone_and_never_slower_than_stopping() {
     let (pts, lim) = thesis_52();
@@ -733,14 +732,16 @@ fn thesis_5_2_sweep_is_monotone_and_never_slower_than_stopping() {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: cases(1500), ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: cases(1000), ..ProptestConfig::default() })]
 
-    /// Random 2-D..7-D paths (norm and per-axis limits, all three shapes)
+    /// Random 2-D..7-D paths (norm and per-axis limits), for every shape,
     /// at two tightnesses `t1 < t2`: neither is slower than stopping at
     /// every way point (guaranteed by construction, to
-    /// [`DURATION_ROUND_OFF`]), and both keep every design §7 promise.
-    /// Monotonicity in the tightness is measured, not guaranteed: see
-    /// `larger_tightness_is_longer_only_rarely_and_slightly`.
+    /// [`DURATION_ROUND_OFF`]), the larger is not longer than the smaller
+    /// by more than [`MONOTONE_BOUND`] (measured: see
+    /// `larger_tightness_is_never_longer_measured`), every way point's
+    /// choice is reported as what it is, and every plan keeps every
+    /// design §7 promise.
     #[test]
     fn tightness_is_never_slower_than_stopping(
         r in random_path(),
@@ -762,48 +763,56 @@ proptest! {
         } else {
             PathLimits::Norm(Limits::new(v[0], a[0], j[0]).unwrap())
         };
-        let mut durations = [0.0; 3];
-        for (d, tight) in durations.iter_mut().zip([0.0, t1, t2]) {
-            let mut slots = vec![WaypointPlan::default(); n];
-            let opts = PathOptions { tightness: tight, shape: r.shape, ..Default::default() };
-            let path = match plan_path(pts, dim, &lim, &opts, &mut slots) {
-                Ok(p) => p,
-                Err(Error::RepeatedWaypoint { .. }) => return Ok(()),
-                Err(e) => return Err(TestCaseError::fail(format!("{e}"))),
-            };
-            check_path(&path, pts, &lim, r.shape, 16);
-            for i in 0..n {
-                let w = path.waypoint(i).unwrap();
-                let expect = if w.effective_tightness() > 0.0 {
-                    CornerChoice::Blend
-                } else if w.speed() > 0.0 {
-                    CornerChoice::Pass
-                } else {
-                    CornerChoice::Stop
+        for shape in Shape::ALL {
+            let mut durations = [0.0; 3];
+            for (d, tight) in durations.iter_mut().zip([0.0, t1, t2]) {
+                let mut slots = vec![WaypointPlan::default(); n];
+                let opts = PathOptions { tightness: tight, shape, ..Default::default() };
+                let path = match plan_path(pts, dim, &lim, &opts, &mut slots) {
+                    Ok(p) => p,
+                    Err(Error::RepeatedWaypoint { .. }) => return Ok(()),
+                    Err(e) => return Err(TestCaseError::fail(format!("{e}"))),
                 };
-                prop_assert_eq!(w.corner(), expect);
+                check_path(&path, pts, &lim, shape, 16);
+                for i in 0..n {
+                    let w = path.waypoint(i).unwrap();
+                    let expect = if w.effective_tightness() > 0.0 {
+                        CornerChoice::Blend
+                    } else if w.speed() > 0.0 {
+                        CornerChoice::Pass
+                    } else {
+                        CornerChoice::Stop
+                    };
+                    prop_assert_eq!(w.corner(), expect);
+                }
+                *d = path.duration();
             }
-            *d = path.duration();
+            let [stop, d1, d2] = durations;
+            let slack = 1.0 + DURATION_ROUND_OFF;
+            prop_assert!(d1 <= stop * slack, "{shape:?} t1 = {t1}: {d1} > stop {stop}");
+            prop_assert!(d2 <= stop * slack, "{shape:?} t2 = {t2}: {d2} > stop {stop}");
+            prop_assert!(d2 <= d1 * MONOTONE_BOUND, "{shape:?} {t1} < {t2}: {d1} < {d2}");
         }
-        let [stop, d1, d2] = durations;
-        let slack = 1.0 + DURATION_ROUND_OFF;
-        prop_assert!(d1 <= stop * slack, "t1 = {t1}: {d1} > stop {stop}");
-        prop_assert!(d2 <= stop * slack, "t2 = {t2}: {d2} > stop {stop}");
     }
 }
 
+/// The most a larger tightness has been measured to lengthen a path:
+/// `larger_tightness_is_never_longer_measured` found 1.0012 at worst over
+/// 100,000 seeded pairs (3 of them longer at all).
+const MONOTONE_BOUND: f64 = 1.002;
+
 /// Monotonicity in the tightness, measured over seeded random 2-D..7-D
 /// paths (3..8 way points, both limit kinds, all shapes, tightness pairs
-/// `t1 < t2` up to the extent): the planner's per-corner choice makes each
-/// corner's tightness `min(t, best)` with a best that does not depend on
-/// `t`, but corners share lines, so the path's duration is not monotone by
-/// construction. Asserts the measured bounds (at most 1 % of the pairs
-/// longer at `t2`, by at most 5 %; measured 23 of 4,000 and 3.8 % with the
-/// default seed, against 1,470 of 4,000 and 40 % with the thesis's rule of
-/// blending every corner at the requested tightness) and prints them.
-/// `JERKPLAN_PATH_CASES` sets the number of pairs.
+/// `t1 < t2` up to the extent). Each corner's choice (blend or stop) does
+/// not depend on the request and a blend's largest tightness grows with
+/// it, so the speeds the look-ahead may choose only grow; but corners
+/// share lines and a higher speed is not always a shorter time, so the
+/// path's duration is monotone by measurement, not by construction.
+/// Asserts the measured bounds (at most one pair in 10,000 longer at `t2`,
+/// by at most [`MONOTONE_BOUND`]) and prints them. `JERKPLAN_PATH_CASES`
+/// sets the number of pairs (default 20,000).
 #[test]
-fn larger_tightness_is_longer_only_rarely_and_slightly() {
+fn larger_tightness_is_never_longer_measured() {
     struct Rng(u64);
     impl Rng {
         fn unit(&mut self) -> f64 {
@@ -816,7 +825,7 @@ fn larger_tightness_is_longer_only_rarely_and_slightly() {
     }
     let mut r = Rng(0x9E37_79B9_7F4A_7C15);
     let (mut longer, mut worst, mut total) = (0usize, 1.0f64, 0usize);
-    for _ in 0..cases(4000) {
+    for _ in 0..cases(20_000) {
         let dim = 2 + (r.unit() * 6.0) as usize;
         let n = 3 + (r.unit() * 6.0) as usize;
         let pts: Vec<f64> = (0..n * dim).map(|_| 2.0 * r.unit() - 1.0).collect();
@@ -846,8 +855,8 @@ fn larger_tightness_is_longer_only_rarely_and_slightly() {
     println!(
         "tightness pairs {total}: {longer} longer at the larger tightness, worst ratio {worst:.6}"
     );
-    assert!(longer as f64 <= 0.01 * total as f64, "{longer} of {total}");
-    assert!(worst <= 1.05, "worst ratio {worst}");
+    assert!(longer as f64 <= 1e-4 * total as f64, "{longer} of {total}");
+    assert!(worst <= MONOTONE_BOUND, "worst ratio {worst}");
 }
 
 // ---- Issue 10, item 3 (part): collinear chains as one segment ------------
