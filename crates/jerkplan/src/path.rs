@@ -174,7 +174,9 @@ impl<'a> AxisLimits<'a> {
 /// Options of a path: tightness, speeds, shape.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PathOptions<'a> {
-    /// Default tightness `ε` of every interior way point (distance units).
+    /// Default tightness `ε` of every interior way point (distance units):
+    /// the largest a blend there may take (design §5: clamped to half of
+    /// each adjacent line, and shortened to what its planned speed needs).
     pub tightness: f64,
     /// Optional tightness per way point (length `n`; first and last unused).
     pub tightness_per_waypoint: Option<&'a [f64]>,
