@@ -139,9 +139,8 @@ def test_one_dimensional_list_and_numpy_inputs():
 
 def test_per_waypoint_tightness_and_speeds():
     lim = LIM_5_2
-    # (At tightness 5 the corner at p2 would stop: a blend there is slower.)
-    path = jp.plan_path(PTS_5_2, lim, tightness=[0, 15, 0, 20, 0])
-    np.testing.assert_array_equal(path.effective_tightness, [0, 15, 0, 20, 0])
+    path = jp.plan_path(PTS_5_2, lim, tightness=[0, 5, 0, 20, 0])
+    np.testing.assert_array_equal(path.effective_tightness, [0, 5, 0, 20, 0])
     assert path.corners == ["stop", "blend", "stop", "blend", "stop"]
     assert path.waypoint_speeds[2] == 0.0  # tightness 0: a stop
     free = jp.plan_path(PTS_5_2, lim, tightness=10.0)
@@ -158,8 +157,9 @@ def test_per_waypoint_tightness_and_speeds():
 
 def test_large_tightness_is_clamped():
     path = jp.plan_path([[0, 0], [1, 0], [1, 4]], jp.Limits(1, 5, 50), tightness=100.0)
-    # At most half the shorter line; the planner may take less where that
-    # is faster (issue 10: the corner's best tightness).
+    # At most half the shorter line; the planner takes less where the
+    # blend's planned speed needs less (issue 10: the rest goes to the
+    # lines).
     eps = path.effective_tightness.tolist()
     assert eps[0] == eps[2] == 0.0 and 0.0 < eps[1] <= 0.5
 
