@@ -618,11 +618,14 @@ fn plan<'a>(
 /// stop, [`tightness_and_caps`]) and costs it against a stop at every
 /// corner ([`stop_duration`]), and keeps the faster (ties: the choices).
 /// Hence, by construction, never slower than stopping at every way point.
-/// Bounded work, O(n): one costing pass of the stops (durations only), one
-/// look-ahead and one line plan for the choices, and per
-/// corner at most [`BEST_SPEED_STEPS`] + 1 tests of a speed
-/// ([`best_tightness`]) and four line durations ([`corner_cost`]); the stop
-/// plan itself only where it is the faster. Returns the duration.
+/// Bounded work, O(n): one look-ahead and one line plan for the choices;
+/// per corner at most [`BEST_SPEED_STEPS`] + 1 tests of a speed
+/// ([`best_tightness`]) and four line durations ([`corner_cost`], one of
+/// them the rest-to-rest duration its neighbour shares, [`rest_time`]);
+/// the stop plan's costing from those durations, or for continued paths
+/// and collinear way points one more look-ahead and line costing (and for
+/// the latter the choice planned again); the stop plan itself only where
+/// it is the faster. Returns the duration.
 fn plan_fastest(
     points: &[f64],
     dim: usize,
@@ -1014,9 +1017,10 @@ enum CornerMode {
     /// continued path that neither other mode can plan (see
     /// [`plan_fastest`]).
     Requested,
-    /// Per corner, `min(requested, best)` with the best tightness of
-    /// [`best_tightness`], or a stop where that is faster, by
-    /// [`corner_cost`].
+    /// Per corner, a blend where, taken alone ([`corner_cost`]) at its best
+    /// tightness ([`best_tightness`]), it is faster than a stop, else a
+    /// stop; a blend's tightness follows its planned speed up to the
+    /// requested one ([`tightness_at`]).
     Chosen,
     /// Every corner that is not collinear stops (tightness 0).
     Stop,
@@ -1104,12 +1108,11 @@ fn flexible_speed(
 /// the speeds that pass form an interval `[0, v*]`: `cap` itself when it
 /// passes (one test: the lines then cruise into the blend at the lines'
 /// own speed, no pulse before it), else `v*` by bisection to
-/// `2^-BEST_SPEED_STEPS` of `cap`, from below. A larger tightness only
-/// lowers the speed the lines reach there and lengthens the blend, so the
-/// best depends on the geometry, the limits and the speed request only,
-/// not on the requested tightness: `min(requested, best)` grows with the
-/// request (monotone), reaches the best and stays there. Bounded work:
-/// at most [`BEST_SPEED_STEPS`] + 1 tests, each a few square roots.
+/// `2^-BEST_SPEED_STEPS` of `cap`, from below. It depends on the geometry,
+/// the limits and the speed request only, not on the requested tightness:
+/// the corner's choice of blend or stop, costed at it ([`corner_cost`]),
+/// does not change with the request. Bounded work: at most
+/// [`BEST_SPEED_STEPS`] + 1 tests, each a few square roots.
 fn best_tightness(
     cap: f64,
     room: f64,
