@@ -406,15 +406,36 @@ impl Path {
             }
         }
         let asked = self.requested_tightness();
+        // Clamped: a blend asked for more than half of an adjacent line
+        // (the core's clamp, design §5). Not a blend that took less because
+        // its planned speed needs less (issue 10): that is the tightness
+        // working as the largest a blend may take, not a change of the
+        // request.
+        let pts = self.planned.points();
+        let d = self.dim.max(1);
+        let line = |k: usize| -> f64 {
+            match (
+                pts.get(k * d..(k + 1) * d),
+                pts.get((k + 1) * d..(k + 2) * d),
+            ) {
+                (Some(a), Some(b)) => a
+                    .iter()
+                    .zip(b)
+                    .map(|(x, y)| (y - x) * (y - x))
+                    .sum::<f64>()
+                    .sqrt(),
+                _ => f64::INFINITY,
+            }
+        };
         let clamped: Vec<usize> = self
             .planned
             .plans()
             .iter()
             .zip(&asked)
             .enumerate()
-            .filter(|(_, (w, &a))| {
-                let e = w.effective_tightness();
-                e > 0.0 && e < a
+            .filter(|(k, (w, &a))| {
+                let before = k.checked_sub(1).map_or(f64::INFINITY, line);
+                w.effective_tightness() > 0.0 && a > 0.5 * before.min(line(*k))
             })
             .map(|(k, _)| self.source.get(k).copied().unwrap_or(k))
             .collect();
