@@ -17,15 +17,18 @@ use crate::error::{Error, Field};
 use crate::limits::{acceleration_range, jerk_range, Limits, DERIVED_MAX, DERIVED_MIN};
 use crate::orientation::{plan_rotations, AngularState, Orientations, RotationPlan};
 use crate::segment::{
-    max_speed_within, plan_monotone, plan_segment, reachable_speed_towards, Case, Segment,
+    max_speed_within, monotone_duration, plan_monotone, plan_segment, ramp_kinematics,
+    reachable_speed_towards, Case, Segment,
 };
 use crate::shape::Shape;
-use libm::{fabs, sqrt};
+use libm::{cbrt, fabs, sqrt};
 
 // The path's tolerances, named (with why their values) in `tolerance` and
 // re-exported here where paths have always offered them.
+use crate::tolerance::{
+    BEST_SPEED_STEPS, CONTINUED_SPEED_RELATIVE, FIT_MIN_SHRINK, FIT_ROUND_UP, ROTATION_END_RELATIVE,
+};
 pub use crate::tolerance::{COLLINEAR_TOLERANCE, REVERSAL_TOLERANCE, SPEED_FLOOR_RELATIVE};
-use crate::tolerance::{CONTINUED_SPEED_RELATIVE, ROTATION_END_RELATIVE};
 
 /// Limits of a path: on the norms of v, a, j (Cartesian), or per axis (joint
 /// space).
@@ -171,7 +174,9 @@ impl<'a> AxisLimits<'a> {
 /// Options of a path: tightness, speeds, shape.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PathOptions<'a> {
-    /// Default tightness `ε` of every interior way point (distance units).
+    /// Default tightness `ε` of every interior way point (distance units):
+    /// the largest a blend there may take (design §5: clamped to half of
+    /// each adjacent line, and shortened to what its planned speed needs).
     pub tightness: f64,
     /// Optional tightness per way point (length `n`; first and last unused).
     pub tightness_per_waypoint: Option<&'a [f64]>,
@@ -193,6 +198,44 @@ impl Default for PathOptions<'_> {
             tightness_per_waypoint: None,
             speeds: None,
             shape: Shape::Sine,
+        }
+    }
+}
+
+/// What the path does at a way point: the faster of what it can do there
+/// (issue 10, item 1). The ends of a path are always `Stop`.
+///
+/// ```
+/// use jerkplan::path::{plan_path, CornerChoice, PathLimits, PathOptions, WaypointPlan};
+/// use jerkplan::Limits;
+/// // A straight line through a middle point, then a right-angle corner.
+/// let pts = [0.0, 0.0, 1.0, 0.0, 2.0, 0.0, 2.0, 1.0];
+/// let lim = PathLimits::Norm(Limits::new(1.0, 5.0, 50.0).unwrap());
+/// let opts = PathOptions { tightness: 0.2, ..Default::default() };
+/// let mut slots = [WaypointPlan::default(); 4];
+/// let path = plan_path(&pts, 2, &lim, &opts, &mut slots).unwrap();
+/// let c: Vec<_> = (0..4).map(|i| path.waypoint(i).unwrap().corner().name()).collect();
+/// assert_eq!(c, ["stop", "pass", "blend", "stop"]);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum CornerChoice {
+    /// A blend around the way point (thesis eqs. 20–23).
+    Blend,
+    /// Straight through, without a blend and without stopping: collinear
+    /// way points (design §5).
+    Pass,
+    /// The path stops exactly at the way point.
+    #[default]
+    Stop,
+}
+
+impl CornerChoice {
+    /// A stable name for bindings and files: `blend`, `pass`, `stop`.
+    pub const fn name(self) -> &'static str {
+        match self {
+            CornerChoice::Blend => "blend",
+            CornerChoice::Pass => "pass",
+            CornerChoice::Stop => "stop",
         }
     }
 }
@@ -221,8 +264,29 @@ pub struct WaypointPlan {
     pub(crate) stretched: bool,
     /// Start time of the outgoing straight piece.
     pub(crate) line_t0: f64,
-    /// The outgoing straight piece's 1-D profile, from `p_i + ε_i·u_i`.
+    /// The outgoing straight piece's 1-D profile, from `p_i + ε_i·u_i`
+    /// (inside a collinear chain: its window of the chain's one segment).
     pub(crate) line: Option<Segment>,
+    /// Collinear, passed inside a chain planned as one segment: its speed
+    /// is the chain's at the instant it passes (not a look-ahead node).
+    pub(crate) chained: bool,
+    /// What the path does here.
+    pub(crate) corner: CornerChoice,
+    /// A blend whose tightness follows its planned speed (issue 10): the
+    /// look-ahead gives it the smallest tightness that speed needs,
+    /// [`tightness_at`], up to `eps_max`.
+    pub(crate) flexible: bool,
+    /// The largest tightness of a flexible blend (its speed cap's).
+    pub(crate) eps_max: f64,
+    /// `need(v) = max(A·v², B·v^1.5)` of a flexible blend, `[A, B]` per
+    /// blend polynomial of [`blend_choices`] (the inverse of eqs. 26 and
+    /// 28, per axis the largest).
+    pub(crate) need: [[f64; 2]; 2],
+    /// The outgoing line's duration from rest to rest, once costed
+    /// ([`rest_time`]).
+    pub(crate) rest: Option<f64>,
+    /// The corner's best tightness ([`best_tightness`]), once found.
+    pub(crate) best: Option<f64>,
 }
 
 impl WaypointPlan {
@@ -234,6 +298,11 @@ impl WaypointPlan {
     /// Planned speed through the way point (0 at both ends and at stops).
     pub fn speed(&self) -> f64 {
         self.speed
+    }
+
+    /// Blend, pass or stop: what the path does at this way point.
+    pub fn corner(&self) -> CornerChoice {
+        self.corner
     }
 }
 
@@ -489,10 +558,15 @@ fn plan<'a>(
     // most n rounds; in practice one or two (design §5 synchronisation).
     let mut duration = 0.0;
     for _ in 0..=n {
-        tightness_and_caps(points, dim, limits, options, start_speed > 0.0, plans);
-        look_ahead(shape, start_speed > 0.0, plans);
-        plan_lines(shape, start_accel, plans)?;
-        duration = layout(plans);
+        duration = plan_fastest(
+            points,
+            dim,
+            limits,
+            options,
+            start_speed > 0.0,
+            start_accel,
+            plans,
+        )?;
         let Some(r) = rotations.as_deref() else { break };
         if !force_stops_for_rotations(plans, r, usize::from(carried.is_some())) {
             stretch_lines_for_rotations(plans, r, usize::from(carried.is_some()));
@@ -536,6 +610,148 @@ fn plan<'a>(
         return Err(Error::OutOfRange);
     }
     Ok(path)
+}
+
+/// The per-corner choice step (issue 10, item 1): plans the translation
+/// with each corner's own choice ([`CornerMode::Chosen`]: the faster of a
+/// blend whose tightness follows its speed, up to the requested one, and a
+/// stop, [`tightness_and_caps`]) and costs it against a stop at every
+/// corner ([`stop_duration`]), and keeps the faster (ties: the choices).
+/// Hence, by construction, never slower than stopping at every way point.
+/// Bounded work, O(n): one look-ahead and one line plan for the choices;
+/// per corner at most [`BEST_SPEED_STEPS`] + 1 tests of a speed
+/// ([`best_tightness`]) and four line durations ([`corner_cost`], one of
+/// them the rest-to-rest duration its neighbour shares, [`rest_time`]);
+/// the stop plan's costing from those durations, or for continued paths
+/// and collinear way points one more look-ahead and line costing (and for
+/// the latter the choice planned again); the stop plan itself only where
+/// it is the faster. Returns the duration.
+fn plan_fastest(
+    points: &[f64],
+    dim: usize,
+    limits: &PathLimits<'_>,
+    options: &PathOptions<'_>,
+    continuing: bool,
+    start_accel: f64,
+    plans: &mut [WaypointPlan],
+) -> Result<f64, Error> {
+    let shape = options.shape;
+    let prepare = |mode: CornerMode, plans: &mut [WaypointPlan]| {
+        let collinear = tightness_and_caps(points, dim, limits, options, continuing, mode, plans);
+        look_ahead(shape, continuing, plans);
+        collinear
+    };
+    let run = |mode: CornerMode, plans: &mut [WaypointPlan]| {
+        let collinear = prepare(mode, plans);
+        plan_lines(shape, start_accel, plans).map(|()| (layout(plans), collinear))
+    };
+    // A path from rest with no collinear way point stops at every interior
+    // way point in the stop plan: its duration is the sum of the lines'
+    // rest-to-rest durations, which the corners' choice costs anyway.
+    // Otherwise (a continued path, which may not be able to stop where it
+    // could blend: `None`; collinear passes; chains) the stop plan's own
+    // speeds are costed, [`stop_duration`], before the choice is planned.
+    let simple = !continuing && start_accel == 0.0;
+    let early_stop = if simple {
+        None
+    } else {
+        prepare(CornerMode::Stop, plans);
+        Some(stop_duration(shape, start_accel, plans))
+    };
+    let chosen = run(CornerMode::Chosen, plans);
+    let stop = match (early_stop, &chosen) {
+        (Some(s), _) => s,
+        (None, Ok((_, false))) => {
+            let mut t = 0.0;
+            for i in 0..plans.len().saturating_sub(1) {
+                t += rest_time(plans, i, shape);
+            }
+            t.is_finite().then_some(t)
+        }
+        // Collinear passes, or no plan to keep: the stop plan's own costing.
+        (None, _) => {
+            prepare(CornerMode::Stop, plans);
+            let s = stop_duration(shape, start_accel, plans);
+            if chosen.is_ok() && s.is_some() {
+                // Restores the choice's plan for the comparison below.
+                return match run(CornerMode::Chosen, plans) {
+                    Ok((c, _)) if s.is_some_and(|s| s < c) => keep_stop(c, &run, plans),
+                    other => other.map(|(c, _)| c),
+                };
+            }
+            s
+        }
+    };
+    match (chosen.map(|(c, _)| c), stop) {
+        (Ok(c), Some(s)) if s < c => keep_stop(c, &run, plans),
+        (Ok(c), _) => Ok(c),
+        (Err(e), Some(_)) => run(CornerMode::Stop, plans).map(|(s, _)| s).map_err(|_| e),
+        // A continued path starts at the arm's speed on a line planned for
+        // the running plan's corners; where a new choice downstream asks
+        // for a speed the first line can no longer reach, the thesis's rule
+        // (which the stream planned with before) is the last resort.
+        (Err(e), None) if continuing => run(CornerMode::Requested, plans)
+            .map(|(d, _)| d)
+            .map_err(|_| e),
+        (Err(e), None) => Err(e),
+    }
+}
+
+/// Plans the stop at every corner where its costing beat the choice's
+/// duration `chosen`; the costing and the plan sum the same durations in
+/// another order, so at a near tie the plan decides (and the choice is
+/// planned again).
+fn keep_stop(
+    chosen: f64,
+    run: &impl Fn(CornerMode, &mut [WaypointPlan]) -> Result<(f64, bool), Error>,
+    plans: &mut [WaypointPlan],
+) -> Result<f64, Error> {
+    match run(CornerMode::Stop, plans) {
+        Ok((s, _)) if s < chosen => Ok(s),
+        _ => run(CornerMode::Chosen, plans).map(|(c, _)| c),
+    }
+}
+
+/// The duration [`plan_lines`] and [`layout`] would give the way points'
+/// current speeds and tightnesses, from line durations alone
+/// ([`monotone_duration`]; the first line from a moving start by its
+/// any-state plan): `None` where a line cannot be planned. Visits the same
+/// nodes and chains as [`plan_lines`].
+fn stop_duration(shape: Shape, a1: f64, plans: &mut [WaypointPlan]) -> Option<f64> {
+    let n = plans.len();
+    let mut t = 0.0;
+    let mut a = 0;
+    while a + 1 < n {
+        let b = next_node(plans, a);
+        let (len, l) = chain(plans, a, b);
+        let l = l?;
+        let w = *plans.get(a)?;
+        let next_speed = plans.get(b).map_or(0.0, |p| p.speed);
+        let from_rest = b == a + 1 && w.speed == 0.0 && next_speed == 0.0 && w.eps == 0.0;
+        if w.eps > 0.0 && w.speed > 0.0 {
+            t += 2.0 * w.eps / w.speed;
+        }
+        t += if a == 0 && a1 != 0.0 {
+            let seg = plan_segment(0.0, len, w.speed, next_speed, a1, &l, shape).ok()?;
+            if seg.case() == Case::Reverses {
+                return None;
+            }
+            seg.duration()
+        } else {
+            // A whole line from rest to rest: the corners' costing shares it.
+            let d = if from_rest && plans.get(b).is_some_and(|p| p.eps == 0.0) {
+                rest_time(plans, a, shape)
+            } else {
+                monotone_duration(len, w.speed, next_speed, &l, shape)
+            };
+            if !d.is_finite() {
+                return None;
+            }
+            d
+        };
+        a = b;
+    }
+    Some(t)
 }
 
 /// When the translation passes way point `i`: the middle of its blend, or
@@ -793,16 +1009,207 @@ fn blend_choices(shape: Shape) -> &'static [BlendShape] {
     }
 }
 
-/// Effective tightness, blend and speed cap of every interior way point.
+/// How [`tightness_and_caps`] picks each corner's effective tightness.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum CornerMode {
+    /// The thesis's rule: every corner blends at the requested tightness
+    /// (clamped so that blends never overlap). Only a fallback for a
+    /// continued path that neither other mode can plan (see
+    /// [`plan_fastest`]).
+    Requested,
+    /// Per corner, a blend where, taken alone ([`corner_cost`]) at its best
+    /// tightness ([`best_tightness`]), it is faster than a stop, else a
+    /// stop; a blend's tightness follows its planned speed up to the
+    /// requested one ([`tightness_at`]).
+    Chosen,
+    /// Every corner that is not collinear stops (tightness 0).
+    Stop,
+}
+
+/// The smallest tightness at which one of a corner's blends allows speed
+/// `v` (`need = [[A, B]; 2]` per blend of [`blend_choices`],
+/// [`BlendShape::need_coefficients`]), and which blend that is (ties: the
+/// first, as the caps' choice).
+fn need_of(need: &[[f64; 2]; 2], v: f64) -> (f64, usize) {
+    let at = |[a, b]: [f64; 2]| (a * v * v).max(b * v * sqrt(v));
+    let (e0, e1) = (at(need[0]), at(need[1]));
+    if e1 < e0 {
+        (e1, 1)
+    } else {
+        (e0, 0)
+    }
+}
+
+/// The tightness way point `w` blends with at speed `v`: its own for a
+/// fixed blend; for a flexible one (issue 10) the smallest its speed
+/// needs, [`need_of`] rounded up by [`FIT_ROUND_UP`] (so that the cap at it
+/// is never an ulp below `v`), or its largest when that is shorter by less
+/// than [`FIT_MIN_SHRINK`]. Never decreasing in `v`.
+fn tightness_at(w: &WaypointPlan, v: f64) -> f64 {
+    if !w.flexible {
+        return w.eps;
+    }
+    let need = need_of(&w.need, v).0 * (1.0 + FIT_ROUND_UP);
+    if need >= (1.0 - FIT_MIN_SHRINK) * w.eps_max {
+        w.eps_max
+    } else {
+        need
+    }
+}
+
+/// The highest speed `v ≤ cap` (from `w ≥ 0` at the line's other end)
+/// whose direct ramp fits in the line, `base − tightness_at(slot, v)` long
+/// (`base`: the line without this way point's blend). A fixed blend's
+/// tightness does not depend on `v`: the look-ahead's usual test
+/// ([`max_speed_within`]). A flexible one's shortens as `v` falls, which
+/// lengthens the line: the fitting speeds still form an interval (the ramp
+/// grows and the line shrinks with `v`), whose top is found by bisection
+/// from the speed that fits at the current tightness (at most 64 halvings,
+/// bounded work, as [`max_speed_within`]'s own).
+fn flexible_speed(
+    l: &Limits,
+    shape: Shape,
+    w: f64,
+    cap: f64,
+    base: f64,
+    slot: &WaypointPlan,
+) -> f64 {
+    let fixed = max_speed_within(l, shape, w, cap, (base - slot.eps).max(0.0)).min(cap);
+    if !slot.flexible || fixed >= cap {
+        return fixed;
+    }
+    // Without the segment planner's slack (DISTANCE_RELATIVE): the line's
+    // length is summed again in another order when it is planned.
+    let k = ramp_kinematics(l, shape);
+    let fits = |v: f64| k.distance(w, v) <= base - tightness_at(slot, v);
+    let (mut lo, mut hi) = (fixed, cap);
+    for _ in 0..64 {
+        let mid = 0.5 * (lo + hi);
+        if mid <= lo || mid >= hi {
+            break;
+        }
+        if fits(mid) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    lo
+}
+
+/// A corner's best tightness (issue 10, item 1): the tightness of the
+/// fastest blend the corner can reach taken alone, between stops at the
+/// way points before and after it. That is the highest speed `v ≤ cap`
+/// whose blend fits, `need(v) ≤ room`, and which the two lines can reach
+/// from and down to rest beside it, `dist_in(v) ≤ len_in − need(v)` and
+/// `dist_out(v) ≤ len_out − need(v)` (`need`: the smallest tightness that
+/// allows `v`, the inverse of eqs. 26 and 28; `dist`: the ramp distance of
+/// design §3); `need` of it. Each side of those tests grows with `v`, so
+/// the speeds that pass form an interval `[0, v*]`: `cap` itself when it
+/// passes (one test: the lines then cruise into the blend at the lines'
+/// own speed, no pulse before it), else `v*` by bisection to
+/// `2^-BEST_SPEED_STEPS` of `cap`, from below. It depends on the geometry,
+/// the limits and the speed request only, not on the requested tightness:
+/// the corner's choice of blend or stop, costed at it ([`corner_cost`]),
+/// does not change with the request. Bounded work: at most
+/// [`BEST_SPEED_STEPS`] + 1 tests, each a few square roots.
+fn best_tightness(
+    cap: f64,
+    room: f64,
+    need: impl Fn(f64) -> f64,
+    fits: impl Fn(f64, f64) -> bool,
+) -> f64 {
+    let passes = |v: f64| {
+        let e = need(v);
+        e <= room && fits(v, e)
+    };
+    if !(cap > 0.0) {
+        return 0.0;
+    }
+    if passes(cap) {
+        return need(cap);
+    }
+    let (mut lo, mut hi) = (0.0, cap);
+    for _ in 0..BEST_SPEED_STEPS {
+        let mid = 0.5 * (lo + hi);
+        if passes(mid) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    if lo > 0.0 {
+        need(lo)
+    } else {
+        0.0
+    }
+}
+
+/// Line `i`'s duration from rest to rest over its whole length (a stop at
+/// both of its way points, [`monotone_duration`]), costed once per plan:
+/// both corners beside it and the stop plan's costing use it.
+fn rest_time(plans: &mut [WaypointPlan], i: usize, shape: Shape) -> f64 {
+    let Some(w) = plans.get_mut(i) else {
+        return f64::INFINITY;
+    };
+    if let Some(t) = w.rest {
+        return t;
+    }
+    let t = w.limits.map_or(f64::INFINITY, |l| {
+        monotone_duration(w.length, 0.0, 0.0, &l, shape)
+    });
+    w.rest = Some(t);
+    t
+}
+
+/// Time of one corner taken alone: from rest at the way point before, through
+/// a blend of tightness `eps` at speed cap `s` (or a stop when `eps = 0`),
+/// to rest at the way point after (the neighbours' own choices are not
+/// known yet, so each corner is costed between stops). The speed is first
+/// lowered to what the two lines can reach from and to rest (design §5
+/// look-ahead). Line durations only ([`monotone_duration`]): no profile is
+/// built.
+#[allow(clippy::too_many_arguments)]
+fn corner_cost(
+    shape: Shape,
+    lim_in: &Limits,
+    lim_out: &Limits,
+    len_in: f64,
+    len_out: f64,
+    eps: f64,
+    s: f64,
+) -> f64 {
+    let (l1, l2) = ((len_in - eps).max(0.0), (len_out - eps).max(0.0));
+    let s = if eps > 0.0 {
+        max_speed_within(lim_in, shape, 0.0, s, l1)
+            .min(max_speed_within(lim_out, shape, 0.0, s, l2))
+            .min(s)
+    } else {
+        0.0
+    };
+    if eps > 0.0 && !(s > 0.0) {
+        return f64::INFINITY;
+    }
+    let blend = if eps > 0.0 { 2.0 * eps / s } else { 0.0 };
+    monotone_duration(l1, 0.0, s, lim_in, shape)
+        + blend
+        + monotone_duration(l2, s, 0.0, lim_out, shape)
+}
+
+/// Effective tightness, blend and speed cap of every interior way point,
+/// and which collinear way points are chained. Returns whether any way
+/// point is collinear (passed straight, in every mode).
 fn tightness_and_caps(
     points: &[f64],
     dim: usize,
     limits: &PathLimits<'_>,
     options: &PathOptions<'_>,
     continuing: bool,
+    mode: CornerMode,
     plans: &mut [WaypointPlan],
-) {
+) -> bool {
     let n = plans.len();
+    let mut collinear = false;
     for i in 1..n.saturating_sub(1) {
         let get =
             |s: Option<&[f64]>, default: f64| s.and_then(|s| s.get(i).copied()).unwrap_or(default);
@@ -812,6 +1219,12 @@ fn tightness_and_caps(
             (Some(a), Some(b)) => (*a, *b),
             _ => continue,
         };
+        // A previous mode's decisions are not this one's.
+        if let Some(slot) = plans.get_mut(i) {
+            slot.blend = None;
+            slot.chained = false;
+            slot.flexible = false;
+        }
         let u1 = direction(points, dim, plans, i - 1);
         let u2 = direction(points, dim, plans, i);
         // |u2 − u1| = 2 sin(φ/2) straight from the difference: accurate for
@@ -835,28 +1248,35 @@ fn tightness_and_caps(
         } else {
             0.5 * prev.length
         };
-        let mut eps = requested_eps.min(before).min(0.5 * this.length);
+        let room = before.min(0.5 * this.length);
+        let mut eps = requested_eps.min(room);
         if su <= 2.0 * REVERSAL_TOLERANCE || this.force_stop {
             eps = 0.0;
         }
         let (Some(lim_in), Some(lim_out)) = (prev.limits, this.limits) else {
             continue;
         };
-        let mut cap = requested_speed
-            .min(options.shape.usable_max_velocity(&lim_in))
+        let usable = options
+            .shape
+            .usable_max_velocity(&lim_in)
             .min(options.shape.usable_max_velocity(&lim_out));
+        let mut cap = requested_speed.min(usable);
         let floor = SPEED_FLOOR_RELATIVE * options.shape.usable_max_velocity(&lim_in);
         if du <= COLLINEAR_TOLERANCE && !this.force_stop {
-            // Collinear (design §5): no blend and no stop; the two lines meet
-            // at the way point at the same speed and zero acceleration.
+            // Collinear (design §5): no blend and no stop. Without a request
+            // below the line's limit the way point is inside a chain that is
+            // planned as one segment (issue 10, item 3); with one, the two
+            // lines meet there at the requested speed and zero acceleration.
             if let Some(slot) = plans.get_mut(i) {
                 slot.eps = 0.0;
                 slot.blend = None;
                 slot.speed = if cap > floor { cap } else { 0.0 };
+                slot.chained = requested_speed >= usable;
             }
+            collinear = true;
             continue;
         }
-        let blend_cap = |blend: &BlendShape| match limits {
+        let blend_cap = |blend: &BlendShape, eps: f64| match limits {
             PathLimits::Norm(l) => blend.speed_cap(eps, du, l.max_acceleration(), l.max_jerk()),
             PathLimits::PerAxis(axes) => u1
                 .clone()
@@ -869,29 +1289,119 @@ fn tightness_and_caps(
                 })
                 .fold(f64::INFINITY, f64::min),
         };
-        let mut best: Option<(BlendShape, f64)> = None;
-        for b in blend_choices(options.shape) {
-            let c = blend_cap(b);
-            if best.is_none_or(|(_, bc)| c > bc) {
-                best = Some((*b, c));
+        // The blend polynomial and speed at tightness `e`, if it moves at all.
+        let blend_at = |e: f64| {
+            let mut best: Option<(BlendShape, f64)> = None;
+            for b in blend_choices(options.shape) {
+                let c = blend_cap(b, e);
+                if best.is_none_or(|(_, bc)| c > bc) {
+                    best = Some((*b, c));
+                }
             }
-        }
-        match best {
             // A request below the floor is a stop (a blend would take
             // 2ε/s: practically forever, and past f64 for subnormal s).
-            Some((b, c)) if eps > 0.0 && cap.min(c) > floor => {
-                cap = cap.min(c);
+            best.map(|(b, c)| (e, b, cap.min(c)))
+                .filter(|(e, _, c)| *e > 0.0 && *c > floor)
+        };
+        // A continued path's first corner is the one the arm is already
+        // heading into (the stream re-plans from a line whose speed was
+        // planned for it, and may pin its pass time to a rotation): it
+        // keeps the requested blend, as the thesis plans it.
+        let pinned = continuing && i == 1;
+        let choice = match mode {
+            _ if pinned => blend_at(eps),
+            CornerMode::Requested => blend_at(eps),
+            CornerMode::Stop => None,
+            CornerMode::Chosen if eps > 0.0 => {
+                let (l_in, l_out) = (prev.length, this.length);
+                let coefficients = |b: &BlendShape| match limits {
+                    PathLimits::Norm(l) => {
+                        b.need_coefficients(du, l.max_acceleration(), l.max_jerk())
+                    }
+                    PathLimits::PerAxis(axes) => u1.clone().zip(u2.clone()).enumerate().fold(
+                        [0.0, 0.0],
+                        |[p, q]: [f64; 2], (k, (x, y))| {
+                            let am = axes.a.get(k).copied().unwrap_or(f64::INFINITY);
+                            let jm = axes.j.get(k).copied().unwrap_or(f64::INFINITY);
+                            let [pk, qk] = b.need_coefficients(fabs(y - x), am, jm);
+                            [p.max(pk), q.max(qk)]
+                        },
+                    ),
+                };
+                let choices = blend_choices(options.shape);
+                let need = [choices.first(), choices.last()]
+                    .map(|b| b.map_or([f64::INFINITY; 2], coefficients));
+                let (k_in, k_out) = (
+                    ramp_kinematics(&lim_in, options.shape),
+                    ramp_kinematics(&lim_out, options.shape),
+                );
+                let fits = |v: f64, e: f64| {
+                    k_in.distance(0.0, v) <= l_in - e && k_out.distance(v, 0.0) <= l_out - e
+                };
+                // Found once per plan: it depends on neither the request nor
+                // the rotation rounds.
+                let best = this
+                    .best
+                    .unwrap_or_else(|| best_tightness(cap, room, |v| need_of(&need, v).0, fits));
+                let stop =
+                    rest_time(plans, i - 1, options.shape) + rest_time(plans, i, options.shape);
+                // The caps of eqs. 26 and 28 from the same coefficients: one
+                // root of each kind per blend polynomial instead of one per
+                // axis (`ε/A` and `ε/B` overflow only for caps above any
+                // usable speed, as `BlendShape::speed_cap` guards).
+                let blend_at = |e: f64| {
+                    let mut top: Option<(BlendShape, f64)> = None;
+                    for (b, [pa, pb]) in choices.iter().zip(need) {
+                        let r = cbrt(e / pb);
+                        let c = sqrt(e / pa).min(r * r);
+                        if top.is_none_or(|(_, tc)| c > tc) {
+                            top = Some((*b, c));
+                        }
+                    }
+                    top.map(|(b, c)| (e, b, cap.min(c)))
+                        .filter(|(e, _, c)| *e > 0.0 && *c > floor)
+                };
+                // Blend where, taken alone at its best tightness, the corner
+                // is faster blended than stopped (ties: blend, the thesis's
+                // choice): a choice that does not depend on the request.
+                // Then with the requested tightness as its largest, the
+                // look-ahead shortening it to what its speed needs.
+                let blend = blend_at(room.min(best)).is_some_and(|(e, _, s)| {
+                    corner_cost(options.shape, &lim_in, &lim_out, l_in, l_out, e, s) <= stop
+                });
+                if let Some(slot) = plans.get_mut(i) {
+                    slot.best = Some(best);
+                    slot.flexible = blend;
+                    slot.eps_max = eps;
+                    slot.need = need;
+                }
+                if blend {
+                    blend_at(eps)
+                } else {
+                    None
+                }
+            }
+            CornerMode::Chosen => None,
+        };
+        match choice {
+            Some((e, b, c)) => {
+                eps = e;
+                cap = c;
                 if let Some(slot) = plans.get_mut(i) {
                     slot.blend = Some(b);
                 }
             }
-            _ => cap = 0.0,
+            None => {
+                eps = 0.0;
+                cap = 0.0;
+            }
         }
         if let Some(slot) = plans.get_mut(i) {
             slot.eps = eps;
             slot.speed = cap.max(0.0);
         }
     }
+    collinear
 }
 
 /// Length of straight piece `i` between the blends at its two ends.
@@ -902,88 +1412,178 @@ fn line_length(plans: &[WaypointPlan], i: usize) -> f64 {
     }
 }
 
+/// The look-ahead nodes after way point `a`: the next way point that is
+/// not inside a collinear chain (the last way point never is).
+fn next_node(plans: &[WaypointPlan], a: usize) -> usize {
+    let mut b = a + 1;
+    while b + 1 < plans.len() && plans.get(b).is_some_and(|w| w.chained) {
+        b += 1;
+    }
+    b
+}
+
+/// Length and limits of the straight motion from node `a` to node `b`: one
+/// line, or a collinear chain of lines planned as one segment. The chain's
+/// lines share their direction to round-off (COLLINEAR_TOLERANCE), so
+/// their per-axis limits agree to round-off too; the smallest of each
+/// limit is used, so that every line's own holds.
+fn chain(plans: &[WaypointPlan], a: usize, b: usize) -> (f64, Option<Limits>) {
+    let mut length = 0.0;
+    let mut lim: Option<Limits> = None;
+    for k in a..b {
+        length += line_length(plans, k);
+        let l = plans.get(k).and_then(|w| w.limits);
+        lim = match (lim, l) {
+            (Some(x), Some(y)) => Limits::new(
+                x.max_velocity().min(y.max_velocity()),
+                x.max_acceleration().min(y.max_acceleration()),
+                x.max_jerk().min(y.max_jerk()),
+            )
+            .ok(),
+            (None, y) => y,
+            (x, None) => x,
+        };
+    }
+    (length, lim)
+}
+
 /// Backward then forward pass (design §5): lower way-point speeds until every
-/// straight piece can change speed within its length.
+/// straight piece can change speed within its length. A collinear chain is
+/// one straight piece from its first way point to its last (issue 10,
+/// item 3): the way points inside it are not nodes of the passes.
 fn look_ahead(shape: Shape, fixed_start: bool, plans: &mut [WaypointPlan]) {
     let n = plans.len();
-    let lim = |plans: &[WaypointPlan], i: usize| plans.get(i).and_then(|p| p.limits);
     // A continued path's start speed is the arm's: never lowered (the first
     // line's plan reports it if the rest cannot be reached from it).
     let first = usize::from(fixed_start);
-    for i in (first..n.saturating_sub(1)).rev() {
-        let (Some(l), Some(next)) = (lim(plans, i), plans.get(i + 1).map(|p| p.speed)) else {
+    let mut b = n.saturating_sub(1);
+    for a in (first..n.saturating_sub(1)).rev() {
+        if a > 0 && plans.get(a).is_some_and(|w| w.chained) {
+            continue;
+        }
+        let (len, l) = chain(plans, a, b);
+        let (Some(l), Some(next)) = (l, plans.get(b).map(|p| p.speed)) else {
+            b = a;
             continue;
         };
-        let len = line_length(plans, i);
-        if let Some(slot) = plans.get_mut(i) {
-            slot.speed = max_speed_within(&l, shape, next, slot.speed, len).min(slot.speed);
+        if let Some(slot) = plans.get_mut(a) {
+            // A flexible blend's tightness follows the speed (issue 10):
+            // the line without it is `len + ε`.
+            slot.speed = flexible_speed(&l, shape, next, slot.speed, len + slot.eps, slot);
+            slot.eps = tightness_at(slot, slot.speed);
         }
+        b = a;
     }
-    for i in 0..n.saturating_sub(1) {
-        let (Some(l), Some(here)) = (lim(plans, i), plans.get(i).map(|p| p.speed)) else {
-            continue;
-        };
-        let len = line_length(plans, i);
-        if let Some(slot) = plans.get_mut(i + 1) {
-            slot.speed = if fixed_start && i == 0 {
-                // The backward pass could not lower the fixed start, so
-                // the first line may have to slow down more than it can:
-                // then blend at the highest lower speed it can reach.
-                reachable_speed_towards(&l, shape, here, slot.speed, len)
-            } else {
-                max_speed_within(&l, shape, here, slot.speed, len)
+    let mut a = 0;
+    while a + 1 < n {
+        let b = next_node(plans, a);
+        let (len, l) = chain(plans, a, b);
+        if let (Some(l), Some(here)) = (l, plans.get(a).map(|p| p.speed)) {
+            if let Some(slot) = plans.get_mut(b) {
+                slot.speed = if fixed_start && a == 0 {
+                    // The backward pass could not lower the fixed start, so
+                    // the first line may have to slow down more than it can:
+                    // then blend at the highest lower speed it can reach.
+                    reachable_speed_towards(&l, shape, here, slot.speed, len).min(slot.speed)
+                } else {
+                    flexible_speed(&l, shape, here, slot.speed, len + slot.eps, slot)
+                };
+                slot.eps = tightness_at(slot, slot.speed);
             }
-            .min(slot.speed);
         }
+        a = b;
     }
     // A blend at zero speed would take forever: stop at the corner instead
-    // (a larger straight piece only makes the speeds more feasible).
+    // (a larger straight piece only makes the speeds more feasible). A
+    // flexible blend takes the polynomial that needs the least tightness
+    // at its speed.
     for slot in plans.iter_mut() {
-        if slot.speed <= 0.0 {
+        if slot.speed <= 0.0 && !slot.chained {
             slot.speed = 0.0;
             slot.eps = 0.0;
             slot.blend = None;
+            slot.flexible = false;
+        } else if slot.flexible && slot.eps < slot.eps_max {
+            let k = need_of(&slot.need, slot.speed).1;
+            slot.blend = blend_choices(shape).get(k).or(slot.blend.as_ref()).copied();
         }
     }
 }
 
 /// Plans every straight piece's 1-D profile; the first starts at
-/// acceleration `a1` (zero but for a stream's stop from the next tick).
+/// acceleration `a1` (zero but for a stream's stop from the next tick). A
+/// collinear chain from node `a` to node `b` is one segment over its total
+/// length (issue 10, item 3: it runs at the speed the geometry allows, not
+/// from zero acceleration at every way point); each line of the chain gets
+/// the window of that segment between the instants it passes its two way
+/// points (the 1-D position inverted, [`Segment::time_at_position`]:
+/// bounded work per way point), and each way point inside the chain the
+/// segment's speed there.
 fn plan_lines(shape: Shape, a1: f64, plans: &mut [WaypointPlan]) -> Result<(), Error> {
     let n = plans.len();
-    for i in 0..n {
-        let len = line_length(plans, i);
-        let next_speed = plans.get(i + 1).map_or(0.0, |p| p.speed);
-        let Some(slot) = plans.get_mut(i) else { break };
-        slot.line = None;
-        slot.stretched = false;
-        if let (true, Some(l)) = (i + 1 < n, slot.limits) {
-            // The monotone segment (design §4), not the any-state one: a line
-            // that cannot make its speed change must be reported
-            // (`Error::Infeasible`, the stream's re-plan relies on it), never
-            // planned as an overshoot past its way point and back.
-            slot.line = Some(if i == 0 && a1 != 0.0 {
-                // From a moving start (the stream's stop, issue 8): the
-                // any-state segment, which must not reverse either (the
-                // arm would leave the line backwards or overshoot its end).
-                let seg = plan_segment(0.0, len, slot.speed, next_speed, a1, &l, shape)?;
-                if seg.case() == Case::Reverses {
-                    // The distance the reversing plan's excursion covers.
-                    let reach = seg
-                        .control_points()
-                        .iter()
-                        .fold(0.0f64, |m, c| m.max(fabs(c.p)));
-                    return Err(Error::Infeasible {
-                        needed_distance: reach,
-                        distance: len,
-                        reachable_end_speed: next_speed,
-                    });
-                }
-                seg
-            } else {
-                plan_monotone(0.0, len, slot.speed, next_speed, &l, shape)?
-            });
+    let mut a = 0;
+    while a + 1 < n {
+        let b = next_node(plans, a);
+        let next_speed = plans.get(b).map_or(0.0, |p| p.speed);
+        let (len, l) = chain(plans, a, b);
+        let here = plans.get(a).map_or(0.0, |p| p.speed);
+        let Some(l) = l else { break };
+        // The monotone segment (design §4), not the any-state one: a line
+        // that cannot make its speed change must be reported
+        // (`Error::Infeasible`, the stream's re-plan relies on it), never
+        // planned as an overshoot past its way point and back.
+        let seg = if a == 0 && a1 != 0.0 {
+            // From a moving start (the stream's stop, issue 8): the
+            // any-state segment, which must not reverse either (the arm
+            // would leave the line backwards or overshoot its end).
+            let seg = plan_segment(0.0, len, here, next_speed, a1, &l, shape)?;
+            if seg.case() == Case::Reverses {
+                // The distance the reversing plan's excursion covers.
+                let reach = seg
+                    .control_points()
+                    .iter()
+                    .fold(0.0f64, |m, c| m.max(fabs(c.p)));
+                return Err(Error::Infeasible {
+                    needed_distance: reach,
+                    distance: len,
+                    reachable_end_speed: next_speed,
+                });
+            }
+            seg
+        } else {
+            plan_monotone(0.0, len, here, next_speed, &l, shape)?
+        };
+        if b == a + 1 {
+            if let Some(slot) = plans.get_mut(a) {
+                slot.line = Some(seg);
+                slot.stretched = false;
+            }
+            a = b;
+            continue;
         }
+        let (mut offset, mut t_from) = (0.0, 0.0);
+        for k in a..b {
+            let to = offset + line_length(plans, k);
+            let t_to = if k + 1 == b {
+                seg.duration()
+            } else {
+                seg.time_at_position(to).max(t_from)
+            };
+            let window = seg.window(t_from, t_to, offset);
+            if let Some(slot) = plans.get_mut(k) {
+                slot.line = Some(window);
+                slot.stretched = false;
+                if k > a {
+                    slot.speed = window.control_points().first().map_or(0.0, |c| c.v);
+                }
+            }
+            (offset, t_from) = (to, t_to);
+        }
+        a = b;
+    }
+    if let Some(last) = plans.last_mut() {
+        last.line = None;
+        last.stretched = false;
     }
     Ok(())
 }
@@ -1001,6 +1601,17 @@ fn layout(plans: &mut [WaypointPlan]) -> f64 {
         t += slot.blend_duration;
         slot.line_t0 = t;
         t += slot.line.map_or(0.0, |l| l.duration());
+        slot.corner = if slot.blend_duration > 0.0 {
+            CornerChoice::Blend
+        } else if slot.speed > 0.0 {
+            CornerChoice::Pass
+        } else {
+            CornerChoice::Stop
+        };
+    }
+    // The ends: a path starts (a continued one: moving on) and ends at rest.
+    if let Some(last) = plans.last_mut() {
+        last.corner = CornerChoice::Stop;
     }
     t
 }
