@@ -27,6 +27,10 @@ use libm::{fabs, sqrt};
 pub use crate::tolerance::{COLLINEAR_TOLERANCE, REVERSAL_TOLERANCE, SPEED_FLOOR_RELATIVE};
 use crate::tolerance::{CONTINUED_SPEED_RELATIVE, ROTATION_END_RELATIVE};
 
+// The queries a stream's re-plan asks of a planned path.
+mod query;
+pub(crate) use query::{Restart, StopAlong};
+
 /// Limits of a path: on the norms of v, a, j (Cartesian), or per axis (joint
 /// space).
 #[derive(Clone, Copy, Debug, PartialEq)]

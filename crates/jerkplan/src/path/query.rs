@@ -1,0 +1,205 @@
+//! Queries on a planned path that the stream's re-plans ask (design §1):
+//! where a re-plan can start ([`Path::restart_after`], [`Path::restart_at`])
+//! and where a stop along the path comes to rest ([`Path::stop_along`]).
+
+use super::{Path, WaypointPlan};
+use crate::error::Error;
+use crate::segment::stop_distance_from;
+use crate::shape::Shape;
+use crate::tolerance::LINE_END_RELATIVE;
+
+/// Where a re-plan starts on a planned path.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Restart {
+    /// Path-local time.
+    pub(crate) tau: f64,
+    /// Index of the first way point after the restart point.
+    pub(crate) next: usize,
+    /// The restart point is way point `next − 1` itself (at rest there).
+    pub(crate) on_point: bool,
+    /// Speed along the line there.
+    pub(crate) speed: f64,
+    /// Acceleration along the line there (zero at the control points
+    /// [`Path::restart_after`] gives).
+    pub(crate) accel: f64,
+}
+
+impl<'a> Path<'a> {
+    /// The earliest zero-acceleration instant at or after `tau_now` from which
+    /// the path can be continued: a control point with `a = 0` of a straight
+    /// piece's profile, except a line's last one when a blend follows (the
+    /// blend's geometry must stay as planned). `None`: only the final rest
+    /// is left.
+    pub(crate) fn restart_after(&self, tau_now: f64) -> Option<Restart> {
+        let plans = self.plans;
+        let n = plans.len();
+        // First line that can hold tau_now: the last way point starting at or
+        // before it (linear in the window: bounded by the capacity).
+        let mut first = 0;
+        for (i, w) in plans.iter().enumerate().take(n.saturating_sub(1)) {
+            if w.t0 <= tau_now {
+                first = i;
+            }
+        }
+        for i in first..n.saturating_sub(1) {
+            let w = plans.get(i)?;
+            let Some(line) = w.line else { continue };
+            let blend_follows = plans.get(i + 1).is_some_and(|x| x.blend_duration > 0.0);
+            let cps = line.control_points();
+            let length = cps.last().map_or(0.0, |c| c.p);
+            for (k, cp) in cps.iter().enumerate() {
+                let last = k + 1 == cps.len();
+                // A line's end is a restart only where no blend follows (its
+                // geometry must stay as planned): a stop, or a collinear
+                // pass-through, where the arm is at way point i + 1 itself.
+                if cp.a != 0.0 || (last && blend_follows) {
+                    continue;
+                }
+                // A control point a round-off cruise away from the line's end
+                // (the line reaches its end speed just in time) is the end.
+                if !last && length - cp.p <= LINE_END_RELATIVE * length {
+                    continue;
+                }
+                // A line stretched in time for a rotation is not re-planned
+                // midway (a fresh plan from there would arrive early, and the
+                // rotation in progress with it): only its final stop counts.
+                if w.stretched && !last {
+                    continue;
+                }
+                let tau = w.line_t0 + cp.t;
+                if tau < tau_now {
+                    continue;
+                }
+                return Some(if last {
+                    // At way point i + 1: a stop, or passing through.
+                    Restart {
+                        tau,
+                        next: i + 2,
+                        on_point: true,
+                        speed: cp.v.abs(),
+                        accel: 0.0,
+                    }
+                } else if k == 0 && cp.v == 0.0 {
+                    // At rest at way point i (a start or a stop).
+                    Restart {
+                        tau,
+                        next: i + 1,
+                        on_point: true,
+                        speed: 0.0,
+                        accel: 0.0,
+                    }
+                } else {
+                    Restart {
+                        tau,
+                        next: i + 1,
+                        on_point: false,
+                        speed: cp.v,
+                        accel: 0.0,
+                    }
+                });
+            }
+        }
+        None
+    }
+
+    /// The restart at path-local time `tau` itself (the next tick) when the arm
+    /// is then on a line piece, moving: not in a blend (its curve must stay as
+    /// planned), not on a line stretched in time for a rotation (see
+    /// [`Path::restart_after`]), and with a speed `> 0` along the line. Its speed and
+    /// acceleration are the line's own profile at `tau` (`Path::at` there is
+    /// this state times the line's direction).
+    pub(crate) fn restart_at(&self, tau: f64) -> Option<Restart> {
+        let plans = self.plans;
+        let n = plans.len();
+        for (i, w) in plans.iter().enumerate().take(n.saturating_sub(1)) {
+            let Some(line) = w.line else { continue };
+            let local = tau - w.line_t0;
+            if !(local >= 0.0 && local < line.duration()) {
+                continue;
+            }
+            if w.stretched {
+                return None;
+            }
+            let s = line.at(local);
+            return (s.v > 0.0 && s.v.is_finite() && s.a.is_finite()).then_some(Restart {
+                tau,
+                next: i + 1,
+                on_point: false,
+                speed: s.v,
+                accel: s.a,
+            });
+        }
+        None
+    }
+
+    /// Where the quickest stop from restart `r` comes to rest along the
+    /// path: on `r`'s own line from its speed and acceleration there if the
+    /// stop fits before that line's end (its blend, or its end way point),
+    /// else on the first later line long enough, braking from the end of
+    /// that line's corner blend at the speed planned there (zero
+    /// acceleration; the blends on the way stay as planned). `only_first`:
+    /// try `r`'s line only (a stop from the next tick), and fail with
+    /// [`Error::OutOfRange`] if it does not fit there. `Ok(None)`: no line
+    /// before the path's end is long enough, so the path's own final
+    /// deceleration is the stop.
+    pub(crate) fn stop_along(
+        &self,
+        r: &Restart,
+        shape: Shape,
+        only_first: bool,
+    ) -> Result<Option<StopAlong>, Error> {
+        let plans = self.plans;
+        let first = r.next.checked_sub(1).ok_or(Error::OutOfRange)?;
+        let (mut line, mut v) = (first, r.speed);
+        let straight =
+            |w: &WaypointPlan| w.line.and_then(|l| l.control_points().last().map(|c| c.p));
+        let mut rem = plans.get(first).map_or(0.0, |w| {
+            straight(w).unwrap_or(0.0) - w.line.map_or(0.0, |l| l.at(r.tau - w.line_t0).p)
+        });
+        while v > 0.0 {
+            let w = plans.get(line).ok_or(Error::OutOfRange)?;
+            // On the restart's own line from its acceleration there (zero
+            // but at a tick restart), on later lines from a corner's blend
+            // end (zero acceleration).
+            let a = if line == first { r.accel } else { 0.0 };
+            let need = w
+                .limits
+                .map_or(f64::INFINITY, |l| stop_distance_from(&l, shape, v, a).0);
+            if need <= rem {
+                return Ok(Some(StopAlong {
+                    line,
+                    speed: v,
+                    length: need,
+                }));
+            }
+            if only_first {
+                return Err(Error::OutOfRange);
+            }
+            if line + 2 >= plans.len() {
+                return Ok(None);
+            }
+            line += 1;
+            let w = plans.get(line).ok_or(Error::OutOfRange)?;
+            v = w.speed;
+            rem = straight(w).unwrap_or(0.0);
+        }
+        // At rest already, or at a corner the path stops at.
+        Ok(Some(StopAlong {
+            line,
+            speed: 0.0,
+            length: 0.0,
+        }))
+    }
+}
+
+/// Where a stop along a path comes to rest ([`Path::stop_along`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct StopAlong {
+    /// The line (index of the way point it leaves) the arm stops on.
+    pub(crate) line: usize,
+    /// The speed the braking starts from on that line (0: the arm stops at
+    /// way point `line` itself, a corner the path stops at).
+    pub(crate) speed: f64,
+    /// The braking distance from where the braking starts.
+    pub(crate) length: f64,
+}

@@ -1,0 +1,322 @@
+//! Online planning (thesis ch. 2, Fig. 1; design §1): way points arrive while
+//! the arm moves, set-points leave at a fixed period, and the planned motion
+//! always ends at rest at the last way point received.
+//!
+//! The stream keeps the *active* path (being executed) and at most one
+//! *pending* path that takes over at a re-plan instant. A push re-plans the
+//! part not yet executed from the next instant where the acceleration is
+//! zero — a control point of a straight piece's profile (the start of a
+//! ramp, of a cruise, of a deceleration) or the end of a blend — so p, v, a
+//! stay continuous and the limits hold across re-plans. The new path starts
+//! there with the arm's speed (which the look-ahead may not lower). If the
+//! previous last way point can no longer be blended from that speed, the
+//! new path stops there and goes on (the thesis's "too late": see
+//! [`PushOutcome::StopsAtPrevious`]); that is always feasible, because it is
+//! the motion already planned.
+//!
+//! Time is a tick count times the period (`t = k·dt`, `k: u64`): nothing
+//! drifts however long it runs. Storage is the caller's (a
+//! [`StreamBuffers`], in practice a [`crate::storage::StreamStorage`]:
+//! [`ArrayBuffers`] is a fixed capacity chosen at compile time), so the
+//! stream allocates nothing; every call does bounded work (a re-plan is one
+//! path plan over at most the window's capacity).
+//!
+//! The files are the steps of a re-plan: `config` (limits, buffers, the
+//! stream's construction), `restart` (where a re-plan starts, on the path
+//! being executed), `window` (the re-planned window of way points, for a
+//! push) and `stop` (the stop along the path).
+
+mod config;
+mod restart;
+mod stop;
+mod window;
+
+use crate::limits::Limits;
+use crate::orientation::AngularState;
+use crate::path::{Path, PathPiece};
+use crate::sampling::is_end;
+use crate::shape::Shape;
+pub use crate::storage::{ArrayBuffers, OrientedArrayBuffers};
+use config::{normalised, quaternion_at};
+pub use config::{OrientationWindow, StreamBuffers, StreamLimits, Window, MAX_STREAM_AXES};
+use restart::Plan;
+
+/// What a push did.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum PushOutcome {
+    /// The previous last way point is now blended (or passed) on the way to
+    /// the new one.
+    Blended,
+    /// The arm was at rest: a new motion starts from where it is.
+    FromRest,
+    /// Too late to blend: the arm stops at the previous last way point,
+    /// then goes on to the new one.
+    StopsAtPrevious(LateReason),
+}
+
+/// Why a way point came too late to be blended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum LateReason {
+    /// The arm is already in its last deceleration into the previous way
+    /// point: no zero-acceleration instant is left to re-plan from.
+    Decelerating,
+    /// From the arm's speed at the re-plan instant, the blend the new way
+    /// point asks for cannot be reached within the remaining distance.
+    CannotReachBlend,
+}
+
+impl LateReason {
+    /// The stable name: `decelerating`, `cannot-reach-blend`.
+    pub const fn name(self) -> &'static str {
+        match self {
+            LateReason::Decelerating => "decelerating",
+            LateReason::CannotReachBlend => "cannot-reach-blend",
+        }
+    }
+}
+
+impl PushOutcome {
+    /// Every outcome, in the order of their C numbers.
+    pub const ALL: [PushOutcome; 4] = [
+        PushOutcome::Blended,
+        PushOutcome::FromRest,
+        PushOutcome::StopsAtPrevious(LateReason::Decelerating),
+        PushOutcome::StopsAtPrevious(LateReason::CannotReachBlend),
+    ];
+
+    /// The stable name every binding uses: `blended`, `from-rest`,
+    /// `stops-at-previous-decelerating`,
+    /// `stops-at-previous-cannot-reach-blend` (`stops-at-previous-` and the
+    /// [`LateReason::name`]).
+    ///
+    /// ```
+    /// use jerkplan::stream::{LateReason, PushOutcome};
+    /// let late = PushOutcome::StopsAtPrevious(LateReason::CannotReachBlend);
+    /// assert_eq!(late.name(), "stops-at-previous-cannot-reach-blend");
+    /// ```
+    pub const fn name(self) -> &'static str {
+        match self {
+            PushOutcome::Blended => "blended",
+            PushOutcome::FromRest => "from-rest",
+            PushOutcome::StopsAtPrevious(LateReason::Decelerating) => {
+                "stops-at-previous-decelerating"
+            }
+            PushOutcome::StopsAtPrevious(LateReason::CannotReachBlend) => {
+                "stops-at-previous-cannot-reach-blend"
+            }
+        }
+    }
+}
+
+/// What the stream is doing.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Status {
+    /// At rest at the last way point; nothing left to do.
+    Done,
+    /// Following the path.
+    Moving,
+    /// Following a [`Stream::stop`] to rest.
+    Stopping,
+}
+
+impl Status {
+    /// Every status, in the order of their C numbers.
+    pub const ALL: [Status; 3] = [Status::Done, Status::Moving, Status::Stopping];
+
+    /// The stable name every binding uses: `done`, `moving`, `stopping`.
+    ///
+    /// ```
+    /// use jerkplan::stream::Status;
+    /// assert_eq!(Status::Stopping.name(), "stopping");
+    /// ```
+    pub const fn name(self) -> &'static str {
+        match self {
+            Status::Done => "done",
+            Status::Moving => "moving",
+            Status::Stopping => "stopping",
+        }
+    }
+}
+
+/// What [`Stream::next`] returns besides the state it writes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SetPoint {
+    /// Time of this set-point, `k·period`.
+    pub t: f64,
+    /// The stream's status at `t`.
+    pub status: Status,
+    /// The piece of the active path that holds `t` (`None` at rest).
+    pub piece: Option<PathPiece>,
+}
+
+/// A streaming planner over caller-provided storage.
+///
+/// ```
+/// use jerkplan::stream::{ArrayBuffers, Status, Stream, StreamLimits};
+/// use jerkplan::{Limits, Shape};
+/// let lim = StreamLimits::Norm(Limits::new(1.0, 5.0, 50.0).unwrap());
+/// let mut s = Stream::new(ArrayBuffers::<2, 8>::new(), lim, 0.001, Shape::Sine, 0.05, &[0.0, 0.0]).unwrap();
+/// s.push(&[1.0, 0.0], None, None).unwrap();
+/// s.push(&[1.0, 1.0], None, None).unwrap();
+/// let (mut p, mut v, mut a, mut j) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+/// while s.next(&mut p, &mut v, &mut a, &mut j).status != Status::Done {}
+/// assert_eq!(p, [1.0, 1.0]);
+/// ```
+// Clone (with clonable buffers): a copy resumes exactly where the original
+// is, giving bit-identical set-points (the Python binding's `copy.copy`).
+#[derive(Clone, Debug)]
+pub struct Stream<B: StreamBuffers> {
+    buf: B,
+    limits: StreamLimits,
+    /// Angular limits: the stream carries orientations.
+    angular: Option<Limits>,
+    shape: Shape,
+    tightness: f64,
+    period: f64,
+    tick: u64,
+    active: Plan,
+    pending: Option<Plan>,
+    stopping: bool,
+    piece: Option<PathPiece>,
+    orientation: Option<AngularState>,
+}
+
+impl<B: StreamBuffers> Stream<B> {
+    /// Time of the next set-point, `k·period`.
+    pub fn time(&self) -> f64 {
+        self.tick as f64 * self.period
+    }
+
+    /// The sampling period.
+    pub fn period(&self) -> f64 {
+        self.period
+    }
+
+    /// Dimension of the way points.
+    pub fn dim(&self) -> usize {
+        self.buf.dim()
+    }
+
+    /// Way points per window (the re-plan start point included).
+    pub fn capacity(&self) -> usize {
+        self.buf.capacity()
+    }
+
+    /// The path that will be executed last (pending, else active).
+    fn last_plan(&self) -> Plan {
+        self.pending.unwrap_or(self.active)
+    }
+
+    /// Time left until the end of the known motion (0 at rest).
+    pub fn time_to_end(&self) -> f64 {
+        let p = self.last_plan();
+        if p.over(self.tick, self.period) {
+            return 0.0;
+        }
+        (p.duration - p.local(self.tick, self.period)).max(0.0)
+    }
+
+    /// Way points of the known motion not yet passed (a blended way point
+    /// counts as passed at the middle of its blend).
+    pub fn queued(&self) -> usize {
+        let p = self.last_plan();
+        let tau = p.local(self.tick, self.period);
+        let [w0, w1] = self.buf.plans();
+        let plans = if p.window == 0 { w0 } else { w1 };
+        plans
+            .get(1..p.n)
+            .unwrap_or(&[])
+            .iter()
+            .filter(|x| x.t0 + 0.5 * x.blend_duration > tau)
+            .count()
+    }
+
+    /// What the stream is doing at [`Stream::time`].
+    pub fn status(&self) -> Status {
+        self.status_at(self.tick)
+    }
+
+    /// The piece the last set-point came from.
+    pub fn current_piece(&self) -> Option<PathPiece> {
+        self.piece
+    }
+
+    /// Orientation, angular velocity, acceleration and jerk of the last
+    /// set-point (`None` for a stream without orientations).
+    pub fn orientation(&self) -> Option<AngularState> {
+        self.orientation
+    }
+
+    /// The set-point for the next tick, written into the first `dim`
+    /// elements of each slice; returns its time, status and piece. With
+    /// orientations, [`Stream::orientation`] then holds its orientation.
+    pub fn next(&mut self, p: &mut [f64], v: &mut [f64], a: &mut [f64], j: &mut [f64]) -> SetPoint {
+        let t = self.time();
+        let k = self.tick;
+        self.tick = self.tick.saturating_add(1);
+        if let Some(pend) = self.pending {
+            if pend.local(k, self.period) >= 0.0 {
+                self.active = pend;
+                self.pending = None;
+            }
+        }
+        let dim = self.buf.dim();
+        let active = self.active;
+        let ([w0, w1], o) = self.buf.windows_oriented();
+        let w = if active.window == 0 { w0 } else { w1 };
+        let ow = o.map(|[o0, o1]| if active.window == 0 { o0 } else { o1 });
+        let tau = active.local(k, self.period);
+        let pts = w.points.get(..active.n * dim).unwrap_or(&[]);
+        let plans = w.plans.get(..active.n).unwrap_or(&[]);
+        let rots = match (&ow, self.angular) {
+            (Some(o), Some(_)) => o.rotations.get(..active.n),
+            _ => None,
+        };
+        self.piece = None;
+        match Path::from_parts(pts, dim, plans, rots) {
+            Ok(path) => {
+                if !is_end(tau, path.duration(), self.period) {
+                    self.piece = path.at(tau, p, v, a, j);
+                } else {
+                    path.at(path.duration(), p, v, a, j);
+                }
+                if rots.is_some() {
+                    self.orientation = path.orientation_at(tau);
+                }
+            }
+            Err(_) => {
+                // One way point: at rest there, in its orientation.
+                for (o, x) in p.iter_mut().zip(pts) {
+                    *o = *x;
+                }
+                for s in [v, a, j] {
+                    s.iter_mut().take(dim).for_each(|x| *x = 0.0);
+                }
+                if let (Some(o), Some(_)) = (&ow, self.angular) {
+                    self.orientation = Some(AngularState {
+                        q: normalised(&quaternion_at(o.quaternions, 0)),
+                        ..AngularState::default()
+                    });
+                }
+            }
+        }
+        if self.stopping && self.pending.is_none() && is_end(tau, active.duration, self.period) {
+            self.stopping = false;
+        }
+        SetPoint {
+            t,
+            status: self.status_at(k),
+            piece: self.piece,
+        }
+    }
+
+    fn status_at(&self, k: u64) -> Status {
+        if self.last_plan().over(k, self.period) {
+            Status::Done
+        } else if self.stopping {
+            Status::Stopping
+        } else {
+            Status::Moving
+        }
+    }
+}

@@ -1,0 +1,287 @@
+//! The stop along the path (issue 8): from the next tick where the arm is on
+//! a line, else from the next zero-acceleration instant.
+
+use super::config::{pair, put, write_quaternion, Pair};
+use super::restart::{carried_rotation, planned_quaternion, query, Plan};
+use super::window::{plan_window, Orient, PlanError};
+use super::{Status, Stream, StreamBuffers, MAX_STREAM_AXES};
+use crate::error::Error;
+use crate::path::{Path, Restart, StopAlong};
+use crate::segment::stop_distance_from;
+use crate::shape::Shape;
+use crate::tolerance::{STOP_LENGTH_RELATIVE, STOP_POINT_ULPS};
+
+/// Whether, for a tick restart `r` on line `r.next − 1`, the stop from that
+/// line's next zero-acceleration restart ([`Path::restart_after`]) reaches rest
+/// sooner than the quickest stop from `r` itself: the restart lies on the
+/// same line and its stop fits there, or the line already comes to rest at
+/// its end way point. Durations from `r.tau`.
+pub(super) fn later_stop_is_quicker(path: &Path<'_>, shape: Shape, r: &Restart) -> bool {
+    let i = r.next - 1;
+    let Some(w) = path.waypoint(i) else {
+        return false;
+    };
+    let (Some(line), Some(lim)) = (w.line, w.limits) else {
+        return false;
+    };
+    let (_, t_now) = stop_distance_from(&lim, shape, r.speed, r.accel);
+    let Some(later) = path.restart_after(r.tau) else {
+        return false;
+    };
+    let length = line.control_points().last().map_or(0.0, |c| c.p);
+    let t_later = if later.next == r.next && !later.on_point {
+        let (need, t) = stop_distance_from(&lim, shape, later.speed, 0.0);
+        let rem = length - line.at(later.tau - w.line_t0).p;
+        if need > rem {
+            return false;
+        }
+        later.tau - r.tau + t
+    } else if later.next == r.next + 1 && later.on_point && later.speed == 0.0 {
+        // The line stops at its end way point anyway.
+        later.tau - r.tau
+    } else {
+        return false;
+    };
+    t_later < t_now
+}
+
+impl<B: StreamBuffers> Stream<B> {
+    /// The quickest jerk-bounded stop along the current path. When the next
+    /// tick is on a line piece (not a blend, not a line stretched for a
+    /// rotation) and the quickest stop from the arm's speed and
+    /// acceleration there fits before the line's blend or end way point,
+    /// the arm brakes from that tick (p, v, a continuous; issue 8), unless
+    /// the stop below reaches rest sooner. Otherwise, from the next
+    /// zero-acceleration instant (at most one ramp or blend away), the arm
+    /// decelerates on the line it is on, or — if the line is too short — on
+    /// the first later line long enough, following the path's blends until
+    /// then. Way points beyond the stop are discarded (also those of a
+    /// re-plan not yet started); returns how many. With orientations, a
+    /// rotation in progress finishes (to the next way point's orientation)
+    /// with the arm at rest if the translation stops first.
+    pub fn stop(&mut self) -> Result<usize, Error> {
+        if self.status() == Status::Done || self.stopping {
+            return Ok(0);
+        }
+        let queued = self.queued();
+        // The stop is planned on the active path: a pending path (not yet
+        // started) is dropped, and its window takes the stop. The active
+        // path's next restart instant comes no later than the pending
+        // path's start, which was one of them.
+        self.pending = None;
+        let base = self.active;
+        let tau_next = base.local(self.tick, self.period);
+        // Issue 8: on a line at the next tick, brake from there, from the
+        // arm's full state (speed and acceleration along the line). If the
+        // quickest stop does not fit on the line (before its blend, or its
+        // end way point), or its plan fails, today's stop follows.
+        // Where the stop from the next zero-acceleration point (today's)
+        // is the quicker one — the sine and smooth stops from a non-zero
+        // acceleration keep whole templates (module `anystate`), so late in
+        // a ramp finishing it can win — that one is kept.
+        let shape = self.shape;
+        let tick = query(&mut self.buf, &base, |path| {
+            path.restart_at(tau_next)
+                .filter(|r| !later_stop_is_quicker(path, shape, r))
+        });
+        if let Some(r) = tick {
+            if let Ok(kept) = self.stop_from(base, r, true, queued) {
+                return Ok(kept);
+            }
+        }
+        let later = query(&mut self.buf, &base, |path| path.restart_after(tau_next));
+        let Some(r) = later.filter(|r| r.next < base.n) else {
+            // Already in the final deceleration: that is the stop.
+            self.stopping = true;
+            return Ok(queued.saturating_sub(1));
+        };
+        self.stop_from(base, r, false, queued)
+    }
+
+    /// The stop from restart `r` of the active path `base`: on the line
+    /// `r` is on if the quickest stop fits there, else on the first later
+    /// line long enough (following the path's blends). `at_tick`: `r` is
+    /// the next tick itself ([`Path::restart_at`]); then only its line is tried
+    /// (an `Err` and nothing changed otherwise), and the new path starts at
+    /// that tick exactly.
+    fn stop_from(
+        &mut self,
+        base: Plan,
+        r: Restart,
+        at_tick: bool,
+        queued: usize,
+    ) -> Result<usize, Error> {
+        let dim = self.buf.dim();
+        let (limits, shape, angular) = (self.limits, self.shape, self.angular);
+        let src_i = base.window;
+        let dst_i = 1 - src_i;
+        let Pair {
+            src,
+            mut dst,
+            osrc,
+            mut odst,
+        } = pair(&mut self.buf, src_i);
+        let plans = src.plans.get(..base.n).unwrap_or(&[]);
+        let pts = src.points.get(..base.n * dim).unwrap_or(&[]);
+        let path = Path::from_parts(pts, dim, plans, None)?;
+        let mut x0 = [0.0; MAX_STREAM_AXES];
+        let mut scratch = [[0.0; MAX_STREAM_AXES]; 3];
+        let [sv, sa, sj] = &mut scratch;
+        path.at(
+            r.tau,
+            x0.get_mut(..dim).ok_or(Error::OutOfRange)?,
+            sv,
+            sa,
+            sj,
+        );
+
+        // Where the stop comes to rest: on the first line from the restart
+        // point, on later ones from the end of their corner's blend.
+        let first = r.next - 1;
+        let Some(StopAlong {
+            line,
+            speed: v,
+            length: stop_len,
+        }) = path.stop_along(&r, shape, at_tick)?
+        else {
+            // The active path already stops at its last way point.
+            self.stopping = true;
+            return Ok(queued.saturating_sub(1));
+        };
+        // The new path: the restart point, the corners passed (their planned
+        // blends and speeds as requests, so the motion up to the stop is the
+        // one already planned), and the stop point.
+        let carried = osrc.as_ref().and_then(|o| carried_rotation(o, &r));
+        let aligned = |k: usize| {
+            osrc.as_ref()
+                .map_or([1.0, 0.0, 0.0, 0.0], |o| planned_quaternion(o, k))
+        };
+        let mut n = 0;
+        let q0 = carried.map_or_else(|| aligned(first), |c| c.start());
+        put(
+            &mut dst,
+            dim,
+            &mut n,
+            x0.get(..dim).unwrap_or(&[]),
+            0.0,
+            f64::INFINITY,
+        );
+        if let Some(od) = &mut odst {
+            write_quaternion(od.quaternions, 0, &q0);
+        }
+        for k in first + 1..=line {
+            let w = plans.get(k).ok_or(Error::OutOfRange)?;
+            let pk = src
+                .points
+                .get(k * dim..(k + 1) * dim)
+                .ok_or(Error::OutOfRange)?;
+            if let Some(od) = &mut odst {
+                write_quaternion(od.quaternions, n, &aligned(k));
+            }
+            if v == 0.0 && k == line {
+                // Stops exactly at this corner: it is the last way point.
+                put(&mut dst, dim, &mut n, pk, 0.0, f64::INFINITY);
+            } else {
+                put(&mut dst, dim, &mut n, pk, w.eps, w.speed);
+            }
+        }
+        if v > 0.0 {
+            let w = plans.get(line).ok_or(Error::OutOfRange)?;
+            let a = src
+                .points
+                .get(line * dim..(line + 1) * dim)
+                .ok_or(Error::OutOfRange)?;
+            let b = src
+                .points
+                .get((line + 1) * dim..(line + 2) * dim)
+                .ok_or(Error::OutOfRange)?;
+            // Distance along the edge from way point `line`. Past a corner,
+            // the last line is at least the corner's blend distance long, so
+            // the planner keeps that blend (its clamp is half the line).
+            // The stop point's coordinates round by an ulp of their
+            // magnitude, so the new line may come out that much shorter
+            // than `stop_len`: lengthen it by a margin above that.
+            let scale = a.iter().chain(b).fold(0.0f64, |m, x| m.max(libm::fabs(*x)));
+            let stop_len = stop_len * (1.0 + STOP_LENGTH_RELATIVE) + STOP_POINT_ULPS * scale;
+            let along = if line == first {
+                libm::sqrt(
+                    a.iter()
+                        .zip(&x0)
+                        .map(|(p, x)| (x - p) * (x - p))
+                        .sum::<f64>(),
+                ) + stop_len
+            } else {
+                w.eps + stop_len.max(w.eps)
+            };
+            let frac = (along / w.length).min(1.0);
+            let mut xs = [0.0; MAX_STREAM_AXES];
+            for ((o, pa), pb) in xs.iter_mut().zip(a).zip(b) {
+                *o = pa + (pb - pa) * frac;
+            }
+            if let Some(od) = &mut odst {
+                // On the first line the rotation in progress goes on to the
+                // next way point's orientation; past a corner, none starts.
+                let qs = if line == first && carried.is_some() {
+                    aligned(first + 1)
+                } else {
+                    aligned(line)
+                };
+                write_quaternion(od.quaternions, n, &qs);
+            }
+            put(
+                &mut dst,
+                dim,
+                &mut n,
+                xs.get(..dim).unwrap_or(&[]),
+                0.0,
+                f64::INFINITY,
+            );
+        }
+        let mut orient = match (odst.as_mut(), angular) {
+            (Some(window), Some(limits)) => Some(Orient {
+                window,
+                limits,
+                carried,
+            }),
+            _ => None,
+        };
+        let duration = if n >= 2 {
+            plan_window(
+                &limits,
+                shape,
+                dim,
+                &mut dst,
+                orient.as_mut(),
+                n,
+                (r.speed, r.accel),
+            )
+            .map_err(|e| match e {
+                PlanError::Core(e) => e,
+                PlanError::PinBroken => Error::OutOfRange,
+            })?
+        } else {
+            0.0
+        };
+        // A tick restart starts at that tick exactly (its local time is
+        // `tau_next`; recomputing it from `r.tau` could round to the tick
+        // before, and the old path would run one tick too long).
+        let (k0, offset) = if at_tick {
+            (self.tick, 0.0)
+        } else {
+            base.later(r.tau, self.period)
+        };
+        self.pending = Some(Plan {
+            window: dst_i,
+            n,
+            k0,
+            offset,
+            duration,
+            start_speed: r.speed,
+            start_accel: r.accel,
+            carried: carried.is_some(),
+        });
+        self.stopping = true;
+        // Kept: the corners passed on the way to the stop.
+        Ok(queued.saturating_sub(line - first))
+    }
+}

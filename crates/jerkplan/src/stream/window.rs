@@ -1,0 +1,468 @@
+//! The re-planned window of a push: the way points from the restart point
+//! on, the new one at the end, planned as one path continuing the arm's
+//! motion (design §1).
+
+use super::config::{
+    check_point, check_quaternion, pair, quaternion_at, write_meta, write_quaternion,
+    write_waypoint, Pair,
+};
+use super::restart::{carried_rotation, planned_quaternion, Plan};
+use super::{
+    LateReason, OrientationWindow, PushOutcome, Status, Stream, StreamBuffers, StreamLimits,
+    Window, MAX_STREAM_AXES,
+};
+use crate::error::{Error, Field};
+use crate::limits::Limits;
+use crate::orientation::{Orientations, RotationPlan};
+use crate::path::{
+    plan_path, plan_path_continuing, plan_path_oriented, plan_path_oriented_continuing, Path,
+    PathOptions, Restart,
+};
+use crate::sampling::is_end;
+use crate::shape::Shape;
+use crate::tolerance::PIN_RELATIVE;
+
+/// Why a window could not be planned.
+pub(super) enum PlanError {
+    Core(Error),
+    /// A carried rotation's section no longer ends when the arm passes way
+    /// point 1 (the first corner changed): the caller falls back to a stop.
+    PinBroken,
+}
+
+impl From<Error> for PlanError {
+    fn from(e: Error) -> Self {
+        PlanError::Core(e)
+    }
+}
+
+/// Orientation context of a re-plan: the window's orientation storage,
+/// the angular limits and the rotation carried into section 0.
+pub(super) struct Orient<'w, 'a> {
+    pub(super) window: &'w mut OrientationWindow<'a>,
+    pub(super) limits: Limits,
+    pub(super) carried: Option<RotationPlan>,
+}
+
+/// Plans `window[..n]` (requests in its tightness and speeds), starting at
+/// `start = (speed, acceleration)` along the first line; returns when the motion ends (translation, or a rotation
+/// outlasting it).
+pub(super) fn plan_window(
+    limits: &StreamLimits,
+    shape: Shape,
+    dim: usize,
+    w: &mut Window<'_>,
+    orient: Option<&mut Orient<'_, '_>>,
+    n: usize,
+    start: (f64, f64),
+) -> Result<f64, PlanError> {
+    let (start_speed, start_accel) = start;
+    let lim = limits.path_limits()?;
+    let pts = w.points.get(..n * dim).ok_or(Error::OutOfRange)?;
+    let opts = PathOptions {
+        tightness: 0.0,
+        tightness_per_waypoint: Some(w.tightness.get(..n).ok_or(Error::OutOfRange)?),
+        speeds: Some(w.speeds.get(..n).ok_or(Error::OutOfRange)?),
+        shape,
+    };
+    let plans = w.plans.get_mut(..n).ok_or(Error::OutOfRange)?;
+    let Some(o) = orient else {
+        let path = if start_speed > 0.0 {
+            plan_path_continuing(pts, dim, &lim, &opts, start_speed, start_accel, plans)?
+        } else {
+            plan_path(pts, dim, &lim, &opts, plans)?
+        };
+        return Ok(path.duration());
+    };
+    let q = o.window.quaternions.get(..4 * n).ok_or(Error::OutOfRange)?;
+    let rots = o.window.rotations.get_mut(..n).ok_or(Error::OutOfRange)?;
+    let orientations = Orientations {
+        quaternions: q,
+        limits: o.limits,
+    };
+    let path = if start_speed > 0.0 || o.carried.is_some() {
+        plan_path_oriented_continuing(
+            pts,
+            dim,
+            &lim,
+            &opts,
+            &orientations,
+            start_speed,
+            start_accel,
+            o.carried,
+            plans,
+            rots,
+        )?
+    } else {
+        plan_path_oriented(pts, dim, &lim, &opts, &orientations, plans, rots)?
+    };
+    if let (Some(c), true) = (o.carried, n > 2) {
+        // The carried rotation ends when the arm was to pass way point 1;
+        // the pinned first corner must keep it so.
+        let end = c.t0 + c.stretch * c.min_duration();
+        let pass = path
+            .waypoint(1)
+            .map_or(f64::NAN, |w| w.t0 + 0.5 * w.blend_duration);
+        if !(libm::fabs(pass - end) <= PIN_RELATIVE * path.duration().max(f64::MIN_POSITIVE)) {
+            return Err(PlanError::PinBroken);
+        }
+    }
+    Ok(path.motion_end())
+}
+
+impl<B: StreamBuffers> Stream<B> {
+    /// Adds a way point at the end of the motion (`speed`: requested speed
+    /// through it, absolute; `tightness`: its blend distance, default the
+    /// stream's). Refused when the window is full ([`Error::WindowFull`]) or
+    /// while stopping ([`Error::Stopping`]); nothing is ever dropped or
+    /// reordered. A stream with orientations takes [`Stream::push_oriented`].
+    pub fn push(
+        &mut self,
+        point: &[f64],
+        speed: Option<f64>,
+        tightness: Option<f64>,
+    ) -> Result<PushOutcome, Error> {
+        if self.angular.is_some() {
+            return Err(Error::WrongLength {
+                field: Field::PointOrientation,
+                expected: 4,
+                actual: 0,
+            });
+        }
+        self.push_inner(point, None, speed, tightness)
+            .map_err(repeats_previous)
+    }
+
+    /// [`Stream::push`] with the orientation `q` (a quaternion `(w, x, y,
+    /// z)`) to reach at the way point. The rotation toward it starts when
+    /// the arm passes the previous way point and ends when it passes this
+    /// one; a rotation in progress is never changed by a re-plan, so the
+    /// first corner after the re-plan point keeps its planned timing (if
+    /// that corner is the previous last way point, the arm stops there:
+    /// [`LateReason::CannotReachBlend`]).
+    pub fn push_oriented(
+        &mut self,
+        point: &[f64],
+        q: &[f64; 4],
+        speed: Option<f64>,
+        tightness: Option<f64>,
+    ) -> Result<PushOutcome, Error> {
+        if self.angular.is_none() {
+            return Err(Error::WrongLength {
+                field: Field::PointOrientation,
+                expected: 0,
+                actual: 4,
+            });
+        }
+        check_quaternion(q, Field::PointOrientation)?;
+        self.push_inner(point, Some(q), speed, tightness)
+            .map_err(repeats_previous)
+    }
+
+    fn push_inner(
+        &mut self,
+        point: &[f64],
+        q: Option<&[f64; 4]>,
+        speed: Option<f64>,
+        tightness: Option<f64>,
+    ) -> Result<PushOutcome, Error> {
+        let dim = self.buf.dim();
+        check_point(point, dim, Field::Point, Field::Point)?;
+        let speed = speed.unwrap_or(f64::INFINITY);
+        if speed.is_nan() || speed < 0.0 {
+            return Err(Error::NotPositive {
+                field: Field::PointSpeed,
+                value: speed,
+            });
+        }
+        let tight = tightness.unwrap_or(self.tightness);
+        if !tight.is_finite() {
+            return Err(Error::NotFinite {
+                field: Field::Tightness,
+                value: tight,
+            });
+        }
+        if tight < 0.0 {
+            return Err(Error::NotPositive {
+                field: Field::Tightness,
+                value: tight,
+            });
+        }
+        if self.stopping && self.status() != Status::Done {
+            return Err(Error::Stopping);
+        }
+        self.stopping = false;
+        let capacity = self.buf.capacity();
+        let (limits, shape, angular) = (self.limits, self.shape, self.angular);
+
+        if let Some(pending) = self.pending {
+            // Not started: extend it in place from its own start.
+            let n = pending.n + 1;
+            if n > capacity {
+                return Err(Error::WindowFull { capacity });
+            }
+            // Same window on both sides: `dst` is the pending one.
+            let Pair {
+                src: _,
+                dst: mut w,
+                osrc: _,
+                odst: mut ow,
+            } = pair(&mut self.buf, 1 - pending.window);
+            write_waypoint(&mut w, dim, pending.n, point, tight, speed);
+            let carried = match (&mut ow, q) {
+                (Some(o), Some(q)) => {
+                    write_quaternion(o.quaternions, pending.n, q);
+                    pending
+                        .carried
+                        .then(|| o.rotations.first().copied())
+                        .flatten()
+                }
+                _ => None,
+            };
+            let mut orient = match (ow.as_mut(), angular) {
+                (Some(window), Some(limits)) => Some(Orient {
+                    window,
+                    limits,
+                    carried,
+                }),
+                _ => None,
+            };
+            let planned = plan_with_fallback(
+                &limits,
+                shape,
+                dim,
+                &mut w,
+                orient.as_mut(),
+                n,
+                (pending.start_speed, pending.start_accel),
+            );
+            let (duration, outcome) = match planned {
+                Ok(x) => x,
+                Err(e) => {
+                    // Re-plan the previous list (it was feasible) so the
+                    // slots match `pending` again, and refuse the point.
+                    plan_window(
+                        &limits,
+                        shape,
+                        dim,
+                        &mut w,
+                        orient.as_mut(),
+                        pending.n,
+                        (pending.start_speed, pending.start_accel),
+                    )
+                    .map_err(|_| e)?;
+                    return Err(e);
+                }
+            };
+            self.pending = Some(Plan {
+                n,
+                duration,
+                ..pending
+            });
+            return Ok(if pending.n == 1 {
+                PushOutcome::FromRest
+            } else {
+                outcome
+            });
+        }
+
+        let active = self.active;
+        let tau_now = active.local(self.tick, self.period);
+        let src_i = active.window;
+        let dst_i = 1 - src_i;
+        let Pair {
+            src,
+            mut dst,
+            osrc,
+            mut odst,
+        } = pair(&mut self.buf, src_i);
+        let at_rest = active.n < 2 || is_end(tau_now, active.duration, self.period);
+        let restart = if at_rest {
+            None
+        } else {
+            let pts = src.points.get(..active.n * dim).unwrap_or(&[]);
+            let plans = src.plans.get(..active.n).unwrap_or(&[]);
+            Path::from_parts(pts, dim, plans, None)
+                .ok()
+                .and_then(|path| path.restart_after(tau_now))
+        };
+        // No restart instant left: the arm finishes its stop at the last way
+        // point first, and the new motion starts from rest there.
+        let r = restart.unwrap_or(Restart {
+            tau: active.duration.max(tau_now),
+            next: active.n,
+            on_point: true,
+            speed: 0.0,
+            accel: 0.0,
+        });
+        // The restart is the final rest at the previous last way point: the
+        // arm is already decelerating into it.
+        let late = !at_rest && r.next >= active.n;
+        let n = 1 + active.n.saturating_sub(r.next) + 1;
+        if n > capacity {
+            return Err(Error::WindowFull { capacity });
+        }
+        // Way point 0 of the new path: the restart point.
+        if r.on_point {
+            let k = r.next.saturating_sub(1);
+            for d in 0..dim {
+                let x = src.points.get(k * dim + d).copied().unwrap_or(0.0);
+                if let Some(o) = dst.points.get_mut(d) {
+                    *o = x;
+                }
+            }
+        } else {
+            let pts = src.points.get(..active.n * dim).unwrap_or(&[]);
+            let plans = src.plans.get(..active.n).unwrap_or(&[]);
+            let path = Path::from_parts(pts, dim, plans, None)?;
+            let mut scratch = [[0.0; MAX_STREAM_AXES]; 3];
+            let [v, a, j] = &mut scratch;
+            let x = dst.points.get_mut(..dim).ok_or(Error::OutOfRange)?;
+            path.at(r.tau, x, v, a, j);
+        }
+        write_meta(&mut dst, 0, 0.0, f64::INFINITY);
+        // With orientations, a restart on a line carries the rotation in
+        // progress on it (section r.next − 1), re-timed to the new start.
+        // (A section without rotation needs no carrying: it is at rest.)
+        let carried = osrc.as_ref().and_then(|o| carried_rotation(o, &r));
+        if let (Some(os), Some(od)) = (&osrc, &mut odst) {
+            // Way point 0's orientation: the carried section's start, or
+            // the way point the arm rests at.
+            // Aligned as the running plan has it, so q does not flip sign.
+            let k = r.next.saturating_sub(1);
+            let q0 = match (carried, active.n >= 2) {
+                (Some(c), _) => c.start(),
+                (None, true) => planned_quaternion(os, k),
+                (None, false) => quaternion_at(os.quaternions, k),
+            };
+            write_quaternion(od.quaternions, 0, &q0);
+        }
+        for (m, k) in (r.next..active.n).enumerate() {
+            let i = m + 1;
+            for d in 0..dim {
+                let x = src.points.get(k * dim + d).copied().unwrap_or(0.0);
+                if let Some(o) = dst.points.get_mut(i * dim + d) {
+                    *o = x;
+                }
+            }
+            let mut t = src.tightness.get(k).copied().unwrap_or(0.0);
+            let mut sp = src.speeds.get(k).copied().unwrap_or(f64::INFINITY);
+            if i == 1 && r.speed > 0.0 {
+                let planned = src.plans.get(k);
+                if k + 1 < active.n {
+                    // The next corner keeps the blend it was planned with,
+                    // so the arm's speed can still reach it.
+                    t = planned.map_or(t, |w| w.eps);
+                }
+                if carried.is_some() {
+                    // And its speed: the carried rotation ends when the arm
+                    // was to pass it (at the previous last way point: a stop).
+                    sp = planned.map_or(sp, |w| w.speed);
+                    if k + 1 == active.n {
+                        t = 0.0;
+                    }
+                }
+            }
+            write_meta(&mut dst, i, t, sp);
+            if let (Some(os), Some(od)) = (&osrc, &mut odst) {
+                write_quaternion(od.quaternions, i, &quaternion_at(os.quaternions, k));
+            }
+        }
+        write_waypoint(&mut dst, dim, n - 1, point, tight, speed);
+        if let (Some(od), Some(q)) = (&mut odst, q) {
+            write_quaternion(od.quaternions, n - 1, q);
+        }
+        let mut orient = match (odst.as_mut(), angular) {
+            (Some(window), Some(limits)) => Some(Orient {
+                window,
+                limits,
+                carried,
+            }),
+            _ => None,
+        };
+        let (duration, mut outcome) = plan_with_fallback(
+            &limits,
+            shape,
+            dim,
+            &mut dst,
+            orient.as_mut(),
+            n,
+            (r.speed, r.accel),
+        )?;
+        let pinned_stop = carried.is_some() && r.next + 1 == active.n && n >= 3;
+        if at_rest {
+            outcome = PushOutcome::FromRest;
+        } else if late {
+            outcome = PushOutcome::StopsAtPrevious(LateReason::Decelerating);
+        } else if pinned_stop {
+            outcome = PushOutcome::StopsAtPrevious(LateReason::CannotReachBlend);
+        }
+        let (k0, offset) = active.later(r.tau, self.period);
+        self.pending = Some(Plan {
+            window: dst_i,
+            n,
+            k0,
+            offset,
+            duration,
+            start_speed: r.speed,
+            start_accel: r.accel,
+            carried: carried.is_some(),
+        });
+        Ok(outcome)
+    }
+}
+
+/// Plans the window; if that fails, stops at the previous last way point
+/// (index `n − 2`) and plans again — the motion already planned, so
+/// feasible.
+pub(super) fn plan_with_fallback(
+    limits: &StreamLimits,
+    shape: Shape,
+    dim: usize,
+    w: &mut Window<'_>,
+    mut orient: Option<&mut Orient<'_, '_>>,
+    n: usize,
+    start: (f64, f64),
+) -> Result<(f64, PushOutcome), Error> {
+    let first = match plan_window(limits, shape, dim, w, orient.as_deref_mut(), n, start) {
+        Ok(d) => return Ok((d, PushOutcome::Blended)),
+        Err(e) => e,
+    };
+    // Neither a core error nor a broken pin should survive the fallback; if
+    // one does, it is reported (a broken pin as out of range: it means the
+    // numbers cannot reproduce the plan already running).
+    let first = match first {
+        PlanError::Core(e) => e,
+        PlanError::PinBroken => Error::OutOfRange,
+    };
+    if n < 3 {
+        return Err(first);
+    }
+    let k = n - 2;
+    let old = w.tightness.get(k).copied().unwrap_or(0.0);
+    if let Some(t) = w.tightness.get_mut(k) {
+        *t = 0.0;
+    }
+    match plan_window(limits, shape, dim, w, orient, n, start) {
+        Ok(d) => Ok((
+            d,
+            PushOutcome::StopsAtPrevious(LateReason::CannotReachBlend),
+        )),
+        Err(_) => {
+            if let Some(t) = w.tightness.get_mut(k) {
+                *t = old;
+            }
+            Err(first)
+        }
+    }
+}
+
+/// A re-plan's repeated way point is the pushed point repeating the one
+/// before it (the queued ones were checked when they were pushed): say so
+/// in the caller's words, not by an index into the internal window.
+pub(super) fn repeats_previous(e: Error) -> Error {
+    match e {
+        Error::RepeatedWaypoint { .. } => Error::RepeatsPrevious,
+        other => other,
+    }
+}
