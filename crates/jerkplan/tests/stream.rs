@@ -528,3 +528,62 @@ fn stop_on_a_line_brakes_from_the_next_tick() {
     assert!(on_line >= cases / 10, "only {on_line} stops on a line");
     eprintln!("on a line: {on_line} of {cases}");
 }
+
+/// Issue 8: the thesis §5.2 path (thesis limits, tightness 10) pushed one
+/// way point per 1 ms tick, as a controller forwarding them as they arrive
+/// does, ends within 1 % of the duration of the same path pushed all at
+/// once, blending every corner, and keeps every limit and continuity on the
+/// way.
+#[test]
+fn pushed_one_tick_apart_blends_every_corner() {
+    let pts = [
+        10.0, 10.0, 2.0, 80.0, 100.0, 100.0, 150.0, 50.0, 100.0, 10.0,
+    ];
+    let lim = Limits::new(259.0, 890.0, 8900.0).unwrap();
+    for shape in Shape::ALL {
+        let opts = PathOptions {
+            tightness: 10.0,
+            shape,
+            ..Default::default()
+        };
+        let mut slots = [WaypointPlan::default(); 5];
+        let offline = plan_path(&pts, 2, &PathLimits::Norm(lim), &opts, &mut slots)
+            .unwrap()
+            .duration();
+        let mut s = Stream::new(
+            ArrayBuffers::<2, 8>::new(),
+            StreamLimits::Norm(lim),
+            DT,
+            shape,
+            10.0,
+            &pts[..2],
+        )
+        .unwrap();
+        let mut outcomes = Vec::new();
+        let mut check = Checker::new(lim);
+        let (mut p, mut v, mut a, mut j) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+        let mut next = pts[2..].chunks(2);
+        let end = loop {
+            if let Some(w) = next.next() {
+                outcomes.push(
+                    s.push(w, None, None)
+                        .unwrap_or_else(|e| panic!("{w:?} at {}: {e:?}", s.time())),
+                );
+            }
+            let sp = s.next(&mut p, &mut v, &mut a, &mut j);
+            check.check(&p, &v, &a, &j, sp.t);
+            if sp.status == Status::Done {
+                break sp.t;
+            }
+            assert!(sp.t < 10.0 * offline, "{shape:?}: never ends");
+        };
+        assert_eq!(p, [100.0, 10.0]);
+        let late = outcomes[1..].iter().filter(|o| **o != PushOutcome::Blended);
+        assert_eq!(late.count(), 0, "{shape:?}: {outcomes:?}");
+        let ratio = end / offline;
+        println!(
+            "{shape:?}: one tick apart {end:.4} s, all at once {offline:.4} s, ratio {ratio:.5}"
+        );
+        assert!(ratio <= 1.01, "{shape:?}: {end} s against {offline} s");
+    }
+}

@@ -4,15 +4,20 @@
 //!
 //! The stream keeps the *active* path (being executed) and at most one
 //! *pending* path that takes over at a re-plan instant. A push re-plans the
-//! part not yet executed from the next instant where the acceleration is
-//! zero — a control point of a straight piece's profile (the start of a
-//! ramp, of a cruise, of a deceleration) or the end of a blend — so p, v, a
-//! stay continuous and the limits hold across re-plans. The new path starts
-//! there with the arm's speed (which the look-ahead may not lower). If the
-//! previous last way point can no longer be blended from that speed, the
-//! new path stops there and goes on (the thesis's "too late": see
-//! [`PushOutcome::StopsAtPrevious`]); that is always feasible, because it is
-//! the motion already planned.
+//! part not yet executed from the arm's state at the next tick when the arm
+//! is then on a straight piece (issue 8): its speed and acceleration along
+//! the line start the new path (the first line is planned from any state,
+//! design §4), and that plan is kept if it blends the previous last way
+//! point. Otherwise — the next tick is in a blend (whose curve is never
+//! changed once the arm is on it), on a line stretched for a rotation, or
+//! the blend cannot be reached from the tick's state — it re-plans from
+//! the next instant where the acceleration is zero: a control point of a
+//! straight piece's profile (the start of a ramp, of a cruise, of a
+//! deceleration) or the end of a blend. Either way p, v, a stay continuous
+//! and the limits hold across re-plans. If the previous last way point can
+//! no longer be blended, the new path stops there and goes on (the
+//! thesis's "too late": see [`PushOutcome::StopsAtPrevious`]); that is
+//! always feasible, because it is the motion already planned.
 //!
 //! Time is a tick count times the period (`t = k·dt`, `k: u64`): nothing
 //! drifts however long it runs. Storage is the caller's (a

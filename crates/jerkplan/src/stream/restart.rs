@@ -5,7 +5,7 @@
 //! ([`crate::path::Restart`]).
 
 use super::config::quaternion_at;
-use super::{OrientationWindow, StreamBuffers};
+use super::{OrientationWindow, Stream, StreamBuffers};
 use crate::orientation::RotationPlan;
 use crate::path::{Path, Restart};
 use crate::sampling::is_end;
@@ -97,6 +97,31 @@ pub(super) fn query<B: StreamBuffers, T>(
     let points = w.points.get(..plan.n * dim)?;
     let path = Path::from_parts(points, dim, w.plans.get(..plan.n)?, None).ok()?;
     f(&path)
+}
+
+/// Most ticks a push looks ahead for a tick it can re-plan from
+/// ([`Stream::tick_restart`]). The sine shape's quintic starts a ramp from
+/// rest with a short backward lobe (v < 0 for its first 2.5 % or so: 5 ms
+/// of a 0.2 s ramp at the thesis limits, where v stays above −1.2e-3
+/// mm/s), and a re-plan needs a forward speed; 16 ticks cover that lobe at
+/// 1 kHz for ramps up to 0.6 s and keep the search's work fixed. Past them
+/// the push re-plans from the next zero-acceleration instant.
+pub(super) const TICK_RESTART_STEPS: u64 = 16;
+
+impl<B: StreamBuffers> Stream<B> {
+    /// The first of the next [`TICK_RESTART_STEPS`] ticks at which the arm
+    /// is on a line of the active path `plan`, moving forward along it
+    /// ([`Path::restart_at`]): the tick and the restart there.
+    pub(super) fn tick_restart(&mut self, plan: Plan) -> Option<(u64, Restart)> {
+        (0..TICK_RESTART_STEPS).find_map(|m| {
+            let k = self.tick.checked_add(m)?;
+            let tau = plan.local(k, self.period);
+            if plan.over(k, self.period) {
+                return None;
+            }
+            query(&mut self.buf, &plan, |p| p.restart_at(tau)).map(|r| (k, r))
+        })
+    }
 }
 
 #[cfg(test)]

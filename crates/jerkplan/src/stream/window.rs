@@ -6,7 +6,7 @@ use super::config::{
     check_point, check_quaternion, pair, quaternion_at, write_meta, write_quaternion,
     write_waypoint, Pair,
 };
-use super::restart::{carried_rotation, planned_quaternion, Plan};
+use super::restart::{carried_rotation, planned_quaternion, query, Plan};
 use super::{
     LateReason, OrientationWindow, PushOutcome, Status, Stream, StreamBuffers, StreamLimits,
     Window, MAX_STREAM_AXES,
@@ -110,6 +110,16 @@ pub(super) fn plan_window(
     Ok(path.motion_end())
 }
 
+/// A push's way point, orientation, requested speed (absolute,
+/// `INFINITY`: none) and tightness, checked.
+#[derive(Clone, Copy)]
+pub(super) struct Request<'p> {
+    point: &'p [f64],
+    q: Option<&'p [f64; 4]>,
+    speed: f64,
+    tightness: f64,
+}
+
 impl<B: StreamBuffers> Stream<B> {
     /// Adds a way point at the end of the motion (`speed`: requested speed
     /// through it, absolute; `tightness`: its blend distance, default the
@@ -166,8 +176,26 @@ impl<B: StreamBuffers> Stream<B> {
         speed: Option<f64>,
         tightness: Option<f64>,
     ) -> Result<PushOutcome, Error> {
-        let dim = self.buf.dim();
-        check_point(point, dim, Field::Point, Field::Point)?;
+        let req = self.request(point, q, speed, tightness)?;
+        if self.stopping && self.status() != Status::Done {
+            return Err(Error::Stopping);
+        }
+        self.stopping = false;
+        match self.pending {
+            Some(pending) => self.extend_pending(pending, &req),
+            None => self.replan_active(&req),
+        }
+    }
+
+    /// The push's arguments checked, with the stream's defaults filled in.
+    fn request<'p>(
+        &self,
+        point: &'p [f64],
+        q: Option<&'p [f64; 4]>,
+        speed: Option<f64>,
+        tightness: Option<f64>,
+    ) -> Result<Request<'p>, Error> {
+        check_point(point, self.buf.dim(), Field::Point, Field::Point)?;
         let speed = speed.unwrap_or(f64::INFINITY);
         if speed.is_nan() || speed < 0.0 {
             return Err(Error::NotPositive {
@@ -175,99 +203,155 @@ impl<B: StreamBuffers> Stream<B> {
                 value: speed,
             });
         }
-        let tight = tightness.unwrap_or(self.tightness);
-        if !tight.is_finite() {
+        let tightness = tightness.unwrap_or(self.tightness);
+        if !tightness.is_finite() {
             return Err(Error::NotFinite {
                 field: Field::Tightness,
-                value: tight,
+                value: tightness,
             });
         }
-        if tight < 0.0 {
+        if tightness < 0.0 {
             return Err(Error::NotPositive {
                 field: Field::Tightness,
-                value: tight,
+                value: tightness,
             });
         }
-        if self.stopping && self.status() != Status::Done {
-            return Err(Error::Stopping);
-        }
-        self.stopping = false;
+        Ok(Request {
+            point,
+            q,
+            speed,
+            tightness,
+        })
+    }
+
+    /// A push while a re-plan has not started yet: that pending path is
+    /// extended in place, from its own start.
+    fn extend_pending(&mut self, pending: Plan, req: &Request<'_>) -> Result<PushOutcome, Error> {
+        let dim = self.buf.dim();
         let capacity = self.buf.capacity();
         let (limits, shape, angular) = (self.limits, self.shape, self.angular);
-
-        if let Some(pending) = self.pending {
-            // Not started: extend it in place from its own start.
-            let n = pending.n + 1;
-            if n > capacity {
-                return Err(Error::WindowFull { capacity });
-            }
-            // Same window on both sides: `dst` is the pending one.
-            let Pair {
-                src: _,
-                dst: mut w,
-                osrc: _,
-                odst: mut ow,
-            } = pair(&mut self.buf, 1 - pending.window);
-            write_waypoint(&mut w, dim, pending.n, point, tight, speed);
-            let carried = match (&mut ow, q) {
-                (Some(o), Some(q)) => {
-                    write_quaternion(o.quaternions, pending.n, q);
-                    pending
-                        .carried
-                        .then(|| o.rotations.first().copied())
-                        .flatten()
-                }
-                _ => None,
-            };
-            let mut orient = match (ow.as_mut(), angular) {
-                (Some(window), Some(limits)) => Some(Orient {
-                    window,
-                    limits,
-                    carried,
-                }),
-                _ => None,
-            };
-            let planned = plan_with_fallback(
-                &limits,
-                shape,
-                dim,
-                &mut w,
-                orient.as_mut(),
-                n,
-                (pending.start_speed, pending.start_accel),
-            );
-            let (duration, outcome) = match planned {
-                Ok(x) => x,
-                Err(e) => {
-                    // Re-plan the previous list (it was feasible) so the
-                    // slots match `pending` again, and refuse the point.
-                    plan_window(
-                        &limits,
-                        shape,
-                        dim,
-                        &mut w,
-                        orient.as_mut(),
-                        pending.n,
-                        (pending.start_speed, pending.start_accel),
-                    )
-                    .map_err(|_| e)?;
-                    return Err(e);
-                }
-            };
-            self.pending = Some(Plan {
-                n,
-                duration,
-                ..pending
-            });
-            return Ok(if pending.n == 1 {
-                PushOutcome::FromRest
-            } else {
-                outcome
-            });
+        let n = pending.n + 1;
+        if n > capacity {
+            return Err(Error::WindowFull { capacity });
         }
+        // Same window on both sides: `dst` is the pending one.
+        let Pair {
+            src: _,
+            dst: mut w,
+            osrc: _,
+            odst: mut ow,
+        } = pair(&mut self.buf, 1 - pending.window);
+        write_waypoint(&mut w, dim, pending.n, req.point, req.tightness, req.speed);
+        let carried = match (&mut ow, req.q) {
+            (Some(o), Some(q)) => {
+                write_quaternion(o.quaternions, pending.n, q);
+                pending
+                    .carried
+                    .then(|| o.rotations.first().copied())
+                    .flatten()
+            }
+            _ => None,
+        };
+        let mut orient = match (ow.as_mut(), angular) {
+            (Some(window), Some(limits)) => Some(Orient {
+                window,
+                limits,
+                carried,
+            }),
+            _ => None,
+        };
+        let start = (pending.start_speed, pending.start_accel);
+        let planned = plan_with_fallback(&limits, shape, dim, &mut w, orient.as_mut(), n, start);
+        let (duration, outcome) = match planned {
+            Ok(x) => x,
+            Err(e) => {
+                // Re-plan the previous list (it was feasible) so the
+                // slots match `pending` again, and refuse the point.
+                plan_window(
+                    &limits,
+                    shape,
+                    dim,
+                    &mut w,
+                    orient.as_mut(),
+                    pending.n,
+                    start,
+                )
+                .map_err(|_| e)?;
+                return Err(e);
+            }
+        };
+        self.pending = Some(Plan {
+            n,
+            duration,
+            ..pending
+        });
+        Ok(if pending.n == 1 {
+            PushOutcome::FromRest
+        } else {
+            outcome
+        })
+    }
 
+    /// A push onto the path being executed (issue 8). When the arm is on a
+    /// line at the next tick, the re-plan starts there, from the arm's
+    /// speed and acceleration along the line, and is kept if it blends the
+    /// previous last way point. Otherwise (the next tick is in a blend, on
+    /// a line stretched for a rotation, or the blend cannot be reached from
+    /// the tick's state) it starts at the next zero-acceleration instant:
+    /// in a blend that is the blend's end, so a blend's curve is never
+    /// changed once the arm is on it; if none is left, at the final rest.
+    fn replan_active(&mut self, req: &Request<'_>) -> Result<PushOutcome, Error> {
         let active = self.active;
         let tau_now = active.local(self.tick, self.period);
+        // No path, or its end is the next tick: a new motion from rest.
+        let rest = Restart {
+            tau: active.duration.max(tau_now),
+            next: active.n,
+            on_point: true,
+            speed: 0.0,
+            accel: 0.0,
+        };
+        if active.n < 2 || is_end(tau_now, active.duration, self.period) {
+            let (plan, _) = self.replan_from(active, rest, None, req)?;
+            self.pending = Some(plan);
+            return Ok(PushOutcome::FromRest);
+        }
+        if let Some((k, r)) = self.tick_restart(active) {
+            // A failed or non-blending plan from the tick changed only the
+            // spare window; the plan below overwrites it.
+            if let Ok((plan, PushOutcome::Blended)) = self.replan_from(active, r, Some(k), req) {
+                self.pending = Some(plan);
+                return Ok(PushOutcome::Blended);
+            }
+        }
+        let r = query(&mut self.buf, &active, |p| p.restart_after(tau_now)).unwrap_or(rest);
+        let (plan, outcome) = self.replan_from(active, r, None, req)?;
+        self.pending = Some(plan);
+        // The restart is the final rest at the previous last way point: the
+        // arm is already decelerating into it.
+        Ok(if r.next >= active.n {
+            PushOutcome::StopsAtPrevious(LateReason::Decelerating)
+        } else {
+            outcome
+        })
+    }
+
+    /// The window re-planned from restart `r` of the active path: the
+    /// restart point, the way points after it, and the pushed one; returns
+    /// the new path (to become pending) and what happens at the previous
+    /// last way point. `at_tick`: `r` is tick `k` itself
+    /// ([`Stream::tick_restart`]), where the new path then starts exactly.
+    fn replan_from(
+        &mut self,
+        active: Plan,
+        r: Restart,
+        at_tick: Option<u64>,
+        req: &Request<'_>,
+    ) -> Result<(Plan, PushOutcome), Error> {
+        let dim = self.buf.dim();
+        let capacity = self.buf.capacity();
+        let (limits, shape, angular) = (self.limits, self.shape, self.angular);
+        let (point, q, speed, tight) = (req.point, req.q, req.speed, req.tightness);
         let src_i = active.window;
         let dst_i = 1 - src_i;
         let Pair {
@@ -276,28 +360,6 @@ impl<B: StreamBuffers> Stream<B> {
             osrc,
             mut odst,
         } = pair(&mut self.buf, src_i);
-        let at_rest = active.n < 2 || is_end(tau_now, active.duration, self.period);
-        let restart = if at_rest {
-            None
-        } else {
-            let pts = src.points.get(..active.n * dim).unwrap_or(&[]);
-            let plans = src.plans.get(..active.n).unwrap_or(&[]);
-            Path::from_parts(pts, dim, plans, None)
-                .ok()
-                .and_then(|path| path.restart_after(tau_now))
-        };
-        // No restart instant left: the arm finishes its stop at the last way
-        // point first, and the new motion starts from rest there.
-        let r = restart.unwrap_or(Restart {
-            tau: active.duration.max(tau_now),
-            next: active.n,
-            on_point: true,
-            speed: 0.0,
-            accel: 0.0,
-        });
-        // The restart is the final rest at the previous last way point: the
-        // arm is already decelerating into it.
-        let late = !at_rest && r.next >= active.n;
         let n = 1 + active.n.saturating_sub(r.next) + 1;
         if n > capacity {
             return Err(Error::WindowFull { capacity });
@@ -390,15 +452,15 @@ impl<B: StreamBuffers> Stream<B> {
             (r.speed, r.accel),
         )?;
         let pinned_stop = carried.is_some() && r.next + 1 == active.n && n >= 3;
-        if at_rest {
-            outcome = PushOutcome::FromRest;
-        } else if late {
-            outcome = PushOutcome::StopsAtPrevious(LateReason::Decelerating);
-        } else if pinned_stop {
+        if pinned_stop {
             outcome = PushOutcome::StopsAtPrevious(LateReason::CannotReachBlend);
         }
-        let (k0, offset) = active.later(r.tau, self.period);
-        self.pending = Some(Plan {
+        // A tick restart starts at that tick exactly (see `stop_from`).
+        let (k0, offset) = match at_tick {
+            Some(k) => (k, 0.0),
+            None => active.later(r.tau, self.period),
+        };
+        let plan = Plan {
             window: dst_i,
             n,
             k0,
@@ -407,8 +469,8 @@ impl<B: StreamBuffers> Stream<B> {
             start_speed: r.speed,
             start_accel: r.accel,
             carried: carried.is_some(),
-        });
-        Ok(outcome)
+        };
+        Ok((plan, outcome))
     }
 }
 
