@@ -274,6 +274,7 @@ PushOutcome = Literal[
     "from-rest",
     "stops-at-previous-decelerating",
     "stops-at-previous-cannot-reach-blend",
+    "stops-at-previous",
 ]
 
 class WindowFullError(RuntimeError):
@@ -339,8 +340,11 @@ class Stream:
     ) -> PushOutcome:
         """Raises ``WindowFullError``, ``StoppingError`` or ``ValueError`` (nothing changed).
 
-        ``orientation`` ``(w, x, y, z)`` is required on a stream with orientations,
-        refused on others."""
+        Re-plans from the next tick when the arm is then on a line; in a blend,
+        from the blend's end. ``"blended"`` only when the arm will not stop at
+        the previous way point (``"stops-at-previous"``: it stops there as
+        planned, e.g. a reversal). ``orientation`` ``(w, x, y, z)`` is required
+        on a stream with orientations, refused on others."""
     def next(self) -> SetPoint:
         """The next period's set-point; advances the clock by one period."""
     def take(self, n: int, until_done: bool = False) -> Samples:

@@ -27,6 +27,7 @@ OUTCOMES = {
     "from-rest",
     "stops-at-previous-decelerating",
     "stops-at-previous-cannot-reach-blend",
+    "stops-at-previous",
 }
 
 

@@ -148,6 +148,10 @@ typedef enum jp_push_outcome {
   // asks for cannot be reached; it stops at the previous way point, then
   // goes on.
   JP_PUSH_STOPS_AT_PREVIOUS_CANNOT_REACH_BLEND = 3,
+  // Not late, but the arm stops at the previous way point as the path is
+  // planned: a reversal, a tightness or speed of 0 there, or a rotation
+  // the translation stops for.
+  JP_PUSH_STOPS_AT_PREVIOUS = 4,
 } jp_push_outcome;
 
 // What a stream is doing (written as an `int32_t`).

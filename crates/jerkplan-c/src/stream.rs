@@ -51,6 +51,10 @@ pub enum jp_push_outcome {
     /// asks for cannot be reached; it stops at the previous way point, then
     /// goes on.
     JP_PUSH_STOPS_AT_PREVIOUS_CANNOT_REACH_BLEND = 3,
+    /// Not late, but the arm stops at the previous way point as the path is
+    /// planned: a reversal, a tightness or speed of 0 there, or a rotation
+    /// the translation stops for.
+    JP_PUSH_STOPS_AT_PREVIOUS = 4,
 }
 
 /// What a stream is doing (written as an `int32_t`).
@@ -129,6 +133,7 @@ pub(crate) fn outcome(o: PushOutcome) -> jp_push_outcome {
         PushOutcome::StopsAtPrevious(LateReason::CannotReachBlend) => {
             jp_push_outcome::JP_PUSH_STOPS_AT_PREVIOUS_CANNOT_REACH_BLEND
         }
+        PushOutcome::Stops => jp_push_outcome::JP_PUSH_STOPS_AT_PREVIOUS,
     }
 }
 

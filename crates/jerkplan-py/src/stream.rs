@@ -404,6 +404,15 @@ impl Stream {
     /// - ``"stops-at-previous-cannot-reach-blend"``: too late to blend, from
     ///   the arm's speed the blend cannot be reached in the remaining
     ///   distance; it stops at the previous way point, then goes on.
+    /// - ``"stops-at-previous"``: not late, but the arm stops at the
+    ///   previous way point as the path is planned (a reversal, a tightness
+    ///   or speed of 0 there, or a rotation the translation stops for).
+    ///
+    /// A push re-plans from the arm's state at the next tick when the arm is
+    /// then on a line (speed and acceleration along it), so a way point
+    /// pushed at any tick is blended whenever that blend can still be
+    /// reached; in a blend, the re-plan starts at the blend's end (its curve
+    /// is kept).
     ///
     /// Args:
     ///     point: ``dim`` finite coordinates, not equal to the previous way

@@ -587,3 +587,73 @@ fn pushed_one_tick_apart_blends_every_corner() {
         assert!(ratio <= 1.01, "{shape:?}: {end} s against {offline} s");
     }
 }
+
+/// Runs `s` to rest; returns the smallest speed while the arm is within
+/// `r` of `corner` (infinite if it never comes that close).
+fn slowest_near(s: &mut Stream<ArrayBuffers<2, 8>>, corner: [f64; 2], r: f64) -> f64 {
+    let (mut p, mut v, mut a, mut j) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+    let mut slowest = f64::INFINITY;
+    while s.next(&mut p, &mut v, &mut a, &mut j).status != Status::Done {
+        if norm(&[p[0] - corner[0], p[1] - corner[1]]) <= r {
+            slowest = slowest.min(norm(&v));
+        }
+    }
+    slowest
+}
+
+/// Issue 8: a push says `blended` only when the arm will not stop at the
+/// previous way point. A 180° reversal and a corner of tightness 0 stop
+/// there (`stops-at-previous`), and the arm does come to rest at it; a 90°
+/// corner pushed at once and one pushed while the arm cruises are blended,
+/// and the arm keeps moving through it.
+#[test]
+fn push_outcomes_say_whether_the_arm_stops() {
+    let lim = Limits::new(1.0, 5.0, 50.0).unwrap();
+    for shape in Shape::ALL {
+        let new = || {
+            Stream::new(
+                ArrayBuffers::<2, 8>::new(),
+                StreamLimits::Norm(lim),
+                DT,
+                shape,
+                0.1,
+                &[0.0, 0.0],
+            )
+            .unwrap()
+        };
+        // (pushed second, its tightness, pushed after ticks, stops at (1, 0))
+        let cases = [
+            ([0.2, 0.0], None, 0, true),
+            ([0.2, 0.0], None, 500, true),
+            ([1.0, 1.0], Some(0.0), 0, true),
+            ([1.0, 1.0], Some(0.0), 500, true),
+            ([1.0, 1.0], None, 0, false),
+            ([1.0, 1.0], None, 500, false),
+        ];
+        for (second, tightness, after, stops) in cases {
+            let mut s = new();
+            assert_eq!(
+                s.push(&[1.0, 0.0], None, tightness),
+                Ok(PushOutcome::FromRest)
+            );
+            let (mut p, mut v, mut a, mut j) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+            for _ in 0..after {
+                s.next(&mut p, &mut v, &mut a, &mut j);
+            }
+            let outcome = s.push(&second, None, None).unwrap();
+            let want = if stops {
+                PushOutcome::Stops
+            } else {
+                PushOutcome::Blended
+            };
+            let case = format!("{shape:?} {second:?} tightness {tightness:?} after {after}");
+            assert_eq!(outcome, want, "{case}");
+            let slowest = slowest_near(&mut s, [1.0, 0.0], 0.05);
+            if stops {
+                assert!(slowest <= lim.max_jerk() * DT * DT, "{case}: {slowest}");
+            } else {
+                assert!(slowest >= 0.1 * lim.max_velocity(), "{case}: {slowest}");
+            }
+        }
+    }
+}

@@ -342,3 +342,72 @@ fn pinned_corner_reached_to_round_off() {
     ];
     run_stream(&pts, &qs, Shape::Smooth, 0.053815358150657626, 2, None);
 }
+
+/// Issue 8: an oriented push whose previous way point ends a rotation
+/// longer than its translation stops there (design §5 synchronisation), so
+/// the push says `stops-at-previous` (or, once the arm decelerates into it,
+/// `stops-at-previous-decelerating`), not `blended`, and the arm does come
+/// to rest at that way point; without the long rotation the same corner is
+/// blended.
+#[test]
+fn oriented_push_that_stops_does_not_say_blended() {
+    let lim = StreamLimits::Norm(Limits::new(1.0, 5.0, 50.0).unwrap());
+    let alim = Limits::new(1.5, 6.0, 60.0).unwrap();
+    let id = [1.0, 0.0, 0.0, 0.0];
+    // A half turn about z: about 2.5 s at these angular limits, against
+    // about 0.7 s for the 0.3 m line.
+    let half = [0.0, 0.0, 0.0, 1.0];
+    for shape in Shape::ALL {
+        // (its orientation, outcome, pushed after ticks): 0.3 s in, the arm
+        // without the rotation is too fast for the corner's blend.
+        let cases = [
+            (half, PushOutcome::Stops, 0),
+            (half, PushOutcome::Stops, 300),
+            (id, PushOutcome::Blended, 0),
+            (id, PushOutcome::Blended, 20),
+        ];
+        for (q1, want, after) in cases {
+            let mut s = Stream::new_oriented(
+                OrientedArrayBuffers::<3, 8>::new(),
+                lim,
+                alim,
+                DT,
+                shape,
+                0.05,
+                &[0.0; 3],
+                &id,
+            )
+            .unwrap();
+            let corner = [0.3, 0.0, 0.0];
+            s.push_oriented(&corner, &q1, None, None).unwrap();
+            let (mut p, mut v, mut a, mut j) = ([0.0; 3], [0.0; 3], [0.0; 3], [0.0; 3]);
+            for _ in 0..after {
+                s.next(&mut p, &mut v, &mut a, &mut j);
+            }
+            let outcome = s.push_oriented(&[0.3, 0.3, 0.0], &q1, None, None);
+            let case = format!("{shape:?} {q1:?} after {after}: {outcome:?}");
+            // Once in the stop's last deceleration the push is also
+            // late (`stops-at-previous-decelerating`): a stop either way.
+            let stop_said = matches!(
+                outcome,
+                Ok(PushOutcome::Stops | PushOutcome::StopsAtPrevious(_))
+            );
+            if want == PushOutcome::Stops {
+                assert!(stop_said, "{case}");
+            } else {
+                assert_eq!(outcome, Ok(want), "{case}");
+            }
+            let mut slowest = f64::INFINITY;
+            while s.next(&mut p, &mut v, &mut a, &mut j).status != Status::Done {
+                if norm(&[0, 1, 2].map(|d| p[d] - corner[d])) <= 0.02 {
+                    slowest = slowest.min(norm(&v));
+                }
+            }
+            if want == PushOutcome::Stops {
+                assert!(slowest <= 50.0 * DT * DT, "{case}: {slowest}");
+            } else {
+                assert!(slowest >= 0.05, "{case}: {slowest}");
+            }
+        }
+    }
+}

@@ -57,6 +57,11 @@ pub enum PushOutcome {
     /// Too late to blend: the arm stops at the previous last way point,
     /// then goes on to the new one.
     StopsAtPrevious(LateReason),
+    /// Not late, but the arm stops at the previous last way point all the
+    /// same, as the path is planned: the corner is a reversal (design §5:
+    /// no blend), its tightness or requested speed is 0, or a rotation
+    /// needs the translation to stop there (design §5 synchronisation).
+    Stops,
 }
 
 /// Why a way point came too late to be blended.
@@ -82,17 +87,18 @@ impl LateReason {
 
 impl PushOutcome {
     /// Every outcome, in the order of their C numbers.
-    pub const ALL: [PushOutcome; 4] = [
+    pub const ALL: [PushOutcome; 5] = [
         PushOutcome::Blended,
         PushOutcome::FromRest,
         PushOutcome::StopsAtPrevious(LateReason::Decelerating),
         PushOutcome::StopsAtPrevious(LateReason::CannotReachBlend),
+        PushOutcome::Stops,
     ];
 
     /// The stable name every binding uses: `blended`, `from-rest`,
     /// `stops-at-previous-decelerating`,
     /// `stops-at-previous-cannot-reach-blend` (`stops-at-previous-` and the
-    /// [`LateReason::name`]).
+    /// [`LateReason::name`]), `stops-at-previous` ([`PushOutcome::Stops`]).
     ///
     /// ```
     /// use jerkplan::stream::{LateReason, PushOutcome};
@@ -109,6 +115,7 @@ impl PushOutcome {
             PushOutcome::StopsAtPrevious(LateReason::CannotReachBlend) => {
                 "stops-at-previous-cannot-reach-blend"
             }
+            PushOutcome::Stops => "stops-at-previous",
         }
     }
 }

@@ -487,7 +487,7 @@ pub(super) fn plan_with_fallback(
     start: (f64, f64),
 ) -> Result<(f64, PushOutcome), Error> {
     let first = match plan_window(limits, shape, dim, w, orient.as_deref_mut(), n, start) {
-        Ok(d) => return Ok((d, PushOutcome::Blended)),
+        Ok(d) => return Ok((d, previous_outcome(w, n))),
         Err(e) => e,
     };
     // Neither a core error nor a broken pin should survive the fallback; if
@@ -526,5 +526,18 @@ pub(super) fn repeats_previous(e: Error) -> Error {
     match e {
         Error::RepeatedWaypoint { .. } => Error::RepeatsPrevious,
         other => other,
+    }
+}
+
+/// What a successful plan of `w[..n]` does at its previous last way point
+/// (index `n − 2`): blends or passes it, or stops there (a planned speed of
+/// 0: the look-ahead's stop at a reversal, a tightness or speed of 0, a
+/// rotation's synchronisation).
+pub(super) fn previous_outcome(w: &Window<'_>, n: usize) -> PushOutcome {
+    let stops = n >= 3 && w.plans.get(n - 2).is_some_and(|p| !(p.speed() > 0.0));
+    if stops {
+        PushOutcome::Stops
+    } else {
+        PushOutcome::Blended
     }
 }
