@@ -107,13 +107,15 @@ fn run(hours: f64, shape: Shape, oriented: bool, seed: u64) {
     let mut target = [0.0; 3];
     let mut stopped_somewhere = false;
     let (mut pushes, mut refused, mut stops, mut rests, mut late) = (0u64, 0u64, 0u64, 0u64, 0u64);
+    let (mut blended, mut planned_stops) = (0u64, 0u64);
     let mut worst = [0.0f64; 3];
     COUNTED.with(|c| c.set(true));
     let allocations_before = ALLOCATIONS.load(Ordering::Relaxed);
     let mut was_done = true;
     for k in 0..ticks {
-        // Random moments: on average a push attempt every 0.4 s, a stop
-        // every 15 minutes.
+        // Random ticks (issue 8: push and stop act from the next tick, not
+        // at the next control point): on average a push attempt every
+        // 0.4 s, a stop every minute.
         if rng.next() < dt / 0.4 && s.queued() < 1 + (rng.next() * 3.0) as usize {
             let w = [
                 rng.next() * 2.0 - 1.0,
@@ -139,6 +141,8 @@ fn run(hours: f64, shape: Shape, oriented: bool, seed: u64) {
                         o,
                         jerkplan::stream::PushOutcome::StopsAtPrevious(_)
                     ));
+                    blended += u64::from(o == jerkplan::stream::PushOutcome::Blended);
+                    planned_stops += u64::from(o == jerkplan::stream::PushOutcome::Stops);
                     target = w;
                     let n = (q.iter().map(|x| x * x).sum::<f64>()).sqrt();
                     target_q = q.map(|x| x / n);
@@ -147,7 +151,7 @@ fn run(hours: f64, shape: Shape, oriented: bool, seed: u64) {
                 Err(_) => refused += 1,
             }
         }
-        if rng.next() < dt / 900.0 && s.status() == Status::Moving {
+        if rng.next() < dt / 60.0 && s.status() == Status::Moving {
             s.stop().unwrap();
             stops += 1;
             stopped_somewhere = true;
@@ -231,7 +235,7 @@ fn run(hours: f64, shape: Shape, oriented: bool, seed: u64) {
     let allocations = ALLOCATIONS.load(Ordering::Relaxed) - allocations_before;
     COUNTED.with(|c| c.set(false));
     println!(
-        "{shape:?}{}, {hours} h at 1 kHz: {ticks} set-points, {pushes} pushes ({refused} refused: window full or stopping, {late} too late to blend), \
+        "{shape:?}{}, {hours} h at 1 kHz: {ticks} set-points, {pushes} pushes ({refused} refused: window full or stopping, {blended} blended, {late} too late to blend, {planned_stops} stops as planned), \
          {stops} stops, {rests} rests; worst |v|/vmax {:.12}, |a|/amax {:.12}, |j|/jmax {:.12}; {allocations} allocations",
         if oriented { " with orientations" } else { "" },
         worst[0], worst[1], worst[2]
