@@ -657,3 +657,168 @@ fn push_outcomes_say_whether_the_arm_stops() {
         }
     }
 }
+
+/// One random take-over (issue 8) in `D` dimensions: an arm at `p` moving
+/// with (v, a) along a random direction, inside the limits and able to stay
+/// inside them (|v| + a²/jmax ≤ vmax when speeding up), taken over by
+/// `Stream::new_moving`; a way point is pushed at a random tick (or none).
+/// The first set-point is the arm's state; every set-point keeps the limits
+/// and continuity (from the arm's state on); the arm ends at rest at the
+/// pushed point, or, without a push, at the end of the stop.
+fn take_over_case<const D: usize>(rng: &mut Rng, shape: Shape) -> bool {
+    let lim = Limits::new(1.0, 5.0, 50.0).unwrap();
+    let mut u = [0.0; D];
+    u.iter_mut().for_each(|x| *x = 2.0 * rng.uniform() - 1.0);
+    let m = norm(&u);
+    u.iter_mut().for_each(|x| *x /= m);
+    // Speeds and accelerations with exact zeros and signs of both kinds.
+    let pick = |rng: &mut Rng, max: f64| match (rng.uniform() * 4.0) as u32 {
+        0 => 0.0,
+        1 => max * (2.0 * rng.uniform() - 1.0),
+        _ => max * rng.uniform(),
+    };
+    let speed = pick(rng, 0.95);
+    let mut accel = pick(rng, 4.5);
+    if speed == 0.0 {
+        accel = accel.abs();
+    }
+    // The sine and smooth ramps of a to 0 take twice constant-jerk's
+    // a/jmax at most, so v grows by up to a²/jmax on the way.
+    let speeding_up = accel * speed.signum() > 0.0;
+    if speeding_up && speed.abs() + accel * accel / lim.max_jerk() > lim.max_velocity() {
+        accel = -accel;
+    }
+    let p0: Vec<f64> = (0..D).map(|_| 2.0 * rng.uniform() - 1.0).collect();
+    let v0: Vec<f64> = u.iter().map(|x| speed * x).collect();
+    let a0: Vec<f64> = u.iter().map(|x| accel * x).collect();
+    let push_at = (rng.uniform() < 0.8).then(|| (rng.uniform() * 400.0) as u64);
+    let target: Vec<f64> = (0..D).map(|_| 2.0 * rng.uniform() - 1.0).collect();
+    let case = format!("{shape:?} {D}-D p {p0:?} v {v0:?} a {a0:?} push at {push_at:?}");
+    let taken = Stream::new_moving(
+        ArrayBuffers::<D, 8>::new(),
+        StreamLimits::Norm(lim),
+        DT,
+        shape,
+        0.05,
+        &p0,
+        &v0,
+        &a0,
+    );
+    let mut s = match taken {
+        Ok(s) => s,
+        // Refused only where the stop must turn back on the line: braking
+        // (a against v) harder than the speed left allows.
+        Err(Error::Infeasible { .. }) if speed * accel < 0.0 => return false,
+        Err(e) => panic!("{case}: {e:?}"),
+    };
+    let mut check = Checker::new(lim);
+    check.prev = Some([p0.clone(), v0.clone(), a0.clone()]);
+    let (mut p, mut v, mut a, mut j) = ([0.0; D], [0.0; D], [0.0; D], [0.0; D]);
+    let mut pushed = false;
+    for k in 0..100_000u64 {
+        if push_at == Some(k) {
+            pushed = s.push(&target, None, None).is_ok();
+            assert!(pushed, "{case}");
+        }
+        let sp = s.next(&mut p, &mut v, &mut a, &mut j);
+        if k == 0 {
+            let gap = |x: &[f64], y: &[f64]| {
+                norm(&x.iter().zip(y).map(|(a, b)| a - b).collect::<Vec<_>>())
+            };
+            assert!(
+                gap(&p, &p0) <= 1e-12 && gap(&v, &v0) <= 1e-9 && gap(&a, &a0) <= 1e-6,
+                "{case}: first set-point {p:?} {v:?} {a:?}"
+            );
+        } else {
+            check.check(&p, &v, &a, &j, sp.t);
+        }
+        if sp.status == Status::Done {
+            break;
+        }
+    }
+    assert_eq!(s.status(), Status::Done, "{case}");
+    assert_eq!((v, a), ([0.0; D], [0.0; D]), "{case}");
+    if pushed {
+        assert_eq!(p.to_vec(), target, "{case}");
+    }
+    true
+}
+
+#[test]
+fn a_stream_takes_over_a_moving_arm() {
+    let mut rng = Rng(0x7A4E_0F3D_91C2_5B68);
+    for shape in Shape::ALL {
+        let mut refused = 0;
+        for _ in 0..300 {
+            refused += usize::from(!take_over_case::<1>(&mut rng, shape));
+            refused += usize::from(!take_over_case::<2>(&mut rng, shape));
+            refused += usize::from(!take_over_case::<3>(&mut rng, shape));
+        }
+        println!("{shape:?}: {refused} of 900 take-overs refused (a stop that turns back)");
+        assert!(refused < 900 / 4, "{shape:?}: {refused} refused");
+    }
+}
+
+/// The take-over's rule at its edges: an acceleration across the velocity
+/// is refused, naming the first axis off the line; at rest it is
+/// `Stream::new`; a way point straight ahead beyond the stop is reached
+/// without stopping (the stop's end is passed, `blended`).
+#[test]
+fn take_over_rule() {
+    let lim = StreamLimits::Norm(Limits::new(1.0, 5.0, 50.0).unwrap());
+    let moving = |v: [f64; 2], a: [f64; 2]| {
+        Stream::new_moving(
+            ArrayBuffers::<2, 8>::new(),
+            lim,
+            DT,
+            Shape::Sine,
+            0.05,
+            &[0.0, 0.0],
+            &v,
+            &a,
+        )
+    };
+    let across = moving([0.5, 0.0], [0.0, 1.0]);
+    assert!(
+        matches!(
+            across,
+            Err(Error::OutOfDomainAt {
+                index: 1,
+                value: 1.0,
+                ..
+            })
+        ),
+        "{across:?}"
+    );
+    let mut rest = moving([0.0; 2], [0.0; 2]).unwrap();
+    assert_eq!((rest.status(), rest.queued()), (Status::Done, 0));
+    assert_eq!(
+        rest.push(&[1.0, 0.0], None, None),
+        Ok(PushOutcome::FromRest)
+    );
+    for shape in Shape::ALL {
+        let mut s = Stream::new_moving(
+            ArrayBuffers::<2, 8>::new(),
+            lim,
+            DT,
+            shape,
+            0.05,
+            &[0.0, 0.0],
+            &[0.6, 0.0],
+            &[2.0, 0.0],
+        )
+        .unwrap();
+        assert_eq!((s.status(), s.queued()), (Status::Moving, 1));
+        let (mut p, mut v, mut a, mut j) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+        s.next(&mut p, &mut v, &mut a, &mut j);
+        assert_eq!(s.push(&[2.0, 0.0], None, None), Ok(PushOutcome::Blended));
+        let mut slowest = f64::INFINITY;
+        while s.next(&mut p, &mut v, &mut a, &mut j).status != Status::Done {
+            if p[0] < 1.5 {
+                slowest = slowest.min(norm(&v));
+            }
+        }
+        assert!(slowest >= 0.5, "{shape:?}: {slowest}");
+        assert_eq!(p, [2.0, 0.0]);
+    }
+}

@@ -2,8 +2,9 @@
 //! where a re-plan can start ([`Path::restart_after`], [`Path::restart_at`])
 //! and where a stop along the path comes to rest ([`Path::stop_along`]).
 
-use super::{Path, WaypointPlan};
+use super::{Path, PathLimits, WaypointPlan};
 use crate::error::Error;
+use crate::limits::Limits;
 use crate::segment::stop_distance_from;
 use crate::shape::Shape;
 use crate::tolerance::LINE_END_RELATIVE;
@@ -202,4 +203,16 @@ pub(crate) struct StopAlong {
     pub(crate) speed: f64,
     /// The braking distance from where the braking starts.
     pub(crate) length: f64,
+}
+
+impl PathLimits<'_> {
+    /// The limits along unit direction `u` (`dim` numbers): the norms
+    /// themselves, or the largest within every axis's (design §5), as a
+    /// path's line in that direction has them.
+    pub(crate) fn along(&self, u: &[f64]) -> Result<Limits, Error> {
+        match self {
+            PathLimits::Norm(l) => Ok(*l),
+            PathLimits::PerAxis(axes) => axes.along(u.iter().copied()),
+        }
+    }
 }

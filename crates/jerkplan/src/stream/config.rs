@@ -212,6 +212,71 @@ impl<B: StreamBuffers> Stream<B> {
         Ok(s)
     }
 
+    /// A stream that takes over an arm already moving (issue 8): its first
+    /// set-point (t = 0) is `start` with velocity `start_velocity` and
+    /// acceleration `start_acceleration` (`dim` numbers each, within the
+    /// limits), and p, v, a stay continuous from there.
+    ///
+    /// The rule: the arm goes on along the line of its velocity (of its
+    /// acceleration if the velocity is zero), and the motion planned until
+    /// a way point is pushed is the quickest jerk-bounded stop along that
+    /// line, from the arm's speed and acceleration along it (the any-state
+    /// segment, design §4). The end of that stop is the motion's first way
+    /// point: a push blends it like any corner (re-planned from the next
+    /// tick), passes it if the new way point lies straight ahead, or stops
+    /// there and comes back if it lies behind. The acceleration must lie
+    /// along that line (to [`crate::tolerance::COLLINEAR_TOLERANCE`] of its
+    /// size), as it always does in one dimension: an acceleration across
+    /// the velocity would curve the path, which straight lines and blends
+    /// cannot start with, and is refused ([`Error::OutOfDomainAt`] naming
+    /// the start acceleration and the first axis off the line). So is a
+    /// braking start whose speed runs out before its acceleration can be
+    /// brought to zero (about `a²/2jmax > |v|` for constant-jerk, twice that
+    /// for sine and smooth, whose ramps are slower): its quickest stop turns
+    /// back on the line, which a path's line cannot (`Error::Infeasible`,
+    /// the turning stop's reach against its end). Zero velocity and
+    /// acceleration: [`Stream::new`].
+    ///
+    /// ```
+    /// use jerkplan::stream::{ArrayBuffers, Status, Stream, StreamLimits};
+    /// use jerkplan::{Limits, Shape};
+    /// let lim = StreamLimits::Norm(Limits::new(1.0, 5.0, 50.0).unwrap());
+    /// // Moving at 0.5 along x, accelerating at 1 along x.
+    /// let mut s = Stream::new_moving(
+    ///     ArrayBuffers::<2, 8>::new(), lim, 0.001, Shape::Sine, 0.05,
+    ///     &[0.0, 0.0], &[0.5, 0.0], &[1.0, 0.0],
+    /// ).unwrap();
+    /// let (mut p, mut v, mut a, mut j) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+    /// s.next(&mut p, &mut v, &mut a, &mut j);
+    /// assert!((v[0] - 0.5).abs() < 1e-12 && (a[0] - 1.0).abs() < 1e-9);
+    /// s.push(&[1.0, 1.0], None, None).unwrap();
+    /// while s.next(&mut p, &mut v, &mut a, &mut j).status != Status::Done {}
+    /// assert_eq!(p, [1.0, 1.0]);
+    /// ```
+    #[allow(clippy::too_many_arguments)]
+    pub fn new_moving(
+        buffers: B,
+        limits: StreamLimits,
+        period: f64,
+        shape: Shape,
+        tightness: f64,
+        start: &[f64],
+        start_velocity: &[f64],
+        start_acceleration: &[f64],
+    ) -> Result<Self, Error> {
+        let mut s = Self::build(buffers, limits, None, period, shape, tightness, start)?;
+        let dim = s.buf.dim();
+        check_point(start_velocity, dim, Field::StartVelocity, Field::Dimension)?;
+        check_point(
+            start_acceleration,
+            dim,
+            Field::StartAcceleration,
+            Field::Dimension,
+        )?;
+        s.take_over(start_velocity, start_acceleration)?;
+        Ok(s)
+    }
+
     fn build(
         mut buffers: B,
         limits: StreamLimits,

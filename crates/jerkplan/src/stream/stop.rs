@@ -5,11 +5,11 @@ use super::config::{pair, put, write_quaternion, Pair};
 use super::restart::{carried_rotation, planned_quaternion, query, Plan};
 use super::window::{plan_window, Orient, PlanError};
 use super::{Status, Stream, StreamBuffers, MAX_STREAM_AXES};
-use crate::error::Error;
+use crate::error::{Error, Field};
 use crate::path::{Path, Restart, StopAlong};
 use crate::segment::stop_distance_from;
 use crate::shape::Shape;
-use crate::tolerance::{STOP_LENGTH_RELATIVE, STOP_POINT_ULPS};
+use crate::tolerance::{COLLINEAR_TOLERANCE, STOP_LENGTH_RELATIVE, STOP_POINT_ULPS};
 
 /// Whether, for a tick restart `r` on line `r.next − 1`, the stop from that
 /// line's next zero-acceleration restart ([`Path::restart_after`]) reaches rest
@@ -284,4 +284,114 @@ impl<B: StreamBuffers> Stream<B> {
         // Kept: the corners passed on the way to the stop.
         Ok(queued.saturating_sub(line - first))
     }
+
+    /// The take-over's first motion ([`Stream::new_moving`]): the quickest
+    /// stop along the line of `v` (of `a` if `v` is zero) from the arm's
+    /// speed and acceleration along it, planned as a path of two way
+    /// points from `start` (window 0) to the stop's end.
+    pub(super) fn take_over(&mut self, v: &[f64], a: &[f64]) -> Result<(), Error> {
+        let dim = self.buf.dim();
+        let shape = self.shape;
+        let lead = if v.iter().any(|x| *x != 0.0) { v } else { a };
+        let Some(u) = unit(lead) else {
+            // Neither moving nor accelerating: at rest, as `Stream::new`.
+            return Ok(());
+        };
+        let u = u.get(..dim).unwrap_or(&[]);
+        let dot = |x: &[f64]| x.iter().zip(u).map(|(x, u)| x * u).sum::<f64>();
+        let (speed, accel) = (dot(v), dot(a));
+        // Across the line: what is left of `a` off `u`, per axis, against
+        // the size of `a` (the collinear test of a corner, design §5).
+        let a_size = a.iter().fold(0.0f64, |m, x| m.max(libm::fabs(*x)));
+        if let Some((index, &value)) = a
+            .iter()
+            .zip(u)
+            .map(|(x, uk)| libm::fabs(x - accel * uk))
+            .zip(a)
+            .enumerate()
+            .find(|(_, (off, _))| *off > COLLINEAR_TOLERANCE * a_size)
+            .map(|(i, (_, x))| (i, x))
+        {
+            return Err(Error::OutOfDomainAt {
+                field: Field::StartAcceleration,
+                index,
+                value,
+            });
+        }
+        let lim = self.limits.path_limits()?.along(u)?;
+        let (distance, _) = stop_distance_from(&lim, shape, speed, accel);
+        let p0: [f64; MAX_STREAM_AXES] = {
+            let [w0, _] = self.buf.windows();
+            let mut x = [0.0; MAX_STREAM_AXES];
+            for (o, p) in x.iter_mut().zip(w0.points.iter()).take(dim) {
+                *o = *p;
+            }
+            x
+        };
+        // A braking start whose speed runs out before its acceleration
+        // does turns back on the line: a line refuses that
+        // (`Error::Infeasible`, its reach beyond the stop point).
+        let planned = self.plan_take_over(&p0, u, distance, (speed, accel));
+        let Some((n, duration)) = planned? else {
+            // A stop too short to move any coordinate (a subnormal state):
+            // the arm is at rest where it is.
+            return Ok(());
+        };
+        self.active = Plan {
+            n,
+            duration,
+            start_speed: speed,
+            start_accel: accel,
+            ..self.active
+        };
+        Ok(())
+    }
+
+    /// Window 0 as `[p0, p0 + length·u]` (lengthened as in `stop_from`: the
+    /// stop point rounds by an ulp of the coordinates) and its plan from
+    /// `start`; `None` when the stop point rounds to `p0`.
+    fn plan_take_over(
+        &mut self,
+        p0: &[f64; MAX_STREAM_AXES],
+        u: &[f64],
+        distance: f64,
+        start: (f64, f64),
+    ) -> Result<Option<(usize, f64)>, Error> {
+        let dim = self.buf.dim();
+        let scale = p0.iter().fold(0.0f64, |m, x| m.max(libm::fabs(*x)));
+        let length = distance * (1.0 + STOP_LENGTH_RELATIVE) + STOP_POINT_ULPS * scale;
+        let mut end = [0.0; MAX_STREAM_AXES];
+        for ((o, p), uk) in end.iter_mut().zip(p0).zip(u) {
+            *o = p + length * uk;
+        }
+        let end = end.get(..dim).unwrap_or(&[]);
+        if end == p0.get(..dim).unwrap_or(&[]) {
+            return Ok(None);
+        }
+        let [mut w, _] = self.buf.windows();
+        let mut n = 1;
+        put(&mut w, dim, &mut n, end, 0.0, f64::INFINITY);
+        let duration = plan_window(&self.limits, self.shape, dim, &mut w, None, n, start).map_err(
+            |e| match e {
+                PlanError::Core(e) => e,
+                PlanError::PinBroken => Error::OutOfRange,
+            },
+        )?;
+        Ok(Some((n, duration)))
+    }
+}
+
+/// `x / |x|` (scaled first, as the path planner does), `dim` numbers;
+/// `None` for a zero vector.
+fn unit(x: &[f64]) -> Option<[f64; MAX_STREAM_AXES]> {
+    let m = x.iter().fold(0.0f64, |m, y| m.max(libm::fabs(*y)));
+    if !(m > 0.0) {
+        return None;
+    }
+    let root = libm::sqrt(x.iter().map(|y| (y / m) * (y / m)).sum::<f64>());
+    let mut u = [0.0; MAX_STREAM_AXES];
+    for (o, y) in u.iter_mut().zip(x) {
+        *o = (y / m) / root;
+    }
+    Some(u)
 }

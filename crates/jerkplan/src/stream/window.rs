@@ -67,7 +67,8 @@ pub(super) fn plan_window(
     };
     let plans = w.plans.get_mut(..n).ok_or(Error::OutOfRange)?;
     let Some(o) = orient else {
-        let path = if start_speed > 0.0 {
+        // A start at rest but accelerating (a take-over) continues too.
+        let path = if start_speed > 0.0 || start_accel != 0.0 {
             plan_path_continuing(pts, dim, &lim, &opts, start_speed, start_accel, plans)?
         } else {
             plan_path(pts, dim, &lim, &opts, plans)?
