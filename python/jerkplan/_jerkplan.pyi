@@ -328,9 +328,15 @@ class Stream:
         tightness: float = 0.0,
         start_orientation: Sequence[float] | FloatArray | None = None,
         angular_limits: Limits | None = None,
+        start_velocity: Sequence[float] | FloatArray | None = None,
+        start_acceleration: Sequence[float] | FloatArray | None = None,
     ) -> Stream:
         """With ``start_orientation`` ``(w, x, y, z)`` and ``angular_limits`` (radians)
-        the stream also carries orientations."""
+        the stream also carries orientations.
+
+        ``start_velocity`` / ``start_acceleration`` take over a moving arm: the
+        first set-point is that state, and until a push the arm makes the quickest
+        stop along the line of its velocity (the acceleration must lie along it)."""
     def push(
         self,
         point: Sequence[float] | FloatArray,

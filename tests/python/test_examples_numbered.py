@@ -64,7 +64,7 @@ def test_02_path():
         ([], "pushes: 1 from-rest, 3 stops-at-previous-decelerating"),
         (
             ["1.0"],
-            "pushes: 2 blended, 1 from-rest, 1 stops-at-previous-cannot-reach-blend",
+            "pushes: 3 blended, 1 from-rest",
         ),
     ],
 )
@@ -76,7 +76,9 @@ def test_03_stream(lead, pushes):
     assert "EXCEEDS" not in r.stdout
     worst = r.stdout.split("worst ")[1].split("\n")[0]
     ratios = [float(part.split()[-1]) for part in worst.split(", ")]
-    assert len(ratios) == 3 and all(0.8 < x <= 1.0 + 1e-9 for x in ratios)
+    # Blending every corner (lead 1 s, issue 8) the arm peaks at 0.76 vmax
+    # on these short lines, as the offline path does.
+    assert len(ratios) == 3 and all(0.7 < x <= 1.0 + 1e-9 for x in ratios)
 
 
 def test_03_stream_refuses_a_bad_lead():

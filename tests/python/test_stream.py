@@ -11,6 +11,7 @@ behave as documented. With orientations the same holds for q, w, dw, ddw
 from __future__ import annotations
 
 import math
+import pickle
 
 import numpy as np
 import pytest
@@ -569,8 +570,11 @@ def test_oriented_all_pushed_first_is_plan_path():
             PATH_Q, LIM_Q, tightness=0.05, shape=shape, orientations=Q, angular_limits=ALIM_Q
         )
         s = oriented(shape=shape)
+        # The rotations outlast their lines: the path stops at every way
+        # point (no blend piece), and the pushes say so (issue 8).
+        assert [p.kind for p in path.pieces] == ["line"] * 3
         assert [s.push(x, orientation=q) for x, q in zip(PATH_Q[1:], Q[1:])] == (
-            ["from-rest"] + ["blended"] * 2
+            ["from-rest"] + ["stops-at-previous"] * 2
         )
         assert s.time_to_end == path.duration
         ref = path.sample(0.001)
@@ -873,3 +877,60 @@ def test_push_on_a_section_without_rotation(same):
     check_motion(x, LIM_Q, 0.001)
     check_orientation(x, ALIM_Q, 0.001)
     assert x["p"][-1].tolist() == PATH_Q[2] and same_orientation(x["q"][-1], Q[2])
+
+
+# -- taking over a moving arm (issue 8) ---------------------------------------
+
+
+def test_take_over_a_moving_arm():
+    lim = jp.Limits(1.0, 5.0, 50.0)
+    for shape in jp.SHAPES:
+        s = jp.Stream(
+            lim,
+            0.001,
+            start=[0.0, 0.0],
+            shape=shape,
+            tightness=0.05,
+            start_velocity=[0.6, 0.0],
+            start_acceleration=[2.0, 0.0],
+        )
+        assert s.status == "moving" and s.queued == 1
+        first = s.next()
+        assert first.p.tolist() == [0.0, 0.0]
+        assert abs(first.v[0] - 0.6) < 1e-12 and abs(first.a[0] - 2.0) < 1e-9
+        # Straight ahead: the stop's end is passed, not stopped at.
+        assert s.push([2.0, 0.0]) == "blended"
+        c = pickle.loads(pickle.dumps(s))
+        out = s.take(100_000, until_done=True)
+        assert out.p[-1].tolist() == [2.0, 0.0] and str(out.status[-1]) == "done"
+        assert np.linalg.norm(out.v[out.p[:, 0] < 1.5], axis=1).min() > 0.5
+        assert np.linalg.norm(out.v, axis=1).max() <= lim.vmax * SLACK
+        assert np.linalg.norm(out.a, axis=1).max() <= lim.amax * SLACK
+        assert (c.take(100_000, until_done=True).p == out.p).all()
+    # Only the velocity: the acceleration is zero (and the other way round).
+    s = jp.Stream(lim, 0.001, start=[0.0], start_velocity=[-0.5])
+    assert s.next().v.tolist() == [-0.5]
+    s = jp.Stream(lim, 0.001, start=[0.0], start_acceleration=[1.0])
+    sp = s.next()
+    assert sp.v.tolist() == [0.0] and abs(sp.a[0] - 1.0) < 1e-9
+
+
+def test_take_over_refusals():
+    lim = jp.Limits(1.0, 5.0, 50.0)
+    with pytest.raises(ValueError):
+        # An acceleration across the velocity.
+        jp.Stream(
+            lim, 0.001, start=[0.0, 0.0], start_velocity=[0.5, 0.0], start_acceleration=[0.0, 1.0]
+        )
+    with pytest.raises(jp.InfeasibleError):
+        # Braking so hard at so low a speed that the stop turns back.
+        jp.Stream(lim, 0.001, start=[0.0], start_velocity=[0.01], start_acceleration=[-4.0])
+    with pytest.raises(ValueError):
+        jp.Stream(
+            lim,
+            0.001,
+            start=[0.0, 0.0, 0.0],
+            start_velocity=[0.1, 0.0, 0.0],
+            start_orientation=[1, 0, 0, 0],
+            angular_limits=lim,
+        )

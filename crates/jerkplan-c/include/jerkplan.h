@@ -585,6 +585,34 @@ enum jp_error jp_stream_new(size_t dim,
                             char *msg,
                             size_t msg_len);
 
+// `jp_stream_new` for an arm that is already moving (issue 8): the first
+// set-point is `start` with velocity `start_velocity` and acceleration
+// `start_acceleration` (`dim` doubles each), and p, v, a stay continuous
+// from there. Until a way point is pushed, the arm makes the quickest stop
+// along the line of its velocity (of its acceleration if the velocity is
+// zero); the end of that stop is the motion's first way point, which a
+// push blends, passes or reverses at. Refused, besides `jp_stream_new`'s
+// refusals: a NaN or infinite element (`JP_NOT_FINITE_AT`), an
+// acceleration across the velocity (`JP_OUT_OF_DOMAIN_AT`, naming the
+// first axis off the line), and a braking start whose stop would turn back
+// on the line (`JP_INFEASIBLE`). All zeros: as `jp_stream_new`.
+//
+// # Safety
+// As `jp_stream_new`; `start_velocity` and `start_acceleration` are NULL
+// or valid for reads of `dim` doubles.
+enum jp_error jp_stream_new_moving(size_t dim,
+                                   size_t capacity,
+                                   const struct jp_path_limits *limits,
+                                   double period,
+                                   int32_t shape,
+                                   double tightness,
+                                   const double *start,
+                                   const double *start_velocity,
+                                   const double *start_acceleration,
+                                   struct jp_stream **out,
+                                   char *msg,
+                                   size_t msg_len);
+
 // `jp_stream_new` with orientations (design §5): the stream starts at rest
 // at `start` in the orientation `start_orientation`, a quaternion `(w, x, y, z)` of
 // 4 doubles (need not be normalised; finite and not zero), and its

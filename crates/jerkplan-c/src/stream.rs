@@ -16,7 +16,7 @@
 
 use core::ffi::c_char;
 
-use jerkplan::storage::HeapBuffers;
+use jerkplan::storage::{HeapBuffers, StreamSizes};
 use jerkplan::stream::{LateReason, PushOutcome, Status, Stream, StreamLimits, MAX_STREAM_AXES};
 use jerkplan::{Error, Field, Shape};
 
@@ -186,6 +186,63 @@ pub unsafe extern "C" fn jp_stream_new(
                 false,
                 out,
                 |b, l, shape, x| Stream::new(b, l, period, shape, tightness, x),
+            )
+        }
+    })
+}
+
+/// `jp_stream_new` for an arm that is already moving (issue 8): the first
+/// set-point is `start` with velocity `start_velocity` and acceleration
+/// `start_acceleration` (`dim` doubles each), and p, v, a stay continuous
+/// from there. Until a way point is pushed, the arm makes the quickest stop
+/// along the line of its velocity (of its acceleration if the velocity is
+/// zero); the end of that stop is the motion's first way point, which a
+/// push blends, passes or reverses at. Refused, besides `jp_stream_new`'s
+/// refusals: a NaN or infinite element (`JP_NOT_FINITE_AT`), an
+/// acceleration across the velocity (`JP_OUT_OF_DOMAIN_AT`, naming the
+/// first axis off the line), and a braking start whose stop would turn back
+/// on the line (`JP_INFEASIBLE`). All zeros: as `jp_stream_new`.
+///
+/// # Safety
+/// As `jp_stream_new`; `start_velocity` and `start_acceleration` are NULL
+/// or valid for reads of `dim` doubles.
+#[no_mangle]
+#[allow(clippy::too_many_arguments)] // the C signature mirrors the core's
+pub unsafe extern "C" fn jp_stream_new_moving(
+    dim: usize,
+    capacity: usize,
+    limits: *const jp_path_limits,
+    period: f64,
+    shape: i32,
+    tightness: f64,
+    start: *const f64,
+    start_velocity: *const f64,
+    start_acceleration: *const f64,
+    out: *mut *mut jp_stream,
+    msg: *mut c_char,
+    msg_len: usize,
+) -> jp_error {
+    guard(msg, msg_len, || {
+        // SAFETY: `out` is NULL or writable (contract); NULL is refused.
+        unsafe { write_out(out, "out is NULL", core::ptr::null_mut()) }?;
+        // The dimension is checked before anything of `dim` elements is
+        // read (`new_stream` checks it again, with the allocation).
+        StreamSizes::new(dim, capacity, false)?;
+        // SAFETY: forwarded contract: both have dim elements.
+        let v = unsafe { input(start_velocity, dim, "start_velocity is NULL") }?;
+        // SAFETY: as above.
+        let a = unsafe { input(start_acceleration, dim, "start_acceleration is NULL") }?;
+        // SAFETY: forwarded contract.
+        unsafe {
+            new_stream(
+                dim,
+                capacity,
+                limits,
+                shape,
+                start,
+                false,
+                out,
+                |b, l, shape, x| Stream::new_moving(b, l, period, shape, tightness, x, v, a),
             )
         }
     })

@@ -39,9 +39,11 @@ enum OwnedLimits {
 /// A streaming planner (thesis ch. 2): way points are pushed while the arm
 /// moves, and every call of :meth:`next` gives the set-point of the next
 /// period. The motion known so far always ends at rest at the last way point
-/// pushed; a push re-plans the part not yet executed from the next instant
-/// of zero acceleration, so position, velocity and acceleration stay
-/// continuous and the limits hold across re-plans (design §7).
+/// pushed; a push re-plans the part not yet executed from the arm's state at
+/// the next tick when the arm is then on a line (else from the next instant
+/// of zero acceleration, such as a blend's end), so position, velocity and
+/// acceleration stay continuous and the limits hold across re-plans (design
+/// §7).
 ///
 /// Args:
 ///     limits: a :class:`Limits` (on the norms of v, a, j) or an
@@ -69,6 +71,15 @@ enum OwnedLimits {
 ///     angular_limits: a :class:`Limits` in radians (on the norms of the
 ///         angular velocity, acceleration and jerk), required with (and only
 ///         with) ``start_orientation``.
+///     start_velocity, start_acceleration: take over an arm that is already
+///         moving (``dim`` numbers each, default zeros; not with
+///         ``start_orientation``). The first set-point is this state and the
+///         motion until a push is the quickest stop along the line of the
+///         velocity (of the acceleration if the velocity is zero); its end is
+///         the first way point, which a push blends, passes or reverses at.
+///         The acceleration must lie along that line, and a braking start
+///         whose stop would turn back on the line is refused (``ValueError``,
+///         ``InfeasibleError``).
 ///
 /// The storage is allocated here, once: no later call allocates in the core.
 ///
@@ -115,6 +126,9 @@ pub struct Stream {
     /// and keeps time as a tick count).
     start: Vec<f64>,
     start_orientation: Option<[f64; 4]>,
+    /// The constructor's `start_velocity` and `start_acceleration` (a
+    /// take-over), for pickling.
+    start_state: Option<(Vec<f64>, Vec<f64>)>,
     history: Vec<Event>,
 }
 
@@ -231,6 +245,8 @@ fn _restore_stream(
     tightness: Option<&Bound<'_, PyAny>>,
     start_orientation: Option<&Bound<'_, PyAny>>,
     angular_limits: Option<&Bound<'_, PyAny>>,
+    start_velocity: Option<&Bound<'_, PyAny>>,
+    start_acceleration: Option<&Bound<'_, PyAny>>,
     history: &Bound<'_, PyAny>,
 ) -> PyResult<Stream> {
     let mut s = Stream::new(
@@ -243,6 +259,8 @@ fn _restore_stream(
         tightness,
         start_orientation,
         angular_limits,
+        start_velocity,
+        start_acceleration,
     )?;
     s.replay(py, history)?;
     Ok(s)
@@ -268,8 +286,8 @@ fn quaternion(py: Python<'_>, obj: &Bound<'_, PyAny>, name: &'static str) -> PyR
 impl Stream {
     #[new]
     #[pyo3(
-        signature = (limits, period, *, start, shape = "sine", capacity = None, tightness = None, start_orientation = None, angular_limits = None),
-        text_signature = "(limits, period, *, start, shape=\"sine\", capacity=16, tightness=0.0, start_orientation=None, angular_limits=None)"
+        signature = (limits, period, *, start, shape = "sine", capacity = None, tightness = None, start_orientation = None, angular_limits = None, start_velocity = None, start_acceleration = None),
+        text_signature = "(limits, period, *, start, shape=\"sine\", capacity=16, tightness=0.0, start_orientation=None, angular_limits=None, start_velocity=None, start_acceleration=None)"
     )]
     #[allow(clippy::too_many_arguments)]
     fn new(
@@ -282,6 +300,8 @@ impl Stream {
         tightness: Option<&Bound<'_, PyAny>>,
         start_orientation: Option<&Bound<'_, PyAny>>,
         angular_limits: Option<&Bound<'_, PyAny>>,
+        start_velocity: Option<&Bound<'_, PyAny>>,
+        start_acceleration: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
         let period = number(py, period, "period")?;
         let capacity = match capacity.filter(|c| !c.is_none()) {
@@ -362,9 +382,47 @@ impl Stream {
             }
             (None, None) => None,
         };
+        // A take-over (issue 8): either of the two given; the other is 0.
+        let moving = [
+            (start_velocity, "start_velocity"),
+            (start_acceleration, "start_acceleration"),
+        ]
+        .map(|(x, name)| match x.filter(|x| !x.is_none()) {
+            Some(x) => numbers(py, x, name, false).map(Some),
+            None => Ok(None),
+        });
+        let [v0, a0] = moving;
+        let (v0, a0) = (v0?, a0?);
+        let moving = match (v0, a0) {
+            (None, None) => None,
+            (v, a) => Some((
+                v.unwrap_or_else(|| vec![0.0; dim]),
+                a.unwrap_or_else(|| vec![0.0; dim]),
+            )),
+        };
+        if moving.is_some() && orientation.is_some() {
+            return Err(errors::value_error(
+                py,
+                "start_velocity",
+                "a stream with orientations starts at rest: start_velocity and \
+                 start_acceleration are refused with start_orientation"
+                    .into(),
+            ));
+        }
         let error = errors::core(py);
         let buffers = HeapBuffers::new(dim, capacity, orientation.is_some()).map_err(error)?;
-        let inner = match &orientation {
+        let inner = match (&orientation, &moving) {
+            (None, Some((v, a))) => CoreStream::new_moving(
+                buffers,
+                core_limits,
+                period,
+                shape,
+                tightness,
+                &start,
+                v,
+                a,
+            ),
+            _ => match &orientation {
             Some((q, lim)) => CoreStream::new_oriented(
                 buffers,
                 core_limits,
@@ -376,6 +434,7 @@ impl Stream {
                 q,
             ),
             None => CoreStream::new(buffers, core_limits, period, shape, tightness, &start),
+            },
         };
         let inner = inner.map_err(errors::core(py))?;
         Ok(Stream {
@@ -387,6 +446,7 @@ impl Stream {
             tightness,
             capacity,
             start,
+            start_state: moving,
             history: Vec::new(),
         })
     }
@@ -610,6 +670,7 @@ impl Stream {
             capacity: self.capacity,
             start: self.start.clone(),
             start_orientation: self.start_orientation,
+            start_state: self.start_state.clone(),
             history: self.history.clone(),
         }
     }
@@ -653,6 +714,8 @@ impl Stream {
             self.tightness,
             self.start_orientation,
             self.angular_limits,
+            self.start_state.as_ref().map(|(v, _)| v.clone()),
+            self.start_state.as_ref().map(|(_, a)| a.clone()),
             history,
         )
             .into_pyobject(py)?;

@@ -945,6 +945,56 @@ static void stream_oriented_errors(void) {
   jp_stream_free(s);
 }
 
+/* Issue 8: taking over a moving arm at the thesis limits. The first
+ * set-point is the arm's state; a push straight ahead passes the stop's end
+ * (blended); the arm ends at rest at the pushed point within the limits. A
+ * corner at the end of so short a stop (about 11 mm) has no room for its
+ * blend: the arm stops there, and the push says so. An acceleration across
+ * the velocity is refused, naming the axis. */
+static void stream_moving(void) {
+  jp_path_limits lim = {0};
+  jp_stream *s = NULL;
+  double p[2], v[2], a[2], j[2];
+  const double start[2] = {10.0, 10.0}, v0[2] = {100.0, 0.0}, a0[2] = {300.0, 0.0};
+  const double across[2] = {0.0, 300.0}, target[2] = {300.0, 10.0};
+  const double corner[2] = {100.0, 100.0};
+  jp_setpoint sp;
+  int32_t outcome = -1;
+  int limits_hold = 1, pieces_seen = 0;
+  lim.kind = 0;
+  lim.norm = (jp_limits){259.0, 890.0, 8900.0};
+  CHECK_STATUS(jp_stream_new_moving(2, 8, &lim, 0.001, JP_SHAPE_SINE, 10.0, start, v0, a0, &s,
+                                    msg, sizeof msg),
+               JP_OK);
+  CHECK(s != NULL);
+  CHECK(jp_stream_next(s, p, v, a, j, 2, &sp) == JP_OK);
+  CHECK(p[0] == 10.0 && p[1] == 10.0 && fabs(v[0] - 100.0) < 1e-9 && fabs(a[0] - 300.0) < 1e-6);
+  CHECK_STATUS(push_2d(s, target, &outcome), JP_OK);
+  CHECK(outcome == JP_PUSH_BLENDED);
+  run_stream(s, 100000, 0, p, &limits_hold, &pieces_seen);
+  CHECK(limits_hold && p[0] == 300.0 && p[1] == 10.0);
+  jp_stream_free(s);
+  s = NULL;
+  CHECK_STATUS(jp_stream_new_moving(2, 8, &lim, 0.001, JP_SHAPE_SINE, 10.0, start, v0, a0, &s,
+                                    msg, sizeof msg),
+               JP_OK);
+  CHECK(jp_stream_next(s, p, v, a, j, 2, &sp) == JP_OK);
+  CHECK_STATUS(push_2d(s, corner, &outcome), JP_OK);
+  CHECK(outcome == JP_PUSH_STOPS_AT_PREVIOUS);
+  limits_hold = 1;
+  run_stream(s, 100000, 0, p, &limits_hold, &pieces_seen);
+  CHECK(limits_hold && p[0] == 100.0 && p[1] == 100.0);
+  jp_stream_free(s);
+  s = NULL;
+  CHECK_STATUS(jp_stream_new_moving(2, 8, &lim, 0.001, JP_SHAPE_SINE, 10.0, start, v0, across,
+                                    &s, msg, sizeof msg),
+               JP_OUT_OF_DOMAIN_AT);
+  CHECK(s == NULL);
+  CHECK_STATUS(jp_stream_new_moving(2, 8, &lim, 0.001, JP_SHAPE_SINE, 10.0, start, NULL, a0, &s,
+                                    msg, sizeof msg),
+               JP_NULL_POINTER);
+}
+
 int main(void) {
   error_names();
   segment_success();
@@ -954,6 +1004,7 @@ int main(void) {
   path_errors();
   stream_success();
   stream_errors();
+  stream_moving();
   stream_oriented_success();
   stream_oriented_errors();
   printf("jerkplan C ABI (%s): %d passed, %d failed\n", jp_version(), passed, failed);
