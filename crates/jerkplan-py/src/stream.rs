@@ -412,18 +412,7 @@ impl Stream {
         let error = errors::core(py);
         let buffers = HeapBuffers::new(dim, capacity, orientation.is_some()).map_err(error)?;
         let inner = match (&orientation, &moving) {
-            (None, Some((v, a))) => CoreStream::new_moving(
-                buffers,
-                core_limits,
-                period,
-                shape,
-                tightness,
-                &start,
-                v,
-                a,
-            ),
-            _ => match &orientation {
-            Some((q, lim)) => CoreStream::new_oriented(
+            (Some((q, lim)), _) => CoreStream::new_oriented(
                 buffers,
                 core_limits,
                 lim.inner,
@@ -433,8 +422,10 @@ impl Stream {
                 &start,
                 q,
             ),
-            None => CoreStream::new(buffers, core_limits, period, shape, tightness, &start),
-            },
+            (None, Some((v, a))) => {
+                CoreStream::new_moving(buffers, core_limits, period, shape, tightness, &start, v, a)
+            }
+            (None, None) => CoreStream::new(buffers, core_limits, period, shape, tightness, &start),
         };
         let inner = inner.map_err(errors::core(py))?;
         Ok(Stream {
