@@ -120,9 +120,9 @@ cat "$build/03_stream.log"
 head -n 1 "$build/03_stream.csv" | grep -qx 't,p0,p1,v0,v1,a0,a1,j0,j1'
 tail -n 1 "$build/03_stream.csv" | awk -F, '{ exit !($2 == 100 && $3 == 10 && $4 == 0 && $5 == 0) }'
 rows="$(wc -l <"$build/03_stream.csv")"
-grep -q "^03_stream: lead 0.05 s, $((rows - 1)) set-points; pushes: 1 from rest, 0 blended, 3 stop (decelerating), 0 stop (cannot reach blend);.* at rest$" \
+grep -q "^03_stream: lead 0.05 s, $((rows - 1)) set-points; pushes: 1 from rest, 0 blended, 3 stop (decelerating), 0 stop (cannot reach blend), 0 stop (as planned);.* at rest$" \
   "$build/03_stream.log"
 run "$build/example/03_stream" 1 >/dev/null 2>"$build/03_stream_1s.log"
 cat "$build/03_stream_1s.log"
-grep -q "pushes: 1 from rest, [1-3] blended, .* at rest$" "$build/03_stream_1s.log"
+grep -q "pushes: 1 from rest, 3 blended, .* at rest$" "$build/03_stream_1s.log"
 echo "C ABI tests passed"

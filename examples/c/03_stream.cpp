@@ -80,7 +80,7 @@ int main(int argc, char **argv) {
   const StreamPtr stream(raw);
 
   // Pushes by outcome, indexed by jp_push_outcome.
-  std::array<long, 4> outcomes{};
+  std::array<long, 5> outcomes{};
   std::array<double, 3> worst{};  // |v|/vmax, |a|/amax, |j|/jmax
   std::array<double, dim> p{}, v{}, a{}, j{};
   jp_setpoint sp{};
@@ -132,11 +132,13 @@ int main(int argc, char **argv) {
                        norm(v) == 0.0 && norm(a) == 0.0;
   std::fprintf(stderr,
                "03_stream: lead %g s, %ld set-points; pushes: %ld from rest, %ld blended, %ld "
-               "stop (decelerating), %ld stop (cannot reach blend); worst |v|/vmax %.9f, "
+               "stop (decelerating), %ld stop (cannot reach blend), %ld stop (as planned); "
+               "worst |v|/vmax %.9f, "
                "|a|/amax %.9f, |j|/jmax %.9f; final (%.9g, %.9g)%s\n",
                lead, setpoints, outcomes[JP_PUSH_FROM_REST], outcomes[JP_PUSH_BLENDED],
                outcomes[JP_PUSH_STOPS_AT_PREVIOUS_DECELERATING],
-               outcomes[JP_PUSH_STOPS_AT_PREVIOUS_CANNOT_REACH_BLEND], worst[0], worst[1],
+               outcomes[JP_PUSH_STOPS_AT_PREVIOUS_CANNOT_REACH_BLEND],
+               outcomes[JP_PUSH_STOPS_AT_PREVIOUS], worst[0], worst[1],
                worst[2], p[0], p[1], at_rest ? " at rest" : " NOT AT REST");
   if (!within_limits) {
     std::fprintf(stderr, "03_stream: a set-point exceeds a limit by more than 1e-9 relative\n");
