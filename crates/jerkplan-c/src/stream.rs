@@ -1148,9 +1148,11 @@ mod tests {
             let dot: f64 = q.iter().zip(&TURNS[0]).map(|(a, b)| a * b).sum();
             assert!((dot.abs() - 1.0).abs() < 1e-12, "lead {lead}: {q:?}");
         }
+        // These turns outlast their lines, so the path stops at every way
+        // point: a push in time says so (issue 8: it said "blended").
         let want = [
             jp_push_outcome::JP_PUSH_FROM_REST as i32,
-            jp_push_outcome::JP_PUSH_BLENDED as i32,
+            jp_push_outcome::JP_PUSH_STOPS_AT_PREVIOUS as i32,
             jp_push_outcome::JP_PUSH_STOPS_AT_PREVIOUS_DECELERATING as i32,
         ];
         assert!(want.iter().all(|o| seen.contains(o)), "seen {seen:?}");
