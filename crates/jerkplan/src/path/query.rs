@@ -7,7 +7,8 @@ use crate::error::Error;
 use crate::limits::Limits;
 use crate::segment::stop_distance_from;
 use crate::shape::Shape;
-use crate::tolerance::LINE_END_RELATIVE;
+use crate::tolerance::{LINE_END_RELATIVE, STOP_LENGTH_RELATIVE, STOP_POINT_ULPS};
+use libm::{fabs, sqrt};
 
 /// Where a re-plan starts on a planned path.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -190,6 +191,50 @@ impl<'a> Path<'a> {
             speed: 0.0,
             length: 0.0,
         }))
+    }
+
+    /// Way point `i`'s coordinates.
+    pub(crate) fn point(&self, i: usize) -> Option<&'a [f64]> {
+        self.points.get(i * self.dim..(i + 1) * self.dim)
+    }
+
+    /// The point where `stop` ([`Path::stop_along`]) comes to rest, into
+    /// `out` (`dim` numbers): on its line, `stop.length` past where the
+    /// braking starts — `x0` (the restart point) on the restart's own line
+    /// `first`, the end of the corner's blend on a later one. The stop
+    /// point's coordinates round by an ulp of their magnitude, so the line
+    /// to it may come out that much shorter than the stop: it is lengthened
+    /// by a margin above that. Past a corner, the last line is at least
+    /// the corner's blend distance long, so a re-plan keeps that blend (its
+    /// clamp is half the line).
+    pub(crate) fn stop_point(
+        &self,
+        stop: &StopAlong,
+        first: usize,
+        x0: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), Error> {
+        let w = self.plans.get(stop.line).ok_or(Error::OutOfRange)?;
+        let a = self.point(stop.line).ok_or(Error::OutOfRange)?;
+        let b = self.point(stop.line + 1).ok_or(Error::OutOfRange)?;
+        let scale = a.iter().chain(b).fold(0.0f64, |m, x| m.max(fabs(*x)));
+        let stop_len = stop.length * (1.0 + STOP_LENGTH_RELATIVE) + STOP_POINT_ULPS * scale;
+        // Distance along the edge from way point `stop.line`.
+        let along = if stop.line == first {
+            sqrt(
+                a.iter()
+                    .zip(x0)
+                    .map(|(p, x)| (x - p) * (x - p))
+                    .sum::<f64>(),
+            ) + stop_len
+        } else {
+            w.eps + stop_len.max(w.eps)
+        };
+        let frac = (along / w.length).min(1.0);
+        for ((o, pa), pb) in out.iter_mut().zip(a).zip(b) {
+            *o = pa + (pb - pa) * frac;
+        }
+        Ok(())
     }
 }
 

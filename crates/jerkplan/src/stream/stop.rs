@@ -4,7 +4,9 @@
 use super::config::{pair, put, write_quaternion, Pair};
 use super::restart::{carried_rotation, planned_quaternion, query, Plan};
 use super::window::{plan_window, Orient, PlanError};
-use super::{Status, Stream, StreamBuffers, MAX_STREAM_AXES};
+use super::{
+    OrientationWindow, Status, Stream, StreamBuffers, StreamLimits, Window, MAX_STREAM_AXES,
+};
 use crate::error::{Error, Field};
 use crate::path::{Path, Restart, StopAlong};
 use crate::segment::stop_distance_from;
@@ -156,68 +158,30 @@ impl<B: StreamBuffers> Stream<B> {
             osrc.as_ref()
                 .map_or([1.0, 0.0, 0.0, 0.0], |o| planned_quaternion(o, k))
         };
+        let x0 = x0.get(..dim).unwrap_or(&[]);
         let mut n = 0;
-        let q0 = carried.map_or_else(|| aligned(first), |c| c.start());
-        put(
-            &mut dst,
-            dim,
-            &mut n,
-            x0.get(..dim).unwrap_or(&[]),
-            0.0,
-            f64::INFINITY,
-        );
+        put(&mut dst, dim, &mut n, x0, 0.0, f64::INFINITY);
         if let Some(od) = &mut odst {
+            let q0 = carried.map_or_else(|| aligned(first), |c| c.start());
             write_quaternion(od.quaternions, 0, &q0);
         }
-        for k in first + 1..=line {
-            let w = plans.get(k).ok_or(Error::OutOfRange)?;
-            let pk = src
-                .points
-                .get(k * dim..(k + 1) * dim)
-                .ok_or(Error::OutOfRange)?;
-            if let Some(od) = &mut odst {
-                write_quaternion(od.quaternions, n, &aligned(k));
-            }
-            if v == 0.0 && k == line {
-                // Stops exactly at this corner: it is the last way point.
-                put(&mut dst, dim, &mut n, pk, 0.0, f64::INFINITY);
-            } else {
-                put(&mut dst, dim, &mut n, pk, w.eps, w.speed);
-            }
-        }
+        let stop = StopAlong {
+            line,
+            speed: v,
+            length: stop_len,
+        };
+        write_corners_passed(
+            &mut dst,
+            odst.as_mut(),
+            &path,
+            first,
+            &stop,
+            &aligned,
+            &mut n,
+        )?;
         if v > 0.0 {
-            let w = plans.get(line).ok_or(Error::OutOfRange)?;
-            let a = src
-                .points
-                .get(line * dim..(line + 1) * dim)
-                .ok_or(Error::OutOfRange)?;
-            let b = src
-                .points
-                .get((line + 1) * dim..(line + 2) * dim)
-                .ok_or(Error::OutOfRange)?;
-            // Distance along the edge from way point `line`. Past a corner,
-            // the last line is at least the corner's blend distance long, so
-            // the planner keeps that blend (its clamp is half the line).
-            // The stop point's coordinates round by an ulp of their
-            // magnitude, so the new line may come out that much shorter
-            // than `stop_len`: lengthen it by a margin above that.
-            let scale = a.iter().chain(b).fold(0.0f64, |m, x| m.max(libm::fabs(*x)));
-            let stop_len = stop_len * (1.0 + STOP_LENGTH_RELATIVE) + STOP_POINT_ULPS * scale;
-            let along = if line == first {
-                libm::sqrt(
-                    a.iter()
-                        .zip(&x0)
-                        .map(|(p, x)| (x - p) * (x - p))
-                        .sum::<f64>(),
-                ) + stop_len
-            } else {
-                w.eps + stop_len.max(w.eps)
-            };
-            let frac = (along / w.length).min(1.0);
             let mut xs = [0.0; MAX_STREAM_AXES];
-            for ((o, pa), pb) in xs.iter_mut().zip(a).zip(b) {
-                *o = pa + (pb - pa) * frac;
-            }
+            path.stop_point(&stop, first, x0, xs.get_mut(..dim).unwrap_or(&mut []))?;
             if let Some(od) = &mut odst {
                 // On the first line the rotation in progress goes on to the
                 // next way point's orientation; past a corner, none starts.
@@ -237,7 +201,7 @@ impl<B: StreamBuffers> Stream<B> {
                 f64::INFINITY,
             );
         }
-        let mut orient = match (odst.as_mut(), angular) {
+        let orient = match (odst.as_mut(), angular) {
             (Some(window), Some(limits)) => Some(Orient {
                 window,
                 limits,
@@ -245,23 +209,7 @@ impl<B: StreamBuffers> Stream<B> {
             }),
             _ => None,
         };
-        let duration = if n >= 2 {
-            plan_window(
-                &limits,
-                shape,
-                dim,
-                &mut dst,
-                orient.as_mut(),
-                n,
-                (r.speed, r.accel),
-            )
-            .map_err(|e| match e {
-                PlanError::Core(e) => e,
-                PlanError::PinBroken => Error::OutOfRange,
-            })?
-        } else {
-            0.0
-        };
+        let duration = plan_stop_window(&limits, shape, dim, &mut dst, orient, n, &r)?;
         // A tick restart starts at that tick exactly (its local time is
         // `tau_next`; recomputing it from `r.tau` could round to the tick
         // before, and the old path would run one tick too long).
@@ -379,6 +327,69 @@ impl<B: StreamBuffers> Stream<B> {
         )?;
         Ok(Some((n, duration)))
     }
+}
+
+/// Plans a stop's window `dst[..n]` from the restart `r`'s speed and
+/// acceleration; its duration (0 for a window of one way point: already at
+/// rest there). A broken pin is out of range: the numbers cannot reproduce
+/// the plan already running.
+fn plan_stop_window(
+    limits: &StreamLimits,
+    shape: Shape,
+    dim: usize,
+    dst: &mut Window<'_>,
+    mut orient: Option<Orient<'_, '_>>,
+    n: usize,
+    r: &Restart,
+) -> Result<f64, Error> {
+    if n < 2 {
+        return Ok(0.0);
+    }
+    plan_window(
+        limits,
+        shape,
+        dim,
+        dst,
+        orient.as_mut(),
+        n,
+        (r.speed, r.accel),
+    )
+    .map_err(|e| match e {
+        PlanError::Core(e) => e,
+        PlanError::PinBroken => Error::OutOfRange,
+    })
+}
+
+/// Way points `first + 1..=stop.line` of `path` (the corners a stop passes
+/// on its way) appended to `dst` from index `*n`, with their planned blends
+/// and speeds as requests, so the motion up to the stop is the one already
+/// planned; a corner the stop ends at exactly (`stop.speed == 0`) is the
+/// last way point, at rest. Orientations (`aligned(k)`: way point `k`'s, as
+/// planned) go to `odst` when the stream has them.
+fn write_corners_passed(
+    dst: &mut Window<'_>,
+    mut odst: Option<&mut OrientationWindow<'_>>,
+    path: &Path<'_>,
+    first: usize,
+    stop: &StopAlong,
+    aligned: &dyn Fn(usize) -> [f64; 4],
+    n: &mut usize,
+) -> Result<(), Error> {
+    let dim = path.dim();
+    for k in first + 1..=stop.line {
+        let w = path.waypoint(k).ok_or(Error::OutOfRange)?;
+        let pk = path.point(k).ok_or(Error::OutOfRange)?;
+        if let Some(od) = odst.as_deref_mut() {
+            write_quaternion(od.quaternions, *n, &aligned(k));
+        }
+        if stop.speed == 0.0 && k == stop.line {
+            // Stops exactly at this corner: it is the last way point.
+            put(dst, dim, n, pk, 0.0, f64::INFINITY);
+        } else {
+            put(dst, dim, n, pk, w.eps, w.speed);
+        }
+    }
+    Ok(())
 }
 
 /// `x / |x|` (scaled first, as the path planner does), `dim` numbers;
