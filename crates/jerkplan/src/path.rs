@@ -29,7 +29,7 @@ use crate::tolerance::{CONTINUED_SPEED_RELATIVE, ROTATION_END_RELATIVE};
 
 // The queries a stream's re-plan asks of a planned path.
 mod query;
-pub(crate) use query::{Restart, StopAlong};
+pub(crate) use query::{continue_with_jerk, Restart, StopAlong};
 
 /// Limits of a path: on the norms of v, a, j (Cartesian), or per axis (joint
 /// space).

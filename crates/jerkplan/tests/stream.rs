@@ -822,3 +822,67 @@ fn take_over_rule() {
         assert_eq!(p, [2.0, 0.0]);
     }
 }
+
+/// Issue 8, `smooth`'s promise across re-plans from a tick: the jerk stays
+/// continuous. The thesis §5.2 path with each way point pushed at a random
+/// tick of the motion before it (mid-ramp, mid-cruise), at thesis limits:
+/// the set-point of the tick a push re-plans from equals, in p, v, a and j,
+/// the one the stream would have given without that push (a re-plan from a
+/// zero start jerk would step by up to 0.9·jmax there).
+#[test]
+fn smooth_stays_jerk_continuous_across_pushes_from_a_tick() {
+    let pts = [
+        10.0, 10.0, 2.0, 80.0, 100.0, 100.0, 150.0, 50.0, 100.0, 10.0,
+    ];
+    let lim = Limits::new(259.0, 890.0, 8900.0).unwrap();
+    let mut rng = Rng(0x51D3_88A0_C6E2_4F17);
+    let (mut p, mut v, mut a, mut j) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+    let (mut q, mut qv, mut qa, mut qj) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+    let (mut checked, mut worst) = (0, 0.0f64);
+    for _ in 0..50 {
+        let mut s = Stream::new(
+            ArrayBuffers::<2, 8>::new(),
+            StreamLimits::Norm(lim),
+            DT,
+            Shape::Smooth,
+            10.0,
+            &pts[..2],
+        )
+        .unwrap();
+        let mut next = pts[2..].chunks(2);
+        s.push(next.next().unwrap(), None, None).unwrap();
+        let mut wait = 1 + (rng.uniform() * 400.0) as u64;
+        loop {
+            wait -= 1;
+            let mut shadow = None;
+            if wait == 0 {
+                if let Some(w) = next.next() {
+                    shadow = Some(s.clone());
+                    s.push(w, None, None).unwrap();
+                }
+                wait = 1 + (rng.uniform() * 400.0) as u64;
+            }
+            let sp = s.next(&mut p, &mut v, &mut a, &mut j);
+            if let Some(mut old) = shadow {
+                old.next(&mut q, &mut qv, &mut qa, &mut qj);
+                let gap = |x: &[f64; 2], y: &[f64; 2]| norm(&[x[0] - y[0], x[1] - y[1]]);
+                assert!(gap(&p, &q) <= 1e-9 && gap(&v, &qv) <= 1e-9, "t = {}", sp.t);
+                assert!(gap(&a, &qa) <= 1e-6, "t = {}: a {a:?} against {qa:?}", sp.t);
+                let dj = gap(&j, &qj);
+                worst = worst.max(dj);
+                assert!(
+                    dj <= 1e-4 * lim.max_jerk(),
+                    "t = {}: j {j:?} against {qj:?}",
+                    sp.t
+                );
+                checked += 1;
+            }
+            if sp.status == Status::Done {
+                break;
+            }
+        }
+        assert_eq!(p, [100.0, 10.0]);
+    }
+    println!("smooth: {checked} pushes while moving, largest jerk step {worst:e}");
+    assert!(checked >= 100, "{checked}");
+}

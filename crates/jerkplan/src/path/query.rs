@@ -2,12 +2,14 @@
 //! where a re-plan can start ([`Path::restart_after`], [`Path::restart_at`])
 //! and where a stop along the path comes to rest ([`Path::stop_along`]).
 
-use super::{Path, PathLimits, WaypointPlan};
+use super::{layout, Path, PathLimits, WaypointPlan};
 use crate::error::Error;
 use crate::limits::Limits;
+use crate::quintic::State;
 use crate::segment::stop_distance_from;
+use crate::segment::{plan_segment_from, Case};
 use crate::shape::Shape;
-use crate::tolerance::{LINE_END_RELATIVE, STOP_LENGTH_RELATIVE, STOP_POINT_ULPS};
+use crate::tolerance::{LIMIT_RELATIVE, LINE_END_RELATIVE, STOP_LENGTH_RELATIVE, STOP_POINT_ULPS};
 use libm::{fabs, sqrt};
 
 /// Where a re-plan starts on a planned path.
@@ -24,6 +26,8 @@ pub(crate) struct Restart {
     /// Acceleration along the line there (zero at the control points
     /// [`Path::restart_after`] gives).
     pub(crate) accel: f64,
+    /// Jerk along the line there (zero at those control points too).
+    pub(crate) jerk: f64,
 }
 
 impl<'a> Path<'a> {
@@ -80,6 +84,7 @@ impl<'a> Path<'a> {
                         on_point: true,
                         speed: cp.v.abs(),
                         accel: 0.0,
+                        jerk: 0.0,
                     }
                 } else if k == 0 && cp.v == 0.0 {
                     // At rest at way point i (a start or a stop).
@@ -89,6 +94,7 @@ impl<'a> Path<'a> {
                         on_point: true,
                         speed: 0.0,
                         accel: 0.0,
+                        jerk: 0.0,
                     }
                 } else {
                     Restart {
@@ -97,6 +103,7 @@ impl<'a> Path<'a> {
                         on_point: false,
                         speed: cp.v,
                         accel: 0.0,
+                        jerk: 0.0,
                     }
                 });
             }
@@ -123,12 +130,14 @@ impl<'a> Path<'a> {
                 return None;
             }
             let s = line.at(local);
-            return (s.v > 0.0 && s.v.is_finite() && s.a.is_finite()).then_some(Restart {
+            let finite = s.v.is_finite() && s.a.is_finite() && s.j.is_finite();
+            return (s.v > 0.0 && finite).then_some(Restart {
                 tau,
                 next: i + 1,
                 on_point: false,
                 speed: s.v,
                 accel: s.a,
+                jerk: s.j,
             });
         }
         None
@@ -260,4 +269,59 @@ impl PathLimits<'_> {
             PathLimits::PerAxis(axes) => axes.along(u.iter().copied()),
         }
     }
+}
+
+/// A continued path's first line planned again from the start jerk `j1`
+/// too, and the path laid out again; returns its new duration. A stream's
+/// re-plan from a tick starts in the arm's full state (design §1): with
+/// `Smooth`, whose segment from any state releases a start jerk at a
+/// bounded snap (design §8), the jerk then stays continuous across the
+/// re-plan. Fails as the path's own first line does, with
+/// [`Error::Infeasible`] where the plan would turn back on the line, and
+/// with [`Error::OutOfRange`] where releasing the jerk would pass a limit.
+pub(crate) fn continue_with_jerk(
+    plans: &mut [WaypointPlan],
+    shape: Shape,
+    a1: f64,
+    j1: f64,
+) -> Result<f64, Error> {
+    let next_speed = plans.get(1).map_or(0.0, |p| p.speed);
+    if let Some(first) = plans.first_mut() {
+        if let (Some(line), Some(l)) = (first.line, first.limits) {
+            let len = line.control_points().last().map_or(0.0, |c| c.p);
+            let start = State {
+                p: 0.0,
+                v: first.speed,
+                a: a1,
+                j: j1,
+            };
+            let seg = plan_segment_from(&start, len, next_speed, &l, shape)?;
+            if seg.case() == Case::Reverses {
+                let reach = seg
+                    .control_points()
+                    .iter()
+                    .fold(0.0f64, |m, c| m.max(fabs(c.p)));
+                return Err(Error::Infeasible {
+                    needed_distance: reach,
+                    distance: len,
+                    reachable_end_speed: next_speed,
+                });
+            }
+            // Released at a bounded snap, a start jerk carries the arm on
+            // for a moment: near a limit (v close to vmax and still
+            // speeding up) that can pass it, which the path's promise
+            // (design §7) forbids. Then this plan is not taken (the caller
+            // re-plans from a zero-acceleration instant instead).
+            let over = |x: f64, m: f64| x > m * (1.0 + LIMIT_RELATIVE);
+            if seg.pieces().iter().any(|q| {
+                over(q.max_abs_velocity(), l.max_velocity())
+                    || over(q.max_abs_acceleration(), l.max_acceleration())
+                    || over(q.max_abs_jerk(), l.max_jerk())
+            }) {
+                return Err(Error::OutOfRange);
+            }
+            first.line = Some(seg);
+        }
+    }
+    Ok(layout(plans))
 }

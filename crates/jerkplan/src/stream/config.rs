@@ -335,6 +335,7 @@ impl<B: StreamBuffers> Stream<B> {
                 duration: 0.0,
                 start_speed: 0.0,
                 start_accel: 0.0,
+                start_jerk: 0.0,
                 carried: false,
             },
             pending: None,

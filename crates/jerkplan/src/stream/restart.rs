@@ -28,6 +28,9 @@ pub(super) struct Plan {
     /// Acceleration along the first line at the start: zero but for a stop
     /// planned from the next tick on a line (issue 8).
     pub(super) start_accel: f64,
+    /// Jerk along the first line at the start (a push's re-plan from a
+    /// tick: the arm's).
+    pub(super) start_jerk: f64,
     /// Section 0's rotation was carried over from the previous path.
     pub(super) carried: bool,
 }
@@ -138,6 +141,7 @@ mod end_rule_tests {
             duration,
             start_speed: 0.0,
             start_accel: 0.0,
+            start_jerk: 0.0,
             carried: false,
         }
     }

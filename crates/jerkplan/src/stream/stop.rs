@@ -226,6 +226,7 @@ impl<B: StreamBuffers> Stream<B> {
             duration,
             start_speed: r.speed,
             start_accel: r.accel,
+            start_jerk: 0.0,
             carried: carried.is_some(),
         });
         self.stopping = true;
@@ -279,7 +280,7 @@ impl<B: StreamBuffers> Stream<B> {
         // A braking start whose speed runs out before its acceleration
         // does turns back on the line: a line refuses that
         // (`Error::Infeasible`, its reach beyond the stop point).
-        let planned = self.plan_take_over(&p0, u, distance, (speed, accel));
+        let planned = self.plan_take_over(&p0, u, distance, (speed, accel, 0.0));
         let Some((n, duration)) = planned? else {
             // A stop too short to move any coordinate (a subnormal state):
             // the arm is at rest where it is.
@@ -290,6 +291,7 @@ impl<B: StreamBuffers> Stream<B> {
             duration,
             start_speed: speed,
             start_accel: accel,
+            start_jerk: 0.0,
             ..self.active
         };
         Ok(())
@@ -303,7 +305,7 @@ impl<B: StreamBuffers> Stream<B> {
         p0: &[f64; MAX_STREAM_AXES],
         u: &[f64],
         distance: f64,
-        start: (f64, f64),
+        start: (f64, f64, f64),
     ) -> Result<Option<(usize, f64)>, Error> {
         let dim = self.buf.dim();
         let scale = p0.iter().fold(0.0f64, |m, x| m.max(libm::fabs(*x)));
@@ -352,7 +354,9 @@ fn plan_stop_window(
         dst,
         orient.as_mut(),
         n,
-        (r.speed, r.accel),
+        // The stop's length is `stop_distance_from`'s, from (v, a): its
+        // line is planned from a zero start jerk too.
+        (r.speed, r.accel, 0.0),
     )
     .map_err(|e| match e {
         PlanError::Core(e) => e,

@@ -15,8 +15,8 @@ use crate::error::{Error, Field};
 use crate::limits::Limits;
 use crate::orientation::{Orientations, RotationPlan};
 use crate::path::{
-    plan_path, plan_path_continuing, plan_path_oriented, plan_path_oriented_continuing, Path,
-    PathOptions, Restart,
+    continue_with_jerk, plan_path, plan_path_continuing, plan_path_oriented,
+    plan_path_oriented_continuing, Path, PathOptions, Restart,
 };
 use crate::sampling::is_end;
 use crate::shape::Shape;
@@ -54,9 +54,9 @@ pub(super) fn plan_window(
     w: &mut Window<'_>,
     orient: Option<&mut Orient<'_, '_>>,
     n: usize,
-    start: (f64, f64),
+    start: (f64, f64, f64),
 ) -> Result<f64, PlanError> {
-    let (start_speed, start_accel) = start;
+    let (start_speed, start_accel, start_jerk) = start;
     let lim = limits.path_limits()?;
     let pts = w.points.get(..n * dim).ok_or(Error::OutOfRange)?;
     let opts = PathOptions {
@@ -68,12 +68,18 @@ pub(super) fn plan_window(
     let plans = w.plans.get_mut(..n).ok_or(Error::OutOfRange)?;
     let Some(o) = orient else {
         // A start at rest but accelerating (a take-over) continues too.
-        let path = if start_speed > 0.0 || start_accel != 0.0 {
+        let duration = if start_speed > 0.0 || start_accel != 0.0 {
             plan_path_continuing(pts, dim, &lim, &opts, start_speed, start_accel, plans)?
         } else {
             plan_path(pts, dim, &lim, &opts, plans)?
-        };
-        return Ok(path.duration());
+        }
+        .duration();
+        // From a tick, `Smooth` starts from the arm's jerk too (its promise
+        // of jerk continuity); the other shapes may step within ±jmax.
+        if shape == Shape::Smooth && start_jerk != 0.0 {
+            return Ok(continue_with_jerk(plans, shape, start_accel, start_jerk)?);
+        }
+        return Ok(duration);
     };
     let q = o.window.quaternions.get(..4 * n).ok_or(Error::OutOfRange)?;
     let rots = o.window.rotations.get_mut(..n).ok_or(Error::OutOfRange)?;
@@ -261,7 +267,7 @@ impl<B: StreamBuffers> Stream<B> {
             }),
             _ => None,
         };
-        let start = (pending.start_speed, pending.start_accel);
+        let start = (pending.start_speed, pending.start_accel, pending.start_jerk);
         let planned = plan_with_fallback(&limits, shape, dim, &mut w, orient.as_mut(), n, start);
         let (duration, outcome) = match planned {
             Ok(x) => x,
@@ -311,6 +317,7 @@ impl<B: StreamBuffers> Stream<B> {
             on_point: true,
             speed: 0.0,
             accel: 0.0,
+            jerk: 0.0,
         };
         if active.n < 2 || is_end(tau_now, active.duration, self.period) {
             let (plan, _) = self.replan_from(active, rest, None, req)?;
@@ -450,7 +457,7 @@ impl<B: StreamBuffers> Stream<B> {
             &mut dst,
             orient.as_mut(),
             n,
-            (r.speed, r.accel),
+            (r.speed, r.accel, r.jerk),
         )?;
         let pinned_stop = carried.is_some() && r.next + 1 == active.n && n >= 3;
         if pinned_stop {
@@ -469,6 +476,7 @@ impl<B: StreamBuffers> Stream<B> {
             duration,
             start_speed: r.speed,
             start_accel: r.accel,
+            start_jerk: r.jerk,
             carried: carried.is_some(),
         };
         Ok((plan, outcome))
@@ -485,7 +493,7 @@ pub(super) fn plan_with_fallback(
     w: &mut Window<'_>,
     mut orient: Option<&mut Orient<'_, '_>>,
     n: usize,
-    start: (f64, f64),
+    start: (f64, f64, f64),
 ) -> Result<(f64, PushOutcome), Error> {
     let first = match plan_window(limits, shape, dim, w, orient.as_deref_mut(), n, start) {
         Ok(d) => return Ok((d, previous_outcome(w, n))),
