@@ -291,6 +291,7 @@ PushOutcome = Literal[
     "from-rest",
     "stops-at-previous-decelerating",
     "stops-at-previous-cannot-reach-blend",
+    "stops-at-previous",
 ]
 
 class WindowFullError(RuntimeError):
@@ -344,9 +345,15 @@ class Stream:
         tightness: float = 0.0,
         start_orientation: Sequence[float] | FloatArray | None = None,
         angular_limits: Limits | None = None,
+        start_velocity: Sequence[float] | FloatArray | None = None,
+        start_acceleration: Sequence[float] | FloatArray | None = None,
     ) -> Stream:
         """With ``start_orientation`` ``(w, x, y, z)`` and ``angular_limits`` (radians)
-        the stream also carries orientations."""
+        the stream also carries orientations.
+
+        ``start_velocity`` / ``start_acceleration`` take over a moving arm: the
+        first set-point is that state, and until a push the arm makes the quickest
+        stop along the line of its velocity (the acceleration must lie along it)."""
     def push(
         self,
         point: Sequence[float] | FloatArray,
@@ -356,8 +363,11 @@ class Stream:
     ) -> PushOutcome:
         """Raises ``WindowFullError``, ``StoppingError`` or ``ValueError`` (nothing changed).
 
-        ``orientation`` ``(w, x, y, z)`` is required on a stream with orientations,
-        refused on others."""
+        Re-plans from the next tick when the arm is then on a line; in a blend,
+        from the blend's end. ``"blended"`` only when the arm will not stop at
+        the previous way point (``"stops-at-previous"``: it stops there as
+        planned, e.g. a reversal). ``orientation`` ``(w, x, y, z)`` is required
+        on a stream with orientations, refused on others."""
     def next(self) -> SetPoint:
         """The next period's set-point; advances the clock by one period."""
     def take(self, n: int, until_done: bool = False) -> Samples:

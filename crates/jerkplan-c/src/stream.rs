@@ -16,7 +16,7 @@
 
 use core::ffi::c_char;
 
-use jerkplan::storage::HeapBuffers;
+use jerkplan::storage::{HeapBuffers, StreamSizes};
 use jerkplan::stream::{LateReason, PushOutcome, Status, Stream, StreamLimits, MAX_STREAM_AXES};
 use jerkplan::{Error, Field, Shape};
 
@@ -51,6 +51,10 @@ pub enum jp_push_outcome {
     /// asks for cannot be reached; it stops at the previous way point, then
     /// goes on.
     JP_PUSH_STOPS_AT_PREVIOUS_CANNOT_REACH_BLEND = 3,
+    /// Not late, but the arm stops at the previous way point as the path is
+    /// planned: a reversal, a tightness or speed of 0 there, or a rotation
+    /// the translation stops for.
+    JP_PUSH_STOPS_AT_PREVIOUS = 4,
 }
 
 /// What a stream is doing (written as an `int32_t`).
@@ -129,6 +133,7 @@ pub(crate) fn outcome(o: PushOutcome) -> jp_push_outcome {
         PushOutcome::StopsAtPrevious(LateReason::CannotReachBlend) => {
             jp_push_outcome::JP_PUSH_STOPS_AT_PREVIOUS_CANNOT_REACH_BLEND
         }
+        PushOutcome::Stops => jp_push_outcome::JP_PUSH_STOPS_AT_PREVIOUS,
     }
 }
 
@@ -181,6 +186,63 @@ pub unsafe extern "C" fn jp_stream_new(
                 false,
                 out,
                 |b, l, shape, x| Stream::new(b, l, period, shape, tightness, x),
+            )
+        }
+    })
+}
+
+/// `jp_stream_new` for an arm that is already moving (issue 8): the first
+/// set-point is `start` with velocity `start_velocity` and acceleration
+/// `start_acceleration` (`dim` doubles each), and p, v, a stay continuous
+/// from there. Until a way point is pushed, the arm makes the quickest stop
+/// along the line of its velocity (of its acceleration if the velocity is
+/// zero); the end of that stop is the motion's first way point, which a
+/// push blends, passes or reverses at. Refused, besides `jp_stream_new`'s
+/// refusals: a NaN or infinite element (`JP_NOT_FINITE_AT`), an
+/// acceleration across the velocity (`JP_OUT_OF_DOMAIN_AT`, naming the
+/// first axis off the line), and a braking start whose stop would turn back
+/// on the line (`JP_INFEASIBLE`). All zeros: as `jp_stream_new`.
+///
+/// # Safety
+/// As `jp_stream_new`; `start_velocity` and `start_acceleration` are NULL
+/// or valid for reads of `dim` doubles.
+#[no_mangle]
+#[allow(clippy::too_many_arguments)] // the C signature mirrors the core's
+pub unsafe extern "C" fn jp_stream_new_moving(
+    dim: usize,
+    capacity: usize,
+    limits: *const jp_path_limits,
+    period: f64,
+    shape: i32,
+    tightness: f64,
+    start: *const f64,
+    start_velocity: *const f64,
+    start_acceleration: *const f64,
+    out: *mut *mut jp_stream,
+    msg: *mut c_char,
+    msg_len: usize,
+) -> jp_error {
+    guard(msg, msg_len, || {
+        // SAFETY: `out` is NULL or writable (contract); NULL is refused.
+        unsafe { write_out(out, "out is NULL", core::ptr::null_mut()) }?;
+        // The dimension is checked before anything of `dim` elements is
+        // read (`new_stream` checks it again, with the allocation).
+        StreamSizes::new(dim, capacity, false)?;
+        // SAFETY: forwarded contract: both have dim elements.
+        let v = unsafe { input(start_velocity, dim, "start_velocity is NULL") }?;
+        // SAFETY: as above.
+        let a = unsafe { input(start_acceleration, dim, "start_acceleration is NULL") }?;
+        // SAFETY: forwarded contract.
+        unsafe {
+            new_stream(
+                dim,
+                capacity,
+                limits,
+                shape,
+                start,
+                false,
+                out,
+                |b, l, shape, x| Stream::new_moving(b, l, period, shape, tightness, x, v, a),
             )
         }
     })
@@ -1086,9 +1148,11 @@ mod tests {
             let dot: f64 = q.iter().zip(&TURNS[0]).map(|(a, b)| a * b).sum();
             assert!((dot.abs() - 1.0).abs() < 1e-12, "lead {lead}: {q:?}");
         }
+        // These turns outlast their lines, so the path stops at every way
+        // point: a push in time says so (issue 8: it said "blended").
         let want = [
             jp_push_outcome::JP_PUSH_FROM_REST as i32,
-            jp_push_outcome::JP_PUSH_BLENDED as i32,
+            jp_push_outcome::JP_PUSH_STOPS_AT_PREVIOUS as i32,
             jp_push_outcome::JP_PUSH_STOPS_AT_PREVIOUS_DECELERATING as i32,
         ];
         assert!(want.iter().all(|o| seen.contains(o)), "seen {seen:?}");

@@ -30,6 +30,10 @@ use crate::tolerance::{
 };
 pub use crate::tolerance::{COLLINEAR_TOLERANCE, REVERSAL_TOLERANCE, SPEED_FLOOR_RELATIVE};
 
+// The queries a stream's re-plan asks of a planned path.
+mod query;
+pub(crate) use query::{continue_with_jerk, Restart, StopAlong};
+
 /// Limits of a path: on the norms of v, a, j (Cartesian), or per axis (joint
 /// space).
 #[derive(Clone, Copy, Debug, PartialEq)]

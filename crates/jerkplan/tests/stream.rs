@@ -528,3 +528,361 @@ fn stop_on_a_line_brakes_from_the_next_tick() {
     assert!(on_line >= cases / 10, "only {on_line} stops on a line");
     eprintln!("on a line: {on_line} of {cases}");
 }
+
+/// Issue 8: the thesis §5.2 path (thesis limits, tightness 10) pushed one
+/// way point per 1 ms tick, as a controller forwarding them as they arrive
+/// does, ends within 1 % of the duration of the same path pushed all at
+/// once, blending every corner, and keeps every limit and continuity on the
+/// way.
+#[test]
+fn pushed_one_tick_apart_blends_every_corner() {
+    let pts = [
+        10.0, 10.0, 2.0, 80.0, 100.0, 100.0, 150.0, 50.0, 100.0, 10.0,
+    ];
+    let lim = Limits::new(259.0, 890.0, 8900.0).unwrap();
+    for shape in Shape::ALL {
+        let opts = PathOptions {
+            tightness: 10.0,
+            shape,
+            ..Default::default()
+        };
+        let mut slots = [WaypointPlan::default(); 5];
+        let offline = plan_path(&pts, 2, &PathLimits::Norm(lim), &opts, &mut slots)
+            .unwrap()
+            .duration();
+        let mut s = Stream::new(
+            ArrayBuffers::<2, 8>::new(),
+            StreamLimits::Norm(lim),
+            DT,
+            shape,
+            10.0,
+            &pts[..2],
+        )
+        .unwrap();
+        let mut outcomes = Vec::new();
+        let mut check = Checker::new(lim);
+        let (mut p, mut v, mut a, mut j) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+        let mut next = pts[2..].chunks(2);
+        let end = loop {
+            if let Some(w) = next.next() {
+                outcomes.push(
+                    s.push(w, None, None)
+                        .unwrap_or_else(|e| panic!("{w:?} at {}: {e:?}", s.time())),
+                );
+            }
+            let sp = s.next(&mut p, &mut v, &mut a, &mut j);
+            check.check(&p, &v, &a, &j, sp.t);
+            if sp.status == Status::Done {
+                break sp.t;
+            }
+            assert!(sp.t < 10.0 * offline, "{shape:?}: never ends");
+        };
+        assert_eq!(p, [100.0, 10.0]);
+        let late = outcomes[1..].iter().filter(|o| **o != PushOutcome::Blended);
+        assert_eq!(late.count(), 0, "{shape:?}: {outcomes:?}");
+        let ratio = end / offline;
+        println!(
+            "{shape:?}: one tick apart {end:.4} s, all at once {offline:.4} s, ratio {ratio:.5}"
+        );
+        assert!(ratio <= 1.01, "{shape:?}: {end} s against {offline} s");
+    }
+}
+
+/// Runs `s` to rest; returns the smallest speed while the arm is within
+/// `r` of `corner` (infinite if it never comes that close).
+fn slowest_near(s: &mut Stream<ArrayBuffers<2, 8>>, corner: [f64; 2], r: f64) -> f64 {
+    let (mut p, mut v, mut a, mut j) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+    let mut slowest = f64::INFINITY;
+    while s.next(&mut p, &mut v, &mut a, &mut j).status != Status::Done {
+        if norm(&[p[0] - corner[0], p[1] - corner[1]]) <= r {
+            slowest = slowest.min(norm(&v));
+        }
+    }
+    slowest
+}
+
+/// Issue 8: a push says `blended` only when the arm will not stop at the
+/// previous way point. A 180° reversal and a corner of tightness 0 stop
+/// there (`stops-at-previous`), and the arm does come to rest at it; a 90°
+/// corner pushed at once and one pushed while the arm cruises are blended,
+/// and the arm keeps moving through it.
+#[test]
+fn push_outcomes_say_whether_the_arm_stops() {
+    let lim = Limits::new(1.0, 5.0, 50.0).unwrap();
+    for shape in Shape::ALL {
+        let new = || {
+            Stream::new(
+                ArrayBuffers::<2, 8>::new(),
+                StreamLimits::Norm(lim),
+                DT,
+                shape,
+                0.1,
+                &[0.0, 0.0],
+            )
+            .unwrap()
+        };
+        // (pushed second, its tightness, pushed after ticks, stops at (1, 0))
+        let cases = [
+            ([0.2, 0.0], None, 0, true),
+            ([0.2, 0.0], None, 500, true),
+            ([1.0, 1.0], Some(0.0), 0, true),
+            ([1.0, 1.0], Some(0.0), 500, true),
+            ([1.0, 1.0], None, 0, false),
+            ([1.0, 1.0], None, 500, false),
+        ];
+        for (second, tightness, after, stops) in cases {
+            let mut s = new();
+            assert_eq!(
+                s.push(&[1.0, 0.0], None, tightness),
+                Ok(PushOutcome::FromRest)
+            );
+            let (mut p, mut v, mut a, mut j) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+            for _ in 0..after {
+                s.next(&mut p, &mut v, &mut a, &mut j);
+            }
+            let outcome = s.push(&second, None, None).unwrap();
+            let want = if stops {
+                PushOutcome::Stops
+            } else {
+                PushOutcome::Blended
+            };
+            let case = format!("{shape:?} {second:?} tightness {tightness:?} after {after}");
+            assert_eq!(outcome, want, "{case}");
+            let slowest = slowest_near(&mut s, [1.0, 0.0], 0.05);
+            if stops {
+                assert!(slowest <= lim.max_jerk() * DT * DT, "{case}: {slowest}");
+            } else {
+                assert!(slowest >= 0.1 * lim.max_velocity(), "{case}: {slowest}");
+            }
+        }
+    }
+}
+
+/// One random take-over (issue 8) in `D` dimensions: an arm at `p` moving
+/// with (v, a) along a random direction, inside the limits and able to stay
+/// inside them (|v| + a²/jmax ≤ vmax when speeding up), taken over by
+/// `Stream::new_moving`; a way point is pushed at a random tick (or none).
+/// The first set-point is the arm's state; every set-point keeps the limits
+/// and continuity (from the arm's state on); the arm ends at rest at the
+/// pushed point, or, without a push, at the end of the stop.
+fn take_over_case<const D: usize>(rng: &mut Rng, shape: Shape) -> bool {
+    let lim = Limits::new(1.0, 5.0, 50.0).unwrap();
+    let mut u = [0.0; D];
+    u.iter_mut().for_each(|x| *x = 2.0 * rng.uniform() - 1.0);
+    let m = norm(&u);
+    u.iter_mut().for_each(|x| *x /= m);
+    // Speeds and accelerations with exact zeros and signs of both kinds.
+    let pick = |rng: &mut Rng, max: f64| match (rng.uniform() * 4.0) as u32 {
+        0 => 0.0,
+        1 => max * (2.0 * rng.uniform() - 1.0),
+        _ => max * rng.uniform(),
+    };
+    let speed = pick(rng, 0.95);
+    let mut accel = pick(rng, 4.5);
+    if speed == 0.0 {
+        accel = accel.abs();
+    }
+    // The sine and smooth ramps of a to 0 take twice constant-jerk's
+    // a/jmax at most, so v grows by up to a²/jmax on the way.
+    let speeding_up = accel * speed.signum() > 0.0;
+    if speeding_up && speed.abs() + accel * accel / lim.max_jerk() > lim.max_velocity() {
+        accel = -accel;
+    }
+    let p0: Vec<f64> = (0..D).map(|_| 2.0 * rng.uniform() - 1.0).collect();
+    let v0: Vec<f64> = u.iter().map(|x| speed * x).collect();
+    let a0: Vec<f64> = u.iter().map(|x| accel * x).collect();
+    let push_at = (rng.uniform() < 0.8).then(|| (rng.uniform() * 400.0) as u64);
+    let target: Vec<f64> = (0..D).map(|_| 2.0 * rng.uniform() - 1.0).collect();
+    let case = format!("{shape:?} {D}-D p {p0:?} v {v0:?} a {a0:?} push at {push_at:?}");
+    let taken = Stream::new_moving(
+        ArrayBuffers::<D, 8>::new(),
+        StreamLimits::Norm(lim),
+        DT,
+        shape,
+        0.05,
+        &p0,
+        &v0,
+        &a0,
+    );
+    let mut s = match taken {
+        Ok(s) => s,
+        // Refused only where the stop must turn back on the line: braking
+        // (a against v) harder than the speed left allows.
+        Err(Error::Infeasible { .. }) if speed * accel < 0.0 => return false,
+        Err(e) => panic!("{case}: {e:?}"),
+    };
+    let mut check = Checker::new(lim);
+    check.prev = Some([p0.clone(), v0.clone(), a0.clone()]);
+    let (mut p, mut v, mut a, mut j) = ([0.0; D], [0.0; D], [0.0; D], [0.0; D]);
+    let mut pushed = false;
+    for k in 0..100_000u64 {
+        if push_at == Some(k) {
+            pushed = s.push(&target, None, None).is_ok();
+            assert!(pushed, "{case}");
+        }
+        let sp = s.next(&mut p, &mut v, &mut a, &mut j);
+        if k == 0 {
+            let gap = |x: &[f64], y: &[f64]| {
+                norm(&x.iter().zip(y).map(|(a, b)| a - b).collect::<Vec<_>>())
+            };
+            assert!(
+                gap(&p, &p0) <= 1e-12 && gap(&v, &v0) <= 1e-9 && gap(&a, &a0) <= 1e-6,
+                "{case}: first set-point {p:?} {v:?} {a:?}"
+            );
+        } else {
+            check.check(&p, &v, &a, &j, sp.t);
+        }
+        if sp.status == Status::Done {
+            break;
+        }
+    }
+    assert_eq!(s.status(), Status::Done, "{case}");
+    assert_eq!((v, a), ([0.0; D], [0.0; D]), "{case}");
+    if pushed {
+        assert_eq!(p.to_vec(), target, "{case}");
+    }
+    true
+}
+
+#[test]
+fn a_stream_takes_over_a_moving_arm() {
+    let mut rng = Rng(0x7A4E_0F3D_91C2_5B68);
+    for shape in Shape::ALL {
+        let mut refused = 0;
+        for _ in 0..300 {
+            refused += usize::from(!take_over_case::<1>(&mut rng, shape));
+            refused += usize::from(!take_over_case::<2>(&mut rng, shape));
+            refused += usize::from(!take_over_case::<3>(&mut rng, shape));
+        }
+        println!("{shape:?}: {refused} of 900 take-overs refused (a stop that turns back)");
+        assert!(refused < 900 / 4, "{shape:?}: {refused} refused");
+    }
+}
+
+/// The take-over's rule at its edges: an acceleration across the velocity
+/// is refused, naming the first axis off the line; at rest it is
+/// `Stream::new`; a way point straight ahead beyond the stop is reached
+/// without stopping (the stop's end is passed, `blended`).
+#[test]
+fn take_over_rule() {
+    let lim = StreamLimits::Norm(Limits::new(1.0, 5.0, 50.0).unwrap());
+    let moving = |v: [f64; 2], a: [f64; 2]| {
+        Stream::new_moving(
+            ArrayBuffers::<2, 8>::new(),
+            lim,
+            DT,
+            Shape::Sine,
+            0.05,
+            &[0.0, 0.0],
+            &v,
+            &a,
+        )
+    };
+    let across = moving([0.5, 0.0], [0.0, 1.0]);
+    assert!(
+        matches!(
+            across,
+            Err(Error::OutOfDomainAt {
+                index: 1,
+                value: 1.0,
+                ..
+            })
+        ),
+        "{across:?}"
+    );
+    let mut rest = moving([0.0; 2], [0.0; 2]).unwrap();
+    assert_eq!((rest.status(), rest.queued()), (Status::Done, 0));
+    assert_eq!(
+        rest.push(&[1.0, 0.0], None, None),
+        Ok(PushOutcome::FromRest)
+    );
+    for shape in Shape::ALL {
+        let mut s = Stream::new_moving(
+            ArrayBuffers::<2, 8>::new(),
+            lim,
+            DT,
+            shape,
+            0.05,
+            &[0.0, 0.0],
+            &[0.6, 0.0],
+            &[2.0, 0.0],
+        )
+        .unwrap();
+        assert_eq!((s.status(), s.queued()), (Status::Moving, 1));
+        let (mut p, mut v, mut a, mut j) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+        s.next(&mut p, &mut v, &mut a, &mut j);
+        assert_eq!(s.push(&[2.0, 0.0], None, None), Ok(PushOutcome::Blended));
+        let mut slowest = f64::INFINITY;
+        while s.next(&mut p, &mut v, &mut a, &mut j).status != Status::Done {
+            if p[0] < 1.5 {
+                slowest = slowest.min(norm(&v));
+            }
+        }
+        assert!(slowest >= 0.5, "{shape:?}: {slowest}");
+        assert_eq!(p, [2.0, 0.0]);
+    }
+}
+
+/// Issue 8, `smooth`'s promise across re-plans from a tick: the jerk stays
+/// continuous. The thesis §5.2 path with each way point pushed at a random
+/// tick of the motion before it (mid-ramp, mid-cruise), at thesis limits:
+/// the set-point of the tick a push re-plans from equals, in p, v, a and j,
+/// the one the stream would have given without that push (a re-plan from a
+/// zero start jerk would step by up to 0.9·jmax there).
+#[test]
+fn smooth_stays_jerk_continuous_across_pushes_from_a_tick() {
+    let pts = [
+        10.0, 10.0, 2.0, 80.0, 100.0, 100.0, 150.0, 50.0, 100.0, 10.0,
+    ];
+    let lim = Limits::new(259.0, 890.0, 8900.0).unwrap();
+    let mut rng = Rng(0x51D3_88A0_C6E2_4F17);
+    let (mut p, mut v, mut a, mut j) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+    let (mut q, mut qv, mut qa, mut qj) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+    let (mut checked, mut worst) = (0, 0.0f64);
+    for _ in 0..50 {
+        let mut s = Stream::new(
+            ArrayBuffers::<2, 8>::new(),
+            StreamLimits::Norm(lim),
+            DT,
+            Shape::Smooth,
+            10.0,
+            &pts[..2],
+        )
+        .unwrap();
+        let mut next = pts[2..].chunks(2);
+        s.push(next.next().unwrap(), None, None).unwrap();
+        let mut wait = 1 + (rng.uniform() * 400.0) as u64;
+        loop {
+            wait -= 1;
+            let mut shadow = None;
+            if wait == 0 {
+                if let Some(w) = next.next() {
+                    shadow = Some(s.clone());
+                    s.push(w, None, None).unwrap();
+                }
+                wait = 1 + (rng.uniform() * 400.0) as u64;
+            }
+            let sp = s.next(&mut p, &mut v, &mut a, &mut j);
+            if let Some(mut old) = shadow {
+                old.next(&mut q, &mut qv, &mut qa, &mut qj);
+                let gap = |x: &[f64; 2], y: &[f64; 2]| norm(&[x[0] - y[0], x[1] - y[1]]);
+                assert!(gap(&p, &q) <= 1e-9 && gap(&v, &qv) <= 1e-9, "t = {}", sp.t);
+                assert!(gap(&a, &qa) <= 1e-6, "t = {}: a {a:?} against {qa:?}", sp.t);
+                let dj = gap(&j, &qj);
+                worst = worst.max(dj);
+                assert!(
+                    dj <= 1e-4 * lim.max_jerk(),
+                    "t = {}: j {j:?} against {qj:?}",
+                    sp.t
+                );
+                checked += 1;
+            }
+            if sp.status == Status::Done {
+                break;
+            }
+        }
+        assert_eq!(p, [100.0, 10.0]);
+    }
+    println!("smooth: {checked} pushes while moving, largest jerk step {worst:e}");
+    assert!(checked >= 100, "{checked}");
+}

@@ -1,0 +1,412 @@
+//! The stop along the path (issue 8): from the next tick where the arm is on
+//! a line, else from the next zero-acceleration instant.
+
+use super::config::{pair, put, write_quaternion, Pair};
+use super::restart::{carried_rotation, planned_quaternion, query, Plan};
+use super::window::{plan_window, Orient, PlanError};
+use super::{
+    OrientationWindow, Status, Stream, StreamBuffers, StreamLimits, Window, MAX_STREAM_AXES,
+};
+use crate::error::{Error, Field};
+use crate::path::{Path, Restart, StopAlong};
+use crate::segment::stop_distance_from;
+use crate::shape::Shape;
+use crate::tolerance::{COLLINEAR_TOLERANCE, STOP_LENGTH_RELATIVE, STOP_POINT_ULPS};
+
+/// Whether, for a tick restart `r` on line `r.next − 1`, the stop from that
+/// line's next zero-acceleration restart ([`Path::restart_after`]) reaches rest
+/// sooner than the quickest stop from `r` itself: the restart lies on the
+/// same line and its stop fits there, or the line already comes to rest at
+/// its end way point. Durations from `r.tau`.
+pub(super) fn later_stop_is_quicker(path: &Path<'_>, shape: Shape, r: &Restart) -> bool {
+    let i = r.next - 1;
+    let Some(w) = path.waypoint(i) else {
+        return false;
+    };
+    let (Some(line), Some(lim)) = (w.line, w.limits) else {
+        return false;
+    };
+    let (_, t_now) = stop_distance_from(&lim, shape, r.speed, r.accel);
+    let Some(later) = path.restart_after(r.tau) else {
+        return false;
+    };
+    let length = line.control_points().last().map_or(0.0, |c| c.p);
+    let t_later = if later.next == r.next && !later.on_point {
+        let (need, t) = stop_distance_from(&lim, shape, later.speed, 0.0);
+        let rem = length - line.at(later.tau - w.line_t0).p;
+        if need > rem {
+            return false;
+        }
+        later.tau - r.tau + t
+    } else if later.next == r.next + 1 && later.on_point && later.speed == 0.0 {
+        // The line stops at its end way point anyway.
+        later.tau - r.tau
+    } else {
+        return false;
+    };
+    t_later < t_now
+}
+
+impl<B: StreamBuffers> Stream<B> {
+    /// The quickest jerk-bounded stop along the current path. When the next
+    /// tick is on a line piece (not a blend, not a line stretched for a
+    /// rotation) and the quickest stop from the arm's speed and
+    /// acceleration there fits before the line's blend or end way point,
+    /// the arm brakes from that tick (p, v, a continuous; issue 8), unless
+    /// the stop below reaches rest sooner. Otherwise, from the next
+    /// zero-acceleration instant (at most one ramp or blend away), the arm
+    /// decelerates on the line it is on, or — if the line is too short — on
+    /// the first later line long enough, following the path's blends until
+    /// then. Way points beyond the stop are discarded (also those of a
+    /// re-plan not yet started); returns how many. With orientations, a
+    /// rotation in progress finishes (to the next way point's orientation)
+    /// with the arm at rest if the translation stops first.
+    pub fn stop(&mut self) -> Result<usize, Error> {
+        if self.status() == Status::Done || self.stopping {
+            return Ok(0);
+        }
+        let queued = self.queued();
+        // The stop is planned on the active path: a pending path (not yet
+        // started) is dropped, and its window takes the stop. The active
+        // path's next restart instant comes no later than the pending
+        // path's start, which was one of them.
+        self.pending = None;
+        let base = self.active;
+        let tau_next = base.local(self.tick, self.period);
+        // Issue 8: on a line at the next tick, brake from there, from the
+        // arm's full state (speed and acceleration along the line). If the
+        // quickest stop does not fit on the line (before its blend, or its
+        // end way point), or its plan fails, today's stop follows.
+        // Where the stop from the next zero-acceleration point (today's)
+        // is the quicker one — the sine and smooth stops from a non-zero
+        // acceleration keep whole templates (module `anystate`), so late in
+        // a ramp finishing it can win — that one is kept.
+        let shape = self.shape;
+        let tick = query(&mut self.buf, &base, |path| {
+            path.restart_at(tau_next)
+                .filter(|r| !later_stop_is_quicker(path, shape, r))
+        });
+        if let Some(r) = tick {
+            if let Ok(kept) = self.stop_from(base, r, true, queued) {
+                return Ok(kept);
+            }
+        }
+        let later = query(&mut self.buf, &base, |path| path.restart_after(tau_next));
+        let Some(r) = later.filter(|r| r.next < base.n) else {
+            // Already in the final deceleration: that is the stop.
+            self.stopping = true;
+            return Ok(queued.saturating_sub(1));
+        };
+        self.stop_from(base, r, false, queued)
+    }
+
+    /// The stop from restart `r` of the active path `base`: on the line
+    /// `r` is on if the quickest stop fits there, else on the first later
+    /// line long enough (following the path's blends). `at_tick`: `r` is
+    /// the next tick itself ([`Path::restart_at`]); then only its line is tried
+    /// (an `Err` and nothing changed otherwise), and the new path starts at
+    /// that tick exactly.
+    fn stop_from(
+        &mut self,
+        base: Plan,
+        r: Restart,
+        at_tick: bool,
+        queued: usize,
+    ) -> Result<usize, Error> {
+        let dim = self.buf.dim();
+        let (limits, shape, angular) = (self.limits, self.shape, self.angular);
+        let src_i = base.window;
+        let dst_i = 1 - src_i;
+        let Pair {
+            src,
+            mut dst,
+            osrc,
+            mut odst,
+        } = pair(&mut self.buf, src_i);
+        let plans = src.plans.get(..base.n).unwrap_or(&[]);
+        let pts = src.points.get(..base.n * dim).unwrap_or(&[]);
+        let path = Path::from_parts(pts, dim, plans, None)?;
+        let mut x0 = [0.0; MAX_STREAM_AXES];
+        let mut scratch = [[0.0; MAX_STREAM_AXES]; 3];
+        let [sv, sa, sj] = &mut scratch;
+        path.at(
+            r.tau,
+            x0.get_mut(..dim).ok_or(Error::OutOfRange)?,
+            sv,
+            sa,
+            sj,
+        );
+
+        // Where the stop comes to rest: on the first line from the restart
+        // point, on later ones from the end of their corner's blend.
+        let first = r.next - 1;
+        let Some(StopAlong {
+            line,
+            speed: v,
+            length: stop_len,
+        }) = path.stop_along(&r, shape, at_tick)?
+        else {
+            // The active path already stops at its last way point.
+            self.stopping = true;
+            return Ok(queued.saturating_sub(1));
+        };
+        // The new path: the restart point, the corners passed (their planned
+        // blends and speeds as requests, so the motion up to the stop is the
+        // one already planned), and the stop point.
+        let carried = osrc.as_ref().and_then(|o| carried_rotation(o, &r));
+        let aligned = |k: usize| {
+            osrc.as_ref()
+                .map_or([1.0, 0.0, 0.0, 0.0], |o| planned_quaternion(o, k))
+        };
+        let x0 = x0.get(..dim).unwrap_or(&[]);
+        let mut n = 0;
+        put(&mut dst, dim, &mut n, x0, 0.0, f64::INFINITY);
+        if let Some(od) = &mut odst {
+            let q0 = carried.map_or_else(|| aligned(first), |c| c.start());
+            write_quaternion(od.quaternions, 0, &q0);
+        }
+        let stop = StopAlong {
+            line,
+            speed: v,
+            length: stop_len,
+        };
+        write_corners_passed(
+            &mut dst,
+            odst.as_mut(),
+            &path,
+            first,
+            &stop,
+            &aligned,
+            &mut n,
+        )?;
+        if v > 0.0 {
+            let mut xs = [0.0; MAX_STREAM_AXES];
+            path.stop_point(&stop, first, x0, xs.get_mut(..dim).unwrap_or(&mut []))?;
+            if let Some(od) = &mut odst {
+                // On the first line the rotation in progress goes on to the
+                // next way point's orientation; past a corner, none starts.
+                let qs = if line == first && carried.is_some() {
+                    aligned(first + 1)
+                } else {
+                    aligned(line)
+                };
+                write_quaternion(od.quaternions, n, &qs);
+            }
+            put(
+                &mut dst,
+                dim,
+                &mut n,
+                xs.get(..dim).unwrap_or(&[]),
+                0.0,
+                f64::INFINITY,
+            );
+        }
+        let orient = match (odst.as_mut(), angular) {
+            (Some(window), Some(limits)) => Some(Orient {
+                window,
+                limits,
+                carried,
+            }),
+            _ => None,
+        };
+        let duration = plan_stop_window(&limits, shape, dim, &mut dst, orient, n, &r)?;
+        // A tick restart starts at that tick exactly (its local time is
+        // `tau_next`; recomputing it from `r.tau` could round to the tick
+        // before, and the old path would run one tick too long).
+        let (k0, offset) = if at_tick {
+            (self.tick, 0.0)
+        } else {
+            base.later(r.tau, self.period)
+        };
+        self.pending = Some(Plan {
+            window: dst_i,
+            n,
+            k0,
+            offset,
+            duration,
+            start_speed: r.speed,
+            start_accel: r.accel,
+            start_jerk: 0.0,
+            carried: carried.is_some(),
+        });
+        self.stopping = true;
+        // Kept: the corners passed on the way to the stop.
+        Ok(queued.saturating_sub(line - first))
+    }
+
+    /// The take-over's first motion ([`Stream::new_moving`]): the quickest
+    /// stop along the line of `v` (of `a` if `v` is zero) from the arm's
+    /// speed and acceleration along it, planned as a path of two way
+    /// points from `start` (window 0) to the stop's end.
+    pub(super) fn take_over(&mut self, v: &[f64], a: &[f64]) -> Result<(), Error> {
+        let dim = self.buf.dim();
+        let shape = self.shape;
+        let lead = if v.iter().any(|x| *x != 0.0) { v } else { a };
+        let Some(u) = unit(lead) else {
+            // Neither moving nor accelerating: at rest, as `Stream::new`.
+            return Ok(());
+        };
+        let u = u.get(..dim).unwrap_or(&[]);
+        let dot = |x: &[f64]| x.iter().zip(u).map(|(x, u)| x * u).sum::<f64>();
+        let (speed, accel) = (dot(v), dot(a));
+        // Across the line: what is left of `a` off `u`, per axis, against
+        // the size of `a` (the collinear test of a corner, design §5).
+        let a_size = a.iter().fold(0.0f64, |m, x| m.max(libm::fabs(*x)));
+        if let Some((index, &value)) = a
+            .iter()
+            .zip(u)
+            .map(|(x, uk)| libm::fabs(x - accel * uk))
+            .zip(a)
+            .enumerate()
+            .find(|(_, (off, _))| *off > COLLINEAR_TOLERANCE * a_size)
+            .map(|(i, (_, x))| (i, x))
+        {
+            return Err(Error::OutOfDomainAt {
+                field: Field::StartAcceleration,
+                index,
+                value,
+            });
+        }
+        let lim = self.limits.path_limits()?.along(u)?;
+        let (distance, _) = stop_distance_from(&lim, shape, speed, accel);
+        let p0: [f64; MAX_STREAM_AXES] = {
+            let [w0, _] = self.buf.windows();
+            let mut x = [0.0; MAX_STREAM_AXES];
+            for (o, p) in x.iter_mut().zip(w0.points.iter()).take(dim) {
+                *o = *p;
+            }
+            x
+        };
+        // A braking start whose speed runs out before its acceleration
+        // does turns back on the line: a line refuses that
+        // (`Error::Infeasible`, its reach beyond the stop point).
+        let planned = self.plan_take_over(&p0, u, distance, (speed, accel, 0.0));
+        let Some((n, duration)) = planned? else {
+            // A stop too short to move any coordinate (a subnormal state):
+            // the arm is at rest where it is.
+            return Ok(());
+        };
+        self.active = Plan {
+            n,
+            duration,
+            start_speed: speed,
+            start_accel: accel,
+            start_jerk: 0.0,
+            ..self.active
+        };
+        Ok(())
+    }
+
+    /// Window 0 as `[p0, p0 + length·u]` (lengthened as in `stop_from`: the
+    /// stop point rounds by an ulp of the coordinates) and its plan from
+    /// `start`; `None` when the stop point rounds to `p0`.
+    fn plan_take_over(
+        &mut self,
+        p0: &[f64; MAX_STREAM_AXES],
+        u: &[f64],
+        distance: f64,
+        start: (f64, f64, f64),
+    ) -> Result<Option<(usize, f64)>, Error> {
+        let dim = self.buf.dim();
+        let scale = p0.iter().fold(0.0f64, |m, x| m.max(libm::fabs(*x)));
+        let length = distance * (1.0 + STOP_LENGTH_RELATIVE) + STOP_POINT_ULPS * scale;
+        let mut end = [0.0; MAX_STREAM_AXES];
+        for ((o, p), uk) in end.iter_mut().zip(p0).zip(u) {
+            *o = p + length * uk;
+        }
+        let end = end.get(..dim).unwrap_or(&[]);
+        if end == p0.get(..dim).unwrap_or(&[]) {
+            return Ok(None);
+        }
+        let [mut w, _] = self.buf.windows();
+        let mut n = 1;
+        put(&mut w, dim, &mut n, end, 0.0, f64::INFINITY);
+        let duration = plan_window(&self.limits, self.shape, dim, &mut w, None, n, start).map_err(
+            |e| match e {
+                PlanError::Core(e) => e,
+                PlanError::PinBroken => Error::OutOfRange,
+            },
+        )?;
+        Ok(Some((n, duration)))
+    }
+}
+
+/// Plans a stop's window `dst[..n]` from the restart `r`'s speed and
+/// acceleration; its duration (0 for a window of one way point: already at
+/// rest there). A broken pin is out of range: the numbers cannot reproduce
+/// the plan already running.
+fn plan_stop_window(
+    limits: &StreamLimits,
+    shape: Shape,
+    dim: usize,
+    dst: &mut Window<'_>,
+    mut orient: Option<Orient<'_, '_>>,
+    n: usize,
+    r: &Restart,
+) -> Result<f64, Error> {
+    if n < 2 {
+        return Ok(0.0);
+    }
+    plan_window(
+        limits,
+        shape,
+        dim,
+        dst,
+        orient.as_mut(),
+        n,
+        // The stop's length is `stop_distance_from`'s, from (v, a): its
+        // line is planned from a zero start jerk too.
+        (r.speed, r.accel, 0.0),
+    )
+    .map_err(|e| match e {
+        PlanError::Core(e) => e,
+        PlanError::PinBroken => Error::OutOfRange,
+    })
+}
+
+/// Way points `first + 1..=stop.line` of `path` (the corners a stop passes
+/// on its way) appended to `dst` from index `*n`, with their planned blends
+/// and speeds as requests, so the motion up to the stop is the one already
+/// planned; a corner the stop ends at exactly (`stop.speed == 0`) is the
+/// last way point, at rest. Orientations (`aligned(k)`: way point `k`'s, as
+/// planned) go to `odst` when the stream has them.
+fn write_corners_passed(
+    dst: &mut Window<'_>,
+    mut odst: Option<&mut OrientationWindow<'_>>,
+    path: &Path<'_>,
+    first: usize,
+    stop: &StopAlong,
+    aligned: &dyn Fn(usize) -> [f64; 4],
+    n: &mut usize,
+) -> Result<(), Error> {
+    let dim = path.dim();
+    for k in first + 1..=stop.line {
+        let w = path.waypoint(k).ok_or(Error::OutOfRange)?;
+        let pk = path.point(k).ok_or(Error::OutOfRange)?;
+        if let Some(od) = odst.as_deref_mut() {
+            write_quaternion(od.quaternions, *n, &aligned(k));
+        }
+        if stop.speed == 0.0 && k == stop.line {
+            // Stops exactly at this corner: it is the last way point.
+            put(dst, dim, n, pk, 0.0, f64::INFINITY);
+        } else {
+            put(dst, dim, n, pk, w.eps, w.speed);
+        }
+    }
+    Ok(())
+}
+
+/// `x / |x|` (scaled first, as the path planner does), `dim` numbers;
+/// `None` for a zero vector.
+fn unit(x: &[f64]) -> Option<[f64; MAX_STREAM_AXES]> {
+    let m = x.iter().fold(0.0f64, |m, y| m.max(libm::fabs(*y)));
+    if !(m > 0.0) {
+        return None;
+    }
+    let root = libm::sqrt(x.iter().map(|y| (y / m) * (y / m)).sum::<f64>());
+    let mut u = [0.0; MAX_STREAM_AXES];
+    for (o, y) in u.iter_mut().zip(x) {
+        *o = (y / m) / root;
+    }
+    Some(u)
+}
