@@ -1536,7 +1536,11 @@ fn plan_lines(shape: Shape, a1: f64, plans: &mut [WaypointPlan]) -> Result<(), E
         // that cannot make its speed change must be reported
         // (`Error::Infeasible`, the stream's re-plan relies on it), never
         // planned as an overshoot past its way point and back.
-        let seg = if a == 0 && a1 != 0.0 {
+        // A start above the monotone segment's usable speed (inside vmax):
+        // a re-plan from an arm that a `Sine` any-state line let cruise at
+        // its own speed there (design §8) is any-state too.
+        let above_usable = fabs(here) > shape.usable_max_velocity(&l);
+        let seg = if a == 0 && (a1 != 0.0 || above_usable) {
             // From a moving start (the stream's stop, issue 8): the
             // any-state segment, which must not reverse either (the arm
             // would leave the line backwards or overshoot its end).
