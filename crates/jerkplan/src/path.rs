@@ -1561,32 +1561,7 @@ fn plan_lines(shape: Shape, a1: f64, plans: &mut [WaypointPlan]) -> Result<(), E
         } else {
             plan_monotone(0.0, len, here, next_speed, &l, shape)?
         };
-        if b == a + 1 {
-            if let Some(slot) = plans.get_mut(a) {
-                slot.line = Some(seg);
-                slot.stretched = false;
-            }
-            a = b;
-            continue;
-        }
-        let (mut offset, mut t_from) = (0.0, 0.0);
-        for k in a..b {
-            let to = offset + line_length(plans, k);
-            let t_to = if k + 1 == b {
-                seg.duration()
-            } else {
-                seg.time_at_position(to).max(t_from)
-            };
-            let window = seg.window(t_from, t_to, offset);
-            if let Some(slot) = plans.get_mut(k) {
-                slot.line = Some(window);
-                slot.stretched = false;
-                if k > a {
-                    slot.speed = window.control_points().first().map_or(0.0, |c| c.v);
-                }
-            }
-            (offset, t_from) = (to, t_to);
-        }
+        write_chain(plans, a, b, &seg);
         a = b;
     }
     if let Some(last) = plans.last_mut() {
@@ -1594,6 +1569,38 @@ fn plan_lines(shape: Shape, a1: f64, plans: &mut [WaypointPlan]) -> Result<(), E
         last.stretched = false;
     }
     Ok(())
+}
+
+/// The lines of the collinear chain from node `a` to node `b` as windows
+/// of its one segment `seg`, between the instants it passes their way
+/// points ([`Segment::time_at_position`]); each way point inside the chain
+/// gets the segment's speed there. A single line (`b == a + 1`) is `seg`.
+pub(crate) fn write_chain(plans: &mut [WaypointPlan], a: usize, b: usize, seg: &Segment) {
+    if b == a + 1 {
+        if let Some(slot) = plans.get_mut(a) {
+            slot.line = Some(*seg);
+            slot.stretched = false;
+        }
+        return;
+    }
+    let (mut offset, mut t_from) = (0.0, 0.0);
+    for k in a..b {
+        let to = offset + line_length(plans, k);
+        let t_to = if k + 1 == b {
+            seg.duration()
+        } else {
+            seg.time_at_position(to).max(t_from)
+        };
+        let window = seg.window(t_from, t_to, offset);
+        if let Some(slot) = plans.get_mut(k) {
+            slot.line = Some(window);
+            slot.stretched = false;
+            if k > a {
+                slot.speed = window.control_points().first().map_or(0.0, |c| c.v);
+            }
+        }
+        (offset, t_from) = (to, t_to);
+    }
 }
 
 /// Lays the blends and lines out in time; returns the total duration.

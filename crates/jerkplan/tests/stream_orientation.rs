@@ -384,7 +384,10 @@ fn oriented_push_that_stops_does_not_say_blended() {
             for _ in 0..after {
                 s.next(&mut p, &mut v, &mut a, &mut j);
             }
-            let outcome = s.push_oriented(&[0.3, 0.3, 0.0], &q1, None, None);
+            // A 45° corner: blending it beats stopping for every shape (the
+            // per-corner choice of design §5 stops at a right angle here
+            // for constant-jerk, which is then what the push must say).
+            let outcome = s.push_oriented(&[0.6, 0.3, 0.0], &q1, None, None);
             let case = format!("{shape:?} {q1:?} after {after}: {outcome:?}");
             // Once in the stop's last deceleration the push is also
             // late (`stops-at-previous-decelerating`): a stop either way.

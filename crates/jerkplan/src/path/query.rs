@@ -2,7 +2,7 @@
 //! where a re-plan can start ([`Path::restart_after`], [`Path::restart_at`])
 //! and where a stop along the path comes to rest ([`Path::stop_along`]).
 
-use super::{layout, Path, PathLimits, WaypointPlan};
+use super::{chain, layout, next_node, write_chain, Path, PathLimits, WaypointPlan};
 use crate::error::Error;
 use crate::limits::Limits;
 use crate::quintic::State;
@@ -285,43 +285,46 @@ pub(crate) fn continue_with_jerk(
     a1: f64,
     j1: f64,
 ) -> Result<f64, Error> {
-    let next_speed = plans.get(1).map_or(0.0, |p| p.speed);
-    if let Some(first) = plans.first_mut() {
-        if let (Some(line), Some(l)) = (first.line, first.limits) {
-            let len = line.control_points().last().map_or(0.0, |c| c.p);
-            let start = State {
-                p: 0.0,
-                v: first.speed,
-                a: a1,
-                j: j1,
-            };
-            let seg = plan_segment_from(&start, len, next_speed, &l, shape)?;
-            if seg.case() == Case::Reverses {
-                let reach = seg
-                    .control_points()
-                    .iter()
-                    .fold(0.0f64, |m, c| m.max(fabs(c.p)));
-                return Err(Error::Infeasible {
-                    needed_distance: reach,
-                    distance: len,
-                    reachable_end_speed: next_speed,
-                });
-            }
-            // Released at a bounded snap, a start jerk carries the arm on
-            // for a moment: near a limit (v close to vmax and still
-            // speeding up) that can pass it, which the path's promise
-            // (design §7) forbids. Then this plan is not taken (the caller
-            // re-plans from a zero-acceleration instant instead).
-            let over = |x: f64, m: f64| x > m * (1.0 + LIMIT_RELATIVE);
-            if seg.pieces().iter().any(|q| {
-                over(q.max_abs_velocity(), l.max_velocity())
-                    || over(q.max_abs_acceleration(), l.max_acceleration())
-                    || over(q.max_abs_jerk(), l.max_jerk())
-            }) {
-                return Err(Error::OutOfRange);
-            }
-            first.line = Some(seg);
+    // The first straight motion: one line, or the collinear chain the
+    // path planned as one segment (its lines are windows of it, design
+    // §5): planned again as a whole, so the chain stays one motion.
+    let b = next_node(plans, 0);
+    let next_speed = plans.get(b).map_or(0.0, |p| p.speed);
+    let (len, l) = chain(plans, 0, b);
+    let first_speed = plans.first().map(|p| p.speed);
+    if let (Some(speed), Some(l)) = (first_speed, l) {
+        let start = State {
+            p: 0.0,
+            v: speed,
+            a: a1,
+            j: j1,
+        };
+        let seg = plan_segment_from(&start, len, next_speed, &l, shape)?;
+        if seg.case() == Case::Reverses {
+            let reach = seg
+                .control_points()
+                .iter()
+                .fold(0.0f64, |m, c| m.max(fabs(c.p)));
+            return Err(Error::Infeasible {
+                needed_distance: reach,
+                distance: len,
+                reachable_end_speed: next_speed,
+            });
         }
+        // Released at a bounded snap, a start jerk carries the arm on
+        // for a moment: near a limit (v close to vmax and still
+        // speeding up) that can pass it, which the path's promise
+        // (design §7) forbids. Then this plan is not taken (the caller
+        // re-plans from a zero-acceleration instant instead).
+        let over = |x: f64, m: f64| x > m * (1.0 + LIMIT_RELATIVE);
+        if seg.pieces().iter().any(|q| {
+            over(q.max_abs_velocity(), l.max_velocity())
+                || over(q.max_abs_acceleration(), l.max_acceleration())
+                || over(q.max_abs_jerk(), l.max_jerk())
+        }) {
+            return Err(Error::OutOfRange);
+        }
+        write_chain(plans, 0, b, &seg);
     }
     Ok(layout(plans))
 }
