@@ -396,82 +396,154 @@ fn family_timed(
         Err(Error::OutOfRange) => None,
         Err(e) => return Err(e),
     };
-    // A lower jerk limit (what Ruckig's step 2 also lowers, its
-    // `jMax`-reduced profiles): the time-optimal duration grows as the jerk
-    // limit falls, so a bisection on the factor `λ` of `jmax` finds the
-    // limit whose fastest plan lasts `T'`; that plan keeps the true limits.
-    // At most TIMED_MAX_ITERATIONS halvings to bracket and as many to
-    // bisect, each one any-state solve.
+    // Slower ramps (what Ruckig's step 2 lowers, its `jMax`-reduced and
+    // `time_acc0`/`time_acc1` profiles): the time-optimal duration grows
+    // as a limit falls, so a bisection on its factor finds the limit whose
+    // fastest plan lasts `T'`; that plan keeps the true limits (design §9).
+    // First the jerk `λ·jmax`, then the acceleration `μ·amax` (jerk kept:
+    // a plateau below amax at full jerk, Ruckig's `time_acc0`).
     let wanted = family_reachable(start, p2, v2, limits, shape)?.next_reachable(duration);
-    // Only where the start needs no brake under the lower jerk either: a
-    // brake at a lower jerk would swing further beyond the limits than the
-    // quickest one (design §8).
-    let c = shape.data().c;
-    let a_usable = shape.usable_max_acceleration(limits.max_acceleration());
-    let v_usable = shape.usable_max_velocity(limits);
-    let inside = |lambda: f64| {
-        let j = lambda * limits.max_jerk();
-        fabs(start.a) <= a_usable
-            && fabs(start.v) <= v_usable
-            && fabs(start.v + c * start.a * fabs(start.a) / (2.0 * j)) <= v_usable
-            && start.j == 0.0
-    };
-    let minimum_at = |lambda: f64| -> Option<(f64, Limits)> {
-        if !inside(lambda) {
-            return None;
-        }
-        let lower = Limits::new(
+    let lower_jerk = |lambda: f64| {
+        Limits::new(
             limits.max_velocity(),
             limits.max_acceleration(),
             lambda * limits.max_jerk(),
         )
-        .ok()?;
-        let r = family_reachable(start, p2, v2, &lower, shape).ok()?;
-        Some((r.minimum, lower))
+        .ok()
     };
-    let (mut fast, mut slow) = (1.0f64, 0.5f64);
-    let mut bracketed = false;
-    for _ in 0..TIMED_MAX_ITERATIONS {
-        match minimum_at(slow) {
-            Some((t, _)) if t >= wanted => {
-                bracketed = true;
-                break;
-            }
-            Some(_) => {
-                fast = slow;
-                slow *= 0.5;
-            }
-            None => break,
+    let lower_acceleration = |mu: f64| {
+        Limits::new(
+            limits.max_velocity(),
+            mu * limits.max_acceleration(),
+            limits.max_jerk(),
+        )
+        .ok()
+    };
+    // The lowest acceleration factor whose usable acceleration still holds
+    // the start's (a few ulps up from the quotient: its round-off).
+    let mut mu_floor = fabs(start.a) * (1.0 + shape.data().overshoot_a) / limits.max_acceleration();
+    for _ in 0..4 {
+        if shape.usable_max_acceleration(mu_floor * limits.max_acceleration()) >= fabs(start.a) {
+            break;
         }
+        mu_floor = mu_floor.next_up();
     }
-    if bracketed {
-        for _ in 0..TIMED_MAX_ITERATIONS {
-            let mid = 0.5 * (fast + slow);
-            let Some((t, lower)) = minimum_at(mid) else {
-                break;
-            };
-            if fabs(t - wanted) <= TIMED_DURATION_RELATIVE * wanted {
-                if let Ok((mut seg, target, true)) =
-                    attempt(start, j1, p2, v2, &lower, shape, duration, Some(wanted))
-                {
-                    seg.set_timed(duration, target);
-                    return Ok(seg);
-                }
-                break;
-            }
-            if !(mid < fast && mid > slow) {
-                break;
-            }
-            if t < wanted {
-                fast = mid;
-            } else {
-                slow = mid;
-            }
+    // The lowest jerk factor that needs no brake (design §8's test
+    // `|v + c·a·|a|/(2·λ·jmax)| ≤ v_usable`, solved for `λ`).
+    let v_usable = shape.usable_max_velocity(limits);
+    let toward = if start.a < 0.0 { -start.v } else { start.v };
+    let room = v_usable - toward;
+    let mut lambda_floor = if start.a == 0.0 {
+        0.0
+    } else if room > 0.0 {
+        shape.data().c * start.a * start.a / (2.0 * limits.max_jerk() * room)
+    } else {
+        1.0
+    };
+    for _ in 0..4 {
+        let j = lambda_floor * limits.max_jerk();
+        if start.a == 0.0
+            || fabs(start.v + shape.data().c * start.a * fabs(start.a) / (2.0 * j)) <= v_usable
+        {
+            break;
+        }
+        lambda_floor = lambda_floor.next_up();
+    }
+    for (lower, floor) in [
+        (&lower_jerk as &dyn Fn(f64) -> Option<Limits>, lambda_floor),
+        (&lower_acceleration, mu_floor),
+    ] {
+        if let Some((mut seg, target)) =
+            slower_ramp(start, j1, p2, v2, limits, shape, duration, wanted, lower, floor)
+        {
+            seg.set_timed(duration, target);
+            return Ok(seg);
         }
     }
     let (mut seg, target, _) = first.ok_or(Error::OutOfRange)?;
     seg.set_timed(duration, target);
     Ok(seg)
+}
+
+/// The time-optimal plan under the lowered limits `lower(f)` (a factor
+/// `f` in `(0, 1]` of one limit) that lasts `wanted`, and the duration it
+/// ends at: `f` is bracketed by halvings from 1 and bisected, at most
+/// [`TIMED_MAX_ITERATIONS`] steps each, one any-state solve per step. Only
+/// for starts inside the lowered limits that need no brake under them (a
+/// brake at a lower jerk would swing further beyond the limits than the
+/// quickest one, design §8) and no `smooth` start jerk: the lowered
+/// planner then plans from the start itself, which it keeps.
+#[allow(clippy::too_many_arguments)]
+fn slower_ramp(
+    start: &State,
+    j1: f64,
+    p2: f64,
+    v2: f64,
+    limits: &Limits,
+    shape: Shape,
+    duration: f64,
+    wanted: f64,
+    lower: &dyn Fn(f64) -> Option<Limits>,
+    floor: f64,
+) -> Option<(Segment, f64)> {
+    let c = shape.data().c;
+    let v_usable = shape.usable_max_velocity(limits);
+    let minimum_at = |f: f64| -> Option<(f64, Limits)> {
+        let low = lower(f)?;
+        let a_usable = shape.usable_max_acceleration(low.max_acceleration());
+        let j = low.max_jerk();
+        let inside = fabs(start.a) <= a_usable
+            && fabs(start.v) <= v_usable
+            && fabs(start.v + c * start.a * fabs(start.a) / (2.0 * j)) <= v_usable
+            && start.j == 0.0;
+        if !inside {
+            return None;
+        }
+        let r = family_reachable(start, p2, v2, &low, shape).ok()?;
+        Some((r.minimum, low))
+    };
+    // Halvings down to `floor` (the factor that still holds the start),
+    // which is tried last.
+    let (mut fast, mut slow) = (1.0f64, 0.5f64.max(floor));
+    let mut bracketed = false;
+    for _ in 0..TIMED_MAX_ITERATIONS {
+        if !(slow < fast) {
+            break;
+        }
+        match minimum_at(slow) {
+            Some((t, _)) if t >= wanted => {
+                bracketed = true;
+                break;
+            }
+            Some(_) if slow > floor => {
+                fast = slow;
+                slow = (0.5 * slow).max(floor);
+            }
+            _ => break,
+        }
+    }
+    if !bracketed {
+        return None;
+    }
+    for _ in 0..TIMED_MAX_ITERATIONS {
+        let mid = 0.5 * (fast + slow);
+        let (t, low) = minimum_at(mid)?;
+        if fabs(t - wanted) <= TIMED_DURATION_RELATIVE * wanted {
+            return match attempt(start, j1, p2, v2, &low, shape, duration, Some(wanted)) {
+                Ok((seg, target, true)) => Some((seg, target)),
+                _ => None,
+            };
+        }
+        if !(mid < fast && mid > slow) {
+            return None;
+        }
+        if t < wanted {
+            fast = mid;
+        } else {
+            slow = mid;
+        }
+    }
+    None
 }
 
 /// One search of [`plan_segment_timed`] under `limits`: the plan, the
