@@ -449,13 +449,35 @@ fn family_timed(
         }
         lambda_floor = lambda_floor.next_up();
     }
-    for (lower, floor) in [
-        (&lower_jerk as &dyn Fn(f64) -> Option<Limits>, lambda_floor),
-        (&lower_acceleration, mu_floor),
+    // A lower jerk only for starts that need no brake under it (a brake
+    // at a lower jerk would swing further beyond the limits than the
+    // quickest one, design §8) and no `smooth` start jerk.
+    let c = shape.data().c;
+    let no_brake = |low: &Limits| {
+        let j = low.max_jerk();
+        fabs(start.a) <= shape.usable_max_acceleration(low.max_acceleration())
+            && fabs(start.v) <= v_usable
+            && fabs(start.v + c * start.a * fabs(start.a) / (2.0 * j)) <= v_usable
+            && start.j == 0.0
+    };
+    // A lower acceleration (jerk kept) wherever the start's brake and jerk
+    // release (design §8) are the very ones of the true limits (none, or a
+    // brake that never reaches `μ·amax`): the plan then starts as the
+    // quickest does and keeps the lower limit after.
+    let true_prefix = prefix(start, j1, p2, v2, limits, shape);
+    let same_brake =
+        |low: &Limits| true_prefix.is_some() && prefix(start, j1, p2, v2, low, shape) == true_prefix;
+    for (lower, admissible, floor) in [
+        (
+            &lower_jerk as &dyn Fn(f64) -> Option<Limits>,
+            &no_brake as &dyn Fn(&Limits) -> bool,
+            lambda_floor,
+        ),
+        (&lower_acceleration, &same_brake, mu_floor),
     ] {
-        if let Some((mut seg, target)) =
-            slower_ramp(start, j1, p2, v2, limits, shape, duration, wanted, lower, floor)
-        {
+        if let Some((mut seg, target)) = slower_ramp(
+            start, j1, p2, v2, shape, duration, wanted, lower, admissible, floor,
+        ) {
             seg.set_timed(duration, target);
             return Ok(seg);
         }
@@ -463,6 +485,26 @@ fn family_timed(
     let (mut seg, target, _) = first.ok_or(Error::OutOfRange)?;
     seg.set_timed(duration, target);
     Ok(seg)
+}
+
+/// The brake and jerk release design §8 puts before the plan under
+/// `limits`: their duration and the position they end at (`None` when
+/// nothing is planned).
+fn prefix(
+    start: &State,
+    j1: f64,
+    p2: f64,
+    v2: f64,
+    limits: &Limits,
+    shape: Shape,
+) -> Option<(f64, f64)> {
+    let mut found = None;
+    let _ = plan_any_with(start, j1, p2, v2, limits, shape, &mut |pr| {
+        found = Some((pr.t_prefix, pr.p_start));
+        // Only the prefix is wanted: stop before the plan is built.
+        Err(Error::OutOfRange)
+    });
+    found
 }
 
 /// The time-optimal plan under the lowered limits `lower(f)` (a factor
@@ -479,24 +521,16 @@ fn slower_ramp(
     j1: f64,
     p2: f64,
     v2: f64,
-    limits: &Limits,
     shape: Shape,
     duration: f64,
     wanted: f64,
     lower: &dyn Fn(f64) -> Option<Limits>,
+    admissible: &dyn Fn(&Limits) -> bool,
     floor: f64,
 ) -> Option<(Segment, f64)> {
-    let c = shape.data().c;
-    let v_usable = shape.usable_max_velocity(limits);
     let minimum_at = |f: f64| -> Option<(f64, Limits)> {
         let low = lower(f)?;
-        let a_usable = shape.usable_max_acceleration(low.max_acceleration());
-        let j = low.max_jerk();
-        let inside = fabs(start.a) <= a_usable
-            && fabs(start.v) <= v_usable
-            && fabs(start.v + c * start.a * fabs(start.a) / (2.0 * j)) <= v_usable
-            && start.j == 0.0;
-        if !inside {
+        if !admissible(&low) {
             return None;
         }
         let r = family_reachable(start, p2, v2, &low, shape).ok()?;
