@@ -697,7 +697,7 @@ fn plan_any_inner(
         );
         b.hold(pl.h1 * t_u);
         b.ramp(peak1, 0.0, c, j_max, if cont { q_first } else { q_mid });
-        b.cruise(pl.t_cruise * t_u);
+        b.cruise(pl.t_cruise * t_u, pl.v_p * v_u);
         let peak2 = pl.s2 * pl.alpha2 * a_max;
         b.ramp(0.0, peak2, c, j_max, q_mid);
         b.hold(pl.h2 * t_u);
@@ -915,7 +915,24 @@ impl AnyBuilder {
     }
 
     /// The velocity cruise.
-    fn cruise(&mut self, h: f64) {
+    /// A cruise of `h` at the junction speed `v` (design §9's timed
+    /// cruise, velocity control's cruise at `v2`). The ramp before ends at
+    /// `v` only to round-off of the speeds it changed by, and over a long
+    /// cruise that residue would travel beyond the plan's own round-off (a
+    /// stop from `a1 = −7.7e-9` ended at `v = −4.8e-35` and drifted
+    /// `8e-34` in 17 s against positions of `4e-29`): the speed is set to
+    /// `v` at the junction, as `brake_ramp` sets its acceleration.
+    fn cruise(&mut self, h: f64, v: f64) {
+        if !(h > 0.0) {
+            return;
+        }
+        // Not at the start itself, which is kept exactly.
+        if self.seg.n_pieces > 0 {
+            self.state.v = v;
+            if let Some(pt) = self.seg.points.get_mut(self.seg.n_pieces) {
+                pt.v = v;
+            }
+        }
         let st = self.state;
         self.push(
             Phase::VelocityCruise,
