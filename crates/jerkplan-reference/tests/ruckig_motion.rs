@@ -13,12 +13,12 @@
 //!
 //! A difference within Ruckig's own end precision (its `p_precision`, 1e-8
 //! absolute, or an end state of Ruckig's off its target) is counted, not
-//! failed; so is a valid motion faster than Ruckig's. Two defects of the
-//! 1-D timed plan (design §9) are counted and printed, not failed: a
-//! motion slower than Ruckig's because an axis's timed plan could not end
-//! at the common duration and fell back to a slower plan
-//! (`Motion::duration_moved`), and a refusal because an axis's timed plan
-//! found the duration out of range. Any other difference fails. Count and seed:
+//! failed; so is a valid motion faster than Ruckig's. A motion slower
+//! than Ruckig's because an axis's timed plan fell back to a slower plan
+//! (`Motion::duration_moved`, design §9), and a refusal of a request Ruckig
+//! plans, are counted apart and printed, and fail too (none measured since
+//! design §9's lower-acceleration search and the exact cruise speed).
+//! Any other difference fails. Count and seed:
 //! `JERKPLAN_RUCKIG_CASES` compared requests (default 20,000 per interface) and
 //! `JERKPLAN_SEED`; figures print with `--nocapture`:
 //!
@@ -175,7 +175,7 @@ struct Tally {
     worst_end_spread: f64,
     /// Slower than Ruckig beyond 1e-9 where an axis's timed plan could not
     /// reach the common duration (`Motion::duration_moved`, design §9's
-    /// fallback): counted and printed, a known defect of the 1-D timed plan.
+    /// fallback): counted and printed; fails (none measured).
     moved_slower: u64,
     first_moved: Option<String>,
     /// Slower than Ruckig beyond 1e-9 otherwise (a failure): count, worst
@@ -187,8 +187,8 @@ struct Tally {
     refused_with_ruckig: u64,
     /// Refused an in-limit request Ruckig plans: count, first. Only an
     /// axis's timed plan refusing its duration as out of range (design §9)
-    /// is accepted here, counted and printed (a known defect of the 1-D
-    /// timed plan); any other refusal fails.
+    /// is counted apart (`refused_other` counts the rest); both fail (none
+    /// measured).
     refused_other: u64,
     refused: u64,
     first_refused: Option<String>,
@@ -334,7 +334,10 @@ fn time_synchronised_durations_equal_ruckigs() {
     let seed = env_u64("JERKPLAN_SEED").unwrap_or(0x6d6f_7469_6f6e);
     let t = compare(false, cases, seed);
     report("position control, constant-jerk, sync time", &t);
+    // No motion falls back to a slower plan or is refused where Ruckig
+    // plans (design §9's slower ramps reach every duration here).
     assert_eq!((t.ours_slower, t.refused_other), (0, 0), "{t:?}");
+    assert_eq!((t.moved_slower, t.refused), (0, 0), "{t:?}");
     assert_eq!(t.compared, cases, "{t:?}");
     assert!(t.worst - 1.0 <= SAME_DURATION_RELATIVE && 1.0 - t.best <= SAME_DURATION_RELATIVE);
 }
@@ -346,6 +349,7 @@ fn velocity_interface_durations_equal_ruckigs() {
     let t = compare(true, cases, seed);
     report("velocity control, constant-jerk, sync time", &t);
     assert_eq!((t.ours_slower, t.refused_other), (0, 0), "{t:?}");
+    assert_eq!((t.moved_slower, t.refused), (0, 0), "{t:?}");
     assert!(t.compared == cases && t.stops > 0, "{t:?}");
     assert!(t.worst - 1.0 <= SAME_DURATION_RELATIVE && 1.0 - t.best <= SAME_DURATION_RELATIVE);
 }

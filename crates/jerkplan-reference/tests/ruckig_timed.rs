@@ -37,6 +37,10 @@ use ruckig::{ControlInterface, InputParameter, Ruckig, Trajectory};
 /// Ruckig's `Profile::p_precision` (include/ruckig/profile.hpp).
 const RUCKIG_P_PRECISION: f64 = 1e-8;
 
+/// Blocked-interval probes that differ at a start exactly on a limit,
+/// measured with the default seed and count (design §9).
+const OFF_AT_LIMIT_MEASURED: usize = 4;
+
 /// The longest trajectory Ruckig returns (`calculator_target.hpp`).
 const RUCKIG_MAX_DURATION: f64 = 7.6e3;
 
@@ -232,6 +236,13 @@ fn synchronised_durations_equal_ruckigs() {
         "{} synchronised durations differ",
         off.len()
     );
+    // None measured at a limit either since a start on the acceleration
+    // plateau counts its (zero-length) ramp's run (design §9); was 1.
+    assert!(
+        off_at_limit.is_empty(),
+        "{} synchronised durations differ at a limit",
+        off_at_limit.len()
+    );
 }
 
 /// A rest-to-rest axis whose constant-jerk minimum is `t`: with amax and
@@ -324,6 +335,14 @@ fn blocked_intervals_equal_ruckigs() {
     }
     assert!(with_block > 0);
     assert!(off.is_empty(), "{} blocked intervals differ", off.len());
+    // At a limit: measured 4 of 2,000 requests (3,373 probes), every one
+    // with v1 = v2 = ±vmax (design §9); was 353 before a start on the
+    // acceleration plateau counted its ramp's run. Fail above.
+    assert!(
+        off_at_limit.len() <= (OFF_AT_LIMIT_MEASURED * cases() as usize).div_ceil(20_000),
+        "{} blocked intervals differ at a limit",
+        off_at_limit.len()
+    );
 }
 
 #[test]

@@ -217,6 +217,14 @@ fn jerk_runs(r: &Request, p: &Plan) -> usize {
         if p.s1 * r.a1 <= 0.0 {
             push(r.a1, 0.0);
             push(0.0, peak1);
+        } else if r.a1 == peak1 && fabs(peak1) == 1.0 {
+            // A start exactly on the plateau (`|a1| = amax`, normalised
+            // 1): the ramp
+            // `a1 → peak` has no length, but it is the limit of the ramp
+            // away from zero that every start just inside it has, and so
+            // its run (Ruckig counts it: no blocked interval there, as for
+            // `|a1| = amax·(1 − 1e-12)`; design §9).
+            push(0.0, peak1);
         } else {
             push(r.a1, peak1);
         }
@@ -465,8 +473,9 @@ fn family_timed(
     // brake that never reaches `μ·amax`): the plan then starts as the
     // quickest does and keeps the lower limit after.
     let true_prefix = prefix(start, j1, p2, v2, limits, shape);
-    let same_brake =
-        |low: &Limits| true_prefix.is_some() && prefix(start, j1, p2, v2, low, shape) == true_prefix;
+    let same_brake = |low: &Limits| {
+        true_prefix.is_some() && prefix(start, j1, p2, v2, low, shape) == true_prefix
+    };
     for (lower, admissible, floor) in [
         (
             &lower_jerk as &dyn Fn(f64) -> Option<Limits>,

@@ -105,6 +105,11 @@ fn velocity_hand_cases() {
     ));
 }
 
+/// Design §9's fallbacks (a slower plan than `next_reachable(T)`) measured
+/// with the default seed and count, per shape of `SHAPES` (of 43,064,
+/// 44,336 and 43,032 prescribed durations).
+const FALLBACKS_MEASURED: [u64; 3] = [1, 6, 1];
+
 #[derive(Default, Debug)]
 struct Counts {
     requests: u64,
@@ -200,10 +205,12 @@ fn random_timed_requests_end_exactly() {
         }
         println!("{shape:?}: {c:?}");
         // Prescribed durations end at exactly next_reachable(T) but for
-        // the fallback of design §9, measured at 4, 12 and 7 of about
-        // 43,000 (constant-jerk, sine, smooth; default seed and count);
-        // fail beyond 1 in 1,000.
-        assert!(c.fallback * 1000 <= c.timed, "{shape:?}: {c:?}");
+        // the fallback of design §9, measured at FALLBACKS_MEASURED of
+        // about 43,000 (default seed and count): fail above that rate
+        // (rounded up), so a regression of one plan shows.
+        let k = SHAPES.iter().position(|s| *s == shape).unwrap_or(0);
+        let allowed = (FALLBACKS_MEASURED[k] as f64 * c.timed as f64 / 43_000.0).ceil() as u64;
+        assert!(c.fallback <= allowed, "{shape:?}: {c:?}, at most {allowed}");
         if shape == Shape::ConstantJerk {
             assert!(c.worst_minimum_vs_segment <= 1e-9, "{c:?}");
         }
