@@ -434,7 +434,7 @@ fn family_timed(
         if shape.usable_max_acceleration(mu_floor * limits.max_acceleration()) >= fabs(start.a) {
             break;
         }
-        mu_floor = mu_floor.next_up();
+        mu_floor = next_up(mu_floor);
     }
     // The lowest jerk factor that needs no brake (design §8's test
     // `|v + c·a·|a|/(2·λ·jmax)| ≤ v_usable`, solved for `λ`).
@@ -455,7 +455,7 @@ fn family_timed(
         {
             break;
         }
-        lambda_floor = lambda_floor.next_up();
+        lambda_floor = next_up(lambda_floor);
     }
     // A lower jerk only for starts that need no brake under it (a brake
     // at a lower jerk would swing further beyond the limits than the
@@ -494,6 +494,19 @@ fn family_timed(
     let (mut seg, target, _) = first.ok_or(Error::OutOfRange)?;
     seg.set_timed(duration, target);
     Ok(seg)
+}
+
+/// The next double above a non-negative finite `x` (`f64::next_up` is newer
+/// than the crate's MSRV); any other `x` is returned as it is.
+fn next_up(x: f64) -> f64 {
+    if x == 0.0 {
+        // Either zero (−0.0's bits would step below it).
+        f64::from_bits(1)
+    } else if (0.0..f64::INFINITY).contains(&x) {
+        f64::from_bits(x.to_bits() + 1)
+    } else {
+        x
+    }
 }
 
 /// The brake and jerk release design §8 puts before the plan under
