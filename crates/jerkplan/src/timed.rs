@@ -46,19 +46,24 @@
 //! [`TIMED_DURATION_RELATIVE`] of `T'` (or its error is round-off of the
 //! plan's distance, see [`bisect`]); then the duration is made exactly
 //! `T'`. Should no interval reach `T'` (Ruckig's step 2 also lowers the
-//! jerk and acceleration plateaus), the time-optimal plan under a lower
-//! jerk limit `λ·jmax` is sought whose duration is `T'`: it grows as `λ`
-//! falls, so `λ` is bracketed by halvings and bisected (at most
-//! [`TIMED_MAX_ITERATIONS`] each), only for starts that need no brake
-//! under the lower jerk either (a brake at a lower jerk would swing further
-//! beyond the limits) and no `smooth` start jerk. Its plans keep the true
-//! limits and the start state. Bounded work: at most
-//! `(MAX_CANDIDATES + 2)·TIMED_SUBDIVISIONS` bisections of at most 128
-//! halvings, each one plan evaluation, then at most 256 any-state solves.
-//! Should neither reach `T'` (measured at 4, 12 and 7 in 43,000 prescribed
-//! durations for constant-jerk, sine and smooth, design §9), the next
-//! slower plan of the family is taken and the segment says it moved; with
-//! none slower, the request is out of range.
+//! jerk and acceleration plateaus: its `jMax`-reduced and
+//! `time_acc0`/`time_acc1` profiles), a slower ramp is sought: the
+//! time-optimal plan under a lower jerk limit `λ·jmax`, then under a lower
+//! acceleration limit `μ·amax` (jerk kept), whose duration is `T'`; it
+//! grows as the factor falls, so the factor is bracketed by halvings down
+//! to the lowest that still holds the start and bisected (at most
+//! [`TIMED_MAX_ITERATIONS`] each). The jerk only for starts that need no
+//! brake under the lower jerk (a brake at a lower jerk would swing further
+//! beyond the limits) and no `smooth` start jerk; the acceleration wherever
+//! the brake and jerk release before the plan are those of the true limits.
+//! Its plans keep the true limits and the start state. Bounded work: at
+//! most `(MAX_CANDIDATES + 2)·TIMED_SUBDIVISIONS` bisections of at most 128
+//! halvings, each one plan evaluation, then at most 2 × 256 any-state
+//! solves per slower ramp (design §9). Should none reach `T'` (measured at
+//! 1, 6 and 1 in 43,000 prescribed durations for constant-jerk, sine
+//! and smooth, design §9), the next slower plan of the family is taken and
+//! the segment says it moved; with none slower, the request is out of
+//! range.
 
 use crate::anystate::{self, Plan, Request, Solution, MAX_CANDIDATES};
 use crate::error::{Error, Field};
