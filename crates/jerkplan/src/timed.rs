@@ -54,13 +54,14 @@
 //! to the lowest that still holds the start and bisected (at most
 //! [`TIMED_MAX_ITERATIONS`] each). The jerk only for starts that need no
 //! brake under the lower jerk (a brake at a lower jerk would swing further
-//! beyond the limits) and no `smooth` start jerk; the acceleration wherever
-//! the brake and jerk release before the plan are those of the true limits.
+//! beyond the limits) and no `smooth` start jerk; the acceleration for
+//! starts inside the true limits without a start jerk, or wherever the
+//! brake and jerk release before the plan are those of the true limits.
 //! Its plans keep the true limits and the start state. Bounded work: at
 //! most `(MAX_CANDIDATES + 2)·TIMED_SUBDIVISIONS` bisections of at most 128
 //! halvings, each one plan evaluation, then at most 2 × 256 any-state
 //! solves per slower ramp (design §9). Should none reach `T'` (measured at
-//! 1, 6 and 1 in 43,000 prescribed durations for constant-jerk, sine
+//! 1, 3 and 1 in 43,000 prescribed durations for constant-jerk, sine
 //! and smooth, design §9), the next slower plan of the family is taken and
 //! the segment says it moved; with none slower, the request is out of
 //! range.
@@ -477,9 +478,20 @@ fn family_timed(
     // release (design §8) are the very ones of the true limits (none, or a
     // brake that never reaches `μ·amax`): the plan then starts as the
     // quickest does and keeps the lower limit after.
+    // Or for a start inside the true limits as the constant-jerk brake
+    // sees them, without a start jerk: any brake under the lower
+    // acceleration (at full jerk) then first lowers `|a|`, so the speed
+    // rises by at most `a1²/(2·jmax)` as in the quickest brake, and stays
+    // within `vmax` (a `sine` start at `vmax`, above its usable speed).
+    let inside_true = start.j == 0.0
+        && fabs(start.v) <= limits.max_velocity()
+        && fabs(start.a) <= limits.max_acceleration()
+        && fabs(start.v + start.a * fabs(start.a) / (2.0 * limits.max_jerk()))
+            <= limits.max_velocity();
     let true_prefix = prefix(start, j1, p2, v2, limits, shape);
     let same_brake = |low: &Limits| {
-        true_prefix.is_some() && prefix(start, j1, p2, v2, low, shape) == true_prefix
+        inside_true
+            || (true_prefix.is_some() && prefix(start, j1, p2, v2, low, shape) == true_prefix)
     };
     for (lower, admissible, floor) in [
         (

@@ -108,7 +108,7 @@ fn velocity_hand_cases() {
 /// Design §9's fallbacks (a slower plan than `next_reachable(T)`) measured
 /// with the default seed and count, per shape of `SHAPES` (of 43,064,
 /// 44,336 and 43,032 prescribed durations).
-const FALLBACKS_MEASURED: [u64; 3] = [1, 6, 1];
+const FALLBACKS_MEASURED: [u64; 3] = [1, 3, 1];
 
 #[derive(Default, Debug)]
 struct Counts {
