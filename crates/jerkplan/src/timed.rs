@@ -59,8 +59,9 @@
 //! brake and jerk release before the plan are those of the true limits.
 //! Its plans keep the true limits and the start state. Bounded work: at
 //! most `(MAX_CANDIDATES + 2)·TIMED_SUBDIVISIONS` bisections of at most 128
-//! halvings, each one plan evaluation, then at most 2 × 256 any-state
-//! solves per slower ramp (design §9). Should none reach `T'` (measured at
+//! halvings, each one plan evaluation, then per slower ramp at most 256
+//! steps (128 to bracket, 128 to bisect), each one any-state solve, and
+//! one timed attempt (design §9). Should none reach `T'` (measured at
 //! 1, 3 and 1 in 43,000 prescribed durations for constant-jerk, sine
 //! and smooth, design §9), the next slower plan of the family is taken and
 //! the segment says it moved; with none slower, the request is out of
@@ -225,11 +226,10 @@ fn jerk_runs(r: &Request, p: &Plan) -> usize {
             push(0.0, peak1);
         } else if r.a1 == peak1 && fabs(peak1) == 1.0 {
             // A start exactly on the plateau (`|a1| = amax`, normalised
-            // 1): the ramp
-            // `a1 → peak` has no length, but it is the limit of the ramp
-            // away from zero that every start just inside it has, and so
-            // its run (Ruckig counts it: no blocked interval there, as for
-            // `|a1| = amax·(1 − 1e-12)`; design §9).
+            // 1): the ramp `a1 → peak` has no length, but it is the limit
+            // of the ramp away from zero that every start just inside it
+            // has, and so its run (Ruckig counts it: no blocked interval
+            // there, as for `|a1| = amax·(1 − 1e-12)`; design §9).
             push(0.0, peak1);
         } else {
             push(r.a1, peak1);
@@ -548,12 +548,11 @@ fn prefix(
 
 /// The time-optimal plan under the lowered limits `lower(f)` (a factor
 /// `f` in `(0, 1]` of one limit) that lasts `wanted`, and the duration it
-/// ends at: `f` is bracketed by halvings from 1 and bisected, at most
-/// [`TIMED_MAX_ITERATIONS`] steps each, one any-state solve per step. Only
-/// for starts inside the lowered limits that need no brake under them (a
-/// brake at a lower jerk would swing further beyond the limits than the
-/// quickest one, design §8) and no `smooth` start jerk: the lowered
-/// planner then plans from the start itself, which it keeps.
+/// ends at: `f` is bracketed by halvings from 1 down to `floor` and
+/// bisected, at most [`TIMED_MAX_ITERATIONS`] steps each, one any-state
+/// solve per step, then one timed attempt. Only limits the caller finds
+/// `admissible` for this start (design §9: no brake that would leave the
+/// true limits) are planned with; `None` when no factor reaches `wanted`.
 #[allow(clippy::too_many_arguments)]
 fn slower_ramp(
     start: &State,
