@@ -46,19 +46,26 @@
 //! [`TIMED_DURATION_RELATIVE`] of `T'` (or its error is round-off of the
 //! plan's distance, see [`bisect`]); then the duration is made exactly
 //! `T'`. Should no interval reach `T'` (Ruckig's step 2 also lowers the
-//! jerk and acceleration plateaus), the time-optimal plan under a lower
-//! jerk limit `λ·jmax` is sought whose duration is `T'`: it grows as `λ`
-//! falls, so `λ` is bracketed by halvings and bisected (at most
-//! [`TIMED_MAX_ITERATIONS`] each), only for starts that need no brake
-//! under the lower jerk either (a brake at a lower jerk would swing further
-//! beyond the limits) and no `smooth` start jerk. Its plans keep the true
-//! limits and the start state. Bounded work: at most
-//! `(MAX_CANDIDATES + 2)·TIMED_SUBDIVISIONS` bisections of at most 128
-//! halvings, each one plan evaluation, then at most 256 any-state solves.
-//! Should neither reach `T'` (measured at 4, 12 and 7 in 43,000 prescribed
-//! durations for constant-jerk, sine and smooth, design §9), the next
-//! slower plan of the family is taken and the segment says it moved; with
-//! none slower, the request is out of range.
+//! jerk and acceleration plateaus: its `jMax`-reduced and
+//! `time_acc0`/`time_acc1` profiles), a slower ramp is sought: the
+//! time-optimal plan under a lower jerk limit `λ·jmax`, then under a lower
+//! acceleration limit `μ·amax` (jerk kept), whose duration is `T'`; it
+//! grows as the factor falls, so the factor is bracketed by halvings down
+//! to the lowest that still holds the start and bisected (at most
+//! [`TIMED_MAX_ITERATIONS`] each). The jerk only for starts that need no
+//! brake under the lower jerk (a brake at a lower jerk would swing further
+//! beyond the limits) and no `smooth` start jerk; the acceleration for
+//! starts inside the true limits without a start jerk, or wherever the
+//! brake and jerk release before the plan are those of the true limits.
+//! Its plans keep the true limits and the start state. Bounded work: at
+//! most `(MAX_CANDIDATES + 2)·TIMED_SUBDIVISIONS` bisections of at most 128
+//! halvings, each one plan evaluation, then per slower ramp at most 256
+//! steps (128 to bracket, 128 to bisect), each one any-state solve, and
+//! one timed attempt (design §9). Should none reach `T'` (measured at
+//! 1, 3 and 1 in 43,000 prescribed durations for constant-jerk, sine
+//! and smooth, design §9), the next slower plan of the family is taken and
+//! the segment says it moved; with none slower, the request is out of
+//! range.
 
 use crate::anystate::{self, Plan, Request, Solution, MAX_CANDIDATES};
 use crate::error::{Error, Field};
@@ -216,6 +223,13 @@ fn jerk_runs(r: &Request, p: &Plan) -> usize {
         let peak1 = p.s1 * p.alpha1;
         if p.s1 * r.a1 <= 0.0 {
             push(r.a1, 0.0);
+            push(0.0, peak1);
+        } else if r.a1 == peak1 && fabs(peak1) == 1.0 {
+            // A start exactly on the plateau (`|a1| = amax`, normalised
+            // 1): the ramp `a1 → peak` has no length, but it is the limit
+            // of the ramp away from zero that every start just inside it
+            // has, and so its run (Ruckig counts it: no blocked interval
+            // there, as for `|a1| = amax·(1 − 1e-12)`; design §9).
             push(0.0, peak1);
         } else {
             push(r.a1, peak1);
@@ -396,82 +410,212 @@ fn family_timed(
         Err(Error::OutOfRange) => None,
         Err(e) => return Err(e),
     };
-    // A lower jerk limit (what Ruckig's step 2 also lowers, its
-    // `jMax`-reduced profiles): the time-optimal duration grows as the jerk
-    // limit falls, so a bisection on the factor `λ` of `jmax` finds the
-    // limit whose fastest plan lasts `T'`; that plan keeps the true limits.
-    // At most TIMED_MAX_ITERATIONS halvings to bracket and as many to
-    // bisect, each one any-state solve.
+    // Slower ramps (what Ruckig's step 2 lowers, its `jMax`-reduced and
+    // `time_acc0`/`time_acc1` profiles): the time-optimal duration grows
+    // as a limit falls, so a bisection on its factor finds the limit whose
+    // fastest plan lasts `T'`; that plan keeps the true limits (design §9).
+    // First the jerk `λ·jmax`, then the acceleration `μ·amax` (jerk kept:
+    // a plateau below amax at full jerk, Ruckig's `time_acc0`).
     let wanted = family_reachable(start, p2, v2, limits, shape)?.next_reachable(duration);
-    // Only where the start needs no brake under the lower jerk either: a
-    // brake at a lower jerk would swing further beyond the limits than the
-    // quickest one (design §8).
-    let c = shape.data().c;
-    let a_usable = shape.usable_max_acceleration(limits.max_acceleration());
-    let v_usable = shape.usable_max_velocity(limits);
-    let inside = |lambda: f64| {
-        let j = lambda * limits.max_jerk();
-        fabs(start.a) <= a_usable
-            && fabs(start.v) <= v_usable
-            && fabs(start.v + c * start.a * fabs(start.a) / (2.0 * j)) <= v_usable
-            && start.j == 0.0
-    };
-    let minimum_at = |lambda: f64| -> Option<(f64, Limits)> {
-        if !inside(lambda) {
-            return None;
-        }
-        let lower = Limits::new(
+    let lower_jerk = |lambda: f64| {
+        Limits::new(
             limits.max_velocity(),
             limits.max_acceleration(),
             lambda * limits.max_jerk(),
         )
-        .ok()?;
-        let r = family_reachable(start, p2, v2, &lower, shape).ok()?;
-        Some((r.minimum, lower))
+        .ok()
     };
-    let (mut fast, mut slow) = (1.0f64, 0.5f64);
-    let mut bracketed = false;
-    for _ in 0..TIMED_MAX_ITERATIONS {
-        match minimum_at(slow) {
-            Some((t, _)) if t >= wanted => {
-                bracketed = true;
-                break;
-            }
-            Some(_) => {
-                fast = slow;
-                slow *= 0.5;
-            }
-            None => break,
+    let lower_acceleration = |mu: f64| {
+        Limits::new(
+            limits.max_velocity(),
+            mu * limits.max_acceleration(),
+            limits.max_jerk(),
+        )
+        .ok()
+    };
+    // The lowest acceleration factor whose usable acceleration still holds
+    // the start's (a few ulps up from the quotient: its round-off).
+    let mut mu_floor = fabs(start.a) * (1.0 + shape.data().overshoot_a) / limits.max_acceleration();
+    for _ in 0..4 {
+        if shape.usable_max_acceleration(mu_floor * limits.max_acceleration()) >= fabs(start.a) {
+            break;
         }
+        mu_floor = next_up(mu_floor);
     }
-    if bracketed {
-        for _ in 0..TIMED_MAX_ITERATIONS {
-            let mid = 0.5 * (fast + slow);
-            let Some((t, lower)) = minimum_at(mid) else {
-                break;
-            };
-            if fabs(t - wanted) <= TIMED_DURATION_RELATIVE * wanted {
-                if let Ok((mut seg, target, true)) =
-                    attempt(start, j1, p2, v2, &lower, shape, duration, Some(wanted))
-                {
-                    seg.set_timed(duration, target);
-                    return Ok(seg);
-                }
-                break;
-            }
-            if !(mid < fast && mid > slow) {
-                break;
-            }
-            if t < wanted {
-                fast = mid;
-            } else {
-                slow = mid;
-            }
+    // The lowest jerk factor that needs no brake (design §8's test
+    // `|v + c·a·|a|/(2·λ·jmax)| ≤ v_usable`, solved for `λ`).
+    let v_usable = shape.usable_max_velocity(limits);
+    let toward = if start.a < 0.0 { -start.v } else { start.v };
+    let room = v_usable - toward;
+    let mut lambda_floor = if start.a == 0.0 {
+        0.0
+    } else if room > 0.0 {
+        shape.data().c * start.a * start.a / (2.0 * limits.max_jerk() * room)
+    } else {
+        1.0
+    };
+    for _ in 0..4 {
+        let j = lambda_floor * limits.max_jerk();
+        if start.a == 0.0
+            || fabs(start.v + shape.data().c * start.a * fabs(start.a) / (2.0 * j)) <= v_usable
+        {
+            break;
+        }
+        lambda_floor = next_up(lambda_floor);
+    }
+    // A lower jerk only for starts that need no brake under it (a brake
+    // at a lower jerk would swing further beyond the limits than the
+    // quickest one, design §8) and no `smooth` start jerk.
+    let c = shape.data().c;
+    let no_brake = |low: &Limits| {
+        let j = low.max_jerk();
+        fabs(start.a) <= shape.usable_max_acceleration(low.max_acceleration())
+            && fabs(start.v) <= v_usable
+            && fabs(start.v + c * start.a * fabs(start.a) / (2.0 * j)) <= v_usable
+            && start.j == 0.0
+    };
+    // A lower acceleration (jerk kept) wherever the start's brake and jerk
+    // release (design §8) are the very ones of the true limits (none, or a
+    // brake that never reaches `μ·amax`): the plan then starts as the
+    // quickest does and keeps the lower limit after.
+    // Or for a start inside the true limits as the constant-jerk brake
+    // sees them, without a start jerk: any brake under the lower
+    // acceleration (at full jerk) then first lowers `|a|`, so the speed
+    // rises by at most `a1²/(2·jmax)` as in the quickest brake, and stays
+    // within `vmax` (a `sine` start at `vmax`, above its usable speed).
+    let inside_true = start.j == 0.0
+        && fabs(start.v) <= limits.max_velocity()
+        && fabs(start.a) <= limits.max_acceleration()
+        && fabs(start.v + start.a * fabs(start.a) / (2.0 * limits.max_jerk()))
+            <= limits.max_velocity();
+    let true_prefix = prefix(start, j1, p2, v2, limits, shape);
+    let same_brake = |low: &Limits| {
+        inside_true
+            || (true_prefix.is_some() && prefix(start, j1, p2, v2, low, shape) == true_prefix)
+    };
+    for (lower, admissible, floor) in [
+        (
+            &lower_jerk as &dyn Fn(f64) -> Option<Limits>,
+            &no_brake as &dyn Fn(&Limits) -> bool,
+            lambda_floor,
+        ),
+        (&lower_acceleration, &same_brake, mu_floor),
+    ] {
+        if let Some((mut seg, target)) = slower_ramp(
+            start, j1, p2, v2, shape, duration, wanted, lower, admissible, floor,
+        ) {
+            seg.set_timed(duration, target);
+            return Ok(seg);
         }
     }
     let (mut seg, target, _) = first.ok_or(Error::OutOfRange)?;
     seg.set_timed(duration, target);
     Ok(seg)
+}
+
+/// The next double above a non-negative finite `x` (`f64::next_up` is newer
+/// than the crate's MSRV); any other `x` is returned as it is.
+fn next_up(x: f64) -> f64 {
+    if x == 0.0 {
+        // Either zero (−0.0's bits would step below it).
+        f64::from_bits(1)
+    } else if (0.0..f64::INFINITY).contains(&x) {
+        f64::from_bits(x.to_bits() + 1)
+    } else {
+        x
+    }
+}
+
+/// The brake and jerk release design §8 puts before the plan under
+/// `limits`: their duration and the position they end at (`None` when
+/// nothing is planned).
+fn prefix(
+    start: &State,
+    j1: f64,
+    p2: f64,
+    v2: f64,
+    limits: &Limits,
+    shape: Shape,
+) -> Option<(f64, f64)> {
+    let mut found = None;
+    let _ = plan_any_with(start, j1, p2, v2, limits, shape, &mut |pr| {
+        found = Some((pr.t_prefix, pr.p_start));
+        // Only the prefix is wanted: stop before the plan is built.
+        Err(Error::OutOfRange)
+    });
+    found
+}
+
+/// The time-optimal plan under the lowered limits `lower(f)` (a factor
+/// `f` in `(0, 1]` of one limit) that lasts `wanted`, and the duration it
+/// ends at: `f` is bracketed by halvings from 1 down to `floor` and
+/// bisected, at most [`TIMED_MAX_ITERATIONS`] steps each, one any-state
+/// solve per step, then one timed attempt. Only limits the caller finds
+/// `admissible` for this start (design §9: no brake that would leave the
+/// true limits) are planned with; `None` when no factor reaches `wanted`.
+#[allow(clippy::too_many_arguments)]
+fn slower_ramp(
+    start: &State,
+    j1: f64,
+    p2: f64,
+    v2: f64,
+    shape: Shape,
+    duration: f64,
+    wanted: f64,
+    lower: &dyn Fn(f64) -> Option<Limits>,
+    admissible: &dyn Fn(&Limits) -> bool,
+    floor: f64,
+) -> Option<(Segment, f64)> {
+    let minimum_at = |f: f64| -> Option<(f64, Limits)> {
+        let low = lower(f)?;
+        if !admissible(&low) {
+            return None;
+        }
+        let r = family_reachable(start, p2, v2, &low, shape).ok()?;
+        Some((r.minimum, low))
+    };
+    // Halvings down to `floor` (the factor that still holds the start),
+    // which is tried last.
+    let (mut fast, mut slow) = (1.0f64, 0.5f64.max(floor));
+    let mut bracketed = false;
+    for _ in 0..TIMED_MAX_ITERATIONS {
+        if !(slow < fast) {
+            break;
+        }
+        match minimum_at(slow) {
+            Some((t, _)) if t >= wanted => {
+                bracketed = true;
+                break;
+            }
+            Some(_) if slow > floor => {
+                fast = slow;
+                slow = (0.5 * slow).max(floor);
+            }
+            _ => break,
+        }
+    }
+    if !bracketed {
+        return None;
+    }
+    for _ in 0..TIMED_MAX_ITERATIONS {
+        let mid = 0.5 * (fast + slow);
+        let (t, low) = minimum_at(mid)?;
+        if fabs(t - wanted) <= TIMED_DURATION_RELATIVE * wanted {
+            return match attempt(start, j1, p2, v2, &low, shape, duration, Some(wanted)) {
+                Ok((seg, target, true)) => Some((seg, target)),
+                _ => None,
+            };
+        }
+        if !(mid < fast && mid > slow) {
+            return None;
+        }
+        if t < wanted {
+            fast = mid;
+        } else {
+            slow = mid;
+        }
+    }
+    None
 }
 
 /// One search of [`plan_segment_timed`] under `limits`: the plan, the
