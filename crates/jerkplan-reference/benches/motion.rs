@@ -13,65 +13,30 @@
 //! (every shape) and for Ruckig (constant jerk), and the most solver
 //! iterations any axis's profile took.
 
-#[path = "../../jerkplan/tests/common/requests.rs"]
-mod requests;
-
 use criterion::{criterion_group, Criterion};
 use jerkplan::motion::{plan_motion, MotionLimits, MotionOptions, Sync, Target};
 use jerkplan::path::AxisLimits;
 use jerkplan::Shape;
-use requests::{make_anystate_request, Request, SplitMix};
-use ruckig::{InputParameter, Ruckig, Trajectory};
+use jerkplan_reference::requests::{draw_inside, Columns, SplitMix};
+use jerkplan_reference::ruckig::Reference;
+use jerkplan_reference::timing::{mean_ns, median_max};
 use std::hint::black_box;
-use std::time::Instant;
 
 const AXES: usize = 7;
 const SEED: u64 = 1;
 const INPUTS: usize = 256;
 const REPEAT: u32 = 200;
 
-/// Inside the limits as Ruckig's brake sees them.
-fn inside(r: &Request) -> bool {
-    let (vm, am, jm) = (
-        r.limits.max_velocity(),
-        r.limits.max_acceleration(),
-        r.limits.max_jerk(),
-    );
-    r.v1.abs() <= vm && r.a1.abs() <= am && (r.v1 + r.a1 * r.a1.abs() / (2.0 * jm)).abs() <= vm
-}
-
-/// One 7-axis request as columns: p1, v1, a1, p2, v2, vmax, amax, jmax.
-type Motion7 = [[f64; AXES]; 8];
-
-fn inputs() -> Vec<Motion7> {
+fn inputs() -> Vec<Columns> {
     let mut rng = SplitMix(SEED);
     let mut out = Vec::with_capacity(INPUTS);
     let mut rk = RuckigRef::new();
     while out.len() < INPUTS {
-        let mut m = [[0.0; AXES]; 8];
-        let mut k = 0;
-        while k < AXES {
-            let r = make_anystate_request(rng.raw(), false);
-            // An axis already at a moving target is a loop for Ruckig.
-            if !inside(&r) || (r.p1 == r.p2 && r.v1 == r.v2) {
-                continue;
-            }
-            let l = r.limits;
-            let col = [
-                r.p1,
-                r.v1,
-                r.a1,
-                r.p2,
-                r.v2,
-                l.max_velocity(),
-                l.max_acceleration(),
-                l.max_jerk(),
-            ];
-            for (c, x) in m.iter_mut().zip(col) {
-                c[k] = x;
-            }
-            k += 1;
-        }
+        // An axis already at a moving target is a loop for Ruckig.
+        let axes: Vec<_> = (0..AXES)
+            .map(|_| draw_inside(&mut rng, |r| !(r.p1 == r.p2 && r.v1 == r.v2)))
+            .collect();
+        let m = Columns::of(&axes);
         // Only requests both plan (Ruckig refuses durations beyond 7.6e3 s,
         // which jerk limits down to 1e-3 give).
         if rk.calculate(&m).is_some() && ours(Shape::ConstantJerk, &m).0 > 0.0 {
@@ -82,9 +47,8 @@ fn inputs() -> Vec<Motion7> {
 }
 
 /// Our plan: duration and the most solver iterations of any axis.
-fn ours(shape: Shape, m: &Motion7) -> (f64, u32) {
-    let [p1, v1, a1, p2, v2, vm, am, jm] = m;
-    let Ok(limits) = AxisLimits::new(vm, am, jm) else {
+fn ours(shape: Shape, m: &Columns) -> (f64, u32) {
+    let Ok(limits) = AxisLimits::new(&m.vmax, &m.amax, &m.jmax) else {
         return (0.0, 0);
     };
     let options = MotionOptions {
@@ -92,11 +56,14 @@ fn ours(shape: Shape, m: &Motion7) -> (f64, u32) {
         sync: Sync::Time,
         duration: None,
     };
-    let target = Target::Position { p2, v2 };
+    let target = Target::Position {
+        p2: &m.p2,
+        v2: &m.v2,
+    };
     plan_motion(
-        black_box(p1),
-        black_box(v1),
-        black_box(a1),
+        black_box(&m.p1),
+        black_box(&m.v1),
+        black_box(&m.a1),
         &target,
         &MotionLimits::PerAxis(limits),
         options,
@@ -104,40 +71,19 @@ fn ours(shape: Shape, m: &Motion7) -> (f64, u32) {
     .map_or((0.0, 0), |m| (m.duration(), m.solver_iterations()))
 }
 
-struct RuckigRef {
-    ruckig: Ruckig,
-    input: InputParameter,
-    trajectory: Trajectory,
-}
+/// Ruckig's 7-DoF instance: the input set from the columns (the wrapper
+/// copies it into C++ on every call) and calculated, what one Ruckig plan
+/// costs through the crate.
+struct RuckigRef(Reference);
 
 impl RuckigRef {
     fn new() -> Self {
-        RuckigRef {
-            ruckig: Ruckig::new_direct_and_offline(AXES),
-            input: InputParameter::new(AXES),
-            trajectory: Trajectory::new_direct(AXES),
-        }
+        RuckigRef(Reference::new(AXES))
     }
 
-    /// Sets up the input (the wrapper copies it into C++ on every call)
-    /// and calculates: what one Ruckig plan costs through the crate.
-    fn calculate(&mut self, m: &Motion7) -> Option<f64> {
-        let i = &mut self.input;
-        i.current_position.copy_from_slice(&m[0]);
-        i.current_velocity.copy_from_slice(&m[1]);
-        i.current_acceleration.copy_from_slice(&m[2]);
-        i.target_position.copy_from_slice(&m[3]);
-        i.target_velocity.copy_from_slice(&m[4]);
-        i.target_acceleration.iter_mut().for_each(|a| *a = 0.0);
-        i.max_velocity.copy_from_slice(&m[5]);
-        i.max_acceleration.copy_from_slice(&m[6]);
-        i.max_jerk.copy_from_slice(&m[7]);
-        match self.ruckig.calculate(&mut self.input, &mut self.trajectory) {
-            ruckig::Result::Working | ruckig::Result::Finished => {
-                Some(self.trajectory.get_duration())
-            }
-            _ => None,
-        }
+    fn calculate(&mut self, m: &Columns) -> Option<f64> {
+        self.0.set_columns(m);
+        self.0.calculate()
     }
 }
 
@@ -165,24 +111,8 @@ fn bench_plans(c: &mut Criterion) {
 }
 
 /// Mean ns per call of `f` on one input, `REPEAT` calls in a row.
-fn ns_per_call(mut f: impl FnMut() -> f64) -> f64 {
-    let mut sink = 0.0;
-    for _ in 0..REPEAT / 10 {
-        sink += f();
-    }
-    let t0 = Instant::now();
-    for _ in 0..REPEAT {
-        sink += f();
-    }
-    let ns = t0.elapsed().as_nanos() as f64 / REPEAT as f64;
-    black_box(sink);
-    ns
-}
-
-/// Median and maximum.
-fn median_max(mut x: Vec<f64>) -> (f64, f64) {
-    x.sort_by(f64::total_cmp);
-    (x[x.len() / 2], x[x.len() - 1])
+fn ns_per_call(f: impl FnMut() -> f64) -> f64 {
+    mean_ns(REPEAT, REPEAT / 10, f)
 }
 
 fn per_input_report() {

@@ -24,74 +24,18 @@
 //! cargo test --release -p jerkplan-reference --test ruckig_anystate -- --nocapture
 //! ```
 
-// The core crate's shared test helpers, included (not copied).
+// The core crate's shared trajectory checks, included (not copied).
 #[path = "../../jerkplan/tests/common/mod.rs"]
 mod common;
-#[path = "../../jerkplan/tests/common/requests.rs"]
-mod requests;
 
 use common::check_any;
 use jerkplan::{Segment, Shape};
-use requests::{make_anystate_request, Request, SplitMix};
-use ruckig::{InputParameter, Ruckig, Trajectory};
-
-/// Ruckig's `Profile::p_precision` (include/ruckig/profile.hpp).
-const RUCKIG_P_PRECISION: f64 = 1e-8;
-
-fn env_u64(name: &str) -> Option<u64> {
-    std::env::var(name)
-        .ok()
-        .and_then(|s| s.replace('_', "").parse().ok())
-}
-
-struct Reference {
-    ruckig: Ruckig,
-    input: InputParameter,
-    trajectory: Trajectory,
-}
-
-impl Reference {
-    fn new() -> Self {
-        Reference {
-            ruckig: Ruckig::new_direct_and_offline(1),
-            input: InputParameter::new(1),
-            trajectory: Trajectory::new_direct(1),
-        }
-    }
-
-    fn duration(&mut self, r: &Request) -> Option<f64> {
-        let i = &mut self.input;
-        i.current_position = vec![r.p1];
-        i.current_velocity = vec![r.v1];
-        i.current_acceleration = vec![r.a1];
-        i.target_position = vec![r.p2];
-        i.target_velocity = vec![r.v2];
-        i.target_acceleration = vec![0.0];
-        i.max_velocity = vec![r.limits.max_velocity()];
-        i.max_acceleration = vec![r.limits.max_acceleration()];
-        i.max_jerk = vec![r.limits.max_jerk()];
-        match self.ruckig.calculate(&mut self.input, &mut self.trajectory) {
-            ruckig::Result::Working | ruckig::Result::Finished => {
-                Some(self.trajectory.get_duration())
-            }
-            _ => None,
-        }
-    }
-}
+use jerkplan_reference::requests::{cases, inside, make_anystate_request, seed, Request, SplitMix};
+use jerkplan_reference::ruckig::{Reference, P_PRECISION};
 
 fn plan(shape: Shape, r: &Request) -> Segment {
     jerkplan::plan_segment(r.p1, r.p2, r.v1, r.v2, r.a1, &r.limits, shape)
         .unwrap_or_else(|e| panic!("{shape:?} refused an in-limit request {r:?}: {e:?}"))
-}
-
-/// Inside the limits as Ruckig's brake sees them (constant jerk).
-fn inside(r: &Request) -> bool {
-    let (vm, am, jm) = (
-        r.limits.max_velocity(),
-        r.limits.max_acceleration(),
-        r.limits.max_jerk(),
-    );
-    r.v1.abs() <= vm && r.a1.abs() <= am && (r.v1 + r.a1 * r.a1.abs() / (2.0 * jm)).abs() <= vm
 }
 
 #[derive(Debug, Default)]
@@ -129,7 +73,7 @@ const WORST_LISTED: usize = 12;
 
 fn compare(shape: Shape, n: u64, seed: u64) -> Tally {
     let mut rng = SplitMix(seed);
-    let mut reference = Reference::new();
+    let mut reference = Reference::new(1);
     let mut t = Tally {
         best: f64::INFINITY,
         ..Tally::default()
@@ -152,7 +96,7 @@ fn compare(shape: Shape, n: u64, seed: u64) -> Tally {
             t.empty += 1;
             continue;
         }
-        let Some(theirs) = reference.duration(&r) else {
+        let Some(theirs) = reference.duration(&[r]) else {
             t.ruckig_errors += 1;
             continue;
         };
@@ -172,15 +116,14 @@ fn compare(shape: Shape, n: u64, seed: u64) -> Tally {
             // Ruckig accepts an end position off by up to p_precision (1e-8
             // absolute): on motions that small, or where that error explains
             // the difference, it solved another problem.
-            let (p_end, _, _) = reference.trajectory.at_time(theirs);
+            let (p_end, _, _) = reference.trajectory().at_time(theirs);
             let miss = (p_end[0] - r.p2).abs();
             // The motion's own distance scale (not the positions': a move of
             // 1e-12 at p = 0.1 is all round-off to Ruckig).
             let motion =
                 (r.p2 - r.p1).abs() + theirs * (r.v1.abs() + r.v2.abs() + r.a1.abs() * theirs);
             let float = 1e-12 * r.p1.abs().max(r.p2.abs());
-            if (ours - theirs).abs() * v_scale <= RUCKIG_P_PRECISION || miss > 1e-9 * motion + float
-            {
+            if (ours - theirs).abs() * v_scale <= P_PRECISION || miss > 1e-9 * motion + float {
                 t.within_precision += 1;
                 continue;
             }
@@ -242,28 +185,26 @@ fn compare(shape: Shape, n: u64, seed: u64) -> Tally {
     t
 }
 
-fn cases() -> u64 {
-    env_u64("JERKPLAN_RUCKIG_CASES").unwrap_or(100_000)
-}
+/// `JERKPLAN_RUCKIG_CASES`, 100,000 per shape unless set.
+const CASES: u64 = 100_000;
 
-fn seed() -> u64 {
-    env_u64("JERKPLAN_SEED").unwrap_or(0x616e_7973_7461_7465)
-}
+/// `JERKPLAN_SEED` unless set ("anystate").
+const SEED: u64 = 0x616e_7973_7461_7465;
 
 #[test]
 fn constant_jerk_equals_ruckig_from_any_state() {
-    let t = compare(Shape::ConstantJerk, cases(), seed());
+    let t = compare(Shape::ConstantJerk, cases(CASES), seed(SEED));
     assert!(t.worst - 1.0 <= 1e-9 && 1.0 - t.best <= 1e-9, "{t:?}");
 }
 
 #[test]
 fn sine_from_any_state() {
-    let t = compare(Shape::Sine, cases(), seed() + 1);
+    let t = compare(Shape::Sine, cases(CASES), seed(SEED) + 1);
     assert!(t.best >= 1.0 - 1e-9, "{t:?}");
 }
 
 #[test]
 fn smooth_from_any_state() {
-    let t = compare(Shape::Smooth, cases(), seed() + 2);
+    let t = compare(Shape::Smooth, cases(CASES), seed(SEED) + 2);
     assert!(t.best >= 1.0 - 1e-9, "{t:?}");
 }

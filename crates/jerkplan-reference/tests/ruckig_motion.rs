@@ -26,72 +26,18 @@
 //! cargo test --release -p jerkplan-reference --test ruckig_motion -- --nocapture
 //! ```
 
-#[path = "../../jerkplan/tests/common/requests.rs"]
-mod requests;
-
 use jerkplan::motion::{plan_motion, Motion, MotionLimits, MotionOptions, Sync, Target};
 use jerkplan::path::AxisLimits;
 use jerkplan::Shape;
-use requests::{make_anystate_request, Request, SplitMix};
-use ruckig::{ControlInterface, InputParameter, Ruckig, Trajectory};
-
-/// Ruckig's `Profile::p_precision` (include/ruckig/profile.hpp).
-const RUCKIG_P_PRECISION: f64 = 1e-8;
+use jerkplan_reference::requests::{cases, draw_inside, seed, Columns, Request, SplitMix};
+use jerkplan_reference::ruckig::{Reference, P_PRECISION};
 
 /// The issue's bound on the duration ratio.
 const SAME_DURATION_RELATIVE: f64 = 1e-9;
 
-fn env_u64(name: &str) -> Option<u64> {
-    std::env::var(name)
-        .ok()
-        .and_then(|s| s.replace('_', "").parse().ok())
-}
-
-/// Inside the limits as Ruckig's brake sees them (constant jerk).
-fn inside(r: &Request) -> bool {
-    let (vm, am, jm) = (
-        r.limits.max_velocity(),
-        r.limits.max_acceleration(),
-        r.limits.max_jerk(),
-    );
-    r.v1.abs() <= vm && r.a1.abs() <= am && (r.v1 + r.a1 * r.a1.abs() / (2.0 * jm)).abs() <= vm
-}
-
 /// `n` axes, each an in-limit any-state request.
 fn draw(rng: &mut SplitMix, n: usize) -> Vec<Request> {
-    let mut axes = Vec::with_capacity(n);
-    while axes.len() < n {
-        let r = make_anystate_request(rng.raw(), false);
-        if inside(&r) {
-            axes.push(r);
-        }
-    }
-    axes
-}
-
-struct Columns {
-    p1: Vec<f64>,
-    v1: Vec<f64>,
-    a1: Vec<f64>,
-    p2: Vec<f64>,
-    v2: Vec<f64>,
-    vmax: Vec<f64>,
-    amax: Vec<f64>,
-    jmax: Vec<f64>,
-}
-
-fn columns(axes: &[Request]) -> Columns {
-    let col = |f: &dyn Fn(&Request) -> f64| axes.iter().map(f).collect::<Vec<f64>>();
-    Columns {
-        p1: col(&|r| r.p1),
-        v1: col(&|r| r.v1),
-        a1: col(&|r| r.a1),
-        p2: col(&|r| r.p2),
-        v2: col(&|r| r.v2),
-        vmax: col(&|r| r.limits.max_velocity()),
-        amax: col(&|r| r.limits.max_acceleration()),
-        jmax: col(&|r| r.limits.max_jerk()),
-    }
+    (0..n).map(|_| draw_inside(rng, |_| true)).collect()
 }
 
 fn ours(c: &Columns, velocity: bool) -> Result<Motion, jerkplan::Error> {
@@ -122,43 +68,22 @@ fn ours(c: &Columns, velocity: bool) -> Result<Motion, jerkplan::Error> {
 /// Ruckig's duration and its end state's largest miss of the target
 /// (positions under position control, velocities under velocity control).
 fn theirs(c: &Columns, velocity: bool) -> Option<(f64, f64)> {
-    let n = c.p1.len();
-    let mut ruckig = Ruckig::new_direct_and_offline(n);
-    let mut input = InputParameter::new(n);
-    let mut trajectory = Trajectory::new_direct(n);
-    input.control_interface = if velocity {
-        ControlInterface::Velocity
+    let n = c.axes();
+    let mut reference = if velocity {
+        Reference::velocity(n)
     } else {
-        ControlInterface::Position
+        Reference::new(n)
     };
-    input.current_position = c.p1.clone();
-    input.current_velocity = c.v1.clone();
-    input.current_acceleration = c.a1.clone();
-    input.target_position = c.p2.clone();
-    input.target_velocity = c.v2.clone();
-    input.target_acceleration = vec![0.0; n];
-    input.max_velocity = c.vmax.clone();
-    input.max_acceleration = c.amax.clone();
-    input.max_jerk = c.jmax.clone();
-    match ruckig.calculate(&mut input, &mut trajectory) {
-        ruckig::Result::Working | ruckig::Result::Finished => {
-            let t = trajectory.get_duration();
-            let (p, v, _) = trajectory.at_time(t);
-            let miss = if velocity {
-                v.iter()
-                    .zip(&c.v2)
-                    .map(|(a, b)| (a - b).abs())
-                    .fold(0.0, f64::max)
-            } else {
-                p.iter()
-                    .zip(&c.p2)
-                    .map(|(a, b)| (a - b).abs())
-                    .fold(0.0, f64::max)
-            };
-            Some((t, miss))
-        }
-        _ => None,
-    }
+    reference.set_columns(c);
+    let t = reference.calculate()?;
+    let (p, v, _) = reference.trajectory().at_time(t);
+    let (end, target) = if velocity { (v, &c.v2) } else { (p, &c.p2) };
+    let miss = end
+        .iter()
+        .zip(target)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    Some((t, miss))
 }
 
 #[derive(Debug, Default)]
@@ -220,7 +145,7 @@ fn compare(velocity: bool, cases: u64, seed: u64) -> Tally {
             t.skipped_loops += 1;
             continue;
         }
-        let c = columns(&axes);
+        let c = Columns::of(&axes);
         // Ruckig first: a request it refuses (most often a duration beyond
         // its 7.6e3 s cap, with jerk limits down to 1e-3) is not compared.
         let Some((reference, miss)) = theirs(&c, velocity) else {
@@ -269,7 +194,7 @@ fn compare(velocity: bool, cases: u64, seed: u64) -> Tally {
                 .iter()
                 .map(|r| (r.p2 - r.p1).abs() + reference * (r.v1.abs() + r.v2.abs()))
                 .fold(0.0, f64::max);
-            if (total - reference).abs() * v_scale <= RUCKIG_P_PRECISION
+            if (total - reference).abs() * v_scale <= P_PRECISION
                 || miss > SAME_DURATION_RELATIVE * scale.max(v_scale)
             {
                 t.within_precision += 1;
@@ -330,9 +255,8 @@ fn report(what: &str, t: &Tally) {
 
 #[test]
 fn time_synchronised_durations_equal_ruckigs() {
-    let cases = env_u64("JERKPLAN_RUCKIG_CASES").unwrap_or(20_000);
-    let seed = env_u64("JERKPLAN_SEED").unwrap_or(0x6d6f_7469_6f6e);
-    let t = compare(false, cases, seed);
+    let cases = cases(20_000);
+    let t = compare(false, cases, seed(0x6d6f_7469_6f6e));
     report("position control, constant-jerk, sync time", &t);
     assert_eq!((t.ours_slower, t.refused_other), (0, 0), "{t:?}");
     assert_eq!(t.compared, cases, "{t:?}");
@@ -341,9 +265,8 @@ fn time_synchronised_durations_equal_ruckigs() {
 
 #[test]
 fn velocity_interface_durations_equal_ruckigs() {
-    let cases = env_u64("JERKPLAN_RUCKIG_CASES").unwrap_or(20_000);
-    let seed = env_u64("JERKPLAN_SEED").unwrap_or(0x7665_6c6f_6369_7479);
-    let t = compare(true, cases, seed);
+    let cases = cases(20_000);
+    let t = compare(true, cases, seed(0x7665_6c6f_6369_7479));
     report("velocity control, constant-jerk, sync time", &t);
     assert_eq!((t.ours_slower, t.refused_other), (0, 0), "{t:?}");
     assert!(t.compared == cases && t.stops > 0, "{t:?}");

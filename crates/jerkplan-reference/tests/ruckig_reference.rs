@@ -29,76 +29,30 @@
 //! cargo test --release -p jerkplan-reference --test ruckig_reference -- --nocapture
 //! ```
 
-// The core crate's shared test helpers, included (not copied): the same
-// `check_segment` and request generator as its property tests.
+// The core crate's shared trajectory checks, included (not copied): the
+// same `check_segment` as its property tests.
 #[path = "../../jerkplan/tests/common/mod.rs"]
 mod common;
-#[path = "../../jerkplan/tests/common/requests.rs"]
-mod requests;
 
 use common::check_segment;
 use core::f64::consts::PI;
 use jerkplan::{Error, Shape};
-use requests::{make_request, plan, Request, SplitMix};
-use ruckig::{InputParameter, Ruckig, Trajectory};
+use jerkplan_reference::requests::{cases, make_request, plan, seed, Request, SplitMix};
+use jerkplan_reference::ruckig::{Reference, P_PRECISION};
+use ruckig::Trajectory;
 
-/// Ruckig's `Profile::p_precision` (include/ruckig/profile.hpp).
-const RUCKIG_P_PRECISION: f64 = 1e-8;
-
-fn env_u64(name: &str) -> Option<u64> {
-    std::env::var(name)
-        .ok()
-        .and_then(|s| s.replace('_', "").parse().ok())
-}
-
-struct Reference {
-    ruckig: Ruckig,
-    input: InputParameter,
-    trajectory: Trajectory,
-}
-
-impl Reference {
-    fn new() -> Self {
-        Reference {
-            ruckig: Ruckig::new_direct_and_offline(1),
-            input: InputParameter::new(1),
-            trajectory: Trajectory::new_direct(1),
-        }
-    }
-
-    /// Ruckig's time-optimal duration for the request, or `None` on error.
-    fn duration(&mut self, r: &Request) -> Option<f64> {
-        let i = &mut self.input;
-        i.current_position = vec![r.p1];
-        i.current_velocity = vec![r.v1];
-        i.current_acceleration = vec![0.0];
-        i.target_position = vec![r.p2];
-        i.target_velocity = vec![r.v2];
-        i.target_acceleration = vec![0.0];
-        i.max_velocity = vec![r.limits.max_velocity()];
-        i.max_acceleration = vec![r.limits.max_acceleration()];
-        i.max_jerk = vec![r.limits.max_jerk()];
-        match self.ruckig.calculate(&mut self.input, &mut self.trajectory) {
-            ruckig::Result::Working | ruckig::Result::Finished => {
-                Some(self.trajectory.get_duration())
-            }
-            _ => None,
-        }
-    }
-
-    /// Whether Ruckig's last trajectory reverses or passes the target.
-    fn reverses_or_overshoots(&self, r: &Request) -> bool {
-        let sign = if r.p2 >= r.p1 { 1.0 } else { -1.0 };
-        let t_end = self.trajectory.get_duration();
-        let vm = r.limits.max_velocity();
-        let scale = r.p1.abs().max(r.p2.abs()).max((r.p2 - r.p1).abs());
-        (0..=400).any(|k| {
-            let (p, v, _) = self.trajectory.at_time(t_end * k as f64 / 400.0);
-            sign * v[0] < -1e-9 * vm
-                || sign * (p[0] - r.p2) > 1e-9 * scale
-                || sign * (p[0] - r.p1) < -1e-9 * scale
-        })
-    }
+/// Whether Ruckig's trajectory `traj` for `r` reverses or passes the target.
+fn reverses_or_overshoots(traj: &Trajectory, r: &Request) -> bool {
+    let sign = if r.p2 >= r.p1 { 1.0 } else { -1.0 };
+    let t_end = traj.get_duration();
+    let vm = r.limits.max_velocity();
+    let scale = r.p1.abs().max(r.p2.abs()).max((r.p2 - r.p1).abs());
+    (0..=400).any(|k| {
+        let (p, v, _) = traj.at_time(t_end * k as f64 / 400.0);
+        sign * v[0] < -1e-9 * vm
+            || sign * (p[0] - r.p2) > 1e-9 * scale
+            || sign * (p[0] - r.p1) < -1e-9 * scale
+    })
 }
 
 #[derive(Default, Debug)]
@@ -151,9 +105,9 @@ fn requests(shape: Shape, rest_to_rest: bool, n: u64, seed: u64) -> Vec<Request>
 }
 
 fn compare(shape: Shape, rest_to_rest: bool) -> Tally {
-    let n = env_u64("JERKPLAN_RUCKIG_CASES").unwrap_or(20_000);
-    let seed = env_u64("JERKPLAN_SEED").unwrap_or(0x7275_636b_6967) + rest_to_rest as u64;
-    let mut reference = Reference::new();
+    let n = cases(20_000);
+    let seed = seed(0x7275_636b_6967) + rest_to_rest as u64;
+    let mut reference = Reference::new(1);
     let mut tally = Tally::default();
     // The same raw draws for every shape: the requests differ only where the
     // usable vmax does (Sine).
@@ -182,7 +136,7 @@ fn compare(shape: Shape, rest_to_rest: bool) -> Tally {
             }
             Err(e) => panic!("{shape:?} {r:?}: {e:?}"),
         };
-        let Some(theirs) = reference.duration(&r) else {
+        let Some(theirs) = reference.duration(&[r]) else {
             tally.skipped_ruckig_error += 1;
             continue;
         };
@@ -190,7 +144,7 @@ fn compare(shape: Shape, rest_to_rest: bool) -> Tally {
         // Ruckig accepts a profile whose end position is off by < 1e-8
         // (`Profile::p_precision`, absolute): a duration difference that
         // small a position error explains at our speeds is Ruckig's.
-        let within_ruckig_precision = (ours - theirs).abs() * v_scale <= RUCKIG_P_PRECISION;
+        let within_ruckig_precision = (ours - theirs).abs() * v_scale <= P_PRECISION;
         let faster = ratio < 1.0 - 1e-9;
         if (shape == Shape::ConstantJerk && (ratio - 1.0).abs() > 1e-9) || faster {
             if within_ruckig_precision {
@@ -198,7 +152,7 @@ fn compare(shape: Shape, rest_to_rest: bool) -> Tally {
                 tally.worst_precision_skip = tally.worst_precision_skip.max((ratio - 1.0).abs());
                 continue;
             }
-            if reference.reverses_or_overshoots(&r) {
+            if reverses_or_overshoots(reference.trajectory(), &r) {
                 tally.skipped_ruckig_reverses += 1;
                 continue;
             }

@@ -27,41 +27,19 @@
 //! cargo test --release -p jerkplan-reference --test ruckig_timed -- --nocapture
 //! ```
 
-#[path = "../../jerkplan/tests/common/requests.rs"]
-mod requests;
-
 use jerkplan::{plan_velocity, reachable_durations, Limits, Reachable, Shape, State};
-use requests::{make_anystate_request, Request, SplitMix};
-use ruckig::{ControlInterface, InputParameter, Ruckig, Trajectory};
+use jerkplan_reference::requests::{self, draw_inside, Request, SplitMix};
+use jerkplan_reference::ruckig::{Reference, MAX_DURATION, P_PRECISION};
+use ruckig::Trajectory;
 
-/// Ruckig's `Profile::p_precision` (include/ruckig/profile.hpp).
-const RUCKIG_P_PRECISION: f64 = 1e-8;
-
-/// The longest trajectory Ruckig returns (`calculator_target.hpp`).
-const RUCKIG_MAX_DURATION: f64 = 7.6e3;
-
-fn env_u64(name: &str) -> Option<u64> {
-    std::env::var(name)
-        .ok()
-        .and_then(|s| s.replace('_', "").parse().ok())
-}
-
+/// `JERKPLAN_RUCKIG_CASES`, 20,000 per test unless set.
 fn cases() -> u64 {
-    env_u64("JERKPLAN_RUCKIG_CASES").unwrap_or(20_000)
+    requests::cases(20_000)
 }
 
+/// `JERKPLAN_SEED`, 9 unless set.
 fn seed() -> u64 {
-    env_u64("JERKPLAN_SEED").unwrap_or(9)
-}
-
-/// Inside the limits as Ruckig's brake sees them (constant jerk).
-fn inside(r: &Request) -> bool {
-    let (vm, am, jm) = (
-        r.limits.max_velocity(),
-        r.limits.max_acceleration(),
-        r.limits.max_jerk(),
-    );
-    r.v1.abs() <= vm && r.a1.abs() <= am && (r.v1 + r.a1 * r.a1.abs() / (2.0 * jm)).abs() <= vm
+    requests::seed(9)
 }
 
 /// A start exactly at a limit: where Ruckig's step 1 decides by its own
@@ -81,28 +59,16 @@ fn start(r: &Request) -> State {
     }
 }
 
-/// Ruckig's duration for the axes `rs` (position or velocity interface).
-fn ruckig_duration(rs: &[Request], velocity: bool) -> Option<(f64, Trajectory)> {
-    let n = rs.len();
-    let mut ruckig = Ruckig::new_direct_and_offline(n);
-    let mut i = InputParameter::new(n);
-    let mut traj = Trajectory::new_direct(n);
-    if velocity {
-        i.control_interface = ControlInterface::Velocity;
-    }
-    i.current_position = rs.iter().map(|r| r.p1).collect();
-    i.current_velocity = rs.iter().map(|r| r.v1).collect();
-    i.current_acceleration = rs.iter().map(|r| r.a1).collect();
-    i.target_position = rs.iter().map(|r| r.p2).collect();
-    i.target_velocity = rs.iter().map(|r| r.v2).collect();
-    i.target_acceleration = vec![0.0; n];
-    i.max_velocity = rs.iter().map(|r| r.limits.max_velocity()).collect();
-    i.max_acceleration = rs.iter().map(|r| r.limits.max_acceleration()).collect();
-    i.max_jerk = rs.iter().map(|r| r.limits.max_jerk()).collect();
-    match ruckig.calculate(&mut i, &mut traj) {
-        ruckig::Result::Working | ruckig::Result::Finished => Some((traj.get_duration(), traj)),
-        _ => None,
-    }
+/// Ruckig's duration for the axes `rs` (position or velocity interface),
+/// and the instance that holds its trajectory.
+fn ruckig_duration(rs: &[Request], velocity: bool) -> Option<(f64, Reference)> {
+    let mut reference = if velocity {
+        Reference::velocity(rs.len())
+    } else {
+        Reference::new(rs.len())
+    };
+    let t = reference.duration(rs)?;
+    Some((t, reference))
 }
 
 /// The synchronised duration of design §9: the smallest `T` at or above
@@ -133,8 +99,7 @@ fn within_precision(rs: &[Request], ours: f64, theirs: f64, traj: &Trajectory) -
                 .max(r.a1.abs() * r.limits.max_acceleration() / r.limits.max_jerk());
         let motion = (r.p2 - r.p1).abs() + theirs * (r.v1.abs() + r.v2.abs() + r.a1.abs() * theirs);
         let float = 1e-12 * r.p1.abs().max(r.p2.abs());
-        (ours - theirs).abs() * v_scale <= RUCKIG_P_PRECISION
-            || (p - r.p2).abs() > 1e-9 * motion + float
+        (ours - theirs).abs() * v_scale <= P_PRECISION || (p - r.p2).abs() > 1e-9 * motion + float
     })
 }
 
@@ -150,13 +115,9 @@ struct Tally {
     worst_at: Option<Vec<Request>>,
 }
 
-fn draw_inside(rng: &mut SplitMix) -> Request {
-    loop {
-        let r = make_anystate_request(rng.raw(), false);
-        if inside(&r) && !(r.p1 == r.p2 && r.v1 == r.v2 && r.a1 == 0.0) {
-            return r;
-        }
-    }
+/// An in-limit any-state request that is not already at its target.
+fn draw(rng: &mut SplitMix) -> Request {
+    draw_inside(rng, |r| !(r.p1 == r.p2 && r.v1 == r.v2 && r.a1 == 0.0))
 }
 
 #[test]
@@ -167,7 +128,7 @@ fn synchronised_durations_equal_ruckigs() {
     let mut off_at_limit = Vec::new();
     for k in 0..cases() {
         let n = 1 + (k % 7) as usize;
-        let rs: Vec<Request> = (0..n).map(|_| draw_inside(&mut rng)).collect();
+        let rs: Vec<Request> = (0..n).map(|_| draw(&mut rng)).collect();
         let reach: Vec<Reachable> = rs
             .iter()
             .map(|r| {
@@ -180,18 +141,18 @@ fn synchronised_durations_equal_ruckigs() {
         if ours > reach.iter().map(|r| r.minimum).fold(0.0, f64::max) {
             t.moved_by_block += 1;
         }
-        let Some((theirs, traj)) = ruckig_duration(&rs, false) else {
+        let Some((theirs, reference)) = ruckig_duration(&rs, false) else {
             t.ruckig_errors += 1;
             // Ruckig refuses durations beyond 7.6e3 s
             // (`calculator_target.hpp`: ErrorTrajectoryDuration).
-            if ours > RUCKIG_MAX_DURATION {
+            if ours > MAX_DURATION {
                 t.ruckig_too_long += 1;
             }
             continue;
         };
         let rel = (ours - theirs).abs() / theirs.max(f64::MIN_POSITIVE);
         if rel > 1e-9 {
-            if within_precision(&rs, ours, theirs, &traj) {
+            if within_precision(&rs, ours, theirs, reference.trajectory()) {
                 t.within_precision += 1;
                 continue;
             }
@@ -262,7 +223,7 @@ fn blocked_intervals_equal_ruckigs() {
     let mut drawn = 0u64;
     while with_block < cases() / 10 && drawn < 200 * cases() {
         drawn += 1;
-        let r = draw_inside(&mut rng);
+        let r = draw(&mut rng);
         let reach = reachable_durations(&start(&r), r.p2, r.v2, &r.limits, Shape::ConstantJerk)
             .unwrap_or_else(|e| panic!("{e}: {r:?}"));
         let Some((lo, hi)) = reach.blocked else {
@@ -287,13 +248,13 @@ fn blocked_intervals_equal_ruckigs() {
             let want = if below { t_star } else { want };
             let b = partner(t_star);
             let axes = [r, b];
-            let Some((theirs, traj)) = ruckig_duration(&axes, false) else {
+            let Some((theirs, reference)) = ruckig_duration(&axes, false) else {
                 errors += 1;
                 continue;
             };
             let rel = (theirs - want).abs() / want;
             if rel > 1e-9 {
-                if within_precision(&axes, want, theirs, &traj) {
+                if within_precision(&axes, want, theirs, reference.trajectory()) {
                     precision += 1;
                 } else if at_limit(&r) {
                     off_at_limit.push((rel, want, theirs, t_star, reach, r));
@@ -333,7 +294,7 @@ fn velocity_control_durations_equal_ruckigs() {
     let mut worst: f64 = 0.0;
     let mut off = Vec::new();
     for k in 0..cases() {
-        let mut r = draw_inside(&mut rng);
+        let mut r = draw(&mut rng);
         if k % 3 == 0 {
             // The stop.
             r.v2 = 0.0;
