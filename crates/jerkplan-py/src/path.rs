@@ -844,7 +844,8 @@ impl PathPiece {
 ///         only with) ``orientations``.
 ///
 /// Returns:
-///     A :class:`Path`.
+///     A :class:`Path`, planned in Rust with the GIL released (other Python
+///     threads run meanwhile; the way points are read from Python first).
 ///
 /// Raises:
 ///     ValueError: any bad input; the message names the argument and, for
@@ -1145,79 +1146,81 @@ fn plan_request(py: Python<'_>, request: PathRequest, warn: bool) -> PyResult<Pa
         .orientation
         .as_ref()
         .map(|_| vec![RotationPlan::default(); m]);
-    let result = if m == 1 && n >= 2 {
-        // Every way point equals the first: the path counterpart of a
-        // segment from p to p, planned as a path at rest there (one slot,
-        // duration 0; `Path::at_rest`), the merge reported like any
-        // other. The user's request is checked as the planner checks any
-        // (finite points, tightness, speeds, axes), with the user's indices.
-        let axis_view;
-        let path_limits = match &request.limits {
-            OwnedLimits::Norm(l) => PathLimits::Norm(*l),
-            OwnedLimits::PerAxis(a) => {
-                axis_view = a.inner()?;
-                PathLimits::PerAxis(axis_view)
+    let axis_view;
+    let path_limits = match &request.limits {
+        OwnedLimits::Norm(l) => PathLimits::Norm(*l),
+        OwnedLimits::PerAxis(a) => {
+            axis_view = a.inner()?;
+            PathLimits::PerAxis(axis_view)
+        }
+    };
+    // The core's planning touches no Python object and is long for many
+    // way points (64,000: about 0.1 s): the interpreter is released
+    // meanwhile, so other threads (the progress line's clock) run.
+    let result = py.detach(|| {
+        if m == 1 && n >= 2 {
+            // Every way point equals the first: the path counterpart of a
+            // segment from p to p, planned as a path at rest there (one slot,
+            // duration 0; `Path::at_rest`), the merge reported like any
+            // other. The user's request is checked as the planner checks any
+            // (finite points, tightness, speeds, axes), with the user's indices.
+            let user_options = PathOptions {
+                tightness: request.tightness,
+                tightness_per_waypoint: request.tight_each.as_deref(),
+                speeds: request.speeds.as_deref(),
+                shape,
+            };
+            match jerkplan::path::validate(&request.points, dim, &path_limits, &user_options, n)
+                .and(Ok((
+                    &request.orientation,
+                    &merged.quaternions,
+                    rotations.as_mut(),
+                ))) {
+                Err(e) => Err(e),
+                Ok((Some((_, lim)), Some(q), Some(r))) => {
+                    let o = Orientations {
+                        quaternions: q,
+                        limits: *lim,
+                    };
+                    jerkplan::orientation::RotationPlan::at_rest(&o).map(|slot| {
+                        r.iter_mut().for_each(|x| *x = slot);
+                    })
+                }
+                Ok(_) => Ok(()),
             }
-        };
-        let user_options = PathOptions {
-            tightness: request.tightness,
-            tightness_per_waypoint: request.tight_each.as_deref(),
-            speeds: request.speeds.as_deref(),
-            shape,
-        };
-        match jerkplan::path::validate(&request.points, dim, &path_limits, &user_options, n).and(
-            Ok((
+        } else {
+            match (
                 &request.orientation,
                 &merged.quaternions,
                 rotations.as_mut(),
-            )),
-        ) {
-            Err(e) => Err(e),
-            Ok((Some((_, lim)), Some(q), Some(r))) => {
-                let o = Orientations {
-                    quaternions: q,
-                    limits: *lim,
-                };
-                jerkplan::orientation::RotationPlan::at_rest(&o).map(|slot| {
-                    r.iter_mut().for_each(|x| *x = slot);
-                })
-            }
-            Ok(_) => Ok(()),
-        }
-    } else {
-        let axis_view;
-        let path_limits = match &request.limits {
-            OwnedLimits::Norm(l) => PathLimits::Norm(*l),
-            OwnedLimits::PerAxis(a) => {
-                axis_view = a.inner()?;
-                PathLimits::PerAxis(axis_view)
-            }
-        };
-        match (
-            &request.orientation,
-            &merged.quaternions,
-            rotations.as_mut(),
-        ) {
-            (Some((_, lim)), Some(q), Some(r)) => {
-                let o = Orientations {
-                    quaternions: q,
-                    limits: *lim,
-                };
-                jerkplan::path::plan_path_oriented(
+            ) {
+                (Some((_, lim)), Some(q), Some(r)) => {
+                    let o = Orientations {
+                        quaternions: q,
+                        limits: *lim,
+                    };
+                    jerkplan::path::plan_path_oriented(
+                        &merged.points,
+                        dim,
+                        &path_limits,
+                        &options,
+                        &o,
+                        &mut plans,
+                        r,
+                    )
+                    .map(|_| ())
+                }
+                _ => jerkplan::path::plan_path(
                     &merged.points,
                     dim,
                     &path_limits,
                     &options,
-                    &o,
                     &mut plans,
-                    r,
                 )
-                .map(|_| ())
-            }
-            _ => jerkplan::path::plan_path(&merged.points, dim, &path_limits, &options, &mut plans)
                 .map(|_| ()),
+            }
         }
-    };
+    });
     result.map_err(|e| errors::to_py(py, unmerged(e, &merged.source)))?;
     let planned =
         PlannedPath::from_parts(merged.points, dim, plans, rotations).map_err(errors::core(py))?;
