@@ -5,7 +5,7 @@
 //! the one its property tests draw from), included here by path and
 //! re-exported, so that a seed gives the same requests in both crates.
 //!
-//! ```no_run
+//! ```
 //! use jerkplan_reference::requests::{in_limit_requests, inside};
 //! let rs = in_limit_requests(16, 1);
 //! assert!(rs.iter().all(inside));
@@ -20,7 +20,7 @@ pub use generator::*;
 /// allowed, as in `JERKPLAN_RUCKIG_CASES=100_000`), or `None` if unset or
 /// not a number.
 ///
-/// ```no_run
+/// ```
 /// use jerkplan_reference::requests::env_u64;
 /// let cases = env_u64("JERKPLAN_RUCKIG_CASES").unwrap_or(20_000);
 /// # let _ = cases;
@@ -34,7 +34,7 @@ pub fn env_u64(name: &str) -> Option<u64> {
 /// `JERKPLAN_RUCKIG_CASES`, or `default`: how many requests a comparison
 /// draws or compares (each test says which).
 ///
-/// ```no_run
+/// ```
 /// let n = jerkplan_reference::requests::cases(20_000);
 /// # let _ = n;
 /// ```
@@ -44,7 +44,7 @@ pub fn cases(default: u64) -> u64 {
 
 /// `JERKPLAN_SEED`, or the test's own `default`.
 ///
-/// ```no_run
+/// ```
 /// let seed = jerkplan_reference::requests::seed(9);
 /// # let _ = seed;
 /// ```
@@ -58,7 +58,7 @@ pub fn seed(default: u64) -> u64 {
 /// plans no brake pre-trajectory and both planners solve the same problem
 /// (design §8).
 ///
-/// ```no_run
+/// ```
 /// use jerkplan_reference::requests::{inside, make_anystate_request, SplitMix};
 /// let r = make_anystate_request(SplitMix(1).raw(), false);
 /// let _same_problem = inside(&r);
@@ -75,7 +75,7 @@ pub fn inside(r: &Request) -> bool {
 /// The next any-state request from `rng` that is [`inside`] the limits and
 /// that `keep` accepts (the others are drawn and dropped).
 ///
-/// ```no_run
+/// ```
 /// use jerkplan_reference::requests::{draw_inside, SplitMix};
 /// let mut rng = SplitMix(1);
 /// let r = draw_inside(&mut rng, |r| r.p1 != r.p2);
@@ -93,7 +93,7 @@ pub fn draw_inside(rng: &mut SplitMix, keep: impl Fn(&Request) -> bool) -> Reque
 /// `n` in-limit any-state requests with a distance to cover (`p1 ≠ p2`),
 /// seeded with `seed`: the benches' inputs.
 ///
-/// ```no_run
+/// ```
 /// let rs = jerkplan_reference::requests::in_limit_requests(256, 1);
 /// assert_eq!(rs.len(), 256);
 /// ```
@@ -108,7 +108,7 @@ pub fn in_limit_requests(n: usize, seed: u64) -> Vec<Request> {
 /// axis): the shape of both `jerkplan::motion::plan_motion`'s and Ruckig's
 /// n-DoF inputs.
 ///
-/// ```no_run
+/// ```
 /// use jerkplan_reference::requests::{in_limit_requests, Columns};
 /// let c = Columns::of(&in_limit_requests(7, 1));
 /// assert_eq!(c.p1.len(), 7);
@@ -128,7 +128,7 @@ pub struct Columns {
 impl Columns {
     /// The columns of `axes`, in their order.
     ///
-    /// ```no_run
+    /// ```
     /// use jerkplan_reference::requests::{in_limit_requests, Columns};
     /// let axes = in_limit_requests(2, 1);
     /// assert_eq!(Columns::of(&axes).v2, [axes[0].v2, axes[1].v2]);
@@ -149,7 +149,7 @@ impl Columns {
 
     /// How many axes.
     ///
-    /// ```no_run
+    /// ```
     /// # use jerkplan_reference::requests::{in_limit_requests, Columns};
     /// assert_eq!(Columns::of(&in_limit_requests(3, 1)).axes(), 3);
     /// ```

@@ -3,7 +3,7 @@
 //! constants of its own that decide what a comparison may count as its
 //! imprecision rather than ours.
 //!
-//! ```no_run
+//! ```
 //! use jerkplan_reference::requests::in_limit_requests;
 //! use jerkplan_reference::ruckig::Reference;
 //! let axes = in_limit_requests(3, 1);
@@ -27,7 +27,7 @@ pub const MAX_DURATION: f64 = 7.6e3;
 /// kept between calls: the input is written in place, target acceleration
 /// zero (every comparison's target is `(p2, v2, 0)`).
 ///
-/// ```no_run
+/// ```
 /// use jerkplan_reference::requests::{make_request, SplitMix};
 /// use jerkplan_reference::ruckig::Reference;
 /// let r = make_request(jerkplan::Shape::ConstantJerk, SplitMix(1).raw());
@@ -43,7 +43,7 @@ pub struct Reference {
 impl Reference {
     /// Position control of `dofs` axes, offline (`calculate` only).
     ///
-    /// ```no_run
+    /// ```
     /// let reference = jerkplan_reference::ruckig::Reference::new(7);
     /// # let _ = reference;
     /// ```
@@ -58,7 +58,7 @@ impl Reference {
     /// Velocity control (`ControlInterface::Velocity`: the target is the
     /// velocity alone) of `dofs` axes.
     ///
-    /// ```no_run
+    /// ```
     /// let reference = jerkplan_reference::ruckig::Reference::velocity(1);
     /// # let _ = reference;
     /// ```
@@ -71,7 +71,7 @@ impl Reference {
     /// Writes `axes` (one request an axis, as many as the instance has)
     /// into the input.
     ///
-    /// ```no_run
+    /// ```
     /// # use jerkplan_reference::requests::in_limit_requests;
     /// # use jerkplan_reference::ruckig::Reference;
     /// let mut reference = Reference::new(2);
@@ -95,7 +95,7 @@ impl Reference {
 
     /// Writes many axes given as columns into the input.
     ///
-    /// ```no_run
+    /// ```
     /// # use jerkplan_reference::requests::{in_limit_requests, Columns};
     /// # use jerkplan_reference::ruckig::Reference;
     /// let c = Columns::of(&in_limit_requests(7, 1));
@@ -120,7 +120,7 @@ impl Reference {
     /// C++ on every call): the time-optimal duration, or `None` where
     /// Ruckig reports an error.
     ///
-    /// ```no_run
+    /// ```
     /// # use jerkplan_reference::requests::in_limit_requests;
     /// # use jerkplan_reference::ruckig::Reference;
     /// let mut reference = Reference::new(1);
@@ -140,7 +140,7 @@ impl Reference {
 
     /// [`set`](Self::set) and [`calculate`](Self::calculate).
     ///
-    /// ```no_run
+    /// ```
     /// # use jerkplan_reference::requests::in_limit_requests;
     /// let t = jerkplan_reference::ruckig::Reference::new(1).duration(&in_limit_requests(1, 1));
     /// # let _ = t;
@@ -152,7 +152,7 @@ impl Reference {
 
     /// The trajectory of the last successful [`calculate`](Self::calculate).
     ///
-    /// ```no_run
+    /// ```
     /// # use jerkplan_reference::requests::in_limit_requests;
     /// # use jerkplan_reference::ruckig::Reference;
     /// let mut reference = Reference::new(1);

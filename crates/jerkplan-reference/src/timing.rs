@@ -2,7 +2,7 @@
 //! call repeated in a row, the median, mean and worst over inputs, and the
 //! criterion group that times every shape's plans beside Ruckig's.
 //!
-//! ```no_run
+//! ```
 //! use jerkplan_reference::timing::{mean_ns, median_max};
 //! let per_input: Vec<f64> = (0..4).map(|k| mean_ns(100, 10, || f64::from(k))).collect();
 //! let (_median, _worst) = median_max(per_input);
@@ -19,7 +19,7 @@ use std::time::Instant;
 /// `warm_up` untimed calls (caches and branch predictors as in a control
 /// loop that plans the same kind of request again and again).
 ///
-/// ```no_run
+/// ```
 /// let ns = jerkplan_reference::timing::mean_ns(2_000, 200, || 1.0);
 /// assert!(ns >= 0.0);
 /// ```
@@ -39,7 +39,7 @@ pub fn mean_ns(repeat: u32, warm_up: u32, mut f: impl FnMut() -> f64) -> f64 {
 
 /// The median and the largest of `x` (not empty).
 ///
-/// ```no_run
+/// ```
 /// assert_eq!(jerkplan_reference::timing::median_max(vec![3.0, 1.0, 2.0]), (2.0, 3.0));
 /// ```
 pub fn median_max(mut x: Vec<f64>) -> (f64, f64) {
@@ -49,7 +49,7 @@ pub fn median_max(mut x: Vec<f64>) -> (f64, f64) {
 
 /// The mean and the largest of `x` (not empty).
 ///
-/// ```no_run
+/// ```
 /// assert_eq!(jerkplan_reference::timing::mean_max(&[1.0, 3.0]), (2.0, 3.0));
 /// ```
 pub fn mean_max(x: &[f64]) -> (f64, f64) {
@@ -60,7 +60,7 @@ pub fn mean_max(x: &[f64]) -> (f64, f64) {
 /// One `plan_segment` of the request, its inputs hidden from the optimiser:
 /// the duration, or 0 where it is refused.
 ///
-/// ```no_run
+/// ```
 /// use jerkplan_reference::requests::in_limit_requests;
 /// let r = in_limit_requests(1, 1)[0];
 /// let _t = jerkplan_reference::timing::plan_one(jerkplan::Shape::Sine, &r);
@@ -81,7 +81,7 @@ pub fn plan_one(shape: Shape, r: &Request) -> f64 {
 /// One shape's bench inputs: random requests and the hardest ones (those
 /// needing the most solver iterations).
 ///
-/// ```no_run
+/// ```
 /// use jerkplan_reference::requests::in_limit_requests;
 /// use jerkplan_reference::timing::PlanInputs;
 /// let set = PlanInputs {
@@ -141,7 +141,7 @@ pub fn bench_plan_sets(c: &mut Criterion, group: &str, sets: &[PlanInputs]) {
 
 /// [`worst_case`]'s figures for one shape's inputs, in ns per call.
 ///
-/// ```no_run
+/// ```
 /// # use jerkplan_reference::timing::WorstCase;
 /// # fn show(w: &WorstCase) {
 /// let (mean, max) = w.ours;
@@ -164,12 +164,18 @@ pub struct WorstCase {
 /// calls in a row after `repeat / 10` untimed: the mean over inputs and the
 /// slowest input, ours and (for `ConstantJerk`) Ruckig's through `rk`.
 ///
-/// ```no_run
-/// # use jerkplan_reference::timing::{worst_case, PlanInputs};
-/// # use jerkplan_reference::ruckig::Reference;
-/// # let set: PlanInputs = todo!();
-/// let w = worst_case(&set, 2_000, &mut Reference::new(1));
-/// # let _ = w;
+/// ```
+/// use jerkplan_reference::requests::in_limit_requests;
+/// use jerkplan_reference::ruckig::Reference;
+/// use jerkplan_reference::timing::{worst_case, PlanInputs};
+/// let set = PlanInputs {
+///     shape: jerkplan::Shape::ConstantJerk,
+///     random: in_limit_requests(4, 1),
+///     hard: in_limit_requests(2, 2),
+/// };
+/// let w = worst_case(&set, 10, &mut Reference::new(1));
+/// assert_eq!(w.inputs, 6);
+/// assert!(w.ruckig.is_some());
 /// ```
 pub fn worst_case(set: &PlanInputs, repeat: u32, rk: &mut Reference) -> WorstCase {
     let all: Vec<&Request> = set.random.iter().chain(&set.hard).collect();
