@@ -3,7 +3,7 @@
 use jerkplan::path::{plan_path, PathLimits, PathOptions, PieceKind, WaypointPlan};
 use jerkplan::stream::{ArrayBuffers, PushOutcome, Status, Stream, StreamLimits};
 use jerkplan::tolerance::LIMIT_RELATIVE;
-use jerkplan::{Error, Limits, Shape};
+use jerkplan::{Error, Field, Limits, Shape};
 use proptest::prelude::*;
 
 const DT: f64 = 0.001;
@@ -690,7 +690,21 @@ fn take_over_case<const D: usize>(rng: &mut Rng, shape: Shape) -> bool {
     }
     let p0: Vec<f64> = (0..D).map(|_| 2.0 * rng.uniform() - 1.0).collect();
     let v0: Vec<f64> = u.iter().map(|x| speed * x).collect();
-    let a0: Vec<f64> = u.iter().map(|x| accel * x).collect();
+    let mut a0: Vec<f64> = u.iter().map(|x| accel * x).collect();
+    // Half of the multi-axis cases add an acceleration across the line
+    // (the stop-first rule, design §11), |a| kept within 4.5.
+    let across = D > 1 && rng.uniform() < 0.5;
+    if across {
+        let mut w: Vec<f64> = (0..D).map(|_| 2.0 * rng.uniform() - 1.0).collect();
+        let along = w.iter().zip(&u).map(|(a, b)| a * b).sum::<f64>();
+        w.iter_mut().zip(&u).for_each(|(x, uk)| *x -= along * uk);
+        let m = norm(&w);
+        let room = (4.5f64 * 4.5 - accel * accel).max(0.0).sqrt();
+        let size = room * rng.uniform();
+        a0.iter_mut()
+            .zip(&w)
+            .for_each(|(x, wk)| *x += size * wk / m);
+    }
     let push_at = (rng.uniform() < 0.8).then(|| (rng.uniform() * 400.0) as u64);
     let target: Vec<f64> = (0..D).map(|_| 2.0 * rng.uniform() - 1.0).collect();
     let case = format!("{shape:?} {D}-D p {p0:?} v {v0:?} a {a0:?} push at {push_at:?}");
@@ -706,9 +720,13 @@ fn take_over_case<const D: usize>(rng: &mut Rng, shape: Shape) -> bool {
     );
     let mut s = match taken {
         Ok(s) => s,
-        // Refused only where the stop must turn back on the line: braking
-        // (a against v) harder than the speed left allows.
-        Err(Error::Infeasible { .. }) if speed * accel < 0.0 => return false,
+        // Refused only with an acceleration across the line, where the
+        // stop's per-axis split of the norm limits leaves an axis no room
+        // for its peak speed (design §11).
+        Err(Error::OutOfDomainAt {
+            field: Field::StartVelocity,
+            ..
+        }) if across => return false,
         Err(e) => panic!("{case}: {e:?}"),
     };
     let mut check = Checker::new(lim);
@@ -754,8 +772,8 @@ fn a_stream_takes_over_a_moving_arm() {
             refused += usize::from(!take_over_case::<2>(&mut rng, shape));
             refused += usize::from(!take_over_case::<3>(&mut rng, shape));
         }
-        println!("{shape:?}: {refused} of 900 take-overs refused (a stop that turns back)");
-        assert!(refused < 900 / 4, "{shape:?}: {refused} refused");
+        println!("{shape:?}: {refused} of 900 take-overs refused");
+        assert!(refused < 900 / 10, "{shape:?}: {refused} refused");
     }
 }
 

@@ -342,6 +342,7 @@ impl<B: StreamBuffers> Stream<B> {
             stopping: false,
             piece: None,
             orientation: None,
+            lead: None,
         })
     }
 }

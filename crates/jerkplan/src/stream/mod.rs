@@ -34,9 +34,11 @@
 mod config;
 mod restart;
 mod stop;
+mod takeover;
 mod window;
 
 use crate::limits::Limits;
+use crate::motion::Motion;
 use crate::orientation::AngularState;
 use crate::path::{Path, PathPiece};
 use crate::sampling::is_end;
@@ -191,6 +193,9 @@ pub struct Stream<B: StreamBuffers> {
     stopping: bool,
     piece: Option<PathPiece>,
     orientation: Option<AngularState>,
+    /// A take-over's stop first (design §11), played from tick 0 until its
+    /// end, where the active path (at rest) starts.
+    lead: Option<Motion>,
 }
 
 impl<B: StreamBuffers> Stream<B> {
@@ -248,7 +253,9 @@ impl<B: StreamBuffers> Stream<B> {
         self.status_at(self.tick)
     }
 
-    /// The piece the last set-point came from.
+    /// The piece the last set-point came from (`None` at rest, and during a
+    /// take-over's stop first, which is not a piece of the path: design
+    /// §11).
     pub fn current_piece(&self) -> Option<PathPiece> {
         self.piece
     }
@@ -273,6 +280,18 @@ impl<B: StreamBuffers> Stream<B> {
             }
         }
         let dim = self.buf.dim();
+        if self.in_lead(k) {
+            // The take-over's stop (design §11): not a piece of the path.
+            if let Some(m) = &self.lead {
+                m.at(t, p, v, a, j);
+            }
+            self.piece = None;
+            return SetPoint {
+                t,
+                status: self.status_at(k),
+                piece: None,
+            };
+        }
         let active = self.active;
         let ([w0, w1], o) = self.buf.windows_oriented();
         let w = if active.window == 0 { w0 } else { w1 };

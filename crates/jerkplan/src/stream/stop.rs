@@ -7,7 +7,7 @@ use super::window::{plan_window, Orient, PlanError};
 use super::{
     OrientationWindow, Status, Stream, StreamBuffers, StreamLimits, Window, MAX_STREAM_AXES,
 };
-use crate::error::{Error, Field};
+use crate::error::Error;
 use crate::path::{Path, Restart, StopAlong};
 use crate::segment::stop_distance_from;
 use crate::shape::Shape;
@@ -64,6 +64,14 @@ impl<B: StreamBuffers> Stream<B> {
     pub fn stop(&mut self) -> Result<usize, Error> {
         if self.status() == Status::Done || self.stopping {
             return Ok(0);
+        }
+        if self.in_lead(self.tick) {
+            // A take-over's stop first is already the quickest stop
+            // (design §11): the way points pushed meanwhile are dropped.
+            let discarded = self.pending.map_or(0, |_| self.queued());
+            self.pending = None;
+            self.stopping = true;
+            return Ok(discarded);
         }
         let queued = self.queued();
         // The stop is planned on the active path: a pending path (not yet
@@ -252,20 +260,14 @@ impl<B: StreamBuffers> Stream<B> {
         // Across the line: what is left of `a` off `u`, per axis, against
         // the size of `a` (the collinear test of a corner, design §5).
         let a_size = a.iter().fold(0.0f64, |m, x| m.max(libm::fabs(*x)));
-        if let Some((index, &value)) = a
+        let across = a
             .iter()
             .zip(u)
-            .map(|(x, uk)| libm::fabs(x - accel * uk))
-            .zip(a)
-            .enumerate()
-            .find(|(_, (off, _))| *off > COLLINEAR_TOLERANCE * a_size)
-            .map(|(i, (_, x))| (i, x))
-        {
-            return Err(Error::OutOfDomainAt {
-                field: Field::StartAcceleration,
-                index,
-                value,
-            });
+            .any(|(x, uk)| libm::fabs(x - accel * uk) > COLLINEAR_TOLERANCE * a_size);
+        if across {
+            // A curve no line or blend can start with: stop first
+            // (design §11).
+            return self.take_over_by_stopping(v, a);
         }
         let lim = self.limits.path_limits()?.along(u)?;
         let (distance, _) = stop_distance_from(&lim, shape, speed, accel);
@@ -278,10 +280,14 @@ impl<B: StreamBuffers> Stream<B> {
             x
         };
         // A braking start whose speed runs out before its acceleration
-        // does turns back on the line: a line refuses that
-        // (`Error::Infeasible`, its reach beyond the stop point).
-        let planned = self.plan_take_over(&p0, u, distance, (speed, accel, 0.0));
-        let Some((n, duration)) = planned? else {
+        // does turns back on the line, which a line cannot
+        // (`Error::Infeasible`, its reach beyond the stop point): stop
+        // first (design §11).
+        let planned = match self.plan_take_over(&p0, u, distance, (speed, accel, 0.0)) {
+            Err(Error::Infeasible { .. }) => return self.take_over_by_stopping(v, a),
+            other => other?,
+        };
+        let Some((n, duration)) = planned else {
             // A stop too short to move any coordinate (a subnormal state):
             // the arm is at rest where it is.
             return Ok(());
