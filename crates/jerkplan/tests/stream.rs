@@ -778,7 +778,7 @@ fn a_stream_takes_over_a_moving_arm() {
 }
 
 /// The take-over's rule at its edges: an acceleration across the velocity
-/// is refused, naming the first axis off the line; at rest it is
+/// is planned (stopping first); at rest it is
 /// `Stream::new`; a way point straight ahead beyond the stop is reached
 /// without stopping (the stop's end is passed, `blended`).
 #[test]
@@ -796,18 +796,9 @@ fn take_over_rule() {
             &a,
         )
     };
+    // Across the velocity: planned, by stopping first (design §11).
     let across = moving([0.5, 0.0], [0.0, 1.0]);
-    assert!(
-        matches!(
-            across,
-            Err(Error::OutOfDomainAt {
-                index: 1,
-                value: 1.0,
-                ..
-            })
-        ),
-        "{across:?}"
-    );
+    assert!(across.is_ok(), "{across:?}");
     let mut rest = moving([0.0; 2], [0.0; 2]).unwrap();
     assert_eq!((rest.status(), rest.queued()), (Status::Done, 0));
     assert_eq!(
@@ -903,4 +894,111 @@ fn smooth_stays_jerk_continuous_across_pushes_from_a_tick() {
     }
     println!("smooth: {checked} pushes while moving, largest jerk step {worst:e}");
     assert!(checked >= 100, "{checked}");
+}
+
+/// Issue 8, the take-over's stop first (design §11), for the two starts the
+/// line rule cannot take (an acceleration across the velocity; a braking
+/// start whose stop along the line turns back), every shape: the first
+/// set-point is the arm's state; during the stop `status` is moving,
+/// `current_piece` is none and `time_to_end` counts down to its end; a
+/// push meanwhile is planned from its rest point (`from-rest`, reached
+/// exactly); `stop()` during it returns the way points it drops, the
+/// status is stopping, pushes are refused, and the arm rests exactly where
+/// the un-pushed stream does.
+#[test]
+fn take_over_stops_first_where_the_line_rule_cannot_apply() {
+    let lim = Limits::new(1.0, 5.0, 50.0).unwrap();
+    let starts = [
+        ([0.5, 0.0], [0.0, 3.0]),
+        ([0.6, 0.3], [2.0, -3.0]),
+        ([0.05, 0.0], [-4.5, 0.0]),
+        ([0.0, -0.02], [0.0, 4.0]),
+    ];
+    for shape in Shape::ALL {
+        for (v0, a0) in starts {
+            let case = format!("{shape:?} v {v0:?} a {a0:?}");
+            let new = || {
+                Stream::new_moving(
+                    ArrayBuffers::<2, 8>::new(),
+                    StreamLimits::Norm(lim),
+                    DT,
+                    shape,
+                    0.05,
+                    &[0.1, 0.2],
+                    &v0,
+                    &a0,
+                )
+                .unwrap()
+            };
+            let (mut p, mut v, mut a, mut j) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+            // Alone: to rest at the stop's end.
+            let mut alone = new();
+            let total = alone.time_to_end();
+            assert!(total > 0.0 && alone.status() == Status::Moving, "{case}");
+            let mut check = Checker::new(lim);
+            check.prev = Some([vec![0.1, 0.2], v0.to_vec(), a0.to_vec()]);
+            let mut k = 0u64;
+            loop {
+                let left = alone.time_to_end();
+                assert!(
+                    (left - (total - k as f64 * DT).max(0.0)).abs() <= 1e-9,
+                    "{case}: time_to_end {left} at tick {k}"
+                );
+                let sp = alone.next(&mut p, &mut v, &mut a, &mut j);
+                if k == 0 {
+                    assert_eq!(p, [0.1, 0.2], "{case}");
+                    assert!(
+                        norm(&[v[0] - v0[0], v[1] - v0[1]]) <= 1e-12,
+                        "{case}: {v:?}"
+                    );
+                    assert!(norm(&[a[0] - a0[0], a[1] - a0[1]]) <= 1e-9, "{case}: {a:?}");
+                } else {
+                    check.check(&p, &v, &a, &j, sp.t);
+                }
+                if sp.status == Status::Done {
+                    break;
+                }
+                assert_eq!((sp.status, sp.piece), (Status::Moving, None), "{case}");
+                k += 1;
+            }
+            assert_eq!((v, a), ([0.0; 2], [0.0; 2]), "{case}");
+            let rest = p;
+            // A push during the stop: from its rest point, to the pushed one.
+            let mut pushed = new();
+            pushed.next(&mut p, &mut v, &mut a, &mut j);
+            assert_eq!(
+                pushed.push(&[1.0, 1.0], None, None),
+                Ok(PushOutcome::FromRest),
+                "{case}"
+            );
+            assert_eq!(pushed.queued(), 1, "{case}");
+            assert!(pushed.time_to_end() > total, "{case}");
+            let mut check = Checker::new(lim);
+            let mut slowest_at_rest = f64::INFINITY;
+            while pushed.next(&mut p, &mut v, &mut a, &mut j).status != Status::Done {
+                check.check(&p, &v, &a, &j, pushed.time());
+                if norm(&[p[0] - rest[0], p[1] - rest[1]]) <= 1e-6 {
+                    slowest_at_rest = slowest_at_rest.min(norm(&v));
+                }
+            }
+            assert_eq!(p, [1.0, 1.0], "{case}");
+            // Through the rest point at rest (within one tick from rest).
+            let at_rest = lim.max_jerk() * DT * DT;
+            assert!(slowest_at_rest <= at_rest, "{case}: {slowest_at_rest}");
+            // stop() during the stop: already stopping; the push is dropped.
+            let mut stopped = new();
+            stopped.next(&mut p, &mut v, &mut a, &mut j);
+            stopped.push(&[1.0, 1.0], None, None).unwrap();
+            assert_eq!(stopped.stop(), Ok(1), "{case}");
+            assert_eq!(stopped.status(), Status::Stopping, "{case}");
+            assert_eq!(stopped.stop(), Ok(0), "{case}");
+            assert_eq!(stopped.push(&[1.0, 1.0], None, None), Err(Error::Stopping));
+            while stopped.next(&mut p, &mut v, &mut a, &mut j).status != Status::Done {}
+            assert_eq!((p, v, a), (rest, [0.0; 2], [0.0; 2]), "{case}");
+            assert_eq!(
+                stopped.push(&[1.0, 1.0], None, None),
+                Ok(PushOutcome::FromRest)
+            );
+        }
+    }
 }
