@@ -3,7 +3,7 @@
 use jerkplan::path::{plan_path, PathLimits, PathOptions, PieceKind, WaypointPlan};
 use jerkplan::stream::{ArrayBuffers, PushOutcome, Status, Stream, StreamLimits};
 use jerkplan::tolerance::LIMIT_RELATIVE;
-use jerkplan::{Error, Field, Limits, Shape};
+use jerkplan::{Error, Limits, Shape};
 use proptest::prelude::*;
 
 const DT: f64 = 0.001;
@@ -665,7 +665,7 @@ fn push_outcomes_say_whether_the_arm_stops() {
 /// The first set-point is the arm's state; every set-point keeps the limits
 /// and continuity (from the arm's state on); the arm ends at rest at the
 /// pushed point, or, without a push, at the end of the stop.
-fn take_over_case<const D: usize>(rng: &mut Rng, shape: Shape) -> bool {
+fn take_over_case<const D: usize>(rng: &mut Rng, shape: Shape) -> [usize; 3] {
     let lim = Limits::new(1.0, 5.0, 50.0).unwrap();
     let mut u = [0.0; D];
     u.iter_mut().for_each(|x| *x = 2.0 * rng.uniform() - 1.0);
@@ -720,19 +720,14 @@ fn take_over_case<const D: usize>(rng: &mut Rng, shape: Shape) -> bool {
     );
     let mut s = match taken {
         Ok(s) => s,
-        // Refused only with an acceleration across the line, where the
-        // stop's per-axis split of the norm limits leaves an axis no room
-        // for its peak speed (design §11).
-        Err(Error::OutOfDomainAt {
-            field: Field::StartVelocity,
-            ..
-        }) if across => return false,
         Err(e) => panic!("{case}: {e:?}"),
     };
     let mut check = Checker::new(lim);
     check.prev = Some([p0.clone(), v0.clone(), a0.clone()]);
     let (mut p, mut v, mut a, mut j) = ([0.0; D], [0.0; D], [0.0; D], [0.0; D]);
     let mut pushed = false;
+    // [on the line, stopped first across, stopped first on the line]
+    let mut kind = [0; 3];
     for k in 0..100_000u64 {
         if push_at == Some(k) {
             pushed = s.push(&target, None, None).is_ok();
@@ -740,6 +735,9 @@ fn take_over_case<const D: usize>(rng: &mut Rng, shape: Shape) -> bool {
         }
         let sp = s.next(&mut p, &mut v, &mut a, &mut j);
         if k == 0 {
+            // The stop first is no piece of the path (design §11).
+            let first = sp.piece.is_none() && sp.status != Status::Done;
+            kind[usize::from(first) * (1 + usize::from(!across))] = 1;
             let gap = |x: &[f64], y: &[f64]| {
                 norm(&x.iter().zip(y).map(|(a, b)| a - b).collect::<Vec<_>>())
             };
@@ -759,21 +757,30 @@ fn take_over_case<const D: usize>(rng: &mut Rng, shape: Shape) -> bool {
     if pushed {
         assert_eq!(p.to_vec(), target, "{case}");
     }
-    true
+    kind
 }
 
 #[test]
 fn a_stream_takes_over_a_moving_arm() {
     let mut rng = Rng(0x7A4E_0F3D_91C2_5B68);
     for shape in Shape::ALL {
-        let mut refused = 0;
+        let mut kinds = [0; 3];
         for _ in 0..300 {
-            refused += usize::from(!take_over_case::<1>(&mut rng, shape));
-            refused += usize::from(!take_over_case::<2>(&mut rng, shape));
-            refused += usize::from(!take_over_case::<3>(&mut rng, shape));
+            for k in [
+                take_over_case::<1>(&mut rng, shape),
+                take_over_case::<2>(&mut rng, shape),
+                take_over_case::<3>(&mut rng, shape),
+            ] {
+                kinds.iter_mut().zip(k).for_each(|(s, x)| *s += x);
+            }
         }
-        println!("{shape:?}: {refused} of 900 take-overs refused");
-        assert!(refused < 900 / 10, "{shape:?}: {refused} refused");
+        let [line, across, back] = kinds;
+        println!(
+            "{shape:?}: 900 take-overs planned, none refused: {line} on the line (or at rest), \
+             {across} stopped first (acceleration across), {back} stopped first (turning back)"
+        );
+        // Both classes the line rule refused before are exercised.
+        assert!(across > 0 && back > 0, "{shape:?}: {kinds:?}");
     }
 }
 

@@ -38,7 +38,6 @@ mod takeover;
 mod window;
 
 use crate::limits::Limits;
-use crate::motion::Motion;
 use crate::orientation::AngularState;
 use crate::path::{Path, PathPiece};
 use crate::sampling::is_end;
@@ -195,7 +194,7 @@ pub struct Stream<B: StreamBuffers> {
     orientation: Option<AngularState>,
     /// A take-over's stop first (design §11), played from tick 0 until its
     /// end, where the active path (at rest) starts.
-    lead: Option<Motion>,
+    lead: Option<takeover::Lead>,
 }
 
 impl<B: StreamBuffers> Stream<B> {
@@ -283,7 +282,7 @@ impl<B: StreamBuffers> Stream<B> {
         if self.in_lead(k) {
             // The take-over's stop (design §11): not a piece of the path.
             if let Some(m) = &self.lead {
-                m.at(t, p, v, a, j);
+                m.at(t, dim, p, v, a, j);
             }
             self.piece = None;
             return SetPoint {

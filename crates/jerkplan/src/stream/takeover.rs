@@ -12,23 +12,24 @@ use crate::error::{Error, Field};
 use crate::limits::Limits;
 use crate::motion::{plan_motion, Motion, MotionLimits, MotionOptions, Sync, Target};
 use crate::path::AxisLimits;
+use crate::tolerance::COLLINEAR_TOLERANCE;
 
 /// Per-axis limits `X_k` whose squares sum to `X²` (so every axis within
 /// its own keeps the norm within `X`), each at least `|x_k|`, the axis's
 /// own need from the start: `X_k² = x_k² + (X² − |x|²)/n`, the spare of the
-/// norm shared equally. An axis that does not need any (`x_k = 0` and
-/// `still`: it never moves) takes `X` (it adds nothing to the norm). `None`
-/// where a moving axis is left with no room (`|x| = X` exactly with that
-/// axis's `x_k = 0`), or `|x| > X`.
+/// norm shared equally. Where the needs exceed the norm (`|x| > X`: only
+/// the velocity's peak bounds, which are conservative, can) they are
+/// scaled down to `X·|x_k|/|x|`. An axis that does not need any
+/// (`x_k = 0` and `still`: it never moves) takes `X` (it adds nothing to
+/// the norm). `None` where a moving axis is left with no room (`|x| = X`
+/// exactly with that axis's `x_k = 0`).
 fn share(x: &[f64], total: f64, still: &[bool], out: &mut [f64]) -> Option<()> {
     let n = x.len() as f64;
     let used = x.iter().map(|y| (y / total) * (y / total)).sum::<f64>();
-    if used > 1.0 {
-        return None;
-    }
-    let spare = (1.0 - used) / n;
+    let spare = (1.0 - used).max(0.0) / n;
+    let shrink = libm::sqrt(used.max(1.0));
     for ((o, y), s) in out.iter_mut().zip(x).zip(still) {
-        let w = libm::sqrt((y / total) * (y / total) + spare);
+        let w = libm::sqrt((y / total) * (y / total) + spare) / shrink;
         *o = if *s { total } else { total * w };
         if !(*o > 0.0) {
             return None;
@@ -47,11 +48,15 @@ fn share(x: &[f64], total: f64, still: &[bool], out: &mut [f64]) -> Option<()> {
 ///   `a_k²/jmax_k` where `a_k` speeds the axis up (bringing `a_k` to zero
 ///   adds at most that: `a²/2j` with constant jerk, up to `a²/j` with the
 ///   slower sine and smooth ramps), and the overshoot `a_k²/jmax_k` where
-///   it brakes (the axis may turn back by up to that).
+///   it brakes (the axis may turn back by up to that). The norm is then
+///   hard (each axis within its own) wherever these peaks fit in `vmax`
+///   together; beyond (a fast start with a strong acceleration across),
+///   the shares are scaled down and the peaks, which the axes do not
+///   reach at the same instant, are checked by the tests, not proven.
 ///
-/// Errors: the start's peaks leave no room for some moving axis (the arm
-/// cannot be stopped with per-axis limits that keep the norm): the
-/// acceleration's or velocity's axis is named ([`Error::OutOfDomainAt`]).
+/// Errors: a moving axis left with no room (`|a| = amax` exactly with an
+/// axis at zero acceleration): the axis is named
+/// ([`Error::OutOfDomainAt`]).
 fn norm_split(
     lim: &Limits,
     v: &[f64],
@@ -117,47 +122,201 @@ fn norm_split(
     Ok(())
 }
 
+/// An orthonormal frame of at most two unit vectors (`dim` numbers each)
+/// spanning the start velocity and acceleration: `e[0]` along `v` (along
+/// `a` if `v` is zero), `e[1]` along what is left of `a` across it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct Frame {
+    e: [[f64; MAX_STREAM_AXES]; 2],
+    /// How many of `e` span the start (1 or 2).
+    m: usize,
+}
+
+impl Frame {
+    /// The frame of `(v, a)`; `None` when both are zero.
+    fn of(v: &[f64], a: &[f64]) -> Option<Frame> {
+        let mut e = [[0.0; MAX_STREAM_AXES]; 2];
+        let lead = if v.iter().any(|x| *x != 0.0) { v } else { a };
+        let e0 = unit(lead)?;
+        let along = dot(a, &e0);
+        let mut rest = [0.0; MAX_STREAM_AXES];
+        for ((o, x), u) in rest.iter_mut().zip(a).zip(&e0) {
+            *o = x - along * u;
+        }
+        // What is left across is round-off of `a` when `a` lies along
+        // `e[0]` (the collinear test of a corner, design §5).
+        let size = a.iter().fold(0.0f64, |m, x| m.max(libm::fabs(*x)));
+        let across = rest
+            .iter()
+            .any(|x| libm::fabs(*x) > COLLINEAR_TOLERANCE * size);
+        e[0] = e0;
+        let m = match unit(rest.get(..a.len()).unwrap_or(&[])).filter(|_| across) {
+            Some(e1) => {
+                e[1] = e1;
+                2
+            }
+            None => 1,
+        };
+        Some(Frame { e, m })
+    }
+
+    /// Coordinates of `x` in the frame (`m` numbers).
+    fn coordinates(&self, x: &[f64]) -> [f64; 2] {
+        [dot(x, &self.e[0]), dot(x, &self.e[1])]
+    }
+}
+
+fn dot(x: &[f64], u: &[f64]) -> f64 {
+    x.iter().zip(u).map(|(x, u)| x * u).sum::<f64>()
+}
+
+/// `x / |x|` (scaled first); `None` for a zero vector.
+fn unit(x: &[f64]) -> Option<[f64; MAX_STREAM_AXES]> {
+    let m = x.iter().fold(0.0f64, |m, y| m.max(libm::fabs(*y)));
+    if !(m > 0.0) {
+        return None;
+    }
+    let root = libm::sqrt(x.iter().map(|y| (y / m) * (y / m)).sum::<f64>());
+    let mut u = [0.0; MAX_STREAM_AXES];
+    for (o, y) in u.iter_mut().zip(x) {
+        *o = (y / m) / root;
+    }
+    Some(u)
+}
+
+/// A take-over's stop first: the motion, in the stream's axes or (norm
+/// limits) in the start's [`Frame`] from `p0`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct Lead {
+    motion: Motion,
+    frame: Option<Frame>,
+    p0: [f64; MAX_STREAM_AXES],
+}
+
+impl Lead {
+    /// Duration of the stop.
+    pub(super) fn duration(&self) -> f64 {
+        self.motion.duration()
+    }
+
+    /// The state at `t` in the stream's `dim` axes.
+    pub(super) fn at(
+        &self,
+        t: f64,
+        dim: usize,
+        p: &mut [f64],
+        v: &mut [f64],
+        a: &mut [f64],
+        j: &mut [f64],
+    ) {
+        let Some(f) = &self.frame else {
+            self.motion.at(t, p, v, a, j);
+            return;
+        };
+        let q = [self.motion.axis_at(0, t), self.motion.axis_at(1, t)];
+        for k in 0..dim {
+            let mut x = [self.p0.get(k).copied().unwrap_or(0.0), 0.0, 0.0, 0.0];
+            for (e, s) in f.e.iter().zip(q).take(f.m) {
+                let ek = e.get(k).copied().unwrap_or(0.0);
+                if let Some(s) = s {
+                    for (o, y) in x.iter_mut().zip([s.p, s.v, s.a, s.j]) {
+                        *o += ek * y;
+                    }
+                }
+            }
+            for (out, y) in [&mut *p, &mut *v, &mut *a, &mut *j].into_iter().zip(x) {
+                if let Some(o) = out.get_mut(k) {
+                    *o = y;
+                }
+            }
+        }
+    }
+}
+
 /// The synchronised quickest stop of `dim = p0.len()` axes from
-/// `(p0, v, a)` under the stream's limits (per axis as they are; norms
-/// split by [`norm_split`]).
+/// `(p0, v, a)` under the stream's limits: per axis as they are; norm
+/// limits (which no rotation changes) in the start's [`Frame`], at most
+/// two axes, split by [`norm_split`]. `None` at rest.
 pub(super) fn plan_stop_first(
     limits: &StreamLimits,
     shape: crate::shape::Shape,
     p0: &[f64],
     v: &[f64],
     a: &[f64],
-) -> Result<Motion, Error> {
+) -> Result<Option<Lead>, Error> {
     let n = p0.len();
-    let mut split = [[0.0; MAX_STREAM_AXES]; 3];
-    let axis = match limits {
-        StreamLimits::Norm(l) => {
-            norm_split(l, v, a, &mut split)?;
-            let [sv, sa, sj] = &split;
-            AxisLimits::new(
-                sv.get(..n).unwrap_or(&[]),
-                sa.get(..n).unwrap_or(&[]),
-                sj.get(..n).unwrap_or(&[]),
-            )?
-        }
-        StreamLimits::PerAxis { v, a, j, n: m } => {
-            let m = (*m).min(MAX_STREAM_AXES);
-            AxisLimits::new(
-                v.get(..m).unwrap_or(&[]),
-                a.get(..m).unwrap_or(&[]),
-                j.get(..m).unwrap_or(&[]),
-            )?
-        }
-    };
+    let mut start = [0.0; MAX_STREAM_AXES];
+    for (o, x) in start.iter_mut().zip(p0) {
+        *o = *x;
+    }
     let zero = [0.0; MAX_STREAM_AXES];
-    let target = Target::Velocity {
-        v2: zero.get(..n).unwrap_or(&[]),
-    };
     let options = MotionOptions {
         shape,
         sync: Sync::Time,
         duration: None,
     };
-    plan_motion(p0, v, a, &target, &MotionLimits::PerAxis(axis), options)
+    let (motion, frame) = match limits {
+        StreamLimits::Norm(l) => {
+            let Some(f) = Frame::of(v, a) else {
+                return Ok(None);
+            };
+            let m = f.m;
+            let (fv, fa) = (f.coordinates(v), f.coordinates(a));
+            let (fv, fa) = (fv.get(..m).unwrap_or(&[]), fa.get(..m).unwrap_or(&[]));
+            let mut split = [[0.0; MAX_STREAM_AXES]; 3];
+            norm_split(l, fv, fa, &mut split).map_err(|_| {
+                // The peaks leave no room: name the start's first moving axis.
+                let (index, value) = v
+                    .iter()
+                    .enumerate()
+                    .find(|(_, x)| **x != 0.0)
+                    .map_or((0, 0.0), |(i, x)| (i, *x));
+                Error::OutOfDomainAt {
+                    field: Field::StartVelocity,
+                    index,
+                    value,
+                }
+            })?;
+            let [sv, sa, sj] = &split;
+            let axis = AxisLimits::new(
+                sv.get(..m).unwrap_or(&[]),
+                sa.get(..m).unwrap_or(&[]),
+                sj.get(..m).unwrap_or(&[]),
+            )?;
+            let target = Target::Velocity {
+                v2: zero.get(..m).unwrap_or(&[]),
+            };
+            let origin = zero.get(..m).unwrap_or(&[]);
+            let lim = MotionLimits::PerAxis(axis);
+            (
+                plan_motion(origin, fv, fa, &target, &lim, options)?,
+                Some(f),
+            )
+        }
+        StreamLimits::PerAxis {
+            v: lv,
+            a: la,
+            j: lj,
+            n: m,
+        } => {
+            let m = (*m).min(MAX_STREAM_AXES);
+            let axis = AxisLimits::new(
+                lv.get(..m).unwrap_or(&[]),
+                la.get(..m).unwrap_or(&[]),
+                lj.get(..m).unwrap_or(&[]),
+            )?;
+            let target = Target::Velocity {
+                v2: zero.get(..n).unwrap_or(&[]),
+            };
+            let lim = MotionLimits::PerAxis(axis);
+            (plan_motion(p0, v, a, &target, &lim, options)?, None)
+        }
+    };
+    Ok(Some(Lead {
+        motion,
+        frame,
+        p0: start,
+    }))
 }
 
 impl<B: StreamBuffers> Stream<B> {
@@ -176,11 +335,16 @@ impl<B: StreamBuffers> Stream<B> {
             }
         }
         let p0 = p0.get(..dim).unwrap_or(&[]);
-        let m = plan_stop_first(&self.limits, self.shape, p0, v, a)?;
-        let t_end = m.duration();
+        let Some(lead) = plan_stop_first(&self.limits, self.shape, p0, v, a)? else {
+            return Ok(());
+        };
+        let t_end = lead.duration();
+        let mut rest = [[0.0; MAX_STREAM_AXES]; 4];
+        let [rp, rv, ra, rj] = &mut rest;
+        lead.at(t_end, dim, rp, rv, ra, rj);
         let [w0, _] = self.buf.windows();
-        for (k, o) in w0.points.iter_mut().take(dim).enumerate() {
-            *o = m.axis_at(k, t_end).ok_or(Error::OutOfRange)?.p;
+        for (o, x) in w0.points.iter_mut().zip(rp.iter()).take(dim) {
+            *o = *x;
         }
         // The path's local time 0 is the stop's end: `k0·dt + offset = T`.
         let whole = libm::floor(t_end / self.period);
@@ -189,7 +353,7 @@ impl<B: StreamBuffers> Stream<B> {
         self.active.k0 = whole as u64;
         self.active.offset = offset;
         self.active.duration = 0.0;
-        self.lead = Some(m);
+        self.lead = Some(lead);
         Ok(())
     }
 
