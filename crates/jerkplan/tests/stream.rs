@@ -1009,3 +1009,65 @@ fn take_over_stops_first_where_the_line_rule_cannot_apply() {
         }
     }
 }
+
+/// The take-over's stop first under per-axis limits (design §11: the
+/// stream's own limits, per axis): every set-point keeps each axis within
+/// its limits, the first is the arm's state and the arm ends at rest.
+#[test]
+fn take_over_stops_first_under_per_axis_limits() {
+    let (vl, al, jl) = ([1.0, 0.8, 0.6], [5.0, 4.0, 3.0], [50.0, 40.0, 30.0]);
+    let lim = StreamLimits::per_axis(&vl, &al, &jl).unwrap();
+    let mut rng = Rng(0x0DDB_A11C_E5E1_F00D);
+    for shape in Shape::ALL {
+        for _ in 0..100 {
+            let v0: [f64; 3] = core::array::from_fn(|k| vl[k] * (1.8 * rng.uniform() - 0.9));
+            let a0: [f64; 3] = core::array::from_fn(|k| {
+                // Braking, or speeding up with room to stay inside.
+                let room = ((vl[k] - v0[k].abs()) * jl[k]).sqrt().min(0.9 * al[k]);
+                let x = room * rng.uniform();
+                if rng.uniform() < 0.5 {
+                    -x * v0[k].signum()
+                } else {
+                    x * v0[k].signum()
+                }
+            });
+            let case = format!("{shape:?} v {v0:?} a {a0:?}");
+            let mut s = Stream::new_moving(
+                ArrayBuffers::<3, 8>::new(),
+                lim,
+                DT,
+                shape,
+                0.05,
+                &[0.0; 3],
+                &v0,
+                &a0,
+            )
+            .unwrap();
+            let (mut p, mut v, mut a, mut j) = ([0.0; 3], [0.0; 3], [0.0; 3], [0.0; 3]);
+            let tol = 1.0 + LIMIT_RELATIVE;
+            let mut k = 0;
+            loop {
+                let sp = s.next(&mut p, &mut v, &mut a, &mut j);
+                if k == 0 {
+                    // Across (almost surely, at random): stopped first.
+                    assert_eq!(sp.piece, None, "{case}");
+                    assert_eq!(p, [0.0; 3], "{case}");
+                    for d in 0..3 {
+                        assert!((v[d] - v0[d]).abs() <= 1e-12, "{case}: {v:?}");
+                        assert!((a[d] - a0[d]).abs() <= 1e-9, "{case}: {a:?}");
+                    }
+                }
+                for d in 0..3 {
+                    assert!(v[d].abs() <= vl[d] * tol, "{case}: v {v:?} at {}", sp.t);
+                    assert!(a[d].abs() <= al[d] * tol, "{case}: a {a:?} at {}", sp.t);
+                    assert!(j[d].abs() <= jl[d] * tol, "{case}: j {j:?} at {}", sp.t);
+                }
+                if sp.status == Status::Done {
+                    break;
+                }
+                k += 1;
+            }
+            assert_eq!((v, a), ([0.0; 3], [0.0; 3]), "{case}");
+        }
+    }
+}
