@@ -197,11 +197,14 @@ pub unsafe extern "C" fn jp_stream_new(
 /// from there. Until a way point is pushed, the arm makes the quickest stop
 /// along the line of its velocity (of its acceleration if the velocity is
 /// zero); the end of that stop is the motion's first way point, which a
-/// push blends, passes or reverses at. Refused, besides `jp_stream_new`'s
-/// refusals: a NaN or infinite element (`JP_NOT_FINITE_AT`), an
-/// acceleration across the velocity (`JP_OUT_OF_DOMAIN_AT`, naming the
-/// first axis off the line), and a braking start whose stop would turn back
-/// on the line (`JP_INFEASIBLE`). All zeros: as `jp_stream_new`.
+/// push blends, passes or reverses at. Where that line rule cannot apply
+/// (an acceleration across the velocity, or a braking start whose stop
+/// would turn back on the line) the stream first brings the arm to rest
+/// with the synchronised quickest stop from (v, a) (no piece of the path:
+/// `JP_NO_PIECE`), and way points pushed meanwhile start from that rest
+/// point (design §11). Refused, besides `jp_stream_new`'s refusals: a NaN
+/// or infinite element (`JP_NOT_FINITE_AT`). All zeros: as
+/// `jp_stream_new`.
 ///
 /// # Safety
 /// As `jp_stream_new`; `start_velocity` and `start_acceleration` are NULL

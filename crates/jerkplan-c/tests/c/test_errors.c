@@ -972,7 +972,8 @@ static void stream_oriented_errors(void) {
  * (blended); the arm ends at rest at the pushed point within the limits. A
  * corner at the end of so short a stop (about 11 mm) has no room for its
  * blend: the arm stops there, and the push says so. An acceleration across
- * the velocity is refused, naming the axis. */
+ * the velocity is planned by stopping first (design §11): a push meanwhile
+ * goes from that rest point, and a stop during it keeps it. */
 static void stream_moving(void) {
   jp_path_limits lim = {0};
   jp_stream *s = NULL;
@@ -983,6 +984,9 @@ static void stream_moving(void) {
   jp_setpoint sp;
   int32_t outcome = -1;
   int limits_hold = 1, pieces_seen = 0;
+  int32_t state = -1;
+  size_t discarded = 0;
+  double left = 0.0;
   lim.kind = 0;
   lim.norm = (jp_limits){259.0, 890.0, 8900.0};
   CHECK_STATUS(jp_stream_new_moving(2, 8, &lim, 0.001, JP_SHAPE_SINE, 10.0, start, v0, a0, &s,
@@ -1008,10 +1012,38 @@ static void stream_moving(void) {
   CHECK(limits_hold && p[0] == 100.0 && p[1] == 100.0);
   jp_stream_free(s);
   s = NULL;
+  /* Across the velocity: the stream stops first (no piece of the path),
+   * then goes from that rest point to the way point pushed meanwhile. */
   CHECK_STATUS(jp_stream_new_moving(2, 8, &lim, 0.001, JP_SHAPE_SINE, 10.0, start, v0, across,
                                     &s, msg, sizeof msg),
-               JP_OUT_OF_DOMAIN_AT);
-  CHECK(s == NULL);
+               JP_OK);
+  CHECK(s != NULL);
+  CHECK(jp_stream_next(s, p, v, a, j, 2, &sp) == JP_OK);
+  CHECK(p[0] == 10.0 && p[1] == 10.0 && fabs(v[0] - 100.0) < 1e-9 && fabs(a[1] - 300.0) < 1e-6);
+  CHECK(sp.piece_kind == JP_NO_PIECE && sp.status == JP_MOTION_MOVING);
+  CHECK(jp_stream_time_to_end(s, &left) == JP_OK && left > 0.0);
+  CHECK_STATUS(push_2d(s, target, &outcome), JP_OK);
+  CHECK(outcome == JP_PUSH_FROM_REST);
+  limits_hold = 1;
+  run_stream(s, 100000, 0, p, &limits_hold, &pieces_seen);
+  CHECK(limits_hold && p[0] == 300.0 && p[1] == 10.0);
+  jp_stream_free(s);
+  s = NULL;
+  /* jp_stream_stop during that stop: already stopping, the push dropped. */
+  CHECK_STATUS(jp_stream_new_moving(2, 8, &lim, 0.001, JP_SHAPE_SINE, 10.0, start, v0, across,
+                                    &s, msg, sizeof msg),
+               JP_OK);
+  CHECK(jp_stream_next(s, p, v, a, j, 2, &sp) == JP_OK);
+  CHECK_STATUS(push_2d(s, target, &outcome), JP_OK);
+  CHECK(jp_stream_stop(s, &discarded) == JP_OK && discarded == 1);
+  CHECK(jp_stream_status(s, &state) == JP_OK && state == JP_MOTION_STOPPING);
+  limits_hold = 1;
+  run_stream(s, 100000, 0, p, &limits_hold, &pieces_seen);
+  CHECK(limits_hold && p[0] > 10.0 && p[1] > 10.0);
+  CHECK(jp_stream_next(s, p, v, a, j, 2, &sp) == JP_OK);
+  CHECK(v[0] == 0.0 && v[1] == 0.0 && a[0] == 0.0 && a[1] == 0.0);
+  jp_stream_free(s);
+  s = NULL;
   CHECK_STATUS(jp_stream_new_moving(2, 8, &lim, 0.001, JP_SHAPE_SINE, 10.0, start, NULL, a0, &s,
                                     msg, sizeof msg),
                JP_NULL_POINTER);
