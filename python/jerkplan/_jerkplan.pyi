@@ -353,7 +353,9 @@ class Stream:
 
         ``start_velocity`` / ``start_acceleration`` take over a moving arm: the
         first set-point is that state, and until a push the arm makes the quickest
-        stop along the line of its velocity (the acceleration must lie along it)."""
+        stop along the line of its velocity; with an acceleration across it (or a
+        braking stop that would turn back) it first stops with the synchronised
+        quickest stop, and pushes start from that rest point (design §11)."""
     def push(
         self,
         point: Sequence[float] | FloatArray,

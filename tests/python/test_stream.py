@@ -915,16 +915,54 @@ def test_take_over_a_moving_arm():
     assert sp.v.tolist() == [0.0] and abs(sp.a[0] - 1.0) < 1e-9
 
 
+def test_take_over_stops_first():
+    """Issue 8: the starts the line rule cannot take are planned by stopping
+    first (design §11): an acceleration across the velocity, and a braking
+    start whose stop along the line turns back. The first set-point is the
+    arm's state, no piece during the stop, a push meanwhile goes from its
+    rest point; stop() during it drops that push and rests at the same
+    point; the limits hold throughout."""
+    lim = jp.Limits(1.0, 5.0, 50.0)
+    for shape in ("sine", "smooth", "constant-jerk"):
+        for v0, a0 in (([0.5, 0.0], [0.0, 3.0]), ([0.01, 0.0], [-4.0, 0.0])):
+
+            def new(shape=shape, v0=v0, a0=a0):
+                return jp.Stream(
+                    lim,
+                    0.001,
+                    start=[0.0, 0.0],
+                    shape=shape,
+                    tightness=0.05,
+                    start_velocity=v0,
+                    start_acceleration=a0,
+                )
+
+            alone = new()
+            first = alone.next()
+            assert first.p.tolist() == [0.0, 0.0] and first.piece is None
+            assert np.abs(first.v - v0).max() < 1e-12 and np.abs(first.a - a0).max() < 1e-9
+            out = alone.take(100_000, until_done=True)
+            rest = out.p[-1]
+            assert out.v[-1].tolist() == [0.0, 0.0] and out.a[-1].tolist() == [0.0, 0.0]
+            assert np.linalg.norm(out.v, axis=1).max() <= lim.vmax * SLACK
+            assert np.linalg.norm(out.a, axis=1).max() <= lim.amax * SLACK
+            assert np.linalg.norm(out.j, axis=1).max() <= lim.jmax * SLACK
+            pushed = new()
+            pushed.next()
+            assert pushed.push([1.0, 1.0]) == "from-rest"
+            out = pushed.take(100_000, until_done=True)
+            assert out.p[-1].tolist() == [1.0, 1.0]
+            assert np.linalg.norm(out.v, axis=1).max() <= lim.vmax * SLACK
+            stopped = new()
+            stopped.next()
+            stopped.push([1.0, 1.0])
+            assert stopped.stop() == 1 and stopped.status == "stopping"
+            out = stopped.take(100_000, until_done=True)
+            assert (out.p[-1] == rest).all()
+
+
 def test_take_over_refusals():
     lim = jp.Limits(1.0, 5.0, 50.0)
-    with pytest.raises(ValueError):
-        # An acceleration across the velocity.
-        jp.Stream(
-            lim, 0.001, start=[0.0, 0.0], start_velocity=[0.5, 0.0], start_acceleration=[0.0, 1.0]
-        )
-    with pytest.raises(jp.InfeasibleError):
-        # Braking so hard at so low a speed that the stop turns back.
-        jp.Stream(lim, 0.001, start=[0.0], start_velocity=[0.01], start_acceleration=[-4.0])
     with pytest.raises(ValueError):
         jp.Stream(
             lim,

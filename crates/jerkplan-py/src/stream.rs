@@ -77,9 +77,12 @@ enum OwnedLimits {
 ///         motion until a push is the quickest stop along the line of the
 ///         velocity (of the acceleration if the velocity is zero); its end is
 ///         the first way point, which a push blends, passes or reverses at.
-///         The acceleration must lie along that line, and a braking start
-///         whose stop would turn back on the line is refused (``ValueError``,
-///         ``InfeasibleError``).
+///         Where that line rule cannot apply (an acceleration across the
+///         velocity, a braking start whose stop would turn back on the
+///         line) the stream first brings the arm to rest with the
+///         synchronised quickest stop from that state (``current_piece``
+///         is ``None`` during it), and way points pushed meanwhile start
+///         from that rest point (design §11).
 ///
 /// The storage is allocated here, once: no later call allocates in the core.
 ///
