@@ -224,18 +224,44 @@ impl<B: StreamBuffers> Stream<B> {
     /// segment, design §4). The end of that stop is the motion's first way
     /// point: a push blends it like any corner (re-planned from the next
     /// tick), passes it if the new way point lies straight ahead, or stops
-    /// there and comes back if it lies behind. The acceleration must lie
-    /// along that line (to [`crate::tolerance::COLLINEAR_TOLERANCE`] of its
-    /// size), as it always does in one dimension: an acceleration across
-    /// the velocity would curve the path, which straight lines and blends
-    /// cannot start with, and is refused ([`Error::OutOfDomainAt`] naming
-    /// the start acceleration and the first axis off the line). So is a
-    /// braking start whose speed runs out before its acceleration can be
-    /// brought to zero (about `a²/2jmax > |v|` for constant-jerk, twice that
-    /// for sine and smooth, whose ramps are slower): its quickest stop turns
-    /// back on the line, which a path's line cannot (`Error::Infeasible`,
-    /// the turning stop's reach against its end). Zero velocity and
+    /// there and comes back if it lies behind. That rule applies when the
+    /// acceleration lies along the line (to
+    /// [`crate::tolerance::COLLINEAR_TOLERANCE`] of its size), as it always
+    /// does in one dimension, and the stop does not turn back on it.
+    ///
+    /// Elsewhere — an acceleration across the velocity (a curve, which
+    /// lines and blends cannot start with), or a braking start whose speed
+    /// runs out before its acceleration does (about `a²/2jmax > |v|` for
+    /// constant-jerk) — the stream first brings the arm to rest with the
+    /// synchronised quickest stop from (v, a) ([`crate::motion::plan_motion`]
+    /// with a zero target velocity; design §11), played by [`Stream::next`]
+    /// before the path (no [`Stream::current_piece`] during it); the path
+    /// starts at rest where it ends, so pushes meanwhile are planned from
+    /// there, and [`Stream::stop`] during it keeps it. Under norm limits
+    /// that stop is planned in the frame of v and a with per-axis shares of
+    /// the norms (design §11); the one start refused is `|a| = amax`
+    /// exactly with an axis of that frame moving at zero acceleration
+    /// ([`Error::OutOfDomainAt`], the start acceleration). Zero velocity and
     /// acceleration: [`Stream::new`].
+    ///
+    /// ```
+    /// use jerkplan::stream::{ArrayBuffers, PushOutcome, Status, Stream, StreamLimits};
+    /// use jerkplan::{Limits, Shape};
+    /// let lim = StreamLimits::Norm(Limits::new(1.0, 5.0, 50.0).unwrap());
+    /// // Moving along x, accelerating along y: stops first.
+    /// let mut s = Stream::new_moving(
+    ///     ArrayBuffers::<2, 8>::new(), lim, 0.001, Shape::Sine, 0.05,
+    ///     &[0.0, 0.0], &[0.5, 0.0], &[0.0, 1.0],
+    /// ).unwrap();
+    /// let (mut p, mut v, mut a, mut j) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+    /// let first = s.next(&mut p, &mut v, &mut a, &mut j);
+    /// assert!(first.piece.is_none() && (a[1] - 1.0).abs() < 1e-9);
+    /// assert_eq!(s.push(&[1.0, 1.0], None, None), Ok(PushOutcome::FromRest));
+    /// while s.next(&mut p, &mut v, &mut a, &mut j).status != Status::Done {}
+    /// assert_eq!(p, [1.0, 1.0]);
+    /// ```
+    ///
+    /// On the line:
     ///
     /// ```
     /// use jerkplan::stream::{ArrayBuffers, Status, Stream, StreamLimits};

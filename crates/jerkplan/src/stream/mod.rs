@@ -29,7 +29,8 @@
 //! The files are the steps of a re-plan: `config` (limits, buffers, the
 //! stream's construction), `restart` (where a re-plan starts, on the path
 //! being executed), `window` (the re-planned window of way points, for a
-//! push) and `stop` (the stop along the path).
+//! push), `stop` (the stop along the path) and `takeover` (a take-over's
+//! stop first, design §11).
 
 mod config;
 mod restart;
