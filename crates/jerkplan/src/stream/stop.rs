@@ -245,7 +245,10 @@ impl<B: StreamBuffers> Stream<B> {
     /// The take-over's first motion ([`Stream::new_moving`]): the quickest
     /// stop along the line of `v` (of `a` if `v` is zero) from the arm's
     /// speed and acceleration along it, planned as a path of two way
-    /// points from `start` (window 0) to the stop's end.
+    /// points from `start` (window 0) to the stop's end; where that line
+    /// rule cannot apply (an acceleration across the line, a stop that
+    /// turns back on it), the stop first ([`Stream::take_over_by_stopping`],
+    /// design §11).
     pub(super) fn take_over(&mut self, v: &[f64], a: &[f64]) -> Result<(), Error> {
         let dim = self.buf.dim();
         let shape = self.shape;
