@@ -665,7 +665,7 @@ fn push_outcomes_say_whether_the_arm_stops() {
 /// The first set-point is the arm's state; every set-point keeps the limits
 /// and continuity (from the arm's state on); the arm ends at rest at the
 /// pushed point, or, without a push, at the end of the stop.
-fn take_over_case<const D: usize>(rng: &mut Rng, shape: Shape) -> bool {
+fn take_over_case<const D: usize>(rng: &mut Rng, shape: Shape) -> [usize; 3] {
     let lim = Limits::new(1.0, 5.0, 50.0).unwrap();
     let mut u = [0.0; D];
     u.iter_mut().for_each(|x| *x = 2.0 * rng.uniform() - 1.0);
@@ -690,7 +690,21 @@ fn take_over_case<const D: usize>(rng: &mut Rng, shape: Shape) -> bool {
     }
     let p0: Vec<f64> = (0..D).map(|_| 2.0 * rng.uniform() - 1.0).collect();
     let v0: Vec<f64> = u.iter().map(|x| speed * x).collect();
-    let a0: Vec<f64> = u.iter().map(|x| accel * x).collect();
+    let mut a0: Vec<f64> = u.iter().map(|x| accel * x).collect();
+    // Half of the multi-axis cases add an acceleration across the line
+    // (the stop-first rule, design §11), |a| kept within 4.5.
+    let across = D > 1 && rng.uniform() < 0.5;
+    if across {
+        let mut w: Vec<f64> = (0..D).map(|_| 2.0 * rng.uniform() - 1.0).collect();
+        let along = w.iter().zip(&u).map(|(a, b)| a * b).sum::<f64>();
+        w.iter_mut().zip(&u).for_each(|(x, uk)| *x -= along * uk);
+        let m = norm(&w);
+        let room = (4.5f64 * 4.5 - accel * accel).max(0.0).sqrt();
+        let size = room * rng.uniform();
+        a0.iter_mut()
+            .zip(&w)
+            .for_each(|(x, wk)| *x += size * wk / m);
+    }
     let push_at = (rng.uniform() < 0.8).then(|| (rng.uniform() * 400.0) as u64);
     let target: Vec<f64> = (0..D).map(|_| 2.0 * rng.uniform() - 1.0).collect();
     let case = format!("{shape:?} {D}-D p {p0:?} v {v0:?} a {a0:?} push at {push_at:?}");
@@ -706,15 +720,14 @@ fn take_over_case<const D: usize>(rng: &mut Rng, shape: Shape) -> bool {
     );
     let mut s = match taken {
         Ok(s) => s,
-        // Refused only where the stop must turn back on the line: braking
-        // (a against v) harder than the speed left allows.
-        Err(Error::Infeasible { .. }) if speed * accel < 0.0 => return false,
         Err(e) => panic!("{case}: {e:?}"),
     };
     let mut check = Checker::new(lim);
     check.prev = Some([p0.clone(), v0.clone(), a0.clone()]);
     let (mut p, mut v, mut a, mut j) = ([0.0; D], [0.0; D], [0.0; D], [0.0; D]);
     let mut pushed = false;
+    // [on the line, stopped first across, stopped first on the line]
+    let mut kind = [0; 3];
     for k in 0..100_000u64 {
         if push_at == Some(k) {
             pushed = s.push(&target, None, None).is_ok();
@@ -722,6 +735,9 @@ fn take_over_case<const D: usize>(rng: &mut Rng, shape: Shape) -> bool {
         }
         let sp = s.next(&mut p, &mut v, &mut a, &mut j);
         if k == 0 {
+            // The stop first is no piece of the path (design §11).
+            let first = sp.piece.is_none() && sp.status != Status::Done;
+            kind[usize::from(first) * (1 + usize::from(!across))] = 1;
             let gap = |x: &[f64], y: &[f64]| {
                 norm(&x.iter().zip(y).map(|(a, b)| a - b).collect::<Vec<_>>())
             };
@@ -741,26 +757,35 @@ fn take_over_case<const D: usize>(rng: &mut Rng, shape: Shape) -> bool {
     if pushed {
         assert_eq!(p.to_vec(), target, "{case}");
     }
-    true
+    kind
 }
 
 #[test]
 fn a_stream_takes_over_a_moving_arm() {
     let mut rng = Rng(0x7A4E_0F3D_91C2_5B68);
     for shape in Shape::ALL {
-        let mut refused = 0;
+        let mut kinds = [0; 3];
         for _ in 0..300 {
-            refused += usize::from(!take_over_case::<1>(&mut rng, shape));
-            refused += usize::from(!take_over_case::<2>(&mut rng, shape));
-            refused += usize::from(!take_over_case::<3>(&mut rng, shape));
+            for k in [
+                take_over_case::<1>(&mut rng, shape),
+                take_over_case::<2>(&mut rng, shape),
+                take_over_case::<3>(&mut rng, shape),
+            ] {
+                kinds.iter_mut().zip(k).for_each(|(s, x)| *s += x);
+            }
         }
-        println!("{shape:?}: {refused} of 900 take-overs refused (a stop that turns back)");
-        assert!(refused < 900 / 4, "{shape:?}: {refused} refused");
+        let [line, across, back] = kinds;
+        println!(
+            "{shape:?}: 900 take-overs planned, none refused: {line} on the line (or at rest), \
+             {across} stopped first (acceleration across), {back} stopped first (turning back)"
+        );
+        // Both classes the line rule refused before are exercised.
+        assert!(across > 0 && back > 0, "{shape:?}: {kinds:?}");
     }
 }
 
 /// The take-over's rule at its edges: an acceleration across the velocity
-/// is refused, naming the first axis off the line; at rest it is
+/// is planned (stopping first); at rest it is
 /// `Stream::new`; a way point straight ahead beyond the stop is reached
 /// without stopping (the stop's end is passed, `blended`).
 #[test]
@@ -778,18 +803,9 @@ fn take_over_rule() {
             &a,
         )
     };
+    // Across the velocity: planned, by stopping first (design §11).
     let across = moving([0.5, 0.0], [0.0, 1.0]);
-    assert!(
-        matches!(
-            across,
-            Err(Error::OutOfDomainAt {
-                index: 1,
-                value: 1.0,
-                ..
-            })
-        ),
-        "{across:?}"
-    );
+    assert!(across.is_ok(), "{across:?}");
     let mut rest = moving([0.0; 2], [0.0; 2]).unwrap();
     assert_eq!((rest.status(), rest.queued()), (Status::Done, 0));
     assert_eq!(
@@ -885,4 +901,173 @@ fn smooth_stays_jerk_continuous_across_pushes_from_a_tick() {
     }
     println!("smooth: {checked} pushes while moving, largest jerk step {worst:e}");
     assert!(checked >= 100, "{checked}");
+}
+
+/// Issue 8, the take-over's stop first (design §11), for the two starts the
+/// line rule cannot take (an acceleration across the velocity; a braking
+/// start whose stop along the line turns back), every shape: the first
+/// set-point is the arm's state; during the stop `status` is moving,
+/// `current_piece` is none and `time_to_end` counts down to its end; a
+/// push meanwhile is planned from its rest point (`from-rest`, reached
+/// exactly); `stop()` during it returns the way points it drops, the
+/// status is stopping, pushes are refused, and the arm rests exactly where
+/// the un-pushed stream does.
+#[test]
+fn take_over_stops_first_where_the_line_rule_cannot_apply() {
+    let lim = Limits::new(1.0, 5.0, 50.0).unwrap();
+    let starts = [
+        ([0.5, 0.0], [0.0, 3.0]),
+        ([0.6, 0.3], [2.0, -3.0]),
+        ([0.05, 0.0], [-4.5, 0.0]),
+        ([0.0, -0.02], [0.0, 4.0]),
+    ];
+    for shape in Shape::ALL {
+        for (v0, a0) in starts {
+            let case = format!("{shape:?} v {v0:?} a {a0:?}");
+            let new = || {
+                Stream::new_moving(
+                    ArrayBuffers::<2, 8>::new(),
+                    StreamLimits::Norm(lim),
+                    DT,
+                    shape,
+                    0.05,
+                    &[0.1, 0.2],
+                    &v0,
+                    &a0,
+                )
+                .unwrap()
+            };
+            let (mut p, mut v, mut a, mut j) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+            // Alone: to rest at the stop's end.
+            let mut alone = new();
+            let total = alone.time_to_end();
+            assert!(total > 0.0 && alone.status() == Status::Moving, "{case}");
+            let mut check = Checker::new(lim);
+            check.prev = Some([vec![0.1, 0.2], v0.to_vec(), a0.to_vec()]);
+            let mut k = 0u64;
+            loop {
+                let left = alone.time_to_end();
+                assert!(
+                    (left - (total - k as f64 * DT).max(0.0)).abs() <= 1e-9,
+                    "{case}: time_to_end {left} at tick {k}"
+                );
+                let sp = alone.next(&mut p, &mut v, &mut a, &mut j);
+                if k == 0 {
+                    assert_eq!(p, [0.1, 0.2], "{case}");
+                    assert!(
+                        norm(&[v[0] - v0[0], v[1] - v0[1]]) <= 1e-12,
+                        "{case}: {v:?}"
+                    );
+                    assert!(norm(&[a[0] - a0[0], a[1] - a0[1]]) <= 1e-9, "{case}: {a:?}");
+                } else {
+                    check.check(&p, &v, &a, &j, sp.t);
+                }
+                if sp.status == Status::Done {
+                    break;
+                }
+                assert_eq!((sp.status, sp.piece), (Status::Moving, None), "{case}");
+                k += 1;
+            }
+            assert_eq!((v, a), ([0.0; 2], [0.0; 2]), "{case}");
+            let rest = p;
+            // A push during the stop: from its rest point, to the pushed one.
+            let mut pushed = new();
+            pushed.next(&mut p, &mut v, &mut a, &mut j);
+            assert_eq!(
+                pushed.push(&[1.0, 1.0], None, None),
+                Ok(PushOutcome::FromRest),
+                "{case}"
+            );
+            assert_eq!(pushed.queued(), 1, "{case}");
+            assert!(pushed.time_to_end() > total, "{case}");
+            let mut check = Checker::new(lim);
+            let mut slowest_at_rest = f64::INFINITY;
+            while pushed.next(&mut p, &mut v, &mut a, &mut j).status != Status::Done {
+                check.check(&p, &v, &a, &j, pushed.time());
+                if norm(&[p[0] - rest[0], p[1] - rest[1]]) <= 1e-6 {
+                    slowest_at_rest = slowest_at_rest.min(norm(&v));
+                }
+            }
+            assert_eq!(p, [1.0, 1.0], "{case}");
+            // Through the rest point at rest (within one tick from rest).
+            let at_rest = lim.max_jerk() * DT * DT;
+            assert!(slowest_at_rest <= at_rest, "{case}: {slowest_at_rest}");
+            // stop() during the stop: already stopping; the push is dropped.
+            let mut stopped = new();
+            stopped.next(&mut p, &mut v, &mut a, &mut j);
+            stopped.push(&[1.0, 1.0], None, None).unwrap();
+            assert_eq!(stopped.stop(), Ok(1), "{case}");
+            assert_eq!(stopped.status(), Status::Stopping, "{case}");
+            assert_eq!(stopped.stop(), Ok(0), "{case}");
+            assert_eq!(stopped.push(&[1.0, 1.0], None, None), Err(Error::Stopping));
+            while stopped.next(&mut p, &mut v, &mut a, &mut j).status != Status::Done {}
+            assert_eq!((p, v, a), (rest, [0.0; 2], [0.0; 2]), "{case}");
+            assert_eq!(
+                stopped.push(&[1.0, 1.0], None, None),
+                Ok(PushOutcome::FromRest)
+            );
+        }
+    }
+}
+
+/// The take-over's stop first under per-axis limits (design §11: the
+/// stream's own limits, per axis): every set-point keeps each axis within
+/// its limits, the first is the arm's state and the arm ends at rest.
+#[test]
+fn take_over_stops_first_under_per_axis_limits() {
+    let (vl, al, jl) = ([1.0, 0.8, 0.6], [5.0, 4.0, 3.0], [50.0, 40.0, 30.0]);
+    let lim = StreamLimits::per_axis(&vl, &al, &jl).unwrap();
+    let mut rng = Rng(0x0DDB_A11C_E5E1_F00D);
+    for shape in Shape::ALL {
+        for _ in 0..100 {
+            let v0: [f64; 3] = core::array::from_fn(|k| vl[k] * (1.8 * rng.uniform() - 0.9));
+            let a0: [f64; 3] = core::array::from_fn(|k| {
+                // Braking, or speeding up with room to stay inside.
+                let room = ((vl[k] - v0[k].abs()) * jl[k]).sqrt().min(0.9 * al[k]);
+                let x = room * rng.uniform();
+                if rng.uniform() < 0.5 {
+                    -x * v0[k].signum()
+                } else {
+                    x * v0[k].signum()
+                }
+            });
+            let case = format!("{shape:?} v {v0:?} a {a0:?}");
+            let mut s = Stream::new_moving(
+                ArrayBuffers::<3, 8>::new(),
+                lim,
+                DT,
+                shape,
+                0.05,
+                &[0.0; 3],
+                &v0,
+                &a0,
+            )
+            .unwrap();
+            let (mut p, mut v, mut a, mut j) = ([0.0; 3], [0.0; 3], [0.0; 3], [0.0; 3]);
+            let tol = 1.0 + LIMIT_RELATIVE;
+            let mut k = 0;
+            loop {
+                let sp = s.next(&mut p, &mut v, &mut a, &mut j);
+                if k == 0 {
+                    // Across (almost surely, at random): stopped first.
+                    assert_eq!(sp.piece, None, "{case}");
+                    assert_eq!(p, [0.0; 3], "{case}");
+                    for d in 0..3 {
+                        assert!((v[d] - v0[d]).abs() <= 1e-12, "{case}: {v:?}");
+                        assert!((a[d] - a0[d]).abs() <= 1e-9, "{case}: {a:?}");
+                    }
+                }
+                for d in 0..3 {
+                    assert!(v[d].abs() <= vl[d] * tol, "{case}: v {v:?} at {}", sp.t);
+                    assert!(a[d].abs() <= al[d] * tol, "{case}: a {a:?} at {}", sp.t);
+                    assert!(j[d].abs() <= jl[d] * tol, "{case}: j {j:?} at {}", sp.t);
+                }
+                if sp.status == Status::Done {
+                    break;
+                }
+                k += 1;
+            }
+            assert_eq!((v, a), ([0.0; 3], [0.0; 3]), "{case}");
+        }
+    }
 }
