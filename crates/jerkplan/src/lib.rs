@@ -61,6 +61,7 @@ pub mod segment;
 pub mod shape;
 pub mod storage;
 pub mod stream;
+pub mod through;
 pub mod timed;
 pub mod tolerance;
 pub mod velocity;
