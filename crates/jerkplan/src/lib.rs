@@ -21,7 +21,9 @@
 //! online, [`stream`] (way points pushed while the arm moves, set-points at
 //! a fixed period), working in [`storage`] whose owner is a type parameter
 //! (fixed arrays, the caller's slices, or the heap with the `alloc`
-//! feature). Tolerances are named in [`tolerance`].
+//! feature). Tolerances are named in [`tolerance`]. In joint space, [`motion`]
+//! moves many axes synchronised (design §10) and [`through`] hits every way
+//! point exactly with a sequence of such motions (design §11).
 //!
 //! `no_std`, no heap allocation (the `alloc` feature, implied by the default
 //! `std`, only adds heap-owned storage for the bindings), no `unsafe`, and no

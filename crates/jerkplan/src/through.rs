@@ -477,6 +477,46 @@ fn search_axes(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece]) {
     }
 }
 
+impl<'a> Through<'a> {
+    /// The view of a path [`plan_through`] planned into `pieces` from
+    /// `points` and `dim` (a binding that owns the storage keeps those and
+    /// looks at them again). Checks the lengths only: pieces from another
+    /// plan give that plan's motions.
+    ///
+    /// ```
+    /// use jerkplan::motion::MotionLimits;
+    /// use jerkplan::through::{plan_through, Through, ThroughPiece};
+    /// use jerkplan::{Limits, Shape};
+    /// let lim = MotionLimits::Same(Limits::new(1.0, 2.0, 10.0).unwrap());
+    /// let pts = [0.0, 1.0, 3.0];
+    /// let mut storage = [ThroughPiece::default(); 2];
+    /// let t = plan_through(&pts, 1, &lim, Shape::Sine, &mut storage).unwrap().duration();
+    /// assert_eq!(Through::from_planned(&pts, 1, &storage).unwrap().duration(), t);
+    /// ```
+    pub fn from_planned(
+        points: &'a [f64],
+        dim: usize,
+        pieces: &'a [ThroughPiece],
+    ) -> Result<Through<'a>, Error> {
+        let n = check(points, dim, pieces.len())?;
+        let pieces = pieces.get(..n - 1).unwrap_or(&[]);
+        if pieces.iter().any(|p| p.motion.is_none()) {
+            return Err(Error::WrongLength {
+                field: Field::Storage,
+                expected: n - 1,
+                actual: pieces.iter().filter(|p| p.motion.is_some()).count(),
+            });
+        }
+        let duration = pieces.last().map_or(0.0, |p| p.start + p.duration());
+        Ok(Through {
+            points,
+            dim,
+            pieces,
+            duration,
+        })
+    }
+}
+
 impl Through<'_> {
     /// Total duration in seconds.
     pub fn duration(&self) -> f64 {
