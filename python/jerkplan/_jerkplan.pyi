@@ -1,7 +1,7 @@
 """Type stubs of the native module ``jerkplan._jerkplan`` (Rust, PyO3)."""
 
 from collections.abc import Sequence
-from typing import Any, Literal, final
+from typing import Any, Literal, final, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -44,6 +44,7 @@ MAX_SAMPLE_VALUES: int
 
 def max_samples(dim: int, oriented: bool = False) -> int:
     """The most samples one ``sample``/``take`` call returns for ``dim`` axes."""
+
 MAX_CONTROL_POINTS: int
 LIMIT_RELATIVE: float
 __version__: str
@@ -264,6 +265,35 @@ class Path:
     def __reduce__(self) -> tuple[Any, tuple[Any, ...]]:
         """Pickles the request; unpickling re-plans it (bit-identical, no warning)."""
 
+@final
+class ThroughPath:
+    """A path through every way point exactly (design §11), from
+    ``plan_path(points, limits, through=True)``: one time-synchronised
+    motion per pair of way points, at rest at both ends."""
+
+    @property
+    def duration(self) -> float: ...
+    @property
+    def stop_duration(self) -> float:
+        """The duration stopping at every way point takes (never exceeded)."""
+    @property
+    def dim(self) -> int: ...
+    @property
+    def shape(self) -> ShapeName: ...
+    @property
+    def waypoint_times(self) -> FloatArray:
+        """When the path is at each way point, shape ``(n,)``."""
+    @property
+    def waypoint_velocities(self) -> FloatArray:
+        """The velocity at each way point, shape ``(n, dim)``."""
+    def at(self, t: float) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+        """``(p, v, a, j)``, each shape ``(dim,)``; clamped outside ``[0, duration]``."""
+    def sample(self, period: float) -> Samples:
+        """``t`` shape ``(n,)``; ``p, v, a, j`` shape ``(n, dim)``."""
+    def sample_count(self, period: float) -> int: ...
+    def __len__(self) -> int: ...
+
+@overload
 def plan_path(
     points: ArrayLike,
     limits: Limits | AxisLimits,
@@ -272,6 +302,8 @@ def plan_path(
     shape: ShapeName | str = "sine",
     orientations: ArrayLike | None = None,
     angular_limits: Limits | None = None,
+    *,
+    through: Literal[False] = False,
 ) -> Path:
     """Plans a path through ``points`` (shape ``(n, d)``; a 1-D sequence is ``n`` points in 1-D).
 
@@ -282,6 +314,22 @@ def plan_path(
     way points are merged (with a ``JerkplanWarning``); all equal: a path at
     rest of duration 0.
     """
+
+@overload
+def plan_path(
+    points: ArrayLike,
+    limits: Limits | AxisLimits,
+    tightness: None = None,
+    speeds: None = None,
+    shape: ShapeName | str = "sine",
+    orientations: None = None,
+    angular_limits: None = None,
+    *,
+    through: Literal[True],
+) -> ThroughPath:
+    """Through every way point exactly, free between them (joint space,
+    per-axis limits; a ``Limits`` applies to every axis): a
+    :class:`ThroughPath`, never slower than stopping at each way point."""
 
 MAX_STREAM_AXES: int
 MAX_STREAM_CAPACITY: int

@@ -17,6 +17,7 @@ mod path;
 mod samples;
 mod segment;
 mod stream;
+mod through;
 
 use pyo3::prelude::*;
 

@@ -842,9 +842,17 @@ impl PathPiece {
 ///         from rest to rest; the translation waits for a longer rotation.
 ///     angular_limits: a :class:`Limits` in radians, required with (and
 ///         only with) ``orientations``.
+///     through: keyword-only; ``True`` plans through every way point
+///         exactly, free between them (joint space, design §11): one
+///         time-synchronised motion per pair of way points, through each
+///         interior one at a velocity chosen for time, never slower than
+///         stopping at each. ``limits`` are then per axis (a
+///         :class:`Limits` puts every axis under the same ones); no
+///         ``tightness``, ``speeds`` or ``orientations``; repeated way
+///         points are passed at rest, not merged.
 ///
 /// Returns:
-///     A :class:`Path`.
+///     A :class:`Path`, or with ``through=True`` a :class:`ThroughPath`.
 ///
 /// Raises:
 ///     ValueError: any bad input; the message names the argument and, for
@@ -874,8 +882,8 @@ impl PathPiece {
 /// (0.0, [1], 'all 2 way points are equal: the path sta')
 #[pyfunction]
 #[pyo3(
-    signature = (points, limits, tightness = None, speeds = None, shape = "sine", orientations = None, angular_limits = None),
-    text_signature = "(points, limits, tightness=0.0, speeds=None, shape=\"sine\", orientations=None, angular_limits=None)"
+    signature = (points, limits, tightness = None, speeds = None, shape = "sine", orientations = None, angular_limits = None, *, through = false),
+    text_signature = "(points, limits, tightness=0.0, speeds=None, shape=\"sine\", orientations=None, angular_limits=None, *, through=False)"
 )]
 #[allow(clippy::too_many_arguments)]
 pub fn plan_path(
@@ -887,7 +895,8 @@ pub fn plan_path(
     shape: &str,
     orientations: Option<&Bound<'_, PyAny>>,
     angular_limits: Option<&Bound<'_, PyAny>>,
-) -> PyResult<Path> {
+    through: bool,
+) -> PyResult<Py<PyAny>> {
     let (pts, n, dim) = matrix(
         py,
         points,
@@ -902,6 +911,24 @@ pub fn plan_path(
             "points",
             format!("points must have at least one coordinate per way point, got shape ({n}, 0)"),
         ));
+    }
+    if through {
+        let given = [
+            ("tightness", tightness),
+            ("speeds", speeds),
+            ("orientations", orientations),
+            ("angular_limits", angular_limits),
+        ];
+        if let Some((name, _)) = given.iter().find(|(_, x)| x.is_some_and(|x| !x.is_none())) {
+            return Err(errors::value_error(
+                py,
+                name,
+                format!("{name} is not used with through=True (every way point is hit exactly)"),
+            ));
+        }
+        let shape = parse_shape(py, shape)?;
+        let path = crate::through::plan(py, pts, dim, limits, shape)?;
+        return Ok(Py::new(py, path)?.into_any());
     }
     let owned = if let Ok(l) = limits.cast::<Limits>() {
         OwnedLimits::Norm(l.get().inner)
@@ -973,7 +1000,7 @@ pub fn plan_path(
         shape,
         orientation,
     };
-    plan_request(py, request, true)
+    Ok(Py::new(py, plan_request(py, request, true)?)?.into_any())
 }
 
 /// What `plan_path` was given, parsed (not yet merged): a `Path` keeps it,
@@ -1273,6 +1300,7 @@ fn _restore_path(
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<AxisLimits>()?;
     m.add_class::<Path>()?;
+    crate::through::register(m)?;
     m.add_class::<PathPiece>()?;
     m.add_function(pyo3::wrap_pyfunction!(plan_path, m)?)?;
     m.add_function(pyo3::wrap_pyfunction!(_restore_path, m)?)?;
