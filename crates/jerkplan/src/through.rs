@@ -35,8 +35,17 @@ pub const THROUGH_SEARCH_STEPS: [f64; 4] = [0.5, 0.25, 0.125, 0.0625];
 /// limit, one round each (design §11): in round `r` every interior way
 /// point tries each axis's velocity `± step[r]·vmax_k` (clamped to the
 /// limit; it may change sign: an axis may pass its way point moving on and
-/// come back). Four rounds, halving.
-pub const THROUGH_AXIS_STEPS: [f64; 4] = [0.25, 0.125, 0.0625, 0.03125];
+/// come back). Eight rounds, halving, down to 1/512 of the limit.
+pub const THROUGH_AXIS_STEPS: [f64; 8] = [
+    0.25,
+    0.125,
+    0.0625,
+    0.031_25,
+    0.015_625,
+    0.007_812_5,
+    0.003_906_25,
+    0.001_953_125,
+];
 
 /// Storage for one segment of a through path: its motion, when it starts,
 /// its rest-to-rest duration and the velocity at its end way point.
@@ -101,7 +110,7 @@ pub struct Through<'a> {
 ///
 /// Never slower than stopping at every way point: that plan is computed
 /// first and every later choice is kept only if it is faster. Bounded work:
-/// at most `5·s + 16·(s − 1)·(1 + dim)` motions for `s` segments
+/// at most `5·s + 16·(s − 1) + 32·(s − 1)·dim` motions for `s` segments
 /// ([`THROUGH_START_SCALES`], [`THROUGH_SEARCH_STEPS`],
 /// [`THROUGH_AXIS_STEPS`]).
 ///

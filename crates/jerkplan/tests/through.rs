@@ -23,7 +23,7 @@ const THESIS_OPTIMUM_AXIS: f64 = 1.7680;
 /// The same under Euclidean-norm limits.
 const THESIS_OPTIMUM_NORM: f64 = 1.8436;
 /// The regression bounds on the §5.2 ratios (measured: see the README).
-const THESIS_RATIO_BOUND_AXIS: f64 = 1.12;
+const THESIS_RATIO_BOUND_AXIS: f64 = 1.11;
 const THESIS_RATIO_BOUND_NORM: f64 = 1.30;
 
 /// Seeded random paths of 5 way points in [-1, 1]^d, d = 2..7, per-axis
@@ -83,7 +83,7 @@ const RANDOM: [(&[f64], f64); 6] = [
 ];
 const RANDOM_LIMITS: (f64, f64, f64) = (1.0, 2.0, 10.0);
 /// The regression bound on the random paths' ratios (measured: README).
-const RANDOM_RATIO_BOUND: f64 = 1.16;
+const RANDOM_RATIO_BOUND: f64 = 1.15;
 
 /// Relative slack on a limit in the sampled checks (the core's
 /// `LIMIT_RELATIVE`).
