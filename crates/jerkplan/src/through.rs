@@ -297,9 +297,10 @@ impl Planner<'_, '_> {
             return;
         }
         for (k, vk) in v.iter_mut().enumerate().take(self.dim) {
-            // The product may round a hair above the limit: clamp.
+            // The product may round a hair above the limit: clamp (by
+            // max/min, which never panic, unlike `f64::clamp` on NaN).
             let cap = self.usable_velocity(k);
-            *vk = (*vk * largest * s).clamp(-cap, cap);
+            *vk = (*vk * largest * s).max(-cap).min(cap);
         }
     }
 
@@ -451,7 +452,7 @@ fn search_speeds(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece]) {
                 for (t, f) in tries.iter_mut().zip([1.0 + step, 1.0 - step]) {
                     for (k, (tk, ck)) in t.iter_mut().zip(&cur).enumerate().take(plan.dim) {
                         let cap = plan.usable_velocity(k);
-                        *tk = (ck * f).clamp(-cap, cap);
+                        *tk = (ck * f).max(-cap).min(cap);
                     }
                 }
             }
@@ -474,7 +475,7 @@ fn search_axes(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece]) {
                 for sign in [1.0, -1.0] {
                     let mut t = velocity_at(pieces, i);
                     if let Some(tk) = t.get_mut(k) {
-                        *tk = (*tk + sign * step * cap).clamp(-cap, cap);
+                        *tk = (*tk + sign * step * cap).max(-cap).min(cap);
                     }
                     if try_velocity(plan, pieces, i, &t) {
                         // Kept: the other direction would undo it.

@@ -270,3 +270,85 @@ fn straight_and_degenerate_inputs() {
     assert!(plan_through(&[0.0; 5], 1, &lim, Shape::Sine, &mut storage).is_err());
     assert!(plan_through(&[0.0; 4], 0, &lim, Shape::Sine, &mut storage).is_err());
 }
+
+#[test]
+fn garbage_never_panics_nor_yields_non_finite() {
+    // Special values and ordinary ones, in way points and limits.
+    const VALUES: [f64; 14] = [
+        f64::NAN,
+        f64::INFINITY,
+        0.0,
+        -0.0,
+        5e-324,
+        1e-300,
+        1e300,
+        -1e300,
+        f64::MAX,
+        1.0,
+        -1.0,
+        1e-3,
+        1e3,
+        0.5,
+    ];
+    let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+    let mut next = move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        state
+    };
+    let (mut planned, mut refused) = (0, 0);
+    for case in 0..2000 {
+        let d = 1 + (next() % 4) as usize;
+        let n = 2 + (next() % 4) as usize;
+        let mut pick = |ordinary: bool| {
+            let r = next();
+            if ordinary || r % 4 != 0 {
+                (r >> 11) as f64 / (1u64 << 53) as f64 * 4.0 - 2.0
+            } else {
+                VALUES[(r >> 3) as usize % VALUES.len()]
+            }
+        };
+        let clean = case % 2 == 0;
+        let points: Vec<f64> = (0..n * d).map(|_| pick(clean)).collect();
+        let lim: Vec<f64> = (0..3 * d).map(|_| pick(clean).abs() + 0.1).collect();
+        let Ok(axes) = AxisLimits::new(&lim[..d], &lim[d..2 * d], &lim[2 * d..]) else {
+            refused += 1;
+            continue;
+        };
+        let mut storage = vec![ThroughPiece::default(); n - 1];
+        let shape = Shape::ALL[case % 3];
+        match plan_through(
+            &points,
+            d,
+            &MotionLimits::PerAxis(axes),
+            shape,
+            &mut storage,
+        ) {
+            Ok(path) => {
+                planned += 1;
+                assert!(path.duration().is_finite() && path.duration() <= path.stop_duration());
+                let (mut p, mut v, mut a, mut j) =
+                    (vec![0.0; d], vec![0.0; d], vec![0.0; d], vec![0.0; d]);
+                for k in 0..=16 {
+                    path.at(
+                        path.duration() * k as f64 / 16.0,
+                        &mut p,
+                        &mut v,
+                        &mut a,
+                        &mut j,
+                    );
+                    assert!(p
+                        .iter()
+                        .chain(&v)
+                        .chain(&a)
+                        .chain(&j)
+                        .all(|x| x.is_finite()));
+                }
+            }
+            Err(_) => refused += 1,
+        }
+    }
+    println!("garbage: {planned} planned, {refused} refused");
+    assert!(planned > 800, "{planned} planned");
+}
