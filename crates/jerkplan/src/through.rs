@@ -47,6 +47,10 @@ pub const THROUGH_AXIS_STEPS: [f64; 8] = [
     0.001_953_125,
 ];
 
+/// How many times the speed and per-axis searches run, one after the other
+/// (design §11); a cycle that does not shorten the path ends them.
+pub const THROUGH_CYCLES: usize = 4;
+
 /// Storage for one segment of a through path: its motion, when it starts,
 /// its rest-to-rest duration and the velocity at its end way point.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -110,9 +114,9 @@ pub struct Through<'a> {
 ///
 /// Never slower than stopping at every way point: that plan is computed
 /// first and every later choice is kept only if it is faster. Bounded work:
-/// at most `5·s + 16·(s − 1) + 32·(s − 1)·dim` motions for `s` segments
-/// ([`THROUGH_START_SCALES`], [`THROUGH_SEARCH_STEPS`],
-/// [`THROUGH_AXIS_STEPS`]).
+/// at most `5·s + 4·(16·(s − 1) + 32·(s − 1)·dim)` motions for `s`
+/// segments ([`THROUGH_START_SCALES`], [`THROUGH_SEARCH_STEPS`],
+/// [`THROUGH_AXIS_STEPS`], [`THROUGH_CYCLES`]).
 ///
 /// Errors: a `dim` of 0 or above [`MAX_AXES`] ([`Error::OutOfDomainAt`] /
 /// [`Error::WrongLength`] on the dimension), way points not a whole number
@@ -162,8 +166,17 @@ pub fn plan_through<'a>(
     }
     if segments >= 2 {
         start_scales(&plan, pieces);
-        search_speeds(&plan, pieces);
-        search_axes(&plan, pieces);
+        // The searches again while a cycle still shortens the path: a
+        // changed neighbour moves a way point's best velocity.
+        for _ in 0..THROUGH_CYCLES {
+            let before: f64 = pieces.iter().map(ThroughPiece::duration).sum();
+            search_speeds(&plan, pieces);
+            search_axes(&plan, pieces);
+            let after: f64 = pieces.iter().map(ThroughPiece::duration).sum();
+            if !(after < before) {
+                break;
+            }
+        }
     }
     let mut t = 0.0;
     for piece in pieces.iter_mut() {

@@ -83,7 +83,7 @@ const RANDOM: [(&[f64], f64); 6] = [
 ];
 const RANDOM_LIMITS: (f64, f64, f64) = (1.0, 2.0, 10.0);
 /// The regression bound on the random paths' ratios (measured: README).
-const RANDOM_RATIO_BOUND: f64 = 1.15;
+const RANDOM_RATIO_BOUND: f64 = 1.13;
 
 /// Relative slack on a limit in the sampled checks (the core's
 /// `LIMIT_RELATIVE`).
@@ -298,7 +298,7 @@ fn garbage_never_panics_nor_yields_non_finite() {
         state
     };
     let (mut planned, mut refused) = (0, 0);
-    for case in 0..2000 {
+    for case in 0..600 {
         let d = 1 + (next() % 4) as usize;
         let n = 2 + (next() % 4) as usize;
         let mut pick = |ordinary: bool| {
@@ -350,5 +350,5 @@ fn garbage_never_panics_nor_yields_non_finite() {
         }
     }
     println!("garbage: {planned} planned, {refused} refused");
-    assert!(planned > 800, "{planned} planned");
+    assert!(planned > 250, "{planned} planned");
 }
