@@ -4,7 +4,9 @@
 //!
 //! The optimum: a direct transcription (piecewise-constant jerk per axis,
 //! exact integration, N intervals per section, IPOPT), converged in N; the
-//! figures below are its N = 160 values (N = 80 differs by < 0.05 %).
+//! figures below are its N = 160 values (N = 80 differs by < 0.05 %), made
+//! by `python scripts/through_optimum.py --case thesis --kind axis` (and
+//! `--kind norm`, `--case random`; needs casadi).
 //! `cargo test --release -p jerkplan --test through -- --nocapture` prints
 //! every ratio.
 
