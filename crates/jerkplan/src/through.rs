@@ -53,6 +53,18 @@ pub const THROUGH_CYCLES: usize = 4;
 
 /// Storage for one segment of a through path: its motion, when it starts,
 /// its rest-to-rest duration and the velocity at its end way point.
+///
+/// ```
+/// use jerkplan::motion::MotionLimits;
+/// use jerkplan::through::{plan_through, ThroughPiece};
+/// use jerkplan::{Limits, Shape};
+/// let lim = MotionLimits::Same(Limits::new(1.0, 2.0, 10.0).unwrap());
+/// let mut storage = [ThroughPiece::default(); 2];
+/// let path = plan_through(&[0.0, 1.0, 2.0], 1, &lim, Shape::ConstantJerk, &mut storage).unwrap();
+/// let [a, b] = path.pieces() else { unreachable!() };
+/// assert_eq!(b.start(), a.duration());
+/// assert!(a.duration() < a.stop_duration());
+/// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct ThroughPiece {
     motion: Option<Motion>,
