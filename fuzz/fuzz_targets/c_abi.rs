@@ -812,7 +812,8 @@ unsafe fn step(w: &mut World, op: &Op) {
                 assert_ne!(s, jp_error::JP_OK, "wrong dimension or kind accepted");
             }
             if s == jp_error::JP_OK && !*outcome_null {
-                assert!((0..=3).contains(&outcome), "outcome {outcome}");
+                // The `jp_push_outcome` values: JP_PUSH_BLENDED .. JP_PUSH_STOPS_AT_PREVIOUS.
+                assert!((0..=4).contains(&outcome), "outcome {outcome}");
             }
         }
         Op::StreamNext {
