@@ -707,31 +707,77 @@ fn take_over_case<const D: usize>(rng: &mut Rng, shape: Shape) -> [usize; 3] {
     }
     let push_at = (rng.uniform() < 0.8).then(|| (rng.uniform() * 400.0) as u64);
     let target: Vec<f64> = (0..D).map(|_| 2.0 * rng.uniform() - 1.0).collect();
-    let case = format!("{shape:?} {D}-D p {p0:?} v {v0:?} a {a0:?} push at {push_at:?}");
+    run_take_over::<D>(shape, &p0, &v0, &a0, push_at, &target, across)
+}
+
+/// Cases a 4,000-per-shape run of `a_stream_takes_over_a_moving_arm`
+/// found, each run directly: a `Sine` take-over's stop from any state
+/// passes its stop point by ~1e-8 and comes back; a push in those ticks
+/// re-planned from the arm past the line's end, whose first line then
+/// pointed backwards (v jumped 1.5e-5, p 2.0e-8).
+#[test]
+fn take_over_then_push_regressions() {
+    run_take_over::<1>(
+        Shape::Sine,
+        &[-0.7265314870242152],
+        &[-0.18097169200711657],
+        &[-4.415151383609814],
+        Some(381),
+        &[-0.07521199652978128],
+        false,
+    );
+    run_take_over::<1>(
+        Shape::Sine,
+        &[-0.8741007631479789],
+        &[-0.8821557768014121],
+        &[-0.6868775439169416],
+        Some(349),
+        &[-0.25779292938656484],
+        false,
+    );
+}
+
+/// Runs one take-over (see `take_over_case`): the arm at (`p0`, `v0`, `a0`)
+/// taken over by `Stream::new_moving`, `target` pushed before tick `push_at`
+/// (or never); checks every set-point and the rest at the end. Returns the
+/// case's class: [on the line, stopped first across, stopped first on the line].
+fn run_take_over<const D: usize>(
+    shape: Shape,
+    p0: &[f64],
+    v0: &[f64],
+    a0: &[f64],
+    push_at: Option<u64>,
+    target: &[f64],
+    across: bool,
+) -> [usize; 3] {
+    let lim = Limits::new(1.0, 5.0, 50.0).unwrap();
+    let case =
+        format!("{shape:?} {D}-D p {p0:?} v {v0:?} a {a0:?} push at {push_at:?} target {target:?}");
     let taken = Stream::new_moving(
         ArrayBuffers::<D, 8>::new(),
         StreamLimits::Norm(lim),
         DT,
         shape,
         0.05,
-        &p0,
-        &v0,
-        &a0,
+        p0,
+        v0,
+        a0,
     );
     let mut s = match taken {
         Ok(s) => s,
         Err(e) => panic!("{case}: {e:?}"),
     };
     let mut check = Checker::new(lim);
-    check.prev = Some([p0.clone(), v0.clone(), a0.clone()]);
+    check.prev = Some([p0.to_vec(), v0.to_vec(), a0.to_vec()]);
     let (mut p, mut v, mut a, mut j) = ([0.0; D], [0.0; D], [0.0; D], [0.0; D]);
     let mut pushed = false;
     // [on the line, stopped first across, stopped first on the line]
     let mut kind = [0; 3];
     for k in 0..100_000u64 {
         if push_at == Some(k) {
-            pushed = s.push(&target, None, None).is_ok();
-            assert!(pushed, "{case}");
+            let outcome = s.push(target, None, None);
+            assert!(outcome.is_ok(), "{case}: {outcome:?}");
+            pushed = true;
         }
         let sp = s.next(&mut p, &mut v, &mut a, &mut j);
         if k == 0 {
@@ -742,7 +788,7 @@ fn take_over_case<const D: usize>(rng: &mut Rng, shape: Shape) -> [usize; 3] {
                 norm(&x.iter().zip(y).map(|(a, b)| a - b).collect::<Vec<_>>())
             };
             assert!(
-                gap(&p, &p0) <= 1e-12 && gap(&v, &v0) <= 1e-9 && gap(&a, &a0) <= 1e-6,
+                gap(&p, p0) <= 1e-12 && gap(&v, v0) <= 1e-9 && gap(&a, a0) <= 1e-6,
                 "{case}: first set-point {p:?} {v:?} {a:?}"
             );
         } else {
@@ -763,9 +809,15 @@ fn take_over_case<const D: usize>(rng: &mut Rng, shape: Shape) -> [usize; 3] {
 #[test]
 fn a_stream_takes_over_a_moving_arm() {
     let mut rng = Rng(0x7A4E_0F3D_91C2_5B68);
+    // JERKPLAN_TAKE_OVER_CASES scales the run for a long local check
+    // (cases per shape and dimension).
+    let cases: usize = std::env::var("JERKPLAN_TAKE_OVER_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(300);
     for shape in Shape::ALL {
         let mut kinds = [0; 3];
-        for _ in 0..300 {
+        for _ in 0..cases {
             for k in [
                 take_over_case::<1>(&mut rng, shape),
                 take_over_case::<2>(&mut rng, shape),
@@ -776,8 +828,9 @@ fn a_stream_takes_over_a_moving_arm() {
         }
         let [line, across, back] = kinds;
         println!(
-            "{shape:?}: 900 take-overs planned, none refused: {line} on the line (or at rest), \
-             {across} stopped first (acceleration across), {back} stopped first (turning back)"
+            "{shape:?}: {} take-overs planned, none refused: {line} on the line (or at rest), \
+             {across} stopped first (acceleration across), {back} stopped first (turning back)",
+            3 * cases
         );
         // Both classes the line rule refused before are exercised.
         assert!(across > 0 && back > 0, "{shape:?}: {kinds:?}");

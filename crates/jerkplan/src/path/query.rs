@@ -131,7 +131,14 @@ impl<'a> Path<'a> {
             }
             let s = line.at(local);
             let finite = s.v.is_finite() && s.a.is_finite() && s.j.is_finite();
-            return (s.v > 0.0 && finite).then_some(Restart {
+            // Past the line's end (a take-over's `Sine` stop from any state
+            // can pass its stop point by ~1e-8 and come back, design §8, §11)
+            // the re-plan's first line, from the arm to the end point, would
+            // point backwards and flip the arm's velocity (issue 8: a 1.5e-5
+            // jump in v): no restart there.
+            let length = line.control_points().last().map_or(0.0, |c| c.p);
+            let ahead = s.p < length;
+            return (s.v > 0.0 && finite && ahead).then_some(Restart {
                 tau,
                 next: i + 1,
                 on_point: false,
