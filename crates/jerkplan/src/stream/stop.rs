@@ -11,7 +11,7 @@ use crate::error::Error;
 use crate::path::{Path, Restart, StopAlong};
 use crate::segment::stop_distance_from;
 use crate::shape::Shape;
-use crate::tolerance::{COLLINEAR_TOLERANCE, STOP_LENGTH_RELATIVE, STOP_POINT_ULPS};
+use crate::tolerance::{COLLINEAR_TOLERANCE, STOP_POINT_ULPS};
 
 /// Whether, for a tick restart `r` on line `r.next − 1`, the stop from that
 /// line's next zero-acceleration restart ([`Path::restart_after`]) reaches rest
@@ -306,8 +306,8 @@ impl<B: StreamBuffers> Stream<B> {
         Ok(())
     }
 
-    /// Window 0 as `[p0, p0 + length·u]` (lengthened as in `stop_from`: the
-    /// stop point rounds by an ulp of the coordinates) and its plan from
+    /// Window 0 as `[p0, p0 + length·u]` (lengthened by [`STOP_POINT_ULPS`]
+    /// of the coordinates: the stop point rounds by an ulp of them) and its plan from
     /// `start`; `None` when the stop point rounds to `p0`.
     fn plan_take_over(
         &mut self,
@@ -318,7 +318,16 @@ impl<B: StreamBuffers> Stream<B> {
     ) -> Result<Option<(usize, f64)>, Error> {
         let dim = self.buf.dim();
         let scale = p0.iter().fold(0.0f64, |m, x| m.max(libm::fabs(*x)));
-        let length = distance * (1.0 + STOP_LENGTH_RELATIVE) + STOP_POINT_ULPS * scale;
+        // Not lengthened by STOP_LENGTH_RELATIVE as `stop_from`'s stop is:
+        // the line is planned from the arm's (v, a) with the any-state
+        // segment, which takes the quickest stop for any length within its
+        // acceptance (design §8) and ends it at the way point exactly, so a
+        // line 1e-9 longer than the stop made p jump by 1e-9 of the stop's
+        // length at its end (2e-12: seen when a push's motion starts there
+        // at full jerk, issue 8). A line an ulp short of the stop is within
+        // that acceptance too; from a = 0 the monotone segment plans the
+        // ulps beyond the stop as a cruise.
+        let length = distance + STOP_POINT_ULPS * scale;
         let mut end = [0.0; MAX_STREAM_AXES];
         for ((o, p), uk) in end.iter_mut().zip(p0).zip(u) {
             *o = p + length * uk;
