@@ -112,6 +112,15 @@ pub const STOP_LENGTH_RELATIVE: f64 = 1e-9;
 /// ulps covers 16 axes with a factor 4 to spare.
 pub const STOP_POINT_ULPS: f64 = 64.0 * f64::EPSILON;
 
+/// A stream's re-plan from a zero-acceleration instant on a line starts
+/// this many ulps of the coordinates' magnitude back along the line: the
+/// restart point's coordinates round by an ulp each, so the line from it
+/// to the next way point can come out shorter than the motion left on it
+/// (2.6e-17 on a 5.8e-7 line at coordinates of 0.76: the stop there was
+/// refused as `Infeasible`, issue 8). Summed as [`STOP_POINT_ULPS`]; the
+/// step back (1.4e-14 of the coordinates) is far below a visible jump.
+pub const RESTART_POINT_ULPS: f64 = 64.0 * f64::EPSILON;
+
 /// The sampling rule's `ε` ([`crate::sampling`]): a tick `k·period` closer
 /// than `ε·period` to the end `T` is not sampled — `T` itself is, and the
 /// last interval is then at least `(1 − ε)·period`. Without it,

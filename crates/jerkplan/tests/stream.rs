@@ -714,7 +714,11 @@ fn take_over_case<const D: usize>(rng: &mut Rng, shape: Shape) -> [usize; 3] {
 /// found, each run directly: a `Sine` take-over's stop from any state
 /// passes its stop point by ~1e-8 and comes back; a push in those ticks
 /// re-planned from the arm past the line's end, whose first line then
-/// pointed backwards (v jumped 1.5e-5, p 2.0e-8).
+/// pointed backwards (v jumped 1.5e-5, p 2.0e-8). Two `ConstantJerk`
+/// stops whose line was 1e-9 longer than the stop ended it 2e-12 short of
+/// the way point (a jump when the push's motion starts there at full
+/// jerk). Two pushes refused as `Infeasible`: the re-plan's line from a
+/// rounded restart point came out shorter than the motion left on it.
 #[test]
 fn take_over_then_push_regressions() {
     run_take_over::<1>(
@@ -751,6 +755,36 @@ fn take_over_then_push_regressions() {
         &[1.9261403268937478],
         Some(66),
         &[-0.13470070888634345],
+        false,
+    );
+    run_take_over::<2>(
+        Shape::Smooth,
+        &[-0.6617404646189229, -0.7583434513333334],
+        &[0.0, -0.0],
+        &[0.09977884206243248, -0.06986424035995503],
+        Some(0),
+        &[-0.41642365790527247, -0.15394459204895083],
+        false,
+    );
+    run_take_over::<3>(
+        Shape::ConstantJerk,
+        &[
+            -0.4173718380825948,
+            0.49771506251627073,
+            -0.15795542753221792,
+        ],
+        &[0.0, 0.0, 0.0],
+        &[
+            0.30827330071060594,
+            0.08579132347520503,
+            0.10199412155963443,
+        ],
+        Some(5),
+        &[
+            -0.46608080293226695,
+            0.25675181826115745,
+            0.9088224538430982,
+        ],
         false,
     );
 }

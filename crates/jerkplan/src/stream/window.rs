@@ -20,7 +20,7 @@ use crate::path::{
 };
 use crate::sampling::is_end;
 use crate::shape::Shape;
-use crate::tolerance::PIN_RELATIVE;
+use crate::tolerance::{PIN_RELATIVE, RESTART_POINT_ULPS};
 
 /// Why a window could not be planned.
 pub(super) enum PlanError {
@@ -389,6 +389,9 @@ impl<B: StreamBuffers> Stream<B> {
             let [v, a, j] = &mut scratch;
             let x = dst.points.get_mut(..dim).ok_or(Error::OutOfRange)?;
             path.at(r.tau, x, v, a, j);
+            if at_tick.is_none() {
+                step_back(x, path.point(r.next.saturating_sub(1)), path.point(r.next));
+            }
         }
         write_meta(&mut dst, 0, 0.0, f64::INFINITY);
         // With orientations, a restart on a line carries the rotation in
@@ -480,6 +483,24 @@ impl<B: StreamBuffers> Stream<B> {
             carried: carried.is_some(),
         };
         Ok((plan, outcome))
+    }
+}
+
+/// Moves restart point `x`, on the line from way point `a` to `b`, back
+/// towards `a` by [`RESTART_POINT_ULPS`] of the coordinates: `x` rounds by
+/// an ulp of them, and the line from it to `b` must not come out shorter
+/// than the motion the running plan has left on it (the monotone segment's
+/// feasibility is relative to that line's length, design §4).
+fn step_back(x: &mut [f64], a: Option<&[f64]>, b: Option<&[f64]>) {
+    let (Some(a), Some(b)) = (a, b) else { return };
+    let scale = a.iter().chain(b).fold(0.0f64, |m, y| m.max(libm::fabs(*y)));
+    let length = libm::sqrt(a.iter().zip(b).map(|(p, q)| (q - p) * (q - p)).sum::<f64>());
+    if !(length > 0.0) {
+        return;
+    }
+    let back = RESTART_POINT_ULPS * scale / length;
+    for ((o, p), q) in x.iter_mut().zip(a).zip(b) {
+        *o -= back * (q - p);
     }
 }
 
