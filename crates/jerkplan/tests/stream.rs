@@ -787,6 +787,34 @@ fn take_over_then_push_regressions() {
         ],
         false,
     );
+    // Found at 20,000 per shape: take-overs refused as out of range (the
+    // line rule's any-state segment finds no plan; the stop first does).
+    run_take_over::<3>(
+        Shape::ConstantJerk,
+        &[-0.7774116525669321, 0.5159691184347559, -0.2920256299134443],
+        &[
+            0.0003705728874070359,
+            0.0004606815225439021,
+            -1.0270591709338214e-5,
+        ],
+        &[
+            -0.17332243761942898,
+            -0.21546758321214146,
+            0.004803708126928119,
+        ],
+        Some(255),
+        &[-0.39860312753358906, 0.6137667819420509, 0.8160082353748745],
+        false,
+    );
+    run_take_over::<1>(
+        Shape::ConstantJerk,
+        &[0.6778775212191124],
+        &[0.0009163428310109967],
+        &[-0.3437996460681173],
+        None,
+        &[0.6508778636335648],
+        false,
+    );
 }
 
 /// Runs one take-over (see `take_over_case`): the arm at (`p0`, `v0`, `a0`)

@@ -285,9 +285,15 @@ impl<B: StreamBuffers> Stream<B> {
         // A braking start whose speed runs out before its acceleration
         // does turns back on the line, which a line cannot
         // (`Error::Infeasible`, its reach beyond the stop point): stop
-        // first (design §11).
+        // first (design §11). So too where the any-state segment finds no
+        // plan (`Error::OutOfRange`): a turning-back start whose line is a
+        // few ulps longer than the stop (2.7e-7 + 1e-14, `ConstantJerk`
+        // from v = 9.2e-4, a = −0.34) lies between the regimes it solves,
+        // while the stop first plans it.
         let planned = match self.plan_take_over(&p0, u, distance, (speed, accel, 0.0)) {
-            Err(Error::Infeasible { .. }) => return self.take_over_by_stopping(v, a),
+            Err(Error::Infeasible { .. } | Error::OutOfRange) => {
+                return self.take_over_by_stopping(v, a)
+            }
             other => other?,
         };
         let Some((n, duration)) = planned else {
