@@ -816,27 +816,12 @@ fn stretch_lines_for_rotations(plans: &mut [WaypointPlan], r: &[RotationPlan], f
     }
 }
 
-/// Checks every input of [`plan_path`] but the repeats (and the
-/// orientations), as it does, with `capacity` slots; returns the number of
-/// way points. For bindings that merge repeated way points: the user's
-/// request, checked before the merge, gets the errors (and indices) the
-/// planner would give it.
-///
-/// ```
-/// use jerkplan::path::{validate, PathLimits, PathOptions};
-/// use jerkplan::{Error, Limits};
-/// let lim = PathLimits::Norm(Limits::new(1.0, 5.0, 50.0).unwrap());
-/// let opts = PathOptions { tightness: -1.0, ..Default::default() };
-/// assert_eq!(validate(&[0.0, 0.0], 1, &lim, &Default::default(), 2), Ok(2));
-/// assert!(matches!(validate(&[0.0, 1.0], 1, &lim, &opts, 2), Err(Error::NotPositive { .. })));
-/// ```
-pub fn validate(
-    points: &[f64],
-    dim: usize,
-    limits: &PathLimits<'_>,
-    options: &PathOptions<'_>,
-    capacity: usize,
-) -> Result<usize, Error> {
+/// The number of way points in `points` (`dim` coordinates each), after
+/// the checks every planner of way points makes: a dimension of at least 1,
+/// whole points, at least two, finite coordinates with a headroom of 2 (a
+/// point on a line or blend near `f64::MAX` would round to ±inf, as for
+/// segments).
+pub(crate) fn check_points(points: &[f64], dim: usize) -> Result<usize, Error> {
     if dim == 0 {
         return Err(Error::OutOfDomainAt {
             field: Field::Dimension,
@@ -867,6 +852,31 @@ pub fn validate(
     if points.iter().any(|x| !(2.0 * x).is_finite()) {
         return Err(Error::OutOfRange);
     }
+    Ok(n)
+}
+
+/// Checks every input of [`plan_path`] but the repeats (and the
+/// orientations), as it does, with `capacity` slots; returns the number of
+/// way points. For bindings that merge repeated way points: the user's
+/// request, checked before the merge, gets the errors (and indices) the
+/// planner would give it.
+///
+/// ```
+/// use jerkplan::path::{validate, PathLimits, PathOptions};
+/// use jerkplan::{Error, Limits};
+/// let lim = PathLimits::Norm(Limits::new(1.0, 5.0, 50.0).unwrap());
+/// let opts = PathOptions { tightness: -1.0, ..Default::default() };
+/// assert_eq!(validate(&[0.0, 0.0], 1, &lim, &Default::default(), 2), Ok(2));
+/// assert!(matches!(validate(&[0.0, 1.0], 1, &lim, &opts, 2), Err(Error::NotPositive { .. })));
+/// ```
+pub fn validate(
+    points: &[f64],
+    dim: usize,
+    limits: &PathLimits<'_>,
+    options: &PathOptions<'_>,
+    capacity: usize,
+) -> Result<usize, Error> {
+    let n = check_points(points, dim)?;
     if capacity < n {
         return Err(Error::WrongLength {
             field: Field::Storage,

@@ -205,13 +205,6 @@ pub fn plan_through<'a>(
 
 /// The way point count, after the checks of [`plan_through`].
 fn check(points: &[f64], dim: usize, capacity: usize) -> Result<usize, Error> {
-    if dim == 0 {
-        return Err(Error::OutOfDomainAt {
-            field: Field::Dimension,
-            index: 0,
-            value: 0.0,
-        });
-    }
     if dim > MAX_AXES {
         return Err(Error::WrongLength {
             field: Field::Dimension,
@@ -219,24 +212,7 @@ fn check(points: &[f64], dim: usize, capacity: usize) -> Result<usize, Error> {
             actual: dim,
         });
     }
-    if points.len() % dim != 0 {
-        return Err(Error::WrongLength {
-            field: Field::Waypoint,
-            expected: (points.len() / dim + 1) * dim,
-            actual: points.len(),
-        });
-    }
-    let n = points.len() / dim;
-    if n < 2 {
-        return Err(Error::TooFewWaypoints { count: n });
-    }
-    if let Some((index, &value)) = points.iter().enumerate().find(|(_, x)| !x.is_finite()) {
-        return Err(Error::NotFiniteAt {
-            field: Field::Waypoint,
-            index: index / dim,
-            value,
-        });
-    }
+    let n = crate::path::check_points(points, dim)?;
     if capacity < n - 1 {
         return Err(Error::WrongLength {
             field: Field::Storage,
