@@ -633,6 +633,58 @@ pub(crate) const VARIANT_K: f64 = 0.15;
 /// Its normalised quintic (the smooth shape's).
 pub(crate) const VARIANT_QUINTIC: [f64; 3] = [0.0, 0.25, -0.1];
 
+/// The regimes with a non-empty junction-speed interval (design §8): part
+/// 1 a pulse or sustained (`sat1`) in the direction `s1`, part 2 likewise
+/// (`sat2`, `s2`), their speed ranges intersected with `[-vmax, vmax]`.
+/// `bound` is left 0 ([`solve`] fills it in). Returns how many.
+fn enumerate_regimes(pb: &Problem, v2: f64, c: f64, out: &mut [Regime; 16]) -> usize {
+    let vm = pb.v_max;
+    let mut n = 0;
+    for s1 in [1.0, -1.0] {
+        let (_, v_sat1, _) = pb.part1(s1, 1.0, Some(0.0));
+        // Part 1's speed ranges: pulse between v_r and v_sat1, sustained
+        // beyond v_sat1 (in the direction s1).
+        let (p_lo, p_hi, q_lo, q_hi) = if s1 > 0.0 {
+            (pb.v_r, v_sat1, v_sat1, f64::INFINITY)
+        } else {
+            (v_sat1, pb.v_r, f64::NEG_INFINITY, v_sat1)
+        };
+        for s2 in [1.0, -1.0] {
+            // Part 2's: pulse within c of v2, sustained beyond.
+            let (r_lo, r_hi, t_lo, t_hi) = if s2 > 0.0 {
+                (v2 - c, v2, f64::NEG_INFINITY, v2 - c)
+            } else {
+                (v2, v2 + c, v2 + c, f64::INFINITY)
+            };
+            for sat1 in [false, true] {
+                let (a_lo, a_hi) = if sat1 { (q_lo, q_hi) } else { (p_lo, p_hi) };
+                for sat2 in [false, true] {
+                    let (b_lo, b_hi) = if sat2 { (t_lo, t_hi) } else { (r_lo, r_hi) };
+                    let lo = a_lo.max(b_lo).max(-vm);
+                    let hi = a_hi.min(b_hi).min(vm);
+                    if !(lo <= hi) {
+                        continue;
+                    }
+                    if let Some(slot) = out.get_mut(n) {
+                        *slot = Regime {
+                            s1,
+                            s2,
+                            sat1,
+                            sat2,
+                            v_sat1,
+                            lo,
+                            hi,
+                            bound: 0.0,
+                        };
+                        n += 1;
+                    }
+                }
+            }
+        }
+    }
+    n
+}
+
 /// Finds the fastest plan of the family for a normalised request whose start
 /// is inside the limits (`|a1| ≤ 1`, `|v_r| ≤ v_max` up to round-off).
 pub(crate) fn solve(data: &ShapeData, r: &Request) -> Option<Solution> {
@@ -660,54 +712,14 @@ pub(crate) fn solve(data: &ShapeData, r: &Request) -> Option<Solution> {
     // bound them. Regimes are solved in the order of their bounds, and the
     // rest skipped once a plan is as fast as the next bound.
     let mut regimes = [Regime::default(); 16];
-    let mut n_regimes = 0;
-    for s1 in [1.0, -1.0] {
-        let (_, v_sat1, _) = pb.part1(s1, 1.0, Some(0.0));
-        // Part 1's speed ranges: pulse between v_r and v_sat1, sustained
-        // beyond v_sat1 (in the direction s1).
-        let (p_lo, p_hi, q_lo, q_hi) = if s1 > 0.0 {
-            (pb.v_r, v_sat1, v_sat1, f64::INFINITY)
-        } else {
-            (v_sat1, pb.v_r, f64::NEG_INFINITY, v_sat1)
-        };
-        for s2 in [1.0, -1.0] {
-            // Part 2's: pulse within c of v2, sustained beyond.
-            let (r_lo, r_hi, t_lo, t_hi) = if s2 > 0.0 {
-                (r.v2 - c, r.v2, f64::NEG_INFINITY, r.v2 - c)
-            } else {
-                (r.v2, r.v2 + c, r.v2 + c, f64::INFINITY)
-            };
-            for sat1 in [false, true] {
-                let (a_lo, a_hi) = if sat1 { (q_lo, q_hi) } else { (p_lo, p_hi) };
-                for sat2 in [false, true] {
-                    let (b_lo, b_hi) = if sat2 { (t_lo, t_hi) } else { (r_lo, r_hi) };
-                    let lo = a_lo.max(b_lo).max(-vm);
-                    let hi = a_hi.min(b_hi).min(vm);
-                    if !(lo <= hi) {
-                        continue;
-                    }
-                    let near1 = pb.v_r.clamp(lo, hi);
-                    let near2 = pb.v2.clamp(lo, hi);
-                    let (alpha1, h1) = pb.part1_of(s1, near1, v_sat1);
-                    let (_, _, t1) = pb.part1(s1, alpha1, Some(h1));
-                    let (_, alpha2, h2) = pb.part2_of(near2);
-                    let bound = t1 + 2.0 * c * alpha2 + h2;
-                    if let Some(slot) = regimes.get_mut(n_regimes) {
-                        *slot = Regime {
-                            s1,
-                            s2,
-                            sat1,
-                            sat2,
-                            v_sat1,
-                            lo,
-                            hi,
-                            bound,
-                        };
-                        n_regimes += 1;
-                    }
-                }
-            }
-        }
+    let n_regimes = enumerate_regimes(&pb, r.v2, c, &mut regimes);
+    for g in regimes.iter_mut().take(n_regimes) {
+        let near1 = pb.v_r.clamp(g.lo, g.hi);
+        let near2 = pb.v2.clamp(g.lo, g.hi);
+        let (alpha1, h1) = pb.part1_of(g.s1, near1, g.v_sat1);
+        let (_, _, t1) = pb.part1(g.s1, alpha1, Some(h1));
+        let (_, alpha2, h2) = pb.part2_of(near2);
+        g.bound = t1 + 2.0 * c * alpha2 + h2;
     }
     let regimes = regimes.get_mut(..n_regimes).unwrap_or(&mut []);
     regimes.sort_unstable_by(|a, b| a.bound.total_cmp(&b.bound));
@@ -889,47 +901,17 @@ pub(crate) fn candidates(
             consider(pb.plan_of(v_p), out, &mut n);
         }
     }
-    for s1 in [1.0, -1.0] {
-        let (_, v_sat1, _) = pb.part1(s1, 1.0, Some(0.0));
-        let (p_lo, p_hi, q_lo, q_hi) = if s1 > 0.0 {
-            (pb.v_r, v_sat1, v_sat1, f64::INFINITY)
-        } else {
-            (v_sat1, pb.v_r, f64::NEG_INFINITY, v_sat1)
-        };
-        for s2 in [1.0, -1.0] {
-            let (r_lo, r_hi, t_lo, t_hi) = if s2 > 0.0 {
-                (r.v2 - c, r.v2, f64::NEG_INFINITY, r.v2 - c)
-            } else {
-                (r.v2, r.v2 + c, r.v2 + c, f64::INFINITY)
-            };
-            for sat1 in [false, true] {
-                let (a_lo, a_hi) = if sat1 { (q_lo, q_hi) } else { (p_lo, p_hi) };
-                for sat2 in [false, true] {
-                    let (b_lo, b_hi) = if sat2 { (t_lo, t_hi) } else { (r_lo, r_hi) };
-                    let lo = a_lo.max(b_lo).max(-vm);
-                    let hi = a_hi.min(b_hi).min(vm);
-                    if !(lo <= hi) {
-                        continue;
-                    }
-                    let g = Regime {
-                        s1,
-                        s2,
-                        sat1,
-                        sat2,
-                        v_sat1,
-                        lo,
-                        hi,
-                        bound: 0.0,
-                    };
-                    let mut roots = [0.0; 6];
-                    let (k, it) = regime_roots(&pb, s1, s2, sat1, sat2, v_sat1, lo, hi, &mut roots);
-                    iterations += it;
-                    for &tau in roots.iter().take(k) {
-                        if let Some(p) = polish(&pb, &g, tau, &mut iterations) {
-                            consider(p, out, &mut n);
-                        }
-                    }
-                }
+    let mut regimes = [Regime::default(); 16];
+    let n_regimes = enumerate_regimes(&pb, r.v2, c, &mut regimes);
+    for g in regimes.iter().take(n_regimes) {
+        let mut roots = [0.0; 6];
+        let (k, it) = regime_roots(
+            &pb, g.s1, g.s2, g.sat1, g.sat2, g.v_sat1, g.lo, g.hi, &mut roots,
+        );
+        iterations += it;
+        for &tau in roots.iter().take(k) {
+            if let Some(p) = polish(&pb, g, tau, &mut iterations) {
+                consider(p, out, &mut n);
             }
         }
     }
