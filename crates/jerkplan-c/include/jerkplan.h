@@ -204,6 +204,12 @@ typedef struct jp_segment jp_segment;
 // handle from one thread at a time.
 typedef struct jp_stream jp_stream;
 
+// A planned through path. Created by `jp_through_plan`, freed by
+// `jp_through_free`; owns copies of the way points and every segment's
+// motion. Immutable: any number of threads may evaluate one handle at
+// once.
+typedef struct jp_through jp_through;
+
 // Velocity, acceleration and jerk limits (strictly positive, finite),
 // passed by value. Checked by the core (`JP_NOT_FINITE`, `JP_NOT_POSITIVE`).
 typedef struct jp_limits {
@@ -954,6 +960,128 @@ enum jp_error jp_stream_queued(const struct jp_stream *s, size_t *n);
 // `s` is NULL or a live handle not being changed by another thread; `t`
 // is NULL or writable.
 enum jp_error jp_stream_time(const struct jp_stream *s, double *t);
+
+// Plans a path of `dim` axes (1 to 16) through `n` way points
+// (`points[n·dim]`, way point after way point) exactly, at rest at both
+// ends and through each interior way point at a velocity chosen for time,
+// never slower than stopping at every way point (design §12).
+//
+// `limits` holds `limits_len` structs: 1 (the same for every axis) or
+// `dim` (one per axis), as `jp_motion_plan`. `shape` is a `jp_shape`.
+//
+// The library copies the way points: the caller's array may be freed once
+// this returns. On success `*out` is a new handle (free it with
+// `jp_through_free`) and `msg` holds an empty string; on failure `*out` is
+// NULL and `msg` says why (a non-finite coordinate names its way point).
+//
+// # Safety
+// `points` is NULL or valid for reads of `n·dim` doubles; `limits` is
+// NULL or valid for reads of `limits_len` structs; `out` is NULL or
+// writable; `msg` is NULL or valid for writes of `msg_len` bytes.
+enum jp_error jp_through_plan(const double *points,
+                              size_t n,
+                              size_t dim,
+                              const struct jp_limits *limits,
+                              size_t limits_len,
+                              int32_t shape,
+                              struct jp_through **out,
+                              char *msg,
+                              size_t msg_len);
+
+// Frees a through path. NULL is ignored, and so is a handle of another
+// kind.
+//
+// # Safety
+// `path` is NULL or a handle from `jp_through_plan` not yet freed; it is
+// not used afterwards.
+void jp_through_free(struct jp_through *path);
+
+// The path's total duration, in `*duration`.
+//
+// # Safety
+// `path` is NULL or a live handle; `duration` is NULL or writable.
+enum jp_error jp_through_duration(const struct jp_through *path, double *duration);
+
+// What stopping at every way point would take, in `*duration`: the
+// baseline the path never exceeds.
+//
+// # Safety
+// `path` is NULL or a live handle; `duration` is NULL or writable.
+enum jp_error jp_through_stop_duration(const struct jp_through *path, double *duration);
+
+// The number of axes, in `*dim`.
+//
+// # Safety
+// `path` is NULL or a live handle; `dim` is NULL or writable.
+enum jp_error jp_through_dimension(const struct jp_through *path, size_t *dim);
+
+// The number of way points, in `*n`.
+//
+// # Safety
+// `path` is NULL or a live handle; `n` is NULL or writable.
+enum jp_error jp_through_waypoint_count(const struct jp_through *path, size_t *n);
+
+// When the path is at each way point (0 at the first, the duration at the
+// last), `*n` of them (the way point count), by the fill-an-array protocol
+// (`buf == NULL, cap == 0` asks for the count; `cap < *n` is
+// `JP_BUFFER_TOO_SMALL` and writes nothing).
+//
+// # Safety
+// `path` is NULL or a live handle; `buf` is NULL or valid for writes of
+// `cap` doubles; `n` is NULL or writable.
+enum jp_error jp_through_waypoint_times(const struct jp_through *path,
+                                        double *buf,
+                                        size_t cap,
+                                        size_t *n);
+
+// The velocity through each way point (zero at both ends), row-major:
+// way point `i`'s axis `k` at `buf[i·dim + k]`; `*n` is the way point
+// count times the dimension, by the fill-an-array protocol.
+//
+// # Safety
+// `path` is NULL or a live handle; `buf` is NULL or valid for writes of
+// `cap` doubles; `n` is NULL or writable.
+enum jp_error jp_through_waypoint_velocities(const struct jp_through *path,
+                                             double *buf,
+                                             size_t cap,
+                                             size_t *n);
+
+// Position, velocity, acceleration and jerk at time `t`, `dim` values each
+// (`dim` must be the path's, else `JP_WRONG_LENGTH`). Any of `p`, `v`,
+// `a`, `j` may be NULL (not wanted). At a way point's time, the segment
+// that starts there; outside `[0, duration]` the time is clamped, and at
+// the end the way point exactly, at rest.
+//
+// # Safety
+// `path` is NULL or a live handle; each of `p`, `v`, `a`, `j` is NULL or
+// valid for writes of `dim` doubles.
+enum jp_error jp_through_at(const struct jp_through *path,
+                            double t,
+                            double *p,
+                            double *v,
+                            double *a,
+                            double *j,
+                            size_t dim);
+
+// Samples the path every `period` (finite, > 0) by the core's one rule,
+// as `jp_path_sample`: `t` (NULL or `cap` doubles) and row-major `p`,
+// `v`, `a`, `j` (NULL or `cap·dim` doubles each). `*n` is set to the
+// number of samples; with every array NULL and `cap == 0` that is all;
+// `cap < *n` is `JP_BUFFER_TOO_SMALL` and writes nothing.
+//
+// # Safety
+// `path` is NULL or a live handle; the arrays as above; `n` is NULL or
+// writable.
+enum jp_error jp_through_sample(const struct jp_through *path,
+                                double period,
+                                double *t,
+                                double *p,
+                                double *v,
+                                double *a,
+                                double *j,
+                                size_t dim,
+                                size_t cap,
+                                size_t *n);
 
 #ifdef __cplusplus
 }  // extern "C"

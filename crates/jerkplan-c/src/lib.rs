@@ -18,9 +18,9 @@
 //!   checks every pointer for NULL and alignment, and checks handles for
 //!   their kind. Results go through output pointers, written only after
 //!   the checks.
-//! - Handles (`jp_segment`, `jp_path`, `jp_stream`) are opaque, created
-//!   and freed by the library. Segments and paths are immutable after
-//!   planning (safe to share between threads); a stream changes with every
+//! - Handles (`jp_segment`, `jp_motion`, `jp_path`, `jp_through`,
+//!   `jp_stream`) are opaque, created and freed by the library. Segments,
+//!   motions and paths are immutable after planning (safe to share between threads); a stream changes with every
 //!   push and set-point, so one thread at a time uses it.
 //! - Arrays the caller fills in (`jp_segment_control_points`,
 //!   `jp_segment_sample`, `jp_path_pieces`) take `buf, cap, size_t *n`:
@@ -28,7 +28,8 @@
 //!   query; `cap < *n` is `JP_BUFFER_TOO_SMALL` and writes nothing.
 //!
 //! The pipeline reads off the modules: [`limits`] → [`segment`] (design §4)
-//! → [`motion`] (many axes, design §10) → [`path`] (design §5) → [`stream`]
+//! → [`motion`] (many axes, design §10) → [`path`] (design §5) and
+//! [`through`] (exactly through the way points, design §12) → [`stream`]
 //! (the online planner: way points in, one set-point per period out); [`error`] holds the error codes. Every
 //! C enumerator is `JP_` + a prefix + the core's `name()` of the value in
 //! capitals (`JP_PIECE_LINE` is `PieceKind::Line`, "line"), checked by a
@@ -45,6 +46,7 @@
 mod boundary;
 #[cfg(test)]
 mod conformance;
+mod curve;
 pub mod error;
 mod handle;
 pub mod limits;
@@ -52,6 +54,7 @@ pub mod motion;
 pub mod path;
 pub mod segment;
 pub mod stream;
+pub mod through;
 
 use core::ffi::{c_char, CStr};
 
@@ -64,6 +67,7 @@ pub use path::{
 };
 pub use segment::{jp_control_point, jp_sample, jp_segment, jp_state};
 pub use stream::{jp_motion_status, jp_push_outcome, jp_setpoint, jp_stream, JP_NO_PIECE};
+pub use through::jp_through;
 
 /// `CARGO_PKG_VERSION`, NUL-terminated.
 const VERSION: &CStr =

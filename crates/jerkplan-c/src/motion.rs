@@ -7,9 +7,8 @@ use jerkplan::motion::{plan_motion, Motion, MotionLimits, MotionOptions, Sync, T
 use jerkplan::path::AxisLimits;
 use jerkplan::{Error, Field};
 
-use crate::boundary::{
-    fill_array, guard, guard_status, input, optional_input, optional_output, write_out, Failure,
-};
+use crate::boundary::{fill_array, guard, guard_status, input, optional_input, write_out, Failure};
+use crate::curve;
 use crate::error::jp_error;
 use crate::handle::{self, HandleKind};
 use crate::limits::{self, jp_limits};
@@ -142,37 +141,55 @@ pub unsafe extern "C" fn jp_motion_plan(
             sync: sync(sync_kind)?,
             duration: (duration != 0.0).then_some(duration),
         };
-        let motion = match limits_len {
-            1 => {
-                // SAFETY: forwarded contract: one struct.
-                let l = unsafe { crate::boundary::input_ref(limits, "limits is NULL") }?;
-                let same = MotionLimits::Same(l.to_core()?);
-                plan_motion(p1, v1, a1, &target, &same, options)?
-            }
-            n if n == axes => {
-                let per_axis = per_axis_limits(limits, axes)?;
-                let (v, a, j) = (&per_axis[0], &per_axis[1], &per_axis[2]);
-                let range = ..axes;
-                let l = AxisLimits::new(
-                    v.get(range).unwrap_or(&[]),
-                    a.get(range).unwrap_or(&[]),
-                    j.get(range).unwrap_or(&[]),
-                )?;
-                plan_motion(p1, v1, a1, &target, &MotionLimits::PerAxis(l), options)?
-            }
-            n => {
-                return Err(Error::WrongLength {
-                    field: Field::Limits,
-                    expected: axes,
-                    actual: n,
-                }
-                .into())
-            }
-        };
+        // SAFETY: forwarded contract: `limits_len` structs.
+        let motion = unsafe {
+            with_motion_limits(limits, limits_len, axes, |l| {
+                plan_motion(p1, v1, a1, &target, l, options)
+            })
+        }?;
         // SAFETY: checked non-NULL and aligned above.
         unsafe { out.write(handle::into_handle(motion)) };
         Ok(())
     })
+}
+
+/// Runs `plan` under the caller's `limits_len` limit structs: 1 (the same
+/// for every axis) or `axes` (one per axis); any other count is
+/// `JP_WRONG_LENGTH` on the limits. Shared by `jp_motion_plan` and
+/// `jp_through_plan`, which take their limits alike.
+///
+/// # Safety
+/// `limits` is NULL or valid for reads of `limits_len` structs.
+pub(crate) unsafe fn with_motion_limits<R>(
+    limits: *const jp_limits,
+    limits_len: usize,
+    axes: usize,
+    plan: impl FnOnce(&MotionLimits<'_>) -> Result<R, Error>,
+) -> Result<R, Failure> {
+    match limits_len {
+        1 => {
+            // SAFETY: forwarded contract: NULL (refused) or one struct.
+            let l = unsafe { crate::boundary::input_ref(limits, "limits is NULL") }?;
+            Ok(plan(&MotionLimits::Same(l.to_core()?))?)
+        }
+        n if n == axes => {
+            let per_axis = per_axis_limits(limits, axes)?;
+            let (v, a, j) = (&per_axis[0], &per_axis[1], &per_axis[2]);
+            let range = ..axes;
+            let l = AxisLimits::new(
+                v.get(range).unwrap_or(&[]),
+                a.get(range).unwrap_or(&[]),
+                j.get(range).unwrap_or(&[]),
+            )?;
+            Ok(plan(&MotionLimits::PerAxis(l))?)
+        }
+        n => Err(Error::WrongLength {
+            field: Field::Limits,
+            expected: axes,
+            actual: n,
+        }
+        .into()),
+    }
 }
 
 /// The caller's `axes` limit structs as three arrays (velocity,
@@ -306,34 +323,9 @@ pub unsafe extern "C" fn jp_motion_at(
     axes: usize,
 ) -> jp_error {
     guard_status(|| {
-        // SAFETY: forwarded contract.
-        let m = unsafe { get(motion) }?;
-        same_axes(m, axes)?;
-        // SAFETY: forwarded contracts (axes doubles each).
-        let (p, v, a, j) = unsafe {
-            (
-                optional_output(p, axes)?,
-                optional_output(v, axes)?,
-                optional_output(a, axes)?,
-                optional_output(j, axes)?,
-            )
-        };
-        m.at(t, p, v, a, j);
-        Ok(())
+        // SAFETY: forwarded contracts.
+        unsafe { curve::at(get(motion)?, t, [p, v, a, j], axes) }
     })
-}
-
-/// `JP_WRONG_LENGTH` unless `axes` is the motion's axis count.
-fn same_axes(m: &Motion, axes: usize) -> Result<(), Failure> {
-    if axes != m.axes() {
-        return Err(Error::WrongLength {
-            field: Field::Dimension,
-            expected: m.axes(),
-            actual: axes,
-        }
-        .into());
-    }
-    Ok(())
 }
 
 /// Samples every `period` by the core's one rule (as `jp_segment_sample`):
@@ -360,58 +352,7 @@ pub unsafe extern "C" fn jp_motion_sample(
     n: *mut usize,
 ) -> jp_error {
     guard_status(|| {
-        // SAFETY: forwarded contract.
-        let m = unsafe { get(motion) }?;
-        same_axes(m, axes)?;
-        let per_sample = axes.saturating_mul(4).saturating_add(1);
-        // SAFETY: forwarded contract.
-        let count =
-            unsafe { crate::segment::count_that_fits::<f64>(m.duration(), period, per_sample, n) }?;
-        // SAFETY: forwarded contract.
-        unsafe { write_out(n, "n (the element count) is NULL", count) }?;
-        let wanted = [t, p, v, a, j].iter().any(|x| !x.is_null());
-        if cap == 0 && !wanted {
-            return Ok(());
-        }
-        if cap < count {
-            return Err(Failure::Binding(
-                jp_error::JP_BUFFER_TOO_SMALL,
-                "buffer too small: *n holds the number of samples needed",
-            ));
-        }
-        // count·axes fits: count_that_fits bounded count·(4·axes + 1).
-        let rows = count * axes;
-        // SAFETY: forwarded contracts: t holds cap ≥ count doubles, the
-        // others cap·axes ≥ rows.
-        let (ts, ps, vs, as_, js) = unsafe {
-            (
-                optional_output(t, count)?,
-                optional_output(p, rows)?,
-                optional_output(v, rows)?,
-                optional_output(a, rows)?,
-                optional_output(j, rows)?,
-            )
-        };
-        let row = |s: &mut [f64], k: usize| -> core::ops::Range<usize> {
-            let r = k * axes..(k + 1) * axes;
-            if s.len() >= r.end {
-                r
-            } else {
-                0..0
-            }
-        };
-        for (k, s) in m.samples(period)?.enumerate().take(count) {
-            if let Some(x) = ts.get_mut(k) {
-                *x = s.t;
-            }
-            let (rp, rv, ra, rj) = (row(ps, k), row(vs, k), row(as_, k), row(js, k));
-            s.state(
-                ps.get_mut(rp).unwrap_or(&mut []),
-                vs.get_mut(rv).unwrap_or(&mut []),
-                as_.get_mut(ra).unwrap_or(&mut []),
-                js.get_mut(rj).unwrap_or(&mut []),
-            );
-        }
-        Ok(())
+        // SAFETY: forwarded contracts.
+        unsafe { curve::sample(get(motion)?, period, t, [p, v, a, j], axes, cap, n) }
     })
 }

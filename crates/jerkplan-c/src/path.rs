@@ -13,12 +13,11 @@ use core::ffi::c_char;
 use jerkplan::orientation::Orientations;
 use jerkplan::path::{AxisLimits, PathLimits, PathOptions, PieceKind};
 use jerkplan::storage::PlannedPath;
-use jerkplan::{Error, Field};
 
 use crate::boundary::{
-    fill_array, guard, guard_status, input, input_ref, optional_input, optional_output, write_out,
-    Failure,
+    fill_array, guard, guard_status, input, input_ref, optional_input, write_out, Failure,
 };
+use crate::curve;
 use crate::error::jp_error;
 use crate::handle::{self, HandleKind};
 use crate::limits::{self, jp_limits};
@@ -310,27 +309,8 @@ pub unsafe extern "C" fn jp_path_at(
     dim: usize,
 ) -> jp_error {
     guard_status(|| {
-        // SAFETY: forwarded contract.
-        let path = unsafe { get(path) }?.path();
-        if dim != path.dim() {
-            return Err(Error::WrongLength {
-                field: Field::Dimension,
-                expected: path.dim(),
-                actual: dim,
-            }
-            .into());
-        }
-        // SAFETY: forwarded contracts (dim doubles each).
-        let (p, v, a, j) = unsafe {
-            (
-                optional_output(p, dim)?,
-                optional_output(v, dim)?,
-                optional_output(a, dim)?,
-                optional_output(j, dim)?,
-            )
-        };
-        path.at(t, p, v, a, j);
-        Ok(())
+        // SAFETY: forwarded contracts.
+        unsafe { curve::at(&get(path)?.path(), t, [p, v, a, j], dim) }
     })
 }
 
@@ -455,63 +435,7 @@ pub unsafe extern "C" fn jp_path_sample(
     n: *mut usize,
 ) -> jp_error {
     guard_status(|| {
-        // SAFETY: forwarded contract.
-        let path = unsafe { get(path) }?.path();
-        if dim != path.dim() {
-            return Err(Error::WrongLength {
-                field: Field::Dimension,
-                expected: path.dim(),
-                actual: dim,
-            }
-            .into());
-        }
-        let per_sample = dim.saturating_mul(4).saturating_add(1);
-        // SAFETY: forwarded contract.
-        let count = unsafe {
-            crate::segment::count_that_fits::<f64>(path.duration(), period, per_sample, n)
-        }?;
-        // SAFETY: forwarded contract.
-        unsafe { write_out(n, "n (the element count) is NULL", count) }?;
-        let wanted = [t, p, v, a, j].iter().any(|x| !x.is_null());
-        if cap == 0 && !wanted {
-            return Ok(());
-        }
-        if cap < count {
-            return Err(Failure::Binding(
-                jp_error::JP_BUFFER_TOO_SMALL,
-                "buffer too small: *n holds the number of samples needed",
-            ));
-        }
-        // count·dim fits: count_that_fits bounded count·(4·dim + 1) doubles.
-        let rows = count * dim;
-        // SAFETY: forwarded contracts: t holds cap ≥ count doubles, the
-        // others cap·dim ≥ rows.
-        let (ts, ps, vs, as_, js) = unsafe {
-            (
-                optional_output(t, count)?,
-                optional_output(p, rows)?,
-                optional_output(v, rows)?,
-                optional_output(a, rows)?,
-                optional_output(j, rows)?,
-            )
-        };
-        for (k, s) in path.samples(period)?.enumerate().take(count) {
-            if let Some(x) = ts.get_mut(k) {
-                *x = s.t;
-            }
-            s.state(
-                row(ps, k, dim),
-                row(vs, k, dim),
-                row(as_, k, dim),
-                row(js, k, dim),
-            );
-        }
-        Ok(())
+        // SAFETY: forwarded contracts.
+        unsafe { curve::sample(&get(path)?.path(), period, t, [p, v, a, j], dim, cap, n) }
     })
-}
-
-/// Row `k` of `dim` values of a row-major array; an empty array (a NULL
-/// output) gives an empty row, which `Path::at` leaves alone.
-fn row(s: &mut [f64], k: usize, dim: usize) -> &mut [f64] {
-    s.get_mut(k * dim..(k + 1) * dim).unwrap_or(&mut [])
 }

@@ -1,4 +1,4 @@
-# The C tests (test_errors.c, test_motion.c) against the installed package (find_package), twice: linked
+# The C tests (test_errors.c, test_motion.c, test_through.c) against the installed package (find_package), twice: linked
 # statically (jerkplan::static) and dynamically (jerkplan::shared).
 # run_c_tests.sh configures it with CMAKE_PREFIX_PATH at the install.
 cmake_minimum_required(VERSION 3.16)
@@ -20,6 +20,10 @@ foreach(kind static shared)
   target_compile_options(test_motion_${kind} PRIVATE -Wall -Wextra -Wpedantic -Werror)
   target_link_libraries(test_motion_${kind} PRIVATE jerkplan::${kind} m)
   add_test(NAME test_motion_${kind} COMMAND test_motion_${kind})
+  add_executable(test_through_${kind} test_through.c)
+  target_compile_options(test_through_${kind} PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  target_link_libraries(test_through_${kind} PRIVATE jerkplan::${kind} m)
+  add_test(NAME test_through_${kind} COMMAND test_through_${kind})
 endforeach()
 
 # The memcheck run's negative control (not a ctest: it passes on its own;

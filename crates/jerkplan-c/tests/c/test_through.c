@@ -1,0 +1,145 @@
+/*
+ * The C ABI's through paths (design §12): a 2-axis path through four way
+ * points, hit exactly at the times jp_through_waypoint_times gives, through
+ * the interior ones moving (faster than stopping at each), at rest at both
+ * ends; sampled within the per-axis limits; the fill-an-array protocol;
+ * and the errors (a NaN coordinate names its way point; wrong limit count,
+ * NULL, wrong handle kind). Compiled with -Wall -Wextra -Wpedantic -Werror.
+ * Prints "N passed, N failed" last; exits non-zero on any failure.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "jerkplan.h"
+
+static int passed = 0;
+static int failed = 0;
+static char msg[256];
+
+#define CHECK(cond)                                                       \
+  do {                                                                    \
+    if (cond) {                                                           \
+      ++passed;                                                           \
+    } else {                                                              \
+      ++failed;                                                           \
+      fprintf(stderr, "%s:%d: CHECK failed: %s (msg: %s)\n", __FILE__,    \
+              __LINE__, #cond, msg);                                      \
+    }                                                                     \
+  } while (0)
+
+#define DIM 2
+#define N 4
+
+static const double POINTS[N * DIM] = {0.0, 0.0, 1.0, 1.0, 2.0, 1.5, 3.0, 0.0};
+static const jp_limits PER_AXIS[DIM] = {{1.0, 2.0, 10.0}, {2.0, 4.0, 10.0}};
+
+static void through_path(void) {
+  jp_through *path = NULL;
+  CHECK(jp_through_plan(POINTS, N, DIM, PER_AXIS, DIM, JP_SHAPE_CONSTANT_JERK, &path, msg,
+                        sizeof msg) == JP_OK);
+  CHECK(path != NULL && msg[0] == '\0');
+  double duration = 0.0, stop = 0.0;
+  size_t n = 0, dim = 0;
+  CHECK(jp_through_duration(path, &duration) == JP_OK && duration > 0.0);
+  CHECK(jp_through_stop_duration(path, &stop) == JP_OK && duration < stop);
+  CHECK(jp_through_dimension(path, &dim) == JP_OK && dim == DIM);
+  CHECK(jp_through_waypoint_count(path, &n) == JP_OK && n == N);
+  /* Way point times: count query, too small, then filled. */
+  double times[N] = {0}, vel[N * DIM] = {0};
+  CHECK(jp_through_waypoint_times(path, NULL, 0, &n) == JP_OK && n == N);
+  CHECK(jp_through_waypoint_times(path, times, N - 1, &n) == JP_BUFFER_TOO_SMALL);
+  CHECK(jp_through_waypoint_times(path, times, N, &n) == JP_OK && n == N);
+  CHECK(times[0] == 0.0 && times[N - 1] == duration);
+  for (size_t i = 1; i < N; ++i) CHECK(times[i] > times[i - 1]);
+  CHECK(jp_through_waypoint_velocities(path, vel, N * DIM, &n) == JP_OK && n == N * DIM);
+  /* At rest at the ends; the interior way points passed moving, up and right. */
+  CHECK(vel[0] == 0.0 && vel[1] == 0.0 && vel[6] == 0.0 && vel[7] == 0.0);
+  CHECK(vel[2] > 0.0 && vel[3] > 0.0);
+  /* Every way point hit exactly at its time, at its velocity. */
+  double p[DIM], v[DIM], a[DIM];
+  for (size_t i = 0; i < N; ++i) {
+    CHECK(jp_through_at(path, times[i], p, v, a, NULL, DIM) == JP_OK);
+    for (size_t k = 0; k < DIM; ++k) {
+      CHECK(fabs(p[k] - POINTS[i * DIM + k]) <= 1e-12);
+      CHECK(fabs(v[k] - vel[i * DIM + k]) <= 1e-9);
+    }
+  }
+  CHECK(jp_through_at(path, 0.0, p, v, a, NULL, 3) == JP_WRONG_LENGTH);
+  /* Samples within the per-axis limits, the last one at the end exactly. */
+  const double period = 0.001;
+  CHECK(jp_through_sample(path, period, NULL, NULL, NULL, NULL, NULL, DIM, 0, &n) == JP_OK);
+  double *ts = malloc(n * sizeof *ts), *ps = malloc(n * DIM * sizeof *ps);
+  double *vs = malloc(n * DIM * sizeof *vs), *as = malloc(n * DIM * sizeof *as);
+  CHECK(ts && ps && vs && as);
+  size_t got = 0;
+  CHECK(jp_through_sample(path, period, ts, ps, vs, as, NULL, DIM, n - 1, &got) ==
+        JP_BUFFER_TOO_SMALL);
+  CHECK(jp_through_sample(path, period, ts, ps, vs, as, NULL, DIM, n, &got) == JP_OK && got == n);
+  CHECK(ts[n - 1] == duration && ps[(n - 1) * DIM] == POINTS[6] && ps[(n - 1) * DIM + 1] == 0.0);
+  int within = 1;
+  for (size_t i = 0; i < n; ++i)
+    for (size_t k = 0; k < DIM; ++k)
+      within &= fabs(vs[i * DIM + k]) <= PER_AXIS[k].max_velocity * (1 + 1e-9) &&
+                fabs(as[i * DIM + k]) <= PER_AXIS[k].max_acceleration * (1 + 1e-9);
+  CHECK(within);
+  CHECK(jp_through_sample(path, 0.0, ts, NULL, NULL, NULL, NULL, DIM, n, &got) ==
+        JP_NOT_POSITIVE);
+  free(ts);
+  free(ps);
+  free(vs);
+  free(as);
+  jp_through_free(path);
+}
+
+static void same_limits(void) {
+  /* One struct for every axis, the sine shape. */
+  jp_through *path = NULL;
+  const jp_limits same = {1.0, 2.0, 10.0};
+  CHECK(jp_through_plan(POINTS, N, DIM, &same, 1, JP_SHAPE_SINE, &path, msg, sizeof msg) ==
+        JP_OK);
+  double duration = 0.0, p[DIM];
+  CHECK(jp_through_duration(path, &duration) == JP_OK);
+  CHECK(jp_through_at(path, duration, p, NULL, NULL, NULL, DIM) == JP_OK);
+  CHECK(p[0] == POINTS[6] && p[1] == POINTS[7]);
+  jp_through_free(path);
+}
+
+static void errors(void) {
+  jp_through *path = (jp_through *)&msg; /* overwritten with NULL on failure */
+  double bad[N * DIM];
+  memcpy(bad, POINTS, sizeof bad);
+  bad[5] = NAN;
+  CHECK(jp_through_plan(bad, N, DIM, PER_AXIS, DIM, JP_SHAPE_SINE, &path, msg, sizeof msg) ==
+        JP_NOT_FINITE_AT);
+  CHECK(path == NULL && strstr(msg, "2") != NULL);
+  CHECK(jp_through_plan(POINTS, N, DIM, PER_AXIS, 3, JP_SHAPE_SINE, &path, msg, sizeof msg) ==
+        JP_WRONG_LENGTH);
+  CHECK(jp_through_plan(POINTS, 1, DIM, PER_AXIS, DIM, JP_SHAPE_SINE, &path, msg, sizeof msg) !=
+        JP_OK);
+  CHECK(jp_through_plan(NULL, N, DIM, PER_AXIS, DIM, JP_SHAPE_SINE, &path, msg, sizeof msg) ==
+        JP_NULL_POINTER);
+  CHECK(jp_through_plan(POINTS, N, 0, PER_AXIS, DIM, JP_SHAPE_SINE, &path, msg, sizeof msg) ==
+        JP_WRONG_LENGTH);
+  CHECK(jp_through_plan(POINTS, N, DIM, PER_AXIS, DIM, 9, &path, msg, sizeof msg) ==
+        JP_INVALID_ARGUMENT);
+  double d = 0.0;
+  CHECK(jp_through_duration(NULL, &d) == JP_NULL_POINTER);
+  /* A handle of another kind is refused, not misread. */
+  jp_motion *m = NULL;
+  const double p1[DIM] = {0.0, 0.0}, p2[DIM] = {1.0, 1.0};
+  CHECK(jp_motion_plan(DIM, p1, NULL, NULL, p2, NULL, PER_AXIS, DIM, JP_SHAPE_SINE, JP_SYNC_TIME,
+                       0.0, &m, msg, sizeof msg) == JP_OK);
+  CHECK(jp_through_duration((const jp_through *)(const void *)m, &d) == JP_BAD_HANDLE);
+  jp_motion_free(m);
+  jp_through_free(NULL);
+}
+
+int main(void) {
+  through_path();
+  same_limits();
+  errors();
+  printf("%d passed, %d failed\n", passed, failed);
+  return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
