@@ -54,6 +54,9 @@ input file (YAML or JSON):
   # `tightness` at interior way points, optional `q: [w, x, y, z]` at every
   # way point with top-level `angular_limits: {vmax: .., amax: .., jmax: ..}`
   # (radians).
+  # through: true              # optional: exactly through every way point, free
+  #                            # between them (design §12); axis_limits only, no
+  #                            # tightness, speed, v, a, q or duration
 
 outputs:
   CSV   header t,p0..,v0..,a0..,j0.. (plus q0..q3,w0..w2 with orientations),
@@ -62,6 +65,8 @@ outputs:
   JSON  duration, shape, case, limits, pieces (kind, start, end) and the
         control points (for a path: the states where its pieces meet), and
         for paths the way points, effective tightness and way-point speeds
+        (through: true: way-point times and velocities, and the duration
+        stopping at every way point would take)
   plot  p, v, a, j against t (for a path per axis, with |v|, |a|, |j| against
         norm limits); for a 2-D or 3-D path also the path itself, lines and
         blends in different colours

@@ -7,6 +7,7 @@ Input (see ``jerkplan plan --help``)::
     shape: sine                                       # optional, default sine
     tightness: 10                                     # optional, paths only
     duration: 2.0                                     # optional, segments only
+    through: true      # optional: hit every way point exactly (design §12)
     angular_limits: {vmax: 1, amax: 5, jmax: 50}      # with orientations q
     waypoints:                                        # at least two
       - {p: 0, v: 0}     # 1-D: p a number, v an optional velocity;
@@ -16,7 +17,9 @@ Input (see ``jerkplan plan --help``)::
     # every way point or none. A 1-D file with two way points (and no q) is
     # a segment, anything else a path. A segment's `duration` (s) makes it
     # end exactly then, or at the next duration its shape can end at
-    # (design §9).
+    # (design §9). ``through: true`` plans exactly through every way point,
+    # free between them (design §12): per-axis ``axis_limits`` only, and no
+    # tightness, speed, v, a, q, angular_limits or duration.
 
 YAML numbers follow YAML 1.2's core schema (``8e4``, ``1E-3``, ``.5``,
 ``-2.``, ``+1``; ``010`` is ten), not PyYAML's YAML 1.1; quoted numbers are
@@ -55,6 +58,7 @@ TOP_LEVEL_KEYS = (
     "shape",
     "tightness",
     "duration",
+    "through",
     "waypoints",
 )
 LIMIT_KEYS = ("vmax", "amax", "jmax")
@@ -95,6 +99,7 @@ class Request:
     tightness: float | None = None
     angular_limits: Limits | None = None
     duration: float | None = None
+    through: bool = False
 
     @property
     def dimension(self) -> int:
@@ -276,7 +281,48 @@ def parse_request(data: Any, source: str = "<input>") -> Request:
         raise InputError(
             source, "angular_limits", "missing (needed with orientations q; give vmax, amax, jmax)"
         )
-    return Request(source, limits, shape, waypoints, tightness, angular, duration)
+    through = False
+    if "through" in data:
+        if not isinstance(data["through"], bool):
+            raise InputError(
+                source, "through", f"must be true or false, got {_kind(data['through'])}"
+            )
+        through = data["through"]
+    if through:
+        _check_through(data, source)
+    return Request(source, limits, shape, waypoints, tightness, angular, duration, through)
+
+
+#: What a through file (``through: true``) cannot have, and why: every way
+#: point is hit exactly, so nothing shapes a corner; the motions bound each
+#: axis on its own (design §12).
+THROUGH_REFUSED = {
+    "limits": "are on the norms; through mode bounds each axis on its own: give axis_limits "
+    "(a bound on the norms needs 1/sqrt(d) of it per axis)",
+    "tightness": "is not used with through: true (every way point is hit exactly)",
+    "duration": "is not used with through: true (the duration is the fastest found)",
+    "angular_limits": "is not used with through: true (no orientations in through mode)",
+}
+THROUGH_REFUSED_AT_WAYPOINT = {
+    "tightness": "is not used with through: true (every way point is hit exactly)",
+    "speed": "is not used with through: true (the velocity through a way point is chosen for time)",
+    "q": "is not used with through: true (no orientations in through mode)",
+    "v": "is not used with through: true (the path starts and ends at rest)",
+    "a": "is not used with through: true (the path starts and ends at rest)",
+}
+
+
+def _check_through(data: Mapping[Any, Any], source: str) -> None:
+    """Refuses, naming the field, what ``through: true`` does not use (the
+    way points' keys first: a ``q`` is named where it is, not through the
+    ``angular_limits`` it needs)."""
+    for i, w in enumerate(data["waypoints"]):
+        for key, why in THROUGH_REFUSED_AT_WAYPOINT.items():
+            if key in w:
+                raise InputError(source, f"waypoints[{i}].{key}", why)
+    for key, why in THROUGH_REFUSED.items():
+        if key in data:
+            raise InputError(source, key, why)
 
 
 def _kind(x: Any) -> str:
@@ -546,7 +592,8 @@ def read_csv(path: str | os.PathLike[str]) -> dict[str, np.ndarray]:
 
 def trajectory_document(trajectory: Trajectory) -> dict[str, Any]:
     """The JSON output as a plain dictionary. Paths add their way points,
-    effective tightness and way-point speeds, per-axis limits as
+    effective tightness and way-point speeds (through paths: way-point
+    times, velocities and the stop-everywhere duration), per-axis limits as
     ``axis_limits`` (lists), and ``angular_limits`` when oriented."""
     lim = trajectory.limits
     cp = trajectory.control_points
@@ -574,7 +621,8 @@ def trajectory_document(trajectory: Trajectory) -> dict[str, Any]:
     angular = getattr(trajectory, "angular_limits", None)
     if angular is not None:
         doc["angular_limits"] = _limits_document(angular)
-    for name in ("waypoints", "effective_tightness", "waypoint_speeds"):
+    names = ("waypoints", "effective_tightness", "waypoint_speeds")
+    for name in (*names, "waypoint_times", "waypoint_velocities", "stop_duration"):
         value = getattr(trajectory, name, None)
         if value is not None:
             doc[name] = np.asarray(value).tolist()

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from jerkplan._jerkplan import AxisLimits, Limits, plan_path, plan_segment
 from jerkplan.io import InputError, Request
-from jerkplan.trajectory import PathTrajectory, SegmentTrajectory, Trajectory
+from jerkplan.trajectory import PathTrajectory, SegmentTrajectory, ThroughTrajectory, Trajectory
 
 #: How the core names an argument of ``plan_segment`` → the input file's field.
 SEGMENT_FIELDS = {
@@ -40,9 +40,12 @@ PATH_FIELDS = {
 
 
 def plan(request: Request) -> Trajectory:
-    """Plans a request: a 1-D file with two way points (and no
-    orientations) is one segment, anything else is a path. Core errors
-    become :class:`InputError` naming the file's field."""
+    """Plans a request: ``through: true`` is a through path (design §12); a
+    1-D file with two way points (and no orientations) is one segment,
+    anything else is a path. Core errors become :class:`InputError` naming
+    the file's field."""
+    if request.through:
+        return plan_through_request(request)
     if request.dimension == 1 and len(request.waypoints) == 2 and not request.oriented:
         return plan_two_point_segment(request)
     return plan_path_request(request)
@@ -109,3 +112,15 @@ def path_field(e: ValueError, request: Request) -> str | None:
     if field == "limits":
         return request.limits_field
     return PATH_FIELDS.get(field or "")
+
+
+def plan_through_request(request: Request) -> ThroughTrajectory:
+    """Exactly through every way point, free between them (design §12);
+    :func:`~jerkplan.io.parse_request` has refused what this mode does not
+    use."""
+    points = [w.p for w in request.waypoints]
+    try:
+        path = plan_path(points, request.limits, shape=request.shape, through=True)
+    except ValueError as e:
+        raise InputError(request.source, path_field(e, request), str(e)) from e
+    return ThroughTrajectory(path, points, request.limits, source=request.source)

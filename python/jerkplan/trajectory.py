@@ -4,7 +4,10 @@ trajectory in ``d`` dimensions, whatever planned it.
 :class:`SegmentTrajectory` wraps a core :class:`~jerkplan.Segment` (1-D, two
 way points); :class:`PathTrajectory` wraps a core :class:`~jerkplan.Path`
 (n-D, many way points), whose pieces are of kind ``"line"`` and
-``"blend"``. Arrays are shaped ``(samples, axes)``, also for one axis.
+``"blend"``; :class:`ThroughTrajectory` wraps a core
+:class:`~jerkplan.ThroughPath` (exactly through every way point), whose
+pieces are of kind ``"motion"``, one per pair of way points. Arrays are
+shaped ``(samples, axes)``, also for one axis.
 """
 
 from __future__ import annotations
@@ -15,7 +18,7 @@ from typing import Any
 
 import numpy as np
 
-from jerkplan._jerkplan import AxisLimits, Limits, Path, Segment
+from jerkplan._jerkplan import AxisLimits, Limits, Path, Segment, ThroughPath
 
 
 @dataclass(frozen=True)
@@ -172,4 +175,60 @@ class PathTrajectory(Trajectory):
             f"path, {self.dimension}-D, {len(self.waypoints)} way points, shape {self.shape}, "
             f"{limits} limits{oriented}, duration {self.duration!r} s, "
             f"{kinds.count('line')} lines and {kinds.count('blend')} blends"
+        )
+
+
+class ThroughTrajectory(Trajectory):
+    """A path exactly through every way point, free between them (design
+    §12): one synchronised motion per pair of way points.
+
+    Its control points are the states at the way points (hit at
+    ``waypoint_times``, at ``waypoint_velocities``, zero acceleration);
+    each piece is the motion out of its way point.
+    """
+
+    kind = "through"
+    case = None
+
+    def __init__(
+        self,
+        path: ThroughPath,
+        waypoints: Any,
+        limits: Limits | AxisLimits,
+        source: str = "",
+    ) -> None:
+        self.path = path
+        self.source = source
+        self.dimension = path.dim
+        self.shape = path.shape
+        self.limits = limits
+        self.duration = path.duration
+        self.stop_duration = path.stop_duration
+        self.waypoints = np.asarray(waypoints, dtype=float)
+        self.waypoint_times = path.waypoint_times
+        self.waypoint_velocities = path.waypoint_velocities
+        times = self.waypoint_times
+        self.pieces = [
+            PieceSpan("motion", float(t0), float(t1), {"waypoint": i})
+            for i, (t0, t1) in enumerate(zip(times[:-1], times[1:]))
+        ]
+        states = [path.at(t) for t in times]
+        self.control_points = ControlPoints(
+            np.asarray(times),
+            *(np.array([s[k] for s in states]).reshape(len(times), -1) for k in range(3)),
+        )
+
+    def sample(self, period: float) -> SampleTable:
+        s = self.path.sample(period)
+        return SampleTable(s.t, s.p, s.v, s.a, s.j)
+
+    def sample_count(self, period: float) -> int:
+        return self.path.sample_count(period)
+
+    def summary(self) -> str:
+        limits = "per-axis" if isinstance(self.limits, AxisLimits) else "same per-axis"
+        return (
+            f"through path, {self.dimension}-D, {len(self.waypoints)} way points, "
+            f"shape {self.shape}, {limits} limits, duration {self.duration!r} s "
+            f"(stopping at every way point: {self.stop_duration!r} s)"
         )

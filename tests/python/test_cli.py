@@ -446,3 +446,111 @@ def test_repeated_way_points_are_merged_with_a_warning(tmp_path, cli, text):
     r = cli("plan", str(write(tmp_path, text)))
     assert r.returncode == 0, r.stderr
     assert "JerkplanWarning" in r.stderr and "merged" in r.stderr
+
+
+def test_through_writes_all_outputs(tmp_path, cli, examples):
+    """``through: true``: every way point in the CSV exactly at the time the
+    JSON gives for it, faster than stopping, within the per-axis limits."""
+    import numpy as np
+
+    from jerkplan.io import read_csv
+
+    out = {k: tmp_path / f"out.{k}" for k in ("csv", "json", "png")}
+    src = str(examples / "06-through-5.2.yaml")
+    r = cli("plan", src, "--period", "0.0005", "--csv", str(out["csv"]),
+            "--json", str(out["json"]), "--plot", str(out["png"]))  # fmt: skip
+    assert r.returncode == 0, r.stderr
+    assert "through path, 2-D, 5 way points" in r.stdout
+    assert out["png"].read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    doc = json.loads(out["json"].read_text())
+    assert doc["kind"] == "through" and doc["axis_limits"]["vmax"] == [183.1, 183.1]
+    times, vel = doc["waypoint_times"], doc["waypoint_velocities"]
+    assert len(times) == 5 and times[0] == 0.0 and times[-1] == doc["duration"]
+    assert doc["duration"] < doc["stop_duration"]
+    assert vel[0] == [0.0, 0.0] and vel[-1] == [0.0, 0.0] and any(vel[2])
+    assert [p["kind"] for p in doc["pieces"]] == ["motion"] * 4
+    assert [p["start"] for p in doc["pieces"]] == times[:-1]
+    assert doc["control_points"]["p"] == doc["waypoints"]
+    csv = read_csv(out["csv"])
+    assert list(csv) == ["t", "p0", "p1", "v0", "v1", "a0", "a1", "j0", "j1"]
+    assert csv["t"][-1] == doc["duration"] and [csv["p0"][-1], csv["p1"][-1]] == [100.0, 10.0]
+    for k, vmax in enumerate([183.1, 183.1]):
+        assert np.abs(csv[f"v{k}"]).max() <= vmax * (1 + 1e-9)
+        assert np.abs(csv[f"a{k}"]).max() <= 629.3 * (1 + 1e-9)
+    # The CSV passes each interior way point: the sample nearest its time is
+    # within one period's travel of it.
+    for t, w in zip(times[1:-1], doc["waypoints"][1:-1]):
+        i = int(np.argmin(np.abs(csv["t"] - t)))
+        gap = np.hypot(csv["p0"][i] - w[0], csv["p1"][i] - w[1])
+        assert gap <= 183.1 * np.sqrt(2) * 0.0005
+
+
+AXES = "axis_limits: {vmax: [1, 1], amax: [2, 2], jmax: [10, 10]}\nthrough: true\n"
+# (file text, what the one-line error must contain)
+BAD_THROUGH_FILES = {
+    "norm-limits": (
+        LIM + "through: true\nwaypoints: [{p: [0, 0]}, {p: [1, 1]}, {p: [2, 0]}]\n",
+        ["limits", "on the norms", "axis_limits"],
+    ),
+    "tightness": (
+        AXES + "tightness: 1\nwaypoints: [{p: [0, 0]}, {p: [1, 1]}, {p: [2, 0]}]\n",
+        ["tightness", "not used with through: true"],
+    ),
+    "waypoint-tightness": (
+        AXES + "waypoints: [{p: [0, 0]}, {p: [1, 1], tightness: 1}, {p: [2, 0]}]\n",
+        ["waypoints[1].tightness", "not used with through: true"],
+    ),
+    "speed": (
+        AXES + "waypoints: [{p: [0, 0]}, {p: [1, 1], speed: 1}, {p: [2, 0]}]\n",
+        ["waypoints[1].speed", "not used with through: true"],
+    ),
+    "orientations": (
+        AXES + "angular_limits: {vmax: 1, amax: 1, jmax: 1}\n"
+        "waypoints: [{p: [0, 0], q: [1, 0, 0, 0]}, {p: [1, 1], q: [1, 0, 0, 0]}]\n",
+        ["waypoints[0].q", "no orientations"],
+    ),
+    "segment-velocity": (
+        "axis_limits: {vmax: [1], amax: [2], jmax: [10]}\nthrough: true\n"
+        "waypoints: [{p: 0, v: 0.5}, {p: 1}]\n",
+        ["waypoints[0].v", "not used with through: true"],
+    ),
+    "duration": (
+        "axis_limits: {vmax: [1], amax: [2], jmax: [10]}\nthrough: true\nduration: 3\n"
+        "waypoints: [{p: 0}, {p: 1}]\n",
+        ["duration", "not used with through: true"],
+    ),
+    "not-a-boolean": (
+        "axis_limits: {vmax: [1], amax: [2], jmax: [10]}\nthrough: 'yes'\n"
+        "waypoints: [{p: 0}, {p: 1}]\n",
+        ["through", "must be true or false"],
+    ),
+    "nan-coordinate": (
+        AXES + "waypoints: [{p: [0, 0]}, {p: [1, .nan]}, {p: [2, 0]}]\n",
+        ["waypoints[1].p[1]", "finite"],
+    ),
+}
+
+
+@pytest.mark.parametrize("name", BAD_THROUGH_FILES)
+def test_bad_through_files(tmp_path, cli, name):
+    text, needles = BAD_THROUGH_FILES[name]
+    src = write(tmp_path, text)
+    out = tmp_path / "out.csv"
+    r = cli("plan", str(src), "--csv", str(out))
+    assert_one_line_error(r, str(src), *needles, status=2)
+    assert not out.exists()
+
+
+def test_through_two_way_points_in_one_dimension(tmp_path, cli):
+    """A 1-D file with two way points is a segment, unless ``through: true``:
+    then it is one rest-to-rest motion, as long as the segment."""
+    seg = "axis_limits: {vmax: [1], amax: [2], jmax: [10]}\nshape: constant-jerk\n"
+    seg += "waypoints: [{p: 0}, {p: 3}]\n"
+    a, b = tmp_path / "a.json", tmp_path / "b.json"
+    assert cli("plan", str(write(tmp_path, seg, "s.yaml")), "--json", str(a)).returncode == 0
+    r = cli("plan", str(write(tmp_path, "through: true\n" + seg, "t.yaml")), "--json", str(b))
+    assert r.returncode == 0, r.stderr
+    ds, dt = json.loads(a.read_text()), json.loads(b.read_text())
+    assert (ds["kind"], dt["kind"]) == ("segment", "through")
+    assert dt["duration"] == pytest.approx(ds["duration"], rel=1e-12)
+    assert dt["waypoint_times"] == [0.0, dt["duration"]]
