@@ -75,6 +75,36 @@ pub struct ThroughPiece {
 }
 
 impl ThroughPiece {
+    /// A piece from its parts, for a planner that chooses the velocities
+    /// by another rule (the through stream's bounded one, design §13):
+    /// the motion, when it starts (from the path's start) and the
+    /// segment's rest-to-rest duration. The velocity at its end way point
+    /// is the motion's end velocity.
+    ///
+    /// ```
+    /// use jerkplan::motion::{plan_motion, MotionLimits, Target};
+    /// use jerkplan::through::{Through, ThroughPiece};
+    /// use jerkplan::Limits;
+    /// let lim = MotionLimits::Same(Limits::new(1.0, 2.0, 10.0).unwrap());
+    /// let to = Target::Position { p2: &[1.0], v2: &[] };
+    /// let m = plan_motion(&[0.0], &[], &[], &to, &lim, Default::default()).unwrap();
+    /// let pieces = [ThroughPiece::new(m, 0.0, m.duration())];
+    /// let path = Through::from_planned(&[0.0, 1.0], 1, &pieces).unwrap();
+    /// assert_eq!(path.duration(), m.duration());
+    /// ```
+    pub fn new(motion: Motion, start: f64, stop_duration: f64) -> ThroughPiece {
+        let mut end_velocity = [0.0; MAX_AXES];
+        for (k, v) in end_velocity.iter_mut().enumerate().take(motion.axes()) {
+            *v = motion.axis_at(k, motion.duration()).map_or(0.0, |s| s.v);
+        }
+        ThroughPiece {
+            motion: Some(motion),
+            start,
+            stop_duration,
+            end_velocity,
+        }
+    }
+
     /// The segment's motion (`None` only in unused storage).
     pub fn motion(&self) -> Option<&Motion> {
         self.motion.as_ref()
