@@ -30,12 +30,14 @@
 //! stream's construction), `restart` (where a re-plan starts, on the path
 //! being executed), `window` (the re-planned window of way points, for a
 //! push), `stop` (the stop along the path) and `takeover` (a take-over's
-//! stop first, design §11).
+//! stop first, design §11). `through` is a sibling stream, exactly through
+//! every way point (design §13).
 
 mod config;
 mod restart;
 mod stop;
 mod takeover;
+pub mod through;
 mod window;
 
 use crate::limits::Limits;
