@@ -459,6 +459,50 @@ class Stream:
         unpickling replays it (bit-identical), in time linear in the ticks."""
 
 @final
+class ThroughStream:
+    """A streaming planner exactly through every way point (design §13): ``Stream``'s
+    sibling for joint space; pushed everything first, the bounded rule's offline plan."""
+
+    def __new__(
+        cls,
+        limits: Limits | AxisLimits,
+        period: float,
+        *,
+        start: Sequence[float] | FloatArray,
+        shape: ShapeName | str = "sine",
+        capacity: int = 16,
+    ) -> ThroughStream:
+        """A :class:`Limits` puts every axis under it; an :class:`AxisLimits` gives one
+        set per axis. ``capacity``: way points that may be ahead of the arm."""
+    def push(self, point: Sequence[float] | FloatArray) -> PushOutcome:
+        """Raises ``WindowFullError``, ``StoppingError`` or ``ValueError`` (nothing changed).
+
+        ``"blended"``: the previous way point is now passed moving; at most seven
+        motion plans per push."""
+    def next(self) -> SetPoint:
+        """The next period's set-point (``piece`` is ``None``)."""
+    def take(self, n: int, until_done: bool = False) -> Samples:
+        """``n`` set-points at once; ``until_done`` ends on the first ``"done"``."""
+    def stop(self) -> None:
+        """The synchronised quickest stop from the next tick; drops the way points ahead."""
+    @property
+    def status(self) -> StatusName: ...
+    @property
+    def time(self) -> float: ...
+    @property
+    def time_to_end(self) -> float: ...
+    @property
+    def queued(self) -> int: ...
+    @property
+    def period(self) -> float: ...
+    @property
+    def dim(self) -> int: ...
+    @property
+    def capacity(self) -> int: ...
+    @property
+    def shape(self) -> ShapeName: ...
+
+@final
 class Motion:
     """A planned motion of ``axes`` axes (design §10), from :func:`plan_motion`."""
 

@@ -18,6 +18,7 @@ mod samples;
 mod segment;
 mod stream;
 mod through;
+mod through_stream;
 
 use pyo3::prelude::*;
 
@@ -34,6 +35,7 @@ fn _jerkplan(m: &Bound<'_, PyModule>) -> PyResult<()> {
     path::register(m)?;
     stream::register(m)?;
     motion::register(m)?;
+    through_stream::register(m)?;
     m.add("InfeasibleError", py.get_type::<errors::InfeasibleError>())?;
     let warning = py.get_type::<output::JerkplanWarning>();
     warning.setattr("__module__", "jerkplan")?;

@@ -839,6 +839,29 @@ pub struct SetPoint {
 }
 
 impl SetPoint {
+    /// A set-point without orientation or piece (the through stream's).
+    pub(crate) fn plain(
+        py: Python<'_>,
+        t: f64,
+        status: Status,
+        [p, v, a, j]: [Vec<f64>; 4],
+    ) -> SetPoint {
+        let row = |mut x: Vec<f64>| {
+            unsigned_zeros(&mut x);
+            PyArray1::from_vec(py, x).unbind()
+        };
+        SetPoint {
+            t,
+            status: status.name(),
+            p: row(p),
+            v: row(v),
+            a: row(a),
+            j: row(j),
+            piece: None,
+            orientation: None,
+        }
+    }
+
     fn angular(&self, py: Python<'_>, k: usize) -> Option<Py<PyArray1<f64>>> {
         self.orientation
             .as_ref()

@@ -24,34 +24,9 @@ pub fn plan(
     shape: jerkplan::Shape,
 ) -> PyResult<ThroughPath> {
     let mut pieces = vec![ThroughPiece::default(); (points.len() / dim.max(1)).saturating_sub(1)];
-    let result = if let Ok(l) = limits.cast::<Limits>() {
-        plan_through(
-            &points,
-            dim,
-            &MotionLimits::Same(l.get().inner),
-            shape,
-            &mut pieces,
-        )
-        .map(|_| ())
-    } else if let Ok(a) = limits.cast::<AxisLimits>() {
-        let a = a.get();
-        let (v, acc, j) = a.values();
-        jerkplan::path::AxisLimits::new(v, acc, j).and_then(|axes| {
-            plan_through(
-                &points,
-                dim,
-                &MotionLimits::PerAxis(axes),
-                shape,
-                &mut pieces,
-            )
-            .map(|_| ())
-        })
-    } else {
-        return Err(PyTypeError::new_err(format!(
-            "limits must be a Limits or an AxisLimits, got {}",
-            type_name(limits)
-        )));
-    };
+    let result = with_motion_limits(limits, |l| {
+        plan_through(&points, dim, l, shape, &mut pieces).map(|_| ())
+    })?;
     result.map_err(errors::core(py))?;
     Ok(ThroughPath {
         points,
@@ -59,6 +34,29 @@ pub fn plan(
         pieces,
         shape,
     })
+}
+
+/// Runs `f` under `limits` as the core's motion limits: a `Limits` puts
+/// every axis under it, an `AxisLimits` gives one set per axis (through
+/// paths and through streams take their limits alike). A `TypeError` for
+/// anything else; the core's error, if any, is `f`'s.
+pub fn with_motion_limits<R>(
+    limits: &Bound<'_, PyAny>,
+    f: impl FnOnce(&MotionLimits<'_>) -> Result<R, jerkplan::Error>,
+) -> PyResult<Result<R, jerkplan::Error>> {
+    if let Ok(l) = limits.cast::<Limits>() {
+        Ok(f(&MotionLimits::Same(l.get().inner)))
+    } else if let Ok(a) = limits.cast::<AxisLimits>() {
+        let a = a.get();
+        let (v, acc, j) = a.values();
+        Ok(jerkplan::path::AxisLimits::new(v, acc, j)
+            .and_then(|axes| f(&MotionLimits::PerAxis(axes))))
+    } else {
+        Err(PyTypeError::new_err(format!(
+            "limits must be a Limits or an AxisLimits, got {}",
+            type_name(limits)
+        )))
+    }
 }
 
 /// A path through every way point exactly (returned by
