@@ -19,9 +19,10 @@
 //!   their kind. Results go through output pointers, written only after
 //!   the checks.
 //! - Handles (`jp_segment`, `jp_motion`, `jp_path`, `jp_through`,
-//!   `jp_stream`) are opaque, created and freed by the library. Segments,
-//!   motions and paths are immutable after planning (safe to share between threads); a stream changes with every
-//!   push and set-point, so one thread at a time uses it.
+//!   `jp_stream`, `jp_through_stream`) are opaque, created and freed by
+//!   the library. Segments, motions and paths are immutable after planning
+//!   (safe to share between threads); a stream changes with every push and
+//!   set-point, so one thread at a time uses it.
 //! - Arrays the caller fills in (`jp_segment_control_points`,
 //!   `jp_segment_sample`, `jp_path_pieces`) take `buf, cap, size_t *n`:
 //!   `*n` is set to the full count; `buf == NULL, cap == 0` is a count
@@ -30,7 +31,9 @@
 //! The pipeline reads off the modules: [`limits`] → [`segment`] (design §4)
 //! → [`motion`] (many axes, design §10) → [`path`] (design §5) and
 //! [`through`] (exactly through the way points, design §12) → [`stream`]
-//! (the online planner: way points in, one set-point per period out); [`error`] holds the error codes. Every
+//! (the online planner: way points in, one set-point per period out) and
+//! [`through_stream`] (through mode, streamed, design §13); [`error`]
+//! holds the error codes. Every
 //! C enumerator is `JP_` + a prefix + the core's `name()` of the value in
 //! capitals (`JP_PIECE_LINE` is `PieceKind::Line`, "line"), checked by a
 //! test.
@@ -55,6 +58,7 @@ pub mod path;
 pub mod segment;
 pub mod stream;
 pub mod through;
+pub mod through_stream;
 
 use core::ffi::{c_char, CStr};
 
@@ -68,6 +72,7 @@ pub use path::{
 pub use segment::{jp_control_point, jp_sample, jp_segment, jp_state};
 pub use stream::{jp_motion_status, jp_push_outcome, jp_setpoint, jp_stream, JP_NO_PIECE};
 pub use through::jp_through;
+pub use through_stream::jp_through_stream;
 
 /// `CARGO_PKG_VERSION`, NUL-terminated.
 const VERSION: &CStr =

@@ -626,7 +626,7 @@ pub unsafe extern "C" fn jp_stream_next(
 }
 
 /// `out` if the caller wants it, else the spare buffer.
-fn or_scratch<'a>(out: &'a mut [f64], spare: &'a mut [f64]) -> &'a mut [f64] {
+pub(crate) fn or_scratch<'a>(out: &'a mut [f64], spare: &'a mut [f64]) -> &'a mut [f64] {
     if out.is_empty() {
         spare
     } else {

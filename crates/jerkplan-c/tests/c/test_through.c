@@ -4,7 +4,11 @@
  * the interior ones moving (faster than stopping at each), at rest at both
  * ends; sampled within the per-axis limits; the fill-an-array protocol;
  * and the errors (a NaN coordinate names its way point; wrong limit count,
- * NULL, wrong handle kind). Compiled with -Wall -Wextra -Wpedantic -Werror.
+ * NULL, wrong handle kind); the through stream (design §13): pushed everything
+ * first it is never slower than stopping, never faster than the offline plan,
+ * within the limits and exactly at the last way point at rest; pushed while
+ * moving, continuous; its stop; its errors. Compiled with -Wall -Wextra
+ * -Wpedantic -Werror.
  * Prints "N passed, N failed" last; exits non-zero on any failure.
  */
 #include <math.h>
@@ -136,10 +140,113 @@ static void errors(void) {
   jp_through_free(NULL);
 }
 
+/* Runs a stream to rest, pushing POINTS[next..] whenever less than `lead`
+ * seconds of motion are left; checks limits and p, v, a continuity at every
+ * set-point. Returns the time of the first "done" set-point. */
+static double run_stream(jp_through_stream *s, size_t next, double lead, double period) {
+  double p[DIM], v[DIM], a[DIM], prev_p[DIM], prev_v[DIM], prev_a[DIM];
+  int first = 1, within = 1, continuous = 1;
+  jp_setpoint sp = {0};
+  for (long k = 0; k < 1000000; ++k) {
+    double left = 0.0;
+    CHECK(jp_through_stream_time_to_end(s, &left) == JP_OK);
+    if (next < N && left <= lead) {
+      int32_t outcome = -1;
+      jp_error e = jp_through_stream_push(s, &POINTS[next * DIM], DIM, &outcome, msg, sizeof msg);
+      if (e == JP_OK) ++next;
+      else CHECK(e == JP_WINDOW_FULL);
+    }
+    CHECK(jp_through_stream_next(s, p, v, a, NULL, DIM, &sp) == JP_OK);
+    for (size_t i = 0; i < DIM; ++i) {
+      const double tol = 1 + 1e-9;
+      within &= fabs(v[i]) <= PER_AXIS[i].max_velocity * tol &&
+                fabs(a[i]) <= PER_AXIS[i].max_acceleration * tol;
+      if (!first)
+        continuous &= fabs(p[i] - prev_p[i]) <= PER_AXIS[i].max_velocity * period * tol &&
+                      fabs(v[i] - prev_v[i]) <= PER_AXIS[i].max_acceleration * period * tol &&
+                      fabs(a[i] - prev_a[i]) <= PER_AXIS[i].max_jerk * period * tol;
+      prev_p[i] = p[i];
+      prev_v[i] = v[i];
+      prev_a[i] = a[i];
+    }
+    first = 0;
+    if (next == N && sp.status == JP_MOTION_DONE) break;
+  }
+  CHECK(within && continuous);
+  CHECK(sp.status == JP_MOTION_DONE && sp.piece_kind == JP_NO_PIECE);
+  CHECK(p[0] == POINTS[6] && p[1] == POINTS[7] && v[0] == 0.0 && v[1] == 0.0);
+  return sp.t;
+}
+
+static void streaming(void) {
+  const double period = 0.001;
+  jp_through_stream *s = NULL;
+  CHECK(jp_through_stream_new(DIM, 8, PER_AXIS, DIM, period, JP_SHAPE_CONSTANT_JERK, POINTS, &s,
+                              msg, sizeof msg) == JP_OK);
+  int32_t outcome = -1;
+  CHECK(jp_through_stream_push(s, &POINTS[2], DIM, &outcome, msg, sizeof msg) == JP_OK &&
+        outcome == JP_PUSH_FROM_REST);
+  CHECK(jp_through_stream_push(s, &POINTS[4], DIM, &outcome, msg, sizeof msg) == JP_OK &&
+        outcome == JP_PUSH_BLENDED);
+  CHECK(jp_through_stream_push(s, &POINTS[6], DIM, &outcome, msg, sizeof msg) == JP_OK);
+  size_t queued = 0;
+  double left = 0.0, t = -1.0;
+  CHECK(jp_through_stream_queued(s, &queued) == JP_OK && queued == 3);
+  CHECK(jp_through_stream_time_to_end(s, &left) == JP_OK);
+  /* Against the offline plan of the same way points. */
+  jp_through *path = NULL;
+  double full = 0.0, stop = 0.0;
+  CHECK(jp_through_plan(POINTS, N, DIM, PER_AXIS, DIM, JP_SHAPE_CONSTANT_JERK, &path, msg,
+                        sizeof msg) == JP_OK);
+  CHECK(jp_through_duration(path, &full) == JP_OK && jp_through_stop_duration(path, &stop) == JP_OK);
+  jp_through_free(path);
+  CHECK(left >= full * (1 - 1e-9) && left < stop);
+  double end = run_stream(s, N, 0.0, period);
+  CHECK(end >= left && end < left + period * (1 + 1e-9));
+  CHECK(jp_through_stream_time(s, &t) == JP_OK && t > end);
+  jp_through_stream_free(s);
+  /* Pushed while moving, one second ahead. */
+  CHECK(jp_through_stream_new(DIM, 2, PER_AXIS, DIM, period, JP_SHAPE_SINE, POINTS, &s, msg,
+                              sizeof msg) == JP_OK);
+  run_stream(s, 1, 1.0, period);
+  jp_through_stream_free(s);
+  /* Stop, refusals, errors. */
+  CHECK(jp_through_stream_new(DIM, 2, PER_AXIS, DIM, period, JP_SHAPE_SINE, POINTS, &s, msg,
+                              sizeof msg) == JP_OK);
+  CHECK(jp_through_stream_push(s, &POINTS[2], DIM, NULL, msg, sizeof msg) == JP_OK);
+  CHECK(jp_through_stream_push(s, &POINTS[4], DIM, NULL, msg, sizeof msg) == JP_OK);
+  CHECK(jp_through_stream_push(s, &POINTS[6], DIM, NULL, msg, sizeof msg) == JP_WINDOW_FULL);
+  CHECK(jp_through_stream_push(s, &POINTS[6], 3, NULL, msg, sizeof msg) == JP_WRONG_LENGTH);
+  double p[DIM];
+  for (int k = 0; k < 500; ++k) CHECK(jp_through_stream_next(s, p, NULL, NULL, NULL, DIM, NULL) == JP_OK);
+  CHECK(jp_through_stream_next(s, p, NULL, NULL, NULL, 3, NULL) == JP_WRONG_LENGTH);
+  CHECK(jp_through_stream_stop(s) == JP_OK);
+  int32_t status = -1;
+  CHECK(jp_through_stream_status(s, &status) == JP_OK && status == JP_MOTION_STOPPING);
+  CHECK(jp_through_stream_push(s, &POINTS[6], DIM, NULL, msg, sizeof msg) == JP_STOPPING);
+  jp_setpoint sp = {0};
+  double v[DIM];
+  do CHECK(jp_through_stream_next(s, p, v, NULL, NULL, DIM, &sp) == JP_OK);
+  while (sp.status == JP_MOTION_STOPPING);
+  CHECK(sp.status == JP_MOTION_DONE && v[0] == 0.0 && v[1] == 0.0);
+  CHECK(jp_through_stream_push(s, &POINTS[6], DIM, &outcome, msg, sizeof msg) == JP_OK &&
+        outcome == JP_PUSH_FROM_REST);
+  jp_through_stream_free(s);
+  CHECK(jp_through_stream_new(DIM, 0, PER_AXIS, DIM, period, JP_SHAPE_SINE, POINTS, &s, msg,
+                              sizeof msg) == JP_WRONG_LENGTH && s == NULL);
+  CHECK(jp_through_stream_new(DIM, 2, PER_AXIS, DIM, 0.0, JP_SHAPE_SINE, POINTS, &s, msg,
+                              sizeof msg) == JP_NOT_POSITIVE);
+  CHECK(jp_through_stream_new(DIM, 2, PER_AXIS, DIM, period, JP_SHAPE_SINE, NULL, &s, msg,
+                              sizeof msg) == JP_NULL_POINTER);
+  CHECK(jp_through_stream_time(NULL, &t) == JP_NULL_POINTER);
+  jp_through_stream_free(NULL);
+}
+
 int main(void) {
   through_path();
   same_limits();
   errors();
+  streaming();
   printf("%d passed, %d failed\n", passed, failed);
   return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -1,0 +1,311 @@
+//! The through-mode stream (design §13): way points pushed while the arm
+//! moves, every one hit exactly, the motion between them free; one
+//! set-point per period out. The handle owns the core's `ThroughStream`
+//! and its legs (allocated once, at creation).
+
+use core::ffi::c_char;
+
+use jerkplan::motion::MAX_AXES;
+use jerkplan::stream::through::{ThroughLeg, ThroughStream};
+use jerkplan::{Error, Field};
+
+use crate::boundary::{
+    guard, guard_status, input, optional_out, optional_output, write_out, Failure,
+};
+use crate::error::jp_error;
+use crate::handle::{self, HandleKind};
+use crate::limits::{self, jp_limits};
+use crate::motion::with_motion_limits;
+use crate::stream::{jp_setpoint, or_scratch, outcome, state, JP_NO_PIECE};
+
+/// A through-mode streaming planner. Created by `jp_through_stream_new`,
+/// freed by `jp_through_stream_free`. Not thread-safe: use one handle from
+/// one thread at a time.
+pub struct jp_through_stream {
+    _opaque: [u8; 0],
+}
+
+type Core = ThroughStream<Vec<ThroughLeg>>;
+
+impl HandleKind for Core {
+    type Opaque = jp_through_stream;
+    const TAG: u64 = u64::from_le_bytes(*b"jpthstrm");
+}
+
+/// # Safety
+/// As [`handle::borrow`].
+unsafe fn get<'a>(s: *const jp_through_stream) -> Result<&'a Core, Failure> {
+    // SAFETY: forwarded contract.
+    unsafe { handle::borrow::<Core>(s) }
+}
+
+/// # Safety
+/// As [`handle::borrow_mut`].
+unsafe fn get_mut<'a>(s: *mut jp_through_stream) -> Result<&'a mut Core, Failure> {
+    // SAFETY: forwarded contract.
+    unsafe { handle::borrow_mut::<Core>(s) }
+}
+
+/// A through stream at rest at `start` (`dim` coordinates, 1 to 16),
+/// emitting one set-point per `period` through `jp_through_stream_next`.
+///
+/// - `capacity` ≥ 1: way points that may be ahead of the arm (a push
+///   beyond that is `JP_WINDOW_FULL`). A push's work does not grow with
+///   it: at most seven motion plans.
+/// - `limits`: `limits_len` structs, 1 (every axis) or `dim` (one per
+///   axis), as `jp_motion_plan`.
+/// - `period` > 0; `shape`: a `jp_shape`.
+///
+/// The library allocates the legs here, once; no later call allocates.
+/// On success `*out` is a new handle (free it with
+/// `jp_through_stream_free`) and `msg` is empty; on failure `*out` is NULL
+/// and `msg` says why.
+///
+/// # Safety
+/// `limits` is NULL or valid for reads of `limits_len` structs; `start` is
+/// NULL or valid for reads of `dim` doubles; `out` is NULL or writable;
+/// `msg` is NULL or valid for writes of `msg_len` bytes.
+#[no_mangle]
+#[allow(clippy::too_many_arguments)] // the C signature mirrors the core's
+pub unsafe extern "C" fn jp_through_stream_new(
+    dim: usize,
+    capacity: usize,
+    limits: *const jp_limits,
+    limits_len: usize,
+    period: f64,
+    shape: i32,
+    start: *const f64,
+    out: *mut *mut jp_through_stream,
+    msg: *mut c_char,
+    msg_len: usize,
+) -> jp_error {
+    guard(msg, msg_len, || {
+        // SAFETY: `out` is NULL or writable (contract); NULL is refused.
+        unsafe { write_out(out, "out is NULL", core::ptr::null_mut()) }?;
+        if dim == 0 || dim > MAX_AXES {
+            return Err(Error::WrongLength {
+                field: Field::Dimension,
+                expected: if dim == 0 { 1 } else { MAX_AXES },
+                actual: dim,
+            }
+            .into());
+        }
+        // SAFETY: forwarded contract: `start` has dim elements.
+        let start = unsafe { input(start, dim, "start is NULL") }?;
+        let shape = limits::shape(shape)?;
+        let mut legs = Vec::new();
+        if legs.try_reserve_exact(capacity).is_err() {
+            return Err(Error::StorageTooLarge { capacity, dim }.into());
+        }
+        legs.resize(capacity, ThroughLeg::default());
+        // SAFETY: forwarded contract: `limits_len` structs.
+        let stream = unsafe {
+            with_motion_limits(limits, limits_len, dim, |l| {
+                ThroughStream::new(legs, l, period, shape, start)
+            })
+        }?;
+        // SAFETY: `out` checked non-NULL and aligned above.
+        unsafe { out.write(handle::into_handle(stream)) };
+        Ok(())
+    })
+}
+
+/// Frees a through stream. NULL is ignored, and so is a handle of another
+/// kind.
+///
+/// # Safety
+/// `s` is NULL or a handle from `jp_through_stream_new` not yet freed; it
+/// is not used afterwards.
+#[no_mangle]
+pub unsafe extern "C" fn jp_through_stream_free(s: *mut jp_through_stream) {
+    let _ = guard_status(|| {
+        // SAFETY: forwarded contract.
+        unsafe { handle::free::<Core>(s) };
+        Ok(())
+    });
+}
+
+/// Adds a way point (`dim` doubles): the motion now ends at rest there,
+/// passing the previous last way point at a velocity chosen for time
+/// (design §13). `*outcome` (NULL: not wanted) is a `jp_push_outcome`:
+/// `JP_PUSH_FROM_REST` (the arm was at rest), `JP_PUSH_BLENDED` (it now
+/// passes the previous way point moving) or `JP_PUSH_STOPS_AT_PREVIOUS`
+/// (stopping there is as fast). Refused, with nothing changed:
+/// `JP_WINDOW_FULL` (`capacity` way points ahead), `JP_STOPPING`, a point
+/// of the wrong length or not finite.
+///
+/// # Safety
+/// `s` is NULL or a live handle not in use by another thread; `point` is
+/// NULL or valid for reads of `dim` doubles; `outcome` is NULL or
+/// writable; `msg` is NULL or valid for writes of `msg_len` bytes.
+#[no_mangle]
+pub unsafe extern "C" fn jp_through_stream_push(
+    s: *mut jp_through_stream,
+    point: *const f64,
+    dim: usize,
+    outcome: *mut i32,
+    msg: *mut c_char,
+    msg_len: usize,
+) -> jp_error {
+    guard(msg, msg_len, || {
+        // SAFETY: forwarded contract.
+        let stream = unsafe { get_mut(s) }?;
+        // SAFETY: forwarded contract: `point` has dim elements (the core
+        // checks dim against the stream's).
+        let point = unsafe { input(point, dim, "point is NULL") }?;
+        let outcome_out = optional_out(outcome)?;
+        let done = self::outcome(stream.push(point)?);
+        if let Some(ptr) = outcome_out {
+            // SAFETY: non-NULL and aligned (checked), writable (contract).
+            unsafe { ptr.write(done as i32) };
+        }
+        Ok(())
+    })
+}
+
+/// The set-point for the next period: `dim` values each into `p`, `v`,
+/// `a`, `j` (`dim` must be the stream's), and in `*out` its time and
+/// status (`piece_kind` is always `JP_NO_PIECE`). Any output may be NULL.
+/// After the last leg: at rest exactly at the last way point. The
+/// real-time call: bounded work, no allocation.
+///
+/// # Safety
+/// `s` is NULL or a live handle not in use by another thread; each of `p`,
+/// `v`, `a`, `j` is NULL or valid for writes of `dim` doubles; `out` is
+/// NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn jp_through_stream_next(
+    s: *mut jp_through_stream,
+    p: *mut f64,
+    v: *mut f64,
+    a: *mut f64,
+    j: *mut f64,
+    dim: usize,
+    out: *mut jp_setpoint,
+) -> jp_error {
+    guard_status(|| {
+        // SAFETY: forwarded contract.
+        let stream = unsafe { get_mut(s) }?;
+        if dim != stream.dim() {
+            return Err(Error::WrongLength {
+                field: Field::Dimension,
+                expected: stream.dim(),
+                actual: dim,
+            }
+            .into());
+        }
+        let out = optional_out(out)?;
+        // SAFETY: forwarded contracts (dim doubles each).
+        let (p, v, a, j) = unsafe {
+            (
+                optional_output(p, dim)?,
+                optional_output(v, dim)?,
+                optional_output(a, dim)?,
+                optional_output(j, dim)?,
+            )
+        };
+        let mut scratch = [[0.0; MAX_AXES]; 4];
+        let [sp, sv, sa, sj] = &mut scratch;
+        let set = stream.next(
+            or_scratch(p, sp),
+            or_scratch(v, sv),
+            or_scratch(a, sa),
+            or_scratch(j, sj),
+        );
+        if let Some(ptr) = out {
+            let value = jp_setpoint {
+                t: set.t,
+                status: state(set.status) as i32,
+                piece_kind: JP_NO_PIECE,
+                piece_waypoint: 0,
+            };
+            // SAFETY: non-NULL and aligned (checked), writable (contract).
+            unsafe { ptr.write(value) };
+        }
+        Ok(())
+    })
+}
+
+/// The quickest stop from the state at the next tick: the synchronised
+/// stop of `jp_motion_plan` (velocity control to zero, every axis at rest
+/// at the same instant), wherever that leaves the arm; the way points
+/// ahead are dropped. Pushes are `JP_STOPPING` until the arm is at rest.
+/// At rest it does nothing.
+///
+/// # Safety
+/// `s` is NULL or a live handle not in use by another thread.
+#[no_mangle]
+pub unsafe extern "C" fn jp_through_stream_stop(s: *mut jp_through_stream) -> jp_error {
+    guard_status(|| {
+        // SAFETY: forwarded contract.
+        Ok(unsafe { get_mut(s) }?.stop()?)
+    })
+}
+
+/// What the stream is doing at the time of its next set-point, a
+/// `jp_motion_status`, in `*state`.
+///
+/// # Safety
+/// `s` is NULL or a live handle not being changed by another thread;
+/// `state` is NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn jp_through_stream_status(
+    s: *const jp_through_stream,
+    state: *mut i32,
+) -> jp_error {
+    guard_status(|| {
+        // SAFETY: forwarded contract.
+        let value = self::state(unsafe { get(s) }?.status()) as i32;
+        // SAFETY: forwarded contract.
+        unsafe { write_out(state, "state is NULL", value) }
+    })
+}
+
+/// Time left until the known motion ends at rest (0 at rest), in `*t`.
+///
+/// # Safety
+/// `s` is NULL or a live handle not being changed by another thread; `t`
+/// is NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn jp_through_stream_time_to_end(
+    s: *const jp_through_stream,
+    t: *mut f64,
+) -> jp_error {
+    guard_status(|| {
+        // SAFETY: forwarded contracts.
+        unsafe { write_out(t, "t is NULL", get(s)?.time_to_end()) }
+    })
+}
+
+/// Way points ahead of the arm, in `*n`.
+///
+/// # Safety
+/// `s` is NULL or a live handle not being changed by another thread; `n`
+/// is NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn jp_through_stream_queued(
+    s: *const jp_through_stream,
+    n: *mut usize,
+) -> jp_error {
+    guard_status(|| {
+        // SAFETY: forwarded contracts.
+        unsafe { write_out(n, "n is NULL", get(s)?.queued()) }
+    })
+}
+
+/// Time of the next set-point, `k·period` after `k` calls of
+/// `jp_through_stream_next`, in `*t`.
+///
+/// # Safety
+/// `s` is NULL or a live handle not being changed by another thread; `t`
+/// is NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn jp_through_stream_time(
+    s: *const jp_through_stream,
+    t: *mut f64,
+) -> jp_error {
+    guard_status(|| {
+        // SAFETY: forwarded contracts.
+        unsafe { write_out(t, "t is NULL", get(s)?.time()) }
+    })
+}
