@@ -477,7 +477,7 @@ class ThroughStream:
     def push(self, point: Sequence[float] | FloatArray) -> PushOutcome:
         """Raises ``WindowFullError``, ``StoppingError`` or ``ValueError`` (nothing changed).
 
-        ``"blended"``: the previous way point is now passed moving; at most seven
+        ``"blended"``: the previous way point is now passed moving; at most 13
         motion plans per push."""
     def next(self) -> SetPoint:
         """The next period's set-point (``piece`` is ``None``)."""

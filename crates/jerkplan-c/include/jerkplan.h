@@ -1093,7 +1093,7 @@ enum jp_error jp_through_sample(const struct jp_through *path,
 //
 // - `capacity` ≥ 1: way points that may be ahead of the arm (a push
 //   beyond that is `JP_WINDOW_FULL`). A push's work does not grow with
-//   it: at most seven motion plans.
+//   it: at most 13 motion plans.
 // - `limits`: `limits_len` structs, 1 (every axis) or `dim` (one per
 //   axis), as `jp_motion_plan`.
 // - `period` > 0; `shape`: a `jp_shape`.

@@ -51,7 +51,7 @@ unsafe fn get_mut<'a>(s: *mut jp_through_stream) -> Result<&'a mut Core, Failure
 ///
 /// - `capacity` ≥ 1: way points that may be ahead of the arm (a push
 ///   beyond that is `JP_WINDOW_FULL`). A push's work does not grow with
-///   it: at most seven motion plans.
+///   it: at most 13 motion plans.
 /// - `limits`: `limits_len` structs, 1 (every axis) or `dim` (one per
 ///   axis), as `jp_motion_plan`.
 /// - `period` > 0; `shape`: a `jp_shape`.

@@ -19,7 +19,7 @@ use pyo3::prelude::*;
 /// (design §13): ``Stream``'s sibling for joint space. Each push re-plans
 /// the leg into the previous last way point (from the arm's state at the
 /// next tick if it is on it) to pass that way point at a velocity chosen
-/// for time, at most seven motion plans, and ends at rest at the new one.
+/// for time, at most 13 motion plans, and ends at rest at the new one.
 /// Pushed every way point before the first :meth:`next`, it plays the
 /// bounded rule's offline plan exactly (design §13 says how far that is
 /// from ``plan_path(..., through=True)``).

@@ -8,10 +8,11 @@
 //! A push of `w` re-plans only the last leg (into the previous last way
 //! point `q`), from its start if the arm has not begun it, else from the
 //! arm's state at the next tick (the any-state motion of design §10): it
-//! tries passing `q` at the §12 direction at a few fixed scales
+//! tries passing `q` at two candidate directions (§12's monotone one, and
+//! the chord from the way point before `q` to `w`) at a few fixed scales
 //! ([`THROUGH_START_SCALES`]) and keeps the fastest that ends at rest at
 //! `w` sooner than stopping at `q` would, or else stops at `q` as planned.
-//! Bounded work: at most `1 + 2·|scales|` = 7 motion plans per push.
+//! Bounded work: at most `1 + 2·2·|scales|` = 13 motion plans per push.
 //!
 //! Offline, [`plan_through_bounded`] applies the same rule to a whole list
 //! of way points: a stream that receives every way point before its first
@@ -203,14 +204,16 @@ impl Planner {
         f(&MotionLimits::PerAxis(AxisLimits::new(v, a, j)?))
     }
 
-    /// The velocity through `q` between `p` and `w` at scale `s` (the rule
-    /// of design §12 step 2): per axis the smaller in magnitude of the
-    /// rest-to-rest average velocities `(q − p)/before` and `(w − q)/after`,
-    /// zero where the axis turns back or stands still on one side; the
+    /// The velocity through `q` between `p` and `w` at scale `s`: for
+    /// [`Family::Monotone`] (design §12 step 2) per axis the smaller in
+    /// magnitude of the rest-to-rest average velocities `(q − p)/before`
+    /// and `(w − q)/after`, zero where the axis turns back or stands still
+    /// on one side; for [`Family::Chord`] `(w − p)/(before + after)`. The
     /// vector scaled so that at `s = 1` its largest axis, relative to its
     /// usable limit, is at that limit.
     fn direction(
         &self,
+        family: Family,
         [p, q, w]: [&[f64]; 3],
         [before, after]: [f64; 2],
         s: f64,
@@ -223,9 +226,19 @@ impl Planner {
         let axes = v.iter_mut().zip(p.iter().zip(q).zip(w)).zip(&self.usable);
         for ((vk, ((pk, qk), wk)), cap) in axes {
             let (d0, d1) = (qk - pk, wk - qk);
-            if d0 * d1 > 0.0 {
-                let (m0, m1) = (d0 / before, d1 / after);
-                *vk = if fabs(m0) < fabs(m1) { m0 } else { m1 };
+            *vk = match family {
+                Family::Monotone if d0 * d1 > 0.0 => {
+                    let (m0, m1) = (d0 / before, d1 / after);
+                    if fabs(m0) < fabs(m1) {
+                        m0
+                    } else {
+                        m1
+                    }
+                }
+                Family::Monotone => 0.0,
+                Family::Chord => (d0 + d1) / (before + after),
+            };
+            if *vk != 0.0 {
                 scale = scale.min(cap / fabs(*vk));
             }
         }
@@ -244,8 +257,9 @@ impl Planner {
     /// `t0` from `from` and, as planned, ends at rest at `q` at `stop_end`;
     /// `p` is the way point before `q` (`None`: none, nothing to pass) and
     /// `before` the rest-to-rest duration from `p` to `q`. Stopping at `q`
-    /// is the baseline; passing `q` at the direction at each of
-    /// [`THROUGH_START_SCALES`] is kept if it reaches `w` sooner.
+    /// is the baseline; passing `q` at each [`Family`]'s direction at each
+    /// of [`THROUGH_START_SCALES`] (two motions each) is kept if it reaches
+    /// `w` sooner.
     fn choose(&self, last: Last<'_>, w: &[f64]) -> Result<Choice, Error> {
         let stop = self.leg(&Origin::rest(last.q), w, &[])?;
         let mut best = Choice {
@@ -259,8 +273,12 @@ impl Planner {
         };
         let mut end = last.stop_end + stop.duration();
         let d = ..self.dim;
-        for s in THROUGH_START_SCALES {
-            let v = self.direction([p, last.q, w], [last.before, stop.duration()], s);
+        let families = [Family::Monotone, Family::Chord];
+        for (family, s) in families
+            .into_iter()
+            .flat_map(|f| THROUGH_START_SCALES.map(|s| (f, s)))
+        {
+            let v = self.direction(family, [p, last.q, w], [last.before, stop.duration()], s);
             if v.iter().all(|x| *x == 0.0) {
                 continue;
             }
@@ -281,6 +299,19 @@ impl Planner {
         }
         Ok(best)
     }
+}
+
+/// The two families of candidate velocities through a way point (design
+/// §13).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Family {
+    /// Design §12's: per axis the smaller adjacent average velocity, zero
+    /// where the axis turns back.
+    Monotone,
+    /// The chord from the way point before to the one after over both
+    /// rest-to-rest durations (Catmull–Rom's tangent): an axis that turns
+    /// back passes its way point moving and comes back, as the optimum does.
+    Chord,
 }
 
 /// The last leg, as [`Planner::choose`] sees it.
@@ -501,7 +532,7 @@ impl<B: AsRef<[ThroughLeg]> + AsMut<[ThroughLeg]>> ThroughStream<B> {
     /// previous last way point at the velocity the bounded rule chose
     /// (design §13): [`PushOutcome::Blended`] when it passes it moving,
     /// [`PushOutcome::Stops`] when stopping there is as fast,
-    /// [`PushOutcome::FromRest`] when the arm was at rest. At most seven
+    /// [`PushOutcome::FromRest`] when the arm was at rest. At most 13
     /// motion plans.
     ///
     /// Errors: a point of the wrong length or not finite (on
@@ -659,7 +690,7 @@ impl<B: AsRef<[ThroughLeg]> + AsMut<[ThroughLeg]>> ThroughStream<B> {
 /// The offline plan of the stream's bounded rule (design §13): exactly
 /// what a [`ThroughStream`] that receives every way point before its first
 /// set-point executes. Arguments, storage and errors as
-/// [`crate::through::plan_through`]; at most `1 + 7·(n − 2)` motions for
+/// [`crate::through::plan_through`]; at most `1 + 13·(n − 2)` motions for
 /// `n` way points. Never slower than stopping at every way point; as fast
 /// as `plan_through` or slower (design §13 gives by how much).
 ///
