@@ -393,3 +393,34 @@ fn errors() {
     while next(&mut s).status != Status::Done {}
     assert_eq!(next(&mut s).p, [0.0, 1.0]);
 }
+
+/// The thesis §5.2 way points (mm), per-axis limits at the thesis's
+/// (259 mm/s, 890 mm/s², 8900 mm/s³) and at those over √2 (the norms then
+/// within the thesis's): the bounded rule against `plan_through`, printed
+/// (design §13 quotes them); every shape faster than stopping.
+#[test]
+fn thesis_path_bounded_against_full_search() {
+    let pts = [
+        10.0, 10.0, 2.0, 80.0, 100.0, 100.0, 150.0, 50.0, 100.0, 10.0,
+    ];
+    let r = std::f64::consts::FRAC_1_SQRT_2;
+    for (name, f) in [("per axis", 1.0), ("norm / sqrt 2", r)] {
+        let (v, a, j) = ([259.0 * f; 2], [890.0 * f; 2], [8900.0 * f; 2]);
+        let lim = MotionLimits::PerAxis(AxisLimits::new(&v, &a, &j).unwrap());
+        for shape in Shape::ALL {
+            let (mut s1, mut s2) = ([ThroughPiece::default(); 4], [ThroughPiece::default(); 4]);
+            let b = plan_through_bounded(&pts, 2, &lim, shape, &mut s1).unwrap();
+            let full = plan_through(&pts, 2, &lim, shape, &mut s2).unwrap();
+            println!(
+                "thesis 5.2 {name:13} {:13} bounded {:.4} s, plan_through {:.4} s, stopping {:.4} s: \
+                 bounded / full {:.4}",
+                shape.name(),
+                b.duration(),
+                full.duration(),
+                b.stop_duration(),
+                b.duration() / full.duration()
+            );
+            assert!(b.duration() < b.stop_duration());
+        }
+    }
+}
