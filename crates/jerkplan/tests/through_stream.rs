@@ -424,3 +424,64 @@ fn thesis_path_bounded_against_full_search() {
         }
     }
 }
+
+/// Extreme and random inputs (bit patterns, huge and tiny coordinates,
+/// every call in any order): the stream never panics (a panic fails the
+/// test; debug builds also trap integer overflow).
+#[test]
+fn garbage_never_panics() {
+    let mut rng = Rng(0xD1B5_4A32_D192_ED03);
+    let specials = [
+        0.0,
+        -0.0,
+        1e300,
+        -1e300,
+        1e-300,
+        f64::MAX,
+        f64::MIN_POSITIVE,
+        1.0,
+    ];
+    let mut x = || -> f64 {
+        let r = rng.next();
+        if r > 0.5 {
+            f64::from_bits(rng.0)
+        } else if r > 0.0 {
+            specials[(rng.0 % specials.len() as u64) as usize]
+        } else {
+            r * 10.0
+        }
+    };
+    let lim = MotionLimits::Same(Limits::new(1.0, 2.0, 10.0).unwrap());
+    for round in 0..300 {
+        let dim = 1 + round % 4;
+        let start: Vec<f64> = (0..dim).map(|_| x()).collect();
+        let Ok(mut s) = ThroughStream::new(
+            vec![ThroughLeg::default(); 1 + round % 3],
+            &lim,
+            PERIOD,
+            Shape::ALL[round % 3],
+            &start,
+        ) else {
+            continue;
+        };
+        let mut out = vec![0.0; dim];
+        for step in 0..40 {
+            let w: Vec<f64> = (0..dim).map(|_| x()).collect();
+            let _ = s.push(&w);
+            if step % 13 == 5 {
+                let _ = s.stop();
+            }
+            for _ in 0..(step % 7) * 50 {
+                let (mut v, mut a, mut j) = (out.clone(), out.clone(), out.clone());
+                s.next(&mut out, &mut v, &mut a, &mut j);
+            }
+        }
+        let _ = s.stop();
+        let (mut v, mut a, mut j) = (out.clone(), out.clone(), out.clone());
+        for _ in 0..2_000_000 {
+            if s.next(&mut out, &mut v, &mut a, &mut j).status == Status::Done {
+                break;
+            }
+        }
+    }
+}
