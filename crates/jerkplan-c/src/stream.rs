@@ -580,53 +580,76 @@ pub unsafe extern "C" fn jp_stream_next(
     guard_status(|| {
         // SAFETY: forwarded contract.
         let stream = unsafe { get_mut(s) }?;
-        if dim != stream.dim() {
-            return Err(Error::WrongLength {
-                field: Field::Dimension,
-                expected: stream.dim(),
-                actual: dim,
-            }
-            .into());
+        let own = stream.dim();
+        // SAFETY: forwarded contracts (dim doubles each; `out` one struct).
+        unsafe {
+            next_into(own, [p, v, a, j], dim, out, |[p, v, a, j]| {
+                let set = stream.next(p, v, a, j);
+                let (piece_kind, piece_waypoint) = match set.piece {
+                    Some(q) => (piece_kind(q.kind) as i32, q.waypoint),
+                    None => (JP_NO_PIECE, 0),
+                };
+                jp_setpoint {
+                    t: set.t,
+                    status: state(set.status) as i32,
+                    piece_kind,
+                    piece_waypoint,
+                }
+            })
         }
-        let out = optional_out(out)?;
-        // SAFETY: forwarded contracts (dim doubles each).
-        let (p, v, a, j) = unsafe {
-            (
-                optional_output(p, dim)?,
-                optional_output(v, dim)?,
-                optional_output(a, dim)?,
-                optional_output(j, dim)?,
-            )
-        };
-        // Outputs not wanted (NULL: empty, as dim ≥ 1) go to the stack.
-        let mut scratch = [[0.0; MAX_STREAM_AXES]; 4];
-        let [sp, sv, sa, sj] = &mut scratch;
-        let set = stream.next(
-            or_scratch(p, sp),
-            or_scratch(v, sv),
-            or_scratch(a, sa),
-            or_scratch(j, sj),
-        );
-        if let Some(ptr) = out {
-            let (piece_kind, piece_waypoint) = match set.piece {
-                Some(q) => (piece_kind(q.kind) as i32, q.waypoint),
-                None => (JP_NO_PIECE, 0),
-            };
-            let value = jp_setpoint {
-                t: set.t,
-                status: state(set.status) as i32,
-                piece_kind,
-                piece_waypoint,
-            };
-            // SAFETY: non-NULL and aligned (checked), writable (contract).
-            unsafe { ptr.write(value) };
-        }
-        Ok(())
     })
 }
 
+/// The body of `jp_stream_next` and `jp_through_stream_next`: `dim`
+/// checked against the stream's `own`, the caller's arrays (a NULL one
+/// replaced by scratch on the stack: the core writes every axis), one
+/// `step` of the stream, and its set-point into `*out` (NULL: not wanted).
+///
+/// # Safety
+/// Each of `p`, `v`, `a`, `j` is NULL or valid for writes of `dim`
+/// doubles; `out` is NULL or writable.
+pub(crate) unsafe fn next_into(
+    own: usize,
+    [p, v, a, j]: [*mut f64; 4],
+    dim: usize,
+    out: *mut jp_setpoint,
+    step: impl FnOnce([&mut [f64]; 4]) -> jp_setpoint,
+) -> Result<(), Failure> {
+    if dim != own {
+        return Err(Error::WrongLength {
+            field: Field::Dimension,
+            expected: own,
+            actual: dim,
+        }
+        .into());
+    }
+    let out = optional_out(out)?;
+    // SAFETY: forwarded contracts (dim doubles each).
+    let (p, v, a, j) = unsafe {
+        (
+            optional_output(p, dim)?,
+            optional_output(v, dim)?,
+            optional_output(a, dim)?,
+            optional_output(j, dim)?,
+        )
+    };
+    let mut scratch = [[0.0; MAX_STREAM_AXES]; 4];
+    let [sp, sv, sa, sj] = &mut scratch;
+    let value = step([
+        or_scratch(p, sp),
+        or_scratch(v, sv),
+        or_scratch(a, sa),
+        or_scratch(j, sj),
+    ]);
+    if let Some(ptr) = out {
+        // SAFETY: non-NULL and aligned (checked), writable (contract).
+        unsafe { ptr.write(value) };
+    }
+    Ok(())
+}
+
 /// `out` if the caller wants it, else the spare buffer.
-pub(crate) fn or_scratch<'a>(out: &'a mut [f64], spare: &'a mut [f64]) -> &'a mut [f64] {
+fn or_scratch<'a>(out: &'a mut [f64], spare: &'a mut [f64]) -> &'a mut [f64] {
     if out.is_empty() {
         spare
     } else {

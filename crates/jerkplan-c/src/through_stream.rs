@@ -9,14 +9,12 @@ use jerkplan::motion::MAX_AXES;
 use jerkplan::stream::through::{ThroughLeg, ThroughStream};
 use jerkplan::{Error, Field};
 
-use crate::boundary::{
-    guard, guard_status, input, optional_out, optional_output, write_out, Failure,
-};
+use crate::boundary::{guard, guard_status, input, optional_out, write_out, Failure};
 use crate::error::jp_error;
 use crate::handle::{self, HandleKind};
 use crate::limits::{self, jp_limits};
 use crate::motion::with_motion_limits;
-use crate::stream::{jp_setpoint, or_scratch, outcome, state, JP_NO_PIECE};
+use crate::stream::{jp_setpoint, next_into, outcome, state, JP_NO_PIECE};
 
 /// A through-mode streaming planner. Created by `jp_through_stream_new`,
 /// freed by `jp_through_stream_free`. Not thread-safe: use one handle from
@@ -186,43 +184,19 @@ pub unsafe extern "C" fn jp_through_stream_next(
     guard_status(|| {
         // SAFETY: forwarded contract.
         let stream = unsafe { get_mut(s) }?;
-        if dim != stream.dim() {
-            return Err(Error::WrongLength {
-                field: Field::Dimension,
-                expected: stream.dim(),
-                actual: dim,
-            }
-            .into());
+        let own = stream.dim();
+        // SAFETY: forwarded contracts (dim doubles each; `out` one struct).
+        unsafe {
+            next_into(own, [p, v, a, j], dim, out, |[p, v, a, j]| {
+                let set = stream.next(p, v, a, j);
+                jp_setpoint {
+                    t: set.t,
+                    status: state(set.status) as i32,
+                    piece_kind: JP_NO_PIECE,
+                    piece_waypoint: 0,
+                }
+            })
         }
-        let out = optional_out(out)?;
-        // SAFETY: forwarded contracts (dim doubles each).
-        let (p, v, a, j) = unsafe {
-            (
-                optional_output(p, dim)?,
-                optional_output(v, dim)?,
-                optional_output(a, dim)?,
-                optional_output(j, dim)?,
-            )
-        };
-        let mut scratch = [[0.0; MAX_AXES]; 4];
-        let [sp, sv, sa, sj] = &mut scratch;
-        let set = stream.next(
-            or_scratch(p, sp),
-            or_scratch(v, sv),
-            or_scratch(a, sa),
-            or_scratch(j, sj),
-        );
-        if let Some(ptr) = out {
-            let value = jp_setpoint {
-                t: set.t,
-                status: state(set.status) as i32,
-                piece_kind: JP_NO_PIECE,
-                piece_waypoint: 0,
-            };
-            // SAFETY: non-NULL and aligned (checked), writable (contract).
-            unsafe { ptr.write(value) };
-        }
-        Ok(())
     })
 }
 
