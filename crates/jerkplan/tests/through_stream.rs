@@ -318,6 +318,15 @@ fn stop_is_the_synchronised_quickest_stop() {
     }
     assert!(last < here.t + expected.duration() && end.t >= here.t + expected.duration());
     assert!(end.v.iter().all(|x| *x == 0.0));
+    // A stop that ends between two set-points: at the next tick the stream
+    // is at rest, and a push is taken (not refused as stopping).
+    let mut early = probe.clone();
+    early.stop().unwrap();
+    while early.time_to_end() > 0.0 {
+        next(&mut early);
+    }
+    assert_eq!(early.status(), Status::Done);
+    assert_eq!(early.push(&[0.0, 0.0, 0.0]), Ok(PushOutcome::FromRest));
     // From rest where it stopped, on to a new way point.
     assert_eq!(s.push(&[0.0, 0.0, 0.0]), Ok(PushOutcome::FromRest));
     while next(&mut s).status != Status::Done {}

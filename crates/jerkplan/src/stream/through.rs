@@ -36,7 +36,17 @@ use libm::fabs;
 
 /// One leg of a through stream: a motion, the stream time it starts at and
 /// the state it starts from (re-planned from there if the arm has not begun
-/// it when the next way point arrives).
+/// it when the next way point arrives). The caller provides the storage,
+/// one per way point that may be ahead of the arm; the stream fills it.
+///
+/// ```
+/// use jerkplan::motion::MotionLimits;
+/// use jerkplan::stream::through::{ThroughLeg, ThroughStream};
+/// use jerkplan::{Limits, Shape};
+/// let lim = MotionLimits::Same(Limits::new(1.0, 2.0, 10.0).unwrap());
+/// let s = ThroughStream::new([ThroughLeg::default(); 8], &lim, 0.001, Shape::Sine, &[0.0]).unwrap();
+/// assert_eq!(s.capacity(), 8);
+/// ```
 #[derive(Clone, Copy, Debug, Default)]
 pub struct ThroughLeg {
     motion: Option<Motion>,
@@ -339,6 +349,18 @@ struct Choice {
 }
 
 /// What [`ThroughStream::next`] returns besides the state it writes.
+///
+/// ```
+/// use jerkplan::motion::MotionLimits;
+/// use jerkplan::stream::through::{ThroughLeg, ThroughStream};
+/// use jerkplan::stream::Status;
+/// use jerkplan::{Limits, Shape};
+/// let lim = MotionLimits::Same(Limits::new(1.0, 2.0, 10.0).unwrap());
+/// let mut s = ThroughStream::new([ThroughLeg::default(); 2], &lim, 0.01, Shape::Sine, &[0.0]).unwrap();
+/// let (mut p, mut v, mut a, mut j) = ([0.0], [0.0], [0.0], [0.0]);
+/// let sp = s.next(&mut p, &mut v, &mut a, &mut j);
+/// assert_eq!((sp.t, sp.status, p), (0.0, Status::Done, [0.0]));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ThroughSetPoint {
     /// Time of this set-point, `k·period`.
@@ -543,11 +565,13 @@ impl<B: AsRef<[ThroughLeg]> + AsMut<[ThroughLeg]>> ThroughStream<B> {
     pub fn push(&mut self, point: &[f64]) -> Result<PushOutcome, Error> {
         let dim = self.plan.dim;
         check_point(point, dim, Field::Point, Field::Point)?;
+        let now = self.time();
+        // Legs over by the next tick are gone (a stop that has ended
+        // between the last set-point and this one no longer refuses).
+        self.retire(now);
         if self.stopping {
             return Err(Error::Stopping);
         }
-        let now = self.time();
-        self.retire(now);
         if self.len >= self.capacity() {
             return Err(Error::WindowFull {
                 capacity: self.capacity(),
