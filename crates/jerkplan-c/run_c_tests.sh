@@ -7,7 +7,9 @@
 #   3. examples/c/01_segment.cpp and 02_path.cpp via CMake find_package (the README's two
 #      lines), run, and its CSV checked;
 #   4. examples/c/03_stream.cpp (same build), run with two lead times,
-#      its CSV, summary and exit status checked.
+#      its CSV, summary and exit status checked;
+#   5. examples/c/06_through.cpp (same build): its CSV and the streamed
+#      summary checked.
 # All C and C++ is compiled with -Wall -Wextra -Wpedantic -Werror. Exits
 # non-zero on any failure.
 #
@@ -129,4 +131,12 @@ grep -q "^03_stream: lead 0.05 s, $((rows - 1)) set-points; pushes: 1 from rest,
 run "$build/example/03_stream" 1 >/dev/null 2>"$build/03_stream_1s.log"
 cat "$build/03_stream_1s.log"
 grep -q "pushes: 1 from rest, 3 blended, .* at rest$" "$build/03_stream_1s.log"
+
+echo "== C++ example 06_through (same build): the §5.2 way points passed exactly, then streamed"
+run "$build/example/06_through" >"$build/06_through.csv" 2>"$build/06_through.log"
+cat "$build/06_through.log"
+head -n 1 "$build/06_through.csv" | grep -qx 't,x,y,vx,vy,ax,ay,jx,jy'
+tail -n 1 "$build/06_through.csv" | awk -F, '{ exit !($2 == 100 && $3 == 10 && $4 == 0 && $5 == 0) }'
+grep -q "^streamed: [1-4] of 4 pushes pass the previous way point, at rest at (100, 10) at " \
+  "$build/06_through.log"
 echo "C ABI tests passed"

@@ -29,6 +29,7 @@ def test_every_numbered_example_is_tested():
         "02_path.py",
         "03_stream.py",
         "05_iiwa.py",
+        "06_through.py",
     ]
 
 
@@ -98,3 +99,19 @@ def test_05_iiwa_small_and_headless():
     error = float(out.split("tracking error: max ")[1].split()[0])
     # A small motion tracked by pybullet's position control (0.005 rad here).
     assert 0.0 < error < 0.05
+
+
+def test_06_through():
+    r = run("06_through.py")
+    assert r.returncode == 0, r.stderr
+    pts = [[10, 10], [2, 80], [100, 100], [150, 50], [100, 10]]
+    lim = jp.AxisLimits(vmax=[183.1, 183.1], amax=[629.3, 629.3], jmax=[6293.0, 6293.0])
+    path = jp.plan_path(pts, lim, shape="constant-jerk", through=True)
+    lines = r.stdout.splitlines()
+    assert lines[0] == (
+        f"duration {path.duration:.6f} s (stopping at every way point {path.stop_duration:.6f} s)"
+    )
+    assert len(lines) == 7 and lines[3].startswith(
+        f"  way point 2 at {path.waypoint_times[2]:.6f} s"
+    )
+    assert lines[-1].startswith("streamed: ") and "at rest at (100, 10)" in lines[-1]
