@@ -4,7 +4,9 @@
 //! back — the stream first brings the arm to rest with the core's
 //! synchronised quickest stop from (v, a) (`plan_motion`, velocity control
 //! with a zero target, `Sync::Time`; design §10), and the path starts at
-//! rest where that stop ends.
+//! rest where that stop ends. Under norm limits the stop is planned in the
+//! start's frame with per-axis shares of the norms, and its velocity norm
+//! is proven within `vmax` by [`certify`] before it is used (design §11).
 
 use super::config::StreamLimits;
 use super::{Stream, StreamBuffers, MAX_STREAM_AXES};
@@ -12,7 +14,7 @@ use crate::error::{Error, Field};
 use crate::limits::Limits;
 use crate::motion::{plan_motion, Motion, MotionLimits, MotionOptions, Sync, Target};
 use crate::path::AxisLimits;
-use crate::tolerance::COLLINEAR_TOLERANCE;
+use crate::tolerance::{COLLINEAR_TOLERANCE, LIMIT_RELATIVE};
 
 /// Per-axis limits `X_k` whose squares sum to `X²` (so every axis within
 /// its own keeps the norm within `X`), each at least `|x_k|`, the axis's
@@ -39,20 +41,19 @@ fn share(x: &[f64], total: f64, still: &[bool], out: &mut [f64]) -> Option<()> {
 }
 
 /// The per-axis limits of the take-over's stop under norm limits `lim`
-/// from `(v, a)` (design §11), into `out = [v, a, j]`:
-/// - jerk: `jmax/√n` per axis (the stop starts from zero jerk);
+/// from `(v, a)` (design §11), with axis `k`'s jerk `jk[k]` (the squares of
+/// `jk` sum to `jmax²`), into `out = [v, a, j]`:
+/// - jerk: `jk` (the stop starts from zero jerk);
 /// - acceleration: [`share`] of `amax` around `|a_k|`, so the start is
 ///   inside and an axis's stop (which never needs more than its start
 ///   acceleration or its limit) keeps `|a| ≤ amax`;
 /// - velocity: [`share`] of `vmax` around each axis's peak: `|v_k|` plus
-///   `a_k²/jmax_k` where `a_k` speeds the axis up (bringing `a_k` to zero
+///   `a_k²/jk` where `a_k` speeds the axis up (bringing `a_k` to zero
 ///   adds at most that: `a²/2j` with constant jerk, up to `a²/j` with the
-///   slower sine and smooth ramps), and the overshoot `a_k²/jmax_k` where
-///   it brakes (the axis may turn back by up to that). The norm is then
-///   hard (each axis within its own) wherever these peaks fit in `vmax`
-///   together; beyond (a fast start with a strong acceleration across),
-///   the shares are scaled down and the peaks, which the axes do not
-///   reach at the same instant, are checked by the tests, not proven.
+///   slower sine and smooth ramps), and the overshoot `a_k²/jk` where
+///   it brakes (the axis may turn back by up to that). Where these peaks
+///   do not fit in `vmax` together the shares are scaled down; the
+///   velocity norm is then proven by [`certify`], not by the shares.
 ///
 /// Errors: a moving axis left with no room (`|a| = amax` exactly with an
 /// axis at zero acceleration): the axis is named
@@ -61,14 +62,13 @@ fn norm_split(
     lim: &Limits,
     v: &[f64],
     a: &[f64],
+    jk: &[f64],
     out: &mut [[f64; MAX_STREAM_AXES]; 3],
 ) -> Result<(), Error> {
     let n = v.len();
-    let root = libm::sqrt(n as f64);
-    let jk = lim.max_jerk() / root;
     let mut still = [false; MAX_STREAM_AXES];
     let mut peak = [0.0; MAX_STREAM_AXES];
-    for (k, (vk, ak)) in v.iter().zip(a).enumerate() {
+    for (k, ((vk, ak), jk)) in v.iter().zip(a).zip(jk).enumerate() {
         let over = ak * ak / jk;
         let p = if vk * ak >= 0.0 {
             libm::fabs(*vk) + over
@@ -83,7 +83,7 @@ fn norm_split(
     let still = still.get(..n).unwrap_or(&[]);
     let [ov, oa, oj] = out;
     ov.iter_mut().take(n).for_each(|x| *x = 0.0);
-    oj.iter_mut().take(n).for_each(|x| *x = jk);
+    oj.iter_mut().zip(jk).for_each(|(o, x)| *o = *x);
     let first_moving = |x: &[f64]| {
         x.iter()
             .zip(still)
@@ -233,10 +233,204 @@ impl Lead {
     }
 }
 
+/// Axis 0's share of `jmax²` in the start's frame (axis 1 takes the rest),
+/// in the order [`plan_in_frame`] tries them: the equal split first (the
+/// stop planned before the certificate, kept wherever it is proven), then
+/// more jerk along the velocity (to end a speeding-up sooner), then more
+/// across it (to end the acceleration across sooner).
+const JERK_SHARES: [f64; 5] = [0.5, 0.75, 0.9, 0.25, 0.1];
+
+/// The synchronisations [`plan_in_frame`] tries for each jerk share:
+/// `Time` (every axis at rest at once, design §10), then `None` (each axis
+/// its own quickest stop: the along axis is not stretched to the across
+/// one's duration, so it brakes sooner).
+const SYNCS: [Sync; 2] = [Sync::Time, Sync::None];
+
+/// The uniform intervals [`certify`] starts from.
+const CERTIFY_START: usize = 64;
+
+/// The most intervals [`certify`] examines for one stop (bounded work).
+const CERTIFY_BUDGET: usize = 8192;
+
+/// The most halvings of one of [`certify`]'s start intervals: `T/64/2²⁴`
+/// is far below any tick.
+const CERTIFY_DEPTH: usize = 24;
+
+/// The velocity and acceleration of the frame's `m ≤ 2` axes at `t`.
+fn frame_state(motion: &Motion, m: usize, t: f64) -> ([f64; 2], [f64; 2]) {
+    let (mut v, mut a) = ([0.0; 2], [0.0; 2]);
+    for (k, (vk, ak)) in v.iter_mut().zip(a.iter_mut()).enumerate().take(m) {
+        if let Some(s) = motion.axis_at(k, t) {
+            *vk = s.v;
+            *ak = s.a;
+        }
+    }
+    (v, a)
+}
+
+fn norm2(x: [f64; 2]) -> f64 {
+    libm::hypot(x[0], x[1])
+}
+
+/// Whether the velocity norm of a stop in the frame (`m` axes, jerk norm
+/// within `jmax`: each axis within its share) is proven within `vmax`
+/// (to [`LIMIT_RELATIVE`], design §7) for all `t` in `[0, T]`, not only at
+/// samples (design §11). On `[t₀, t₀ + h]`,
+/// `v(t₀ + s) = v(t₀) + a(t₀)·s + ∫₀ˢ (s − u)·j(t₀ + u) du`, so
+/// `|v(t₀ + s)| ≤ max(|v(t₀)|, |v(t₀) + a(t₀)·h|) + jmax·h²/2` (the norm of
+/// an affine function is convex: its largest value on the interval is at
+/// an end), and the same backwards from `t₀ + h`; the smaller bound holds.
+/// An interval whose bound exceeds `vmax` is halved, up to
+/// [`CERTIFY_DEPTH`] times and [`CERTIFY_BUDGET`] intervals in all; false
+/// where a sampled velocity itself exceeds `vmax` or the budget runs out.
+fn certify(motion: &Motion, m: usize, vmax: f64, jmax: f64) -> bool {
+    let t_end = motion.duration();
+    let bound = vmax * (1.0 + LIMIT_RELATIVE);
+    let jerk = jmax * (1.0 + LIMIT_RELATIVE);
+    let mut budget = CERTIFY_BUDGET;
+    // Depth-first halving: each level leaves at most one sibling waiting.
+    let mut stack = [(0.0f64, 0.0f64, 0usize); CERTIFY_DEPTH + 2];
+    for i in 0..CERTIFY_START {
+        let t0 = t_end * (i as f64 / CERTIFY_START as f64);
+        let t1 = if i + 1 == CERTIFY_START {
+            t_end
+        } else {
+            t_end * ((i + 1) as f64 / CERTIFY_START as f64)
+        };
+        let mut top = 1;
+        if let Some(s) = stack.first_mut() {
+            *s = (t0, t1, 0);
+        }
+        while top > 0 {
+            top -= 1;
+            let Some(&(t0, t1, depth)) = stack.get(top) else {
+                return false;
+            };
+            budget = match budget.checked_sub(1) {
+                Some(b) => b,
+                None => return false,
+            };
+            let ((v0, a0), (v1, a1)) = (frame_state(motion, m, t0), frame_state(motion, m, t1));
+            let h = t1 - t0;
+            let ahead = norm2(v0).max(norm2([v0[0] + a0[0] * h, v0[1] + a0[1] * h]));
+            let back = norm2(v1).max(norm2([v1[0] - a1[0] * h, v1[1] - a1[1] * h]));
+            if ahead.min(back) + 0.5 * jerk * h * h <= bound {
+                continue;
+            }
+            if norm2(v0) > bound || norm2(v1) > bound || depth >= CERTIFY_DEPTH {
+                return false;
+            }
+            let mid = 0.5 * (t0 + t1);
+            match stack.get_mut(top..top + 2) {
+                Some([right, left]) => {
+                    *right = (mid, t1, depth + 1);
+                    *left = (t0, mid, depth + 1);
+                }
+                _ => return false,
+            }
+            top += 2;
+        }
+    }
+    true
+}
+
+/// The stop from `(v, a)` under norm limits `l`, planned in the start's
+/// frame `f` (design §11): for each jerk split of [`JERK_SHARES`] and each
+/// of [`SYNCS`], `plan_motion` under the per-axis limits of
+/// [`norm_split`]; the first whose velocity norm [`certify`] proves within
+/// `vmax` is the stop (the jerk and acceleration norms hold by the split
+/// itself). A one-axis frame takes the limits whole: the 1-D quickest
+/// stop, within them by the core's own promise.
+///
+/// Errors: no candidate is proven (a start so fast, with so strong an
+/// acceleration across it, that no split stops it within `vmax`; or the
+/// split's own error): [`Error::OutOfDomainAt`] naming the start's first
+/// moving axis, field `StartVelocity`.
+fn plan_in_frame(
+    l: &Limits,
+    shape: crate::shape::Shape,
+    f: &Frame,
+    v: &[f64],
+    a: &[f64],
+) -> Result<Motion, Error> {
+    let m = f.m;
+    let (fv, fa) = (f.coordinates(v), f.coordinates(a));
+    let (fv, fa) = (fv.get(..m).unwrap_or(&[]), fa.get(..m).unwrap_or(&[]));
+    let zero = [0.0; MAX_STREAM_AXES];
+    let target = Target::Velocity {
+        v2: zero.get(..m).unwrap_or(&[]),
+    };
+    let origin = zero.get(..m).unwrap_or(&[]);
+    // The start's first moving axis, named when no stop is proven.
+    let refused = || {
+        let (index, value) = v
+            .iter()
+            .enumerate()
+            .find(|(_, x)| **x != 0.0)
+            .map_or((0, 0.0), |(i, x)| (i, *x));
+        Error::OutOfDomainAt {
+            field: Field::StartVelocity,
+            index,
+            value,
+        }
+    };
+    let shares: &[f64] = if m == 1 { &[1.0] } else { &JERK_SHARES };
+    // A candidate's own error is kept (the first one) and the next tried;
+    // once one is planned, no proof is the refusal.
+    let mut first: Option<Error> = None;
+    let mut planned_one = false;
+    for share0 in shares {
+        let jk = [
+            l.max_jerk() * libm::sqrt(*share0),
+            l.max_jerk() * libm::sqrt(1.0 - share0),
+        ];
+        let mut split = [[0.0; MAX_STREAM_AXES]; 3];
+        let planned = norm_split(l, fv, fa, jk.get(..m).unwrap_or(&[]), &mut split)
+            // The peaks leave no room.
+            .map_err(|_| refused())
+            .and_then(|()| {
+                let [sv, sa, sj] = &split;
+                AxisLimits::new(
+                    sv.get(..m).unwrap_or(&[]),
+                    sa.get(..m).unwrap_or(&[]),
+                    sj.get(..m).unwrap_or(&[]),
+                )
+            });
+        let axis = match planned {
+            Ok(axis) => axis,
+            Err(e) => {
+                first.get_or_insert(e);
+                continue;
+            }
+        };
+        let lim = MotionLimits::PerAxis(axis);
+        for sync in SYNCS {
+            let options = MotionOptions {
+                shape,
+                sync,
+                duration: None,
+            };
+            match plan_motion(origin, fv, fa, &target, &lim, options) {
+                Ok(motion) if m == 1 || certify(&motion, m, l.max_velocity(), l.max_jerk()) => {
+                    return Ok(motion);
+                }
+                Ok(_) => planned_one = true,
+                Err(e) => {
+                    first.get_or_insert(e);
+                }
+            }
+        }
+    }
+    Err(match first {
+        Some(e) if !planned_one => e,
+        _ => refused(),
+    })
+}
+
 /// The synchronised quickest stop of `dim = p0.len()` axes from
 /// `(p0, v, a)` under the stream's limits: per axis as they are; norm
 /// limits (which no rotation changes) in the start's [`Frame`], at most
-/// two axes, split by [`norm_split`]. `None` at rest.
+/// two axes, by [`plan_in_frame`]. `None` at rest.
 pub(super) fn plan_stop_first(
     limits: &StreamLimits,
     shape: crate::shape::Shape,
@@ -260,38 +454,7 @@ pub(super) fn plan_stop_first(
             let Some(f) = Frame::of(v, a) else {
                 return Ok(None);
             };
-            let m = f.m;
-            let (fv, fa) = (f.coordinates(v), f.coordinates(a));
-            let (fv, fa) = (fv.get(..m).unwrap_or(&[]), fa.get(..m).unwrap_or(&[]));
-            let mut split = [[0.0; MAX_STREAM_AXES]; 3];
-            norm_split(l, fv, fa, &mut split).map_err(|_| {
-                // The peaks leave no room: name the start's first moving axis.
-                let (index, value) = v
-                    .iter()
-                    .enumerate()
-                    .find(|(_, x)| **x != 0.0)
-                    .map_or((0, 0.0), |(i, x)| (i, *x));
-                Error::OutOfDomainAt {
-                    field: Field::StartVelocity,
-                    index,
-                    value,
-                }
-            })?;
-            let [sv, sa, sj] = &split;
-            let axis = AxisLimits::new(
-                sv.get(..m).unwrap_or(&[]),
-                sa.get(..m).unwrap_or(&[]),
-                sj.get(..m).unwrap_or(&[]),
-            )?;
-            let target = Target::Velocity {
-                v2: zero.get(..m).unwrap_or(&[]),
-            };
-            let origin = zero.get(..m).unwrap_or(&[]);
-            let lim = MotionLimits::PerAxis(axis);
-            (
-                plan_motion(origin, fv, fa, &target, &lim, options)?,
-                Some(f),
-            )
+            (plan_in_frame(l, shape, &f, v, a)?, Some(f))
         }
         StreamLimits::PerAxis {
             v: lv,
