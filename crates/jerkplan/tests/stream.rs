@@ -817,6 +817,60 @@ fn take_over_then_push_regressions() {
     );
 }
 
+/// Issue 8, found at 60,000 per shape (540,000 take-overs) of
+/// `a_stream_takes_over_a_moving_arm`: two `Sine` 3-D starts near vmax
+/// (|v| ≈ 0.95, speeding up at ≈ 1.6 along, ≈ 3.8 across) whose stop first
+/// with the equal jerk split exceeded vmax from t = 0.059 s (by 2.6e-5 and
+/// 5.6e-5 relative there; at most 8.8e-5 and 1.2e-4, at t = 0.061 s): the
+/// along axis's peak does not fit its share of jmax/√2.
+/// Now its velocity norm is proven before it is used (design §11): these
+/// stops keep every set-point's |v| within vmax.
+#[test]
+fn take_over_across_keeps_the_velocity_norm_regressions() {
+    run_take_over::<3>(
+        Shape::Sine,
+        &[
+            -0.16232153618442036,
+            -0.9763224150272896,
+            -0.6960737888701463,
+        ],
+        &[
+            -0.16882525782319618,
+            0.6061369502782382,
+            -0.7088870451164291,
+        ],
+        &[
+            -3.0319667746430583,
+            -1.3253415518204157,
+            -2.5093589458632186,
+        ],
+        Some(399),
+        &[
+            -0.8815681650915501,
+            -0.9669338468392628,
+            -0.8443072017034732,
+        ],
+        true,
+    );
+    run_take_over::<3>(
+        Shape::Sine,
+        &[-0.4869361419414373, 0.8171337903892848, 0.19311322946466736],
+        &[
+            0.04472409537775425,
+            -0.7347092628759775,
+            -0.5943916375627709,
+        ],
+        &[2.677936577880713, 0.4770892061102625, -2.986655815812182],
+        Some(154),
+        &[
+            0.25902775297783465,
+            -0.16677493649475972,
+            -0.2179587452571714,
+        ],
+        true,
+    );
+}
+
 /// Runs one take-over (see `take_over_case`): the arm at (`p0`, `v0`, `a0`)
 /// taken over by `Stream::new_moving`, `target` pushed before tick `push_at`
 /// (or never); checks every set-point and the rest at the end. Returns the

@@ -528,3 +528,53 @@ impl<B: StreamBuffers> Stream<B> {
         })
     }
 }
+
+#[cfg(test)]
+mod certificate_tests {
+    use super::*;
+    use crate::shape::Shape;
+
+    /// The first start `take_over_across_keeps_the_velocity_norm_regressions`
+    /// holds (design §11): the equal split's stop exceeds vmax, and the
+    /// certificate says so; the stop planned instead is proven, and dense
+    /// sampling agrees.
+    #[test]
+    fn the_certificate_refuses_the_stop_that_exceeds_vmax() {
+        let lim = Limits::new(1.0, 5.0, 50.0).unwrap();
+        let v = [
+            -0.16882525782319618,
+            0.6061369502782382,
+            -0.7088870451164291,
+        ];
+        let a = [
+            -3.0319667746430583,
+            -1.3253415518204157,
+            -2.5093589458632186,
+        ];
+        let f = Frame::of(&v, &a).unwrap();
+        assert_eq!(f.m, 2);
+        let (fv, fa) = (f.coordinates(&v), f.coordinates(&a));
+        let root = libm::sqrt(0.5) * lim.max_jerk();
+        let mut split = [[0.0; MAX_STREAM_AXES]; 3];
+        norm_split(&lim, &fv, &fa, &[root, root], &mut split).unwrap();
+        let axis = AxisLimits::new(&split[0][..2], &split[1][..2], &split[2][..2]).unwrap();
+        let options = MotionOptions {
+            shape: Shape::Sine,
+            sync: Sync::Time,
+            duration: None,
+        };
+        let target = Target::Velocity { v2: &[0.0; 2] };
+        let lim2 = MotionLimits::PerAxis(axis);
+        let equal = plan_motion(&[0.0; 2], &fv, &fa, &target, &lim2, options).unwrap();
+        let peak = |m: &Motion| {
+            (0..=100_000)
+                .map(|i| norm2(frame_state(m, 2, m.duration() * i as f64 / 1e5).0))
+                .fold(0.0f64, f64::max)
+        };
+        assert!(peak(&equal) > 1.0 + 1e-5, "{}", peak(&equal));
+        assert!(!certify(&equal, 2, 1.0, 50.0));
+        let stop = plan_in_frame(&lim, Shape::Sine, &f, &v, &a).unwrap();
+        assert!(certify(&stop, 2, 1.0, 50.0));
+        assert!(peak(&stop) <= 1.0, "{}", peak(&stop));
+    }
+}
