@@ -530,6 +530,7 @@ impl<B: StreamBuffers> Stream<B> {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod certificate_tests {
     use super::*;
     use crate::shape::Shape;
