@@ -21,6 +21,7 @@ use crate::segment::{
     reachable_speed_towards, Case, Segment,
 };
 use crate::shape::Shape;
+use core::cell::Cell;
 use libm::{cbrt, fabs, sqrt};
 
 // The path's tolerances, named (with why their values) in `tolerance` and
@@ -616,6 +617,62 @@ fn plan<'a>(
     Ok(path)
 }
 
+/// One call of the first line's any-state segment (`plan_segment` from
+/// `(0, v1, a1)` to `(len, v2)`): its arguments and result.
+#[derive(Clone, Copy)]
+struct FirstLine {
+    args: [u64; 4],
+    limits: Limits,
+    shape: Shape,
+    seg: Result<Segment, Error>,
+}
+
+/// The first line's any-state segments of one [`plan_fastest`] (the last
+/// two calls), for the calls that repeat them: the stop plan's costing
+/// ([`stop_duration`]) and its plan ([`plan_lines`]) plan the same line
+/// from the same start, and so does the choice wherever its first corner
+/// stops. `plan_segment` is a pure function of its arguments, compared
+/// bit for bit here, so a repeat returns exactly what the call would: the
+/// plans do not change, only the any-state solves (most of a continued
+/// path's cost) are not repeated.
+struct FirstLines(Cell<[Option<FirstLine>; 2]>);
+
+impl FirstLines {
+    fn new() -> Self {
+        FirstLines(Cell::new([None; 2]))
+    }
+
+    /// `plan_segment(0, len, v1, v2, a1, l, shape)`, once per arguments.
+    fn plan(
+        &self,
+        len: f64,
+        v1: f64,
+        v2: f64,
+        a1: f64,
+        l: &Limits,
+        shape: Shape,
+    ) -> Result<Segment, Error> {
+        let args = [len.to_bits(), v1.to_bits(), v2.to_bits(), a1.to_bits()];
+        let mut memo = self.0.get();
+        let same = |m: &FirstLine| m.args == args && m.limits == *l && m.shape == shape;
+        if let Some(m) = memo.iter().flatten().find(|m| same(m)) {
+            return m.seg;
+        }
+        let seg = plan_segment(0.0, len, v1, v2, a1, l, shape);
+        memo.rotate_right(1);
+        if let Some(first) = memo.first_mut() {
+            *first = Some(FirstLine {
+                args,
+                limits: *l,
+                shape,
+                seg,
+            });
+        }
+        self.0.set(memo);
+        seg
+    }
+}
+
 /// The per-corner choice step (issue 10, item 1): plans the translation
 /// with each corner's own choice ([`CornerMode::Chosen`]: the faster of a
 /// blend whose tightness follows its speed, up to the requested one, and a
@@ -640,6 +697,7 @@ fn plan_fastest(
     plans: &mut [WaypointPlan],
 ) -> Result<f64, Error> {
     let shape = options.shape;
+    let first = FirstLines::new();
     let prepare = |mode: CornerMode, plans: &mut [WaypointPlan]| {
         let collinear = tightness_and_caps(points, dim, limits, options, continuing, mode, plans);
         look_ahead(shape, continuing, plans);
@@ -647,7 +705,7 @@ fn plan_fastest(
     };
     let run = |mode: CornerMode, plans: &mut [WaypointPlan]| {
         let collinear = prepare(mode, plans);
-        plan_lines(shape, start_accel, plans).map(|()| (layout(plans), collinear))
+        plan_lines(shape, start_accel, &first, plans).map(|()| (layout(plans), collinear))
     };
     // A path from rest with no collinear way point stops at every interior
     // way point in the stop plan: its duration is the sum of the lines'
@@ -660,7 +718,7 @@ fn plan_fastest(
         None
     } else {
         prepare(CornerMode::Stop, plans);
-        Some(stop_duration(shape, start_accel, plans))
+        Some(stop_duration(shape, start_accel, &first, plans))
     };
     let chosen = run(CornerMode::Chosen, plans);
     let stop = match (early_stop, &chosen) {
@@ -675,7 +733,7 @@ fn plan_fastest(
         // Collinear passes, or no plan to keep: the stop plan's own costing.
         (None, _) => {
             prepare(CornerMode::Stop, plans);
-            let s = stop_duration(shape, start_accel, plans);
+            let s = stop_duration(shape, start_accel, &first, plans);
             if chosen.is_ok() && s.is_some() {
                 // Restores the choice's plan for the comparison below.
                 return match run(CornerMode::Chosen, plans) {
@@ -721,7 +779,12 @@ fn keep_stop(
 /// ([`monotone_duration`]; the first line from a moving start by its
 /// any-state plan): `None` where a line cannot be planned. Visits the same
 /// nodes and chains as [`plan_lines`].
-fn stop_duration(shape: Shape, a1: f64, plans: &mut [WaypointPlan]) -> Option<f64> {
+fn stop_duration(
+    shape: Shape,
+    a1: f64,
+    first: &FirstLines,
+    plans: &mut [WaypointPlan],
+) -> Option<f64> {
     let n = plans.len();
     let mut t = 0.0;
     let mut a = 0;
@@ -736,7 +799,7 @@ fn stop_duration(shape: Shape, a1: f64, plans: &mut [WaypointPlan]) -> Option<f6
             t += 2.0 * w.eps / w.speed;
         }
         t += if a == 0 && a1 != 0.0 {
-            let seg = plan_segment(0.0, len, w.speed, next_speed, a1, &l, shape).ok()?;
+            let seg = first.plan(len, w.speed, next_speed, a1, &l, shape).ok()?;
             if seg.case() == Case::Reverses {
                 return None;
             }
@@ -1533,7 +1596,12 @@ fn look_ahead(shape: Shape, fixed_start: bool, plans: &mut [WaypointPlan]) {
 /// points (the 1-D position inverted, [`Segment::time_at_position`]:
 /// bounded work per way point), and each way point inside the chain the
 /// segment's speed there.
-fn plan_lines(shape: Shape, a1: f64, plans: &mut [WaypointPlan]) -> Result<(), Error> {
+fn plan_lines(
+    shape: Shape,
+    a1: f64,
+    first: &FirstLines,
+    plans: &mut [WaypointPlan],
+) -> Result<(), Error> {
     let n = plans.len();
     let mut a = 0;
     while a + 1 < n {
@@ -1554,7 +1622,7 @@ fn plan_lines(shape: Shape, a1: f64, plans: &mut [WaypointPlan]) -> Result<(), E
             // From a moving start (the stream's stop, issue 8): the
             // any-state segment, which must not reverse either (the arm
             // would leave the line backwards or overshoot its end).
-            let seg = plan_segment(0.0, len, here, next_speed, a1, &l, shape)?;
+            let seg = first.plan(len, here, next_speed, a1, &l, shape)?;
             if seg.case() == Case::Reverses {
                 // The distance the reversing plan's excursion covers.
                 let reach = seg
