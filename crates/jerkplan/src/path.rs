@@ -21,7 +21,7 @@ use crate::segment::{
     reachable_speed_towards, Case, Segment,
 };
 use crate::shape::Shape;
-use core::cell::Cell;
+use core::cell::RefCell;
 use libm::{cbrt, fabs, sqrt};
 
 // The path's tolerances, named (with why their values) in `tolerance` and
@@ -635,14 +635,15 @@ struct FirstLine {
 /// bit for bit here, so a repeat returns exactly what the call would: the
 /// plans do not change, only the any-state solves (most of a continued
 /// path's cost) are not repeated.
-struct FirstLines(Cell<[Option<FirstLine>; 2]>);
+struct FirstLines(RefCell<([Option<FirstLine>; 2], usize)>);
 
 impl FirstLines {
     fn new() -> Self {
-        FirstLines(Cell::new([None; 2]))
+        FirstLines(RefCell::new(([None; 2], 0)))
     }
 
-    /// `plan_segment(0, len, v1, v2, a1, l, shape)`, once per arguments.
+    /// `plan_segment(0, len, v1, v2, a1, l, shape)`, once per arguments
+    /// (the older of the two kept calls is replaced).
     fn plan(
         &self,
         len: f64,
@@ -652,23 +653,27 @@ impl FirstLines {
         l: &Limits,
         shape: Shape,
     ) -> Result<Segment, Error> {
+        // Never borrowed twice (no call here re-enters); were it, the
+        // segment is planned without the memo.
+        let Ok(mut memo) = self.0.try_borrow_mut() else {
+            return plan_segment(0.0, len, v1, v2, a1, l, shape);
+        };
+        let (slots, older) = &mut *memo;
         let args = [len.to_bits(), v1.to_bits(), v2.to_bits(), a1.to_bits()];
-        let mut memo = self.0.get();
-        let same = |m: &FirstLine| m.args == args && m.limits == *l && m.shape == shape;
-        if let Some(m) = memo.iter().flatten().find(|m| same(m)) {
+        let same = |m: &&FirstLine| m.args == args && m.limits == *l && m.shape == shape;
+        if let Some(m) = slots.iter().flatten().find(same) {
             return m.seg;
         }
         let seg = plan_segment(0.0, len, v1, v2, a1, l, shape);
-        memo.rotate_right(1);
-        if let Some(first) = memo.first_mut() {
-            *first = Some(FirstLine {
+        if let Some(slot) = slots.get_mut(*older) {
+            *slot = Some(FirstLine {
                 args,
                 limits: *l,
                 shape,
                 seg,
             });
         }
-        self.0.set(memo);
+        *older = 1 - *older;
         seg
     }
 }
