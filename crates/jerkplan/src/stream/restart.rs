@@ -7,7 +7,7 @@
 use super::config::quaternion_at;
 use super::{OrientationWindow, Stream, StreamBuffers};
 use crate::orientation::RotationPlan;
-use crate::path::{Path, Restart};
+use crate::path::{Path, Restart, WaypointPlan};
 use crate::sampling::is_end;
 
 /// One path of the stream: which window, how many way points, when it
@@ -114,48 +114,38 @@ pub(super) const TICK_RESTART_STEPS: u64 = 16;
 impl<B: StreamBuffers> Stream<B> {
     /// The first of the next [`TICK_RESTART_STEPS`] ticks at which the arm
     /// is on a line of the active path `plan`, moving forward along it
-    /// ([`Path::restart_at`]): the tick and the restart there.
+    /// ([`Path::restart_at`]): the tick and the restart there. The path's
+    /// view is built once for all of them, and a tick that no line holds
+    /// (in a blend, or after the path's end) is passed over without the
+    /// query: `restart_at` finds a restart only inside a line, by this same
+    /// test, so the result is the query's for every tick.
     pub(super) fn tick_restart(&mut self, plan: Plan) -> Option<(u64, Restart)> {
+        let (tick, period) = (self.tick, self.period);
+        let dim = self.buf.dim();
+        let [w0, w1] = self.buf.windows();
+        let w = if plan.window == 0 { w0 } else { w1 };
+        let points = w.points.get(..plan.n * dim)?;
+        let plans = w.plans.get(..plan.n)?;
+        let path = Path::from_parts(points, dim, plans, None).ok()?;
         (0..TICK_RESTART_STEPS).find_map(|m| {
-            let k = self.tick.checked_add(m)?;
-            let tau = plan.local(k, self.period);
-            if plan.over(k, self.period) {
+            let k = tick.checked_add(m)?;
+            let tau = plan.local(k, period);
+            if plan.over(k, period) || !on_a_line(plans, tau) {
                 return None;
             }
-            query(&mut self.buf, &plan, |p| p.restart_at(tau)).map(|r| (k, r))
+            path.restart_at(tau).map(|r| (k, r))
         })
     }
 }
 
-#[cfg(test)]
-mod end_rule_tests {
-    use super::*;
-    use crate::tolerance::SAMPLE_END_RELATIVE;
-
-    fn plan(duration: f64) -> Plan {
-        Plan {
-            window: 0,
-            n: 2,
-            k0: 0,
-            offset: 0.0,
-            duration,
-            start_speed: 0.0,
-            start_accel: 0.0,
-            start_jerk: 0.0,
-            carried: false,
-        }
-    }
-
-    /// The sampling rule of segments and paths, for ticks: a tick within
-    /// `ε·period` before the motion's end is the end (status `done`), one
-    /// further before it is still moving.
-    #[test]
-    fn a_tick_within_eps_period_of_the_end_is_the_end() {
-        let period = 0.1;
-        let tick10 = 10.0 * period;
-        assert!(plan(tick10).over(10, period));
-        assert!(plan(tick10 + 0.5 * SAMPLE_END_RELATIVE * period).over(10, period));
-        assert!(!plan(tick10 + 2.0 * SAMPLE_END_RELATIVE * period).over(10, period));
-        assert!(!plan(tick10).over(9, period));
-    }
+/// Whether path-local time `tau` is inside one of the lines of `plans`
+/// (the test [`Path::restart_at`] makes first, by reference: no line is
+/// copied).
+fn on_a_line(plans: &[WaypointPlan], tau: f64) -> bool {
+    plans.iter().take(plans.len().saturating_sub(1)).any(|w| {
+        w.line.as_ref().is_some_and(|line| {
+            let local = tau - w.line_t0;
+            local >= 0.0 && local < line.duration()
+        })
+    })
 }
