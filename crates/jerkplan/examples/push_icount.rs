@@ -4,6 +4,10 @@
 //! pushed (the re-plan from the arm's tick state: restart point, the
 //! previous way point, the new one). `JERKPLAN_ICOUNT_PUSHES` (default 500)
 //! such pushes, each on a fresh stream; only the pushes are collected.
+//! With `JERKPLAN_ICOUNT_RUN=distribution`, instead the stream bench's long
+//! run: 600,000 ticks of one stream (window 16), a random way point pushed
+//! whenever fewer than two are queued (its generator and seed), so the
+//! count is the mean over that run's pushes (printed).
 //!
 //! ```text
 //! cargo build --release -p jerkplan --example push_icount
@@ -38,7 +42,37 @@ fn measured_push(s: &mut S, w: &[f64; 3]) -> bool {
     black_box(s.push(black_box(w), None, None)).is_ok()
 }
 
+/// The stream bench's `distribution` run, pushes collected.
+fn distribution() {
+    let lim = StreamLimits::Norm(Limits::new(1.0, 5.0, 50.0).unwrap());
+    let mut s: S = Stream::new(
+        ArrayBuffers::new(),
+        lim,
+        0.001,
+        Shape::Sine,
+        0.05,
+        &[0.0; 3],
+    )
+    .unwrap();
+    let mut rng = Rng(7);
+    let (mut p, mut v, mut a, mut j) = ([0.0; 3], [0.0; 3], [0.0; 3], [0.0; 3]);
+    let (mut pushes, mut ok) = (0, 0);
+    for _ in 0..600_000 {
+        if s.queued() < 2 {
+            let w = rng.point();
+            pushes += 1;
+            ok += usize::from(measured_push(&mut s, &w));
+        }
+        black_box(s.next(&mut p, &mut v, &mut a, &mut j));
+    }
+    eprintln!("measured {pushes} pushes ({ok} planned)");
+}
+
 fn main() {
+    if std::env::var("JERKPLAN_ICOUNT_RUN").is_ok_and(|r| r == "distribution") {
+        distribution();
+        return;
+    }
     let n: usize = std::env::var("JERKPLAN_ICOUNT_PUSHES")
         .ok()
         .and_then(|s| s.parse().ok())
