@@ -6,7 +6,9 @@
 //! with a zero target, `Sync::Time`; design §10), and the path starts at
 //! rest where that stop ends. Under norm limits the stop is planned in the
 //! start's frame with per-axis shares of the norms, and its velocity norm
-//! is proven within `vmax` by [`certify`] before it is used (design §11).
+//! is proven within `vmax` by [`certify`] before it is used; where the
+//! synchronised stop is not proven, [`plan_in_frame`] tries other jerk
+//! splits and `Sync::None` (design §11).
 
 use super::config::StreamLimits;
 use super::{Stream, StreamBuffers, MAX_STREAM_AXES};
@@ -430,7 +432,8 @@ fn plan_in_frame(
 /// The synchronised quickest stop of `dim = p0.len()` axes from
 /// `(p0, v, a)` under the stream's limits: per axis as they are; norm
 /// limits (which no rotation changes) in the start's [`Frame`], at most
-/// two axes, by [`plan_in_frame`]. `None` at rest.
+/// two axes, by [`plan_in_frame`] (the first stop whose velocity norm is
+/// proven: not always the synchronised one). `None` at rest.
 pub(super) fn plan_stop_first(
     limits: &StreamLimits,
     shape: crate::shape::Shape,
