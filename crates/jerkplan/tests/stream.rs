@@ -871,6 +871,47 @@ fn take_over_across_keeps_the_velocity_norm_regressions() {
     );
 }
 
+/// Design §11: a start whose stop first cannot be proven within vmax is
+/// refused, not planned past it. At |v| = vmax = 0.1 with 4 across the
+/// velocity, |v| grows at once: the jerk against v that would hold it
+/// (|a|²/|v| = 160) is beyond jmax, and the across axis alone gains more
+/// than vmax before its acceleration is gone; no candidate is proven (the
+/// stop planned before reached |v| = 0.227, 2.3 times vmax, every shape). With room (vmax 1, |v| = 0.9, 2
+/// across) the stop is planned and keeps every limit at every tick.
+#[test]
+fn take_over_refuses_a_stop_first_it_cannot_prove() {
+    for shape in Shape::ALL {
+        let tight = Stream::new_moving(
+            ArrayBuffers::<2, 8>::new(),
+            StreamLimits::Norm(Limits::new(0.1, 5.0, 50.0).unwrap()),
+            DT,
+            shape,
+            0.05,
+            &[0.0, 0.0],
+            &[0.1, 0.0],
+            &[0.0, 4.0],
+        );
+        assert_eq!(
+            tight.err(),
+            Some(Error::OutOfDomainAt {
+                field: jerkplan::Field::StartVelocity,
+                index: 0,
+                value: 0.1,
+            }),
+            "{shape:?}"
+        );
+        run_take_over::<2>(
+            shape,
+            &[0.0, 0.0],
+            &[0.9, 0.0],
+            &[0.0, 2.0],
+            None,
+            &[0.0, 0.0],
+            true,
+        );
+    }
+}
+
 /// Runs one take-over (see `take_over_case`): the arm at (`p0`, `v0`, `a0`)
 /// taken over by `Stream::new_moving`, `target` pushed before tick `push_at`
 /// (or never); checks every set-point and the rest at the end. Returns the
