@@ -876,8 +876,9 @@ fn take_over_across_keeps_the_velocity_norm_regressions() {
 /// velocity, |v| grows at once: the jerk against v that would hold it
 /// (|a|²/|v| = 160) is beyond jmax, and the across axis alone gains more
 /// than vmax before its acceleration is gone; no candidate is proven (the
-/// stop planned before reached |v| = 0.227, 2.3 times vmax, every shape). With room (vmax 1, |v| = 0.9, 2
-/// across) the stop is planned and keeps every limit at every tick.
+/// stop planned before reached |v| = 0.227, 2.3 times vmax, every shape).
+/// With room (vmax 1, |v| = 0.9, 2 across) the stop is planned and keeps
+/// every limit at every tick.
 #[test]
 fn take_over_refuses_a_stop_first_it_cannot_prove() {
     for shape in Shape::ALL {
