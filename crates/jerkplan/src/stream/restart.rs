@@ -149,3 +149,36 @@ fn on_a_line(plans: &[WaypointPlan], tau: f64) -> bool {
         })
     })
 }
+
+#[cfg(test)]
+mod end_rule_tests {
+    use super::*;
+    use crate::tolerance::SAMPLE_END_RELATIVE;
+
+    fn plan(duration: f64) -> Plan {
+        Plan {
+            window: 0,
+            n: 2,
+            k0: 0,
+            offset: 0.0,
+            duration,
+            start_speed: 0.0,
+            start_accel: 0.0,
+            start_jerk: 0.0,
+            carried: false,
+        }
+    }
+
+    /// The sampling rule of segments and paths, for ticks: a tick within
+    /// `ε·period` before the motion's end is the end (status `done`), one
+    /// further before it is still moving.
+    #[test]
+    fn a_tick_within_eps_period_of_the_end_is_the_end() {
+        let period = 0.1;
+        let tick10 = 10.0 * period;
+        assert!(plan(tick10).over(10, period));
+        assert!(plan(tick10 + 0.5 * SAMPLE_END_RELATIVE * period).over(10, period));
+        assert!(!plan(tick10 + 2.0 * SAMPLE_END_RELATIVE * period).over(10, period));
+        assert!(!plan(tick10).over(9, period));
+    }
+}
