@@ -15,10 +15,12 @@
 //! segment, as [`crate::path::plan_path`] takes its slots.
 
 use crate::error::{Error, Field};
+use crate::limits::Limits;
 use crate::motion::{plan_motion, Motion, MotionLimits, MotionOptions, Sync, Target, MAX_AXES};
+use crate::path::AxisLimits;
 use crate::sampling::{sample_count, SampleTimes};
 use crate::shape::Shape;
-use libm::fabs;
+use libm::{fabs, sqrt};
 
 /// The uniform speed scales tried first, as fractions of each way point's
 /// largest velocity along its direction (design §12): the best of them (or
@@ -51,6 +53,24 @@ pub const THROUGH_AXIS_STEPS: [f64; 8] = [
 /// (design §12); a cycle that does not shorten the path ends them.
 pub const THROUGH_CYCLES: usize = 4;
 
+/// Under norm limits ([`plan_through_norm`], design §12), the smallest
+/// share of the norm limit an axis gets in a segment: an axis that does
+/// not move along the segment still needs some room to carry the
+/// neighbouring way points' velocities (and [`AxisLimits`] takes positive
+/// limits only).
+pub const THROUGH_SHARE_FLOOR: f64 = 1.0 / 64.0;
+
+/// Under norm limits, the mixes of shares the uniform scales start from
+/// (design §12): 0 is each segment's straight shares (in proportion to its
+/// displacement), 1 equal shares `1/√d`, in between the renormalised blend.
+pub const THROUGH_SHARE_MIXES: [f64; 4] = [0.0, 0.25, 0.5, 1.0];
+
+/// The share search's relative steps (design §12), one round each: in round
+/// `r` every segment tries each axis's share of the norm limit times
+/// `1 + step[r]` and divided by it, the shares renormalised so that their
+/// squares sum to 1. Five rounds, halving: bounded work.
+pub const THROUGH_SHARE_STEPS: [f64; 5] = [0.5, 0.25, 0.125, 0.0625, 0.031_25];
+
 /// Storage for one segment of a through path: its motion, when it starts,
 /// its rest-to-rest duration and the velocity at its end way point.
 ///
@@ -72,6 +92,9 @@ pub struct ThroughPiece {
     stop_duration: f64,
     /// The velocity chosen at the segment's end way point (0 at the last).
     end_velocity: [f64; MAX_AXES],
+    /// Under norm limits, each axis's share of them in this segment (their
+    /// squares sum to 1, design §12); unused under per-axis limits.
+    share: [f64; MAX_AXES],
 }
 
 impl ThroughPiece {
@@ -157,23 +180,75 @@ pub fn plan_through<'a>(
     shape: Shape,
     storage: &'a mut [ThroughPiece],
 ) -> Result<Through<'a>, Error> {
+    plan(points, dim, Bounds::Axes(limits), shape, storage)
+}
+
+/// Plans a path through the way points exactly, as [`plan_through`], under
+/// bounds on the Euclidean norms of velocity, acceleration and jerk
+/// (`limits`: `|v| ≤ vmax`, `|a| ≤ amax`, `|j| ≤ jmax`; design §12).
+///
+/// Each segment gives axis `k` the share `w_k` of the norm limits
+/// (`w_k·vmax`, `w_k·amax`, `w_k·jmax`, with `Σ w_k² = 1`, so the box of
+/// the per-axis limits lies in the norm ball): at first in proportion to
+/// the segment's displacement (the stop-at-every-point baseline is then
+/// the straight line at the full norm limits), then moved by a bounded
+/// search ([`THROUGH_SHARE_STEPS`]) alongside the velocity searches. The
+/// velocity at a way point is within both adjacent segments' boxes. Bounded
+/// work: at most `30·s·dim` more motions per cycle than [`plan_through`]
+/// ([`THROUGH_SHARE_STEPS`], [`THROUGH_CYCLES`]). Errors as
+/// [`plan_through`]'s.
+///
+/// ```
+/// use jerkplan::through::{plan_through_norm, ThroughPiece};
+/// use jerkplan::{Limits, Shape};
+/// let lim = Limits::new(1.0, 2.0, 10.0).unwrap();
+/// let pts = [0.0, 0.0, 1.0, 1.0, 2.0, 0.0];
+/// let mut storage = [ThroughPiece::default(); 2];
+/// let path = plan_through_norm(&pts, 2, &lim, Shape::ConstantJerk, &mut storage).unwrap();
+/// assert!(path.duration() < path.stop_duration());
+/// let (mut p, mut v) = ([0.0; 2], [0.0; 2]);
+/// for s in path.samples(0.01).unwrap() {
+///     s.state(&mut p, &mut v, &mut [0.0; 2], &mut [0.0; 2]);
+///     assert!(v[0].hypot(v[1]) <= 1.0 + 1e-9);
+/// }
+/// ```
+pub fn plan_through_norm<'a>(
+    points: &'a [f64],
+    dim: usize,
+    limits: &Limits,
+    shape: Shape,
+    storage: &'a mut [ThroughPiece],
+) -> Result<Through<'a>, Error> {
+    plan(points, dim, Bounds::Norm(*limits), shape, storage)
+}
+
+/// The steps of design §12, under either kind of limits.
+fn plan<'a>(
+    points: &'a [f64],
+    dim: usize,
+    bounds: Bounds<'_, '_>,
+    shape: Shape,
+    storage: &'a mut [ThroughPiece],
+) -> Result<Through<'a>, Error> {
     let n = check(points, dim, storage.len())?;
     let segments = n - 1;
     let plan = Planner {
         points,
         dim,
-        limits,
+        bounds,
         shape,
     };
     let pieces = storage.get_mut(..segments).unwrap_or(&mut []);
     // The baseline: rest at every way point.
     for (i, piece) in pieces.iter_mut().enumerate() {
-        let m = plan.segment(i, &[], &[])?;
+        let share = plan.straight_share(i);
+        let m = plan.segment(i, &share, &[], &[])?;
         *piece = ThroughPiece {
             motion: Some(m),
             start: 0.0,
             stop_duration: m.duration(),
             end_velocity: [0.0; MAX_AXES],
+            share,
         };
     }
     if segments >= 2 {
@@ -181,11 +256,13 @@ pub fn plan_through<'a>(
         // The searches again while a cycle still shortens the path: a
         // changed neighbour moves a way point's best velocity.
         for _ in 0..THROUGH_CYCLES {
-            let before: f64 = pieces.iter().map(ThroughPiece::duration).sum();
+            let before = total(pieces);
             search_speeds(&plan, pieces);
             search_axes(&plan, pieces);
-            let after: f64 = pieces.iter().map(ThroughPiece::duration).sum();
-            if !(after < before) {
+            if matches!(plan.bounds, Bounds::Norm(_)) {
+                search_shares(&plan, pieces);
+            }
+            if !(total(pieces) < before) {
                 break;
             }
         }
@@ -201,6 +278,11 @@ pub fn plan_through<'a>(
         pieces: storage.get(..segments).unwrap_or(&[]),
         duration: t,
     })
+}
+
+/// The summed duration of the pieces.
+fn total(pieces: &[ThroughPiece]) -> f64 {
+    pieces.iter().map(ThroughPiece::duration).sum()
 }
 
 /// The way point count, after the checks of [`plan_through`].
@@ -223,12 +305,37 @@ fn check(points: &[f64], dim: usize, capacity: usize) -> Result<usize, Error> {
     Ok(n)
 }
 
+/// The limits a through path is planned under.
+#[derive(Clone, Copy)]
+enum Bounds<'p, 'l> {
+    /// Per axis, the same in every segment.
+    Axes(&'p MotionLimits<'l>),
+    /// On the Euclidean norms, shared out between the axes per segment.
+    Norm(Limits),
+}
+
 /// What every segment is planned from.
 struct Planner<'p, 'l> {
     points: &'p [f64],
     dim: usize,
-    limits: &'p MotionLimits<'l>,
+    bounds: Bounds<'p, 'l>,
     shape: Shape,
+}
+
+/// Scales `w`'s first `d` shares (each raised to [`THROUGH_SHARE_FLOOR`]
+/// first) so that their squares sum to 1: the box of limits `w_k·L` then
+/// lies in the ball of radius `L` (design §12).
+fn normalise(w: &mut [f64; MAX_AXES], d: usize) {
+    // `max` ignores NaN: an overflowed share becomes the floor.
+    let mut sum = 0.0;
+    for x in w.iter_mut().take(d) {
+        *x = x.max(THROUGH_SHARE_FLOOR);
+        sum += *x * *x;
+    }
+    let norm = sqrt(sum);
+    for x in w.iter_mut().take(d) {
+        *x /= norm;
+    }
 }
 
 impl Planner<'_, '_> {
@@ -238,9 +345,87 @@ impl Planner<'_, '_> {
             .unwrap_or(&[])
     }
 
-    /// Segment `i` (way point `i` to `i + 1`), synchronised in time (design
-    /// §10), from velocity `v1` to `v2` (empty: rest).
-    fn segment(&self, i: usize, v1: &[f64], v2: &[f64]) -> Result<Motion, Error> {
+    /// Segment `i`'s first shares of norm limits: in proportion to its
+    /// displacement (each axis then at the line's own limits, as a path's
+    /// line is planned, design §5), equal shares if it has none. All zero
+    /// under per-axis limits (unused).
+    fn straight_share(&self, i: usize) -> [f64; MAX_AXES] {
+        let mut w = [0.0; MAX_AXES];
+        if let Bounds::Norm(_) = self.bounds {
+            let d = self.dim.min(MAX_AXES);
+            let (p, q) = (self.point(i), self.point(i + 1));
+            let mut len = 0.0;
+            for (x, (a, b)) in w.iter_mut().zip(p.iter().zip(q)) {
+                *x = fabs(b - a);
+                len += *x * *x;
+            }
+            let len = sqrt(len);
+            for x in w.iter_mut().take(d) {
+                *x = if len > 0.0 { *x / len } else { 1.0 };
+            }
+            normalise(&mut w, d);
+        }
+        w
+    }
+
+    /// Axis `k`'s limits in a segment with the shares `share`.
+    fn axis_limits(&self, share: &[f64; MAX_AXES], k: usize) -> Result<Limits, Error> {
+        match self.bounds {
+            Bounds::Axes(MotionLimits::Same(l)) => Ok(*l),
+            Bounds::Axes(MotionLimits::PerAxis(a)) => {
+                let at = |x: &[f64]| x.get(k).copied().unwrap_or(f64::NAN);
+                Limits::new(
+                    at(a.max_velocity()),
+                    at(a.max_acceleration()),
+                    at(a.max_jerk()),
+                )
+            }
+            Bounds::Norm(l) => {
+                let w = share.get(k).copied().unwrap_or(f64::NAN);
+                Limits::new(
+                    l.max_velocity() * w,
+                    l.max_acceleration() * w,
+                    l.max_jerk() * w,
+                )
+            }
+        }
+    }
+
+    /// Axis `k`'s usable velocity limit under the shape in a segment with
+    /// the shares `share` (below `vmax` for `sine`:
+    /// [`Shape::usable_max_velocity`]).
+    fn usable(&self, share: &[f64; MAX_AXES], k: usize) -> f64 {
+        self.axis_limits(share, k)
+            .map_or(0.0, |l| self.shape.usable_max_velocity(&l))
+    }
+
+    /// Axis `k`'s largest velocity at way point `i`: within the usable
+    /// limits of both segments it joins.
+    fn cap(&self, pieces: &[ThroughPiece], i: usize, k: usize) -> f64 {
+        let mut cap = f64::INFINITY;
+        for p in [pieces.get(i.wrapping_sub(1)), pieces.get(i)]
+            .into_iter()
+            .flatten()
+        {
+            cap = cap.min(self.usable(&p.share, k));
+        }
+        if cap.is_finite() {
+            cap
+        } else {
+            0.0
+        }
+    }
+
+    /// Segment `i` (way point `i` to `i + 1`) under the shares `share`,
+    /// synchronised in time (design §10), from velocity `v1` to `v2`
+    /// (empty: rest).
+    fn segment(
+        &self,
+        i: usize,
+        share: &[f64; MAX_AXES],
+        v1: &[f64],
+        v2: &[f64],
+    ) -> Result<Motion, Error> {
         let options = MotionOptions {
             shape: self.shape,
             sync: Sync::Time,
@@ -250,7 +435,31 @@ impl Planner<'_, '_> {
             p2: self.point(i + 1),
             v2,
         };
-        plan_motion(self.point(i), v1, &[], &target, self.limits, options)
+        match self.bounds {
+            Bounds::Axes(limits) => plan_motion(self.point(i), v1, &[], &target, limits, options),
+            Bounds::Norm(l) => {
+                let d = self.dim.min(MAX_AXES);
+                let (mut v, mut a, mut j) = ([0.0; MAX_AXES], [0.0; MAX_AXES], [0.0; MAX_AXES]);
+                for (((vk, ak), jk), w) in v.iter_mut().zip(&mut a).zip(&mut j).zip(share) {
+                    *vk = l.max_velocity() * w;
+                    *ak = l.max_acceleration() * w;
+                    *jk = l.max_jerk() * w;
+                }
+                let axes = AxisLimits::new(
+                    v.get(..d).unwrap_or(&[]),
+                    a.get(..d).unwrap_or(&[]),
+                    j.get(..d).unwrap_or(&[]),
+                )?;
+                plan_motion(
+                    self.point(i),
+                    v1,
+                    &[],
+                    &target,
+                    &MotionLimits::PerAxis(axes),
+                    options,
+                )
+            }
+        }
     }
 
     /// Interior way point `i`'s velocity at scale `s` ∈ [0, 1] (design
@@ -290,7 +499,7 @@ impl Planner<'_, '_> {
                 *vk = m;
             }
             if m != 0.0 {
-                largest = largest.min(self.usable_velocity(k) / fabs(m));
+                largest = largest.min(self.cap(pieces, i, k) / fabs(m));
             }
         }
         if !largest.is_finite() {
@@ -300,37 +509,27 @@ impl Planner<'_, '_> {
         for (k, vk) in v.iter_mut().enumerate().take(self.dim) {
             // The product may round a hair above the limit: clamp (by
             // max/min, which never panic, unlike `f64::clamp` on NaN).
-            let cap = self.usable_velocity(k);
+            let cap = self.cap(pieces, i, k);
             *vk = (*vk * largest * s).max(-cap).min(cap);
         }
     }
 
-    /// Axis `k`'s usable velocity limit under the shape (below `vmax` for
-    /// `sine`: [`Shape::usable_max_velocity`]).
-    fn usable_velocity(&self, k: usize) -> f64 {
-        match self.limits {
-            MotionLimits::Same(l) => self.shape.usable_max_velocity(l),
-            MotionLimits::PerAxis(a) => {
-                let at = |x: &[f64]| x.get(k).copied().unwrap_or(f64::NAN);
-                crate::Limits::new(
-                    at(a.max_velocity()),
-                    at(a.max_acceleration()),
-                    at(a.max_jerk()),
-                )
-                .map_or(0.0, |l| self.shape.usable_max_velocity(&l))
-            }
-        }
-    }
-
-    /// Segment `i` from velocity `v1` at way point `i` to `v2` at `i + 1`.
+    /// Segment `i` under the shares `share` from velocity `v1` at way point
+    /// `i` to `v2` at `i + 1`.
     fn between(
         &self,
         i: usize,
+        share: &[f64; MAX_AXES],
         v1: &[f64; MAX_AXES],
         v2: &[f64; MAX_AXES],
     ) -> Result<Motion, Error> {
         let d = self.dim.min(MAX_AXES);
-        self.segment(i, v1.get(..d).unwrap_or(&[]), v2.get(..d).unwrap_or(&[]))
+        self.segment(
+            i,
+            share,
+            v1.get(..d).unwrap_or(&[]),
+            v2.get(..d).unwrap_or(&[]),
+        )
     }
 }
 
@@ -342,44 +541,57 @@ fn velocity_at(pieces: &[ThroughPiece], i: usize) -> [f64; MAX_AXES] {
     }
 }
 
+/// Segment `i`'s shares (all zero out of range).
+fn share_of(pieces: &[ThroughPiece], i: usize) -> [f64; MAX_AXES] {
+    pieces.get(i).map_or([0.0; MAX_AXES], |p| p.share)
+}
+
 /// Every interior way point at the same scale of its direction, for each of
-/// [`THROUGH_START_SCALES`]; the fastest whole path is kept if it beats
+/// [`THROUGH_START_SCALES`] (under norm limits, for each mix of shares of
+/// [`THROUGH_SHARE_MIXES`]); the fastest whole path is kept if it beats
 /// the current one (rest at every way point).
 fn start_scales(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece]) {
-    let current: f64 = pieces.iter().map(ThroughPiece::duration).sum();
-    let mut best = (current, None);
-    let (mut v1, mut v2) = ([0.0; MAX_AXES], [0.0; MAX_AXES]);
-    for s in THROUGH_START_SCALES {
-        let mut total = 0.0;
-        for i in 0..pieces.len() {
-            plan.velocity(pieces, i, s, &mut v1);
-            plan.velocity(pieces, i + 1, s, &mut v2);
-            match plan.between(i, &v1, &v2) {
-                Ok(m) => total += m.duration(),
-                Err(_) => {
-                    total = f64::INFINITY;
-                    break;
-                }
+    let mixes: &[f64] = match plan.bounds {
+        Bounds::Norm(_) => &THROUGH_SHARE_MIXES,
+        Bounds::Axes(_) => &[0.0],
+    };
+    let mut best = (total(pieces), None);
+    for &mix in mixes {
+        set_shares(plan, pieces, mix);
+        for s in THROUGH_START_SCALES {
+            let t = scaled_total(plan, pieces, s);
+            if t < best.0 {
+                best = (t, Some((mix, s)));
             }
         }
-        if total < best.0 {
-            best = (total, Some(s));
-        }
     }
-    let Some(s) = best.1 else { return };
-    // The directions depend on the stop durations only, which stay: set
-    // every way point's velocity first, then re-plan every segment.
+    let Some((mix, s)) = best.1 else {
+        // The shares the stop-at-every-point motions were planned with.
+        set_shares(plan, pieces, 0.0);
+        return;
+    };
+    set_shares(plan, pieces, mix);
+    // The directions depend on the stop durations and shares only, which
+    // stay: set every way point's velocity first, then re-plan every
+    // segment.
+    let mut v = [0.0; MAX_AXES];
     let mut planned = true;
     for i in 0..pieces.len() {
-        plan.velocity(pieces, i + 1, s, &mut v2);
+        plan.velocity(pieces, i + 1, s, &mut v);
         if let Some(p) = pieces.get_mut(i) {
-            p.end_velocity = v2;
+            p.end_velocity = v;
         }
     }
     for i in 0..pieces.len() {
         // Planned a moment ago with the same inputs: it succeeds again
         // (deterministic); should it not, every way point goes back to rest.
-        match plan.between(i, &velocity_at(pieces, i), &velocity_at(pieces, i + 1)) {
+        let share = share_of(pieces, i);
+        match plan.between(
+            i,
+            &share,
+            &velocity_at(pieces, i),
+            &velocity_at(pieces, i + 1),
+        ) {
             Ok(m) => {
                 if let Some(p) = pieces.get_mut(i) {
                     p.motion = Some(m);
@@ -393,12 +605,46 @@ fn start_scales(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece]) {
     }
 }
 
+/// The whole path's duration with every interior way point at scale `s` of
+/// its direction under the current shares (infinite if a motion fails).
+fn scaled_total(plan: &Planner<'_, '_>, pieces: &[ThroughPiece], s: f64) -> f64 {
+    let (mut v1, mut v2) = ([0.0; MAX_AXES], [0.0; MAX_AXES]);
+    let mut total = 0.0;
+    for i in 0..pieces.len() {
+        plan.velocity(pieces, i, s, &mut v1);
+        plan.velocity(pieces, i + 1, s, &mut v2);
+        match plan.between(i, &share_of(pieces, i), &v1, &v2) {
+            Ok(m) => total += m.duration(),
+            Err(_) => return f64::INFINITY,
+        }
+    }
+    total
+}
+
+/// Every segment's shares at `mix` between its straight shares (0) and
+/// equal shares (1), renormalised; exactly the straight shares at 0.
+fn set_shares(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece], mix: f64) {
+    let d = plan.dim.min(MAX_AXES);
+    let equal = 1.0 / sqrt(d as f64);
+    for (i, p) in pieces.iter_mut().enumerate() {
+        let mut w = plan.straight_share(i);
+        if mix > 0.0 && matches!(plan.bounds, Bounds::Norm(_)) {
+            for x in w.iter_mut().take(d) {
+                *x = (1.0 - mix) * *x + mix * equal;
+            }
+            normalise(&mut w, d);
+        }
+        p.share = w;
+    }
+}
+
 /// Back to rest at every way point (only reached if a deterministic re-plan
 /// failed, which it does not; kept so that no path is ever inconsistent).
 fn reset(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece]) {
     for (i, p) in pieces.iter_mut().enumerate() {
         p.end_velocity = [0.0; MAX_AXES];
-        p.motion = plan.segment(i, &[], &[]).ok();
+        p.share = plan.straight_share(i);
+        p.motion = plan.segment(i, &p.share, &[], &[]).ok();
     }
 }
 
@@ -418,8 +664,8 @@ fn try_velocity(
     }
     let before = a.duration() + b.duration();
     let (Ok(ma), Ok(mb)) = (
-        plan.between(i - 1, &velocity_at(pieces, i - 1), v),
-        plan.between(i, v, &velocity_at(pieces, i + 1)),
+        plan.between(i - 1, &a.share, &velocity_at(pieces, i - 1), v),
+        plan.between(i, &b.share, v, &velocity_at(pieces, i + 1)),
     ) else {
         return false;
     };
@@ -452,7 +698,7 @@ fn search_speeds(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece]) {
             } else {
                 for (t, f) in tries.iter_mut().zip([1.0 + step, 1.0 - step]) {
                     for (k, (tk, ck)) in t.iter_mut().zip(&cur).enumerate().take(plan.dim) {
-                        let cap = plan.usable_velocity(k);
+                        let cap = plan.cap(pieces, i, k);
                         *tk = (ck * f).max(-cap).min(cap);
                     }
                 }
@@ -472,7 +718,7 @@ fn search_axes(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece]) {
     for step in THROUGH_AXIS_STEPS {
         for i in 1..n - 1 {
             for k in 0..plan.dim.min(MAX_AXES) {
-                let cap = plan.usable_velocity(k);
+                let cap = plan.cap(pieces, i, k);
                 for sign in [1.0, -1.0] {
                     let mut t = velocity_at(pieces, i);
                     if let Some(tk) = t.get_mut(k) {
@@ -486,6 +732,110 @@ fn search_axes(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece]) {
             }
         }
     }
+}
+
+/// The share search under norm limits (design §12): for each round's step,
+/// each segment tries each axis's share of the norm limits times `1 + step`
+/// and divided by it (renormalised).
+fn search_shares(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece]) {
+    let d = plan.dim.min(MAX_AXES);
+    for step in THROUGH_SHARE_STEPS {
+        for i in 0..pieces.len() {
+            for k in 0..d {
+                for f in [1.0 + step, 1.0 / (1.0 + step)] {
+                    let mut w = share_of(pieces, i);
+                    if let Some(wk) = w.get_mut(k) {
+                        *wk *= f;
+                    }
+                    normalise(&mut w, d);
+                    if try_share(plan, pieces, i, &w) {
+                        // Kept: the other direction would undo it.
+                        break;
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// Segment `i` under the shares `w` instead, the velocities at its two way
+/// points brought within its new box, if that makes the segments it changes
+/// (it and those on either side) shorter together; whether it did.
+fn try_share(
+    plan: &Planner<'_, '_>,
+    pieces: &mut [ThroughPiece],
+    i: usize,
+    w: &[f64; MAX_AXES],
+) -> bool {
+    let Some(this) = pieces.get(i) else {
+        return false;
+    };
+    if *w == this.share {
+        return false;
+    }
+    let d = plan.dim.min(MAX_AXES);
+    // The velocities at way points i and i + 1 within the new box (and the
+    // neighbours' boxes, which they already are in).
+    let clamp = |v: &mut [f64; MAX_AXES]| {
+        for (k, x) in v.iter_mut().enumerate().take(d) {
+            let cap = plan.usable(w, k);
+            *x = x.max(-cap).min(cap);
+        }
+    };
+    let (mut v_in, mut v_out) = (velocity_at(pieces, i), velocity_at(pieces, i + 1));
+    clamp(&mut v_in);
+    clamp(&mut v_out);
+    let in_moved = v_in != velocity_at(pieces, i);
+    let out_moved = v_out != velocity_at(pieces, i + 1);
+    let mut before = this.duration();
+    let Ok(m) = plan.between(i, w, &v_in, &v_out) else {
+        return false;
+    };
+    let mut after = m.duration();
+    let mut prev = None;
+    if in_moved {
+        let Some(p) = pieces.get(i.wrapping_sub(1)) else {
+            return false;
+        };
+        let Ok(mp) = plan.between(i - 1, &p.share, &velocity_at(pieces, i - 1), &v_in) else {
+            return false;
+        };
+        before += p.duration();
+        after += mp.duration();
+        prev = Some(mp);
+    }
+    let mut next = None;
+    if out_moved {
+        let Some(q) = pieces.get(i + 1) else {
+            return false;
+        };
+        let Ok(mq) = plan.between(i + 1, &q.share, &v_out, &velocity_at(pieces, i + 2)) else {
+            return false;
+        };
+        before += q.duration();
+        after += mq.duration();
+        next = Some(mq);
+    }
+    if !(after < before) {
+        return false;
+    }
+    if let Some(mp) = prev {
+        if let Some(p) = pieces.get_mut(i - 1) {
+            p.motion = Some(mp);
+            p.end_velocity = v_in;
+        }
+    }
+    if let Some(mq) = next {
+        if let Some(q) = pieces.get_mut(i + 1) {
+            q.motion = Some(mq);
+        }
+    }
+    if let Some(p) = pieces.get_mut(i) {
+        p.motion = Some(m);
+        p.share = *w;
+        p.end_velocity = v_out;
+    }
+    true
 }
 
 impl<'a> Through<'a> {

@@ -12,7 +12,7 @@
 
 use jerkplan::motion::MotionLimits;
 use jerkplan::path::AxisLimits;
-use jerkplan::through::{plan_through, Through, ThroughPiece};
+use jerkplan::through::{plan_through, plan_through_norm, Through, ThroughPiece};
 use jerkplan::{Limits, Shape};
 
 /// The thesis §5.2 path (mm) and its limits (mm/s, mm/s², mm/s³).
@@ -195,36 +195,35 @@ fn thesis_path_per_axis_limits_against_the_optimum() {
 
 #[test]
 fn thesis_path_norm_limits_against_the_optimum() {
-    // Joint-space limits are per axis; a Euclidean bound on v, a and j
-    // holds when every axis is within its 1/√d share (design §12).
+    // Each segment shares the norm limits out between the axes (design
+    // §12): the norms are checked at 20,000 samples, every axis within the
+    // whole limit by `check`.
     let (v, a, j) = THESIS_LIMITS;
-    let s = 1.0 / 2f64.sqrt();
-    let lim = Limits::new(v * s, a * s, j * s).unwrap();
-    let mut storage = [ThroughPiece::default(); 4];
-    let path = plan_through(
-        &THESIS,
-        2,
-        &MotionLimits::Same(lim),
-        Shape::ConstantJerk,
-        &mut storage,
-    )
-    .unwrap();
-    check(&path, &THESIS, &[v * s; 2], &[a * s; 2], &[j * s; 2]);
-    let (mut p, mut vel, mut acc, mut jerk) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
-    let norm = |x: &[f64; 2]| (x[0] * x[0] + x[1] * x[1]).sqrt();
-    for smp in path.samples(path.duration() / 20_000.0).unwrap() {
-        smp.state(&mut p, &mut vel, &mut acc, &mut jerk);
-        assert!(norm(&vel) <= v * (1.0 + LIMIT));
-        assert!(norm(&acc) <= a * (1.0 + LIMIT));
-        assert!(norm(&jerk) <= j * (1.0 + LIMIT));
+    let lim = Limits::new(v, a, j).unwrap();
+    for shape in Shape::ALL {
+        let mut storage = [ThroughPiece::default(); 4];
+        let path = plan_through_norm(&THESIS, 2, &lim, shape, &mut storage).unwrap();
+        check(&path, &THESIS, &[v; 2], &[a; 2], &[j; 2]);
+        let (mut p, mut vel, mut acc, mut jerk) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+        let norm = |x: &[f64; 2]| (x[0] * x[0] + x[1] * x[1]).sqrt();
+        for smp in path.samples(path.duration() / 20_000.0).unwrap() {
+            smp.state(&mut p, &mut vel, &mut acc, &mut jerk);
+            assert!(norm(&vel) <= v * (1.0 + LIMIT), "|v| = {}", norm(&vel));
+            assert!(norm(&acc) <= a * (1.0 + LIMIT), "|a| = {}", norm(&acc));
+            assert!(norm(&jerk) <= j * (1.0 + LIMIT), "|j| = {}", norm(&jerk));
+        }
+        let ratio = path.duration() / THESIS_OPTIMUM_NORM;
+        println!(
+            "thesis 5.2 norm {:13}: {:.4} s (stop {:.4} s), optimum {THESIS_OPTIMUM_NORM} s, ratio {ratio:.4}",
+            shape.name(),
+            path.duration(),
+            path.stop_duration()
+        );
+        if shape == Shape::ConstantJerk {
+            assert!(ratio <= THESIS_RATIO_BOUND_NORM, "ratio {ratio}");
+            assert!(ratio >= 1.0 - 1e-3, "ratio {ratio}");
+        }
     }
-    let ratio = path.duration() / THESIS_OPTIMUM_NORM;
-    println!(
-        "thesis 5.2 norm (axes at 1/sqrt 2): {:.4} s (stop {:.4} s), optimum {THESIS_OPTIMUM_NORM} s, ratio {ratio:.4}",
-        path.duration(),
-        path.stop_duration()
-    );
-    assert!(ratio <= THESIS_RATIO_BOUND_NORM, "ratio {ratio}");
 }
 
 #[test]
