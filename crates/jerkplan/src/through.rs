@@ -53,6 +53,15 @@ pub const THROUGH_AXIS_STEPS: [f64; 8] = [
 /// (design §12); a cycle that does not shorten the path ends them.
 pub const THROUGH_CYCLES: usize = 4;
 
+/// The velocities the way point fit tries per axis (design §12): evenly
+/// spaced over `[−cap, cap]` (both ends and 0 among them), plus the current
+/// one.
+pub const THROUGH_FIT_GRID: usize = 33;
+
+/// How many sweeps of the way point fit over all interior way points
+/// (design §12), before the local searches.
+pub const THROUGH_FIT_SWEEPS: usize = 3;
+
 /// Under norm limits ([`plan_through_norm`], design §12), the smallest
 /// share of the norm limit an axis gets in a segment: an axis that does
 /// not move along the segment still needs some room to carry the
@@ -95,6 +104,10 @@ pub struct ThroughPiece {
     /// Under norm limits, each axis's share of them in this segment (their
     /// squares sum to 1, design §12); unused under per-axis limits.
     share: [f64; MAX_AXES],
+    /// The best start's end velocity and shares, while the starts are
+    /// searched (design §12).
+    best_velocity: [f64; MAX_AXES],
+    best_share: [f64; MAX_AXES],
 }
 
 impl ThroughPiece {
@@ -249,23 +262,35 @@ fn plan<'a>(
             stop_duration: m.duration(),
             end_velocity: [0.0; MAX_AXES],
             share,
+            best_velocity: [0.0; MAX_AXES],
+            best_share: share,
         };
     }
     if segments >= 2 {
-        start_scales(&plan, pieces);
-        // The searches again while a cycle still shortens the path: a
-        // changed neighbour moves a way point's best velocity.
-        for _ in 0..THROUGH_CYCLES {
-            let before = total(pieces);
-            search_speeds(&plan, pieces);
-            search_axes(&plan, pieces);
-            if matches!(plan.bounds, Bounds::Norm(_)) {
-                search_shares(&plan, pieces);
+        // Several starts, each searched to its end; the fastest is kept
+        // (the landscape has many local minima: design §12). The stop plan
+        // is the first "best".
+        let mut best = total(pieces);
+        save(pieces);
+        for start in 0..=THROUGH_START_SCALES.len() {
+            let begun = match THROUGH_START_SCALES.get(start) {
+                Some(&s) => start_scaled(&plan, pieces, s),
+                None => {
+                    reset(&plan, pieces);
+                    true
+                }
+            };
+            if !begun {
+                continue;
             }
-            if !(total(pieces) < before) {
-                break;
+            search(&plan, pieces);
+            let t = total(pieces);
+            if t < best {
+                best = t;
+                save(pieces);
             }
         }
+        restore(&plan, pieces);
     }
     let mut t = 0.0;
     for piece in pieces.iter_mut() {
@@ -546,45 +571,50 @@ fn share_of(pieces: &[ThroughPiece], i: usize) -> [f64; MAX_AXES] {
     pieces.get(i).map_or([0.0; MAX_AXES], |p| p.share)
 }
 
-/// Every interior way point at the same scale of its direction, for each of
-/// [`THROUGH_START_SCALES`] (under norm limits, for each mix of shares of
-/// [`THROUGH_SHARE_MIXES`]); the fastest whole path is kept if it beats
-/// the current one (rest at every way point).
-fn start_scales(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece]) {
-    let mixes: &[f64] = match plan.bounds {
-        Bounds::Norm(_) => &THROUGH_SHARE_MIXES,
-        Bounds::Axes(_) => &[0.0],
-    };
-    let mut best = (total(pieces), None);
-    for &mix in mixes {
-        set_shares(plan, pieces, mix);
-        for s in THROUGH_START_SCALES {
-            let t = scaled_total(plan, pieces, s);
-            if t < best.0 {
-                best = (t, Some((mix, s)));
-            }
+/// The local searches of design §12 from the current velocities, again
+/// while a cycle still shortens the path (a changed neighbour moves a way
+/// point's best velocity), at most [`THROUGH_CYCLES`] times.
+fn search(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece]) {
+    for _ in 0..THROUGH_CYCLES {
+        let before = total(pieces);
+        search_speeds(plan, pieces);
+        search_axes(plan, pieces);
+        for i in 1..pieces.len() {
+            fit_waypoint(plan, pieces, i);
+        }
+        if matches!(plan.bounds, Bounds::Norm(_)) {
+            search_shares(plan, pieces);
+        }
+        if !(total(pieces) < before) {
+            break;
         }
     }
-    let Some((mix, s)) = best.1 else {
-        // The shares the stop-at-every-point motions were planned with.
-        set_shares(plan, pieces, 0.0);
-        return;
-    };
-    set_shares(plan, pieces, mix);
-    // The directions depend on the stop durations and shares only, which
-    // stay: set every way point's velocity first, then re-plan every
-    // segment.
-    let mut v = [0.0; MAX_AXES];
+}
+
+/// Keeps the current velocities and shares as the best so far.
+fn save(pieces: &mut [ThroughPiece]) {
+    for p in pieces.iter_mut() {
+        p.best_velocity = p.end_velocity;
+        p.best_share = p.share;
+    }
+}
+
+/// Back to the best velocities and shares kept, every segment re-planned
+/// (as it was planned when kept: deterministic; should a re-plan fail,
+/// every way point goes back to rest).
+fn restore(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece]) {
+    for p in pieces.iter_mut() {
+        p.end_velocity = p.best_velocity;
+        p.share = p.best_share;
+    }
+    replan(plan, pieces);
+}
+
+/// Every segment re-planned from the velocities and shares in the pieces
+/// (back to rest everywhere should one fail).
+fn replan(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece]) {
     let mut planned = true;
     for i in 0..pieces.len() {
-        plan.velocity(pieces, i + 1, s, &mut v);
-        if let Some(p) = pieces.get_mut(i) {
-            p.end_velocity = v;
-        }
-    }
-    for i in 0..pieces.len() {
-        // Planned a moment ago with the same inputs: it succeeds again
-        // (deterministic); should it not, every way point goes back to rest.
         let share = share_of(pieces, i);
         match plan.between(
             i,
@@ -603,6 +633,41 @@ fn start_scales(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece]) {
     if !planned {
         reset(plan, pieces);
     }
+}
+
+/// A start for the searches (design §12): every interior way point at
+/// scale `s` of its direction (under norm limits with the best mix of
+/// shares of [`THROUGH_SHARE_MIXES`] at that scale), every segment
+/// re-planned; false (nothing changed) if a motion fails at every mix.
+fn start_scaled(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece], s: f64) -> bool {
+    let mixes: &[f64] = match plan.bounds {
+        Bounds::Norm(_) => &THROUGH_SHARE_MIXES,
+        Bounds::Axes(_) => &[0.0],
+    };
+    let mut best = (f64::INFINITY, None);
+    for &mix in mixes {
+        set_shares(plan, pieces, mix);
+        let t = scaled_total(plan, pieces, s);
+        if t < best.0 {
+            best = (t, Some(mix));
+        }
+    }
+    let Some(mix) = best.1 else {
+        reset(plan, pieces);
+        return false;
+    };
+    set_shares(plan, pieces, mix);
+    // The directions depend on the stop durations and shares only, which
+    // stay: set every way point's velocity first, then re-plan.
+    let mut v = [0.0; MAX_AXES];
+    for i in 0..pieces.len() {
+        plan.velocity(pieces, i + 1, s, &mut v);
+        if let Some(p) = pieces.get_mut(i) {
+            p.end_velocity = v;
+        }
+    }
+    replan(plan, pieces);
+    true
 }
 
 /// The whole path's duration with every interior way point at scale `s` of
@@ -680,6 +745,132 @@ fn try_velocity(
         b.motion = Some(mb);
     }
     true
+}
+
+/// Axis `k` alone from `(p_i, v1)` to `(p_{i+1}, v2)` in segment `i`
+/// under the shares `share`: its minimum duration (infinite if refused).
+fn axis_time(
+    plan: &Planner<'_, '_>,
+    i: usize,
+    share: &[f64; MAX_AXES],
+    k: usize,
+    v1: f64,
+    v2: f64,
+) -> f64 {
+    let (Some(&p1), Some(&p2), Ok(l)) = (
+        plan.point(i).get(k),
+        plan.point(i + 1).get(k),
+        plan.axis_limits(share, k),
+    ) else {
+        return f64::INFINITY;
+    };
+    let options = MotionOptions {
+        shape: plan.shape,
+        sync: Sync::None,
+        duration: None,
+    };
+    let target = Target::Position {
+        p2: &[p2],
+        v2: &[v2],
+    };
+    plan_motion(&[p1], &[v1], &[], &target, &MotionLimits::Same(l), options)
+        .map_or(f64::INFINITY, |m| m.duration())
+}
+
+/// The way point fit (design §12): way point `i`'s velocity chosen over a
+/// grid of each axis's velocities at once, its neighbours fixed. A
+/// synchronised segment lasts as long as its slowest axis, and axis `k`'s
+/// own time in each of the two segments depends on its own velocity only:
+/// for each bound `τ` on the first segment's duration (every axis time on
+/// the grid), each axis takes the velocity that is fastest in the second
+/// segment among those within `τ` in the first; the `τ` with the smallest
+/// sum wins. Its two synchronised motions are then planned and kept if
+/// they beat the current ones ([`try_velocity`]); whether they did. This
+/// moves all axes together, which the one-axis-at-a-time searches cannot
+/// where two axes tie as a segment's slowest. `2·(THROUGH_FIT_GRID + 1)`
+/// one-axis motions per axis and two motions.
+fn fit_waypoint(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece], i: usize) -> bool {
+    const G: usize = THROUGH_FIT_GRID + 1;
+    let d = plan.dim.min(MAX_AXES);
+    let (sa, sb) = (share_of(pieces, i.wrapping_sub(1)), share_of(pieces, i));
+    if i == 0 || i >= pieces.len() {
+        return false;
+    }
+    let (v_in, cur, v_out) = (
+        velocity_at(pieces, i - 1),
+        velocity_at(pieces, i),
+        velocity_at(pieces, i + 1),
+    );
+    let mut vel = [[0.0; G]; MAX_AXES];
+    let mut ta = [[f64::INFINITY; G]; MAX_AXES];
+    let mut tb = [[f64::INFINITY; G]; MAX_AXES];
+    for k in 0..d {
+        let cap = plan.cap(pieces, i, k);
+        let (Some(vk), Some(tak), Some(tbk)) = (vel.get_mut(k), ta.get_mut(k), tb.get_mut(k))
+        else {
+            continue;
+        };
+        for (g, ((v, a), b)) in vk
+            .iter_mut()
+            .zip(tak.iter_mut())
+            .zip(tbk.iter_mut())
+            .enumerate()
+        {
+            *v = if g < THROUGH_FIT_GRID {
+                cap * (2.0 * g as f64 / (THROUGH_FIT_GRID - 1) as f64 - 1.0)
+            } else {
+                cur.get(k).copied().unwrap_or(0.0)
+            };
+            *a = axis_time(plan, i - 1, &sa, k, v_in.get(k).copied().unwrap_or(0.0), *v);
+            *b = axis_time(plan, i, &sb, k, *v, v_out.get(k).copied().unwrap_or(0.0));
+        }
+    }
+    // The smallest bound every axis can meet in the first segment.
+    let mut floor = 0.0f64;
+    for tak in ta.iter().take(d) {
+        floor = floor.max(tak.iter().copied().fold(f64::INFINITY, f64::min));
+    }
+    let mut best = (f64::INFINITY, f64::INFINITY);
+    for tau in ta.iter().take(d).flat_map(|r| r.iter().copied()) {
+        if !(tau >= floor && tau.is_finite()) {
+            continue;
+        }
+        let mut second = 0.0f64;
+        for (tak, tbk) in ta.iter().zip(&tb).take(d) {
+            let fastest = tak
+                .iter()
+                .zip(tbk)
+                .filter(|(a, _)| **a <= tau)
+                .map(|(_, b)| *b)
+                .fold(f64::INFINITY, f64::min);
+            second = second.max(fastest);
+        }
+        if tau + second < best.0 {
+            best = (tau + second, tau);
+        }
+    }
+    let tau = best.1;
+    if !tau.is_finite() {
+        return false;
+    }
+    let mut v = cur;
+    for k in 0..d {
+        let (Some(tak), Some(tbk), Some(vk)) = (ta.get(k), tb.get(k), vel.get(k)) else {
+            continue;
+        };
+        // The fastest in the second segment within τ in the first; of equal
+        // ones, the fastest in the first.
+        let mut pick = (f64::INFINITY, f64::INFINITY, 0.0);
+        for ((a, b), x) in tak.iter().zip(tbk).zip(vk) {
+            if *a <= tau && (*b < pick.0 || *b == pick.0 && *a < pick.1) {
+                pick = (*b, *a, *x);
+            }
+        }
+        if let Some(x) = v.get_mut(k) {
+            *x = pick.2;
+        }
+    }
+    try_velocity(plan, pieces, i, &v)
 }
 
 /// The speed search (design §12): for each round's step, each interior way
