@@ -58,6 +58,10 @@ pub const THROUGH_CYCLES: usize = 4;
 /// one.
 pub const THROUGH_FIT_GRID: usize = 33;
 
+/// The acceleration search's steps, as fractions of the axis's usable
+/// acceleration limit, one round each (design §12). Six rounds, halving.
+pub const THROUGH_ACCELERATION_STEPS: [f64; 6] = [0.5, 0.25, 0.125, 0.0625, 0.031_25, 0.015_625];
+
 /// How many sweeps of the way point fit over all interior way points
 /// (design §12), before the local searches.
 pub const THROUGH_FIT_SWEEPS: usize = 3;
@@ -108,12 +112,66 @@ pub struct ThroughPiece {
     /// searched (design §12).
     best_velocity: [f64; MAX_AXES],
     best_share: [f64; MAX_AXES],
+    /// The acceleration chosen at the segment's end way point (design §12:
+    /// zero at the last, and wherever a neighbouring way point has one).
+    end_acceleration: [f64; MAX_AXES],
+    best_acceleration: [f64; MAX_AXES],
+    /// Whether the motion was planned backwards in time, from the end way
+    /// point to the start (so that it can end at a non-zero acceleration).
+    reversed: bool,
 }
 
 impl ThroughPiece {
-    /// The segment's motion (`None` only in unused storage).
+    /// The segment's motion (`None` only in unused storage), as planned:
+    /// from its start way point to its end, or, where
+    /// [`ThroughPiece::is_reversed`], from its end way point back to its
+    /// start (the segment is that motion played backwards:
+    /// [`ThroughPiece::at`]).
     pub fn motion(&self) -> Option<&Motion> {
         self.motion.as_ref()
+    }
+
+    /// Whether the motion runs backwards in time (design §12: a motion of
+    /// §10 ends at zero acceleration, so a segment that ends at a way point
+    /// with a non-zero acceleration is planned from there back to its
+    /// start, and played backwards).
+    pub fn is_reversed(&self) -> bool {
+        self.reversed
+    }
+
+    /// Every axis's state at `t` from the segment's start into the
+    /// caller's arrays (each as long as it is, up to the axis count), the
+    /// time clamped to `[0, duration]`: exactly the start way point at 0
+    /// and the end way point at the duration.
+    ///
+    /// ```
+    /// use jerkplan::motion::MotionLimits;
+    /// use jerkplan::through::{plan_through, ThroughPiece};
+    /// use jerkplan::{Limits, Shape};
+    /// let lim = MotionLimits::Same(Limits::new(1.0, 2.0, 10.0).unwrap());
+    /// let mut storage = [ThroughPiece::default(); 2];
+    /// let path = plan_through(&[0.0, 1.0, 2.0], 1, &lim, Shape::ConstantJerk, &mut storage).unwrap();
+    /// let a = &path.pieces()[0];
+    /// let (mut p, mut v) = ([0.0], [0.0]);
+    /// a.at(a.duration(), &mut p, &mut v, &mut [0.0], &mut [0.0]);
+    /// assert_eq!(p, [1.0]);
+    /// assert!(v[0] > 0.0);
+    /// ```
+    pub fn at(&self, t: f64, p: &mut [f64], v: &mut [f64], a: &mut [f64], j: &mut [f64]) {
+        let Some(m) = self.motion.as_ref() else {
+            return;
+        };
+        if !self.reversed {
+            m.at(t, p, v, a, j);
+            return;
+        }
+        // Played backwards: x(t) = y(T − t), so v and j change sign, a
+        // does not.
+        let t = if t > 0.0 { t.min(m.duration()) } else { 0.0 };
+        m.at(m.duration() - t, p, v, a, j);
+        for x in v.iter_mut().chain(j.iter_mut()) {
+            *x = -*x;
+        }
     }
 
     /// When the segment starts, from the path's start.
@@ -255,7 +313,7 @@ fn plan<'a>(
     // The baseline: rest at every way point.
     for (i, piece) in pieces.iter_mut().enumerate() {
         let share = plan.straight_share(i);
-        let m = plan.segment(i, &share, &[], &[])?;
+        let m = plan.segment(i, i + 1, &share, &[], &[], &[])?;
         *piece = ThroughPiece {
             motion: Some(m),
             start: 0.0,
@@ -264,6 +322,9 @@ fn plan<'a>(
             share,
             best_velocity: [0.0; MAX_AXES],
             best_share: share,
+            end_acceleration: [0.0; MAX_AXES],
+            best_acceleration: [0.0; MAX_AXES],
+            reversed: false,
         };
     }
     if segments >= 2 {
@@ -441,14 +502,36 @@ impl Planner<'_, '_> {
         }
     }
 
-    /// Segment `i` (way point `i` to `i + 1`) under the shares `share`,
-    /// synchronised in time (design §10), from velocity `v1` to `v2`
-    /// (empty: rest).
+    /// Axis `k`'s usable acceleration limit at way point `i`: within both
+    /// segments it joins.
+    fn acceleration_cap(&self, pieces: &[ThroughPiece], i: usize, k: usize) -> f64 {
+        let mut cap = f64::INFINITY;
+        for p in [pieces.get(i.wrapping_sub(1)), pieces.get(i)]
+            .into_iter()
+            .flatten()
+        {
+            let a = self.axis_limits(&p.share, k).map_or(0.0, |l| {
+                self.shape.usable_max_acceleration(l.max_acceleration())
+            });
+            cap = cap.min(a);
+        }
+        if cap.is_finite() {
+            cap
+        } else {
+            0.0
+        }
+    }
+
+    /// A motion from way point `from` at `(v1, a1)` to way point `to` at
+    /// `v2` (zero acceleration; empty slices: zero) under the shares
+    /// `share`, synchronised in time (design §10).
     fn segment(
         &self,
-        i: usize,
+        from: usize,
+        to: usize,
         share: &[f64; MAX_AXES],
         v1: &[f64],
+        a1: &[f64],
         v2: &[f64],
     ) -> Result<Motion, Error> {
         let options = MotionOptions {
@@ -457,11 +540,11 @@ impl Planner<'_, '_> {
             duration: None,
         };
         let target = Target::Position {
-            p2: self.point(i + 1),
+            p2: self.point(to),
             v2,
         };
         match self.bounds {
-            Bounds::Axes(limits) => plan_motion(self.point(i), v1, &[], &target, limits, options),
+            Bounds::Axes(limits) => plan_motion(self.point(from), v1, a1, &target, limits, options),
             Bounds::Norm(l) => {
                 let d = self.dim.min(MAX_AXES);
                 let (mut v, mut a, mut j) = ([0.0; MAX_AXES], [0.0; MAX_AXES], [0.0; MAX_AXES]);
@@ -476,9 +559,9 @@ impl Planner<'_, '_> {
                     j.get(..d).unwrap_or(&[]),
                 )?;
                 plan_motion(
-                    self.point(i),
+                    self.point(from),
                     v1,
-                    &[],
+                    a1,
                     &target,
                     &MotionLimits::PerAxis(axes),
                     options,
@@ -539,22 +622,84 @@ impl Planner<'_, '_> {
         }
     }
 
-    /// Segment `i` under the shares `share` from velocity `v1` at way point
-    /// `i` to `v2` at `i + 1`.
+    /// Segment `i` under the shares `share` from `(v1, a1)` at way point
+    /// `i` to `(v2, a2)` at `i + 1`: planned forwards if `a2` is zero,
+    /// else backwards from way point `i + 1` at `(−v2, a2)` to `i` at
+    /// `−v1` if `a1` is zero (the reversed motion, whether it is), else
+    /// `None`, as when the motion planner refuses.
     fn between(
         &self,
         i: usize,
         share: &[f64; MAX_AXES],
-        v1: &[f64; MAX_AXES],
-        v2: &[f64; MAX_AXES],
-    ) -> Result<Motion, Error> {
+        (v1, a1): (&[f64; MAX_AXES], &[f64; MAX_AXES]),
+        (v2, a2): (&[f64; MAX_AXES], &[f64; MAX_AXES]),
+    ) -> Option<(Motion, bool)> {
         let d = self.dim.min(MAX_AXES);
-        self.segment(
-            i,
-            share,
-            v1.get(..d).unwrap_or(&[]),
-            v2.get(..d).unwrap_or(&[]),
-        )
+        let cut = |x: &[f64; MAX_AXES]| -> [f64; MAX_AXES] { *x };
+        let zero = |x: &[f64; MAX_AXES]| x.iter().all(|y| *y == 0.0);
+        if zero(a2) {
+            let (v1, a1, v2) = (cut(v1), cut(a1), cut(v2));
+            self.segment(
+                i,
+                i + 1,
+                share,
+                v1.get(..d).unwrap_or(&[]),
+                a1.get(..d).unwrap_or(&[]),
+                v2.get(..d).unwrap_or(&[]),
+            )
+            .ok()
+            .map(|m| (m, false))
+        } else if zero(a1) {
+            let (mut n1, mut n2) = ([0.0; MAX_AXES], [0.0; MAX_AXES]);
+            for ((x, y), (a, b)) in n1.iter_mut().zip(&mut n2).zip(v2.iter().zip(v1)) {
+                *x = -a;
+                *y = -b;
+            }
+            self.segment(
+                i + 1,
+                i,
+                share,
+                n1.get(..d).unwrap_or(&[]),
+                a2.get(..d).unwrap_or(&[]),
+                n2.get(..d).unwrap_or(&[]),
+            )
+            .ok()
+            .map(|m| (m, true))
+        } else {
+            None
+        }
+    }
+
+    /// Whether `(v, a)` may be a way point's state in segments with the
+    /// shares `shares` (design §12): each axis within its usable
+    /// acceleration, and where it accelerates within its usable velocity
+    /// even once the acceleration is brought to zero (`|v| + a²/jmax`: the
+    /// constant-jerk ramp needs `a²/2jmax`, the slower shapes up to
+    /// `a²/jmax`), whichever way the segment is played.
+    fn fits(
+        &self,
+        shares: [Option<&[f64; MAX_AXES]>; 2],
+        v: &[f64; MAX_AXES],
+        a: &[f64; MAX_AXES],
+    ) -> bool {
+        for (k, (vk, ak)) in v.iter().zip(a).enumerate().take(self.dim) {
+            if *ak == 0.0 {
+                continue;
+            }
+            for share in shares.iter().flatten() {
+                let Ok(l) = self.axis_limits(share, k) else {
+                    return false;
+                };
+                let (vcap, acap) = (
+                    self.shape.usable_max_velocity(&l),
+                    self.shape.usable_max_acceleration(l.max_acceleration()),
+                );
+                if !(fabs(*ak) <= acap && fabs(*vk) + ak * ak / l.max_jerk() <= vcap) {
+                    return false;
+                }
+            }
+        }
+        true
     }
 }
 
@@ -564,6 +709,21 @@ fn velocity_at(pieces: &[ThroughPiece], i: usize) -> [f64; MAX_AXES] {
         Some(j) if i < pieces.len() => pieces.get(j).map_or([0.0; MAX_AXES], |p| p.end_velocity),
         _ => [0.0; MAX_AXES],
     }
+}
+
+/// The acceleration chosen at way point `i` (zero at the ends).
+fn acceleration_at(pieces: &[ThroughPiece], i: usize) -> [f64; MAX_AXES] {
+    match i.checked_sub(1) {
+        Some(j) if i < pieces.len() => pieces
+            .get(j)
+            .map_or([0.0; MAX_AXES], |p| p.end_acceleration),
+        _ => [0.0; MAX_AXES],
+    }
+}
+
+/// Way point `i`'s state: velocity and acceleration.
+fn state_at(pieces: &[ThroughPiece], i: usize) -> ([f64; MAX_AXES], [f64; MAX_AXES]) {
+    (velocity_at(pieces, i), acceleration_at(pieces, i))
 }
 
 /// Segment `i`'s shares (all zero out of range).
@@ -579,6 +739,7 @@ fn search(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece]) {
         let before = total(pieces);
         search_speeds(plan, pieces);
         search_axes(plan, pieces);
+        search_accelerations(plan, pieces);
         for i in 1..pieces.len() {
             fit_waypoint(plan, pieces, i);
         }
@@ -595,6 +756,7 @@ fn search(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece]) {
 fn save(pieces: &mut [ThroughPiece]) {
     for p in pieces.iter_mut() {
         p.best_velocity = p.end_velocity;
+        p.best_acceleration = p.end_acceleration;
         p.best_share = p.share;
     }
 }
@@ -605,6 +767,7 @@ fn save(pieces: &mut [ThroughPiece]) {
 fn restore(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece]) {
     for p in pieces.iter_mut() {
         p.end_velocity = p.best_velocity;
+        p.end_acceleration = p.best_acceleration;
         p.share = p.best_share;
     }
     replan(plan, pieces);
@@ -616,18 +779,16 @@ fn replan(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece]) {
     let mut planned = true;
     for i in 0..pieces.len() {
         let share = share_of(pieces, i);
-        match plan.between(
-            i,
-            &share,
-            &velocity_at(pieces, i),
-            &velocity_at(pieces, i + 1),
-        ) {
-            Ok(m) => {
+        let (v1, a1) = state_at(pieces, i);
+        let (v2, a2) = state_at(pieces, i + 1);
+        match plan.between(i, &share, (&v1, &a1), (&v2, &a2)) {
+            Some((m, reversed)) => {
                 if let Some(p) = pieces.get_mut(i) {
                     p.motion = Some(m);
+                    p.reversed = reversed;
                 }
             }
-            Err(_) => planned = false,
+            None => planned = false,
         }
     }
     if !planned {
@@ -664,6 +825,7 @@ fn start_scaled(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece], s: f64) -> 
         plan.velocity(pieces, i + 1, s, &mut v);
         if let Some(p) = pieces.get_mut(i) {
             p.end_velocity = v;
+            p.end_acceleration = [0.0; MAX_AXES];
         }
     }
     replan(plan, pieces);
@@ -678,9 +840,10 @@ fn scaled_total(plan: &Planner<'_, '_>, pieces: &[ThroughPiece], s: f64) -> f64 
     for i in 0..pieces.len() {
         plan.velocity(pieces, i, s, &mut v1);
         plan.velocity(pieces, i + 1, s, &mut v2);
-        match plan.between(i, &share_of(pieces, i), &v1, &v2) {
-            Ok(m) => total += m.duration(),
-            Err(_) => return f64::INFINITY,
+        let zero = [0.0; MAX_AXES];
+        match plan.between(i, &share_of(pieces, i), (&v1, &zero), (&v2, &zero)) {
+            Some((m, _)) => total += m.duration(),
+            None => return f64::INFINITY,
         }
     }
     total
@@ -708,54 +871,77 @@ fn set_shares(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece], mix: f64) {
 fn reset(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece]) {
     for (i, p) in pieces.iter_mut().enumerate() {
         p.end_velocity = [0.0; MAX_AXES];
+        p.end_acceleration = [0.0; MAX_AXES];
+        p.reversed = false;
         p.share = plan.straight_share(i);
-        p.motion = plan.segment(i, &p.share, &[], &[]).ok();
+        p.motion = plan.segment(i, i + 1, &p.share, &[], &[], &[]).ok();
     }
 }
 
-/// Way point `i` at velocity `v` instead, if that makes the two segments
-/// it joins shorter together (so the total never grows); whether it did.
+/// Way point `i` at velocity `v` instead (its acceleration kept): see
+/// [`try_state`].
 fn try_velocity(
     plan: &Planner<'_, '_>,
     pieces: &mut [ThroughPiece],
     i: usize,
     v: &[f64; MAX_AXES],
 ) -> bool {
-    let (Some(a), Some(b)) = (pieces.get(i.wrapping_sub(1)), pieces.get(i)) else {
+    try_state(plan, pieces, i, v, &acceleration_at(pieces, i))
+}
+
+/// Way point `i` at `(v, a)` instead, if the state fits
+/// ([`Planner::fits`]) and makes the two segments it joins shorter together
+/// (so the total never grows); whether it did.
+fn try_state(
+    plan: &Planner<'_, '_>,
+    pieces: &mut [ThroughPiece],
+    i: usize,
+    v: &[f64; MAX_AXES],
+    a: &[f64; MAX_AXES],
+) -> bool {
+    let (Some(pa), Some(pb)) = (pieces.get(i.wrapping_sub(1)), pieces.get(i)) else {
         return false;
     };
-    if *v == a.end_velocity {
+    if *v == pa.end_velocity && *a == pa.end_acceleration {
         return false;
     }
-    let before = a.duration() + b.duration();
-    let (Ok(ma), Ok(mb)) = (
-        plan.between(i - 1, &a.share, &velocity_at(pieces, i - 1), v),
-        plan.between(i, &b.share, v, &velocity_at(pieces, i + 1)),
+    if !plan.fits([Some(&pa.share), Some(&pb.share)], v, a) {
+        return false;
+    }
+    let before = pa.duration() + pb.duration();
+    let (s0, s2) = (state_at(pieces, i - 1), state_at(pieces, i + 1));
+    let (Some((ma, ra)), Some((mb, rb))) = (
+        plan.between(i - 1, &pa.share, (&s0.0, &s0.1), (v, a)),
+        plan.between(i, &pb.share, (v, a), (&s2.0, &s2.1)),
     ) else {
         return false;
     };
     if !(ma.duration() + mb.duration() < before) {
         return false;
     }
-    if let Some(a) = pieces.get_mut(i - 1) {
-        a.motion = Some(ma);
-        a.end_velocity = *v;
+    if let Some(p) = pieces.get_mut(i - 1) {
+        p.motion = Some(ma);
+        p.reversed = ra;
+        p.end_velocity = *v;
+        p.end_acceleration = *a;
     }
-    if let Some(b) = pieces.get_mut(i) {
-        b.motion = Some(mb);
+    if let Some(p) = pieces.get_mut(i) {
+        p.motion = Some(mb);
+        p.reversed = rb;
     }
     true
 }
 
-/// Axis `k` alone from `(p_i, v1)` to `(p_{i+1}, v2)` in segment `i`
-/// under the shares `share`: its minimum duration (infinite if refused).
+/// Axis `k` alone from `(p_i, v1, a1)` to `(p_{i+1}, v2, a2)` in segment
+/// `i` under the shares `share` (backwards where `a2` is not zero, as
+/// [`Planner::between`]): its minimum duration (infinite if refused).
 fn axis_time(
     plan: &Planner<'_, '_>,
     i: usize,
     share: &[f64; MAX_AXES],
     k: usize,
-    v1: f64,
-    v2: f64,
+    (v1, a1): (f64, f64),
+    (v2, a2): (f64, f64),
 ) -> f64 {
     let (Some(&p1), Some(&p2), Ok(l)) = (
         plan.point(i).get(k),
@@ -769,12 +955,23 @@ fn axis_time(
         sync: Sync::None,
         duration: None,
     };
-    let target = Target::Position {
-        p2: &[p2],
-        v2: &[v2],
+    let lim = MotionLimits::Same(l);
+    let planned = if a2 == 0.0 {
+        let target = Target::Position {
+            p2: &[p2],
+            v2: &[v2],
+        };
+        plan_motion(&[p1], &[v1], &[a1], &target, &lim, options)
+    } else if a1 == 0.0 {
+        let target = Target::Position {
+            p2: &[p1],
+            v2: &[-v1],
+        };
+        plan_motion(&[p2], &[-v2], &[a2], &target, &lim, options)
+    } else {
+        return f64::INFINITY;
     };
-    plan_motion(&[p1], &[v1], &[], &target, &MotionLimits::Same(l), options)
-        .map_or(f64::INFINITY, |m| m.duration())
+    planned.map_or(f64::INFINITY, |m| m.duration())
 }
 
 /// The way point fit (design §12): way point `i`'s velocity chosen over a
@@ -796,11 +993,12 @@ fn fit_waypoint(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece], i: usize) -
     if i == 0 || i >= pieces.len() {
         return false;
     }
-    let (v_in, cur, v_out) = (
-        velocity_at(pieces, i - 1),
-        velocity_at(pieces, i),
-        velocity_at(pieces, i + 1),
+    let ((v_in, a_in), (cur, acc), (v_out, a_out)) = (
+        state_at(pieces, i - 1),
+        state_at(pieces, i),
+        state_at(pieces, i + 1),
     );
+    let at = |x: &[f64; MAX_AXES], k: usize| x.get(k).copied().unwrap_or(0.0);
     let mut vel = [[0.0; G]; MAX_AXES];
     let mut ta = [[f64::INFINITY; G]; MAX_AXES];
     let mut tb = [[f64::INFINITY; G]; MAX_AXES];
@@ -821,8 +1019,16 @@ fn fit_waypoint(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece], i: usize) -
             } else {
                 cur.get(k).copied().unwrap_or(0.0)
             };
-            *a = axis_time(plan, i - 1, &sa, k, v_in.get(k).copied().unwrap_or(0.0), *v);
-            *b = axis_time(plan, i, &sb, k, *v, v_out.get(k).copied().unwrap_or(0.0));
+            let mine = (*v, at(&acc, k));
+            let (mut vs, mut accs) = ([0.0; MAX_AXES], [0.0; MAX_AXES]);
+            if let (Some(x), Some(y)) = (vs.get_mut(k), accs.get_mut(k)) {
+                (*x, *y) = mine;
+            }
+            if !plan.fits([Some(&sa), Some(&sb)], &vs, &accs) {
+                continue;
+            }
+            *a = axis_time(plan, i - 1, &sa, k, (at(&v_in, k), at(&a_in, k)), mine);
+            *b = axis_time(plan, i, &sb, k, mine, (at(&v_out, k), at(&a_out, k)));
         }
     }
     // The smallest bound every axis can meet in the first segment.
@@ -925,6 +1131,33 @@ fn search_axes(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece]) {
     }
 }
 
+/// The acceleration search (design §12): for each round's step, each
+/// interior way point tries each axis's acceleration up and down by that
+/// fraction of the axis's usable acceleration limit. A way point keeps a
+/// non-zero acceleration only where both neighbours have none (a segment
+/// is planned forwards or backwards: [`Planner::between`]), and only in a
+/// state that fits ([`Planner::fits`]).
+fn search_accelerations(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece]) {
+    let n = pieces.len() + 1;
+    for step in THROUGH_ACCELERATION_STEPS {
+        for i in 1..n - 1 {
+            for k in 0..plan.dim.min(MAX_AXES) {
+                let cap = plan.acceleration_cap(pieces, i, k);
+                for sign in [1.0, -1.0] {
+                    let (v, mut a) = state_at(pieces, i);
+                    if let Some(ak) = a.get_mut(k) {
+                        *ak = (*ak + sign * step * cap).max(-cap).min(cap);
+                    }
+                    if try_state(plan, pieces, i, &v, &a) {
+                        // Kept: the other direction would undo it.
+                        break;
+                    }
+                }
+            }
+        }
+    }
+}
+
 /// The share search under norm limits (design §12): for each round's step,
 /// each segment tries each axis's share of the norm limits times `1 + step`
 /// and divided by it (renormalised).
@@ -950,8 +1183,9 @@ fn search_shares(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece]) {
 }
 
 /// Segment `i` under the shares `w` instead, the velocities at its two way
-/// points brought within its new box, if that makes the segments it changes
-/// (it and those on either side) shorter together; whether it did.
+/// points brought within its new box, if the states still fit
+/// ([`Planner::fits`]) and that makes the segments it changes (it and those
+/// on either side) shorter together; whether it did.
 fn try_share(
     plan: &Planner<'_, '_>,
     pieces: &mut [ThroughPiece],
@@ -973,13 +1207,23 @@ fn try_share(
             *x = x.max(-cap).min(cap);
         }
     };
-    let (mut v_in, mut v_out) = (velocity_at(pieces, i), velocity_at(pieces, i + 1));
+    let (mut v_in, a_in) = state_at(pieces, i);
+    let (mut v_out, a_out) = state_at(pieces, i + 1);
     clamp(&mut v_in);
     clamp(&mut v_out);
+    let (prev_share, next_share) = (
+        pieces.get(i.wrapping_sub(1)).map(|p| &p.share),
+        pieces.get(i + 1).map(|p| &p.share),
+    );
+    if !(plan.fits([prev_share, Some(w)], &v_in, &a_in)
+        && plan.fits([Some(w), next_share], &v_out, &a_out))
+    {
+        return false;
+    }
     let in_moved = v_in != velocity_at(pieces, i);
     let out_moved = v_out != velocity_at(pieces, i + 1);
     let mut before = this.duration();
-    let Ok(m) = plan.between(i, w, &v_in, &v_out) else {
+    let Some((m, r)) = plan.between(i, w, (&v_in, &a_in), (&v_out, &a_out)) else {
         return false;
     };
     let mut after = m.duration();
@@ -988,11 +1232,12 @@ fn try_share(
         let Some(p) = pieces.get(i.wrapping_sub(1)) else {
             return false;
         };
-        let Ok(mp) = plan.between(i - 1, &p.share, &velocity_at(pieces, i - 1), &v_in) else {
+        let s0 = state_at(pieces, i - 1);
+        let Some(mp) = plan.between(i - 1, &p.share, (&s0.0, &s0.1), (&v_in, &a_in)) else {
             return false;
         };
         before += p.duration();
-        after += mp.duration();
+        after += mp.0.duration();
         prev = Some(mp);
     }
     let mut next = None;
@@ -1000,29 +1245,33 @@ fn try_share(
         let Some(q) = pieces.get(i + 1) else {
             return false;
         };
-        let Ok(mq) = plan.between(i + 1, &q.share, &v_out, &velocity_at(pieces, i + 2)) else {
+        let s3 = state_at(pieces, i + 2);
+        let Some(mq) = plan.between(i + 1, &q.share, (&v_out, &a_out), (&s3.0, &s3.1)) else {
             return false;
         };
         before += q.duration();
-        after += mq.duration();
+        after += mq.0.duration();
         next = Some(mq);
     }
     if !(after < before) {
         return false;
     }
-    if let Some(mp) = prev {
+    if let Some((mp, rp)) = prev {
         if let Some(p) = pieces.get_mut(i - 1) {
             p.motion = Some(mp);
+            p.reversed = rp;
             p.end_velocity = v_in;
         }
     }
-    if let Some(mq) = next {
+    if let Some((mq, rq)) = next {
         if let Some(q) = pieces.get_mut(i + 1) {
             q.motion = Some(mq);
+            q.reversed = rq;
         }
     }
     if let Some(p) = pieces.get_mut(i) {
         p.motion = Some(m);
+        p.reversed = r;
         p.share = *w;
         p.end_velocity = v_out;
     }
@@ -1118,15 +1367,21 @@ impl Through<'_> {
         for x in v.iter_mut() {
             *x = 0.0;
         }
-        let Some(m) = i
-            .checked_sub(1)
-            .and_then(|j| self.pieces.get(j))
-            .and_then(ThroughPiece::motion)
-        else {
+        let Some(piece) = i.checked_sub(1).and_then(|j| self.pieces.get(j)) else {
             return;
         };
-        for (k, x) in v.iter_mut().enumerate().take(self.dim) {
-            *x = m.axis_at(k, m.duration()).map_or(0.0, |s| s.v);
+        let d = self.dim.min(MAX_AXES);
+        let (mut p, mut a, mut j) = ([0.0; MAX_AXES], [0.0; MAX_AXES], [0.0; MAX_AXES]);
+        let mut w = [0.0; MAX_AXES];
+        piece.at(
+            piece.duration(),
+            p.get_mut(..d).unwrap_or(&mut []),
+            w.get_mut(..d).unwrap_or(&mut []),
+            a.get_mut(..d).unwrap_or(&mut []),
+            j.get_mut(..d).unwrap_or(&mut []),
+        );
+        for (x, y) in v.iter_mut().zip(w.iter().take(d)) {
+            *x = *y;
         }
     }
 
@@ -1149,9 +1404,7 @@ impl Through<'_> {
         let Some(piece) = self.pieces.get(i) else {
             return;
         };
-        if let Some(m) = piece.motion() {
-            m.at(t - piece.start, p, v, a, j);
-        }
+        piece.at(t - piece.start, p, v, a, j);
         if t >= self.duration {
             // The exact last way point (the segment ends there exactly too;
             // this also covers a zero-length last segment).

@@ -101,19 +101,22 @@ fn check(path: &Through<'_>, points: &[f64], vmax: &[f64], amax: &[f64], jmax: &
         let t = path.waypoint_time(i).unwrap();
         path.at(t, &mut p, &mut v, &mut a, &mut j);
         assert_eq!(p, &points[i * d..(i + 1) * d], "way point {i} at t = {t}");
-        assert!(
-            a.iter().all(|x| x.abs() <= 1e-9 * amax[0]),
-            "a at {i}: {a:?}"
-        );
-        // The segment into way point i ends there exactly too.
+        let (v_out, a_out) = (v.clone(), a.clone());
+        // The segment into way point i ends there exactly too, in the
+        // same velocity and (to round-off) acceleration.
         if i > 0 {
             let piece = &path.pieces()[i - 1];
-            let m = piece.motion().unwrap();
-            m.at(m.duration(), &mut p, &mut v, &mut a, &mut j);
+            piece.at(piece.duration(), &mut p, &mut v, &mut a, &mut j);
             assert_eq!(p, &points[i * d..(i + 1) * d], "end of segment {}", i - 1);
             let mut w = vec![0.0; d];
             path.waypoint_velocity(i, &mut w);
             assert_eq!(v, w);
+            if i < n - 1 {
+                for k in 0..d {
+                    assert!((v[k] - v_out[k]).abs() <= 1e-9 * vmax[k], "v at {i}");
+                    assert!((a[k] - a_out[k]).abs() <= 1e-9 * amax[k], "a at {i}");
+                }
+            }
         }
     }
     path.at(0.0, &mut p, &mut v, &mut a, &mut j);
