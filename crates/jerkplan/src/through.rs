@@ -107,11 +107,11 @@ pub struct ThroughPiece {
     end_velocity: [f64; MAX_AXES],
     /// Under norm limits, each axis's share of them in this segment (their
     /// squares sum to 1, design §12); unused under per-axis limits.
-    share: [f64; MAX_AXES],
+    share: Share,
     /// The best start's end velocity and shares, while the starts are
     /// searched (design §12).
     best_velocity: [f64; MAX_AXES],
-    best_share: [f64; MAX_AXES],
+    best_share: Share,
     /// The acceleration chosen at the segment's end way point (design §12:
     /// zero at the last, and wherever a neighbouring way point has one).
     end_acceleration: [f64; MAX_AXES],
@@ -391,6 +391,11 @@ fn check(points: &[f64], dim: usize, capacity: usize) -> Result<usize, Error> {
     Ok(n)
 }
 
+/// A segment's shares of the norm limits (design §12): per axis, of the
+/// velocity, the acceleration and the jerk limit (each row's squares sum
+/// to 1).
+type Share = [[f64; MAX_AXES]; 3];
+
 /// The limits a through path is planned under.
 #[derive(Clone, Copy)]
 enum Bounds<'p, 'l> {
@@ -435,7 +440,7 @@ impl Planner<'_, '_> {
     /// displacement (each axis then at the line's own limits, as a path's
     /// line is planned, design §5), equal shares if it has none. All zero
     /// under per-axis limits (unused).
-    fn straight_share(&self, i: usize) -> [f64; MAX_AXES] {
+    fn straight_share(&self, i: usize) -> Share {
         let mut w = [0.0; MAX_AXES];
         if let Bounds::Norm(_) = self.bounds {
             let d = self.dim.min(MAX_AXES);
@@ -451,11 +456,11 @@ impl Planner<'_, '_> {
             }
             normalise(&mut w, d);
         }
-        w
+        [w; 3]
     }
 
     /// Axis `k`'s limits in a segment with the shares `share`.
-    fn axis_limits(&self, share: &[f64; MAX_AXES], k: usize) -> Result<Limits, Error> {
+    fn axis_limits(&self, share: &Share, k: usize) -> Result<Limits, Error> {
         match self.bounds {
             Bounds::Axes(MotionLimits::Same(l)) => Ok(*l),
             Bounds::Axes(MotionLimits::PerAxis(a)) => {
@@ -467,11 +472,17 @@ impl Planner<'_, '_> {
                 )
             }
             Bounds::Norm(l) => {
-                let w = share.get(k).copied().unwrap_or(f64::NAN);
+                let w = |q: usize| {
+                    share
+                        .get(q)
+                        .and_then(|r| r.get(k))
+                        .copied()
+                        .unwrap_or(f64::NAN)
+                };
                 Limits::new(
-                    l.max_velocity() * w,
-                    l.max_acceleration() * w,
-                    l.max_jerk() * w,
+                    l.max_velocity() * w(0),
+                    l.max_acceleration() * w(1),
+                    l.max_jerk() * w(2),
                 )
             }
         }
@@ -480,7 +491,7 @@ impl Planner<'_, '_> {
     /// Axis `k`'s usable velocity limit under the shape in a segment with
     /// the shares `share` (below `vmax` for `sine`:
     /// [`Shape::usable_max_velocity`]).
-    fn usable(&self, share: &[f64; MAX_AXES], k: usize) -> f64 {
+    fn usable(&self, share: &Share, k: usize) -> f64 {
         self.axis_limits(share, k)
             .map_or(0.0, |l| self.shape.usable_max_velocity(&l))
     }
@@ -529,7 +540,7 @@ impl Planner<'_, '_> {
         &self,
         from: usize,
         to: usize,
-        share: &[f64; MAX_AXES],
+        share: &Share,
         v1: &[f64],
         a1: &[f64],
         v2: &[f64],
@@ -548,10 +559,16 @@ impl Planner<'_, '_> {
             Bounds::Norm(l) => {
                 let d = self.dim.min(MAX_AXES);
                 let (mut v, mut a, mut j) = ([0.0; MAX_AXES], [0.0; MAX_AXES], [0.0; MAX_AXES]);
-                for (((vk, ak), jk), w) in v.iter_mut().zip(&mut a).zip(&mut j).zip(share) {
-                    *vk = l.max_velocity() * w;
-                    *ak = l.max_acceleration() * w;
-                    *jk = l.max_jerk() * w;
+                let [wv, wa, wj] = share;
+                for (((vk, ak), jk), ((x, y), z)) in v
+                    .iter_mut()
+                    .zip(&mut a)
+                    .zip(&mut j)
+                    .zip(wv.iter().zip(wa).zip(wj))
+                {
+                    *vk = l.max_velocity() * x;
+                    *ak = l.max_acceleration() * y;
+                    *jk = l.max_jerk() * z;
                 }
                 let axes = AxisLimits::new(
                     v.get(..d).unwrap_or(&[]),
@@ -630,7 +647,7 @@ impl Planner<'_, '_> {
     fn between(
         &self,
         i: usize,
-        share: &[f64; MAX_AXES],
+        share: &Share,
         (v1, a1): (&[f64; MAX_AXES], &[f64; MAX_AXES]),
         (v2, a2): (&[f64; MAX_AXES], &[f64; MAX_AXES]),
     ) -> Option<(Motion, bool)> {
@@ -676,12 +693,7 @@ impl Planner<'_, '_> {
     /// even once the acceleration is brought to zero (`|v| + a²/jmax`: the
     /// constant-jerk ramp needs `a²/2jmax`, the slower shapes up to
     /// `a²/jmax`), whichever way the segment is played.
-    fn fits(
-        &self,
-        shares: [Option<&[f64; MAX_AXES]>; 2],
-        v: &[f64; MAX_AXES],
-        a: &[f64; MAX_AXES],
-    ) -> bool {
+    fn fits(&self, shares: [Option<&Share>; 2], v: &[f64; MAX_AXES], a: &[f64; MAX_AXES]) -> bool {
         for (k, (vk, ak)) in v.iter().zip(a).enumerate().take(self.dim) {
             if *ak == 0.0 {
                 continue;
@@ -727,8 +739,8 @@ fn state_at(pieces: &[ThroughPiece], i: usize) -> ([f64; MAX_AXES], [f64; MAX_AX
 }
 
 /// Segment `i`'s shares (all zero out of range).
-fn share_of(pieces: &[ThroughPiece], i: usize) -> [f64; MAX_AXES] {
-    pieces.get(i).map_or([0.0; MAX_AXES], |p| p.share)
+fn share_of(pieces: &[ThroughPiece], i: usize) -> Share {
+    pieces.get(i).map_or([[0.0; MAX_AXES]; 3], |p| p.share)
 }
 
 /// The local searches of design §12 from the current velocities, again
@@ -857,10 +869,12 @@ fn set_shares(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece], mix: f64) {
     for (i, p) in pieces.iter_mut().enumerate() {
         let mut w = plan.straight_share(i);
         if mix > 0.0 && matches!(plan.bounds, Bounds::Norm(_)) {
-            for x in w.iter_mut().take(d) {
-                *x = (1.0 - mix) * *x + mix * equal;
+            for row in w.iter_mut() {
+                for x in row.iter_mut().take(d) {
+                    *x = (1.0 - mix) * *x + mix * equal;
+                }
+                normalise(row, d);
             }
-            normalise(&mut w, d);
         }
         p.share = w;
     }
@@ -938,7 +952,7 @@ fn try_state(
 fn axis_time(
     plan: &Planner<'_, '_>,
     i: usize,
-    share: &[f64; MAX_AXES],
+    share: &Share,
     k: usize,
     (v1, a1): (f64, f64),
     (v2, a2): (f64, f64),
@@ -1165,16 +1179,24 @@ fn search_shares(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece]) {
     let d = plan.dim.min(MAX_AXES);
     for step in THROUGH_SHARE_STEPS {
         for i in 0..pieces.len() {
-            for k in 0..d {
-                for f in [1.0 + step, 1.0 / (1.0 + step)] {
-                    let mut w = share_of(pieces, i);
-                    if let Some(wk) = w.get_mut(k) {
-                        *wk *= f;
-                    }
-                    normalise(&mut w, d);
-                    if try_share(plan, pieces, i, &w) {
-                        // Kept: the other direction would undo it.
-                        break;
+            // All three shares at once, then each of velocity,
+            // acceleration and jerk alone.
+            for rows in [&[0, 1, 2][..], &[0], &[1], &[2]] {
+                for k in 0..d {
+                    for f in [1.0 + step, 1.0 / (1.0 + step)] {
+                        let mut w = share_of(pieces, i);
+                        for &q in rows {
+                            if let Some(row) = w.get_mut(q) {
+                                if let Some(wk) = row.get_mut(k) {
+                                    *wk *= f;
+                                }
+                                normalise(row, d);
+                            }
+                        }
+                        if try_share(plan, pieces, i, &w) {
+                            // Kept: the other direction would undo it.
+                            break;
+                        }
                     }
                 }
             }
@@ -1186,12 +1208,7 @@ fn search_shares(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece]) {
 /// points brought within its new box, if the states still fit
 /// ([`Planner::fits`]) and that makes the segments it changes (it and those
 /// on either side) shorter together; whether it did.
-fn try_share(
-    plan: &Planner<'_, '_>,
-    pieces: &mut [ThroughPiece],
-    i: usize,
-    w: &[f64; MAX_AXES],
-) -> bool {
+fn try_share(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece], i: usize, w: &Share) -> bool {
     let Some(this) = pieces.get(i) else {
         return false;
     };
