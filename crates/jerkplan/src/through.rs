@@ -22,10 +22,12 @@ use crate::sampling::{sample_count, SampleTimes};
 use crate::shape::Shape;
 use libm::{fabs, sqrt};
 
-/// The uniform speed scales tried first, as fractions of each way point's
-/// largest velocity along its direction (design §12): the best of them (or
-/// stopping, if faster) is where the local search starts.
-pub const THROUGH_START_SCALES: [f64; 3] = [1.0, 0.5, 0.25];
+/// The uniform speed scales the searches start from, as fractions of each
+/// way point's largest velocity along its direction (design §12): each
+/// start is searched to its end, as is the start from rest, and the fastest
+/// result is kept. (Starts at 1/2 and 1/4 as well changed the measured
+/// ratios by under 0.5 % at twice the work.)
+pub const THROUGH_START_SCALES: [f64; 1] = [1.0];
 
 /// The local search's relative steps on each way point's speed, one round
 /// each (design §12): in round `r` every interior way point tries its
@@ -56,15 +58,11 @@ pub const THROUGH_CYCLES: usize = 4;
 /// The velocities the way point fit tries per axis (design §12): evenly
 /// spaced over `[−cap, cap]` (both ends and 0 among them), plus the current
 /// one.
-pub const THROUGH_FIT_GRID: usize = 33;
+pub const THROUGH_FIT_GRID: usize = 17;
 
 /// The acceleration search's steps, as fractions of the axis's usable
 /// acceleration limit, one round each (design §12). Six rounds, halving.
 pub const THROUGH_ACCELERATION_STEPS: [f64; 6] = [0.5, 0.25, 0.125, 0.0625, 0.031_25, 0.015_625];
-
-/// How many sweeps of the way point fit over all interior way points
-/// (design §12), before the local searches.
-pub const THROUGH_FIT_SWEEPS: usize = 3;
 
 /// Under norm limits ([`plan_through_norm`], design §12), the smallest
 /// share of the norm limit an axis gets in a segment: an axis that does
