@@ -2,14 +2,19 @@
 //! way point exactly and is free between them. It is a sequence of
 //! synchronised any-state motions ([`crate::motion`], `Sync::Time`, design
 //! §10), one per pair of consecutive way points, at rest at both ends and
-//! through each interior way point at a chosen velocity vector with zero
-//! acceleration (the motions end at `a = 0`).
+//! through each interior way point at a chosen velocity and acceleration.
+//! A motion of §10 ends at `a = 0`; a segment that ends at a way point with
+//! an acceleration is planned backwards from there (from `(p, −v, a)` to
+//! its start at `−v`) and played reversed, so no two neighbouring way
+//! points both carry one.
 //!
 //! Steps (each a function below): check the request → every segment
 //! rest to rest (the stop-at-every-point plan, the baseline, kept in the
-//! storage) → each interior way point's direction from its neighbours →
-//! the best of a few uniform speed scales → a bounded local search on each
-//! way point's scale that never lengthens the path.
+//! storage) → starts (each interior way point along its direction from its
+//! neighbours at full speed; rest) → from each, bounded searches (speed,
+//! each axis's velocity, each axis's acceleration, the way point fit over
+//! all axes at once; under norm limits the shares) that never lengthen the
+//! path → the fastest result.
 //!
 //! No allocation: the caller's storage holds one [`ThroughPiece`] per
 //! segment, as [`crate::path::plan_path`] takes its slots.
@@ -217,10 +222,13 @@ pub struct Through<'a> {
 /// [`ThroughPiece`] per segment (`points.len() / dim − 1`).
 ///
 /// Never slower than stopping at every way point: that plan is computed
-/// first and every later choice is kept only if it is faster. Bounded work:
-/// at most `5·s + 4·(16·(s − 1) + 32·(s − 1)·dim)` motions for `s`
-/// segments ([`THROUGH_START_SCALES`], [`THROUGH_SEARCH_STEPS`],
-/// [`THROUGH_AXIS_STEPS`], [`THROUGH_CYCLES`]).
+/// first and every later choice is kept only if it is faster. Bounded work,
+/// for `s` segments and `m = s − 1` interior way points: at most
+/// `5·s + 8·(18·m + 56·m·dim)` motions of `dim` axes and `288·m·dim`
+/// motions of one axis (two starts, [`THROUGH_START_SCALES`] and rest;
+/// [`THROUGH_CYCLES`] cycles of [`THROUGH_SEARCH_STEPS`],
+/// [`THROUGH_AXIS_STEPS`], [`THROUGH_ACCELERATION_STEPS`] and the fit of
+/// [`THROUGH_FIT_GRID`]); a 5-point 7-D path: 9,860 and 6,048.
 ///
 /// Errors: a `dim` of 0 or above [`MAX_AXES`] ([`Error::OutOfDomainAt`] /
 /// [`Error::WrongLength`] on the dimension), way points not a whole number
@@ -256,15 +264,18 @@ pub fn plan_through<'a>(
 /// bounds on the Euclidean norms of velocity, acceleration and jerk
 /// (`limits`: `|v| ≤ vmax`, `|a| ≤ amax`, `|j| ≤ jmax`; design §12).
 ///
-/// Each segment gives axis `k` the share `w_k` of the norm limits
-/// (`w_k·vmax`, `w_k·amax`, `w_k·jmax`, with `Σ w_k² = 1`, so the box of
-/// the per-axis limits lies in the norm ball): at first in proportion to
-/// the segment's displacement (the stop-at-every-point baseline is then
-/// the straight line at the full norm limits), then moved by a bounded
-/// search ([`THROUGH_SHARE_STEPS`]) alongside the velocity searches. The
-/// velocity at a way point is within both adjacent segments' boxes. Bounded
-/// work: at most `30·s·dim` more motions per cycle than [`plan_through`]
-/// ([`THROUGH_SHARE_STEPS`], [`THROUGH_CYCLES`]). Errors as
+/// Each segment gives axis `k` shares of the norm limits (`w_k·vmax`,
+/// `u_k·amax`, `z_k·jmax`, with `Σ w_k² = Σ u_k² = Σ z_k² = 1`, so each box
+/// of per-axis limits lies in its norm ball): at first in proportion to the
+/// segment's displacement (the stop-at-every-point baseline is then the
+/// straight line at the full norm limits) or blended towards equal shares
+/// ([`THROUGH_SHARE_MIXES`]), then moved by a bounded search
+/// ([`THROUGH_SHARE_STEPS`]) alongside the velocity searches. The
+/// velocity and acceleration at a way point are within both adjacent
+/// segments' boxes. Bounded work: at most `960·s·dim + 3·s` more motions
+/// than [`plan_through`] (the share search, [`THROUGH_SHARE_STEPS`] over
+/// four sets of rows, in each of [`THROUGH_CYCLES`] cycles of both starts;
+/// the starts at each of [`THROUGH_SHARE_MIXES`]). Errors as
 /// [`plan_through`]'s.
 ///
 /// ```
@@ -688,10 +699,16 @@ impl Planner<'_, '_> {
     /// Whether `(v, a)` may be a way point's state in segments with the
     /// shares `shares` (design §12): each axis within its usable
     /// acceleration, and where it accelerates within its usable velocity
-    /// even once the acceleration is brought to zero (`|v| + a²/jmax`: the
-    /// constant-jerk ramp needs `a²/2jmax`, the slower shapes up to
-    /// `a²/jmax`), whichever way the segment is played.
+    /// even once the acceleration is brought to zero (`|v| + a²/2jmax` with
+    /// the constant-jerk ramp, `|v| + a²/jmax` for the slower shapes, as
+    /// design §11 bounds them), whichever way the segment is played.
     fn fits(&self, shares: [Option<&Share>; 2], v: &[f64; MAX_AXES], a: &[f64; MAX_AXES]) -> bool {
+        // The velocity gained bringing `a` to zero at the jerk limit, per
+        // `a²/jmax`.
+        let gain = match self.shape {
+            Shape::ConstantJerk => 0.5,
+            _ => 1.0,
+        };
         for (k, (vk, ak)) in v.iter().zip(a).enumerate().take(self.dim) {
             if *ak == 0.0 {
                 continue;
@@ -704,7 +721,7 @@ impl Planner<'_, '_> {
                     self.shape.usable_max_velocity(&l),
                     self.shape.usable_max_acceleration(l.max_acceleration()),
                 );
-                if !(fabs(*ak) <= acap && fabs(*vk) + ak * ak / l.max_jerk() <= vcap) {
+                if !(fabs(*ak) <= acap && fabs(*vk) + gain * ak * ak / l.max_jerk() <= vcap) {
                     return false;
                 }
             }

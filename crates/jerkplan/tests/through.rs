@@ -2,6 +2,9 @@
 //! at both ends, limits by dense sampling, never slower than stopping, and
 //! the duration against the time-optimal at exact pass-through.
 //!
+//! Norm limits go through `plan_through_norm` (each segment's per-axis
+//! shares of them), their bounds checked at 20,000 samples.
+//!
 //! The optimum: a direct transcription (piecewise-constant jerk per axis,
 //! exact integration, N intervals per section, IPOPT), converged in N; the
 //! figures below are its N = 160 values (N = 80 differs by < 0.05 %), made
@@ -24,9 +27,10 @@ const THESIS_LIMITS: (f64, f64, f64) = (259.0, 890.0, 8900.0);
 const THESIS_OPTIMUM_AXIS: f64 = 1.7680;
 /// The same under Euclidean-norm limits.
 const THESIS_OPTIMUM_NORM: f64 = 1.8436;
-/// The regression bounds on the §5.2 ratios (measured: see the README).
-const THESIS_RATIO_BOUND_AXIS: f64 = 1.11;
-const THESIS_RATIO_BOUND_NORM: f64 = 1.30;
+/// The regression bounds on the §5.2 ratios (measured 1.0053 and 1.1447:
+/// see the README).
+const THESIS_RATIO_BOUND_AXIS: f64 = 1.01;
+const THESIS_RATIO_BOUND_NORM: f64 = 1.15;
 
 /// Seeded random paths of 5 way points in [-1, 1]^d, d = 2..7, per-axis
 /// limits vmax 1, amax 2, jmax 10 on every axis, with the optimum through
@@ -84,15 +88,18 @@ const RANDOM: [(&[f64], f64); 6] = [
     ),
 ];
 const RANDOM_LIMITS: (f64, f64, f64) = (1.0, 2.0, 10.0);
-/// The regression bound on the random paths' ratios (measured: README).
-const RANDOM_RATIO_BOUND: f64 = 1.13;
+/// The regression bound on the random paths' ratios (measured 1.021 to
+/// 1.047: README).
+const RANDOM_RATIO_BOUND: f64 = 1.05;
 
 /// Relative slack on a limit in the sampled checks (the core's
 /// `LIMIT_RELATIVE`).
 const LIMIT: f64 = jerkplan::tolerance::LIMIT_RELATIVE;
 
 /// Checks a through path: exact ends at rest, every way point exactly at
-/// its time, per-axis limits at dense samples, not slower than stopping.
+/// its time (and as the end of the segment into it, in the same velocity
+/// and acceleration as the segment out of it starts), per-axis limits at
+/// dense samples, not slower than stopping.
 fn check(path: &Through<'_>, points: &[f64], vmax: &[f64], amax: &[f64], jmax: &[f64]) {
     let d = path.dim();
     let n = points.len() / d;
@@ -189,6 +196,9 @@ fn thesis_path_per_axis_limits_against_the_optimum() {
             path.stop_duration()
         );
         if shape == Shape::ConstantJerk {
+            // Some way point carries an acceleration: a segment into it is
+            // planned backwards (design §12).
+            assert!(path.pieces().iter().any(ThroughPiece::is_reversed));
             assert!(ratio <= THESIS_RATIO_BOUND_AXIS, "ratio {ratio}");
             // Not below the optimum (it is a feasible plan of the same problem).
             assert!(ratio >= 1.0 - 1e-3, "ratio {ratio}");
