@@ -25,7 +25,7 @@ use crate::motion::{plan_motion, Motion, MotionLimits, MotionOptions, Sync, Targ
 use crate::path::AxisLimits;
 use crate::sampling::{sample_count, SampleTimes};
 use crate::shape::Shape;
-use libm::{fabs, sqrt};
+use libm::{atan2, cos, fabs, sin, sqrt};
 
 /// The uniform speed scales the searches start from, as fractions of each
 /// way point's largest velocity along its direction (design §12): each
@@ -81,6 +81,18 @@ pub const THROUGH_SHARE_FLOOR: f64 = 1.0 / 64.0;
 /// displacement), 1 equal shares `1/√d`, in between the renormalised blend.
 pub const THROUGH_SHARE_MIXES: [f64; 4] = [0.0, 0.25, 0.5, 1.0];
 
+/// Under norm limits in two axes, the frame search's angles in radians
+/// (design §12), one round each: every segment tries its frame (the box of
+/// its per-axis limits) turned by `±step`. Six rounds, halving from π/8.
+pub const THROUGH_FRAME_STEPS: [f64; 6] = [
+    core::f64::consts::FRAC_PI_8,
+    core::f64::consts::FRAC_PI_8 / 2.0,
+    core::f64::consts::FRAC_PI_8 / 4.0,
+    core::f64::consts::FRAC_PI_8 / 8.0,
+    core::f64::consts::FRAC_PI_8 / 16.0,
+    core::f64::consts::FRAC_PI_8 / 32.0,
+];
+
 /// The share search's relative steps (design §12), one round each: in round
 /// `r` every segment tries each axis's share of the norm limit times
 /// `1 + step[r]` and divided by it, the shares renormalised so that their
@@ -122,6 +134,10 @@ pub struct ThroughPiece {
     /// Whether the motion was planned backwards in time, from the end way
     /// point to the start (so that it can end at a non-zero acceleration).
     reversed: bool,
+    /// The segment's way points (in a frame of its own, the motion runs
+    /// from the origin: `origin` maps it back, `end` is its exact end).
+    origin: [f64; MAX_AXES],
+    end: [f64; MAX_AXES],
 }
 
 impl ThroughPiece {
@@ -164,16 +180,42 @@ impl ThroughPiece {
         let Some(m) = self.motion.as_ref() else {
             return;
         };
-        if !self.reversed {
+        if !self.reversed && self.share.normal().is_none() {
             m.at(t, p, v, a, j);
             return;
         }
-        // Played backwards: x(t) = y(T − t), so v and j change sign, a
-        // does not.
-        let t = if t > 0.0 { t.min(m.duration()) } else { 0.0 };
-        m.at(m.duration() - t, p, v, a, j);
-        for x in v.iter_mut().chain(j.iter_mut()) {
-            *x = -*x;
+        let big = m.duration();
+        let t = if t > 0.0 { t.min(big) } else { 0.0 };
+        let mut x = [[0.0; MAX_AXES]; 4];
+        let [xp, xv, xa, xj] = &mut x;
+        if self.reversed {
+            // Played backwards: x(t) = y(T − t), so v and j change sign, a
+            // does not.
+            m.at(big - t, xp, xv, xa, xj);
+            for y in xv.iter_mut().chain(xj.iter_mut()) {
+                *y = -*y;
+            }
+        } else {
+            m.at(t, xp, xv, xa, xj);
+        }
+        if self.share.normal().is_some() {
+            // Back from the segment's frame (design §12), exactly the end
+            // way point at the end.
+            for y in x.iter_mut() {
+                *y = self.share.reflect(y);
+            }
+            let [xp, ..] = &mut x;
+            for (y, o) in xp.iter_mut().zip(&self.origin) {
+                *y += o;
+            }
+            if t >= big {
+                *xp = self.end;
+            }
+        }
+        for (out, y) in [p, v, a, j].into_iter().zip(&x) {
+            for (o, z) in out.iter_mut().zip(y) {
+                *o = *z;
+            }
         }
     }
 
@@ -322,7 +364,7 @@ fn plan<'a>(
     // The baseline: rest at every way point.
     for (i, piece) in pieces.iter_mut().enumerate() {
         let share = plan.straight_share(i);
-        let m = plan.segment(i, i + 1, &share, &[], &[], &[])?;
+        let m = plan.segment(plan.point(i), plan.point(i + 1), &share, &[], &[], &[])?;
         *piece = ThroughPiece {
             motion: Some(m),
             start: 0.0,
@@ -334,7 +376,15 @@ fn plan<'a>(
             end_acceleration: [0.0; MAX_AXES],
             best_acceleration: [0.0; MAX_AXES],
             reversed: false,
+            origin: [0.0; MAX_AXES],
+            end: [0.0; MAX_AXES],
         };
+        for (x, y) in piece.origin.iter_mut().zip(plan.point(i)) {
+            *x = *y;
+        }
+        for (x, y) in piece.end.iter_mut().zip(plan.point(i + 1)) {
+            *x = *y;
+        }
     }
     if segments >= 2 {
         // Several starts, each searched to its end; the fastest is kept
@@ -400,10 +450,66 @@ fn check(points: &[f64], dim: usize, capacity: usize) -> Result<usize, Error> {
     Ok(n)
 }
 
-/// A segment's shares of the norm limits (design §12): per axis, of the
-/// velocity, the acceleration and the jerk limit (each row's squares sum
-/// to 1).
-type Share = [[f64; MAX_AXES]; 3];
+/// A segment's box under norm limits (design §12): per axis, its shares of
+/// the velocity, the acceleration and the jerk limit (each row's squares
+/// sum to 1), in the segment's frame: the reflection that takes the first
+/// axis to `frame` (all zero, or the first axis itself: the way points'
+/// own axes).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct Share {
+    rows: [[f64; MAX_AXES]; 3],
+    frame: [f64; MAX_AXES],
+}
+
+impl Share {
+    /// The normal `n = e₁ − frame` of the reflection `x − 2n(n·x)/|n|²` and
+    /// `|n|²`; `None` for the way points' own axes.
+    fn normal(&self) -> Option<([f64; MAX_AXES], f64)> {
+        if self.frame.iter().all(|x| *x == 0.0) {
+            return None;
+        }
+        let mut n = [0.0; MAX_AXES];
+        let mut nn = 0.0;
+        for (k, (x, r)) in n.iter_mut().zip(&self.frame).enumerate() {
+            *x = if k == 0 { 1.0 - r } else { -r };
+            nn += *x * *x;
+        }
+        if nn > 0.0 {
+            Some((n, nn))
+        } else {
+            None
+        }
+    }
+
+    /// The bounds per axis of the way points' own axes that the box
+    /// implies: itself in those axes; in a frame of its own, the whole norm
+    /// limits (the searches' steps and clamps use these, and
+    /// [`Planner::fits`] checks the state in the frame).
+    fn world(&self) -> Share {
+        if self.normal().is_none() {
+            return *self;
+        }
+        Share {
+            rows: [[1.0; MAX_AXES]; 3],
+            frame: [0.0; MAX_AXES],
+        }
+    }
+
+    /// `x` in the segment's frame (the reflection is its own inverse: also
+    /// back from it).
+    fn reflect(&self, x: &[f64; MAX_AXES]) -> [f64; MAX_AXES] {
+        let Some((n, nn)) = self.normal() else {
+            return *x;
+        };
+        let dot: f64 = n.iter().zip(x).map(|(a, b)| a * b).sum();
+        let f = 2.0 * dot / nn;
+        let mut y = *x;
+        for (yk, nk) in y.iter_mut().zip(&n) {
+            *yk -= f * nk;
+        }
+        y
+    }
+}
 
 /// The limits a through path is planned under.
 #[derive(Clone, Copy)]
@@ -465,7 +571,10 @@ impl Planner<'_, '_> {
             }
             normalise(&mut w, d);
         }
-        [w; 3]
+        Share {
+            rows: [w; 3],
+            frame: [0.0; MAX_AXES],
+        }
     }
 
     /// Axis `k`'s limits in a segment with the shares `share`.
@@ -483,6 +592,7 @@ impl Planner<'_, '_> {
             Bounds::Norm(l) => {
                 let w = |q: usize| {
                     share
+                        .rows
                         .get(q)
                         .and_then(|r| r.get(k))
                         .copied()
@@ -513,7 +623,7 @@ impl Planner<'_, '_> {
             .into_iter()
             .flatten()
         {
-            cap = cap.min(self.usable(&p.share, k));
+            cap = cap.min(self.usable(&p.share.world(), k));
         }
         if cap.is_finite() {
             cap
@@ -530,7 +640,7 @@ impl Planner<'_, '_> {
             .into_iter()
             .flatten()
         {
-            let a = self.axis_limits(&p.share, k).map_or(0.0, |l| {
+            let a = self.axis_limits(&p.share.world(), k).map_or(0.0, |l| {
                 self.shape.usable_max_acceleration(l.max_acceleration())
             });
             cap = cap.min(a);
@@ -542,13 +652,13 @@ impl Planner<'_, '_> {
         }
     }
 
-    /// A motion from way point `from` at `(v1, a1)` to way point `to` at
-    /// `v2` (zero acceleration; empty slices: zero) under the shares
-    /// `share`, synchronised in time (design §10).
+    /// A motion from `from` at `(v1, a1)` to `to` at `v2` (zero
+    /// acceleration; empty slices: zero) under the shares `share`,
+    /// synchronised in time (design §10).
     fn segment(
         &self,
-        from: usize,
-        to: usize,
+        from: &[f64],
+        to: &[f64],
         share: &Share,
         v1: &[f64],
         a1: &[f64],
@@ -560,15 +670,15 @@ impl Planner<'_, '_> {
             duration: None,
         };
         let target = Target::Position {
-            p2: self.point(to),
+            p2: to,
             v2,
         };
         match self.bounds {
-            Bounds::Axes(limits) => plan_motion(self.point(from), v1, a1, &target, limits, options),
+            Bounds::Axes(limits) => plan_motion(from, v1, a1, &target, limits, options),
             Bounds::Norm(l) => {
                 let d = self.dim.min(MAX_AXES);
                 let (mut v, mut a, mut j) = ([0.0; MAX_AXES], [0.0; MAX_AXES], [0.0; MAX_AXES]);
-                let [wv, wa, wj] = share;
+                let [wv, wa, wj] = &share.rows;
                 for (((vk, ak), jk), ((x, y), z)) in v
                     .iter_mut()
                     .zip(&mut a)
@@ -585,7 +695,7 @@ impl Planner<'_, '_> {
                     j.get(..d).unwrap_or(&[]),
                 )?;
                 plan_motion(
-                    self.point(from),
+                    from,
                     v1,
                     a1,
                     &target,
@@ -661,13 +771,37 @@ impl Planner<'_, '_> {
         (v2, a2): (&[f64; MAX_AXES], &[f64; MAX_AXES]),
     ) -> Option<(Motion, bool)> {
         let d = self.dim.min(MAX_AXES);
-        let cut = |x: &[f64; MAX_AXES]| -> [f64; MAX_AXES] { *x };
         let zero = |x: &[f64; MAX_AXES]| x.iter().all(|y| *y == 0.0);
-        if zero(a2) {
-            let (v1, a1, v2) = (cut(v1), cut(a1), cut(v2));
+        // In a frame of its own, the segment is planned from the origin to
+        // its displacement reflected into the frame, every vector likewise
+        // (design §12); `ThroughPiece::at` maps back.
+        let q1 = [0.0; MAX_AXES];
+        let mut delta = [0.0; MAX_AXES];
+        let framed = share.normal().is_some();
+        if framed {
+            for (x, (a, b)) in delta
+                .iter_mut()
+                .zip(self.point(i).iter().zip(self.point(i + 1)))
+            {
+                *x = b - a;
+            }
+        }
+        let q2 = share.reflect(&delta);
+        let (p1, p2): (&[f64], &[f64]) = if framed {
+            (q1.get(..d).unwrap_or(&[]), q2.get(..d).unwrap_or(&[]))
+        } else {
+            (self.point(i), self.point(i + 1))
+        };
+        let (v1, a1, v2, a2) = (
+            share.reflect(v1),
+            share.reflect(a1),
+            share.reflect(v2),
+            share.reflect(a2),
+        );
+        if zero(&a2) {
             self.segment(
-                i,
-                i + 1,
+                p1,
+                p2,
                 share,
                 v1.get(..d).unwrap_or(&[]),
                 a1.get(..d).unwrap_or(&[]),
@@ -675,15 +809,15 @@ impl Planner<'_, '_> {
             )
             .ok()
             .map(|m| (m, false))
-        } else if zero(a1) {
+        } else if zero(&a1) {
             let (mut n1, mut n2) = ([0.0; MAX_AXES], [0.0; MAX_AXES]);
-            for ((x, y), (a, b)) in n1.iter_mut().zip(&mut n2).zip(v2.iter().zip(v1)) {
+            for ((x, y), (a, b)) in n1.iter_mut().zip(&mut n2).zip(v2.iter().zip(&v1)) {
                 *x = -a;
                 *y = -b;
             }
             self.segment(
-                i + 1,
-                i,
+                p2,
+                p1,
                 share,
                 n1.get(..d).unwrap_or(&[]),
                 a2.get(..d).unwrap_or(&[]),
@@ -709,11 +843,15 @@ impl Planner<'_, '_> {
             Shape::ConstantJerk => 0.5,
             _ => 1.0,
         };
-        for (k, (vk, ak)) in v.iter().zip(a).enumerate().take(self.dim) {
-            if *ak == 0.0 {
-                continue;
-            }
-            for share in shares.iter().flatten() {
+        for share in shares.iter().flatten() {
+            // In a frame of its own, the state in it; the velocity is then
+            // checked too (elsewhere the searches clamp it per axis).
+            let framed = share.normal().is_some();
+            let (v, a) = (share.reflect(v), share.reflect(a));
+            for (k, (vk, ak)) in v.iter().zip(&a).enumerate().take(self.dim) {
+                if *ak == 0.0 && !framed {
+                    continue;
+                }
                 let Ok(l) = self.axis_limits(share, k) else {
                     return false;
                 };
@@ -755,7 +893,7 @@ fn state_at(pieces: &[ThroughPiece], i: usize) -> ([f64; MAX_AXES], [f64; MAX_AX
 
 /// Segment `i`'s shares (all zero out of range).
 fn share_of(pieces: &[ThroughPiece], i: usize) -> Share {
-    pieces.get(i).map_or([[0.0; MAX_AXES]; 3], |p| p.share)
+    pieces.get(i).map_or(Share::default(), |p| p.share)
 }
 
 /// The local searches of design §12 from the current velocities, again
@@ -772,6 +910,7 @@ fn search(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece]) {
         }
         if matches!(plan.bounds, Bounds::Norm(_)) {
             search_shares(plan, pieces);
+            search_frames(plan, pieces);
         }
         if !(total(pieces) < before) {
             break;
@@ -884,7 +1023,7 @@ fn set_shares(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece], mix: f64) {
     for (i, p) in pieces.iter_mut().enumerate() {
         let mut w = plan.straight_share(i);
         if mix > 0.0 && matches!(plan.bounds, Bounds::Norm(_)) {
-            for row in w.iter_mut() {
+            for row in w.rows.iter_mut() {
                 for x in row.iter_mut().take(d) {
                     *x = (1.0 - mix) * *x + mix * equal;
                 }
@@ -903,7 +1042,9 @@ fn reset(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece]) {
         p.end_acceleration = [0.0; MAX_AXES];
         p.reversed = false;
         p.share = plan.straight_share(i);
-        p.motion = plan.segment(i, i + 1, &p.share, &[], &[], &[]).ok();
+        p.motion = plan
+            .segment(plan.point(i), plan.point(i + 1), &p.share, &[], &[], &[])
+            .ok();
     }
 }
 
@@ -1019,7 +1160,8 @@ fn fit_waypoint(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece], i: usize) -
     const G: usize = THROUGH_FIT_GRID + 1;
     let d = plan.dim.min(MAX_AXES);
     let (sa, sb) = (share_of(pieces, i.wrapping_sub(1)), share_of(pieces, i));
-    if i == 0 || i >= pieces.len() {
+    // Each axis's time depends on its own velocity only in one frame.
+    if i == 0 || i >= pieces.len() || sa.normal().is_some() || sb.normal().is_some() {
         return false;
     }
     let ((v_in, a_in), (cur, acc), (v_out, a_out)) = (
@@ -1187,6 +1329,32 @@ fn search_accelerations(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece]) {
     }
 }
 
+/// The frame search under norm limits in two axes (design §12): for each
+/// round's step, each segment tries its frame turned by that angle either
+/// way (the way points' states kept, if they fit).
+fn search_frames(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece]) {
+    if plan.dim != 2 || !matches!(plan.bounds, Bounds::Norm(_)) {
+        return;
+    }
+    for step in THROUGH_FRAME_STEPS {
+        for i in 0..pieces.len() {
+            for sign in [1.0, -1.0] {
+                let mut w = share_of(pieces, i);
+                let [x, y, ..] = w.frame;
+                let angle = if w.normal().is_some() { atan2(y, x) } else { 0.0 };
+                let turned = angle + sign * step;
+                w.frame = [0.0; MAX_AXES];
+                let [x, y, ..] = &mut w.frame;
+                (*x, *y) = (cos(turned), sin(turned));
+                if try_share(plan, pieces, i, &w) {
+                    // Kept: the other direction would undo it.
+                    break;
+                }
+            }
+        }
+    }
+}
+
 /// The share search under norm limits (design §12): for each round's step,
 /// each segment tries each axis's share of the norm limits times `1 + step`
 /// and divided by it (renormalised).
@@ -1201,7 +1369,7 @@ fn search_shares(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece]) {
                     for f in [1.0 + step, 1.0 / (1.0 + step)] {
                         let mut w = share_of(pieces, i);
                         for &q in rows {
-                            if let Some(row) = w.get_mut(q) {
+                            if let Some(row) = w.rows.get_mut(q) {
                                 if let Some(wk) = row.get_mut(k) {
                                     *wk *= f;
                                 }
@@ -1234,6 +1402,10 @@ fn try_share(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece], i: usize, w: &
     // The velocities at way points i and i + 1 within the new box (and the
     // neighbours' boxes, which they already are in).
     let clamp = |v: &mut [f64; MAX_AXES]| {
+        if w.normal().is_some() {
+            // In a frame of its own: checked by `fits` below.
+            return;
+        }
         for (k, x) in v.iter_mut().enumerate().take(d) {
             let cap = plan.usable(w, k);
             *x = x.max(-cap).min(cap);
