@@ -81,6 +81,10 @@ pub const THROUGH_SHARE_FLOOR: f64 = 1.0 / 64.0;
 /// displacement), 1 equal shares `1/√d`, in between the renormalised blend.
 pub const THROUGH_SHARE_MIXES: [f64; 4] = [0.0, 0.25, 0.5, 1.0];
 
+/// How many times a start's velocity is halved to fit a box in a frame of
+/// its own before it is zero (design §12).
+pub const THROUGH_FIT_HALVINGS: usize = 4;
+
 /// Under norm limits in two axes, the frame search's angles in radians
 /// (design §12), one round each: every segment tries its frame (the box of
 /// its per-axis limits) turned by `±step`. Six rounds, halving from π/8.
@@ -392,13 +396,18 @@ fn plan<'a>(
         // is the first "best".
         let mut best = total(pieces);
         save(pieces);
-        for start in 0..=THROUGH_START_SCALES.len() {
+        let framed = plan.dim == 2 && matches!(plan.bounds, Bounds::Norm(_));
+        for start in 0..THROUGH_START_SCALES.len() + 2 {
             let begun = match THROUGH_START_SCALES.get(start) {
-                Some(&s) => start_scaled(&plan, pieces, s),
-                None => {
+                Some(&s) => start_scaled(&plan, pieces, s, false),
+                None if start == THROUGH_START_SCALES.len() => {
                     reset(&plan, pieces);
                     true
                 }
+                // Under norm limits in two axes, also each segment in the
+                // frame along its displacement (design §12).
+                None if framed => start_scaled(&plan, pieces, 1.0, true),
+                None => false,
             };
             if !begun {
                 continue;
@@ -669,10 +678,7 @@ impl Planner<'_, '_> {
             sync: Sync::Time,
             duration: None,
         };
-        let target = Target::Position {
-            p2: to,
-            v2,
-        };
+        let target = Target::Position { p2: to, v2 };
         match self.bounds {
             Bounds::Axes(limits) => plan_motion(from, v1, a1, &target, limits, options),
             Bounds::Norm(l) => {
@@ -694,14 +700,7 @@ impl Planner<'_, '_> {
                     a.get(..d).unwrap_or(&[]),
                     j.get(..d).unwrap_or(&[]),
                 )?;
-                plan_motion(
-                    from,
-                    v1,
-                    a1,
-                    &target,
-                    &MotionLimits::PerAxis(axes),
-                    options,
-                )
+                plan_motion(from, v1, a1, &target, &MotionLimits::PerAxis(axes), options)
             }
         }
     }
@@ -755,6 +754,28 @@ impl Planner<'_, '_> {
             // max/min, which never panic, unlike `f64::clamp` on NaN).
             let cap = self.cap(pieces, i, k);
             *vk = (*vk * largest * s).max(-cap).min(cap);
+        }
+    }
+
+    /// [`Planner::velocity`], halved (at most [`THROUGH_FIT_HALVINGS`]
+    /// times, then zero) until it fits both segments' boxes (it does at
+    /// once unless one of them is in a frame of its own).
+    fn fitted_velocity(&self, pieces: &[ThroughPiece], i: usize, s: f64, v: &mut [f64; MAX_AXES]) {
+        self.velocity(pieces, i, s, v);
+        let shares = [
+            pieces.get(i.wrapping_sub(1)).map(|p| &p.share),
+            pieces.get(i).map(|p| &p.share),
+        ];
+        for _ in 0..THROUGH_FIT_HALVINGS {
+            if self.fits(shares, v, &[0.0; MAX_AXES]) {
+                return;
+            }
+            for x in v.iter_mut() {
+                *x *= 0.5;
+            }
+        }
+        if !self.fits(shares, v, &[0.0; MAX_AXES]) {
+            *v = [0.0; MAX_AXES];
         }
     }
 
@@ -966,14 +987,19 @@ fn replan(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece]) {
 /// scale `s` of its direction (under norm limits with the best mix of
 /// shares of [`THROUGH_SHARE_MIXES`] at that scale), every segment
 /// re-planned; false (nothing changed) if a motion fails at every mix.
-fn start_scaled(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece], s: f64) -> bool {
+fn start_scaled(
+    plan: &Planner<'_, '_>,
+    pieces: &mut [ThroughPiece],
+    s: f64,
+    aligned: bool,
+) -> bool {
     let mixes: &[f64] = match plan.bounds {
         Bounds::Norm(_) => &THROUGH_SHARE_MIXES,
         Bounds::Axes(_) => &[0.0],
     };
     let mut best = (f64::INFINITY, None);
     for &mix in mixes {
-        set_shares(plan, pieces, mix);
+        set_shares(plan, pieces, mix, aligned);
         let t = scaled_total(plan, pieces, s);
         if t < best.0 {
             best = (t, Some(mix));
@@ -983,12 +1009,12 @@ fn start_scaled(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece], s: f64) -> 
         reset(plan, pieces);
         return false;
     };
-    set_shares(plan, pieces, mix);
+    set_shares(plan, pieces, mix, aligned);
     // The directions depend on the stop durations and shares only, which
     // stay: set every way point's velocity first, then re-plan.
     let mut v = [0.0; MAX_AXES];
     for i in 0..pieces.len() {
-        plan.velocity(pieces, i + 1, s, &mut v);
+        plan.fitted_velocity(pieces, i + 1, s, &mut v);
         if let Some(p) = pieces.get_mut(i) {
             p.end_velocity = v;
             p.end_acceleration = [0.0; MAX_AXES];
@@ -1004,8 +1030,8 @@ fn scaled_total(plan: &Planner<'_, '_>, pieces: &[ThroughPiece], s: f64) -> f64 
     let (mut v1, mut v2) = ([0.0; MAX_AXES], [0.0; MAX_AXES]);
     let mut total = 0.0;
     for i in 0..pieces.len() {
-        plan.velocity(pieces, i, s, &mut v1);
-        plan.velocity(pieces, i + 1, s, &mut v2);
+        plan.fitted_velocity(pieces, i, s, &mut v1);
+        plan.fitted_velocity(pieces, i + 1, s, &mut v2);
         let zero = [0.0; MAX_AXES];
         match plan.between(i, &share_of(pieces, i), (&v1, &zero), (&v2, &zero)) {
             Some((m, _)) => total += m.duration(),
@@ -1017,11 +1043,39 @@ fn scaled_total(plan: &Planner<'_, '_>, pieces: &[ThroughPiece], s: f64) -> f64 
 
 /// Every segment's shares at `mix` between its straight shares (0) and
 /// equal shares (1), renormalised; exactly the straight shares at 0.
-fn set_shares(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece], mix: f64) {
+fn set_shares(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece], mix: f64, aligned: bool) {
     let d = plan.dim.min(MAX_AXES);
     let equal = 1.0 / sqrt(d as f64);
     for (i, p) in pieces.iter_mut().enumerate() {
         let mut w = plan.straight_share(i);
+        if aligned {
+            // The frame along the displacement: the segment's first axis
+            // carries it all (the straight shares of its image, e₁).
+            let mut r = [0.0; MAX_AXES];
+            let mut len = 0.0;
+            for (x, (a, b)) in r
+                .iter_mut()
+                .zip(plan.point(i).iter().zip(plan.point(i + 1)))
+            {
+                *x = b - a;
+                len += *x * *x;
+            }
+            let len = sqrt(len);
+            if len > 0.0 && len.is_finite() {
+                for x in r.iter_mut() {
+                    *x /= len;
+                }
+                let mut e = [0.0; MAX_AXES];
+                if let Some(x) = e.first_mut() {
+                    *x = 1.0;
+                }
+                normalise(&mut e, d);
+                w = Share {
+                    rows: [e; 3],
+                    frame: r,
+                };
+            }
+        }
         if mix > 0.0 && matches!(plan.bounds, Bounds::Norm(_)) {
             for row in w.rows.iter_mut() {
                 for x in row.iter_mut().take(d) {
@@ -1261,7 +1315,7 @@ fn search_speeds(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece]) {
             let mut tries = [cur; 2];
             if cur.iter().all(|x| *x == 0.0) {
                 if let Some(t) = tries.first_mut() {
-                    plan.velocity(pieces, i, step, t);
+                    plan.fitted_velocity(pieces, i, step, t);
                 }
             } else {
                 for (t, f) in tries.iter_mut().zip([1.0 + step, 1.0 - step]) {
@@ -1341,7 +1395,11 @@ fn search_frames(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece]) {
             for sign in [1.0, -1.0] {
                 let mut w = share_of(pieces, i);
                 let [x, y, ..] = w.frame;
-                let angle = if w.normal().is_some() { atan2(y, x) } else { 0.0 };
+                let angle = if w.normal().is_some() {
+                    atan2(y, x)
+                } else {
+                    0.0
+                };
                 let turned = angle + sign * step;
                 w.frame = [0.0; MAX_AXES];
                 let [x, y, ..] = &mut w.frame;
