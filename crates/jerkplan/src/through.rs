@@ -81,6 +81,15 @@ pub const THROUGH_SHARE_FLOOR: f64 = 1.0 / 64.0;
 /// displacement), 1 equal shares `1/√d`, in between the renormalised blend.
 pub const THROUGH_SHARE_MIXES: [f64; 4] = [0.0, 0.25, 0.5, 1.0];
 
+/// Under norm limits in two axes, the angles of the frames every segment
+/// starts in as well (design §12), besides the way points' own axes and
+/// each segment's own direction.
+pub const THROUGH_FRAME_TURNS: [f64; 3] = [
+    core::f64::consts::FRAC_PI_8 / 2.0,
+    core::f64::consts::FRAC_PI_8,
+    3.0 * core::f64::consts::FRAC_PI_8 / 2.0,
+];
+
 /// How many times a start's velocity is halved to fit a box in a frame of
 /// its own before it is zero (design §12).
 pub const THROUGH_FIT_HALVINGS: usize = 4;
@@ -397,16 +406,23 @@ fn plan<'a>(
         let mut best = total(pieces);
         save(pieces);
         let framed = plan.dim == 2 && matches!(plan.bounds, Bounds::Norm(_));
-        for start in 0..THROUGH_START_SCALES.len() + 2 {
+        let starts = THROUGH_START_SCALES.len() + 2 + THROUGH_FRAME_TURNS.len();
+        for start in 0..starts {
+            let n = THROUGH_START_SCALES.len();
             let begun = match THROUGH_START_SCALES.get(start) {
-                Some(&s) => start_scaled(&plan, pieces, s, false),
-                None if start == THROUGH_START_SCALES.len() => {
+                Some(&s) => start_scaled(&plan, pieces, s, Frame::Own),
+                None if start == n => {
                     reset(&plan, pieces);
                     true
                 }
                 // Under norm limits in two axes, also each segment in the
-                // frame along its displacement (design §12).
-                None if framed => start_scaled(&plan, pieces, 1.0, true),
+                // frame along its displacement, and every segment in one
+                // frame turned by each of THROUGH_FRAME_TURNS (design §12).
+                None if framed && start == n + 1 => start_scaled(&plan, pieces, 1.0, Frame::Along),
+                None if framed => match THROUGH_FRAME_TURNS.get(start - n - 2) {
+                    Some(&turn) => start_scaled(&plan, pieces, 1.0, Frame::Turned(turn)),
+                    None => false,
+                },
                 None => false,
             };
             if !begun {
@@ -457,6 +473,18 @@ fn check(points: &[f64], dim: usize, capacity: usize) -> Result<usize, Error> {
         });
     }
     Ok(n)
+}
+
+/// The frames a start puts the segments in (design §12).
+#[derive(Clone, Copy)]
+enum Frame {
+    /// The way points' own axes.
+    Own,
+    /// Each segment's first axis along its displacement.
+    Along,
+    /// Every segment's first axis at this angle from the first way point
+    /// axis (two axes).
+    Turned(f64),
 }
 
 /// A segment's box under norm limits (design §12): per axis, its shares of
@@ -987,19 +1015,14 @@ fn replan(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece]) {
 /// scale `s` of its direction (under norm limits with the best mix of
 /// shares of [`THROUGH_SHARE_MIXES`] at that scale), every segment
 /// re-planned; false (nothing changed) if a motion fails at every mix.
-fn start_scaled(
-    plan: &Planner<'_, '_>,
-    pieces: &mut [ThroughPiece],
-    s: f64,
-    aligned: bool,
-) -> bool {
+fn start_scaled(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece], s: f64, frame: Frame) -> bool {
     let mixes: &[f64] = match plan.bounds {
         Bounds::Norm(_) => &THROUGH_SHARE_MIXES,
         Bounds::Axes(_) => &[0.0],
     };
     let mut best = (f64::INFINITY, None);
     for &mix in mixes {
-        set_shares(plan, pieces, mix, aligned);
+        set_shares(plan, pieces, mix, frame);
         let t = scaled_total(plan, pieces, s);
         if t < best.0 {
             best = (t, Some(mix));
@@ -1009,7 +1032,7 @@ fn start_scaled(
         reset(plan, pieces);
         return false;
     };
-    set_shares(plan, pieces, mix, aligned);
+    set_shares(plan, pieces, mix, frame);
     // The directions depend on the stop durations and shares only, which
     // stay: set every way point's velocity first, then re-plan.
     let mut v = [0.0; MAX_AXES];
@@ -1043,38 +1066,46 @@ fn scaled_total(plan: &Planner<'_, '_>, pieces: &[ThroughPiece], s: f64) -> f64 
 
 /// Every segment's shares at `mix` between its straight shares (0) and
 /// equal shares (1), renormalised; exactly the straight shares at 0.
-fn set_shares(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece], mix: f64, aligned: bool) {
+fn set_shares(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece], mix: f64, frame: Frame) {
     let d = plan.dim.min(MAX_AXES);
     let equal = 1.0 / sqrt(d as f64);
     for (i, p) in pieces.iter_mut().enumerate() {
         let mut w = plan.straight_share(i);
-        if aligned {
-            // The frame along the displacement: the segment's first axis
-            // carries it all (the straight shares of its image, e₁).
-            let mut r = [0.0; MAX_AXES];
-            let mut len = 0.0;
-            for (x, (a, b)) in r
-                .iter_mut()
-                .zip(plan.point(i).iter().zip(plan.point(i + 1)))
-            {
-                *x = b - a;
-                len += *x * *x;
-            }
-            let len = sqrt(len);
-            if len > 0.0 && len.is_finite() {
+        let mut delta = [0.0; MAX_AXES];
+        let mut len = 0.0;
+        for (x, (a, b)) in delta
+            .iter_mut()
+            .zip(plan.point(i).iter().zip(plan.point(i + 1)))
+        {
+            *x = b - a;
+            len += *x * *x;
+        }
+        let len = sqrt(len);
+        let r = match frame {
+            Frame::Own => None,
+            Frame::Along => {
+                let mut r = delta;
                 for x in r.iter_mut() {
                     *x /= len;
                 }
-                let mut e = [0.0; MAX_AXES];
-                if let Some(x) = e.first_mut() {
-                    *x = 1.0;
-                }
-                normalise(&mut e, d);
-                w = Share {
-                    rows: [e; 3],
-                    frame: r,
-                };
+                Some(r)
             }
+            Frame::Turned(turn) => {
+                let mut r = [0.0; MAX_AXES];
+                let [x, y, ..] = &mut r;
+                (*x, *y) = (cos(turn), sin(turn));
+                Some(r)
+            }
+        };
+        if let (Some(r), true) = (r, len > 0.0 && len.is_finite()) {
+            // The straight shares of the displacement's image in the frame.
+            w.frame = r;
+            let mut e = w.reflect(&delta);
+            for x in e.iter_mut().take(d) {
+                *x = fabs(*x) / len;
+            }
+            normalise(&mut e, d);
+            w.rows = [e; 3];
         }
         if mix > 0.0 && matches!(plan.bounds, Bounds::Norm(_)) {
             for row in w.rows.iter_mut() {
