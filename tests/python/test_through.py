@@ -20,7 +20,8 @@ def check(path: jp.ThroughPath, points: np.ndarray, vmax, amax, jmax) -> None:
     for t, w in zip(times, points):
         p, _, a, _ = path.at(t)
         assert p.tolist() == w.tolist()
-        assert np.abs(a).max() <= 1e-9 * np.max(amax)
+        # Way points may carry an acceleration (design §12), within the limits.
+        assert (np.abs(a) <= np.asarray(amax) * (1 + jp.LIMIT_RELATIVE)).all()
     p, v, a, _ = path.at(path.duration)
     assert v.tolist() == [0.0] * len(v) and a.tolist() == [0.0] * len(a)
     s = path.sample(path.duration / 5000)

@@ -64,8 +64,8 @@ pub fn plan(
 /// A path through every way point exactly (returned by
 /// ``plan_path(points, limits, through=True)``, design §12): one
 /// time-synchronised motion per pair of way points, at rest at both ends,
-/// through each interior way point at a chosen velocity with zero
-/// acceleration. It samples like a :class:`Path`.
+/// through each interior way point at a chosen velocity and acceleration.
+/// It samples like a :class:`Path`.
 ///
 /// >>> import jerkplan as jp
 /// >>> lim = jp.AxisLimits(vmax=[1.0, 1.0], amax=[2.0, 2.0], jmax=[10.0, 10.0])

@@ -14,7 +14,9 @@
 //! neighbours at full speed; rest) → from each, bounded searches (speed,
 //! each axis's velocity, each axis's acceleration, the way point fit over
 //! all axes at once; under norm limits the shares) that never lengthen the
-//! path → the fastest result.
+//! path → the fastest result. Under norm limits ([`plan_through_norm`])
+//! each segment shares them out between the axes, in two axes in a frame
+//! of its own.
 //!
 //! No allocation: the caller's storage holds one [`ThroughPiece`] per
 //! segment, as [`crate::path::plan_path`] takes its slots.
@@ -157,8 +159,11 @@ impl ThroughPiece {
     /// The segment's motion (`None` only in unused storage), as planned:
     /// from its start way point to its end, or, where
     /// [`ThroughPiece::is_reversed`], from its end way point back to its
-    /// start (the segment is that motion played backwards:
-    /// [`ThroughPiece::at`]).
+    /// start (the segment is that motion played backwards). Under
+    /// [`plan_through_norm`] in two axes a segment may be planned in a
+    /// frame of its own (reflected axes, from the origin, design §12).
+    /// [`ThroughPiece::at`] evaluates the segment in the way points' axes
+    /// in every case.
     pub fn motion(&self) -> Option<&Motion> {
         self.motion.as_ref()
     }
@@ -325,13 +330,15 @@ pub fn plan_through<'a>(
 /// segment's displacement (the stop-at-every-point baseline is then the
 /// straight line at the full norm limits) or blended towards equal shares
 /// ([`THROUGH_SHARE_MIXES`]), then moved by a bounded search
-/// ([`THROUGH_SHARE_STEPS`]) alongside the velocity searches. The
-/// velocity and acceleration at a way point are within both adjacent
-/// segments' boxes. Bounded work: at most `960·s·dim + 3·s` more motions
-/// than [`plan_through`] (the share search, [`THROUGH_SHARE_STEPS`] over
-/// four sets of rows, in each of [`THROUGH_CYCLES`] cycles of both starts;
-/// the starts at each of [`THROUGH_SHARE_MIXES`]). Errors as
-/// [`plan_through`]'s.
+/// ([`THROUGH_SHARE_STEPS`]) alongside the velocity searches. In two axes
+/// each segment's box may also lie in a frame of its own (a reflection of
+/// the axes: the norms do not change), from starts along each segment and
+/// turned by [`THROUGH_FRAME_TURNS`], searched by [`THROUGH_FRAME_STEPS`].
+/// The state at a way point is within both adjacent segments' boxes.
+/// Bounded work, for `s` segments, `m = s − 1` and `S` starts (2; 6 in two
+/// axes): at most `2·s + S·(5·s + 4·(18·m + 56·m·dim + 120·s·dim + 36·s))`
+/// motions and `144·S·m·dim` of one axis (a 5-point 2-D path: 35,984 and
+/// 5,184). Errors as [`plan_through`]'s.
 ///
 /// ```
 /// use jerkplan::through::{plan_through_norm, ThroughPiece};

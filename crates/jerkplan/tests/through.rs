@@ -27,10 +27,10 @@ const THESIS_LIMITS: (f64, f64, f64) = (259.0, 890.0, 8900.0);
 const THESIS_OPTIMUM_AXIS: f64 = 1.7680;
 /// The same under Euclidean-norm limits.
 const THESIS_OPTIMUM_NORM: f64 = 1.8436;
-/// The regression bounds on the §5.2 ratios (measured 1.0053 and 1.1447:
+/// The regression bounds on the §5.2 ratios (measured 1.0039 and 1.0891:
 /// see the README).
-const THESIS_RATIO_BOUND_AXIS: f64 = 1.01;
-const THESIS_RATIO_BOUND_NORM: f64 = 1.15;
+const THESIS_RATIO_BOUND_AXIS: f64 = 1.005;
+const THESIS_RATIO_BOUND_NORM: f64 = 1.09;
 
 /// Seeded random paths of 5 way points in [-1, 1]^d, d = 2..7, per-axis
 /// limits vmax 1, amax 2, jmax 10 on every axis, with the optimum through
@@ -89,7 +89,7 @@ const RANDOM: [(&[f64], f64); 6] = [
 ];
 const RANDOM_LIMITS: (f64, f64, f64) = (1.0, 2.0, 10.0);
 /// The regression bound on the random paths' ratios (measured 1.021 to
-/// 1.047: README).
+/// 1.046: README).
 const RANDOM_RATIO_BOUND: f64 = 1.05;
 
 /// Relative slack on a limit in the sampled checks (the core's
@@ -332,13 +332,22 @@ fn garbage_never_panics_nor_yields_non_finite() {
         };
         let mut storage = vec![ThroughPiece::default(); n - 1];
         let shape = Shape::ALL[case % 3];
-        match plan_through(
-            &points,
-            d,
-            &MotionLimits::PerAxis(axes),
-            shape,
-            &mut storage,
-        ) {
+        // Every fourth case under norm limits (the first axis's).
+        let planned_path = if case % 4 == 1 {
+            match Limits::new(lim[0], lim[d], lim[2 * d]) {
+                Ok(l) => plan_through_norm(&points, d, &l, shape, &mut storage),
+                Err(e) => Err(e),
+            }
+        } else {
+            plan_through(
+                &points,
+                d,
+                &MotionLimits::PerAxis(axes),
+                shape,
+                &mut storage,
+            )
+        };
+        match planned_path {
             Ok(path) => {
                 planned += 1;
                 assert!(path.duration().is_finite() && path.duration() <= path.stop_duration());
