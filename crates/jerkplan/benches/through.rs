@@ -1,6 +1,7 @@
-//! Planning a through path (design §12): the thesis §5.2 path (2-D, per-axis
-//! limits, 5 way points) and a seeded random 7-D path of 5 way points (vmax
-//! 1, amax 2, jmax 10 per axis), every shape:
+//! Planning a through path (design §12): the thesis §5.2 path (2-D, 5 way
+//! points) under per-axis limits and under norm limits (`plan_through_norm`),
+//! and a seeded random 7-D path of 5 way points (vmax 1, amax 2, jmax 10 per
+//! axis), every shape:
 //!
 //! ```text
 //! cargo bench -p jerkplan --bench through
@@ -9,8 +10,8 @@
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use jerkplan::motion::MotionLimits;
 use jerkplan::path::AxisLimits;
-use jerkplan::through::{plan_through, ThroughPiece};
-use jerkplan::Shape;
+use jerkplan::through::{plan_through, plan_through_norm, ThroughPiece};
+use jerkplan::{Limits, Shape};
 use std::hint::black_box;
 
 /// Deterministic random way points in [-1, 1]^7.
@@ -59,6 +60,17 @@ fn bench(c: &mut Criterion) {
                 })
             });
         }
+    }
+    let norm = Limits::new(259.0, 890.0, 8900.0).unwrap();
+    for shape in Shape::ALL {
+        let mut storage = [ThroughPiece::default(); 4];
+        g.bench_function(BenchmarkId::new("thesis-5.2-norm", shape.name()), |b| {
+            b.iter(|| {
+                let p =
+                    plan_through_norm(black_box(&thesis), 2, &norm, shape, &mut storage).unwrap();
+                black_box(p.duration())
+            })
+        });
     }
     g.finish();
 }
