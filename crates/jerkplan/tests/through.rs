@@ -261,6 +261,55 @@ fn random_paths_against_the_optimum() {
     }
 }
 
+/// The norm bounds of `lim` on `path` at 20,000 samples.
+fn check_norms(path: &Through<'_>, lim: (f64, f64, f64)) {
+    let d = path.dim();
+    let (mut p, mut v, mut a, mut j) = (vec![0.0; d], vec![0.0; d], vec![0.0; d], vec![0.0; d]);
+    let norm = |x: &[f64]| x.iter().map(|y| y * y).sum::<f64>().sqrt();
+    for smp in path.samples(path.duration() / 20_000.0).unwrap() {
+        smp.state(&mut p, &mut v, &mut a, &mut j);
+        assert!(
+            norm(&v) <= lim.0 * (1.0 + LIMIT),
+            "|v| = {} at {}",
+            norm(&v),
+            smp.t
+        );
+        assert!(
+            norm(&a) <= lim.1 * (1.0 + LIMIT),
+            "|a| = {} at {}",
+            norm(&a),
+            smp.t
+        );
+        assert!(
+            norm(&j) <= lim.2 * (1.0 + LIMIT),
+            "|j| = {} at {}",
+            norm(&j),
+            smp.t
+        );
+    }
+}
+
+#[test]
+fn random_paths_under_norm_limits() {
+    // No optimum here (the ratios are the per-axis ones above): exact way
+    // points, the norms held, faster than stopping.
+    let (v, a, j) = RANDOM_LIMITS;
+    let lim = Limits::new(v, a, j).unwrap();
+    for (points, _) in RANDOM {
+        let d = points.len() / 5;
+        let mut storage = [ThroughPiece::default(); 4];
+        let path = plan_through_norm(points, d, &lim, Shape::ConstantJerk, &mut storage).unwrap();
+        check(&path, points, &vec![v; d], &vec![a; d], &vec![j; d]);
+        check_norms(&path, RANDOM_LIMITS);
+        println!(
+            "random {d}-D norm constant-jerk: {:.4} s (stop {:.4} s)",
+            path.duration(),
+            path.stop_duration()
+        );
+        assert!(path.duration() < path.stop_duration());
+    }
+}
+
 #[test]
 fn straight_and_degenerate_inputs() {
     let lim = MotionLimits::Same(Limits::new(1.0, 2.0, 10.0).unwrap());
