@@ -2,6 +2,9 @@
 //! at both ends, limits by dense sampling, never slower than stopping, and
 //! the duration against the time-optimal at exact pass-through.
 //!
+//! Norm limits go through `plan_through_norm` (each segment's per-axis
+//! shares of them), their bounds checked at 20,000 samples.
+//!
 //! The optimum: a direct transcription (piecewise-constant jerk per axis,
 //! exact integration, N intervals per section, IPOPT), converged in N; the
 //! figures below are its N = 160 values (N = 80 differs by < 0.05 %), made
@@ -12,7 +15,7 @@
 
 use jerkplan::motion::MotionLimits;
 use jerkplan::path::AxisLimits;
-use jerkplan::through::{plan_through, Through, ThroughPiece};
+use jerkplan::through::{plan_through, plan_through_norm, Through, ThroughPiece};
 use jerkplan::{Limits, Shape};
 
 /// The thesis §5.2 path (mm) and its limits (mm/s, mm/s², mm/s³).
@@ -24,9 +27,10 @@ const THESIS_LIMITS: (f64, f64, f64) = (259.0, 890.0, 8900.0);
 const THESIS_OPTIMUM_AXIS: f64 = 1.7680;
 /// The same under Euclidean-norm limits.
 const THESIS_OPTIMUM_NORM: f64 = 1.8436;
-/// The regression bounds on the §5.2 ratios (measured: see the README).
-const THESIS_RATIO_BOUND_AXIS: f64 = 1.11;
-const THESIS_RATIO_BOUND_NORM: f64 = 1.30;
+/// The regression bounds on the §5.2 ratios (measured 1.0039 and 1.0891:
+/// see the README).
+const THESIS_RATIO_BOUND_AXIS: f64 = 1.005;
+const THESIS_RATIO_BOUND_NORM: f64 = 1.09;
 
 /// Seeded random paths of 5 way points in [-1, 1]^d, d = 2..7, per-axis
 /// limits vmax 1, amax 2, jmax 10 on every axis, with the optimum through
@@ -84,15 +88,18 @@ const RANDOM: [(&[f64], f64); 6] = [
     ),
 ];
 const RANDOM_LIMITS: (f64, f64, f64) = (1.0, 2.0, 10.0);
-/// The regression bound on the random paths' ratios (measured: README).
-const RANDOM_RATIO_BOUND: f64 = 1.13;
+/// The regression bound on the random paths' ratios (measured 1.021 to
+/// 1.046: README).
+const RANDOM_RATIO_BOUND: f64 = 1.05;
 
 /// Relative slack on a limit in the sampled checks (the core's
 /// `LIMIT_RELATIVE`).
 const LIMIT: f64 = jerkplan::tolerance::LIMIT_RELATIVE;
 
 /// Checks a through path: exact ends at rest, every way point exactly at
-/// its time, per-axis limits at dense samples, not slower than stopping.
+/// its time (and as the end of the segment into it, in the same velocity
+/// and acceleration as the segment out of it starts), per-axis limits at
+/// dense samples, not slower than stopping.
 fn check(path: &Through<'_>, points: &[f64], vmax: &[f64], amax: &[f64], jmax: &[f64]) {
     let d = path.dim();
     let n = points.len() / d;
@@ -101,19 +108,22 @@ fn check(path: &Through<'_>, points: &[f64], vmax: &[f64], amax: &[f64], jmax: &
         let t = path.waypoint_time(i).unwrap();
         path.at(t, &mut p, &mut v, &mut a, &mut j);
         assert_eq!(p, &points[i * d..(i + 1) * d], "way point {i} at t = {t}");
-        assert!(
-            a.iter().all(|x| x.abs() <= 1e-9 * amax[0]),
-            "a at {i}: {a:?}"
-        );
-        // The segment into way point i ends there exactly too.
+        let (v_out, a_out) = (v.clone(), a.clone());
+        // The segment into way point i ends there exactly too, in the
+        // same velocity and (to round-off) acceleration.
         if i > 0 {
             let piece = &path.pieces()[i - 1];
-            let m = piece.motion().unwrap();
-            m.at(m.duration(), &mut p, &mut v, &mut a, &mut j);
+            piece.at(piece.duration(), &mut p, &mut v, &mut a, &mut j);
             assert_eq!(p, &points[i * d..(i + 1) * d], "end of segment {}", i - 1);
             let mut w = vec![0.0; d];
             path.waypoint_velocity(i, &mut w);
             assert_eq!(v, w);
+            if i < n - 1 {
+                for k in 0..d {
+                    assert!((v[k] - v_out[k]).abs() <= 1e-9 * vmax[k], "v at {i}");
+                    assert!((a[k] - a_out[k]).abs() <= 1e-9 * amax[k], "a at {i}");
+                }
+            }
         }
     }
     path.at(0.0, &mut p, &mut v, &mut a, &mut j);
@@ -186,6 +196,9 @@ fn thesis_path_per_axis_limits_against_the_optimum() {
             path.stop_duration()
         );
         if shape == Shape::ConstantJerk {
+            // Some way point carries an acceleration: a segment into it is
+            // planned backwards (design §12).
+            assert!(path.pieces().iter().any(ThroughPiece::is_reversed));
             assert!(ratio <= THESIS_RATIO_BOUND_AXIS, "ratio {ratio}");
             // Not below the optimum (it is a feasible plan of the same problem).
             assert!(ratio >= 1.0 - 1e-3, "ratio {ratio}");
@@ -195,36 +208,35 @@ fn thesis_path_per_axis_limits_against_the_optimum() {
 
 #[test]
 fn thesis_path_norm_limits_against_the_optimum() {
-    // Joint-space limits are per axis; a Euclidean bound on v, a and j
-    // holds when every axis is within its 1/√d share (design §12).
+    // Each segment shares the norm limits out between the axes (design
+    // §12): the norms are checked at 20,000 samples, every axis within the
+    // whole limit by `check`.
     let (v, a, j) = THESIS_LIMITS;
-    let s = 1.0 / 2f64.sqrt();
-    let lim = Limits::new(v * s, a * s, j * s).unwrap();
-    let mut storage = [ThroughPiece::default(); 4];
-    let path = plan_through(
-        &THESIS,
-        2,
-        &MotionLimits::Same(lim),
-        Shape::ConstantJerk,
-        &mut storage,
-    )
-    .unwrap();
-    check(&path, &THESIS, &[v * s; 2], &[a * s; 2], &[j * s; 2]);
-    let (mut p, mut vel, mut acc, mut jerk) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
-    let norm = |x: &[f64; 2]| (x[0] * x[0] + x[1] * x[1]).sqrt();
-    for smp in path.samples(path.duration() / 20_000.0).unwrap() {
-        smp.state(&mut p, &mut vel, &mut acc, &mut jerk);
-        assert!(norm(&vel) <= v * (1.0 + LIMIT));
-        assert!(norm(&acc) <= a * (1.0 + LIMIT));
-        assert!(norm(&jerk) <= j * (1.0 + LIMIT));
+    let lim = Limits::new(v, a, j).unwrap();
+    for shape in Shape::ALL {
+        let mut storage = [ThroughPiece::default(); 4];
+        let path = plan_through_norm(&THESIS, 2, &lim, shape, &mut storage).unwrap();
+        check(&path, &THESIS, &[v; 2], &[a; 2], &[j; 2]);
+        let (mut p, mut vel, mut acc, mut jerk) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+        let norm = |x: &[f64; 2]| (x[0] * x[0] + x[1] * x[1]).sqrt();
+        for smp in path.samples(path.duration() / 20_000.0).unwrap() {
+            smp.state(&mut p, &mut vel, &mut acc, &mut jerk);
+            assert!(norm(&vel) <= v * (1.0 + LIMIT), "|v| = {}", norm(&vel));
+            assert!(norm(&acc) <= a * (1.0 + LIMIT), "|a| = {}", norm(&acc));
+            assert!(norm(&jerk) <= j * (1.0 + LIMIT), "|j| = {}", norm(&jerk));
+        }
+        let ratio = path.duration() / THESIS_OPTIMUM_NORM;
+        println!(
+            "thesis 5.2 norm {:13}: {:.4} s (stop {:.4} s), optimum {THESIS_OPTIMUM_NORM} s, ratio {ratio:.4}",
+            shape.name(),
+            path.duration(),
+            path.stop_duration()
+        );
+        if shape == Shape::ConstantJerk {
+            assert!(ratio <= THESIS_RATIO_BOUND_NORM, "ratio {ratio}");
+            assert!(ratio >= 1.0 - 1e-3, "ratio {ratio}");
+        }
     }
-    let ratio = path.duration() / THESIS_OPTIMUM_NORM;
-    println!(
-        "thesis 5.2 norm (axes at 1/sqrt 2): {:.4} s (stop {:.4} s), optimum {THESIS_OPTIMUM_NORM} s, ratio {ratio:.4}",
-        path.duration(),
-        path.stop_duration()
-    );
-    assert!(ratio <= THESIS_RATIO_BOUND_NORM, "ratio {ratio}");
 }
 
 #[test]
@@ -246,6 +258,55 @@ fn random_paths_against_the_optimum() {
                 assert!(ratio >= 1.0 - 1e-3, "{d}-D ratio {ratio}");
             }
         }
+    }
+}
+
+/// The norm bounds of `lim` on `path` at 20,000 samples.
+fn check_norms(path: &Through<'_>, lim: (f64, f64, f64)) {
+    let d = path.dim();
+    let (mut p, mut v, mut a, mut j) = (vec![0.0; d], vec![0.0; d], vec![0.0; d], vec![0.0; d]);
+    let norm = |x: &[f64]| x.iter().map(|y| y * y).sum::<f64>().sqrt();
+    for smp in path.samples(path.duration() / 20_000.0).unwrap() {
+        smp.state(&mut p, &mut v, &mut a, &mut j);
+        assert!(
+            norm(&v) <= lim.0 * (1.0 + LIMIT),
+            "|v| = {} at {}",
+            norm(&v),
+            smp.t
+        );
+        assert!(
+            norm(&a) <= lim.1 * (1.0 + LIMIT),
+            "|a| = {} at {}",
+            norm(&a),
+            smp.t
+        );
+        assert!(
+            norm(&j) <= lim.2 * (1.0 + LIMIT),
+            "|j| = {} at {}",
+            norm(&j),
+            smp.t
+        );
+    }
+}
+
+#[test]
+fn random_paths_under_norm_limits() {
+    // No optimum here (the ratios are the per-axis ones above): exact way
+    // points, the norms held, faster than stopping.
+    let (v, a, j) = RANDOM_LIMITS;
+    let lim = Limits::new(v, a, j).unwrap();
+    for (points, _) in RANDOM {
+        let d = points.len() / 5;
+        let mut storage = [ThroughPiece::default(); 4];
+        let path = plan_through_norm(points, d, &lim, Shape::ConstantJerk, &mut storage).unwrap();
+        check(&path, points, &vec![v; d], &vec![a; d], &vec![j; d]);
+        check_norms(&path, RANDOM_LIMITS);
+        println!(
+            "random {d}-D norm constant-jerk: {:.4} s (stop {:.4} s)",
+            path.duration(),
+            path.stop_duration()
+        );
+        assert!(path.duration() < path.stop_duration());
     }
 }
 
@@ -320,13 +381,22 @@ fn garbage_never_panics_nor_yields_non_finite() {
         };
         let mut storage = vec![ThroughPiece::default(); n - 1];
         let shape = Shape::ALL[case % 3];
-        match plan_through(
-            &points,
-            d,
-            &MotionLimits::PerAxis(axes),
-            shape,
-            &mut storage,
-        ) {
+        // Every fourth case under norm limits (the first axis's).
+        let planned_path = if case % 4 == 1 {
+            match Limits::new(lim[0], lim[d], lim[2 * d]) {
+                Ok(l) => plan_through_norm(&points, d, &l, shape, &mut storage),
+                Err(e) => Err(e),
+            }
+        } else {
+            plan_through(
+                &points,
+                d,
+                &MotionLimits::PerAxis(axes),
+                shape,
+                &mut storage,
+            )
+        };
+        match planned_path {
             Ok(path) => {
                 planned += 1;
                 assert!(path.duration().is_finite() && path.duration() <= path.stop_duration());
