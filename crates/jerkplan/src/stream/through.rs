@@ -10,7 +10,7 @@
 //! arm's state at the next tick (the any-state motion of design §10): it
 //! tries passing `q` at two candidate directions (§12's monotone one, and
 //! the chord from the way point before `q` to `w`) at a few fixed scales
-//! ([`THROUGH_START_SCALES`]) and keeps the fastest that ends at rest at
+//! ([`THROUGH_STREAM_SCALES`]) and keeps the fastest that ends at rest at
 //! `w` sooner than stopping at `q` would, or else stops at `q` as planned.
 //! Bounded work: at most `1 + 2·2·|scales|` = 13 motion plans per push.
 //!
@@ -31,7 +31,13 @@ use crate::motion::{plan_motion, Motion, MotionLimits, MotionOptions, Sync, Targ
 use crate::path::AxisLimits;
 use crate::shape::Shape;
 use crate::stream::PushOutcome;
-use crate::through::{Through, ThroughPiece, THROUGH_START_SCALES};
+use crate::through::{Through, ThroughPiece};
+
+/// The scales a push tries of each candidate direction at the previous way
+/// point (design §13): its vector at 1, 1/2 and 1/4 of the speed at which
+/// its largest axis is at its usable limit. Three scales of two directions,
+/// two motions each: with the stop, at most 13 motions per push.
+pub const THROUGH_STREAM_SCALES: [f64; 3] = [1.0, 0.5, 0.25];
 use libm::fabs;
 
 /// One leg of a through stream: a motion, the stream time it starts at and
@@ -268,7 +274,7 @@ impl Planner {
     /// `p` is the way point before `q` (`None`: none, nothing to pass) and
     /// `before` the rest-to-rest duration from `p` to `q`. Stopping at `q`
     /// is the baseline; passing `q` at each [`Family`]'s direction at each
-    /// of [`THROUGH_START_SCALES`] (two motions each) is kept if it reaches
+    /// of [`THROUGH_STREAM_SCALES`] (two motions each) is kept if it reaches
     /// `w` sooner.
     fn choose(&self, last: Last<'_>, w: &[f64]) -> Result<Choice, Error> {
         let stop = self.leg(&Origin::rest(last.q), w, &[])?;
@@ -286,7 +292,7 @@ impl Planner {
         let families = [Family::Monotone, Family::Chord];
         for (family, s) in families
             .into_iter()
-            .flat_map(|f| THROUGH_START_SCALES.map(|s| (f, s)))
+            .flat_map(|f| THROUGH_STREAM_SCALES.map(|s| (f, s)))
         {
             let v = self.direction(family, [p, last.q, w], [last.before, stop.duration()], s);
             if v.iter().all(|x| *x == 0.0) {
