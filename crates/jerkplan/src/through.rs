@@ -96,6 +96,18 @@ impl ThroughPiece {
     }
 }
 
+impl crate::chain::Link for ThroughPiece {
+    fn start(&self) -> f64 {
+        self.start
+    }
+
+    fn eval(&self, t: f64, p: &mut [f64], v: &mut [f64], a: &mut [f64], j: &mut [f64]) {
+        if let Some(m) = self.motion() {
+            m.at(t, p, v, a, j);
+        }
+    }
+}
+
 /// A planned through path: a view of the caller's storage.
 ///
 /// ```
@@ -594,43 +606,12 @@ impl Through<'_> {
     /// starts there; outside `[0, duration]` the time is clamped. At the
     /// last way point the exact end.
     pub fn at(&self, t: f64, p: &mut [f64], v: &mut [f64], a: &mut [f64], j: &mut [f64]) {
-        let t = if t > self.duration {
-            self.duration
-        } else if t > 0.0 {
-            t
-        } else {
-            0.0
-        };
-        let i = self
-            .pieces
-            .partition_point(|piece| piece.start <= t)
-            .saturating_sub(1);
-        let Some(piece) = self.pieces.get(i) else {
-            return;
-        };
-        if let Some(m) = piece.motion() {
-            m.at(t - piece.start, p, v, a, j);
-        }
-        if t >= self.duration {
-            // The exact last way point (the segment ends there exactly too;
-            // this also covers a zero-length last segment).
-            let last = self.points.len() / self.dim.max(1) - 1;
-            let end = self
-                .points
-                .get(last * self.dim..(last + 1) * self.dim)
-                .unwrap_or(&[]);
-            for (x, e) in p.iter_mut().zip(end) {
-                *x = *e;
-            }
-            // At rest, exactly: the per-axis profiles end at `v = 0` only
-            // to round-off.
-            for x in [v, a, j]
-                .into_iter()
-                .flat_map(|s| s.iter_mut().take(self.dim))
-            {
-                *x = 0.0;
-            }
-        }
+        let last = self.points.len() / self.dim.max(1) - 1;
+        let end = self
+            .points
+            .get(last * self.dim..(last + 1) * self.dim)
+            .unwrap_or(&[]);
+        crate::chain::at(self.pieces, self.duration, end, self.dim, t, p, v, a, j);
     }
 
     /// Samples every `period` (finite, > 0): `t = k·period` below
