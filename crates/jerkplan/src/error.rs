@@ -68,6 +68,8 @@ pub enum Field {
     Capacity,
     /// A prescribed duration (timed plans, design §9).
     Duration,
+    /// A path's corner tolerance: the tube's radius (design §13).
+    Tolerance,
 }
 
 impl Field {
@@ -113,6 +115,7 @@ impl Field {
             Field::StartOrientation => "start_orientation",
             Field::Capacity => "capacity",
             Field::Duration => "duration",
+            Field::Tolerance => "tolerance",
         }
     }
 

@@ -67,6 +67,7 @@ pub mod stream;
 pub mod through;
 pub mod timed;
 pub mod tolerance;
+pub mod tube;
 pub mod velocity;
 
 pub use error::{Error, Field};

@@ -261,3 +261,18 @@ pub const FIT_ROUND_UP: f64 = 4.0 * f64::EPSILON;
 /// fraction slower than the fastest between stops; more halvings cost more
 /// than they save.
 pub const BEST_SPEED_STEPS: u32 = 12;
+
+// ---- Tube mode (design §13) ---------------------------------------------------
+
+/// The budget of a corner's deviation bound for the motion between its
+/// samples, relative to the tolerance (design §13): the samples are spaced
+/// so that `A·h²/8` is at most this fraction of it, so the bound exceeds the
+/// true deviation by about a millionth of the tolerance (the price is time
+/// of that order, none of the guarantee).
+pub const TUBE_INTERPOLATION_RELATIVE: f64 = 1e-6;
+
+/// The smallest angle (radians) a corner's velocity box keeps off its
+/// axes under norm limits (design §13): a nearly straight corner's lateral
+/// axis keeps `vmax·sin(1e-3)` rather than nothing, at a cost of
+/// `1 − cos(1e-3)` = 5e-7 of its entry speed.
+pub const TUBE_MIN_HALF_TURN: f64 = 1e-3;

@@ -1,0 +1,1066 @@
+//! A corner tolerance (design §13): a path that never leaves the tube of
+//! radius `tolerance` around the polyline, at rest at its first and last way
+//! point, as fast as the search below finds. It is a chain of motions of
+//! design §10 ([`crate::chain`]): a straight **line** on every segment and a
+//! **corner** at every interior way point `p_i`, from an entry point
+//! `A_i = p_i − e_i·u_1` on the incoming line to an exit point
+//! `B_i = p_i + e_i·u_2` on the outgoing line (`e_i` the corner's reach),
+//! entered at speed `s_in·u_1` and left at `s_out·u_2`, at zero
+//! acceleration at both ends.
+//!
+//! - A line is one 1-D profile along the segment (design §5, eq. 14: every
+//!   axis in proportion, exactly on the polyline) under the limits along
+//!   it: the norm limits themselves, or `min_k vmax_k/|u_k|` per axis.
+//! - A corner is a motion of §10 under `Sync::Time`: per axis under
+//!   per-axis limits; under norm limits in the corner's own plane, on the
+//!   axes of the bisector `u_1 + u_2` and the lateral `u_2 − u_1`, each
+//!   under a share of the norm limit (`vmax·cos ψ`, `vmax·sin ψ` with `ψ`
+//!   half the turn, so `s_in`, `s_out` may reach `vmax`; `amax`, `jmax` at a
+//!   searched angle `φ`): the norm of `v`, `a`, `j` is then at most the
+//!   limit, whatever the dimension.
+//! - The corner's deviation (distance to its two segments) is bounded at
+//!   `m + 1` samples `h` apart: along each chord between samples the
+//!   distance to either segment is convex, so at most the interpolation of
+//!   its two ends; the smaller of two linear functions peaks where they
+//!   cross; and the motion leaves its chord by at most `A·h²/8` (`A` the
+//!   acceleration bound). That bound must not exceed the tolerance.
+//!
+//! Choosing the corners: every corner stopped first (the baseline, the
+//! stop-at-every-way-point plan), then per corner a grid of speeds, reaches
+//! and (norm) angles, then a bounded local search; every change is kept only
+//! when it shortens the path, so the result is never slower than stopping.
+//! No allocation: the caller's storage holds the `2·n − 3` pieces.
+
+use crate::chain::{self, Link};
+use crate::error::{Error, Field};
+use crate::limits::Limits;
+use crate::motion::{plan_motion, Motion, MotionLimits, MotionOptions, Sync, Target, MAX_AXES};
+use crate::path::{AxisLimits, PathLimits};
+use crate::sampling::{sample_count, SampleTimes};
+use crate::shape::Shape;
+use crate::tolerance::{
+    COLLINEAR_TOLERANCE, DISTANCE_RELATIVE, TUBE_INTERPOLATION_RELATIVE, TUBE_MIN_HALF_TURN,
+};
+use core::f64::consts::FRAC_PI_2;
+use libm::{atan2, ceil, cos, fabs, sin, sqrt};
+
+/// The corner speeds of the start grid, as fractions of the largest speed
+/// the corner may enter and leave at (design §13).
+pub const TUBE_START_SPEEDS: [f64; 8] = [1.0, 0.8, 0.6, 0.45, 0.3, 0.2, 0.1, 0.05];
+
+/// The corner reaches of the start grid: `e_max·r^k` for `k` below
+/// [`TUBE_START_REACHES`], `r` this ratio (design §13).
+pub const TUBE_START_REACH_RATIO: f64 = 0.7;
+
+/// How many reaches the start grid tries per speed (down to `0.7^19`, about
+/// 1/900, of the largest reach).
+pub const TUBE_START_REACHES: usize = 20;
+
+/// Under norm limits, the angles `φ` of the corner's acceleration and jerk
+/// boxes the start grid tries: the bisector axis gets `cos φ` of `amax` and
+/// `jmax`, the lateral axis `sin φ` (design §13).
+pub const TUBE_START_ANGLES: [f64; 3] = [
+    core::f64::consts::FRAC_PI_4,
+    core::f64::consts::FRAC_PI_3,
+    5.0 * core::f64::consts::PI / 12.0,
+];
+
+/// The local search's relative steps, one round each (design §13): each
+/// corner tries its reach, its entry speed, its exit speed, both speeds and
+/// (norm) its angle times `1 ± step`.
+pub const TUBE_SEARCH_STEPS: [f64; 6] = [0.25, 0.125, 0.0625, 0.031_25, 0.015_625, 0.007_812_5];
+
+/// How many times the local search runs; a cycle that does not shorten the
+/// path ends it (design §13).
+pub const TUBE_CYCLES: usize = 6;
+
+/// Fewest samples of a corner's deviation bound.
+pub const TUBE_MIN_SAMPLES: usize = 64;
+
+/// Most samples of a corner's deviation bound (the bound's `A·h²/8` term
+/// grows past its budget only for corners longer than a few hundred
+/// `sqrt(tolerance/amax)`).
+pub const TUBE_MAX_SAMPLES: usize = 4096;
+
+/// Samples of a line's range check.
+pub const TUBE_LINE_SAMPLES: usize = 128;
+
+/// What a piece of a tube path is.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum TubePieceKind {
+    /// Along a segment, exactly on the polyline.
+    #[default]
+    Line,
+    /// Around an interior way point, inside the tube.
+    Corner,
+}
+
+/// A corner's choice: reach `e`, entry and exit speeds, box angle `φ`.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct Corner {
+    reach: f64,
+    s_in: f64,
+    s_out: f64,
+    angle: f64,
+}
+
+impl Corner {
+    const STOP: Corner = Corner {
+        reach: 0.0,
+        s_in: 0.0,
+        s_out: 0.0,
+        angle: core::f64::consts::FRAC_PI_4,
+    };
+
+    fn is_stop(&self) -> bool {
+        self.reach == 0.0
+    }
+}
+
+/// Storage for one piece of a tube path: its motion (in its own frame), when
+/// it starts and, for a corner, its deviation.
+///
+/// ```
+/// use jerkplan::path::PathLimits;
+/// use jerkplan::tube::{plan_tube, TubePiece, TubePieceKind};
+/// use jerkplan::{Limits, Shape};
+/// let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+/// let pts = [0.0, 0.0, 1.0, 0.0, 1.0, 1.0];
+/// let mut storage = [TubePiece::default(); 3];
+/// let path = plan_tube(&pts, 2, &lim, Shape::ConstantJerk, 0.05, &mut storage).unwrap();
+/// let [line, corner, _] = path.pieces() else { unreachable!() };
+/// assert_eq!(corner.kind(), TubePieceKind::Corner);
+/// assert_eq!(corner.start(), line.duration());
+/// assert!(corner.deviation() <= 0.05);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct TubePiece {
+    kind: TubePieceKind,
+    motion: Option<Motion>,
+    start: f64,
+    /// Where the motion's local coordinates start from.
+    origin: [f64; MAX_AXES],
+    /// The local axes (`local` of them) in path coordinates.
+    frame: [[f64; MAX_AXES]; 2],
+    /// 0: the motion's axes are the path's; 1 or 2: along `frame`.
+    local: usize,
+    dim: usize,
+    corner: Corner,
+    deviation: f64,
+    deviation_bound: f64,
+}
+
+impl TubePiece {
+    /// A line or a corner.
+    pub fn kind(&self) -> TubePieceKind {
+        self.kind
+    }
+
+    /// The motion, in the piece's own coordinates (one axis along a line; a
+    /// corner's plane under norm limits; the path's axes under per-axis
+    /// limits); `None` for a corner that stops at its way point.
+    pub fn motion(&self) -> Option<&Motion> {
+        self.motion.as_ref()
+    }
+
+    /// When the piece starts, from the path's start.
+    pub fn start(&self) -> f64 {
+        self.start
+    }
+
+    /// How long the piece takes (0 for a stopped corner).
+    pub fn duration(&self) -> f64 {
+        self.motion.as_ref().map_or(0.0, Motion::duration)
+    }
+
+    /// A corner's largest distance from its two segments at its samples
+    /// (design §13); 0 for a line.
+    pub fn deviation(&self) -> f64 {
+        self.deviation
+    }
+
+    /// A corner's proven bound on that distance between samples (at most
+    /// the tolerance); 0 for a line.
+    pub fn deviation_bound(&self) -> f64 {
+        self.deviation_bound
+    }
+
+    /// A corner's reach: how far before and after its way point it leaves
+    /// and rejoins the polyline (0 when it stops there); 0 for a line.
+    pub fn reach(&self) -> f64 {
+        self.corner.reach
+    }
+
+    /// A corner's entry and exit speeds along its two segments.
+    pub fn speeds(&self) -> (f64, f64) {
+        (self.corner.s_in, self.corner.s_out)
+    }
+}
+
+impl Link for TubePiece {
+    fn start(&self) -> f64 {
+        self.start
+    }
+
+    fn eval(&self, t: f64, p: &mut [f64], v: &mut [f64], a: &mut [f64], j: &mut [f64]) {
+        let Some(m) = self.motion.as_ref() else {
+            return;
+        };
+        if self.local == 0 {
+            m.at(t, p, v, a, j);
+            return;
+        }
+        let (mut q, mut qv, mut qa, mut qj) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+        let l = self.local.min(2);
+        m.at(
+            t,
+            q.get_mut(..l).unwrap_or(&mut []),
+            qv.get_mut(..l).unwrap_or(&mut []),
+            qa.get_mut(..l).unwrap_or(&mut []),
+            qj.get_mut(..l).unwrap_or(&mut []),
+        );
+        for (k, (((pk, vk), ak), jk)) in p
+            .iter_mut()
+            .zip(v.iter_mut())
+            .zip(a.iter_mut())
+            .zip(j.iter_mut())
+            .enumerate()
+            .take(self.dim)
+        {
+            let (mut x, mut xv, mut xa, mut xj) = (self.origin[k % MAX_AXES], 0.0, 0.0, 0.0);
+            for (m, f) in self.frame.iter().enumerate().take(l) {
+                let fk = f.get(k).copied().unwrap_or(0.0);
+                x += q[m] * fk;
+                xv += qv[m] * fk;
+                xa += qa[m] * fk;
+                xj += qj[m] * fk;
+            }
+            (*pk, *vk, *ak, *jk) = (x, xv, xa, xj);
+        }
+    }
+}
+
+/// A planned tube path: a view of the caller's storage.
+///
+/// ```
+/// use jerkplan::path::PathLimits;
+/// use jerkplan::tube::{plan_tube, TubePiece};
+/// use jerkplan::{Limits, Shape};
+/// let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+/// let pts = [0.0, 0.0, 1.0, 0.0, 1.0, 1.0];
+/// let mut storage = [TubePiece::default(); 3];
+/// let path = plan_tube(&pts, 2, &lim, Shape::ConstantJerk, 0.05, &mut storage).unwrap();
+/// assert!(path.duration() < path.stop_duration());
+/// let mut p = [0.0; 2];
+/// path.at(path.duration(), &mut p, &mut [0.0; 2], &mut [0.0; 2], &mut [0.0; 2]);
+/// assert_eq!(p, [1.0, 1.0]);
+/// ```
+#[derive(Clone, Copy, Debug)]
+pub struct Tube<'a> {
+    points: &'a [f64],
+    dim: usize,
+    pieces: &'a [TubePiece],
+    duration: f64,
+    stop_duration: f64,
+}
+
+/// Plans a path of `dim` axes (1 to [`MAX_AXES`]) along the polyline
+/// `points` (flat, `dim` numbers per way point, at least two) that never
+/// leaves the tube of radius `tolerance` around it, at rest at the first
+/// and last way point, under `limits` (norm or per axis), as fast as the
+/// search of design §13 finds. `storage` needs `2·n − 3` pieces for `n` way
+/// points (a line per segment, a corner per interior way point).
+///
+/// Never slower than stopping at every way point: that plan is the
+/// baseline and every later change is kept only if it shortens the path.
+/// Bounded work: per corner at most `8·20·3` start tries and
+/// `6·6·10` search tries, each three motions ([`TUBE_START_SPEEDS`],
+/// [`TUBE_START_REACHES`], [`TUBE_START_ANGLES`], [`TUBE_SEARCH_STEPS`],
+/// [`TUBE_CYCLES`]).
+///
+/// Errors: the way point checks of [`crate::path::plan_path`], a repeated
+/// way point ([`Error::RepeatedWaypoint`]), a `tolerance` not finite or not
+/// positive (naming `tolerance`), storage too short, per-axis limits of the
+/// wrong length, or a stop-at-every-way-point line the planner refuses.
+///
+/// ```
+/// use jerkplan::path::{AxisLimits, PathLimits};
+/// use jerkplan::tube::{plan_tube, TubePiece};
+/// use jerkplan::Shape;
+/// let (v, a, j) = ([1.0, 2.0], [2.0, 4.0], [10.0, 10.0]);
+/// let lim = PathLimits::PerAxis(AxisLimits::new(&v, &a, &j).unwrap());
+/// let pts = [0.0, 0.0, 1.0, 1.0, 2.0, 0.5, 3.0, 0.0];
+/// let mut storage = [TubePiece::default(); 5];
+/// let path = plan_tube(&pts, 2, &lim, Shape::Sine, 0.02, &mut storage).unwrap();
+/// assert!(path.corners().all(|c| c.deviation_bound() <= 0.02));
+/// ```
+pub fn plan_tube<'a>(
+    points: &'a [f64],
+    dim: usize,
+    limits: &PathLimits<'_>,
+    shape: Shape,
+    tolerance: f64,
+    storage: &'a mut [TubePiece],
+) -> Result<Tube<'a>, Error> {
+    let n = check(points, dim, limits, tolerance, storage.len())?;
+    let plan = Planner {
+        points,
+        dim,
+        limits,
+        shape,
+        tolerance,
+        n,
+    };
+    let count = 2 * n - 3;
+    let pieces = storage.get_mut(..count).unwrap_or(&mut []);
+    // The baseline: rest at every way point.
+    for (k, piece) in pieces.iter_mut().enumerate() {
+        *piece = if k % 2 == 0 {
+            plan.line(k / 2, Corner::STOP, Corner::STOP)?
+        } else {
+            plan.stop_corner(k.div_ceil(2))
+        };
+    }
+    let stop_duration: f64 = pieces.iter().map(TubePiece::duration).sum();
+    for i in 1..n - 1 {
+        start_grid(&plan, pieces, i);
+    }
+    for _ in 0..TUBE_CYCLES {
+        let before: f64 = pieces.iter().map(TubePiece::duration).sum();
+        for step in TUBE_SEARCH_STEPS {
+            for i in 1..n - 1 {
+                search(&plan, pieces, i, step);
+            }
+        }
+        let after: f64 = pieces.iter().map(TubePiece::duration).sum();
+        if !(after < before) {
+            break;
+        }
+    }
+    let mut t = 0.0;
+    for piece in pieces.iter_mut() {
+        piece.start = t;
+        t += piece.duration();
+    }
+    Ok(Tube {
+        points,
+        dim,
+        pieces: storage.get(..count).unwrap_or(&[]),
+        duration: t,
+        stop_duration,
+    })
+}
+
+/// The way point count, after the checks of [`plan_tube`].
+fn check(
+    points: &[f64],
+    dim: usize,
+    limits: &PathLimits<'_>,
+    tolerance: f64,
+    capacity: usize,
+) -> Result<usize, Error> {
+    if dim > MAX_AXES {
+        return Err(Error::WrongLength {
+            field: Field::Dimension,
+            expected: MAX_AXES,
+            actual: dim,
+        });
+    }
+    let n = crate::path::check_points(points, dim)?;
+    if !tolerance.is_finite() {
+        return Err(Error::NotFinite {
+            field: Field::Tolerance,
+            value: tolerance,
+        });
+    }
+    if !(tolerance > 0.0) {
+        return Err(Error::NotPositive {
+            field: Field::Tolerance,
+            value: tolerance,
+        });
+    }
+    if let PathLimits::PerAxis(a) = limits {
+        if a.len() != dim {
+            return Err(Error::WrongLength {
+                field: Field::Limits,
+                expected: dim,
+                actual: a.len(),
+            });
+        }
+    }
+    for i in 1..n {
+        let (p, q) = (
+            points.get((i - 1) * dim..i * dim).unwrap_or(&[]),
+            points.get(i * dim..(i + 1) * dim).unwrap_or(&[]),
+        );
+        if p == q {
+            return Err(Error::RepeatedWaypoint { index: i });
+        }
+    }
+    if capacity < 2 * n - 3 {
+        return Err(Error::WrongLength {
+            field: Field::Storage,
+            expected: 2 * n - 3,
+            actual: capacity,
+        });
+    }
+    Ok(n)
+}
+
+/// What every piece is planned from.
+struct Planner<'p, 'l> {
+    points: &'p [f64],
+    dim: usize,
+    limits: &'p PathLimits<'l>,
+    shape: Shape,
+    tolerance: f64,
+    n: usize,
+}
+
+/// Every piece's options: the shape, time-synchronised, no duration.
+fn options(shape: Shape) -> MotionOptions {
+    MotionOptions {
+        shape,
+        sync: Sync::Time,
+        duration: None,
+    }
+}
+
+fn dot(a: &[f64; MAX_AXES], b: &[f64; MAX_AXES]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+impl Planner<'_, '_> {
+    fn point(&self, i: usize) -> [f64; MAX_AXES] {
+        let mut p = [0.0; MAX_AXES];
+        for (x, y) in p.iter_mut().zip(
+            self.points
+                .get(i * self.dim..(i + 1) * self.dim)
+                .unwrap_or(&[]),
+        ) {
+            *x = *y;
+        }
+        p
+    }
+
+    /// Segment `i`'s unit direction and length.
+    fn segment(&self, i: usize) -> ([f64; MAX_AXES], f64) {
+        let (p, q) = (self.point(i), self.point(i + 1));
+        let mut u = [0.0; MAX_AXES];
+        for ((x, a), b) in u.iter_mut().zip(&p).zip(&q) {
+            *x = b - a;
+        }
+        let len = sqrt(dot(&u, &u));
+        for x in &mut u {
+            *x /= len;
+        }
+        (u, len)
+    }
+
+    /// The limits along unit direction `u` (design §5).
+    fn along(&self, u: &[f64; MAX_AXES]) -> Result<Limits, Error> {
+        match self.limits {
+            PathLimits::Norm(l) => Ok(*l),
+            PathLimits::PerAxis(a) => {
+                let mut m = [f64::INFINITY; 3];
+                for (k, &uk) in u.iter().enumerate().take(self.dim) {
+                    if uk == 0.0 {
+                        continue;
+                    }
+                    let get = |s: &[f64]| s.get(k).copied().unwrap_or(f64::NAN);
+                    for (mi, x) in m.iter_mut().zip([
+                        get(a.max_velocity()),
+                        get(a.max_acceleration()),
+                        get(a.max_jerk()),
+                    ]) {
+                        *mi = mi.min(x / fabs(uk));
+                    }
+                }
+                Limits::positive(m[0], m[1], m[2])
+            }
+        }
+    }
+
+    /// The largest speed along segment `i` (the shape's usable velocity of
+    /// its limits; per axis also each axis's own).
+    fn line_cap(&self, i: usize) -> f64 {
+        let (u, _) = self.segment(i);
+        let mut cap = self
+            .along(&u)
+            .map_or(0.0, |l| self.shape.usable_max_velocity(&l));
+        if let PathLimits::PerAxis(a) = self.limits {
+            for (k, &uk) in u.iter().enumerate().take(self.dim) {
+                let get = |s: &[f64]| s.get(k).copied().unwrap_or(f64::NAN);
+                if let (true, Ok(l)) = (
+                    uk != 0.0,
+                    Limits::positive(
+                        get(a.max_velocity()),
+                        get(a.max_acceleration()),
+                        get(a.max_jerk()),
+                    ),
+                ) {
+                    cap = cap.min(self.shape.usable_max_velocity(&l) / fabs(uk));
+                }
+            }
+        }
+        cap
+    }
+
+    /// A bound on the norm of the acceleration anywhere on the path.
+    fn acceleration_bound(&self) -> f64 {
+        match self.limits {
+            PathLimits::Norm(l) => l.max_acceleration(),
+            PathLimits::PerAxis(a) => sqrt(a.max_acceleration().iter().map(|x| x * x).sum()),
+        }
+    }
+
+    /// Line `i` (segment `i`) from corner `i`'s exit to corner `i + 1`'s
+    /// entry (the path's ends are stopped corners): a 1-D profile along the
+    /// segment that stays on it (checked at [`TUBE_LINE_SAMPLES`]).
+    fn line(&self, i: usize, from: Corner, to: Corner) -> Result<TubePiece, Error> {
+        let (u, len) = self.segment(i);
+        let (s0, s1) = (from.reach, len - to.reach);
+        let mut piece = TubePiece {
+            kind: TubePieceKind::Line,
+            origin: self.point(i),
+            local: 1,
+            dim: self.dim,
+            ..TubePiece::default()
+        };
+        piece.frame[0] = u;
+        if !(s1 >= s0) {
+            return Err(Error::OutOfRange);
+        }
+        if s1 == s0 && from.s_out == to.s_in {
+            // Nothing to do: the corners meet at the same speed.
+            return Ok(piece);
+        }
+        let limits = MotionLimits::Same(self.along(&u)?);
+        let target = Target::Position {
+            p2: &[s1],
+            v2: &[to.s_in],
+        };
+        let m = plan_motion(
+            &[s0],
+            &[from.s_out],
+            &[],
+            &target,
+            &limits,
+            options(self.shape),
+        )?;
+        // The profile may overshoot and come back; it must stay on the
+        // segment (it leaves the polyline otherwise).
+        let slack = DISTANCE_RELATIVE * len;
+        let t = m.duration();
+        for k in 0..=TUBE_LINE_SAMPLES {
+            let x = m
+                .axis_at(0, t * k as f64 / TUBE_LINE_SAMPLES as f64)
+                .map_or(f64::NAN, |s| s.p);
+            if !(x >= -slack && x <= len + slack) {
+                return Err(Error::OutOfRange);
+            }
+        }
+        piece.motion = Some(m);
+        Ok(piece)
+    }
+
+    fn stop_corner(&self, i: usize) -> TubePiece {
+        TubePiece {
+            kind: TubePieceKind::Corner,
+            origin: self.point(i),
+            dim: self.dim,
+            corner: Corner::STOP,
+            ..TubePiece::default()
+        }
+    }
+
+    /// Corner `i`'s frame under norm limits: the bisector and lateral unit
+    /// vectors, `cos` and `sin` of half the turn; `None` for a reversal.
+    fn corner_frame(&self, i: usize) -> Option<([f64; MAX_AXES], [f64; MAX_AXES], f64, f64)> {
+        let (u1, _) = self.segment(i - 1);
+        let (u2, _) = self.segment(i);
+        let (mut b, mut l) = ([0.0; MAX_AXES], [0.0; MAX_AXES]);
+        for k in 0..MAX_AXES {
+            b[k] = u1[k] + u2[k];
+            l[k] = u2[k] - u1[k];
+        }
+        let (nb, nl) = (sqrt(dot(&b, &b)), sqrt(dot(&l, &l)));
+        if !(nb / 2.0 > COLLINEAR_TOLERANCE) {
+            return None;
+        }
+        for k in 0..MAX_AXES {
+            b[k] /= nb;
+            l[k] = if nl > 0.0 { l[k] / nl } else { 0.0 };
+        }
+        Some((b, l, nb / 2.0, nl / 2.0))
+    }
+
+    /// The per-axis limits of corner `i`'s plane under norm limits `lim` at
+    /// box angle `angle`.
+    fn corner_boxes(lim: &Limits, psi: f64, angle: f64) -> ([f64; 2], [f64; 2], [f64; 2]) {
+        let (cv, sv) = (cos(psi), sin(psi));
+        let (ca, sa) = (cos(angle), sin(angle));
+        (
+            [lim.max_velocity() * cv, lim.max_velocity() * sv],
+            [lim.max_acceleration() * ca, lim.max_acceleration() * sa],
+            [lim.max_jerk() * ca, lim.max_jerk() * sa],
+        )
+    }
+
+    /// The half-turn angle `ψ` of the velocity box, kept off 0 and `π/2`.
+    fn half_turn(cos_half: f64, sin_half: f64) -> f64 {
+        // Constant bounds in order: `clamp` cannot panic.
+        atan2(sin_half, cos_half).clamp(TUBE_MIN_HALF_TURN, FRAC_PI_2 - TUBE_MIN_HALF_TURN)
+    }
+
+    /// The largest entry and exit speeds of corner `i` at box angle `angle`.
+    fn corner_caps(&self, i: usize, angle: f64) -> (f64, f64) {
+        let (cap_in, cap_out) = (self.line_cap(i - 1), self.line_cap(i));
+        let PathLimits::Norm(lim) = self.limits else {
+            return (cap_in, cap_out);
+        };
+        let Some((_, _, ch, sh)) = self.corner_frame(i) else {
+            return (0.0, 0.0);
+        };
+        let (v, a, j) = Self::corner_boxes(lim, Self::half_turn(ch, sh), angle);
+        let mut box_cap = f64::INFINITY;
+        for (k, share) in [ch, sh].into_iter().enumerate() {
+            if let (true, Ok(l)) = (share > 0.0, Limits::positive(v[k], a[k], j[k])) {
+                box_cap = box_cap.min(self.shape.usable_max_velocity(&l) / share);
+            }
+        }
+        (cap_in.min(box_cap), cap_out.min(box_cap))
+    }
+
+    /// Corner `i` with choice `c` (its deviation not yet measured).
+    fn corner(&self, i: usize, c: Corner) -> Result<TubePiece, Error> {
+        if c.is_stop() {
+            return Ok(self.stop_corner(i));
+        }
+        let (u1, l1) = self.segment(i - 1);
+        let (u2, l2) = self.segment(i);
+        if !(c.reach > 0.0 && c.reach <= l1 / 2.0 && c.reach <= l2 / 2.0) {
+            return Err(Error::OutOfRange);
+        }
+        let (cap_in, cap_out) = self.corner_caps(i, c.angle);
+        if !(c.s_in >= 0.0 && c.s_in <= cap_in && c.s_out >= 0.0 && c.s_out <= cap_out) {
+            return Err(Error::OutOfRange);
+        }
+        let p = self.point(i);
+        let mut piece = TubePiece {
+            kind: TubePieceKind::Corner,
+            origin: p,
+            dim: self.dim,
+            corner: c,
+            ..TubePiece::default()
+        };
+        let opts = options(self.shape);
+        let m = match self.limits {
+            PathLimits::PerAxis(a) => {
+                let d = self.dim;
+                let (mut p1, mut v1, mut p2, mut v2) = (p, [0.0; MAX_AXES], p, [0.0; MAX_AXES]);
+                for k in 0..d {
+                    p1[k] -= c.reach * u1[k];
+                    p2[k] += c.reach * u2[k];
+                    v1[k] = c.s_in * u1[k];
+                    v2[k] = c.s_out * u2[k];
+                }
+                let target = Target::Position {
+                    p2: p2.get(..d).unwrap_or(&[]),
+                    v2: v2.get(..d).unwrap_or(&[]),
+                };
+                plan_motion(
+                    p1.get(..d).unwrap_or(&[]),
+                    v1.get(..d).unwrap_or(&[]),
+                    &[],
+                    &target,
+                    &MotionLimits::PerAxis(*a),
+                    opts,
+                )?
+            }
+            PathLimits::Norm(lim) => {
+                let (b, l, ch, sh) = self.corner_frame(i).ok_or(Error::OutOfRange)?;
+                let (vb, ab, jb) = Self::corner_boxes(lim, Self::half_turn(ch, sh), c.angle);
+                let boxes = AxisLimits::new(&vb, &ab, &jb)?;
+                let (ub1, ul1, ub2, ul2) = (dot(&u1, &b), dot(&u1, &l), dot(&u2, &b), dot(&u2, &l));
+                let target = Target::Position {
+                    p2: &[c.reach * ub2, c.reach * ul2],
+                    v2: &[c.s_out * ub2, c.s_out * ul2],
+                };
+                piece.frame = [b, l];
+                piece.local = 2;
+                plan_motion(
+                    &[-c.reach * ub1, -c.reach * ul1],
+                    &[c.s_in * ub1, c.s_in * ul1],
+                    &[],
+                    &target,
+                    &MotionLimits::PerAxis(boxes),
+                    opts,
+                )?
+            }
+        };
+        piece.motion = Some(m);
+        Ok(piece)
+    }
+
+    /// Distances from `x` to segments `i − 1` and `i`.
+    fn distances(&self, i: usize, x: &[f64; MAX_AXES]) -> (f64, f64) {
+        let seg = |s: usize| {
+            let (a, b) = (self.point(s), self.point(s + 1));
+            let (mut ab, mut ax) = ([0.0; MAX_AXES], [0.0; MAX_AXES]);
+            for k in 0..MAX_AXES {
+                ab[k] = b[k] - a[k];
+                ax[k] = x[k] - a[k];
+            }
+            let den = dot(&ab, &ab);
+            let t = if den > 0.0 {
+                (dot(&ax, &ab) / den).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            let mut r = 0.0;
+            for k in 0..MAX_AXES {
+                let e = ax[k] - t * ab[k];
+                r += e * e;
+            }
+            sqrt(r)
+        };
+        (seg(i - 1), seg(i))
+    }
+
+    /// Measures corner `piece`'s deviation (design §13): the largest
+    /// distance at its samples and the bound between them.
+    fn measure(&self, i: usize, piece: &mut TubePiece) {
+        let t_end = piece.duration();
+        let big_a = self.acceleration_bound();
+        let h_target = sqrt(8.0 * TUBE_INTERPOLATION_RELATIVE * self.tolerance / big_a);
+        let m = if t_end > 0.0 && h_target > 0.0 {
+            let want = ceil(t_end / h_target);
+            if want > TUBE_MAX_SAMPLES as f64 {
+                TUBE_MAX_SAMPLES
+            } else if want < TUBE_MIN_SAMPLES as f64 {
+                TUBE_MIN_SAMPLES
+            } else {
+                want as usize
+            }
+        } else {
+            1
+        };
+        let h = t_end / m as f64;
+        let (mut x, mut scratch) = ([0.0; MAX_AXES], [[0.0; MAX_AXES]; 3]);
+        let mut prev: Option<(f64, f64)> = None;
+        let (mut worst, mut bound) = (0.0f64, 0.0f64);
+        for k in 0..=m {
+            let [v, a, j] = &mut scratch;
+            piece.eval(h * k as f64, &mut x, v, a, j);
+            let (d1, d2) = self.distances(i, &x);
+            worst = worst.max(d1.min(d2));
+            if let Some((e1, e2)) = prev {
+                // The smaller of the two interpolations: it peaks at the
+                // ends or where they cross.
+                let (g0, g1) = (e1 - e2, d1 - d2);
+                let mut top = e1.min(e2).max(d1.min(d2));
+                if g0 * g1 < 0.0 {
+                    let lam = g0 / (g0 - g1);
+                    top = top.max(e1 + lam * (d1 - e1));
+                }
+                bound = bound.max(top);
+            } else {
+                bound = d1.min(d2);
+            }
+            prev = Some((d1, d2));
+        }
+        piece.deviation = worst;
+        piece.deviation_bound = bound + big_a * h * h / 8.0;
+    }
+}
+
+/// Corner `i` at choice `c` with its two lines, if that shortens the path
+/// and stays in the tube; whether it was kept.
+fn try_corner(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize, c: Corner) -> bool {
+    let corner_at = |pieces: &[TubePiece], j: usize| {
+        if j == 0 || j + 1 >= plan.n {
+            Corner::STOP
+        } else {
+            pieces.get(2 * j - 1).map_or(Corner::STOP, |p| p.corner)
+        }
+    };
+    let (prev, next) = (corner_at(pieces, i - 1), corner_at(pieces, i + 1));
+    let now: f64 = pieces
+        .get(2 * i - 2..=2 * i)
+        .map_or(0.0, |s| s.iter().map(TubePiece::duration).sum());
+    let Ok(mut corner) = plan.corner(i, c) else {
+        return false;
+    };
+    let (Ok(before), Ok(after)) = (plan.line(i - 1, prev, c), plan.line(i, c, next)) else {
+        return false;
+    };
+    if !(before.duration() + corner.duration() + after.duration() < now) {
+        return false;
+    }
+    plan.measure(i, &mut corner);
+    if !(corner.deviation_bound <= plan.tolerance) {
+        return false;
+    }
+    for (k, p) in [(2 * i - 2, before), (2 * i - 1, corner), (2 * i, after)] {
+        if let Some(slot) = pieces.get_mut(k) {
+            *slot = p;
+        }
+    }
+    true
+}
+
+/// The start grid of corner `i` (design §13): every speed of
+/// [`TUBE_START_SPEEDS`] in and out, every reach, every angle.
+fn start_grid(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize) {
+    let (_, l1) = plan.segment(i - 1);
+    let (_, l2) = plan.segment(i);
+    let e_max = l1.min(l2) / 2.0;
+    let angles: &[f64] = match plan.limits {
+        PathLimits::Norm(_) => &TUBE_START_ANGLES,
+        PathLimits::PerAxis(_) => &TUBE_START_ANGLES[..1],
+    };
+    for &angle in angles {
+        let (cap_in, cap_out) = plan.corner_caps(i, angle);
+        let cap = cap_in.min(cap_out);
+        for f in TUBE_START_SPEEDS {
+            let mut reach = e_max;
+            for _ in 0..TUBE_START_REACHES {
+                let c = Corner {
+                    reach,
+                    s_in: f * cap,
+                    s_out: f * cap,
+                    angle,
+                };
+                try_corner(plan, pieces, i, c);
+                reach *= TUBE_START_REACH_RATIO;
+            }
+        }
+    }
+}
+
+/// One round of the local search on corner `i` (design §13).
+fn search(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize, step: f64) {
+    let Some(cur) = pieces.get(2 * i - 1).map(|p| p.corner) else {
+        return;
+    };
+    if cur.is_stop() {
+        return;
+    }
+    let (_, l1) = plan.segment(i - 1);
+    let (_, l2) = plan.segment(i);
+    let e_max = l1.min(l2) / 2.0;
+    for f in [1.0 + step, 1.0 - step] {
+        let Some(cur) = pieces.get(2 * i - 1).map(|p| p.corner) else {
+            return;
+        };
+        let (cap_in, cap_out) = plan.corner_caps(i, cur.angle);
+        let tries = [
+            Corner {
+                reach: (cur.reach * f).min(e_max),
+                ..cur
+            },
+            Corner {
+                s_in: (cur.s_in * f).min(cap_in),
+                ..cur
+            },
+            Corner {
+                s_out: (cur.s_out * f).min(cap_out),
+                ..cur
+            },
+            Corner {
+                s_in: (cur.s_in * f).min(cap_in),
+                s_out: (cur.s_out * f).min(cap_out),
+                ..cur
+            },
+            Corner {
+                reach: (cur.reach * f).min(e_max),
+                s_in: (cur.s_in * f).min(cap_in),
+                s_out: (cur.s_out * f).min(cap_out),
+                ..cur
+            },
+        ];
+        for c in tries {
+            if c != cur {
+                try_corner(plan, pieces, i, c);
+            }
+        }
+        if let PathLimits::Norm(_) = plan.limits {
+            let Some(cur) = pieces.get(2 * i - 1).map(|p| p.corner) else {
+                return;
+            };
+            let angle = (cur.angle * f).clamp(TUBE_MIN_HALF_TURN, FRAC_PI_2 - TUBE_MIN_HALF_TURN);
+            // A new angle may lower the caps: keep the speeds under them.
+            let (cap_in, cap_out) = plan.corner_caps(i, angle);
+            let c = Corner {
+                angle,
+                s_in: cur.s_in.min(cap_in),
+                s_out: cur.s_out.min(cap_out),
+                ..cur
+            };
+            if c != cur {
+                try_corner(plan, pieces, i, c);
+            }
+        }
+    }
+}
+
+impl<'a> Tube<'a> {
+    /// The view of a path [`plan_tube`] planned into `pieces` from `points`
+    /// and `dim` (a binding that owns the storage keeps those and looks at
+    /// them again). Checks the lengths only.
+    ///
+    /// ```
+    /// use jerkplan::path::PathLimits;
+    /// use jerkplan::tube::{plan_tube, Tube, TubePiece};
+    /// use jerkplan::{Limits, Shape};
+    /// let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+    /// let pts = [0.0, 0.0, 1.0, 0.0, 1.0, 1.0];
+    /// let mut storage = [TubePiece::default(); 3];
+    /// let t = plan_tube(&pts, 2, &lim, Shape::Sine, 0.1, &mut storage).unwrap().duration();
+    /// assert_eq!(Tube::from_planned(&pts, 2, &storage).unwrap().duration(), t);
+    /// ```
+    pub fn from_planned(
+        points: &'a [f64],
+        dim: usize,
+        pieces: &'a [TubePiece],
+    ) -> Result<Tube<'a>, Error> {
+        let n = crate::path::check_points(points, dim)?;
+        let count = 2 * n - 3;
+        let Some(pieces) = pieces.get(..count) else {
+            return Err(Error::WrongLength {
+                field: Field::Storage,
+                expected: count,
+                actual: pieces.len(),
+            });
+        };
+        let duration = pieces.last().map_or(0.0, |p| p.start + p.duration());
+        Ok(Tube {
+            points,
+            dim,
+            pieces,
+            duration,
+            stop_duration: 0.0,
+        })
+    }
+}
+
+impl Tube<'_> {
+    /// Total duration in seconds.
+    pub fn duration(&self) -> f64 {
+        self.duration
+    }
+
+    /// The duration stopping at every way point takes (never exceeded; 0 on
+    /// a view made by [`Tube::from_planned`], which does not re-plan it).
+    pub fn stop_duration(&self) -> f64 {
+        self.stop_duration
+    }
+
+    /// Number of axes.
+    pub fn dim(&self) -> usize {
+        self.dim
+    }
+
+    /// Number of way points.
+    pub fn len(&self) -> usize {
+        self.pieces.len().div_ceil(2) + 1
+    }
+
+    /// Always false: a tube path has at least two way points.
+    pub fn is_empty(&self) -> bool {
+        false
+    }
+
+    /// The pieces in order: line, corner, line, …, line.
+    pub fn pieces(&self) -> &[TubePiece] {
+        self.pieces
+    }
+
+    /// The corners in order, one per interior way point.
+    pub fn corners(&self) -> impl Iterator<Item = &TubePiece> + '_ {
+        self.pieces.iter().skip(1).step_by(2)
+    }
+
+    /// Every axis's state at `t` into the caller's arrays (each as long as
+    /// it is, up to the axis count); outside `[0, duration]` the time is
+    /// clamped; at the end exactly the last way point, at rest.
+    pub fn at(&self, t: f64, p: &mut [f64], v: &mut [f64], a: &mut [f64], j: &mut [f64]) {
+        let last = self.points.len() / self.dim.max(1) - 1;
+        let end = self
+            .points
+            .get(last * self.dim..(last + 1) * self.dim)
+            .unwrap_or(&[]);
+        chain::at(self.pieces, self.duration, end, self.dim, t, p, v, a, j);
+    }
+
+    /// Samples every `period` (finite, > 0): `t = k·period` below
+    /// `T − ε·period`, then `T` (the rule of [`crate::sampling`]).
+    ///
+    /// ```
+    /// use jerkplan::path::PathLimits;
+    /// use jerkplan::tube::{plan_tube, TubePiece};
+    /// use jerkplan::{Limits, Shape};
+    /// let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+    /// let pts = [0.0, 0.0, 1.0, 0.0, 1.0, 1.0];
+    /// let mut storage = [TubePiece::default(); 3];
+    /// let path = plan_tube(&pts, 2, &lim, Shape::Smooth, 0.1, &mut storage).unwrap();
+    /// let (mut p, mut v, mut a, mut j) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+    /// let mut count = 0;
+    /// for s in path.samples(0.01).unwrap() {
+    ///     s.state(&mut p, &mut v, &mut a, &mut j);
+    ///     count += 1;
+    /// }
+    /// assert_eq!(count, path.sample_count(0.01).unwrap());
+    /// assert_eq!((p, v), ([1.0, 1.0], [0.0, 0.0]));
+    /// ```
+    pub fn samples(&self, period: f64) -> Result<TubeSamples<'_>, Error> {
+        Ok(TubeSamples {
+            path: *self,
+            times: SampleTimes::new(self.duration, period)?,
+        })
+    }
+
+    /// How many samples [`Tube::samples`] yields for `period`.
+    pub fn sample_count(&self, period: f64) -> Result<u64, Error> {
+        sample_count(self.duration, period)
+    }
+}
+
+/// One sample of a tube path: its time, to evaluate into the caller's
+/// arrays.
+#[derive(Clone, Copy, Debug)]
+pub struct TubeSample<'a> {
+    /// Time from the path's start.
+    pub t: f64,
+    path: Tube<'a>,
+}
+
+impl TubeSample<'_> {
+    /// Every axis's state at `t` ([`Tube::at`]).
+    pub fn state(&self, p: &mut [f64], v: &mut [f64], a: &mut [f64], j: &mut [f64]) {
+        self.path.at(self.t, p, v, a, j);
+    }
+}
+
+/// Iterator over a tube path's samples at a fixed period.
+#[derive(Clone, Debug)]
+pub struct TubeSamples<'a> {
+    path: Tube<'a>,
+    times: SampleTimes,
+}
+
+impl<'a> Iterator for TubeSamples<'a> {
+    type Item = TubeSample<'a>;
+
+    fn next(&mut self) -> Option<TubeSample<'a>> {
+        Some(TubeSample {
+            t: self.times.next()?,
+            path: self.path,
+        })
+    }
+
+    fn size_hint(&self) -> (usize, Option<usize>) {
+        self.times.size_hint()
+    }
+}
