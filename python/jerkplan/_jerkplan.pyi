@@ -293,6 +293,43 @@ class ThroughPath:
     def sample_count(self, period: float) -> int: ...
     def __len__(self) -> int: ...
 
+@final
+class TubePath:
+    """A path inside the tube of radius ``tolerance`` around the polyline
+    (design §13), from ``plan_path(points, limits, tolerance=δ)``: lines
+    along the segments, a time-synchronised corner motion at each interior
+    way point, at rest at both ends."""
+
+    @property
+    def duration(self) -> float: ...
+    @property
+    def stop_duration(self) -> float:
+        """The duration stopping at every way point takes (never exceeded)."""
+    @property
+    def tolerance(self) -> float: ...
+    @property
+    def dim(self) -> int: ...
+    @property
+    def shape(self) -> ShapeName: ...
+    @property
+    def corner_deviations(self) -> FloatArray:
+        """Each corner's largest distance from the polyline at its samples, shape ``(n - 2,)``."""
+    @property
+    def corner_deviation_bounds(self) -> FloatArray:
+        """Each corner's proven bound on it between samples (at most ``tolerance``)."""
+    @property
+    def corner_reaches(self) -> FloatArray:
+        """How far before and after each interior way point its corner leaves the polyline."""
+    @property
+    def corner_speeds(self) -> FloatArray:
+        """Each corner's entry and exit speed, shape ``(n - 2, 2)``."""
+    def at(self, t: float) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+        """``(p, v, a, j)``, each shape ``(dim,)``; clamped outside ``[0, duration]``."""
+    def sample(self, period: float) -> Samples:
+        """``t`` shape ``(n,)``; ``p, v, a, j`` shape ``(n, dim)``."""
+    def sample_count(self, period: float) -> int: ...
+    def __len__(self) -> int: ...
+
 @overload
 def plan_path(
     points: ArrayLike,
@@ -304,6 +341,7 @@ def plan_path(
     angular_limits: Limits | None = None,
     *,
     through: Literal[False] = False,
+    tolerance: None = None,
 ) -> Path:
     """Plans a path through ``points`` (shape ``(n, d)``; a 1-D sequence is ``n`` points in 1-D).
 
@@ -326,10 +364,30 @@ def plan_path(
     angular_limits: None = None,
     *,
     through: Literal[True],
+    tolerance: None = None,
 ) -> ThroughPath:
     """Through every way point exactly, free between them (joint space,
     per-axis limits; a ``Limits`` applies to every axis): a
     :class:`ThroughPath`, never slower than stopping at each way point."""
+
+@overload
+def plan_path(
+    points: ArrayLike,
+    limits: Limits | AxisLimits,
+    tightness: None = None,
+    speeds: None = None,
+    shape: ShapeName | str = "sine",
+    orientations: None = None,
+    angular_limits: None = None,
+    *,
+    through: Literal[False] = False,
+    tolerance: float,
+) -> TubePath:
+    """Never more than ``tolerance`` from the polyline (design §13): a
+    :class:`TubePath` (``Limits``: on the norms; ``AxisLimits``: per axis),
+    at rest at both ends, never slower than stopping at each way point.
+    ``tightness``, ``speeds``, ``orientations`` or ``through=True`` with it
+    raise ``ValueError`` naming the argument."""
 
 MAX_STREAM_AXES: int
 MAX_STREAM_CAPACITY: int

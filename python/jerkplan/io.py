@@ -574,7 +574,7 @@ def trajectory_document(trajectory: Trajectory) -> dict[str, Any]:
     angular = getattr(trajectory, "angular_limits", None)
     if angular is not None:
         doc["angular_limits"] = _limits_document(angular)
-    for name in ("waypoints", "effective_tightness", "waypoint_speeds"):
+    for name in ("waypoints", "effective_tightness", "waypoint_speeds", "corner_deviations"):
         value = getattr(trajectory, name, None)
         if value is not None:
             doc[name] = np.asarray(value).tolist()

@@ -18,6 +18,7 @@ mod samples;
 mod segment;
 mod stream;
 mod through;
+mod tube;
 
 use pyo3::prelude::*;
 

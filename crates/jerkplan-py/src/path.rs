@@ -850,11 +850,20 @@ impl PathPiece {
 ///         :class:`Limits` puts every axis under the same ones); no
 ///         ``tightness``, ``speeds`` or ``orientations``; repeated way
 ///         points are passed at rest, not merged.
+///     tolerance: keyword-only; a positive number plans a path that never
+///         leaves the tube of that radius around the polyline (design §13):
+///         lines along the segments and a time-synchronised corner motion
+///         at each interior way point, chosen for time, never slower than
+///         stopping at each. ``limits`` as for paths (a :class:`Limits`:
+///         on the norms). Not with ``through=True``, ``tightness``,
+///         ``speeds`` or ``orientations`` (a ValueError names the one
+///         given).
 ///
 /// Returns:
 ///     A :class:`Path`, planned in Rust with the GIL released (other Python
 ///     threads run meanwhile; the way points are read from Python first);
-///     with ``through=True`` a :class:`ThroughPath`.
+///     with ``through=True`` a :class:`ThroughPath`; with ``tolerance`` a
+///     :class:`TubePath`.
 ///
 /// Raises:
 ///     ValueError: any bad input; the message names the argument and, for
@@ -884,8 +893,8 @@ impl PathPiece {
 /// (0.0, [1], 'all 2 way points are equal: the path sta')
 #[pyfunction]
 #[pyo3(
-    signature = (points, limits, tightness = None, speeds = None, shape = "sine", orientations = None, angular_limits = None, *, through = false),
-    text_signature = "(points, limits, tightness=0.0, speeds=None, shape=\"sine\", orientations=None, angular_limits=None, *, through=False)"
+    signature = (points, limits, tightness = None, speeds = None, shape = "sine", orientations = None, angular_limits = None, *, through = false, tolerance = None),
+    text_signature = "(points, limits, tightness=0.0, speeds=None, shape=\"sine\", orientations=None, angular_limits=None, *, through=False, tolerance=None)"
 )]
 #[allow(clippy::too_many_arguments)]
 pub fn plan_path(
@@ -898,6 +907,7 @@ pub fn plan_path(
     orientations: Option<&Bound<'_, PyAny>>,
     angular_limits: Option<&Bound<'_, PyAny>>,
     through: bool,
+    tolerance: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<Py<PyAny>> {
     let (pts, n, dim) = matrix(
         py,
@@ -913,6 +923,32 @@ pub fn plan_path(
             "points",
             format!("points must have at least one coordinate per way point, got shape ({n}, 0)"),
         ));
+    }
+    if let Some(tol) = tolerance.filter(|t| !t.is_none()) {
+        if through {
+            return Err(errors::value_error(
+                py,
+                "tolerance",
+                "tolerance is not used with through=True (every way point is hit exactly)".into(),
+            ));
+        }
+        let given = [
+            ("tightness", tightness),
+            ("speeds", speeds),
+            ("orientations", orientations),
+            ("angular_limits", angular_limits),
+        ];
+        if let Some((name, _)) = given.iter().find(|(_, x)| x.is_some_and(|x| !x.is_none())) {
+            return Err(errors::value_error(
+                py,
+                name,
+                format!("{name} is not used with tolerance (the tube's radius sets every corner)"),
+            ));
+        }
+        let tol = number(py, tol, "tolerance")?;
+        let shape = parse_shape(py, shape)?;
+        let path = crate::tube::plan(py, pts, dim, limits, shape, tol)?;
+        return Ok(Py::new(py, path)?.into_any());
     }
     if through {
         let given = [
@@ -1305,6 +1341,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<AxisLimits>()?;
     m.add_class::<Path>()?;
     crate::through::register(m)?;
+    crate::tube::register(m)?;
     m.add_class::<PathPiece>()?;
     m.add_function(pyo3::wrap_pyfunction!(plan_path, m)?)?;
     m.add_function(pyo3::wrap_pyfunction!(_restore_path, m)?)?;

@@ -1,0 +1,251 @@
+//! `plan_path(..., tolerance=δ)` and the `TubePath` it returns: the core's
+//! tube planner (design §13) behind a Python object that samples like a
+//! `Path` and reports each corner's deviation.
+
+use crate::errors;
+use crate::limits::Limits;
+use crate::number::number;
+use crate::output::{unsigned_zero, unsigned_zeros};
+use crate::path::{type_name, AxisLimits};
+use crate::samples::{checked_count, Columns, Samples};
+use jerkplan::path::PathLimits;
+use jerkplan::tube::{plan_tube, Tube, TubePiece};
+use numpy::{PyArray1, PyArray2};
+use pyo3::exceptions::{PyRuntimeError, PyTypeError};
+use pyo3::prelude::*;
+
+/// Plans the tube path of `points` (`dim` per way point) under `limits` (a
+/// `Limits`: on the norms; an `AxisLimits`: one per axis) within
+/// `tolerance` of the polyline.
+pub fn plan(
+    py: Python<'_>,
+    points: Vec<f64>,
+    dim: usize,
+    limits: &Bound<'_, PyAny>,
+    shape: jerkplan::Shape,
+    tolerance: f64,
+) -> PyResult<TubePath> {
+    let n = points.len() / dim.max(1);
+    let mut pieces = vec![TubePiece::default(); (2 * n).saturating_sub(3)];
+    let (result, stop) = if let Ok(l) = limits.cast::<Limits>() {
+        let lim = PathLimits::Norm(l.get().inner);
+        let r =
+            plan_tube(&points, dim, &lim, shape, tolerance, &mut pieces).map(|t| t.stop_duration());
+        (r.map(|_| ()), r.unwrap_or(0.0))
+    } else if let Ok(a) = limits.cast::<AxisLimits>() {
+        let a = a.get();
+        let (v, acc, j) = a.values();
+        let r = jerkplan::path::AxisLimits::new(v, acc, j).and_then(|axes| {
+            plan_tube(
+                &points,
+                dim,
+                &PathLimits::PerAxis(axes),
+                shape,
+                tolerance,
+                &mut pieces,
+            )
+            .map(|t| t.stop_duration())
+        });
+        (r.map(|_| ()), r.unwrap_or(0.0))
+    } else {
+        return Err(PyTypeError::new_err(format!(
+            "limits must be a Limits or an AxisLimits, got {}",
+            type_name(limits)
+        )));
+    };
+    result.map_err(errors::core(py))?;
+    Ok(TubePath {
+        points,
+        dim,
+        pieces,
+        shape,
+        tolerance,
+        stop_duration: stop,
+    })
+}
+
+/// A path that never leaves the tube of radius ``tolerance`` around the
+/// polyline (returned by ``plan_path(points, limits, tolerance=δ)``, design
+/// §13): a straight line along every segment and a time-synchronised
+/// corner motion at every interior way point, at rest at both ends. It
+/// samples like a :class:`Path`; ``corner_deviations`` says how far each
+/// corner left the polyline.
+///
+/// >>> import jerkplan as jp
+/// >>> lim = jp.Limits(vmax=1.0, amax=2.0, jmax=10.0)
+/// >>> path = jp.plan_path([[0, 0], [1, 0], [1, 1]], lim, shape="constant-jerk", tolerance=0.05)
+/// >>> bool(path.duration < path.stop_duration)
+/// True
+/// >>> bool(path.corner_deviations[0] <= 0.05)
+/// True
+/// >>> s = path.sample(0.01)
+/// >>> s.p.shape == (len(s), 2), s.p[-1].tolist()
+/// (True, [1.0, 1.0])
+#[pyclass(frozen, module = "jerkplan._jerkplan")]
+pub struct TubePath {
+    points: Vec<f64>,
+    dim: usize,
+    pieces: Vec<TubePiece>,
+    shape: jerkplan::Shape,
+    tolerance: f64,
+    stop_duration: f64,
+}
+
+impl TubePath {
+    /// The core's view of the owned storage.
+    fn view(&self) -> PyResult<Tube<'_>> {
+        Tube::from_planned(&self.points, self.dim, &self.pieces)
+            .map_err(|e| PyRuntimeError::new_err(format!("TubePath lost its plan: {e}")))
+    }
+
+    /// One number per corner.
+    fn per_corner<'py>(
+        &self,
+        py: Python<'py>,
+        f: impl Fn(&TubePiece) -> f64,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let v: Vec<f64> = self.view()?.corners().map(|c| f(c) + 0.0).collect();
+        Ok(PyArray1::from_vec(py, v))
+    }
+}
+
+#[pymethods]
+impl TubePath {
+    /// Total duration in seconds.
+    #[getter]
+    fn duration(&self) -> PyResult<f64> {
+        Ok(self.view()?.duration())
+    }
+
+    /// The duration stopping at every way point takes (never exceeded).
+    #[getter]
+    fn stop_duration(&self) -> f64 {
+        self.stop_duration
+    }
+
+    /// The tube's radius it was planned with.
+    #[getter]
+    fn tolerance(&self) -> f64 {
+        self.tolerance
+    }
+
+    /// Number of axes.
+    #[getter]
+    fn dim(&self) -> usize {
+        self.dim
+    }
+
+    /// The shape it was planned with, by name.
+    #[getter]
+    fn shape(&self) -> &'static str {
+        self.shape.name()
+    }
+
+    /// Each interior way point's corner: its largest distance from the
+    /// polyline at the corner's samples, shape ``(n - 2,)`` (0 where the
+    /// path stops at the way point).
+    #[getter]
+    fn corner_deviations<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        self.per_corner(py, TubePiece::deviation)
+    }
+
+    /// Each corner's proven bound on that distance between its samples
+    /// (never above ``tolerance``), shape ``(n - 2,)``.
+    #[getter]
+    fn corner_deviation_bounds<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        self.per_corner(py, TubePiece::deviation_bound)
+    }
+
+    /// How far before and after each interior way point its corner leaves
+    /// and rejoins the polyline, shape ``(n - 2,)`` (0: it stops there).
+    #[getter]
+    fn corner_reaches<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        self.per_corner(py, TubePiece::reach)
+    }
+
+    /// Each corner's entry and exit speed along its segments, shape
+    /// ``(n - 2, 2)``.
+    #[getter]
+    fn corner_speeds<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let rows: Vec<Vec<f64>> = self
+            .view()?
+            .corners()
+            .map(|c| {
+                let (a, b) = c.speeds();
+                vec![a + 0.0, b + 0.0]
+            })
+            .collect();
+        if rows.is_empty() {
+            return Ok(PyArray2::zeros(py, [0, 2], false));
+        }
+        PyArray2::from_vec2(py, &rows).map_err(|e| PyRuntimeError::new_err(e.to_string()))
+    }
+
+    /// The state ``(p, v, a, j)`` at time ``t``, four numpy arrays of shape
+    /// ``(dim,)``; outside ``[0, duration]`` the time is clamped; at the end
+    /// exactly the last way point, at rest. ``t`` must be finite.
+    fn at<'py>(
+        &self,
+        py: Python<'py>,
+        t: &Bound<'_, PyAny>,
+    ) -> PyResult<[Bound<'py, PyArray1<f64>>; 4]> {
+        let t = number(py, t, "t")?;
+        errors::require_finite(py, "t", t)?;
+        let d = self.dim;
+        let (mut p, mut v, mut a, mut j) = (vec![0.0; d], vec![0.0; d], vec![0.0; d], vec![0.0; d]);
+        self.view()?.at(t, &mut p, &mut v, &mut a, &mut j);
+        Ok([p, v, a, j].map(|mut x| {
+            unsigned_zeros(&mut x);
+            PyArray1::from_vec(py, x)
+        }))
+    }
+
+    /// Samples every ``period`` seconds by the core's one rule (as
+    /// :meth:`Path.sample`): a :class:`Samples` with ``t`` shaped ``(n,)``
+    /// and ``p, v, a, j`` shaped ``(n, dim)``.
+    fn sample(&self, py: Python<'_>, period: &Bound<'_, PyAny>) -> PyResult<Samples> {
+        let period = number(py, period, "period")?;
+        let d = self.dim;
+        let view = self.view()?;
+        let n = checked_count(py, view.duration(), period, d, false)?;
+        let iter = view.samples(period).map_err(errors::core(py))?;
+        let cols = py.detach(move || {
+            let mut c = Columns::new(n, d, false, false);
+            let (mut p, mut v, mut a, mut j) =
+                (vec![0.0; d], vec![0.0; d], vec![0.0; d], vec![0.0; d]);
+            for s in iter {
+                s.state(&mut p, &mut v, &mut a, &mut j);
+                c.push(s.t, &p, &v, &a, &j);
+            }
+            c.unsigned_zeros();
+            c
+        });
+        cols.into_samples(py, period, false)
+    }
+
+    /// How many samples :meth:`sample` gives for ``period``.
+    fn sample_count(&self, py: Python<'_>, period: &Bound<'_, PyAny>) -> PyResult<u64> {
+        let period = number(py, period, "period")?;
+        self.view()?.sample_count(period).map_err(errors::core(py))
+    }
+
+    fn __len__(&self) -> usize {
+        self.points.len() / self.dim.max(1)
+    }
+
+    fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
+        Ok(format!(
+            "TubePath(waypoints={}, dim={}, shape='{}', tolerance={}, duration={})",
+            self.__len__(),
+            self.dim,
+            self.shape(),
+            errors::repr(py, self.tolerance),
+            errors::repr(py, unsigned_zero(self.duration()?))
+        ))
+    }
+}
+
+/// Adds `TubePath` to the module.
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<TubePath>()
+}
