@@ -46,7 +46,15 @@ use libm::{atan2, ceil, cos, fabs, sin, sqrt};
 
 /// The corner speeds of the start grid, as fractions of the largest speed
 /// the corner may enter and leave at (design §13).
-pub const TUBE_START_SPEEDS: [f64; 8] = [1.0, 0.8, 0.6, 0.45, 0.3, 0.2, 0.1, 0.05];
+pub const TUBE_START_SPEEDS: [f64; 12] = [
+    1.0, 0.85, 0.7, 0.6, 0.5, 0.4, 0.3, 0.22, 0.15, 0.1, 0.06, 0.03,
+];
+
+/// How many candidates each corner offers the chain's dynamic programme
+/// (design §13): stopping, and per speed of [`TUBE_START_SPEEDS`] two
+/// reaches (the best corner against covering its reach at that speed, and
+/// against covering it at the line's top speed).
+pub const TUBE_CANDIDATES: usize = 1 + 2 * TUBE_START_SPEEDS.len();
 
 /// The corner reaches of the start grid: `e_max·r^k` for `k` below
 /// [`TUBE_START_REACHES`], `r` this ratio (design §13).
@@ -148,6 +156,11 @@ pub struct TubePiece {
     corner: Corner,
     deviation: f64,
     deviation_bound: f64,
+    /// A corner's candidates for the dynamic programme (`None`: not
+    /// feasible) and, per candidate, the best candidate of the corner
+    /// before it.
+    candidates: [Option<Corner>; TUBE_CANDIDATES],
+    back: [u8; TUBE_CANDIDATES],
 }
 
 impl TubePiece {
@@ -322,8 +335,8 @@ pub fn plan_tube<'a>(
         };
     }
     let stop_duration: f64 = pieces.iter().map(TubePiece::duration).sum();
-    for i in 1..n - 1 {
-        start_grid(&plan, pieces, i);
+    if n > 2 {
+        chain_programme(&plan, pieces);
     }
     for _ in 0..TUBE_CYCLES {
         let before: f64 = pieces.iter().map(TubePiece::duration).sum();
@@ -639,7 +652,7 @@ impl Planner<'_, '_> {
         }
         let (u1, l1) = self.segment(i - 1);
         let (u2, l2) = self.segment(i);
-        if !(c.reach > 0.0 && c.reach <= l1 / 2.0 && c.reach <= l2 / 2.0) {
+        if !(c.reach > 0.0 && c.reach <= l1 && c.reach <= l2) {
             return Err(Error::OutOfRange);
         }
         let (cap_in, cap_out) = self.corner_caps(i, c.angle);
@@ -810,31 +823,187 @@ fn try_corner(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize, c: Cor
     true
 }
 
-/// The start grid of corner `i` (design §13): every speed of
-/// [`TUBE_START_SPEEDS`] in and out, every reach, every angle.
-fn start_grid(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize) {
+/// Corner `i`'s candidates (design §13): stopping first; then for every
+/// speed of [`TUBE_START_SPEEDS`] (in and out alike), every reach of the
+/// geometric grid ([`TUBE_START_REACH_RATIO`], [`TUBE_START_REACHES`])
+/// and (norm) every angle of [`TUBE_START_ANGLES`], the corner inside the
+/// tube that is best against covering its two reaches at that speed, and
+/// the one best against covering them at the line's top speed.
+fn candidates(plan: &Planner<'_, '_>, i: usize) -> [Option<Corner>; TUBE_CANDIDATES] {
+    let mut out = [None; TUBE_CANDIDATES];
+    if let Some(first) = out.first_mut() {
+        *first = Some(Corner::STOP);
+    }
     let (_, l1) = plan.segment(i - 1);
     let (_, l2) = plan.segment(i);
-    let e_max = l1.min(l2) / 2.0;
+    let e_max = l1.min(l2);
+    let top = plan.line_cap(i - 1).max(plan.line_cap(i));
     let angles: &[f64] = match plan.limits {
         PathLimits::Norm(_) => &TUBE_START_ANGLES,
-        PathLimits::PerAxis(_) => &TUBE_START_ANGLES[..1],
+        PathLimits::PerAxis(_) => TUBE_START_ANGLES.get(..1).unwrap_or(&[]),
     };
-    for &angle in angles {
-        let (cap_in, cap_out) = plan.corner_caps(i, angle);
-        let cap = cap_in.min(cap_out);
-        for f in TUBE_START_SPEEDS {
+    for (q, f) in TUBE_START_SPEEDS.into_iter().enumerate() {
+        // (score, corner) against the speed itself and the top speed.
+        let mut best = [(f64::INFINITY, None::<Corner>); 2];
+        for &angle in angles {
+            let (cap_in, cap_out) = plan.corner_caps(i, angle);
+            let speed = f * cap_in.min(cap_out);
+            if !(speed > 0.0) {
+                continue;
+            }
             let mut reach = e_max;
             for _ in 0..TUBE_START_REACHES {
                 let c = Corner {
                     reach,
-                    s_in: f * cap,
-                    s_out: f * cap,
+                    s_in: speed,
+                    s_out: speed,
                     angle,
                 };
-                try_corner(plan, pieces, i, c);
                 reach *= TUBE_START_REACH_RATIO;
+                let Ok(mut piece) = plan.corner(i, c) else {
+                    continue;
+                };
+                let t = piece.duration();
+                let scores = [t - 2.0 * c.reach / speed, t - 2.0 * c.reach / top];
+                if !scores.iter().zip(&best).any(|(x, b)| *x < b.0) {
+                    continue;
+                }
+                plan.measure(i, &mut piece);
+                if !(piece.deviation_bound <= plan.tolerance) {
+                    continue;
+                }
+                for (x, b) in scores.iter().zip(best.iter_mut()) {
+                    if *x < b.0 {
+                        *b = (*x, Some(c));
+                    }
+                }
             }
+        }
+        for (r, b) in best.iter().enumerate() {
+            if let Some(slot) = out.get_mut(1 + 2 * q + r) {
+                *slot = b.1;
+            }
+        }
+    }
+    out
+}
+
+/// The chain's dynamic programme (design §13): a corner's candidate
+/// changes only the corner and its two lines, so the fastest combination
+/// of candidates along the chain is found exactly by one forward pass
+/// (each corner's best predecessor per candidate, `TUBE_CANDIDATES²` lines
+/// per segment) and one backward pass; the pieces are then planned with
+/// the chosen corners. Stopping everywhere is one combination, so the
+/// result is never slower than it.
+fn chain_programme(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) {
+    let n = plan.n;
+    let mut prev_cost = [f64::INFINITY; TUBE_CANDIDATES];
+    let mut prev = [None; TUBE_CANDIDATES];
+    if let (Some(c), Some(p)) = (prev_cost.first_mut(), prev.first_mut()) {
+        *c = 0.0;
+        *p = Some(Corner::STOP);
+    }
+    for i in 1..n - 1 {
+        let cands = candidates(plan, i);
+        let mut cost = [f64::INFINITY; TUBE_CANDIDATES];
+        let mut back = [0u8; TUBE_CANDIDATES];
+        for (k, ck) in cands.iter().enumerate() {
+            let Some(ck) = ck else { continue };
+            let Ok(corner) = plan.corner(i, *ck) else {
+                continue;
+            };
+            for (j, cj) in prev.iter().enumerate() {
+                let (Some(cj), Some(&pc)) = (cj, prev_cost.get(j)) else {
+                    continue;
+                };
+                if !pc.is_finite() {
+                    continue;
+                }
+                let Ok(line) = plan.line(i - 1, *cj, *ck) else {
+                    continue;
+                };
+                let total = pc + line.duration() + corner.duration();
+                if let (Some(c), Some(b)) = (cost.get_mut(k), back.get_mut(k)) {
+                    if total < *c {
+                        *c = total;
+                        *b = j as u8;
+                    }
+                }
+            }
+        }
+        if let Some(p) = pieces.get_mut(2 * i - 1) {
+            p.candidates = cands;
+            p.back = back;
+        }
+        prev_cost = cost;
+        prev = cands;
+    }
+    // The last line, to rest at the last way point.
+    let mut best = (f64::INFINITY, 0usize);
+    for (j, cj) in prev.iter().enumerate() {
+        let (Some(cj), Some(&pc)) = (cj, prev_cost.get(j)) else {
+            continue;
+        };
+        if let (true, Ok(line)) = (pc.is_finite(), plan.line(n - 2, *cj, Corner::STOP)) {
+            if pc + line.duration() < best.0 {
+                best = (pc + line.duration(), j);
+            }
+        }
+    }
+    let now: f64 = pieces.iter().map(TubePiece::duration).sum();
+    if !(best.0 < now) {
+        return;
+    }
+    // Backward: the chosen corner of every way point.
+    let mut k = best.1;
+    for i in (1..n - 1).rev() {
+        let Some(p) = pieces.get_mut(2 * i - 1) else {
+            return;
+        };
+        p.corner = p.candidates.get(k).copied().flatten().unwrap_or(Corner::STOP);
+        k = p.back.get(k).copied().unwrap_or(0) as usize;
+    }
+    // Plan the pieces with the chosen corners (the same inputs as in the
+    // forward pass: deterministic); should any fail, back to stopping.
+    let corner_at = |pieces: &[TubePiece], j: usize| {
+        if j == 0 || j + 1 >= n {
+            Corner::STOP
+        } else {
+            pieces.get(2 * j - 1).map_or(Corner::STOP, |p| p.corner)
+        }
+    };
+    let mut ok = true;
+    for i in 1..n - 1 {
+        let c = corner_at(pieces, i);
+        match plan.corner(i, c) {
+            Ok(mut piece) => {
+                plan.measure(i, &mut piece);
+                ok &= piece.deviation_bound <= plan.tolerance;
+                if let Some(slot) = pieces.get_mut(2 * i - 1) {
+                    *slot = piece;
+                }
+            }
+            Err(_) => ok = false,
+        }
+    }
+    for i in 0..n - 1 {
+        match plan.line(i, corner_at(pieces, i), corner_at(pieces, i + 1)) {
+            Ok(line) => {
+                if let Some(slot) = pieces.get_mut(2 * i) {
+                    *slot = line;
+                }
+            }
+            Err(_) => ok = false,
+        }
+    }
+    if !ok {
+        for (k, piece) in pieces.iter_mut().enumerate() {
+            *piece = if k % 2 == 0 {
+                plan.line(k / 2, Corner::STOP, Corner::STOP)
+                    .unwrap_or_default()
+            } else {
+                plan.stop_corner(k.div_ceil(2))
+            };
         }
     }
 }
@@ -849,7 +1018,7 @@ fn search(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize, step: f64)
     }
     let (_, l1) = plan.segment(i - 1);
     let (_, l2) = plan.segment(i);
-    let e_max = l1.min(l2) / 2.0;
+    let e_max = l1.min(l2);
     for f in [1.0 + step, 1.0 - step] {
         let Some(cur) = pieces.get(2 * i - 1).map(|p| p.corner) else {
             return;
