@@ -338,6 +338,11 @@ pub fn plan_tube<'a>(
     if n > 2 {
         chain_programme(&plan, pieces);
     }
+    for i in 1..n - 1 {
+        if pieces.get(2 * i - 1).is_some_and(|p| p.corner.is_stop()) {
+            start_grid(&plan, pieces, i);
+        }
+    }
     for _ in 0..TUBE_CYCLES {
         let before: f64 = pieces.iter().map(TubePiece::duration).sum();
         for step in TUBE_SEARCH_STEPS {
@@ -742,8 +747,28 @@ impl Planner<'_, '_> {
     }
 
     /// Measures corner `piece`'s deviation (design §13): the largest
-    /// distance at its samples and the bound between them.
+    /// distance at its samples and the bound between them. A sample
+    /// outside the tube ends the measure (the bound is then that sample's
+    /// distance, above the tolerance); a coarse pass of
+    /// [`TUBE_MIN_SAMPLES`] first finds most of those cheaply.
     fn measure(&self, i: usize, piece: &mut TubePiece) {
+        let t_end = piece.duration();
+        let (mut x, mut scratch) = ([0.0; MAX_AXES], [[0.0; MAX_AXES]; 3]);
+        for k in 0..=TUBE_MIN_SAMPLES {
+            let [v, a, j] = &mut scratch;
+            piece.eval(t_end * k as f64 / TUBE_MIN_SAMPLES as f64, &mut x, v, a, j);
+            let (d1, d2) = self.distances(i, &x);
+            if !(d1.min(d2) <= self.tolerance) {
+                piece.deviation = d1.min(d2);
+                piece.deviation_bound = d1.min(d2);
+                return;
+            }
+        }
+        self.measure_dense(i, piece);
+    }
+
+    /// The dense measure of [`Planner::measure`].
+    fn measure_dense(&self, i: usize, piece: &mut TubePiece) {
         let t_end = piece.duration();
         let big_a = self.acceleration_bound();
         let h_target = sqrt(8.0 * TUBE_INTERPOLATION_RELATIVE * self.tolerance / big_a);
@@ -768,6 +793,9 @@ impl Planner<'_, '_> {
             piece.eval(h * k as f64, &mut x, v, a, j);
             let (d1, d2) = self.distances(i, &x);
             worst = worst.max(d1.min(d2));
+            if !(worst <= self.tolerance) {
+                break;
+            }
             if let Some((e1, e2)) = prev {
                 // The smaller of the two interpolations: it peaks at the
                 // ends or where they cross.
@@ -784,7 +812,7 @@ impl Planner<'_, '_> {
             prev = Some((d1, d2));
         }
         piece.deviation = worst;
-        piece.deviation_bound = bound + big_a * h * h / 8.0;
+        piece.deviation_bound = (bound + big_a * h * h / 8.0).max(worst);
     }
 }
 
@@ -1004,6 +1032,36 @@ fn chain_programme(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) {
             } else {
                 plan.stop_corner(k.div_ceil(2))
             };
+        }
+    }
+}
+
+/// The start grid of a corner the programme left stopped (design §13):
+/// every speed of [`TUBE_START_SPEEDS`] in and out, every reach, every
+/// angle, each tried with its two lines as they are now.
+fn start_grid(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize) {
+    let (_, l1) = plan.segment(i - 1);
+    let (_, l2) = plan.segment(i);
+    let e_max = l1.min(l2);
+    let angles: &[f64] = match plan.limits {
+        PathLimits::Norm(_) => &TUBE_START_ANGLES,
+        PathLimits::PerAxis(_) => TUBE_START_ANGLES.get(..1).unwrap_or(&[]),
+    };
+    for &angle in angles {
+        let (cap_in, cap_out) = plan.corner_caps(i, angle);
+        let cap = cap_in.min(cap_out);
+        for f in TUBE_START_SPEEDS {
+            let mut reach = e_max;
+            for _ in 0..TUBE_START_REACHES {
+                let c = Corner {
+                    reach,
+                    s_in: f * cap,
+                    s_out: f * cap,
+                    angle,
+                };
+                try_corner(plan, pieces, i, c);
+                reach *= TUBE_START_REACH_RATIO;
+            }
         }
     }
 }
