@@ -267,9 +267,9 @@ pub const BEST_SPEED_STEPS: u32 = 12;
 /// The budget of a corner's deviation bound for the motion between its
 /// samples, relative to the tolerance (design §13): the samples are spaced
 /// so that `A·h²/8` is at most this fraction of it, so the bound exceeds the
-/// true deviation by about a millionth of the tolerance (the price is time
-/// of that order, none of the guarantee).
-pub const TUBE_INTERPOLATION_RELATIVE: f64 = 1e-6;
+/// true deviation by about 1e-4 of the tolerance (the price is time of that
+/// order, none of the guarantee; a finer budget multiplies the samples).
+pub const TUBE_INTERPOLATION_RELATIVE: f64 = 1e-4;
 
 /// The smallest angle (radians) a corner's velocity box keeps off its
 /// axes under norm limits (design §13): a nearly straight corner's lateral

@@ -39,7 +39,7 @@ use crate::path::{AxisLimits, PathLimits};
 use crate::sampling::{sample_count, SampleTimes};
 use crate::shape::Shape;
 use crate::tolerance::{
-    COLLINEAR_TOLERANCE, DISTANCE_RELATIVE, TUBE_INTERPOLATION_RELATIVE, TUBE_MIN_HALF_TURN,
+    COLLINEAR_TOLERANCE, TUBE_INTERPOLATION_RELATIVE, TUBE_MIN_HALF_TURN,
 };
 use core::f64::consts::FRAC_PI_2;
 use libm::{atan2, ceil, cos, fabs, sin, sqrt};
@@ -187,13 +187,14 @@ impl TubePiece {
     }
 
     /// A corner's largest distance from its two segments at its samples
-    /// (design §13); 0 for a line.
+    /// (design §13); for a line, how far it moves past its segment's ends
+    /// (0 but for overshoots and `sine`'s retrograde start).
     pub fn deviation(&self) -> f64 {
         self.deviation
     }
 
     /// A corner's proven bound on that distance between samples (at most
-    /// the tolerance); 0 for a line.
+    /// the tolerance); for a line its sampled overshoot again.
     pub fn deviation_bound(&self) -> f64 {
         self.deviation_bound
     }
@@ -566,18 +567,22 @@ impl Planner<'_, '_> {
             &limits,
             options(self.shape),
         )?;
-        // The profile may overshoot and come back; it must stay on the
-        // segment (it leaves the polyline otherwise).
-        let slack = DISTANCE_RELATIVE * len;
+        // The profile may overshoot and come back (and `sine` moves back a
+        // little as it leaves rest, design §3); past the segment's ends it
+        // leaves the polyline by as much, which must stay within the tube.
         let t = m.duration();
+        let mut out = 0.0f64;
         for k in 0..=TUBE_LINE_SAMPLES {
             let x = m
                 .axis_at(0, t * k as f64 / TUBE_LINE_SAMPLES as f64)
                 .map_or(f64::NAN, |s| s.p);
-            if !(x >= -slack && x <= len + slack) {
+            out = out.max(-x).max(x - len);
+            if !(out <= self.tolerance) {
                 return Err(Error::OutOfRange);
             }
         }
+        piece.deviation = out;
+        piece.deviation_bound = out;
         piece.motion = Some(m);
         Ok(piece)
     }

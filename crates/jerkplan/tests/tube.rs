@@ -163,3 +163,144 @@ fn thesis_path_within_the_tube_and_near_the_optimum() {
         }
     }
 }
+
+/// Seeded random paths of 5 way points in [-1, 1]^d (those of
+/// `scripts/through_optimum.py`, d = 3 and 6), limits vmax 1, amax 2,
+/// jmax 10 (per axis, or on the norms), with the optimum inside the tube:
+/// (points, dim, tolerance, optimum per axis, optimum norm), N = 80.
+const RANDOM: [(&[f64], usize, f64, f64, f64); 4] = [
+    (RANDOM_3D, 3, 0.05, 4.7966, 5.6516),
+    (RANDOM_3D, 3, 0.2, 3.8939, f64::NAN),
+    (RANDOM_6D, 6, 0.05, 7.9275, f64::NAN),
+    (RANDOM_6D, 6, 0.2, 6.8221, f64::NAN),
+];
+const RANDOM_3D: &[f64] = &[
+    0.933924, 0.8397, 0.271742, 0.505464, 0.030307, 0.651791, -0.103239, -0.322375, -0.444202,
+    -0.547334, 0.051634, -0.138176, 0.326361, -0.974319, -0.104596,
+];
+const RANDOM_6D: &[f64] = &[
+    0.1341, -0.166858, 0.548424, 0.916929, 0.776791, 0.241871, -0.679451, 0.894124, -0.952735,
+    -0.404581, -0.436773, 0.343652, -0.025274, -0.814223, -0.974284, 0.208631, -0.017033,
+    0.202764, 0.128048, 0.780918, 0.836794, -0.623486, 0.884242, 0.575453, 0.278053, 0.319215,
+    0.09212, 0.834527, -0.533474, 0.198632,
+];
+/// Regression bound on the random paths' ratios (measured: see design §13).
+const RANDOM_RATIO_BOUND: f64 = 10.0;
+
+#[test]
+fn random_paths_within_the_tube_and_near_the_optimum() {
+    let (v, a, j) = ([1.0; 6], [2.0; 6], [10.0; 6]);
+    for (pts, dim, tol, opt_axis, opt_norm) in RANDOM {
+        for (kind, opt) in [("per-axis", opt_axis), ("norm", opt_norm)] {
+            let lim = if kind == "norm" {
+                PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap())
+            } else {
+                PathLimits::PerAxis(AxisLimits::new(&v[..dim], &a[..dim], &j[..dim]).unwrap())
+            };
+            let mut storage = [TubePiece::default(); 7];
+            let started = std::time::Instant::now();
+            let path = plan_tube(pts, dim, &lim, Shape::ConstantJerk, tol, &mut storage).unwrap();
+            let ms = started.elapsed().as_secs_f64() * 1e3;
+            check(&path, pts, dim, &lim, tol);
+            let devs: Vec<String> = path.corners().map(|c| format!("{:.4}", c.deviation())).collect();
+            let ratio = path.duration() / opt;
+            println!(
+                "random {dim}-D {kind:8} tolerance {tol}: {:.4} s, optimum {opt:.4} s, ratio {ratio:.3} \
+                 (stopping {:.4} s; corner deviations {}; planned in {ms:.0} ms)",
+                path.duration(),
+                path.stop_duration(),
+                devs.join(" / ")
+            );
+            if opt.is_finite() {
+                assert!(ratio <= RANDOM_RATIO_BOUND, "ratio {ratio}");
+            }
+        }
+    }
+}
+
+#[test]
+fn every_shape_stays_in_the_tube_within_its_limits() {
+    let (vm, am, jm) = THESIS_LIMITS;
+    let (v, a, j) = ([vm; 2], [am; 2], [jm; 2]);
+    for kind in ["norm", "per-axis"] {
+        let lim = thesis_limits(kind, &v, &a, &j);
+        for shape in [Shape::Sine, Shape::Smooth, Shape::ConstantJerk] {
+            let mut storage = [TubePiece::default(); 7];
+            let path = plan_tube(&THESIS, 2, &lim, shape, 5.0, &mut storage).unwrap();
+            check(&path, &THESIS, 2, &lim, 5.0);
+            println!("thesis {kind:8} tolerance 5 {:13}: {:.4} s", shape.name(), path.duration());
+        }
+    }
+}
+
+#[test]
+fn a_dense_circle_stays_in_the_tube() {
+    // 65 points on a circle of radius 1 (the issue's 513-point case is in
+    // `scripts/corner_study.py --circle`: minutes of planning).
+    let n = 65;
+    let pts: Vec<f64> = (0..n)
+        .flat_map(|k| {
+            let t = 2.0 * std::f64::consts::PI * k as f64 / (n - 1) as f64;
+            [t.cos(), t.sin()]
+        })
+        .collect();
+    let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+    let mut storage = vec![TubePiece::default(); 2 * n - 3];
+    let tol = 1e-3;
+    let started = std::time::Instant::now();
+    let path = plan_tube(&pts, 2, &lim, Shape::ConstantJerk, tol, &mut storage).unwrap();
+    let ms = started.elapsed().as_secs_f64() * 1e3;
+    check(&path, &pts, 2, &lim, tol);
+    println!(
+        "circle of {n} points, tolerance {tol}: {:.4} s (stopping {:.4} s; planned in {ms:.0} ms)",
+        path.duration(),
+        path.stop_duration()
+    );
+    assert!(path.duration() < path.stop_duration());
+}
+
+#[test]
+fn two_way_points_are_one_line_and_bad_input_names_its_argument() {
+    let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+    let mut storage = [TubePiece::default(); 3];
+    let path = plan_tube(&[0.0, 0.0, 1.0, 0.0], 2, &lim, Shape::Sine, 0.1, &mut storage).unwrap();
+    assert_eq!(path.pieces().len(), 1);
+    assert_eq!(path.duration(), path.stop_duration());
+    let pts = [0.0, 0.0, 1.0, 0.0, 1.0, 1.0];
+    for (tol, is_finite) in [(0.0, true), (-1.0, true), (f64::NAN, false), (f64::INFINITY, false)] {
+        let e = plan_tube(&pts, 2, &lim, Shape::Sine, tol, &mut storage).unwrap_err();
+        assert_eq!(e.field(), Some(Field::Tolerance), "{e:?}");
+        assert_eq!(matches!(e, Error::NotPositive { .. }), is_finite, "{e:?}");
+    }
+    assert!(Field::Tolerance.name() == "tolerance");
+    let e = plan_tube(&pts, 2, &lim, Shape::Sine, 0.1, &mut storage[..2]).unwrap_err();
+    assert_eq!(e.field(), Some(Field::Storage));
+    let e = plan_tube(&[0.0, 0.0, 1.0, 0.0, 1.0, 0.0], 2, &lim, Shape::Sine, 0.1, &mut storage)
+        .unwrap_err();
+    assert!(matches!(e, Error::RepeatedWaypoint { index: 2 }), "{e:?}");
+    // A reversal (a corner of 180°) can only stop.
+    let mut storage = [TubePiece::default(); 3];
+    let back = [0.0, 0.0, 1.0, 0.0, 0.0, 0.0];
+    let path = plan_tube(&back, 2, &lim, Shape::ConstantJerk, 0.1, &mut storage).unwrap();
+    assert_eq!(path.duration(), path.stop_duration());
+    check(&path, &back, 2, &lim, 0.1);
+}
+
+#[test]
+fn a_larger_tolerance_is_faster_than_stopping_and_the_view_replays_the_plan() {
+    let lim = PathLimits::Norm(Limits::new(259.0, 890.0, 8900.0).unwrap());
+    let mut storage = [TubePiece::default(); 7];
+    let t = plan_tube(&THESIS, 2, &lim, Shape::Sine, 3.3, &mut storage).unwrap().duration();
+    let view = Tube::from_planned(&THESIS, 2, &storage).unwrap();
+    assert_eq!(view.duration(), t);
+    let (mut p, mut q) = ([0.0; 2], [0.0; 2]);
+    let mut storage2 = [TubePiece::default(); 7];
+    let again = plan_tube(&THESIS, 2, &lim, Shape::Sine, 3.3, &mut storage2).unwrap();
+    for k in 0..100 {
+        let t = again.duration() * k as f64 / 99.0;
+        view.at(t, &mut p, &mut [0.0; 2], &mut [0.0; 2], &mut [0.0; 2]);
+        again.at(t, &mut q, &mut [0.0; 2], &mut [0.0; 2], &mut [0.0; 2]);
+        assert_eq!(p, q);
+    }
+    assert_eq!(view.sample_count(0.001).unwrap(), again.sample_count(0.001).unwrap());
+}
