@@ -58,11 +58,11 @@ pub const TUBE_CANDIDATES: usize = 1 + 2 * TUBE_START_SPEEDS.len();
 
 /// The corner reaches of the start grid: `e_max·r^k` for `k` below
 /// [`TUBE_START_REACHES`], `r` this ratio (design §13).
-pub const TUBE_START_REACH_RATIO: f64 = 0.7;
+pub const TUBE_START_REACH_RATIO: f64 = 0.6;
 
 /// How many reaches the start grid tries per speed (down to `0.7^19`, about
 /// 1/900, of the largest reach).
-pub const TUBE_START_REACHES: usize = 20;
+pub const TUBE_START_REACHES: usize = 12;
 
 /// Under norm limits, the angles `φ` of the corner's acceleration and jerk
 /// boxes the start grid tries: the bisector axis gets `cos φ` of `amax` and
