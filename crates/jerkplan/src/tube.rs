@@ -78,6 +78,11 @@ pub const TUBE_START_ANGLES: [f64; 3] = [
 /// (norm) its angle times `1 ± step`.
 pub const TUBE_SEARCH_STEPS: [f64; 6] = [0.25, 0.125, 0.0625, 0.031_25, 0.015_625, 0.007_812_5];
 
+/// The relative steps of the programme's polishing rounds (design §13):
+/// each corner offers itself, stopping, and its reach and two speeds each
+/// times `1 − step`, 1 or `1 + step` (27 combinations).
+pub const TUBE_POLISH_STEPS: [f64; 2] = [0.15, 0.05];
+
 /// How many times the local search runs; a cycle that does not shorten the
 /// path ends it (design §13).
 pub const TUBE_CYCLES: usize = 6;
@@ -337,7 +342,7 @@ pub fn plan_tube<'a>(
     }
     let stop_duration: f64 = pieces.iter().map(TubePiece::duration).sum();
     if n > 2 {
-        chain_programme(&plan, pieces);
+        chain_programme(&plan, pieces, |_, i| candidates(&plan, i));
     }
     for i in 1..n - 1 {
         if pieces.get(2 * i - 1).is_some_and(|p| p.corner.is_stop()) {
@@ -354,6 +359,18 @@ pub fn plan_tube<'a>(
         let after: f64 = pieces.iter().map(TubePiece::duration).sum();
         if !(after < before) {
             break;
+        }
+    }
+    // Joint moves the one-corner search cannot make: the programme again,
+    // over every corner's neighbourhood, then the search again.
+    if n > 2 {
+        for step in TUBE_POLISH_STEPS {
+            chain_programme(&plan, pieces, |p, i| neighbourhood(&plan, p, i, step));
+            for step in TUBE_SEARCH_STEPS {
+                for i in 1..n - 1 {
+                    search(&plan, pieces, i, step);
+                }
+            }
         }
     }
     let mut t = 0.0;
@@ -921,6 +938,56 @@ fn candidates(plan: &Planner<'_, '_>, i: usize) -> [Option<Corner>; TUBE_CANDIDA
     out
 }
 
+/// Corner `i`'s neighbourhood for a polishing round: stopping, and every
+/// combination of its reach and speeds times `1 − step`, 1, `1 + step`
+/// (clamped to their ranges; a stopped corner offers only stopping).
+fn neighbourhood(
+    plan: &Planner<'_, '_>,
+    pieces: &[TubePiece],
+    i: usize,
+    step: f64,
+) -> [Option<Corner>; TUBE_CANDIDATES] {
+    let mut out = [None; TUBE_CANDIDATES];
+    if let Some(first) = out.first_mut() {
+        *first = Some(Corner::STOP);
+    }
+    let Some(cur) = pieces.get(2 * i - 1).map(|p| p.corner) else {
+        return out;
+    };
+    if cur.is_stop() {
+        return out;
+    }
+    let (_, l1) = plan.segment(i - 1);
+    let (_, l2) = plan.segment(i);
+    let e_max = l1.min(l2);
+    let (cap_in, cap_out) = plan.corner_caps(i, cur.angle);
+    let factors = [1.0, 1.0 - step, 1.0 + step];
+    let mut k = 1;
+    for fe in factors {
+        for fi in factors {
+            for fo in factors {
+                let c = Corner {
+                    reach: (cur.reach * fe).min(e_max),
+                    s_in: (cur.s_in * fi).min(cap_in),
+                    s_out: (cur.s_out * fo).min(cap_out),
+                    angle: cur.angle,
+                };
+                let Ok(mut piece) = plan.corner(i, c) else {
+                    continue;
+                };
+                plan.measure(i, &mut piece);
+                if piece.deviation_bound <= plan.tolerance {
+                    if let Some(slot) = out.get_mut(k) {
+                        *slot = Some(c);
+                        k += 1;
+                    }
+                }
+            }
+        }
+    }
+    out
+}
+
 /// The chain's dynamic programme (design §13): a corner's candidate
 /// changes only the corner and its two lines, so the fastest combination
 /// of candidates along the chain is found exactly by one forward pass
@@ -928,7 +995,11 @@ fn candidates(plan: &Planner<'_, '_>, i: usize) -> [Option<Corner>; TUBE_CANDIDA
 /// per segment) and one backward pass; the pieces are then planned with
 /// the chosen corners. Stopping everywhere is one combination, so the
 /// result is never slower than it.
-fn chain_programme(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) {
+fn chain_programme(
+    plan: &Planner<'_, '_>,
+    pieces: &mut [TubePiece],
+    candidates: impl Fn(&[TubePiece], usize) -> [Option<Corner>; TUBE_CANDIDATES],
+) {
     let n = plan.n;
     let mut prev_cost = [f64::INFINITY; TUBE_CANDIDATES];
     let mut prev = [None; TUBE_CANDIDATES];
@@ -937,7 +1008,7 @@ fn chain_programme(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) {
         *p = Some(Corner::STOP);
     }
     for i in 1..n - 1 {
-        let cands = candidates(plan, i);
+        let cands = candidates(pieces, i);
         let mut cost = [f64::INFINITY; TUBE_CANDIDATES];
         let mut back = [0u8; TUBE_CANDIDATES];
         for (k, ck) in cands.iter().enumerate() {
