@@ -95,6 +95,12 @@ pub const TUBE_MIN_SAMPLES: usize = 64;
 /// `sqrt(tolerance/amax)`).
 pub const TUBE_MAX_SAMPLES: usize = 4096;
 
+/// Golden-section steps refining a corner's reported deviation.
+pub const TUBE_GOLDEN_STEPS: usize = 40;
+
+/// The golden section's inner ratio, `(√5 − 1)/2`.
+const GOLDEN: f64 = 0.618_033_988_749_894_8;
+
 /// Samples of a line's range check.
 pub const TUBE_LINE_SAMPLES: usize = 128;
 
@@ -809,12 +815,14 @@ impl Planner<'_, '_> {
         let h = t_end / m as f64;
         let (mut x, mut scratch) = ([0.0; MAX_AXES], [[0.0; MAX_AXES]; 3]);
         let mut prev: Option<(f64, f64)> = None;
-        let (mut worst, mut bound) = (0.0f64, 0.0f64);
+        let (mut worst, mut bound, mut at) = (0.0f64, 0.0f64, 0usize);
         for k in 0..=m {
             let [v, a, j] = &mut scratch;
             piece.eval(h * k as f64, &mut x, v, a, j);
             let (d1, d2) = self.distances(i, &x);
-            worst = worst.max(d1.min(d2));
+            if d1.min(d2) > worst {
+                (worst, at) = (d1.min(d2), k);
+            }
             if !(worst <= self.tolerance) {
                 break;
             }
@@ -832,6 +840,26 @@ impl Planner<'_, '_> {
                 bound = d1.min(d2);
             }
             prev = Some((d1, d2));
+        }
+        // The reported deviation: the largest sample refined by a golden
+        // section search between its neighbours (the peak of a smooth
+        // bump; the bound above does not depend on it).
+        let (mut lo, mut hi) = (h * at.saturating_sub(1) as f64, (h * (at + 1) as f64).min(t_end));
+        let mut dist = |t: f64| {
+            let [v, a, j] = &mut scratch;
+            piece.eval(t, &mut x, v, a, j);
+            let (d1, d2) = self.distances(i, &x);
+            d1.min(d2)
+        };
+        for _ in 0..TUBE_GOLDEN_STEPS {
+            let (m1, m2) = (hi - GOLDEN * (hi - lo), lo + GOLDEN * (hi - lo));
+            let (f1, f2) = (dist(m1), dist(m2));
+            worst = worst.max(f1).max(f2);
+            if f1 < f2 {
+                lo = m1;
+            } else {
+                hi = m2;
+            }
         }
         piece.deviation = worst;
         piece.deviation_bound = (bound + big_a * h * h / 8.0).max(worst);

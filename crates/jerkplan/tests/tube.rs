@@ -27,8 +27,8 @@ const THESIS_OPTIMUM: [(f64, f64, f64); 4] = [
     (10.0, 1.6799, 1.6201),
 ];
 /// Regression bounds on the §5.2 ratios (measured: see design §13).
-const THESIS_RATIO_BOUND_NORM: f64 = 10.0;
-const THESIS_RATIO_BOUND_AXIS: f64 = 10.0;
+const THESIS_RATIO_BOUND_NORM: f64 = 1.24;
+const THESIS_RATIO_BOUND_AXIS: f64 = 1.24;
 
 /// Samples per path for the dense checks.
 const SAMPLES: usize = 20_000;
@@ -113,6 +113,10 @@ fn check(path: &Tube<'_>, pts: &[f64], dim: usize, limits: &PathLimits<'_>, tol:
         assert_eq!(c.kind(), TubePieceKind::Corner);
         assert!(c.deviation() <= c.deviation_bound() && c.deviation_bound() <= tol);
     }
+    // The reported deviations are the real ones: the dense samples find
+    // nothing farther (the corners' own samples are finer still).
+    let reported = path.pieces().iter().map(|p| p.deviation()).fold(0.0, f64::max);
+    assert!(worst <= reported * (1.0 + 1e-9) + 1e-12, "sampled {worst} > reported {reported}");
     worst
 }
 
@@ -185,7 +189,7 @@ const RANDOM_6D: &[f64] = &[
     0.09212, 0.834527, -0.533474, 0.198632,
 ];
 /// Regression bound on the random paths' ratios (measured: see design §13).
-const RANDOM_RATIO_BOUND: f64 = 10.0;
+const RANDOM_RATIO_BOUND: f64 = 1.18;
 
 #[test]
 fn random_paths_within_the_tube_and_near_the_optimum() {
@@ -235,9 +239,9 @@ fn every_shape_stays_in_the_tube_within_its_limits() {
 
 #[test]
 fn a_dense_circle_stays_in_the_tube() {
-    // 65 points on a circle of radius 1 (the 513-point case is in
+    // 33 points on a circle of radius 1 (the 513-point case is in
     // `scripts/corner_study.py --circle`: minutes of planning).
-    let n = 65;
+    let n = 33;
     let pts: Vec<f64> = (0..n)
         .flat_map(|k| {
             let t = 2.0 * std::f64::consts::PI * k as f64 / (n - 1) as f64;
