@@ -27,7 +27,6 @@ import argparse
 import sys
 
 import numpy as np
-
 from through_optimum import RANDOM_LIMITS, THESIS, THESIS_LIMITS, initial, random_paths, refine
 
 

@@ -68,8 +68,8 @@ def test_path_help_is_useful():
     assert "Example" in doc and ">>>" in doc and "absolute" in doc and "index" in doc
     assert jp.plan_path.__text_signature__ == (
         '(points, limits, tightness=0.0, speeds=None, shape="sine", orientations=None, '
-        "angular_limits=None, *, through=False)"
+        "angular_limits=None, *, through=False, tolerance=None)"
     )
-    assert "through=True" in doc
-    for cls in (jp.Path, jp.PathPiece, jp.AxisLimits, jp.ThroughPath):
+    assert "through=True" in doc and "tolerance" in doc
+    for cls in (jp.Path, jp.PathPiece, jp.AxisLimits, jp.ThroughPath, jp.TubePath):
         assert cls.__doc__
