@@ -3,12 +3,15 @@
 
 Plans the thesis §5.2 path (way points (10,10), (2,80), (100,100), (150,50),
 (100,10); vmax 259, amax 890, jmax 8900) with jerkplan's three shapes at
-tightness 0..30, in norm limits and in per-axis limits (259 / 890 / 8900 on
-each axis), and with justblend (PyPI, S-curve generator, per-axis limits
-only) at blend radius 0.5..30 and with stops. For every plan it measures the
-actual largest corner deviation from the samples: the distance from each
-interior way point to the sampled path (a polyline through set-points
-``SAMPLE_PERIOD`` apart), the largest over the way points.
+tightness 0..30 and in tolerance mode (``plan_path(..., tolerance=δ)``,
+design §13) at δ = 0.5..10, in norm limits and in per-axis limits (259 / 890
+/ 8900 on each axis), and with justblend (PyPI, S-curve generator, per-axis
+limits only) at blend radius 0.5..30 and with stops. For every plan it
+measures two deviations from the samples: the corner deviation, the distance
+from each interior way point to the sampled path (a polyline through
+set-points ``SAMPLE_PERIOD`` apart), the largest over the way points; and the
+tube deviation, the largest distance from a sample to the polyline (what a
+tolerance bounds, and what the optimum's tube bounds).
 
 The time-optimal reference is recorded data (see ``OPTIMUM``); the ratio to
 it at the same deviation interpolates its curve linearly in the deviation.
@@ -34,6 +37,7 @@ import jerkplan as jp
 POINTS = np.array([[10, 10], [2, 80], [100, 100], [150, 50], [100, 10]], dtype=float)
 VMAX, AMAX, JMAX = 259.0, 890.0, 8900.0
 TIGHTNESS = [0.0, 1.0, 2.0, 4.0, 6.0, 8.0, 10.0, 12.0, 15.0, 20.0, 25.0, 30.0]
+TOLERANCES = [0.5, 1.0, 2.0, 3.3, 5.0, 7.5, 10.0]
 RADII = [0.5, 1.0, 2.0, 3.3, 5.0, 7.5, 10.0, 15.0, 20.0, 25.0, 30.0]
 SAMPLE_PERIOD = 1e-4  # s: set-points 0.026 units apart at vmax
 
@@ -53,18 +57,21 @@ OPTIMUM = {
 class Row:
     planner: str
     limits: str  # "norm" or "per-axis"
-    setting: str  # "tightness 10", "radius 5", "stops"
+    setting: str  # "tightness 10", "radius 5", "stops", "tolerance 5"
     duration: float
-    deviation: float
+    deviation: float  # largest distance from an interior way point to the path
+    tube: float  # largest distance from the path to the polyline
 
-    def ratio(self) -> float | None:
-        """Duration over the optimum at the same deviation, or None when the
-        deviation is past the optimum's last recorded point."""
+    def ratio(self, deviation: float | None = None) -> float | None:
+        """Duration over the optimum at the same deviation (the corner
+        deviation unless given), or None when the deviation is past the
+        optimum's last recorded point."""
+        deviation = self.deviation if deviation is None else deviation
         curve = OPTIMUM[self.limits]
         d = sorted(curve)
-        if self.deviation > d[-1]:
+        if deviation > d[-1] * (1 + 1e-9):
             return None
-        return self.duration / float(np.interp(self.deviation, d, [curve[k] for k in d]))
+        return self.duration / float(np.interp(deviation, d, [curve[k] for k in d]))
 
 
 def polyline_distance(x: np.ndarray, p: np.ndarray) -> float:
@@ -75,6 +82,16 @@ def polyline_distance(x: np.ndarray, p: np.ndarray) -> float:
     s = np.einsum("kd,kd->k", x - a, ab)
     s = np.clip(np.divide(s, den, out=np.zeros_like(s), where=den > 0), 0.0, 1.0)
     return float(np.min(np.linalg.norm(a + s[:, None] * ab - x, axis=1)))
+
+
+def tube_deviation(p: np.ndarray) -> float:
+    """Largest distance from a row of ``p`` to the polyline ``POINTS``."""
+    best = np.full(len(p), np.inf)
+    for a, b in zip(POINTS[:-1], POINTS[1:]):
+        ab = b - a
+        t = np.clip((p - a) @ ab / (ab @ ab), 0.0, 1.0)
+        best = np.minimum(best, np.linalg.norm(a + t[:, None] * ab - p, axis=1))
+    return float(best.max())
 
 
 def corner_deviation(p: np.ndarray) -> float:
@@ -111,7 +128,31 @@ def jerkplan_rows() -> list[Row]:
                 if "stop" in corners:
                     setting += " (" + "/".join(c[0] for c in corners) + ")"
                 rows.append(
-                    Row(f"jerkplan {shape}", kind, setting, path.duration, corner_deviation(s.p))
+                    Row(
+                        f"jerkplan {shape}",
+                        kind,
+                        setting,
+                        path.duration,
+                        corner_deviation(s.p),
+                        tube_deviation(s.p),
+                    )
+                )
+            for tol in TOLERANCES:
+                path = jp.plan_path(POINTS, lim, tolerance=tol, shape=shape)
+                s = path.sample(SAMPLE_PERIOD)
+                check_limits(f"jerkplan {shape} tolerance {tol}", s.v, s.a, kind == "per-axis")
+                tube = tube_deviation(s.p)
+                if tube > tol * (1 + 1e-9):
+                    sys.exit(f"jerkplan {shape} tolerance {tol}: left the tube ({tube})")
+                rows.append(
+                    Row(
+                        f"jerkplan {shape} tolerance",
+                        kind,
+                        f"tolerance {tol:g}",
+                        path.duration,
+                        corner_deviation(s.p),
+                        tube,
+                    )
                 )
     return rows
 
@@ -135,23 +176,33 @@ def justblend_rows() -> list[Row]:
         check_limits(f"justblend {r}", s.qd, s.qdd, True)
         setting = "stops" if r is None else f"radius {r:g}"
         deviation = corner_deviation(s.q)
-        rows.append(Row("justblend s-curve", "per-axis", setting, tr.duration(), deviation))
+        rows.append(
+            Row(
+                "justblend s-curve",
+                "per-axis",
+                setting,
+                tr.duration(),
+                deviation,
+                tube_deviation(s.q),
+            )
+        )
     return rows
 
 
 def table(rows: list[Row]) -> str:
     out = [
         "| planner | limits | setting | duration (s) | max corner deviation | "
-        "optimum at that deviation (s) | ratio |",
-        "|---|---|---|---|---|---|---|",
+        "optimum at that deviation (s) | ratio | tube deviation | ratio at the tube |",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
     for r in rows:
-        q = r.ratio()
+        q, qt = r.ratio(), r.ratio(r.tube)
         opt = "—" if q is None else f"{r.duration / q:.4f}"
         ratio = "— (past δ = 10)" if q is None else f"{q:.3f}"
+        tube = "— (past δ = 10)" if qt is None else f"{qt:.3f}"
         out.append(
             f"| {r.planner} | {r.limits} | {r.setting} | {r.duration:.4f} | "
-            f"{r.deviation:.3f} | {opt} | {ratio} |"
+            f"{r.deviation:.3f} | {opt} | {ratio} | {r.tube:.3f} | {tube} |"
         )
     return "\n".join(out)
 
@@ -166,14 +217,15 @@ def figure(rows: list[Row], path: pathlib.Path) -> None:
     for ax, kind in zip(axes, ("norm", "per-axis")):
         curve = OPTIMUM[kind]
         d = sorted(curve)
-        ax.plot(d, [curve[k] for k in d], "k-o", lw=2, label="time-optimal (recorded)")
+        ax.plot(d, [curve[k] for k in d], "k-o", lw=2, label="time-optimal in a tube (recorded)")
         for planner in dict.fromkeys(r.planner for r in rows if r.limits == kind):
             sel = sorted((r for r in rows if r.planner == planner and r.limits == kind),
-                         key=lambda r: r.deviation)  # fmt: skip
-            ax.plot([r.deviation for r in sel], [r.duration for r in sel], "-", marker=".",
+                         key=lambda r: r.tube)  # fmt: skip
+            style = "--" if planner.endswith("tolerance") else "-"
+            ax.plot([r.tube for r in sel], [r.duration for r in sel], style, marker=".",
                     label=planner)  # fmt: skip
         ax.set_title(f"thesis §5.2 path, {kind} limits")
-        ax.set_xlabel("actual largest corner deviation (same units as the way points)")
+        ax.set_xlabel("actual largest distance from the polyline (same units as the way points)")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
     axes[0].set_ylabel("duration (s)")
@@ -193,6 +245,14 @@ generator) has per-axis limits only.
 - *max corner deviation*: measured on the samples (period 1e-4 s), the
   largest distance from an interior way point to the sampled path; 0 where
   the path stops at every corner.
+- *tube deviation*: the largest distance from a sample to the polyline, what
+  a `tolerance` bounds (design §13) and what the optimum's tube bounds; the
+  figure plots against it, and *ratio at the tube* compares with the optimum
+  at it. For a blend it is below the corner deviation (the blend's apex is
+  nearer the lines than the way point).
+- *jerkplan … tolerance*: `plan_path(points, limits, tolerance=δ)` (design
+  §13), lines along the segments and a time-synchronised corner motion at
+  each way point, planned to stay within δ.
 - *optimum*: the time-optimal motion under the same limits (direct
   transcription, piecewise-constant jerk, IPOPT, converged in the number of
   intervals), recorded in issue 10: norm limits, stop at every way point

@@ -38,9 +38,7 @@ use crate::motion::{plan_motion, Motion, MotionLimits, MotionOptions, Sync, Targ
 use crate::path::{AxisLimits, PathLimits};
 use crate::sampling::{sample_count, SampleTimes};
 use crate::shape::Shape;
-use crate::tolerance::{
-    COLLINEAR_TOLERANCE, TUBE_INTERPOLATION_RELATIVE, TUBE_MIN_HALF_TURN,
-};
+use crate::tolerance::{COLLINEAR_TOLERANCE, TUBE_INTERPOLATION_RELATIVE, TUBE_MIN_HALF_TURN};
 use core::f64::consts::FRAC_PI_2;
 use libm::{atan2, ceil, cos, fabs, sin, sqrt};
 
@@ -780,6 +778,12 @@ impl Planner<'_, '_> {
     /// distance, above the tolerance); a coarse pass of
     /// [`TUBE_MIN_SAMPLES`] first finds most of those cheaply.
     fn measure(&self, i: usize, piece: &mut TubePiece) {
+        if piece.motion.is_none() {
+            // A stopped corner: it stays at its way point.
+            piece.deviation = 0.0;
+            piece.deviation_bound = 0.0;
+            return;
+        }
         let t_end = piece.duration();
         let (mut x, mut scratch) = ([0.0; MAX_AXES], [[0.0; MAX_AXES]; 3]);
         for k in 0..=TUBE_MIN_SAMPLES {
@@ -844,7 +848,10 @@ impl Planner<'_, '_> {
         // The reported deviation: the largest sample refined by a golden
         // section search between its neighbours (the peak of a smooth
         // bump; the bound above does not depend on it).
-        let (mut lo, mut hi) = (h * at.saturating_sub(1) as f64, (h * (at + 1) as f64).min(t_end));
+        let (mut lo, mut hi) = (
+            h * at.saturating_sub(1) as f64,
+            (h * (at + 1) as f64).min(t_end),
+        );
         let mut dist = |t: f64| {
             let [v, a, j] = &mut scratch;
             piece.eval(t, &mut x, v, a, j);
@@ -1092,7 +1099,12 @@ fn chain_programme(
         let Some(p) = pieces.get_mut(2 * i - 1) else {
             return;
         };
-        p.corner = p.candidates.get(k).copied().flatten().unwrap_or(Corner::STOP);
+        p.corner = p
+            .candidates
+            .get(k)
+            .copied()
+            .flatten()
+            .unwrap_or(Corner::STOP);
         k = p.back.get(k).copied().unwrap_or(0) as usize;
     }
     // Plan the pieces with the chosen corners (the same inputs as in the

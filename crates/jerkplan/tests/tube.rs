@@ -115,8 +115,15 @@ fn check(path: &Tube<'_>, pts: &[f64], dim: usize, limits: &PathLimits<'_>, tol:
     }
     // The reported deviations are the real ones: the dense samples find
     // nothing farther (the corners' own samples are finer still).
-    let reported = path.pieces().iter().map(|p| p.deviation()).fold(0.0, f64::max);
-    assert!(worst <= reported * (1.0 + 1e-9) + 1e-12, "sampled {worst} > reported {reported}");
+    let reported = path
+        .pieces()
+        .iter()
+        .map(|p| p.deviation())
+        .fold(0.0, f64::max);
+    assert!(
+        worst <= reported * (1.0 + 1e-9) + 1e-12,
+        "sampled {worst} > reported {reported}"
+    );
     worst
 }
 
@@ -184,9 +191,9 @@ const RANDOM_3D: &[f64] = &[
 ];
 const RANDOM_6D: &[f64] = &[
     0.1341, -0.166858, 0.548424, 0.916929, 0.776791, 0.241871, -0.679451, 0.894124, -0.952735,
-    -0.404581, -0.436773, 0.343652, -0.025274, -0.814223, -0.974284, 0.208631, -0.017033,
-    0.202764, 0.128048, 0.780918, 0.836794, -0.623486, 0.884242, 0.575453, 0.278053, 0.319215,
-    0.09212, 0.834527, -0.533474, 0.198632,
+    -0.404581, -0.436773, 0.343652, -0.025274, -0.814223, -0.974284, 0.208631, -0.017033, 0.202764,
+    0.128048, 0.780918, 0.836794, -0.623486, 0.884242, 0.575453, 0.278053, 0.319215, 0.09212,
+    0.834527, -0.533474, 0.198632,
 ];
 /// Regression bound on the random paths' ratios (measured: see design §13).
 const RANDOM_RATIO_BOUND: f64 = 1.18;
@@ -206,7 +213,10 @@ fn random_paths_within_the_tube_and_near_the_optimum() {
             let path = plan_tube(pts, dim, &lim, Shape::ConstantJerk, tol, &mut storage).unwrap();
             let ms = started.elapsed().as_secs_f64() * 1e3;
             check(&path, pts, dim, &lim, tol);
-            let devs: Vec<String> = path.corners().map(|c| format!("{:.4}", c.deviation())).collect();
+            let devs: Vec<String> = path
+                .corners()
+                .map(|c| format!("{:.4}", c.deviation()))
+                .collect();
             let ratio = path.duration() / opt;
             println!(
                 "random {dim}-D {kind:8} tolerance {tol}: {:.4} s, optimum {opt:.4} s, ratio {ratio:.3} \
@@ -232,7 +242,11 @@ fn every_shape_stays_in_the_tube_within_its_limits() {
             let mut storage = [TubePiece::default(); 7];
             let path = plan_tube(&THESIS, 2, &lim, shape, 5.0, &mut storage).unwrap();
             check(&path, &THESIS, 2, &lim, 5.0);
-            println!("thesis {kind:8} tolerance 5 {:13}: {:.4} s", shape.name(), path.duration());
+            println!(
+                "thesis {kind:8} tolerance 5 {:13}: {:.4} s",
+                shape.name(),
+                path.duration()
+            );
         }
     }
 }
@@ -267,11 +281,24 @@ fn a_dense_circle_stays_in_the_tube() {
 fn two_way_points_are_one_line_and_bad_input_names_its_argument() {
     let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
     let mut storage = [TubePiece::default(); 3];
-    let path = plan_tube(&[0.0, 0.0, 1.0, 0.0], 2, &lim, Shape::Sine, 0.1, &mut storage).unwrap();
+    let path = plan_tube(
+        &[0.0, 0.0, 1.0, 0.0],
+        2,
+        &lim,
+        Shape::Sine,
+        0.1,
+        &mut storage,
+    )
+    .unwrap();
     assert_eq!(path.pieces().len(), 1);
     assert_eq!(path.duration(), path.stop_duration());
     let pts = [0.0, 0.0, 1.0, 0.0, 1.0, 1.0];
-    for (tol, is_finite) in [(0.0, true), (-1.0, true), (f64::NAN, false), (f64::INFINITY, false)] {
+    for (tol, is_finite) in [
+        (0.0, true),
+        (-1.0, true),
+        (f64::NAN, false),
+        (f64::INFINITY, false),
+    ] {
         let e = plan_tube(&pts, 2, &lim, Shape::Sine, tol, &mut storage).unwrap_err();
         assert_eq!(e.field(), Some(Field::Tolerance), "{e:?}");
         assert_eq!(matches!(e, Error::NotPositive { .. }), is_finite, "{e:?}");
@@ -279,8 +306,15 @@ fn two_way_points_are_one_line_and_bad_input_names_its_argument() {
     assert!(Field::Tolerance.name() == "tolerance");
     let e = plan_tube(&pts, 2, &lim, Shape::Sine, 0.1, &mut storage[..2]).unwrap_err();
     assert_eq!(e.field(), Some(Field::Storage));
-    let e = plan_tube(&[0.0, 0.0, 1.0, 0.0, 1.0, 0.0], 2, &lim, Shape::Sine, 0.1, &mut storage)
-        .unwrap_err();
+    let e = plan_tube(
+        &[0.0, 0.0, 1.0, 0.0, 1.0, 0.0],
+        2,
+        &lim,
+        Shape::Sine,
+        0.1,
+        &mut storage,
+    )
+    .unwrap_err();
     assert!(matches!(e, Error::RepeatedWaypoint { index: 2 }), "{e:?}");
     // A reversal (a corner of 180°) can only stop.
     let mut storage = [TubePiece::default(); 3];
@@ -294,7 +328,9 @@ fn two_way_points_are_one_line_and_bad_input_names_its_argument() {
 fn a_larger_tolerance_is_faster_than_stopping_and_the_view_replays_the_plan() {
     let lim = PathLimits::Norm(Limits::new(259.0, 890.0, 8900.0).unwrap());
     let mut storage = [TubePiece::default(); 7];
-    let t = plan_tube(&THESIS, 2, &lim, Shape::Sine, 3.3, &mut storage).unwrap().duration();
+    let t = plan_tube(&THESIS, 2, &lim, Shape::Sine, 3.3, &mut storage)
+        .unwrap()
+        .duration();
     let view = Tube::from_planned(&THESIS, 2, &storage).unwrap();
     assert_eq!(view.duration(), t);
     let (mut p, mut q) = ([0.0; 2], [0.0; 2]);
@@ -306,5 +342,8 @@ fn a_larger_tolerance_is_faster_than_stopping_and_the_view_replays_the_plan() {
         again.at(t, &mut q, &mut [0.0; 2], &mut [0.0; 2], &mut [0.0; 2]);
         assert_eq!(p, q);
     }
-    assert_eq!(view.sample_count(0.001).unwrap(), again.sample_count(0.001).unwrap());
+    assert_eq!(
+        view.sample_count(0.001).unwrap(),
+        again.sample_count(0.001).unwrap()
+    );
 }
