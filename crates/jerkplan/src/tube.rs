@@ -119,6 +119,9 @@ struct Corner {
     s_in: f64,
     s_out: f64,
     angle: f64,
+    /// The acceleration along the incoming line at the entry point (the
+    /// corner carries the line's braking in; 0: the line ends at `a = 0`).
+    accel: f64,
 }
 
 impl Corner {
@@ -127,6 +130,7 @@ impl Corner {
         s_in: 0.0,
         s_out: 0.0,
         angle: core::f64::consts::FRAC_PI_4,
+        accel: 0.0,
     };
 
     fn is_stop(&self) -> bool {
@@ -161,6 +165,9 @@ pub struct TubePiece {
     frame: [[f64; MAX_AXES]; 2],
     /// 0: the motion's axes are the path's; 1 or 2: along `frame`.
     local: usize,
+    /// The motion runs backwards in time (a line planned from its end, so
+    /// that it may end with an acceleration: design §13).
+    reversed: bool,
     dim: usize,
     corner: Corner,
     deviation: f64,
@@ -235,6 +242,7 @@ impl Link for TubePiece {
         }
         let (mut q, mut qv, mut qa, mut qj) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
         let l = self.local.min(2);
+        let t = if self.reversed { m.duration() - t } else { t };
         m.at(
             t,
             q.get_mut(..l).unwrap_or(&mut []),
@@ -242,6 +250,12 @@ impl Link for TubePiece {
             qa.get_mut(..l).unwrap_or(&mut []),
             qj.get_mut(..l).unwrap_or(&mut []),
         );
+        if self.reversed {
+            // x(T − t): velocity and jerk change sign.
+            for x in qv.iter_mut().chain(qj.iter_mut()) {
+                *x = -*x;
+            }
+        }
         for (k, (((pk, vk), ak), jk)) in p
             .iter_mut()
             .zip(v.iter_mut())
@@ -571,23 +585,53 @@ impl Planner<'_, '_> {
         if !(s1 >= s0) {
             return Err(Error::OutOfRange);
         }
-        if s1 == s0 && from.s_out == to.s_in {
+        if s1 == s0 && from.s_out == to.s_in && to.accel == 0.0 {
             // Nothing to do: the corners meet at the same speed.
             return Ok(piece);
         }
-        let limits = MotionLimits::Same(self.along(&u)?);
-        let target = Target::Position {
-            p2: &[s1],
-            v2: &[to.s_in],
+        let along = self.along(&u)?;
+        let limits = MotionLimits::Same(along);
+        // Braking only, and from a state that can keep its speed limit: the
+        // speed still grows by at most `a²/(2·jmax)` (constant jerk; `sine`
+        // and `smooth` ramps less than twice that) while the braking
+        // builds up, read backwards.
+        if !(to.accel <= 0.0
+            && to.s_in + 2.0 * to.accel * to.accel / along.max_jerk()
+                <= self.shape.usable_max_velocity(&along))
+        {
+            return Err(Error::OutOfRange);
+        }
+        let m = if to.accel == 0.0 {
+            let target = Target::Position {
+                p2: &[s1],
+                v2: &[to.s_in],
+            };
+            plan_motion(
+                &[s0],
+                &[from.s_out],
+                &[],
+                &target,
+                &limits,
+                options(self.shape),
+            )?
+        } else {
+            // Ending at an acceleration: the same line backwards in time,
+            // from the end state (velocity negated) to the start at rest
+            // acceleration, then read from its end.
+            let target = Target::Position {
+                p2: &[s0],
+                v2: &[-from.s_out],
+            };
+            piece.reversed = true;
+            plan_motion(
+                &[s1],
+                &[-to.s_in],
+                &[to.accel],
+                &target,
+                &limits,
+                options(self.shape),
+            )?
         };
-        let m = plan_motion(
-            &[s0],
-            &[from.s_out],
-            &[],
-            &target,
-            &limits,
-            options(self.shape),
-        )?;
         // The profile may overshoot and come back (and `sine` moves back a
         // little as it leaves rest, design §3); past the segment's ends it
         // leaves the polyline by as much, which must stay within the tube.
@@ -703,11 +747,13 @@ impl Planner<'_, '_> {
             PathLimits::PerAxis(a) => {
                 let d = self.dim;
                 let (mut p1, mut v1, mut p2, mut v2) = (p, [0.0; MAX_AXES], p, [0.0; MAX_AXES]);
+                let mut a1 = [0.0; MAX_AXES];
                 for k in 0..d {
                     p1[k] -= c.reach * u1[k];
                     p2[k] += c.reach * u2[k];
                     v1[k] = c.s_in * u1[k];
                     v2[k] = c.s_out * u2[k];
+                    a1[k] = c.accel * u1[k];
                 }
                 let target = Target::Position {
                     p2: p2.get(..d).unwrap_or(&[]),
@@ -716,7 +762,7 @@ impl Planner<'_, '_> {
                 plan_motion(
                     p1.get(..d).unwrap_or(&[]),
                     v1.get(..d).unwrap_or(&[]),
-                    &[],
+                    a1.get(..d).unwrap_or(&[]),
                     &target,
                     &MotionLimits::PerAxis(*a),
                     opts,
@@ -736,7 +782,7 @@ impl Planner<'_, '_> {
                 plan_motion(
                     &[-c.reach * ub1, -c.reach * ul1],
                     &[c.s_in * ub1, c.s_in * ul1],
-                    &[],
+                    &[c.accel * ub1, c.accel * ul1],
                     &target,
                     &MotionLimits::PerAxis(boxes),
                     opts,
@@ -943,6 +989,7 @@ fn candidates(plan: &Planner<'_, '_>, i: usize) -> [Option<Corner>; TUBE_CANDIDA
                     s_in: speed,
                     s_out: speed,
                     angle,
+                    accel: 0.0,
                 };
                 reach *= TUBE_START_REACH_RATIO;
                 let Ok(mut piece) = plan.corner(i, c) else {
@@ -1006,6 +1053,7 @@ fn neighbourhood(
                     s_in: (cur.s_in * fi).min(cap_in),
                     s_out: (cur.s_out * fo).min(cap_out),
                     angle: cur.angle,
+                    accel: cur.accel,
                 };
                 let Ok(mut piece) = plan.corner(i, c) else {
                     continue;
@@ -1174,6 +1222,7 @@ fn start_grid(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize) {
                     s_in: f * cap,
                     s_out: f * cap,
                     angle,
+                    accel: 0.0,
                 };
                 try_corner(plan, pieces, i, c);
                 reach *= TUBE_START_REACH_RATIO;
@@ -1223,7 +1272,17 @@ fn search(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize, step: f64)
                 ..cur
             },
         ];
-        for c in tries {
+        // The acceleration carried in: from none, braking at `step` of the
+        // line's limit; else the current times `1 ± step`.
+        let brake = plan
+            .along(&plan.segment(i - 1).0)
+            .map_or(0.0, |l| l.max_acceleration());
+        let accel = if cur.accel == 0.0 {
+            -step * brake
+        } else {
+            (cur.accel * f).max(-brake).min(brake)
+        };
+        for c in tries.into_iter().chain([Corner { accel, ..cur }]) {
             if c != cur {
                 try_corner(plan, pieces, i, c);
             }
