@@ -5,12 +5,13 @@
 //! **corner** at every interior way point `p_i`, from an entry point
 //! `A_i = p_i − e_i·u_1` on the incoming line to an exit point
 //! `B_i = p_i + e_i·u_2` on the outgoing line (`e_i` the corner's reach),
-//! entered at speed `s_in·u_1` and left at `s_out·u_2`, at zero
-//! acceleration at both ends.
+//! entered at speed `s_in·u_1` (and acceleration `α·u_1`, braking carried
+//! in from the line, `α ≤ 0`) and left at `s_out·u_2` at zero acceleration.
 //!
 //! - A line is one 1-D profile along the segment (design §5, eq. 14: every
 //!   axis in proportion, exactly on the polyline) under the limits along
-//!   it: the norm limits themselves, or `min_k vmax_k/|u_k|` per axis.
+//!   it: the norm limits themselves, or `min_k vmax_k/|u_k|` per axis. One
+//!   that ends braking is planned backwards in time from its end state.
 //! - A corner is a motion of §10 under `Sync::Time`: per axis under
 //!   per-axis limits; under norm limits in the corner's own plane, on the
 //!   axes of the bisector `u_1 + u_2` and the lateral `u_2 − u_1`, each
@@ -26,8 +27,11 @@
 //!   acceleration bound). That bound must not exceed the tolerance.
 //!
 //! Choosing the corners: every corner stopped first (the baseline, the
-//! stop-at-every-way-point plan), then per corner a grid of speeds, reaches
-//! and (norm) angles, then a bounded local search; every change is kept only
+//! stop-at-every-way-point plan); a dynamic programme over per-corner
+//! candidates (a grid of speeds, reaches and, under norm limits, angles)
+//! picks them jointly; a bounded local search on each corner (reach,
+//! speeds, angle, the braking it carries in); polishing rounds of the
+//! programme over each corner's neighbourhood. Every change is kept only
 //! when it shortens the path, so the result is never slower than stopping.
 //! No allocation: the caller's storage holds the `2·n − 3` pieces.
 
@@ -310,10 +314,13 @@ pub struct Tube<'a> {
 ///
 /// Never slower than stopping at every way point: that plan is the
 /// baseline and every later change is kept only if it shortens the path.
-/// Bounded work: per corner at most `8·20·3` start tries and
-/// `6·6·10` search tries, each three motions ([`TUBE_START_SPEEDS`],
-/// [`TUBE_START_REACHES`], [`TUBE_START_ANGLES`], [`TUBE_SEARCH_STEPS`],
-/// [`TUBE_CYCLES`]).
+/// Bounded work, per corner: at most `12·3·12` candidate corners
+/// ([`TUBE_START_SPEEDS`], [`TUBE_START_ANGLES`], [`TUBE_START_REACHES`])
+/// and `TUBE_CANDIDATES²` lines for the programme; the same grid again,
+/// three motions a try, if it left the corner stopped; `6·6·14` search
+/// tries ([`TUBE_CYCLES`], [`TUBE_SEARCH_STEPS`]); and per polishing round
+/// ([`TUBE_POLISH_STEPS`]) 27 corners, `TUBE_CANDIDATES²` lines and the
+/// search's rounds once more.
 ///
 /// Errors: the way point checks of [`crate::path::plan_path`], a repeated
 /// way point ([`Error::RepeatedWaypoint`]), a `tolerance` not finite or not

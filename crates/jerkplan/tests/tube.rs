@@ -181,7 +181,7 @@ fn thesis_path_within_the_tube_and_near_the_optimum() {
 /// (points, dim, tolerance, optimum per axis, optimum norm), N = 80.
 const RANDOM: [(&[f64], usize, f64, f64, f64); 4] = [
     (RANDOM_3D, 3, 0.05, 4.7966, 5.6516),
-    (RANDOM_3D, 3, 0.2, 3.8939, f64::NAN),
+    (RANDOM_3D, 3, 0.2, 3.8939, 4.6967),
     (RANDOM_6D, 6, 0.05, 7.9275, f64::NAN),
     (RANDOM_6D, 6, 0.2, 6.8221, f64::NAN),
 ];
