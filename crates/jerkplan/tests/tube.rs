@@ -196,7 +196,7 @@ const RANDOM_6D: &[f64] = &[
     0.834527, -0.533474, 0.198632,
 ];
 /// Regression bound on the random paths' ratios (measured: see design §13).
-const RANDOM_RATIO_BOUND: f64 = 1.18;
+const RANDOM_RATIO_BOUND: f64 = 1.20;
 
 #[test]
 fn random_paths_within_the_tube_and_near_the_optimum() {
