@@ -100,7 +100,6 @@ fn check(path: &Tube<'_>, pts: &[f64], dim: usize, limits: &PathLimits<'_>, tol:
                     assert!(j[k].abs() <= l.max_jerk()[k] * (1.0 + SLACK), "j{k} at {t}");
                 }
             }
-            _ => unreachable!(),
         }
     }
     path.at(0.0, &mut p, &mut v, &mut a, &mut j);
