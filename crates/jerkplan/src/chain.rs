@@ -5,6 +5,9 @@
 //! last way point, at rest. No allocation: the links live in the caller's
 //! storage.
 
+use crate::error::Error;
+use crate::sampling::SampleTimes;
+
 /// One motion of a chain: its start (from the chain's start) and its state
 /// at a time from that start.
 pub(crate) trait Link {
@@ -52,5 +55,98 @@ pub(crate) fn at<L: Link>(
         for x in [v, a, j].into_iter().flat_map(|s| s.iter_mut().take(dim)) {
             *x = 0.0;
         }
+    }
+}
+
+/// A planned chain of motions that can be evaluated at any time: through
+/// mode's [`crate::through::Through`] and tube mode's [`crate::tube::Tube`].
+///
+/// ```
+/// use jerkplan::chain::ChainPath;
+/// use jerkplan::motion::MotionLimits;
+/// use jerkplan::through::{plan_through, ThroughPiece};
+/// use jerkplan::{Limits, Shape};
+/// let lim = MotionLimits::Same(Limits::new(1.0, 2.0, 10.0).unwrap());
+/// let mut storage = [ThroughPiece::default(); 2];
+/// let path = plan_through(&[0.0, 1.0, 3.0], 1, &lim, Shape::Sine, &mut storage).unwrap();
+/// let mut p = [0.0];
+/// path.state_at(ChainPath::duration(&path), &mut p, &mut [0.0], &mut [0.0], &mut [0.0]);
+/// assert_eq!(p, [3.0]);
+/// ```
+pub trait ChainPath: Copy {
+    /// Total duration in seconds.
+    fn duration(&self) -> f64;
+    /// Every axis's state at `t` into the caller's arrays.
+    fn state_at(&self, t: f64, p: &mut [f64], v: &mut [f64], a: &mut [f64], j: &mut [f64]);
+}
+
+/// One sample of a chain: its time, to evaluate into the caller's arrays.
+///
+/// ```
+/// use jerkplan::motion::MotionLimits;
+/// use jerkplan::through::{plan_through, ThroughPiece};
+/// use jerkplan::{Limits, Shape};
+/// let lim = MotionLimits::Same(Limits::new(1.0, 2.0, 10.0).unwrap());
+/// let mut storage = [ThroughPiece::default(); 1];
+/// let path = plan_through(&[0.0, 1.0], 1, &lim, Shape::Sine, &mut storage).unwrap();
+/// let last = path.samples(0.01).unwrap().last().unwrap();
+/// let mut p = [0.0];
+/// last.state(&mut p, &mut [0.0], &mut [0.0], &mut [0.0]);
+/// assert_eq!((last.t, p), (path.duration(), [1.0]));
+/// ```
+#[derive(Clone, Copy, Debug)]
+pub struct ChainSample<P> {
+    /// Time from the chain's start.
+    pub t: f64,
+    path: P,
+}
+
+impl<P: ChainPath> ChainSample<P> {
+    /// Every axis's state at `t` ([`ChainPath::state_at`]).
+    pub fn state(&self, p: &mut [f64], v: &mut [f64], a: &mut [f64], j: &mut [f64]) {
+        self.path.state_at(self.t, p, v, a, j);
+    }
+}
+
+/// Iterator over a chain's samples at a fixed period (the rule of
+/// [`crate::sampling`]).
+///
+/// ```
+/// use jerkplan::motion::MotionLimits;
+/// use jerkplan::through::{plan_through, ThroughPiece};
+/// use jerkplan::{Limits, Shape};
+/// let lim = MotionLimits::Same(Limits::new(1.0, 2.0, 10.0).unwrap());
+/// let mut storage = [ThroughPiece::default(); 1];
+/// let path = plan_through(&[0.0, 1.0], 1, &lim, Shape::Sine, &mut storage).unwrap();
+/// assert_eq!(path.samples(0.01).unwrap().count() as u64, path.sample_count(0.01).unwrap());
+/// ```
+#[derive(Clone, Debug)]
+pub struct ChainSamples<P> {
+    path: P,
+    times: SampleTimes,
+}
+
+impl<P: ChainPath> ChainSamples<P> {
+    /// The samples of `path` every `period` (finite, > 0).
+    pub(crate) fn new(path: P, period: f64) -> Result<Self, Error> {
+        Ok(ChainSamples {
+            times: SampleTimes::new(path.duration(), period)?,
+            path,
+        })
+    }
+}
+
+impl<P: ChainPath> Iterator for ChainSamples<P> {
+    type Item = ChainSample<P>;
+
+    fn next(&mut self) -> Option<ChainSample<P>> {
+        Some(ChainSample {
+            t: self.times.next()?,
+            path: self.path,
+        })
+    }
+
+    fn size_hint(&self) -> (usize, Option<usize>) {
+        self.times.size_hint()
     }
 }

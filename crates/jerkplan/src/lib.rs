@@ -50,7 +50,7 @@ extern crate alloc;
 
 mod anystate;
 pub mod blend;
-mod chain;
+pub mod chain;
 pub mod error;
 pub mod limits;
 pub mod motion;

@@ -14,9 +14,10 @@
 //! No allocation: the caller's storage holds one [`ThroughPiece`] per
 //! segment, as [`crate::path::plan_path`] takes its slots.
 
+use crate::chain::{ChainPath, ChainSample, ChainSamples};
 use crate::error::{Error, Field};
 use crate::motion::{plan_motion, Motion, MotionLimits, MotionOptions, Sync, Target, MAX_AXES};
-use crate::sampling::{sample_count, SampleTimes};
+use crate::sampling::sample_count;
 use crate::shape::Shape;
 use libm::fabs;
 
@@ -635,10 +636,7 @@ impl Through<'_> {
     /// assert_eq!((p, v), ([2.0], [0.0]));
     /// ```
     pub fn samples(&self, period: f64) -> Result<ThroughSamples<'_>, Error> {
-        Ok(ThroughSamples {
-            path: *self,
-            times: SampleTimes::new(self.duration, period)?,
-        })
+        ChainSamples::new(*self, period)
     }
 
     /// How many samples [`Through::samples`] yields for `period`.
@@ -648,39 +646,18 @@ impl Through<'_> {
 }
 
 /// One sample of a through path: its time, to evaluate into the caller's
-/// arrays.
-#[derive(Clone, Copy, Debug)]
-pub struct ThroughSample<'a> {
-    /// Time from the path's start.
-    pub t: f64,
-    path: Through<'a>,
-}
-
-impl ThroughSample<'_> {
-    /// Every axis's state at `t` ([`Through::at`]).
-    pub fn state(&self, p: &mut [f64], v: &mut [f64], a: &mut [f64], j: &mut [f64]) {
-        self.path.at(self.t, p, v, a, j);
-    }
-}
+/// arrays ([`ChainSample::state`]).
+pub type ThroughSample<'a> = ChainSample<Through<'a>>;
 
 /// Iterator over a through path's samples at a fixed period.
-#[derive(Clone, Debug)]
-pub struct ThroughSamples<'a> {
-    path: Through<'a>,
-    times: SampleTimes,
-}
+pub type ThroughSamples<'a> = ChainSamples<Through<'a>>;
 
-impl<'a> Iterator for ThroughSamples<'a> {
-    type Item = ThroughSample<'a>;
-
-    fn next(&mut self) -> Option<ThroughSample<'a>> {
-        Some(ThroughSample {
-            t: self.times.next()?,
-            path: self.path,
-        })
+impl ChainPath for Through<'_> {
+    fn duration(&self) -> f64 {
+        self.duration
     }
 
-    fn size_hint(&self) -> (usize, Option<usize>) {
-        self.times.size_hint()
+    fn state_at(&self, t: f64, p: &mut [f64], v: &mut [f64], a: &mut [f64], j: &mut [f64]) {
+        self.at(t, p, v, a, j);
     }
 }

@@ -36,11 +36,12 @@
 //! No allocation: the caller's storage holds the `2·n − 3` pieces.
 
 use crate::chain::{self, Link};
+use crate::chain::{ChainPath, ChainSample, ChainSamples};
 use crate::error::{Error, Field};
 use crate::limits::Limits;
 use crate::motion::{plan_motion, Motion, MotionLimits, MotionOptions, Sync, Target, MAX_AXES};
 use crate::path::{AxisLimits, PathLimits};
-use crate::sampling::{sample_count, SampleTimes};
+use crate::sampling::sample_count;
 use crate::shape::Shape;
 use crate::tolerance::{COLLINEAR_TOLERANCE, TUBE_INTERPOLATION_RELATIVE, TUBE_MIN_HALF_TURN};
 use core::f64::consts::FRAC_PI_2;
@@ -1424,10 +1425,7 @@ impl Tube<'_> {
     /// assert_eq!((p, v), ([1.0, 1.0], [0.0, 0.0]));
     /// ```
     pub fn samples(&self, period: f64) -> Result<TubeSamples<'_>, Error> {
-        Ok(TubeSamples {
-            path: *self,
-            times: SampleTimes::new(self.duration, period)?,
-        })
+        ChainSamples::new(*self, period)
     }
 
     /// How many samples [`Tube::samples`] yields for `period`.
@@ -1437,39 +1435,18 @@ impl Tube<'_> {
 }
 
 /// One sample of a tube path: its time, to evaluate into the caller's
-/// arrays.
-#[derive(Clone, Copy, Debug)]
-pub struct TubeSample<'a> {
-    /// Time from the path's start.
-    pub t: f64,
-    path: Tube<'a>,
-}
-
-impl TubeSample<'_> {
-    /// Every axis's state at `t` ([`Tube::at`]).
-    pub fn state(&self, p: &mut [f64], v: &mut [f64], a: &mut [f64], j: &mut [f64]) {
-        self.path.at(self.t, p, v, a, j);
-    }
-}
+/// arrays ([`ChainSample::state`]).
+pub type TubeSample<'a> = ChainSample<Tube<'a>>;
 
 /// Iterator over a tube path's samples at a fixed period.
-#[derive(Clone, Debug)]
-pub struct TubeSamples<'a> {
-    path: Tube<'a>,
-    times: SampleTimes,
-}
+pub type TubeSamples<'a> = ChainSamples<Tube<'a>>;
 
-impl<'a> Iterator for TubeSamples<'a> {
-    type Item = TubeSample<'a>;
-
-    fn next(&mut self) -> Option<TubeSample<'a>> {
-        Some(TubeSample {
-            t: self.times.next()?,
-            path: self.path,
-        })
+impl ChainPath for Tube<'_> {
+    fn duration(&self) -> f64 {
+        self.duration
     }
 
-    fn size_hint(&self) -> (usize, Option<usize>) {
-        self.times.size_hint()
+    fn state_at(&self, t: f64, p: &mut [f64], v: &mut [f64], a: &mut [f64], j: &mut [f64]) {
+        self.at(t, p, v, a, j);
     }
 }
