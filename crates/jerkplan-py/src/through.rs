@@ -7,7 +7,7 @@ use crate::limits::Limits;
 use crate::number::number;
 use crate::output::{unsigned_zero, unsigned_zeros};
 use crate::path::{type_name, AxisLimits};
-use crate::samples::{checked_count, Columns, Samples};
+use crate::samples::Samples;
 use jerkplan::motion::MotionLimits;
 use jerkplan::through::{plan_through, Through, ThroughPiece};
 use numpy::{PyArray1, PyArray2};
@@ -154,38 +154,14 @@ impl ThroughPath {
         py: Python<'py>,
         t: &Bound<'_, PyAny>,
     ) -> PyResult<[Bound<'py, PyArray1<f64>>; 4]> {
-        let t = number(py, t, "t")?;
-        errors::require_finite(py, "t", t)?;
-        let d = self.dim;
-        let (mut p, mut v, mut a, mut j) = (vec![0.0; d], vec![0.0; d], vec![0.0; d], vec![0.0; d]);
-        self.view()?.at(t, &mut p, &mut v, &mut a, &mut j);
-        Ok([p, v, a, j].map(|mut x| {
-            unsigned_zeros(&mut x);
-            PyArray1::from_vec(py, x)
-        }))
+        crate::chain::at(py, self.view()?, self.dim, t)
     }
 
     /// Samples every ``period`` seconds by the core's one rule (as
     /// :meth:`Path.sample`): a :class:`Samples` with ``t`` shaped ``(n,)``
     /// and ``p, v, a, j`` shaped ``(n, dim)``.
     fn sample(&self, py: Python<'_>, period: &Bound<'_, PyAny>) -> PyResult<Samples> {
-        let period = number(py, period, "period")?;
-        let d = self.dim;
-        let view = self.view()?;
-        let n = checked_count(py, view.duration(), period, d, false)?;
-        let iter = view.samples(period).map_err(errors::core(py))?;
-        let cols = py.detach(move || {
-            let mut c = Columns::new(n, d, false, false);
-            let (mut p, mut v, mut a, mut j) =
-                (vec![0.0; d], vec![0.0; d], vec![0.0; d], vec![0.0; d]);
-            for s in iter {
-                s.state(&mut p, &mut v, &mut a, &mut j);
-                c.push(s.t, &p, &v, &a, &j);
-            }
-            c.unsigned_zeros();
-            c
-        });
-        cols.into_samples(py, period, false)
+        crate::chain::sample(py, self.view()?, self.dim, period)
     }
 
     /// How many samples :meth:`sample` gives for ``period``.

@@ -127,8 +127,21 @@ pub struct ChainSamples<P> {
 }
 
 impl<P: ChainPath> ChainSamples<P> {
-    /// The samples of `path` every `period` (finite, > 0).
-    pub(crate) fn new(path: P, period: f64) -> Result<Self, Error> {
+    /// The samples of `path` every `period` (finite, > 0; else the error
+    /// of [`SampleTimes::new`]).
+    ///
+    /// ```
+    /// use jerkplan::chain::ChainSamples;
+    /// use jerkplan::motion::MotionLimits;
+    /// use jerkplan::through::{plan_through, ThroughPiece};
+    /// use jerkplan::{Limits, Shape};
+    /// let lim = MotionLimits::Same(Limits::new(1.0, 2.0, 10.0).unwrap());
+    /// let mut storage = [ThroughPiece::default(); 1];
+    /// let path = plan_through(&[0.0, 1.0], 1, &lim, Shape::Sine, &mut storage).unwrap();
+    /// assert!(ChainSamples::new(path, 0.0).is_err());
+    /// assert!(ChainSamples::new(path, 0.01).unwrap().count() > 1);
+    /// ```
+    pub fn new(path: P, period: f64) -> Result<Self, Error> {
         Ok(ChainSamples {
             times: SampleTimes::new(path.duration(), period)?,
             path,
