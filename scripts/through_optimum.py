@@ -79,7 +79,29 @@ def refine(sol: dict, factor: int) -> dict:
     return {"h": h, "P": np.array(p).T, "V": np.array(v).T, "A": np.array(a).T, "U": u}
 
 
-def solve(pts: np.ndarray, kind: str, n: int, limits, init: dict) -> dict:
+def feet(pts: np.ndarray, sol: dict, n: int) -> np.ndarray:
+    """Foot-point parameters of ``sol``'s Bernstein control points on their
+    sections' segments, shape ``(4, intervals)`` (the tube's start values)."""
+    h = np.repeat(sol["h"], n)
+    p, v = sol["P"], sol["V"]
+    ctrl = [p[:, :-1], p[:, :-1] + v[:, :-1] * h / 3, p[:, 1:] - v[:, 1:] * h / 3, p[:, 1:]]
+    m = p.shape[1] - 1
+    lam = np.zeros((4, m))
+    for i in range(m):
+        a, b = pts[i // n], pts[i // n + 1]
+        for c in range(4):
+            lam[c, i] = np.clip((ctrl[c][:, i] - a) @ (b - a) / ((b - a) @ (b - a)), 0, 1)
+    return lam
+
+
+def solve(
+    pts: np.ndarray, kind: str, n: int, limits, init: dict, tube: float | None = None
+) -> dict:
+    """One NLP. ``tube``: instead of hitting every interior way point, pass
+    within ``tube`` of it, and keep every interval's four Bernstein control
+    points of ``p(t)`` in the capsule of that radius around its section's
+    segment (convex, so the whole cubic stays inside the tube), each with a
+    foot-point parameter in [0, 1] (``scripts/tube_optimum.py``)."""
     import casadi as ca
 
     vmax, amax, jmax = limits
@@ -121,16 +143,38 @@ def solve(pts: np.ndarray, kind: str, n: int, limits, init: dict) -> dict:
             ubg.append(np.full(x.shape[1], lim**2))
     for s in range(sections + 1):
         k = s * n
-        lb["P"][:, k] = ub["P"][:, k] = w[s]
+        if tube is None or s in (0, sections):
+            lb["P"][:, k] = ub["P"][:, k] = w[s]
+        else:
+            g.append(ca.sumsqr(p[:, k] - w[s]))
+            lbg.append(np.array([-inf]))
+            ubg.append(np.array([(tube / l0) ** 2]))
         if s in (0, sections):
             for key in "VA":
                 lb[key][:, k] = ub[key][:, k] = 0.0
-    x = ca.vertcat(h, ca.vec(p), ca.vec(v), ca.vec(a), ca.vec(u))
+    lam = ca.SX.sym("L", 4, m if tube is not None else 0)
+    if tube is not None:
+        ctrl = [p0, p0 + vv0 * hh / 3, p[:, 1:] - v[:, 1:] * hh / 3, p[:, 1:]]
+        for c in range(4):
+            for i in range(m):
+                foot = w[i // n] + lam[c, i] * (w[i // n + 1] - w[i // n])
+                g.append(ca.sumsqr(ctrl[c][:, i] - foot))
+                lbg.append(np.array([-inf]))
+                ubg.append(np.array([(tube / l0) ** 2]))
+    x = ca.vertcat(h, ca.vec(p), ca.vec(v), ca.vec(a), ca.vec(u), ca.vec(lam))
     order = ("P", "V", "A", "U")
-    lbx = np.concatenate([np.full(sections, 1e-6)] + [lb[k].ravel(order="F") for k in order])
-    ubx = np.concatenate([np.full(sections, 1e3)] + [ub[k].ravel(order="F") for k in order])
+    nl = lam.numel()
+    lbx = np.concatenate(
+        [np.full(sections, 1e-6)] + [lb[k].ravel(order="F") for k in order] + [np.zeros(nl)]
+    )
+    ubx = np.concatenate(
+        [np.full(sections, 1e3)] + [ub[k].ravel(order="F") for k in order] + [np.ones(nl)]
+    )
     scale = {"P": l0, "V": v0, "A": a0, "U": j0}
-    x0 = np.concatenate([init["h"] / t0] + [init[k].ravel(order="F") / scale[k] for k in order])
+    lam0 = feet(pts, init, n).ravel(order="F") if tube is not None else np.zeros(0)
+    x0 = np.concatenate(
+        [init["h"] / t0] + [init[k].ravel(order="F") / scale[k] for k in order] + [lam0]
+    )
     opts = {
         "ipopt.print_level": 0,
         "print_time": False,
@@ -150,11 +194,11 @@ def solve(pts: np.ndarray, kind: str, n: int, limits, init: dict) -> dict:
     return out
 
 
-def optimum(pts: np.ndarray, kind: str, limits, ns: list[int]) -> float:
+def optimum(pts: np.ndarray, kind: str, limits, ns: list[int], tube: float | None = None) -> float:
     sol = None
     for n in ns:
         init = initial(pts, n, limits[0], limits[1]) if sol is None else refine(sol, n // sol["N"])
-        new = solve(pts, kind, n, limits, init)
+        new = solve(pts, kind, n, limits, init, tube)
         print(f"  N = {n:3d}: T = {new['T']:.5f} s ({new['status']})", flush=True)
         if new["status"] in ("Solve_Succeeded", "Solved_To_Acceptable_Level"):
             sol = new
