@@ -621,7 +621,7 @@ def trajectory_document(trajectory: Trajectory) -> dict[str, Any]:
     angular = getattr(trajectory, "angular_limits", None)
     if angular is not None:
         doc["angular_limits"] = _limits_document(angular)
-    names = ("waypoints", "effective_tightness", "waypoint_speeds")
+    names = ("waypoints", "effective_tightness", "waypoint_speeds", "corner_deviations")
     for name in (*names, "waypoint_times", "waypoint_velocities", "stop_duration"):
         value = getattr(trajectory, name, None)
         if value is not None:

@@ -50,6 +50,7 @@ extern crate alloc;
 
 mod anystate;
 pub mod blend;
+pub mod chain;
 pub mod error;
 pub mod limits;
 pub mod motion;
@@ -66,6 +67,7 @@ pub mod stream;
 pub mod through;
 pub mod timed;
 pub mod tolerance;
+pub mod tube;
 pub mod velocity;
 
 pub use error::{Error, Field};

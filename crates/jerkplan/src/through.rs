@@ -21,11 +21,12 @@
 //! No allocation: the caller's storage holds one [`ThroughPiece`] per
 //! segment, as [`crate::path::plan_path`] takes its slots.
 
+use crate::chain::{ChainPath, ChainSample, ChainSamples};
 use crate::error::{Error, Field};
 use crate::limits::Limits;
 use crate::motion::{plan_motion, Motion, MotionLimits, MotionOptions, Sync, Target, MAX_AXES};
 use crate::path::AxisLimits;
-use crate::sampling::{sample_count, SampleTimes};
+use crate::sampling::sample_count;
 use crate::shape::Shape;
 use libm::{atan2, cos, fabs, sin, sqrt};
 
@@ -282,6 +283,18 @@ impl ThroughPiece {
     /// How long it would take from rest to rest (stopping at both ends).
     pub fn stop_duration(&self) -> f64 {
         self.stop_duration
+    }
+}
+
+impl crate::chain::Link for ThroughPiece {
+    fn start(&self) -> f64 {
+        self.start
+    }
+
+    fn eval(&self, t: f64, p: &mut [f64], v: &mut [f64], a: &mut [f64], j: &mut [f64]) {
+        // The segment as played: reversed or in a frame of its own where
+        // it was planned so (design §12).
+        ThroughPiece::at(self, t, p, v, a, j);
     }
 }
 
@@ -1722,41 +1735,12 @@ impl Through<'_> {
     /// starts there; outside `[0, duration]` the time is clamped. At the
     /// last way point the exact end.
     pub fn at(&self, t: f64, p: &mut [f64], v: &mut [f64], a: &mut [f64], j: &mut [f64]) {
-        let t = if t > self.duration {
-            self.duration
-        } else if t > 0.0 {
-            t
-        } else {
-            0.0
-        };
-        let i = self
-            .pieces
-            .partition_point(|piece| piece.start <= t)
-            .saturating_sub(1);
-        let Some(piece) = self.pieces.get(i) else {
-            return;
-        };
-        piece.at(t - piece.start, p, v, a, j);
-        if t >= self.duration {
-            // The exact last way point (the segment ends there exactly too;
-            // this also covers a zero-length last segment).
-            let last = self.points.len() / self.dim.max(1) - 1;
-            let end = self
-                .points
-                .get(last * self.dim..(last + 1) * self.dim)
-                .unwrap_or(&[]);
-            for (x, e) in p.iter_mut().zip(end) {
-                *x = *e;
-            }
-            // At rest, exactly: the per-axis profiles end at `v = 0` only
-            // to round-off.
-            for x in [v, a, j]
-                .into_iter()
-                .flat_map(|s| s.iter_mut().take(self.dim))
-            {
-                *x = 0.0;
-            }
-        }
+        let last = self.points.len() / self.dim.max(1) - 1;
+        let end = self
+            .points
+            .get(last * self.dim..(last + 1) * self.dim)
+            .unwrap_or(&[]);
+        crate::chain::at(self.pieces, self.duration, end, self.dim, t, p, v, a, j);
     }
 
     /// Samples every `period` (finite, > 0): `t = k·period` below
@@ -1780,10 +1764,7 @@ impl Through<'_> {
     /// assert_eq!((p, v), ([2.0], [0.0]));
     /// ```
     pub fn samples(&self, period: f64) -> Result<ThroughSamples<'_>, Error> {
-        Ok(ThroughSamples {
-            path: *self,
-            times: SampleTimes::new(self.duration, period)?,
-        })
+        ChainSamples::new(*self, period)
     }
 
     /// How many samples [`Through::samples`] yields for `period`.
@@ -1793,39 +1774,18 @@ impl Through<'_> {
 }
 
 /// One sample of a through path: its time, to evaluate into the caller's
-/// arrays.
-#[derive(Clone, Copy, Debug)]
-pub struct ThroughSample<'a> {
-    /// Time from the path's start.
-    pub t: f64,
-    path: Through<'a>,
-}
-
-impl ThroughSample<'_> {
-    /// Every axis's state at `t` ([`Through::at`]).
-    pub fn state(&self, p: &mut [f64], v: &mut [f64], a: &mut [f64], j: &mut [f64]) {
-        self.path.at(self.t, p, v, a, j);
-    }
-}
+/// arrays ([`ChainSample::state`]).
+pub type ThroughSample<'a> = ChainSample<Through<'a>>;
 
 /// Iterator over a through path's samples at a fixed period.
-#[derive(Clone, Debug)]
-pub struct ThroughSamples<'a> {
-    path: Through<'a>,
-    times: SampleTimes,
-}
+pub type ThroughSamples<'a> = ChainSamples<Through<'a>>;
 
-impl<'a> Iterator for ThroughSamples<'a> {
-    type Item = ThroughSample<'a>;
-
-    fn next(&mut self) -> Option<ThroughSample<'a>> {
-        Some(ThroughSample {
-            t: self.times.next()?,
-            path: self.path,
-        })
+impl ChainPath for Through<'_> {
+    fn duration(&self) -> f64 {
+        self.duration
     }
 
-    fn size_hint(&self) -> (usize, Option<usize>) {
-        self.times.size_hint()
+    fn state_at(&self, t: f64, p: &mut [f64], v: &mut [f64], a: &mut [f64], j: &mut [f64]) {
+        self.at(t, p, v, a, j);
     }
 }

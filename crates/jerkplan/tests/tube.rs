@@ -1,0 +1,348 @@
+//! A corner tolerance (design §14): the motion never leaves the tube of
+//! radius δ around the polyline (dense samples), exact ends at rest, limits
+//! by dense sampling, never slower than stopping, every shape, and the
+//! duration against the time-optimal at the same tube.
+//!
+//! The optimum: a direct transcription (piecewise-constant jerk, exact
+//! integration, IPOPT, every node and interval midpoint inside the tube),
+//! converged in the number of intervals; `python scripts/tube_optimum.py`
+//! makes the figures below (needs casadi).
+//! `cargo test --release -p jerkplan --test tube -- --nocapture` prints
+//! every ratio.
+
+use jerkplan::path::{AxisLimits, PathLimits};
+use jerkplan::tube::{plan_tube, Tube, TubePiece, TubePieceKind};
+use jerkplan::{Error, Field, Limits, Shape};
+
+/// The thesis §5.2 path (mm) and its limits (mm/s, mm/s², mm/s³).
+const THESIS: [f64; 10] = [
+    10.0, 10.0, 2.0, 80.0, 100.0, 100.0, 150.0, 50.0, 100.0, 10.0,
+];
+const THESIS_LIMITS: (f64, f64, f64) = (259.0, 890.0, 8900.0);
+/// The optimum within the tube: (δ, norm limits, per-axis limits), seconds.
+const THESIS_OPTIMUM: [(f64, f64, f64); 4] = [
+    (1.0, 2.1841, 2.0652),
+    (3.3, 1.9485, 1.8399),
+    (5.0, 1.8171, 1.7376),
+    (10.0, 1.6799, 1.6201),
+];
+/// Regression bounds on the §5.2 ratios (measured: see design §14).
+const THESIS_RATIO_BOUND_NORM: f64 = 1.24;
+const THESIS_RATIO_BOUND_AXIS: f64 = 1.24;
+
+/// Samples per path for the dense checks.
+const SAMPLES: usize = 20_000;
+/// Slack of the dense checks, relative (the house rule of design §7).
+const SLACK: f64 = 1e-9;
+
+fn distance_to_polyline(x: &[f64], pts: &[f64], dim: usize) -> f64 {
+    let n = pts.len() / dim;
+    let mut best = f64::INFINITY;
+    for i in 0..n - 1 {
+        let a = &pts[i * dim..(i + 1) * dim];
+        let b = &pts[(i + 1) * dim..(i + 2) * dim];
+        let ab: Vec<f64> = (0..dim).map(|k| b[k] - a[k]).collect();
+        let ax: Vec<f64> = (0..dim).map(|k| x[k] - a[k]).collect();
+        let den: f64 = ab.iter().map(|v| v * v).sum();
+        let t = (ax.iter().zip(&ab).map(|(p, q)| p * q).sum::<f64>() / den).clamp(0.0, 1.0);
+        let d: f64 = (0..dim)
+            .map(|k| (ax[k] - t * ab[k]).powi(2))
+            .sum::<f64>()
+            .sqrt();
+        best = best.min(d);
+    }
+    best
+}
+
+fn norm(x: &[f64]) -> f64 {
+    x.iter().map(|v| v * v).sum::<f64>().sqrt()
+}
+
+/// Every dense check of one plan; the largest deviation seen.
+fn check(path: &Tube<'_>, pts: &[f64], dim: usize, limits: &PathLimits<'_>, tol: f64) -> f64 {
+    let t_end = path.duration();
+    assert!(
+        path.duration() <= path.stop_duration(),
+        "slower than stopping"
+    );
+    let (mut p, mut v, mut a, mut j) = (
+        vec![0.0; dim],
+        vec![0.0; dim],
+        vec![0.0; dim],
+        vec![0.0; dim],
+    );
+    let mut worst = 0.0f64;
+    for k in 0..=SAMPLES {
+        let t = t_end * k as f64 / SAMPLES as f64;
+        path.at(t, &mut p, &mut v, &mut a, &mut j);
+        let d = distance_to_polyline(&p, pts, dim);
+        worst = worst.max(d);
+        assert!(
+            d <= tol * (1.0 + SLACK),
+            "left the tube at t = {t}: {d} > {tol}"
+        );
+        match limits {
+            PathLimits::Norm(l) => {
+                assert!(norm(&v) <= l.max_velocity() * (1.0 + SLACK), "v at {t}");
+                assert!(norm(&a) <= l.max_acceleration() * (1.0 + SLACK), "a at {t}");
+                assert!(norm(&j) <= l.max_jerk() * (1.0 + SLACK), "j at {t}");
+            }
+            PathLimits::PerAxis(l) => {
+                for k in 0..dim {
+                    assert!(
+                        v[k].abs() <= l.max_velocity()[k] * (1.0 + SLACK),
+                        "v{k} at {t}"
+                    );
+                    assert!(
+                        a[k].abs() <= l.max_acceleration()[k] * (1.0 + SLACK),
+                        "a{k} at {t}"
+                    );
+                    assert!(j[k].abs() <= l.max_jerk()[k] * (1.0 + SLACK), "j{k} at {t}");
+                }
+            }
+        }
+    }
+    path.at(0.0, &mut p, &mut v, &mut a, &mut j);
+    assert_eq!(p, pts[..dim]);
+    assert!(v.iter().all(|x| *x == 0.0));
+    path.at(t_end, &mut p, &mut v, &mut a, &mut j);
+    assert_eq!(p, pts[pts.len() - dim..]);
+    assert!(v.iter().chain(&a).all(|x| *x == 0.0));
+    for c in path.corners() {
+        assert_eq!(c.kind(), TubePieceKind::Corner);
+        assert!(c.deviation() <= c.deviation_bound() && c.deviation_bound() <= tol);
+    }
+    // The reported deviations are the real ones: the dense samples find
+    // nothing farther (the corners' own samples are finer still).
+    let reported = path
+        .pieces()
+        .iter()
+        .map(|p| p.deviation())
+        .fold(0.0, f64::max);
+    assert!(
+        worst <= reported * (1.0 + 1e-9) + 1e-12,
+        "sampled {worst} > reported {reported}"
+    );
+    worst
+}
+
+fn thesis_limits<'a>(
+    kind: &str,
+    v: &'a [f64; 2],
+    a: &'a [f64; 2],
+    j: &'a [f64; 2],
+) -> PathLimits<'a> {
+    let (vm, am, jm) = THESIS_LIMITS;
+    if kind == "norm" {
+        PathLimits::Norm(Limits::new(vm, am, jm).unwrap())
+    } else {
+        PathLimits::PerAxis(AxisLimits::new(v, a, j).unwrap())
+    }
+}
+
+#[test]
+fn thesis_path_within_the_tube_and_near_the_optimum() {
+    let (vm, am, jm) = THESIS_LIMITS;
+    let (v, a, j) = ([vm; 2], [am; 2], [jm; 2]);
+    for kind in ["norm", "per-axis"] {
+        let lim = thesis_limits(kind, &v, &a, &j);
+        for (tol, opt_norm, opt_axis) in THESIS_OPTIMUM {
+            let mut storage = [TubePiece::default(); 7];
+            let started = std::time::Instant::now();
+            let path = plan_tube(&THESIS, 2, &lim, Shape::ConstantJerk, tol, &mut storage).unwrap();
+            let ms = started.elapsed().as_secs_f64() * 1e3;
+            let worst = check(&path, &THESIS, 2, &lim, tol);
+            let (opt, bound) = if kind == "norm" {
+                (opt_norm, THESIS_RATIO_BOUND_NORM)
+            } else {
+                (opt_axis, THESIS_RATIO_BOUND_AXIS)
+            };
+            let ratio = path.duration() / opt;
+            let devs: Vec<String> = path
+                .corners()
+                .map(|c| format!("{:.4}", c.deviation()))
+                .collect();
+            println!(
+                "thesis {kind:8} tolerance {tol:4}: {:.4} s, optimum {opt:.4} s, ratio {ratio:.3} \
+                 (stopping {:.4} s; corner deviations {}; largest sampled {worst:.4}; planned in {ms:.0} ms)",
+                path.duration(),
+                path.stop_duration(),
+                devs.join(" / ")
+            );
+            assert!(ratio <= bound, "ratio {ratio} above {bound}");
+        }
+    }
+}
+
+/// Seeded random paths of 5 way points in [-1, 1]^d (those of
+/// `scripts/through_optimum.py`, d = 3 and 6), limits vmax 1, amax 2,
+/// jmax 10 (per axis, or on the norms), with the optimum inside the tube:
+/// (points, dim, tolerance, optimum per axis, optimum norm), N = 80.
+const RANDOM: [(&[f64], usize, f64, f64, f64); 4] = [
+    (RANDOM_3D, 3, 0.05, 4.7966, 5.6516),
+    (RANDOM_3D, 3, 0.2, 3.8939, 4.6967),
+    (RANDOM_6D, 6, 0.05, 7.9275, f64::NAN),
+    (RANDOM_6D, 6, 0.2, 6.8221, f64::NAN),
+];
+const RANDOM_3D: &[f64] = &[
+    0.933924, 0.8397, 0.271742, 0.505464, 0.030307, 0.651791, -0.103239, -0.322375, -0.444202,
+    -0.547334, 0.051634, -0.138176, 0.326361, -0.974319, -0.104596,
+];
+const RANDOM_6D: &[f64] = &[
+    0.1341, -0.166858, 0.548424, 0.916929, 0.776791, 0.241871, -0.679451, 0.894124, -0.952735,
+    -0.404581, -0.436773, 0.343652, -0.025274, -0.814223, -0.974284, 0.208631, -0.017033, 0.202764,
+    0.128048, 0.780918, 0.836794, -0.623486, 0.884242, 0.575453, 0.278053, 0.319215, 0.09212,
+    0.834527, -0.533474, 0.198632,
+];
+/// Regression bound on the random paths' ratios (measured: see design §14).
+const RANDOM_RATIO_BOUND: f64 = 1.20;
+
+#[test]
+fn random_paths_within_the_tube_and_near_the_optimum() {
+    let (v, a, j) = ([1.0; 6], [2.0; 6], [10.0; 6]);
+    for (pts, dim, tol, opt_axis, opt_norm) in RANDOM {
+        for (kind, opt) in [("per-axis", opt_axis), ("norm", opt_norm)] {
+            let lim = if kind == "norm" {
+                PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap())
+            } else {
+                PathLimits::PerAxis(AxisLimits::new(&v[..dim], &a[..dim], &j[..dim]).unwrap())
+            };
+            let mut storage = [TubePiece::default(); 7];
+            let started = std::time::Instant::now();
+            let path = plan_tube(pts, dim, &lim, Shape::ConstantJerk, tol, &mut storage).unwrap();
+            let ms = started.elapsed().as_secs_f64() * 1e3;
+            check(&path, pts, dim, &lim, tol);
+            let devs: Vec<String> = path
+                .corners()
+                .map(|c| format!("{:.4}", c.deviation()))
+                .collect();
+            let ratio = path.duration() / opt;
+            println!(
+                "random {dim}-D {kind:8} tolerance {tol}: {:.4} s, optimum {opt:.4} s, ratio {ratio:.3} \
+                 (stopping {:.4} s; corner deviations {}; planned in {ms:.0} ms)",
+                path.duration(),
+                path.stop_duration(),
+                devs.join(" / ")
+            );
+            if opt.is_finite() {
+                assert!(ratio <= RANDOM_RATIO_BOUND, "ratio {ratio}");
+            }
+        }
+    }
+}
+
+#[test]
+fn every_shape_stays_in_the_tube_within_its_limits() {
+    let (vm, am, jm) = THESIS_LIMITS;
+    let (v, a, j) = ([vm; 2], [am; 2], [jm; 2]);
+    for kind in ["norm", "per-axis"] {
+        let lim = thesis_limits(kind, &v, &a, &j);
+        for shape in [Shape::Sine, Shape::Smooth, Shape::ConstantJerk] {
+            let mut storage = [TubePiece::default(); 7];
+            let path = plan_tube(&THESIS, 2, &lim, shape, 5.0, &mut storage).unwrap();
+            check(&path, &THESIS, 2, &lim, 5.0);
+            println!(
+                "thesis {kind:8} tolerance 5 {:13}: {:.4} s",
+                shape.name(),
+                path.duration()
+            );
+        }
+    }
+}
+
+#[test]
+fn a_dense_circle_stays_in_the_tube() {
+    // 33 points on a circle of radius 1 (the issue's 513-point case is in
+    // `scripts/corner_study.py --circle`: minutes of planning).
+    let n = 33;
+    let pts: Vec<f64> = (0..n)
+        .flat_map(|k| {
+            let t = 2.0 * std::f64::consts::PI * k as f64 / (n - 1) as f64;
+            [t.cos(), t.sin()]
+        })
+        .collect();
+    let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+    let mut storage = vec![TubePiece::default(); 2 * n - 3];
+    let tol = 1e-3;
+    let started = std::time::Instant::now();
+    let path = plan_tube(&pts, 2, &lim, Shape::ConstantJerk, tol, &mut storage).unwrap();
+    let ms = started.elapsed().as_secs_f64() * 1e3;
+    check(&path, &pts, 2, &lim, tol);
+    println!(
+        "circle of {n} points, tolerance {tol}: {:.4} s (stopping {:.4} s; planned in {ms:.0} ms)",
+        path.duration(),
+        path.stop_duration()
+    );
+    assert!(path.duration() < path.stop_duration());
+}
+
+#[test]
+fn two_way_points_are_one_line_and_bad_input_names_its_argument() {
+    let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+    let mut storage = [TubePiece::default(); 3];
+    let path = plan_tube(
+        &[0.0, 0.0, 1.0, 0.0],
+        2,
+        &lim,
+        Shape::Sine,
+        0.1,
+        &mut storage,
+    )
+    .unwrap();
+    assert_eq!(path.pieces().len(), 1);
+    assert_eq!(path.duration(), path.stop_duration());
+    let pts = [0.0, 0.0, 1.0, 0.0, 1.0, 1.0];
+    for (tol, is_finite) in [
+        (0.0, true),
+        (-1.0, true),
+        (f64::NAN, false),
+        (f64::INFINITY, false),
+    ] {
+        let e = plan_tube(&pts, 2, &lim, Shape::Sine, tol, &mut storage).unwrap_err();
+        assert_eq!(e.field(), Some(Field::Tolerance), "{e:?}");
+        assert_eq!(matches!(e, Error::NotPositive { .. }), is_finite, "{e:?}");
+    }
+    assert!(Field::Tolerance.name() == "tolerance");
+    let e = plan_tube(&pts, 2, &lim, Shape::Sine, 0.1, &mut storage[..2]).unwrap_err();
+    assert_eq!(e.field(), Some(Field::Storage));
+    let e = plan_tube(
+        &[0.0, 0.0, 1.0, 0.0, 1.0, 0.0],
+        2,
+        &lim,
+        Shape::Sine,
+        0.1,
+        &mut storage,
+    )
+    .unwrap_err();
+    assert!(matches!(e, Error::RepeatedWaypoint { index: 2 }), "{e:?}");
+    // A reversal (a corner of 180°) can only stop.
+    let mut storage = [TubePiece::default(); 3];
+    let back = [0.0, 0.0, 1.0, 0.0, 0.0, 0.0];
+    let path = plan_tube(&back, 2, &lim, Shape::ConstantJerk, 0.1, &mut storage).unwrap();
+    assert_eq!(path.duration(), path.stop_duration());
+    check(&path, &back, 2, &lim, 0.1);
+}
+
+#[test]
+fn a_larger_tolerance_is_faster_than_stopping_and_the_view_replays_the_plan() {
+    let lim = PathLimits::Norm(Limits::new(259.0, 890.0, 8900.0).unwrap());
+    let mut storage = [TubePiece::default(); 7];
+    let t = plan_tube(&THESIS, 2, &lim, Shape::Sine, 3.3, &mut storage)
+        .unwrap()
+        .duration();
+    let view = Tube::from_planned(&THESIS, 2, &storage).unwrap();
+    assert_eq!(view.duration(), t);
+    let (mut p, mut q) = ([0.0; 2], [0.0; 2]);
+    let mut storage2 = [TubePiece::default(); 7];
+    let again = plan_tube(&THESIS, 2, &lim, Shape::Sine, 3.3, &mut storage2).unwrap();
+    for k in 0..100 {
+        let t = again.duration() * k as f64 / 99.0;
+        view.at(t, &mut p, &mut [0.0; 2], &mut [0.0; 2], &mut [0.0; 2]);
+        again.at(t, &mut q, &mut [0.0; 2], &mut [0.0; 2], &mut [0.0; 2]);
+        assert_eq!(p, q);
+    }
+    assert_eq!(
+        view.sample_count(0.001).unwrap(),
+        again.sample_count(0.001).unwrap()
+    );
+}
