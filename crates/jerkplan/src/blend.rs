@@ -12,7 +12,7 @@
 //! velocity `s(u1 + (u2 − u1)f')`, acceleration `(s²/2ε)(u2 − u1)f''`, jerk
 //! `(s³/4ε²)(u2 − u1)f'''`. `|u2 − u1| = 2 sin(φ/2)` for a turn of `φ`.
 
-use libm::{cbrt, sqrt};
+use libm::{cbrt, fabs, sqrt};
 
 /// A blend polynomial: `k` and the bounds of eqs. 24 and 27 it implies.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -56,6 +56,38 @@ impl BlendShape {
             s * (6.0 * c3 + s * (12.0 * c4 + s * (20.0 * c5 + s * 30.0 * c6))),
             6.0 * c3 + s * (24.0 * c4 + s * (60.0 * c5 + s * 120.0 * c6)),
         ]
+    }
+
+    /// `max |f'''|` over `[lo, hi]` within `[0, 1]`: at an end or where
+    /// `f'''' = 24c₄ + 120c₅σ + 360c₆σ²` vanishes (a quadratic, solved in
+    /// closed form). A stop inside a blend (design §5, "Stopping inside a
+    /// blend") bounds the jerk of the curve's part it runs through with it.
+    ///
+    /// ```
+    /// use jerkplan::blend::BlendShape;
+    /// let b = BlendShape::THESIS;
+    /// assert_eq!(b.max_f3_on(0.0, 1.0), b.max_f3);
+    /// assert!(b.max_f3_on(0.5, 0.6) < 0.1 * b.max_f3);
+    /// ```
+    pub fn max_f3_on(&self, lo: f64, hi: f64) -> f64 {
+        let [_, c4, c5, c6] = self.f;
+        let f3 = |s: f64| fabs(self.eval(s)[3]);
+        let mut m = f3(lo).max(f3(hi));
+        let (qa, qb, qc) = (360.0 * c6, 120.0 * c5, 24.0 * c4);
+        let disc = qb * qb - 4.0 * qa * qc;
+        let mut inner = |s: f64| {
+            if s > lo && s < hi {
+                m = m.max(f3(s));
+            }
+        };
+        if qa != 0.0 && disc >= 0.0 {
+            let root = sqrt(disc);
+            inner((-qb - root) / (2.0 * qa));
+            inner((-qb + root) / (2.0 * qa));
+        } else if qa == 0.0 && qb != 0.0 {
+            inner(-qc / qb);
+        }
+        m
     }
 
     /// The highest blend speed whose acceleration and jerk stay within

@@ -369,6 +369,7 @@ impl<B: StreamBuffers> Stream<B> {
             piece: None,
             orientation: None,
             lead: None,
+            brake: None,
         })
     }
 }

@@ -32,6 +32,7 @@
 //! push), `stop` (the stop along the path) and `takeover` (a take-over's
 //! stop first, design §11).
 
+mod brake;
 mod config;
 mod restart;
 mod stop;
@@ -196,6 +197,17 @@ pub struct Stream<B: StreamBuffers> {
     /// A take-over's stop first (design §11), played from tick 0 until its
     /// end, where the active path (at rest) starts.
     lead: Option<takeover::Lead>,
+    /// A stop inside a blend (design §5, "Stopping inside a blend"), played
+    /// from its start tick until its end, where the active path (at rest
+    /// at its end) takes over.
+    brake: Option<Braking>,
+}
+
+/// A [`brake::Brake`] and the tick it starts at.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Braking {
+    k0: u64,
+    brake: brake::Brake,
 }
 
 impl<B: StreamBuffers> Stream<B> {
@@ -226,6 +238,9 @@ impl<B: StreamBuffers> Stream<B> {
 
     /// Time left until the end of the known motion (0 at rest).
     pub fn time_to_end(&self) -> f64 {
+        if let Some(b) = self.braking(self.tick) {
+            return (b.brake.duration() - (self.tick - b.k0) as f64 * self.period).max(0.0);
+        }
         let p = self.last_plan();
         if p.over(self.tick, self.period) {
             return 0.0;
@@ -292,6 +307,17 @@ impl<B: StreamBuffers> Stream<B> {
                 piece: None,
             };
         }
+        if let Some(b) = self.braking(k) {
+            // A stop inside a blend: on the blend's curve (or the line
+            // after it), not a piece of the path being executed.
+            b.brake.at((k - b.k0) as f64 * self.period, p, v, a, j);
+            self.piece = None;
+            return SetPoint {
+                t,
+                status: Status::Stopping,
+                piece: None,
+            };
+        }
         let active = self.active;
         let ([w0, w1], o) = self.buf.windows_oriented();
         let w = if active.window == 0 { w0 } else { w1 };
@@ -341,8 +367,22 @@ impl<B: StreamBuffers> Stream<B> {
         }
     }
 
+    /// The stop inside a blend in progress at tick `k`, if any.
+    fn braking(&self, k: u64) -> Option<Braking> {
+        self.brake.filter(|b| {
+            k >= b.k0
+                && !is_end(
+                    (k - b.k0) as f64 * self.period,
+                    b.brake.duration(),
+                    self.period,
+                )
+        })
+    }
+
     fn status_at(&self, k: u64) -> Status {
-        if self.last_plan().over(k, self.period) {
+        if self.braking(k).is_some() {
+            Status::Stopping
+        } else if self.last_plan().over(k, self.period) {
             Status::Done
         } else if self.stopping {
             Status::Stopping

@@ -1,11 +1,13 @@
 //! The stop along the path (issue 8): from the next tick where the arm is on
 //! a line, else from the next zero-acceleration instant.
 
+use super::brake::Brake;
 use super::config::{pair, put, write_quaternion, Pair};
 use super::restart::{carried_rotation, planned_quaternion, query, Plan};
 use super::window::{plan_window, Orient, PlanError};
 use super::{
-    OrientationWindow, Status, Stream, StreamBuffers, StreamLimits, Window, MAX_STREAM_AXES,
+    Braking, OrientationWindow, Status, Stream, StreamBuffers, StreamLimits, Window,
+    MAX_STREAM_AXES,
 };
 use crate::error::Error;
 use crate::path::{Path, Restart, StopAlong};
@@ -62,7 +64,7 @@ impl<B: StreamBuffers> Stream<B> {
     /// rotation in progress finishes (to the next way point's orientation)
     /// with the arm at rest if the translation stops first.
     pub fn stop(&mut self) -> Result<usize, Error> {
-        if self.status() == Status::Done || self.stopping {
+        if self.status() == Status::Done || self.stopping || self.braking(self.tick).is_some() {
             return Ok(0);
         }
         if self.in_lead(self.tick) {
@@ -99,6 +101,20 @@ impl<B: StreamBuffers> Stream<B> {
                 return Ok(kept);
             }
         }
+        // In a blend at the next tick: its curve re-timed to rest (design
+        // §5, "Stopping inside a blend"), when that fits before the
+        // outgoing line's end and is quicker than finishing the blend.
+        // Not with orientations: the rotation in progress is timed by the
+        // blend's middle, so such a stop stays the one below.
+        if self.angular.is_none() {
+            let limits = self.limits;
+            let brake = query(&mut self.buf, &base, |path| {
+                Brake::plan(path, tau_next, &limits, shape)
+            });
+            if let Some(brake) = brake {
+                return self.start_brake(brake, queued);
+            }
+        }
         let later = query(&mut self.buf, &base, |path| path.restart_after(tau_next));
         let Some(r) = later.filter(|r| r.next < base.n) else {
             // Already in the final deceleration: that is the stop.
@@ -106,6 +122,38 @@ impl<B: StreamBuffers> Stream<B> {
             return Ok(queued.saturating_sub(1));
         };
         self.stop_from(base, r, false, queued)
+    }
+
+    /// Starts `brake` at the next tick: the active path becomes the rest
+    /// point (one way point, in the other window), played after the
+    /// brake's end ([`Stream::next`]). Every queued way point is
+    /// discarded; returns how many.
+    fn start_brake(&mut self, brake: Brake, queued: usize) -> Result<usize, Error> {
+        let dim = self.buf.dim();
+        let dst_i = 1 - self.active.window;
+        let mut x = [0.0; MAX_STREAM_AXES];
+        let x = x.get_mut(..dim).ok_or(Error::OutOfRange)?;
+        brake.rest_point(x);
+        let Pair { mut dst, .. } = pair(&mut self.buf, self.active.window);
+        let mut n = 0;
+        put(&mut dst, dim, &mut n, x, 0.0, f64::INFINITY);
+        self.pending = Some(Plan {
+            window: dst_i,
+            n,
+            k0: self.tick,
+            offset: 0.0,
+            duration: 0.0,
+            start_speed: 0.0,
+            start_accel: 0.0,
+            start_jerk: 0.0,
+            carried: false,
+        });
+        self.brake = Some(Braking {
+            k0: self.tick,
+            brake,
+        });
+        self.stopping = true;
+        Ok(queued)
     }
 
     /// The stop from restart `r` of the active path `base`: on the line

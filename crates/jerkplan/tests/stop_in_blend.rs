@@ -1,0 +1,275 @@
+//! Issue 8: a `stop()` whose next tick is inside a blend keeps the blend's
+//! curve and re-times it (design §5, "Stopping inside a blend"). Random
+//! paths (2, 3, 6, 7-D), every shape, norm and per-axis limits, all way
+//! points pushed first, stopped at a random tick inside a random blend,
+//! sampled densely (a period of 1e-4 of the motion's time scale): every
+//! set-point within the limits, p, v, a continuous (trapezoid bounds over a
+//! tick), every braking set-point on the planned path's trace, rest
+//! reached exactly.
+
+use jerkplan::path::{plan_path, AxisLimits, PathLimits, PathOptions, PieceKind, WaypointPlan};
+use jerkplan::stream::{ArrayBuffers, Status, Stream, StreamLimits};
+use jerkplan::tolerance::LIMIT_RELATIVE;
+use jerkplan::{Limits, Shape};
+
+struct Rng(u64);
+
+impl Rng {
+    fn uniform(&mut self) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        (self.0.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+fn norm(x: &[f64]) -> f64 {
+    x.iter().map(|a| a * a).sum::<f64>().sqrt()
+}
+
+/// The limits of a case: norms, or per axis (then `Some` of the three
+/// per-axis arrays).
+struct Lims {
+    norm: Limits,
+    axes: Option<[Vec<f64>; 3]>,
+}
+
+impl Lims {
+    /// Whether `x` (v, a or j: `which` 0, 1, 2) is within its limit.
+    fn within(&self, x: &[f64], which: usize) -> bool {
+        let tol = 1.0 + LIMIT_RELATIVE;
+        match &self.axes {
+            None => {
+                let m = [
+                    self.norm.max_velocity(),
+                    self.norm.max_acceleration(),
+                    self.norm.max_jerk(),
+                ][which];
+                norm(x) <= m * tol
+            }
+            Some(ax) => x.iter().zip(&ax[which]).all(|(x, m)| x.abs() <= m * tol),
+        }
+    }
+
+    /// The largest jerk of any axis (for the continuity bounds).
+    fn jerk_bound(&self) -> f64 {
+        match &self.axes {
+            None => self.norm.max_jerk(),
+            Some(ax) => norm(&ax[2]),
+        }
+    }
+}
+
+/// Distance from `x` to the polyline `trace` (points of `d` numbers),
+/// searched forward from `*from` (the braking arm moves forward along the
+/// path, so its nearest segment never goes back).
+fn distance_to_trace(x: &[f64], trace: &[f64], d: usize, from: &mut usize) -> f64 {
+    let n = trace.len() / d;
+    let seg = |i: usize| {
+        let (a, b) = (&trace[i * d..(i + 1) * d], &trace[(i + 1) * d..(i + 2) * d]);
+        let ab: Vec<f64> = a.iter().zip(b).map(|(a, b)| b - a).collect();
+        let ax: Vec<f64> = a.iter().zip(x).map(|(a, x)| x - a).collect();
+        let l2 = ab.iter().map(|y| y * y).sum::<f64>();
+        let t = if l2 > 0.0 {
+            (ax.iter().zip(&ab).map(|(p, q)| p * q).sum::<f64>() / l2).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        norm(
+            &ax.iter()
+                .zip(&ab)
+                .map(|(p, q)| p - t * q)
+                .collect::<Vec<_>>(),
+        )
+    };
+    let mut best = f64::INFINITY;
+    let mut at = *from;
+    for i in *from..n.saturating_sub(1) {
+        let e = seg(i);
+        if e < best {
+            best = e;
+            at = i;
+        }
+        // Far past the best match: the trace has moved on.
+        if i > at + 64 {
+            break;
+        }
+    }
+    *from = at;
+    best
+}
+
+/// One case; returns whether the arm came to rest sooner than by finishing
+/// the blend and stopping after it (the curve was re-timed).
+fn case<const D: usize>(rng: &mut Rng, shape: Shape, per_axis: bool) -> Option<bool> {
+    let scale = 0.1 * 100f64.powf(rng.uniform());
+    let lim = Limits::new(scale, 5.0 * scale, 50.0 * scale).unwrap();
+    let n = 3 + (rng.uniform() * 4.0) as usize;
+    let pts: Vec<f64> = (0..n * D)
+        .map(|_| (6.0 * rng.uniform() - 3.0) * scale)
+        .collect();
+    let tight = (0.2 + 0.8 * rng.uniform()) * scale;
+    let mut axes = [[0.0; D]; 3];
+    for (k, row) in axes.iter_mut().enumerate() {
+        for x in row.iter_mut() {
+            *x = [lim.max_velocity(), lim.max_acceleration(), lim.max_jerk()][k]
+                * (0.3 + 0.7 * rng.uniform());
+        }
+    }
+    let (stream_lim, lims) = if per_axis {
+        let mut v = [0.0; 16];
+        let mut a = [0.0; 16];
+        let mut j = [0.0; 16];
+        v[..D].copy_from_slice(&axes[0]);
+        a[..D].copy_from_slice(&axes[1]);
+        j[..D].copy_from_slice(&axes[2]);
+        (
+            StreamLimits::PerAxis { v, a, j, n: D },
+            Lims {
+                norm: lim,
+                axes: Some([axes[0].to_vec(), axes[1].to_vec(), axes[2].to_vec()]),
+            },
+        )
+    } else {
+        (
+            StreamLimits::Norm(lim),
+            Lims {
+                norm: lim,
+                axes: None,
+            },
+        )
+    };
+    let path_lim = match &lims.axes {
+        None => PathLimits::Norm(lim),
+        Some([v, a, j]) => PathLimits::PerAxis(AxisLimits::new(v, a, j).unwrap()),
+    };
+    let opts = PathOptions {
+        tightness: tight,
+        shape,
+        ..Default::default()
+    };
+    let mut slots = vec![WaypointPlan::default(); n];
+    let path = plan_path(&pts, D, &path_lim, &opts, &mut slots).ok()?;
+    let blends: Vec<_> = path
+        .pieces()
+        .filter(|p| p.kind == PieceKind::Blend && p.end > p.start)
+        .collect();
+    if blends.is_empty() {
+        return None;
+    }
+    let b = blends[(rng.uniform() * blends.len() as f64) as usize % blends.len()];
+    // Dense: 1e-4 of the time scale amax/jmax.
+    let dt = 1e-4 * lim.max_acceleration() / lim.max_jerk() * 10.0;
+    let t_stop = b.start + rng.uniform() * (b.end - b.start);
+    let k_stop = (t_stop / dt) as u64;
+    let mut s = Stream::new(
+        ArrayBuffers::<D, 8>::new(),
+        stream_lim,
+        dt,
+        shape,
+        tight,
+        &pts[..D],
+    )
+    .unwrap();
+    for w in pts[D..].chunks(D) {
+        s.push(w, None, None).unwrap();
+    }
+    let (mut p, mut v, mut a, mut j) = ([0.0; D], [0.0; D], [0.0; D], [0.0; D]);
+    for _ in 0..k_stop {
+        s.next(&mut p, &mut v, &mut a, &mut j);
+    }
+    // The trace of the planned path from here: a copy run without the stop.
+    let mut copy = s.clone();
+    let mut trace = p.to_vec();
+    let (mut q, mut qv, mut qa, mut qj) = ([0.0; D], [0.0; D], [0.0; D], [0.0; D]);
+    while copy.next(&mut q, &mut qv, &mut qa, &mut qj).status != Status::Done {
+        trace.extend_from_slice(&q);
+    }
+    trace.extend_from_slice(&q);
+    let t0 = s.time();
+    if s.status() == Status::Done {
+        return None;
+    }
+    // The stop as it was before the re-timing: the blend finished, then
+    // the stop from the first tick after it (a copy stopped there).
+    let mut late = s.clone();
+    while late.time() < b.end {
+        late.next(&mut q, &mut qv, &mut qa, &mut qj);
+    }
+    late.stop().unwrap();
+    while late.next(&mut q, &mut qv, &mut qa, &mut qj).status != Status::Done {}
+    let late_rest = late.time() - dt;
+    s.stop().unwrap();
+    let (vj, vj_dt) = (lims.jerk_bound(), dt);
+    let mut prev = (p, v, a);
+    let mut from = 0;
+    let scale_p = pts.iter().fold(scale, |m, x| m.max(x.abs()));
+    loop {
+        let sp = s.next(&mut p, &mut v, &mut a, &mut j);
+        let t = sp.t;
+        assert!(lims.within(&v, 0), "{shape:?} {D}-D: v {v:?} at {t}");
+        assert!(lims.within(&a, 1), "{shape:?} {D}-D: a {a:?} at {t}");
+        assert!(lims.within(&j, 2), "{shape:?} {D}-D: j {j:?} at {t}");
+        // Trapezoid bounds over one tick (a is |j|-Lipschitz).
+        let (pp, pv, pa) = prev;
+        let res = |x: &[f64; D], xp: &[f64; D], d: &[f64; D], dp: &[f64; D]| {
+            norm(
+                &(0..D)
+                    .map(|k| x[k] - xp[k] - 0.5 * dt * (d[k] + dp[k]))
+                    .collect::<Vec<_>>(),
+            )
+        };
+        let round = 1e-12 * scale_p;
+        assert!(
+            res(&v, &pv, &a, &pa) <= vj * vj_dt * vj_dt / 4.0 * (1.0 + 1e-6) + round,
+            "{shape:?} {D}-D: v jumps at {t}"
+        );
+        assert!(
+            res(&p, &pp, &v, &pv) <= vj * dt * dt * dt / 12.0 * (1.0 + 1e-6) + round,
+            "{shape:?} {D}-D: p jumps at {t}"
+        );
+        let na: f64 = (0..D).map(|k| (a[k] - pa[k]).powi(2)).sum::<f64>().sqrt();
+        assert!(
+            na <= vj * dt * (1.0 + 1e-6) + round,
+            "{shape:?} {D}-D: a jumps at {t}"
+        );
+        // On the planned path's trace (its chords are within
+        // dt²·amax/8 of the curve).
+        let e = distance_to_trace(&p, &trace, D, &mut from);
+        assert!(
+            e <= 1e-7 * scale_p,
+            "{shape:?} {D}-D: {e} off the path at {t} (stop at {t0})"
+        );
+        prev = (p, v, a);
+        if sp.status == Status::Done {
+            break;
+        }
+        assert!(t < t0 + 100.0 * path.duration(), "never ends");
+    }
+    assert!(v.iter().chain(&a).all(|x| *x == 0.0), "not at rest");
+    let rest = s.time() - dt;
+    Some(rest < late_rest - dt)
+}
+
+#[test]
+fn stop_in_a_blend_keeps_the_curve_and_the_limits() {
+    let mut rng = Rng(0x5DEE_CE66_D1CE_4E5B);
+    let (mut cases, mut inside) = (0, 0);
+    for i in 0..240 {
+        let shape = Shape::ALL[i % 3];
+        let per_axis = i / 3 % 2 == 1;
+        let r = match i / 6 % 4 {
+            0 => case::<2>(&mut rng, shape, per_axis),
+            1 => case::<3>(&mut rng, shape, per_axis),
+            2 => case::<6>(&mut rng, shape, per_axis),
+            _ => case::<7>(&mut rng, shape, per_axis),
+        };
+        if let Some(x) = r {
+            cases += 1;
+            inside += usize::from(x);
+        }
+    }
+    eprintln!("{inside} of {cases} stops in a blend re-timed it (sooner than finishing it)");
+    // The re-timing must have been exercised, not skipped.
+    assert!(cases >= 100 && inside >= cases / 10, "{inside} of {cases}");
+}
