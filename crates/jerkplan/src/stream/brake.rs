@@ -13,22 +13,34 @@ use super::MAX_STREAM_AXES;
 use crate::blend::BlendShape;
 use crate::limits::Limits;
 use crate::path::Path;
-use crate::quintic::State;
+use crate::quintic::{Quintic, State};
 use crate::segment::{plan_segment_from, stop_distance_from, Case, Segment};
 use crate::shape::Shape;
 use crate::tolerance::{LIMIT_RELATIVE, STOP_POINT_ULPS};
 use libm::{fabs, sqrt};
 
-/// How many parts of the blend's rest `[σ0, 1]` the stop may be planned to
-/// run through: `[σ0, σ0 + (1 − σ0)·k/N]`, `k = 1..N`. A shorter part has a
-/// smaller curve jerk to share (`max |f'''|` over it), so a quicker stop,
-/// if the stop ends inside it; each candidate is checked, not assumed.
-const PARTS: usize = 8;
+/// Sub-intervals of the stop on which the re-timed curve's acceleration
+/// and jerk are bounded (design §5, "Stopping inside a blend"): on each,
+/// from the profile's values at its ends and its own peaks, bounds that
+/// hold for every instant inside (not samples).
+const CHECKS: usize = 64;
 
-/// Shares of the acceleration left beside the curve's own (`a_w` of its
-/// largest) tried for the stop: a higher `a_w` leaves less jerk (the
-/// coupling term `3·w·ẇ/(2ε)`), and the quickest of them is kept.
-const SHARES: [f64; 6] = [1.0, 0.8, 0.6, 0.45, 0.3, 0.2];
+/// Shares of the outgoing line's acceleration limit tried as the profile's
+/// `a_w` (a higher one leaves less jerk for the coupling term
+/// `3·w·ẇ/(2ε)`); for each, the largest share of its jerk limit that
+/// passes the check is found by [`JERK_HALVINGS`] halvings, and the
+/// quickest stop of all is kept.
+const SHARES: [f64; 3] = [1.0, 0.6, 0.3];
+
+/// Halvings of the bisection on the jerk share of each [`SHARES`] entry.
+const JERK_HALVINGS: u32 = 6;
+
+/// Cruises at the blend's speed before braking tried, in parts of the
+/// blend left: `k/CRUISES`, `k = 0..CRUISES`. Where the curve's own jerk
+/// is near the limit just ahead (a blend at its jerk cap), braking later,
+/// where the curve straightens (`f'', f''' → 0` at the blend's end for
+/// `k = 5`), can come to rest sooner.
+const CRUISES: usize = 6;
 
 /// A stop along a blend's curve: its geometry, where on it the stop
 /// starts, and the 1-D profile `q(t)` of the re-timing.
@@ -47,10 +59,7 @@ pub(super) struct Brake {
     profile: Segment,
 }
 
-/// The limits `(a_w, j_w)` of `q` that keep the re-timed curve within
-/// `limits` while the stop runs through `[σ0, σ_h]` of the blend at speeds
-/// `w ≤ s` (design §5, "Stopping inside a blend"), for each share of
-/// [`SHARES`]; `None` where the curve leaves no room.
+/// The corner's geometry and the path's limits, to check a re-timing.
 struct Room<'a> {
     limits: &'a StreamLimits,
     dim: usize,
@@ -59,57 +68,82 @@ struct Room<'a> {
     g: [f64; MAX_STREAM_AXES],
     /// `|Δu|`.
     d: f64,
-    s: f64,
     eps: f64,
     blend: BlendShape,
+    sigma0: f64,
 }
 
 impl Room<'_> {
-    /// `(a_w, j_w)` over `[σ0, σ_h]` with `a_w = share·(its largest)`.
-    fn at(&self, sigma0: f64, sigma_h: f64, share: f64) -> Option<(f64, f64)> {
-        let (s, r) = (self.s, self.s / self.eps);
-        let f2 = self.blend.max_f2;
-        let f3 = self.blend.max_f3_on(sigma0, sigma_h);
-        // Coefficients of the bounds: curve acceleration (s²/2ε)·|Δu|·f2,
-        // the coupling 3·w·ẇ/(2ε)·|Δu|·f2 ≤ k·a_w, curve jerk
-        // (s³/4ε²)·|Δu|·f3 (per unit of |Δu|).
-        let (ca, ck, cj) = (0.5 * s * r * f2, 1.5 * r * f2, 0.25 * s * r * r * f3);
-        match self.limits {
-            StreamLimits::Norm(l) => {
-                // |a|² ≤ a_w² + 2·a_w·A·(D·C) + A², |j|² ≤ j_w² + 2·j_w·B·(D·C)
-                // + B², with C = max|f' − 1/2| (f' is monotone: at an end).
-                let f1 = |x: f64| fabs(self.blend.eval(x)[1] - 0.5);
-                let dc = self.d * f1(sigma0).max(f1(sigma_h));
-                let room = |total: f64, used: f64| {
-                    if !(used < total) {
-                        return 0.0;
-                    }
-                    sqrt(total * total - used * used * (1.0 - dc * dc)) - used * dc
-                };
-                let a_w = share * room(l.max_acceleration(), ca * self.d);
-                let j_w = room(l.max_jerk(), (ck * a_w + cj) * self.d);
-                (a_w > 0.0 && j_w > 0.0).then_some((a_w, j_w))
-            }
-            StreamLimits::PerAxis { a, j, .. } => {
-                // |a_k| ≤ a_w·g_k + A·du_k, |j_k| ≤ j_w·g_k + (k·a_w + J)·du_k.
-                let axes = || {
-                    self.g
-                        .iter()
-                        .zip(&self.du)
-                        .zip(a.iter().zip(j))
-                        .take(self.dim)
-                        .filter(|((g, _), _)| **g > 0.0)
-                };
-                let a_top = axes().fold(f64::INFINITY, |m, ((g, du), (am, _))| {
-                    m.min((am - ca * du) / g)
-                });
-                let a_w = share * a_top;
-                let j_w = axes().fold(f64::INFINITY, |m, ((g, du), (_, jm))| {
-                    m.min((jm - (ck * a_w + cj) * du) / g)
-                });
-                (a_w > 0.0 && a_w.is_finite() && j_w > 0.0 && j_w.is_finite()).then_some((a_w, j_w))
-            }
+    /// Whether the curve re-timed by `q` (from `σ0`; past `σ = 1` on the
+    /// outgoing line) keeps every acceleration and jerk within the limits
+    /// (design §5, "Stopping inside a blend"). On each of [`CHECKS`]
+    /// sub-intervals of length `h`: `w ≤ W`, `|ẇ| ≤ Ẇ`, `|ẅ| ≤ J̈` (from the
+    /// ends' values and the profile's peaks: a derivative moves at most at
+    /// the next one's peak rate) and `σ` within the range `q` can reach;
+    /// then `a = ẇ·g + (w²/2ε)·Δu·f''` and `j = ẅ·g + (3wẇ/2ε)·Δu·f'' +
+    /// (w³/4ε²)·Δu·f'''` are bounded with the largest `|f''|`, `|f'''|` over
+    /// that range. The line's own `a = ẇ·u2`, `j = ẅ·u2` are within these.
+    fn holds(&self, q: &Segment) -> bool {
+        let peak = |f: fn(&Quintic) -> f64| q.pieces().iter().map(f).fold(0.0f64, f64::max);
+        let (v_top, a_top, j_top) = (
+            peak(Quintic::max_abs_velocity),
+            peak(Quintic::max_abs_acceleration),
+            peak(Quintic::max_abs_jerk),
+        );
+        // The speed never above the blend's (the segment planner's
+        // promise, design §7): then w·|g| ≤ s keeps the velocity limit.
+        if v_top > q.at(0.0).v * (1.0 + LIMIT_RELATIVE) {
+            return false;
         }
+        let total = q.duration();
+        let h = total / CHECKS as f64;
+        let eps = self.eps;
+        let mut a_end = q.at(0.0);
+        for m in 1..=CHECKS {
+            let b_end = q.at(if m == CHECKS { total } else { h * m as f64 });
+            let w_top = (a_end.v.max(b_end.v) + 0.5 * a_top * h).min(v_top);
+            let wd_top = (fabs(a_end.a).max(fabs(b_end.a)) + 0.5 * j_top * h).min(a_top);
+            // q is v_top-Lipschitz: within v_top·h/2 of its ends' middle.
+            let q_mid = 0.5 * (a_end.p + b_end.p);
+            let to_sigma = |x: f64| (self.sigma0 + x / (2.0 * eps)).clamp(0.0, 1.0);
+            let lo = to_sigma(q_mid - 0.5 * v_top * h);
+            let hi = to_sigma(q_mid + 0.5 * v_top * h);
+            let f3 = self.blend.max_f3_on(lo, hi);
+            // |f''| over the range: at its ends, plus f''' times half its
+            // width (f'' is max|f'''|-Lipschitz there), within max|f''|.
+            let f2_end = |x: f64| fabs(self.blend.eval(x)[2]);
+            let f2 = (f2_end(lo).max(f2_end(hi)) + 0.5 * f3 * (hi - lo)).min(self.blend.max_f2);
+            let r = w_top / eps;
+            // Per unit of |Δu| (per axis: of du_k): the curve's acceleration,
+            // and the coupling plus the curve's jerk.
+            let ca = 0.5 * w_top * r * f2;
+            let cj = 1.5 * wd_top * r * f2 + 0.25 * w_top * r * r * f3;
+            let ok = match self.limits {
+                StreamLimits::Norm(l) => {
+                    // |a|² ≤ Ẇ² + 2·Ẇ·A·(D·C) + A² (|g| ≤ 1, g·Δu = D²(f' − 1/2),
+                    // f' monotone: C at an end of the range), and so for j.
+                    let f1 = |x: f64| fabs(self.blend.eval(x)[1] - 0.5);
+                    let dc = self.d * f1(lo).max(f1(hi));
+                    let sq = |x: f64, y: f64| x * x + 2.0 * x * y * dc + y * y;
+                    let (ma, mj) = (l.max_acceleration(), l.max_jerk());
+                    sq(wd_top, ca * self.d) <= ma * ma && sq(j_top, cj * self.d) <= mj * mj
+                }
+                StreamLimits::PerAxis { a, j, .. } => self
+                    .g
+                    .iter()
+                    .zip(&self.du)
+                    .zip(a.iter().zip(j))
+                    .take(self.dim)
+                    .all(|((g, du), (am, jm))| {
+                        wd_top * g + ca * du <= *am && j_top * g + cj * du <= *jm
+                    }),
+            };
+            if !ok {
+                return false;
+            }
+            a_end = b_end;
+        }
+        true
     }
 }
 
@@ -148,9 +182,9 @@ impl Brake {
             du: [0.0; MAX_STREAM_AXES],
             g: [0.0; MAX_STREAM_AXES],
             d: 0.0,
-            s,
             eps,
             blend,
+            sigma0,
         };
         for k in 0..dim {
             let (pa, pc, pb) = (*a.get(k)?, *c.get(k)?, *b.get(k)?);
@@ -167,60 +201,59 @@ impl Brake {
         let on_blend = 2.0 * eps * (1.0 - sigma0);
         let line = w.line?;
         let straight = line.control_points().last().map_or(0.0, |c| c.p);
-        let mut best: Option<(f64, f64, Limits)> = None;
-        for part in 1..=PARTS {
-            let sigma_h = if part == PARTS {
-                1.0
-            } else {
-                sigma0 + (1.0 - sigma0) * part as f64 / PARTS as f64
-            };
-            for share in SHARES {
-                let Some((a_w, j_w)) = room.at(sigma0, sigma_h, share) else {
-                    continue;
-                };
-                let Ok(lim) = Limits::new(s, a_w, j_w) else {
-                    continue;
-                };
-                let (need, t) = stop_distance_from(&lim, shape, s, 0.0);
-                let length = need * (1.0 + STOP_POINT_ULPS);
-                // Inside the part its limits were derived for; the last part
-                // may go on along the outgoing line.
-                let fits = if part == PARTS {
-                    length <= on_blend + straight
-                } else {
-                    length <= 2.0 * eps * (sigma_h - sigma0)
-                };
-                if fits && best.is_none_or(|(_, bt, _)| t < bt) {
-                    best = Some((length, t, lim));
-                }
-            }
-        }
-        let (length, t, lim) = best?;
-        // The stop after the blend's end takes at least the blend's rest
-        // and the quickest stop from s on the outgoing line.
-        let later = (w.line_t0 - tau)
-            + w.limits
-                .map_or(0.0, |l| stop_distance_from(&l, shape, s, 0.0).1);
-        if !(t < later) {
-            return None;
-        }
+        let along = w.limits?;
         let start = State {
             p: 0.0,
             v: s,
             a: 0.0,
             j: 0.0,
         };
-        let profile = plan_segment_from(&start, length, 0.0, &lim, shape).ok()?;
-        // The bounds assume 0 ≤ w ≤ s and |ẇ| ≤ a_w, |ẅ| ≤ j_w: the segment
-        // planner's promise (design §7), checked on its pieces.
-        let over = |x: f64, m: f64| x > m * (1.0 + LIMIT_RELATIVE);
-        let broken = profile.case() == Case::Reverses
-            || profile.pieces().iter().any(|q| {
-                over(q.max_abs_velocity(), s)
-                    || over(q.max_abs_acceleration(), lim.max_acceleration())
-                    || over(q.max_abs_jerk(), lim.max_jerk())
-            });
-        if broken {
+        // The profile under (a_w, j_w) after a cruise of `cruise` at s, if
+        // it fits before the line's end (the segment from zero acceleration
+        // plans a length beyond the stop as a cruise first, design §4).
+        let profile = |cruise: f64, a_w: f64, j_w: f64| -> Option<Segment> {
+            let lim = Limits::new(s, a_w, j_w).ok()?;
+            let (need, _) = stop_distance_from(&lim, shape, s, 0.0);
+            let length = (cruise + need) * (1.0 + STOP_POINT_ULPS);
+            if !(length <= on_blend + straight) {
+                return None;
+            }
+            let q = plan_segment_from(&start, length, 0.0, &lim, shape).ok()?;
+            (q.case() != Case::Reverses).then_some(q)
+        };
+        let mut best: Option<Segment> = None;
+        for k in 0..CRUISES {
+            let cruise = on_blend * k as f64 / CRUISES as f64;
+            for share in SHARES {
+                let a_w = share * along.max_acceleration();
+                // Bisection on the jerk share: the largest that holds.
+                let (mut lo, mut hi) = (0.0, 1.0);
+                let mut found: Option<Segment> = None;
+                for step in 0..=JERK_HALVINGS {
+                    let x = if step == 0 { hi } else { 0.5 * (lo + hi) };
+                    match profile(cruise, a_w, x * along.max_jerk()).filter(|q| room.holds(q)) {
+                        Some(q) => {
+                            found = Some(q);
+                            lo = x;
+                            if step == 0 {
+                                break;
+                            }
+                        }
+                        None => hi = x,
+                    }
+                }
+                if let Some(q) = found {
+                    if best.is_none_or(|b| q.duration() < b.duration()) {
+                        best = Some(q);
+                    }
+                }
+            }
+        }
+        let profile = best?;
+        // The stop after the blend's end takes at least the blend's rest
+        // and the quickest stop from s on the outgoing line.
+        let later = (w.line_t0 - tau) + stop_distance_from(&along, shape, s, 0.0).1;
+        if !(profile.duration() < later) {
             return None;
         }
         Some(Brake {
