@@ -32,7 +32,7 @@ pub use crate::tolerance::{COLLINEAR_TOLERANCE, REVERSAL_TOLERANCE, SPEED_FLOOR_
 
 // The queries a stream's re-plan asks of a planned path.
 mod query;
-pub(crate) use query::{continue_with_jerk, Restart, StopAlong};
+pub(crate) use query::{continue_with_jerk, stop_distance_with_jerk, Restart, StopAlong};
 
 /// Limits of a path: on the norms of v, a, j (Cartesian), or per axis (joint
 /// space).

@@ -3,6 +3,7 @@
 //! and where a stop along the path comes to rest ([`Path::stop_along`]).
 
 use super::{chain, layout, next_node, write_chain, Path, PathLimits, WaypointPlan};
+use crate::anystate::start_snap;
 use crate::error::Error;
 use crate::limits::Limits;
 use crate::quintic::State;
@@ -176,13 +177,17 @@ impl<'a> Path<'a> {
         });
         while v > 0.0 {
             let w = plans.get(line).ok_or(Error::OutOfRange)?;
-            // On the restart's own line from its acceleration there (zero
-            // but at a tick restart), on later lines from a corner's blend
-            // end (zero acceleration).
-            let a = if line == first { r.accel } else { 0.0 };
-            let need = w
-                .limits
-                .map_or(f64::INFINITY, |l| stop_distance_from(&l, shape, v, a).0);
+            // On the restart's own line from its acceleration and jerk
+            // there (zero but at a tick restart), on later lines from a
+            // corner's blend end (zero acceleration).
+            let (a, j) = if line == first {
+                (r.accel, r.jerk)
+            } else {
+                (0.0, 0.0)
+            };
+            let need = w.limits.map_or(f64::INFINITY, |l| {
+                stop_distance_with_jerk(&l, shape, v, a, j).0
+            });
             if need <= rem {
                 return Ok(Some(StopAlong {
                     line,
@@ -334,4 +339,35 @@ pub(crate) fn continue_with_jerk(
         write_chain(plans, 0, b, &seg);
     }
     Ok(layout(plans))
+}
+
+/// The quickest stop's distance and duration from speed `v`, acceleration
+/// `a` and jerk `j` along a line ([`stop_distance_from`] for `j = 0`, and
+/// for every shape but `Smooth`, whose any-state segment alone starts from
+/// the arm's jerk). `Smooth` releases `j` first at the snap
+/// `S = 6·jmax²/(c²·amax)` of its own full ramp (design §8): in `τ = |j|/S`
+/// the jerk falls linearly to zero, covering `v·τ + a·τ²/2 + j·τ³/8`, and
+/// leaving `v + a·τ + j·τ²/3`, `a + j·τ/2`; the stop from there follows.
+/// So a stream's stop from a tick stays jerk-continuous (issue 8).
+pub(crate) fn stop_distance_with_jerk(
+    limits: &Limits,
+    shape: Shape,
+    v: f64,
+    a: f64,
+    j: f64,
+) -> (f64, f64) {
+    if shape != Shape::Smooth || j == 0.0 {
+        return stop_distance_from(limits, shape, v, a);
+    }
+    let tau = fabs(j) / start_snap(limits.max_acceleration(), limits.max_jerk());
+    let (x, t) = stop_distance_from(
+        limits,
+        shape,
+        v + a * tau + j * tau * tau / 3.0,
+        a + 0.5 * j * tau,
+    );
+    (
+        v * tau + 0.5 * a * tau * tau + j * tau * tau * tau / 8.0 + x,
+        tau + t,
+    )
 }

@@ -10,10 +10,10 @@ use super::{
     MAX_STREAM_AXES,
 };
 use crate::error::Error;
-use crate::path::{Path, Restart, StopAlong};
+use crate::path::{stop_distance_with_jerk, Path, Restart, StopAlong};
 use crate::segment::stop_distance_from;
 use crate::shape::Shape;
-use crate::tolerance::{COLLINEAR_TOLERANCE, STOP_POINT_ULPS};
+use crate::tolerance::{COLLINEAR_TOLERANCE, LIMIT_RELATIVE, STOP_POINT_ULPS};
 
 /// Whether, for a tick restart `r` on line `r.next − 1`, the stop from that
 /// line's next zero-acceleration restart ([`Path::restart_after`]) reaches rest
@@ -28,7 +28,7 @@ pub(super) fn later_stop_is_quicker(path: &Path<'_>, shape: Shape, r: &Restart) 
     let (Some(line), Some(lim)) = (w.line, w.limits) else {
         return false;
     };
-    let (_, t_now) = stop_distance_from(&lim, shape, r.speed, r.accel);
+    let (_, t_now) = stop_distance_with_jerk(&lim, shape, r.speed, r.accel, r.jerk);
     let Some(later) = path.restart_after(r.tau) else {
         return false;
     };
@@ -265,7 +265,27 @@ impl<B: StreamBuffers> Stream<B> {
             }),
             _ => None,
         };
-        let duration = plan_stop_window(&limits, shape, dim, &mut dst, orient, n, &r)?;
+        // Smooth starts from the arm's jerk (jerk-continuous, issue 8); the
+        // other shapes step within ±jmax.
+        let j1 = if shape == Shape::Smooth { r.jerk } else { 0.0 };
+        let duration = plan_stop_window(
+            &limits,
+            shape,
+            dim,
+            &mut dst,
+            orient,
+            n,
+            (r.speed, r.accel, j1),
+        )?;
+        // `Smooth`'s promise is a continuous jerk, and the stop from the
+        // tick keeps it only if its line's profile does: the any-state
+        // segment can step in jerk after the start jerk's release, where it
+        // enters a partial template mid-pulse or brakes an arm near vmax
+        // into the limits (design §8). Then the stop from the next
+        // zero-acceleration instant (jerk-continuous) is taken instead.
+        if shape == Shape::Smooth && at_tick && !first_line_jerk_continuous(&dst) {
+            return Err(Error::OutOfRange);
+        }
         // A tick restart starts at that tick exactly (its local time is
         // `tau_next`; recomputing it from `r.tau` could round to the tick
         // before, and the old path would run one tick too long).
@@ -282,7 +302,7 @@ impl<B: StreamBuffers> Stream<B> {
             duration,
             start_speed: r.speed,
             start_accel: r.accel,
-            start_jerk: 0.0,
+            start_jerk: j1,
             carried: carried.is_some(),
         });
         self.stopping = true;
@@ -403,8 +423,21 @@ impl<B: StreamBuffers> Stream<B> {
     }
 }
 
-/// Plans a stop's window `dst[..n]` from the restart `r`'s speed and
-/// acceleration; its duration (0 for a window of one way point: already at
+/// Whether the profile of `w`'s first line keeps its jerk across its
+/// pieces (to [`LIMIT_RELATIVE`] of the line's jerk limit).
+fn first_line_jerk_continuous(w: &Window<'_>) -> bool {
+    let Some((line, lim)) = w.plans.first().and_then(|x| x.line.zip(x.limits)) else {
+        return true;
+    };
+    let tol = LIMIT_RELATIVE * lim.max_jerk();
+    line.pieces().windows(2).all(|q| match q {
+        [x, y] => libm::fabs(x.at_local(x.duration).j - y.at_local(0.0).j) <= tol,
+        _ => true,
+    })
+}
+
+/// Plans a stop's window `dst[..n]` from `start`, the restart's speed and
+/// acceleration and the start jerk `j1`; its duration (0 for a window of one way point: already at
 /// rest there). A broken pin is out of range: the numbers cannot reproduce
 /// the plan already running.
 fn plan_stop_window(
@@ -414,7 +447,7 @@ fn plan_stop_window(
     dst: &mut Window<'_>,
     mut orient: Option<Orient<'_, '_>>,
     n: usize,
-    r: &Restart,
+    start: (f64, f64, f64),
 ) -> Result<f64, Error> {
     if n < 2 {
         return Ok(0.0);
@@ -426,9 +459,10 @@ fn plan_stop_window(
         dst,
         orient.as_mut(),
         n,
-        // The stop's length is `stop_distance_from`'s, from (v, a): its
-        // line is planned from a zero start jerk too.
-        (r.speed, r.accel, 0.0),
+        // The stop's length is `stop_distance_with_jerk`'s from (v, a, j1)
+        // (j1 = 0 but for `Smooth` from a tick): its line is planned from
+        // that state too.
+        start,
     )
     .map_err(|e| match e {
         PlanError::Core(e) => e,
