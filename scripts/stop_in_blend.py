@@ -1,24 +1,30 @@
-"""Stops that start inside a blend, against issue 8's bound (measured, not fixed).
+"""Stops that start inside a blend, against issue 8's bound.
 
 The thesis §5.2 path (thesis limits: vmax 259 mm/s, amax 890 mm/s², jmax
 8900 mm/s³; tightness 10 mm), all way points pushed first, streamed at 1 kHz.
-For every corner's blend and every shape, ``stop()`` is called at the tick
-nearest the blend's middle. A blend runs at constant speed ``v`` (design §5),
-so the quickest stop along the path from there can be no quicker than the 1-D
-quickest stop from ``(v, a = 0)``: Ruckig's velocity interface at the path's
-limits gives that time ``T``. The bound asked for is ``ratio * T + period``
-with the shape's family ratio (sine 1.1625, smooth 1.1447, constant-jerk 1).
 
-Today the stream keeps a blend's curve by letting the blend finish and braking
-on the next line (``stop()`` re-plans from the blend's end), so the stop takes
-the rest of the blend longer than that bound: the table says by how much.
+First table: for every corner's blend and every shape, ``stop()`` is called
+at the tick nearest the blend's middle. ``T`` is Ruckig's velocity-interface
+stop in 1-D from the speed there (zero acceleration along the path): a lower
+bound of any stop along the path, which the curve's own acceleration and
+jerk make unreachable in a blend at its jerk cap; the table gives the
+distance to ``ratio * T + period`` (family ratio: sine 1.1625, smooth
+1.1447, constant-jerk 1).
 
-    python scripts/stop_in_blend.py         # a markdown table on stdout
+Second table: ``stop()`` at every 5th tick of each blend. The stream
+re-times the blend's curve (design §5, "Stopping inside a blend") where
+that fits and is quicker than finishing the blend and braking on the next
+line; the table counts the ticks where it did (its set-points carry no path
+piece) and gives the range of times to rest.
+
+    python scripts/stop_in_blend.py         # markdown tables on stdout
 
 Needs the ``jerkplan`` package and ``ruckig`` (PyPI) in the interpreter.
 """
 
 from __future__ import annotations
+
+import copy
 
 import numpy as np
 from ruckig import ControlInterface, InputParameter, Result, Ruckig, Trajectory
@@ -29,6 +35,7 @@ DT = 0.001
 THESIS = {"vmax": 259.0, "amax": 890.0, "jmax": 8900.0}
 PATH_52 = [[10.0, 10.0], [2.0, 80.0], [100.0, 100.0], [150.0, 50.0], [100.0, 10.0]]
 RATIO = {"sine": 1.1625, "smooth": 1.1447, "constant-jerk": 1.0}
+SWEEP_STEP = 5
 
 
 def ruckig_stop_time(v: float) -> float:
@@ -50,40 +57,81 @@ def ruckig_stop_time(v: float) -> float:
     return traj.duration
 
 
+def stream(shape: str) -> jp.Stream:
+    s = jp.Stream(jp.Limits(**THESIS), DT, start=PATH_52[0], shape=shape, tightness=10.0)
+    for w in PATH_52[1:]:
+        s.push(w)
+    return s
+
+
+def rest_after_stop(s: jp.Stream) -> float:
+    """Stops ``s`` now; the time of its rest set-point."""
+    s.stop()
+    last = s.next()
+    while s.status != "done":
+        last = s.next()
+    return last.t
+
+
 def main() -> None:
     lim = jp.Limits(**THESIS)
-    rows = [
+    mid = [
         "| shape | corner | stop() at (s) | speed (mm/s) | blend left (s) "
         "| jerkplan: to rest (s) | Ruckig 1-D from (v, 0) (s) | bound ratio·T + dt (s) "
         "| over the bound (s) |",
         "|---|---|---|---|---|---|---|---|---|",
+    ]
+    sweep = [
+        "| shape | corner | stop() ticks tried | re-timed in the blend | to rest (s) |",
+        "|---|---|---|---|---|",
     ]
     for shape in RATIO:
         path = jp.plan_path(PATH_52, lim, tightness=10.0, shape=shape)
         for piece in path.pieces:
             if piece.kind != "blend":
                 continue
-            s = jp.Stream(lim, DT, start=PATH_52[0], shape=shape, tightness=10.0)
-            for w in PATH_52[1:]:
-                s.push(w)
+            s = stream(shape)
             k_stop = round(0.5 * (piece.start + piece.end) / DT)
             sp = s.next()
             while round(sp.t / DT) < k_stop:
                 sp = s.next()
             speed = float(np.linalg.norm(sp.v))
-            s.stop()
-            last = s.next()
-            while s.status != "done":
-                last = s.next()
-            t_rest = last.t - sp.t
+            t_rest = rest_after_stop(s) - sp.t
             t_opt = ruckig_stop_time(speed)
             bound = RATIO[shape] * t_opt + DT
-            rows.append(
+            mid.append(
                 f"| {shape} | {piece.waypoint} | {sp.t:.3f} | {speed:.1f} "
                 f"| {piece.end - sp.t:.3f} | {t_rest:.3f} | {t_opt:.3f} | {bound:.3f} "
                 f"| {max(0.0, t_rest - bound):.3f} |"
             )
-    print("\n".join(rows))
+            # The sweep: stop() after the tick k (the next tick in the blend).
+            s = stream(shape)
+            sp = s.next()
+            while sp.t + DT < piece.start:
+                sp = s.next()
+            tried, retimed, rests = 0, 0, []
+            while sp.t + DT < piece.end:
+                now = copy.copy(s)
+                now.stop()
+                # The re-timed blend is not a piece of the path: the set-points
+                # of such a stop have none (the stop after the blend has).
+                first = now.next()
+                braked = first.piece is None and now.status == "stopping"
+                last = first
+                while now.status != "done":
+                    last = now.next()
+                tried += 1
+                rests.append(last.t - sp.t)
+                retimed += int(braked)
+                for _ in range(SWEEP_STEP):
+                    sp = s.next()
+            sweep.append(
+                f"| {shape} | {piece.waypoint} | {tried} | {retimed} "
+                f"| {min(rests):.3f}-{max(rests):.3f} |"
+            )
+    print("\n".join(mid))
+    print()
+    print("\n".join(sweep))
 
 
 if __name__ == "__main__":

@@ -2,11 +2,11 @@
 //! a blend"): the blend's curve is kept and only the timing along it
 //! changes. The blend's parameter runs as `σ(t) = σ0 + q(t)/(2ε)`, with
 //! `q` a 1-D stop of the stream's shape from the blend's speed `s` to rest
-//! (`w = q̇` from `s` down to 0), under reduced limits `a_w`, `j_w` chosen
-//! so that the chain-rule acceleration and jerk of `x(σ(t))` stay within
-//! the path's. Where the stop runs past the blend's end (`σ = 1`, zero
-//! acceleration on the curve) it goes on along the outgoing line with the
-//! same 1-D profile.
+//! (`w = q̇` from `s` down to 0), under reduced limits `a_w`, `j_w` for
+//! which the chain-rule acceleration and jerk of `x(σ(t))` are checked to
+//! stay within the path's ([`Room::holds`]). Where the stop runs past the
+//! blend's end (`σ = 1`, zero acceleration on the curve) it goes on along
+//! the outgoing line with the same 1-D profile.
 
 use super::config::StreamLimits;
 use super::MAX_STREAM_AXES;
@@ -149,10 +149,11 @@ impl Room<'_> {
 
 impl Brake {
     /// The quickest stop along the blend that holds path-local time `tau`
-    /// (`None` outside blends, and where no re-timing fits before the end
-    /// of the outgoing line or beats `later`, the time to rest of the stop
-    /// after the blend's end, from `tau`). Bounded work: [`PARTS`] ×
-    /// [`SHARES`] closed-form stop distances and one segment plan.
+    /// (`None` outside blends, and where no re-timing passes the check,
+    /// fits before the end of the outgoing line and beats finishing the
+    /// blend: its rest plus the quickest stop from `s`). Bounded work:
+    /// [`CRUISES`] × [`SHARES`] × (1 + [`JERK_HALVINGS`]) segment plans,
+    /// each checked on [`CHECKS`] stretches.
     pub(super) fn plan(
         path: &Path<'_>,
         tau: f64,

@@ -54,8 +54,11 @@ impl<B: StreamBuffers> Stream<B> {
     /// tick is on a line piece (not a blend, not a line stretched for a
     /// rotation) and the quickest stop from the arm's speed and
     /// acceleration there fits before the line's blend or end way point,
-    /// the arm brakes from that tick (p, v, a continuous; issue 8), unless
-    /// the stop below reaches rest sooner. Otherwise, from the next
+    /// the arm brakes from that tick (p, v, a continuous; `Smooth` from the
+    /// arm's jerk too; issue 8), unless the stop below reaches rest sooner.
+    /// When the next tick is inside a blend, the blend's curve is re-timed
+    /// to rest (design §5, "Stopping inside a blend") where that is
+    /// quicker than finishing it (not with orientations). Otherwise, from the next
     /// zero-acceleration instant (at most one ramp or blend away), the arm
     /// decelerates on the line it is on, or — if the line is too short — on
     /// the first later line long enough, following the path's blends until
