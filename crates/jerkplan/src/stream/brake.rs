@@ -16,31 +16,31 @@ use crate::path::Path;
 use crate::quintic::{Quintic, State};
 use crate::segment::{plan_segment_from, stop_distance_from, Case, Segment};
 use crate::shape::Shape;
-use crate::tolerance::{LIMIT_RELATIVE, STOP_POINT_ULPS};
+use crate::tolerance::STOP_POINT_ULPS;
 use libm::{fabs, sqrt};
 
 /// Sub-intervals of the stop on which the re-timed curve's acceleration
 /// and jerk are bounded (design §5, "Stopping inside a blend"): on each,
 /// from the profile's values at its ends and its own peaks, bounds that
 /// hold for every instant inside (not samples).
-const CHECKS: usize = 64;
+const CHECKS: usize = 32;
 
 /// Shares of the outgoing line's acceleration limit tried as the profile's
 /// `a_w` (a higher one leaves less jerk for the coupling term
 /// `3·w·ẇ/(2ε)`); for each, the largest share of its jerk limit that
 /// passes the check is found by [`JERK_HALVINGS`] halvings, and the
 /// quickest stop of all is kept.
-const SHARES: [f64; 3] = [1.0, 0.6, 0.3];
+const SHARES: [f64; 2] = [1.0, 0.5];
 
 /// Halvings of the bisection on the jerk share of each [`SHARES`] entry.
-const JERK_HALVINGS: u32 = 6;
+const JERK_HALVINGS: u32 = 5;
 
 /// Cruises at the blend's speed before braking tried, in parts of the
 /// blend left: `k/CRUISES`, `k = 0..CRUISES`. Where the curve's own jerk
 /// is near the limit just ahead (a blend at its jerk cap), braking later,
 /// where the curve straightens (`f'', f''' → 0` at the blend's end for
 /// `k = 5`), can come to rest sooner.
-const CRUISES: usize = 6;
+const CRUISES: usize = 4;
 
 /// A stop along a blend's curve: its geometry, where on it the stop
 /// starts, and the 1-D profile `q(t)` of the re-timing.
@@ -90,9 +90,17 @@ impl Room<'_> {
             peak(Quintic::max_abs_acceleration),
             peak(Quintic::max_abs_jerk),
         );
-        // The speed never above the blend's (the segment planner's
-        // promise, design §7): then w·|g| ≤ s keeps the velocity limit.
-        if v_top > q.at(0.0).v * (1.0 + LIMIT_RELATIVE) {
+        // The velocity w·g: |g| ≤ 1 in norm, |g_k| ≤ G_k per axis.
+        let v_ok = match self.limits {
+            StreamLimits::Norm(l) => v_top <= l.max_velocity(),
+            StreamLimits::PerAxis { v, .. } => self
+                .g
+                .iter()
+                .zip(v)
+                .take(self.dim)
+                .all(|(g, vm)| v_top * g <= *vm),
+        };
+        if !v_ok {
             return false;
         }
         let total = q.duration();
@@ -152,7 +160,7 @@ impl Brake {
     /// (`None` outside blends, and where no re-timing passes the check,
     /// fits before the end of the outgoing line and beats finishing the
     /// blend: its rest plus the quickest stop from `s`). Bounded work:
-    /// [`CRUISES`] × [`SHARES`] × (1 + [`JERK_HALVINGS`]) segment plans,
+    /// [`CRUISES`] × [`SHARES`] × (1 + [`JERK_HALVINGS`]) = 48 segment plans,
     /// each checked on [`CHECKS`] stretches.
     pub(super) fn plan(
         path: &Path<'_>,
@@ -213,7 +221,10 @@ impl Brake {
         // it fits before the line's end (the segment from zero acceleration
         // plans a length beyond the stop as a cruise first, design §4).
         let profile = |cruise: f64, a_w: f64, j_w: f64| -> Option<Segment> {
-            let lim = Limits::new(s, a_w, j_w).ok()?;
+            // The line's vmax, not s: `Sine` then starts within its usable
+            // speed (design §3) and plans in closed form; the velocity of
+            // the curve is checked with the profile's peak speed.
+            let lim = Limits::new(along.max_velocity().max(s), a_w, j_w).ok()?;
             let (need, _) = stop_distance_from(&lim, shape, s, 0.0);
             let length = (cruise + need) * (1.0 + STOP_POINT_ULPS);
             if !(length <= on_blend + straight) {
