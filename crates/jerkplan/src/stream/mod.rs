@@ -160,7 +160,8 @@ pub struct SetPoint {
     pub t: f64,
     /// The stream's status at `t`.
     pub status: Status,
-    /// The piece of the active path that holds `t` (`None` at rest).
+    /// The piece of the active path that holds `t` (`None` at rest, and
+    /// while a take-over's stop first or a stop inside a blend runs).
     pub piece: Option<PathPiece>,
 }
 
@@ -268,9 +269,9 @@ impl<B: StreamBuffers> Stream<B> {
         self.status_at(self.tick)
     }
 
-    /// The piece the last set-point came from (`None` at rest, and during a
+    /// The piece the last set-point came from (`None` at rest, during a
     /// take-over's stop first, which is not a piece of the path: design
-    /// §11).
+    /// §11, and during a stop inside a blend, which re-times it: design §5).
     pub fn current_piece(&self) -> Option<PathPiece> {
         self.piece
     }
