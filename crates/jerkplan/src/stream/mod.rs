@@ -33,6 +33,7 @@
 //! stop first, design §11). `through` is a sibling stream, exactly through
 //! every way point (design §13).
 
+mod brake;
 mod config;
 mod restart;
 mod stop;
@@ -161,7 +162,8 @@ pub struct SetPoint {
     pub t: f64,
     /// The stream's status at `t`.
     pub status: Status,
-    /// The piece of the active path that holds `t` (`None` at rest).
+    /// The piece of the active path that holds `t` (`None` at rest, and
+    /// while a take-over's stop first or a stop inside a blend runs).
     pub piece: Option<PathPiece>,
 }
 
@@ -198,6 +200,17 @@ pub struct Stream<B: StreamBuffers> {
     /// A take-over's stop first (design §11), played from tick 0 until its
     /// end, where the active path (at rest) starts.
     lead: Option<takeover::Lead>,
+    /// A stop inside a blend (design §5, "Stopping inside a blend"), played
+    /// from its start tick until its end, where the active path (at rest
+    /// at its end) takes over.
+    brake: Option<Braking>,
+}
+
+/// A [`brake::Brake`] and the tick it starts at.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Braking {
+    k0: u64,
+    brake: brake::Brake,
 }
 
 impl<B: StreamBuffers> Stream<B> {
@@ -228,6 +241,9 @@ impl<B: StreamBuffers> Stream<B> {
 
     /// Time left until the end of the known motion (0 at rest).
     pub fn time_to_end(&self) -> f64 {
+        if let Some(b) = self.braking(self.tick) {
+            return (b.brake.duration() - (self.tick - b.k0) as f64 * self.period).max(0.0);
+        }
         let p = self.last_plan();
         if p.over(self.tick, self.period) {
             return 0.0;
@@ -255,9 +271,9 @@ impl<B: StreamBuffers> Stream<B> {
         self.status_at(self.tick)
     }
 
-    /// The piece the last set-point came from (`None` at rest, and during a
+    /// The piece the last set-point came from (`None` at rest, during a
     /// take-over's stop first, which is not a piece of the path: design
-    /// §11).
+    /// §11, and during a stop inside a blend, which re-times it: design §5).
     pub fn current_piece(&self) -> Option<PathPiece> {
         self.piece
     }
@@ -291,6 +307,17 @@ impl<B: StreamBuffers> Stream<B> {
             return SetPoint {
                 t,
                 status: self.status_at(k),
+                piece: None,
+            };
+        }
+        if let Some(b) = self.braking(k) {
+            // A stop inside a blend: on the blend's curve (or the line
+            // after it), not a piece of the path being executed.
+            b.brake.at((k - b.k0) as f64 * self.period, p, v, a, j);
+            self.piece = None;
+            return SetPoint {
+                t,
+                status: Status::Stopping,
                 piece: None,
             };
         }
@@ -343,8 +370,22 @@ impl<B: StreamBuffers> Stream<B> {
         }
     }
 
+    /// The stop inside a blend in progress at tick `k`, if any.
+    fn braking(&self, k: u64) -> Option<Braking> {
+        self.brake.filter(|b| {
+            k >= b.k0
+                && !is_end(
+                    (k - b.k0) as f64 * self.period,
+                    b.brake.duration(),
+                    self.period,
+                )
+        })
+    }
+
     fn status_at(&self, k: u64) -> Status {
-        if self.last_plan().over(k, self.period) {
+        if self.braking(k).is_some() {
+            Status::Stopping
+        } else if self.last_plan().over(k, self.period) {
             Status::Done
         } else if self.stopping {
             Status::Stopping

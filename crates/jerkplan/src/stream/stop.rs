@@ -1,17 +1,19 @@
 //! The stop along the path (issue 8): from the next tick where the arm is on
 //! a line, else from the next zero-acceleration instant.
 
+use super::brake::Brake;
 use super::config::{pair, put, write_quaternion, Pair};
 use super::restart::{carried_rotation, planned_quaternion, query, Plan};
 use super::window::{plan_window, Orient, PlanError};
 use super::{
-    OrientationWindow, Status, Stream, StreamBuffers, StreamLimits, Window, MAX_STREAM_AXES,
+    Braking, OrientationWindow, Status, Stream, StreamBuffers, StreamLimits, Window,
+    MAX_STREAM_AXES,
 };
 use crate::error::Error;
-use crate::path::{Path, Restart, StopAlong};
+use crate::path::{stop_distance_with_jerk, Path, Restart, StopAlong};
 use crate::segment::stop_distance_from;
 use crate::shape::Shape;
-use crate::tolerance::{COLLINEAR_TOLERANCE, STOP_POINT_ULPS};
+use crate::tolerance::{COLLINEAR_TOLERANCE, LIMIT_RELATIVE, STOP_POINT_ULPS};
 
 /// Whether, for a tick restart `r` on line `r.next − 1`, the stop from that
 /// line's next zero-acceleration restart ([`Path::restart_after`]) reaches rest
@@ -26,7 +28,7 @@ pub(super) fn later_stop_is_quicker(path: &Path<'_>, shape: Shape, r: &Restart) 
     let (Some(line), Some(lim)) = (w.line, w.limits) else {
         return false;
     };
-    let (_, t_now) = stop_distance_from(&lim, shape, r.speed, r.accel);
+    let (_, t_now) = stop_distance_with_jerk(&lim, shape, r.speed, r.accel, r.jerk);
     let Some(later) = path.restart_after(r.tau) else {
         return false;
     };
@@ -52,8 +54,11 @@ impl<B: StreamBuffers> Stream<B> {
     /// tick is on a line piece (not a blend, not a line stretched for a
     /// rotation) and the quickest stop from the arm's speed and
     /// acceleration there fits before the line's blend or end way point,
-    /// the arm brakes from that tick (p, v, a continuous; issue 8), unless
-    /// the stop below reaches rest sooner. Otherwise, from the next
+    /// the arm brakes from that tick (p, v, a continuous; `Smooth` from the
+    /// arm's jerk too; issue 8), unless the stop below reaches rest sooner.
+    /// When the next tick is inside a blend, the blend's curve is re-timed
+    /// to rest (design §5, "Stopping inside a blend") where that is
+    /// quicker than finishing it (not with orientations). Otherwise, from the next
     /// zero-acceleration instant (at most one ramp or blend away), the arm
     /// decelerates on the line it is on, or — if the line is too short — on
     /// the first later line long enough, following the path's blends until
@@ -62,7 +67,7 @@ impl<B: StreamBuffers> Stream<B> {
     /// rotation in progress finishes (to the next way point's orientation)
     /// with the arm at rest if the translation stops first.
     pub fn stop(&mut self) -> Result<usize, Error> {
-        if self.status() == Status::Done || self.stopping {
+        if self.status() == Status::Done || self.stopping || self.braking(self.tick).is_some() {
             return Ok(0);
         }
         if self.in_lead(self.tick) {
@@ -99,6 +104,20 @@ impl<B: StreamBuffers> Stream<B> {
                 return Ok(kept);
             }
         }
+        // In a blend at the next tick: its curve re-timed to rest (design
+        // §5, "Stopping inside a blend"), when that fits before the
+        // outgoing line's end and is quicker than finishing the blend.
+        // Not with orientations: the rotation in progress is timed by the
+        // blend's middle, so such a stop stays the one below.
+        if self.angular.is_none() {
+            let limits = self.limits;
+            let brake = query(&mut self.buf, &base, |path| {
+                Brake::plan(path, tau_next, &limits, shape)
+            });
+            if let Some(brake) = brake {
+                return self.start_brake(brake, queued);
+            }
+        }
         let later = query(&mut self.buf, &base, |path| path.restart_after(tau_next));
         let Some(r) = later.filter(|r| r.next < base.n) else {
             // Already in the final deceleration: that is the stop.
@@ -106,6 +125,38 @@ impl<B: StreamBuffers> Stream<B> {
             return Ok(queued.saturating_sub(1));
         };
         self.stop_from(base, r, false, queued)
+    }
+
+    /// Starts `brake` at the next tick: the active path becomes the rest
+    /// point (one way point, in the other window), played after the
+    /// brake's end ([`Stream::next`]). Every queued way point is
+    /// discarded; returns how many.
+    fn start_brake(&mut self, brake: Brake, queued: usize) -> Result<usize, Error> {
+        let dim = self.buf.dim();
+        let dst_i = 1 - self.active.window;
+        let mut x = [0.0; MAX_STREAM_AXES];
+        let x = x.get_mut(..dim).ok_or(Error::OutOfRange)?;
+        brake.rest_point(x);
+        let Pair { mut dst, .. } = pair(&mut self.buf, self.active.window);
+        let mut n = 0;
+        put(&mut dst, dim, &mut n, x, 0.0, f64::INFINITY);
+        self.pending = Some(Plan {
+            window: dst_i,
+            n,
+            k0: self.tick,
+            offset: 0.0,
+            duration: 0.0,
+            start_speed: 0.0,
+            start_accel: 0.0,
+            start_jerk: 0.0,
+            carried: false,
+        });
+        self.brake = Some(Braking {
+            k0: self.tick,
+            brake,
+        });
+        self.stopping = true;
+        Ok(queued)
     }
 
     /// The stop from restart `r` of the active path `base`: on the line
@@ -217,7 +268,27 @@ impl<B: StreamBuffers> Stream<B> {
             }),
             _ => None,
         };
-        let duration = plan_stop_window(&limits, shape, dim, &mut dst, orient, n, &r)?;
+        // Smooth starts from the arm's jerk (jerk-continuous, issue 8); the
+        // other shapes step within ±jmax.
+        let j1 = if shape == Shape::Smooth { r.jerk } else { 0.0 };
+        let duration = plan_stop_window(
+            &limits,
+            shape,
+            dim,
+            &mut dst,
+            orient,
+            n,
+            (r.speed, r.accel, j1),
+        )?;
+        // `Smooth`'s promise is a continuous jerk, and the stop from the
+        // tick keeps it only if its line's profile does: the any-state
+        // segment can step in jerk after the start jerk's release, where it
+        // enters a partial template mid-pulse or brakes an arm near vmax
+        // into the limits (design §8). Then the stop from the next
+        // zero-acceleration instant (jerk-continuous) is taken instead.
+        if shape == Shape::Smooth && at_tick && !first_line_jerk_continuous(&dst) {
+            return Err(Error::OutOfRange);
+        }
         // A tick restart starts at that tick exactly (its local time is
         // `tau_next`; recomputing it from `r.tau` could round to the tick
         // before, and the old path would run one tick too long).
@@ -234,7 +305,7 @@ impl<B: StreamBuffers> Stream<B> {
             duration,
             start_speed: r.speed,
             start_accel: r.accel,
-            start_jerk: 0.0,
+            start_jerk: j1,
             carried: carried.is_some(),
         });
         self.stopping = true;
@@ -355,8 +426,21 @@ impl<B: StreamBuffers> Stream<B> {
     }
 }
 
-/// Plans a stop's window `dst[..n]` from the restart `r`'s speed and
-/// acceleration; its duration (0 for a window of one way point: already at
+/// Whether the profile of `w`'s first line keeps its jerk across its
+/// pieces (to [`LIMIT_RELATIVE`] of the line's jerk limit).
+fn first_line_jerk_continuous(w: &Window<'_>) -> bool {
+    let Some((line, lim)) = w.plans.first().and_then(|x| x.line.zip(x.limits)) else {
+        return true;
+    };
+    let tol = LIMIT_RELATIVE * lim.max_jerk();
+    line.pieces().windows(2).all(|q| match q {
+        [x, y] => libm::fabs(x.at_local(x.duration).j - y.at_local(0.0).j) <= tol,
+        _ => true,
+    })
+}
+
+/// Plans a stop's window `dst[..n]` from `start`, the restart's speed and
+/// acceleration and the start jerk `j1`; its duration (0 for a window of one way point: already at
 /// rest there). A broken pin is out of range: the numbers cannot reproduce
 /// the plan already running.
 fn plan_stop_window(
@@ -366,7 +450,7 @@ fn plan_stop_window(
     dst: &mut Window<'_>,
     mut orient: Option<Orient<'_, '_>>,
     n: usize,
-    r: &Restart,
+    start: (f64, f64, f64),
 ) -> Result<f64, Error> {
     if n < 2 {
         return Ok(0.0);
@@ -378,9 +462,10 @@ fn plan_stop_window(
         dst,
         orient.as_mut(),
         n,
-        // The stop's length is `stop_distance_from`'s, from (v, a): its
-        // line is planned from a zero start jerk too.
-        (r.speed, r.accel, 0.0),
+        // The stop's length is `stop_distance_with_jerk`'s from (v, a, j1)
+        // (j1 = 0 but for `Smooth` from a tick): its line is planned from
+        // that state too.
+        start,
     )
     .map_err(|e| match e {
         PlanError::Core(e) => e,
