@@ -96,50 +96,25 @@ fn compare(shape: Shape, n: u64, seed: u64) -> Tally {
             t.empty += 1;
             continue;
         }
-        let Some(theirs) = reference.duration(&[r]) else {
-            t.ruckig_errors += 1;
-            continue;
-        };
-        let ours = seg.duration();
-        let ratio = if theirs > 0.0 { ours / theirs } else { 1.0 };
-        let v_scale =
-            r.v1.abs()
-                .max(r.v2.abs())
-                .max(r.limits.max_velocity())
-                .max(r.a1.abs() * r.limits.max_acceleration() / r.limits.max_jerk());
-        let off = if shape == Shape::ConstantJerk {
-            (ratio - 1.0).abs() > 1e-9
-        } else {
-            ratio < 1.0 - 1e-9
-        };
-        if off {
-            // Ruckig accepts an end position off by up to p_precision (1e-8
-            // absolute): on motions that small, or where that error explains
-            // the difference, it solved another problem.
-            let (p_end, _, _) = reference.trajectory().at_time(theirs);
-            let miss = (p_end[0] - r.p2).abs();
-            // The motion's own distance scale (not the positions': a move of
-            // 1e-12 at p = 0.1 is all round-off to Ruckig).
-            let motion =
-                (r.p2 - r.p1).abs() + theirs * (r.v1.abs() + r.v2.abs() + r.a1.abs() * theirs);
-            let float = 1e-12 * r.p1.abs().max(r.p2.abs());
-            if (ours - theirs).abs() * v_scale <= P_PRECISION || miss > 1e-9 * motion + float {
+        let ratio = match outcome(shape, &r, &seg, &mut reference) {
+            Outcome::RuckigError => {
+                t.ruckig_errors += 1;
+                continue;
+            }
+            Outcome::WithinPrecision => {
                 t.within_precision += 1;
                 continue;
             }
-            // Faster than Ruckig: a valid plan (checked above), Ruckig's
-            // brake or solve missed the optimum.
-            assert!(
-                ratio < 1.0,
-                "{shape:?}: {ours} vs Ruckig {theirs} (ratio {ratio}) at {r:?}: {seg:?}"
-            );
-            t.ruckig_slower += 1;
-            if 1.0 - ratio > t.worst_ruckig_slower {
-                t.worst_ruckig_slower = 1.0 - ratio;
-                t.ruckig_slower_at = Some(r);
+            Outcome::RuckigSlower(ratio) => {
+                t.ruckig_slower += 1;
+                if 1.0 - ratio > t.worst_ruckig_slower {
+                    t.worst_ruckig_slower = 1.0 - ratio;
+                    t.ruckig_slower_at = Some(r);
+                }
+                continue;
             }
-            continue;
-        }
+            Outcome::Compared(ratio) => ratio,
+        };
         t.compared += 1;
         if ratio > family_ratio(shape) {
             t.above_family += 1;
@@ -185,6 +160,76 @@ fn compare(shape: Shape, n: u64, seed: u64) -> Tally {
     t
 }
 
+/// What one comparison with Ruckig found (a request whose plan is not
+/// empty).
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Outcome {
+    /// Ruckig found no trajectory.
+    RuckigError,
+    /// The durations differ, and Ruckig's end-position precision explains
+    /// it: Ruckig planned another problem.
+    WithinPrecision,
+    /// Ours is faster than Ruckig (a valid plan; its ratio).
+    RuckigSlower(f64),
+    /// Compared: the ratio of our duration to Ruckig's.
+    Compared(f64),
+}
+
+/// Ruckig's own round-off on its end position, in ulps of the positions:
+/// its end is the start plus up to seven phases' increments, each rounding
+/// by an ulp or two of the positions. An end farther from `p2` than this
+/// (and than 1e-9 of the motion) is a plan of another target, accepted by
+/// Ruckig's absolute `p_precision` (1e-8): with `p1 = p2 = −0.0177`, `v =
+/// 0`, `a1 = amax = 1.16e-3`, `jmax = 668` Ruckig's 4.19e-6 s trajectory
+/// ends 2.4e-15 (618 ulps, 0.69 of the motion's own distance unit
+/// `amax³/jmax²`) beyond `p2`; the earlier allowance, 1e-12 of the
+/// positions (4,500 ulps), counted it as reaching `p2`, and our exact plan
+/// (7.63e-6 s, the optimum for the target itself) as 1.82 times slower.
+const RUCKIG_END_ULPS: f64 = 64.0 * f64::EPSILON;
+
+/// Compares our plan `seg` for `r` with Ruckig's; panics when ours is
+/// slower (constant jerk: off by more than 1e-9) and Ruckig's precision
+/// does not explain it.
+fn outcome(shape: Shape, r: &Request, seg: &Segment, reference: &mut Reference) -> Outcome {
+    let Some(theirs) = reference.duration(&[*r]) else {
+        return Outcome::RuckigError;
+    };
+    let ours = seg.duration();
+    let ratio = if theirs > 0.0 { ours / theirs } else { 1.0 };
+    let v_scale =
+        r.v1.abs()
+            .max(r.v2.abs())
+            .max(r.limits.max_velocity())
+            .max(r.a1.abs() * r.limits.max_acceleration() / r.limits.max_jerk());
+    let off = if shape == Shape::ConstantJerk {
+        (ratio - 1.0).abs() > 1e-9
+    } else {
+        ratio < 1.0 - 1e-9
+    };
+    if off {
+        // Ruckig accepts an end position off by up to p_precision (1e-8
+        // absolute): on motions that small, or where that error explains
+        // the difference, it solved another problem.
+        let (p_end, _, _) = reference.trajectory().at_time(theirs);
+        let miss = (p_end[0] - r.p2).abs();
+        // The motion's own distance scale (not the positions': a move of
+        // 1e-12 at p = 0.1 is all round-off to Ruckig).
+        let motion = (r.p2 - r.p1).abs() + theirs * (r.v1.abs() + r.v2.abs() + r.a1.abs() * theirs);
+        let float = RUCKIG_END_ULPS * r.p1.abs().max(r.p2.abs());
+        if (ours - theirs).abs() * v_scale <= P_PRECISION || miss > 1e-9 * motion + float {
+            return Outcome::WithinPrecision;
+        }
+        // Faster than Ruckig: a valid plan (checked above), Ruckig's
+        // brake or solve missed the optimum.
+        assert!(
+            ratio < 1.0,
+            "{shape:?}: {ours} vs Ruckig {theirs} (ratio {ratio}) at {r:?}: {seg:?}"
+        );
+        return Outcome::RuckigSlower(ratio);
+    }
+    Outcome::Compared(ratio)
+}
+
 /// `JERKPLAN_RUCKIG_CASES`, 100,000 per shape unless set.
 const CASES: u64 = 100_000;
 
@@ -207,4 +252,28 @@ fn sine_from_any_state() {
 fn smooth_from_any_state() {
     let t = compare(Shape::Smooth, cases(CASES), seed(SEED) + 2);
     assert!(t.best >= 1.0 - 1e-9, "{t:?}");
+}
+
+/// Regression (issue 8): `p1 = p2`, `v = 0`, `a1 = amax` with a motion of
+/// 2e-15 at positions of 0.0177 (seed 12345, 4,000 cases): Ruckig's
+/// trajectory misses `p2` by 618 ulps, so it is not a plan of the same
+/// target and our exact plan is not compared with it.
+#[test]
+fn ruckig_missing_a_tiny_target_is_not_compared() {
+    let r = Request {
+        p1: -0.017673784547589007,
+        p2: -0.017673784547589007,
+        v1: 0.0,
+        v2: 0.0,
+        a1: 0.0011602081849405859,
+        limits: jerkplan::Limits::new(0.4173733704820148, 0.0011602081849405859, 667.9497212659787)
+            .unwrap(),
+    };
+    let seg = plan(Shape::ConstantJerk, &r);
+    check_any(&seg, r.p1, r.p2, r.v1, r.v2, r.a1, &r.limits, 8);
+    let mut reference = Reference::new(1);
+    assert_eq!(
+        outcome(Shape::ConstantJerk, &r, &seg, &mut reference),
+        Outcome::WithinPrecision
+    );
 }
