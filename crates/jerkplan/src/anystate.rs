@@ -115,9 +115,9 @@
 use crate::quintic::Quintic;
 use crate::shape::{Shape, ShapeData};
 use crate::tolerance::{
-    ANYSTATE_ACCEPT_RELATIVE, ANYSTATE_BOUND_RELATIVE, ANYSTATE_BOUND_SLACK, ANYSTATE_SECANT_FLOOR,
-    ANYSTATE_SECANT_STEP, ANYSTATE_SECANT_ULPS, POLYNOMIAL_ZERO_ULPS, ROOT_MAX_ITERATIONS,
-    ROOT_STEP_ULPS,
+    ANYSTATE_ACCEPT_RELATIVE, ANYSTATE_BOUND_RELATIVE, ANYSTATE_BOUND_SLACK,
+    ANYSTATE_EXCLUDE_RELATIVE, ANYSTATE_INTERVAL_MAX, ANYSTATE_SECANT_FLOOR, ANYSTATE_SECANT_STEP,
+    ANYSTATE_SECANT_ULPS, POLYNOMIAL_ZERO_ULPS, ROOT_MAX_ITERATIONS, ROOT_STEP_ULPS,
 };
 use core::ops::{Add, Mul, Sub};
 use libm::{fabs, sqrt};
@@ -368,6 +368,138 @@ impl Mul for Ext {
     }
 }
 
+/// An interval `[lo, hi]` of reals: the regime formulas evaluated over a
+/// whole parameter interval give an enclosure of the distance there
+/// ([`regime_excludes_root`], design §8). Rounding is to nearest, not
+/// outwards: the test that uses it keeps a margin far above the round-off.
+#[derive(Clone, Copy, Debug)]
+struct Iv {
+    lo: f64,
+    hi: f64,
+}
+
+/// `min` and `max` as one comparison each (`f64::min` also handles NaN,
+/// which costs several instructions per call, and the enclosures are
+/// evaluated only where no NaN can arise: [`ANYSTATE_INTERVAL_MAX`]).
+#[inline]
+fn mn(a: f64, b: f64) -> f64 {
+    if a < b {
+        a
+    } else {
+        b
+    }
+}
+
+#[inline]
+fn mx(a: f64, b: f64) -> f64 {
+    if a > b {
+        a
+    } else {
+        b
+    }
+}
+
+impl Iv {
+    #[inline]
+    fn new(a: f64, b: f64) -> Iv {
+        Iv {
+            lo: mn(a, b),
+            hi: mx(a, b),
+        }
+    }
+
+    /// `sqrt` of the non-negative part (the formulas take `sqrt(max(w, 0))`).
+    #[inline]
+    fn sqrt(self) -> Iv {
+        Iv {
+            lo: sqrt(mx(self.lo, 0.0)),
+            hi: sqrt(mx(self.hi, 0.0)),
+        }
+    }
+
+    /// The largest magnitude in the interval.
+    #[inline]
+    fn mag(self) -> f64 {
+        mx(fabs(self.lo), fabs(self.hi))
+    }
+}
+
+impl From<f64> for Iv {
+    #[inline]
+    fn from(c: f64) -> Iv {
+        Iv { lo: c, hi: c }
+    }
+}
+
+impl Add for Iv {
+    type Output = Iv;
+    #[inline]
+    fn add(self, o: Iv) -> Iv {
+        Iv {
+            lo: self.lo + o.lo,
+            hi: self.hi + o.hi,
+        }
+    }
+}
+
+impl Sub for Iv {
+    type Output = Iv;
+    #[inline]
+    fn sub(self, o: Iv) -> Iv {
+        Iv {
+            lo: self.lo - o.hi,
+            hi: self.hi - o.lo,
+        }
+    }
+}
+
+impl Mul for Iv {
+    type Output = Iv;
+    #[inline]
+    fn mul(self, o: Iv) -> Iv {
+        let (a, b, c, d) = (
+            self.lo * o.lo,
+            self.lo * o.hi,
+            self.hi * o.lo,
+            self.hi * o.hi,
+        );
+        Iv {
+            lo: mn(mn(a, b), mn(c, d)),
+            hi: mx(mx(a, b), mx(c, d)),
+        }
+    }
+}
+
+impl Add<f64> for Iv {
+    type Output = Iv;
+    #[inline]
+    fn add(self, x: f64) -> Iv {
+        Iv {
+            lo: self.lo + x,
+            hi: self.hi + x,
+        }
+    }
+}
+
+impl Sub<f64> for Iv {
+    type Output = Iv;
+    #[inline]
+    fn sub(self, x: f64) -> Iv {
+        Iv {
+            lo: self.lo - x,
+            hi: self.hi - x,
+        }
+    }
+}
+
+impl Mul<f64> for Iv {
+    type Output = Iv;
+    #[inline]
+    fn mul(self, x: f64) -> Iv {
+        Iv::new(self.lo * x, self.hi * x)
+    }
+}
+
 /// The snap a `smooth` start jerk is released with: the peak snap
 /// `6·A/T²` of the smooth template's full ramp to `amax`
 /// (`T = c·amax/jmax`), i.e. `6·jmax²/(c²·amax)`.
@@ -391,6 +523,11 @@ struct Problem {
     a1: f64,
     v2: f64,
     d: f64,
+    /// The round-off `D` carries ([`Request::d_round`]).
+    d_round: f64,
+    /// Whether the speeds and `D` are small enough for the interval
+    /// enclosures ([`ANYSTATE_INTERVAL_MAX`]).
+    intervals: bool,
     v_max: f64,
     /// Duration and distance of the ramp `a1 → 0`, and its end speed `v_r`.
     t_pre: f64,
@@ -436,6 +573,8 @@ impl Problem {
             a1: r.a1,
             v2: r.v2,
             d: r.d,
+            d_round: r.d_round,
+            intervals: fabs(r.v1) + fabs(r.v2) + r.v_max + fabs(r.d) <= ANYSTATE_INTERVAL_MAX,
             v_max: r.v_max,
             t_pre,
             x_pre: r.v1 * t_pre + (0.5 - m_first) * r.a1 * t_pre * t_pre,
@@ -536,6 +675,19 @@ impl Problem {
         x = x + u * t3 + alpha * t3 * t3 * (sg * (0.5 - mf));
         u = u + alpha * t3 * (0.5 * sg);
         (x, u, t + t3)
+    }
+
+    /// Whether a distance enclosure `x` (its terms' magnitude `size`, the
+    /// duration at most `t`) misses `D` by more than
+    /// [`ANYSTATE_EXCLUDE_RELATIVE`] of the motion's scale: the acceptance's
+    /// scale in [`solve`] (every speed times the duration, and the
+    /// acceleration's part) with the enclosure's largest.
+    fn misses_d(&self, x: Iv, size: f64, t: f64) -> bool {
+        let speeds = fabs(self.v1) + fabs(self.v2) + self.v_max + fabs(self.a1) * t;
+        let scale = fabs(self.d) + size + t * speeds;
+        let margin = ANYSTATE_EXCLUDE_RELATIVE * scale + self.d_round;
+        let f = x - self.d;
+        self.intervals && (f.lo > margin || f.hi < -margin)
     }
 
     /// Part 1's start speed and start peak for sign `s1`.
@@ -751,10 +903,12 @@ pub(crate) fn solve(data: &ShapeData, r: &Request) -> Option<Solution> {
         if beaten(g.bound, &best) {
             break;
         }
+        let (a, b) = regime_param(&pb, g);
+        if regime_excludes_root(&pb, g, a, b) {
+            continue;
+        }
         let mut roots = [0.0; 6];
-        let (n, it) = regime_roots(
-            &pb, g.s1, g.s2, g.sat1, g.sat2, g.v_sat1, g.lo, g.hi, &mut roots,
-        );
+        let (n, it) = regime_roots(&pb, g, a, b, &mut roots);
         iterations += it;
         for &tau in roots.iter().take(n) {
             if let Some(p) = polish(&pb, g, tau, &mut iterations) {
@@ -904,10 +1058,12 @@ pub(crate) fn candidates(
     let mut regimes = [Regime::default(); 16];
     let n_regimes = enumerate_regimes(&pb, r.v2, c, &mut regimes);
     for g in regimes.iter().take(n_regimes) {
+        let (a, b) = regime_param(&pb, g);
+        if regime_excludes_root(&pb, g, a, b) {
+            continue;
+        }
         let mut roots = [0.0; 6];
-        let (k, it) = regime_roots(
-            &pb, g.s1, g.s2, g.sat1, g.sat2, g.v_sat1, g.lo, g.hi, &mut roots,
-        );
+        let (k, it) = regime_roots(&pb, g, a, b, &mut roots);
         iterations += it;
         for &tau in roots.iter().take(k) {
             if let Some(p) = polish(&pb, g, tau, &mut iterations) {
@@ -1049,7 +1205,48 @@ fn dip_candidates(pb: &Problem, consider: &mut dyn FnMut(Plan)) -> u32 {
         a3: b3,
         ..Plan::default()
     };
-    // Pulse: α = sqrt(W), W = K + b3².
+    let b3_range = Iv::new(0.0, b1);
+    // Pulse: α = sqrt(W), W = K + b3², unless the enclosure of its
+    // distance over b3 ∈ [0, b1] misses D (design §8).
+    // (A peak beyond 1 is no pulse: it saturates.)
+    let w_range = b3_range * b3_range + kk;
+    let (xr, _, tr) = pb.dip(b3_range, w_range.sqrt(), None);
+    if w_range.lo <= 1.0 && !pb.misses_d(xr, xr.mag(), tr.mag()) {
+        iterations += dip_pulse(pb, kk, &plan, consider);
+    }
+    // Sustained: α = 1, h = σ(v2 − v1) − c(b1²/2 + 1 − b3²).
+    let h0 = sg * (pb.v2 - pb.v1) - c * (0.5 * b1 * b1 + 1.0);
+    let hr = b3_range * b3_range * c + h0;
+    let (xr, _, tr) = pb.dip(b3_range, Iv::from(1.0), Some(hr));
+    if hr.hi < 0.0 || pb.misses_d(xr, xr.mag(), tr.mag()) {
+        return iterations;
+    }
+    let h = x * x * c + Poly::from(h0);
+    let (xs, _, _) = pb.dip(x, Poly::from(1.0), Some(h));
+    let g = Poly::from(pb.d) - xs;
+    let mut roots = [0.0; 6];
+    let (n, it) = roots_in(&g, 0.0, b1, &mut roots);
+    iterations += it;
+    for &r in roots.iter().take(n) {
+        let hr = h.eval(r);
+        if hr >= 0.0 {
+            consider(plan(r, 1.0, hr));
+        }
+    }
+    iterations
+}
+
+/// The dip family's pulse candidates (`α = sqrt(K + b3²)`, squared as in
+/// the pulse–pulse regime), the iterations spent.
+fn dip_pulse(
+    pb: &Problem,
+    kk: f64,
+    plan: &dyn Fn(f64, f64, f64) -> Plan,
+    consider: &mut dyn FnMut(Plan),
+) -> u32 {
+    let b1 = fabs(pb.a1);
+    let x = Poly::X;
+    let mut iterations = 0;
     let w = Poly::from(kk) + x * x;
     let alpha = Ext {
         p: ZERO,
@@ -1074,40 +1271,73 @@ fn dip_candidates(pb: &Problem, consider: &mut dyn FnMut(Plan)) -> u32 {
             consider(plan(r, al, 0.0));
         }
     }
-    // Sustained: α = 1, h = σ(v2 − v1) − c(b1²/2 + 1 − b3²).
-    let h = x * x * c + Poly::from(sg * (pb.v2 - pb.v1) - c * (0.5 * b1 * b1 + 1.0));
-    let (xs, _, _) = pb.dip(x, Poly::from(1.0), Some(h));
-    let g = Poly::from(pb.d) - xs;
-    let (n, it) = roots_in(&g, 0.0, b1, &mut roots);
-    iterations += it;
-    for &r in roots.iter().take(n) {
-        let hr = h.eval(r);
-        if hr >= 0.0 {
-            consider(plan(r, 1.0, hr));
-        }
-    }
     iterations
 }
 
-/// The roots (parameter values) of one regime's equation on the speed
-/// interval `[lo, hi]` of `v_p`; returns how many and the iterations.
-#[allow(clippy::too_many_arguments)]
-fn regime_roots(
-    pb: &Problem,
-    s1: f64,
-    s2: f64,
-    sat1: bool,
-    sat2: bool,
-    v_sat1: f64,
-    lo: f64,
-    hi: f64,
-    out: &mut [f64; 6],
-) -> (usize, u32) {
+/// The interval of a regime's natural parameter (module docs) over its
+/// junction-speed interval `[g.lo, g.hi]`, ascending.
+fn regime_param(pb: &Problem, g: &Regime) -> (f64, f64) {
+    let (a, b) = match (g.sat1, g.sat2) {
+        (false, _) => (pb.alpha1_of(g.s1, g.lo), pb.alpha1_of(g.s1, g.hi)),
+        (true, false) => {
+            let alpha2_of = |v_p: f64| sqrt((g.s2 * (pb.v2 - v_p) / pb.c).max(0.0));
+            (alpha2_of(g.lo), alpha2_of(g.hi))
+        }
+        (true, true) => (g.lo, g.hi),
+    };
+    (a.min(b), a.max(b))
+}
+
+/// Whether the distance `S − D` provably stays off zero for the regime's
+/// parameters in `[a, b]` (design §8): the plan's own formulas
+/// ([`Problem::part1`], [`Problem::part2`]) evaluated in interval
+/// arithmetic enclose `S − D` there, and an enclosure that misses zero by
+/// more than [`ANYSTATE_EXCLUDE_RELATIVE`] of the motion's scale (far
+/// above its round-off, and ten times the acceptance of a plan) holds no
+/// plan. Tens of operations instead of building the regime's polynomial;
+/// what it cannot exclude goes to the polynomial and its isolation.
+fn regime_excludes_root(pb: &Problem, g: &Regime, a: f64, b: f64) -> bool {
+    if !pb.intervals {
+        return false;
+    }
+    let (s1, s2, c) = (g.s1, g.s2, pb.c);
+    let tau = Iv::new(a, b);
+    let v2 = Iv::from(pb.v2);
+    let ((x1, t1), (x2, t2)) = match (g.sat1, g.sat2) {
+        (false, false) => {
+            let (x1, v_p, t1) = pb.part1::<Iv, Iv>(s1, tau, None);
+            let alpha2 = ((v2 - v_p) * (s2 / c)).sqrt();
+            ((x1, t1), pb.part2::<Iv, Iv>(s2, v_p, alpha2, None))
+        }
+        (false, true) => {
+            let (x1, v_p, t1) = pb.part1::<Iv, Iv>(s1, tau, None);
+            let h2 = (v2 - v_p) * s2 - c;
+            ((x1, t1), pb.part2::<f64, Iv>(s2, v_p, 1.0, Some(h2)))
+        }
+        (true, false) => {
+            let v_p = v2 - tau * tau * (s2 * c);
+            let h1 = (v_p - g.v_sat1) * s1;
+            let (x1, _, t1) = pb.part1::<f64, Iv>(s1, 1.0, Some(h1));
+            ((x1, t1), pb.part2::<Iv, Iv>(s2, v_p, tau, None))
+        }
+        (true, true) => {
+            let h1 = (tau - g.v_sat1) * s1;
+            let h2 = (v2 - tau) * s2 - c;
+            let (x1, _, t1) = pb.part1::<f64, Iv>(s1, 1.0, Some(h1));
+            ((x1, t1), pb.part2::<f64, Iv>(s2, tau, 1.0, Some(h2)))
+        }
+    };
+    pb.misses_d(x1 + x2, x1.mag() + x2.mag(), t1.mag() + t2.mag())
+}
+
+/// The roots (parameter values `[a, b]`, [`regime_param`]) of one
+/// regime's equation; returns how many and the iterations.
+fn regime_roots(pb: &Problem, g: &Regime, a: f64, b: f64, out: &mut [f64; 6]) -> (usize, u32) {
+    let (s1, s2, v_sat1) = (g.s1, g.s2, g.v_sat1);
     let c = pb.c;
     let x = Poly::X;
     let d = Poly::from(pb.d);
-    let alpha2_of = |v_p: f64| sqrt((s2 * (pb.v2 - v_p) / c).max(0.0));
-    match (sat1, sat2) {
+    match (g.sat1, g.sat2) {
         (false, false) => {
             // Parameter α1; α2 = sqrt(W), S2 = α2·R (module docs).
             let (x1, v_p, _) = pb.part1::<Poly, Poly>(s1, x, None);
@@ -1115,16 +1345,13 @@ fn regime_roots(
             let r = v_p * (2.0 * c) + w * (s2 * c * c * (1.0 + pb.m - pb.m_last));
             let e = d - x1;
             let g = e * e - w * r * r;
-            let (a, b) = (pb.alpha1_of(s1, lo), pb.alpha1_of(s1, hi));
-            roots_in(&g, a.min(b), a.max(b), out)
+            roots_in(&g, a, b, out)
         }
         (false, true) => {
             let (x1, v_p, _) = pb.part1::<Poly, Poly>(s1, x, None);
             let h2 = (Poly::from(pb.v2) - v_p) * s2 - c;
             let (x2, _) = pb.part2(s2, v_p, 1.0, Some(h2));
-            let g = d - x1 - x2;
-            let (a, b) = (pb.alpha1_of(s1, lo), pb.alpha1_of(s1, hi));
-            roots_in(&g, a.min(b), a.max(b), out)
+            roots_in(&(d - x1 - x2), a, b, out)
         }
         (true, false) => {
             // Parameter α2: v_p = v2 − s2·c·α2².
@@ -1132,17 +1359,14 @@ fn regime_roots(
             let h1 = (v_p - Poly::from(v_sat1)) * s1;
             let (x1, _, _) = pb.part1(s1, 1.0, Some(h1));
             let (x2, _) = pb.part2(s2, v_p, x, None);
-            let g = d - x1 - x2;
-            let (a, b) = (alpha2_of(lo), alpha2_of(hi));
-            roots_in(&g, a.min(b), a.max(b), out)
+            roots_in(&(d - x1 - x2), a, b, out)
         }
         (true, true) => {
             let h1 = (x - Poly::from(v_sat1)) * s1;
             let h2 = (Poly::from(pb.v2) - x) * s2 - c;
             let (x1, _, _) = pb.part1(s1, 1.0, Some(h1));
             let (x2, _) = pb.part2(s2, x, 1.0, Some(h2));
-            let g = d - x1 - x2;
-            roots_in(&g, lo, hi, out)
+            roots_in(&(d - x1 - x2), a, b, out)
         }
     }
 }

@@ -150,6 +150,23 @@ pub const ANYSTATE_ACCEPT_RELATIVE: f64 = 1e-10;
 /// means f64 cannot represent the plan (refused as out of range).
 pub const ANYSTATE_END_RELATIVE: f64 = 1e-9;
 
+/// A regime (or the dip family) whose distance, enclosed in interval
+/// arithmetic over its parameter interval, misses `D` by more than this
+/// fraction of the motion's scale (`|D|`, the parts' distances, their
+/// durations times the speeds) has no plan and is skipped (`anystate`,
+/// design §8): ten times [`ANYSTATE_ACCEPT_RELATIVE`], so no plan the
+/// polynomial's roots would give is lost, and far above the enclosure's own
+/// round-off (tens of operations, rounded to nearest).
+pub const ANYSTATE_EXCLUDE_RELATIVE: f64 = 1e-9;
+
+/// The interval enclosures of `anystate` (design §8) are used only when the
+/// normalised speeds and `|D|` sum to at most this: their products have at
+/// most four speed-like factors (a hold lasts about a speed change), so
+/// nothing reaches f64's range, no infinity and no NaN arises, and their
+/// `min`/`max` need not handle NaN. Beyond it (limits far apart in scale)
+/// every regime goes to its polynomial.
+pub const ANYSTATE_INTERVAL_MAX: f64 = 1e60;
+
 /// A regime whose duration lower bound is within this fraction above the
 /// best plan found cannot beat it (the bounds are computed as the plans are,
 /// so they agree to round-off; far below any duration tolerance).
