@@ -812,8 +812,9 @@ fn enumerate_regimes(pb: &Problem, v2: f64, c: f64, out: &mut [Regime; 16]) -> u
                 let (a_lo, a_hi) = if sat1 { (q_lo, q_hi) } else { (p_lo, p_hi) };
                 for sat2 in [false, true] {
                     let (b_lo, b_hi) = if sat2 { (t_lo, t_hi) } else { (r_lo, r_hi) };
-                    let lo = a_lo.max(b_lo).max(-vm);
-                    let hi = a_hi.min(b_hi).min(vm);
+                    // One comparison each (the ends are finite or ±inf).
+                    let lo = mx(mx(a_lo, b_lo), -vm);
+                    let hi = mn(mn(a_hi, b_hi), vm);
                     if !(lo <= hi) {
                         continue;
                     }
@@ -874,7 +875,15 @@ pub(crate) fn solve(data: &ShapeData, r: &Request) -> Option<Solution> {
         g.bound = t1 + 2.0 * c * alpha2 + h2;
     }
     let regimes = regimes.get_mut(..n_regimes).unwrap_or(&mut []);
-    regimes.sort_unstable_by(|a, b| a.bound.total_cmp(&b.bound));
+    // Insertion sort of at most 16 by one comparison (a NaN bound, never
+    // beaten, stays where it is).
+    for i in 1..regimes.len() {
+        let mut k = i;
+        while k > 0 && regimes.get(k).map(|g| g.bound) < regimes.get(k - 1).map(|g| g.bound) {
+            regimes.swap(k, k - 1);
+            k -= 1;
+        }
+    }
     let plan_of = |v_p: f64| pb.plan_of(v_p);
     // Cruise candidates at ±vmax: both parts fixed by v_p, the cruise takes
     // the rest of D if it is of the right sign.
