@@ -500,6 +500,76 @@ impl Mul<f64> for Iv {
     }
 }
 
+/// A polynomial of degree ≤ 2, coefficients lowest first: the
+/// sustained–sustained regime's distance in `v_p` (module docs), built by
+/// the plan's own formulas in 9 operations per product instead of
+/// [`Poly`]'s 28 (the same sums in the same order, so the same
+/// coefficients), and solved in closed form ([`quadratic_roots`]).
+#[derive(Clone, Copy, Debug)]
+struct Quad([f64; 3]);
+
+impl From<f64> for Quad {
+    #[inline]
+    fn from(c: f64) -> Quad {
+        Quad([c, 0.0, 0.0])
+    }
+}
+
+impl Add for Quad {
+    type Output = Quad;
+    #[inline]
+    fn add(self, o: Quad) -> Quad {
+        let ([a0, a1, a2], [b0, b1, b2]) = (self.0, o.0);
+        Quad([a0 + b0, a1 + b1, a2 + b2])
+    }
+}
+
+impl Sub for Quad {
+    type Output = Quad;
+    #[inline]
+    fn sub(self, o: Quad) -> Quad {
+        let ([a0, a1, a2], [b0, b1, b2]) = (self.0, o.0);
+        Quad([a0 - b0, a1 - b1, a2 - b2])
+    }
+}
+
+impl Mul for Quad {
+    type Output = Quad;
+    /// Truncated at degree 2: the regime's products never exceed it.
+    #[inline]
+    fn mul(self, o: Quad) -> Quad {
+        let ([a0, a1, a2], [b0, b1, b2]) = (self.0, o.0);
+        Quad([a0 * b0, a0 * b1 + a1 * b0, a0 * b2 + a1 * b1 + a2 * b0])
+    }
+}
+
+impl Add<f64> for Quad {
+    type Output = Quad;
+    #[inline]
+    fn add(mut self, x: f64) -> Quad {
+        self.0[0] += x;
+        self
+    }
+}
+
+impl Sub<f64> for Quad {
+    type Output = Quad;
+    #[inline]
+    fn sub(mut self, x: f64) -> Quad {
+        self.0[0] -= x;
+        self
+    }
+}
+
+impl Mul<f64> for Quad {
+    type Output = Quad;
+    #[inline]
+    fn mul(self, x: f64) -> Quad {
+        let [a0, a1, a2] = self.0;
+        Quad([a0 * x, a1 * x, a2 * x])
+    }
+}
+
 /// The snap a `smooth` start jerk is released with: the peak snap
 /// `6·A/T²` of the smooth template's full ramp to `amax`
 /// (`T = c·amax/jmax`), i.e. `6·jmax²/(c²·amax)`.
@@ -1329,12 +1399,9 @@ fn regime_excludes_root(pb: &Problem, g: &Regime, a: f64, b: f64) -> bool {
             let (x1, _, t1) = pb.part1::<f64, Iv>(s1, 1.0, Some(h1));
             ((x1, t1), pb.part2::<Iv, Iv>(s2, v_p, tau, None))
         }
-        (true, true) => {
-            let h1 = (tau - g.v_sat1) * s1;
-            let h2 = (v2 - tau) * s2 - c;
-            let (x1, _, t1) = pb.part1::<f64, Iv>(s1, 1.0, Some(h1));
-            ((x1, t1), pb.part2::<f64, Iv>(s2, tau, 1.0, Some(h2)))
-        }
+        // The sustained–sustained regime's quadratic is solved in closed
+        // form, in fewer operations than its enclosure would take.
+        (true, true) => return false,
     };
     pb.misses_d(x1 + x2, x1.mag() + x2.mag(), t1.mag() + t2.mag())
 }
@@ -1371,11 +1438,13 @@ fn regime_roots(pb: &Problem, g: &Regime, a: f64, b: f64, out: &mut [f64; 6]) ->
             roots_in(&(d - x1 - x2), a, b, out)
         }
         (true, true) => {
-            let h1 = (x - Poly::from(v_sat1)) * s1;
-            let h2 = (Poly::from(pb.v2) - x) * s2 - c;
+            let x = Quad([0.0, 1.0, 0.0]);
+            let h1 = (x - Quad::from(v_sat1)) * s1;
+            let h2 = (Quad::from(pb.v2) - x) * s2 - c;
             let (x1, _, _) = pb.part1(s1, 1.0, Some(h1));
             let (x2, _) = pb.part2(s2, x, 1.0, Some(h2));
-            roots_in(&(d - x1 - x2), a, b, out)
+            let [c0, c1, c2] = (Quad::from(pb.d) - x1 - x2).0;
+            quadratic_roots(&Poly([c0, c1, c2, 0.0, 0.0, 0.0, 0.0]), a, b, out)
         }
     }
 }
@@ -1450,7 +1519,13 @@ fn plan_at(
 /// most 21 root searches for a sextic.
 pub(crate) fn roots_in(p: &Poly, lo: f64, hi: f64, out: &mut [f64; 6]) -> (usize, u32) {
     let n = p.degree();
-    if n == 0 || !(lo <= hi) || rootless(p, lo, hi) {
+    if n == 0 || !(lo <= hi) {
+        return (0, 0);
+    }
+    if n <= 2 {
+        return quadratic_roots(p, lo, hi, out);
+    }
+    if rootless(p, lo, hi) {
         return (0, 0);
     }
     // derivs[i] = p^(i), up to the constant p^(n).
@@ -1521,6 +1596,73 @@ pub(crate) fn roots_in(p: &Poly, lo: f64, hi: f64, out: &mut [f64; 6]) -> (usize
     }
     *out = roots;
     (count, iterations)
+}
+
+/// The real roots in `[lo, hi]` of `p` of degree 1 or 2, ascending, in
+/// closed form (design §8: the sustained–sustained regime is a quadratic
+/// in `v_p`): the stable pair `q = −(c1 + sign(c1)·sqrt(Δ))/2`, `q/c2`,
+/// `c0/q`, each polished by one Newton step kept in `[lo, hi]` (counted as
+/// an iteration). As [`roots_in`], a vertex inside where `p` vanishes to
+/// round-off (`Δ < 0` by round-off: `S` touching `D`) is a root, and so is
+/// an end where `p` is exactly zero.
+fn quadratic_roots(p: &Poly, lo: f64, hi: f64, out: &mut [f64; 6]) -> (usize, u32) {
+    let [c0, c1, c2, ..] = p.0;
+    let eval = |x: f64| (c2 * x + c1) * x + c0;
+    // The size of the largest term at x: the round-off scale of p(x).
+    let tiny = |x: f64| POLYNOMIAL_ZERO_ULPS * mx(mx(fabs(c0), fabs(c1 * x)), fabs(c2 * x * x));
+    let mut found = [0.0; 2];
+    let mut m = 0usize;
+    let mut cand = [f64::NAN; 2];
+    if c2 == 0.0 {
+        cand[0] = -c0 / c1;
+    } else {
+        let disc = c1 * c1 - 4.0 * c2 * c0;
+        if disc >= 0.0 {
+            let sq = sqrt(disc);
+            let q = -0.5 * (c1 + if c1 >= 0.0 { sq } else { -sq });
+            let (r1, r2) = (q / c2, if q != 0.0 { c0 / q } else { q / c2 });
+            cand = [mn(r1, r2), mx(r1, r2)];
+        } else {
+            let v = -c1 / (2.0 * c2);
+            if fabs(eval(v)) <= tiny(v) {
+                cand[0] = v;
+            }
+        }
+    }
+    let mut iterations = 0;
+    for r in cand {
+        if !(r >= lo && r <= hi) {
+            // An end where p is exactly zero is a root there.
+            let end = if r < lo { lo } else { hi };
+            if r.is_finite() && eval(end) == 0.0 && found.get(m.wrapping_sub(1)) != Some(&end) {
+                if let Some(s) = found.get_mut(m) {
+                    *s = end;
+                    m += 1;
+                }
+            }
+            continue;
+        }
+        // One Newton step, kept if it stays inside and does not grow |p|.
+        let f = eval(r);
+        let df = 2.0 * c2 * r + c1;
+        let x = r - f / df;
+        iterations += 1;
+        let r = if x >= lo && x <= hi && fabs(eval(x)) <= fabs(f) {
+            x
+        } else {
+            r
+        };
+        if m == 0 || found.get(m - 1).is_some_and(|&l| r > l) {
+            if let Some(s) = found.get_mut(m) {
+                *s = r;
+                m += 1;
+            }
+        }
+    }
+    if let Some(dst) = out.get_mut(..m) {
+        dst.copy_from_slice(found.get(..m).unwrap_or(&[]));
+    }
+    (m, iterations)
 }
 
 /// Whether `p` provably has no root in `[lo, hi]`: in the Taylor
@@ -1646,6 +1788,38 @@ mod tests {
         }
         let (n, _) = roots_in(&p, 1.5, 2.5, &mut out);
         assert_eq!((n, (out[0] - 2.0).abs() < 1e-14), (1, true));
+    }
+
+    /// The closed-form quadratic: two roots, one of them inside, a double
+    /// root, a line, and a root exactly at an end.
+    #[test]
+    fn quadratic_roots_closed_form() {
+        let mut out = [0.0; 6];
+        // (x − 1)(x − 2) = x² − 3x + 2.
+        let p = Poly([2.0, -3.0, 1.0, 0.0, 0.0, 0.0, 0.0]);
+        assert_eq!(quadratic_roots(&p, 0.0, 10.0, &mut out).0, 2);
+        assert_eq!((out[0], out[1]), (1.0, 2.0));
+        assert_eq!(quadratic_roots(&p, 1.5, 10.0, &mut out).0, 1);
+        assert_eq!(out[0], 2.0);
+        assert_eq!(quadratic_roots(&p, 2.5, 10.0, &mut out).0, 0);
+        // (x − 0.1)², whose discriminant rounds either way: one root or two
+        // at 0.1 (as the isolation finds a touching critical point or a
+        // sign change on both sides of it).
+        let p = Poly([0.01, -0.2, 1.0, 0.0, 0.0, 0.0, 0.0]);
+        let (n, _) = quadratic_roots(&p, 0.0, 1.0, &mut out);
+        assert!((1..=2).contains(&n), "{n}");
+        assert!(out[..n].iter().all(|r| (r - 0.1).abs() < 1e-7), "{out:?}");
+        // (x − 0.1)² + 1e-3 has none.
+        let p = Poly([0.011, -0.2, 1.0, 0.0, 0.0, 0.0, 0.0]);
+        assert_eq!(quadratic_roots(&p, 0.0, 1.0, &mut out).0, 0);
+        // 3 − 2x.
+        let p = Poly([3.0, -2.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
+        assert_eq!(roots_in(&p, 0.0, 2.0, &mut out).0, 1);
+        assert_eq!(out[0], 1.5);
+        // x² − 1 on [1, 2]: the root at the interval's end.
+        let p = Poly([-1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0]);
+        assert_eq!(quadratic_roots(&p, 1.0, 2.0, &mut out).0, 1);
+        assert_eq!(out[0], 1.0);
     }
 
     /// (x − 1)²(x + 1) has a double root at 1: found as a critical point.
