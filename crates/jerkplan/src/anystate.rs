@@ -603,6 +603,9 @@ struct Problem {
     t_pre: f64,
     x_pre: f64,
     v_r: f64,
+    /// The speed where part 1 saturates (its peak at 1, no hold), for
+    /// `s1 = 1` and `s1 = −1`.
+    v_sat: [f64; 2],
 }
 
 /// One candidate plan, normalised: part 1 (sign, `|A1|`, hold), cruise,
@@ -634,7 +637,7 @@ impl Problem {
         };
         let m_last = if r.variant_last { VARIANT_K } else { data.k_up };
         let t_pre = c * fabs(r.a1);
-        Problem {
+        let mut pb = Problem {
             c,
             m: data.k_up,
             m_first,
@@ -649,6 +652,21 @@ impl Problem {
             t_pre,
             x_pre: r.v1 * t_pre + (0.5 - m_first) * r.a1 * t_pre * t_pre,
             v_r: r.v1 + 0.5 * r.a1 * t_pre,
+            v_sat: [0.0; 2],
+        };
+        let (_, up, _) = pb.part1(1.0, 1.0, Some(0.0));
+        let (_, down, _) = pb.part1(-1.0, 1.0, Some(0.0));
+        pb.v_sat = [up, down];
+        pb
+    }
+
+    /// [`Problem::v_sat`] for the sign `s1`.
+    #[inline]
+    fn v_sat1(&self, s1: f64) -> f64 {
+        if s1 > 0.0 {
+            self.v_sat[0]
+        } else {
+            self.v_sat[1]
         }
     }
 
@@ -656,8 +674,7 @@ impl Problem {
     /// `v_p`, part 2 from it to `v2`.
     fn plan_of(&self, v_p: f64) -> Plan {
         let s1 = if v_p >= self.v_r { 1.0 } else { -1.0 };
-        let (_, v_sat1, _) = self.part1(s1, 1.0, Some(0.0));
-        let (alpha1, h1) = self.part1_of(s1, v_p, v_sat1);
+        let (alpha1, h1) = self.part1_of(s1, v_p, self.v_sat1(s1));
         let (s2, alpha2, h2) = self.part2_of(v_p);
         Plan {
             s1,
@@ -863,7 +880,7 @@ fn enumerate_regimes(pb: &Problem, v2: f64, c: f64, out: &mut [Regime; 16]) -> u
     let vm = pb.v_max;
     let mut n = 0;
     for s1 in [1.0, -1.0] {
-        let (_, v_sat1, _) = pb.part1(s1, 1.0, Some(0.0));
+        let v_sat1 = pb.v_sat1(s1);
         // Part 1's speed ranges: pulse between v_r and v_sat1, sustained
         // beyond v_sat1 (in the direction s1).
         let (p_lo, p_hi, q_lo, q_hi) = if s1 > 0.0 {
@@ -1379,31 +1396,57 @@ fn regime_excludes_root(pb: &Problem, g: &Regime, a: f64, b: f64) -> bool {
     if !pb.intervals {
         return false;
     }
+    let Some(((x1, t1), (x2, t2))) = regime_distance(pb, g, Iv::new(a, b)) else {
+        return false;
+    };
+    pb.misses_d(x1 + x2, x1.mag() + x2.mag(), t1.mag() + t2.mag())
+}
+
+/// `sqrt(max(x, 0))`, of a number or of an interval.
+trait SqrtPos {
+    fn sqrt_pos(self) -> Self;
+}
+
+impl SqrtPos for f64 {
+    fn sqrt_pos(self) -> f64 {
+        sqrt(self.max(0.0))
+    }
+}
+
+impl SqrtPos for Iv {
+    fn sqrt_pos(self) -> Iv {
+        self.sqrt()
+    }
+}
+
+/// Part 1's and part 2's (distance, duration) at the regime parameter
+/// `tau` (a number, or an interval for [`regime_excludes_root`]), by the
+/// plan's own formulas; `None` for the sustained–sustained regime, which is
+/// solved in closed form instead (in fewer operations than its enclosure
+/// would take).
+#[allow(clippy::type_complexity)]
+fn regime_distance<T: Num + SqrtPos>(pb: &Problem, g: &Regime, tau: T) -> Option<((T, T), (T, T))> {
     let (s1, s2, c) = (g.s1, g.s2, pb.c);
-    let tau = Iv::new(a, b);
-    let v2 = Iv::from(pb.v2);
-    let ((x1, t1), (x2, t2)) = match (g.sat1, g.sat2) {
+    let v2 = T::from(pb.v2);
+    Some(match (g.sat1, g.sat2) {
         (false, false) => {
-            let (x1, v_p, t1) = pb.part1::<Iv, Iv>(s1, tau, None);
-            let alpha2 = ((v2 - v_p) * (s2 / c)).sqrt();
-            ((x1, t1), pb.part2::<Iv, Iv>(s2, v_p, alpha2, None))
+            let (x1, v_p, t1) = pb.part1::<T, T>(s1, tau, None);
+            let alpha2 = ((v2 - v_p) * (s2 / c)).sqrt_pos();
+            ((x1, t1), pb.part2::<T, T>(s2, v_p, alpha2, None))
         }
         (false, true) => {
-            let (x1, v_p, t1) = pb.part1::<Iv, Iv>(s1, tau, None);
+            let (x1, v_p, t1) = pb.part1::<T, T>(s1, tau, None);
             let h2 = (v2 - v_p) * s2 - c;
-            ((x1, t1), pb.part2::<f64, Iv>(s2, v_p, 1.0, Some(h2)))
+            ((x1, t1), pb.part2::<f64, T>(s2, v_p, 1.0, Some(h2)))
         }
         (true, false) => {
             let v_p = v2 - tau * tau * (s2 * c);
             let h1 = (v_p - g.v_sat1) * s1;
-            let (x1, _, t1) = pb.part1::<f64, Iv>(s1, 1.0, Some(h1));
-            ((x1, t1), pb.part2::<Iv, Iv>(s2, v_p, tau, None))
+            let (x1, _, t1) = pb.part1::<f64, T>(s1, 1.0, Some(h1));
+            ((x1, t1), pb.part2::<T, T>(s2, v_p, tau, None))
         }
-        // The sustained–sustained regime's quadratic is solved in closed
-        // form, in fewer operations than its enclosure would take.
-        (true, true) => return false,
-    };
-    pb.misses_d(x1 + x2, x1.mag() + x2.mag(), t1.mag() + t2.mag())
+        (true, true) => return None,
+    })
 }
 
 /// The roots (parameter values `[a, b]`, [`regime_param`]) of one
@@ -1788,6 +1831,71 @@ mod tests {
         }
         let (n, _) = roots_in(&p, 1.5, 2.5, &mut out);
         assert_eq!((n, (out[0] - 2.0).abs() < 1e-14), (1, true));
+    }
+
+    /// The interval enclosure of a regime's distance holds the distance at
+    /// every parameter of the interval, and that distance is the plan's
+    /// own ([`Problem::evaluate`] of [`plan_at`]): the exclusion test can
+    /// only skip regimes without a plan (design §8).
+    #[test]
+    fn regime_enclosures_hold_the_plans_distances() {
+        let mut state = 0x2545_f491_4f6c_dd1d_u64;
+        let mut unit = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (mut checked, mut excluded) = (0, 0);
+        for shape in Shape::ALL {
+            let data = shape.data();
+            for _ in 0..300 {
+                let v_max = 0.1 + 10.0 * unit();
+                let r = Request {
+                    v1: v_max * (2.0 * unit() - 1.0),
+                    a1: 2.0 * unit() - 1.0,
+                    v2: v_max * (2.0 * unit() - 1.0),
+                    d: 40.0 * (2.0 * unit() - 1.0),
+                    d_round: 0.0,
+                    v_max,
+                    variant_first: shape == Shape::Sine,
+                    variant_last: false,
+                };
+                let pb = Problem::new(&data, &r);
+                let mut regimes = [Regime::default(); 16];
+                let n = enumerate_regimes(&pb, r.v2, data.c, &mut regimes);
+                for g in regimes.iter().take(n) {
+                    let (a, b) = regime_param(&pb, g);
+                    let Some(((x1, _), (x2, _))) = regime_distance(&pb, g, Iv::new(a, b)) else {
+                        continue;
+                    };
+                    let (lo, hi) = ((x1 + x2).lo, (x1 + x2).hi);
+                    excluded += usize::from(regime_excludes_root(&pb, g, a, b));
+                    for k in 0..=16 {
+                        let tau = a + (b - a) * f64::from(k) / 16.0;
+                        let ((y1, _), (y2, _)) = regime_distance(&pb, g, tau).unwrap();
+                        let y = y1 + y2;
+                        let slack = 1e-12 * (fabs(y1) + fabs(y2) + fabs(lo) + fabs(hi));
+                        assert!(
+                            y >= lo - slack && y <= hi + slack,
+                            "{g:?} {tau}: {y} not in [{lo}, {hi}]"
+                        );
+                        if let Some(mut p) = plan_at(&pb, g.s1, g.s2, g.sat1, g.sat2, g.v_sat1, tau)
+                        {
+                            let x = pb.evaluate(&mut p);
+                            let scale = fabs(y1) + fabs(y2) + p.duration * (2.0 * v_max + 1.0);
+                            assert!(
+                                fabs(x - y) <= 1e-12 * scale,
+                                "{g:?} {tau}: plan {x}, regime {y}"
+                            );
+                            checked += 1;
+                        }
+                    }
+                }
+            }
+        }
+        // Enough plans compared, and the test does exclude regimes.
+        assert!(checked > 10_000 && excluded > 100, "{checked} {excluded}");
     }
 
     /// The closed-form quadratic: two roots, one of them inside, a double
