@@ -77,16 +77,22 @@
 //!
 //! # Work (design §8)
 //!
-//! About 85 % of the regimes solved on random requests have no root. A
-//! regime whose polynomial provably stays off zero on its interval
-//! ([`rootless`]: one Taylor shift to the midpoint) skips the isolation.
-//! The formulas take `f64` constants as scalars (a constant factor scales a
-//! polynomial; a saturated peak is the scalar 1), products are branch-free,
-//! and the dip family is tried only when its lower bound ([`dip_bound`])
-//! is not beaten. Hard cap: at most 16 regimes and 2 dip polynomials, each
-//! at most 21 root searches of at most [`ROOT_MAX_ITERATIONS`] steps, and
-//! at most 8 secant steps per polished root (≤ 6 per regime): 24,960
-//! solver iterations per plan; the worst measured is in `docs/anystate.md`.
+//! Most regimes hold no plan. Before a regime's polynomial is built, the
+//! plan's own distance formulas are evaluated in interval arithmetic over
+//! its whole parameter interval ([`regime_excludes_root`]); an enclosure
+//! that misses `D` by more than [`ANYSTATE_EXCLUDE_RELATIVE`] of the
+//! motion's scale skips the regime (~90 % of the pulse regimes tested on
+//! random requests), and the dip family's two equations likewise. The
+//! sustained–sustained regime, the one that most often holds the root, is
+//! a quadratic in `v_p`: built in a degree-2 type and solved in closed
+//! form ([`quadratic_roots`]). What remains is isolated as before: a
+//! polynomial whose Taylor expansion at its interval's midpoint cannot
+//! reach zero ([`rootless`]) skips the isolation. The formulas take `f64`
+//! constants as scalars (a saturated peak is the scalar 1), products are
+//! branch-free, and the dip family is tried only when its lower bound
+//! ([`dip_bound`]) is not beaten. Hard cap
+//! [`crate::tolerance::ANYSTATE_MAX_ITERATIONS`] (19,464) solver iterations
+//! per plan; the worst measured is in `docs/anystate.md`.
 //!
 //! # Shape details
 //!

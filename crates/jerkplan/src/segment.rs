@@ -746,22 +746,14 @@ fn plan_any_inner(
     let scale = before.iter().fold(fabs(p2), |m, c| m.max(fabs(c.p))) + travel;
     // Each piece, evaluated at its end, must reach the next control point
     // (the last one: (p2, v2)): its own quintic far from its start (a
-    // duration of 1e52 s) can round beyond the plan.
-    let joins = seg
-        .pieces()
-        .iter()
-        .zip(cps.iter().skip(1))
-        .enumerate()
-        .all(|(i, (q, c))| {
-            let end = q.at_local(q.duration);
-            let (p, v) = if i + 1 == seg.n_pieces {
-                (p2, v2)
-            } else {
-                (c.p, c.v)
-            };
-            fabs(end.p - p) <= ANYSTATE_END_RELATIVE * scale
-                && fabs(end.v - v) <= ANYSTATE_END_RELATIVE * v_scale
-        });
+    // duration of 1e52 s) can round beyond the plan. Each control point is
+    // its piece's end as `push` evaluated it, so only two can differ: the
+    // speeds a cruise set at its start (`b.v_set`, the largest change), and
+    // the end, the builder's state after the last piece (a non-finite end
+    // elsewhere is refused by `is_finite` below).
+    let joins = fabs(b.state.p - p2) <= ANYSTATE_END_RELATIVE * scale
+        && fabs(b.state.v - v2) <= ANYSTATE_END_RELATIVE * v_scale
+        && b.v_set <= ANYSTATE_END_RELATIVE * v_scale;
     if !joins {
         return Err(Error::OutOfRange);
     }
@@ -803,6 +795,9 @@ struct AnyBuilder {
     t: f64,
     state: State,
     out_of_range: bool,
+    /// The largest change a cruise made to the speed its previous piece
+    /// ended at (NaN once any was NaN).
+    v_set: f64,
 }
 
 impl AnyBuilder {
@@ -822,6 +817,7 @@ impl AnyBuilder {
                 j: 0.0,
             },
             out_of_range: false,
+            v_set: 0.0,
         }
     }
 
@@ -928,6 +924,10 @@ impl AnyBuilder {
         }
         // Not at the start itself, which is kept exactly.
         if self.seg.n_pieces > 0 {
+            let dv = fabs(self.state.v - v);
+            if dv > self.v_set || dv.is_nan() {
+                self.v_set = dv;
+            }
             self.state.v = v;
             if let Some(pt) = self.seg.points.get_mut(self.seg.n_pieces) {
                 pt.v = v;
@@ -1405,23 +1405,24 @@ impl Segment {
         // f64::MAX gives a finite b3 whose jerk 6·b3 overflows to ±inf
         // (found by `tests/no_panic.rs`). 2·b2, 6·b3, 24·b4, 60·b5 are the
         // largest multiples `Quintic::at_local` forms.
-        let derivatives_finite = |q: &Quintic| {
-            let [_, _, b2, b3, b4, b5] = q.coefficients;
-            (2.0 * b2).is_finite()
-                && (6.0 * b3).is_finite()
-                && (24.0 * b4).is_finite()
-                && (60.0 * b5).is_finite()
-        };
-        self.duration.is_finite()
-            && self.pieces().iter().all(|q| {
-                q.duration.is_finite()
-                    && q.coefficients.iter().all(|c| c.is_finite())
-                    && derivatives_finite(q)
-            })
-            && self
-                .control_points()
-                .iter()
-                .all(|c| c.t.is_finite() && c.p.is_finite() && c.v.is_finite() && c.a.is_finite())
+        // Branch-free: x·0 is 0 for a finite x and NaN for ±inf or NaN, so
+        // the sum of them all is 0 exactly when every one is finite (a
+        // finite multiple implies a finite coefficient).
+        let mut zero = self.duration * 0.0;
+        for q in self.pieces() {
+            let [b0, b1, b2, b3, b4, b5] = q.coefficients;
+            zero += q.duration * 0.0
+                + b0 * 0.0
+                + b1 * 0.0
+                + (2.0 * b2) * 0.0
+                + (6.0 * b3) * 0.0
+                + (24.0 * b4) * 0.0
+                + (60.0 * b5) * 0.0;
+        }
+        for c in self.control_points() {
+            zero += c.t * 0.0 + c.p * 0.0 + c.v * 0.0 + c.a * 0.0;
+        }
+        zero == 0.0
     }
 
     /// Total duration `T`.

@@ -191,6 +191,17 @@ pub const ANYSTATE_SECANT_ULPS: f64 = 4.0 * f64::EPSILON;
 /// against the limits exactly.
 pub const ANYSTATE_BOUND_SLACK: f64 = 1e-12;
 
+/// Hard cap on the solver iterations of one any-state plan (`anystate`,
+/// design §8), which `Segment::solver_iterations` reports: 12 regime
+/// polynomials of degree ≤ 6 and the dip family's 2, each at most 21 root
+/// searches (one per root of each derivative) of at most
+/// [`ROOT_MAX_ITERATIONS`] steps (18,816); the 4 sustained–sustained
+/// regimes' quadratics in closed form, one Newton step per root (8); at most
+/// 8 secant steps per polished root, ≤ 6 roots per polynomial regime and
+/// ≤ 2 per quadratic (640). Before the quadratics were closed-form it was
+/// 24,960.
+pub const ANYSTATE_MAX_ITERATIONS: u32 = 19_464;
+
 /// A polynomial's value below this many ulps of the size of its terms is
 /// zero (root isolation in `anystate`): the evaluation's round-off, Horner
 /// over degree ≤ 6 with coefficients of mixed signs, stays within it.

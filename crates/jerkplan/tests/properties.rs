@@ -16,6 +16,7 @@ mod common;
 mod requests;
 
 use common::{check_any, Report};
+use jerkplan::tolerance::ANYSTATE_MAX_ITERATIONS;
 use jerkplan::{Case, Shape};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
@@ -90,6 +91,12 @@ fn check_request(shape: Shape, r: &Request, stats: &mut Stats) -> Result<(), Tes
                 stats.worst_v = Some(*r);
             }
             stats.worst.merge(rep);
+            // The stated hard cap (design §8) holds.
+            prop_assert!(
+                seg.solver_iterations() <= ANYSTATE_MAX_ITERATIONS,
+                "{shape:?} {r:?}: {} solver iterations",
+                seg.solver_iterations()
+            );
             if seg.solver_iterations() > 16 {
                 stats.over_16_iterations += 1;
             }
