@@ -1006,9 +1006,9 @@ pub(crate) fn solve(data: &ShapeData, r: &Request) -> Option<Solution> {
             break;
         }
         let (a, b) = regime_param(&pb, g);
-        if regime_excludes_root(&pb, g, a, b) {
+        let Some((a, b)) = regime_narrowed(&pb, g, a, b) else {
             continue;
-        }
+        };
         let mut roots = [0.0; 6];
         let (n, it) = regime_roots(&pb, g, a, b, &mut roots);
         iterations += it;
@@ -1161,9 +1161,9 @@ pub(crate) fn candidates(
     let n_regimes = enumerate_regimes(&pb, r.v2, c, &mut regimes);
     for g in regimes.iter().take(n_regimes) {
         let (a, b) = regime_param(&pb, g);
-        if regime_excludes_root(&pb, g, a, b) {
+        let Some((a, b)) = regime_narrowed(&pb, g, a, b) else {
             continue;
-        }
+        };
         let mut roots = [0.0; 6];
         let (k, it) = regime_roots(&pb, g, a, b, &mut roots);
         iterations += it;
@@ -1406,6 +1406,38 @@ fn regime_excludes_root(pb: &Problem, g: &Regime, a: f64, b: f64) -> bool {
         return false;
     };
     pb.misses_d(x1 + x2, x1.mag() + x2.mag(), t1.mag() + t2.mag())
+}
+
+/// The part of a regime's parameter interval `[a, b]` that can hold a
+/// plan, `None` if none ([`regime_excludes_root`]): when the whole
+/// interval's enclosure does not exclude it, its quarters are tested too
+/// (each is narrower, so its enclosure is tighter), and the interval from
+/// the first quarter not excluded to the last is returned. A root outside
+/// it would be in an excluded quarter; the isolation of the narrower
+/// interval finds fewer critical points to bracket.
+fn regime_narrowed(pb: &Problem, g: &Regime, a: f64, b: f64) -> Option<(f64, f64)> {
+    if regime_excludes_root(pb, g, a, b) {
+        return None;
+    }
+    if !pb.intervals || (g.sat1 && g.sat2) {
+        return Some((a, b));
+    }
+    let at = |k: u32| {
+        if k == 2 {
+            b
+        } else {
+            a + (b - a) * (f64::from(k) * 0.5)
+        }
+    };
+    let (mut first, mut last) = (None, None);
+    for k in 0..2 {
+        let (lo, hi) = (at(k), at(k + 1));
+        if !regime_excludes_root(pb, g, lo, hi) {
+            first = first.or(Some(lo));
+            last = Some(hi);
+        }
+    }
+    Some((first?, last?))
 }
 
 /// `sqrt(max(x, 0))`, of a number or of an interval.
