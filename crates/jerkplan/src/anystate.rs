@@ -77,16 +77,22 @@
 //!
 //! # Work (design §8)
 //!
-//! About 85 % of the regimes solved on random requests have no root. A
-//! regime whose polynomial provably stays off zero on its interval
-//! ([`rootless`]: one Taylor shift to the midpoint) skips the isolation.
-//! The formulas take `f64` constants as scalars (a constant factor scales a
-//! polynomial; a saturated peak is the scalar 1), products are branch-free,
-//! and the dip family is tried only when its lower bound ([`dip_bound`])
-//! is not beaten. Hard cap: at most 16 regimes and 2 dip polynomials, each
-//! at most 21 root searches of at most [`ROOT_MAX_ITERATIONS`] steps, and
-//! at most 8 secant steps per polished root (≤ 6 per regime): 24,960
-//! solver iterations per plan; the worst measured is in `docs/anystate.md`.
+//! Most regimes hold no plan. Before a regime's polynomial is built, the
+//! plan's own distance formulas are evaluated in interval arithmetic over
+//! its whole parameter interval ([`regime_excludes_root`]); an enclosure
+//! that misses `D` by more than [`ANYSTATE_EXCLUDE_RELATIVE`] of the
+//! motion's scale skips the regime (~90 % of the pulse regimes tested on
+//! random requests), and the dip family's two equations likewise. The
+//! sustained–sustained regime, the one that most often holds the root, is
+//! a quadratic in `v_p`: built in a degree-2 type and solved in closed
+//! form ([`quadratic_roots`]). What remains is isolated as before: a
+//! polynomial whose Taylor expansion at its interval's midpoint cannot
+//! reach zero ([`rootless`]) skips the isolation. The formulas take `f64`
+//! constants as scalars (a saturated peak is the scalar 1), products are
+//! branch-free, and the dip family is tried only when its lower bound
+//! ([`dip_bound`]) is not beaten. Hard cap
+//! [`crate::tolerance::ANYSTATE_MAX_ITERATIONS`] (19,464) solver iterations
+//! per plan; the worst measured is in `docs/anystate.md`.
 //!
 //! # Shape details
 //!
@@ -115,9 +121,9 @@
 use crate::quintic::Quintic;
 use crate::shape::{Shape, ShapeData};
 use crate::tolerance::{
-    ANYSTATE_ACCEPT_RELATIVE, ANYSTATE_BOUND_RELATIVE, ANYSTATE_BOUND_SLACK, ANYSTATE_SECANT_FLOOR,
-    ANYSTATE_SECANT_STEP, ANYSTATE_SECANT_ULPS, POLYNOMIAL_ZERO_ULPS, ROOT_MAX_ITERATIONS,
-    ROOT_STEP_ULPS,
+    ANYSTATE_ACCEPT_RELATIVE, ANYSTATE_BOUND_RELATIVE, ANYSTATE_BOUND_SLACK,
+    ANYSTATE_EXCLUDE_RELATIVE, ANYSTATE_INTERVAL_MAX, ANYSTATE_SECANT_FLOOR, ANYSTATE_SECANT_STEP,
+    ANYSTATE_SECANT_ULPS, POLYNOMIAL_ZERO_ULPS, ROOT_MAX_ITERATIONS, ROOT_STEP_ULPS,
 };
 use core::ops::{Add, Mul, Sub};
 use libm::{fabs, sqrt};
@@ -368,6 +374,208 @@ impl Mul for Ext {
     }
 }
 
+/// An interval `[lo, hi]` of reals: the regime formulas evaluated over a
+/// whole parameter interval give an enclosure of the distance there
+/// ([`regime_excludes_root`], design §8). Rounding is to nearest, not
+/// outwards: the test that uses it keeps a margin far above the round-off.
+#[derive(Clone, Copy, Debug)]
+struct Iv {
+    lo: f64,
+    hi: f64,
+}
+
+/// `min` and `max` as one comparison each (`f64::min` also handles NaN,
+/// which costs several instructions per call, and the enclosures are
+/// evaluated only where no NaN can arise: [`ANYSTATE_INTERVAL_MAX`]).
+#[inline]
+fn mn(a: f64, b: f64) -> f64 {
+    if a < b {
+        a
+    } else {
+        b
+    }
+}
+
+#[inline]
+fn mx(a: f64, b: f64) -> f64 {
+    if a > b {
+        a
+    } else {
+        b
+    }
+}
+
+impl Iv {
+    #[inline]
+    fn new(a: f64, b: f64) -> Iv {
+        Iv {
+            lo: mn(a, b),
+            hi: mx(a, b),
+        }
+    }
+
+    /// `sqrt` of the non-negative part (the formulas take `sqrt(max(w, 0))`).
+    #[inline]
+    fn sqrt(self) -> Iv {
+        Iv {
+            lo: sqrt(mx(self.lo, 0.0)),
+            hi: sqrt(mx(self.hi, 0.0)),
+        }
+    }
+
+    /// The largest magnitude in the interval.
+    #[inline]
+    fn mag(self) -> f64 {
+        mx(fabs(self.lo), fabs(self.hi))
+    }
+}
+
+impl From<f64> for Iv {
+    #[inline]
+    fn from(c: f64) -> Iv {
+        Iv { lo: c, hi: c }
+    }
+}
+
+impl Add for Iv {
+    type Output = Iv;
+    #[inline]
+    fn add(self, o: Iv) -> Iv {
+        Iv {
+            lo: self.lo + o.lo,
+            hi: self.hi + o.hi,
+        }
+    }
+}
+
+impl Sub for Iv {
+    type Output = Iv;
+    #[inline]
+    fn sub(self, o: Iv) -> Iv {
+        Iv {
+            lo: self.lo - o.hi,
+            hi: self.hi - o.lo,
+        }
+    }
+}
+
+impl Mul for Iv {
+    type Output = Iv;
+    #[inline]
+    fn mul(self, o: Iv) -> Iv {
+        let (a, b, c, d) = (
+            self.lo * o.lo,
+            self.lo * o.hi,
+            self.hi * o.lo,
+            self.hi * o.hi,
+        );
+        Iv {
+            lo: mn(mn(a, b), mn(c, d)),
+            hi: mx(mx(a, b), mx(c, d)),
+        }
+    }
+}
+
+impl Add<f64> for Iv {
+    type Output = Iv;
+    #[inline]
+    fn add(self, x: f64) -> Iv {
+        Iv {
+            lo: self.lo + x,
+            hi: self.hi + x,
+        }
+    }
+}
+
+impl Sub<f64> for Iv {
+    type Output = Iv;
+    #[inline]
+    fn sub(self, x: f64) -> Iv {
+        Iv {
+            lo: self.lo - x,
+            hi: self.hi - x,
+        }
+    }
+}
+
+impl Mul<f64> for Iv {
+    type Output = Iv;
+    #[inline]
+    fn mul(self, x: f64) -> Iv {
+        Iv::new(self.lo * x, self.hi * x)
+    }
+}
+
+/// A polynomial of degree ≤ 2, coefficients lowest first: the
+/// sustained–sustained regime's distance in `v_p` (module docs), built by
+/// the plan's own formulas in 9 operations per product instead of
+/// [`Poly`]'s 28 (the same sums in the same order, so the same
+/// coefficients), and solved in closed form ([`quadratic_roots`]).
+#[derive(Clone, Copy, Debug)]
+struct Quad([f64; 3]);
+
+impl From<f64> for Quad {
+    #[inline]
+    fn from(c: f64) -> Quad {
+        Quad([c, 0.0, 0.0])
+    }
+}
+
+impl Add for Quad {
+    type Output = Quad;
+    #[inline]
+    fn add(self, o: Quad) -> Quad {
+        let ([a0, a1, a2], [b0, b1, b2]) = (self.0, o.0);
+        Quad([a0 + b0, a1 + b1, a2 + b2])
+    }
+}
+
+impl Sub for Quad {
+    type Output = Quad;
+    #[inline]
+    fn sub(self, o: Quad) -> Quad {
+        let ([a0, a1, a2], [b0, b1, b2]) = (self.0, o.0);
+        Quad([a0 - b0, a1 - b1, a2 - b2])
+    }
+}
+
+impl Mul for Quad {
+    type Output = Quad;
+    /// Truncated at degree 2: the regime's products never exceed it.
+    #[inline]
+    fn mul(self, o: Quad) -> Quad {
+        let ([a0, a1, a2], [b0, b1, b2]) = (self.0, o.0);
+        Quad([a0 * b0, a0 * b1 + a1 * b0, a0 * b2 + a1 * b1 + a2 * b0])
+    }
+}
+
+impl Add<f64> for Quad {
+    type Output = Quad;
+    #[inline]
+    fn add(mut self, x: f64) -> Quad {
+        self.0[0] += x;
+        self
+    }
+}
+
+impl Sub<f64> for Quad {
+    type Output = Quad;
+    #[inline]
+    fn sub(mut self, x: f64) -> Quad {
+        self.0[0] -= x;
+        self
+    }
+}
+
+impl Mul<f64> for Quad {
+    type Output = Quad;
+    #[inline]
+    fn mul(self, x: f64) -> Quad {
+        let [a0, a1, a2] = self.0;
+        Quad([a0 * x, a1 * x, a2 * x])
+    }
+}
+
 /// The snap a `smooth` start jerk is released with: the peak snap
 /// `6·A/T²` of the smooth template's full ramp to `amax`
 /// (`T = c·amax/jmax`), i.e. `6·jmax²/(c²·amax)`.
@@ -391,11 +599,19 @@ struct Problem {
     a1: f64,
     v2: f64,
     d: f64,
+    /// The round-off `D` carries ([`Request::d_round`]).
+    d_round: f64,
+    /// Whether the speeds and `D` are small enough for the interval
+    /// enclosures ([`ANYSTATE_INTERVAL_MAX`]).
+    intervals: bool,
     v_max: f64,
     /// Duration and distance of the ramp `a1 → 0`, and its end speed `v_r`.
     t_pre: f64,
     x_pre: f64,
     v_r: f64,
+    /// The speed where part 1 saturates (its peak at 1, no hold), for
+    /// `s1 = 1` and `s1 = −1`.
+    v_sat: [f64; 2],
 }
 
 /// One candidate plan, normalised: part 1 (sign, `|A1|`, hold), cruise,
@@ -427,7 +643,7 @@ impl Problem {
         };
         let m_last = if r.variant_last { VARIANT_K } else { data.k_up };
         let t_pre = c * fabs(r.a1);
-        Problem {
+        let mut pb = Problem {
             c,
             m: data.k_up,
             m_first,
@@ -436,10 +652,27 @@ impl Problem {
             a1: r.a1,
             v2: r.v2,
             d: r.d,
+            d_round: r.d_round,
+            intervals: fabs(r.v1) + fabs(r.v2) + r.v_max + fabs(r.d) <= ANYSTATE_INTERVAL_MAX,
             v_max: r.v_max,
             t_pre,
             x_pre: r.v1 * t_pre + (0.5 - m_first) * r.a1 * t_pre * t_pre,
             v_r: r.v1 + 0.5 * r.a1 * t_pre,
+            v_sat: [0.0; 2],
+        };
+        let (_, up, _) = pb.part1(1.0, 1.0, Some(0.0));
+        let (_, down, _) = pb.part1(-1.0, 1.0, Some(0.0));
+        pb.v_sat = [up, down];
+        pb
+    }
+
+    /// [`Problem::v_sat`] for the sign `s1`.
+    #[inline]
+    fn v_sat1(&self, s1: f64) -> f64 {
+        if s1 > 0.0 {
+            self.v_sat[0]
+        } else {
+            self.v_sat[1]
         }
     }
 
@@ -447,8 +680,7 @@ impl Problem {
     /// `v_p`, part 2 from it to `v2`.
     fn plan_of(&self, v_p: f64) -> Plan {
         let s1 = if v_p >= self.v_r { 1.0 } else { -1.0 };
-        let (_, v_sat1, _) = self.part1(s1, 1.0, Some(0.0));
-        let (alpha1, h1) = self.part1_of(s1, v_p, v_sat1);
+        let (alpha1, h1) = self.part1_of(s1, v_p, self.v_sat1(s1));
         let (s2, alpha2, h2) = self.part2_of(v_p);
         Plan {
             s1,
@@ -536,6 +768,19 @@ impl Problem {
         x = x + u * t3 + alpha * t3 * t3 * (sg * (0.5 - mf));
         u = u + alpha * t3 * (0.5 * sg);
         (x, u, t + t3)
+    }
+
+    /// Whether a distance enclosure `x` (its terms' magnitude `size`, the
+    /// duration at most `t`) misses `D` by more than
+    /// [`ANYSTATE_EXCLUDE_RELATIVE`] of the motion's scale: the acceptance's
+    /// scale in [`solve`] (every speed times the duration, and the
+    /// acceleration's part) with the enclosure's largest.
+    fn misses_d(&self, x: Iv, size: f64, t: f64) -> bool {
+        let speeds = fabs(self.v1) + fabs(self.v2) + self.v_max + fabs(self.a1) * t;
+        let scale = fabs(self.d) + size + t * speeds;
+        let margin = ANYSTATE_EXCLUDE_RELATIVE * scale + self.d_round;
+        let f = x - self.d;
+        self.intervals && (f.lo > margin || f.hi < -margin)
     }
 
     /// Part 1's start speed and start peak for sign `s1`.
@@ -641,7 +886,7 @@ fn enumerate_regimes(pb: &Problem, v2: f64, c: f64, out: &mut [Regime; 16]) -> u
     let vm = pb.v_max;
     let mut n = 0;
     for s1 in [1.0, -1.0] {
-        let (_, v_sat1, _) = pb.part1(s1, 1.0, Some(0.0));
+        let v_sat1 = pb.v_sat1(s1);
         // Part 1's speed ranges: pulse between v_r and v_sat1, sustained
         // beyond v_sat1 (in the direction s1).
         let (p_lo, p_hi, q_lo, q_hi) = if s1 > 0.0 {
@@ -660,8 +905,9 @@ fn enumerate_regimes(pb: &Problem, v2: f64, c: f64, out: &mut [Regime; 16]) -> u
                 let (a_lo, a_hi) = if sat1 { (q_lo, q_hi) } else { (p_lo, p_hi) };
                 for sat2 in [false, true] {
                     let (b_lo, b_hi) = if sat2 { (t_lo, t_hi) } else { (r_lo, r_hi) };
-                    let lo = a_lo.max(b_lo).max(-vm);
-                    let hi = a_hi.min(b_hi).min(vm);
+                    // One comparison each (the ends are finite or ±inf).
+                    let lo = mx(mx(a_lo, b_lo), -vm);
+                    let hi = mn(mn(a_hi, b_hi), vm);
                     if !(lo <= hi) {
                         continue;
                     }
@@ -722,7 +968,15 @@ pub(crate) fn solve(data: &ShapeData, r: &Request) -> Option<Solution> {
         g.bound = t1 + 2.0 * c * alpha2 + h2;
     }
     let regimes = regimes.get_mut(..n_regimes).unwrap_or(&mut []);
-    regimes.sort_unstable_by(|a, b| a.bound.total_cmp(&b.bound));
+    // Insertion sort of at most 16 by one comparison (a NaN bound, never
+    // beaten, stays where it is).
+    for i in 1..regimes.len() {
+        let mut k = i;
+        while k > 0 && regimes.get(k).map(|g| g.bound) < regimes.get(k - 1).map(|g| g.bound) {
+            regimes.swap(k, k - 1);
+            k -= 1;
+        }
+    }
     let plan_of = |v_p: f64| pb.plan_of(v_p);
     // Cruise candidates at ±vmax: both parts fixed by v_p, the cruise takes
     // the rest of D if it is of the right sign.
@@ -751,10 +1005,12 @@ pub(crate) fn solve(data: &ShapeData, r: &Request) -> Option<Solution> {
         if beaten(g.bound, &best) {
             break;
         }
+        let (a, b) = regime_param(&pb, g);
+        let Some((a, b)) = regime_narrowed(&pb, g, a, b) else {
+            continue;
+        };
         let mut roots = [0.0; 6];
-        let (n, it) = regime_roots(
-            &pb, g.s1, g.s2, g.sat1, g.sat2, g.v_sat1, g.lo, g.hi, &mut roots,
-        );
+        let (n, it) = regime_roots(&pb, g, a, b, &mut roots);
         iterations += it;
         for &tau in roots.iter().take(n) {
             if let Some(p) = polish(&pb, g, tau, &mut iterations) {
@@ -904,10 +1160,12 @@ pub(crate) fn candidates(
     let mut regimes = [Regime::default(); 16];
     let n_regimes = enumerate_regimes(&pb, r.v2, c, &mut regimes);
     for g in regimes.iter().take(n_regimes) {
+        let (a, b) = regime_param(&pb, g);
+        let Some((a, b)) = regime_narrowed(&pb, g, a, b) else {
+            continue;
+        };
         let mut roots = [0.0; 6];
-        let (k, it) = regime_roots(
-            &pb, g.s1, g.s2, g.sat1, g.sat2, g.v_sat1, g.lo, g.hi, &mut roots,
-        );
+        let (k, it) = regime_roots(&pb, g, a, b, &mut roots);
         iterations += it;
         for &tau in roots.iter().take(k) {
             if let Some(p) = polish(&pb, g, tau, &mut iterations) {
@@ -1049,7 +1307,48 @@ fn dip_candidates(pb: &Problem, consider: &mut dyn FnMut(Plan)) -> u32 {
         a3: b3,
         ..Plan::default()
     };
-    // Pulse: α = sqrt(W), W = K + b3².
+    let b3_range = Iv::new(0.0, b1);
+    // Pulse: α = sqrt(W), W = K + b3², unless the enclosure of its
+    // distance over b3 ∈ [0, b1] misses D (design §8).
+    // (A peak beyond 1 is no pulse: it saturates.)
+    let w_range = b3_range * b3_range + kk;
+    let (xr, _, tr) = pb.dip(b3_range, w_range.sqrt(), None);
+    if w_range.lo <= 1.0 && !pb.misses_d(xr, xr.mag(), tr.mag()) {
+        iterations += dip_pulse(pb, kk, &plan, consider);
+    }
+    // Sustained: α = 1, h = σ(v2 − v1) − c(b1²/2 + 1 − b3²).
+    let h0 = sg * (pb.v2 - pb.v1) - c * (0.5 * b1 * b1 + 1.0);
+    let hr = b3_range * b3_range * c + h0;
+    let (xr, _, tr) = pb.dip(b3_range, Iv::from(1.0), Some(hr));
+    if hr.hi < 0.0 || pb.misses_d(xr, xr.mag(), tr.mag()) {
+        return iterations;
+    }
+    let h = x * x * c + Poly::from(h0);
+    let (xs, _, _) = pb.dip(x, Poly::from(1.0), Some(h));
+    let g = Poly::from(pb.d) - xs;
+    let mut roots = [0.0; 6];
+    let (n, it) = roots_in(&g, 0.0, b1, &mut roots);
+    iterations += it;
+    for &r in roots.iter().take(n) {
+        let hr = h.eval(r);
+        if hr >= 0.0 {
+            consider(plan(r, 1.0, hr));
+        }
+    }
+    iterations
+}
+
+/// The dip family's pulse candidates (`α = sqrt(K + b3²)`, squared as in
+/// the pulse–pulse regime), the iterations spent.
+fn dip_pulse(
+    pb: &Problem,
+    kk: f64,
+    plan: &dyn Fn(f64, f64, f64) -> Plan,
+    consider: &mut dyn FnMut(Plan),
+) -> u32 {
+    let b1 = fabs(pb.a1);
+    let x = Poly::X;
+    let mut iterations = 0;
     let w = Poly::from(kk) + x * x;
     let alpha = Ext {
         p: ZERO,
@@ -1074,40 +1373,128 @@ fn dip_candidates(pb: &Problem, consider: &mut dyn FnMut(Plan)) -> u32 {
             consider(plan(r, al, 0.0));
         }
     }
-    // Sustained: α = 1, h = σ(v2 − v1) − c(b1²/2 + 1 − b3²).
-    let h = x * x * c + Poly::from(sg * (pb.v2 - pb.v1) - c * (0.5 * b1 * b1 + 1.0));
-    let (xs, _, _) = pb.dip(x, Poly::from(1.0), Some(h));
-    let g = Poly::from(pb.d) - xs;
-    let (n, it) = roots_in(&g, 0.0, b1, &mut roots);
-    iterations += it;
-    for &r in roots.iter().take(n) {
-        let hr = h.eval(r);
-        if hr >= 0.0 {
-            consider(plan(r, 1.0, hr));
-        }
-    }
     iterations
 }
 
-/// The roots (parameter values) of one regime's equation on the speed
-/// interval `[lo, hi]` of `v_p`; returns how many and the iterations.
-#[allow(clippy::too_many_arguments)]
-fn regime_roots(
-    pb: &Problem,
-    s1: f64,
-    s2: f64,
-    sat1: bool,
-    sat2: bool,
-    v_sat1: f64,
-    lo: f64,
-    hi: f64,
-    out: &mut [f64; 6],
-) -> (usize, u32) {
+/// The interval of a regime's natural parameter (module docs) over its
+/// junction-speed interval `[g.lo, g.hi]`, ascending.
+fn regime_param(pb: &Problem, g: &Regime) -> (f64, f64) {
+    let (a, b) = match (g.sat1, g.sat2) {
+        (false, _) => (pb.alpha1_of(g.s1, g.lo), pb.alpha1_of(g.s1, g.hi)),
+        (true, false) => {
+            let alpha2_of = |v_p: f64| sqrt((g.s2 * (pb.v2 - v_p) / pb.c).max(0.0));
+            (alpha2_of(g.lo), alpha2_of(g.hi))
+        }
+        (true, true) => (g.lo, g.hi),
+    };
+    (a.min(b), a.max(b))
+}
+
+/// Whether the distance `S − D` provably stays off zero for the regime's
+/// parameters in `[a, b]` (design §8): the plan's own formulas
+/// ([`Problem::part1`], [`Problem::part2`]) evaluated in interval
+/// arithmetic enclose `S − D` there, and an enclosure that misses zero by
+/// more than [`ANYSTATE_EXCLUDE_RELATIVE`] of the motion's scale (far
+/// above its round-off, and ten times the acceptance of a plan) holds no
+/// plan. Tens of operations instead of building the regime's polynomial;
+/// what it cannot exclude goes to the polynomial and its isolation.
+fn regime_excludes_root(pb: &Problem, g: &Regime, a: f64, b: f64) -> bool {
+    if !pb.intervals {
+        return false;
+    }
+    let Some(((x1, t1), (x2, t2))) = regime_distance(pb, g, Iv::new(a, b)) else {
+        return false;
+    };
+    pb.misses_d(x1 + x2, x1.mag() + x2.mag(), t1.mag() + t2.mag())
+}
+
+/// The part of a regime's parameter interval `[a, b]` that can hold a
+/// plan, `None` if none ([`regime_excludes_root`]): when the whole
+/// interval's enclosure does not exclude it, its quarters are tested too
+/// (each is narrower, so its enclosure is tighter), and the interval from
+/// the first quarter not excluded to the last is returned. A root outside
+/// it would be in an excluded quarter; the isolation of the narrower
+/// interval finds fewer critical points to bracket.
+fn regime_narrowed(pb: &Problem, g: &Regime, a: f64, b: f64) -> Option<(f64, f64)> {
+    if regime_excludes_root(pb, g, a, b) {
+        return None;
+    }
+    if !pb.intervals || (g.sat1 && g.sat2) {
+        return Some((a, b));
+    }
+    let at = |k: u32| {
+        if k == 2 {
+            b
+        } else {
+            a + (b - a) * (f64::from(k) * 0.5)
+        }
+    };
+    let (mut first, mut last) = (None, None);
+    for k in 0..2 {
+        let (lo, hi) = (at(k), at(k + 1));
+        if !regime_excludes_root(pb, g, lo, hi) {
+            first = first.or(Some(lo));
+            last = Some(hi);
+        }
+    }
+    Some((first?, last?))
+}
+
+/// `sqrt(max(x, 0))`, of a number or of an interval.
+trait SqrtPos {
+    fn sqrt_pos(self) -> Self;
+}
+
+impl SqrtPos for f64 {
+    fn sqrt_pos(self) -> f64 {
+        sqrt(self.max(0.0))
+    }
+}
+
+impl SqrtPos for Iv {
+    fn sqrt_pos(self) -> Iv {
+        self.sqrt()
+    }
+}
+
+/// Part 1's and part 2's (distance, duration) at the regime parameter
+/// `tau` (a number, or an interval for [`regime_excludes_root`]), by the
+/// plan's own formulas; `None` for the sustained–sustained regime, which is
+/// solved in closed form instead (in fewer operations than its enclosure
+/// would take).
+#[allow(clippy::type_complexity)]
+fn regime_distance<T: Num + SqrtPos>(pb: &Problem, g: &Regime, tau: T) -> Option<((T, T), (T, T))> {
+    let (s1, s2, c) = (g.s1, g.s2, pb.c);
+    let v2 = T::from(pb.v2);
+    Some(match (g.sat1, g.sat2) {
+        (false, false) => {
+            let (x1, v_p, t1) = pb.part1::<T, T>(s1, tau, None);
+            let alpha2 = ((v2 - v_p) * (s2 / c)).sqrt_pos();
+            ((x1, t1), pb.part2::<T, T>(s2, v_p, alpha2, None))
+        }
+        (false, true) => {
+            let (x1, v_p, t1) = pb.part1::<T, T>(s1, tau, None);
+            let h2 = (v2 - v_p) * s2 - c;
+            ((x1, t1), pb.part2::<f64, T>(s2, v_p, 1.0, Some(h2)))
+        }
+        (true, false) => {
+            let v_p = v2 - tau * tau * (s2 * c);
+            let h1 = (v_p - g.v_sat1) * s1;
+            let (x1, _, t1) = pb.part1::<f64, T>(s1, 1.0, Some(h1));
+            ((x1, t1), pb.part2::<T, T>(s2, v_p, tau, None))
+        }
+        (true, true) => return None,
+    })
+}
+
+/// The roots (parameter values `[a, b]`, [`regime_param`]) of one
+/// regime's equation; returns how many and the iterations.
+fn regime_roots(pb: &Problem, g: &Regime, a: f64, b: f64, out: &mut [f64; 6]) -> (usize, u32) {
+    let (s1, s2, v_sat1) = (g.s1, g.s2, g.v_sat1);
     let c = pb.c;
     let x = Poly::X;
     let d = Poly::from(pb.d);
-    let alpha2_of = |v_p: f64| sqrt((s2 * (pb.v2 - v_p) / c).max(0.0));
-    match (sat1, sat2) {
+    match (g.sat1, g.sat2) {
         (false, false) => {
             // Parameter α1; α2 = sqrt(W), S2 = α2·R (module docs).
             let (x1, v_p, _) = pb.part1::<Poly, Poly>(s1, x, None);
@@ -1115,16 +1502,13 @@ fn regime_roots(
             let r = v_p * (2.0 * c) + w * (s2 * c * c * (1.0 + pb.m - pb.m_last));
             let e = d - x1;
             let g = e * e - w * r * r;
-            let (a, b) = (pb.alpha1_of(s1, lo), pb.alpha1_of(s1, hi));
-            roots_in(&g, a.min(b), a.max(b), out)
+            roots_in(&g, a, b, out)
         }
         (false, true) => {
             let (x1, v_p, _) = pb.part1::<Poly, Poly>(s1, x, None);
             let h2 = (Poly::from(pb.v2) - v_p) * s2 - c;
             let (x2, _) = pb.part2(s2, v_p, 1.0, Some(h2));
-            let g = d - x1 - x2;
-            let (a, b) = (pb.alpha1_of(s1, lo), pb.alpha1_of(s1, hi));
-            roots_in(&g, a.min(b), a.max(b), out)
+            roots_in(&(d - x1 - x2), a, b, out)
         }
         (true, false) => {
             // Parameter α2: v_p = v2 − s2·c·α2².
@@ -1132,17 +1516,16 @@ fn regime_roots(
             let h1 = (v_p - Poly::from(v_sat1)) * s1;
             let (x1, _, _) = pb.part1(s1, 1.0, Some(h1));
             let (x2, _) = pb.part2(s2, v_p, x, None);
-            let g = d - x1 - x2;
-            let (a, b) = (alpha2_of(lo), alpha2_of(hi));
-            roots_in(&g, a.min(b), a.max(b), out)
+            roots_in(&(d - x1 - x2), a, b, out)
         }
         (true, true) => {
-            let h1 = (x - Poly::from(v_sat1)) * s1;
-            let h2 = (Poly::from(pb.v2) - x) * s2 - c;
+            let x = Quad([0.0, 1.0, 0.0]);
+            let h1 = (x - Quad::from(v_sat1)) * s1;
+            let h2 = (Quad::from(pb.v2) - x) * s2 - c;
             let (x1, _, _) = pb.part1(s1, 1.0, Some(h1));
             let (x2, _) = pb.part2(s2, x, 1.0, Some(h2));
-            let g = d - x1 - x2;
-            roots_in(&g, lo, hi, out)
+            let [c0, c1, c2] = (Quad::from(pb.d) - x1 - x2).0;
+            quadratic_roots(&Poly([c0, c1, c2, 0.0, 0.0, 0.0, 0.0]), a, b, out)
         }
     }
 }
@@ -1217,7 +1600,13 @@ fn plan_at(
 /// most 21 root searches for a sextic.
 pub(crate) fn roots_in(p: &Poly, lo: f64, hi: f64, out: &mut [f64; 6]) -> (usize, u32) {
     let n = p.degree();
-    if n == 0 || !(lo <= hi) || rootless(p, lo, hi) {
+    if n == 0 || !(lo <= hi) {
+        return (0, 0);
+    }
+    if n <= 2 {
+        return quadratic_roots(p, lo, hi, out);
+    }
+    if rootless(p, lo, hi) {
         return (0, 0);
     }
     // derivs[i] = p^(i), up to the constant p^(n).
@@ -1288,6 +1677,73 @@ pub(crate) fn roots_in(p: &Poly, lo: f64, hi: f64, out: &mut [f64; 6]) -> (usize
     }
     *out = roots;
     (count, iterations)
+}
+
+/// The real roots in `[lo, hi]` of `p` of degree 1 or 2, ascending, in
+/// closed form (design §8: the sustained–sustained regime is a quadratic
+/// in `v_p`): the stable pair `q = −(c1 + sign(c1)·sqrt(Δ))/2`, `q/c2`,
+/// `c0/q`, each polished by one Newton step kept in `[lo, hi]` (counted as
+/// an iteration). As [`roots_in`], a vertex inside where `p` vanishes to
+/// round-off (`Δ < 0` by round-off: `S` touching `D`) is a root, and so is
+/// an end where `p` is exactly zero.
+fn quadratic_roots(p: &Poly, lo: f64, hi: f64, out: &mut [f64; 6]) -> (usize, u32) {
+    let [c0, c1, c2, ..] = p.0;
+    let eval = |x: f64| (c2 * x + c1) * x + c0;
+    // The size of the largest term at x: the round-off scale of p(x).
+    let tiny = |x: f64| POLYNOMIAL_ZERO_ULPS * mx(mx(fabs(c0), fabs(c1 * x)), fabs(c2 * x * x));
+    let mut found = [0.0; 2];
+    let mut m = 0usize;
+    let mut cand = [f64::NAN; 2];
+    if c2 == 0.0 {
+        cand[0] = -c0 / c1;
+    } else {
+        let disc = c1 * c1 - 4.0 * c2 * c0;
+        if disc >= 0.0 {
+            let sq = sqrt(disc);
+            let q = -0.5 * (c1 + if c1 >= 0.0 { sq } else { -sq });
+            let (r1, r2) = (q / c2, if q != 0.0 { c0 / q } else { q / c2 });
+            cand = [mn(r1, r2), mx(r1, r2)];
+        } else {
+            let v = -c1 / (2.0 * c2);
+            if fabs(eval(v)) <= tiny(v) {
+                cand[0] = v;
+            }
+        }
+    }
+    let mut iterations = 0;
+    for r in cand {
+        if !(r >= lo && r <= hi) {
+            // An end where p is exactly zero is a root there.
+            let end = if r < lo { lo } else { hi };
+            if r.is_finite() && eval(end) == 0.0 && found.get(m.wrapping_sub(1)) != Some(&end) {
+                if let Some(s) = found.get_mut(m) {
+                    *s = end;
+                    m += 1;
+                }
+            }
+            continue;
+        }
+        // One Newton step, kept if it stays inside and does not grow |p|.
+        let f = eval(r);
+        let df = 2.0 * c2 * r + c1;
+        let x = r - f / df;
+        iterations += 1;
+        let r = if x >= lo && x <= hi && fabs(eval(x)) <= fabs(f) {
+            x
+        } else {
+            r
+        };
+        if m == 0 || found.get(m - 1).is_some_and(|&l| r > l) {
+            if let Some(s) = found.get_mut(m) {
+                *s = r;
+                m += 1;
+            }
+        }
+    }
+    if let Some(dst) = out.get_mut(..m) {
+        dst.copy_from_slice(found.get(..m).unwrap_or(&[]));
+    }
+    (m, iterations)
 }
 
 /// Whether `p` provably has no root in `[lo, hi]`: in the Taylor
@@ -1413,6 +1869,103 @@ mod tests {
         }
         let (n, _) = roots_in(&p, 1.5, 2.5, &mut out);
         assert_eq!((n, (out[0] - 2.0).abs() < 1e-14), (1, true));
+    }
+
+    /// The interval enclosure of a regime's distance holds the distance at
+    /// every parameter of the interval, and that distance is the plan's
+    /// own ([`Problem::evaluate`] of [`plan_at`]): the exclusion test can
+    /// only skip regimes without a plan (design §8).
+    #[test]
+    fn regime_enclosures_hold_the_plans_distances() {
+        let mut state = 0x2545_f491_4f6c_dd1d_u64;
+        let mut unit = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (mut checked, mut excluded) = (0, 0);
+        for shape in Shape::ALL {
+            let data = shape.data();
+            for _ in 0..300 {
+                let v_max = 0.1 + 10.0 * unit();
+                let r = Request {
+                    v1: v_max * (2.0 * unit() - 1.0),
+                    a1: 2.0 * unit() - 1.0,
+                    v2: v_max * (2.0 * unit() - 1.0),
+                    d: 40.0 * (2.0 * unit() - 1.0),
+                    d_round: 0.0,
+                    v_max,
+                    variant_first: shape == Shape::Sine,
+                    variant_last: false,
+                };
+                let pb = Problem::new(&data, &r);
+                let mut regimes = [Regime::default(); 16];
+                let n = enumerate_regimes(&pb, r.v2, data.c, &mut regimes);
+                for g in regimes.iter().take(n) {
+                    let (a, b) = regime_param(&pb, g);
+                    let Some(((x1, _), (x2, _))) = regime_distance(&pb, g, Iv::new(a, b)) else {
+                        continue;
+                    };
+                    let (lo, hi) = ((x1 + x2).lo, (x1 + x2).hi);
+                    excluded += usize::from(regime_excludes_root(&pb, g, a, b));
+                    for k in 0..=16 {
+                        let tau = a + (b - a) * f64::from(k) / 16.0;
+                        let ((y1, _), (y2, _)) = regime_distance(&pb, g, tau).unwrap();
+                        let y = y1 + y2;
+                        let slack = 1e-12 * (fabs(y1) + fabs(y2) + fabs(lo) + fabs(hi));
+                        assert!(
+                            y >= lo - slack && y <= hi + slack,
+                            "{g:?} {tau}: {y} not in [{lo}, {hi}]"
+                        );
+                        if let Some(mut p) = plan_at(&pb, g.s1, g.s2, g.sat1, g.sat2, g.v_sat1, tau)
+                        {
+                            let x = pb.evaluate(&mut p);
+                            let scale = fabs(y1) + fabs(y2) + p.duration * (2.0 * v_max + 1.0);
+                            assert!(
+                                fabs(x - y) <= 1e-12 * scale,
+                                "{g:?} {tau}: plan {x}, regime {y}"
+                            );
+                            checked += 1;
+                        }
+                    }
+                }
+            }
+        }
+        // Enough plans compared, and the test does exclude regimes.
+        assert!(checked > 10_000 && excluded > 100, "{checked} {excluded}");
+    }
+
+    /// The closed-form quadratic: two roots, one of them inside, a double
+    /// root, a line, and a root exactly at an end.
+    #[test]
+    fn quadratic_roots_closed_form() {
+        let mut out = [0.0; 6];
+        // (x − 1)(x − 2) = x² − 3x + 2.
+        let p = Poly([2.0, -3.0, 1.0, 0.0, 0.0, 0.0, 0.0]);
+        assert_eq!(quadratic_roots(&p, 0.0, 10.0, &mut out).0, 2);
+        assert_eq!((out[0], out[1]), (1.0, 2.0));
+        assert_eq!(quadratic_roots(&p, 1.5, 10.0, &mut out).0, 1);
+        assert_eq!(out[0], 2.0);
+        assert_eq!(quadratic_roots(&p, 2.5, 10.0, &mut out).0, 0);
+        // (x − 0.1)², whose discriminant rounds either way: one root or two
+        // at 0.1 (as the isolation finds a touching critical point or a
+        // sign change on both sides of it).
+        let p = Poly([0.01, -0.2, 1.0, 0.0, 0.0, 0.0, 0.0]);
+        let (n, _) = quadratic_roots(&p, 0.0, 1.0, &mut out);
+        assert!((1..=2).contains(&n), "{n}");
+        assert!(out[..n].iter().all(|r| (r - 0.1).abs() < 1e-7), "{out:?}");
+        // (x − 0.1)² + 1e-3 has none.
+        let p = Poly([0.011, -0.2, 1.0, 0.0, 0.0, 0.0, 0.0]);
+        assert_eq!(quadratic_roots(&p, 0.0, 1.0, &mut out).0, 0);
+        // 3 − 2x.
+        let p = Poly([3.0, -2.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
+        assert_eq!(roots_in(&p, 0.0, 2.0, &mut out).0, 1);
+        assert_eq!(out[0], 1.5);
+        // x² − 1 on [1, 2]: the root at the interval's end.
+        let p = Poly([-1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0]);
+        assert_eq!(quadratic_roots(&p, 1.0, 2.0, &mut out).0, 1);
+        assert_eq!(out[0], 1.0);
     }
 
     /// (x − 1)²(x + 1) has a double root at 1: found as a critical point.
