@@ -637,8 +637,14 @@ def test_oriented_all_pushed_first_is_plan_path_random(data, pts, shape, eps, dt
     np.testing.assert_array_equal(out.t[:-1], ref.t[:-1])
     last = (*path.at(out.t[-1]), *path.orientation_at(out.t[-1]))
     for k, end in zip((*"pvaj", *ANGULAR), last):
-        want = np.vstack([getattr(ref, k)[:-1], end])
-        np.testing.assert_array_equal(getattr(out, k), want, err_msg=k)
+        got = getattr(out, k)
+        np.testing.assert_array_equal(got[:-1], getattr(ref, k)[:-1], err_msg=k)
+        # The last set-point is the stream's exact rest (v = a = j = 0 at
+        # the way point); the path evaluated at that time, when it falls a
+        # few ulps before the path's own end, is the profile's last bits
+        # (a velocity of -5.8e-18 was seen): equal to 64 ulps of the scale.
+        scale = max(1.0, float(np.max(np.abs(end))))
+        np.testing.assert_allclose(got[-1], end, rtol=0, atol=64 * 2**-52 * scale, err_msg=k)
     assert out.status[-1] == "done"
 
 
