@@ -10,23 +10,10 @@
 //! jerk step or a quintic leaves `jmax·dt³`, `jmax·dt²` at most) and `Δa`
 //! against `jmax·dt`.
 
+mod common;
+use common::{norm, Rng};
 use jerkplan::stream::{ArrayBuffers, Status, Stream, StreamLimits};
 use jerkplan::{Limits, Shape};
-
-struct Rng(u64);
-
-impl Rng {
-    fn uniform(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
-
-fn norm(x: &[f64]) -> f64 {
-    x.iter().map(|a| a * a).sum::<f64>().sqrt()
-}
 
 /// The largest jump found at the end of one stop, relative to the
 /// coordinates' scale (`None`: the stream was done before the stop).

@@ -7,25 +7,12 @@
 //! tick), every braking set-point on the planned path's trace, rest
 //! reached exactly.
 
+mod common;
+use common::{norm, Rng};
 use jerkplan::path::{plan_path, AxisLimits, PathLimits, PathOptions, PieceKind, WaypointPlan};
 use jerkplan::stream::{ArrayBuffers, Status, Stream, StreamLimits};
 use jerkplan::tolerance::LIMIT_RELATIVE;
 use jerkplan::{Limits, Shape};
-
-struct Rng(u64);
-
-impl Rng {
-    fn uniform(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
-
-fn norm(x: &[f64]) -> f64 {
-    x.iter().map(|a| a * a).sum::<f64>().sqrt()
-}
 
 /// The limits of a case: norms, or per axis (then `Some` of the three
 /// per-axis arrays).

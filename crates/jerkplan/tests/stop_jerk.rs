@@ -7,25 +7,12 @@
 //! without the stop gives at that tick (p, v, a and j), every later one
 //! within the limits, and the jerk is released at the stated snap.
 
+mod common;
+use common::{norm, Rng};
 use jerkplan::path::PieceKind;
 use jerkplan::stream::{ArrayBuffers, Status, Stream, StreamLimits};
 use jerkplan::tolerance::LIMIT_RELATIVE;
 use jerkplan::{Limits, Shape};
-
-struct Rng(u64);
-
-impl Rng {
-    fn uniform(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
-
-fn norm(x: &[f64]) -> f64 {
-    x.iter().map(|a| a * a).sum::<f64>().sqrt()
-}
 
 const DT: f64 = 0.001;
 

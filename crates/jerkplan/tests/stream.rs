@@ -1,5 +1,7 @@
 //! The streaming planner against the design §7 promises and the offline path.
 
+mod common;
+use common::{norm, Rng};
 use jerkplan::path::{plan_path, PathLimits, PathOptions, PieceKind, WaypointPlan};
 use jerkplan::stream::{ArrayBuffers, PushOutcome, Status, Stream, StreamLimits};
 use jerkplan::tolerance::LIMIT_RELATIVE;
@@ -7,10 +9,6 @@ use jerkplan::{Error, Limits, Shape};
 use proptest::prelude::*;
 
 const DT: f64 = 0.001;
-
-fn norm(x: &[f64]) -> f64 {
-    x.iter().map(|a| a * a).sum::<f64>().sqrt()
-}
 
 /// Checks one set-point against the limits and the previous one
 /// (continuity of p, v, a: their change over a tick is bounded by the next
@@ -390,19 +388,9 @@ fn regressions_found_through_the_python_binding() {
     assert!(s.push(&[0.0, 0.0, 0.0], None, None).is_ok());
 }
 
-/// A small deterministic generator (xorshift64*) for the loop below: the
-/// cases are many and their count of "on a line" stops is asserted, which
-/// proptest's shrinking would not help with.
-struct Rng(u64);
-
-impl Rng {
-    fn uniform(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
+// The loop below draws from `common::Rng` (xorshift64*), not proptest:
+// the cases are many and their count of "on a line" stops is asserted,
+// which proptest's shrinking would not help with.
 
 /// One random `D`-dimensional stream (all way points pushed first, so the
 /// stream is the offline path) stopped at a random tick. Returns whether

@@ -237,3 +237,22 @@ pub fn check_any(
     assert_eq!((end.p, end.v, end.a), (p2, v2, 0.0));
     rep
 }
+
+/// A seeded xorshift64* generator, so that a failing random case can be
+/// replayed from its seed (the tests' random states and stop ticks).
+pub struct Rng(pub u64);
+
+impl Rng {
+    /// A number in `[0, 1)`.
+    pub fn uniform(&mut self) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        (self.0.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// The Euclidean norm.
+pub fn norm(x: &[f64]) -> f64 {
+    x.iter().map(|a| a * a).sum::<f64>().sqrt()
+}
