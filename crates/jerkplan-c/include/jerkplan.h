@@ -215,6 +215,12 @@ typedef struct jp_through jp_through;
 // one thread at a time.
 typedef struct jp_through_stream jp_through_stream;
 
+// A planned tube path. Created by `jp_tube_plan`, freed by
+// `jp_tube_free`; owns copies of the way points and every line's and
+// corner's motion. Immutable: any number of threads may evaluate one
+// handle at once.
+typedef struct jp_tube jp_tube;
+
 // Velocity, acceleration and jerk limits (strictly positive, finite),
 // passed by value. Checked by the core (`JP_NOT_FINITE`, `JP_NOT_POSITIVE`).
 typedef struct jp_limits {
@@ -327,6 +333,28 @@ typedef struct jp_setpoint {
   // start point. 0 at rest.
   size_t piece_waypoint;
 } jp_setpoint;
+
+// What the planner decided at one interior way point (its corner).
+typedef struct jp_tube_corner {
+  // The interior way point the corner goes around (1 to `n − 2`).
+  size_t waypoint;
+  // When the corner starts, from the path's start.
+  double start;
+  // How long it takes (0 when it stops at its way point).
+  double duration;
+  // Its largest distance from its two segments at its samples.
+  double deviation;
+  // The proven bound on that distance between samples (at most the
+  // tolerance).
+  double deviation_bound;
+  // How far before and after its way point it leaves and rejoins the
+  // polyline (0 when it stops there).
+  double reach;
+  // Its entry speed along the incoming segment.
+  double speed_in;
+  // Its exit speed along the outgoing segment.
+  double speed_out;
+} jp_tube_corner;
 
 #ifdef __cplusplus
 extern "C" {
@@ -1203,6 +1231,123 @@ enum jp_error jp_through_stream_queued(const struct jp_through_stream *s, size_t
 // `s` is NULL or a live handle not being changed by another thread; `t`
 // is NULL or writable.
 enum jp_error jp_through_stream_time(const struct jp_through_stream *s, double *t);
+
+// Plans a path of `dim` axes (1 to 16) along the polyline of `n` way
+// points (`points[n·dim]`, way point after way point) that never leaves
+// the tube of radius `tolerance` (finite, > 0) around it: exactly on each
+// segment, a corner motion around each interior way point, at rest at
+// both ends, never slower than stopping at every way point (design §14).
+//
+// `limits`: in norm or per axis, as `jp_path_plan` takes them
+// (`jp_path_limits`). `shape` is a `jp_shape`. Planning searches (about
+// 0.5 to 2 s for five way points): plan once, evaluate many times.
+//
+// The library copies the way points: the caller's array may be freed once
+// this returns. On success `*out` is a new handle (free it with
+// `jp_tube_free`) and `msg` holds an empty string; on failure `*out` is
+// NULL and `msg` says why (a bad tolerance is named `tolerance`).
+//
+// ```c
+// jp_path_limits lim = {JP_LIMITS_NORM, {200.0, 2000.0, 20000.0}, NULL, NULL, NULL};
+// jp_tube *path;
+// jp_tube_plan(points, 5, 2, &lim, JP_SHAPE_SINE, 5.0, &path, msg, sizeof msg);
+// ```
+//
+// # Safety
+// `points` is NULL or valid for reads of `n·dim` doubles; `limits` is
+// NULL or points to a valid struct whose per-axis arrays (when used) have
+// `dim` elements; `out` is NULL or writable; `msg` is NULL or valid for
+// writes of `msg_len` bytes.
+enum jp_error jp_tube_plan(const double *points,
+                           size_t n,
+                           size_t dim,
+                           const struct jp_path_limits *limits,
+                           int32_t shape,
+                           double tolerance,
+                           struct jp_tube **out,
+                           char *msg,
+                           size_t msg_len);
+
+// Frees a tube path. NULL is ignored, and so is a handle of another kind.
+//
+// # Safety
+// `path` is NULL or a handle from `jp_tube_plan` not yet freed; it is not
+// used afterwards.
+void jp_tube_free(struct jp_tube *path);
+
+// The path's total duration, in `*duration`.
+//
+// # Safety
+// `path` is NULL or a live handle; `duration` is NULL or writable.
+enum jp_error jp_tube_duration(const struct jp_tube *path, double *duration);
+
+// What stopping at every way point would take, in `*duration`: the
+// baseline the path never exceeds.
+//
+// # Safety
+// `path` is NULL or a live handle; `duration` is NULL or writable.
+enum jp_error jp_tube_stop_duration(const struct jp_tube *path, double *duration);
+
+// The number of axes, in `*dim`.
+//
+// # Safety
+// `path` is NULL or a live handle; `dim` is NULL or writable.
+enum jp_error jp_tube_dimension(const struct jp_tube *path, size_t *dim);
+
+// The number of corners (one per interior way point: the way point count
+// minus 2), in `*n`.
+//
+// # Safety
+// `path` is NULL or a live handle; `n` is NULL or writable.
+enum jp_error jp_tube_corner_count(const struct jp_tube *path, size_t *n);
+
+// Every corner in order (way point 1 first), `*n` of them, by the
+// fill-an-array protocol (`buf == NULL, cap == 0` asks for the count;
+// `cap < *n` is `JP_BUFFER_TOO_SMALL` and writes nothing).
+//
+// # Safety
+// `path` is NULL or a live handle; `buf` is NULL or valid for writes of
+// `cap` structs; `n` is NULL or writable.
+enum jp_error jp_tube_corners(const struct jp_tube *path,
+                              struct jp_tube_corner *buf,
+                              size_t cap,
+                              size_t *n);
+
+// Position, velocity, acceleration and jerk at time `t`, `dim` values each
+// (`dim` must be the path's, else `JP_WRONG_LENGTH`). Any of `p`, `v`,
+// `a`, `j` may be NULL (not wanted). Outside `[0, duration]` the time is
+// clamped; at the end the last way point exactly, at rest.
+//
+// # Safety
+// `path` is NULL or a live handle; each of `p`, `v`, `a`, `j` is NULL or
+// valid for writes of `dim` doubles.
+enum jp_error jp_tube_at(const struct jp_tube *path,
+                         double t,
+                         double *p,
+                         double *v,
+                         double *a,
+                         double *j,
+                         size_t dim);
+
+// Samples the path every `period` (finite, > 0) by the core's one rule,
+// as `jp_path_sample`: `t` (NULL or `cap` doubles) and row-major `p`,
+// `v`, `a`, `j` (NULL or `cap·dim` doubles each). `*n` is set to the
+// number of samples; with every array NULL and `cap == 0` that is all;
+// `cap < *n` is `JP_BUFFER_TOO_SMALL` and writes nothing.
+//
+// # Safety
+// `path` is NULL or a live handle; the arrays as above; `n` is NULL or
+// writable.
+enum jp_error jp_tube_sample(const struct jp_tube *path,
+                             double period,
+                             double *t,
+                             double *p,
+                             double *v,
+                             double *a,
+                             double *j,
+                             size_t dim,
+                             size_t cap,
+                             size_t *n);
 
 #ifdef __cplusplus
 }  // extern "C"

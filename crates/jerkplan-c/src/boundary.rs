@@ -10,7 +10,8 @@ use core::fmt::{self, Write};
 use core::mem::size_of;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-use jerkplan::Error;
+use jerkplan::motion::MAX_AXES;
+use jerkplan::{Error, Field};
 
 use crate::error::jp_error;
 
@@ -190,6 +191,32 @@ pub(crate) unsafe fn input<'a>(
     // SAFETY: non-NULL, aligned, at most isize::MAX bytes (checked), and
     // valid for `count` reads (the caller's contract).
     Ok(unsafe { core::slice::from_raw_parts(ptr, count) })
+}
+
+/// A copy of the caller's `n` way points of `dim` coordinates (1 to
+/// `MAX_AXES`), for the planners whose handle owns them (`jp_through_plan`,
+/// `jp_tube_plan`): a wrong `dim` is `JP_WRONG_LENGTH` on the dimension,
+/// an `n·dim` that overflows `JP_INVALID_ARGUMENT`.
+///
+/// # Safety
+/// `points` is NULL or valid for reads of `n·dim` doubles.
+pub(crate) unsafe fn owned_points(
+    points: *const f64,
+    n: usize,
+    dim: usize,
+) -> Result<Vec<f64>, Failure> {
+    if dim == 0 || dim > MAX_AXES {
+        return Err(Error::WrongLength {
+            field: Field::Dimension,
+            expected: if dim == 0 { 1 } else { MAX_AXES },
+            actual: dim,
+        }
+        .into());
+    }
+    let too_many = Failure::Binding(jp_error::JP_INVALID_ARGUMENT, "n·dim overflows size_t");
+    let coordinates = n.checked_mul(dim).ok_or(too_many)?;
+    // SAFETY: forwarded contract: `points` has n·dim elements.
+    Ok(unsafe { input(points, coordinates, "points is NULL") }?.to_vec())
 }
 
 /// An optional caller array: NULL is `None`.

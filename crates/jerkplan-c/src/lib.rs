@@ -19,7 +19,7 @@
 //!   their kind. Results go through output pointers, written only after
 //!   the checks.
 //! - Handles (`jp_segment`, `jp_motion`, `jp_path`, `jp_through`,
-//!   `jp_stream`, `jp_through_stream`) are opaque, created and freed by
+//!   `jp_tube`, `jp_stream`, `jp_through_stream`) are opaque, created and freed by
 //!   the library. Segments, motions and paths are immutable after planning
 //!   (safe to share between threads); a stream changes with every push and
 //!   set-point, so one thread at a time uses it.
@@ -30,7 +30,8 @@
 //!
 //! The pipeline reads off the modules: [`limits`] → [`segment`] (design §4)
 //! → [`motion`] (many axes, design §10) → [`path`] (design §5) and
-//! [`through`] (exactly through the way points, design §12) → [`stream`]
+//! [`through`] (exactly through the way points, design §12) and [`tube`]
+//! (within a tolerance of the polyline, design §14) → [`stream`]
 //! (the online planner: way points in, one set-point per period out) and
 //! [`through_stream`] (through mode, streamed, design §13); [`error`]
 //! holds the error codes. Every
@@ -59,6 +60,7 @@ pub mod segment;
 pub mod stream;
 pub mod through;
 pub mod through_stream;
+pub mod tube;
 
 use core::ffi::{c_char, CStr};
 
@@ -73,6 +75,7 @@ pub use segment::{jp_control_point, jp_sample, jp_segment, jp_state};
 pub use stream::{jp_motion_status, jp_push_outcome, jp_setpoint, jp_stream, JP_NO_PIECE};
 pub use through::jp_through;
 pub use through_stream::jp_through_stream;
+pub use tube::{jp_tube, jp_tube_corner};
 
 /// `CARGO_PKG_VERSION`, NUL-terminated.
 const VERSION: &CStr =

@@ -172,33 +172,7 @@ pub unsafe extern "C" fn jp_path_plan(
         // SAFETY: forwarded contract: `points` has n·dim elements.
         let points = unsafe { input(points, coordinates, "points is NULL") }?;
         // SAFETY: forwarded contract.
-        let limits = unsafe { input_ref(limits, "limits is NULL") }?;
-        let axes;
-        let limits = match limits.kind {
-            0 => PathLimits::Norm(limits.norm.to_core()?),
-            1 => {
-                let (v, a, j) = (
-                    limits.axis_max_velocity,
-                    limits.axis_max_acceleration,
-                    limits.axis_max_jerk,
-                );
-                // SAFETY: forwarded contract: each per-axis array has dim
-                // elements.
-                let v = unsafe { input(v, dim, "limits->axis_max_velocity is NULL") }?;
-                // SAFETY: as above.
-                let a = unsafe { input(a, dim, "limits->axis_max_acceleration is NULL") }?;
-                // SAFETY: as above.
-                let j = unsafe { input(j, dim, "limits->axis_max_jerk is NULL") }?;
-                axes = AxisLimits::new(v, a, j)?;
-                PathLimits::PerAxis(axes)
-            }
-            k => {
-                return Err(Failure::InvalidValue(
-                    "limits->kind must be a jp_limits_kind (0 or 1)",
-                    i64::from(k),
-                ))
-            }
-        };
+        let limits = unsafe { path_limits(limits, dim) }?;
         // SAFETY: forwarded contract: NULL or n elements.
         let tightness_per_waypoint = unsafe { optional_input(tightness_per_waypoint, n) }?;
         // SAFETY: forwarded contract: NULL or n elements.
@@ -229,6 +203,42 @@ pub unsafe extern "C" fn jp_path_plan(
         unsafe { out.write(h) };
         Ok(())
     })
+}
+
+/// The core's limits of a `jp_path_limits`: in norm, or per axis (the
+/// three arrays, `dim` each). Shared by `jp_path_plan` and `jp_tube_plan`.
+///
+/// # Safety
+/// `limits` is NULL or points to a valid struct whose per-axis arrays (for
+/// `JP_LIMITS_PER_AXIS`) are valid for reads of `dim` doubles for `'a`.
+pub(crate) unsafe fn path_limits<'a>(
+    limits: *const jp_path_limits,
+    dim: usize,
+) -> Result<PathLimits<'a>, Failure> {
+    // SAFETY: forwarded contract.
+    let limits = unsafe { input_ref(limits, "limits is NULL") }?;
+    match limits.kind {
+        0 => Ok(PathLimits::Norm(limits.norm.to_core()?)),
+        1 => {
+            let (v, a, j) = (
+                limits.axis_max_velocity,
+                limits.axis_max_acceleration,
+                limits.axis_max_jerk,
+            );
+            // SAFETY: forwarded contract: each per-axis array has dim
+            // elements.
+            let v = unsafe { input(v, dim, "limits->axis_max_velocity is NULL") }?;
+            // SAFETY: as above.
+            let a = unsafe { input(a, dim, "limits->axis_max_acceleration is NULL") }?;
+            // SAFETY: as above.
+            let j = unsafe { input(j, dim, "limits->axis_max_jerk is NULL") }?;
+            Ok(PathLimits::PerAxis(AxisLimits::new(v, a, j)?))
+        }
+        k => Err(Failure::InvalidValue(
+            "limits->kind must be a jp_limits_kind (0 or 1)",
+            i64::from(k),
+        )),
+    }
 }
 
 /// Frees a path. NULL is ignored, and so is a handle of another kind.

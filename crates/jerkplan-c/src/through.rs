@@ -12,9 +12,8 @@ use core::ffi::c_char;
 
 use jerkplan::motion::MAX_AXES;
 use jerkplan::through::{plan_through, Through, ThroughPiece};
-use jerkplan::{Error, Field};
 
-use crate::boundary::{fill_array, guard, guard_status, input, write_out, Failure};
+use crate::boundary::{fill_array, guard, guard_status, owned_points, write_out, Failure};
 use crate::curve;
 use crate::error::jp_error;
 use crate::handle::{self, HandleKind};
@@ -83,18 +82,8 @@ pub unsafe extern "C" fn jp_through_plan(
     guard(msg, msg_len, || {
         // SAFETY: `out` is NULL or writable (contract); NULL is refused.
         unsafe { write_out(out, "out is NULL", core::ptr::null_mut()) }?;
-        if dim == 0 || dim > MAX_AXES {
-            return Err(Error::WrongLength {
-                field: Field::Dimension,
-                expected: if dim == 0 { 1 } else { MAX_AXES },
-                actual: dim,
-            }
-            .into());
-        }
-        let too_many = Failure::Binding(jp_error::JP_INVALID_ARGUMENT, "n·dim overflows size_t");
-        let coordinates = n.checked_mul(dim).ok_or(too_many)?;
         // SAFETY: forwarded contract: `points` has n·dim elements.
-        let points = unsafe { input(points, coordinates, "points is NULL") }?.to_vec();
+        let points = unsafe { owned_points(points, n, dim) }?;
         let shape = limits::shape(shape)?;
         let mut pieces = vec![ThroughPiece::default(); n.saturating_sub(1)];
         // SAFETY: forwarded contract: `limits_len` structs.

@@ -1,0 +1,192 @@
+/*
+ * The C ABI's tube paths (design §14): a 2-axis path along three way
+ * points within a tolerance of the polyline, under norm limits: faster
+ * than stopping at the corner, the corner's deviation within its bound and
+ * the bound within the tolerance, every sample within the tolerance of the
+ * polyline and within the limits, at rest exactly at both ends; the
+ * fill-an-array protocol; per-axis limits; and the errors (a non-positive
+ * or non-finite tolerance named `tolerance`, NULL limits, an unknown
+ * limits kind, a wrong handle kind). Kept to one corner: tube planning
+ * searches, and this runs under valgrind too. Compiled with -Wall -Wextra
+ * -Wpedantic -Werror. Prints "N passed, N failed" last; exits non-zero on
+ * any failure.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "jerkplan.h"
+
+static int passed = 0;
+static int failed = 0;
+static char msg[256];
+
+#define CHECK(cond)                                                       \
+  do {                                                                    \
+    if (cond) {                                                           \
+      ++passed;                                                           \
+    } else {                                                              \
+      ++failed;                                                           \
+      fprintf(stderr, "%s:%d: CHECK failed: %s (msg: %s)\n", __FILE__,    \
+              __LINE__, #cond, msg);                                      \
+    }                                                                     \
+  } while (0)
+
+#define DIM 2
+#define N 3
+
+/* A right-angle corner at (100, 0), in mm; limits of the thesis §5.2. */
+static const double POINTS[N * DIM] = {0.0, 0.0, 100.0, 0.0, 100.0, 100.0};
+static const double TOLERANCE = 5.0;
+static const jp_limits NORM = {259.0, 890.0, 8900.0};
+
+/* Distance from (x, y) to the polyline. */
+static double polyline_distance(double x, double y) {
+  double best = INFINITY;
+  for (size_t i = 0; i + 1 < N; ++i) {
+    const double ax = POINTS[i * DIM], ay = POINTS[i * DIM + 1];
+    const double dx = POINTS[(i + 1) * DIM] - ax, dy = POINTS[(i + 1) * DIM + 1] - ay;
+    double s = ((x - ax) * dx + (y - ay) * dy) / (dx * dx + dy * dy);
+    s = s < 0.0 ? 0.0 : s > 1.0 ? 1.0 : s;
+    const double d = hypot(x - ax - s * dx, y - ay - s * dy);
+    if (d < best) best = d;
+  }
+  return best;
+}
+
+static void tube_path(void) {
+  const jp_path_limits lim = {JP_LIMITS_NORM, NORM, NULL, NULL, NULL};
+  jp_tube *path = NULL;
+  CHECK(jp_tube_plan(POINTS, N, DIM, &lim, JP_SHAPE_SINE, TOLERANCE, &path, msg, sizeof msg) ==
+        JP_OK);
+  CHECK(path != NULL && msg[0] == '\0');
+  double duration = 0.0, stop = 0.0;
+  size_t n = 0, dim = 0;
+  CHECK(jp_tube_duration(path, &duration) == JP_OK && duration > 0.0);
+  CHECK(jp_tube_stop_duration(path, &stop) == JP_OK && duration < stop);
+  CHECK(jp_tube_dimension(path, &dim) == JP_OK && dim == DIM);
+  CHECK(jp_tube_corner_count(path, &n) == JP_OK && n == N - 2);
+  /* Corners: count query, too small, then filled. */
+  jp_tube_corner corners[N - 2];
+  memset(corners, 0, sizeof corners);
+  CHECK(jp_tube_corners(path, NULL, 0, &n) == JP_OK && n == N - 2);
+  CHECK(jp_tube_corners(path, corners, 0, &n) == JP_BUFFER_TOO_SMALL);
+  CHECK(jp_tube_corners(path, NULL, 1, &n) == JP_NULL_POINTER);
+  CHECK(jp_tube_corners(path, corners, N - 2, &n) == JP_OK && n == N - 2);
+  const jp_tube_corner c = corners[0];
+  CHECK(c.waypoint == 1);
+  CHECK(c.start > 0.0 && c.duration > 0.0 && c.start + c.duration < duration);
+  CHECK(c.deviation > 0.0 && c.deviation <= c.deviation_bound);
+  CHECK(c.deviation_bound <= TOLERANCE);
+  /* The corner moves: it leaves the polyline before its way point, at speed. */
+  CHECK(c.reach > 0.0 && c.reach < 100.0);
+  CHECK(c.speed_in > 0.0 && c.speed_out > 0.0);
+  CHECK(c.speed_in <= NORM.max_velocity && c.speed_out <= NORM.max_velocity);
+  /* At rest exactly at both ends. */
+  double p[DIM], v[DIM], a[DIM];
+  CHECK(jp_tube_at(path, 0.0, p, v, a, NULL, DIM) == JP_OK);
+  CHECK(p[0] == POINTS[0] && p[1] == POINTS[1] && v[0] == 0.0 && v[1] == 0.0);
+  CHECK(jp_tube_at(path, duration, p, v, NULL, NULL, DIM) == JP_OK);
+  CHECK(p[0] == POINTS[4] && p[1] == POINTS[5] && v[0] == 0.0 && v[1] == 0.0);
+  CHECK(jp_tube_at(path, 0.0, p, v, a, NULL, 3) == JP_WRONG_LENGTH);
+  /* Samples: inside the tube, within the norm limits, the last at the end. */
+  const double period = 0.001;
+  CHECK(jp_tube_sample(path, period, NULL, NULL, NULL, NULL, NULL, DIM, 0, &n) == JP_OK);
+  double *ts = malloc(n * sizeof *ts), *ps = malloc(n * DIM * sizeof *ps);
+  double *vs = malloc(n * DIM * sizeof *vs), *as = malloc(n * DIM * sizeof *as);
+  CHECK(ts && ps && vs && as);
+  size_t got = 0;
+  CHECK(jp_tube_sample(path, period, ts, ps, vs, as, NULL, DIM, n - 1, &got) ==
+        JP_BUFFER_TOO_SMALL);
+  CHECK(jp_tube_sample(path, period, ts, ps, vs, as, NULL, DIM, n, &got) == JP_OK && got == n);
+  CHECK(ts[n - 1] == duration && ps[(n - 1) * DIM] == POINTS[4] &&
+        ps[(n - 1) * DIM + 1] == POINTS[5]);
+  int inside = 1, within = 1;
+  double widest = 0.0;
+  for (size_t i = 0; i < n; ++i) {
+    const double d = polyline_distance(ps[i * DIM], ps[i * DIM + 1]);
+    if (d > widest) widest = d;
+    inside &= d <= TOLERANCE * (1 + 1e-9);
+    within &= hypot(vs[i * DIM], vs[i * DIM + 1]) <= NORM.max_velocity * (1 + 1e-9) &&
+              hypot(as[i * DIM], as[i * DIM + 1]) <= NORM.max_acceleration * (1 + 1e-9);
+  }
+  CHECK(inside && within);
+  /* The samples leave the polyline by about the corner's deviation. */
+  CHECK(widest <= c.deviation_bound * (1 + 1e-9) && widest > 0.5 * c.deviation);
+  CHECK(jp_tube_sample(path, 0.0, ts, NULL, NULL, NULL, NULL, DIM, n, &got) == JP_NOT_POSITIVE);
+  free(ts);
+  free(ps);
+  free(vs);
+  free(as);
+  jp_tube_free(path);
+}
+
+static void per_axis(void) {
+  /* Per-axis limits, the constant-jerk shape. */
+  const double vmax[DIM] = {183.1, 183.1}, amax[DIM] = {629.3, 629.3}, jmax[DIM] = {6293, 6293};
+  const jp_path_limits lim = {JP_LIMITS_PER_AXIS, {0.0, 0.0, 0.0}, vmax, amax, jmax};
+  jp_tube *path = NULL;
+  CHECK(jp_tube_plan(POINTS, N, DIM, &lim, JP_SHAPE_CONSTANT_JERK, TOLERANCE, &path, msg,
+                     sizeof msg) == JP_OK);
+  double duration = 0.0, stop = 0.0, p[DIM];
+  CHECK(jp_tube_duration(path, &duration) == JP_OK);
+  CHECK(jp_tube_stop_duration(path, &stop) == JP_OK && duration < stop);
+  CHECK(jp_tube_at(path, duration, p, NULL, NULL, NULL, DIM) == JP_OK);
+  CHECK(p[0] == POINTS[4] && p[1] == POINTS[5]);
+  jp_tube_free(path);
+}
+
+static void errors(void) {
+  const jp_path_limits lim = {JP_LIMITS_NORM, NORM, NULL, NULL, NULL};
+  jp_tube *path = (jp_tube *)&msg; /* overwritten with NULL on failure */
+  CHECK(jp_tube_plan(POINTS, N, DIM, &lim, JP_SHAPE_SINE, 0.0, &path, msg, sizeof msg) ==
+        JP_NOT_POSITIVE);
+  CHECK(path == NULL && strstr(msg, "tolerance") != NULL);
+  CHECK(jp_tube_plan(POINTS, N, DIM, &lim, JP_SHAPE_SINE, -1.0, &path, msg, sizeof msg) ==
+        JP_NOT_POSITIVE);
+  CHECK(strstr(msg, "tolerance") != NULL);
+  CHECK(jp_tube_plan(POINTS, N, DIM, &lim, JP_SHAPE_SINE, NAN, &path, msg, sizeof msg) ==
+        JP_NOT_FINITE);
+  CHECK(strstr(msg, "tolerance") != NULL);
+  double bad[N * DIM];
+  memcpy(bad, POINTS, sizeof bad);
+  bad[3] = NAN;
+  CHECK(jp_tube_plan(bad, N, DIM, &lim, JP_SHAPE_SINE, TOLERANCE, &path, msg, sizeof msg) ==
+        JP_NOT_FINITE_AT);
+  CHECK(path == NULL && strstr(msg, "1") != NULL);
+  CHECK(jp_tube_plan(POINTS, 1, DIM, &lim, JP_SHAPE_SINE, TOLERANCE, &path, msg, sizeof msg) ==
+        JP_TOO_FEW_WAYPOINTS);
+  CHECK(jp_tube_plan(NULL, N, DIM, &lim, JP_SHAPE_SINE, TOLERANCE, &path, msg, sizeof msg) ==
+        JP_NULL_POINTER);
+  CHECK(jp_tube_plan(POINTS, N, DIM, NULL, JP_SHAPE_SINE, TOLERANCE, &path, msg, sizeof msg) ==
+        JP_NULL_POINTER);
+  CHECK(jp_tube_plan(POINTS, N, 0, &lim, JP_SHAPE_SINE, TOLERANCE, &path, msg, sizeof msg) ==
+        JP_WRONG_LENGTH);
+  CHECK(jp_tube_plan(POINTS, N, DIM, &lim, 9, TOLERANCE, &path, msg, sizeof msg) ==
+        JP_INVALID_ARGUMENT);
+  const jp_path_limits unknown = {7, NORM, NULL, NULL, NULL};
+  CHECK(jp_tube_plan(POINTS, N, DIM, &unknown, JP_SHAPE_SINE, TOLERANCE, &path, msg,
+                     sizeof msg) == JP_INVALID_ARGUMENT);
+  const jp_path_limits no_axes = {JP_LIMITS_PER_AXIS, NORM, NULL, NULL, NULL};
+  CHECK(jp_tube_plan(POINTS, N, DIM, &no_axes, JP_SHAPE_SINE, TOLERANCE, &path, msg,
+                     sizeof msg) == JP_NULL_POINTER);
+  CHECK(path == NULL);
+  double d = 0.0;
+  CHECK(jp_tube_duration(NULL, &d) == JP_NULL_POINTER);
+  /* A handle of another kind is refused, not misread. */
+  jp_through *through = NULL;
+  CHECK(jp_through_plan(POINTS, N, DIM, &NORM, 1, JP_SHAPE_SINE, &through, msg, sizeof msg) ==
+        JP_OK);
+  CHECK(jp_tube_duration((const jp_tube *)(const void *)through, &d) == JP_BAD_HANDLE);
+  jp_through_free(through);
+  jp_tube_free(NULL);
+}
+
+int main(void) {
+  tube_path();
+  per_axis();
+  errors();
+  printf("%d passed, %d failed\n", passed, failed);
+  return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
