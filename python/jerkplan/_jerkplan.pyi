@@ -323,6 +323,9 @@ class TubePath:
     @property
     def corner_speeds(self) -> FloatArray:
         """Each corner's entry and exit speed, shape ``(n - 2, 2)``."""
+    @property
+    def corner_times(self) -> FloatArray:
+        """When each corner starts and ends, shape ``(n - 2, 2)``."""
     def at(self, t: float) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
         """``(p, v, a, j)``, each shape ``(dim,)``; clamped outside ``[0, duration]``."""
     def sample(self, period: float) -> Samples:

@@ -57,6 +57,10 @@ input file (YAML or JSON):
   # through: true              # optional: exactly through every way point, free
   #                            # between them (design §12); axis_limits only, no
   #                            # tightness, speed, v, a, q or duration
+  # tolerance: 5               # optional: never farther than 5 from the
+  #                            # polyline (design §14); limits or axis_limits,
+  #                            # no tightness, speed, v, a, q, duration or
+  #                            # through: true
 
 outputs:
   CSV   header t,p0..,v0..,a0..,j0.. (plus q0..q3,w0..w2 with orientations),
@@ -66,7 +70,9 @@ outputs:
         control points (for a path: the states where its pieces meet), and
         for paths the way points, effective tightness and way-point speeds
         (through: true: way-point times and velocities, and the duration
-        stopping at every way point would take)
+        stopping at every way point would take; tolerance: the tolerance,
+        corner_deviations, corner_deviation_bounds, corner_reaches,
+        corner_speeds and that duration)
   plot  p, v, a, j against t (for a path per axis, with |v|, |a|, |j| against
         norm limits); for a 2-D or 3-D path also the path itself, lines and
         blends in different colours

@@ -8,6 +8,7 @@ Input (see ``jerkplan plan --help``)::
     tightness: 10                                     # optional, paths only
     duration: 2.0                                     # optional, segments only
     through: true      # optional: hit every way point exactly (design §12)
+    tolerance: 5       # optional: never farther than 5 from the polyline (§14)
     angular_limits: {vmax: 1, amax: 5, jmax: 50}      # with orientations q
     waypoints:                                        # at least two
       - {p: 0, v: 0}     # 1-D: p a number, v an optional velocity;
@@ -19,7 +20,11 @@ Input (see ``jerkplan plan --help``)::
     # end exactly then, or at the next duration its shape can end at
     # (design §9). ``through: true`` plans exactly through every way point,
     # free between them (design §12): per-axis ``axis_limits`` only, and no
-    # tightness, speed, v, a, q, angular_limits or duration.
+    # tightness, speed, v, a, q, angular_limits or duration. ``tolerance: δ``
+    # (a positive number) plans a path that never leaves the tube of radius
+    # δ around the polyline (design §14): ``limits`` or ``axis_limits``, and
+    # no tightness, speed, v, a, q, angular_limits, duration or
+    # ``through: true``.
 
 YAML numbers follow YAML 1.2's core schema (``8e4``, ``1E-3``, ``.5``,
 ``-2.``, ``+1``; ``010`` is ten), not PyYAML's YAML 1.1; quoted numbers are
@@ -59,6 +64,7 @@ TOP_LEVEL_KEYS = (
     "tightness",
     "duration",
     "through",
+    "tolerance",
     "waypoints",
 )
 LIMIT_KEYS = ("vmax", "amax", "jmax")
@@ -100,6 +106,7 @@ class Request:
     angular_limits: Limits | None = None
     duration: float | None = None
     through: bool = False
+    tolerance: float | None = None
 
     @property
     def dimension(self) -> int:
@@ -254,6 +261,12 @@ def parse_request(data: Any, source: str = "<input>") -> Request:
         tightness = _non_negative(data["tightness"], source, "tightness")
     waypoints = _parse_waypoints(data.get("waypoints"), source)
     dim = len(waypoints[0].p)
+    tolerance = None
+    if "tolerance" in data:
+        # Its conflicts first, each named where it is (a q before the
+        # angular_limits it needs), then its value.
+        _check_tolerance(data, source)
+        tolerance = _positive(data["tolerance"], source, "tolerance")
     duration = None
     if "duration" in data:
         duration = _number(data["duration"], source, "duration")
@@ -290,7 +303,9 @@ def parse_request(data: Any, source: str = "<input>") -> Request:
         through = data["through"]
     if through:
         _check_through(data, source)
-    return Request(source, limits, shape, waypoints, tightness, angular, duration, through)
+    return Request(
+        source, limits, shape, waypoints, tightness, angular, duration, through, tolerance
+    )
 
 
 #: What a through file (``through: true``) cannot have, and why: every way
@@ -321,6 +336,43 @@ def _check_through(data: Mapping[Any, Any], source: str) -> None:
             if key in w:
                 raise InputError(source, f"waypoints[{i}].{key}", why)
     for key, why in THROUGH_REFUSED.items():
+        if key in data:
+            raise InputError(source, key, why)
+
+
+#: What a tolerance file (``tolerance: δ``) cannot have, and why: the tube's
+#: radius sets every corner, and the path starts and ends at rest (design
+#: §14).
+TOLERANCE_REFUSED = {
+    "tightness": "is not used with tolerance (the tube's radius sets every corner)",
+    "duration": "is not used with tolerance (the duration is the fastest found)",
+    "angular_limits": "is not used with tolerance (no orientations in tolerance mode)",
+}
+TOLERANCE_REFUSED_AT_WAYPOINT = {
+    "tightness": "is not used with tolerance (the tube's radius sets every corner)",
+    "speed": "is not used with tolerance (each corner's speeds are chosen for time)",
+    "q": "is not used with tolerance (no orientations in tolerance mode)",
+    "v": "is not used with tolerance (the path starts and ends at rest)",
+    "a": "is not used with tolerance (the path starts and ends at rest)",
+}
+
+
+def _check_tolerance(data: Mapping[Any, Any], source: str) -> None:
+    """Refuses, naming the field, what ``tolerance: δ`` does not use (the
+    way points' keys first, as :func:`_check_through`); ``through: true``
+    too: a path hits its way points exactly or cuts its corners, not both."""
+    for i, w in enumerate(data["waypoints"]):
+        for key, why in TOLERANCE_REFUSED_AT_WAYPOINT.items():
+            if key in w:
+                raise InputError(source, f"waypoints[{i}].{key}", why)
+    if data.get("through") is True:
+        raise InputError(
+            source,
+            "through",
+            "is not used with tolerance (through: true hits every way point exactly; "
+            "tolerance cuts the corners)",
+        )
+    for key, why in TOLERANCE_REFUSED.items():
         if key in data:
             raise InputError(source, key, why)
 
@@ -593,7 +645,9 @@ def read_csv(path: str | os.PathLike[str]) -> dict[str, np.ndarray]:
 def trajectory_document(trajectory: Trajectory) -> dict[str, Any]:
     """The JSON output as a plain dictionary. Paths add their way points,
     effective tightness and way-point speeds (through paths: way-point
-    times, velocities and the stop-everywhere duration), per-axis limits as
+    times, velocities and the stop-everywhere duration; tube paths: the
+    tolerance, each corner's deviation, deviation bound, reach and entry
+    and exit speeds, and the stop-everywhere duration), per-axis limits as
     ``axis_limits`` (lists), and ``angular_limits`` when oriented."""
     lim = trajectory.limits
     cp = trajectory.control_points
@@ -622,7 +676,8 @@ def trajectory_document(trajectory: Trajectory) -> dict[str, Any]:
     if angular is not None:
         doc["angular_limits"] = _limits_document(angular)
     names = ("waypoints", "effective_tightness", "waypoint_speeds", "corner_deviations")
-    for name in (*names, "waypoint_times", "waypoint_velocities", "stop_duration"):
+    tube = ("tolerance", "corner_deviation_bounds", "corner_reaches", "corner_speeds")
+    for name in (*names, *tube, "waypoint_times", "waypoint_velocities", "stop_duration"):
         value = getattr(trajectory, name, None)
         if value is not None:
             doc[name] = np.asarray(value).tolist()

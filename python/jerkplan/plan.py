@@ -6,7 +6,13 @@ from __future__ import annotations
 
 from jerkplan._jerkplan import AxisLimits, Limits, plan_path, plan_segment
 from jerkplan.io import InputError, Request
-from jerkplan.trajectory import PathTrajectory, SegmentTrajectory, ThroughTrajectory, Trajectory
+from jerkplan.trajectory import (
+    PathTrajectory,
+    SegmentTrajectory,
+    ThroughTrajectory,
+    Trajectory,
+    TubeTrajectory,
+)
 
 #: How the core names an argument of ``plan_segment`` → the input file's field.
 SEGMENT_FIELDS = {
@@ -36,16 +42,19 @@ PATH_FIELDS = {
     "tightness": "tightness",
     "angular_limits": "angular_limits",
     "shape": "shape",
+    "tolerance": "tolerance",
 }
 
 
 def plan(request: Request) -> Trajectory:
-    """Plans a request: ``through: true`` is a through path (design §12); a
-    1-D file with two way points (and no orientations) is one segment,
-    anything else is a path. Core errors become :class:`InputError` naming
-    the file's field."""
+    """Plans a request: ``through: true`` is a through path (design §12),
+    ``tolerance: δ`` a tube path (design §14); a 1-D file with two way
+    points (and no orientations) is one segment, anything else is a path.
+    Core errors become :class:`InputError` naming the file's field."""
     if request.through:
         return plan_through_request(request)
+    if request.tolerance is not None:
+        return plan_tube_request(request)
     if request.dimension == 1 and len(request.waypoints) == 2 and not request.oriented:
         return plan_two_point_segment(request)
     return plan_path_request(request)
@@ -124,3 +133,15 @@ def plan_through_request(request: Request) -> ThroughTrajectory:
     except ValueError as e:
         raise InputError(request.source, path_field(e, request), str(e)) from e
     return ThroughTrajectory(path, points, request.limits, source=request.source)
+
+
+def plan_tube_request(request: Request) -> TubeTrajectory:
+    """Never farther than ``tolerance`` from the polyline (design §14);
+    :func:`~jerkplan.io.parse_request` has refused what this mode does not
+    use."""
+    points = [w.p for w in request.waypoints]
+    try:
+        path = plan_path(points, request.limits, shape=request.shape, tolerance=request.tolerance)
+    except ValueError as e:
+        raise InputError(request.source, path_field(e, request), str(e)) from e
+    return TubeTrajectory(path, points, request.limits, source=request.source)

@@ -57,7 +57,12 @@ AXIS_COLOURS = (
     "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf",
 )  # fmt: skip
 AXIS_LINESTYLES = ("-", "--", "-.", ":")
-PIECE_COLOURS = {"line": "#1f77b4", "blend": "#ff7f0e", "motion": "#2ca02c"}
+PIECE_COLOURS = {
+    "line": "#1f77b4",
+    "blend": "#ff7f0e",
+    "motion": "#2ca02c",
+    "corner": "#d62728",
+}
 LIMIT_STYLE = {"color": "#555555", "linestyle": (0, (5, 3)), "linewidth": 1.0, "zorder": 1}
 NORM_COLOUR = "#222222"
 COMPARE_STYLE = {"color": "#8c8c8c", "linestyle": (0, (4, 2)), "linewidth": 1.2}
@@ -172,7 +177,7 @@ def _draw_stack(
     shaded, and its norms |v|, |a|, |j| drawn against norm limits.
     ``samples`` are ``plot_samples(traj)`` when already made; ``step`` is
     told of each row before it is drawn."""
-    if traj.kind in ("path", "through"):
+    if traj.kind in ("path", "through", "tube"):
         _draw_path_stack(axes, traj, colours, names, compare, samples, step)
         return
     s = samples if samples is not None else plot_samples(traj)
@@ -347,7 +352,7 @@ def _axis_names(traj: Trajectory) -> list[str] | None:
 
 def _spatial(traj: Trajectory) -> bool:
     """Whether the plot draws the path itself beside p, v, a, j."""
-    return traj.dimension in (2, 3) and traj.kind in ("path", "through")
+    return traj.dimension in (2, 3) and traj.kind in ("path", "through", "tube")
 
 
 def _figure_steps(traj: Trajectory) -> int:
@@ -461,7 +466,7 @@ def _trajectory_figure(
     for ax in axes[:-1]:
         ax.tick_params(labelbottom=False)
     axes[-1].set_xlabel("t [s]")
-    if names and traj.kind not in ("path", "through"):
+    if names and traj.kind not in ("path", "through", "tube"):
         axes[0].legend(fontsize=8, loc="best", frameon=False, ncol=min(len(names), 4))
     if path_ax is not None:
         steps.step("drawing the path")

@@ -6,8 +6,10 @@ way points); :class:`PathTrajectory` wraps a core :class:`~jerkplan.Path`
 (n-D, many way points), whose pieces are of kind ``"line"`` and
 ``"blend"``; :class:`ThroughTrajectory` wraps a core
 :class:`~jerkplan.ThroughPath` (exactly through every way point), whose
-pieces are of kind ``"motion"``, one per pair of way points. Arrays are
-shaped ``(samples, axes)``, also for one axis.
+pieces are of kind ``"motion"``, one per pair of way points;
+:class:`TubeTrajectory` wraps a core :class:`~jerkplan.TubePath` (within a
+tolerance of the polyline), whose pieces are of kind ``"line"`` and
+``"corner"``. Arrays are shaped ``(samples, axes)``, also for one axis.
 """
 
 from __future__ import annotations
@@ -18,7 +20,7 @@ from typing import Any
 
 import numpy as np
 
-from jerkplan._jerkplan import AxisLimits, Limits, Path, Segment, ThroughPath
+from jerkplan._jerkplan import AxisLimits, Limits, Path, Segment, ThroughPath, TubePath
 
 
 @dataclass(frozen=True)
@@ -230,5 +232,75 @@ class ThroughTrajectory(Trajectory):
         return (
             f"through path, {self.dimension}-D, {len(self.waypoints)} way points, "
             f"shape {self.shape}, {limits} limits, duration {self.duration!r} s "
+            f"(stopping at every way point: {self.stop_duration!r} s)"
+        )
+
+
+class TubeTrajectory(Trajectory):
+    """A path that never leaves the tube of radius ``tolerance`` around the
+    polyline (design §14): a line along every segment, a corner motion
+    around every interior way point, at rest at both ends.
+
+    Its pieces alternate ``"line"`` (carrying the way point it starts at)
+    and ``"corner"`` (carrying its way point); a corner that stops at its
+    way point takes no time. Its control points are the states where the
+    pieces meet.
+    """
+
+    kind = "tube"
+    case = None
+
+    def __init__(
+        self,
+        path: TubePath,
+        waypoints: Any,
+        limits: Limits | AxisLimits,
+        source: str = "",
+    ) -> None:
+        self.path = path
+        self.source = source
+        self.dimension = path.dim
+        self.shape = path.shape
+        self.limits = limits
+        self.duration = path.duration
+        self.stop_duration = path.stop_duration
+        self.tolerance = path.tolerance
+        self.waypoints = np.asarray(waypoints, dtype=float)
+        self.corner_deviations = path.corner_deviations
+        self.corner_deviation_bounds = path.corner_deviation_bounds
+        self.corner_reaches = path.corner_reaches
+        self.corner_speeds = path.corner_speeds
+        # Line i runs from corner i's end (0 for the first) to corner i+1's
+        # start (the duration for the last).
+        corners = [(float(a), float(b)) for a, b in path.corner_times]
+        starts = [0.0, *(b for _, b in corners)]
+        ends = [*(a for a, _ in corners), self.duration]
+        self.pieces = []
+        for i, (t0, t1) in enumerate(zip(starts, ends)):
+            if i > 0:
+                c0, c1 = corners[i - 1]
+                self.pieces.append(PieceSpan("corner", c0, c1, {"waypoint": i}))
+            self.pieces.append(PieceSpan("line", t0, t1, {"waypoint": i}))
+        times = [0.0, *(p.end for p in self.pieces)]
+        states = [path.at(t) for t in times]
+        self.control_points = ControlPoints(
+            np.asarray(times),
+            *(np.array([s[k] for s in states]).reshape(len(times), -1) for k in range(3)),
+        )
+
+    def sample(self, period: float) -> SampleTable:
+        s = self.path.sample(period)
+        return SampleTable(s.t, s.p, s.v, s.a, s.j)
+
+    def sample_count(self, period: float) -> int:
+        return self.path.sample_count(period)
+
+    def summary(self) -> str:
+        limits = "per-axis" if isinstance(self.limits, AxisLimits) else "norm"
+        worst = float(np.max(self.corner_deviations, initial=0.0))
+        return (
+            f"tube path, {self.dimension}-D, {len(self.waypoints)} way points, "
+            f"shape {self.shape}, {limits} limits, tolerance {self.tolerance!r}, "
+            f"largest corner deviation {worst!r}, duration {self.duration!r} s "
             f"(stopping at every way point: {self.stop_duration!r} s)"
         )

@@ -554,3 +554,195 @@ def test_through_two_way_points_in_one_dimension(tmp_path, cli):
     assert (ds["kind"], dt["kind"]) == ("segment", "through")
     assert dt["duration"] == pytest.approx(ds["duration"], rel=1e-12)
     assert dt["waypoint_times"] == [0.0, dt["duration"]]
+
+
+def polyline_distance(points, xy):
+    """Each row of ``xy``'s distance from the polyline through ``points``."""
+    import numpy as np
+
+    w = np.asarray(points, dtype=float)
+    best = np.full(len(xy), np.inf)
+    for a, b in zip(w[:-1], w[1:]):
+        d = b - a
+        s = np.clip((xy - a) @ d / (d @ d), 0.0, 1.0)
+        best = np.minimum(best, np.linalg.norm(xy - a - s[:, None] * d, axis=1))
+    return best
+
+
+def test_tolerance_writes_all_outputs(tmp_path, cli, examples):
+    """``tolerance: 5``: every CSV sample inside the tube and within the norm
+    limits; each corner's JSON deviation within its bound, the bound within
+    the tolerance, the samples of its time span reaching its deviation;
+    faster than stopping, at rest at the last way point."""
+    import numpy as np
+
+    from jerkplan.io import read_csv
+
+    out = {k: tmp_path / f"out.{k}" for k in ("csv", "json", "png")}
+    src = str(examples / "07-tolerance-5.2.yaml")
+    r = cli("plan", src, "--period", "0.0005", "--csv", str(out["csv"]),
+            "--json", str(out["json"]), "--plot", str(out["png"]))  # fmt: skip
+    assert r.returncode == 0, r.stderr
+    assert "tube path, 2-D, 5 way points, shape sine, norm limits, tolerance 5.0" in r.stdout
+    assert out["png"].read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    doc = json.loads(out["json"].read_text())
+    assert doc["kind"] == "tube" and doc["tolerance"] == 5.0
+    assert doc["limits"] == {"vmax": 259.0, "amax": 890.0, "jmax": 8900.0}
+    assert doc["duration"] < doc["stop_duration"]
+    dev, bound = doc["corner_deviations"], doc["corner_deviation_bounds"]
+    reach, speeds = doc["corner_reaches"], doc["corner_speeds"]
+    assert len(dev) == len(bound) == len(reach) == len(speeds) == 3
+    assert all(0.0 < d <= b <= 5.0 for d, b in zip(dev, bound))
+    assert all(r > 0.0 for r in reach) and all(0.0 < s <= 259.0 for s in np.ravel(speeds))
+    pieces = doc["pieces"]
+    assert [p["kind"] for p in pieces] == ["line", "corner"] * 3 + ["line"]
+    assert [p["waypoint"] for p in pieces] == [0, 1, 1, 2, 2, 3, 3]
+    assert pieces[0]["start"] == 0.0 and pieces[-1]["end"] == doc["duration"]
+    assert all(a["end"] == b["start"] for a, b in zip(pieces[:-1], pieces[1:]))
+    cp = doc["control_points"]
+    assert cp["p"][0] == doc["waypoints"][0] and cp["p"][-1] == doc["waypoints"][-1]
+    csv = read_csv(out["csv"])
+    assert list(csv) == ["t", "p0", "p1", "v0", "v1", "a0", "a1", "j0", "j1"]
+    assert csv["t"][-1] == doc["duration"] and [csv["p0"][-1], csv["p1"][-1]] == [100.0, 10.0]
+    assert [csv["v0"][-1], csv["v1"][-1]] == [0.0, 0.0]
+    xy = np.column_stack([csv["p0"], csv["p1"]])
+    gap = polyline_distance(doc["waypoints"], xy)
+    assert gap.max() <= 5.0 * (1 + 1e-9)
+    assert np.hypot(csv["v0"], csv["v1"]).max() <= 259.0 * (1 + 1e-9)
+    assert np.hypot(csv["a0"], csv["a1"]).max() <= 890.0 * (1 + 1e-9)
+    for c, d, b in zip(pieces[1::2], dev, bound):
+        inside = (csv["t"] >= c["start"]) & (csv["t"] <= c["end"])
+        assert 0.95 * d <= gap[inside].max() <= b * (1 + 1e-9)
+    # Along a line the path moves on its segment's straight line (across it:
+    # round-off of 100 mm; along it, sine's retrograde start may step
+    # micrometres back past the way point).
+    w = np.asarray(doc["waypoints"])
+    for line in pieces[::2]:
+        on = (csv["t"] >= line["start"]) & (csv["t"] <= line["end"])
+        a, d = w[line["waypoint"]], w[line["waypoint"] + 1] - w[line["waypoint"]]
+        r = xy[on] - a
+        across = np.abs(d[0] * r[:, 1] - d[1] * r[:, 0]) / np.linalg.norm(d)
+        assert across.max() <= 1e-9 * 100.0
+
+
+def test_tolerance_json_input_per_axis_limits(tmp_path, cli):
+    """A JSON file with ``axis_limits`` and ``tolerance``: per-axis limits kept
+    in the CSV, the corner within the tolerance."""
+    import numpy as np
+
+    from jerkplan.io import read_csv
+
+    text = json.dumps(
+        {
+            "axis_limits": {"vmax": [1, 2], "amax": [2, 4], "jmax": [10, 10]},
+            "shape": "constant-jerk",
+            "tolerance": 0.05,
+            "waypoints": [{"p": [0, 0]}, {"p": [1, 0]}, {"p": [1, 1]}],
+        }
+    )
+    src = write(tmp_path, text, "in.json")
+    a, c = tmp_path / "a.json", tmp_path / "a.csv"
+    r = cli("plan", str(src), "--json", str(a), "--csv", str(c))
+    assert r.returncode == 0, r.stderr
+    assert "tube path, 2-D, 3 way points, shape constant-jerk, per-axis limits" in r.stdout
+    doc = json.loads(a.read_text())
+    assert doc["kind"] == "tube" and doc["axis_limits"]["vmax"] == [1.0, 2.0]
+    assert doc["duration"] < doc["stop_duration"]
+    assert 0.0 < doc["corner_deviations"][0] <= doc["corner_deviation_bounds"][0] <= 0.05
+    csv = read_csv(c)
+    for k, (vmax, amax) in enumerate([(1, 2), (2, 4)]):
+        assert np.abs(csv[f"v{k}"]).max() <= vmax * (1 + 1e-9)
+        assert np.abs(csv[f"a{k}"]).max() <= amax * (1 + 1e-9)
+    xy = np.column_stack([csv["p0"], csv["p1"]])
+    assert polyline_distance(doc["waypoints"], xy).max() <= 0.05 * (1 + 1e-9)
+
+
+def test_tolerance_two_way_points_in_one_dimension(tmp_path, cli):
+    """A 1-D file with two way points is a segment, unless ``tolerance`` is
+    given: then a tube path of one line and no corners, as long as the
+    segment."""
+    seg = "limits: {vmax: 1, amax: 2, jmax: 10}\nshape: constant-jerk\n"
+    seg += "waypoints: [{p: 0}, {p: 3}]\n"
+    a, b = tmp_path / "a.json", tmp_path / "b.json"
+    assert cli("plan", str(write(tmp_path, seg, "s.yaml")), "--json", str(a)).returncode == 0
+    r = cli("plan", str(write(tmp_path, "tolerance: 0.1\n" + seg, "t.yaml")), "--json", str(b))
+    assert r.returncode == 0, r.stderr
+    ds, dt = json.loads(a.read_text()), json.loads(b.read_text())
+    assert (ds["kind"], dt["kind"]) == ("segment", "tube")
+    assert dt["duration"] == pytest.approx(ds["duration"], rel=1e-12)
+    assert [p["kind"] for p in dt["pieces"]] == ["line"]
+    assert dt["corner_deviations"] == [] and dt["corner_speeds"] == []
+
+
+TOL = LIM + "tolerance: 0.1\n"
+TOL_POINTS = "waypoints: [{p: [0, 0]}, {p: [1, 0]}, {p: [1, 1]}]\n"
+# (file text, what the one-line error must contain)
+BAD_TOLERANCE_FILES = {
+    "tightness": (
+        TOL + "tightness: 1\n" + TOL_POINTS,
+        ["tightness", "not used with tolerance"],
+    ),
+    "waypoint-tightness": (
+        TOL + "waypoints: [{p: [0, 0]}, {p: [1, 0], tightness: 1}, {p: [1, 1]}]\n",
+        ["waypoints[1].tightness", "not used with tolerance"],
+    ),
+    "speed": (
+        TOL + "waypoints: [{p: [0, 0]}, {p: [1, 0], speed: 1}, {p: [1, 1]}]\n",
+        ["waypoints[1].speed", "not used with tolerance"],
+    ),
+    "orientations": (
+        TOL + "waypoints: [{p: [0, 0], q: [1, 0, 0, 0]}, {p: [1, 1], q: [1, 0, 0, 0]}]\n",
+        ["waypoints[0].q", "no orientations"],
+    ),
+    "through": (
+        TOL + "through: true\n" + TOL_POINTS,
+        ["through", "not used with tolerance"],
+    ),
+    "through-per-axis": (
+        "axis_limits: {vmax: [1, 1], amax: [2, 2], jmax: [10, 10]}\ntolerance: 0.1\n"
+        "through: true\n" + TOL_POINTS,
+        ["through", "not used with tolerance"],
+    ),
+    "duration": (
+        TOL + "duration: 3\nwaypoints: [{p: 0}, {p: 1}]\n",
+        ["duration", "not used with tolerance"],
+    ),
+    "segment-velocity": (
+        TOL + "waypoints: [{p: 0, v: 0.5}, {p: 1}]\n",
+        ["waypoints[0].v", "not used with tolerance"],
+    ),
+    "zero": (
+        LIM + "tolerance: 0\n" + TOL_POINTS,
+        ["tolerance", "must be positive"],
+    ),
+    "negative": (
+        LIM + "tolerance: -0.5\n" + TOL_POINTS,
+        ["tolerance", "must be positive"],
+    ),
+    "text": (
+        LIM + "tolerance: '0.1'\n" + TOL_POINTS,
+        ["tolerance", "must be a number"],
+    ),
+    "boolean": (
+        LIM + "tolerance: true\n" + TOL_POINTS,
+        ["tolerance", "must be a number"],
+    ),
+    "not-finite": (
+        LIM + "tolerance: .inf\n" + TOL_POINTS,
+        ["tolerance", "must be finite"],
+    ),
+    "repeated-way-point": (
+        TOL + "waypoints: [{p: [0, 0]}, {p: [1, 0]}, {p: [1, 0]}, {p: [1, 1]}]\n",
+        ["waypoints[2].p", "repeats"],
+    ),
+}
+
+
+@pytest.mark.parametrize("name", BAD_TOLERANCE_FILES)
+def test_bad_tolerance_files(tmp_path, cli, name):
+    text, needles = BAD_TOLERANCE_FILES[name]
+    src = write(tmp_path, text)
+    out = tmp_path / "out.csv"
+    r = cli("plan", str(src), "--csv", str(out))
+    assert_one_line_error(r, str(src), *needles, status=2)
+    assert not out.exists()

@@ -86,6 +86,11 @@ def test_examples_match_the_demo(examples):
     lim = req.limits
     assert (lim.vmax, lim.amax, lim.jmax) == tuple(demo.LIMITS_5_2.values())
     assert req.tightness == demo.TIGHTNESS_5_2
+    # The tolerance example: the same way points and limits, δ = 5.
+    req = load_request(examples / "07-tolerance-5.2.yaml")
+    assert tuple(w.p for w in req.waypoints) == demo.WAYPOINTS_5_2
+    assert (req.limits.vmax, req.limits.amax, req.limits.jmax) == tuple(demo.LIMITS_5_2.values())
+    assert (req.tolerance, req.tightness) == (5.0, None)
 
 
 def test_atomic_write_leaves_nothing_on_error(tmp_path):

@@ -107,6 +107,26 @@ impl TubePath {
         let v: Vec<f64> = self.view()?.corners().map(|c| f(c) + 0.0).collect();
         Ok(PyArray1::from_vec(py, v))
     }
+
+    /// Two numbers per corner, shape ``(n - 2, 2)``.
+    fn per_corner_pair<'py>(
+        &self,
+        py: Python<'py>,
+        f: impl Fn(&TubePiece) -> (f64, f64),
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let rows: Vec<Vec<f64>> = self
+            .view()?
+            .corners()
+            .map(|c| {
+                let (a, b) = f(c);
+                vec![a + 0.0, b + 0.0]
+            })
+            .collect();
+        if rows.is_empty() {
+            return Ok(PyArray2::zeros(py, [0, 2], false));
+        }
+        PyArray2::from_vec2(py, &rows).map_err(|e| PyRuntimeError::new_err(e.to_string()))
+    }
 }
 
 #[pymethods]
@@ -167,18 +187,22 @@ impl TubePath {
     /// ``(n - 2, 2)``.
     #[getter]
     fn corner_speeds<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let rows: Vec<Vec<f64>> = self
-            .view()?
-            .corners()
-            .map(|c| {
-                let (a, b) = c.speeds();
-                vec![a + 0.0, b + 0.0]
-            })
-            .collect();
-        if rows.is_empty() {
-            return Ok(PyArray2::zeros(py, [0, 2], false));
-        }
-        PyArray2::from_vec2(py, &rows).map_err(|e| PyRuntimeError::new_err(e.to_string()))
+        self.per_corner_pair(py, TubePiece::speeds)
+    }
+
+    /// When each corner starts and ends, from the path's start, shape
+    /// ``(n - 2, 2)`` (start equals end where the path stops at the way
+    /// point); the lines fill the time between.
+    ///
+    /// >>> import jerkplan as jp
+    /// >>> lim = jp.Limits(vmax=1.0, amax=2.0, jmax=10.0)
+    /// >>> path = jp.plan_path([[0, 0], [1, 0], [1, 1]], lim, tolerance=0.05)
+    /// >>> (start, end), = path.corner_times
+    /// >>> bool(0 < start < end < path.duration)
+    /// True
+    #[getter]
+    fn corner_times<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        self.per_corner_pair(py, |c| (c.start(), c.start() + c.duration()))
     }
 
     /// The state ``(p, v, a, j)`` at time ``t``, four numpy arrays of shape
