@@ -62,6 +62,20 @@ def test_thesis_path_inside_the_tube(shape, limits):
     # The reported deviations are what the samples show.
     assert dist.max() <= path.corner_deviations.max() * (1 + 1e-9)
     assert repr(path).startswith("TubePath(waypoints=5, dim=2, shape=")
+    # Each corner's time span: in order, inside the path, and where the
+    # samples leave the polyline (outside every span they are on it).
+    times = path.corner_times
+    assert times.shape == (3, 2) and (times[:, 0] <= times[:, 1]).all()
+    assert (times[1:, 0] >= times[:-1, 1]).all()
+    assert times[0, 0] > 0 and times[-1, 1] < path.duration
+    s = path.sample(path.duration / 20000)
+    spans = [(s.t >= a) & (s.t <= b) for a, b in times]
+    on_lines = ~np.logical_or.reduce(spans)
+    # (Sine's retrograde start steps micrometres back past way point 0.)
+    assert dist[on_lines].max() <= 1e-3 * dist.max()
+    bounds = path.corner_deviation_bounds
+    for span, d, b in zip(spans, path.corner_deviations, bounds):
+        assert 0.99 * d <= dist[span].max() <= b * (1 + 1e-9)
 
 
 def test_random_paths_in_every_dimension():
