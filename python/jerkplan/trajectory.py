@@ -63,6 +63,16 @@ class SampleTable:
         return len(self.t)
 
 
+def states_at(path: Any, times: Any) -> ControlPoints:
+    """The control points of a path at ``times``: its ``at(t)`` states
+    (``p, v, a``), shaped ``(len(times), d)``."""
+    states = [path.at(t) for t in times]
+    return ControlPoints(
+        np.asarray(times),
+        *(np.array([s[k] for s in states]).reshape(len(times), -1) for k in range(3)),
+    )
+
+
 class Trajectory(abc.ABC):
     """A planned trajectory, as the command line sees it."""
 
@@ -156,11 +166,7 @@ class PathTrajectory(Trajectory):
         pieces = path.pieces
         self.pieces = [PieceSpan(p.kind, p.start, p.end, {"waypoint": p.waypoint}) for p in pieces]
         times = [0.0, *(p.end for p in pieces)] if pieces else [0.0]
-        states = [path.at(t) for t in times]
-        self.control_points = ControlPoints(
-            np.asarray(times),
-            *(np.array([s[k] for s in states]).reshape(len(times), -1) for k in range(3)),
-        )
+        self.control_points = states_at(path, times)
 
     def sample(self, period: float) -> SampleTable:
         s = self.path.sample(period)
@@ -214,11 +220,7 @@ class ThroughTrajectory(Trajectory):
             PieceSpan("motion", float(t0), float(t1), {"waypoint": i})
             for i, (t0, t1) in enumerate(zip(times[:-1], times[1:]))
         ]
-        states = [path.at(t) for t in times]
-        self.control_points = ControlPoints(
-            np.asarray(times),
-            *(np.array([s[k] for s in states]).reshape(len(times), -1) for k in range(3)),
-        )
+        self.control_points = states_at(path, times)
 
     def sample(self, period: float) -> SampleTable:
         s = self.path.sample(period)
@@ -282,11 +284,7 @@ class TubeTrajectory(Trajectory):
                 self.pieces.append(PieceSpan("corner", c0, c1, {"waypoint": i}))
             self.pieces.append(PieceSpan("line", t0, t1, {"waypoint": i}))
         times = [0.0, *(p.end for p in self.pieces)]
-        states = [path.at(t) for t in times]
-        self.control_points = ControlPoints(
-            np.asarray(times),
-            *(np.array([s[k] for s in states]).reshape(len(times), -1) for k in range(3)),
-        )
+        self.control_points = states_at(path, times)
 
     def sample(self, period: float) -> SampleTable:
         s = self.path.sample(period)

@@ -531,14 +531,18 @@ BAD_THROUGH_FILES = {
 }
 
 
-@pytest.mark.parametrize("name", BAD_THROUGH_FILES)
-def test_bad_through_files(tmp_path, cli, name):
-    text, needles = BAD_THROUGH_FILES[name]
+def assert_refused(tmp_path, cli, text: str, needles: list[str]) -> None:
+    """The file is refused with one line (exit 2) and writes nothing."""
     src = write(tmp_path, text)
     out = tmp_path / "out.csv"
     r = cli("plan", str(src), "--csv", str(out))
     assert_one_line_error(r, str(src), *needles, status=2)
     assert not out.exists()
+
+
+@pytest.mark.parametrize("name", BAD_THROUGH_FILES)
+def test_bad_through_files(tmp_path, cli, name):
+    assert_refused(tmp_path, cli, *BAD_THROUGH_FILES[name])
 
 
 def test_through_two_way_points_in_one_dimension(tmp_path, cli):
@@ -740,9 +744,4 @@ BAD_TOLERANCE_FILES = {
 
 @pytest.mark.parametrize("name", BAD_TOLERANCE_FILES)
 def test_bad_tolerance_files(tmp_path, cli, name):
-    text, needles = BAD_TOLERANCE_FILES[name]
-    src = write(tmp_path, text)
-    out = tmp_path / "out.csv"
-    r = cli("plan", str(src), "--csv", str(out))
-    assert_one_line_error(r, str(src), *needles, status=2)
-    assert not out.exists()
+    assert_refused(tmp_path, cli, *BAD_TOLERANCE_FILES[name])

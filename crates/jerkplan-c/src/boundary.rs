@@ -193,6 +193,19 @@ pub(crate) unsafe fn input<'a>(
     Ok(unsafe { core::slice::from_raw_parts(ptr, count) })
 }
 
+/// `JP_WRONG_LENGTH` on the dimension unless `dim` is 1 to `MAX_AXES`.
+pub(crate) fn dimension(dim: usize) -> Result<(), Failure> {
+    if dim == 0 || dim > MAX_AXES {
+        return Err(Error::WrongLength {
+            field: Field::Dimension,
+            expected: if dim == 0 { 1 } else { MAX_AXES },
+            actual: dim,
+        }
+        .into());
+    }
+    Ok(())
+}
+
 /// A copy of the caller's `n` way points of `dim` coordinates (1 to
 /// `MAX_AXES`), for the planners whose handle owns them (`jp_through_plan`,
 /// `jp_tube_plan`): a wrong `dim` is `JP_WRONG_LENGTH` on the dimension,
@@ -205,14 +218,7 @@ pub(crate) unsafe fn owned_points(
     n: usize,
     dim: usize,
 ) -> Result<Vec<f64>, Failure> {
-    if dim == 0 || dim > MAX_AXES {
-        return Err(Error::WrongLength {
-            field: Field::Dimension,
-            expected: if dim == 0 { 1 } else { MAX_AXES },
-            actual: dim,
-        }
-        .into());
-    }
+    dimension(dim)?;
     let too_many = Failure::Binding(jp_error::JP_INVALID_ARGUMENT, "n·dim overflows size_t");
     let coordinates = n.checked_mul(dim).ok_or(too_many)?;
     // SAFETY: forwarded contract: `points` has n·dim elements.

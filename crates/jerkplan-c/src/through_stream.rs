@@ -5,9 +5,8 @@
 
 use core::ffi::c_char;
 
-use jerkplan::motion::MAX_AXES;
 use jerkplan::stream::through::{ThroughLeg, ThroughStream};
-use jerkplan::{Error, Field};
+use jerkplan::Error;
 
 use crate::boundary::{guard, guard_status, input, optional_out, write_out, Failure};
 use crate::error::jp_error;
@@ -80,14 +79,7 @@ pub unsafe extern "C" fn jp_through_stream_new(
     guard(msg, msg_len, || {
         // SAFETY: `out` is NULL or writable (contract); NULL is refused.
         unsafe { write_out(out, "out is NULL", core::ptr::null_mut()) }?;
-        if dim == 0 || dim > MAX_AXES {
-            return Err(Error::WrongLength {
-                field: Field::Dimension,
-                expected: if dim == 0 { 1 } else { MAX_AXES },
-                actual: dim,
-            }
-            .into());
-        }
+        crate::boundary::dimension(dim)?;
         // SAFETY: forwarded contract: `start` has dim elements.
         let start = unsafe { input(start, dim, "start is NULL") }?;
         let shape = limits::shape(shape)?;
