@@ -1,8 +1,8 @@
-//! What motions, paths, through paths and tube paths share at the boundary: every axis
-//! evaluated at a time into the caller's `dim`-long arrays (`jp_*_at`),
-//! and fixed-period samples into row-major arrays by the core's one
-//! sampling rule (`jp_*_sample`). One body each, so the four kinds cannot
-//! drift apart in their checks or their buffer protocol.
+//! What motions, paths, through paths and tube paths share at the
+//! boundary: every axis evaluated at a time into the caller's `dim`-long
+//! arrays (`jp_*_at`), and fixed-period samples into row-major arrays by
+//! the core's one sampling rule (`jp_*_sample`). One body each, so the four
+//! kinds cannot drift apart in their checks or their buffer protocol.
 
 use jerkplan::motion::{Motion, MAX_AXES};
 use jerkplan::path::Path;
