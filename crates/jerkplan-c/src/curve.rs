@@ -4,7 +4,7 @@
 //! the core's one sampling rule (`jp_*_sample`). One body each, so the four
 //! kinds cannot drift apart in their checks or their buffer protocol.
 
-use jerkplan::motion::{Motion, MAX_AXES};
+use jerkplan::motion::Motion;
 use jerkplan::path::Path;
 use jerkplan::through::Through;
 use jerkplan::tube::Tube;
@@ -69,25 +69,7 @@ impl Curve for Tube<'_> {
         Tube::duration(self)
     }
     fn eval(&self, t: f64, p: &mut [f64], v: &mut [f64], a: &mut [f64], j: &mut [f64]) {
-        // Every quantity into full-length scratch, then the wanted ones
-        // copied out: the core's tube pieces write the four arrays in one
-        // pass that stops at the shortest, so an empty (not wanted) `j`
-        // would leave `p` unwritten too.
-        let mut s = [[0.0; MAX_AXES]; 4];
-        let dim = Tube::dim(self).min(MAX_AXES);
-        let [sp, sv, sa, sj] = &mut s;
-        self.at(
-            t,
-            &mut sp[..dim],
-            &mut sv[..dim],
-            &mut sa[..dim],
-            &mut sj[..dim],
-        );
-        for (out, scratch) in [p, v, a, j].into_iter().zip(&s) {
-            for (x, y) in out.iter_mut().zip(scratch) {
-                *x = *y;
-            }
-        }
+        self.at(t, p, v, a, j);
     }
 }
 

@@ -261,15 +261,11 @@ impl Link for TubePiece {
                 *x = -*x;
             }
         }
-        for (k, (((pk, vk), ak), jk)) in p
-            .iter_mut()
-            .zip(v.iter_mut())
-            .zip(a.iter_mut())
-            .zip(j.iter_mut())
-            .enumerate()
-            .take(self.dim)
-        {
-            let (mut x, mut xv, mut xa, mut xj) = (self.origin[k % MAX_AXES], 0.0, 0.0, 0.0);
+        // Each output is written as far as it is long (up to the axis
+        // count), on its own: a caller may pass an empty slice for a
+        // quantity it does not want, as `Motion::at` allows.
+        for k in 0..self.dim.min(MAX_AXES) {
+            let (mut x, mut xv, mut xa, mut xj) = (self.origin[k], 0.0, 0.0, 0.0);
             for (m, f) in self.frame.iter().enumerate().take(l) {
                 let fk = f.get(k).copied().unwrap_or(0.0);
                 x += q[m] * fk;
@@ -277,7 +273,14 @@ impl Link for TubePiece {
                 xa += qa[m] * fk;
                 xj += qj[m] * fk;
             }
-            (*pk, *vk, *ak, *jk) = (x, xv, xa, xj);
+            for (out, y) in [&mut *p, &mut *v, &mut *a, &mut *j]
+                .into_iter()
+                .zip([x, xv, xa, xj])
+            {
+                if let Some(o) = out.get_mut(k) {
+                    *o = y;
+                }
+            }
         }
     }
 }

@@ -346,3 +346,26 @@ fn a_larger_tolerance_is_faster_than_stopping_and_the_view_replays_the_plan() {
         again.sample_count(0.001).unwrap()
     );
 }
+
+#[test]
+fn at_writes_each_wanted_quantity_alone() {
+    // A caller may pass an empty slice for a quantity it does not want
+    // (the C ABI's NULL): positions must still be written. The corner
+    // pieces once wrote the four arrays in one pass that stopped at the
+    // shortest, so `p` stayed unwritten when `j` was empty.
+    let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+    let pts = [0.0, 0.0, 1.0, 0.0, 1.0, 1.0];
+    let mut storage = [TubePiece::default(); 3];
+    let path = plan_tube(&pts, 2, &lim, Shape::Smooth, 0.1, &mut storage).unwrap();
+    let corner = path.corners().next().unwrap();
+    let t = corner.start() + 0.5 * corner.duration();
+    let (mut p, mut v, mut a, mut j) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+    path.at(t, &mut p, &mut v, &mut a, &mut j);
+    assert!(p.iter().any(|x| *x != 0.0));
+    let mut p_only = [0.0; 2];
+    path.at(t, &mut p_only, &mut [], &mut [], &mut []);
+    assert_eq!(p_only, p);
+    let mut j_only = [0.0; 2];
+    path.at(t, &mut [], &mut [], &mut [], &mut j_only);
+    assert_eq!(j_only, j);
+}
