@@ -123,7 +123,8 @@ use crate::shape::{Shape, ShapeData};
 use crate::tolerance::{
     ANYSTATE_ACCEPT_RELATIVE, ANYSTATE_BOUND_RELATIVE, ANYSTATE_BOUND_SLACK,
     ANYSTATE_EXCLUDE_RELATIVE, ANYSTATE_INTERVAL_MAX, ANYSTATE_SECANT_FLOOR, ANYSTATE_SECANT_STEP,
-    ANYSTATE_SECANT_ULPS, POLYNOMIAL_ZERO_ULPS, ROOT_MAX_ITERATIONS, ROOT_STEP_ULPS,
+    ANYSTATE_SECANT_STEP_SMALL, ANYSTATE_SECANT_ULPS, POLYNOMIAL_ZERO_ULPS, ROOT_MAX_ITERATIONS,
+    ROOT_STEP_ULPS,
 };
 use core::ops::{Add, Mul, Sub};
 use libm::{fabs, sqrt};
@@ -1245,6 +1246,23 @@ fn polish(pb: &Problem, g: &Regime, tau: f64, iterations: &mut u32) -> Option<Pl
     );
     let (_, mut f0) = (p, f);
     let mut f1 = at(t1).map_or(f64::NAN, |(_, f)| f);
+    // A root this close to where the regime's plan stops existing (a
+    // junction speed within the step of vmax, or the distance of part 2
+    // changing sign: a reversal from -vmax back to -vmax whose parts nearly
+    // cancel) has no plan at the step up: step down, then by the small
+    // step either way. Unpolished, such a root missed D by 4.5e-5 of it and
+    // an in-limit start at -vmax was refused (design §8).
+    for (step, sign) in [
+        (ANYSTATE_SECANT_STEP, -1.0),
+        (ANYSTATE_SECANT_STEP_SMALL, 1.0),
+        (ANYSTATE_SECANT_STEP_SMALL, -1.0),
+    ] {
+        if f1.is_finite() {
+            break;
+        }
+        t1 = tau * (1.0 + sign * step) + sign * ANYSTATE_SECANT_FLOOR;
+        f1 = at(t1).map_or(f64::NAN, |(_, f)| f);
+    }
     for _ in 0..8 {
         if f == 0.0 || !(f1 != f0) || !f1.is_finite() {
             break;

@@ -1873,4 +1873,47 @@ mod reachable_tests {
         // Most of the 408 starts are checked, not skipped.
         assert!(checked >= 300, "{checked}");
     }
+
+    /// Regression (`ruckig_timed.rs` at 100,000 cases): from `v1 = -vmax`
+    /// with a small acceleration inward back to `-vmax` a short way ahead,
+    /// the plan is a reversal whose junction speed is 1e-9 below vmax; the
+    /// secant polish's first step left the regime, so the root was not
+    /// polished and the request (inside the limits) was refused as out of
+    /// range. Now the time-optimal plan, Ruckig 0.19's 219.80377713882945 s
+    /// for this request, within the limits when sampled.
+    #[test]
+    fn reversal_with_junction_just_below_vmax_is_planned() {
+        let lim =
+            Limits::new(4.097214268747478, 0.40905763867046213, 0.002713691293409215).unwrap();
+        let (p1, p2, v) = (
+            -0.17803729861205417,
+            -0.16990117814174413,
+            -4.097214268747478,
+        );
+        let start = State {
+            p: p1,
+            v,
+            a: 5.418313896898399e-6,
+            j: 0.0,
+        };
+        let seg = plan_segment_from(&start, p2, v, &lim, Shape::ConstantJerk).unwrap();
+        let ruckig = 219.80377713882945;
+        assert!(
+            fabs(seg.duration() - ruckig) <= 1e-9 * ruckig,
+            "{}",
+            seg.duration()
+        );
+        let end = seg.at(seg.duration());
+        assert_eq!((end.p, end.v, end.a), (p2, v, 0.0));
+        assert_eq!(seg.case(), Case::Reverses);
+        for k in 0..=10_000 {
+            let s = seg.at(seg.duration() * f64::from(k) / 10_000.0);
+            assert!(fabs(s.v) <= lim.max_velocity(), "{k}: {s:?}");
+            assert!(fabs(s.a) <= lim.max_acceleration(), "{k}: {s:?}");
+            assert!(fabs(s.j) <= lim.max_jerk(), "{k}: {s:?}");
+        }
+        let reach =
+            crate::timed::reachable_durations(&start, p2, v, &lim, Shape::ConstantJerk).unwrap();
+        assert_eq!(reach.minimum, seg.duration());
+    }
 }

@@ -177,6 +177,13 @@ pub const ANYSTATE_BOUND_RELATIVE: f64 = 1e-12;
 /// and far below the root's distance to the regime's ends.
 pub const ANYSTATE_SECANT_STEP: f64 = 1e-7;
 
+/// The secant polish's step where [`ANYSTATE_SECANT_STEP`] either way
+/// leaves the root's regime (a root within ~1e-8 of where its plan stops
+/// existing): still far above the root's round-off (the distance's terms
+/// are accurate to ~1e-16 of the motion's scale), so the slope is not
+/// noise.
+pub const ANYSTATE_SECANT_STEP_SMALL: f64 = 1e-10;
+
 /// And from `τ = 0` a step of this (any positive number far below every
 /// root's scale, yet a normal double).
 pub const ANYSTATE_SECANT_FLOOR: f64 = 1e-300;
