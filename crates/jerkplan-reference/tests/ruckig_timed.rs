@@ -20,14 +20,23 @@
 //! refusal of durations beyond 7.6e3 s, which log-uniform limits often need). Blocked intervals of
 //! starts exactly at a limit (`|v1|` or `|v2| = vmax`, `|a1| = amax`) are
 //! counted apart: there Ruckig's own tolerances decide whether a profile
-//! touching the limit is valid. Count and seed: `JERKPLAN_RUCKIG_CASES`
+//! touching the limit is valid. Two of Ruckig's own results are counted
+//! apart and printed, each only where Ruckig is the slower and our plan
+//! keeps the limits when sampled: from a start exactly at `±vmax` whose
+//! acceleration points beyond it by less than f64 resolves, Ruckig misses
+//! the cruise at `vmax` (synchronised and blocked-interval tests); in
+//! velocity control, a pulse whose speed change is below f64's spacing at
+//! that speed. Count and seed: `JERKPLAN_RUCKIG_CASES`
 //! (default 20,000 per test) and `JERKPLAN_SEED`:
 //!
 //! ```text
 //! cargo test --release -p jerkplan-reference --test ruckig_timed -- --nocapture
 //! ```
 
-use jerkplan::{plan_velocity, reachable_durations, Limits, Reachable, Shape, State};
+use jerkplan::{
+    plan_segment_timed, plan_velocity, reachable_durations, Limits, Reachable, Segment, Shape,
+    State,
+};
 use jerkplan_reference::requests::{self, draw_inside, Request, SplitMix};
 use jerkplan_reference::ruckig::{Reference, MAX_DURATION, P_PRECISION};
 use ruckig::Trajectory;
@@ -52,6 +61,51 @@ fn seed() -> u64 {
 fn at_limit(r: &Request) -> bool {
     let (vm, am) = (r.limits.max_velocity(), r.limits.max_acceleration());
     r.v1.abs() == vm || r.v2.abs() == vm || r.a1.abs() == am
+}
+
+/// Half the spacing of f64 at `x`: a speed change smaller than this
+/// leaves a speed of that magnitude as it is.
+fn half_ulp(x: f64) -> f64 {
+    let x = x.abs();
+    (f64::from_bits(x.to_bits() + 1) - x) / 2.0
+}
+
+/// A start exactly at `±vmax` whose acceleration points beyond it, by an
+/// overshoot `a1²/(2·jmax)` that f64 cannot represent at `vmax`: inside the
+/// limits in f64 (and for Ruckig's brake, `brake.cpp`, which computes the
+/// same `v_at_a_zero` and does not engage), but not in exact arithmetic.
+/// Ruckig, exact there, finds no profile that cruises at `vmax` and returns
+/// a slower one (measured: the start of our blocked interval, 7 % above our
+/// minimum; with `a1 = 0` it returns our minimum); we ramp `a1 → 0` and
+/// cruise at `vmax` in f64. Counted apart when Ruckig is the slower and our
+/// plan keeps the limits when sampled ([`keeps_limits`]).
+fn at_vmax_pushing_out(r: &Request) -> bool {
+    let vm = r.limits.max_velocity();
+    r.v1.abs() == vm
+        && r.a1 != 0.0
+        && r.a1.signum() == r.v1.signum()
+        && r.a1 * r.a1 / (2.0 * r.limits.max_jerk()) <= half_ulp(vm)
+}
+
+/// Samples per plan in [`keeps_limits`].
+const LIMIT_SAMPLES: u32 = 1_000;
+
+/// Whether `seg` keeps the request's limits at every one of
+/// [`LIMIT_SAMPLES`] + 1 evenly spaced instants (exactly: no slack).
+fn sampled_within(seg: &Segment, lim: &Limits) -> bool {
+    (0..=LIMIT_SAMPLES).all(|k| {
+        let s = seg.at(seg.duration() * f64::from(k) / f64::from(LIMIT_SAMPLES));
+        s.v.abs() <= lim.max_velocity()
+            && s.a.abs() <= lim.max_acceleration()
+            && s.j.abs() <= lim.max_jerk()
+    })
+}
+
+/// Our constant-jerk plan of `r` ending at `t` exists and keeps its limits
+/// when sampled.
+fn keeps_limits(r: &Request, t: f64) -> bool {
+    plan_segment_timed(&start(r), r.p2, r.v2, &r.limits, Shape::ConstantJerk, t)
+        .is_ok_and(|seg| sampled_within(&seg, &r.limits))
 }
 
 fn start(r: &Request) -> State {
@@ -130,6 +184,7 @@ fn synchronised_durations_equal_ruckigs() {
     let mut t = Tally::default();
     let mut off = Vec::new();
     let mut off_at_limit = Vec::new();
+    let mut ruckig_at_vmax = Vec::new();
     for k in 0..cases() {
         let n = 1 + (k % 7) as usize;
         let rs: Vec<Request> = (0..n).map(|_| draw(&mut rng)).collect();
@@ -160,6 +215,13 @@ fn synchronised_durations_equal_ruckigs() {
                 t.within_precision += 1;
                 continue;
             }
+            if theirs > ours
+                && rs.iter().any(at_vmax_pushing_out)
+                && rs.iter().all(|r| keeps_limits(r, ours))
+            {
+                ruckig_at_vmax.push((rel, ours, theirs, rs.clone(), reach.clone()));
+                continue;
+            }
             if rs.iter().any(at_limit) {
                 off_at_limit.push((rel, ours, theirs, rs.clone(), reach.clone()));
             } else {
@@ -177,8 +239,9 @@ fn synchronised_durations_equal_ruckigs() {
         "synchronised (1-7 axes, constant-jerk): {} compared within 1e-9, worst relative {:.3e}; \
          {} axes with a blocked interval, {} requests moved by one; {} Ruckig errors ({} of them \
          longer than Ruckig's 7.6e3 s), {} within \
-         Ruckig's p_precision, {} off with an axis whose boundary speed or start acceleration is \
-         exactly at its limit, {} off",
+         Ruckig's p_precision, {} slower in Ruckig from a start at vmax pushing beyond it by \
+         less than f64 resolves (ours sampled within the limits), {} off with an axis whose \
+         boundary speed or start acceleration is exactly at its limit, {} off",
         t.compared,
         t.worst,
         t.blocked_axes,
@@ -186,9 +249,13 @@ fn synchronised_durations_equal_ruckigs() {
         t.ruckig_errors,
         t.ruckig_too_long,
         t.within_precision,
+        ruckig_at_vmax.len(),
         off_at_limit.len(),
         off.len()
     );
+    for o in ruckig_at_vmax.iter().take(5) {
+        println!("  Ruckig slower at vmax: {o:?}");
+    }
     for o in off.iter().chain(&off_at_limit).take(5) {
         println!("  off: {o:?}");
     }
@@ -231,6 +298,7 @@ fn blocked_intervals_equal_ruckigs() {
     let mut worst: f64 = 0.0;
     let mut off = Vec::new();
     let mut off_at_limit = Vec::new();
+    let mut ruckig_at_vmax = Vec::new();
     let mut drawn = 0u64;
     while with_block < cases() / 10 && drawn < 200 * cases() {
         drawn += 1;
@@ -267,6 +335,8 @@ fn blocked_intervals_equal_ruckigs() {
             if rel > 1e-9 {
                 if within_precision(&axes, want, theirs, reference.trajectory()) {
                     precision += 1;
+                } else if theirs > want && at_vmax_pushing_out(&r) && keeps_limits(&r, want) {
+                    ruckig_at_vmax.push((rel, want, theirs, t_star, reach, r));
                 } else if at_limit(&r) {
                     off_at_limit.push((rel, want, theirs, t_star, reach, r));
                 } else {
@@ -286,11 +356,17 @@ fn blocked_intervals_equal_ruckigs() {
         "blocked intervals (constant-jerk, 1-D): {with_block} requests with an interval wider \
          than 1e-6 ({drawn} drawn); Ruckig's 2-DoF duration is the interval's end for {inside_ok} \
          partners inside it and the partner's own for {below_ok} below it, worst relative \
-         {worst:.3e}; {errors} Ruckig errors, {precision} within Ruckig's p_precision, {} off \
-         with a boundary speed or the start acceleration exactly at its limit (|v1| or |v2| = vmax, |a1| = amax), {} off",
+         {worst:.3e}; {errors} Ruckig errors, {precision} within Ruckig's p_precision, {} \
+         slower in Ruckig from a start at vmax pushing beyond it by less than f64 resolves (ours \
+         sampled within the limits), {} off with a boundary speed or the start acceleration \
+         exactly at its limit (|v1| or |v2| = vmax, |a1| = amax), {} off",
+        ruckig_at_vmax.len(),
         off_at_limit.len(),
         off.len()
     );
+    for o in ruckig_at_vmax.iter().take(5) {
+        println!("  Ruckig slower at vmax: {o:?}");
+    }
     for o in off.iter().chain(&off_at_limit).take(5) {
         println!("  off: {o:?}");
     }
@@ -312,6 +388,7 @@ fn velocity_control_durations_equal_ruckigs() {
     let (mut compared, mut errors, mut precision) = (0u64, 0u64, 0u64);
     let mut worst: f64 = 0.0;
     let mut off = Vec::new();
+    let mut below_spacing = Vec::new();
     for k in 0..cases() {
         let mut r = draw(&mut rng);
         if k % 3 == 0 {
@@ -334,8 +411,22 @@ fn velocity_control_durations_equal_ruckigs() {
             // velocity precision (`v_precision` = 1e-8) times the time
             // scale is the analogue.
             let a_scale = r.limits.max_acceleration().max(r.a1.abs());
+            // Ruckig's extra time as a jerk-limited pulse `0 → A → 0`
+            // (`velocity_third_step1.cpp`) changes the speed by
+            // `jmax·(Δ/2)²` at most: below half f64's spacing at the speeds,
+            // it corrects a speed no f64 tells from ours (from v1 = v2 =
+            // -vmax with a1 = -6.3e-7 the ramp a1 → 0 moves the speed by
+            // a1²/(2·jmax) = 5.2e-15, an ulp of 508 being 1.1e-13: Ruckig
+            // adds the pulse back, 2.4e-8 s, we end at v2 in f64).
+            let extra = theirs - ours;
+            let pulse = r.limits.max_jerk() * (extra / 2.0) * (extra / 2.0);
             if (ours - theirs).abs() * a_scale <= 1e-8 {
                 precision += 1;
+            } else if extra > 0.0
+                && pulse <= half_ulp(r.v1.abs().max(r.v2.abs()))
+                && sampled_within(&seg, &r.limits)
+            {
+                below_spacing.push((rel, ours, theirs, r));
             } else {
                 off.push((rel, ours, theirs, r));
             }
@@ -347,9 +438,14 @@ fn velocity_control_durations_equal_ruckigs() {
     println!(
         "velocity control (constant-jerk, 1 of 3 a stop): {compared} compared within 1e-9, worst \
          relative {worst:.3e}; {errors} Ruckig errors, {precision} within Ruckig's v_precision, {} \
-         off",
+         longer in Ruckig by a pulse whose speed change f64 cannot represent at that speed (ours \
+         sampled within the limits), {} off",
+        below_spacing.len(),
         off.len()
     );
+    for o in below_spacing.iter().take(5) {
+        println!("  Ruckig's pulse below f64's spacing: {o:?}");
+    }
     for o in off.iter().take(5) {
         println!("  off: {o:?}");
     }
