@@ -26,7 +26,8 @@
 //! acceleration points beyond it by less than f64 resolves, Ruckig misses
 //! the cruise at `vmax` (synchronised and blocked-interval tests); in
 //! velocity control, a pulse whose speed change is below f64's spacing at
-//! that speed. Count and seed: `JERKPLAN_RUCKIG_CASES`
+//! that speed; in the synchronised test, a deciding axis whose whole motion
+//! (ours and Ruckig's) stays within `p_precision` of its target. Count and seed: `JERKPLAN_RUCKIG_CASES`
 //! (default 20,000 per test) and `JERKPLAN_SEED`:
 //!
 //! ```text
@@ -108,6 +109,33 @@ fn keeps_limits(r: &Request, t: f64) -> bool {
         .is_ok_and(|seg| sampled_within(&seg, &r.limits))
 }
 
+/// Whether axis `i`'s whole motion, ours ending at `ours` and Ruckig's
+/// `traj` ending at `theirs` (each sampled [`LIMIT_SAMPLES`] + 1 times),
+/// stays within Ruckig's `p_precision` of the target: Ruckig accepts any
+/// end within that, so the position target does not decide its solution
+/// (measured: `p1 = p2`, `v1 = 0`, a start acceleration or end speed so
+/// small that the whole motion stays within 1e-8 of `p2`; Ruckig up to 1.89 times our
+/// duration; `ruckig_anystate.rs` counts the same requests as Ruckig
+/// slower). Our plan must keep the limits ([`keeps_limits`]) as well.
+fn motion_within_precision(
+    r: &Request,
+    i: usize,
+    ours: f64,
+    theirs: f64,
+    traj: &Trajectory,
+) -> bool {
+    let Ok(seg) = plan_segment_timed(&start(r), r.p2, r.v2, &r.limits, Shape::ConstantJerk, ours)
+    else {
+        return false;
+    };
+    (0..=LIMIT_SAMPLES).all(|k| {
+        let f = f64::from(k) / f64::from(LIMIT_SAMPLES);
+        let (p, _, _) = traj.at_time(theirs * f);
+        let theirs_p = p.get(i).copied().unwrap_or(f64::NAN);
+        (seg.at(ours * f).p - r.p2).abs() <= P_PRECISION && (theirs_p - r.p2).abs() <= P_PRECISION
+    })
+}
+
 fn start(r: &Request) -> State {
     State {
         p: r.p1,
@@ -185,6 +213,7 @@ fn synchronised_durations_equal_ruckigs() {
     let mut off = Vec::new();
     let mut off_at_limit = Vec::new();
     let mut ruckig_at_vmax = Vec::new();
+    let mut ruckig_tiny = Vec::new();
     for k in 0..cases() {
         let n = 1 + (k % 7) as usize;
         let rs: Vec<Request> = (0..n).map(|_| draw(&mut rng)).collect();
@@ -222,6 +251,16 @@ fn synchronised_durations_equal_ruckigs() {
                 ruckig_at_vmax.push((rel, ours, theirs, rs.clone(), reach.clone()));
                 continue;
             }
+            // The axes that set the synchronised duration (their minimum
+            // is it) moving within Ruckig's p_precision.
+            let tiny = rs.iter().zip(&reach).enumerate().any(|(i, (r, q))| {
+                q.minimum == ours
+                    && motion_within_precision(r, i, ours, theirs, reference.trajectory())
+            });
+            if theirs > ours && tiny && rs.iter().all(|r| keeps_limits(r, ours)) {
+                ruckig_tiny.push((rel, ours, theirs, rs.clone(), reach.clone()));
+                continue;
+            }
             if rs.iter().any(at_limit) {
                 off_at_limit.push((rel, ours, theirs, rs.clone(), reach.clone()));
             } else {
@@ -240,7 +279,9 @@ fn synchronised_durations_equal_ruckigs() {
          {} axes with a blocked interval, {} requests moved by one; {} Ruckig errors ({} of them \
          longer than Ruckig's 7.6e3 s), {} within \
          Ruckig's p_precision, {} slower in Ruckig from a start at vmax pushing beyond it by \
-         less than f64 resolves (ours sampled within the limits), {} off with an axis whose \
+         less than f64 resolves (ours sampled within the limits), {} slower in Ruckig where the \
+         deciding axis moves within its p_precision (ours sampled within the limits), {} off with \
+         an axis whose \
          boundary speed or start acceleration is exactly at its limit, {} off",
         t.compared,
         t.worst,
@@ -250,11 +291,15 @@ fn synchronised_durations_equal_ruckigs() {
         t.ruckig_too_long,
         t.within_precision,
         ruckig_at_vmax.len(),
+        ruckig_tiny.len(),
         off_at_limit.len(),
         off.len()
     );
     for o in ruckig_at_vmax.iter().take(5) {
         println!("  Ruckig slower at vmax: {o:?}");
+    }
+    for o in ruckig_tiny.iter().take(5) {
+        println!("  Ruckig slower within p_precision: {o:?}");
     }
     for o in off.iter().chain(&off_at_limit).take(5) {
         println!("  off: {o:?}");
