@@ -34,6 +34,7 @@
 //! cargo test --release -p jerkplan-reference --test ruckig_timed -- --nocapture
 //! ```
 
+use jerkplan::tolerance::LIMIT_RELATIVE;
 use jerkplan::{
     plan_segment_timed, plan_velocity, reachable_durations, Limits, Reachable, Segment, Shape,
     State,
@@ -42,9 +43,11 @@ use jerkplan_reference::requests::{self, draw_inside, Request, SplitMix};
 use jerkplan_reference::ruckig::{Reference, MAX_DURATION, P_PRECISION};
 use ruckig::Trajectory;
 
-/// Blocked-interval probes that differ at a start exactly on a limit,
-/// measured with the default seed and count (design §9).
-const OFF_AT_LIMIT_MEASURED: usize = 4;
+/// Blocked-interval probes that differ at a start exactly on a limit, the
+/// most measured in 100,000 cases (seeds 9, 1, 2: 4, 12, 11; the default
+/// 20,000 of seed 9: 1), once a start at `±vmax` pushing beyond it is
+/// counted apart (`at_vmax_pushing_out`; design §9).
+const OFF_AT_LIMIT_MEASURED: usize = 12;
 
 /// `JERKPLAN_RUCKIG_CASES`, 20,000 per test unless set.
 fn cases() -> u64 {
@@ -92,13 +95,17 @@ fn at_vmax_pushing_out(r: &Request) -> bool {
 const LIMIT_SAMPLES: u32 = 1_000;
 
 /// Whether `seg` keeps the request's limits at every one of
-/// [`LIMIT_SAMPLES`] + 1 evenly spaced instants (exactly: no slack).
+/// [`LIMIT_SAMPLES`] + 1 evenly spaced instants, to `LIMIT_RELATIVE` (the
+/// slack design §7 allows a sample for evaluating the polynomials: a
+/// ramp's jerk evaluated from its quintic is 1 ulp above `jmax` where the
+/// speed and acceleration hold exactly).
 fn sampled_within(seg: &Segment, lim: &Limits) -> bool {
+    let within = |x: f64, limit: f64| x.abs() <= limit * (1.0 + LIMIT_RELATIVE);
     (0..=LIMIT_SAMPLES).all(|k| {
         let s = seg.at(seg.duration() * f64::from(k) / f64::from(LIMIT_SAMPLES));
-        s.v.abs() <= lim.max_velocity()
-            && s.a.abs() <= lim.max_acceleration()
-            && s.j.abs() <= lim.max_jerk()
+        within(s.v, lim.max_velocity())
+            && within(s.a, lim.max_acceleration())
+            && within(s.j, lim.max_jerk())
     })
 }
 
@@ -417,11 +424,12 @@ fn blocked_intervals_equal_ruckigs() {
     }
     assert!(with_block > 0);
     assert!(off.is_empty(), "{} blocked intervals differ", off.len());
-    // At a limit: measured 4 of 2,000 requests (3,373 probes), every one
-    // with v1 = v2 = ±vmax (design §9); was 353 before a start on the
-    // acceleration plateau counted its ramp's run. Fail above.
+    // At a limit: at most OFF_AT_LIMIT_MEASURED per 100,000 cases, every
+    // one printed with v1 = v2 = ±vmax (design §9); was 353 in 20,000
+    // before a start on the acceleration plateau counted its ramp's run.
+    // Fail above.
     assert!(
-        off_at_limit.len() <= (OFF_AT_LIMIT_MEASURED * cases() as usize).div_ceil(20_000),
+        off_at_limit.len() <= (OFF_AT_LIMIT_MEASURED * cases() as usize).div_ceil(100_000),
         "{} blocked intervals differ at a limit",
         off_at_limit.len()
     );
