@@ -79,16 +79,35 @@ fn half_ulp(x: f64) -> f64 {
 /// limits in f64 (and for Ruckig's brake, `brake.cpp`, which computes the
 /// same `v_at_a_zero` and does not engage), but not in exact arithmetic.
 /// Ruckig, exact there, finds no profile that cruises at `vmax` and returns
-/// a slower one (measured: the start of our blocked interval, 7 % above our
-/// minimum; with `a1 = 0` it returns our minimum); we ramp `a1 → 0` and
-/// cruise at `vmax` in f64. Counted apart when Ruckig is the slower and our
-/// plan keeps the limits when sampled ([`keeps_limits`]).
+/// a slower one (measured: the start of our blocked interval, up to 7 %
+/// above our minimum); we ramp `a1 → 0` and cruise at `vmax` in f64.
+/// Counted apart when Ruckig is the slower, Ruckig with `a1 = 0` on those
+/// axes agrees with us ([`ruckig_agrees_without_a1`]) and our plan keeps
+/// the limits when sampled ([`keeps_limits`]).
 fn at_vmax_pushing_out(r: &Request) -> bool {
     let vm = r.limits.max_velocity();
     r.v1.abs() == vm
         && r.a1 != 0.0
         && r.a1.signum() == r.v1.signum()
         && r.a1 * r.a1 / (2.0 * r.limits.max_jerk()) <= half_ulp(vm)
+}
+
+/// Ruckig's duration for `axes` with the start acceleration of every
+/// [`at_vmax_pushing_out`] axis set to zero equals `want` within 1e-9: the
+/// sub-ulp acceleration alone made Ruckig slower (measured: it then returns
+/// our minimum, to 2e-16).
+fn ruckig_agrees_without_a1(axes: &[Request], want: f64) -> bool {
+    let zeroed: Vec<Request> = axes
+        .iter()
+        .map(|r| {
+            let mut r = *r;
+            if at_vmax_pushing_out(&r) {
+                r.a1 = 0.0;
+            }
+            r
+        })
+        .collect();
+    ruckig_duration(&zeroed, false).is_some_and(|(t, _)| (t - want).abs() <= 1e-9 * want)
 }
 
 /// Samples per plan in [`keeps_limits`].
@@ -253,6 +272,7 @@ fn synchronised_durations_equal_ruckigs() {
             }
             if theirs > ours
                 && rs.iter().any(at_vmax_pushing_out)
+                && ruckig_agrees_without_a1(&rs, ours)
                 && rs.iter().all(|r| keeps_limits(r, ours))
             {
                 ruckig_at_vmax.push((rel, ours, theirs, rs.clone(), reach.clone()));
@@ -286,10 +306,9 @@ fn synchronised_durations_equal_ruckigs() {
          {} axes with a blocked interval, {} requests moved by one; {} Ruckig errors ({} of them \
          longer than Ruckig's 7.6e3 s), {} within \
          Ruckig's p_precision, {} slower in Ruckig from a start at vmax pushing beyond it by \
-         less than f64 resolves (ours sampled within the limits), {} slower in Ruckig where the \
-         deciding axis moves within its p_precision (ours sampled within the limits), {} off with \
-         an axis whose \
-         boundary speed or start acceleration is exactly at its limit, {} off",
+         less than f64 resolves (Ruckig agreeing with a1 = 0, ours sampled within the limits), \
+         {} slower in Ruckig where the deciding axis moves within its p_precision (ours sampled \
+         within the limits), {} off with an axis whose boundary speed or start acceleration is exactly at its limit, {} off",
         t.compared,
         t.worst,
         t.blocked_axes,
@@ -387,7 +406,11 @@ fn blocked_intervals_equal_ruckigs() {
             if rel > 1e-9 {
                 if within_precision(&axes, want, theirs, reference.trajectory()) {
                     precision += 1;
-                } else if theirs > want && at_vmax_pushing_out(&r) && keeps_limits(&r, want) {
+                } else if theirs > want
+                    && at_vmax_pushing_out(&r)
+                    && ruckig_agrees_without_a1(&axes, want)
+                    && keeps_limits(&r, want)
+                {
                     ruckig_at_vmax.push((rel, want, theirs, t_star, reach, r));
                 } else if at_limit(&r) {
                     off_at_limit.push((rel, want, theirs, t_star, reach, r));
@@ -409,8 +432,8 @@ fn blocked_intervals_equal_ruckigs() {
          than 1e-6 ({drawn} drawn); Ruckig's 2-DoF duration is the interval's end for {inside_ok} \
          partners inside it and the partner's own for {below_ok} below it, worst relative \
          {worst:.3e}; {errors} Ruckig errors, {precision} within Ruckig's p_precision, {} \
-         slower in Ruckig from a start at vmax pushing beyond it by less than f64 resolves (ours \
-         sampled within the limits), {} off with a boundary speed or the start acceleration \
+         slower in Ruckig from a start at vmax pushing beyond it by less than f64 resolves \
+         (Ruckig agreeing with a1 = 0, ours sampled within the limits), {} off with a boundary speed or the start acceleration \
          exactly at its limit (|v1| or |v2| = vmax, |a1| = amax), {} off",
         ruckig_at_vmax.len(),
         off_at_limit.len(),
