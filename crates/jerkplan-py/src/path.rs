@@ -374,24 +374,7 @@ impl Path {
     /// What changed of what the caller gave, as one `JerkplanWarning` each.
     fn warn_changes(&self, py: Python<'_>) -> PyResult<()> {
         let n = self.request.points.len() / self.dim.max(1);
-        let merged = merged_indices(&self.source, n);
-        if self.planned.plans().len() == 1 {
-            output::warn(
-                py,
-                &format!(
-                    "all {n} way points are equal: the path stays at rest at points[0] (duration 0; Path.merged_waypoints lists the {} merged into it)",
-                    merged.len()
-                ),
-            )?;
-        } else if !merged.is_empty() {
-            output::warn(
-                py,
-                &format!(
-                    "{} repeat the way point before them and were merged into it (Path.merged_waypoints lists them all; Path.source_indices maps the planned way points to yours)",
-                    index_summary("points", &merged)
-                ),
-            )?;
-        }
+        warn_merged(py, "Path", &self.source, n)?;
         if let Some(s) = &self.request.speeds {
             for i in [0, n.saturating_sub(1)] {
                 if let Some(&x) = s.get(i).filter(|x| x.is_finite() && **x != 0.0) {
@@ -1117,7 +1100,7 @@ fn merge_repeats(r: &PathRequest, n: usize) -> Merged {
 
 /// The user's indices `0..n` that are not in `source` (sorted, as
 /// `merge_repeats` builds it): the merged way points, in O(n).
-fn merged_indices(source: &[usize], n: usize) -> Vec<usize> {
+pub(crate) fn merged_indices(source: &[usize], n: usize) -> Vec<usize> {
     let mut kept = source.iter().peekable();
     (0..n)
         .filter(|i| {
@@ -1129,6 +1112,50 @@ fn merged_indices(source: &[usize], n: usize) -> Vec<usize> {
             }
         })
         .collect()
+}
+
+/// The `JerkplanWarning` of merged repeats (none when nothing was merged):
+/// `class` (`Path`, `TubePath`) names the attributes that list them; `source`
+/// is the user's index of every planned way point of the `n` given.
+pub(crate) fn warn_merged(py: Python<'_>, class: &str, source: &[usize], n: usize) -> PyResult<()> {
+    let merged = merged_indices(source, n);
+    if source.len() == 1 {
+        output::warn(
+            py,
+            &format!(
+                "all {n} way points are equal: the path stays at rest at points[0] (duration 0; {class}.merged_waypoints lists the {} merged into it)",
+                merged.len()
+            ),
+        )?;
+    } else if !merged.is_empty() {
+        output::warn(
+            py,
+            &format!(
+                "{} repeat the way point before them and were merged into it ({class}.merged_waypoints lists them all; {class}.source_indices maps the planned way points to yours)",
+                index_summary("points", &merged)
+            ),
+        )?;
+    }
+    Ok(())
+}
+
+/// Consecutive repeated way points (`dim` coordinates each, compared
+/// exactly, as `merge_repeats` compares them without orientations) merged
+/// into the first of their run: the user's index of every kept way point
+/// and the kept points.
+pub(crate) fn merge_points(points: &[f64], dim: usize) -> (Vec<usize>, Vec<f64>) {
+    let d = dim.max(1);
+    let mut source: Vec<usize> = Vec::with_capacity(points.len() / d);
+    let mut kept = Vec::with_capacity(points.len());
+    for (i, p) in points.chunks_exact(d).enumerate() {
+        let last = source.last().and_then(|&k| points.get(k * d..(k + 1) * d));
+        if last == Some(p) {
+            continue;
+        }
+        source.push(i);
+        kept.extend_from_slice(p);
+    }
+    (source, kept)
 }
 
 /// How many indices a warning lists before it says "and N more": a warning
@@ -1150,7 +1177,7 @@ fn index_summary(what: &str, indices: &[usize]) -> String {
 }
 
 /// The index of a core error about the merged way points, as the user's.
-fn unmerged(err: Error, source: &[usize]) -> Error {
+pub(crate) fn unmerged(err: Error, source: &[usize]) -> Error {
     let user = |i: usize| source.get(i).copied().unwrap_or(i);
     match err {
         Error::NotFiniteAt {

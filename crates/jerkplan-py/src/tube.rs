@@ -6,7 +6,7 @@ use crate::errors;
 use crate::limits::Limits;
 use crate::number::number;
 use crate::output::unsigned_zero;
-use crate::path::{type_name, AxisLimits};
+use crate::path::{merge_points, merged_indices, type_name, unmerged, warn_merged, AxisLimits};
 use crate::samples::Samples;
 use jerkplan::path::PathLimits;
 use jerkplan::tube::{plan_tube, Tube, TubePiece};
@@ -16,7 +16,11 @@ use pyo3::prelude::*;
 
 /// Plans the tube path of `points` (`dim` per way point) under `limits` (a
 /// `Limits`: on the norms; an `AxisLimits`: one per axis) within
-/// `tolerance` of the polyline.
+/// `tolerance` of the polyline. Consecutive repeated way points are merged
+/// into the first of their run, as `plan_path` merges them for paths, with
+/// the same `JerkplanWarning`; the core's errors name the caller's index.
+/// When every way point is the same, the request gets the core's checks
+/// (`jerkplan::tube::validate`) and the path is at rest there.
 pub fn plan(
     py: Python<'_>,
     points: Vec<f64>,
@@ -26,36 +30,39 @@ pub fn plan(
     tolerance: f64,
 ) -> PyResult<TubePath> {
     let n = points.len() / dim.max(1);
-    let mut pieces = vec![TubePiece::default(); (2 * n).saturating_sub(3)];
-    let (result, stop) = if let Ok(l) = limits.cast::<Limits>() {
-        let lim = PathLimits::Norm(l.get().inner);
-        let r =
-            plan_tube(&points, dim, &lim, shape, tolerance, &mut pieces).map(|t| t.stop_duration());
-        (r.map(|_| ()), r.unwrap_or(0.0))
+    let (source, mut kept) = merge_points(&points, dim);
+    let m = source.len();
+    let lim = if let Ok(l) = limits.cast::<Limits>() {
+        PathLimits::Norm(l.get().inner)
     } else if let Ok(a) = limits.cast::<AxisLimits>() {
-        let a = a.get();
-        let (v, acc, j) = a.values();
-        let r = jerkplan::path::AxisLimits::new(v, acc, j).and_then(|axes| {
-            plan_tube(
-                &points,
-                dim,
-                &PathLimits::PerAxis(axes),
-                shape,
-                tolerance,
-                &mut pieces,
-            )
-            .map(|t| t.stop_duration())
-        });
-        (r.map(|_| ()), r.unwrap_or(0.0))
+        let (v, acc, j) = a.get().values();
+        PathLimits::PerAxis(jerkplan::path::AxisLimits::new(v, acc, j).map_err(errors::core(py))?)
     } else {
         return Err(PyTypeError::new_err(format!(
             "limits must be a Limits or an AxisLimits, got {}",
             type_name(limits)
         )));
     };
-    result.map_err(errors::core(py))?;
+    let mut pieces = vec![TubePiece::default(); (2 * m).saturating_sub(3).max(1)];
+    let stop = if m == 1 && n >= 2 {
+        // Every way point equals the first (the counterpart of `Path`'s path
+        // at rest): the user's request checked as the planner checks any,
+        // with the user's indices; then the view's two way points are that
+        // point twice, joined by one line that does not move (no motion, so
+        // `Tube::at` gives the end point at rest, duration 0).
+        jerkplan::tube::validate(&points, dim, &lim, tolerance).map_err(errors::core(py))?;
+        kept.extend_from_within(..);
+        0.0
+    } else {
+        plan_tube(&kept, dim, &lim, shape, tolerance, &mut pieces)
+            .map(|t| t.stop_duration())
+            .map_err(|e| errors::to_py(py, unmerged(e, &source)))?
+    };
+    warn_merged(py, "TubePath", &source, n)?;
     Ok(TubePath {
-        points,
+        points: kept,
+        given: n,
+        source,
         dim,
         pieces,
         shape,
@@ -71,6 +78,15 @@ pub fn plan(
 /// samples like a :class:`Path`; ``corner_deviations`` says how far each
 /// corner left the polyline.
 ///
+/// Consecutive repeated way points are merged into the first of their run
+/// (with a :class:`JerkplanWarning`, as for a :class:`Path`):
+/// :attr:`waypoints` are the planned ones, :attr:`merged_waypoints` lists
+/// the merged indices and :attr:`source_indices` maps every planned way
+/// point to the caller's. The per-corner arrays are indexed by planned
+/// corner: corner ``k`` is around planned way point ``k + 1``, the caller's
+/// ``source_indices[k + 1]``. When all way points are equal the path stays
+/// at rest at ``points[0]`` (duration 0, no corner).
+///
 /// >>> import jerkplan as jp
 /// >>> lim = jp.Limits(vmax=1.0, amax=2.0, jmax=10.0)
 /// >>> path = jp.plan_path([[0, 0], [1, 0], [1, 1]], lim, shape="constant-jerk", tolerance=0.05)
@@ -83,7 +99,12 @@ pub fn plan(
 /// (True, [1.0, 1.0])
 #[pyclass(frozen, module = "jerkplan._jerkplan")]
 pub struct TubePath {
+    /// The planned (merged) way points; at rest, the one point twice.
     points: Vec<f64>,
+    /// How many way points the caller gave.
+    given: usize,
+    /// The user's index of every planned way point.
+    source: Vec<usize>,
     dim: usize,
     pieces: Vec<TubePiece>,
     shape: jerkplan::Shape,
@@ -143,6 +164,48 @@ impl TubePath {
         self.stop_duration
     }
 
+    /// The planned way points (consecutive repeats merged), a numpy array
+    /// of shape ``(n, dim)``.
+    #[getter]
+    fn waypoints<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let m = self.source.len();
+        let rows: Vec<Vec<f64>> = self
+            .points
+            .chunks_exact(self.dim.max(1))
+            .take(m)
+            .map(<[f64]>::to_vec)
+            .collect();
+        PyArray2::from_vec2(py, &rows).map_err(|e| PyRuntimeError::new_err(e.to_string()))
+    }
+
+    /// The user's indices of the way points merged into the one before
+    /// them (consecutive repeats), a list, empty when none were.
+    ///
+    /// >>> import warnings, jerkplan as jp
+    /// >>> lim = jp.Limits(vmax=1.0, amax=2.0, jmax=10.0)
+    /// >>> with warnings.catch_warnings():
+    /// ...     warnings.simplefilter("ignore", jp.JerkplanWarning)
+    /// ...     path = jp.plan_path([[0, 0], [1, 0], [1, 0], [1, 1]], lim, tolerance=0.05)
+    /// >>> path.merged_waypoints, path.source_indices.tolist(), len(path.waypoints)
+    /// ([2], [0, 1, 3], 3)
+    /// >>> int(path.source_indices[1:-1][0])  # the caller's way point of corner 0
+    /// 1
+    #[getter]
+    fn merged_waypoints(&self) -> Vec<usize> {
+        merged_indices(&self.source, self.given)
+    }
+
+    /// For every planned way point (:attr:`waypoints`), the index of the
+    /// caller's way point it is, shape ``(n,)``: ``0, 1, ..., n-1`` unless
+    /// repeats were merged. ``source_indices[1:-1]`` are the caller's way
+    /// points of the corners (the rows of :attr:`corner_deviations` and the
+    /// other per-corner arrays).
+    #[getter]
+    fn source_indices<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<u64>> {
+        let s: Vec<u64> = self.source.iter().map(|&i| i as u64).collect();
+        PyArray1::from_vec(py, s)
+    }
+
     /// The tube's radius it was planned with.
     #[getter]
     fn tolerance(&self) -> f64 {
@@ -161,9 +224,10 @@ impl TubePath {
         self.shape.name()
     }
 
-    /// Each interior way point's corner: its largest distance from the
-    /// polyline at the corner's samples, shape ``(n - 2,)`` (0 where the
-    /// path stops at the way point).
+    /// Each interior planned way point's corner: its largest distance from
+    /// the polyline at the corner's samples, shape ``(n - 2,)`` for ``n``
+    /// planned way points (0 where the path stops at the way point; the
+    /// caller's way point of row ``k`` is ``source_indices[k + 1]``).
     #[getter]
     fn corner_deviations<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f64>>> {
         self.per_corner(py, TubePiece::deviation)
@@ -229,8 +293,9 @@ impl TubePath {
         self.view()?.sample_count(period).map_err(errors::core(py))
     }
 
+    /// The number of planned way points (repeats merged).
     fn __len__(&self) -> usize {
-        self.points.len() / self.dim.max(1)
+        self.source.len()
     }
 
     fn __repr__(&self, py: Python<'_>) -> PyResult<String> {

@@ -416,13 +416,29 @@ pub fn plan_tube<'a>(
     })
 }
 
-/// The way point count, after the checks of [`plan_tube`].
-fn check(
+/// The checks of [`plan_tube`] but the repeats and the storage: the axis
+/// count, the way points (at least two, finite), the `tolerance` (finite,
+/// positive) and per-axis limits of `dim` axes; the way point count. A
+/// binding that merges consecutive repeats before planning checks the
+/// caller's request with it when every way point is the same (the path is
+/// then at rest, and [`plan_tube`] is not called).
+///
+/// ```
+/// use jerkplan::path::PathLimits;
+/// use jerkplan::tube::validate;
+/// use jerkplan::{Error, Limits};
+/// let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+/// assert_eq!(validate(&[1.0, 1.0, 1.0, 1.0], 2, &lim, 0.1), Ok(2));
+/// assert!(matches!(
+///     validate(&[1.0, 1.0, 1.0, 1.0], 2, &lim, 0.0),
+///     Err(Error::NotPositive { .. })
+/// ));
+/// ```
+pub fn validate(
     points: &[f64],
     dim: usize,
     limits: &PathLimits<'_>,
     tolerance: f64,
-    capacity: usize,
 ) -> Result<usize, Error> {
     if dim > MAX_AXES {
         return Err(Error::WrongLength {
@@ -453,6 +469,18 @@ fn check(
             });
         }
     }
+    Ok(n)
+}
+
+/// The way point count, after the checks of [`plan_tube`].
+fn check(
+    points: &[f64],
+    dim: usize,
+    limits: &PathLimits<'_>,
+    tolerance: f64,
+    capacity: usize,
+) -> Result<usize, Error> {
+    let n = validate(points, dim, limits, tolerance)?;
     for i in 1..n {
         let (p, q) = (
             points.get((i - 1) * dim..i * dim).unwrap_or(&[]),
