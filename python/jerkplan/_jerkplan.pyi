@@ -298,10 +298,23 @@ class TubePath:
     """A path inside the tube of radius ``tolerance`` around the polyline
     (design §14), from ``plan_path(points, limits, tolerance=δ)``: lines
     along the segments, a time-synchronised corner motion at each interior
-    way point, at rest at both ends."""
+    way point, at rest at both ends. Consecutive repeated way points are
+    merged into the first of their run (with a ``JerkplanWarning``); the
+    per-corner arrays are indexed by planned corner: row ``k`` is around the
+    caller's way point ``source_indices[k + 1]``. All equal: at rest, of
+    duration 0, no corner."""
 
     @property
     def duration(self) -> float: ...
+    @property
+    def waypoints(self) -> FloatArray:
+        """Shape ``(n, dim)``: the planned way points (repeats merged)."""
+    @property
+    def merged_waypoints(self) -> list[int]:
+        """The caller's indices of way points merged into the one before them."""
+    @property
+    def source_indices(self) -> npt.NDArray[np.uint64]:
+        """Shape ``(n,)``: the caller's index of every planned way point."""
     @property
     def stop_duration(self) -> float:
         """The duration stopping at every way point takes (never exceeded)."""
@@ -331,7 +344,8 @@ class TubePath:
     def sample(self, period: float) -> Samples:
         """``t`` shape ``(n,)``; ``p, v, a, j`` shape ``(n, dim)``."""
     def sample_count(self, period: float) -> int: ...
-    def __len__(self) -> int: ...
+    def __len__(self) -> int:
+        """The number of planned way points (repeats merged)."""
 
 @overload
 def plan_path(
@@ -390,7 +404,9 @@ def plan_path(
     :class:`TubePath` (``Limits``: on the norms; ``AxisLimits``: per axis),
     at rest at both ends, never slower than stopping at each way point.
     ``tightness``, ``speeds``, ``orientations`` or ``through=True`` with it
-    raise ``ValueError`` naming the argument."""
+    raise ``ValueError`` naming the argument. Consecutive repeated way points
+    are merged (with a ``JerkplanWarning``), as for a :class:`Path`; all
+    equal: a path at rest of duration 0."""
 
 MAX_STREAM_AXES: int
 MAX_STREAM_CAPACITY: int

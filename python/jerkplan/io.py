@@ -647,7 +647,8 @@ def trajectory_document(trajectory: Trajectory) -> dict[str, Any]:
     effective tightness and way-point speeds (through paths: way-point
     times, velocities and the stop-everywhere duration; tube paths: the
     tolerance, each corner's deviation, deviation bound, reach and entry
-    and exit speeds, and the stop-everywhere duration), per-axis limits as
+    and exit speeds, the stop-everywhere duration, the file's index of
+    every planned way point and the file's merged ones), per-axis limits as
     ``axis_limits`` (lists), and ``angular_limits`` when oriented."""
     lim = trajectory.limits
     cp = trajectory.control_points
@@ -676,7 +677,14 @@ def trajectory_document(trajectory: Trajectory) -> dict[str, Any]:
     if angular is not None:
         doc["angular_limits"] = _limits_document(angular)
     names = ("waypoints", "effective_tightness", "waypoint_speeds", "corner_deviations")
-    tube = ("tolerance", "corner_deviation_bounds", "corner_reaches", "corner_speeds")
+    tube = (
+        "tolerance",
+        "corner_deviation_bounds",
+        "corner_reaches",
+        "corner_speeds",
+        "source_indices",
+        "merged_waypoints",
+    )
     for name in (*names, *tube, "waypoint_times", "waypoint_velocities", "stop_duration"):
         value = getattr(trajectory, name, None)
         if value is not None:

@@ -138,10 +138,12 @@ def plan_through_request(request: Request) -> ThroughTrajectory:
 def plan_tube_request(request: Request) -> TubeTrajectory:
     """Never farther than ``tolerance`` from the polyline (design §14);
     :func:`~jerkplan.io.parse_request` has refused what this mode does not
-    use."""
+    use. Repeated way points are merged as for paths (the
+    ``JerkplanWarning`` goes to stderr); an error names the file's way
+    point."""
     points = [w.p for w in request.waypoints]
     try:
         path = plan_path(points, request.limits, shape=request.shape, tolerance=request.tolerance)
     except ValueError as e:
         raise InputError(request.source, path_field(e, request), str(e)) from e
-    return TubeTrajectory(path, points, request.limits, source=request.source)
+    return TubeTrajectory(path, request.limits, source=request.source)

@@ -246,7 +246,10 @@ class TubeTrajectory(Trajectory):
     Its pieces alternate ``"line"`` (carrying the way point it starts at)
     and ``"corner"`` (carrying its way point); a corner that stops at its
     way point takes no time. Its control points are the states where the
-    pieces meet.
+    pieces meet. Way points are the planned ones (consecutive repeats
+    merged, as for paths): the pieces' and corners' way point ``i`` is the
+    file's ``source_indices[i]``; ``merged_waypoints`` lists the file's
+    merged ones.
     """
 
     kind = "tube"
@@ -255,7 +258,6 @@ class TubeTrajectory(Trajectory):
     def __init__(
         self,
         path: TubePath,
-        waypoints: Any,
         limits: Limits | AxisLimits,
         source: str = "",
     ) -> None:
@@ -267,7 +269,9 @@ class TubeTrajectory(Trajectory):
         self.duration = path.duration
         self.stop_duration = path.stop_duration
         self.tolerance = path.tolerance
-        self.waypoints = np.asarray(waypoints, dtype=float)
+        self.waypoints = path.waypoints
+        self.source_indices = path.source_indices
+        self.merged_waypoints = path.merged_waypoints
         self.corner_deviations = path.corner_deviations
         self.corner_deviation_bounds = path.corner_deviation_bounds
         self.corner_reaches = path.corner_reaches

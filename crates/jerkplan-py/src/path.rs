@@ -840,7 +840,9 @@ impl PathPiece {
 ///         stopping at each. ``limits`` as for paths (a :class:`Limits`:
 ///         on the norms). Not with ``through=True``, ``tightness``,
 ///         ``speeds`` or ``orientations`` (a ValueError names the one
-///         given).
+///         given). Repeated way points are merged as for paths
+///         (:attr:`TubePath.merged_waypoints`, with a
+///         :class:`JerkplanWarning`); all equal: at rest, duration 0.
 ///
 /// Returns:
 ///     A :class:`Path`, planned in Rust with the GIL released (other Python
