@@ -1,12 +1,17 @@
 """``jp.plan_path(points, limits, tolerance=δ)`` (design §14): never farther
 than δ from the polyline, at rest at both ends, limits held (norm or per
 axis), never slower than stopping, each corner's deviation reported, and the
-arguments it does not use refused by name."""
+arguments it does not use refused by name; consecutive repeated way points
+merged into the first of their run, as for paths."""
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 import jerkplan as jp
 
@@ -131,3 +136,134 @@ def test_the_json_document_carries_corner_deviations():
         corner_deviations = np.array([0.5, 0.25])
 
     assert trajectory_document(Fake())["corner_deviations"] == [0.5, 0.25]
+
+
+# ------------------------------------------- repeated way points (merged)
+
+
+def plan_quietly(pts, limits, **kw):
+    """``plan_path(..., tolerance=...)`` and the JerkplanWarnings it gave."""
+    with warnings.catch_warnings(record=True) as w:
+        warnings.simplefilter("always")
+        path = jp.plan_path(pts, limits, **kw)
+    return path, [str(x.message) for x in w if issubclass(x.category, jp.JerkplanWarning)]
+
+
+@pytest.mark.parametrize("limits", [NORM, AXES], ids=["norm", "per-axis"])
+def test_repeated_way_points_are_merged_and_reported(limits):
+    # The thesis path with way points 1 and 3 given three and two times: the
+    # same plan as the distinct points, bit for bit, and the merge reported.
+    given = THESIS[[0, 1, 1, 1, 2, 3, 3, 4]]
+    path, messages = plan_quietly(given, limits, shape="constant-jerk", tolerance=5.0)
+    assert len(messages) == 1 and messages[0].startswith("points [2, 3, 6] repeat")
+    assert "TubePath.merged_waypoints" in messages[0]
+    assert path.merged_waypoints == [2, 3, 6]
+    assert path.source_indices.tolist() == [0, 1, 4, 5, 7]
+    np.testing.assert_array_equal(path.waypoints, THESIS)
+    assert len(path) == 5 and repr(path).startswith("TubePath(waypoints=5,")
+    direct = jp.plan_path(THESIS, limits, shape="constant-jerk", tolerance=5.0)
+    assert path.duration == direct.duration and path.stop_duration == direct.stop_duration
+    for name in ("corner_deviations", "corner_deviation_bounds", "corner_times", "corner_speeds"):
+        np.testing.assert_array_equal(getattr(path, name), getattr(direct, name))
+    s, d = path.sample(0.01), direct.sample(0.01)
+    np.testing.assert_array_equal(s.p, d.p)
+    np.testing.assert_array_equal(s.v, d.v)
+    # The per-corner arrays are per planned corner; source_indices[1:-1]
+    # names the caller's way point of each.
+    assert path.corner_deviations.shape == (3,)
+    assert given[path.source_indices[1:-1]].tolist() == THESIS[1:-1].tolist()
+    check(path, THESIS, limits)
+
+
+def test_no_repeat_no_warning_and_identity_indices():
+    path, messages = plan_quietly(THESIS, NORM, shape="constant-jerk", tolerance=5.0)
+    assert messages == [] and path.merged_waypoints == []
+    assert path.source_indices.tolist() == [0, 1, 2, 3, 4]
+
+
+@pytest.mark.parametrize("limits", [NORM, jp.AxisLimits([1.0] * 3, [2.0] * 3, [10.0] * 3)])
+def test_all_equal_way_points_are_at_rest(limits):
+    path, messages = plan_quietly([[1, 2, 3]] * 4, limits, tolerance=0.1)
+    assert len(messages) == 1 and messages[0].startswith("all 4 way points are equal")
+    assert path.duration == 0.0 and path.stop_duration == 0.0 and len(path) == 1
+    assert path.merged_waypoints == [1, 2, 3] and path.source_indices.tolist() == [0]
+    assert path.waypoints.tolist() == [[1.0, 2.0, 3.0]]
+    assert path.corner_deviations.shape == (0,) and path.corner_times.shape == (0, 2)
+    s = path.sample(0.01)
+    assert len(s) == 1 and s.p.tolist() == [[1.0, 2.0, 3.0]]
+    for t in (-1.0, 0.0, 1.0):
+        p, v, a, j = path.at(t)
+        assert p.tolist() == [1.0, 2.0, 3.0] and not (v.any() or a.any() or j.any())
+    # The same as Path gives for the same points.
+    rest, _ = plan_quietly([[1, 2, 3]] * 4, limits)
+    assert rest.duration == path.duration and rest.merged_waypoints == path.merged_waypoints
+
+
+@pytest.mark.parametrize(
+    ("pts", "limits", "field", "index"),
+    [
+        # All equal, but the request is still checked as any tube request.
+        ([[0, 0], [0, 0]], NORM, "tolerance", None),
+        ([[0, 0], [0, 0]], jp.AxisLimits([1.0], [1.0], [1.0]), "limits", None),
+        ([[np.inf, 0], [np.inf, 0]], NORM, "points", 0),
+        # After merges: the caller's index, not the planned one (2).
+        ([[0, 0], [0, 0], [1, 0], [1, 0], [2, np.inf]], NORM, "points", 4),
+    ],
+)
+def test_errors_after_merging_name_the_callers_way_point(pts, limits, field, index):
+    tolerance = 0.0 if field == "tolerance" else 0.1
+    with pytest.raises(ValueError) as e:
+        jp.plan_path(pts, limits, tolerance=tolerance)
+    assert e.value.field == field and getattr(e.value, "index", None) == index
+    if index is not None:
+        assert f"points[{index}]" in str(e.value)
+
+
+@st.composite
+def repeated_polylines(draw):
+    """2-D polylines of 2 to 5 grid points, each given 1 to 3 times in a row."""
+    n = draw(st.integers(2, 5))
+    cells = st.tuples(st.integers(-3, 3), st.integers(-3, 3))
+    points = draw(st.lists(cells, min_size=n, max_size=n))
+    times = draw(st.lists(st.integers(1, 3), min_size=n, max_size=n))
+    return [p for p, k in zip(points, times) for _ in range(k)]
+
+
+@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(given_points=repeated_polylines())
+def test_random_repeats_are_merged(given_points):
+    pts = np.asarray(given_points, dtype=float) * 0.5
+    lim = jp.Limits(vmax=1.0, amax=2.0, jmax=10.0)
+    path, messages = plan_quietly(pts, lim, shape="constant-jerk", tolerance=0.05)
+    keep = [0] + [i for i in range(1, len(pts)) if (pts[i] != pts[i - 1]).any()]
+    merged = [i for i in range(len(pts)) if i not in keep]
+    assert path.source_indices.tolist() == keep and path.merged_waypoints == merged
+    np.testing.assert_array_equal(path.waypoints, pts[keep])
+    assert len(messages) == (1 if merged else 0)
+    if len(keep) == 1:
+        assert path.duration == 0.0 and messages[0].startswith("all")
+        return
+    if merged:
+        assert str(merged[:5])[1:-1] in messages[0]
+    # The plan of the distinct points, bit for bit; inside the tube, at rest
+    # at the ends. (The limits are test_random_paths_in_every_dimension's:
+    # grid points bring collinear chains, on which constant-jerk exceeds
+    # amax, merged or not: test_collinear_chain_keeps_amax.)
+    direct = jp.plan_path(pts[keep], lim, shape="constant-jerk", tolerance=0.05)
+    assert path.duration == direct.duration
+    np.testing.assert_array_equal(path.corner_deviations, direct.corner_deviations)
+    s = path.sample(path.duration / 2000)
+    np.testing.assert_array_equal(s.p, direct.sample(path.duration / 2000).p)
+    assert s.p[0].tolist() == pts[0].tolist() and s.p[-1].tolist() == pts[-1].tolist()
+    assert polyline_distance(s.p, pts[keep]).max() <= 0.05 * (1 + jp.LIMIT_RELATIVE)
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="core bug, found by test_random_repeats_are_merged: a collinear way point "
+    "before a corner, constant-jerk, |a| reaches 2.000377 with amax 2",
+)
+def test_collinear_chain_keeps_amax():
+    pts = np.array([[0, 0], [0, -0.5], [0, -1], [1, 0.5]], float)
+    lim = jp.Limits(vmax=1.0, amax=2.0, jmax=10.0)
+    check(jp.plan_path(pts, lim, shape="constant-jerk", tolerance=0.05), pts, lim)
