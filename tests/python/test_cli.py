@@ -661,6 +661,47 @@ def test_tolerance_json_input_per_axis_limits(tmp_path, cli):
     assert polyline_distance(doc["waypoints"], xy).max() <= 0.05 * (1 + 1e-9)
 
 
+def test_tolerance_repeated_way_points_are_merged_with_a_warning(tmp_path, cli):
+    """``tolerance:`` merges consecutive repeats as paths do (the
+    JerkplanWarning on stderr names the file's indices): the same plan as the
+    file without them, the JSON's way points the planned ones, with the
+    file's index of each and the merged ones."""
+    head = "limits: {vmax: 1, amax: 2, jmax: 10}\nshape: constant-jerk\ntolerance: 0.05\n"
+    pts = "[{p: [0, 0]}, {p: [1, 0]}, {p: [1, 0]}, {p: [1, 1]}, {p: [1, 1]}, {p: [2, 1]}]"
+    a, b = tmp_path / "a.json", tmp_path / "b.json"
+    r = cli("plan", str(write(tmp_path, head + f"waypoints: {pts}\n", "r.yaml")), "--json", str(a))
+    assert r.returncode == 0, r.stderr
+    assert "JerkplanWarning" in r.stderr and "points [2, 4] repeat" in r.stderr
+    assert "tube path, 2-D, 4 way points" in r.stdout
+    distinct = "waypoints: [{p: [0, 0]}, {p: [1, 0]}, {p: [1, 1]}, {p: [2, 1]}]\n"
+    q = cli("plan", str(write(tmp_path, head + distinct, "d.yaml")), "--json", str(b))
+    assert q.returncode == 0 and q.stderr == "", q.stderr
+    doc, want = json.loads(a.read_text()), json.loads(b.read_text())
+    assert doc["waypoints"] == want["waypoints"] == [[0, 0], [1, 0], [1, 1], [2, 1]]
+    assert doc["source_indices"] == [0, 1, 3, 5] and doc["merged_waypoints"] == [2, 4]
+    assert want["source_indices"] == [0, 1, 2, 3] and want["merged_waypoints"] == []
+    for key in ("duration", "stop_duration", "corner_deviations", "pieces", "control_points"):
+        assert doc[key] == want[key], key
+
+
+def test_tolerance_all_way_points_equal_is_at_rest(tmp_path, cli):
+    """All equal: one CSV row at the point, at rest, duration 0, as paths."""
+    from jerkplan.io import read_csv
+
+    text = "limits: {vmax: 1, amax: 2, jmax: 10}\ntolerance: 0.05\n"
+    text += "waypoints: [{p: [1, 2]}, {p: [1, 2]}, {p: [1, 2]}]\n"
+    a, c = tmp_path / "a.json", tmp_path / "a.csv"
+    r = cli("plan", str(write(tmp_path, text)), "--json", str(a), "--csv", str(c))
+    assert r.returncode == 0, r.stderr
+    assert "all 3 way points are equal" in r.stderr
+    doc = json.loads(a.read_text())
+    assert doc["duration"] == 0.0 and doc["waypoints"] == [[1.0, 2.0]]
+    assert doc["merged_waypoints"] == [1, 2] and doc["corner_deviations"] == []
+    csv = read_csv(c)
+    assert csv["t"].tolist() == [0.0] and (csv["p0"][0], csv["p1"][0]) == (1.0, 2.0)
+    assert not any(csv[k][0] for k in ("v0", "v1", "a0", "a1", "j0", "j1"))
+
+
 def test_tolerance_two_way_points_in_one_dimension(tmp_path, cli):
     """A 1-D file with two way points is a segment, unless ``tolerance`` is
     given: then a tube path of one line and no corners, as long as the
@@ -734,10 +775,6 @@ BAD_TOLERANCE_FILES = {
     "not-finite": (
         LIM + "tolerance: .inf\n" + TOL_POINTS,
         ["tolerance", "must be finite"],
-    ),
-    "repeated-way-point": (
-        TOL + "waypoints: [{p: [0, 0]}, {p: [1, 0]}, {p: [1, 0]}, {p: [1, 1]}]\n",
-        ["waypoints[2].p", "repeats"],
     ),
 }
 
