@@ -425,14 +425,16 @@ pub fn plan_tube<'a>(
 ///
 /// ```
 /// use jerkplan::path::PathLimits;
-/// use jerkplan::tube::validate;
-/// use jerkplan::{Error, Limits};
+/// use jerkplan::tube::{plan_tube, validate, TubePiece};
+/// use jerkplan::{Error, Limits, Shape};
 /// let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
-/// assert_eq!(validate(&[1.0, 1.0, 1.0, 1.0], 2, &lim, 0.1), Ok(2));
-/// assert!(matches!(
-///     validate(&[1.0, 1.0, 1.0, 1.0], 2, &lim, 0.0),
-///     Err(Error::NotPositive { .. })
-/// ));
+/// let same = [1.0, 1.0, 1.0, 1.0];
+/// assert_eq!(validate(&same, 2, &lim, 0.1), Ok(2));
+/// assert!(matches!(validate(&same, 2, &lim, 0.0), Err(Error::NotPositive { .. })));
+/// // The planner itself refuses the repeat.
+/// let mut storage = [TubePiece::default(); 1];
+/// let e = plan_tube(&same, 2, &lim, Shape::Sine, 0.1, &mut storage).unwrap_err();
+/// assert_eq!(e, Error::RepeatedWaypoint { index: 1 });
 /// ```
 pub fn validate(
     points: &[f64],
