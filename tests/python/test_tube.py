@@ -258,12 +258,10 @@ def test_random_repeats_are_merged(given_points):
     assert polyline_distance(s.p, pts[keep]).max() <= 0.05 * (1 + jp.LIMIT_RELATIVE)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="core bug, found by test_random_repeats_are_merged: a collinear way point "
-    "before a corner, constant-jerk, |a| reaches 2.000377 with amax 2",
-)
 def test_collinear_chain_keeps_amax():
+    # Found by test_random_repeats_are_merged: the corner after the
+    # collinear way point was planned from the braking its line carried in,
+    # outside the corner's acceleration box, and reached |a| = 2.000377.
     pts = np.array([[0, 0], [0, -0.5], [0, -1], [1, 0.5]], float)
     lim = jp.Limits(vmax=1.0, amax=2.0, jmax=10.0)
     check(jp.plan_path(pts, lim, shape="constant-jerk", tolerance=0.05), pts, lim)

@@ -814,6 +814,17 @@ impl Planner<'_, '_> {
                 let (vb, ab, jb) = Self::corner_boxes(lim, Self::half_turn(ch, sh), c.angle);
                 let boxes = AxisLimits::new(&vb, &ab, &jb)?;
                 let (ub1, ul1, ub2, ul2) = (dot(&u1, &b), dot(&u1, &l), dot(&u2, &b), dot(&u2, &l));
+                // The braking carried in must lie inside the corner's
+                // acceleration box on both of its axes: a start outside a
+                // box is first braked back into it by the motion of §10,
+                // and on the way its acceleration, and so the norm, would
+                // exceed the limit (seen: |a| = 1.00019·amax). Such a
+                // candidate is not a corner of this box angle.
+                for (share, limit) in [(ub1, ab[0]), (ul1, ab[1])] {
+                    if fabs(c.accel * share) > self.shape.usable_max_acceleration(limit) {
+                        return Err(Error::OutOfRange);
+                    }
+                }
                 let target = Target::Position {
                     p2: &[c.reach * ub2, c.reach * ul2],
                     v2: &[c.s_out * ub2, c.s_out * ul2],

@@ -11,6 +11,7 @@
 //! every ratio.
 
 use jerkplan::path::{AxisLimits, PathLimits};
+use jerkplan::tolerance::LIMIT_RELATIVE;
 use jerkplan::tube::{plan_tube, Tube, TubePiece, TubePieceKind};
 use jerkplan::{Error, Field, Limits, Shape};
 
@@ -368,4 +369,43 @@ fn at_writes_each_wanted_quantity_alone() {
     let mut j_only = [0.0; 2];
     path.at(t, &mut [], &mut [], &mut [], &mut j_only);
     assert_eq!(j_only, j);
+}
+
+#[test]
+fn a_corner_never_starts_outside_its_acceleration_box() {
+    // The braking a line carries into a corner must fit the corner's box
+    // (design §14): here it did not, the motion of §10 first braked it back
+    // into the box, and |a| reached 1.00019·amax (constant-jerk, norm
+    // limits, the corner after a collinear way point).
+    let lim = Limits::new(1.0, 2.0, 10.0).unwrap();
+    let limits = PathLimits::Norm(lim);
+    let pts = [0.0, 0.0, 0.0, -0.5, 0.0, -1.0, 1.0, 0.5];
+    let mut storage = [TubePiece::default(); 5];
+    let path = plan_tube(&pts, 2, &limits, Shape::ConstantJerk, 0.05, &mut storage).unwrap();
+    let (mut p, mut v, mut a, mut j) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+    let n = 200_000;
+    for k in 0..=n {
+        path.at(
+            path.duration() * k as f64 / n as f64,
+            &mut p,
+            &mut v,
+            &mut a,
+            &mut j,
+        );
+        assert!(
+            norm(&a) <= 2.0 * (1.0 + LIMIT_RELATIVE),
+            "|a| = {}",
+            norm(&a)
+        );
+        assert!(
+            norm(&v) <= 1.0 * (1.0 + LIMIT_RELATIVE),
+            "|v| = {}",
+            norm(&v)
+        );
+        assert!(
+            norm(&j) <= 10.0 * (1.0 + LIMIT_RELATIVE),
+            "|j| = {}",
+            norm(&j)
+        );
+    }
 }
