@@ -51,13 +51,11 @@ pub struct jp_tube_corner {
     pub speed_out: f64,
 }
 
-/// What a `jp_tube` points to: the way points, the planned pieces and the
-/// baseline duration (the core's view does not re-plan it).
+/// What a `jp_tube` points to: the way points and the planned pieces.
 pub(crate) struct PlannedTube {
     points: Vec<f64>,
     dim: usize,
     pieces: Vec<TubePiece>,
-    stop_duration: f64,
 }
 
 impl HandleKind for PlannedTube {
@@ -123,13 +121,11 @@ pub unsafe extern "C" fn jp_tube_plan(
         let shape = limits::shape(shape)?;
         // A line per segment, a corner per interior way point.
         let mut pieces = vec![TubePiece::default(); n.saturating_mul(2).saturating_sub(3)];
-        let stop_duration =
-            plan_tube(&points, dim, &limits, shape, tolerance, &mut pieces)?.stop_duration();
+        plan_tube(&points, dim, &limits, shape, tolerance, &mut pieces)?;
         let h = handle::into_handle(PlannedTube {
             points,
             dim,
             pieces,
-            stop_duration,
         });
         // SAFETY: `out` checked non-NULL and aligned above.
         unsafe { out.write(h) };
@@ -184,7 +180,13 @@ pub unsafe extern "C" fn jp_tube_stop_duration(
 ) -> jp_error {
     guard_status(|| {
         // SAFETY: forwarded contracts.
-        unsafe { write_out(duration, "duration is NULL", get(path)?.stop_duration) }
+        unsafe {
+            write_out(
+                duration,
+                "duration is NULL",
+                get(path)?.view()?.stop_duration(),
+            )
+        }
     })
 }
 

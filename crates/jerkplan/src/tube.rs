@@ -177,6 +177,10 @@ pub struct TubePiece {
     corner: Corner,
     deviation: f64,
     deviation_bound: f64,
+    /// A line's segment taken rest to rest (the stop-at-every-way-point
+    /// baseline, design §14), so that a view of the storage knows it too;
+    /// 0 for a corner.
+    stop_duration: f64,
     /// A corner's candidates for the dynamic programme (`None`: not
     /// feasible) and, per candidate, the best candidate of the corner
     /// before it.
@@ -229,6 +233,12 @@ impl TubePiece {
     /// A corner's entry and exit speeds along its two segments.
     pub fn speeds(&self) -> (f64, f64) {
         (self.corner.s_in, self.corner.s_out)
+    }
+
+    /// A line's segment taken from rest to rest (their sum is
+    /// [`Tube::stop_duration`]); 0 for a corner.
+    pub fn stop_duration(&self) -> f64 {
+        self.stop_duration
     }
 }
 
@@ -369,7 +379,6 @@ pub fn plan_tube<'a>(
             plan.stop_corner(k.div_ceil(2))
         };
     }
-    let stop_duration: f64 = pieces.iter().map(TubePiece::duration).sum();
     if n > 2 {
         chain_programme(&plan, pieces, |_, i| candidates(&plan, i));
     }
@@ -403,17 +412,18 @@ pub fn plan_tube<'a>(
         }
     }
     let mut t = 0.0;
-    for piece in pieces.iter_mut() {
+    for (k, piece) in pieces.iter_mut().enumerate() {
         piece.start = t;
         t += piece.duration();
+        // The search rebuilt the lines; each keeps its baseline (one 1-D
+        // plan per segment, planned above already, so it cannot fail now).
+        piece.stop_duration = if k % 2 == 0 {
+            plan.line(k / 2, Corner::STOP, Corner::STOP)?.duration()
+        } else {
+            0.0
+        };
     }
-    Ok(Tube {
-        points,
-        dim,
-        pieces: storage.get(..count).unwrap_or(&[]),
-        duration: t,
-        stop_duration,
-    })
+    Tube::from_planned(points, dim, storage.get(..count).unwrap_or(&[]))
 }
 
 /// The checks of [`plan_tube`] but the repeats and the storage: the axis
@@ -1372,7 +1382,9 @@ impl<'a> Tube<'a> {
     /// let pts = [0.0, 0.0, 1.0, 0.0, 1.0, 1.0];
     /// let mut storage = [TubePiece::default(); 3];
     /// let t = plan_tube(&pts, 2, &lim, Shape::Sine, 0.1, &mut storage).unwrap().duration();
-    /// assert_eq!(Tube::from_planned(&pts, 2, &storage).unwrap().duration(), t);
+    /// let view = Tube::from_planned(&pts, 2, &storage).unwrap();
+    /// assert_eq!(view.duration(), t);
+    /// assert!(view.stop_duration() > t);
     /// ```
     pub fn from_planned(
         points: &'a [f64],
@@ -1394,7 +1406,7 @@ impl<'a> Tube<'a> {
             dim,
             pieces,
             duration,
-            stop_duration: 0.0,
+            stop_duration: pieces.iter().map(TubePiece::stop_duration).sum(),
         })
     }
 }

@@ -336,6 +336,10 @@ fn a_larger_tolerance_is_faster_than_stopping_and_the_view_replays_the_plan() {
     let (mut p, mut q) = ([0.0; 2], [0.0; 2]);
     let mut storage2 = [TubePiece::default(); 7];
     let again = plan_tube(&THESIS, 2, &lim, Shape::Sine, 3.3, &mut storage2).unwrap();
+    // The view knows the baseline too (the C and Python handles read it
+    // from there): the same sum of the lines' rest-to-rest durations.
+    assert_eq!(view.stop_duration(), again.stop_duration());
+    assert!(view.stop_duration() > view.duration());
     for k in 0..100 {
         let t = again.duration() * k as f64 / 99.0;
         view.at(t, &mut p, &mut [0.0; 2], &mut [0.0; 2], &mut [0.0; 2]);
