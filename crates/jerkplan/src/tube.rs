@@ -119,18 +119,18 @@ pub enum TubePieceKind {
 
 /// A corner's choice: reach `e`, entry and exit speeds, box angle `φ`.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
-struct Corner {
-    reach: f64,
-    s_in: f64,
-    s_out: f64,
-    angle: f64,
+pub(crate) struct Corner {
+    pub(crate) reach: f64,
+    pub(crate) s_in: f64,
+    pub(crate) s_out: f64,
+    pub(crate) angle: f64,
     /// The acceleration along the incoming line at the entry point (the
     /// corner carries the line's braking in; 0: the line ends at `a = 0`).
-    accel: f64,
+    pub(crate) accel: f64,
 }
 
 impl Corner {
-    const STOP: Corner = Corner {
+    pub(crate) const STOP: Corner = Corner {
         reach: 0.0,
         s_in: 0.0,
         s_out: 0.0,
@@ -138,7 +138,7 @@ impl Corner {
         accel: 0.0,
     };
 
-    fn is_stop(&self) -> bool {
+    pub(crate) fn is_stop(&self) -> bool {
         self.reach == 0.0
     }
 }
@@ -161,31 +161,31 @@ impl Corner {
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct TubePiece {
-    kind: TubePieceKind,
-    motion: Option<Motion>,
-    start: f64,
+    pub(crate) kind: TubePieceKind,
+    pub(crate) motion: Option<Motion>,
+    pub(crate) start: f64,
     /// Where the motion's local coordinates start from.
-    origin: [f64; MAX_AXES],
+    pub(crate) origin: [f64; MAX_AXES],
     /// The local axes (`local` of them) in path coordinates.
-    frame: [[f64; MAX_AXES]; 2],
+    pub(crate) frame: [[f64; MAX_AXES]; 2],
     /// 0: the motion's axes are the path's; 1 or 2: along `frame`.
-    local: usize,
+    pub(crate) local: usize,
     /// The motion runs backwards in time (a line planned from its end, so
     /// that it may end with an acceleration: design §14).
-    reversed: bool,
-    dim: usize,
-    corner: Corner,
-    deviation: f64,
-    deviation_bound: f64,
+    pub(crate) reversed: bool,
+    pub(crate) dim: usize,
+    pub(crate) corner: Corner,
+    pub(crate) deviation: f64,
+    pub(crate) deviation_bound: f64,
     /// A line's segment taken rest to rest (the stop-at-every-way-point
     /// baseline, design §14), so that a view of the storage knows it too;
     /// 0 for a corner.
-    stop_duration: f64,
+    pub(crate) stop_duration: f64,
     /// A corner's candidates for the dynamic programme (`None`: not
     /// feasible) and, per candidate, the best candidate of the corner
     /// before it.
-    candidates: [Option<Corner>; TUBE_CANDIDATES],
-    back: [u8; TUBE_CANDIDATES],
+    pub(crate) candidates: [Option<Corner>; TUBE_CANDIDATES],
+    pub(crate) back: [u8; TUBE_CANDIDATES],
 }
 
 impl TubePiece {
@@ -485,7 +485,7 @@ pub fn validate(
 }
 
 /// The way point count, after the checks of [`plan_tube`].
-fn check(
+pub(crate) fn check(
     points: &[f64],
     dim: usize,
     limits: &PathLimits<'_>,
@@ -513,17 +513,17 @@ fn check(
 }
 
 /// What every piece is planned from.
-struct Planner<'p, 'l> {
-    points: &'p [f64],
-    dim: usize,
-    limits: &'p PathLimits<'l>,
-    shape: Shape,
-    tolerance: f64,
-    n: usize,
+pub(crate) struct Planner<'p, 'l> {
+    pub(crate) points: &'p [f64],
+    pub(crate) dim: usize,
+    pub(crate) limits: &'p PathLimits<'l>,
+    pub(crate) shape: Shape,
+    pub(crate) tolerance: f64,
+    pub(crate) n: usize,
 }
 
 /// Every piece's options: the shape, time-synchronised, no duration.
-fn options(shape: Shape) -> MotionOptions {
+pub(crate) fn options(shape: Shape) -> MotionOptions {
     MotionOptions {
         shape,
         sync: Sync::Time,
@@ -536,7 +536,7 @@ fn dot(a: &[f64; MAX_AXES], b: &[f64; MAX_AXES]) -> f64 {
 }
 
 impl Planner<'_, '_> {
-    fn point(&self, i: usize) -> [f64; MAX_AXES] {
+    pub(crate) fn point(&self, i: usize) -> [f64; MAX_AXES] {
         let mut p = [0.0; MAX_AXES];
         for (x, y) in p.iter_mut().zip(
             self.points
@@ -549,7 +549,7 @@ impl Planner<'_, '_> {
     }
 
     /// Segment `i`'s unit direction and length.
-    fn segment(&self, i: usize) -> ([f64; MAX_AXES], f64) {
+    pub(crate) fn segment(&self, i: usize) -> ([f64; MAX_AXES], f64) {
         let (p, q) = (self.point(i), self.point(i + 1));
         let mut u = [0.0; MAX_AXES];
         for ((x, a), b) in u.iter_mut().zip(&p).zip(&q) {
@@ -563,7 +563,7 @@ impl Planner<'_, '_> {
     }
 
     /// The limits along unit direction `u` (design §5).
-    fn along(&self, u: &[f64; MAX_AXES]) -> Result<Limits, Error> {
+    pub(crate) fn along(&self, u: &[f64; MAX_AXES]) -> Result<Limits, Error> {
         match self.limits {
             PathLimits::Norm(l) => Ok(*l),
             PathLimits::PerAxis(a) => {
@@ -588,7 +588,7 @@ impl Planner<'_, '_> {
 
     /// The largest speed along segment `i` (the shape's usable velocity of
     /// its limits; per axis also each axis's own).
-    fn line_cap(&self, i: usize) -> f64 {
+    pub(crate) fn line_cap(&self, i: usize) -> f64 {
         let (u, _) = self.segment(i);
         let mut cap = self
             .along(&u)
@@ -612,7 +612,7 @@ impl Planner<'_, '_> {
     }
 
     /// A bound on the norm of the acceleration anywhere on the path.
-    fn acceleration_bound(&self) -> f64 {
+    pub(crate) fn acceleration_bound(&self) -> f64 {
         match self.limits {
             PathLimits::Norm(l) => l.max_acceleration(),
             PathLimits::PerAxis(a) => sqrt(a.max_acceleration().iter().map(|x| x * x).sum()),
@@ -622,7 +622,7 @@ impl Planner<'_, '_> {
     /// Line `i` (segment `i`) from corner `i`'s exit to corner `i + 1`'s
     /// entry (the path's ends are stopped corners): a 1-D profile along the
     /// segment that stays on it (checked at [`TUBE_LINE_SAMPLES`]).
-    fn line(&self, i: usize, from: Corner, to: Corner) -> Result<TubePiece, Error> {
+    pub(crate) fn line(&self, i: usize, from: Corner, to: Corner) -> Result<TubePiece, Error> {
         let (u, len) = self.segment(i);
         let (s0, s1) = (from.reach, len - to.reach);
         let mut piece = TubePiece {
@@ -703,7 +703,7 @@ impl Planner<'_, '_> {
         Ok(piece)
     }
 
-    fn stop_corner(&self, i: usize) -> TubePiece {
+    pub(crate) fn stop_corner(&self, i: usize) -> TubePiece {
         TubePiece {
             kind: TubePieceKind::Corner,
             origin: self.point(i),
@@ -772,7 +772,7 @@ impl Planner<'_, '_> {
     }
 
     /// Corner `i` with choice `c` (its deviation not yet measured).
-    fn corner(&self, i: usize, c: Corner) -> Result<TubePiece, Error> {
+    pub(crate) fn corner(&self, i: usize, c: Corner) -> Result<TubePiece, Error> {
         if c.is_stop() {
             return Ok(self.stop_corner(i));
         }
@@ -885,7 +885,7 @@ impl Planner<'_, '_> {
     /// outside the tube ends the measure (the bound is then that sample's
     /// distance, above the tolerance); a coarse pass of
     /// [`TUBE_MIN_SAMPLES`] first finds most of those cheaply.
-    fn measure(&self, i: usize, piece: &mut TubePiece) {
+    pub(crate) fn measure(&self, i: usize, piece: &mut TubePiece) {
         if piece.motion.is_none() {
             // A stopped corner: it stays at its way point.
             piece.deviation = 0.0;
@@ -1022,7 +1022,7 @@ fn try_corner(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize, c: Cor
 /// and (norm) every angle of [`TUBE_START_ANGLES`], the corner inside the
 /// tube that is best against covering its two reaches at that speed, and
 /// the one best against covering them at the line's top speed.
-fn candidates(plan: &Planner<'_, '_>, i: usize) -> [Option<Corner>; TUBE_CANDIDATES] {
+pub(crate) fn candidates(plan: &Planner<'_, '_>, i: usize) -> [Option<Corner>; TUBE_CANDIDATES] {
     let mut out = [None; TUBE_CANDIDATES];
     if let Some(first) = out.first_mut() {
         *first = Some(Corner::STOP);
