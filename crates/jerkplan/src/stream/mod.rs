@@ -31,7 +31,8 @@
 //! being executed), `window` (the re-planned window of way points, for a
 //! push), `stop` (the stop along the path) and `takeover` (a take-over's
 //! stop first, design §11). `through` is a sibling stream, exactly through
-//! every way point (design §13).
+//! every way point (design §13); `tube` another, inside a tolerance tube
+//! around the way points (design §15).
 
 mod brake;
 mod config;
@@ -39,6 +40,7 @@ mod restart;
 mod stop;
 mod takeover;
 pub mod through;
+pub mod tube;
 mod window;
 
 use crate::limits::Limits;
