@@ -580,6 +580,56 @@ class ThroughStream:
     def shape(self) -> ShapeName: ...
 
 @final
+class TubeStream:
+    """A streaming planner inside a tolerance tube (design §15): ``Stream``'s sibling
+    for ``plan_path(..., tolerance=δ)``; pushed everything first, the bounded rule's
+    offline plan."""
+
+    def __new__(
+        cls,
+        limits: Limits | AxisLimits,
+        period: float,
+        *,
+        start: Sequence[float] | FloatArray,
+        tolerance: float,
+        shape: ShapeName | str = "sine",
+        capacity: int = 16,
+    ) -> TubeStream:
+        """A :class:`Limits` bounds the norms; an :class:`AxisLimits` gives one set per
+        axis. ``capacity``: way points that may be ahead of the arm."""
+    def push(self, point: Sequence[float] | FloatArray) -> PushOutcome:
+        """Raises ``WindowFullError``, ``StoppingError`` or ``ValueError`` (nothing changed).
+
+        ``"blended"``: the previous way point is now passed by a corner inside the tube."""
+    def next(self) -> SetPoint:
+        """The next period's set-point (``piece`` is ``None``)."""
+    def take(self, n: int, until_done: bool = False) -> Samples:
+        """``n`` set-points at once; ``until_done`` ends on the first ``"done"``."""
+    def stop(self) -> None:
+        """Stops along the path inside the tube (a corner is finished first)."""
+    @property
+    def status(self) -> StatusName: ...
+    @property
+    def time(self) -> float: ...
+    @property
+    def time_to_end(self) -> float: ...
+    @property
+    def queued(self) -> int: ...
+    @property
+    def period(self) -> float: ...
+    @property
+    def dim(self) -> int: ...
+    @property
+    def capacity(self) -> int: ...
+    @property
+    def tolerance(self) -> float: ...
+    @property
+    def deviation_bound(self) -> float:
+        """The largest deviation bound of the pieces not yet finished."""
+    @property
+    def shape(self) -> ShapeName: ...
+
+@final
 class Motion:
     """A planned motion of ``axes`` axes (design §10), from :func:`plan_motion`."""
 

@@ -21,6 +21,7 @@ mod stream;
 mod through;
 mod through_stream;
 mod tube;
+mod tube_stream;
 
 use pyo3::prelude::*;
 
@@ -38,6 +39,7 @@ fn _jerkplan(m: &Bound<'_, PyModule>) -> PyResult<()> {
     stream::register(m)?;
     motion::register(m)?;
     through_stream::register(m)?;
+    tube_stream::register(m)?;
     m.add("InfeasibleError", py.get_type::<errors::InfeasibleError>())?;
     let warning = py.get_type::<output::JerkplanWarning>();
     warning.setattr("__module__", "jerkplan")?;
