@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds libjerkplan (release) through its CMake project, installs it into a
 # scratch prefix, and runs against that install:
-#   1. tests/c/test_errors.c, test_motion.c, test_through.c and test_tube.c via CMake find_package, static and shared
+#   1. tests/c/test_errors.c, test_motion.c, test_through.c, test_tube.c and test_tube_stream.c via CMake find_package, static and shared
 #      (and, under memcheck, tests/c/memcheck_canary.c: it must fail);
 #   2. the same test via pkg-config and plain cc (the .pc file);
 #   3. examples/c/01_segment.cpp and 02_path.cpp via CMake find_package (the README's two
@@ -82,6 +82,8 @@ if [ ${#memcheck[@]} -gt 0 ]; then
   run "$build/tests/test_through_shared"
   run "$build/tests/test_tube_static"
   run "$build/tests/test_tube_shared"
+  run "$build/tests/test_tube_stream_static"
+  run "$build/tests/test_tube_stream_shared"
   # The negative control: memcheck must find both of its defects.
   "$build/tests/memcheck_canary" >/dev/null
   canary="$build/memcheck-canary.log" rc=0

@@ -221,6 +221,11 @@ typedef struct jp_through_stream jp_through_stream;
 // handle at once.
 typedef struct jp_tube jp_tube;
 
+// A tolerance-mode streaming planner. Created by `jp_tube_stream_new`,
+// freed by `jp_tube_stream_free`. Not thread-safe: use one handle from
+// one thread at a time.
+typedef struct jp_tube_stream jp_tube_stream;
+
 // Velocity, acceleration and jerk limits (strictly positive, finite),
 // passed by value. Checked by the core (`JP_NOT_FINITE`, `JP_NOT_POSITIVE`).
 typedef struct jp_limits {
@@ -1348,6 +1353,134 @@ enum jp_error jp_tube_sample(const struct jp_tube *path,
                              size_t dim,
                              size_t cap,
                              size_t *n);
+
+// A tube stream at rest at `start` (`dim` coordinates, 1 to 16),
+// emitting one set-point per `period` through `jp_tube_stream_next`,
+// never farther than `tolerance` from the polyline of the way points
+// pushed.
+//
+// - `capacity` ≥ 1: way points that may be ahead of the arm (a push
+//   beyond that is `JP_WINDOW_FULL`). A push's work does not grow with
+//   it (design §15: at most 505 motion plans).
+// - `limits`: a `jp_path_limits`, in norm or per axis (`dim` each), as
+//   `jp_tube_plan`.
+// - `period` > 0; `shape`: a `jp_shape`; `tolerance` > 0 and finite.
+//
+// The library allocates the pieces here, once (two per way point
+// ahead); no later call allocates. On success `*out` is a new handle
+// (free it with `jp_tube_stream_free`) and `msg` is empty; on failure
+// `*out` is NULL and `msg` says why.
+//
+// # Safety
+// `limits` is NULL or valid as `jp_tube_plan` says; `start` is NULL or
+// valid for reads of `dim` doubles; `out` is NULL or writable; `msg` is
+// NULL or valid for writes of `msg_len` bytes.
+enum jp_error jp_tube_stream_new(size_t dim,
+                                 size_t capacity,
+                                 const struct jp_path_limits *limits,
+                                 double period,
+                                 int32_t shape,
+                                 double tolerance,
+                                 const double *start,
+                                 struct jp_tube_stream **out,
+                                 char *msg,
+                                 size_t msg_len);
+
+// Frees a tube stream. NULL is ignored, and so is a handle of another
+// kind.
+//
+// # Safety
+// `s` is NULL or a handle from `jp_tube_stream_new` not yet freed; it
+// is not used afterwards.
+void jp_tube_stream_free(struct jp_tube_stream *s);
+
+// Adds a way point (`dim` doubles): the motion now ends at rest there,
+// passing the previous last way point by a corner inside the tube
+// (design §15). `*outcome` (NULL: not wanted) is a `jp_push_outcome`:
+// `JP_PUSH_FROM_REST` (the arm was at rest), `JP_PUSH_BLENDED` (it now
+// passes the previous way point moving) or `JP_PUSH_STOPS_AT_PREVIOUS`
+// (stopping there is as fast, or no corner fits). Refused, with nothing
+// changed: `JP_WINDOW_FULL` (`capacity` way points ahead), `JP_STOPPING`,
+// `JP_REPEATED_WAYPOINT` (the last way point again), a point of the
+// wrong length or not finite.
+//
+// # Safety
+// `s` is NULL or a live handle not in use by another thread; `point` is
+// NULL or valid for reads of `dim` doubles; `outcome` is NULL or
+// writable; `msg` is NULL or valid for writes of `msg_len` bytes.
+enum jp_error jp_tube_stream_push(struct jp_tube_stream *s,
+                                  const double *point,
+                                  size_t dim,
+                                  int32_t *outcome,
+                                  char *msg,
+                                  size_t msg_len);
+
+// The set-point for the next period: `dim` values each into `p`, `v`,
+// `a`, `j` (`dim` must be the stream's), and in `*out` its time and
+// status (`piece_kind` is always `JP_NO_PIECE`). Any output may be NULL.
+// After the last piece: at rest exactly at the last way point. The
+// real-time call: bounded work, no allocation.
+//
+// # Safety
+// `s` is NULL or a live handle not in use by another thread; each of `p`,
+// `v`, `a`, `j` is NULL or valid for writes of `dim` doubles; `out` is
+// NULL or writable.
+enum jp_error jp_tube_stream_next(struct jp_tube_stream *s,
+                                  double *p,
+                                  double *v,
+                                  double *a,
+                                  double *j,
+                                  size_t dim,
+                                  struct jp_setpoint *out);
+
+// Stops along the planned path (design §15): on a line, the quickest
+// stop along it from the state at the next tick; in a corner, the corner
+// is finished and the arm stops on the line after it; inside the tube
+// and the limits. The way points ahead are dropped. Pushes are
+// `JP_STOPPING` until the arm is at rest. At rest it does nothing.
+//
+// # Safety
+// `s` is NULL or a live handle not in use by another thread.
+enum jp_error jp_tube_stream_stop(struct jp_tube_stream *s);
+
+// What the stream is doing at the time of its next set-point, a
+// `jp_motion_status`, in `*state`.
+//
+// # Safety
+// `s` is NULL or a live handle not being changed by another thread;
+// `state` is NULL or writable.
+enum jp_error jp_tube_stream_status(const struct jp_tube_stream *s, int32_t *state);
+
+// Time left until the known motion ends at rest (0 at rest), in `*t`.
+//
+// # Safety
+// `s` is NULL or a live handle not being changed by another thread; `t`
+// is NULL or writable.
+enum jp_error jp_tube_stream_time_to_end(const struct jp_tube_stream *s, double *t);
+
+// Way points ahead of the arm, in `*n`.
+//
+// # Safety
+// `s` is NULL or a live handle not being changed by another thread; `n`
+// is NULL or writable.
+enum jp_error jp_tube_stream_queued(const struct jp_tube_stream *s, size_t *n);
+
+// Time of the next set-point, `k·period` after `k` calls of
+// `jp_tube_stream_next`, in `*t`.
+//
+// # Safety
+// `s` is NULL or a live handle not being changed by another thread; `t`
+// is NULL or writable.
+enum jp_error jp_tube_stream_time(const struct jp_tube_stream *s, double *t);
+
+// The largest deviation bound (design §14) of the pieces not yet
+// finished, in `*bound`: the most the motion ahead leaves the polyline
+// (0 when it stops at every way point ahead).
+//
+// # Safety
+// `s` is NULL or a live handle not being changed by another thread;
+// `bound` is NULL or writable.
+enum jp_error jp_tube_stream_deviation_bound(const struct jp_tube_stream *s, double *bound);
 
 #ifdef __cplusplus
 }  // extern "C"

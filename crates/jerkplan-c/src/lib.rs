@@ -19,7 +19,7 @@
 //!   their kind. Results go through output pointers, written only after
 //!   the checks.
 //! - Handles (`jp_segment`, `jp_motion`, `jp_path`, `jp_through`,
-//!   `jp_tube`, `jp_stream`, `jp_through_stream`) are opaque, created and freed by
+//!   `jp_tube`, `jp_stream`, `jp_through_stream`, `jp_tube_stream`) are opaque, created and freed by
 //!   the library. Segments, motions and paths are immutable after planning
 //!   (safe to share between threads); a stream changes with every push and
 //!   set-point, so one thread at a time uses it.
@@ -33,7 +33,8 @@
 //! [`through`] (exactly through the way points, design §12) and [`tube`]
 //! (within a tolerance of the polyline, design §14) → [`stream`]
 //! (the online planner: way points in, one set-point per period out) and
-//! [`through_stream`] (through mode, streamed, design §13); [`error`]
+//! [`through_stream`] (through mode, streamed, design §13); [`tube_stream`]
+//! (tolerance mode, streamed, design §15); [`error`]
 //! holds the error codes. Every
 //! C enumerator is `JP_` + a prefix + the core's `name()` of the value in
 //! capitals (`JP_PIECE_LINE` is `PieceKind::Line`, "line"), checked by a
@@ -61,6 +62,7 @@ pub mod stream;
 pub mod through;
 pub mod through_stream;
 pub mod tube;
+pub mod tube_stream;
 
 use core::ffi::{c_char, CStr};
 
@@ -76,6 +78,7 @@ pub use stream::{jp_motion_status, jp_push_outcome, jp_setpoint, jp_stream, JP_N
 pub use through::jp_through;
 pub use through_stream::jp_through_stream;
 pub use tube::{jp_tube, jp_tube_corner};
+pub use tube_stream::jp_tube_stream;
 
 /// `CARGO_PKG_VERSION`, NUL-terminated.
 const VERSION: &CStr =

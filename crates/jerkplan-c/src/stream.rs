@@ -600,7 +600,8 @@ pub unsafe extern "C" fn jp_stream_next(
     })
 }
 
-/// The body of `jp_stream_next` and `jp_through_stream_next`: `dim`
+/// The body of `jp_stream_next`, `jp_through_stream_next` and
+/// `jp_tube_stream_next`: `dim`
 /// checked against the stream's `own`, the caller's arrays (a NULL one
 /// replaced by scratch on the stack: the core writes every axis), one
 /// `step` of the stream, and its set-point into `*out` (NULL: not wanted).

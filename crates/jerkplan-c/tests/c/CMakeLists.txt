@@ -1,4 +1,4 @@
-# The C tests (test_errors.c, test_motion.c, test_through.c, test_tube.c) against the installed package (find_package), twice: linked
+# The C tests (test_errors.c, test_motion.c, test_through.c, test_tube.c, test_tube_stream.c) against the installed package (find_package), twice: linked
 # statically (jerkplan::static) and dynamically (jerkplan::shared).
 # run_c_tests.sh configures it with CMAKE_PREFIX_PATH at the install.
 cmake_minimum_required(VERSION 3.16)
@@ -28,6 +28,10 @@ foreach(kind static shared)
   target_compile_options(test_tube_${kind} PRIVATE -Wall -Wextra -Wpedantic -Werror)
   target_link_libraries(test_tube_${kind} PRIVATE jerkplan::${kind} m)
   add_test(NAME test_tube_${kind} COMMAND test_tube_${kind})
+  add_executable(test_tube_stream_${kind} test_tube_stream.c)
+  target_compile_options(test_tube_stream_${kind} PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  target_link_libraries(test_tube_stream_${kind} PRIVATE jerkplan::${kind} m)
+  add_test(NAME test_tube_stream_${kind} COMMAND test_tube_stream_${kind})
 endforeach()
 
 # The memcheck run's negative control (not a ctest: it passes on its own;
