@@ -97,8 +97,9 @@ def test_stop_and_errors():
         s.push([1.0])
     with pytest.raises(ValueError, match="point"):
         s.push([1.0, float("nan")])
-    with pytest.raises(ValueError, match=r"points\[3\] repeats points\[2\]"):
+    with pytest.raises(ValueError, match="repeats the previous way point") as e:
         s.push([1.0, 1.0])
+    assert e.value.field == "point"
     s.take(800)
     assert s.status == "moving"
     s.stop()

@@ -538,15 +538,9 @@ fn errors() {
             ..
         })
     ));
-    assert_eq!(
-        s.push(&[0.0, 0.0]),
-        Err(Error::RepeatedWaypoint { index: 1 })
-    );
+    assert_eq!(s.push(&[0.0, 0.0]), Err(Error::RepeatsPrevious));
     assert_eq!(s.push(&[1.0, 0.0]), Ok(PushOutcome::FromRest));
-    assert_eq!(
-        s.push(&[1.0, 0.0]),
-        Err(Error::RepeatedWaypoint { index: 2 })
-    );
+    assert_eq!(s.push(&[1.0, 0.0]), Err(Error::RepeatsPrevious));
     s.push(&[1.0, 1.0]).unwrap();
     // Four pieces: two way points ahead; the third is refused, nothing
     // changed.

@@ -147,7 +147,7 @@ static void stop_and_errors(void) {
   jp_tube_stream *s = NULL;
   CHECK(jp_tube_stream_new(DIM, 2, &lim, PERIOD, JP_SHAPE_SINE, TOLERANCE, POINTS, &s, msg,
                            sizeof msg) == JP_OK);
-  CHECK(jp_tube_stream_push(s, &POINTS[0], DIM, NULL, msg, sizeof msg) == JP_REPEATED_WAYPOINT);
+  CHECK(jp_tube_stream_push(s, &POINTS[0], DIM, NULL, msg, sizeof msg) == JP_REPEATS_PREVIOUS);
   CHECK(jp_tube_stream_push(s, &POINTS[2], DIM, NULL, msg, sizeof msg) == JP_OK);
   CHECK(jp_tube_stream_push(s, &POINTS[4], DIM, NULL, msg, sizeof msg) == JP_OK);
   CHECK(jp_tube_stream_push(s, &POINTS[6], DIM, NULL, msg, sizeof msg) == JP_WINDOW_FULL);

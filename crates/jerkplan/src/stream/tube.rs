@@ -442,8 +442,6 @@ pub struct TubeStream<B> {
     /// Where the known motion ends at rest: the last way point received
     /// (or where a stop ends).
     last: [f64; MAX_AXES],
-    /// Way points received, the start included (a repeat's index).
-    received: usize,
     stopping: bool,
 }
 
@@ -490,7 +488,6 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
             prev: None,
             at_prev: Corner::STOP,
             last,
-            received: 1,
             stopping: false,
         })
     }
@@ -619,7 +616,7 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
     ///
     /// Errors: a point of the wrong length or not finite (on
     /// [`Field::Point`]), the last way point again
-    /// ([`Error::RepeatedWaypoint`], its index counting the start as 0), a
+    /// ([`Error::RepeatsPrevious`]), a
     /// full storage ([`Error::WindowFull`]: push again once the arm has
     /// passed a way point), while stopping ([`Error::Stopping`]), or a line
     /// the planner refuses (its error). On an error nothing changes.
@@ -635,9 +632,8 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
         }
         let d = ..dim;
         if self.last.get(d) == Some(point) {
-            return Err(Error::RepeatedWaypoint {
-                index: self.received,
-            });
+            // A zero-length segment has no direction (as `Stream`).
+            return Err(Error::RepeatsPrevious);
         }
         let room = self.capacity() - self.len;
         let Some(line) = self.last_piece().copied() else {
@@ -706,7 +702,6 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
         for (x, y) in self.last.iter_mut().zip(point) {
             *x = *y;
         }
-        self.received = self.received.saturating_add(1);
     }
 
     /// Stops along the planned path (design §15): on a line, the 1-D
