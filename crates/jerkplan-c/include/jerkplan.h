@@ -1401,7 +1401,7 @@ void jp_tube_stream_free(struct jp_tube_stream *s);
 // passes the previous way point moving) or `JP_PUSH_STOPS_AT_PREVIOUS`
 // (stopping there is as fast, or no corner fits). Refused, with nothing
 // changed: `JP_WINDOW_FULL` (`capacity` way points ahead), `JP_STOPPING`,
-// `JP_REPEATED_WAYPOINT` (the last way point again), a point of the
+// `JP_REPEATS_PREVIOUS` (the last way point again), a point of the
 // wrong length or not finite.
 //
 // # Safety
