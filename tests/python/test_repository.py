@@ -40,7 +40,7 @@ def test_no_reference_outside_the_repository():
 def test_design_citations_resolve():
     design = (REPO / "docs" / "design.md").read_text()
     sections = set(re.findall(r"^## §(\d+) ", design, flags=re.MULTILINE))
-    assert sections == {str(n) for n in range(1, 15)}
+    assert sections == {str(n) for n in range(1, 16)}
     cited = {
         (m.group(1), str(p.relative_to(REPO)))
         for p in repo_text_files()
