@@ -87,7 +87,10 @@
 //! a quadratic in `v_p`: built in a degree-2 type and solved in closed
 //! form ([`quadratic_roots`]). What remains is isolated as before: a
 //! polynomial whose Taylor expansion at its interval's midpoint cannot
-//! reach zero ([`rootless`]) skips the isolation. The formulas take `f64`
+//! reach zero ([`rootless_order`]) skips the isolation, and where it can,
+//! the lowest derivative the same expansion proves rootless starts it (the
+//! one above is monotone: no search for the higher derivatives' roots,
+//! which were most of the work on the hardest requests). The formulas take `f64`
 //! constants as scalars (a saturated peak is the scalar 1), products are
 //! branch-free, and the dip family is tried only when its lower bound
 //! ([`dip_bound`]) is not beaten. Hard cap
@@ -124,7 +127,7 @@ use crate::tolerance::{
     ANYSTATE_ACCEPT_RELATIVE, ANYSTATE_BOUND_RELATIVE, ANYSTATE_BOUND_SLACK,
     ANYSTATE_EXCLUDE_RELATIVE, ANYSTATE_INTERVAL_MAX, ANYSTATE_SECANT_FLOOR, ANYSTATE_SECANT_STEP,
     ANYSTATE_SECANT_STEP_SMALL, ANYSTATE_SECANT_ULPS, POLYNOMIAL_ZERO_ULPS, ROOT_MAX_ITERATIONS,
-    ROOT_STEP_ULPS,
+    ROOT_RESIDUAL_ULPS, ROOT_STEP_ULPS,
 };
 use core::ops::{Add, Mul, Sub};
 use libm::{fabs, sqrt};
@@ -159,6 +162,40 @@ impl Poly {
 
     fn degree(&self) -> usize {
         self.0.iter().rposition(|&c| c != 0.0).unwrap_or(0)
+    }
+
+    /// Horner over the coefficients up to `deg` only: bit-for-bit
+    /// [`Poly::eval`] when those above are zero (a leading zero's `0·x + 0`
+    /// is an exact zero), in fewer operations for the derivatives of the
+    /// root isolation.
+    /// Unrolled per degree: the iterator over a variable length cost more
+    /// than the multiply-adds on the hardest requests.
+    #[inline]
+    fn eval_deg(&self, x: f64, deg: usize) -> f64 {
+        horner(&self.0, x, deg)
+    }
+
+    /// `Σ|c_i|·|x|^i` up to `deg`: the round-off scale of
+    /// [`Poly::eval_deg`] at `x`.
+    #[inline]
+    fn size_deg(&self, x: f64, deg: usize) -> f64 {
+        horner(&self.0.map(fabs), fabs(x), deg)
+    }
+}
+
+/// Horner over `c[0..=deg]`, unrolled for each degree (a degree above 6
+/// is all seven coefficients).
+#[inline]
+fn horner(c: &[f64; N], x: f64, deg: usize) -> f64 {
+    let [c0, c1, c2, c3, c4, c5, c6] = *c;
+    match deg {
+        0 => c0,
+        1 => c1 * x + c0,
+        2 => (c2 * x + c1) * x + c0,
+        3 => ((c3 * x + c2) * x + c1) * x + c0,
+        4 => (((c4 * x + c3) * x + c2) * x + c1) * x + c0,
+        5 => ((((c5 * x + c4) * x + c3) * x + c2) * x + c1) * x + c0,
+        _ => (((((c6 * x + c5) * x + c4) * x + c3) * x + c2) * x + c1) * x + c0,
     }
 }
 
@@ -1624,26 +1661,33 @@ pub(crate) fn roots_in(p: &Poly, lo: f64, hi: f64, out: &mut [f64; 6]) -> (usize
     if n <= 2 {
         return quadratic_roots(p, lo, hi, out);
     }
-    if rootless(p, lo, hi) {
+    // p^(start) has no root in [lo, hi] (at worst the constant p^(n)), so
+    // p^(start−1) is monotone there: the isolation starts at that order,
+    // with no knots.
+    let start = rootless_order(p, n, lo, hi);
+    if start == 0 {
         return (0, 0);
     }
-    // derivs[i] = p^(i), up to the constant p^(n).
+    // derivs[i] = p^(i), up to p^(start).
     let mut derivs = [Poly([0.0; N]); N + 1];
     derivs[0] = *p;
-    for i in 1..=n {
-        let prev = derivs[i - 1];
-        derivs[i] = prev.derivative();
+    for i in 1..=start {
+        let prev = derivs.get(i - 1).copied().unwrap_or(ZERO);
+        if let Some(d) = derivs.get_mut(i) {
+            *d = prev.derivative();
+        }
     }
     let mut iterations = 0;
-    // Roots of the current level; start with p^(n−1), a line.
+    // Roots of the current level.
     let mut roots = [0.0; 6];
     let mut count = 0;
-    for level in (0..n).rev() {
+    for level in (0..start).rev() {
         let q = &derivs[level];
+        let deg = n - level;
         let mut next = [0.0; 6];
         let mut m = 0;
         let mut a = lo;
-        let mut fa = q.eval(a);
+        let mut fa = q.eval_deg(a, deg);
         // Round-off of q at x, for the double-root test: the size of its
         // largest term there.
         let tiny = |x: f64| {
@@ -1676,11 +1720,16 @@ pub(crate) fn roots_in(p: &Poly, lo: f64, hi: f64, out: &mut [f64; 6]) -> (usize
             if !(b > a) {
                 continue;
             }
-            let fb = q.eval(b);
+            let fb = q.eval_deg(b, deg);
             if fb == 0.0 {
                 push(b, &mut next, &mut m);
             } else if fa != 0.0 && (fa < 0.0) != (fb < 0.0) {
-                let (x, it) = monotone_root(q, &derivs[level + 1], a, b, fa);
+                // A knot (a derivative's root) needs only be where the
+                // derivative is round-off; a root of p itself is
+                // converged to the ulps (its plan's duration is compared
+                // with Ruckig's to 1e-12, design §8).
+                let (x, it) =
+                    monotone_root(q, &derivs[level + 1], deg, (a, b), (fa, fb), level > 0);
                 iterations += it;
                 push(x, &mut next, &mut m);
             } else if level == 0 && i < count && fabs(fb) <= tiny(b) {
@@ -1764,52 +1813,104 @@ fn quadratic_roots(p: &Poly, lo: f64, hi: f64, out: &mut [f64; 6]) -> (usize, u3
     (m, iterations)
 }
 
-/// Whether `p` provably has no root in `[lo, hi]`: in the Taylor
-/// expansion at the midpoint `m`, `p(m + r·t) = Σ b_k·t^k` (`r` the
-/// half-width, `|t| ≤ 1`), the constant term outweighs all the others and
-/// their round-off. Most regimes have no root (~85 % of those solved on
-/// random requests, design §8): this costs one Taylor shift (21
-/// multiply-adds for a sextic) instead of the isolation's root searches.
-fn rootless(p: &Poly, lo: f64, hi: f64) -> bool {
+/// The lowest derivative order `j ≤ n` (`n` the degree of `p`) at which
+/// `p^(j)` provably has no root in `[lo, hi]`, `0` meaning `p` itself has
+/// none: in the Taylor expansion at the midpoint `m`, `p(m + r·t) = Σ
+/// b_k·t^k` (`r` the half-width, `|t| ≤ 1`), `p^(j)/j!` is `Σ_k C(k, j)·b_k
+/// (r·t)^(k−j)`, and its constant term outweighing all the others and
+/// their round-off proves it rootless. Most regimes have no root (~85 % of
+/// those solved on random requests, design §8): this costs two Taylor
+/// shifts (21 multiply-adds each for a sextic) instead of the isolation's
+/// root searches; and where `p` has roots, `p^(j)` rootless makes
+/// `p^(j−1)` monotone on `[lo, hi]`, so the isolation ([`roots_in`])
+/// starts at order `j − 1` instead of at the line `p^(n−1)`.
+fn rootless_order(p: &Poly, n: usize, lo: f64, hi: f64) -> usize {
     let m = 0.5 * (lo + hi);
     let r = 0.5 * (hi - lo);
     // Taylor shift by repeated synthetic division: b[k] = p^(k)(m)/k!.
     let mut b = p.0;
-    for k in 0..N {
-        for i in (k..N - 1).rev() {
+    for k in 0..n {
+        for i in (k..n).rev() {
             let hi_c = b.get(i + 1).copied().unwrap_or(0.0);
             if let Some(c) = b.get_mut(i) {
                 *c += m * hi_c;
             }
         }
     }
-    // Round-off of p(m): the size of its largest term there.
-    let mut size: f64 = 0.0;
+    // Σ_{k>j} C(k, j)·|b_k|·r^(k−j), the binomial built as it goes.
+    let rest = |j: usize| {
+        let (mut rest, mut rk, mut binom) = (0.0, 1.0, 1.0);
+        for (i, &bk) in b.iter().enumerate().take(n + 1).skip(j + 1) {
+            rk *= r;
+            binom = binom * i as f64 / (i - j) as f64;
+            rest += binom * fabs(bk) * rk;
+        }
+        rest
+    };
+    // Order 0 first (most regimes stop here): round-off of p(m), the size
+    // of its largest term there.
+    let mut size0: f64 = 0.0;
     let mut mi = 1.0;
     for c in p.0 {
-        size = size.max(fabs(c) * mi);
+        size0 = size0.max(fabs(c) * mi);
         mi *= fabs(m);
     }
-    let mut rest = 0.0;
-    let mut rk = 1.0;
-    for &bk in b.iter().skip(1) {
-        rk *= r;
-        rest += fabs(bk) * rk;
+    if fabs(b[0]) > rest(0) * (1.0 + POLYNOMIAL_ZERO_ULPS) + POLYNOMIAL_ZERO_ULPS * size0 {
+        return 0;
     }
-    fabs(b[0]) > rest * (1.0 + POLYNOMIAL_ZERO_ULPS) + POLYNOMIAL_ZERO_ULPS * size
+    // The same shift of |coefficients| at |m| gives, for each order, the
+    // sum of its terms' magnitudes at m: the round-off scale of b[k].
+    let mut size = p.0.map(fabs);
+    let am = fabs(m);
+    for k in 0..n {
+        for i in (k..n).rev() {
+            let hi_s = size.get(i + 1).copied().unwrap_or(0.0);
+            if let Some(c) = size.get_mut(i) {
+                *c += am * hi_s;
+            }
+        }
+    }
+    for j in 1..n {
+        let (bj, sj) = (
+            b.get(j).copied().unwrap_or(0.0),
+            size.get(j).copied().unwrap_or(0.0),
+        );
+        if fabs(bj) > rest(j) * (1.0 + POLYNOMIAL_ZERO_ULPS) + POLYNOMIAL_ZERO_ULPS * sj {
+            return j;
+        }
+    }
+    n
 }
 
-/// The root of `q` on `[a, b]` where `q` is monotone and changes sign
-/// (`fa = q(a)`), by Newton's method kept inside the bracket (a step that
-/// leaves it, or does not halve the bracket's residual, is a bisection).
-fn monotone_root(q: &Poly, dq: &Poly, mut a: f64, mut b: f64, fa: f64) -> (f64, u32) {
+/// The root of `q` (degree `deg`) on `[a, b]` where `q` is monotone and
+/// changes sign (`fa = q(a)`, `fb = q(b)`), by Newton's method kept inside
+/// the bracket (a step that leaves it is a bisection), from the secant
+/// point of the bracket. It stops, with `residual`, at a value that is
+/// round-off ([`ROOT_RESIDUAL_ULPS`] of the terms' size), and at a step or
+/// bracket within [`ROOT_STEP_ULPS`] of the root.
+fn monotone_root(
+    q: &Poly,
+    dq: &Poly,
+    deg: usize,
+    ab: (f64, f64),
+    fab: (f64, f64),
+    residual: bool,
+) -> (f64, u32) {
+    let ((mut a, mut b), (fa, fb)) = (ab, fab);
     let neg_at_a = fa < 0.0;
-    let mut x = 0.5 * (a + b);
+    // Regula falsi start (inside, as fa and fb differ in sign), the
+    // midpoint if it rounds onto an end.
+    let secant = a - fa * (b - a) / (fb - fa);
+    let mut x = if secant > a && secant < b {
+        secant
+    } else {
+        0.5 * (a + b)
+    };
     let mut it = 0;
     while it < ROOT_MAX_ITERATIONS {
         it += 1;
-        let f = q.eval(x);
-        if f == 0.0 {
+        let f = q.eval_deg(x, deg);
+        if residual && fabs(f) <= ROOT_RESIDUAL_ULPS * q.size_deg(x, deg) {
             return (x, it);
         }
         if (f < 0.0) == neg_at_a {
@@ -1817,7 +1918,7 @@ fn monotone_root(q: &Poly, dq: &Poly, mut a: f64, mut b: f64, fa: f64) -> (f64, 
         } else {
             b = x;
         }
-        let df = dq.eval(x);
+        let df = dq.eval_deg(x, deg - 1);
         let newton = x - f / df;
         let next = if newton > a && newton < b && df != 0.0 {
             newton

@@ -218,6 +218,14 @@ pub const POLYNOMIAL_ZERO_ULPS: f64 = 64.0 * f64::EPSILON;
 /// bracket, is within this many ulps of the root.
 pub const ROOT_STEP_ULPS: f64 = 2.0 * f64::EPSILON;
 
+/// Newton on an isolated root also stops when the polynomial's value is
+/// within this many ulps of `Σ|c_i|·|x|^i`: Horner's error bound for degree
+/// `n` is `2n` ulps of that sum (12 for the sextic), so the value is
+/// round-off and no step can make it more of a root. Without it an
+/// ill-conditioned root (terms cancelling) had Newton wander inside its
+/// bracket on round-off, ~55 steps to the bracket's 2 ulps (design §8).
+pub const ROOT_RESIDUAL_ULPS: f64 = 16.0 * f64::EPSILON;
+
 // ---- Limits (design §7) -----------------------------------------------------
 
 /// Smallest magnitude [`crate::Limits::new`] accepts for the limits and for the
