@@ -127,7 +127,7 @@ use crate::tolerance::{
     ANYSTATE_ACCEPT_RELATIVE, ANYSTATE_BOUND_RELATIVE, ANYSTATE_BOUND_SLACK,
     ANYSTATE_EXCLUDE_RELATIVE, ANYSTATE_INTERVAL_MAX, ANYSTATE_SECANT_FLOOR, ANYSTATE_SECANT_STEP,
     ANYSTATE_SECANT_STEP_SMALL, ANYSTATE_SECANT_ULPS, POLYNOMIAL_ZERO_ULPS, ROOT_MAX_ITERATIONS,
-    ROOT_RESIDUAL_ULPS, ROOT_STEP_ULPS,
+    ROOT_RESIDUAL_ULPS, ROOT_RESIDUAL_ULPS_FINAL, ROOT_STEP_ULPS,
 };
 use core::ops::{Add, Mul, Sub};
 use libm::{fabs, sqrt};
@@ -1726,10 +1726,14 @@ pub(crate) fn roots_in(p: &Poly, lo: f64, hi: f64, out: &mut [f64; 6]) -> (usize
             } else if fa != 0.0 && (fa < 0.0) != (fb < 0.0) {
                 // A knot (a derivative's root) needs only be where the
                 // derivative is round-off; a root of p itself is
-                // converged to the ulps (its plan's duration is compared
+                // converged further (its plan's duration is compared
                 // with Ruckig's to 1e-12, design §8).
-                let (x, it) =
-                    monotone_root(q, &derivs[level + 1], deg, (a, b), (fa, fb), level > 0);
+                let residual = if level > 0 {
+                    ROOT_RESIDUAL_ULPS
+                } else {
+                    ROOT_RESIDUAL_ULPS_FINAL
+                };
+                let (x, it) = monotone_root(q, &derivs[level + 1], deg, (a, b), (fa, fb), residual);
                 iterations += it;
                 push(x, &mut next, &mut m);
             } else if level == 0 && i < count && fabs(fb) <= tiny(b) {
@@ -1885,16 +1889,17 @@ fn rootless_order(p: &Poly, n: usize, lo: f64, hi: f64) -> usize {
 /// The root of `q` (degree `deg`) on `[a, b]` where `q` is monotone and
 /// changes sign (`fa = q(a)`, `fb = q(b)`), by Newton's method kept inside
 /// the bracket (a step that leaves it is a bisection), from the secant
-/// point of the bracket. It stops, with `residual`, at a value that is
-/// round-off ([`ROOT_RESIDUAL_ULPS`] of the terms' size), and at a step or
-/// bracket within [`ROOT_STEP_ULPS`] of the root.
+/// point of the bracket. It stops at a value within `residual` of the
+/// terms' size `Σ|c_i|·|x|^i` (round-off: [`ROOT_RESIDUAL_ULPS`],
+/// [`ROOT_RESIDUAL_ULPS_FINAL`]), or at a step or bracket within
+/// [`ROOT_STEP_ULPS`] of the root.
 fn monotone_root(
     q: &Poly,
     dq: &Poly,
     deg: usize,
     ab: (f64, f64),
     fab: (f64, f64),
-    residual: bool,
+    residual: f64,
 ) -> (f64, u32) {
     let ((mut a, mut b), (fa, fb)) = (ab, fab);
     let neg_at_a = fa < 0.0;
@@ -1910,7 +1915,7 @@ fn monotone_root(
     while it < ROOT_MAX_ITERATIONS {
         it += 1;
         let f = q.eval_deg(x, deg);
-        if residual && fabs(f) <= ROOT_RESIDUAL_ULPS * q.size_deg(x, deg) {
+        if fabs(f) <= residual * q.size_deg(x, deg) {
             return (x, it);
         }
         if (f < 0.0) == neg_at_a {

@@ -1914,6 +1914,16 @@ mod reachable_tests {
         }
         let reach =
             crate::timed::reachable_durations(&start, p2, v, &lim, Shape::ConstantJerk).unwrap();
-        assert_eq!(reach.minimum, seg.duration());
+        // The reachable minimum is `t_prefix + duration·t_u` of the
+        // normalised plan, the segment's duration the sum of its built
+        // pieces: equal to round-off (a timed plan accepts durations within
+        // TIMED_DURATION_RELATIVE), not bit for bit.
+        assert!(
+            fabs(reach.minimum - seg.duration())
+                <= crate::tolerance::TIMED_DURATION_RELATIVE * seg.duration(),
+            "{} {}",
+            reach.minimum,
+            seg.duration()
+        );
     }
 }
