@@ -2092,6 +2092,34 @@ mod tests {
         assert_eq!(out[0], 1.0);
     }
 
+    /// (x − 1)(x − 2)…(x − 6) expanded: its terms cancel near each root
+    /// (Σ|c_i|·|x|^i ~ 1e5 at x = 5, the derivative 24), so Newton's step
+    /// there is round-off of hundreds of ulps of the root. The search stops
+    /// where the value is round-off, in a few steps; without that stop it
+    /// wanders on the noise until the bracket is 2 ulps wide (design §8).
+    #[test]
+    fn ill_conditioned_root_stops_at_round_off() {
+        let mut p = Poly::from(1.0);
+        for r in 1..=6 {
+            p = p * (Poly::X - f64::from(r));
+        }
+        let dp = p.derivative();
+        let (a, b) = (4.5, 5.5);
+        let fab = (p.eval(a), p.eval(b));
+        let (x, it) = monotone_root(&p, &dp, 6, (a, b), fab, ROOT_RESIDUAL_ULPS_FINAL);
+        let (x_old, it_old) = monotone_root(&p, &dp, 6, (a, b), fab, 0.0);
+        assert!(fabs(x - 5.0) <= 1e-12 && fabs(x_old - 5.0) <= 1e-12);
+        // Measured: 6 steps, and 11 without the stop.
+        assert!(it <= 8 && it < it_old, "{it} {it_old}");
+        // And all six roots in [0.5, 6.5], each to 1e-10.
+        let mut out = [0.0; 6];
+        let (n, total) = roots_in(&p, 0.5, 6.5, &mut out);
+        assert_eq!(n, 6, "{out:?} in {total} steps");
+        for (k, r) in out.iter().enumerate() {
+            assert!(fabs(r - (k + 1) as f64) <= 1e-10, "{out:?}");
+        }
+    }
+
     /// (x − 1)²(x + 1) has a double root at 1: found as a critical point.
     #[test]
     fn double_root() {
