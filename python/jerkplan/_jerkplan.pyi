@@ -269,7 +269,10 @@ class Path:
 class ThroughPath:
     """A path through every way point exactly (design §12), from
     ``plan_path(points, limits, through=True)``: one time-synchronised
-    motion per pair of way points, at rest at both ends."""
+    motion per pair of way points, at rest at both ends. Under a ``Limits``
+    the norms ``|v|``, ``|a|``, ``|j|`` are bounded, under an ``AxisLimits``
+    each axis. Consecutive repeated way points are merged (a
+    ``JerkplanWarning``); the per-way-point arrays are per planned way point."""
 
     @property
     def duration(self) -> float: ...
@@ -281,8 +284,17 @@ class ThroughPath:
     @property
     def shape(self) -> ShapeName: ...
     @property
+    def waypoints(self) -> FloatArray:
+        """The planned way points (repeats merged), shape ``(n, dim)``."""
+    @property
+    def merged_waypoints(self) -> list[int]:
+        """The caller's indices of way points merged into the one before them."""
+    @property
+    def source_indices(self) -> npt.NDArray[np.uint64]:
+        """Shape ``(n,)``: the caller's index of every planned way point."""
+    @property
     def waypoint_times(self) -> FloatArray:
-        """When the path is at each way point, shape ``(n,)``."""
+        """When the path is at each planned way point, shape ``(n,)``."""
     @property
     def waypoint_velocities(self) -> FloatArray:
         """The velocity at each way point, shape ``(n, dim)``."""
@@ -383,9 +395,11 @@ def plan_path(
     through: Literal[True],
     tolerance: None = None,
 ) -> ThroughPath:
-    """Through every way point exactly, free between them (joint space,
-    per-axis limits; a ``Limits`` applies to every axis): a
-    :class:`ThroughPath`, never slower than stopping at each way point."""
+    """Through every way point exactly, free between them: a
+    :class:`ThroughPath`, never slower than stopping at each way point. A
+    ``Limits`` bounds the norms ``|v|``, ``|a|``, ``|j|`` (as in every mode;
+    before, it put every axis under it: give an ``AxisLimits`` with equal
+    rows for that), an ``AxisLimits`` each axis. Repeats are merged."""
 
 @overload
 def plan_path(
@@ -549,8 +563,10 @@ class ThroughStream:
         shape: ShapeName | str = "sine",
         capacity: int = 16,
     ) -> ThroughStream:
-        """A :class:`Limits` puts every axis under it; an :class:`AxisLimits` gives one
-        set per axis. ``capacity``: way points that may be ahead of the arm."""
+        """A :class:`Limits` bounds the norms: every axis under ``vmax/√d``,
+        ``amax/√d``, ``jmax/√d`` (the box inside the norm ball, design §13); an
+        :class:`AxisLimits` gives one set per axis. ``capacity``: way points that may
+        be ahead of the arm."""
     def push(self, point: Sequence[float] | FloatArray) -> PushOutcome:
         """Raises ``WindowFullError``, ``StoppingError`` or ``ValueError`` (nothing changed).
 

@@ -1,11 +1,16 @@
 """``jp.plan_path(points, limits, through=True)`` (design §12): every way
-point hit exactly, free between them, at rest at both ends, per-axis limits
-held, never slower than stopping, samples of the one ``Samples`` type."""
+point hit exactly, free between them, at rest at both ends, per-axis or norm
+limits held, never slower than stopping, samples of the one ``Samples``
+type; repeated way points merged as for paths."""
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 import jerkplan as jp
 
@@ -47,13 +52,120 @@ def test_thesis_path_through_every_way_point(shape):
     assert np.abs(path.waypoint_velocities[1:-1]).max() > 0
 
 
-def test_same_limits_for_every_axis_and_random_paths():
+def norms_within(s: jp.Samples, lim: jp.Limits) -> None:
+    """|v|, |a|, |j| of the vector at every sample within the norm limits."""
+    tol = 1 + jp.LIMIT_RELATIVE
+    for x, bound in ((s.v, lim.vmax), (s.a, lim.amax), (s.j, lim.jmax)):
+        assert np.sqrt((x**2).sum(axis=1)).max() <= bound * tol
+
+
+def exact_waypoints(path: jp.ThroughPath, points) -> None:
+    """Every planned way point hit exactly at its time; the planned ones are
+    the caller's at ``source_indices``."""
+    points = np.asarray(points, float)
+    assert path.waypoints.tolist() == points[path.source_indices].tolist()
+    for t, w in zip(path.waypoint_times, path.waypoints):
+        assert path.at(t)[0].tolist() == w.tolist()
+    s = path.sample(path.duration / 2000 if path.duration > 0 else 0.01)
+    assert s.p[0].tolist() == points[0].tolist() and s.p[-1].tolist() == points[-1].tolist()
+
+
+@pytest.mark.parametrize("shape", jp.SHAPES)
+def test_thesis_path_under_norm_limits(shape):
+    lim = jp.Limits(vmax=259.0, amax=890.0, jmax=8900.0)
+    path = jp.plan_path(THESIS, lim, shape=shape, through=True)
+    exact_waypoints(path, THESIS)
+    norms_within(path.sample(path.duration / 20000), lim)
+    assert path.duration < 0.9 * path.stop_duration
+    # The stop-everywhere baseline is the straight line at the full norm
+    # limits, so it is the norm path's, not the per-axis box's.
+    boxed = jp.plan_path(THESIS, AXES, shape=shape, through=True)
+    assert path.stop_duration > boxed.stop_duration
+    # The norm ball holds more than the inscribed box (limits / sqrt(2)).
+    r = 1 / np.sqrt(2)
+    inner = jp.AxisLimits(vmax=[259.0 * r] * 2, amax=[890.0 * r] * 2, jmax=[8900.0 * r] * 2)
+    assert path.duration < jp.plan_path(THESIS, inner, shape=shape, through=True).duration
+
+
+def test_norm_limits_on_random_paths_and_equal_rows_per_axis():
     rng = np.random.default_rng(7)
     lim = jp.Limits(vmax=1.0, amax=2.0, jmax=10.0)
-    for d in range(1, 8):
-        pts = rng.uniform(-1, 1, size=(6, d))
+    for d in (1, 3, 5):
+        pts = rng.uniform(-1, 1, size=(4, d))
         path = jp.plan_path(pts, lim, shape="constant-jerk", through=True)
         check(path, pts, [1.0] * d, [2.0] * d, [10.0] * d)
+        norms_within(path.sample(path.duration / 5000), lim)
+        # The old meaning of a Limits, spelled with equal rows: per axis.
+        rows = jp.AxisLimits(vmax=[1.0] * d, amax=[2.0] * d, jmax=[10.0] * d)
+        per_axis = jp.plan_path(pts, rows, shape="constant-jerk", through=True)
+        check(per_axis, pts, [1.0] * d, [2.0] * d, [10.0] * d)
+        if d == 1:
+            # One axis: the norm is the axis, the same plan either way.
+            assert per_axis.duration == path.duration
+        else:
+            s = per_axis.sample(per_axis.duration / 5000)
+            assert np.sqrt((s.v**2).sum(axis=1)).max() > 1.0 + 1e-6
+
+
+def test_repeated_waypoints_are_merged_with_one_warning():
+    lim = jp.Limits(vmax=1.0, amax=2.0, jmax=10.0)
+    pts = [[0, 0], [0, 0], [1, 0], [1, 0], [1, 0], [1, 1]]
+    with warnings.catch_warnings(record=True) as w:
+        warnings.simplefilter("always")
+        path = jp.plan_path(pts, lim, shape="constant-jerk", through=True)
+    assert len(w) == 1 and issubclass(w[0].category, jp.JerkplanWarning)
+    assert "points [1, 3, 4]" in str(w[0].message)
+    assert "ThroughPath.merged_waypoints" in str(w[0].message)
+    assert path.merged_waypoints == [1, 3, 4] and path.source_indices.tolist() == [0, 2, 5]
+    assert len(path) == 3 and path.waypoint_times.shape == (3,)
+    assert path.waypoint_velocities.shape == (3, 2)
+    exact_waypoints(path, pts)
+    merged = jp.plan_path([[0, 0], [1, 0], [1, 1]], lim, shape="constant-jerk", through=True)
+    assert path.duration == merged.duration
+    # All equal: at rest there, duration 0, the same one warning.
+    with warnings.catch_warnings(record=True) as w:
+        warnings.simplefilter("always")
+        rest = jp.plan_path([[2, 3]] * 3, lim, through=True)
+    assert len(w) == 1 and "all 3 way points are equal" in str(w[0].message)
+    assert rest.duration == 0.0 and rest.merged_waypoints == [1, 2] and len(rest) == 1
+    assert rest.at(0.0)[0].tolist() == [2.0, 3.0] and rest.waypoints.tolist() == [[2.0, 3.0]]
+    # Nothing merged: no warning.
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        jp.plan_path([[0, 0], [1, 0], [1, 1]], AXES, through=True)
+
+
+def test_errors_name_the_callers_way_point():
+    lim = jp.Limits(vmax=1.0, amax=2.0, jmax=10.0)
+    with pytest.raises(ValueError, match=r"points\[3\]") as e, warnings.catch_warnings():
+        warnings.simplefilter("ignore", jp.JerkplanWarning)
+        jp.plan_path([[0, 0], [0, 0], [1, 0], [1, float("nan")]], lim, through=True)
+    assert (e.value.field, e.value.index) == ("points", 3)
+    with pytest.raises(ValueError, match="points"):
+        jp.plan_path([[0, 0]], lim, through=True)
+
+
+@settings(max_examples=12, deadline=None)
+@given(
+    st.integers(2, 3),
+    st.lists(st.integers(0, 3), min_size=3, max_size=5),
+    st.integers(0, 2**32 - 1),
+    st.sampled_from(jp.SHAPES),
+)
+def test_hypothesis_norms_at_samples_and_exact_waypoints(d, runs, seed, shape):
+    """Random 2-D and 3-D paths, some way points repeated (each run of
+    ``r + 1`` copies), under norm limits: the norms at every sample, every
+    way point exactly, never slower than stopping."""
+    rng = np.random.default_rng(seed)
+    pts = np.repeat(rng.uniform(-1, 1, size=(len(runs), d)), [r + 1 for r in runs], axis=0)
+    lim = jp.Limits(vmax=1.0, amax=3.0, jmax=20.0)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", jp.JerkplanWarning)
+        path = jp.plan_path(pts, lim, shape=shape, through=True)
+    assert len(path) == len(runs) and len(path.merged_waypoints) == sum(runs)
+    exact_waypoints(path, pts)
+    norms_within(path.sample(path.duration / 3000), lim)
+    assert path.duration <= path.stop_duration
 
 
 def test_through_refuses_what_it_does_not_use():

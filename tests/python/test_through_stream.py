@@ -1,5 +1,5 @@
-"""``jp.ThroughStream`` (design §13): every way point hit, per-axis limits
-held, ends exactly at the last way point at rest, never slower than
+"""``jp.ThroughStream`` (design §13): every way point hit, per-axis or norm
+limits held, ends exactly at the last way point at rest, never slower than
 stopping at every way point; pushes while moving; ``stop()``; the errors."""
 
 from __future__ import annotations
@@ -50,7 +50,38 @@ def test_pushed_first_passes_every_way_point(shape):
     assert s.next().p.tolist() == THESIS[-1] and s.status == "done"
 
 
-def test_pushes_while_moving_and_the_same_limits_for_every_axis():
+@pytest.mark.parametrize("shape", jp.SHAPES)
+def test_norm_limits_are_the_inscribed_box(shape):
+    """A ``Limits`` bounds the norms: the stream plans each axis under the
+    limits over sqrt(d) (design §13), the very plan of an ``AxisLimits``
+    with those rows (to round-off: the core plans one set of limits for all
+    axes and per-axis limits by different arithmetic; the Rust test
+    through_stream.rs checks the stream against the offline bounded plan
+    exactly), so its norms hold at every set-point."""
+    lim = jp.Limits(vmax=259.0, amax=890.0, jmax=8900.0)
+    r = np.sqrt(2)
+    box = jp.AxisLimits(vmax=[259.0 / r] * 2, amax=[890.0 / r] * 2, jmax=[8900.0 / r] * 2)
+    outs = []
+    for limits in (lim, box):
+        s = jp.ThroughStream(limits, PERIOD, start=THESIS[0], shape=shape)
+        for w in THESIS[1:]:
+            s.push(w)
+        outs.append(s.take(100_000, until_done=True))
+    norm, boxed = outs
+    assert norm.t.tolist() == boxed.t.tolist()
+    assert np.abs(norm.p - boxed.p).max() <= jp.LIMIT_RELATIVE * 259.0
+    assert norm.p[-1].tolist() == THESIS[-1] and norm.v[-1].tolist() == [0.0, 0.0]
+    tol = 1 + jp.LIMIT_RELATIVE
+    for x, bound in ((norm.v, lim.vmax), (norm.a, lim.amax), (norm.j, lim.jmax)):
+        assert np.sqrt((x**2).sum(axis=1)).max() <= bound * tol
+    assert passes(norm, THESIS, [259.0 / r] * 2)
+    # Slower than the offline norm search (design §13 gives by how much),
+    # never faster than it.
+    offline = jp.plan_path(THESIS, lim, shape=shape, through=True)
+    assert norm.t[-1] >= offline.duration * (1 - jp.LIMIT_RELATIVE)
+
+
+def test_pushes_while_moving_under_norm_limits():
     rng = np.random.default_rng(3)
     lim = jp.Limits(vmax=1.0, amax=2.0, jmax=10.0)
     for dim in (1, 3, 6):
@@ -68,7 +99,9 @@ def test_pushes_while_moving_and_the_same_limits_for_every_axis():
         p = np.concatenate([r.p for r in rows])
         v, a = np.concatenate([r.v for r in rows]), np.concatenate([r.a for r in rows])
         tol = 1 + jp.LIMIT_RELATIVE
-        assert np.abs(v).max() <= tol and np.abs(a).max() <= 2 * tol
+        # A Limits bounds the norms (each axis under 1/sqrt(d) of them).
+        assert np.sqrt((v**2).sum(axis=1)).max() <= tol
+        assert np.sqrt((a**2).sum(axis=1)).max() <= 2 * tol
         # p, v, a continuous across every re-plan.
         assert np.abs(np.diff(p, axis=0)).max() <= PERIOD * tol
         assert np.abs(np.diff(v, axis=0)).max() <= 2 * PERIOD * tol

@@ -829,10 +829,14 @@ impl PathPiece {
 ///         exactly, free between them (joint space, design §12): one
 ///         time-synchronised motion per pair of way points, through each
 ///         interior one at a velocity chosen for time, never slower than
-///         stopping at each. ``limits`` are then per axis (a
-///         :class:`Limits` puts every axis under the same ones); no
-///         ``tightness``, ``speeds`` or ``orientations``; repeated way
-///         points are passed at rest, not merged.
+///         stopping at each. ``limits`` as for paths: a :class:`Limits`
+///         bounds the norms ``|v|``, ``|a|``, ``|j|`` (each segment shares
+///         them out between the axes); an :class:`AxisLimits` each axis
+///         (the same limits on every axis: equal rows, which is what a
+///         :class:`Limits` meant here before). No ``tightness``,
+///         ``speeds`` or ``orientations``. Repeated way points are merged
+///         as for paths (:attr:`ThroughPath.merged_waypoints`, with a
+///         :class:`JerkplanWarning`); all equal: at rest, duration 0.
 ///     tolerance: keyword-only; a positive number plans a path that never
 ///         leaves the tube of that radius around the polyline (design §14):
 ///         lines along the segments and a time-synchronised corner motion

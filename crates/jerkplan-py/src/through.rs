@@ -6,16 +6,57 @@ use crate::errors;
 use crate::limits::Limits;
 use crate::number::number;
 use crate::output::{unsigned_zero, unsigned_zeros};
-use crate::path::{type_name, AxisLimits};
+use crate::path::{merge_points, merged_indices, type_name, unmerged, warn_merged, AxisLimits};
 use crate::samples::Samples;
 use jerkplan::motion::MotionLimits;
-use jerkplan::through::{plan_through, Through, ThroughPiece};
+use jerkplan::through::{plan_through, plan_through_norm, Through, ThroughPiece};
 use numpy::{PyArray1, PyArray2};
 use pyo3::exceptions::{PyRuntimeError, PyTypeError};
 use pyo3::prelude::*;
 
+/// The limits of a through path or stream as the caller gave them: a
+/// `Limits` bounds the norms `|v|`, `|a|`, `|j|` (as for every other
+/// mode), an `AxisLimits` each axis on its own.
+pub enum ThroughLimits {
+    /// On the Euclidean norms.
+    Norm(jerkplan::Limits),
+    /// One set per axis (the arrays of an `AxisLimits`).
+    PerAxis(AxisLimits),
+}
+
+impl ThroughLimits {
+    /// `limits` read as a `Limits` or an `AxisLimits`; a `TypeError` for
+    /// anything else.
+    pub fn extract(limits: &Bound<'_, PyAny>) -> PyResult<ThroughLimits> {
+        if let Ok(l) = limits.cast::<Limits>() {
+            Ok(ThroughLimits::Norm(l.get().inner))
+        } else if let Ok(a) = limits.cast::<AxisLimits>() {
+            Ok(ThroughLimits::PerAxis(a.get().clone()))
+        } else {
+            Err(PyTypeError::new_err(format!(
+                "limits must be a Limits or an AxisLimits, got {}",
+                type_name(limits)
+            )))
+        }
+    }
+}
+
+/// Runs `f` under per-axis `limits` as the core's motion limits.
+pub fn with_axis_limits<R>(
+    limits: &AxisLimits,
+    f: impl FnOnce(&MotionLimits<'_>) -> Result<R, jerkplan::Error>,
+) -> Result<R, jerkplan::Error> {
+    let (v, acc, j) = limits.values();
+    jerkplan::path::AxisLimits::new(v, acc, j).and_then(|axes| f(&MotionLimits::PerAxis(axes)))
+}
+
 /// Plans the through path of `points` (`dim` per way point) under `limits`
-/// (a `Limits`: every axis under it; an `AxisLimits`: one per axis).
+/// (a `Limits`: on the norms, `plan_through_norm`; an `AxisLimits`: one per
+/// axis, `plan_through`), with the GIL released. Consecutive repeated way
+/// points are merged into the first of their run, as `plan_path` merges
+/// them for paths and tube paths, with the same `JerkplanWarning`; the
+/// core's errors name the caller's index. When every way point is the
+/// same, the planned path is that point twice: at rest, duration 0.
 pub fn plan(
     py: Python<'_>,
     points: Vec<f64>,
@@ -23,50 +64,51 @@ pub fn plan(
     limits: &Bound<'_, PyAny>,
     shape: jerkplan::Shape,
 ) -> PyResult<ThroughPath> {
-    let mut pieces = vec![ThroughPiece::default(); (points.len() / dim.max(1)).saturating_sub(1)];
-    let result = with_motion_limits(limits, |l| {
-        plan_through(&points, dim, l, shape, &mut pieces).map(|_| ())
-    })?;
-    result.map_err(errors::core(py))?;
+    let lim = ThroughLimits::extract(limits)?;
+    let n = points.len() / dim.max(1);
+    let (source, mut kept) = merge_points(&points, dim);
+    if source.len() == 1 && n >= 2 {
+        // All equal: one segment that does not move (the core checks the
+        // request as any other).
+        kept.extend_from_within(..);
+    }
+    let mut pieces = vec![ThroughPiece::default(); (kept.len() / dim.max(1)).saturating_sub(1)];
+    let result = py.detach(|| match &lim {
+        ThroughLimits::Norm(l) => plan_through_norm(&kept, dim, l, shape, &mut pieces).map(|_| ()),
+        ThroughLimits::PerAxis(a) => with_axis_limits(a, |l| {
+            plan_through(&kept, dim, l, shape, &mut pieces).map(|_| ())
+        }),
+    });
+    result.map_err(|e| errors::to_py(py, unmerged(e, &source)))?;
+    warn_merged(py, "ThroughPath", &source, n)?;
     Ok(ThroughPath {
-        points,
+        points: kept,
+        given: n,
+        source,
         dim,
         pieces,
         shape,
     })
 }
 
-/// Runs `f` under `limits` as the core's motion limits: a `Limits` puts
-/// every axis under it, an `AxisLimits` gives one set per axis (through
-/// paths and through streams take their limits alike). A `TypeError` for
-/// anything else; the core's error, if any, is `f`'s.
-pub fn with_motion_limits<R>(
-    limits: &Bound<'_, PyAny>,
-    f: impl FnOnce(&MotionLimits<'_>) -> Result<R, jerkplan::Error>,
-) -> PyResult<Result<R, jerkplan::Error>> {
-    if let Ok(l) = limits.cast::<Limits>() {
-        Ok(f(&MotionLimits::Same(l.get().inner)))
-    } else if let Ok(a) = limits.cast::<AxisLimits>() {
-        let a = a.get();
-        let (v, acc, j) = a.values();
-        Ok(jerkplan::path::AxisLimits::new(v, acc, j)
-            .and_then(|axes| f(&MotionLimits::PerAxis(axes))))
-    } else {
-        Err(PyTypeError::new_err(format!(
-            "limits must be a Limits or an AxisLimits, got {}",
-            type_name(limits)
-        )))
-    }
-}
-
 /// A path through every way point exactly (returned by
 /// ``plan_path(points, limits, through=True)``, design §12): one
 /// time-synchronised motion per pair of way points, at rest at both ends,
 /// through each interior way point at a chosen velocity and acceleration.
-/// It samples like a :class:`Path`.
+/// It samples like a :class:`Path`. Under a :class:`Limits` it keeps the
+/// norms ``|v|``, ``|a|``, ``|j|`` within them; under an
+/// :class:`AxisLimits` each axis within its own.
+///
+/// Consecutive repeated way points are merged into the first of their run
+/// (with a :class:`JerkplanWarning`, as for a :class:`Path`):
+/// :attr:`waypoints` are the planned ones, :attr:`merged_waypoints` lists
+/// the merged indices and :attr:`source_indices` maps every planned way
+/// point to the caller's; the per-way-point arrays are indexed by planned
+/// way point. When all way points are equal the path stays at rest at
+/// ``points[0]`` (duration 0).
 ///
 /// >>> import jerkplan as jp
-/// >>> lim = jp.AxisLimits(vmax=[1.0, 1.0], amax=[2.0, 2.0], jmax=[10.0, 10.0])
+/// >>> lim = jp.Limits(vmax=1.0, amax=2.0, jmax=10.0)
 /// >>> path = jp.plan_path([[0, 0], [1, 0.5], [2, 0]], lim, shape="constant-jerk", through=True)
 /// >>> bool(path.duration < path.stop_duration)
 /// True
@@ -76,9 +118,16 @@ pub fn with_motion_limits<R>(
 /// >>> s = path.sample(0.01)
 /// >>> s.p.shape == (len(s), 2), s.p[-1].tolist()
 /// (True, [2.0, 0.0])
+/// >>> bool((s.v ** 2).sum(axis=1).max() <= 1.0 + 1e-9)
+/// True
 #[pyclass(frozen, module = "jerkplan._jerkplan")]
 pub struct ThroughPath {
+    /// The planned (merged) way points; at rest, the one point twice.
     points: Vec<f64>,
+    /// How many way points the caller gave.
+    given: usize,
+    /// The user's index of every planned way point.
+    source: Vec<usize>,
     dim: usize,
     pieces: Vec<ThroughPiece>,
     shape: jerkplan::Shape,
@@ -106,6 +155,44 @@ impl ThroughPath {
         Ok(self.view()?.stop_duration())
     }
 
+    /// The planned way points (consecutive repeats merged), a numpy array
+    /// of shape ``(n, dim)``.
+    #[getter]
+    fn waypoints<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let rows: Vec<Vec<f64>> = self
+            .points
+            .chunks_exact(self.dim.max(1))
+            .take(self.source.len())
+            .map(<[f64]>::to_vec)
+            .collect();
+        PyArray2::from_vec2(py, &rows).map_err(|e| PyRuntimeError::new_err(e.to_string()))
+    }
+
+    /// The user's indices of the way points merged into the one before
+    /// them (consecutive repeats), a list, empty when none were.
+    ///
+    /// >>> import warnings, jerkplan as jp
+    /// >>> lim = jp.Limits(vmax=1.0, amax=2.0, jmax=10.0)
+    /// >>> with warnings.catch_warnings():
+    /// ...     warnings.simplefilter("ignore", jp.JerkplanWarning)
+    /// ...     path = jp.plan_path([[0, 0], [1, 0], [1, 0], [1, 1]], lim, through=True)
+    /// >>> path.merged_waypoints, path.source_indices.tolist(), len(path.waypoints)
+    /// ([2], [0, 1, 3], 3)
+    #[getter]
+    fn merged_waypoints(&self) -> Vec<usize> {
+        merged_indices(&self.source, self.given)
+    }
+
+    /// For every planned way point (:attr:`waypoints`), the index of the
+    /// caller's way point it is, shape ``(n,)``: ``0, 1, ..., n-1`` unless
+    /// repeats were merged (row ``i`` of :attr:`waypoint_times` and
+    /// :attr:`waypoint_velocities` is the caller's ``source_indices[i]``).
+    #[getter]
+    fn source_indices<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<u64>> {
+        let s: Vec<u64> = self.source.iter().map(|&i| i as u64).collect();
+        PyArray1::from_vec(py, s)
+    }
+
     /// Number of axes.
     #[getter]
     fn dim(&self) -> usize {
@@ -118,11 +205,11 @@ impl ThroughPath {
         self.shape.name()
     }
 
-    /// When the path is at each way point, shape ``(n,)``.
+    /// When the path is at each planned way point, shape ``(n,)``.
     #[getter]
     fn waypoint_times<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let view = self.view()?;
-        let t: Vec<f64> = (0..view.len())
+        let t: Vec<f64> = (0..self.source.len())
             .map(|i| view.waypoint_time(i).unwrap_or(0.0))
             .collect();
         Ok(PyArray1::from_vec(py, t))
@@ -133,7 +220,7 @@ impl ThroughPath {
     #[getter]
     fn waypoint_velocities<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let view = self.view()?;
-        let rows: Vec<Vec<f64>> = (0..view.len())
+        let rows: Vec<Vec<f64>> = (0..self.source.len())
             .map(|i| {
                 let mut v = vec![0.0; self.dim];
                 view.waypoint_velocity(i, &mut v);
@@ -168,14 +255,15 @@ impl ThroughPath {
         self.view()?.sample_count(period).map_err(errors::core(py))
     }
 
+    /// The number of planned way points (repeats merged).
     fn __len__(&self) -> usize {
-        self.pieces.len() + 1
+        self.source.len()
     }
 
     fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
         Ok(format!(
             "ThroughPath(waypoints={}, dim={}, shape='{}', duration={})",
-            self.pieces.len() + 1,
+            self.__len__(),
             self.dim,
             self.shape(),
             errors::repr(py, unsigned_zero(self.duration()?))

@@ -8,9 +8,9 @@ use crate::path::numbers;
 use crate::samples::{self, Columns, Samples, MAX_SAMPLE_VALUES};
 use crate::segment::parse_shape;
 use crate::stream::{SetPoint, MAX_STREAM_CAPACITY};
-use crate::through::with_motion_limits;
-use jerkplan::motion::MAX_AXES;
-use jerkplan::stream::through::{ThroughLeg, ThroughStream as CoreStream};
+use crate::through::{with_axis_limits, ThroughLimits};
+use jerkplan::motion::{MotionLimits, MAX_AXES};
+use jerkplan::stream::through::{inscribed_limits, ThroughLeg, ThroughStream as CoreStream};
 use jerkplan::stream::{PushOutcome, Status};
 use jerkplan::Shape;
 use pyo3::prelude::*;
@@ -24,9 +24,14 @@ use pyo3::prelude::*;
 /// bounded rule's offline plan exactly (design §13 says how far that is
 /// from ``plan_path(..., through=True)``).
 ///
-/// ``limits``: a :class:`Limits` (every axis under it) or an
-/// :class:`AxisLimits` (one per axis); ``capacity``: way points that may
-/// be ahead of the arm (1 to ``MAX_STREAM_CAPACITY``, default 16).
+/// ``limits``: a :class:`Limits` bounds the norms ``|v|``, ``|a|``,
+/// ``|j|``, as for every other mode: the legs are planned with each axis
+/// under ``vmax/√d``, ``amax/√d``, ``jmax/√d`` (the box inside the norm
+/// ball, design §13; slower than ``plan_path(..., through=True)``, whose
+/// search shares the norms out per segment); an :class:`AxisLimits` bounds
+/// each axis on its own (the same limits on every axis: equal rows).
+/// ``capacity``: way points that may be ahead of the arm (1 to
+/// ``MAX_STREAM_CAPACITY``, default 16).
 ///
 /// >>> import jerkplan as jp
 /// >>> s = jp.ThroughStream(jp.Limits(1.0, 2.0, 10.0), 0.001, start=[0.0, 0.0],
@@ -36,6 +41,8 @@ use pyo3::prelude::*;
 /// >>> out = s.take(100_000, until_done=True)
 /// >>> out.p[-1].tolist(), str(out.status[-1])
 /// ([2.0, 0.0], 'done')
+/// >>> bool((out.v ** 2).sum(axis=1).max() <= 1.0 + 1e-9)
+/// True
 #[pyclass(module = "jerkplan._jerkplan")]
 pub struct ThroughStream {
     inner: CoreStream<Vec<ThroughLeg>>,
@@ -75,9 +82,14 @@ impl ThroughStream {
         let start = numbers(py, start, "start", false)?;
         let shape = parse_shape(py, shape)?;
         let legs = vec![ThroughLeg::default(); capacity];
-        let inner =
-            with_motion_limits(limits, |l| CoreStream::new(legs, l, period, shape, &start))?
-                .map_err(errors::core(py))?;
+        let inner = match ThroughLimits::extract(limits)? {
+            ThroughLimits::Norm(l) => inscribed_limits(&l, start.len())
+                .and_then(|b| CoreStream::new(legs, &MotionLimits::Same(b), period, shape, &start)),
+            ThroughLimits::PerAxis(a) => {
+                with_axis_limits(&a, |l| CoreStream::new(legs, l, period, shape, &start))
+            }
+        }
+        .map_err(errors::core(py))?;
         Ok(ThroughStream { inner, shape })
     }
 

@@ -38,7 +38,7 @@ use crate::through::{Through, ThroughPiece};
 /// its largest axis is at its usable limit. Three scales of two directions,
 /// two motions each: with the stop, at most 13 motions per push.
 pub const THROUGH_STREAM_SCALES: [f64; 3] = [1.0, 0.5, 0.25];
-use libm::fabs;
+use libm::{fabs, sqrt};
 
 /// One leg of a through stream: a motion, the stream time it starts at and
 /// the state it starts from (re-planned from there if the arm has not begun
@@ -715,6 +715,41 @@ impl<B: AsRef<[ThroughLeg]> + AsMut<[ThroughLeg]>> ThroughStream<B> {
             status: self.status_at(t),
         }
     }
+}
+
+/// The per-axis limits whose box lies in the ball of the norm limits
+/// `limits` in `dim` axes (design §13): each of `vmax`, `amax` and `jmax`
+/// divided by `√dim`, so that `|x_k| ≤ L/√dim` on every axis gives
+/// `|x| ≤ L`. A [`ThroughStream`] (and [`plan_through_bounded`], its
+/// offline plan) under `MotionLimits::Same` of these limits keeps the norm
+/// limits; the bindings give a stream made with norm limits this meaning.
+/// The full search of [`crate::through::plan_through_norm`] shares the
+/// norms out per segment instead, which a push's bounded work cannot.
+///
+/// Errors: a `dim` of 0 or above [`MAX_AXES`] ([`Error::WrongLength`] on
+/// the dimension), or scaled limits that [`Limits::new`] refuses.
+///
+/// ```
+/// use jerkplan::stream::through::inscribed_limits;
+/// use jerkplan::Limits;
+/// let lim = inscribed_limits(&Limits::new(2.0, 4.0, 8.0).unwrap(), 4).unwrap();
+/// assert_eq!(lim, Limits::new(1.0, 2.0, 4.0).unwrap());
+/// ```
+pub fn inscribed_limits(limits: &Limits, dim: usize) -> Result<Limits, Error> {
+    if dim == 0 || dim > MAX_AXES {
+        return Err(Error::WrongLength {
+            field: Field::Dimension,
+            expected: if dim == 0 { 1 } else { MAX_AXES },
+            actual: dim,
+        });
+    }
+    // dim ≤ MAX_AXES: exact in a double.
+    let root = sqrt(dim as f64);
+    Limits::new(
+        limits.max_velocity() / root,
+        limits.max_acceleration() / root,
+        limits.max_jerk() / root,
+    )
 }
 
 /// The offline plan of the stream's bounded rule (design §13): exactly
