@@ -1,9 +1,9 @@
 # The thesis §5.2 way points, passed exactly (design §12): one synchronised
 # motion per pair of way points, through p1..p3 moving, free between them.
-# Through mode bounds each axis on its own (here each at the thesis's
-# norm limits divided by √2, so the norms stay within them too).
+# Under the thesis's norm limits (|v|, |a|, |j| of the vector; each segment
+# shares them out between the axes); `axis_limits` bounds each axis instead.
 # Units: mm and s.
-axis_limits: {vmax: [183.1, 183.1], amax: [629.3, 629.3], jmax: [6293, 6293]}
+limits: {vmax: 259, amax: 890, jmax: 8900}
 shape: constant-jerk
 through: true
 waypoints:

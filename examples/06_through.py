@@ -1,9 +1,11 @@
 """Example 06: the thesis §5.2 way points passed exactly (design §12), then
 streamed (design §13); mirrored by ``examples/c/06_through.cpp``.
 
-Per-axis limits at the thesis's norm limits over √2 (so the norms stay
-within 259 mm/s, 890 mm/s², 8900 mm/s³), constant-jerk. Prints the offline
-plan's duration, way-point times and velocities, and the stream's end.
+The thesis's norm limits (|v| ≤ 259 mm/s, |a| ≤ 890 mm/s², |j| ≤ 8900
+mm/s³), constant-jerk: the offline plan shares them out between the axes
+per segment; the stream plans each axis under them over √2 (design §13).
+For per-axis limits give a ``jp.AxisLimits``. Prints the offline plan's
+duration, way-point times and velocities, and the stream's end.
 """
 
 from __future__ import annotations
@@ -11,7 +13,7 @@ from __future__ import annotations
 import jerkplan as jp
 
 POINTS = [[10, 10], [2, 80], [100, 100], [150, 50], [100, 10]]
-LIMITS = jp.AxisLimits(vmax=[183.1, 183.1], amax=[629.3, 629.3], jmax=[6293.0, 6293.0])
+LIMITS = jp.Limits(vmax=259.0, amax=890.0, jmax=8900.0)
 
 
 def main() -> None:

@@ -55,8 +55,9 @@ input file (YAML or JSON):
   # way point with top-level `angular_limits: {vmax: .., amax: .., jmax: ..}`
   # (radians).
   # through: true              # optional: exactly through every way point, free
-  #                            # between them (design §12); axis_limits only, no
-  #                            # tightness, speed, v, a, q or duration
+  #                            # between them (design §12); limits or
+  #                            # axis_limits, no tightness, speed, v, a, q or
+  #                            # duration; repeats merged as for paths
   # tolerance: 5               # optional: never farther than 5 from the
   #                            # polyline (design §14); limits or axis_limits,
   #                            # no tightness, speed, v, a, q, duration or

@@ -19,8 +19,9 @@ Input (see ``jerkplan plan --help``)::
     # a segment, anything else a path. A segment's `duration` (s) makes it
     # end exactly then, or at the next duration its shape can end at
     # (design §9). ``through: true`` plans exactly through every way point,
-    # free between them (design §12): per-axis ``axis_limits`` only, and no
-    # tightness, speed, v, a, q, angular_limits or duration. ``tolerance: δ``
+    # free between them (design §12): ``limits`` (on the norms) or
+    # ``axis_limits``, and no tightness, speed, v, a, q, angular_limits or
+    # duration; repeated way points are merged as for paths. ``tolerance: δ``
     # (a positive number) plans a path that never leaves the tube of radius
     # δ around the polyline (design §14): ``limits`` or ``axis_limits``, and
     # no tightness, speed, v, a, q, angular_limits, duration or
@@ -309,11 +310,8 @@ def parse_request(data: Any, source: str = "<input>") -> Request:
 
 
 #: What a through file (``through: true``) cannot have, and why: every way
-#: point is hit exactly, so nothing shapes a corner; the motions bound each
-#: axis on its own (design §12).
+#: point is hit exactly, so nothing shapes a corner (design §12).
 THROUGH_REFUSED = {
-    "limits": "are on the norms; through mode bounds each axis on its own: give axis_limits "
-    "(a bound on the norms needs 1/sqrt(d) of it per axis)",
     "tightness": "is not used with through: true (every way point is hit exactly)",
     "duration": "is not used with through: true (the duration is the fastest found)",
     "angular_limits": "is not used with through: true (no orientations in through mode)",

@@ -124,15 +124,18 @@ def path_field(e: ValueError, request: Request) -> str | None:
 
 
 def plan_through_request(request: Request) -> ThroughTrajectory:
-    """Exactly through every way point, free between them (design §12);
+    """Exactly through every way point, free between them (design §12),
+    under ``limits`` (on the norms) or ``axis_limits``;
     :func:`~jerkplan.io.parse_request` has refused what this mode does not
-    use."""
+    use. Repeated way points are merged as for paths (the
+    ``JerkplanWarning`` goes to stderr); an error names the file's way
+    point."""
     points = [w.p for w in request.waypoints]
     try:
         path = plan_path(points, request.limits, shape=request.shape, through=True)
     except ValueError as e:
         raise InputError(request.source, path_field(e, request), str(e)) from e
-    return ThroughTrajectory(path, points, request.limits, source=request.source)
+    return ThroughTrajectory(path, request.limits, source=request.source)
 
 
 def plan_tube_request(request: Request) -> TubeTrajectory:

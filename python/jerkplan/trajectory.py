@@ -191,8 +191,11 @@ class ThroughTrajectory(Trajectory):
     §12): one synchronised motion per pair of way points.
 
     Its control points are the states at the way points (hit at
-    ``waypoint_times``, at ``waypoint_velocities``, zero acceleration);
-    each piece is the motion out of its way point.
+    ``waypoint_times``, at ``waypoint_velocities``); each piece is the
+    motion out of its way point. Way points are the planned ones
+    (consecutive repeats merged, as for paths): way point ``i`` is the
+    file's ``source_indices[i]``; ``merged_waypoints`` lists the file's
+    merged ones.
     """
 
     kind = "through"
@@ -201,7 +204,6 @@ class ThroughTrajectory(Trajectory):
     def __init__(
         self,
         path: ThroughPath,
-        waypoints: Any,
         limits: Limits | AxisLimits,
         source: str = "",
     ) -> None:
@@ -212,7 +214,9 @@ class ThroughTrajectory(Trajectory):
         self.limits = limits
         self.duration = path.duration
         self.stop_duration = path.stop_duration
-        self.waypoints = np.asarray(waypoints, dtype=float)
+        self.waypoints = path.waypoints
+        self.source_indices = path.source_indices
+        self.merged_waypoints = path.merged_waypoints
         self.waypoint_times = path.waypoint_times
         self.waypoint_velocities = path.waypoint_velocities
         times = self.waypoint_times
@@ -230,7 +234,7 @@ class ThroughTrajectory(Trajectory):
         return self.path.sample_count(period)
 
     def summary(self) -> str:
-        limits = "per-axis" if isinstance(self.limits, AxisLimits) else "same per-axis"
+        limits = "per-axis" if isinstance(self.limits, AxisLimits) else "norm"
         return (
             f"through path, {self.dimension}-D, {len(self.waypoints)} way points, "
             f"shape {self.shape}, {limits} limits, duration {self.duration!r} s "

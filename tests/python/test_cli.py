@@ -450,7 +450,7 @@ def test_repeated_way_points_are_merged_with_a_warning(tmp_path, cli, text):
 
 def test_through_writes_all_outputs(tmp_path, cli, examples):
     """``through: true``: every way point in the CSV exactly at the time the
-    JSON gives for it, faster than stopping, within the per-axis limits."""
+    JSON gives for it, faster than stopping, within the norm limits."""
     import numpy as np
 
     from jerkplan.io import read_csv
@@ -463,7 +463,8 @@ def test_through_writes_all_outputs(tmp_path, cli, examples):
     assert "through path, 2-D, 5 way points" in r.stdout
     assert out["png"].read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     doc = json.loads(out["json"].read_text())
-    assert doc["kind"] == "through" and doc["axis_limits"]["vmax"] == [183.1, 183.1]
+    assert doc["kind"] == "through" and doc["limits"] == {"vmax": 259, "amax": 890, "jmax": 8900}
+    assert doc["source_indices"] == [0, 1, 2, 3, 4] and doc["merged_waypoints"] == []
     times, vel = doc["waypoint_times"], doc["waypoint_velocities"]
     assert len(times) == 5 and times[0] == 0.0 and times[-1] == doc["duration"]
     assert doc["duration"] < doc["stop_duration"]
@@ -474,24 +475,20 @@ def test_through_writes_all_outputs(tmp_path, cli, examples):
     csv = read_csv(out["csv"])
     assert list(csv) == ["t", "p0", "p1", "v0", "v1", "a0", "a1", "j0", "j1"]
     assert csv["t"][-1] == doc["duration"] and [csv["p0"][-1], csv["p1"][-1]] == [100.0, 10.0]
-    for k, vmax in enumerate([183.1, 183.1]):
-        assert np.abs(csv[f"v{k}"]).max() <= vmax * (1 + 1e-9)
-        assert np.abs(csv[f"a{k}"]).max() <= 629.3 * (1 + 1e-9)
+    tol = 1 + 1e-9
+    for name, bound in (("v", 259.0), ("a", 890.0), ("j", 8900.0)):
+        assert np.hypot(csv[f"{name}0"], csv[f"{name}1"]).max() <= bound * tol
     # The CSV passes each interior way point: the sample nearest its time is
     # within one period's travel of it.
     for t, w in zip(times[1:-1], doc["waypoints"][1:-1]):
         i = int(np.argmin(np.abs(csv["t"] - t)))
         gap = np.hypot(csv["p0"][i] - w[0], csv["p1"][i] - w[1])
-        assert gap <= 183.1 * np.sqrt(2) * 0.0005
+        assert gap <= 259.0 * 0.0005
 
 
 AXES = "axis_limits: {vmax: [1, 1], amax: [2, 2], jmax: [10, 10]}\nthrough: true\n"
 # (file text, what the one-line error must contain)
 BAD_THROUGH_FILES = {
-    "norm-limits": (
-        LIM + "through: true\nwaypoints: [{p: [0, 0]}, {p: [1, 1]}, {p: [2, 0]}]\n",
-        ["limits", "on the norms", "axis_limits"],
-    ),
     "tightness": (
         AXES + "tightness: 1\nwaypoints: [{p: [0, 0]}, {p: [1, 1]}, {p: [2, 0]}]\n",
         ["tightness", "not used with through: true"],
@@ -543,6 +540,69 @@ def assert_refused(tmp_path, cli, text: str, needles: list[str]) -> None:
 @pytest.mark.parametrize("name", BAD_THROUGH_FILES)
 def test_bad_through_files(tmp_path, cli, name):
     assert_refused(tmp_path, cli, *BAD_THROUGH_FILES[name])
+
+
+def test_through_repeated_way_points_are_merged_with_a_warning(tmp_path, cli):
+    """``through: true`` merges consecutive repeats as paths do (the
+    JerkplanWarning on stderr names the file's indices): the same plan as the
+    file without them, the JSON's way points the planned ones, with the
+    file's index of each and the merged ones; the norms held in the CSV."""
+    import numpy as np
+
+    from jerkplan.io import read_csv
+
+    head = "limits: {vmax: 1, amax: 2, jmax: 10}\nshape: constant-jerk\nthrough: true\n"
+    pts = "[{p: [0, 0]}, {p: [1, 0]}, {p: [1, 0]}, {p: [1, 1]}, {p: [1, 1]}, {p: [2, 1]}]"
+    a, b, c = tmp_path / "a.json", tmp_path / "b.json", tmp_path / "a.csv"
+    src = write(tmp_path, head + f"waypoints: {pts}\n", "r.yaml")
+    r = cli("plan", str(src), "--json", str(a), "--csv", str(c), "--period", "0.001")
+    assert r.returncode == 0, r.stderr
+    assert "JerkplanWarning" in r.stderr and "points [2, 4] repeat" in r.stderr
+    assert "through path, 2-D, 4 way points, shape constant-jerk, norm limits" in r.stdout
+    distinct = "waypoints: [{p: [0, 0]}, {p: [1, 0]}, {p: [1, 1]}, {p: [2, 1]}]\n"
+    q = cli("plan", str(write(tmp_path, head + distinct, "d.yaml")), "--json", str(b))
+    assert q.returncode == 0 and q.stderr == "", q.stderr
+    doc, want = json.loads(a.read_text()), json.loads(b.read_text())
+    assert doc["waypoints"] == want["waypoints"] == [[0, 0], [1, 0], [1, 1], [2, 1]]
+    assert doc["source_indices"] == [0, 1, 3, 5] and doc["merged_waypoints"] == [2, 4]
+    assert want["source_indices"] == [0, 1, 2, 3] and want["merged_waypoints"] == []
+    for key in ("duration", "stop_duration", "waypoint_times", "pieces", "control_points"):
+        assert doc[key] == want[key], key
+    csv = read_csv(c)
+    for name, bound in (("v", 1.0), ("a", 2.0), ("j", 10.0)):
+        assert np.hypot(csv[f"{name}0"], csv[f"{name}1"]).max() <= bound * (1 + 1e-9)
+    # The same file under per-axis limits (equal rows): not the norm plan.
+    rows = "axis_limits: {vmax: [1, 1], amax: [2, 2], jmax: [10, 10]}\n"
+    rows += "shape: constant-jerk\nthrough: true\n" + distinct
+    e = tmp_path / "e.json"
+    assert cli("plan", str(write(tmp_path, rows, "e.yaml")), "--json", str(e)).returncode == 0
+    assert json.loads(e.read_text())["duration"] < want["duration"]
+
+
+def test_through_all_way_points_equal_is_at_rest(tmp_path, cli):
+    """All equal: one CSV row at the point, at rest, duration 0."""
+    from jerkplan.io import read_csv
+
+    text = "limits: {vmax: 1, amax: 2, jmax: 10}\nthrough: true\n"
+    text += "waypoints: [{p: [1, 2]}, {p: [1, 2]}, {p: [1, 2]}]\n"
+    a, c = tmp_path / "a.json", tmp_path / "a.csv"
+    r = cli("plan", str(write(tmp_path, text)), "--json", str(a), "--csv", str(c))
+    assert r.returncode == 0, r.stderr
+    assert "all 3 way points are equal" in r.stderr
+    doc = json.loads(a.read_text())
+    assert doc["duration"] == 0.0 and doc["waypoints"] == [[1.0, 2.0]]
+    assert doc["merged_waypoints"] == [1, 2] and doc["waypoint_times"] == [0.0]
+    csv = read_csv(c)
+    assert csv["t"].tolist() == [0.0] and (csv["p0"][0], csv["p1"][0]) == (1.0, 2.0)
+
+
+def test_through_error_names_the_files_way_point(tmp_path, cli):
+    """A bad way point after a merged repeat is named by its index in the
+    file (the file check finds it first; ``plan_path``'s own mapping of the
+    core's index is tested in test_through.py)."""
+    text = "limits: {vmax: 1, amax: 2, jmax: 10}\nthrough: true\n"
+    text += "waypoints: [{p: [0, 0]}, {p: [0, 0]}, {p: [1, 0]}, {p: [1, .inf]}]\n"
+    assert_refused(tmp_path, cli, text, ["waypoints[3].p", "finite"])
 
 
 def test_through_two_way_points_in_one_dimension(tmp_path, cli):

@@ -105,7 +105,7 @@ def test_06_through():
     r = run("06_through.py")
     assert r.returncode == 0, r.stderr
     pts = [[10, 10], [2, 80], [100, 100], [150, 50], [100, 10]]
-    lim = jp.AxisLimits(vmax=[183.1, 183.1], amax=[629.3, 629.3], jmax=[6293.0, 6293.0])
+    lim = jp.Limits(vmax=259.0, amax=890.0, jmax=8900.0)
     path = jp.plan_path(pts, lim, shape="constant-jerk", through=True)
     lines = r.stdout.splitlines()
     assert lines[0] == (
