@@ -8,8 +8,8 @@
 #      lines), run, and its CSV checked;
 #   4. examples/c/03_stream.cpp (same build), run with two lead times,
 #      its CSV, summary and exit status checked;
-#   5. examples/c/06_through.cpp (same build): its CSV and the streamed
-#      summary checked.
+#   5. examples/c/06_through.cpp (same build): its CSV (the norm limits at
+#      every row) and the streamed summary checked.
 # All C and C++ is compiled with -Wall -Wextra -Wpedantic -Werror. Exits
 # non-zero on any failure.
 #
@@ -139,6 +139,10 @@ run "$build/example/06_through" >"$build/06_through.csv" 2>"$build/06_through.lo
 cat "$build/06_through.log"
 head -n 1 "$build/06_through.csv" | grep -qx 't,x,y,vx,vy,ax,ay,jx,jy'
 tail -n 1 "$build/06_through.csv" | awk -F, '{ exit !($2 == 100 && $3 == 10 && $4 == 0 && $5 == 0) }'
+# Under the norm limits at every row (printed to 9 digits: 1e-8 relative).
+awk -F, 'NR > 1 { if (sqrt($4 * $4 + $5 * $5) > 259 * (1 + 1e-8) ||
+  sqrt($6 * $6 + $7 * $7) > 890 * (1 + 1e-8) || sqrt($8 * $8 + $9 * $9) > 8900 * (1 + 1e-8)) bad = 1 }
+  END { exit bad }' "$build/06_through.csv"
 grep -q "^streamed: [1-4] of 4 pushes pass the previous way point, at rest at (100, 10) at " \
   "$build/06_through.log"
 echo "C ABI tests passed"

@@ -1,13 +1,14 @@
 // Example 06 (C++17): the thesis §5.2 way points passed exactly, through
 // the C ABI (mirrors examples/06_through.py; design §12 and §13).
 //
-// Per-axis limits at the thesis's norm limits over √2 (vmax 183.1 mm/s,
-// amax 629.3 mm/s², jmax 6293 mm/s³ per axis, so the norms stay within
-// 259 / 890 / 8900), constant-jerk. Plans the path offline
-// (jp_through_plan) and prints its set-points at 1 kHz as CSV on stdout:
+// The thesis's norm limits (|v| ≤ 259 mm/s, |a| ≤ 890 mm/s², |j| ≤ 8900
+// mm/s³: JP_LIMITS_NORM; JP_LIMITS_PER_AXIS bounds each axis instead),
+// constant-jerk. Plans the path offline (jp_through_plan: each segment
+// shares the norms out between the axes) and prints its set-points at 1 kHz as CSV on stdout:
 // t, x, y, vx, vy, ax, ay, jx, jy. To stderr: the way-point times and
 // velocities, then the same way points streamed (jp_through_stream, each
-// pushed one second before the known motion ends) and when it ends.
+// pushed one second before the known motion ends; each axis under the norm
+// limits over √2, design §13) and when it ends.
 #include <jerkplan.h>
 
 #include <array>
@@ -37,13 +38,12 @@ int fail(const char *what, jp_error s, const char *msg = "") {
 int main() {
   constexpr std::size_t n = 5, dim = 2;
   const std::array<double, n * dim> points = {10, 10, 2, 80, 100, 100, 150, 50, 100, 10};
-  const std::array<jp_limits, dim> limits = {jp_limits{183.1, 629.3, 6293.0},
-                                             jp_limits{183.1, 629.3, 6293.0}};
+  const jp_path_limits limits = {JP_LIMITS_NORM, {259.0, 890.0, 8900.0}, nullptr, nullptr, nullptr};
   std::array<char, 256> msg{};
 
   jp_through *raw = nullptr;
-  jp_error s = jp_through_plan(points.data(), n, dim, limits.data(), dim, JP_SHAPE_CONSTANT_JERK,
-                               &raw, msg.data(), msg.size());
+  jp_error s = jp_through_plan(points.data(), n, dim, &limits, JP_SHAPE_CONSTANT_JERK, &raw,
+                               msg.data(), msg.size());
   if (s != JP_OK) return fail("jp_through_plan", s, msg.data());
   const std::unique_ptr<jp_through, ThroughDeleter> path(raw);
 
@@ -81,7 +81,7 @@ int main() {
 
   // Streamed: each way point pushed once less than 1 s of motion is left.
   jp_through_stream *sraw = nullptr;
-  if ((s = jp_through_stream_new(dim, 4, limits.data(), dim, period, JP_SHAPE_CONSTANT_JERK,
+  if ((s = jp_through_stream_new(dim, 4, &limits, period, JP_SHAPE_CONSTANT_JERK,
                                  points.data(), &sraw, msg.data(), msg.size())) != JP_OK)
     return fail("jp_through_stream_new", s, msg.data());
   const std::unique_ptr<jp_through_stream, StreamDeleter> stream(sraw);

@@ -999,23 +999,34 @@ enum jp_error jp_stream_time(const struct jp_stream *s, double *t);
 // ends and through each interior way point at a velocity chosen for time,
 // never slower than stopping at every way point (design §12).
 //
-// `limits` holds `limits_len` structs: 1 (the same for every axis) or
-// `dim` (one per axis), as `jp_motion_plan`. `shape` is a `jp_shape`.
+// `limits`: in norm or per axis, as `jp_path_plan` and `jp_tube_plan`
+// take them (`jp_path_limits`): `JP_LIMITS_NORM` bounds `|v|`, `|a|`,
+// `|j|` of the vector (`plan_through_norm`: each segment shares them out
+// between the axes), `JP_LIMITS_PER_AXIS` each axis (the same on every
+// axis: equal arrays). `shape` is a `jp_shape`. Planning searches (about
+// 0.3 to 2 s for five way points under norm limits): plan once, evaluate
+// many times.
 //
 // The library copies the way points: the caller's array may be freed once
 // this returns. On success `*out` is a new handle (free it with
 // `jp_through_free`) and `msg` holds an empty string; on failure `*out` is
 // NULL and `msg` says why (a non-finite coordinate names its way point).
 //
+// ```c
+// jp_path_limits lim = {JP_LIMITS_NORM, {259.0, 890.0, 8900.0}, NULL, NULL, NULL};
+// jp_through *path;
+// jp_through_plan(points, 5, 2, &lim, JP_SHAPE_CONSTANT_JERK, &path, msg, sizeof msg);
+// ```
+//
 // # Safety
 // `points` is NULL or valid for reads of `n·dim` doubles; `limits` is
-// NULL or valid for reads of `limits_len` structs; `out` is NULL or
-// writable; `msg` is NULL or valid for writes of `msg_len` bytes.
+// NULL or points to a valid struct whose per-axis arrays (when used) have
+// `dim` elements; `out` is NULL or writable; `msg` is NULL or valid for
+// writes of `msg_len` bytes.
 enum jp_error jp_through_plan(const double *points,
                               size_t n,
                               size_t dim,
-                              const struct jp_limits *limits,
-                              size_t limits_len,
+                              const struct jp_path_limits *limits,
                               int32_t shape,
                               struct jp_through **out,
                               char *msg,
@@ -1122,8 +1133,12 @@ enum jp_error jp_through_sample(const struct jp_through *path,
 // - `capacity` ≥ 1: way points that may be ahead of the arm (a push
 //   beyond that is `JP_WINDOW_FULL`). A push's work does not grow with
 //   it: at most 13 motion plans.
-// - `limits`: `limits_len` structs, 1 (every axis) or `dim` (one per
-//   axis), as `jp_motion_plan`.
+// - `limits`: in norm or per axis, as `jp_through_plan` takes them
+//   (`jp_path_limits`). `JP_LIMITS_NORM` plans every leg with each axis
+//   under the norm limits over `√dim` (the box inside the norm ball,
+//   design §13: a push's bounded work cannot share them out per segment
+//   as `jp_through_plan` does); `JP_LIMITS_PER_AXIS` each axis under its
+//   own.
 // - `period` > 0; `shape`: a `jp_shape`.
 //
 // The library allocates the legs here, once; no later call allocates.
@@ -1132,13 +1147,13 @@ enum jp_error jp_through_sample(const struct jp_through *path,
 // and `msg` says why.
 //
 // # Safety
-// `limits` is NULL or valid for reads of `limits_len` structs; `start` is
-// NULL or valid for reads of `dim` doubles; `out` is NULL or writable;
+// `limits` is NULL or points to a valid struct whose per-axis arrays
+// (when used) have `dim` elements; `start` is NULL or valid for reads of
+// `dim` doubles; `out` is NULL or writable;
 // `msg` is NULL or valid for writes of `msg_len` bytes.
 enum jp_error jp_through_stream_new(size_t dim,
                                     size_t capacity,
-                                    const struct jp_limits *limits,
-                                    size_t limits_len,
+                                    const struct jp_path_limits *limits,
                                     double period,
                                     int32_t shape,
                                     const double *start,

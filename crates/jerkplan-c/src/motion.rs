@@ -155,8 +155,7 @@ pub unsafe extern "C" fn jp_motion_plan(
 
 /// Runs `plan` under the caller's `limits_len` limit structs: 1 (the same
 /// for every axis) or `axes` (one per axis); any other count is
-/// `JP_WRONG_LENGTH` on the limits. Shared by `jp_motion_plan` and
-/// `jp_through_plan`, which take their limits alike.
+/// `JP_WRONG_LENGTH` on the limits (`jp_motion_plan`'s limits).
 ///
 /// # Safety
 /// `limits` is NULL or valid for reads of `limits_len` structs.

@@ -206,7 +206,8 @@ pub unsafe extern "C" fn jp_path_plan(
 }
 
 /// The core's limits of a `jp_path_limits`: in norm, or per axis (the
-/// three arrays, `dim` each). Shared by `jp_path_plan` and `jp_tube_plan`.
+/// three arrays, `dim` each). Shared by `jp_path_plan`, `jp_tube_plan`,
+/// `jp_through_plan` and `jp_through_stream_new`.
 ///
 /// # Safety
 /// `limits` is NULL or points to a valid struct whose per-axis arrays (for

@@ -10,15 +10,16 @@
 
 use core::ffi::c_char;
 
-use jerkplan::motion::MAX_AXES;
-use jerkplan::through::{plan_through, Through, ThroughPiece};
+use jerkplan::motion::{MotionLimits, MAX_AXES};
+use jerkplan::path::PathLimits;
+use jerkplan::through::{plan_through, plan_through_norm, Through, ThroughPiece};
 
 use crate::boundary::{fill_array, guard, guard_status, owned_points, write_out, Failure};
 use crate::curve;
 use crate::error::jp_error;
 use crate::handle::{self, HandleKind};
-use crate::limits::{self, jp_limits};
-use crate::motion::with_motion_limits;
+use crate::limits;
+use crate::path::{jp_path_limits, path_limits};
 
 /// A planned through path. Created by `jp_through_plan`, freed by
 /// `jp_through_free`; owns copies of the way points and every segment's
@@ -54,26 +55,37 @@ impl PlannedThrough {
 /// ends and through each interior way point at a velocity chosen for time,
 /// never slower than stopping at every way point (design §12).
 ///
-/// `limits` holds `limits_len` structs: 1 (the same for every axis) or
-/// `dim` (one per axis), as `jp_motion_plan`. `shape` is a `jp_shape`.
+/// `limits`: in norm or per axis, as `jp_path_plan` and `jp_tube_plan`
+/// take them (`jp_path_limits`): `JP_LIMITS_NORM` bounds `|v|`, `|a|`,
+/// `|j|` of the vector (`plan_through_norm`: each segment shares them out
+/// between the axes), `JP_LIMITS_PER_AXIS` each axis (the same on every
+/// axis: equal arrays). `shape` is a `jp_shape`. Planning searches (about
+/// 0.3 to 2 s for five way points under norm limits): plan once, evaluate
+/// many times.
 ///
 /// The library copies the way points: the caller's array may be freed once
 /// this returns. On success `*out` is a new handle (free it with
 /// `jp_through_free`) and `msg` holds an empty string; on failure `*out` is
 /// NULL and `msg` says why (a non-finite coordinate names its way point).
 ///
+/// ```c
+/// jp_path_limits lim = {JP_LIMITS_NORM, {259.0, 890.0, 8900.0}, NULL, NULL, NULL};
+/// jp_through *path;
+/// jp_through_plan(points, 5, 2, &lim, JP_SHAPE_CONSTANT_JERK, &path, msg, sizeof msg);
+/// ```
+///
 /// # Safety
 /// `points` is NULL or valid for reads of `n·dim` doubles; `limits` is
-/// NULL or valid for reads of `limits_len` structs; `out` is NULL or
-/// writable; `msg` is NULL or valid for writes of `msg_len` bytes.
+/// NULL or points to a valid struct whose per-axis arrays (when used) have
+/// `dim` elements; `out` is NULL or writable; `msg` is NULL or valid for
+/// writes of `msg_len` bytes.
 #[no_mangle]
 #[allow(clippy::too_many_arguments)] // the C signature mirrors the core's
 pub unsafe extern "C" fn jp_through_plan(
     points: *const f64,
     n: usize,
     dim: usize,
-    limits: *const jp_limits,
-    limits_len: usize,
+    limits: *const jp_path_limits,
     shape: i32,
     out: *mut *mut jp_through,
     msg: *mut c_char,
@@ -84,14 +96,16 @@ pub unsafe extern "C" fn jp_through_plan(
         unsafe { write_out(out, "out is NULL", core::ptr::null_mut()) }?;
         // SAFETY: forwarded contract: `points` has n·dim elements.
         let points = unsafe { owned_points(points, n, dim) }?;
+        // SAFETY: forwarded contract.
+        let limits = unsafe { path_limits(limits, dim) }?;
         let shape = limits::shape(shape)?;
         let mut pieces = vec![ThroughPiece::default(); n.saturating_sub(1)];
-        // SAFETY: forwarded contract: `limits_len` structs.
-        unsafe {
-            with_motion_limits(limits, limits_len, dim, |l| {
-                plan_through(&points, dim, l, shape, &mut pieces).map(|_| ())
-            })
-        }?;
+        match limits {
+            PathLimits::Norm(l) => plan_through_norm(&points, dim, &l, shape, &mut pieces)?,
+            PathLimits::PerAxis(a) => {
+                plan_through(&points, dim, &MotionLimits::PerAxis(a), shape, &mut pieces)?
+            }
+        };
         let h = handle::into_handle(PlannedThrough {
             points,
             dim,

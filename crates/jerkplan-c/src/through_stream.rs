@@ -5,14 +5,16 @@
 
 use core::ffi::c_char;
 
-use jerkplan::stream::through::{ThroughLeg, ThroughStream};
+use jerkplan::motion::MotionLimits;
+use jerkplan::path::PathLimits;
+use jerkplan::stream::through::{inscribed_limits, ThroughLeg, ThroughStream};
 use jerkplan::Error;
 
 use crate::boundary::{guard, guard_status, input, optional_out, write_out, Failure};
 use crate::error::jp_error;
 use crate::handle::{self, HandleKind};
-use crate::limits::{self, jp_limits};
-use crate::motion::with_motion_limits;
+use crate::limits;
+use crate::path::{jp_path_limits, path_limits};
 use crate::stream::{jp_setpoint, next_into, outcome, state, JP_NO_PIECE};
 
 /// A through-mode streaming planner. Created by `jp_through_stream_new`,
@@ -49,8 +51,12 @@ unsafe fn get_mut<'a>(s: *mut jp_through_stream) -> Result<&'a mut Core, Failure
 /// - `capacity` ≥ 1: way points that may be ahead of the arm (a push
 ///   beyond that is `JP_WINDOW_FULL`). A push's work does not grow with
 ///   it: at most 13 motion plans.
-/// - `limits`: `limits_len` structs, 1 (every axis) or `dim` (one per
-///   axis), as `jp_motion_plan`.
+/// - `limits`: in norm or per axis, as `jp_through_plan` takes them
+///   (`jp_path_limits`). `JP_LIMITS_NORM` plans every leg with each axis
+///   under the norm limits over `√dim` (the box inside the norm ball,
+///   design §13: a push's bounded work cannot share them out per segment
+///   as `jp_through_plan` does); `JP_LIMITS_PER_AXIS` each axis under its
+///   own.
 /// - `period` > 0; `shape`: a `jp_shape`.
 ///
 /// The library allocates the legs here, once; no later call allocates.
@@ -59,16 +65,16 @@ unsafe fn get_mut<'a>(s: *mut jp_through_stream) -> Result<&'a mut Core, Failure
 /// and `msg` says why.
 ///
 /// # Safety
-/// `limits` is NULL or valid for reads of `limits_len` structs; `start` is
-/// NULL or valid for reads of `dim` doubles; `out` is NULL or writable;
+/// `limits` is NULL or points to a valid struct whose per-axis arrays
+/// (when used) have `dim` elements; `start` is NULL or valid for reads of
+/// `dim` doubles; `out` is NULL or writable;
 /// `msg` is NULL or valid for writes of `msg_len` bytes.
 #[no_mangle]
 #[allow(clippy::too_many_arguments)] // the C signature mirrors the core's
 pub unsafe extern "C" fn jp_through_stream_new(
     dim: usize,
     capacity: usize,
-    limits: *const jp_limits,
-    limits_len: usize,
+    limits: *const jp_path_limits,
     period: f64,
     shape: i32,
     start: *const f64,
@@ -88,12 +94,16 @@ pub unsafe extern "C" fn jp_through_stream_new(
             return Err(Error::StorageTooLarge { capacity, dim }.into());
         }
         legs.resize(capacity, ThroughLeg::default());
-        // SAFETY: forwarded contract: `limits_len` structs.
-        let stream = unsafe {
-            with_motion_limits(limits, limits_len, dim, |l| {
-                ThroughStream::new(legs, l, period, shape, start)
-            })
-        }?;
+        // SAFETY: forwarded contract.
+        let stream = match unsafe { path_limits(limits, dim) }? {
+            PathLimits::Norm(l) => {
+                let b = inscribed_limits(&l, dim)?;
+                ThroughStream::new(legs, &MotionLimits::Same(b), period, shape, start)?
+            }
+            PathLimits::PerAxis(a) => {
+                ThroughStream::new(legs, &MotionLimits::PerAxis(a), period, shape, start)?
+            }
+        };
         // SAFETY: `out` checked non-NULL and aligned above.
         unsafe { out.write(handle::into_handle(stream)) };
         Ok(())

@@ -176,8 +176,7 @@ static void errors(void) {
   CHECK(jp_tube_duration(NULL, &d) == JP_NULL_POINTER);
   /* A handle of another kind is refused, not misread. */
   jp_through *through = NULL;
-  CHECK(jp_through_plan(POINTS, N, DIM, &NORM, 1, JP_SHAPE_SINE, &through, msg, sizeof msg) ==
-        JP_OK);
+  CHECK(jp_through_plan(POINTS, N, DIM, &lim, JP_SHAPE_SINE, &through, msg, sizeof msg) == JP_OK);
   CHECK(jp_tube_duration((const jp_tube *)(const void *)through, &d) == JP_BAD_HANDLE);
   jp_through_free(through);
   jp_tube_free(NULL);
