@@ -2,16 +2,20 @@
 //! `plan_through_bounded` exactly, set-point by set-point; pushed while
 //! moving it holds the per-axis limits and p, v, a continuity at every
 //! set-point, passes every way point and ends exactly at the last at rest;
-//! `stop()` is the synchronised quickest stop; the errors.
+//! `stop()` is the synchronised quickest stop; the errors. Under norm
+//! limits (each axis under them over √d, `inscribed_limits`) the same, with
+//! `|v|`, `|a|`, `|j|` within them at every set-point.
 //!
 //! `cargo test --release -p jerkplan --test through_stream -- --nocapture`
 //! prints the bounded rule's durations against `plan_through`'s.
 
 use jerkplan::motion::{plan_motion, MotionLimits, MotionOptions, Sync, Target};
 use jerkplan::path::AxisLimits;
-use jerkplan::stream::through::{plan_through_bounded, ThroughLeg, ThroughStream};
+use jerkplan::stream::through::{
+    inscribed_limits, plan_through_bounded, ThroughLeg, ThroughStream,
+};
 use jerkplan::stream::{PushOutcome, Status};
-use jerkplan::through::{plan_through, ThroughPiece};
+use jerkplan::through::{plan_through, plan_through_norm, ThroughPiece};
 use jerkplan::tolerance::LIMIT_RELATIVE;
 use jerkplan::{Error, Field, Limits, Shape};
 
@@ -169,6 +173,82 @@ fn pushed_first_is_the_bounded_plan_exactly() {
         println!("  {dim}-D {:13} {x:.4}", shape.name());
     }
     assert!(outcomes[1] > 0);
+}
+
+/// The Euclidean norm.
+fn norm(x: &[f64]) -> f64 {
+    x.iter().map(|x| x * x).sum::<f64>().sqrt()
+}
+
+/// Under norm limits, the stream's rule is design §13's bounded one under
+/// the box inside the norm ball (`inscribed_limits`): pushed everything
+/// first it plays `plan_through_bounded` under those limits bit for bit,
+/// and `|v|`, `|a|`, `|j|` stay within the norm limits at every set-point;
+/// on the thesis §5.2 path it is printed against `plan_through_norm` (design
+/// §13 quotes it).
+#[test]
+fn norm_limits_are_the_inscribed_box() {
+    let mut rng = Rng(0x9E37_79B9_7F4A_7C15);
+    let thesis = [
+        10.0, 10.0, 2.0, 80.0, 100.0, 100.0, 150.0, 50.0, 100.0, 10.0,
+    ];
+    let mut cases: Vec<(usize, Vec<f64>, Limits)> = vec![(
+        2,
+        thesis.to_vec(),
+        Limits::new(259.0, 890.0, 8900.0).unwrap(),
+    )];
+    for dim in 1..=7 {
+        let pts = (0..5 * dim).map(|_| rng.next()).collect();
+        cases.push((dim, pts, Limits::new(1.0, 2.0, 10.0).unwrap()));
+    }
+    for (case, (dim, pts, lim)) in cases.iter().enumerate() {
+        let (dim, n) = (*dim, pts.len() / dim);
+        let boxed = MotionLimits::Same(inscribed_limits(lim, dim).unwrap());
+        for shape in Shape::ALL {
+            let mut storage = vec![ThroughPiece::default(); n - 1];
+            let offline = plan_through_bounded(pts, dim, &boxed, shape, &mut storage).unwrap();
+            let mut s = stream(&boxed, shape, &pts[..dim], n - 1);
+            for i in 1..n {
+                s.push(&pts[i * dim..(i + 1) * dim]).unwrap();
+            }
+            assert_eq!(s.time_to_end(), offline.duration());
+            let (mut p, mut v, mut a, mut j) = (
+                vec![0.0; dim],
+                vec![0.0; dim],
+                vec![0.0; dim],
+                vec![0.0; dim],
+            );
+            let tol = 1.0 + LIMIT_RELATIVE;
+            let bounds = [lim.max_velocity(), lim.max_acceleration(), lim.max_jerk()];
+            loop {
+                let sp = next(&mut s);
+                if sp.status == Status::Done {
+                    assert_eq!(sp.p, &pts[(n - 1) * dim..]);
+                    break;
+                }
+                offline.at(sp.t, &mut p, &mut v, &mut a, &mut j);
+                assert_eq!((&sp.p, &sp.v, &sp.a, &sp.j), (&p, &v, &a, &j));
+                for (x, b) in [&sp.v, &sp.a, &sp.j].into_iter().zip(bounds) {
+                    assert!(norm(x) <= b * tol, "t = {}: {} > {b}", sp.t, norm(x));
+                }
+            }
+            if case == 0 {
+                let mut full = vec![ThroughPiece::default(); n - 1];
+                let full = plan_through_norm(pts, dim, lim, shape, &mut full).unwrap();
+                println!(
+                    "thesis 5.2 norm limits {:13} stream (box 1/sqrt 2) {:.4} s, \
+                     plan_through_norm {:.4} s: stream / offline {:.4}",
+                    shape.name(),
+                    offline.duration(),
+                    full.duration(),
+                    offline.duration() / full.duration()
+                );
+                assert!(full.duration() <= offline.duration());
+            }
+        }
+    }
+    assert!(inscribed_limits(&Limits::new(1.0, 2.0, 10.0).unwrap(), 0).is_err());
+    assert!(inscribed_limits(&Limits::new(1.0, 2.0, 10.0).unwrap(), 17).is_err());
 }
 
 /// Pushes each next way point when the motion left is shorter than `lead`
