@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs every fuzz target of fuzz/ for SECONDS each (default 25), after
+# Runs every fuzz target of fuzz/ for SECONDS each (default 20), after
 # replaying fuzz/regressions/<target>/ (inputs that once failed, since
 # fixed). Any crash, panic, failed design §7 check, leak or timeout fails the
 # run; libFuzzer then names the input it saved under
@@ -14,10 +14,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/../fuzz"
 export CARGO_TARGET_DIR="${JERKPLAN_FUZZ_TARGET_DIR:-$PWD/target}"
-seconds="${1:-25}"
+seconds="${1:-20}"
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(segment path stream c_abi)
+[ ${#targets[@]} -gt 0 ] || targets=(segment path stream modes c_abi)
 
 for t in "${targets[@]}"; do
   cargo +nightly fuzz build "$t"

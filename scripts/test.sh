@@ -34,7 +34,8 @@ echo "== C ABI: header drift, C error test, C++ examples (CMake package and pkg-
 command -v valgrind >/dev/null || apt_install valgrind
 JERKPLAN_MEMCHECK=1 bash crates/jerkplan-c/run_c_tests.sh
 
-echo "== fuzzing: each target of fuzz/ for ${JERKPLAN_FUZZ_SECONDS:-25} s (docs/fuzzing.md)"
+# Five targets at 20 s each: the 100 s that four at 25 s took.
+echo "== fuzzing: each target of fuzz/ for ${JERKPLAN_FUZZ_SECONDS:-20} s (docs/fuzzing.md)"
 # libFuzzer needs a nightly toolchain and cargo-fuzz. A machine without
 # them gets them (rustup, cargo install): skipping would let CI pass
 # without fuzzing. JERKPLAN_SKIP_FUZZ=1 skips on purpose (an offline
@@ -48,9 +49,9 @@ else
   cargo fmt --manifest-path fuzz/Cargo.toml --all --check
   CARGO_TARGET_DIR="${JERKPLAN_FUZZ_TARGET_DIR:-$PWD/fuzz/target}" \
     cargo +nightly clippy --manifest-path fuzz/Cargo.toml --all-targets -- -D warnings
-  # All four targets, each after replaying its fuzz/regressions/ (the
+  # All five targets, each after replaying its fuzz/regressions/ (the
   # segment target with start accelerations: the any-state planner).
-  bash scripts/fuzz.sh "${JERKPLAN_FUZZ_SECONDS:-25}"
+  bash scripts/fuzz.sh "${JERKPLAN_FUZZ_SECONDS:-20}"
 fi
 
 if [ -f pyproject.toml ]; then

@@ -1,0 +1,260 @@
+//! Through mode and tube mode (design §12–§14) on small inputs: 0 to 4 way
+//! points in 1 to 3 axes (the planners' searches grow with both: a small
+//! input keeps one run to well under the 10 s timeout), limits in norm or
+//! per axis, any shape. `through::plan_through` (per axis, or the same
+//! limits for every axis), `through::plan_through_norm`,
+//! `stream::through::plan_through_bounded` and `tube::plan_tube` (with a
+//! tolerance). No panic, finite refusals, and on every plan that succeeds:
+//! finite, within the limits (per axis or in norm) at fixed-period samples,
+//! never slower than stopping at every way point, exactly on the first way
+//! point at 0 and on the last at rest at `T`; a through path exactly on
+//! every way point at its time; a tube path within its tolerance of the
+//! polyline at every sample.
+#![no_main]
+
+use arbitrary::Arbitrary;
+use jerkplan::motion::MotionLimits;
+use jerkplan::path::{AxisLimits, PathLimits};
+use jerkplan::stream::through::plan_through_bounded;
+use jerkplan::through::{plan_through, plan_through_norm, Through, ThroughPiece};
+use jerkplan::tolerance::DISTANCE_RELATIVE;
+use jerkplan::tube::{plan_tube, Tube, TubePiece};
+use jerkplan::Limits;
+use jerkplan_fuzz::{check_error, shape, Bounds, Num, LIMIT_FACTOR};
+use libfuzzer_sys::fuzz_target;
+
+const MAX_POINTS: usize = 4;
+const MAX_DIM: usize = 3;
+
+#[derive(Arbitrary, Debug)]
+struct Input {
+    dim: u8,
+    /// Up to `MAX_POINTS` way points; the first `dim` coordinates of each.
+    points: Vec<[Num; MAX_DIM]>,
+    /// Norm limits (or the same limits for every axis), or (with
+    /// `per_axis`) one set per axis.
+    limits: [Num; 3],
+    per_axis: Option<[[Num; 3]; MAX_DIM]>,
+    /// 0: `plan_through`, 1: `plan_through_norm`, 2: `plan_through_bounded`,
+    /// 3: `plan_tube`.
+    mode: u8,
+    tolerance: Num,
+    shape: u8,
+    /// Samples for the checks: 2 to 257.
+    samples: u8,
+}
+
+/// A plan as the checks see it.
+trait Planned {
+    fn duration(&self) -> f64;
+    fn stop_duration(&self) -> f64;
+    fn at(&self, t: f64, p: &mut [f64], v: &mut [f64], a: &mut [f64], j: &mut [f64]);
+}
+
+impl Planned for Through<'_> {
+    fn duration(&self) -> f64 {
+        Through::duration(self)
+    }
+    fn stop_duration(&self) -> f64 {
+        Through::stop_duration(self)
+    }
+    fn at(&self, t: f64, p: &mut [f64], v: &mut [f64], a: &mut [f64], j: &mut [f64]) {
+        Through::at(self, t, p, v, a, j);
+    }
+}
+
+impl Planned for Tube<'_> {
+    fn duration(&self) -> f64 {
+        Tube::duration(self)
+    }
+    fn stop_duration(&self) -> f64 {
+        Tube::stop_duration(self)
+    }
+    fn at(&self, t: f64, p: &mut [f64], v: &mut [f64], a: &mut [f64], j: &mut [f64]) {
+        Tube::at(self, t, p, v, a, j);
+    }
+}
+
+/// Euclidean norm of a difference.
+fn dist(x: &[f64], y: &[f64]) -> f64 {
+    x.iter()
+        .zip(y)
+        .map(|(a, b)| (a - b) * (a - b))
+        .sum::<f64>()
+        .sqrt()
+}
+
+/// The distance from `x` to the polyline through `pts`.
+fn to_polyline(x: &[f64], pts: &[f64], dim: usize) -> f64 {
+    let n = pts.len() / dim;
+    let mut best = f64::INFINITY;
+    for i in 0..n.saturating_sub(1) {
+        let (a, b) = (&pts[i * dim..(i + 1) * dim], &pts[(i + 1) * dim..(i + 2) * dim]);
+        let ab: Vec<f64> = a.iter().zip(b).map(|(a, b)| b - a).collect();
+        let ax: Vec<f64> = a.iter().zip(x).map(|(a, x)| x - a).collect();
+        let len2: f64 = ab.iter().map(|c| c * c).sum();
+        let s = if len2 > 0.0 {
+            (ab.iter().zip(&ax).map(|(u, w)| u * w).sum::<f64>() / len2).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let q: Vec<f64> = a.iter().zip(&ab).map(|(a, u)| a + s * u).collect();
+        best = best.min(dist(x, &q));
+    }
+    best
+}
+
+/// The promises every successful plan keeps; `tube` is the tolerance of a
+/// tube path.
+fn check(
+    plan: &dyn Planned,
+    pts: &[f64],
+    dim: usize,
+    bounds: &Bounds,
+    tube: Option<f64>,
+    samples: usize,
+) {
+    let n = pts.len() / dim;
+    let what = || format!("points {pts:?} dim {dim} bounds {bounds:?} tube {tube:?}");
+    let t_end = plan.duration();
+    assert!(t_end.is_finite() && t_end >= 0.0, "duration {t_end}: {}", what());
+    assert!(
+        t_end <= plan.stop_duration(),
+        "slower than stopping: {t_end} > {}: {}",
+        plan.stop_duration(),
+        what()
+    );
+    // Round-off of a distance at the scale of the coordinates.
+    let scale = pts.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let (mut p, mut v, mut a, mut j) = (
+        vec![0.0; dim],
+        vec![0.0; dim],
+        vec![0.0; dim],
+        vec![0.0; dim],
+    );
+    for k in 0..=samples {
+        let t = t_end * k as f64 / samples as f64;
+        plan.at(t, &mut p, &mut v, &mut a, &mut j);
+        let finite = p.iter().chain(&v).chain(&a).chain(&j).all(|x| x.is_finite());
+        assert!(finite, "non-finite at t = {t}: {p:?} {v:?} {a:?} {j:?}: {}", what());
+        assert!(
+            bounds.holds(&v, &a, &j),
+            "beyond the limits at t = {t}: v {v:?} a {a:?} j {j:?}: {}",
+            what()
+        );
+        if let Some(tol) = tube {
+            let d = to_polyline(&p, pts, dim);
+            assert!(
+                d <= tol * LIMIT_FACTOR + DISTANCE_RELATIVE * scale,
+                "left the tube at t = {t}: {d} > {tol}: {}",
+                what()
+            );
+        }
+    }
+    plan.at(0.0, &mut p, &mut v, &mut a, &mut j);
+    assert!(p[..] == pts[..dim], "starts at {p:?}: {}", what());
+    plan.at(t_end, &mut p, &mut v, &mut a, &mut j);
+    assert!(
+        p[..] == pts[(n - 1) * dim..] && v.iter().chain(&a).all(|x| *x == 0.0),
+        "at T: p {p:?} v {v:?} a {a:?}: {}",
+        what()
+    );
+}
+
+/// A through path hits every way point exactly at its time (design §12).
+fn check_waypoints(path: &Through<'_>, pts: &[f64], dim: usize) {
+    let mut p = vec![0.0; dim];
+    let (mut v, mut a, mut j) = (vec![0.0; dim], vec![0.0; dim], vec![0.0; dim]);
+    for i in 0..pts.len() / dim {
+        let t = path.waypoint_time(i).expect("a time per way point");
+        path.at(t, &mut p, &mut v, &mut a, &mut j);
+        assert!(
+            p[..] == pts[i * dim..(i + 1) * dim],
+            "way point {i} at t = {t}: {p:?}, points {pts:?}"
+        );
+    }
+}
+
+fuzz_target!(|input: Input| {
+    let dim = 1 + usize::from(input.dim) % MAX_DIM;
+    let n = input.points.len().min(MAX_POINTS);
+    let pts: Vec<f64> = input.points[..n]
+        .iter()
+        .flat_map(|p| p[..dim].iter().map(|x| x.get()))
+        .collect();
+    let axes: Option<[Vec<f64>; 3]> = input.per_axis.map(|ax| {
+        let col = |k: usize| ax[..dim].iter().map(|l| l[k].get()).collect();
+        [col(0), col(1), col(2)]
+    });
+    let [vm, am, jm] = input.limits.map(Num::get);
+    let shape = shape(input.shape);
+    let samples = 2 + usize::from(input.samples);
+    let per_axis = match &axes {
+        Some([v, a, j]) => match AxisLimits::new(v, a, j) {
+            Ok(l) => Some(l),
+            Err(e) => return check_error(&e),
+        },
+        None => None,
+    };
+    // The norm limits (or the same for every axis): needed by
+    // `plan_through_norm`, and by the others without per-axis limits.
+    let mode = input.mode % 4;
+    let same = match Limits::new(vm, am, jm) {
+        Ok(l) => l,
+        Err(e) if mode == 1 || per_axis.is_none() => return check_error(&e),
+        Err(_) => Limits::new(1.0, 1.0, 1.0).expect("valid limits"),
+    };
+    let (motion, bounds) = match per_axis {
+        Some(l) => (
+            MotionLimits::PerAxis(l),
+            Bounds::per_axis(l.max_velocity(), l.max_acceleration(), l.max_jerk()),
+        ),
+        None => {
+            let (v, a, j) = (
+                vec![same.max_velocity(); dim],
+                vec![same.max_acceleration(); dim],
+                vec![same.max_jerk(); dim],
+            );
+            (MotionLimits::Same(same), Bounds::per_axis(&v, &a, &j))
+        }
+    };
+    let mut through = [ThroughPiece::default(); MAX_POINTS];
+    let segments = n.saturating_sub(1);
+    match mode {
+        0 => match plan_through(&pts, dim, &motion, shape, &mut through[..segments]) {
+            Ok(path) => {
+                check(&path, &pts, dim, &bounds, None, samples);
+                check_waypoints(&path, &pts, dim);
+            }
+            Err(e) => check_error(&e),
+        },
+        1 => match plan_through_norm(&pts, dim, &same, shape, &mut through[..segments]) {
+            Ok(path) => {
+                check(&path, &pts, dim, &Bounds::norm(&same), None, samples);
+                check_waypoints(&path, &pts, dim);
+            }
+            Err(e) => check_error(&e),
+        },
+        2 => match plan_through_bounded(&pts, dim, &motion, shape, &mut through[..segments]) {
+            Ok(path) => {
+                check(&path, &pts, dim, &bounds, None, samples);
+                check_waypoints(&path, &pts, dim);
+            }
+            Err(e) => check_error(&e),
+        },
+        _ => {
+            let limits = match per_axis {
+                Some(l) => PathLimits::PerAxis(l),
+                None => PathLimits::Norm(same),
+            };
+            let b = Bounds::of(&limits, dim);
+            let tol = input.tolerance.get();
+            let mut pieces = [TubePiece::default(); 2 * MAX_POINTS];
+            let k = (2 * n).saturating_sub(3);
+            match plan_tube(&pts, dim, &limits, shape, tol, &mut pieces[..k]) {
+                Ok(path) => check(&path, &pts, dim, &b, Some(tol), samples),
+                Err(e) => check_error(&e),
+            }
+        }
+    }
+});
