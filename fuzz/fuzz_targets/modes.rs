@@ -1,6 +1,8 @@
 //! Through mode and tube mode (design §12–§14) on small inputs: 0 to 4 way
-//! points in 1 to 3 axes (the planners' searches grow with both: a small
-//! input keeps one run to well under the 10 s timeout), limits in norm or
+//! points in 1 to 3 axes, 0 to 3 under `plan_through_norm` (the planners'
+//! searches grow with both: a small input keeps one run to well under the
+//! 10 s timeout; a 4-point 3-D norm request took 0.7 s of CPU natively and
+//! timed out under the fuzzer on the loaded machine), limits in norm or
 //! per axis, any shape. `through::plan_through` (per axis, or the same
 //! limits for every axis), `through::plan_through_norm`,
 //! `stream::through::plan_through_bounded` and `tube::plan_tube` (with a
@@ -24,6 +26,9 @@ use jerkplan_fuzz::{check_error, shape, Bounds, Num, LIMIT_FACTOR};
 use libfuzzer_sys::fuzz_target;
 
 const MAX_POINTS: usize = 4;
+/// Way points `plan_through_norm` gets: its search is the largest (design
+/// §12 bounds it at `2·s + S·(5·s + …)` motions, `S` = 6 starts in 2-D).
+const MAX_NORM_POINTS: usize = 3;
 const MAX_DIM: usize = 3;
 
 #[derive(Arbitrary, Debug)]
@@ -89,7 +94,10 @@ fn to_polyline(x: &[f64], pts: &[f64], dim: usize) -> f64 {
     let n = pts.len() / dim;
     let mut best = f64::INFINITY;
     for i in 0..n.saturating_sub(1) {
-        let (a, b) = (&pts[i * dim..(i + 1) * dim], &pts[(i + 1) * dim..(i + 2) * dim]);
+        let (a, b) = (
+            &pts[i * dim..(i + 1) * dim],
+            &pts[(i + 1) * dim..(i + 2) * dim],
+        );
         let ab: Vec<f64> = a.iter().zip(b).map(|(a, b)| b - a).collect();
         let ax: Vec<f64> = a.iter().zip(x).map(|(a, x)| x - a).collect();
         let len2: f64 = ab.iter().map(|c| c * c).sum();
@@ -117,7 +125,11 @@ fn check(
     let n = pts.len() / dim;
     let what = || format!("points {pts:?} dim {dim} bounds {bounds:?} tube {tube:?}");
     let t_end = plan.duration();
-    assert!(t_end.is_finite() && t_end >= 0.0, "duration {t_end}: {}", what());
+    assert!(
+        t_end.is_finite() && t_end >= 0.0,
+        "duration {t_end}: {}",
+        what()
+    );
     assert!(
         t_end <= plan.stop_duration(),
         "slower than stopping: {t_end} > {}: {}",
@@ -135,8 +147,17 @@ fn check(
     for k in 0..=samples {
         let t = t_end * k as f64 / samples as f64;
         plan.at(t, &mut p, &mut v, &mut a, &mut j);
-        let finite = p.iter().chain(&v).chain(&a).chain(&j).all(|x| x.is_finite());
-        assert!(finite, "non-finite at t = {t}: {p:?} {v:?} {a:?} {j:?}: {}", what());
+        let finite = p
+            .iter()
+            .chain(&v)
+            .chain(&a)
+            .chain(&j)
+            .all(|x| x.is_finite());
+        assert!(
+            finite,
+            "non-finite at t = {t}: {p:?} {v:?} {a:?} {j:?}: {}",
+            what()
+        );
         assert!(
             bounds.holds(&v, &a, &j),
             "beyond the limits at t = {t}: v {v:?} a {a:?} j {j:?}: {}",
@@ -177,7 +198,13 @@ fn check_waypoints(path: &Through<'_>, pts: &[f64], dim: usize) {
 
 fuzz_target!(|input: Input| {
     let dim = 1 + usize::from(input.dim) % MAX_DIM;
-    let n = input.points.len().min(MAX_POINTS);
+    let mode = input.mode % 4;
+    let most = if mode == 1 {
+        MAX_NORM_POINTS
+    } else {
+        MAX_POINTS
+    };
+    let n = input.points.len().min(most);
     let pts: Vec<f64> = input.points[..n]
         .iter()
         .flat_map(|p| p[..dim].iter().map(|x| x.get()))
@@ -198,7 +225,6 @@ fuzz_target!(|input: Input| {
     };
     // The norm limits (or the same for every axis): needed by
     // `plan_through_norm`, and by the others without per-axis limits.
-    let mode = input.mode % 4;
     let same = match Limits::new(vm, am, jm) {
         Ok(l) => l,
         Err(e) if mode == 1 || per_axis.is_none() => return check_error(&e),
