@@ -28,9 +28,15 @@ for t in "${targets[@]}"; do
   [ -d "regressions/$t" ] && seeds=("regressions/$t")
   log="$(mktemp)"
   # -timeout: one input may take at most 10 s (bounded work, design §7);
+  # the modes target 30 s: a through plan under norm limits is bounded but
+  # large work (design §12: up to ~0.5 s of CPU natively for its small
+  # inputs), which the fuzzer's instrumentation and a loaded machine
+  # stretch past 10 s of wall clock (fuzz/regressions/modes).
   # -rss_limit_mb: the planners allocate nothing per input in the core.
+  limit=10
+  [ "$t" = modes ] && limit=30
   if ! cargo +nightly fuzz run "$t" "corpus/$t" "${seeds[@]}" -- \
-    -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+    -max_total_time="$seconds" -timeout="$limit" -rss_limit_mb=2048 -print_final_stats=1 \
     ${JERKPLAN_FUZZ_ARGS:-} >"$log" 2>&1; then
     tail -n 60 "$log" >&2
     echo "fuzz target $t FAILED (input saved under fuzz/artifacts/$t/; docs/fuzzing.md)" >&2
