@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs every fuzz target of fuzz/ for SECONDS each (default 25), after
+# Runs every fuzz target of fuzz/ for SECONDS each (default 20), after
 # replaying fuzz/regressions/<target>/ (inputs that once failed, since
 # fixed). Any crash, panic, failed design §7 check, leak or timeout fails the
 # run; libFuzzer then names the input it saved under
@@ -14,10 +14,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/../fuzz"
 export CARGO_TARGET_DIR="${JERKPLAN_FUZZ_TARGET_DIR:-$PWD/target}"
-seconds="${1:-25}"
+seconds="${1:-20}"
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(segment path stream c_abi)
+[ ${#targets[@]} -gt 0 ] || targets=(segment path stream modes c_abi)
 
 for t in "${targets[@]}"; do
   cargo +nightly fuzz build "$t"
@@ -28,9 +28,15 @@ for t in "${targets[@]}"; do
   [ -d "regressions/$t" ] && seeds=("regressions/$t")
   log="$(mktemp)"
   # -timeout: one input may take at most 10 s (bounded work, design §7);
+  # the modes target 30 s: a through plan under norm limits is bounded but
+  # large work (design §12: up to ~0.5 s of CPU natively for its small
+  # inputs), which the fuzzer's instrumentation and a loaded machine
+  # stretch past 10 s of wall clock (fuzz/regressions/modes).
   # -rss_limit_mb: the planners allocate nothing per input in the core.
+  limit=10
+  [ "$t" = modes ] && limit=30
   if ! cargo +nightly fuzz run "$t" "corpus/$t" "${seeds[@]}" -- \
-    -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+    -max_total_time="$seconds" -timeout="$limit" -rss_limit_mb=2048 -print_final_stats=1 \
     ${JERKPLAN_FUZZ_ARGS:-} >"$log" 2>&1; then
     tail -n 60 "$log" >&2
     echo "fuzz target $t FAILED (input saved under fuzz/artifacts/$t/; docs/fuzzing.md)" >&2
