@@ -212,3 +212,64 @@ def optimum(c: Corner, sigma0: float, limits: dict, n: int = 60, guess_t: float 
         return a[0], a[0], False, verify(c, sigma0, limits, *a)
     ok = abs(a[0] - b[0]) <= AGREE * b[0]
     return b[0], a[0], ok, verify(c, sigma0, limits, *b)
+
+
+def ramp_profile(s, cruise, decel, j_in, j_out, samples=4000):
+    """A constant-jerk 1-D stop from speed ``s``: a cruise of length ``cruise``,
+    a ramp to ``-decel`` at jerk ``j_in``, a hold, a ramp out at ``j_out`` (a
+    triangle where ``s`` is too small); ``(T, q, w, w', w'')`` sampled."""
+    k = 0.5 * (1 / j_in + 1 / j_out)
+    a = min(decel, np.sqrt(s / k))
+    h0, h1, h3 = cruise / s, a / j_in, a / j_out
+    h2 = max(0.0, s / a - 0.5 * (h1 + h3))
+    total = h0 + h1 + h2 + h3
+    t = np.linspace(0.0, total, samples)
+    u = np.where(t < h0, 0.0, np.where(t < h0 + h1, -j_in, np.where(t < h0 + h1 + h2, 0.0, j_out)))
+    dt = t[1] - t[0]
+    wd = np.cumsum(u) * dt
+    w = s + np.cumsum(wd) * dt
+    q = np.cumsum(w) * dt
+    return total, q, w, wd, u
+
+
+def best_ramp_profile(c: Corner, sigma0: float, limits: dict):
+    """The quickest ``ramp_profile`` on a grid (cruise, deceleration, ramp-in
+    jerk, ramp out at that jerk or at ``limits['j']``) whose sampled chain-rule
+    |v|, |a|, |j| stay within norm limits; ``(T, cruise, decel, j_in, j_out)``."""
+    best = None
+    lv, la, lj = limits["v"], limits["a"], limits["j"]
+    for cruise in np.linspace(0.0, 2 * c.eps * (1 - sigma0), 9)[:-1]:
+        for decel in np.linspace(la / 8.9, la, 17):
+            for j_in in np.linspace(lj / 17.8, lj, 22):
+                for j_out in (j_in, lj):
+                    total, q, w, wd, u = ramp_profile(c.speed, cruise, decel, j_in, j_out)
+                    v, a, j = (np.array(x) for x in kinematics(c, sigma0, q, w, wd, u))
+                    ok = (
+                        np.linalg.norm(v, axis=0).max() <= lv
+                        and np.linalg.norm(a, axis=0).max() <= la
+                        and np.linalg.norm(j, axis=0).max() <= lj
+                    )
+                    if ok and (best is None or total < best[0]):
+                        best = (total, cruise, decel, j_in, j_out)
+    return best
+
+
+if __name__ == "__main__":
+    # The ramp-profile family against finishing the blend, on corner 1 of the
+    # thesis 5.2 path (constant-jerk), as design 5 reports:
+    #     python scripts/path_stop_optimum.py
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).parent))
+    from stop_in_blend import PATH_52, THESIS, corner_of
+
+    import jerkplan as jp
+
+    path = jp.plan_path(PATH_52, jp.Limits(**THESIS), tightness=10.0, shape="constant-jerk")
+    piece = next(p for p in path.pieces if p.kind == "blend")
+    corner = corner_of(path, piece)
+    norm = {"kind": "norm", "v": THESIS["vmax"], "a": THESIS["amax"], "j": THESIS["jmax"]}
+    for sigma0 in (0.1, 0.3, 0.5, 0.7):
+        print(f"sigma0 {sigma0}: best ramp profile (T, cruise, decel, j_in, j_out) =", end=" ")
+        print(best_ramp_profile(corner, sigma0, norm), flush=True)
