@@ -115,7 +115,7 @@ def optimum_rows(limits: dict, streamer, shapes, reference, label) -> list[str]:
 
     rows = [
         "| shape | corner | k | stop() at (s) | sigma | jerkplan: to rest (s) "
-        f"| optimum along the path T (s) | {label} (s) | ratio·T + dt (s) "
+        f"| optimum along the path T, 80 / 40 intervals (s) | {label} (s) | ratio·T + dt (s) "
         "| over (s) | jerkplan / T |",
         "|---|---|---|---|---|---|---|---|---|---|---|",
     ]
