@@ -128,11 +128,20 @@ impl Room<'_> {
             let cj = 1.5 * wd_top * r * f2 + 0.25 * w_top * r * r * f3;
             let ok = match self.limits {
                 StreamLimits::Norm(l) => {
-                    // |a|² ≤ Ẇ² + 2·Ẇ·A·(D·C) + A² (|g| ≤ 1, g·Δu = D²(f' − 1/2),
+                    // |a|² ≤ Ẇ²·G² + 2·Ẇ·A·(D·C) + A² (|g| ≤ G, g·Δu = D²(f' − 1/2),
                     // f' monotone: C at an end of the range), and so for j.
                     let f1 = |x: f64| fabs(self.blend.eval(x)[1] - 0.5);
                     let dc = self.d * f1(lo).max(f1(hi));
-                    let sq = |x: f64, y: f64| x * x + 2.0 * x * y * dc + y * y;
+                    // |g|² = 1 − |Δu|²·f'(1 − f') (u1·Δu = −|Δu|²/2): below 1
+                    // inside the blend; f'(1 − f') is concave in f' and f'
+                    // monotone, so its least value on the range, and the
+                    // largest |g|, is at an end (design §5).
+                    let g2 = |x: f64| {
+                        let f = self.blend.eval(x)[1];
+                        1.0 - self.d * self.d * f * (1.0 - f)
+                    };
+                    let g2 = g2(lo).max(g2(hi)).clamp(0.0, 1.0);
+                    let sq = |x: f64, y: f64| x * x * g2 + 2.0 * x * y * dc + y * y;
                     let (ma, mj) = (l.max_acceleration(), l.max_jerk());
                     sq(wd_top, ca * self.d) <= ma * ma && sq(j_top, cj * self.d) <= mj * mj
                 }
