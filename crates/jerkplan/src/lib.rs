@@ -62,6 +62,7 @@ mod ramp;
 pub mod sampling;
 pub mod segment;
 pub mod shape;
+pub mod spline;
 pub mod storage;
 pub mod stream;
 pub mod through;

@@ -311,3 +311,16 @@ pub const TUBE_INTERPOLATION_RELATIVE: f64 = 1e-4;
 /// axis keeps `vmax·sin(1e-3)` rather than nothing, at a cost of
 /// `1 − cos(1e-3)` = 5e-7 of its entry speed.
 pub const TUBE_MIN_HALF_TURN: f64 = 1e-3;
+
+/// How far past the path's ends the first and last spans of a spline path
+/// are bounded, as a multiple of the `sine` profile's retrograde dip at
+/// rest (design §3) planned without that margin (design §14, dense
+/// polylines); the profile planned with the wider bounds must dip no
+/// farther, or the spline is not used. 0 for `smooth` and `constant-jerk`,
+/// which do not dip.
+pub const SPLINE_DIP_MARGIN: f64 = 2.0;
+
+/// A spline path's limits are shrunk by this, relative, before its
+/// profile's limits are chosen from them (design §14, dense polylines): the
+/// chain rule's products round off by a few ulps beside the proven bounds.
+pub const SPLINE_LIMIT_MARGIN: f64 = 1e-12;

@@ -43,6 +43,7 @@ use crate::motion::{plan_motion, Motion, MotionLimits, MotionOptions, Sync, Targ
 use crate::path::{AxisLimits, PathLimits};
 use crate::sampling::sample_count;
 use crate::shape::Shape;
+use crate::spline::{self, Span};
 use crate::tolerance::{COLLINEAR_TOLERANCE, TUBE_INTERPOLATION_RELATIVE, TUBE_MIN_HALF_TURN};
 use core::f64::consts::FRAC_PI_2;
 use libm::{atan2, ceil, cos, fabs, sin, sqrt};
@@ -90,6 +91,12 @@ pub const TUBE_POLISH_STEPS: [f64; 2] = [0.15, 0.05];
 /// path ends it (design §14).
 pub const TUBE_CYCLES: usize = 6;
 
+/// Beside a spline plan that stays in the tube (design §14, dense
+/// polylines), the corner search runs only when the path has at most this
+/// many interior way points (it costs a fraction of a second per corner),
+/// and the faster of the two plans is kept.
+pub const TUBE_SPLINE_SEARCH_CORNERS: usize = 8;
+
 /// Fewest samples of a corner's deviation bound.
 pub const TUBE_MIN_SAMPLES: usize = 64;
 
@@ -113,8 +120,12 @@ pub enum TubePieceKind {
     /// Along a segment, exactly on the polyline.
     #[default]
     Line,
-    /// Around an interior way point, inside the tube.
+    /// Around an interior way point, inside the tube (of zero duration
+    /// where the path passes through the way point on a spline).
     Corner,
+    /// One cubic span of a spline through every way point, played by one
+    /// 1-D profile of the whole path (design §14, dense polylines).
+    Spline,
 }
 
 /// A corner's choice: reach `e`, entry and exit speeds, box angle `φ`.
@@ -186,6 +197,10 @@ pub struct TubePiece {
     /// before it.
     candidates: [Option<Corner>; TUBE_CANDIDATES],
     back: [u8; TUBE_CANDIDATES],
+    /// A spline span's cubic, where it starts in the spline parameter and
+    /// how long it takes (design §14, dense polylines); the spline's solve
+    /// also keeps its sweep in the way point slots.
+    pub(crate) spline: Span,
 }
 
 impl TubePiece {
@@ -206,8 +221,12 @@ impl TubePiece {
         self.start
     }
 
-    /// How long the piece takes (0 for a stopped corner).
+    /// How long the piece takes (0 for a stopped corner, and for a way
+    /// point a spline passes through).
     pub fn duration(&self) -> f64 {
+        if self.kind == TubePieceKind::Spline {
+            return self.spline.duration;
+        }
         self.motion.as_ref().map_or(0.0, Motion::duration)
     }
 
@@ -235,10 +254,60 @@ impl TubePiece {
         (self.corner.s_in, self.corner.s_out)
     }
 
-    /// A line's segment taken from rest to rest (their sum is
-    /// [`Tube::stop_duration`]); 0 for a corner.
+    /// A line's (or a spline span's) segment taken from rest to rest
+    /// (their sum is [`Tube::stop_duration`]); 0 for a corner.
     pub fn stop_duration(&self) -> f64 {
         self.stop_duration
+    }
+
+    /// Span of a spline path (design §14, dense polylines): the whole
+    /// path's profile `m` in the spline parameter, the span's cubic, when
+    /// it starts, its sampled and proven distance to the polyline.
+    pub(crate) fn spline_span(
+        m: Motion,
+        span: Span,
+        dim: usize,
+        start: f64,
+        deviation: f64,
+        deviation_bound: f64,
+    ) -> TubePiece {
+        TubePiece {
+            kind: TubePieceKind::Spline,
+            motion: Some(m),
+            start,
+            dim,
+            deviation,
+            deviation_bound,
+            spline: span,
+            ..TubePiece::default()
+        }
+    }
+
+    /// A way point a spline path passes through at `speed`, at `start`:
+    /// a corner of zero duration and reach that reports the spline's
+    /// distance to the polyline near it (sampled, and its spans' bound).
+    pub(crate) fn spline_waypoint(
+        point: [f64; MAX_AXES],
+        dim: usize,
+        start: f64,
+        speed: f64,
+        deviation: f64,
+        deviation_bound: f64,
+    ) -> TubePiece {
+        TubePiece {
+            kind: TubePieceKind::Corner,
+            origin: point,
+            start,
+            dim,
+            corner: Corner {
+                s_in: speed,
+                s_out: speed,
+                ..Corner::STOP
+            },
+            deviation,
+            deviation_bound,
+            ..TubePiece::default()
+        }
     }
 }
 
@@ -251,6 +320,11 @@ impl Link for TubePiece {
         let Some(m) = self.motion.as_ref() else {
             return;
         };
+        if self.kind == TubePieceKind::Spline {
+            // The whole path's profile, read at path time.
+            spline::eval(m, &self.spline, self.dim, self.start + t, p, v, a, j);
+            return;
+        }
         if self.local == 0 {
             m.at(t, p, v, a, j);
             return;
@@ -371,6 +445,26 @@ pub fn plan_tube<'a>(
     };
     let count = 2 * n - 3;
     let pieces = storage.get_mut(..count).unwrap_or(&mut []);
+    // A spline through every way point, played by one profile (design §14,
+    // dense polylines), where it stays inside the tube and beats stopping.
+    // The corner search below costs a fraction of a second per corner:
+    // beside a spline it runs only on short paths, and the faster is kept.
+    let dense = spline::Request {
+        points,
+        dim,
+        limits,
+        shape,
+        tolerance,
+        n,
+    };
+    let mut stop = 0.0;
+    for i in 0..n - 1 {
+        stop += plan.line(i, Corner::STOP, Corner::STOP)?.duration();
+    }
+    let spline = spline::plan(&dense, pieces).filter(|d| *d < stop);
+    if spline.is_some() && n - 2 > TUBE_SPLINE_SEARCH_CORNERS {
+        return finish(&plan, points, storage, count);
+    }
     // The baseline: rest at every way point.
     for (k, piece) in pieces.iter_mut().enumerate() {
         *piece = if k % 2 == 0 {
@@ -411,6 +505,23 @@ pub fn plan_tube<'a>(
             }
         }
     }
+    let tube: f64 = pieces.iter().map(TubePiece::duration).sum();
+    if spline.is_some_and(|d| d < tube) {
+        // The same spline again (the search used the storage).
+        spline::plan(&dense, pieces).ok_or(Error::OutOfRange)?;
+    }
+    finish(&plan, points, storage, count)
+}
+
+/// Every piece's start time and every line's rest-to-rest baseline, then
+/// the view of the planned `count` pieces.
+fn finish<'a>(
+    plan: &Planner<'_, '_>,
+    points: &'a [f64],
+    storage: &'a mut [TubePiece],
+    count: usize,
+) -> Result<Tube<'a>, Error> {
+    let pieces = storage.get_mut(..count).unwrap_or(&mut []);
     let mut t = 0.0;
     for (k, piece) in pieces.iter_mut().enumerate() {
         piece.start = t;
@@ -423,7 +534,7 @@ pub fn plan_tube<'a>(
             0.0
         };
     }
-    Tube::from_planned(points, dim, storage.get(..count).unwrap_or(&[]))
+    Tube::from_planned(points, plan.dim, storage.get(..count).unwrap_or(&[]))
 }
 
 /// The checks of [`plan_tube`] but the repeats and the storage: the axis

@@ -1,0 +1,283 @@
+//! Dense polylines in tube mode (design §14, dense polylines): the spline
+//! through every way point played by one profile. The 513-point
+//! circle against its time-optimal along the arc, the 1,001-point line
+//! against its one segment, a 200-point spiral and a random smooth curve
+//! under both limit kinds, every shape: inside the tube, limits at 20,000
+//! samples (norms or per axis), exact ends at rest, never slower than
+//! stopping.
+//! `cargo test --release -p jerkplan --test dense -- --nocapture` prints
+//! every figure.
+
+use jerkplan::path::{AxisLimits, PathLimits};
+use jerkplan::tube::{plan_tube, Tube, TubePiece, TubePieceKind};
+use jerkplan::{plan_segment, Limits, Shape};
+use std::time::Instant;
+
+/// Samples per path for the dense checks.
+const SAMPLES: usize = 20_000;
+/// Slack of the dense checks, relative (the house rule of design §7).
+const SLACK: f64 = 1e-9;
+/// The circle's time-optimal along the arc under the norm limits
+/// (`python scripts/circle_optimum.py`, converged in N: see design §14).
+const CIRCLE_OPTIMUM: f64 = 7.0;
+/// Regression bound on the circle's ratio to it, constant-jerk.
+const CIRCLE_RATIO_BOUND: f64 = 1.10;
+
+const SHAPES: [Shape; 3] = [Shape::ConstantJerk, Shape::Sine, Shape::Smooth];
+
+fn distance_to_polyline(x: &[f64], pts: &[f64], dim: usize) -> f64 {
+    let n = pts.len() / dim;
+    let mut best = f64::INFINITY;
+    for i in 0..n - 1 {
+        let a = &pts[i * dim..(i + 1) * dim];
+        let b = &pts[(i + 1) * dim..(i + 2) * dim];
+        let ab: Vec<f64> = (0..dim).map(|k| b[k] - a[k]).collect();
+        let ax: Vec<f64> = (0..dim).map(|k| x[k] - a[k]).collect();
+        let den: f64 = ab.iter().map(|v| v * v).sum();
+        let t = (ax.iter().zip(&ab).map(|(p, q)| p * q).sum::<f64>() / den).clamp(0.0, 1.0);
+        let d: f64 = (0..dim)
+            .map(|k| (ax[k] - t * ab[k]).powi(2))
+            .sum::<f64>()
+            .sqrt();
+        best = best.min(d);
+    }
+    best
+}
+
+fn norm(x: &[f64]) -> f64 {
+    x.iter().map(|v| v * v).sum::<f64>().sqrt()
+}
+
+/// Every dense check of one plan: the tube, the limits, the ends, the
+/// reported deviations; returns the largest sampled deviation.
+fn check(path: &Tube<'_>, pts: &[f64], dim: usize, limits: &PathLimits<'_>, tol: f64) -> f64 {
+    let t_end = path.duration();
+    assert!(
+        path.duration() <= path.stop_duration(),
+        "slower than stopping"
+    );
+    let (mut p, mut v, mut a, mut j) = (
+        vec![0.0; dim],
+        vec![0.0; dim],
+        vec![0.0; dim],
+        vec![0.0; dim],
+    );
+    let mut worst = 0.0f64;
+    for k in 0..=SAMPLES {
+        let t = t_end * k as f64 / SAMPLES as f64;
+        path.at(t, &mut p, &mut v, &mut a, &mut j);
+        let d = distance_to_polyline(&p, pts, dim);
+        worst = worst.max(d);
+        if d > 1e-12 && std::env::var("DENSE_DEBUG").is_ok() {
+            let i = path
+                .pieces()
+                .partition_point(|x| x.start() <= t)
+                .saturating_sub(1);
+            eprintln!(
+                "t {t} d {d} piece {i} start {} dur {} T {}",
+                path.pieces()[i].start(),
+                path.pieces()[i].duration(),
+                t_end
+            );
+        }
+        assert!(
+            d <= tol * (1.0 + SLACK),
+            "left the tube at t = {t}: {d} > {tol}"
+        );
+        match limits {
+            PathLimits::Norm(l) => {
+                assert!(norm(&v) <= l.max_velocity() * (1.0 + SLACK), "v at {t}");
+                assert!(norm(&a) <= l.max_acceleration() * (1.0 + SLACK), "a at {t}");
+                assert!(norm(&j) <= l.max_jerk() * (1.0 + SLACK), "j at {t}");
+            }
+            PathLimits::PerAxis(l) => {
+                for k in 0..dim {
+                    assert!(
+                        v[k].abs() <= l.max_velocity()[k] * (1.0 + SLACK),
+                        "v{k} at {t}"
+                    );
+                    assert!(
+                        a[k].abs() <= l.max_acceleration()[k] * (1.0 + SLACK),
+                        "a{k} at {t}"
+                    );
+                    assert!(j[k].abs() <= l.max_jerk()[k] * (1.0 + SLACK), "j{k} at {t}");
+                }
+            }
+        }
+    }
+    path.at(0.0, &mut p, &mut v, &mut a, &mut j);
+    assert_eq!(p, pts[..dim]);
+    assert!(v.iter().all(|x| *x == 0.0));
+    path.at(t_end, &mut p, &mut v, &mut a, &mut j);
+    assert_eq!(p, pts[pts.len() - dim..]);
+    assert!(v.iter().chain(&a).all(|x| *x == 0.0));
+    for c in path.corners() {
+        assert_eq!(c.kind(), TubePieceKind::Corner);
+        assert!(c.deviation() <= c.deviation_bound() && c.deviation_bound() <= tol);
+    }
+    let reported = path
+        .pieces()
+        .iter()
+        .map(|p| p.deviation())
+        .fold(0.0, f64::max);
+    assert!(
+        worst <= reported * (1.0 + 1e-9) + 1e-15,
+        "sampled {worst} > reported {reported}"
+    );
+    worst
+}
+
+/// Plans, checks and prints one case; its duration, stopping duration and
+/// whether it is a spline.
+fn run(
+    name: &str,
+    pts: &[f64],
+    dim: usize,
+    limits: &PathLimits<'_>,
+    shape: Shape,
+    tol: f64,
+) -> (f64, f64, bool) {
+    let n = pts.len() / dim;
+    let mut storage = vec![TubePiece::default(); 2 * n - 3];
+    let clock = Instant::now();
+    let path = plan_tube(pts, dim, limits, shape, tol, &mut storage).unwrap();
+    let ms = clock.elapsed().as_secs_f64() * 1e3;
+    let spline = path.pieces()[0].kind() == TubePieceKind::Spline;
+    let worst = check(&path, pts, dim, limits, tol);
+    println!(
+        "{name}, {}: {:.4} s (stopping {:.4} s; {}; largest deviation {worst:.3e}; planned in {ms:.0} ms)",
+        shape.name(),
+        path.duration(),
+        path.stop_duration(),
+        if spline { "spline" } else { "corners" },
+    );
+    (path.duration(), path.stop_duration(), spline)
+}
+
+/// `n` points on the circle of radius 1, the last the first again.
+fn circle(n: usize) -> Vec<f64> {
+    let m = (n - 1) as f64;
+    (0..n)
+        .flat_map(|k| {
+            let th = 2.0 * std::f64::consts::PI * k as f64 / m;
+            if k == n - 1 {
+                [1.0, 0.0]
+            } else {
+                [th.cos(), th.sin()]
+            }
+        })
+        .collect()
+}
+
+#[test]
+fn the_513_point_circle_is_near_its_optimum_in_every_shape() {
+    let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+    let pts = circle(513);
+    for shape in SHAPES {
+        let (t, _, spline) = run("circle of 513 points", &pts, 2, &lim, shape, 1e-3);
+        assert!(spline);
+        let ratio = t / CIRCLE_OPTIMUM;
+        println!("  ratio to the optimum along the arc ({CIRCLE_OPTIMUM} s): {ratio:.4}");
+        if shape == Shape::ConstantJerk {
+            assert!(ratio <= CIRCLE_RATIO_BOUND, "{ratio}");
+        }
+    }
+}
+
+#[test]
+fn the_1001_point_line_is_one_segment() {
+    // 1,001 collinear points along a diagonal, unevenly spaced.
+    let dim = 3;
+    let dir = [1.0, 2.0, -0.5];
+    let len = norm(&dir);
+    let pts: Vec<f64> = (0..1001)
+        .flat_map(|k| {
+            let s = k as f64 / 1000.0;
+            let s = s + 0.3 * s * (1.0 - s) * (7.0 * s).sin();
+            dir.map(|d| d * s)
+        })
+        .collect();
+    let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+    for shape in SHAPES {
+        let (t, _, spline) = run("line of 1,001 points", &pts, dim, &lim, shape, 1e-3);
+        assert!(spline);
+        let one = plan_segment(
+            0.0,
+            len,
+            0.0,
+            0.0,
+            0.0,
+            &Limits::new(1.0, 2.0, 10.0).unwrap(),
+            shape,
+        )
+        .unwrap()
+        .duration();
+        let ratio = t / one;
+        println!("  one segment {one:.4} s: ratio {ratio:.6}");
+        assert!(ratio <= 1.001, "{ratio}");
+    }
+}
+
+/// A planar spiral of 200 points at uneven spacing (closer at its start),
+/// radius 0.5 to 1, a turn and a half.
+fn spiral() -> Vec<f64> {
+    (0..200)
+        .flat_map(|k| {
+            let s = (k as f64 / 199.0).powf(1.3);
+            let th = 3.0 * std::f64::consts::PI * s;
+            let r = 0.5 + 0.5 * s;
+            [r * th.cos(), r * th.sin()]
+        })
+        .collect()
+}
+
+/// An IK-like smooth random curve in 6-D, 200 points: a sum of a few
+/// sines of random phase per axis (a fixed seed).
+fn smooth_curve() -> Vec<f64> {
+    let mut seed: u64 = 0x9e37_79b9_7f4a_7c15;
+    let mut next = || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let coef: Vec<[f64; 3]> = (0..18).map(|_| [next(), next(), next()]).collect();
+    (0..200)
+        .flat_map(|k| {
+            let s = k as f64 / 199.0;
+            (0..6)
+                .map(|ax| {
+                    (0..3)
+                        .map(|m| {
+                            let [amp, ph, _] = coef[ax * 3 + m];
+                            amp / (m + 1) as f64 * ((m + 1) as f64 * 2.0 * s + 6.0 * ph).sin()
+                        })
+                        .sum::<f64>()
+                })
+                .collect::<Vec<_>>()
+        })
+        .collect()
+}
+
+#[test]
+fn a_spiral_and_a_smooth_random_curve_under_both_limit_kinds() {
+    let norm_lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+    let (v2, a2, j2) = ([1.0, 0.7], [2.0, 1.5], [10.0, 8.0]);
+    let axis2 = PathLimits::PerAxis(AxisLimits::new(&v2, &a2, &j2).unwrap());
+    let (v6, a6, j6) = ([1.0; 6], [2.0; 6], [10.0; 6]);
+    let axis6 = PathLimits::PerAxis(AxisLimits::new(&v6, &a6, &j6).unwrap());
+    let sp = spiral();
+    let cu = smooth_curve();
+    for shape in SHAPES {
+        for (name, pts, dim, lim) in [
+            ("spiral, norm", &sp, 2, &norm_lim),
+            ("spiral, per axis", &sp, 2, &axis2),
+            ("6-D curve, norm", &cu, 6, &norm_lim),
+            ("6-D curve, per axis", &cu, 6, &axis6),
+        ] {
+            let (t, stop, spline) = run(name, pts, dim, lim, shape, 1e-3);
+            assert!(spline, "{name}");
+            println!("  {:.3} of stopping", t / stop);
+        }
+    }
+}
