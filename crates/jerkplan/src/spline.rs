@@ -47,7 +47,8 @@ use libm::sqrt;
 pub const SPLINE_SPEEDS: usize = 16;
 
 /// The shares of the acceleration budget left at a speed that the search
-/// tries, `k/SPLINE_SHARES` (the rest goes to the jerk term).
+/// tries, `k/SPLINE_SHARES` for `k` from 1 to it (the rest goes to the
+/// jerk term's `3·D2·V·A`).
 pub const SPLINE_SHARES: usize = 16;
 
 /// The relative steps of the local search that refines the best grid
@@ -104,6 +105,7 @@ impl Span {
 /// The state at path time `t` of the span played by the whole path's
 /// profile `m` (the chain rule of the module's docs), into the caller's
 /// arrays, each as far as it is long.
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn eval(
     m: &Motion,
     span: &Span,
@@ -560,7 +562,7 @@ fn reach_time(m: &Motion, u: f64, lo: f64, hi: f64) -> f64 {
     let (mut a, mut b) = (lo, hi);
     for _ in 0..SPLINE_BISECTION_STEPS {
         let mid = 0.5 * (a + b);
-        if m.axis_at(0, mid).map_or(true, |s| s.p >= u) {
+        if m.axis_at(0, mid).is_none_or(|s| s.p >= u) {
             b = mid;
         } else {
             a = mid;
@@ -609,7 +611,7 @@ fn best_profile(req: &Request<'_, '_>, b: &Bounds, total: f64) -> Option<(Motion
         return None;
     }
     let duration = |f: f64, lambda: f64| -> Option<(Motion, Limits)> {
-        if !(f > 0.0 && f <= 1.0 && lambda > 0.0 && lambda < 1.0) {
+        if !(f > 0.0 && f <= 1.0 && lambda > 0.0 && lambda <= 1.0) {
             return None;
         }
         let lim = limits_at(req, b, top, f, lambda)?;
@@ -634,11 +636,11 @@ fn best_profile(req: &Request<'_, '_>, b: &Bounds, total: f64) -> Option<(Motion
     let mut best: Option<(Motion, Limits, f64, f64)> = None;
     let better = |best: &Option<(Motion, Limits, f64, f64)>, m: &Motion| {
         best.as_ref()
-            .map_or(true, |(b, ..)| m.duration() < b.duration())
+            .is_none_or(|(b, ..)| m.duration() < b.duration())
     };
     for k in 0..SPLINE_SPEEDS {
         let f = 1.0 - k as f64 / SPLINE_SPEEDS as f64;
-        for s in 1..SPLINE_SHARES {
+        for s in 1..=SPLINE_SHARES {
             let lambda = s as f64 / SPLINE_SHARES as f64;
             if let Some((m, lim)) = duration(f, lambda) {
                 if better(&best, &m) {
