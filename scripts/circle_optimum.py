@@ -83,7 +83,9 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--N", type=int, nargs="+", default=[100, 200, 400])
     ap.add_argument("--radius", type=float, default=1.0)
-    ap.add_argument("--limits", type=float, nargs=3, default=[1.0, 2.0, 10.0], metavar=("V", "A", "J"))
+    ap.add_argument(
+        "--limits", type=float, nargs=3, default=[1.0, 2.0, 10.0], metavar=("V", "A", "J")
+    )
     args = ap.parse_args(argv)
     for n in args.N:
         t, status = optimum(n, args.radius, *args.limits)

@@ -325,6 +325,9 @@ class TubePath:
     @property
     def shape(self) -> ShapeName: ...
     @property
+    def spline(self) -> bool:
+        """Whether the path is one spline through every way point (design §14, dense polylines)."""
+    @property
     def corner_deviations(self) -> FloatArray:
         """Each corner's largest distance from the polyline at its samples, shape ``(n - 2,)``."""
     @property

@@ -684,6 +684,7 @@ def trajectory_document(trajectory: Trajectory) -> dict[str, Any]:
         "corner_speeds",
         "source_indices",
         "merged_waypoints",
+        "spline",
     )
     for name in (*names, *tube, "waypoint_times", "waypoint_velocities", "stop_duration"):
         value = getattr(trajectory, name, None)

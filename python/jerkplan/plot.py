@@ -62,6 +62,7 @@ PIECE_COLOURS = {
     "blend": "#ff7f0e",
     "motion": "#2ca02c",
     "corner": "#d62728",
+    "spline": "#9467bd",
 }
 LIMIT_STYLE = {"color": "#555555", "linestyle": (0, (5, 3)), "linewidth": 1.0, "zorder": 1}
 NORM_COLOUR = "#222222"

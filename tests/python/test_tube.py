@@ -265,3 +265,69 @@ def test_collinear_chain_keeps_amax():
     pts = np.array([[0, 0], [0, -0.5], [0, -1], [1, 0.5]], float)
     lim = jp.Limits(vmax=1.0, amax=2.0, jmax=10.0)
     check(jp.plan_path(pts, lim, shape="constant-jerk", tolerance=0.05), pts, lim)
+
+
+# ------------------------------------------- dense polylines (one spline)
+
+
+def circle(n: int) -> np.ndarray:
+    """``n`` points on the circle of radius 1, the last the first again."""
+    th = 2 * np.pi * np.arange(n) / (n - 1)
+    pts = np.column_stack([np.cos(th), np.sin(th)])
+    pts[-1] = pts[0]
+    return pts
+
+
+# The circle's time-optimal along the arc (``python scripts/circle_optimum.py``,
+# design §14) and the 1.10x target of issue 10.
+CIRCLE_OPTIMUM = 6.9880
+DENSE_LIMITS = jp.Limits(vmax=1.0, amax=2.0, jmax=10.0)
+
+
+@pytest.mark.parametrize("shape", jp.SHAPES)
+def test_the_513_point_circle_is_one_spline_near_its_optimum(shape):
+    pts = circle(513)
+    path = jp.plan_path(pts, DENSE_LIMITS, shape=shape, tolerance=1e-3)
+    assert isinstance(path, jp.TubePath) and path.spline
+    check(path, pts, DENSE_LIMITS)
+    if shape == "constant-jerk":
+        assert path.duration <= 1.10 * CIRCLE_OPTIMUM
+    # Every way point is passed through at speed, in no time.
+    times = path.corner_times
+    assert (times[:, 0] == times[:, 1]).all() and (path.corner_reaches == 0).all()
+    assert (path.corner_speeds[:, 0] == path.corner_speeds[:, 1]).all()
+    assert (path.corner_speeds[10:-10] > 0.5).all()
+    for t, w in zip(times[::64, 0], pts[1:-1:64]):
+        p, _, _, _ = path.at(t)
+        assert np.linalg.norm(p - w) <= 1e-12
+
+
+def test_a_coarse_circle_keeps_its_corners():
+    # 33 points: the spline through them bulges 4.7e-3 out, past 1e-3.
+    pts = circle(33)[:9]
+    path = jp.plan_path(pts, DENSE_LIMITS, tolerance=1e-3)
+    assert not path.spline
+    check(path, pts, DENSE_LIMITS)
+
+
+def test_the_cli_plans_a_dense_circle(tmp_path):
+    from jerkplan.cli import main
+
+    pts = circle(129)
+    src = tmp_path / "circle.json"
+    import json
+
+    src.write_text(json.dumps({
+        "limits": {"vmax": 1, "amax": 2, "jmax": 10},
+        "shape": "constant-jerk",
+        "tolerance": 1e-3,
+        "waypoints": [{"p": p.tolist()} for p in pts],
+    }))  # fmt: skip
+    out = tmp_path / "out.json"
+    assert main(["plan", str(src), "--json", str(out)]) == 0
+    doc = json.loads(out.read_text())
+    assert doc["kind"] == "tube" and doc["duration"] < doc["stop_duration"]
+    assert doc["spline"] is True
+    kinds = [p["kind"] for p in doc["pieces"]]
+    assert kinds == ["spline", "corner"] * 127 + ["spline"]
+    assert max(doc["corner_deviations"]) <= 1e-3

@@ -9,7 +9,7 @@ use crate::output::unsigned_zero;
 use crate::path::{merge_points, merged_indices, type_name, unmerged, warn_merged, AxisLimits};
 use crate::samples::Samples;
 use jerkplan::path::PathLimits;
-use jerkplan::tube::{plan_tube, Tube, TubePiece};
+use jerkplan::tube::{plan_tube, Tube, TubePiece, TubePieceKind};
 use numpy::{PyArray1, PyArray2};
 use pyo3::exceptions::{PyRuntimeError, PyTypeError};
 use pyo3::prelude::*;
@@ -222,6 +222,27 @@ impl TubePath {
     #[getter]
     fn shape(&self) -> &'static str {
         self.shape.name()
+    }
+
+    /// Whether the path is one spline through every way point, played by
+    /// one 1-D profile (design §14, dense polylines): then the pieces
+    /// between way points are spline spans, and each corner is the way
+    /// point the spline passes through (no time, reach 0, its speed twice,
+    /// and the spline's distance from the polyline near it).
+    ///
+    /// >>> import numpy as np
+    /// >>> t = np.linspace(0, np.pi / 2, 33)
+    /// >>> arc = np.column_stack([np.cos(t), np.sin(t)])
+    /// >>> path = jp.plan_path(arc, jp.Limits(1, 2, 10), tolerance=1e-3)
+    /// >>> path.spline, bool(path.duration < path.stop_duration)
+    /// (True, True)
+    #[getter]
+    fn spline(&self) -> PyResult<bool> {
+        Ok(self
+            .view()?
+            .pieces()
+            .first()
+            .is_some_and(|p| p.kind() == TubePieceKind::Spline))
     }
 
     /// Each interior planned way point's corner: its largest distance from

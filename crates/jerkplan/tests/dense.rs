@@ -18,10 +18,16 @@ const SAMPLES: usize = 20_000;
 /// Slack of the dense checks, relative (the house rule of design §7).
 const SLACK: f64 = 1e-9;
 /// The circle's time-optimal along the arc under the norm limits
-/// (`python scripts/circle_optimum.py`, converged in N: see design §14).
-const CIRCLE_OPTIMUM: f64 = 7.0;
-/// Regression bound on the circle's ratio to it, constant-jerk.
-const CIRCLE_RATIO_BOUND: f64 = 1.10;
+/// (`python scripts/circle_optimum.py`: 6.98934, 6.98834, 6.98796 s at
+/// N = 200, 400, 800; design §14).
+const CIRCLE_OPTIMUM: f64 = 6.9880;
+/// Regression bounds on the circle's ratio to it (measured 1.0672,
+/// 1.0815, 1.0797: design §14); constant-jerk's is issue 10's target.
+const CIRCLE_RATIO_BOUND: [(Shape, f64); 3] = [
+    (Shape::ConstantJerk, 1.07),
+    (Shape::Sine, 1.085),
+    (Shape::Smooth, 1.085),
+];
 
 const SHAPES: [Shape; 3] = [Shape::ConstantJerk, Shape::Sine, Shape::Smooth];
 
@@ -178,9 +184,12 @@ fn the_513_point_circle_is_near_its_optimum_in_every_shape() {
         assert!(spline);
         let ratio = t / CIRCLE_OPTIMUM;
         println!("  ratio to the optimum along the arc ({CIRCLE_OPTIMUM} s): {ratio:.4}");
-        if shape == Shape::ConstantJerk {
-            assert!(ratio <= CIRCLE_RATIO_BOUND, "{ratio}");
-        }
+        let bound = CIRCLE_RATIO_BOUND
+            .iter()
+            .find(|(s, _)| *s == shape)
+            .unwrap()
+            .1;
+        assert!(ratio <= bound, "{ratio} > {bound}");
     }
 }
 
