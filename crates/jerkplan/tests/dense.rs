@@ -222,7 +222,7 @@ fn the_1001_point_line_is_one_segment() {
         .unwrap()
         .duration();
         let ratio = t / one;
-        println!("  one segment {one:.4} s: ratio {ratio:.6}");
+        println!("  one segment {one:.6} s: ratio {ratio:.9}");
         assert!(ratio <= 1.001, "{ratio}");
     }
 }
