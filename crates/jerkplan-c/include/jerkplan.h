@@ -340,15 +340,18 @@ typedef struct jp_tube_corner {
   size_t waypoint;
   // When the corner starts, from the path's start.
   double start;
-  // How long it takes (0 when it stops at its way point).
+  // How long it takes (0 when it stops at its way point, and on a path
+  // that is one spline through every way point, design §14's dense
+  // polylines, which passes through it at speed).
   double duration;
-  // Its largest distance from its two segments at its samples.
+  // Its largest distance from its two segments at its samples (on a
+  // spline path, the spline's distance from the polyline near it).
   double deviation;
   // The proven bound on that distance between samples (at most the
   // tolerance).
   double deviation_bound;
   // How far before and after its way point it leaves and rejoins the
-  // polyline (0 when it stops there).
+  // polyline (0 when it stops there, and on a spline path).
   double reach;
   // Its entry speed along the incoming segment.
   double speed_in;

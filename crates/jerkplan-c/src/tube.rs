@@ -35,15 +35,18 @@ pub struct jp_tube_corner {
     pub waypoint: usize,
     /// When the corner starts, from the path's start.
     pub start: f64,
-    /// How long it takes (0 when it stops at its way point).
+    /// How long it takes (0 when it stops at its way point, and on a path
+    /// that is one spline through every way point, design §14's dense
+    /// polylines, which passes through it at speed).
     pub duration: f64,
-    /// Its largest distance from its two segments at its samples.
+    /// Its largest distance from its two segments at its samples (on a
+    /// spline path, the spline's distance from the polyline near it).
     pub deviation: f64,
     /// The proven bound on that distance between samples (at most the
     /// tolerance).
     pub deviation_bound: f64,
     /// How far before and after its way point it leaves and rejoins the
-    /// polyline (0 when it stops there).
+    /// polyline (0 when it stops there, and on a spline path).
     pub reach: f64,
     /// Its entry speed along the incoming segment.
     pub speed_in: f64,

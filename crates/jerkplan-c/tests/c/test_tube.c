@@ -6,8 +6,9 @@
  * polyline and within the limits, at rest exactly at both ends; the
  * fill-an-array protocol; per-axis limits; and the errors (a non-positive
  * or non-finite tolerance named `tolerance`, NULL limits, an unknown
- * limits kind, a wrong handle kind). Kept to one corner: tube planning
- * searches, and this runs under valgrind too. Compiled with -Wall -Wextra
+ * limits kind, a wrong handle kind); a dense circle, one spline. Kept to
+ * one corner where corners are searched: that is slow, and this runs under
+ * valgrind too. Compiled with -Wall -Wextra
  * -Wpedantic -Werror. Prints "N passed, N failed" last; exits non-zero on
  * any failure.
  */
@@ -183,9 +184,76 @@ static void errors(void) {
   jp_tube_free(NULL);
 }
 
+/* A dense polyline (design §14): 129 points on the circle of radius 1,
+ * vmax 1, amax 2, jmax 10, tolerance 1e-3, is one spline through every way
+ * point. Every corner is passed at speed in no time, its deviation within
+ * its bound and the tolerance; 20,001 samples inside the tube and within
+ * the norm limits (velocity, acceleration, jerk); at rest at both ends. */
+#define CIRCLE_N 129
+static void dense_circle(void) {
+  static double pts[CIRCLE_N * DIM];
+  const double pi = acos(-1.0);
+  for (size_t k = 0; k < CIRCLE_N; ++k) {
+    const double th = 2.0 * pi * (double)k / (CIRCLE_N - 1);
+    pts[k * DIM] = k + 1 == CIRCLE_N ? 1.0 : cos(th);
+    pts[k * DIM + 1] = k + 1 == CIRCLE_N ? 0.0 : sin(th);
+  }
+  const double tol = 1e-3;
+  const jp_limits one = {1.0, 2.0, 10.0};
+  const jp_path_limits lim = {JP_LIMITS_NORM, one, NULL, NULL, NULL};
+  jp_tube *path = NULL;
+  CHECK(jp_tube_plan(pts, CIRCLE_N, DIM, &lim, JP_SHAPE_CONSTANT_JERK, tol, &path, msg,
+                     sizeof msg) == JP_OK);
+  double duration = 0.0, stop = 0.0;
+  CHECK(jp_tube_duration(path, &duration) == JP_OK);
+  CHECK(jp_tube_stop_duration(path, &stop) == JP_OK && duration < 0.2 * stop);
+  static jp_tube_corner corners[CIRCLE_N - 2];
+  size_t n = 0;
+  CHECK(jp_tube_corners(path, corners, CIRCLE_N - 2, &n) == JP_OK && n == CIRCLE_N - 2);
+  int passes = 1;
+  for (size_t i = 0; i < n; ++i) {
+    const jp_tube_corner c = corners[i];
+    passes &= c.duration == 0.0 && c.reach == 0.0 && c.speed_in == c.speed_out &&
+              c.speed_in > 0.0 && c.deviation <= c.deviation_bound && c.deviation_bound <= tol;
+  }
+  CHECK(passes);
+  const size_t count = 20001;
+  double *ps = malloc(count * DIM * sizeof *ps), *vs = malloc(count * DIM * sizeof *vs);
+  double *as = malloc(count * DIM * sizeof *as), *js = malloc(count * DIM * sizeof *js);
+  CHECK(ps && vs && as && js);
+  int inside = 1, within = 1;
+  for (size_t k = 0; k < count; ++k) {
+    double *p = ps + k * DIM, *v = vs + k * DIM, *a = as + k * DIM, *j = js + k * DIM;
+    CHECK(jp_tube_at(path, duration * (double)k / (double)(count - 1), p, v, a, j, DIM) == JP_OK);
+    double d = INFINITY;
+    for (size_t i = 0; i + 1 < CIRCLE_N; ++i) {
+      const double ax = pts[i * DIM], ay = pts[i * DIM + 1];
+      const double dx = pts[(i + 1) * DIM] - ax, dy = pts[(i + 1) * DIM + 1] - ay;
+      double s = ((p[0] - ax) * dx + (p[1] - ay) * dy) / (dx * dx + dy * dy);
+      s = s < 0.0 ? 0.0 : s > 1.0 ? 1.0 : s;
+      const double e = hypot(p[0] - ax - s * dx, p[1] - ay - s * dy);
+      if (e < d) d = e;
+    }
+    inside &= d <= tol * (1 + 1e-9);
+    within &= hypot(v[0], v[1]) <= one.max_velocity * (1 + 1e-9) &&
+              hypot(a[0], a[1]) <= one.max_acceleration * (1 + 1e-9) &&
+              hypot(j[0], j[1]) <= one.max_jerk * (1 + 1e-9);
+  }
+  CHECK(inside && within);
+  const size_t last = (count - 1) * DIM;
+  CHECK(ps[0] == pts[0] && ps[1] == pts[1] && vs[0] == 0.0 && vs[1] == 0.0);
+  CHECK(ps[last] == 1.0 && ps[last + 1] == 0.0 && vs[last] == 0.0 && vs[last + 1] == 0.0);
+  free(ps);
+  free(vs);
+  free(as);
+  free(js);
+  jp_tube_free(path);
+}
+
 int main(void) {
   tube_path();
   per_axis();
+  dense_circle();
   errors();
   printf("%d passed, %d failed\n", passed, failed);
   return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
