@@ -326,7 +326,10 @@ class TubePath:
     def shape(self) -> ShapeName: ...
     @property
     def spline(self) -> bool:
-        """Whether the path is one spline through every way point (design §14, dense polylines)."""
+        """Whether some run of way points is a spline (design §14, dense polylines)."""
+    @property
+    def spline_segments(self) -> npt.NDArray[np.bool_]:
+        """For every segment, whether its piece is a spline span, shape ``(n - 1,)``."""
     @property
     def corner_deviations(self) -> FloatArray:
         """Each corner's largest distance from the polyline at its samples, shape ``(n - 2,)``."""

@@ -245,10 +245,10 @@ class TubeTrajectory(Trajectory):
 
     Its pieces alternate ``"line"`` (carrying the way point it starts at)
     and ``"corner"`` (carrying its way point); a corner that stops at its
-    way point takes no time. Where the path is one spline through every
-    way point (``spline``, design §14's dense polylines) the lines are
-    ``"spline"`` spans and every corner takes no time. Its control points are the states where the
-    pieces meet. Way points are the planned ones (consecutive repeats
+    way point takes no time. On runs of way points planned as one spline
+    (``spline``, design §14's dense polylines) the lines are ``"spline"``
+    spans and every corner inside a run takes no time. Its control points
+    are the states where the pieces meet. Way points are the planned ones (consecutive repeats
     merged, as for paths): the pieces' and corners' way point ``i`` is the
     file's ``source_indices[i]``; ``merged_waypoints`` lists the file's
     merged ones.
@@ -279,9 +279,9 @@ class TubeTrajectory(Trajectory):
         self.corner_reaches = path.corner_reaches
         self.corner_speeds = path.corner_speeds
         # Line i runs from corner i's end (0 for the first) to corner i+1's
-        # start (the duration for the last); on a spline path, span i.
+        # start (the duration for the last); on a spline run, span i.
         self.spline = path.spline
-        span = "spline" if path.spline else "line"
+        spans = ["spline" if x else "line" for x in path.spline_segments]
         corners = [(float(a), float(b)) for a, b in path.corner_times]
         starts = [0.0, *(b for _, b in corners)]
         ends = [*(a for a, _ in corners), self.duration]
@@ -290,7 +290,7 @@ class TubeTrajectory(Trajectory):
             if i > 0:
                 c0, c1 = corners[i - 1]
                 self.pieces.append(PieceSpan("corner", c0, c1, {"waypoint": i}))
-            self.pieces.append(PieceSpan(span, t0, t1, {"waypoint": i}))
+            self.pieces.append(PieceSpan(spans[i], t0, t1, {"waypoint": i}))
         times = [0.0, *(p.end for p in self.pieces)]
         self.control_points = states_at(path, times)
 
@@ -309,5 +309,5 @@ class TubeTrajectory(Trajectory):
             f"shape {self.shape}, {limits} limits, tolerance {self.tolerance!r}, "
             f"largest corner deviation {worst!r}, duration {self.duration!r} s "
             f"(stopping at every way point: {self.stop_duration!r} s)"
-            + (", one spline through every way point" if self.spline else "")
+            + (", splines through the way points" if self.spline else "")
         )

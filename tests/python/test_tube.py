@@ -331,3 +331,18 @@ def test_the_cli_plans_a_dense_circle(tmp_path):
     kinds = [p["kind"] for p in doc["pieces"]]
     assert kinds == ["spline", "corner"] * 127 + ["spline"]
     assert max(doc["corner_deviations"]) <= 1e-3
+
+
+def test_sharp_corners_split_the_spline_into_runs():
+    # Three sides of a square (sharp corners at way points 60 and 120), then
+    # a half circle tangent to the last side back to the start.
+    corners = np.array([[0, 0], [1, 0], [1, 1], [0, 1]], float)
+    sides = [a + (b - a) * s for a, b in zip(corners, corners[1:]) for s in np.arange(60) / 60]
+    th = np.pi / 2 + np.pi * np.arange(101) / 100
+    pts = np.vstack([sides, np.column_stack([0.5 * np.cos(th), 0.5 + 0.5 * np.sin(th)])])
+    path = jp.plan_path(pts, DENSE_LIMITS, shape="sine", tolerance=1e-3)
+    assert path.spline and path.spline_segments.all()
+    check(path, pts, DENSE_LIMITS)
+    stopped = np.flatnonzero((path.corner_speeds == 0).all(axis=1)) + 1
+    assert stopped.tolist() == [60, 120]
+    assert path.duration < 0.15 * path.stop_duration

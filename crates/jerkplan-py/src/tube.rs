@@ -224,25 +224,40 @@ impl TubePath {
         self.shape.name()
     }
 
-    /// Whether the path is one spline through every way point, played by
-    /// one 1-D profile (design §14, dense polylines): then the pieces
-    /// between way points are spline spans, and each corner is the way
-    /// point the spline passes through (no time, reach 0, its speed twice,
-    /// and the spline's distance from the polyline near it).
+    /// Whether some run of way points is a spline, played by one 1-D
+    /// profile (design §14, dense polylines): its pieces between way points
+    /// are spline spans (:attr:`spline_segments`), and each corner inside it
+    /// is the way point the spline passes through (no time, reach 0, its
+    /// speed twice, and the spline's distance from the polyline near it);
+    /// the path stops where runs meet.
     ///
     /// >>> import numpy as np
     /// >>> t = np.linspace(0, np.pi / 2, 33)
     /// >>> arc = np.column_stack([np.cos(t), np.sin(t)])
     /// >>> path = jp.plan_path(arc, jp.Limits(1, 2, 10), tolerance=1e-3)
-    /// >>> path.spline, bool(path.duration < path.stop_duration)
-    /// (True, True)
+    /// >>> path.spline, bool(path.spline_segments.all()), bool(path.duration < path.stop_duration)
+    /// (True, True, True)
     #[getter]
     fn spline(&self) -> PyResult<bool> {
         Ok(self
             .view()?
             .pieces()
-            .first()
-            .is_some_and(|p| p.kind() == TubePieceKind::Spline))
+            .iter()
+            .any(|p| p.kind() == TubePieceKind::Spline))
+    }
+
+    /// For every segment, whether its piece is a spline span, shape
+    /// ``(n - 1,)`` (else a line along it).
+    #[getter]
+    fn spline_segments<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<bool>>> {
+        let v: Vec<bool> = self
+            .view()?
+            .pieces()
+            .iter()
+            .step_by(2)
+            .map(|p| p.kind() == TubePieceKind::Spline)
+            .collect();
+        Ok(PyArray1::from_vec(py, v))
     }
 
     /// Each interior planned way point's corner: its largest distance from

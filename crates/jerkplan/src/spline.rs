@@ -76,8 +76,13 @@ pub(crate) struct Span {
     /// The spline parameter at the span's start (its way point's
     /// cumulative chord length).
     pub(crate) u0: f64,
+    /// When the span starts in its run's profile (the profile's time).
+    pub(crate) t0: f64,
     /// How long the profile takes over the span.
     pub(crate) duration: f64,
+    /// In a way point's slot while the spline is solved: the path stops
+    /// there (the runs' split).
+    pub(crate) stop: bool,
 }
 
 impl Span {
@@ -102,7 +107,7 @@ impl Span {
     }
 }
 
-/// The state at path time `t` of the span played by the whole path's
+/// The state at `t` from the span's start of the span played by its run's
 /// profile `m` (the chain rule of the module's docs), into the caller's
 /// arrays, each as far as it is long.
 #[allow(clippy::too_many_arguments)]
@@ -116,7 +121,7 @@ pub(crate) fn eval(
     a: &mut [f64],
     j: &mut [f64],
 ) {
-    let Some(s) = m.axis_at(0, t) else {
+    let Some(s) = m.axis_at(0, span.t0 + t) else {
         return;
     };
     let w = s.p - span.u0;
@@ -262,25 +267,113 @@ fn norm(x: &[f64; MAX_AXES], dim: usize) -> f64 {
 /// Plans the spline path of `req` into `pieces` (the tube's `2·n − 3`
 /// slots: span `i` in slot `2i`, way point `i` in slot `2i − 1` as a
 /// corner of zero duration that reports the spline's distance to the
-/// polyline near it) and returns its duration; `None` where the spline
-/// leaves the tube (its proven bound above the tolerance), no profile
-/// keeps the limits, or there is no interior way point.
-pub(crate) fn plan(req: &Request<'_, '_>, pieces: &mut [TubePiece]) -> Option<f64> {
+/// polyline near it) and returns its duration; `None` where no run of way
+/// points gets a spline, or there is no interior way point.
+///
+/// Runs: the spline is split at way points (the path stops there, at
+/// rest) until every span's proven distance to the polyline is within the
+/// tolerance: the worst span's end way point with the larger turn becomes
+/// a stop, the splines are solved again (at most `n − 2` times). Each run
+/// is then one spline played by one rest-to-rest profile, or, where that is
+/// not faster, `stop_line`'s rest-to-rest lines (the tube's baseline).
+pub(crate) fn plan(
+    req: &Request<'_, '_>,
+    pieces: &mut [TubePiece],
+    stop_line: &dyn Fn(usize) -> Option<TubePiece>,
+) -> Option<f64> {
     let n = req.n;
     if n < 3 || pieces.len() < 2 * n - 3 {
         return None;
     }
     let dim = req.dim.min(MAX_AXES);
-    solve(req, pieces)?;
+    for k in 1..n - 1 {
+        pieces.get_mut(2 * k - 1)?.spline.stop = false;
+    }
+    for _ in 0..n - 1 {
+        solve(req, pieces)?;
+        // The worst span outside the tube (a bound that is not a number
+        // counts as the worst).
+        let mut worst: Option<(f64, usize)> = None;
+        for i in 0..n - 1 {
+            let (_, h) = req.segment(i);
+            let b = span_bounds(req, &span(pieces, i), i, 0.0, h, &mut Bounds::default());
+            let b = if b.is_nan() { f64::INFINITY } else { b };
+            if b > req.tolerance && worst.is_none_or(|(w, _)| b > w) {
+                worst = Some((b, i));
+            }
+        }
+        let Some((_, i)) = worst else { break };
+        let turn = |k: usize| {
+            let (u, _) = req.segment(k - 1);
+            let (w, _) = req.segment(k);
+            1.0 - u.iter().zip(&w).map(|(x, y)| x * y).sum::<f64>()
+        };
+        let split = [i, i + 1]
+            .into_iter()
+            .filter(|&k| !is_stop(pieces, n, k))
+            .fold(None, |best: Option<usize>, k| match best {
+                Some(b) if turn(b) >= turn(k) => Some(b),
+                _ => Some(k),
+            })?;
+        pieces.get_mut(2 * split - 1)?.spline.stop = true;
+    }
+    // Run by run: a spline where it is faster than stopping.
+    let mut total = 0.0;
+    let mut any = false;
+    let mut a = 0;
+    while a < n - 1 {
+        let b = (a + 1..n).find(|&k| is_stop(pieces, n, k)).unwrap_or(n - 1);
+        let mut stop = 0.0;
+        for i in a..b {
+            stop += stop_line(i)?.duration();
+        }
+        let spline = run(req, pieces, a, b).filter(|(m, ..)| m.duration() < stop);
+        if let Some((profile, margin, dip)) = spline {
+            write_run(req, pieces, a, b, &profile, margin, dip, total);
+            total += profile.duration();
+            any = true;
+        } else {
+            for i in a..b {
+                *pieces.get_mut(2 * i)? = stop_line(i)?;
+                if i > a {
+                    *pieces.get_mut(2 * i - 1)? =
+                        TubePiece::spline_waypoint(req.point(i), dim, 0.0, 0.0, 0.0, 0.0);
+                }
+            }
+            total += stop;
+        }
+        if b < n - 1 {
+            *pieces.get_mut(2 * b - 1)? =
+                TubePiece::spline_waypoint(req.point(b), dim, 0.0, 0.0, 0.0, 0.0);
+        }
+        a = b;
+    }
+    any.then_some(total)
+}
+
+/// Whether the path stops at way point `k` (its ends, and the splits).
+fn is_stop(pieces: &[TubePiece], n: usize, k: usize) -> bool {
+    k == 0 || k >= n - 1 || pieces.get(2 * k - 1).is_none_or(|s| s.spline.stop)
+}
+
+/// The run from way point `a` to `b` (at rest at both) as one spline: its
+/// profile, the margin its bounds cover past its ends and its dip; `None`
+/// where it leaves the tube or no profile keeps the limits.
+fn run(
+    req: &Request<'_, '_>,
+    pieces: &[TubePiece],
+    a: usize,
+    b: usize,
+) -> Option<(Motion, f64, f64)> {
     // The proven bounds, span by span, the first and last over `margin`
-    // past the path's ends; `None` where a span leaves the tube.
+    // past the run's ends; `None` where a span leaves the tube.
     let bounds_over = |margin: f64| -> Option<(Bounds, f64)> {
         let mut bounds = Bounds::default();
         let mut total = 0.0;
-        for i in 0..n - 1 {
+        for i in a..b {
             let (_, h) = req.segment(i);
-            let lo = if i == 0 { -margin } else { 0.0 };
-            let hi = if i == n - 2 { h + margin } else { h };
+            let lo = if i == a { -margin } else { 0.0 };
+            let hi = if i + 1 == b { h + margin } else { h };
             let bound = span_bounds(req, &span(pieces, i), i, lo, hi, &mut bounds);
             if !(bound <= req.tolerance) {
                 return None;
@@ -290,7 +383,7 @@ pub(crate) fn plan(req: &Request<'_, '_>, pieces: &mut [TubePiece]) -> Option<f6
         Some((bounds, total))
     };
     // The `sine` profile's retrograde dip at rest (design §3) takes the
-    // spline parameter past the path's ends: the bounds cover
+    // spline parameter past the run's ends: the bounds cover
     // [`SPLINE_DIP_MARGIN`] times the dip of the profile planned without
     // it, and the profile planned with them must dip no farther.
     let (bounds, total) = bounds_over(0.0)?;
@@ -304,35 +397,52 @@ pub(crate) fn plan(req: &Request<'_, '_>, pieces: &mut [TubePiece]) -> Option<f6
     if !(dip <= margin) {
         return None;
     }
-    let (margin_start, margin_end) = (margin, margin);
+    Some((profile, margin, dip))
+}
+
+/// Writes run `a` to `b`'s spans and its interior way points, the run
+/// starting at `start` on the path.
+#[allow(clippy::too_many_arguments)]
+fn write_run(
+    req: &Request<'_, '_>,
+    pieces: &mut [TubePiece],
+    a: usize,
+    b: usize,
+    profile: &Motion,
+    margin: f64,
+    dip: f64,
+    start: f64,
+) {
+    let dim = req.dim.min(MAX_AXES);
     // Each span's time: when the profile first reaches its way point (the
     // profile is monotone between its ends; design §3).
     let duration = profile.duration();
     let mut u0 = 0.0;
     let mut t0 = 0.0;
-    for i in 0..n - 1 {
+    for i in a..b {
         let (_, h) = req.segment(i);
         let u1 = u0 + h;
-        let t1 = if i == n - 2 {
+        let t1 = if i + 1 == b {
             duration
         } else {
-            reach_time(&profile, u1, t0, duration)
+            reach_time(profile, u1, t0, duration)
         };
         let mut this = span(pieces, i);
         this.u0 = u0;
+        this.t0 = t0;
         this.duration = t1 - t0;
         let (lo, hi) = (
-            if i == 0 { -margin_start } else { 0.0 },
-            if i == n - 2 { h + margin_end } else { h },
+            if i == a { -margin } else { 0.0 },
+            if i + 1 == b { h + margin } else { h },
         );
         // The `sine` profile's dip takes the first and last spans past the
-        // path's ends (design §3): measured too, as tube mode's lines are.
+        // run's ends (design §3): measured too, as tube mode's lines are.
         let measured = measure(
             req,
             &this,
             i,
-            if i == 0 { -dip } else { 0.0 },
-            if i == n - 2 { h + dip } else { h },
+            if i == a { -dip } else { 0.0 },
+            if i + 1 == b { h + dip } else { h },
         );
         // The hull's bound, or a sample of the curve beyond it by round-off
         // (distances of order 1e-16 on a straight chain).
@@ -340,7 +450,7 @@ pub(crate) fn plan(req: &Request<'_, '_>, pieces: &mut [TubePiece]) -> Option<f6
         // Way point `i` (slot `2i − 1`) before this span: its speed and the
         // spline's distance near it (the second half of the span before,
         // the first half of this one).
-        if i > 0 {
+        if i > a {
             let before = span(pieces, i - 1);
             let (_, hb) = req.segment(i - 1);
             let near = measure(req, &before, i - 1, hb / 2.0, hb).max(measure(
@@ -360,7 +470,7 @@ pub(crate) fn plan(req: &Request<'_, '_>, pieces: &mut [TubePiece]) -> Option<f6
                 *slot = TubePiece::spline_waypoint(
                     req.point(i),
                     dim,
-                    t0,
+                    start + t0,
                     speed,
                     near,
                     bound_near.max(bound),
@@ -368,12 +478,11 @@ pub(crate) fn plan(req: &Request<'_, '_>, pieces: &mut [TubePiece]) -> Option<f6
             }
         }
         if let Some(slot) = pieces.get_mut(2 * i) {
-            *slot = TubePiece::spline_span(profile, this, dim, t0, measured, bound);
+            *slot = TubePiece::spline_span(*profile, this, dim, start + t0, measured, bound);
         }
         u0 = u1;
         t0 = t1;
     }
-    Some(duration)
 }
 
 /// `|x'(w)|` of a span.
@@ -398,20 +507,24 @@ fn derivative_norm(span: &Span, dim: usize, w: f64) -> f64 {
 fn solve(req: &Request<'_, '_>, pieces: &mut [TubePiece]) -> Option<()> {
     let n = req.n;
     let dim = req.dim.min(MAX_AXES);
-    // Forward sweep over k = 1..n−2: c'_k in slot 2k−1's c[1][0], d'_k in
-    // its c[0].
+    // Forward sweep over the way points inside a run: c'_k in slot 2k−1's
+    // c[1][0], d'_k in its c[0]. A run's first and last rows take its
+    // parabolic ends.
     let (mut cp_prev, mut dp_prev) = (0.0, [0.0; MAX_AXES]);
     for k in 1..n - 1 {
+        if is_stop(pieces, n, k) {
+            continue;
+        }
         let (u_a, h_a) = req.segment(k - 1);
         let (u_b, h_b) = req.segment(k);
         let mut lower = h_a;
         let mut diag = 2.0 * (h_a + h_b);
         let mut upper = h_b;
-        if k == 1 {
+        if is_stop(pieces, n, k - 1) {
             diag += h_a;
             lower = 0.0;
         }
-        if k == n - 2 {
+        if is_stop(pieces, n, k + 1) {
             diag += h_b;
             upper = 0.0;
         }
@@ -429,9 +542,13 @@ fn solve(req: &Request<'_, '_>, pieces: &mut [TubePiece]) -> Option<()> {
         slot.spline.c[1][0] = cp;
         (cp_prev, dp_prev) = (cp, dp);
     }
-    // Back substitution: M_k into slot 2k−1's c[2].
+    // Back substitution: M_k into slot 2k−1's c[2] (a run's last row has
+    // c' = 0, so what follows it does not matter).
     let mut next = [0.0; MAX_AXES];
     for k in (1..n - 1).rev() {
+        if is_stop(pieces, n, k) {
+            continue;
+        }
         let slot = pieces.get_mut(2 * k - 1)?;
         let cp = slot.spline.c[1][0];
         let mut m = [0.0; MAX_AXES];
@@ -441,11 +558,22 @@ fn solve(req: &Request<'_, '_>, pieces: &mut [TubePiece]) -> Option<()> {
         slot.spline.c[2] = m;
         next = m;
     }
-    // Each span's cubic from its two way points' M into its own slot's
-    // c (the way point slots keep M in c[2] until they are written).
+    // Each span's cubic from its two way points' M into its own slot's c
+    // (the way point slots keep M in c[2] until they are written): at a
+    // run's ends the M of the way point inside (the parabolic ends), and
+    // none on a run of one segment, its chord.
+    let (mut a, mut b) = (0, 0);
     for i in 0..n - 1 {
+        if i >= b {
+            // A run starts at stop `i`; it ends at the next stop.
+            a = i;
+            b = (i + 1..n).find(|&k| is_stop(pieces, n, k)).unwrap_or(n - 1);
+        }
         let m_at = |k: usize| -> [f64; MAX_AXES] {
-            let k = k.clamp(1, n - 2);
+            if b - a < 2 {
+                return [0.0; MAX_AXES];
+            }
+            let k = k.clamp(a + 1, b - 1);
             pieces
                 .get(2 * k - 1)
                 .map_or([0.0; MAX_AXES], |s| s.spline.c[2])
@@ -460,11 +588,9 @@ fn solve(req: &Request<'_, '_>, pieces: &mut [TubePiece]) -> Option<()> {
             c[2][x] = m0[x] / 2.0;
             c[3][x] = (m1[x] - m0[x]) / (6.0 * h);
         }
-        let slot = pieces.get_mut(2 * i)?;
-        slot.spline = Span {
+        pieces.get_mut(2 * i)?.spline = Span {
             c,
-            u0: 0.0,
-            duration: 0.0,
+            ..Span::default()
         };
     }
     Some(())

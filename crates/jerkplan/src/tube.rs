@@ -321,8 +321,8 @@ impl Link for TubePiece {
             return;
         };
         if self.kind == TubePieceKind::Spline {
-            // The whole path's profile, read at path time.
-            spline::eval(m, &self.spline, self.dim, self.start + t, p, v, a, j);
+            // Its run's profile, read from the span's start in it.
+            spline::eval(m, &self.spline, self.dim, t, p, v, a, j);
             return;
         }
         if self.local == 0 {
@@ -461,7 +461,8 @@ pub fn plan_tube<'a>(
     for i in 0..n - 1 {
         stop += plan.line(i, Corner::STOP, Corner::STOP)?.duration();
     }
-    let spline = spline::plan(&dense, pieces).filter(|d| *d < stop);
+    let stop_line = |i| plan.line(i, Corner::STOP, Corner::STOP).ok();
+    let spline = spline::plan(&dense, pieces, &stop_line).filter(|d| *d < stop);
     if spline.is_some() && n - 2 > TUBE_SPLINE_SEARCH_CORNERS {
         return finish(&plan, points, storage, count);
     }
@@ -508,7 +509,7 @@ pub fn plan_tube<'a>(
     let tube: f64 = pieces.iter().map(TubePiece::duration).sum();
     if spline.is_some_and(|d| d < tube) {
         // The same spline again (the search used the storage).
-        spline::plan(&dense, pieces).ok_or(Error::OutOfRange)?;
+        spline::plan(&dense, pieces, &stop_line).ok_or(Error::OutOfRange)?;
     }
     finish(&plan, points, storage, count)
 }

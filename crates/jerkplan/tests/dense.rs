@@ -290,3 +290,55 @@ fn a_spiral_and_a_smooth_random_curve_under_both_limit_kinds() {
         }
     }
 }
+
+/// Three sides of a unit square, 60 points each, with sharp 90° corners at
+/// way points 60 and 120, then from way point 180 a dense half circle,
+/// tangent to the last side, back to the start.
+fn square_then_arc() -> Vec<f64> {
+    let mut pts = Vec::new();
+    let corners = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+    for side in 0..3 {
+        let (a, b) = (corners[side], corners[side + 1]);
+        for k in 0..60 {
+            let s = k as f64 / 60.0;
+            pts.extend([a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1])]);
+        }
+    }
+    // From (0, 1) an arc of radius 0.5 about (0, 0.5) round to (0, 0).
+    for k in 0..=100 {
+        let th = std::f64::consts::FRAC_PI_2 + std::f64::consts::PI * k as f64 / 100.0;
+        pts.extend([0.5 * th.cos(), 0.5 + 0.5 * th.sin()]);
+    }
+    pts
+}
+
+#[test]
+fn sharp_corners_split_the_spline_into_runs() {
+    // The two sharp corners leave the tube with one spline: the path stops
+    // there, and each run between them is its own spline (the tangent
+    // junction of side and arc is passed at speed).
+    let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+    let (v, a, j) = ([1.0, 0.7], [2.0, 1.5], [10.0, 8.0]);
+    let axes = PathLimits::PerAxis(AxisLimits::new(&v, &a, &j).unwrap());
+    let pts = square_then_arc();
+    let n = pts.len() / 2;
+    for shape in SHAPES {
+        for (name, limits) in [("norm", &lim), ("per axis", &axes)] {
+            let label = format!("square and arc of {n} points, {name}");
+            let (t, stop, spline) = run(&label, &pts, 2, limits, shape, 1e-3);
+            assert!(spline);
+            println!("  {:.3} of stopping", t / stop);
+            let mut storage = vec![TubePiece::default(); 2 * n - 3];
+            let path = plan_tube(&pts, 2, limits, shape, 1e-3, &mut storage).unwrap();
+            // Stopped at the two sharp corners, passed at speed everywhere
+            // else.
+            let stopped: Vec<usize> = path
+                .corners()
+                .enumerate()
+                .filter(|(_, c)| c.speeds() == (0.0, 0.0))
+                .map(|(k, _)| k + 1)
+                .collect();
+            assert_eq!(stopped, [60, 120]);
+        }
+    }
+}
