@@ -1,9 +1,11 @@
 //! Dense polylines in tube mode (design §14, "Dense polylines: one
-//! spline"): a C2 cubic spline `x(u)` through every way point, parameterised
-//! by cumulative chord length `u`, played as `x(u(t))` with `u(t)` ONE 1-D
-//! rest-to-rest profile of design §8 over the spline's whole length. So the
-//! path keeps its speed and its normal acceleration `v²κ` through the way
-//! points, where tube mode's lines and corners meet at zero acceleration.
+//! spline"): a C2 cubic spline `x(u)` through every way point of a run,
+//! parameterised by cumulative chord length `u`, played as `x(u(t))` with
+//! `u(t)` ONE 1-D rest-to-rest profile of design §8 over the run's whole
+//! length. So the path keeps its speed and its normal acceleration `v²κ`
+//! through the way points, where tube mode's lines and corners meet at zero
+//! acceleration. Runs meet at rest at the sharp corners where one spline
+//! would leave the tube (the splits of `plan`).
 //!
 //! By the chain rule (`'` is `d/du`, dots `d/dt`)
 //!
