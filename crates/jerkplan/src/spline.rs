@@ -57,6 +57,11 @@ pub const SPLINE_SHARES: usize = 16;
 /// point's speed and share (each tried `±`, one round each).
 pub const SPLINE_SEARCH_STEPS: [f64; 6] = [0.03, 0.015, 0.007_5, 0.003_75, 0.001_875, 0.000_937_5];
 
+/// How many times a run may be split where one span's derivative bounds
+/// cap its speed (design §14, dense polylines); each split is tried at both
+/// ends of that span and kept only if the two runs are faster.
+pub const SPLINE_TIME_SPLITS: usize = 16;
+
 /// Bisection steps finding when the profile reaches a way point.
 pub const SPLINE_BISECTION_STEPS: usize = 64;
 
@@ -319,6 +324,38 @@ pub(crate) fn plan(
             })?;
         pieces.get_mut(2 * split - 1)?.spline.stop = true;
     }
+    // Where one place slows a whole run (its spans' derivative bounds cap
+    // the run's speed): stop at an end of the span with the lowest cap, if
+    // the two runs that makes are faster than the one, at most
+    // [`SPLINE_TIME_SPLITS`] times; the first split that does not help
+    // ends it.
+    for _ in 0..SPLINE_TIME_SPLITS {
+        let Some(i) = tightest_span(req, pieces) else {
+            break;
+        };
+        let (a, b) = run_of(pieces, n, i);
+        let before = run_time(req, pieces, a, b, stop_line)?;
+        let mut best: Option<(f64, usize)> = None;
+        for k in [i, i + 1] {
+            if is_stop(pieces, n, k) {
+                continue;
+            }
+            pieces.get_mut(2 * k - 1)?.spline.stop = true;
+            solve(req, pieces)?;
+            let t =
+                run_time(req, pieces, a, k, stop_line)? + run_time(req, pieces, k, b, stop_line)?;
+            if t < before && best.is_none_or(|(bt, _)| t < bt) {
+                best = Some((t, k));
+            }
+            pieces.get_mut(2 * k - 1)?.spline.stop = false;
+        }
+        let Some((_, k)) = best else {
+            solve(req, pieces)?;
+            break;
+        };
+        pieces.get_mut(2 * k - 1)?.spline.stop = true;
+        solve(req, pieces)?;
+    }
     // Run by run: a spline where it is faster than stopping.
     let mut total = 0.0;
     let mut any = false;
@@ -351,6 +388,68 @@ pub(crate) fn plan(
         a = b;
     }
     any.then_some(total)
+}
+
+/// The run holding span `i`: its first and last way points.
+fn run_of(pieces: &[TubePiece], n: usize, i: usize) -> (usize, usize) {
+    let a = (0..=i).rev().find(|&k| is_stop(pieces, n, k)).unwrap_or(0);
+    let b = (i + 1..n).find(|&k| is_stop(pieces, n, k)).unwrap_or(n - 1);
+    (a, b)
+}
+
+/// How long run `a` to `b` takes: its spline, or stopping at every way
+/// point where that is faster (or the spline leaves the tube).
+fn run_time(
+    req: &Request<'_, '_>,
+    pieces: &[TubePiece],
+    a: usize,
+    b: usize,
+    stop_line: &dyn Fn(usize) -> Option<TubePiece>,
+) -> Option<f64> {
+    let mut stop = 0.0;
+    for i in a..b {
+        stop += stop_line(i)?.duration();
+    }
+    Some(run(req, pieces, a, b).map_or(stop, |(m, ..)| m.duration().min(stop)))
+}
+
+/// The span, in a run of more than one, whose own derivative bounds allow
+/// the lowest speed, `min(vmax/D1, √(amax/D2), ∛(jmax/D3))` over its norms
+/// or axes; `None` if every run is one segment.
+fn tightest_span(req: &Request<'_, '_>, pieces: &[TubePiece]) -> Option<usize> {
+    let n = req.n;
+    let mut best: Option<(f64, usize)> = None;
+    for i in 0..n - 1 {
+        if is_stop(pieces, n, i) && is_stop(pieces, n, i + 1) {
+            continue;
+        }
+        let (_, h) = req.segment(i);
+        let mut b = Bounds::default();
+        span_bounds(req, &span(pieces, i), i, 0.0, h, &mut b);
+        let cap = speed_cap(req, &b);
+        if best.is_none_or(|(c, _)| cap < c) {
+            best = Some((cap, i));
+        }
+    }
+    best.map(|(_, i)| i)
+}
+
+/// The largest speed the bounds `b` allow: `min(vmax/D1, √(amax/D2),
+/// ∛(jmax/D3))` over the norms or axes.
+fn speed_cap(req: &Request<'_, '_>, b: &Bounds) -> f64 {
+    let mut top = f64::INFINITY;
+    for i in 0..req.entries() {
+        let [vmax, amax, jmax] = req.limit(i);
+        let (d1, d2, d3) = (b.d[0][i], b.d[1][i], b.d[2][i]);
+        top = top.min(vmax / d1);
+        if d2 > 0.0 {
+            top = top.min(sqrt(amax / d2));
+        }
+        if d3 > 0.0 {
+            top = top.min(libm::cbrt(jmax / d3));
+        }
+    }
+    top
 }
 
 /// Whether the path stops at way point `k` (its ends, and the splits).
@@ -723,18 +822,7 @@ fn limits_at(req: &Request<'_, '_>, b: &Bounds, top: f64, f: f64, lambda: f64) -
 /// The fastest rest-to-rest profile over `total` the bounds allow (a grid
 /// of speeds and shares, then a local search), with its limits.
 fn best_profile(req: &Request<'_, '_>, b: &Bounds, total: f64) -> Option<(Motion, Limits)> {
-    let mut top = f64::INFINITY;
-    for i in 0..req.entries() {
-        let [vmax, amax, jmax] = req.limit(i);
-        let (d1, d2, d3) = (b.d[0][i], b.d[1][i], b.d[2][i]);
-        top = top.min(vmax / d1);
-        if d2 > 0.0 {
-            top = top.min(sqrt(amax / d2));
-        }
-        if d3 > 0.0 {
-            top = top.min(libm::cbrt(jmax / d3));
-        }
-    }
+    let top = speed_cap(req, b);
     if !(top > 0.0 && top.is_finite()) {
         return None;
     }

@@ -315,8 +315,7 @@ fn square_then_arc() -> Vec<f64> {
 #[test]
 fn sharp_corners_split_the_spline_into_runs() {
     // The two sharp corners leave the tube with one spline: the path stops
-    // there, and each run between them is its own spline (the tangent
-    // junction of side and arc is passed at speed).
+    // there, and each run between them is its own spline.
     let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
     let (v, a, j) = ([1.0, 0.7], [2.0, 1.5], [10.0, 8.0]);
     let axes = PathLimits::PerAxis(AxisLimits::new(&v, &a, &j).unwrap());
@@ -330,15 +329,42 @@ fn sharp_corners_split_the_spline_into_runs() {
             println!("  {:.3} of stopping", t / stop);
             let mut storage = vec![TubePiece::default(); 2 * n - 3];
             let path = plan_tube(&pts, 2, limits, shape, 1e-3, &mut storage).unwrap();
-            // Stopped at the two sharp corners, passed at speed everywhere
-            // else.
+            // Stopped at the two sharp corners, and where a split is faster
+            // (the side's join to the arc, where the curvature jumps from 0
+            // to 2), passed at speed everywhere else.
             let stopped: Vec<usize> = path
                 .corners()
                 .enumerate()
                 .filter(|(_, c)| c.speeds() == (0.0, 0.0))
                 .map(|(k, _)| k + 1)
                 .collect();
-            assert_eq!(stopped, [60, 120]);
+            assert!(
+                stopped.starts_with(&[60, 120]) && stopped.len() <= 4,
+                "{stopped:?}"
+            );
         }
+    }
+}
+
+#[test]
+fn a_tight_place_is_split_off_its_run() {
+    // A spiral whose first chords turn from radial to tangential (curvature
+    // about 300 there): one spline over it all is capped by that start
+    // (107 s, slower than stopping); the runs split there are faster
+    // (tube corners alone: 36.81 s constant-jerk, planned in minutes).
+    let pts: Vec<f64> = (0..200)
+        .flat_map(|k| {
+            let s = k as f64 / 199.0;
+            let th = 3.0 * std::f64::consts::PI * s * s.sqrt();
+            let r = 0.5 + 0.5 * s;
+            [r * th.cos(), r * th.sin()]
+        })
+        .collect();
+    let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+    for shape in SHAPES {
+        let (t, stop, spline) = run("spiral with a tight start", &pts, 2, &lim, shape, 1e-3);
+        assert!(spline);
+        println!("  {:.3} of stopping", t / stop);
+        assert!(t < 0.5 * stop, "{t} against stopping {stop}");
     }
 }
