@@ -123,8 +123,8 @@ pub enum TubePieceKind {
     /// Around an interior way point, inside the tube (of zero duration
     /// where the path passes through the way point on a spline).
     Corner,
-    /// One cubic span of a spline through every way point, played by one
-    /// 1-D profile of the whole path (design §14, dense polylines).
+    /// One cubic span of a spline through the way points of a run, played
+    /// by one 1-D profile of the run (design §14, dense polylines).
     Spline,
 }
 
@@ -260,9 +260,9 @@ impl TubePiece {
         self.stop_duration
     }
 
-    /// Span of a spline path (design §14, dense polylines): the whole
-    /// path's profile `m` in the spline parameter, the span's cubic, when
-    /// it starts, its sampled and proven distance to the polyline.
+    /// Span of a spline run (design §14, dense polylines): the run's
+    /// profile `m` in the spline parameter, the span's cubic, when it
+    /// starts, its sampled and proven distance to the polyline.
     pub(crate) fn spline_span(
         m: Motion,
         span: Span,
@@ -409,6 +409,15 @@ pub struct Tube<'a> {
 /// tries ([`TUBE_CYCLES`], [`TUBE_SEARCH_STEPS`]); and per polishing round
 /// ([`TUBE_POLISH_STEPS`]) 27 corners, `TUBE_CANDIDATES²` lines and the
 /// search's rounds once more.
+///
+/// Dense polylines (design §14): first, splines through runs of way points
+/// ([`crate::spline`]), each played by one 1-D profile, split at sharp
+/// corners (at most `n − 2` splits) and where one span caps a run's speed
+/// (at most [`crate::spline::SPLINE_TIME_SPLITS`]), each split one `O(n)`
+/// solve; kept where some run is a spline and the whole is faster than
+/// stopping. Beside them the corner search above runs only up to
+/// [`TUBE_SPLINE_SEARCH_CORNERS`] interior way points, and the faster plan
+/// is kept.
 ///
 /// Errors: the way point checks of [`crate::path::plan_path`], a repeated
 /// way point ([`Error::RepeatedWaypoint`]), a `tolerance` not finite or not
