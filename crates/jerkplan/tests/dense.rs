@@ -206,24 +206,31 @@ fn the_1001_point_line_is_one_segment() {
             dir.map(|d| d * s)
         })
         .collect();
-    let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+    let norm_lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+    let (v, a, j) = ([1.0; 3], [2.0; 3], [10.0; 3]);
+    let axes = PathLimits::PerAxis(AxisLimits::new(&v, &a, &j).unwrap());
+    // Per axis the line's limits are the tightest axis's over its share of
+    // the direction (design §5): here the y axis's, 2/len of the line.
+    let share = len / 2.0;
     for shape in SHAPES {
-        let (t, _, spline) = run("line of 1,001 points", &pts, dim, &lim, shape, 1e-3);
-        assert!(spline);
-        let one = plan_segment(
-            0.0,
-            len,
-            0.0,
-            0.0,
-            0.0,
-            &Limits::new(1.0, 2.0, 10.0).unwrap(),
-            shape,
-        )
-        .unwrap()
-        .duration();
-        let ratio = t / one;
-        println!("  one segment {one:.6} s: ratio {ratio:.9}");
-        assert!(ratio <= 1.001, "{ratio}");
+        for (name, lim, along) in [
+            ("norm", &norm_lim, Limits::new(1.0, 2.0, 10.0).unwrap()),
+            (
+                "per axis",
+                &axes,
+                Limits::new(share, 2.0 * share, 10.0 * share).unwrap(),
+            ),
+        ] {
+            let label = format!("line of 1,001 points, {name}");
+            let (t, _, spline) = run(&label, &pts, dim, lim, shape, 1e-3);
+            assert!(spline);
+            let one = plan_segment(0.0, len, 0.0, 0.0, 0.0, &along, shape)
+                .unwrap()
+                .duration();
+            let ratio = t / one;
+            println!("  one segment {one:.6} s: ratio {ratio:.9}");
+            assert!(ratio <= 1.001, "{ratio}");
+        }
     }
 }
 
