@@ -337,6 +337,12 @@ class TubePath:
     @property
     def shape(self) -> ShapeName: ...
     @property
+    def spline(self) -> bool:
+        """Whether some run of way points is a spline (design §14, dense polylines)."""
+    @property
+    def spline_segments(self) -> npt.NDArray[np.bool_]:
+        """For every segment, whether its piece is a spline span, shape ``(n - 1,)``."""
+    @property
     def corner_deviations(self) -> FloatArray:
         """Each corner's largest distance from the polyline at its samples, shape ``(n - 2,)``."""
     @property
