@@ -127,6 +127,12 @@ struct Corner {
     /// The acceleration along the incoming line at the entry point (the
     /// corner carries the line's braking in; 0: the line ends at `a = 0`).
     accel: f64,
+    /// The acceleration along the outgoing line at the exit point (the
+    /// corner hands the line its speeding up, design §14; 0: the line
+    /// starts at `a = 0`). At most one of `accel`, `accel_out` is nonzero:
+    /// a motion of §10 ends at zero acceleration, so a corner that carries
+    /// acceleration out is planned backwards in time from its exit.
+    accel_out: f64,
 }
 
 impl Corner {
@@ -136,6 +142,7 @@ impl Corner {
         s_out: 0.0,
         angle: core::f64::consts::FRAC_PI_4,
         accel: 0.0,
+        accel_out: 0.0,
     };
 
     fn is_stop(&self) -> bool {
@@ -252,7 +259,17 @@ impl Link for TubePiece {
             return;
         };
         if self.local == 0 {
-            m.at(t, p, v, a, j);
+            if !self.reversed {
+                m.at(t, p, v, a, j);
+                return;
+            }
+            // A corner planned from its exit (design §14): x(T − t), so
+            // velocity and jerk change sign.
+            m.at(m.duration() - t, p, v, a, j);
+            let d = self.dim;
+            for x in v.iter_mut().take(d).chain(j.iter_mut().take(d)) {
+                *x = -*x;
+            }
             return;
         }
         let (mut q, mut qv, mut qa, mut qj) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
@@ -636,7 +653,7 @@ impl Planner<'_, '_> {
         if !(s1 >= s0) {
             return Err(Error::OutOfRange);
         }
-        if s1 == s0 && from.s_out == to.s_in && to.accel == 0.0 {
+        if s1 == s0 && from.s_out == to.s_in && to.accel == 0.0 && from.accel_out == 0.0 {
             // Nothing to do: the corners meet at the same speed.
             return Ok(piece);
         }
@@ -652,6 +669,18 @@ impl Planner<'_, '_> {
         {
             return Err(Error::OutOfRange);
         }
+        // Speeding up handed over by the corner before: the same bound
+        // forwards (the speed grows by at most `2·a²/jmax` while the
+        // acceleration is released). A 1-D profile of §8 starts at any
+        // acceleration but ends at zero, so a line cannot also end braking.
+        if !(from.accel_out >= 0.0
+            && from.s_out + 2.0 * from.accel_out * from.accel_out / along.max_jerk()
+                <= self.shape.usable_max_velocity(&along)
+            && from.accel_out <= self.shape.usable_max_acceleration(along.max_acceleration())
+            && (from.accel_out == 0.0 || to.accel == 0.0))
+        {
+            return Err(Error::OutOfRange);
+        }
         let m = if to.accel == 0.0 {
             let target = Target::Position {
                 p2: &[s1],
@@ -660,7 +689,7 @@ impl Planner<'_, '_> {
             plan_motion(
                 &[s0],
                 &[from.s_out],
-                &[],
+                &[from.accel_out],
                 &target,
                 &limits,
                 options(self.shape),
@@ -785,6 +814,13 @@ impl Planner<'_, '_> {
         if !(c.s_in >= 0.0 && c.s_in <= cap_in && c.s_out >= 0.0 && c.s_out <= cap_out) {
             return Err(Error::OutOfRange);
         }
+        // Acceleration carried in (braking) or out (speeding up), not both:
+        // a motion of §10 ends at zero acceleration, so one that hands
+        // acceleration on is planned backwards from its exit.
+        if !(c.accel <= 0.0 && c.accel_out >= 0.0 && (c.accel == 0.0 || c.accel_out == 0.0)) {
+            return Err(Error::OutOfRange);
+        }
+        let out = c.accel_out != 0.0;
         let p = self.point(i);
         let mut piece = TubePiece {
             kind: TubePieceKind::Corner,
@@ -805,6 +841,24 @@ impl Planner<'_, '_> {
                     v1[k] = c.s_in * u1[k];
                     v2[k] = c.s_out * u2[k];
                     a1[k] = c.accel * u1[k];
+                }
+                if out {
+                    // Backwards from the exit: `(B, −s_out·u_2, a_out·u_2)`
+                    // to `(A, −s_in·u_1)`, each axis's start inside its
+                    // acceleration limit (outside it, §10 would first brake
+                    // it back, past the limit).
+                    for k in 0..d {
+                        let amax = a.max_acceleration().get(k).copied().unwrap_or(0.0);
+                        let ak = c.accel_out * u2[k];
+                        if fabs(ak) > self.shape.usable_max_acceleration(amax) {
+                            return Err(Error::OutOfRange);
+                        }
+                        a1[k] = ak;
+                        v1[k] = -c.s_out * u2[k];
+                        v2[k] = -c.s_in * u1[k];
+                    }
+                    core::mem::swap(&mut p1, &mut p2);
+                    piece.reversed = true;
                 }
                 let target = Target::Position {
                     p2: p2.get(..d).unwrap_or(&[]),
@@ -830,25 +884,47 @@ impl Planner<'_, '_> {
                 // and on the way its acceleration, and so the norm, would
                 // exceed the limit (seen: |a| = 1.00019·amax). Such a
                 // candidate is not a corner of this box angle.
+                // The same for the acceleration carried out.
                 for (share, limit) in [(ub1, ab[0]), (ul1, ab[1])] {
                     if fabs(c.accel * share) > self.shape.usable_max_acceleration(limit) {
                         return Err(Error::OutOfRange);
                     }
                 }
-                let target = Target::Position {
-                    p2: &[c.reach * ub2, c.reach * ul2],
-                    v2: &[c.s_out * ub2, c.s_out * ul2],
-                };
+                for (share, limit) in [(ub2, ab[0]), (ul2, ab[1])] {
+                    if fabs(c.accel_out * share) > self.shape.usable_max_acceleration(limit) {
+                        return Err(Error::OutOfRange);
+                    }
+                }
                 piece.frame = [b, l];
                 piece.local = 2;
-                plan_motion(
-                    &[-c.reach * ub1, -c.reach * ul1],
-                    &[c.s_in * ub1, c.s_in * ul1],
-                    &[c.accel * ub1, c.accel * ul1],
-                    &target,
-                    &MotionLimits::PerAxis(boxes),
-                    opts,
-                )?
+                let (pa, pb) = ([-c.reach * ub1, -c.reach * ul1], [c.reach * ub2, c.reach * ul2]);
+                let (va, vb) = ([c.s_in * ub1, c.s_in * ul1], [c.s_out * ub2, c.s_out * ul2]);
+                if out {
+                    // Backwards from the exit (read at `T − t`).
+                    piece.reversed = true;
+                    let target = Target::Position {
+                        p2: &pa,
+                        v2: &[-va[0], -va[1]],
+                    };
+                    plan_motion(
+                        &pb,
+                        &[-vb[0], -vb[1]],
+                        &[c.accel_out * ub2, c.accel_out * ul2],
+                        &target,
+                        &MotionLimits::PerAxis(boxes),
+                        opts,
+                    )?
+                } else {
+                    let target = Target::Position { p2: &pb, v2: &vb };
+                    plan_motion(
+                        &pa,
+                        &va,
+                        &[c.accel * ub1, c.accel * ul1],
+                        &target,
+                        &MotionLimits::PerAxis(boxes),
+                        opts,
+                    )?
+                }
             }
         };
         piece.motion = Some(m);
@@ -1052,6 +1128,7 @@ fn candidates(plan: &Planner<'_, '_>, i: usize) -> [Option<Corner>; TUBE_CANDIDA
                     s_out: speed,
                     angle,
                     accel: 0.0,
+                    accel_out: 0.0,
                 };
                 reach *= TUBE_START_REACH_RATIO;
                 let Ok(mut piece) = plan.corner(i, c) else {
@@ -1116,6 +1193,7 @@ fn neighbourhood(
                     s_out: (cur.s_out * fo).min(cap_out),
                     angle: cur.angle,
                     accel: cur.accel,
+                    accel_out: cur.accel_out,
                 };
                 let Ok(mut piece) = plan.corner(i, c) else {
                     continue;
@@ -1285,6 +1363,7 @@ fn start_grid(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize) {
                     s_out: f * cap,
                     angle,
                     accel: 0.0,
+                    accel_out: 0.0,
                 };
                 try_corner(plan, pieces, i, c);
                 reach *= TUBE_START_REACH_RATIO;
@@ -1344,7 +1423,29 @@ fn search(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize, step: f64)
         } else {
             (cur.accel * f).max(-brake).min(brake)
         };
-        for c in tries.into_iter().chain([Corner { accel, ..cur }]) {
+        // The acceleration carried out, alike (a corner carries one or the
+        // other: trying one drops the other).
+        let speed_up = plan
+            .along(&plan.segment(i).0)
+            .map_or(0.0, |l| l.max_acceleration());
+        let accel_out = if cur.accel_out == 0.0 {
+            step * speed_up
+        } else {
+            (cur.accel_out * f).min(speed_up)
+        };
+        let carried = [
+            Corner {
+                accel,
+                accel_out: 0.0,
+                ..cur
+            },
+            Corner {
+                accel: 0.0,
+                accel_out,
+                ..cur
+            },
+        ];
+        for c in tries.into_iter().chain(carried) {
             if c != cur {
                 try_corner(plan, pieces, i, c);
             }
