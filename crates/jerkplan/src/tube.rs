@@ -90,6 +90,12 @@ pub const TUBE_POLISH_STEPS: [f64; 2] = [0.15, 0.05];
 /// path ends it (design §14).
 pub const TUBE_CYCLES: usize = 6;
 
+/// The tolerance ladder (design §14): the search runs at `δ·r` for each
+/// `r`, smallest first, and the fastest path is kept, so the path at `δ`
+/// is never longer than the search's at `δ/2` or `3δ/4` (a path inside a
+/// smaller tube is inside this one). The last rung is `δ` itself.
+pub const TUBE_LADDER: [f64; 3] = [0.5, 0.75, 1.0];
+
 /// Fewest samples of a corner's deviation bound.
 pub const TUBE_MIN_SAMPLES: usize = 64;
 
@@ -193,6 +199,9 @@ pub struct TubePiece {
     /// before it.
     candidates: [Option<Corner>; TUBE_CANDIDATES],
     back: [u8; TUBE_CANDIDATES],
+    /// The corner of the fastest path of the tolerance ladder so far
+    /// ([`TUBE_LADDER`]).
+    kept: Corner,
 }
 
 impl TubePiece {
@@ -388,45 +397,36 @@ pub fn plan_tube<'a>(
     };
     let count = 2 * n - 3;
     let pieces = storage.get_mut(..count).unwrap_or(&mut []);
-    // The baseline: rest at every way point.
-    for (k, piece) in pieces.iter_mut().enumerate() {
-        *piece = if k % 2 == 0 {
-            plan.line(k / 2, Corner::STOP, Corner::STOP)?
-        } else {
-            plan.stop_corner(k.div_ceil(2))
+    // The search at `δ` and at the smaller tolerances of the ladder, the
+    // fastest kept (design §14): a plan inside a smaller tube is inside
+    // this one, so the path at `δ` is never longer than the search's at
+    // any `δ·r` of the ladder.
+    let (mut best, mut best_rung) = (f64::INFINITY, 0usize);
+    for (rung, r) in TUBE_LADDER.into_iter().enumerate() {
+        let at = Planner {
+            tolerance: tolerance * r,
+            ..plan
         };
-    }
-    if n > 2 {
-        chain_programme(&plan, pieces, |_, i| candidates(&plan, i));
-    }
-    for i in 1..n - 1 {
-        if pieces.get(2 * i - 1).is_some_and(|p| p.corner.is_stop()) {
-            start_grid(&plan, pieces, i);
-        }
-    }
-    for _ in 0..TUBE_CYCLES {
-        let before: f64 = pieces.iter().map(TubePiece::duration).sum();
-        for step in TUBE_SEARCH_STEPS {
-            for i in 1..n - 1 {
-                search(&plan, pieces, i, step);
+        let d = search_all(&at, pieces)?;
+        if d < best {
+            (best, best_rung) = (d, rung);
+            for p in pieces.iter_mut() {
+                p.kept = p.corner;
             }
         }
-        let after: f64 = pieces.iter().map(TubePiece::duration).sum();
-        if !(after < before) {
-            break;
-        }
     }
-    // Joint moves the one-corner search cannot make: the programme again,
-    // over every corner's neighbourhood, then the search again.
-    if n > 2 {
-        for step in TUBE_POLISH_STEPS {
-            chain_programme(&plan, pieces, |p, i| neighbourhood(&plan, p, i, step));
-            for step in TUBE_SEARCH_STEPS {
-                for i in 1..n - 1 {
-                    search(&plan, pieces, i, step);
-                }
-            }
+    if best_rung + 1 != TUBE_LADDER.len() {
+        // Planned again from the kept corners with the rung's planner: the
+        // same inputs, so the same pieces (deterministic).
+        let r = TUBE_LADDER.get(best_rung).copied().unwrap_or(1.0);
+        let at = Planner {
+            tolerance: tolerance * r,
+            ..plan
+        };
+        for p in pieces.iter_mut() {
+            p.corner = p.kept;
         }
+        replan(&at, pieces);
     }
     let mut t = 0.0;
     for (k, piece) in pieces.iter_mut().enumerate() {
@@ -441,6 +441,71 @@ pub fn plan_tube<'a>(
         };
     }
     Tube::from_planned(points, dim, storage.get(..count).unwrap_or(&[]))
+}
+
+/// One search of design §14 at `plan`'s tolerance into `pieces`, from the
+/// baseline (rest at every way point) on; the path's duration.
+fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, Error> {
+    let n = plan.n;
+    // The baseline: rest at every way point (each rung starts afresh: one
+    // seeded with the smaller rung's path stays in that path's valley,
+    // measured longer on the thesis path).
+    for (k, piece) in pieces.iter_mut().enumerate() {
+        let new = if k % 2 == 0 {
+            plan.line(k / 2, Corner::STOP, Corner::STOP)?
+        } else {
+            plan.stop_corner(k.div_ceil(2))
+        };
+        put(piece, new);
+    }
+    if n > 2 {
+        chain_programme(plan, pieces, |_, i| candidates(plan, i));
+    }
+    for i in 1..n - 1 {
+        if pieces.get(2 * i - 1).is_some_and(|p| p.corner.is_stop()) {
+            start_grid(plan, pieces, i);
+        }
+    }
+    for _ in 0..TUBE_CYCLES {
+        let before: f64 = pieces.iter().map(TubePiece::duration).sum();
+        for step in TUBE_SEARCH_STEPS {
+            for i in 1..n - 1 {
+                search(plan, pieces, i, step, false);
+            }
+        }
+        let after: f64 = pieces.iter().map(TubePiece::duration).sum();
+        if !(after < before) {
+            break;
+        }
+    }
+    // Joint moves the one-corner search cannot make: the programme again,
+    // over every corner's neighbourhood, then the search again.
+    if n > 2 {
+        for step in TUBE_POLISH_STEPS {
+            chain_programme(plan, pieces, |p, i| neighbourhood(plan, p, i, step));
+            for step in TUBE_SEARCH_STEPS {
+                for i in 1..n - 1 {
+                    search(plan, pieces, i, step, false);
+                }
+            }
+        }
+    }
+    // Acceleration carried out of the corners (design §14), last: the
+    // searches above are the path without it, so this stage can only
+    // shorten their path.
+    for _ in 0..TUBE_CYCLES {
+        let before: f64 = pieces.iter().map(TubePiece::duration).sum();
+        for step in TUBE_SEARCH_STEPS {
+            for i in 1..n - 1 {
+                search(plan, pieces, i, step, true);
+            }
+        }
+        let after: f64 = pieces.iter().map(TubePiece::duration).sum();
+        if !(after < before) {
+            break;
+        }
+    }
+    Ok(pieces.iter().map(TubePiece::duration).sum())
 }
 
 /// The checks of [`plan_tube`] but the repeats and the storage: the axis
@@ -897,7 +962,10 @@ impl Planner<'_, '_> {
                 }
                 piece.frame = [b, l];
                 piece.local = 2;
-                let (pa, pb) = ([-c.reach * ub1, -c.reach * ul1], [c.reach * ub2, c.reach * ul2]);
+                let (pa, pb) = (
+                    [-c.reach * ub1, -c.reach * ul1],
+                    [c.reach * ub2, c.reach * ul2],
+                );
                 let (va, vb) = ([c.s_in * ub1, c.s_in * ul1], [c.s_out * ub2, c.s_out * ul2]);
                 if out {
                     // Backwards from the exit (read at `T − t`).
@@ -1086,7 +1154,7 @@ fn try_corner(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize, c: Cor
     }
     for (k, p) in [(2 * i - 2, before), (2 * i - 1, corner), (2 * i, after)] {
         if let Some(slot) = pieces.get_mut(k) {
-            *slot = p;
+            put(slot, p);
         }
     }
     true
@@ -1295,8 +1363,23 @@ fn chain_programme(
             .unwrap_or(Corner::STOP);
         k = p.back.get(k).copied().unwrap_or(0) as usize;
     }
-    // Plan the pieces with the chosen corners (the same inputs as in the
-    // forward pass: deterministic); should any fail, back to stopping.
+    replan(plan, pieces);
+}
+
+/// Writes `piece` into `slot`, keeping the slot's corner of the ladder's
+/// fastest path so far (the search rewrites the pieces; that corner must
+/// outlive it).
+fn put(slot: &mut TubePiece, piece: TubePiece) {
+    let kept = slot.kept;
+    *slot = piece;
+    slot.kept = kept;
+}
+
+/// Plans every piece with the corners `pieces` hold (the same inputs as
+/// when they were chosen, so the same pieces: deterministic); should any
+/// fail or leave the tube, back to stopping at every way point.
+fn replan(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) {
+    let n = plan.n;
     let corner_at = |pieces: &[TubePiece], j: usize| {
         if j == 0 || j + 1 >= n {
             Corner::STOP
@@ -1312,7 +1395,7 @@ fn chain_programme(
                 plan.measure(i, &mut piece);
                 ok &= piece.deviation_bound <= plan.tolerance;
                 if let Some(slot) = pieces.get_mut(2 * i - 1) {
-                    *slot = piece;
+                    put(slot, piece);
                 }
             }
             Err(_) => ok = false,
@@ -1322,7 +1405,7 @@ fn chain_programme(
         match plan.line(i, corner_at(pieces, i), corner_at(pieces, i + 1)) {
             Ok(line) => {
                 if let Some(slot) = pieces.get_mut(2 * i) {
-                    *slot = line;
+                    put(slot, line);
                 }
             }
             Err(_) => ok = false,
@@ -1330,12 +1413,13 @@ fn chain_programme(
     }
     if !ok {
         for (k, piece) in pieces.iter_mut().enumerate() {
-            *piece = if k % 2 == 0 {
+            let new = if k % 2 == 0 {
                 plan.line(k / 2, Corner::STOP, Corner::STOP)
                     .unwrap_or_default()
             } else {
                 plan.stop_corner(k.div_ceil(2))
             };
+            put(piece, new);
         }
     }
 }
@@ -1372,8 +1456,9 @@ fn start_grid(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize) {
     }
 }
 
-/// One round of the local search on corner `i` (design §14).
-fn search(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize, step: f64) {
+/// One round of the local search on corner `i` (design §14); with `out`,
+/// it also tries the corner carrying acceleration out.
+fn search(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize, step: f64, out: bool) {
     let Some(cur) = pieces.get(2 * i - 1).map(|p| p.corner) else {
         return;
     };
@@ -1445,7 +1530,8 @@ fn search(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize, step: f64)
                 ..cur
             },
         ];
-        for c in tries.into_iter().chain(carried) {
+        let carried = carried.get(..if out { 2 } else { 1 }).unwrap_or(&[]);
+        for c in tries.into_iter().chain(carried.iter().copied()) {
             if c != cur {
                 try_corner(plan, pieces, i, c);
             }

@@ -251,6 +251,45 @@ fn every_shape_stays_in_the_tube_within_its_limits() {
     }
 }
 
+/// The sweep of `docs/corners.md`: the tolerances a user steps through.
+const SWEEP: [f64; 7] = [0.5, 1.0, 2.0, 3.3, 5.0, 7.5, 10.0];
+
+#[test]
+fn a_larger_tolerance_never_gives_a_longer_path_on_the_sweep() {
+    // Design §14: the path at δ is never longer than the search's at δ/2,
+    // 3δ/4 and δ (the tolerance ladder). That is not monotone between any
+    // two tolerances (the search is local), so this is a measurement on
+    // the sweep: every shape's duration is non-increasing in δ there, but
+    // for norm `sine` from 7.5 to 10 (2.1418 → 2.1694 s, the search at 10,
+    // 7.5 and 5 all land above the one at 5.625 that 7.5 keeps), held to
+    // within 2 % of the shortest at a smaller δ.
+    let (vm, am, jm) = THESIS_LIMITS;
+    let (v, a, j) = ([vm; 2], [am; 2], [jm; 2]);
+    for kind in ["norm", "per-axis"] {
+        let lim = thesis_limits(kind, &v, &a, &j);
+        for shape in [Shape::Sine, Shape::Smooth, Shape::ConstantJerk] {
+            let known = kind == "norm" && shape == Shape::Sine;
+            let mut shortest = f64::INFINITY;
+            for tol in SWEEP {
+                let mut storage = [TubePiece::default(); 7];
+                let path = plan_tube(&THESIS, 2, &lim, shape, tol, &mut storage).unwrap();
+                let t = path.duration();
+                println!(
+                    "sweep {kind:8} {:13} tolerance {tol:4}: {t:.4} s",
+                    shape.name()
+                );
+                let bound = if known { 1.02 * shortest } else { shortest };
+                assert!(
+                    t <= bound,
+                    "{kind} {} at {tol}: {t} > {shortest}",
+                    shape.name()
+                );
+                shortest = shortest.min(t);
+            }
+        }
+    }
+}
+
 #[test]
 fn a_dense_circle_stays_in_the_tube() {
     // 33 points on a circle of radius 1 (the 513-point case is in
