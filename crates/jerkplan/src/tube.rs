@@ -6,7 +6,9 @@
 //! `A_i = p_i − e_i·u_1` on the incoming line to an exit point
 //! `B_i = p_i + e_i·u_2` on the outgoing line (`e_i` the corner's reach),
 //! entered at speed `s_in·u_1` (and acceleration `α·u_1`, braking carried
-//! in from the line, `α ≤ 0`) and left at `s_out·u_2` at zero acceleration.
+//! in from the line, `α ≤ 0`) and left at `s_out·u_2` (at zero
+//! acceleration, or at `α_out·u_2`, speeding up carried out to the line,
+//! `α_out ≥ 0`: one or the other).
 //!
 //! - A line is one 1-D profile along the segment (design §5, eq. 14: every
 //!   axis in proportion, exactly on the polyline) under the limits along
@@ -31,8 +33,11 @@
 //! candidates (a grid of speeds, reaches and, under norm limits, angles)
 //! picks them jointly; a bounded local search on each corner (reach,
 //! speeds, angle, the braking it carries in); polishing rounds of the
-//! programme over each corner's neighbourhood. Every change is kept only
+//! programme over each corner's neighbourhood; a last search that also
+//! carries acceleration out of the corners. Every change is kept only
 //! when it shortens the path, so the result is never slower than stopping.
+//! All of it runs at each tolerance of [`TUBE_LADDER`] (`δ/2`, `3δ/4`, `δ`)
+//! and the fastest path is kept: never longer than the search's at those.
 //! No allocation: the caller's storage holds the `2·n − 3` pieces.
 
 use crate::chain::{self, Link};
@@ -354,13 +359,17 @@ pub struct Tube<'a> {
 ///
 /// Never slower than stopping at every way point: that plan is the
 /// baseline and every later change is kept only if it shortens the path.
-/// Bounded work, per corner: at most `12·3·12` candidate corners
+/// Never longer than the search's path at `tolerance/2` or
+/// `3·tolerance/4` ([`TUBE_LADDER`]: the search runs at each, the fastest
+/// is kept); a larger tolerance in general is not guaranteed to be faster.
+/// Bounded work, three times (once per rung), per corner: at most `12·3·12` candidate corners
 /// ([`TUBE_START_SPEEDS`], [`TUBE_START_ANGLES`], [`TUBE_START_REACHES`])
 /// and `TUBE_CANDIDATES²` lines for the programme; the same grid again,
 /// three motions a try, if it left the corner stopped; `6·6·14` search
 /// tries ([`TUBE_CYCLES`], [`TUBE_SEARCH_STEPS`]); and per polishing round
 /// ([`TUBE_POLISH_STEPS`]) 27 corners, `TUBE_CANDIDATES²` lines and the
-/// search's rounds once more.
+/// search's rounds once more; then up to `6·6·16` tries carrying
+/// acceleration out.
 ///
 /// Errors: the way point checks of [`crate::path::plan_path`], a repeated
 /// way point ([`Error::RepeatedWaypoint`]), a `tolerance` not finite or not
