@@ -217,9 +217,33 @@ impl TubePiece {
 
     /// The motion, in the piece's own coordinates (one axis along a line; a
     /// corner's plane under norm limits; the path's axes under per-axis
-    /// limits); `None` for a corner that stops at its way point.
+    /// limits); `None` for a corner that stops at its way point. A line
+    /// that ends braking and a corner that carries acceleration out are
+    /// planned backwards in time (design §14): the piece at `t` is this
+    /// motion at `T − t`, velocity and jerk negated ([`TubePiece::reversed`]).
     pub fn motion(&self) -> Option<&Motion> {
         self.motion.as_ref()
+    }
+
+    /// Whether [`TubePiece::motion`] runs backwards in time.
+    ///
+    /// ```
+    /// use jerkplan::path::PathLimits;
+    /// use jerkplan::tube::{plan_tube, TubePiece};
+    /// use jerkplan::{Limits, Shape};
+    /// let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+    /// let pts = [0.0, 0.0, 1.0, 0.0, 1.0, 1.0];
+    /// let mut storage = [TubePiece::default(); 3];
+    /// let path = plan_tube(&pts, 2, &lim, Shape::ConstantJerk, 0.05, &mut storage).unwrap();
+    /// // The first line starts at its way point, local position 0: at its
+    /// // motion's start, or at its end if the motion runs backwards.
+    /// let line = &path.pieces()[0];
+    /// let m = line.motion().unwrap();
+    /// let t0 = if line.reversed() { m.duration() } else { 0.0 };
+    /// assert!(m.axis_at(0, t0).map_or(f64::NAN, |s| s.p).abs() < 1e-12);
+    /// ```
+    pub fn reversed(&self) -> bool {
+        self.reversed
     }
 
     /// When the piece starts, from the path's start.
