@@ -6,7 +6,9 @@
 //! `A_i = p_i − e_i·u_1` on the incoming line to an exit point
 //! `B_i = p_i + e_i·u_2` on the outgoing line (`e_i` the corner's reach),
 //! entered at speed `s_in·u_1` (and acceleration `α·u_1`, braking carried
-//! in from the line, `α ≤ 0`) and left at `s_out·u_2` at zero acceleration.
+//! in from the line, `α ≤ 0`) and left at `s_out·u_2` (at zero
+//! acceleration, or at `α_out·u_2`, speeding up carried out to the line,
+//! `α_out ≥ 0`: one or the other).
 //!
 //! - A line is one 1-D profile along the segment (design §5, eq. 14: every
 //!   axis in proportion, exactly on the polyline) under the limits along
@@ -31,8 +33,11 @@
 //! candidates (a grid of speeds, reaches and, under norm limits, angles)
 //! picks them jointly; a bounded local search on each corner (reach,
 //! speeds, angle, the braking it carries in); polishing rounds of the
-//! programme over each corner's neighbourhood. Every change is kept only
+//! programme over each corner's neighbourhood; a last search that also
+//! carries acceleration out of the corners. Every change is kept only
 //! when it shortens the path, so the result is never slower than stopping.
+//! All of it runs at each tolerance of [`TUBE_LADDER`] (`δ/2`, `3δ/4`, `δ`)
+//! and the fastest path is kept: never longer than the search's at those.
 //! No allocation: the caller's storage holds the `2·n − 3` pieces.
 
 use crate::chain::{self, Link};
@@ -97,6 +102,12 @@ pub const TUBE_CYCLES: usize = 6;
 /// and the faster of the two plans is kept.
 pub const TUBE_SPLINE_SEARCH_CORNERS: usize = 8;
 
+/// The tolerance ladder (design §14): the search runs at `δ·r` for each
+/// `r`, smallest first, and the fastest path is kept, so the path at `δ`
+/// is never longer than the search's at `δ/2` or `3δ/4` (a path inside a
+/// smaller tube is inside this one). The last rung is `δ` itself.
+pub const TUBE_LADDER: [f64; 3] = [0.5, 0.75, 1.0];
+
 /// Fewest samples of a corner's deviation bound.
 pub const TUBE_MIN_SAMPLES: usize = 64;
 
@@ -138,6 +149,12 @@ pub(crate) struct Corner {
     /// The acceleration along the incoming line at the entry point (the
     /// corner carries the line's braking in; 0: the line ends at `a = 0`).
     pub(crate) accel: f64,
+    /// The acceleration along the outgoing line at the exit point (the
+    /// corner hands the line its speeding up, design §14; 0: the line
+    /// starts at `a = 0`). At most one of `accel`, `accel_out` is nonzero:
+    /// a motion of §10 ends at zero acceleration, so a corner that carries
+    /// acceleration out is planned backwards in time from its exit.
+    pub(crate) accel_out: f64,
 }
 
 impl Corner {
@@ -147,6 +164,7 @@ impl Corner {
         s_out: 0.0,
         angle: core::f64::consts::FRAC_PI_4,
         accel: 0.0,
+        accel_out: 0.0,
     };
 
     pub(crate) fn is_stop(&self) -> bool {
@@ -201,6 +219,9 @@ pub struct TubePiece {
     /// how long it takes (design §14, dense polylines); the spline's solve
     /// also keeps its sweep in the way point slots.
     pub(crate) spline: Span,
+    /// The corner of the fastest path of the tolerance ladder so far
+    /// ([`TUBE_LADDER`]).
+    pub(crate) kept: Corner,
 }
 
 impl TubePiece {
@@ -211,9 +232,33 @@ impl TubePiece {
 
     /// The motion, in the piece's own coordinates (one axis along a line; a
     /// corner's plane under norm limits; the path's axes under per-axis
-    /// limits); `None` for a corner that stops at its way point.
+    /// limits); `None` for a corner that stops at its way point. A line
+    /// that ends braking and a corner that carries acceleration out are
+    /// planned backwards in time (design §14): the piece at `t` is this
+    /// motion at `T − t`, velocity and jerk negated ([`TubePiece::reversed`]).
     pub fn motion(&self) -> Option<&Motion> {
         self.motion.as_ref()
+    }
+
+    /// Whether [`TubePiece::motion`] runs backwards in time.
+    ///
+    /// ```
+    /// use jerkplan::path::PathLimits;
+    /// use jerkplan::tube::{plan_tube, TubePiece};
+    /// use jerkplan::{Limits, Shape};
+    /// let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+    /// let pts = [0.0, 0.0, 1.0, 0.0, 1.0, 1.0];
+    /// let mut storage = [TubePiece::default(); 3];
+    /// let path = plan_tube(&pts, 2, &lim, Shape::ConstantJerk, 0.05, &mut storage).unwrap();
+    /// // The first line starts at its way point, local position 0: at its
+    /// // motion's start, or at its end if the motion runs backwards.
+    /// let line = &path.pieces()[0];
+    /// let m = line.motion().unwrap();
+    /// let t0 = if line.reversed() { m.duration() } else { 0.0 };
+    /// assert!(m.axis_at(0, t0).map_or(f64::NAN, |s| s.p).abs() < 1e-12);
+    /// ```
+    pub fn reversed(&self) -> bool {
+        self.reversed
     }
 
     /// When the piece starts, from the path's start.
@@ -326,7 +371,17 @@ impl Link for TubePiece {
             return;
         }
         if self.local == 0 {
-            m.at(t, p, v, a, j);
+            if !self.reversed {
+                m.at(t, p, v, a, j);
+                return;
+            }
+            // A corner planned from its exit (design §14): x(T − t), so
+            // velocity and jerk change sign.
+            m.at(m.duration() - t, p, v, a, j);
+            let d = self.dim;
+            for x in v.iter_mut().take(d).chain(j.iter_mut().take(d)) {
+                *x = -*x;
+            }
             return;
         }
         let (mut q, mut qv, mut qa, mut qj) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
@@ -402,13 +457,17 @@ pub struct Tube<'a> {
 ///
 /// Never slower than stopping at every way point: that plan is the
 /// baseline and every later change is kept only if it shortens the path.
-/// Bounded work, per corner: at most `12·3·12` candidate corners
+/// Never longer than the search's path at `tolerance/2` or
+/// `3·tolerance/4` ([`TUBE_LADDER`]: the search runs at each, the fastest
+/// is kept); a larger tolerance in general is not guaranteed to be faster.
+/// Bounded work, three times (once per rung), per corner: at most `12·3·12` candidate corners
 /// ([`TUBE_START_SPEEDS`], [`TUBE_START_ANGLES`], [`TUBE_START_REACHES`])
 /// and `TUBE_CANDIDATES²` lines for the programme; the same grid again,
 /// three motions a try, if it left the corner stopped; `6·6·14` search
 /// tries ([`TUBE_CYCLES`], [`TUBE_SEARCH_STEPS`]); and per polishing round
 /// ([`TUBE_POLISH_STEPS`]) 27 corners, `TUBE_CANDIDATES²` lines and the
-/// search's rounds once more.
+/// search's rounds once more; then up to `6·6·16` tries carrying
+/// acceleration out.
 ///
 /// Dense polylines (design §14): first, splines through runs of way points
 /// ([`crate::spline`]), each played by one 1-D profile, split at sharp
@@ -475,45 +534,36 @@ pub fn plan_tube<'a>(
     if spline.is_some() && n - 2 > TUBE_SPLINE_SEARCH_CORNERS {
         return finish(&plan, points, storage, count);
     }
-    // The baseline: rest at every way point.
-    for (k, piece) in pieces.iter_mut().enumerate() {
-        *piece = if k % 2 == 0 {
-            plan.line(k / 2, Corner::STOP, Corner::STOP)?
-        } else {
-            plan.stop_corner(k.div_ceil(2))
+    // The search at `δ` and at the smaller tolerances of the ladder, the
+    // fastest kept (design §14): a plan inside a smaller tube is inside
+    // this one, so the path at `δ` is never longer than the search's at
+    // any `δ·r` of the ladder.
+    let (mut best, mut best_rung) = (f64::INFINITY, 0usize);
+    for (rung, r) in TUBE_LADDER.into_iter().enumerate() {
+        let at = Planner {
+            tolerance: tolerance * r,
+            ..plan
         };
-    }
-    if n > 2 {
-        chain_programme(&plan, pieces, |_, i| candidates(&plan, i));
-    }
-    for i in 1..n - 1 {
-        if pieces.get(2 * i - 1).is_some_and(|p| p.corner.is_stop()) {
-            start_grid(&plan, pieces, i);
-        }
-    }
-    for _ in 0..TUBE_CYCLES {
-        let before: f64 = pieces.iter().map(TubePiece::duration).sum();
-        for step in TUBE_SEARCH_STEPS {
-            for i in 1..n - 1 {
-                search(&plan, pieces, i, step);
+        let d = search_all(&at, pieces)?;
+        if d < best {
+            (best, best_rung) = (d, rung);
+            for p in pieces.iter_mut() {
+                p.kept = p.corner;
             }
         }
-        let after: f64 = pieces.iter().map(TubePiece::duration).sum();
-        if !(after < before) {
-            break;
-        }
     }
-    // Joint moves the one-corner search cannot make: the programme again,
-    // over every corner's neighbourhood, then the search again.
-    if n > 2 {
-        for step in TUBE_POLISH_STEPS {
-            chain_programme(&plan, pieces, |p, i| neighbourhood(&plan, p, i, step));
-            for step in TUBE_SEARCH_STEPS {
-                for i in 1..n - 1 {
-                    search(&plan, pieces, i, step);
-                }
-            }
+    if best_rung + 1 != TUBE_LADDER.len() {
+        // Planned again from the kept corners with the rung's planner: the
+        // same inputs, so the same pieces (deterministic).
+        let r = TUBE_LADDER.get(best_rung).copied().unwrap_or(1.0);
+        let at = Planner {
+            tolerance: tolerance * r,
+            ..plan
+        };
+        for p in pieces.iter_mut() {
+            p.corner = p.kept;
         }
+        replan(&at, pieces);
     }
     let tube: f64 = pieces.iter().map(TubePiece::duration).sum();
     if spline.is_some_and(|d| d < tube) {
@@ -545,6 +595,71 @@ fn finish<'a>(
         };
     }
     Tube::from_planned(points, plan.dim, storage.get(..count).unwrap_or(&[]))
+}
+
+/// One search of design §14 at `plan`'s tolerance into `pieces`, from the
+/// baseline (rest at every way point) on; the path's duration.
+fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, Error> {
+    let n = plan.n;
+    // The baseline: rest at every way point (each rung starts afresh: one
+    // seeded with the smaller rung's path stays in that path's valley,
+    // measured longer on the thesis path).
+    for (k, piece) in pieces.iter_mut().enumerate() {
+        let new = if k % 2 == 0 {
+            plan.line(k / 2, Corner::STOP, Corner::STOP)?
+        } else {
+            plan.stop_corner(k.div_ceil(2))
+        };
+        put(piece, new);
+    }
+    if n > 2 {
+        chain_programme(plan, pieces, |_, i| candidates(plan, i));
+    }
+    for i in 1..n - 1 {
+        if pieces.get(2 * i - 1).is_some_and(|p| p.corner.is_stop()) {
+            start_grid(plan, pieces, i);
+        }
+    }
+    for _ in 0..TUBE_CYCLES {
+        let before: f64 = pieces.iter().map(TubePiece::duration).sum();
+        for step in TUBE_SEARCH_STEPS {
+            for i in 1..n - 1 {
+                search(plan, pieces, i, step, false);
+            }
+        }
+        let after: f64 = pieces.iter().map(TubePiece::duration).sum();
+        if !(after < before) {
+            break;
+        }
+    }
+    // Joint moves the one-corner search cannot make: the programme again,
+    // over every corner's neighbourhood, then the search again.
+    if n > 2 {
+        for step in TUBE_POLISH_STEPS {
+            chain_programme(plan, pieces, |p, i| neighbourhood(plan, p, i, step));
+            for step in TUBE_SEARCH_STEPS {
+                for i in 1..n - 1 {
+                    search(plan, pieces, i, step, false);
+                }
+            }
+        }
+    }
+    // Acceleration carried out of the corners (design §14), last: the
+    // searches above are the path without it, so this stage can only
+    // shorten their path.
+    for _ in 0..TUBE_CYCLES {
+        let before: f64 = pieces.iter().map(TubePiece::duration).sum();
+        for step in TUBE_SEARCH_STEPS {
+            for i in 1..n - 1 {
+                search(plan, pieces, i, step, true);
+            }
+        }
+        let after: f64 = pieces.iter().map(TubePiece::duration).sum();
+        if !(after < before) {
+            break;
+        }
+    }
+    Ok(pieces.iter().map(TubePiece::duration).sum())
 }
 
 /// The checks of [`plan_tube`] but the repeats and the storage: the axis
@@ -757,7 +872,7 @@ impl Planner<'_, '_> {
         if !(s1 >= s0) {
             return Err(Error::OutOfRange);
         }
-        if s1 == s0 && from.s_out == to.s_in && to.accel == 0.0 {
+        if s1 == s0 && from.s_out == to.s_in && to.accel == 0.0 && from.accel_out == 0.0 {
             // Nothing to do: the corners meet at the same speed.
             return Ok(piece);
         }
@@ -773,6 +888,18 @@ impl Planner<'_, '_> {
         {
             return Err(Error::OutOfRange);
         }
+        // Speeding up handed over by the corner before: the same bound
+        // forwards (the speed grows by at most `2·a²/jmax` while the
+        // acceleration is released). A 1-D profile of §8 starts at any
+        // acceleration but ends at zero, so a line cannot also end braking.
+        if !(from.accel_out >= 0.0
+            && from.s_out + 2.0 * from.accel_out * from.accel_out / along.max_jerk()
+                <= self.shape.usable_max_velocity(&along)
+            && from.accel_out <= self.shape.usable_max_acceleration(along.max_acceleration())
+            && (from.accel_out == 0.0 || to.accel == 0.0))
+        {
+            return Err(Error::OutOfRange);
+        }
         let m = if to.accel == 0.0 {
             let target = Target::Position {
                 p2: &[s1],
@@ -781,7 +908,7 @@ impl Planner<'_, '_> {
             plan_motion(
                 &[s0],
                 &[from.s_out],
-                &[],
+                &[from.accel_out],
                 &target,
                 &limits,
                 options(self.shape),
@@ -906,6 +1033,13 @@ impl Planner<'_, '_> {
         if !(c.s_in >= 0.0 && c.s_in <= cap_in && c.s_out >= 0.0 && c.s_out <= cap_out) {
             return Err(Error::OutOfRange);
         }
+        // Acceleration carried in (braking) or out (speeding up), not both:
+        // a motion of §10 ends at zero acceleration, so one that hands
+        // acceleration on is planned backwards from its exit.
+        if !(c.accel <= 0.0 && c.accel_out >= 0.0 && (c.accel == 0.0 || c.accel_out == 0.0)) {
+            return Err(Error::OutOfRange);
+        }
+        let out = c.accel_out != 0.0;
         let p = self.point(i);
         let mut piece = TubePiece {
             kind: TubePieceKind::Corner,
@@ -926,6 +1060,24 @@ impl Planner<'_, '_> {
                     v1[k] = c.s_in * u1[k];
                     v2[k] = c.s_out * u2[k];
                     a1[k] = c.accel * u1[k];
+                }
+                if out {
+                    // Backwards from the exit: `(B, −s_out·u_2, a_out·u_2)`
+                    // to `(A, −s_in·u_1)`, each axis's start inside its
+                    // acceleration limit (outside it, §10 would first brake
+                    // it back, past the limit).
+                    for k in 0..d {
+                        let amax = a.max_acceleration().get(k).copied().unwrap_or(0.0);
+                        let ak = c.accel_out * u2[k];
+                        if fabs(ak) > self.shape.usable_max_acceleration(amax) {
+                            return Err(Error::OutOfRange);
+                        }
+                        a1[k] = ak;
+                        v1[k] = -c.s_out * u2[k];
+                        v2[k] = -c.s_in * u1[k];
+                    }
+                    core::mem::swap(&mut p1, &mut p2);
+                    piece.reversed = true;
                 }
                 let target = Target::Position {
                     p2: p2.get(..d).unwrap_or(&[]),
@@ -951,25 +1103,50 @@ impl Planner<'_, '_> {
                 // and on the way its acceleration, and so the norm, would
                 // exceed the limit (seen: |a| = 1.00019·amax). Such a
                 // candidate is not a corner of this box angle.
+                // The same for the acceleration carried out.
                 for (share, limit) in [(ub1, ab[0]), (ul1, ab[1])] {
                     if fabs(c.accel * share) > self.shape.usable_max_acceleration(limit) {
                         return Err(Error::OutOfRange);
                     }
                 }
-                let target = Target::Position {
-                    p2: &[c.reach * ub2, c.reach * ul2],
-                    v2: &[c.s_out * ub2, c.s_out * ul2],
-                };
+                for (share, limit) in [(ub2, ab[0]), (ul2, ab[1])] {
+                    if fabs(c.accel_out * share) > self.shape.usable_max_acceleration(limit) {
+                        return Err(Error::OutOfRange);
+                    }
+                }
                 piece.frame = [b, l];
                 piece.local = 2;
-                plan_motion(
-                    &[-c.reach * ub1, -c.reach * ul1],
-                    &[c.s_in * ub1, c.s_in * ul1],
-                    &[c.accel * ub1, c.accel * ul1],
-                    &target,
-                    &MotionLimits::PerAxis(boxes),
-                    opts,
-                )?
+                let (pa, pb) = (
+                    [-c.reach * ub1, -c.reach * ul1],
+                    [c.reach * ub2, c.reach * ul2],
+                );
+                let (va, vb) = ([c.s_in * ub1, c.s_in * ul1], [c.s_out * ub2, c.s_out * ul2]);
+                if out {
+                    // Backwards from the exit (read at `T − t`).
+                    piece.reversed = true;
+                    let target = Target::Position {
+                        p2: &pa,
+                        v2: &[-va[0], -va[1]],
+                    };
+                    plan_motion(
+                        &pb,
+                        &[-vb[0], -vb[1]],
+                        &[c.accel_out * ub2, c.accel_out * ul2],
+                        &target,
+                        &MotionLimits::PerAxis(boxes),
+                        opts,
+                    )?
+                } else {
+                    let target = Target::Position { p2: &pb, v2: &vb };
+                    plan_motion(
+                        &pa,
+                        &va,
+                        &[c.accel * ub1, c.accel * ul1],
+                        &target,
+                        &MotionLimits::PerAxis(boxes),
+                        opts,
+                    )?
+                }
             }
         };
         piece.motion = Some(m);
@@ -1131,7 +1308,7 @@ fn try_corner(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize, c: Cor
     }
     for (k, p) in [(2 * i - 2, before), (2 * i - 1, corner), (2 * i, after)] {
         if let Some(slot) = pieces.get_mut(k) {
-            *slot = p;
+            put(slot, p);
         }
     }
     true
@@ -1173,6 +1350,7 @@ pub(crate) fn candidates(plan: &Planner<'_, '_>, i: usize) -> [Option<Corner>; T
                     s_out: speed,
                     angle,
                     accel: 0.0,
+                    accel_out: 0.0,
                 };
                 reach *= TUBE_START_REACH_RATIO;
                 let Ok(mut piece) = plan.corner(i, c) else {
@@ -1237,6 +1415,7 @@ fn neighbourhood(
                     s_out: (cur.s_out * fo).min(cap_out),
                     angle: cur.angle,
                     accel: cur.accel,
+                    accel_out: cur.accel_out,
                 };
                 let Ok(mut piece) = plan.corner(i, c) else {
                     continue;
@@ -1338,8 +1517,23 @@ fn chain_programme(
             .unwrap_or(Corner::STOP);
         k = p.back.get(k).copied().unwrap_or(0) as usize;
     }
-    // Plan the pieces with the chosen corners (the same inputs as in the
-    // forward pass: deterministic); should any fail, back to stopping.
+    replan(plan, pieces);
+}
+
+/// Writes `piece` into `slot`, keeping the slot's corner of the ladder's
+/// fastest path so far (the search rewrites the pieces; that corner must
+/// outlive it).
+fn put(slot: &mut TubePiece, piece: TubePiece) {
+    let kept = slot.kept;
+    *slot = piece;
+    slot.kept = kept;
+}
+
+/// Plans every piece with the corners `pieces` hold (the same inputs as
+/// when they were chosen, so the same pieces: deterministic); should any
+/// fail or leave the tube, back to stopping at every way point.
+fn replan(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) {
+    let n = plan.n;
     let corner_at = |pieces: &[TubePiece], j: usize| {
         if j == 0 || j + 1 >= n {
             Corner::STOP
@@ -1355,7 +1549,7 @@ fn chain_programme(
                 plan.measure(i, &mut piece);
                 ok &= piece.deviation_bound <= plan.tolerance;
                 if let Some(slot) = pieces.get_mut(2 * i - 1) {
-                    *slot = piece;
+                    put(slot, piece);
                 }
             }
             Err(_) => ok = false,
@@ -1365,7 +1559,7 @@ fn chain_programme(
         match plan.line(i, corner_at(pieces, i), corner_at(pieces, i + 1)) {
             Ok(line) => {
                 if let Some(slot) = pieces.get_mut(2 * i) {
-                    *slot = line;
+                    put(slot, line);
                 }
             }
             Err(_) => ok = false,
@@ -1373,12 +1567,13 @@ fn chain_programme(
     }
     if !ok {
         for (k, piece) in pieces.iter_mut().enumerate() {
-            *piece = if k % 2 == 0 {
+            let new = if k % 2 == 0 {
                 plan.line(k / 2, Corner::STOP, Corner::STOP)
                     .unwrap_or_default()
             } else {
                 plan.stop_corner(k.div_ceil(2))
             };
+            put(piece, new);
         }
     }
 }
@@ -1406,6 +1601,7 @@ fn start_grid(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize) {
                     s_out: f * cap,
                     angle,
                     accel: 0.0,
+                    accel_out: 0.0,
                 };
                 try_corner(plan, pieces, i, c);
                 reach *= TUBE_START_REACH_RATIO;
@@ -1414,8 +1610,9 @@ fn start_grid(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize) {
     }
 }
 
-/// One round of the local search on corner `i` (design §14).
-fn search(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize, step: f64) {
+/// One round of the local search on corner `i` (design §14); with `out`,
+/// it also tries the corner carrying acceleration out.
+fn search(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize, step: f64, out: bool) {
     let Some(cur) = pieces.get(2 * i - 1).map(|p| p.corner) else {
         return;
     };
@@ -1465,7 +1662,30 @@ fn search(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize, step: f64)
         } else {
             (cur.accel * f).max(-brake).min(brake)
         };
-        for c in tries.into_iter().chain([Corner { accel, ..cur }]) {
+        // The acceleration carried out, alike (a corner carries one or the
+        // other: trying one drops the other).
+        let speed_up = plan
+            .along(&plan.segment(i).0)
+            .map_or(0.0, |l| l.max_acceleration());
+        let accel_out = if cur.accel_out == 0.0 {
+            step * speed_up
+        } else {
+            (cur.accel_out * f).min(speed_up)
+        };
+        let carried = [
+            Corner {
+                accel,
+                accel_out: 0.0,
+                ..cur
+            },
+            Corner {
+                accel: 0.0,
+                accel_out,
+                ..cur
+            },
+        ];
+        let carried = carried.get(..if out { 2 } else { 1 }).unwrap_or(&[]);
+        for c in tries.into_iter().chain(carried.iter().copied()) {
             if c != cur {
                 try_corner(plan, pieces, i, c);
             }

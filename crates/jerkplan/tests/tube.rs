@@ -28,8 +28,8 @@ const THESIS_OPTIMUM: [(f64, f64, f64); 4] = [
     (10.0, 1.6799, 1.6201),
 ];
 /// Regression bounds on the §5.2 ratios (measured: see design §14).
-const THESIS_RATIO_BOUND_NORM: f64 = 1.24;
-const THESIS_RATIO_BOUND_AXIS: f64 = 1.24;
+const THESIS_RATIO_BOUND_NORM: f64 = 1.20;
+const THESIS_RATIO_BOUND_AXIS: f64 = 1.23;
 
 /// Samples per path for the dense checks.
 const SAMPLES: usize = 20_000;
@@ -196,7 +196,7 @@ const RANDOM_6D: &[f64] = &[
     0.834527, -0.533474, 0.198632,
 ];
 /// Regression bound on the random paths' ratios (measured: see design §14).
-const RANDOM_RATIO_BOUND: f64 = 1.20;
+const RANDOM_RATIO_BOUND: f64 = 1.18;
 
 #[test]
 fn random_paths_within_the_tube_and_near_the_optimum() {
@@ -247,6 +247,45 @@ fn every_shape_stays_in_the_tube_within_its_limits() {
                 shape.name(),
                 path.duration()
             );
+        }
+    }
+}
+
+/// The sweep of `docs/corners.md`: the tolerances a user steps through.
+const SWEEP: [f64; 7] = [0.5, 1.0, 2.0, 3.3, 5.0, 7.5, 10.0];
+
+#[test]
+fn a_larger_tolerance_never_gives_a_longer_path_on_the_sweep() {
+    // Design §14: the path at δ is never longer than the search's at δ/2,
+    // 3δ/4 and δ (the tolerance ladder). That is not monotone between any
+    // two tolerances (the search is local), so this is a measurement on
+    // the sweep: every shape's duration is non-increasing in δ there, but
+    // for norm `sine` from 7.5 to 10 (2.1418 → 2.1694 s, the search at 10,
+    // 7.5 and 5 all land above the one at 5.625 that 7.5 keeps), held to
+    // within 2 % of the shortest at a smaller δ.
+    let (vm, am, jm) = THESIS_LIMITS;
+    let (v, a, j) = ([vm; 2], [am; 2], [jm; 2]);
+    for kind in ["norm", "per-axis"] {
+        let lim = thesis_limits(kind, &v, &a, &j);
+        for shape in [Shape::Sine, Shape::Smooth, Shape::ConstantJerk] {
+            let known = kind == "norm" && shape == Shape::Sine;
+            let mut shortest = f64::INFINITY;
+            for tol in SWEEP {
+                let mut storage = [TubePiece::default(); 7];
+                let path = plan_tube(&THESIS, 2, &lim, shape, tol, &mut storage).unwrap();
+                let t = path.duration();
+                println!(
+                    "sweep {kind:8} {:13} tolerance {tol:4}: {t:.4} s",
+                    shape.name()
+                );
+                let bound = if known { 1.02 * shortest } else { shortest };
+                assert!(
+                    t <= bound,
+                    "{kind} {} at {tol}: {t} > {shortest}",
+                    shape.name()
+                );
+                shortest = shortest.min(t);
+            }
         }
     }
 }
