@@ -17,6 +17,9 @@ struct Checker {
     lim: Limits,
     prev: Option<[Vec<f64>; 3]>,
     worst: [f64; 3],
+    /// Whether |v| is checked (a take-over's brake back inside, design
+    /// §11, keeps it only from its `t_in` on).
+    velocity: bool,
 }
 
 impl Checker {
@@ -25,6 +28,7 @@ impl Checker {
             lim,
             prev: None,
             worst: [0.0; 3],
+            velocity: true,
         }
     }
 
@@ -38,7 +42,11 @@ impl Checker {
         self.worst[0] = self.worst[0].max(norm(v) / vm);
         self.worst[1] = self.worst[1].max(norm(a) / am);
         self.worst[2] = self.worst[2].max(norm(j) / jm);
-        assert!(norm(v) <= vm * tol, "|v| = {} at t = {t}", norm(v));
+        assert!(
+            !self.velocity || norm(v) <= vm * tol,
+            "|v| = {} at t = {t}",
+            norm(v)
+        );
         assert!(norm(a) <= am * tol, "|a| = {} at t = {t}", norm(a));
         assert!(norm(j) <= jm * tol, "|j| = {} at t = {t}", norm(j));
         if let Some([pp, pv, pa]) = &self.prev {
@@ -859,35 +867,76 @@ fn take_over_across_keeps_the_velocity_norm_regressions() {
     );
 }
 
-/// Design §11: a start whose stop first cannot be proven within vmax is
-/// refused, not planned past it. At |v| = vmax = 0.1 with 4 across the
-/// velocity, |v| grows at once: the jerk against v that would hold it
+/// Design §11, the brake back inside: at |v| = vmax = 0.1 with 4 across
+/// the velocity, |v| grows at once: the jerk against v that would hold it
 /// (|a|²/|v| = 160) is beyond jmax, and the across axis alone gains more
-/// than vmax before its acceleration is gone; no candidate is proven (the
-/// stop planned before reached |v| = 0.227, 2.3 times vmax, every shape).
-/// With room (vmax 1, |v| = 0.9, 2 across) the stop is planned and keeps
-/// every limit at every tick.
+/// than vmax before its acceleration is gone, so no stop is proven within
+/// vmax throughout (this start was refused, `OutOfDomainAt`). It is now
+/// taken over by the quickest brake back inside: every tick keeps |a| ≤
+/// amax, |j| ≤ jmax and continuity; |v| exceeds vmax only until it first
+/// comes back within it (t_in) and never after; a way point pushed during
+/// the brake is reached at exact rest. With room (vmax 1, |v| = 0.9, 2
+/// across) the stop is proven and keeps every limit at every tick.
 #[test]
-fn take_over_refuses_a_stop_first_it_cannot_prove() {
+fn take_over_brakes_back_inside_where_no_stop_is_proven() {
+    let lim = Limits::new(0.1, 5.0, 50.0).unwrap();
+    let tol = 1.0 + LIMIT_RELATIVE;
     for shape in Shape::ALL {
-        let tight = Stream::new_moving(
+        let mut s = Stream::new_moving(
             ArrayBuffers::<2, 8>::new(),
-            StreamLimits::Norm(Limits::new(0.1, 5.0, 50.0).unwrap()),
+            StreamLimits::Norm(lim),
             DT,
             shape,
             0.05,
             &[0.0, 0.0],
             &[0.1, 0.0],
             &[0.0, 4.0],
-        );
-        assert_eq!(
-            tight.err(),
-            Some(Error::OutOfDomainAt {
-                field: jerkplan::Field::StartVelocity,
-                index: 0,
-                value: 0.1,
-            }),
-            "{shape:?}"
+        )
+        .unwrap_or_else(|e| panic!("{shape:?}: {e:?}"));
+        let mut check = Checker::new(lim);
+        check.prev = Some([vec![0.0, 0.0], vec![0.1, 0.0], vec![0.0, 4.0]]);
+        check.velocity = false;
+        let (mut p, mut v, mut a, mut j) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+        let target = [0.3, -0.2];
+        let (mut over, mut t_in, mut peak) = (false, None, 0.0f64);
+        let mut rest = None;
+        for k in 0..100_000u64 {
+            if k == 50 {
+                assert_eq!(
+                    s.push(&target, None, None),
+                    Ok(PushOutcome::FromRest),
+                    "{shape:?}"
+                );
+            }
+            let sp = s.next(&mut p, &mut v, &mut a, &mut j);
+            let speed = norm(&v);
+            peak = peak.max(speed);
+            over |= speed > lim.max_velocity() * tol;
+            if over && t_in.is_none() && speed <= lim.max_velocity() * tol {
+                t_in = Some(sp.t);
+                check.velocity = true;
+            }
+            if sp.piece.is_some() && rest.is_none() {
+                rest = Some(sp.t);
+            }
+            if k > 0 {
+                check.check(&p, &v, &a, &j, sp.t);
+            }
+            if sp.status == Status::Done {
+                break;
+            }
+        }
+        assert_eq!(s.status(), Status::Done, "{shape:?}");
+        assert_eq!((p, v, a), (target, [0.0; 2], [0.0; 2]), "{shape:?}");
+        // A brake: over the limit first, inside from t_in on, before the
+        // path starts at rest.
+        let t_in = t_in.unwrap_or_else(|| panic!("{shape:?}: never over vmax"));
+        let rest = rest.unwrap_or_else(|| panic!("{shape:?}: the path never starts"));
+        assert!(over && t_in < rest, "{shape:?}: t_in {t_in}, rest {rest}");
+        println!(
+            "{shape:?}: |v| back within vmax at t_in = {t_in:.3} s (peak {peak:.4} = {:.2} vmax), \
+             at rest at {rest:.3} s",
+            peak / lim.max_velocity()
         );
         run_take_over::<2>(
             shape,

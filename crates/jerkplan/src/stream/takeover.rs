@@ -258,6 +258,13 @@ const CERTIFY_BUDGET: usize = 8192;
 /// is far below any tick.
 const CERTIFY_DEPTH: usize = 24;
 
+/// The most halvings of an interval both of whose sampled ends exceed
+/// `vmax` (a brake's overshoot, design §11): at `h = T/64/2⁴` the reported
+/// peak is within `|a|·h + jmax·h²/2` of the true one, and a stop over the
+/// limit throughout would take `64·(2⁵ − 1)` intervals, a quarter of
+/// [`CERTIFY_BUDGET`].
+const CERTIFY_PEAK_DEPTH: usize = 4;
+
 /// The velocity and acceleration of the frame's `m ≤ 2` axes at `t`.
 fn frame_state(motion: &Motion, m: usize, t: f64) -> ([f64; 2], [f64; 2]) {
     let (mut v, mut a) = ([0.0; 2], [0.0; 2]);
@@ -274,22 +281,47 @@ fn norm2(x: [f64; 2]) -> f64 {
     libm::hypot(x[0], x[1])
 }
 
-/// Whether the velocity norm of a stop in the frame (`m` axes, jerk norm
-/// within `jmax`: each axis within its share) is proven within `vmax`
-/// (to [`LIMIT_RELATIVE`], design §7) for all `t` in `[0, T]`, not only at
-/// samples (design §11). On `[t₀, t₀ + h]`,
-/// `v(t₀ + s) = v(t₀) + a(t₀)·s + ∫₀ˢ (s − u)·j(t₀ + u) du`, so
-/// `|v(t₀ + s)| ≤ max(|v(t₀)|, |v(t₀) + a(t₀)·h|) + jmax·h²/2` (the norm of
-/// an affine function is convex: its largest value on the interval is at
-/// an end), and the same backwards from `t₀ + h`; the smaller bound holds.
-/// An interval whose bound exceeds `vmax` is halved, up to
-/// [`CERTIFY_DEPTH`] times and [`CERTIFY_BUDGET`] intervals in all; false
-/// where a sampled velocity itself exceeds `vmax` or the budget runs out.
-fn certify(motion: &Motion, m: usize, vmax: f64, jmax: f64) -> bool {
+/// What [`certify`] proves of a stop's velocity norm (design §11): within
+/// `vmax` (to [`LIMIT_RELATIVE`]) from `t_in` to the stop's end, and at
+/// most `peak` before (`t_in = 0`, `peak ≤ vmax·(1 + LIMIT_RELATIVE)`:
+/// proven throughout).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct Proof {
+    /// From here on the velocity norm is proven within `vmax`.
+    pub(super) t_in: f64,
+    /// A bound on the velocity norm over the whole stop.
+    pub(super) peak: f64,
+}
+
+impl Proof {
+    /// Whether the velocity norm is proven within `vmax` throughout.
+    fn throughout(&self) -> bool {
+        self.t_in == 0.0
+    }
+}
+
+/// What [`certify`] proves of the velocity norm of a stop in the frame
+/// (`m` axes, jerk norm within `jmax`: each axis within its share), for
+/// all `t` in `[0, T]`, not only at samples (design §11). On
+/// `[t₀, t₀ + h]`, `v(t₀ + s) = v(t₀) + a(t₀)·s + ∫₀ˢ (s − u)·j(t₀ + u) du`,
+/// so `|v(t₀ + s)| ≤ max(|v(t₀)|, |v(t₀) + a(t₀)·h|) + jmax·h²/2` (the
+/// norm of an affine function is convex: its largest value on the interval
+/// is at an end), and the same backwards from `t₀ + h`; the smaller bound
+/// holds. An interval whose bound exceeds `vmax` is halved, up to
+/// [`CERTIFY_DEPTH`] times; one whose sampled ends both exceed `vmax` only
+/// down to [`CERTIFY_PEAK_DEPTH`] (it is over the limit; the halving only
+/// tightens `peak`). The intervals left unproven give `t_in` (the end of the
+/// last) and `peak` (their largest bound). `None` where the budget of
+/// [`CERTIFY_BUDGET`] intervals runs out (nothing is proven).
+fn certify(motion: &Motion, m: usize, vmax: f64, jmax: f64) -> Option<Proof> {
     let t_end = motion.duration();
     let bound = vmax * (1.0 + LIMIT_RELATIVE);
     let jerk = jmax * (1.0 + LIMIT_RELATIVE);
     let mut budget = CERTIFY_BUDGET;
+    let mut proof = Proof {
+        t_in: 0.0,
+        peak: 0.0,
+    };
     // Depth-first halving: each level leaves at most one sibling waiting.
     let mut stack = [(0.0f64, 0.0f64, 0usize); CERTIFY_DEPTH + 2];
     for i in 0..CERTIFY_START {
@@ -305,22 +337,22 @@ fn certify(motion: &Motion, m: usize, vmax: f64, jmax: f64) -> bool {
         }
         while top > 0 {
             top -= 1;
-            let Some(&(t0, t1, depth)) = stack.get(top) else {
-                return false;
-            };
-            budget = match budget.checked_sub(1) {
-                Some(b) => b,
-                None => return false,
-            };
+            let &(t0, t1, depth) = stack.get(top)?;
+            budget = budget.checked_sub(1)?;
             let ((v0, a0), (v1, a1)) = (frame_state(motion, m, t0), frame_state(motion, m, t1));
             let h = t1 - t0;
             let ahead = norm2(v0).max(norm2([v0[0] + a0[0] * h, v0[1] + a0[1] * h]));
             let back = norm2(v1).max(norm2([v1[0] - a1[0] * h, v1[1] - a1[1] * h]));
-            if ahead.min(back) + 0.5 * jerk * h * h <= bound {
+            let here = ahead.min(back) + 0.5 * jerk * h * h;
+            proof.peak = proof.peak.max(here.min(bound));
+            if here <= bound {
                 continue;
             }
-            if norm2(v0) > bound || norm2(v1) > bound || depth >= CERTIFY_DEPTH {
-                return false;
+            let over = norm2(v0) > bound && norm2(v1) > bound;
+            if depth >= CERTIFY_DEPTH || (over && depth >= CERTIFY_PEAK_DEPTH) {
+                proof.t_in = proof.t_in.max(t1);
+                proof.peak = proof.peak.max(here);
+                continue;
             }
             let mid = 0.5 * (t0 + t1);
             match stack.get_mut(top..top + 2) {
@@ -328,33 +360,42 @@ fn certify(motion: &Motion, m: usize, vmax: f64, jmax: f64) -> bool {
                     *right = (mid, t1, depth + 1);
                     *left = (t0, mid, depth + 1);
                 }
-                _ => return false,
+                _ => return None,
             }
             top += 2;
         }
     }
-    true
+    Some(proof)
 }
 
 /// The stop from `(v, a)` under norm limits `l`, planned in the start's
 /// frame `f` (design §11): for each jerk split of [`JERK_SHARES`] and each
 /// of [`SYNCS`], `plan_motion` under the per-axis limits of
 /// [`norm_split`]; the first whose velocity norm [`certify`] proves within
-/// `vmax` is the stop (the jerk and acceleration norms hold by the split
-/// itself). A one-axis frame takes the limits whole: the 1-D quickest
-/// stop, within them by the core's own promise.
+/// `vmax` throughout is the stop (the jerk and acceleration norms hold by
+/// the split itself). A one-axis frame takes the limits whole: the 1-D
+/// quickest stop, within them by the core's own promise.
 ///
-/// Errors: no candidate is proven (a start so fast, with so strong an
-/// acceleration across it, that no split stops it within `vmax`; or the
-/// split's own error): [`Error::OutOfDomainAt`] naming the start's first
-/// moving axis, field `StartVelocity`.
+/// Where none is proven throughout (a start at or near `vmax` with so
+/// strong an acceleration across it that `|v|` grows at once whatever the
+/// jerk does: outside the velocity limit's reach), the stop is the brake
+/// back inside: of the candidates [`certify`] bounds, the one proven
+/// within `vmax` from the earliest `t_in` (the quickest back inside; the
+/// lower `peak` on a tie). Its [`Proof`] says what is promised: `|a|` and
+/// `|j|` within their limits throughout, `|v| ≤ vmax` from `t_in` on,
+/// `|v| ≤ peak` before.
+///
+/// Errors: no candidate is planned and bounded (the split's own error,
+/// or every certificate's budget spent): the first error, or
+/// [`Error::OutOfDomainAt`] naming the start's first moving axis, field
+/// `StartVelocity`.
 fn plan_in_frame(
     l: &Limits,
     shape: crate::shape::Shape,
     f: &Frame,
     v: &[f64],
     a: &[f64],
-) -> Result<Motion, Error> {
+) -> Result<(Motion, Proof), Error> {
     let m = f.m;
     let (fv, fa) = (f.coordinates(v), f.coordinates(a));
     let (fv, fa) = (fv.get(..m).unwrap_or(&[]), fa.get(..m).unwrap_or(&[]));
@@ -378,9 +419,12 @@ fn plan_in_frame(
     };
     let shares: &[f64] = if m == 1 { &[1.0] } else { &JERK_SHARES };
     // A candidate's own error is kept (the first one) and the next tried;
-    // once one is planned, no proof is the refusal.
+    // once one is planned, no bound at all is the refusal.
     let mut first: Option<Error> = None;
     let mut planned_one = false;
+    // The quickest brake back inside so far, where none is proven
+    // throughout.
+    let mut brake: Option<(Motion, Proof)> = None;
     for share0 in shares {
         let jk = [
             l.max_jerk() * libm::sqrt(*share0),
@@ -412,18 +456,36 @@ fn plan_in_frame(
                 sync,
                 duration: None,
             };
-            match plan_motion(origin, fv, fa, &target, &lim, options) {
-                Ok(motion) if m == 1 || certify(&motion, m, l.max_velocity(), l.max_jerk()) => {
-                    return Ok(motion);
-                }
-                Ok(_) => planned_one = true,
+            let motion = match plan_motion(origin, fv, fa, &target, &lim, options) {
+                Ok(motion) => motion,
                 Err(e) => {
                     first.get_or_insert(e);
+                    continue;
                 }
+            };
+            if m == 1 {
+                let whole = Proof {
+                    t_in: 0.0,
+                    peak: l.max_velocity(),
+                };
+                return Ok((motion, whole));
+            }
+            planned_one = true;
+            let Some(proof) = certify(&motion, m, l.max_velocity(), l.max_jerk()) else {
+                continue;
+            };
+            if proof.throughout() {
+                return Ok((motion, proof));
+            }
+            let quicker = brake
+                .as_ref()
+                .is_none_or(|(_, b)| (proof.t_in, proof.peak) < (b.t_in, b.peak));
+            if quicker {
+                brake = Some((motion, proof));
             }
         }
     }
-    Err(match first {
+    brake.ok_or(match first {
         Some(e) if !planned_one => e,
         _ => refused(),
     })
@@ -457,7 +519,7 @@ pub(super) fn plan_stop_first(
             let Some(f) = Frame::of(v, a) else {
                 return Ok(None);
             };
-            (plan_in_frame(l, shape, &f, v, a)?, Some(f))
+            (plan_in_frame(l, shape, &f, v, a)?.0, Some(f))
         }
         StreamLimits::PerAxis {
             v: lv,
@@ -576,9 +638,64 @@ mod certificate_tests {
                 .fold(0.0f64, f64::max)
         };
         assert!(peak(&equal) > 1.0 + 1e-5, "{}", peak(&equal));
-        assert!(!certify(&equal, 2, 1.0, 50.0));
-        let stop = plan_in_frame(&lim, Shape::Sine, &f, &v, &a).unwrap();
-        assert!(certify(&stop, 2, 1.0, 50.0));
+        let unproven = certify(&equal, 2, 1.0, 50.0).unwrap();
+        assert!(unproven.t_in > 0.0 && unproven.peak >= peak(&equal));
+        let (stop, proof) = plan_in_frame(&lim, Shape::Sine, &f, &v, &a).unwrap();
+        assert!(proof.throughout() && certify(&stop, 2, 1.0, 50.0) == Some(proof));
         assert!(peak(&stop) <= 1.0, "{}", peak(&stop));
+    }
+
+    /// Design §11, the brake back inside: at `|v| = vmax = 0.1` with 4
+    /// across it, `|v|` grows at once whatever the jerk does, so no stop
+    /// is proven throughout (the take-over was refused before). The brake
+    /// planned instead keeps `|a| ≤ amax` and `|j| ≤ jmax` at every dense
+    /// sample, `|v| ≤ vmax` from its `t_in` on, `|v| ≤ peak` before, and
+    /// ends at rest; its `t_in` is the earliest of the candidates bounded.
+    #[test]
+    fn the_brake_is_inside_from_t_in_on() {
+        let lim = Limits::new(0.1, 5.0, 50.0).unwrap();
+        let (v, a) = ([0.1, 0.0], [0.0, 4.0]);
+        let f = Frame::of(&v, &a).unwrap();
+        assert_eq!(f.m, 2);
+        let norm = |x: [f64; 2]| libm::hypot(x[0], x[1]);
+        for shape in Shape::ALL {
+            let (stop, proof) = plan_in_frame(&lim, shape, &f, &v, &a).unwrap();
+            assert!(
+                proof.t_in > 0.0 && proof.t_in < stop.duration(),
+                "{shape:?} {proof:?}"
+            );
+            let n = 200_000;
+            let (mut worst_before, mut worst_after) = (0.0f64, 0.0f64);
+            for i in 0..=n {
+                let t = stop.duration() * i as f64 / n as f64;
+                let (vt, at) = frame_state(&stop, 2, t);
+                let jt = [0, 1].map(|k| stop.axis_at(k, t).map_or(0.0, |s| s.j));
+                assert!(
+                    norm(at) <= 5.0 * (1.0 + LIMIT_RELATIVE),
+                    "{shape:?} t {t}: a {at:?}"
+                );
+                assert!(
+                    norm(jt) <= 50.0 * (1.0 + LIMIT_RELATIVE),
+                    "{shape:?} t {t}: j {jt:?}"
+                );
+                if t >= proof.t_in {
+                    worst_after = worst_after.max(norm(vt));
+                } else {
+                    worst_before = worst_before.max(norm(vt));
+                }
+            }
+            assert!(
+                worst_after <= 0.1 * (1.0 + LIMIT_RELATIVE),
+                "{shape:?}: {worst_after}"
+            );
+            // Over the limit before `t_in`: a brake, not a stop within vmax.
+            assert!(worst_before > 0.1 * 1.5, "{shape:?}: {worst_before}");
+            assert!(
+                worst_before <= proof.peak,
+                "{shape:?}: {worst_before} {proof:?}"
+            );
+            let (ve, ae) = frame_state(&stop, 2, stop.duration());
+            assert_eq!((ve, ae), ([0.0; 2], [0.0; 2]), "{shape:?}");
+        }
     }
 }
