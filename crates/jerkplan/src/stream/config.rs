@@ -239,10 +239,14 @@ impl<B: StreamBuffers> Stream<B> {
     /// starts at rest where it ends, so pushes meanwhile are planned from
     /// there, and [`Stream::stop`] during it keeps it. Under norm limits
     /// that stop is planned in the frame of v and a with per-axis shares of
-    /// the norms (design §11); the one start refused is `|a| = amax`
-    /// exactly with an axis of that frame moving at zero acceleration
-    /// ([`Error::OutOfDomainAt`], the start acceleration). Zero velocity and
-    /// acceleration: [`Stream::new`].
+    /// the norms (design §11). A start that no stop can keep within
+    /// `vmax` (at or near it, with a large acceleration across it: `|v|`
+    /// grows at once) is braked back inside: `|a|` and `|j|` keep their
+    /// limits throughout, `|v|` from the brake's proven `t_in` on (design
+    /// §11). The one start refused is `|a| = amax` exactly with an axis of
+    /// that frame moving at zero acceleration ([`Error::OutOfDomainAt`],
+    /// the start acceleration). Zero velocity and acceleration:
+    /// [`Stream::new`].
     ///
     /// ```
     /// use jerkplan::stream::{ArrayBuffers, PushOutcome, Status, Stream, StreamLimits};

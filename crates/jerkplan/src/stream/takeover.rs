@@ -8,7 +8,9 @@
 //! start's frame with per-axis shares of the norms, and its velocity norm
 //! is proven within `vmax` by [`certify`] before it is used; where the
 //! synchronised stop is not proven, [`plan_in_frame`] tries other jerk
-//! splits and `Sync::None` (design §11).
+//! splits and `Sync::None`, and where none is proven throughout (a start
+//! outside the velocity limit's reach) it plays the brake proven back
+//! inside soonest (design §11).
 
 use super::config::StreamLimits;
 use super::{Stream, StreamBuffers, MAX_STREAM_AXES};
