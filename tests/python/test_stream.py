@@ -967,6 +967,37 @@ def test_take_over_stops_first():
             assert (out.p[-1] == rest).all()
 
 
+def test_take_over_brakes_back_inside():
+    """Issue 8, design §11: at |v| = vmax = 0.1 with 4 across the velocity
+    no stop keeps |v| within vmax (|v| grows at once); the take-over, refused
+    before, brakes back inside: |a| and |j| within their limits at every
+    set-point, |v| within vmax from the first set-point back inside on,
+    and a push during the brake is reached at exact rest."""
+    lim = jp.Limits(0.1, 5.0, 50.0)
+    for shape in ("sine", "smooth", "constant-jerk"):
+        s = jp.Stream(
+            lim,
+            0.001,
+            start=[0.0, 0.0],
+            shape=shape,
+            start_velocity=[0.1, 0.0],
+            start_acceleration=[0.0, 4.0],
+        )
+        first = s.next()
+        assert first.piece is None and abs(first.a[1] - 4.0) < 1e-9
+        assert s.push([0.3, -0.2]) == "from-rest"
+        out = s.take(100_000, until_done=True)
+        speed = np.linalg.norm(out.v, axis=1)
+        assert np.linalg.norm(out.a, axis=1).max() <= lim.amax * SLACK
+        assert np.linalg.norm(out.j, axis=1).max() <= lim.jmax * SLACK
+        over = np.flatnonzero(speed > lim.vmax * SLACK)
+        assert over.size > 0, shape
+        # Over the limit only in one stretch from the start: inside from t_in on.
+        assert over.tolist() == list(range(over[-1] + 1)), shape
+        assert out.p[-1].tolist() == [0.3, -0.2]
+        assert out.v[-1].tolist() == [0.0, 0.0] and out.a[-1].tolist() == [0.0, 0.0]
+
+
 def test_take_over_refusals():
     lim = jp.Limits(1.0, 5.0, 50.0)
     with pytest.raises(ValueError):
