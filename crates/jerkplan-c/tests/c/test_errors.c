@@ -1047,6 +1047,46 @@ static void stream_moving(void) {
   CHECK_STATUS(jp_stream_new_moving(2, 8, &lim, 0.001, JP_SHAPE_SINE, 10.0, start, NULL, a0, &s,
                                     msg, sizeof msg),
                JP_NULL_POINTER);
+  /* Design §11, the brake back inside: at |v| = vmax = 0.1 with 4 across
+   * it no stop keeps |v| within vmax (refused before); the stream brakes
+   * back inside: |a| and |j| within their limits at every set-point, |v|
+   * over vmax only in one stretch from the start, the pushed way point
+   * reached at rest. */
+  {
+    const double still[2] = {0.0, 0.0}, fast[2] = {0.1, 0.0}, side[2] = {0.0, 4.0};
+    const double goal[2] = {0.3, -0.2};
+    int over = 0, back = 0, brake_holds = 1;
+    size_t k;
+    lim.norm = (jp_limits){0.1, 5.0, 50.0};
+    CHECK_STATUS(jp_stream_new_moving(2, 8, &lim, 0.001, JP_SHAPE_SINE, 0.05, still, fast, side,
+                                      &s, msg, sizeof msg),
+                 JP_OK);
+    CHECK(s != NULL);
+    CHECK(jp_stream_next(s, p, v, a, j, 2, &sp) == JP_OK && sp.piece_kind == JP_NO_PIECE);
+    CHECK_STATUS(push_2d(s, goal, &outcome), JP_OK);
+    CHECK(outcome == JP_PUSH_FROM_REST);
+    for (k = 0; k < 100000; ++k) {
+      int outside;
+      if (jp_stream_next(s, p, v, a, j, 2, &sp) != JP_OK || !within(hypot(a[0], a[1]), 5.0) ||
+          !within(hypot(j[0], j[1]), 50.0)) {
+        brake_holds = 0;
+      }
+      outside = !within(hypot(v[0], v[1]), 0.1);
+      over |= outside;
+      if (over && !outside) {
+        back = 1;
+      } else if (back && outside) {
+        brake_holds = 0;
+      }
+      if (sp.status == JP_MOTION_DONE) {
+        break;
+      }
+    }
+    CHECK(brake_holds && over && back);
+    CHECK(p[0] == 0.3 && p[1] == -0.2 && v[0] == 0.0 && v[1] == 0.0 && a[0] == 0.0 && a[1] == 0.0);
+    jp_stream_free(s);
+    s = NULL;
+  }
 }
 
 int main(void) {
