@@ -339,3 +339,8 @@ pub const SPLINE_DIP_MARGIN: f64 = 2.0;
 /// profile's limits are chosen from them (design §14, dense polylines): the
 /// chain rule's products round off by a few ulps beside the proven bounds.
 pub const SPLINE_LIMIT_MARGIN: f64 = 1e-12;
+
+/// The tube stream's lower bounds on a candidate's time (design §15, jerk
+/// ignored) are shrunk by this, relative, before a candidate is skipped
+/// for them: they are exact in real arithmetic and round off by a few ulps.
+pub const TUBE_STREAM_BOUND_RELATIVE: f64 = 1e-9;

@@ -1001,7 +1001,7 @@ impl Planner<'_, '_> {
     }
 
     /// The largest entry and exit speeds of corner `i` at box angle `angle`.
-    fn corner_caps(&self, i: usize, angle: f64) -> (f64, f64) {
+    pub(crate) fn corner_caps(&self, i: usize, angle: f64) -> (f64, f64) {
         let (cap_in, cap_out) = (self.line_cap(i - 1), self.line_cap(i));
         let PathLimits::Norm(lim) = self.limits else {
             return (cap_in, cap_out);

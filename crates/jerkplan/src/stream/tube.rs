@@ -8,12 +8,14 @@
 //! A push of `w` re-plans a bounded window: the line into the previous last
 //! way point `q` (from its planned start if the arm has not begun it, else
 //! from the arm's state at the next tick), the corner at `q` and the line
-//! from there to `w`, at rest. The corner is one of design §14's
-//! candidates at `q` (stopping, and the [`TUBE_CANDIDATES`]` − 1` corners of
-//! its start grid, each inside the tube), the one that reaches `w` soonest;
-//! stopping at `q`, the motion already planned, is the baseline. Bounded
-//! work: at most [`TUBE_STREAM_MOTIONS`] motion plans and
-//! [`TUBE_STREAM_MEASURES`] deviation measures per push.
+//! from there to `w`, at rest. The corner is the corner of design §14's
+//! start grid at `q` (every speed, angle and reach) inside the tube that
+//! reaches `w` soonest, or stopping at `q` (the motion already planned, the
+//! baseline) if none is sooner: the grid is searched fewest-first by a
+//! lower bound on the time through each corner, and only corners that can
+//! still win are planned and measured. Bounded work: at most
+//! [`TUBE_STREAM_MOTIONS`] motion plans (all but [`TUBE_STREAM_TRIES`] of
+//! them 1-D) and [`TUBE_STREAM_MEASURES`] deviation measures per push.
 //!
 //! Offline, [`plan_tube_bounded`] applies the same rule to a whole list of
 //! way points: a stream that receives every way point before its first
@@ -31,24 +33,39 @@ use crate::motion::{plan_motion, Motion, MotionLimits, Target, MAX_AXES};
 use crate::path::{AxisLimits, PathLimits};
 use crate::shape::Shape;
 use crate::stream::PushOutcome;
+use crate::tolerance::TUBE_STREAM_BOUND_RELATIVE;
 use crate::tube::{
-    candidates, options, Corner, Planner, Tube, TubePiece, TubePieceKind, TUBE_CANDIDATES,
-    TUBE_LINE_SAMPLES, TUBE_START_ANGLES, TUBE_START_REACHES, TUBE_START_SPEEDS,
+    options, Corner, Planner, Tube, TubePiece, TubePieceKind, TUBE_LINE_SAMPLES, TUBE_START_ANGLES,
+    TUBE_START_REACHES, TUBE_START_REACH_RATIO, TUBE_START_SPEEDS,
 };
 
-/// The most motion plans one push makes (design §15): design §14's start
-/// grid at the new corner (every speed, angle and reach: 432), then per
-/// moving candidate its corner and its two lines, and the baseline's line.
-pub const TUBE_STREAM_MOTIONS: usize =
-    TUBE_START_SPEEDS.len() * TUBE_START_ANGLES.len() * TUBE_START_REACHES
-        + 3 * (TUBE_CANDIDATES - 1)
-        + 1;
+/// The start grid of design §14 at one corner: every speed, angle (norm
+/// limits; one per axis) and reach.
+const GRID: usize = TUBE_START_SPEEDS.len() * TUBE_START_ANGLES.len() * TUBE_START_REACHES;
+
+/// The grid's speeds times its reaches (its lines do not depend on the
+/// angle).
+const SPEEDS_BY_REACHES: usize = TUBE_START_SPEEDS.len() * TUBE_START_REACHES;
+
+/// The most start-grid corners one push plans (design §15): the grid is
+/// ordered by a lower bound on the time each corner gives (jerk ignored
+/// but for the changes of speed), the search stops at the first corner
+/// whose bound cannot beat the best so far, and a corner is planned only
+/// if its lines, timed, and proven necessary conditions for the tube
+/// ([`TUBE_STREAM_BOUND_RELATIVE`]) leave it a chance; after this many it
+/// stops anyway (the best so far is kept).
+pub const TUBE_STREAM_TRIES: usize = 96;
+
+/// The most motion plans one push makes (design §15): the line from `q` to
+/// rest at `w`; the two lines of every speed and reach of the start grid,
+/// timed (1-D; at most once per angle whose corner caps differ); per corner
+/// planned, the corner and, if it is the best so far, its two lines again.
+pub const TUBE_STREAM_MOTIONS: usize = 1 + 2 * GRID + 3 * TUBE_STREAM_TRIES;
 
 /// The most corner deviation measures (design §14: at most
 /// [`crate::tube::TUBE_MAX_SAMPLES`] samples and a golden section each) one
-/// push makes: the start grid's, and the chosen corner's once more.
-pub const TUBE_STREAM_MEASURES: usize =
-    TUBE_START_SPEEDS.len() * TUBE_START_ANGLES.len() * TUBE_START_REACHES + 1;
+/// push makes: one per corner planned that beats the best so far.
+pub const TUBE_STREAM_MEASURES: usize = TUBE_STREAM_TRIES;
 
 /// The limits, owned (a stream outlives the caller's per-axis slices).
 #[derive(Clone, Copy, Debug)]
@@ -208,9 +225,12 @@ impl Rule {
     }
 
     /// The bounded choice of a push (design §15): stopping at `q` (the
-    /// line into it kept) is the baseline; each moving candidate of design
-    /// §14's start grid at `q` is kept if, with the line into it and the
-    /// line on to rest at `w`, it reaches `w` sooner.
+    /// line into it kept) is the baseline; the corners of design §14's
+    /// start grid at `q` are tried in the order of a lower bound on the
+    /// time to rest at `w` through them, and one is kept if, with the line
+    /// into it and the line on to rest at `w`, it reaches `w` sooner and
+    /// stays in the tube. The first bound that cannot beat the best ends
+    /// the search (or [`TUBE_STREAM_TRIES`] corners planned).
     fn choose(&self, win: Window<'_>) -> Result<Choice, Error> {
         self.planner(win.points, |plan| {
             let mut out = plan.line(1, Corner::STOP, Corner::STOP)?;
@@ -227,40 +247,133 @@ impl Rule {
                 Start::State { t, .. } => t,
             };
             let mut end = win.line.start + win.line.duration() + rest_to_rest;
-            for c in candidates(plan, 1).into_iter().flatten() {
-                if c.is_stop() {
+            let from = match win.from {
+                Start::Planned => [win.at_p.reach, win.at_p.s_out, win.at_p.accel_out],
+                Start::State { s, v, a, .. } => [s, v, a],
+            };
+            let mut grid = [(f64::INFINITY, Corner::STOP, 0); GRID];
+            let n = start_grid(plan, from, &mut grid);
+            let keep = 1.0 - TUBE_STREAM_BOUND_RELATIVE;
+            // The two lines' durations per speed and reach of the grid (the
+            // same at every angle whose corner caps agree), with the speed.
+            let mut lines = [(f64::NAN, 0.0, 0.0); SPEEDS_BY_REACHES];
+            // Fewest-first (design §15): the bounds are sorted, so once one
+            // cannot beat the best none after it can.
+            let mut tries = 0;
+            // Two passes (design §15): first the corners whose path, taken
+            // as the parabola from entry to exit tangent to both segments,
+            // keeps within the tube (the early best that makes the bounds
+            // bite), then the others.
+            let likely = |c: &Corner| cut(plan, c) <= self.tolerance;
+            let first = grid.iter().take(n).filter(|g| likely(&g.1));
+            let second = grid.iter().take(n).filter(|g| !likely(&g.1));
+            for &(bound, c, key) in first.chain(second) {
+                if tries == TUBE_STREAM_TRIES {
+                    break;
+                }
+                if !(t0 + bound * keep < end) {
+                    // Sorted: none after it in this pass can win.
+                    if likely(&c) {
+                        continue;
+                    }
+                    break;
+                }
+                let (t_in, t_out) = match lines.get(key) {
+                    Some(&(speed, t_in, t_out)) if speed == c.s_in => (t_in, t_out),
+                    _ => {
+                        let (_, l1) = plan.segment(0);
+                        let (_, l2) = plan.segment(1);
+                        let durations = (
+                            self.line_time(plan, 0, from, [l1 - c.reach, c.s_in]),
+                            self.line_time(plan, 1, [c.reach, c.s_out, 0.0], [l2, 0.0]),
+                        );
+                        if let Some(slot) = lines.get_mut(key) {
+                            *slot = (c.s_in, durations.0, durations.1);
+                        }
+                        durations
+                    }
+                };
+                // The lines known, the corner's own bound still decides, and
+                // a corner that would beat the best must stay in the tube
+                // while lasting no longer than what is left.
+                if !(t0 + t_in + t_out + corner_bound(plan, c) * keep < end)
+                    || inward(plan, c, end - t0 - t_in - t_out) * keep > self.tolerance
+                {
                     continue;
                 }
-                let Ok(corner) = plan.corner(1, c) else {
+                tries += 1;
+                let Ok(mut corner) = plan.corner(1, c) else {
                     continue;
                 };
-                let line = match win.from {
-                    Start::Planned => plan.line(0, win.at_p, c),
-                    Start::State { s, v, a, .. } => self.line_from(plan, [s, v, a], c),
-                };
-                let (Ok(mut line), Ok(mut out)) = (line, plan.line(1, c, Corner::STOP)) else {
+                let t = t0 + t_in + corner.duration() + t_out;
+                if !(t < end) {
                     continue;
-                };
-                let t = t0 + line.duration() + corner.duration() + out.duration();
-                if t < end {
-                    end = t;
-                    line.stop_duration = win.line.stop_duration;
-                    out.stop_duration = rest_to_rest;
-                    best = Choice {
-                        line: Some(line),
-                        corner,
-                        out,
-                    };
                 }
-            }
-            plan.measure(1, &mut best.corner);
-            if !(best.corner.deviation_bound <= self.tolerance) {
-                // The start grid measured this corner inside the tube, and
-                // the measure is deterministic: not reached. Stop at `q`.
-                best = stop;
+                plan.measure(1, &mut corner);
+                if !(corner.deviation_bound <= self.tolerance) {
+                    continue;
+                }
+                // The lines themselves, checked to stay on their segments
+                // (the same motions as timed above).
+                let Ok((mut line, mut out)) = self.lines(plan, win, c) else {
+                    continue;
+                };
+                end = t;
+                line.stop_duration = win.line.stop_duration;
+                out.stop_duration = rest_to_rest;
+                best = Choice {
+                    line: Some(line),
+                    corner,
+                    out,
+                };
             }
             Ok(best)
         })
+    }
+
+    /// The line into corner `c` at `q` (from the window's start) and the
+    /// line from it to rest at `w`.
+    fn lines(
+        &self,
+        plan: &Planner<'_, '_>,
+        win: Window<'_>,
+        c: Corner,
+    ) -> Result<(TubePiece, TubePiece), Error> {
+        let line = match win.from {
+            Start::Planned => plan.line(0, win.at_p, c),
+            Start::State { s, v, a, .. } => self.line_from(plan, [s, v, a], c),
+        }?;
+        Ok((line, plan.line(1, c, Corner::STOP)?))
+    }
+
+    /// The duration of line `i` of `plan` from the 1-D state `(s, v, a)`
+    /// along it to position `s1` at speed `v1` and zero acceleration (the
+    /// motion [`Planner::line`] and [`Rule::line_from`] plan, not checked
+    /// against the segment's ends); infinite if there is none.
+    fn line_time(
+        &self,
+        plan: &Planner<'_, '_>,
+        i: usize,
+        [s, v, a]: [f64; 3],
+        [s1, v1]: [f64; 2],
+    ) -> f64 {
+        let (u, _) = plan.segment(i);
+        let Ok(along) = plan.along(&u) else {
+            return f64::INFINITY;
+        };
+        let target = Target::Position {
+            p2: &[s1],
+            v2: &[v1],
+        };
+        plan_motion(
+            &[s],
+            &[v],
+            &[a],
+            &target,
+            &MotionLimits::Same(along),
+            options(self.shape),
+        )
+        .map_or(f64::INFINITY, |m| m.duration())
     }
 
     /// Line 0 of `plan` from the 1-D state `(s, v, a)` along it to the
@@ -351,6 +464,264 @@ impl Rule {
             deviation_bound: out,
             ..*piece
         })
+    }
+}
+
+/// Design §14's start grid at corner 1 of `plan` (every speed, angle and
+/// reach, as [`crate::tube`]'s candidates), each with a lower bound on the
+/// time from the line's start (at `from_s`, speed `from_v`) to rest at the
+/// path's end through it, into `grid`, sorted by that bound (design §15);
+/// how many.
+fn start_grid(
+    plan: &Planner<'_, '_>,
+    [from_s, from_v, from_a]: [f64; 3],
+    grid: &mut [(f64, Corner, usize); GRID],
+) -> usize {
+    let (u1, l1) = plan.segment(0);
+    let (u2, l2) = plan.segment(1);
+    let e_max = l1.min(l2);
+    let (in_lim, out_lim) = (plan.along(&u1), plan.along(&u2));
+    let angles: &[f64] = match plan.limits {
+        PathLimits::Norm(_) => &TUBE_START_ANGLES,
+        PathLimits::PerAxis(_) => TUBE_START_ANGLES.get(..1).unwrap_or(&[]),
+    };
+    let mut n = 0;
+    for &angle in angles {
+        let (cap_in, cap_out) = plan.corner_caps(1, angle);
+        for (q, f) in TUBE_START_SPEEDS.into_iter().enumerate() {
+            let speed = f * cap_in.min(cap_out);
+            if !(speed > 0.0) {
+                continue;
+            }
+            let mut reach = e_max;
+            for r in 0..TUBE_START_REACHES {
+                let c = Corner {
+                    reach,
+                    s_in: speed,
+                    s_out: speed,
+                    angle,
+                    accel: 0.0,
+                    accel_out: 0.0,
+                };
+                reach *= TUBE_START_REACH_RATIO;
+                let lines = in_lim.as_ref().map_or(0.0, |l| {
+                    min_time(l1 - c.reach - from_s, from_v, speed, l, from_a == 0.0)
+                }) + out_lim
+                    .as_ref()
+                    .map_or(0.0, |l| min_time(l2 - c.reach, speed, 0.0, l, true));
+                if !(outward(plan, c) <= plan.tolerance) {
+                    continue;
+                }
+                let bound = lines + corner_bound(plan, c);
+                // Insertion, after the equal bounds: ties keep the grid's
+                // order, so the choice is the same on every run.
+                let mut k = n;
+                while k > 0 && grid.get(k - 1).is_some_and(|g| g.0 > bound) {
+                    if let Some(g) = grid.get(k - 1).copied() {
+                        if let Some(slot) = grid.get_mut(k) {
+                            *slot = g;
+                        }
+                    }
+                    k -= 1;
+                }
+                if let Some(slot) = grid.get_mut(k) {
+                    *slot = (bound, c, q * TUBE_START_REACHES + r);
+                    n += 1;
+                }
+            }
+        }
+    }
+    n
+}
+
+/// Corner 1 of `plan` across its turn (design §15): `cos ψ`, `sin ψ` of
+/// half the turn, the unit `l = (u2 − u1)/|u2 − u1|`, and the acceleration
+/// and jerk bounds of a corner at angle `angle` along it (norm: its box's
+/// lateral axis; per axis: the axes' projected on `l`). `None` for a
+/// straight corner.
+fn across(plan: &Planner<'_, '_>, angle: f64) -> Option<(f64, f64, f64, f64)> {
+    let (u1, _) = plan.segment(0);
+    let (u2, _) = plan.segment(1);
+    let (mut l, mut b2, mut n2) = ([0.0; MAX_AXES], 0.0, 0.0);
+    for ((x, p), q) in l.iter_mut().zip(&u1).zip(&u2) {
+        *x = q - p;
+        n2 += *x * *x;
+        b2 += (p + q) * (p + q);
+    }
+    let nl = libm::sqrt(n2);
+    if !(nl > 0.0) {
+        return None;
+    }
+    let (a, j) = match plan.limits {
+        PathLimits::Norm(lim) => {
+            let share = libm::sin(angle);
+            (lim.max_acceleration() * share, lim.max_jerk() * share)
+        }
+        PathLimits::PerAxis(lim) => {
+            let (mut a, mut j) = (0.0, 0.0);
+            for ((x, am), jm) in l.iter().zip(lim.max_acceleration()).zip(lim.max_jerk()) {
+                a += libm::fabs(x / nl) * am;
+                j += libm::fabs(x / nl) * jm;
+            }
+            (a, j)
+        }
+    };
+    Some((libm::sqrt(b2) / 2.0, nl / 2.0, a, j))
+}
+
+/// How far the parabola from corner `c`'s entry to its exit, tangent to
+/// both segments (a constant acceleration across the turn), cuts inside
+/// the way point of corner 1 of `plan`: its vertex lies a quarter of
+/// `e·(u2 − u1)` from the way point, `e·sin ψ·cos ψ/2` from either
+/// segment. Not a bound: the order in which the grid is tried.
+fn cut(plan: &Planner<'_, '_>, c: &Corner) -> f64 {
+    across(plan, c.angle).map_or(0.0, |(ch, sh, _, _)| c.reach * sh * ch / 2.0)
+}
+
+/// A lower bound on how far corner `c` at corner 1 of `plan` passes
+/// outside the way point (design §15): across the turn (along `l`) the
+/// motion starts `e·sin ψ` from the way point at speed `w = s·sin ψ`
+/// towards it, and no point of the polyline lies beyond it; braking `w`
+/// from zero acceleration under the bounds of [`across`] takes at least
+/// `w·T/2`, `T = w/a + a/j` (or `2·sqrt(w/j)`), so the motion passes at
+/// least that minus `e·sin ψ` outside.
+fn outward(plan: &Planner<'_, '_>, c: Corner) -> f64 {
+    let Some((_, sh, a, j)) = across(plan, c.angle) else {
+        return 0.0;
+    };
+    let w = c.s_in.min(c.s_out) * sh;
+    let t = if w * j >= a * a {
+        w / a + a / j
+    } else {
+        2.0 * libm::sqrt(w / j)
+    };
+    let out = w * t / 2.0 - c.reach * sh;
+    if out.is_finite() {
+        out
+    } else {
+        0.0
+    }
+}
+
+/// A lower bound on the deviation of corner `c` at corner 1 of `plan` if
+/// it lasts at most `t` (design §15): across the turn it starts and ends
+/// `e·sin ψ` from the way point at speed `w = s·sin ψ`, so at every time it
+/// is at least `e·sin ψ − w·t/2 − a·t²/8` across (from whichever end is
+/// nearer, under the bound `a` of [`across`]); where it crosses the
+/// bisector that is `cos ψ` times its distance to the polyline.
+fn inward(plan: &Planner<'_, '_>, c: Corner, t: f64) -> f64 {
+    let Some((ch, sh, a, _)) = across(plan, c.angle) else {
+        return 0.0;
+    };
+    let w = c.s_in.max(c.s_out) * sh;
+    let d = ch * (c.reach * sh - w * t / 2.0 - a * t * t / 8.0);
+    if d.is_finite() {
+        d
+    } else {
+        0.0
+    }
+}
+
+/// A lower bound on corner `c`'s duration at corner 1 of `plan`: each axis
+/// the corner is planned on (per axis: the path's; norm: the bisector and
+/// lateral axes of its plane with the boxes of design §14 at its angle,
+/// their velocity bound taken as `vmax`) moves from its entry state to its
+/// exit state no faster than with jerk unbounded ([`min_time`]).
+fn corner_bound(plan: &Planner<'_, '_>, c: Corner) -> f64 {
+    let (u1, _) = plan.segment(0);
+    let (u2, _) = plan.segment(1);
+    let mut bound = 0.0f64;
+    match plan.limits {
+        PathLimits::PerAxis(a) => {
+            for k in 0..plan.dim {
+                let (x1, x2) = (
+                    u1.get(k).copied().unwrap_or(0.0),
+                    u2.get(k).copied().unwrap_or(0.0),
+                );
+                let get = |s: &[f64]| s.get(k).copied().unwrap_or(f64::NAN);
+                let Ok(l) = Limits::positive(
+                    get(a.max_velocity()),
+                    get(a.max_acceleration()),
+                    get(a.max_jerk()),
+                ) else {
+                    continue;
+                };
+                // The axis's displacement `e·(u1 + u2)`, read in the
+                // direction it moves.
+                let sign = if x1 + x2 < 0.0 { -1.0 } else { 1.0 };
+                let t = min_time(
+                    sign * c.reach * (x1 + x2),
+                    sign * c.s_in * x1,
+                    sign * c.s_out * x2,
+                    &l,
+                    true,
+                );
+                bound = bound.max(t);
+            }
+        }
+        PathLimits::Norm(lim) => {
+            let (mut b2, mut l2) = (0.0, 0.0);
+            for (x1, x2) in u1.iter().zip(&u2) {
+                b2 += (x1 + x2) * (x1 + x2);
+                l2 += (x2 - x1) * (x2 - x1);
+            }
+            let (ch, sh) = (libm::sqrt(b2) / 2.0, libm::sqrt(l2) / 2.0);
+            let (v, a, j) = (lim.max_velocity(), lim.max_acceleration(), lim.max_jerk());
+            let along = |share: f64| Limits::positive(v, a * share, j * share);
+            // Bisector: `2e·cos` at `s·cos` in and out; lateral: back to
+            // where it was, from `−s·sin` to `s·sin`.
+            if let Ok(l) = along(libm::cos(c.angle)) {
+                bound = bound.max(min_time(
+                    2.0 * c.reach * ch,
+                    c.s_in * ch,
+                    c.s_out * ch,
+                    &l,
+                    true,
+                ));
+            }
+            if let Ok(l) = along(libm::sin(c.angle)) {
+                bound = bound.max(min_time(0.0, -c.s_in * sh, c.s_out * sh, &l, true));
+            }
+        }
+    }
+    bound
+}
+
+/// A lower bound on the time a 1-D motion under `lim` takes over distance
+/// `d` from speed `v0` to speed `v1`: with jerk unbounded, bang-bang
+/// acceleration with a cruise at `vmax` when the distance allows it
+/// (design §15); otherwise (a direction reversed, an overshoot needed) the
+/// change of speed at `amax`. 0 when nothing is known (never too large).
+fn min_time(d: f64, v0: f64, v1: f64, lim: &Limits, zero_accel: bool) -> f64 {
+    let (vmax, amax) = (lim.max_velocity(), lim.max_acceleration());
+    let change = libm::fabs(v1 - v0) / amax;
+    let (lo, hi) = (v0.min(v1), v0.max(v1));
+    let t = if !(d >= 0.0 && lo >= 0.0 && hi <= vmax && amax * d >= 0.5 * (hi * hi - lo * lo)) {
+        change
+    } else {
+        let peak = libm::sqrt(amax * d + 0.5 * (v0 * v0 + v1 * v1));
+        if peak <= vmax {
+            (2.0 * peak - v0 - v1) / amax
+        } else {
+            (2.0 * vmax - v0 - v1) / amax
+                + (d - (2.0 * vmax * vmax - v0 * v0 - v1 * v1) / (2.0 * amax)) / vmax
+        }
+    };
+    // From zero acceleration to zero acceleration (every start-grid corner
+    // and line end, design §14), a change of speed `Δv` takes at least
+    // `Δv/amax + amax/jmax`, or `2·sqrt(Δv/jmax)` if it never reaches `amax`.
+    let jmax = lim.max_jerk();
+    let dv = libm::fabs(v1 - v0);
+    let jerk = if dv * jmax >= amax * amax {
+        dv / amax + amax / jmax
+    } else {
+        2.0 * libm::sqrt(dv / jmax)
+    };
+    let t = if zero_accel { t.max(jerk) } else { t };
+    if t.is_finite() {
+        t.max(0.0)
+    } else {
+        0.0
     }
 }
 
