@@ -251,7 +251,7 @@ impl Rule {
                 Start::Planned => [win.at_p.reach, win.at_p.s_out, win.at_p.accel_out],
                 Start::State { s, v, a, .. } => [s, v, a],
             };
-            let mut grid = [(f64::INFINITY, Corner::STOP, 0); GRID];
+            let mut grid = [(f64::INFINITY, Corner::STOP, 0, 0.0); GRID];
             let n = start_grid(plan, from, &mut grid);
             let keep = 1.0 - TUBE_STREAM_BOUND_RELATIVE;
             // The two lines' durations per speed and reach of the grid (the
@@ -267,7 +267,7 @@ impl Rule {
             let likely = |c: &Corner| cut(plan, c) <= self.tolerance;
             let first = grid.iter().take(n).filter(|g| likely(&g.1));
             let second = grid.iter().take(n).filter(|g| !likely(&g.1));
-            for &(bound, c, key) in first.chain(second) {
+            for &(bound, c, key, out_min) in first.chain(second) {
                 if tries == TUBE_STREAM_TRIES {
                     break;
                 }
@@ -278,25 +278,31 @@ impl Rule {
                     }
                     break;
                 }
-                let (t_in, t_out) = match lines.get(key) {
-                    Some(&(speed, t_in, t_out)) if speed == c.s_in => (t_in, t_out),
-                    _ => {
-                        let (_, l1) = plan.segment(0);
-                        let (_, l2) = plan.segment(1);
-                        let durations = (
-                            self.line_time(plan, 0, from, [l1 - c.reach, c.s_in]),
-                            self.line_time(plan, 1, [c.reach, c.s_out, 0.0], [l2, 0.0]),
-                        );
-                        if let Some(slot) = lines.get_mut(key) {
-                            *slot = (c.s_in, durations.0, durations.1);
-                        }
-                        durations
-                    }
-                };
+                // Each line timed only when the bounds still leave the
+                // corner a chance (the line in first: the one the arm's
+                // state decides), once per speed and reach.
+                let (_, l1) = plan.segment(0);
+                let (_, l2) = plan.segment(1);
+                let mut known = lines
+                    .get(key)
+                    .copied()
+                    .filter(|k| k.0 == c.s_in)
+                    .unwrap_or((c.s_in, f64::NAN, f64::NAN));
+                if known.1.is_nan() {
+                    known.1 = self.line_time(plan, 0, from, [l1 - c.reach, c.s_in]);
+                }
+                let corner_min = corner_bound(plan, c) * keep;
+                if known.2.is_nan() && t0 + known.1 + out_min * keep + corner_min < end {
+                    known.2 = self.line_time(plan, 1, [c.reach, c.s_out, 0.0], [l2, 0.0]);
+                }
+                if let Some(slot) = lines.get_mut(key) {
+                    *slot = known;
+                }
+                let (_, t_in, t_out) = known;
                 // The lines known, the corner's own bound still decides, and
                 // a corner that would beat the best must stay in the tube
                 // while lasting no longer than what is left.
-                if !(t0 + t_in + t_out + corner_bound(plan, c) * keep < end)
+                if !(t0 + t_in + t_out + corner_min < end)
                     || inward(plan, c, end - t0 - t_in - t_out) * keep > self.tolerance
                 {
                     continue;
@@ -475,7 +481,7 @@ impl Rule {
 fn start_grid(
     plan: &Planner<'_, '_>,
     [from_s, from_v, from_a]: [f64; 3],
-    grid: &mut [(f64, Corner, usize); GRID],
+    grid: &mut [(f64, Corner, usize, f64); GRID],
 ) -> usize {
     let (u1, l1) = plan.segment(0);
     let (u2, l2) = plan.segment(1);
@@ -504,11 +510,12 @@ fn start_grid(
                     accel_out: 0.0,
                 };
                 reach *= TUBE_START_REACH_RATIO;
-                let lines = in_lim.as_ref().map_or(0.0, |l| {
-                    min_time(l1 - c.reach - from_s, from_v, speed, l, from_a == 0.0)
-                }) + out_lim
+                let out_min = out_lim
                     .as_ref()
                     .map_or(0.0, |l| min_time(l2 - c.reach, speed, 0.0, l, true));
+                let lines = in_lim.as_ref().map_or(0.0, |l| {
+                    min_time(l1 - c.reach - from_s, from_v, speed, l, from_a == 0.0)
+                }) + out_min;
                 if !(outward(plan, c) <= plan.tolerance) {
                     continue;
                 }
@@ -525,7 +532,7 @@ fn start_grid(
                     k -= 1;
                 }
                 if let Some(slot) = grid.get_mut(k) {
-                    *slot = (bound, c, q * TUBE_START_REACHES + r);
+                    *slot = (bound, c, q * TUBE_START_REACHES + r, out_min);
                     n += 1;
                 }
             }
