@@ -251,7 +251,7 @@ impl Rule {
                 Start::Planned => [win.at_p.reach, win.at_p.s_out, win.at_p.accel_out],
                 Start::State { s, v, a, .. } => [s, v, a],
             };
-            let mut grid = [(f64::INFINITY, Corner::STOP, 0, 0.0); GRID];
+            let mut grid = [(f64::INFINITY, Corner::STOP, 0, 0.0, false); GRID];
             let n = start_grid(plan, from, &mut grid);
             let keep = 1.0 - TUBE_STREAM_BOUND_RELATIVE;
             // The two lines' durations per speed and reach of the grid (the
@@ -264,16 +264,15 @@ impl Rule {
             // as the parabola from entry to exit tangent to both segments,
             // keeps within the tube (the early best that makes the bounds
             // bite), then the others.
-            let likely = |c: &Corner| cut(plan, c) <= self.tolerance;
-            let first = grid.iter().take(n).filter(|g| likely(&g.1));
-            let second = grid.iter().take(n).filter(|g| !likely(&g.1));
-            for &(bound, c, key, out_min) in first.chain(second) {
+            let first = grid.iter().take(n).filter(|g| g.4);
+            let second = grid.iter().take(n).filter(|g| !g.4);
+            for &(bound, c, key, out_min, likely) in first.chain(second) {
                 if tries == TUBE_STREAM_TRIES {
                     break;
                 }
                 if !(t0 + bound * keep < end) {
                     // Sorted: none after it in this pass can win.
-                    if likely(&c) {
+                    if likely {
                         continue;
                     }
                     break;
@@ -477,11 +476,13 @@ impl Rule {
 /// reach, as [`crate::tube`]'s candidates), each with a lower bound on the
 /// time from the line's start (at `from_s`, speed `from_v`) to rest at the
 /// path's end through it, into `grid`, sorted by that bound (design §15);
-/// how many.
+/// how many. Each entry: the bound, the corner, its speed-and-reach index,
+/// the bound's part for the line on to rest, and whether its parabola
+/// keeps within the tube ([`cut`]: the first pass).
 fn start_grid(
     plan: &Planner<'_, '_>,
     [from_s, from_v, from_a]: [f64; 3],
-    grid: &mut [(f64, Corner, usize, f64); GRID],
+    grid: &mut [(f64, Corner, usize, f64, bool); GRID],
 ) -> usize {
     let (u1, l1) = plan.segment(0);
     let (u2, l2) = plan.segment(1);
@@ -494,6 +495,7 @@ fn start_grid(
     let mut n = 0;
     for &angle in angles {
         let (cap_in, cap_out) = plan.corner_caps(1, angle);
+        let side = across(plan, angle);
         for (q, f) in TUBE_START_SPEEDS.into_iter().enumerate() {
             let speed = f * cap_in.min(cap_out);
             if !(speed > 0.0) {
@@ -516,7 +518,7 @@ fn start_grid(
                 let lines = in_lim.as_ref().map_or(0.0, |l| {
                     min_time(l1 - c.reach - from_s, from_v, speed, l, from_a == 0.0)
                 }) + out_min;
-                if !(outward(plan, c) <= plan.tolerance) {
+                if !(outward(side, c) <= plan.tolerance) {
                     continue;
                 }
                 let bound = lines + corner_bound(plan, c);
@@ -532,7 +534,8 @@ fn start_grid(
                     k -= 1;
                 }
                 if let Some(slot) = grid.get_mut(k) {
-                    *slot = (bound, c, q * TUBE_START_REACHES + r, out_min);
+                    let likely = cut(side, &c) <= plan.tolerance;
+                    *slot = (bound, c, q * TUBE_START_REACHES + r, out_min, likely);
                     n += 1;
                 }
             }
@@ -581,8 +584,8 @@ fn across(plan: &Planner<'_, '_>, angle: f64) -> Option<(f64, f64, f64, f64)> {
 /// the way point of corner 1 of `plan`: its vertex lies a quarter of
 /// `e·(u2 − u1)` from the way point, `e·sin ψ·cos ψ/2` from either
 /// segment. Not a bound: the order in which the grid is tried.
-fn cut(plan: &Planner<'_, '_>, c: &Corner) -> f64 {
-    across(plan, c.angle).map_or(0.0, |(ch, sh, _, _)| c.reach * sh * ch / 2.0)
+fn cut(side: Option<(f64, f64, f64, f64)>, c: &Corner) -> f64 {
+    side.map_or(0.0, |(ch, sh, _, _)| c.reach * sh * ch / 2.0)
 }
 
 /// A lower bound on how far corner `c` at corner 1 of `plan` passes
@@ -592,8 +595,8 @@ fn cut(plan: &Planner<'_, '_>, c: &Corner) -> f64 {
 /// from zero acceleration under the bounds of [`across`] takes at least
 /// `w·T/2`, `T = w/a + a/j` (or `2·sqrt(w/j)`), so the motion passes at
 /// least that minus `e·sin ψ` outside.
-fn outward(plan: &Planner<'_, '_>, c: Corner) -> f64 {
-    let Some((_, sh, a, j)) = across(plan, c.angle) else {
+fn outward(side: Option<(f64, f64, f64, f64)>, c: Corner) -> f64 {
+    let Some((_, sh, a, j)) = side else {
         return 0.0;
     };
     let w = c.s_in.min(c.s_out) * sh;
