@@ -219,6 +219,24 @@ def test_errors_after_merging_name_the_callers_way_point(pts, limits, field, ind
         assert f"points[{index}]" in str(e.value)
 
 
+def test_a_span_whose_length_overflows_names_the_callers_way_point():
+    # Finite coordinates, but the span's squared length overflows f64: the
+    # tube and through modes refuse it by the caller's index (after the merge
+    # of [2] into [1]); a path without a tolerance plans it (its lengths are
+    # computed scaled).
+    pts = [[0, 0], [1, 0], [1, 0], [1e300, 1e300], [0, 1]]
+    lim = jp.Limits(vmax=1.0, amax=2.0, jmax=10.0)
+    for kw in ({"tolerance": 0.1}, {"through": True}):
+        with pytest.raises(ValueError) as e, warnings.catch_warnings():
+            warnings.simplefilter("ignore", jp.JerkplanWarning)
+            jp.plan_path(pts, lim, **kw)
+        assert e.value.field == "points" and e.value.index == 3, kw
+        assert "points[3] is too far" in str(e.value)
+        assert "the span's length overflows f64" in str(e.value)
+    path, _ = plan_quietly(pts, lim)
+    assert np.isfinite(path.duration) and path.duration > 1e300
+
+
 @st.composite
 def repeated_polylines(draw):
     """2-D polylines of 2 to 5 grid points, each given 1 to 3 times in a row."""

@@ -227,7 +227,9 @@ pub enum Error {
         value: f64,
     },
     /// An element that must be positive (a per-axis limit) or non-negative
-    /// (a tightness, a speed) is not.
+    /// (a tightness, a speed) is not; or, of `points` (tube and through
+    /// paths), way point `index` so far from `index − 1` that the span's
+    /// length overflows `f64` (`value`: the largest coordinate difference).
     OutOfDomainAt {
         /// Which input.
         field: Field,
@@ -570,6 +572,17 @@ impl fmt::Display for Error {
                 field: Field::Dimension,
                 ..
             } => write!(f, "dim must be at least 1 (coordinates per way point)"),
+            Error::OutOfDomainAt {
+                field: Field::Waypoint,
+                index,
+                value,
+            } => write!(
+                f,
+                "points[{index}] is too far from points[{}]: a coordinate differs by {}, and \
+                 the span's length overflows f64",
+                index.saturating_sub(1),
+                Num(value)
+            ),
             Error::OutOfDomainAt {
                 field,
                 index,

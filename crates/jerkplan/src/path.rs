@@ -923,6 +923,35 @@ pub(crate) fn check_points(points: &[f64], dim: usize) -> Result<usize, Error> {
     Ok(n)
 }
 
+/// Refuses a span whose length overflows `f64` computed as the tube and
+/// through planners compute it, `sqrt(Σ Δ_k²)` (design §14, §12): with
+/// coordinates within `f64::MAX / 2` every difference `Δ_k` is finite, but
+/// the sum of squares overflows once a span exceeds about 1.3e154, and the
+/// planners' lines would be handed an infinite length. Names the span's
+/// second way point (as [`Error::RepeatedWaypoint`] does) and its largest
+/// coordinate difference. [`plan_path`] computes lengths scaled and plans
+/// such spans, so it does not call this.
+pub(crate) fn check_spans(points: &[f64], dim: usize) -> Result<(), Error> {
+    let n = points.len() / dim.max(1);
+    for i in 1..n {
+        let (a, b) = (point(points, dim, i - 1), point(points, dim, i));
+        let squared: f64 = a.iter().zip(b).map(|(x, y)| (y - x) * (y - x)).sum();
+        if !squared.is_finite() {
+            let value = a
+                .iter()
+                .zip(b)
+                .map(|(x, y)| fabs(y - x))
+                .fold(0.0, f64::max);
+            return Err(Error::OutOfDomainAt {
+                field: Field::Waypoint,
+                index: i,
+                value,
+            });
+        }
+    }
+    Ok(())
+}
+
 /// Checks every input of [`plan_path`] but the repeats (and the
 /// orientations), as it does, with `capacity` slots; returns the number of
 /// way points. For bindings that merge repeated way points: the user's

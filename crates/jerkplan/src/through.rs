@@ -338,7 +338,8 @@ pub struct Through<'a> {
 /// Errors: a `dim` of 0 or above [`MAX_AXES`] ([`Error::OutOfDomainAt`] /
 /// [`Error::WrongLength`] on the dimension), way points not a whole number
 /// of `dim` or fewer than two, a non-finite coordinate (naming the way
-/// point), storage too short, per-axis limits of the wrong length, or a
+/// point), a span whose length overflows `f64` ([`Error::OutOfDomainAt`]
+/// naming `points` and the span's second way point), storage too short, per-axis limits of the wrong length, or a
 /// rest-to-rest segment the motion planner refuses (its error).
 ///
 /// ```
@@ -517,6 +518,7 @@ fn check(points: &[f64], dim: usize, capacity: usize) -> Result<usize, Error> {
         });
     }
     let n = crate::path::check_points(points, dim)?;
+    crate::path::check_spans(points, dim)?;
     if capacity < n - 1 {
         return Err(Error::WrongLength {
             field: Field::Storage,

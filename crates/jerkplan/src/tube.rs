@@ -478,7 +478,9 @@ pub struct Tube<'a> {
 /// [`TUBE_SPLINE_SEARCH_CORNERS`] interior way points, and the faster plan
 /// is kept.
 ///
-/// Errors: the way point checks of [`crate::path::plan_path`], a repeated
+/// Errors: the way point checks of [`crate::path::plan_path`], a span
+/// whose length overflows `f64` ([`Error::OutOfDomainAt`] naming `points`
+/// and the span's second way point), a repeated
 /// way point ([`Error::RepeatedWaypoint`]), a `tolerance` not finite or not
 /// positive (naming `tolerance`), storage too short, per-axis limits of the
 /// wrong length, or a stop-at-every-way-point line the planner refuses.
@@ -696,6 +698,7 @@ pub fn validate(
         });
     }
     let n = crate::path::check_points(points, dim)?;
+    crate::path::check_spans(points, dim)?;
     if !tolerance.is_finite() {
         return Err(Error::NotFinite {
             field: Field::Tolerance,

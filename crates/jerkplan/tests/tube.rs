@@ -364,6 +364,46 @@ fn two_way_points_are_one_line_and_bad_input_names_its_argument() {
 }
 
 #[test]
+fn a_span_whose_length_overflows_names_the_way_point() {
+    // Finite coordinates within the headroom of 2, but Σ Δ_k² overflows
+    // (spans above ~1.3e154): the lines would get an infinite length.
+    let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+    let pts = [0.0, 0.0, 1.0, 0.0, 1e300, 1e300, 0.0, 1.0];
+    let mut storage = [TubePiece::default(); 5];
+    let e = plan_tube(&pts, 2, &lim, Shape::Sine, 0.1, &mut storage).unwrap_err();
+    assert_eq!(
+        e,
+        Error::OutOfDomainAt {
+            field: Field::Waypoint,
+            index: 2,
+            value: 1e300,
+        }
+    );
+    assert_eq!(
+        e.to_string(),
+        "points[2] is too far from points[1]: a coordinate differs by 1e300, and the \
+         span's length overflows f64"
+    );
+    assert_eq!(jerkplan::tube::validate(&pts, 2, &lim, 0.1), Err(e));
+    // The through planners refuse it the same way.
+    let l = Limits::new(1.0, 2.0, 10.0).unwrap();
+    let mut through = [jerkplan::through::ThroughPiece::default(); 3];
+    let e2 =
+        jerkplan::through::plan_through_norm(&pts, 2, &l, Shape::Sine, &mut through).unwrap_err();
+    assert_eq!(e2, e);
+    // A span just inside the bound is not refused by the check (the plan may
+    // still overflow later: `OutOfRange`, with no internal name).
+    let near = [0.0, 0.0, 1e150, 0.0];
+    let r = plan_tube(&near, 2, &lim, Shape::Sine, 0.1, &mut storage);
+    assert!(!matches!(r, Err(Error::OutOfDomainAt { .. })), "{r:?}");
+    // `plan_path` computes lengths scaled and plans the same points.
+    let mut plans = [jerkplan::path::WaypointPlan::default(); 4];
+    let opts = jerkplan::path::PathOptions::default();
+    let path = jerkplan::path::plan_path(&pts, 2, &lim, &opts, &mut plans).unwrap();
+    assert!(path.duration().is_finite() && path.duration() > 1e300);
+}
+
+#[test]
 fn a_larger_tolerance_is_faster_than_stopping_and_the_view_replays_the_plan() {
     let lim = PathLimits::Norm(Limits::new(259.0, 890.0, 8900.0).unwrap());
     let mut storage = [TubePiece::default(); 7];
