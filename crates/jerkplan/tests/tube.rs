@@ -292,8 +292,9 @@ fn a_larger_tolerance_never_gives_a_longer_path_on_the_sweep() {
 
 #[test]
 fn a_dense_circle_stays_in_the_tube() {
-    // 33 points on a circle of radius 1 (the 513-point case is in
-    // `scripts/corner_study.py --circle`: minutes of planning).
+    // 33 points on a circle of radius 1 (the 513-point circle is
+    // `the_513_point_circle_is_near_its_optimum_in_every_shape` in
+    // `crates/jerkplan/tests/dense.rs`, in every shape: minutes of planning).
     let n = 33;
     let pts: Vec<f64> = (0..n)
         .flat_map(|k| {
