@@ -12,7 +12,7 @@
 
 use jerkplan::path::{AxisLimits, PathLimits};
 use jerkplan::tolerance::LIMIT_RELATIVE;
-use jerkplan::tube::{plan_tube, Tube, TubePiece, TubePieceKind};
+use jerkplan::tube::{plan_tube, Tube, TubePiece};
 use jerkplan::{Error, Field, Limits, Shape};
 
 /// The thesis §5.2 path (mm) and its limits (mm/s, mm/s², mm/s³).
@@ -31,100 +31,14 @@ const THESIS_OPTIMUM: [(f64, f64, f64); 4] = [
 const THESIS_RATIO_BOUND_NORM: f64 = 1.20;
 const THESIS_RATIO_BOUND_AXIS: f64 = 1.23;
 
-/// Samples per path for the dense checks.
-const SAMPLES: usize = 20_000;
-/// Slack of the dense checks, relative (the house rule of design §7).
-const SLACK: f64 = 1e-9;
+#[path = "common/tube.rs"]
+mod tube_checks;
+use tube_checks::norm;
 
-fn distance_to_polyline(x: &[f64], pts: &[f64], dim: usize) -> f64 {
-    let n = pts.len() / dim;
-    let mut best = f64::INFINITY;
-    for i in 0..n - 1 {
-        let a = &pts[i * dim..(i + 1) * dim];
-        let b = &pts[(i + 1) * dim..(i + 2) * dim];
-        let ab: Vec<f64> = (0..dim).map(|k| b[k] - a[k]).collect();
-        let ax: Vec<f64> = (0..dim).map(|k| x[k] - a[k]).collect();
-        let den: f64 = ab.iter().map(|v| v * v).sum();
-        let t = (ax.iter().zip(&ab).map(|(p, q)| p * q).sum::<f64>() / den).clamp(0.0, 1.0);
-        let d: f64 = (0..dim)
-            .map(|k| (ax[k] - t * ab[k]).powi(2))
-            .sum::<f64>()
-            .sqrt();
-        best = best.min(d);
-    }
-    best
-}
-
-fn norm(x: &[f64]) -> f64 {
-    x.iter().map(|v| v * v).sum::<f64>().sqrt()
-}
-
-/// Every dense check of one plan; the largest deviation seen.
+/// Every dense check of one plan (`tube_checks::check`); the largest
+/// deviation seen, at most 1e-12 above the largest reported.
 fn check(path: &Tube<'_>, pts: &[f64], dim: usize, limits: &PathLimits<'_>, tol: f64) -> f64 {
-    let t_end = path.duration();
-    assert!(
-        path.duration() <= path.stop_duration(),
-        "slower than stopping"
-    );
-    let (mut p, mut v, mut a, mut j) = (
-        vec![0.0; dim],
-        vec![0.0; dim],
-        vec![0.0; dim],
-        vec![0.0; dim],
-    );
-    let mut worst = 0.0f64;
-    for k in 0..=SAMPLES {
-        let t = t_end * k as f64 / SAMPLES as f64;
-        path.at(t, &mut p, &mut v, &mut a, &mut j);
-        let d = distance_to_polyline(&p, pts, dim);
-        worst = worst.max(d);
-        assert!(
-            d <= tol * (1.0 + SLACK),
-            "left the tube at t = {t}: {d} > {tol}"
-        );
-        match limits {
-            PathLimits::Norm(l) => {
-                assert!(norm(&v) <= l.max_velocity() * (1.0 + SLACK), "v at {t}");
-                assert!(norm(&a) <= l.max_acceleration() * (1.0 + SLACK), "a at {t}");
-                assert!(norm(&j) <= l.max_jerk() * (1.0 + SLACK), "j at {t}");
-            }
-            PathLimits::PerAxis(l) => {
-                for k in 0..dim {
-                    assert!(
-                        v[k].abs() <= l.max_velocity()[k] * (1.0 + SLACK),
-                        "v{k} at {t}"
-                    );
-                    assert!(
-                        a[k].abs() <= l.max_acceleration()[k] * (1.0 + SLACK),
-                        "a{k} at {t}"
-                    );
-                    assert!(j[k].abs() <= l.max_jerk()[k] * (1.0 + SLACK), "j{k} at {t}");
-                }
-            }
-        }
-    }
-    path.at(0.0, &mut p, &mut v, &mut a, &mut j);
-    assert_eq!(p, pts[..dim]);
-    assert!(v.iter().all(|x| *x == 0.0));
-    path.at(t_end, &mut p, &mut v, &mut a, &mut j);
-    assert_eq!(p, pts[pts.len() - dim..]);
-    assert!(v.iter().chain(&a).all(|x| *x == 0.0));
-    for c in path.corners() {
-        assert_eq!(c.kind(), TubePieceKind::Corner);
-        assert!(c.deviation() <= c.deviation_bound() && c.deviation_bound() <= tol);
-    }
-    // The reported deviations are the real ones: the dense samples find
-    // nothing farther (the corners' own samples are finer still).
-    let reported = path
-        .pieces()
-        .iter()
-        .map(|p| p.deviation())
-        .fold(0.0, f64::max);
-    assert!(
-        worst <= reported * (1.0 + 1e-9) + 1e-12,
-        "sampled {worst} > reported {reported}"
-    );
-    worst
+    tube_checks::check(path, pts, dim, limits, tol, 1e-12)
 }
 
 fn thesis_limits<'a>(
