@@ -25,18 +25,7 @@
 
 #include "jerkplan.h"
 
-static int passed = 0;
-static int failed = 0;
-
-#define CHECK(cond)                                                       \
-  do {                                                                    \
-    if (cond) {                                                           \
-      ++passed;                                                           \
-    } else {                                                              \
-      ++failed;                                                           \
-      fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond); \
-    }                                                                     \
-  } while (0)
+#include "check.h"
 
 /* A call's status is `want`; its name is printed on a mismatch. */
 #define CHECK_STATUS(call, want)                                             \
@@ -51,8 +40,6 @@ static int failed = 0;
               jp_error_name(want), msg);                                    \
     }                                                                        \
   } while (0)
-
-static char msg[256];
 
 static const jp_limits THESIS_5_1 = {444.5, 2540.0, 79760.0};
 static const double PATH_5_2[10] = {10, 10, 2, 80, 100, 100, 150, 50, 100, 10};

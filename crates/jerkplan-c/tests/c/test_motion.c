@@ -13,20 +13,7 @@
 
 #include "jerkplan.h"
 
-static int passed = 0;
-static int failed = 0;
-static char msg[256];
-
-#define CHECK(cond)                                                       \
-  do {                                                                    \
-    if (cond) {                                                           \
-      ++passed;                                                           \
-    } else {                                                              \
-      ++failed;                                                           \
-      fprintf(stderr, "%s:%d: CHECK failed: %s (msg: %s)\n", __FILE__,    \
-              __LINE__, #cond, msg);                                      \
-    }                                                                     \
-  } while (0)
+#include "check.h"
 
 #define AXES 3
 

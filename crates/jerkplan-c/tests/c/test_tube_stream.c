@@ -18,20 +18,7 @@
 
 #include "jerkplan.h"
 
-static int passed = 0;
-static int failed = 0;
-static char msg[256];
-
-#define CHECK(cond)                                                       \
-  do {                                                                    \
-    if (cond) {                                                           \
-      ++passed;                                                           \
-    } else {                                                              \
-      ++failed;                                                           \
-      fprintf(stderr, "%s:%d: CHECK failed: %s (msg: %s)\n", __FILE__,    \
-              __LINE__, #cond, msg);                                      \
-    }                                                                     \
-  } while (0)
+#include "check.h"
 
 #define DIM 2
 #define N 4
