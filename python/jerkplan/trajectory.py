@@ -186,24 +186,17 @@ class PathTrajectory(Trajectory):
         )
 
 
-class ThroughTrajectory(Trajectory):
-    """A path exactly through every way point, free between them (design
-    §12): one synchronised motion per pair of way points.
+class _WaypointTrajectory(Trajectory):
+    """What the through and tube paths share: planned from rest to rest
+    through merged way points (``source_indices``, ``merged_waypoints``), a
+    stop-at-every-way-point baseline (``stop_duration``), sampled in the
+    core."""
 
-    Its control points are the states at the way points (hit at
-    ``waypoint_times``, at ``waypoint_velocities``); each piece is the
-    motion out of its way point. Way points are the planned ones
-    (consecutive repeats merged, as for paths): way point ``i`` is the
-    file's ``source_indices[i]``; ``merged_waypoints`` lists the file's
-    merged ones.
-    """
-
-    kind = "through"
     case = None
 
     def __init__(
         self,
-        path: ThroughPath,
+        path: ThroughPath | TubePath,
         limits: Limits | AxisLimits,
         source: str = "",
     ) -> None:
@@ -217,6 +210,36 @@ class ThroughTrajectory(Trajectory):
         self.waypoints = path.waypoints
         self.source_indices = path.source_indices
         self.merged_waypoints = path.merged_waypoints
+
+    def sample(self, period: float) -> SampleTable:
+        s = self.path.sample(period)
+        return SampleTable(s.t, s.p, s.v, s.a, s.j)
+
+    def sample_count(self, period: float) -> int:
+        return self.path.sample_count(period)
+
+
+class ThroughTrajectory(_WaypointTrajectory):
+    """A path exactly through every way point, free between them (design
+    §12): one synchronised motion per pair of way points.
+
+    Its control points are the states at the way points (hit at
+    ``waypoint_times``, at ``waypoint_velocities``); each piece is the
+    motion out of its way point. Way points are the planned ones
+    (consecutive repeats merged, as for paths): way point ``i`` is the
+    file's ``source_indices[i]``; ``merged_waypoints`` lists the file's
+    merged ones.
+    """
+
+    kind = "through"
+
+    def __init__(
+        self,
+        path: ThroughPath,
+        limits: Limits | AxisLimits,
+        source: str = "",
+    ) -> None:
+        super().__init__(path, limits, source)
         self.waypoint_times = path.waypoint_times
         self.waypoint_velocities = path.waypoint_velocities
         times = self.waypoint_times
@@ -225,13 +248,6 @@ class ThroughTrajectory(Trajectory):
             for i, (t0, t1) in enumerate(zip(times[:-1], times[1:]))
         ]
         self.control_points = states_at(path, times)
-
-    def sample(self, period: float) -> SampleTable:
-        s = self.path.sample(period)
-        return SampleTable(s.t, s.p, s.v, s.a, s.j)
-
-    def sample_count(self, period: float) -> int:
-        return self.path.sample_count(period)
 
     def summary(self) -> str:
         limits = "per-axis" if isinstance(self.limits, AxisLimits) else "norm"
@@ -242,7 +258,7 @@ class ThroughTrajectory(Trajectory):
         )
 
 
-class TubeTrajectory(Trajectory):
+class TubeTrajectory(_WaypointTrajectory):
     """A path that never leaves the tube of radius ``tolerance`` around the
     polyline (design §14): a line along every segment, a corner motion
     around every interior way point, at rest at both ends.
@@ -259,7 +275,6 @@ class TubeTrajectory(Trajectory):
     """
 
     kind = "tube"
-    case = None
 
     def __init__(
         self,
@@ -267,17 +282,8 @@ class TubeTrajectory(Trajectory):
         limits: Limits | AxisLimits,
         source: str = "",
     ) -> None:
-        self.path = path
-        self.source = source
-        self.dimension = path.dim
-        self.shape = path.shape
-        self.limits = limits
-        self.duration = path.duration
-        self.stop_duration = path.stop_duration
+        super().__init__(path, limits, source)
         self.tolerance = path.tolerance
-        self.waypoints = path.waypoints
-        self.source_indices = path.source_indices
-        self.merged_waypoints = path.merged_waypoints
         self.corner_deviations = path.corner_deviations
         self.corner_deviation_bounds = path.corner_deviation_bounds
         self.corner_reaches = path.corner_reaches
@@ -297,13 +303,6 @@ class TubeTrajectory(Trajectory):
             self.pieces.append(PieceSpan(spans[i], t0, t1, {"waypoint": i}))
         times = [0.0, *(p.end for p in self.pieces)]
         self.control_points = states_at(path, times)
-
-    def sample(self, period: float) -> SampleTable:
-        s = self.path.sample(period)
-        return SampleTable(s.t, s.p, s.v, s.a, s.j)
-
-    def sample_count(self, period: float) -> int:
-        return self.path.sample_count(period)
 
     def summary(self) -> str:
         limits = "per-axis" if isinstance(self.limits, AxisLimits) else "norm"
