@@ -544,8 +544,7 @@ impl Path {
     /// ``(n,)``: ``0, 1, ..., n-1`` unless repeats were merged.
     #[getter]
     fn source_indices<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<u64>> {
-        let s: Vec<u64> = self.source.iter().map(|&i| i as u64).collect();
-        PyArray1::from_vec(py, s)
+        source_index_array(py, &self.source)
     }
 
     /// Pickling (and ``copy``): re-planned from the request as given, which
@@ -1102,6 +1101,33 @@ fn merge_repeats(r: &PathRequest, n: usize) -> Merged {
         }
     }
     m
+}
+
+/// The first `m` way points of `points` (`dim` coordinates each) as a numpy
+/// array of shape `(m, dim)`: a merged path's planned way points (the
+/// through and tube paths' `waypoints`).
+pub(crate) fn planned_waypoints<'py>(
+    py: Python<'py>,
+    points: &[f64],
+    dim: usize,
+    m: usize,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let rows: Vec<Vec<f64>> = points
+        .chunks_exact(dim.max(1))
+        .take(m)
+        .map(<[f64]>::to_vec)
+        .collect();
+    PyArray2::from_vec2(py, &rows).map_err(|e| PyRuntimeError::new_err(e.to_string()))
+}
+
+/// `source` (the caller's index of every planned way point) as a numpy
+/// array of shape `(n,)`: the paths' `source_indices`.
+pub(crate) fn source_index_array<'py>(
+    py: Python<'py>,
+    source: &[usize],
+) -> Bound<'py, PyArray1<u64>> {
+    let s: Vec<u64> = source.iter().map(|&i| i as u64).collect();
+    PyArray1::from_vec(py, s)
 }
 
 /// The user's indices `0..n` that are not in `source` (sorted, as

@@ -159,13 +159,7 @@ impl ThroughPath {
     /// of shape ``(n, dim)``.
     #[getter]
     fn waypoints<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let rows: Vec<Vec<f64>> = self
-            .points
-            .chunks_exact(self.dim.max(1))
-            .take(self.source.len())
-            .map(<[f64]>::to_vec)
-            .collect();
-        PyArray2::from_vec2(py, &rows).map_err(|e| PyRuntimeError::new_err(e.to_string()))
+        crate::path::planned_waypoints(py, &self.points, self.dim, self.source.len())
     }
 
     /// The user's indices of the way points merged into the one before
@@ -189,8 +183,7 @@ impl ThroughPath {
     /// :attr:`waypoint_velocities` is the caller's ``source_indices[i]``).
     #[getter]
     fn source_indices<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<u64>> {
-        let s: Vec<u64> = self.source.iter().map(|&i| i as u64).collect();
-        PyArray1::from_vec(py, s)
+        crate::path::source_index_array(py, &self.source)
     }
 
     /// Number of axes.

@@ -168,14 +168,7 @@ impl TubePath {
     /// of shape ``(n, dim)``.
     #[getter]
     fn waypoints<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let m = self.source.len();
-        let rows: Vec<Vec<f64>> = self
-            .points
-            .chunks_exact(self.dim.max(1))
-            .take(m)
-            .map(<[f64]>::to_vec)
-            .collect();
-        PyArray2::from_vec2(py, &rows).map_err(|e| PyRuntimeError::new_err(e.to_string()))
+        crate::path::planned_waypoints(py, &self.points, self.dim, self.source.len())
     }
 
     /// The user's indices of the way points merged into the one before
@@ -202,8 +195,7 @@ impl TubePath {
     /// other per-corner arrays).
     #[getter]
     fn source_indices<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<u64>> {
-        let s: Vec<u64> = self.source.iter().map(|&i| i as u64).collect();
-        PyArray1::from_vec(py, s)
+        crate::path::source_index_array(py, &self.source)
     }
 
     /// The tube's radius it was planned with.
