@@ -11,38 +11,11 @@
 use jerkplan::stream::{OrientedArrayBuffers, Status, Stream, StreamLimits};
 use jerkplan::tolerance::LIMIT_RELATIVE;
 use jerkplan::{Limits, Shape};
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
-struct Counting;
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
-
-thread_local! {
-    /// Set on the thread that runs the streaming loop: only its own
-    /// allocations count. The test harness's threads allocate now and then
-    /// while it runs (its channel waits), which under load made the count
-    /// 2 or 4 at random. `const`, no destructor: reading it never
-    /// allocates, so the allocator may.
-    static COUNTED: Cell<bool> = const { Cell::new(false) };
-}
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        if COUNTED.with(Cell::get) {
-            ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
-        }
-        // SAFETY: forwarded unchanged to the system allocator.
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        // SAFETY: forwarded unchanged to the system allocator.
-        unsafe { System.dealloc(ptr, layout) }
-    }
-}
-
-#[global_allocator]
-static GLOBAL: Counting = Counting;
+#[path = "common/counting_alloc.rs"]
+mod counting_alloc;
+use counting_alloc::{ALLOCATIONS, COUNTED};
+use std::sync::atomic::Ordering;
 
 /// xorshift64*: deterministic, allocation-free.
 struct Rng(u64);
