@@ -923,6 +923,22 @@ pub(crate) fn check_points(points: &[f64], dim: usize) -> Result<usize, Error> {
     Ok(n)
 }
 
+/// The way point checks of the tube and through planners (design §14,
+/// §12), whose way points are `dim ≤ MAX_AXES` coordinates on the stack:
+/// the dimension, [`check_points`] and [`check_spans`]; the way point count.
+pub(crate) fn check_free_points(points: &[f64], dim: usize) -> Result<usize, Error> {
+    if dim > crate::motion::MAX_AXES {
+        return Err(Error::WrongLength {
+            field: Field::Dimension,
+            expected: crate::motion::MAX_AXES,
+            actual: dim,
+        });
+    }
+    let n = check_points(points, dim)?;
+    check_spans(points, dim)?;
+    Ok(n)
+}
+
 /// Refuses a span whose length overflows `f64` computed as the tube and
 /// through planners compute it, `sqrt(Σ Δ_k²)` (design §14, §12): with
 /// coordinates within `f64::MAX / 2` every difference `Δ_k` is finite, but

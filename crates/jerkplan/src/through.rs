@@ -510,15 +510,7 @@ fn total(pieces: &[ThroughPiece]) -> f64 {
 
 /// The way point count, after the checks of [`plan_through`].
 fn check(points: &[f64], dim: usize, capacity: usize) -> Result<usize, Error> {
-    if dim > MAX_AXES {
-        return Err(Error::WrongLength {
-            field: Field::Dimension,
-            expected: MAX_AXES,
-            actual: dim,
-        });
-    }
-    let n = crate::path::check_points(points, dim)?;
-    crate::path::check_spans(points, dim)?;
+    let n = crate::path::check_free_points(points, dim)?;
     if capacity < n - 1 {
         return Err(Error::WrongLength {
             field: Field::Storage,

@@ -690,15 +690,7 @@ pub fn validate(
     limits: &PathLimits<'_>,
     tolerance: f64,
 ) -> Result<usize, Error> {
-    if dim > MAX_AXES {
-        return Err(Error::WrongLength {
-            field: Field::Dimension,
-            expected: MAX_AXES,
-            actual: dim,
-        });
-    }
-    let n = crate::path::check_points(points, dim)?;
-    crate::path::check_spans(points, dim)?;
+    let n = crate::path::check_free_points(points, dim)?;
     if !tolerance.is_finite() {
         return Err(Error::NotFinite {
             field: Field::Tolerance,
