@@ -525,7 +525,21 @@ BAD_THROUGH_FILES = {
         AXES + "waypoints: [{p: [0, 0]}, {p: [1, .nan]}, {p: [2, 0]}]\n",
         ["waypoints[1].p[1]", "finite"],
     ),
+    # Finite, but the span's length overflows f64: named as the file's.
+    "span-overflows": (
+        AXES + "waypoints: [{p: [0, 0]}, {p: [1, 0]}, {p: [1, 0]}, {p: [1.0e300, 1.0e300]}]\n",
+        ["waypoints[3].p", "points[3] is too far", "the span's length overflows f64"],
+    ),
 }
+
+
+def test_a_tube_span_that_overflows_names_the_way_point(tmp_path, cli):
+    text = (
+        "limits: {vmax: 1, amax: 2, jmax: 10}\ntolerance: 0.1\n"
+        "waypoints: [{p: [0, 0]}, {p: [1, 0]}, {p: [1.0e300, 1.0e300]}]\n"
+    )
+    needles = ["waypoints[2].p", "points[2] is too far", "the span's length overflows f64"]
+    assert_refused(tmp_path, cli, text, needles)
 
 
 def assert_refused(tmp_path, cli, text: str, needles: list[str]) -> None:
