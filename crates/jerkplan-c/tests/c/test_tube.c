@@ -143,6 +143,13 @@ static void errors(void) {
   CHECK(jp_tube_plan(bad, N, DIM, &lim, JP_SHAPE_SINE, TOLERANCE, &path, msg, sizeof msg) ==
         JP_NOT_FINITE_AT);
   CHECK(path == NULL && strstr(msg, "1") != NULL);
+  /* Finite, but the span to way point 2 overflows f64: named, up front. */
+  bad[3] = POINTS[3];
+  bad[4] = 1e300;
+  bad[5] = 1e300;
+  CHECK(jp_tube_plan(bad, N, DIM, &lim, JP_SHAPE_SINE, TOLERANCE, &path, msg, sizeof msg) ==
+        JP_OUT_OF_DOMAIN_AT);
+  CHECK(path == NULL && strstr(msg, "points[2] is too far") != NULL);
   CHECK(jp_tube_plan(POINTS, 1, DIM, &lim, JP_SHAPE_SINE, TOLERANCE, &path, msg, sizeof msg) ==
         JP_TOO_FEW_WAYPOINTS);
   CHECK(jp_tube_plan(NULL, N, DIM, &lim, JP_SHAPE_SINE, TOLERANCE, &path, msg, sizeof msg) ==
