@@ -478,7 +478,9 @@ pub struct Tube<'a> {
 /// [`TUBE_SPLINE_SEARCH_CORNERS`] interior way points, and the faster plan
 /// is kept.
 ///
-/// Errors: the way point checks of [`crate::path::plan_path`], a repeated
+/// Errors: the way point checks of [`crate::path::plan_path`], a span
+/// whose length overflows `f64` ([`Error::OutOfDomainAt`] naming `points`
+/// and the span's second way point), a repeated
 /// way point ([`Error::RepeatedWaypoint`]), a `tolerance` not finite or not
 /// positive (naming `tolerance`), storage too short, per-axis limits of the
 /// wrong length, or a stop-at-every-way-point line the planner refuses.
@@ -688,14 +690,7 @@ pub fn validate(
     limits: &PathLimits<'_>,
     tolerance: f64,
 ) -> Result<usize, Error> {
-    if dim > MAX_AXES {
-        return Err(Error::WrongLength {
-            field: Field::Dimension,
-            expected: MAX_AXES,
-            actual: dim,
-        });
-    }
-    let n = crate::path::check_points(points, dim)?;
+    let n = crate::path::check_free_points(points, dim)?;
     if !tolerance.is_finite() {
         return Err(Error::NotFinite {
             field: Field::Tolerance,

@@ -12,7 +12,7 @@
 
 use jerkplan::path::{AxisLimits, PathLimits};
 use jerkplan::tolerance::LIMIT_RELATIVE;
-use jerkplan::tube::{plan_tube, Tube, TubePiece, TubePieceKind};
+use jerkplan::tube::{plan_tube, Tube, TubePiece};
 use jerkplan::{Error, Field, Limits, Shape};
 
 /// The thesis §5.2 path (mm) and its limits (mm/s, mm/s², mm/s³).
@@ -31,100 +31,14 @@ const THESIS_OPTIMUM: [(f64, f64, f64); 4] = [
 const THESIS_RATIO_BOUND_NORM: f64 = 1.20;
 const THESIS_RATIO_BOUND_AXIS: f64 = 1.23;
 
-/// Samples per path for the dense checks.
-const SAMPLES: usize = 20_000;
-/// Slack of the dense checks, relative (the house rule of design §7).
-const SLACK: f64 = 1e-9;
+#[path = "common/tube.rs"]
+mod tube_checks;
+use tube_checks::norm;
 
-fn distance_to_polyline(x: &[f64], pts: &[f64], dim: usize) -> f64 {
-    let n = pts.len() / dim;
-    let mut best = f64::INFINITY;
-    for i in 0..n - 1 {
-        let a = &pts[i * dim..(i + 1) * dim];
-        let b = &pts[(i + 1) * dim..(i + 2) * dim];
-        let ab: Vec<f64> = (0..dim).map(|k| b[k] - a[k]).collect();
-        let ax: Vec<f64> = (0..dim).map(|k| x[k] - a[k]).collect();
-        let den: f64 = ab.iter().map(|v| v * v).sum();
-        let t = (ax.iter().zip(&ab).map(|(p, q)| p * q).sum::<f64>() / den).clamp(0.0, 1.0);
-        let d: f64 = (0..dim)
-            .map(|k| (ax[k] - t * ab[k]).powi(2))
-            .sum::<f64>()
-            .sqrt();
-        best = best.min(d);
-    }
-    best
-}
-
-fn norm(x: &[f64]) -> f64 {
-    x.iter().map(|v| v * v).sum::<f64>().sqrt()
-}
-
-/// Every dense check of one plan; the largest deviation seen.
+/// Every dense check of one plan (`tube_checks::check`); the largest
+/// deviation seen, at most 1e-12 above the largest reported.
 fn check(path: &Tube<'_>, pts: &[f64], dim: usize, limits: &PathLimits<'_>, tol: f64) -> f64 {
-    let t_end = path.duration();
-    assert!(
-        path.duration() <= path.stop_duration(),
-        "slower than stopping"
-    );
-    let (mut p, mut v, mut a, mut j) = (
-        vec![0.0; dim],
-        vec![0.0; dim],
-        vec![0.0; dim],
-        vec![0.0; dim],
-    );
-    let mut worst = 0.0f64;
-    for k in 0..=SAMPLES {
-        let t = t_end * k as f64 / SAMPLES as f64;
-        path.at(t, &mut p, &mut v, &mut a, &mut j);
-        let d = distance_to_polyline(&p, pts, dim);
-        worst = worst.max(d);
-        assert!(
-            d <= tol * (1.0 + SLACK),
-            "left the tube at t = {t}: {d} > {tol}"
-        );
-        match limits {
-            PathLimits::Norm(l) => {
-                assert!(norm(&v) <= l.max_velocity() * (1.0 + SLACK), "v at {t}");
-                assert!(norm(&a) <= l.max_acceleration() * (1.0 + SLACK), "a at {t}");
-                assert!(norm(&j) <= l.max_jerk() * (1.0 + SLACK), "j at {t}");
-            }
-            PathLimits::PerAxis(l) => {
-                for k in 0..dim {
-                    assert!(
-                        v[k].abs() <= l.max_velocity()[k] * (1.0 + SLACK),
-                        "v{k} at {t}"
-                    );
-                    assert!(
-                        a[k].abs() <= l.max_acceleration()[k] * (1.0 + SLACK),
-                        "a{k} at {t}"
-                    );
-                    assert!(j[k].abs() <= l.max_jerk()[k] * (1.0 + SLACK), "j{k} at {t}");
-                }
-            }
-        }
-    }
-    path.at(0.0, &mut p, &mut v, &mut a, &mut j);
-    assert_eq!(p, pts[..dim]);
-    assert!(v.iter().all(|x| *x == 0.0));
-    path.at(t_end, &mut p, &mut v, &mut a, &mut j);
-    assert_eq!(p, pts[pts.len() - dim..]);
-    assert!(v.iter().chain(&a).all(|x| *x == 0.0));
-    for c in path.corners() {
-        assert_eq!(c.kind(), TubePieceKind::Corner);
-        assert!(c.deviation() <= c.deviation_bound() && c.deviation_bound() <= tol);
-    }
-    // The reported deviations are the real ones: the dense samples find
-    // nothing farther (the corners' own samples are finer still).
-    let reported = path
-        .pieces()
-        .iter()
-        .map(|p| p.deviation())
-        .fold(0.0, f64::max);
-    assert!(
-        worst <= reported * (1.0 + 1e-9) + 1e-12,
-        "sampled {worst} > reported {reported}"
-    );
-    worst
+    tube_checks::check(path, pts, dim, limits, tol, 1e-12)
 }
 
 fn thesis_limits<'a>(
@@ -292,8 +206,9 @@ fn a_larger_tolerance_never_gives_a_longer_path_on_the_sweep() {
 
 #[test]
 fn a_dense_circle_stays_in_the_tube() {
-    // 33 points on a circle of radius 1 (the issue's 513-point case is in
-    // `scripts/corner_study.py --circle`: minutes of planning).
+    // 33 points on a circle of radius 1 (the issue's 513-point circle is
+    // `the_513_point_circle_is_near_its_optimum_in_every_shape` in
+    // `crates/jerkplan/tests/dense.rs`, in every shape: minutes of planning).
     let n = 33;
     let pts: Vec<f64> = (0..n)
         .flat_map(|k| {
@@ -361,6 +276,46 @@ fn two_way_points_are_one_line_and_bad_input_names_its_argument() {
     let path = plan_tube(&back, 2, &lim, Shape::ConstantJerk, 0.1, &mut storage).unwrap();
     assert_eq!(path.duration(), path.stop_duration());
     check(&path, &back, 2, &lim, 0.1);
+}
+
+#[test]
+fn a_span_whose_length_overflows_names_the_way_point() {
+    // Finite coordinates within the headroom of 2, but Σ Δ_k² overflows
+    // (spans above ~1.3e154): the lines would get an infinite length.
+    let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+    let pts = [0.0, 0.0, 1.0, 0.0, 1e300, 1e300, 0.0, 1.0];
+    let mut storage = [TubePiece::default(); 5];
+    let e = plan_tube(&pts, 2, &lim, Shape::Sine, 0.1, &mut storage).unwrap_err();
+    assert_eq!(
+        e,
+        Error::OutOfDomainAt {
+            field: Field::Waypoint,
+            index: 2,
+            value: 1e300,
+        }
+    );
+    assert_eq!(
+        e.to_string(),
+        "points[2] is too far from points[1]: a coordinate differs by 1e300, and the \
+         span's length overflows f64"
+    );
+    assert_eq!(jerkplan::tube::validate(&pts, 2, &lim, 0.1), Err(e));
+    // The through planners refuse it the same way.
+    let l = Limits::new(1.0, 2.0, 10.0).unwrap();
+    let mut through = [jerkplan::through::ThroughPiece::default(); 3];
+    let e2 =
+        jerkplan::through::plan_through_norm(&pts, 2, &l, Shape::Sine, &mut through).unwrap_err();
+    assert_eq!(e2, e);
+    // A span just inside the bound is not refused by the check (the plan may
+    // still overflow later: `OutOfRange`, with no internal name).
+    let near = [0.0, 0.0, 1e150, 0.0];
+    let r = plan_tube(&near, 2, &lim, Shape::Sine, 0.1, &mut storage);
+    assert!(!matches!(r, Err(Error::OutOfDomainAt { .. })), "{r:?}");
+    // `plan_path` computes lengths scaled and plans the same points.
+    let mut plans = [jerkplan::path::WaypointPlan::default(); 4];
+    let opts = jerkplan::path::PathOptions::default();
+    let path = jerkplan::path::plan_path(&pts, 2, &lim, &opts, &mut plans).unwrap();
+    assert!(path.duration().is_finite() && path.duration() > 1e300);
 }
 
 #[test]
