@@ -37,6 +37,7 @@
 mod brake;
 mod config;
 mod restart;
+mod ring;
 mod stop;
 mod takeover;
 pub mod through;

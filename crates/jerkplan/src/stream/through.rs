@@ -24,6 +24,7 @@
 //! (an array, or a boxed slice in the bindings); nothing allocates.
 
 use super::config::check_point;
+use super::ring::Ring;
 use super::Status;
 use crate::error::{Error, Field};
 use crate::limits::Limits;
@@ -397,9 +398,8 @@ pub struct ThroughSetPoint {
 #[derive(Clone, Debug)]
 pub struct ThroughStream<B> {
     legs: B,
-    /// The ring of legs: `len` of them from `head`, in time order.
-    head: usize,
-    len: usize,
+    /// The ring of legs, in time order.
+    ring: Ring,
     plan: Planner,
     period: f64,
     tick: u64,
@@ -445,8 +445,7 @@ impl<B: AsRef<[ThroughLeg]> + AsMut<[ThroughLeg]>> ThroughStream<B> {
         }
         Ok(ThroughStream {
             legs,
-            head: 0,
-            len: 0,
+            ring: Ring::default(),
             plan,
             period,
             tick: 0,
@@ -481,7 +480,7 @@ impl<B: AsRef<[ThroughLeg]> + AsMut<[ThroughLeg]>> ThroughStream<B> {
     /// stop's leg counts none).
     pub fn queued(&self) -> usize {
         let now = self.time();
-        let ahead = (0..self.len).filter(|&i| self.leg(i).is_some_and(|l| l.end() > now));
+        let ahead = (0..self.ring.len()).filter(|&i| self.leg(i).is_some_and(|l| l.end() > now));
         let n = ahead.count();
         if self.stopping {
             n.saturating_sub(1)
@@ -516,44 +515,31 @@ impl<B: AsRef<[ThroughLeg]> + AsMut<[ThroughLeg]>> ThroughStream<B> {
 
     /// Leg `i` of the ring (0: the earliest).
     fn leg(&self, i: usize) -> Option<&ThroughLeg> {
-        let legs = self.legs.as_ref();
-        if i >= self.len || legs.is_empty() {
-            return None;
-        }
-        legs.get((self.head + i) % legs.len())
+        self.ring.get(self.legs.as_ref(), i)
     }
 
     fn leg_mut(&mut self, i: usize) -> Option<&mut ThroughLeg> {
-        let legs = self.legs.as_mut();
-        if i >= self.len || legs.is_empty() {
-            return None;
-        }
-        let cap = legs.len();
-        legs.get_mut((self.head + i) % cap)
+        self.ring.get_mut(self.legs.as_mut(), i)
     }
 
     fn last_leg(&self) -> Option<&ThroughLeg> {
-        self.leg(self.len.checked_sub(1)?)
+        self.ring.last(self.legs.as_ref())
     }
 
     /// Drops the legs over by `t`, keeping the one that holds it: at a
     /// way point's time, the leg that starts there.
     fn retire(&mut self, t: f64) {
         while self.leg(0).is_some_and(|l| l.end() <= t) {
-            self.head = (self.head + 1) % self.capacity().max(1);
-            self.len -= 1;
+            self.ring.pop_front(self.capacity());
         }
-        if self.len == 0 {
+        if self.ring.len() == 0 {
             self.stopping = false;
         }
     }
 
     /// Appends a leg (the caller checked there is room).
     fn append(&mut self, leg: ThroughLeg) {
-        self.len += 1;
-        if let Some(slot) = self.leg_mut(self.len - 1) {
-            *slot = leg;
-        }
+        self.ring.push(self.legs.as_mut(), leg);
     }
 
     /// Adds a way point: the motion now ends at rest there, through the
@@ -578,7 +564,7 @@ impl<B: AsRef<[ThroughLeg]> + AsMut<[ThroughLeg]>> ThroughStream<B> {
         if self.stopping {
             return Err(Error::Stopping);
         }
-        if self.len >= self.capacity() {
+        if self.ring.len() >= self.capacity() {
             return Err(Error::WindowFull {
                 capacity: self.capacity(),
             });
@@ -618,7 +604,7 @@ impl<B: AsRef<[ThroughLeg]> + AsMut<[ThroughLeg]>> ThroughStream<B> {
         )?;
         let outcome = match choice.pass {
             Some(into) => {
-                let i = self.len - 1;
+                let i = self.ring.len() - 1;
                 if let Some(l) = self.leg_mut(i) {
                     *l = ThroughLeg {
                         motion: Some(into),
@@ -668,7 +654,7 @@ impl<B: AsRef<[ThroughLeg]> + AsMut<[ThroughLeg]>> ThroughStream<B> {
         };
         let stop = self.plan.stop(&from)?;
         let end = Origin::of(&stop, stop.duration());
-        self.len = 0;
+        self.ring.truncate(0);
         self.append(ThroughLeg {
             motion: Some(stop),
             start: now,

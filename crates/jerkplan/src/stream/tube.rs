@@ -26,6 +26,7 @@
 //! ahead of the arm (its corner and the line into it); nothing allocates.
 
 use super::config::check_point;
+use super::ring::Ring;
 use super::Status;
 use crate::error::{Error, Field};
 use crate::limits::Limits;
@@ -810,9 +811,8 @@ pub struct TubeSetPoint {
 #[derive(Clone, Debug)]
 pub struct TubeStream<B> {
     pieces: B,
-    /// The ring of pieces: `len` of them from `head`, in time order.
-    head: usize,
-    len: usize,
+    /// The ring of pieces, in time order.
+    ring: Ring,
     rule: Rule,
     period: f64,
     tick: u64,
@@ -861,8 +861,7 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
         }
         Ok(TubeStream {
             pieces,
-            head: 0,
-            len: 0,
+            ring: Ring::default(),
             rule,
             period,
             tick: 0,
@@ -905,7 +904,7 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
             return 0;
         }
         let now = self.time();
-        (0..self.len)
+        (0..self.ring.len())
             .filter_map(|i| self.piece(i))
             .filter(|p| p.kind == TubePieceKind::Line && end(p) > now)
             .count()
@@ -926,7 +925,7 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
     /// deviation and the bound on it, design §14).
     pub fn pieces(&self) -> impl Iterator<Item = &TubePiece> + '_ {
         let now = self.time();
-        (0..self.len)
+        (0..self.ring.len())
             .filter_map(|i| self.piece(i))
             .filter(move |p| end(p) > now)
     }
@@ -946,34 +945,24 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
 
     /// Piece `i` of the ring (0: the earliest).
     fn piece(&self, i: usize) -> Option<&TubePiece> {
-        let pieces = self.pieces.as_ref();
-        if i >= self.len || pieces.is_empty() {
-            return None;
-        }
-        pieces.get((self.head + i) % pieces.len())
+        self.ring.get(self.pieces.as_ref(), i)
     }
 
     fn piece_mut(&mut self, i: usize) -> Option<&mut TubePiece> {
-        let pieces = self.pieces.as_mut();
-        if i >= self.len || pieces.is_empty() {
-            return None;
-        }
-        let cap = pieces.len();
-        pieces.get_mut((self.head + i) % cap)
+        self.ring.get_mut(self.pieces.as_mut(), i)
     }
 
     fn last_piece(&self) -> Option<&TubePiece> {
-        self.piece(self.len.checked_sub(1)?)
+        self.ring.last(self.pieces.as_ref())
     }
 
     /// Drops the pieces over by `t`, keeping the one that holds it: at a
     /// piece's end, the one that starts there (as [`Tube::at`] does).
     fn retire(&mut self, t: f64) {
         while self.piece(0).is_some_and(|p| end(p) <= t) {
-            self.head = (self.head + 1) % self.capacity().max(1);
-            self.len -= 1;
+            self.ring.pop_front(self.capacity());
         }
-        if self.len == 0 {
+        if self.ring.len() == 0 {
             self.stopping = false;
         }
     }
@@ -982,10 +971,7 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
     /// room).
     fn append(&mut self, mut piece: TubePiece, start: f64) {
         piece.start = start;
-        self.len += 1;
-        if let Some(slot) = self.piece_mut(self.len - 1) {
-            *slot = piece;
-        }
+        self.ring.push(self.pieces.as_mut(), piece);
     }
 
     /// Adds a way point: the motion now ends at rest there, the previous
@@ -1016,7 +1002,7 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
             // A zero-length segment has no direction (as `Stream`).
             return Err(Error::RepeatsPrevious);
         }
-        let room = self.capacity() - self.len;
+        let room = self.capacity() - self.ring.len();
         let Some(line) = self.last_piece().copied() else {
             // At rest at `last`: one line from there, starting now.
             let mut buf = [0.0; 2 * MAX_AXES];
@@ -1058,7 +1044,7 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
                     Start::Planned => line.start,
                     Start::State { t, .. } => t,
                 };
-                let i = self.len - 1;
+                let i = self.ring.len() - 1;
                 if let Some(slot) = self.piece_mut(i) {
                     *slot = l;
                 }
@@ -1094,10 +1080,10 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
     pub fn stop(&mut self) -> Result<(), Error> {
         let now = self.time();
         self.retire(now);
-        if self.len == 0 {
+        if self.ring.len() == 0 {
             return Ok(());
         }
-        for i in 0..self.len {
+        for i in 0..self.ring.len() {
             let Some(piece) = self.piece(i).copied() else {
                 break;
             };
@@ -1116,7 +1102,7 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
                 continue;
             };
             let s_end = m.axis_at(0, m.duration()).map_or(0.0, |s| s.p);
-            self.len = i + 1;
+            self.ring.truncate(i + 1);
             if let Some(slot) = self.piece_mut(i) {
                 *slot = TubePiece { start: t0, ..stop };
             }
