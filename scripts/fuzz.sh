@@ -10,7 +10,10 @@
 # Environment: JERKPLAN_FUZZ_TARGET_DIR (cargo's target directory for the
 # fuzz build, which has its own flags and toolchain: default fuzz/target,
 # whatever CARGO_TARGET_DIR says), JERKPLAN_FUZZ_ARGS (more libFuzzer
-# flags).
+# flags), JERKPLAN_FUZZ_SEED (libFuzzer's -seed: default 1, so that a run
+# from the same corpus explores the same inputs in the same order and CI's
+# fresh-corpus run can be replayed, and run longer, on any machine; 0 draws
+# a new seed per run, for exploring).
 set -euo pipefail
 cd "$(dirname "$0")/../fuzz"
 export CARGO_TARGET_DIR="${JERKPLAN_FUZZ_TARGET_DIR:-$PWD/target}"
@@ -37,6 +40,7 @@ for t in "${targets[@]}"; do
   [ "$t" = modes ] && limit=30
   if ! cargo +nightly fuzz run "$t" "corpus/$t" "${seeds[@]}" -- \
     -max_total_time="$seconds" -timeout="$limit" -rss_limit_mb=2048 -print_final_stats=1 \
+    -seed="${JERKPLAN_FUZZ_SEED:-1}" \
     ${JERKPLAN_FUZZ_ARGS:-} >"$log" 2>&1; then
     tail -n 60 "$log" >&2
     echo "fuzz target $t FAILED (input saved under fuzz/artifacts/$t/; docs/fuzzing.md)" >&2

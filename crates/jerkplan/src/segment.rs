@@ -1577,8 +1577,10 @@ impl Segment {
     /// (`p(t) = x`, positions from the start). Positions are non-decreasing
     /// along the direction of travel up to sine's documented retrograde dip
     /// ([`Shape::retrograde_dip`]), so the control point bracketing `x` is
-    /// found by a scan (≤ 8) and the quintic's root by bisection in at most
-    /// [`crate::tolerance::ROOT_MAX_ITERATIONS`] halvings: bounded work.
+    /// found by a scan (≤ 8) and the quintic's root by bisection of the
+    /// time's bit pattern in at most
+    /// [`crate::tolerance::ROOT_MAX_ITERATIONS`] halvings (adjacent doubles
+    /// whatever the piece's duration): bounded work.
     pub(crate) fn time_at_position(&self, x: f64) -> f64 {
         let pts = self.control_points();
         let (Some(first), Some(last)) = (pts.first(), pts.last()) else {
@@ -1606,9 +1608,20 @@ impl Segment {
             return 0.0;
         };
         let f = |tau: f64| sigma * (q.at_local(tau).p - first.p) - target;
-        let (mut lo, mut hi) = (0.0, q.duration);
+        let (mut lo, mut hi) = (0.0f64, q.duration);
         for _ in 0..crate::tolerance::ROOT_MAX_ITERATIONS {
-            let mid = 0.5 * (lo + hi);
+            // The midpoint of the bit patterns, not of the values: for
+            // non-negative doubles the order of the patterns is the order
+            // of the values, and halving the patterns' distance ends in
+            // adjacent doubles within 64 steps whatever the bracket's
+            // span. Halving the values needs ~log2(T/ulp) steps, and a
+            // cruise of 1e299 s (fuzzed: a way point at 1e300) left a
+            // bracket of 5e279 s after 64 of them, which put an
+            // intermediate way point's pass time on the wrong side of the
+            // arm and a stop ran back to it.
+            let mid = f64::from_bits(
+                lo.to_bits() / 2 + hi.to_bits() / 2 + (lo.to_bits() & hi.to_bits() & 1),
+            );
             if mid <= lo || mid >= hi {
                 break;
             }

@@ -443,3 +443,55 @@ fn a_tiny_rotation_has_a_unit_axis() {
         );
     }
 }
+
+/// fuzz/regressions/stream/crash-202f1f3d…: a collinear run to a way point at
+/// 1e300 is one 1-D segment whose cruise lasts 1e299 s. Halving that
+/// bracket 64 times left the intermediate way point's pass time 5e279 s
+/// late, so a `stop()` past it thought the arm was still before it and ran
+/// back to it (p continuous, v from +10 to −10 in one tick); then the stop
+/// point's round-off margin, taken from the far end's magnitude, was 1e286
+/// and the stop never ended. Now: continuous, and at rest a braking
+/// distance ahead.
+#[test]
+fn a_stop_on_a_run_to_a_far_way_point_brakes_where_the_arm_is() {
+    let lim = Limits::new(10.0, 3.0, 3.0).unwrap();
+    for shape in Shape::ALL {
+        let mut s = Stream::new(
+            OrientedArrayBuffers::<1, 6>::new(),
+            StreamLimits::Norm(lim),
+            3.0,
+            shape,
+            3.0,
+            &[-137.5732421875],
+        )
+        .unwrap();
+        s.push(&[1.0], None, None).unwrap();
+        s.push(&[1e300], None, Some(5.0)).unwrap();
+        let (mut p, mut v, mut a, mut j) = ([0.0; 1], [0.0; 1], [0.0; 1], [0.0; 1]);
+        for _ in 0..178 {
+            s.next(&mut p, &mut v, &mut a, &mut j);
+        }
+        let (p_stop, v_stop) = (p[0], v[0]);
+        assert!(
+            p_stop > 5000.0 && v_stop > 9.9,
+            "{shape:?}: {p_stop} {v_stop}"
+        );
+        s.stop().unwrap();
+        let mut ticks = 0;
+        let mut prev = p_stop;
+        while s.status() != jerkplan::stream::Status::Done {
+            s.next(&mut p, &mut v, &mut a, &mut j);
+            assert!(v[0] >= 0.0, "{shape:?}: runs back at v = {}", v[0]);
+            assert!(p[0] >= prev && p[0] - prev <= 10.0 * 3.0 * (1.0 + 1e-9));
+            prev = p[0];
+            ticks += 1;
+            assert!(ticks < 10, "{shape:?}: no rest after {ticks} ticks of 3 s");
+        }
+        // Braking from 10 at a, j = 3 takes under 30 s and 150 units.
+        assert!(
+            p[0] > p_stop && p[0] < p_stop + 150.0,
+            "{shape:?}: rest at {}",
+            p[0]
+        );
+    }
+}

@@ -238,16 +238,29 @@ impl<'a> Path<'a> {
         let w = self.plans.get(stop.line).ok_or(Error::OutOfRange)?;
         let a = self.point(stop.line).ok_or(Error::OutOfRange)?;
         let b = self.point(stop.line + 1).ok_or(Error::OutOfRange)?;
-        let scale = a.iter().chain(b).fold(0.0f64, |m, x| m.max(fabs(*x)));
-        let stop_len = stop.length * (1.0 + STOP_LENGTH_RELATIVE) + STOP_POINT_ULPS * scale;
-        // Distance along the edge from way point `stop.line`.
-        let along = if stop.line == first {
+        // The stop point's coordinates round by an ulp of their magnitude:
+        // at most the line's ends', and at most `a`'s plus the distance
+        // from it. The second matters where the far end `b` is far beyond
+        // the stop (a way point at 1e300 made the first 1e286 and the stop
+        // never ended: fuzzed). The smaller is taken (the first alone
+        // before; most stop points are unchanged).
+        let start = if stop.line == first {
             sqrt(
                 a.iter()
                     .zip(x0)
                     .map(|(p, x)| (x - p) * (x - p))
                     .sum::<f64>(),
-            ) + stop_len
+            )
+        } else {
+            w.eps
+        };
+        let reach = start + stop.length.max(w.eps);
+        let ends = a.iter().chain(b).fold(0.0f64, |m, x| m.max(fabs(*x)));
+        let scale = ends.min(a.iter().fold(0.0f64, |m, x| m.max(fabs(*x))) + reach);
+        let stop_len = stop.length * (1.0 + STOP_LENGTH_RELATIVE) + STOP_POINT_ULPS * scale;
+        // Distance along the edge from way point `stop.line`.
+        let along = if stop.line == first {
+            start + stop_len
         } else {
             w.eps + stop_len.max(w.eps)
         };
