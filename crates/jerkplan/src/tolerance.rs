@@ -112,6 +112,17 @@ pub const STOP_LENGTH_RELATIVE: f64 = 1e-9;
 /// ulps covers 16 axes with a factor 4 to spare.
 pub const STOP_POINT_ULPS: f64 = 64.0 * f64::EPSILON;
 
+/// A stream's stop from a tick carries the arm's acceleration over to the
+/// stop line's direction, computed from two rounded points: it is taken
+/// only where that turn changes the acceleration by at most this fraction
+/// of the limit (and no axis's share exceeds its limit by more), far below
+/// the 1e-9 ([`LIMIT_RELATIVE`]) of every limit check; round-off on a line
+/// of ordinary length is far smaller (about 3e-13 for a 0.25 stop at
+/// coordinates of 300). Where the line is too short for
+/// that (a stop of 7e-12 at coordinates of 3, fuzzed), the stop from the
+/// next zero-acceleration instant is taken instead.
+pub const STOP_DIRECTION_RELATIVE: f64 = 1e-10;
+
 /// A stream's re-plan from a zero-acceleration instant on a line starts
 /// this many ulps of the coordinates' magnitude back along the line: the
 /// restart point's coordinates round by an ulp each, so the line from it

@@ -495,3 +495,91 @@ fn a_stop_on_a_run_to_a_far_way_point_brakes_where_the_arm_is() {
         );
     }
 }
+
+/// fuzz/regressions/stream/crash-87e00edf…: per-axis limits whose x-axis
+/// acceleration limit (1e-12) binds on a line nearly along y, so the line
+/// cruises at `amax_x/|u_x|`. `stop()` from the next tick planned a stop
+/// line 7e-12 long at coordinates of 3, whose direction (from two rounded
+/// points) turned the arm's acceleration: `a_x` = 1.0000132·amax_x at the
+/// first tick. Such a turn now takes the stop from the next
+/// zero-acceleration instant (`STOP_DIRECTION_RELATIVE`).
+#[test]
+fn a_short_stop_line_does_not_turn_the_acceleration_past_an_axis_limit() {
+    let (v, a, j) = (
+        [1.5843048095703125, 1.0046539306640625, 7.0],
+        [1e-12, 7.0, f64::EPSILON],
+        [1.58270263671875, 7.0, 1.5843048095703125],
+    );
+    let lim = StreamLimits::per_axis(&v, &a, &j).unwrap();
+    let period = 0.5f64.powi(11);
+    let mut s = Stream::new(
+        OrientedArrayBuffers::<3, 6>::new(),
+        lim,
+        period,
+        Shape::ConstantJerk,
+        1e-12,
+        &[-0.00137646484375, 3.0, 1e-300],
+    )
+    .unwrap();
+    let e = [f64::EPSILON; 3];
+    s.push(&e, Some(16.392059326171875), Some(16.392059326171875))
+        .unwrap();
+    let (mut p, mut vv, mut aa, mut jj) = ([0.0; 3], [0.0; 3], [0.0; 3], [0.0; 3]);
+    let mut prev_a = [0.0; 3];
+    for tick in 0..400 {
+        if tick == 164 {
+            s.stop().unwrap();
+        }
+        s.next(&mut p, &mut vv, &mut aa, &mut jj);
+        for k in 0..3 {
+            assert!(
+                aa[k].abs() <= a[k] * (1.0 + 1e-9),
+                "tick {tick}: a[{k}] = {:e} against {:e}",
+                aa[k],
+                a[k]
+            );
+            assert!(
+                (aa[k] - prev_a[k]).abs() <= j[k] * period * (1.0 + 1e-9) + 1e-9 * a[k],
+                "tick {tick}: a[{k}] jumps {:e}",
+                aa[k] - prev_a[k]
+            );
+        }
+        prev_a = aa;
+    }
+}
+
+/// fuzz/regressions/stream/crash-1a52ee19… (and crash-b162e57c…, found by
+/// CI's seeded run from an empty corpus in 60 s): the same under norm
+/// limits, at coordinates of 1e12 where an ulp is 1.2e-4: a stop line
+/// 0.02 long turned the arm's acceleration by 0.2 %, 1.0003·jmax·period in
+/// one tick.
+#[test]
+fn a_stop_at_coordinates_of_1e12_keeps_the_acceleration_continuous() {
+    let lim = Limits::new(1.9561035044316668, 10.0, 0.01729400634765625).unwrap();
+    let period = 0.01996856689453125;
+    let mut s = Stream::new(
+        OrientedArrayBuffers::<3, 6>::new(),
+        StreamLimits::Norm(lim),
+        period,
+        Shape::ConstantJerk,
+        1e12,
+        &[1e12, 1e12, 1e-300],
+    )
+    .unwrap();
+    s.push(&[1e12, 1e300, 1e300], Some(1e12), None).unwrap();
+    let (mut p, mut v, mut a, mut j) = ([0.0; 3], [0.0; 3], [0.0; 3], [0.0; 3]);
+    let mut prev_a = [0.0; 3];
+    for tick in 0..200 {
+        if tick == 51 {
+            s.stop().unwrap();
+        }
+        s.next(&mut p, &mut v, &mut a, &mut j);
+        let da = norm(&[a[0] - prev_a[0], a[1] - prev_a[1], a[2] - prev_a[2]]);
+        assert!(
+            da <= lim.max_jerk() * period * (1.0 + 1e-9) + 1e-9 * lim.max_acceleration(),
+            "tick {tick}: a jumps {da:e} (jmax·period {:e})",
+            lim.max_jerk() * period
+        );
+        prev_a = a;
+    }
+}

@@ -13,7 +13,9 @@ use crate::error::Error;
 use crate::path::{stop_distance_with_jerk, Path, Restart, StopAlong};
 use crate::segment::stop_distance_from;
 use crate::shape::Shape;
-use crate::tolerance::{COLLINEAR_TOLERANCE, LIMIT_RELATIVE, STOP_POINT_ULPS};
+use crate::tolerance::{
+    COLLINEAR_TOLERANCE, LIMIT_RELATIVE, STOP_DIRECTION_RELATIVE, STOP_POINT_ULPS,
+};
 
 /// Whether, for a tick restart `r` on line `r.next − 1`, the stop from that
 /// line's next zero-acceleration restart ([`Path::restart_after`]) reaches rest
@@ -241,6 +243,28 @@ impl<B: StreamBuffers> Stream<B> {
         if v > 0.0 {
             let mut xs = [0.0; MAX_STREAM_AXES];
             path.stop_point(&stop, first, x0, xs.get_mut(..dim).unwrap_or(&mut []))?;
+            // From a tick the arm keeps its acceleration, now along the
+            // stop line's direction, which comes from two rounded points:
+            // where that line is short against its coordinates' ulps, the
+            // turn breaks continuity or an axis limit (fuzzed: a 7e-12 stop
+            // at coordinates of 3, a_x 1.0000132·amax_x; a 0.02 stop at
+            // 1e12). Then the stop from the next zero-acceleration instant
+            // is taken, where no acceleration turns (docs/fuzzing.md).
+            let (Some(pa), Some(pb)) = (path.point(first), path.point(first + 1)) else {
+                return Err(Error::OutOfRange);
+            };
+            if at_tick
+                && !turn_keeps_acceleration(
+                    &limits,
+                    pa,
+                    pb,
+                    x0,
+                    xs.get(..dim).unwrap_or(&[]),
+                    r.accel,
+                )
+            {
+                return Err(Error::OutOfRange);
+            }
             if let Some(od) = &mut odst {
                 // On the first line the rotation in progress goes on to the
                 // next way point's orientation; past a corner, none starts.
@@ -503,6 +527,59 @@ fn write_corners_passed(
         }
     }
     Ok(())
+}
+
+/// Whether the arm's acceleration `accel` along the line `pa → pb` stays
+/// continuous (to [`STOP_DIRECTION_RELATIVE`] of the limit) and within
+/// every axis limit when it is carried over to the direction of
+/// `x0 → xs`, a line whose direction is only as good as its points'
+/// round-off over its length.
+fn turn_keeps_acceleration(
+    limits: &StreamLimits,
+    pa: &[f64],
+    pb: &[f64],
+    x0: &[f64],
+    xs: &[f64],
+    accel: f64,
+) -> bool {
+    let a = libm::fabs(accel);
+    if a == 0.0 {
+        return true;
+    }
+    let (Some(u_old), Some(u_new)) = (unit_between(pa, pb), unit_between(x0, xs)) else {
+        return false;
+    };
+    let n = x0.len();
+    let du = libm::sqrt(
+        u_old
+            .iter()
+            .zip(&u_new)
+            .take(n)
+            .map(|(p, q)| (p - q) * (p - q))
+            .sum::<f64>(),
+    );
+    match limits {
+        StreamLimits::Norm(l) => a * du <= STOP_DIRECTION_RELATIVE * l.max_acceleration(),
+        StreamLimits::PerAxis { a: am, .. } => {
+            let top = am.iter().take(n).fold(0.0f64, |m, x| m.max(*x));
+            a * du <= STOP_DIRECTION_RELATIVE * top
+                && u_new
+                    .iter()
+                    .zip(am)
+                    .take(n)
+                    .all(|(u, m)| a * libm::fabs(*u) <= m * (1.0 + STOP_DIRECTION_RELATIVE))
+        }
+    }
+}
+
+/// The unit vector from `p` to `q` (scaled by the largest difference
+/// first: no overflow), or `None` where they coincide or it is not finite.
+fn unit_between(p: &[f64], q: &[f64]) -> Option<[f64; MAX_STREAM_AXES]> {
+    let mut d = [0.0; MAX_STREAM_AXES];
+    for ((o, x), y) in d.iter_mut().zip(q).zip(p) {
+        *o = x - y;
+    }
+    unit(d.get(..p.len())?)
 }
 
 /// `x / |x|` (scaled first, as the path planner does), `dim` numbers;
