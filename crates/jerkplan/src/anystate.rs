@@ -1542,6 +1542,75 @@ fn regime_distance<T: Num + SqrtPos>(pb: &Problem, g: &Regime, tau: T) -> Option
     })
 }
 
+/// `m_b` of the constant-jerk ramp (`k_up` of [`Shape::ConstantJerk`]),
+/// the one shape whose continued pulse keeps the reversal quartic
+/// ([`reversal_roots`]).
+const CONSTANT_JERK_M: f64 = 1.0 / 6.0;
+
+/// The pulse–pulse regime of a reversal (`s2 = −s1`) as a depressed
+/// quartic instead of the squared sextic (design §8), where the shape
+/// allows it; `None` where it does not (the caller builds the sextic).
+///
+/// Part 1 changes the speed by `s1·c·(α1² − a0²/2)` and part 2 by
+/// `−s1·c·α2²`, so the end speed fixes `α1² − α2² = K` with `K =
+/// s1·(v2 − u0)/c + a0²/2`. In `u = α1 + α2` that is `α1 − α2 = K/u`:
+/// `α1 = (u + K/u)/2`, `α2 = (u − K/u)/2`, both rational in `u` and no
+/// square root (Ruckig's `time_none` takes the middle jerk phase's duration
+/// as its unknown for the same reason; `u` is that phase's acceleration
+/// swing, re-derived here for any `(c, m_b)`). The distance, a cubic in
+/// `(α1, α2)`, becomes `S − D = s1·c²/(4u)·(u⁴ + P·u² + Q·u − K²)` with
+/// `P = 4K + a0²(6m − 5) + 8·s1·u0/c`, `Q = 4·s1·(x0 − D − a0·c·u0)/c² +
+/// 2·a0³(1 − 2m)` when every ramp has the same `m_b = m` and `a0·(6m − 1)
+/// = 0`: the terms in `u⁻³`, `u⁻²` and `u²` of the general Laurent
+/// polynomial carry the factors `m + m1 − m3 − m_last` and `a0·(6m1 − 1)`.
+/// So every constant-jerk reversal and every other shape's reversal whose
+/// part 1 starts at zero acceleration (and whose ramps are not the sine
+/// variant's mix) is a quartic: degree 4 instead of 6, no spurious roots
+/// of a squaring. `u = α1 + sqrt(α1² − K)` is increasing in `α1`, so the
+/// regime's `α1 ∈ [a, b]` is `u ∈ [u(a), u(b)]`; the roots are returned as
+/// `α1`, ascending, the regime's parameter ([`polish`] refines them on the
+/// plan's own distance).
+fn reversal_roots(
+    pb: &Problem,
+    s1: f64,
+    s2: f64,
+    a: f64,
+    b: f64,
+    out: &mut [f64; 6],
+) -> Option<(usize, u32)> {
+    let cont = s1 * pb.a1 > 0.0;
+    let (u0, a0) = pb.part1_base(s1);
+    let (x0, m1) = if cont {
+        (0.0, pb.m_first)
+    } else {
+        (pb.x_pre, pb.m)
+    };
+    let m = pb.m;
+    if s2 != -s1 || m1 != m || pb.m_last != m || !(a0 == 0.0 || m == CONSTANT_JERK_M) {
+        return None;
+    }
+    let c = pb.c;
+    let k = s1 * (pb.v2 - u0) / c + 0.5 * a0 * a0;
+    let p2 = 4.0 * k + a0 * a0 * (6.0 * m - 5.0) + 8.0 * s1 * u0 / c;
+    let p1 = 4.0 * s1 * (x0 - pb.d - a0 * c * u0) / (c * c) + 2.0 * a0 * a0 * a0 * (1.0 - 2.0 * m);
+    let quartic = Poly([-(k * k), p1, p2, 0.0, 1.0, 0.0, 0.0]);
+    let u_of = |alpha: f64| alpha + sqrt((alpha * alpha - k).max(0.0));
+    let mut us = [0.0; 6];
+    let (n, it) = roots_in(&quartic, u_of(a), u_of(b), &mut us);
+    let mut found = 0;
+    for &u in us.iter().take(n) {
+        // u = 0 is the factor the clearing of 1/u added (K = 0 there).
+        let alpha1 = 0.5 * (u + k / u);
+        if u > 0.0 && alpha1.is_finite() {
+            if let Some(slot) = out.get_mut(found) {
+                *slot = alpha1.clamp(a, b);
+                found += 1;
+            }
+        }
+    }
+    Some((found, it))
+}
+
 /// The roots (parameter values `[a, b]`, [`regime_param`]) of one
 /// regime's equation; returns how many and the iterations.
 fn regime_roots(pb: &Problem, g: &Regime, a: f64, b: f64, out: &mut [f64; 6]) -> (usize, u32) {
@@ -1551,6 +1620,9 @@ fn regime_roots(pb: &Problem, g: &Regime, a: f64, b: f64, out: &mut [f64; 6]) ->
     let d = Poly::from(pb.d);
     match (g.sat1, g.sat2) {
         (false, false) => {
+            if let Some(found) = reversal_roots(pb, s1, s2, a, b, out) {
+                return found;
+            }
             // Parameter α1; α2 = sqrt(W), S2 = α2·R (module docs).
             let (x1, v_p, _) = pb.part1::<Poly, Poly>(s1, x, None);
             let w = (Poly::from(pb.v2) - v_p) * (s2 / c);
