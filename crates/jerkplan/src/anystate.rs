@@ -704,6 +704,13 @@ impl Problem {
         pb
     }
 
+    /// Whether the family's fastest plan is the time-optimal one: every
+    /// ramp constant jerk (`m_b = 1/6`, no sine variant).
+    #[inline]
+    fn time_optimal(&self) -> bool {
+        self.m == CONSTANT_JERK_M && self.m_first == self.m && self.m_last == self.m
+    }
+
     /// [`Problem::v_sat`] for the sign `s1`.
     #[inline]
     fn v_sat1(&self, s1: f64) -> f64 {
@@ -920,7 +927,27 @@ pub(crate) const VARIANT_QUINTIC: [f64; 3] = [0.0, 0.25, -0.1];
 /// 1 a pulse or sustained (`sat1`) in the direction `s1`, part 2 likewise
 /// (`sat2`, `s2`), their speed ranges intersected with `[-vmax, vmax]`.
 /// `bound` is left 0 ([`solve`] fills it in). Returns how many.
-fn enumerate_regimes(pb: &Problem, v2: f64, c: f64, out: &mut [Regime; 16]) -> usize {
+///
+/// With `time_optimal` (constant jerk, [`Problem::time_optimal`]) the
+/// pulse–pulse regimes of one direction (`s1 = s2`, neither saturated) are
+/// left out: their plans switch the jerk at least three times with no
+/// limit reached (`a1 → A1 → 0 → A2 → 0`, `+ − + −`, or after the ramp
+/// `a1 → 0` of the other sign `− + − +`), and on an arc where no limit is
+/// active the time-optimal jerk is bang-bang with at most two switches
+/// (its switching function is a quadratic in time: Pontryagin, as in
+/// Feldbaum's theorem of the module docs). So they never hold the fastest
+/// plan, only where a part is empty, at the breakpoints `v_r` and `v2`,
+/// which [`solve`] tries on their own. (Ruckig's step 1 has no such
+/// profile either: `position-third-step1.cpp` enumerates UDDU of both jerk
+/// signs only.) This was the one regime left as a sextic for constant
+/// jerk ([`reversal_roots`] is the other direction).
+fn enumerate_regimes(
+    pb: &Problem,
+    v2: f64,
+    c: f64,
+    time_optimal: bool,
+    out: &mut [Regime; 16],
+) -> usize {
     let vm = pb.v_max;
     let mut n = 0;
     for s1 in [1.0, -1.0] {
@@ -942,6 +969,9 @@ fn enumerate_regimes(pb: &Problem, v2: f64, c: f64, out: &mut [Regime; 16]) -> u
             for sat1 in [false, true] {
                 let (a_lo, a_hi) = if sat1 { (q_lo, q_hi) } else { (p_lo, p_hi) };
                 for sat2 in [false, true] {
+                    if time_optimal && s1 == s2 && !sat1 && !sat2 {
+                        continue;
+                    }
                     let (b_lo, b_hi) = if sat2 { (t_lo, t_hi) } else { (r_lo, r_hi) };
                     // One comparison each (the ends are finite or ±inf).
                     let lo = mx(mx(a_lo, b_lo), -vm);
@@ -996,7 +1026,7 @@ pub(crate) fn solve(data: &ShapeData, r: &Request) -> Option<Solution> {
     // bound them. Regimes are solved in the order of their bounds, and the
     // rest skipped once a plan is as fast as the next bound.
     let mut regimes = [Regime::default(); 16];
-    let n_regimes = enumerate_regimes(&pb, r.v2, c, &mut regimes);
+    let n_regimes = enumerate_regimes(&pb, r.v2, c, pb.time_optimal(), &mut regimes);
     for g in regimes.iter_mut().take(n_regimes) {
         let near1 = pb.v_r.clamp(g.lo, g.hi);
         let near2 = pb.v2.clamp(g.lo, g.hi);
@@ -1196,7 +1226,8 @@ pub(crate) fn candidates(
         }
     }
     let mut regimes = [Regime::default(); 16];
-    let n_regimes = enumerate_regimes(&pb, r.v2, c, &mut regimes);
+    // Every plan of the family, not only the fastest: no regime left out.
+    let n_regimes = enumerate_regimes(&pb, r.v2, c, false, &mut regimes);
     for g in regimes.iter().take(n_regimes) {
         let (a, b) = regime_param(&pb, g);
         let Some((a, b)) = regime_narrowed(&pb, g, a, b) else {
