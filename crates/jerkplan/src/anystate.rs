@@ -313,104 +313,7 @@ impl Mul<f64> for Poly {
     }
 }
 
-impl Add<f64> for Ext {
-    type Output = Ext;
-    #[inline]
-    fn add(mut self, x: f64) -> Ext {
-        self.p = self.p + x;
-        self
-    }
-}
-
-impl Sub<f64> for Ext {
-    type Output = Ext;
-    #[inline]
-    fn sub(mut self, x: f64) -> Ext {
-        self.p = self.p - x;
-        self
-    }
-}
-
-impl Mul<f64> for Ext {
-    type Output = Ext;
-    #[inline]
-    fn mul(mut self, x: f64) -> Ext {
-        self.p = self.p * x;
-        self.q = self.q * x;
-        self
-    }
-}
-
-/// `p + q·sqrt(w)`: the dip family's quantities with its peak
-/// `α = sqrt(w)` (all non-constant values share one `w`; a constant has
-/// `w = 0`).
-#[derive(Clone, Copy, Debug)]
-struct Ext {
-    p: Poly,
-    q: Poly,
-    w: Poly,
-}
-
 const ZERO: Poly = Poly([0.0; N]);
-
-impl From<f64> for Ext {
-    fn from(c: f64) -> Ext {
-        Ext {
-            p: Poly::from(c),
-            q: ZERO,
-            w: ZERO,
-        }
-    }
-}
-
-impl Add for Ext {
-    type Output = Ext;
-    fn add(self, o: Ext) -> Ext {
-        let w = if self.w != ZERO { self.w } else { o.w };
-        Ext {
-            p: self.p + o.p,
-            q: self.q + o.q,
-            w,
-        }
-    }
-}
-
-impl Sub for Ext {
-    type Output = Ext;
-    fn sub(self, o: Ext) -> Ext {
-        let w = if self.w != ZERO { self.w } else { o.w };
-        Ext {
-            p: self.p - o.p,
-            q: self.q - o.q,
-            w,
-        }
-    }
-}
-
-impl Mul for Ext {
-    type Output = Ext;
-    #[inline]
-    fn mul(self, o: Ext) -> Ext {
-        let w = if self.w != ZERO { self.w } else { o.w };
-        // Most factors have no square-root part (the dip's b3 and its
-        // durations): skip the products by zero.
-        let (q, oq) = (self.q != ZERO, o.q != ZERO);
-        Ext {
-            p: if q && oq {
-                self.p * o.p + self.q * o.q * w
-            } else {
-                self.p * o.p
-            },
-            q: match (q, oq) {
-                (true, true) => self.p * o.q + self.q * o.p,
-                (false, true) => self.p * o.q,
-                (true, false) => self.q * o.p,
-                (false, false) => ZERO,
-            },
-            w,
-        }
-    }
-}
 
 /// An interval `[lo, hi]` of reals: the regime formulas evaluated over a
 /// whole parameter interval give an enclosure of the distance there
@@ -1424,42 +1327,59 @@ fn dip_candidates(pb: &Problem, consider: &mut dyn FnMut(Plan)) -> u32 {
     iterations
 }
 
-/// The dip family's pulse candidates (`α = sqrt(K + b3²)`, squared as in
-/// the pulse–pulse regime), the iterations spent.
+/// The dip family's pulse candidates (`α = sqrt(K + b3²)`), the iterations
+/// spent. As the reversal regime ([`reversal_roots`]), the end speed's
+/// hyperbola `α² − b3² = K` is rational in `u = α + b3`: `α = (u + K/u)/2`,
+/// `b3 = (u − K/u)/2`, and the dip's distance ([`Problem::dip`], a cubic in
+/// `(b3, α)` with every ramp's `m_b = m_f`) times `u³` is the quintic
+/// `Σ c_i·u^i` ([`dip_quintic`]), a quartic for constant jerk (`c1 = c5 =
+/// 0` at `m_f = 1/6`): no square root, no squaring (the sextic in `b3` it
+/// replaces had the squaring's spurious roots to drop). `u = b3 + sqrt(b3²
+/// + K)` is increasing, so `b3 ∈ [0, b1]` is `u ∈ [sqrt(K), b1 + sqrt(b1²
+/// + K)]`; a plan needs `α ≥ b3`, i.e. `K ≥ 0`.
 fn dip_pulse(
     pb: &Problem,
     kk: f64,
     plan: &dyn Fn(f64, f64, f64) -> Plan,
     consider: &mut dyn FnMut(Plan),
 ) -> u32 {
+    if !(kk >= 0.0) {
+        return 0;
+    }
     let b1 = fabs(pb.a1);
-    let x = Poly::X;
-    let mut iterations = 0;
-    let w = Poly::from(kk) + x * x;
-    let alpha = Ext {
-        p: ZERO,
-        q: Poly::from(1.0),
-        w,
-    };
-    let b3 = Ext {
-        p: x,
-        q: ZERO,
-        w: ZERO,
-    };
-    let (e, _, _) = pb.dip(b3, alpha, None);
-    let rest = Poly::from(pb.d) - e.p;
-    let g = rest * rest - w * e.q * e.q;
+    let g = dip_quintic(pb, kk);
     let mut roots = [0.0; 6];
-    let (n, it) = roots_in(&g, 0.0, b1, &mut roots);
-    iterations += it;
-    for &r in roots.iter().take(n) {
-        let wr = w.eval(r);
-        let al = sqrt(wr.max(0.0));
-        if rest.eval(r) * e.q.eval(r) >= 0.0 && al >= r && al <= 1.0 {
-            consider(plan(r, al, 0.0));
+    let (n, iterations) = roots_in(&g, sqrt(kk), b1 + sqrt(b1 * b1 + kk), &mut roots);
+    for &u in roots.iter().take(n) {
+        // u = 0 is the factor the clearing of 1/u added (K = 0 there).
+        let b3 = (0.5 * (u - kk / u)).clamp(0.0, b1);
+        let al = sqrt(kk + b3 * b3);
+        if u > 0.0 && al >= b3 && al <= 1.0 {
+            consider(plan(b3, al, 0.0));
         }
     }
     iterations
+}
+
+/// The dip family's pulse distance minus `D`, times `u³`, in `u = α + b3`
+/// ([`dip_pulse`]): coefficients from [`Problem::dip`] with `α = (u +
+/// K/u)/2`, `b3 = (u − K/u)/2` (σ the sign of `a1`, `b1 = |a1|`).
+fn dip_quintic(pb: &Problem, kk: f64) -> Poly {
+    let c = pb.c;
+    let sg = if pb.a1 > 0.0 { 1.0 } else { -1.0 };
+    let b1 = fabs(pb.a1);
+    let mf = pb.m_first;
+    let (v1, d) = (pb.v1, pb.d);
+    let (cc, b1b1) = (c * c, b1 * b1);
+    Poly([
+        sg * 3.0 * kk * kk * kk * cc * (2.0 * mf - 1.0) / 8.0,
+        -sg * kk * kk * b1 * cc * (6.0 * mf - 1.0) / 8.0,
+        kk * c * (sg * (4.0 * kk * c + b1b1 * c * (5.0 - 6.0 * mf)) + 8.0 * v1) / 4.0,
+        -d + sg * b1 * cc * (kk * (6.0 * mf - 1.0) + b1b1 * (2.0 - 4.0 * mf)) / 4.0 + b1 * c * v1,
+        sg * cc * (kk * (3.0 - 6.0 * mf) + b1b1 * (12.0 * mf - 2.0)) / 8.0,
+        -sg * b1 * cc * (6.0 * mf - 1.0) / 8.0,
+        0.0,
+    ])
 }
 
 /// The interval of a regime's natural parameter (module docs) over its
@@ -2128,7 +2048,7 @@ mod tests {
                 };
                 let pb = Problem::new(&data, &r);
                 let mut regimes = [Regime::default(); 16];
-                let n = enumerate_regimes(&pb, r.v2, data.c, &mut regimes);
+                let n = enumerate_regimes(&pb, r.v2, data.c, false, &mut regimes);
                 for g in regimes.iter().take(n) {
                     let (a, b) = regime_param(&pb, g);
                     let Some(((x1, _), (x2, _))) = regime_distance(&pb, g, Iv::new(a, b)) else {
@@ -2161,6 +2081,82 @@ mod tests {
         }
         // Enough plans compared, and the test does exclude regimes.
         assert!(checked > 10_000 && excluded > 100, "{checked} {excluded}");
+    }
+
+    /// The reversal quartic ([`reversal_roots`]) and the dip family's
+    /// quintic ([`dip_quintic`]) in `u` are the plans' own distances: at
+    /// random `u`, `s1·c²/(4u)·quartic(u)` is `S − D` of part 1 and part 2
+    /// at `α1 = (u + K/u)/2`, `α2 = (u − K/u)/2` (whose end speed is `v2`),
+    /// and `quintic(u)/u³` the dip's distance minus `D` at `α`, `b3` of
+    /// `u`, for every shape the reductions apply to.
+    #[test]
+    fn reversal_and_dip_polynomials_are_the_plans_distances() {
+        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut unit = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (mut quartics, mut dips) = (0, 0);
+        for shape in Shape::ALL {
+            let data = shape.data();
+            for _ in 0..400 {
+                let r = Request {
+                    v1: 4.0 * unit() - 2.0,
+                    a1: 2.0 * unit() - 1.0,
+                    v2: 4.0 * unit() - 2.0,
+                    d: 20.0 * unit() - 10.0,
+                    d_round: 0.0,
+                    v_max: 2.0,
+                    variant_first: false,
+                    variant_last: false,
+                };
+                let pb = Problem::new(&data, &r);
+                let u = 0.05 + 2.0 * unit();
+                for s1 in [1.0, -1.0] {
+                    let mut out = [0.0; 6];
+                    if reversal_roots(&pb, s1, -s1, 0.0, 1.0, &mut out).is_none() {
+                        continue;
+                    }
+                    // The quartic's coefficients, as reversal_roots builds them.
+                    let (u0, a0) = pb.part1_base(s1);
+                    let x0 = if s1 * pb.a1 > 0.0 { 0.0 } else { pb.x_pre };
+                    let (c, m) = (pb.c, pb.m);
+                    let k = s1 * (pb.v2 - u0) / c + 0.5 * a0 * a0;
+                    let p2 = 4.0 * k + a0 * a0 * (6.0 * m - 5.0) + 8.0 * s1 * u0 / c;
+                    let p1 = 4.0 * s1 * (x0 - pb.d - a0 * c * u0) / (c * c)
+                        + 2.0 * a0 * a0 * a0 * (1.0 - 2.0 * m);
+                    let q = Poly([-(k * k), p1, p2, 0.0, 1.0, 0.0, 0.0]);
+                    let (al1, al2) = (0.5 * (u + k / u), 0.5 * (u - k / u));
+                    if al1 < a0 || al2 < 0.0 {
+                        continue;
+                    }
+                    let (x1, v_p, _) = pb.part1::<f64, f64>(s1, al1, None);
+                    let (x2, _) = pb.part2::<f64, f64>(-s1, v_p, al2, None);
+                    let end = v_p - s1 * c * al2 * al2;
+                    let want = x1 + x2 - pb.d;
+                    let got = s1 * c * c / (4.0 * u) * q.eval(u);
+                    let scale = fabs(x1) + fabs(x2) + fabs(pb.d) + 1.0;
+                    assert!(fabs(end - pb.v2) <= 1e-12 * (1.0 + fabs(pb.v2)), "{end}");
+                    assert!(fabs(got - want) <= 1e-11 * scale, "{shape:?}: {got} {want}");
+                    quartics += 1;
+                }
+                let b1 = fabs(pb.a1);
+                let sg = if pb.a1 > 0.0 { 1.0 } else { -1.0 };
+                let kk = sg * (pb.v2 - pb.v1) / pb.c - 0.5 * b1 * b1;
+                if kk > 0.0 {
+                    let (al, b3) = (0.5 * (u + kk / u), 0.5 * (u - kk / u));
+                    let (x, end, _) = pb.dip(b3, al, None);
+                    let got = dip_quintic(&pb, kk).eval(u) / (u * u * u);
+                    let scale = fabs(x) + fabs(pb.d) + 1.0;
+                    assert!(fabs(end - pb.v2) <= 1e-12 * (1.0 + fabs(pb.v2)), "{end}");
+                    assert!(fabs(got - (x - pb.d)) <= 1e-11 * scale, "{got} {x}");
+                    dips += 1;
+                }
+            }
+        }
+        assert!(quartics > 500 && dips > 200, "{quartics} {dips}");
     }
 
     /// The closed-form quadratic: two roots, one of them inside, a double
