@@ -1707,6 +1707,15 @@ pub(crate) fn roots_in(p: &Poly, lo: f64, hi: f64, out: &mut [f64; 6]) -> (usize
     for level in (0..start).rev() {
         let q = &derivs[level];
         let deg = n - level;
+        if deg <= 2 && level > 0 {
+            // A derivative of degree ≤ 2: its roots (knots of the level
+            // above) in closed form ([`quadratic_roots`]), not by a search
+            // in each monotone piece.
+            let (m, it) = quadratic_roots(q, lo, hi, &mut roots);
+            iterations += it;
+            count = m;
+            continue;
+        }
         let mut next = [0.0; 6];
         let mut m = 0;
         let mut a = lo;

@@ -199,15 +199,23 @@ pub const ANYSTATE_SECANT_ULPS: f64 = 4.0 * f64::EPSILON;
 pub const ANYSTATE_BOUND_SLACK: f64 = 1e-12;
 
 /// Hard cap on the solver iterations of one any-state plan (`anystate`,
-/// design §8), which `Segment::solver_iterations` reports: 12 regime
-/// polynomials of degree ≤ 6 and the dip family's 2, each at most 21 root
-/// searches (one per root of each derivative) of at most
-/// [`ROOT_MAX_ITERATIONS`] steps (18,816); the 4 sustained–sustained
-/// regimes' quadratics in closed form, one Newton step per root (8); at most
-/// 8 secant steps per polished root, ≤ 6 roots per polynomial regime and
-/// ≤ 2 per quadratic (640). Before the quadratics were closed-form it was
+/// design §8), which `Segment::solver_iterations` reports. The isolation
+/// of a polynomial of degree `n` searches each of its derivatives of degree
+/// `d ≥ 3` in at most `d` monotone pieces, of at most
+/// [`ROOT_MAX_ITERATIONS`] steps each, and takes the roots of the degree-2
+/// and degree-1 ones in closed form (one Newton step per root, ≤ 3): a
+/// sextic 3 + 4 + 5 + 6 = 18 searches, a quintic 12, a quartic 7. The
+/// polynomials: 4 pulse–pulse regimes (sextic at worst: the squared
+/// equation where the reversal quartic does not apply), 4 pulse–sustained
+/// and 4 sustained–pulse quartics, the dip family's pulse quintic and its
+/// sustained quartic: 147 searches (9,408) and 42 closed-form steps; the 4
+/// sustained–sustained quadratics, one Newton step per root (8); at most 8
+/// secant steps per polished root, ≤ 6 roots per polynomial regime and ≤ 2
+/// per quadratic (640). Before the closed-form low derivatives, the
+/// reversal quartic and the dip's quintic it was 19,464 (21 searches for
+/// every polynomial, sextics all), before the closed-form quadratic regime
 /// 24,960.
-pub const ANYSTATE_MAX_ITERATIONS: u32 = 19_464;
+pub const ANYSTATE_MAX_ITERATIONS: u32 = 10_098;
 
 /// A polynomial's value below this many ulps of the size of its terms is
 /// zero (root isolation in `anystate`): the evaluation's round-off, Horner
