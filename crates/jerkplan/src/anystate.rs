@@ -614,6 +614,17 @@ impl Problem {
         self.m == CONSTANT_JERK_M && self.m_first == self.m && self.m_last == self.m
     }
 
+    /// Whether the pulse–pulse regime of signs `s1`, `s2` is the reversal
+    /// quartic of [`reversal_roots`]: `s2 = −s1`, every ramp's `m_b` the
+    /// same and `a0·(6m − 1) = 0`.
+    #[inline]
+    fn reversal_quartic(&self, s1: f64, s2: f64) -> bool {
+        let cont = s1 * self.a1 > 0.0;
+        let m1 = if cont { self.m_first } else { self.m };
+        let m = self.m;
+        s2 == -s1 && m1 == m && self.m_last == m && (!cont || m == CONSTANT_JERK_M)
+    }
+
     /// [`Problem::v_sat`] for the sign `s1`.
     #[inline]
     fn v_sat1(&self, s1: f64) -> f64 {
@@ -977,7 +988,15 @@ pub(crate) fn solve(data: &ShapeData, r: &Request) -> Option<Solution> {
             break;
         }
         let (a, b) = regime_param(&pb, g);
-        let Some((a, b)) = regime_narrowed(&pb, g, a, b) else {
+        // The reversal quartic is built in a few operations, and its
+        // Taylor test ([`rootless_order`]) costs less than the enclosures.
+        let quartic = !g.sat1 && !g.sat2 && pb.reversal_quartic(g.s1, g.s2);
+        let narrowed = if quartic {
+            Some((a, b))
+        } else {
+            regime_narrowed(&pb, g, a, b)
+        };
+        let Some((a, b)) = narrowed else {
             continue;
         };
         let mut roots = [0.0; 6];
@@ -1529,18 +1548,12 @@ fn reversal_roots(
     b: f64,
     out: &mut [f64; 6],
 ) -> Option<(usize, u32)> {
-    let cont = s1 * pb.a1 > 0.0;
-    let (u0, a0) = pb.part1_base(s1);
-    let (x0, m1) = if cont {
-        (0.0, pb.m_first)
-    } else {
-        (pb.x_pre, pb.m)
-    };
-    let m = pb.m;
-    if s2 != -s1 || m1 != m || pb.m_last != m || !(a0 == 0.0 || m == CONSTANT_JERK_M) {
+    if !pb.reversal_quartic(s1, s2) {
         return None;
     }
-    let c = pb.c;
+    let (u0, a0) = pb.part1_base(s1);
+    let x0 = if s1 * pb.a1 > 0.0 { 0.0 } else { pb.x_pre };
+    let (c, m) = (pb.c, pb.m);
     let k = s1 * (pb.v2 - u0) / c + 0.5 * a0 * a0;
     let p2 = 4.0 * k + a0 * a0 * (6.0 * m - 5.0) + 8.0 * s1 * u0 / c;
     let p1 = 4.0 * s1 * (x0 - pb.d - a0 * c * u0) / (c * c) + 2.0 * a0 * a0 * a0 * (1.0 - 2.0 * m);

@@ -237,23 +237,34 @@ fn a_rotation_longer_than_f64_time_is_refused() {
 
 /// fuzz/regressions/segment/crash-4b3f94c8…: a cruise of 3.0e-318 s, a
 /// subnormal duration with about ten significant bits, ended 1.2e-318 from
-/// p2, 3e-7 of the distance. Now out of range.
+/// p2, 3e-7 of the distance. Now the monotone segment refuses it as out of
+/// range, and the any-state planner either refuses it too or plans the
+/// reversal `v → −v → v` (its distance is zero by symmetry, which misses
+/// the subnormal D by round-off of its travel: the plan of `p1 = p2`,
+/// found since its pulse–pulse regime is the reversal quartic, design §8).
+/// Either way no piece has a subnormal duration and a plan ends at (p2, v2).
 #[test]
 fn a_subnormal_piece_duration_is_refused() {
     use jerkplan::{plan_segment, Error};
     let l = 1709793.0908203125;
     let lim = limits_or_refused!(l, l, l);
     let v = 1213599.322596565;
-    let r = plan_segment(
-        1.2903606755e-314,
-        3.64282754517e-312,
-        v,
-        v,
-        0.0,
-        &lim,
-        Shape::Sine,
-    );
-    assert_eq!(r.unwrap_err(), Error::OutOfRange);
+    let (p1, p2) = (1.2903606755e-314, 3.64282754517e-312);
+    for shape in Shape::ALL {
+        match plan_segment(p1, p2, v, v, 0.0, &lim, shape) {
+            Err(e) => assert_eq!(e, Error::OutOfRange),
+            Ok(seg) => {
+                assert!(
+                    seg.pieces()
+                        .iter()
+                        .all(|q| q.duration == 0.0 || q.duration >= f64::MIN_POSITIVE),
+                    "{seg:?}"
+                );
+                let end = seg.control_points()[seg.pieces().len()];
+                assert_eq!((end.p, end.v, end.a), (p2, v, 0.0), "{shape:?}");
+            }
+        }
+    }
 }
 
 /// fuzz/regressions/segment/crash-f0eaa12e…: a subnormal acceleration
