@@ -61,6 +61,7 @@
 //!
 //! | part 1 | part 2 | parameter | polynomial |
 //! |---|---|---|---|
+//! | pulse | pulse, reversal (`s2 = −s1`) | `u = α1 + α2` | `u⁴ + P·u² + Q·u − K²` where every ramp has one `m_b` and part 1 starts at zero acceleration or is constant jerk ([`reversal_roots`]) |
 //! | pulse | pulse | `α1` | `(D − S1)² − W·R²`, degree 6 (`α2 = sqrt(W)`, `S2 = α2·R`) |
 //! | pulse | sustained | `α1` | degree 4 |
 //! | sustained | pulse | `α2` | degree 4 |
@@ -85,16 +86,24 @@
 //! random requests), and the dip family's two equations likewise. The
 //! sustained–sustained regime, the one that most often holds the root, is
 //! a quadratic in `v_p`: built in a degree-2 type and solved in closed
-//! form ([`quadratic_roots`]). What remains is isolated as before: a
+//! form ([`quadratic_roots`]). A reversal's pulse–pulse regime is, in `u =
+//! α1 + α2`, a depressed quartic built from a few closed-form coefficients
+//! ([`reversal_roots`]; the sextic is left only where the shape's ramps
+//! mix `m_b`, the sine variant, or a continued sine/smooth pulse), and the
+//! dip family's pulse equation a quintic in `α + b3` ([`dip_pulse`]).
+//! Constant jerk leaves out the one-direction pulse–pulse regimes, which
+//! never hold its fastest plan ([`enumerate_regimes`]). What remains is
+//! isolated as before: a
 //! polynomial whose Taylor expansion at its interval's midpoint cannot
 //! reach zero ([`rootless_order`]) skips the isolation, and where it can,
 //! the lowest derivative the same expansion proves rootless starts it (the
 //! one above is monotone: no search for the higher derivatives' roots,
-//! which were most of the work on the hardest requests). The formulas take `f64`
+//! which were most of the work on the hardest requests), and a derivative
+//! of degree ≤ 2 has its roots in closed form. The formulas take `f64`
 //! constants as scalars (a saturated peak is the scalar 1), products are
 //! branch-free, and the dip family is tried only when its lower bound
 //! ([`dip_bound`]) is not beaten. Hard cap
-//! [`crate::tolerance::ANYSTATE_MAX_ITERATIONS`] (19,464) solver iterations
+//! [`crate::tolerance::ANYSTATE_MAX_ITERATIONS`] (10,098) solver iterations
 //! per plan; the worst measured is in `docs/anystate.md`.
 //!
 //! # Shape details
