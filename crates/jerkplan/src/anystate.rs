@@ -61,6 +61,7 @@
 //!
 //! | part 1 | part 2 | parameter | polynomial |
 //! |---|---|---|---|
+//! | pulse | pulse, reversal (`s2 = −s1`) | `u = α1 + α2` | `u⁴ + P·u² + Q·u − K²` where every ramp has one `m_b` and part 1 starts at zero acceleration or is constant jerk ([`reversal_roots`]) |
 //! | pulse | pulse | `α1` | `(D − S1)² − W·R²`, degree 6 (`α2 = sqrt(W)`, `S2 = α2·R`) |
 //! | pulse | sustained | `α1` | degree 4 |
 //! | sustained | pulse | `α2` | degree 4 |
@@ -85,16 +86,24 @@
 //! random requests), and the dip family's two equations likewise. The
 //! sustained–sustained regime, the one that most often holds the root, is
 //! a quadratic in `v_p`: built in a degree-2 type and solved in closed
-//! form ([`quadratic_roots`]). What remains is isolated as before: a
+//! form ([`quadratic_roots`]). A reversal's pulse–pulse regime is, in `u =
+//! α1 + α2`, a depressed quartic built from a few closed-form coefficients
+//! ([`reversal_roots`]; the sextic is left only where the shape's ramps
+//! mix `m_b`, the sine variant, or a continued sine/smooth pulse), and the
+//! dip family's pulse equation a quintic in `α + b3` ([`dip_pulse`]).
+//! Constant jerk leaves out the one-direction pulse–pulse regimes, which
+//! never hold its fastest plan ([`enumerate_regimes`]). What remains is
+//! isolated as before: a
 //! polynomial whose Taylor expansion at its interval's midpoint cannot
 //! reach zero ([`rootless_order`]) skips the isolation, and where it can,
 //! the lowest derivative the same expansion proves rootless starts it (the
 //! one above is monotone: no search for the higher derivatives' roots,
-//! which were most of the work on the hardest requests). The formulas take `f64`
+//! which were most of the work on the hardest requests), and a derivative
+//! of degree ≤ 2 has its roots in closed form. The formulas take `f64`
 //! constants as scalars (a saturated peak is the scalar 1), products are
 //! branch-free, and the dip family is tried only when its lower bound
 //! ([`dip_bound`]) is not beaten. Hard cap
-//! [`crate::tolerance::ANYSTATE_MAX_ITERATIONS`] (19,464) solver iterations
+//! [`crate::tolerance::ANYSTATE_MAX_ITERATIONS`] (10,098) solver iterations
 //! per plan; the worst measured is in `docs/anystate.md`.
 //!
 //! # Shape details
@@ -313,104 +322,7 @@ impl Mul<f64> for Poly {
     }
 }
 
-impl Add<f64> for Ext {
-    type Output = Ext;
-    #[inline]
-    fn add(mut self, x: f64) -> Ext {
-        self.p = self.p + x;
-        self
-    }
-}
-
-impl Sub<f64> for Ext {
-    type Output = Ext;
-    #[inline]
-    fn sub(mut self, x: f64) -> Ext {
-        self.p = self.p - x;
-        self
-    }
-}
-
-impl Mul<f64> for Ext {
-    type Output = Ext;
-    #[inline]
-    fn mul(mut self, x: f64) -> Ext {
-        self.p = self.p * x;
-        self.q = self.q * x;
-        self
-    }
-}
-
-/// `p + q·sqrt(w)`: the dip family's quantities with its peak
-/// `α = sqrt(w)` (all non-constant values share one `w`; a constant has
-/// `w = 0`).
-#[derive(Clone, Copy, Debug)]
-struct Ext {
-    p: Poly,
-    q: Poly,
-    w: Poly,
-}
-
 const ZERO: Poly = Poly([0.0; N]);
-
-impl From<f64> for Ext {
-    fn from(c: f64) -> Ext {
-        Ext {
-            p: Poly::from(c),
-            q: ZERO,
-            w: ZERO,
-        }
-    }
-}
-
-impl Add for Ext {
-    type Output = Ext;
-    fn add(self, o: Ext) -> Ext {
-        let w = if self.w != ZERO { self.w } else { o.w };
-        Ext {
-            p: self.p + o.p,
-            q: self.q + o.q,
-            w,
-        }
-    }
-}
-
-impl Sub for Ext {
-    type Output = Ext;
-    fn sub(self, o: Ext) -> Ext {
-        let w = if self.w != ZERO { self.w } else { o.w };
-        Ext {
-            p: self.p - o.p,
-            q: self.q - o.q,
-            w,
-        }
-    }
-}
-
-impl Mul for Ext {
-    type Output = Ext;
-    #[inline]
-    fn mul(self, o: Ext) -> Ext {
-        let w = if self.w != ZERO { self.w } else { o.w };
-        // Most factors have no square-root part (the dip's b3 and its
-        // durations): skip the products by zero.
-        let (q, oq) = (self.q != ZERO, o.q != ZERO);
-        Ext {
-            p: if q && oq {
-                self.p * o.p + self.q * o.q * w
-            } else {
-                self.p * o.p
-            },
-            q: match (q, oq) {
-                (true, true) => self.p * o.q + self.q * o.p,
-                (false, true) => self.p * o.q,
-                (true, false) => self.q * o.p,
-                (false, false) => ZERO,
-            },
-            w,
-        }
-    }
-}
 
 /// An interval `[lo, hi]` of reals: the regime formulas evaluated over a
 /// whole parameter interval give an enclosure of the distance there
@@ -704,6 +616,24 @@ impl Problem {
         pb
     }
 
+    /// Whether the family's fastest plan is the time-optimal one: every
+    /// ramp constant jerk (`m_b = 1/6`, no sine variant).
+    #[inline]
+    fn time_optimal(&self) -> bool {
+        self.m == CONSTANT_JERK_M && self.m_first == self.m && self.m_last == self.m
+    }
+
+    /// Whether the pulse–pulse regime of signs `s1`, `s2` is the reversal
+    /// quartic of [`reversal_roots`]: `s2 = −s1`, every ramp's `m_b` the
+    /// same and `a0·(6m − 1) = 0`.
+    #[inline]
+    fn reversal_quartic(&self, s1: f64, s2: f64) -> bool {
+        let cont = s1 * self.a1 > 0.0;
+        let m1 = if cont { self.m_first } else { self.m };
+        let m = self.m;
+        s2 == -s1 && m1 == m && self.m_last == m && (!cont || m == CONSTANT_JERK_M)
+    }
+
     /// [`Problem::v_sat`] for the sign `s1`.
     #[inline]
     fn v_sat1(&self, s1: f64) -> f64 {
@@ -920,7 +850,27 @@ pub(crate) const VARIANT_QUINTIC: [f64; 3] = [0.0, 0.25, -0.1];
 /// 1 a pulse or sustained (`sat1`) in the direction `s1`, part 2 likewise
 /// (`sat2`, `s2`), their speed ranges intersected with `[-vmax, vmax]`.
 /// `bound` is left 0 ([`solve`] fills it in). Returns how many.
-fn enumerate_regimes(pb: &Problem, v2: f64, c: f64, out: &mut [Regime; 16]) -> usize {
+///
+/// With `time_optimal` (constant jerk, [`Problem::time_optimal`]) the
+/// pulse–pulse regimes of one direction (`s1 = s2`, neither saturated) are
+/// left out: their plans switch the jerk at least three times with no
+/// limit reached (`a1 → A1 → 0 → A2 → 0`, `+ − + −`, or after the ramp
+/// `a1 → 0` of the other sign `− + − +`), and on an arc where no limit is
+/// active the time-optimal jerk is bang-bang with at most two switches
+/// (its switching function is a quadratic in time: Pontryagin, as in
+/// Feldbaum's theorem of the module docs). So they never hold the fastest
+/// plan, only where a part is empty, at the breakpoints `v_r` and `v2`,
+/// which [`solve`] tries on their own. (Ruckig's step 1 has no such
+/// profile either: `position-third-step1.cpp` enumerates UDDU of both jerk
+/// signs only.) This was the one regime left as a sextic for constant
+/// jerk ([`reversal_roots`] is the other direction).
+fn enumerate_regimes(
+    pb: &Problem,
+    v2: f64,
+    c: f64,
+    time_optimal: bool,
+    out: &mut [Regime; 16],
+) -> usize {
     let vm = pb.v_max;
     let mut n = 0;
     for s1 in [1.0, -1.0] {
@@ -942,6 +892,9 @@ fn enumerate_regimes(pb: &Problem, v2: f64, c: f64, out: &mut [Regime; 16]) -> u
             for sat1 in [false, true] {
                 let (a_lo, a_hi) = if sat1 { (q_lo, q_hi) } else { (p_lo, p_hi) };
                 for sat2 in [false, true] {
+                    if time_optimal && s1 == s2 && !sat1 && !sat2 {
+                        continue;
+                    }
                     let (b_lo, b_hi) = if sat2 { (t_lo, t_hi) } else { (r_lo, r_hi) };
                     // One comparison each (the ends are finite or ±inf).
                     let lo = mx(mx(a_lo, b_lo), -vm);
@@ -996,7 +949,7 @@ pub(crate) fn solve(data: &ShapeData, r: &Request) -> Option<Solution> {
     // bound them. Regimes are solved in the order of their bounds, and the
     // rest skipped once a plan is as fast as the next bound.
     let mut regimes = [Regime::default(); 16];
-    let n_regimes = enumerate_regimes(&pb, r.v2, c, &mut regimes);
+    let n_regimes = enumerate_regimes(&pb, r.v2, c, pb.time_optimal(), &mut regimes);
     for g in regimes.iter_mut().take(n_regimes) {
         let near1 = pb.v_r.clamp(g.lo, g.hi);
         let near2 = pb.v2.clamp(g.lo, g.hi);
@@ -1044,7 +997,15 @@ pub(crate) fn solve(data: &ShapeData, r: &Request) -> Option<Solution> {
             break;
         }
         let (a, b) = regime_param(&pb, g);
-        let Some((a, b)) = regime_narrowed(&pb, g, a, b) else {
+        // The reversal quartic is built in a few operations, and its
+        // Taylor test ([`rootless_order`]) costs less than the enclosures.
+        let quartic = !g.sat1 && !g.sat2 && pb.reversal_quartic(g.s1, g.s2);
+        let narrowed = if quartic {
+            Some((a, b))
+        } else {
+            regime_narrowed(&pb, g, a, b)
+        };
+        let Some((a, b)) = narrowed else {
             continue;
         };
         let mut roots = [0.0; 6];
@@ -1196,7 +1157,8 @@ pub(crate) fn candidates(
         }
     }
     let mut regimes = [Regime::default(); 16];
-    let n_regimes = enumerate_regimes(&pb, r.v2, c, &mut regimes);
+    // Every plan of the family, not only the fastest: no regime left out.
+    let n_regimes = enumerate_regimes(&pb, r.v2, c, false, &mut regimes);
     for g in regimes.iter().take(n_regimes) {
         let (a, b) = regime_param(&pb, g);
         let Some((a, b)) = regime_narrowed(&pb, g, a, b) else {
@@ -1393,42 +1355,59 @@ fn dip_candidates(pb: &Problem, consider: &mut dyn FnMut(Plan)) -> u32 {
     iterations
 }
 
-/// The dip family's pulse candidates (`α = sqrt(K + b3²)`, squared as in
-/// the pulse–pulse regime), the iterations spent.
+/// The dip family's pulse candidates (`α = sqrt(K + b3²)`), the iterations
+/// spent. As the reversal regime ([`reversal_roots`]), the end speed's
+/// hyperbola `α² − b3² = K` is rational in `u = α + b3`: `α = (u + K/u)/2`,
+/// `b3 = (u − K/u)/2`, and the dip's distance ([`Problem::dip`], a cubic in
+/// `(b3, α)` with every ramp's `m_b = m_f`) times `u³` is the quintic
+/// `Σ c_i·u^i` ([`dip_quintic`]), a quartic for constant jerk (`c1 = c5 =
+/// 0` at `m_f = 1/6`): no square root, no squaring (the sextic in `b3` it
+/// replaces had the squaring's spurious roots to drop). `u = b3 + sqrt(b3²
+/// + K)` is increasing, so `b3 ∈ [0, b1]` is `u ∈ [sqrt(K), b1 + sqrt(b1²
+/// + K)]`; a plan needs `α ≥ b3`, i.e. `K ≥ 0`.
 fn dip_pulse(
     pb: &Problem,
     kk: f64,
     plan: &dyn Fn(f64, f64, f64) -> Plan,
     consider: &mut dyn FnMut(Plan),
 ) -> u32 {
+    if !(kk >= 0.0) {
+        return 0;
+    }
     let b1 = fabs(pb.a1);
-    let x = Poly::X;
-    let mut iterations = 0;
-    let w = Poly::from(kk) + x * x;
-    let alpha = Ext {
-        p: ZERO,
-        q: Poly::from(1.0),
-        w,
-    };
-    let b3 = Ext {
-        p: x,
-        q: ZERO,
-        w: ZERO,
-    };
-    let (e, _, _) = pb.dip(b3, alpha, None);
-    let rest = Poly::from(pb.d) - e.p;
-    let g = rest * rest - w * e.q * e.q;
+    let g = dip_quintic(pb, kk);
     let mut roots = [0.0; 6];
-    let (n, it) = roots_in(&g, 0.0, b1, &mut roots);
-    iterations += it;
-    for &r in roots.iter().take(n) {
-        let wr = w.eval(r);
-        let al = sqrt(wr.max(0.0));
-        if rest.eval(r) * e.q.eval(r) >= 0.0 && al >= r && al <= 1.0 {
-            consider(plan(r, al, 0.0));
+    let (n, iterations) = roots_in(&g, sqrt(kk), b1 + sqrt(b1 * b1 + kk), &mut roots);
+    for &u in roots.iter().take(n) {
+        // u = 0 is the factor the clearing of 1/u added (K = 0 there).
+        let b3 = (0.5 * (u - kk / u)).clamp(0.0, b1);
+        let al = sqrt(kk + b3 * b3);
+        if u > 0.0 && al >= b3 && al <= 1.0 {
+            consider(plan(b3, al, 0.0));
         }
     }
     iterations
+}
+
+/// The dip family's pulse distance minus `D`, times `u³`, in `u = α + b3`
+/// ([`dip_pulse`]): coefficients from [`Problem::dip`] with `α = (u +
+/// K/u)/2`, `b3 = (u − K/u)/2` (σ the sign of `a1`, `b1 = |a1|`).
+fn dip_quintic(pb: &Problem, kk: f64) -> Poly {
+    let c = pb.c;
+    let sg = if pb.a1 > 0.0 { 1.0 } else { -1.0 };
+    let b1 = fabs(pb.a1);
+    let mf = pb.m_first;
+    let (v1, d) = (pb.v1, pb.d);
+    let (cc, b1b1) = (c * c, b1 * b1);
+    Poly([
+        sg * 3.0 * kk * kk * kk * cc * (2.0 * mf - 1.0) / 8.0,
+        -sg * kk * kk * b1 * cc * (6.0 * mf - 1.0) / 8.0,
+        kk * c * (sg * (4.0 * kk * c + b1b1 * c * (5.0 - 6.0 * mf)) + 8.0 * v1) / 4.0,
+        -d + sg * b1 * cc * (kk * (6.0 * mf - 1.0) + b1b1 * (2.0 - 4.0 * mf)) / 4.0 + b1 * c * v1,
+        sg * cc * (kk * (3.0 - 6.0 * mf) + b1b1 * (12.0 * mf - 2.0)) / 8.0,
+        -sg * b1 * cc * (6.0 * mf - 1.0) / 8.0,
+        0.0,
+    ])
 }
 
 /// The interval of a regime's natural parameter (module docs) over its
@@ -1542,6 +1521,69 @@ fn regime_distance<T: Num + SqrtPos>(pb: &Problem, g: &Regime, tau: T) -> Option
     })
 }
 
+/// `m_b` of the constant-jerk ramp (`k_up` of [`Shape::ConstantJerk`]),
+/// the one shape whose continued pulse keeps the reversal quartic
+/// ([`reversal_roots`]).
+const CONSTANT_JERK_M: f64 = 1.0 / 6.0;
+
+/// The pulse–pulse regime of a reversal (`s2 = −s1`) as a depressed
+/// quartic instead of the squared sextic (design §8), where the shape
+/// allows it; `None` where it does not (the caller builds the sextic).
+///
+/// Part 1 changes the speed by `s1·c·(α1² − a0²/2)` and part 2 by
+/// `−s1·c·α2²`, so the end speed fixes `α1² − α2² = K` with `K =
+/// s1·(v2 − u0)/c + a0²/2`. In `u = α1 + α2` that is `α1 − α2 = K/u`:
+/// `α1 = (u + K/u)/2`, `α2 = (u − K/u)/2`, both rational in `u` and no
+/// square root (Ruckig's `time_none` takes the middle jerk phase's duration
+/// as its unknown for the same reason; `u` is that phase's acceleration
+/// swing, re-derived here for any `(c, m_b)`). The distance, a cubic in
+/// `(α1, α2)`, becomes `S − D = s1·c²/(4u)·(u⁴ + P·u² + Q·u − K²)` with
+/// `P = 4K + a0²(6m − 5) + 8·s1·u0/c`, `Q = 4·s1·(x0 − D − a0·c·u0)/c² +
+/// 2·a0³(1 − 2m)` when every ramp has the same `m_b = m` and `a0·(6m − 1)
+/// = 0`: the terms in `u⁻³`, `u⁻²` and `u²` of the general Laurent
+/// polynomial carry the factors `m + m1 − m3 − m_last` and `a0·(6m1 − 1)`.
+/// So every constant-jerk reversal and every other shape's reversal whose
+/// part 1 starts at zero acceleration (and whose ramps are not the sine
+/// variant's mix) is a quartic: degree 4 instead of 6, no spurious roots
+/// of a squaring. `u = α1 + sqrt(α1² − K)` is increasing in `α1`, so the
+/// regime's `α1 ∈ [a, b]` is `u ∈ [u(a), u(b)]`; the roots are returned as
+/// `α1`, ascending, the regime's parameter ([`polish`] refines them on the
+/// plan's own distance).
+fn reversal_roots(
+    pb: &Problem,
+    s1: f64,
+    s2: f64,
+    a: f64,
+    b: f64,
+    out: &mut [f64; 6],
+) -> Option<(usize, u32)> {
+    if !pb.reversal_quartic(s1, s2) {
+        return None;
+    }
+    let (u0, a0) = pb.part1_base(s1);
+    let x0 = if s1 * pb.a1 > 0.0 { 0.0 } else { pb.x_pre };
+    let (c, m) = (pb.c, pb.m);
+    let k = s1 * (pb.v2 - u0) / c + 0.5 * a0 * a0;
+    let p2 = 4.0 * k + a0 * a0 * (6.0 * m - 5.0) + 8.0 * s1 * u0 / c;
+    let p1 = 4.0 * s1 * (x0 - pb.d - a0 * c * u0) / (c * c) + 2.0 * a0 * a0 * a0 * (1.0 - 2.0 * m);
+    let quartic = Poly([-(k * k), p1, p2, 0.0, 1.0, 0.0, 0.0]);
+    let u_of = |alpha: f64| alpha + sqrt((alpha * alpha - k).max(0.0));
+    let mut us = [0.0; 6];
+    let (n, it) = roots_in(&quartic, u_of(a), u_of(b), &mut us);
+    let mut found = 0;
+    for &u in us.iter().take(n) {
+        // u = 0 is the factor the clearing of 1/u added (K = 0 there).
+        let alpha1 = 0.5 * (u + k / u);
+        if u > 0.0 && alpha1.is_finite() {
+            if let Some(slot) = out.get_mut(found) {
+                *slot = alpha1.clamp(a, b);
+                found += 1;
+            }
+        }
+    }
+    Some((found, it))
+}
+
 /// The roots (parameter values `[a, b]`, [`regime_param`]) of one
 /// regime's equation; returns how many and the iterations.
 fn regime_roots(pb: &Problem, g: &Regime, a: f64, b: f64, out: &mut [f64; 6]) -> (usize, u32) {
@@ -1551,6 +1593,9 @@ fn regime_roots(pb: &Problem, g: &Regime, a: f64, b: f64, out: &mut [f64; 6]) ->
     let d = Poly::from(pb.d);
     match (g.sat1, g.sat2) {
         (false, false) => {
+            if let Some(found) = reversal_roots(pb, s1, s2, a, b, out) {
+                return found;
+            }
             // Parameter α1; α2 = sqrt(W), S2 = α2·R (module docs).
             let (x1, v_p, _) = pb.part1::<Poly, Poly>(s1, x, None);
             let w = (Poly::from(pb.v2) - v_p) * (s2 / c);
@@ -1684,6 +1729,15 @@ pub(crate) fn roots_in(p: &Poly, lo: f64, hi: f64, out: &mut [f64; 6]) -> (usize
     for level in (0..start).rev() {
         let q = &derivs[level];
         let deg = n - level;
+        if deg <= 2 && level > 0 {
+            // A derivative of degree ≤ 2: its roots (knots of the level
+            // above) in closed form ([`quadratic_roots`]), not by a search
+            // in each monotone piece.
+            let (m, it) = quadratic_roots(q, lo, hi, &mut roots);
+            iterations += it;
+            count = m;
+            continue;
+        }
         let mut next = [0.0; 6];
         let mut m = 0;
         let mut a = lo;
@@ -2025,7 +2079,7 @@ mod tests {
                 };
                 let pb = Problem::new(&data, &r);
                 let mut regimes = [Regime::default(); 16];
-                let n = enumerate_regimes(&pb, r.v2, data.c, &mut regimes);
+                let n = enumerate_regimes(&pb, r.v2, data.c, false, &mut regimes);
                 for g in regimes.iter().take(n) {
                     let (a, b) = regime_param(&pb, g);
                     let Some(((x1, _), (x2, _))) = regime_distance(&pb, g, Iv::new(a, b)) else {
@@ -2058,6 +2112,82 @@ mod tests {
         }
         // Enough plans compared, and the test does exclude regimes.
         assert!(checked > 10_000 && excluded > 100, "{checked} {excluded}");
+    }
+
+    /// The reversal quartic ([`reversal_roots`]) and the dip family's
+    /// quintic ([`dip_quintic`]) in `u` are the plans' own distances: at
+    /// random `u`, `s1·c²/(4u)·quartic(u)` is `S − D` of part 1 and part 2
+    /// at `α1 = (u + K/u)/2`, `α2 = (u − K/u)/2` (whose end speed is `v2`),
+    /// and `quintic(u)/u³` the dip's distance minus `D` at `α`, `b3` of
+    /// `u`, for every shape the reductions apply to.
+    #[test]
+    fn reversal_and_dip_polynomials_are_the_plans_distances() {
+        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut unit = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (mut quartics, mut dips) = (0, 0);
+        for shape in Shape::ALL {
+            let data = shape.data();
+            for _ in 0..400 {
+                let r = Request {
+                    v1: 4.0 * unit() - 2.0,
+                    a1: 2.0 * unit() - 1.0,
+                    v2: 4.0 * unit() - 2.0,
+                    d: 20.0 * unit() - 10.0,
+                    d_round: 0.0,
+                    v_max: 2.0,
+                    variant_first: false,
+                    variant_last: false,
+                };
+                let pb = Problem::new(&data, &r);
+                let u = 0.05 + 2.0 * unit();
+                for s1 in [1.0, -1.0] {
+                    let mut out = [0.0; 6];
+                    if reversal_roots(&pb, s1, -s1, 0.0, 1.0, &mut out).is_none() {
+                        continue;
+                    }
+                    // The quartic's coefficients, as reversal_roots builds them.
+                    let (u0, a0) = pb.part1_base(s1);
+                    let x0 = if s1 * pb.a1 > 0.0 { 0.0 } else { pb.x_pre };
+                    let (c, m) = (pb.c, pb.m);
+                    let k = s1 * (pb.v2 - u0) / c + 0.5 * a0 * a0;
+                    let p2 = 4.0 * k + a0 * a0 * (6.0 * m - 5.0) + 8.0 * s1 * u0 / c;
+                    let p1 = 4.0 * s1 * (x0 - pb.d - a0 * c * u0) / (c * c)
+                        + 2.0 * a0 * a0 * a0 * (1.0 - 2.0 * m);
+                    let q = Poly([-(k * k), p1, p2, 0.0, 1.0, 0.0, 0.0]);
+                    let (al1, al2) = (0.5 * (u + k / u), 0.5 * (u - k / u));
+                    if al1 < a0 || al2 < 0.0 {
+                        continue;
+                    }
+                    let (x1, v_p, _) = pb.part1::<f64, f64>(s1, al1, None);
+                    let (x2, _) = pb.part2::<f64, f64>(-s1, v_p, al2, None);
+                    let end = v_p - s1 * c * al2 * al2;
+                    let want = x1 + x2 - pb.d;
+                    let got = s1 * c * c / (4.0 * u) * q.eval(u);
+                    let scale = fabs(x1) + fabs(x2) + fabs(pb.d) + 1.0;
+                    assert!(fabs(end - pb.v2) <= 1e-12 * (1.0 + fabs(pb.v2)), "{end}");
+                    assert!(fabs(got - want) <= 1e-11 * scale, "{shape:?}: {got} {want}");
+                    quartics += 1;
+                }
+                let b1 = fabs(pb.a1);
+                let sg = if pb.a1 > 0.0 { 1.0 } else { -1.0 };
+                let kk = sg * (pb.v2 - pb.v1) / pb.c - 0.5 * b1 * b1;
+                if kk > 0.0 {
+                    let (al, b3) = (0.5 * (u + kk / u), 0.5 * (u - kk / u));
+                    let (x, end, _) = pb.dip(b3, al, None);
+                    let got = dip_quintic(&pb, kk).eval(u) / (u * u * u);
+                    let scale = fabs(x) + fabs(pb.d) + 1.0;
+                    assert!(fabs(end - pb.v2) <= 1e-12 * (1.0 + fabs(pb.v2)), "{end}");
+                    assert!(fabs(got - (x - pb.d)) <= 1e-11 * scale, "{got} {x}");
+                    dips += 1;
+                }
+            }
+        }
+        assert!(quartics > 500 && dips > 200, "{quartics} {dips}");
     }
 
     /// The closed-form quadratic: two roots, one of them inside, a double
