@@ -90,6 +90,42 @@ impl BlendShape {
         m
     }
 
+    /// The least and largest `f'''` over `[lo, hi]` within `[0, 1]`
+    /// (signed): at an end or where `f''''` vanishes, as
+    /// [`BlendShape::max_f3_on`]. The staged stop inside a blend (design
+    /// §5, "Stopping inside a blend") bounds the curve's jerk with its sign,
+    /// so that the parameter's own jerk may cancel part of it.
+    ///
+    /// ```
+    /// use jerkplan::blend::BlendShape;
+    /// let b = BlendShape::SMOOTH;
+    /// // f''' = 60σ(1 − σ)(1 − 2σ): positive before the middle, negative after.
+    /// let (lo, hi) = b.f3_range_on(0.0, 1.0);
+    /// assert!((hi - b.max_f3).abs() < 1e-12 && (lo + b.max_f3).abs() < 1e-12);
+    /// assert!(b.f3_range_on(0.6, 0.9).1 < 0.0);
+    /// ```
+    pub fn f3_range_on(&self, lo: f64, hi: f64) -> (f64, f64) {
+        let [_, c4, c5, c6] = self.f;
+        let f3 = |s: f64| self.eval(s)[3];
+        let (mut m_lo, mut m_hi) = (f3(lo).min(f3(hi)), f3(lo).max(f3(hi)));
+        let (qa, qb, qc) = (360.0 * c6, 120.0 * c5, 24.0 * c4);
+        let disc = qb * qb - 4.0 * qa * qc;
+        let mut inner = |s: f64| {
+            if s > lo && s < hi {
+                m_lo = m_lo.min(f3(s));
+                m_hi = m_hi.max(f3(s));
+            }
+        };
+        if qa != 0.0 && disc >= 0.0 {
+            let root = sqrt(disc);
+            inner((-qb - root) / (2.0 * qa));
+            inner((-qb + root) / (2.0 * qa));
+        } else if qa == 0.0 && qb != 0.0 {
+            inner(-qc / qb);
+        }
+        (m_lo, m_hi)
+    }
+
     /// The highest blend speed whose acceleration and jerk stay within
     /// `a_max`, `j_max` when `|Δu|` (the turn's `|u2 − u1|`, in norm or per
     /// axis) is `du` (eqs. 26, 28 in component or norm form):

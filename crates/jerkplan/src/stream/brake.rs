@@ -42,6 +42,41 @@ const JERK_HALVINGS: u32 = 5;
 /// `k = 5`), can come to rest sooner.
 const CRUISES: usize = 4;
 
+/// The most stages of a staged stop (design §5, "The staged stop"): on
+/// each the parameter's jerk `ẅ` is constant.
+const STAGES: usize = 16;
+
+/// Pieces of a staged stop: its stages, then its finish (a hold or fade
+/// on the blend and the three ramps of the line's stop, [`finish`]).
+const PIECES: usize = STAGES + 4;
+
+/// Halvings of the bisection on a stage's end deceleration: the most
+/// braking that the certificate passes, to `2⁻⁸` of a stage's jerk room.
+const STAGE_HALVINGS: u32 = 8;
+
+/// A stage's length, in parts of the quickest 1-D stop from the blend's
+/// speed along the outgoing line (a lower bound of any stop along the
+/// path). Each is a greedy run of its own; the quickest stop is kept
+/// (the runs are not monotone in the length: a greedy choice early
+/// decides the room left later).
+const STAGE_PARTS: [f64; 3] = [6.0, 10.0, 16.0];
+
+/// The two finishes a stage must leave possible, each a greedy run of
+/// its own ([`finish`]): `false`, only holding the deceleration to the
+/// blend's end and may only brake harder or hold; `true`, also fading it
+/// to zero at the blend's end, and a stage may brake less than the one
+/// before (`ẅ > 0`: near the curve's jerk peak the parameter's jerk then
+/// cancels part of the curve's, design §5).
+const FINISH_FADES: [bool; 2] = [false, true];
+
+/// The stretches a piece of a staged stop is cut into on the blend, per
+/// unit of `σ`: each advances `σ` by at most `1/CUTS_PER_BLEND`.
+const CUTS_PER_BLEND: f64 = 32.0;
+
+/// The most stretches of one piece; the rest of a piece after them is
+/// bounded as one stretch (coarser, still a bound).
+const CUTS_MAX: usize = 64;
+
 /// A stop along a blend's curve: its geometry, where on it the stop
 /// starts, and the 1-D profile `q(t)` of the re-timing.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -56,7 +91,323 @@ pub(super) struct Brake {
     blend: BlendShape,
     sigma0: f64,
     /// `q`: from `(0, s, 0)` to rest; on the blend while `q ≤ 2ε(1 − σ0)`.
-    profile: Segment,
+    profile: Timing,
+}
+
+/// The state `t` after `x`, with `x.j` (`ẅ`) constant: `q`, `w`, `ẇ` are
+/// exact cubic, quadratic and linear functions of time.
+fn cubic(x: &State, t: f64) -> State {
+    State {
+        p: x.p + t * (x.v + t * (0.5 * x.a + t * x.j / 6.0)),
+        v: x.v + t * (x.a + 0.5 * t * x.j),
+        a: x.a + t * x.j,
+        j: x.j,
+    }
+}
+
+/// Pieces of constant `ẅ`: piece `i` runs for `dt[i]` from `x[i]` (`x[i].j`
+/// its `ẅ`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Pieces {
+    n: usize,
+    x: [State; PIECES],
+    dt: [f64; PIECES],
+}
+
+impl Pieces {
+    const EMPTY: Pieces = Pieces {
+        n: 0,
+        x: [State {
+            p: 0.0,
+            v: 0.0,
+            a: 0.0,
+            j: 0.0,
+        }; PIECES],
+        dt: [0.0; PIECES],
+    };
+
+    /// Appends a piece from `x` (its `ẅ` in `x.j`) lasting `dt`; its end
+    /// state. `None` when full.
+    fn push(&mut self, x: State, dt: f64) -> Option<State> {
+        *self.x.get_mut(self.n)? = x;
+        *self.dt.get_mut(self.n)? = dt;
+        self.n += 1;
+        Some(cubic(&x, dt))
+    }
+
+    fn duration(&self) -> f64 {
+        self.dt.iter().take(self.n).sum()
+    }
+
+    fn iter(&self) -> impl Iterator<Item = (&State, &f64)> {
+        self.x.iter().zip(&self.dt).take(self.n)
+    }
+}
+
+/// A staged re-timing `q(t)` (design §5, "The staged stop"): pieces of
+/// constant `ẅ` whose last ends with `w = ẇ = 0` together.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Staged {
+    pieces: Pieces,
+    /// Their sum: the instant of rest.
+    total: f64,
+    /// `q` at rest.
+    rest: f64,
+}
+
+impl Staged {
+    /// The state `t` after the start; at rest from the last piece's end.
+    fn at(&self, t: f64) -> State {
+        if !(t < self.total) {
+            return State {
+                p: self.rest,
+                ..State::default()
+            };
+        }
+        let mut t0 = 0.0;
+        let mut last = State::default();
+        for (x, dt) in self.pieces.iter() {
+            if t < t0 + dt {
+                return cubic(x, (t - t0).max(0.0));
+            }
+            t0 += dt;
+            last = cubic(x, *dt);
+        }
+        last
+    }
+}
+
+/// The re-timing of a [`Brake`]: a 1-D stop of the stream's shape, or a
+/// staged one.
+// Both variants are kept inline: the core does not allocate, and the
+// stream holds one `Brake` (the size of the larger, a segment).
+#[allow(clippy::large_enum_variant)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Timing {
+    Shaped(Segment),
+    Staged(Staged),
+}
+
+impl Timing {
+    fn duration(&self) -> f64 {
+        match self {
+            Timing::Shaped(q) => q.duration(),
+            Timing::Staged(q) => q.total,
+        }
+    }
+
+    fn at(&self, t: f64) -> State {
+        match self {
+            Timing::Shaped(q) => q.at(t.min(q.duration())),
+            Timing::Staged(q) => q.at(t),
+        }
+    }
+}
+
+/// The quickest 1-D stop from `x` (`w > 0`, `ẇ = −D ≤ 0`) at jerk `jm` and
+/// deceleration `am`: a ramp to `−P` at `−jm`, a hold at `−P` where `P`
+/// reaches `am`, a ramp out at `+jm` (`P² = (2·jm·w + D²)/2`, or `P = am`
+/// and the hold takes the speed left). `None` when `w < D²/(2·jm)`: no
+/// ramp out ends at rest without turning back.
+fn line_stop(x: &State, jm: f64, am: f64, out: &mut Pieces) -> Option<State> {
+    let d = -x.a;
+    if !(d >= 0.0) || x.v < d * d / (2.0 * jm) {
+        return None;
+    }
+    let mut p = sqrt(0.5 * (2.0 * jm * x.v + d * d)).max(d);
+    let mut hold = 0.0;
+    if p > am {
+        p = am.max(d);
+        hold = ((x.v - (2.0 * p * p - d * d) / (2.0 * jm)) / p).max(0.0);
+    }
+    let y = out.push(State { j: -jm, ..*x }, ((p - d) / jm).max(0.0))?;
+    let y = out.push(State { j: 0.0, ..y }, hold)?;
+    out.push(State { j: jm, ..y }, p / jm)
+}
+
+/// A finish from `x`, a stage's end (design §5, "The staged stop"): hold
+/// `ẇ` on the rest of the blend (a cruise where `ẇ = 0`; cut short where
+/// `w` reaches `ẇ²/(2·jmax)`, the least speed a ramp out at `jmax` ends at
+/// rest from), then the quickest 1-D stop ([`line_stop`]); with `fade`,
+/// where the hold does not pass, `ẇ` faded linearly to 0 over the hold's
+/// time instead. Appended to `out` and checked ([`Room::piece_holds`]); the
+/// rest within `room_len`. `None` if neither passes.
+fn finish(
+    room: &Room<'_>,
+    x: &State,
+    along: &Limits,
+    room_len: f64,
+    fade: bool,
+    out: &mut Pieces,
+) -> Option<()> {
+    let (am, jm) = (along.max_acceleration(), along.max_jerk());
+    let (w, d) = (x.v, -x.a);
+    if !(w > 0.0 && d >= 0.0) {
+        return None;
+    }
+    let on_blend = 2.0 * room.eps * (1.0 - room.sigma0);
+    let base = *out;
+    let checked = |out: &Pieces| {
+        let rest = out.iter().last().map_or(x.p, |(y, dt)| cubic(y, *dt).p);
+        (rest <= room_len
+            && out
+                .iter()
+                .skip(base.n)
+                .all(|(y, dt)| room.piece_holds(y, *dt)))
+        .then_some(())
+    };
+    let left = on_blend - x.p;
+    if !(left > 0.0) {
+        line_stop(x, jm, am, out)?;
+        return checked(out);
+    }
+    // The hold's time to the blend's end (q̇ = w − D·t), and to the
+    // least speed of a ramp out.
+    let t_end = if d > 0.0 {
+        let disc = w * w - 2.0 * d * left;
+        if disc >= 0.0 {
+            (w - sqrt(disc)) / d
+        } else {
+            f64::INFINITY
+        }
+    } else {
+        left / w
+    };
+    let t_low = if d > 0.0 {
+        (w - d * d / (2.0 * jm)) / d
+    } else {
+        f64::INFINITY
+    };
+    let hold = t_end.min(t_low).max(0.0);
+    if hold.is_finite() {
+        if let Some(y) = out.push(State { j: 0.0, ..*x }, hold) {
+            if line_stop(&y, jm, am, out).is_some() && checked(out).is_some() {
+                return Some(());
+            }
+        }
+    }
+    *out = base;
+    if fade && d > 0.0 && t_end.is_finite() && t_end > 0.0 {
+        let y = out.push(State { j: d / t_end, ..*x }, t_end)?;
+        line_stop(&State { j: 0.0, ..y }, jm, am, out)?;
+        return checked(out);
+    }
+    None
+}
+
+/// The staged stop from speed `s` (design §5, "The staged stop"): one
+/// greedy run. Each stage of length `dt` ends at the most braking `ẇ`
+/// (within the line's `amax`, changed at most at the line's `jmax`) for
+/// which the stage passes [`Room::piece_holds`] and a [`finish`] from its
+/// end passes too (so a later stage can always at least follow that
+/// finish, up to the certificate's cuts), found by [`STAGE_HALVINGS`]
+/// halvings between it and holding `ẇ` (with `fade`, where holding fails,
+/// between holding and braking less); the quickest of these stops (the
+/// stages so far and the finish) is kept. Bounded work: [`STAGES`] stages,
+/// each at most `2 + STAGE_HALVINGS` tries of a stage and a finish (at
+/// most 5 pieces), each piece at most [`CUTS_MAX`] stretches.
+fn staged(
+    room: &Room<'_>,
+    s: f64,
+    along: &Limits,
+    room_len: f64,
+    dt: f64,
+    fade: bool,
+) -> Option<Staged> {
+    if !(dt > 0.0) || !room.speed_holds(s) {
+        return None;
+    }
+    let (am, jm) = (along.max_acceleration(), along.max_jerk());
+    let on_blend = 2.0 * room.eps * (1.0 - room.sigma0);
+    let mut run = Pieces::EMPTY;
+    let mut x = State {
+        p: 0.0,
+        v: s,
+        a: 0.0,
+        j: 0.0,
+    };
+    let keep = |best: &mut Option<Staged>, done: &Pieces| {
+        let total = done.duration();
+        if best.is_none_or(|b| total < b.total) {
+            let rest = done.iter().last().map_or(0.0, |(y, dt)| cubic(y, *dt).p);
+            *best = Some(Staged {
+                pieces: *done,
+                total,
+                rest,
+            });
+        }
+    };
+    let mut best: Option<Staged> = None;
+    let mut done = run;
+    if finish(room, &x, along, room_len, fade, &mut done).is_some() {
+        keep(&mut best, &done);
+    }
+    for _ in 0..STAGES {
+        // A stage from x to the end deceleration a1, and a finish after it.
+        let tried = |a1: f64| -> Option<Pieces> {
+            let y = State {
+                j: (a1 - x.a) / dt,
+                ..x
+            };
+            let e = cubic(&y, dt);
+            if !(e.v >= 0.0 && 2.0 * jm * e.v >= e.a * e.a && room.piece_holds(&y, dt)) {
+                return None;
+            }
+            let mut done = run;
+            done.push(y, dt)?;
+            finish(
+                room,
+                &State { j: 0.0, ..e },
+                along,
+                room_len,
+                fade,
+                &mut done,
+            )?;
+            Some(done)
+        };
+        let (most, hold, least) = ((x.a - jm * dt).max(-am), x.a, (x.a + jm * dt).min(0.0));
+        let (mut good, mut bad, mut found) = (hold, most, tried(most));
+        if found.is_some() {
+            good = most;
+        } else {
+            found = tried(hold);
+            if found.is_none() && fade {
+                // Holding fails: brake less (ẅ > 0, cancelling part of the
+                // curve's jerk), the least change that passes.
+                found = tried(least);
+                if found.is_some() {
+                    (good, bad) = (least, hold);
+                }
+            }
+            for _ in 0..STAGE_HALVINGS {
+                let mid = 0.5 * (good + bad);
+                match tried(mid) {
+                    Some(d) => {
+                        good = mid;
+                        found = Some(d);
+                    }
+                    None => bad = mid,
+                }
+            }
+        }
+        let Some(done) = found else {
+            break;
+        };
+        keep(&mut best, &done);
+        let y = State {
+            j: (good - x.a) / dt,
+            ..x
+        };
+        let Some(e) = run.push(y, dt) else {
+            break;
+        };
+        x = State { j: 0.0, ..e };
+        if x.p >= on_blend {
+            // On the line: the finish is the quickest 1-D stop from here.
+            break;
+        }
+    }
+    best
 }
 
 /// The corner's geometry and the path's limits, to check a re-timing.
@@ -68,12 +419,226 @@ struct Room<'a> {
     g: [f64; MAX_STREAM_AXES],
     /// `|Δu|`.
     d: f64,
+    /// `u1` and `Δu = u2 − u1`, signed (for the staged stop's bounds).
+    u1: [f64; MAX_STREAM_AXES],
+    du_signed: [f64; MAX_STREAM_AXES],
     eps: f64,
     blend: BlendShape,
     sigma0: f64,
 }
 
 impl Room<'_> {
+    /// The blend's parameter where the stop has gone `x` along it, within
+    /// `[0, 1]` (1 past the blend's end, on the outgoing line).
+    fn sigma_at(&self, x: f64) -> f64 {
+        (self.sigma0 + x / (2.0 * self.eps)).clamp(0.0, 1.0)
+    }
+
+    /// Whether, on a stretch of the stop where `w ≤ w_top`, `|ẇ| ≤ wd_top`,
+    /// `|ẅ| ≤ j_top` and `σ` stays in `[lo, hi]`, the chain-rule
+    /// acceleration `ẇ·g + (w²/2ε)·Δu·f''` and jerk
+    /// `ẅ·g + (3wẇ/2ε)·Δu·f'' + (w³/4ε²)·Δu·f'''` are within the limits at every instant (design
+    /// §5, "Stopping inside a blend"), bounded with the largest `|f''|`,
+    /// `|f'''|` over the range. A range past the blend's end (`lo = 1`) is
+    /// on the outgoing line, where the curve's terms vanish.
+    fn stretch(&self, w_top: f64, wd_top: f64, j_top: f64, lo: f64, hi: f64) -> bool {
+        let eps = self.eps;
+        let on_line = lo >= 1.0;
+        let f3 = if on_line {
+            0.0
+        } else {
+            self.blend.max_f3_on(lo, hi)
+        };
+        // |f''| over the range: at its ends, plus f''' times half its
+        // width (f'' is max|f'''|-Lipschitz there), within max|f''|.
+        let f2_end = |x: f64| fabs(self.blend.eval(x)[2]);
+        let f2 = if on_line {
+            0.0
+        } else {
+            (f2_end(lo).max(f2_end(hi)) + 0.5 * f3 * (hi - lo)).min(self.blend.max_f2)
+        };
+        let r = w_top / eps;
+        // Per unit of |Δu| (per axis: of du_k): the curve's acceleration,
+        // and the coupling plus the curve's jerk.
+        let ca = 0.5 * w_top * r * f2;
+        let cj = 1.5 * wd_top * r * f2 + 0.25 * w_top * r * r * f3;
+        match self.limits {
+            StreamLimits::Norm(l) => {
+                // |a|² ≤ Ẇ²·G² + 2·Ẇ·A·(D·C) + A² (|g| ≤ G, g·Δu = D²(f' − 1/2),
+                // f' monotone: C at an end of the range), and so for j.
+                let f1 = |x: f64| fabs(self.blend.eval(x)[1] - 0.5);
+                let dc = self.d * f1(lo).max(f1(hi));
+                // |g|² = 1 − |Δu|²·f'(1 − f') (u1·Δu = −|Δu|²/2): below 1
+                // inside the blend; f'(1 − f') is concave in f' and f'
+                // monotone, so its least value on the range, and the
+                // largest |g|, is at an end (design §5).
+                let g2 = |x: f64| {
+                    let f = self.blend.eval(x)[1];
+                    1.0 - self.d * self.d * f * (1.0 - f)
+                };
+                let g2 = g2(lo).max(g2(hi)).clamp(0.0, 1.0);
+                let sq = |x: f64, y: f64| x * x * g2 + 2.0 * x * y * dc + y * y;
+                let (ma, mj) = (l.max_acceleration(), l.max_jerk());
+                sq(wd_top, ca * self.d) <= ma * ma && sq(j_top, cj * self.d) <= mj * mj
+            }
+            StreamLimits::PerAxis { a, j, .. } => self
+                .g
+                .iter()
+                .zip(&self.du)
+                .zip(a.iter().zip(j))
+                .take(self.dim)
+                .all(|((g, du), (am, jm))| {
+                    wd_top * g + ca * du <= *am && j_top * g + cj * du <= *jm
+                }),
+        }
+    }
+
+    /// Whether the re-timing's speed `w ≤ w_top` keeps the curve's velocity
+    /// `w·g` within the limits: `|g| ≤ 1` in norm, `|g_k| ≤ G_k` per axis.
+    fn speed_holds(&self, w_top: f64) -> bool {
+        match self.limits {
+            StreamLimits::Norm(l) => w_top <= l.max_velocity(),
+            StreamLimits::PerAxis { v, .. } => self
+                .g
+                .iter()
+                .zip(v)
+                .take(self.dim)
+                .all(|(g, vm)| w_top * g <= *vm),
+        }
+    }
+
+    /// Whether, on a stretch of a staged stop where `w`, `ẇ`, `ẅ` lie in
+    /// the intervals `w`, `wd`, `jj` and `σ` in `[lo, hi]`, the chain-rule
+    /// acceleration `ẇ·g + A·Δu` and jerk `ẅ·g + B·Δu` (`A = (w²/2ε)·f''`,
+    /// `B = (3wẇ/2ε)·f'' + (w³/4ε²)·f'''`, `g = u1 + Δu·f'`) are within the
+    /// limits at every instant, with their signs (design §5, "The staged
+    /// stop"): `A` and `B` are bounded by interval products from signed
+    /// ranges of `f''`, `f'''`. Per axis, `ẅ·(u1_k + Δu_k·f') + Δu_k·B` is
+    /// multilinear in `(ẅ, f', B)`: its extremes over the box are at its
+    /// corners. In norm, `|j|² = ẅ²|g|² + 2ẅB·|Δu|²(f' − 1/2) + B²|Δu|²`
+    /// is linear in `f'` for fixed `(ẅ, B)` and, for fixed `f'`, a convex
+    /// quadratic form in `(ẅ, B)` (`|g|² − |Δu|²(f' − 1/2)² = 1 − |Δu|²/4 ≥
+    /// 0`, with `|g|²` raised to its largest value on the range): its
+    /// largest value over the box is at a corner too. Past the blend's end
+    /// (`lo = 1`) `g = u2` and the curve's terms vanish.
+    fn signed_stretch(
+        &self,
+        w: (f64, f64),
+        wd: (f64, f64),
+        jj: (f64, f64),
+        lo: f64,
+        hi: f64,
+    ) -> bool {
+        let eps = self.eps;
+        let (f1, f2, f3) = if lo >= 1.0 {
+            ((1.0, 1.0), (0.0, 0.0), (0.0, 0.0))
+        } else {
+            let (e_lo, e_hi) = (self.blend.eval(lo), self.blend.eval(hi));
+            let f3 = self.blend.f3_range_on(lo, hi);
+            // f'' within f'''-Lipschitz reach of its ends.
+            let reach = 0.5 * fabs(f3.0).max(fabs(f3.1)) * (hi - lo);
+            let f2 = (e_lo[2].min(e_hi[2]) - reach, e_lo[2].max(e_hi[2]) + reach);
+            ((e_lo[1], e_hi[1]), f2, f3)
+        };
+        let mul = |a: (f64, f64), b: (f64, f64)| {
+            let c = [a.0 * b.0, a.0 * b.1, a.1 * b.0, a.1 * b.1];
+            (
+                c.iter().copied().fold(f64::INFINITY, f64::min),
+                c.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+            )
+        };
+        let w = (w.0.max(0.0), w.1.max(0.0));
+        let r = (w.0 / eps, w.1 / eps);
+        // A = (w²/2ε)·f'' and B = (3wẇ/2ε)·f'' + (w³/4ε²)·f''' through r = w/ε
+        // (no w² that could overflow).
+        let ca = mul((0.5 * w.0 * r.0, 0.5 * w.1 * r.1), f2);
+        let cb1 = mul(mul((1.5 * r.0, 1.5 * r.1), wd), f2);
+        let cb2 = mul((0.25 * w.0 * r.0 * r.0, 0.25 * w.1 * r.1 * r.1), f3);
+        let cb = (cb1.0 + cb2.0, cb1.1 + cb2.1);
+        match self.limits {
+            StreamLimits::Norm(l) => {
+                let d2 = self.d * self.d;
+                let g2 = |f: f64| 1.0 - d2 * f * (1.0 - f);
+                let g2 = g2(f1.0).max(g2(f1.1)).clamp(0.0, 1.0);
+                let top = |x: (f64, f64), y: (f64, f64)| {
+                    let mut m = 0.0f64;
+                    for xx in [x.0, x.1] {
+                        for yy in [y.0, y.1] {
+                            for f in [f1.0, f1.1] {
+                                let c = f - 0.5;
+                                m = m.max(xx * xx * g2 + 2.0 * d2 * xx * yy * c + d2 * yy * yy);
+                            }
+                        }
+                    }
+                    m
+                };
+                let (ma, mj) = (l.max_acceleration(), l.max_jerk());
+                top(wd, ca) <= ma * ma && top(jj, cb) <= mj * mj
+            }
+            StreamLimits::PerAxis { a, j, .. } => (0..self.dim).all(|k| {
+                let (Some(u1), Some(du), Some(am), Some(jm)) =
+                    (self.u1.get(k), self.du_signed.get(k), a.get(k), j.get(k))
+                else {
+                    return false;
+                };
+                let top = |x: (f64, f64), y: (f64, f64)| {
+                    let mut m = 0.0f64;
+                    for xx in [x.0, x.1] {
+                        for yy in [y.0, y.1] {
+                            for f in [f1.0, f1.1] {
+                                m = m.max(fabs(xx * (u1 + du * f) + du * yy));
+                            }
+                        }
+                    }
+                    m
+                };
+                top(wd, ca) <= *am && top(jj, cb) <= *jm
+            }),
+        }
+    }
+
+    /// Whether one piece of a staged stop — from `x` (`q`, `w = q̇`, `ẇ`,
+    /// and its constant `ẅ` in `x.j`) for `dt` — keeps the limits
+    /// ([`Room::signed_stretch`]). On the blend it is cut so that each
+    /// stretch advances `σ` by about `1/CUTS_PER_BLEND` (its length from the
+    /// speed at its start; only the bounds' sharpness depends on it), at
+    /// most [`CUTS_MAX`] stretches;
+    /// on each, `ẇ` (linear) lies between its ends' values, `w` between its
+    /// ends' values and its value where `ẇ` vanishes inside, and `σ`
+    /// between its ends' values (`q` is monotone where `w ≥ 0`: the pieces
+    /// brake to rest and never turn back, up to rounding at rest).
+    fn piece_holds(&self, x: &State, dt: f64) -> bool {
+        if !(dt > 0.0) {
+            return dt == 0.0;
+        }
+        let dq = 2.0 * self.eps / CUTS_PER_BLEND;
+        let (mut t, mut a_end) = (0.0, *x);
+        for cut in 1..=CUTS_MAX {
+            let h = if cut == CUTS_MAX || self.sigma_at(a_end.p) >= 1.0 || !(a_end.v > 0.0) {
+                dt - t
+            } else {
+                (dq / a_end.v).min(dt - t)
+            };
+            let t_b = if h >= dt - t { dt } else { t + h };
+            let b_end = cubic(x, t_b);
+            let (mut w_lo, mut w_hi) = (a_end.v.min(b_end.v), a_end.v.max(b_end.v));
+            if a_end.a * b_end.a < 0.0 && x.j != 0.0 {
+                let turn = cubic(x, t - a_end.a / x.j).v;
+                (w_lo, w_hi) = (w_lo.min(turn), w_hi.max(turn));
+            }
+            let (lo, hi) = (self.sigma_at(a_end.p), self.sigma_at(b_end.p));
+            let wd = (a_end.a.min(b_end.a), a_end.a.max(b_end.a));
+            if !self.signed_stretch((w_lo, w_hi), wd, (x.j, x.j), lo.min(hi), lo.max(hi)) {
+                return false;
+            }
+            if t_b >= dt {
+                return true;
+            }
+            (t, a_end) = (t_b, b_end);
+        }
+        true
+    }
+
     /// Whether the curve re-timed by `q` (from `σ0`; past `σ = 1` on the
     /// outgoing line) keeps every acceleration and jerk within the limits
     /// (design §5, "Stopping inside a blend"). On each of [`CHECKS`]
@@ -91,21 +656,11 @@ impl Room<'_> {
             peak(Quintic::max_abs_jerk),
         );
         // The velocity w·g: |g| ≤ 1 in norm, |g_k| ≤ G_k per axis.
-        let v_ok = match self.limits {
-            StreamLimits::Norm(l) => v_top <= l.max_velocity(),
-            StreamLimits::PerAxis { v, .. } => self
-                .g
-                .iter()
-                .zip(v)
-                .take(self.dim)
-                .all(|(g, vm)| v_top * g <= *vm),
-        };
-        if !v_ok {
+        if !self.speed_holds(v_top) {
             return false;
         }
         let total = q.duration();
         let h = total / CHECKS as f64;
-        let eps = self.eps;
         let mut a_end = q.at(0.0);
         for m in 1..=CHECKS {
             let b_end = q.at(if m == CHECKS { total } else { h * m as f64 });
@@ -113,49 +668,9 @@ impl Room<'_> {
             let wd_top = (fabs(a_end.a).max(fabs(b_end.a)) + 0.5 * j_top * h).min(a_top);
             // q is v_top-Lipschitz: within v_top·h/2 of its ends' middle.
             let q_mid = 0.5 * (a_end.p + b_end.p);
-            let to_sigma = |x: f64| (self.sigma0 + x / (2.0 * eps)).clamp(0.0, 1.0);
-            let lo = to_sigma(q_mid - 0.5 * v_top * h);
-            let hi = to_sigma(q_mid + 0.5 * v_top * h);
-            let f3 = self.blend.max_f3_on(lo, hi);
-            // |f''| over the range: at its ends, plus f''' times half its
-            // width (f'' is max|f'''|-Lipschitz there), within max|f''|.
-            let f2_end = |x: f64| fabs(self.blend.eval(x)[2]);
-            let f2 = (f2_end(lo).max(f2_end(hi)) + 0.5 * f3 * (hi - lo)).min(self.blend.max_f2);
-            let r = w_top / eps;
-            // Per unit of |Δu| (per axis: of du_k): the curve's acceleration,
-            // and the coupling plus the curve's jerk.
-            let ca = 0.5 * w_top * r * f2;
-            let cj = 1.5 * wd_top * r * f2 + 0.25 * w_top * r * r * f3;
-            let ok = match self.limits {
-                StreamLimits::Norm(l) => {
-                    // |a|² ≤ Ẇ²·G² + 2·Ẇ·A·(D·C) + A² (|g| ≤ G, g·Δu = D²(f' − 1/2),
-                    // f' monotone: C at an end of the range), and so for j.
-                    let f1 = |x: f64| fabs(self.blend.eval(x)[1] - 0.5);
-                    let dc = self.d * f1(lo).max(f1(hi));
-                    // |g|² = 1 − |Δu|²·f'(1 − f') (u1·Δu = −|Δu|²/2): below 1
-                    // inside the blend; f'(1 − f') is concave in f' and f'
-                    // monotone, so its least value on the range, and the
-                    // largest |g|, is at an end (design §5).
-                    let g2 = |x: f64| {
-                        let f = self.blend.eval(x)[1];
-                        1.0 - self.d * self.d * f * (1.0 - f)
-                    };
-                    let g2 = g2(lo).max(g2(hi)).clamp(0.0, 1.0);
-                    let sq = |x: f64, y: f64| x * x * g2 + 2.0 * x * y * dc + y * y;
-                    let (ma, mj) = (l.max_acceleration(), l.max_jerk());
-                    sq(wd_top, ca * self.d) <= ma * ma && sq(j_top, cj * self.d) <= mj * mj
-                }
-                StreamLimits::PerAxis { a, j, .. } => self
-                    .g
-                    .iter()
-                    .zip(&self.du)
-                    .zip(a.iter().zip(j))
-                    .take(self.dim)
-                    .all(|((g, du), (am, jm))| {
-                        wd_top * g + ca * du <= *am && j_top * g + cj * du <= *jm
-                    }),
-            };
-            if !ok {
+            let lo = self.sigma_at(q_mid - 0.5 * v_top * h);
+            let hi = self.sigma_at(q_mid + 0.5 * v_top * h);
+            if !self.stretch(w_top, wd_top, j_top, lo, hi) {
                 return false;
             }
             a_end = b_end;
@@ -200,6 +715,8 @@ impl Brake {
             du: [0.0; MAX_STREAM_AXES],
             g: [0.0; MAX_STREAM_AXES],
             d: 0.0,
+            u1: [0.0; MAX_STREAM_AXES],
+            du_signed: [0.0; MAX_STREAM_AXES],
             eps,
             blend,
             sigma0,
@@ -212,6 +729,8 @@ impl Brake {
             *u2.get_mut(k)? = x2;
             *room.du.get_mut(k)? = fabs(x2 - x1);
             *room.g.get_mut(k)? = fabs(x1).max(fabs(x2));
+            *room.u1.get_mut(k)? = x1;
+            *room.du_signed.get_mut(k)? = x2 - x1;
         }
         room.d = sqrt(room.du.iter().map(|x| x * x).sum::<f64>());
         // The curve left, in units of q, and the outgoing line's straight
@@ -270,6 +789,22 @@ impl Brake {
                 }
             }
         }
+        let mut best = best.map(Timing::Shaped);
+        // The staged stop (design §5): its jerk steps at every stage, so
+        // not for `Smooth`, whose promise is a continuous jerk.
+        if shape != Shape::Smooth {
+            let t_ref = stop_distance_from(&along, Shape::ConstantJerk, s, 0.0).1;
+            for parts in STAGE_PARTS {
+                for fade in FINISH_FADES {
+                    let q = staged(&room, s, &along, on_blend + straight, t_ref / parts, fade);
+                    if let Some(q) = q {
+                        if best.is_none_or(|b| q.total < b.duration()) {
+                            best = Some(Timing::Staged(q));
+                        }
+                    }
+                }
+            }
+        }
         let profile = best?;
         // The stop after the blend's end takes at least the blend's rest
         // and the quickest stop from s on the outgoing line.
@@ -298,7 +833,7 @@ impl Brake {
     /// the blend `x(σ)` with `σ = σ0 + q/(2ε)` and the chain rule
     /// (`w = q̇`), on the outgoing line `p1 + u2·(ε + q − 2ε(1 − σ0))`.
     pub(super) fn at(&self, t: f64, p: &mut [f64], v: &mut [f64], a: &mut [f64], j: &mut [f64]) {
-        let q = self.profile.at(t.min(self.duration()));
+        let q = self.profile.at(t);
         let eps = self.eps;
         let on_blend = 2.0 * eps * (1.0 - self.sigma0);
         let outs = p
