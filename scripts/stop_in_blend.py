@@ -25,6 +25,9 @@ rest and the bound ``ratio * T_path + period``.
 
     python scripts/stop_in_blend.py             # markdown tables on stdout
     python scripts/stop_in_blend.py --optimum   # and the optimum along the path
+    python scripts/stop_in_blend.py --optimum --shapes sine --cache /tmp/opt.json
+        # a subset while developing: only these shapes (comma-separated), and
+        # the optimum's solutions kept in (and read back from) a JSON file
 
 Needs the ``jerkplan`` package and ``ruckig`` (PyPI) in the interpreter;
 ``--optimum`` also ``casadi``.
@@ -106,13 +109,25 @@ def corner_of(path, piece):
     return Corner(pts[i], u1, u2, eps, speed, k, straight)
 
 
-def optimum_rows(limits: dict, streamer, shapes, reference, label) -> list[str]:
+def cached_optimum(cache: dict | None, key: str, *args, **kwargs):
+    """``path_stop_optimum.optimum(*args, **kwargs)`` (duration, coarse
+    duration, converged, worst limit ratio), or its result stored under ``key``."""
+    from path_stop_optimum import optimum
+
+    if cache is None:
+        return optimum(*args, **kwargs)
+    if key not in cache:
+        t_opt, t_coarse, ok, worst = optimum(*args, **kwargs)
+        cache[key] = [float(t_opt), float(t_coarse), bool(ok), float(worst)]
+    t_opt, t_coarse, ok, worst = cache[key]
+    return t_opt, t_coarse, bool(ok), worst
+
+
+def optimum_rows(limits: dict, streamer, shapes, reference, label, cache=None) -> list[str]:
     """Rows of the third table: ``stop()`` at the ticks nearest ``OPT_SIGMAS`` of each blend
     against the optimum along the path. ``streamer(shape)``: the planned path and
     a maker of streams with every way point pushed; ``reference(sp, corner)``:
     Ruckig's stop time from that set-point (column ``label``)."""
-    from path_stop_optimum import optimum
-
     rows = [
         "| shape | corner | k | stop() at (s) | sigma | jerkplan: to rest (s) "
         f"| optimum along the path T, 80 / 40 intervals (s) | {label} (s) | ratio·T + dt (s) "
@@ -137,7 +152,10 @@ def optimum_rows(limits: dict, streamer, shapes, reference, label) -> list[str]:
                     now = copy.copy(s)
                     t_rest = rest_after_stop(now) - sp.t
                     guess = 1.2 * reference(sp, c)
-                    t_opt, t_coarse, ok, worst = optimum(c, sigma0, limits, n=40, guess_t=guess)
+                    key = f"{label}|{shape}|{piece.waypoint}|{round(sp.t / DT)}"
+                    t_opt, t_coarse, ok, worst = cached_optimum(
+                        cache, key, c, sigma0, limits, n=40, guess_t=guess
+                    )
                     bound = RATIO[shape] * t_opt + DT
                     over = t_rest - bound
                     key = (shape, piece.waypoint)
@@ -161,7 +179,7 @@ def optimum_rows(limits: dict, streamer, shapes, reference, label) -> list[str]:
     return rows
 
 
-def seven_joints() -> list[str]:
+def seven_joints(shapes, cache=None) -> list[str]:
     """The optimum table on the 7-joint arm (per-axis limits, joint space) of
     ``scripts/stop_table.py``, through a way point so that there is a blend;
     the reference is Ruckig's 7-D velocity-interface stop from the tick's (v, a),
@@ -191,12 +209,30 @@ def seven_joints() -> list[str]:
     return [
         f"7 joints, {ARM_START} -> {ARM_VIA} -> {ARM_GOAL}, tightness {ARM_TIGHTNESS} rad",
         "",
-        *optimum_rows(limits, streamer, RATIO, reference, "Ruckig 7-D, each joint alone"),
+        *optimum_rows(limits, streamer, shapes, reference, "Ruckig 7-D, each joint alone", cache),
     ]
+
+
+def option(name: str) -> str | None:
+    """The value after ``name`` on the command line, if given."""
+    args = sys.argv[1:]
+    return args[args.index(name) + 1] if name in args[:-1] else None
 
 
 def main() -> None:
     lim = jp.Limits(**THESIS)
+    shapes = (option("--shapes") or ",".join(RATIO)).split(",")
+    unknown = [x for x in shapes if x not in RATIO]
+    if unknown:
+        raise SystemExit(f"unknown shape(s) {unknown}: choose from {list(RATIO)}")
+    cache_path = option("--cache")
+    cache = None
+    if cache_path is not None:
+        import json
+        import pathlib
+
+        file = pathlib.Path(cache_path)
+        cache = json.loads(file.read_text()) if file.exists() else {}
     mid = [
         "| shape | corner | stop() at (s) | speed (mm/s) | blend left (s) "
         "| jerkplan: to rest (s) | Ruckig 1-D from (v, 0) (s) | bound ratio·T + dt (s) "
@@ -207,7 +243,7 @@ def main() -> None:
         "| shape | corner | stop() ticks tried | re-timed in the blend | to rest (s) |",
         "|---|---|---|---|---|",
     ]
-    for shape in RATIO:
+    for shape in shapes:
         path = jp.plan_path(PATH_52, lim, tightness=10.0, shape=shape)
         for piece in path.pieces:
             if piece.kind != "blend":
@@ -268,14 +304,17 @@ def main() -> None:
                 optimum_rows(
                     limits,
                     streamer,
-                    RATIO,
+                    shapes,
                     lambda sp, c: ruckig_stop_time(c.speed),
                     "Ruckig 1-D from (s, 0)",
+                    cache,
                 )
             )
         )
         print()
-        print("\n".join(seven_joints()))
+        print("\n".join(seven_joints(shapes, cache)))
+        if cache is not None:
+            file.write_text(json.dumps(cache, indent=1))
 
 
 if __name__ == "__main__":

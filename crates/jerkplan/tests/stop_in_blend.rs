@@ -260,3 +260,98 @@ fn stop_in_a_blend_keeps_the_curve_and_the_limits() {
     // The re-timing must have been exercised, not skipped.
     assert!(cases >= 100 && inside >= cases / 10, "{inside} of {cases}");
 }
+
+/// The thesis §5.2 path (thesis limits, tightness 10 mm, 1 kHz), every way
+/// point pushed first: `stop()` at the ticks nearest σ = 0.1, 0.3, 0.5,
+/// 0.7, 0.9 of each blend (as `scripts/stop_in_blend.py --optimum`); the
+/// time from the stop's tick to rest. `None` where the stream finished
+/// before.
+fn section_5_2_stops(shape: Shape) -> Vec<(usize, f64, f64)> {
+    let lim = Limits::new(259.0, 890.0, 8900.0).unwrap();
+    let pts = [
+        10.0, 10.0, 2.0, 80.0, 100.0, 100.0, 150.0, 50.0, 100.0, 10.0,
+    ];
+    let dt = 1e-3;
+    let opts = PathOptions {
+        tightness: 10.0,
+        shape,
+        ..Default::default()
+    };
+    let mut slots = vec![WaypointPlan::default(); 5];
+    let path = plan_path(&pts, 2, &PathLimits::Norm(lim), &opts, &mut slots).unwrap();
+    let mut out = Vec::new();
+    for (corner, b) in path
+        .pieces()
+        .filter(|p| p.kind == PieceKind::Blend)
+        .enumerate()
+    {
+        for x in [0.1, 0.3, 0.5, 0.7, 0.9] {
+            let k = ((b.start + x * (b.end - b.start)) / dt).round() as u64;
+            let mut s = Stream::new(
+                ArrayBuffers::<2, 8>::new(),
+                StreamLimits::Norm(lim),
+                dt,
+                shape,
+                10.0,
+                &pts[..2],
+            )
+            .unwrap();
+            for w in pts[2..].chunks(2) {
+                s.push(w, None, None).unwrap();
+            }
+            let (mut p, mut v, mut a, mut j) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+            let mut t_stop = 0.0;
+            for _ in 0..=k {
+                t_stop = s.next(&mut p, &mut v, &mut a, &mut j).t;
+            }
+            s.stop().unwrap();
+            let last = loop {
+                let sp = s.next(&mut p, &mut v, &mut a, &mut j);
+                if sp.status == Status::Done {
+                    break sp.t;
+                }
+            };
+            out.push((
+                corner + 1,
+                (t_stop - b.start) / (b.end - b.start),
+                last - t_stop,
+            ));
+        }
+    }
+    out
+}
+
+/// Issue 8, design §5 "The staged stop": on the thesis §5.2 path the stops
+/// inside its blends (at their jerk caps) come to rest no later than the
+/// staged stop measured, per point (in ms, rounded up; the blend finished
+/// first, as before the staged stop, takes 0.31–0.47 s at these points).
+/// `Smooth` keeps the re-timing of its own shape (jerk-continuous): its
+/// stops are those of finishing the blend, and are not checked here.
+#[test]
+fn section_5_2_stops_in_blends_keep_the_staged_gain() {
+    for (shape, ceilings) in [
+        (Shape::Sine, CEIL_SINE),
+        (Shape::ConstantJerk, CEIL_CONSTANT_JERK),
+    ] {
+        let stops = section_5_2_stops(shape);
+        for ((corner, sigma, t), ceil) in stops.iter().zip(ceilings) {
+            eprintln!("{shape:?} corner {corner} σ {sigma:.3}: {t:.3} s");
+            assert!(
+                *t <= ceil * 1e-3 + 1e-9,
+                "{shape:?} corner {corner} σ {sigma:.3}: {t} s to rest, ceiling {ceil} ms"
+            );
+        }
+        assert_eq!(stops.len(), ceilings.len());
+    }
+}
+
+/// Time to rest (ms) of the staged stops on the §5.2 path, as measured
+/// (corners 1–3, σ ≈ 0.1, 0.3, 0.5, 0.7, 0.9 each).
+const CEIL_SINE: [f64; 15] = [
+    305.0, 295.0, 275.0, 250.0, 199.0, 319.0, 268.0, 289.0, 251.0, 207.0, 307.0, 288.0, 275.0,
+    310.0, 197.0,
+];
+const CEIL_CONSTANT_JERK: [f64; 15] = [
+    311.0, 280.0, 277.0, 251.0, 199.0, 307.0, 267.0, 280.0, 267.0, 208.0, 305.0, 292.0, 270.0,
+    264.0, 197.0,
+];

@@ -59,7 +59,7 @@ const STAGE_HALVINGS: u32 = 8;
 /// path). Each is a greedy run of its own; the quickest stop is kept
 /// (the runs are not monotone in the length: a greedy choice early
 /// decides the room left later).
-const STAGE_PARTS: [f64; 3] = [6.0, 10.0, 16.0];
+const STAGE_PARTS: [f64; 7] = [6.0, 8.0, 10.0, 13.0, 16.0, 20.0, 24.0];
 
 /// The two finishes a stage must leave possible, each a greedy run of
 /// its own ([`finish`]): `false`, only holding the deceleration to the
@@ -796,7 +796,8 @@ impl Brake {
             let t_ref = stop_distance_from(&along, Shape::ConstantJerk, s, 0.0).1;
             for parts in STAGE_PARTS {
                 for fade in FINISH_FADES {
-                    let q = staged(&room, s, &along, on_blend + straight, t_ref / parts, fade);
+                    let dt = t_ref / parts;
+                    let q = staged(&room, s, &along, on_blend + straight, dt, fade);
                     if let Some(q) = q {
                         if best.is_none_or(|b| q.total < b.duration()) {
                             best = Some(Timing::Staged(q));
