@@ -624,7 +624,24 @@ fn plan_any_inner(
     }
     let st = b.state;
     let r_shape = reach(&st, c);
-    if fabs(st.v) > v_max || fabs(r_shape) > v_max {
+    // Sine above its usable speed (inside vmax) with the acceleration
+    // already taking the speed inward, to a reach inside the usable speed:
+    // the plan without a brake competes with the braked one (the faster is
+    // kept). Every ramp of a start at a non-zero acceleration is the
+    // monotone variant (design §8), so without the brake the speed goes
+    // inward from the start and stays inside vmax. The brake's velocity
+    // ramp goes back out to (±vmax, 0) first, and a distance that the
+    // direct slow-down just fits then took a reversal (v1 = −vmax, a1 =
+    // 0.34 amax: 9.1 times Ruckig's duration at jmax/c, `ruckig_anystate`);
+    // the brake is constant jerk, quicker than the variant, and where the
+    // distance is the brake's own plus a short cruise it is the faster.
+    // Only the minimum-time plan, as the cruise plan above: the timed and
+    // velocity solvers plan from the braked start (their reachable
+    // durations are the braked family's, design §9).
+    let needs_brake = fabs(st.v) > v_max || fabs(r_shape) > v_max;
+    let inward = st.a * st.v < 0.0 && fabs(st.v) <= v_lim && fabs(r_shape) <= v_max;
+    let unbraked_inward = (sine_cruise && needs_brake && inward).then_some(b);
+    if needs_brake {
         let r_cj = reach(&st, 1.0);
         if fabs(r_cj) <= v_max && fabs(st.v) <= v_max {
             b.brake_ramp(0.0, j_max);
@@ -633,25 +650,46 @@ fn plan_any_inner(
             b.brake_to_speed(target, a_max, j_max);
         }
     }
-    let st = b.state;
-    let variant_first = shape == Shape::Sine && st.a != 0.0;
     let variant_last = shape == Shape::Sine && fabs(v2) > v_max;
-    let req = request(&st, variant_first, variant_last);
-    // The solver's plan from the braked start; then the faster of it and
-    // the cruise plan (the cruise is not always faster: a long part 2 from
-    // above the usable speed can lose to braking first).
-    let regular = if finite(&req) {
-        solve(&Prepared {
-            data: &data,
-            request: req,
-            t_prefix: b.t,
-            p_start: st.p,
-            t_u,
-            x_u,
-        })
-    } else {
-        Err(Error::OutOfRange)
+    // The solver's plan from a (braked) start, and whether its first ramps
+    // are the variant.
+    let mut solve_from = |b: &AnyBuilder| {
+        let st = b.state;
+        let variant_first = shape == Shape::Sine && st.a != 0.0;
+        let req = request(&st, variant_first, variant_last);
+        let plan = if finite(&req) {
+            solve(&Prepared {
+                data: &data,
+                request: req,
+                t_prefix: b.t,
+                p_start: st.p,
+                t_u,
+                x_u,
+            })
+        } else {
+            Err(Error::OutOfRange)
+        };
+        (plan, variant_first)
     };
+    let (mut regular, mut variant_first) = solve_from(&b);
+    if let Some(free) = unbraked_inward {
+        let (plan, vf) = solve_from(&free);
+        let faster = match (&plan, &regular) {
+            (Ok((f, _)), Ok((r, _))) => {
+                free.t + f.plan.duration * t_u < b.t + r.plan.duration * t_u
+            }
+            (Ok(_), Err(_)) => true,
+            _ => false,
+        };
+        if faster {
+            b = free;
+            regular = plan;
+            variant_first = vf;
+        }
+    }
+    // Then the faster of the solver's plan and the cruise plan (the cruise
+    // is not always faster: a long part 2 from above the usable speed can
+    // lose to braking first).
     let duration = |b: &AnyBuilder, s: &anystate::Solution| b.t + s.plan.duration * t_u;
     let (sol, p2, variant_first, variant_mid, variant_last) = match (unbraked, regular) {
         (Some((ub, t)), Ok((r, _))) if duration(&ub, &t) <= duration(&b, &r) => {
@@ -769,7 +807,7 @@ fn plan_any_inner(
     let reverses = pts.iter().any(|p| p.v > 0.0) && pts.iter().any(|p| p.v < 0.0);
     let reached_amax = pl.h1 > 0.0 || pl.h2 > 0.0;
     // A timed plan (design §9) may cruise below vmax.
-    let reached_vmax = pl.t_cruise > 0.0 && fabs(pl.v_p) >= req.v_max;
+    let reached_vmax = pl.t_cruise > 0.0 && fabs(pl.v_p) >= v_max / v_u;
     seg.case = if reverses {
         Case::Reverses
     } else {
@@ -1925,5 +1963,44 @@ mod reachable_tests {
             reach.minimum,
             seg.duration()
         );
+    }
+
+    /// Regression (`ruckig_anystate`, 100,000 cases): a sine start at
+    /// `v1 = −vmax` (above the usable speed) whose acceleration, 0.34 amax,
+    /// already slows it, to `v2 = −0.84 vmax` a distance ahead that the
+    /// direct slow-down just fits. The brake went back out to `(−usable,
+    /// 0)` first and the plan reversed (0.853 s, 9.1 times the constant-jerk
+    /// optimum at `jmax/c`); planned without the brake (the variant ramps
+    /// keep the speed inside vmax) it does not reverse and is within 0.2 %
+    /// of that optimum (0.0934 s, the templates' mean jerk, design §8).
+    #[test]
+    fn sine_slowing_from_vmax_is_not_braked_back_out() {
+        let (v_max, a_max, j_max) = (4.6081387364511235, 21.6948406949493, 655.1660235886084);
+        let lim = Limits::new(v_max, a_max, j_max).unwrap();
+        let (p1, p2, v1, v2, a1) = (
+            -655.9077627672417,
+            -656.3053404556877,
+            -v_max,
+            -3.8614238249167685,
+            7.459304547571116,
+        );
+        let seg = plan_segment(p1, p2, v1, v2, a1, &lim, Shape::Sine).unwrap();
+        let slow = Limits::new(v_max, a_max, j_max / core::f64::consts::FRAC_PI_2).unwrap();
+        let optimum = plan_segment(p1, p2, v1, v2, a1, &slow, Shape::ConstantJerk).unwrap();
+        assert_ne!(seg.case(), Case::Reverses);
+        assert!(
+            seg.duration() <= 1.002 * optimum.duration(),
+            "{} against {}",
+            seg.duration(),
+            optimum.duration()
+        );
+        let end = seg.at(seg.duration());
+        assert_eq!((end.p, end.v, end.a), (p2, v2, 0.0));
+        for k in 0..=10_000 {
+            let s = seg.at(seg.duration() * f64::from(k) / 10_000.0);
+            assert!(fabs(s.v) <= v_max, "{k}: {s:?}");
+            assert!(fabs(s.a) <= a_max, "{k}: {s:?}");
+            assert!(fabs(s.j) <= j_max, "{k}: {s:?}");
+        }
     }
 }
