@@ -624,23 +624,28 @@ fn plan_any_inner(
     }
     let st = b.state;
     let r_shape = reach(&st, c);
-    // Sine above its usable speed (inside vmax) with the acceleration
-    // already taking the speed inward, to a reach inside the usable speed:
-    // the plan without a brake competes with the braked one (the faster is
-    // kept). Every ramp of a start at a non-zero acceleration is the
-    // monotone variant (design §8), so without the brake the speed goes
-    // inward from the start and stays inside vmax. The brake's velocity
-    // ramp goes back out to (±vmax, 0) first, and a distance that the
-    // direct slow-down just fits then took a reversal (v1 = −vmax, a1 =
-    // 0.34 amax: 9.1 times Ruckig's duration at jmax/c, `ruckig_anystate`);
-    // the brake is constant jerk, quicker than the variant, and where the
-    // distance is the brake's own plus a short cruise it is the faster.
-    // Only the minimum-time plan, as the cruise plan above: the timed and
-    // velocity solvers plan from the braked start (their reachable
-    // durations are the braked family's, design §9).
+    // Sine above its usable speed (inside vmax): the solver's plan from the
+    // unbraked start with every ramp the zero-end-jerk variant competes with
+    // the braked plan (the faster is kept). The variant's acceleration and
+    // speed are monotone, so that plan needs no overshoot margin: its speed
+    // limit is vmax itself, and it is the shape's algorithm on the variant's
+    // data (`m_b` = 0.15). The brake's velocity ramp goes to the usable
+    // speed first, and a distance that the direct way to `v2` just fits
+    // then took a reversal (v1 = −vmax, a1 = 0.34 amax: 9.1 times Ruckig's
+    // duration at jmax/c; v1 = vmax, a1 = −1.9e-6 amax: 10.7 times,
+    // `ruckig_anystate`); the brake is constant jerk, quicker than the
+    // variant, and where the distance is the brake's own plus a short
+    // cruise it is the faster. Only the minimum-time plan, as the cruise
+    // plan above: the timed and velocity solvers plan from the braked start
+    // (their reachable durations are the braked family's, design §9).
     let needs_brake = fabs(st.v) > v_max || fabs(r_shape) > v_max;
-    let inward = st.a * st.v < 0.0 && fabs(st.v) <= v_lim && fabs(r_shape) <= v_max;
-    let unbraked_inward = (sine_cruise && needs_brake && inward).then_some(b);
+    let unbraked_variant = (sine_cruise
+        && shape == Shape::Sine
+        && needs_brake
+        && fabs(st.a) <= a_max
+        && fabs(st.v) <= v_lim
+        && fabs(r_shape) <= v_lim)
+        .then_some(b);
     if needs_brake {
         let r_cj = reach(&st, 1.0);
         if fabs(r_cj) <= v_max && fabs(st.v) <= v_max {
@@ -650,30 +655,40 @@ fn plan_any_inner(
             b.brake_to_speed(target, a_max, j_max);
         }
     }
-    let variant_last = shape == Shape::Sine && fabs(v2) > v_max;
-    // The solver's plan from a (braked) start, and whether its first ramps
-    // are the variant.
-    let mut solve_from = |b: &AnyBuilder| {
-        let st = b.state;
-        let variant_first = shape == Shape::Sine && st.a != 0.0;
-        let req = request(&st, variant_first, variant_last);
-        let plan = if finite(&req) {
+    let st = b.state;
+    let mut variant_first = shape == Shape::Sine && st.a != 0.0;
+    let mut variant_mid = false;
+    let mut variant_last = shape == Shape::Sine && fabs(v2) > v_max;
+    // The solver's plan for `req` from the (braked) start `b`, with the
+    // shape's constants `data`.
+    let mut solve_from = |b: &AnyBuilder, data: &ShapeData, req: anystate::Request| {
+        if finite(&req) {
             solve(&Prepared {
-                data: &data,
+                data,
                 request: req,
                 t_prefix: b.t,
-                p_start: st.p,
+                p_start: b.state.p,
                 t_u,
                 x_u,
             })
         } else {
             Err(Error::OutOfRange)
-        };
-        (plan, variant_first)
+        }
     };
-    let (mut regular, mut variant_first) = solve_from(&b);
-    if let Some(free) = unbraked_inward {
-        let (plan, vf) = solve_from(&free);
+    let mut regular = solve_from(&b, &data, request(&st, variant_first, variant_last));
+    if let Some(free) = unbraked_variant {
+        let variant = ShapeData {
+            k_up: anystate::VARIANT_K,
+            quintic: anystate::VARIANT_QUINTIC,
+            overshoot_a: 0.0,
+            overshoot_v: 0.0,
+            ..data
+        };
+        let req = anystate::Request {
+            v_max: v_lim / v_u,
+            ..request(&free.state, true, true)
+        };
+        let plan = solve_from(&free, &variant, req);
         let faster = match (&plan, &regular) {
             (Ok((f, _)), Ok((r, _))) => {
                 free.t + f.plan.duration * t_u < b.t + r.plan.duration * t_u
@@ -684,7 +699,7 @@ fn plan_any_inner(
         if faster {
             b = free;
             regular = plan;
-            variant_first = vf;
+            (variant_first, variant_mid, variant_last) = (true, true, true);
         }
     }
     // Then the faster of the solver's plan and the cruise plan (the cruise
@@ -700,7 +715,7 @@ fn plan_any_inner(
             b = ub;
             (t, p2, true, true, true)
         }
-        (_, Ok((r, end))) => (r, end, variant_first, false, variant_last),
+        (_, Ok((r, end))) => (r, end, variant_first, variant_mid, variant_last),
         (None, Err(e)) => return Err(e),
     };
     if !p2.is_finite() {
@@ -1965,42 +1980,55 @@ mod reachable_tests {
         );
     }
 
-    /// Regression (`ruckig_anystate`, 100,000 cases): a sine start at
-    /// `v1 = −vmax` (above the usable speed) whose acceleration, 0.34 amax,
-    /// already slows it, to `v2 = −0.84 vmax` a distance ahead that the
-    /// direct slow-down just fits. The brake went back out to `(−usable,
-    /// 0)` first and the plan reversed (0.853 s, 9.1 times the constant-jerk
-    /// optimum at `jmax/c`); planned without the brake (the variant ramps
-    /// keep the speed inside vmax) it does not reverse and is within 0.2 %
-    /// of that optimum (0.0934 s, the templates' mean jerk, design §8).
+    /// Regressions (`ruckig_anystate`, 100,000 cases): sine starts at
+    /// vmax (above the usable speed) whose acceleration already slows them,
+    /// to a `v2` of the same sign a distance ahead that the direct
+    /// slow-down just fits. (1) `v1 = −vmax`, `a1 = 0.34 amax`, `v2 = −0.84
+    /// vmax`: the brake went back out to `(−usable, 0)` first and the plan
+    /// reversed (0.853 s, 9.1 times the constant-jerk optimum at `jmax/c`,
+    /// 0.0934 s). (2) `v1 = vmax`, `a1 = −1.9e-6 amax`, `v2 = 0.94 vmax`
+    /// (`JERKPLAN_SEED=3`): the ramp `a1 → 0` ends above the usable speed,
+    /// so the brake's velocity ramp ran first (10.7 times). Planned with
+    /// every ramp the monotone variant and no brake (design §8) neither
+    /// reverses, and both are within 0.2 % of that optimum.
     #[test]
     fn sine_slowing_from_vmax_is_not_braked_back_out() {
-        let (v_max, a_max, j_max) = (4.6081387364511235, 21.6948406949493, 655.1660235886084);
-        let lim = Limits::new(v_max, a_max, j_max).unwrap();
-        let (p1, p2, v1, v2, a1) = (
-            -655.9077627672417,
-            -656.3053404556877,
-            -v_max,
-            -3.8614238249167685,
-            7.459304547571116,
-        );
-        let seg = plan_segment(p1, p2, v1, v2, a1, &lim, Shape::Sine).unwrap();
-        let slow = Limits::new(v_max, a_max, j_max / core::f64::consts::FRAC_PI_2).unwrap();
-        let optimum = plan_segment(p1, p2, v1, v2, a1, &slow, Shape::ConstantJerk).unwrap();
-        assert_ne!(seg.case(), Case::Reverses);
-        assert!(
-            seg.duration() <= 1.002 * optimum.duration(),
-            "{} against {}",
-            seg.duration(),
-            optimum.duration()
-        );
-        let end = seg.at(seg.duration());
-        assert_eq!((end.p, end.v, end.a), (p2, v2, 0.0));
-        for k in 0..=10_000 {
-            let s = seg.at(seg.duration() * f64::from(k) / 10_000.0);
-            assert!(fabs(s.v) <= v_max, "{k}: {s:?}");
-            assert!(fabs(s.a) <= a_max, "{k}: {s:?}");
-            assert!(fabs(s.j) <= j_max, "{k}: {s:?}");
+        let requests = [
+            (
+                [4.6081387364511235, 21.6948406949493, 655.1660235886084],
+                [-655.9077627672417, -656.3053404556877],
+                [-4.6081387364511235, -3.8614238249167685, 7.459304547571116],
+            ),
+            (
+                [0.012148010233632794, 65.79198834856425, 0.11718705709046355],
+                [0.0, 0.002361544984509847],
+                [
+                    0.012148010233632794,
+                    0.01139985735897703,
+                    -0.00012483412135171082,
+                ],
+            ),
+        ];
+        for ([v_max, a_max, j_max], [p1, p2], [v1, v2, a1]) in requests {
+            let lim = Limits::new(v_max, a_max, j_max).unwrap();
+            let seg = plan_segment(p1, p2, v1, v2, a1, &lim, Shape::Sine).unwrap();
+            let slow = Limits::new(v_max, a_max, j_max / core::f64::consts::FRAC_PI_2).unwrap();
+            let optimum = plan_segment(p1, p2, v1, v2, a1, &slow, Shape::ConstantJerk).unwrap();
+            assert_ne!(seg.case(), Case::Reverses);
+            assert!(
+                seg.duration() <= 1.002 * optimum.duration(),
+                "{} against {}",
+                seg.duration(),
+                optimum.duration()
+            );
+            let end = seg.at(seg.duration());
+            assert_eq!((end.p, end.v, end.a), (p2, v2, 0.0));
+            for k in 0..=10_000 {
+                let s = seg.at(seg.duration() * f64::from(k) / 10_000.0);
+                assert!(fabs(s.v) <= v_max, "{k}: {s:?}");
+                assert!(fabs(s.a) <= a_max, "{k}: {s:?}");
+                assert!(fabs(s.j) <= j_max, "{k}: {s:?}");
+            }
         }
     }
 }

@@ -107,8 +107,14 @@ fn velocity_hand_cases() {
 
 /// Design §9's fallbacks (a slower plan than `next_reachable(T)`) measured
 /// with the default seed and count, per shape of `SHAPES` (of 43,064,
-/// 44,336 and 43,032 prescribed durations).
-const FALLBACKS_MEASURED: [u64; 3] = [1, 3, 1];
+/// 48,736 and 43,032 prescribed durations). Sine was 3 of 44,336 until its
+/// minimum-time plan also tried every ramp the variant from a start above
+/// the usable speed (design §8): more of its starts got a blocked interval
+/// (1,559 of the 20,000), each adding durations and a random draw,
+/// so the requests after the first differ; all 7 fallbacks are of
+/// requests without a blocked interval, whose timed plans that change
+/// does not touch.
+const FALLBACKS_MEASURED: [u64; 3] = [1, 7, 1];
 
 #[derive(Default, Debug)]
 struct Counts {
