@@ -4,9 +4,13 @@
 //! target velocities of either sign.
 //!
 //! - `ConstantJerk` durations equal Ruckig's within 1e-9 relative.
-//! - `Sine` and `Smooth` are never faster than Ruckig; their worst ratio is
-//!   printed (their family's: a ramp of factor `c` from `a1` cannot be
-//!   quicker than `c·|Δa|/jmax`, so a start mid-pulse can cost up to `c`).
+//! - `Sine` and `Smooth` are never faster than Ruckig; their worst ratio,
+//!   the 12 worst requests and a histogram of the ratios are printed. No
+//!   bound holds against Ruckig's duration from any state (design §8: a
+//!   template's mean jerk is `jmax/c`, and where constant jerk's plan just
+//!   fits the distance the slower templates must reverse), so the bound
+//!   asserted is against Ruckig at `jmax/c`, the constant-jerk optimum at
+//!   the template's mean jerk: [`SINE_SCALED_WORST`], [`SMOOTH_SCALED_WORST`].
 //! - Every plan is checked as a trajectory (`common::check_any`: limits by
 //!   analytic extrema and dense samples, continuity, exact end).
 //!
@@ -55,6 +59,57 @@ struct Tally {
     /// (π/2)^(1/3) for sine, 1.5^(1/3) for smooth), and the worst of them.
     above_family: u64,
     worst_list: Vec<(f64, Request, jerkplan::Case)>,
+    /// Ratio histograms (bucket bounds [`BUCKETS`]): requests where ours
+    /// reverses (or overshoots) and Ruckig's does not, and the others.
+    forced: [u64; 6],
+    free: [u64; 6],
+    /// Worst ratio of the requests where ours reverses and Ruckig's does
+    /// not, and of the others.
+    worst_forced: f64,
+    worst_free: f64,
+    worst_free_at: Option<Request>,
+    /// Our duration against Ruckig's at `jmax/c` (the constant-jerk optimum
+    /// with the template's mean jerk), worst and where.
+    worst_scaled: f64,
+    worst_scaled_at: Option<Request>,
+    scaled_compared: u64,
+    /// Ruckig's plans at `jmax/c` that are quicker than its optimum at
+    /// `jmax` or miss `p2`: not compared.
+    scaled_skipped: u64,
+}
+
+/// The upper bounds of the ratio histogram's buckets (the last is open):
+/// the family ratios, 1.5, 2, 10, 1e3.
+const BUCKETS: [f64; 5] = [1.1447142437, 1.1624473527, 1.5, 2.0, 10.0];
+
+/// The histogram bucket of `ratio` (with the family ratio's round-off margin).
+fn bucket(ratio: f64) -> usize {
+    BUCKETS
+        .iter()
+        .position(|&b| ratio <= b * (1.0 + 1e-9))
+        .unwrap_or(BUCKETS.len())
+}
+
+/// Whether Ruckig's last trajectory (of duration `t`) turns: its velocity
+/// takes both signs beyond `tol` (33 samples, so a turn shorter than
+/// `t/32` can be missed: this only sorts the printed histogram).
+fn ruckig_turns(reference: &Reference, t: f64, tol: f64) -> bool {
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for k in 0..=32 {
+        let (_, v, _) = reference.trajectory().at_time(t * f64::from(k) / 32.0);
+        lo = lo.min(v[0]);
+        hi = hi.max(v[0]);
+    }
+    lo < -tol && hi > tol
+}
+
+/// The shape's factor `c` (design §3: a ramp of `Δa` lasts `c·|Δa|/jmax`).
+fn factor(shape: Shape) -> f64 {
+    match shape {
+        Shape::Sine => std::f64::consts::FRAC_PI_2,
+        Shape::Smooth => 1.5,
+        _ => 1.0,
+    }
 }
 
 /// The family ratio of design §3 (1 for constant jerk), with a margin for
@@ -127,6 +182,52 @@ fn compare(shape: Shape, n: u64, seed: u64) -> Tally {
             t.worst_at = Some(r);
         }
         t.best = t.best.min(ratio);
+        if shape != Shape::ConstantJerk {
+            let theirs = seg.duration() / ratio;
+            let tol = 1e-9 * r.limits.max_velocity();
+            let forced =
+                seg.case() == jerkplan::Case::Reverses && !ruckig_turns(&reference, theirs, tol);
+            if forced {
+                t.forced[bucket(ratio)] += 1;
+                t.worst_forced = t.worst_forced.max(ratio);
+            } else {
+                t.free[bucket(ratio)] += 1;
+                if ratio > t.worst_free {
+                    t.worst_free = ratio;
+                    t.worst_free_at = Some(r);
+                }
+            }
+            // The constant-jerk optimum at the template's mean jerk.
+            let mut slow = r;
+            slow.limits = jerkplan::Limits::new(
+                r.limits.max_velocity(),
+                r.limits.max_acceleration(),
+                r.limits.max_jerk() / factor(shape),
+            )
+            .unwrap();
+            if let Some(t_slow) = reference.duration(&[slow]) {
+                // A plan at a lower jerk is never quicker than the optimum
+                // at jmax, and it must end at (p2, v2) (as in `outcome`):
+                // else Ruckig solved another problem, and it is not
+                // compared.
+                let (p_end, v_end, _) = reference.trajectory().at_time(t_slow);
+                let motion =
+                    (r.p2 - r.p1).abs() + t_slow * (r.v1.abs() + r.v2.abs() + r.a1.abs() * t_slow);
+                let float = RUCKIG_END_ULPS * r.p1.abs().max(r.p2.abs());
+                let reaches =
+                    (p_end[0] - r.p2).abs() <= 1e-9 * motion + float && !misses_v2(v_end[0], &r);
+                if t_slow < theirs * (1.0 - 1e-9) || !reaches {
+                    t.scaled_skipped += 1;
+                } else if t_slow > 0.0 {
+                    t.scaled_compared += 1;
+                    let q = seg.duration() / t_slow;
+                    if q > t.worst_scaled {
+                        t.worst_scaled = q;
+                        t.worst_scaled_at = Some(r);
+                    }
+                }
+            }
+        }
     }
     println!(
         "{shape:?} any state: {} compared ({drawn} drawn, {} reverse or overshoot), worst \
@@ -155,6 +256,33 @@ fn compare(shape: Shape, n: u64, seed: u64) -> Tally {
         for (ratio, r, case) in &t.worst_list {
             println!("  {ratio:.6e} {case:?} {r:?}");
         }
+        println!(
+            "{shape:?}: ratio histogram, buckets up to {BUCKETS:?} and above; ours reverses \
+             where Ruckig does not: {:?} (worst {:.6e}); the others: {:?} (worst {:.6e} at {:?})",
+            t.forced, t.worst_forced, t.free, t.worst_free, t.worst_free_at
+        );
+        // Shares above the family ratio (bucket 0 is smooth's, 1 sine's),
+        // 1.5, 2 and 10.
+        let above = |from: usize| -> u64 { (from..6).map(|k| t.forced[k] + t.free[k]).sum() };
+        let family = if shape == Shape::Smooth { 1 } else { 2 };
+        let share = |n: u64| 100.0 * n as f64 / t.compared as f64;
+        println!(
+            "{shape:?}: above the family ratio {} ({:.2} %), above 1.5 {} ({:.2} %), above 2 {} \
+             ({:.2} %), above 10 {} ({:.3} %)",
+            above(family),
+            share(above(family)),
+            above(3),
+            share(above(3)),
+            above(4),
+            share(above(4)),
+            above(5),
+            share(above(5))
+        );
+        println!(
+            "{shape:?}: against Ruckig at jmax/c ({} compared, {} of Ruckig's skipped): worst {:.9} \
+             at {:?}",
+            t.scaled_compared, t.scaled_skipped, t.worst_scaled, t.worst_scaled_at
+        );
     }
     assert!(t.compared > n * 9 / 10, "{t:?}");
     t
@@ -187,6 +315,18 @@ enum Outcome {
 /// (7.63e-6 s, the optimum for the target itself) as 1.82 times slower.
 const RUCKIG_END_ULPS: f64 = 64.0 * f64::EPSILON;
 
+/// Whether Ruckig's end velocity `v_end` misses `r.v2` by more than its
+/// round-off ([`RUCKIG_END_ULPS`] of the speeds): Ruckig accepts an end
+/// velocity within its `v_precision` (1e-8). With `v1 = v2 = vmax = 354`,
+/// `a1 = −amax = −0.0016` (`JERKPLAN_SEED=1`, smooth) it planned only the
+/// ramp `a1 → 0` and ended 1.6e-9 below `v2` in 4.6e-6 s, at `jmax` and at
+/// `jmax/c` alike, where reaching `v2` itself takes a reversal (9.0e5 s,
+/// constant jerk too).
+fn misses_v2(v_end: f64, r: &Request) -> bool {
+    let speeds = r.v1.abs().max(r.v2.abs()).max(r.limits.max_velocity());
+    (v_end - r.v2).abs() > RUCKIG_END_ULPS * speeds
+}
+
 /// Compares our plan `seg` for `r` with Ruckig's; panics when ours is
 /// slower (constant jerk: off by more than 1e-9) and Ruckig's precision
 /// does not explain it.
@@ -206,17 +346,19 @@ fn outcome(shape: Shape, r: &Request, seg: &Segment, reference: &mut Reference) 
     } else {
         ratio < 1.0 - 1e-9
     };
+    // Ruckig accepts an end position off by up to p_precision (1e-8
+    // absolute) and an end velocity off by up to v_precision: on motions
+    // that small, or where that error explains the difference, it solved
+    // another problem.
+    let (p_end, v_end, _) = reference.trajectory().at_time(theirs);
+    let miss = (p_end[0] - r.p2).abs();
+    // The motion's own distance scale (not the positions': a move of
+    // 1e-12 at p = 0.1 is all round-off to Ruckig).
+    let motion = (r.p2 - r.p1).abs() + theirs * (r.v1.abs() + r.v2.abs() + r.a1.abs() * theirs);
+    let float = RUCKIG_END_ULPS * r.p1.abs().max(r.p2.abs());
+    let other_problem = miss > 1e-9 * motion + float || misses_v2(v_end[0], r);
     if off {
-        // Ruckig accepts an end position off by up to p_precision (1e-8
-        // absolute): on motions that small, or where that error explains
-        // the difference, it solved another problem.
-        let (p_end, _, _) = reference.trajectory().at_time(theirs);
-        let miss = (p_end[0] - r.p2).abs();
-        // The motion's own distance scale (not the positions': a move of
-        // 1e-12 at p = 0.1 is all round-off to Ruckig).
-        let motion = (r.p2 - r.p1).abs() + theirs * (r.v1.abs() + r.v2.abs() + r.a1.abs() * theirs);
-        let float = RUCKIG_END_ULPS * r.p1.abs().max(r.p2.abs());
-        if (ours - theirs).abs() * v_scale <= P_PRECISION || miss > 1e-9 * motion + float {
+        if (ours - theirs).abs() * v_scale <= P_PRECISION || other_problem {
             return Outcome::WithinPrecision;
         }
         // Faster than Ruckig: a valid plan (checked above), Ruckig's
@@ -226,6 +368,12 @@ fn outcome(shape: Shape, r: &Request, seg: &Segment, reference: &mut Reference) 
             "{shape:?}: {ours} vs Ruckig {theirs} (ratio {ratio}) at {r:?}: {seg:?}"
         );
         return Outcome::RuckigSlower(ratio);
+    }
+    // Sine and smooth are slower by design: a ratio against a plan of
+    // another problem (Ruckig short of v2, our plan reversing to reach it)
+    // is not compared either.
+    if shape != Shape::ConstantJerk && other_problem {
+        return Outcome::WithinPrecision;
     }
     Outcome::Compared(ratio)
 }
@@ -242,16 +390,31 @@ fn constant_jerk_equals_ruckig_from_any_state() {
     assert!(t.worst - 1.0 <= 1e-9 && 1.0 - t.best <= 1e-9, "{t:?}");
 }
 
+/// The worst measured ratio of a sine plan's duration to Ruckig's at
+/// `jmax/c` (the constant-jerk optimum at the template's mean jerk, design
+/// §8) over the default 100,000 requests, rounded up: 3.16 (`v1 = −vmax`,
+/// `a1 = 0.26 amax` towards `v2 = vmax`). Against Ruckig's own
+/// (time-optimal) duration no bound exists (design §8); this one fails on
+/// a planner that misses the plans its templates allow.
+const SINE_SCALED_WORST: f64 = 3.7;
+
+/// As [`SINE_SCALED_WORST`] for smooth: 2.37 (`v1 = −0.76 vmax`, `a1 =
+/// 0.59 amax`, `v2 = 0.25 vmax`: a distance the slow-down to `v2` just
+/// misses, so the plan reverses).
+const SMOOTH_SCALED_WORST: f64 = 3.4;
+
 #[test]
 fn sine_from_any_state() {
     let t = compare(Shape::Sine, cases(CASES), seed(SEED) + 1);
     assert!(t.best >= 1.0 - 1e-9, "{t:?}");
+    assert!(t.worst_scaled <= SINE_SCALED_WORST, "{t:?}");
 }
 
 #[test]
 fn smooth_from_any_state() {
     let t = compare(Shape::Smooth, cases(CASES), seed(SEED) + 2);
     assert!(t.best >= 1.0 - 1e-9, "{t:?}");
+    assert!(t.worst_scaled <= SMOOTH_SCALED_WORST, "{t:?}");
 }
 
 /// Regression (issue 8): `p1 = p2`, `v = 0`, `a1 = amax` with a motion of
