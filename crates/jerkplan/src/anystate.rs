@@ -119,7 +119,17 @@
 //!   at, then part 2, every ramp the variant (monotone speed), competes
 //!   with the brake to the usable speed followed by the regimes; the
 //!   faster is planned. (Braking first forced a reversal on a start at
-//!   `vmax` whose distance is a short cruise.)
+//!   `vmax` whose distance is a short cruise.) The solver's plan from the
+//!   unbraked start with every ramp the variant (the shape's algorithm on
+//!   the variant's data, `m_b` = 0.15, speed limit `vmax` itself: the
+//!   variant does not overshoot) competes too: braking to the usable speed
+//!   first forced reversals where the direct way to `v2` just fits.
+//! - No bound on the `sine` and `smooth` durations against the
+//!   time-optimal holds from a moving start (design §8 gives the proof and
+//!   the measurements): their templates have the durations of constant
+//!   jerk at `jmax/c`, and the time-optimal duration at `jmax/c` is not
+//!   within any factor of the one at `jmax` where constant jerk's plan just
+//!   fits the distance.
 
 use crate::quintic::Quintic;
 use crate::shape::{Shape, ShapeData};
