@@ -624,7 +624,29 @@ fn plan_any_inner(
     }
     let st = b.state;
     let r_shape = reach(&st, c);
-    if fabs(st.v) > v_max || fabs(r_shape) > v_max {
+    // Sine above its usable speed (inside vmax): the solver's plan from the
+    // unbraked start with every ramp the zero-end-jerk variant competes with
+    // the braked plan (the faster is kept). The variant's acceleration and
+    // speed are monotone, so that plan needs no overshoot margin: its speed
+    // limit is vmax itself, and it is the shape's algorithm on the variant's
+    // data (`m_b` = 0.15). The brake's velocity ramp goes to the usable
+    // speed first, and a distance that the direct way to `v2` just fits
+    // then took a reversal (v1 = −vmax, a1 = 0.34 amax: 9.1 times Ruckig's
+    // duration at jmax/c; v1 = vmax, a1 = −1.9e-6 amax: 10.7 times,
+    // `ruckig_anystate`); the brake is constant jerk, quicker than the
+    // variant, and where the distance is the brake's own plus a short
+    // cruise it is the faster. Only the minimum-time plan, as the cruise
+    // plan above: the timed and velocity solvers plan from the braked start
+    // (their reachable durations are the braked family's, design §9).
+    let needs_brake = fabs(st.v) > v_max || fabs(r_shape) > v_max;
+    let unbraked_variant = (sine_cruise
+        && shape == Shape::Sine
+        && needs_brake
+        && fabs(st.a) <= a_max
+        && fabs(st.v) <= v_lim
+        && fabs(r_shape) <= v_lim)
+        .then_some(b);
+    if needs_brake {
         let r_cj = reach(&st, 1.0);
         if fabs(r_cj) <= v_max && fabs(st.v) <= v_max {
             b.brake_ramp(0.0, j_max);
@@ -634,24 +656,55 @@ fn plan_any_inner(
         }
     }
     let st = b.state;
-    let variant_first = shape == Shape::Sine && st.a != 0.0;
-    let variant_last = shape == Shape::Sine && fabs(v2) > v_max;
-    let req = request(&st, variant_first, variant_last);
-    // The solver's plan from the braked start; then the faster of it and
-    // the cruise plan (the cruise is not always faster: a long part 2 from
-    // above the usable speed can lose to braking first).
-    let regular = if finite(&req) {
-        solve(&Prepared {
-            data: &data,
-            request: req,
-            t_prefix: b.t,
-            p_start: st.p,
-            t_u,
-            x_u,
-        })
-    } else {
-        Err(Error::OutOfRange)
+    let mut variant_first = shape == Shape::Sine && st.a != 0.0;
+    let mut variant_mid = false;
+    let mut variant_last = shape == Shape::Sine && fabs(v2) > v_max;
+    // The solver's plan for `req` from the (braked) start `b`, with the
+    // shape's constants `data`.
+    let mut solve_from = |b: &AnyBuilder, data: &ShapeData, req: anystate::Request| {
+        if finite(&req) {
+            solve(&Prepared {
+                data,
+                request: req,
+                t_prefix: b.t,
+                p_start: b.state.p,
+                t_u,
+                x_u,
+            })
+        } else {
+            Err(Error::OutOfRange)
+        }
     };
+    let mut regular = solve_from(&b, &data, request(&st, variant_first, variant_last));
+    if let Some(free) = unbraked_variant {
+        let variant = ShapeData {
+            k_up: anystate::VARIANT_K,
+            quintic: anystate::VARIANT_QUINTIC,
+            overshoot_a: 0.0,
+            overshoot_v: 0.0,
+            ..data
+        };
+        let req = anystate::Request {
+            v_max: v_lim / v_u,
+            ..request(&free.state, true, true)
+        };
+        let plan = solve_from(&free, &variant, req);
+        let faster = match (&plan, &regular) {
+            (Ok((f, _)), Ok((r, _))) => {
+                free.t + f.plan.duration * t_u < b.t + r.plan.duration * t_u
+            }
+            (Ok(_), Err(_)) => true,
+            _ => false,
+        };
+        if faster {
+            b = free;
+            regular = plan;
+            (variant_first, variant_mid, variant_last) = (true, true, true);
+        }
+    }
+    // Then the faster of the solver's plan and the cruise plan (the cruise
+    // is not always faster: a long part 2 from above the usable speed can
+    // lose to braking first).
     let duration = |b: &AnyBuilder, s: &anystate::Solution| b.t + s.plan.duration * t_u;
     let (sol, p2, variant_first, variant_mid, variant_last) = match (unbraked, regular) {
         (Some((ub, t)), Ok((r, _))) if duration(&ub, &t) <= duration(&b, &r) => {
@@ -662,7 +715,7 @@ fn plan_any_inner(
             b = ub;
             (t, p2, true, true, true)
         }
-        (_, Ok((r, end))) => (r, end, variant_first, false, variant_last),
+        (_, Ok((r, end))) => (r, end, variant_first, variant_mid, variant_last),
         (None, Err(e)) => return Err(e),
     };
     if !p2.is_finite() {
@@ -769,7 +822,7 @@ fn plan_any_inner(
     let reverses = pts.iter().any(|p| p.v > 0.0) && pts.iter().any(|p| p.v < 0.0);
     let reached_amax = pl.h1 > 0.0 || pl.h2 > 0.0;
     // A timed plan (design §9) may cruise below vmax.
-    let reached_vmax = pl.t_cruise > 0.0 && fabs(pl.v_p) >= req.v_max;
+    let reached_vmax = pl.t_cruise > 0.0 && fabs(pl.v_p) >= v_max / v_u;
     seg.case = if reverses {
         Case::Reverses
     } else {
@@ -1938,5 +1991,57 @@ mod reachable_tests {
             reach.minimum,
             seg.duration()
         );
+    }
+
+    /// Regressions (`ruckig_anystate`, 100,000 cases): sine starts at
+    /// vmax (above the usable speed) whose acceleration already slows them,
+    /// to a `v2` of the same sign a distance ahead that the direct
+    /// slow-down just fits. (1) `v1 = −vmax`, `a1 = 0.34 amax`, `v2 = −0.84
+    /// vmax`: the brake went back out to `(−usable, 0)` first and the plan
+    /// reversed (0.853 s, 9.1 times the constant-jerk optimum at `jmax/c`,
+    /// 0.0934 s). (2) `v1 = vmax`, `a1 = −1.9e-6 amax`, `v2 = 0.94 vmax`
+    /// (`JERKPLAN_SEED=3`): the ramp `a1 → 0` ends above the usable speed,
+    /// so the brake's velocity ramp ran first (10.7 times). Planned with
+    /// every ramp the monotone variant and no brake (design §8) neither
+    /// reverses, and both are within 0.2 % of that optimum.
+    #[test]
+    fn sine_slowing_from_vmax_is_not_braked_back_out() {
+        let requests = [
+            (
+                [4.6081387364511235, 21.6948406949493, 655.1660235886084],
+                [-655.9077627672417, -656.3053404556877],
+                [-4.6081387364511235, -3.8614238249167685, 7.459304547571116],
+            ),
+            (
+                [0.012148010233632794, 65.79198834856425, 0.11718705709046355],
+                [0.0, 0.002361544984509847],
+                [
+                    0.012148010233632794,
+                    0.01139985735897703,
+                    -0.00012483412135171082,
+                ],
+            ),
+        ];
+        for ([v_max, a_max, j_max], [p1, p2], [v1, v2, a1]) in requests {
+            let lim = Limits::new(v_max, a_max, j_max).unwrap();
+            let seg = plan_segment(p1, p2, v1, v2, a1, &lim, Shape::Sine).unwrap();
+            let slow = Limits::new(v_max, a_max, j_max / core::f64::consts::FRAC_PI_2).unwrap();
+            let optimum = plan_segment(p1, p2, v1, v2, a1, &slow, Shape::ConstantJerk).unwrap();
+            assert_ne!(seg.case(), Case::Reverses);
+            assert!(
+                seg.duration() <= 1.002 * optimum.duration(),
+                "{} against {}",
+                seg.duration(),
+                optimum.duration()
+            );
+            let end = seg.at(seg.duration());
+            assert_eq!((end.p, end.v, end.a), (p2, v2, 0.0));
+            for k in 0..=10_000 {
+                let s = seg.at(seg.duration() * f64::from(k) / 10_000.0);
+                assert!(fabs(s.v) <= v_max, "{k}: {s:?}");
+                assert!(fabs(s.a) <= a_max, "{k}: {s:?}");
+                assert!(fabs(s.j) <= j_max, "{k}: {s:?}");
+            }
+        }
     }
 }
