@@ -62,6 +62,31 @@ pub const SPLINE_SEARCH_STEPS: [f64; 6] = [0.03, 0.015, 0.007_5, 0.003_75, 0.001
 /// ends of that span and kept only if the two runs are faster.
 pub const SPLINE_TIME_SPLITS: usize = 16;
 
+/// The most stretches a run's profile is split into (design §14, bounds
+/// per stretch), each with its own derivative bounds, joined at speed.
+pub const SPLINE_STRETCHES: usize = 16;
+
+/// A stretch ends where the next span's own speed cap would make the
+/// highest of its spans' caps more than this times the lowest.
+pub const SPLINE_STRETCH_RATIO: f64 = 2.0;
+
+/// The speeds tried where two stretches meet, `k/(SPLINE_JOIN_SPEEDS + 1)`
+/// of the lower of their caps for `k` from 1 to it.
+pub const SPLINE_JOIN_SPEEDS: usize = 6;
+
+/// The relative steps of the local search of each speed where stretches
+/// meet (each tried `±`, one round each).
+pub const SPLINE_JOIN_STEPS: [f64; 4] = [0.08, 0.04, 0.02, 0.01];
+
+/// A stretch's profile grid: `1 − k/SPLINE_STRETCH_GRID` of the speeds
+/// between its higher end speed and its cap, by `k/SPLINE_STRETCH_GRID` of
+/// the acceleration budget.
+pub const SPLINE_STRETCH_GRID: usize = 6;
+
+/// The relative steps of the local search that refines a stretch's grid
+/// point.
+pub const SPLINE_STRETCH_STEPS: [f64; 4] = [0.08, 0.04, 0.02, 0.01];
+
 /// Bisection steps finding when the profile reaches a way point.
 pub const SPLINE_BISECTION_STEPS: usize = 64;
 
@@ -293,6 +318,59 @@ pub(crate) fn plan(
         return None;
     }
     let dim = req.dim.min(MAX_AXES);
+    tube_splits(req, pieces)?;
+    // Two ways to treat a tight place (design §14, dense polylines): keep
+    // one spline and give the place a stretch of its own (bounds per
+    // stretch, joined at speed), or stop there and solve the splines again
+    // (the stop's parabolic ends also lower `x'''` beside it). The faster
+    // whole is kept.
+    let joined = runs_time(req, pieces, stop_line)?;
+    time_splits(req, pieces, stop_line)?;
+    let stopped = runs_time(req, pieces, stop_line)?;
+    if joined < stopped {
+        tube_splits(req, pieces)?;
+    }
+    // Run by run: a spline where it is faster than stopping.
+    let mut total = 0.0;
+    let mut any = false;
+    let mut a = 0;
+    while a < n - 1 {
+        let b = (a + 1..n).find(|&k| is_stop(pieces, n, k)).unwrap_or(n - 1);
+        let mut stop = 0.0;
+        for i in a..b {
+            stop += stop_line(i)?.duration();
+        }
+        let spline = plan_run(req, pieces, a, b).filter(|r| r.duration < stop);
+        if let Some(r) = spline {
+            write_run(req, pieces, a, b, &r, total)?;
+            total += r.duration;
+            any = true;
+        } else {
+            for i in a..b {
+                *pieces.get_mut(2 * i)? = stop_line(i)?;
+                if i > a {
+                    *pieces.get_mut(2 * i - 1)? =
+                        TubePiece::spline_waypoint(req.point(i), dim, 0.0, 0.0, 0.0, 0.0);
+                }
+            }
+            total += stop;
+        }
+        if b < n - 1 {
+            *pieces.get_mut(2 * b - 1)? =
+                TubePiece::spline_waypoint(req.point(b), dim, 0.0, 0.0, 0.0, 0.0);
+        }
+        a = b;
+    }
+    any.then_some(total)
+}
+
+/// Splits the spline at way points (the path stops there, at rest) until
+/// every span's proven distance to the polyline is within the tolerance:
+/// the worst span's end way point with the larger turn becomes a stop, the
+/// splines are solved again (at most `n − 2` times). It starts from no
+/// split, so it gives the same stops every time it runs.
+fn tube_splits(req: &Request<'_, '_>, pieces: &mut [TubePiece]) -> Option<()> {
+    let n = req.n;
     for k in 1..n - 1 {
         pieces.get_mut(2 * k - 1)?.spline.stop = false;
     }
@@ -324,11 +402,20 @@ pub(crate) fn plan(
             })?;
         pieces.get_mut(2 * split - 1)?.spline.stop = true;
     }
-    // Where one place slows a whole run (its spans' derivative bounds cap
-    // the run's speed): stop at an end of the span with the lowest cap, if
-    // the two runs that makes are faster than the one, at most
-    // [`SPLINE_TIME_SPLITS`] times; the first split that does not help
-    // ends it.
+    Some(())
+}
+
+/// Where one place slows a whole run (its spans' derivative bounds cap the
+/// run's speed): stop at an end of the span with the lowest cap, if the two
+/// runs that makes are faster than the one (each played by one profile),
+/// at most [`SPLINE_TIME_SPLITS`] times; the first split that does not
+/// help ends it.
+fn time_splits(
+    req: &Request<'_, '_>,
+    pieces: &mut [TubePiece],
+    stop_line: &dyn Fn(usize) -> Option<TubePiece>,
+) -> Option<()> {
+    let n = req.n;
     for _ in 0..SPLINE_TIME_SPLITS {
         let Some(i) = tightest_span(req, pieces) else {
             break;
@@ -356,9 +443,19 @@ pub(crate) fn plan(
         pieces.get_mut(2 * k - 1)?.spline.stop = true;
         solve(req, pieces)?;
     }
-    // Run by run: a spline where it is faster than stopping.
+    Some(())
+}
+
+/// The whole path's duration with the present stops: each run its spline
+/// (its stretches joined at speed), or stopping at every way point where
+/// that is faster.
+fn runs_time(
+    req: &Request<'_, '_>,
+    pieces: &[TubePiece],
+    stop_line: &dyn Fn(usize) -> Option<TubePiece>,
+) -> Option<f64> {
+    let n = req.n;
     let mut total = 0.0;
-    let mut any = false;
     let mut a = 0;
     while a < n - 1 {
         let b = (a + 1..n).find(|&k| is_stop(pieces, n, k)).unwrap_or(n - 1);
@@ -366,28 +463,10 @@ pub(crate) fn plan(
         for i in a..b {
             stop += stop_line(i)?.duration();
         }
-        let spline = run(req, pieces, a, b).filter(|(m, ..)| m.duration() < stop);
-        if let Some((profile, margin, dip)) = spline {
-            write_run(req, pieces, a, b, &profile, margin, dip, total);
-            total += profile.duration();
-            any = true;
-        } else {
-            for i in a..b {
-                *pieces.get_mut(2 * i)? = stop_line(i)?;
-                if i > a {
-                    *pieces.get_mut(2 * i - 1)? =
-                        TubePiece::spline_waypoint(req.point(i), dim, 0.0, 0.0, 0.0, 0.0);
-                }
-            }
-            total += stop;
-        }
-        if b < n - 1 {
-            *pieces.get_mut(2 * b - 1)? =
-                TubePiece::spline_waypoint(req.point(b), dim, 0.0, 0.0, 0.0, 0.0);
-        }
+        total += plan_run(req, pieces, a, b).map_or(stop, |r| r.duration.min(stop));
         a = b;
     }
-    any.then_some(total)
+    Some(total)
 }
 
 /// The run holding span `i`: its first and last way points.
@@ -457,133 +536,488 @@ fn is_stop(pieces: &[TubePiece], n: usize, k: usize) -> bool {
     k == 0 || k >= n - 1 || pieces.get(2 * k - 1).is_none_or(|s| s.spline.stop)
 }
 
-/// The run from way point `a` to `b` (at rest at both) as one spline: its
-/// profile, the margin its bounds cover past its ends and its dip; `None`
-/// where it leaves the tube or no profile keeps the limits.
+/// The run from way point `a` to `b` (at rest at both) as one spline
+/// played by one profile: that profile, its limits, the margin its bounds
+/// cover past its ends and its dip; `None` where it leaves the tube or no
+/// profile keeps the limits.
 fn run(
     req: &Request<'_, '_>,
     pieces: &[TubePiece],
     a: usize,
     b: usize,
-) -> Option<(Motion, f64, f64)> {
-    // The proven bounds, span by span, the first and last over `margin`
-    // past the run's ends; `None` where a span leaves the tube.
-    let bounds_over = |margin: f64| -> Option<(Bounds, f64)> {
-        let mut bounds = Bounds::default();
-        let mut total = 0.0;
-        for i in a..b {
-            let (_, h) = req.segment(i);
-            let lo = if i == a { -margin } else { 0.0 };
-            let hi = if i + 1 == b { h + margin } else { h };
-            let bound = span_bounds(req, &span(pieces, i), i, lo, hi, &mut bounds);
-            if !(bound <= req.tolerance) {
-                return None;
-            }
-            total += h;
-        }
-        Some((bounds, total))
-    };
+) -> Option<(Motion, Limits, f64, f64)> {
     // The `sine` profile's retrograde dip at rest (design §3) takes the
     // spline parameter past the run's ends: the bounds cover
     // [`SPLINE_DIP_MARGIN`] times the dip of the profile planned without
     // it, and the profile planned with them must dip no farther.
-    let (bounds, total) = bounds_over(0.0)?;
-    let (mut profile, mut lim) = best_profile(req, &bounds, total)?;
+    let whole = stretch(req, pieces, a, b, (a, b), 0.0)?;
+    let (mut profile, mut lim) = best_profile(req, &whole.bounds, whole.length)?;
     let margin = SPLINE_DIP_MARGIN * req.shape.retrograde_dip(&lim);
     if margin > 0.0 {
-        let (bounds, total) = bounds_over(margin)?;
-        (profile, lim) = best_profile(req, &bounds, total)?;
+        let whole = stretch(req, pieces, a, b, (a, b), margin)?;
+        (profile, lim) = best_profile(req, &whole.bounds, whole.length)?;
     }
     let dip = req.shape.retrograde_dip(&lim);
     if !(dip <= margin) {
         return None;
     }
-    Some((profile, margin, dip))
+    Some((profile, lim, margin, dip))
 }
 
-/// Writes run `a` to `b`'s spans and its interior way points, the run
-/// starting at `start` on the path.
-#[allow(clippy::too_many_arguments)]
+/// A stretch of a run's profile (design §14, bounds per stretch): the
+/// spans from way point `a` to `b`, their proven derivative bounds, their
+/// length and the speed those bounds allow.
+#[derive(Clone, Copy, Default)]
+struct Stretch {
+    bounds: Bounds,
+    length: f64,
+    top: f64,
+}
+
+/// Stretch `a` to `b` of the run `run` (its first and last way points):
+/// the spans' bounds, the run's first and last over `margin` past its
+/// ends; `None` where a span leaves the tube.
+fn stretch(
+    req: &Request<'_, '_>,
+    pieces: &[TubePiece],
+    a: usize,
+    b: usize,
+    run: (usize, usize),
+    margin: f64,
+) -> Option<Stretch> {
+    let mut bounds = Bounds::default();
+    let mut length = 0.0;
+    for i in a..b {
+        let (_, h) = req.segment(i);
+        let lo = if i == run.0 { -margin } else { 0.0 };
+        let hi = if i + 1 == run.1 { h + margin } else { h };
+        let bound = span_bounds(req, &span(pieces, i), i, lo, hi, &mut bounds);
+        if !(bound <= req.tolerance) {
+            return None;
+        }
+        length += h;
+    }
+    let top = speed_cap(req, &bounds);
+    Some(Stretch {
+        bounds,
+        length,
+        top,
+    })
+}
+
+/// A run's plan: its profile's stretches (way points `ends[0..=count]`),
+/// the speeds along the path where they meet (0 at the run's ends), each
+/// stretch's limits, the run's duration, and the margin its end spans'
+/// bounds cover and the dip of its end stretches (design §3).
+#[derive(Clone, Copy)]
+struct RunPlan {
+    count: usize,
+    ends: [usize; SPLINE_STRETCHES + 1],
+    speeds: [f64; SPLINE_STRETCHES + 1],
+    limits: [Option<Limits>; SPLINE_STRETCHES],
+    duration: f64,
+    margin: f64,
+    dip: f64,
+}
+
+/// Run `a` to `b` as one spline: one profile ([`run`]), or stretches with
+/// their own bounds joined at speed ([`stretched`]) where that is faster.
+fn plan_run(req: &Request<'_, '_>, pieces: &[TubePiece], a: usize, b: usize) -> Option<RunPlan> {
+    let (profile, lim, margin, dip) = run(req, pieces, a, b)?;
+    let mut ends = [b; SPLINE_STRETCHES + 1];
+    ends[0] = a;
+    let mut limits = [None; SPLINE_STRETCHES];
+    limits[0] = Some(lim);
+    let one = RunPlan {
+        count: 1,
+        ends,
+        speeds: [0.0; SPLINE_STRETCHES + 1],
+        limits,
+        duration: profile.duration(),
+        margin,
+        dip,
+    };
+    Some(match stretched(req, pieces, a, b, margin) {
+        Some(r) if r.duration < one.duration => r,
+        _ => one,
+    })
+}
+
+/// Way points splitting run `a` to `b` into stretches (design §14, bounds
+/// per stretch) into `ends`; how many stretches. A stretch ends where the
+/// next span's own speed cap ([`speed_cap`]) would widen the range of its
+/// spans' caps past [`SPLINE_STRETCH_RATIO`]; past [`SPLINE_STRETCHES`]
+/// the two neighbours whose caps are closest merge.
+fn stretch_ends(
+    req: &Request<'_, '_>,
+    pieces: &[TubePiece],
+    a: usize,
+    b: usize,
+    ends: &mut [usize; SPLINE_STRETCHES + 1],
+) -> usize {
+    let cap = |i: usize| {
+        let (_, h) = req.segment(i);
+        let mut bounds = Bounds::default();
+        span_bounds(req, &span(pieces, i), i, 0.0, h, &mut bounds);
+        speed_cap(req, &bounds)
+    };
+    // Each stretch's range of caps, lowest and highest.
+    let mut range = [(0.0, 0.0); SPLINE_STRETCHES];
+    let c = cap(a);
+    range[0] = (c, c);
+    ends[0] = a;
+    let mut count = 1;
+    for i in a + 1..b {
+        let c = cap(i);
+        let (lo, hi) = range[count - 1];
+        let (lo2, hi2) = (lo.min(c), hi.max(c));
+        if hi2 <= SPLINE_STRETCH_RATIO * lo2 {
+            range[count - 1] = (lo2, hi2);
+            continue;
+        }
+        if count == SPLINE_STRETCHES {
+            // Merge the neighbours whose joined range is narrowest.
+            let mut best = (f64::INFINITY, 0);
+            for k in 0..count - 1 {
+                let w = range[k].1.max(range[k + 1].1) / range[k].0.min(range[k + 1].0);
+                if w < best.0 {
+                    best = (w, k);
+                }
+            }
+            let k = best.1;
+            range[k] = (
+                range[k].0.min(range[k + 1].0),
+                range[k].1.max(range[k + 1].1),
+            );
+            for m in k + 1..count - 1 {
+                range[m] = range[m + 1];
+                ends[m] = ends[m + 1];
+            }
+            count -= 1;
+        }
+        ends[count] = i;
+        range[count] = (c, c);
+        count += 1;
+    }
+    ends[count] = b;
+    count
+}
+
+/// Run `a` to `b` as stretches joined at speed (design §14, bounds per
+/// stretch); `None` where the run is one stretch or no joined plan keeps
+/// the limits. The end stretches' bounds cover `margin` past the run's
+/// ends, widened once to [`SPLINE_DIP_MARGIN`] times their own dip if
+/// they dip farther.
+fn stretched(
+    req: &Request<'_, '_>,
+    pieces: &[TubePiece],
+    a: usize,
+    b: usize,
+    margin: f64,
+) -> Option<RunPlan> {
+    let mut ends = [b; SPLINE_STRETCHES + 1];
+    let count = stretch_ends(req, pieces, a, b, &mut ends);
+    if count < 2 {
+        return None;
+    }
+    let mut margin = margin;
+    for _ in 0..2 {
+        let mut st = [Stretch::default(); SPLINE_STRETCHES];
+        for (s, slot) in st.iter_mut().enumerate().take(count) {
+            *slot = stretch(req, pieces, ends[s], ends[s + 1], (a, b), margin)?;
+        }
+        let (speeds, limits, duration) = join(req, st.get(..count)?)?;
+        let dip = [limits[0], limits[count - 1]]
+            .into_iter()
+            .flatten()
+            .map(|l| req.shape.retrograde_dip(&l))
+            .fold(0.0, f64::max);
+        if dip <= margin {
+            return Some(RunPlan {
+                count,
+                ends,
+                speeds,
+                limits,
+                duration,
+                margin,
+                dip,
+            });
+        }
+        margin = SPLINE_DIP_MARGIN * dip;
+    }
+    None
+}
+
+/// The speeds where stretches `st` meet and each stretch's limits, for the
+/// shortest sum of their profiles, and that sum: a dynamic programme over
+/// [`SPLINE_JOIN_SPEEDS`] speeds per meeting point (fractions of the lower
+/// of its two stretches' caps; never 0, which the stops of
+/// [`time_splits`] cover), then a local search of each speed by
+/// [`SPLINE_JOIN_STEPS`].
+#[allow(clippy::type_complexity)]
+fn join(
+    req: &Request<'_, '_>,
+    st: &[Stretch],
+) -> Option<(
+    [f64; SPLINE_STRETCHES + 1],
+    [Option<Limits>; SPLINE_STRETCHES],
+    f64,
+)> {
+    const G: usize = SPLINE_JOIN_SPEEDS;
+    let k = st.len();
+    let cap = |j: usize| match (j.checked_sub(1).and_then(|i| st.get(i)), st.get(j)) {
+        (Some(x), Some(y)) if j < k => x.top.min(y.top),
+        _ => 0.0,
+    };
+    let speed = |j: usize, g: usize| cap(j) * (g + 1) as f64 / (G + 1) as f64;
+    let nodes = |j: usize| if j == 0 || j == k { 1 } else { G };
+    let time = |s: usize, c0: f64, c1: f64| -> Option<(f64, Limits)> {
+        stretch_profile(req, st.get(s)?, c0, c1)
+    };
+    let mut cost = [[f64::INFINITY; G]; SPLINE_STRETCHES + 1];
+    let mut from = [[0usize; G]; SPLINE_STRETCHES + 1];
+    cost[0][0] = 0.0;
+    for j in 1..=k {
+        for g in 0..nodes(j) {
+            for h in 0..nodes(j - 1) {
+                let before = cost[j - 1][h];
+                if !before.is_finite() {
+                    continue;
+                }
+                if let Some((t, _)) = time(j - 1, speed(j - 1, h), speed(j, g)) {
+                    if before + t < cost[j][g] {
+                        cost[j][g] = before + t;
+                        from[j][g] = h;
+                    }
+                }
+            }
+        }
+    }
+    if !cost[k][0].is_finite() {
+        return None;
+    }
+    let mut speeds = [0.0; SPLINE_STRETCHES + 1];
+    let mut g = 0;
+    for j in (0..=k).rev() {
+        speeds[j] = speed(j, g);
+        g = from[j][g];
+    }
+    let mut times = [(0.0, None); SPLINE_STRETCHES];
+    for s in 0..k {
+        let (t, l) = time(s, speeds[s], speeds[s + 1])?;
+        times[s] = (t, Some(l));
+    }
+    for step in SPLINE_JOIN_STEPS {
+        for j in 1..k {
+            for sign in [1.0, -1.0] {
+                let c = speeds[j] * (1.0 + sign * step);
+                if !(c > 0.0 && c < cap(j)) {
+                    continue;
+                }
+                let (Some(x), Some(y)) = (time(j - 1, speeds[j - 1], c), time(j, c, speeds[j + 1]))
+                else {
+                    continue;
+                };
+                if x.0 + y.0 < times[j - 1].0 + times[j].0 {
+                    speeds[j] = c;
+                    times[j - 1] = (x.0, Some(x.1));
+                    times[j] = (y.0, Some(y.1));
+                }
+            }
+        }
+    }
+    let mut limits = [None; SPLINE_STRETCHES];
+    let mut total = 0.0;
+    for s in 0..k {
+        limits[s] = times[s].1;
+        total += times[s].0;
+    }
+    Some((speeds, limits, total))
+}
+
+/// The fastest profile over stretch `st` from speed `c0` to `c1` along the
+/// path (at zero acceleration at both ends) that its bounds allow, and its
+/// limits: `V` from the higher end speed up to the stretch's cap, a grid of
+/// [`SPLINE_STRETCH_GRID`] speeds by as many acceleration shares, then a
+/// local search by [`SPLINE_STRETCH_STEPS`].
+fn stretch_profile(req: &Request<'_, '_>, st: &Stretch, c0: f64, c1: f64) -> Option<(f64, Limits)> {
+    let low = c0.max(c1);
+    let room = st.top - low;
+    if !(room > 0.0 && st.top.is_finite()) {
+        return None;
+    }
+    let duration = |f: f64, lambda: f64| -> Option<(f64, Limits)> {
+        if !(f > 0.0 && f <= 1.0 && lambda > 0.0 && lambda <= 1.0) {
+            return None;
+        }
+        let lim = limits_with(req, &st.bounds, low + f * room, lambda)?;
+        let m = stretch_motion(req, st.length, c0, c1, &lim)?;
+        Some((m.duration(), lim))
+    };
+    const G: usize = SPLINE_STRETCH_GRID;
+    let mut best: Option<(f64, Limits, f64, f64)> = None;
+    for k in 0..G {
+        let f = 1.0 - k as f64 / G as f64;
+        for s in 1..=G {
+            let lambda = s as f64 / G as f64;
+            if let Some((t, lim)) = duration(f, lambda) {
+                if best.is_none_or(|(b, ..)| t < b) {
+                    best = Some((t, lim, f, lambda));
+                }
+            }
+        }
+    }
+    for step in SPLINE_STRETCH_STEPS {
+        let Some((_, _, f, lambda)) = best else { break };
+        for (df, dl) in [(step, 0.0), (-step, 0.0), (0.0, step), (0.0, -step)] {
+            if let Some((t, lim)) = duration(f + df, lambda + dl) {
+                if best.is_none_or(|(b, ..)| t < b) {
+                    best = Some((t, lim, f + df, lambda + dl));
+                }
+            }
+        }
+    }
+    best.map(|(t, lim, ..)| (t, lim))
+}
+
+/// The 1-D profile of design §8 over `length` from speed `c0` to `c1` at
+/// zero acceleration under `lim`, in the path's shape; `None` where it
+/// fails or, leaving or reaching a speed, would move backwards (checked
+/// exactly on each of its pieces: the spline's bounds hold only over the
+/// stretch, and its spans are timed by when the profile first reaches
+/// them). From and to rest the `sine` profile's dip (design §3) is the
+/// run's margin, as for one profile.
+fn stretch_motion(
+    req: &Request<'_, '_>,
+    length: f64,
+    c0: f64,
+    c1: f64,
+    lim: &Limits,
+) -> Option<Motion> {
+    let m = plan_motion(
+        &[0.0],
+        &[c0],
+        &[],
+        &Target::Position {
+            p2: &[length],
+            v2: &[c1],
+        },
+        &MotionLimits::Same(*lim),
+        MotionOptions {
+            shape: req.shape,
+            sync: Sync::Time,
+            duration: None,
+        },
+    )
+    .ok()?;
+    if c0 > 0.0 || c1 > 0.0 {
+        // 0 ≤ v ≤ 2V on a piece exactly when |v − V| ≤ V there.
+        let v = lim.max_velocity();
+        for seg in m.profiles() {
+            let count = seg.pieces().len();
+            for (k, q) in seg.pieces().iter().enumerate() {
+                if (k == 0 && c0 == 0.0) || (k + 1 == count && c1 == 0.0) {
+                    continue;
+                }
+                let mut shifted = *q;
+                shifted.coefficients[1] -= v;
+                if !(shifted.max_abs_velocity() <= v) {
+                    return None;
+                }
+            }
+        }
+    }
+    Some(m)
+}
+
+/// Writes run `a` to `b`'s spans and its interior way points, stretch by
+/// stretch, the run starting at `start` on the path.
 fn write_run(
     req: &Request<'_, '_>,
     pieces: &mut [TubePiece],
     a: usize,
     b: usize,
-    profile: &Motion,
-    margin: f64,
-    dip: f64,
+    plan: &RunPlan,
     start: f64,
-) {
+) -> Option<()> {
     let dim = req.dim.min(MAX_AXES);
-    // Each span's time: when the profile first reaches its way point (the
-    // profile is monotone between its ends; design §3).
-    let duration = profile.duration();
-    let mut u0 = 0.0;
-    let mut t0 = 0.0;
-    for i in a..b {
-        let (_, h) = req.segment(i);
-        let u1 = u0 + h;
-        let t1 = if i + 1 == b {
-            duration
-        } else {
-            reach_time(profile, u1, t0, duration)
-        };
-        let mut this = span(pieces, i);
-        this.u0 = u0;
-        this.t0 = t0;
-        this.duration = t1 - t0;
-        let (lo, hi) = (
-            if i == a { -margin } else { 0.0 },
-            if i + 1 == b { h + margin } else { h },
-        );
-        // The `sine` profile's dip takes the first and last spans past the
-        // run's ends (design §3): measured too, as tube mode's lines are.
-        let measured = measure(
-            req,
-            &this,
-            i,
-            if i == a { -dip } else { 0.0 },
-            if i + 1 == b { h + dip } else { h },
-        );
-        // The hull's bound, or a sample of the curve beyond it by round-off
-        // (distances of order 1e-16 on a straight chain).
-        let bound = span_bounds(req, &this, i, lo, hi, &mut Bounds::default()).max(measured);
-        // Way point `i` (slot `2i − 1`) before this span: its speed and the
-        // spline's distance near it (the second half of the span before,
-        // the first half of this one).
-        if i > a {
-            let before = span(pieces, i - 1);
-            let (_, hb) = req.segment(i - 1);
-            let near = measure(req, &before, i - 1, hb / 2.0, hb).max(measure(
+    let (margin, dip) = (plan.margin, plan.dip);
+    let mut at = start;
+    for s in 0..plan.count {
+        let (sa, sb) = (*plan.ends.get(s)?, *plan.ends.get(s + 1)?);
+        let length: f64 = (sa..sb).map(|i| req.segment(i).1).sum();
+        let (c0, c1) = (*plan.speeds.get(s)?, *plan.speeds.get(s + 1)?);
+        let profile = stretch_motion(req, length, c0, c1, &(*plan.limits.get(s)?)?)?;
+        // Each span's time: when the profile first reaches its way point
+        // (the profile is monotone between its ends; design §3).
+        let duration = profile.duration();
+        let mut u0 = 0.0;
+        let mut t0 = 0.0;
+        for i in sa..sb {
+            let (_, h) = req.segment(i);
+            let u1 = u0 + h;
+            let t1 = if i + 1 == sb {
+                duration
+            } else {
+                reach_time(&profile, u1, t0, duration)
+            };
+            let mut this = span(pieces, i);
+            this.u0 = u0;
+            this.t0 = t0;
+            this.duration = t1 - t0;
+            let (lo, hi) = (
+                if i == a { -margin } else { 0.0 },
+                if i + 1 == b { h + margin } else { h },
+            );
+            // The `sine` profile's dip takes the first and last spans past
+            // the run's ends (design §3): measured too, as tube mode's
+            // lines are.
+            let measured = measure(
                 req,
                 &this,
                 i,
-                0.0,
-                h / 2.0,
-            ));
-            let bound_near = pieces
-                .get(2 * i - 2)
-                .map_or(0.0, TubePiece::deviation_bound)
-                .max(near);
-            let speed =
-                profile.axis_at(0, t0).map_or(0.0, |s| s.v) * derivative_norm(&this, dim, 0.0);
-            if let Some(slot) = pieces.get_mut(2 * i - 1) {
-                *slot = TubePiece::spline_waypoint(
+                if i == a { -dip } else { 0.0 },
+                if i + 1 == b { h + dip } else { h },
+            );
+            // The hull's bound, or a sample of the curve beyond it by
+            // round-off (distances of order 1e-16 on a straight chain).
+            let bound = span_bounds(req, &this, i, lo, hi, &mut Bounds::default()).max(measured);
+            // Way point `i` (slot `2i − 1`) before this span: its speed
+            // and the spline's distance near it (the second half of the
+            // span before, the first half of this one).
+            if i > a {
+                let before = span(pieces, i - 1);
+                let (_, hb) = req.segment(i - 1);
+                let near = measure(req, &before, i - 1, hb / 2.0, hb).max(measure(
+                    req,
+                    &this,
+                    i,
+                    0.0,
+                    h / 2.0,
+                ));
+                let bound_near = pieces
+                    .get(2 * i - 2)
+                    .map_or(0.0, TubePiece::deviation_bound)
+                    .max(near);
+                let speed =
+                    profile.axis_at(0, t0).map_or(0.0, |s| s.v) * derivative_norm(&this, dim, 0.0);
+                *pieces.get_mut(2 * i - 1)? = TubePiece::spline_waypoint(
                     req.point(i),
                     dim,
-                    start + t0,
+                    at + t0,
                     speed,
                     near,
                     bound_near.max(bound),
                 );
             }
+            *pieces.get_mut(2 * i)? =
+                TubePiece::spline_span(profile, this, dim, at + t0, measured, bound);
+            u0 = u1;
+            t0 = t1;
         }
-        if let Some(slot) = pieces.get_mut(2 * i) {
-            *slot = TubePiece::spline_span(*profile, this, dim, start + t0, measured, bound);
-        }
-        u0 = u1;
-        t0 = t1;
+        at += duration;
     }
+    Some(())
 }
 
 /// `|x'(w)|` of a span.
@@ -799,11 +1233,16 @@ fn reach_time(m: &Motion, u: f64, lo: f64, hi: f64) -> f64 {
 }
 
 /// The profile's limits at speed fraction `f` and acceleration share
-/// `lambda` of the bounds' budget: `V = f·V_top`,
-/// `A = λ·min_i (amax_i − D2_i·V²)/D1_i`,
-/// `J = min_i (jmax_i − 3·D2_i·V·A − D3_i·V³)/D1_i`.
+/// `lambda` of the bounds' budget, `V = f·V_top` ([`limits_with`]).
 fn limits_at(req: &Request<'_, '_>, b: &Bounds, top: f64, f: f64, lambda: f64) -> Option<Limits> {
-    let v = top * f;
+    limits_with(req, b, top * f, lambda)
+}
+
+/// The profile's limits at speed `v` and acceleration share `lambda` of
+/// the bounds' budget: `A = λ·min_i (amax_i − D2_i·V²)/D1_i`,
+/// `J = min_i (jmax_i − 3·D2_i·V·A − D3_i·V³)/D1_i` (the chain rule of the
+/// module's docs).
+fn limits_with(req: &Request<'_, '_>, b: &Bounds, v: f64, lambda: f64) -> Option<Limits> {
     let q = req.entries();
     let mut a = f64::INFINITY;
     for i in 0..q {
