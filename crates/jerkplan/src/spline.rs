@@ -851,6 +851,11 @@ fn stretch_profile(req: &Request<'_, '_>, st: &Stretch, c0: f64, c1: f64) -> Opt
             return None;
         }
         let lim = limits_with(req, &st.bounds, low + f * room, lambda)?;
+        // A start or end above the shape's usable speed would be braked
+        // into the limits first (design §8), outside the proven bounds.
+        if !(low <= req.shape.usable_max_velocity(&lim)) {
+            return None;
+        }
         let m = stretch_motion(req, st.length, c0, c1, &lim)?;
         Some((m.duration(), lim))
     };

@@ -1,10 +1,11 @@
 //! Dense polylines in tube mode (design §14, dense polylines): the spline
-//! through every way point played by one profile. The 513-point
+//! through every way point played by one profile, or by stretches with
+//! their own bounds joined at speed. The 513-point
 //! circle against its time-optimal along the arc, the 1,001-point line
 //! against its one segment, a 200-point spiral and a random smooth curve
-//! under both limit kinds, every shape: inside the tube, limits at 20,000
-//! samples (norms or per axis), exact ends at rest, never slower than
-//! stopping.
+//! under both limit kinds, a spiral with a tight start, every shape:
+//! inside the tube, limits at 20,000 samples (norms or per axis), exact
+//! ends at rest, never slower than stopping.
 //! `cargo test --release -p jerkplan --test dense -- --nocapture` prints
 //! every figure.
 
@@ -257,12 +258,21 @@ fn sharp_corners_split_the_spline_into_runs() {
     }
 }
 
+/// The tight spiral's plan with tube corners alone (constant-jerk, the
+/// corner search planned in 75 s; design §14).
+const TIGHT_SPIRAL_CORNERS: f64 = 36.81;
+
+/// Regression bound on the tight spiral's duration (measured 12.7589,
+/// 13.0024, 12.9738 s: constant-jerk, sine, smooth; design §14).
+const TIGHT_SPIRAL_BOUND: f64 = 13.1;
+
 #[test]
-fn a_tight_place_is_split_off_its_run() {
+fn a_tight_place_gets_a_stretch_of_its_own() {
     // A spiral whose first chords turn from radial to tangential (curvature
-    // about 300 there): one spline over it all is capped by that start
-    // (107 s, slower than stopping); the runs split there are faster
-    // (tube corners alone: 36.81 s constant-jerk, planned in minutes).
+    // about 300 there): one spline played by one profile is capped by that
+    // start (107 s, slower than stopping); stopping where it ends took
+    // 44.53 s; the profile in stretches with their own bounds, joined at
+    // speed, passes every way point without stopping.
     let pts: Vec<f64> = (0..200)
         .flat_map(|k| {
             let s = k as f64 / 199.0;
@@ -276,6 +286,14 @@ fn a_tight_place_is_split_off_its_run() {
         let (t, stop, spline) = run("spiral with a tight start", &pts, 2, &lim, shape, 1e-3);
         assert!(spline);
         println!("  {:.3} of stopping", t / stop);
-        assert!(t < 0.5 * stop, "{t} against stopping {stop}");
+        assert!(t < TIGHT_SPIRAL_CORNERS && t <= TIGHT_SPIRAL_BOUND, "{t}");
+        let mut storage = vec![TubePiece::default(); 2 * 200 - 3];
+        let path = plan_tube(&pts, 2, &lim, shape, 1e-3, &mut storage).unwrap();
+        let slowest = path
+            .corners()
+            .map(|c| c.speeds().0)
+            .fold(f64::INFINITY, f64::min);
+        println!("  slowest way point passed at {slowest:.4}");
+        assert!(slowest > 0.0, "{slowest}");
     }
 }
