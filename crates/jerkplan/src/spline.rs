@@ -39,6 +39,7 @@
 use crate::limits::Limits;
 use crate::motion::{plan_motion, Motion, MotionLimits, MotionOptions, Sync, Target, MAX_AXES};
 use crate::path::PathLimits;
+use crate::quintic::State;
 use crate::shape::Shape;
 use crate::tolerance::{SPLINE_DIP_MARGIN, SPLINE_LIMIT_MARGIN};
 use crate::tube::TubePiece;
@@ -83,6 +84,16 @@ pub const SPLINE_JOIN_STEPS: [f64; 4] = [0.08, 0.04, 0.02, 0.01];
 /// the acceleration budget.
 pub const SPLINE_STRETCH_GRID: usize = 6;
 
+/// The acceleration tried where two stretches meet, besides zero: this
+/// share, either sign, of the lower of their accelerations at rest
+/// (`min_i amax_i/D1_i`).
+pub const SPLINE_JOIN_ACCEL: f64 = 0.35;
+
+/// How many lengths of a run's end stretches are tried (design §14, joined
+/// at acceleration): the one profile's `V²/A` times `2^{−k}`, `k` below
+/// this.
+pub const SPLINE_RAMP_STRETCHES: u32 = 3;
+
 /// The relative steps of the local search that refines a stretch's grid
 /// point.
 pub const SPLINE_STRETCH_STEPS: [f64; 4] = [0.08, 0.04, 0.02, 0.01];
@@ -115,6 +126,11 @@ pub(crate) struct Span {
     /// In a way point's slot while the spline is solved: the path stops
     /// there (the runs' split).
     pub(crate) stop: bool,
+    /// The stretch's profile is planned backwards in time (it ends at a
+    /// nonzero acceleration; [`along`]).
+    pub(crate) reversed: bool,
+    /// The length of the span's stretch (where a backwards profile starts).
+    pub(crate) length: f64,
 }
 
 impl Span {
@@ -153,7 +169,7 @@ pub(crate) fn eval(
     a: &mut [f64],
     j: &mut [f64],
 ) {
-    let Some(s) = m.axis_at(0, span.t0 + t) else {
+    let Some(s) = along(m, span, span.t0 + t) else {
         return;
     };
     let w = s.p - span.u0;
@@ -171,6 +187,23 @@ pub(crate) fn eval(
             }
         }
     }
+}
+
+/// The state along the spline parameter of the span's stretch at time `t`
+/// of its profile `m`: `m` itself, or for a stretch planned backwards
+/// (design §14, joined at acceleration) `u(t) = L − q(T − t)`, so
+/// `u̇ = q̇`, `ü = −q̈`, `u⃛ = q⃛` at `T − t`.
+fn along(m: &Motion, span: &Span, t: f64) -> Option<State> {
+    if !span.reversed {
+        return m.axis_at(0, t);
+    }
+    let q = m.axis_at(0, m.duration() - t)?;
+    Some(State {
+        p: span.length - q.p,
+        v: q.v,
+        a: -q.a,
+        j: q.j,
+    })
 }
 
 /// What the spline is planned from.
@@ -566,12 +599,14 @@ fn run(
 
 /// A stretch of a run's profile (design §14, bounds per stretch): the
 /// spans from way point `a` to `b`, their proven derivative bounds, their
-/// length and the speed those bounds allow.
+/// length, the speed those bounds allow and the acceleration they allow at
+/// rest (`min_i amax_i/D1_i`).
 #[derive(Clone, Copy, Default)]
 struct Stretch {
     bounds: Bounds,
     length: f64,
     top: f64,
+    accel: f64,
 }
 
 /// Stretch `a` to `b` of the run `run` (its first and last way points):
@@ -598,22 +633,29 @@ fn stretch(
         length += h;
     }
     let top = speed_cap(req, &bounds);
+    let mut accel = f64::INFINITY;
+    for i in 0..req.entries() {
+        accel = accel.min(req.limit(i)[1] / bounds.d[0][i]);
+    }
     Some(Stretch {
         bounds,
         length,
         top,
+        accel,
     })
 }
 
 /// A run's plan: its profile's stretches (way points `ends[0..=count]`),
-/// the speeds along the path where they meet (0 at the run's ends), each
-/// stretch's limits, the run's duration, and the margin its end spans'
-/// bounds cover and the dip of its end stretches (design §3).
+/// the speeds and accelerations along the path where they meet (0 at the
+/// run's ends), each stretch's limits, the run's duration, and the margin
+/// its end spans' bounds cover and the dip of its end stretches (design
+/// §3).
 #[derive(Clone, Copy)]
 struct RunPlan {
     count: usize,
     ends: [usize; SPLINE_STRETCHES + 1],
     speeds: [f64; SPLINE_STRETCHES + 1],
+    accels: [f64; SPLINE_STRETCHES + 1],
     limits: [Option<Limits>; SPLINE_STRETCHES],
     duration: f64,
     margin: f64,
@@ -628,19 +670,86 @@ fn plan_run(req: &Request<'_, '_>, pieces: &[TubePiece], a: usize, b: usize) -> 
     ends[0] = a;
     let mut limits = [None; SPLINE_STRETCHES];
     limits[0] = Some(lim);
-    let one = RunPlan {
+    let mut best = RunPlan {
         count: 1,
         ends,
         speeds: [0.0; SPLINE_STRETCHES + 1],
+        accels: [0.0; SPLINE_STRETCHES + 1],
         limits,
         duration: profile.duration(),
         margin,
         dip,
     };
-    Some(match stretched(req, pieces, a, b, margin) {
-        Some(r) if r.duration < one.duration => r,
-        _ => one,
-    })
+    // Stretches where the speed caps change; and, where the spline curves
+    // (a stretch's `V` matters only through `D2` and `D3`), the same with
+    // a stretch at each end of the run and a split in its middle (design
+    // §14, joined at acceleration): leaving and reaching rest at low speed
+    // a stretch's `V` is low, so its `A` and `J` high (the curvature term
+    // `D2·V²` is not spent there), and it can hand its acceleration to
+    // the next. The one profile's `V²/A` times `2^{−k}`, `k` below
+    // [`SPLINE_RAMP_STRETCHES`], is the end stretches' length.
+    let curved = stretch(req, pieces, a, b, (a, b), margin)
+        .is_some_and(|w| w.bounds.d[1].iter().chain(&w.bounds.d[2]).any(|d| *d > 0.0));
+    let ramp = lim.max_velocity() * lim.max_velocity() / lim.max_acceleration();
+    for k in 0..=SPLINE_RAMP_STRETCHES {
+        let r = if k == 0 {
+            0.0
+        } else if curved {
+            ramp / (1u32 << (k - 1)) as f64
+        } else {
+            break;
+        };
+        let mut ends = [b; SPLINE_STRETCHES + 1];
+        let count = stretch_ends(req, pieces, a, b, &mut ends);
+        let count = ramp_ends(req, a, b, r, &mut ends, count);
+        if let Some(p) = stretched(req, pieces, a, b, &ends, count, margin) {
+            if p.duration < best.duration {
+                best = p;
+            }
+        }
+    }
+    Some(best)
+}
+
+/// Adds to the `count` stretches of run `a` to `b` in `ends` boundaries at
+/// the way points nearest `r` from each end of the run and nearest its
+/// middle, where `3·r` is shorter than the run, as far as
+/// [`SPLINE_STRETCHES`] allows; the new count.
+fn ramp_ends(
+    req: &Request<'_, '_>,
+    a: usize,
+    b: usize,
+    r: f64,
+    ends: &mut [usize; SPLINE_STRETCHES + 1],
+    mut count: usize,
+) -> usize {
+    let total: f64 = (a..b).map(|i| req.segment(i).1).sum();
+    if !(r > 0.0 && 3.0 * r < total) {
+        return count;
+    }
+    for target in [r, total / 2.0, total - r] {
+        // The way point nearest `target` along the run.
+        let (mut u, mut best) = (0.0, (f64::INFINITY, a));
+        for i in a..=b {
+            if libm::fabs(u - target) < best.0 {
+                best = (libm::fabs(u - target), i);
+            }
+            if i < b {
+                u += req.segment(i).1;
+            }
+        }
+        let w = best.1;
+        if count == SPLINE_STRETCHES || ends[..=count].contains(&w) {
+            continue;
+        }
+        let at = ends[..=count].iter().position(|&e| e > w).unwrap_or(count);
+        for m in (at..=count).rev() {
+            ends[m + 1] = ends[m];
+        }
+        ends[at] = w;
+        count += 1;
+    }
+    count
 }
 
 /// Way points splitting run `a` to `b` into stretches (design §14, bounds
@@ -703,20 +812,20 @@ fn stretch_ends(
     count
 }
 
-/// Run `a` to `b` as stretches joined at speed (design §14, bounds per
-/// stretch); `None` where the run is one stretch or no joined plan keeps
-/// the limits. The end stretches' bounds cover `margin` past the run's
-/// ends, widened once to [`SPLINE_DIP_MARGIN`] times their own dip if
-/// they dip farther.
+/// Run `a` to `b` as the `count` stretches of `ends` joined at speed
+/// (design §14, bounds per stretch); `None` where that is one stretch or
+/// no joined plan keeps the limits. The end stretches' bounds cover
+/// `margin` past the run's ends, widened once to [`SPLINE_DIP_MARGIN`]
+/// times their own dip if they dip farther.
 fn stretched(
     req: &Request<'_, '_>,
     pieces: &[TubePiece],
     a: usize,
     b: usize,
+    ends: &[usize; SPLINE_STRETCHES + 1],
+    count: usize,
     margin: f64,
 ) -> Option<RunPlan> {
-    let mut ends = [b; SPLINE_STRETCHES + 1];
-    let count = stretch_ends(req, pieces, a, b, &mut ends);
     if count < 2 {
         return None;
     }
@@ -726,8 +835,8 @@ fn stretched(
         for (s, slot) in st.iter_mut().enumerate().take(count) {
             *slot = stretch(req, pieces, ends[s], ends[s + 1], (a, b), margin)?;
         }
-        let (speeds, limits, duration) = join(req, st.get(..count)?)?;
-        let dip = [limits[0], limits[count - 1]]
+        let j = join(req, st.get(..count)?)?;
+        let dip = [j.limits[0], j.limits[count - 1]]
             .into_iter()
             .flatten()
             .map(|l| req.shape.retrograde_dip(&l))
@@ -735,12 +844,10 @@ fn stretched(
         if dip <= margin {
             return Some(RunPlan {
                 count,
-                ends,
-                speeds,
-                limits,
-                duration,
+                ends: *ends,
                 margin,
                 dip,
+                ..j
             });
         }
         margin = SPLINE_DIP_MARGIN * dip;
@@ -748,31 +855,47 @@ fn stretched(
     None
 }
 
-/// The speeds where stretches `st` meet and each stretch's limits, for the
-/// shortest sum of their profiles, and that sum: a dynamic programme over
-/// [`SPLINE_JOIN_SPEEDS`] speeds per meeting point (fractions of the lower
-/// of its two stretches' caps; never 0, which the stops of
-/// [`time_splits`] cover), then a local search of each speed by
-/// [`SPLINE_JOIN_STEPS`].
-#[allow(clippy::type_complexity)]
-fn join(
-    req: &Request<'_, '_>,
-    st: &[Stretch],
-) -> Option<(
-    [f64; SPLINE_STRETCHES + 1],
-    [Option<Limits>; SPLINE_STRETCHES],
-    f64,
-)> {
-    const G: usize = SPLINE_JOIN_SPEEDS;
+/// The speeds and accelerations where stretches `st` meet and each
+/// stretch's limits, for the shortest sum of their profiles (in a
+/// [`RunPlan`] whose ends and margins the caller fills): a dynamic
+/// programme over [`SPLINE_JOIN_SPEEDS`] speeds per meeting point
+/// (fractions of the lower of its two stretches' caps; never 0, which the
+/// stops of [`time_splits`] cover), each at zero acceleration or at
+/// `±`[`SPLINE_JOIN_ACCEL`] of the lower of their accelerations at rest (a
+/// stretch's profile can start or end at a nonzero acceleration, not both:
+/// [`stretch_motion`]), then a local search of each speed and acceleration
+/// by [`SPLINE_JOIN_STEPS`].
+fn join(req: &Request<'_, '_>, st: &[Stretch]) -> Option<RunPlan> {
+    const G: usize = SPLINE_JOIN_SPEEDS * 3;
     let k = st.len();
-    let cap = |j: usize| match (j.checked_sub(1).and_then(|i| st.get(i)), st.get(j)) {
-        (Some(x), Some(y)) if j < k => x.top.min(y.top),
-        _ => 0.0,
+    let pair = |j: usize| match (j.checked_sub(1).and_then(|i| st.get(i)), st.get(j)) {
+        (Some(x), Some(y)) if j < k => (x.top.min(y.top), x.accel.min(y.accel)),
+        _ => (0.0, 0.0),
     };
-    let speed = |j: usize, g: usize| cap(j) * (g + 1) as f64 / (G + 1) as f64;
+    // Node `g` of meeting point `j`: speed `g/3`, acceleration `g % 3`.
+    let node = |j: usize, g: usize| -> (f64, f64) {
+        let (cap, acc) = pair(j);
+        let c = cap * (g / 3 + 1) as f64 / (SPLINE_JOIN_SPEEDS + 1) as f64;
+        let alpha = match g % 3 {
+            0 => 0.0,
+            1 => SPLINE_JOIN_ACCEL * acc,
+            _ => -SPLINE_JOIN_ACCEL * acc,
+        };
+        (c, alpha)
+    };
     let nodes = |j: usize| if j == 0 || j == k { 1 } else { G };
-    let time = |s: usize, c0: f64, c1: f64| -> Option<(f64, Limits)> {
-        stretch_profile(req, st.get(s)?, c0, c1)
+    let end = |j: usize, g: usize| {
+        if j == 0 || j == k {
+            (0.0, 0.0)
+        } else {
+            node(j, g)
+        }
+    };
+    let time = |s: usize, x: (f64, f64), y: (f64, f64)| -> Option<(f64, Limits)> {
+        if x.1 != 0.0 && y.1 != 0.0 {
+            return None;
+        }
+        stretch_profile(req, st.get(s)?, x, y)
     };
     let mut cost = [[f64::INFINITY; G]; SPLINE_STRETCHES + 1];
     let mut from = [[0usize; G]; SPLINE_STRETCHES + 1];
@@ -784,7 +907,7 @@ fn join(
                 if !before.is_finite() {
                     continue;
                 }
-                if let Some((t, _)) = time(j - 1, speed(j - 1, h), speed(j, g)) {
+                if let Some((t, _)) = time(j - 1, end(j - 1, h), end(j, g)) {
                     if before + t < cost[j][g] {
                         cost[j][g] = before + t;
                         from[j][g] = h;
@@ -796,52 +919,74 @@ fn join(
     if !cost[k][0].is_finite() {
         return None;
     }
-    let mut speeds = [0.0; SPLINE_STRETCHES + 1];
+    let mut at = [(0.0, 0.0); SPLINE_STRETCHES + 1];
     let mut g = 0;
     for j in (0..=k).rev() {
-        speeds[j] = speed(j, g);
+        at[j] = end(j, g);
         g = from[j][g];
     }
     let mut times = [(0.0, None); SPLINE_STRETCHES];
     for s in 0..k {
-        let (t, l) = time(s, speeds[s], speeds[s + 1])?;
+        let (t, l) = time(s, at[s], at[s + 1])?;
         times[s] = (t, Some(l));
     }
     for step in SPLINE_JOIN_STEPS {
         for j in 1..k {
-            for sign in [1.0, -1.0] {
-                let c = speeds[j] * (1.0 + sign * step);
-                if !(c > 0.0 && c < cap(j)) {
+            let (cap, acc) = pair(j);
+            let (c, alpha) = at[j];
+            for moved in [
+                (c * (1.0 + step), alpha),
+                (c * (1.0 - step), alpha),
+                (c, alpha + step * acc),
+                (c, alpha - step * acc),
+            ] {
+                if !(moved.0 > 0.0 && moved.0 < cap) {
                     continue;
                 }
-                let (Some(x), Some(y)) = (time(j - 1, speeds[j - 1], c), time(j, c, speeds[j + 1]))
+                let (Some(x), Some(y)) = (time(j - 1, at[j - 1], moved), time(j, moved, at[j + 1]))
                 else {
                     continue;
                 };
                 if x.0 + y.0 < times[j - 1].0 + times[j].0 {
-                    speeds[j] = c;
+                    at[j] = moved;
                     times[j - 1] = (x.0, Some(x.1));
                     times[j] = (y.0, Some(y.1));
                 }
             }
         }
     }
-    let mut limits = [None; SPLINE_STRETCHES];
-    let mut total = 0.0;
-    for s in 0..k {
-        limits[s] = times[s].1;
-        total += times[s].0;
+    let mut plan = RunPlan {
+        count: k,
+        ends: [0; SPLINE_STRETCHES + 1],
+        speeds: [0.0; SPLINE_STRETCHES + 1],
+        accels: [0.0; SPLINE_STRETCHES + 1],
+        limits: [None; SPLINE_STRETCHES],
+        duration: 0.0,
+        margin: 0.0,
+        dip: 0.0,
+    };
+    for (j, &(c, alpha)) in at.iter().enumerate().take(k + 1) {
+        (plan.speeds[j], plan.accels[j]) = (c, alpha);
     }
-    Some((speeds, limits, total))
+    for (s, &(t, lim)) in times.iter().enumerate().take(k) {
+        plan.limits[s] = lim;
+        plan.duration += t;
+    }
+    Some(plan)
 }
 
-/// The fastest profile over stretch `st` from speed `c0` to `c1` along the
-/// path (at zero acceleration at both ends) that its bounds allow, and its
-/// limits: `V` from the higher end speed up to the stretch's cap, a grid of
+/// The fastest profile over stretch `st` from `(speed, acceleration)`
+/// `x` to `y` along the path that its bounds allow, and its limits: `V`
+/// from the higher end speed up to the stretch's cap, a grid of
 /// [`SPLINE_STRETCH_GRID`] speeds by as many acceleration shares, then a
 /// local search by [`SPLINE_STRETCH_STEPS`].
-fn stretch_profile(req: &Request<'_, '_>, st: &Stretch, c0: f64, c1: f64) -> Option<(f64, Limits)> {
-    let low = c0.max(c1);
+fn stretch_profile(
+    req: &Request<'_, '_>,
+    st: &Stretch,
+    x: (f64, f64),
+    y: (f64, f64),
+) -> Option<(f64, Limits)> {
+    let low = x.0.max(y.0);
     let room = st.top - low;
     if !(room > 0.0 && st.top.is_finite()) {
         return None;
@@ -851,12 +996,21 @@ fn stretch_profile(req: &Request<'_, '_>, st: &Stretch, c0: f64, c1: f64) -> Opt
             return None;
         }
         let lim = limits_with(req, &st.bounds, low + f * room, lambda)?;
-        // A start or end above the shape's usable speed would be braked
+        // An end speed above the shape's usable speed, or an end state
+        // whose acceleration, taken to zero, would pass it (the speed grows
+        // by at most `2·a²/jmax` while it is released, as for tube mode's
+        // lines), or an acceleration past the usable one, would be braked
         // into the limits first (design §8), outside the proven bounds.
-        if !(low <= req.shape.usable_max_velocity(&lim)) {
-            return None;
+        let usable_v = req.shape.usable_max_velocity(&lim);
+        let usable_a = req.shape.usable_max_acceleration(lim.max_acceleration());
+        for (c, alpha) in [x, y] {
+            if !(c + 2.0 * alpha * alpha / lim.max_jerk() <= usable_v
+                && libm::fabs(alpha) <= usable_a)
+            {
+                return None;
+            }
         }
-        let m = stretch_motion(req, st.length, c0, c1, &lim)?;
+        let m = stretch_motion(req, st.length, x, y, &lim)?.0;
         Some((m.duration(), lim))
     };
     const G: usize = SPLINE_STRETCH_GRID;
@@ -885,27 +1039,37 @@ fn stretch_profile(req: &Request<'_, '_>, st: &Stretch, c0: f64, c1: f64) -> Opt
     best.map(|(t, lim, ..)| (t, lim))
 }
 
-/// The 1-D profile of design §8 over `length` from speed `c0` to `c1` at
-/// zero acceleration under `lim`, in the path's shape; `None` where it
-/// fails or, leaving or reaching a speed, would move backwards (checked
-/// exactly on each of its pieces: the spline's bounds hold only over the
-/// stretch, and its spans are timed by when the profile first reaches
-/// them). From and to rest the `sine` profile's dip (design §3) is the
-/// run's margin, as for one profile.
+/// The 1-D profile of design §8 over `length` from `(speed,
+/// acceleration)` `x` to `y` under `lim`, in the path's shape, and whether
+/// it is planned backwards: a profile of §8 ends at zero acceleration, so
+/// one that must end at `y.1 ≠ 0` is planned from `(0, y.0, −y.1)` to
+/// `(length, x.0)` and read at `T − t` ([`along`]); `x.1` and `y.1` are
+/// not both nonzero. `None` where it fails or, leaving or reaching a
+/// speed, would move backwards (checked exactly on each of its pieces: the
+/// spline's bounds hold only over the stretch, and its spans are timed by
+/// when the profile first reaches them). From and to rest the `sine`
+/// profile's dip (design §3) is the run's margin, as for one profile.
 fn stretch_motion(
     req: &Request<'_, '_>,
     length: f64,
-    c0: f64,
-    c1: f64,
+    x: (f64, f64),
+    y: (f64, f64),
     lim: &Limits,
-) -> Option<Motion> {
+) -> Option<(Motion, bool)> {
+    let reversed = y.1 != 0.0;
+    let (s0, a0, s1) = if reversed {
+        (y.0, -y.1, x.0)
+    } else {
+        (x.0, x.1, y.0)
+    };
+    let acc = [a0];
     let m = plan_motion(
         &[0.0],
-        &[c0],
-        &[],
+        &[s0],
+        if a0 == 0.0 { &[] } else { &acc },
         &Target::Position {
             p2: &[length],
-            v2: &[c1],
+            v2: &[s1],
         },
         &MotionLimits::Same(*lim),
         MotionOptions {
@@ -915,13 +1079,13 @@ fn stretch_motion(
         },
     )
     .ok()?;
-    if c0 > 0.0 || c1 > 0.0 {
+    if s0 > 0.0 || s1 > 0.0 {
         // 0 ≤ v ≤ 2V on a piece exactly when |v − V| ≤ V there.
         let v = lim.max_velocity();
         for seg in m.profiles() {
             let count = seg.pieces().len();
             for (k, q) in seg.pieces().iter().enumerate() {
-                if (k == 0 && c0 == 0.0) || (k + 1 == count && c1 == 0.0) {
+                if (k == 0 && s0 == 0.0) || (k + 1 == count && s1 == 0.0) {
                     continue;
                 }
                 let mut shifted = *q;
@@ -932,7 +1096,7 @@ fn stretch_motion(
             }
         }
     }
-    Some(m)
+    Some((m, reversed))
 }
 
 /// Writes run `a` to `b`'s spans and its interior way points, stretch by
@@ -951,8 +1115,9 @@ fn write_run(
     for s in 0..plan.count {
         let (sa, sb) = (*plan.ends.get(s)?, *plan.ends.get(s + 1)?);
         let length: f64 = (sa..sb).map(|i| req.segment(i).1).sum();
-        let (c0, c1) = (*plan.speeds.get(s)?, *plan.speeds.get(s + 1)?);
-        let profile = stretch_motion(req, length, c0, c1, &(*plan.limits.get(s)?)?)?;
+        let x = (*plan.speeds.get(s)?, *plan.accels.get(s)?);
+        let y = (*plan.speeds.get(s + 1)?, *plan.accels.get(s + 1)?);
+        let (profile, reversed) = stretch_motion(req, length, x, y, &(*plan.limits.get(s)?)?)?;
         // Each span's time: when the profile first reaches its way point
         // (the profile is monotone between its ends; design §3).
         let duration = profile.duration();
@@ -961,12 +1126,14 @@ fn write_run(
         for i in sa..sb {
             let (_, h) = req.segment(i);
             let u1 = u0 + h;
+            let mut this = span(pieces, i);
+            this.reversed = reversed;
+            this.length = length;
             let t1 = if i + 1 == sb {
                 duration
             } else {
-                reach_time(&profile, u1, t0, duration)
+                reach_time(&profile, &this, u1, t0, duration)
             };
-            let mut this = span(pieces, i);
             this.u0 = u0;
             this.t0 = t0;
             this.duration = t1 - t0;
@@ -1004,8 +1171,8 @@ fn write_run(
                     .get(2 * i - 2)
                     .map_or(0.0, TubePiece::deviation_bound)
                     .max(near);
-                let speed =
-                    profile.axis_at(0, t0).map_or(0.0, |s| s.v) * derivative_norm(&this, dim, 0.0);
+                let speed = along(&profile, &this, t0).map_or(0.0, |s| s.v)
+                    * derivative_norm(&this, dim, 0.0);
                 *pieces.get_mut(2 * i - 1)? = TubePiece::spline_waypoint(
                     req.point(i),
                     dim,
@@ -1224,11 +1391,11 @@ fn measure(req: &Request<'_, '_>, span: &Span, i: usize, lo: f64, hi: f64) -> f6
 
 /// The first time in `[lo, hi]` at which the profile reaches `u`, by
 /// bisection.
-fn reach_time(m: &Motion, u: f64, lo: f64, hi: f64) -> f64 {
+fn reach_time(m: &Motion, span: &Span, u: f64, lo: f64, hi: f64) -> f64 {
     let (mut a, mut b) = (lo, hi);
     for _ in 0..SPLINE_BISECTION_STEPS {
         let mid = 0.5 * (a + b);
-        if m.axis_at(0, mid).is_none_or(|s| s.p >= u) {
+        if along(m, span, mid).is_none_or(|s| s.p >= u) {
             b = mid;
         } else {
             a = mid;

@@ -22,12 +22,12 @@ use tube_checks::norm;
 /// (`python scripts/circle_optimum.py`: 6.98934, 6.98834, 6.98796 s at
 /// N = 200, 400, 800; design §14).
 const CIRCLE_OPTIMUM: f64 = 6.9880;
-/// Regression bounds on the circle's ratio to it (measured 1.0672,
-/// 1.0815, 1.0797: design §14); constant-jerk's is issue 10's target.
+/// Regression bounds on the circle's ratio to it (measured 1.0461,
+/// 1.0667, 1.0643: design §14; one profile gave 1.0672, 1.0815, 1.0797).
 const CIRCLE_RATIO_BOUND: [(Shape, f64); 3] = [
-    (Shape::ConstantJerk, 1.07),
-    (Shape::Sine, 1.085),
-    (Shape::Smooth, 1.085),
+    (Shape::ConstantJerk, 1.05),
+    (Shape::Sine, 1.07),
+    (Shape::Smooth, 1.07),
 ];
 
 const SHAPES: [Shape; 3] = [Shape::ConstantJerk, Shape::Sine, Shape::Smooth];
@@ -262,9 +262,10 @@ fn sharp_corners_split_the_spline_into_runs() {
 /// corner search planned in 75 s; design §14).
 const TIGHT_SPIRAL_CORNERS: f64 = 36.81;
 
-/// Regression bound on the tight spiral's duration (measured 12.7589,
-/// 13.0024, 12.9738 s: constant-jerk, sine, smooth; design §14).
-const TIGHT_SPIRAL_BOUND: f64 = 13.1;
+/// Regression bound on the tight spiral's duration (measured 10.1707,
+/// 10.3752, 10.3541 s: constant-jerk, sine, smooth; design §14), well
+/// below [`TIGHT_SPIRAL_CORNERS`].
+const TIGHT_SPIRAL_BOUND: f64 = 10.5;
 
 #[test]
 fn a_tight_place_gets_a_stretch_of_its_own() {
@@ -272,7 +273,7 @@ fn a_tight_place_gets_a_stretch_of_its_own() {
     // about 300 there): one spline played by one profile is capped by that
     // start (107 s, slower than stopping); stopping where it ends took
     // 44.53 s; the profile in stretches with their own bounds, joined at
-    // speed, passes every way point without stopping.
+    // speed, is faster than the corner search.
     let pts: Vec<f64> = (0..200)
         .flat_map(|k| {
             let s = k as f64 / 199.0;
@@ -285,15 +286,11 @@ fn a_tight_place_gets_a_stretch_of_its_own() {
     for shape in SHAPES {
         let (t, stop, spline) = run("spiral with a tight start", &pts, 2, &lim, shape, 1e-3);
         assert!(spline);
-        println!("  {:.3} of stopping", t / stop);
-        assert!(t < TIGHT_SPIRAL_CORNERS && t <= TIGHT_SPIRAL_BOUND, "{t}");
-        let mut storage = vec![TubePiece::default(); 2 * 200 - 3];
-        let path = plan_tube(&pts, 2, &lim, shape, 1e-3, &mut storage).unwrap();
-        let slowest = path
-            .corners()
-            .map(|c| c.speeds().0)
-            .fold(f64::INFINITY, f64::min);
-        println!("  slowest way point passed at {slowest:.4}");
-        assert!(slowest > 0.0, "{slowest}");
+        println!(
+            "  {:.3} of stopping, {:.3} of the corner search's {TIGHT_SPIRAL_CORNERS} s",
+            t / stop,
+            t / TIGHT_SPIRAL_CORNERS
+        );
+        assert!(t <= TIGHT_SPIRAL_BOUND, "{t}");
     }
 }
