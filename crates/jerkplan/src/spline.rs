@@ -1,11 +1,15 @@
 //! Dense polylines in tube mode (design §14, "Dense polylines: one
 //! spline"): a C2 cubic spline `x(u)` through every way point of a run,
 //! parameterised by cumulative chord length `u`, played as `x(u(t))` with
-//! `u(t)` ONE 1-D rest-to-rest profile of design §8 over the run's whole
-//! length. So the path keeps its speed and its normal acceleration `v²κ`
-//! through the way points, where tube mode's lines and corners meet at zero
-//! acceleration. Runs meet at rest at the sharp corners where one spline
-//! would leave the tube (the splits of `plan`).
+//! `u(t)` one 1-D rest-to-rest profile of design §8 over the run's whole
+//! length, or a chain of 1-D profiles over stretches of the run, each under
+//! its own derivative bounds, meeting at a speed and an acceleration along
+//! the path ("bounds per stretch, joined at speed" in design §14). So the
+//! path keeps its speed and its normal acceleration `v²κ` through the way
+//! points, where tube mode's lines and corners meet at zero acceleration.
+//! Runs meet at rest at the sharp corners where one spline would leave the
+//! tube, and at a tight place where stopping is faster (the splits of
+//! `plan`).
 //!
 //! By the chain rule (`'` is `d/du`, dots `d/dt`)
 //!
@@ -13,9 +17,10 @@
 //! v = x'·u̇,  a = x'·ü + x''·u̇²,  j = x'·u⃛ + 3·x''·u̇·ü + x'''·u̇³,
 //! ```
 //!
-//! so with `D1 ≥ |x'|`, `D2 ≥ |x''|`, `D3 ≥ |x'''|` over the whole spline
+//! so with `D1 ≥ |x'|`, `D2 ≥ |x''|`, `D3 ≥ |x'''|` over a stretch
 //! (norms under norm limits, per axis under per-axis limits) and the 1-D
-//! profile's limits `V`, `A`, `J` (hard, design §7) every limit holds when
+//! profile's limits `V`, `A`, `J` there (hard, design §7) every limit holds
+//! on the stretch when
 //!
 //! ```text
 //! D1·V ≤ vmax,  D1·A + D2·V² ≤ amax,  D1·J + 3·D2·V·A + D3·V³ ≤ jmax.
@@ -41,7 +46,7 @@ use crate::motion::{plan_motion, Motion, MotionLimits, MotionOptions, Sync, Targ
 use crate::path::PathLimits;
 use crate::quintic::State;
 use crate::shape::Shape;
-use crate::tolerance::{SPLINE_DIP_MARGIN, SPLINE_LIMIT_MARGIN};
+use crate::tolerance::{SPLINE_DIP_MARGIN, SPLINE_LIMIT_MARGIN, SPLINE_STRAIGHT};
 use crate::tube::TubePiece;
 use libm::sqrt;
 
@@ -688,9 +693,17 @@ fn plan_run(req: &Request<'_, '_>, pieces: &[TubePiece], a: usize, b: usize) -> 
     // `D2·V²` is not spent there), and it can hand its acceleration to
     // the next. The one profile's `V²/A` times `2^{−k}`, `k` below
     // [`SPLINE_RAMP_STRETCHES`], is the end stretches' length.
-    let curved = stretch(req, pieces, a, b, (a, b), margin)
-        .is_some_and(|w| w.bounds.d[1].iter().chain(&w.bounds.d[2]).any(|d| *d > 0.0));
-    let ramp = lim.max_velocity() * lim.max_velocity() / lim.max_acceleration();
+    // Curvature terms below [`SPLINE_STRAIGHT`] of the limits are
+    // round-off (a straight chain's `M` are of order 1e-16 over its chords).
+    let v = lim.max_velocity();
+    let curved = stretch(req, pieces, a, b, (a, b), margin).is_some_and(|w| {
+        (0..req.entries()).any(|i| {
+            let [_, amax, jmax] = req.limit(i);
+            w.bounds.d[1][i] * v * v > SPLINE_STRAIGHT * amax
+                || w.bounds.d[2][i] * v * v * v > SPLINE_STRAIGHT * jmax
+        })
+    });
+    let ramp = v * v / lim.max_acceleration();
     for k in 0..=SPLINE_RAMP_STRETCHES {
         let r = if k == 0 {
             0.0

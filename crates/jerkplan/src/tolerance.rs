@@ -340,6 +340,14 @@ pub const SPLINE_DIP_MARGIN: f64 = 2.0;
 /// chain rule's products round off by a few ulps beside the proven bounds.
 pub const SPLINE_LIMIT_MARGIN: f64 = 1e-12;
 
+/// A spline run whose curvature terms `D2·V²` and `D3·V³` (design §14,
+/// dense polylines) stay below this share of `amax` and `jmax` is
+/// straight for the choice of its profile's stretches: the stretches near
+/// its ends are not tried (they gain only where the curvature term is
+/// spent). It changes which plans are tried, never what is proven; a
+/// straight chain of uneven chords has `D3` of order 1e-10.
+pub const SPLINE_STRAIGHT: f64 = 1e-6;
+
 /// The tube stream's lower bounds on a candidate's time (design §15, jerk
 /// ignored) are shrunk by this, relative, before a candidate is skipped
 /// for them: they are exact in real arithmetic and round off by a few ulps.

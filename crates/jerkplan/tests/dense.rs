@@ -250,6 +250,7 @@ fn sharp_corners_split_the_spline_into_runs() {
                 .filter(|(_, c)| c.speeds() == (0.0, 0.0))
                 .map(|(k, _)| k + 1)
                 .collect();
+            println!("  stopped at way points {stopped:?}");
             assert!(
                 stopped.starts_with(&[60, 120]) && stopped.len() <= 4,
                 "{stopped:?}"
@@ -292,5 +293,14 @@ fn a_tight_place_gets_a_stretch_of_its_own() {
             t / TIGHT_SPIRAL_CORNERS
         );
         assert!(t <= TIGHT_SPIRAL_BOUND, "{t}");
+        let mut storage = vec![TubePiece::default(); 2 * 200 - 3];
+        let path = plan_tube(&pts, 2, &lim, shape, 1e-3, &mut storage).unwrap();
+        let stopped: Vec<usize> = path
+            .corners()
+            .enumerate()
+            .filter(|(_, c)| c.speeds() == (0.0, 0.0))
+            .map(|(k, _)| k + 1)
+            .collect();
+        println!("  stopped at way points {stopped:?}");
     }
 }
