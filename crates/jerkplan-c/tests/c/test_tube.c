@@ -217,7 +217,10 @@ static void dense_circle(void) {
   int inside = 1, within = 1;
   for (size_t k = 0; k < count; ++k) {
     double *p = ps + k * DIM, *v = vs + k * DIM, *a = as + k * DIM, *j = js + k * DIM;
-    CHECK(jp_tube_at(path, duration * (double)k / (double)(count - 1), p, v, a, j, DIM) == JP_OK);
+    /* The last at the duration itself: duration * k / (count - 1) may round
+     * below it, where the end is not yet exact. */
+    const double t = k + 1 == count ? duration : duration * (double)k / (double)(count - 1);
+    CHECK(jp_tube_at(path, t, p, v, a, j, DIM) == JP_OK);
     double d = INFINITY;
     for (size_t i = 0; i + 1 < CIRCLE_N; ++i) {
       const double ax = pts[i * DIM], ay = pts[i * DIM + 1];
