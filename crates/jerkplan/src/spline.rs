@@ -80,8 +80,9 @@ pub const SPLINE_STRETCH_RATIO: f64 = 2.0;
 /// of the lower of their caps for `k` from 1 to it.
 pub const SPLINE_JOIN_SPEEDS: usize = 6;
 
-/// The relative steps of the local search of each speed where stretches
-/// meet (each tried `±`, one round each).
+/// The steps of the local search of each speed where stretches meet
+/// (relative) and of its acceleration (shares of the lower of the two
+/// stretches' accelerations at rest), each tried `±`, one round each.
 pub const SPLINE_JOIN_STEPS: [f64; 4] = [0.08, 0.04, 0.02, 0.01];
 
 /// A stretch's profile grid: `1 − k/SPLINE_STRETCH_GRID` of the speeds

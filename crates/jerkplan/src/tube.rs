@@ -470,10 +470,12 @@ pub struct Tube<'a> {
 /// acceleration out.
 ///
 /// Dense polylines (design §14): first, splines through runs of way points
-/// ([`crate::spline`]), each played by one 1-D profile, split at sharp
-/// corners (at most `n − 2` splits) and where one span caps a run's speed
-/// (at most [`crate::spline::SPLINE_TIME_SPLITS`]), each split one `O(n)`
-/// solve; kept where some run is a spline and the whole is faster than
+/// ([`crate::spline`]), each played by one 1-D profile or by stretches
+/// with their own bounds joined at speed (at most
+/// [`crate::spline::SPLINE_STRETCHES`]), split at sharp corners (at most
+/// `n − 2` splits) and, where that is faster, where one span caps a run's
+/// speed (at most [`crate::spline::SPLINE_TIME_SPLITS`]), each split one
+/// `O(n)` solve; kept where some run is a spline and the whole is faster than
 /// stopping. Beside them the corner search above runs only up to
 /// [`TUBE_SPLINE_SEARCH_CORNERS`] interior way points, and the faster plan
 /// is kept.
