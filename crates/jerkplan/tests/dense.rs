@@ -1,10 +1,11 @@
 //! Dense polylines in tube mode (design §14, dense polylines): the spline
-//! through every way point played by one profile. The issue's 513-point
+//! through every way point played by one profile, or by stretches with
+//! their own bounds joined at speed. The issue's 513-point
 //! circle against its time-optimal along the arc, the 1,001-point line
 //! against its one segment, a 200-point spiral and a random smooth curve
-//! under both limit kinds, every shape: inside the tube, limits at 20,000
-//! samples (norms or per axis), exact ends at rest, never slower than
-//! stopping.
+//! under both limit kinds, a spiral with a tight start, every shape:
+//! inside the tube, limits at 20,000 samples (norms or per axis), exact
+//! ends at rest, never slower than stopping.
 //! `cargo test --release -p jerkplan --test dense -- --nocapture` prints
 //! every figure.
 
@@ -21,12 +22,12 @@ use tube_checks::norm;
 /// (`python scripts/circle_optimum.py`: 6.98934, 6.98834, 6.98796 s at
 /// N = 200, 400, 800; design §14).
 const CIRCLE_OPTIMUM: f64 = 6.9880;
-/// Regression bounds on the circle's ratio to it (measured 1.0672,
-/// 1.0815, 1.0797: design §14); constant-jerk's is issue 10's target.
+/// Regression bounds on the circle's ratio to it (measured 1.0461,
+/// 1.0667, 1.0643: design §14; one profile gave 1.0672, 1.0815, 1.0797).
 const CIRCLE_RATIO_BOUND: [(Shape, f64); 3] = [
-    (Shape::ConstantJerk, 1.07),
-    (Shape::Sine, 1.085),
-    (Shape::Smooth, 1.085),
+    (Shape::ConstantJerk, 1.05),
+    (Shape::Sine, 1.07),
+    (Shape::Smooth, 1.07),
 ];
 
 const SHAPES: [Shape; 3] = [Shape::ConstantJerk, Shape::Sine, Shape::Smooth];
@@ -249,6 +250,7 @@ fn sharp_corners_split_the_spline_into_runs() {
                 .filter(|(_, c)| c.speeds() == (0.0, 0.0))
                 .map(|(k, _)| k + 1)
                 .collect();
+            println!("  stopped at way points {stopped:?}");
             assert!(
                 stopped.starts_with(&[60, 120]) && stopped.len() <= 4,
                 "{stopped:?}"
@@ -257,12 +259,22 @@ fn sharp_corners_split_the_spline_into_runs() {
     }
 }
 
+/// The tight spiral's plan with tube corners alone (constant-jerk, the
+/// corner search planned in 75 s; design §14).
+const TIGHT_SPIRAL_CORNERS: f64 = 36.81;
+
+/// Regression bound on the tight spiral's duration (measured 10.1707,
+/// 10.3752, 10.3541 s: constant-jerk, sine, smooth; design §14), well
+/// below [`TIGHT_SPIRAL_CORNERS`].
+const TIGHT_SPIRAL_BOUND: f64 = 10.5;
+
 #[test]
-fn a_tight_place_is_split_off_its_run() {
+fn a_tight_place_gets_a_stretch_of_its_own() {
     // A spiral whose first chords turn from radial to tangential (curvature
-    // about 300 there): one spline over it all is capped by that start
-    // (107 s, slower than stopping); the runs split there are faster
-    // (tube corners alone: 36.81 s constant-jerk, planned in minutes).
+    // about 300 there): one spline played by one profile is capped by that
+    // start (107 s, slower than stopping); stopping where it ends took
+    // 44.53 s; the profile in stretches with their own bounds, joined at
+    // speed, is faster than the corner search.
     let pts: Vec<f64> = (0..200)
         .flat_map(|k| {
             let s = k as f64 / 199.0;
@@ -275,7 +287,20 @@ fn a_tight_place_is_split_off_its_run() {
     for shape in SHAPES {
         let (t, stop, spline) = run("spiral with a tight start", &pts, 2, &lim, shape, 1e-3);
         assert!(spline);
-        println!("  {:.3} of stopping", t / stop);
-        assert!(t < 0.5 * stop, "{t} against stopping {stop}");
+        println!(
+            "  {:.3} of stopping, {:.3} of the corner search's {TIGHT_SPIRAL_CORNERS} s",
+            t / stop,
+            t / TIGHT_SPIRAL_CORNERS
+        );
+        assert!(t <= TIGHT_SPIRAL_BOUND, "{t}");
+        let mut storage = vec![TubePiece::default(); 2 * 200 - 3];
+        let path = plan_tube(&pts, 2, &lim, shape, 1e-3, &mut storage).unwrap();
+        let stopped: Vec<usize> = path
+            .corners()
+            .enumerate()
+            .filter(|(_, c)| c.speeds() == (0.0, 0.0))
+            .map(|(k, _)| k + 1)
+            .collect();
+        println!("  stopped at way points {stopped:?}");
     }
 }
