@@ -49,6 +49,7 @@
 extern crate alloc;
 
 mod anystate;
+mod bend;
 pub mod blend;
 pub mod chain;
 pub mod error;

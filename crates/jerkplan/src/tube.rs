@@ -40,6 +40,7 @@
 //! and the fastest path is kept: never longer than the search's at those.
 //! No allocation: the caller's storage holds the `2·n − 3` pieces.
 
+use crate::bend::{self, Bend};
 use crate::chain::{self, Link};
 use crate::chain::{ChainPath, ChainSample, ChainSamples};
 use crate::error::{Error, Field};
@@ -81,6 +82,35 @@ pub const TUBE_START_ANGLES: [f64; 3] = [
     core::f64::consts::FRAC_PI_3,
     5.0 * core::f64::consts::PI / 12.0,
 ];
+
+/// The handles `r` of the curved corners the start grid tries (design §14,
+/// curved corners): the quintic's inner control points lie `r·e` and
+/// `2r·e` from its ends along the segments (`e` the reach), at most `1/2`.
+pub const TUBE_BEND_HANDLES: [f64; 3] = [0.25, 0.35, 0.45];
+
+/// The shares of the acceleration the chain rule leaves a curved corner's
+/// profile that are tried (design §14, curved corners); the jerk gets what
+/// is left at that acceleration. A corner entered and left at the same
+/// speed cruises and tries only the first.
+pub const TUBE_BEND_SHARES: [f64; 3] = [0.5, 0.25, 0.75];
+
+/// The shares of the tolerance by which the curved corners' stage moves
+/// every movable line sideways before its programme (design §14, curved
+/// corners); the local search then moves each line on its own.
+pub const TUBE_BEND_OFFSETS: [f64; 3] = [0.0, 0.5, 0.9];
+
+/// The largest handle of a curved corner (design §14, curved corners): its
+/// two inner control points meet at the way point.
+pub const TUBE_BEND_MAX_HANDLE: f64 = 0.5;
+
+/// Samples of a curved corner's derivatives that tighten their bounds
+/// (design §14, curved corners): between samples each is bounded through
+/// the next derivative's bound.
+pub const TUBE_BEND_BOUND_SAMPLES: usize = 64;
+
+/// Samples of a curved corner's profile that prove it moves forwards only
+/// (design §14, curved corners).
+pub const TUBE_BEND_SAMPLES: usize = 128;
 
 /// The local search's relative steps, one round each (design §14): each
 /// corner tries its reach, its entry speed, its exit speed, both speeds and
@@ -139,13 +169,23 @@ pub enum TubePieceKind {
     Spline,
 }
 
-/// A corner's choice: reach `e`, entry and exit speeds, box angle `φ`.
+/// A corner's choice: reach `e`, entry and exit speeds, box angle `φ`, or
+/// the handle of a curved corner.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub(crate) struct Corner {
     pub(crate) reach: f64,
     pub(crate) s_in: f64,
     pub(crate) s_out: f64,
     pub(crate) angle: f64,
+    /// 0: a motion of design §10; else a curved corner (design §14,
+    /// [`crate::bend`]) whose quintic has this handle `r` (`angle` unused).
+    pub(crate) curve: f64,
+    /// How far the incoming and outgoing segments' lines are moved sideways,
+    /// along [`Planner::outward`] (design §14, curved corners): the
+    /// corner's entry and exit points with them. 0 for a motion of §10; a
+    /// line needs the same offset from the corners at both its ends.
+    pub(crate) off_in: f64,
+    pub(crate) off_out: f64,
     /// The acceleration along the incoming line at the entry point (the
     /// corner carries the line's braking in; 0: the line ends at `a = 0`).
     pub(crate) accel: f64,
@@ -163,6 +203,9 @@ impl Corner {
         s_in: 0.0,
         s_out: 0.0,
         angle: core::f64::consts::FRAC_PI_4,
+        curve: 0.0,
+        off_in: 0.0,
+        off_out: 0.0,
         accel: 0.0,
         accel_out: 0.0,
     };
@@ -219,6 +262,9 @@ pub struct TubePiece {
     /// how long it takes (design §14, dense polylines); the spline's solve
     /// also keeps its sweep in the way point slots.
     pub(crate) spline: Span,
+    /// A curved corner's quintic (design §14, curved corners; `len` 0 for
+    /// every other piece), played by `motion` in its parameter.
+    pub(crate) bend: Bend,
     /// The corner of the fastest path of the tolerance ladder so far
     /// ([`TUBE_LADDER`]).
     pub(crate) kept: Corner,
@@ -232,7 +278,9 @@ impl TubePiece {
 
     /// The motion, in the piece's own coordinates (one axis along a line; a
     /// corner's plane under norm limits; the path's axes under per-axis
-    /// limits); `None` for a corner that stops at its way point. A line
+    /// limits; a curved corner's, like a spline span's, is the 1-D profile
+    /// in its curve's parameter); `None` for a corner that stops at its way
+    /// point. A line
     /// that ends braking and a corner that carries acceleration out are
     /// planned backwards in time (design §14): the piece at `t` is this
     /// motion at `T − t`, velocity and jerk negated ([`TubePiece::reversed`]).
@@ -368,6 +416,11 @@ impl Link for TubePiece {
         if self.kind == TubePieceKind::Spline {
             // Its run's profile, read from the span's start in it.
             spline::eval(m, &self.spline, self.dim, t, p, v, a, j);
+            return;
+        }
+        if self.bend.len > 0.0 {
+            // A curved corner: its quintic at the profile's parameter.
+            bend::eval(m, &self.bend, self.dim, t, p, v, a, j);
             return;
         }
         if self.local == 0 {
@@ -615,7 +668,7 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
         put(piece, new);
     }
     if n > 2 {
-        chain_programme(plan, pieces, |_, i| candidates(plan, i));
+        chain_programme(plan, pieces, |_, i| candidates(plan, i, false, 0.0));
     }
     for i in 1..n - 1 {
         if pieces.get(2 * i - 1).is_some_and(|p| p.corner.is_stop()) {
@@ -626,7 +679,7 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
         let before: f64 = pieces.iter().map(TubePiece::duration).sum();
         for step in TUBE_SEARCH_STEPS {
             for i in 1..n - 1 {
-                search(plan, pieces, i, step, false);
+                search(plan, pieces, i, step, false, false);
             }
         }
         let after: f64 = pieces.iter().map(TubePiece::duration).sum();
@@ -641,7 +694,7 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
             chain_programme(plan, pieces, |p, i| neighbourhood(plan, p, i, step));
             for step in TUBE_SEARCH_STEPS {
                 for i in 1..n - 1 {
-                    search(plan, pieces, i, step, false);
+                    search(plan, pieces, i, step, false, false);
                 }
             }
         }
@@ -649,11 +702,37 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
     // Acceleration carried out of the corners (design §14), last: the
     // searches above are the path without it, so this stage can only
     // shorten their path.
+    cycles(plan, pieces, true, false);
+    // Curved corners, their lines moved sideways (design §14), after all
+    // of that, so that they too can only shorten its path: for each share
+    // of the tolerance the lines are moved by, the programme over the
+    // curved corners' start grid and each corner as it is now (the
+    // grid's last slot), then the local search, which also moves each
+    // line between two curved corners on its own.
+    if n > 2 {
+        for share in TUBE_BEND_OFFSETS {
+            chain_programme(plan, pieces, |p, i| {
+                let mut c = candidates(plan, i, true, share);
+                if let (Some(slot), Some(now)) = (c.last_mut(), p.get(2 * i - 1)) {
+                    *slot = Some(now.corner);
+                }
+                c
+            });
+            cycles(plan, pieces, true, true);
+        }
+    }
+    Ok(pieces.iter().map(TubePiece::duration).sum())
+}
+
+/// The local search over every corner, up to [`TUBE_CYCLES`] cycles while
+/// they shorten the path (design §14); `out` and `sideways` as in
+/// [`search`].
+fn cycles(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], out: bool, sideways: bool) {
     for _ in 0..TUBE_CYCLES {
         let before: f64 = pieces.iter().map(TubePiece::duration).sum();
         for step in TUBE_SEARCH_STEPS {
-            for i in 1..n - 1 {
-                search(plan, pieces, i, step, true);
+            for i in 1..plan.n - 1 {
+                search(plan, pieces, i, step, out, sideways);
             }
         }
         let after: f64 = pieces.iter().map(TubePiece::duration).sum();
@@ -661,7 +740,6 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
             break;
         }
     }
-    Ok(pieces.iter().map(TubePiece::duration).sum())
 }
 
 /// The checks of [`plan_tube`] but the repeats and the storage: the axis
@@ -856,9 +934,21 @@ impl Planner<'_, '_> {
     pub(crate) fn line(&self, i: usize, from: Corner, to: Corner) -> Result<TubePiece, Error> {
         let (u, len) = self.segment(i);
         let (s0, s1) = (from.reach, len - to.reach);
+        // Moved sideways (design §14, curved corners): both corners must
+        // agree; the line is then `|off|` from its segment, plus what its
+        // profile overshoots past the segment's ends.
+        let off = from.off_out;
+        if to.off_in != off || !(fabs(off) < self.tolerance) {
+            return Err(Error::OutOfRange);
+        }
+        let w = self.offset(i, off).ok_or(Error::OutOfRange)?;
+        let mut origin = self.point(i);
+        for (o, x) in origin.iter_mut().zip(w) {
+            *o += x;
+        }
         let mut piece = TubePiece {
             kind: TubePieceKind::Line,
-            origin: self.point(i),
+            origin,
             local: 1,
             dim: self.dim,
             ..TubePiece::default()
@@ -936,12 +1026,12 @@ impl Planner<'_, '_> {
                 .axis_at(0, t * k as f64 / TUBE_LINE_SAMPLES as f64)
                 .map_or(f64::NAN, |s| s.p);
             out = out.max(-x).max(x - len);
-            if !(out <= self.tolerance) {
+            if !(out + fabs(off) <= self.tolerance) {
                 return Err(Error::OutOfRange);
             }
         }
-        piece.deviation = out;
-        piece.deviation_bound = out;
+        piece.deviation = out + fabs(off);
+        piece.deviation_bound = out + fabs(off);
         piece.motion = Some(m);
         Ok(piece)
     }
@@ -1014,11 +1104,163 @@ impl Planner<'_, '_> {
         (cap_in.min(box_cap), cap_out.min(box_cap))
     }
 
+    /// The largest entry and exit speeds of corner `i` for choice `c`: of
+    /// its box angle for a motion of §10 ([`Planner::corner_caps`]); for a
+    /// curved corner the lines' and what its curve's bounds allow at all
+    /// (its reach and handle).
+    pub(crate) fn caps(&self, i: usize, c: &Corner) -> (f64, f64) {
+        if c.curve == 0.0 {
+            return self.corner_caps(i, c.angle);
+        }
+        let cap = self
+            .bend(i, c)
+            .map_or(0.0, |(_, b)| Bend::speed_cap(&b, self.limits, self.dim));
+        (self.line_cap(i - 1).min(cap), self.line_cap(i).min(cap))
+    }
+
+    /// Segment `s`'s sideways unit direction for its lines' offsets (design
+    /// §14, curved corners): away from the turns of both its corners, where
+    /// those agree (`u_{s−1}` resolved across `u_s`, and `−u_{s+1}` alike,
+    /// at an acute angle: the sum, normalised); `None` for the first and
+    /// last segments (their lines start or end at rest on a way point) and
+    /// where the turns disagree or a neighbour is collinear.
+    pub(crate) fn outward(&self, s: usize) -> Option<[f64; MAX_AXES]> {
+        if s == 0 || s + 2 >= self.n {
+            return None;
+        }
+        let (u0, _) = self.segment(s - 1);
+        let (u, _) = self.segment(s);
+        let (u2, _) = self.segment(s + 1);
+        let across = |x: &[f64; MAX_AXES], sign: f64| {
+            let d = dot(x, &u);
+            let mut w = [0.0; MAX_AXES];
+            for k in 0..MAX_AXES {
+                w[k] = sign * (x[k] - d * u[k]);
+            }
+            let nw = sqrt(dot(&w, &w));
+            if !(nw > COLLINEAR_TOLERANCE) {
+                return None;
+            }
+            for x in &mut w {
+                *x /= nw;
+            }
+            Some(w)
+        };
+        let (a, b) = (across(&u0, 1.0)?, across(&u2, -1.0)?);
+        if !(dot(&a, &b) > 0.0) {
+            return None;
+        }
+        let mut w = [0.0; MAX_AXES];
+        for k in 0..MAX_AXES {
+            w[k] = a[k] + b[k];
+        }
+        let nw = sqrt(dot(&w, &w));
+        for x in &mut w {
+            *x /= nw;
+        }
+        Some(w)
+    }
+
+    /// Segment `s`'s line moved sideways by `off` ([`Planner::outward`]);
+    /// `None` where it cannot be moved (0 always can).
+    fn offset(&self, s: usize, off: f64) -> Option<[f64; MAX_AXES]> {
+        if off == 0.0 {
+            return Some([0.0; MAX_AXES]);
+        }
+        let w = self.outward(s)?;
+        Some(w.map(|x| x * off))
+    }
+
+    /// Curved corner `i`'s quintic for choice `c` and its bounds: from
+    /// `A + off_in·w_{i−1}` to `B + off_out·w_i` (design §14).
+    fn bend(&self, i: usize, c: &Corner) -> Option<(Bend, bend::BendBounds)> {
+        if !(c.curve > 0.0 && c.curve <= TUBE_BEND_MAX_HANDLE && c.reach > 0.0) {
+            return None;
+        }
+        let (u1, _) = self.segment(i - 1);
+        let (u2, _) = self.segment(i);
+        let (w1, w2) = (self.offset(i - 1, c.off_in)?, self.offset(i, c.off_out)?);
+        let p = self.point(i);
+        let (mut a, mut b) = (p, p);
+        for k in 0..MAX_AXES {
+            a[k] += w1[k] - c.reach * u1[k];
+            b[k] += w2[k] + c.reach * u2[k];
+        }
+        Bend::new([&a, &b], &u1, &u2, c.curve * c.reach, self.limits, self.dim)
+    }
+
+    /// Curved corner `i` with choice `c` (design §14, curved corners;
+    /// [`crate::bend`]): entered and left at zero acceleration, at speeds
+    /// above 0, its profile the fastest of the shares
+    /// [`TUBE_BEND_SHARES`] at the top speed `max(s_in, s_out)` (its
+    /// deviation not yet measured).
+    fn bend_corner(&self, i: usize, c: Corner) -> Result<TubePiece, Error> {
+        let (_, l1) = self.segment(i - 1);
+        let (_, l2) = self.segment(i);
+        if !(c.reach > 0.0 && c.reach <= l1 && c.reach <= l2)
+            || c.accel != 0.0
+            || c.accel_out != 0.0
+            || self.corner_frame(i).is_none()
+        {
+            return Err(Error::OutOfRange);
+        }
+        let (cap_in, cap_out) = (self.line_cap(i - 1), self.line_cap(i));
+        if !(c.s_in > 0.0 && c.s_in <= cap_in && c.s_out > 0.0 && c.s_out <= cap_out) {
+            return Err(Error::OutOfRange);
+        }
+        let p = self.point(i);
+        let (curve, b) = self.bend(i, &c).ok_or(Error::OutOfRange)?;
+        let need = c.s_in.max(c.s_out);
+        let shares = if c.s_in == c.s_out {
+            TUBE_BEND_SHARES.get(..1).unwrap_or(&[])
+        } else {
+            &TUBE_BEND_SHARES
+        };
+        let mut best: Option<Motion> = None;
+        for &share in shares {
+            let Some(mut lim) = Bend::profile_limits(&b, self.limits, self.dim, need, share) else {
+                continue;
+            };
+            // `sine`'s usable speed is below its limit (design §3): raise
+            // the limit once by the difference.
+            let usable = self.shape.usable_max_velocity(&lim);
+            if usable < need {
+                let Some(l) =
+                    Bend::profile_limits(&b, self.limits, self.dim, 2.0 * need - usable, share)
+                else {
+                    continue;
+                };
+                lim = l;
+            }
+            if let Some(m) = curve.profile(&lim, self.shape, c.s_in, c.s_out, TUBE_BEND_SAMPLES) {
+                if best.as_ref().is_none_or(|x| m.duration() < x.duration()) {
+                    best = Some(m);
+                }
+            }
+        }
+        let m = best.ok_or(Error::OutOfRange)?;
+        Ok(TubePiece {
+            kind: TubePieceKind::Corner,
+            origin: p,
+            dim: self.dim,
+            corner: c,
+            bend: curve,
+            motion: Some(m),
+            ..TubePiece::default()
+        })
+    }
+
     /// Corner `i` with choice `c` (its deviation not yet measured).
     pub(crate) fn corner(&self, i: usize, c: Corner) -> Result<TubePiece, Error> {
         if c.is_stop() {
             return Ok(self.stop_corner(i));
         }
+        if c.curve != 0.0 {
+            return self.bend_corner(i, c);
+        }
+        // Its lines moved sideways (design §14): it starts and ends with them.
+        let w1 = self.offset(i - 1, c.off_in).ok_or(Error::OutOfRange)?;
+        let w2 = self.offset(i, c.off_out).ok_or(Error::OutOfRange)?;
         let (u1, l1) = self.segment(i - 1);
         let (u2, l2) = self.segment(i);
         if !(c.reach > 0.0 && c.reach <= l1 && c.reach <= l2) {
@@ -1050,8 +1292,8 @@ impl Planner<'_, '_> {
                 let (mut p1, mut v1, mut p2, mut v2) = (p, [0.0; MAX_AXES], p, [0.0; MAX_AXES]);
                 let mut a1 = [0.0; MAX_AXES];
                 for k in 0..d {
-                    p1[k] -= c.reach * u1[k];
-                    p2[k] += c.reach * u2[k];
+                    p1[k] += w1[k] - c.reach * u1[k];
+                    p2[k] += w2[k] + c.reach * u2[k];
                     v1[k] = c.s_in * u1[k];
                     v2[k] = c.s_out * u2[k];
                     a1[k] = c.accel * u1[k];
@@ -1111,9 +1353,23 @@ impl Planner<'_, '_> {
                 }
                 piece.frame = [b, l];
                 piece.local = 2;
+                // The offsets must lie in the corner's plane (in 2-D they
+                // do; else this corner cannot start and end on its lines).
+                let mut inplane = [[0.0; 2]; 2];
+                for (w, q) in [w1, w2].iter().zip(inplane.iter_mut()) {
+                    *q = [dot(w, &b), dot(w, &l)];
+                    let mut r = 0.0;
+                    for k in 0..MAX_AXES {
+                        let e = w[k] - q[0] * b[k] - q[1] * l[k];
+                        r += e * e;
+                    }
+                    if !(sqrt(r) <= COLLINEAR_TOLERANCE * sqrt(dot(w, w))) {
+                        return Err(Error::OutOfRange);
+                    }
+                }
                 let (pa, pb) = (
-                    [-c.reach * ub1, -c.reach * ul1],
-                    [c.reach * ub2, c.reach * ul2],
+                    [inplane[0][0] - c.reach * ub1, inplane[0][1] - c.reach * ul1],
+                    [inplane[1][0] + c.reach * ub2, inplane[1][1] + c.reach * ul2],
                 );
                 let (va, vb) = ([c.s_in * ub1, c.s_in * ul1], [c.s_out * ub2, c.s_out * ul2]);
                 if out {
@@ -1309,13 +1565,107 @@ fn try_corner(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize, c: Cor
     true
 }
 
+/// Corners `i` and `i + 1` at choices `ci`, `cj` with their three lines, if
+/// that shortens the path and stays in the tube (the move of a line
+/// between two curved corners sideways, design §14); whether it was kept.
+fn try_pair(
+    plan: &Planner<'_, '_>,
+    pieces: &mut [TubePiece],
+    i: usize,
+    ci: Corner,
+    cj: Corner,
+) -> bool {
+    if i + 2 >= plan.n {
+        return false;
+    }
+    let corner_at = |pieces: &[TubePiece], j: usize| {
+        if j == 0 || j + 1 >= plan.n {
+            Corner::STOP
+        } else {
+            pieces.get(2 * j - 1).map_or(Corner::STOP, |p| p.corner)
+        }
+    };
+    let (prev, next) = (corner_at(pieces, i - 1), corner_at(pieces, i + 2));
+    let now: f64 = pieces
+        .get(2 * i - 2..=2 * i + 2)
+        .map_or(0.0, |s| s.iter().map(TubePiece::duration).sum());
+    let (Ok(mut first), Ok(mut second)) = (plan.corner(i, ci), plan.corner(i + 1, cj)) else {
+        return false;
+    };
+    let (Ok(l0), Ok(l1), Ok(l2)) = (
+        plan.line(i - 1, prev, ci),
+        plan.line(i, ci, cj),
+        plan.line(i + 1, cj, next),
+    ) else {
+        return false;
+    };
+    let total =
+        l0.duration() + first.duration() + l1.duration() + second.duration() + l2.duration();
+    if !(total < now) {
+        return false;
+    }
+    plan.measure(i, &mut first);
+    plan.measure(i + 1, &mut second);
+    if !(first.deviation_bound <= plan.tolerance && second.deviation_bound <= plan.tolerance) {
+        return false;
+    }
+    for (k, p) in [
+        (2 * i - 2, l0),
+        (2 * i - 1, first),
+        (2 * i, l1),
+        (2 * i + 1, second),
+        (2 * i + 2, l2),
+    ] {
+        if let Some(slot) = pieces.get_mut(k) {
+            put(slot, p);
+        }
+    }
+    true
+}
+
+/// The corner families of a start grid (design §14), as `(angle, curve)`:
+/// the motions of §10 at every box angle of [`TUBE_START_ANGLES`] (norm
+/// limits; the first only per axis, where it is unused) and, with
+/// `curves`, the curved corners at every handle of [`TUBE_BEND_HANDLES`].
+fn families(plan: &Planner<'_, '_>, curves: bool) -> impl Iterator<Item = (f64, f64)> {
+    let angles: &[f64] = match plan.limits {
+        PathLimits::Norm(_) => &TUBE_START_ANGLES,
+        PathLimits::PerAxis(_) => TUBE_START_ANGLES.get(..1).unwrap_or(&[]),
+    };
+    let handles: &[f64] = if curves { &TUBE_BEND_HANDLES } else { &[] };
+    angles
+        .iter()
+        .map(|&a| (a, 0.0))
+        .chain(handles.iter().map(|&h| (Corner::STOP.angle, h)))
+}
+
+/// The offsets of corner `i`'s two lines when every movable line is moved
+/// by `share` of the tolerance (design §14, curved corners).
+fn offsets(plan: &Planner<'_, '_>, i: usize, share: f64) -> (f64, f64) {
+    let at = |s: usize| {
+        if share != 0.0 && plan.outward(s).is_some() {
+            share * plan.tolerance
+        } else {
+            0.0
+        }
+    };
+    (at(i - 1), at(i))
+}
+
 /// Corner `i`'s candidates (design §14): stopping first; then for every
 /// speed of [`TUBE_START_SPEEDS`] (in and out alike), every reach of the
 /// geometric grid ([`TUBE_START_REACH_RATIO`], [`TUBE_START_REACHES`])
-/// and (norm) every angle of [`TUBE_START_ANGLES`], the corner inside the
+/// and every family of [`families`] (box angles; or, with `curves`, curved
+/// corners' handles, their lines moved by `share` of the tolerance), the
+/// corner inside the
 /// tube that is best against covering its two reaches at that speed, and
 /// the one best against covering them at the line's top speed.
-pub(crate) fn candidates(plan: &Planner<'_, '_>, i: usize) -> [Option<Corner>; TUBE_CANDIDATES] {
+pub(crate) fn candidates(
+    plan: &Planner<'_, '_>,
+    i: usize,
+    curves: bool,
+    share: f64,
+) -> [Option<Corner>; TUBE_CANDIDATES] {
     let mut out = [None; TUBE_CANDIDATES];
     if let Some(first) = out.first_mut() {
         *first = Some(Corner::STOP);
@@ -1324,30 +1674,33 @@ pub(crate) fn candidates(plan: &Planner<'_, '_>, i: usize) -> [Option<Corner>; T
     let (_, l2) = plan.segment(i);
     let e_max = l1.min(l2);
     let top = plan.line_cap(i - 1).max(plan.line_cap(i));
-    let angles: &[f64] = match plan.limits {
-        PathLimits::Norm(_) => &TUBE_START_ANGLES,
-        PathLimits::PerAxis(_) => TUBE_START_ANGLES.get(..1).unwrap_or(&[]),
-    };
     for (q, f) in TUBE_START_SPEEDS.into_iter().enumerate() {
         // (score, corner) against the speed itself and the top speed.
         let mut best = [(f64::INFINITY, None::<Corner>); 2];
-        for &angle in angles {
-            let (cap_in, cap_out) = plan.corner_caps(i, angle);
-            let speed = f * cap_in.min(cap_out);
-            if !(speed > 0.0) {
-                continue;
-            }
+        let (off_in, off_out) = offsets(plan, i, share);
+        for (angle, curve) in families(plan, curves) {
             let mut reach = e_max;
             for _ in 0..TUBE_START_REACHES {
-                let c = Corner {
+                let base = Corner {
                     reach,
-                    s_in: speed,
-                    s_out: speed,
                     angle,
-                    accel: 0.0,
-                    accel_out: 0.0,
+                    curve,
+                    off_in,
+                    off_out,
+                    ..Corner::STOP
                 };
                 reach *= TUBE_START_REACH_RATIO;
+                // A curved corner's caps depend on its reach.
+                let (cap_in, cap_out) = plan.caps(i, &base);
+                let speed = f * cap_in.min(cap_out);
+                if !(speed > 0.0) {
+                    continue;
+                }
+                let c = Corner {
+                    s_in: speed,
+                    s_out: speed,
+                    ..base
+                };
                 let Ok(mut piece) = plan.corner(i, c) else {
                     continue;
                 };
@@ -1398,19 +1751,18 @@ fn neighbourhood(
     let (_, l1) = plan.segment(i - 1);
     let (_, l2) = plan.segment(i);
     let e_max = l1.min(l2);
-    let (cap_in, cap_out) = plan.corner_caps(i, cur.angle);
     let factors = [1.0, 1.0 - step, 1.0 + step];
     let mut k = 1;
     for fe in factors {
+        let reach = (cur.reach * fe).min(e_max);
+        let (cap_in, cap_out) = plan.caps(i, &Corner { reach, ..cur });
         for fi in factors {
             for fo in factors {
                 let c = Corner {
-                    reach: (cur.reach * fe).min(e_max),
+                    reach,
                     s_in: (cur.s_in * fi).min(cap_in),
                     s_out: (cur.s_out * fo).min(cap_out),
-                    angle: cur.angle,
-                    accel: cur.accel,
-                    accel_out: cur.accel_out,
+                    ..cur
                 };
                 let Ok(mut piece) = plan.corner(i, c) else {
                     continue;
@@ -1580,23 +1932,22 @@ fn start_grid(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize) {
     let (_, l1) = plan.segment(i - 1);
     let (_, l2) = plan.segment(i);
     let e_max = l1.min(l2);
-    let angles: &[f64] = match plan.limits {
-        PathLimits::Norm(_) => &TUBE_START_ANGLES,
-        PathLimits::PerAxis(_) => TUBE_START_ANGLES.get(..1).unwrap_or(&[]),
-    };
-    for &angle in angles {
-        let (cap_in, cap_out) = plan.corner_caps(i, angle);
-        let cap = cap_in.min(cap_out);
+    for (angle, curve) in families(plan, false) {
         for f in TUBE_START_SPEEDS {
             let mut reach = e_max;
             for _ in 0..TUBE_START_REACHES {
-                let c = Corner {
+                let base = Corner {
                     reach,
+                    angle,
+                    curve,
+                    ..Corner::STOP
+                };
+                let (cap_in, cap_out) = plan.caps(i, &base);
+                let cap = cap_in.min(cap_out);
+                let c = Corner {
                     s_in: f * cap,
                     s_out: f * cap,
-                    angle,
-                    accel: 0.0,
-                    accel_out: 0.0,
+                    ..base
                 };
                 try_corner(plan, pieces, i, c);
                 reach *= TUBE_START_REACH_RATIO;
@@ -1606,8 +1957,16 @@ fn start_grid(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize) {
 }
 
 /// One round of the local search on corner `i` (design §14); with `out`,
-/// it also tries the corner carrying acceleration out.
-fn search(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize, step: f64, out: bool) {
+/// it also tries the corner carrying acceleration out; with `sideways`,
+/// the line to the next corner moved sideways.
+fn search(
+    plan: &Planner<'_, '_>,
+    pieces: &mut [TubePiece],
+    i: usize,
+    step: f64,
+    out: bool,
+    sideways: bool,
+) {
     let Some(cur) = pieces.get(2 * i - 1).map(|p| p.corner) else {
         return;
     };
@@ -1621,7 +1980,7 @@ fn search(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize, step: f64,
         let Some(cur) = pieces.get(2 * i - 1).map(|p| p.corner) else {
             return;
         };
-        let (cap_in, cap_out) = plan.corner_caps(i, cur.angle);
+        let (cap_in, cap_out) = plan.caps(i, &cur);
         let tries = [
             Corner {
                 reach: (cur.reach * f).min(e_max),
@@ -1685,10 +2044,26 @@ fn search(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize, step: f64,
                 try_corner(plan, pieces, i, c);
             }
         }
-        if let PathLimits::Norm(_) = plan.limits {
-            let Some(cur) = pieces.get(2 * i - 1).map(|p| p.corner) else {
-                return;
+        let Some(cur) = pieces.get(2 * i - 1).map(|p| p.corner) else {
+            return;
+        };
+        if cur.curve != 0.0 {
+            // A curved corner's handle, within `(0, 1/2]`; a new handle may
+            // lower the caps: keep the speeds under them.
+            let trial = Corner {
+                curve: (cur.curve * f).min(TUBE_BEND_MAX_HANDLE),
+                ..cur
             };
+            let (cap_in, cap_out) = plan.caps(i, &trial);
+            let c = Corner {
+                s_in: cur.s_in.min(cap_in),
+                s_out: cur.s_out.min(cap_out),
+                ..trial
+            };
+            if c != cur {
+                try_corner(plan, pieces, i, c);
+            }
+        } else if let PathLimits::Norm(_) = plan.limits {
             let angle = (cur.angle * f).clamp(TUBE_MIN_HALF_TURN, FRAC_PI_2 - TUBE_MIN_HALF_TURN);
             // A new angle may lower the caps: keep the speeds under them.
             let (cap_in, cap_out) = plan.corner_caps(i, angle);
@@ -1700,6 +2075,38 @@ fn search(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize, step: f64,
             };
             if c != cur {
                 try_corner(plan, pieces, i, c);
+            }
+        }
+        // The line to the next corner moved sideways, both corners with it
+        // (design §14): from none to `step` of the tolerance, else times
+        // `1 ± step` (below the tolerance).
+        let Some(cur) = pieces.get(2 * i - 1).map(|p| p.corner) else {
+            return;
+        };
+        let next = pieces.get(2 * i + 1).map(|p| p.corner);
+        if let (Some(next), true) = (
+            next,
+            sideways && i + 2 < plan.n && plan.outward(i).is_some(),
+        ) {
+            let off = if cur.off_out == 0.0 {
+                step * plan.tolerance
+            } else {
+                cur.off_out * f
+            };
+            if !next.is_stop() && off < plan.tolerance && off != cur.off_out {
+                try_pair(
+                    plan,
+                    pieces,
+                    i,
+                    Corner {
+                        off_out: off,
+                        ..cur
+                    },
+                    Corner {
+                        off_in: off,
+                        ..next
+                    },
+                );
             }
         }
     }

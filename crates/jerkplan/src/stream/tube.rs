@@ -509,6 +509,9 @@ fn start_grid(
                     s_in: speed,
                     s_out: speed,
                     angle,
+                    curve: 0.0,
+                    off_in: 0.0,
+                    off_out: 0.0,
                     accel: 0.0,
                     accel_out: 0.0,
                 };
