@@ -347,6 +347,43 @@ impl TubePiece {
         (self.corner.s_in, self.corner.s_out)
     }
 
+    /// Whether a corner is a curved corner (design §14: a quintic played
+    /// by a 1-D profile in its parameter, [`TubePiece::motion`]) rather
+    /// than a motion of §10.
+    ///
+    /// ```
+    /// use jerkplan::path::PathLimits;
+    /// use jerkplan::tube::{plan_tube, TubePiece};
+    /// use jerkplan::{Limits, Shape};
+    /// let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+    /// let pts = [0.0, 0.0, 1.0, 0.0, 1.0, 1.0];
+    /// let mut storage = [TubePiece::default(); 3];
+    /// let path = plan_tube(&pts, 2, &lim, Shape::ConstantJerk, 0.05, &mut storage).unwrap();
+    /// assert!(!path.pieces()[0].curved()); // a line
+    /// ```
+    pub fn curved(&self) -> bool {
+        self.bend.len > 0.0
+    }
+
+    /// How far a corner's incoming and outgoing lines are moved sideways
+    /// off their segments (design §14; 0 on the polyline); 0 for a line,
+    /// whose own offset is part of its [`TubePiece::deviation`].
+    ///
+    /// ```
+    /// use jerkplan::path::PathLimits;
+    /// use jerkplan::tube::{plan_tube, TubePiece};
+    /// use jerkplan::{Limits, Shape};
+    /// let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+    /// let pts = [0.0, 0.0, 1.0, 0.0, 1.0, 1.0];
+    /// let mut storage = [TubePiece::default(); 3];
+    /// let path = plan_tube(&pts, 2, &lim, Shape::ConstantJerk, 0.05, &mut storage).unwrap();
+    /// let (a, b) = path.pieces()[1].offsets();
+    /// assert!(a.abs() < 0.05 && b.abs() < 0.05);
+    /// ```
+    pub fn offsets(&self) -> (f64, f64) {
+        (self.corner.off_in, self.corner.off_out)
+    }
+
     /// A line's (or a spline span's) segment taken from rest to rest
     /// (their sum is [`Tube::stop_duration`]); 0 for a corner.
     pub fn stop_duration(&self) -> f64 {
@@ -898,9 +935,13 @@ impl Planner<'_, '_> {
     /// The largest speed along segment `i` (the shape's usable velocity of
     /// its limits; per axis also each axis's own).
     pub(crate) fn line_cap(&self, i: usize) -> f64 {
-        let (u, _) = self.segment(i);
+        self.line_cap_along(&self.segment(i).0)
+    }
+
+    /// The largest speed along unit direction `u` ([`Planner::line_cap`]).
+    fn line_cap_along(&self, u: &[f64; MAX_AXES]) -> f64 {
         let mut cap = self
-            .along(&u)
+            .along(u)
             .map_or(0.0, |l| self.shape.usable_max_velocity(&l));
         if let PathLimits::PerAxis(a) = self.limits {
             for (k, &uk) in u.iter().enumerate().take(self.dim) {
@@ -932,19 +973,49 @@ impl Planner<'_, '_> {
     /// entry (the path's ends are stopped corners): a 1-D profile along the
     /// segment that stays on it (checked at [`TUBE_LINE_SAMPLES`]).
     pub(crate) fn line(&self, i: usize, from: Corner, to: Corner) -> Result<TubePiece, Error> {
-        let (u, len) = self.segment(i);
-        let (s0, s1) = (from.reach, len - to.reach);
-        // Moved sideways (design §14, curved corners): both corners must
-        // agree; the line is then `|off|` from its segment, plus what its
-        // profile overshoots past the segment's ends.
-        let off = from.off_out;
-        if to.off_in != off || !(fabs(off) < self.tolerance) {
+        let (mut u, mut len) = self.segment(i);
+        let (mut s0, mut s1) = (from.reach, len - to.reach);
+        // Moved sideways (design §14): both corners must agree; the line is
+        // then `|off|` from its segment, plus what its profile overshoots
+        // past the segment's ends. On the first (last) segment it is the
+        // chord from (to) the end way point to (from) its corner's entry
+        // (exit) point `|off|` off the segment: the segment's capsule is
+        // convex, so the chord stays within `|off|` of it.
+        let first = i == 0 && to.off_in != 0.0;
+        let last = i + 2 == self.n && from.off_out != 0.0;
+        let off = if first { to.off_in } else { from.off_out };
+        if !(first || last || to.off_in == off) || !(fabs(off) < self.tolerance) {
             return Err(Error::OutOfRange);
         }
         let w = self.offset(i, off).ok_or(Error::OutOfRange)?;
         let mut origin = self.point(i);
-        for (o, x) in origin.iter_mut().zip(w) {
-            *o += x;
+        if first || last {
+            let (corner, end) = if first {
+                (self.point(1), self.point(0))
+            } else {
+                (self.point(i), self.point(i + 1))
+            };
+            let mut q = corner;
+            for k in 0..MAX_AXES {
+                q[k] += w[k] + if first { -to.reach } else { from.reach } * u[k];
+            }
+            let (a, b) = if first { (end, q) } else { (q, end) };
+            for k in 0..MAX_AXES {
+                u[k] = b[k] - a[k];
+            }
+            len = sqrt(dot(&u, &u));
+            if !(len > 0.0) {
+                return Err(Error::OutOfRange);
+            }
+            for x in &mut u {
+                *x /= len;
+            }
+            origin = a;
+            (s0, s1) = (0.0, len);
+        } else {
+            for (o, x) in origin.iter_mut().zip(w) {
+                *o += x;
+            }
         }
         let mut piece = TubePiece {
             kind: TubePieceKind::Line,
@@ -1046,11 +1117,13 @@ impl Planner<'_, '_> {
         }
     }
 
-    /// Corner `i`'s frame under norm limits: the bisector and lateral unit
-    /// vectors, `cos` and `sin` of half the turn; `None` for a reversal.
-    fn corner_frame(&self, i: usize) -> Option<([f64; MAX_AXES], [f64; MAX_AXES], f64, f64)> {
-        let (u1, _) = self.segment(i - 1);
-        let (u2, _) = self.segment(i);
+    /// The frame under norm limits of a corner entered along `u1` and left
+    /// along `u2`: the bisector and lateral unit vectors, `cos` and `sin`
+    /// of half the turn; `None` for a reversal.
+    fn frame_of(
+        u1: &[f64; MAX_AXES],
+        u2: &[f64; MAX_AXES],
+    ) -> Option<([f64; MAX_AXES], [f64; MAX_AXES], f64, f64)> {
         let (mut b, mut l) = ([0.0; MAX_AXES], [0.0; MAX_AXES]);
         for k in 0..MAX_AXES {
             b[k] = u1[k] + u2[k];
@@ -1087,11 +1160,17 @@ impl Planner<'_, '_> {
 
     /// The largest entry and exit speeds of corner `i` at box angle `angle`.
     pub(crate) fn corner_caps(&self, i: usize, angle: f64) -> (f64, f64) {
-        let (cap_in, cap_out) = (self.line_cap(i - 1), self.line_cap(i));
+        self.caps_along(&self.segment(i - 1).0, &self.segment(i).0, angle)
+    }
+
+    /// [`Planner::corner_caps`] of a corner entered along `u1` and left
+    /// along `u2`.
+    fn caps_along(&self, u1: &[f64; MAX_AXES], u2: &[f64; MAX_AXES], angle: f64) -> (f64, f64) {
+        let (cap_in, cap_out) = (self.line_cap_along(u1), self.line_cap_along(u2));
         let PathLimits::Norm(lim) = self.limits else {
             return (cap_in, cap_out);
         };
-        let Some((_, _, ch, sh)) = self.corner_frame(i) else {
+        let Some((_, _, ch, sh)) = Self::frame_of(u1, u2) else {
             return (0.0, 0.0);
         };
         let (v, a, j) = Self::corner_boxes(lim, Self::half_turn(ch, sh), angle);
@@ -1109,28 +1188,71 @@ impl Planner<'_, '_> {
     /// curved corner the lines' and what its curve's bounds allow at all
     /// (its reach and handle).
     pub(crate) fn caps(&self, i: usize, c: &Corner) -> (f64, f64) {
+        let Some((u1, u2)) = self.dirs(i, c) else {
+            return (0.0, 0.0);
+        };
         if c.curve == 0.0 {
-            return self.corner_caps(i, c.angle);
+            return self.caps_along(&u1, &u2, c.angle);
         }
         let cap = self
             .bend(i, c)
             .map_or(0.0, |(_, b)| Bend::speed_cap(&b, self.limits, self.dim));
-        (self.line_cap(i - 1).min(cap), self.line_cap(i).min(cap))
+        (
+            self.line_cap_along(&u1).min(cap),
+            self.line_cap_along(&u2).min(cap),
+        )
+    }
+
+    /// The directions corner `i` is entered and left along at choice `c`:
+    /// its segments', but for a line on the first or last segment moved
+    /// sideways at the corner (design §14): a chord from the path's end
+    /// way point, along which the corner is entered (or left).
+    pub(crate) fn dirs(&self, i: usize, c: &Corner) -> Option<([f64; MAX_AXES], [f64; MAX_AXES])> {
+        let (mut u1, _) = self.segment(i - 1);
+        let (mut u2, _) = self.segment(i);
+        let chord = |from: [f64; MAX_AXES], to: [f64; MAX_AXES]| {
+            let mut d = [0.0; MAX_AXES];
+            for k in 0..MAX_AXES {
+                d[k] = to[k] - from[k];
+            }
+            let nd = sqrt(dot(&d, &d));
+            if !(nd > 0.0) {
+                return None;
+            }
+            Some(d.map(|x| x / nd))
+        };
+        let p = self.point(i);
+        if i == 1 && c.off_in != 0.0 {
+            let w = self.offset(0, c.off_in)?;
+            let mut a = p;
+            for k in 0..MAX_AXES {
+                a[k] += w[k] - c.reach * u1[k];
+            }
+            u1 = chord(self.point(0), a)?;
+        }
+        if i + 2 == self.n && c.off_out != 0.0 {
+            let w = self.offset(i, c.off_out)?;
+            let mut b = p;
+            for k in 0..MAX_AXES {
+                b[k] += w[k] + c.reach * u2[k];
+            }
+            u2 = chord(b, self.point(i + 1))?;
+        }
+        Some((u1, u2))
     }
 
     /// Segment `s`'s sideways unit direction for its lines' offsets (design
-    /// §14, curved corners): away from the turns of both its corners, where
-    /// those agree (`u_{s−1}` resolved across `u_s`, and `−u_{s+1}` alike,
-    /// at an acute angle: the sum, normalised); `None` for the first and
-    /// last segments (their lines start or end at rest on a way point) and
-    /// where the turns disagree or a neighbour is collinear.
+    /// §14): away from the turns of both its corners, where those agree
+    /// (`u_{s−1}` resolved across `u_s`, and `−u_{s+1}` alike, at an acute
+    /// angle: the sum, normalised); on the first and last segments, away
+    /// from their one corner's turn (their lines are chords from the end
+    /// way point, [`Planner::dirs`]); `None` where the turns disagree or a
+    /// neighbour is collinear.
     pub(crate) fn outward(&self, s: usize) -> Option<[f64; MAX_AXES]> {
-        if s == 0 || s + 2 >= self.n {
+        if self.n < 3 || s + 2 > self.n {
             return None;
         }
-        let (u0, _) = self.segment(s - 1);
         let (u, _) = self.segment(s);
-        let (u2, _) = self.segment(s + 1);
         let across = |x: &[f64; MAX_AXES], sign: f64| {
             let d = dot(x, &u);
             let mut w = [0.0; MAX_AXES];
@@ -1146,7 +1268,15 @@ impl Planner<'_, '_> {
             }
             Some(w)
         };
-        let (a, b) = (across(&u0, 1.0)?, across(&u2, -1.0)?);
+        // The first and last segments have one corner: its side.
+        let before = (s > 0).then(|| self.segment(s - 1).0);
+        let after = (s + 2 < self.n).then(|| self.segment(s + 1).0);
+        let (a, b) = match (before, after) {
+            (Some(u0), Some(u2)) => (across(&u0, 1.0)?, across(&u2, -1.0)?),
+            (Some(u0), None) => return across(&u0, 1.0),
+            (None, Some(u2)) => return across(&u2, -1.0),
+            (None, None) => return None,
+        };
         if !(dot(&a, &b) > 0.0) {
             return None;
         }
@@ -1177,14 +1307,15 @@ impl Planner<'_, '_> {
         if !(c.curve > 0.0 && c.curve <= TUBE_BEND_MAX_HANDLE && c.reach > 0.0) {
             return None;
         }
-        let (u1, _) = self.segment(i - 1);
-        let (u2, _) = self.segment(i);
+        let (s1, _) = self.segment(i - 1);
+        let (s2, _) = self.segment(i);
+        let (u1, u2) = self.dirs(i, c)?;
         let (w1, w2) = (self.offset(i - 1, c.off_in)?, self.offset(i, c.off_out)?);
         let p = self.point(i);
         let (mut a, mut b) = (p, p);
         for k in 0..MAX_AXES {
-            a[k] += w1[k] - c.reach * u1[k];
-            b[k] += w2[k] + c.reach * u2[k];
+            a[k] += w1[k] - c.reach * s1[k];
+            b[k] += w2[k] + c.reach * s2[k];
         }
         Bend::new([&a, &b], &u1, &u2, c.curve * c.reach, self.limits, self.dim)
     }
@@ -1200,11 +1331,14 @@ impl Planner<'_, '_> {
         if !(c.reach > 0.0 && c.reach <= l1 && c.reach <= l2)
             || c.accel != 0.0
             || c.accel_out != 0.0
-            || self.corner_frame(i).is_none()
         {
             return Err(Error::OutOfRange);
         }
-        let (cap_in, cap_out) = (self.line_cap(i - 1), self.line_cap(i));
+        let (u1, u2) = self.dirs(i, &c).ok_or(Error::OutOfRange)?;
+        if Self::frame_of(&u1, &u2).is_none() {
+            return Err(Error::OutOfRange);
+        }
+        let (cap_in, cap_out) = (self.line_cap_along(&u1), self.line_cap_along(&u2));
         if !(c.s_in > 0.0 && c.s_in <= cap_in && c.s_out > 0.0 && c.s_out <= cap_out) {
             return Err(Error::OutOfRange);
         }
@@ -1261,12 +1395,15 @@ impl Planner<'_, '_> {
         // Its lines moved sideways (design §14): it starts and ends with them.
         let w1 = self.offset(i - 1, c.off_in).ok_or(Error::OutOfRange)?;
         let w2 = self.offset(i, c.off_out).ok_or(Error::OutOfRange)?;
-        let (u1, l1) = self.segment(i - 1);
-        let (u2, l2) = self.segment(i);
+        let (s1, l1) = self.segment(i - 1);
+        let (s2, l2) = self.segment(i);
         if !(c.reach > 0.0 && c.reach <= l1 && c.reach <= l2) {
             return Err(Error::OutOfRange);
         }
-        let (cap_in, cap_out) = self.corner_caps(i, c.angle);
+        // Entered and left along its lines (a chord on a moved first or
+        // last line); its entry and exit points lie `e` along its segments.
+        let (u1, u2) = self.dirs(i, &c).ok_or(Error::OutOfRange)?;
+        let (cap_in, cap_out) = self.caps_along(&u1, &u2, c.angle);
         if !(c.s_in >= 0.0 && c.s_in <= cap_in && c.s_out >= 0.0 && c.s_out <= cap_out) {
             return Err(Error::OutOfRange);
         }
@@ -1292,8 +1429,8 @@ impl Planner<'_, '_> {
                 let (mut p1, mut v1, mut p2, mut v2) = (p, [0.0; MAX_AXES], p, [0.0; MAX_AXES]);
                 let mut a1 = [0.0; MAX_AXES];
                 for k in 0..d {
-                    p1[k] += w1[k] - c.reach * u1[k];
-                    p2[k] += w2[k] + c.reach * u2[k];
+                    p1[k] += w1[k] - c.reach * s1[k];
+                    p2[k] += w2[k] + c.reach * s2[k];
                     v1[k] = c.s_in * u1[k];
                     v2[k] = c.s_out * u2[k];
                     a1[k] = c.accel * u1[k];
@@ -1330,7 +1467,7 @@ impl Planner<'_, '_> {
                 )?
             }
             PathLimits::Norm(lim) => {
-                let (b, l, ch, sh) = self.corner_frame(i).ok_or(Error::OutOfRange)?;
+                let (b, l, ch, sh) = Self::frame_of(&u1, &u2).ok_or(Error::OutOfRange)?;
                 let (vb, ab, jb) = Self::corner_boxes(lim, Self::half_turn(ch, sh), c.angle);
                 let boxes = AxisLimits::new(&vb, &ab, &jb)?;
                 let (ub1, ul1, ub2, ul2) = (dot(&u1, &b), dot(&u1, &l), dot(&u2, &b), dot(&u2, &l));
@@ -1353,10 +1490,16 @@ impl Planner<'_, '_> {
                 }
                 piece.frame = [b, l];
                 piece.local = 2;
-                // The offsets must lie in the corner's plane (in 2-D they
-                // do; else this corner cannot start and end on its lines).
-                let mut inplane = [[0.0; 2]; 2];
-                for (w, q) in [w1, w2].iter().zip(inplane.iter_mut()) {
+                // Its entry and exit points from the way point (moved
+                // sideways with their lines) must lie in the corner's
+                // plane (in 2-D they do; else this corner cannot start and
+                // end on its lines).
+                let (mut ends, mut inplane) = ([[0.0; MAX_AXES]; 2], [[0.0; 2]; 2]);
+                for k in 0..MAX_AXES {
+                    ends[0][k] = w1[k] - c.reach * s1[k];
+                    ends[1][k] = w2[k] + c.reach * s2[k];
+                }
+                for (w, q) in ends.iter().zip(inplane.iter_mut()) {
                     *q = [dot(w, &b), dot(w, &l)];
                     let mut r = 0.0;
                     for k in 0..MAX_AXES {
@@ -1367,10 +1510,7 @@ impl Planner<'_, '_> {
                         return Err(Error::OutOfRange);
                     }
                 }
-                let (pa, pb) = (
-                    [inplane[0][0] - c.reach * ub1, inplane[0][1] - c.reach * ul1],
-                    [inplane[1][0] + c.reach * ub2, inplane[1][1] + c.reach * ul2],
-                );
+                let [pa, pb] = inplane;
                 let (va, vb) = ([c.s_in * ub1, c.s_in * ul1], [c.s_out * ub2, c.s_out * ul2]);
                 if out {
                     // Backwards from the exit (read at `T − t`).
@@ -2066,7 +2206,7 @@ fn search(
         } else if let PathLimits::Norm(_) = plan.limits {
             let angle = (cur.angle * f).clamp(TUBE_MIN_HALF_TURN, FRAC_PI_2 - TUBE_MIN_HALF_TURN);
             // A new angle may lower the caps: keep the speeds under them.
-            let (cap_in, cap_out) = plan.corner_caps(i, angle);
+            let (cap_in, cap_out) = plan.caps(i, &Corner { angle, ..cur });
             let c = Corner {
                 angle,
                 s_in: cur.s_in.min(cap_in),
@@ -2083,16 +2223,46 @@ fn search(
         let Some(cur) = pieces.get(2 * i - 1).map(|p| p.corner) else {
             return;
         };
+        let moved = |off: f64| {
+            if off == 0.0 {
+                step * plan.tolerance
+            } else {
+                off * f
+            }
+        };
+        // The first and last lines, chords, move with their one corner.
+        if sideways && i == 1 && plan.outward(0).is_some() {
+            let off = moved(cur.off_in);
+            if off < plan.tolerance {
+                try_corner(plan, pieces, i, Corner { off_in: off, ..cur });
+            }
+        }
+        let Some(cur) = pieces.get(2 * i - 1).map(|p| p.corner) else {
+            return;
+        };
+        if sideways && i + 2 == plan.n && plan.outward(i).is_some() {
+            let off = moved(cur.off_out);
+            if off < plan.tolerance {
+                try_corner(
+                    plan,
+                    pieces,
+                    i,
+                    Corner {
+                        off_out: off,
+                        ..cur
+                    },
+                );
+            }
+        }
+        let Some(cur) = pieces.get(2 * i - 1).map(|p| p.corner) else {
+            return;
+        };
         let next = pieces.get(2 * i + 1).map(|p| p.corner);
         if let (Some(next), true) = (
             next,
             sideways && i + 2 < plan.n && plan.outward(i).is_some(),
         ) {
-            let off = if cur.off_out == 0.0 {
-                step * plan.tolerance
-            } else {
-                cur.off_out * f
-            };
+            let off = moved(cur.off_out);
             if !next.is_stop() && off < plan.tolerance && off != cur.off_out {
                 try_pair(
                     plan,

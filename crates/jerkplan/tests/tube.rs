@@ -41,6 +41,29 @@ fn check(path: &Tube<'_>, pts: &[f64], dim: usize, limits: &PathLimits<'_>, tol:
     tube_checks::check(path, pts, dim, limits, tol, 1e-12)
 }
 
+/// Each corner's kind and its lines' offsets (design §14): `box` (a motion
+/// of §10), `curve` or `stop`, then `(in, out)` where a line is moved.
+fn corner_kinds(path: &Tube<'_>) -> String {
+    path.corners()
+        .map(|c| {
+            let kind = if c.reach() == 0.0 {
+                "stop"
+            } else if c.curved() {
+                "curve"
+            } else {
+                "box"
+            };
+            let (a, b) = c.offsets();
+            if a == 0.0 && b == 0.0 {
+                kind.to_string()
+            } else {
+                format!("{kind} ({a:.3}, {b:.3})")
+            }
+        })
+        .collect::<Vec<_>>()
+        .join(" / ")
+}
+
 fn thesis_limits<'a>(
     kind: &str,
     v: &'a [f64; 2],
@@ -79,12 +102,19 @@ fn thesis_path_within_the_tube_and_near_the_optimum() {
                 .collect();
             println!(
                 "thesis {kind:8} tolerance {tol:4}: {:.4} s, optimum {opt:.4} s, ratio {ratio:.3} \
-                 (stopping {:.4} s; corner deviations {}; largest sampled {worst:.4}; planned in {ms:.0} ms)",
+                 (stopping {:.4} s; corner deviations {}; largest sampled {worst:.4}; planned in {ms:.0} ms; \
+                 corners {})",
                 path.duration(),
                 path.stop_duration(),
-                devs.join(" / ")
+                devs.join(" / "),
+                corner_kinds(&path)
             );
             assert!(ratio <= bound, "ratio {ratio} above {bound}");
+            if kind == "norm" && tol == 5.0 {
+                // The lines moved sideways are what the plan uses here
+                // (design §14); the dense checks above hold with them.
+                assert!(path.corners().any(|c| c.offsets() != (0.0, 0.0)));
+            }
         }
     }
 }
@@ -134,11 +164,17 @@ fn random_paths_within_the_tube_and_near_the_optimum() {
             let ratio = path.duration() / opt;
             println!(
                 "random {dim}-D {kind:8} tolerance {tol}: {:.4} s, optimum {opt:.4} s, ratio {ratio:.3} \
-                 (stopping {:.4} s; corner deviations {}; planned in {ms:.0} ms)",
+                 (stopping {:.4} s; corner deviations {}; planned in {ms:.0} ms; corners {})",
                 path.duration(),
                 path.stop_duration(),
-                devs.join(" / ")
+                devs.join(" / "),
+                corner_kinds(&path)
             );
+            if dim == 6 && kind == "norm" && tol == 0.2 {
+                // A curved corner is what the plan uses here (design §14);
+                // the dense checks above hold with it.
+                assert!(path.corners().any(|c| c.curved()));
+            }
             if opt.is_finite() {
                 assert!(ratio <= RANDOM_RATIO_BOUND, "ratio {ratio}");
             }
