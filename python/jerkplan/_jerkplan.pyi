@@ -355,6 +355,9 @@ class TubePath:
     def corner_speeds(self) -> FloatArray:
         """Each corner's entry and exit speed, shape ``(n - 2, 2)``."""
     @property
+    def corner_offsets(self) -> FloatArray:
+        """How far each corner's two lines are moved sideways, shape ``(n - 2, 2)``."""
+    @property
     def corner_times(self) -> FloatArray:
         """When each corner starts and ends, shape ``(n - 2, 2)``."""
     def at(self, t: float) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:

@@ -77,7 +77,11 @@ def test_thesis_path_inside_the_tube(shape, limits):
     spans = [(s.t >= a) & (s.t <= b) for a, b in times]
     on_lines = ~np.logical_or.reduce(spans)
     # (Sine's retrograde start steps micrometres back past way point 0.)
-    assert dist[on_lines].max() <= 1e-3 * dist.max()
+    # A line may be moved sideways within the tube (design §14), by the
+    # offset its corners report.
+    moved = np.abs(path.corner_offsets).max()
+    assert path.corner_offsets.shape == (3, 2) and moved < path.tolerance
+    assert dist[on_lines].max() <= moved + 1e-3 * dist.max()
     bounds = path.corner_deviation_bounds
     for span, d, b in zip(spans, path.corner_deviations, bounds):
         assert 0.99 * d <= dist[span].max() <= b * (1 + 1e-9)

@@ -282,6 +282,14 @@ impl TubePath {
         self.per_corner_pair(py, TubePiece::speeds)
     }
 
+    /// How far each corner's incoming and outgoing lines are moved sideways
+    /// off their segments, shape ``(n - 2, 2)`` (0: on the polyline; design
+    /// §14: a line within the tube, the corners at its ends with it).
+    #[getter]
+    fn corner_offsets<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        self.per_corner_pair(py, TubePiece::offsets)
+    }
+
     /// When each corner starts and ends, from the path's start, shape
     /// ``(n - 2, 2)`` (start equals end where the path stops at the way
     /// point); the lines fill the time between.

@@ -28,14 +28,21 @@
 //!   cross; and the motion leaves its chord by at most `A·h²/8` (`A` the
 //!   acceleration bound). That bound must not exceed the tolerance.
 //!
+//! - A line may also be moved sideways inside the tube, the corners at its
+//!   ends with it (the first and last lines are then chords from the end
+//!   way point), and a corner may be a curved corner (`bend.rs`): a
+//!   quintic played by one 1-D profile, its limits by the chain rule.
+//!
 //! Choosing the corners: every corner stopped first (the baseline, the
 //! stop-at-every-way-point plan); a dynamic programme over per-corner
 //! candidates (a grid of speeds, reaches and, under norm limits, angles)
 //! picks them jointly; a bounded local search on each corner (reach,
 //! speeds, angle, the braking it carries in); polishing rounds of the
 //! programme over each corner's neighbourhood; a last search that also
-//! carries acceleration out of the corners. Every change is kept only
-//! when it shortens the path, so the result is never slower than stopping.
+//! carries acceleration out of the corners; last, the programme and the
+//! search again with curved corners and lines moved sideways. Every change
+//! is kept only when it shortens the path, so the result is never slower
+//! than stopping.
 //! All of it runs at each tolerance of [`TUBE_LADDER`] (`δ/2`, `3δ/4`, `δ`)
 //! and the fastest path is kept: never longer than the search's at those.
 //! No allocation: the caller's storage holds the `2·n − 3` pieces.
@@ -178,7 +185,7 @@ pub(crate) struct Corner {
     pub(crate) s_out: f64,
     pub(crate) angle: f64,
     /// 0: a motion of design §10; else a curved corner (design §14,
-    /// [`crate::bend`]) whose quintic has this handle `r` (`angle` unused).
+    /// `bend.rs`) whose quintic has this handle `r` (`angle` unused).
     pub(crate) curve: f64,
     /// How far the incoming and outgoing segments' lines are moved sideways,
     /// along [`Planner::outward`] (design §14, curved corners): the
@@ -336,8 +343,10 @@ impl TubePiece {
         self.deviation_bound
     }
 
-    /// A corner's reach: how far before and after its way point it leaves
-    /// and rejoins the polyline (0 when it stops there); 0 for a line.
+    /// A corner's reach: how far before and after its way point, along its
+    /// segments, it leaves and rejoins its lines (0 when it stops there;
+    /// on the polyline unless its lines are moved sideways,
+    /// [`TubePiece::offsets`]); 0 for a line.
     pub fn reach(&self) -> f64 {
         self.corner.reach
     }
@@ -1321,7 +1330,7 @@ impl Planner<'_, '_> {
     }
 
     /// Curved corner `i` with choice `c` (design §14, curved corners;
-    /// [`crate::bend`]): entered and left at zero acceleration, at speeds
+    /// `bend.rs`): entered and left at zero acceleration, at speeds
     /// above 0, its profile the fastest of the shares
     /// [`TUBE_BEND_SHARES`] at the top speed `max(s_in, s_out)` (its
     /// deviation not yet measured).

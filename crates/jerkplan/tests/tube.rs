@@ -28,8 +28,8 @@ const THESIS_OPTIMUM: [(f64, f64, f64); 4] = [
     (10.0, 1.6799, 1.6201),
 ];
 /// Regression bounds on the §5.2 ratios (measured: see design §14).
-const THESIS_RATIO_BOUND_NORM: f64 = 1.20;
-const THESIS_RATIO_BOUND_AXIS: f64 = 1.23;
+const THESIS_RATIO_BOUND_NORM: f64 = 1.18;
+const THESIS_RATIO_BOUND_AXIS: f64 = 1.21;
 
 #[path = "common/tube.rs"]
 mod tube_checks;
@@ -140,7 +140,7 @@ const RANDOM_6D: &[f64] = &[
     0.834527, -0.533474, 0.198632,
 ];
 /// Regression bound on the random paths' ratios (measured: see design §14).
-const RANDOM_RATIO_BOUND: f64 = 1.18;
+const RANDOM_RATIO_BOUND: f64 = 1.15;
 
 #[test]
 fn random_paths_within_the_tube_and_near_the_optimum() {
