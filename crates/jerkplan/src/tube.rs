@@ -106,6 +106,13 @@ pub const TUBE_BEND_SHARES: [f64; 3] = [0.5, 0.25, 0.75];
 /// corners); the local search then moves each line on its own.
 pub const TUBE_BEND_OFFSETS: [f64; 3] = [0.0, 0.5, 0.9];
 
+/// Step 7 of the search (curved corners, lines moved sideways, design §14)
+/// runs only on paths with at most this many interior way points: it
+/// triples the search's time, and a longer path (the 33-point circle of
+/// `tests/tube.rs`: 228 s to plan with it, on a loaded machine) is a dense
+/// polyline, the spline's case.
+pub const TUBE_BEND_CORNERS: usize = 8;
+
 /// The largest handle of a curved corner (design §14, curved corners): its
 /// two inner control points meet at the way point.
 pub const TUBE_BEND_MAX_HANDLE: f64 = 0.5;
@@ -755,7 +762,7 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
     // curved corners' start grid and each corner as it is now (the
     // grid's last slot), then the local search, which also moves each
     // line between two curved corners on its own.
-    if n > 2 {
+    if n > 2 && n - 2 <= TUBE_BEND_CORNERS {
         for share in TUBE_BEND_OFFSETS {
             chain_programme(plan, pieces, |p, i| {
                 let mut c = candidates(plan, i, true, share);

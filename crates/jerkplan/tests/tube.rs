@@ -210,7 +210,7 @@ fn a_larger_tolerance_never_gives_a_longer_path_on_the_sweep() {
     // 3δ/4 and δ (the tolerance ladder). That is not monotone between any
     // two tolerances (the search is local), so this is a measurement on
     // the sweep: every shape's duration is non-increasing in δ there, but
-    // for norm `sine` from 7.5 to 10 (2.1418 → 2.1694 s, the search at 10,
+    // for norm `sine` from 7.5 to 10 (2.1339 → 2.1694 s, the search at 10,
     // 7.5 and 5 all land above the one at 5.625 that 7.5 keeps), held to
     // within 2 % of the shortest at a smaller δ.
     let (vm, am, jm) = THESIS_LIMITS;
