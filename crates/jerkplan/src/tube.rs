@@ -109,8 +109,8 @@ pub const TUBE_BEND_OFFSETS: [f64; 3] = [0.0, 0.5, 0.9];
 /// Step 7 of the search (curved corners, lines moved sideways, design §14)
 /// runs only on paths with at most this many interior way points: it
 /// triples the search's time, and a longer path (the 33-point circle of
-/// `tests/tube.rs`: 228 s to plan with it, on a loaded machine) is a dense
-/// polyline, the spline's case.
+/// `tests/tube.rs`: 13.64 s against 16.52 s, but 228 s to plan against
+/// 26 s, on a loaded machine) is a dense polyline, the spline's case.
 pub const TUBE_BEND_CORNERS: usize = 8;
 
 /// The largest handle of a curved corner (design §14, curved corners): its
