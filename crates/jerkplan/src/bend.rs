@@ -356,3 +356,128 @@ pub(crate) fn eval(
         }
     }
 }
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::needless_range_loop)]
+mod tests {
+    use super::*;
+    use crate::path::AxisLimits;
+
+    fn norm(x: &[f64]) -> f64 {
+        sqrt(x.iter().map(|y| y * y).sum())
+    }
+
+    /// A corner of 100° moved off its way point at both ends, in 3-D.
+    fn corner(limits: &PathLimits<'_>) -> (Bend, BendBounds) {
+        let u1 = [1.0, 0.0, 0.0];
+        let (c, s) = (libm::cos(1.745), libm::sin(1.745));
+        let u2 = [c, s * 0.6, s * 0.8];
+        let mut a3 = [0.0; MAX_AXES];
+        let mut b3 = [0.0; MAX_AXES];
+        let (mut v1, mut v2) = ([0.0; MAX_AXES], [0.0; MAX_AXES]);
+        for k in 0..3 {
+            v1[k] = u1[k];
+            v2[k] = u2[k];
+            a3[k] = -0.4 * u1[k] + [0.0, 0.01, -0.02][k];
+            b3[k] = 0.4 * u2[k] + [0.0, 0.02, 0.01][k];
+        }
+        Bend::new([&a3, &b3], &v1, &v2, 0.35 * 0.4, limits, 3).unwrap()
+    }
+
+    #[test]
+    fn the_bounds_hold_and_the_profile_keeps_every_limit() {
+        let l = Limits::new(1.0, 2.0, 10.0).unwrap();
+        let (v, a, j) = ([1.0, 0.8, 1.2], [2.0, 1.5, 2.5], [10.0, 8.0, 12.0]);
+        let axes = AxisLimits::new(&v, &a, &j).unwrap();
+        for limits in [PathLimits::Norm(l), PathLimits::PerAxis(axes)] {
+            let (bend, b) = corner(&limits);
+            let n = entries(&limits, 3);
+            // Every bound above the derivative at 20,000 points.
+            for s in 0..=20_000 {
+                let u = bend.len * s as f64 / 20_000.0;
+                let d: [[f64; 3]; 4] = {
+                    let mut d = [[0.0; 3]; 4];
+                    for k in 0..3 {
+                        let x = bend.derivatives(k, u);
+                        for m in 0..4 {
+                            d[m][k] = x[m];
+                        }
+                    }
+                    d
+                };
+                for m in 0..3 {
+                    for k in 0..n {
+                        let f = if n == 1 {
+                            norm(&d[m + 1])
+                        } else {
+                            d[m + 1][k].abs()
+                        };
+                        assert!(f <= b.d[m][k] * (1.0 + 1e-12), "m {m} k {k} at {u}: {f}");
+                    }
+                }
+            }
+            // A profile that slows from 0.8 to 0.3 of its top speed: every
+            // limit at 20,000 samples of the corner.
+            let cap = Bend::speed_cap(&b, &limits, 3);
+            let lim = Bend::profile_limits(&b, &limits, 3, 0.6 * cap, 0.5).unwrap();
+            let m = bend
+                .profile(&lim, Shape::ConstantJerk, 0.6 * cap, 0.2 * cap, 128)
+                .unwrap();
+            let t_end = m.duration();
+            for s in 0..=20_000 {
+                let t = t_end * s as f64 / 20_000.0;
+                let (mut p, mut v, mut a, mut j) = ([0.0; 3], [0.0; 3], [0.0; 3], [0.0; 3]);
+                eval(&m, &bend, 3, t, &mut p, &mut v, &mut a, &mut j);
+                match limits {
+                    PathLimits::Norm(l) => {
+                        assert!(norm(&v) <= l.max_velocity() * (1.0 + 1e-12));
+                        assert!(norm(&a) <= l.max_acceleration() * (1.0 + 1e-12));
+                        assert!(norm(&j) <= l.max_jerk() * (1.0 + 1e-12));
+                    }
+                    PathLimits::PerAxis(_) => {
+                        for k in 0..3 {
+                            assert!(v[k].abs() <= [1.0, 0.8, 1.2][k] * (1.0 + 1e-12));
+                            assert!(a[k].abs() <= [2.0, 1.5, 2.5][k] * (1.0 + 1e-12));
+                            assert!(j[k].abs() <= [10.0, 8.0, 12.0][k] * (1.0 + 1e-12));
+                        }
+                    }
+                }
+            }
+            // It ends at its exit point, at the exit speed along `u2`.
+            let (mut p, mut v) = ([0.0; 3], [0.0; 3]);
+            eval(
+                &m,
+                &bend,
+                3,
+                t_end,
+                &mut p,
+                &mut v,
+                &mut [0.0; 3],
+                &mut [0.0; 3],
+            );
+            let (c, s) = (libm::cos(1.745), libm::sin(1.745));
+            let want = [0.4 * c, 0.4 * s * 0.6 + 0.02, 0.4 * s * 0.8 + 0.01];
+            for k in 0..3 {
+                assert!((p[k] - want[k]).abs() < 1e-12, "{p:?}");
+            }
+            assert!((norm(&v) - 0.2 * cap).abs() < 1e-9 * cap);
+        }
+    }
+
+    #[test]
+    fn a_profile_that_would_move_backwards_is_refused() {
+        let limits = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+        let (bend, b) = corner(&limits);
+        let cap = Bend::speed_cap(&b, &limits, 3);
+        let lim = Bend::profile_limits(&b, &limits, 3, 0.9 * cap, 0.5).unwrap();
+        // A stop at either end is not moving forwards there.
+        assert!(bend
+            .profile(&lim, Shape::ConstantJerk, 0.0, 0.5 * cap, 128)
+            .is_none());
+        assert!(bend
+            .profile(&lim, Shape::ConstantJerk, 0.5 * cap, 0.0, 128)
+            .is_none());
+        // Past the top speed the bounds do not hold.
+        assert!(Bend::profile_limits(&b, &limits, 3, 1.01 * cap, 0.5).is_none());
+    }
+}
