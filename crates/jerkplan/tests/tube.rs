@@ -28,8 +28,8 @@ const THESIS_OPTIMUM: [(f64, f64, f64); 4] = [
     (10.0, 1.6799, 1.6201),
 ];
 /// Regression bounds on the §5.2 ratios (measured: see design §14).
-const THESIS_RATIO_BOUND_NORM: f64 = 1.20;
-const THESIS_RATIO_BOUND_AXIS: f64 = 1.23;
+const THESIS_RATIO_BOUND_NORM: f64 = 1.18;
+const THESIS_RATIO_BOUND_AXIS: f64 = 1.21;
 
 #[path = "common/tube.rs"]
 mod tube_checks;
@@ -39,6 +39,29 @@ use tube_checks::norm;
 /// deviation seen, at most 1e-12 above the largest reported.
 fn check(path: &Tube<'_>, pts: &[f64], dim: usize, limits: &PathLimits<'_>, tol: f64) -> f64 {
     tube_checks::check(path, pts, dim, limits, tol, 1e-12)
+}
+
+/// Each corner's kind and its lines' offsets (design §14): `box` (a motion
+/// of §10), `curve` or `stop`, then `(in, out)` where a line is moved.
+fn corner_kinds(path: &Tube<'_>) -> String {
+    path.corners()
+        .map(|c| {
+            let kind = if c.reach() == 0.0 {
+                "stop"
+            } else if c.curved() {
+                "curve"
+            } else {
+                "box"
+            };
+            let (a, b) = c.offsets();
+            if a == 0.0 && b == 0.0 {
+                kind.to_string()
+            } else {
+                format!("{kind} ({a:.3}, {b:.3})")
+            }
+        })
+        .collect::<Vec<_>>()
+        .join(" / ")
 }
 
 fn thesis_limits<'a>(
@@ -79,12 +102,19 @@ fn thesis_path_within_the_tube_and_near_the_optimum() {
                 .collect();
             println!(
                 "thesis {kind:8} tolerance {tol:4}: {:.4} s, optimum {opt:.4} s, ratio {ratio:.3} \
-                 (stopping {:.4} s; corner deviations {}; largest sampled {worst:.4}; planned in {ms:.0} ms)",
+                 (stopping {:.4} s; corner deviations {}; largest sampled {worst:.4}; planned in {ms:.0} ms; \
+                 corners {})",
                 path.duration(),
                 path.stop_duration(),
-                devs.join(" / ")
+                devs.join(" / "),
+                corner_kinds(&path)
             );
             assert!(ratio <= bound, "ratio {ratio} above {bound}");
+            if kind == "norm" && tol == 5.0 {
+                // The lines moved sideways are what the plan uses here
+                // (design §14); the dense checks above hold with them.
+                assert!(path.corners().any(|c| c.offsets() != (0.0, 0.0)));
+            }
         }
     }
 }
@@ -110,7 +140,7 @@ const RANDOM_6D: &[f64] = &[
     0.834527, -0.533474, 0.198632,
 ];
 /// Regression bound on the random paths' ratios (measured: see design §14).
-const RANDOM_RATIO_BOUND: f64 = 1.18;
+const RANDOM_RATIO_BOUND: f64 = 1.15;
 
 #[test]
 fn random_paths_within_the_tube_and_near_the_optimum() {
@@ -134,11 +164,17 @@ fn random_paths_within_the_tube_and_near_the_optimum() {
             let ratio = path.duration() / opt;
             println!(
                 "random {dim}-D {kind:8} tolerance {tol}: {:.4} s, optimum {opt:.4} s, ratio {ratio:.3} \
-                 (stopping {:.4} s; corner deviations {}; planned in {ms:.0} ms)",
+                 (stopping {:.4} s; corner deviations {}; planned in {ms:.0} ms; corners {})",
                 path.duration(),
                 path.stop_duration(),
-                devs.join(" / ")
+                devs.join(" / "),
+                corner_kinds(&path)
             );
+            if dim == 6 && kind == "norm" && tol == 0.2 {
+                // A curved corner is what the plan uses here (design §14);
+                // the dense checks above hold with it.
+                assert!(path.corners().any(|c| c.curved()));
+            }
             if opt.is_finite() {
                 assert!(ratio <= RANDOM_RATIO_BOUND, "ratio {ratio}");
             }
@@ -174,7 +210,7 @@ fn a_larger_tolerance_never_gives_a_longer_path_on_the_sweep() {
     // 3δ/4 and δ (the tolerance ladder). That is not monotone between any
     // two tolerances (the search is local), so this is a measurement on
     // the sweep: every shape's duration is non-increasing in δ there, but
-    // for norm `sine` from 7.5 to 10 (2.1418 → 2.1694 s, the search at 10,
+    // for norm `sine` from 7.5 to 10 (2.1339 → 2.1694 s, the search at 10,
     // 7.5 and 5 all land above the one at 5.625 that 7.5 keeps), held to
     // within 2 % of the shortest at a smaller δ.
     let (vm, am, jm) = THESIS_LIMITS;
