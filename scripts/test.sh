@@ -60,5 +60,8 @@ if [ -f pyproject.toml ]; then
   jerkplan_venv
   python -m pip install --quiet --disable-pip-version-check ".[test]"
   python -m ruff check python tests/python
+  # The formatter too, over every Python file and (this ruff formats
+  # Markdown's Python blocks) the README's snippets.
+  python -m ruff format --check .
   python -m pytest -q tests/python
 fi
