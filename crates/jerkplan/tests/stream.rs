@@ -893,6 +893,11 @@ fn take_over_brakes_back_inside_where_no_stop_is_proven() {
             &[0.0, 4.0],
         )
         .unwrap_or_else(|e| panic!("{shape:?}: {e:?}"));
+        // What the stream proves of the brake (design §11): |v| back
+        // within vmax from `t_in` on, at most `peak` before.
+        let proof = s
+            .take_over_proof()
+            .unwrap_or_else(|| panic!("{shape:?}: no proof"));
         let mut check = Checker::new(lim);
         check.prev = Some([vec![0.0, 0.0], vec![0.1, 0.0], vec![0.0, 4.0]]);
         check.velocity = false;
@@ -911,6 +916,18 @@ fn take_over_brakes_back_inside_where_no_stop_is_proven() {
             let sp = s.next(&mut p, &mut v, &mut a, &mut j);
             let speed = norm(&v);
             peak = peak.max(speed);
+            assert!(
+                speed <= proof.peak * tol,
+                "{shape:?} t {}: {speed} {proof:?}",
+                sp.t
+            );
+            if sp.t >= proof.t_in {
+                assert!(
+                    speed <= lim.max_velocity() * tol,
+                    "{shape:?} t {}: {speed} after {proof:?}",
+                    sp.t
+                );
+            }
             over |= speed > lim.max_velocity() * tol;
             if over && t_in.is_none() && speed <= lim.max_velocity() * tol {
                 t_in = Some(sp.t);
@@ -933,10 +950,23 @@ fn take_over_brakes_back_inside_where_no_stop_is_proven() {
         let t_in = t_in.unwrap_or_else(|| panic!("{shape:?}: never over vmax"));
         let rest = rest.unwrap_or_else(|| panic!("{shape:?}: the path never starts"));
         assert!(over && t_in < rest, "{shape:?}: t_in {t_in}, rest {rest}");
+        // The proof is the stream's: the first tick back inside is at most
+        // one period before its `t_in` (the brake's |v| may dip inside
+        // between sampled ticks of it), and it is over the limit before.
+        assert!(
+            proof.t_in > 0.0 && proof.t_in <= rest && t_in <= proof.t_in + DT,
+            "{shape:?}: ticks back inside at {t_in}, {proof:?}, rest {rest}"
+        );
+        assert!(
+            proof.peak > 1.5 * lim.max_velocity() && peak <= proof.peak,
+            "{shape:?}: peak {peak}, {proof:?}"
+        );
         println!(
             "{shape:?}: |v| back within vmax at t_in = {t_in:.3} s (peak {peak:.4} = {:.2} vmax), \
-             at rest at {rest:.3} s",
-            peak / lim.max_velocity()
+             at rest at {rest:.3} s; proven: within vmax from {:.4} s, |v| <= {:.4}",
+            peak / lim.max_velocity(),
+            proof.t_in,
+            proof.peak
         );
         run_take_over::<2>(
             shape,
@@ -986,6 +1016,16 @@ fn run_take_over<const D: usize>(
     let mut pushed = false;
     // [on the line, stopped first across, stopped first on the line]
     let mut kind = [0; 3];
+    // A stop first carries its certificate (design §11); these starts are
+    // inside the velocity limit's reach, so it is proven throughout.
+    let proof = s.take_over_proof();
+    if let Some(proof) = proof {
+        assert!(
+            proof.t_in == 0.0 && proof.peak <= lim.max_velocity() * (1.0 + LIMIT_RELATIVE),
+            "{case}: {proof:?}"
+        );
+    }
+    let mut in_stop = proof.is_some();
     for k in 0..100_000u64 {
         if push_at == Some(k) {
             let outcome = s.push(target, None, None);
@@ -993,9 +1033,20 @@ fn run_take_over<const D: usize>(
             pushed = true;
         }
         let sp = s.next(&mut p, &mut v, &mut a, &mut j);
+        in_stop &= sp.piece.is_none() && sp.status != Status::Done;
+        if let (true, Some(proof)) = (in_stop, proof) {
+            assert!(
+                norm(&v) <= proof.peak * (1.0 + LIMIT_RELATIVE),
+                "{case}: t {}: |v| {} over the proven peak {proof:?}",
+                sp.t,
+                norm(&v)
+            );
+        }
         if k == 0 {
-            // The stop first is no piece of the path (design §11).
+            // The stop first is no piece of the path (design §11), and
+            // only it has a certificate.
             let first = sp.piece.is_none() && sp.status != Status::Done;
+            assert_eq!(first, proof.is_some(), "{case}: {proof:?}");
             kind[usize::from(first) * (1 + usize::from(!across))] = 1;
             let gap = |x: &[f64], y: &[f64]| {
                 norm(&x.iter().zip(y).map(|(a, b)| a - b).collect::<Vec<_>>())
@@ -1309,6 +1360,9 @@ fn take_over_stops_first_under_per_axis_limits() {
                 &a0,
             )
             .unwrap();
+            // Per axis, `plan_motion` keeps each axis itself: no norm to
+            // certify (design §11).
+            assert_eq!(s.take_over_proof(), None, "{case}");
             let (mut p, mut v, mut a, mut j) = ([0.0; 3], [0.0; 3], [0.0; 3], [0.0; 3]);
             let tol = 1.0 + LIMIT_RELATIVE;
             let mut k = 0;

@@ -53,6 +53,7 @@ pub use crate::storage::{ArrayBuffers, OrientedArrayBuffers};
 use config::{normalised, quaternion_at};
 pub use config::{OrientationWindow, StreamBuffers, StreamLimits, Window, MAX_STREAM_AXES};
 use restart::Plan;
+pub use takeover::TakeOverProof;
 
 /// What a push did.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]

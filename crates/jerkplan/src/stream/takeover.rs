@@ -195,6 +195,9 @@ pub(super) struct Lead {
     motion: Motion,
     frame: Option<Frame>,
     p0: [f64; MAX_STREAM_AXES],
+    /// What is proven of its velocity norm (norm limits only: per-axis
+    /// limits are kept by `plan_motion` itself, axis by axis).
+    proof: Option<TakeOverProof>,
 }
 
 impl Lead {
@@ -283,19 +286,39 @@ fn norm2(x: [f64; 2]) -> f64 {
     libm::hypot(x[0], x[1])
 }
 
-/// What [`certify`] proves of a stop's velocity norm (design §11): within
-/// `vmax` (to [`LIMIT_RELATIVE`]) from `t_in` to the stop's end, and at
-/// most `peak` before (`t_in = 0`, `peak ≤ vmax·(1 + LIMIT_RELATIVE)`:
-/// proven throughout).
+/// What is proven of the velocity norm of a take-over's stop first under
+/// norm limits (design §11; [`Stream::take_over_proof`]): within `vmax`
+/// (to [`LIMIT_RELATIVE`]) from `t_in` on (to the stop's end, and on the
+/// path after it), and at most `peak` over the whole stop. `t_in = 0` and
+/// `peak ≤ vmax·(1 + LIMIT_RELATIVE)`: proven throughout; `t_in > 0`: a
+/// start outside the velocity limit's reach, braked back inside (the
+/// stop's `|a|` and `|j|` keep their limits throughout either way). Times
+/// are the stream's, from its first set-point (tick 0).
+///
+/// ```
+/// use jerkplan::stream::{ArrayBuffers, Stream, StreamLimits};
+/// use jerkplan::{Limits, Shape};
+/// // At |v| = vmax = 0.1 with 4 across it: |v| grows at once.
+/// let lim = StreamLimits::Norm(Limits::new(0.1, 5.0, 50.0).unwrap());
+/// let s = Stream::new_moving(
+///     ArrayBuffers::<2, 8>::new(), lim, 0.001, Shape::ConstantJerk, 0.05,
+///     &[0.0, 0.0], &[0.1, 0.0], &[0.0, 4.0],
+/// ).unwrap();
+/// let proof = s.take_over_proof().unwrap();
+/// assert!(proof.t_in > 0.15 && proof.t_in < 0.16); // back within vmax
+/// assert!(proof.peak > 0.17 && proof.peak < 0.18); // |v| at most this before
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(super) struct Proof {
-    /// From here on the velocity norm is proven within `vmax`.
-    pub(super) t_in: f64,
-    /// A bound on the velocity norm over the whole stop.
-    pub(super) peak: f64,
+pub struct TakeOverProof {
+    /// Time (s, from the stream's tick 0) from which the velocity norm is
+    /// proven within `vmax`; 0 where it is proven throughout.
+    pub t_in: f64,
+    /// A proven bound on the velocity norm over the whole stop (the peak
+    /// `|v|` before `t_in`).
+    pub peak: f64,
 }
 
-impl Proof {
+impl TakeOverProof {
     /// Whether the velocity norm is proven within `vmax` throughout.
     fn throughout(&self) -> bool {
         self.t_in == 0.0
@@ -315,12 +338,12 @@ impl Proof {
 /// tightens `peak`). The intervals left unproven give `t_in` (the end of the
 /// last) and `peak` (their largest bound). `None` where the budget of
 /// [`CERTIFY_BUDGET`] intervals runs out (nothing is proven).
-fn certify(motion: &Motion, m: usize, vmax: f64, jmax: f64) -> Option<Proof> {
+fn certify(motion: &Motion, m: usize, vmax: f64, jmax: f64) -> Option<TakeOverProof> {
     let t_end = motion.duration();
     let bound = vmax * (1.0 + LIMIT_RELATIVE);
     let jerk = jmax * (1.0 + LIMIT_RELATIVE);
     let mut budget = CERTIFY_BUDGET;
-    let mut proof = Proof {
+    let mut proof = TakeOverProof {
         t_in: 0.0,
         peak: 0.0,
     };
@@ -383,7 +406,7 @@ fn certify(motion: &Motion, m: usize, vmax: f64, jmax: f64) -> Option<Proof> {
 /// jerk does: outside the velocity limit's reach), the stop is the brake
 /// back inside: of the candidates [`certify`] bounds, the one proven
 /// within `vmax` from the earliest `t_in` (the quickest back inside; the
-/// lower `peak` on a tie). Its [`Proof`] says what is promised: `|a|` and
+/// lower `peak` on a tie). Its [`TakeOverProof`] says what is promised: `|a|` and
 /// `|j|` within their limits throughout, `|v| ≤ vmax` from `t_in` on,
 /// `|v| ≤ peak` before.
 ///
@@ -397,7 +420,7 @@ fn plan_in_frame(
     f: &Frame,
     v: &[f64],
     a: &[f64],
-) -> Result<(Motion, Proof), Error> {
+) -> Result<(Motion, TakeOverProof), Error> {
     let m = f.m;
     let (fv, fa) = (f.coordinates(v), f.coordinates(a));
     let (fv, fa) = (fv.get(..m).unwrap_or(&[]), fa.get(..m).unwrap_or(&[]));
@@ -426,7 +449,7 @@ fn plan_in_frame(
     let mut planned_one = false;
     // The quickest brake back inside so far, where none is proven
     // throughout.
-    let mut brake: Option<(Motion, Proof)> = None;
+    let mut brake: Option<(Motion, TakeOverProof)> = None;
     for share0 in shares {
         let jk = [
             l.max_jerk() * libm::sqrt(*share0),
@@ -466,7 +489,7 @@ fn plan_in_frame(
                 }
             };
             if m == 1 {
-                let whole = Proof {
+                let whole = TakeOverProof {
                     t_in: 0.0,
                     peak: l.max_velocity(),
                 };
@@ -516,12 +539,13 @@ pub(super) fn plan_stop_first(
         sync: Sync::Time,
         duration: None,
     };
-    let (motion, frame) = match limits {
+    let (motion, frame, proof) = match limits {
         StreamLimits::Norm(l) => {
             let Some(f) = Frame::of(v, a) else {
                 return Ok(None);
             };
-            (plan_in_frame(l, shape, &f, v, a)?.0, Some(f))
+            let (motion, proof) = plan_in_frame(l, shape, &f, v, a)?;
+            (motion, Some(f), Some(proof))
         }
         StreamLimits::PerAxis {
             v: lv,
@@ -539,13 +563,14 @@ pub(super) fn plan_stop_first(
                 v2: zero.get(..n).unwrap_or(&[]),
             };
             let lim = MotionLimits::PerAxis(axis);
-            (plan_motion(p0, v, a, &target, &lim, options)?, None)
+            (plan_motion(p0, v, a, &target, &lim, options)?, None, None)
         }
     };
     Ok(Some(Lead {
         motion,
         frame,
         p0: start,
+        proof,
     }))
 }
 
@@ -585,6 +610,35 @@ impl<B: StreamBuffers> Stream<B> {
         self.active.duration = 0.0;
         self.lead = Some(lead);
         Ok(())
+    }
+
+    /// What is proven of the velocity norm of the take-over's stop first
+    /// (design §11): `Some` where [`Stream::new_moving`] under norm limits
+    /// first stops the arm (an acceleration across the velocity, or a
+    /// braking start whose stop would turn back on the line), with the
+    /// time `t_in` from which `|v| ≤ vmax` and the bound `peak` on `|v|`
+    /// over the stop ([`TakeOverProof`]; `t_in > 0` only for a start
+    /// braked back inside). `None` for every other stream: at rest, a
+    /// take-over on the line of its velocity (planned by the any-state
+    /// segment, design §4), per-axis limits (each axis kept by
+    /// [`crate::motion::plan_motion`] itself), or no take-over.
+    ///
+    /// ```
+    /// use jerkplan::stream::{ArrayBuffers, Stream, StreamLimits};
+    /// use jerkplan::tolerance::LIMIT_RELATIVE;
+    /// use jerkplan::{Limits, Shape};
+    /// let lim = StreamLimits::Norm(Limits::new(1.0, 5.0, 50.0).unwrap());
+    /// let make = |v: &[f64], a: &[f64]| Stream::new_moving(
+    ///     ArrayBuffers::<2, 8>::new(), lim, 0.001, Shape::Sine, 0.05, &[0.0, 0.0], v, a,
+    /// ).unwrap();
+    /// // Accelerating across the velocity: stops first, proven throughout.
+    /// let proof = make(&[0.5, 0.0], &[0.0, 1.0]).take_over_proof().unwrap();
+    /// assert!(proof.t_in == 0.0 && proof.peak <= 1.0 + LIMIT_RELATIVE);
+    /// // On the line: no stop first.
+    /// assert_eq!(make(&[0.5, 0.0], &[1.0, 0.0]).take_over_proof(), None);
+    /// ```
+    pub fn take_over_proof(&self) -> Option<TakeOverProof> {
+        self.lead.as_ref().and_then(|l| l.proof)
     }
 
     /// Whether tick `k` is in the take-over's stop (before its end, by the
