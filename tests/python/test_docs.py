@@ -30,6 +30,28 @@ def test_doctests(module):
     assert examples > 0
 
 
+def test_property_doctests():
+    """The native classes' properties are getset descriptors, which
+    doctest's finder passes over: their examples are run here, each in a
+    namespace of its own (so every example imports what it uses)."""
+    parser = doctest.DocTestParser()
+    runner = doctest.DocTestRunner(optionflags=doctest.ELLIPSIS)
+    examples = 0
+    for cls_name, cls in sorted(vars(_jerkplan).items()):
+        if not isinstance(cls, type):
+            continue
+        for name, member in sorted(vars(cls).items()):
+            doc = getattr(member, "__doc__", None)
+            if type(member).__name__ != "getset_descriptor" or not doc or ">>>" not in doc:
+                continue
+            test = parser.get_doctest(doc, {}, f"{cls_name}.{name}", None, 0)
+            runner.run(test)
+            examples += len(test.examples)
+    assert runner.summarize(verbose=False).failed == 0
+    # Stream.take_over_proof's example among them.
+    assert examples >= 5
+
+
 def test_help_is_useful():
     doc = jp.plan_segment.__doc__
     assert "Example" in doc and ">>>" in doc and "a1" in doc

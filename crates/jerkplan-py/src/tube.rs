@@ -224,6 +224,7 @@ impl TubePath {
     /// the path stops where runs meet.
     ///
     /// >>> import numpy as np
+    /// >>> import jerkplan as jp
     /// >>> t = np.linspace(0, np.pi / 2, 33)
     /// >>> arc = np.column_stack([np.cos(t), np.sin(t)])
     /// >>> path = jp.plan_path(arc, jp.Limits(1, 2, 10), tolerance=1e-3)
