@@ -10,6 +10,7 @@ behave as documented. With orientations the same holds for q, w, dw, ddw
 
 from __future__ import annotations
 
+import copy
 import math
 import pickle
 
@@ -901,6 +902,8 @@ def test_take_over_a_moving_arm():
             start_acceleration=[2.0, 0.0],
         )
         assert s.status == "moving" and s.queued == 1
+        # On the line: no stop first, so no certificate (design §11).
+        assert s.take_over_proof is None
         first = s.next()
         assert first.p.tolist() == [0.0, 0.0]
         assert abs(first.v[0] - 0.6) < 1e-12 and abs(first.a[0] - 2.0) < 1e-9
@@ -944,6 +947,9 @@ def test_take_over_stops_first():
                 )
 
             alone = new()
+            # The stop's velocity norm is proven within vmax throughout.
+            t_in, peak = alone.take_over_proof
+            assert t_in == 0.0 and 0.0 < peak <= lim.vmax * SLACK
             first = alone.next()
             assert first.p.tolist() == [0.0, 0.0] and first.piece is None
             assert np.abs(first.v - v0).max() < 1e-12 and np.abs(first.a - a0).max() < 1e-9
@@ -972,7 +978,9 @@ def test_take_over_brakes_back_inside():
     no stop keeps |v| within vmax (|v| grows at once); the take-over, refused
     before, brakes back inside: |a| and |j| within their limits at every
     set-point, |v| within vmax from the first set-point back inside on,
-    and a push during the brake is reached at exact rest."""
+    and a push during the brake is reached at exact rest. The stream's
+    take_over_proof says when |v| is back within vmax and bounds it before
+    (the README's figures: about 0.157 s and 0.176)."""
     lim = jp.Limits(0.1, 5.0, 50.0)
     for shape in ("sine", "smooth", "constant-jerk"):
         s = jp.Stream(
@@ -983,17 +991,25 @@ def test_take_over_brakes_back_inside():
             start_velocity=[0.1, 0.0],
             start_acceleration=[0.0, 4.0],
         )
+        t_in, peak = s.take_over_proof
+        assert 0.155 < t_in < 0.159 and 0.175 < peak < 0.177, (shape, t_in, peak)
         first = s.next()
         assert first.piece is None and abs(first.a[1] - 4.0) < 1e-9
         assert s.push([0.3, -0.2]) == "from-rest"
+        assert copy.copy(s).take_over_proof == pickle.loads(pickle.dumps(s)).take_over_proof
+        assert s.take_over_proof == (t_in, peak)
         out = s.take(100_000, until_done=True)
         speed = np.linalg.norm(out.v, axis=1)
+        # What the proof promises, at every set-point.
+        assert (speed[out.t >= t_in] <= lim.vmax * SLACK).all(), shape
+        assert max(speed.max(), np.linalg.norm(first.v)) <= peak * SLACK, shape
         assert np.linalg.norm(out.a, axis=1).max() <= lim.amax * SLACK
         assert np.linalg.norm(out.j, axis=1).max() <= lim.jmax * SLACK
         over = np.flatnonzero(speed > lim.vmax * SLACK)
         assert over.size > 0, shape
         # Over the limit only in one stretch from the start: inside from t_in on.
         assert over.tolist() == list(range(over[-1] + 1)), shape
+        assert out.t[over[-1]] < t_in, shape
         assert out.p[-1].tolist() == [0.3, -0.2]
         assert out.v[-1].tolist() == [0.0, 0.0] and out.a[-1].tolist() == [0.0, 0.0]
 

@@ -994,6 +994,33 @@ enum jp_error jp_stream_time_to_end(const struct jp_stream *s, double *t);
 // or writable.
 enum jp_error jp_stream_queued(const struct jp_stream *s, size_t *n);
 
+// What is proven of the velocity norm of a take-over's stop first
+// (`jp_stream_new_moving` under norm limits, where the stream first
+// stops the arm; design §11): `*proven` is 1, `*t_in` the time (s, from
+// the first set-point) from which `|v| ≤ vmax`, and `*peak` a bound on
+// `|v|` over the whole stop. `t_in` is 0 where the stop is within vmax
+// throughout, above 0 for a start outside the velocity limit's reach (at
+// or near vmax with a large acceleration across it), braked back inside.
+// Every other stream (at rest, a take-over on the line of its velocity,
+// per-axis limits): `*proven` is 0 and `*t_in`, `*peak` are NaN.
+// `t_in` and `peak` may be NULL (not wanted); `proven` may not.
+//
+// ```c
+// /* vmax 0.1, amax 5, jmax 50; |v| = 0.1 along x, 4 across it. */
+// int32_t proven = 0;
+// double t_in = 0.0, peak = 0.0;
+// jp_stream_take_over_proof(s, &proven, &t_in, &peak);
+// /* proven == 1, t_in ≈ 0.157 s, peak ≈ 0.176 */
+// ```
+//
+// # Safety
+// `s` is NULL or a live handle not being changed by another thread;
+// `proven` is NULL or writable; `t_in` and `peak` NULL or writable.
+enum jp_error jp_stream_take_over_proof(const struct jp_stream *s,
+                                        int32_t *proven,
+                                        double *t_in,
+                                        double *peak);
+
 // Time of the next set-point, `k·period` after `k` calls of
 // `jp_stream_next`, in `*t`.
 //

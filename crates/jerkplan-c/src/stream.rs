@@ -21,7 +21,8 @@ use jerkplan::stream::{LateReason, PushOutcome, Status, Stream, StreamLimits, MA
 use jerkplan::{Error, Field, Shape};
 
 use crate::boundary::{
-    guard, guard_status, input, input_ref, optional_out, optional_output, write_out, Failure,
+    guard, guard_status, input, input_ref, optional_out, optional_output, output, write_out,
+    Failure,
 };
 use crate::error::jp_error;
 use crate::handle::{self, HandleKind};
@@ -724,6 +725,55 @@ pub unsafe extern "C" fn jp_stream_queued(s: *const jp_stream, n: *mut usize) ->
     guard_status(|| {
         // SAFETY: forwarded contracts.
         unsafe { write_out(n, "n is NULL", get(s)?.queued()) }
+    })
+}
+
+/// What is proven of the velocity norm of a take-over's stop first
+/// (`jp_stream_new_moving` under norm limits, where the stream first
+/// stops the arm; design §11): `*proven` is 1, `*t_in` the time (s, from
+/// the first set-point) from which `|v| ≤ vmax`, and `*peak` a bound on
+/// `|v|` over the whole stop. `t_in` is 0 where the stop is within vmax
+/// throughout, above 0 for a start outside the velocity limit's reach (at
+/// or near vmax with a large acceleration across it), braked back inside.
+/// Every other stream (at rest, a take-over on the line of its velocity,
+/// per-axis limits): `*proven` is 0 and `*t_in`, `*peak` are NaN.
+/// `t_in` and `peak` may be NULL (not wanted); `proven` may not.
+///
+/// ```c
+/// /* vmax 0.1, amax 5, jmax 50; |v| = 0.1 along x, 4 across it. */
+/// int32_t proven = 0;
+/// double t_in = 0.0, peak = 0.0;
+/// jp_stream_take_over_proof(s, &proven, &t_in, &peak);
+/// /* proven == 1, t_in ≈ 0.157 s, peak ≈ 0.176 */
+/// ```
+///
+/// # Safety
+/// `s` is NULL or a live handle not being changed by another thread;
+/// `proven` is NULL or writable; `t_in` and `peak` NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn jp_stream_take_over_proof(
+    s: *const jp_stream,
+    proven: *mut i32,
+    t_in: *mut f64,
+    peak: *mut f64,
+) -> jp_error {
+    guard_status(|| {
+        // Every pointer checked before anything is written.
+        let proven = output(proven, "proven is NULL")?;
+        let (t_in, peak) = (optional_out(t_in)?, optional_out(peak)?);
+        // SAFETY: forwarded contract.
+        let proof = unsafe { get(s) }?.take_over_proof();
+        let (t, bound) = proof.map_or((f64::NAN, f64::NAN), |p| (p.t_in, p.peak));
+        // SAFETY: each non-NULL and aligned (checked), writable (contract).
+        unsafe {
+            proven.write(i32::from(proof.is_some()));
+            for (ptr, value) in [(t_in, t), (peak, bound)] {
+                if let Some(ptr) = ptr {
+                    ptr.write(value);
+                }
+            }
+        }
+        Ok(())
     })
 }
 

@@ -771,6 +771,33 @@ impl Stream {
         self.inner.current_piece().map(PathPiece::from)
     }
 
+    /// What is proven of the velocity norm of a take-over's stop first
+    /// (design §11), as ``(t_in, peak)``: ``|v| <= vmax`` from ``t_in`` (s,
+    /// from the first set-point) on, and ``|v| <= peak`` over the whole stop.
+    /// Only a take-over (``start_velocity``, ``start_acceleration``) under
+    /// :class:`Limits` that stops first (an acceleration across the
+    /// velocity, or a braking start that would turn back on the line) has
+    /// one; ``t_in`` is 0 where the stop is within ``vmax`` throughout, and
+    /// above 0 for a start outside the velocity limit's reach (at or near
+    /// ``vmax`` with a large acceleration across), braked back inside.
+    /// ``None`` otherwise: at rest, on the line of the velocity (the
+    /// any-state segment keeps the limits itself), under
+    /// :class:`AxisLimits` (each axis within its own).
+    ///
+    /// >>> import jerkplan as jp
+    /// >>> s = jp.Stream(jp.Limits(0.1, 5.0, 50.0), 0.001, start=[0.0, 0.0],
+    /// ...               shape="constant-jerk", start_velocity=[0.1, 0.0],
+    /// ...               start_acceleration=[0.0, 4.0])
+    /// >>> t_in, peak = s.take_over_proof
+    /// >>> round(t_in, 3), round(peak, 3)
+    /// (0.156, 0.176)
+    /// >>> jp.Stream(jp.Limits(0.1, 5.0, 50.0), 0.001, start=[0.0]).take_over_proof is None
+    /// True
+    #[getter]
+    fn take_over_proof(&self) -> Option<(f64, f64)> {
+        self.inner.take_over_proof().map(|p| (p.t_in, p.peak))
+    }
+
     /// The shape, by name.
     #[getter]
     fn shape(&self) -> &'static str {

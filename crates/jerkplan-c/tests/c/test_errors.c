@@ -980,6 +980,15 @@ static void stream_moving(void) {
                                     msg, sizeof msg),
                JP_OK);
   CHECK(s != NULL);
+  /* On the line: no stop first, no certificate (NaN written). */
+  {
+    int32_t proven = -1;
+    double t_in = 0.0, peak = 0.0;
+    CHECK(jp_stream_take_over_proof(s, &proven, &t_in, &peak) == JP_OK);
+    CHECK(proven == 0 && isnan(t_in) && isnan(peak));
+    CHECK(jp_stream_take_over_proof(s, NULL, &t_in, NULL) == JP_NULL_POINTER);
+    CHECK(jp_stream_take_over_proof(NULL, &proven, NULL, NULL) == JP_NULL_POINTER);
+  }
   CHECK(jp_stream_next(s, p, v, a, j, 2, &sp) == JP_OK);
   CHECK(p[0] == 10.0 && p[1] == 10.0 && fabs(v[0] - 100.0) < 1e-9 && fabs(a[0] - 300.0) < 1e-6);
   CHECK_STATUS(push_2d(s, target, &outcome), JP_OK);
@@ -1038,17 +1047,23 @@ static void stream_moving(void) {
    * it no stop keeps |v| within vmax (refused before); the stream brakes
    * back inside: |a| and |j| within their limits at every set-point, |v|
    * over vmax only in one stretch from the start, the pushed way point
-   * reached at rest. */
+   * reached at rest. jp_stream_take_over_proof says when |v| is back
+   * within vmax (t_in, about 0.158 s) and bounds it before (peak, about
+   * 0.176), and every set-point keeps both. */
   {
     const double still[2] = {0.0, 0.0}, fast[2] = {0.1, 0.0}, side[2] = {0.0, 4.0};
     const double goal[2] = {0.3, -0.2};
-    int over = 0, back = 0, brake_holds = 1;
+    int over = 0, back = 0, brake_holds = 1, proof_holds = 1;
+    int32_t proven = 0;
+    double t_in = 0.0, peak = 0.0;
     size_t k;
     lim.norm = (jp_limits){0.1, 5.0, 50.0};
     CHECK_STATUS(jp_stream_new_moving(2, 8, &lim, 0.001, JP_SHAPE_SINE, 0.05, still, fast, side,
                                       &s, msg, sizeof msg),
                  JP_OK);
     CHECK(s != NULL);
+    CHECK(jp_stream_take_over_proof(s, &proven, &t_in, &peak) == JP_OK);
+    CHECK(proven == 1 && t_in > 0.155 && t_in < 0.159 && peak > 0.175 && peak < 0.177);
     CHECK(jp_stream_next(s, p, v, a, j, 2, &sp) == JP_OK && sp.piece_kind == JP_NO_PIECE);
     CHECK_STATUS(push_2d(s, goal, &outcome), JP_OK);
     CHECK(outcome == JP_PUSH_FROM_REST);
@@ -1059,6 +1074,9 @@ static void stream_moving(void) {
         brake_holds = 0;
       }
       outside = !within(hypot(v[0], v[1]), 0.1);
+      if (!within(hypot(v[0], v[1]), peak) || (sp.t >= t_in && outside)) {
+        proof_holds = 0;
+      }
       over |= outside;
       if (over && !outside) {
         back = 1;
@@ -1069,7 +1087,7 @@ static void stream_moving(void) {
         break;
       }
     }
-    CHECK(brake_holds && over && back);
+    CHECK(brake_holds && proof_holds && over && back);
     CHECK(p[0] == 0.3 && p[1] == -0.2 && v[0] == 0.0 && v[1] == 0.0 && a[0] == 0.0 && a[1] == 0.0);
     jp_stream_free(s);
     s = NULL;
