@@ -1,9 +1,17 @@
-//! Through mode and tube mode (design §12–§14) on small inputs: 0 to 4 way
-//! points in 1 to 3 axes, 0 to 3 under `plan_through_norm` (the planners'
-//! searches grow with both: a small input keeps one run to well under the
-//! 10 s timeout; a 4-point 3-D norm request took 0.7 s of CPU natively and
-//! timed out under the fuzzer on the loaded machine), limits in norm or
-//! per axis, any shape. `through::plan_through` (per axis, or the same
+//! Through mode and tube mode (design §12–§14) on small inputs, in 1 to 3
+//! axes: 0 to 3 way points (one corner) in `plan_through` and `plan_tube`,
+//! 0 to 4 in `plan_through_bounded`, whose bounded search is cheap, and in
+//! `plan_through_norm` 0 to 3 in one or two axes but 0 to 2 in three
+//! ([`most_points`]), limits in norm or per axis, any shape. The planners'
+//! searches grow with the way points: each corner is work, and a run costs
+//! what its mode's corners cost (natively, sine, random limits, 20 runs
+//! each on the loaded machine: `plan_through` 3-D 88 ms mean with 3 points,
+//! 270 ms with 4; `plan_through_norm` 1-D 14 ms, 2-D 297 ms, 3-D 186 ms
+//! with 3, 551–675 ms with 4, 0.01 ms with 2; `plan_tube` 3-D 556 ms with
+//! 3, 1,560 ms with 4; `plan_through_bounded` 2 ms with 4). Every mode
+//! still meets a corner: `plan_through_norm`'s search at a way point in
+//! one axis (the generic starts) and in two (its frames, design §12), its
+//! per-axis shares of the norms in three. `through::plan_through` (per axis, or the same
 //! limits for every axis), `through::plan_through_norm`,
 //! `stream::through::plan_through_bounded` and `tube::plan_tube` (with a
 //! tolerance). No panic, finite refusals, and on every plan that succeeds:
@@ -26,9 +34,21 @@ use jerkplan_fuzz::{check_error, shape, Bounds, Num, LIMIT_FACTOR};
 use libfuzzer_sys::fuzz_target;
 
 const MAX_POINTS: usize = 4;
-/// Way points `plan_through_norm` gets: its search is the largest (design
-/// §12 bounds it at `2·s + S·(5·s + …)` motions, `S` = 6 starts in 2-D).
-const MAX_NORM_POINTS: usize = 3;
+/// Way points mode `mode` (`Input::mode`) gets at most in `dim` axes: one
+/// corner in `plan_through`, `plan_tube` (its corner search, design §14,
+/// is the largest per corner) and `plan_through_norm` in one or two axes
+/// (design §12 bounds its search at `2·s + S·(5·s + …)` motions, `S` = 6
+/// starts in 2-D), none in three (there its search is the one of one axis,
+/// `S` = 2 starts, over three axes' shares, and a 3-D corner cost 1.5–2.3
+/// s a run under the fuzzer: `fuzz/regressions/modes` holds two), two
+/// corners in `plan_through_bounded`.
+fn most_points(mode: u8, dim: usize) -> usize {
+    match (mode, dim) {
+        (2, _) => MAX_POINTS,
+        (1, 3) => 2,
+        _ => 3,
+    }
+}
 const MAX_DIM: usize = 3;
 
 #[derive(Arbitrary, Debug)]
@@ -199,12 +219,7 @@ fn check_waypoints(path: &Through<'_>, pts: &[f64], dim: usize) {
 fuzz_target!(|input: Input| {
     let dim = 1 + usize::from(input.dim) % MAX_DIM;
     let mode = input.mode % 4;
-    let most = if mode == 1 {
-        MAX_NORM_POINTS
-    } else {
-        MAX_POINTS
-    };
-    let n = input.points.len().min(most);
+    let n = input.points.len().min(most_points(mode, dim));
     let pts: Vec<f64> = input.points[..n]
         .iter()
         .flat_map(|p| p[..dim].iter().map(|x| x.get()))
