@@ -18,6 +18,7 @@ mod path;
 mod samples;
 mod segment;
 mod stream;
+mod streaming;
 mod through;
 mod through_stream;
 mod tube;

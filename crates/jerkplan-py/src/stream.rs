@@ -14,8 +14,9 @@ use crate::limits::Limits;
 use crate::number::{integer, number, optional_number};
 use crate::output::unsigned_zeros;
 use crate::path::{numbers, type_name, AxisLimits, PathPiece};
-use crate::samples::{self, Columns, Samples, MAX_SAMPLE_VALUES};
+use crate::samples::Samples;
 use crate::segment::parse_shape;
+use crate::streaming::{stream_pymethods, take_count, take_rows};
 use jerkplan::storage::{HeapBuffers, StreamSizes};
 use jerkplan::stream::{PushOutcome, Status, StreamLimits, MAX_STREAM_AXES};
 use jerkplan::{Error, Field, Shape};
@@ -285,8 +286,7 @@ fn quaternion(py: Python<'_>, obj: &Bound<'_, PyAny>, name: &'static str) -> PyR
     })
 }
 
-#[pymethods]
-impl Stream {
+stream_pymethods!(Stream {
     #[new]
     #[pyo3(
         signature = (limits, period, *, start, shape = "sine", capacity = None, tightness = None, start_orientation = None, angular_limits = None, start_velocity = None, start_acceleration = None),
@@ -588,41 +588,14 @@ impl Stream {
         n: &Bound<'_, PyAny>,
         until_done: bool,
     ) -> PyResult<Samples> {
-        let n = integer(py, n, "n")?;
         let d = self.dims();
         let oriented = self.angular_limits.is_some();
         // The one cap of every sampling call (MAX_SAMPLE_VALUES numbers).
-        let cap = samples::max_samples(d, oriented);
-        let n = match u64::try_from(n) {
-            Ok(k) if k <= cap => usize::try_from(k).unwrap_or(0),
-            _ => {
-                return Err(errors::value_error(
-                    py,
-                    "n",
-                    format!(
-                        "n must be 0 to {cap} (the set-points of {d} axes one call may return: \
-                         MAX_SAMPLE_VALUES = {MAX_SAMPLE_VALUES} numbers), got {n}"
-                    ),
-                ))
-            }
-        };
+        let n = take_count(py, n, d, oriented)?;
         let stream = &mut self.inner;
-        let cols = py.detach(move || {
-            let mut c = Columns::new(n, d, oriented, true);
-            let mut row = [[0.0; MAX_STREAM_AXES]; 4];
-            for _ in 0..n {
-                let [p, v, a, j] = &mut row;
-                let (p, v, a, j) = (&mut p[..d], &mut v[..d], &mut a[..d], &mut j[..d]);
-                let sp = stream.next(p, v, a, j);
-                c.push(sp.t, p, v, a, j);
-                c.push_status(sp.status);
-                c.push_orientation(stream.orientation().as_ref());
-                if until_done && sp.status == Status::Done {
-                    break;
-                }
-            }
-            c.unsigned_zeros();
-            c
+        let cols = take_rows(py, n, d, oriented, until_done, |p, v, a, j| {
+            let sp = stream.next(p, v, a, j);
+            (sp.t, sp.status, stream.orientation())
         });
         self.ticked(cols.rows() as u64);
         cols.into_samples(py, self.inner.period(), false)
@@ -716,40 +689,6 @@ impl Stream {
         Ok((f, args.into_any().unbind()))
     }
 
-    /// What the stream is doing at :attr:`time`: ``"done"`` (at rest at the
-    /// last way point), ``"moving"`` or ``"stopping"`` (carrying out
-    /// :meth:`stop`).
-    #[getter]
-    fn status(&self) -> &'static str {
-        self.inner.status().name()
-    }
-
-    /// Time of the next set-point, ``k * period`` after ``k`` set-points.
-    #[getter]
-    fn time(&self) -> f64 {
-        self.inner.time()
-    }
-
-    /// Time left from :attr:`time` to the end of the motion known so far
-    /// (0 at rest).
-    #[getter]
-    fn time_to_end(&self) -> f64 {
-        self.inner.time_to_end()
-    }
-
-    /// Way points of the known motion not yet passed (a blended way point
-    /// counts as passed at the middle of its blend).
-    #[getter]
-    fn queued(&self) -> usize {
-        self.inner.queued()
-    }
-
-    /// The set-point period in seconds.
-    #[getter]
-    fn period(&self) -> f64 {
-        self.inner.period()
-    }
-
     /// Number of coordinates of a way point (the length of ``start``).
     #[getter]
     fn dim(&self) -> usize {
@@ -798,12 +737,6 @@ impl Stream {
         self.inner.take_over_proof().map(|p| (p.t_in, p.peak))
     }
 
-    /// The shape, by name.
-    #[getter]
-    fn shape(&self) -> &'static str {
-        self.shape.name()
-    }
-
     /// The default tightness of way points pushed without one.
     #[getter]
     fn tightness(&self) -> f64 {
@@ -842,7 +775,7 @@ impl Stream {
             errors::repr(py, self.inner.time())
         )
     }
-}
+});
 
 /// One set-point from :meth:`Stream.next`: its time ``t`` (``k * period``),
 /// the stream's ``status`` then (``"done"``, ``"moving"``, ``"stopping"``),
