@@ -58,6 +58,7 @@ pub mod limits;
 pub mod motion;
 pub mod path;
 pub mod segment;
+mod sibling;
 pub mod stream;
 pub mod through;
 pub mod through_stream;

@@ -10,12 +10,13 @@ use jerkplan::path::PathLimits;
 use jerkplan::stream::through::{inscribed_limits, ThroughLeg, ThroughStream};
 use jerkplan::Error;
 
-use crate::boundary::{guard, guard_status, input, optional_out, write_out, Failure};
+use crate::boundary::{guard, guard_status, input, write_out};
 use crate::error::jp_error;
 use crate::handle::{self, HandleKind};
 use crate::limits;
 use crate::path::{jp_path_limits, path_limits};
-use crate::stream::{jp_setpoint, next_into, outcome, state, JP_NO_PIECE};
+use crate::sibling;
+use crate::stream::jp_setpoint;
 
 /// A through-mode streaming planner. Created by `jp_through_stream_new`,
 /// freed by `jp_through_stream_free`. Not thread-safe: use one handle from
@@ -29,20 +30,6 @@ type Core = ThroughStream<Vec<ThroughLeg>>;
 impl HandleKind for Core {
     type Opaque = jp_through_stream;
     const TAG: u64 = u64::from_le_bytes(*b"jpthstrm");
-}
-
-/// # Safety
-/// As [`handle::borrow`].
-unsafe fn get<'a>(s: *const jp_through_stream) -> Result<&'a Core, Failure> {
-    // SAFETY: forwarded contract.
-    unsafe { handle::borrow::<Core>(s) }
-}
-
-/// # Safety
-/// As [`handle::borrow_mut`].
-unsafe fn get_mut<'a>(s: *mut jp_through_stream) -> Result<&'a mut Core, Failure> {
-    // SAFETY: forwarded contract.
-    unsafe { handle::borrow_mut::<Core>(s) }
 }
 
 /// A through stream at rest at `start` (`dim` coordinates, 1 to 16),
@@ -147,20 +134,8 @@ pub unsafe extern "C" fn jp_through_stream_push(
     msg: *mut c_char,
     msg_len: usize,
 ) -> jp_error {
-    guard(msg, msg_len, || {
-        // SAFETY: forwarded contract.
-        let stream = unsafe { get_mut(s) }?;
-        // SAFETY: forwarded contract: `point` has dim elements (the core
-        // checks dim against the stream's).
-        let point = unsafe { input(point, dim, "point is NULL") }?;
-        let outcome_out = optional_out(outcome)?;
-        let done = self::outcome(stream.push(point)?);
-        if let Some(ptr) = outcome_out {
-            // SAFETY: non-NULL and aligned (checked), writable (contract).
-            unsafe { ptr.write(done as i32) };
-        }
-        Ok(())
-    })
+    // SAFETY: forwarded contract.
+    unsafe { sibling::push::<Core>(s, point, dim, outcome, msg, msg_len) }
 }
 
 /// The set-point for the next period: `dim` values each into `p`, `v`,
@@ -183,23 +158,8 @@ pub unsafe extern "C" fn jp_through_stream_next(
     dim: usize,
     out: *mut jp_setpoint,
 ) -> jp_error {
-    guard_status(|| {
-        // SAFETY: forwarded contract.
-        let stream = unsafe { get_mut(s) }?;
-        let own = stream.dim();
-        // SAFETY: forwarded contracts (dim doubles each; `out` one struct).
-        unsafe {
-            next_into(own, [p, v, a, j], dim, out, |[p, v, a, j]| {
-                let set = stream.next(p, v, a, j);
-                jp_setpoint {
-                    t: set.t,
-                    status: state(set.status) as i32,
-                    piece_kind: JP_NO_PIECE,
-                    piece_waypoint: 0,
-                }
-            })
-        }
-    })
+    // SAFETY: forwarded contract.
+    unsafe { sibling::next::<Core>(s, [p, v, a, j], dim, out) }
 }
 
 /// The quickest stop from the state at the next tick: the synchronised
@@ -212,10 +172,8 @@ pub unsafe extern "C" fn jp_through_stream_next(
 /// `s` is NULL or a live handle not in use by another thread.
 #[no_mangle]
 pub unsafe extern "C" fn jp_through_stream_stop(s: *mut jp_through_stream) -> jp_error {
-    guard_status(|| {
-        // SAFETY: forwarded contract.
-        Ok(unsafe { get_mut(s) }?.stop()?)
-    })
+    // SAFETY: forwarded contract.
+    unsafe { sibling::stop::<Core>(s) }
 }
 
 /// What the stream is doing at the time of its next set-point, a
@@ -229,12 +187,8 @@ pub unsafe extern "C" fn jp_through_stream_status(
     s: *const jp_through_stream,
     state: *mut i32,
 ) -> jp_error {
-    guard_status(|| {
-        // SAFETY: forwarded contract.
-        let value = self::state(unsafe { get(s) }?.status()) as i32;
-        // SAFETY: forwarded contract.
-        unsafe { write_out(state, "state is NULL", value) }
-    })
+    // SAFETY: forwarded contract.
+    unsafe { sibling::query::<Core, _>(s, state, "state is NULL", sibling::status) }
 }
 
 /// Time left until the known motion ends at rest (0 at rest), in `*t`.
@@ -247,10 +201,8 @@ pub unsafe extern "C" fn jp_through_stream_time_to_end(
     s: *const jp_through_stream,
     t: *mut f64,
 ) -> jp_error {
-    guard_status(|| {
-        // SAFETY: forwarded contracts.
-        unsafe { write_out(t, "t is NULL", get(s)?.time_to_end()) }
-    })
+    // SAFETY: forwarded contract.
+    unsafe { sibling::query::<Core, _>(s, t, "t is NULL", |s| s.time_to_end()) }
 }
 
 /// Way points ahead of the arm, in `*n`.
@@ -263,10 +215,8 @@ pub unsafe extern "C" fn jp_through_stream_queued(
     s: *const jp_through_stream,
     n: *mut usize,
 ) -> jp_error {
-    guard_status(|| {
-        // SAFETY: forwarded contracts.
-        unsafe { write_out(n, "n is NULL", get(s)?.queued()) }
-    })
+    // SAFETY: forwarded contract.
+    unsafe { sibling::query::<Core, _>(s, n, "n is NULL", |s| s.queued()) }
 }
 
 /// Time of the next set-point, `k·period` after `k` calls of
@@ -280,8 +230,6 @@ pub unsafe extern "C" fn jp_through_stream_time(
     s: *const jp_through_stream,
     t: *mut f64,
 ) -> jp_error {
-    guard_status(|| {
-        // SAFETY: forwarded contracts.
-        unsafe { write_out(t, "t is NULL", get(s)?.time()) }
-    })
+    // SAFETY: forwarded contract.
+    unsafe { sibling::query::<Core, _>(s, t, "t is NULL", |s| s.time()) }
 }
