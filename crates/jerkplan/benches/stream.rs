@@ -9,8 +9,13 @@
 //! The run streams random 3-D way points (window 16, sine, norm limits),
 //! pushing whenever fewer than two are queued, for 600 simulated seconds at
 //! 1 kHz; every call is timed with `Instant` and the distribution printed.
+//! It also prints the sizes docs/benchmarks.md quotes (`stream sizes:`):
+//! the stream on the caller's stack, a path's per-way-point slot, and a
+//! many-axis `Motion` (held by value).
 
 use criterion::{criterion_group, Criterion};
+use jerkplan::motion::Motion;
+use jerkplan::path::WaypointPlan;
 use jerkplan::stream::{ArrayBuffers, Status, Stream, StreamLimits};
 use jerkplan::{Limits, Shape};
 use std::hint::black_box;
@@ -49,6 +54,13 @@ fn percentile(v: &mut [Duration], q: f64) -> Duration {
 
 /// Times every call of a long run; prints median, 99.9 % and worst.
 fn distribution() {
+    println!(
+        "stream sizes: Stream<ArrayBuffers<3, 16>> {} bytes (no heap), WaypointPlan {} bytes, \
+         Motion {} bytes",
+        std::mem::size_of::<Stream<ArrayBuffers<3, 16>>>(),
+        std::mem::size_of::<WaypointPlan>(),
+        std::mem::size_of::<Motion>()
+    );
     let mut s = stream();
     let mut rng = Rng(7);
     let (mut p, mut v, mut a, mut j) = ([0.0; 3], [0.0; 3], [0.0; 3], [0.0; 3]);
