@@ -11,8 +11,8 @@
 //! 3, 1,560 ms with 4; `plan_through_bounded` 2 ms with 4). Every mode
 //! still meets a corner: `plan_through_norm`'s search at a way point in
 //! one axis (the generic starts) and in two (its frames, design §12), its
-//! per-axis shares of the norms in three. `through::plan_through` (per axis, or the same
-//! limits for every axis), `through::plan_through_norm`,
+//! per-axis shares of the norms in three. `through::plan_through` (per
+//! axis, or the same limits for every axis), `through::plan_through_norm`,
 //! `stream::through::plan_through_bounded` and `tube::plan_tube` (with a
 //! tolerance). No panic, finite refusals, and on every plan that succeeds:
 //! finite, within the limits (per axis or in norm) at fixed-period samples,
