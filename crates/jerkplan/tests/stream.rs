@@ -980,6 +980,58 @@ fn take_over_brakes_back_inside_where_no_stop_is_proven() {
     }
 }
 
+/// A take-over beyond vmax along its own line (|v| = 1.2 under vmax 1, in
+/// a 2-D and a 1-D stream): stopped first in a one-axis frame, braked
+/// inside by the segment planner (design §8, §11). Its proof is not the
+/// in-limit promise (`t_in = 0`): |v| is over vmax at the start, so
+/// `t_in > 0` and `peak` at least 1.2; every tick keeps |v| within `peak`,
+/// and within vmax from `t_in` on, and the arm comes to rest.
+#[test]
+fn take_over_proof_beyond_vmax_on_the_line() {
+    for shape in Shape::ALL {
+        beyond_vmax_on_the_line(shape, [1.2, 0.0]);
+        beyond_vmax_on_the_line(shape, [-1.2]);
+    }
+}
+
+fn beyond_vmax_on_the_line<const D: usize>(shape: Shape, v0: [f64; D]) {
+    let lim = Limits::new(1.0, 5.0, 50.0).unwrap();
+    let tol = 1.0 + LIMIT_RELATIVE;
+    let case = format!("{shape:?} {D}-D v {v0:?}");
+    let mut s = Stream::new_moving(
+        ArrayBuffers::<D, 8>::new(),
+        StreamLimits::Norm(lim),
+        DT,
+        shape,
+        0.05,
+        &[0.0; D],
+        &v0,
+        &[0.0; D],
+    )
+    .unwrap_or_else(|e| panic!("{case}: {e:?}"));
+    let proof = s
+        .take_over_proof()
+        .unwrap_or_else(|| panic!("{case}: no proof"));
+    assert!(proof.t_in > 0.0 && proof.peak >= 1.2, "{case}: {proof:?}");
+    let (mut p, mut v, mut a, mut j) = ([0.0; D], [0.0; D], [0.0; D], [0.0; D]);
+    for _ in 0..100_000 {
+        let sp = s.next(&mut p, &mut v, &mut a, &mut j);
+        let speed = norm(&v);
+        assert!(speed <= proof.peak * tol, "{case}: t {} |v| {speed}", sp.t);
+        if sp.t >= proof.t_in {
+            assert!(speed <= tol, "{case}: t {} |v| {speed} {proof:?}", sp.t);
+        }
+        if sp.status == Status::Done {
+            break;
+        }
+    }
+    assert_eq!((v, a), ([0.0; D], [0.0; D]), "{case}");
+    println!(
+        "{case}: back within vmax from {:.4} s, |v| <= {:.4}",
+        proof.t_in, proof.peak
+    );
+}
+
 /// Runs one take-over (see `take_over_case`): the arm at (`p0`, `v0`, `a0`)
 /// taken over by `Stream::new_moving`, `target` pushed before tick `push_at`
 /// (or never); checks every set-point and the rest at the end. Returns the

@@ -489,11 +489,7 @@ fn plan_in_frame(
                 }
             };
             if m == 1 {
-                let whole = TakeOverProof {
-                    t_in: 0.0,
-                    peak: l.max_velocity(),
-                };
-                return Ok((motion, whole));
+                return Ok((motion, line_proof(&motion, l, fv, fa)));
             }
             planned_one = true;
             let Some(proof) = certify(&motion, m, l.max_velocity(), l.max_jerk()) else {
@@ -513,6 +509,28 @@ fn plan_in_frame(
     brake.ok_or(match first {
         Some(e) if !planned_one => e,
         _ => refused(),
+    })
+}
+
+/// What is proven of a one-axis frame's stop (the 1-D quickest stop from
+/// `(v, a)`, `v` and `a` one number each): from a start within the limits
+/// the core's own promise, `|v| ≤ vmax` throughout (`peak` = vmax, a
+/// bound); from a start outside them (braked inside first by the segment
+/// planner, design §8) what [`certify`] proves, or, where its budget runs
+/// out, nothing before the stop's end at rest (`t_in` = its duration,
+/// `peak` infinite).
+fn line_proof(motion: &Motion, l: &Limits, v: &[f64], a: &[f64]) -> TakeOverProof {
+    let inside = v.iter().all(|x| libm::fabs(*x) <= l.max_velocity())
+        && a.iter().all(|x| libm::fabs(*x) <= l.max_acceleration());
+    if inside {
+        return TakeOverProof {
+            t_in: 0.0,
+            peak: l.max_velocity(),
+        };
+    }
+    certify(motion, 1, l.max_velocity(), l.max_jerk()).unwrap_or(TakeOverProof {
+        t_in: motion.duration(),
+        peak: f64::INFINITY,
     })
 }
 
