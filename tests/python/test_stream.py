@@ -1014,6 +1014,21 @@ def test_take_over_brakes_back_inside():
         assert out.v[-1].tolist() == [0.0, 0.0] and out.a[-1].tolist() == [0.0, 0.0]
 
 
+def test_take_over_proof_beyond_vmax_on_the_line():
+    """Design §11: |v| = 1.2 along the line under vmax 1 is braked inside;
+    its proof says so (t_in > 0, peak at least 1.2), and every set-point
+    keeps it."""
+    lim = jp.Limits(1.0, 5.0, 50.0)
+    for shape in ("sine", "smooth", "constant-jerk"):
+        s = jp.Stream(lim, 0.001, start=[0.0], shape=shape, start_velocity=[1.2])
+        t_in, peak = s.take_over_proof
+        assert 0.1 < t_in < 0.2 and peak >= 1.2, (shape, t_in, peak)
+        out = s.take(100_000, until_done=True)
+        speed = np.abs(out.v[:, 0])
+        assert (speed[out.t >= t_in] <= lim.vmax * SLACK).all(), shape
+        assert speed.max() <= peak * SLACK and out.v[-1].tolist() == [0.0], shape
+
+
 def test_take_over_refusals():
     lim = jp.Limits(1.0, 5.0, 50.0)
     with pytest.raises(ValueError):
