@@ -198,7 +198,7 @@ fn compare(shape: Shape, n: u64, seed: u64) -> Tally {
                 }
             }
             // The constant-jerk optimum at the template's mean jerk.
-            let mut slow = r;
+            let mut slow = at_origin(&r);
             slow.limits = jerkplan::Limits::new(
                 r.limits.max_velocity(),
                 r.limits.max_acceleration(),
@@ -212,10 +212,10 @@ fn compare(shape: Shape, n: u64, seed: u64) -> Tally {
                 // compared.
                 let (p_end, v_end, _) = reference.trajectory().at_time(t_slow);
                 let motion =
-                    (r.p2 - r.p1).abs() + t_slow * (r.v1.abs() + r.v2.abs() + r.a1.abs() * t_slow);
-                let float = RUCKIG_END_ULPS * r.p1.abs().max(r.p2.abs());
+                    slow.p2.abs() + t_slow * (r.v1.abs() + r.v2.abs() + r.a1.abs() * t_slow);
+                let float = RUCKIG_END_ULPS * slow.p2.abs();
                 let reaches =
-                    (p_end[0] - r.p2).abs() <= 1e-9 * motion + float && !misses_v2(v_end[0], &r);
+                    (p_end[0] - slow.p2).abs() <= 1e-9 * motion + float && !misses_v2(v_end[0], &r);
                 if t_slow < theirs * (1.0 - 1e-9) || !reaches {
                     t.scaled_skipped += 1;
                 } else if t_slow > 0.0 {
@@ -303,16 +303,36 @@ enum Outcome {
     Compared(f64),
 }
 
-/// Ruckig's own round-off on its end position, in ulps of the positions:
-/// its end is the start plus up to seven phases' increments, each rounding
-/// by an ulp or two of the positions. An end farther from `p2` than this
-/// (and than 1e-9 of the motion) is a plan of another target, accepted by
-/// Ruckig's absolute `p_precision` (1e-8): with `p1 = p2 = −0.0177`, `v =
-/// 0`, `a1 = amax = 1.16e-3`, `jmax = 668` Ruckig's 4.19e-6 s trajectory
-/// ends 2.4e-15 (618 ulps, 0.69 of the motion's own distance unit
-/// `amax³/jmax²`) beyond `p2`; the earlier allowance, 1e-12 of the
-/// positions (4,500 ulps), counted it as reaching `p2`, and our exact plan
-/// (7.63e-6 s, the optimum for the target itself) as 1.82 times slower.
+/// `r` moved to start at the origin (`p1 = 0`, target `p2 − p1`): the
+/// same problem (the motion does not depend on where it starts), whose
+/// positions round at the motion's own scale, not the positions'. Ruckig
+/// is asked this one, so that an end that misses the target is seen as a
+/// miss: at `p1 = p2 = −25.73` (`JERKPLAN_SEED=2`) Ruckig's whole plan
+/// spans 19 ulps of the positions, and its miss of 0.69 `amax³/jmax²` was
+/// inside [`RUCKIG_END_ULPS`] of them
+/// (`ruckig_missing_a_target_far_from_the_origin_is_not_compared`).
+/// `p2 − p1` rounds by half an ulp of itself, far inside the 1e-9 of the
+/// motion allowed.
+fn at_origin(r: &Request) -> Request {
+    Request {
+        p1: 0.0,
+        p2: r.p2 - r.p1,
+        ..*r
+    }
+}
+
+/// Ruckig's own round-off on its end state, in ulps: of the distance `p2 −
+/// p1` for the end position (Ruckig plans [`at_origin`]), of the speeds
+/// for the end velocity ([`misses_v2`]). Its end is the start plus up to
+/// seven phases' increments, each rounding by an ulp or two. An end
+/// farther from `p2` than this (and than 1e-9 of the motion) is a plan of
+/// another target, accepted by Ruckig's absolute `p_precision` (1e-8):
+/// with `p1 = p2`, `v = 0`, `a1 = amax` Ruckig plans the two jerk phases
+/// that bring `a` and `v` to zero, `(1 + √2)·amax/jmax` long, whose
+/// velocity keeps one sign, so it ends 0.69 `amax³/jmax²` beyond `p2`
+/// (`ruckig_missing_a_tiny_target_is_not_compared`: 4.19e-6 s, 2.4e-15
+/// beyond); our plan of the target itself (7.63e-6 s, 4.39 `amax/jmax`)
+/// is the optimum Ruckig finds at the motion's own scale.
 const RUCKIG_END_ULPS: f64 = 64.0 * f64::EPSILON;
 
 /// Whether Ruckig's end velocity `v_end` misses `r.v2` by more than its
@@ -331,7 +351,8 @@ fn misses_v2(v_end: f64, r: &Request) -> bool {
 /// slower (constant jerk: off by more than 1e-9) and Ruckig's precision
 /// does not explain it.
 fn outcome(shape: Shape, r: &Request, seg: &Segment, reference: &mut Reference) -> Outcome {
-    let Some(theirs) = reference.duration(&[*r]) else {
+    let origin = at_origin(r);
+    let Some(theirs) = reference.duration(&[origin]) else {
         return Outcome::RuckigError;
     };
     let ours = seg.duration();
@@ -351,11 +372,11 @@ fn outcome(shape: Shape, r: &Request, seg: &Segment, reference: &mut Reference) 
     // that small, or where that error explains the difference, it solved
     // another problem.
     let (p_end, v_end, _) = reference.trajectory().at_time(theirs);
-    let miss = (p_end[0] - r.p2).abs();
+    let miss = (p_end[0] - origin.p2).abs();
     // The motion's own distance scale (not the positions': a move of
     // 1e-12 at p = 0.1 is all round-off to Ruckig).
-    let motion = (r.p2 - r.p1).abs() + theirs * (r.v1.abs() + r.v2.abs() + r.a1.abs() * theirs);
-    let float = RUCKIG_END_ULPS * r.p1.abs().max(r.p2.abs());
+    let motion = origin.p2.abs() + theirs * (r.v1.abs() + r.v2.abs() + r.a1.abs() * theirs);
+    let float = RUCKIG_END_ULPS * origin.p2.abs();
     let other_problem = miss > 1e-9 * motion + float || misses_v2(v_end[0], r);
     if off {
         if (ours - theirs).abs() * v_scale <= P_PRECISION || other_problem {
@@ -417,13 +438,68 @@ fn smooth_from_any_state() {
     assert!(t.worst_scaled <= SMOOTH_SCALED_WORST, "{t:?}");
 }
 
+/// `r` at the motion's own scale (design §8's units): lengths in
+/// `amax³/jmax²`, times in `amax/jmax` (returned), speeds in
+/// `amax²/jmax`, `p1` at the origin. The same problem, scaled so that
+/// Ruckig's absolute precisions (1e-8) are far below the motion's size:
+/// its duration times the time unit is the optimum of `r` itself.
+fn at_motion_scale(r: &Request) -> (Request, f64) {
+    let (a, j) = (r.limits.max_acceleration(), r.limits.max_jerk());
+    let (length, time) = (a * a * a / (j * j), a / j);
+    let speed = length / time;
+    let scaled = Request {
+        p1: 0.0,
+        p2: (r.p2 - r.p1) / length,
+        v1: r.v1 / speed,
+        v2: r.v2 / speed,
+        a1: r.a1 / a,
+        limits: jerkplan::Limits::new(r.limits.max_velocity() / speed, 1.0, 1.0).unwrap(),
+    };
+    (scaled, time)
+}
+
+/// A request whose motion is too small for Ruckig at its own scale: our
+/// constant-jerk plan is valid and exact, equals (within 1e-9) Ruckig's
+/// duration for the same request at the motion's scale
+/// ([`at_motion_scale`], where Ruckig's plan reaches the target), and is
+/// not compared with Ruckig's plan at the request's scale, which misses
+/// the target.
+fn assert_tiny_motion_is_optimal(r: &Request) {
+    let seg = plan(Shape::ConstantJerk, r);
+    check_any(&seg, r.p1, r.p2, r.v1, r.v2, r.a1, &r.limits, 8);
+    let (scaled, time) = at_motion_scale(r);
+    let mut reference = Reference::new(1);
+    let t = reference
+        .duration(&[scaled])
+        .expect("Ruckig plans the request at the motion's scale");
+    let (p_end, v_end, _) = reference.trajectory().at_time(t);
+    // At this scale the motion is of order 1: Ruckig's end is its target.
+    assert!(
+        (p_end[0] - scaled.p2).abs() <= 1e-9 * (1.0 + scaled.p2.abs()),
+        "Ruckig misses the scaled target: {p_end:?} at {scaled:?}"
+    );
+    assert!((v_end[0] - scaled.v2).abs() <= 1e-9 * (1.0 + scaled.v2.abs()));
+    let ratio = seg.duration() / (t * time);
+    assert!(
+        (ratio - 1.0).abs() <= 1e-9,
+        "ours {} against Ruckig at the motion's scale {} (ratio {ratio})",
+        seg.duration(),
+        t * time
+    );
+    assert_eq!(
+        outcome(Shape::ConstantJerk, r, &seg, &mut reference),
+        Outcome::WithinPrecision
+    );
+}
+
 /// Regression (issue 8): `p1 = p2`, `v = 0`, `a1 = amax` with a motion of
 /// 2e-15 at positions of 0.0177 (seed 12345, 4,000 cases): Ruckig's
-/// trajectory misses `p2` by 618 ulps, so it is not a plan of the same
-/// target and our exact plan is not compared with it.
+/// trajectory (two jerk phases, `(1 + √2)·amax/jmax`) misses `p2` by 0.69
+/// `amax³/jmax²`, so it is not a plan of the same target; ours (4.39
+/// `amax/jmax`) is the optimum at the motion's scale.
 #[test]
 fn ruckig_missing_a_tiny_target_is_not_compared() {
-    let r = Request {
+    assert_tiny_motion_is_optimal(&Request {
         p1: -0.017673784547589007,
         p2: -0.017673784547589007,
         v1: 0.0,
@@ -431,12 +507,27 @@ fn ruckig_missing_a_tiny_target_is_not_compared() {
         a1: 0.0011602081849405859,
         limits: jerkplan::Limits::new(0.4173733704820148, 0.0011602081849405859, 667.9497212659787)
             .unwrap(),
-    };
-    let seg = plan(Shape::ConstantJerk, &r);
-    check_any(&seg, r.p1, r.p2, r.v1, r.v2, r.a1, &r.limits, 8);
-    let mut reference = Reference::new(1);
-    assert_eq!(
-        outcome(Shape::ConstantJerk, &r, &seg, &mut reference),
-        Outcome::WithinPrecision
-    );
+    });
+}
+
+/// Regression (issue 8, `JERKPLAN_SEED=2`): the class above at `p1 = p2 =
+/// −25.73`, where Ruckig's miss (6.8e-14, 0.69 `amax³/jmax²`) is 19 ulps
+/// of the positions, inside the round-off allowed for an end position
+/// before Ruckig was asked the request [`at_origin`]: ours (3.04e-5 s)
+/// failed as 1.82 times Ruckig's 1.67e-5 s.
+#[test]
+fn ruckig_missing_a_target_far_from_the_origin_is_not_compared() {
+    assert_tiny_motion_is_optimal(&Request {
+        p1: -25.734069223083747,
+        p2: -25.734069223083747,
+        v1: 0.0,
+        v2: 0.0,
+        a1: 0.0020692819177179043,
+        limits: jerkplan::Limits::new(
+            440.88587630278704,
+            0.0020692819177179043,
+            298.87963776450084,
+        )
+        .unwrap(),
+    });
 }
