@@ -47,6 +47,16 @@ struct Tally {
     compared: u64,
     ruckig_errors: u64,
     within_precision: u64,
+    /// Constant jerk: of those within Ruckig's precision, how many were
+    /// compared at the motion's own scale ([`at_motion_scale`]), the worst
+    /// `T/T_ruckig − 1` there and where (asserted ≤ 1e-9), and how many of
+    /// ours were quicker than Ruckig's plan there, by up to what and where.
+    rescaled: u64,
+    worst_rescaled: f64,
+    worst_rescaled_at: Option<Request>,
+    rescaled_quicker: u64,
+    worst_rescaled_quicker: f64,
+    rescaled_quicker_at: Option<Request>,
     worst: f64,
     best: f64,
     worst_at: Option<Request>,
@@ -158,6 +168,30 @@ fn compare(shape: Shape, n: u64, seed: u64) -> Tally {
             }
             Outcome::WithinPrecision => {
                 t.within_precision += 1;
+                // Ruckig planned another problem at this scale: the
+                // time-optimal duration is still Ruckig's at the motion's.
+                if shape == Shape::ConstantJerk {
+                    if let Some(ratio) = rescaled_ratio(&r, &seg, &mut reference) {
+                        t.rescaled += 1;
+                        if ratio - 1.0 > t.worst_rescaled {
+                            t.worst_rescaled = ratio - 1.0;
+                            t.worst_rescaled_at = Some(r);
+                        }
+                        // Quicker than the optimum of the exact target: a
+                        // valid plan (checked above) whose end is `p2` to
+                        // the round-off of the positions, where the motion
+                        // is smaller than a few ulps of them (`p1 = p2`,
+                        // `v = 0`, `a1 ≠ 0`: the two jerk phases that zero
+                        // `a` and `v`, 0.55 of the returning plan).
+                        if 1.0 - ratio > 1e-9 {
+                            t.rescaled_quicker += 1;
+                            if 1.0 - ratio > t.worst_rescaled_quicker {
+                                t.worst_rescaled_quicker = 1.0 - ratio;
+                                t.rescaled_quicker_at = Some(r);
+                            }
+                        }
+                    }
+                }
                 continue;
             }
             Outcome::RuckigSlower(ratio) => {
@@ -246,6 +280,20 @@ fn compare(shape: Shape, n: u64, seed: u64) -> Tally {
         t.ruckig_slower_at,
         t.worst_at
     );
+    if shape == Shape::ConstantJerk {
+        println!(
+            "{shape:?}: {} of the {} within Ruckig's precision compared at the motion's scale, \
+             worst T/T_ruckig - 1 {:.3e} at {:?}; {} quicker than Ruckig there (by up to \
+             {:.3e}, at {:?})",
+            t.rescaled,
+            t.within_precision,
+            t.worst_rescaled,
+            t.worst_rescaled_at,
+            t.rescaled_quicker,
+            t.worst_rescaled_quicker,
+            t.rescaled_quicker_at
+        );
+    }
     if shape != Shape::ConstantJerk {
         println!(
             "{shape:?}: {} of {} compared above the family ratio {:.10}; the worst:",
@@ -409,6 +457,7 @@ const SEED: u64 = 0x616e_7973_7461_7465;
 fn constant_jerk_equals_ruckig_from_any_state() {
     let t = compare(Shape::ConstantJerk, cases(CASES), seed(SEED));
     assert!(t.worst - 1.0 <= 1e-9 && 1.0 - t.best <= 1e-9, "{t:?}");
+    assert!(t.worst_rescaled <= 1e-9, "{t:?}");
 }
 
 /// The worst measured ratio of a sine plan's duration to Ruckig's at
@@ -438,13 +487,20 @@ fn smooth_from_any_state() {
     assert!(t.worst_scaled <= SMOOTH_SCALED_WORST, "{t:?}");
 }
 
-/// `r` at the motion's own scale (design §8's units): lengths in
-/// `amax³/jmax²`, times in `amax/jmax` (returned), speeds in
-/// `amax²/jmax`, `p1` at the origin. The same problem, scaled so that
-/// Ruckig's absolute precisions (1e-8) are far below the motion's size:
-/// its duration times the time unit is the optimum of `r` itself.
+/// `r` at the motion's own scale, `p1` at the origin: the acceleration
+/// unit `a_s` is the largest of `|a1|`, `√(jmax·|v|)` and `∛(jmax²·|p2 −
+/// p1|)` (the accelerations the start, the speeds and the distance call
+/// for; `amax` if all are zero), lengths are in `a_s³/jmax²`, times in
+/// `a_s/jmax` (returned), speeds in `a_s²/jmax`. The same problem, scaled
+/// so that Ruckig's absolute precisions (1e-8) are far below the motion's
+/// size: its duration times the time unit is the optimum of `r` itself.
 fn at_motion_scale(r: &Request) -> (Request, f64) {
-    let (a, j) = (r.limits.max_acceleration(), r.limits.max_jerk());
+    let (amax, j) = (r.limits.max_acceleration(), r.limits.max_jerk());
+    let a =
+        r.a1.abs()
+            .max((j * r.v1.abs().max(r.v2.abs())).sqrt())
+            .max((j * j * (r.p2 - r.p1).abs()).cbrt());
+    let a = if a > 0.0 { a } else { amax };
     let (length, time) = (a * a * a / (j * j), a / j);
     let speed = length / time;
     let scaled = Request {
@@ -453,9 +509,22 @@ fn at_motion_scale(r: &Request) -> (Request, f64) {
         v1: r.v1 / speed,
         v2: r.v2 / speed,
         a1: r.a1 / a,
-        limits: jerkplan::Limits::new(r.limits.max_velocity() / speed, 1.0, 1.0).unwrap(),
+        limits: jerkplan::Limits::new(r.limits.max_velocity() / speed, amax / a, 1.0).unwrap(),
     };
     (scaled, time)
+}
+
+/// Our duration over Ruckig's for `r` at the motion's own scale
+/// ([`at_motion_scale`]), if Ruckig plans it and its plan ends at the
+/// scaled target (within 1e-9 of the motion, as in [`outcome`]).
+fn rescaled_ratio(r: &Request, seg: &Segment, reference: &mut Reference) -> Option<f64> {
+    let (scaled, time) = at_motion_scale(r);
+    let t = reference.duration(&[scaled])?;
+    let (p_end, v_end, _) = reference.trajectory().at_time(t);
+    let motion = scaled.p2.abs() + t * (scaled.v1.abs() + scaled.v2.abs() + scaled.a1.abs() * t);
+    let reaches = (p_end[0] - scaled.p2).abs() <= 1e-9 * motion + RUCKIG_END_ULPS * scaled.p2.abs()
+        && !misses_v2(v_end[0], &scaled);
+    (reaches && t > 0.0).then(|| seg.duration() / (t * time))
 }
 
 /// A request whose motion is too small for Ruckig at its own scale: our
