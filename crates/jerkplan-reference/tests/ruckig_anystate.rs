@@ -17,9 +17,13 @@
 //! Starts are inside the limits in the sense of Ruckig's brake (no brake
 //! pre-trajectory for constant jerk: `|v1| ≤ vmax`, `|a1| ≤ amax` and
 //! `|v1 + a1·|a1|/(2 jmax)| ≤ vmax`), so both plan the same problem; the
-//! brake's own cases are in `brake_starts_*`. A difference within Ruckig's
-//! own end-position precision (`p_precision` = 1e-8 absolute, divided by
-//! the speed scale) is counted, not failed.
+//! brake's own cases are in `brake_starts_*`. Ruckig is asked the request
+//! moved to `p1 = 0` (the same problem; its end is then judged at the
+//! motion's scale, not the positions'). A difference within Ruckig's own
+//! end-position precision (`p_precision` = 1e-8 absolute, divided by the
+//! speed scale) is counted, not failed; for constant jerk such a request
+//! is compared again with Ruckig at the motion's own scale, where ours may
+//! not be slower.
 //!
 //! Count and seed: `JERKPLAN_RUCKIG_CASES` (default 100,000 per shape) and
 //! `JERKPLAN_SEED`. Figures print with `--nocapture`:
@@ -355,9 +359,9 @@ enum Outcome {
 /// same problem (the motion does not depend on where it starts), whose
 /// positions round at the motion's own scale, not the positions'. Ruckig
 /// is asked this one, so that an end that misses the target is seen as a
-/// miss: at `p1 = p2 = −25.73` (`JERKPLAN_SEED=2`) Ruckig's whole plan
-/// spans 19 ulps of the positions, and its miss of 0.69 `amax³/jmax²` was
-/// inside [`RUCKIG_END_ULPS`] of them
+/// miss: at `p1 = p2 = −25.73` (`JERKPLAN_SEED=2`) Ruckig's miss of 0.69
+/// `amax³/jmax²` is 19 ulps of the positions, inside [`RUCKIG_END_ULPS`]
+/// of them
 /// (`ruckig_missing_a_target_far_from_the_origin_is_not_compared`).
 /// `p2 − p1` rounds by half an ulp of itself, far inside the 1e-9 of the
 /// motion allowed.
