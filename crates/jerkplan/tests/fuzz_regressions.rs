@@ -594,3 +594,50 @@ fn a_stop_at_coordinates_of_1e12_keeps_the_acceleration_continuous() {
         prev_a = a;
     }
 }
+
+/// fuzz/regressions/stream/crash-e6f86a81…: per-axis velocity limits with
+/// vmax_z = 2.2e-16, a line cruising at `vmax_z/|u_z|`; `stop()` planned a
+/// stop of ~1e-20 at coordinates of 16, whose direction from rounded points
+/// put the speed's z share at 1.0002·vmax_z. Now the stop is taken only
+/// where every axis's share stays within its limit (else refused as out of
+/// range and the stream goes on): every set-point within the limits.
+#[test]
+fn a_stop_too_short_for_its_direction_keeps_the_axis_speed_limits() {
+    let (v, a, j) = (
+        [1.5843048095703125, 1.004638671875, f64::EPSILON],
+        [1e-12, 7.0, 3.0],
+        [1.58270263671875, 0.015846405029296875, 3.0],
+    );
+    let lim = StreamLimits::per_axis(&v, &a, &j).unwrap();
+    let period = 0.5f64.powi(6);
+    let mut s = Stream::new(
+        OrientedArrayBuffers::<3, 6>::new(),
+        lim,
+        period,
+        Shape::ConstantJerk,
+        3.0,
+        &[3.0, 1.6389923095703125, 16.413726806640625],
+    )
+    .unwrap();
+    s.push(&[7.0, 7.0, -6.0], Some(1e300), None).unwrap();
+    let (mut p, mut vv, mut aa, mut jj) = ([0.0; 3], [0.0; 3], [0.0; 3], [0.0; 3]);
+    for tick in 0..466 {
+        if tick == 150 {
+            let _ = s.push(&[1000.0, 1e12, 3.0], Some(f64::EPSILON), Some(1e12));
+            let _ = s.push(&[1e300, 1e300, 1e12], Some(3.0), None);
+        }
+        if tick == 398 {
+            // Refused or not, the stream keeps its limits.
+            let _ = s.stop();
+        }
+        s.next(&mut p, &mut vv, &mut aa, &mut jj);
+        for k in 0..3 {
+            assert!(
+                vv[k].abs() <= v[k] * (1.0 + 1e-9) && aa[k].abs() <= a[k] * (1.0 + 1e-9),
+                "tick {tick}: v[{k}] = {:e}, a[{k}] = {:e}",
+                vv[k],
+                aa[k]
+            );
+        }
+    }
+}

@@ -243,26 +243,28 @@ impl<B: StreamBuffers> Stream<B> {
         if v > 0.0 {
             let mut xs = [0.0; MAX_STREAM_AXES];
             path.stop_point(&stop, first, x0, xs.get_mut(..dim).unwrap_or(&mut []))?;
-            // From a tick the arm keeps its acceleration, now along the
-            // stop line's direction, which comes from two rounded points:
-            // where that line is short against its coordinates' ulps, the
-            // turn breaks continuity or an axis limit (fuzzed: a 7e-12 stop
-            // at coordinates of 3, a_x 1.0000132·amax_x; a 0.02 stop at
-            // 1e12). Then the stop from the next zero-acceleration instant
-            // is taken, where no acceleration turns (docs/fuzzing.md).
+            // The arm keeps its speed and acceleration, now along the stop
+            // line's direction, which comes from two rounded points: where
+            // that line is short against its coordinates' ulps, the turn
+            // breaks continuity or an axis limit (fuzzed: a 7e-12 stop at
+            // coordinates of 3, a_x 1.0000132·amax_x; a 0.02 stop at 1e12;
+            // a stop of ~1e-20 at coordinates of 16 cruising at an axis
+            // limit of 2.2e-16, v_z 1.0002·vmax_z). From a tick the stop
+            // from the next zero-acceleration instant is then taken, where
+            // no acceleration turns; a stop whose speed itself would pass
+            // an axis limit is refused as out of range (docs/fuzzing.md).
             let (Some(pa), Some(pb)) = (path.point(first), path.point(first + 1)) else {
                 return Err(Error::OutOfRange);
             };
-            if at_tick
-                && !turn_keeps_acceleration(
-                    &limits,
-                    pa,
-                    pb,
-                    x0,
-                    xs.get(..dim).unwrap_or(&[]),
-                    r.accel,
-                )
-            {
+            if !turn_keeps_limits(
+                &limits,
+                pa,
+                pb,
+                x0,
+                xs.get(..dim).unwrap_or(&[]),
+                r.speed,
+                r.accel,
+            ) {
                 return Err(Error::OutOfRange);
             }
             if let Some(od) = &mut odst {
@@ -529,21 +531,22 @@ fn write_corners_passed(
     Ok(())
 }
 
-/// Whether the arm's acceleration `accel` along the line `pa → pb` stays
-/// continuous (to [`STOP_DIRECTION_RELATIVE`] of the limit) and within
-/// every axis limit when it is carried over to the direction of
-/// `x0 → xs`, a line whose direction is only as good as its points'
-/// round-off over its length.
-fn turn_keeps_acceleration(
+/// Whether the arm's speed `speed` and acceleration `accel` along the line
+/// `pa → pb` stay within every axis limit, and the acceleration continuous
+/// (to [`STOP_DIRECTION_RELATIVE`] of the limit), when they are carried
+/// over to the direction of `x0 → xs`, a line whose direction is only as
+/// good as its points' round-off over its length.
+fn turn_keeps_limits(
     limits: &StreamLimits,
     pa: &[f64],
     pb: &[f64],
     x0: &[f64],
     xs: &[f64],
+    speed: f64,
     accel: f64,
 ) -> bool {
-    let a = libm::fabs(accel);
-    if a == 0.0 {
+    let (v, a) = (libm::fabs(speed), libm::fabs(accel));
+    if v == 0.0 && a == 0.0 {
         return true;
     }
     let (Some(u_old), Some(u_new)) = (unit_between(pa, pb), unit_between(x0, xs)) else {
@@ -558,16 +561,15 @@ fn turn_keeps_acceleration(
             .map(|(p, q)| (p - q) * (p - q))
             .sum::<f64>(),
     );
+    let within = 1.0 + STOP_DIRECTION_RELATIVE;
     match limits {
         StreamLimits::Norm(l) => a * du <= STOP_DIRECTION_RELATIVE * l.max_acceleration(),
-        StreamLimits::PerAxis { a: am, .. } => {
+        StreamLimits::PerAxis { v: vm, a: am, .. } => {
             let top = am.iter().take(n).fold(0.0f64, |m, x| m.max(*x));
             a * du <= STOP_DIRECTION_RELATIVE * top
-                && u_new
-                    .iter()
-                    .zip(am)
-                    .take(n)
-                    .all(|(u, m)| a * libm::fabs(*u) <= m * (1.0 + STOP_DIRECTION_RELATIVE))
+                && u_new.iter().zip(am).zip(vm).take(n).all(|((u, am), vm)| {
+                    a * libm::fabs(*u) <= am * within && v * libm::fabs(*u) <= vm * within
+                })
         }
     }
 }
