@@ -36,7 +36,7 @@ use crate::limits::Limits;
 use crate::motion::{plan_motion, Motion, MotionLimits, Target, MAX_AXES};
 use crate::path::PathLimits;
 use crate::shape::Shape;
-use crate::tolerance::SPLINE_LIMIT_MARGIN;
+use crate::spline::shrunk_limits;
 use crate::tube::TUBE_BEND_BOUND_SAMPLES;
 use libm::{cbrt, fabs, sqrt};
 
@@ -53,24 +53,6 @@ pub(crate) struct Bend {
 #[derive(Clone, Copy, Default)]
 pub(crate) struct BendBounds {
     pub(crate) d: [[f64; MAX_AXES]; 3],
-}
-
-/// The entries of `limits` (one for norm limits, one per axis): `vmax`,
-/// `amax`, `jmax` each, shrunk by [`SPLINE_LIMIT_MARGIN`] for the round-off
-/// of the chain rule's products.
-fn entry(limits: &PathLimits<'_>, k: usize) -> [f64; 3] {
-    let raw = match limits {
-        PathLimits::Norm(l) => [l.max_velocity(), l.max_acceleration(), l.max_jerk()],
-        PathLimits::PerAxis(a) => {
-            let get = |s: &[f64]| s.get(k).copied().unwrap_or(f64::NAN);
-            [
-                get(a.max_velocity()),
-                get(a.max_acceleration()),
-                get(a.max_jerk()),
-            ]
-        }
-    };
-    raw.map(|x| x * (1.0 - SPLINE_LIMIT_MARGIN))
 }
 
 /// Entry `k` of a vector of coefficients `f(q_axis)`: its norm under norm
@@ -234,7 +216,7 @@ impl Bend {
     pub(crate) fn speed_cap(b: &BendBounds, limits: &PathLimits<'_>, dim: usize) -> f64 {
         let mut cap = f64::INFINITY;
         for k in 0..entries(limits, dim) {
-            let [vm, am, jm] = entry(limits, k);
+            let [vm, am, jm] = shrunk_limits(limits, k);
             let [d1, d2, d3] = [0, 1, 2].map(|m| b.d[m][k]);
             if d1 > 0.0 {
                 cap = cap.min(vm / d1);
@@ -262,7 +244,7 @@ impl Bend {
         let (mut a_left, mut v_top) = (f64::INFINITY, f64::INFINITY);
         let n = entries(limits, dim);
         for k in 0..n {
-            let [vm, am, _] = entry(limits, k);
+            let [vm, am, _] = shrunk_limits(limits, k);
             let [d1, d2, _] = [0, 1, 2].map(|m| b.d[m][k]);
             if d1 > 0.0 {
                 v_top = v_top.min(vm / d1);
@@ -272,7 +254,7 @@ impl Bend {
         let a = share * a_left;
         let mut j_left = f64::INFINITY;
         for k in 0..n {
-            let [_, _, jm] = entry(limits, k);
+            let [_, _, jm] = shrunk_limits(limits, k);
             let [d1, d2, d3] = [0, 1, 2].map(|m| b.d[m][k]);
             if d1 > 0.0 {
                 j_left = j_left.min((jm - 3.0 * d2 * v * a - d3 * v * v * v) / d1);

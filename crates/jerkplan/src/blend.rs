@@ -70,24 +70,9 @@ impl BlendShape {
     /// assert!(b.max_f3_on(0.5, 0.6) < 0.1 * b.max_f3);
     /// ```
     pub fn max_f3_on(&self, lo: f64, hi: f64) -> f64 {
-        let [_, c4, c5, c6] = self.f;
-        let f3 = |s: f64| fabs(self.eval(s)[3]);
-        let mut m = f3(lo).max(f3(hi));
-        let (qa, qb, qc) = (360.0 * c6, 120.0 * c5, 24.0 * c4);
-        let disc = qb * qb - 4.0 * qa * qc;
-        let mut inner = |s: f64| {
-            if s > lo && s < hi {
-                m = m.max(f3(s));
-            }
-        };
-        if qa != 0.0 && disc >= 0.0 {
-            let root = sqrt(disc);
-            inner((-qb - root) / (2.0 * qa));
-            inner((-qb + root) / (2.0 * qa));
-        } else if qa == 0.0 && qb != 0.0 {
-            inner(-qc / qb);
-        }
-        m
+        // The same candidates (the ends and the roots of f''''), unsigned.
+        let (m_lo, m_hi) = self.f3_range_on(lo, hi);
+        fabs(m_lo).max(fabs(m_hi))
     }
 
     /// The least and largest `f'''` over `[lo, hi]` within `[0, 1]`

@@ -267,18 +267,7 @@ impl Request<'_, '_> {
     /// Entry `i`'s limits `(vmax, amax, jmax)`, shrunk by
     /// [`SPLINE_LIMIT_MARGIN`] for the round-off of the chain rule.
     fn limit(&self, i: usize) -> [f64; 3] {
-        let l = match self.limits {
-            PathLimits::Norm(l) => [l.max_velocity(), l.max_acceleration(), l.max_jerk()],
-            PathLimits::PerAxis(a) => {
-                let get = |s: &[f64]| s.get(i).copied().unwrap_or(f64::NAN);
-                [
-                    get(a.max_velocity()),
-                    get(a.max_acceleration()),
-                    get(a.max_jerk()),
-                ]
-            }
-        };
-        l.map(|x| x * (1.0 - SPLINE_LIMIT_MARGIN))
+        shrunk_limits(self.limits, i)
     }
 
     /// Raises `b` to cover a vector (the norm, or each axis's magnitude).
@@ -1501,4 +1490,23 @@ fn best_profile(req: &Request<'_, '_>, b: &Bounds, total: f64) -> Option<(Motion
         }
     }
     best.map(|(m, lim, ..)| (m, lim))
+}
+
+/// The entries of `limits` (one for norm limits, one per axis) `k`:
+/// `vmax`, `amax`, `jmax`, shrunk by [`SPLINE_LIMIT_MARGIN`] for the
+/// round-off of the chain rule's products (the spline's and the curved
+/// corners' bounds, `bend`).
+pub(crate) fn shrunk_limits(limits: &PathLimits<'_>, k: usize) -> [f64; 3] {
+    let raw = match limits {
+        PathLimits::Norm(l) => [l.max_velocity(), l.max_acceleration(), l.max_jerk()],
+        PathLimits::PerAxis(a) => {
+            let get = |s: &[f64]| s.get(k).copied().unwrap_or(f64::NAN);
+            [
+                get(a.max_velocity()),
+                get(a.max_acceleration()),
+                get(a.max_jerk()),
+            ]
+        }
+    };
+    raw.map(|x| x * (1.0 - SPLINE_LIMIT_MARGIN))
 }
