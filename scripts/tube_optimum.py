@@ -19,6 +19,11 @@ Needs ``casadi`` (IPOPT) and numpy, not jerkplan::
 
     python scripts/tube_optimum.py --case thesis --kind norm --delta 5
     python scripts/tube_optimum.py --case random --dims 3 6 --delta 0.05 0.2
+    python scripts/tube_optimum.py --case square --kind norm --delta 0.05
+
+``square`` is the closed unit square of ``crates/jerkplan/tests/dense.rs``
+(its dense sides are straight, so its tube is the tube of its five corners)
+under the random paths' limits (vmax 1, amax 2, jmax 10).
 """
 
 from __future__ import annotations
@@ -26,12 +31,13 @@ from __future__ import annotations
 import argparse
 import sys
 
+import numpy as np
 from through_optimum import RANDOM_LIMITS, THESIS, THESIS_LIMITS, optimum, random_paths
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--case", choices=["thesis", "random"], default="thesis")
+    ap.add_argument("--case", choices=["thesis", "random", "square"], default="thesis")
     ap.add_argument("--kind", choices=["axis", "norm"], default="axis")
     ap.add_argument("--delta", type=float, nargs="+", default=[5.0])
     ap.add_argument("--dims", type=int, nargs="*", default=[3, 6], help="random paths' dimensions")
@@ -41,6 +47,11 @@ def main(argv=None) -> int:
         if args.case == "thesis":
             print(f"thesis 5.2, {args.kind} limits, tube {delta}")
             t = optimum(THESIS, args.kind, THESIS_LIMITS, args.N, tube=delta)
+            print(f"optimum {t:.4f} s", flush=True)
+        elif args.case == "square":
+            print(f"unit square, {args.kind} limits, tube {delta}")
+            square = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.0, 0.0]])
+            t = optimum(square, args.kind, RANDOM_LIMITS, args.N, tube=delta)
             print(f"optimum {t:.4f} s", flush=True)
         else:
             for pts in random_paths():

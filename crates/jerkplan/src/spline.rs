@@ -46,8 +46,10 @@ use crate::motion::{plan_motion, Motion, MotionLimits, MotionOptions, Sync, Targ
 use crate::path::PathLimits;
 use crate::quintic::State;
 use crate::shape::Shape;
-use crate::tolerance::{SPLINE_DIP_MARGIN, SPLINE_LIMIT_MARGIN, SPLINE_STRAIGHT};
-use crate::tube::TubePiece;
+use crate::tolerance::{
+    SPLINE_DIP_MARGIN, SPLINE_JOIN_STRAIGHT, SPLINE_LIMIT_MARGIN, SPLINE_STRAIGHT,
+};
+use crate::tube::{Corner, TubePiece, TUBE_CANDIDATES};
 use libm::sqrt;
 
 /// The profile speeds the spline's limit search starts from, as
@@ -103,6 +105,16 @@ pub const SPLINE_RAMP_STRETCHES: u32 = 3;
 /// The relative steps of the local search that refines a stretch's grid
 /// point.
 pub const SPLINE_STRETCH_STEPS: [f64; 4] = [0.08, 0.04, 0.02, 0.01];
+
+/// How many rounds the choice of the corners where runs meet at speed
+/// (design §14, runs joined at a sharp corner) sweeps over them; a round
+/// that changes none ends it.
+pub const SPLINE_CORNER_SWEEPS: usize = 2;
+
+/// The relative steps of the local search that refines a joined corner's
+/// reach, speeds and accelerations after its candidates (each tried `±`,
+/// one round each).
+pub const SPLINE_CORNER_STEPS: [f64; 4] = [0.25, 0.125, 0.062_5, 0.031_25];
 
 /// Bisection steps finding when the profile reaches a way point.
 pub const SPLINE_BISECTION_STEPS: usize = 64;
@@ -340,6 +352,7 @@ pub(crate) fn plan(
     req: &Request<'_, '_>,
     pieces: &mut [TubePiece],
     stop_line: &dyn Fn(usize) -> Option<TubePiece>,
+    joins: &Joins<'_>,
 ) -> Option<f64> {
     let n = req.n;
     if n < 3 || pieces.len() < 2 * n - 3 {
@@ -358,17 +371,26 @@ pub(crate) fn plan(
     if joined < stopped {
         tube_splits(req, pieces)?;
     }
-    // Run by run: a spline where it is faster than stopping.
+    // Where runs meet at a sharp corner, a corner of design §10 at speed
+    // instead of the stop, where that is faster.
+    join_runs(req, pieces, stop_line, joins)?;
+    // Run by run: a spline where it is faster than stopping (a run that
+    // meets a corner at speed is a spline: the choice above timed it so).
     let mut total = 0.0;
     let mut any = false;
     let mut a = 0;
     while a < n - 1 {
         let b = (a + 1..n).find(|&k| is_stop(pieces, n, k)).unwrap_or(n - 1);
+        let (start, end) = run_ends(pieces, n, a, b);
+        let joined = start.reach > 0.0 || end.reach > 0.0;
         let mut stop = 0.0;
         for i in a..b {
             stop += stop_line(i)?.duration();
         }
-        let spline = plan_run(req, pieces, a, b).filter(|r| r.duration < stop);
+        let spline = plan_run(req, pieces, a, b).filter(|r| joined || r.duration < stop);
+        if joined && spline.is_none() {
+            return None;
+        }
         if let Some(r) = spline {
             write_run(req, pieces, a, b, &r, total)?;
             total += r.duration;
@@ -384,12 +406,333 @@ pub(crate) fn plan(
             total += stop;
         }
         if b < n - 1 {
-            *pieces.get_mut(2 * b - 1)? =
-                TubePiece::spline_waypoint(req.point(b), dim, 0.0, 0.0, 0.0, 0.0);
+            let slot = pieces.get_mut(2 * b - 1)?;
+            if slot.corner.is_stop() {
+                *slot = TubePiece::spline_waypoint(req.point(b), dim, 0.0, 0.0, 0.0, 0.0);
+            } else {
+                // The corner where this run meets the next at speed.
+                slot.start = total;
+                total += slot.duration();
+            }
         }
         a = b;
     }
     any.then_some(total)
+}
+
+/// Tube mode's corners of design §10 for the way points where two runs
+/// meet (design §14, runs joined at a sharp corner): a corner's
+/// candidates ([`crate::tube`]'s programme's, stopping first), and the
+/// corner of a choice planned and measured, `None` where it fails or
+/// leaves the tube.
+///
+/// Both plan corner `k` on the polyline of three way points `from`, `k`,
+/// `to` (the straight chains beside `k` merged into one segment each), so
+/// that its reach may span many chords.
+pub(crate) struct Joins<'a> {
+    pub(crate) candidates: &'a dyn Fn(usize, (usize, usize)) -> [Option<Corner>; TUBE_CANDIDATES],
+    pub(crate) corner: &'a dyn Fn(usize, (usize, usize), Corner) -> Option<TubePiece>,
+}
+
+/// Where a run meets a corner at speed: how far short of its end way
+/// point along the spline it hands over (the corner's reach), and the
+/// speed and acceleration along the path there; all 0 at rest.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct End {
+    reach: f64,
+    speed: f64,
+    accel: f64,
+}
+
+/// Run `a` to `b`'s ends: from the corners held in the way point slots of
+/// its end way points (a corner that stops, or the path's end, is rest).
+fn run_ends(pieces: &[TubePiece], n: usize, a: usize, b: usize) -> (End, End) {
+    let at = |k: usize| {
+        if k == 0 || k + 1 >= n {
+            return None;
+        }
+        pieces
+            .get(2 * k - 1)
+            .map(|s| s.corner)
+            .filter(|c| !c.is_stop())
+    };
+    let start = at(a).map_or(End::default(), |c| End {
+        reach: c.reach,
+        speed: c.s_out,
+        accel: c.accel_out,
+    });
+    let end = at(b).map_or(End::default(), |c| End {
+        reach: c.reach,
+        speed: c.s_in,
+        accel: c.accel,
+    });
+    (start, end)
+}
+
+/// How long run `a` to `b` takes: a run that meets a corner at speed its
+/// spline (`None` where it has none), else its spline or stopping at every
+/// way point, the faster.
+fn run_total(
+    req: &Request<'_, '_>,
+    pieces: &[TubePiece],
+    a: usize,
+    b: usize,
+    stop_line: &dyn Fn(usize) -> Option<TubePiece>,
+) -> Option<f64> {
+    let (start, end) = run_ends(pieces, req.n, a, b);
+    if start.reach > 0.0 || end.reach > 0.0 {
+        return plan_run(req, pieces, a, b).map(|r| r.duration);
+    }
+    let mut stop = 0.0;
+    for i in a..b {
+        stop += stop_line(i)?.duration();
+    }
+    Some(plan_run(req, pieces, a, b).map_or(stop, |r| r.duration.min(stop)))
+}
+
+/// Whether span `i` is straight enough to hand over to a corner of
+/// design §10 anywhere along it ([`SPLINE_JOIN_STRAIGHT`]): `|x' − u|`
+/// and `|x''|·vmax²/amax` at most that over the span (bounded from its
+/// coefficients), `u` its chord's direction.
+fn straight(req: &Request<'_, '_>, pieces: &[TubePiece], i: usize) -> bool {
+    let dim = req.dim.min(MAX_AXES);
+    let s = span(pieces, i);
+    let (u, h) = req.segment(i);
+    let (mut d1, mut d2) = ([0.0; MAX_AXES], [0.0; MAX_AXES]);
+    for k in 0..dim {
+        let [_, c1, c2, c3] = [0, 1, 2, 3].map(|m| s.c[m][k]);
+        d1[k] = libm::fabs(c1 - u[k]) + libm::fabs(2.0 * c2 * h) + libm::fabs(3.0 * c3 * h * h);
+        d2[k] = libm::fabs(2.0 * c2) + libm::fabs(6.0 * c3 * h);
+    }
+    let (n1, n2) = (norm(&d1, dim), norm(&d2, dim));
+    (0..req.entries()).all(|e| {
+        let [vmax, amax, _] = req.limit(e);
+        n1 <= SPLINE_JOIN_STRAIGHT && n2 * vmax * vmax <= SPLINE_JOIN_STRAIGHT * amax
+    })
+}
+
+/// The straight chain beside way point `k` towards way point `stop` (a
+/// run's end, `stop ≠ k`): the farthest way point `m` such that every span
+/// between `m` and `k` is [`straight`] and every way point between lies
+/// within [`SPLINE_JOIN_STRAIGHT`] of the tolerance from the line through
+/// `k` along the span beside it, in order along it; with the largest such
+/// distance. `None` where the span beside `k` is not straight.
+fn chain(
+    req: &Request<'_, '_>,
+    pieces: &[TubePiece],
+    k: usize,
+    stop: usize,
+) -> Option<(usize, f64)> {
+    let dim = req.dim.min(MAX_AXES);
+    let back = stop < k;
+    let first = if back { k - 1 } else { k };
+    if !straight(req, pieces, first) {
+        return None;
+    }
+    let (u, _) = req.segment(first);
+    let p = req.point(k);
+    let (mut m, mut eps, mut last) = (if back { k - 1 } else { k + 1 }, 0.0f64, 0.0);
+    loop {
+        // Way point `m` is on the chain; try to extend past it.
+        let next = if back { m.checked_sub(1) } else { Some(m + 1) };
+        let Some(next) = next else { break };
+        let span_at = if back { next } else { m };
+        if (back && next < stop) || (!back && next > stop) || !straight(req, pieces, span_at) {
+            break;
+        }
+        let q = req.point(next);
+        let mut d = [0.0; MAX_AXES];
+        for x in 0..dim {
+            d[x] = q[x] - p[x];
+        }
+        let along: f64 = (0..dim).map(|x| d[x] * u[x]).sum::<f64>();
+        let along = if back { -along } else { along };
+        for x in 0..dim {
+            d[x] -= (if back { -along } else { along }) * u[x];
+        }
+        let off = norm(&d, dim);
+        let reach: f64 = {
+            let mut r = [0.0; MAX_AXES];
+            for x in 0..dim {
+                r[x] = req.point(m)[x] - p[x];
+            }
+            norm(&r, dim)
+        };
+        if !(off <= SPLINE_JOIN_STRAIGHT * req.tolerance && along > reach.max(last)) {
+            break;
+        }
+        (m, eps, last) = (next, eps.max(off), along);
+    }
+    Some((m, eps))
+}
+
+/// Runs joined at speed (design §14, runs joined at a sharp corner): at
+/// each way point where two runs meet and the spans beside it are
+/// straight ([`straight`]), the corner of design §10 entered from the end
+/// of one run's spline and left into the next, chosen for the time of the
+/// corner and its two runs (each run's profile planned to or from the
+/// corner's state, the any-state segment of design §8): tube mode's
+/// candidates for the corner, then a local search of its reach, speeds and
+/// accelerations by [`SPLINE_CORNER_STEPS`]; stopping is a candidate and
+/// a change is kept only when it is faster, so never slower than the stop.
+/// [`SPLINE_CORNER_SWEEPS`] rounds over the corners: bounded work per
+/// corner, linear in their number.
+fn join_runs(
+    req: &Request<'_, '_>,
+    pieces: &mut [TubePiece],
+    stop_line: &dyn Fn(usize) -> Option<TubePiece>,
+    joins: &Joins<'_>,
+) -> Option<()> {
+    let n = req.n;
+    // The braking carried in and the speeding up carried out are tried as
+    // shares of the smallest acceleration limit.
+    let a_ref = (0..req.entries())
+        .map(|e| req.limit(e)[1])
+        .fold(f64::INFINITY, f64::min);
+    let stopped = TubePiece {
+        spline: Span {
+            stop: true,
+            ..Span::default()
+        },
+        ..TubePiece::default()
+    };
+    for k in 1..n - 1 {
+        if is_stop(pieces, n, k) {
+            *pieces.get_mut(2 * k - 1)? = stopped;
+        }
+    }
+    for _ in 0..SPLINE_CORNER_SWEEPS {
+        let mut changed = false;
+        for k in 1..n - 1 {
+            if !is_stop(pieces, n, k) {
+                continue;
+            }
+            let a = (0..k).rev().find(|&m| is_stop(pieces, n, m)).unwrap_or(0);
+            let b = (k + 1..n).find(|&m| is_stop(pieces, n, m)).unwrap_or(n - 1);
+            let (Some((from, e1)), Some((to, e2))) =
+                (chain(req, pieces, k, a), chain(req, pieces, k, b))
+            else {
+                continue;
+            };
+            // The real polyline is within `eps` of the merged chains.
+            let eps = e1.max(e2);
+            let time = |pieces: &[TubePiece]| -> Option<f64> {
+                Some(
+                    run_total(req, pieces, a, k, stop_line)?
+                        + pieces.get(2 * k - 1)?.duration()
+                        + run_total(req, pieces, k, b, stop_line)?,
+                )
+            };
+            let kept = *pieces.get(2 * k - 1)?;
+            let mut best = (time(pieces).unwrap_or(f64::INFINITY), kept);
+            let try_choice =
+                |pieces: &mut [TubePiece], best: &mut (f64, TubePiece), c: Corner| -> Option<()> {
+                    let mut piece = if c.is_stop() {
+                        stopped
+                    } else {
+                        (joins.corner)(k, (from, to), c)?
+                    };
+                    piece.deviation_bound += eps;
+                    if !(piece.deviation_bound <= req.tolerance) {
+                        return None;
+                    }
+                    piece.spline.stop = true;
+                    *pieces.get_mut(2 * k - 1)? = piece;
+                    if let Some(t) = time(pieces) {
+                        if t < best.0 {
+                            *best = (t, piece);
+                        }
+                    }
+                    Some(())
+                };
+            for c in (joins.candidates)(k, (from, to)).into_iter().flatten() {
+                try_choice(pieces, &mut best, c);
+            }
+            for step in SPLINE_CORNER_STEPS {
+                let c = best.1.corner;
+                if c.is_stop() {
+                    break;
+                }
+                let (up, down) = (1.0 + step, 1.0 - step);
+                let accel_in = if c.accel == 0.0 {
+                    -step * a_ref
+                } else {
+                    c.accel
+                };
+                let accel_out = if c.accel_out == 0.0 {
+                    step * a_ref
+                } else {
+                    c.accel_out
+                };
+                for moved in [
+                    Corner {
+                        reach: c.reach * up,
+                        ..c
+                    },
+                    Corner {
+                        reach: c.reach * down,
+                        ..c
+                    },
+                    Corner {
+                        s_in: c.s_in * up,
+                        ..c
+                    },
+                    Corner {
+                        s_in: c.s_in * down,
+                        ..c
+                    },
+                    Corner {
+                        s_out: c.s_out * up,
+                        ..c
+                    },
+                    Corner {
+                        s_out: c.s_out * down,
+                        ..c
+                    },
+                    Corner {
+                        s_in: c.s_in * up,
+                        s_out: c.s_out * up,
+                        ..c
+                    },
+                    Corner {
+                        s_in: c.s_in * down,
+                        s_out: c.s_out * down,
+                        ..c
+                    },
+                    Corner {
+                        accel: accel_in * up,
+                        accel_out: 0.0,
+                        ..c
+                    },
+                    Corner {
+                        accel: accel_in * down,
+                        accel_out: 0.0,
+                        ..c
+                    },
+                    Corner {
+                        accel_out: accel_out * up,
+                        accel: 0.0,
+                        ..c
+                    },
+                    Corner {
+                        accel_out: accel_out * down,
+                        accel: 0.0,
+                        ..c
+                    },
+                ] {
+                    try_choice(pieces, &mut best, moved);
+                }
+            }
+            *pieces.get_mut(2 * k - 1)? = best.1;
+            if best.1.corner != kept.corner {
+                changed = true;
+            }
+        }
+        if !changed {
+            break;
+        }
+    }
+    Some(())
 }
 
 /// Splits the spline at way points (the path stops there, at rest) until
@@ -399,8 +742,10 @@ pub(crate) fn plan(
 /// split, so it gives the same stops every time it runs.
 fn tube_splits(req: &Request<'_, '_>, pieces: &mut [TubePiece]) -> Option<()> {
     let n = req.n;
+    // The way point slots afresh: no corner where runs meet (the search of
+    // tube mode may have used the storage).
     for k in 1..n - 1 {
-        pieces.get_mut(2 * k - 1)?.spline.stop = false;
+        *pieces.get_mut(2 * k - 1)? = TubePiece::default();
     }
     for _ in 0..n - 1 {
         solve(req, pieces)?;
@@ -487,11 +832,10 @@ fn runs_time(
     let mut a = 0;
     while a < n - 1 {
         let b = (a + 1..n).find(|&k| is_stop(pieces, n, k)).unwrap_or(n - 1);
-        let mut stop = 0.0;
-        for i in a..b {
-            stop += stop_line(i)?.duration();
+        total += run_total(req, pieces, a, b, stop_line)?;
+        if b < n - 1 {
+            total += pieces.get(2 * b - 1).map_or(0.0, TubePiece::duration);
         }
-        total += plan_run(req, pieces, a, b).map_or(stop, |r| r.duration.min(stop));
         a = b;
     }
     Some(total)
@@ -655,25 +999,44 @@ struct RunPlan {
     duration: f64,
     margin: f64,
     dip: f64,
+    /// How far short of its first and last way points the run starts and
+    /// ends along the spline (the reaches of the corners it meets at
+    /// speed; 0 at rest).
+    reaches: (f64, f64),
 }
 
 /// Run `a` to `b` as one spline: one profile ([`run`]), or stretches with
 /// their own bounds joined at speed ([`stretched`]) where that is faster.
 fn plan_run(req: &Request<'_, '_>, pieces: &[TubePiece], a: usize, b: usize) -> Option<RunPlan> {
-    let (profile, lim, margin, dip) = run(req, pieces, a, b)?;
-    let mut ends = [b; SPLINE_STRETCHES + 1];
-    ends[0] = a;
-    let mut limits = [None; SPLINE_STRETCHES];
-    limits[0] = Some(lim);
-    let mut best = RunPlan {
-        count: 1,
-        ends,
-        speeds: [0.0; SPLINE_STRETCHES + 1],
-        accels: [0.0; SPLINE_STRETCHES + 1],
-        limits,
-        duration: profile.duration(),
-        margin,
-        dip,
+    let (start, end) = run_ends(pieces, req.n, a, b);
+    let one = run(req, pieces, a, b);
+    let mut best = None;
+    let (lim, margin) = if start.reach > 0.0 || end.reach > 0.0 {
+        // A run that meets a corner at speed (design §14, runs joined at
+        // a sharp corner) is stretches only, its ends at the corners'
+        // states; the one profile, rest to rest, sizes its end stretches.
+        (
+            one.map(|(_, lim, ..)| lim),
+            one.map_or(0.0, |(_, _, m, _)| m),
+        )
+    } else {
+        let (profile, lim, margin, dip) = one?;
+        let mut ends = [b; SPLINE_STRETCHES + 1];
+        ends[0] = a;
+        let mut limits = [None; SPLINE_STRETCHES];
+        limits[0] = Some(lim);
+        best = Some(RunPlan {
+            count: 1,
+            ends,
+            speeds: [0.0; SPLINE_STRETCHES + 1],
+            accels: [0.0; SPLINE_STRETCHES + 1],
+            limits,
+            duration: profile.duration(),
+            margin,
+            dip,
+            reaches: (0.0, 0.0),
+        });
+        (Some(lim), margin)
     };
     // Stretches where the speed caps change; and, where the spline curves
     // (a stretch's `V` matters only through `D2` and `D3`), the same with
@@ -685,7 +1048,7 @@ fn plan_run(req: &Request<'_, '_>, pieces: &[TubePiece], a: usize, b: usize) -> 
     // [`SPLINE_RAMP_STRETCHES`], is the end stretches' length.
     // Curvature terms below [`SPLINE_STRAIGHT`] of the limits are
     // round-off (a straight chain's `M` are of order 1e-16 over its chords).
-    let v = lim.max_velocity();
+    let v = lim.map_or(0.0, |l| l.max_velocity());
     let curved = stretch(req, pieces, a, b, (a, b), margin).is_some_and(|w| {
         (0..req.entries()).any(|i| {
             let [_, amax, jmax] = req.limit(i);
@@ -693,7 +1056,7 @@ fn plan_run(req: &Request<'_, '_>, pieces: &[TubePiece], a: usize, b: usize) -> 
                 || w.bounds.d[2][i] * v * v * v > SPLINE_STRAIGHT * jmax
         })
     });
-    let ramp = v * v / lim.max_acceleration();
+    let ramp = lim.map_or(0.0, |l| v * v / l.max_acceleration());
     for k in 0..=SPLINE_RAMP_STRETCHES {
         let r = if k == 0 {
             0.0
@@ -705,13 +1068,13 @@ fn plan_run(req: &Request<'_, '_>, pieces: &[TubePiece], a: usize, b: usize) -> 
         let mut ends = [b; SPLINE_STRETCHES + 1];
         let count = stretch_ends(req, pieces, a, b, &mut ends);
         let count = ramp_ends(req, a, b, r, &mut ends, count);
-        if let Some(p) = stretched(req, pieces, a, b, &ends, count, margin) {
-            if p.duration < best.duration {
-                best = p;
+        if let Some(p) = stretched(req, pieces, (a, b), &ends, count, margin, (start, end)) {
+            if best.is_none_or(|q: RunPlan| p.duration < q.duration) {
+                best = Some(p);
             }
         }
     }
-    Some(best)
+    best
 }
 
 /// Adds to the `count` stretches of run `a` to `b` in `ends` boundaries at
@@ -823,13 +1186,14 @@ fn stretch_ends(
 fn stretched(
     req: &Request<'_, '_>,
     pieces: &[TubePiece],
-    a: usize,
-    b: usize,
+    (a, b): (usize, usize),
     ends: &[usize; SPLINE_STRETCHES + 1],
     count: usize,
     margin: f64,
+    (start, end): (End, End),
 ) -> Option<RunPlan> {
-    if count < 2 {
+    let joined = start.reach > 0.0 || end.reach > 0.0;
+    if count < 2 && !joined || count == 0 {
         return None;
     }
     let mut margin = margin;
@@ -838,7 +1202,15 @@ fn stretched(
         for (s, slot) in st.iter_mut().enumerate().take(count) {
             *slot = stretch(req, pieces, ends[s], ends[s + 1], (a, b), margin)?;
         }
-        let j = join(req, st.get(..count)?)?;
+        // A run that meets a corner at speed starts (ends) that corner's
+        // reach into its first (short of its last) span: the corner's
+        // entry and exit points lie on the straight spans beside it.
+        st.get_mut(0)?.length -= start.reach;
+        st.get_mut(count - 1)?.length -= end.reach;
+        if !(st[0].length > 0.0 && st[count - 1].length > 0.0) {
+            return None;
+        }
+        let j = join(req, st.get(..count)?, (start, end))?;
         let dip = [j.limits[0], j.limits[count - 1]]
             .into_iter()
             .flatten()
@@ -850,6 +1222,7 @@ fn stretched(
                 ends: *ends,
                 margin,
                 dip,
+                reaches: (start.reach, end.reach),
                 ..j
             });
         }
@@ -868,7 +1241,7 @@ fn stretched(
 /// stretch's profile can start or end at a nonzero acceleration, not both:
 /// [`stretch_motion`]), then a local search of each speed and acceleration
 /// by [`SPLINE_JOIN_STEPS`].
-fn join(req: &Request<'_, '_>, st: &[Stretch]) -> Option<RunPlan> {
+fn join(req: &Request<'_, '_>, st: &[Stretch], (start, end): (End, End)) -> Option<RunPlan> {
     const G: usize = SPLINE_JOIN_SPEEDS * 3;
     let k = st.len();
     let pair = |j: usize| match (j.checked_sub(1).and_then(|i| st.get(i)), st.get(j)) {
@@ -887,9 +1260,13 @@ fn join(req: &Request<'_, '_>, st: &[Stretch]) -> Option<RunPlan> {
         (c, alpha)
     };
     let nodes = |j: usize| if j == 0 || j == k { 1 } else { G };
+    // The run's ends: at rest, or the states of the corners it meets at
+    // speed.
     let end = |j: usize, g: usize| {
-        if j == 0 || j == k {
-            (0.0, 0.0)
+        if j == 0 {
+            (start.speed, start.accel)
+        } else if j == k {
+            (end.speed, end.accel)
         } else {
             node(j, g)
         }
@@ -967,6 +1344,7 @@ fn join(req: &Request<'_, '_>, st: &[Stretch]) -> Option<RunPlan> {
         duration: 0.0,
         margin: 0.0,
         dip: 0.0,
+        reaches: (0.0, 0.0),
     };
     for (j, &(c, alpha)) in at.iter().enumerate().take(k + 1) {
         (plan.speeds[j], plan.accels[j]) = (c, alpha);
@@ -1117,14 +1495,22 @@ fn write_run(
     let mut at = start;
     for s in 0..plan.count {
         let (sa, sb) = (*plan.ends.get(s)?, *plan.ends.get(s + 1)?);
-        let length: f64 = (sa..sb).map(|i| req.segment(i).1).sum();
+        // A run that meets a corner at speed starts its reach into its
+        // first span and ends its reach short of its last.
+        let skip = if s == 0 { plan.reaches.0 } else { 0.0 };
+        let short = if s + 1 == plan.count {
+            plan.reaches.1
+        } else {
+            0.0
+        };
+        let length: f64 = (sa..sb).map(|i| req.segment(i).1).sum::<f64>() - skip - short;
         let x = (*plan.speeds.get(s)?, *plan.accels.get(s)?);
         let y = (*plan.speeds.get(s + 1)?, *plan.accels.get(s + 1)?);
         let (profile, reversed) = stretch_motion(req, length, x, y, &(*plan.limits.get(s)?)?)?;
         // Each span's time: when the profile first reaches its way point
         // (the profile is monotone between its ends; design §3).
         let duration = profile.duration();
-        let mut u0 = 0.0;
+        let mut u0 = -skip;
         let mut t0 = 0.0;
         for i in sa..sb {
             let (_, h) = req.segment(i);

@@ -367,6 +367,15 @@ pub const SPLINE_LIMIT_MARGIN: f64 = 1e-12;
 /// straight chain of uneven chords has `D3` of order 1e-10.
 pub const SPLINE_STRAIGHT: f64 = 1e-6;
 
+/// Two spline runs meet at speed through a corner of design §10 at a sharp
+/// way point (design §14, runs joined at a sharp corner) only where the
+/// spans beside it are straight: `|x' − u|` at most this, and `|x''|·vmax²`
+/// at most this share of `amax`, so that the spline's state where it hands
+/// over (`c·x'`, `α·x' + c²·x''`) is the corner's (`c·u`, `α·u`) to within
+/// this share of the limits (0 on axis-aligned chains; round-off of
+/// order 1e-13 on a diagonal one).
+pub const SPLINE_JOIN_STRAIGHT: f64 = 1e-9;
+
 /// The tube stream's lower bounds on a candidate's time (design §15, jerk
 /// ignored) are shrunk by this, relative, before a candidate is skipped
 /// for them: they are exact in real arithmetic and round off by a few ulps.

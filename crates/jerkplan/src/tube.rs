@@ -640,7 +640,43 @@ pub fn plan_tube<'a>(
         stop += plan.line(i, Corner::STOP, Corner::STOP)?.duration();
     }
     let stop_line = |i| plan.line(i, Corner::STOP, Corner::STOP).ok();
-    let spline = spline::plan(&dense, pieces, &stop_line).filter(|d| *d < stop);
+    // Where runs meet at a sharp corner, this planner's corners (design
+    // §14, runs joined at a sharp corner), on the three-point polyline of
+    // way points `from`, `i`, `to` (the straight chains beside `i`, merged).
+    let local = |i: usize, (from, to): (usize, usize)| {
+        let mut pts = [0.0; 3 * MAX_AXES];
+        for (slot, w) in [from, i, to].into_iter().enumerate() {
+            for k in 0..dim.min(MAX_AXES) {
+                pts[slot * dim + k] = points.get(w * dim + k).copied().unwrap_or(0.0);
+            }
+        }
+        pts
+    };
+    let join_candidates = |i, ends| {
+        let pts = local(i, ends);
+        let at = Planner {
+            points: pts.get(..3 * dim).unwrap_or(&[]),
+            n: 3,
+            ..plan
+        };
+        candidates(&at, 1, false, 0.0)
+    };
+    let join_corner = |i, ends, c| {
+        let pts = local(i, ends);
+        let at = Planner {
+            points: pts.get(..3 * dim).unwrap_or(&[]),
+            n: 3,
+            ..plan
+        };
+        let mut piece = at.corner(1, c).ok()?;
+        at.measure(1, &mut piece);
+        (piece.deviation_bound <= tolerance).then_some(piece)
+    };
+    let joins = spline::Joins {
+        candidates: &join_candidates,
+        corner: &join_corner,
+    };
+    let spline = spline::plan(&dense, pieces, &stop_line, &joins).filter(|d| *d < stop);
     if spline.is_some() && n - 2 > TUBE_SPLINE_SEARCH_CORNERS {
         return finish(&plan, points, storage, count);
     }
@@ -678,7 +714,7 @@ pub fn plan_tube<'a>(
     let tube: f64 = pieces.iter().map(TubePiece::duration).sum();
     if spline.is_some_and(|d| d < tube) {
         // The same spline again (the search used the storage).
-        spline::plan(&dense, pieces, &stop_line).ok_or(Error::OutOfRange)?;
+        spline::plan(&dense, pieces, &stop_line, &joins).ok_or(Error::OutOfRange)?;
     }
     finish(&plan, points, storage, count)
 }

@@ -304,3 +304,58 @@ fn a_tight_place_gets_a_stretch_of_its_own() {
         println!("  stopped at way points {stopped:?}");
     }
 }
+
+/// A closed unit square, `per` points a side (the last the first again):
+/// three sharp 90° corners inside, at way points `per`, `2·per`, `3·per`.
+fn square(per: usize) -> Vec<f64> {
+    let corners = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.0, 0.0]];
+    let mut pts = Vec::new();
+    for side in 0..4 {
+        let (a, b) = (corners[side], corners[side + 1]);
+        for k in 0..per {
+            let s = k as f64 / per as f64;
+            pts.extend([a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1])]);
+        }
+    }
+    pts.extend([0.0, 0.0]);
+    pts
+}
+
+#[test]
+fn scratch_square() {
+    let tol: f64 = std::env::var("TOL").map_or(1e-3, |s| s.parse().unwrap());
+    let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+    let pts = square(200);
+    let n = pts.len() / 2;
+    for shape in SHAPES {
+        let (t, stop, spline) = run("square", &pts, 2, &lim, shape, tol);
+        println!("  {t} {stop} {spline}");
+        let mut storage = vec![TubePiece::default(); 2 * n - 3];
+        let path = plan_tube(&pts, 2, &lim, shape, tol, &mut storage).unwrap();
+        for (k, c) in path.corners().enumerate() {
+            if c.reach() > 0.0 || c.speeds() == (0.0, 0.0) {
+                println!(
+                    "  wp {} reach {} speeds {:?} dev {}",
+                    k + 1,
+                    c.reach(),
+                    c.speeds(),
+                    c.deviation()
+                );
+            }
+        }
+    }
+    let sparse = [0.0, 0.0, 1.0, 0.0, 1.0, 1.0, 0.0, 1.0, 0.0, 0.0];
+    run("sparse square", &sparse, 2, &lim, Shape::ConstantJerk, tol);
+    let mut storage = vec![TubePiece::default(); 7];
+    let path = plan_tube(&sparse, 2, &lim, Shape::ConstantJerk, tol, &mut storage).unwrap();
+    for c in path.corners() {
+        println!(
+            "  sparse reach {} speeds {:?} offsets {:?} curved {} dev {}",
+            c.reach(),
+            c.speeds(),
+            c.offsets(),
+            c.curved(),
+            c.deviation()
+        );
+    }
+}
