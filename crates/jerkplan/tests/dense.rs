@@ -321,41 +321,76 @@ fn square(per: usize) -> Vec<f64> {
     pts
 }
 
+/// The closed square's time-optimal inside the tube of 0.05 under the
+/// norm limits (`python scripts/tube_optimum.py --case square --kind norm
+/// --delta 0.05`: 5.05839, 5.05650 s at N = 40, 80; design §14).
+const SQUARE_OPTIMUM: f64 = 5.0565;
+
+/// Regression bound on the square's ratio to it, constant-jerk (measured
+/// 1.1393: design §14; 1.3448 with runs meeting at rest at the corners).
+const SQUARE_RATIO_BOUND: f64 = 1.15;
+
 #[test]
-fn scratch_square() {
-    let tol: f64 = std::env::var("TOL").map_or(1e-3, |s| s.parse().unwrap());
-    let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+fn runs_meet_at_speed_at_the_sharp_corners_of_a_dense_square() {
+    // Four straight runs of 200 chords meeting at three sharp corners: each
+    // corner is passed at speed by a corner of design §10 entered from one
+    // run's spline and left into the next, faster than meeting at rest.
+    let tol = 0.05;
+    let norm_lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+    let (v, a, j) = ([1.0, 0.7], [2.0, 1.5], [10.0, 8.0]);
+    let axes = PathLimits::PerAxis(AxisLimits::new(&v, &a, &j).unwrap());
     let pts = square(200);
     let n = pts.len() / 2;
     for shape in SHAPES {
-        let (t, stop, spline) = run("square", &pts, 2, &lim, shape, tol);
-        println!("  {t} {stop} {spline}");
-        let mut storage = vec![TubePiece::default(); 2 * n - 3];
-        let path = plan_tube(&pts, 2, &lim, shape, tol, &mut storage).unwrap();
-        for (k, c) in path.corners().enumerate() {
-            if c.reach() > 0.0 || c.speeds() == (0.0, 0.0) {
-                println!(
-                    "  wp {} reach {} speeds {:?} dev {}",
-                    k + 1,
-                    c.reach(),
-                    c.speeds(),
-                    c.deviation()
-                );
+        for (name, lim, along) in [
+            ("norm", &norm_lim, [Limits::new(1.0, 2.0, 10.0).unwrap(); 2]),
+            (
+                "per axis",
+                &axes,
+                [
+                    Limits::new(1.0, 2.0, 10.0).unwrap(),
+                    Limits::new(0.7, 1.5, 8.0).unwrap(),
+                ],
+            ),
+        ] {
+            let label = format!("square of {n} points, {name}");
+            let (t, stop, spline) = run(&label, &pts, 2, lim, shape, tol);
+            assert!(spline);
+            // Meeting at rest at the corners: each side one rest-to-rest
+            // segment (straight runs are their one segment, design §14).
+            let rest: f64 = (0..4)
+                .map(|side| {
+                    plan_segment(0.0, 1.0, 0.0, 0.0, 0.0, &along[side % 2], shape)
+                        .unwrap()
+                        .duration()
+                })
+                .sum();
+            println!(
+                "  {:.4} of meeting at rest at the corners ({rest:.4} s), {:.4} of stopping",
+                t / rest,
+                t / stop
+            );
+            assert!(t < 0.9 * rest, "{t} against {rest}");
+            let mut storage = vec![TubePiece::default(); 2 * n - 3];
+            let path = plan_tube(&pts, 2, lim, shape, tol, &mut storage).unwrap();
+            let passed: Vec<(usize, f64, (f64, f64), f64)> = path
+                .corners()
+                .enumerate()
+                .filter(|(_, c)| c.reach() > 0.0)
+                .map(|(k, c)| (k + 1, c.reach(), c.speeds(), c.deviation()))
+                .collect();
+            println!("  corners at speed (way point, reach, speeds, deviation): {passed:?}");
+            // One corner at speed at each sharp corner (per axis the stop of
+            // the splits, which a corner replaces, may be its neighbour).
+            assert_eq!(passed.len(), 3, "{passed:?}");
+            for (c, k) in passed.iter().zip([200, 400, 600]) {
+                assert!(c.0.abs_diff(k) <= 1, "{passed:?}");
+            }
+            if shape == Shape::ConstantJerk && name == "norm" {
+                let ratio = t / SQUARE_OPTIMUM;
+                println!("  ratio to the optimum ({SQUARE_OPTIMUM} s): {ratio:.4}");
+                assert!(ratio <= SQUARE_RATIO_BOUND, "{ratio}");
             }
         }
-    }
-    let sparse = [0.0, 0.0, 1.0, 0.0, 1.0, 1.0, 0.0, 1.0, 0.0, 0.0];
-    run("sparse square", &sparse, 2, &lim, Shape::ConstantJerk, tol);
-    let mut storage = vec![TubePiece::default(); 7];
-    let path = plan_tube(&sparse, 2, &lim, Shape::ConstantJerk, tol, &mut storage).unwrap();
-    for c in path.corners() {
-        println!(
-            "  sparse reach {} speeds {:?} offsets {:?} curved {} dev {}",
-            c.reach(),
-            c.speeds(),
-            c.offsets(),
-            c.curved(),
-            c.deviation()
-        );
     }
 }
