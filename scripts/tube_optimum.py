@@ -20,10 +20,12 @@ Needs ``casadi`` (IPOPT) and numpy, not jerkplan::
     python scripts/tube_optimum.py --case thesis --kind norm --delta 5
     python scripts/tube_optimum.py --case random --dims 3 6 --delta 0.05 0.2
     python scripts/tube_optimum.py --case square --kind norm --delta 0.05
+    python scripts/tube_optimum.py --case zigzag --kind norm --delta 0.01
 
-``square`` is the closed unit square of ``crates/jerkplan/tests/dense.rs``
-(its dense sides are straight, so its tube is the tube of its five corners)
-under the random paths' limits (vmax 1, amax 2, jmax 10).
+``square`` is the closed unit square of ``crates/jerkplan/tests/dense.rs``,
+``zigzag`` its raster of five passes of length 1, 0.1 apart (their dense
+sides are straight, so their tubes are the tubes of their corners), under
+the random paths' limits (vmax 1, amax 2, jmax 10).
 """
 
 from __future__ import annotations
@@ -37,7 +39,7 @@ from through_optimum import RANDOM_LIMITS, THESIS, THESIS_LIMITS, optimum, rando
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--case", choices=["thesis", "random", "square"], default="thesis")
+    ap.add_argument("--case", choices=["thesis", "random", "square", "zigzag"], default="thesis")
     ap.add_argument("--kind", choices=["axis", "norm"], default="axis")
     ap.add_argument("--delta", type=float, nargs="+", default=[5.0])
     ap.add_argument("--dims", type=int, nargs="*", default=[3, 6], help="random paths' dimensions")
@@ -52,6 +54,14 @@ def main(argv=None) -> int:
             print(f"unit square, {args.kind} limits, tube {delta}")
             square = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.0, 0.0]])
             t = optimum(square, args.kind, RANDOM_LIMITS, args.N, tube=delta)
+            print(f"optimum {t:.4f} s", flush=True)
+        elif args.case == "zigzag":
+            print(f"raster of 5 passes, {args.kind} limits, tube {delta}")
+            corners = []
+            for k in range(5):
+                xs = [0.0, 1.0] if k % 2 == 0 else [1.0, 0.0]
+                corners += [[xs[0], 0.1 * k], [xs[1], 0.1 * k]]
+            t = optimum(np.array(corners), args.kind, RANDOM_LIMITS, args.N, tube=delta)
             print(f"optimum {t:.4f} s", flush=True)
         else:
             for pts in random_paths():

@@ -116,6 +116,12 @@ pub const SPLINE_CORNER_SWEEPS: usize = 2;
 /// one round each).
 pub const SPLINE_CORNER_STEPS: [f64; 4] = [0.25, 0.125, 0.062_5, 0.031_25];
 
+/// A way point that turns by more than this angle (radians) is a sharp
+/// corner for the third plan of [`plan`]: stop there first, then split at
+/// the tight places (design §14, runs). Only offered: the fastest of the
+/// three plans is kept.
+pub const SPLINE_SHARP_TURN: f64 = core::f64::consts::FRAC_PI_6;
+
 /// Bisection steps finding when the profile reaches a way point.
 pub const SPLINE_BISECTION_STEPS: usize = 64;
 
@@ -368,8 +374,18 @@ pub(crate) fn plan(
     let joined = runs_time(req, pieces, stop_line)?;
     time_splits(req, pieces, stop_line)?;
     let stopped = runs_time(req, pieces, stop_line)?;
-    if joined < stopped {
+    // And a third: stop at every sharp turn first ([`sharp_splits`]), then
+    // the splits of a tight place. Where a spline would pass many sharp
+    // corners inside the tube at a crawl, the splits of a tight place stop
+    // at one only (the next tight place caps the one profile as before).
+    sharp_splits(req, pieces)?;
+    time_splits(req, pieces, stop_line)?;
+    let sharp = runs_time(req, pieces, stop_line)?;
+    if joined < stopped.min(sharp) {
         tube_splits(req, pieces)?;
+    } else if stopped <= sharp {
+        tube_splits(req, pieces)?;
+        time_splits(req, pieces, stop_line)?;
     }
     // Where runs meet at a sharp corner, a corner of design §10 at speed
     // instead of the stop, where that is faster.
@@ -566,6 +582,145 @@ fn chain(
     Some((m, eps))
 }
 
+/// The corner where runs meet at way point `k` (a stop), if it can be
+/// one: the ends of the straight chains beside it and how far the
+/// polyline is from them ([`chain`]).
+fn joinable(req: &Request<'_, '_>, pieces: &[TubePiece], k: usize) -> Option<(usize, usize, f64)> {
+    let n = req.n;
+    let a = (0..k).rev().find(|&m| is_stop(pieces, n, m)).unwrap_or(0);
+    let b = (k + 1..n).find(|&m| is_stop(pieces, n, m)).unwrap_or(n - 1);
+    let (from, e1) = chain(req, pieces, k, a)?;
+    let (to, e2) = chain(req, pieces, k, b)?;
+    Some((from, to, e1.max(e2)))
+}
+
+/// Corner `k`'s choice `c` planned where runs meet: stopping, or the
+/// corner of design §10 on the merged chains, its bound raised by how far
+/// the polyline is from them; `None` where it fails or leaves the tube.
+fn joined_piece(
+    req: &Request<'_, '_>,
+    joins: &Joins<'_>,
+    k: usize,
+    (from, to, eps): (usize, usize, f64),
+    c: Corner,
+) -> Option<TubePiece> {
+    let mut piece = if c.is_stop() {
+        TubePiece::default()
+    } else {
+        (joins.corner)(k, (from, to), c)?
+    };
+    piece.deviation_bound += eps;
+    if !(piece.deviation_bound <= req.tolerance) {
+        return None;
+    }
+    piece.spline.stop = true;
+    Some(piece)
+}
+
+/// The dynamic programme of the corners where runs meet (design §14,
+/// runs joined at a sharp corner): along the stops, each joinable one
+/// offering tube mode's candidates (stopping first; the others stopping
+/// only), each run timed between every pair of its two ends' candidates
+/// ([`run_total`]), the fastest combination kept, exactly over those
+/// candidates. Each stop's slot holds its candidates and best predecessors
+/// while it runs (no allocation); at most `TUBE_CANDIDATES²` run plans
+/// per run.
+fn join_programme(
+    req: &Request<'_, '_>,
+    pieces: &mut [TubePiece],
+    stop_line: &dyn Fn(usize) -> Option<TubePiece>,
+    joins: &Joins<'_>,
+) -> Option<()> {
+    const C: usize = TUBE_CANDIDATES;
+    let n = req.n;
+    let (mut prev, mut prev_cost) = (0usize, [f64::INFINITY; C]);
+    prev_cost[0] = 0.0;
+    let mut prev_cands = [None; C];
+    prev_cands[0] = Some(Corner::STOP);
+    let mut last_back = [0u8; C];
+    let mut k = 0;
+    while k < n - 1 {
+        k = (k + 1..n).find(|&m| is_stop(pieces, n, m)).unwrap_or(n - 1);
+        // This stop's candidates (distinct, feasible) and their durations.
+        let mut cands = [None; C];
+        let mut dur = [0.0; C];
+        cands[0] = Some(Corner::STOP);
+        if k < n - 1 {
+            if let Some(j) = joinable(req, pieces, k) {
+                let offered = (joins.candidates)(k, (j.0, j.1));
+                let mut count = 1;
+                for c in offered.into_iter().flatten() {
+                    if c.is_stop() || cands[..count].contains(&Some(c)) {
+                        continue;
+                    }
+                    if let Some(piece) = joined_piece(req, joins, k, j, c) {
+                        cands[count] = Some(c);
+                        dur[count] = piece.duration();
+                        count += 1;
+                    }
+                }
+            }
+        }
+        let mut cost = [f64::INFINITY; C];
+        let mut back = [0u8; C];
+        for g in 0..C {
+            let Some(c) = cands[g] else { continue };
+            if k < n - 1 {
+                pieces.get_mut(2 * k - 1)?.corner = c;
+            }
+            for h in 0..C {
+                let Some(d) = prev_cands[h] else { continue };
+                if !prev_cost[h].is_finite() {
+                    continue;
+                }
+                if prev > 0 {
+                    pieces.get_mut(2 * prev - 1)?.corner = d;
+                }
+                let Some(t) = run_total(req, pieces, prev, k, stop_line) else {
+                    continue;
+                };
+                let total = prev_cost[h] + t + dur[g];
+                if total < cost[g] {
+                    cost[g] = total;
+                    back[g] = h as u8;
+                }
+            }
+        }
+        if k < n - 1 {
+            let slot = pieces.get_mut(2 * k - 1)?;
+            slot.candidates = cands;
+            slot.back = back;
+            slot.corner = Corner::STOP;
+        }
+        if prev > 0 {
+            pieces.get_mut(2 * prev - 1)?.corner = Corner::STOP;
+        }
+        (prev, prev_cost, prev_cands) = (k, cost, cands);
+        last_back = back;
+    }
+    if !prev_cost[0].is_finite() {
+        // Not even stopping everywhere (a run the spline and the lines
+        // both refuse): every stop stays one.
+        return Some(());
+    }
+    // Back along the stops from the path's end (its one node, at rest).
+    let mut g = usize::from(last_back[0]);
+    let mut at = n - 1;
+    while let Some(k) = (1..at).rev().find(|&m| is_stop(pieces, n, m)) {
+        let slot = *pieces.get(2 * k - 1)?;
+        let c = slot.candidates.get(g).copied().flatten()?;
+        let j = if c.is_stop() {
+            (k, k, 0.0)
+        } else {
+            joinable(req, pieces, k)?
+        };
+        *pieces.get_mut(2 * k - 1)? = joined_piece(req, joins, k, j, c)?;
+        g = usize::from(slot.back.get(g).copied()?);
+        at = k;
+    }
+    Some(())
+}
+
 /// Runs joined at speed (design §14, runs joined at a sharp corner): at
 /// each way point where two runs meet and the spans beside it are
 /// straight ([`straight`]), the corner of design §10 entered from the end
@@ -601,6 +756,7 @@ fn join_runs(
             *pieces.get_mut(2 * k - 1)? = stopped;
         }
     }
+    join_programme(req, pieces, stop_line, joins)?;
     for _ in 0..SPLINE_CORNER_SWEEPS {
         let mut changed = false;
         for k in 1..n - 1 {
@@ -645,9 +801,8 @@ fn join_runs(
                     }
                     Some(())
                 };
-            for c in (joins.candidates)(k, (from, to)).into_iter().flatten() {
-                try_choice(pieces, &mut best, c);
-            }
+            // Stopping, against the programme's choice.
+            try_choice(pieces, &mut best, Corner::STOP);
             for step in SPLINE_CORNER_STEPS {
                 let c = best.1.corner;
                 if c.is_stop() {
@@ -776,6 +931,24 @@ fn tube_splits(req: &Request<'_, '_>, pieces: &mut [TubePiece]) -> Option<()> {
         pieces.get_mut(2 * split - 1)?.spline.stop = true;
     }
     Some(())
+}
+
+/// Stops at every way point that turns by more than [`SPLINE_SHARP_TURN`]
+/// (on top of [`tube_splits`]'s, which it runs first), and solves the
+/// splines again.
+fn sharp_splits(req: &Request<'_, '_>, pieces: &mut [TubePiece]) -> Option<()> {
+    tube_splits(req, pieces)?;
+    let n = req.n;
+    let cos_sharp = libm::cos(SPLINE_SHARP_TURN);
+    for k in 1..n - 1 {
+        let (u, _) = req.segment(k - 1);
+        let (w, _) = req.segment(k);
+        let cos_turn: f64 = u.iter().zip(&w).map(|(x, y)| x * y).sum();
+        if cos_turn < cos_sharp {
+            pieces.get_mut(2 * k - 1)?.spline.stop = true;
+        }
+    }
+    solve(req, pieces)
 }
 
 /// Where one place slows a whole run (its spans' derivative bounds cap the

@@ -394,3 +394,84 @@ fn runs_meet_at_speed_at_the_sharp_corners_of_a_dense_square() {
         }
     }
 }
+
+/// A CAM-like raster: five passes of length 1 along x, 200 chords each,
+/// 0.1 apart, joined by step-overs of 20 chords: eight sharp 90° corners.
+fn zigzag() -> Vec<f64> {
+    let mut corners = Vec::new();
+    for k in 0..5 {
+        let y = 0.1 * k as f64;
+        if k % 2 == 0 {
+            corners.extend([[0.0, y], [1.0, y]]);
+        } else {
+            corners.extend([[1.0, y], [0.0, y]]);
+        }
+    }
+    let mut pts = Vec::new();
+    for (side, pair) in corners.windows(2).enumerate() {
+        let chords = if side % 2 == 0 { 200 } else { 20 };
+        let (a, b) = (pair[0], pair[1]);
+        for k in 0..chords {
+            let s = k as f64 / chords as f64;
+            pts.extend([a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1])]);
+        }
+    }
+    pts.extend(corners[corners.len() - 1]);
+    pts
+}
+
+/// The raster's time-optimal inside the tube of 0.01 under the norm
+/// limits (`python scripts/tube_optimum.py --case zigzag --kind norm
+/// --delta 0.01`: 8.25946, 8.25469 s at N = 40, 80; design §14).
+const RASTER_OPTIMUM: f64 = 8.2547;
+
+/// Regression bound on the raster's ratio to it, constant-jerk (measured
+/// 1.2157: design §14; 3.6155 before the stops at sharp turns and the
+/// corners at speed, 1.3612 meeting at rest at the corners).
+const RASTER_RATIO_BOUND: f64 = 1.23;
+
+#[test]
+fn a_dense_raster_passes_its_step_overs_at_speed() {
+    let tol = 0.01;
+    let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+    let along = Limits::new(1.0, 2.0, 10.0).unwrap();
+    let pts = zigzag();
+    let n = pts.len() / 2;
+    for shape in SHAPES {
+        let (t, stop, spline) = run(&format!("raster of {n} points"), &pts, 2, &lim, shape, tol);
+        assert!(spline);
+        // Meeting at rest at the corners: each pass and step-over one
+        // rest-to-rest segment.
+        let rest: f64 = (0..9)
+            .map(|side| {
+                let len = if side % 2 == 0 { 1.0 } else { 0.1 };
+                plan_segment(0.0, len, 0.0, 0.0, 0.0, &along, shape)
+                    .unwrap()
+                    .duration()
+            })
+            .sum();
+        println!(
+            "  {:.4} of meeting at rest at the corners ({rest:.4} s), {:.4} of stopping",
+            t / rest,
+            t / stop
+        );
+        let mut storage = vec![TubePiece::default(); 2 * n - 3];
+        let path = plan_tube(&pts, 2, &lim, shape, tol, &mut storage).unwrap();
+        let stopped: Vec<usize> = path
+            .corners()
+            .enumerate()
+            .filter(|(_, c)| c.speeds() == (0.0, 0.0) || c.reach() > 0.0)
+            .map(|(k, _)| k + 1)
+            .collect();
+        println!("  stopped or corners at {stopped:?}");
+        let passed = path.corners().filter(|c| c.reach() > 0.0).count();
+        println!("  {passed} corners at speed");
+        assert_eq!(passed, 8);
+        assert!(t < 0.95 * rest, "{t} against {rest}");
+        if shape == Shape::ConstantJerk {
+            let ratio = t / RASTER_OPTIMUM;
+            println!("  ratio to the optimum ({RASTER_OPTIMUM} s): {ratio:.4}");
+            assert!(ratio <= RASTER_RATIO_BOUND, "{ratio}");
+        }
+    }
+}
