@@ -1182,18 +1182,17 @@ struct RunPlan {
 /// their own bounds joined at speed ([`stretched`]) where that is faster.
 fn plan_run(req: &Request<'_, '_>, pieces: &[TubePiece], a: usize, b: usize) -> Option<RunPlan> {
     let (start, end) = run_ends(pieces, req.n, a, b);
-    let one = run(req, pieces, a, b);
     let mut best = None;
-    let (lim, margin) = if start.reach > 0.0 || end.reach > 0.0 {
+    let (v, ramp, margin) = if start.reach > 0.0 || end.reach > 0.0 {
         // A run that meets a corner at speed (design §14, runs joined at
         // a sharp corner) is stretches only, its ends at the corners'
-        // states; the one profile, rest to rest, sizes its end stretches.
-        (
-            one.map(|(_, lim, ..)| lim),
-            one.map_or(0.0, |(_, _, m, _)| m),
-        )
+        // states; the whole run's cap and acceleration at rest size its
+        // end stretches (the one profile, rest to rest, is not planned:
+        // the programme of the corners times each run many times).
+        let w = stretch(req, pieces, a, b, (a, b), 0.0)?;
+        (w.top, w.top * w.top / w.accel, 0.0)
     } else {
-        let (profile, lim, margin, dip) = one?;
+        let (profile, lim, margin, dip) = run(req, pieces, a, b)?;
         let mut ends = [b; SPLINE_STRETCHES + 1];
         ends[0] = a;
         let mut limits = [None; SPLINE_STRETCHES];
@@ -1209,7 +1208,8 @@ fn plan_run(req: &Request<'_, '_>, pieces: &[TubePiece], a: usize, b: usize) -> 
             dip,
             reaches: (0.0, 0.0),
         });
-        (Some(lim), margin)
+        let v = lim.max_velocity();
+        (v, v * v / lim.max_acceleration(), margin)
     };
     // Stretches where the speed caps change; and, where the spline curves
     // (a stretch's `V` matters only through `D2` and `D3`), the same with
@@ -1221,7 +1221,6 @@ fn plan_run(req: &Request<'_, '_>, pieces: &[TubePiece], a: usize, b: usize) -> 
     // [`SPLINE_RAMP_STRETCHES`], is the end stretches' length.
     // Curvature terms below [`SPLINE_STRAIGHT`] of the limits are
     // round-off (a straight chain's `M` are of order 1e-16 over its chords).
-    let v = lim.map_or(0.0, |l| l.max_velocity());
     let curved = stretch(req, pieces, a, b, (a, b), margin).is_some_and(|w| {
         (0..req.entries()).any(|i| {
             let [_, amax, jmax] = req.limit(i);
@@ -1229,7 +1228,6 @@ fn plan_run(req: &Request<'_, '_>, pieces: &[TubePiece], a: usize, b: usize) -> 
                 || w.bounds.d[2][i] * v * v * v > SPLINE_STRAIGHT * jmax
         })
     });
-    let ramp = lim.map_or(0.0, |l| v * v / l.max_acceleration());
     for k in 0..=SPLINE_RAMP_STRETCHES {
         let r = if k == 0 {
             0.0
