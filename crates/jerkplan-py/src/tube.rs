@@ -221,7 +221,9 @@ impl TubePath {
     /// are spline spans (:attr:`spline_segments`), and each corner inside it
     /// is the way point the spline passes through (no time, reach 0, its
     /// speed twice, and the spline's distance from the polyline near it);
-    /// the path stops where runs meet.
+    /// where runs meet the path stops, or, at a sharp corner between
+    /// straight chains, passes a corner motion at speed (design §14, runs
+    /// joined at a sharp corner).
     ///
     /// >>> import numpy as np
     /// >>> import jerkplan as jp
