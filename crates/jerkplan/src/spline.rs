@@ -633,6 +633,11 @@ fn join_programme(
 ) -> Option<()> {
     const C: usize = TUBE_CANDIDATES;
     let n = req.n;
+    // Nothing to choose where no stop can be a corner (the runs would only
+    // be timed once more).
+    if !(1..n - 1).any(|k| is_stop(pieces, n, k) && joinable(req, pieces, k).is_some()) {
+        return Some(());
+    }
     let (mut prev, mut prev_cost) = (0usize, [f64::INFINITY; C]);
     prev_cost[0] = 0.0;
     let mut prev_cands = [None; C];
