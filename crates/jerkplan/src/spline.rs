@@ -7,9 +7,11 @@
 //! the path ("bounds per stretch, joined at speed" in design §14). So the
 //! path keeps its speed and its normal acceleration `v²κ` through the way
 //! points, where tube mode's lines and corners meet at zero acceleration.
-//! Runs meet at rest at the sharp corners where one spline would leave the
-//! tube, and at a tight place where stopping is faster (the splits of
-//! `plan`).
+//! Runs meet at the sharp corners where one spline would leave the tube or
+//! turn at a crawl, and at a tight place where stopping is faster (the
+//! splits of `plan`): at rest, or, between straight chains, through tube
+//! mode's corner of design §10 at speed, entered from one run's spline and
+//! left into the next ("runs joined at a sharp corner" in design §14).
 //!
 //! By the chain rule (`'` is `d/du`, dots `d/dt`)
 //!
@@ -351,9 +353,12 @@ fn norm(x: &[f64; MAX_AXES], dim: usize) -> f64 {
 /// Runs: the spline is split at way points (the path stops there, at
 /// rest) until every span's proven distance to the polyline is within the
 /// tolerance: the worst span's end way point with the larger turn becomes
-/// a stop, the splines are solved again (at most `n − 2` times). Each run
-/// is then one spline played by one rest-to-rest profile, or, where that is
-/// not faster, `stop_line`'s rest-to-rest lines (the tube's baseline).
+/// a stop, the splines are solved again (at most `n − 2` times); then at
+/// tight places, or at every sharp turn and then at tight places, where
+/// faster. Each run is then one spline played by one profile or by
+/// stretches, or, where that is not faster, `stop_line`'s rest-to-rest
+/// lines (the tube's baseline); where runs meet between straight chains,
+/// `joins`' corner at speed where that is faster ([`join_runs`]).
 pub(crate) fn plan(
     req: &Request<'_, '_>,
     pieces: &mut [TubePiece],
@@ -658,9 +663,11 @@ fn join_programme(
                     if c.is_stop() || cands[..count].contains(&Some(c)) {
                         continue;
                     }
-                    if let Some(piece) = joined_piece(req, joins, k, j, c) {
-                        cands[count] = Some(c);
-                        dur[count] = piece.duration();
+                    let Some(piece) = joined_piece(req, joins, k, j, c) else {
+                        continue;
+                    };
+                    if let (Some(slot), Some(d)) = (cands.get_mut(count), dur.get_mut(count)) {
+                        (*slot, *d) = (Some(c), piece.duration());
                         count += 1;
                     }
                 }

@@ -581,7 +581,10 @@ pub struct Tube<'a> {
 /// [`crate::spline::SPLINE_STRETCHES`]), split at sharp corners (at most
 /// `n − 2` splits) and, where that is faster, where one span caps a run's
 /// speed (at most [`crate::spline::SPLINE_TIME_SPLITS`]), each split one
-/// `O(n)` solve; kept where some run is a spline and the whole is faster than
+/// `O(n)` solve; where runs meet at a sharp corner between straight
+/// chains, the corner of the search above at speed where faster (a
+/// programme over those corners, at most `TUBE_CANDIDATES²` run plans per
+/// run); kept where some run is a spline and the whole is faster than
 /// stopping. Beside them the corner search above runs only up to
 /// [`TUBE_SPLINE_SEARCH_CORNERS`] interior way points, and the faster plan
 /// is kept.
