@@ -645,7 +645,9 @@ fn plan_any_inner(
         && fabs(st.a) <= a_max
         && fabs(st.v) <= v_lim
         && fabs(r_shape) <= v_lim)
-        .then_some(b);
+        // Lazily: the builder holds the 1.4 kB `Segment`, and an eager
+        // `then_some(b)` copied it on every plan.
+        .then(|| b);
     if needs_brake {
         let r_cj = reach(&st, 1.0);
         if fabs(r_cj) <= v_max && fabs(st.v) <= v_max {
@@ -766,7 +768,8 @@ fn plan_any_inner(
     if b.out_of_range || b.seg.pieces().iter().any(subnormal) {
         return Err(Error::OutOfRange);
     }
-    let mut seg = b.seg;
+    // Filled in place: a move out of the builder copied the 1.4 kB segment.
+    let seg = &mut b.seg;
     if seg.n_pieces == 0 {
         // No piece: the start is the end, or every piece's duration
         // underflowed and the start cannot move to the end (found by
@@ -836,7 +839,7 @@ fn plan_any_inner(
     if !seg.is_finite() {
         return Err(Error::OutOfRange);
     }
-    Ok(seg)
+    Ok(b.seg)
 }
 
 /// Accumulates absolute pieces of an any-state plan; each piece's end state
