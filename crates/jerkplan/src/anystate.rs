@@ -99,11 +99,22 @@
 //! the lowest derivative the same expansion proves rootless starts it (the
 //! one above is monotone: no search for the higher derivatives' roots,
 //! which were most of the work on the hardest requests), and a derivative
-//! of degree ≤ 2 has its roots in closed form. The formulas take `f64`
+//! of degree ≤ 2 has its roots in closed form. A quartic that can have
+//! roots (every regime polynomial of constant jerk, and the reversal and
+//! one-sided quartics of the others) has them in closed form
+//! ([`quartic_roots`]: Ferrari's resolvent cubic, each root polished by
+//! Newton on the quartic), isolated as above only where the closed form
+//! is ill-conditioned (a nearly double root, a split by a tiny resolvent
+//! root, a polished value that is not round-off, a root count that
+//! disagrees with the signs at the ends: ~3 % of the quartics reaching
+//! root finding on random requests). A regime root's secant polish on the
+//! plan's own distance is skipped where the root already meets `D` to
+//! round-off, and where its plan is slower than the best found by more
+//! than [`ANYSTATE_POLISH_SKIP_RELATIVE`]. The formulas take `f64`
 //! constants as scalars (a saturated peak is the scalar 1), products are
 //! branch-free, and the dip family is tried only when its lower bound
 //! ([`dip_bound`]) is not beaten. Hard cap
-//! [`crate::tolerance::ANYSTATE_MAX_ITERATIONS`] (10,098) solver iterations
+//! [`crate::tolerance::ANYSTATE_MAX_ITERATIONS`] (10,060) solver iterations
 //! per plan; the worst measured is in `docs/anystate.md`.
 //!
 //! # Shape details
@@ -144,12 +155,13 @@ use crate::quintic::Quintic;
 use crate::shape::{Shape, ShapeData};
 use crate::tolerance::{
     ANYSTATE_ACCEPT_RELATIVE, ANYSTATE_BOUND_RELATIVE, ANYSTATE_BOUND_SLACK,
-    ANYSTATE_EXCLUDE_RELATIVE, ANYSTATE_INTERVAL_MAX, ANYSTATE_SECANT_FLOOR, ANYSTATE_SECANT_STEP,
-    ANYSTATE_SECANT_STEP_SMALL, ANYSTATE_SECANT_ULPS, POLYNOMIAL_ZERO_ULPS, ROOT_MAX_ITERATIONS,
-    ROOT_RESIDUAL_ULPS, ROOT_RESIDUAL_ULPS_FINAL, ROOT_STEP_ULPS,
+    ANYSTATE_EXCLUDE_RELATIVE, ANYSTATE_INTERVAL_MAX, ANYSTATE_POLISH_SKIP_RELATIVE,
+    ANYSTATE_QUARTIC_SPLIT_RELATIVE, ANYSTATE_SECANT_FLOOR, ANYSTATE_SECANT_STEP,
+    ANYSTATE_SECANT_STEP_SMALL, ANYSTATE_SECANT_ULPS, POLYNOMIAL_ZERO_ULPS, QUARTIC_POLISH_STEPS,
+    ROOT_MAX_ITERATIONS, ROOT_RESIDUAL_ULPS, ROOT_RESIDUAL_ULPS_FINAL, ROOT_STEP_ULPS,
 };
 use core::ops::{Add, Mul, Sub};
-use libm::{fabs, sqrt};
+use libm::{acos, cbrt, cos, fabs, sqrt};
 
 /// Degree bound of the regime polynomials (the pulse–pulse one is sextic).
 const N: usize = 7;
@@ -1022,7 +1034,8 @@ pub(crate) fn solve(data: &ShapeData, r: &Request) -> Option<Solution> {
         let (n, it) = regime_roots(&pb, g, a, b, &mut roots);
         iterations += it;
         for &tau in roots.iter().take(n) {
-            if let Some(p) = polish(&pb, g, tau, &mut iterations) {
+            let b = best.map(|b| b.duration);
+            if let Some(p) = polish(&pb, g, tau, b, &mut iterations) {
                 consider(p, &mut best);
             }
         }
@@ -1178,7 +1191,7 @@ pub(crate) fn candidates(
         let (k, it) = regime_roots(&pb, g, a, b, &mut roots);
         iterations += it;
         for &tau in roots.iter().take(k) {
-            if let Some(p) = polish(&pb, g, tau, &mut iterations) {
+            if let Some(p) = polish(&pb, g, tau, None, &mut iterations) {
                 consider(p, out, &mut n);
             }
         }
@@ -1242,13 +1255,36 @@ pub(crate) fn plan_at_speed(data: &ShapeData, r: &Request, v_p: f64) -> (Plan, f
 /// polynomials' coefficients lose relative precision on motions far smaller
 /// than the limits' scale (a start acceleration of 1e-5·amax from rest),
 /// the plan's own formulas do not.
-fn polish(pb: &Problem, g: &Regime, tau: f64, iterations: &mut u32) -> Option<Plan> {
+fn polish(
+    pb: &Problem,
+    g: &Regime,
+    tau: f64,
+    best: Option<f64>,
+    iterations: &mut u32,
+) -> Option<Plan> {
     let at = |t: f64| -> Option<(Plan, f64)> {
         let mut p = plan_at(pb, g.s1, g.s2, g.sat1, g.sat2, g.v_sat1, t)?;
         let x = pb.evaluate(&mut p);
         Some((p, x - pb.d))
     };
     let (mut p, mut f) = at(tau)?;
+    // A root whose plan is already slower than the best found (`best`, the
+    // minimum-time solve only) by more than the polish can change a
+    // duration cannot become the best: not polished (on the hardest
+    // constant-jerk requests such roots' secant steps were a quarter of
+    // the plan's instructions).
+    if best.is_some_and(|b| p.duration > b * (1.0 + ANYSTATE_POLISH_SKIP_RELATIVE)) {
+        return None;
+    }
+    // A root that already meets `D` to the plan formulas' own round-off
+    // (a closed-form root, [`quartic_roots`], usually does) gains nothing
+    // from secant steps: kept as it is. The scale is `consider`'s in
+    // [`solve`]: `D` and every speed times the duration.
+    let scale = fabs(pb.d)
+        + p.duration * (fabs(pb.v1) + fabs(pb.v2) + fabs(p.v_p) + fabs(pb.a1) * p.duration);
+    if fabs(f) <= ANYSTATE_SECANT_ULPS * scale {
+        return Some(p);
+    }
     let (mut t0, mut t1) = (
         tau,
         tau * (1.0 + ANYSTATE_SECANT_STEP) + ANYSTATE_SECANT_FLOOR,
@@ -1723,6 +1759,24 @@ pub(crate) fn roots_in(p: &Poly, lo: f64, hi: f64, out: &mut [f64; 6]) -> (usize
     if start == 0 {
         return (0, 0);
     }
+    // A quartic in closed form where that can be trusted
+    // ([`quartic_roots`]); the isolation below otherwise, its iterations
+    // added to the attempt's.
+    let mut attempt = 0;
+    if n == 4 {
+        match quartic_roots(p, lo, hi, out) {
+            Ok(found) => return found,
+            Err(it) => attempt = it,
+        }
+    }
+    let (count, iterations) = isolate(p, n, start, lo, hi, out);
+    (count, attempt + iterations)
+}
+
+/// [`roots_in`]'s isolation of the roots of `p` (degree `n`) in `[lo,
+/// hi]`, from the derivative order `start` whose `p^(start)` has no root
+/// there ([`rootless_order`]) down to `p`.
+fn isolate(p: &Poly, n: usize, start: usize, lo: f64, hi: f64, out: &mut [f64; 6]) -> (usize, u32) {
     // derivs[i] = p^(i), up to p^(start).
     let mut derivs = [Poly([0.0; N]); N + 1];
     derivs[0] = *p;
@@ -1877,6 +1931,216 @@ fn quadratic_roots(p: &Poly, lo: f64, hi: f64, out: &mut [f64; 6]) -> (usize, u3
     }
     if let Some(dst) = out.get_mut(..m) {
         dst.copy_from_slice(found.get(..m).unwrap_or(&[]));
+    }
+    (m, iterations)
+}
+
+/// The real roots in `[lo, hi]` of `p` of degree 4, ascending, in closed
+/// form (design §8: the reversal pulse–pulse regime, the pulse–sustained and
+/// sustained–pulse regimes and the dip family's polynomials of constant
+/// jerk are quartics), or `Err` with the iterations spent where the closed
+/// form cannot be trusted, for [`roots_in`]'s isolation to take over.
+///
+/// Ferrari's method, as Ruckig's `solve_quart_monic` but derived again
+/// here: `p` made monic and depressed (`x = y − a3/4`: `y⁴ + P·y² + Q·y +
+/// R`), the largest root `m` of the resolvent cubic `m³ + P·m² + (P²/4 −
+/// R)·m − Q²/8` ([`resolvent_root`], positive when `Q ≠ 0`) splits it
+/// into `(y² + σ·y + P/2 + m − Q/(2σ))·(y² − σ·y + P/2 + m + Q/(2σ))`,
+/// `σ = sqrt(2m)`, and each factor's roots are in closed form (`Q = 0`:
+/// the biquadratic `z² + P·z + R` in `z = y²`). Every root is then
+/// polished on `p` itself by at most [`QUARTIC_POLISH_STEPS`] Newton steps
+/// (each an iteration), so the closed form's round-off (the depression, the
+/// cubic's trigonometry) is gone where the root is simple.
+///
+/// Ill-conditioned, and isolated instead (counted: `Err`): a resolvent root
+/// `m` or a factor's discriminant (or the biquadratic's `z`) within
+/// [`ANYSTATE_QUARTIC_SPLIT_RELATIVE`] of its scale (a split by a nearly
+/// zero `σ`, a double or nearly double root: `S` touching `D`), two roots
+/// that polish to within that fraction of each other, a polished root
+/// whose value is not round-off of `p` ([`POLYNOMIAL_ZERO_ULPS`] of its
+/// terms), `p` exactly zero at an end (the isolation's own cases), any
+/// non-finite intermediate, or a count of roots in `[lo, hi]` whose parity
+/// disagrees with the signs of `p` at the ends (a root the closed form
+/// placed on the wrong side of an end).
+fn quartic_roots(p: &Poly, lo: f64, hi: f64, out: &mut [f64; 6]) -> Result<(usize, u32), u32> {
+    let [e0, e1, e2, e3, e4, ..] = p.0;
+    let (a3, a2, a1, a0) = (e3 / e4, e2 / e4, e1 / e4, e0 / e4);
+    // Depressed: x = y − s, s = a3/4 (exactly zero for the reversal quartic).
+    let s = 0.25 * a3;
+    let s2 = s * s;
+    let pp = a2 - 6.0 * s2;
+    let qq = a1 - 2.0 * a2 * s + 8.0 * s2 * s;
+    let rr = a0 - a1 * s + a2 * s2 - 3.0 * s2 * s2;
+    let split = ANYSTATE_QUARTIC_SPLIT_RELATIVE;
+    // The scale of y² (the roots' squares): |P| + sqrt(|R|) + |Q|^(2/3)
+    // bounds it up to a constant.
+    let y2_scale = fabs(pp) + sqrt(fabs(rr)) + cbrt(qq * qq);
+    let mut iterations = 0u32;
+    let mut ys = [f64::NAN; 4];
+    // The roots of y² + b·y + c; Err if nearly double.
+    let quad = |b: f64, c: f64, slots: &mut [f64]| -> Result<(), ()> {
+        let disc = b * b - 4.0 * c;
+        if !(fabs(disc) > split * (b * b + 4.0 * fabs(c))) {
+            return Err(());
+        }
+        if disc > 0.0 {
+            let sq = sqrt(disc);
+            let q = -0.5 * (b + if b >= 0.0 { sq } else { -sq });
+            if let [r1, r2, ..] = slots {
+                *r1 = q;
+                *r2 = if q != 0.0 { c / q } else { 0.0 };
+            }
+        }
+        Ok(())
+    };
+    if qq == 0.0 {
+        // Biquadratic: z = y² from z² + P·z + R, y = ±sqrt(z) for z > 0.
+        let mut zs = [f64::NAN; 2];
+        if quad(pp, rr, &mut zs).is_err() {
+            return Err(iterations);
+        }
+        for (k, z) in zs.into_iter().enumerate() {
+            if z.is_nan() {
+                continue;
+            }
+            if !(fabs(z) > split * y2_scale) {
+                return Err(iterations);
+            }
+            if z > 0.0 {
+                let y = sqrt(z);
+                if let Some([lo_y, hi_y]) = ys.get_mut(2 * k..2 * k + 2) {
+                    *lo_y = -y;
+                    *hi_y = y;
+                }
+            }
+        }
+    } else {
+        let (m, it) = resolvent_root(pp, 0.25 * pp * pp - rr, -0.125 * qq * qq);
+        iterations += it;
+        if !(m > 0.0) || !m.is_finite() {
+            return Err(iterations);
+        }
+        let sigma = sqrt(2.0 * m);
+        let half = 0.5 * pp + m;
+        let shift = qq / (2.0 * sigma);
+        let (first, second) = ys.split_at_mut(2);
+        if quad(sigma, half - shift, first).is_err() || quad(-sigma, half + shift, second).is_err()
+        {
+            return Err(iterations);
+        }
+    }
+    // Polished on p, kept in [lo, hi], ascending.
+    let mut found = [0.0f64; 4];
+    let mut n = 0usize;
+    for y in ys {
+        if y.is_nan() {
+            continue;
+        }
+        let mut x = y - s;
+        // A root well outside [lo, hi] is not the regime's (its polish is
+        // not needed); one within the split's error of an end is polished
+        // and then placed.
+        if !(x >= lo - split * fabs(lo) - split * (hi - lo)
+            && x <= hi + split * fabs(hi) + split * (hi - lo))
+        {
+            continue;
+        }
+        for _ in 0..QUARTIC_POLISH_STEPS {
+            let f = p.eval_deg(x, 4);
+            if fabs(f) <= ROOT_RESIDUAL_ULPS_FINAL * p.size_deg(x, 4) {
+                break;
+            }
+            iterations += 1;
+            let df = (((4.0 * e4 * x + 3.0 * e3) * x + 2.0 * e2) * x) + e1;
+            x -= f / df;
+        }
+        if !x.is_finite() || fabs(p.eval_deg(x, 4)) > POLYNOMIAL_ZERO_ULPS * p.size_deg(x, 4) {
+            return Err(iterations);
+        }
+        if !(x >= lo && x <= hi) {
+            continue;
+        }
+        // Insertion, ascending.
+        let mut i = n;
+        while i > 0 && found.get(i - 1).is_some_and(|&l| l > x) {
+            if let Some(&l) = found.get(i - 1) {
+                if let Some(slot) = found.get_mut(i) {
+                    *slot = l;
+                }
+            }
+            i -= 1;
+        }
+        if let Some(slot) = found.get_mut(i) {
+            *slot = x;
+        }
+        n += 1;
+    }
+    let roots = found.get(..n).unwrap_or(&[]);
+    if roots
+        .windows(2)
+        .any(|w| !(w[1] - w[0] > split * mx(fabs(w[0]), fabs(w[1]))))
+    {
+        return Err(iterations);
+    }
+    let (f_lo, f_hi) = (p.eval_deg(lo, 4), p.eval_deg(hi, 4));
+    if f_lo == 0.0 || f_hi == 0.0 || !(f_lo.is_finite() && f_hi.is_finite()) {
+        return Err(iterations);
+    }
+    if ((f_lo < 0.0) != (f_hi < 0.0)) != (n % 2 == 1) {
+        return Err(iterations);
+    }
+    if let Some(dst) = out.get_mut(..n) {
+        dst.copy_from_slice(roots);
+    }
+    Ok((n, iterations))
+}
+
+/// The largest real root of the cubic `m³ + b·m² + c·m + d`, in closed form
+/// (Cardano where one root is real, the trigonometric form where three
+/// are: depressed by `m = z − b/3`), then at most two Newton steps on the
+/// cubic (each an iteration) from above it, returned with the iterations.
+fn resolvent_root(b: f64, c: f64, d: f64) -> (f64, u32) {
+    let third = b / 3.0;
+    let pz = c - b * third;
+    let qz = (2.0 * third * third - c) * third + d;
+    let w = -0.5 * qz;
+    let p3 = pz / 3.0;
+    let delta = w * w + p3 * p3 * p3;
+    let z = if delta > 0.0 {
+        let a = cbrt(fabs(w) + sqrt(delta));
+        let a = if w < 0.0 { -a } else { a };
+        if a != 0.0 {
+            a - p3 / a
+        } else {
+            0.0
+        }
+    } else {
+        let rho = sqrt(-p3);
+        let cos3 = if rho > 0.0 {
+            (w / (rho * rho * rho)).clamp(-1.0, 1.0)
+        } else {
+            1.0
+        };
+        2.0 * rho * cos(acos(cos3) / 3.0)
+    };
+    let mut m = z - third;
+    let mut iterations = 0;
+    for _ in 0..QUARTIC_POLISH_STEPS {
+        let f = ((m + b) * m + c) * m + d;
+        let df = (3.0 * m + 2.0 * b) * m + c;
+        let size = ((fabs(m) + fabs(b)) * fabs(m) + fabs(c)) * fabs(m) + fabs(d);
+        if fabs(f) <= ROOT_RESIDUAL_ULPS_FINAL * size || !(df != 0.0) {
+            break;
+        }
+        iterations += 1;
+        let next = m - f / df;
+        // Keep the step only if it lowers |f| (round-off near a multiple
+        // root can send Newton astray).
+        if fabs(((next + b) * next + c) * next + d) <= fabs(f) {
+            m = next;
+        } else {
+            break;
+        }
     }
     (m, iterations)
 }
@@ -2261,6 +2525,77 @@ mod tests {
     }
 
     /// (x − 1)²(x + 1) has a double root at 1: found as a critical point.
+    #[test]
+    fn quartic_closed_form_matches_the_isolation() {
+        // Quartics with 0, 2 or 4 real roots (a complex pair b ± ci) at
+        // random scales, on random intervals: where the closed form is
+        // trusted it finds the isolation's roots (same count, each to 1e-9
+        // of the roots' scale); it must be trusted on most of them.
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = || {
+            state = state
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (state >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        let (mut trusted, mut with_roots) = (0, 0);
+        for _ in 0..20_000 {
+            let scale = 10f64.powf(3.0 * next());
+            let factor = |real: bool, x: f64, y: f64| -> [f64; 3] {
+                if real {
+                    let (r1, r2) = (scale * x, scale * y);
+                    [r1 * r2, -(r1 + r2), 1.0]
+                } else {
+                    let (b, c) = (scale * x, scale * (0.01 + y.abs()));
+                    [b * b + c * c, -2.0 * b, 1.0]
+                }
+            };
+            let (real_u, real_w) = (next() > -0.3, next() > 0.0);
+            let u = factor(real_u, next(), next());
+            let w = factor(real_w, next(), next());
+            let lead = 10f64.powf(2.0 * next());
+            let mut c = [0.0; N];
+            for (i, &a) in u.iter().enumerate() {
+                for (j, &b) in w.iter().enumerate() {
+                    c[i + j] += lead * a * b;
+                }
+            }
+            let p = Poly(c);
+            let (x, y) = (scale * next(), scale * next());
+            let (lo, hi) = (x.min(y), x.max(y));
+            let mut reference = [0.0; 6];
+            let (n_ref, _) = isolate(&p, 4, 4, lo, hi, &mut reference);
+            let mut closed = [0.0; 6];
+            if let Ok((n, _)) = quartic_roots(&p, lo, hi, &mut closed) {
+                trusted += 1;
+                assert_eq!(
+                    n, n_ref,
+                    "{p:?} on [{lo}, {hi}]: {closed:?} against {reference:?}"
+                );
+                for (a, b) in closed.iter().zip(&reference).take(n) {
+                    assert!((a - b).abs() <= 1e-9 * scale, "{p:?}: {a} against {b}");
+                }
+                with_roots += usize::from(n > 0);
+            }
+        }
+        assert!(
+            trusted > 19_900 && with_roots > 8_000,
+            "{trusted} trusted, {with_roots} with roots"
+        );
+    }
+
+    #[test]
+    fn quartic_double_root_is_not_trusted() {
+        // (x − 1)²(x + 2)(x − 3): the closed form declines (a nearly double
+        // root) and roots_in's isolation finds 1 as the touching root.
+        let p = Poly([-6.0, 11.0, -3.0, -3.0, 1.0, 0.0, 0.0]);
+        let mut out = [0.0; 6];
+        assert!(quartic_roots(&p, 0.0, 2.0, &mut out).is_err());
+        let (n, _) = roots_in(&p, 0.0, 2.0, &mut out);
+        assert_eq!(n, 1);
+        assert!((out[0] - 1.0).abs() < 1e-7);
+    }
+
     #[test]
     fn double_root() {
         // (x² − 2x + 1)(x + 1) = x³ − x² − x + 1.

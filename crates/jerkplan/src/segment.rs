@@ -639,15 +639,19 @@ fn plan_any_inner(
     // plan above: the timed and velocity solvers plan from the braked start
     // (their reachable durations are the braked family's, design §9).
     let needs_brake = fabs(st.v) > v_max || fabs(r_shape) > v_max;
-    let unbraked_variant = (sine_cruise
+    // Copied only when taken: the builder holds the 1.4 kB `Segment`, and
+    // an eager `then_some(b)` copied it on every plan.
+    let unbraked_variant = if sine_cruise
         && shape == Shape::Sine
         && needs_brake
         && fabs(st.a) <= a_max
         && fabs(st.v) <= v_lim
-        && fabs(r_shape) <= v_lim)
-        // Lazily: the builder holds the 1.4 kB `Segment`, and an eager
-        // `then_some(b)` copied it on every plan.
-        .then(|| b);
+        && fabs(r_shape) <= v_lim
+    {
+        Some(b)
+    } else {
+        None
+    };
     if needs_brake {
         let r_cj = reach(&st, 1.0);
         if fabs(r_cj) <= v_max && fabs(st.v) <= v_max {

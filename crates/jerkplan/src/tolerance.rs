@@ -183,6 +183,15 @@ pub const ANYSTATE_INTERVAL_MAX: f64 = 1e60;
 /// so they agree to round-off; far below any duration tolerance).
 pub const ANYSTATE_BOUND_RELATIVE: f64 = 1e-12;
 
+/// A regime's root whose unpolished plan is slower than the best plan
+/// found by more than this fraction is not polished (`anystate`, design
+/// §8): the secant polish moves a root by the difference between the
+/// regime polynomial's round-off and the plan formulas' (a few ulps of the
+/// parameter where the root is simple, ~1e-8 relative at a nearly double
+/// one), so the duration moves by far less than 1e-6 of itself and such a
+/// plan cannot become the best.
+pub const ANYSTATE_POLISH_SKIP_RELATIVE: f64 = 1e-6;
+
 /// The secant polish of a regime's root starts from `τ` and `τ·(1 + this)`:
 /// a step far above the root's round-off (so the secant slope is not noise)
 /// and far below the root's distance to the regime's ends.
@@ -220,13 +229,39 @@ pub const ANYSTATE_BOUND_SLACK: f64 = 1e-12;
 /// equation where the reversal quartic does not apply), 4 pulse–sustained
 /// and 4 sustained–pulse quartics, the dip family's pulse quintic and its
 /// sustained quartic: 147 searches (9,408) and 42 closed-form steps; the 4
-/// sustained–sustained quadratics, one Newton step per root (8); at most 8
-/// secant steps per polished root, ≤ 6 roots per polynomial regime and ≤ 2
-/// per quadratic (640). Before the closed-form low derivatives, the
-/// reversal quartic and the dip's quintic it was 19,464 (21 searches for
-/// every polynomial, sextics all), before the closed-form quadratic regime
+/// sustained–sustained quadratics, one Newton step per root (8). A quartic
+/// first tries its closed-form roots (at most [`QUARTIC_POLISH_STEPS`]
+/// Newton steps on the resolvent cubic and on each of 4 roots: 10) and is
+/// isolated only where they are not trusted: +10 for each of the 9
+/// quartics counted as quartics (90; a reversal's or the constant-jerk
+/// dip's quartic fits in the sextic's or quintic's allowance with room to
+/// spare). At most 8 secant steps per polished root, ≤ 6 roots for a
+/// pulse–pulse regime, ≤ 4 for the 8 quartic regimes and ≤ 2 per quadratic
+/// (512; 640 before this count was by degree). Before the closed-form
+/// quartics it was 10,098; before the closed-form low derivatives, the
+/// reversal quartic and the dip's quintic 19,464 (21 searches for every
+/// polynomial, sextics all), before the closed-form quadratic regime
 /// 24,960.
-pub const ANYSTATE_MAX_ITERATIONS: u32 = 10_098;
+pub const ANYSTATE_MAX_ITERATIONS: u32 = 10_060;
+
+/// A quartic's closed-form roots (`anystate`, design §8) are not trusted,
+/// and the polynomial is isolated instead, where Ferrari's split or a
+/// factor is this close to degenerate, relative to its scale: a resolvent
+/// root (the split's `σ²/2`) below it of the roots' squares, a factor's
+/// discriminant below it of `b² + 4|c|`, two roots closer than it. There
+/// the closed form loses about half the digits to the near-double root
+/// (a discriminant of relative size `δ` moves the roots by `sqrt(δ)`), and
+/// Newton on `p` converges slowly or to the neighbour; at 1e-8 the
+/// remaining error is ~1e-8 of the root before the polish, which the
+/// polish's quadratic convergence removes.
+pub const ANYSTATE_QUARTIC_SPLIT_RELATIVE: f64 = 1e-8;
+
+/// Newton steps on the quartic itself that polish each closed-form root
+/// (`anystate`): from ~1e-8 relative (the worst split allowed by
+/// [`ANYSTATE_QUARTIC_SPLIT_RELATIVE`]) quadratic convergence reaches a
+/// double's precision in two, the third is a margin; a root whose value is
+/// still not round-off after them goes to the isolation.
+pub const QUARTIC_POLISH_STEPS: u32 = 2;
 
 /// A polynomial's value below this many ulps of the size of its terms is
 /// zero (root isolation in `anystate`): the evaluation's round-off, Horner
