@@ -1972,9 +1972,6 @@ fn quartic_roots(p: &Poly, lo: f64, hi: f64, out: &mut [f64; 6]) -> Result<(usiz
     let qq = a1 - 2.0 * a2 * s + 8.0 * s2 * s;
     let rr = a0 - a1 * s + a2 * s2 - 3.0 * s2 * s2;
     let split = ANYSTATE_QUARTIC_SPLIT_RELATIVE;
-    // The scale of y² (the roots' squares): |P| + sqrt(|R|) + |Q|^(2/3)
-    // bounds it up to a constant.
-    let y2_scale = fabs(pp) + sqrt(fabs(rr)) + cbrt(qq * qq);
     let mut iterations = 0u32;
     let mut ys = [f64::NAN; 4];
     // The roots of y² + b·y + c; Err if nearly double.
@@ -1995,6 +1992,8 @@ fn quartic_roots(p: &Poly, lo: f64, hi: f64, out: &mut [f64; 6]) -> Result<(usiz
     };
     if qq == 0.0 {
         // Biquadratic: z = y² from z² + P·z + R, y = ±sqrt(z) for z > 0.
+        // The scale of z (the roots' squares): |P| + sqrt(|R|) (Q = 0).
+        let z_scale = fabs(pp) + sqrt(fabs(rr));
         let mut zs = [f64::NAN; 2];
         if quad(pp, rr, &mut zs).is_err() {
             return Err(iterations);
@@ -2003,7 +2002,7 @@ fn quartic_roots(p: &Poly, lo: f64, hi: f64, out: &mut [f64; 6]) -> Result<(usiz
             if z.is_nan() {
                 continue;
             }
-            if !(fabs(z) > split * y2_scale) {
+            if !(fabs(z) > split * z_scale) {
                 return Err(iterations);
             }
             if z > 0.0 {
