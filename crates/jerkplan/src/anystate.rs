@@ -1953,9 +1953,9 @@ fn quadratic_roots(p: &Poly, lo: f64, hi: f64, out: &mut [f64; 6]) -> (usize, u3
 /// cubic's trigonometry) is gone where the root is simple.
 ///
 /// Ill-conditioned, and isolated instead (counted: `Err`): a resolvent root
-/// `m` or a factor's discriminant (or the biquadratic's `z`) within
-/// [`ANYSTATE_QUARTIC_SPLIT_RELATIVE`] of its scale (a split by a nearly
-/// zero `σ`, a double or nearly double root: `S` touching `D`), two roots
+/// `m ≤ 0` (it is positive when `Q ≠ 0`), a factor's discriminant (or the
+/// biquadratic's `z`) within [`ANYSTATE_QUARTIC_SPLIT_RELATIVE`] of its
+/// scale (a double or nearly double root: `S` touching `D`), two roots
 /// that polish to within that fraction of each other, a polished root
 /// whose value is not round-off of `p` ([`POLYNOMIAL_ZERO_ULPS`] of its
 /// terms), `p` exactly zero at an end (the isolation's own cases), any

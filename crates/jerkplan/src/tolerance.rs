@@ -245,22 +245,26 @@ pub const ANYSTATE_BOUND_SLACK: f64 = 1e-12;
 pub const ANYSTATE_MAX_ITERATIONS: u32 = 10_060;
 
 /// A quartic's closed-form roots (`anystate`, design §8) are not trusted,
-/// and the polynomial is isolated instead, where Ferrari's split or a
-/// factor is this close to degenerate, relative to its scale: a resolvent
-/// root (the split's `σ²/2`) below it of the roots' squares, a factor's
-/// discriminant below it of `b² + 4|c|`, two roots closer than it. There
-/// the closed form loses about half the digits to the near-double root
-/// (a discriminant of relative size `δ` moves the roots by `sqrt(δ)`), and
-/// Newton on `p` converges slowly or to the neighbour; at 1e-8 the
-/// remaining error is ~1e-8 of the root before the polish, which the
-/// polish's quadratic convergence removes.
+/// and the polynomial is isolated instead, where a factor of Ferrari's
+/// split is this close to degenerate, relative to its scale: a factor's
+/// discriminant below it of `b² + 4|c|` (the biquadratic's `z` below it
+/// of `|P| + sqrt(|R|)`), or two roots closer than it. There the roots
+/// are nearly double: a discriminant of relative size `δ` moves them by
+/// `sqrt(δ)` (1e-4 here), Newton on the quartic converges slowly or to the
+/// neighbour, and the isolation's double-root test is the one to decide.
+/// A smaller resolvent root needs no such test: it is polished on the
+/// cubic to round-off, and a split it gets wrong shows in the polished
+/// roots' values, which are checked.
 pub const ANYSTATE_QUARTIC_SPLIT_RELATIVE: f64 = 1e-8;
 
-/// Newton steps on the quartic itself that polish each closed-form root
-/// (`anystate`): from ~1e-8 relative (the worst split allowed by
-/// [`ANYSTATE_QUARTIC_SPLIT_RELATIVE`]) quadratic convergence reaches a
-/// double's precision in two, the third is a margin; a root whose value is
-/// still not round-off after them goes to the isolation.
+/// Newton steps that polish each closed-form root of a quartic on the
+/// quartic itself, and the resolvent cubic's root on the cubic
+/// (`anystate`): the closed form's error is the round-off of the depression
+/// and of the cubic's formula, far below the simple root's distance to
+/// the next, so quadratic convergence reaches round-off in one or two (the
+/// unit test's 20,000 random quartics are trusted as often with two steps
+/// as with three: 19,995); a root whose value is still not round-off after
+/// them goes to the isolation.
 pub const QUARTIC_POLISH_STEPS: u32 = 2;
 
 /// A polynomial's value below this many ulps of the size of its terms is
