@@ -104,10 +104,10 @@
 //! one-sided quartics of the others) has them in closed form
 //! ([`quartic_roots`]: Ferrari's resolvent cubic, each root polished by
 //! Newton on the quartic), isolated as above only where the closed form
-//! is ill-conditioned (a nearly double root, a split by a tiny resolvent
-//! root, a polished value that is not round-off, a root count that
-//! disagrees with the signs at the ends: ~3 % of the quartics reaching
-//! root finding on random requests). A regime root's secant polish on the
+//! is ill-conditioned (a nearly double root, a polished value that is
+//! not round-off, the quartic zero at an end, a root count that disagrees
+//! with the signs at the ends: 3–7 % of the quartics reaching root finding
+//! on random requests, `docs/anystate.md`). A regime root's secant polish on the
 //! plan's own distance is skipped where the root already meets `D` to
 //! round-off, and where its plan is slower than the best found by more
 //! than [`ANYSTATE_POLISH_SKIP_RELATIVE`]. The formulas take `f64`
@@ -1270,9 +1270,9 @@ fn polish(
     let (mut p, mut f) = at(tau)?;
     // A root whose plan is already slower than the best found (`best`, the
     // minimum-time solve only) by more than the polish can change a
-    // duration cannot become the best: not polished (on the hardest
-    // constant-jerk requests such roots' secant steps were a quarter of
-    // the plan's instructions).
+    // duration cannot become the best: not polished (rare, as the regimes
+    // are solved in the order of their lower bounds: 8 instructions a
+    // random constant-jerk plan, docs/anystate.md).
     if best.is_some_and(|b| p.duration > b * (1.0 + ANYSTATE_POLISH_SKIP_RELATIVE)) {
         return None;
     }
