@@ -125,7 +125,7 @@ impl Bend {
 
     /// `x`, `dx/du`, `d²x/du²`, `d³x/du³` of axis `k` at parameter `u`
     /// (clamped to `[0, L]`).
-    fn derivatives(&self, k: usize, u: f64) -> [f64; 4] {
+    pub(crate) fn derivatives(&self, k: usize, u: f64) -> [f64; 4] {
         let w = (u / self.len).clamp(0.0, 1.0);
         let c = [0, 1, 2, 3, 4, 5].map(|i| self.c[i][k]);
         let (l1, l2) = (1.0 / self.len, 1.0 / (self.len * self.len));
@@ -229,6 +229,19 @@ impl Bend {
             }
         }
         cap
+    }
+
+    /// The largest `u̇` any profile of [`Bend::profile_limits`] may have:
+    /// `min(vmax/D1)` over the entries (it refuses a speed above it).
+    pub(crate) fn top_speed(b: &BendBounds, limits: &PathLimits<'_>, dim: usize) -> f64 {
+        let mut top = f64::INFINITY;
+        for k in 0..entries(limits, dim) {
+            let [vm, _, _] = shrunk_limits(limits, k);
+            if b.d[0][k] > 0.0 {
+                top = top.min(vm / b.d[0][k]);
+            }
+        }
+        top
     }
 
     /// The profile's limits at speed `v`: `A` a share `share` of the

@@ -1321,7 +1321,7 @@ impl Planner<'_, '_> {
 
     /// Curved corner `i`'s quintic for choice `c` and its bounds: from
     /// `A + off_in·w_{i−1}` to `B + off_out·w_i` (design §14).
-    fn bend(&self, i: usize, c: &Corner) -> Option<(Bend, bend::BendBounds)> {
+    pub(crate) fn bend(&self, i: usize, c: &Corner) -> Option<(Bend, bend::BendBounds)> {
         if !(c.curve > 0.0 && c.curve <= TUBE_BEND_MAX_HANDLE && c.reach > 0.0) {
             return None;
         }
@@ -1563,7 +1563,7 @@ impl Planner<'_, '_> {
     }
 
     /// Distances from `x` to segments `i − 1` and `i`.
-    fn distances(&self, i: usize, x: &[f64; MAX_AXES]) -> (f64, f64) {
+    pub(crate) fn distances(&self, i: usize, x: &[f64; MAX_AXES]) -> (f64, f64) {
         let seg = |s: usize| {
             let (a, b) = (self.point(s), self.point(s + 1));
             let (mut ab, mut ax) = ([0.0; MAX_AXES], [0.0; MAX_AXES]);

@@ -28,6 +28,7 @@
 use super::config::check_point;
 use super::ring::Ring;
 use super::Status;
+use crate::bend::Bend;
 use crate::error::{Error, Field};
 use crate::limits::Limits;
 use crate::motion::{plan_motion, Motion, MotionLimits, Target, MAX_AXES};
@@ -36,8 +37,9 @@ use crate::shape::Shape;
 use crate::stream::PushOutcome;
 use crate::tolerance::TUBE_STREAM_BOUND_RELATIVE;
 use crate::tube::{
-    options, Corner, Planner, Tube, TubePiece, TubePieceKind, TUBE_LINE_SAMPLES, TUBE_START_ANGLES,
-    TUBE_START_REACHES, TUBE_START_REACH_RATIO, TUBE_START_SPEEDS,
+    options, Corner, Planner, Tube, TubePiece, TubePieceKind, TUBE_BEND_HANDLES, TUBE_BEND_SHARES,
+    TUBE_LINE_SAMPLES, TUBE_START_ANGLES, TUBE_START_REACHES, TUBE_START_REACH_RATIO,
+    TUBE_START_SPEEDS,
 };
 
 /// The start grid of design §14 at one corner: every speed, angle (norm
@@ -57,16 +59,42 @@ const SPEEDS_BY_REACHES: usize = TUBE_START_SPEEDS.len() * TUBE_START_REACHES;
 /// stops anyway (the best so far is kept).
 pub const TUBE_STREAM_TRIES: usize = 96;
 
+/// The most curved corners (design §14, step 7: a quintic on the polyline
+/// played by one 1-D profile) one push examines at `q` (design §15), after
+/// the start grid: of every handle of [`TUBE_BEND_HANDLES`], reach and
+/// speed of the grid whose curve passes [`TUBE_STREAM_BEND_POINTS`] inside
+/// the tube, the ones with the smallest lower bounds on the time to rest
+/// at `w` through them, fewest-first, while a bound can still beat the
+/// best so far. Each one examined has its two lines timed and, if they
+/// leave it a chance, its corner planned and measured.
+pub const TUBE_STREAM_BENDS: usize = 24;
+
+/// Points of a curved corner's quintic, evenly spaced in its parameter,
+/// checked inside the tube before its speeds are tried (design §15): the
+/// corner's profile moves forwards along the whole curve, so a point
+/// outside drops it (a necessary condition; the measure is the proof).
+pub const TUBE_STREAM_BEND_POINTS: usize = 32;
+
 /// The most motion plans one push makes (design §15): the line from `q` to
 /// rest at `w`; the two lines of every speed and reach of the start grid,
 /// timed (1-D; at most once per angle whose corner caps differ); per corner
-/// planned, the corner and, if it is the best so far, its two lines again.
-pub const TUBE_STREAM_MOTIONS: usize = 1 + 2 * GRID + 3 * TUBE_STREAM_TRIES;
+/// planned, the corner and, if it is the best so far, its two lines again;
+/// per curved corner examined, its two lines timed, its profile (one 1-D
+/// plan per share of [`TUBE_BEND_SHARES`]) and its two lines again.
+pub const TUBE_STREAM_MOTIONS: usize =
+    1 + 2 * GRID + 3 * TUBE_STREAM_TRIES + (4 + TUBE_BEND_SHARES.len()) * TUBE_STREAM_BENDS;
 
 /// The most corner deviation measures (design §14: at most
 /// [`crate::tube::TUBE_MAX_SAMPLES`] samples and a golden section each) one
-/// push makes: one per corner planned that beats the best so far.
-pub const TUBE_STREAM_MEASURES: usize = TUBE_STREAM_TRIES;
+/// push makes: one per corner planned that beats the best so far, and one
+/// per curved corner examined.
+pub const TUBE_STREAM_MEASURES: usize = TUBE_STREAM_TRIES + TUBE_STREAM_BENDS;
+
+/// The most quintics (design §14, curved corners: each with its
+/// derivatives' bounds) one push builds: one per handle and reach, and
+/// one more per curved corner examined (its profile's).
+pub const TUBE_STREAM_CURVES: usize =
+    TUBE_BEND_HANDLES.len() * TUBE_START_REACHES + TUBE_STREAM_BENDS;
 
 /// The limits, owned (a stream outlives the caller's per-axis slices).
 #[derive(Clone, Copy, Debug)]
@@ -333,8 +361,146 @@ impl Rule {
                     out,
                 };
             }
-            Ok(best)
+            // Curved corners last (design §15): the grid's best prunes them.
+            let bent = self.bends(plan, win, [t0, end], from, rest_to_rest);
+            Ok(bent.unwrap_or(best))
         })
+    }
+
+    /// The curved corners of design §14's step 7 at `q` (design §15): on
+    /// the polyline (no line moved sideways), every handle, reach and
+    /// speed of the grid, the [`TUBE_STREAM_BENDS`] with the smallest lower
+    /// bounds on the arrival at rest at `w` that can beat `end` (from `t0`,
+    /// the line's start or the arm's next tick, at the 1-D state `from`)
+    /// tried fewest-first; the fastest that stays in the tube, if any.
+    fn bends(
+        &self,
+        plan: &Planner<'_, '_>,
+        win: Window<'_>,
+        [t0, mut end]: [f64; 2],
+        from: [f64; 3],
+        rest_to_rest: f64,
+    ) -> Option<Choice> {
+        let [from_s, from_v, from_a] = from;
+        let (u1, l1) = plan.segment(0);
+        let (u2, l2) = plan.segment(1);
+        let (in_lim, out_lim) = (plan.along(&u1), plan.along(&u2));
+        let (cap_in, cap_out) = (plan.line_cap(0), plan.line_cap(1));
+        let keep = 1.0 - TUBE_STREAM_BOUND_RELATIVE;
+        // A shape whose usable speed is its limit plays a curved corner's
+        // profile at most at the corner's own speed (`bend_corner` raises
+        // the limit only for the others, up to the curve's top speed).
+        let exact = Limits::positive(1.0, 1.0, 1.0)
+            .is_ok_and(|l| self.shape.usable_max_velocity(&l) == l.max_velocity());
+        // The smallest bounds, sorted: (bound, corner, line on, corner).
+        let mut top = [(f64::INFINITY, Corner::STOP, 0.0, 0.0); TUBE_STREAM_BENDS];
+        let mut n = 0;
+        for &handle in &TUBE_BEND_HANDLES {
+            let mut reach = l1.min(l2);
+            for _ in 0..TUBE_START_REACHES {
+                let base = Corner {
+                    reach,
+                    curve: handle,
+                    ..Corner::STOP
+                };
+                reach *= TUBE_START_REACH_RATIO;
+                let Some((curve, b)) = plan.bend(1, &base) else {
+                    continue;
+                };
+                if !curve_inside(plan, &curve) {
+                    continue;
+                }
+                // Its caps as `Planner::caps` gives them (no offsets).
+                let cap = Bend::speed_cap(&b, plan.limits, plan.dim);
+                let fastest = Bend::top_speed(&b, plan.limits, plan.dim);
+                for f in TUBE_START_SPEEDS {
+                    let speed = f * cap_in.min(cap_out).min(cap);
+                    if !(speed > 0.0) {
+                        continue;
+                    }
+                    let c = Corner {
+                        s_in: speed,
+                        s_out: speed,
+                        ..base
+                    };
+                    let out_min = out_lim
+                        .as_ref()
+                        .map_or(0.0, |l| min_time(l2 - c.reach, speed, 0.0, l, true));
+                    let lines = in_lim.as_ref().map_or(0.0, |l| {
+                        min_time(l1 - c.reach - from_s, from_v, speed, l, from_a == 0.0)
+                    }) + out_min;
+                    // The profile moves `u` over `[0, L]` no faster than
+                    // its speed limit.
+                    let u_max = if exact { speed.min(fastest) } else { fastest };
+                    let corner_min = curve.len / u_max;
+                    let corner_min = if corner_min.is_finite() {
+                        corner_min
+                    } else {
+                        0.0
+                    };
+                    let bound = lines + corner_min;
+                    if !(t0 + bound * keep < end) {
+                        continue;
+                    }
+                    // Insertion after the equal bounds (the same choice on
+                    // every run); past the last kept, dropped.
+                    let mut k = n.min(TUBE_STREAM_BENDS);
+                    if k == TUBE_STREAM_BENDS && top.get(k - 1).is_some_and(|t| t.0 <= bound) {
+                        continue;
+                    }
+                    while k > 0 && top.get(k - 1).is_some_and(|t| t.0 > bound) {
+                        if let (Some(t), true) = (top.get(k - 1).copied(), k < TUBE_STREAM_BENDS) {
+                            if let Some(slot) = top.get_mut(k) {
+                                *slot = t;
+                            }
+                        }
+                        k -= 1;
+                    }
+                    if let Some(slot) = top.get_mut(k) {
+                        *slot = (bound, c, out_min, corner_min);
+                        n = (n + 1).min(TUBE_STREAM_BENDS);
+                    }
+                }
+            }
+        }
+        let mut best = None;
+        for &(bound, c, out_min, corner_min) in top.iter().take(n) {
+            if !(t0 + bound * keep < end) {
+                // Sorted: none after it can win.
+                break;
+            }
+            let t_in = self.line_time(plan, 0, from, [l1 - c.reach, c.s_in]);
+            if !(t0 + t_in + (out_min + corner_min) * keep < end) {
+                continue;
+            }
+            let t_out = self.line_time(plan, 1, [c.reach, c.s_out, 0.0], [l2, 0.0]);
+            if !(t0 + t_in + t_out + corner_min * keep < end) {
+                continue;
+            }
+            let Ok(mut corner) = plan.corner(1, c) else {
+                continue;
+            };
+            let t = t0 + t_in + corner.duration() + t_out;
+            if !(t < end) {
+                continue;
+            }
+            plan.measure(1, &mut corner);
+            if !(corner.deviation_bound <= self.tolerance) {
+                continue;
+            }
+            let Ok((mut line, mut out)) = self.lines(plan, win, c) else {
+                continue;
+            };
+            end = t;
+            line.stop_duration = win.line.stop_duration;
+            out.stop_duration = rest_to_rest;
+            best = Some(Choice {
+                line: Some(line),
+                corner,
+                out,
+            });
+        }
+        best
     }
 
     /// The line into corner `c` at `q` (from the window's start) and the
@@ -546,6 +712,24 @@ fn start_grid(
         }
     }
     n
+}
+
+/// Whether [`TUBE_STREAM_BEND_POINTS`] points of `curve`, evenly spaced
+/// in its parameter, lie inside the tube around the two segments of
+/// corner 1 of `plan` (design §15: necessary for its corner).
+fn curve_inside(plan: &Planner<'_, '_>, curve: &Bend) -> bool {
+    for k in 0..=TUBE_STREAM_BEND_POINTS {
+        let u = curve.len * k as f64 / TUBE_STREAM_BEND_POINTS as f64;
+        let mut x = [0.0; MAX_AXES];
+        for (axis, x) in x.iter_mut().enumerate().take(plan.dim) {
+            *x = curve.derivatives(axis, u)[0];
+        }
+        let (d1, d2) = plan.distances(1, &x);
+        if !(d1.min(d2) <= plan.tolerance) {
+            return false;
+        }
+    }
+    true
 }
 
 /// Corner 1 of `plan` across its turn (design §15): `cos ψ`, `sin ψ` of
