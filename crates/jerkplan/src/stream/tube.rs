@@ -35,12 +35,13 @@ use crate::motion::{plan_motion, Motion, MotionLimits, Target, MAX_AXES};
 use crate::path::{AxisLimits, PathLimits};
 use crate::shape::Shape;
 use crate::stream::PushOutcome;
-use crate::tolerance::TUBE_STREAM_BOUND_RELATIVE;
+use crate::tolerance::{TUBE_MIN_HALF_TURN, TUBE_STREAM_BOUND_RELATIVE};
 use crate::tube::{
-    options, Corner, Planner, Tube, TubePiece, TubePieceKind, TUBE_BEND_HANDLES, TUBE_BEND_SHARES,
-    TUBE_LINE_SAMPLES, TUBE_START_ANGLES, TUBE_START_REACHES, TUBE_START_REACH_RATIO,
-    TUBE_START_SPEEDS,
+    options, Corner, Planner, Tube, TubePiece, TubePieceKind, TUBE_BEND_HANDLES,
+    TUBE_BEND_MAX_HANDLE, TUBE_BEND_SHARES, TUBE_LINE_SAMPLES, TUBE_SEARCH_STEPS,
+    TUBE_START_ANGLES, TUBE_START_REACHES, TUBE_START_REACH_RATIO, TUBE_START_SPEEDS,
 };
+use core::f64::consts::FRAC_PI_2;
 
 /// The start grid of design §14 at one corner: every speed, angle (norm
 /// limits; one per axis) and reach.
@@ -69,6 +70,18 @@ pub const TUBE_STREAM_TRIES: usize = 96;
 /// leave it a chance, its corner planned and measured.
 pub const TUBE_STREAM_BENDS: usize = 24;
 
+/// The moves of the local search on the corner at `q` (design §15), per
+/// step of [`TUBE_SEARCH_STEPS`] and direction: its reach, entry speed,
+/// exit speed, both speeds, all three, and its angle or handle.
+const POLISH_MOVES: usize = 6;
+
+/// The most moves the local search on the corner at `q` tries per push
+/// (design §15): [`POLISH_MOVES`] per step of [`TUBE_SEARCH_STEPS`], each
+/// step up and down. Each move skipped by the start grid's lower bounds,
+/// or its two lines timed and, if they leave it a chance, its corner
+/// planned, measured if faster, and its lines planned if inside the tube.
+pub const TUBE_STREAM_POLISH: usize = 2 * POLISH_MOVES * TUBE_SEARCH_STEPS.len();
+
 /// Points of a curved corner's quintic, evenly spaced in its parameter,
 /// checked inside the tube before its speeds are tried (design §15): the
 /// corner's profile moves forwards along the whole curve, so a point
@@ -81,20 +94,23 @@ pub const TUBE_STREAM_BEND_POINTS: usize = 32;
 /// planned, the corner and, if it is the best so far, its two lines again;
 /// per curved corner examined, its two lines timed, its profile (one 1-D
 /// plan per share of [`TUBE_BEND_SHARES`]) and its two lines again.
-pub const TUBE_STREAM_MOTIONS: usize =
-    1 + 2 * GRID + 3 * TUBE_STREAM_TRIES + (4 + TUBE_BEND_SHARES.len()) * TUBE_STREAM_BENDS;
+pub const TUBE_STREAM_MOTIONS: usize = 1
+    + 2 * GRID
+    + 3 * TUBE_STREAM_TRIES
+    + (4 + TUBE_BEND_SHARES.len()) * (TUBE_STREAM_BENDS + TUBE_STREAM_POLISH);
 
 /// The most corner deviation measures (design §14: at most
 /// [`crate::tube::TUBE_MAX_SAMPLES`] samples and a golden section each) one
 /// push makes: one per corner planned that beats the best so far, and one
 /// per curved corner examined.
-pub const TUBE_STREAM_MEASURES: usize = TUBE_STREAM_TRIES + TUBE_STREAM_BENDS;
+pub const TUBE_STREAM_MEASURES: usize = TUBE_STREAM_TRIES + TUBE_STREAM_BENDS + TUBE_STREAM_POLISH;
 
 /// The most quintics (design §14, curved corners: each with its
 /// derivatives' bounds) one push builds: one per handle and reach, and
-/// one more per curved corner examined (its profile's).
+/// per curved corner examined or local move, one for its bound, one for
+/// its profile and (its caps) up to two more.
 pub const TUBE_STREAM_CURVES: usize =
-    TUBE_BEND_HANDLES.len() * TUBE_START_REACHES + TUBE_STREAM_BENDS;
+    TUBE_BEND_HANDLES.len() * TUBE_START_REACHES + 2 * TUBE_STREAM_BENDS + 4 * TUBE_STREAM_POLISH;
 
 /// The limits, owned (a stream outlives the caller's per-axis slices).
 #[derive(Clone, Copy, Debug)]
@@ -361,10 +377,151 @@ impl Rule {
                     out,
                 };
             }
-            // Curved corners last (design §15): the grid's best prunes them.
-            let bent = self.bends(plan, win, [t0, end], from, rest_to_rest);
-            Ok(bent.unwrap_or(best))
+            // Curved corners next (design §15): the grid's best prunes them.
+            if let Some(bent) = self.bends(plan, win, [t0, end], from, rest_to_rest) {
+                end = t0
+                    + bent.line.map_or(0.0, |l| l.duration())
+                    + bent.corner.duration()
+                    + bent.out.duration();
+                best = bent;
+            }
+            // Then the best refined off the grid (design §15).
+            Ok(self.polish(plan, win, [t0, end], from, rest_to_rest, best))
         })
+    }
+
+    /// Design §14's local search on the corner `best` chose at `q` (none
+    /// if it stops there), on its own (design §15): for every step of
+    /// [`TUBE_SEARCH_STEPS`], its reach, entry speed, exit speed, both
+    /// speeds, all three, and its box angle (norm limits) or handle (a
+    /// curved corner), each times `1 + step` then `1 − step` (under its
+    /// caps); a move kept when it reaches rest at `w` sooner than `end`
+    /// (from `t0`) and stays in the tube. At most
+    /// [`TUBE_STREAM_POLISH`] moves.
+    fn polish(
+        &self,
+        plan: &Planner<'_, '_>,
+        win: Window<'_>,
+        [t0, mut end]: [f64; 2],
+        from: [f64; 3],
+        rest_to_rest: f64,
+        mut best: Choice,
+    ) -> Choice {
+        let mut cur = best.corner.corner;
+        if cur.is_stop() || best.line.is_none() {
+            return best;
+        }
+        let [from_s, from_v, from_a] = from;
+        let (u1, l1) = plan.segment(0);
+        let (u2, l2) = plan.segment(1);
+        let (in_lim, out_lim) = (plan.along(&u1), plan.along(&u2));
+        let e_max = l1.min(l2);
+        let keep = 1.0 - TUBE_STREAM_BOUND_RELATIVE;
+        let exact = Limits::positive(1.0, 1.0, 1.0)
+            .is_ok_and(|l| self.shape.usable_max_velocity(&l) == l.max_velocity());
+        for step in TUBE_SEARCH_STEPS {
+            for f in [1.0 + step, 1.0 - step] {
+                for m in 0..POLISH_MOVES {
+                    let (cap_in, cap_out) = plan.caps(1, &cur);
+                    let (reach, s_in, s_out) = (
+                        (cur.reach * f).min(e_max),
+                        (cur.s_in * f).min(cap_in),
+                        (cur.s_out * f).min(cap_out),
+                    );
+                    let mut c = match m {
+                        0 => Corner { reach, ..cur },
+                        1 => Corner { s_in, ..cur },
+                        2 => Corner { s_out, ..cur },
+                        3 => Corner { s_in, s_out, ..cur },
+                        4 => Corner {
+                            reach,
+                            s_in,
+                            s_out,
+                            ..cur
+                        },
+                        _ if cur.curve != 0.0 => Corner {
+                            curve: (cur.curve * f).min(TUBE_BEND_MAX_HANDLE),
+                            ..cur
+                        },
+                        _ => match plan.limits {
+                            PathLimits::Norm(_) => Corner {
+                                angle: (cur.angle * f)
+                                    .clamp(TUBE_MIN_HALF_TURN, FRAC_PI_2 - TUBE_MIN_HALF_TURN),
+                                ..cur
+                            },
+                            PathLimits::PerAxis(_) => continue,
+                        },
+                    };
+                    if m == POLISH_MOVES - 1 {
+                        // A new angle or handle may lower the caps: the
+                        // speeds kept under them.
+                        let (cap_in, cap_out) = plan.caps(1, &c);
+                        c.s_in = c.s_in.min(cap_in);
+                        c.s_out = c.s_out.min(cap_out);
+                    }
+                    if c == cur || !(c.s_in > 0.0 && c.s_out > 0.0) {
+                        continue;
+                    }
+                    // The bounds of the start grid's search first.
+                    let out_min = out_lim
+                        .as_ref()
+                        .map_or(0.0, |l| min_time(l2 - c.reach, c.s_out, 0.0, l, true));
+                    let in_min = in_lim.as_ref().map_or(0.0, |l| {
+                        min_time(l1 - c.reach - from_s, from_v, c.s_in, l, from_a == 0.0)
+                    });
+                    let corner_min = if c.curve == 0.0 {
+                        corner_bound(plan, c)
+                    } else {
+                        plan.bend(1, &c).map_or(0.0, |(curve, b)| {
+                            let need = c.s_in.max(c.s_out);
+                            let fastest = Bend::top_speed(&b, plan.limits, plan.dim);
+                            let u_max = if exact { need.min(fastest) } else { fastest };
+                            let t = curve.len / u_max;
+                            if t.is_finite() {
+                                t
+                            } else {
+                                0.0
+                            }
+                        })
+                    } * keep;
+                    if !(t0 + (in_min + out_min) * keep + corner_min < end) {
+                        continue;
+                    }
+                    let t_in = self.line_time(plan, 0, from, [l1 - c.reach, c.s_in]);
+                    if !(t0 + t_in + out_min * keep + corner_min < end) {
+                        continue;
+                    }
+                    let t_out = self.line_time(plan, 1, [c.reach, c.s_out, 0.0], [l2, 0.0]);
+                    if !(t0 + t_in + t_out + corner_min < end) {
+                        continue;
+                    }
+                    let Ok(mut corner) = plan.corner(1, c) else {
+                        continue;
+                    };
+                    let t = t0 + t_in + corner.duration() + t_out;
+                    if !(t < end) {
+                        continue;
+                    }
+                    plan.measure(1, &mut corner);
+                    if !(corner.deviation_bound <= self.tolerance) {
+                        continue;
+                    }
+                    let Ok((mut line, mut out)) = self.lines(plan, win, c) else {
+                        continue;
+                    };
+                    end = t;
+                    cur = c;
+                    line.stop_duration = win.line.stop_duration;
+                    out.stop_duration = rest_to_rest;
+                    best = Choice {
+                        line: Some(line),
+                        corner,
+                        out,
+                    };
+                }
+            }
+        }
+        best
     }
 
     /// The curved corners of design §14's step 7 at `q` (design §15): on
