@@ -7,7 +7,9 @@
 //! fresh stream; only the pushes are collected. `JERKPLAN_ICOUNT_DIM` (2, 3
 //! or 7; default 7) and `JERKPLAN_ICOUNT_LIMITS` (`norm`, default, or
 //! `axis`) choose the case: δ = 0.05, constant-jerk, vmax 1, amax 2, jmax 10
-//! on the norms or on every axis.
+//! on the norms or on every axis. `JERKPLAN_ICOUNT_ONLY=k` collects push
+//! `k` (from 0) alone, the others run uncollected: one push's count, for
+//! the worst of them.
 //!
 //! ```text
 //! cargo build --release -p jerkplan --example tube_stream_icount
@@ -41,6 +43,13 @@ fn measured_push(s: &mut S, w: &[f64]) -> bool {
     black_box(s.push(black_box(w))).is_ok()
 }
 
+/// The same push, not collected (`JERKPLAN_ICOUNT_ONLY`); it differs from
+/// `measured_push` so that the two are not merged into one function.
+#[inline(never)]
+fn unmeasured_push(s: &mut S, w: &[f64]) -> bool {
+    black_box(s.push(black_box(w))).is_ok() && black_box(true)
+}
+
 fn main() {
     let env = |k: &str| std::env::var(k).ok();
     let n: usize = env("JERKPLAN_ICOUNT_PUSHES")
@@ -51,6 +60,7 @@ fn main() {
         .filter(|d| [2, 3, 7].contains(d))
         .unwrap_or(7);
     let norm = env("JERKPLAN_ICOUNT_LIMITS").is_none_or(|l| l != "axis");
+    let only: Option<usize> = env("JERKPLAN_ICOUNT_ONLY").and_then(|s| s.parse().ok());
     let (v, a, j) = ([1.0; 7], [2.0; 7], [10.0; 7]);
     let lim = if norm {
         PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap())
@@ -60,7 +70,7 @@ fn main() {
     let mut rng = Rng(5);
     let (mut p, mut vv, mut aa, mut jj) = ([0.0; 7], [0.0; 7], [0.0; 7], [0.0; 7]);
     let (mut ok, mut blended) = (0, 0);
-    for _ in 0..n {
+    for i in 0..n {
         let mut s: S = TubeStream::new(
             [TubePiece::default(); 6],
             &lim,
@@ -81,7 +91,12 @@ fn main() {
             );
         }
         let w: Vec<f64> = (0..dim).map(|_| rng.next()).collect();
-        ok += usize::from(measured_push(&mut s, &w));
+        let push = if only.is_none_or(|k| k == i) {
+            measured_push
+        } else {
+            unmeasured_push
+        };
+        ok += usize::from(push(&mut s, &w));
         blended += usize::from(s.pieces().nth(1).is_some_and(|c| c.reach() > 0.0));
     }
     eprintln!(

@@ -181,8 +181,9 @@ fn stream(b: &Bounds, shape: Shape, tol: f64, start: &[f64], capacity: usize) ->
 
 /// Pushes everything, then plays the stream against `plan_tube_bounded`
 /// bit for bit, checking the tube and the limits at every set-point;
-/// returns (bounded, plan_tube, stopping) durations.
-fn pushed_first(pts: &[f64], dim: usize, b: &Bounds, shape: Shape, tol: f64) -> [f64; 3] {
+/// returns (bounded, plan_tube, stopping) durations and the bounded
+/// plan's curved corners.
+fn pushed_first(pts: &[f64], dim: usize, b: &Bounds, shape: Shape, tol: f64) -> ([f64; 3], usize) {
     let n = pts.len() / dim;
     let lim = b.path();
     let mut storage = vec![TubePiece::default(); 2 * n - 3];
@@ -230,13 +231,18 @@ fn pushed_first(pts: &[f64], dim: usize, b: &Bounds, shape: Shape, tol: f64) -> 
         assert!(d <= tol * SLACK, "left the tube at {}: {d}", sp.t);
         b.check(&sp);
     }
-    [offline.duration(), full.duration(), offline.stop_duration()]
+    let curved = offline.corners().filter(|c| c.curved()).count();
+    (
+        [offline.duration(), full.duration(), offline.stop_duration()],
+        curved,
+    )
 }
 
 #[test]
 fn pushed_first_is_the_bounded_plan_exactly() {
     let mut rng = Rng(0x2545_F491_4F6C_DD1D);
     let mut ratios = Vec::new();
+    let mut curved = 0;
     for dim in 2..=7 {
         for case in 0..2 {
             let n = 6;
@@ -248,8 +254,9 @@ fn pushed_first_is_the_bounded_plan_exactly() {
             };
             let shape = Shape::ALL[(dim + case) % 3];
             for tol in [0.05, 0.5] {
-                let [bounded, full, stop] = pushed_first(&pts, dim, &b, shape, tol);
+                let ([bounded, full, stop], c) = pushed_first(&pts, dim, &b, shape, tol);
                 assert!(bounded < stop, "no corner passed moving");
+                curved += c;
                 ratios.push((dim, case, shape, tol, bounded / full, bounded / stop));
             }
         }
@@ -272,24 +279,30 @@ fn pushed_first_is_the_bounded_plan_exactly() {
         q.iter().cloned().fold(f64::INFINITY, f64::min),
         q.iter().cloned().fold(0.0, f64::max)
     );
+    // The curved corners of design §14's step 7 are chosen, and played
+    // (checked above like every corner).
+    println!("curved corners chosen: {curved}");
+    assert!(curved > 0);
 }
 
 #[test]
 fn thesis_path_bounded_against_plan_tube() {
     let [vm, am, jm] = THESIS_LIMITS;
     let axis = [vec![vm; 2], vec![am; 2], vec![jm; 2]];
+    let mut ratios = Vec::new();
     for (name, b) in [
         ("norm", Bounds::Norm(THESIS_LIMITS)),
         ("per axis", Bounds::Axis(axis)),
     ] {
-        for tol in [1.0, 5.0] {
+        for tol in [1.0, 3.3, 5.0, 10.0] {
             for shape in Shape::ALL {
-                let [bounded, full, stop] = pushed_first(&THESIS, 2, &b, shape, tol);
+                let ([bounded, full, stop], _) = pushed_first(&THESIS, 2, &b, shape, tol);
                 println!(
                     "§5.2 {name} δ = {tol} {shape:?}: bounded {bounded:.4} s, plan_tube \
                      {full:.4} s ({:.4}×), stopping {stop:.4} s",
                     bounded / full
                 );
+                ratios.push(bounded / full);
                 // Constant jerk passes every corner moving; `sine` at
                 // δ = 1 under the norm limits stops at all three, as
                 // plan_tube does.
@@ -300,6 +313,11 @@ fn thesis_path_bounded_against_plan_tube() {
             }
         }
     }
+    println!(
+        "§5.2, bounded/plan_tube: mean {:.4}, worst {:.4}",
+        ratios.iter().sum::<f64>() / ratios.len() as f64,
+        ratios.iter().cloned().fold(0.0, f64::max)
+    );
 }
 
 /// Pushes each way point once fewer than `lead` seconds of motion are
@@ -376,6 +394,11 @@ fn pushes_while_moving_keep_the_limits_and_the_tube() {
         {
             let shape = Shape::ALL[(dim + k) % 3];
             let mut ends = Vec::new();
+            let mut storage = vec![TubePiece::default(); 2 * 7 - 3];
+            let first = plan_tube_bounded(&pts, dim, &b.path(), shape, 0.1, &mut storage)
+                .unwrap()
+                .duration();
+            println!("{dim}-D {shape:?} pushed first: ends at {first:.3} s");
             for lead in [0.0, 0.3, 1.5, 10.0] {
                 let (passing, end) = run_while_moving(&pts, dim, b, shape, 0.1, lead);
                 if lead == 0.0 {

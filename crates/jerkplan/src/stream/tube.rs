@@ -13,9 +13,12 @@
 //! reaches `w` soonest, or stopping at `q` (the motion already planned, the
 //! baseline) if none is sooner: the grid is searched fewest-first by a
 //! lower bound on the time through each corner, and only corners that can
-//! still win are planned and measured. Bounded work: at most
-//! [`TUBE_STREAM_MOTIONS`] motion plans (all but [`TUBE_STREAM_TRIES`] of
-//! them 1-D) and [`TUBE_STREAM_MEASURES`] deviation measures per push.
+//! still win are planned and measured. Then design §14's curved corners
+//! (step 7, on the polyline) at `q`, fewest-first alike, and last the best
+//! corner refined by §14's local moves on it alone. Bounded work: at most
+//! [`TUBE_STREAM_MOTIONS`] motion plans (all but [`TUBE_STREAM_TRIES`] +
+//! [`TUBE_STREAM_POLISH`] of them 1-D), [`TUBE_STREAM_MEASURES`] deviation
+//! measures and [`TUBE_STREAM_CURVES`] quintics per push.
 //!
 //! Offline, [`plan_tube_bounded`] applies the same rule to a whole list of
 //! way points: a stream that receives every way point before its first
@@ -63,7 +66,7 @@ pub const TUBE_STREAM_TRIES: usize = 96;
 /// The most curved corners (design §14, step 7: a quintic on the polyline
 /// played by one 1-D profile) one push examines at `q` (design §15), after
 /// the start grid: of every handle of [`TUBE_BEND_HANDLES`], reach and
-/// speed of the grid whose curve passes [`TUBE_STREAM_BEND_POINTS`] inside
+/// speed of the grid whose curve's [`TUBE_STREAM_BEND_POINTS`] check keeps inside
 /// the tube, the ones with the smallest lower bounds on the time to rest
 /// at `w` through them, fewest-first, while a bound can still beat the
 /// best so far. Each one examined has its two lines timed and, if they
@@ -82,8 +85,10 @@ const POLISH_MOVES: usize = 6;
 /// planned, measured if faster, and its lines planned if inside the tube.
 pub const TUBE_STREAM_POLISH: usize = 2 * POLISH_MOVES * TUBE_SEARCH_STEPS.len();
 
-/// Points of a curved corner's quintic, evenly spaced in its parameter,
-/// checked inside the tube before its speeds are tried (design §15): the
+/// Intervals between the points of a curved corner's quintic (one more
+/// point than intervals, both ends included), evenly spaced in its
+/// parameter, checked inside the tube before its speeds are tried
+/// (design §15): the
 /// corner's profile moves forwards along the whole curve, so a point
 /// outside drops it (a necessary condition; the measure is the proof).
 pub const TUBE_STREAM_BEND_POINTS: usize = 32;
@@ -871,7 +876,7 @@ fn start_grid(
     n
 }
 
-/// Whether [`TUBE_STREAM_BEND_POINTS`] points of `curve`, evenly spaced
+/// Whether `TUBE_STREAM_BEND_POINTS + 1` points of `curve`, evenly spaced
 /// in its parameter, lie inside the tube around the two segments of
 /// corner 1 of `plan` (design §15: necessary for its corner).
 fn curve_inside(plan: &Planner<'_, '_>, curve: &Bend) -> bool {
