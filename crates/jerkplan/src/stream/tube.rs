@@ -111,11 +111,12 @@ pub const TUBE_STREAM_MOTIONS: usize = 1
 pub const TUBE_STREAM_MEASURES: usize = TUBE_STREAM_TRIES + TUBE_STREAM_BENDS + TUBE_STREAM_POLISH;
 
 /// The most quintics (design §14, curved corners: each with its
-/// derivatives' bounds) one push builds: one per handle and reach, and
-/// per curved corner examined or local move, one for its bound, one for
-/// its profile and (its caps) up to two more.
+/// derivatives' bounds) one push builds: one per handle and reach of the
+/// grid, one per curved corner examined (its profile's), and per local
+/// move on a curved corner up to four (the caps before and after the
+/// move, its bound, its profile).
 pub const TUBE_STREAM_CURVES: usize =
-    TUBE_BEND_HANDLES.len() * TUBE_START_REACHES + 2 * TUBE_STREAM_BENDS + 4 * TUBE_STREAM_POLISH;
+    TUBE_BEND_HANDLES.len() * TUBE_START_REACHES + TUBE_STREAM_BENDS + 4 * TUBE_STREAM_POLISH;
 
 /// The limits, owned (a stream outlives the caller's per-axis slices).
 #[derive(Clone, Copy, Debug)]
@@ -403,6 +404,8 @@ impl Rule {
     /// caps); a move kept when it reaches rest at `w` sooner than `end`
     /// (from `t0`) and stays in the tube. At most
     /// [`TUBE_STREAM_POLISH`] moves.
+    // Out of line, so that callgrind reports its share (design §15).
+    #[inline(never)]
     fn polish(
         &self,
         plan: &Planner<'_, '_>,
@@ -535,6 +538,8 @@ impl Rule {
     /// bounds on the arrival at rest at `w` that can beat `end` (from `t0`,
     /// the line's start or the arm's next tick, at the 1-D state `from`)
     /// tried fewest-first; the fastest that stays in the tube, if any.
+    // Out of line, so that callgrind reports its share (design §15).
+    #[inline(never)]
     fn bends(
         &self,
         plan: &Planner<'_, '_>,
