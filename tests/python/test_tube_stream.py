@@ -51,8 +51,9 @@ def test_pushed_first_stays_in_the_tube(shape, limits):
     assert within_limits(out, limits)
     assert polyline_distance(out.p, THESIS).max() <= 5.0 * SLACK
     offline = jp.plan_path(THESIS, limits, shape=shape, tolerance=5.0)
-    # The bounded rule: faster than stopping, not faster than the offline
-    # search (design §15 gives the gap).
+    # The bounded rule: faster than stopping and, on this path, not faster
+    # than the offline search (design §15 gives the gap; on some random
+    # paths the bounded rule is the faster).
     assert end < offline.stop_duration
     assert end >= offline.duration * (1 - jp.LIMIT_RELATIVE)
     assert s.next().p.tolist() == THESIS[-1].tolist() and s.status == "done"
