@@ -20,8 +20,9 @@ use pyo3::prelude::*;
 /// sibling for ``plan_path(..., tolerance=δ)``. Each push re-plans the
 /// line into the previous last way point (from the arm's state at the
 /// next tick if it is on it), picks that way point's corner from the
-/// start grid of design §14 (the fastest inside the tube), and ends at rest at
-/// the new way point. The motion never leaves the tube of radius
+/// start grid of design §14 and its curved corners, refines it by §14's
+/// local moves (the fastest inside the tube), and ends at rest at the new
+/// way point. The motion never leaves the tube of radius
 /// ``tolerance`` around the polyline of the way points pushed. Pushed every
 /// way point before the first :meth:`next`, it plays the bounded rule's
 /// offline plan exactly (design §15 says how far that is from
