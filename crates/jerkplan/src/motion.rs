@@ -603,6 +603,33 @@ fn plan_line(
 }
 
 impl Motion {
+    /// A motion of `segments.len()` axes (at most [`MAX_AXES`]), axis `k`
+    /// following `segments[k]`, all of `duration`, time-synchronised: a
+    /// tube corner of one jerk (design §14), built by its planner. Its
+    /// end state per axis is the segments' own end.
+    pub(crate) fn from_segments(segments: &[Segment], duration: f64) -> Motion {
+        let mut m = Motion {
+            n: segments.len().min(MAX_AXES),
+            form: Form::PerAxis,
+            segments: [None; MAX_AXES],
+            p1: [0.0; MAX_AXES],
+            end: [(0.0, 0.0); MAX_AXES],
+            axis_durations: [duration; MAX_AXES],
+            duration,
+            sync: Sync::Time,
+            velocity_control: false,
+            duration_moved: false,
+        };
+        for (k, seg) in segments.iter().enumerate().take(MAX_AXES) {
+            let end = seg.control_points().last().map_or((0.0, 0.0), |c| (c.p, c.v));
+            let start = seg.control_points().first().map_or(0.0, |c| c.p);
+            set(&mut m.end, k, end);
+            set(&mut m.p1, k, start);
+            set(&mut m.segments, k, Some(*seg));
+        }
+        m
+    }
+
     /// Number of axes.
     pub fn axes(&self) -> usize {
         self.n

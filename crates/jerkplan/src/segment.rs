@@ -1358,6 +1358,41 @@ impl Builder {
 }
 
 impl Segment {
+    /// One piece of constant jerk `j` for `duration` from `(p, v, a)`: the
+    /// axis of a tube corner of one jerk (design §14), built by its
+    /// planner, which keeps its limits. Its end control point holds the
+    /// end acceleration (not zero).
+    pub(crate) fn cubic(p: f64, v: f64, a: f64, j: f64, duration: f64, shape: Shape) -> Segment {
+        let mut seg = Segment::empty(p, v, shape);
+        let q = Quintic::new(0.0, duration, [p, v, 0.5 * a, j / 6.0, 0.0, 0.0]);
+        let end = q.at_local(duration);
+        if let Some(first) = seg.points.first_mut() {
+            first.a = a;
+        }
+        if let Some(last) = seg.points.get_mut(1) {
+            *last = ControlPoint {
+                t: duration,
+                p: end.p,
+                v: end.v,
+                a: end.a,
+            };
+        }
+        if let Some(slot) = seg.pieces.first_mut() {
+            *slot = q;
+        }
+        if let Some(kind) = seg.kinds.first_mut() {
+            *kind = if a * j < 0.0 {
+                Phase::AccelerationRampDown
+            } else {
+                Phase::AccelerationRampUp
+            };
+        }
+        seg.duration = duration;
+        seg.v_peak = fabs(v).max(fabs(end.v));
+        seg.case = Case::ReachesNeither;
+        seg
+    }
+
     /// The zero-length trajectory at `p` with velocity `v`: one piece of
     /// zero duration, two equal control points.
     fn empty(p: f64, v: f64, shape: Shape) -> Segment {

@@ -126,6 +126,11 @@ pub const TUBE_BEND_BOUND_SAMPLES: usize = 64;
 /// (design §14, curved corners).
 pub const TUBE_BEND_SAMPLES: usize = 128;
 
+/// The corners of one jerk offered per way point (design §14, step 9):
+/// these shares of the largest `α` ([`Planner::jerk_max`]); the local
+/// search then moves `α` by the steps of [`TUBE_SEARCH_STEPS`].
+pub const TUBE_JERK_SHARES: [f64; 7] = [1.0, 0.85, 0.7, 0.55, 0.4, 0.25, 0.1];
+
 /// The local search's relative steps, one round each (design §14): each
 /// corner tries its reach, its entry speed, its exit speed, both speeds and
 /// (norm) its angle times `1 ± step`.
@@ -205,9 +210,11 @@ pub(crate) struct Corner {
     pub(crate) accel: f64,
     /// The acceleration along the outgoing line at the exit point (the
     /// corner hands the line its speeding up, design §14; 0: the line
-    /// starts at `a = 0`). At most one of `accel`, `accel_out` is nonzero:
-    /// a motion of §10 ends at zero acceleration, so a corner that carries
-    /// acceleration out is planned backwards in time from its exit.
+    /// starts at `a = 0`). At most one of `accel`, `accel_out` is nonzero
+    /// for a motion of §10 (it ends at zero acceleration, so one that
+    /// carries acceleration out is planned backwards in time from its
+    /// exit); both, `accel = −accel_out < 0`, is a corner of one jerk
+    /// ([`Corner::is_jerk`]).
     pub(crate) accel_out: f64,
 }
 
@@ -226,6 +233,12 @@ impl Corner {
 
     pub(crate) fn is_stop(&self) -> bool {
         self.reach == 0.0
+    }
+
+    /// A corner of one jerk (design §14, [`Planner::jerk_choice`]): the
+    /// only choice that both carries braking in and hands speeding up out.
+    pub(crate) fn is_jerk(&self) -> bool {
+        self.accel < 0.0 && self.accel_out > 0.0
     }
 }
 
@@ -734,7 +747,7 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
         let before: f64 = pieces.iter().map(TubePiece::duration).sum();
         for step in TUBE_SEARCH_STEPS {
             for i in 1..n - 1 {
-                search(plan, pieces, i, step, false, false);
+                search(plan, pieces, i, step, false, false, false);
             }
         }
         let after: f64 = pieces.iter().map(TubePiece::duration).sum();
@@ -749,7 +762,7 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
             chain_programme(plan, pieces, |p, i| neighbourhood(plan, p, i, step));
             for step in TUBE_SEARCH_STEPS {
                 for i in 1..n - 1 {
-                    search(plan, pieces, i, step, false, false);
+                    search(plan, pieces, i, step, false, false, false);
                 }
             }
         }
@@ -757,7 +770,7 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
     // Acceleration carried out of the corners (design §14), last: the
     // searches above are the path without it, so this stage can only
     // shorten their path.
-    cycles(plan, pieces, true, false);
+    cycles(plan, pieces, true, false, false);
     // Curved corners, their lines moved sideways (design §14), after all
     // of that, so that they too can only shorten its path: for each share
     // of the tolerance the lines are moved by, the programme over the
@@ -773,21 +786,40 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
                 }
                 c
             });
-            cycles(plan, pieces, true, true);
+            cycles(plan, pieces, true, true, false);
         }
+    }
+    // Acceleration carried through (design §14, step 8): the search again,
+    // each corner now also entered still speeding up and left braking,
+    // last, so that it too can only shorten the path of steps 1–7.
+    cycles(plan, pieces, true, n - 2 <= TUBE_BEND_CORNERS, true);
+    // Corners of one jerk (design §14, step 9), after all of that, so that
+    // they too can only shorten the path: the programme over each corner
+    // as it is now, stopped, without the acceleration it carries (a line
+    // carries acceleration at one end only) and the corners of one jerk at
+    // the shares of `α`, then the search of step 8, which moves their `α`.
+    if plan.shape == Shape::ConstantJerk && n > 2 {
+        chain_programme(plan, pieces, |p, i| jerk_candidates(plan, p, i));
+        cycles(plan, pieces, true, n - 2 <= TUBE_BEND_CORNERS, true);
     }
     Ok(pieces.iter().map(TubePiece::duration).sum())
 }
 
 /// The local search over every corner, up to [`TUBE_CYCLES`] cycles while
-/// they shorten the path (design §14); `out` and `sideways` as in
-/// [`search`].
-fn cycles(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], out: bool, sideways: bool) {
+/// they shorten the path (design §14); `out`, `sideways` and `both` as
+/// in [`search`].
+fn cycles(
+    plan: &Planner<'_, '_>,
+    pieces: &mut [TubePiece],
+    out: bool,
+    sideways: bool,
+    both: bool,
+) {
     for _ in 0..TUBE_CYCLES {
         let before: f64 = pieces.iter().map(TubePiece::duration).sum();
         for step in TUBE_SEARCH_STEPS {
             for i in 1..plan.n - 1 {
-                search(plan, pieces, i, step, out, sideways);
+                search(plan, pieces, i, step, out, sideways, both);
             }
         }
         let after: f64 = pieces.iter().map(TubePiece::duration).sum();
@@ -897,6 +929,20 @@ pub(crate) fn options(shape: Shape) -> MotionOptions {
 
 fn dot(a: &[f64; MAX_AXES], b: &[f64; MAX_AXES]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+/// Whether a corner's start on one axis keeps that axis's speed limit
+/// (design §14, acceleration carried through): where the acceleration
+/// pushes the speed up (a corner entered still speeding up, or one planned
+/// backwards from an exit that brakes), the speed grows by at most
+/// `2·a²/jmax` while the acceleration is released, the bound of the lines;
+/// a start that brakes (the only kind before) always keeps it.
+fn keeps_speed(shape: Shape, v: f64, a: f64, (vmax, amax, jmax): (f64, f64, f64)) -> bool {
+    if !(v * a > 0.0) {
+        return true;
+    }
+    Limits::new(vmax, amax, jmax)
+        .is_ok_and(|l| fabs(v) + 2.0 * a * a / jmax <= shape.usable_max_velocity(&l))
 }
 
 impl Planner<'_, '_> {
@@ -1052,24 +1098,27 @@ impl Planner<'_, '_> {
         }
         let along = self.along(&u)?;
         let limits = MotionLimits::Same(along);
-        // Braking only, and from a state that can keep its speed limit: the
-        // speed still grows by at most `a²/(2·jmax)` (constant jerk; `sine`
-        // and `smooth` ramps less than twice that) while the braking
-        // builds up, read backwards.
-        if !(to.accel <= 0.0
+        // From a state that can keep its speed limit: the speed still grows
+        // by at most `a²/(2·jmax)` (constant jerk; `sine` and `smooth`
+        // ramps less than twice that) while the braking builds up, read
+        // backwards. Braking into the corner, or (design §14, acceleration
+        // carried through) still speeding up into it, within the usable
+        // acceleration; for that one the bound is only conservative.
+        let usable_a = self.shape.usable_max_acceleration(along.max_acceleration());
+        if !((to.accel <= 0.0 || to.accel <= usable_a)
             && to.s_in + 2.0 * to.accel * to.accel / along.max_jerk()
                 <= self.shape.usable_max_velocity(&along))
         {
             return Err(Error::OutOfRange);
         }
-        // Speeding up handed over by the corner before: the same bound
-        // forwards (the speed grows by at most `2·a²/jmax` while the
-        // acceleration is released). A 1-D profile of §8 starts at any
-        // acceleration but ends at zero, so a line cannot also end braking.
-        if !(from.accel_out >= 0.0
-            && from.s_out + 2.0 * from.accel_out * from.accel_out / along.max_jerk()
-                <= self.shape.usable_max_velocity(&along)
-            && from.accel_out <= self.shape.usable_max_acceleration(along.max_acceleration())
+        // Speeding up (or, design §14, braking) handed over by the corner
+        // before: the same bound forwards (the speed grows by at most
+        // `2·a²/jmax` while the acceleration is released). A 1-D profile
+        // of §8 starts at any acceleration but ends at zero, so a line
+        // cannot also end at an acceleration.
+        if !(from.s_out + 2.0 * from.accel_out * from.accel_out / along.max_jerk()
+            <= self.shape.usable_max_velocity(&along)
+            && fabs(from.accel_out) <= usable_a
             && (from.accel_out == 0.0 || to.accel == 0.0))
         {
             return Err(Error::OutOfRange);
@@ -1402,6 +1451,114 @@ impl Planner<'_, '_> {
         })
     }
 
+    /// The corner of one jerk at way point `i` whose acceleration turns
+    /// from braking at `α` along `u_1` to speeding up at `α` along `u_2`
+    /// (design §14, acceleration carried through), `α` in `(0, α_max]`
+    /// ([`Planner::jerk_max`]); `None` where it does not fit (its reach
+    /// past a segment, its speed past a line's, not `ConstantJerk`).
+    ///
+    /// One constant jerk `j = α·(u_1 + u_2)/T` for `T`, from
+    /// `(A, s·u_1, −α·u_1)`: `v(T) = s·u_1 + α·(u_2 − u_1)·T/2` is along
+    /// `u_2` only when `s = α·T/2`, and then `v(T) = s·u_2` and
+    /// `x(T) − A = α·T²/6·(u_1 + u_2)`: `A = p − e·u_1`, `B = p + e·u_2`
+    /// with `e = α·T²/6`. `T` is the least the jerk allows:
+    /// `α·|u_1 + u_2|/jmax` under norm limits, `α·max_k |u_1k + u_2k|/jmax_k`
+    /// per axis.
+    pub(crate) fn jerk_choice(&self, i: usize, alpha: f64) -> Option<Corner> {
+        if self.shape != Shape::ConstantJerk || !(alpha > 0.0 && alpha <= self.jerk_max(i)) {
+            return None;
+        }
+        let (u1, l1) = self.segment(i - 1);
+        let (u2, l2) = self.segment(i);
+        let t = self.jerk_time(i, alpha);
+        let (speed, reach) = (0.5 * alpha * t, alpha * t * t / 6.0);
+        let fits = t > 0.0
+            && reach > 0.0
+            && reach <= l1
+            && reach <= l2
+            && speed <= self.line_cap_along(&u1)
+            && speed <= self.line_cap_along(&u2);
+        fits.then_some(Corner {
+            reach,
+            s_in: speed,
+            s_out: speed,
+            accel: -alpha,
+            accel_out: alpha,
+            ..Corner::STOP
+        })
+    }
+
+    /// The duration of corner `i` of one jerk at `α`
+    /// ([`Planner::jerk_choice`]): the least that keeps the jerk limit.
+    fn jerk_time(&self, i: usize, alpha: f64) -> f64 {
+        let (u1, _) = self.segment(i - 1);
+        let (u2, _) = self.segment(i);
+        let mut sum = [0.0; MAX_AXES];
+        for k in 0..MAX_AXES {
+            sum[k] = u1[k] + u2[k];
+        }
+        match self.limits {
+            PathLimits::Norm(lim) => alpha * sqrt(dot(&sum, &sum)) / lim.max_jerk(),
+            PathLimits::PerAxis(a) => {
+                let mut t = 0.0f64;
+                for (k, x) in sum.iter().enumerate().take(self.dim) {
+                    let jk = a.max_jerk().get(k).copied().unwrap_or(f64::NAN);
+                    t = t.max(alpha * fabs(*x) / jk);
+                }
+                t
+            }
+        }
+    }
+
+    /// The largest `α` of a corner of one jerk at way point `i`
+    /// ([`Planner::jerk_choice`]): its acceleration runs along the chord
+    /// from `−α·u_1` to `α·u_2`, so within `amax` (a norm or each axis's
+    /// bound is convex) when both ends are: the lines' accelerations.
+    pub(crate) fn jerk_max(&self, i: usize) -> f64 {
+        let acc = |s: usize| {
+            self.along(&self.segment(s).0)
+                .map_or(0.0, |l| self.shape.usable_max_acceleration(l.max_acceleration()))
+        };
+        acc(i - 1).min(acc(i))
+    }
+
+    /// Corner `i` of one jerk with choice `c`, exactly
+    /// [`Planner::jerk_choice`]'s for its `α` (its deviation not yet
+    /// measured). Its velocity's Bernstein points are `s·u_1`, `0` and
+    /// `s·u_2` (`v(0) + a(0)·T/2 = 0`), so its speed is within the lines'
+    /// caps; its acceleration is within `jerk_max`'s; its jerk is the
+    /// limit's by `T`.
+    fn jerk_corner(&self, i: usize, c: Corner) -> Result<TubePiece, Error> {
+        if self.jerk_choice(i, c.accel_out) != Some(c) {
+            return Err(Error::OutOfRange);
+        }
+        let (u1, _) = self.segment(i - 1);
+        let (u2, _) = self.segment(i);
+        let (alpha, s, e) = (c.accel_out, c.s_in, c.reach);
+        let t = self.jerk_time(i, alpha);
+        let p = self.point(i);
+        let mut axes = [crate::segment::Segment::cubic(0.0, 0.0, 0.0, 0.0, 0.0, self.shape); MAX_AXES];
+        for (k, axis) in axes.iter_mut().enumerate().take(self.dim) {
+            *axis = crate::segment::Segment::cubic(
+                p[k] - e * u1[k],
+                s * u1[k],
+                -alpha * u1[k],
+                alpha * (u1[k] + u2[k]) / t,
+                t,
+                self.shape,
+            );
+        }
+        let m = Motion::from_segments(axes.get(..self.dim).unwrap_or(&[]), t);
+        Ok(TubePiece {
+            kind: TubePieceKind::Corner,
+            origin: p,
+            dim: self.dim,
+            corner: c,
+            motion: Some(m),
+            ..TubePiece::default()
+        })
+    }
+
     /// Corner `i` with choice `c` (its deviation not yet measured).
     pub(crate) fn corner(&self, i: usize, c: Corner) -> Result<TubePiece, Error> {
         if c.is_stop() {
@@ -1409,6 +1566,9 @@ impl Planner<'_, '_> {
         }
         if c.curve != 0.0 {
             return self.bend_corner(i, c);
+        }
+        if c.is_jerk() {
+            return self.jerk_corner(i, c);
         }
         // Its lines moved sideways (design §14): it starts and ends with them.
         let w1 = self.offset(i - 1, c.off_in).ok_or(Error::OutOfRange)?;
@@ -1425,10 +1585,11 @@ impl Planner<'_, '_> {
         if !(c.s_in >= 0.0 && c.s_in <= cap_in && c.s_out >= 0.0 && c.s_out <= cap_out) {
             return Err(Error::OutOfRange);
         }
-        // Acceleration carried in (braking) or out (speeding up), not both:
-        // a motion of §10 ends at zero acceleration, so one that hands
-        // acceleration on is planned backwards from its exit.
-        if !(c.accel <= 0.0 && c.accel_out >= 0.0 && (c.accel == 0.0 || c.accel_out == 0.0)) {
+        // Acceleration carried in or out (either sign), not both: a motion
+        // of §10 ends at zero acceleration, so one that hands acceleration
+        // on is planned backwards from its exit.
+        if !(c.accel.is_finite() && c.accel_out.is_finite() && (c.accel == 0.0 || c.accel_out == 0.0))
+        {
             return Err(Error::OutOfRange);
         }
         let out = c.accel_out != 0.0;
@@ -1470,6 +1631,17 @@ impl Planner<'_, '_> {
                     }
                     core::mem::swap(&mut p1, &mut p2);
                     piece.reversed = true;
+                }
+                for k in 0..d {
+                    let get = |x: &[f64]| x.get(k).copied().unwrap_or(0.0);
+                    let axis = (
+                        get(a.max_velocity()),
+                        get(a.max_acceleration()),
+                        get(a.max_jerk()),
+                    );
+                    if !keeps_speed(self.shape, v1[k], a1[k], axis) {
+                        return Err(Error::OutOfRange);
+                    }
                 }
                 let target = Target::Position {
                     p2: p2.get(..d).unwrap_or(&[]),
@@ -1530,6 +1702,25 @@ impl Planner<'_, '_> {
                 }
                 let [pa, pb] = inplane;
                 let (va, vb) = ([c.s_in * ub1, c.s_in * ul1], [c.s_out * ub2, c.s_out * ul2]);
+                // The start (the exit's, read backwards, where it hands
+                // acceleration out) keeps each box's speed limit.
+                let (v0, a0) = if out {
+                    ([-vb[0], -vb[1]], [c.accel_out * ub2, c.accel_out * ul2])
+                } else {
+                    (va, [c.accel * ub1, c.accel * ul1])
+                };
+                for k in 0..2 {
+                    let get = |x: &[f64]| x.get(k).copied().unwrap_or(0.0);
+                    let axis = (
+                        get(boxes.max_velocity()),
+                        get(boxes.max_acceleration()),
+                        get(boxes.max_jerk()),
+                    );
+                    let (v, a) = (v0.get(k).copied(), a0.get(k).copied());
+                    if !keeps_speed(self.shape, v.unwrap_or(0.0), a.unwrap_or(0.0), axis) {
+                        return Err(Error::OutOfRange);
+                    }
+                }
                 if out {
                     // Backwards from the exit (read at `T − t`).
                     piece.reversed = true;
@@ -1887,6 +2078,35 @@ pub(crate) fn candidates(
     out
 }
 
+/// Corner `i`'s candidates for step 9 (design §14): as it is now,
+/// stopped, as it is without the acceleration it carries, and the corners
+/// of one jerk at [`TUBE_JERK_SHARES`] that stay inside the tube.
+fn jerk_candidates(
+    plan: &Planner<'_, '_>,
+    pieces: &[TubePiece],
+    i: usize,
+) -> [Option<Corner>; TUBE_CANDIDATES] {
+    let mut out = [None; TUBE_CANDIDATES];
+    let now = pieces.get(2 * i - 1).map_or(Corner::STOP, |p| p.corner);
+    let plain = Corner {
+        accel: 0.0,
+        accel_out: 0.0,
+        ..now
+    };
+    let fixed = [Some(now), Some(Corner::STOP), (!now.is_jerk()).then_some(plain)];
+    let top = plan.jerk_max(i);
+    let jerks = TUBE_JERK_SHARES.iter().map(|f| {
+        let c = plan.jerk_choice(i, f * top)?;
+        let mut piece = plan.corner(i, c).ok()?;
+        plan.measure(i, &mut piece);
+        (piece.deviation_bound <= plan.tolerance).then_some(c)
+    });
+    for (slot, c) in out.iter_mut().zip(fixed.into_iter().chain(jerks)) {
+        *slot = c;
+    }
+    out
+}
+
 /// Corner `i`'s neighbourhood for a polishing round: stopping, and every
 /// combination of its reach and speeds times `1 − step`, 1, `1 + step`
 /// (clamped to their ranges; a stopped corner offers only stopping).
@@ -2116,7 +2336,8 @@ fn start_grid(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize) {
 
 /// One round of the local search on corner `i` (design §14); with `out`,
 /// it also tries the corner carrying acceleration out; with `sideways`,
-/// the line to the next corner moved sideways.
+/// the line to the next corner moved sideways; with `both` (and `out`),
+/// the acceleration carried in or out of either sign (step 8).
 fn search(
     plan: &Planner<'_, '_>,
     pieces: &mut [TubePiece],
@@ -2124,11 +2345,25 @@ fn search(
     step: f64,
     out: bool,
     sideways: bool,
+    both: bool,
 ) {
     let Some(cur) = pieces.get(2 * i - 1).map(|p| p.corner) else {
         return;
     };
     if cur.is_stop() {
+        return;
+    }
+    if cur.is_jerk() {
+        // A corner of one jerk has one freedom, its `α` (design §14).
+        for f in [1.0 + step, 1.0 - step] {
+            let Some(cur) = pieces.get(2 * i - 1).map(|p| p.corner) else {
+                return;
+            };
+            let alpha = (cur.accel_out * f).min(plan.jerk_max(i));
+            if let Some(c) = plan.jerk_choice(i, alpha).filter(|c| *c != cur) {
+                try_corner(plan, pieces, i, c);
+            }
+        }
         return;
     }
     let (_, l1) = plan.segment(i - 1);
@@ -2174,6 +2409,8 @@ fn search(
         } else {
             (cur.accel * f).max(-brake).min(brake)
         };
+        // Either sign (design §14, acceleration carried through): from
+        // none, also still speeding up into the corner, and braking out.
         // The acceleration carried out, alike (a corner carries one or the
         // other: trying one drops the other).
         let speed_up = plan
@@ -2182,7 +2419,7 @@ fn search(
         let accel_out = if cur.accel_out == 0.0 {
             step * speed_up
         } else {
-            (cur.accel_out * f).min(speed_up)
+            (cur.accel_out * f).max(-speed_up).min(speed_up)
         };
         let carried = [
             Corner {
@@ -2195,8 +2432,24 @@ fn search(
                 accel_out,
                 ..cur
             },
+            Corner {
+                accel: if cur.accel == 0.0 { -accel } else { accel },
+                accel_out: 0.0,
+                ..cur
+            },
+            Corner {
+                accel: 0.0,
+                accel_out: if cur.accel_out == 0.0 { -accel_out } else { accel_out },
+                ..cur
+            },
         ];
-        let carried = carried.get(..if out { 2 } else { 1 }).unwrap_or(&[]);
+        let carried = carried
+            .get(..match (out, both) {
+                (false, _) => 1,
+                (true, false) => 2,
+                (true, true) => 4,
+            })
+            .unwrap_or(&[]);
         for c in tries.into_iter().chain(carried.iter().copied()) {
             if c != cur {
                 try_corner(plan, pieces, i, c);
