@@ -1358,39 +1358,139 @@ impl Builder {
 }
 
 impl Segment {
-    /// One piece of constant jerk `j` for `duration` from `(p, v, a)`: the
-    /// axis of a tube corner of one jerk (design §14), built by its
-    /// planner, which keeps its limits. Its end control point holds the
-    /// end acceleration (not zero).
-    pub(crate) fn cubic(p: f64, v: f64, a: f64, j: f64, duration: f64, shape: Shape) -> Segment {
+    /// Pieces of constant jerk from `(p, v, a)`, `(jerk, duration)` each
+    /// (at most [`MAX_PIECES`]; none: at rest at `p`): the axis of a tube
+    /// corner of turning acceleration (design §14), built by its planner,
+    /// which keeps its limits. Its control points hold the accelerations
+    /// (the end one not zero).
+    pub(crate) fn cubics(p: f64, v: f64, a: f64, legs: &[(f64, f64)], shape: Shape) -> Segment {
         let mut seg = Segment::empty(p, v, shape);
-        let q = Quintic::new(0.0, duration, [p, v, 0.5 * a, j / 6.0, 0.0, 0.0]);
-        let end = q.at_local(duration);
         if let Some(first) = seg.points.first_mut() {
             first.a = a;
         }
-        if let Some(last) = seg.points.get_mut(1) {
-            *last = ControlPoint {
-                t: duration,
-                p: end.p,
-                v: end.v,
-                a: end.a,
-            };
+        let (mut t, mut state) = (0.0, State { p, v, a, j: 0.0 });
+        let mut k = 0;
+        for &(j, d) in legs.iter().take(MAX_PIECES) {
+            let q = Quintic::new(t, d, [state.p, state.v, 0.5 * state.a, j / 6.0, 0.0, 0.0]);
+            state = q.at_local(d);
+            t += d;
+            if let (Some(slot), Some(kind), Some(cp)) = (
+                seg.pieces.get_mut(k),
+                seg.kinds.get_mut(k),
+                seg.points.get_mut(k + 1),
+            ) {
+                *slot = q;
+                *kind = if q.coefficients[2] * j < 0.0 {
+                    Phase::AccelerationRampDown
+                } else {
+                    Phase::AccelerationRampUp
+                };
+                *cp = ControlPoint {
+                    t,
+                    p: state.p,
+                    v: state.v,
+                    a: state.a,
+                };
+            }
+            seg.v_peak = seg.v_peak.max(fabs(state.v));
+            k += 1;
         }
-        if let Some(slot) = seg.pieces.first_mut() {
-            *slot = q;
+        if k > 0 {
+            seg.n_pieces = k;
+            seg.duration = t;
+            seg.case = Case::ReachesNeither;
         }
-        if let Some(kind) = seg.kinds.first_mut() {
-            *kind = if a * j < 0.0 {
-                Phase::AccelerationRampDown
-            } else {
-                Phase::AccelerationRampUp
-            };
-        }
-        seg.duration = duration;
-        seg.v_peak = fabs(v).max(fabs(end.v));
-        seg.case = Case::ReachesNeither;
         seg
+    }
+
+    /// A profile with an acceleration at both ends (design §14, a tube
+    /// line between two corners that hand acceleration on): `forward`
+    /// (from the start to a speed at zero acceleration), then a cruise of
+    /// `cruise` seconds at its end speed, then `back` read backwards and
+    /// mirrored to end at `end`: `back` is planned from the end state with
+    /// positions measured back from `end` (`y = end − x`, its velocity the
+    /// same, its acceleration negated), so at `t` past the cruise the
+    /// profile is `end − y(T_b − t)`. `None` if the pieces do not fit.
+    pub(crate) fn joined(forward: &Segment, cruise: f64, back: &Segment, end: f64) -> Option<Segment> {
+        let count = forward.n_pieces + usize::from(cruise > 0.0) + back.n_pieces;
+        if count > MAX_PIECES || forward.n_pieces == 0 || back.n_pieces == 0 {
+            return None;
+        }
+        let mut seg = *forward;
+        let mut t = forward.duration;
+        let at_end = forward.control_points().last().copied()?;
+        let mut k = forward.n_pieces;
+        let push = |seg: &mut Segment, q: Quintic, kind: Phase, k: &mut usize| {
+            let e = q.at_local(q.duration);
+            if let (Some(p), Some(slot), Some(cp)) = (
+                seg.pieces.get_mut(*k),
+                seg.kinds.get_mut(*k),
+                seg.points.get_mut(*k + 1),
+            ) {
+                *p = q;
+                *slot = kind;
+                *cp = ControlPoint {
+                    t: q.t0 + q.duration,
+                    p: e.p,
+                    v: e.v,
+                    a: e.a,
+                };
+            }
+            *k += 1;
+        };
+        if cruise > 0.0 {
+            let q = Quintic::new(t, cruise, [at_end.p, at_end.v, 0.0, 0.0, 0.0, 0.0]);
+            push(&mut seg, q, Phase::VelocityCruise, &mut k);
+            t += cruise;
+        }
+        // `back`'s pieces in reverse order, each `end − q(d − ρ)`: the
+        // coefficients of `q(d − ρ)` are `(−1)^n·Σ_{m ≥ n} C(m, n)·b_m·d^(m−n)`.
+        const BINOMIAL: [[f64; 6]; 6] = [
+            [1.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+            [1.0, 1.0, 0.0, 0.0, 0.0, 0.0],
+            [1.0, 2.0, 1.0, 0.0, 0.0, 0.0],
+            [1.0, 3.0, 3.0, 1.0, 0.0, 0.0],
+            [1.0, 4.0, 6.0, 4.0, 1.0, 0.0],
+            [1.0, 5.0, 10.0, 10.0, 5.0, 1.0],
+        ];
+        for (q, kind) in back.pieces().iter().rev().zip(back.phases().iter().rev()) {
+            let d = q.duration;
+            let mut c = [0.0; 6];
+            for (n, cn) in c.iter_mut().enumerate() {
+                let mut sum = 0.0;
+                let mut pow = 1.0;
+                for m in n..6 {
+                    let bm = q.coefficients.get(m).copied().unwrap_or(0.0);
+                    let binom = BINOMIAL.get(m).and_then(|r| r.get(n)).copied().unwrap_or(0.0);
+                    sum += binom * bm * pow;
+                    pow *= d;
+                }
+                let sign = if n % 2 == 0 { -1.0 } else { 1.0 };
+                *cn = sign * sum;
+            }
+            if let Some(c0) = c.first_mut() {
+                *c0 += end;
+            }
+            push(&mut seg, Quintic::new(t, d, c), *kind, &mut k);
+            t += d;
+        }
+        // The end exactly: at `end`, `back`'s start speed, its
+        // acceleration negated.
+        let b0 = back.control_points().first().copied()?;
+        if let Some(cp) = seg.points.get_mut(k) {
+            *cp = ControlPoint {
+                t,
+                p: end,
+                v: b0.v,
+                a: -b0.a,
+            };
+        }
+        seg.n_pieces = k;
+        seg.duration = t;
+        seg.v_peak = at_end.v;
+        seg.case = Case::ReachesNeither;
+        seg.requested = None;
+        Some(seg)
     }
 
     /// The zero-length trajectory at `p` with velocity `v`: one piece of

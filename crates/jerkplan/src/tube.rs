@@ -131,6 +131,15 @@ pub const TUBE_BEND_SAMPLES: usize = 128;
 /// search then moves `α` by the steps of [`TUBE_SEARCH_STEPS`].
 pub const TUBE_JERK_SHARES: [f64; 7] = [1.0, 0.85, 0.7, 0.55, 0.4, 0.25, 0.1];
 
+/// With each of [`TUBE_JERK_SHARES`], the lateral acceleration `μ` of a
+/// corner of turning acceleration: these shares of the way from the
+/// chord's `α·D/2` to the largest ([`Planner::mu_max`]).
+pub const TUBE_JERK_LATERAL: [f64; 3] = [0.0, 0.5, 1.0];
+
+/// Bisection steps for the peak speed of a line with an acceleration at
+/// both ends (design §14, step 9, [`Planner::joined_line`]).
+pub const TUBE_JOIN_BISECTIONS: usize = 16;
+
 /// The local search's relative steps, one round each (design §14): each
 /// corner tries its reach, its entry speed, its exit speed, both speeds and
 /// (norm) its angle times `1 ± step`.
@@ -1119,11 +1128,15 @@ impl Planner<'_, '_> {
         if !(from.s_out + 2.0 * from.accel_out * from.accel_out / along.max_jerk()
             <= self.shape.usable_max_velocity(&along)
             && fabs(from.accel_out) <= usable_a
-            && (from.accel_out == 0.0 || to.accel == 0.0))
+            && (from.accel_out == 0.0 || to.accel == 0.0 || from.is_jerk() || to.is_jerk()))
         {
             return Err(Error::OutOfRange);
         }
-        let m = if to.accel == 0.0 {
+        let m = if from.accel_out != 0.0 && to.accel != 0.0 {
+            // Acceleration at both ends, next to a corner of one jerk (step
+            // 9 only, so steps 1–8 are unchanged): two profiles joined.
+            self.joined_line(s0, s1, from.s_out, from.accel_out, to.s_in, to.accel, &along)?
+        } else if to.accel == 0.0 {
             let target = Target::Position {
                 p2: &[s1],
                 v2: &[to.s_in],
@@ -1172,6 +1185,89 @@ impl Planner<'_, '_> {
         piece.deviation_bound = out + fabs(off);
         piece.motion = Some(m);
         Ok(piece)
+    }
+
+    /// A line from `(s0, v0, a0)` to `(s1, v1, a1)`, an acceleration at
+    /// both ends (design §14, step 9): the 1-D optimum's form, speeding up
+    /// to a peak speed `v_m` at zero acceleration, cruising there if there
+    /// is room, and braking into the end. The profile of §8 to the speed
+    /// `v_m` from the start, and the same from the end backwards in time
+    /// (its positions measured back from `s1`, its acceleration negated),
+    /// each the quickest, cover `D_f(v_m) + D_b(v_m)`, increasing in `v_m`;
+    /// `v_m` is the largest, up to the usable speed, with
+    /// `D_f + D_b ≤ s1 − s0`, by bisection ([`TUBE_JOIN_BISECTIONS`]), the
+    /// rest a cruise. Each part keeps the limits (hard, §7), so the joined
+    /// profile does.
+    #[allow(clippy::too_many_arguments)]
+    fn joined_line(
+        &self,
+        s0: f64,
+        s1: f64,
+        v0: f64,
+        a0: f64,
+        v1: f64,
+        a1: f64,
+        along: &Limits,
+    ) -> Result<Motion, Error> {
+        let limits = MotionLimits::Same(*along);
+        let to_speed = |v: f64, a: f64, vm: f64| -> Option<crate::segment::Segment> {
+            let m = plan_motion(
+                &[0.0],
+                &[v],
+                &[a],
+                &Target::Velocity { v2: &[vm] },
+                &limits,
+                options(self.shape),
+            )
+            .ok()?;
+            let seg = m.profiles().next().copied();
+            seg
+        };
+        let reach = |seg: &crate::segment::Segment| seg.control_points().last().map_or(f64::NAN, |c| c.p);
+        let len = s1 - s0;
+        let fits = |vm: f64| -> Option<(crate::segment::Segment, crate::segment::Segment)> {
+            let (f, b) = (to_speed(v0, a0, vm)?, to_speed(v1, -a1, vm)?);
+            (reach(&f) + reach(&b) <= len).then_some((f, b))
+        };
+        // The lowest peak: each end's acceleration released at once.
+        let jm = along.max_jerk();
+        let lo_speed = (v0 + a0 * fabs(a0) / (2.0 * jm)).max(v1 - a1 * fabs(a1) / (2.0 * jm));
+        let cap = self.shape.usable_max_velocity(along);
+        let (mut lo, mut hi) = (lo_speed.max(0.0), cap);
+        let mut best = fits(hi).map(|x| (hi, x));
+        if best.is_none() {
+            best = fits(lo).map(|x| (lo, x));
+            if best.is_some() {
+                for _ in 0..TUBE_JOIN_BISECTIONS {
+                    let mid = 0.5 * (lo + hi);
+                    match fits(mid) {
+                        Some(x) => {
+                            best = Some((mid, x));
+                            lo = mid;
+                        }
+                        None => hi = mid,
+                    }
+                }
+            }
+        }
+        let (vm, (mut f, b)) = best.ok_or(Error::OutOfRange)?;
+        if !(vm > 0.0) {
+            return Err(Error::OutOfRange);
+        }
+        let cruise = (len - reach(&f) - reach(&b)) / vm;
+        // The forward part from `s0`.
+        let shifted = plan_motion(
+            &[s0],
+            &[v0],
+            &[a0],
+            &Target::Velocity { v2: &[vm] },
+            &limits,
+            options(self.shape),
+        )?;
+        f = shifted.profiles().next().copied().ok_or(Error::OutOfRange)?;
+        let seg = crate::segment::Segment::joined(&f, cruise.max(0.0), &b, s1).ok_or(Error::OutOfRange)?;
+        let t = seg.duration();
+        Ok(Motion::from_segments(&[seg], t))
     }
 
     pub(crate) fn stop_corner(&self, i: usize) -> TubePiece {
@@ -1451,69 +1547,106 @@ impl Planner<'_, '_> {
         })
     }
 
-    /// The corner of one jerk at way point `i` whose acceleration turns
-    /// from braking at `α` along `u_1` to speeding up at `α` along `u_2`
-    /// (design §14, acceleration carried through), `α` in `(0, α_max]`
-    /// ([`Planner::jerk_max`]); `None` where it does not fit (its reach
-    /// past a segment, its speed past a line's, not `ConstantJerk`).
+    /// The corner of turning acceleration at way point `i` (design §14,
+    /// acceleration carried through): its acceleration runs from braking at
+    /// `α` along `u_1` to `μ·l` (the lateral `l = (u_2 − u_1)/D`,
+    /// `D = |u_2 − u_1|`) and on to speeding up at `α` along `u_2`, each
+    /// leg one constant jerk for `τ`; `α` in `(0, α_max]`
+    /// ([`Planner::jerk_max`]), `μ` in `(0, μ_max]` ([`Planner::mu_max`]);
+    /// `None` where it does not fit (its reach past a segment, a speed past
+    /// a limit, not `ConstantJerk`, no turn).
     ///
-    /// One constant jerk `j = α·(u_1 + u_2)/T` for `T`, from
-    /// `(A, s·u_1, −α·u_1)`: `v(T) = s·u_1 + α·(u_2 − u_1)·T/2` is along
-    /// `u_2` only when `s = α·T/2`, and then `v(T) = s·u_2` and
-    /// `x(T) − A = α·T²/6·(u_1 + u_2)`: `A = p − e·u_1`, `B = p + e·u_2`
-    /// with `e = α·T²/6`. `T` is the least the jerk allows:
-    /// `α·|u_1 + u_2|/jmax` under norm limits, `α·max_k |u_1k + u_2k|/jmax_k`
-    /// per axis.
-    pub(crate) fn jerk_choice(&self, i: usize, alpha: f64) -> Option<Corner> {
-        if self.shape != Shape::ConstantJerk || !(alpha > 0.0 && alpha <= self.jerk_max(i)) {
+    /// From `(A, s·u_1, −α·u_1)` the velocity gains
+    /// `(τ/2)·(α·(u_2 − u_1) + 2μ·l)`, along `l`, so it ends at `s·u_2`
+    /// when `s = τ·(α/2 + μ/D)`; the displacement is then
+    /// `e·(u_1 + u_2)` with `e = τ²·(α/6 + μ/D)`: `A = p − e·u_1`,
+    /// `B = p + e·u_2`. `τ` is the least the jerk allows on both legs:
+    /// `|μ·l + α·u_1|/jmax` under norm limits (the second leg's is the
+    /// same), `max_k` of each leg's `|Δa_k|/jmax_k` per axis. `μ = α·D/2`
+    /// is one jerk from `−α·u_1` to `α·u_2` (the chord).
+    pub(crate) fn jerk_choice(&self, i: usize, alpha: f64, mu: f64) -> Option<Corner> {
+        if self.shape != Shape::ConstantJerk
+            || !(alpha > 0.0 && alpha <= self.jerk_max(i) && mu > 0.0 && mu <= self.mu_max(i))
+        {
             return None;
         }
         let (u1, l1) = self.segment(i - 1);
         let (u2, l2) = self.segment(i);
-        let t = self.jerk_time(i, alpha);
-        let (speed, reach) = (0.5 * alpha * t, alpha * t * t / 6.0);
-        let fits = t > 0.0
+        let (lat, d) = Self::lateral(&u1, &u2)?;
+        let tau = self.jerk_time(&u1, &u2, &lat, alpha, mu);
+        let speed = tau * (0.5 * alpha + mu / d);
+        let reach = tau * tau * (alpha / 6.0 + mu / d);
+        let fits = tau > 0.0
             && reach > 0.0
             && reach <= l1
             && reach <= l2
             && speed <= self.line_cap_along(&u1)
             && speed <= self.line_cap_along(&u2);
-        fits.then_some(Corner {
+        let c = Corner {
             reach,
             s_in: speed,
             s_out: speed,
+            angle: mu,
             accel: -alpha,
             accel_out: alpha,
             ..Corner::STOP
-        })
+        };
+        (fits && self.jerk_legs(i, &c).is_some()).then_some(c)
     }
 
-    /// The duration of corner `i` of one jerk at `α`
-    /// ([`Planner::jerk_choice`]): the least that keeps the jerk limit.
-    fn jerk_time(&self, i: usize, alpha: f64) -> f64 {
-        let (u1, _) = self.segment(i - 1);
-        let (u2, _) = self.segment(i);
-        let mut sum = [0.0; MAX_AXES];
+    /// `l = (u_2 − u_1)/D` and `D = |u_2 − u_1|` (`None` without a turn).
+    fn lateral(
+        u1: &[f64; MAX_AXES],
+        u2: &[f64; MAX_AXES],
+    ) -> Option<([f64; MAX_AXES], f64)> {
+        let mut l = [0.0; MAX_AXES];
         for k in 0..MAX_AXES {
-            sum[k] = u1[k] + u2[k];
+            l[k] = u2[k] - u1[k];
+        }
+        let d = sqrt(dot(&l, &l));
+        if !(d > COLLINEAR_TOLERANCE) {
+            return None;
+        }
+        for x in &mut l {
+            *x /= d;
+        }
+        Some((l, d))
+    }
+
+    /// Each leg's duration `τ` of a corner of turning acceleration
+    /// ([`Planner::jerk_choice`]): the least that keeps the jerk limit on
+    /// both.
+    fn jerk_time(
+        &self,
+        u1: &[f64; MAX_AXES],
+        u2: &[f64; MAX_AXES],
+        lat: &[f64; MAX_AXES],
+        alpha: f64,
+        mu: f64,
+    ) -> f64 {
+        let (mut d1, mut d2) = ([0.0; MAX_AXES], [0.0; MAX_AXES]);
+        for k in 0..MAX_AXES {
+            d1[k] = mu * lat[k] + alpha * u1[k];
+            d2[k] = alpha * u2[k] - mu * lat[k];
         }
         match self.limits {
-            PathLimits::Norm(lim) => alpha * sqrt(dot(&sum, &sum)) / lim.max_jerk(),
+            PathLimits::Norm(lim) => sqrt(dot(&d1, &d1)).max(sqrt(dot(&d2, &d2))) / lim.max_jerk(),
             PathLimits::PerAxis(a) => {
                 let mut t = 0.0f64;
-                for (k, x) in sum.iter().enumerate().take(self.dim) {
+                for k in 0..self.dim.min(MAX_AXES) {
                     let jk = a.max_jerk().get(k).copied().unwrap_or(f64::NAN);
-                    t = t.max(alpha * fabs(*x) / jk);
+                    t = t.max(fabs(d1[k]) / jk).max(fabs(d2[k]) / jk);
                 }
                 t
             }
         }
     }
 
-    /// The largest `α` of a corner of one jerk at way point `i`
-    /// ([`Planner::jerk_choice`]): its acceleration runs along the chord
-    /// from `−α·u_1` to `α·u_2`, so within `amax` (a norm or each axis's
-    /// bound is convex) when both ends are: the lines' accelerations.
+    /// The largest `α` of a corner of turning acceleration at way point `i`
+    /// ([`Planner::jerk_choice`]): its acceleration runs along the chords
+    /// from `−α·u_1` to `μ·l` to `α·u_2`, so within `amax` (a norm or each
+    /// axis's bound is convex) when the three are: the lines' accelerations
+    /// for `α`, [`Planner::mu_max`] for `μ`.
     pub(crate) fn jerk_max(&self, i: usize) -> f64 {
         let acc = |s: usize| {
             self.along(&self.segment(s).0)
@@ -1522,36 +1655,94 @@ impl Planner<'_, '_> {
         acc(i - 1).min(acc(i))
     }
 
-    /// Corner `i` of one jerk with choice `c`, exactly
-    /// [`Planner::jerk_choice`]'s for its `α` (its deviation not yet
-    /// measured). Its velocity's Bernstein points are `s·u_1`, `0` and
-    /// `s·u_2` (`v(0) + a(0)·T/2 = 0`), so its speed is within the lines'
-    /// caps; its acceleration is within `jerk_max`'s; its jerk is the
-    /// limit's by `T`.
-    fn jerk_corner(&self, i: usize, c: Corner) -> Result<TubePiece, Error> {
-        if self.jerk_choice(i, c.accel_out) != Some(c) {
-            return Err(Error::OutOfRange);
-        }
+    /// The largest `μ` at way point `i` ([`Planner::jerk_max`]): the usable
+    /// acceleration along `l`.
+    pub(crate) fn mu_max(&self, i: usize) -> f64 {
         let (u1, _) = self.segment(i - 1);
         let (u2, _) = self.segment(i);
-        let (alpha, s, e) = (c.accel_out, c.s_in, c.reach);
-        let t = self.jerk_time(i, alpha);
+        Self::lateral(&u1, &u2).map_or(0.0, |(l, _)| {
+            self.along(&l)
+                .map_or(0.0, |lim| self.shape.usable_max_acceleration(lim.max_acceleration()))
+        })
+    }
+
+    /// The two legs of a corner of turning acceleration `c`, per path axis
+    /// `(p, v, a)` at its start and each leg's jerk, and `τ`, if its
+    /// velocity keeps the limits: each leg's velocity is a quadratic whose
+    /// three Bernstein points (`v`, `v + a·τ/2`, `v(τ)`) bound it (a norm or
+    /// an absolute value is convex), so those five points within the
+    /// usable velocity (per norm or per axis) keep it.
+    #[allow(clippy::type_complexity)]
+    fn jerk_legs(
+        &self,
+        i: usize,
+        c: &Corner,
+    ) -> Option<([[f64; MAX_AXES]; 3], [[f64; MAX_AXES]; 2], f64)> {
+        let (u1, _) = self.segment(i - 1);
+        let (u2, _) = self.segment(i);
+        let (lat, _) = Self::lateral(&u1, &u2)?;
+        let (alpha, mu, s, e) = (c.accel_out, c.angle, c.s_in, c.reach);
+        let tau = self.jerk_time(&u1, &u2, &lat, alpha, mu);
+        if !(tau > 0.0) {
+            return None;
+        }
         let p = self.point(i);
-        let mut axes = [crate::segment::Segment::cubic(0.0, 0.0, 0.0, 0.0, 0.0, self.shape); MAX_AXES];
+        let (mut start, mut jerk) = ([[0.0; MAX_AXES]; 3], [[0.0; MAX_AXES]; 2]);
+        let (mut mid, mut v1, mut end) = ([0.0; MAX_AXES], [0.0; MAX_AXES], [0.0; MAX_AXES]);
+        let mut v0 = [0.0; MAX_AXES];
+        for k in 0..MAX_AXES {
+            start[0][k] = p[k] - e * u1[k];
+            start[1][k] = s * u1[k];
+            start[2][k] = -alpha * u1[k];
+            jerk[0][k] = (mu * lat[k] + alpha * u1[k]) / tau;
+            jerk[1][k] = (alpha * u2[k] - mu * lat[k]) / tau;
+            v0[k] = s * u1[k];
+            mid[k] = (s - 0.5 * alpha * tau) * u1[k];
+            v1[k] = s * u1[k] + 0.5 * tau * (mu * lat[k] - alpha * u1[k]);
+            end[k] = v1[k] + 0.5 * tau * mu * lat[k];
+        }
+        let mut out = [0.0; MAX_AXES];
+        for k in 0..MAX_AXES {
+            out[k] = s * u2[k];
+        }
+        let points = [v0, mid, v1, end, out];
+        let keeps = match self.limits {
+            PathLimits::Norm(lim) => {
+                let cap = self.shape.usable_max_velocity(lim);
+                points.iter().all(|q| sqrt(dot(q, q)) <= cap)
+            }
+            PathLimits::PerAxis(a) => points.iter().all(|q| {
+                q.iter()
+                    .zip(a.max_velocity())
+                    .take(self.dim)
+                    .all(|(x, vm)| fabs(*x) <= *vm)
+            }),
+        };
+        keeps.then_some((start, jerk, tau))
+    }
+
+    /// Corner `i` of turning acceleration with choice `c`, exactly
+    /// [`Planner::jerk_choice`]'s for its `α` and `μ` (its deviation not
+    /// yet measured), played on the path's axes.
+    fn jerk_corner(&self, i: usize, c: Corner) -> Result<TubePiece, Error> {
+        if self.jerk_choice(i, c.accel_out, c.angle) != Some(c) {
+            return Err(Error::OutOfRange);
+        }
+        let (start, jerk, tau) = self.jerk_legs(i, &c).ok_or(Error::OutOfRange)?;
+        let mut axes = [crate::segment::Segment::cubics(0.0, 0.0, 0.0, &[], self.shape); MAX_AXES];
         for (k, axis) in axes.iter_mut().enumerate().take(self.dim) {
-            *axis = crate::segment::Segment::cubic(
-                p[k] - e * u1[k],
-                s * u1[k],
-                -alpha * u1[k],
-                alpha * (u1[k] + u2[k]) / t,
-                t,
+            *axis = crate::segment::Segment::cubics(
+                start[0][k],
+                start[1][k],
+                start[2][k],
+                &[(jerk[0][k], tau), (jerk[1][k], tau)],
                 self.shape,
             );
         }
-        let m = Motion::from_segments(axes.get(..self.dim).unwrap_or(&[]), t);
+        let m = Motion::from_segments(axes.get(..self.dim).unwrap_or(&[]), 2.0 * tau);
         Ok(TubePiece {
             kind: TubePieceKind::Corner,
-            origin: p,
+            origin: self.point(i),
             dim: self.dim,
             corner: c,
             motion: Some(m),
@@ -2094,9 +2285,17 @@ fn jerk_candidates(
         ..now
     };
     let fixed = [Some(now), Some(Corner::STOP), (!now.is_jerk()).then_some(plain)];
-    let top = plan.jerk_max(i);
-    let jerks = TUBE_JERK_SHARES.iter().map(|f| {
-        let c = plan.jerk_choice(i, f * top)?;
+    let (top, mu_top) = (plan.jerk_max(i), plan.mu_max(i));
+    let (u1, u2) = (plan.segment(i - 1).0, plan.segment(i).0);
+    let d = Planner::lateral(&u1, &u2).map_or(0.0, |(_, d)| d);
+    let shares = TUBE_JERK_SHARES
+        .iter()
+        .flat_map(|f| TUBE_JERK_LATERAL.iter().map(move |g| (*f, *g)));
+    let jerks = shares.map(|(f, g)| {
+        // `μ` from the chord's `α·D/2` (`g` = 0) to its largest (`g` = 1).
+        let alpha = f * top;
+        let chord = (0.5 * alpha * d).min(mu_top);
+        let c = plan.jerk_choice(i, alpha, chord + g * (mu_top - chord))?;
         let mut piece = plan.corner(i, c).ok()?;
         plan.measure(i, &mut piece);
         (piece.deviation_bound <= plan.tolerance).then_some(c)
@@ -2354,14 +2553,19 @@ fn search(
         return;
     }
     if cur.is_jerk() {
-        // A corner of one jerk has one freedom, its `α` (design §14).
+        // A corner of turning acceleration has two freedoms, `α` and `μ`
+        // (design §14).
         for f in [1.0 + step, 1.0 - step] {
-            let Some(cur) = pieces.get(2 * i - 1).map(|p| p.corner) else {
-                return;
-            };
-            let alpha = (cur.accel_out * f).min(plan.jerk_max(i));
-            if let Some(c) = plan.jerk_choice(i, alpha).filter(|c| *c != cur) {
-                try_corner(plan, pieces, i, c);
+            for which in 0..3 {
+                let Some(cur) = pieces.get(2 * i - 1).map(|p| p.corner) else {
+                    return;
+                };
+                let (fa, fm) = [(f, 1.0), (1.0, f), (f, f)].get(which).copied().unwrap_or((1.0, 1.0));
+                let alpha = (cur.accel_out * fa).min(plan.jerk_max(i));
+                let mu = (cur.angle * fm).min(plan.mu_max(i));
+                if let Some(c) = plan.jerk_choice(i, alpha, mu).filter(|c| *c != cur) {
+                    try_corner(plan, pieces, i, c);
+                }
             }
         }
         return;
