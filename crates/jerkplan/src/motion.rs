@@ -621,7 +621,10 @@ impl Motion {
             duration_moved: false,
         };
         for (k, seg) in segments.iter().enumerate().take(MAX_AXES) {
-            let end = seg.control_points().last().map_or((0.0, 0.0), |c| (c.p, c.v));
+            let end = seg
+                .control_points()
+                .last()
+                .map_or((0.0, 0.0), |c| (c.p, c.v));
             let start = seg.control_points().first().map_or(0.0, |c| c.p);
             set(&mut m.end, k, end);
             set(&mut m.p1, k, start);

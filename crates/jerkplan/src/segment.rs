@@ -1411,7 +1411,12 @@ impl Segment {
     /// positions measured back from `end` (`y = end − x`, its velocity the
     /// same, its acceleration negated), so at `t` past the cruise the
     /// profile is `end − y(T_b − t)`. `None` if the pieces do not fit.
-    pub(crate) fn joined(forward: &Segment, cruise: f64, back: &Segment, end: f64) -> Option<Segment> {
+    pub(crate) fn joined(
+        forward: &Segment,
+        cruise: f64,
+        back: &Segment,
+        end: f64,
+    ) -> Option<Segment> {
         let count = forward.n_pieces + usize::from(cruise > 0.0) + back.n_pieces;
         if count > MAX_PIECES || forward.n_pieces == 0 || back.n_pieces == 0 {
             return None;
@@ -1461,7 +1466,11 @@ impl Segment {
                 let mut pow = 1.0;
                 for m in n..6 {
                     let bm = q.coefficients.get(m).copied().unwrap_or(0.0);
-                    let binom = BINOMIAL.get(m).and_then(|r| r.get(n)).copied().unwrap_or(0.0);
+                    let binom = BINOMIAL
+                        .get(m)
+                        .and_then(|r| r.get(n))
+                        .copied()
+                        .unwrap_or(0.0);
                     sum += binom * bm * pow;
                     pow *= d;
                 }

@@ -817,13 +817,7 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
 /// The local search over every corner, up to [`TUBE_CYCLES`] cycles while
 /// they shorten the path (design §14); `out`, `sideways` and `both` as
 /// in [`search`].
-fn cycles(
-    plan: &Planner<'_, '_>,
-    pieces: &mut [TubePiece],
-    out: bool,
-    sideways: bool,
-    both: bool,
-) {
+fn cycles(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], out: bool, sideways: bool, both: bool) {
     for _ in 0..TUBE_CYCLES {
         let before: f64 = pieces.iter().map(TubePiece::duration).sum();
         for step in TUBE_SEARCH_STEPS {
@@ -1135,7 +1129,15 @@ impl Planner<'_, '_> {
         let m = if from.accel_out != 0.0 && to.accel != 0.0 {
             // Acceleration at both ends, next to a corner of one jerk (step
             // 9 only, so steps 1–8 are unchanged): two profiles joined.
-            self.joined_line(s0, s1, from.s_out, from.accel_out, to.s_in, to.accel, &along)?
+            self.joined_line(
+                s0,
+                s1,
+                from.s_out,
+                from.accel_out,
+                to.s_in,
+                to.accel,
+                &along,
+            )?
         } else if to.accel == 0.0 {
             let target = Target::Position {
                 p2: &[s1],
@@ -1223,7 +1225,8 @@ impl Planner<'_, '_> {
             let seg = m.profiles().next().copied();
             seg
         };
-        let reach = |seg: &crate::segment::Segment| seg.control_points().last().map_or(f64::NAN, |c| c.p);
+        let reach =
+            |seg: &crate::segment::Segment| seg.control_points().last().map_or(f64::NAN, |c| c.p);
         let len = s1 - s0;
         let fits = |vm: f64| -> Option<(crate::segment::Segment, crate::segment::Segment)> {
             let (f, b) = (to_speed(v0, a0, vm)?, to_speed(v1, -a1, vm)?);
@@ -1264,8 +1267,13 @@ impl Planner<'_, '_> {
             &limits,
             options(self.shape),
         )?;
-        f = shifted.profiles().next().copied().ok_or(Error::OutOfRange)?;
-        let seg = crate::segment::Segment::joined(&f, cruise.max(0.0), &b, s1).ok_or(Error::OutOfRange)?;
+        f = shifted
+            .profiles()
+            .next()
+            .copied()
+            .ok_or(Error::OutOfRange)?;
+        let seg = crate::segment::Segment::joined(&f, cruise.max(0.0), &b, s1)
+            .ok_or(Error::OutOfRange)?;
         let t = seg.duration();
         Ok(Motion::from_segments(&[seg], t))
     }
@@ -1595,10 +1603,7 @@ impl Planner<'_, '_> {
     }
 
     /// `l = (u_2 − u_1)/D` and `D = |u_2 − u_1|` (`None` without a turn).
-    fn lateral(
-        u1: &[f64; MAX_AXES],
-        u2: &[f64; MAX_AXES],
-    ) -> Option<([f64; MAX_AXES], f64)> {
+    fn lateral(u1: &[f64; MAX_AXES], u2: &[f64; MAX_AXES]) -> Option<([f64; MAX_AXES], f64)> {
         let mut l = [0.0; MAX_AXES];
         for k in 0..MAX_AXES {
             l[k] = u2[k] - u1[k];
@@ -1649,8 +1654,9 @@ impl Planner<'_, '_> {
     /// for `α`, [`Planner::mu_max`] for `μ`.
     pub(crate) fn jerk_max(&self, i: usize) -> f64 {
         let acc = |s: usize| {
-            self.along(&self.segment(s).0)
-                .map_or(0.0, |l| self.shape.usable_max_acceleration(l.max_acceleration()))
+            self.along(&self.segment(s).0).map_or(0.0, |l| {
+                self.shape.usable_max_acceleration(l.max_acceleration())
+            })
         };
         acc(i - 1).min(acc(i))
     }
@@ -1661,8 +1667,9 @@ impl Planner<'_, '_> {
         let (u1, _) = self.segment(i - 1);
         let (u2, _) = self.segment(i);
         Self::lateral(&u1, &u2).map_or(0.0, |(l, _)| {
-            self.along(&l)
-                .map_or(0.0, |lim| self.shape.usable_max_acceleration(lim.max_acceleration()))
+            self.along(&l).map_or(0.0, |lim| {
+                self.shape.usable_max_acceleration(lim.max_acceleration())
+            })
         })
     }
 
@@ -1779,7 +1786,9 @@ impl Planner<'_, '_> {
         // Acceleration carried in or out (either sign), not both: a motion
         // of §10 ends at zero acceleration, so one that hands acceleration
         // on is planned backwards from its exit.
-        if !(c.accel.is_finite() && c.accel_out.is_finite() && (c.accel == 0.0 || c.accel_out == 0.0))
+        if !(c.accel.is_finite()
+            && c.accel_out.is_finite()
+            && (c.accel == 0.0 || c.accel_out == 0.0))
         {
             return Err(Error::OutOfRange);
         }
@@ -2284,7 +2293,11 @@ fn jerk_candidates(
         accel_out: 0.0,
         ..now
     };
-    let fixed = [Some(now), Some(Corner::STOP), (!now.is_jerk()).then_some(plain)];
+    let fixed = [
+        Some(now),
+        Some(Corner::STOP),
+        (!now.is_jerk()).then_some(plain),
+    ];
     let (top, mu_top) = (plan.jerk_max(i), plan.mu_max(i));
     let (u1, u2) = (plan.segment(i - 1).0, plan.segment(i).0);
     let d = Planner::lateral(&u1, &u2).map_or(0.0, |(_, d)| d);
@@ -2560,7 +2573,10 @@ fn search(
                 let Some(cur) = pieces.get(2 * i - 1).map(|p| p.corner) else {
                     return;
                 };
-                let (fa, fm) = [(f, 1.0), (1.0, f), (f, f)].get(which).copied().unwrap_or((1.0, 1.0));
+                let (fa, fm) = [(f, 1.0), (1.0, f), (f, f)]
+                    .get(which)
+                    .copied()
+                    .unwrap_or((1.0, 1.0));
                 let alpha = (cur.accel_out * fa).min(plan.jerk_max(i));
                 let mu = (cur.angle * fm).min(plan.mu_max(i));
                 if let Some(c) = plan.jerk_choice(i, alpha, mu).filter(|c| *c != cur) {
@@ -2643,16 +2659,22 @@ fn search(
             },
             Corner {
                 accel: 0.0,
-                accel_out: if cur.accel_out == 0.0 { -accel_out } else { accel_out },
+                accel_out: if cur.accel_out == 0.0 {
+                    -accel_out
+                } else {
+                    accel_out
+                },
                 ..cur
             },
         ];
         let carried = carried
-            .get(..match (out, both) {
-                (false, _) => 1,
-                (true, false) => 2,
-                (true, true) => 4,
-            })
+            .get(
+                ..match (out, both) {
+                    (false, _) => 1,
+                    (true, false) => 2,
+                    (true, true) => 4,
+                },
+            )
             .unwrap_or(&[]);
         for c in tries.into_iter().chain(carried.iter().copied()) {
             if c != cur {
