@@ -605,7 +605,7 @@ fn plan_line(
 impl Motion {
     /// A motion of `segments.len()` axes (at most [`MAX_AXES`]), axis `k`
     /// following `segments[k]`, all of `duration`, time-synchronised: a
-    /// tube corner of one jerk (design §14), built by its planner. Its
+    /// tube corner of turning acceleration (design §14), built by its planner. Its
     /// end state per axis is the segments' own end.
     pub(crate) fn from_segments(segments: &[Segment], duration: f64) -> Motion {
         let mut m = Motion {

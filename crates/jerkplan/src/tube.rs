@@ -126,7 +126,7 @@ pub const TUBE_BEND_BOUND_SAMPLES: usize = 64;
 /// (design §14, curved corners).
 pub const TUBE_BEND_SAMPLES: usize = 128;
 
-/// The corners of one jerk offered per way point (design §14, step 9):
+/// The corners of turning acceleration offered per way point (design §14, step 8):
 /// these shares of the largest `α` ([`Planner::jerk_max`]); the local
 /// search then moves `α` by the steps of [`TUBE_SEARCH_STEPS`].
 pub const TUBE_JERK_SHARES: [f64; 7] = [1.0, 0.85, 0.7, 0.55, 0.4, 0.25, 0.1];
@@ -137,7 +137,7 @@ pub const TUBE_JERK_SHARES: [f64; 7] = [1.0, 0.85, 0.7, 0.55, 0.4, 0.25, 0.1];
 pub const TUBE_JERK_LATERAL: [f64; 3] = [0.0, 0.5, 1.0];
 
 /// Bisection steps for the peak speed of a line with an acceleration at
-/// both ends (design §14, step 9, [`Planner::joined_line`]).
+/// both ends (design §14, step 8, [`Planner::joined_line`]).
 pub const TUBE_JOIN_BISECTIONS: usize = 16;
 
 /// The local search's relative steps, one round each (design §14): each
@@ -222,7 +222,7 @@ pub(crate) struct Corner {
     /// starts at `a = 0`). At most one of `accel`, `accel_out` is nonzero
     /// for a motion of §10 (it ends at zero acceleration, so one that
     /// carries acceleration out is planned backwards in time from its
-    /// exit); both, `accel = −accel_out < 0`, is a corner of one jerk
+    /// exit); both, `accel = −accel_out < 0`, is a corner of turning acceleration
     /// ([`Corner::is_jerk`]).
     pub(crate) accel_out: f64,
 }
@@ -244,7 +244,7 @@ impl Corner {
         self.reach == 0.0
     }
 
-    /// A corner of one jerk (design §14, [`Planner::jerk_choice`]): the
+    /// A corner of turning acceleration (design §14, [`Planner::jerk_choice`]): the
     /// only choice that both carries braking in and hands speeding up out.
     pub(crate) fn is_jerk(&self) -> bool {
         self.accel < 0.0 && self.accel_out > 0.0
@@ -798,15 +798,13 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
             cycles(plan, pieces, true, true, false);
         }
     }
-    // Acceleration carried through (design §14, step 8): the search again,
-    // each corner now also entered still speeding up and left braking,
-    // last, so that it too can only shorten the path of steps 1–7.
-    cycles(plan, pieces, true, n - 2 <= TUBE_BEND_CORNERS, true);
-    // Corners of one jerk (design §14, step 9), after all of that, so that
-    // they too can only shorten the path: the programme over each corner
-    // as it is now, stopped, without the acceleration it carries (a line
-    // carries acceleration at one end only) and the corners of one jerk at
-    // the shares of `α`, then the search of step 8, which moves their `α`.
+    // Acceleration carried through (design §14, step 8), after all of
+    // that, so that it too can only shorten the path: the programme over
+    // each corner as it is now, stopped, without the acceleration it
+    // carries, and the corners of turning acceleration at the shares of
+    // `α` and `μ`; then the search of step 7, which also moves their `α`
+    // and `μ` and tries the acceleration carried in or out of either sign
+    // (entered still speeding up, left braking).
     if plan.shape == Shape::ConstantJerk && n > 2 {
         chain_programme(plan, pieces, |p, i| jerk_candidates(plan, p, i));
         cycles(plan, pieces, true, n - 2 <= TUBE_BEND_CORNERS, true);
@@ -1127,8 +1125,9 @@ impl Planner<'_, '_> {
             return Err(Error::OutOfRange);
         }
         let m = if from.accel_out != 0.0 && to.accel != 0.0 {
-            // Acceleration at both ends, next to a corner of one jerk (step
-            // 9 only, so steps 1–8 are unchanged): two profiles joined.
+            // Acceleration at both ends, next to a corner of turning
+            // acceleration (step 8 only, so steps 1–7 are unchanged): two
+            // profiles joined.
             self.joined_line(
                 s0,
                 s1,
@@ -1190,7 +1189,7 @@ impl Planner<'_, '_> {
     }
 
     /// A line from `(s0, v0, a0)` to `(s1, v1, a1)`, an acceleration at
-    /// both ends (design §14, step 9): the 1-D optimum's form, speeding up
+    /// both ends (design §14, step 8): the 1-D optimum's form, speeding up
     /// to a peak speed `v_m` at zero acceleration, cruising there if there
     /// is room, and braking into the end. The profile of §8 to the speed
     /// `v_m` from the start, and the same from the end backwards in time
@@ -2278,9 +2277,9 @@ pub(crate) fn candidates(
     out
 }
 
-/// Corner `i`'s candidates for step 9 (design §14): as it is now,
+/// Corner `i`'s candidates for step 8 (design §14): as it is now,
 /// stopped, as it is without the acceleration it carries, and the corners
-/// of one jerk at [`TUBE_JERK_SHARES`] that stay inside the tube.
+/// of turning acceleration at [`TUBE_JERK_SHARES`] that stay inside the tube.
 fn jerk_candidates(
     plan: &Planner<'_, '_>,
     pieces: &[TubePiece],
