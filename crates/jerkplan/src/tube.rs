@@ -403,6 +403,25 @@ impl TubePiece {
         self.bend.len > 0.0
     }
 
+    /// Whether this is a corner of turning acceleration (design §14,
+    /// acceleration carried through): entered braking, its acceleration
+    /// turned by two legs of constant jerk, left speeding up (its lines
+    /// carry the acceleration; constant-jerk only).
+    ///
+    /// ```
+    /// use jerkplan::path::PathLimits;
+    /// use jerkplan::tube::{plan_tube, TubePiece};
+    /// use jerkplan::{Limits, Shape};
+    /// let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+    /// let pts = [0.0, 0.0, 1.0, 0.0, 1.0, 1.0];
+    /// let mut storage = [TubePiece::default(); 3];
+    /// let path = plan_tube(&pts, 2, &lim, Shape::Sine, 0.05, &mut storage).unwrap();
+    /// assert!(!path.pieces()[1].turning()); // constant-jerk only
+    /// ```
+    pub fn turning(&self) -> bool {
+        self.kind == TubePieceKind::Corner && self.corner.is_jerk()
+    }
+
     /// How far a corner's incoming and outgoing lines are moved sideways
     /// off their segments (design §14; 0 on the polyline); 0 for a line,
     /// whose own offset is part of its [`TubePiece::deviation`].

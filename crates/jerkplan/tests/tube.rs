@@ -28,8 +28,8 @@ const THESIS_OPTIMUM: [(f64, f64, f64); 4] = [
     (10.0, 1.6799, 1.6201),
 ];
 /// Regression bounds on the §5.2 ratios (measured: see design §14).
-const THESIS_RATIO_BOUND_NORM: f64 = 1.18;
-const THESIS_RATIO_BOUND_AXIS: f64 = 1.21;
+const THESIS_RATIO_BOUND_NORM: f64 = 1.13;
+const THESIS_RATIO_BOUND_AXIS: f64 = 1.10;
 
 #[path = "common/tube.rs"]
 mod tube_checks;
@@ -42,7 +42,8 @@ fn check(path: &Tube<'_>, pts: &[f64], dim: usize, limits: &PathLimits<'_>, tol:
 }
 
 /// Each corner's kind and its lines' offsets (design §14): `box` (a motion
-/// of §10), `curve` or `stop`, then `(in, out)` where a line is moved.
+/// of §10), `curve`, `turn` (turning acceleration) or `stop`, then
+/// `(in, out)` where a line is moved.
 fn corner_kinds(path: &Tube<'_>) -> String {
     path.corners()
         .map(|c| {
@@ -50,6 +51,8 @@ fn corner_kinds(path: &Tube<'_>) -> String {
                 "stop"
             } else if c.curved() {
                 "curve"
+            } else if c.turning() {
+                "turn"
             } else {
                 "box"
             };
@@ -110,6 +113,12 @@ fn thesis_path_within_the_tube_and_near_the_optimum() {
                 corner_kinds(&path)
             );
             assert!(ratio <= bound, "ratio {ratio} above {bound}");
+            if tol == 1.0 {
+                // Corners of turning acceleration, their lines carrying the
+                // acceleration through (design §14, step 8), are what the
+                // plan uses here; the dense checks above hold with them.
+                assert!(path.corners().any(|c| c.turning()));
+            }
             if kind == "norm" && tol == 5.0 {
                 // The lines moved sideways are what the plan uses here
                 // (design §14); the dense checks above hold with them.
@@ -306,12 +315,19 @@ fn two_way_points_are_one_line_and_bad_input_names_its_argument() {
     )
     .unwrap_err();
     assert!(matches!(e, Error::RepeatedWaypoint { index: 2 }), "{e:?}");
-    // A reversal (a corner of 180°) can only stop.
+    // A reversal (a corner of 180°): a motion of §10 can only stop there
+    // (`sine`); a corner of turning acceleration (constant-jerk, design
+    // §14) brakes through zero speed short of the way point and comes
+    // back along the segment, faster.
     let mut storage = [TubePiece::default(); 3];
     let back = [0.0, 0.0, 1.0, 0.0, 0.0, 0.0];
-    let path = plan_tube(&back, 2, &lim, Shape::ConstantJerk, 0.1, &mut storage).unwrap();
+    let path = plan_tube(&back, 2, &lim, Shape::Sine, 0.1, &mut storage).unwrap();
     assert_eq!(path.duration(), path.stop_duration());
     check(&path, &back, 2, &lim, 0.1);
+    let path = plan_tube(&back, 2, &lim, Shape::ConstantJerk, 0.1, &mut storage).unwrap();
+    assert!(path.duration() < path.stop_duration());
+    assert!(path.corners().all(|c| c.turning()));
+    assert!(check(&path, &back, 2, &lim, 0.1) <= 1e-9);
 }
 
 #[test]
