@@ -40,9 +40,13 @@
 //! speeds, angle, the braking it carries in); polishing rounds of the
 //! programme over each corner's neighbourhood; a last search that also
 //! carries acceleration out of the corners; last, the programme and the
-//! search again with curved corners and lines moved sideways. Every change
-//! is kept only when it shortens the path, so the result is never slower
-//! than stopping.
+//! search again with curved corners and lines moved sideways; last, the
+//! programme and the search with corners of turning acceleration
+//! (constant-jerk: braking in, the acceleration turned by two legs of
+//! constant jerk, speeding up out; the lines beside them carry
+//! acceleration at both ends) and acceleration carried in or out of
+//! either sign. Every change is kept only when it shortens the path, so
+//! the result is never slower than stopping.
 //! All of it runs at each tolerance of [`TUBE_LADDER`] (`δ/2`, `3δ/4`, `δ`)
 //! and the fastest path is kept: never longer than the search's at those.
 //! No allocation: the caller's storage holds the `2·n − 3` pieces.
