@@ -828,9 +828,11 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
     // `α` and `μ`; then the search of step 7, which also moves their `α`
     // and `μ` and tries the acceleration carried in or out of either sign
     // (entered still speeding up, left braking).
-    if plan.shape == Shape::ConstantJerk && n > 2 {
+    // Up to `TUBE_BEND_CORNERS` interior way points, as step 7 (on the
+    // 33-point circle of `tests/tube.rs` it gained nothing, at a cost).
+    if plan.shape == Shape::ConstantJerk && n > 2 && n - 2 <= TUBE_BEND_CORNERS {
         chain_programme(plan, pieces, |p, i| jerk_candidates(plan, p, i));
-        cycles(plan, pieces, true, n - 2 <= TUBE_BEND_CORNERS, true);
+        cycles(plan, pieces, true, true, true);
     }
     Ok(pieces.iter().map(TubePiece::duration).sum())
 }
