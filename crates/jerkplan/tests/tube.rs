@@ -316,12 +316,12 @@ fn two_way_points_are_one_line_and_bad_input_names_its_argument() {
     .unwrap_err();
     assert!(matches!(e, Error::RepeatedWaypoint { index: 2 }), "{e:?}");
     // A reversal (a corner of 180°): a motion of §10 can only stop there
-    // (`sine`); a corner of turning acceleration (constant-jerk, design
+    // (`smooth`); a corner of turning acceleration (constant-jerk, design
     // §14) brakes through zero speed short of the way point and comes
     // back along the segment, faster.
     let mut storage = [TubePiece::default(); 3];
     let back = [0.0, 0.0, 1.0, 0.0, 0.0, 0.0];
-    let path = plan_tube(&back, 2, &lim, Shape::Sine, 0.1, &mut storage).unwrap();
+    let path = plan_tube(&back, 2, &lim, Shape::Smooth, 0.1, &mut storage).unwrap();
     assert_eq!(path.duration(), path.stop_duration());
     check(&path, &back, 2, &lim, 0.1);
     let path = plan_tube(&back, 2, &lim, Shape::ConstantJerk, 0.1, &mut storage).unwrap();
