@@ -829,7 +829,7 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
     // and `μ` and tries the acceleration carried in or out of either sign
     // (entered still speeding up, left braking).
     // Up to `TUBE_BEND_CORNERS` interior way points, as step 7 (on the
-    // 33-point circle of `tests/tube.rs` it gained nothing, at a cost).
+    // 33-point circle of `tests/tube.rs` it gained nothing).
     if plan.shape == Shape::ConstantJerk && n > 2 && n - 2 <= TUBE_BEND_CORNERS {
         chain_programme(plan, pieces, |p, i| jerk_candidates(plan, p, i));
         cycles(plan, pieces, true, true, true);
