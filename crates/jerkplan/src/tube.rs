@@ -318,7 +318,8 @@ impl TubePiece {
 
     /// The motion, in the piece's own coordinates (one axis along a line; a
     /// corner's plane under norm limits; the path's axes under per-axis
-    /// limits; a curved corner's, like a spline span's, is the 1-D profile
+    /// limits and for a corner of turning acceleration, [`TubePiece::turning`];
+    /// a curved corner's, like a spline span's, is the 1-D profile
     /// in its curve's parameter); `None` for a corner that stops at its way
     /// point. A line
     /// that ends braking and a corner that carries acceleration out are
