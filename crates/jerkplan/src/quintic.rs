@@ -145,6 +145,104 @@ impl Quintic {
     }
 }
 
+impl Quintic {
+    /// The smallest and largest position on the piece, exact (design §14:
+    /// a line's overshoot past its segment's ends): at the ends and at the
+    /// real roots of the (quartic) velocity. The velocity is monotone
+    /// between the roots of the (cubic) acceleration, which is monotone
+    /// between the roots of the (quadratic) jerk, so each root is isolated
+    /// in a monotone interval and found by bisection to adjacent doubles,
+    /// as in [`Quintic::max_abs_velocity`]: at most 3 + 4 searches of at
+    /// most 80 halvings.
+    ///
+    /// ```
+    /// use jerkplan::Quintic;
+    /// // p = τ − τ³ on [0, 2]: the velocity 1 − 3τ² vanishes at 1/√3.
+    /// let q = Quintic::new(0.0, 2.0, [0.0, 1.0, 0.0, -1.0, 0.0, 0.0]);
+    /// let (lo, hi) = q.position_range();
+    /// assert_eq!(lo, -6.0);
+    /// let t = 1.0 / 3f64.sqrt();
+    /// assert!((hi - (t - t * t * t)).abs() < 1e-15);
+    /// ```
+    pub fn position_range(&self) -> (f64, f64) {
+        let [_, b1, b2, b3, b4, b5] = self.coefficients;
+        let h = self.duration;
+        let acc = |t: f64| 2.0 * b2 + t * (6.0 * b3 + t * (12.0 * b4 + t * (20.0 * b5)));
+        let vel = |t: f64| b1 + t * (2.0 * b2 + t * (3.0 * b3 + t * (4.0 * b4 + t * (5.0 * b5))));
+        // The jerk's roots split the piece where the acceleration is monotone.
+        let mut jerk_knots = [0.0; 4];
+        let mut n = 1;
+        for t in quadratic_roots(60.0 * b5, 24.0 * b4, 6.0 * b3)
+            .into_iter()
+            .flatten()
+        {
+            if t > 0.0 && t < h {
+                jerk_knots[n] = t;
+                n += 1;
+            }
+        }
+        if n == 3 && jerk_knots[1] > jerk_knots[2] {
+            jerk_knots.swap(1, 2);
+        }
+        jerk_knots[n] = h;
+        // The acceleration's roots split it where the velocity is monotone.
+        let mut acc_knots = [0.0; 5];
+        let mut m = 1;
+        for w in jerk_knots[..=n].windows(2) {
+            if let Some((t, _)) = monotone_root(&acc, w[0], w[1]) {
+                if t > acc_knots[m - 1] && t < h {
+                    acc_knots[m] = t;
+                    m += 1;
+                }
+            }
+        }
+        acc_knots[m] = h;
+        let pos = |t: f64| self.at_local(t).p;
+        let (mut lo, mut hi) = (pos(0.0).min(pos(h)), pos(0.0).max(pos(h)));
+        for w in acc_knots[..=m].windows(2) {
+            if let Some((a, b)) = monotone_root(&vel, w[0], w[1]) {
+                // Both ends of the root's last bracket (adjacent doubles,
+                // or closer than the position can tell): the extremum.
+                for x in [pos(a), pos(b)] {
+                    lo = lo.min(x);
+                    hi = hi.max(x);
+                }
+            }
+        }
+        (lo, hi)
+    }
+}
+
+/// The root of `f` on `[lo, hi]` where `f` is monotone, if it changes sign
+/// there (or vanishes at an end): bisection to adjacent doubles (80
+/// halvings are far below one ulp of any interval in a double): the last
+/// bracket.
+fn monotone_root(f: &impl Fn(f64) -> f64, lo: f64, hi: f64) -> Option<(f64, f64)> {
+    let (flo, fhi) = (f(lo), f(hi));
+    if flo == 0.0 {
+        return Some((lo, lo));
+    }
+    if fhi == 0.0 {
+        return Some((hi, hi));
+    }
+    if !((flo < 0.0) != (fhi < 0.0)) {
+        return None;
+    }
+    let (mut lo, mut hi) = (lo, hi);
+    for _ in 0..80 {
+        let mid = 0.5 * (lo + hi);
+        if mid <= lo || mid >= hi {
+            break;
+        }
+        if (f(mid) < 0.0) == (flo < 0.0) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Some((lo, hi))
+}
+
 /// Real roots of `a·x² + b·x + c` (numerically stable form), `None` where
 /// there is none.
 fn quadratic_roots(a: f64, b: f64, c: f64) -> [Option<f64>; 2] {

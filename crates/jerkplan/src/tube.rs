@@ -184,7 +184,9 @@ pub const TUBE_GOLDEN_STEPS: usize = 40;
 /// The golden section's inner ratio, `(√5 − 1)/2`.
 const GOLDEN: f64 = 0.618_033_988_749_894_8;
 
-/// Samples of a line's range check.
+/// Samples of a line's range check in the stream's replay
+/// (`stream/tube.rs`); [`Planner::line`] itself bounds a line's overshoot
+/// exactly (design §14).
 pub const TUBE_LINE_SAMPLES: usize = 128;
 
 /// What a piece of a tube path is.
@@ -1062,7 +1064,8 @@ impl Planner<'_, '_> {
 
     /// Line `i` (segment `i`) from corner `i`'s exit to corner `i + 1`'s
     /// entry (the path's ends are stopped corners): a 1-D profile along the
-    /// segment that stays on it (checked at [`TUBE_LINE_SAMPLES`]).
+    /// segment that stays on it (its overshoot past the segment's ends
+    /// exact, [`line_range`]).
     pub(crate) fn line(&self, i: usize, from: Corner, to: Corner) -> Result<TubePiece, Error> {
         let (mut u, mut len) = self.segment(i);
         let (mut s0, mut s1) = (from.reach, len - to.reach);
@@ -1197,16 +1200,12 @@ impl Planner<'_, '_> {
         // The profile may overshoot and come back (and `sine` moves back a
         // little as it leaves rest, design §3); past the segment's ends it
         // leaves the polyline by as much, which must stay within the tube.
-        let t = m.duration();
-        let mut out = 0.0f64;
-        for k in 0..=TUBE_LINE_SAMPLES {
-            let x = m
-                .axis_at(0, t * k as f64 / TUBE_LINE_SAMPLES as f64)
-                .map_or(f64::NAN, |s| s.p);
-            out = out.max(-x).max(x - len);
-            if !(out + fabs(off) <= self.tolerance) {
-                return Err(Error::OutOfRange);
-            }
+        // Its extreme positions are exact (design §14): per quintic piece,
+        // at the piece's ends and the roots of its velocity.
+        let (lo, hi) = line_range(&m);
+        let out = (-lo).max(hi - len).max(0.0);
+        if !(lo <= hi && out + fabs(off) <= self.tolerance) {
+            return Err(Error::OutOfRange);
         }
         piece.deviation = out + fabs(off);
         piece.deviation_bound = out + fabs(off);
@@ -2102,6 +2101,22 @@ impl Planner<'_, '_> {
         piece.deviation = worst;
         piece.deviation_bound = (bound + big_a * h * h / 8.0).max(worst);
     }
+}
+
+/// The smallest and largest position of a line's 1-D profile (design
+/// §14), exact: each quintic piece's own ([`crate::Quintic::position_range`]).
+/// NaN where the motion has no profile, so that no check passes it.
+pub(crate) fn line_range(m: &Motion) -> (f64, f64) {
+    let mut range = (f64::NAN, f64::NAN);
+    for q in m.profiles().flat_map(|s| s.pieces()) {
+        let (lo, hi) = q.position_range();
+        range = if range.0.is_nan() {
+            (lo, hi)
+        } else {
+            (range.0.min(lo), range.1.max(hi))
+        };
+    }
+    range
 }
 
 /// Corner `i` at choice `c` with its two lines, if that shortens the path

@@ -33,7 +33,7 @@ const THESIS_RATIO_BOUND_AXIS: f64 = 1.10;
 
 #[path = "common/tube.rs"]
 mod tube_checks;
-use tube_checks::norm;
+use tube_checks::{norm, refined_deviation, reported_deviation};
 
 /// Every dense check of one plan (`tube_checks::check`); the largest
 /// deviation seen, at most 1e-12 above the largest reported.
@@ -321,9 +321,11 @@ fn two_way_points_are_one_line_and_bad_input_names_its_argument() {
     // back along the segment, faster.
     let mut storage = [TubePiece::default(); 3];
     let back = [0.0, 0.0, 1.0, 0.0, 0.0, 0.0];
-    let path = plan_tube(&back, 2, &lim, Shape::Smooth, 0.1, &mut storage).unwrap();
-    assert_eq!(path.duration(), path.stop_duration());
-    check(&path, &back, 2, &lim, 0.1);
+    for shape in [Shape::Sine, Shape::Smooth] {
+        let path = plan_tube(&back, 2, &lim, shape, 0.1, &mut storage).unwrap();
+        assert_eq!(path.duration(), path.stop_duration());
+        check(&path, &back, 2, &lim, 0.1);
+    }
     let path = plan_tube(&back, 2, &lim, Shape::ConstantJerk, 0.1, &mut storage).unwrap();
     assert!(path.duration() < path.stop_duration());
     assert!(path.corners().all(|c| c.turning()));
@@ -457,5 +459,96 @@ fn a_corner_never_starts_outside_its_acceleration_box() {
             "|j| = {}",
             norm(&j)
         );
+    }
+}
+
+/// The deviation a plan reports is the real one (design §14), not a
+/// sampled figure: on the reversal of the test above, `sine` stops at the
+/// way point and its lines leave rest moving back a little (design §3),
+/// past the way point and off the polyline; the line's overshoot is exact
+/// (its extreme positions at the roots of its velocity), so the reported
+/// figure matches 200,000 samples refined around each bump to 1e-12
+/// relative. (With 128 samples per line it reported 2.27e-8 against the
+/// real 3.37e-8.) The corner of turning acceleration of constant-jerk is
+/// held to the same.
+#[test]
+fn the_reported_deviation_is_the_real_one_at_a_reversal() {
+    let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+    let back = [0.0, 0.0, 1.0, 0.0, 0.0, 0.0];
+    for shape in Shape::ALL {
+        let mut storage = [TubePiece::default(); 3];
+        let path = plan_tube(&back, 2, &lim, shape, 0.1, &mut storage).unwrap();
+        let reported = reported_deviation(&path);
+        let dense = refined_deviation(&path, &back, 2, 200_000);
+        println!(
+            "reversal {:13}: reported {reported:e}, dense {dense:e}",
+            shape.name()
+        );
+        if shape == Shape::Sine {
+            assert!(dense > 0.0, "sine's dip past the way point");
+        }
+        assert!(
+            (reported - dense).abs() <= 1e-12 * dense.max(f64::MIN_POSITIVE),
+            "{}: reported {reported:e}, dense {dense:e}",
+            shape.name()
+        );
+        for p in path.pieces() {
+            assert!(p.deviation() <= p.deviation_bound() && p.deviation_bound() <= 0.1);
+        }
+    }
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::test_runner::Config {
+        cases: 6,
+        failure_persistence: None,
+        ..proptest::test_runner::Config::default()
+    })]
+    /// Random tube paths (2-D and 3-D, three or four way points, norm or
+    /// per-axis limits) of each shape: every piece's reported deviation is
+    /// at most its proven bound, the bound at most δ·(1 + 1e-9), and the
+    /// largest reported is at least what dense sampling finds (100,000
+    /// samples refined around each bump), less 1e-12·δ (design §14).
+    #[test]
+    fn random_tube_paths_report_at_least_the_sampled_deviation(
+        dim in 2usize..=3,
+        n in 3usize..=4,
+        coords in proptest::collection::vec(-2.0f64..2.0, 12),
+        tol in 0.01f64..0.3,
+        norm_limits in proptest::bool::ANY,
+    ) {
+        let pts: Vec<f64> = coords[..n * dim].to_vec();
+        // Way points apart and corners that turn: what `plan_tube` accepts.
+        let apart = (0..n - 1).all(|i| {
+            let d: f64 = (0..dim)
+                .map(|k| (pts[(i + 1) * dim + k] - pts[i * dim + k]).powi(2))
+                .sum::<f64>()
+                .sqrt();
+            d > 0.2
+        });
+        proptest::prop_assume!(apart);
+        let (v, a, j) = ([1.0; 3], [2.0; 3], [10.0; 3]);
+        let lim = if norm_limits {
+            PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap())
+        } else {
+            PathLimits::PerAxis(AxisLimits::new(&v[..dim], &a[..dim], &j[..dim]).unwrap())
+        };
+        for shape in Shape::ALL {
+            let mut storage = [TubePiece::default(); 5];
+            let path = plan_tube(&pts, dim, &lim, shape, tol, &mut storage).unwrap();
+            for p in path.pieces() {
+                proptest::prop_assert!(p.deviation() <= p.deviation_bound());
+                proptest::prop_assert!(p.deviation_bound() <= tol * (1.0 + 1e-9));
+            }
+            let reported = reported_deviation(&path);
+            let dense = refined_deviation(&path, &pts, dim, 100_000);
+            proptest::prop_assert!(
+                reported >= dense - 1e-12 * tol,
+                "{}: reported {:e} < dense {:e}",
+                shape.name(),
+                reported,
+                dense
+            );
+        }
     }
 }

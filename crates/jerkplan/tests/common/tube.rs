@@ -126,3 +126,62 @@ pub fn check(
     );
     worst
 }
+
+/// The largest distance of `path` to the polyline, found by `samples + 1`
+/// samples and a golden-section search of width two samples around every
+/// local maximum of them within 1/2 of the largest (each bump's peak to
+/// round-off, not only at the samples' resolution): a figure independent
+/// of the planner's own measure, to hold its reported deviations against.
+pub fn refined_deviation(path: &Tube<'_>, pts: &[f64], dim: usize, samples: usize) -> f64 {
+    let t_end = path.duration();
+    let (mut p, mut v, mut a, mut j) = (
+        vec![0.0; dim],
+        vec![0.0; dim],
+        vec![0.0; dim],
+        vec![0.0; dim],
+    );
+    let mut dist = |t: f64| {
+        path.at(t, &mut p, &mut v, &mut a, &mut j);
+        distance_to_polyline(&p, pts, dim)
+    };
+    let h = t_end / samples as f64;
+    let d: Vec<f64> = (0..=samples).map(|k| dist(h * k as f64)).collect();
+    let top = d.iter().copied().fold(0.0, f64::max);
+    let mut best = top;
+    let golden = (5f64.sqrt() - 1.0) / 2.0;
+    for k in 0..=samples {
+        let left = if k > 0 { d[k - 1] } else { f64::NEG_INFINITY };
+        let right = if k < samples {
+            d[k + 1]
+        } else {
+            f64::NEG_INFINITY
+        };
+        if !(d[k] > 0.0 && d[k] >= 0.5 * top && d[k] >= left && d[k] >= right) {
+            continue;
+        }
+        let (mut lo, mut hi) = (
+            h * k.saturating_sub(1) as f64,
+            (h * (k + 1) as f64).min(t_end),
+        );
+        for _ in 0..80 {
+            let (m1, m2) = (hi - golden * (hi - lo), lo + golden * (hi - lo));
+            let (f1, f2) = (dist(m1), dist(m2));
+            best = best.max(f1).max(f2);
+            if f1 < f2 {
+                lo = m1;
+            } else {
+                hi = m2;
+            }
+        }
+    }
+    best
+}
+
+/// The largest deviation the plan reports, over all its pieces (the lines'
+/// overshoot past their segments' ends, the corners').
+pub fn reported_deviation(path: &Tube<'_>) -> f64 {
+    path.pieces()
+        .iter()
+        .map(|p| p.deviation())
+        .fold(0.0, f64::max)
+}
