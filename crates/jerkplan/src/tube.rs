@@ -181,6 +181,11 @@ pub const TUBE_MAX_SAMPLES: usize = 4096;
 /// Golden-section steps refining a corner's reported deviation.
 pub const TUBE_GOLDEN_STEPS: usize = 40;
 
+/// Golden-section steps refining each corner's reported deviation in the
+/// final plan ([`Planner::refine_deviation`]): `0.618^80 ≈ 2e-17` of a
+/// chord, below one ulp of its time.
+pub const TUBE_FINAL_GOLDEN_STEPS: usize = 80;
+
 /// The golden section's inner ratio, `(√5 − 1)/2`.
 const GOLDEN: f64 = 0.618_033_988_749_894_8;
 
@@ -746,6 +751,10 @@ fn finish<'a>(
         t += piece.duration();
         // The search rebuilt the lines; each keeps its baseline (one 1-D
         // plan per segment, planned above already, so it cannot fail now).
+        // The reported deviation of each corner to round-off (design §14).
+        if k % 2 == 1 {
+            plan.refine_deviation(k.div_ceil(2), piece);
+        }
         piece.stop_duration = if k % 2 == 0 {
             plan.line(k / 2, Corner::STOP, Corner::STOP)?.duration()
         } else {
@@ -2029,9 +2038,10 @@ impl Planner<'_, '_> {
         self.measure_dense(i, piece);
     }
 
-    /// The dense measure of [`Planner::measure`].
-    fn measure_dense(&self, i: usize, piece: &mut TubePiece) {
-        let t_end = piece.duration();
+    /// The samples of a corner's dense measure: their count `m` and step
+    /// `h` over `t_end`, `A·h²/8` within [`TUBE_INTERPOLATION_RELATIVE`]
+    /// of the tolerance where [`TUBE_MAX_SAMPLES`] allows.
+    fn dense_step(&self, t_end: f64) -> (usize, f64) {
         let big_a = self.acceleration_bound();
         let h_target = sqrt(8.0 * TUBE_INTERPOLATION_RELATIVE * self.tolerance / big_a);
         let m = if t_end > 0.0 && h_target > 0.0 {
@@ -2046,7 +2056,77 @@ impl Planner<'_, '_> {
         } else {
             1
         };
-        let h = t_end / m as f64;
+        (m, t_end / m as f64)
+    }
+
+    /// The largest of the smaller of the two interpolations of the
+    /// distances `(e1, e2)` and `(d1, d2)` at a chord's ends (design §14):
+    /// at the ends, or where the two cross.
+    fn chord_top((e1, e2): (f64, f64), (d1, d2): (f64, f64)) -> f64 {
+        let (g0, g1) = (e1 - e2, d1 - d2);
+        let mut top = e1.min(e2).max(d1.min(d2));
+        if g0 * g1 < 0.0 {
+            let lam = g0 / (g0 - g1);
+            top = top.max(e1 + lam * (d1 - e1));
+        }
+        top
+    }
+
+    /// A planned corner's reported deviation made its largest distance to
+    /// its two segments (design §14), not only near its largest sample:
+    /// every chord of the dense measure whose proven bound (the
+    /// interpolation's top plus `A·h²/8`) exceeds the figure so far is
+    /// searched by a golden section of [`TUBE_FINAL_GOLDEN_STEPS`] (the
+    /// bracket shrinks below one ulp of the time), so a second bump or the
+    /// kink where the nearer segment changes is found to round-off. Once
+    /// per corner of the final plan: the search itself uses
+    /// [`Planner::measure`]. The bound is unchanged (it is not below the
+    /// figure: both are of the same distance).
+    pub(crate) fn refine_deviation(&self, i: usize, piece: &mut TubePiece) {
+        if piece.motion.is_none() || piece.kind != TubePieceKind::Corner {
+            return;
+        }
+        let t_end = piece.duration();
+        let (m, h) = self.dense_step(t_end);
+        let slack = self.acceleration_bound() * h * h / 8.0;
+        let (mut x, mut scratch) = ([0.0; MAX_AXES], [[0.0; MAX_AXES]; 3]);
+        let mut dist = |t: f64| {
+            let [v, a, j] = &mut scratch;
+            piece.eval(t, &mut x, v, a, j);
+            self.distances(i, &x)
+        };
+        let mut worst = piece.deviation;
+        let mut prev = dist(0.0);
+        worst = worst.max(prev.0.min(prev.1));
+        for k in 1..=m {
+            let t = (h * k as f64).min(t_end);
+            let here = dist(t);
+            worst = worst.max(here.0.min(here.1));
+            if Self::chord_top(prev, here) + slack > worst {
+                let (mut lo, mut hi) = (h * (k - 1) as f64, t);
+                for _ in 0..TUBE_FINAL_GOLDEN_STEPS {
+                    let (m1, m2) = (hi - GOLDEN * (hi - lo), lo + GOLDEN * (hi - lo));
+                    let (f1, f2) = (dist(m1), dist(m2));
+                    let (f1, f2) = (f1.0.min(f1.1), f2.0.min(f2.1));
+                    worst = worst.max(f1).max(f2);
+                    if f1 < f2 {
+                        lo = m1;
+                    } else {
+                        hi = m2;
+                    }
+                }
+            }
+            prev = here;
+        }
+        piece.deviation = worst;
+        piece.deviation_bound = piece.deviation_bound.max(worst);
+    }
+
+    /// The dense measure of [`Planner::measure`].
+    fn measure_dense(&self, i: usize, piece: &mut TubePiece) {
+        let t_end = piece.duration();
+        let big_a = self.acceleration_bound();
+        let (m, h) = self.dense_step(t_end);
         let (mut x, mut scratch) = ([0.0; MAX_AXES], [[0.0; MAX_AXES]; 3]);
         let mut prev: Option<(f64, f64)> = None;
         let (mut worst, mut bound, mut at) = (0.0f64, 0.0f64, 0usize);
@@ -2060,16 +2140,10 @@ impl Planner<'_, '_> {
             if !(worst <= self.tolerance) {
                 break;
             }
-            if let Some((e1, e2)) = prev {
+            if let Some(e) = prev {
                 // The smaller of the two interpolations: it peaks at the
                 // ends or where they cross.
-                let (g0, g1) = (e1 - e2, d1 - d2);
-                let mut top = e1.min(e2).max(d1.min(d2));
-                if g0 * g1 < 0.0 {
-                    let lam = g0 / (g0 - g1);
-                    top = top.max(e1 + lam * (d1 - e1));
-                }
-                bound = bound.max(top);
+                bound = bound.max(Self::chord_top(e, (d1, d2)));
             } else {
                 bound = d1.min(d2);
             }
