@@ -225,7 +225,7 @@ fn monotone_root(f: &impl Fn(f64) -> f64, lo: f64, hi: f64) -> Option<(f64, f64)
     if fhi == 0.0 {
         return Some((hi, hi));
     }
-    if !((flo < 0.0) != (fhi < 0.0)) {
+    if (flo < 0.0) == (fhi < 0.0) {
         return None;
     }
     let (mut lo, mut hi) = (lo, hi);
@@ -279,5 +279,43 @@ mod tests {
         assert_eq!(q.max_abs_velocity(), 1.0);
         assert_eq!(q.max_abs_acceleration(), 0.0);
         assert_eq!(q.max_abs_jerk(), 0.0);
+    }
+
+    /// `position_range` holds every one of 20,001 samples and is reached
+    /// by the best of them to within the samples' resolution, on quintics
+    /// with up to four velocity roots in the piece (a fixed pseudo-random
+    /// family, so that the test is the same every run).
+    #[test]
+    fn position_range_is_the_extremum() {
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        for _ in 0..500 {
+            let c = [
+                next(),
+                next(),
+                next() * 4.0,
+                next() * 8.0,
+                next() * 8.0,
+                next() * 4.0,
+            ];
+            let q = Quintic::new(0.0, 1.5, c);
+            let (lo, hi) = q.position_range();
+            let (mut s_lo, mut s_hi) = (f64::INFINITY, f64::NEG_INFINITY);
+            for k in 0..=20_000 {
+                let p = q.at_local(1.5 * k as f64 / 20_000.0).p;
+                s_lo = s_lo.min(p);
+                s_hi = s_hi.max(p);
+            }
+            // Below or above every sample (to round-off) …
+            assert!(lo <= s_lo + 1e-14 && hi >= s_hi - 1e-14, "{c:?}");
+            // … and no farther than a sample's step can hide: |p''| ≤ 570
+            // on this family, (h/2)²·570/2 ≈ 4e-7 with h = 7.5e-5.
+            assert!(s_lo - lo <= 5e-7 && hi - s_hi <= 5e-7, "{c:?}");
+        }
     }
 }
