@@ -368,3 +368,46 @@ def test_sharp_corners_split_the_spline_into_runs():
     stopped = np.flatnonzero((path.corner_speeds == 0).all(axis=1)) + 1
     assert stopped.tolist()[:2] == [60, 120] and len(stopped) <= 4
     assert path.duration < 0.15 * path.stop_duration
+
+
+@pytest.mark.parametrize("shape", jp.SHAPES)
+def test_the_json_reports_each_corners_real_deviation(tmp_path, shape):
+    """The CLI's JSON gives each corner's deviation as ``TubePath.corner_deviations``
+    does, and that figure is the real largest distance (design §14): about
+    200,000 samples of the path, refined by a golden section around the
+    largest, find the same to 1e-12 relative."""
+    import json
+
+    from jerkplan.cli import main
+
+    pts = np.array([[0, 0], [1, 0], [1, 1]], float)
+    src = tmp_path / "corner.json"
+    src.write_text(json.dumps({
+        "limits": {"vmax": 1, "amax": 2, "jmax": 10},
+        "shape": shape,
+        "tolerance": 0.05,
+        "waypoints": [{"p": p.tolist()} for p in pts],
+    }))  # fmt: skip
+    out = tmp_path / "out.json"
+    assert main(["plan", str(src), "--json", str(out)]) == 0
+    doc = json.loads(out.read_text())
+    path = jp.plan_path(pts, jp.Limits(1, 2, 10), shape=shape, tolerance=0.05)
+    assert doc["corner_deviations"] == path.corner_deviations.tolist()
+    assert doc["corner_deviation_bounds"] == path.corner_deviation_bounds.tolist()
+    s = path.sample(path.duration / 200_000)
+    dist = polyline_distance(s.p, pts)
+    k = int(np.argmax(dist))
+    lo, hi = s.t[max(k - 1, 0)], s.t[min(k + 1, len(s.t) - 1)]
+
+    def at(t: float) -> float:
+        return float(polyline_distance(path.at(t)[0][None, :], pts)[0])
+
+    best, golden = float(dist[k]), (5**0.5 - 1) / 2
+    for _ in range(80):
+        m1, m2 = hi - golden * (hi - lo), lo + golden * (hi - lo)
+        f1, f2 = at(m1), at(m2)
+        best = max(best, f1, f2)
+        lo, hi = (m1, hi) if f1 < f2 else (lo, m2)
+    reported = max(doc["corner_deviations"])
+    assert reported > 0 and abs(reported - best) <= 1e-12 * best
+    assert reported <= max(doc["corner_deviation_bounds"]) <= 0.05
