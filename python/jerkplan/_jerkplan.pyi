@@ -343,8 +343,11 @@ class TubePath:
     def spline_segments(self) -> npt.NDArray[np.bool_]:
         """For every segment, whether its piece is a spline span, shape ``(n - 1,)``."""
     @property
+    def segment_deviations(self) -> FloatArray:
+        """How far each segment's piece leaves the polyline, shape ``(n - 1,)``."""
+    @property
     def corner_deviations(self) -> FloatArray:
-        """Each corner's largest distance from the polyline at its samples, shape ``(n - 2,)``."""
+        """Each corner's largest distance from its two segments, shape ``(n - 2,)``."""
     @property
     def corner_deviation_bounds(self) -> FloatArray:
         """Each corner's proven bound on it between samples (at most ``tolerance``)."""

@@ -645,7 +645,7 @@ def trajectory_document(trajectory: Trajectory) -> dict[str, Any]:
     effective tightness and way-point speeds (through paths: way-point
     times, velocities and the stop-everywhere duration; tube paths: the
     tolerance, each corner's deviation, deviation bound, reach and entry
-    and exit speeds, the stop-everywhere duration, the file's index of
+    and exit speeds, each segment's deviation, the stop-everywhere duration, the file's index of
     every planned way point and the file's merged ones), per-axis limits as
     ``axis_limits`` (lists), and ``angular_limits`` when oriented."""
     lim = trajectory.limits
@@ -678,6 +678,7 @@ def trajectory_document(trajectory: Trajectory) -> dict[str, Any]:
     tube = (
         "tolerance",
         "corner_deviation_bounds",
+        "segment_deviations",
         "corner_reaches",
         "corner_speeds",
         "source_indices",

@@ -286,6 +286,7 @@ class TubeTrajectory(_WaypointTrajectory):
         self.tolerance = path.tolerance
         self.corner_deviations = path.corner_deviations
         self.corner_deviation_bounds = path.corner_deviation_bounds
+        self.segment_deviations = path.segment_deviations
         self.corner_reaches = path.corner_reaches
         self.corner_speeds = path.corner_speeds
         # Line i runs from corner i's end (0 for the first) to corner i+1's

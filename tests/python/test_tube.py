@@ -411,3 +411,41 @@ def test_the_json_reports_each_corners_real_deviation(tmp_path, shape):
     reported = max(doc["corner_deviations"])
     assert reported > 0 and abs(reported - best) <= 1e-12 * best
     assert reported <= max(doc["corner_deviation_bounds"]) <= 0.05
+
+
+def test_a_lines_overshoot_is_reported_per_segment(tmp_path):
+    """At a reversal ``sine`` stops and each line leaves rest moving back a
+    little, past the way point (design §3): ``segment_deviations`` (and the
+    JSON's) report that overshoot exactly, as dense sampling of the path
+    refined around its bump finds it, to 1e-12 relative."""
+    import json
+
+    from jerkplan.cli import main
+
+    pts = np.array([[0, 0], [1, 0], [0, 0]], float)
+    path = jp.plan_path(pts, jp.Limits(1, 2, 10), shape="sine", tolerance=0.1)
+    assert path.corner_deviations.tolist() == [0.0]
+    s = path.sample(path.duration / 200_000)
+    dist = polyline_distance(s.p, pts)
+    k = int(np.argmax(dist))
+    lo, hi = s.t[max(k - 1, 0)], s.t[min(k + 1, len(s.t) - 1)]
+    best, golden = float(dist[k]), (5**0.5 - 1) / 2
+    for _ in range(80):
+        m1, m2 = hi - golden * (hi - lo), lo + golden * (hi - lo)
+        f1, f2 = (float(polyline_distance(path.at(t)[0][None, :], pts)[0]) for t in (m1, m2))
+        best = max(best, f1, f2)
+        lo, hi = (m1, hi) if f1 < f2 else (lo, m2)
+    reported = float(path.segment_deviations.max())
+    assert path.segment_deviations.shape == (2,)
+    assert best > 0 and abs(reported - best) <= 1e-12 * best
+    src = tmp_path / "back.json"
+    src.write_text(json.dumps({
+        "limits": {"vmax": 1, "amax": 2, "jmax": 10},
+        "shape": "sine",
+        "tolerance": 0.1,
+        "waypoints": [{"p": p.tolist()} for p in pts],
+    }))  # fmt: skip
+    out = tmp_path / "out.json"
+    assert main(["plan", str(src), "--json", str(out)]) == 0
+    doc = json.loads(out.read_text())
+    assert doc["segment_deviations"] == path.segment_deviations.tolist()

@@ -253,8 +253,31 @@ impl TubePath {
         Ok(PyArray1::from_vec(py, v))
     }
 
+    /// For every segment, how far its piece leaves the polyline, shape
+    /// ``(n - 1,)`` (design §14): a line's overshoot past its segment's
+    /// ends (``sine`` moves back a little as it leaves rest), exact, plus
+    /// how far it is moved sideways; a spline span's distance. 0 for a
+    /// line that stays on its segment.
+    ///
+    /// >>> import jerkplan as jp
+    /// >>> lim = jp.Limits(vmax=1.0, amax=2.0, jmax=10.0)
+    /// >>> back = jp.plan_path([[0, 0], [1, 0], [0, 0]], lim, shape="sine", tolerance=0.1)
+    /// >>> bool(back.corner_deviations[0] == 0 and 0 < back.segment_deviations.max() < 1e-7)
+    /// True
+    #[getter]
+    fn segment_deviations<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let v: Vec<f64> = self
+            .view()?
+            .pieces()
+            .iter()
+            .step_by(2)
+            .map(|p| p.deviation() + 0.0)
+            .collect();
+        Ok(PyArray1::from_vec(py, v))
+    }
+
     /// Each interior planned way point's corner: its largest distance from
-    /// the polyline at the corner's samples, shape ``(n - 2,)`` for ``n``
+    /// its two segments (design §14: to round-off), shape ``(n - 2,)`` for ``n``
     /// planned way points (0 where the path stops at the way point; the
     /// caller's way point of row ``k`` is ``source_indices[k + 1]``).
     #[getter]
