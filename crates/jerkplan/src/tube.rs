@@ -371,15 +371,18 @@ impl TubePiece {
         self.motion.as_ref().map_or(0.0, Motion::duration)
     }
 
-    /// A corner's largest distance from its two segments at its samples
-    /// (design §14); for a line, how far it moves past its segment's ends
-    /// (0 but for overshoots and `sine`'s retrograde start).
+    /// A corner's largest distance from its two segments (design §14: in
+    /// a planned path, to round-off, `Planner::refine_deviation`); for a
+    /// line, how far it moves past its segment's ends (0 but for overshoots
+    /// and `sine`'s retrograde start), exact, plus how far it is moved
+    /// sideways.
     pub fn deviation(&self) -> f64 {
         self.deviation
     }
 
     /// A corner's proven bound on that distance between samples (at most
-    /// the tolerance); for a line its sampled overshoot again.
+    /// the tolerance); for a line the same figure as
+    /// [`TubePiece::deviation`] (exact, not sampled).
     pub fn deviation_bound(&self) -> f64 {
         self.deviation_bound
     }
