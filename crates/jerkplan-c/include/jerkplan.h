@@ -349,7 +349,7 @@ typedef struct jp_tube_corner {
   // that is one spline through every way point, design §14's dense
   // polylines, which passes through it at speed).
   double duration;
-  // Its largest distance from its two segments at its samples (on a
+  // Its largest distance from its two segments, to round-off (on a
   // spline path, the spline's distance from the polyline near it).
   double deviation;
   // The proven bound on that distance between samples (at most the

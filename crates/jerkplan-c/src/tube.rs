@@ -39,7 +39,7 @@ pub struct jp_tube_corner {
     /// that is one spline through every way point, design §14's dense
     /// polylines, which passes through it at speed).
     pub duration: f64,
-    /// Its largest distance from its two segments at its samples (on a
+    /// Its largest distance from its two segments, to round-off (on a
     /// spline path, the spline's distance from the polyline near it).
     pub deviation: f64,
     /// The proven bound on that distance between samples (at most the
