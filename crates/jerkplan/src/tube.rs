@@ -40,9 +40,13 @@
 //! speeds, angle, the braking it carries in); polishing rounds of the
 //! programme over each corner's neighbourhood; a last search that also
 //! carries acceleration out of the corners; last, the programme and the
-//! search again with curved corners and lines moved sideways. Every change
-//! is kept only when it shortens the path, so the result is never slower
-//! than stopping.
+//! search again with curved corners and lines moved sideways; last, the
+//! programme and the search with corners of turning acceleration
+//! (constant-jerk: braking in, the acceleration turned by two legs of
+//! constant jerk, speeding up out; the lines beside them carry
+//! acceleration at both ends) and acceleration carried in or out of
+//! either sign. Every change is kept only when it shortens the path, so
+//! the result is never slower than stopping.
 //! All of it runs at each tolerance of [`TUBE_LADDER`] (`δ/2`, `3δ/4`, `δ`)
 //! and the fastest path is kept: never longer than the search's at those.
 //! No allocation: the caller's storage holds the `2·n − 3` pieces.
@@ -126,6 +130,20 @@ pub const TUBE_BEND_BOUND_SAMPLES: usize = 64;
 /// (design §14, curved corners).
 pub const TUBE_BEND_SAMPLES: usize = 128;
 
+/// The corners of turning acceleration offered per way point (design §14, step 8):
+/// these shares of the largest `α` ([`Planner::jerk_max`]); the local
+/// search then moves `α` by the steps of [`TUBE_SEARCH_STEPS`].
+pub const TUBE_JERK_SHARES: [f64; 7] = [1.0, 0.85, 0.7, 0.55, 0.4, 0.25, 0.1];
+
+/// With each of [`TUBE_JERK_SHARES`], the lateral acceleration `μ` of a
+/// corner of turning acceleration: these shares of the way from the
+/// chord's `α·D/2` to the largest ([`Planner::mu_max`]).
+pub const TUBE_JERK_LATERAL: [f64; 3] = [0.0, 0.5, 1.0];
+
+/// Bisection steps for the peak speed of a line with an acceleration at
+/// both ends (design §14, step 8, [`Planner::joined_line`]).
+pub const TUBE_JOIN_BISECTIONS: usize = 16;
+
 /// The local search's relative steps, one round each (design §14): each
 /// corner tries its reach, its entry speed, its exit speed, both speeds and
 /// (norm) its angle times `1 ± step`.
@@ -163,10 +181,17 @@ pub const TUBE_MAX_SAMPLES: usize = 4096;
 /// Golden-section steps refining a corner's reported deviation.
 pub const TUBE_GOLDEN_STEPS: usize = 40;
 
+/// Golden-section steps refining each corner's reported deviation in the
+/// final plan ([`Planner::refine_deviation`]): `0.618^80 ≈ 2e-17` of a
+/// chord, below one ulp of its time.
+pub const TUBE_FINAL_GOLDEN_STEPS: usize = 80;
+
 /// The golden section's inner ratio, `(√5 − 1)/2`.
 const GOLDEN: f64 = 0.618_033_988_749_894_8;
 
-/// Samples of a line's range check.
+/// Samples of a line's range check in the stream's replay
+/// (`stream/tube.rs`); [`Planner::line`] itself bounds a line's overshoot
+/// exactly (design §14).
 pub const TUBE_LINE_SAMPLES: usize = 128;
 
 /// What a piece of a tube path is.
@@ -205,9 +230,11 @@ pub(crate) struct Corner {
     pub(crate) accel: f64,
     /// The acceleration along the outgoing line at the exit point (the
     /// corner hands the line its speeding up, design §14; 0: the line
-    /// starts at `a = 0`). At most one of `accel`, `accel_out` is nonzero:
-    /// a motion of §10 ends at zero acceleration, so a corner that carries
-    /// acceleration out is planned backwards in time from its exit.
+    /// starts at `a = 0`). At most one of `accel`, `accel_out` is nonzero
+    /// for a motion of §10 (it ends at zero acceleration, so one that
+    /// carries acceleration out is planned backwards in time from its
+    /// exit); both, `accel = −accel_out < 0`, is a corner of turning acceleration
+    /// ([`Corner::is_jerk`]).
     pub(crate) accel_out: f64,
 }
 
@@ -226,6 +253,12 @@ impl Corner {
 
     pub(crate) fn is_stop(&self) -> bool {
         self.reach == 0.0
+    }
+
+    /// A corner of turning acceleration (design §14, [`Planner::jerk_choice`]): the
+    /// only choice that both carries braking in and hands speeding up out.
+    pub(crate) fn is_jerk(&self) -> bool {
+        self.accel < 0.0 && self.accel_out > 0.0
     }
 }
 
@@ -292,7 +325,8 @@ impl TubePiece {
 
     /// The motion, in the piece's own coordinates (one axis along a line; a
     /// corner's plane under norm limits; the path's axes under per-axis
-    /// limits; a curved corner's, like a spline span's, is the 1-D profile
+    /// limits and for a corner of turning acceleration, [`TubePiece::turning`];
+    /// a curved corner's, like a spline span's, is the 1-D profile
     /// in its curve's parameter); `None` for a corner that stops at its way
     /// point. A line
     /// that ends braking and a corner that carries acceleration out are
@@ -337,15 +371,18 @@ impl TubePiece {
         self.motion.as_ref().map_or(0.0, Motion::duration)
     }
 
-    /// A corner's largest distance from its two segments at its samples
-    /// (design §14); for a line, how far it moves past its segment's ends
-    /// (0 but for overshoots and `sine`'s retrograde start).
+    /// A corner's largest distance from its two segments (design §14: in
+    /// a planned path, to round-off, `Planner::refine_deviation`); for a
+    /// line, how far it moves past its segment's ends (0 but for overshoots
+    /// and `sine`'s retrograde start), exact, plus how far it is moved
+    /// sideways.
     pub fn deviation(&self) -> f64 {
         self.deviation
     }
 
     /// A corner's proven bound on that distance between samples (at most
-    /// the tolerance); for a line its sampled overshoot again.
+    /// the tolerance); for a line the same figure as
+    /// [`TubePiece::deviation`] (exact, not sampled).
     pub fn deviation_bound(&self) -> f64 {
         self.deviation_bound
     }
@@ -379,6 +416,25 @@ impl TubePiece {
     /// ```
     pub fn curved(&self) -> bool {
         self.bend.len > 0.0
+    }
+
+    /// Whether this is a corner of turning acceleration (design §14,
+    /// acceleration carried through): entered braking, its acceleration
+    /// turned by two legs of constant jerk, left speeding up (its lines
+    /// carry the acceleration; constant-jerk only).
+    ///
+    /// ```
+    /// use jerkplan::path::PathLimits;
+    /// use jerkplan::tube::{plan_tube, TubePiece};
+    /// use jerkplan::{Limits, Shape};
+    /// let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+    /// let pts = [0.0, 0.0, 1.0, 0.0, 1.0, 1.0];
+    /// let mut storage = [TubePiece::default(); 3];
+    /// let path = plan_tube(&pts, 2, &lim, Shape::Sine, 0.05, &mut storage).unwrap();
+    /// assert!(!path.pieces()[1].turning()); // constant-jerk only
+    /// ```
+    pub fn turning(&self) -> bool {
+        self.kind == TubePieceKind::Corner && self.corner.is_jerk()
     }
 
     /// How far a corner's incoming and outgoing lines are moved sideways
@@ -737,6 +793,10 @@ fn finish<'a>(
         t += piece.duration();
         // The search rebuilt the lines; each keeps its baseline (one 1-D
         // plan per segment, planned above already, so it cannot fail now).
+        // The reported deviation of each corner to round-off (design §14).
+        if k % 2 == 1 {
+            plan.refine_deviation(k.div_ceil(2), piece);
+        }
         piece.stop_duration = if k % 2 == 0 {
             plan.line(k / 2, Corner::STOP, Corner::STOP)?.duration()
         } else {
@@ -773,7 +833,7 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
         let before: f64 = pieces.iter().map(TubePiece::duration).sum();
         for step in TUBE_SEARCH_STEPS {
             for i in 1..n - 1 {
-                search(plan, pieces, i, step, false, false);
+                search(plan, pieces, i, step, false, false, false);
             }
         }
         let after: f64 = pieces.iter().map(TubePiece::duration).sum();
@@ -788,7 +848,7 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
             chain_programme(plan, pieces, |p, i| neighbourhood(plan, p, i, step));
             for step in TUBE_SEARCH_STEPS {
                 for i in 1..n - 1 {
-                    search(plan, pieces, i, step, false, false);
+                    search(plan, pieces, i, step, false, false, false);
                 }
             }
         }
@@ -796,7 +856,7 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
     // Acceleration carried out of the corners (design §14), last: the
     // searches above are the path without it, so this stage can only
     // shorten their path.
-    cycles(plan, pieces, true, false);
+    cycles(plan, pieces, true, false, false);
     // Curved corners, their lines moved sideways (design §14), after all
     // of that, so that they too can only shorten its path: for each share
     // of the tolerance the lines are moved by, the programme over the
@@ -812,21 +872,34 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
                 }
                 c
             });
-            cycles(plan, pieces, true, true);
+            cycles(plan, pieces, true, true, false);
         }
+    }
+    // Acceleration carried through (design §14, step 8), after all of
+    // that, so that it too can only shorten the path: the programme over
+    // each corner as it is now, stopped, without the acceleration it
+    // carries, and the corners of turning acceleration at the shares of
+    // `α` and `μ`; then the search of step 7, which also moves their `α`
+    // and `μ` and tries the acceleration carried in or out of either sign
+    // (entered still speeding up, left braking).
+    // Up to `TUBE_BEND_CORNERS` interior way points, as step 7 (on the
+    // 33-point circle of `tests/tube.rs` it gained nothing).
+    if plan.shape == Shape::ConstantJerk && n > 2 && n - 2 <= TUBE_BEND_CORNERS {
+        chain_programme(plan, pieces, |p, i| jerk_candidates(plan, p, i));
+        cycles(plan, pieces, true, true, true);
     }
     Ok(pieces.iter().map(TubePiece::duration).sum())
 }
 
 /// The local search over every corner, up to [`TUBE_CYCLES`] cycles while
-/// they shorten the path (design §14); `out` and `sideways` as in
-/// [`search`].
-fn cycles(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], out: bool, sideways: bool) {
+/// they shorten the path (design §14); `out`, `sideways` and `both` as
+/// in [`search`].
+fn cycles(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], out: bool, sideways: bool, both: bool) {
     for _ in 0..TUBE_CYCLES {
         let before: f64 = pieces.iter().map(TubePiece::duration).sum();
         for step in TUBE_SEARCH_STEPS {
             for i in 1..plan.n - 1 {
-                search(plan, pieces, i, step, out, sideways);
+                search(plan, pieces, i, step, out, sideways, both);
             }
         }
         let after: f64 = pieces.iter().map(TubePiece::duration).sum();
@@ -938,6 +1011,20 @@ fn dot(a: &[f64; MAX_AXES], b: &[f64; MAX_AXES]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
+/// Whether a corner's start on one axis keeps that axis's speed limit
+/// (design §14, acceleration carried through): where the acceleration
+/// pushes the speed up (a corner entered still speeding up, or one planned
+/// backwards from an exit that brakes), the speed grows by at most
+/// `2·a²/jmax` while the acceleration is released, the bound of the lines;
+/// a start that brakes (the only kind before) always keeps it.
+fn keeps_speed(shape: Shape, v: f64, a: f64, (vmax, amax, jmax): (f64, f64, f64)) -> bool {
+    if !(v * a > 0.0) {
+        return true;
+    }
+    Limits::new(vmax, amax, jmax)
+        .is_ok_and(|l| fabs(v) + 2.0 * a * a / jmax <= shape.usable_max_velocity(&l))
+}
+
 impl Planner<'_, '_> {
     pub(crate) fn point(&self, i: usize) -> [f64; MAX_AXES] {
         let mut p = [0.0; MAX_AXES];
@@ -1028,7 +1115,8 @@ impl Planner<'_, '_> {
 
     /// Line `i` (segment `i`) from corner `i`'s exit to corner `i + 1`'s
     /// entry (the path's ends are stopped corners): a 1-D profile along the
-    /// segment that stays on it (checked at [`TUBE_LINE_SAMPLES`]).
+    /// segment that stays on it (its overshoot past the segment's ends
+    /// exact, [`line_range`]).
     pub(crate) fn line(&self, i: usize, from: Corner, to: Corner) -> Result<TubePiece, Error> {
         let (mut u, mut len) = self.segment(i);
         let (mut s0, mut s1) = (from.reach, len - to.reach);
@@ -1091,29 +1179,45 @@ impl Planner<'_, '_> {
         }
         let along = self.along(&u)?;
         let limits = MotionLimits::Same(along);
-        // Braking only, and from a state that can keep its speed limit: the
-        // speed still grows by at most `a²/(2·jmax)` (constant jerk; `sine`
-        // and `smooth` ramps less than twice that) while the braking
-        // builds up, read backwards.
-        if !(to.accel <= 0.0
+        // From a state that can keep its speed limit: the speed still grows
+        // by at most `a²/(2·jmax)` (constant jerk; `sine` and `smooth`
+        // ramps less than twice that) while the braking builds up, read
+        // backwards. Braking into the corner, or (design §14, acceleration
+        // carried through) still speeding up into it, within the usable
+        // acceleration; for that one the bound is only conservative.
+        let usable_a = self.shape.usable_max_acceleration(along.max_acceleration());
+        if !((to.accel <= 0.0 || to.accel <= usable_a)
             && to.s_in + 2.0 * to.accel * to.accel / along.max_jerk()
                 <= self.shape.usable_max_velocity(&along))
         {
             return Err(Error::OutOfRange);
         }
-        // Speeding up handed over by the corner before: the same bound
-        // forwards (the speed grows by at most `2·a²/jmax` while the
-        // acceleration is released). A 1-D profile of §8 starts at any
-        // acceleration but ends at zero, so a line cannot also end braking.
-        if !(from.accel_out >= 0.0
-            && from.s_out + 2.0 * from.accel_out * from.accel_out / along.max_jerk()
-                <= self.shape.usable_max_velocity(&along)
-            && from.accel_out <= self.shape.usable_max_acceleration(along.max_acceleration())
-            && (from.accel_out == 0.0 || to.accel == 0.0))
+        // Speeding up (or, design §14, braking) handed over by the corner
+        // before: the same bound forwards (the speed grows by at most
+        // `2·a²/jmax` while the acceleration is released). A 1-D profile
+        // of §8 starts at any acceleration but ends at zero, so a line
+        // cannot also end at an acceleration.
+        if !(from.s_out + 2.0 * from.accel_out * from.accel_out / along.max_jerk()
+            <= self.shape.usable_max_velocity(&along)
+            && fabs(from.accel_out) <= usable_a
+            && (from.accel_out == 0.0 || to.accel == 0.0 || from.is_jerk() || to.is_jerk()))
         {
             return Err(Error::OutOfRange);
         }
-        let m = if to.accel == 0.0 {
+        let m = if from.accel_out != 0.0 && to.accel != 0.0 {
+            // Acceleration at both ends, next to a corner of turning
+            // acceleration (step 8 only, so steps 1–7 are unchanged): two
+            // profiles joined.
+            self.joined_line(
+                s0,
+                s1,
+                from.s_out,
+                from.accel_out,
+                to.s_in,
+                to.accel,
+                &along,
+            )?
+        } else if to.accel == 0.0 {
             let target = Target::Position {
                 p2: &[s1],
                 v2: &[to.s_in],
@@ -1147,21 +1251,106 @@ impl Planner<'_, '_> {
         // The profile may overshoot and come back (and `sine` moves back a
         // little as it leaves rest, design §3); past the segment's ends it
         // leaves the polyline by as much, which must stay within the tube.
-        let t = m.duration();
-        let mut out = 0.0f64;
-        for k in 0..=TUBE_LINE_SAMPLES {
-            let x = m
-                .axis_at(0, t * k as f64 / TUBE_LINE_SAMPLES as f64)
-                .map_or(f64::NAN, |s| s.p);
-            out = out.max(-x).max(x - len);
-            if !(out + fabs(off) <= self.tolerance) {
-                return Err(Error::OutOfRange);
-            }
+        // Its extreme positions are exact (design §14): per quintic piece,
+        // at the piece's ends and the roots of its velocity.
+        let (lo, hi) = line_range(&m);
+        let out = (-lo).max(hi - len).max(0.0);
+        if !(lo <= hi && out + fabs(off) <= self.tolerance) {
+            return Err(Error::OutOfRange);
         }
         piece.deviation = out + fabs(off);
         piece.deviation_bound = out + fabs(off);
         piece.motion = Some(m);
         Ok(piece)
+    }
+
+    /// A line from `(s0, v0, a0)` to `(s1, v1, a1)`, an acceleration at
+    /// both ends (design §14, step 8): the 1-D optimum's form, speeding up
+    /// to a peak speed `v_m` at zero acceleration, cruising there if there
+    /// is room, and braking into the end. The profile of §8 to the speed
+    /// `v_m` from the start, and the same from the end backwards in time
+    /// (its positions measured back from `s1`, its acceleration negated),
+    /// each the quickest, cover `D_f(v_m) + D_b(v_m)`, increasing in `v_m`;
+    /// `v_m` is the largest, up to the usable speed, with
+    /// `D_f + D_b ≤ s1 − s0`, by bisection ([`TUBE_JOIN_BISECTIONS`]), the
+    /// rest a cruise. Each part keeps the limits (hard, §7), so the joined
+    /// profile does.
+    #[allow(clippy::too_many_arguments)]
+    fn joined_line(
+        &self,
+        s0: f64,
+        s1: f64,
+        v0: f64,
+        a0: f64,
+        v1: f64,
+        a1: f64,
+        along: &Limits,
+    ) -> Result<Motion, Error> {
+        let limits = MotionLimits::Same(*along);
+        let to_speed = |v: f64, a: f64, vm: f64| -> Option<crate::segment::Segment> {
+            let m = plan_motion(
+                &[0.0],
+                &[v],
+                &[a],
+                &Target::Velocity { v2: &[vm] },
+                &limits,
+                options(self.shape),
+            )
+            .ok()?;
+            let seg = m.profiles().next().copied();
+            seg
+        };
+        let reach =
+            |seg: &crate::segment::Segment| seg.control_points().last().map_or(f64::NAN, |c| c.p);
+        let len = s1 - s0;
+        let fits = |vm: f64| -> Option<(crate::segment::Segment, crate::segment::Segment)> {
+            let (f, b) = (to_speed(v0, a0, vm)?, to_speed(v1, -a1, vm)?);
+            (reach(&f) + reach(&b) <= len).then_some((f, b))
+        };
+        // The lowest peak: each end's acceleration released at once.
+        let jm = along.max_jerk();
+        let lo_speed = (v0 + a0 * fabs(a0) / (2.0 * jm)).max(v1 - a1 * fabs(a1) / (2.0 * jm));
+        let cap = self.shape.usable_max_velocity(along);
+        let (mut lo, mut hi) = (lo_speed.max(0.0), cap);
+        let mut best = fits(hi).map(|x| (hi, x));
+        if best.is_none() {
+            best = fits(lo).map(|x| (lo, x));
+            if best.is_some() {
+                for _ in 0..TUBE_JOIN_BISECTIONS {
+                    let mid = 0.5 * (lo + hi);
+                    match fits(mid) {
+                        Some(x) => {
+                            best = Some((mid, x));
+                            lo = mid;
+                        }
+                        None => hi = mid,
+                    }
+                }
+            }
+        }
+        let (vm, (mut f, b)) = best.ok_or(Error::OutOfRange)?;
+        if !(vm > 0.0) {
+            return Err(Error::OutOfRange);
+        }
+        let cruise = (len - reach(&f) - reach(&b)) / vm;
+        // The forward part from `s0`.
+        let shifted = plan_motion(
+            &[s0],
+            &[v0],
+            &[a0],
+            &Target::Velocity { v2: &[vm] },
+            &limits,
+            options(self.shape),
+        )?;
+        f = shifted
+            .profiles()
+            .next()
+            .copied()
+            .ok_or(Error::OutOfRange)?;
+        let seg = crate::segment::Segment::joined(&f, cruise.max(0.0), &b, s1)
+            .ok_or(Error::OutOfRange)?;
+        let t = seg.duration();
+        Ok(Motion::from_segments(&[seg], t))
     }
 
     pub(crate) fn stop_corner(&self, i: usize) -> TubePiece {
@@ -1441,6 +1630,208 @@ impl Planner<'_, '_> {
         })
     }
 
+    /// The corner of turning acceleration at way point `i` (design §14,
+    /// acceleration carried through): its acceleration runs from braking at
+    /// `α` along `u_1` to `μ·l` (the lateral `l = (u_2 − u_1)/D`,
+    /// `D = |u_2 − u_1|`) and on to speeding up at `α` along `u_2`, each
+    /// leg one constant jerk for `τ`; `α` in `(0, α_max]`
+    /// ([`Planner::jerk_max`]), `μ` in `(0, μ_max]` ([`Planner::mu_max`]);
+    /// `None` where it does not fit (its reach past a segment, a speed past
+    /// a limit, not `ConstantJerk`, no turn).
+    ///
+    /// From `(A, s·u_1, −α·u_1)` the velocity gains
+    /// `(τ/2)·(α·(u_2 − u_1) + 2μ·l)`, along `l`, so it ends at `s·u_2`
+    /// when `s = τ·(α/2 + μ/D)`; the displacement is then
+    /// `e·(u_1 + u_2)` with `e = τ²·(α/6 + μ/D)`: `A = p − e·u_1`,
+    /// `B = p + e·u_2`. `τ` is the least the jerk allows on both legs:
+    /// `|μ·l + α·u_1|/jmax` under norm limits (the second leg's is the
+    /// same), `max_k` of each leg's `|Δa_k|/jmax_k` per axis. `μ = α·D/2`
+    /// is one jerk from `−α·u_1` to `α·u_2` (the chord).
+    pub(crate) fn jerk_choice(&self, i: usize, alpha: f64, mu: f64) -> Option<Corner> {
+        if self.shape != Shape::ConstantJerk
+            || !(alpha > 0.0 && alpha <= self.jerk_max(i) && mu > 0.0 && mu <= self.mu_max(i))
+        {
+            return None;
+        }
+        let (u1, l1) = self.segment(i - 1);
+        let (u2, l2) = self.segment(i);
+        let (lat, d) = Self::lateral(&u1, &u2)?;
+        let tau = self.jerk_time(&u1, &u2, &lat, alpha, mu);
+        let speed = tau * (0.5 * alpha + mu / d);
+        let reach = tau * tau * (alpha / 6.0 + mu / d);
+        let fits = tau > 0.0
+            && reach > 0.0
+            && reach <= l1
+            && reach <= l2
+            && speed <= self.line_cap_along(&u1)
+            && speed <= self.line_cap_along(&u2);
+        let c = Corner {
+            reach,
+            s_in: speed,
+            s_out: speed,
+            angle: mu,
+            accel: -alpha,
+            accel_out: alpha,
+            ..Corner::STOP
+        };
+        (fits && self.jerk_legs(i, &c).is_some()).then_some(c)
+    }
+
+    /// `l = (u_2 − u_1)/D` and `D = |u_2 − u_1|` (`None` without a turn).
+    fn lateral(u1: &[f64; MAX_AXES], u2: &[f64; MAX_AXES]) -> Option<([f64; MAX_AXES], f64)> {
+        let mut l = [0.0; MAX_AXES];
+        for k in 0..MAX_AXES {
+            l[k] = u2[k] - u1[k];
+        }
+        let d = sqrt(dot(&l, &l));
+        if !(d > COLLINEAR_TOLERANCE) {
+            return None;
+        }
+        for x in &mut l {
+            *x /= d;
+        }
+        Some((l, d))
+    }
+
+    /// Each leg's duration `τ` of a corner of turning acceleration
+    /// ([`Planner::jerk_choice`]): the least that keeps the jerk limit on
+    /// both.
+    fn jerk_time(
+        &self,
+        u1: &[f64; MAX_AXES],
+        u2: &[f64; MAX_AXES],
+        lat: &[f64; MAX_AXES],
+        alpha: f64,
+        mu: f64,
+    ) -> f64 {
+        let (mut d1, mut d2) = ([0.0; MAX_AXES], [0.0; MAX_AXES]);
+        for k in 0..MAX_AXES {
+            d1[k] = mu * lat[k] + alpha * u1[k];
+            d2[k] = alpha * u2[k] - mu * lat[k];
+        }
+        match self.limits {
+            PathLimits::Norm(lim) => sqrt(dot(&d1, &d1)).max(sqrt(dot(&d2, &d2))) / lim.max_jerk(),
+            PathLimits::PerAxis(a) => {
+                let mut t = 0.0f64;
+                for k in 0..self.dim.min(MAX_AXES) {
+                    let jk = a.max_jerk().get(k).copied().unwrap_or(f64::NAN);
+                    t = t.max(fabs(d1[k]) / jk).max(fabs(d2[k]) / jk);
+                }
+                t
+            }
+        }
+    }
+
+    /// The largest `α` of a corner of turning acceleration at way point `i`
+    /// ([`Planner::jerk_choice`]): its acceleration runs along the chords
+    /// from `−α·u_1` to `μ·l` to `α·u_2`, so within `amax` (a norm or each
+    /// axis's bound is convex) when the three are: the lines' accelerations
+    /// for `α`, [`Planner::mu_max`] for `μ`.
+    pub(crate) fn jerk_max(&self, i: usize) -> f64 {
+        let acc = |s: usize| {
+            self.along(&self.segment(s).0).map_or(0.0, |l| {
+                self.shape.usable_max_acceleration(l.max_acceleration())
+            })
+        };
+        acc(i - 1).min(acc(i))
+    }
+
+    /// The largest `μ` at way point `i` ([`Planner::jerk_max`]): the usable
+    /// acceleration along `l`.
+    pub(crate) fn mu_max(&self, i: usize) -> f64 {
+        let (u1, _) = self.segment(i - 1);
+        let (u2, _) = self.segment(i);
+        Self::lateral(&u1, &u2).map_or(0.0, |(l, _)| {
+            self.along(&l).map_or(0.0, |lim| {
+                self.shape.usable_max_acceleration(lim.max_acceleration())
+            })
+        })
+    }
+
+    /// The two legs of a corner of turning acceleration `c`, per path axis
+    /// `(p, v, a)` at its start and each leg's jerk, and `τ`, if its
+    /// velocity keeps the limits: each leg's velocity is a quadratic whose
+    /// three Bernstein points (`v`, `v + a·τ/2`, `v(τ)`) bound it (a norm or
+    /// an absolute value is convex), so those five points within the
+    /// usable velocity (per norm or per axis) keep it.
+    #[allow(clippy::type_complexity)]
+    fn jerk_legs(
+        &self,
+        i: usize,
+        c: &Corner,
+    ) -> Option<([[f64; MAX_AXES]; 3], [[f64; MAX_AXES]; 2], f64)> {
+        let (u1, _) = self.segment(i - 1);
+        let (u2, _) = self.segment(i);
+        let (lat, _) = Self::lateral(&u1, &u2)?;
+        let (alpha, mu, s, e) = (c.accel_out, c.angle, c.s_in, c.reach);
+        let tau = self.jerk_time(&u1, &u2, &lat, alpha, mu);
+        if !(tau > 0.0) {
+            return None;
+        }
+        let p = self.point(i);
+        let (mut start, mut jerk) = ([[0.0; MAX_AXES]; 3], [[0.0; MAX_AXES]; 2]);
+        let (mut mid, mut v1, mut end) = ([0.0; MAX_AXES], [0.0; MAX_AXES], [0.0; MAX_AXES]);
+        let mut v0 = [0.0; MAX_AXES];
+        for k in 0..MAX_AXES {
+            start[0][k] = p[k] - e * u1[k];
+            start[1][k] = s * u1[k];
+            start[2][k] = -alpha * u1[k];
+            jerk[0][k] = (mu * lat[k] + alpha * u1[k]) / tau;
+            jerk[1][k] = (alpha * u2[k] - mu * lat[k]) / tau;
+            v0[k] = s * u1[k];
+            mid[k] = (s - 0.5 * alpha * tau) * u1[k];
+            v1[k] = s * u1[k] + 0.5 * tau * (mu * lat[k] - alpha * u1[k]);
+            end[k] = v1[k] + 0.5 * tau * mu * lat[k];
+        }
+        let mut out = [0.0; MAX_AXES];
+        for k in 0..MAX_AXES {
+            out[k] = s * u2[k];
+        }
+        let points = [v0, mid, v1, end, out];
+        let keeps = match self.limits {
+            PathLimits::Norm(lim) => {
+                let cap = self.shape.usable_max_velocity(lim);
+                points.iter().all(|q| sqrt(dot(q, q)) <= cap)
+            }
+            PathLimits::PerAxis(a) => points.iter().all(|q| {
+                q.iter()
+                    .zip(a.max_velocity())
+                    .take(self.dim)
+                    .all(|(x, vm)| fabs(*x) <= *vm)
+            }),
+        };
+        keeps.then_some((start, jerk, tau))
+    }
+
+    /// Corner `i` of turning acceleration with choice `c`, exactly
+    /// [`Planner::jerk_choice`]'s for its `α` and `μ` (its deviation not
+    /// yet measured), played on the path's axes.
+    fn jerk_corner(&self, i: usize, c: Corner) -> Result<TubePiece, Error> {
+        if self.jerk_choice(i, c.accel_out, c.angle) != Some(c) {
+            return Err(Error::OutOfRange);
+        }
+        let (start, jerk, tau) = self.jerk_legs(i, &c).ok_or(Error::OutOfRange)?;
+        let mut axes = [crate::segment::Segment::cubics(0.0, 0.0, 0.0, &[], self.shape); MAX_AXES];
+        for (k, axis) in axes.iter_mut().enumerate().take(self.dim) {
+            *axis = crate::segment::Segment::cubics(
+                start[0][k],
+                start[1][k],
+                start[2][k],
+                &[(jerk[0][k], tau), (jerk[1][k], tau)],
+                self.shape,
+            );
+        }
+        let m = Motion::from_segments(axes.get(..self.dim).unwrap_or(&[]), 2.0 * tau);
+        Ok(TubePiece {
+            kind: TubePieceKind::Corner,
+            origin: self.point(i),
+            dim: self.dim,
+            corner: c,
+            motion: Some(m),
+            ..TubePiece::default()
+        })
+    }
+
     /// Corner `i` with choice `c` (its deviation not yet measured).
     pub(crate) fn corner(&self, i: usize, c: Corner) -> Result<TubePiece, Error> {
         if c.is_stop() {
@@ -1448,6 +1839,9 @@ impl Planner<'_, '_> {
         }
         if c.curve != 0.0 {
             return self.bend_corner(i, c);
+        }
+        if c.is_jerk() {
+            return self.jerk_corner(i, c);
         }
         // Its lines moved sideways (design §14): it starts and ends with them.
         let w1 = self.offset(i - 1, c.off_in).ok_or(Error::OutOfRange)?;
@@ -1464,10 +1858,13 @@ impl Planner<'_, '_> {
         if !(c.s_in >= 0.0 && c.s_in <= cap_in && c.s_out >= 0.0 && c.s_out <= cap_out) {
             return Err(Error::OutOfRange);
         }
-        // Acceleration carried in (braking) or out (speeding up), not both:
-        // a motion of §10 ends at zero acceleration, so one that hands
-        // acceleration on is planned backwards from its exit.
-        if !(c.accel <= 0.0 && c.accel_out >= 0.0 && (c.accel == 0.0 || c.accel_out == 0.0)) {
+        // Acceleration carried in or out (either sign), not both: a motion
+        // of §10 ends at zero acceleration, so one that hands acceleration
+        // on is planned backwards from its exit.
+        if !(c.accel.is_finite()
+            && c.accel_out.is_finite()
+            && (c.accel == 0.0 || c.accel_out == 0.0))
+        {
             return Err(Error::OutOfRange);
         }
         let out = c.accel_out != 0.0;
@@ -1509,6 +1906,17 @@ impl Planner<'_, '_> {
                     }
                     core::mem::swap(&mut p1, &mut p2);
                     piece.reversed = true;
+                }
+                for k in 0..d {
+                    let get = |x: &[f64]| x.get(k).copied().unwrap_or(0.0);
+                    let axis = (
+                        get(a.max_velocity()),
+                        get(a.max_acceleration()),
+                        get(a.max_jerk()),
+                    );
+                    if !keeps_speed(self.shape, v1[k], a1[k], axis) {
+                        return Err(Error::OutOfRange);
+                    }
                 }
                 let target = Target::Position {
                     p2: p2.get(..d).unwrap_or(&[]),
@@ -1569,6 +1977,25 @@ impl Planner<'_, '_> {
                 }
                 let [pa, pb] = inplane;
                 let (va, vb) = ([c.s_in * ub1, c.s_in * ul1], [c.s_out * ub2, c.s_out * ul2]);
+                // The start (the exit's, read backwards, where it hands
+                // acceleration out) keeps each box's speed limit.
+                let (v0, a0) = if out {
+                    ([-vb[0], -vb[1]], [c.accel_out * ub2, c.accel_out * ul2])
+                } else {
+                    (va, [c.accel * ub1, c.accel * ul1])
+                };
+                for k in 0..2 {
+                    let get = |x: &[f64]| x.get(k).copied().unwrap_or(0.0);
+                    let axis = (
+                        get(boxes.max_velocity()),
+                        get(boxes.max_acceleration()),
+                        get(boxes.max_jerk()),
+                    );
+                    let (v, a) = (v0.get(k).copied(), a0.get(k).copied());
+                    if !keeps_speed(self.shape, v.unwrap_or(0.0), a.unwrap_or(0.0), axis) {
+                        return Err(Error::OutOfRange);
+                    }
+                }
                 if out {
                     // Backwards from the exit (read at `T − t`).
                     piece.reversed = true;
@@ -1653,9 +2080,10 @@ impl Planner<'_, '_> {
         self.measure_dense(i, piece);
     }
 
-    /// The dense measure of [`Planner::measure`].
-    fn measure_dense(&self, i: usize, piece: &mut TubePiece) {
-        let t_end = piece.duration();
+    /// The samples of a corner's dense measure: their count `m` and step
+    /// `h` over `t_end`, `A·h²/8` within [`TUBE_INTERPOLATION_RELATIVE`]
+    /// of the tolerance where [`TUBE_MAX_SAMPLES`] allows.
+    fn dense_step(&self, t_end: f64) -> (usize, f64) {
         let big_a = self.acceleration_bound();
         let h_target = sqrt(8.0 * TUBE_INTERPOLATION_RELATIVE * self.tolerance / big_a);
         let m = if t_end > 0.0 && h_target > 0.0 {
@@ -1670,7 +2098,77 @@ impl Planner<'_, '_> {
         } else {
             1
         };
-        let h = t_end / m as f64;
+        (m, t_end / m as f64)
+    }
+
+    /// The largest of the smaller of the two interpolations of the
+    /// distances `(e1, e2)` and `(d1, d2)` at a chord's ends (design §14):
+    /// at the ends, or where the two cross.
+    fn chord_top((e1, e2): (f64, f64), (d1, d2): (f64, f64)) -> f64 {
+        let (g0, g1) = (e1 - e2, d1 - d2);
+        let mut top = e1.min(e2).max(d1.min(d2));
+        if g0 * g1 < 0.0 {
+            let lam = g0 / (g0 - g1);
+            top = top.max(e1 + lam * (d1 - e1));
+        }
+        top
+    }
+
+    /// A planned corner's reported deviation made its largest distance to
+    /// its two segments (design §14), not only near its largest sample:
+    /// every chord of the dense measure whose proven bound (the
+    /// interpolation's top plus `A·h²/8`) exceeds the figure so far is
+    /// searched by a golden section of [`TUBE_FINAL_GOLDEN_STEPS`] (the
+    /// bracket shrinks below one ulp of the time), so a second bump or the
+    /// kink where the nearer segment changes is found to round-off. Once
+    /// per corner of the final plan: the search itself uses
+    /// [`Planner::measure`]. The bound is unchanged (it is not below the
+    /// figure: both are of the same distance).
+    pub(crate) fn refine_deviation(&self, i: usize, piece: &mut TubePiece) {
+        if piece.motion.is_none() || piece.kind != TubePieceKind::Corner {
+            return;
+        }
+        let t_end = piece.duration();
+        let (m, h) = self.dense_step(t_end);
+        let slack = self.acceleration_bound() * h * h / 8.0;
+        let (mut x, mut scratch) = ([0.0; MAX_AXES], [[0.0; MAX_AXES]; 3]);
+        let mut dist = |t: f64| {
+            let [v, a, j] = &mut scratch;
+            piece.eval(t, &mut x, v, a, j);
+            self.distances(i, &x)
+        };
+        let mut worst = piece.deviation;
+        let mut prev = dist(0.0);
+        worst = worst.max(prev.0.min(prev.1));
+        for k in 1..=m {
+            let t = (h * k as f64).min(t_end);
+            let here = dist(t);
+            worst = worst.max(here.0.min(here.1));
+            if Self::chord_top(prev, here) + slack > worst {
+                let (mut lo, mut hi) = (h * (k - 1) as f64, t);
+                for _ in 0..TUBE_FINAL_GOLDEN_STEPS {
+                    let (m1, m2) = (hi - GOLDEN * (hi - lo), lo + GOLDEN * (hi - lo));
+                    let (f1, f2) = (dist(m1), dist(m2));
+                    let (f1, f2) = (f1.0.min(f1.1), f2.0.min(f2.1));
+                    worst = worst.max(f1).max(f2);
+                    if f1 < f2 {
+                        lo = m1;
+                    } else {
+                        hi = m2;
+                    }
+                }
+            }
+            prev = here;
+        }
+        piece.deviation = worst;
+        piece.deviation_bound = piece.deviation_bound.max(worst);
+    }
+
+    /// The dense measure of [`Planner::measure`].
+    fn measure_dense(&self, i: usize, piece: &mut TubePiece) {
+        let t_end = piece.duration();
+        let big_a = self.acceleration_bound();
+        let (m, h) = self.dense_step(t_end);
         let (mut x, mut scratch) = ([0.0; MAX_AXES], [[0.0; MAX_AXES]; 3]);
         let mut prev: Option<(f64, f64)> = None;
         let (mut worst, mut bound, mut at) = (0.0f64, 0.0f64, 0usize);
@@ -1684,16 +2182,10 @@ impl Planner<'_, '_> {
             if !(worst <= self.tolerance) {
                 break;
             }
-            if let Some((e1, e2)) = prev {
+            if let Some(e) = prev {
                 // The smaller of the two interpolations: it peaks at the
                 // ends or where they cross.
-                let (g0, g1) = (e1 - e2, d1 - d2);
-                let mut top = e1.min(e2).max(d1.min(d2));
-                if g0 * g1 < 0.0 {
-                    let lam = g0 / (g0 - g1);
-                    top = top.max(e1 + lam * (d1 - e1));
-                }
-                bound = bound.max(top);
+                bound = bound.max(Self::chord_top(e, (d1, d2)));
             } else {
                 bound = d1.min(d2);
             }
@@ -1725,6 +2217,22 @@ impl Planner<'_, '_> {
         piece.deviation = worst;
         piece.deviation_bound = (bound + big_a * h * h / 8.0).max(worst);
     }
+}
+
+/// The smallest and largest position of a line's 1-D profile (design
+/// §14), exact: each quintic piece's own ([`crate::Quintic::position_range`]).
+/// NaN where the motion has no profile, so that no check passes it.
+pub(crate) fn line_range(m: &Motion) -> (f64, f64) {
+    let mut range = (f64::NAN, f64::NAN);
+    for q in m.profiles().flat_map(|s| s.pieces()) {
+        let (lo, hi) = q.position_range();
+        range = if range.0.is_nan() {
+            (lo, hi)
+        } else {
+            (range.0.min(lo), range.1.max(hi))
+        };
+    }
+    range
 }
 
 /// Corner `i` at choice `c` with its two lines, if that shortens the path
@@ -1922,6 +2430,47 @@ pub(crate) fn candidates(
                 *slot = b.1;
             }
         }
+    }
+    out
+}
+
+/// Corner `i`'s candidates for step 8 (design §14): as it is now,
+/// stopped, as it is without the acceleration it carries, and the corners
+/// of turning acceleration at [`TUBE_JERK_SHARES`] that stay inside the tube.
+fn jerk_candidates(
+    plan: &Planner<'_, '_>,
+    pieces: &[TubePiece],
+    i: usize,
+) -> [Option<Corner>; TUBE_CANDIDATES] {
+    let mut out = [None; TUBE_CANDIDATES];
+    let now = pieces.get(2 * i - 1).map_or(Corner::STOP, |p| p.corner);
+    let plain = Corner {
+        accel: 0.0,
+        accel_out: 0.0,
+        ..now
+    };
+    let fixed = [
+        Some(now),
+        Some(Corner::STOP),
+        (!now.is_jerk()).then_some(plain),
+    ];
+    let (top, mu_top) = (plan.jerk_max(i), plan.mu_max(i));
+    let (u1, u2) = (plan.segment(i - 1).0, plan.segment(i).0);
+    let d = Planner::lateral(&u1, &u2).map_or(0.0, |(_, d)| d);
+    let shares = TUBE_JERK_SHARES
+        .iter()
+        .flat_map(|f| TUBE_JERK_LATERAL.iter().map(move |g| (*f, *g)));
+    let jerks = shares.map(|(f, g)| {
+        // `μ` from the chord's `α·D/2` (`g` = 0) to its largest (`g` = 1).
+        let alpha = f * top;
+        let chord = (0.5 * alpha * d).min(mu_top);
+        let c = plan.jerk_choice(i, alpha, chord + g * (mu_top - chord))?;
+        let mut piece = plan.corner(i, c).ok()?;
+        plan.measure(i, &mut piece);
+        (piece.deviation_bound <= plan.tolerance).then_some(c)
+    });
+    for (slot, c) in out.iter_mut().zip(fixed.into_iter().chain(jerks)) {
+        *slot = c;
     }
     out
 }
@@ -2155,7 +2704,8 @@ fn start_grid(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize) {
 
 /// One round of the local search on corner `i` (design §14); with `out`,
 /// it also tries the corner carrying acceleration out; with `sideways`,
-/// the line to the next corner moved sideways.
+/// the line to the next corner moved sideways; with `both` (and `out`),
+/// the acceleration carried in or out of either sign (step 8).
 fn search(
     plan: &Planner<'_, '_>,
     pieces: &mut [TubePiece],
@@ -2163,11 +2713,33 @@ fn search(
     step: f64,
     out: bool,
     sideways: bool,
+    both: bool,
 ) {
     let Some(cur) = pieces.get(2 * i - 1).map(|p| p.corner) else {
         return;
     };
     if cur.is_stop() {
+        return;
+    }
+    if cur.is_jerk() {
+        // A corner of turning acceleration has two freedoms, `α` and `μ`
+        // (design §14).
+        for f in [1.0 + step, 1.0 - step] {
+            for which in 0..3 {
+                let Some(cur) = pieces.get(2 * i - 1).map(|p| p.corner) else {
+                    return;
+                };
+                let (fa, fm) = [(f, 1.0), (1.0, f), (f, f)]
+                    .get(which)
+                    .copied()
+                    .unwrap_or((1.0, 1.0));
+                let alpha = (cur.accel_out * fa).min(plan.jerk_max(i));
+                let mu = (cur.angle * fm).min(plan.mu_max(i));
+                if let Some(c) = plan.jerk_choice(i, alpha, mu).filter(|c| *c != cur) {
+                    try_corner(plan, pieces, i, c);
+                }
+            }
+        }
         return;
     }
     let (_, l1) = plan.segment(i - 1);
@@ -2213,6 +2785,8 @@ fn search(
         } else {
             (cur.accel * f).max(-brake).min(brake)
         };
+        // Either sign (design §14, acceleration carried through): from
+        // none, also still speeding up into the corner, and braking out.
         // The acceleration carried out, alike (a corner carries one or the
         // other: trying one drops the other).
         let speed_up = plan
@@ -2221,7 +2795,7 @@ fn search(
         let accel_out = if cur.accel_out == 0.0 {
             step * speed_up
         } else {
-            (cur.accel_out * f).min(speed_up)
+            (cur.accel_out * f).max(-speed_up).min(speed_up)
         };
         let carried = [
             Corner {
@@ -2234,8 +2808,30 @@ fn search(
                 accel_out,
                 ..cur
             },
+            Corner {
+                accel: if cur.accel == 0.0 { -accel } else { accel },
+                accel_out: 0.0,
+                ..cur
+            },
+            Corner {
+                accel: 0.0,
+                accel_out: if cur.accel_out == 0.0 {
+                    -accel_out
+                } else {
+                    accel_out
+                },
+                ..cur
+            },
         ];
-        let carried = carried.get(..if out { 2 } else { 1 }).unwrap_or(&[]);
+        let carried = carried
+            .get(
+                ..match (out, both) {
+                    (false, _) => 1,
+                    (true, false) => 2,
+                    (true, true) => 4,
+                },
+            )
+            .unwrap_or(&[]);
         for c in tries.into_iter().chain(carried.iter().copied()) {
             if c != cur {
                 try_corner(plan, pieces, i, c);
