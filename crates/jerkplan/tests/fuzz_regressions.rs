@@ -641,3 +641,70 @@ fn a_stop_too_short_for_its_direction_keeps_the_axis_speed_limits() {
         }
     }
 }
+
+/// The refusal the finding above led to, reached on purpose (README,
+/// Refusals): per-axis limits with `vmax_y = f64::EPSILON`, a line of 1e-13
+/// at coordinates of 16 (an ulp is 3.6e-15) cruising at `vmax_y/|u_y|`
+/// (2.8e-16), so the quickest stop, ~1e-24 long, has no direction f64 can
+/// carry. `stop()` in the cruise is refused as out of range (from the next
+/// tick the line's stop is not taken either, and the stop from the next
+/// zero-acceleration instant is the one refused), and the stream then goes
+/// on exactly as planned: every set-point equal, bit for bit, to a stream
+/// that was never asked to stop, to rest at the way point.
+#[test]
+fn a_stop_without_a_direction_at_an_axis_speed_limit_is_refused_out_of_range() {
+    let lim = StreamLimits::per_axis(&[1.0, f64::EPSILON], &[1.0, 1.0], &[1.0, 1.0]).unwrap();
+    let end = [16.0 + 6e-14, 16.0 + 8e-14];
+    let make = || {
+        let mut s = Stream::new(
+            OrientedArrayBuffers::<2, 6>::new(),
+            lim,
+            1.0,
+            Shape::ConstantJerk,
+            0.0,
+            &[16.0, 16.0],
+        )
+        .unwrap();
+        s.push(&end, None, None).unwrap();
+        s
+    };
+    let (mut stopped, mut planned) = (make(), make());
+    let mut x = [[0.0; 2]; 4];
+    let mut y = [[0.0; 2]; 4];
+    let next = |s: &mut Stream<OrientedArrayBuffers<2, 6>>, o: &mut [[f64; 2]; 4]| {
+        let [p, v, a, j] = o;
+        s.next(p, v, a, j);
+    };
+    for _ in 0..100 {
+        next(&mut stopped, &mut x);
+        next(&mut planned, &mut y);
+    }
+    // Cruising at the y axis's limit.
+    assert!(
+        (x[1][1] - f64::EPSILON).abs() <= 1e-9 * f64::EPSILON && x[2] == [0.0; 2],
+        "not cruising at vmax_y: v {:?}, a {:?}",
+        x[1],
+        x[2]
+    );
+    let e = stopped.stop().unwrap_err();
+    assert_eq!(e, jerkplan::Error::OutOfRange);
+    assert_eq!((e.name(), e.code(), e.field()), ("out-of-range", 6, None));
+    assert_eq!(e.to_string(), "the request's numbers overflow f64");
+    assert_eq!(stopped.status(), jerkplan::stream::Status::Moving);
+    assert_eq!(stopped.queued(), planned.queued());
+    let mut ticks = 100;
+    while planned.status() != jerkplan::stream::Status::Done {
+        next(&mut stopped, &mut x);
+        next(&mut planned, &mut y);
+        assert_eq!(x, y, "tick {ticks}: the refused stop changed the motion");
+        assert_eq!(stopped.status(), planned.status(), "tick {ticks}");
+        ticks += 1;
+        assert!(ticks < 10_000, "never came to rest");
+    }
+    // Done: the set-point after is the rest at the way point, for both.
+    next(&mut stopped, &mut x);
+    next(&mut planned, &mut y);
+    assert_eq!(x, y);
+    assert_eq!(x[0], end, "rests at {:?}, not at the way point", x[0]);
+    assert_eq!(x[1], [0.0; 2]);
+}
