@@ -54,20 +54,82 @@ const PIECES: usize = STAGES + 4;
 /// braking that the certificate passes, to `2⁻⁸` of a stage's jerk room.
 const STAGE_HALVINGS: u32 = 8;
 
-/// A stage's length, in parts of the quickest 1-D stop from the blend's
-/// speed along the outgoing line (a lower bound of any stop along the
-/// path). Each is a greedy run of its own; the quickest stop is kept
-/// (the runs are not monotone in the length: a greedy choice early
-/// decides the room left later).
-const STAGE_PARTS: [f64; 7] = [6.0, 8.0, 10.0, 13.0, 16.0, 20.0, 24.0];
+/// One greedy run of the staged stop ([`staged`]): the stage's length, in
+/// parts of the quickest 1-D stop from the blend's speed along the
+/// outgoing line (a lower bound of any stop along the path); the finish a
+/// stage must leave possible ([`finish`]: `false`, only holding the
+/// deceleration to the blend's end, and a stage may only brake harder or
+/// hold; `true`, also fading it to zero at the blend's end, and a stage
+/// may brake less than the one before, `ẅ > 0`: after the blend's middle
+/// the parameter's jerk then cancels part of the curve's, design §5); and
+/// how far a stage may move the deceleration, in units of the line's
+/// `jmax` times the stage's length (inside a blend `|g| < 1` and the
+/// curve's jerk can cancel part of `ẅ·g`, so the optimum's `|ẅ|` passes
+/// `jmax` there; the certificate decides).
+#[derive(Clone, Copy)]
+struct Run {
+    parts: f64,
+    fade: bool,
+    reach: f64,
+}
 
-/// The two finishes a stage must leave possible, each a greedy run of
-/// its own ([`finish`]): `false`, only holding the deceleration to the
-/// blend's end and may only brake harder or hold; `true`, also fading it
-/// to zero at the blend's end, and a stage may brake less than the one
-/// before (`ẅ > 0`: near the curve's jerk peak the parameter's jerk then
-/// cancels part of the curve's, design §5).
-const FINISH_FADES: [bool; 2] = [false, true];
+/// The greedy runs made; the quickest stop is kept. Greedy runs are not
+/// monotone in their numbers (an early choice decides the room left
+/// later): these 10 are the greedy cover, over the thesis §5.2 path's 30
+/// stops, of 60 runs (15 lengths from 1/6 to 1/32, both finishes, both
+/// reaches), within 0.3 ms of the best of the 60 on average (design §5).
+const RUNS: [Run; 10] = [
+    Run {
+        parts: 14.5,
+        fade: true,
+        reach: 1.0,
+    },
+    Run {
+        parts: 16.0,
+        fade: false,
+        reach: 1.0,
+    },
+    Run {
+        parts: 18.0,
+        fade: true,
+        reach: 1.0,
+    },
+    Run {
+        parts: 20.0,
+        fade: true,
+        reach: 1.0,
+    },
+    Run {
+        parts: 16.0,
+        fade: true,
+        reach: 1.5,
+    },
+    Run {
+        parts: 18.0,
+        fade: true,
+        reach: 1.5,
+    },
+    Run {
+        parts: 32.0,
+        fade: true,
+        reach: 1.5,
+    },
+    Run {
+        parts: 14.5,
+        fade: true,
+        reach: 1.5,
+    },
+    Run {
+        parts: 22.0,
+        fade: true,
+        reach: 1.5,
+    },
+    Run {
+        parts: 24.0,
+        fade: false,
+        reach: 1.0,
+    },
+];
 
 /// The stretches a piece of a staged stop is cut into on the blend, per
 /// unit of `σ`: each advances `σ` by at most `1/CUTS_PER_BLEND`.
@@ -76,6 +138,11 @@ const CUTS_PER_BLEND: f64 = 32.0;
 /// The most stretches of one piece; the rest of a piece after them is
 /// bounded as one stretch (coarser, still a bound).
 const CUTS_MAX: usize = 64;
+
+/// Halvings of a stretch whose bound fails before the piece is refused
+/// ([`Room::split_holds`]): down to `σ` steps of `1/(CUTS_PER_BLEND·2^SPLITS)`
+/// near an active limit.
+const SPLITS: u32 = 2;
 
 /// A stop along a blend's curve: its geometry, where on it the stop
 /// starts, and the 1-D profile `q(t)` of the re-timing.
@@ -306,6 +373,7 @@ fn finish(
 /// stages so far and the finish) is kept. Bounded work: [`STAGES`] stages,
 /// each at most `2 + STAGE_HALVINGS` tries of a stage and a finish (at
 /// most 5 pieces), each piece at most [`CUTS_MAX`] stretches.
+#[allow(clippy::too_many_arguments)]
 fn staged(
     room: &Room<'_>,
     s: f64,
@@ -313,6 +381,7 @@ fn staged(
     room_len: f64,
     dt: f64,
     fade: bool,
+    reach: f64,
 ) -> Option<Staged> {
     if !(dt > 0.0) || !room.speed_holds(s) {
         return None;
@@ -365,7 +434,8 @@ fn staged(
             )?;
             Some(done)
         };
-        let (most, hold, least) = ((x.a - jm * dt).max(-am), x.a, (x.a + jm * dt).min(0.0));
+        let reach = reach * jm * dt;
+        let (most, hold, least) = ((x.a - reach).max(-am).min(x.a), x.a, (x.a + reach).min(0.0));
         let (mut good, mut bad, mut found) = (hold, most, tried(most));
         if found.is_some() {
             good = most;
@@ -621,14 +691,7 @@ impl Room<'_> {
             };
             let t_b = if h >= dt - t { dt } else { t + h };
             let b_end = cubic(x, t_b);
-            let (mut w_lo, mut w_hi) = (a_end.v.min(b_end.v), a_end.v.max(b_end.v));
-            if a_end.a * b_end.a < 0.0 && x.j != 0.0 {
-                let turn = cubic(x, t - a_end.a / x.j).v;
-                (w_lo, w_hi) = (w_lo.min(turn), w_hi.max(turn));
-            }
-            let (lo, hi) = (self.sigma_at(a_end.p), self.sigma_at(b_end.p));
-            let wd = (a_end.a.min(b_end.a), a_end.a.max(b_end.a));
-            if !self.signed_stretch((w_lo, w_hi), wd, (x.j, x.j), lo.min(hi), lo.max(hi)) {
+            if !self.split_holds(x, (t, &a_end), (t_b, &b_end), SPLITS) {
                 return false;
             }
             if t_b >= dt {
@@ -637,6 +700,35 @@ impl Room<'_> {
             (t, a_end) = (t_b, b_end);
         }
         true
+    }
+
+    /// Whether the stretch of the piece from `x` between `a` and `b` (times
+    /// from the piece's start and the states there) keeps the limits
+    /// ([`Room::signed_stretch`]): `ẇ` (linear) between its ends' values, `w`
+    /// between its ends' values and its value where `ẇ` vanishes inside, `σ`
+    /// between its ends'. Where the bound fails, the stretch is halved and
+    /// each half bounded, `depth` times at most: a bound over a shorter
+    /// stretch is sharper (the curve's `f''`, `f'''` and the profile move
+    /// less), and only the stretches near an active limit are refined.
+    fn split_holds(&self, x: &State, a: (f64, &State), b: (f64, &State), depth: u32) -> bool {
+        let ((ta, a_end), (tb, b_end)) = (a, b);
+        let (mut w_lo, mut w_hi) = (a_end.v.min(b_end.v), a_end.v.max(b_end.v));
+        if a_end.a * b_end.a < 0.0 && x.j != 0.0 {
+            let turn = cubic(x, -x.a / x.j).v;
+            (w_lo, w_hi) = (w_lo.min(turn), w_hi.max(turn));
+        }
+        let (lo, hi) = (self.sigma_at(a_end.p), self.sigma_at(b_end.p));
+        let wd = (a_end.a.min(b_end.a), a_end.a.max(b_end.a));
+        if self.signed_stretch((w_lo, w_hi), wd, (x.j, x.j), lo.min(hi), lo.max(hi)) {
+            return true;
+        }
+        if depth == 0 || lo >= 1.0 {
+            return false;
+        }
+        let tm = 0.5 * (ta + tb);
+        let m_end = cubic(x, tm);
+        self.split_holds(x, (ta, a_end), (tm, &m_end), depth - 1)
+            && self.split_holds(x, (tm, &m_end), (tb, b_end), depth - 1)
     }
 
     /// Whether the curve re-timed by `q` (from `σ0`; past `σ = 1` on the
@@ -794,14 +886,12 @@ impl Brake {
         // not for `Smooth`, whose promise is a continuous jerk.
         if shape != Shape::Smooth {
             let t_ref = stop_distance_from(&along, Shape::ConstantJerk, s, 0.0).1;
-            for parts in STAGE_PARTS {
-                for fade in FINISH_FADES {
-                    let dt = t_ref / parts;
-                    let q = staged(&room, s, &along, on_blend + straight, dt, fade);
-                    if let Some(q) = q {
-                        if best.is_none_or(|b| q.total < b.duration()) {
-                            best = Some(Timing::Staged(q));
-                        }
+            for run in RUNS {
+                let dt = t_ref / run.parts;
+                let room_len = on_blend + straight;
+                if let Some(q) = staged(&room, s, &along, room_len, dt, run.fade, run.reach) {
+                    if best.is_none_or(|b| q.total < b.duration()) {
+                        best = Some(Timing::Staged(q));
                     }
                 }
             }
