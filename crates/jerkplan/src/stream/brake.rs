@@ -78,9 +78,44 @@ struct Run {
 /// later): these 10 are the greedy cover, over the thesis §5.2 path's 30
 /// stops, of 60 runs (15 lengths from 1/6 to 1/32, both finishes, both
 /// reaches), within 0.3 ms of the best of the 60 on average (design §5).
-const RUNS: [Run; 10] = [
+const RUNS: [Run; 21] = [
     Run {
-        parts: 14.5,
+        parts: 6.0,
+        fade: false,
+        reach: 1.0,
+    },
+    Run {
+        parts: 6.0,
+        fade: true,
+        reach: 1.0,
+    },
+    Run {
+        parts: 8.0,
+        fade: false,
+        reach: 1.0,
+    },
+    Run {
+        parts: 8.0,
+        fade: true,
+        reach: 1.0,
+    },
+    Run {
+        parts: 10.0,
+        fade: false,
+        reach: 1.0,
+    },
+    Run {
+        parts: 10.0,
+        fade: true,
+        reach: 1.0,
+    },
+    Run {
+        parts: 13.0,
+        fade: false,
+        reach: 1.0,
+    },
+    Run {
+        parts: 13.0,
         fade: true,
         reach: 1.0,
     },
@@ -90,8 +125,13 @@ const RUNS: [Run; 10] = [
         reach: 1.0,
     },
     Run {
-        parts: 18.0,
+        parts: 16.0,
         fade: true,
+        reach: 1.0,
+    },
+    Run {
+        parts: 20.0,
+        fade: false,
         reach: 1.0,
     },
     Run {
@@ -100,22 +140,37 @@ const RUNS: [Run; 10] = [
         reach: 1.0,
     },
     Run {
+        parts: 24.0,
+        fade: false,
+        reach: 1.0,
+    },
+    Run {
+        parts: 24.0,
+        fade: true,
+        reach: 1.0,
+    },
+    Run {
+        parts: 14.5,
+        fade: true,
+        reach: 1.0,
+    },
+    Run {
+        parts: 18.0,
+        fade: true,
+        reach: 1.0,
+    },
+    Run {
+        parts: 14.5,
+        fade: true,
+        reach: 1.5,
+    },
+    Run {
         parts: 16.0,
         fade: true,
         reach: 1.5,
     },
     Run {
         parts: 18.0,
-        fade: true,
-        reach: 1.5,
-    },
-    Run {
-        parts: 32.0,
-        fade: true,
-        reach: 1.5,
-    },
-    Run {
-        parts: 14.5,
         fade: true,
         reach: 1.5,
     },
@@ -125,9 +180,9 @@ const RUNS: [Run; 10] = [
         reach: 1.5,
     },
     Run {
-        parts: 24.0,
-        fade: false,
-        reach: 1.0,
+        parts: 32.0,
+        fade: true,
+        reach: 1.5,
     },
 ];
 
