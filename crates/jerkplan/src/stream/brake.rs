@@ -188,7 +188,7 @@ const RUNS: [Run; 21] = [
 
 /// The stretches a piece of a staged stop is cut into on the blend, per
 /// unit of `σ`: each advances `σ` by at most `1/CUTS_PER_BLEND`.
-const CUTS_PER_BLEND: f64 = 32.0;
+const CUTS_PER_BLEND: f64 = 16.0;
 
 /// The most stretches of one piece; the rest of a piece after them is
 /// bounded as one stretch (coarser, still a bound).
@@ -197,7 +197,7 @@ const CUTS_MAX: usize = 64;
 /// Halvings of a stretch whose bound fails before the piece is refused
 /// ([`Room::split_holds`]): down to `σ` steps of `1/(CUTS_PER_BLEND·2^SPLITS)`
 /// near an active limit.
-const SPLITS: u32 = 2;
+const SPLITS: u32 = 3;
 
 /// A stop along a blend's curve: its geometry, where on it the stop
 /// starts, and the 1-D profile `q(t)` of the re-timing.
