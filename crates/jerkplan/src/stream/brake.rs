@@ -75,9 +75,10 @@ struct Run {
 
 /// The greedy runs made; the quickest stop is kept. Greedy runs are not
 /// monotone in their numbers (an early choice decides the room left
-/// later): these 10 are the greedy cover, over the thesis §5.2 path's 30
-/// stops, of 60 runs (15 lengths from 1/6 to 1/32, both finishes, both
-/// reaches), within 0.3 ms of the best of the 60 on average (design §5).
+/// later, and runs 1 ms apart at one point are 20 ms apart at another):
+/// the 14 runs of 7 lengths from 1/6 to 1/24 with either finish, and 7 of
+/// the greedy cover, over the thesis §5.2 path's 30 stops, of 60 runs (15
+/// lengths from 1/6 to 1/32, both finishes, both reaches; design §5).
 const RUNS: [Run; 21] = [
     Run {
         parts: 6.0,
@@ -426,8 +427,10 @@ fn finish(
 /// halvings between it and holding `ẇ` (with `fade`, where holding fails,
 /// between holding and braking less); the quickest of these stops (the
 /// stages so far and the finish) is kept. Bounded work: [`STAGES`] stages,
-/// each at most `2 + STAGE_HALVINGS` tries of a stage and a finish (at
-/// most 5 pieces), each piece at most [`CUTS_MAX`] stretches.
+/// each at most `3 + STAGE_HALVINGS` tries of a stage and a finish (at
+/// most 9 pieces: the stage, a hold or fade and three ramps, twice), each
+/// piece at most [`CUTS_MAX`] stretches, each at most `2^(SPLITS + 1) − 1`
+/// bounds ([`Room::split_holds`]).
 #[allow(clippy::too_many_arguments)]
 fn staged(
     room: &Room<'_>,
