@@ -25,6 +25,8 @@ pub struct BlendShape {
     pub max_f3: f64,
     /// `f(1/2)`: the blend passes `4·f(1/2)·ε·sin(φ/2)` inside the corner.
     pub f_half: f64,
+    /// The roots of `f''''` (where `f'''` peaks inside `[0, 1]`).
+    f4_roots: [f64; 2],
 }
 
 impl BlendShape {
@@ -35,6 +37,8 @@ impl BlendShape {
         max_f2: 1.25,
         max_f3: 15.0,
         f_half: 0.117_187_5,
+        // f'''' = −120 + 540σ − 540σ²: σ = (1 ± 1/3)/2.
+        f4_roots: [1.0 / 3.0, 2.0 / 3.0],
     };
 
     /// `k = 5`: `f'' = 30σ²(σ − 1)²`, zero jerk at both ends (jerk-continuous
@@ -44,6 +48,8 @@ impl BlendShape {
         max_f2: 1.875,
         max_f3: 5.773_502_691_896_258,
         f_half: 0.078_125,
+        // f'''' = 60 − 360σ + 360σ²: σ = (1 ± 1/√3)/2.
+        f4_roots: [0.211_324_865_405_187_1, 0.788_675_134_594_812_9],
     };
 
     /// `f`, `f'`, `f''`, `f'''` at `σ`.
@@ -107,6 +113,32 @@ impl BlendShape {
             inner((-qb + root) / (2.0 * qa));
         } else if qa == 0.0 && qb != 0.0 {
             inner(-qc / qb);
+        }
+        (m_lo, m_hi)
+    }
+
+    /// [`BlendShape::f3_range_on`] where `f'''` at `lo` and `hi` is known
+    /// (`f3_lo`, `f3_hi`, from [`BlendShape::eval`]): only the peaks of
+    /// `f'''` inside are evaluated, at the roots of `f''''` kept with the
+    /// shape. The staged stop's certificate bounds every stretch with it
+    /// (design §5, "The staged stop").
+    ///
+    /// ```
+    /// use jerkplan::blend::BlendShape;
+    /// let b = BlendShape::SMOOTH;
+    /// let (lo, hi) = (0.1, 0.6);
+    /// let r = b.f3_range_from(lo, hi, b.eval(lo)[3], b.eval(hi)[3]);
+    /// let s = b.f3_range_on(lo, hi);
+    /// assert!((r.0 - s.0).abs() < 1e-12 && (r.1 - s.1).abs() < 1e-12);
+    /// ```
+    pub fn f3_range_from(&self, lo: f64, hi: f64, f3_lo: f64, f3_hi: f64) -> (f64, f64) {
+        let (mut m_lo, mut m_hi) = (f3_lo.min(f3_hi), f3_lo.max(f3_hi));
+        for s in self.f4_roots {
+            if s > lo && s < hi {
+                let x = self.eval(s)[3];
+                m_lo = m_lo.min(x);
+                m_hi = m_hi.max(x);
+            }
         }
         (m_lo, m_hi)
     }

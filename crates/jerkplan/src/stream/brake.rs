@@ -662,7 +662,7 @@ impl Room<'_> {
             ((1.0, 1.0), (0.0, 0.0), (0.0, 0.0))
         } else {
             let (e_lo, e_hi) = (self.blend.eval(lo), self.blend.eval(hi));
-            let f3 = self.blend.f3_range_on(lo, hi);
+            let f3 = self.blend.f3_range_from(lo, hi, e_lo[3], e_hi[3]);
             // f'' within f'''-Lipschitz reach of its ends.
             let reach = 0.5 * fabs(f3.0).max(fabs(f3.1)) * (hi - lo);
             let f2 = (e_lo[2].min(e_hi[2]) - reach, e_lo[2].max(e_hi[2]) + reach);
