@@ -271,14 +271,33 @@ fn section_5_2_stops(shape: Shape) -> Vec<(usize, f64, f64)> {
     let pts = [
         10.0, 10.0, 2.0, 80.0, 100.0, 100.0, 150.0, 50.0, 100.0, 10.0,
     ];
+    blend_stops::<2>(
+        &pts,
+        &PathLimits::Norm(lim),
+        StreamLimits::Norm(lim),
+        10.0,
+        shape,
+    )
+}
+
+/// `stop()` at the ticks nearest σ = 0.1, 0.3, 0.5, 0.7, 0.9 of each blend
+/// of the path through `pts` (`D` axes, 1 kHz, every way point pushed
+/// first); per stop its corner, σ and the time from the stop's tick to rest.
+fn blend_stops<const D: usize>(
+    pts: &[f64],
+    path_lim: &PathLimits,
+    stream_lim: StreamLimits,
+    tightness: f64,
+    shape: Shape,
+) -> Vec<(usize, f64, f64)> {
     let dt = 1e-3;
     let opts = PathOptions {
-        tightness: 10.0,
+        tightness,
         shape,
         ..Default::default()
     };
-    let mut slots = vec![WaypointPlan::default(); 5];
-    let path = plan_path(&pts, 2, &PathLimits::Norm(lim), &opts, &mut slots).unwrap();
+    let mut slots = vec![WaypointPlan::default(); pts.len() / D];
+    let path = plan_path(pts, D, path_lim, &opts, &mut slots).unwrap();
     let mut out = Vec::new();
     for (corner, b) in path
         .pieces()
@@ -288,18 +307,18 @@ fn section_5_2_stops(shape: Shape) -> Vec<(usize, f64, f64)> {
         for x in [0.1, 0.3, 0.5, 0.7, 0.9] {
             let k = ((b.start + x * (b.end - b.start)) / dt).round() as u64;
             let mut s = Stream::new(
-                ArrayBuffers::<2, 8>::new(),
-                StreamLimits::Norm(lim),
+                ArrayBuffers::<D, 8>::new(),
+                stream_lim,
                 dt,
                 shape,
-                10.0,
-                &pts[..2],
+                tightness,
+                &pts[..D],
             )
             .unwrap();
-            for w in pts[2..].chunks(2) {
+            for w in pts[D..].chunks(D) {
                 s.push(w, None, None).unwrap();
             }
-            let (mut p, mut v, mut a, mut j) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+            let (mut p, mut v, mut a, mut j) = ([0.0; D], [0.0; D], [0.0; D], [0.0; D]);
             let mut t_stop = 0.0;
             for _ in 0..=k {
                 t_stop = s.next(&mut p, &mut v, &mut a, &mut j).t;
@@ -319,6 +338,27 @@ fn section_5_2_stops(shape: Shape) -> Vec<(usize, f64, f64)> {
         }
     }
     out
+}
+
+/// The 7-joint arm of `scripts/stop_table.py` (per-axis limits) from rest
+/// through a via point to its goal, tightness 0.3 rad, as
+/// `scripts/stop_in_blend.py --optimum`'s second table.
+fn seven_joint_stops(shape: Shape) -> Vec<(usize, f64, f64)> {
+    let (v, a, j) = (
+        [1.71, 1.71, 1.75, 2.27, 2.44, 3.14, 3.14],
+        [8.0, 8.0, 8.0, 8.0, 10.0, 10.0, 10.0],
+        [40.0, 40.0, 40.0, 40.0, 50.0, 50.0, 50.0],
+    );
+    let mut pts = vec![0.0; 7];
+    pts.extend([1.5, -0.3, 0.4, -1.2, 0.6, 1.4, -0.5]);
+    pts.extend([2.5, -1.5, 2.0, -1.8, 2.2, 1.9, -2.6]);
+    blend_stops::<7>(
+        &pts,
+        &PathLimits::PerAxis(AxisLimits::new(&v, &a, &j).unwrap()),
+        StreamLimits::per_axis(&v, &a, &j).unwrap(),
+        0.3,
+        shape,
+    )
 }
 
 /// Issue 8, design §5 "The staged stop": on the thesis §5.2 path the stops
@@ -355,3 +395,29 @@ const CEIL_CONSTANT_JERK: [f64; 15] = [
     281.0, 249.0, 257.0, 247.0, 198.0, 286.0, 255.0, 260.0, 251.0, 207.0, 279.0, 256.0, 258.0,
     246.0, 196.0,
 ];
+
+/// Issue 8, design §5 "The staged stop", per-axis limits: on the 7-joint
+/// arm's blend the stops come to rest no later than measured, per point
+/// (in ms, rounded up). `Smooth` is not checked, as on the §5.2 path.
+#[test]
+fn seven_joint_stops_in_a_blend_keep_the_staged_gain() {
+    for (shape, ceilings) in [
+        (Shape::Sine, CEIL_ARM_SINE),
+        (Shape::ConstantJerk, CEIL_ARM_CONSTANT_JERK),
+    ] {
+        let stops = seven_joint_stops(shape);
+        for ((corner, sigma, t), ceil) in stops.iter().zip(ceilings) {
+            eprintln!("{shape:?} arm corner {corner} σ {sigma:.3}: {t:.3} s");
+            assert!(
+                *t <= ceil * 1e-3 + 1e-9,
+                "{shape:?} arm σ {sigma:.3}: {t} s to rest, ceiling {ceil} ms"
+            );
+        }
+        assert_eq!(stops.len(), ceilings.len());
+    }
+}
+
+/// Time to rest (ms) of the 7-joint arm's staged stops, as measured (σ ≈
+/// 0.1, 0.3, 0.5, 0.7, 0.9 of its one blend).
+const CEIL_ARM_SINE: [f64; 5] = [474.0, 412.0, 400.0, 387.0, 323.0];
+const CEIL_ARM_CONSTANT_JERK: [f64; 5] = [514.0, 415.0, 399.0, 387.0, 324.0];
