@@ -343,6 +343,8 @@ fn blend_stops<const D: usize>(
 /// The 7-joint arm of `scripts/stop_table.py` (per-axis limits) from rest
 /// through a via point to its goal, tightness 0.3 rad, as
 /// `scripts/stop_in_blend.py --optimum`'s second table.
+// 3.14 rad/s is the arm's joint speed limit (scripts/stop_table.py), not π.
+#[allow(clippy::approx_constant)]
 fn seven_joint_stops(shape: Shape) -> Vec<(usize, f64, f64)> {
     let (v, a, j) = (
         [1.71, 1.71, 1.75, 2.27, 2.44, 3.14, 3.14],
