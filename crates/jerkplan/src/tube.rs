@@ -737,7 +737,7 @@ pub fn plan_tube<'a>(
     };
     let spline = spline::plan(&dense, pieces, &stop_line, &joins).filter(|d| *d < stop);
     if spline.is_some() && n - 2 > TUBE_SPLINE_SEARCH_CORNERS {
-        return finish(&plan, points, storage, count);
+        return finish(&plan, points, storage, count, false);
     }
     // The search at `δ` and at the smaller tolerances of the ladder, the
     // fastest kept (design §14): a plan inside a smaller tube is inside
@@ -771,20 +771,26 @@ pub fn plan_tube<'a>(
         replan(&at, pieces);
     }
     let tube: f64 = pieces.iter().map(TubePiece::duration).sum();
-    if spline.is_some_and(|d| d < tube) {
+    let splined = spline.is_some_and(|d| d < tube);
+    if splined {
         // The same spline again (the search used the storage).
         spline::plan(&dense, pieces, &stop_line, &joins).ok_or(Error::OutOfRange)?;
     }
-    finish(&plan, points, storage, count)
+    finish(&plan, points, storage, count, !splined)
 }
 
 /// Every piece's start time and every line's rest-to-rest baseline, then
-/// the view of the planned `count` pieces.
+/// the view of the planned `count` pieces. `refine`: the pieces are the
+/// search's, a corner at every way point, so each corner's reported
+/// deviation is refined against its way point's two segments; a spline
+/// plan's corners (where runs meet at speed) were measured against the
+/// straight chains beside them, which those two short chords are not.
 fn finish<'a>(
     plan: &Planner<'_, '_>,
     points: &'a [f64],
     storage: &'a mut [TubePiece],
     count: usize,
+    refine: bool,
 ) -> Result<Tube<'a>, Error> {
     let pieces = storage.get_mut(..count).unwrap_or(&mut []);
     let mut t = 0.0;
@@ -794,7 +800,7 @@ fn finish<'a>(
         // The search rebuilt the lines; each keeps its baseline (one 1-D
         // plan per segment, planned above already, so it cannot fail now).
         // The reported deviation of each corner to round-off (design §14).
-        if k % 2 == 1 {
+        if refine && k % 2 == 1 {
             plan.refine_deviation(k.div_ceil(2), piece);
         }
         piece.stop_duration = if k % 2 == 0 {
