@@ -189,11 +189,6 @@ pub const TUBE_FINAL_GOLDEN_STEPS: usize = 80;
 /// The golden section's inner ratio, `(√5 − 1)/2`.
 const GOLDEN: f64 = 0.618_033_988_749_894_8;
 
-/// Samples of a line's range check in the stream's replay
-/// (`stream/tube.rs`); [`Planner::line`] itself bounds a line's overshoot
-/// exactly (design §14).
-pub const TUBE_LINE_SAMPLES: usize = 128;
-
 /// What a piece of a tube path is.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum TubePieceKind {

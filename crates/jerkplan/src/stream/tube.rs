@@ -40,9 +40,9 @@ use crate::shape::Shape;
 use crate::stream::PushOutcome;
 use crate::tolerance::{TUBE_MIN_HALF_TURN, TUBE_STREAM_BOUND_RELATIVE};
 use crate::tube::{
-    options, Corner, Planner, Tube, TubePiece, TubePieceKind, TUBE_BEND_HANDLES,
-    TUBE_BEND_MAX_HANDLE, TUBE_BEND_SHARES, TUBE_LINE_SAMPLES, TUBE_SEARCH_STEPS,
-    TUBE_START_ANGLES, TUBE_START_REACHES, TUBE_START_REACH_RATIO, TUBE_START_SPEEDS,
+    line_range, options, Corner, Planner, Tube, TubePiece, TubePieceKind, TUBE_BEND_HANDLES,
+    TUBE_BEND_MAX_HANDLE, TUBE_BEND_SHARES, TUBE_SEARCH_STEPS, TUBE_START_ANGLES,
+    TUBE_START_REACHES, TUBE_START_REACH_RATIO, TUBE_START_SPEEDS,
 };
 use core::f64::consts::FRAC_PI_2;
 
@@ -1090,21 +1090,18 @@ fn min_time(d: f64, v0: f64, v1: f64, lim: &Limits, zero_accel: bool) -> f64 {
     }
 }
 
-/// How far a 1-D line motion moves past `[0, len]`, sampled as design §14
-/// checks its lines ([`TUBE_LINE_SAMPLES`]; 0 if it stays inside).
+/// How far a 1-D line motion moves past `[0, len]` (0 if it stays
+/// inside), exact as design §14 checks its lines: each quintic piece's
+/// extreme positions, at its ends and its velocity's roots
+/// ([`line_range`]). Infinite where the motion has no profile or a NaN.
 fn overshoot(m: &Motion, len: f64) -> f64 {
-    let t = m.duration();
-    let mut out = 0.0f64;
-    for k in 0..=TUBE_LINE_SAMPLES {
-        let x = m
-            .axis_at(0, t * k as f64 / TUBE_LINE_SAMPLES as f64)
-            .map_or(f64::NAN, |s| s.p);
-        out = out.max(-x).max(x - len);
-        if out.is_nan() {
-            return f64::INFINITY;
-        }
+    let (lo, hi) = line_range(m);
+    let out = (-lo).max(hi - len).max(0.0);
+    if lo <= hi && !out.is_nan() {
+        out
+    } else {
+        f64::INFINITY
     }
-    out
 }
 
 /// A line piece's 1-D state `(s, v, a)` at `t` from its start (a line
