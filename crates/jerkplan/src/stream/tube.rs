@@ -358,30 +358,12 @@ impl Rule {
                     continue;
                 }
                 tries += 1;
-                let Ok(mut corner) = plan.corner(1, c) else {
+                let Some((t, choice)) =
+                    self.try_choice(plan, win, c, [t0, t_in, t_out, end], rest_to_rest)
+                else {
                     continue;
                 };
-                let t = t0 + t_in + corner.duration() + t_out;
-                if !(t < end) {
-                    continue;
-                }
-                plan.measure(1, &mut corner);
-                if !(corner.deviation_bound <= self.tolerance) {
-                    continue;
-                }
-                // The lines themselves, checked to stay on their segments
-                // (the same motions as timed above).
-                let Ok((mut line, mut out)) = self.lines(plan, win, c) else {
-                    continue;
-                };
-                end = t;
-                line.stop_duration = win.line.stop_duration;
-                out.stop_duration = rest_to_rest;
-                best = Choice {
-                    line: Some(line),
-                    corner,
-                    out,
-                };
+                (end, best) = (t, choice);
             }
             // Curved corners next (design §15): the grid's best prunes them.
             if let Some(bent) = self.bends(plan, win, [t0, end], from, rest_to_rest) {
@@ -503,29 +485,12 @@ impl Rule {
                     if !(t0 + t_in + t_out + corner_min < end) {
                         continue;
                     }
-                    let Ok(mut corner) = plan.corner(1, c) else {
+                    let Some((t, choice)) =
+                        self.try_choice(plan, win, c, [t0, t_in, t_out, end], rest_to_rest)
+                    else {
                         continue;
                     };
-                    let t = t0 + t_in + corner.duration() + t_out;
-                    if !(t < end) {
-                        continue;
-                    }
-                    plan.measure(1, &mut corner);
-                    if !(corner.deviation_bound <= self.tolerance) {
-                        continue;
-                    }
-                    let Ok((mut line, mut out)) = self.lines(plan, win, c) else {
-                        continue;
-                    };
-                    end = t;
-                    cur = c;
-                    line.stop_duration = win.line.stop_duration;
-                    out.stop_duration = rest_to_rest;
-                    best = Choice {
-                        line: Some(line),
-                        corner,
-                        out,
-                    };
+                    (end, cur, best) = (t, c, choice);
                 }
             }
         }
@@ -644,30 +609,44 @@ impl Rule {
             if !(t0 + t_in + t_out + corner_min * keep < end) {
                 continue;
             }
-            let Ok(mut corner) = plan.corner(1, c) else {
+            let Some((t, choice)) =
+                self.try_choice(plan, win, c, [t0, t_in, t_out, end], rest_to_rest)
+            else {
                 continue;
             };
-            let t = t0 + t_in + corner.duration() + t_out;
-            if !(t < end) {
-                continue;
-            }
-            plan.measure(1, &mut corner);
-            if !(corner.deviation_bound <= self.tolerance) {
-                continue;
-            }
-            let Ok((mut line, mut out)) = self.lines(plan, win, c) else {
-                continue;
-            };
-            end = t;
-            line.stop_duration = win.line.stop_duration;
-            out.stop_duration = rest_to_rest;
-            best = Some(Choice {
-                line: Some(line),
-                corner,
-                out,
-            });
+            (end, best) = (t, Some(choice));
         }
         best
+    }
+
+    /// Corner `c` at `q` between lines timed at `t_in` and `t_out`, from
+    /// `t0`: planned, measured inside the tube and its two lines planned on
+    /// their segments (the same motions as timed), with the time it reaches
+    /// rest at `w`, if that is before `end`, the best so far. The one
+    /// acceptance test of the start grid, the curved corners and the
+    /// refinement (design §15).
+    fn try_choice(
+        &self,
+        plan: &Planner<'_, '_>,
+        win: Window<'_>,
+        c: Corner,
+        [t0, t_in, t_out, end]: [f64; 4],
+        rest_to_rest: f64,
+    ) -> Option<(f64, Choice)> {
+        let mut corner = plan.corner(1, c).ok()?;
+        let t = t0 + t_in + corner.duration() + t_out;
+        if !(t < end) {
+            return None;
+        }
+        plan.measure(1, &mut corner);
+        if !(corner.deviation_bound <= self.tolerance) {
+            return None;
+        }
+        let (mut line, mut out) = self.lines(plan, win, c).ok()?;
+        line.stop_duration = win.line.stop_duration;
+        out.stop_duration = rest_to_rest;
+        let line = Some(line);
+        Some((t, Choice { line, corner, out }))
     }
 
     /// The line into corner `c` at `q` (from the window's start) and the
