@@ -724,7 +724,14 @@ pub fn plan_tube<'a>(
         };
         let mut piece = at.corner(1, c).ok()?;
         at.measure(1, &mut piece);
-        (piece.deviation_bound <= tolerance).then_some(piece)
+        if !(piece.deviation_bound <= tolerance) {
+            return None;
+        }
+        // Its reported deviation to round-off, against the same straight
+        // chains it was measured against (design §14; `finish` cannot,
+        // knowing only the way point's own two chords).
+        at.refine_deviation(1, &mut piece);
+        Some(piece)
     };
     let joins = spline::Joins {
         candidates: &join_candidates,
@@ -778,8 +785,9 @@ pub fn plan_tube<'a>(
 /// the view of the planned `count` pieces. `refine`: the pieces are the
 /// search's, a corner at every way point, so each corner's reported
 /// deviation is refined against its way point's two segments; a spline
-/// plan's corners (where runs meet at speed) were measured against the
-/// straight chains beside them, which those two short chords are not.
+/// plan's corners (where runs meet at speed) were measured, and refined,
+/// against the straight chains beside them, which those two short chords
+/// are not.
 fn finish<'a>(
     plan: &Planner<'_, '_>,
     points: &'a [f64],

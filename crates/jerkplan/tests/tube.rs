@@ -498,6 +498,39 @@ fn the_reported_deviation_is_the_real_one_at_a_reversal() {
     }
 }
 
+/// The case the proptest below found on the merged tree: three way points
+/// planned as splines joined at speed through a corner at the middle one
+/// (design §14, runs meeting at a sharp corner). That corner's reported
+/// deviation was the search's measure, 2.3e-12 relative below the truth,
+/// until it was refined against the straight chains it was measured on.
+#[test]
+fn a_corner_where_splines_meet_reports_its_real_deviation() {
+    let pts = [
+        0.0,
+        -1.9864115947352627,
+        0.0,
+        -0.7502547452563837,
+        -0.32018865840041894,
+        0.0,
+        -0.7437289086244597,
+        -1.0590346642351482,
+        0.6264580057586367,
+    ];
+    let lim = PathLimits::PerAxis(AxisLimits::new(&[1.0; 3], &[2.0; 3], &[10.0; 3]).unwrap());
+    let tol = 0.17980523663864273;
+    let mut storage = [TubePiece::default(); 5];
+    let path = plan_tube(&pts, 3, &lim, Shape::Smooth, tol, &mut storage).unwrap();
+    let reported = reported_deviation(&path);
+    let dense = refined_deviation(&path, &pts, 3, 100_000);
+    assert!(
+        reported >= dense - 1e-12 * tol,
+        "reported {reported:e} < dense {dense:e}"
+    );
+    for p in path.pieces() {
+        assert!(p.deviation() <= p.deviation_bound() && p.deviation_bound() <= tol);
+    }
+}
+
 proptest::proptest! {
     #![proptest_config(proptest::test_runner::Config {
         cases: 6,
