@@ -1456,33 +1456,15 @@ impl Segment {
             t += cruise;
         }
         // `back`'s pieces in reverse order, each `end − q(d − ρ)`: the
-        // coefficients of `q(d − ρ)` are `(−1)^n·Σ_{m ≥ n} C(m, n)·b_m·d^(m−n)`.
-        const BINOMIAL: [[f64; 6]; 6] = [
-            [1.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-            [1.0, 1.0, 0.0, 0.0, 0.0, 0.0],
-            [1.0, 2.0, 1.0, 0.0, 0.0, 0.0],
-            [1.0, 3.0, 3.0, 1.0, 0.0, 0.0],
-            [1.0, 4.0, 6.0, 4.0, 1.0, 0.0],
-            [1.0, 5.0, 10.0, 10.0, 5.0, 1.0],
-        ];
+        // coefficients of `q(d − ρ)` are `(−1)^n` times those of `q(d + ρ)`
+        // (`taylor_shift`).
         for (q, kind) in back.pieces().iter().rev().zip(back.phases().iter().rev()) {
             let d = q.duration;
-            let mut c = [0.0; 6];
+            let mut c = taylor_shift(&q.coefficients, d);
             for (n, cn) in c.iter_mut().enumerate() {
-                let mut sum = 0.0;
-                let mut pow = 1.0;
-                for m in n..6 {
-                    let bm = q.coefficients.get(m).copied().unwrap_or(0.0);
-                    let binom = BINOMIAL
-                        .get(m)
-                        .and_then(|r| r.get(n))
-                        .copied()
-                        .unwrap_or(0.0);
-                    sum += binom * bm * pow;
-                    pow *= d;
+                if n % 2 == 0 {
+                    *cn = -*cn;
                 }
-                let sign = if n % 2 == 0 { -1.0 } else { 1.0 };
-                *cn = sign * sum;
             }
             if let Some(c0) = c.first_mut() {
                 *c0 += end;
@@ -1875,16 +1857,7 @@ impl Segment {
                 continue;
             }
             let d = lo - q.t0;
-            let b = q.coefficients;
-            // b'_m = Σ_{r ≥ m} C(r, m)·b_r·d^(r−m): Horner per coefficient.
-            let mut c = [0.0; 6];
-            for (m, cm) in c.iter_mut().enumerate() {
-                let mut acc = 0.0;
-                for r in (m..6).rev() {
-                    acc = acc * d + binomial(r, m) * b.get(r).copied().unwrap_or(0.0);
-                }
-                *cm = acc;
-            }
+            let mut c = taylor_shift(&q.coefficients, d);
             c[0] -= p_from;
             let k = out.n_pieces;
             let (Some(slot), Some(phase)) = (out.pieces.get_mut(k), out.kinds.get_mut(k)) else {
@@ -1914,6 +1887,20 @@ impl Segment {
         }
         out
     }
+}
+
+/// The coefficients of `q(d + ρ)` in `ρ` from those `b` of `q(τ)`:
+/// `b'_m = Σ_{r ≥ m} C(r, m)·b_r·d^(r−m)`, Horner per coefficient.
+fn taylor_shift(b: &[f64; 6], d: f64) -> [f64; 6] {
+    let mut c = [0.0; 6];
+    for (m, cm) in c.iter_mut().enumerate() {
+        let mut acc = 0.0;
+        for r in (m..6).rev() {
+            acc = acc * d + binomial(r, m) * b.get(r).copied().unwrap_or(0.0);
+        }
+        *cm = acc;
+    }
+    c
 }
 
 /// `C(r, m)` for `r ≤ 5` (the quintic's Taylor shift).
