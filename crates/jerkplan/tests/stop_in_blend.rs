@@ -388,14 +388,15 @@ fn section_5_2_stops_in_blends_keep_the_staged_gain() {
 }
 
 /// Time to rest (ms) of the staged stops on the §5.2 path, as measured
-/// (corners 1–3, σ ≈ 0.1, 0.3, 0.5, 0.7, 0.9 each).
+/// (corners 1–3, σ ≈ 0.1, 0.3, 0.5, 0.7, 0.9 each), with the re-search
+/// from a third of the way in (design §5; before it, up to 14 ms longer).
 const CEIL_SINE: [f64; 15] = [
-    281.0, 252.0, 257.0, 246.0, 198.0, 299.0, 251.0, 261.0, 250.0, 207.0, 286.0, 253.0, 258.0,
-    246.0, 196.0,
+    274.0, 248.0, 255.0, 245.0, 198.0, 292.0, 251.0, 259.0, 250.0, 207.0, 272.0, 248.0, 257.0,
+    245.0, 196.0,
 ];
 const CEIL_CONSTANT_JERK: [f64; 15] = [
-    281.0, 249.0, 257.0, 247.0, 198.0, 286.0, 255.0, 260.0, 251.0, 207.0, 279.0, 256.0, 258.0,
-    246.0, 196.0,
+    276.0, 247.0, 256.0, 247.0, 198.0, 286.0, 255.0, 258.0, 250.0, 207.0, 279.0, 248.0, 257.0,
+    245.0, 196.0,
 ];
 
 /// Issue 8, design §5 "The staged stop", per-axis limits: on the 7-joint
@@ -421,5 +422,5 @@ fn seven_joint_stops_in_a_blend_keep_the_staged_gain() {
 
 /// Time to rest (ms) of the 7-joint arm's staged stops, as measured (σ ≈
 /// 0.1, 0.3, 0.5, 0.7, 0.9 of its one blend).
-const CEIL_ARM_SINE: [f64; 5] = [474.0, 412.0, 400.0, 387.0, 323.0];
-const CEIL_ARM_CONSTANT_JERK: [f64; 5] = [514.0, 415.0, 399.0, 387.0, 324.0];
+const CEIL_ARM_SINE: [f64; 5] = [469.0, 408.0, 400.0, 387.0, 323.0];
+const CEIL_ARM_CONSTANT_JERK: [f64; 5] = [513.0, 414.0, 399.0, 387.0, 324.0];

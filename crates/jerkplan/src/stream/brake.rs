@@ -17,6 +17,7 @@ use crate::quintic::{Quintic, State};
 use crate::segment::{plan_segment_from, stop_distance_from, Case, Segment};
 use crate::shape::Shape;
 use crate::tolerance::STOP_POINT_ULPS;
+use core::cell::Cell;
 use libm::{fabs, sqrt};
 
 /// Sub-intervals of the stop on which the re-timed curve's acceleration
@@ -48,7 +49,7 @@ const STAGES: usize = 16;
 
 /// Pieces of a staged stop: its stages, then its finish (a hold or fade
 /// on the blend and the three ramps of the line's stop, [`finish`]).
-const PIECES: usize = STAGES + 4;
+const PIECES: usize = 2 * STAGES + 4;
 
 /// Halvings of the bisection on a stage's end deceleration: the most
 /// braking that the certificate passes, to `2⁻⁸` of a stage's jerk room.
@@ -200,6 +201,21 @@ const CUTS_MAX: usize = 64;
 /// near an active limit.
 const SPLITS: u32 = 3;
 
+/// Stretch bounds ([`Room::split_holds`]) a `stop()` in a blend may spend
+/// on the greedy runs of the staged stop ([`RUNS`] from the blend's speed):
+/// a hard cap, counted. A bound refused for want of work refuses its piece
+/// (safe: only the stop's quality depends on it). The most measured on the
+/// thesis §5.2 path's and the 7-joint arm's 40 stops is 29,263 (design §5).
+const FIRST_WORK: u32 = 32_000;
+
+/// Where the re-search starts ([`Brake::plan`], design §5, "The staged
+/// stop"): in parts of the quickest 1-D stop from the blend's speed.
+const RESEARCH_AT: f64 = 1.0 / 3.0;
+
+/// Stretch bounds the re-search may spend (a hard cap, as [`FIRST_WORK`]);
+/// the two together cap the staged stop's work at 48,000 bounds.
+const RESEARCH_WORK: u32 = 16_000;
+
 /// A stop along a blend's curve: its geometry, where on it the stop
 /// starts, and the 1-D profile `q(t)` of the re-timing.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -279,6 +295,25 @@ struct Staged {
 }
 
 impl Staged {
+    /// The pieces before `t` (the one running at `t` cut there) and the
+    /// state at `t`; `None` at or past rest.
+    fn cut(&self, t: f64) -> Option<(Pieces, State)> {
+        if !(t < self.total) {
+            return None;
+        }
+        let mut out = Pieces::EMPTY;
+        let mut t0 = 0.0;
+        for (x, dt) in self.pieces.iter() {
+            if t < t0 + dt {
+                let e = out.push(*x, (t - t0).max(0.0))?;
+                return Some((out, e));
+            }
+            out.push(*x, *dt)?;
+            t0 += dt;
+        }
+        None
+    }
+
     /// The state `t` after the start; at rest from the last piece's end.
     fn at(&self, t: f64) -> State {
         if !(t < self.total) {
@@ -418,8 +453,10 @@ fn finish(
     None
 }
 
-/// The staged stop from speed `s` (design §5, "The staged stop"): one
-/// greedy run. Each stage of length `dt` ends at the most braking `ẇ`
+/// The staged stop after the pieces `from`, `x` the state at their end
+/// (none and the blend's `(0, s, 0)`; or a staged stop's first pieces, for
+/// the re-search), design §5, "The staged stop": one greedy run. Each stage
+/// of length `dt` ends at the most braking `ẇ`
 /// (within the line's `amax`, changed at most at the line's `jmax`) for
 /// which the stage passes [`Room::piece_holds`] and a [`finish`] from its
 /// end passes too (so a later stage can always at least follow that
@@ -434,25 +471,21 @@ fn finish(
 #[allow(clippy::too_many_arguments)]
 fn staged(
     room: &Room<'_>,
-    s: f64,
+    from: &Pieces,
+    x: State,
     along: &Limits,
     room_len: f64,
     dt: f64,
     fade: bool,
     reach: f64,
 ) -> Option<Staged> {
-    if !(dt > 0.0) || !room.speed_holds(s) {
+    if !(dt > 0.0) {
         return None;
     }
     let (am, jm) = (along.max_acceleration(), along.max_jerk());
     let on_blend = 2.0 * room.eps * (1.0 - room.sigma0);
-    let mut run = Pieces::EMPTY;
-    let mut x = State {
-        p: 0.0,
-        v: s,
-        a: 0.0,
-        j: 0.0,
-    };
+    let mut run = *from;
+    let mut x = State { j: 0.0, ..x };
     let keep = |best: &mut Option<Staged>, done: &Pieces| {
         let total = done.duration();
         if best.is_none_or(|b| total < b.total) {
@@ -553,6 +586,8 @@ struct Room<'a> {
     eps: f64,
     blend: BlendShape,
     sigma0: f64,
+    /// Stretch bounds left to this plan ([`Room::split_holds`]).
+    work: Cell<u32>,
 }
 
 impl Room<'_> {
@@ -777,6 +812,11 @@ impl Room<'_> {
         }
         let (lo, hi) = (self.sigma_at(a_end.p), self.sigma_at(b_end.p));
         let wd = (a_end.a.min(b_end.a), a_end.a.max(b_end.a));
+        let left = self.work.get();
+        if left == 0 {
+            return false;
+        }
+        self.work.set(left - 1);
         if self.signed_stretch((w_lo, w_hi), wd, (x.j, x.j), lo.min(hi), lo.max(hi)) {
             return true;
         }
@@ -870,6 +910,7 @@ impl Brake {
             eps,
             blend,
             sigma0,
+            work: Cell::new(FIRST_WORK),
         };
         for k in 0..dim {
             let (pa, pc, pb) = (*a.get(k)?, *c.get(k)?, *b.get(k)?);
@@ -944,12 +985,29 @@ impl Brake {
         // not for `Smooth`, whose promise is a continuous jerk.
         if shape != Shape::Smooth {
             let t_ref = stop_distance_from(&along, Shape::ConstantJerk, s, 0.0).1;
-            for run in RUNS {
-                let dt = t_ref / run.parts;
-                let room_len = on_blend + straight;
-                if let Some(q) = staged(&room, s, &along, room_len, dt, run.fade, run.reach) {
-                    if best.is_none_or(|b| q.total < b.duration()) {
-                        best = Some(Timing::Staged(q));
+            let room_len = on_blend + straight;
+            if room.speed_holds(s) {
+                let runs = |best: &mut Option<Timing>, from: &Pieces, x: State| {
+                    for run in RUNS {
+                        let dt = t_ref / run.parts;
+                        let q = staged(&room, from, x, &along, room_len, dt, run.fade, run.reach);
+                        if let Some(q) = q {
+                            if best.is_none_or(|b| q.total < b.duration()) {
+                                *best = Some(Timing::Staged(q));
+                            }
+                        }
+                    }
+                };
+                runs(&mut best, &Pieces::EMPTY, start);
+                // The re-search (design §5, "The staged stop"): every run
+                // again from the quickest staged stop's state part of the
+                // way in, its pieces up to there kept. The greedy's first
+                // choices stand; the later ones are made again from where
+                // the arm will be, with the other runs' stage lengths.
+                if let Some(Timing::Staged(first)) = best {
+                    if let Some((prefix, x)) = first.cut(RESEARCH_AT * t_ref) {
+                        room.work.set(RESEARCH_WORK);
+                        runs(&mut best, &prefix, x);
                     }
                 }
             }
