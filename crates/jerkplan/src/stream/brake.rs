@@ -875,7 +875,9 @@ impl Brake {
     /// fits before the end of the outgoing line and beats finishing the
     /// blend: its rest plus the quickest stop from `s`). Bounded work:
     /// [`CRUISES`] × [`SHARES`] × (1 + [`JERK_HALVINGS`]) = 48 segment plans,
-    /// each checked on [`CHECKS`] stretches.
+    /// each checked on [`CHECKS`] stretches; then (not for `Smooth`) the
+    /// staged stop's [`RUNS`] and their re-search, at most [`FIRST_WORK`] +
+    /// [`RESEARCH_WORK`] stretch bounds, counted.
     pub(super) fn plan(
         path: &Path<'_>,
         tau: f64,
