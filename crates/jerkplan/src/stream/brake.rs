@@ -1086,3 +1086,59 @@ impl Brake {
         self.at(self.duration(), out, v, a, j);
     }
 }
+
+#[cfg(test)]
+mod cut_tests {
+    use super::*;
+
+    /// A staged stop of three pieces from `(0, 50, 0)`: braking at jerk
+    /// −1000 for 0.1 s, holding, then at +1000 to rest.
+    fn three_pieces() -> Staged {
+        let mut pieces = Pieces::EMPTY;
+        let x = State {
+            p: 0.0,
+            v: 50.0,
+            a: 0.0,
+            j: -1000.0,
+        };
+        let y = pieces.push(x, 0.1).unwrap();
+        let y = pieces.push(State { j: 0.0, ..y }, 0.2).unwrap();
+        let end = pieces.push(State { j: 1000.0, ..y }, 0.1).unwrap();
+        Staged {
+            pieces,
+            total: pieces.duration(),
+            rest: end.p,
+        }
+    }
+
+    /// The re-search's start (design §5, "The staged stop"): the pieces
+    /// before `t`, the one running at `t` cut there, end where the stop is
+    /// at `t`, in exactly `t`; past rest there is nothing to cut.
+    #[test]
+    fn a_cut_ends_where_the_stop_is_at_that_instant() {
+        let q = three_pieces();
+        for t in [0.0, 0.05, 0.1, 0.17, 0.31, 0.399] {
+            let (prefix, x) = q.cut(t).unwrap();
+            let at = q.at(t);
+            for (u, v) in [(x.p, at.p), (x.v, at.v), (x.a, at.a)] {
+                assert!(
+                    (u - v).abs() <= 1e-12 * (1.0 + v.abs()),
+                    "t {t}: {u} vs {v}"
+                );
+            }
+            assert!((prefix.duration() - t).abs() <= 1e-15, "t {t}");
+            // The piece running at `t` is the last of the prefix.
+            let last = prefix.iter().last().map(|(y, _)| y.j);
+            let running = if t < 0.1 {
+                -1000.0
+            } else if t < 0.3 {
+                0.0
+            } else {
+                1000.0
+            };
+            assert_eq!(last, Some(running), "t {t}");
+        }
+        assert!(q.cut(q.total).is_none());
+        assert!(q.cut(1.0).is_none());
+    }
+}
