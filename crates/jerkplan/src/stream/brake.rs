@@ -1088,6 +1088,7 @@ impl Brake {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod cut_tests {
     use super::*;
 
