@@ -584,6 +584,12 @@ struct Problem {
     /// The speed where part 1 saturates (its peak at 1, no hold), for
     /// `s1 = 1` and `s1 = −1`.
     v_sat: [f64; 2],
+    /// How far a plan's speed can pass the largest of its ramps' end speeds
+    /// ([`Regime::reach`]): the sine quintic's velocity overshoot
+    /// (`overshoot_v·A·T` a ramp, `A ≤ 1`, `T ≤ 2c`, twice over at a
+    /// junction, doubled), 0 for the monotone templates; and the junction
+    /// speed's slack beyond `vmax` ([`ANYSTATE_BOUND_SLACK`]).
+    reach_margin: f64,
 }
 
 /// One candidate plan, normalised: part 1 (sign, `|A1|`, hold), cruise,
@@ -631,6 +637,7 @@ impl Problem {
             x_pre: r.v1 * t_pre + (0.5 - m_first) * r.a1 * t_pre * t_pre,
             v_r: r.v1 + 0.5 * r.a1 * t_pre,
             v_sat: [0.0; 2],
+            reach_margin: 8.0 * c * data.overshoot_v + ANYSTATE_BOUND_SLACK * r.v_max,
         };
         let (_, up, _) = pb.part1(1.0, 1.0, Some(0.0));
         let (_, down, _) = pb.part1(-1.0, 1.0, Some(0.0));
@@ -838,6 +845,11 @@ struct Regime {
     lo: f64,
     hi: f64,
     bound: f64,
+    /// The largest speed in the direction of `D` any plan of the regime can
+    /// have ([`reach_of`]).
+    reach: f64,
+    /// The sort key of [`solve`]: the larger of `bound` and `|D|/reach`.
+    key: f64,
 }
 
 /// Result of the any-state solve, normalised.
@@ -934,6 +946,8 @@ fn enumerate_regimes(
                             lo,
                             hi,
                             bound: 0.0,
+                            reach: 0.0,
+                            key: 0.0,
                         };
                         n += 1;
                     }
@@ -968,8 +982,9 @@ pub(crate) fn solve(data: &ShapeData, r: &Request) -> Option<Solution> {
     // The regimes with a non-empty speed interval, each with a lower bound
     // on its plans' durations: part 1's duration grows with |v_p − v_r| and
     // part 2's with |v2 − v_p|, so the interval's points nearest v_r and v2
-    // bound them. Regimes are solved in the order of their bounds, and the
-    // rest skipped once a plan is as fast as the next bound.
+    // bound them; and a second bound from the distance, `|D|/reach`
+    // (`far` below). Regimes are solved in the order of the larger, and
+    // each skipped whose bound a plan found is as fast as.
     let mut regimes = [Regime::default(); 16];
     let n_regimes = enumerate_regimes(&pb, r.v2, c, pb.time_optimal(), &mut regimes);
     for g in regimes.iter_mut().take(n_regimes) {
@@ -979,13 +994,22 @@ pub(crate) fn solve(data: &ShapeData, r: &Request) -> Option<Solution> {
         let (_, _, t1) = pb.part1(g.s1, alpha1, Some(h1));
         let (_, alpha2, h2) = pb.part2_of(near2);
         g.bound = t1 + 2.0 * c * alpha2 + h2;
+        g.reach = reach_of(&pb, [pb.v1, pb.v_r, pb.v2], g.lo, g.hi);
+        // The order of the solve: the larger of the two bounds (the
+        // distance's without its tolerance); a regime that cannot move
+        // towards `p2` last.
+        g.key = if g.reach > 0.0 {
+            mx(g.bound, fabs(pb.d) / g.reach)
+        } else {
+            f64::INFINITY
+        };
     }
     let regimes = regimes.get_mut(..n_regimes).unwrap_or(&mut []);
-    // Insertion sort of at most 16 by one comparison (a NaN bound, never
-    // beaten, stays where it is).
+    // Insertion sort of at most 16 by one comparison (a NaN key stays where
+    // it is).
     for i in 1..regimes.len() {
         let mut k = i;
-        while k > 0 && regimes.get(k).map(|g| g.bound) < regimes.get(k - 1).map(|g| g.bound) {
+        while k > 0 && regimes.get(k).map(|g| g.key) < regimes.get(k - 1).map(|g| g.key) {
             regimes.swap(k, k - 1);
             k -= 1;
         }
@@ -1014,9 +1038,25 @@ pub(crate) fn solve(data: &ShapeData, r: &Request) -> Option<Solution> {
     let beaten = |bound: f64, best: &Option<Plan>| {
         best.is_some_and(|b| bound >= b.duration * (1.0 + ANYSTATE_BOUND_RELATIVE))
     };
+    // The distance's bound (design §8): a plan whose speed in the
+    // direction of `D` is at most `reach` lasts at least `(|D| − tol)/reach`,
+    // `tol` the acceptance of `consider` at the best duration (which bounds
+    // it for every faster plan), doubled for the round-off of the plans'
+    // distances. Neither bound is monotone in the order of the keys, so a
+    // beaten regime is skipped, not the rest.
+    let far = |reach: f64, best: &Option<Plan>| {
+        best.is_some_and(|b| {
+            let tb = b.duration;
+            let tol = ANYSTATE_ACCEPT_RELATIVE
+                * (fabs(pb.d) + tb * (fabs(r.v1) + fabs(r.v2) + vm + fabs(r.a1) * tb))
+                + r.d_round;
+            let need = fabs(pb.d) - 2.0 * tol;
+            need > 0.0 && !(need < reach * tb * (1.0 + ANYSTATE_BOUND_RELATIVE))
+        })
+    };
     for g in regimes.iter() {
-        if beaten(g.bound, &best) {
-            break;
+        if beaten(g.bound, &best) || far(g.reach, &best) {
+            continue;
         }
         let (a, b) = regime_param(&pb, g);
         // The reversal quartic is built in a few operations, and its
@@ -1041,11 +1081,30 @@ pub(crate) fn solve(data: &ShapeData, r: &Request) -> Option<Solution> {
         }
     }
     if let Some(bound) = dip_bound(&pb) {
-        if !beaten(bound, &best) {
+        // The dip's speed is monotone from v1 to v2 (its acceleration keeps
+        // the sign of a1).
+        if !beaten(bound, &best) && !far(reach_of(&pb, [pb.v1, pb.v2, pb.v2], pb.v1, pb.v2), &best)
+        {
             iterations += dip_candidates(&pb, &mut |p| consider(p, &mut best));
         }
     }
     best.map(|plan| Solution { plan, iterations })
+}
+
+/// The largest speed in the direction of `D` (its sign; `+` for `D = 0`) of
+/// a plan whose ramps end at the speeds `ends` and at a junction speed in
+/// `[lo, hi]`, plus [`Problem::reach_margin`]. Every ramp keeps its
+/// acceleration's sign (part 1 is `a1 → 0` then a pulse, or one continued
+/// pulse; part 2 one pulse; module docs), so the speed is monotone between
+/// those ends. Non-positive: no plan of the regime moves towards `p2`.
+fn reach_of(pb: &Problem, ends: [f64; 3], lo: f64, hi: f64) -> f64 {
+    let [e0, e1, e2] = ends;
+    let reach = if pb.d >= 0.0 {
+        mx(mx(e0, e1), mx(e2, hi))
+    } else {
+        -mn(mn(e0, e1), mn(e2, lo))
+    };
+    reach + pb.reach_margin
 }
 
 /// The sine plan from a start above the usable speed (design §8): the
