@@ -762,14 +762,7 @@ fn plan_any_inner(
         b.hold(pl.h2 * t_u);
         b.ramp(peak2, 0.0, c, j_max, q_last);
     }
-    // A subnormal piece duration has too few significant bits for its
-    // quintic (its coefficients divide by it) and for the limits (design
-    // §7.1), as in the monotone segment: a start acceleration of 4e-310
-    // under jmax = 1.3e6 is released in 3e-316 s, and its jerk exceeded
-    // jmax by 4.4e-9 (fuzz/regressions/segment/crash-521aa938…). Out of
-    // range.
-    let subnormal = |q: &Quintic| q.duration > 0.0 && q.duration < f64::MIN_POSITIVE;
-    if b.out_of_range || b.seg.pieces().iter().any(subnormal) {
+    if b.out_of_range {
         return Err(Error::OutOfRange);
     }
     // Filled in place: a move out of the builder copied the 1.4 kB segment.
@@ -792,25 +785,40 @@ fn plan_any_inner(
     // large that f64 cannot bring it back to p2 (found by `fuzz/`: a start
     // acceleration 1.6e10 × amax braked over 1.6e10 s travelled 6e37 and
     // missed p2 = −1.3e-13 by as much) is out of range, not a jump.
-    let cps = seg.control_points();
-    let v_scale = cps.iter().fold(fabs(v2), |m, c| m.max(fabs(c.v)));
-    // Round-off scale: the positions before the end, and the travel (each
-    // piece's larger end speed times its duration).
-    let before = cps.get(..seg.n_pieces).unwrap_or(&[]);
-    let travel: f64 = seg
-        .pieces()
-        .iter()
-        .zip(cps.iter().zip(cps.iter().skip(1)))
-        .map(|(q, (a, b))| fabs(a.v).max(fabs(b.v)) * q.duration)
-        .sum();
-    let scale = before.iter().fold(fabs(p2), |m, c| m.max(fabs(c.p))) + travel;
-    // Each piece, evaluated at its end, must reach the next control point
-    // (the last one: (p2, v2)): its own quintic far from its start (a
-    // duration of 1e52 s) can round beyond the plan. Each control point is
-    // its piece's end as `push` evaluated it, so only two can differ: the
-    // speeds a cruise set at its start (`b.v_set`, the largest change), and
-    // the end, the builder's state after the last piece (a non-finite end
-    // elsewhere is refused by `is_finite` below).
+    // One pass over the pieces and their end points (the folds it replaces
+    // cost ~500 instructions a plan): the round-off scales of the end check
+    // below, whether the speed changes sign (the last point's speed is `v2`
+    // once it is set exactly), and whether a piece's duration is subnormal.
+    // The speed scale, the positions before the end and the travel (each
+    // piece's larger end speed times its duration) are summed in the order
+    // the folds summed them.
+    // A subnormal piece duration has too few significant bits for its
+    // quintic (its coefficients divide by it) and for the limits (design
+    // §7.1), as in the monotone segment: a start acceleration of 4e-310
+    // under jmax = 1.3e6 is released in 3e-316 s, and its jerk exceeded
+    // jmax by 4.4e-9 (fuzz/regressions/segment/crash-521aa938…). Out of
+    // range (`push` keeps no piece of duration ≤ 0).
+    let mut v_scale = fabs(v2);
+    let mut p_scale = fabs(p2);
+    let mut travel = 0.0;
+    let (mut forward, mut backward) = (v2 > 0.0, v2 < 0.0);
+    let mut subnormal = false;
+    for (q, pair) in seg.pieces().iter().zip(seg.points.windows(2)) {
+        let [a, e] = pair else { break };
+        v_scale = v_scale.max(fabs(a.v));
+        p_scale = p_scale.max(fabs(a.p));
+        travel += fabs(a.v).max(fabs(e.v)) * q.duration;
+        forward |= a.v > 0.0;
+        backward |= a.v < 0.0;
+        subnormal |= q.duration < f64::MIN_POSITIVE;
+    }
+    if subnormal {
+        return Err(Error::OutOfRange);
+    }
+    if let Some(e) = seg.points.get(seg.n_pieces) {
+        v_scale = v_scale.max(fabs(e.v));
+    }
+    let scale = p_scale + travel;
     let joins = fabs(b.state.p - p2) <= ANYSTATE_END_RELATIVE * scale
         && fabs(b.state.v - v2) <= ANYSTATE_END_RELATIVE * v_scale
         && b.v_set <= ANYSTATE_END_RELATIVE * v_scale;
@@ -825,8 +833,7 @@ fn plan_any_inner(
             a: 0.0,
         };
     }
-    let pts = seg.control_points();
-    let reverses = pts.iter().any(|p| p.v > 0.0) && pts.iter().any(|p| p.v < 0.0);
+    let reverses = forward && backward;
     let reached_amax = pl.h1 > 0.0 || pl.h2 > 0.0;
     // A timed plan (design §9) may cruise below vmax.
     let reached_vmax = pl.t_cruise > 0.0 && fabs(pl.v_p) >= v_max / v_u;
@@ -840,7 +847,9 @@ fn plan_any_inner(
             (false, false) => Case::ReachesNeither,
         }
     };
-    if !seg.is_finite() {
+    // The pieces are finite by `AnyBuilder::push`'s overflow bound (below),
+    // which only the control points set afterwards can escape.
+    if !seg.points_finite() {
         return Err(Error::OutOfRange);
     }
     Ok(b.seg)
@@ -888,7 +897,9 @@ impl AnyBuilder {
         // Every evaluation of the piece (Horner's partial sums of p, v, a,
         // j) is bounded by these sums: far below f64::MAX they cannot
         // overflow (an overshoot from 1e156 mm/s travels beyond f64's
-        // range, found by `tests/no_panic.rs`).
+        // range, found by `tests/no_panic.rs`). They also prove the piece
+        // finite, which the plan's last check relies on
+        // (`Segment::points_finite`).
         let h = q.duration;
         let mut powers = [1.0f64; 6];
         for k in 1..6 {
@@ -1584,6 +1595,20 @@ impl Segment {
     /// duration is blocked, design §9); `false` for a time-optimal plan.
     pub fn duration_moved(&self) -> bool {
         self.requested.is_some_and(|t| self.duration != t)
+    }
+
+    /// [`Segment::is_finite`] of the duration and the control points only:
+    /// for pieces that passed `AnyBuilder::push`'s overflow bound, whose
+    /// sums `60·|b_k|·h^k` (the largest multiple `Quintic::at_local` forms,
+    /// times a power of the duration, each ≥ 0 and computed in that order)
+    /// are finite only if every `b_k`, every `60·b_k` and the duration are
+    /// (a zero coefficient times an infinite power is NaN).
+    fn points_finite(&self) -> bool {
+        let mut zero = self.duration * 0.0;
+        for c in self.control_points() {
+            zero += c.t * 0.0 + c.p * 0.0 + c.v * 0.0 + c.a * 0.0;
+        }
+        zero == 0.0
     }
 
     fn is_finite(&self) -> bool {
