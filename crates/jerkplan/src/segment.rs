@@ -901,18 +901,18 @@ impl AnyBuilder {
         // finite, which the plan's last check relies on
         // (`Segment::points_finite`).
         let h = q.duration;
-        let mut powers = [1.0f64; 6];
-        for k in 1..6 {
-            powers[k] = powers[k - 1] * h;
-        }
-        let mut sums = [0.0f64; 4];
-        for (d, sum) in sums.iter_mut().enumerate() {
-            for (k, &b) in q.coefficients.iter().enumerate().skip(d) {
-                // k!/(k−d)! ≤ 60 for every derivative d ≤ 3 of a quintic.
-                *sum += 60.0 * fabs(b) * powers[k - d];
-            }
-        }
-        if !sums.iter().all(|s| *s <= f64::MAX / 8.0) {
+        // `s_d = Σ_{k ≥ d} 60·|b_k|·h^(k−d)` (k!/(k−d)! ≤ 60 for every
+        // derivative d ≤ 3 of a quintic), by Horner from the top: `s_d =
+        // 60·|b_d| + h·s_(d+1)`. An infinite 60·|b_k| or duration makes
+        // every sum below it infinite or NaN (a zero coefficient times an
+        // infinite duration), so the test also proves them finite.
+        let [b0, b1, b2, b3, b4, b5] = q.coefficients;
+        let s4 = 60.0 * fabs(b4) + h * (60.0 * fabs(b5));
+        let s3 = 60.0 * fabs(b3) + h * s4;
+        let s2 = 60.0 * fabs(b2) + h * s3;
+        let s1 = 60.0 * fabs(b1) + h * s2;
+        let s0 = 60.0 * fabs(b0) + h * s1;
+        if !([s0, s1, s2, s3].iter().all(|s| *s <= f64::MAX / 8.0)) {
             self.out_of_range = true;
             return;
         }
@@ -1599,10 +1599,10 @@ impl Segment {
 
     /// [`Segment::is_finite`] of the duration and the control points only:
     /// for pieces that passed `AnyBuilder::push`'s overflow bound, whose
-    /// sums `60·|b_k|·h^k` (the largest multiple `Quintic::at_local` forms,
-    /// times a power of the duration, each ≥ 0 and computed in that order)
-    /// are finite only if every `b_k`, every `60·b_k` and the duration are
-    /// (a zero coefficient times an infinite power is NaN).
+    /// sums of `60·|b_k|·h^(k−d)` (the largest multiple `Quintic::at_local`
+    /// forms, times a power of the duration) are finite only if every
+    /// `b_k`, every `60·b_k` and the duration are (a zero coefficient times
+    /// an infinite duration is NaN).
     fn points_finite(&self) -> bool {
         let mut zero = self.duration * 0.0;
         for c in self.control_points() {
