@@ -1558,7 +1558,12 @@ fn regime_narrowed(pb: &Problem, g: &Regime, a: f64, b: f64) -> Option<(f64, f64
     if regime_excludes_root(pb, g, a, b) {
         return None;
     }
-    if !pb.intervals || (g.sat1 && g.sat2) {
+    // Only the pulse–pulse sextic is isolated by derivatives: the other
+    // regimes are quartics (or the quadratic), whose roots come in closed
+    // form whatever the interval ([`quartic_roots`]), so narrowing them
+    // costs two enclosures and saves nothing (on the hardest constant-jerk
+    // requests, regimes holding a root took 6 to 13 enclosures).
+    if !pb.intervals || g.sat1 || g.sat2 {
         return Some((a, b));
     }
     let at = |k: u32| {
