@@ -18,13 +18,38 @@
 //!   target/release/examples/ruckig_icount 2>&1 | grep 'I   refs'; done
 //! ```
 //!
+//! With `JERKPLAN_PROFILE_REQUEST="p1 p2 v1 v2 a1 vmax amax jmax"` only
+//! that request (the columns of `jerkplan`'s
+//! `examples/anystate_hardest.txt`, as `anystate_profile` takes them).
+//!
 //! The count includes the `ruckig` crate's wrapper (the input copied into
 //! C++ on every call), as the bench's timing does.
 
-use jerkplan::{plan_segment, Shape};
+use jerkplan::{plan_segment, Limits, Shape};
 use jerkplan_reference::requests::{draw_inside, in_limit_requests, Request, SplitMix};
 use jerkplan_reference::ruckig::Reference;
 use std::hint::black_box;
+
+/// `JERKPLAN_PROFILE_REQUEST`'s "p1 p2 v1 v2 a1 vmax amax jmax", if set.
+fn request_from_env() -> Option<Request> {
+    let text = std::env::var("JERKPLAN_PROFILE_REQUEST").ok()?;
+    let x: Vec<f64> = text
+        .split_whitespace()
+        .map(|w| w.parse().expect("a number"))
+        .collect();
+    let [p1, p2, v1, v2, a1, vmax, amax, jmax] = x[..] else {
+        panic!("JERKPLAN_PROFILE_REQUEST takes 8 numbers, not {text:?}");
+    };
+    let limits = Limits::new(vmax, amax, jmax).expect("limits in range");
+    Some(Request {
+        p1,
+        p2,
+        v1,
+        v2,
+        a1,
+        limits,
+    })
+}
 
 #[inline(never)]
 fn calculate_once(rk: &mut Reference, r: &Request) -> Option<f64> {
@@ -41,6 +66,11 @@ fn main() {
     };
     let shape = Shape::ALL[var("JERKPLAN_PROFILE_SHAPE", 2).min(2)];
     let mut rk = Reference::new(1);
+    if let Some(r) = request_from_env() {
+        let t = black_box(calculate_once(&mut rk, black_box(&r)));
+        println!("ruckig: {t:?} ({r:?})");
+        return;
+    }
     if let Some(i) = std::env::var("JERKPLAN_PROFILE_HARDEST")
         .ok()
         .and_then(|s| s.parse::<usize>().ok())

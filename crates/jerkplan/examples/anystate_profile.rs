@@ -21,14 +21,48 @@
 //! callgrind_annotate --inclusive=yes /tmp/any.out | head -40
 //! ```
 //!
+//! With `JERKPLAN_PROFILE_REQUEST="p1 p2 v1 v2 a1 vmax amax jmax"` it plans
+//! only that request: the columns of `examples/anystate_hardest.txt` (the
+//! 16 hardest per shape of an earlier build, so that builds are compared
+//! on the same requests):
+//!
+//! ```text
+//! grep '^constant-jerk' crates/jerkplan/examples/anystate_hardest.txt | cut -d' ' -f2- |
+//! while read -r req; do JERKPLAN_PROFILE_SHAPE=2 JERKPLAN_PROFILE_REQUEST="$req" \
+//!   valgrind --tool=callgrind --toggle-collect='anystate_profile::plan_once*' \
+//!   --callgrind-out-file=/dev/null target/release/examples/anystate_profile 2>&1 | grep 'I   refs'
+//! done
+//! ```
+//!
 //! It prints the number of plans and the total solver iterations.
 
 #[path = "../tests/common/requests.rs"]
 mod requests;
 
-use jerkplan::{plan_segment, Segment, Shape};
+use jerkplan::{plan_segment, Limits, Segment, Shape};
 use requests::{make_anystate_request, Request, SplitMix};
 use std::hint::black_box;
+
+/// `JERKPLAN_PROFILE_REQUEST`'s "p1 p2 v1 v2 a1 vmax amax jmax", if set.
+fn request_from_env() -> Option<Request> {
+    let text = std::env::var("JERKPLAN_PROFILE_REQUEST").ok()?;
+    let x: Vec<f64> = text
+        .split_whitespace()
+        .map(|w| w.parse().expect("a number"))
+        .collect();
+    let [p1, p2, v1, v2, a1, vmax, amax, jmax] = x[..] else {
+        panic!("JERKPLAN_PROFILE_REQUEST takes 8 numbers, not {text:?}");
+    };
+    let limits = Limits::new(vmax, amax, jmax).expect("limits in range");
+    Some(Request {
+        p1,
+        p2,
+        v1,
+        v2,
+        a1,
+        limits,
+    })
+}
 
 #[inline(never)]
 fn plan_once(r: &Request, shape: Shape) -> Option<Segment> {
@@ -54,6 +88,16 @@ fn main() {
     };
     let shape = Shape::ALL[var("JERKPLAN_PROFILE_SHAPE", 2).min(2)];
     let n = var("JERKPLAN_PROFILE_N", 2_000);
+    if let Some(r) = request_from_env() {
+        let seg = black_box(plan_once(black_box(&r), shape));
+        println!(
+            "{}: {:?}, {:?} solver iterations ({r:?})",
+            shape.name(),
+            seg.map(|s| s.case()),
+            seg.map(|s| s.solver_iterations())
+        );
+        return;
+    }
     if let Some(i) = std::env::var("JERKPLAN_PROFILE_HARDEST")
         .ok()
         .and_then(|s| s.parse::<usize>().ok())
