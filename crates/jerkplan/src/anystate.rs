@@ -1083,12 +1083,40 @@ pub(crate) fn solve(data: &ShapeData, r: &Request) -> Option<Solution> {
     if let Some(bound) = dip_bound(&pb) {
         // The dip's speed is monotone from v1 to v2 (its acceleration keeps
         // the sign of a1).
-        if !beaten(bound, &best) && !far(reach_of(&pb, [pb.v1, pb.v2, pb.v2], pb.v1, pb.v2), &best)
-        {
+        let reach = reach_of(&pb, [pb.v1, pb.v2, pb.v2], pb.v1, pb.v2);
+        if !beaten(bound, &best) && !far(reach, &best) && dip_can_reach(&pb, r, bound, reach) {
             iterations += dip_candidates(&pb, &mut |p| consider(p, &mut best));
         }
     }
     best.map(|plan| Solution { plan, iterations })
+}
+
+/// Whether the dip family can move `D` at all (design §8), given its
+/// least duration `bound` ([`dip_bound`]) and its largest speed in the
+/// direction of `D`, `reach`: its durations are at most `c·(b1 + K + 1)`
+/// (a pulse lasts `c·(b1 + 2α − 2b3) ≤ c·(b1 + 2√K)`, as `α − b3 =
+/// sqrt(K + b3²) − b3 ≤ √K`, and `2√K ≤ K + 1`; a sustained peak
+/// `c·(b1 + K + (1 − b3)²)`), so it moves at most `reach` times that; and
+/// its speed runs monotonically from `v1` to `v2`, so where both have the
+/// sign of `D` it moves at least the smaller speed times `bound`. Either
+/// bound missing `|D|` by more than twice `consider`'s acceptance at the
+/// longest duration (round-off of the plans' distances included) rules
+/// the family out.
+fn dip_can_reach(pb: &Problem, r: &Request, bound: f64, reach: f64) -> bool {
+    let c = pb.c;
+    let b1 = fabs(pb.a1);
+    let sg = if pb.a1 > 0.0 { 1.0 } else { -1.0 };
+    let kk = sg * (pb.v2 - pb.v1) / c - 0.5 * b1 * b1;
+    let t_max = c * (b1 + kk + 1.0);
+    let tol = 2.0
+        * (ANYSTATE_ACCEPT_RELATIVE
+            * (fabs(pb.d) + t_max * (fabs(r.v1) + fabs(r.v2) + pb.v_max + fabs(r.a1) * t_max))
+            + r.d_round);
+    let dist = fabs(pb.d);
+    let s = if pb.d >= 0.0 { 1.0 } else { -1.0 };
+    let least = mn(s * pb.v1, s * pb.v2) - pb.reach_margin;
+    let slack = 1.0 + ANYSTATE_BOUND_RELATIVE;
+    !(reach * t_max * slack < dist - tol) && !(least > 0.0 && least * bound > (dist + tol) * slack)
 }
 
 /// The largest speed in the direction of `D` (its sign; `+` for `D = 0`) of
