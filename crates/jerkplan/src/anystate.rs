@@ -1116,7 +1116,10 @@ fn dip_can_reach(pb: &Problem, r: &Request, bound: f64, reach: f64) -> bool {
     let s = if pb.d >= 0.0 { 1.0 } else { -1.0 };
     let least = mn(s * pb.v1, s * pb.v2) - pb.reach_margin;
     let slack = 1.0 + ANYSTATE_BOUND_RELATIVE;
-    !(reach * t_max * slack < dist - tol) && !(least > 0.0 && least * bound > (dist + tol) * slack)
+    // Written so that a NaN bound rules nothing out.
+    let too_short = reach * t_max * slack < dist - tol;
+    let too_long = least > 0.0 && least * bound > (dist + tol) * slack;
+    !(too_short || too_long)
 }
 
 /// The largest speed in the direction of `D` (its sign; `+` for `D = 0`) of
