@@ -78,7 +78,14 @@
 //!
 //! # Work (design §8)
 //!
-//! Most regimes hold no plan. Before a regime's polynomial is built, the
+//! Most regimes hold no plan. Each has two lower bounds on its plans'
+//! durations: the ramps' least, and the distance's `(|D| − tol)/reach`
+//! with `reach` the largest speed towards `p2` its plans can have (its
+//! ramps keep their accelerations' signs, so the speed is monotone between
+//! the parts' end speeds: [`reach_of`]). Regimes are solved in the order of
+//! the larger, and each skipped that a plan found beats; the dip family
+//! likewise, and where it cannot move `D` at all ([`dip_can_reach`]).
+//! Before a regime's polynomial is built, the
 //! plan's own distance formulas are evaluated in interval arithmetic over
 //! its whole parameter interval ([`regime_excludes_root`]); an enclosure
 //! that misses `D` by more than [`ANYSTATE_EXCLUDE_RELATIVE`] of the
