@@ -419,3 +419,11 @@ pub const SPLINE_JOIN_STRAIGHT: f64 = 1e-9;
 /// ignored) are shrunk by this, relative, before a candidate is skipped
 /// for them: they are exact in real arithmetic and round off by a few ulps.
 pub const TUBE_STREAM_BOUND_RELATIVE: f64 = 1e-9;
+
+/// How far (as a share of the tolerance) a way point may lie off the line
+/// of its straight chain for tube mode to merge the chain into one segment
+/// of the collapsed polyline (design §14, a dense path's sharp corners as
+/// sparse corners): the search then plans inside the tube shrunk by the
+/// largest such distance, so the path stays inside the real one (0 on
+/// axis-aligned chains; round-off on a diagonal one).
+pub const TUBE_COLLAPSE_STRAIGHT: f64 = 1e-9;

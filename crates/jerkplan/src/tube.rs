@@ -61,7 +61,9 @@ use crate::path::{AxisLimits, PathLimits};
 use crate::sampling::sample_count;
 use crate::shape::Shape;
 use crate::spline::{self, Span};
-use crate::tolerance::{COLLINEAR_TOLERANCE, TUBE_INTERPOLATION_RELATIVE, TUBE_MIN_HALF_TURN};
+use crate::tolerance::{
+    COLLINEAR_TOLERANCE, TUBE_COLLAPSE_STRAIGHT, TUBE_INTERPOLATION_RELATIVE, TUBE_MIN_HALF_TURN,
+};
 use core::f64::consts::FRAC_PI_2;
 use libm::{atan2, ceil, cos, fabs, sin, sqrt};
 
@@ -738,9 +740,44 @@ pub fn plan_tube<'a>(
         corner: &join_corner,
     };
     let spline = spline::plan(&dense, pieces, &stop_line, &joins).filter(|d| *d < stop);
-    if spline.is_some() && n - 2 > TUBE_SPLINE_SEARCH_CORNERS {
-        return finish(&plan, points, storage, count, false);
+    // A dense path of a few straight chains (design §14, sharp corners as
+    // sparse corners): the search on its collapsed polyline, where its
+    // corners may cut across many chords and its lines move sideways,
+    // which a run on the polyline cannot.
+    let few = collapse(&plan);
+    let collapsed = few.as_ref().and_then(|c| plan_collapsed(&plan, c, pieces));
+    // The corner search on every way point costs a fraction of a second
+    // per corner: beside a spline or a collapsed plan it runs only on
+    // short paths, and the fastest is kept.
+    let searched =
+        if (spline.is_none() && collapsed.is_none()) || n - 2 <= TUBE_SPLINE_SEARCH_CORNERS {
+            ladder(&plan, pieces)?;
+            Some(pieces.iter().map(TubePiece::duration).sum::<f64>())
+        } else {
+            None
+        };
+    let other = searched.unwrap_or(f64::INFINITY);
+    let splined = spline.is_some_and(|d| d < other);
+    let best = if splined { spline } else { searched };
+    if let (Some(c), Some(d)) = (few.as_ref(), collapsed) {
+        if best.is_none_or(|b| d < b) {
+            if searched.is_some() {
+                // The same plan again (the search used the storage).
+                plan_collapsed(&plan, c, pieces).ok_or(Error::OutOfRange)?;
+            }
+            return finish(&plan, points, storage, count, false);
+        }
     }
+    if splined && (searched.is_some() || few.is_some()) {
+        // The same spline again (the others used the storage).
+        spline::plan(&dense, pieces, &stop_line, &joins).ok_or(Error::OutOfRange)?;
+    }
+    finish(&plan, points, storage, count, !splined)
+}
+
+/// The search at `plan`'s tolerance and at the smaller tolerances of the
+/// ladder ([`TUBE_LADDER`]), the fastest left in `pieces` (design §14).
+fn ladder(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<(), Error> {
     // The search at `δ` and at the smaller tolerances of the ladder, the
     // fastest kept (design §14): a plan inside a smaller tube is inside
     // this one, so the path at `δ` is never longer than the search's at
@@ -748,8 +785,8 @@ pub fn plan_tube<'a>(
     let (mut best, mut best_rung) = (f64::INFINITY, 0usize);
     for (rung, r) in TUBE_LADDER.into_iter().enumerate() {
         let at = Planner {
-            tolerance: tolerance * r,
-            ..plan
+            tolerance: plan.tolerance * r,
+            ..*plan
         };
         let d = search_all(&at, pieces)?;
         if d < best {
@@ -764,21 +801,239 @@ pub fn plan_tube<'a>(
         // same inputs, so the same pieces (deterministic).
         let r = TUBE_LADDER.get(best_rung).copied().unwrap_or(1.0);
         let at = Planner {
-            tolerance: tolerance * r,
-            ..plan
+            tolerance: plan.tolerance * r,
+            ..*plan
         };
         for p in pieces.iter_mut() {
             p.corner = p.kept;
         }
         replan(&at, pieces);
     }
-    let tube: f64 = pieces.iter().map(TubePiece::duration).sum();
-    let splined = spline.is_some_and(|d| d < tube);
-    if splined {
-        // The same spline again (the search used the storage).
-        spline::plan(&dense, pieces, &stop_line, &joins).ok_or(Error::OutOfRange)?;
+    Ok(())
+}
+
+/// Way points of a collapsed polyline at most (design §14, sharp corners
+/// as sparse corners): the corner search's limit beside a spline
+/// ([`TUBE_SPLINE_SEARCH_CORNERS`] interior ones) and the two ends.
+const COLLAPSED_POINTS: usize = TUBE_SPLINE_SEARCH_CORNERS + 2;
+
+/// A path's polyline with its straight chains merged into one segment
+/// each (design §14, sharp corners as sparse corners): its way points, which
+/// of the path's way points they are, and how far the path's way points
+/// lie from the merged segments (the real polyline is within that of them).
+struct Collapsed {
+    points: [f64; COLLAPSED_POINTS * MAX_AXES],
+    index: [usize; COLLAPSED_POINTS],
+    m: usize,
+    eps: f64,
+}
+
+/// The distance from `x` to the segment from `a` to `b`.
+fn segment_distance(a: &[f64; MAX_AXES], b: &[f64; MAX_AXES], x: &[f64; MAX_AXES]) -> f64 {
+    let (mut ab, mut ax) = ([0.0; MAX_AXES], [0.0; MAX_AXES]);
+    for k in 0..MAX_AXES {
+        ab[k] = b[k] - a[k];
+        ax[k] = x[k] - a[k];
     }
-    finish(&plan, points, storage, count, !splined)
+    let den = dot(&ab, &ab);
+    let t = if den > 0.0 {
+        (dot(&ax, &ab) / den).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let mut r = 0.0;
+    for k in 0..MAX_AXES {
+        let e = ax[k] - t * ab[k];
+        r += e * e;
+    }
+    sqrt(r)
+}
+
+/// `plan`'s polyline collapsed (design §14, sharp corners as sparse
+/// corners): walking from each kept way point `a`, the chain goes on while
+/// the next way point lies within [`TUBE_COLLAPSE_STRAIGHT`] of the
+/// tolerance from the line through `a` along `a`'s segment, farther along
+/// it than the last (a reversal is a corner); its end is the next kept way
+/// point. `None` unless it merges something and keeps an interior way point
+/// (a straight path is its one segment already, the spline's), or past
+/// [`COLLAPSED_POINTS`]. Each way point is tried once as a chain's next and
+/// measured once against its merged segment: `O(n)`.
+fn collapse(plan: &Planner<'_, '_>) -> Option<Collapsed> {
+    let (n, dim) = (plan.n, plan.dim.min(MAX_AXES));
+    let limit = TUBE_COLLAPSE_STRAIGHT * plan.tolerance;
+    let mut c = Collapsed {
+        points: [0.0; COLLAPSED_POINTS * MAX_AXES],
+        index: [0; COLLAPSED_POINTS],
+        m: 1,
+        eps: 0.0,
+    };
+    let p0 = plan.point(0);
+    for (slot, x) in c.points.iter_mut().zip(p0.iter().take(dim)) {
+        *slot = *x;
+    }
+    let mut a = 0;
+    while a + 1 < n {
+        let (u, first) = plan.segment(a);
+        let p = plan.point(a);
+        let (mut e, mut last) = (a + 1, first);
+        while e + 1 < n {
+            let q = plan.point(e + 1);
+            let mut d = [0.0; MAX_AXES];
+            for k in 0..dim {
+                d[k] = q[k] - p[k];
+            }
+            let along = dot(&d, &u);
+            for k in 0..dim {
+                d[k] -= along * u[k];
+            }
+            if !(sqrt(dot(&d, &d)) <= limit && along > last) {
+                break;
+            }
+            (e, last) = (e + 1, along);
+        }
+        let b = plan.point(e);
+        for k in a + 1..e {
+            c.eps = c.eps.max(segment_distance(&p, &b, &plan.point(k)));
+        }
+        let slot = c.index.get_mut(c.m)?;
+        *slot = e;
+        for (out, x) in c.points.iter_mut().skip(c.m * dim).zip(b.iter().take(dim)) {
+            *out = *x;
+        }
+        c.m += 1;
+        a = e;
+    }
+    (c.m >= 3 && c.m < n).then_some(c)
+}
+
+/// The closest pass of `piece` (a line or a corner, in its own time) to
+/// `x`: the distance and the speed there, from [`TUBE_MIN_SAMPLES`]
+/// samples refined by a golden section search around the closest;
+/// `None` for a piece of zero duration.
+fn nearest_pass(piece: &TubePiece, x: &[f64; MAX_AXES]) -> Option<(f64, f64)> {
+    let t_end = piece.duration();
+    if piece.motion.is_none() || !(t_end > 0.0) {
+        return None;
+    }
+    let (mut p, mut v, mut scratch) = ([0.0; MAX_AXES], [0.0; MAX_AXES], [[0.0; MAX_AXES]; 2]);
+    let mut dist = |t: f64| {
+        let [a, j] = &mut scratch;
+        piece.eval(t, &mut p, &mut v, a, j);
+        let mut r = 0.0;
+        for k in 0..piece.dim.min(MAX_AXES) {
+            r += (p[k] - x[k]) * (p[k] - x[k]);
+        }
+        (sqrt(r), sqrt(dot(&v, &v)))
+    };
+    let h = t_end / TUBE_MIN_SAMPLES as f64;
+    let (mut best, mut best_t) = (dist(0.0), 0.0);
+    for k in 1..=TUBE_MIN_SAMPLES {
+        let t = (h * k as f64).min(t_end);
+        let here = dist(t);
+        if here.0 < best.0 {
+            (best, best_t) = (here, t);
+        }
+    }
+    let (mut lo, mut hi) = ((best_t - h).max(0.0), (best_t + h).min(t_end));
+    for _ in 0..TUBE_GOLDEN_STEPS {
+        let (m1, m2) = (hi - GOLDEN * (hi - lo), lo + GOLDEN * (hi - lo));
+        let (f1, f2) = (dist(m1), dist(m2));
+        for f in [f1, f2] {
+            if f.0 < best.0 {
+                best = f;
+            }
+        }
+        if f1.0 < f2.0 {
+            hi = m2;
+        } else {
+            lo = m1;
+        }
+    }
+    Some(best)
+}
+
+/// The search with its ladder ([`ladder`]) on the collapsed polyline `c`
+/// of `plan`'s path, inside the tube shrunk by `c.eps` (so inside the real
+/// one), written into the path's slots (design §14, sharp corners as
+/// sparse corners): each merged segment's line in the slot of its first
+/// segment, each corner in its way point's, every other slot of zero
+/// duration: a line with no motion, or a way point passed on the way
+/// (reporting the speed of the closest pass to it, [`nearest_pass`], and
+/// the deviation of the piece that makes it). The path's duration; `None`
+/// where the search fails.
+fn plan_collapsed(plan: &Planner<'_, '_>, c: &Collapsed, pieces: &mut [TubePiece]) -> Option<f64> {
+    let (m, n, dim) = (c.m, plan.n, plan.dim);
+    let tolerance = plan.tolerance - c.eps;
+    if !(tolerance > 0.0) {
+        return None;
+    }
+    let at = Planner {
+        points: c.points.get(..m * dim)?,
+        n: m,
+        tolerance,
+        ..*plan
+    };
+    let count = 2 * m - 3;
+    ladder(&at, pieces.get_mut(..count)?).ok()?;
+    // Each corner's reported deviation to round-off against its merged
+    // segments (`finish` knows only the path's short chords), then raised,
+    // with every bound, by how far the path's way points are from them.
+    for (k, piece) in pieces.iter_mut().take(count).enumerate() {
+        if k % 2 == 1 {
+            at.refine_deviation(k.div_ceil(2), piece);
+        }
+        piece.deviation += c.eps;
+        piece.deviation_bound += c.eps;
+    }
+    let index = c.index.get(..m)?;
+    let slot = |k: usize| {
+        let w = index.get(k.div_ceil(2)).copied().unwrap_or(0);
+        if k % 2 == 0 {
+            2 * w
+        } else {
+            2 * w - 1
+        }
+    };
+    // From the last piece on: each one's slot is at or after its own.
+    for k in (0..count).rev() {
+        let piece = *pieces.get(k)?;
+        *pieces.get_mut(slot(k))? = piece;
+    }
+    let mut j = 0;
+    for w in 0..n - 1 {
+        if index.get(j + 1) == Some(&w) {
+            j += 1;
+        }
+        let (first, next) = (*index.get(j)?, *index.get(j + 1)?);
+        if w == first {
+            continue;
+        }
+        *pieces.get_mut(2 * w)? = TubePiece {
+            kind: TubePieceKind::Line,
+            origin: plan.point(w),
+            dim,
+            ..TubePiece::default()
+        };
+        // Way point `w` is passed by line `j`, or by a corner at either
+        // end of it whose reach covers `w`.
+        let x = plan.point(w);
+        let mut pass: Option<(f64, f64, f64, f64)> = None;
+        let before = (first > 0).then(|| 2 * first - 1);
+        let after = (next < n - 1).then(|| 2 * next - 1);
+        for s in [Some(2 * first), before, after].into_iter().flatten() {
+            let Some(piece) = pieces.get(s) else {
+                continue;
+            };
+            if let Some((d, speed)) = nearest_pass(piece, &x) {
+                if pass.is_none_or(|p| d < p.0) {
+                    pass = Some((d, speed, piece.deviation, piece.deviation_bound));
+                }
+            }
+        }
+        let (_, speed, dev, bound) = pass.unwrap_or((0.0, 0.0, 0.0, 0.0));
+        *pieces.get_mut(2 * w - 1)? = TubePiece::spline_waypoint(x, dim, 0.0, speed, dev, bound);
+    }
+    Some(pieces.iter().take(2 * n - 3).map(TubePiece::duration).sum())
 }
 
 /// Every piece's start time and every line's rest-to-rest baseline, then

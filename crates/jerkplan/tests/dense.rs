@@ -354,8 +354,7 @@ fn runs_meet_at_speed_at_the_sharp_corners_of_a_dense_square() {
             ),
         ] {
             let label = format!("square of {n} points, {name}");
-            let (t, stop, spline) = run(&label, &pts, 2, lim, shape, tol);
-            assert!(spline);
+            let (t, stop, _) = run(&label, &pts, 2, lim, shape, tol);
             // Meeting at rest at the corners: each side one rest-to-rest
             // segment (straight runs are their one segment, design §14).
             let rest: f64 = (0..4)
@@ -438,8 +437,7 @@ fn a_dense_raster_passes_its_step_overs_at_speed() {
     let pts = zigzag();
     let n = pts.len() / 2;
     for shape in SHAPES {
-        let (t, stop, spline) = run(&format!("raster of {n} points"), &pts, 2, &lim, shape, tol);
-        assert!(spline);
+        let (t, stop, _) = run(&format!("raster of {n} points"), &pts, 2, &lim, shape, tol);
         // Meeting at rest at the corners: each pass and step-over one
         // rest-to-rest segment.
         let rest: f64 = (0..9)
