@@ -420,10 +420,18 @@ pub const SPLINE_JOIN_STRAIGHT: f64 = 1e-9;
 /// for them: they are exact in real arithmetic and round off by a few ulps.
 pub const TUBE_STREAM_BOUND_RELATIVE: f64 = 1e-9;
 
-/// How far (as a share of the tolerance) a way point may lie off the line
-/// of its straight chain for tube mode to merge the chain into one segment
-/// of the collapsed polyline (design §14, a dense path's sharp corners as
-/// sparse corners): the search then plans inside the tube shrunk by the
-/// largest such distance, so the path stays inside the real one (0 on
-/// axis-aligned chains; round-off on a diagonal one).
+/// How far (as a share of the tolerance) a way point may lie off the
+/// segment of its straight chain for tube mode to merge the chain first
+/// (design §14, a dense path's sharp corners as sparse corners): exact
+/// chains, to round-off (0 on axis-aligned ones).
 pub const TUBE_COLLAPSE_STRAIGHT: f64 = 1e-9;
+
+/// Where that leaves too many corners, how far (as a share of the
+/// tolerance) a way point may lie off the segment of its straight chain for tube mode to merge the chain into one
+/// segment of the collapsed polyline (design §14, a dense path's sharp
+/// corners as sparse corners): noisy CAM or IK output merges too. The
+/// search then plans inside the tube shrunk by the largest such distance
+/// measured (0 on axis-aligned chains, round-off on a diagonal one), so
+/// the path stays inside the real one, in a tube of at least 3/4 of its
+/// radius.
+pub const TUBE_COLLAPSE_SHARE: f64 = 0.25;

@@ -62,7 +62,8 @@ use crate::sampling::sample_count;
 use crate::shape::Shape;
 use crate::spline::{self, Span};
 use crate::tolerance::{
-    COLLINEAR_TOLERANCE, TUBE_COLLAPSE_STRAIGHT, TUBE_INTERPOLATION_RELATIVE, TUBE_MIN_HALF_TURN,
+    COLLINEAR_TOLERANCE, TUBE_COLLAPSE_SHARE, TUBE_COLLAPSE_STRAIGHT, TUBE_INTERPOLATION_RELATIVE,
+    TUBE_MIN_HALF_TURN,
 };
 use core::f64::consts::FRAC_PI_2;
 use libm::{atan2, ceil, cos, fabs, sin, sqrt};
@@ -638,9 +639,13 @@ pub struct Tube<'a> {
 /// chains, the corner of the search above at speed where faster (a
 /// programme over those corners, at most `TUBE_CANDIDATES²` run plans per
 /// run); kept where some run is a spline and the whole is faster than
-/// stopping. Beside them the corner search above runs only up to
-/// [`TUBE_SPLINE_SEARCH_CORNERS`] interior way points, and the faster plan
-/// is kept.
+/// stopping. Where the chords lie on a few straight lines (at most
+/// [`TUBE_SPLINE_SEARCH_CORNERS`] interior way points left when each
+/// straight chain is merged into one segment, `O(n)`), the corner search
+/// above also runs on that collapsed polyline, inside the tube shrunk by
+/// how far the way points lie off it. Beside them the corner search above
+/// runs on every way point only up to [`TUBE_SPLINE_SEARCH_CORNERS`]
+/// interior way points, and the fastest plan is kept.
 ///
 /// Errors: the way point checks of [`crate::path::plan_path`], a span
 /// whose length overflows `f64` ([`Error::OutOfDomainAt`] naming `points`
@@ -744,7 +749,8 @@ pub fn plan_tube<'a>(
     // sparse corners): the search on its collapsed polyline, where its
     // corners may cut across many chords and its lines move sideways,
     // which a run on the polyline cannot.
-    let few = collapse(&plan);
+    let few = collapse(&plan, TUBE_COLLAPSE_STRAIGHT, 0)
+        .or_else(|| collapse(&plan, TUBE_COLLAPSE_SHARE, TUBE_COLLAPSE_BACKOFF));
     let collapsed = few.as_ref().and_then(|c| plan_collapsed(&plan, c, pieces));
     // The corner search on every way point costs a fraction of a second
     // per corner: beside a spline or a collapsed plan it runs only on
@@ -817,6 +823,10 @@ fn ladder(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<(), Error>
 /// ([`TUBE_SPLINE_SEARCH_CORNERS`] interior ones) and the two ends.
 const COLLAPSED_POINTS: usize = TUBE_SPLINE_SEARCH_CORNERS + 2;
 
+/// Way points before a loose chain's end that [`collapse`] also tries as
+/// its end (design §14).
+pub const TUBE_COLLAPSE_BACKOFF: usize = 16;
+
 /// A path's polyline with its straight chains merged into one segment
 /// each (design §14, sharp corners as sparse corners): its way points, which
 /// of the path's way points they are, and how far the path's way points
@@ -849,18 +859,49 @@ fn segment_distance(a: &[f64; MAX_AXES], b: &[f64; MAX_AXES], x: &[f64; MAX_AXES
     sqrt(r)
 }
 
+/// Whether way points `a` to `e` of `plan` make one straight chain: every
+/// way point between within `limit` of the segment from `a` to `e`, each
+/// farther along it than the last (so a reversal is not one); the largest
+/// such distance.
+fn chain_off(plan: &Planner<'_, '_>, a: usize, e: usize, limit: f64) -> Option<f64> {
+    let (p, q) = (plan.point(a), plan.point(e));
+    let mut u = [0.0; MAX_AXES];
+    for k in 0..MAX_AXES {
+        u[k] = q[k] - p[k];
+    }
+    let len2 = dot(&u, &u);
+    let (mut last, mut eps) = (0.0, 0.0f64);
+    for w in a + 1..e {
+        let x = plan.point(w);
+        let mut d = [0.0; MAX_AXES];
+        for k in 0..MAX_AXES {
+            d[k] = x[k] - p[k];
+        }
+        let along = dot(&d, &u);
+        let off = segment_distance(&p, &q, &x);
+        if !(along > last && along < len2 && off <= limit) {
+            return None;
+        }
+        (last, eps) = (along, eps.max(off));
+    }
+    Some(eps)
+}
+
 /// `plan`'s polyline collapsed (design §14, sharp corners as sparse
-/// corners): walking from each kept way point `a`, the chain goes on while
-/// the next way point lies within [`TUBE_COLLAPSE_STRAIGHT`] of the
-/// tolerance from the line through `a` along `a`'s segment, farther along
-/// it than the last (a reversal is a corner); its end is the next kept way
-/// point. `None` unless it merges something and keeps an interior way point
-/// (a straight path is its one segment already, the spline's), or past
-/// [`COLLAPSED_POINTS`]. Each way point is tried once as a chain's next and
-/// measured once against its merged segment: `O(n)`.
-fn collapse(plan: &Planner<'_, '_>) -> Option<Collapsed> {
+/// corners): from each kept way point `a`, the chain's end is the next
+/// kept way point, found by doubling the chain while [`chain_off`] holds
+/// within `share` of the tolerance, then bisecting between the last that
+/// held and the first that did not; then, of that end and the `backoff`
+/// way points before it, the one whose chain lies closest to its segment
+/// (a loose `share` lets a chain run on a little past a sharp corner,
+/// cutting it; an exact one needs none). `None` unless it merges
+/// something and keeps an interior way point (a straight path is its one
+/// segment already, the spline's), or past [`COLLAPSED_POINTS`]. Bounded
+/// work: at most `COLLAPSED_POINTS` chains, each `O(log n)` checks of
+/// `O(n)`, and the backoff's.
+fn collapse(plan: &Planner<'_, '_>, share: f64, backoff: usize) -> Option<Collapsed> {
     let (n, dim) = (plan.n, plan.dim.min(MAX_AXES));
-    let limit = TUBE_COLLAPSE_STRAIGHT * plan.tolerance;
+    let limit = share * plan.tolerance;
     let mut c = Collapsed {
         points: [0.0; COLLAPSED_POINTS * MAX_AXES],
         index: [0; COLLAPSED_POINTS],
@@ -873,44 +914,48 @@ fn collapse(plan: &Planner<'_, '_>) -> Option<Collapsed> {
     }
     let mut a = 0;
     while a + 1 < n {
-        let (u, first) = plan.segment(a);
-        let p = plan.point(a);
-        let (mut e, mut last) = (a + 1, first);
-        while e + 1 < n {
-            let q = plan.point(e + 1);
-            let mut d = [0.0; MAX_AXES];
-            for k in 0..dim {
-                d[k] = q[k] - p[k];
+        // One chord is a chain; double while the chain holds.
+        let (mut good, mut eps, mut bad, mut step) = (a + 1, 0.0f64, n, 1);
+        while good + 1 < n {
+            let e = (good + step).min(n - 1);
+            match chain_off(plan, a, e, limit) {
+                Some(off) => (good, eps, step) = (e, off, 2 * step),
+                None => {
+                    bad = e;
+                    break;
+                }
             }
-            let along = dot(&d, &u);
-            for k in 0..dim {
-                d[k] -= along * u[k];
-            }
-            if !(sqrt(dot(&d, &d)) <= limit && along > last) {
-                break;
-            }
-            (e, last) = (e + 1, along);
         }
-        let b = plan.point(e);
-        for k in a + 1..e {
-            c.eps = c.eps.max(segment_distance(&p, &b, &plan.point(k)));
+        while bad - good > 1 {
+            let mid = good + (bad - good) / 2;
+            match chain_off(plan, a, mid, limit) {
+                Some(off) => (good, eps) = (mid, off),
+                None => bad = mid,
+            }
         }
+        for e in (a + 1..good).rev().take(backoff) {
+            if let Some(off) = chain_off(plan, a, e, limit).filter(|off| *off < eps) {
+                (good, eps) = (e, off);
+            }
+        }
+        c.eps = c.eps.max(eps);
         let slot = c.index.get_mut(c.m)?;
-        *slot = e;
+        *slot = good;
+        let b = plan.point(good);
         for (out, x) in c.points.iter_mut().skip(c.m * dim).zip(b.iter().take(dim)) {
             *out = *x;
         }
         c.m += 1;
-        a = e;
+        a = good;
     }
     (c.m >= 3 && c.m < n).then_some(c)
 }
 
 /// The closest pass of `piece` (a line or a corner, in its own time) to
-/// `x`: the distance and the speed there, from [`TUBE_MIN_SAMPLES`]
-/// samples refined by a golden section search around the closest;
-/// `None` for a piece of zero duration.
-fn nearest_pass(piece: &TubePiece, x: &[f64; MAX_AXES]) -> Option<(f64, f64)> {
+/// `x`: the distance, the speed and the position there, from
+/// [`TUBE_MIN_SAMPLES`] samples refined by a golden section search around
+/// the closest; `None` for a piece of zero duration.
+fn nearest_pass(piece: &TubePiece, x: &[f64; MAX_AXES]) -> Option<(f64, f64, [f64; MAX_AXES])> {
     let t_end = piece.duration();
     if piece.motion.is_none() || !(t_end > 0.0) {
         return None;
@@ -923,7 +968,7 @@ fn nearest_pass(piece: &TubePiece, x: &[f64; MAX_AXES]) -> Option<(f64, f64)> {
         for k in 0..piece.dim.min(MAX_AXES) {
             r += (p[k] - x[k]) * (p[k] - x[k]);
         }
-        (sqrt(r), sqrt(dot(&v, &v)))
+        (sqrt(r), sqrt(dot(&v, &v)), p)
     };
     let h = t_end / TUBE_MIN_SAMPLES as f64;
     let (mut best, mut best_t) = (dist(0.0), 0.0);
@@ -958,8 +1003,9 @@ fn nearest_pass(piece: &TubePiece, x: &[f64; MAX_AXES]) -> Option<(f64, f64)> {
 /// sparse corners): each merged segment's line in the slot of its first
 /// segment, each corner in its way point's, every other slot of zero
 /// duration: a line with no motion, or a way point passed on the way
-/// (reporting the speed of the closest pass to it, [`nearest_pass`], and
-/// the deviation of the piece that makes it). The path's duration; `None`
+/// (reporting the speed of the closest pass to it, [`nearest_pass`], the
+/// distance there to the merged segments of the piece that makes it, and
+/// that piece's bound). The path's duration; `None`
 /// where the search fails.
 fn plan_collapsed(plan: &Planner<'_, '_>, c: &Collapsed, pieces: &mut [TubePiece]) -> Option<f64> {
     let (m, n, dim) = (c.m, plan.n, plan.dim);
@@ -1015,18 +1061,26 @@ fn plan_collapsed(plan: &Planner<'_, '_>, c: &Collapsed, pieces: &mut [TubePiece
             ..TubePiece::default()
         };
         // Way point `w` is passed by line `j`, or by a corner at either
-        // end of it whose reach covers `w`.
+        // end of it (collapsed way points `j`, `j + 1`) whose reach covers
+        // `w`; its deviation there is the distance to that piece's merged
+        // segments (raised by `ε`), within the piece's bound.
         let x = plan.point(w);
         let mut pass: Option<(f64, f64, f64, f64)> = None;
-        let before = (first > 0).then(|| 2 * first - 1);
-        let after = (next < n - 1).then(|| 2 * next - 1);
-        for s in [Some(2 * first), before, after].into_iter().flatten() {
+        let line = (2 * first, (j + 1, true));
+        let before = (first > 0).then(|| (2 * first - 1, (j, false)));
+        let after = (next < n - 1).then(|| (2 * next - 1, (j + 1, false)));
+        for (s, (at_point, is_line)) in [Some(line), before, after].into_iter().flatten() {
             let Some(piece) = pieces.get(s) else {
                 continue;
             };
-            if let Some((d, speed)) = nearest_pass(piece, &x) {
+            if let Some((d, speed, y)) = nearest_pass(piece, &x) {
                 if pass.is_none_or(|p| d < p.0) {
-                    pass = Some((d, speed, piece.deviation, piece.deviation_bound));
+                    let (d1, d2) = at.distances(at_point, &y);
+                    let off = if is_line { d1 } else { d1.min(d2) };
+                    // Capped at the proven bound: they differ by round-off
+                    // where the pass is at the piece's farthest.
+                    let bound = piece.deviation_bound;
+                    pass = Some((d, speed, (off + c.eps).min(bound), bound));
                 }
             }
         }

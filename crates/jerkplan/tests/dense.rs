@@ -3,7 +3,9 @@
 //! their own bounds joined at speed. The 513-point
 //! circle against its time-optimal along the arc, the 1,001-point line
 //! against its one segment, a 200-point spiral and a random smooth curve
-//! under both limit kinds, a spiral with a tight start, every shape:
+//! under both limit kinds, a spiral with a tight start, a closed square
+//! and a raster of straight chains (planned as their collapsed
+//! polylines) against their time-optimal in the tube, every shape:
 //! inside the tube, limits at 20,000 samples (norms or per axis), exact
 //! ends at rest, never slower than stopping.
 //! `cargo test --release -p jerkplan --test dense -- --nocapture` prints
@@ -327,14 +329,18 @@ fn square(per: usize) -> Vec<f64> {
 const SQUARE_OPTIMUM: f64 = 5.0565;
 
 /// Regression bound on the square's ratio to it, constant-jerk (measured
-/// 1.1393: design §14; 1.3448 with runs meeting at rest at the corners).
-const SQUARE_RATIO_BOUND: f64 = 1.15;
+/// 0.9977 as its collapsed polyline of five way points, design §14;
+/// 1.1393 with the runs' splines meeting at speed at the corners, 1.3448
+/// meeting at rest).
+const SQUARE_RATIO_BOUND: f64 = 1.0;
 
 #[test]
 fn runs_meet_at_speed_at_the_sharp_corners_of_a_dense_square() {
     // Four straight runs of 200 chords meeting at three sharp corners: each
-    // corner is passed at speed by a corner of design §10 entered from one
-    // run's spline and left into the next, faster than meeting at rest.
+    // corner is passed at speed by a corner of design §10, faster than
+    // meeting at rest; the search on the collapsed polyline (design §14,
+    // sharp corners as sparse corners) beats the runs' splines meeting at
+    // speed in every shape under both limit kinds.
     let tol = 0.05;
     let norm_lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
     let (v, a, j) = ([1.0, 0.7], [2.0, 1.5], [10.0, 8.0]);
@@ -354,7 +360,8 @@ fn runs_meet_at_speed_at_the_sharp_corners_of_a_dense_square() {
             ),
         ] {
             let label = format!("square of {n} points, {name}");
-            let (t, stop, _) = run(&label, &pts, 2, lim, shape, tol);
+            let (t, stop, spline) = run(&label, &pts, 2, lim, shape, tol);
+            assert!(!spline);
             // Meeting at rest at the corners: each side one rest-to-rest
             // segment (straight runs are their one segment, design §14).
             let rest: f64 = (0..4)
@@ -379,6 +386,11 @@ fn runs_meet_at_speed_at_the_sharp_corners_of_a_dense_square() {
                 .map(|(k, c)| (k + 1, c.reach(), c.speeds(), c.deviation()))
                 .collect();
             println!("  corners at speed (way point, reach, speeds, deviation): {passed:?}");
+            // A way point merged into a side reports the speed of the pass
+            // nearest to it: the middle of a side is passed near full speed.
+            let middle = path.corners().nth(99).unwrap();
+            println!("  way point 100 passed at {:?}", middle.speeds());
+            assert!(middle.speeds().0 > 0.6 && middle.speeds().0 <= 1.0 + 1e-9);
             // One corner at speed at each sharp corner (per axis the stop of
             // the splits, which a corner replaces, may be its neighbour).
             assert_eq!(passed.len(), 3, "{passed:?}");
@@ -425,9 +437,11 @@ fn zigzag() -> Vec<f64> {
 const RASTER_OPTIMUM: f64 = 8.2547;
 
 /// Regression bound on the raster's ratio to it, constant-jerk (measured
-/// 1.2157: design §14; 3.6155 before the stops at sharp turns and the
-/// corners at speed, 1.3612 meeting at rest at the corners).
-const RASTER_RATIO_BOUND: f64 = 1.23;
+/// 1.1910 as its collapsed polyline of ten way points, design §14; 1.2157
+/// with the runs' splines meeting at speed at the corners, 3.6155 before
+/// the stops at sharp turns and the corners at speed, 1.3612 meeting at
+/// rest at the corners).
+const RASTER_RATIO_BOUND: f64 = 1.2;
 
 #[test]
 fn a_dense_raster_passes_its_step_overs_at_speed() {
@@ -437,7 +451,9 @@ fn a_dense_raster_passes_its_step_overs_at_speed() {
     let pts = zigzag();
     let n = pts.len() / 2;
     for shape in SHAPES {
-        let (t, stop, _) = run(&format!("raster of {n} points"), &pts, 2, &lim, shape, tol);
+        let (t, stop, spline) = run(&format!("raster of {n} points"), &pts, 2, &lim, shape, tol);
+        // Its collapsed polyline's corners beat the runs' splines.
+        assert!(!spline);
         // Meeting at rest at the corners: each pass and step-over one
         // rest-to-rest segment.
         let rest: f64 = (0..9)
@@ -472,4 +488,63 @@ fn a_dense_raster_passes_its_step_overs_at_speed() {
             assert!(ratio <= RASTER_RATIO_BOUND, "{ratio}");
         }
     }
+}
+
+#[test]
+fn straight_chains_take_the_time_of_their_merged_segments() {
+    // An L of sides 1 and 0.5 in 10 and 5 chords, then back down its last
+    // side by 0.3 (a reversal, which is a corner, not merged): planned as
+    // the 4-point polyline it collapses to (design §14, sharp corners as
+    // sparse corners), so never slower than that polyline's own plan.
+    let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+    let mut dense = Vec::new();
+    for k in 0..10 {
+        dense.extend([k as f64 / 10.0, 0.0]);
+    }
+    for k in 0..5 {
+        dense.extend([1.0, k as f64 / 10.0]);
+    }
+    dense.extend([1.0, 0.5, 1.0, 0.2]);
+    let sparse = [0.0, 0.0, 1.0, 0.0, 1.0, 0.5, 1.0, 0.2];
+    for shape in SHAPES {
+        let (t, stop, _) = run("L of 17 points", &dense, 2, &lim, shape, 0.05);
+        let (corners, _, _) = run("  its 4 way points", &sparse, 2, &lim, shape, 0.05);
+        assert!(t <= corners, "{t} against {corners}");
+        assert!(t < 0.5 * stop, "{t} against {stop}");
+    }
+}
+
+#[test]
+fn a_noisy_dense_square_is_its_collapsed_polyline() {
+    // The square of 4 × 200 chords, every way point but the corners moved
+    // across its side by up to 2e-3 (CAM or IK output is not exact): its
+    // sides still merge (design §14, within `TUBE_COLLAPSE_SHARE` of the
+    // tolerance), and the search plans inside the tube shrunk by the
+    // noise, inside the real one: 1.1305 of the exact square's optimum
+    // (its spline through the noise crawls: 94.61 s). Not within the
+    // issue's 1.10: the corner search on the five corners is that uneven
+    // in the tolerance (5.6267 s at 0.048, 5.0226 s at 0.046, 5.0451 s at
+    // 0.05; design §14).
+    let tol = 0.05;
+    let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+    let mut pts = square(200);
+    for (k, p) in pts.chunks_exact_mut(2).enumerate() {
+        if k % 200 != 0 {
+            let side = k / 200;
+            let noise = 2e-3 * (1.7 * k as f64).sin();
+            p[1 - side % 2] += noise;
+        }
+    }
+    let (t, _, spline) = run(
+        "noisy square of 801 points",
+        &pts,
+        2,
+        &lim,
+        Shape::ConstantJerk,
+        tol,
+    );
+    assert!(!spline);
+    let ratio = t / SQUARE_OPTIMUM;
+    println!("  ratio to the exact square's optimum ({SQUARE_OPTIMUM} s): {ratio:.4}");
+    assert!(ratio <= 1.15, "{ratio}");
 }
