@@ -757,7 +757,7 @@ pub fn plan_tube<'a>(
     // short paths, and the fastest is kept.
     let searched =
         if (spline.is_none() && collapsed.is_none()) || n - 2 <= TUBE_SPLINE_SEARCH_CORNERS {
-            ladder(&plan, pieces)?;
+            ladder(&plan, pieces, &TUBE_LADDER)?;
             Some(pieces.iter().map(TubePiece::duration).sum::<f64>())
         } else {
             None
@@ -781,15 +781,16 @@ pub fn plan_tube<'a>(
     finish(&plan, points, storage, count, !splined)
 }
 
-/// The search at `plan`'s tolerance and at the smaller tolerances of the
-/// ladder ([`TUBE_LADDER`]), the fastest left in `pieces` (design §14).
-fn ladder(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<(), Error> {
+/// The search at `plan`'s tolerance times each of `rungs` (the last 1:
+/// [`TUBE_LADDER`], or [`TUBE_COLLAPSED_LADDER`]), the fastest left in
+/// `pieces` (design §14).
+fn ladder(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], rungs: &[f64]) -> Result<(), Error> {
     // The search at `δ` and at the smaller tolerances of the ladder, the
     // fastest kept (design §14): a plan inside a smaller tube is inside
     // this one, so the path at `δ` is never longer than the search's at
     // any `δ·r` of the ladder.
     let (mut best, mut best_rung) = (f64::INFINITY, 0usize);
-    for (rung, r) in TUBE_LADDER.into_iter().enumerate() {
+    for (rung, &r) in rungs.iter().enumerate() {
         let at = Planner {
             tolerance: plan.tolerance * r,
             ..*plan
@@ -802,10 +803,10 @@ fn ladder(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<(), Error>
             }
         }
     }
-    if best_rung + 1 != TUBE_LADDER.len() {
+    if best_rung + 1 != rungs.len() {
         // Planned again from the kept corners with the rung's planner: the
         // same inputs, so the same pieces (deterministic).
-        let r = TUBE_LADDER.get(best_rung).copied().unwrap_or(1.0);
+        let r = rungs.get(best_rung).copied().unwrap_or(1.0);
         let at = Planner {
             tolerance: plan.tolerance * r,
             ..*plan
@@ -822,6 +823,13 @@ fn ladder(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<(), Error>
 /// as sparse corners): the corner search's limit beside a spline
 /// ([`TUBE_SPLINE_SEARCH_CORNERS`] interior ones) and the two ends.
 const COLLAPSED_POINTS: usize = TUBE_SPLINE_SEARCH_CORNERS + 2;
+
+/// The tolerance ladder of the search on a collapsed polyline (design
+/// §14): finer than [`TUBE_LADDER`], since the search is uneven in the
+/// tolerance (the closed square's five corners: 5.6267 s at 0.0485,
+/// 4.9997 s at 0.0475, 5.0451 s at 0.05) and a collapsed polyline has few
+/// corners.
+pub const TUBE_COLLAPSED_LADDER: [f64; 8] = [0.5, 0.6, 0.7, 0.8, 0.85, 0.9, 0.95, 1.0];
 
 /// Way points before a loose chain's end that [`collapse`] also tries as
 /// its end (design §14).
@@ -1020,7 +1028,7 @@ fn plan_collapsed(plan: &Planner<'_, '_>, c: &Collapsed, pieces: &mut [TubePiece
         ..*plan
     };
     let count = 2 * m - 3;
-    ladder(&at, pieces.get_mut(..count)?).ok()?;
+    ladder(&at, pieces.get_mut(..count)?, &TUBE_COLLAPSED_LADDER).ok()?;
     // Each corner's reported deviation to round-off against its merged
     // segments (`finish` knows only the path's short chords), then raised,
     // with every bound, by how far the path's way points are from them.

@@ -329,7 +329,7 @@ fn square(per: usize) -> Vec<f64> {
 const SQUARE_OPTIMUM: f64 = 5.0565;
 
 /// Regression bound on the square's ratio to it, constant-jerk (measured
-/// 0.9977 as its collapsed polyline of five way points, design §14;
+/// 0.9888 as its collapsed polyline of five way points, design §14;
 /// 1.1393 with the runs' splines meeting at speed at the corners, 1.3448
 /// meeting at rest).
 const SQUARE_RATIO_BOUND: f64 = 1.0;
@@ -437,11 +437,11 @@ fn zigzag() -> Vec<f64> {
 const RASTER_OPTIMUM: f64 = 8.2547;
 
 /// Regression bound on the raster's ratio to it, constant-jerk (measured
-/// 1.1910 as its collapsed polyline of ten way points, design §14; 1.2157
+/// 1.1700 as its collapsed polyline of ten way points, design §14; 1.2157
 /// with the runs' splines meeting at speed at the corners, 3.6155 before
 /// the stops at sharp turns and the corners at speed, 1.3612 meeting at
 /// rest at the corners).
-const RASTER_RATIO_BOUND: f64 = 1.2;
+const RASTER_RATIO_BOUND: f64 = 1.18;
 
 #[test]
 fn a_dense_raster_passes_its_step_overs_at_speed() {
@@ -520,11 +520,10 @@ fn a_noisy_dense_square_is_its_collapsed_polyline() {
     // across its side by up to 2e-3 (CAM or IK output is not exact): its
     // sides still merge (design §14, within `TUBE_COLLAPSE_SHARE` of the
     // tolerance), and the search plans inside the tube shrunk by the
-    // noise, inside the real one: 1.1305 of the exact square's optimum
-    // (its spline through the noise crawls: 94.61 s). Not within the
-    // issue's 1.10: the corner search on the five corners is that uneven
-    // in the tolerance (5.6267 s at 0.048, 5.0226 s at 0.046, 5.0451 s at
-    // 0.05; design §14).
+    // noise, inside the real one, on the finer ladder of a collapsed
+    // polyline: 0.9928 of the exact square's optimum (its spline through
+    // the noise crawls: 94.61 s; 1.1305 on the sparse ladder, the search
+    // being uneven in the tolerance, design §14).
     let tol = 0.05;
     let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
     let mut pts = square(200);
@@ -546,5 +545,5 @@ fn a_noisy_dense_square_is_its_collapsed_polyline() {
     assert!(!spline);
     let ratio = t / SQUARE_OPTIMUM;
     println!("  ratio to the exact square's optimum ({SQUARE_OPTIMUM} s): {ratio:.4}");
-    assert!(ratio <= 1.15, "{ratio}");
+    assert!(ratio <= 1.02, "{ratio}");
 }
