@@ -21,7 +21,7 @@ fn report(name: &str, pts: &[f64], dim: usize, lim: &PathLimits<'_>) {
         let mut storage = vec![TubePiece::default(); 2 * n - 3];
         let path = plan_tube_bounded(pts, dim, lim, shape, 1e-3, &mut storage).unwrap();
         let curved = path.corners().filter(|c| c.curved()).count();
-        let stopped = path.corners().filter(|c| c.reach() == 0.0).count();
+        let stopped = path.corners().filter(|c| c.speeds().0 == 0.0).count();
         println!(
             "{name} {shape:?}: {:.4} s (stopping at every way point {:.4} s), \
              {stopped} of {} corners stopped, {curved} curved",

@@ -219,7 +219,7 @@ pub(crate) fn eval(
 /// of its profile `m`: `m` itself, or for a stretch planned backwards
 /// (design §14, joined at acceleration) `u(t) = L − q(T − t)`, so
 /// `u̇ = q̇`, `ü = −q̈`, `u⃛ = q⃛` at `T − t`.
-fn along(m: &Motion, span: &Span, t: f64) -> Option<State> {
+pub(crate) fn along(m: &Motion, span: &Span, t: f64) -> Option<State> {
     if !span.reversed {
         return m.axis_at(0, t);
     }
@@ -245,8 +245,8 @@ pub(crate) struct Request<'p, 'l> {
 /// Bounds on `|x'|`, `|x''|`, `|x'''|`: one entry under norm limits, one
 /// per axis under per-axis limits.
 #[derive(Clone, Copy, Default)]
-struct Bounds {
-    d: [[f64; MAX_AXES]; 3],
+pub(crate) struct Bounds {
+    pub(crate) d: [[f64; MAX_AXES]; 3],
 }
 
 impl Request<'_, '_> {
@@ -1072,7 +1072,7 @@ fn tightest_span(req: &Request<'_, '_>, pieces: &[TubePiece]) -> Option<usize> {
 
 /// The largest speed the bounds `b` allow: `min(vmax/D1, √(amax/D2),
 /// ∛(jmax/D3))` over the norms or axes.
-fn speed_cap(req: &Request<'_, '_>, b: &Bounds) -> f64 {
+pub(crate) fn speed_cap(req: &Request<'_, '_>, b: &Bounds) -> f64 {
     let mut top = f64::INFINITY;
     for i in 0..req.entries() {
         let [vmax, amax, jmax] = req.limit(i);
@@ -1126,11 +1126,11 @@ fn run(
 /// length, the speed those bounds allow and the acceleration they allow at
 /// rest (`min_i amax_i/D1_i`).
 #[derive(Clone, Copy, Default)]
-struct Stretch {
-    bounds: Bounds,
-    length: f64,
-    top: f64,
-    accel: f64,
+pub(crate) struct Stretch {
+    pub(crate) bounds: Bounds,
+    pub(crate) length: f64,
+    pub(crate) top: f64,
+    pub(crate) accel: f64,
 }
 
 /// Stretch `a` to `b` of the run `run` (its first and last way points):
@@ -1544,7 +1544,7 @@ fn join(req: &Request<'_, '_>, st: &[Stretch], (start, end): (End, End)) -> Opti
 /// from the higher end speed up to the stretch's cap, a grid of
 /// [`SPLINE_STRETCH_GRID`] speeds by as many acceleration shares, then a
 /// local search by [`SPLINE_STRETCH_STEPS`].
-fn stretch_profile(
+pub(crate) fn stretch_profile(
     req: &Request<'_, '_>,
     st: &Stretch,
     x: (f64, f64),
@@ -1552,7 +1552,7 @@ fn stretch_profile(
 ) -> Option<(f64, Limits)> {
     let low = x.0.max(y.0);
     let room = st.top - low;
-    if !(room > 0.0 && st.top.is_finite()) {
+    if !(room >= 0.0 && st.top.is_finite()) {
         return None;
     }
     let duration = |f: f64, lambda: f64| -> Option<(f64, Limits)> {
@@ -1613,7 +1613,7 @@ fn stretch_profile(
 /// spline's bounds hold only over the stretch, and its spans are timed by
 /// when the profile first reaches them). From and to rest the `sine`
 /// profile's dip (design §3) is the run's margin, as for one profile.
-fn stretch_motion(
+pub(crate) fn stretch_motion(
     req: &Request<'_, '_>,
     length: f64,
     x: (f64, f64),
@@ -1883,7 +1883,7 @@ fn span(pieces: &[TubePiece], i: usize) -> Span {
 /// Raises `bounds` by the span's proven `|x'|`, `|x''|`, `|x'''|` over
 /// `[lo, hi]` and returns its proven distance to its chord there (the
 /// Bernstein control points of design §14's dense section).
-fn span_bounds(
+pub(crate) fn span_bounds(
     req: &Request<'_, '_>,
     span: &Span,
     i: usize,
@@ -1932,7 +1932,7 @@ fn span_bounds(
 /// The span's largest distance to the polyline near segment `i` over
 /// `w ∈ [lo, hi]`: [`SPLINE_DEVIATION_SAMPLES`] samples, the largest
 /// refined by a golden section search between its neighbours.
-fn measure(req: &Request<'_, '_>, span: &Span, i: usize, lo: f64, hi: f64) -> f64 {
+pub(crate) fn measure(req: &Request<'_, '_>, span: &Span, i: usize, lo: f64, hi: f64) -> f64 {
     let dim = req.dim.min(MAX_AXES);
     let f = |w: f64| req.near_distance(i, &span.point(dim, w));
     let m = SPLINE_DEVIATION_SAMPLES;
@@ -1963,7 +1963,7 @@ fn measure(req: &Request<'_, '_>, span: &Span, i: usize, lo: f64, hi: f64) -> f6
 
 /// The first time in `[lo, hi]` at which the profile reaches `u`, by
 /// bisection.
-fn reach_time(m: &Motion, span: &Span, u: f64, lo: f64, hi: f64) -> f64 {
+pub(crate) fn reach_time(m: &Motion, span: &Span, u: f64, lo: f64, hi: f64) -> f64 {
     let (mut a, mut b) = (lo, hi);
     for _ in 0..SPLINE_BISECTION_STEPS {
         let mid = 0.5 * (a + b);

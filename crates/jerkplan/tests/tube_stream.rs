@@ -331,8 +331,21 @@ fn run_while_moving(
     tol: f64,
     lead: f64,
 ) -> (usize, f64) {
+    run_while_moving_in(pts, dim, b, shape, tol, lead, 6)
+}
+
+/// [`run_while_moving`] with storage for `capacity` pieces.
+fn run_while_moving_in(
+    pts: &[f64],
+    dim: usize,
+    b: &Bounds,
+    shape: Shape,
+    tol: f64,
+    lead: f64,
+    capacity: usize,
+) -> (usize, f64) {
     let n = pts.len() / dim;
-    let mut s = stream(b, shape, tol, &pts[..dim], 6);
+    let mut s = stream(b, shape, tol, &pts[..dim], capacity);
     let mut pushed = 1;
     let mut passing = 0;
     let mut prev: Option<Set> = None;
@@ -342,7 +355,7 @@ fn run_while_moving(
             match s.push(&pts[pushed * dim..(pushed + 1) * dim]) {
                 Ok(PushOutcome::Blended) => passing += 1,
                 Ok(_) => {}
-                Err(Error::WindowFull { capacity: 6 }) => break,
+                Err(Error::WindowFull { capacity: c }) if c == capacity => break,
                 Err(e) => panic!("{e:?}"),
             }
             pushed += 1;
@@ -700,6 +713,53 @@ fn garbage_never_panics() {
                 .chain(&a)
                 .chain(&j)
                 .all(|x| x.is_finite()));
+        }
+    }
+}
+
+/// The issue's circle of radius 1 as 513 way points (`tests/dense.rs`).
+fn circle(n: usize) -> Vec<f64> {
+    let m = (n - 1) as f64;
+    (0..n)
+        .flat_map(|k| {
+            let th = 2.0 * std::f64::consts::PI * k as f64 / m;
+            if k == n - 1 {
+                [1.0, 0.0]
+            } else {
+                [th.cos(), th.sin()]
+            }
+        })
+        .collect()
+}
+
+#[test]
+fn dense_circle_streamed_as_a_spline() {
+    // Design §15, dense runs: pushed first, the stream plays
+    // `plan_tube_bounded` bit for bit, inside the tube and the limits at
+    // every set-point, and passes the way points at speed, within 1.2× of
+    // `plan_tube`'s spline (regression bound; measured 1.109× constant-jerk).
+    let pts = circle(513);
+    let b = Bounds::Norm([1.0, 2.0, 10.0]);
+    let tol = 1e-3;
+    let mut ratios = Vec::new();
+    for shape in Shape::ALL {
+        let ([bounded, full, stop], _) = pushed_first(&pts, 2, &b, shape, tol);
+        println!(
+            "circle, 513 points, {shape:?}: bounded {bounded:.4} s, plan_tube {full:.4} s \
+             ({:.4}×), stopping {stop:.4} s",
+            bounded / full
+        );
+        assert!(bounded < 0.06 * stop);
+        ratios.push(bounded / full);
+    }
+    assert!(ratios.iter().all(|r| *r <= 1.2), "{ratios:?}");
+    // Pushed while moving, storage for 200 way points ahead: the same
+    // checks at every set-point (`run_while_moving`), and the speed kept.
+    for (lead, expect) in [(1.0, 9.0), (3.0, 8.6)] {
+        for shape in Shape::ALL {
+            let (passing, end) = run_while_moving_in(&pts, 2, &b, shape, tol, lead, 400);
+            println!("circle {shape:?} lead {lead} s: {passing} passing, ends at {end:.3} s");
+            assert!(passing > 500 && end < expect, "{passing} {end}");
         }
     }
 }

@@ -46,6 +46,12 @@ use crate::tube::{
 };
 use core::f64::consts::FRAC_PI_2;
 
+mod dense;
+pub use dense::{
+    TUBE_STREAM_DENSE_CHORD, TUBE_STREAM_DENSE_HEADROOM, TUBE_STREAM_DENSE_RUN,
+    TUBE_STREAM_DENSE_WINDOW,
+};
+
 /// The start grid of design §14 at one corner: every speed, angle (norm
 /// limits; one per axis) and reach.
 const GRID: usize = TUBE_START_SPEEDS.len() * TUBE_START_ANGLES.len() * TUBE_START_REACHES;
@@ -264,6 +270,19 @@ impl Rule {
                 n: points.len() / self.dim.max(1),
             })
         })
+    }
+
+    /// The line from rest at `a` to rest at `b`, `None` where the planner
+    /// refuses it.
+    fn rest_to_rest_between(&self, a: &[f64; MAX_AXES], b: &[f64; MAX_AXES]) -> Option<TubePiece> {
+        let d = ..self.dim;
+        let mut buf = [0.0; 2 * MAX_AXES];
+        fill(
+            &mut buf,
+            &[a.get(d).unwrap_or(&[]), b.get(d).unwrap_or(&[])],
+        );
+        self.rest_to_rest(buf.get(..2 * self.dim).unwrap_or(&[]))
+            .ok()
     }
 
     /// The line from rest at `q` to rest at `w` (`points` = `[q, w]`).
@@ -1148,6 +1167,12 @@ pub struct TubeStream<B> {
     tick: u64,
     /// The way point before `last` (`None`: at rest, or stopped).
     prev: Option<[f64; MAX_AXES]>,
+    /// The way point before `prev` (`None`: none since rest).
+    before: Option<[f64; MAX_AXES]>,
+    /// The dense run being extended (design §15), if any.
+    dense: Option<dense::Run>,
+    /// The longest dense segment ([`TUBE_STREAM_DENSE_CHORD`]).
+    dense_chord: f64,
     /// The corner chosen at `prev` (stopped at the first way point).
     at_prev: Corner,
     /// Where the known motion ends at rest: the last way point received
@@ -1189,6 +1214,7 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
         for (x, y) in last.iter_mut().zip(start) {
             *x = *y;
         }
+        let dense_chord = dense::dense_chord(limits, start.len());
         Ok(TubeStream {
             pieces,
             ring: Ring::default(),
@@ -1196,6 +1222,9 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
             period,
             tick: 0,
             prev: None,
+            before: None,
+            dense: None,
+            dense_chord,
             at_prev: Corner::STOP,
             last,
             stopping: false,
@@ -1227,8 +1256,8 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
         self.pieces.as_ref().len()
     }
 
-    /// Way points ahead of the arm (each unfinished line ends at one; none
-    /// while stopping).
+    /// Way points ahead of the arm (each unfinished line, or span of a
+    /// dense run, ends at or near one; none while stopping).
     pub fn queued(&self) -> usize {
         if self.stopping {
             return 0;
@@ -1236,7 +1265,9 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
         let now = self.time();
         (0..self.ring.len())
             .filter_map(|i| self.piece(i))
-            .filter(|p| p.kind == TubePieceKind::Line && end(p) > now)
+            .filter(|p| {
+                matches!(p.kind, TubePieceKind::Line | TubePieceKind::Spline) && end(p) > now
+            })
             .count()
     }
 
@@ -1339,6 +1370,14 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
             fill(&mut buf, &[&self.last[d], point]);
             let piece = self.rule.rest_to_rest(buf.get(..2 * dim).unwrap_or(&[]))?;
             self.append(piece, now);
+            // From rest a dense segment starts a dense run at no cost: the
+            // line is the run's first, along its segment.
+            let mut w = [0.0; MAX_AXES];
+            for (x, y) in w.iter_mut().zip(point) {
+                *x = *y;
+            }
+            self.dense = (distance(&self.last, &w, dim) <= self.dense_chord)
+                .then(|| dense::Run::new(&self.last, &w, dim));
             self.advance(point, Corner::STOP);
             return Ok(PushOutcome::FromRest);
         };
@@ -1352,6 +1391,49 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
             // or a stop (refused above until it is over).
             return Err(Error::Stopping);
         };
+        let mut w = [0.0; MAX_AXES];
+        for (x, y) in w.iter_mut().zip(point) {
+            *x = *y;
+        }
+        // A dense run (design §15) goes on where it can; where it cannot,
+        // the plan stops at its last way point (its last line ends there
+        // off the segment into it, which a corner could not take over).
+        let mut ended = false;
+        if let Some(run) = self.dense.take() {
+            if let Some((next, x)) = self.extend_run(&run, &w, now) {
+                let outcome = self.apply(x);
+                self.dense = Some(next);
+                self.advance(point, Corner::STOP);
+                return Ok(outcome);
+            }
+            // A run of one segment is still its line along it, which a
+            // corner can take over.
+            ended = !run.is_line();
+        }
+        let recent = self
+            .before
+            .map(|b| [b, prev, self.last, w])
+            .filter(|pts| dense::is_dense(pts, self.dense_chord, dim));
+        if ended || recent.is_some() {
+            let mut buf = [0.0; 2 * MAX_AXES];
+            fill(&mut buf, &[&self.last[d], point]);
+            let piece = self.rule.rest_to_rest(buf.get(..2 * dim).unwrap_or(&[]))?;
+            let t = self.last_piece().map_or(now, end);
+            let corner = TubePiece {
+                kind: TubePieceKind::Corner,
+                origin: self.last,
+                dim,
+                corner: Corner::STOP,
+                ..TubePiece::default()
+            };
+            self.append(corner, t);
+            self.append(piece, t);
+            if recent.is_some() {
+                self.dense = Some(dense::Run::new(&self.last, &w, dim));
+            }
+            self.advance(point, Corner::STOP);
+            return Ok(PushOutcome::Stops);
+        }
         let mut buf = [0.0; 3 * MAX_AXES];
         fill(&mut buf, &[&prev[d], &self.last[d], point]);
         let from = if line.start < now {
@@ -1393,6 +1475,7 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
     /// `point` is now the last way point, `corner` the one chosen at the
     /// way point before it.
     fn advance(&mut self, point: &[f64], corner: Corner) {
+        self.before = self.prev;
         self.prev = Some(self.last);
         self.at_prev = corner;
         self.last = [0.0; MAX_AXES];
@@ -1444,6 +1527,8 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
             break;
         }
         self.prev = None;
+        self.before = None;
+        self.dense = None;
         self.at_prev = Corner::STOP;
         self.stopping = true;
         Ok(())
@@ -1540,42 +1625,14 @@ pub fn plan_tube_bounded<'a>(
     storage: &'a mut [TubePiece],
 ) -> Result<Tube<'a>, Error> {
     let n = crate::tube::check(points, dim, limits, tolerance, storage.len())?;
-    let rule = Rule::new(limits, dim, shape, tolerance)?;
     let point = |i: usize| points.get(i * dim..(i + 1) * dim).unwrap_or(&[]);
-    // The first line from rest, then each way point's push: the stream's
-    // steps with the arm not yet moving.
-    let mut buf = [0.0; 3 * MAX_AXES];
-    fill(&mut buf, &[point(0), point(1)]);
-    let mut line = rule.rest_to_rest(buf.get(..2 * dim).unwrap_or(&[]))?;
-    line.start = 0.0;
-    let mut at_p = Corner::STOP;
-    for i in 1..n - 1 {
-        fill(&mut buf, &[point(i - 1), point(i), point(i + 1)]);
-        let choice = rule.choose(Window {
-            points: buf.get(..3 * dim).unwrap_or(&[]),
-            at_p,
-            line: &line,
-            from: Start::Planned,
-        })?;
-        if let Some(mut l) = choice.line {
-            l.start = line.start;
-            line = l;
-        }
-        let mut corner = choice.corner;
-        corner.start = end(&line);
-        let mut out = choice.out;
-        out.start = end(&corner);
-        if let Some(slot) = storage.get_mut(2 * i - 2) {
-            *slot = line;
-        }
-        if let Some(slot) = storage.get_mut(2 * i - 1) {
-            *slot = corner;
-        }
-        at_p = corner.corner;
-        line = out;
-    }
-    if let Some(slot) = storage.get_mut(2 * n - 4) {
-        *slot = line;
+    // The stream itself over the caller's storage, every way point pushed
+    // before its first set-point: its ring starts at slot 0 and nothing
+    // retires, so it holds line (or span), corner, line, … in the slots
+    // of `plan_tube` (`2·n − 3`).
+    let mut stream = TubeStream::new(&mut *storage, limits, 1.0, shape, tolerance, point(0))?;
+    for i in 1..n {
+        stream.push(point(i))?;
     }
     let storage: &'a [TubePiece] = storage;
     Tube::from_planned(points, dim, storage)
