@@ -751,15 +751,20 @@ fn dense_circle_streamed_as_a_spline() {
         );
         assert!(bounded < 0.06 * stop);
         ratios.push(bounded / full);
-    }
-    assert!(ratios.iter().all(|r| *r <= 1.2), "{ratios:?}");
-    // Pushed while moving, storage for 200 way points ahead: the same
-    // checks at every set-point (`run_while_moving`), and the speed kept.
-    for (lead, expect) in [(1.0, 9.0), (3.0, 8.6)] {
-        for shape in Shape::ALL {
+        // Pushed while moving, storage for 200 way points ahead, each way
+        // point pushed once fewer than `lead` seconds of motion are left:
+        // the checks of `run_while_moving` at every set-point, and the
+        // speed kept once the lead covers a braking (about 1.2 s here;
+        // regression bounds, measured at 1.5 s 4.7–9.4 % later than pushed
+        // first, at 3 s on its tick).
+        for (lead, slower) in [(1.5, 1.12), (3.0, 1.001)] {
             let (passing, end) = run_while_moving_in(&pts, 2, &b, shape, tol, lead, 400);
             println!("circle {shape:?} lead {lead} s: {passing} passing, ends at {end:.3} s");
-            assert!(passing > 500 && end < expect, "{passing} {end}");
+            assert!(
+                passing >= 509 && end <= slower * bounded + PERIOD,
+                "{passing} {end}"
+            );
         }
     }
+    assert!(ratios.iter().all(|r| *r <= 1.2), "{ratios:?}");
 }

@@ -312,11 +312,12 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
             start: last.start,
             run_start: false,
         };
-        // The window starts at the earliest span whose start is at zero
-        // acceleration (the run's start, or where the plan cruises), where
-        // there is one: a profile of §8 from a state of high acceleration
-        // may not be allowed (its speed, the acceleration released, would
-        // pass the profile's limit by the bound of `spline`'s stretches).
+        // The window starts at the span whose start has the least
+        // acceleration, the earliest of those (the run's start, or where
+        // the plan cruises, at zero; else near the top of its speed): a
+        // profile of §8 from a state of high acceleration may not be
+        // allowed (its speed, the acceleration released, would pass the
+        // profile's limit by the bound of `spline`'s stretches).
         let mut calm: Option<Replan> = None;
         for k in 0..old.min(TUBE_STREAM_DENSE_WINDOW - 1) {
             let Some(pos) = len.checked_sub(3 + 2 * k) else {
@@ -336,82 +337,113 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
             } else {
                 speed_at(p, 0.0)?
             };
-            if re.from.1 == 0.0 {
+            if calm.is_none_or(|c| libm::fabs(re.from.1) <= libm::fabs(c.from.1)) {
                 calm = Some(re);
             }
         }
-        if let Some(c) = calm {
-            re = c;
+        // The latest span not begun, too: the state where the last profile
+        // left the new one the fewest spans.
+        let mut latest = re;
+        if let Some(pos) = len.checked_sub(3) {
+            if let Some(p) = self
+                .piece(pos)
+                .filter(|p| p.kind == TubePieceKind::Spline && p.start >= now && re.spans > 0)
+            {
+                latest = Replan {
+                    first: Some(pos),
+                    spans: 1,
+                    start: p.start,
+                    run_start: old == 1,
+                    from: if old == 1 {
+                        (0.0, 0.0)
+                    } else {
+                        speed_at(p, 0.0)?
+                    },
+                };
+            }
         }
-        let total = (re.spans + 1) as f64 * h;
-        let from_rest = re.from == (0.0, 0.0);
         let ctrl_pts = flat(&ctrl, dim);
         let head_pts = flat(&run.head, dim);
-        let planned = self.rule.limits.with(dim, |limits| {
-            let req = Request {
-                points: ctrl_pts.get(..4 * dim).unwrap_or(&[]),
-                dim,
-                limits,
-                shape: self.rule.shape,
-                tolerance: tol,
-                n: 4,
-            };
-            let head_req = Request {
-                points: head_pts.get(..3 * dim).unwrap_or(&[]),
-                n: 3,
-                ..req
-            };
-            let plan = |margin: f64| -> Option<(Motion, Limits)> {
-                let mut bounds = Bounds::default();
-                for k in 0..re.spans {
-                    let pos = re.first? + 2 * k;
-                    let span = self.piece(pos)?.spline;
-                    let lo = if k == 0 && from_rest { -margin } else { 0.0 };
-                    let d = spline::span_bounds(&head_req, &span, 1, lo, h, &mut bounds);
-                    // The run's first span from rest: its start over the
-                    // dip, against the run's first segments.
-                    if k == 0 && re.run_start && !(d <= tol) {
+        let profile = |re: &Replan| -> Option<(Motion, f64)> {
+            let total = (re.spans + 1) as f64 * h;
+            let from_rest = re.from == (0.0, 0.0);
+            let planned = self.rule.limits.with(dim, |limits| {
+                let req = Request {
+                    points: ctrl_pts.get(..4 * dim).unwrap_or(&[]),
+                    dim,
+                    limits,
+                    shape: self.rule.shape,
+                    tolerance: tol,
+                    n: 4,
+                };
+                let head_req = Request {
+                    points: head_pts.get(..3 * dim).unwrap_or(&[]),
+                    n: 3,
+                    ..req
+                };
+                let plan = |margin: f64| -> Option<(Motion, Limits)> {
+                    let mut bounds = Bounds::default();
+                    for k in 0..re.spans {
+                        let pos = re.first? + 2 * k;
+                        let span = self.piece(pos)?.spline;
+                        let lo = if k == 0 && from_rest { -margin } else { 0.0 };
+                        let d = spline::span_bounds(&head_req, &span, 1, lo, h, &mut bounds);
+                        // The run's first span from rest: its start over the
+                        // dip, against the run's first segments.
+                        if k == 0 && re.run_start && !(d <= tol) {
+                            return None;
+                        }
+                    }
+                    let lo = if re.spans == 0 { -margin } else { 0.0 };
+                    let d = spline::span_bounds(&req, &new, 1, lo, h + margin, &mut bounds);
+                    if !(d <= tol) {
                         return None;
                     }
-                }
-                let lo = if re.spans == 0 { -margin } else { 0.0 };
-                let d = spline::span_bounds(&req, &new, 1, lo, h + margin, &mut bounds);
-                if !(d <= tol) {
-                    return None;
-                }
-                // Headroom below the cap, so that the next push, whose
-                // window's bounds may be a little tighter, can still start
-                // from the speed this profile cruises at; a state above
-                // the headroom keeps its speed as the profile's limit.
-                let cap = spline::speed_cap(&req, &bounds);
-                let top = cap * (1.0 - TUBE_STREAM_DENSE_HEADROOM);
-                let st = Stretch {
-                    bounds,
-                    length: total,
-                    top: top.max(re.from.0).min(cap),
-                    accel: 0.0,
+                    // Headroom below the cap, so that the next push, whose
+                    // window's bounds may be a little tighter, can still start
+                    // from the speed this profile cruises at; a state above
+                    // the headroom keeps its speed as the profile's limit.
+                    let cap = spline::speed_cap(&req, &bounds);
+                    let top = cap * (1.0 - TUBE_STREAM_DENSE_HEADROOM);
+                    let st = Stretch {
+                        bounds,
+                        length: total,
+                        top: top.max(re.from.0).min(cap),
+                        accel: 0.0,
+                    };
+                    let (_, lim) = spline::stretch_profile(&req, &st, re.from, (0.0, 0.0))?;
+                    let (m, _) = spline::stretch_motion(&req, total, re.from, (0.0, 0.0), &lim)?;
+                    Some((m, lim))
                 };
-                let (_, lim) = spline::stretch_profile(&req, &st, re.from, (0.0, 0.0))?;
-                let (m, _) = spline::stretch_motion(&req, total, re.from, (0.0, 0.0), &lim)?;
-                Some((m, lim))
-            };
-            // The `sine` profile dips past its rest ends (design §3): the
-            // end spans are bounded over twice the dip of the profile
-            // planned without that margin, and the profile planned with
-            // the wider bounds must dip no farther (as offline).
-            let Some((m, lim)) = plan(0.0) else {
-                return Ok(None);
-            };
-            let dip = self.rule.shape.retrograde_dip(&lim);
-            if !(dip > 0.0) {
-                return Ok(Some((m, 0.0)));
+                // The `sine` profile dips past its rest ends (design §3): the
+                // end spans are bounded over twice the dip of the profile
+                // planned without that margin, and the profile planned with
+                // the wider bounds must dip no farther (as offline).
+                let Some((m, lim)) = plan(0.0) else {
+                    return Ok(None);
+                };
+                let dip = self.rule.shape.retrograde_dip(&lim);
+                if !(dip > 0.0) {
+                    return Ok(Some((m, 0.0)));
+                }
+                let margin = SPLINE_DIP_MARGIN * dip;
+                Ok(plan(margin)
+                    .filter(|(_, l)| self.rule.shape.retrograde_dip(l) <= margin)
+                    .map(|(m, _)| (m, margin)))
+            });
+            planned.ok().flatten()
+        };
+        // Where the window's start allows no profile (the speed there,
+        // its acceleration released, above the limit the window allows),
+        // the earliest span not begun, then the latest.
+        let mut found = None;
+        for c in [calm.unwrap_or(re), re, latest] {
+            if let Some(x) = profile(&c) {
+                found = Some((c, x));
+                break;
             }
-            let margin = SPLINE_DIP_MARGIN * dip;
-            Ok(plan(margin)
-                .filter(|(_, l)| self.rule.shape.retrograde_dip(l) <= margin)
-                .map(|(m, _)| (m, margin)))
-        });
-        let (motion, margin) = planned.ok().flatten()?;
+        }
+        let (re, (motion, margin)) = found?;
         let duration = motion.duration();
         let b_n = knot(&run.tail[2], &c_n, w);
         let tail = self.off_line(&b_n, w, &b_n, (&c_n, w), on.duration())?;
