@@ -767,4 +767,13 @@ fn dense_circle_streamed_as_a_spline() {
         }
     }
     assert!(ratios.iter().all(|r| *r <= 1.2), "{ratios:?}");
+    // Per axis (1 / 2 / 10 on each): the same checks, pushed first.
+    let axis = Bounds::Axis([vec![1.0; 2], vec![2.0; 2], vec![10.0; 2]]);
+    let ([bounded, full, stop], _) = pushed_first(&pts, 2, &axis, Shape::ConstantJerk, tol);
+    println!(
+        "circle per axis ConstantJerk: bounded {bounded:.4} s, plan_tube {full:.4} s ({:.4}×), \
+         stopping {stop:.4} s",
+        bounded / full
+    );
+    assert!(bounded < 0.06 * stop);
 }

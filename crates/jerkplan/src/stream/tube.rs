@@ -25,8 +25,15 @@
 //! set-point plays exactly that plan. It is not [`crate::tube::plan_tube`],
 //! whose search revisits every corner (unbounded per push).
 //!
+//! Where the recent way points are dense (segments shorter than
+//! [`TUBE_STREAM_DENSE_CHORD`] times `vmax²/amax`, gentle turns), a push
+//! instead extends a dense run: a local cubic B-spline over the way points
+//! played by one profile over a window of at most
+//! [`TUBE_STREAM_DENSE_WINDOW`] spans (design §15, dense runs).
+//!
 //! Storage is the caller's: two [`TubePiece`]s per way point that may be
-//! ahead of the arm (its corner and the line into it); nothing allocates.
+//! ahead of the arm (its corner and the line into it, or its span and
+//! the way point passed); nothing allocates.
 
 use super::config::check_point;
 use super::ring::Ring;
