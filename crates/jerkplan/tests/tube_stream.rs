@@ -777,3 +777,56 @@ fn dense_circle_streamed_as_a_spline() {
     );
     assert!(bounded < 0.06 * stop);
 }
+
+#[test]
+fn dense_random_walks_stay_in_the_tube_and_the_limits() {
+    // Seeded random walks of 80 way points, steps 0.01–0.03 turning by at
+    // most 20° (dense under vmax 1, amax 2; design §15, dense runs), 2-D
+    // and 3-D, both kinds of limits, every shape: pushed first (bit for
+    // bit against `plan_tube_bounded`, the tube and the limits at every
+    // set-point) and while moving with 2 s of motion left (the tube of the
+    // way points received, the limits and p, v, a continuity at every
+    // set-point, the exact end at rest).
+    let mut rng = Rng(0x9E37_79B9_7F4A_7C15);
+    let tol = 2e-3;
+    for dim in [2, 3] {
+        for case in 0..2 {
+            let b = if case == 0 {
+                Bounds::Axis(axis_limits(dim))
+            } else {
+                Bounds::Norm([1.0, 2.0, 10.0])
+            };
+            let shape = Shape::ALL[(dim + case) % 3];
+            let mut dir: Vec<f64> = (0..dim).map(|_| rng.next()).collect();
+            let mut pts = vec![0.0; dim];
+            for _ in 1..80 {
+                // Turn by at most 20°: a random perpendicular nudge.
+                let n = norm(&dir);
+                dir.iter_mut().for_each(|x| *x /= n);
+                let mut perp: Vec<f64> = (0..dim).map(|_| rng.next()).collect();
+                let along: f64 = perp.iter().zip(&dir).map(|(p, d)| p * d).sum();
+                perp.iter_mut().zip(&dir).for_each(|(p, d)| *p -= along * d);
+                let np = norm(&perp).max(1e-9);
+                let turn = 0.35 * rng.next().abs();
+                for (d, p) in dir.iter_mut().zip(&perp) {
+                    *d += turn.tan() * p / np;
+                }
+                let n = norm(&dir);
+                let step = 0.02 + 0.01 * rng.next();
+                let last: Vec<f64> = pts[pts.len() - dim..].to_vec();
+                pts.extend(last.iter().zip(&dir).map(|(x, d)| x + step * d / n));
+            }
+            let ([bounded, full, stop], _) = pushed_first(&pts, dim, &b, shape, tol);
+            let (passing, end) = run_while_moving_in(&pts, dim, &b, shape, tol, 2.0, 200);
+            println!(
+                "{dim}-D {} {shape:?}: bounded {bounded:.4} s, plan_tube {full:.4} s, \
+                 stopping {stop:.4} s; moving: {passing} passing, ends at {end:.3} s",
+                ["per axis", "norm"][case]
+            );
+            // Never slower than stopping; not a speed target: the window's
+            // one profile is capped by its tightest span, and a tighter
+            // place ahead than the speed reached ends the run (design §15).
+            assert!(bounded < stop && passing > 0);
+        }
+    }
+}
