@@ -435,9 +435,18 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
         };
         // Where the window's start allows no profile (the speed there,
         // its acceleration released, above the limit the window allows),
-        // the earliest span not begun, then the latest.
+        // the earliest span not begun, then the latest; last, from rest at
+        // `B_{N−1}`, where the plan stops now (the run goes on from there:
+        // a tighter place ahead than the speed reached).
+        let rest = Replan {
+            first: None,
+            spans: 0,
+            from: (0.0, 0.0),
+            start: last.start,
+            run_start: false,
+        };
         let mut found = None;
-        for c in [calm.unwrap_or(re), re, latest] {
+        for c in [calm.unwrap_or(re), re, latest, rest] {
             if let Some(x) = profile(&c) {
                 found = Some((c, x));
                 break;
