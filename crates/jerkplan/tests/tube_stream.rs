@@ -331,8 +331,21 @@ fn run_while_moving(
     tol: f64,
     lead: f64,
 ) -> (usize, f64) {
+    run_while_moving_in(pts, dim, b, shape, tol, lead, 6)
+}
+
+/// [`run_while_moving`] with storage for `capacity` pieces.
+fn run_while_moving_in(
+    pts: &[f64],
+    dim: usize,
+    b: &Bounds,
+    shape: Shape,
+    tol: f64,
+    lead: f64,
+    capacity: usize,
+) -> (usize, f64) {
     let n = pts.len() / dim;
-    let mut s = stream(b, shape, tol, &pts[..dim], 6);
+    let mut s = stream(b, shape, tol, &pts[..dim], capacity);
     let mut pushed = 1;
     let mut passing = 0;
     let mut prev: Option<Set> = None;
@@ -342,7 +355,7 @@ fn run_while_moving(
             match s.push(&pts[pushed * dim..(pushed + 1) * dim]) {
                 Ok(PushOutcome::Blended) => passing += 1,
                 Ok(_) => {}
-                Err(Error::WindowFull { capacity: 6 }) => break,
+                Err(Error::WindowFull { capacity: c }) if c == capacity => break,
                 Err(e) => panic!("{e:?}"),
             }
             pushed += 1;
@@ -700,6 +713,120 @@ fn garbage_never_panics() {
                 .chain(&a)
                 .chain(&j)
                 .all(|x| x.is_finite()));
+        }
+    }
+}
+
+/// The issue's circle of radius 1 as 513 way points (`tests/dense.rs`).
+fn circle(n: usize) -> Vec<f64> {
+    let m = (n - 1) as f64;
+    (0..n)
+        .flat_map(|k| {
+            let th = 2.0 * std::f64::consts::PI * k as f64 / m;
+            if k == n - 1 {
+                [1.0, 0.0]
+            } else {
+                [th.cos(), th.sin()]
+            }
+        })
+        .collect()
+}
+
+#[test]
+fn dense_circle_streamed_as_a_spline() {
+    // Design §15, dense runs: pushed first, the stream plays
+    // `plan_tube_bounded` bit for bit, inside the tube and the limits at
+    // every set-point, and passes the way points at speed, within 1.2× of
+    // `plan_tube`'s spline (regression bound; measured 1.109× constant-jerk).
+    let pts = circle(513);
+    let b = Bounds::Norm([1.0, 2.0, 10.0]);
+    let tol = 1e-3;
+    let mut ratios = Vec::new();
+    for shape in Shape::ALL {
+        let ([bounded, full, stop], _) = pushed_first(&pts, 2, &b, shape, tol);
+        println!(
+            "circle, 513 points, {shape:?}: bounded {bounded:.4} s, plan_tube {full:.4} s \
+             ({:.4}×), stopping {stop:.4} s",
+            bounded / full
+        );
+        assert!(bounded < 0.06 * stop);
+        ratios.push(bounded / full);
+        // Pushed while moving, storage for 200 way points ahead, each way
+        // point pushed once fewer than `lead` seconds of motion are left:
+        // the checks of `run_while_moving` at every set-point, and the
+        // speed kept once the lead covers a braking (about 1.2 s here;
+        // regression bounds, measured at 1.5 s 4.7–9.4 % later than pushed
+        // first, at 3 s on its tick).
+        for (lead, slower) in [(1.5, 1.12), (3.0, 1.001)] {
+            let (passing, end) = run_while_moving_in(&pts, 2, &b, shape, tol, lead, 400);
+            println!("circle {shape:?} lead {lead} s: {passing} passing, ends at {end:.3} s");
+            assert!(
+                passing >= 509 && end <= slower * bounded + PERIOD,
+                "{passing} {end}"
+            );
+        }
+    }
+    assert!(ratios.iter().all(|r| *r <= 1.2), "{ratios:?}");
+    // Per axis (1 / 2 / 10 on each): the same checks, pushed first.
+    let axis = Bounds::Axis([vec![1.0; 2], vec![2.0; 2], vec![10.0; 2]]);
+    let ([bounded, full, stop], _) = pushed_first(&pts, 2, &axis, Shape::ConstantJerk, tol);
+    println!(
+        "circle per axis ConstantJerk: bounded {bounded:.4} s, plan_tube {full:.4} s ({:.4}×), \
+         stopping {stop:.4} s",
+        bounded / full
+    );
+    assert!(bounded < 0.06 * stop);
+}
+
+#[test]
+fn dense_random_walks_stay_in_the_tube_and_the_limits() {
+    // Seeded random walks of 80 way points, steps 0.01–0.03 turning by at
+    // most 20° (dense under vmax 1, amax 2; design §15, dense runs), 2-D
+    // and 3-D, both kinds of limits, every shape: pushed first (bit for
+    // bit against `plan_tube_bounded`, the tube and the limits at every
+    // set-point) and while moving with 2 s of motion left (the tube of the
+    // way points received, the limits and p, v, a continuity at every
+    // set-point, the exact end at rest).
+    let mut rng = Rng(0x9E37_79B9_7F4A_7C15);
+    let tol = 2e-3;
+    for dim in [2, 3] {
+        for case in 0..2 {
+            let b = if case == 0 {
+                Bounds::Axis(axis_limits(dim))
+            } else {
+                Bounds::Norm([1.0, 2.0, 10.0])
+            };
+            let shape = Shape::ALL[(dim + case) % 3];
+            let mut dir: Vec<f64> = (0..dim).map(|_| rng.next()).collect();
+            let mut pts = vec![0.0; dim];
+            for _ in 1..80 {
+                // Turn by at most 20°: a random perpendicular nudge.
+                let n = norm(&dir);
+                dir.iter_mut().for_each(|x| *x /= n);
+                let mut perp: Vec<f64> = (0..dim).map(|_| rng.next()).collect();
+                let along: f64 = perp.iter().zip(&dir).map(|(p, d)| p * d).sum();
+                perp.iter_mut().zip(&dir).for_each(|(p, d)| *p -= along * d);
+                let np = norm(&perp).max(1e-9);
+                let turn = 0.35 * rng.next().abs();
+                for (d, p) in dir.iter_mut().zip(&perp) {
+                    *d += turn.tan() * p / np;
+                }
+                let n = norm(&dir);
+                let step = 0.02 + 0.01 * rng.next();
+                let last: Vec<f64> = pts[pts.len() - dim..].to_vec();
+                pts.extend(last.iter().zip(&dir).map(|(x, d)| x + step * d / n));
+            }
+            let ([bounded, full, stop], _) = pushed_first(&pts, dim, &b, shape, tol);
+            let (passing, end) = run_while_moving_in(&pts, dim, &b, shape, tol, 2.0, 200);
+            println!(
+                "{dim}-D {} {shape:?}: bounded {bounded:.4} s, plan_tube {full:.4} s, \
+                 stopping {stop:.4} s; moving: {passing} passing, ends at {end:.3} s",
+                ["per axis", "norm"][case]
+            );
+            // Never slower than stopping; not a speed target: the window's
+            // one profile is capped by its tightest span, and a tighter
+            // place ahead than the speed reached ends the run (design §15).
+            assert!(bounded < stop && passing > 0);
         }
     }
 }
