@@ -1371,11 +1371,31 @@ impl Planner<'_, '_> {
         for ((x, a), b) in u.iter_mut().zip(&p).zip(&q) {
             *x = b - a;
         }
-        let len = sqrt(dot(&u, &u));
-        for x in &mut u {
-            *x /= len;
+        let squared = dot(&u, &u);
+        if squared >= f64::MIN_POSITIVE {
+            let len = sqrt(squared);
+            for x in &mut u {
+                *x /= len;
+            }
+            return (u, len);
         }
-        (u, len)
+        // A span below ~1.5e-154 (every coordinate difference): its
+        // squares' sum underflows, and `u / sqrt(Σ u²)` would be `±∞` or
+        // NaN. Scaled by its largest difference first it is exact again
+        // (`check` refuses equal way points, so that difference is not 0;
+        // `path::check_spans` refuses the sums that overflow).
+        let m = u.iter().fold(0.0, |m: f64, x| m.max(fabs(*x)));
+        if !(m > 0.0) {
+            return (u, 0.0);
+        }
+        for x in &mut u {
+            *x /= m;
+        }
+        let r = sqrt(dot(&u, &u));
+        for x in &mut u {
+            *x /= r;
+        }
+        (u, m * r)
     }
 
     /// The limits along unit direction `u` (design §5).

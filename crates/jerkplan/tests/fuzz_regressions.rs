@@ -708,3 +708,52 @@ fn a_stop_without_a_direction_at_an_axis_speed_limit_is_refused_out_of_range() {
     assert_eq!(x[0], end, "rests at {:?}, not at the way point", x[0]);
     assert_eq!(x[1], [0.0; 2]);
 }
+
+/// fuzz/regressions/modes/crash-f3d9c753…: a 1-D tube path from
+/// 2.2250738585072014e-308 to −5e-324 (tolerance 3.2e-319). The span's
+/// squared length underflowed to 0, so its direction was −∞ and its line
+/// had no motion: the plan lasted 0 s and started at the last way point.
+/// Its length is now computed scaled (`tube::Planner::segment`), so the
+/// line gets its true direction and length, and its motion is planned or,
+/// as for these spans of 2.2e-308 to 5e-160 at limits of 2, refused by the
+/// motion planner, out of range: never a plan that starts elsewhere.
+#[test]
+fn a_tube_span_whose_squared_length_underflows_is_planned_or_refused() {
+    use jerkplan::path::AxisLimits;
+    use jerkplan::stream::tube::plan_tube_bounded;
+    use jerkplan::tube::{plan_tube, TubePiece};
+    use jerkplan::Error;
+    let (v, a, j) = ([2.0; 2], [2.0; 2], [2.0; 2]);
+    let cases: [(&[f64], usize, f64); 3] = [
+        (&[2.2250738585072014e-308, -5e-324], 1, 3.2379e-319),
+        (&[0.0, 0.0, 1e-200, 0.0, 1e-200, 1e-200], 2, 1e-201),
+        (&[0.0, 0.0, 3e-160, 4e-160], 2, 1e-161),
+    ];
+    for (pts, dim, tol) in cases {
+        let lim = PathLimits::PerAxis(AxisLimits::new(&v[..dim], &a[..dim], &j[..dim]).unwrap());
+        let n = pts.len() / dim;
+        for shape in [Shape::Sine, Shape::Smooth, Shape::ConstantJerk] {
+            let mut pieces = [TubePiece::default(); 4];
+            let mut more = [TubePiece::default(); 4];
+            let results = [
+                plan_tube(pts, dim, &lim, shape, tol, &mut pieces[..2 * n - 3]),
+                plan_tube_bounded(pts, dim, &lim, shape, tol, &mut more),
+            ];
+            for r in results {
+                match r {
+                    Ok(t) => {
+                        let (mut p, mut w, mut x, mut y) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+                        let d = dim;
+                        t.at(0.0, &mut p[..d], &mut w[..d], &mut x[..d], &mut y[..d]);
+                        assert_eq!(p[..d], pts[..d], "{shape:?}: starts elsewhere");
+                        assert!(t.duration() > 0.0, "{shape:?}: {}", t.duration());
+                        let end = t.duration();
+                        t.at(end, &mut p[..d], &mut w[..d], &mut x[..d], &mut y[..d]);
+                        assert_eq!(p[..d], pts[(n - 1) * d..], "{shape:?}: ends elsewhere");
+                    }
+                    Err(e) => assert_eq!(e, Error::OutOfRange, "{shape:?}"),
+                }
+            }
+        }
+    }
+}
