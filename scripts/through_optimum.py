@@ -194,7 +194,17 @@ def solve(
     return out
 
 
-def optimum(pts: np.ndarray, kind: str, limits, ns: list[int], tube: float | None = None) -> float:
+def optimum(
+    pts: np.ndarray,
+    kind: str,
+    limits,
+    ns: list[int],
+    tube: float | None = None,
+    keep: dict | None = None,
+) -> float:
+    """The converged duration over the ladder ``ns``; ``keep`` (a dict), if
+    given, receives the last converged solution (``h``, ``P``, ``V``, ``A``,
+    ``U``, ``T``, ``N``)."""
     sol = None
     for n in ns:
         init = initial(pts, n, limits[0], limits[1]) if sol is None else refine(sol, n // sol["N"])
@@ -202,6 +212,8 @@ def optimum(pts: np.ndarray, kind: str, limits, ns: list[int], tube: float | Non
         print(f"  N = {n:3d}: T = {new['T']:.5f} s ({new['status']})", flush=True)
         if new["status"] in ("Solve_Succeeded", "Solved_To_Acceptable_Level"):
             sol = new
+    if sol is not None and keep is not None:
+        keep.update(sol)
     return sol["T"] if sol else float("nan")
 
 

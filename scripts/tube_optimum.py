@@ -21,6 +21,14 @@ Needs ``casadi`` (IPOPT) and numpy, not jerkplan::
     python scripts/tube_optimum.py --case random --dims 3 6 --delta 0.05 0.2
     python scripts/tube_optimum.py --case square --kind norm --delta 0.05
     python scripts/tube_optimum.py --case zigzag --kind norm --delta 0.01
+    python scripts/tube_optimum.py --case random --dims 3 --delta 0.2 --dump /tmp/opt
+
+``--dump PREFIX`` writes each solution's profile at its nodes to
+``PREFIX-<case>-<kind>-<delta>.csv``: time, position, velocity,
+acceleration (per axis), the jerk of the interval that starts there, and
+speed, ``|a|``, tangential and normal acceleration, ``|j|`` and the
+distance to the polyline (the same columns for every case), to set
+against jerkplan's own (``TubePath.sample``).
 
 ``square`` is the closed unit square of ``crates/jerkplan/tests/dense.rs``,
 ``zigzag`` its raster of five passes of length 1, 0.1 apart (their dense
@@ -37,6 +45,40 @@ import numpy as np
 from through_optimum import RANDOM_LIMITS, THESIS, THESIS_LIMITS, optimum, random_paths
 
 
+def polyline_distance(pts: np.ndarray, x: np.ndarray) -> float:
+    """The distance of ``x`` to the polyline through ``pts``."""
+    best = np.inf
+    for a, b in zip(pts[:-1], pts[1:]):
+        d = b - a
+        lam = np.clip((x - a) @ d / (d @ d), 0.0, 1.0)
+        best = min(best, float(np.linalg.norm(x - a - lam * d)))
+    return best
+
+
+def dump(path: str, pts: np.ndarray, sol: dict) -> None:
+    """``sol``'s profile at its nodes, one row each (module docstring)."""
+    n = sol["N"]
+    h = np.repeat(sol["h"], n)
+    t = np.concatenate([[0.0], np.cumsum(h)])
+    p, v, a = sol["P"], sol["V"], sol["A"]
+    u = np.concatenate([sol["U"], sol["U"][:, -1:]], axis=1)
+    d = p.shape[0]
+    head = ["t"] + [f"{q}{k}" for q in "pvaj" for k in range(d)]
+    head += ["speed", "acc", "tangential", "normal", "jerk", "deviation"]
+    with open(path, "w") as f:
+        f.write(",".join(head) + "\n")
+        for i in range(len(t)):
+            sp = float(np.linalg.norm(v[:, i]))
+            tang = float(a[:, i] @ v[:, i] / sp) if sp > 0 else 0.0
+            acc = float(np.linalg.norm(a[:, i]))
+            normal = float(np.sqrt(max(acc**2 - tang**2, 0.0)))
+            row = [t[i], *p[:, i], *v[:, i], *a[:, i], *u[:, i]]
+            row += [sp, acc, tang, normal, float(np.linalg.norm(u[:, i]))]
+            row.append(polyline_distance(pts, p[:, i]))
+            f.write(",".join(f"{x:.9g}" for x in row) + "\n")
+    print(f"  profile written to {path}", flush=True)
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--case", choices=["thesis", "random", "square", "zigzag"], default="thesis")
@@ -44,32 +86,37 @@ def main(argv=None) -> int:
     ap.add_argument("--delta", type=float, nargs="+", default=[5.0])
     ap.add_argument("--dims", type=int, nargs="*", default=[3, 6], help="random paths' dimensions")
     ap.add_argument("--N", type=int, nargs="*", default=[40, 80])
+    ap.add_argument("--dump", metavar="PREFIX", help="write each profile to PREFIX-....csv")
     args = ap.parse_args(argv)
+
+    def run(name: str, pts: np.ndarray, limits, delta: float) -> None:
+        keep: dict = {}
+        t = optimum(pts, args.kind, limits, args.N, tube=delta, keep=keep)
+        print(f"optimum {t:.4f} s", flush=True)
+        if args.dump and keep:
+            dump(f"{args.dump}-{name}-{args.kind}-{delta:g}.csv", pts, keep)
+
     for delta in args.delta:
         if args.case == "thesis":
             print(f"thesis 5.2, {args.kind} limits, tube {delta}")
-            t = optimum(THESIS, args.kind, THESIS_LIMITS, args.N, tube=delta)
-            print(f"optimum {t:.4f} s", flush=True)
+            run("thesis", THESIS, THESIS_LIMITS, delta)
         elif args.case == "square":
             print(f"unit square, {args.kind} limits, tube {delta}")
             square = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.0, 0.0]])
-            t = optimum(square, args.kind, RANDOM_LIMITS, args.N, tube=delta)
-            print(f"optimum {t:.4f} s", flush=True)
+            run("square", square, RANDOM_LIMITS, delta)
         elif args.case == "zigzag":
             print(f"raster of 5 passes, {args.kind} limits, tube {delta}")
             corners = []
             for k in range(5):
                 xs = [0.0, 1.0] if k % 2 == 0 else [1.0, 0.0]
                 corners += [[xs[0], 0.1 * k], [xs[1], 0.1 * k]]
-            t = optimum(np.array(corners), args.kind, RANDOM_LIMITS, args.N, tube=delta)
-            print(f"optimum {t:.4f} s", flush=True)
+            run("zigzag", np.array(corners), RANDOM_LIMITS, delta)
         else:
             for pts in random_paths():
                 if pts.shape[1] not in args.dims:
                     continue
                 print(f"random {pts.shape[1]}-D, {args.kind} limits, tube {delta}")
-                t = optimum(pts, args.kind, RANDOM_LIMITS, args.N, tube=delta)
-                print(f"optimum {t:.4f} s", flush=True)
+                run(f"random{pts.shape[1]}d", pts, RANDOM_LIMITS, delta)
     return 0
 
 
