@@ -4,7 +4,9 @@
 //! design §10 ([`crate::chain`]): a straight **line** on every segment and a
 //! **corner** at every interior way point `p_i`, from an entry point
 //! `A_i = p_i − e_i·u_1` on the incoming line to an exit point
-//! `B_i = p_i + e_i·u_2` on the outgoing line (`e_i` the corner's reach),
+//! `B_i = p_i + e_i·u_2` on the outgoing line (`e_i` the corner's reach;
+//! the last stage of the search may skew it, `e_i·(1 + k_i)` after the way
+//! point),
 //! entered at speed `s_in·u_1` (and acceleration `α·u_1`, braking carried
 //! in from the line, `α ≤ 0`) and left at `s_out·u_2` (at zero
 //! acceleration, or at `α_out·u_2`, speeding up carried out to the line,
@@ -45,8 +47,10 @@
 //! (constant-jerk: braking in, the acceleration turned by two legs of
 //! constant jerk, speeding up out; the lines beside them carry
 //! acceleration at both ends) and acceleration carried in or out of
-//! either sign. Every change is kept only when it shortens the path, so
-//! the result is never slower than stopping.
+//! either sign; last, the search again with each corner's exit reach
+//! moved apart from its entry reach (design §14, step 9). Every change is
+//! kept only when it shortens the path, so the result is never slower
+//! than stopping.
 //! All of it runs at each tolerance of [`TUBE_LADDER`] (`δ/2`, `3δ/4`, `δ`)
 //! and the fastest path is kept: never longer than the search's at those.
 //! No allocation: the caller's storage holds the `2·n − 3` pieces.
@@ -231,6 +235,12 @@ pub(crate) struct Corner {
     /// exit); both, `accel = −accel_out < 0`, is a corner of turning acceleration
     /// ([`Corner::is_jerk`]).
     pub(crate) accel_out: f64,
+    /// The exit reach over the entry reach, less 1 (design §14, step 9: a
+    /// corner of §10 may leave its way point farther along the outgoing
+    /// segment than it joins it on the incoming one, where a short segment
+    /// shared with the corner before caps its entry); 0 for every other
+    /// choice, and for every corner of steps 1–8.
+    pub(crate) skew: f64,
 }
 
 impl Corner {
@@ -244,10 +254,17 @@ impl Corner {
         off_out: 0.0,
         accel: 0.0,
         accel_out: 0.0,
+        skew: 0.0,
     };
 
     pub(crate) fn is_stop(&self) -> bool {
         self.reach == 0.0
+    }
+
+    /// How far after its way point the corner rejoins its outgoing line
+    /// (`reach` before it, along the incoming one): `reach·(1 + skew)`.
+    pub(crate) fn exit_reach(&self) -> f64 {
+        self.reach * (1.0 + self.skew)
     }
 
     /// A corner of turning acceleration (design §14, [`Planner::jerk_choice`]): the
@@ -382,12 +399,35 @@ impl TubePiece {
         self.deviation_bound
     }
 
-    /// A corner's reach: how far before and after its way point, along its
-    /// segments, it leaves and rejoins its lines (0 when it stops there;
-    /// on the polyline unless its lines are moved sideways,
+    /// A corner's reach: how far before its way point, along its incoming
+    /// segment, it leaves its line, and (but at a corner with skewed
+    /// reaches, [`TubePiece::exit_reach`]) how far after it, along its
+    /// outgoing one, it rejoins the next (0 when it stops there; on the
+    /// polyline unless its lines are moved sideways,
     /// [`TubePiece::offsets`]); 0 for a line.
     pub fn reach(&self) -> f64 {
         self.corner.reach
+    }
+
+    /// How far after its way point, along its outgoing segment, a corner
+    /// rejoins its line: [`TubePiece::reach`] but where the search skewed
+    /// the two (design §14, step 9); 0 for a line and a stop.
+    ///
+    /// ```
+    /// use jerkplan::path::PathLimits;
+    /// use jerkplan::tube::{plan_tube, TubePiece};
+    /// use jerkplan::{Limits, Shape};
+    /// let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+    /// let pts = [0.0, 0.0, 1.0, 0.0, 1.0, 1.0];
+    /// let mut storage = [TubePiece::default(); 3];
+    /// let path = plan_tube(&pts, 2, &lim, Shape::ConstantJerk, 0.05, &mut storage).unwrap();
+    /// let corner = path.corners().next().unwrap();
+    /// // Both within the segments (each of length 1).
+    /// assert!(corner.reach() > 0.0 && corner.reach() <= 1.0);
+    /// assert!(corner.exit_reach() > 0.0 && corner.exit_reach() <= 1.0);
+    /// ```
+    pub fn exit_reach(&self) -> f64 {
+        self.corner.exit_reach()
     }
 
     /// A corner's entry and exit speeds along its two segments.
@@ -842,7 +882,7 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
         let before: f64 = pieces.iter().map(TubePiece::duration).sum();
         for step in TUBE_SEARCH_STEPS {
             for i in 1..n - 1 {
-                search(plan, pieces, i, step, false, false, false);
+                search(plan, pieces, i, step, false, false, false, false);
             }
         }
         let after: f64 = pieces.iter().map(TubePiece::duration).sum();
@@ -857,7 +897,7 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
             chain_programme(plan, pieces, |p, i| neighbourhood(plan, p, i, step));
             for step in TUBE_SEARCH_STEPS {
                 for i in 1..n - 1 {
-                    search(plan, pieces, i, step, false, false, false);
+                    search(plan, pieces, i, step, false, false, false, false);
                 }
             }
         }
@@ -865,7 +905,7 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
     // Acceleration carried out of the corners (design §14), last: the
     // searches above are the path without it, so this stage can only
     // shorten their path.
-    cycles(plan, pieces, true, false, false);
+    cycles(plan, pieces, true, false, false, false);
     // Curved corners, their lines moved sideways (design §14), after all
     // of that, so that they too can only shorten its path: for each share
     // of the tolerance the lines are moved by, the programme over the
@@ -881,7 +921,7 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
                 }
                 c
             });
-            cycles(plan, pieces, true, true, false);
+            cycles(plan, pieces, true, true, false, false);
         }
     }
     // Acceleration carried through (design §14, step 8), after all of
@@ -895,20 +935,36 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
     // 33-point circle of `tests/tube.rs` it gained nothing).
     if plan.shape == Shape::ConstantJerk && n > 2 && n - 2 <= TUBE_BEND_CORNERS {
         chain_programme(plan, pieces, |p, i| jerk_candidates(plan, p, i));
-        cycles(plan, pieces, true, true, true);
+        cycles(plan, pieces, true, true, true, false);
+    }
+    // Skewed reaches (design §14, step 9), last, for the same reason: the
+    // search of step 8 (of step 7 for `sine` and `smooth`), each motion of
+    // §10 now also moving its entry and exit reaches apart. Only this
+    // stage makes a skewed corner, so steps 1–8 are unchanged, and it
+    // keeps a change only when it shortens the path.
+    if n > 2 && n - 2 <= TUBE_BEND_CORNERS {
+        let jerk = plan.shape == Shape::ConstantJerk;
+        cycles(plan, pieces, true, true, jerk, true);
     }
     Ok(pieces.iter().map(TubePiece::duration).sum())
 }
 
 /// The local search over every corner, up to [`TUBE_CYCLES`] cycles while
-/// they shorten the path (design §14); `out`, `sideways` and `both` as
-/// in [`search`].
-fn cycles(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], out: bool, sideways: bool, both: bool) {
+/// they shorten the path (design §14); `out`, `sideways`, `both` and
+/// `skew` as in [`search`].
+fn cycles(
+    plan: &Planner<'_, '_>,
+    pieces: &mut [TubePiece],
+    out: bool,
+    sideways: bool,
+    both: bool,
+    skew: bool,
+) {
     for _ in 0..TUBE_CYCLES {
         let before: f64 = pieces.iter().map(TubePiece::duration).sum();
         for step in TUBE_SEARCH_STEPS {
             for i in 1..plan.n - 1 {
-                search(plan, pieces, i, step, out, sideways, both);
+                search(plan, pieces, i, step, out, sideways, both, skew);
             }
         }
         let after: f64 = pieces.iter().map(TubePiece::duration).sum();
@@ -1128,7 +1184,7 @@ impl Planner<'_, '_> {
     /// exact, [`line_range`]).
     pub(crate) fn line(&self, i: usize, from: Corner, to: Corner) -> Result<TubePiece, Error> {
         let (mut u, mut len) = self.segment(i);
-        let (mut s0, mut s1) = (from.reach, len - to.reach);
+        let (mut s0, mut s1) = (from.exit_reach(), len - to.reach);
         // Moved sideways (design §14): both corners must agree; the line is
         // then `|off|` from its segment, plus what its profile overshoots
         // past the segment's ends. On the first (last) segment it is the
@@ -1151,7 +1207,7 @@ impl Planner<'_, '_> {
             };
             let mut q = corner;
             for k in 0..MAX_AXES {
-                q[k] += w[k] + if first { -to.reach } else { from.reach } * u[k];
+                q[k] += w[k] + if first { -to.reach } else { from.exit_reach() } * u[k];
             }
             let (a, b) = if first { (end, q) } else { (q, end) };
             for k in 0..MAX_AXES {
@@ -1489,7 +1545,7 @@ impl Planner<'_, '_> {
             let w = self.offset(i, c.off_out)?;
             let mut b = p;
             for k in 0..MAX_AXES {
-                b[k] += w[k] + c.reach * u2[k];
+                b[k] += w[k] + c.exit_reach() * u2[k];
             }
             u2 = chord(b, self.point(i + 1))?;
         }
@@ -1559,7 +1615,7 @@ impl Planner<'_, '_> {
     /// Curved corner `i`'s quintic for choice `c` and its bounds: from
     /// `A + off_in·w_{i−1}` to `B + off_out·w_i` (design §14).
     pub(crate) fn bend(&self, i: usize, c: &Corner) -> Option<(Bend, bend::BendBounds)> {
-        if !(c.curve > 0.0 && c.curve <= TUBE_BEND_MAX_HANDLE && c.reach > 0.0) {
+        if !(c.curve > 0.0 && c.curve <= TUBE_BEND_MAX_HANDLE && c.reach > 0.0 && c.skew == 0.0) {
             return None;
         }
         let (s1, _) = self.segment(i - 1);
@@ -1857,7 +1913,10 @@ impl Planner<'_, '_> {
         let w2 = self.offset(i, c.off_out).ok_or(Error::OutOfRange)?;
         let (s1, l1) = self.segment(i - 1);
         let (s2, l2) = self.segment(i);
-        if !(c.reach > 0.0 && c.reach <= l1 && c.reach <= l2) {
+        // Its entry `reach` before the way point, its exit `exit_reach`
+        // after it (the same but at a skewed corner, step 9).
+        let e_out = c.exit_reach();
+        if !(c.reach > 0.0 && c.reach <= l1 && e_out > 0.0 && e_out <= l2) {
             return Err(Error::OutOfRange);
         }
         // Entered and left along its lines (a chord on a moved first or
@@ -1893,7 +1952,7 @@ impl Planner<'_, '_> {
                 let mut a1 = [0.0; MAX_AXES];
                 for k in 0..d {
                     p1[k] += w1[k] - c.reach * s1[k];
-                    p2[k] += w2[k] + c.reach * s2[k];
+                    p2[k] += w2[k] + e_out * s2[k];
                     v1[k] = c.s_in * u1[k];
                     v2[k] = c.s_out * u2[k];
                     a1[k] = c.accel * u1[k];
@@ -1971,7 +2030,7 @@ impl Planner<'_, '_> {
                 let (mut ends, mut inplane) = ([[0.0; MAX_AXES]; 2], [[0.0; 2]; 2]);
                 for k in 0..MAX_AXES {
                     ends[0][k] = w1[k] - c.reach * s1[k];
-                    ends[1][k] = w2[k] + c.reach * s2[k];
+                    ends[1][k] = w2[k] + e_out * s2[k];
                 }
                 for (w, q) in ends.iter().zip(inplane.iter_mut()) {
                     *q = [dot(w, &b), dot(w, &l)];
@@ -2715,6 +2774,7 @@ fn start_grid(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize) {
 /// it also tries the corner carrying acceleration out; with `sideways`,
 /// the line to the next corner moved sideways; with `both` (and `out`),
 /// the acceleration carried in or out of either sign (step 8).
+#[allow(clippy::too_many_arguments)]
 fn search(
     plan: &Planner<'_, '_>,
     pieces: &mut [TubePiece],
@@ -2723,6 +2783,7 @@ fn search(
     out: bool,
     sideways: bool,
     both: bool,
+    skew: bool,
 ) {
     let Some(cur) = pieces.get(2 * i - 1).map(|p| p.corner) else {
         return;
@@ -2877,6 +2938,33 @@ fn search(
             };
             if c != cur {
                 try_corner(plan, pieces, i, c);
+            }
+        }
+        // Skewed reaches (design §14, step 9): a motion of §10 that
+        // rejoins its outgoing line farther (or nearer) than it left the
+        // incoming one: its exit reach alone times `1 ± step`, and its
+        // entry reach alone with the exit kept.
+        let Some(cur) = pieces.get(2 * i - 1).map(|p| p.corner) else {
+            return;
+        };
+        if skew && cur.curve == 0.0 {
+            let e_out = cur.exit_reach();
+            let reach = (cur.reach * f).min(l1);
+            let tries = [
+                Corner {
+                    skew: (e_out * f).min(l2) / cur.reach - 1.0,
+                    ..cur
+                },
+                Corner {
+                    reach,
+                    skew: e_out / reach - 1.0,
+                    ..cur
+                },
+            ];
+            for c in tries {
+                if c != cur && c.skew.is_finite() {
+                    try_corner(plan, pieces, i, c);
+                }
             }
         }
         // The line to the next corner moved sideways, both corners with it

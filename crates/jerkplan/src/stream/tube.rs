@@ -826,6 +826,7 @@ fn start_grid(
                     off_out: 0.0,
                     accel: 0.0,
                     accel_out: 0.0,
+                    skew: 0.0,
                 };
                 reach *= TUBE_START_REACH_RATIO;
                 let out_min = out_lim
