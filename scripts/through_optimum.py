@@ -95,13 +95,24 @@ def feet(pts: np.ndarray, sol: dict, n: int) -> np.ndarray:
 
 
 def solve(
-    pts: np.ndarray, kind: str, n: int, limits, init: dict, tube: float | None = None
+    pts: np.ndarray,
+    kind: str,
+    n: int,
+    limits,
+    init: dict,
+    tube: float | None = None,
+    near_point: bool = True,
 ) -> dict:
     """One NLP. ``tube``: instead of hitting every interior way point, pass
     within ``tube`` of it, and keep every interval's four Bernstein control
     points of ``p(t)`` in the capsule of that radius around its section's
     segment (convex, so the whole cubic stays inside the tube), each with a
-    foot-point parameter in [0, 1] (``scripts/tube_optimum.py``)."""
+    foot-point parameter in [0, 1] (``scripts/tube_optimum.py``).
+    ``near_point=False`` drops the pass within ``tube`` of the way point:
+    the section boundary is then only in both sections' capsules (the node
+    is a control point of both), which is the tube itself, the polyline's
+    points within ``tube`` (a sharp turn's capsules overlap far from the
+    way point on its inner side)."""
     import casadi as ca
 
     vmax, amax, jmax = limits
@@ -145,7 +156,7 @@ def solve(
         k = s * n
         if tube is None or s in (0, sections):
             lb["P"][:, k] = ub["P"][:, k] = w[s]
-        else:
+        elif near_point:
             g.append(ca.sumsqr(p[:, k] - w[s]))
             lbg.append(np.array([-inf]))
             ubg.append(np.array([(tube / l0) ** 2]))
@@ -201,6 +212,7 @@ def optimum(
     ns: list[int],
     tube: float | None = None,
     keep: dict | None = None,
+    near_point: bool = True,
 ) -> float:
     """The converged duration over the ladder ``ns``; ``keep`` (a dict), if
     given, receives the last converged solution (``h``, ``P``, ``V``, ``A``,
@@ -208,7 +220,7 @@ def optimum(
     sol = None
     for n in ns:
         init = initial(pts, n, limits[0], limits[1]) if sol is None else refine(sol, n // sol["N"])
-        new = solve(pts, kind, n, limits, init, tube)
+        new = solve(pts, kind, n, limits, init, tube, near_point)
         print(f"  N = {n:3d}: T = {new['T']:.5f} s ({new['status']})", flush=True)
         if new["status"] in ("Solve_Succeeded", "Solved_To_Acceptable_Level"):
             sol = new

@@ -5,7 +5,10 @@ direct transcription: ``scripts/through_optimum.py``'s (same sections,
 intervals, exact integration and limits) with its ``tube`` argument.
 
 The motion is split into sections, one per segment; each section's end (the
-pass near an interior way point) is within delta of it, velocity and
+pass near an interior way point) is within delta of it (``--pass point``,
+the default) or only inside the tube (``--pass tube``: the node is in both
+sections' capsules, which on the inner side of a sharp turn reach well past
+delta from the way point, as jerkplan's corners may), velocity and
 acceleration free there; rest at both ends. The tube: on every interval of
 section ``s`` the four Bernstein control points of the cubic ``p(t)`` lie in
 the capsule of radius delta around segment ``s`` (a convex set, so the
@@ -22,6 +25,7 @@ Needs ``casadi`` (IPOPT) and numpy, not jerkplan::
     python scripts/tube_optimum.py --case square --kind norm --delta 0.05
     python scripts/tube_optimum.py --case zigzag --kind norm --delta 0.01
     python scripts/tube_optimum.py --case random --dims 3 --delta 0.2 --dump /tmp/opt
+    python scripts/tube_optimum.py --case random --dims 2 4 5 --delta 0.2 --pass tube --N 20 40
 
 ``--dump PREFIX`` writes each solution's profile at its nodes to
 ``PREFIX-<case>-<kind>-<delta>.csv``: time, position, velocity,
@@ -87,11 +91,21 @@ def main(argv=None) -> int:
     ap.add_argument("--dims", type=int, nargs="*", default=[3, 6], help="random paths' dimensions")
     ap.add_argument("--N", type=int, nargs="*", default=[40, 80])
     ap.add_argument("--dump", metavar="PREFIX", help="write each profile to PREFIX-....csv")
+    ap.add_argument(
+        "--pass",
+        dest="near",
+        choices=["point", "tube"],
+        default="point",
+        help="point: each section ends within delta of its way point (the figures of "
+        "design 14 before step 9); tube: only inside the tube, as jerkplan's corners",
+    )
     args = ap.parse_args(argv)
 
     def run(name: str, pts: np.ndarray, limits, delta: float) -> None:
         keep: dict = {}
-        t = optimum(pts, args.kind, limits, args.N, tube=delta, keep=keep)
+        t = optimum(
+            pts, args.kind, limits, args.N, tube=delta, keep=keep, near_point=args.near == "point"
+        )
         print(f"optimum {t:.4f} s", flush=True)
         if args.dump and keep:
             dump(f"{args.dump}-{name}-{args.kind}-{delta:g}.csv", pts, keep)
