@@ -42,8 +42,9 @@ fn check(path: &Tube<'_>, pts: &[f64], dim: usize, limits: &PathLimits<'_>, tol:
 }
 
 /// Each corner's kind and its lines' offsets (design §14): `box` (a motion
-/// of §10), `curve`, `turn` (turning acceleration) or `stop`, then
-/// `(in, out)` where a line is moved.
+/// of §10), `curve`, `turn` (turning acceleration) or `stop`, then its
+/// two reaches where they differ (step 9) and `(in, out)` where a line is
+/// moved.
 fn corner_kinds(path: &Tube<'_>) -> String {
     path.corners()
         .map(|c| {
@@ -56,9 +57,15 @@ fn corner_kinds(path: &Tube<'_>) -> String {
             } else {
                 "box"
             };
+            // Skewed reaches (design §14, step 9): `e_in/e_out`.
+            let kind = if c.exit_reach() == c.reach() {
+                kind.to_string()
+            } else {
+                format!("{kind} e {:.3}/{:.3}", c.reach(), c.exit_reach())
+            };
             let (a, b) = c.offsets();
             if a == 0.0 && b == 0.0 {
-                kind.to_string()
+                kind
             } else {
                 format!("{kind} ({a:.3}, {b:.3})")
             }
@@ -129,18 +136,111 @@ fn thesis_path_within_the_tube_and_near_the_optimum() {
 }
 
 /// Seeded random paths of 5 way points in [-1, 1]^d (those of
-/// `scripts/through_optimum.py`, d = 3 and 6), limits vmax 1, amax 2,
-/// jmax 10 (per axis, or on the norms), with the optimum inside the tube:
-/// (points, dim, tolerance, optimum per axis, optimum norm), N = 80.
-const RANDOM: [(&[f64], usize, f64, f64, f64); 4] = [
-    (RANDOM_3D, 3, 0.05, 4.7966, 5.6516),
-    (RANDOM_3D, 3, 0.2, 3.8939, 4.6967),
-    (RANDOM_6D, 6, 0.05, 7.9275, f64::NAN),
-    (RANDOM_6D, 6, 0.2, 6.8221, f64::NAN),
+/// `scripts/through_optimum.py`, d = 2 to 7), limits vmax 1, amax 2,
+/// jmax 10 (per axis, or on the norms).
+struct Random {
+    pts: &'static [f64],
+    dim: usize,
+    tol: f64,
+    /// The optimum (per axis, norm) whose every section ends within the
+    /// tolerance of its way point (`--pass point`); NaN: not computed.
+    point: (f64, f64),
+    /// The optimum (per axis, norm) in the tube itself (`--pass tube`: a
+    /// section ends anywhere in both its capsules, which at a sharp turn
+    /// reach far past the tolerance from the way point, as jerkplan's
+    /// corners may); NaN: not computed.
+    tube: (f64, f64),
+    /// Regression bounds (per axis, norm) on the ratio to `tube`
+    /// (measured: see design §14).
+    bound: (f64, f64),
+}
+
+/// `point`: N = 80 (2-D per axis N = 40); `tube`
+/// (`python scripts/tube_optimum.py --case random --dims D --delta 0.2
+/// --pass tube --N ...`): the last of the N ladders of design §14.
+const RANDOM: [Random; 8] = [
+    Random {
+        pts: RANDOM_2D,
+        dim: 2,
+        tol: 0.2,
+        point: (4.1128, 4.7964),
+        tube: (1.6954, 1.8862),
+        bound: (1.87, 2.43),
+    },
+    Random {
+        pts: RANDOM_3D,
+        dim: 3,
+        tol: 0.05,
+        point: (4.7966, 5.6516),
+        tube: (f64::NAN, f64::NAN),
+        bound: (f64::NAN, f64::NAN),
+    },
+    Random {
+        pts: RANDOM_3D,
+        dim: 3,
+        tol: 0.2,
+        point: (3.8939, 4.6967),
+        tube: (2.8222, 3.4102),
+        bound: (1.58, 1.54),
+    },
+    Random {
+        pts: RANDOM_4D,
+        dim: 4,
+        tol: 0.2,
+        point: (f64::NAN, f64::NAN),
+        tube: (3.4552, 4.2621),
+        bound: (1.3, 1.27),
+    },
+    Random {
+        pts: RANDOM_5D,
+        dim: 5,
+        tol: 0.2,
+        point: (f64::NAN, f64::NAN),
+        tube: (f64::NAN, 4.7321),
+        bound: (f64::NAN, 1.25),
+    },
+    Random {
+        pts: RANDOM_6D,
+        dim: 6,
+        tol: 0.05,
+        point: (7.9275, f64::NAN),
+        tube: (f64::NAN, f64::NAN),
+        bound: (f64::NAN, f64::NAN),
+    },
+    Random {
+        pts: RANDOM_6D,
+        dim: 6,
+        tol: 0.2,
+        point: (6.8221, f64::NAN),
+        tube: (f64::NAN, f64::NAN),
+        bound: (f64::NAN, f64::NAN),
+    },
+    Random {
+        pts: RANDOM_7D,
+        dim: 7,
+        tol: 0.2,
+        point: (f64::NAN, f64::NAN),
+        tube: (f64::NAN, f64::NAN),
+        bound: (f64::NAN, f64::NAN),
+    },
+];
+const RANDOM_2D: &[f64] = &[
+    -0.64213, 0.279826, -0.065463, -0.258999, -0.290165, 0.581036, 0.810288, -0.645294, 0.30557,
+    -0.403394,
 ];
 const RANDOM_3D: &[f64] = &[
     0.933924, 0.8397, 0.271742, 0.505464, 0.030307, 0.651791, -0.103239, -0.322375, -0.444202,
     -0.547334, 0.051634, -0.138176, 0.326361, -0.974319, -0.104596,
+];
+const RANDOM_4D: &[f64] = &[
+    -0.269638, -0.609205, 0.189732, -0.129374, -0.400017, -0.581168, 0.749248, 0.594925, 0.213419,
+    -0.309799, 0.89364, 0.126755, -0.134475, 0.800899, -0.361316, 0.39199, -0.372359, -0.476894,
+    0.401682, -0.544216,
+];
+const RANDOM_5D: &[f64] = &[
+    -0.013779, 0.160057, -0.622187, 0.462481, 0.096966, 0.243007, -0.255711, -0.159613, -0.010341,
+    -0.060058, 0.351278, 0.154355, -0.167459, -0.996395, 0.588062, 0.038768, -0.346911, -0.00009,
+    -0.813108, 0.809408, 0.979472, -0.88253, -0.283538, 0.460129, -0.371524,
 ];
 const RANDOM_6D: &[f64] = &[
     0.1341, -0.166858, 0.548424, 0.916929, 0.776791, 0.241871, -0.679451, 0.894124, -0.952735,
@@ -148,14 +248,26 @@ const RANDOM_6D: &[f64] = &[
     0.128048, 0.780918, 0.836794, -0.623486, 0.884242, 0.575453, 0.278053, 0.319215, 0.09212,
     0.834527, -0.533474, 0.198632,
 ];
-/// Regression bound on the random paths' ratios (measured: see design §14).
+const RANDOM_7D: &[f64] = &[
+    0.628486, -0.730477, 0.231017, -0.194333, 0.532073, -0.864571, 0.213629, 0.714157, 0.256696,
+    -0.357325, 0.311592, -0.323694, 0.337186, -0.743311, -0.440017, -0.934563, -0.832181, 0.109539,
+    -0.536604, 0.032165, 0.319139, 0.762372, -0.289878, -0.362642, -0.372667, -0.764301, 0.326367,
+    0.639309, -0.05399, 0.116595, 0.91696, 0.39783, 0.49007, 0.778997, -0.568419,
+];
+/// Regression bound on the random paths' ratios to the `point` optimum
+/// (measured: see design §14).
 const RANDOM_RATIO_BOUND: f64 = 1.15;
 
 #[test]
 fn random_paths_within_the_tube_and_near_the_optimum() {
-    let (v, a, j) = ([1.0; 6], [2.0; 6], [10.0; 6]);
-    for (pts, dim, tol, opt_axis, opt_norm) in RANDOM {
-        for (kind, opt) in [("per-axis", opt_axis), ("norm", opt_norm)] {
+    let (v, a, j) = ([1.0; 7], [2.0; 7], [10.0; 7]);
+    for row in RANDOM {
+        let Random { pts, dim, tol, .. } = row;
+        let kinds = [
+            ("per-axis", row.point.0, row.tube.0, row.bound.0),
+            ("norm", row.point.1, row.tube.1, row.bound.1),
+        ];
+        for (kind, point, tube, bound) in kinds {
             let lim = if kind == "norm" {
                 PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap())
             } else {
@@ -170,10 +282,11 @@ fn random_paths_within_the_tube_and_near_the_optimum() {
                 .corners()
                 .map(|c| format!("{:.4}", c.deviation()))
                 .collect();
-            let ratio = path.duration() / opt;
+            let (ratio, tube_ratio) = (path.duration() / point, path.duration() / tube);
             println!(
-                "random {dim}-D {kind:8} tolerance {tol}: {:.4} s, optimum {opt:.4} s, ratio {ratio:.3} \
-                 (stopping {:.4} s; corner deviations {}; planned in {ms:.0} ms; corners {})",
+                "random {dim}-D {kind:8} tolerance {tol}: {:.4} s, optimum {point:.4} s (ratio \
+                 {ratio:.3}), in the tube {tube:.4} s (ratio {tube_ratio:.3}) (stopping {:.4} s; \
+                 corner deviations {}; planned in {ms:.0} ms; corners {})",
                 path.duration(),
                 path.stop_duration(),
                 devs.join(" / "),
@@ -184,8 +297,17 @@ fn random_paths_within_the_tube_and_near_the_optimum() {
                 // the dense checks above hold with it.
                 assert!(path.corners().any(|c| c.curved()));
             }
-            if opt.is_finite() {
+            if point.is_finite() && dim != 2 {
+                // (In 2-D all three turns are near reversals, and jerkplan's
+                // corners pass far from the way points, inside the tube:
+                // below the `point` optimum, which says nothing there.)
                 assert!(ratio <= RANDOM_RATIO_BOUND, "ratio {ratio}");
+            }
+            if tube.is_finite() {
+                assert!(
+                    tube_ratio <= bound,
+                    "ratio {tube_ratio} to the tube's optimum"
+                );
             }
         }
     }
