@@ -126,6 +126,11 @@ fn thesis_path_within_the_tube_and_near_the_optimum() {
                 // plan uses here; the dense checks above hold with them.
                 assert!(path.corners().any(|c| c.turning()));
             }
+            if kind == "norm" && tol == 10.0 {
+                // Skewed reaches (design §14, step 9) are what the plan
+                // uses here; the dense checks above hold with them.
+                assert!(path.corners().any(|c| c.exit_reach() != c.reach()));
+            }
             if kind == "norm" && tol == 5.0 {
                 // The lines moved sideways are what the plan uses here
                 // (design §14); the dense checks above hold with them.
@@ -188,7 +193,7 @@ const RANDOM: [Random; 8] = [
         dim: 4,
         tol: 0.2,
         point: (f64::NAN, f64::NAN),
-        tube: (3.4552, 4.2621),
+        tube: (3.4382, 4.2621),
         bound: (1.3, 1.27),
     },
     Random {
@@ -196,8 +201,8 @@ const RANDOM: [Random; 8] = [
         dim: 5,
         tol: 0.2,
         point: (f64::NAN, f64::NAN),
-        tube: (f64::NAN, 4.7321),
-        bound: (f64::NAN, 1.25),
+        tube: (3.6170, 4.7321),
+        bound: (1.22, 1.25),
     },
     Random {
         pts: RANDOM_6D,
