@@ -886,8 +886,13 @@ struct Collapsed {
     eps: f64,
 }
 
-/// The distance from `x` to the segment from `a` to `b`.
-fn segment_distance(a: &[f64; MAX_AXES], b: &[f64; MAX_AXES], x: &[f64; MAX_AXES]) -> f64 {
+/// The distance from `x` to the segment from `a` to `b` (every axis: the
+/// coordinates past the path's dimension are 0).
+pub(crate) fn segment_distance(
+    a: &[f64; MAX_AXES],
+    b: &[f64; MAX_AXES],
+    x: &[f64; MAX_AXES],
+) -> f64 {
     let (mut ab, mut ax) = ([0.0; MAX_AXES], [0.0; MAX_AXES]);
     for k in 0..MAX_AXES {
         ab[k] = b[k] - a[k];
@@ -2435,26 +2440,7 @@ impl Planner<'_, '_> {
 
     /// Distances from `x` to segments `i − 1` and `i`.
     pub(crate) fn distances(&self, i: usize, x: &[f64; MAX_AXES]) -> (f64, f64) {
-        let seg = |s: usize| {
-            let (a, b) = (self.point(s), self.point(s + 1));
-            let (mut ab, mut ax) = ([0.0; MAX_AXES], [0.0; MAX_AXES]);
-            for k in 0..MAX_AXES {
-                ab[k] = b[k] - a[k];
-                ax[k] = x[k] - a[k];
-            }
-            let den = dot(&ab, &ab);
-            let t = if den > 0.0 {
-                (dot(&ax, &ab) / den).clamp(0.0, 1.0)
-            } else {
-                0.0
-            };
-            let mut r = 0.0;
-            for k in 0..MAX_AXES {
-                let e = ax[k] - t * ab[k];
-                r += e * e;
-            }
-            sqrt(r)
-        };
+        let seg = |s: usize| segment_distance(&self.point(s), &self.point(s + 1), x);
         (seg(i - 1), seg(i))
     }
 

@@ -1583,7 +1583,7 @@ fn end(p: &TubePiece) -> f64 {
 }
 
 /// The distance from `origin` to `to` over the first `dim` axes.
-fn distance(origin: &[f64; MAX_AXES], to: &[f64; MAX_AXES], dim: usize) -> f64 {
+pub(super) fn distance(origin: &[f64; MAX_AXES], to: &[f64; MAX_AXES], dim: usize) -> f64 {
     let mut r = 0.0;
     for (x, y) in origin.iter().zip(to).take(dim) {
         r += (y - x) * (y - x);

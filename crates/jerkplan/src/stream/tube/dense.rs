@@ -22,7 +22,7 @@
 //! rest, with a line from `B_{N−1}` to the last way point `c_N`: the arm
 //! can always stop at the last way point received.
 
-use super::{end, overshoot, TubeStream};
+use super::{distance, end, overshoot, TubeStream};
 use crate::limits::Limits;
 use crate::motion::{Motion, MAX_AXES};
 use crate::path::PathLimits;
@@ -127,14 +127,6 @@ fn cubic(p: &[[f64; MAX_AXES]; 4], h: f64, dim: usize) -> Span {
         c,
         ..Span::default()
     }
-}
-
-fn distance(a: &[f64; MAX_AXES], b: &[f64; MAX_AXES], dim: usize) -> f64 {
-    let mut r = 0.0;
-    for (x, y) in a.iter().zip(b).take(dim) {
-        r += (y - x) * (y - x);
-    }
-    libm::sqrt(r)
 }
 
 /// The distance from `x` to the segment `a b`.
