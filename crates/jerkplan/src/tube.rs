@@ -1678,7 +1678,7 @@ impl Planner<'_, '_> {
     /// rest a cruise. Each part keeps the limits (hard, §7), so the joined
     /// profile does.
     #[allow(clippy::too_many_arguments)]
-    fn joined_line(
+    pub(crate) fn joined_line(
         &self,
         s0: f64,
         s1: f64,
@@ -2859,25 +2859,38 @@ fn jerk_candidates(
         Some(Corner::STOP),
         (!now.is_jerk()).then_some(plain),
     ];
-    let (top, mu_top) = (plan.jerk_max(i), plan.mu_max(i));
-    let (u1, u2) = (plan.segment(i - 1).0, plan.segment(i).0);
-    let d = Planner::lateral(&u1, &u2).map_or(0.0, |(_, d)| d);
-    let shares = TUBE_JERK_SHARES
-        .iter()
-        .flat_map(|f| TUBE_JERK_LATERAL.iter().map(move |g| (*f, *g)));
-    let jerks = shares.map(|(f, g)| {
-        // `μ` from the chord's `α·D/2` (`g` = 0) to its largest (`g` = 1).
-        let alpha = f * top;
-        let chord = (0.5 * alpha * d).min(mu_top);
-        let c = plan.jerk_choice(i, alpha, chord + g * (mu_top - chord))?;
-        let mut piece = plan.corner(i, c).ok()?;
+    let jerks = jerk_grid(plan, i).map(|c| {
+        let mut piece = plan.corner(i, c?).ok()?;
         plan.measure(i, &mut piece);
-        (piece.deviation_bound <= plan.tolerance).then_some(c)
+        (piece.deviation_bound <= plan.tolerance).then_some(piece.corner)
     });
     for (slot, c) in out.iter_mut().zip(fixed.into_iter().chain(jerks)) {
         *slot = c;
     }
     out
+}
+
+/// The corners of turning acceleration offered at way point `i` (design
+/// §14, step 8), in the order of [`TUBE_JERK_SHARES`] × [`TUBE_JERK_LATERAL`]
+/// ([`Planner::jerk_choice`]; `None` where one does not fit): `α` the share
+/// of [`Planner::jerk_max`], `μ` from the chord's `α·D/2` (lateral share 0)
+/// to [`Planner::mu_max`] (1). Not yet planned nor measured. Also the
+/// tolerance stream's (design §15, step 6).
+pub(crate) fn jerk_grid<'a>(
+    plan: &'a Planner<'_, '_>,
+    i: usize,
+) -> impl Iterator<Item = Option<Corner>> + 'a {
+    let (top, mu_top) = (plan.jerk_max(i), plan.mu_max(i));
+    let (u1, u2) = (plan.segment(i - 1).0, plan.segment(i).0);
+    let d = Planner::lateral(&u1, &u2).map_or(0.0, |(_, d)| d);
+    TUBE_JERK_SHARES
+        .iter()
+        .flat_map(|f| TUBE_JERK_LATERAL.iter().map(move |g| (*f, *g)))
+        .map(move |(f, g)| {
+            let alpha = f * top;
+            let chord = (0.5 * alpha * d).min(mu_top);
+            plan.jerk_choice(i, alpha, chord + g * (mu_top - chord))
+        })
 }
 
 /// Corner `i`'s neighbourhood for a polishing round: stopping, and every

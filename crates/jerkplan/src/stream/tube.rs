@@ -47,9 +47,10 @@ use crate::shape::Shape;
 use crate::stream::PushOutcome;
 use crate::tolerance::{TUBE_MIN_HALF_TURN, TUBE_STREAM_BOUND_RELATIVE};
 use crate::tube::{
-    line_range, options, Corner, Planner, Tube, TubePiece, TubePieceKind, TUBE_BEND_HANDLES,
-    TUBE_BEND_MAX_HANDLE, TUBE_BEND_SHARES, TUBE_SEARCH_STEPS, TUBE_START_ANGLES,
-    TUBE_START_REACHES, TUBE_START_REACH_RATIO, TUBE_START_SPEEDS,
+    jerk_grid, line_range, options, Corner, Planner, Tube, TubePiece, TubePieceKind,
+    TUBE_BEND_HANDLES, TUBE_BEND_MAX_HANDLE, TUBE_BEND_SHARES, TUBE_JERK_LATERAL, TUBE_JERK_SHARES,
+    TUBE_JOIN_BISECTIONS, TUBE_SEARCH_STEPS, TUBE_START_ANGLES, TUBE_START_REACHES,
+    TUBE_START_REACH_RATIO, TUBE_START_SPEEDS,
 };
 use core::f64::consts::FRAC_PI_2;
 
@@ -106,6 +107,17 @@ pub const TUBE_STREAM_POLISH: usize = 2 * POLISH_MOVES * TUBE_SEARCH_STEPS.len()
 /// outside drops it (a necessary condition; the measure is the proof).
 pub const TUBE_STREAM_BEND_POINTS: usize = 32;
 
+/// The corners of turning acceleration one push tries at `q` (design §15,
+/// step 6; design §14's step 8, constant-jerk only): every pair of
+/// [`TUBE_JERK_SHARES`] and [`TUBE_JERK_LATERAL`], as offline.
+pub const TUBE_STREAM_TURNING: usize = TUBE_JERK_SHARES.len() * TUBE_JERK_LATERAL.len();
+
+/// The most 1-D plans of one line that carries acceleration into a corner
+/// of turning acceleration from a state that has acceleration too (design
+/// §14's joined line): each end's profile to the peak speed at the top
+/// speed, at the lowest, at every bisection, and the forward part again.
+const JOIN_MOTIONS: usize = 2 * (2 + TUBE_JOIN_BISECTIONS) + 1;
+
 /// The most motion plans one push makes (design §15): the line from `q` to
 /// rest at `w`; the two lines of every speed and reach of the start grid,
 /// timed (1-D; at most once per angle whose corner caps differ); per corner
@@ -115,13 +127,16 @@ pub const TUBE_STREAM_BEND_POINTS: usize = 32;
 pub const TUBE_STREAM_MOTIONS: usize = 1
     + 2 * GRID
     + 3 * TUBE_STREAM_TRIES
-    + (4 + TUBE_BEND_SHARES.len()) * (TUBE_STREAM_BENDS + TUBE_STREAM_POLISH);
+    + (4 + TUBE_BEND_SHARES.len()) * (TUBE_STREAM_BENDS + TUBE_STREAM_POLISH)
+    + (2 + JOIN_MOTIONS) * TUBE_STREAM_TURNING;
 
 /// The most corner deviation measures (design §14: at most
 /// [`crate::tube::TUBE_MAX_SAMPLES`] samples and a golden section each) one
-/// push makes: one per corner planned that beats the best so far, and one
-/// per curved corner examined.
-pub const TUBE_STREAM_MEASURES: usize = TUBE_STREAM_TRIES + TUBE_STREAM_BENDS + TUBE_STREAM_POLISH;
+/// push makes: one per corner planned that beats the best so far, one
+/// per curved corner examined, and one per corner of turning acceleration
+/// whose lines reach `w` sooner.
+pub const TUBE_STREAM_MEASURES: usize =
+    TUBE_STREAM_TRIES + TUBE_STREAM_BENDS + TUBE_STREAM_POLISH + TUBE_STREAM_TURNING;
 
 /// The most quintics (design §14, curved corners: each with its
 /// derivatives' bounds) one push builds: one per handle and reach of the
@@ -400,8 +415,73 @@ impl Rule {
                 best = bent;
             }
             // Then the best refined off the grid (design §15).
-            Ok(self.polish(plan, win, [t0, end], from, rest_to_rest, best))
+            let best = self.polish(plan, win, [t0, end], from, rest_to_rest, best);
+            // Last the corners of turning acceleration (design §15, step 6).
+            Ok(self.turning(plan, win, t0, rest_to_rest, best))
         })
+    }
+
+    /// Design §14's corners of turning acceleration at `q` (step 8,
+    /// constant-jerk only: braking into the corner at `α`, turning with the
+    /// jerk at its limit, speeding up out of it at `α`), on their own
+    /// (design §15, step 6): each of [`jerk_grid`]'s, its duration `2τ`
+    /// known before anything is planned, then the line on to rest at `w`,
+    /// then the line into it (from the window's start, braking into it at
+    /// `α`); one that reaches rest at `w` sooner than `best` is measured,
+    /// and kept if inside the tube. At most [`TUBE_STREAM_TURNING`].
+    // Out of line, so that callgrind reports its share (design §15).
+    #[inline(never)]
+    fn turning(
+        &self,
+        plan: &Planner<'_, '_>,
+        win: Window<'_>,
+        t0: f64,
+        rest_to_rest: f64,
+        mut best: Choice,
+    ) -> Choice {
+        if self.shape != Shape::ConstantJerk {
+            return best;
+        }
+        let mut end = t0 + best.line.map_or(0.0, |l| l.duration()) + best.corner.duration();
+        end = match best.line {
+            Some(_) => end + best.out.duration(),
+            // Stopping at `q`: the line into it as planned, from its start.
+            None => win.line.start + win.line.duration() + best.out.duration(),
+        };
+        for c in jerk_grid(plan, 1).flatten() {
+            let Ok(mut corner) = plan.corner(1, c) else {
+                continue;
+            };
+            if !(t0 + corner.duration() < end) {
+                continue;
+            }
+            let Ok(mut out) = plan.line(1, c, Corner::STOP) else {
+                continue;
+            };
+            if !(t0 + corner.duration() + out.duration() < end) {
+                continue;
+            }
+            let line = match win.from {
+                Start::Planned => plan.line(0, win.at_p, c),
+                Start::State { s, v, a, .. } => self.line_from(plan, [s, v, a], c),
+            };
+            let Ok(mut line) = line else {
+                continue;
+            };
+            let t = t0 + line.duration() + corner.duration() + out.duration();
+            if !(t < end) {
+                continue;
+            }
+            plan.measure(1, &mut corner);
+            if !(corner.deviation_bound <= self.tolerance) {
+                continue;
+            }
+            line.stop_duration = win.line.stop_duration;
+            out.stop_duration = rest_to_rest;
+            let line = Some(line);
+            (end, best) = (t, Choice { line, corner, out });
+        }
+        best
     }
 
     /// Design §14's local search on the corner `best` chose at `q` (none
@@ -721,9 +801,12 @@ impl Rule {
     }
 
     /// Line 0 of `plan` from the 1-D state `(s, v, a)` along it to the
-    /// entry of corner `to` (at zero acceleration, as every candidate of
-    /// design §14's start grid): a motion of design §4 from any state,
-    /// checked to stay on the segment as [`Planner::line`] checks.
+    /// entry of corner `to`: at zero acceleration (every candidate of
+    /// design §14's start grid) a motion of design §4 from any state; into
+    /// a corner of turning acceleration, braking at `−to.accel` at its
+    /// entry, design §14's joined line ([`Planner::joined_line`]: the
+    /// quickest profile of §8 to a peak speed from each end). Checked to
+    /// stay on the segment as [`Planner::line`] checks.
     fn line_from(
         &self,
         plan: &Planner<'_, '_>,
@@ -731,22 +814,26 @@ impl Rule {
         to: Corner,
     ) -> Result<TubePiece, Error> {
         let (u, len) = plan.segment(0);
-        if to.accel != 0.0 {
+        if to.accel != 0.0 && !to.is_jerk() {
             return Err(Error::OutOfRange);
         }
         let along = plan.along(&u)?;
-        let target = Target::Position {
-            p2: &[len - to.reach],
-            v2: &[to.s_in],
+        let m = if to.accel != 0.0 {
+            plan.joined_line(s, len - to.reach, v, a, to.s_in, to.accel, &along)?
+        } else {
+            let target = Target::Position {
+                p2: &[len - to.reach],
+                v2: &[to.s_in],
+            };
+            plan_motion(
+                &[s],
+                &[v],
+                &[a],
+                &target,
+                &MotionLimits::Same(along),
+                options(self.shape),
+            )?
         };
-        let m = plan_motion(
-            &[s],
-            &[v],
-            &[a],
-            &target,
-            &MotionLimits::Same(along),
-            options(self.shape),
-        )?;
         let out = overshoot(&m, len);
         if !(out <= self.tolerance) {
             return Err(Error::OutOfRange);
