@@ -417,7 +417,7 @@ impl Rule {
             // Then the best refined off the grid (design §15).
             let best = self.polish(plan, win, [t0, end], from, rest_to_rest, best);
             // Last the corners of turning acceleration (design §15, step 6).
-            Ok(self.turning(plan, win, t0, rest_to_rest, best))
+            Ok(self.turning(plan, win, [t0, from[0], from[1]], rest_to_rest, best))
         })
     }
 
@@ -426,22 +426,31 @@ impl Rule {
     /// jerk at its limit, speeding up out of it at `α`), on their own
     /// (design §15, step 6): each of [`jerk_grid`]'s, its duration `2τ`
     /// known before anything is planned, then the line on to rest at `w`,
-    /// then the line into it (from the window's start, braking into it at
-    /// `α`); one that reaches rest at `w` sooner than `best` is measured,
-    /// and kept if inside the tube. At most [`TUBE_STREAM_TURNING`].
+    /// then, if the double integrator's time over the line into it
+    /// ([`min_time`], from the window's start `(s, v)`: acceleration
+    /// bounded, jerk not, so a lower bound whatever the accelerations at
+    /// its ends) still leaves it a chance, that line (braking into it at
+    /// `α`: at most [`JOIN_MOTIONS`] 1-D plans); one that reaches rest at
+    /// `w` sooner than `best` is measured, and kept if inside the tube. At
+    /// most [`TUBE_STREAM_TURNING`].
     // Out of line, so that callgrind reports its share (design §15).
     #[inline(never)]
     fn turning(
         &self,
         plan: &Planner<'_, '_>,
         win: Window<'_>,
-        t0: f64,
+        [t0, from_s, from_v]: [f64; 3],
         rest_to_rest: f64,
         mut best: Choice,
     ) -> Choice {
+        let (u1, l1) = plan.segment(0);
+        let Ok(in_lim) = plan.along(&u1) else {
+            return best;
+        };
         if self.shape != Shape::ConstantJerk {
             return best;
         }
+        let keep = 1.0 - TUBE_STREAM_BOUND_RELATIVE;
         let mut end = t0 + best.line.map_or(0.0, |l| l.duration()) + best.corner.duration();
         end = match best.line {
             Some(_) => end + best.out.duration(),
@@ -458,7 +467,8 @@ impl Rule {
             let Ok(mut out) = plan.line(1, c, Corner::STOP) else {
                 continue;
             };
-            if !(t0 + corner.duration() + out.duration() < end) {
+            let in_min = min_time(l1 - c.reach - from_s, from_v, c.s_in, &in_lim, false);
+            if !(t0 + in_min * keep + corner.duration() + out.duration() < end) {
                 continue;
             }
             let line = match win.from {
