@@ -320,6 +320,86 @@ fn thesis_path_bounded_against_plan_tube() {
     );
 }
 
+/// Design §15, step 6: on the thesis path at δ = 1 (constant-jerk) a push
+/// chooses corners of turning acceleration, pushed first (the bounded plan,
+/// checked bit for bit by `pushed_first`) and while moving, where the line
+/// into one is re-planned from the arm's state; the tube, the limits and
+/// p, v, a continuity hold at every set-point, and a stop in such a corner
+/// finishes it and stops on the line after it.
+#[test]
+fn corners_of_turning_acceleration_streamed() {
+    let [vm, am, jm] = THESIS_LIMITS;
+    let axis = [vec![vm; 2], vec![am; 2], vec![jm; 2]];
+    for b in [Bounds::Norm(THESIS_LIMITS), Bounds::Axis(axis)] {
+        let tol = 1.0;
+        let lim = b.path();
+        let mut storage = vec![TubePiece::default(); 7];
+        let offline =
+            plan_tube_bounded(&THESIS, 2, &lim, Shape::ConstantJerk, tol, &mut storage).unwrap();
+        let turning = offline.corners().filter(|c| c.turning()).count();
+        println!("§5.2 δ = 1 pushed first: {turning} corners of turning acceleration");
+        assert!(turning > 0);
+        let ([bounded, _, stop], _) = pushed_first(&THESIS, 2, &b, Shape::ConstantJerk, tol);
+        assert!(bounded < stop);
+        let mut ends = Vec::new();
+        for lead in [0.0, 0.2, 0.4, 0.8, 1.5, 10.0] {
+            // Counts the corners of turning acceleration planned after each
+            // push, and which ones followed a re-plan from the arm's state.
+            let mut s = stream(&b, Shape::ConstantJerk, tol, &THESIS[..2], 8);
+            let (mut pushed, mut seen, mut prev) = (1, 0, None::<Set>);
+            let steps = b.steps();
+            loop {
+                while pushed < 5 && s.time_to_end() <= lead {
+                    s.push(&THESIS[2 * pushed..2 * pushed + 2]).unwrap();
+                    pushed += 1;
+                    seen += s.pieces().filter(|p| p.turning()).count();
+                    for p in s.pieces() {
+                        assert!(p.deviation_bound() <= tol);
+                    }
+                }
+                let sp = next(&mut s);
+                let d = distance_to_polyline(&sp.p, &THESIS[..2 * pushed], 2);
+                assert!(d <= tol * SLACK, "left the tube at {}: {d}", sp.t);
+                b.check(&sp);
+                if let Some(q) = &prev {
+                    for (k, step) in steps.iter().enumerate() {
+                        let (x, y) = [(&sp.p, &q.p), (&sp.v, &q.v), (&sp.a, &q.a)][k];
+                        let dx: Vec<f64> = x.iter().zip(y).map(|(a, b)| a - b).collect();
+                        assert!(norm(&dx) <= *step, "step {k} at {}", sp.t);
+                    }
+                }
+                if sp.status == Status::Done && pushed == 5 {
+                    assert_eq!(sp.p, &THESIS[8..]);
+                    break;
+                }
+                prev = Some(sp);
+            }
+            println!(
+                "§5.2 δ = 1 lead {lead} s: ends at {:.4} s (pushed first {bounded:.4} s), \
+                 {seen} corners of turning acceleration held (summed over the pushes)",
+                s.time()
+            );
+            ends.push(s.time());
+        }
+        // Never slower than pushing at rest only.
+        assert!(ends.iter().all(|e| *e <= ends[0]), "{ends:?}");
+        // A stop inside the first corner of turning acceleration finishes it
+        // and stops on the line after it, inside the tube.
+        let mut s = stream(&b, Shape::ConstantJerk, tol, &THESIS[..2], 8);
+        for i in 1..5 {
+            s.push(&THESIS[2 * i..2 * i + 2]).unwrap();
+        }
+        let c = *s.pieces().find(|p| p.turning()).unwrap();
+        while s.time() < c.start() + 0.5 * c.duration() {
+            next(&mut s);
+        }
+        assert!(s.pieces().next().unwrap().turning());
+        s.stop().unwrap();
+        let end = play_stop(&mut s, &b, &THESIS, 2, tol);
+        assert!(end.t >= c.start() + c.duration());
+    }
+}
+
 /// Pushes each way point once fewer than `lead` seconds of motion are
 /// left (or at rest), checks every set-point; returns (pushes that passed
 /// the previous way point moving, end time).

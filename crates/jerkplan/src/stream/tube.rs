@@ -14,8 +14,10 @@
 //! baseline) if none is sooner: the grid is searched fewest-first by a
 //! lower bound on the time through each corner, and only corners that can
 //! still win are planned and measured. Then design §14's curved corners
-//! (step 7, on the polyline) at `q`, fewest-first alike, and last the best
-//! corner refined by §14's local moves on it alone. Bounded work: at most
+//! (step 7, on the polyline) at `q`, fewest-first alike, then the best
+//! corner refined by §14's local moves on it alone, and last (constant-jerk
+//! only) §14's corners of turning acceleration (step 8, [`TUBE_STREAM_TURNING`]
+//! of them), each kept only if sooner to rest at `w`. Bounded work: at most
 //! [`TUBE_STREAM_MOTIONS`] motion plans (all but [`TUBE_STREAM_TRIES`] +
 //! [`TUBE_STREAM_POLISH`] of them 1-D), [`TUBE_STREAM_MEASURES`] deviation
 //! measures and [`TUBE_STREAM_CURVES`] quintics per push.
