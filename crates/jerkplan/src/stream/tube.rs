@@ -114,6 +114,15 @@ pub const TUBE_STREAM_BEND_POINTS: usize = 32;
 /// [`TUBE_JERK_SHARES`] and [`TUBE_JERK_LATERAL`], as offline.
 pub const TUBE_STREAM_TURNING: usize = TUBE_JERK_SHARES.len() * TUBE_JERK_LATERAL.len();
 
+/// The steps of [`TUBE_SEARCH_STEPS`] (the first ones) by which the best
+/// corner of turning acceleration of a push is refined (design §15, step 6).
+const TURNING_STEPS: usize = 3;
+
+/// The most moves refining the best corner of turning acceleration of a
+/// push (design §15, step 6): its `α` and its `μ`, each times `1 + step`
+/// and `1 − step`, for [`TURNING_STEPS`] steps.
+pub const TUBE_STREAM_TURNING_MOVES: usize = 4 * TURNING_STEPS;
+
 /// The most 1-D plans of one line that carries acceleration into a corner
 /// of turning acceleration from a state that has acceleration too (design
 /// §14's joined line): each end's profile to the peak speed at the top
@@ -130,15 +139,18 @@ pub const TUBE_STREAM_MOTIONS: usize = 1
     + 2 * GRID
     + 3 * TUBE_STREAM_TRIES
     + (4 + TUBE_BEND_SHARES.len()) * (TUBE_STREAM_BENDS + TUBE_STREAM_POLISH)
-    + (2 + JOIN_MOTIONS) * TUBE_STREAM_TURNING;
+    + (2 + JOIN_MOTIONS) * (TUBE_STREAM_TURNING + TUBE_STREAM_TURNING_MOVES);
 
 /// The most corner deviation measures (design §14: at most
 /// [`crate::tube::TUBE_MAX_SAMPLES`] samples and a golden section each) one
 /// push makes: one per corner planned that beats the best so far, one
 /// per curved corner examined, and one per corner of turning acceleration
 /// whose lines reach `w` sooner.
-pub const TUBE_STREAM_MEASURES: usize =
-    TUBE_STREAM_TRIES + TUBE_STREAM_BENDS + TUBE_STREAM_POLISH + TUBE_STREAM_TURNING;
+pub const TUBE_STREAM_MEASURES: usize = TUBE_STREAM_TRIES
+    + TUBE_STREAM_BENDS
+    + TUBE_STREAM_POLISH
+    + TUBE_STREAM_TURNING
+    + TUBE_STREAM_TURNING_MOVES;
 
 /// The most quintics (design §14, curved corners: each with its
 /// derivatives' bounds) one push builds: one per handle and reach of the
@@ -459,39 +471,64 @@ impl Rule {
             // Stopping at `q`: the line into it as planned, from its start.
             None => win.line.start + win.line.duration() + best.out.duration(),
         };
-        for c in jerk_grid(plan, 1).flatten() {
-            let Ok(mut corner) = plan.corner(1, c) else {
-                continue;
-            };
+        // One corner tried against the best so far: its arrival at rest at
+        // `w` and its three pieces if sooner and inside the tube.
+        let attempt = |c: Corner, end: f64| -> Option<(f64, Choice)> {
+            let mut corner = plan.corner(1, c).ok()?;
             if !(t0 + corner.duration() < end) {
-                continue;
+                return None;
             }
-            let Ok(mut out) = plan.line(1, c, Corner::STOP) else {
-                continue;
-            };
+            let mut out = plan.line(1, c, Corner::STOP).ok()?;
             let in_min = min_time(l1 - c.reach - from_s, from_v, c.s_in, &in_lim, false);
             if !(t0 + in_min * keep + corner.duration() + out.duration() < end) {
-                continue;
+                return None;
             }
-            let line = match win.from {
+            let mut line = match win.from {
                 Start::Planned => plan.line(0, win.at_p, c),
                 Start::State { s, v, a, .. } => self.line_from(plan, [s, v, a], c),
-            };
-            let Ok(mut line) = line else {
-                continue;
-            };
+            }
+            .ok()?;
             let t = t0 + line.duration() + corner.duration() + out.duration();
             if !(t < end) {
-                continue;
+                return None;
             }
             plan.measure(1, &mut corner);
             if !(corner.deviation_bound <= self.tolerance) {
-                continue;
+                return None;
             }
             line.stop_duration = win.line.stop_duration;
             out.stop_duration = rest_to_rest;
             let line = Some(line);
-            (end, best) = (t, Choice { line, corner, out });
+            Some((t, Choice { line, corner, out }))
+        };
+        for c in jerk_grid(plan, 1).flatten() {
+            if let Some(x) = attempt(c, end) {
+                (end, best) = x;
+            }
+        }
+        // The best one refined off the 21 (`α` and `μ` times `1 ± step`
+        // for the first steps of the local search), as step 5 refines the
+        // grid's: at most [`TUBE_STREAM_TURNING_MOVES`].
+        if best.corner.corner.is_jerk() {
+            for step in TUBE_SEARCH_STEPS.iter().take(TURNING_STEPS) {
+                for f in [1.0 + step, 1.0 - step] {
+                    for m in 0..2 {
+                        let c = best.corner.corner;
+                        let (alpha, mu) = (c.accel_out, c.angle);
+                        let (alpha, mu) = if m == 0 {
+                            (alpha * f, mu)
+                        } else {
+                            (alpha, mu * f)
+                        };
+                        let Some(c) = plan.jerk_choice(1, alpha, mu) else {
+                            continue;
+                        };
+                        if let Some(x) = attempt(c, end) {
+                            (end, best) = x;
+                        }
+                    }
+                }
+            }
         }
         best
     }
