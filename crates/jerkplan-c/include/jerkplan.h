@@ -1406,7 +1406,7 @@ enum jp_error jp_tube_sample(const struct jp_tube *path,
 //
 // - `capacity` ≥ 1: way points that may be ahead of the arm (a push
 //   beyond that is `JP_WINDOW_FULL`). A push's work does not grow with
-//   it (design §15: at most 2,644 motion plans, 168 of them corners
+//   it (design §15: at most 3,112 motion plans, 168 of them corners
 //   of several axes).
 // - `limits`: a `jp_path_limits`, in norm or per axis (`dim` each), as
 //   `jp_tube_plan`.
