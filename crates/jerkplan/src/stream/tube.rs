@@ -120,7 +120,7 @@ const TURNING_STEPS: usize = 3;
 
 /// The most moves refining the best corner of turning acceleration of a
 /// push (design §15, step 6): its `α` and its `μ`, each times `1 + step`
-/// and `1 − step`, for [`TURNING_STEPS`] steps.
+/// and `1 − step`, for the first 3 steps of [`TUBE_SEARCH_STEPS`].
 pub const TUBE_STREAM_TURNING_MOVES: usize = 4 * TURNING_STEPS;
 
 /// The most 1-D plans of one line that carries acceleration into a corner
