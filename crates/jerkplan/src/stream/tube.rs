@@ -14,8 +14,10 @@
 //! baseline) if none is sooner: the grid is searched fewest-first by a
 //! lower bound on the time through each corner, and only corners that can
 //! still win are planned and measured. Then design §14's curved corners
-//! (step 7, on the polyline) at `q`, fewest-first alike, and last the best
-//! corner refined by §14's local moves on it alone. Bounded work: at most
+//! (step 7, on the polyline) at `q`, fewest-first alike, then the best
+//! corner refined by §14's local moves on it alone, and last (constant-jerk
+//! only) §14's corners of turning acceleration (step 8, [`TUBE_STREAM_TURNING`]
+//! of them), each kept only if sooner to rest at `w`. Bounded work: at most
 //! [`TUBE_STREAM_MOTIONS`] motion plans (all but [`TUBE_STREAM_TRIES`] +
 //! [`TUBE_STREAM_POLISH`] of them 1-D), [`TUBE_STREAM_MEASURES`] deviation
 //! measures and [`TUBE_STREAM_CURVES`] quintics per push.
@@ -47,9 +49,10 @@ use crate::shape::Shape;
 use crate::stream::PushOutcome;
 use crate::tolerance::{TUBE_MIN_HALF_TURN, TUBE_STREAM_BOUND_RELATIVE};
 use crate::tube::{
-    line_range, options, Corner, Planner, Tube, TubePiece, TubePieceKind, TUBE_BEND_HANDLES,
-    TUBE_BEND_MAX_HANDLE, TUBE_BEND_SHARES, TUBE_SEARCH_STEPS, TUBE_START_ANGLES,
-    TUBE_START_REACHES, TUBE_START_REACH_RATIO, TUBE_START_SPEEDS,
+    jerk_grid, line_range, options, Corner, Planner, Tube, TubePiece, TubePieceKind,
+    TUBE_BEND_HANDLES, TUBE_BEND_MAX_HANDLE, TUBE_BEND_SHARES, TUBE_JERK_LATERAL, TUBE_JERK_SHARES,
+    TUBE_JOIN_BISECTIONS, TUBE_SEARCH_STEPS, TUBE_START_ANGLES, TUBE_START_REACHES,
+    TUBE_START_REACH_RATIO, TUBE_START_SPEEDS,
 };
 use core::f64::consts::FRAC_PI_2;
 
@@ -106,6 +109,26 @@ pub const TUBE_STREAM_POLISH: usize = 2 * POLISH_MOVES * TUBE_SEARCH_STEPS.len()
 /// outside drops it (a necessary condition; the measure is the proof).
 pub const TUBE_STREAM_BEND_POINTS: usize = 32;
 
+/// The corners of turning acceleration one push tries at `q` (design §15,
+/// step 6; design §14's step 8, constant-jerk only): every pair of
+/// [`TUBE_JERK_SHARES`] and [`TUBE_JERK_LATERAL`], as offline.
+pub const TUBE_STREAM_TURNING: usize = TUBE_JERK_SHARES.len() * TUBE_JERK_LATERAL.len();
+
+/// The steps of [`TUBE_SEARCH_STEPS`] (the first ones) by which the best
+/// corner of turning acceleration of a push is refined (design §15, step 6).
+const TURNING_STEPS: usize = 3;
+
+/// The most moves refining the best corner of turning acceleration of a
+/// push (design §15, step 6): its `α` and its `μ`, each times `1 + step`
+/// and `1 − step`, for the first 3 steps of [`TUBE_SEARCH_STEPS`].
+pub const TUBE_STREAM_TURNING_MOVES: usize = 4 * TURNING_STEPS;
+
+/// The most 1-D plans of one line that carries acceleration into a corner
+/// of turning acceleration from a state that has acceleration too (design
+/// §14's joined line): each end's profile to the peak speed at the top
+/// speed, at the lowest, at every bisection, and the forward part again.
+const JOIN_MOTIONS: usize = 2 * (2 + TUBE_JOIN_BISECTIONS) + 1;
+
 /// The most motion plans one push makes (design §15): the line from `q` to
 /// rest at `w`; the two lines of every speed and reach of the start grid,
 /// timed (1-D; at most once per angle whose corner caps differ); per corner
@@ -115,13 +138,19 @@ pub const TUBE_STREAM_BEND_POINTS: usize = 32;
 pub const TUBE_STREAM_MOTIONS: usize = 1
     + 2 * GRID
     + 3 * TUBE_STREAM_TRIES
-    + (4 + TUBE_BEND_SHARES.len()) * (TUBE_STREAM_BENDS + TUBE_STREAM_POLISH);
+    + (4 + TUBE_BEND_SHARES.len()) * (TUBE_STREAM_BENDS + TUBE_STREAM_POLISH)
+    + (2 + JOIN_MOTIONS) * (TUBE_STREAM_TURNING + TUBE_STREAM_TURNING_MOVES);
 
 /// The most corner deviation measures (design §14: at most
 /// [`crate::tube::TUBE_MAX_SAMPLES`] samples and a golden section each) one
-/// push makes: one per corner planned that beats the best so far, and one
-/// per curved corner examined.
-pub const TUBE_STREAM_MEASURES: usize = TUBE_STREAM_TRIES + TUBE_STREAM_BENDS + TUBE_STREAM_POLISH;
+/// push makes: one per corner planned that beats the best so far, one
+/// per curved corner examined, and one per corner of turning acceleration
+/// whose lines reach `w` sooner.
+pub const TUBE_STREAM_MEASURES: usize = TUBE_STREAM_TRIES
+    + TUBE_STREAM_BENDS
+    + TUBE_STREAM_POLISH
+    + TUBE_STREAM_TURNING
+    + TUBE_STREAM_TURNING_MOVES;
 
 /// The most quintics (design §14, curved corners: each with its
 /// derivatives' bounds) one push builds: one per handle and reach of the
@@ -400,8 +429,108 @@ impl Rule {
                 best = bent;
             }
             // Then the best refined off the grid (design §15).
-            Ok(self.polish(plan, win, [t0, end], from, rest_to_rest, best))
+            let best = self.polish(plan, win, [t0, end], from, rest_to_rest, best);
+            // Last the corners of turning acceleration (design §15, step 6).
+            Ok(self.turning(plan, win, [t0, from[0], from[1]], rest_to_rest, best))
         })
+    }
+
+    /// Design §14's corners of turning acceleration at `q` (step 8,
+    /// constant-jerk only: braking into the corner at `α`, turning with the
+    /// jerk at its limit, speeding up out of it at `α`), on their own
+    /// (design §15, step 6): each of [`jerk_grid`]'s, its duration `2τ`
+    /// known before anything is planned, then the line on to rest at `w`,
+    /// then, if the double integrator's time over the line into it
+    /// ([`min_time`], from the window's start `(s, v)`: acceleration
+    /// bounded, jerk not, so a lower bound whatever the accelerations at
+    /// its ends) still leaves it a chance, that line (braking into it at
+    /// `α`: at most [`JOIN_MOTIONS`] 1-D plans); one that reaches rest at
+    /// `w` sooner than `best` is measured, and kept if inside the tube. At
+    /// most [`TUBE_STREAM_TURNING`].
+    // Out of line, so that callgrind reports its share (design §15).
+    #[inline(never)]
+    fn turning(
+        &self,
+        plan: &Planner<'_, '_>,
+        win: Window<'_>,
+        [t0, from_s, from_v]: [f64; 3],
+        rest_to_rest: f64,
+        mut best: Choice,
+    ) -> Choice {
+        let (u1, l1) = plan.segment(0);
+        let Ok(in_lim) = plan.along(&u1) else {
+            return best;
+        };
+        if self.shape != Shape::ConstantJerk {
+            return best;
+        }
+        let keep = 1.0 - TUBE_STREAM_BOUND_RELATIVE;
+        let mut end = t0 + best.line.map_or(0.0, |l| l.duration()) + best.corner.duration();
+        end = match best.line {
+            Some(_) => end + best.out.duration(),
+            // Stopping at `q`: the line into it as planned, from its start.
+            None => win.line.start + win.line.duration() + best.out.duration(),
+        };
+        // One corner tried against the best so far: its arrival at rest at
+        // `w` and its three pieces if sooner and inside the tube.
+        let attempt = |c: Corner, end: f64| -> Option<(f64, Choice)> {
+            let mut corner = plan.corner(1, c).ok()?;
+            if !(t0 + corner.duration() < end) {
+                return None;
+            }
+            let mut out = plan.line(1, c, Corner::STOP).ok()?;
+            let in_min = min_time(l1 - c.reach - from_s, from_v, c.s_in, &in_lim, false);
+            if !(t0 + in_min * keep + corner.duration() + out.duration() < end) {
+                return None;
+            }
+            let mut line = match win.from {
+                Start::Planned => plan.line(0, win.at_p, c),
+                Start::State { s, v, a, .. } => self.line_from(plan, [s, v, a], c),
+            }
+            .ok()?;
+            let t = t0 + line.duration() + corner.duration() + out.duration();
+            if !(t < end) {
+                return None;
+            }
+            plan.measure(1, &mut corner);
+            if !(corner.deviation_bound <= self.tolerance) {
+                return None;
+            }
+            line.stop_duration = win.line.stop_duration;
+            out.stop_duration = rest_to_rest;
+            let line = Some(line);
+            Some((t, Choice { line, corner, out }))
+        };
+        for c in jerk_grid(plan, 1).flatten() {
+            if let Some(x) = attempt(c, end) {
+                (end, best) = x;
+            }
+        }
+        // The best one refined off the 21 (`α` and `μ` times `1 ± step`
+        // for the first steps of the local search), as step 5 refines the
+        // grid's: at most [`TUBE_STREAM_TURNING_MOVES`].
+        if best.corner.corner.is_jerk() {
+            for step in TUBE_SEARCH_STEPS.iter().take(TURNING_STEPS) {
+                for f in [1.0 + step, 1.0 - step] {
+                    for m in 0..2 {
+                        let c = best.corner.corner;
+                        let (alpha, mu) = (c.accel_out, c.angle);
+                        let (alpha, mu) = if m == 0 {
+                            (alpha * f, mu)
+                        } else {
+                            (alpha, mu * f)
+                        };
+                        let Some(c) = plan.jerk_choice(1, alpha, mu) else {
+                            continue;
+                        };
+                        if let Some(x) = attempt(c, end) {
+                            (end, best) = x;
+                        }
+                    }
+                }
+            }
+        }
+        best
     }
 
     /// Design §14's local search on the corner `best` chose at `q` (none
@@ -721,9 +850,12 @@ impl Rule {
     }
 
     /// Line 0 of `plan` from the 1-D state `(s, v, a)` along it to the
-    /// entry of corner `to` (at zero acceleration, as every candidate of
-    /// design §14's start grid): a motion of design §4 from any state,
-    /// checked to stay on the segment as [`Planner::line`] checks.
+    /// entry of corner `to`: at zero acceleration (every candidate of
+    /// design §14's start grid) a motion of design §4 from any state; into
+    /// a corner of turning acceleration, braking at `−to.accel` at its
+    /// entry, design §14's joined line ([`Planner::joined_line`]: the
+    /// quickest profile of §8 to a peak speed from each end). Checked to
+    /// stay on the segment as [`Planner::line`] checks.
     fn line_from(
         &self,
         plan: &Planner<'_, '_>,
@@ -731,22 +863,26 @@ impl Rule {
         to: Corner,
     ) -> Result<TubePiece, Error> {
         let (u, len) = plan.segment(0);
-        if to.accel != 0.0 {
+        if to.accel != 0.0 && !to.is_jerk() {
             return Err(Error::OutOfRange);
         }
         let along = plan.along(&u)?;
-        let target = Target::Position {
-            p2: &[len - to.reach],
-            v2: &[to.s_in],
+        let m = if to.accel != 0.0 {
+            plan.joined_line(s, len - to.reach, v, a, to.s_in, to.accel, &along)?
+        } else {
+            let target = Target::Position {
+                p2: &[len - to.reach],
+                v2: &[to.s_in],
+            };
+            plan_motion(
+                &[s],
+                &[v],
+                &[a],
+                &target,
+                &MotionLimits::Same(along),
+                options(self.shape),
+            )?
         };
-        let m = plan_motion(
-            &[s],
-            &[v],
-            &[a],
-            &target,
-            &MotionLimits::Same(along),
-            options(self.shape),
-        )?;
         let out = overshoot(&m, len);
         if !(out <= self.tolerance) {
             return Err(Error::OutOfRange);
