@@ -834,6 +834,19 @@ impl Rule {
         let Ok(along) = plan.along(&u) else {
             return f64::INFINITY;
         };
+        self.motion_along(&along, [s, v, a], [s1, v1])
+            .map_or(f64::INFINITY, |m| m.duration())
+    }
+
+    /// The 1-D motion of design §4 under `along` from the state `(s, v, a)`
+    /// to position `s1` at speed `v1` and zero acceleration: a line's
+    /// motion from the arm's state.
+    fn motion_along(
+        &self,
+        along: &Limits,
+        [s, v, a]: [f64; 3],
+        [s1, v1]: [f64; 2],
+    ) -> Result<Motion, Error> {
         let target = Target::Position {
             p2: &[s1],
             v2: &[v1],
@@ -843,10 +856,9 @@ impl Rule {
             &[v],
             &[a],
             &target,
-            &MotionLimits::Same(along),
+            &MotionLimits::Same(*along),
             options(self.shape),
         )
-        .map_or(f64::INFINITY, |m| m.duration())
     }
 
     /// Line 0 of `plan` from the 1-D state `(s, v, a)` along it to the
@@ -870,18 +882,7 @@ impl Rule {
         let m = if to.accel != 0.0 {
             plan.joined_line(s, len - to.reach, v, a, to.s_in, to.accel, &along)?
         } else {
-            let target = Target::Position {
-                p2: &[len - to.reach],
-                v2: &[to.s_in],
-            };
-            plan_motion(
-                &[s],
-                &[v],
-                &[a],
-                &target,
-                &MotionLimits::Same(along),
-                options(self.shape),
-            )?
+            self.motion_along(&along, [s, v, a], [len - to.reach, to.s_in])?
         };
         let out = overshoot(&m, len);
         if !(out <= self.tolerance) {
