@@ -18,7 +18,7 @@ use std::time::Instant;
 
 #[path = "common/tube.rs"]
 mod tube_checks;
-use tube_checks::norm;
+use tube_checks::{circle, norm};
 
 /// The circle's time-optimal along the arc under the norm limits
 /// (`python scripts/circle_optimum.py`: 6.98934, 6.98834, 6.98796 s at
@@ -65,21 +65,6 @@ fn run(
         if spline { "spline" } else { "corners" },
     );
     (path.duration(), path.stop_duration(), spline)
-}
-
-/// `n` points on the circle of radius 1, the last the first again.
-fn circle(n: usize) -> Vec<f64> {
-    let m = (n - 1) as f64;
-    (0..n)
-        .flat_map(|k| {
-            let th = 2.0 * std::f64::consts::PI * k as f64 / m;
-            if k == n - 1 {
-                [1.0, 0.0]
-            } else {
-                [th.cos(), th.sin()]
-            }
-        })
-        .collect()
 }
 
 #[test]

@@ -18,6 +18,10 @@ use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
+#[path = "common/tube.rs"]
+mod tube_checks;
+use tube_checks::circle;
+
 struct Counting;
 static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
 
@@ -795,21 +799,6 @@ fn garbage_never_panics() {
                 .all(|x| x.is_finite()));
         }
     }
-}
-
-/// The circle of radius 1 as 513 way points (`tests/dense.rs`).
-fn circle(n: usize) -> Vec<f64> {
-    let m = (n - 1) as f64;
-    (0..n)
-        .flat_map(|k| {
-            let th = 2.0 * std::f64::consts::PI * k as f64 / m;
-            if k == n - 1 {
-                [1.0, 0.0]
-            } else {
-                [th.cos(), th.sin()]
-            }
-        })
-        .collect()
 }
 
 #[test]

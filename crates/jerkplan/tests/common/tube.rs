@@ -1,11 +1,26 @@
-//! The dense checks of a tube plan (design §14), shared by `tests/tube.rs`
-//! and `tests/dense.rs` (each includes this file with `#[path]`): the tube,
+//! The dense checks of a tube plan (design §14), shared by `tests/tube.rs`,
+//! `tests/dense.rs` and `tests/tube_stream.rs` (each includes this file with `#[path]`): the tube,
 //! the limits (norms or per axis), exact ends at rest, the corners' bounds
 //! and the reported deviations against the sampled ones.
 #![allow(dead_code)]
 
 use jerkplan::path::PathLimits;
 use jerkplan::tube::{Tube, TubePieceKind};
+
+/// `n` points on the circle of radius 1, the last the first again.
+pub fn circle(n: usize) -> Vec<f64> {
+    let m = (n - 1) as f64;
+    (0..n)
+        .flat_map(|k| {
+            let th = 2.0 * std::f64::consts::PI * k as f64 / m;
+            if k == n - 1 {
+                [1.0, 0.0]
+            } else {
+                [th.cos(), th.sin()]
+            }
+        })
+        .collect()
+}
 
 /// Samples per path for the dense checks.
 pub const SAMPLES: usize = 20_000;
