@@ -266,7 +266,7 @@ fn stop_in_a_blend_keeps_the_curve_and_the_limits() {
 /// 0.7, 0.9 of each blend (as `scripts/stop_in_blend.py --optimum`); the
 /// time from the stop's tick to rest. `None` where the stream finished
 /// before.
-fn section_5_2_stops(shape: Shape) -> Vec<(usize, f64, f64)> {
+fn section_5_2_stops(shape: Shape) -> Vec<(usize, f64, f64, f64)> {
     let lim = Limits::new(259.0, 890.0, 8900.0).unwrap();
     let pts = [
         10.0, 10.0, 2.0, 80.0, 100.0, 100.0, 150.0, 50.0, 100.0, 10.0,
@@ -282,14 +282,16 @@ fn section_5_2_stops(shape: Shape) -> Vec<(usize, f64, f64)> {
 
 /// `stop()` at the ticks nearest σ = 0.1, 0.3, 0.5, 0.7, 0.9 of each blend
 /// of the path through `pts` (`D` axes, 1 kHz, every way point pushed
-/// first); per stop its corner, σ and the time from the stop's tick to rest.
+/// first); per stop its corner, σ, the time from the stop's tick to rest,
+/// and the largest step of the jerk (norm) between ticks from the stop's
+/// tick on.
 fn blend_stops<const D: usize>(
     pts: &[f64],
     path_lim: &PathLimits,
     stream_lim: StreamLimits,
     tightness: f64,
     shape: Shape,
-) -> Vec<(usize, f64, f64)> {
+) -> Vec<(usize, f64, f64, f64)> {
     let dt = 1e-3;
     let opts = PathOptions {
         tightness,
@@ -324,8 +326,12 @@ fn blend_stops<const D: usize>(
                 t_stop = s.next(&mut p, &mut v, &mut a, &mut j).t;
             }
             s.stop().unwrap();
+            let mut step = 0.0f64;
             let last = loop {
+                let before = j;
                 let sp = s.next(&mut p, &mut v, &mut a, &mut j);
+                let d: f64 = before.iter().zip(&j).map(|(x, y)| (x - y) * (x - y)).sum();
+                step = step.max(d.sqrt());
                 if sp.status == Status::Done {
                     break sp.t;
                 }
@@ -334,6 +340,7 @@ fn blend_stops<const D: usize>(
                 corner + 1,
                 (t_stop - b.start) / (b.end - b.start),
                 last - t_stop,
+                step,
             ));
         }
     }
@@ -345,7 +352,7 @@ fn blend_stops<const D: usize>(
 /// `scripts/stop_in_blend.py --optimum`'s second table.
 // 3.14 rad/s is the arm's joint speed limit (scripts/stop_table.py), not π.
 #[allow(clippy::approx_constant)]
-fn seven_joint_stops(shape: Shape) -> Vec<(usize, f64, f64)> {
+fn seven_joint_stops(shape: Shape) -> Vec<(usize, f64, f64, f64)> {
     let (v, a, j) = (
         [1.71, 1.71, 1.75, 2.27, 2.44, 3.14, 3.14],
         [8.0, 8.0, 8.0, 8.0, 10.0, 10.0, 10.0],
@@ -376,7 +383,7 @@ fn section_5_2_stops_in_blends_keep_the_staged_gain() {
         (Shape::ConstantJerk, CEIL_CONSTANT_JERK),
     ] {
         let stops = section_5_2_stops(shape);
-        for ((corner, sigma, t), ceil) in stops.iter().zip(ceilings) {
+        for ((corner, sigma, t, _), ceil) in stops.iter().zip(ceilings) {
             eprintln!("{shape:?} corner {corner} σ {sigma:.3}: {t:.3} s");
             assert!(
                 *t <= ceil * 1e-3 + 1e-9,
@@ -409,7 +416,7 @@ fn seven_joint_stops_in_a_blend_keep_the_staged_gain() {
         (Shape::ConstantJerk, CEIL_ARM_CONSTANT_JERK),
     ] {
         let stops = seven_joint_stops(shape);
-        for ((corner, sigma, t), ceil) in stops.iter().zip(ceilings) {
+        for ((corner, sigma, t, _), ceil) in stops.iter().zip(ceilings) {
             eprintln!("{shape:?} arm corner {corner} σ {sigma:.3}: {t:.3} s");
             assert!(
                 *t <= ceil * 1e-3 + 1e-9,
@@ -424,3 +431,43 @@ fn seven_joint_stops_in_a_blend_keep_the_staged_gain() {
 /// 0.1, 0.3, 0.5, 0.7, 0.9 of its one blend).
 const CEIL_ARM_SINE: [f64; 5] = [469.0, 408.0, 400.0, 387.0, 323.0];
 const CEIL_ARM_CONSTANT_JERK: [f64; 5] = [513.0, 414.0, 399.0, 387.0, 324.0];
+
+/// Design §5, "Stopping inside a blend", `smooth`: its re-timing is the
+/// 1-D stop of its own shape, checked with signs (the parameter's braking
+/// credited for cancelling the curve's jerk before the blend's middle).
+/// On the §5.2 path and the 7-joint blend its stops come to rest no later
+/// than measured (ms, rounded up; the three at σ ≈ 0.9 re-time the blend,
+/// 13–20 ms quicker than finishing it, which the unsigned check alone
+/// did), and the jerk stays continuous: from the stop's tick on, its step
+/// between 1 ms ticks stays below a tenth of jmax (measured: 3.0–4.4 % on
+/// the §5.2 path, the blend's own rate of change, the re-timed stops'
+/// 3.0–3.2 %; 7.8–8.5 % of the arm's smallest joint jmax), where a step
+/// of the jerk would be of the order of jmax.
+#[test]
+fn smooth_stops_in_blends_are_jerk_continuous_and_keep_their_gain() {
+    for (stops, ceilings, lim) in [
+        (section_5_2_stops(Shape::Smooth), &CEIL_SMOOTH[..], 8900.0),
+        (seven_joint_stops(Shape::Smooth), &CEIL_ARM_SMOOTH[..], 40.0),
+    ] {
+        assert_eq!(stops.len(), ceilings.len());
+        for ((corner, sigma, t, step), ceil) in stops.iter().zip(ceilings) {
+            eprintln!("Smooth corner {corner} σ {sigma:.3}: {t:.3} s, jerk step {step:.1}");
+            assert!(
+                *t <= ceil * 1e-3 + 1e-9,
+                "Smooth corner {corner} σ {sigma:.3}: {t} s to rest, ceiling {ceil} ms"
+            );
+            assert!(
+                *step <= 0.1 * lim,
+                "corner {corner} σ {sigma:.3}: jerk step {step}"
+            );
+        }
+    }
+}
+
+/// Time to rest (ms) of the `smooth` stops on the §5.2 path (corners 1–3,
+/// σ ≈ 0.1, 0.3, 0.5, 0.7, 0.9 each) and on the 7-joint blend.
+const CEIL_SMOOTH: [f64; 15] = [
+    462.0, 410.0, 358.0, 306.0, 241.0, 450.0, 404.0, 358.0, 312.0, 265.0, 466.0, 413.0, 359.0,
+    305.0, 233.0,
+];
+const CEIL_ARM_SMOOTH: [f64; 5] = [649.0, 588.0, 527.0, 466.0, 385.0];

@@ -208,6 +208,11 @@ const SPLITS: u32 = 3;
 /// thesis §5.2 path's and the 7-joint arm's 40 stops is 29,263 (design §5).
 const FIRST_WORK: u32 = 32_000;
 
+/// Stretch bounds the signed check of the shaped re-timings
+/// ([`Room::signed_holds`]) may spend, all 48 together: a hard cap,
+/// counted, as [`FIRST_WORK`].
+const SHAPED_WORK: u32 = 4_000;
+
 /// Where the re-search starts ([`Brake::plan`], design §5, "The staged
 /// stop"): in parts of the quickest 1-D stop from the blend's speed.
 const RESEARCH_AT: f64 = 1.0 / 3.0;
@@ -869,6 +874,99 @@ impl Room<'_> {
     }
 }
 
+impl Room<'_> {
+    /// Whether the curve re-timed by the 1-D stop `q` keeps the limits,
+    /// bounded with signs ([`Room::signed_stretch`], design §5, "Stopping
+    /// inside a blend": the signed check of the shaped re-timing): each of
+    /// `q`'s pieces is cut so that a stretch advances `σ` by about
+    /// `1/CUTS_PER_BLEND` ([`CUTS_MAX`] at most), and on each `ẅ` lies in
+    /// its exact range (a quadratic: its ends and its vertex), `ẇ` within
+    /// its ends' values widened by half the stretch times the largest
+    /// `|ẅ|`, `w` likewise with the largest `|ẇ|`, and `σ` between its
+    /// ends' (`q` monotone where `w ≥ 0`; else widened by half the stretch
+    /// times the largest `|w|`). A stretch whose bound fails is halved up
+    /// to [`SPLITS`] times, as the staged stop's ([`Room::split_holds`]),
+    /// each bound spending one unit of work. Where it passes, the
+    /// parameter's braking is credited for cancelling the curve's jerk
+    /// before the blend's middle, which the unsigned check
+    /// ([`Room::holds`]) is not.
+    fn signed_holds(&self, q: &Segment) -> bool {
+        let v_top = q
+            .pieces()
+            .iter()
+            .map(Quintic::max_abs_velocity)
+            .fold(0.0f64, f64::max);
+        if !self.speed_holds(v_top) {
+            return false;
+        }
+        let dq = 2.0 * self.eps / CUTS_PER_BLEND;
+        for piece in q.pieces() {
+            let dt = piece.duration;
+            if !(dt >= 0.0) {
+                return false;
+            }
+            let mut t = 0.0;
+            for cut in 1..=CUTS_MAX {
+                let a_end = piece.at_local(t);
+                let h = if cut == CUTS_MAX || self.sigma_at(a_end.p) >= 1.0 || !(a_end.v > 0.0) {
+                    dt - t
+                } else {
+                    (dq / a_end.v).min(dt - t)
+                };
+                let t_b = if h >= dt - t { dt } else { t + h };
+                if t_b > t && !self.quintic_holds(piece, t, t_b, SPLITS) {
+                    return false;
+                }
+                if t_b >= dt {
+                    break;
+                }
+                t = t_b;
+            }
+        }
+        true
+    }
+
+    /// Whether the stretch `[ta, tb]` (local times) of `piece` keeps the
+    /// limits ([`Room::signed_holds`]), halved `depth` times at most.
+    fn quintic_holds(&self, piece: &Quintic, ta: f64, tb: f64, depth: u32) -> bool {
+        let left = self.work.get();
+        if left == 0 {
+            return false;
+        }
+        self.work.set(left - 1);
+        let [_, _, _, b3, b4, b5] = piece.coefficients;
+        let jerk = |t: f64| 6.0 * b3 + t * (24.0 * b4 + t * (60.0 * b5));
+        let (a, b) = (piece.at_local(ta), piece.at_local(tb));
+        let (mut j_lo, mut j_hi) = (a.j.min(b.j), a.j.max(b.j));
+        if b5 != 0.0 {
+            // The vertex of the quadratic jerk: j' = 24·b4 + 120·b5·τ = 0.
+            let t = -b4 / (5.0 * b5);
+            if t > ta && t < tb {
+                (j_lo, j_hi) = (j_lo.min(jerk(t)), j_hi.max(jerk(t)));
+            }
+        }
+        let half = 0.5 * (tb - ta);
+        let jt = fabs(j_lo).max(fabs(j_hi));
+        let wd = (a.a.min(b.a) - half * jt, a.a.max(b.a) + half * jt);
+        let at = fabs(wd.0).max(fabs(wd.1));
+        let w = (a.v.min(b.v) - half * at, a.v.max(b.v) + half * at);
+        let (mut q_lo, mut q_hi) = (a.p.min(b.p), a.p.max(b.p));
+        if w.0 < 0.0 {
+            let vt = fabs(w.0).max(fabs(w.1));
+            (q_lo, q_hi) = (q_lo - half * vt, q_hi + half * vt);
+        }
+        let (lo, hi) = (self.sigma_at(q_lo), self.sigma_at(q_hi));
+        if self.signed_stretch(w, wd, (j_lo, j_hi), lo, hi) {
+            return true;
+        }
+        if depth == 0 || lo >= 1.0 {
+            return false;
+        }
+        let tm = 0.5 * (ta + tb);
+        self.quintic_holds(piece, ta, tm, depth - 1) && self.quintic_holds(piece, tm, tb, depth - 1)
+    }
+}
+
 impl Brake {
     /// The quickest stop along the blend that holds path-local time `tau`
     /// (`None` outside blends, and where no re-timing passes the check,
@@ -912,7 +1010,7 @@ impl Brake {
             eps,
             blend,
             sigma0,
-            work: Cell::new(FIRST_WORK),
+            work: Cell::new(SHAPED_WORK),
         };
         for k in 0..dim {
             let (pa, pc, pb) = (*a.get(k)?, *c.get(k)?, *b.get(k)?);
@@ -964,7 +1062,13 @@ impl Brake {
                 let mut found: Option<Segment> = None;
                 for step in 0..=JERK_HALVINGS {
                     let x = if step == 0 { hi } else { 0.5 * (lo + hi) };
-                    match profile(cruise, a_w, x * along.max_jerk()).filter(|q| room.holds(q)) {
+                    // The signed check only for `Smooth`: `sine` and
+                    // `constant-jerk` take the staged stop below, quicker at
+                    // every point measured (design §5).
+                    let passes = |q: &Segment| {
+                        room.holds(q) || shape == Shape::Smooth && room.signed_holds(q)
+                    };
+                    match profile(cruise, a_w, x * along.max_jerk()).filter(passes) {
                         Some(q) => {
                             found = Some(q);
                             lo = x;
@@ -989,6 +1093,7 @@ impl Brake {
             let t_ref = stop_distance_from(&along, Shape::ConstantJerk, s, 0.0).1;
             let room_len = on_blend + straight;
             if room.speed_holds(s) {
+                room.work.set(FIRST_WORK);
                 let runs = |best: &mut Option<Timing>, from: &Pieces, x: State| {
                     for run in RUNS {
                         let dt = t_ref / run.parts;
