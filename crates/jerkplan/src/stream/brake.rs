@@ -689,7 +689,12 @@ impl Room<'_> {
     /// 0`, with `|g|²` raised to its largest value on the range): its
     /// largest value over the box is at a corner too. Past the blend's end
     /// (`lo = 1`) `g = u2` and the curve's terms vanish.
-    fn signed_stretch(
+    // `COPY` only makes two copies of this function, one per caller (the
+    // staged stop's and `smooth`'s, `Room::quintic_holds`), so that the
+    // staged stop's, the hot path, is compiled as when it was the only
+    // caller (measured: one shared copy cost its stops 4 % more
+    // instructions).
+    fn signed_stretch<const COPY: bool>(
         &self,
         w: (f64, f64),
         wd: (f64, f64),
@@ -822,7 +827,7 @@ impl Room<'_> {
             return false;
         }
         self.work.set(left - 1);
-        if self.signed_stretch((w_lo, w_hi), wd, (x.j, x.j), lo.min(hi), lo.max(hi)) {
+        if self.signed_stretch::<false>((w_lo, w_hi), wd, (x.j, x.j), lo.min(hi), lo.max(hi)) {
             return true;
         }
         if depth == 0 || lo >= 1.0 {
@@ -956,7 +961,7 @@ impl Room<'_> {
             (q_lo, q_hi) = (q_lo - half * vt, q_hi + half * vt);
         }
         let (lo, hi) = (self.sigma_at(q_lo), self.sigma_at(q_hi));
-        if self.signed_stretch(w, wd, (j_lo, j_hi), lo, hi) {
+        if self.signed_stretch::<true>(w, wd, (j_lo, j_hi), lo, hi) {
             return true;
         }
         if depth == 0 || lo >= 1.0 {
