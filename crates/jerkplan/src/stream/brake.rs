@@ -689,11 +689,11 @@ impl Room<'_> {
     /// 0`, with `|g|²` raised to its largest value on the range): its
     /// largest value over the box is at a corner too. Past the blend's end
     /// (`lo = 1`) `g = u2` and the curve's terms vanish.
-    // `COPY` only makes two copies of this function, one per caller (the
-    // staged stop's and `smooth`'s, `Room::quintic_holds`), so that the
-    // staged stop's, the hot path, is compiled as when it was the only
-    // caller (measured: one shared copy cost its stops 4 % more
-    // instructions).
+    // Two copies, one per caller: `COPY` is `smooth`'s
+    // (`Room::quintic_holds`), which takes `w`'s range with its sign; the
+    // staged stop's, the hot path, clips it at 0 and is compiled as when
+    // it was the only caller (measured: one shared copy cost its stops 4 %
+    // more instructions).
     fn signed_stretch<const COPY: bool>(
         &self,
         w: (f64, f64),
@@ -720,11 +720,28 @@ impl Room<'_> {
                 c.iter().copied().fold(f64::NEG_INFINITY, f64::max),
             )
         };
-        let w = (w.0.max(0.0), w.1.max(0.0));
+        // The staged stop's pieces never turn back (`w ≥ 0` up to rounding
+        // at rest): its range is clipped there. `smooth`'s (`COPY`) is
+        // taken with its sign: `w²` then from 0 where the range holds it.
+        let w = if COPY {
+            w
+        } else {
+            (w.0.max(0.0), w.1.max(0.0))
+        };
         let r = (w.0 / eps, w.1 / eps);
         // A = (w²/2ε)·f'' and B = (3wẇ/2ε)·f'' + (w³/4ε²)·f''' through r = w/ε
-        // (no w² that could overflow).
-        let ca = mul((0.5 * w.0 * r.0, 0.5 * w.1 * r.1), f2);
+        // (no w² that could overflow; w³/4ε² is monotone in w).
+        let w2 = if COPY && !(w.0 >= 0.0) {
+            let (x, y) = (0.5 * w.0 * r.0, 0.5 * w.1 * r.1);
+            if w.1 >= 0.0 {
+                (0.0, x.max(y))
+            } else {
+                (y, x)
+            }
+        } else {
+            (0.5 * w.0 * r.0, 0.5 * w.1 * r.1)
+        };
+        let ca = mul(w2, f2);
         let cb1 = mul(mul((1.5 * r.0, 1.5 * r.1), wd), f2);
         let cb2 = mul((0.25 * w.0 * r.0 * r.0, 0.25 * w.1 * r.1 * r.1), f3);
         let cb = (cb1.0 + cb2.0, cb1.1 + cb2.1);
@@ -889,7 +906,8 @@ impl Room<'_> {
     /// its ends' values widened by half the stretch times the largest
     /// `|ẅ|`, `w` likewise with the largest `|ẇ|`, and `σ` between its
     /// ends' (`q` monotone where `w ≥ 0`; else widened by half the stretch
-    /// times the largest `|w|`). A stretch whose bound fails is halved up
+    /// times the largest `|w|`, and the bound then takes `w`'s range with
+    /// its sign). A stretch whose bound fails is halved up
     /// to [`SPLITS`] times, as the staged stop's ([`Room::split_holds`]),
     /// each bound spending one unit of work. Where it passes, the
     /// parameter's braking is credited for cancelling the curve's jerk
