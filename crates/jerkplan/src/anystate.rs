@@ -93,7 +93,9 @@
 //! random requests), and the dip family's two equations likewise. The
 //! sustained–sustained regime, the one that most often holds the root, is
 //! a quadratic in `v_p`: built in a degree-2 type and solved in closed
-//! form ([`quadratic_roots`]). A reversal's pulse–pulse regime is, in `u =
+//! form ([`quadratic_roots`]); the pulse–sustained, sustained–pulse and
+//! sustained dip quartics are built in a degree-4 type ([`Quart`]). A
+//! reversal's pulse–pulse regime is, in `u =
 //! α1 + α2`, a depressed quartic built from a few closed-form coefficients
 //! ([`reversal_roots`]; the sextic is left only where the shape's ramps
 //! mix `m_b`, the sine variant, or a continued sine/smooth pulse), and the
@@ -552,6 +554,98 @@ impl Mul<f64> for Quad {
     fn mul(self, x: f64) -> Quad {
         let [a0, a1, a2] = self.0;
         Quad([a0 * x, a1 * x, a2 * x])
+    }
+}
+
+/// A polynomial of degree ≤ 4: the pulse–sustained and sustained–pulse
+/// regimes' equations and the dip family's sustained one (quartics, module
+/// docs; no product in their formulas exceeds degree 4), built by the
+/// plan's own formulas in 15 multiply-adds per product instead of
+/// [`Poly`]'s 28 (the same sums in the same order, so the same
+/// coefficients and the same plans, bit for bit), then solved as a
+/// [`Poly`]. On the 16 constant-jerk requests of
+/// `examples/anystate_hardest.txt` [`Poly`]'s products were ~700
+/// instructions a plan, most of them these quartics' (design §8).
+#[derive(Clone, Copy, Debug)]
+struct Quart([f64; 5]);
+
+impl Quart {
+    const X: Quart = Quart([0.0, 1.0, 0.0, 0.0, 0.0]);
+
+    /// The same polynomial as a [`Poly`] (zeros above degree 4).
+    #[inline]
+    fn poly(self) -> Poly {
+        let [c0, c1, c2, c3, c4] = self.0;
+        Poly([c0, c1, c2, c3, c4, 0.0, 0.0])
+    }
+}
+
+impl From<f64> for Quart {
+    #[inline]
+    fn from(c: f64) -> Quart {
+        Quart([c, 0.0, 0.0, 0.0, 0.0])
+    }
+}
+
+impl Add for Quart {
+    type Output = Quart;
+    #[inline]
+    fn add(self, o: Quart) -> Quart {
+        let ([a0, a1, a2, a3, a4], [b0, b1, b2, b3, b4]) = (self.0, o.0);
+        Quart([a0 + b0, a1 + b1, a2 + b2, a3 + b3, a4 + b4])
+    }
+}
+
+impl Sub for Quart {
+    type Output = Quart;
+    #[inline]
+    fn sub(self, o: Quart) -> Quart {
+        let ([a0, a1, a2, a3, a4], [b0, b1, b2, b3, b4]) = (self.0, o.0);
+        Quart([a0 - b0, a1 - b1, a2 - b2, a3 - b3, a4 - b4])
+    }
+}
+
+impl Mul for Quart {
+    type Output = Quart;
+    /// Truncated at degree 4; each coefficient summed in [`Poly`]'s order
+    /// (ascending index of the left factor).
+    #[inline]
+    fn mul(self, o: Quart) -> Quart {
+        let ([a0, a1, a2, a3, a4], [b0, b1, b2, b3, b4]) = (self.0, o.0);
+        Quart([
+            a0 * b0,
+            a0 * b1 + a1 * b0,
+            a0 * b2 + a1 * b1 + a2 * b0,
+            a0 * b3 + a1 * b2 + a2 * b1 + a3 * b0,
+            a0 * b4 + a1 * b3 + a2 * b2 + a3 * b1 + a4 * b0,
+        ])
+    }
+}
+
+impl Add<f64> for Quart {
+    type Output = Quart;
+    #[inline]
+    fn add(mut self, x: f64) -> Quart {
+        self.0[0] += x;
+        self
+    }
+}
+
+impl Sub<f64> for Quart {
+    type Output = Quart;
+    #[inline]
+    fn sub(mut self, x: f64) -> Quart {
+        self.0[0] -= x;
+        self
+    }
+}
+
+impl Mul<f64> for Quart {
+    type Output = Quart;
+    #[inline]
+    fn mul(self, x: f64) -> Quart {
+        let [a0, a1, a2, a3, a4] = self.0;
+        Quart([a0 * x, a1 * x, a2 * x, a3 * x, a4 * x])
     }
 }
 
@@ -1456,7 +1550,6 @@ fn dip_candidates(pb: &Problem, consider: &mut dyn FnMut(Plan)) -> u32 {
     let sg = if pb.a1 > 0.0 { 1.0 } else { -1.0 };
     let b1 = fabs(pb.a1);
     let kk = sg * (pb.v2 - pb.v1) / c - 0.5 * b1 * b1;
-    let x = Poly::X;
     let mut iterations = 0;
     let plan = |b3: f64, alpha: f64, h: f64| Plan {
         s1: sg,
@@ -1483,14 +1576,15 @@ fn dip_candidates(pb: &Problem, consider: &mut dyn FnMut(Plan)) -> u32 {
     if hr.hi < 0.0 || pb.misses_d(xr, xr.mag(), tr.mag()) {
         return iterations;
     }
-    let h = x * x * c + Poly::from(h0);
-    let (xs, _, _) = pb.dip(x, Poly::from(1.0), Some(h));
-    let g = Poly::from(pb.d) - xs;
+    let x = Quart::X;
+    let h = x * x * c + Quart::from(h0);
+    let (xs, _, _) = pb.dip(x, Quart::from(1.0), Some(h));
+    let g = Poly::from(pb.d) - xs.poly();
     let mut roots = [0.0; 6];
     let (n, it) = roots_in(&g, 0.0, b1, &mut roots);
     iterations += it;
     for &r in roots.iter().take(n) {
-        let hr = h.eval(r);
+        let hr = h.poly().eval(r);
         if hr >= 0.0 {
             consider(plan(r, 1.0, hr));
         }
@@ -1753,18 +1847,20 @@ fn regime_roots(pb: &Problem, g: &Regime, a: f64, b: f64, out: &mut [f64; 6]) ->
             roots_in(&g, a, b, out)
         }
         (false, true) => {
-            let (x1, v_p, _) = pb.part1::<Poly, Poly>(s1, x, None);
-            let h2 = (Poly::from(pb.v2) - v_p) * s2 - c;
+            let (x, d) = (Quart::X, Quart::from(pb.d));
+            let (x1, v_p, _) = pb.part1::<Quart, Quart>(s1, x, None);
+            let h2 = (Quart::from(pb.v2) - v_p) * s2 - c;
             let (x2, _) = pb.part2(s2, v_p, 1.0, Some(h2));
-            roots_in(&(d - x1 - x2), a, b, out)
+            roots_in(&(d - x1 - x2).poly(), a, b, out)
         }
         (true, false) => {
             // Parameter α2: v_p = v2 − s2·c·α2².
-            let v_p = Poly::from(pb.v2) - x * x * (s2 * c);
-            let h1 = (v_p - Poly::from(v_sat1)) * s1;
+            let (x, d) = (Quart::X, Quart::from(pb.d));
+            let v_p = Quart::from(pb.v2) - x * x * (s2 * c);
+            let h1 = (v_p - Quart::from(v_sat1)) * s1;
             let (x1, _, _) = pb.part1(s1, 1.0, Some(h1));
             let (x2, _) = pb.part2(s2, v_p, x, None);
-            roots_in(&(d - x1 - x2), a, b, out)
+            roots_in(&(d - x1 - x2).poly(), a, b, out)
         }
         (true, true) => {
             let x = Quad([0.0, 1.0, 0.0]);
