@@ -183,6 +183,9 @@ const N: usize = 7;
 pub(crate) struct Poly(pub [f64; N]);
 
 impl Poly {
+    /// The polynomial `x` (the tests' products of linear factors; the
+    /// regimes build theirs in [`Quart`]).
+    #[cfg(test)]
     const X: Poly = Poly([0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
 
     /// Horner over all seven coefficients, branch-free: leading zeros give
@@ -1831,23 +1834,24 @@ fn reversal_roots(
 fn regime_roots(pb: &Problem, g: &Regime, a: f64, b: f64, out: &mut [f64; 6]) -> (usize, u32) {
     let (s1, s2, v_sat1) = (g.s1, g.s2, g.v_sat1);
     let c = pb.c;
-    let x = Poly::X;
-    let d = Poly::from(pb.d);
+    let (x, d) = (Quart::X, Quart::from(pb.d));
     match (g.sat1, g.sat2) {
         (false, false) => {
             if let Some(found) = reversal_roots(pb, s1, s2, a, b, out) {
                 return found;
             }
-            // Parameter α1; α2 = sqrt(W), S2 = α2·R (module docs).
-            let (x1, v_p, _) = pb.part1::<Poly, Poly>(s1, x, None);
-            let w = (Poly::from(pb.v2) - v_p) * (s2 / c);
+            // Parameter α1; α2 = sqrt(W), S2 = α2·R (module docs). The
+            // factors are cubics at most ([`Quart`]), their products the
+            // sextic.
+            let (x1, v_p, _) = pb.part1::<Quart, Quart>(s1, x, None);
+            let w = (Quart::from(pb.v2) - v_p) * (s2 / c);
             let r = v_p * (2.0 * c) + w * (s2 * c * c * (1.0 + pb.m - pb.m_last));
-            let e = d - x1;
+            let e = (d - x1).poly();
+            let (w, r) = (w.poly(), r.poly());
             let g = e * e - w * r * r;
             roots_in(&g, a, b, out)
         }
         (false, true) => {
-            let (x, d) = (Quart::X, Quart::from(pb.d));
             let (x1, v_p, _) = pb.part1::<Quart, Quart>(s1, x, None);
             let h2 = (Quart::from(pb.v2) - v_p) * s2 - c;
             let (x2, _) = pb.part2(s2, v_p, 1.0, Some(h2));
@@ -1855,7 +1859,6 @@ fn regime_roots(pb: &Problem, g: &Regime, a: f64, b: f64, out: &mut [f64; 6]) ->
         }
         (true, false) => {
             // Parameter α2: v_p = v2 − s2·c·α2².
-            let (x, d) = (Quart::X, Quart::from(pb.d));
             let v_p = Quart::from(pb.v2) - x * x * (s2 * c);
             let h1 = (v_p - Quart::from(v_sat1)) * s1;
             let (x1, _, _) = pb.part1(s1, 1.0, Some(h1));
