@@ -94,7 +94,8 @@
 //! sustained–sustained regime, the one that most often holds the root, is
 //! a quadratic in `v_p`: built in a degree-2 type and solved in closed
 //! form ([`quadratic_roots`]); the pulse–sustained, sustained–pulse and
-//! sustained dip quartics are built in a degree-4 type ([`Quart`]). A
+//! sustained dip quartics and the pulse–pulse sextic's factors are built
+//! in a degree-4 type ([`Quart`], the same coefficients). A
 //! reversal's pulse–pulse regime is, in `u =
 //! α1 + α2`, a depressed quartic built from a few closed-form coefficients
 //! ([`reversal_roots`]; the sextic is left only where the shape's ramps
@@ -562,7 +563,8 @@ impl Mul<f64> for Quad {
 
 /// A polynomial of degree ≤ 4: the pulse–sustained and sustained–pulse
 /// regimes' equations and the dip family's sustained one (quartics, module
-/// docs; no product in their formulas exceeds degree 4), built by the
+/// docs; no product in their formulas exceeds degree 4), and the
+/// pulse–pulse sextic's factors (cubics at most), built by the
 /// plan's own formulas in 15 multiply-adds per product instead of
 /// [`Poly`]'s 28 (the same sums in the same order, so the same
 /// coefficients and the same plans, bit for bit), then solved as a
@@ -2662,6 +2664,98 @@ mod tests {
             }
         }
         assert!(quartics > 500 && dips > 200, "{quartics} {dips}");
+    }
+
+    /// [`Quart`] builds the same coefficients as [`Poly`] (the regime
+    /// polynomials of [`regime_roots`] and the sustained dip's, built both
+    /// ways from the same formulas): the same roots, so the same plans
+    /// (design §8).
+    #[test]
+    fn quart_builds_polys_coefficients() {
+        let mut state = 0x3c6e_f372_fe94_f82b_u64;
+        let mut unit = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut built = [0usize; 4];
+        for shape in Shape::ALL {
+            let data = shape.data();
+            for _ in 0..300 {
+                let v_max = 0.1 + 10.0 * unit();
+                let r = Request {
+                    v1: v_max * (2.0 * unit() - 1.0),
+                    a1: 2.0 * unit() - 1.0,
+                    v2: v_max * (2.0 * unit() - 1.0),
+                    d: 40.0 * (2.0 * unit() - 1.0),
+                    d_round: 0.0,
+                    v_max,
+                    variant_first: shape == Shape::Sine && unit() < 0.5,
+                    variant_last: shape == Shape::Sine && unit() < 0.5,
+                };
+                let pb = Problem::new(&data, &r);
+                let c = pb.c;
+                let mut regimes = [Regime::default(); 16];
+                let n = enumerate_regimes(&pb, r.v2, c, false, &mut regimes);
+                for g in regimes.iter().take(n) {
+                    let (s1, s2) = (g.s1, g.s2);
+                    let (x, d) = (Poly::X, Poly::from(pb.d));
+                    let (q, p) = match (g.sat1, g.sat2) {
+                        (false, false) => {
+                            let (x1, v_p, _) = pb.part1::<Poly, Poly>(s1, x, None);
+                            let w = (Poly::from(pb.v2) - v_p) * (s2 / c);
+                            let r = v_p * (2.0 * c) + w * (s2 * c * c * (1.0 + pb.m - pb.m_last));
+                            let e = d - x1;
+                            let (xq, vq, _) = pb.part1::<Quart, Quart>(s1, Quart::X, None);
+                            let wq = (Quart::from(pb.v2) - vq) * (s2 / c);
+                            let rq = vq * (2.0 * c) + wq * (s2 * c * c * (1.0 + pb.m - pb.m_last));
+                            let eq = (Quart::from(pb.d) - xq).poly();
+                            let (wq, rq) = (wq.poly(), rq.poly());
+                            (eq * eq - wq * rq * rq, e * e - w * r * r)
+                        }
+                        (false, true) => {
+                            let (x1, v_p, _) = pb.part1::<Poly, Poly>(s1, x, None);
+                            let h2 = (Poly::from(pb.v2) - v_p) * s2 - c;
+                            let (x2, _) = pb.part2(s2, v_p, 1.0, Some(h2));
+                            let (xq, vq, _) = pb.part1::<Quart, Quart>(s1, Quart::X, None);
+                            let hq = (Quart::from(pb.v2) - vq) * s2 - c;
+                            let (x2q, _) = pb.part2(s2, vq, 1.0, Some(hq));
+                            ((Quart::from(pb.d) - xq - x2q).poly(), d - x1 - x2)
+                        }
+                        (true, false) => {
+                            let v_p = Poly::from(pb.v2) - x * x * (s2 * c);
+                            let h1 = (v_p - Poly::from(g.v_sat1)) * s1;
+                            let (x1, _, _) = pb.part1(s1, 1.0, Some(h1));
+                            let (x2, _) = pb.part2(s2, v_p, x, None);
+                            let xq = Quart::X;
+                            let vq = Quart::from(pb.v2) - xq * xq * (s2 * c);
+                            let hq = (vq - Quart::from(g.v_sat1)) * s1;
+                            let (x1q, _, _) = pb.part1(s1, 1.0, Some(hq));
+                            let (x2q, _) = pb.part2(s2, vq, xq, None);
+                            ((Quart::from(pb.d) - x1q - x2q).poly(), d - x1 - x2)
+                        }
+                        (true, true) => continue,
+                    };
+                    assert_eq!(q, p, "{shape:?} {g:?}");
+                    built[usize::from(g.sat1) + 2 * usize::from(g.sat2)] += 1;
+                }
+                // The sustained dip.
+                let b1 = fabs(pb.a1);
+                let sg = if pb.a1 > 0.0 { 1.0 } else { -1.0 };
+                let h0 = sg * (pb.v2 - pb.v1) - c * (0.5 * b1 * b1 + 1.0);
+                let x = Poly::X;
+                let h = x * x * c + Poly::from(h0);
+                let (xs, _, _) = pb.dip(x, Poly::from(1.0), Some(h));
+                let xq = Quart::X;
+                let hq = xq * xq * c + Quart::from(h0);
+                let (xsq, _, _) = pb.dip(xq, Quart::from(1.0), Some(hq));
+                assert_eq!(xsq.poly(), xs, "{shape:?} dip");
+                assert_eq!(hq.poly(), h, "{shape:?} dip hold");
+                built[3] += 1;
+            }
+        }
+        assert!(built.iter().all(|&k| k > 100), "{built:?}");
     }
 
     /// The closed-form quadratic: two roots, one of them inside, a double
