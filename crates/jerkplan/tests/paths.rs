@@ -424,6 +424,16 @@ fn random_path() -> impl Strategy<Value = RandomPath> {
         })
 }
 
+/// The seed of this file's proptests: `JERKPLAN_SEED` (a `u64`), or a
+/// fixed default, so that every run (CI's too) meets the same cases; a long
+/// local run sets `JERKPLAN_PATH_CASES` for more of them and `JERKPLAN_SEED` for others.
+fn seed() -> u64 {
+    std::env::var("JERKPLAN_SEED")
+        .ok()
+        .and_then(|s| s.trim().replace('_', "").parse().ok())
+        .unwrap_or(0x7061_7468_7321)
+}
+
 fn cases(default: u32) -> u32 {
     std::env::var("JERKPLAN_PATH_CASES")
         .ok()
@@ -432,7 +442,7 @@ fn cases(default: u32) -> u32 {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: cases(3000), ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: cases(3000), rng_seed: proptest::test_runner::RngSeed::Fixed(seed()), ..ProptestConfig::default() })]
 
     /// Random 2-, 3-, 6- and 7-D paths, both limit kinds, all shapes, random
     /// tightness including 0 and random speed requests.
@@ -485,7 +495,7 @@ mod orientation {
     }
 
     proptest! {
-        #![proptest_config(ProptestConfig { cases: cases(500), ..ProptestConfig::default() })]
+        #![proptest_config(ProptestConfig { cases: cases(500), rng_seed: proptest::test_runner::RngSeed::Fixed(seed()), ..ProptestConfig::default() })]
 
         /// Angular limits, unit norm, continuity, the way-point orientations
         /// reached when the translation passes them, and dq/dt = ½ ω ⊗ q.
@@ -732,7 +742,7 @@ fn thesis_5_2_sweep_is_monotone_and_never_slower_than_stopping() {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: cases(1000), ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: cases(1000), rng_seed: proptest::test_runner::RngSeed::Fixed(seed()), ..ProptestConfig::default() })]
 
     /// Random 2-D..7-D paths (norm and per-axis limits), for every shape,
     /// at two tightnesses `t1 < t2`: neither is slower than stopping at

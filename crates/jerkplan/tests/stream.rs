@@ -330,9 +330,20 @@ fn log_uniform(lo: f64, hi: f64) -> impl Strategy<Value = f64> {
     (lo.ln()..hi.ln()).prop_map(f64::exp)
 }
 
+/// The seed of this file's proptests: `JERKPLAN_SEED` (a `u64`), or a
+/// fixed default, so that every run (CI's too) meets the same cases; a long
+/// local run sets `JERKPLAN_STREAM_CASES` for more of them and `JERKPLAN_SEED` for others.
+fn seed() -> u64 {
+    std::env::var("JERKPLAN_SEED")
+        .ok()
+        .and_then(|s| s.trim().replace('_', "").parse().ok())
+        .unwrap_or(0x7374_7265_616d)
+}
+
 proptest! {
     #![proptest_config(ProptestConfig {
         cases: std::env::var("JERKPLAN_STREAM_CASES").ok().and_then(|s| s.parse().ok()).unwrap_or(300),
+        rng_seed: proptest::test_runner::RngSeed::Fixed(seed()),
         ..ProptestConfig::default()
     })]
 

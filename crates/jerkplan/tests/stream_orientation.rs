@@ -226,6 +226,16 @@ fn run_stream(
     outcomes
 }
 
+/// The seed of this file's proptests: `JERKPLAN_SEED` (a `u64`), or a
+/// fixed default, so that every run (CI's too) meets the same cases; a long
+/// local run sets `JERKPLAN_STREAM_CASES` for more of them and `JERKPLAN_SEED` for others.
+fn seed() -> u64 {
+    std::env::var("JERKPLAN_SEED")
+        .ok()
+        .and_then(|s| s.trim().replace('_', "").parse().ok())
+        .unwrap_or(0x6f72_6965_6e74)
+}
+
 fn cases(default: u32) -> u32 {
     std::env::var("JERKPLAN_STREAM_CASES")
         .ok()
@@ -238,7 +248,7 @@ fn quat() -> impl Strategy<Value = [f64; 4]> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: cases(200), ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: cases(200), rng_seed: proptest::test_runner::RngSeed::Fixed(seed()), ..ProptestConfig::default() })]
 
     /// Random 3-D way points and orientations pushed at random moments,
     /// every shape, with and without a stop.

@@ -341,9 +341,13 @@ fn proptest_wild_inputs_never_panic() {
     use proptest::prelude::*;
     use proptest::test_runner::{Config, TestRunner};
     let cases = env_u64("JERKPLAN_TIMED_CASES").unwrap_or(20_000) as u32;
+    // A fixed seed (`JERKPLAN_SEED` for another), so every run meets the
+    // same inputs; `JERKPLAN_TIMED_CASES` for more of them.
+    let seed = env_u64("JERKPLAN_SEED").unwrap_or(0x7469_6d65_6421);
     let mut runner = TestRunner::new(Config {
         cases,
         failure_persistence: None,
+        rng_seed: proptest::test_runner::RngSeed::Fixed(seed),
         ..Config::default()
     });
     let inputs = (

@@ -658,9 +658,20 @@ fn a_corner_where_splines_meet_reports_its_real_deviation() {
     }
 }
 
+/// The seed of this file's proptests: `JERKPLAN_SEED` (a `u64`), or a
+/// fixed default, so that every run (CI's too) meets the same cases; a long
+/// local run sets `JERKPLAN_TUBE_CASES` (default 6) for more of them and `JERKPLAN_SEED` for others.
+fn seed() -> u64 {
+    std::env::var("JERKPLAN_SEED")
+        .ok()
+        .and_then(|s| s.trim().replace('_', "").parse().ok())
+        .unwrap_or(0x7475_6265_7321)
+}
+
 proptest::proptest! {
     #![proptest_config(proptest::test_runner::Config {
-        cases: 6,
+        cases: std::env::var("JERKPLAN_TUBE_CASES").ok().and_then(|s| s.parse().ok()).unwrap_or(6),
+        rng_seed: proptest::test_runner::RngSeed::Fixed(seed()),
         failure_persistence: None,
         ..proptest::test_runner::Config::default()
     })]
