@@ -163,9 +163,10 @@ use crate::shape::{Shape, ShapeData};
 use crate::tolerance::{
     ANYSTATE_ACCEPT_RELATIVE, ANYSTATE_BOUND_RELATIVE, ANYSTATE_BOUND_SLACK,
     ANYSTATE_EXCLUDE_RELATIVE, ANYSTATE_INTERVAL_MAX, ANYSTATE_POLISH_SKIP_RELATIVE,
-    ANYSTATE_QUARTIC_SPLIT_RELATIVE, ANYSTATE_SECANT_FLOOR, ANYSTATE_SECANT_STEP,
-    ANYSTATE_SECANT_STEP_SMALL, ANYSTATE_SECANT_ULPS, POLYNOMIAL_ZERO_ULPS, QUARTIC_POLISH_STEPS,
-    ROOT_MAX_ITERATIONS, ROOT_RESIDUAL_ULPS, ROOT_RESIDUAL_ULPS_FINAL, ROOT_STEP_ULPS,
+    ANYSTATE_QUARTIC_SPLIT_RELATIVE, ANYSTATE_ROOT_BOUND_SLACK, ANYSTATE_SECANT_FLOOR,
+    ANYSTATE_SECANT_STEP, ANYSTATE_SECANT_STEP_SMALL, ANYSTATE_SECANT_ULPS,
+    ANYSTATE_TINY_ROOTS_RELATIVE, POLYNOMIAL_ZERO_ULPS, QUARTIC_POLISH_STEPS, ROOT_MAX_ITERATIONS,
+    ROOT_RESIDUAL_ULPS, ROOT_RESIDUAL_ULPS_FINAL, ROOT_STEP_ULPS,
 };
 use core::ops::{Add, Mul, Sub};
 use libm::{acos, cbrt, cos, fabs, sqrt};
@@ -1717,7 +1718,54 @@ fn reversal_roots(
     let quartic = Poly([-(k * k), p1, p2, 0.0, 1.0, 0.0, 0.0]);
     let u_of = |alpha: f64| alpha + sqrt((alpha * alpha - k).max(0.0));
     let mut us = [0.0; 6];
-    let (n, it) = roots_in(&quartic, u_of(a), u_of(b), &mut us);
+    let (lo, hi) = (u_of(a), u_of(b));
+    let (mut n, mut it) = roots_in(&quartic, lo, hi, &mut us);
+    // A motion tiny against the limits (normalised D of 1e-25 and below,
+    // from rest: K = 0, so `u = 0` is a root at the interval's end and
+    // the closed form declines) has its roots far below the interval's
+    // top (`u ~ |D|^(1/3)` in `[0, 2]`); the isolation's Newton steps
+    // on `u⁴` then shrink `u` by only 3/4 each and its iteration cap
+    // (`ROOT_MAX_ITERATIONS`) left the root at twice its value, whose plan
+    // overshot `D` and was dropped (a 1e-30 move at limits of 2 refused,
+    // design §10). Only where a returned root is not one to round-off of
+    // `p` ([`POLYNOMIAL_ZERO_ULPS`]) — every converged root keeps its
+    // bits — the interval's top is cut to Fujiwara's bound on the roots'
+    // magnitude, `2·max(|P|^(1/2), |Q|^(1/3), (K²/2)^(1/4))` (the quartic
+    // is monic with no cubic term), and the roots isolated again below it,
+    // in units of it: at most one more isolation (bounded work).
+    // Also where no positive root was returned but the bound lies far
+    // below the top ([`ANYSTATE_TINY_ROOTS_RELATIVE`]): the knots (the
+    // derivatives' roots, as slow to reach) were left as far off, and
+    // the root missed (a 1e-100 move at limits of 2).
+    let bound = || {
+        2.0 * sqrt(fabs(p2))
+            .max(cbrt(fabs(p1)))
+            .max(sqrt(sqrt(0.5 * k * k)))
+            * ANYSTATE_ROOT_BOUND_SLACK
+    };
+    let positive = us.iter().take(n).filter(|&&u| u > 0.0);
+    let unconverged = positive
+        .clone()
+        .any(|&u| !(fabs(quartic.eval_deg(u, 4)) <= POLYNOMIAL_ZERO_ULPS * quartic.size_deg(u, 4)));
+    if unconverged || (positive.count() == 0 && bound() < ANYSTATE_TINY_ROOTS_RELATIVE * hi) {
+        // In `w = u/σ`, σ the bound, the quartic `w⁴ + (P/σ²)·w² +
+        // (Q/σ³)·w − K²/σ⁴` has coefficients of order one: `u⁴` itself
+        // underflows for a move of 1e-300 (`u ~ 1e-100`).
+        let sigma = bound();
+        if sigma < hi && sigma > 0.0 {
+            let (s2, s3) = (sigma * sigma, sigma * sigma * sigma);
+            let scaled = Poly([-(k / s2) * (k / s2), p1 / s3, p2 / s2, 0.0, 1.0, 0.0, 0.0]);
+            let mut again = [0.0; 6];
+            let (m, it2) = roots_in(&scaled, lo / sigma, 1.0f64.max(lo / sigma), &mut again);
+            it += it2;
+            if m > 0 {
+                for (u, w) in us.iter_mut().zip(again.iter().take(m)) {
+                    *u = w * sigma;
+                }
+                n = m;
+            }
+        }
+    }
     let mut found = 0;
     for &u in us.iter().take(n) {
         // u = 0 is the factor the clearing of 1/u added (K = 0 there).

@@ -235,7 +235,9 @@ pub const ANYSTATE_BOUND_SLACK: f64 = 1e-12;
 /// isolated only where they are not trusted: +10 for each of the 9
 /// quartics counted as quartics (90; a reversal's or the constant-jerk
 /// dip's quartic fits in the sextic's or quintic's allowance with room to
-/// spare). At most 8 secant steps per polished root, ≤ 6 roots for a
+/// spare: a reversal's twice, 14 searches and 20 closed-form steps, when
+/// the roots of a motion tiny against the limits are isolated again in
+/// their own units, [`ANYSTATE_TINY_ROOTS_RELATIVE`]). At most 8 secant steps per polished root, ≤ 6 roots for a
 /// pulse–pulse regime, ≤ 4 for the 8 quartic regimes and ≤ 2 per quadratic
 /// (512; 640 before this count was by degree). Before the closed-form
 /// quartics it was 10,098; before the closed-form low derivatives, the
@@ -256,6 +258,21 @@ pub const ANYSTATE_MAX_ITERATIONS: u32 = 10_060;
 /// cubic to round-off, and a split it gets wrong shows in the polished
 /// roots' values, which are checked.
 pub const ANYSTATE_QUARTIC_SPLIT_RELATIVE: f64 = 1e-8;
+
+/// Relative widening of Fujiwara's bound on a quartic's root magnitudes
+/// (`anystate::reversal_roots`, design §8) for the round-off of its square
+/// and cube roots (a few ulps): the re-isolation of a tiny motion's roots
+/// below it must not cut off a root lying on the bound.
+pub const ANYSTATE_ROOT_BOUND_SLACK: f64 = 1.0 + 16.0 * f64::EPSILON;
+
+/// A reversal quartic whose roots are all below this fraction of its
+/// interval's top lies beyond what the isolation's capped Newton steps
+/// reach from the top (each shrinks a root of `u⁴` or `u³` by only 3/4 or
+/// 2/3: 64 of them reach 1e-8 and 5e-12), so where it returned no
+/// positive root the roots are isolated again under their bound
+/// (`anystate::reversal_roots`, design §8: motions tiny against the
+/// limits). 1e-6 is above both reaches with room.
+pub const ANYSTATE_TINY_ROOTS_RELATIVE: f64 = 1e-6;
 
 /// Newton steps that polish each closed-form root of a quartic on the
 /// quartic itself, and the resolvent cubic's root on the cubic
