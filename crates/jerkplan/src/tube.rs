@@ -211,13 +211,20 @@ pub enum TubePieceKind {
 }
 
 /// A corner's choice: reach `e`, entry and exit speeds, box angle `φ`, or
-/// the handle of a curved corner.
+/// the handle of a curved corner, or a corner of turning acceleration's
+/// `α` and `μ`.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub(crate) struct Corner {
     pub(crate) reach: f64,
     pub(crate) s_in: f64,
     pub(crate) s_out: f64,
+    /// The box angle `φ` of a motion of design §10 (unused by a curved
+    /// corner and by one of turning acceleration).
     pub(crate) angle: f64,
+    /// A corner of turning acceleration's lateral acceleration `μ` at its
+    /// middle, along `l = (u_2 − u_1)/|u_2 − u_1|` ([`Planner::jerk_choice`],
+    /// design §14); 0 for every other corner.
+    pub(crate) mu: f64,
     /// 0: a motion of design §10; else a curved corner (design §14,
     /// `bend.rs`) whose quintic has this handle `r` (`angle` unused).
     pub(crate) curve: f64,
@@ -252,6 +259,7 @@ impl Corner {
         s_in: 0.0,
         s_out: 0.0,
         angle: core::f64::consts::FRAC_PI_4,
+        mu: 0.0,
         curve: 0.0,
         off_in: 0.0,
         off_out: 0.0,
@@ -473,6 +481,33 @@ impl TubePiece {
     /// ```
     pub fn turning(&self) -> bool {
         self.kind == TubePieceKind::Corner && self.corner.is_jerk()
+    }
+
+    /// A corner of turning acceleration's acceleration at its middle
+    /// instant, `μ`, across the turn (along `(u_2 − u_1)/|u_2 − u_1|`, the
+    /// unit segment directions in and out; design §14, acceleration carried
+    /// through); 0 for every other piece ([`TubePiece::turning`]).
+    ///
+    /// ```
+    /// use jerkplan::path::PathLimits;
+    /// use jerkplan::tube::{plan_tube, TubePiece};
+    /// use jerkplan::{Limits, Shape};
+    /// let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+    /// // A reversal: constant-jerk turns its acceleration there.
+    /// let pts = [0.0, 0.0, 1.0, 0.0, 0.0, 0.0];
+    /// let mut storage = [TubePiece::default(); 3];
+    /// let path = plan_tube(&pts, 2, &lim, Shape::ConstantJerk, 0.1, &mut storage).unwrap();
+    /// let corner = &path.pieces()[1];
+    /// assert!(corner.turning());
+    /// assert!(corner.turn_acceleration() > 0.0 && corner.turn_acceleration() <= 2.0);
+    /// assert_eq!(path.pieces()[0].turn_acceleration(), 0.0); // a line
+    /// ```
+    pub fn turn_acceleration(&self) -> f64 {
+        if self.turning() {
+            self.corner.mu
+        } else {
+            0.0
+        }
     }
 
     /// How far a corner's incoming and outgoing lines are moved sideways
@@ -2076,7 +2111,7 @@ impl Planner<'_, '_> {
             reach,
             s_in: speed,
             s_out: speed,
-            angle: mu,
+            mu,
             accel: -alpha,
             accel_out: alpha,
             ..Corner::STOP
@@ -2170,7 +2205,7 @@ impl Planner<'_, '_> {
         let (u1, _) = self.segment(i - 1);
         let (u2, _) = self.segment(i);
         let (lat, _) = Self::lateral(&u1, &u2)?;
-        let (alpha, mu, s, e) = (c.accel_out, c.angle, c.s_in, c.reach);
+        let (alpha, mu, s, e) = (c.accel_out, c.mu, c.s_in, c.reach);
         let tau = self.jerk_time(&u1, &u2, &lat, alpha, mu);
         if !(tau > 0.0) {
             return None;
@@ -2214,7 +2249,7 @@ impl Planner<'_, '_> {
     /// [`Planner::jerk_choice`]'s for its `α` and `μ` (its deviation not
     /// yet measured), played on the path's axes.
     fn jerk_corner(&self, i: usize, c: Corner) -> Result<TubePiece, Error> {
-        if self.jerk_choice(i, c.accel_out, c.angle) != Some(c) {
+        if self.jerk_choice(i, c.accel_out, c.mu) != Some(c) {
             return Err(Error::OutOfRange);
         }
         let (start, jerk, tau) = self.jerk_legs(i, &c).ok_or(Error::OutOfRange)?;
@@ -3140,7 +3175,7 @@ fn search(
                     .copied()
                     .unwrap_or((1.0, 1.0));
                 let alpha = (cur.accel_out * fa).min(plan.jerk_max(i));
-                let mu = (cur.angle * fm).min(plan.mu_max(i));
+                let mu = (cur.mu * fm).min(plan.mu_max(i));
                 if let Some(c) = plan.jerk_choice(i, alpha, mu).filter(|c| *c != cur) {
                     try_corner(plan, pieces, i, c);
                 }

@@ -723,3 +723,59 @@ proptest::proptest! {
         }
     }
 }
+
+/// A corner of turning acceleration reports its own `μ` (design §14): the
+/// acceleration at its middle instant is `μ·l`, `l` the unit vector of
+/// `u_2 − u_1` (the segments' directions in and out), on the thesis §5.2
+/// path at δ = 1 and on a reversal; every other piece reports 0. (The box
+/// angle field held `μ` for these corners before it had its own.)
+#[test]
+fn a_corner_of_turning_acceleration_reports_its_lateral_acceleration() {
+    let (v, a, j) = ([259.0; 2], [890.0; 2], [8900.0; 2]);
+    let cases: [(&[f64], f64, PathLimits<'_>); 3] = [
+        (&THESIS, 1.0, thesis_limits("norm", &v, &a, &j)),
+        (&THESIS, 1.0, thesis_limits("per-axis", &v, &a, &j)),
+        (
+            &[0.0, 0.0, 1.0, 0.0, 0.0, 0.0],
+            0.1,
+            PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap()),
+        ),
+    ];
+    let mut turning = 0;
+    for (pts, tol, lim) in &cases {
+        let mut storage = [TubePiece::default(); 9];
+        let path = plan_tube(pts, 2, lim, Shape::ConstantJerk, *tol, &mut storage).unwrap();
+        for (k, piece) in path.pieces().iter().enumerate() {
+            if !piece.turning() {
+                assert_eq!(piece.turn_acceleration(), 0.0, "piece {k}");
+                continue;
+            }
+            turning += 1;
+            let i = k.div_ceil(2);
+            let dir = |s: usize| {
+                let d = [pts[2 * s + 2] - pts[2 * s], pts[2 * s + 3] - pts[2 * s + 1]];
+                let n = norm(&d);
+                [d[0] / n, d[1] / n]
+            };
+            let (u1, u2) = (dir(i - 1), dir(i));
+            let l = [u2[0] - u1[0], u2[1] - u1[1]];
+            let nl = norm(&l);
+            let (mut p, mut vv, mut aa, mut jj) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+            path.at(
+                piece.start() + 0.5 * piece.duration(),
+                &mut p,
+                &mut vv,
+                &mut aa,
+                &mut jj,
+            );
+            let across = (aa[0] * l[0] + aa[1] * l[1]) / nl;
+            let mu = piece.turn_acceleration();
+            assert!(mu > 0.0, "piece {k}");
+            assert!(
+                (across - mu).abs() <= 1e-9 * mu,
+                "piece {k}: acceleration across the turn {across}, reported {mu}"
+            );
+        }
+    }
+    assert!(turning >= 2, "{turning} corners of turning acceleration");
+}

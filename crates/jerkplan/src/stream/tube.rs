@@ -514,7 +514,7 @@ impl Rule {
                 for f in [1.0 + step, 1.0 - step] {
                     for m in 0..2 {
                         let c = best.corner.corner;
-                        let (alpha, mu) = (c.accel_out, c.angle);
+                        let (alpha, mu) = (c.accel_out, c.mu);
                         let (alpha, mu) = if m == 0 {
                             (alpha * f, mu)
                         } else {
@@ -984,6 +984,7 @@ fn start_grid(
                     s_in: speed,
                     s_out: speed,
                     angle,
+                    mu: 0.0,
                     curve: 0.0,
                     off_in: 0.0,
                     off_out: 0.0,
