@@ -353,7 +353,13 @@ class TubePath:
         """Each corner's proven bound on it between samples (at most ``tolerance``)."""
     @property
     def corner_reaches(self) -> FloatArray:
-        """How far before and after each interior way point its corner leaves the polyline."""
+        """How far before each interior way point its corner leaves the polyline."""
+    @property
+    def corner_exit_reaches(self) -> FloatArray:
+        """How far after each interior way point its corner rejoins the polyline."""
+    @property
+    def corner_turn_accelerations(self) -> FloatArray:
+        """A corner of turning acceleration's acceleration across its turn (else 0)."""
     @property
     def corner_speeds(self) -> FloatArray:
         """Each corner's entry and exit speed, shape ``(n - 2, 2)``."""

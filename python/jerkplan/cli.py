@@ -73,7 +73,8 @@ outputs:
         (through: true: way-point times and velocities, and the duration
         stopping at every way point would take; tolerance: the tolerance,
         corner_deviations, corner_deviation_bounds, corner_reaches,
-        corner_speeds, segment_deviations and that duration)
+        corner_exit_reaches, corner_turn_accelerations, corner_speeds,
+        segment_deviations and that duration)
   plot  p, v, a, j against t (for a path per axis, with |v|, |a|, |j| against
         norm limits); for a 2-D or 3-D path also the path itself, lines and
         blends in different colours

@@ -680,6 +680,8 @@ def trajectory_document(trajectory: Trajectory) -> dict[str, Any]:
         "corner_deviation_bounds",
         "segment_deviations",
         "corner_reaches",
+        "corner_exit_reaches",
+        "corner_turn_accelerations",
         "corner_speeds",
         "source_indices",
         "merged_waypoints",

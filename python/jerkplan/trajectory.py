@@ -288,6 +288,8 @@ class TubeTrajectory(_WaypointTrajectory):
         self.corner_deviation_bounds = path.corner_deviation_bounds
         self.segment_deviations = path.segment_deviations
         self.corner_reaches = path.corner_reaches
+        self.corner_exit_reaches = path.corner_exit_reaches
+        self.corner_turn_accelerations = path.corner_turn_accelerations
         self.corner_speeds = path.corner_speeds
         # Line i runs from corner i's end (0 for the first) to corner i+1's
         # start (the duration for the last); on a spline run, span i.

@@ -672,6 +672,9 @@ def test_tolerance_writes_all_outputs(tmp_path, cli, examples):
     assert len(dev) == len(bound) == len(reach) == len(speeds) == 3
     assert all(0.0 < d <= b <= 5.0 for d, b in zip(dev, bound))
     assert all(r > 0.0 for r in reach) and all(0.0 < s <= 259.0 for s in np.ravel(speeds))
+    exits, turns = doc["corner_exit_reaches"], doc["corner_turn_accelerations"]
+    assert len(exits) == len(turns) == 3
+    assert all(e >= r > 0.0 for e, r in zip(exits, reach)) and turns == [0.0, 0.0, 0.0]  # sine
     pieces = doc["pieces"]
     assert [p["kind"] for p in pieces] == ["line", "corner"] * 3 + ["line"]
     assert [p["waypoint"] for p in pieces] == [0, 1, 1, 2, 2, 3, 3]

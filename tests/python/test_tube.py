@@ -449,3 +449,35 @@ def test_a_lines_overshoot_is_reported_per_segment(tmp_path):
     assert main(["plan", str(src), "--json", str(out)]) == 0
     doc = json.loads(out.read_text())
     assert doc["segment_deviations"] == path.segment_deviations.tolist()
+
+
+@pytest.mark.parametrize("limits", [NORM, AXES], ids=["norm", "per-axis"])
+def test_corners_report_their_exit_reach_and_turn_acceleration(limits):
+    """``corner_exit_reaches`` (design §14: the exit reach, at least the
+    entry reach) and ``corner_turn_accelerations`` (a corner of turning
+    acceleration's acceleration across the turn at its middle instant, the
+    core's ``TubePiece::turn_acceleration``; 0 elsewhere), checked against
+    the sampled motion on the thesis path at δ = 1, constant-jerk."""
+    path = jp.plan_path(THESIS, limits, shape="constant-jerk", tolerance=1.0)
+    reach, exits = path.corner_reaches, path.corner_exit_reaches
+    turns = path.corner_turn_accelerations
+    assert exits.shape == turns.shape == (3,)
+    assert (exits >= reach).all() and (exits[reach > 0] > 0).all()
+    pts = np.asarray(THESIS, dtype=float)
+    turning = 0
+    for k, ((t0, t1), mu) in enumerate(zip(path.corner_times, turns)):
+        if mu == 0.0:
+            continue
+        turning += 1
+        u1, u2 = pts[k + 1] - pts[k], pts[k + 2] - pts[k + 1]
+        u1, u2 = u1 / np.linalg.norm(u1), u2 / np.linalg.norm(u2)
+        lat = (u2 - u1) / np.linalg.norm(u2 - u1)
+        _, _, a, _ = path.at(0.5 * (t0 + t1))
+        assert abs(float(a @ lat) - mu) <= 1e-9 * mu
+    assert turning >= 1
+    # The CLI's trajectory (its JSON) carries both.
+    from jerkplan.trajectory import TubeTrajectory
+
+    traj = TubeTrajectory(path, limits)
+    assert (traj.corner_exit_reaches == exits).all()
+    assert (traj.corner_turn_accelerations == turns).all()

@@ -355,13 +355,23 @@ typedef struct jp_tube_corner {
   // The proven bound on that distance between samples (at most the
   // tolerance).
   double deviation_bound;
-  // How far before and after its way point it leaves and rejoins the
-  // polyline (0 when it stops there, and on a spline path).
+  // How far before its way point, along the incoming segment, it leaves
+  // the polyline (0 when it stops there, and on a spline path).
   double reach;
   // Its entry speed along the incoming segment.
   double speed_in;
   // Its exit speed along the outgoing segment.
   double speed_out;
+  // How far after its way point, along the outgoing segment, it rejoins
+  // the polyline: `reach`, but where the planner lengthened the exit of
+  // a corner whose entry a short segment before caps (design §14,
+  // skewed reaches); 0 when it stops there, and on a spline path.
+  double exit_reach;
+  // For a corner of turning acceleration (design §14, constant-jerk),
+  // its acceleration at its middle instant across the turn, along
+  // `u2 − u1` normalised (`u1`, `u2` the unit directions of its
+  // segments in and out); 0 for every other corner.
+  double turn_acceleration;
 } jp_tube_corner;
 
 #ifdef __cplusplus

@@ -45,13 +45,23 @@ pub struct jp_tube_corner {
     /// The proven bound on that distance between samples (at most the
     /// tolerance).
     pub deviation_bound: f64,
-    /// How far before and after its way point it leaves and rejoins the
-    /// polyline (0 when it stops there, and on a spline path).
+    /// How far before its way point, along the incoming segment, it leaves
+    /// the polyline (0 when it stops there, and on a spline path).
     pub reach: f64,
     /// Its entry speed along the incoming segment.
     pub speed_in: f64,
     /// Its exit speed along the outgoing segment.
     pub speed_out: f64,
+    /// How far after its way point, along the outgoing segment, it rejoins
+    /// the polyline: `reach`, but where the planner lengthened the exit of
+    /// a corner whose entry a short segment before caps (design §14,
+    /// skewed reaches); 0 when it stops there, and on a spline path.
+    pub exit_reach: f64,
+    /// For a corner of turning acceleration (design §14, constant-jerk),
+    /// its acceleration at its middle instant across the turn, along
+    /// `u2 − u1` normalised (`u1`, `u2` the unit directions of its
+    /// segments in and out); 0 for every other corner.
+    pub turn_acceleration: f64,
 }
 
 /// What a `jp_tube` points to: the way points and the planned pieces.
@@ -248,6 +258,8 @@ pub unsafe extern "C" fn jp_tube_corners(
                 reach: c.reach(),
                 speed_in,
                 speed_out,
+                exit_reach: c.exit_reach(),
+                turn_acceleration: c.turn_acceleration(),
             }
         });
         let count = path.corners().count();

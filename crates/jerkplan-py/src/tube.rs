@@ -294,11 +294,48 @@ impl TubePath {
         self.per_corner(py, TubePiece::deviation_bound)
     }
 
-    /// How far before and after each interior way point its corner leaves
-    /// and rejoins the polyline, shape ``(n - 2,)`` (0: it stops there).
+    /// How far before each interior way point, along its incoming segment,
+    /// its corner leaves the polyline, shape ``(n - 2,)`` (0: it stops
+    /// there); how far after it the corner rejoins it is
+    /// ``corner_exit_reaches``, the same but where the planner skewed the
+    /// two (design §14).
     #[getter]
     fn corner_reaches<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f64>>> {
         self.per_corner(py, TubePiece::reach)
+    }
+
+    /// How far after each interior way point, along its outgoing segment,
+    /// its corner rejoins the polyline, shape ``(n - 2,)``: ``corner_reaches``
+    /// but at a corner whose exit reach the planner lengthened where a short
+    /// segment before caps its entry (design §14, skewed reaches); 0 where
+    /// it stops.
+    ///
+    /// >>> import jerkplan as jp
+    /// >>> lim = jp.Limits(vmax=1.0, amax=2.0, jmax=10.0)
+    /// >>> path = jp.plan_path([[0, 0], [1, 0], [1, 1]], lim, tolerance=0.05)
+    /// >>> bool(0 < path.corner_exit_reaches[0] <= 1)
+    /// True
+    #[getter]
+    fn corner_exit_reaches<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        self.per_corner(py, TubePiece::exit_reach)
+    }
+
+    /// Each corner of turning acceleration's acceleration at its middle
+    /// instant, across the turn (along ``u2 - u1`` normalised, the unit
+    /// directions of its segments in and out; design §14, constant-jerk
+    /// only), shape ``(n - 2,)``; 0 at every other corner.
+    ///
+    /// >>> import jerkplan as jp
+    /// >>> lim = jp.Limits(vmax=1.0, amax=2.0, jmax=10.0)
+    /// >>> back = jp.plan_path([[0, 0], [1, 0], [0, 0]], lim, shape="constant-jerk", tolerance=0.1)
+    /// >>> bool(0 < back.corner_turn_accelerations[0] <= 2)
+    /// True
+    #[getter]
+    fn corner_turn_accelerations<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        self.per_corner(py, TubePiece::turn_acceleration)
     }
 
     /// Each corner's entry and exit speed along its segments, shape

@@ -71,6 +71,24 @@ static void tube_path(void) {
   CHECK(c.reach > 0.0 && c.reach < 100.0);
   CHECK(c.speed_in > 0.0 && c.speed_out > 0.0);
   CHECK(c.speed_in <= NORM.max_velocity && c.speed_out <= NORM.max_velocity);
+  /* It rejoins the polyline after its way point, within the segment. */
+  CHECK(c.exit_reach > 0.0 && c.exit_reach < 100.0);
+  /* A sine corner never turns its acceleration (constant-jerk only). */
+  CHECK(c.turn_acceleration == 0.0);
+  {
+    /* A reversal in constant jerk does (design §14): its acceleration
+       across the turn, within the limit. */
+    static const double BACK[3 * DIM] = {0.0, 0.0, 100.0, 0.0, 0.0, 0.0};
+    jp_tube *back = NULL;
+    jp_tube_corner r;
+    size_t m = 0;
+    CHECK(jp_tube_plan(BACK, 3, DIM, &lim, JP_SHAPE_CONSTANT_JERK, TOLERANCE, &back, msg,
+                       sizeof msg) == JP_OK);
+    CHECK(jp_tube_corners(back, &r, 1, &m) == JP_OK && m == 1);
+    CHECK(r.turn_acceleration > 0.0 && r.turn_acceleration <= NORM.max_acceleration);
+    CHECK(r.exit_reach == r.reach && r.reach > 0.0);
+    jp_tube_free(back);
+  }
   /* At rest exactly at both ends. */
   double p[DIM], v[DIM], a[DIM];
   CHECK(jp_tube_at(path, 0.0, p, v, a, NULL, DIM) == JP_OK);
