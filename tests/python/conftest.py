@@ -2,13 +2,24 @@
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
+from hypothesis import settings
 
 import jerkplan as jp
+
+# Every hypothesis test meets the same examples on every run (CI's too), as
+# the Rust proptests do with a fixed seed: each test's examples derive from
+# its own name. A long local run draws new ones with
+# ``JERKPLAN_HYPOTHESIS_PROFILE=random`` (and ``--hypothesis-seed=N`` to
+# replay a draw).
+settings.register_profile("fixed", derandomize=True, database=None)
+settings.register_profile("random", derandomize=False)
+settings.load_profile(os.environ.get("JERKPLAN_HYPOTHESIS_PROFILE", "fixed"))
 
 REPO = Path(__file__).resolve().parents[2]
 EXAMPLES = REPO / "examples"

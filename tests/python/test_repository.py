@@ -85,3 +85,15 @@ def test_every_crate_inherits_the_metadata():
         text = manifest.read_text()
         assert "license.workspace = true" in text, manifest
         assert "repository.workspace = true" in text, manifest
+
+
+def test_hypothesis_examples_are_the_same_every_run():
+    """The conftest's ``fixed`` profile (unless a long run asks for
+    ``JERKPLAN_HYPOTHESIS_PROFILE=random``): derandomized, so CI meets the
+    same examples each run, as the Rust proptests' fixed seeds."""
+    import os
+
+    from hypothesis import settings
+
+    if os.environ.get("JERKPLAN_HYPOTHESIS_PROFILE", "fixed") == "fixed":
+        assert settings.default.derandomize and settings.default.database is None
