@@ -177,19 +177,20 @@ use libm::{acos, cbrt, cos, fabs, sqrt};
 /// Degree bound of the regime polynomials (the pulse–pulse one is sextic).
 const N: usize = 7;
 
-/// A polynomial of degree ≤ 6, coefficients lowest first. Products beyond
-/// degree 6 never occur in the regimes above (their degrees are listed in the
-/// module docs); the truncation is there only so that the type stays `Copy`
-/// and fixed-size.
+/// A polynomial's coefficients, lowest first, truncated at degree `M − 1`:
+/// [`Poly`], [`Quart`] and [`Quad`] are this one type at three sizes, so
+/// their arithmetic is one algorithm (the same sums in the same order at
+/// every size, so a formula built in the smaller sizes gives the same
+/// coefficients as in [`Poly`]). Fixed-size and `Copy`: nothing allocates.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct Poly(pub [f64; N]);
+pub(crate) struct Series<const M: usize>(pub [f64; M]);
+
+/// A polynomial of degree ≤ 6. Products beyond degree 6 never occur in the
+/// regimes above (their degrees are listed in the module docs); the
+/// truncation is there only so that the type stays `Copy` and fixed-size.
+pub(crate) type Poly = Series<N>;
 
 impl Poly {
-    /// The polynomial `x` (the tests' products of linear factors; the
-    /// regimes build theirs in [`Quart`]).
-    #[cfg(test)]
-    const X: Poly = Poly([0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
-
     /// Horner over all seven coefficients, branch-free: leading zeros give
     /// exact zeros at any finite `x` (every evaluation point is finite).
     #[inline]
@@ -202,7 +203,7 @@ impl Poly {
         for (i, slot) in d.iter_mut().enumerate().take(N - 1) {
             *slot = self.0.get(i + 1).copied().unwrap_or(0.0) * (i + 1) as f64;
         }
-        Poly(d)
+        Series(d)
     }
 
     fn degree(&self) -> usize {
@@ -244,55 +245,78 @@ fn horner(c: &[f64; N], x: f64, deg: usize) -> f64 {
     }
 }
 
-impl From<f64> for Poly {
-    fn from(c: f64) -> Poly {
-        let mut p = [0.0; N];
-        p[0] = c;
-        Poly(p)
+impl<const M: usize> Series<M> {
+    /// The polynomial `x` (a size of at least 2).
+    const X: Self = {
+        let mut c = [0.0; M];
+        if M > 1 {
+            c[1] = 1.0;
+        }
+        Series(c)
+    };
+}
+
+impl<const M: usize> From<f64> for Series<M> {
+    #[inline]
+    fn from(c: f64) -> Self {
+        let mut p = [0.0; M];
+        if let Some(c0) = p.first_mut() {
+            *c0 = c;
+        }
+        Series(p)
     }
 }
 
-impl Add for Poly {
-    type Output = Poly;
-    fn add(self, o: Poly) -> Poly {
+impl<const M: usize> Add for Series<M> {
+    type Output = Self;
+    #[inline]
+    fn add(self, o: Self) -> Self {
         let mut p = self.0;
         for (a, b) in p.iter_mut().zip(o.0) {
             *a += b;
         }
-        Poly(p)
+        Series(p)
     }
 }
 
-impl Sub for Poly {
-    type Output = Poly;
-    fn sub(self, o: Poly) -> Poly {
+impl<const M: usize> Sub for Series<M> {
+    type Output = Self;
+    #[inline]
+    fn sub(self, o: Self) -> Self {
         let mut p = self.0;
         for (a, b) in p.iter_mut().zip(o.0) {
             *a -= b;
         }
-        Poly(p)
+        Series(p)
     }
 }
 
-impl Mul for Poly {
-    type Output = Poly;
-    /// The product truncated at degree 6, branch-free: the 28 products of
-    /// the triangle `i + j ≤ 6` (a zero coefficient adds an exact zero), so
-    /// that the compiler unrolls it; scanning for the degrees first cost
-    /// more than the products it saved.
+impl<const M: usize> Mul for Series<M> {
+    type Output = Self;
+    /// The product truncated at degree `M − 1`, branch-free: coefficient
+    /// `k` is `Σ_{i ≤ k} a_i·b_{k−i}` summed from `a_0·b_k` in ascending
+    /// `i` (a zero coefficient adds an exact zero), the triangle `i + j <
+    /// M` of products (28 at degree 6, 15 at 4, 6 at 2), so that the
+    /// compiler unrolls it; scanning for the degrees first cost more than
+    /// the products it saved.
     #[inline]
-    fn mul(self, o: Poly) -> Poly {
-        let (a, b) = (self.0, o.0);
-        let mut p = [0.0; N];
-        for (i, &ai) in a.iter().enumerate() {
-            for (j, &bj) in b.iter().enumerate().take(N - i) {
-                if let Some(s) = p.get_mut(i + j) {
-                    *s += ai * bj;
-                }
-            }
-        }
-        Poly(p)
+    fn mul(self, o: Self) -> Self {
+        Series(truncated_product(&self.0, &o.0))
     }
+}
+
+/// [`Series`]'s product (outside the `Mul` impl, whose sums would read as
+/// suspicious there).
+#[inline]
+fn truncated_product<const M: usize>(a: &[f64; M], b: &[f64; M]) -> [f64; M] {
+    let mut p = [0.0; M];
+    for (k, s) in p.iter_mut().enumerate() {
+        let mut terms = a.iter().zip(b.iter().take(k + 1).rev()).map(|(x, y)| x * y);
+        if let Some(first) = terms.next() {
+            *s = terms.fold(first, |acc, t| acc + t);
+        }
+    }
+    p
 }
 
 /// What the distance formulas are evaluated in: `f64` for a candidate,
@@ -329,28 +353,32 @@ impl<
 trait Mixed<A>: Num + From<A> + Add<A, Output = Self> + Mul<A, Output = Self> {}
 impl<A, T: Num + From<A> + Add<A, Output = T> + Mul<A, Output = T>> Mixed<A> for T {}
 
-impl Add<f64> for Poly {
-    type Output = Poly;
+impl<const M: usize> Add<f64> for Series<M> {
+    type Output = Self;
     #[inline]
-    fn add(mut self, x: f64) -> Poly {
-        self.0[0] += x;
+    fn add(mut self, x: f64) -> Self {
+        if let Some(c0) = self.0.first_mut() {
+            *c0 += x;
+        }
         self
     }
 }
 
-impl Sub<f64> for Poly {
-    type Output = Poly;
+impl<const M: usize> Sub<f64> for Series<M> {
+    type Output = Self;
     #[inline]
-    fn sub(mut self, x: f64) -> Poly {
-        self.0[0] -= x;
+    fn sub(mut self, x: f64) -> Self {
+        if let Some(c0) = self.0.first_mut() {
+            *c0 -= x;
+        }
         self
     }
 }
 
-impl Mul<f64> for Poly {
-    type Output = Poly;
+impl<const M: usize> Mul<f64> for Series<M> {
+    type Output = Self;
     #[inline]
-    fn mul(mut self, x: f64) -> Poly {
+    fn mul(mut self, x: f64) -> Self {
         for c in self.0.iter_mut() {
             *c *= x;
         }
@@ -358,7 +386,7 @@ impl Mul<f64> for Poly {
     }
 }
 
-const ZERO: Poly = Poly([0.0; N]);
+const ZERO: Poly = Series([0.0; N]);
 
 /// An interval `[lo, hi]` of reals: the regime formulas evaluated over a
 /// whole parameter interval give an enclosure of the distance there
@@ -497,70 +525,7 @@ impl Mul<f64> for Iv {
 /// the plan's own formulas in 9 operations per product instead of
 /// [`Poly`]'s 28 (the same sums in the same order, so the same
 /// coefficients), and solved in closed form ([`quadratic_roots`]).
-#[derive(Clone, Copy, Debug)]
-struct Quad([f64; 3]);
-
-impl From<f64> for Quad {
-    #[inline]
-    fn from(c: f64) -> Quad {
-        Quad([c, 0.0, 0.0])
-    }
-}
-
-impl Add for Quad {
-    type Output = Quad;
-    #[inline]
-    fn add(self, o: Quad) -> Quad {
-        let ([a0, a1, a2], [b0, b1, b2]) = (self.0, o.0);
-        Quad([a0 + b0, a1 + b1, a2 + b2])
-    }
-}
-
-impl Sub for Quad {
-    type Output = Quad;
-    #[inline]
-    fn sub(self, o: Quad) -> Quad {
-        let ([a0, a1, a2], [b0, b1, b2]) = (self.0, o.0);
-        Quad([a0 - b0, a1 - b1, a2 - b2])
-    }
-}
-
-impl Mul for Quad {
-    type Output = Quad;
-    /// Truncated at degree 2: the regime's products never exceed it.
-    #[inline]
-    fn mul(self, o: Quad) -> Quad {
-        let ([a0, a1, a2], [b0, b1, b2]) = (self.0, o.0);
-        Quad([a0 * b0, a0 * b1 + a1 * b0, a0 * b2 + a1 * b1 + a2 * b0])
-    }
-}
-
-impl Add<f64> for Quad {
-    type Output = Quad;
-    #[inline]
-    fn add(mut self, x: f64) -> Quad {
-        self.0[0] += x;
-        self
-    }
-}
-
-impl Sub<f64> for Quad {
-    type Output = Quad;
-    #[inline]
-    fn sub(mut self, x: f64) -> Quad {
-        self.0[0] -= x;
-        self
-    }
-}
-
-impl Mul<f64> for Quad {
-    type Output = Quad;
-    #[inline]
-    fn mul(self, x: f64) -> Quad {
-        let [a0, a1, a2] = self.0;
-        Quad([a0 * x, a1 * x, a2 * x])
-    }
-}
+type Quad = Series<3>;
 
 /// A polynomial of degree ≤ 4: the pulse–sustained and sustained–pulse
 /// regimes' equations and the dip family's sustained one (quartics, module
@@ -572,86 +537,14 @@ impl Mul<f64> for Quad {
 /// [`Poly`]. On the 16 constant-jerk requests of
 /// `examples/anystate_hardest.txt` [`Poly`]'s products were ~700
 /// instructions a plan, most of them these quartics' (design §8).
-#[derive(Clone, Copy, Debug)]
-struct Quart([f64; 5]);
+type Quart = Series<5>;
 
 impl Quart {
-    const X: Quart = Quart([0.0, 1.0, 0.0, 0.0, 0.0]);
-
     /// The same polynomial as a [`Poly`] (zeros above degree 4).
     #[inline]
     fn poly(self) -> Poly {
         let [c0, c1, c2, c3, c4] = self.0;
-        Poly([c0, c1, c2, c3, c4, 0.0, 0.0])
-    }
-}
-
-impl From<f64> for Quart {
-    #[inline]
-    fn from(c: f64) -> Quart {
-        Quart([c, 0.0, 0.0, 0.0, 0.0])
-    }
-}
-
-impl Add for Quart {
-    type Output = Quart;
-    #[inline]
-    fn add(self, o: Quart) -> Quart {
-        let ([a0, a1, a2, a3, a4], [b0, b1, b2, b3, b4]) = (self.0, o.0);
-        Quart([a0 + b0, a1 + b1, a2 + b2, a3 + b3, a4 + b4])
-    }
-}
-
-impl Sub for Quart {
-    type Output = Quart;
-    #[inline]
-    fn sub(self, o: Quart) -> Quart {
-        let ([a0, a1, a2, a3, a4], [b0, b1, b2, b3, b4]) = (self.0, o.0);
-        Quart([a0 - b0, a1 - b1, a2 - b2, a3 - b3, a4 - b4])
-    }
-}
-
-impl Mul for Quart {
-    type Output = Quart;
-    /// Truncated at degree 4; each coefficient summed in [`Poly`]'s order
-    /// (ascending index of the left factor).
-    #[inline]
-    fn mul(self, o: Quart) -> Quart {
-        let ([a0, a1, a2, a3, a4], [b0, b1, b2, b3, b4]) = (self.0, o.0);
-        Quart([
-            a0 * b0,
-            a0 * b1 + a1 * b0,
-            a0 * b2 + a1 * b1 + a2 * b0,
-            a0 * b3 + a1 * b2 + a2 * b1 + a3 * b0,
-            a0 * b4 + a1 * b3 + a2 * b2 + a3 * b1 + a4 * b0,
-        ])
-    }
-}
-
-impl Add<f64> for Quart {
-    type Output = Quart;
-    #[inline]
-    fn add(mut self, x: f64) -> Quart {
-        self.0[0] += x;
-        self
-    }
-}
-
-impl Sub<f64> for Quart {
-    type Output = Quart;
-    #[inline]
-    fn sub(mut self, x: f64) -> Quart {
-        self.0[0] -= x;
-        self
-    }
-}
-
-impl Mul<f64> for Quart {
-    type Output = Quart;
-    #[inline]
-    fn mul(self, x: f64) -> Quart {
-        let [a0, a1, a2, a3, a4] = self.0;
-        Quart([a0 * x, a1 * x, a2 * x, a3 * x, a4 * x])
+        Series([c0, c1, c2, c3, c4, 0.0, 0.0])
     }
 }
 
@@ -1642,7 +1535,7 @@ fn dip_quintic(pb: &Problem, kk: f64) -> Poly {
     let mf = pb.m_first;
     let (v1, d) = (pb.v1, pb.d);
     let (cc, b1b1) = (c * c, b1 * b1);
-    Poly([
+    Series([
         sg * 3.0 * kk * kk * kk * cc * (2.0 * mf - 1.0) / 8.0,
         -sg * kk * kk * b1 * cc * (6.0 * mf - 1.0) / 8.0,
         kk * c * (sg * (4.0 * kk * c + b1b1 * c * (5.0 - 6.0 * mf)) + 8.0 * v1) / 4.0,
@@ -1814,7 +1707,7 @@ fn reversal_roots(
     let k = s1 * (pb.v2 - u0) / c + 0.5 * a0 * a0;
     let p2 = 4.0 * k + a0 * a0 * (6.0 * m - 5.0) + 8.0 * s1 * u0 / c;
     let p1 = 4.0 * s1 * (x0 - pb.d - a0 * c * u0) / (c * c) + 2.0 * a0 * a0 * a0 * (1.0 - 2.0 * m);
-    let quartic = Poly([-(k * k), p1, p2, 0.0, 1.0, 0.0, 0.0]);
+    let quartic = Series([-(k * k), p1, p2, 0.0, 1.0, 0.0, 0.0]);
     let u_of = |alpha: f64| alpha + sqrt((alpha * alpha - k).max(0.0));
     let mut us = [0.0; 6];
     let (lo, hi) = (u_of(a), u_of(b));
@@ -1853,7 +1746,7 @@ fn reversal_roots(
         let sigma = bound();
         if sigma < hi && sigma > 0.0 {
             let (s2, s3) = (sigma * sigma, sigma * sigma * sigma);
-            let scaled = Poly([-(k / s2) * (k / s2), p1 / s3, p2 / s2, 0.0, 1.0, 0.0, 0.0]);
+            let scaled = Series([-(k / s2) * (k / s2), p1 / s3, p2 / s2, 0.0, 1.0, 0.0, 0.0]);
             let mut again = [0.0; 6];
             let (m, it2) = roots_in(&scaled, lo / sigma, 1.0f64.max(lo / sigma), &mut again);
             it += it2;
@@ -1916,13 +1809,13 @@ fn regime_roots(pb: &Problem, g: &Regime, a: f64, b: f64, out: &mut [f64; 6]) ->
             roots_in(&(d - x1 - x2).poly(), a, b, out)
         }
         (true, true) => {
-            let x = Quad([0.0, 1.0, 0.0]);
+            let x = Series([0.0, 1.0, 0.0]);
             let h1 = (x - Quad::from(v_sat1)) * s1;
             let h2 = (Quad::from(pb.v2) - x) * s2 - c;
             let (x1, _, _) = pb.part1(s1, 1.0, Some(h1));
             let (x2, _) = pb.part2(s2, x, 1.0, Some(h2));
             let [c0, c1, c2] = (Quad::from(pb.d) - x1 - x2).0;
-            quadratic_roots(&Poly([c0, c1, c2, 0.0, 0.0, 0.0, 0.0]), a, b, out)
+            quadratic_roots(&Series([c0, c1, c2, 0.0, 0.0, 0.0, 0.0]), a, b, out)
         }
     }
 }
@@ -2029,7 +1922,7 @@ pub(crate) fn roots_in(p: &Poly, lo: f64, hi: f64, out: &mut [f64; 6]) -> (usize
 /// there ([`rootless_order`]) down to `p`.
 fn isolate(p: &Poly, n: usize, start: usize, lo: f64, hi: f64, out: &mut [f64; 6]) -> (usize, u32) {
     // derivs[i] = p^(i), up to p^(start).
-    let mut derivs = [Poly([0.0; N]); N + 1];
+    let mut derivs = [Series([0.0; N]); N + 1];
     derivs[0] = *p;
     for i in 1..=start {
         let prev = derivs.get(i - 1).copied().unwrap_or(ZERO);
@@ -2562,7 +2455,7 @@ mod tests {
     /// (x − 1)(x − 2)(x − 3) = x³ − 6x² + 11x − 6: three roots.
     #[test]
     fn cubic_roots() {
-        let p = Poly([-6.0, 11.0, -6.0, 1.0, 0.0, 0.0, 0.0]);
+        let p = Series([-6.0, 11.0, -6.0, 1.0, 0.0, 0.0, 0.0]);
         let mut out = [0.0; 6];
         let (n, _) = roots_in(&p, 0.0, 10.0, &mut out);
         assert_eq!(n, 3);
@@ -2682,7 +2575,7 @@ mod tests {
                     let p2 = 4.0 * k + a0 * a0 * (6.0 * m - 5.0) + 8.0 * s1 * u0 / c;
                     let p1 = 4.0 * s1 * (x0 - pb.d - a0 * c * u0) / (c * c)
                         + 2.0 * a0 * a0 * a0 * (1.0 - 2.0 * m);
-                    let q = Poly([-(k * k), p1, p2, 0.0, 1.0, 0.0, 0.0]);
+                    let q = Series([-(k * k), p1, p2, 0.0, 1.0, 0.0, 0.0]);
                     let (al1, al2) = (0.5 * (u + k / u), 0.5 * (u - k / u));
                     if al1 < a0 || al2 < 0.0 {
                         continue;
@@ -2812,7 +2705,7 @@ mod tests {
     fn quadratic_roots_closed_form() {
         let mut out = [0.0; 6];
         // (x − 1)(x − 2) = x² − 3x + 2.
-        let p = Poly([2.0, -3.0, 1.0, 0.0, 0.0, 0.0, 0.0]);
+        let p = Series([2.0, -3.0, 1.0, 0.0, 0.0, 0.0, 0.0]);
         assert_eq!(quadratic_roots(&p, 0.0, 10.0, &mut out).0, 2);
         assert_eq!((out[0], out[1]), (1.0, 2.0));
         assert_eq!(quadratic_roots(&p, 1.5, 10.0, &mut out).0, 1);
@@ -2821,19 +2714,19 @@ mod tests {
         // (x − 0.1)², whose discriminant rounds either way: one root or two
         // at 0.1 (as the isolation finds a touching critical point or a
         // sign change on both sides of it).
-        let p = Poly([0.01, -0.2, 1.0, 0.0, 0.0, 0.0, 0.0]);
+        let p = Series([0.01, -0.2, 1.0, 0.0, 0.0, 0.0, 0.0]);
         let (n, _) = quadratic_roots(&p, 0.0, 1.0, &mut out);
         assert!((1..=2).contains(&n), "{n}");
         assert!(out[..n].iter().all(|r| (r - 0.1).abs() < 1e-7), "{out:?}");
         // (x − 0.1)² + 1e-3 has none.
-        let p = Poly([0.011, -0.2, 1.0, 0.0, 0.0, 0.0, 0.0]);
+        let p = Series([0.011, -0.2, 1.0, 0.0, 0.0, 0.0, 0.0]);
         assert_eq!(quadratic_roots(&p, 0.0, 1.0, &mut out).0, 0);
         // 3 − 2x.
-        let p = Poly([3.0, -2.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
+        let p = Series([3.0, -2.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
         assert_eq!(roots_in(&p, 0.0, 2.0, &mut out).0, 1);
         assert_eq!(out[0], 1.5);
         // x² − 1 on [1, 2]: the root at the interval's end.
-        let p = Poly([-1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0]);
+        let p = Series([-1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0]);
         assert_eq!(quadratic_roots(&p, 1.0, 2.0, &mut out).0, 1);
         assert_eq!(out[0], 1.0);
     }
@@ -2902,7 +2795,7 @@ mod tests {
                     c[i + j] += lead * a * b;
                 }
             }
-            let p = Poly(c);
+            let p = Series(c);
             let (x, y) = (scale * next(), scale * next());
             let (lo, hi) = (x.min(y), x.max(y));
             let mut reference = [0.0; 6];
@@ -2930,7 +2823,7 @@ mod tests {
     fn quartic_double_root_is_not_trusted() {
         // (x − 1)²(x + 2)(x − 3): the closed form declines (a nearly double
         // root) and roots_in's isolation finds 1 as the touching root.
-        let p = Poly([-6.0, 11.0, -3.0, -3.0, 1.0, 0.0, 0.0]);
+        let p = Series([-6.0, 11.0, -3.0, -3.0, 1.0, 0.0, 0.0]);
         let mut out = [0.0; 6];
         assert!(quartic_roots(&p, 0.0, 2.0, &mut out).is_err());
         let (n, _) = roots_in(&p, 0.0, 2.0, &mut out);
@@ -2941,7 +2834,7 @@ mod tests {
     #[test]
     fn double_root() {
         // (x² − 2x + 1)(x + 1) = x³ − x² − x + 1.
-        let p = Poly([1.0, -1.0, -1.0, 1.0, 0.0, 0.0, 0.0]);
+        let p = Series([1.0, -1.0, -1.0, 1.0, 0.0, 0.0, 0.0]);
         let mut out = [0.0; 6];
         let (n, _) = roots_in(&p, 0.0, 3.0, &mut out);
         assert_eq!(n, 1);
