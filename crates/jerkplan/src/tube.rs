@@ -72,6 +72,9 @@ use crate::tolerance::{
 use core::f64::consts::FRAC_PI_2;
 use libm::{atan2, ceil, cos, fabs, sin, sqrt};
 
+mod memo;
+use memo::Memo;
+
 /// The corner speeds of the start grid, as fractions of the largest speed
 /// the corner may enter and leave at (design §14).
 pub const TUBE_START_SPEEDS: [f64; 12] = [
@@ -1181,6 +1184,9 @@ fn finish<'a>(
 /// baseline (rest at every way point) on; the path's duration.
 fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, Error> {
     let n = plan.n;
+    // The tries' memo (design §14, planning time): this run's corners and
+    // lines, timed once.
+    let memo = Memo::new();
     // The baseline: rest at every way point (each rung starts afresh: one
     // seeded with the smaller rung's path stays in that path's valley,
     // measured longer on the thesis path).
@@ -1193,18 +1199,20 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
         put(piece, new);
     }
     if n > 2 {
-        chain_programme(plan, pieces, |_, i| candidates(plan, i, false, 0.0));
+        chain_programme(plan, &memo, pieces, |_, i| {
+            candidates_in(plan, &memo, i, false, 0.0)
+        });
     }
     for i in 1..n - 1 {
         if pieces.get(2 * i - 1).is_some_and(|p| p.corner.is_stop()) {
-            start_grid(plan, pieces, i);
+            start_grid(plan, &memo, pieces, i);
         }
     }
     for _ in 0..TUBE_CYCLES {
         let before: f64 = pieces.iter().map(TubePiece::duration).sum();
         for step in TUBE_SEARCH_STEPS {
             for i in 1..n - 1 {
-                search(plan, pieces, i, step, false, false, false, false);
+                search(plan, &memo, pieces, i, step, false, false, false, false);
             }
         }
         let after: f64 = pieces.iter().map(TubePiece::duration).sum();
@@ -1216,10 +1224,12 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
     // over every corner's neighbourhood, then the search again.
     if n > 2 {
         for step in TUBE_POLISH_STEPS {
-            chain_programme(plan, pieces, |p, i| neighbourhood(plan, p, i, step));
+            chain_programme(plan, &memo, pieces, |p, i| {
+                neighbourhood(plan, &memo, p, i, step)
+            });
             for step in TUBE_SEARCH_STEPS {
                 for i in 1..n - 1 {
-                    search(plan, pieces, i, step, false, false, false, false);
+                    search(plan, &memo, pieces, i, step, false, false, false, false);
                 }
             }
         }
@@ -1227,7 +1237,7 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
     // Acceleration carried out of the corners (design §14), last: the
     // searches above are the path without it, so this stage can only
     // shorten their path.
-    cycles(plan, pieces, true, false, false, false);
+    cycles(plan, &memo, pieces, true, false, false, false);
     // Curved corners, their lines moved sideways (design §14), after all
     // of that, so that they too can only shorten its path: for each share
     // of the tolerance the lines are moved by, the programme over the
@@ -1236,14 +1246,14 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
     // line between two curved corners on its own.
     if n > 2 && n - 2 <= TUBE_BEND_CORNERS {
         for share in TUBE_BEND_OFFSETS {
-            chain_programme(plan, pieces, |p, i| {
-                let mut c = candidates(plan, i, true, share);
+            chain_programme(plan, &memo, pieces, |p, i| {
+                let mut c = candidates_in(plan, &memo, i, true, share);
                 if let (Some(slot), Some(now)) = (c.last_mut(), p.get(2 * i - 1)) {
                     *slot = Some(now.corner);
                 }
                 c
             });
-            cycles(plan, pieces, true, true, false, false);
+            cycles(plan, &memo, pieces, true, true, false, false);
         }
     }
     // Acceleration carried through (design §14, step 8), after all of
@@ -1256,8 +1266,10 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
     // Up to `TUBE_BEND_CORNERS` interior way points, as step 7 (on the
     // 33-point circle of `tests/tube.rs` it gained nothing).
     if plan.shape == Shape::ConstantJerk && n > 2 && n - 2 <= TUBE_BEND_CORNERS {
-        chain_programme(plan, pieces, |p, i| jerk_candidates(plan, p, i));
-        cycles(plan, pieces, true, true, true, false);
+        chain_programme(plan, &memo, pieces, |p, i| {
+            jerk_candidates(plan, &memo, p, i)
+        });
+        cycles(plan, &memo, pieces, true, true, true, false);
     }
     // Skewed reaches (design §14, step 9), last, for the same reason: the
     // search of step 8 (of step 7 for `sine` and `smooth`), each motion of
@@ -1266,7 +1278,7 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
     // keeps a change only when it shortens the path.
     if n > 2 && n - 2 <= TUBE_BEND_CORNERS {
         let jerk = plan.shape == Shape::ConstantJerk;
-        cycles(plan, pieces, true, true, jerk, true);
+        cycles(plan, &memo, pieces, true, true, jerk, true);
     }
     Ok(pieces.iter().map(TubePiece::duration).sum())
 }
@@ -1276,6 +1288,7 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
 /// `skew` as in [`search`].
 fn cycles(
     plan: &Planner<'_, '_>,
+    memo: &Memo,
     pieces: &mut [TubePiece],
     out: bool,
     sideways: bool,
@@ -1286,7 +1299,7 @@ fn cycles(
         let before: f64 = pieces.iter().map(TubePiece::duration).sum();
         for step in TUBE_SEARCH_STEPS {
             for i in 1..plan.n - 1 {
-                search(plan, pieces, i, step, out, sideways, both, skew);
+                search(plan, memo, pieces, i, step, out, sideways, both, skew);
             }
         }
         let after: f64 = pieces.iter().map(TubePiece::duration).sum();
@@ -2627,8 +2640,16 @@ pub(crate) fn line_range(m: &Motion) -> (f64, f64) {
 }
 
 /// Corner `i` at choice `c` with its two lines, if that shortens the path
-/// and stays in the tube; whether it was kept.
-fn try_corner(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize, c: Corner) -> bool {
+/// and stays in the tube; whether it was kept. Timed and judged through
+/// `memo` (design §14, planning time): the pieces are planned only when
+/// kept.
+fn try_corner(
+    plan: &Planner<'_, '_>,
+    memo: &Memo,
+    pieces: &mut [TubePiece],
+    i: usize,
+    c: Corner,
+) -> bool {
     let corner_at = |pieces: &[TubePiece], j: usize| {
         if j == 0 || j + 1 >= plan.n {
             Corner::STOP
@@ -2640,19 +2661,32 @@ fn try_corner(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize, c: Cor
     let now: f64 = pieces
         .get(2 * i - 2..=2 * i)
         .map_or(0.0, |s| s.iter().map(TubePiece::duration).sum());
-    let Ok(mut corner) = plan.corner(i, c) else {
-        return false;
+    // The cheap rejection first: the three durations against the path's
+    // now, then the corner's deviation.
+    let shorter = |t: f64| {
+        let (Some(before), Some(after)) = (
+            memo.line(plan, i - 1, &prev, &c),
+            memo.line(plan, i, &c, &next),
+        ) else {
+            return false;
+        };
+        before + t + after < now
     };
-    let (Ok(before), Ok(after)) = (plan.line(i - 1, prev, c), plan.line(i, c, next)) else {
-        return false;
-    };
-    if !(before.duration() + corner.duration() + after.duration() < now) {
+    if !memo
+        .corner(plan, i, &c, shorter)
+        .is_some_and(|(_, kept)| kept)
+    {
         return false;
     }
+    // Kept: the pieces the memo timed, planned (deterministic: the same).
+    let (Ok(mut corner), Ok(before), Ok(after)) = (
+        plan.corner(i, c),
+        plan.line(i - 1, prev, c),
+        plan.line(i, c, next),
+    ) else {
+        return false;
+    };
     plan.measure(i, &mut corner);
-    if !(corner.deviation_bound <= plan.tolerance) {
-        return false;
-    }
     for (k, p) in [(2 * i - 2, before), (2 * i - 1, corner), (2 * i, after)] {
         if let Some(slot) = pieces.get_mut(k) {
             put(slot, p);
@@ -2664,8 +2698,10 @@ fn try_corner(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize, c: Cor
 /// Corners `i` and `i + 1` at choices `ci`, `cj` with their three lines, if
 /// that shortens the path and stays in the tube (the move of a line
 /// between two curved corners sideways, design §14); whether it was kept.
+/// Timed and judged through `memo`, as [`try_corner`].
 fn try_pair(
     plan: &Planner<'_, '_>,
+    memo: &Memo,
     pieces: &mut [TubePiece],
     i: usize,
     ci: Corner,
@@ -2685,6 +2721,28 @@ fn try_pair(
     let now: f64 = pieces
         .get(2 * i - 2..=2 * i + 2)
         .map_or(0.0, |s| s.iter().map(TubePiece::duration).sum());
+    let (Some((t1, _)), Some((t2, _))) = (
+        memo.corner(plan, i, &ci, |_| false),
+        memo.corner(plan, i + 1, &cj, |_| false),
+    ) else {
+        return false;
+    };
+    let (Some(l0), Some(l1), Some(l2)) = (
+        memo.line(plan, i - 1, &prev, &ci),
+        memo.line(plan, i, &ci, &cj),
+        memo.line(plan, i + 1, &cj, &next),
+    ) else {
+        return false;
+    };
+    let total = l0 + t1 + l1 + t2 + l2;
+    if !(total < now) {
+        return false;
+    }
+    let within = |k: usize, c: &Corner| memo.corner(plan, k, c, |_| true).is_some_and(|(_, w)| w);
+    if !(within(i, &ci) && within(i + 1, &cj)) {
+        return false;
+    }
+    // Kept: the pieces the memo timed, planned (deterministic: the same).
     let (Ok(mut first), Ok(mut second)) = (plan.corner(i, ci), plan.corner(i + 1, cj)) else {
         return false;
     };
@@ -2695,16 +2753,8 @@ fn try_pair(
     ) else {
         return false;
     };
-    let total =
-        l0.duration() + first.duration() + l1.duration() + second.duration() + l2.duration();
-    if !(total < now) {
-        return false;
-    }
     plan.measure(i, &mut first);
     plan.measure(i + 1, &mut second);
-    if !(first.deviation_bound <= plan.tolerance && second.deviation_bound <= plan.tolerance) {
-        return false;
-    }
     for (k, p) in [
         (2 * i - 2, l0),
         (2 * i - 1, first),
@@ -2762,6 +2812,17 @@ pub(crate) fn candidates(
     curves: bool,
     share: f64,
 ) -> [Option<Corner>; TUBE_CANDIDATES] {
+    candidates_in(plan, &Memo::new(), i, curves, share)
+}
+
+/// [`candidates`], timed and judged through the search's `memo`.
+fn candidates_in(
+    plan: &Planner<'_, '_>,
+    memo: &Memo,
+    i: usize,
+    curves: bool,
+    share: f64,
+) -> [Option<Corner>; TUBE_CANDIDATES] {
     let mut out = [None; TUBE_CANDIDATES];
     if let Some(first) = out.first_mut() {
         *first = Some(Corner::STOP);
@@ -2797,18 +2858,13 @@ pub(crate) fn candidates(
                     s_out: speed,
                     ..base
                 };
-                let Ok(mut piece) = plan.corner(i, c) else {
+                let scores = |t: f64| [t - 2.0 * c.reach / speed, t - 2.0 * c.reach / top];
+                // Measured only where it would beat a best so far.
+                let better = |t: f64| scores(t).iter().zip(&best).any(|(x, b)| *x < b.0);
+                let Some((t, true)) = memo.corner(plan, i, &c, better) else {
                     continue;
                 };
-                let t = piece.duration();
-                let scores = [t - 2.0 * c.reach / speed, t - 2.0 * c.reach / top];
-                if !scores.iter().zip(&best).any(|(x, b)| *x < b.0) {
-                    continue;
-                }
-                plan.measure(i, &mut piece);
-                if !(piece.deviation_bound <= plan.tolerance) {
-                    continue;
-                }
+                let scores = scores(t);
                 for (x, b) in scores.iter().zip(best.iter_mut()) {
                     if *x < b.0 {
                         *b = (*x, Some(c));
@@ -2830,6 +2886,7 @@ pub(crate) fn candidates(
 /// of turning acceleration at [`TUBE_JERK_SHARES`] that stay inside the tube.
 fn jerk_candidates(
     plan: &Planner<'_, '_>,
+    memo: &Memo,
     pieces: &[TubePiece],
     i: usize,
 ) -> [Option<Corner>; TUBE_CANDIDATES] {
@@ -2846,9 +2903,9 @@ fn jerk_candidates(
         (!now.is_jerk()).then_some(plain),
     ];
     let jerks = jerk_grid(plan, i).map(|c| {
-        let mut piece = plan.corner(i, c?).ok()?;
-        plan.measure(i, &mut piece);
-        (piece.deviation_bound <= plan.tolerance).then_some(piece.corner)
+        let c = c?;
+        let (_, within) = memo.corner(plan, i, &c, |_| true)?;
+        within.then_some(c)
     });
     for (slot, c) in out.iter_mut().zip(fixed.into_iter().chain(jerks)) {
         *slot = c;
@@ -2884,6 +2941,7 @@ pub(crate) fn jerk_grid<'a>(
 /// (clamped to their ranges; a stopped corner offers only stopping).
 fn neighbourhood(
     plan: &Planner<'_, '_>,
+    memo: &Memo,
     pieces: &[TubePiece],
     i: usize,
     step: f64,
@@ -2914,11 +2972,10 @@ fn neighbourhood(
                     s_out: (cur.s_out * fo).min(cap_out),
                     ..cur
                 };
-                let Ok(mut piece) = plan.corner(i, c) else {
+                let Some((_, within)) = memo.corner(plan, i, &c, |_| true) else {
                     continue;
                 };
-                plan.measure(i, &mut piece);
-                if piece.deviation_bound <= plan.tolerance {
+                if within {
                     if let Some(slot) = out.get_mut(k) {
                         *slot = Some(c);
                         k += 1;
@@ -2939,6 +2996,7 @@ fn neighbourhood(
 /// result is never slower than it.
 fn chain_programme(
     plan: &Planner<'_, '_>,
+    memo: &Memo,
     pieces: &mut [TubePiece],
     candidates: impl Fn(&[TubePiece], usize) -> [Option<Corner>; TUBE_CANDIDATES],
 ) {
@@ -2955,7 +3013,7 @@ fn chain_programme(
         let mut back = [0u8; TUBE_CANDIDATES];
         for (k, ck) in cands.iter().enumerate() {
             let Some(ck) = ck else { continue };
-            let Ok(corner) = plan.corner(i, *ck) else {
+            let Some((corner, _)) = memo.corner(plan, i, ck, |_| false) else {
                 continue;
             };
             for (j, cj) in prev.iter().enumerate() {
@@ -2965,10 +3023,10 @@ fn chain_programme(
                 if !pc.is_finite() {
                     continue;
                 }
-                let Ok(line) = plan.line(i - 1, *cj, *ck) else {
+                let Some(line) = memo.line(plan, i - 1, cj, ck) else {
                     continue;
                 };
-                let total = pc + line.duration() + corner.duration();
+                let total = pc + line + corner;
                 if let (Some(c), Some(b)) = (cost.get_mut(k), back.get_mut(k)) {
                     if total < *c {
                         *c = total;
@@ -2990,9 +3048,9 @@ fn chain_programme(
         let (Some(cj), Some(&pc)) = (cj, prev_cost.get(j)) else {
             continue;
         };
-        if let (true, Ok(line)) = (pc.is_finite(), plan.line(n - 2, *cj, Corner::STOP)) {
-            if pc + line.duration() < best.0 {
-                best = (pc + line.duration(), j);
+        if let (true, Some(line)) = (pc.is_finite(), memo.line(plan, n - 2, cj, &Corner::STOP)) {
+            if pc + line < best.0 {
+                best = (pc + line, j);
             }
         }
     }
@@ -3078,7 +3136,7 @@ fn replan(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) {
 /// The start grid of a corner the programme left stopped (design §14):
 /// every speed of [`TUBE_START_SPEEDS`] in and out, every reach, every
 /// angle, each tried with its two lines as they are now.
-fn start_grid(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize) {
+fn start_grid(plan: &Planner<'_, '_>, memo: &Memo, pieces: &mut [TubePiece], i: usize) {
     let (_, l1) = plan.segment(i - 1);
     let (_, l2) = plan.segment(i);
     let e_max = l1.min(l2);
@@ -3099,7 +3157,7 @@ fn start_grid(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize) {
                     s_out: f * cap,
                     ..base
                 };
-                try_corner(plan, pieces, i, c);
+                try_corner(plan, memo, pieces, i, c);
                 reach *= TUBE_START_REACH_RATIO;
             }
         }
@@ -3113,6 +3171,7 @@ fn start_grid(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize) {
 #[allow(clippy::too_many_arguments)]
 fn search(
     plan: &Planner<'_, '_>,
+    memo: &Memo,
     pieces: &mut [TubePiece],
     i: usize,
     step: f64,
@@ -3142,7 +3201,7 @@ fn search(
                 let alpha = (cur.accel_out * fa).min(plan.jerk_max(i));
                 let mu = (cur.angle * fm).min(plan.mu_max(i));
                 if let Some(c) = plan.jerk_choice(i, alpha, mu).filter(|c| *c != cur) {
-                    try_corner(plan, pieces, i, c);
+                    try_corner(plan, memo, pieces, i, c);
                 }
             }
         }
@@ -3240,7 +3299,7 @@ fn search(
             .unwrap_or(&[]);
         for c in tries.into_iter().chain(carried.iter().copied()) {
             if c != cur {
-                try_corner(plan, pieces, i, c);
+                try_corner(plan, memo, pieces, i, c);
             }
         }
         let Some(cur) = pieces.get(2 * i - 1).map(|p| p.corner) else {
@@ -3260,7 +3319,7 @@ fn search(
                 ..trial
             };
             if c != cur {
-                try_corner(plan, pieces, i, c);
+                try_corner(plan, memo, pieces, i, c);
             }
         } else if let PathLimits::Norm(_) = plan.limits {
             let angle = (cur.angle * f).clamp(TUBE_MIN_HALF_TURN, FRAC_PI_2 - TUBE_MIN_HALF_TURN);
@@ -3273,7 +3332,7 @@ fn search(
                 ..cur
             };
             if c != cur {
-                try_corner(plan, pieces, i, c);
+                try_corner(plan, memo, pieces, i, c);
             }
         }
         // Skewed reaches (design §14, step 9): a motion of §10 that
@@ -3299,7 +3358,7 @@ fn search(
             ];
             for c in tries {
                 if c != cur && c.skew.is_finite() {
-                    try_corner(plan, pieces, i, c);
+                    try_corner(plan, memo, pieces, i, c);
                 }
             }
         }
@@ -3320,7 +3379,7 @@ fn search(
         if sideways && i == 1 && plan.outward(0).is_some() {
             let off = moved(cur.off_in);
             if off < plan.tolerance {
-                try_corner(plan, pieces, i, Corner { off_in: off, ..cur });
+                try_corner(plan, memo, pieces, i, Corner { off_in: off, ..cur });
             }
         }
         let Some(cur) = pieces.get(2 * i - 1).map(|p| p.corner) else {
@@ -3331,6 +3390,7 @@ fn search(
             if off < plan.tolerance {
                 try_corner(
                     plan,
+                    memo,
                     pieces,
                     i,
                     Corner {
@@ -3352,6 +3412,7 @@ fn search(
             if !next.is_stop() && off < plan.tolerance && off != cur.off_out {
                 try_pair(
                     plan,
+                    memo,
                     pieces,
                     i,
                     Corner {
