@@ -258,6 +258,26 @@ pub fn plan_motion(
     limits: &MotionLimits<'_>,
     options: MotionOptions,
 ) -> Result<Motion, Error> {
+    plan_motion_if(p1, v1, a1, target, limits, options, |_| true)?.ok_or(Error::OutOfRange)
+}
+
+/// [`plan_motion`], but first a lower bound on its duration, cheap beside
+/// the plan (the axes' reachable durations, design §9, without their timed
+/// plans): `keep(bound)` false, `Ok(None)` and no plan. Under
+/// [`Sync::Time`] the bound is the first common duration the axes allow,
+/// from which the plan's `T` only grows; under [`Sync::None`] the slowest
+/// axis's minimum; under [`Sync::Phase`] 0 (its line plan is another
+/// one). The plan's duration is at least the bound to round-off. The same
+/// errors as [`plan_motion`] (those of the bound's part first).
+pub(crate) fn plan_motion_if(
+    p1: &[f64],
+    v1: &[f64],
+    a1: &[f64],
+    target: &Target<'_>,
+    limits: &MotionLimits<'_>,
+    options: MotionOptions,
+    keep: impl FnOnce(f64) -> bool,
+) -> Result<Option<Motion>, Error> {
     let (p2, v2) = match *target {
         Target::Position { p2, v2 } => (Some(p2), v2),
         Target::Velocity { v2 } => (None, v2),
@@ -304,8 +324,11 @@ pub fn plan_motion(
     if options.sync == Sync::Phase {
         match line_direction(&req) {
             Line::Along(u) => {
+                if !keep(0.0) {
+                    return Ok(None);
+                }
                 plan_line(&mut m, &req, &u, limits, options)?;
-                return Ok(m);
+                return Ok(Some(m));
             }
             // Nothing moves: every axis on its own is trivially in phase.
             Line::Still => {}
@@ -317,6 +340,18 @@ pub fn plan_motion(
         Sync::None => None,
         _ => Some(common_duration(reach.get(..req.n).unwrap_or(&[]), floor)),
     };
+    // Each axis ends at or after its minimum (at or after `common`, which
+    // only grows below, when synchronised).
+    let bound = common.unwrap_or_else(|| {
+        reach
+            .get(..req.n)
+            .unwrap_or(&[])
+            .iter()
+            .fold(0.0, |t: f64, r| t.max(r.minimum))
+    });
+    if !keep(bound) {
+        return Ok(None);
+    }
     // An axis that cannot end at `T` after all (its timed plan moved on to
     // a slower one, design §9) moves `T` for every axis. `T` only grows,
     // to the duration of a plan of some axis's family, so each axis moves
@@ -327,7 +362,7 @@ pub fn plan_motion(
                 common = Some(later);
                 m.duration_moved = true;
             }
-            None => return Ok(m),
+            None => return Ok(Some(m)),
         }
     }
     Err(Error::OutOfRange)

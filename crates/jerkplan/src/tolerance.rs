@@ -435,3 +435,12 @@ pub const TUBE_COLLAPSE_STRAIGHT: f64 = 1e-9;
 /// the path stays inside the real one, in a tube of at least 3/4 of its
 /// radius.
 pub const TUBE_COLLAPSE_SHARE: f64 = 0.25;
+
+/// How far below a corner's duration its lower bound may lie by round-off
+/// (relative; design §14, planning time): the search skips planning a
+/// corner of §10 only where even its bound lowered by this share could not
+/// beat the best so far. The bound is the first common duration of its
+/// axes (design §9), from which the plan's only grows; the plan's duration
+/// is at most a few ulps below it (measured: never below it on the thesis
+/// and random paths of `examples/tube_hash.rs`).
+pub const TUBE_FLOOR_RELATIVE: f64 = 1e-9;

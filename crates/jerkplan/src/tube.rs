@@ -60,7 +60,9 @@ use crate::chain::{self, Link};
 use crate::chain::{ChainPath, ChainSample, ChainSamples};
 use crate::error::{Error, Field};
 use crate::limits::Limits;
-use crate::motion::{plan_motion, Motion, MotionLimits, MotionOptions, Sync, Target, MAX_AXES};
+use crate::motion::{
+    plan_motion, plan_motion_if, Motion, MotionLimits, MotionOptions, Sync, Target, MAX_AXES,
+};
 use crate::path::{AxisLimits, PathLimits};
 use crate::sampling::sample_count;
 use crate::shape::Shape;
@@ -833,12 +835,16 @@ fn ladder(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], rungs: &[f64]) -> Re
     // this one, so the path at `δ` is never longer than the search's at
     // any `δ·r` of the ladder.
     let (mut best, mut best_rung) = (f64::INFINITY, 0usize);
+    // The tries' memo (design §14, planning time), shared by the rungs: a
+    // corner's duration does not depend on the tolerance (its verdict and
+    // a line's do, and are kept per tolerance).
+    let memo = Memo::new();
     for (rung, &r) in rungs.iter().enumerate() {
         let at = Planner {
             tolerance: plan.tolerance * r,
             ..*plan
         };
-        let d = search_all(&at, pieces)?;
+        let d = search_all(&at, &memo, pieces)?;
         if d < best {
             (best, best_rung) = (d, rung);
             for p in pieces.iter_mut() {
@@ -1182,11 +1188,8 @@ fn finish<'a>(
 
 /// One search of design §14 at `plan`'s tolerance into `pieces`, from the
 /// baseline (rest at every way point) on; the path's duration.
-fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, Error> {
+fn search_all(plan: &Planner<'_, '_>, memo: &Memo, pieces: &mut [TubePiece]) -> Result<f64, Error> {
     let n = plan.n;
-    // The tries' memo (design §14, planning time): this run's corners and
-    // lines, timed once.
-    let memo = Memo::new();
     // The baseline: rest at every way point (each rung starts afresh: one
     // seeded with the smaller rung's path stays in that path's valley,
     // measured longer on the thesis path).
@@ -1199,20 +1202,20 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
         put(piece, new);
     }
     if n > 2 {
-        chain_programme(plan, &memo, pieces, |_, i| {
-            candidates_in(plan, &memo, i, false, 0.0)
+        chain_programme(plan, memo, pieces, |_, i| {
+            candidates_in(plan, memo, i, false, 0.0)
         });
     }
     for i in 1..n - 1 {
         if pieces.get(2 * i - 1).is_some_and(|p| p.corner.is_stop()) {
-            start_grid(plan, &memo, pieces, i);
+            start_grid(plan, memo, pieces, i);
         }
     }
     for _ in 0..TUBE_CYCLES {
         let before: f64 = pieces.iter().map(TubePiece::duration).sum();
         for step in TUBE_SEARCH_STEPS {
             for i in 1..n - 1 {
-                search(plan, &memo, pieces, i, step, false, false, false, false);
+                search(plan, memo, pieces, i, step, false, false, false, false);
             }
         }
         let after: f64 = pieces.iter().map(TubePiece::duration).sum();
@@ -1224,12 +1227,12 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
     // over every corner's neighbourhood, then the search again.
     if n > 2 {
         for step in TUBE_POLISH_STEPS {
-            chain_programme(plan, &memo, pieces, |p, i| {
-                neighbourhood(plan, &memo, p, i, step)
+            chain_programme(plan, memo, pieces, |p, i| {
+                neighbourhood(plan, memo, p, i, step)
             });
             for step in TUBE_SEARCH_STEPS {
                 for i in 1..n - 1 {
-                    search(plan, &memo, pieces, i, step, false, false, false, false);
+                    search(plan, memo, pieces, i, step, false, false, false, false);
                 }
             }
         }
@@ -1237,7 +1240,7 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
     // Acceleration carried out of the corners (design §14), last: the
     // searches above are the path without it, so this stage can only
     // shorten their path.
-    cycles(plan, &memo, pieces, true, false, false, false);
+    cycles(plan, memo, pieces, true, false, false, false);
     // Curved corners, their lines moved sideways (design §14), after all
     // of that, so that they too can only shorten its path: for each share
     // of the tolerance the lines are moved by, the programme over the
@@ -1246,14 +1249,14 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
     // line between two curved corners on its own.
     if n > 2 && n - 2 <= TUBE_BEND_CORNERS {
         for share in TUBE_BEND_OFFSETS {
-            chain_programme(plan, &memo, pieces, |p, i| {
-                let mut c = candidates_in(plan, &memo, i, true, share);
+            chain_programme(plan, memo, pieces, |p, i| {
+                let mut c = candidates_in(plan, memo, i, true, share);
                 if let (Some(slot), Some(now)) = (c.last_mut(), p.get(2 * i - 1)) {
                     *slot = Some(now.corner);
                 }
                 c
             });
-            cycles(plan, &memo, pieces, true, true, false, false);
+            cycles(plan, memo, pieces, true, true, false, false);
         }
     }
     // Acceleration carried through (design §14, step 8), after all of
@@ -1266,10 +1269,8 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
     // Up to `TUBE_BEND_CORNERS` interior way points, as step 7 (on the
     // 33-point circle of `tests/tube.rs` it gained nothing).
     if plan.shape == Shape::ConstantJerk && n > 2 && n - 2 <= TUBE_BEND_CORNERS {
-        chain_programme(plan, &memo, pieces, |p, i| {
-            jerk_candidates(plan, &memo, p, i)
-        });
-        cycles(plan, &memo, pieces, true, true, true, false);
+        chain_programme(plan, memo, pieces, |p, i| jerk_candidates(plan, memo, p, i));
+        cycles(plan, memo, pieces, true, true, true, false);
     }
     // Skewed reaches (design §14, step 9), last, for the same reason: the
     // search of step 8 (of step 7 for `sine` and `smooth`), each motion of
@@ -1278,7 +1279,7 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
     // keeps a change only when it shortens the path.
     if n > 2 && n - 2 <= TUBE_BEND_CORNERS {
         let jerk = plan.shape == Shape::ConstantJerk;
-        cycles(plan, &memo, pieces, true, true, jerk, true);
+        cycles(plan, memo, pieces, true, true, jerk, true);
     }
     Ok(pieces.iter().map(TubePiece::duration).sum())
 }
@@ -2254,14 +2255,27 @@ impl Planner<'_, '_> {
 
     /// Corner `i` with choice `c` (its deviation not yet measured).
     pub(crate) fn corner(&self, i: usize, c: Corner) -> Result<TubePiece, Error> {
+        self.corner_if(i, c, |_| true)?.ok_or(Error::OutOfRange)
+    }
+
+    /// [`Planner::corner`], but a motion of §10 first bounds its duration
+    /// from below (`plan_motion_if`, design §14, planning time):
+    /// `keep(bound)` false, `Ok(None)` and no plan. Every other corner is
+    /// planned (its bound is not cheaper than it).
+    pub(crate) fn corner_if(
+        &self,
+        i: usize,
+        c: Corner,
+        keep: impl FnOnce(f64) -> bool,
+    ) -> Result<Option<TubePiece>, Error> {
         if c.is_stop() {
-            return Ok(self.stop_corner(i));
+            return Ok(Some(self.stop_corner(i)));
         }
         if c.curve != 0.0 {
-            return self.bend_corner(i, c);
+            return self.bend_corner(i, c).map(Some);
         }
         if c.is_jerk() {
-            return self.jerk_corner(i, c);
+            return self.jerk_corner(i, c).map(Some);
         }
         // Its lines moved sideways (design §14): it starts and ends with them.
         let w1 = self.offset(i - 1, c.off_in).ok_or(Error::OutOfRange)?;
@@ -2345,13 +2359,14 @@ impl Planner<'_, '_> {
                     p2: p2.get(..d).unwrap_or(&[]),
                     v2: v2.get(..d).unwrap_or(&[]),
                 };
-                plan_motion(
+                plan_motion_if(
                     p1.get(..d).unwrap_or(&[]),
                     v1.get(..d).unwrap_or(&[]),
                     a1.get(..d).unwrap_or(&[]),
                     &target,
                     &MotionLimits::PerAxis(*a),
                     opts,
+                    keep,
                 )?
             }
             PathLimits::Norm(lim) => {
@@ -2426,29 +2441,34 @@ impl Planner<'_, '_> {
                         p2: &pa,
                         v2: &[-va[0], -va[1]],
                     };
-                    plan_motion(
+                    plan_motion_if(
                         &pb,
                         &[-vb[0], -vb[1]],
                         &[c.accel_out * ub2, c.accel_out * ul2],
                         &target,
                         &MotionLimits::PerAxis(boxes),
                         opts,
+                        keep,
                     )?
                 } else {
                     let target = Target::Position { p2: &pb, v2: &vb };
-                    plan_motion(
+                    plan_motion_if(
                         &pa,
                         &va,
                         &[c.accel * ub1, c.accel * ul1],
                         &target,
                         &MotionLimits::PerAxis(boxes),
                         opts,
+                        keep,
                     )?
                 }
             }
         };
+        let Some(m) = m else {
+            return Ok(None);
+        };
         piece.motion = Some(m);
-        Ok(piece)
+        Ok(Some(piece))
     }
 
     /// Distances from `x` to segments `i − 1` and `i`.
@@ -2661,20 +2681,18 @@ fn try_corner(
     let now: f64 = pieces
         .get(2 * i - 2..=2 * i)
         .map_or(0.0, |s| s.iter().map(TubePiece::duration).sum());
-    // The cheap rejection first: the three durations against the path's
-    // now, then the corner's deviation.
-    let shorter = |t: f64| {
-        let (Some(before), Some(after)) = (
-            memo.line(plan, i - 1, &prev, &c),
-            memo.line(plan, i, &c, &next),
-        ) else {
-            return false;
-        };
-        before + t + after < now
+    // The cheap rejections first (design §14, planning time): the lines,
+    // then the corner's lower bound, then its duration, against the path's
+    // now; then the corner's deviation.
+    let (Some(before), Some(after)) = (
+        memo.line(plan, i - 1, &prev, &c),
+        memo.line(plan, i, &c, &next),
+    ) else {
+        return false;
     };
-    if !memo
-        .corner(plan, i, &c, shorter)
-        .is_some_and(|(_, kept)| kept)
+    if memo
+        .judge(plan, i, &c, |t| before + t + after < now)
+        .is_none()
     {
         return false;
     }
@@ -2721,10 +2739,8 @@ fn try_pair(
     let now: f64 = pieces
         .get(2 * i - 2..=2 * i + 2)
         .map_or(0.0, |s| s.iter().map(TubePiece::duration).sum());
-    let (Some((t1, _)), Some((t2, _))) = (
-        memo.corner(plan, i, &ci, |_| false),
-        memo.corner(plan, i + 1, &cj, |_| false),
-    ) else {
+    let (Some(t1), Some(t2)) = (memo.duration(plan, i, &ci), memo.duration(plan, i + 1, &cj))
+    else {
         return false;
     };
     let (Some(l0), Some(l1), Some(l2)) = (
@@ -2738,7 +2754,7 @@ fn try_pair(
     if !(total < now) {
         return false;
     }
-    let within = |k: usize, c: &Corner| memo.corner(plan, k, c, |_| true).is_some_and(|(_, w)| w);
+    let within = |k: usize, c: &Corner| memo.judge(plan, k, c, |_| true).is_some();
     if !(within(i, &ci) && within(i + 1, &cj)) {
         return false;
     }
@@ -2861,7 +2877,7 @@ fn candidates_in(
                 let scores = |t: f64| [t - 2.0 * c.reach / speed, t - 2.0 * c.reach / top];
                 // Measured only where it would beat a best so far.
                 let better = |t: f64| scores(t).iter().zip(&best).any(|(x, b)| *x < b.0);
-                let Some((t, true)) = memo.corner(plan, i, &c, better) else {
+                let Some(t) = memo.judge(plan, i, &c, better) else {
                     continue;
                 };
                 let scores = scores(t);
@@ -2904,8 +2920,7 @@ fn jerk_candidates(
     ];
     let jerks = jerk_grid(plan, i).map(|c| {
         let c = c?;
-        let (_, within) = memo.corner(plan, i, &c, |_| true)?;
-        within.then_some(c)
+        memo.judge(plan, i, &c, |_| true).map(|_| c)
     });
     for (slot, c) in out.iter_mut().zip(fixed.into_iter().chain(jerks)) {
         *slot = c;
@@ -2972,10 +2987,7 @@ fn neighbourhood(
                     s_out: (cur.s_out * fo).min(cap_out),
                     ..cur
                 };
-                let Some((_, within)) = memo.corner(plan, i, &c, |_| true) else {
-                    continue;
-                };
-                if within {
+                if memo.judge(plan, i, &c, |_| true).is_some() {
                     if let Some(slot) = out.get_mut(k) {
                         *slot = Some(c);
                         k += 1;
@@ -3013,7 +3025,7 @@ fn chain_programme(
         let mut back = [0u8; TUBE_CANDIDATES];
         for (k, ck) in cands.iter().enumerate() {
             let Some(ck) = ck else { continue };
-            let Some((corner, _)) = memo.corner(plan, i, ck, |_| false) else {
+            let Some(corner) = memo.duration(plan, i, ck) else {
                 continue;
             };
             for (j, cj) in prev.iter().enumerate() {

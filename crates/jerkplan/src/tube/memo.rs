@@ -12,6 +12,7 @@
 //! (direct mapped), so the memo bounds nothing and changes no result.
 
 use super::{Corner, Planner};
+use crate::tolerance::TUBE_FLOOR_RELATIVE;
 use core::cell::Cell;
 
 /// Corner slots of the memo (a power of two): about 100 bytes each.
@@ -75,10 +76,26 @@ fn slot(i: usize, words: impl Iterator<Item = u64>, slots: usize) -> usize {
 struct LineSlot {
     /// `usize::MAX`: empty.
     i: usize,
+    /// The tolerance's bits: a line is refused where it leaves the tube.
+    tol: u64,
     from: [u64; 5],
     to: [u64; 5],
     /// The line's duration; `None`: the planner refuses it.
     duration: Option<f64>,
+}
+
+/// What the memo knows of a corner's duration.
+#[derive(Clone, Copy)]
+enum Timed {
+    /// Not planned (an empty slot).
+    Unknown,
+    /// The planner refuses it.
+    Refused,
+    /// Only a lower bound ([`Planner::corner_if`]): it could not beat what
+    /// was asked of it.
+    Floor(f64),
+    /// Planned: its duration.
+    Exact(f64),
 }
 
 #[derive(Clone, Copy)]
@@ -86,11 +103,11 @@ struct CornerSlot {
     /// `usize::MAX`: empty.
     i: usize,
     c: [u64; 10],
-    /// The corner's duration; `None`: the planner refuses it.
-    duration: Option<f64>,
-    /// Whether its measured deviation bound is within the tolerance; `None`:
-    /// not measured yet.
+    timed: Timed,
+    /// Whether its measured deviation bound is within the tolerance of
+    /// bits `tol`; `None`: not measured yet at that tolerance.
     within: Option<bool>,
+    tol: u64,
 }
 
 /// The memo of one run of the search (module docs). Shared by reference
@@ -104,6 +121,7 @@ impl Memo {
     pub(crate) fn new() -> Self {
         let line = LineSlot {
             i: usize::MAX,
+            tol: 0,
             from: [0; 5],
             to: [0; 5],
             duration: None,
@@ -111,8 +129,9 @@ impl Memo {
         let corner = CornerSlot {
             i: usize::MAX,
             c: [0; 10],
-            duration: None,
+            timed: Timed::Unknown,
             within: None,
+            tol: 0,
         };
         Memo {
             lines: core::array::from_fn(|_| Cell::new(line)),
@@ -128,16 +147,17 @@ impl Memo {
         from: &Corner,
         to: &Corner,
     ) -> Option<f64> {
-        let (f, t) = (exit_key(from), entry_key(to));
-        let k = slot(i, f.into_iter().chain(t), TUBE_MEMO_LINES);
+        let (f, t, tol) = (exit_key(from), entry_key(to), plan.tolerance.to_bits());
+        let k = slot(i, f.into_iter().chain(t).chain([tol]), TUBE_MEMO_LINES);
         let cell = self.lines.get(k)?;
         let s = cell.get();
-        if s.i == i && s.from == f && s.to == t {
+        if s.i == i && s.tol == tol && s.from == f && s.to == t {
             return s.duration;
         }
         let duration = plan.line(i, *from, *to).ok().map(|p| p.duration());
         cell.set(LineSlot {
             i,
+            tol,
             from: f,
             to: t,
             duration,
@@ -145,53 +165,112 @@ impl Memo {
         duration
     }
 
-    /// Corner `i` at `c` (`plan.corner`): its duration, `None` where it is
-    /// refused; and, where `wanted(duration)`, whether it stays inside the
-    /// tube (`plan.measure`, its deviation bound within the tolerance);
-    /// `false` where not wanted. Measured only when wanted, as the search
-    /// does without the memo (the cheap rejection first).
-    pub(crate) fn corner(
+    /// Corner `i`'s slot for `c`: the cell and what it holds for `c`
+    /// (empty where it holds another corner).
+    fn corner_slot(&self, i: usize, key: &[u64; 10]) -> Option<(&Cell<CornerSlot>, CornerSlot)> {
+        let cell = self
+            .corners
+            .get(slot(i, key.iter().copied(), TUBE_MEMO_CORNERS))?;
+        let s = cell.get();
+        let s = if s.i == i && s.c == *key {
+            s
+        } else {
+            CornerSlot {
+                i,
+                c: *key,
+                timed: Timed::Unknown,
+                within: None,
+                tol: 0,
+            }
+        };
+        Some((cell, s))
+    }
+
+    /// The duration of `plan.corner(i, c)`; `None` where it is refused.
+    pub(crate) fn duration(&self, plan: &Planner<'_, '_>, i: usize, c: &Corner) -> Option<f64> {
+        let key = corner_key(c);
+        let Some((cell, s)) = self.corner_slot(i, &key) else {
+            return plan.corner(i, *c).ok().map(|p| p.duration());
+        };
+        match s.timed {
+            Timed::Exact(t) => Some(t),
+            Timed::Refused => None,
+            Timed::Unknown | Timed::Floor(_) => {
+                let t = plan.corner(i, *c).ok().map(|p| p.duration());
+                let timed = t.map_or(Timed::Refused, Timed::Exact);
+                cell.set(CornerSlot { timed, ..s });
+                t
+            }
+        }
+    }
+
+    /// Corner `i` at `c`, judged: its duration where the planner takes it,
+    /// `better(duration)` holds and it stays inside the tube
+    /// (`plan.measure`, its deviation bound within the tolerance); else
+    /// `None`. `better` must be monotone (true at a duration, true at every
+    /// shorter one): the cheap rejections go first, a lower bound on a
+    /// corner of §10 before its plan (lowered by [`TUBE_FLOOR_RELATIVE`]),
+    /// the duration before the measure.
+    pub(crate) fn judge(
         &self,
         plan: &Planner<'_, '_>,
         i: usize,
         c: &Corner,
-        wanted: impl FnOnce(f64) -> bool,
-    ) -> Option<(f64, bool)> {
+        better: impl Fn(f64) -> bool,
+    ) -> Option<f64> {
         let key = corner_key(c);
-        let k = slot(i, key.into_iter(), TUBE_MEMO_CORNERS);
-        let cell = self.corners.get(k)?;
-        let mut s = cell.get();
+        let could = |bound: f64| better(bound * (1.0 - TUBE_FLOOR_RELATIVE));
+        let Some((cell, mut s)) = self.corner_slot(i, &key) else {
+            let mut p = plan.corner(i, *c).ok()?;
+            let t = p.duration();
+            if !better(t) {
+                return None;
+            }
+            plan.measure(i, &mut p);
+            return (p.deviation_bound <= plan.tolerance).then_some(t);
+        };
         let mut piece = None;
-        if !(s.i == i && s.c == key) {
-            let planned = plan.corner(i, *c).ok();
-            s = CornerSlot {
-                i,
-                c: key,
-                duration: planned.as_ref().map(|p| p.duration()),
-                within: None,
-            };
-            piece = planned;
-            cell.set(s);
-        }
-        let t = s.duration?;
-        if !wanted(t) {
-            return Some((t, false));
-        }
-        let within = match s.within {
-            Some(w) => w,
-            None => {
-                let Some(mut p) = piece.or_else(|| plan.corner(i, *c).ok()) else {
+        let t = match s.timed {
+            Timed::Refused => return None,
+            Timed::Floor(bound) if !could(bound) => return None,
+            Timed::Exact(t) => t,
+            Timed::Unknown | Timed::Floor(_) => {
+                let floor = Cell::new(None);
+                let planned = plan.corner_if(i, *c, |bound| {
+                    floor.set(Some(bound));
+                    could(bound)
+                });
+                s.timed = match (&planned, floor.get()) {
+                    (Ok(Some(p)), _) => Timed::Exact(p.duration()),
+                    (Ok(None), Some(bound)) => Timed::Floor(bound),
+                    _ => Timed::Refused,
+                };
+                cell.set(s);
+                piece = planned.ok().flatten();
+                let Timed::Exact(t) = s.timed else {
                     return None;
                 };
+                t
+            }
+        };
+        if !better(t) {
+            return None;
+        }
+        let tol = plan.tolerance.to_bits();
+        let within = match s.within {
+            Some(w) if s.tol == tol => w,
+            _ => {
+                let mut p = piece.or_else(|| plan.corner(i, *c).ok())?;
                 plan.measure(i, &mut p);
                 let w = p.deviation_bound <= plan.tolerance;
                 cell.set(CornerSlot {
                     within: Some(w),
+                    tol,
                     ..s
                 });
                 w
             }
         };
-        Some((t, within))
+        within.then_some(t)
     }
 }
