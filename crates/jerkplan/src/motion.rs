@@ -258,7 +258,9 @@ pub fn plan_motion(
     limits: &MotionLimits<'_>,
     options: MotionOptions,
 ) -> Result<Motion, Error> {
-    plan_motion_if(p1, v1, a1, target, limits, options, |_| true)?.ok_or(Error::OutOfRange)
+    let mut out = None;
+    plan_motion_if(p1, v1, a1, target, limits, options, |_| true, &mut out)?;
+    out.ok_or(Error::OutOfRange)
 }
 
 /// [`plan_motion`], but first a lower bound on its duration, cheap beside
@@ -268,7 +270,10 @@ pub fn plan_motion(
 /// from which the plan's `T` only grows; under [`Sync::None`] the slowest
 /// axis's minimum; under [`Sync::Phase`] 0 (its line plan is another
 /// one). The plan's duration is at least the bound to round-off. The same
-/// errors as [`plan_motion`] (those of the bound's part first).
+/// errors as [`plan_motion`] (those of the bound's part first). The plan is
+/// made in `out` (a motion is large: no copy), `Ok(true)` where kept;
+/// `out` is `None` where not kept, unspecified on an error.
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn plan_motion_if(
     p1: &[f64],
     v1: &[f64],
@@ -277,7 +282,8 @@ pub(crate) fn plan_motion_if(
     limits: &MotionLimits<'_>,
     options: MotionOptions,
     keep: impl FnOnce(f64) -> bool,
-) -> Result<Option<Motion>, Error> {
+    out: &mut Option<Motion>,
+) -> Result<bool, Error> {
     let (p2, v2) = match *target {
         Target::Position { p2, v2 } => (Some(p2), v2),
         Target::Velocity { v2 } => (None, v2),
@@ -297,7 +303,7 @@ pub(crate) fn plan_motion_if(
             });
         }
     }
-    let mut m = Motion {
+    let m = out.insert(Motion {
         n: req.n,
         form: Form::PerAxis,
         segments: [None; MAX_AXES],
@@ -308,7 +314,7 @@ pub(crate) fn plan_motion_if(
         sync: options.sync,
         velocity_control: p2.is_none(),
         duration_moved: false,
-    };
+    });
     // Each axis's reachable durations (its minimum first among them).
     let mut reach = [Reachable {
         minimum: 0.0,
@@ -325,10 +331,11 @@ pub(crate) fn plan_motion_if(
         match line_direction(&req) {
             Line::Along(u) => {
                 if !keep(0.0) {
-                    return Ok(None);
+                    *out = None;
+                    return Ok(false);
                 }
-                plan_line(&mut m, &req, &u, limits, options)?;
-                return Ok(Some(m));
+                plan_line(m, &req, &u, limits, options)?;
+                return Ok(true);
             }
             // Nothing moves: every axis on its own is trivially in phase.
             Line::Still => {}
@@ -350,19 +357,20 @@ pub(crate) fn plan_motion_if(
             .fold(0.0, |t: f64, r| t.max(r.minimum))
     });
     if !keep(bound) {
-        return Ok(None);
+        *out = None;
+        return Ok(false);
     }
     // An axis that cannot end at `T` after all (its timed plan moved on to
     // a slower one, design §9) moves `T` for every axis. `T` only grows,
     // to the duration of a plan of some axis's family, so each axis moves
     // it a bounded number of times; `n + 1` rounds, then the error.
     for _ in 0..=req.n {
-        match plan_axes(&mut m, &req, &reach, limits, options, common)? {
+        match plan_axes(m, &req, &reach, limits, options, common)? {
             Some(later) => {
                 common = Some(later);
                 m.duration_moved = true;
             }
-            None => return Ok(Some(m)),
+            None => return Ok(true),
         }
     }
     Err(Error::OutOfRange)

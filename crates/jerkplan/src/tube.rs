@@ -2314,7 +2314,7 @@ impl Planner<'_, '_> {
             ..TubePiece::default()
         };
         let opts = options(self.shape);
-        let m = match self.limits {
+        let kept = match self.limits {
             PathLimits::PerAxis(a) => {
                 let d = self.dim;
                 let (mut p1, mut v1, mut p2, mut v2) = (p, [0.0; MAX_AXES], p, [0.0; MAX_AXES]);
@@ -2367,6 +2367,7 @@ impl Planner<'_, '_> {
                     &MotionLimits::PerAxis(*a),
                     opts,
                     keep,
+                    &mut piece.motion,
                 )?
             }
             PathLimits::Norm(lim) => {
@@ -2449,6 +2450,7 @@ impl Planner<'_, '_> {
                         &MotionLimits::PerAxis(boxes),
                         opts,
                         keep,
+                        &mut piece.motion,
                     )?
                 } else {
                     let target = Target::Position { p2: &pb, v2: &vb };
@@ -2460,15 +2462,13 @@ impl Planner<'_, '_> {
                         &MotionLimits::PerAxis(boxes),
                         opts,
                         keep,
+                        &mut piece.motion,
                     )?
                 }
             }
         };
-        let Some(m) = m else {
-            return Ok(None);
-        };
-        piece.motion = Some(m);
-        Ok(Some(piece))
+        // (Planned in the piece: a motion is large.)
+        Ok(kept.then_some(piece))
     }
 
     /// Distances from `x` to segments `i − 1` and `i`.
@@ -2801,6 +2801,9 @@ fn families(plan: &Planner<'_, '_>, curves: bool) -> impl Iterator<Item = (f64, 
         .chain(handles.iter().map(|&h| (Corner::STOP.angle, h)))
 }
 
+/// Families of [`families`] at most.
+const FAMILIES: usize = TUBE_START_ANGLES.len() + TUBE_BEND_HANDLES.len();
+
 /// The offsets of corner `i`'s two lines when every movable line is moved
 /// by `share` of the tolerance (design §14, curved corners).
 fn offsets(plan: &Planner<'_, '_>, i: usize, share: f64) -> (f64, f64) {
@@ -2847,13 +2850,31 @@ fn candidates_in(
     let (_, l2) = plan.segment(i);
     let e_max = l1.min(l2);
     let top = plan.line_cap(i - 1).max(plan.line_cap(i));
+    let (off_in, off_out) = offsets(plan, i, share);
+    // Each family's caps at each reach, once for every speed (design §14,
+    // planning time: a curved corner's caps bound its quintic).
+    let mut caps = [[(0.0, 0.0); TUBE_START_REACHES]; FAMILIES];
+    for ((angle, curve), row) in families(plan, curves).zip(caps.iter_mut()) {
+        let mut reach = e_max;
+        for slot in row.iter_mut() {
+            let base = Corner {
+                reach,
+                angle,
+                curve,
+                off_in,
+                off_out,
+                ..Corner::STOP
+            };
+            *slot = plan.caps(i, &base);
+            reach *= TUBE_START_REACH_RATIO;
+        }
+    }
     for (q, f) in TUBE_START_SPEEDS.into_iter().enumerate() {
         // (score, corner) against the speed itself and the top speed.
         let mut best = [(f64::INFINITY, None::<Corner>); 2];
-        let (off_in, off_out) = offsets(plan, i, share);
-        for (angle, curve) in families(plan, curves) {
+        for ((angle, curve), row) in families(plan, curves).zip(&caps) {
             let mut reach = e_max;
-            for _ in 0..TUBE_START_REACHES {
+            for &(cap_in, cap_out) in row {
                 let base = Corner {
                     reach,
                     angle,
@@ -2863,8 +2884,7 @@ fn candidates_in(
                     ..Corner::STOP
                 };
                 reach *= TUBE_START_REACH_RATIO;
-                // A curved corner's caps depend on its reach.
-                let (cap_in, cap_out) = plan.caps(i, &base);
+                // (A curved corner's caps depend on its reach.)
                 let speed = f * cap_in.min(cap_out);
                 if !(speed > 0.0) {
                     continue;
