@@ -1625,11 +1625,12 @@ impl Planner<'_, '_> {
         {
             return Err(Error::OutOfRange);
         }
-        let m = if from.accel_out != 0.0 && to.accel != 0.0 {
+        // (Planned in the piece: a motion is large.)
+        if from.accel_out != 0.0 && to.accel != 0.0 {
             // Acceleration at both ends, next to a corner of turning
             // acceleration (step 8 only, so steps 1–7 are unchanged): two
             // profiles joined.
-            self.joined_line(
+            piece.motion = Some(self.joined_line(
                 s0,
                 s1,
                 from.s_out,
@@ -1637,20 +1638,22 @@ impl Planner<'_, '_> {
                 to.s_in,
                 to.accel,
                 &along,
-            )?
+            )?);
         } else if to.accel == 0.0 {
             let target = Target::Position {
                 p2: &[s1],
                 v2: &[to.s_in],
             };
-            plan_motion(
+            plan_motion_if(
                 &[s0],
                 &[from.s_out],
                 &[from.accel_out],
                 &target,
                 &limits,
                 options(self.shape),
-            )?
+                |_| true,
+                &mut piece.motion,
+            )?;
         } else {
             // Ending at an acceleration: the same line backwards in time,
             // from the end state (velocity negated) to the start at rest
@@ -1660,28 +1663,32 @@ impl Planner<'_, '_> {
                 v2: &[-from.s_out],
             };
             piece.reversed = true;
-            plan_motion(
+            plan_motion_if(
                 &[s1],
                 &[-to.s_in],
                 &[to.accel],
                 &target,
                 &limits,
                 options(self.shape),
-            )?
+                |_| true,
+                &mut piece.motion,
+            )?;
+        }
+        let Some(m) = piece.motion.as_ref() else {
+            return Err(Error::OutOfRange);
         };
         // The profile may overshoot and come back (and `sine` moves back a
         // little as it leaves rest, design §3); past the segment's ends it
         // leaves the polyline by as much, which must stay within the tube.
         // Its extreme positions are exact (design §14): per quintic piece,
         // at the piece's ends and the roots of its velocity.
-        let (lo, hi) = line_range(&m);
+        let (lo, hi) = line_range(m);
         let out = (-lo).max(hi - len).max(0.0);
         if !(lo <= hi && out + fabs(off) <= self.tolerance) {
             return Err(Error::OutOfRange);
         }
         piece.deviation = out + fabs(off);
         piece.deviation_bound = out + fabs(off);
-        piece.motion = Some(m);
         Ok(piece)
     }
 

@@ -11,7 +11,7 @@
 //! planning again would give; a slot taken by another key is overwritten
 //! (direct mapped), so the memo bounds nothing and changes no result.
 
-use super::{Corner, Planner};
+use super::{Corner, Planner, TubePiece};
 use crate::tolerance::TUBE_FLOOR_RELATIVE;
 use core::cell::Cell;
 
@@ -154,7 +154,12 @@ impl Memo {
         if s.i == i && s.tol == tol && s.from == f && s.to == t {
             return s.duration;
         }
-        let duration = plan.line(i, *from, *to).ok().map(|p| p.duration());
+        // (Read in place: a piece is large.)
+        let duration = plan
+            .line(i, *from, *to)
+            .as_ref()
+            .map(TubePiece::duration)
+            .ok();
         cell.set(LineSlot {
             i,
             tol,
@@ -190,13 +195,13 @@ impl Memo {
     pub(crate) fn duration(&self, plan: &Planner<'_, '_>, i: usize, c: &Corner) -> Option<f64> {
         let key = corner_key(c);
         let Some((cell, s)) = self.corner_slot(i, &key) else {
-            return plan.corner(i, *c).ok().map(|p| p.duration());
+            return plan.corner(i, *c).as_ref().map(TubePiece::duration).ok();
         };
         match s.timed {
             Timed::Exact(t) => Some(t),
             Timed::Refused => None,
             Timed::Unknown | Timed::Floor(_) => {
-                let t = plan.corner(i, *c).ok().map(|p| p.duration());
+                let t = plan.corner(i, *c).as_ref().map(TubePiece::duration).ok();
                 let timed = t.map_or(Timed::Refused, Timed::Exact);
                 cell.set(CornerSlot { timed, ..s });
                 t
@@ -221,22 +226,24 @@ impl Memo {
         let key = corner_key(c);
         let could = |bound: f64| better(bound * (1.0 - TUBE_FLOOR_RELATIVE));
         let Some((cell, mut s)) = self.corner_slot(i, &key) else {
-            let mut p = plan.corner(i, *c).ok()?;
+            let mut planned = plan.corner(i, *c);
+            let p = planned.as_mut().ok()?;
             let t = p.duration();
             if !better(t) {
                 return None;
             }
-            plan.measure(i, &mut p);
+            plan.measure(i, p);
             return (p.deviation_bound <= plan.tolerance).then_some(t);
         };
-        let mut piece = None;
+        // The piece planned here, measured in place (a piece is large).
+        let mut planned = Ok(None);
         let t = match s.timed {
             Timed::Refused => return None,
             Timed::Floor(bound) if !could(bound) => return None,
             Timed::Exact(t) => t,
             Timed::Unknown | Timed::Floor(_) => {
                 let floor = Cell::new(None);
-                let planned = plan.corner_if(i, *c, |bound| {
+                planned = plan.corner_if(i, *c, |bound| {
                     floor.set(Some(bound));
                     could(bound)
                 });
@@ -246,7 +253,6 @@ impl Memo {
                     _ => Timed::Refused,
                 };
                 cell.set(s);
-                piece = planned.ok().flatten();
                 let Timed::Exact(t) = s.timed else {
                     return None;
                 };
@@ -260,8 +266,13 @@ impl Memo {
         let within = match s.within {
             Some(w) if s.tol == tol => w,
             _ => {
-                let mut p = piece.or_else(|| plan.corner(i, *c).ok())?;
-                plan.measure(i, &mut p);
+                if !matches!(planned, Ok(Some(_))) {
+                    planned = plan.corner(i, *c).map(Some);
+                }
+                let Ok(Some(p)) = planned.as_mut() else {
+                    return None;
+                };
+                plan.measure(i, p);
                 let w = p.deviation_bound <= plan.tolerance;
                 cell.set(CornerSlot {
                     within: Some(w),
