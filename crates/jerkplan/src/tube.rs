@@ -1716,16 +1716,20 @@ impl Planner<'_, '_> {
     ) -> Result<Motion, Error> {
         let limits = MotionLimits::Same(*along);
         let to_speed = |v: f64, a: f64, vm: f64| -> Option<crate::segment::Segment> {
-            let m = plan_motion(
+            // (Planned in place: a motion is large, its one profile not.)
+            let mut m = None;
+            plan_motion_if(
                 &[0.0],
                 &[v],
                 &[a],
                 &Target::Velocity { v2: &[vm] },
                 &limits,
                 options(self.shape),
+                |_| true,
+                &mut m,
             )
             .ok()?;
-            let seg = m.profiles().next().copied();
+            let seg = m.as_ref()?.profiles().next().copied();
             seg
         };
         let reach =
