@@ -921,6 +921,35 @@ pub(crate) fn segment_distance(
     sqrt(r)
 }
 
+/// [`segment_distance`] summed over the first `d` axes only (the others
+/// zero in all three points: the same to the bit).
+fn segment_distance_in(
+    a: &[f64; MAX_AXES],
+    b: &[f64; MAX_AXES],
+    x: &[f64; MAX_AXES],
+    d: usize,
+) -> f64 {
+    let (mut ab, mut ax) = ([0.0; MAX_AXES], [0.0; MAX_AXES]);
+    let (mut den, mut along) = (0.0, 0.0);
+    for k in 0..d.min(MAX_AXES) {
+        ab[k] = b[k] - a[k];
+        ax[k] = x[k] - a[k];
+        den += ab[k] * ab[k];
+        along += ax[k] * ab[k];
+    }
+    let t = if den > 0.0 {
+        (along / den).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let mut r = 0.0;
+    for k in 0..d.min(MAX_AXES) {
+        let e = ax[k] - t * ab[k];
+        r += e * e;
+    }
+    sqrt(r)
+}
+
 /// Whether way points `a` to `e` of `plan` make one straight chain: every
 /// way point between within `limit` of the segment from `a` to `e`, each
 /// farther along it than the last (so a reversal is not one); the largest
@@ -2483,6 +2512,22 @@ impl Planner<'_, '_> {
     }
 
     /// Distances from `x` to segments `i − 1` and `i`.
+    /// [`Planner::distances`] for many points (design §14, planning time):
+    /// the three way points read once, and only the path's `dim` axes
+    /// summed. Every other axis is zero in the way points and in a piece's
+    /// positions, so its terms are zeros and the sums are the same to the
+    /// bit.
+    fn distances_in(&self, i: usize) -> impl Fn(&[f64; MAX_AXES]) -> (f64, f64) {
+        let (p0, p1, p2) = (self.point(i - 1), self.point(i), self.point(i + 1));
+        let d = self.dim.min(MAX_AXES);
+        move |x| {
+            (
+                segment_distance_in(&p0, &p1, x, d),
+                segment_distance_in(&p1, &p2, x, d),
+            )
+        }
+    }
+
     pub(crate) fn distances(&self, i: usize, x: &[f64; MAX_AXES]) -> (f64, f64) {
         let seg = |s: usize| segment_distance(&self.point(s), &self.point(s + 1), x);
         (seg(i - 1), seg(i))
@@ -2501,11 +2546,12 @@ impl Planner<'_, '_> {
             return;
         }
         let t_end = piece.duration();
+        let distances = self.distances_in(i);
         let (mut x, mut scratch) = ([0.0; MAX_AXES], [[0.0; MAX_AXES]; 3]);
         for k in 0..=TUBE_MIN_SAMPLES {
             let [v, a, j] = &mut scratch;
             piece.eval(t_end * k as f64 / TUBE_MIN_SAMPLES as f64, &mut x, v, a, j);
-            let (d1, d2) = self.distances(i, &x);
+            let (d1, d2) = distances(&x);
             if !(d1.min(d2) <= self.tolerance) {
                 piece.deviation = d1.min(d2);
                 piece.deviation_bound = d1.min(d2);
@@ -2567,10 +2613,11 @@ impl Planner<'_, '_> {
         let (m, h) = self.dense_step(t_end);
         let slack = self.acceleration_bound() * h * h / 8.0;
         let (mut x, mut scratch) = ([0.0; MAX_AXES], [[0.0; MAX_AXES]; 3]);
+        let distances = self.distances_in(i);
         let mut dist = |t: f64| {
             let [v, a, j] = &mut scratch;
             piece.eval(t, &mut x, v, a, j);
-            self.distances(i, &x)
+            distances(&x)
         };
         let mut worst = piece.deviation;
         let mut prev = dist(0.0);
@@ -2602,6 +2649,7 @@ impl Planner<'_, '_> {
     /// The dense measure of [`Planner::measure`].
     fn measure_dense(&self, i: usize, piece: &mut TubePiece) {
         let t_end = piece.duration();
+        let distances = self.distances_in(i);
         let big_a = self.acceleration_bound();
         let (m, h) = self.dense_step(t_end);
         let (mut x, mut scratch) = ([0.0; MAX_AXES], [[0.0; MAX_AXES]; 3]);
@@ -2610,7 +2658,7 @@ impl Planner<'_, '_> {
         for k in 0..=m {
             let [v, a, j] = &mut scratch;
             piece.eval(h * k as f64, &mut x, v, a, j);
-            let (d1, d2) = self.distances(i, &x);
+            let (d1, d2) = distances(&x);
             if d1.min(d2) > worst {
                 (worst, at) = (d1.min(d2), k);
             }
@@ -2636,7 +2684,7 @@ impl Planner<'_, '_> {
         let mut dist = |t: f64| {
             let [v, a, j] = &mut scratch;
             piece.eval(t, &mut x, v, a, j);
-            let (d1, d2) = self.distances(i, &x);
+            let (d1, d2) = distances(&x);
             d1.min(d2)
         };
         for _ in 0..TUBE_GOLDEN_STEPS {

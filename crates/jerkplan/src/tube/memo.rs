@@ -1,24 +1,28 @@
-//! The corner search's memo (design §14, planning time): within one run of
-//! the search (one [`Planner`], so one tolerance) the same corner, and the
-//! same line between the same corner ends, are tried again and again (each
-//! cycle of the local search repeats the tries of the one before where
-//! nothing near a corner moved; a try that moves one speed leaves the line
-//! on the other side as it was; the programme's candidates repeat across
-//! its rounds). Planning is deterministic, so a planned duration (and a
-//! corner's verdict against the tube) is a function of its inputs: the memo
-//! keeps them in fixed storage, keyed by the exact bits of those inputs,
-//! and a try that finds them skips planning. A hit is bit for bit what
-//! planning again would give; a slot taken by another key is overwritten
-//! (direct mapped), so the memo bounds nothing and changes no result.
+//! The corner search's memo (design §14, planning time): within one
+//! search (the rungs of its tolerance ladder, each a [`Planner`] at its own
+//! tolerance) the same corner, and the same line between the same corner
+//! ends, are tried again and again (each cycle of the local search repeats
+//! the tries of the one before where nothing near a corner moved; a try
+//! that moves one speed leaves the line on the other side as it was; the
+//! programme's start grid is the same at every rung). Planning is
+//! deterministic, so a planned duration (and a corner's verdict against the
+//! tube) is a function of its inputs: the memo keeps them in fixed storage,
+//! keyed by the exact bits of those inputs, and a try that finds them skips
+//! planning. A corner's duration does not depend on the tolerance; its
+//! verdict and a line's duration (a line past the tube is refused) are
+//! kept with the tolerance's bits. A hit is bit for bit what planning again
+//! would give; a slot taken by another key is overwritten (direct mapped),
+//! so the memo bounds nothing and changes no result. Its storage: about
+//! 60 kB on the stack of [`super::plan_tube`] (no allocation).
 
 use super::{Corner, Planner, TubePiece};
 use crate::tolerance::TUBE_FLOOR_RELATIVE;
 use core::cell::Cell;
 
-/// Corner slots of the memo (a power of two): about 100 bytes each.
-pub const TUBE_MEMO_CORNERS: usize = 1024;
-/// Line slots of the memo (a power of two): about 90 bytes each.
-pub const TUBE_MEMO_LINES: usize = 1024;
+/// Corner slots of the memo (a power of two): 120 bytes each.
+pub const TUBE_MEMO_CORNERS: usize = 256;
+/// Line slots of the memo (a power of two): 112 bytes each.
+pub const TUBE_MEMO_LINES: usize = 256;
 
 /// What a line reads of the corner it leaves: where it starts, at what
 /// speed and acceleration, how far moved sideways, and whether that corner
