@@ -672,7 +672,9 @@ pub struct Tube<'a> {
 /// tries ([`TUBE_CYCLES`], [`TUBE_SEARCH_STEPS`]); and per polishing round
 /// ([`TUBE_POLISH_STEPS`]) 27 corners, `TUBE_CANDIDATES²` lines and the
 /// search's rounds once more; then up to `6·6·16` tries carrying
-/// acceleration out.
+/// acceleration out. These bound the tries; most tries cost less than a
+/// plan (design §14, planning time: a memo of the corners and lines
+/// already timed, a lower bound on a corner's duration before its plan).
 ///
 /// Dense polylines (design §14): first, splines through runs of way points
 /// ([`crate::spline`]), each played by one 1-D profile or by stretches
