@@ -289,3 +289,109 @@ impl Memo {
         within.then_some(t)
     }
 }
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+    use crate::path::{AxisLimits, PathLimits};
+    use crate::tube::{families, TUBE_START_REACHES, TUBE_START_REACH_RATIO, TUBE_START_SPEEDS};
+    use crate::{Limits, Shape};
+
+    /// The thesis §5.2 path (mm).
+    const THESIS: [f64; 10] = [
+        10.0, 10.0, 2.0, 80.0, 100.0, 100.0, 150.0, 50.0, 100.0, 10.0,
+    ];
+
+    /// Every start-grid corner of the thesis path's first corner, with and
+    /// without curves, under both kinds of limits: the memo's answers are
+    /// the planner's to the bit (a second memo, and a memo asked twice,
+    /// alike), and a corner of §10 is never shorter than its lower bound
+    /// (what the search may skip on).
+    #[test]
+    fn the_memo_answers_what_planning_answers_and_the_bound_is_below() {
+        let (v, a, j) = ([259.0; 2], [890.0; 2], [8900.0; 2]);
+        let norm = PathLimits::Norm(Limits::new(259.0, 890.0, 8900.0).unwrap());
+        let axes = PathLimits::PerAxis(AxisLimits::new(&v, &a, &j).unwrap());
+        let (mut planned, mut bounded) = (0, 0);
+        for limits in [&norm, &axes] {
+            let plan = Planner {
+                points: &THESIS,
+                dim: 2,
+                limits,
+                shape: Shape::ConstantJerk,
+                tolerance: 3.3,
+                n: 5,
+            };
+            let memo = Memo::new();
+            let i = 1;
+            let e_max = plan.segment(0).1.min(plan.segment(1).1);
+            for (angle, curve) in families(&plan, true) {
+                for f in TUBE_START_SPEEDS {
+                    let mut reach = e_max;
+                    for _ in 0..TUBE_START_REACHES {
+                        let base = Corner {
+                            reach,
+                            angle,
+                            curve,
+                            ..Corner::STOP
+                        };
+                        reach *= TUBE_START_REACH_RATIO;
+                        let (cap_in, cap_out) = plan.caps(i, &base);
+                        let s = f * cap_in.min(cap_out);
+                        let c = Corner {
+                            s_in: s,
+                            s_out: 0.9 * s,
+                            ..base
+                        };
+                        let direct = plan.corner(i, c).ok().map(|mut p| {
+                            let t = p.duration();
+                            plan.measure(i, &mut p);
+                            (t, p.deviation_bound <= plan.tolerance)
+                        });
+                        let t = direct.map(|(t, _)| t.to_bits());
+                        let kept = direct.and_then(|(t, w)| w.then_some(t.to_bits()));
+                        // Judged first (the bound may skip it), then timed.
+                        let judged = memo.judge(&plan, i, &c, |_| true).map(f64::to_bits);
+                        assert_eq!(judged, kept);
+                        assert_eq!(memo.duration(&plan, i, &c).map(f64::to_bits), t);
+                        assert_eq!(memo.judge(&plan, i, &c, |_| true).map(f64::to_bits), kept);
+                        let fresh = Memo::new();
+                        assert_eq!(fresh.duration(&plan, i, &c).map(f64::to_bits), t);
+                        // The bound the search may skip on is below the plan.
+                        if let Some(t) = direct.map(|(t, _)| t) {
+                            planned += 1;
+                            let bound = core::cell::Cell::new(None);
+                            let again = plan.corner_if(i, c, |b| {
+                                bound.set(Some(b));
+                                true
+                            });
+                            assert_eq!(
+                                again.unwrap().map(|p| p.duration().to_bits()),
+                                Some(t.to_bits())
+                            );
+                            if let Some(b) = bound.get() {
+                                bounded += 1;
+                                assert!(b * (1.0 - TUBE_FLOOR_RELATIVE) <= t, "{b} > {t}");
+                            }
+                        }
+                        // A line between two of them, timed by the memo and planned.
+                        let line = plan
+                            .line(0, Corner::STOP, c)
+                            .ok()
+                            .map(|p| p.duration().to_bits());
+                        assert_eq!(
+                            memo.line(&plan, 0, &Corner::STOP, &c).map(f64::to_bits),
+                            line
+                        );
+                        assert_eq!(
+                            memo.line(&plan, 0, &Corner::STOP, &c).map(f64::to_bits),
+                            line
+                        );
+                    }
+                }
+            }
+        }
+        assert!(planned > 100 && bounded > 100, "{planned} {bounded}");
+    }
+}
