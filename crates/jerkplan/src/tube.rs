@@ -60,7 +60,9 @@ use crate::chain::{self, Link};
 use crate::chain::{ChainPath, ChainSample, ChainSamples};
 use crate::error::{Error, Field};
 use crate::limits::Limits;
-use crate::motion::{plan_motion, Motion, MotionLimits, MotionOptions, Sync, Target, MAX_AXES};
+use crate::motion::{
+    plan_motion, plan_motion_if, Motion, MotionLimits, MotionOptions, Sync, Target, MAX_AXES,
+};
 use crate::path::{AxisLimits, PathLimits};
 use crate::sampling::sample_count;
 use crate::shape::Shape;
@@ -71,6 +73,9 @@ use crate::tolerance::{
 };
 use core::f64::consts::FRAC_PI_2;
 use libm::{atan2, ceil, cos, fabs, sin, sqrt};
+
+mod memo;
+use memo::Memo;
 
 /// The corner speeds of the start grid, as fractions of the largest speed
 /// the corner may enter and leave at (design §14).
@@ -702,7 +707,9 @@ pub struct Tube<'a> {
 /// tries ([`TUBE_CYCLES`], [`TUBE_SEARCH_STEPS`]); and per polishing round
 /// ([`TUBE_POLISH_STEPS`]) 27 corners, `TUBE_CANDIDATES²` lines and the
 /// search's rounds once more; then up to `6·6·16` tries carrying
-/// acceleration out.
+/// acceleration out. These bound the tries; most tries cost less than a
+/// plan (design §14, planning time: a memo of the corners and lines
+/// already timed, a lower bound on a corner's duration before its plan).
 ///
 /// Dense polylines (design §14): first, splines through runs of way points
 /// ([`crate::spline`]), each played by one 1-D profile or by stretches
@@ -865,12 +872,16 @@ fn ladder(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], rungs: &[f64]) -> Re
     // this one, so the path at `δ` is never longer than the search's at
     // any `δ·r` of the ladder.
     let (mut best, mut best_rung) = (f64::INFINITY, 0usize);
+    // The tries' memo (design §14, planning time), shared by the rungs: a
+    // corner's duration does not depend on the tolerance (its verdict and
+    // a line's do, and are kept per tolerance).
+    let memo = Memo::new();
     for (rung, &r) in rungs.iter().enumerate() {
         let at = Planner {
             tolerance: plan.tolerance * r,
             ..*plan
         };
-        let d = search_all(&at, pieces)?;
+        let d = search_all(&at, &memo, pieces)?;
         if d < best {
             (best, best_rung) = (d, rung);
             for p in pieces.iter_mut() {
@@ -941,6 +952,35 @@ pub(crate) fn segment_distance(
     };
     let mut r = 0.0;
     for k in 0..MAX_AXES {
+        let e = ax[k] - t * ab[k];
+        r += e * e;
+    }
+    sqrt(r)
+}
+
+/// [`segment_distance`] summed over the first `d` axes only (the others
+/// zero in all three points: the same to the bit).
+fn segment_distance_in(
+    a: &[f64; MAX_AXES],
+    b: &[f64; MAX_AXES],
+    x: &[f64; MAX_AXES],
+    d: usize,
+) -> f64 {
+    let (mut ab, mut ax) = ([0.0; MAX_AXES], [0.0; MAX_AXES]);
+    let (mut den, mut along) = (0.0, 0.0);
+    for k in 0..d.min(MAX_AXES) {
+        ab[k] = b[k] - a[k];
+        ax[k] = x[k] - a[k];
+        den += ab[k] * ab[k];
+        along += ax[k] * ab[k];
+    }
+    let t = if den > 0.0 {
+        (along / den).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let mut r = 0.0;
+    for k in 0..d.min(MAX_AXES) {
         let e = ax[k] - t * ab[k];
         r += e * e;
     }
@@ -1214,7 +1254,7 @@ fn finish<'a>(
 
 /// One search of design §14 at `plan`'s tolerance into `pieces`, from the
 /// baseline (rest at every way point) on; the path's duration.
-fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, Error> {
+fn search_all(plan: &Planner<'_, '_>, memo: &Memo, pieces: &mut [TubePiece]) -> Result<f64, Error> {
     let n = plan.n;
     // The baseline: rest at every way point (each rung starts afresh: one
     // seeded with the smaller rung's path stays in that path's valley,
@@ -1228,18 +1268,20 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
         put(piece, new);
     }
     if n > 2 {
-        chain_programme(plan, pieces, |_, i| candidates(plan, i, false, 0.0));
+        chain_programme(plan, memo, pieces, |_, i| {
+            candidates_in(plan, memo, i, false, 0.0)
+        });
     }
     for i in 1..n - 1 {
         if pieces.get(2 * i - 1).is_some_and(|p| p.corner.is_stop()) {
-            start_grid(plan, pieces, i);
+            start_grid(plan, memo, pieces, i);
         }
     }
     for _ in 0..TUBE_CYCLES {
         let before: f64 = pieces.iter().map(TubePiece::duration).sum();
         for step in TUBE_SEARCH_STEPS {
             for i in 1..n - 1 {
-                search(plan, pieces, i, step, false, false, false, false);
+                search(plan, memo, pieces, i, step, false, false, false, false);
             }
         }
         let after: f64 = pieces.iter().map(TubePiece::duration).sum();
@@ -1251,10 +1293,12 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
     // over every corner's neighbourhood, then the search again.
     if n > 2 {
         for step in TUBE_POLISH_STEPS {
-            chain_programme(plan, pieces, |p, i| neighbourhood(plan, p, i, step));
+            chain_programme(plan, memo, pieces, |p, i| {
+                neighbourhood(plan, memo, p, i, step)
+            });
             for step in TUBE_SEARCH_STEPS {
                 for i in 1..n - 1 {
-                    search(plan, pieces, i, step, false, false, false, false);
+                    search(plan, memo, pieces, i, step, false, false, false, false);
                 }
             }
         }
@@ -1262,7 +1306,7 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
     // Acceleration carried out of the corners (design §14), last: the
     // searches above are the path without it, so this stage can only
     // shorten their path.
-    cycles(plan, pieces, true, false, false, false);
+    cycles(plan, memo, pieces, true, false, false, false);
     // Curved corners, their lines moved sideways (design §14), after all
     // of that, so that they too can only shorten its path: for each share
     // of the tolerance the lines are moved by, the programme over the
@@ -1271,14 +1315,14 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
     // line between two curved corners on its own.
     if n > 2 && n - 2 <= TUBE_BEND_CORNERS {
         for share in TUBE_BEND_OFFSETS {
-            chain_programme(plan, pieces, |p, i| {
-                let mut c = candidates(plan, i, true, share);
+            chain_programme(plan, memo, pieces, |p, i| {
+                let mut c = candidates_in(plan, memo, i, true, share);
                 if let (Some(slot), Some(now)) = (c.last_mut(), p.get(2 * i - 1)) {
                     *slot = Some(now.corner);
                 }
                 c
             });
-            cycles(plan, pieces, true, true, false, false);
+            cycles(plan, memo, pieces, true, true, false, false);
         }
     }
     // Acceleration carried through (design §14, step 8), after all of
@@ -1291,8 +1335,8 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
     // Up to `TUBE_BEND_CORNERS` interior way points, as step 7 (on the
     // 33-point circle of `tests/tube.rs` it gained nothing).
     if plan.shape == Shape::ConstantJerk && n > 2 && n - 2 <= TUBE_BEND_CORNERS {
-        chain_programme(plan, pieces, |p, i| jerk_candidates(plan, p, i));
-        cycles(plan, pieces, true, true, true, false);
+        chain_programme(plan, memo, pieces, |p, i| jerk_candidates(plan, memo, p, i));
+        cycles(plan, memo, pieces, true, true, true, false);
     }
     // Skewed reaches (design §14, step 9), last, for the same reason: the
     // search of step 8 (of step 7 for `sine` and `smooth`), each motion of
@@ -1301,7 +1345,7 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
     // keeps a change only when it shortens the path.
     if n > 2 && n - 2 <= TUBE_BEND_CORNERS {
         let jerk = plan.shape == Shape::ConstantJerk;
-        cycles(plan, pieces, true, true, jerk, true);
+        cycles(plan, memo, pieces, true, true, jerk, true);
     }
     Ok(pieces.iter().map(TubePiece::duration).sum())
 }
@@ -1311,6 +1355,7 @@ fn search_all(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) -> Result<f64, E
 /// `skew` as in [`search`].
 fn cycles(
     plan: &Planner<'_, '_>,
+    memo: &Memo,
     pieces: &mut [TubePiece],
     out: bool,
     sideways: bool,
@@ -1321,7 +1366,7 @@ fn cycles(
         let before: f64 = pieces.iter().map(TubePiece::duration).sum();
         for step in TUBE_SEARCH_STEPS {
             for i in 1..plan.n - 1 {
-                search(plan, pieces, i, step, out, sideways, both, skew);
+                search(plan, memo, pieces, i, step, out, sideways, both, skew);
             }
         }
         let after: f64 = pieces.iter().map(TubePiece::duration).sum();
@@ -1646,11 +1691,12 @@ impl Planner<'_, '_> {
         {
             return Err(Error::OutOfRange);
         }
-        let m = if from.accel_out != 0.0 && to.accel != 0.0 {
+        // (Planned in the piece: a motion is large.)
+        if from.accel_out != 0.0 && to.accel != 0.0 {
             // Acceleration at both ends, next to a corner of turning
             // acceleration (step 8 only, so steps 1–7 are unchanged): two
             // profiles joined.
-            self.joined_line(
+            piece.motion = Some(self.joined_line(
                 s0,
                 s1,
                 from.s_out,
@@ -1658,20 +1704,22 @@ impl Planner<'_, '_> {
                 to.s_in,
                 to.accel,
                 &along,
-            )?
+            )?);
         } else if to.accel == 0.0 {
             let target = Target::Position {
                 p2: &[s1],
                 v2: &[to.s_in],
             };
-            plan_motion(
+            plan_motion_if(
                 &[s0],
                 &[from.s_out],
                 &[from.accel_out],
                 &target,
                 &limits,
                 options(self.shape),
-            )?
+                |_| true,
+                &mut piece.motion,
+            )?;
         } else {
             // Ending at an acceleration: the same line backwards in time,
             // from the end state (velocity negated) to the start at rest
@@ -1681,28 +1729,32 @@ impl Planner<'_, '_> {
                 v2: &[-from.s_out],
             };
             piece.reversed = true;
-            plan_motion(
+            plan_motion_if(
                 &[s1],
                 &[-to.s_in],
                 &[to.accel],
                 &target,
                 &limits,
                 options(self.shape),
-            )?
+                |_| true,
+                &mut piece.motion,
+            )?;
+        }
+        let Some(m) = piece.motion.as_ref() else {
+            return Err(Error::OutOfRange);
         };
         // The profile may overshoot and come back (and `sine` moves back a
         // little as it leaves rest, design §3); past the segment's ends it
         // leaves the polyline by as much, which must stay within the tube.
         // Its extreme positions are exact (design §14): per quintic piece,
         // at the piece's ends and the roots of its velocity.
-        let (lo, hi) = line_range(&m);
+        let (lo, hi) = line_range(m);
         let out = (-lo).max(hi - len).max(0.0);
         if !(lo <= hi && out + fabs(off) <= self.tolerance) {
             return Err(Error::OutOfRange);
         }
         piece.deviation = out + fabs(off);
         piece.deviation_bound = out + fabs(off);
-        piece.motion = Some(m);
         Ok(piece)
     }
 
@@ -1730,16 +1782,20 @@ impl Planner<'_, '_> {
     ) -> Result<Motion, Error> {
         let limits = MotionLimits::Same(*along);
         let to_speed = |v: f64, a: f64, vm: f64| -> Option<crate::segment::Segment> {
-            let m = plan_motion(
+            // (Planned in place: a motion is large, its one profile not.)
+            let mut m = None;
+            plan_motion_if(
                 &[0.0],
                 &[v],
                 &[a],
                 &Target::Velocity { v2: &[vm] },
                 &limits,
                 options(self.shape),
+                |_| true,
+                &mut m,
             )
             .ok()?;
-            let seg = m.profiles().next().copied();
+            let seg = m.as_ref()?.profiles().next().copied();
             seg
         };
         let reach =
@@ -2276,14 +2332,27 @@ impl Planner<'_, '_> {
 
     /// Corner `i` with choice `c` (its deviation not yet measured).
     pub(crate) fn corner(&self, i: usize, c: Corner) -> Result<TubePiece, Error> {
+        self.corner_if(i, c, |_| true)?.ok_or(Error::OutOfRange)
+    }
+
+    /// [`Planner::corner`], but a motion of §10 first bounds its duration
+    /// from below (`plan_motion_if`, design §14, planning time):
+    /// `keep(bound)` false, `Ok(None)` and no plan. Every other corner is
+    /// planned (its bound is not cheaper than it).
+    pub(crate) fn corner_if(
+        &self,
+        i: usize,
+        c: Corner,
+        keep: impl FnOnce(f64) -> bool,
+    ) -> Result<Option<TubePiece>, Error> {
         if c.is_stop() {
-            return Ok(self.stop_corner(i));
+            return Ok(Some(self.stop_corner(i)));
         }
         if c.curve != 0.0 {
-            return self.bend_corner(i, c);
+            return self.bend_corner(i, c).map(Some);
         }
         if c.is_jerk() {
-            return self.jerk_corner(i, c);
+            return self.jerk_corner(i, c).map(Some);
         }
         // Its lines moved sideways (design §14): it starts and ends with them.
         let w1 = self.offset(i - 1, c.off_in).ok_or(Error::OutOfRange)?;
@@ -2322,7 +2391,7 @@ impl Planner<'_, '_> {
             ..TubePiece::default()
         };
         let opts = options(self.shape);
-        let m = match self.limits {
+        let kept = match self.limits {
             PathLimits::PerAxis(a) => {
                 let d = self.dim;
                 let (mut p1, mut v1, mut p2, mut v2) = (p, [0.0; MAX_AXES], p, [0.0; MAX_AXES]);
@@ -2367,13 +2436,15 @@ impl Planner<'_, '_> {
                     p2: p2.get(..d).unwrap_or(&[]),
                     v2: v2.get(..d).unwrap_or(&[]),
                 };
-                plan_motion(
+                plan_motion_if(
                     p1.get(..d).unwrap_or(&[]),
                     v1.get(..d).unwrap_or(&[]),
                     a1.get(..d).unwrap_or(&[]),
                     &target,
                     &MotionLimits::PerAxis(*a),
                     opts,
+                    keep,
+                    &mut piece.motion,
                 )?
             }
             PathLimits::Norm(lim) => {
@@ -2448,32 +2519,52 @@ impl Planner<'_, '_> {
                         p2: &pa,
                         v2: &[-va[0], -va[1]],
                     };
-                    plan_motion(
+                    plan_motion_if(
                         &pb,
                         &[-vb[0], -vb[1]],
                         &[c.accel_out * ub2, c.accel_out * ul2],
                         &target,
                         &MotionLimits::PerAxis(boxes),
                         opts,
+                        keep,
+                        &mut piece.motion,
                     )?
                 } else {
                     let target = Target::Position { p2: &pb, v2: &vb };
-                    plan_motion(
+                    plan_motion_if(
                         &pa,
                         &va,
                         &[c.accel * ub1, c.accel * ul1],
                         &target,
                         &MotionLimits::PerAxis(boxes),
                         opts,
+                        keep,
+                        &mut piece.motion,
                     )?
                 }
             }
         };
-        piece.motion = Some(m);
-        Ok(piece)
+        // (Planned in the piece: a motion is large.)
+        Ok(kept.then_some(piece))
     }
 
     /// Distances from `x` to segments `i − 1` and `i`.
+    /// [`Planner::distances`] for many points (design §14, planning time):
+    /// the three way points read once, and only the path's `dim` axes
+    /// summed. Every other axis is zero in the way points and in a piece's
+    /// positions, so its terms are zeros and the sums are the same to the
+    /// bit.
+    fn distances_in(&self, i: usize) -> impl Fn(&[f64; MAX_AXES]) -> (f64, f64) {
+        let (p0, p1, p2) = (self.point(i - 1), self.point(i), self.point(i + 1));
+        let d = self.dim.min(MAX_AXES);
+        move |x| {
+            (
+                segment_distance_in(&p0, &p1, x, d),
+                segment_distance_in(&p1, &p2, x, d),
+            )
+        }
+    }
+
     pub(crate) fn distances(&self, i: usize, x: &[f64; MAX_AXES]) -> (f64, f64) {
         let seg = |s: usize| segment_distance(&self.point(s), &self.point(s + 1), x);
         (seg(i - 1), seg(i))
@@ -2492,11 +2583,12 @@ impl Planner<'_, '_> {
             return;
         }
         let t_end = piece.duration();
+        let distances = self.distances_in(i);
         let (mut x, mut scratch) = ([0.0; MAX_AXES], [[0.0; MAX_AXES]; 3]);
         for k in 0..=TUBE_MIN_SAMPLES {
             let [v, a, j] = &mut scratch;
             piece.eval(t_end * k as f64 / TUBE_MIN_SAMPLES as f64, &mut x, v, a, j);
-            let (d1, d2) = self.distances(i, &x);
+            let (d1, d2) = distances(&x);
             if !(d1.min(d2) <= self.tolerance) {
                 piece.deviation = d1.min(d2);
                 piece.deviation_bound = d1.min(d2);
@@ -2558,10 +2650,11 @@ impl Planner<'_, '_> {
         let (m, h) = self.dense_step(t_end);
         let slack = self.acceleration_bound() * h * h / 8.0;
         let (mut x, mut scratch) = ([0.0; MAX_AXES], [[0.0; MAX_AXES]; 3]);
+        let distances = self.distances_in(i);
         let mut dist = |t: f64| {
             let [v, a, j] = &mut scratch;
             piece.eval(t, &mut x, v, a, j);
-            self.distances(i, &x)
+            distances(&x)
         };
         let mut worst = piece.deviation;
         let mut prev = dist(0.0);
@@ -2593,6 +2686,7 @@ impl Planner<'_, '_> {
     /// The dense measure of [`Planner::measure`].
     fn measure_dense(&self, i: usize, piece: &mut TubePiece) {
         let t_end = piece.duration();
+        let distances = self.distances_in(i);
         let big_a = self.acceleration_bound();
         let (m, h) = self.dense_step(t_end);
         let (mut x, mut scratch) = ([0.0; MAX_AXES], [[0.0; MAX_AXES]; 3]);
@@ -2601,7 +2695,7 @@ impl Planner<'_, '_> {
         for k in 0..=m {
             let [v, a, j] = &mut scratch;
             piece.eval(h * k as f64, &mut x, v, a, j);
-            let (d1, d2) = self.distances(i, &x);
+            let (d1, d2) = distances(&x);
             if d1.min(d2) > worst {
                 (worst, at) = (d1.min(d2), k);
             }
@@ -2627,7 +2721,7 @@ impl Planner<'_, '_> {
         let mut dist = |t: f64| {
             let [v, a, j] = &mut scratch;
             piece.eval(t, &mut x, v, a, j);
-            let (d1, d2) = self.distances(i, &x);
+            let (d1, d2) = distances(&x);
             d1.min(d2)
         };
         for _ in 0..TUBE_GOLDEN_STEPS {
@@ -2662,8 +2756,16 @@ pub(crate) fn line_range(m: &Motion) -> (f64, f64) {
 }
 
 /// Corner `i` at choice `c` with its two lines, if that shortens the path
-/// and stays in the tube; whether it was kept.
-fn try_corner(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize, c: Corner) -> bool {
+/// and stays in the tube; whether it was kept. Timed and judged through
+/// `memo` (design §14, planning time): the pieces are planned only when
+/// kept.
+fn try_corner(
+    plan: &Planner<'_, '_>,
+    memo: &Memo,
+    pieces: &mut [TubePiece],
+    i: usize,
+    c: Corner,
+) -> bool {
     let corner_at = |pieces: &[TubePiece], j: usize| {
         if j == 0 || j + 1 >= plan.n {
             Corner::STOP
@@ -2675,19 +2777,30 @@ fn try_corner(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize, c: Cor
     let now: f64 = pieces
         .get(2 * i - 2..=2 * i)
         .map_or(0.0, |s| s.iter().map(TubePiece::duration).sum());
-    let Ok(mut corner) = plan.corner(i, c) else {
+    // The cheap rejections first (design §14, planning time): the lines,
+    // then the corner's lower bound, then its duration, against the path's
+    // now; then the corner's deviation.
+    let (Some(before), Some(after)) = (
+        memo.line(plan, i - 1, &prev, &c),
+        memo.line(plan, i, &c, &next),
+    ) else {
         return false;
     };
-    let (Ok(before), Ok(after)) = (plan.line(i - 1, prev, c), plan.line(i, c, next)) else {
-        return false;
-    };
-    if !(before.duration() + corner.duration() + after.duration() < now) {
+    if memo
+        .judge(plan, i, &c, |t| before + t + after < now)
+        .is_none()
+    {
         return false;
     }
+    // Kept: the pieces the memo timed, planned (deterministic: the same).
+    let (Ok(mut corner), Ok(before), Ok(after)) = (
+        plan.corner(i, c),
+        plan.line(i - 1, prev, c),
+        plan.line(i, c, next),
+    ) else {
+        return false;
+    };
     plan.measure(i, &mut corner);
-    if !(corner.deviation_bound <= plan.tolerance) {
-        return false;
-    }
     for (k, p) in [(2 * i - 2, before), (2 * i - 1, corner), (2 * i, after)] {
         if let Some(slot) = pieces.get_mut(k) {
             put(slot, p);
@@ -2699,8 +2812,10 @@ fn try_corner(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize, c: Cor
 /// Corners `i` and `i + 1` at choices `ci`, `cj` with their three lines, if
 /// that shortens the path and stays in the tube (the move of a line
 /// between two curved corners sideways, design §14); whether it was kept.
+/// Timed and judged through `memo`, as [`try_corner`].
 fn try_pair(
     plan: &Planner<'_, '_>,
+    memo: &Memo,
     pieces: &mut [TubePiece],
     i: usize,
     ci: Corner,
@@ -2720,6 +2835,26 @@ fn try_pair(
     let now: f64 = pieces
         .get(2 * i - 2..=2 * i + 2)
         .map_or(0.0, |s| s.iter().map(TubePiece::duration).sum());
+    let (Some(t1), Some(t2)) = (memo.duration(plan, i, &ci), memo.duration(plan, i + 1, &cj))
+    else {
+        return false;
+    };
+    let (Some(l0), Some(l1), Some(l2)) = (
+        memo.line(plan, i - 1, &prev, &ci),
+        memo.line(plan, i, &ci, &cj),
+        memo.line(plan, i + 1, &cj, &next),
+    ) else {
+        return false;
+    };
+    let total = l0 + t1 + l1 + t2 + l2;
+    if !(total < now) {
+        return false;
+    }
+    let within = |k: usize, c: &Corner| memo.judge(plan, k, c, |_| true).is_some();
+    if !(within(i, &ci) && within(i + 1, &cj)) {
+        return false;
+    }
+    // Kept: the pieces the memo timed, planned (deterministic: the same).
     let (Ok(mut first), Ok(mut second)) = (plan.corner(i, ci), plan.corner(i + 1, cj)) else {
         return false;
     };
@@ -2730,16 +2865,8 @@ fn try_pair(
     ) else {
         return false;
     };
-    let total =
-        l0.duration() + first.duration() + l1.duration() + second.duration() + l2.duration();
-    if !(total < now) {
-        return false;
-    }
     plan.measure(i, &mut first);
     plan.measure(i + 1, &mut second);
-    if !(first.deviation_bound <= plan.tolerance && second.deviation_bound <= plan.tolerance) {
-        return false;
-    }
     for (k, p) in [
         (2 * i - 2, l0),
         (2 * i - 1, first),
@@ -2770,6 +2897,9 @@ fn families(plan: &Planner<'_, '_>, curves: bool) -> impl Iterator<Item = (f64, 
         .chain(handles.iter().map(|&h| (Corner::STOP.angle, h)))
 }
 
+/// Families of [`families`] at most.
+const FAMILIES: usize = TUBE_START_ANGLES.len() + TUBE_BEND_HANDLES.len();
+
 /// The offsets of corner `i`'s two lines when every movable line is moved
 /// by `share` of the tolerance (design §14, curved corners).
 fn offsets(plan: &Planner<'_, '_>, i: usize, share: f64) -> (f64, f64) {
@@ -2797,6 +2927,17 @@ pub(crate) fn candidates(
     curves: bool,
     share: f64,
 ) -> [Option<Corner>; TUBE_CANDIDATES] {
+    candidates_in(plan, &Memo::new(), i, curves, share)
+}
+
+/// [`candidates`], timed and judged through the search's `memo`.
+fn candidates_in(
+    plan: &Planner<'_, '_>,
+    memo: &Memo,
+    i: usize,
+    curves: bool,
+    share: f64,
+) -> [Option<Corner>; TUBE_CANDIDATES] {
     let mut out = [None; TUBE_CANDIDATES];
     if let Some(first) = out.first_mut() {
         *first = Some(Corner::STOP);
@@ -2805,13 +2946,31 @@ pub(crate) fn candidates(
     let (_, l2) = plan.segment(i);
     let e_max = l1.min(l2);
     let top = plan.line_cap(i - 1).max(plan.line_cap(i));
+    let (off_in, off_out) = offsets(plan, i, share);
+    // Each family's caps at each reach, once for every speed (design §14,
+    // planning time: a curved corner's caps bound its quintic).
+    let mut caps = [[(0.0, 0.0); TUBE_START_REACHES]; FAMILIES];
+    for ((angle, curve), row) in families(plan, curves).zip(caps.iter_mut()) {
+        let mut reach = e_max;
+        for slot in row.iter_mut() {
+            let base = Corner {
+                reach,
+                angle,
+                curve,
+                off_in,
+                off_out,
+                ..Corner::STOP
+            };
+            *slot = plan.caps(i, &base);
+            reach *= TUBE_START_REACH_RATIO;
+        }
+    }
     for (q, f) in TUBE_START_SPEEDS.into_iter().enumerate() {
         // (score, corner) against the speed itself and the top speed.
         let mut best = [(f64::INFINITY, None::<Corner>); 2];
-        let (off_in, off_out) = offsets(plan, i, share);
-        for (angle, curve) in families(plan, curves) {
+        for ((angle, curve), row) in families(plan, curves).zip(&caps) {
             let mut reach = e_max;
-            for _ in 0..TUBE_START_REACHES {
+            for &(cap_in, cap_out) in row {
                 let base = Corner {
                     reach,
                     angle,
@@ -2821,8 +2980,7 @@ pub(crate) fn candidates(
                     ..Corner::STOP
                 };
                 reach *= TUBE_START_REACH_RATIO;
-                // A curved corner's caps depend on its reach.
-                let (cap_in, cap_out) = plan.caps(i, &base);
+                // (A curved corner's caps depend on its reach.)
                 let speed = f * cap_in.min(cap_out);
                 if !(speed > 0.0) {
                     continue;
@@ -2832,18 +2990,13 @@ pub(crate) fn candidates(
                     s_out: speed,
                     ..base
                 };
-                let Ok(mut piece) = plan.corner(i, c) else {
+                let scores = |t: f64| [t - 2.0 * c.reach / speed, t - 2.0 * c.reach / top];
+                // Measured only where it would beat a best so far.
+                let better = |t: f64| scores(t).iter().zip(&best).any(|(x, b)| *x < b.0);
+                let Some(t) = memo.judge(plan, i, &c, better) else {
                     continue;
                 };
-                let t = piece.duration();
-                let scores = [t - 2.0 * c.reach / speed, t - 2.0 * c.reach / top];
-                if !scores.iter().zip(&best).any(|(x, b)| *x < b.0) {
-                    continue;
-                }
-                plan.measure(i, &mut piece);
-                if !(piece.deviation_bound <= plan.tolerance) {
-                    continue;
-                }
+                let scores = scores(t);
                 for (x, b) in scores.iter().zip(best.iter_mut()) {
                     if *x < b.0 {
                         *b = (*x, Some(c));
@@ -2865,6 +3018,7 @@ pub(crate) fn candidates(
 /// of turning acceleration at [`TUBE_JERK_SHARES`] that stay inside the tube.
 fn jerk_candidates(
     plan: &Planner<'_, '_>,
+    memo: &Memo,
     pieces: &[TubePiece],
     i: usize,
 ) -> [Option<Corner>; TUBE_CANDIDATES] {
@@ -2881,9 +3035,8 @@ fn jerk_candidates(
         (!now.is_jerk()).then_some(plain),
     ];
     let jerks = jerk_grid(plan, i).map(|c| {
-        let mut piece = plan.corner(i, c?).ok()?;
-        plan.measure(i, &mut piece);
-        (piece.deviation_bound <= plan.tolerance).then_some(piece.corner)
+        let c = c?;
+        memo.judge(plan, i, &c, |_| true).map(|_| c)
     });
     for (slot, c) in out.iter_mut().zip(fixed.into_iter().chain(jerks)) {
         *slot = c;
@@ -2919,6 +3072,7 @@ pub(crate) fn jerk_grid<'a>(
 /// (clamped to their ranges; a stopped corner offers only stopping).
 fn neighbourhood(
     plan: &Planner<'_, '_>,
+    memo: &Memo,
     pieces: &[TubePiece],
     i: usize,
     step: f64,
@@ -2949,11 +3103,7 @@ fn neighbourhood(
                     s_out: (cur.s_out * fo).min(cap_out),
                     ..cur
                 };
-                let Ok(mut piece) = plan.corner(i, c) else {
-                    continue;
-                };
-                plan.measure(i, &mut piece);
-                if piece.deviation_bound <= plan.tolerance {
+                if memo.judge(plan, i, &c, |_| true).is_some() {
                     if let Some(slot) = out.get_mut(k) {
                         *slot = Some(c);
                         k += 1;
@@ -2974,6 +3124,7 @@ fn neighbourhood(
 /// result is never slower than it.
 fn chain_programme(
     plan: &Planner<'_, '_>,
+    memo: &Memo,
     pieces: &mut [TubePiece],
     candidates: impl Fn(&[TubePiece], usize) -> [Option<Corner>; TUBE_CANDIDATES],
 ) {
@@ -2990,7 +3141,7 @@ fn chain_programme(
         let mut back = [0u8; TUBE_CANDIDATES];
         for (k, ck) in cands.iter().enumerate() {
             let Some(ck) = ck else { continue };
-            let Ok(corner) = plan.corner(i, *ck) else {
+            let Some(corner) = memo.duration(plan, i, ck) else {
                 continue;
             };
             for (j, cj) in prev.iter().enumerate() {
@@ -3000,10 +3151,10 @@ fn chain_programme(
                 if !pc.is_finite() {
                     continue;
                 }
-                let Ok(line) = plan.line(i - 1, *cj, *ck) else {
+                let Some(line) = memo.line(plan, i - 1, cj, ck) else {
                     continue;
                 };
-                let total = pc + line.duration() + corner.duration();
+                let total = pc + line + corner;
                 if let (Some(c), Some(b)) = (cost.get_mut(k), back.get_mut(k)) {
                     if total < *c {
                         *c = total;
@@ -3025,9 +3176,9 @@ fn chain_programme(
         let (Some(cj), Some(&pc)) = (cj, prev_cost.get(j)) else {
             continue;
         };
-        if let (true, Ok(line)) = (pc.is_finite(), plan.line(n - 2, *cj, Corner::STOP)) {
-            if pc + line.duration() < best.0 {
-                best = (pc + line.duration(), j);
+        if let (true, Some(line)) = (pc.is_finite(), memo.line(plan, n - 2, cj, &Corner::STOP)) {
+            if pc + line < best.0 {
+                best = (pc + line, j);
             }
         }
     }
@@ -3113,7 +3264,7 @@ fn replan(plan: &Planner<'_, '_>, pieces: &mut [TubePiece]) {
 /// The start grid of a corner the programme left stopped (design §14):
 /// every speed of [`TUBE_START_SPEEDS`] in and out, every reach, every
 /// angle, each tried with its two lines as they are now.
-fn start_grid(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize) {
+fn start_grid(plan: &Planner<'_, '_>, memo: &Memo, pieces: &mut [TubePiece], i: usize) {
     let (_, l1) = plan.segment(i - 1);
     let (_, l2) = plan.segment(i);
     let e_max = l1.min(l2);
@@ -3134,7 +3285,7 @@ fn start_grid(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize) {
                     s_out: f * cap,
                     ..base
                 };
-                try_corner(plan, pieces, i, c);
+                try_corner(plan, memo, pieces, i, c);
                 reach *= TUBE_START_REACH_RATIO;
             }
         }
@@ -3148,6 +3299,7 @@ fn start_grid(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], i: usize) {
 #[allow(clippy::too_many_arguments)]
 fn search(
     plan: &Planner<'_, '_>,
+    memo: &Memo,
     pieces: &mut [TubePiece],
     i: usize,
     step: f64,
@@ -3177,7 +3329,7 @@ fn search(
                 let alpha = (cur.accel_out * fa).min(plan.jerk_max(i));
                 let mu = (cur.mu * fm).min(plan.mu_max(i));
                 if let Some(c) = plan.jerk_choice(i, alpha, mu).filter(|c| *c != cur) {
-                    try_corner(plan, pieces, i, c);
+                    try_corner(plan, memo, pieces, i, c);
                 }
             }
         }
@@ -3275,7 +3427,7 @@ fn search(
             .unwrap_or(&[]);
         for c in tries.into_iter().chain(carried.iter().copied()) {
             if c != cur {
-                try_corner(plan, pieces, i, c);
+                try_corner(plan, memo, pieces, i, c);
             }
         }
         let Some(cur) = pieces.get(2 * i - 1).map(|p| p.corner) else {
@@ -3295,7 +3447,7 @@ fn search(
                 ..trial
             };
             if c != cur {
-                try_corner(plan, pieces, i, c);
+                try_corner(plan, memo, pieces, i, c);
             }
         } else if let PathLimits::Norm(_) = plan.limits {
             let angle = (cur.angle * f).clamp(TUBE_MIN_HALF_TURN, FRAC_PI_2 - TUBE_MIN_HALF_TURN);
@@ -3308,7 +3460,7 @@ fn search(
                 ..cur
             };
             if c != cur {
-                try_corner(plan, pieces, i, c);
+                try_corner(plan, memo, pieces, i, c);
             }
         }
         // Skewed reaches (design §14, step 9): a motion of §10 that
@@ -3334,7 +3486,7 @@ fn search(
             ];
             for c in tries {
                 if c != cur && c.skew.is_finite() {
-                    try_corner(plan, pieces, i, c);
+                    try_corner(plan, memo, pieces, i, c);
                 }
             }
         }
@@ -3355,7 +3507,7 @@ fn search(
         if sideways && i == 1 && plan.outward(0).is_some() {
             let off = moved(cur.off_in);
             if off < plan.tolerance {
-                try_corner(plan, pieces, i, Corner { off_in: off, ..cur });
+                try_corner(plan, memo, pieces, i, Corner { off_in: off, ..cur });
             }
         }
         let Some(cur) = pieces.get(2 * i - 1).map(|p| p.corner) else {
@@ -3366,6 +3518,7 @@ fn search(
             if off < plan.tolerance {
                 try_corner(
                     plan,
+                    memo,
                     pieces,
                     i,
                     Corner {
@@ -3387,6 +3540,7 @@ fn search(
             if !next.is_stop() && off < plan.tolerance && off != cur.off_out {
                 try_pair(
                     plan,
+                    memo,
                     pieces,
                     i,
                     Corner {
