@@ -124,6 +124,11 @@ pub const SPLINE_CORNER_STEPS: [f64; 4] = [0.25, 0.125, 0.062_5, 0.031_25];
 /// three plans is kept.
 pub const SPLINE_SHARP_TURN: f64 = core::f64::consts::FRAC_PI_6;
 
+/// The equal parts of a span of a curve inside the corners (design §14,
+/// one curve inside the tube) whose control points are each proven inside
+/// one segment's capsule (a finer hull than the span's own).
+pub const SPLINE_CURVE_PIECES: usize = 8;
+
 /// Bisection steps finding when the profile reaches a way point.
 pub const SPLINE_BISECTION_STEPS: usize = 64;
 
@@ -232,7 +237,12 @@ pub(crate) fn along(m: &Motion, span: &Span, t: f64) -> Option<State> {
     })
 }
 
-/// What the spline is planned from.
+/// What the spline is planned from: its knots `points` (`n` of them, `dim`
+/// coordinates each), which for a spline through the way points are the
+/// polyline of the tube too. A curve inside the corners (design §14, one
+/// curve inside the tube; `tube::curve`) has knots moved off the way
+/// points: its `points` then hold, past the `n` knots, the `n` way points
+/// of the polyline the tube is around ([`Request::tube_point`]).
 pub(crate) struct Request<'p, 'l> {
     pub(crate) points: &'p [f64],
     pub(crate) dim: usize,
@@ -260,6 +270,22 @@ impl Request<'_, '_> {
             *x = *y;
         }
         p
+    }
+
+    /// Whether the knots are moved off the way points (a curve inside the
+    /// corners: `points` holds the tube's polyline after the knots).
+    fn cut(&self) -> bool {
+        self.points.len() >= 2 * self.n * self.dim
+    }
+
+    /// Way point `i` of the polyline the tube is around: the knot itself,
+    /// or for a curve inside the corners the way point after the knots.
+    fn tube_point(&self, i: usize) -> [f64; MAX_AXES] {
+        if self.cut() {
+            self.point(self.n + i)
+        } else {
+            self.point(i)
+        }
     }
 
     /// Segment `i`'s unit direction and length.
@@ -302,9 +328,9 @@ impl Request<'_, '_> {
         }
     }
 
-    /// The distance from `x` to segment `i`.
+    /// The distance from `x` to segment `i` of the tube's polyline.
     fn distance(&self, i: usize, x: &[f64; MAX_AXES]) -> f64 {
-        let (a, b) = (self.point(i), self.point(i + 1));
+        let (a, b) = (self.tube_point(i), self.tube_point(i + 1));
         let (mut ab, mut ax) = ([0.0; MAX_AXES], [0.0; MAX_AXES]);
         for k in 0..self.dim.min(MAX_AXES) {
             ab[k] = b[k] - a[k];
@@ -439,6 +465,34 @@ pub(crate) fn plan(
         a = b;
     }
     any.then_some(total)
+}
+
+/// The whole path of `req` as one spline through its knots, at rest only
+/// at its ends (design §14, one curve inside the tube): the spline solved
+/// into `pieces` with no stop, and its one run planned (one profile, or
+/// stretches joined at speed, [`plan_run`]); written into `pieces`' slots
+/// as a spline path's (span `i` in slot `2i`, way point `i` in slot
+/// `2i − 1`) where `write`; its duration. `None` where a span's proven
+/// bound leaves the tube or no profile keeps the limits.
+pub(crate) fn plan_curve(
+    req: &Request<'_, '_>,
+    pieces: &mut [TubePiece],
+    write: bool,
+) -> Option<f64> {
+    let n = req.n;
+    if n < 3 || pieces.len() < 2 * n - 3 {
+        return None;
+    }
+    // The way point slots afresh: no stop, no corner where runs meet.
+    for k in 1..n - 1 {
+        *pieces.get_mut(2 * k - 1)? = TubePiece::default();
+    }
+    solve(req, pieces)?;
+    let r = plan_run(req, pieces, 0, n - 1)?;
+    if write {
+        write_run(req, pieces, 0, n - 1, &r, 0.0)?;
+    }
+    Some(r.duration)
 }
 
 /// Tube mode's corners of design §10 for the way points where two runs
@@ -1746,7 +1800,7 @@ fn write_run(
                 let speed = along(&profile, &this, t0).map_or(0.0, |s| s.v)
                     * derivative_norm(&this, dim, 0.0);
                 *pieces.get_mut(2 * i - 1)? = TubePiece::spline_waypoint(
-                    req.point(i),
+                    req.tube_point(i),
                     dim,
                     at + t0,
                     speed,
@@ -1923,10 +1977,55 @@ pub(crate) fn span_bounds(
     req.cover(&mut bounds.d[1], &s0);
     req.cover(&mut bounds.d[1], &s1);
     req.cover(&mut bounds.d[2], &s3);
-    [&p0, &p1, &p2, &p3]
-        .into_iter()
-        .map(|p| req.distance(i, p))
-        .fold(0.0, f64::max)
+    if !req.cut() {
+        return [&p0, &p1, &p2, &p3]
+            .into_iter()
+            .map(|p| req.distance(i, p))
+            .fold(0.0, f64::max);
+    }
+    // A curve inside the corners (design §14, one curve inside the tube):
+    // its span runs from inside one corner to inside the next, so it is
+    // proven piece by piece ([`SPLINE_CURVE_PIECES`] equal parts of
+    // `[lo, hi]`, each a cubic with its own four control points), each
+    // against the segment whose capsule (the points within `δ` of it, a
+    // convex set) holds its control points best, of the span's own and the
+    // two beside it: each part's hull, and so the span, lies in a capsule,
+    // inside the tube.
+    let mut worst: f64 = 0.0;
+    for part in 0..SPLINE_CURVE_PIECES {
+        let w0 = lo + len * part as f64 / SPLINE_CURVE_PIECES as f64;
+        let w1 = lo + len * (part + 1) as f64 / SPLINE_CURVE_PIECES as f64;
+        let third = (w1 - w0) / 3.0;
+        let (mut q0, mut q1, mut q2, mut q3) = (
+            [0.0; MAX_AXES],
+            [0.0; MAX_AXES],
+            [0.0; MAX_AXES],
+            [0.0; MAX_AXES],
+        );
+        for k in 0..dim {
+            let a = span.derivatives(k, w0);
+            let b = span.derivatives(k, w1);
+            q0[k] = a[0];
+            q1[k] = a[0] + third * a[1];
+            q2[k] = b[0] - third * b[1];
+            q3[k] = b[0];
+        }
+        let hull = |s: usize| {
+            [&q0, &q1, &q2, &q3]
+                .into_iter()
+                .map(|p| req.distance(s, p))
+                .fold(0.0, f64::max)
+        };
+        let mut best = hull(i);
+        if i > 0 {
+            best = best.min(hull(i - 1));
+        }
+        if i + 2 < req.n {
+            best = best.min(hull(i + 1));
+        }
+        worst = worst.max(best);
+    }
+    worst
 }
 
 /// The span's largest distance to the polyline near segment `i` over

@@ -72,6 +72,11 @@ use crate::tolerance::{
 use core::f64::consts::FRAC_PI_2;
 use libm::{atan2, ceil, cos, fabs, sin, sqrt};
 
+mod curve;
+pub use curve::{
+    TUBE_CURVE_CORNERS, TUBE_CURVE_PASSES, TUBE_CURVE_SHARES, TUBE_CURVE_SLIDE, TUBE_CURVE_STEPS,
+};
+
 /// The corner speeds of the start grid, as fractions of the largest speed
 /// the corner may enter and leave at (design §14).
 pub const TUBE_START_SPEEDS: [f64; 12] = [
@@ -741,6 +746,18 @@ pub fn plan_tube<'a>(
         stop += plan.line(i, Corner::STOP, Corner::STOP)?.duration();
     }
     let stop_line = |i| plan.line(i, Corner::STOP, Corner::STOP).ok();
+    // One curve inside the tube through the way points moved inside their
+    // corners (design §14), searched first with the storage as scratch
+    // (every plan below writes its own pieces afresh); kept only where it
+    // is strictly faster than every other plan.
+    let curve = if n - 2 <= TUBE_CURVE_CORNERS {
+        curve::search(&plan, pieces, stop)
+    } else {
+        None
+    };
+    for p in pieces.iter_mut() {
+        *p = TubePiece::default();
+    }
     // Where runs meet at a sharp corner, this planner's corners (design
     // §14, runs joined at a sharp corner), on the three-point polyline of
     // way points `from`, `i`, `to` (the straight chains beside `i`, merged).
@@ -805,14 +822,23 @@ pub fn plan_tube<'a>(
     let other = searched.unwrap_or(f64::INFINITY);
     let splined = spline.is_some_and(|d| d < other);
     let best = if splined { spline } else { searched };
+    let faster = |d: f64| curve.as_ref().filter(|c| c.duration < d);
     if let (Some(c), Some(d)) = (few.as_ref(), collapsed) {
         if best.is_none_or(|b| d < b) {
+            if let Some(k) = faster(d) {
+                curve::write(&plan, k, pieces).ok_or(Error::OutOfRange)?;
+                return finish(&plan, points, storage, count, false);
+            }
             if searched.is_some() {
                 // The same plan again (the search used the storage).
                 plan_collapsed(&plan, c, pieces).ok_or(Error::OutOfRange)?;
             }
             return finish(&plan, points, storage, count, false);
         }
+    }
+    if let Some(k) = faster(best.unwrap_or(f64::INFINITY)) {
+        curve::write(&plan, k, pieces).ok_or(Error::OutOfRange)?;
+        return finish(&plan, points, storage, count, false);
     }
     if splined && (searched.is_some() || few.is_some()) {
         // The same spline again (the others used the storage).

@@ -170,7 +170,7 @@ const RANDOM: [Random; 8] = [
         tol: 0.2,
         point: (4.1128, 4.7964),
         tube: (1.6954, 1.8862),
-        bound: (1.87, 2.43),
+        bound: (1.28, 1.34),
     },
     Random {
         pts: RANDOM_3D,
