@@ -747,10 +747,11 @@ pub fn plan_tube<'a>(
     }
     let stop_line = |i| plan.line(i, Corner::STOP, Corner::STOP).ok();
     // One curve inside the tube through the way points moved inside their
-    // corners (design §14), searched first with the storage as scratch
+    // corners (design §14), for two turns or more (one is the corner
+    // search's own case), searched first with the storage as scratch
     // (every plan below writes its own pieces afresh); kept only where it
     // is strictly faster than every other plan.
-    let curve = if n - 2 <= TUBE_CURVE_CORNERS {
+    let curve = if (2..=TUBE_CURVE_CORNERS).contains(&(n - 2)) {
         curve::search(&plan, pieces, stop)
     } else {
         None

@@ -12,7 +12,7 @@
 
 use jerkplan::path::{AxisLimits, PathLimits};
 use jerkplan::tolerance::LIMIT_RELATIVE;
-use jerkplan::tube::{plan_tube, Tube, TubePiece};
+use jerkplan::tube::{plan_tube, Tube, TubePiece, TubePieceKind};
 use jerkplan::{Error, Field, Limits, Shape};
 
 /// The thesis §5.2 path (mm) and its limits (mm/s, mm/s², mm/s³).
@@ -48,7 +48,11 @@ fn check(path: &Tube<'_>, pts: &[f64], dim: usize, limits: &PathLimits<'_>, tol:
 fn corner_kinds(path: &Tube<'_>) -> String {
     path.corners()
         .map(|c| {
-            let kind = if c.reach() == 0.0 {
+            let kind = if c.reach() == 0.0 && c.speeds().0 > 0.0 {
+                // A way point of a spline path, passed at speed (design
+                // §14: on these 5-point paths the curve inside the tube).
+                "pass"
+            } else if c.reach() == 0.0 {
                 "stop"
             } else if c.curved() {
                 "curve"
@@ -217,8 +221,8 @@ const RANDOM: [Random; 8] = [
         dim: 6,
         tol: 0.2,
         point: (6.8221, f64::NAN),
-        tube: (f64::NAN, f64::NAN),
-        bound: (f64::NAN, f64::NAN),
+        tube: (5.8158, f64::NAN),
+        bound: (1.14, f64::NAN),
     },
     Random {
         pts: RANDOM_7D,
@@ -297,6 +301,17 @@ fn random_paths_within_the_tube_and_near_the_optimum() {
                 devs.join(" / "),
                 corner_kinds(&path)
             );
+            if dim == 2 {
+                // The near-reversals of the 2-D path are cut by one curve
+                // inside the tube (design §14), never stopping; with the
+                // corners alone it stopped at the first way point (per
+                // axis 3.1517 s, norm 4.5585 s).
+                assert!(path
+                    .pieces()
+                    .iter()
+                    .any(|p| p.kind() == TubePieceKind::Spline));
+                assert!(path.corners().all(|c| c.speeds().0 > 0.0));
+            }
             if dim == 6 && kind == "norm" && tol == 0.2 {
                 // A curved corner is what the plan uses here (design §14);
                 // the dense checks above hold with it.

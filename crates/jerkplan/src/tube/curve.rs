@@ -33,7 +33,8 @@ use libm::sqrt;
 
 /// Interior way points at most for the curve candidate (design §14, one
 /// curve inside the tube): the corner search's own limit beside a spline,
-/// since the curve is searched per corner too.
+/// since the curve is searched per corner too. At least two: a single
+/// turn is the corner search's own case.
 pub const TUBE_CURVE_CORNERS: usize = TUBE_SPLINE_SEARCH_CORNERS;
 
 /// The shares `f` of each corner's largest cut `c_max` tried for every
