@@ -12,15 +12,19 @@
 //! its turn's inner lateral `l_i = (u_i − u_{i−1})/|u_i − u_{i−1}|` by a
 //! cut `c_i = f_i·c_max,i`, `c_max,i = δ/cos(θ_i/2)` (`θ_i` the turn: the
 //! depth at which the moved point is `δ` from both segments' lines, where
-//! the two capsules' overlap ends), at most the shorter of its segments.
-//! The spline through the moved knots (chord-length parameter, parabolic
-//! ends, at rest exactly at the path's first and last way point) is proven
-//! inside the tube span by span: its four Bézier control points all in
-//! one segment's `δ`-capsule (a convex set, so the span's hull is in it),
-//! of its own segment and the two beside it (`spline::span_bounds`).
+//! the two capsules' overlap ends), at most the shorter of its segments,
+//! and slid along its bisector `b_i` by `g_i·c_max,i` (where along the
+//! turn the curve turns hardest). The spline through the moved knots
+//! (chord-length parameter, parabolic ends, at rest exactly at the path's
+//! first and last way point) is proven inside the tube span by span: each
+//! of [`crate::spline::SPLINE_CURVE_PIECES`] equal parts of a span has its
+//! four Bézier control points all in one segment's `δ`-capsule (a convex
+//! set, so the part's hull is in it), of the span's own segment and the
+//! two beside it (`spline::span_bounds`).
 //!
 //! The cuts are searched in bounded work: every cut at each share of
-//! [`TUBE_CURVE_SHARES`], then coordinate passes moving one cut by each of
+//! [`TUBE_CURVE_SHARES`] (dropped if the best is not faster than stopping),
+//! then coordinate passes moving one cut or slide by each of
 //! [`TUBE_CURVE_STEPS`] either way, kept where the path is faster. No
 //! allocation: the knots live in a fixed array of [`TUBE_CURVE_CORNERS`]
 //! interior way points at most.
