@@ -147,12 +147,15 @@ fn norm(x: &[f64; MAX_AXES]) -> f64 {
 impl Knots {
     /// The knots for the cuts `shares` (of each corner's largest).
     fn cut(&mut self, plan: &Planner<'_, '_>, shares: &[f64; POINTS], slides: &[f64; POINTS]) {
-        let (n, dim) = (plan.n, plan.dim);
-        for i in 1..n - 1 {
+        let (n, dim) = (plan.n, plan.dim.min(MAX_AXES));
+        for i in 1..n.min(POINTS).saturating_sub(1) {
             let (c, g) = (self.cmax[i] * shares[i], self.cmax[i] * slides[i]);
             for x in 0..dim {
-                let p = self.pts[(n + i) * dim + x];
-                self.pts[i * dim + x] = p + c * self.lateral[i][x] + g * self.along[i][x];
+                let p = self.pts.get((n + i) * dim + x).copied().unwrap_or(0.0);
+                let q = p + c * self.lateral[i][x] + g * self.along[i][x];
+                if let Some(slot) = self.pts.get_mut(i * dim + x) {
+                    *slot = q;
+                }
             }
         }
     }
