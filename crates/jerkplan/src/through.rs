@@ -495,11 +495,28 @@ fn plan<'a>(
         piece.start = t;
         t += piece.duration();
     }
+    if !times_resolved(pieces) {
+        return Err(Error::OutOfRange);
+    }
     Ok(Through {
         points,
         dim,
         pieces: storage.get(..segments).unwrap_or(&[]),
         duration: t,
+    })
+}
+
+/// Whether f64 tells each way point's time from the next one's. A way
+/// point is hit exactly at its time (design §12) only then: a segment
+/// shorter than the resolution of its start time (a span of 3 after one
+/// of 3.7e25 at vmax 2, amax 0.001: 1.8e25 s, whose ulp is 4e9 s) would
+/// start at the end's instant, so `at` there could give only one of the
+/// two way points; such a plan is refused `OutOfRange` (its times overflow
+/// f64's resolution), never played.
+fn times_resolved(pieces: &[ThroughPiece]) -> bool {
+    pieces.iter().all(|p| {
+        let d = p.duration();
+        !(d > 0.0) || p.start + d > p.start
     })
 }
 
@@ -1646,6 +1663,9 @@ impl<'a> Through<'a> {
                 expected: n - 1,
                 actual: pieces.iter().filter(|p| p.motion.is_some()).count(),
             });
+        }
+        if !times_resolved(pieces) {
+            return Err(Error::OutOfRange);
         }
         let duration = pieces.last().map_or(0.0, |p| p.start + p.duration());
         Ok(Through {

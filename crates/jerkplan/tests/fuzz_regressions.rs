@@ -757,3 +757,60 @@ fn a_tube_span_whose_squared_length_underflows_is_planned_or_refused() {
         }
     }
 }
+
+/// `fuzz/regressions/modes/crash-b7cafbcd…`: a through path whose second
+/// segment (3 long) follows one of 3.7e25 at vmax 2, amax 0.001: the
+/// second way point's time, 1.8e25 s, and the end's are the same f64, so
+/// `at` there gave the end, not the way point. Such a plan is refused
+/// `OutOfRange` (design §12, its times beyond f64's resolution); a plan
+/// that is returned hits every way point exactly at its time.
+#[test]
+fn a_through_segment_below_the_resolution_of_its_start_time_is_refused() {
+    use jerkplan::motion::MotionLimits;
+    use jerkplan::stream::through::plan_through_bounded;
+    use jerkplan::through::{plan_through, plan_through_norm, Through, ThroughPiece};
+    use jerkplan::Error;
+    let pts = [
+        -0.16679534912109376,
+        -3.6604362774128266e25,
+        -0.17586669921875,
+        -3.0,
+        -4.0,
+        -1.0,
+    ];
+    let limits = Limits::new(2.0, 0.001, 0.1).unwrap();
+    let motion = MotionLimits::Same(limits);
+    let check = |r: Result<Through<'_>, Error>, what: &str| {
+        let mut refused = false;
+        match r {
+            Ok(path) => {
+                let (mut p, mut v, mut a, mut j) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+                for i in 0..3 {
+                    let t = path.waypoint_time(i).unwrap();
+                    path.at(t, &mut p, &mut v, &mut a, &mut j);
+                    assert_eq!(p[..], pts[2 * i..2 * i + 2], "{what}: way point {i} at {t}");
+                }
+            }
+            Err(e) => {
+                assert_eq!(e, Error::OutOfRange, "{what}");
+                refused = true;
+            }
+        }
+        refused
+    };
+    let mut refusals = 0;
+    for shape in [Shape::Sine, Shape::Smooth, Shape::ConstantJerk] {
+        let mut s = [ThroughPiece::default(); 2];
+        let r = plan_through(&pts, 2, &motion, shape, &mut s);
+        refusals += usize::from(check(r, &format!("plan_through {shape:?}")));
+        let mut s = [ThroughPiece::default(); 2];
+        let r = plan_through_norm(&pts, 2, &limits, shape, &mut s);
+        refusals += usize::from(check(r, &format!("plan_through_norm {shape:?}")));
+        let mut s = [ThroughPiece::default(); 2];
+        let r = plan_through_bounded(&pts, 2, &motion, shape, &mut s);
+        refusals += usize::from(check(r, &format!("plan_through_bounded {shape:?}")));
+    }
+    // The case itself: refused (before the fix, planned and missing its
+    // second way point).
+    assert!(refusals > 0, "no planner refused the case");
+}
