@@ -20,6 +20,11 @@ use std::collections::hash_map::DefaultHasher;
 use std::hash::{Hash, Hasher};
 use std::time::Instant;
 
+// The circle and the square of the tests, not copies of them.
+#[path = "../tests/common/tube.rs"]
+mod tube_checks;
+use tube_checks::{circle, square};
+
 const THESIS: [f64; 10] = [
     10.0, 10.0, 2.0, 80.0, 100.0, 100.0, 150.0, 50.0, 100.0, 10.0,
 ];
@@ -75,37 +80,6 @@ const RANDOM: [(&[f64], usize); 6] = [
         7,
     ),
 ];
-
-/// `n` points on the circle of radius 1, the last the first again (that of
-/// `tests/common/tube.rs`).
-fn circle(n: usize) -> Vec<f64> {
-    let m = (n - 1) as f64;
-    (0..n)
-        .flat_map(|k| {
-            let th = 2.0 * std::f64::consts::PI * k as f64 / m;
-            if k == n - 1 {
-                [1.0, 0.0]
-            } else {
-                [th.cos(), th.sin()]
-            }
-        })
-        .collect()
-}
-
-/// The closed square of `tests/dense.rs`, `per` chords a side.
-fn square(per: usize) -> Vec<f64> {
-    let corners = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.0, 0.0]];
-    let mut pts = Vec::new();
-    for side in 0..4 {
-        let (a, b) = (corners[side], corners[side + 1]);
-        for k in 0..per {
-            let s = k as f64 / per as f64;
-            pts.extend([a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1])]);
-        }
-    }
-    pts.extend([0.0, 0.0]);
-    pts
-}
 
 struct Run {
     all: DefaultHasher,

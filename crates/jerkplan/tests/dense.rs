@@ -18,7 +18,7 @@ use std::time::Instant;
 
 #[path = "common/tube.rs"]
 mod tube_checks;
-use tube_checks::{circle, norm};
+use tube_checks::{circle, norm, square};
 
 /// The circle's time-optimal along the arc under the norm limits
 /// (`python scripts/circle_optimum.py`: 6.98934, 6.98834, 6.98796 s at
@@ -290,22 +290,6 @@ fn a_tight_place_gets_a_stretch_of_its_own() {
             .collect();
         println!("  stopped at way points {stopped:?}");
     }
-}
-
-/// A closed unit square, `per` points a side (the last the first again):
-/// three sharp 90° corners inside, at way points `per`, `2·per`, `3·per`.
-fn square(per: usize) -> Vec<f64> {
-    let corners = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.0, 0.0]];
-    let mut pts = Vec::new();
-    for side in 0..4 {
-        let (a, b) = (corners[side], corners[side + 1]);
-        for k in 0..per {
-            let s = k as f64 / per as f64;
-            pts.extend([a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1])]);
-        }
-    }
-    pts.extend([0.0, 0.0]);
-    pts
 }
 
 /// The closed square's time-optimal inside the tube of 0.05 under the

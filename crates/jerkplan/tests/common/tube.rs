@@ -22,6 +22,22 @@ pub fn circle(n: usize) -> Vec<f64> {
         .collect()
 }
 
+/// A closed unit square, `per` points a side (the last the first again):
+/// three sharp 90° corners inside, at way points `per`, `2·per`, `3·per`.
+pub fn square(per: usize) -> Vec<f64> {
+    let corners = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.0, 0.0]];
+    let mut pts = Vec::new();
+    for side in 0..4 {
+        let (a, b) = (corners[side], corners[side + 1]);
+        for k in 0..per {
+            let s = k as f64 / per as f64;
+            pts.extend([a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1])]);
+        }
+    }
+    pts.extend([0.0, 0.0]);
+    pts
+}
+
 /// Samples per path for the dense checks.
 pub const SAMPLES: usize = 20_000;
 /// Slack of the dense checks, relative (the house rule of design §7).
