@@ -12,8 +12,10 @@
 
 use crate::error::{Error, Field};
 use crate::limits::Limits;
-use crate::segment::{plan_segment, Segment};
+use crate::quintic::State;
+use crate::segment::{plan_segment, plan_segment_from, Segment};
 use crate::shape::Shape;
+use crate::tolerance::LIMIT_RELATIVE;
 use libm::{atan2, cos, sin, sqrt};
 
 /// A unit quaternion `[w, x, y, z]`.
@@ -237,11 +239,135 @@ impl RotationPlan {
         }
     }
 
+    /// The rest of this section's rotation from `tau` after its start
+    /// (`tau` within its stretched duration), as a plan starting at 0: the
+    /// quickest jerk-bounded completion under `limits` from the rotation's
+    /// angle, angular speed, acceleration (and, for `Smooth`, jerk) there
+    /// to the section's end orientation at rest ([`plan_segment_from`]
+    /// along the section's fixed axis), where that ends sooner than the
+    /// planned profile does; else the planned profile itself, re-timed
+    /// (design §5, "Stopping with orientations"). q, ω, dω are continuous
+    /// at `tau` (the same axis, the same angular state), and the angular
+    /// limits hold: a completion that passes them by more than
+    /// [`LIMIT_RELATIVE`] is not taken. One that turns back on the axis
+    /// (from the backward lobe the sine shape's quintic starts a rotation
+    /// with, or overshooting the end angle and coming back) is: about one
+    /// fixed axis that is only the angle going back, within the limits.
+    /// `None` where nothing is left to rotate.
+    pub(crate) fn finish_from(&self, tau: f64, limits: &Limits, shape: Shape) -> Option<Self> {
+        let seg = self.angle?;
+        let l = self.stretch;
+        let left = l * seg.duration() - tau;
+        if !(left > 0.0) || !(tau >= 0.0) {
+            return None;
+        }
+        let planned = RotationPlan { t0: -tau, ..*self };
+        let s = seg.at(tau / l);
+        let start = State {
+            p: s.p,
+            v: s.v / l,
+            a: s.a / (l * l),
+            j: if shape == Shape::Smooth {
+                s.j / (l * l * l)
+            } else {
+                0.0
+            },
+        };
+        let Ok(quick) = plan_segment_from(&start, self.angle(), 0.0, limits, shape) else {
+            return Some(planned);
+        };
+        let over = |x: f64, m: f64| x > m * (1.0 + LIMIT_RELATIVE);
+        let breaks = quick.pieces().iter().any(|q| {
+            over(q.max_abs_velocity(), limits.max_velocity())
+                || over(q.max_abs_acceleration(), limits.max_acceleration())
+                || over(q.max_abs_jerk(), limits.max_jerk())
+        });
+        if breaks || !(quick.duration() < left) {
+            return Some(planned);
+        }
+        Some(RotationPlan {
+            angle: Some(quick),
+            t0: 0.0,
+            stretch: 1.0,
+            ..*self
+        })
+    }
+
     /// The orientation at this section's start, at rest.
     pub(crate) fn rest(&self) -> AngularState {
         AngularState {
             q: self.q,
             ..AngularState::default()
+        }
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod finish_tests {
+    use super::*;
+
+    /// A stop's completion of a rotation in progress (design §5, "Stopping
+    /// with orientations"): from a section stretched 3× to its
+    /// translation, every shape, at 0.5 %…90 % of it, the completion starts
+    /// in the planned angular state (q, ω, dω), ends at the section's end
+    /// orientation at rest, keeps the angular limits, and is quicker than
+    /// the planned rest (with a stretch of 3, much quicker).
+    #[test]
+    fn a_rotation_in_progress_finishes_quicker_from_its_state() {
+        let lim = Limits::new(1.5, 6.0, 60.0).unwrap();
+        let h = 0.5f64 * 1.2;
+        let q = [
+            1.0,
+            0.0,
+            0.0,
+            0.0,
+            h.cos(),
+            0.0,
+            h.sin() * 0.6,
+            h.sin() * 0.8,
+        ];
+        let o = Orientations {
+            quaternions: &q,
+            limits: lim,
+        };
+        for shape in Shape::ALL {
+            let mut slots = [RotationPlan::default(); 2];
+            plan_rotations(&o, shape, &mut slots).unwrap();
+            let mut r = slots[0];
+            r.stretch = 3.0;
+            let total = r.stretch * r.min_duration();
+            for x in [0.005, 0.02, 0.1, 0.3, 0.5, 0.7, 0.9] {
+                let tau = x * total;
+                let f = r.finish_from(tau, &lim, shape).unwrap();
+                assert_eq!(f.t0, 0.0, "{shape:?} {x}: re-timed");
+                let (a, b) = (r.at(tau), f.at(0.0));
+                for (u, v) in a.q.iter().zip(&b.q).chain(a.w.iter().zip(&b.w)) {
+                    assert!((u - v).abs() <= 1e-12, "{shape:?} {x}: {a:?} vs {b:?}");
+                }
+                for (u, v) in a.dw.iter().zip(&b.dw) {
+                    assert!((u - v).abs() <= 1e-9, "{shape:?} {x}: {a:?} vs {b:?}");
+                }
+                let d = f.min_duration();
+                assert!(
+                    d < 0.8 * (total - tau),
+                    "{shape:?} {x}: {d} of {}",
+                    total - tau
+                );
+                let end = f.at(d);
+                let goal = slots[1].start();
+                let dot: f64 = end.q.iter().zip(&goal).map(|(u, v)| u * v).sum();
+                assert!((dot - 1.0).abs() <= 1e-12, "{shape:?} {x}: end {:?}", end.q);
+                let tol = 1.0 + LIMIT_RELATIVE;
+                let n = |v: [f64; 3]| sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+                for k in 0..=1000 {
+                    let s = f.at(d * k as f64 / 1000.0);
+                    assert!(n(s.w) <= lim.max_velocity() * tol, "{shape:?} {x}: ω");
+                    assert!(n(s.dw) <= lim.max_acceleration() * tol, "{shape:?} {x}: dω");
+                    assert!(n(s.ddw) <= lim.max_jerk() * tol, "{shape:?} {x}: ddω");
+                }
+            }
+            assert!(r.finish_from(total, &lim, shape).is_none());
         }
     }
 }

@@ -38,6 +38,19 @@ impl<'a> Path<'a> {
     /// blend's geometry must stay as planned). `None`: only the final rest
     /// is left.
     pub(crate) fn restart_after(&self, tau_now: f64) -> Option<Restart> {
+        self.restart_after_in(tau_now, false)
+    }
+
+    /// [`Path::restart_after`] for a stop: the control points inside a line
+    /// stretched for a rotation count too (a stop comes to rest on the
+    /// line, so nothing arrives early; see [`Path::stop_restart_at`]).
+    pub(crate) fn stop_restart_after(&self, tau_now: f64) -> Option<Restart> {
+        self.restart_after_in(tau_now, true)
+    }
+
+    /// The restart after `tau_now`; `stretched`: also inside a line
+    /// stretched for a rotation.
+    fn restart_after_in(&self, tau_now: f64, stretched: bool) -> Option<Restart> {
         let plans = self.plans;
         let n = plans.len();
         // First line that can hold tau_now: the last way point starting at or
@@ -69,8 +82,9 @@ impl<'a> Path<'a> {
                 }
                 // A line stretched in time for a rotation is not re-planned
                 // midway (a fresh plan from there would arrive early, and the
-                // rotation in progress with it): only its final stop counts.
-                if w.stretched && !last {
+                // rotation in progress with it): only its final stop counts,
+                // but for a stop.
+                if w.stretched && !last && !stretched {
                     continue;
                 }
                 let tau = w.line_t0 + cp.t;
@@ -119,6 +133,21 @@ impl<'a> Path<'a> {
     /// acceleration are the line's own profile at `tau` (`Path::at` there is
     /// this state times the line's direction).
     pub(crate) fn restart_at(&self, tau: f64) -> Option<Restart> {
+        self.restart_in_line(tau, false)
+    }
+
+    /// [`Path::restart_at`] for a stop: a line stretched in time for a
+    /// rotation holds one too. A stop does not arrive at the line's end (it
+    /// comes to rest on the line), so nothing arrives early; the rotation
+    /// in progress is carried and finished on its own (design §5,
+    /// "Stopping with orientations").
+    pub(crate) fn stop_restart_at(&self, tau: f64) -> Option<Restart> {
+        self.restart_in_line(tau, true)
+    }
+
+    /// The restart at `tau` on a line; `stretched`: also on a line
+    /// stretched for a rotation.
+    fn restart_in_line(&self, tau: f64, stretched: bool) -> Option<Restart> {
         let plans = self.plans;
         let n = plans.len();
         for (i, w) in plans.iter().enumerate().take(n.saturating_sub(1)) {
@@ -127,7 +156,7 @@ impl<'a> Path<'a> {
             if !(local >= 0.0 && local < line.duration()) {
                 continue;
             }
-            if w.stretched {
+            if w.stretched && !stretched {
                 return None;
             }
             let s = line.at(local);

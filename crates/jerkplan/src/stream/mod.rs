@@ -45,7 +45,7 @@ pub mod tube;
 mod window;
 
 use crate::limits::Limits;
-use crate::orientation::AngularState;
+use crate::orientation::{AngularState, RotationPlan};
 use crate::path::{Path, PathPiece};
 use crate::sampling::is_end;
 use crate::shape::Shape;
@@ -210,11 +210,38 @@ pub struct Stream<B: StreamBuffers> {
     brake: Option<Braking>,
 }
 
-/// A [`brake::Brake`] and the tick it starts at.
+/// A [`brake::Brake`] and the tick it starts at; with orientations, the
+/// rotation in progress there, finished to `q_end` (design §5, "Stopping
+/// with orientations"; its `t0` from the brake's start).
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Braking {
     k0: u64,
     brake: brake::Brake,
+    rotation: Option<RotationPlan>,
+    q_end: [f64; 4],
+}
+
+impl Braking {
+    /// From the brake's start until both the translation and the
+    /// rotation are at rest.
+    fn duration(&self) -> f64 {
+        let turn = self
+            .rotation
+            .map_or(0.0, |r| r.t0 + r.stretch * r.min_duration());
+        self.brake.duration().max(turn)
+    }
+
+    /// The orientation `t` after the brake's start: the rotation finishing,
+    /// then at rest in `q_end`.
+    fn orientation(&self, t: f64) -> AngularState {
+        match self.rotation {
+            Some(r) if t - r.t0 < r.stretch * r.min_duration() => r.at(t - r.t0),
+            _ => AngularState {
+                q: self.q_end,
+                ..AngularState::default()
+            },
+        }
+    }
 }
 
 impl<B: StreamBuffers> Stream<B> {
@@ -246,7 +273,7 @@ impl<B: StreamBuffers> Stream<B> {
     /// Time left until the end of the known motion (0 at rest).
     pub fn time_to_end(&self) -> f64 {
         if let Some(b) = self.braking(self.tick) {
-            return (b.brake.duration() - (self.tick - b.k0) as f64 * self.period).max(0.0);
+            return (b.duration() - (self.tick - b.k0) as f64 * self.period).max(0.0);
         }
         let p = self.last_plan();
         if p.over(self.tick, self.period) {
@@ -317,7 +344,11 @@ impl<B: StreamBuffers> Stream<B> {
         if let Some(b) = self.braking(k) {
             // A stop inside a blend: on the blend's curve (or the line
             // after it), not a piece of the path being executed.
-            b.brake.at((k - b.k0) as f64 * self.period, p, v, a, j);
+            let tb = (k - b.k0) as f64 * self.period;
+            b.brake.at(tb, p, v, a, j);
+            if self.angular.is_some() {
+                self.orientation = Some(b.orientation(tb));
+            }
             self.piece = None;
             return SetPoint {
                 t,
@@ -377,12 +408,7 @@ impl<B: StreamBuffers> Stream<B> {
     /// The stop inside a blend in progress at tick `k`, if any.
     fn braking(&self, k: u64) -> Option<Braking> {
         self.brake.filter(|b| {
-            k >= b.k0
-                && !is_end(
-                    (k - b.k0) as f64 * self.period,
-                    b.brake.duration(),
-                    self.period,
-                )
+            k >= b.k0 && !is_end((k - b.k0) as f64 * self.period, b.duration(), self.period)
         })
     }
 

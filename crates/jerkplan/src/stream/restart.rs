@@ -6,9 +6,11 @@
 
 use super::config::quaternion_at;
 use super::{OrientationWindow, Stream, StreamBuffers};
+use crate::limits::Limits;
 use crate::orientation::RotationPlan;
 use crate::path::{Path, Restart, WaypointPlan};
 use crate::sampling::is_end;
+use crate::shape::Shape;
 
 /// One path of the stream: which window, how many way points, when it
 /// starts (absolute time) and its speed there.
@@ -76,6 +78,33 @@ pub(super) fn carried_rotation(o: &OrientationWindow<'_>, r: &Restart) -> Option
     }
     c.t0 -= r.tau;
     Some(c)
+}
+
+/// The rotation in progress at path-local time `tau` of a path with the
+/// orientation storage `o` (`n` way points), as a stop finishes it (design
+/// §5, "Stopping with orientations"): the section holding `tau` (the last
+/// one started at or before it: before a blend's middle the section into
+/// the corner, after it the next one, already begun) completed to its end
+/// orientation ([`RotationPlan::finish_from`], starting at `tau`), and that
+/// end orientation, where the arm then rests (the next way point's of the
+/// section; also when nothing rotates at `tau`, as
+/// [`Path::orientation_at`] has it).
+pub(super) fn rotation_at(
+    o: &OrientationWindow<'_>,
+    n: usize,
+    tau: f64,
+    limits: &Limits,
+    shape: Shape,
+) -> Option<(Option<RotationPlan>, [f64; 4])> {
+    let rots = o.rotations.get(..n)?;
+    // Linear in the window: bounded by its capacity.
+    let i = (0..n.saturating_sub(1))
+        .rev()
+        .find(|&i| rots.get(i).is_some_and(|r| r.t0 <= tau))
+        .unwrap_or(0);
+    let r = rots.get(i)?;
+    let finish = r.finish_from(tau - r.t0, limits, shape);
+    Some((finish, planned_quaternion(o, i + 1)))
 }
 
 /// Way point `k`'s orientation as the planned path has it (normalised and

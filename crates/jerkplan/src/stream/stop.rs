@@ -3,7 +3,7 @@
 
 use super::brake::Brake;
 use super::config::{pair, put, write_quaternion, Pair};
-use super::restart::{carried_rotation, planned_quaternion, query, Plan};
+use super::restart::{carried_rotation, planned_quaternion, query, rotation_at, Plan};
 use super::window::{plan_window, Orient, PlanError};
 use super::{
     Braking, OrientationWindow, Status, Stream, StreamBuffers, StreamLimits, Window,
@@ -18,7 +18,7 @@ use crate::tolerance::{
 };
 
 /// Whether, for a tick restart `r` on line `r.next − 1`, the stop from that
-/// line's next zero-acceleration restart ([`Path::restart_after`]) reaches rest
+/// line's next zero-acceleration restart ([`Path::stop_restart_after`]) reaches rest
 /// sooner than the quickest stop from `r` itself: the restart lies on the
 /// same line and its stop fits there, or the line already comes to rest at
 /// its end way point. Durations from `r.tau`.
@@ -31,7 +31,7 @@ pub(super) fn later_stop_is_quicker(path: &Path<'_>, shape: Shape, r: &Restart) 
         return false;
     };
     let (_, t_now) = stop_distance_with_jerk(&lim, shape, r.speed, r.accel, r.jerk);
-    let Some(later) = path.restart_after(r.tau) else {
+    let Some(later) = path.stop_restart_after(r.tau) else {
         return false;
     };
     let length = line.control_points().last().map_or(0.0, |c| c.p);
@@ -53,21 +53,26 @@ pub(super) fn later_stop_is_quicker(path: &Path<'_>, shape: Shape, r: &Restart) 
 
 impl<B: StreamBuffers> Stream<B> {
     /// The quickest jerk-bounded stop along the current path. When the next
-    /// tick is on a line piece (not a blend, not a line stretched for a
-    /// rotation) and the quickest stop from the arm's speed and
+    /// tick is on a line piece (not a blend; a line stretched in time for a
+    /// rotation too) and the quickest stop from the arm's speed and
     /// acceleration there fits before the line's blend or end way point,
     /// the arm brakes from that tick (p, v, a continuous; `Smooth` from the
     /// arm's jerk too; issue 8), unless the stop below reaches rest sooner.
     /// When the next tick is inside a blend, the blend's curve is re-timed
     /// to rest (design §5, "Stopping inside a blend") where that is
-    /// quicker than finishing it (not with orientations). Otherwise, from the next
+    /// quicker than finishing it. Otherwise, from the next
     /// zero-acceleration instant (at most one ramp or blend away), the arm
     /// decelerates on the line it is on, or — if the line is too short — on
     /// the first later line long enough, following the path's blends until
     /// then. Way points beyond the stop are discarded (also those of a
-    /// re-plan not yet started); returns how many. With orientations, a
-    /// rotation in progress finishes (to the next way point's orientation)
-    /// with the arm at rest if the translation stops first.
+    /// re-plan not yet started); returns how many. With orientations the
+    /// translation stops the same way, and the rotation in progress at the
+    /// next tick finishes to its section's end orientation (the next way
+    /// point's: before a blend's middle the corner's, after it the one
+    /// after), as quickly as the angular limits allow from its state there
+    /// where the stop comes to rest on the first line or in a blend
+    /// (design §5, "Stopping with orientations"), with the arm at rest if
+    /// the translation stops first; the arm rests in that orientation.
     pub fn stop(&mut self) -> Result<usize, Error> {
         if self.status() == Status::Done || self.stopping || self.braking(self.tick).is_some() {
             return Ok(0);
@@ -98,7 +103,7 @@ impl<B: StreamBuffers> Stream<B> {
         // a ramp finishing it can win — that one is kept.
         let shape = self.shape;
         let tick = query(&mut self.buf, &base, |path| {
-            path.restart_at(tau_next)
+            path.stop_restart_at(tau_next)
                 .filter(|r| !later_stop_is_quicker(path, shape, r))
         });
         if let Some(r) = tick {
@@ -109,18 +114,19 @@ impl<B: StreamBuffers> Stream<B> {
         // In a blend at the next tick: its curve re-timed to rest (design
         // §5, "Stopping inside a blend"), when that fits before the
         // outgoing line's end and is quicker than finishing the blend.
-        // Not with orientations: the rotation in progress is timed by the
-        // blend's middle, so such a stop stays the one below.
-        if self.angular.is_none() {
-            let limits = self.limits;
-            let brake = query(&mut self.buf, &base, |path| {
-                Brake::plan(path, tau_next, &limits, shape)
-            });
-            if let Some(brake) = brake {
-                return self.start_brake(brake, queued);
-            }
+        // With orientations the translation's brake is the same; the
+        // rotation in progress finishes on its own (design §5, "Stopping
+        // with orientations").
+        let limits = self.limits;
+        let brake = query(&mut self.buf, &base, |path| {
+            Brake::plan(path, tau_next, &limits, shape)
+        });
+        if let Some(brake) = brake {
+            return self.start_brake(brake, base, tau_next, queued);
         }
-        let later = query(&mut self.buf, &base, |path| path.restart_after(tau_next));
+        let later = query(&mut self.buf, &base, |path| {
+            path.stop_restart_after(tau_next)
+        });
         let Some(r) = later.filter(|r| r.next < base.n) else {
             // Already in the final deceleration: that is the stop.
             self.stopping = true;
@@ -129,17 +135,40 @@ impl<B: StreamBuffers> Stream<B> {
         self.stop_from(base, r, false, queued)
     }
 
-    /// Starts `brake` at the next tick: the active path becomes the rest
-    /// point (one way point, in the other window), played after the
-    /// brake's end ([`Stream::next`]). Every queued way point is
-    /// discarded; returns how many.
-    fn start_brake(&mut self, brake: Brake, queued: usize) -> Result<usize, Error> {
+    /// Starts `brake` at the next tick (path-local time `tau` of `base`):
+    /// the active path becomes the rest point (one way point, in the other
+    /// window), played after the brake's end ([`Stream::next`]). With
+    /// orientations the rotation in progress at `tau` finishes to its
+    /// section's end orientation, the rest point's ([`rotation_at`]).
+    /// Every queued way point is discarded; returns how many.
+    fn start_brake(
+        &mut self,
+        brake: Brake,
+        base: Plan,
+        tau: f64,
+        queued: usize,
+    ) -> Result<usize, Error> {
         let dim = self.buf.dim();
         let dst_i = 1 - self.active.window;
         let mut x = [0.0; MAX_STREAM_AXES];
         let x = x.get_mut(..dim).ok_or(Error::OutOfRange)?;
         brake.rest_point(x);
-        let Pair { mut dst, .. } = pair(&mut self.buf, self.active.window);
+        let shape = self.shape;
+        let Pair {
+            mut dst,
+            osrc,
+            mut odst,
+            ..
+        } = pair(&mut self.buf, base.window);
+        let (rotation, q_end) = match (osrc.as_ref(), self.angular) {
+            (Some(o), Some(alim)) => {
+                rotation_at(o, base.n, tau, &alim, shape).ok_or(Error::OutOfRange)?
+            }
+            _ => (None, [1.0, 0.0, 0.0, 0.0]),
+        };
+        if let Some(od) = &mut odst {
+            write_quaternion(od.quaternions, 0, &q_end);
+        }
         let mut n = 0;
         put(&mut dst, dim, &mut n, x, 0.0, f64::INFINITY);
         self.pending = Some(Plan {
@@ -156,6 +185,8 @@ impl<B: StreamBuffers> Stream<B> {
         self.brake = Some(Braking {
             k0: self.tick,
             brake,
+            rotation,
+            q_end,
         });
         self.stopping = true;
         Ok(queued)
@@ -214,7 +245,17 @@ impl<B: StreamBuffers> Stream<B> {
         // The new path: the restart point, the corners passed (their planned
         // blends and speeds as requests, so the motion up to the stop is the
         // one already planned), and the stop point.
+        // With orientations, the rotation in progress on the first line
+        // (section `first`) is carried: where the stop comes to rest on that
+        // line, it is finished as quickly as the angular limits allow
+        // (design §5, "Stopping with orientations"), no longer timed by the
+        // way point the arm was to pass; past a corner it keeps its planned
+        // timing, which the corner's pin needs.
         let carried = osrc.as_ref().and_then(|o| carried_rotation(o, &r));
+        let carried = match (carried, angular) {
+            (Some(c), Some(alim)) if line == first => c.finish_from(-c.t0, &alim, shape),
+            (c, _) => c,
+        };
         let aligned = |k: usize| {
             osrc.as_ref()
                 .map_or([1.0, 0.0, 0.0, 0.0], |o| planned_quaternion(o, k))

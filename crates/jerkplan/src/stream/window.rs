@@ -103,6 +103,17 @@ pub(super) fn plan_window(
     } else {
         plan_path_oriented(pts, dim, &lim, &opts, &orientations, plans, rots)?
     };
+    if shape == Shape::Smooth && start_jerk != 0.0 && n == 2 {
+        // A stop from a tick (one line to rest): `Smooth` starts from the
+        // arm's jerk as without orientations, so the translation's stop is
+        // the unoriented one. Only the line's timing changes; the rotation
+        // carried into section 0 keeps its own, and the motion ends when
+        // both are over. (Not for longer windows: the first corner's pass
+        // time is pinned to a carried rotation's end.)
+        let _ = path;
+        continue_with_jerk(plans, shape, start_accel, start_jerk)?;
+        return Ok(Path::from_parts(pts, dim, plans, Some(rots))?.motion_end());
+    }
     if let (Some(c), true) = (o.carried, n > 2) {
         // The carried rotation ends when the arm was to pass way point 1;
         // the pinned first corner must keep it so.
