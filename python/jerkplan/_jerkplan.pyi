@@ -512,7 +512,9 @@ class Stream:
         first set-point is that state, and until a push the arm makes the quickest
         stop along the line of its velocity; with an acceleration across it (or a
         braking stop that would turn back) it first stops with the synchronised
-        quickest stop, and pushes start from that rest point (design §11)."""
+        quickest stop, and pushes start from that rest point (design §11). With
+        ``start_orientation`` too, the orientation is at rest at the start (a
+        rotating arm cannot be taken over)."""
     def push(
         self,
         point: Sequence[float] | FloatArray,

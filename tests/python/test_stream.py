@@ -1029,14 +1029,31 @@ def test_take_over_proof_beyond_vmax_on_the_line():
         assert speed.max() <= peak * SLACK and out.v[-1].tolist() == [0.0], shape
 
 
-def test_take_over_refusals():
+def test_take_over_with_orientations():
+    # Issue 8: the translation moving, the orientation at rest (refused
+    # with a ValueError before). The first set-point is the arm's state,
+    # the angular limits hold, the end is the last way point's pose.
     lim = jp.Limits(1.0, 5.0, 50.0)
-    with pytest.raises(ValueError):
-        jp.Stream(
+    alim = jp.Limits(1.5, 6.0, 60.0)
+    for shape in jp.SHAPES:
+        s = jp.Stream(
             lim,
             0.001,
             start=[0.0, 0.0, 0.0],
-            start_velocity=[0.1, 0.0, 0.0],
+            shape=shape,
+            start_velocity=[0.4, 0.0, 0.0],
+            start_acceleration=[0.0, 1.0, 0.0],
             start_orientation=[1, 0, 0, 0],
-            angular_limits=lim,
+            angular_limits=alim,
         )
+        first = s.next()
+        assert np.allclose(first.v, [0.4, 0.0, 0.0]) and np.allclose(first.a, [0.0, 1.0, 0.0])
+        assert np.array_equal(first.q, [1.0, 0.0, 0.0, 0.0]) and not np.any(first.w)
+        h = 0.5**0.5
+        s.push([0.5, 0.3, 0.0], orientation=[h, 0, 0, h])
+        out = s.take(100_000, until_done=True)
+        check_orientation(
+            {"q": out.q, "w": out.w, "dw": out.dw, "ddw": out.ddw}, alim, 0.001
+        )
+        assert np.array_equal(out.p[-1], [0.5, 0.3, 0.0])
+        assert same_orientation(out.q[-1], [h, 0, 0, h]) and not out.w[-1].any()

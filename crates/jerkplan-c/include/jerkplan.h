@@ -861,6 +861,31 @@ enum jp_error jp_stream_new_oriented(size_t dim,
                                      char *msg,
                                      size_t msg_len);
 
+// `jp_stream_new_moving` with orientations (issue 8): a take-over of an
+// arm whose translation is moving (`start_velocity`, `start_acceleration`,
+// `dim` doubles each, as `jp_stream_new_moving`) while its orientation
+// `start_orientation` (4 doubles, as `jp_stream_new_oriented`) is at
+// rest; it stays so until a pushed way point's rotation starts. A
+// rotating arm cannot be taken over. Refusals: those of both.
+//
+// # Safety
+// As `jp_stream_new_oriented`; `start_velocity` and `start_acceleration`
+// are NULL or valid for reads of `dim` doubles.
+enum jp_error jp_stream_new_moving_oriented(size_t dim,
+                                            size_t capacity,
+                                            const struct jp_path_limits *limits,
+                                            const struct jp_limits *angular_limits,
+                                            double period,
+                                            int32_t shape,
+                                            double tightness,
+                                            const double *start,
+                                            const double *start_orientation,
+                                            const double *start_velocity,
+                                            const double *start_acceleration,
+                                            struct jp_stream **out,
+                                            char *msg,
+                                            size_t msg_len);
+
 // Frees a stream. NULL is ignored, and so is a handle of another kind.
 //
 // # Safety

@@ -310,6 +310,69 @@ pub unsafe extern "C" fn jp_stream_new_oriented(
     })
 }
 
+/// `jp_stream_new_moving` with orientations (issue 8): a take-over of an
+/// arm whose translation is moving (`start_velocity`, `start_acceleration`,
+/// `dim` doubles each, as `jp_stream_new_moving`) while its orientation
+/// `start_orientation` (4 doubles, as `jp_stream_new_oriented`) is at
+/// rest; it stays so until a pushed way point's rotation starts. A
+/// rotating arm cannot be taken over. Refusals: those of both.
+///
+/// # Safety
+/// As `jp_stream_new_oriented`; `start_velocity` and `start_acceleration`
+/// are NULL or valid for reads of `dim` doubles.
+#[no_mangle]
+#[allow(clippy::too_many_arguments)] // the C signature mirrors the core's
+pub unsafe extern "C" fn jp_stream_new_moving_oriented(
+    dim: usize,
+    capacity: usize,
+    limits: *const jp_path_limits,
+    angular_limits: *const jp_limits,
+    period: f64,
+    shape: i32,
+    tightness: f64,
+    start: *const f64,
+    start_orientation: *const f64,
+    start_velocity: *const f64,
+    start_acceleration: *const f64,
+    out: *mut *mut jp_stream,
+    msg: *mut c_char,
+    msg_len: usize,
+) -> jp_error {
+    guard(msg, msg_len, || {
+        // SAFETY: `out` is NULL or writable (contract); NULL is refused.
+        unsafe { write_out(out, "out is NULL", core::ptr::null_mut()) }?;
+        // The dimension is checked before anything of `dim` elements is
+        // read (`new_stream` checks it again, with the allocation).
+        StreamSizes::new(dim, capacity, true)?;
+        // SAFETY: forwarded contract.
+        let angular = unsafe { input_ref(angular_limits, "angular_limits is NULL") }?;
+        // SAFETY: forwarded contract: `start_orientation` has 4 elements.
+        let start_q = unsafe { quaternion(start_orientation, "start_orientation is NULL") }?;
+        let angular = angular.to_core_angular()?;
+        // SAFETY: forwarded contract: both have dim elements.
+        let v = unsafe { input(start_velocity, dim, "start_velocity is NULL") }?;
+        // SAFETY: as above.
+        let a = unsafe { input(start_acceleration, dim, "start_acceleration is NULL") }?;
+        // SAFETY: forwarded contract.
+        unsafe {
+            new_stream(
+                dim,
+                capacity,
+                limits,
+                shape,
+                start,
+                true,
+                out,
+                |b, l, shape, x| {
+                    Stream::new_moving_oriented(
+                        b, l, angular, period, shape, tightness, x, &start_q, v, a,
+                    )
+                },
+            )
+        }
+    })
+}
+
 /// A caller's quaternion `(w, x, y, z)`, copied.
 ///
 /// # Safety

@@ -73,8 +73,10 @@ enum OwnedLimits {
 ///         angular velocity, acceleration and jerk), required with (and only
 ///         with) ``start_orientation``.
 ///     start_velocity, start_acceleration: take over an arm that is already
-///         moving (``dim`` numbers each, default zeros; not with
-///         ``start_orientation``). The first set-point is this state and the
+///         moving (``dim`` numbers each, default zeros; with
+///         ``start_orientation`` the orientation is at rest there and stays
+///         so until a pushed way point's rotation starts). The first
+///         set-point is this state and the
 ///         motion until a push is the quickest stop along the line of the
 ///         velocity (of the acceleration if the velocity is zero); its end is
 ///         the first way point, which a push blends, passes or reverses at.
@@ -403,19 +405,24 @@ stream_pymethods!(Stream {
                 a.unwrap_or_else(|| vec![0.0; dim]),
             )),
         };
-        if moving.is_some() && orientation.is_some() {
-            return Err(errors::value_error(
-                py,
-                "start_velocity",
-                "a stream with orientations starts at rest: start_velocity and \
-                 start_acceleration are refused with start_orientation"
-                    .into(),
-            ));
-        }
         let error = errors::core(py);
         let buffers = HeapBuffers::new(dim, capacity, orientation.is_some()).map_err(error)?;
         let inner = match (&orientation, &moving) {
-            (Some((q, lim)), _) => CoreStream::new_oriented(
+            // A take-over with orientations: the translation moving, the
+            // orientation at rest (issue 8).
+            (Some((q, lim)), Some((v, a))) => CoreStream::new_moving_oriented(
+                buffers,
+                core_limits,
+                lim.inner,
+                period,
+                shape,
+                tightness,
+                &start,
+                q,
+                v,
+                a,
+            ),
+            (Some((q, lim)), None) => CoreStream::new_oriented(
                 buffers,
                 core_limits,
                 lim.inner,

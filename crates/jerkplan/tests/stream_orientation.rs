@@ -424,3 +424,101 @@ fn oriented_push_that_stops_does_not_say_blended() {
         }
     }
 }
+
+/// Issue 8: a take-over with orientations (`Stream::new_moving_oriented`):
+/// the translation moving (along its velocity, or with an acceleration
+/// across it: the stop first, design §11), the orientation at rest. The
+/// first set-point is the arm's state, then every set-point keeps the
+/// translation and angular limits, p, v, a, q, ω continuous, and the
+/// motion ends at rest exactly at the last way point in its orientation.
+/// Before, the core had no oriented take-over (Python refused it).
+#[test]
+fn a_take_over_with_orientations_keeps_every_promise() {
+    let lim = Limits::new(1.0, 5.0, 50.0).unwrap();
+    let alim = Limits::new(1.5, 6.0, 60.0).unwrap();
+    let h = std::f64::consts::FRAC_1_SQRT_2;
+    let starts: [([f64; 3], [f64; 3]); 5] = [
+        ([0.6, 0.0, 0.0], [0.0; 3]),
+        ([0.3, 0.4, 0.0], [1.5, 2.0, 0.0]),
+        ([0.5, 0.0, 0.0], [-3.0, 0.0, 0.0]),
+        ([0.4, 0.0, 0.0], [0.0, 2.0, 0.0]),
+        ([0.0; 3], [0.0, 0.0, 2.5]),
+    ];
+    for shape in Shape::ALL {
+        for (v0, a0) in starts {
+            let q0 = [0.0, 1.0, 0.0, 0.0];
+            let mut s = Stream::new_moving_oriented(
+                OrientedArrayBuffers::<3, 8>::new(),
+                StreamLimits::Norm(lim),
+                alim,
+                DT,
+                shape,
+                0.05,
+                &[0.1, 0.2, 0.3],
+                &q0,
+                &v0,
+                &a0,
+            )
+            .unwrap();
+            let pts = [[0.6, 0.2, 0.3], [0.6, 0.6, 0.0], [0.0, 0.3, 0.1]];
+            let qs = [[h, h, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.5, 0.5, 0.5, 0.5]];
+            let (mut p, mut v, mut a, mut j) = ([0.0; 3], [0.0; 3], [0.0; 3], [0.0; 3]);
+            let (mut pp, mut pv, mut pa) = ([0.0; 3], [0.0; 3], [0.0; 3]);
+            let mut ang = Angular {
+                lim: alim,
+                prev: None,
+            };
+            let tol = 1.0 + LIMIT_RELATIVE;
+            let case = format!("{shape:?} v {v0:?} a {a0:?}");
+            for k in 0..100_000u64 {
+                if k == 20 {
+                    for (x, q) in pts.iter().zip(&qs) {
+                        s.push_oriented(x, q, None, None).unwrap();
+                    }
+                }
+                let sp = s.next(&mut p, &mut v, &mut a, &mut j);
+                if k == 0 {
+                    assert_eq!(p, [0.1, 0.2, 0.3], "{case}");
+                    for d in 0..3 {
+                        assert!((v[d] - v0[d]).abs() <= 1e-12, "{case}: v {v:?}");
+                        assert!((a[d] - a0[d]).abs() <= 1e-9, "{case}: a {a:?}");
+                    }
+                    let o = s.orientation().unwrap();
+                    assert_eq!((o.q, norm(&o.w)), (q0, 0.0), "{case}");
+                }
+                assert!(
+                    norm(&v) <= tol && norm(&a) <= 5.0 * tol && norm(&j) <= 50.0 * tol,
+                    "{case}: limits at {}",
+                    sp.t
+                );
+                if k > 0 {
+                    let rp = norm(&[0, 1, 2].map(|d| p[d] - pp[d] - 0.5 * DT * (v[d] + pv[d])));
+                    let rv = norm(&[0, 1, 2].map(|d| v[d] - pv[d] - 0.5 * DT * (a[d] + pa[d])));
+                    assert!(
+                        rp <= 50.0 * DT * DT * DT / 12.0 * tol + 1e-13,
+                        "{case}: p at {}",
+                        sp.t
+                    );
+                    assert!(
+                        rv <= 50.0 * DT * DT / 4.0 * tol + 1e-12,
+                        "{case}: v at {}",
+                        sp.t
+                    );
+                }
+                (pp, pv, pa) = (p, v, a);
+                ang.check(&s.orientation().unwrap(), sp.t);
+                if sp.status == Status::Done && k > 20 {
+                    break;
+                }
+            }
+            assert_eq!(p, pts[2], "{case}");
+            let end = s.orientation().unwrap();
+            assert!(
+                same_orientation(&end.q, &unit(qs[2])),
+                "{case}: {:?}",
+                end.q
+            );
+            assert_eq!(norm(&end.w), 0.0, "{case}");
+        }
+    }
+}

@@ -1094,6 +1094,56 @@ static void stream_moving(void) {
   }
 }
 
+/* Issue 8: a take-over with orientations, the translation moving along x
+ * (accelerating across it: the stop first), the orientation at rest. The
+ * first set-point is that state; every set-point keeps the translation and
+ * angular limits; the motion ends at the pushed way point in its
+ * orientation. */
+static void stream_moving_oriented(void) {
+  const jp_path_limits lim = norm_limits(1.0, 5.0, 50.0);
+  const double start[3] = {0.0, 0.0, 0.0}, v0[3] = {0.4, 0.0, 0.0}, a0[3] = {0.0, 1.0, 0.0};
+  const double goal[3] = {0.5, 0.3, 0.0};
+  double p[3], v[3], a[3], j[3], q[4], w[3], dw[3], ddw[3];
+  int holds = 1;
+  int32_t outcome = -1;
+  size_t k;
+  jp_stream *s = NULL;
+  jp_setpoint sp;
+  CHECK_STATUS(jp_stream_new_moving_oriented(3, 8, &lim, NULL, 0.001, JP_SHAPE_SINE, 0.05, start,
+                                             TURNS[0], v0, a0, &s, msg, sizeof msg),
+               JP_NULL_POINTER);
+  CHECK(s == NULL && contains(msg, "angular_limits"));
+  CHECK_STATUS(jp_stream_new_moving_oriented(3, 8, &lim, &ANGULAR, 0.001, JP_SHAPE_SINE, 0.05,
+                                             start, TURNS[0], NULL, a0, &s, msg, sizeof msg),
+               JP_NULL_POINTER);
+  CHECK(s == NULL && contains(msg, "start_velocity"));
+  CHECK_STATUS(jp_stream_new_moving_oriented(3, 8, &lim, &ANGULAR, 0.001, JP_SHAPE_SINE, 0.05,
+                                             start, TURNS[0], v0, a0, &s, msg, sizeof msg),
+               JP_OK);
+  CHECK(s != NULL);
+  CHECK(jp_stream_next(s, p, v, a, j, 3, &sp) == JP_OK);
+  CHECK(fabs(v[0] - 0.4) < 1e-12 && fabs(a[1] - 1.0) < 1e-9);
+  CHECK(jp_stream_orientation(s, q, w, dw, ddw) == JP_OK);
+  CHECK(q[0] == 1.0 && q[1] == 0.0 && q[2] == 0.0 && q[3] == 0.0 && norm3(w) == 0.0);
+  CHECK_STATUS(jp_stream_push_oriented(s, goal, 3, TURNS[1], NAN, NAN, &outcome, msg, sizeof msg),
+               JP_OK);
+  for (k = 0; k < 100000; ++k) {
+    if (jp_stream_next(s, p, v, a, j, 3, &sp) != JP_OK || !within(norm3(v), 1.0) ||
+        !within(norm3(a), 5.0) || !within(norm3(j), 50.0) ||
+        jp_stream_orientation(s, q, w, dw, ddw) != JP_OK ||
+        !within(norm3(w), ANGULAR.max_velocity) ||
+        !within(norm3(dw), ANGULAR.max_acceleration) || !within(norm3(ddw), ANGULAR.max_jerk)) {
+      holds = 0;
+    }
+    if (sp.status == JP_MOTION_DONE) {
+      break;
+    }
+  }
+  CHECK(holds && p[0] == goal[0] && p[1] == goal[1] && p[2] == goal[2]);
+  CHECK(fabs(q[0] - H_) < 1e-12 && fabs(q[3] - H_) < 1e-12 && norm3(w) == 0.0);
+  jp_stream_free(s);
+}
+
 int main(void) {
   error_names();
   segment_success();
@@ -1106,6 +1156,7 @@ int main(void) {
   stream_moving();
   stream_oriented_success();
   stream_oriented_errors();
+  stream_moving_oriented();
   printf("jerkplan C ABI (%s): %d passed, %d failed\n", jp_version(), passed, failed);
   printf("%d passed, %d failed\n", passed, failed);
   return failed == 0 ? 0 : 1;

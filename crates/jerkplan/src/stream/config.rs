@@ -307,6 +307,70 @@ impl<B: StreamBuffers> Stream<B> {
         Ok(s)
     }
 
+    /// [`Stream::new_moving`] with orientations (issue 8): a take-over of
+    /// an arm whose translation is moving (`start_velocity`,
+    /// `start_acceleration`) while its orientation `start_q` is at rest
+    /// (zero angular velocity and acceleration), under `angular_limits`.
+    /// The translation follows the take-over's rule; the orientation stays
+    /// `start_q` until a pushed way point's rotation starts (when the arm
+    /// passes the take-over's first way point, the end of its stop, as at
+    /// any way point: design §5, §11). A take-over of a rotating arm is
+    /// not offered.
+    ///
+    /// ```
+    /// use jerkplan::stream::{OrientedArrayBuffers, Status, Stream, StreamLimits};
+    /// use jerkplan::{Limits, Shape};
+    /// let lim = StreamLimits::Norm(Limits::new(1.0, 5.0, 50.0).unwrap());
+    /// let alim = Limits::new(2.0, 10.0, 100.0).unwrap();
+    /// let mut s = Stream::new_moving_oriented(
+    ///     OrientedArrayBuffers::<2, 8>::new(), lim, alim, 0.001, Shape::Sine, 0.05,
+    ///     &[0.0, 0.0], &[1.0, 0.0, 0.0, 0.0], &[0.5, 0.0], &[0.0, 0.0],
+    /// ).unwrap();
+    /// let (mut p, mut v, mut a, mut j) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+    /// s.next(&mut p, &mut v, &mut a, &mut j);
+    /// assert!((v[0] - 0.5).abs() < 1e-12);
+    /// let h = std::f64::consts::FRAC_1_SQRT_2;
+    /// s.push_oriented(&[1.0, 1.0], &[h, 0.0, 0.0, h], None, None).unwrap();
+    /// while s.next(&mut p, &mut v, &mut a, &mut j).status != Status::Done {}
+    /// let q = s.orientation().unwrap().q;
+    /// assert_eq!(p, [1.0, 1.0]);
+    /// assert!((q[0] - h).abs() < 1e-12 && (q[3] - h).abs() < 1e-12);
+    /// ```
+    #[allow(clippy::too_many_arguments)]
+    pub fn new_moving_oriented(
+        buffers: B,
+        limits: StreamLimits,
+        angular_limits: Limits,
+        period: f64,
+        shape: Shape,
+        tightness: f64,
+        start: &[f64],
+        start_q: &[f64; 4],
+        start_velocity: &[f64],
+        start_acceleration: &[f64],
+    ) -> Result<Self, Error> {
+        let mut s = Self::new_oriented(
+            buffers,
+            limits,
+            angular_limits,
+            period,
+            shape,
+            tightness,
+            start,
+            start_q,
+        )?;
+        let dim = s.buf.dim();
+        check_point(start_velocity, dim, Field::StartVelocity, Field::Dimension)?;
+        check_point(
+            start_acceleration,
+            dim,
+            Field::StartAcceleration,
+            Field::Dimension,
+        )?;
+        s.take_over(start_velocity, start_acceleration)?;
+        Ok(s)
+    }
+
     fn build(
         mut buffers: B,
         limits: StreamLimits,

@@ -2,7 +2,7 @@
 //! a line, else from the next zero-acceleration instant.
 
 use super::brake::Brake;
-use super::config::{pair, put, write_quaternion, Pair};
+use super::config::{pair, put, quaternion_at, write_quaternion, Pair};
 use super::restart::{carried_rotation, planned_quaternion, query, rotation_at, Plan};
 use super::window::{plan_window, Orient, PlanError};
 use super::{
@@ -480,15 +480,31 @@ impl<B: StreamBuffers> Stream<B> {
         if end == p0.get(..dim).unwrap_or(&[]) {
             return Ok(None);
         }
-        let [mut w, _] = self.buf.windows();
+        let (limits, shape, angular) = (self.limits, self.shape, self.angular);
+        let ([mut w, _], o) = self.buf.windows_oriented();
         let mut n = 1;
         put(&mut w, dim, &mut n, end, 0.0, f64::INFINITY);
-        let duration = plan_window(&self.limits, self.shape, dim, &mut w, None, n, start).map_err(
-            |e| match e {
+        // With orientations (`Stream::new_moving_oriented`) the orientation
+        // is at rest: the stop's end keeps the start's, a section of no
+        // rotation.
+        let mut o0 = o.map(|[o0, _]| o0);
+        let mut orient = match (o0.as_mut(), angular) {
+            (Some(window), Some(limits)) => {
+                let q0 = quaternion_at(window.quaternions, 0);
+                write_quaternion(window.quaternions, 1, &q0);
+                Some(Orient {
+                    window,
+                    limits,
+                    carried: None,
+                })
+            }
+            _ => None,
+        };
+        let duration = plan_window(&limits, shape, dim, &mut w, orient.as_mut(), n, start)
+            .map_err(|e| match e {
                 PlanError::Core(e) => e,
                 PlanError::PinBroken => Error::OutOfRange,
-            },
-        )?;
+            })?;
         Ok(Some((n, duration)))
     }
 }

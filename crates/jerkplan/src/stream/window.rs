@@ -87,7 +87,8 @@ pub(super) fn plan_window(
         quaternions: q,
         limits: o.limits,
     };
-    let path = if start_speed > 0.0 || o.carried.is_some() {
+    // A start at rest but accelerating (a take-over) continues too.
+    let path = if start_speed > 0.0 || start_accel != 0.0 || o.carried.is_some() {
         plan_path_oriented_continuing(
             pts,
             dim,
