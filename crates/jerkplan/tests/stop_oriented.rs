@@ -63,6 +63,8 @@ struct Stopped {
     translation: f64,
     rotation: f64,
     done: f64,
+    /// The orientation at rest.
+    q: [f64; 4],
 }
 
 /// The set-points of a stream run until `done` (at most `limit` ticks),
@@ -139,6 +141,7 @@ fn run_to_rest<B: jerkplan::stream::StreamBuffers>(
         end.q
     );
     assert_eq!(norm(&end.w), 0.0, "rotation at rest");
+    out.q = end.q;
     out
 }
 
@@ -562,3 +565,61 @@ const TIGHT_TRANSLATION_CONSTANT_JERK: [f64; 15] = [
     127.0, 270.0, 267.0, 170.0, 60.0, 103.0, 229.0, 239.0, 161.0, 57.0, 91.0, 209.0, 220.0, 152.0,
     54.0,
 ];
+
+/// The rule for the rotation at a stop in a blend (design §5, "Stopping
+/// with orientations"): before the blend's middle the rotation in progress
+/// is the section into the corner, which finishes at the corner's
+/// orientation; after it the next section has begun, and it finishes at
+/// the next way point's. The §5.2 path with orientations, every shape, σ =
+/// 0.1, 0.3, 0.7, 0.9 of each blend.
+#[test]
+fn a_stop_in_a_blend_rests_in_the_section_end_orientation() {
+    let lim = Limits::new(259.0, 890.0, 8900.0).unwrap();
+    let (pts, qs) = section_5_2();
+    let same = |a: &[f64; 4], b: &[f64; 4]| {
+        let n = norm(b);
+        let dot: f64 = a.iter().zip(b).map(|(x, y)| x * y / n).sum();
+        (dot.abs() - 1.0).abs() < 1e-9
+    };
+    for shape in Shape::ALL {
+        let mut blends = vec![];
+        offline(&pts, 2, &qs, lim, loose(), shape, 10.0, &mut |path| {
+            for p in path.pieces().filter(|p| p.kind == PieceKind::Blend) {
+                for x in [0.1, 0.3, 0.7, 0.9] {
+                    let k = ((p.start + x * (p.end - p.start)) / DT).round() as u64;
+                    blends.push((k, p.waypoint, x));
+                }
+            }
+        });
+        assert_eq!(blends.len(), 12, "{shape:?}");
+        let mut braked = 0;
+        for (k, corner, x) in blends {
+            let (s, _) = stop_at::<2>(&pts, &qs, lim, loose(), shape, 10.0, k).unwrap();
+            // Whether the stop re-timed the blend (no piece of the path
+            // during it); where it finishes the blend instead (quicker,
+            // or `smooth`), the rule applies at the blend's end.
+            let mut probe = oriented::<2>(&pts, &qs, lim, loose(), shape, 10.0);
+            let (mut p, mut v, mut a, mut j) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+            for _ in 0..k {
+                probe.next(&mut p, &mut v, &mut a, &mut j);
+            }
+            probe.stop().unwrap();
+            let in_brake = probe.next(&mut p, &mut v, &mut a, &mut j).piece.is_none();
+            braked += usize::from(in_brake);
+            let want = if in_brake && x < 0.5 {
+                corner
+            } else {
+                corner + 1
+            };
+            assert!(
+                same(&s.q, &qs[want]),
+                "{shape:?} corner {corner} σ {x}: {:?}",
+                s.q
+            );
+        }
+        // The brake was exercised before the middle and after it.
+        if shape != Shape::Smooth {
+            assert!(braked >= 10, "{shape:?}: {braked} of 12 re-timed the blend");
+        }
+    }
+}
