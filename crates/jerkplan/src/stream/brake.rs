@@ -250,12 +250,18 @@ fn cubic(x: &State, t: f64) -> State {
 }
 
 /// Pieces of constant `ẅ`: piece `i` runs for `dt[i]` from `x[i]` (`x[i].j`
-/// its `ẅ`).
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// its `ẅ`), for `i < n` (the entries past `n` are scratch, never read).
+#[derive(Clone, Copy, Debug)]
 struct Pieces {
     n: usize,
     x: [State; PIECES],
     dt: [f64; PIECES],
+}
+
+impl PartialEq for Pieces {
+    fn eq(&self, other: &Pieces) -> bool {
+        self.used() == other.used()
+    }
 }
 
 impl Pieces {
@@ -281,6 +287,16 @@ impl Pieces {
 
     fn duration(&self) -> f64 {
         self.dt.iter().take(self.n).sum()
+    }
+
+    /// `n` and the entries before it.
+    fn used(&self) -> (usize, &[State], &[f64]) {
+        let n = self.n.min(PIECES);
+        (
+            n,
+            self.x.get(..n).unwrap_or(&[]),
+            self.dt.get(..n).unwrap_or(&[]),
+        )
     }
 
     fn iter(&self) -> impl Iterator<Item = (&State, &f64)> {
@@ -409,13 +425,13 @@ fn finish(
         return None;
     }
     let on_blend = 2.0 * room.eps * (1.0 - room.sigma0);
-    let base = *out;
+    let base_n = out.n;
     let checked = |out: &Pieces| {
         let rest = out.iter().last().map_or(x.p, |(y, dt)| cubic(y, *dt).p);
         (rest <= room_len
             && out
                 .iter()
-                .skip(base.n)
+                .skip(base_n)
                 .all(|(y, dt)| room.piece_holds(y, *dt)))
         .then_some(())
     };
@@ -449,7 +465,7 @@ fn finish(
             }
         }
     }
-    *out = base;
+    out.n = base_n;
     if fade && d > 0.0 && t_end.is_finite() && t_end > 0.0 {
         let y = out.push(State { j: d / t_end, ..*x }, t_end)?;
         line_stop(&State { j: 0.0, ..y }, jm, am, out)?;
@@ -503,13 +519,18 @@ fn staged(
         }
     };
     let mut best: Option<Staged> = None;
-    let mut done = run;
-    if finish(room, &x, along, room_len, fade, &mut done).is_some() {
-        keep(&mut best, &done);
+    // Two buffers whose first pieces are always `run`'s: a try is built
+    // after them in `bufs[free]`, and the last that passed is the other
+    // (no copy of the pieces per try; a piece past `n` is never read).
+    let mut bufs = [run; 2];
+    let mut free = 0;
+    if finish(room, &x, along, room_len, fade, &mut bufs[0]).is_some() {
+        keep(&mut best, &bufs[0]);
     }
     for _ in 0..STAGES {
-        // A stage from x to the end deceleration a1, and a finish after it.
-        let tried = |a1: f64| -> Option<Pieces> {
+        // A stage from x to the end deceleration a1, and a finish after it,
+        // into `done` (after `run`'s pieces).
+        let tried = |a1: f64, done: &mut Pieces| -> Option<()> {
             let y = State {
                 j: (a1 - x.a) / dt,
                 ..x
@@ -518,48 +539,50 @@ fn staged(
             if !(e.v >= 0.0 && 2.0 * jm * e.v >= e.a * e.a && room.piece_holds(&y, dt)) {
                 return None;
             }
-            let mut done = run;
+            done.n = run.n;
             done.push(y, dt)?;
-            finish(
-                room,
-                &State { j: 0.0, ..e },
-                along,
-                room_len,
-                fade,
-                &mut done,
-            )?;
-            Some(done)
+            finish(room, &State { j: 0.0, ..e }, along, room_len, fade, done)
+        };
+        // A try into the free buffer; where it passes, that buffer holds
+        // the stop found and the other is free.
+        let try_into = |a1: f64, bufs: &mut [Pieces; 2], free: &mut usize| -> bool {
+            let passed = bufs.get_mut(*free).and_then(|d| tried(a1, d)).is_some();
+            if passed {
+                *free = 1 - *free;
+            }
+            passed
         };
         let reach = reach * jm * dt;
         let (most, hold, least) = ((x.a - reach).max(-am).min(x.a), x.a, (x.a + reach).min(0.0));
-        let (mut good, mut bad, mut found) = (hold, most, tried(most));
-        if found.is_some() {
+        let (mut good, mut bad) = (hold, most);
+        let mut found = try_into(most, &mut bufs, &mut free);
+        if found {
             good = most;
         } else {
-            found = tried(hold);
-            if found.is_none() && fade {
+            found = try_into(hold, &mut bufs, &mut free);
+            if !found && fade {
                 // Holding fails: brake less (ẅ > 0, cancelling part of the
                 // curve's jerk), the least change that passes.
-                found = tried(least);
-                if found.is_some() {
+                found = try_into(least, &mut bufs, &mut free);
+                if found {
                     (good, bad) = (least, hold);
                 }
             }
             for _ in 0..STAGE_HALVINGS {
                 let mid = 0.5 * (good + bad);
-                match tried(mid) {
-                    Some(d) => {
-                        good = mid;
-                        found = Some(d);
-                    }
-                    None => bad = mid,
+                if try_into(mid, &mut bufs, &mut free) {
+                    good = mid;
+                    found = true;
+                } else {
+                    bad = mid;
                 }
             }
         }
-        let Some(done) = found else {
+        let done = bufs.get(1 - free);
+        let Some(done) = done.filter(|_| found) else {
             break;
         };
-        keep(&mut best, &done);
+        keep(&mut best, done);
         let y = State {
             j: (good - x.a) / dt,
             ..x
@@ -567,6 +590,11 @@ fn staged(
         let Some(e) = run.push(y, dt) else {
             break;
         };
+        // The buffers' first pieces follow `run`'s.
+        for b in bufs.iter_mut() {
+            b.n = run.n - 1;
+            b.push(y, dt);
+        }
         x = State { j: 0.0, ..e };
         if x.p >= on_blend {
             // On the line: the finish is the quickest 1-D stop from here.
