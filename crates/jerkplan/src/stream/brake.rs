@@ -731,6 +731,11 @@ impl Room<'_> {
         hi: f64,
     ) -> bool {
         let eps = self.eps;
+        if !COPY && lo >= 1.0 {
+            if let Some(holds) = self.line_stretch(w, wd, jj.0) {
+                return holds;
+            }
+        }
         let (f1, f2, f3) = if lo >= 1.0 {
             ((1.0, 1.0), (0.0, 0.0), (0.0, 0.0))
         } else {
@@ -770,17 +775,24 @@ impl Room<'_> {
             (0.5 * w.0 * r.0, 0.5 * w.1 * r.1)
         };
         let ca = mul(w2, f2);
-        let cb1 = mul(mul((1.5 * r.0, 1.5 * r.1), wd), f2);
-        let cb2 = mul((0.25 * w.0 * r.0 * r.0, 0.25 * w.1 * r.1 * r.1), f3);
-        let cb = (cb1.0 + cb2.0, cb1.1 + cb2.1);
+        // B only where the acceleration holds (the jerk's bound is not
+        // needed where it does not).
+        let cb = || {
+            let cb1 = mul(mul((1.5 * r.0, 1.5 * r.1), wd), f2);
+            let cb2 = mul((0.25 * w.0 * r.0 * r.0, 0.25 * w.1 * r.1 * r.1), f3);
+            (cb1.0 + cb2.0, cb1.1 + cb2.1)
+        };
+        // The staged stop's `ẅ` is one value on a stretch (`jj.0 = jj.1`):
+        // its corners once.
+        let xs = if COPY { 2 } else { 1 };
         match self.limits {
             StreamLimits::Norm(l) => {
                 let d2 = self.d * self.d;
                 let g2 = |f: f64| 1.0 - d2 * f * (1.0 - f);
                 let g2 = g2(f1.0).max(g2(f1.1)).clamp(0.0, 1.0);
-                let top = |x: (f64, f64), y: (f64, f64)| {
+                let top = |x: (f64, f64), y: (f64, f64), xs: usize| {
                     let mut m = 0.0f64;
-                    for xx in [x.0, x.1] {
+                    for xx in [x.0, x.1].into_iter().take(xs) {
                         for yy in [y.0, y.1] {
                             for f in [f1.0, f1.1] {
                                 let c = f - 0.5;
@@ -791,27 +803,68 @@ impl Room<'_> {
                     m
                 };
                 let (ma, mj) = (l.max_acceleration(), l.max_jerk());
-                top(wd, ca) <= ma * ma && top(jj, cb) <= mj * mj
+                top(wd, ca, 2) <= ma * ma && top(jj, cb(), xs) <= mj * mj
             }
-            StreamLimits::PerAxis { a, j, .. } => (0..self.dim).all(|k| {
-                let (Some(u1), Some(du), Some(am), Some(jm)) =
-                    (self.u1.get(k), self.du_signed.get(k), a.get(k), j.get(k))
-                else {
-                    return false;
-                };
-                let top = |x: (f64, f64), y: (f64, f64)| {
+            StreamLimits::PerAxis { a, j, .. } => {
+                // Every axis's acceleration, then (B computed once) every
+                // axis's jerk: the same outcome as axis by axis.
+                let axis = |k: usize, x: (f64, f64), y: (f64, f64), xs: usize, lim: &[f64]| {
+                    let (Some(u1), Some(du), Some(m_lim)) =
+                        (self.u1.get(k), self.du_signed.get(k), lim.get(k))
+                    else {
+                        return false;
+                    };
                     let mut m = 0.0f64;
-                    for xx in [x.0, x.1] {
+                    for xx in [x.0, x.1].into_iter().take(xs) {
                         for yy in [y.0, y.1] {
                             for f in [f1.0, f1.1] {
                                 m = m.max(fabs(xx * (u1 + du * f) + du * yy));
                             }
                         }
                     }
-                    m
+                    m <= *m_lim
                 };
-                top(wd, ca) <= *am && top(jj, cb) <= *jm
-            }),
+                if !(0..self.dim).all(|k| axis(k, wd, ca, 2, a)) {
+                    return false;
+                }
+                let cb = cb();
+                (0..self.dim).all(|k| axis(k, jj, cb, xs, j))
+            }
+        }
+    }
+
+    /// [`Room::signed_stretch`] of the staged stop on the outgoing line
+    /// (`σ = 1`: `f' = 1`, `f'' = f''' = 0`), in closed form: the curve's
+    /// terms vanish and the bound is `|ẇ·g|` and `|ẅ·g|` with `g = u2`,
+    /// the same outcome bit for bit (its `A`, `B` are zeros, `|g|² = 1` in
+    /// norm). `None` where a number is too large for that argument (an
+    /// overflow), left to the general bound.
+    fn line_stretch(&self, w: (f64, f64), wd: (f64, f64), j: f64) -> Option<bool> {
+        let small = |x: f64| fabs(x) < 1e100;
+        let (r0, r1) = (w.0 / self.eps, w.1 / self.eps);
+        if !(small(w.0) && small(w.1) && small(r0) && small(r1)) {
+            return None;
+        }
+        if !(small(wd.0) && small(wd.1) && small(j) && self.d <= 2.5) {
+            return None;
+        }
+        match self.limits {
+            StreamLimits::Norm(l) => {
+                let (ma, mj) = (l.max_acceleration(), l.max_jerk());
+                let ta = 0.0f64.max(wd.0 * wd.0).max(wd.1 * wd.1);
+                let tj = 0.0f64.max(j * j);
+                Some(ta <= ma * ma && tj <= mj * mj)
+            }
+            StreamLimits::PerAxis { a, j: jl, .. } => Some((0..self.dim).all(|k| {
+                let (Some(u1), Some(du), Some(am), Some(jm)) =
+                    (self.u1.get(k), self.du_signed.get(k), a.get(k), jl.get(k))
+                else {
+                    return false;
+                };
+                let g = u1 + du * 1.0;
+                let ta = 0.0f64.max(fabs(wd.0 * g)).max(fabs(wd.1 * g));
+                ta <= *am && 0.0f64.max(fabs(j * g)) <= *jm
+            })),
         }
     }
 
