@@ -11,7 +11,11 @@
 //!
 //! ```text
 //! cargo run --release -p jerkplan --example blend_stop_hash
+//! cargo run --release -p jerkplan --example blend_stop_hash -- --list
 //! ```
+//!
+//! With `--list`, each stop's ticks from `stop()` to rest, one a line (to
+//! compare two builds stop by stop where the hashes differ).
 
 use jerkplan::path::{plan_path, AxisLimits, PathLimits, PathOptions, PieceKind, WaypointPlan};
 use jerkplan::stream::{ArrayBuffers, Status, Stream, StreamLimits};
@@ -33,6 +37,7 @@ struct Hash {
     h: u64,
     stops: usize,
     ticks: u64,
+    list: bool,
 }
 
 impl Hash {
@@ -109,6 +114,7 @@ fn blends<const D: usize>(
                     Err(_) => u64::MAX,
                 });
                 hash.stops += 1;
+                let before = hash.ticks;
                 loop {
                     let sp = c.next(&mut p, &mut v, &mut a, &mut j);
                     for x in p.iter().chain(&v).chain(&a).chain(&j) {
@@ -119,6 +125,9 @@ fn blends<const D: usize>(
                     if sp.status == Status::Done {
                         break;
                     }
+                }
+                if hash.list {
+                    println!("{} {}", hash.stops, hash.ticks - before);
                 }
             }
             if run.next(&mut p, &mut v, &mut a, &mut j).status == Status::Done {
@@ -177,6 +186,7 @@ fn main() {
         h: 0xcbf2_9ce4_8422_2325,
         stops: 0,
         ticks: 0,
+        list: std::env::args().any(|a| a == "--list"),
     };
     // The thesis §5.2 path, thesis limits, tightness 10 mm.
     let (v, a, j) = (259.0, 890.0, 8900.0);
