@@ -824,6 +824,11 @@ impl Room<'_> {
                     }
                     m <= *m_lim
                 };
+                if COPY {
+                    // `smooth`'s: axis by axis (measured quicker there).
+                    let cb = cb();
+                    return (0..self.dim).all(|k| axis(k, wd, ca, 2, a) && axis(k, jj, cb, 2, j));
+                }
                 if !(0..self.dim).all(|k| axis(k, wd, ca, 2, a)) {
                     return false;
                 }
