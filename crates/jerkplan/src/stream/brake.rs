@@ -803,7 +803,21 @@ impl Room<'_> {
                     m
                 };
                 let (ma, mj) = (l.max_acceleration(), l.max_jerk());
-                top(wd, ca, 2) <= ma * ma && top(jj, cb(), xs) <= mj * mj
+                // A cheap bound of `top` first: the same three terms from
+                // the corners' largest magnitudes, by the same operations.
+                // Rounding is monotone, so each computed term of a corner is
+                // at most its counterpart here and every corner's computed
+                // value at most this one: where it holds, so does `top`
+                // (the same outcome); else `top` decides. NaN never holds.
+                let c_top = fabs(f1.0 - 0.5).max(fabs(f1.1 - 0.5));
+                let quick = |x: (f64, f64), y: (f64, f64), lim: f64| {
+                    let (xm, ym) = (fabs(x.0).max(fabs(x.1)), fabs(y.0).max(fabs(y.1)));
+                    xm * xm * g2 + 2.0 * d2 * xm * ym * c_top + d2 * ym * ym <= lim
+                };
+                let holds = |x: (f64, f64), y: (f64, f64), xs: usize, lim: f64| {
+                    quick(x, y, lim) || top(x, y, xs) <= lim
+                };
+                holds(wd, ca, 2, ma * ma) && holds(jj, cb(), xs, mj * mj)
             }
             StreamLimits::PerAxis { a, j, .. } => {
                 // Every axis's acceleration, then (B computed once) every
@@ -814,6 +828,16 @@ impl Room<'_> {
                     else {
                         return false;
                     };
+                    if !COPY {
+                        // A cheap bound first, as the norm's: every
+                        // corner's computed |x·g + Δu·y| is at most this
+                        // (rounding is monotone), the same outcome.
+                        let g = fabs(u1 + du * f1.0).max(fabs(u1 + du * f1.1));
+                        let (xm, ym) = (fabs(x.0).max(fabs(x.1)), fabs(y.0).max(fabs(y.1)));
+                        if xm * g + fabs(*du) * ym <= *m_lim {
+                            return true;
+                        }
+                    }
                     let mut m = 0.0f64;
                     for xx in [x.0, x.1].into_iter().take(xs) {
                         for yy in [y.0, y.1] {
