@@ -250,12 +250,18 @@ fn cubic(x: &State, t: f64) -> State {
 }
 
 /// Pieces of constant `ẅ`: piece `i` runs for `dt[i]` from `x[i]` (`x[i].j`
-/// its `ẅ`).
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// its `ẅ`), for `i < n` (the entries past `n` are scratch, never read).
+#[derive(Clone, Copy, Debug)]
 struct Pieces {
     n: usize,
     x: [State; PIECES],
     dt: [f64; PIECES],
+}
+
+impl PartialEq for Pieces {
+    fn eq(&self, other: &Pieces) -> bool {
+        self.used() == other.used()
+    }
 }
 
 impl Pieces {
@@ -281,6 +287,16 @@ impl Pieces {
 
     fn duration(&self) -> f64 {
         self.dt.iter().take(self.n).sum()
+    }
+
+    /// `n` and the entries before it.
+    fn used(&self) -> (usize, &[State], &[f64]) {
+        let n = self.n.min(PIECES);
+        (
+            n,
+            self.x.get(..n).unwrap_or(&[]),
+            self.dt.get(..n).unwrap_or(&[]),
+        )
     }
 
     fn iter(&self) -> impl Iterator<Item = (&State, &f64)> {
@@ -409,13 +425,13 @@ fn finish(
         return None;
     }
     let on_blend = 2.0 * room.eps * (1.0 - room.sigma0);
-    let base = *out;
+    let base_n = out.n;
     let checked = |out: &Pieces| {
         let rest = out.iter().last().map_or(x.p, |(y, dt)| cubic(y, *dt).p);
         (rest <= room_len
             && out
                 .iter()
-                .skip(base.n)
+                .skip(base_n)
                 .all(|(y, dt)| room.piece_holds(y, *dt)))
         .then_some(())
     };
@@ -449,7 +465,7 @@ fn finish(
             }
         }
     }
-    *out = base;
+    out.n = base_n;
     if fade && d > 0.0 && t_end.is_finite() && t_end > 0.0 {
         let y = out.push(State { j: d / t_end, ..*x }, t_end)?;
         line_stop(&State { j: 0.0, ..y }, jm, am, out)?;
@@ -503,13 +519,18 @@ fn staged(
         }
     };
     let mut best: Option<Staged> = None;
-    let mut done = run;
-    if finish(room, &x, along, room_len, fade, &mut done).is_some() {
-        keep(&mut best, &done);
+    // Two buffers whose first pieces are always `run`'s: a try is built
+    // after them in `bufs[free]`, and the last that passed is the other
+    // (no copy of the pieces per try; a piece past `n` is never read).
+    let mut bufs = [run; 2];
+    let mut free = 0;
+    if finish(room, &x, along, room_len, fade, &mut bufs[0]).is_some() {
+        keep(&mut best, &bufs[0]);
     }
     for _ in 0..STAGES {
-        // A stage from x to the end deceleration a1, and a finish after it.
-        let tried = |a1: f64| -> Option<Pieces> {
+        // A stage from x to the end deceleration a1, and a finish after it,
+        // into `done` (after `run`'s pieces).
+        let tried = |a1: f64, done: &mut Pieces| -> Option<()> {
             let y = State {
                 j: (a1 - x.a) / dt,
                 ..x
@@ -518,48 +539,50 @@ fn staged(
             if !(e.v >= 0.0 && 2.0 * jm * e.v >= e.a * e.a && room.piece_holds(&y, dt)) {
                 return None;
             }
-            let mut done = run;
+            done.n = run.n;
             done.push(y, dt)?;
-            finish(
-                room,
-                &State { j: 0.0, ..e },
-                along,
-                room_len,
-                fade,
-                &mut done,
-            )?;
-            Some(done)
+            finish(room, &State { j: 0.0, ..e }, along, room_len, fade, done)
+        };
+        // A try into the free buffer; where it passes, that buffer holds
+        // the stop found and the other is free.
+        let try_into = |a1: f64, bufs: &mut [Pieces; 2], free: &mut usize| -> bool {
+            let passed = bufs.get_mut(*free).and_then(|d| tried(a1, d)).is_some();
+            if passed {
+                *free = 1 - *free;
+            }
+            passed
         };
         let reach = reach * jm * dt;
         let (most, hold, least) = ((x.a - reach).max(-am).min(x.a), x.a, (x.a + reach).min(0.0));
-        let (mut good, mut bad, mut found) = (hold, most, tried(most));
-        if found.is_some() {
+        let (mut good, mut bad) = (hold, most);
+        let mut found = try_into(most, &mut bufs, &mut free);
+        if found {
             good = most;
         } else {
-            found = tried(hold);
-            if found.is_none() && fade {
+            found = try_into(hold, &mut bufs, &mut free);
+            if !found && fade {
                 // Holding fails: brake less (ẅ > 0, cancelling part of the
                 // curve's jerk), the least change that passes.
-                found = tried(least);
-                if found.is_some() {
+                found = try_into(least, &mut bufs, &mut free);
+                if found {
                     (good, bad) = (least, hold);
                 }
             }
             for _ in 0..STAGE_HALVINGS {
                 let mid = 0.5 * (good + bad);
-                match tried(mid) {
-                    Some(d) => {
-                        good = mid;
-                        found = Some(d);
-                    }
-                    None => bad = mid,
+                if try_into(mid, &mut bufs, &mut free) {
+                    good = mid;
+                    found = true;
+                } else {
+                    bad = mid;
                 }
             }
         }
-        let Some(done) = found else {
+        let done = bufs.get(1 - free);
+        let Some(done) = done.filter(|_| found) else {
             break;
         };
-        keep(&mut best, &done);
+        keep(&mut best, done);
         let y = State {
             j: (good - x.a) / dt,
             ..x
@@ -567,6 +590,11 @@ fn staged(
         let Some(e) = run.push(y, dt) else {
             break;
         };
+        // The buffers' first pieces follow `run`'s.
+        for b in bufs.iter_mut() {
+            b.n = run.n - 1;
+            b.push(y, dt);
+        }
         x = State { j: 0.0, ..e };
         if x.p >= on_blend {
             // On the line: the finish is the quickest 1-D stop from here.
@@ -703,6 +731,11 @@ impl Room<'_> {
         hi: f64,
     ) -> bool {
         let eps = self.eps;
+        if !COPY && lo >= 1.0 {
+            if let Some(holds) = self.line_stretch(w, wd, jj.0) {
+                return holds;
+            }
+        }
         let (f1, f2, f3) = if lo >= 1.0 {
             ((1.0, 1.0), (0.0, 0.0), (0.0, 0.0))
         } else {
@@ -742,17 +775,24 @@ impl Room<'_> {
             (0.5 * w.0 * r.0, 0.5 * w.1 * r.1)
         };
         let ca = mul(w2, f2);
-        let cb1 = mul(mul((1.5 * r.0, 1.5 * r.1), wd), f2);
-        let cb2 = mul((0.25 * w.0 * r.0 * r.0, 0.25 * w.1 * r.1 * r.1), f3);
-        let cb = (cb1.0 + cb2.0, cb1.1 + cb2.1);
+        // B only where the acceleration holds (the jerk's bound is not
+        // needed where it does not).
+        let cb = || {
+            let cb1 = mul(mul((1.5 * r.0, 1.5 * r.1), wd), f2);
+            let cb2 = mul((0.25 * w.0 * r.0 * r.0, 0.25 * w.1 * r.1 * r.1), f3);
+            (cb1.0 + cb2.0, cb1.1 + cb2.1)
+        };
+        // The staged stop's `ẅ` is one value on a stretch (`jj.0 = jj.1`):
+        // its corners once.
+        let xs = if COPY { 2 } else { 1 };
         match self.limits {
             StreamLimits::Norm(l) => {
                 let d2 = self.d * self.d;
                 let g2 = |f: f64| 1.0 - d2 * f * (1.0 - f);
                 let g2 = g2(f1.0).max(g2(f1.1)).clamp(0.0, 1.0);
-                let top = |x: (f64, f64), y: (f64, f64)| {
+                let top = |x: (f64, f64), y: (f64, f64), xs: usize| {
                     let mut m = 0.0f64;
-                    for xx in [x.0, x.1] {
+                    for xx in [x.0, x.1].into_iter().take(xs) {
                         for yy in [y.0, y.1] {
                             for f in [f1.0, f1.1] {
                                 let c = f - 0.5;
@@ -763,27 +803,97 @@ impl Room<'_> {
                     m
                 };
                 let (ma, mj) = (l.max_acceleration(), l.max_jerk());
-                top(wd, ca) <= ma * ma && top(jj, cb) <= mj * mj
-            }
-            StreamLimits::PerAxis { a, j, .. } => (0..self.dim).all(|k| {
-                let (Some(u1), Some(du), Some(am), Some(jm)) =
-                    (self.u1.get(k), self.du_signed.get(k), a.get(k), j.get(k))
-                else {
-                    return false;
+                // A cheap bound of `top` first: the same three terms from
+                // the corners' largest magnitudes, by the same operations.
+                // Rounding is monotone, so each computed term of a corner is
+                // at most its counterpart here and every corner's computed
+                // value at most this one: where it holds, so does `top`
+                // (the same outcome); else `top` decides. NaN never holds.
+                let c_top = fabs(f1.0 - 0.5).max(fabs(f1.1 - 0.5));
+                let quick = |x: (f64, f64), y: (f64, f64), lim: f64| {
+                    let (xm, ym) = (fabs(x.0).max(fabs(x.1)), fabs(y.0).max(fabs(y.1)));
+                    xm * xm * g2 + 2.0 * d2 * xm * ym * c_top + d2 * ym * ym <= lim
                 };
-                let top = |x: (f64, f64), y: (f64, f64)| {
+                let holds = |x: (f64, f64), y: (f64, f64), xs: usize, lim: f64| {
+                    quick(x, y, lim) || top(x, y, xs) <= lim
+                };
+                holds(wd, ca, 2, ma * ma) && holds(jj, cb(), xs, mj * mj)
+            }
+            StreamLimits::PerAxis { a, j, .. } => {
+                // Every axis's acceleration, then (B computed once) every
+                // axis's jerk: the same outcome as axis by axis.
+                let axis = |k: usize, x: (f64, f64), y: (f64, f64), xs: usize, lim: &[f64]| {
+                    let (Some(u1), Some(du), Some(m_lim)) =
+                        (self.u1.get(k), self.du_signed.get(k), lim.get(k))
+                    else {
+                        return false;
+                    };
+                    if !COPY {
+                        // A cheap bound first, as the norm's: every
+                        // corner's computed |x·g + Δu·y| is at most this
+                        // (rounding is monotone), the same outcome.
+                        let g = fabs(u1 + du * f1.0).max(fabs(u1 + du * f1.1));
+                        let (xm, ym) = (fabs(x.0).max(fabs(x.1)), fabs(y.0).max(fabs(y.1)));
+                        if xm * g + fabs(*du) * ym <= *m_lim {
+                            return true;
+                        }
+                    }
                     let mut m = 0.0f64;
-                    for xx in [x.0, x.1] {
+                    for xx in [x.0, x.1].into_iter().take(xs) {
                         for yy in [y.0, y.1] {
                             for f in [f1.0, f1.1] {
                                 m = m.max(fabs(xx * (u1 + du * f) + du * yy));
                             }
                         }
                     }
-                    m
+                    m <= *m_lim
                 };
-                top(wd, ca) <= *am && top(jj, cb) <= *jm
-            }),
+                if COPY {
+                    // `smooth`'s: axis by axis (measured quicker there).
+                    let cb = cb();
+                    return (0..self.dim).all(|k| axis(k, wd, ca, 2, a) && axis(k, jj, cb, 2, j));
+                }
+                if !(0..self.dim).all(|k| axis(k, wd, ca, 2, a)) {
+                    return false;
+                }
+                let cb = cb();
+                (0..self.dim).all(|k| axis(k, jj, cb, xs, j))
+            }
+        }
+    }
+
+    /// [`Room::signed_stretch`] of the staged stop on the outgoing line
+    /// (`σ = 1`: `f' = 1`, `f'' = f''' = 0`), in closed form: the curve's
+    /// terms vanish and the bound is `|ẇ·g|` and `|ẅ·g|` with `g = u2`,
+    /// the same outcome bit for bit (its `A`, `B` are zeros, `|g|² = 1` in
+    /// norm). `None` where a number is too large for that argument (an
+    /// overflow), left to the general bound.
+    fn line_stretch(&self, w: (f64, f64), wd: (f64, f64), j: f64) -> Option<bool> {
+        let small = |x: f64| fabs(x) < 1e100;
+        let (r0, r1) = (w.0 / self.eps, w.1 / self.eps);
+        if !(small(w.0) && small(w.1) && small(r0) && small(r1)) {
+            return None;
+        }
+        if !(small(wd.0) && small(wd.1) && small(j) && self.d <= 2.5) {
+            return None;
+        }
+        match self.limits {
+            StreamLimits::Norm(l) => {
+                let (ma, mj) = (l.max_acceleration(), l.max_jerk());
+                let ta = 0.0f64.max(wd.0 * wd.0).max(wd.1 * wd.1);
+                let tj = 0.0f64.max(j * j);
+                Some(ta <= ma * ma && tj <= mj * mj)
+            }
+            StreamLimits::PerAxis { a, j: jl, .. } => Some((0..self.dim).all(|k| {
+                let (Some(u1), Some(du), Some(am), Some(jm)) =
+                    (self.u1.get(k), self.du_signed.get(k), a.get(k), jl.get(k))
+                else {
+                    return false;
+                };
+                let g = u1 + du * 1.0;
+                let ta = 0.0f64.max(fabs(wd.0 * g)).max(fabs(wd.1 * g));
+                ta <= *am && 0.0f64.max(fabs(j * g)) <= *jm
+            })),
         }
     }
 
