@@ -17,9 +17,10 @@ use crate::ramp::RampKinematics;
 use crate::shape::{Shape, ShapeData};
 use crate::tolerance::{
     ANYSTATE_DISTANCE_ULPS, ANYSTATE_END_RELATIVE, DISTANCE_RELATIVE, LIMIT_NORMAL_MIN,
-    PEAK_RISE_RELATIVE, PIECE_DURATION_RELATIVE,
+    PEAK_RISE_RELATIVE, PIECE_DURATION_RELATIVE, SUBNORMAL_STEP, TINY_HEADROOM_EXPONENT,
+    TINY_SCALE_EXPONENT,
 };
-use libm::{fabs, sqrt};
+use libm::{fabs, ilogb, scalbn, sqrt};
 
 /// Most quintics in a segment: the thesis's 3 per velocity ramp and one
 /// cruise (7), plus, from any state, a start-jerk release, a brake (ramp and
@@ -487,10 +488,78 @@ pub(crate) struct Prepared<'a> {
     pub t_prefix: f64,
     /// Position where the solver's plan starts.
     pub p_start: f64,
-    /// The normalised units: time `a/j` and distance `a³/j²`.
+    /// The normalised units: time `a/j` (scaled by `2^scale`, below).
     pub t_u: f64,
-    /// Distance unit.
+    /// The distance unit `a³/j²` before the scale (see [`Prepared::distance`]).
     pub x_u: f64,
+    /// The tiny request's scale exponent `k` ([`tiny_scale`], design §8):
+    /// the plan is solved in units of time `2^k·a/j`, speed `2^2k·a²/j`
+    /// and distance `2^3k·a³/j²`; 0 for every request of order one.
+    pub scale: i32,
+}
+
+impl Prepared<'_> {
+    /// A normalised distance `x` in the user's units: `x·2^3k·a³/j²`, the
+    /// scale applied last, so that a distance unit below the subnormals
+    /// (`2^3k·a³/j²` rounds to few bits or to 0 for the smallest moves)
+    /// never enters the product.
+    pub fn distance(&self, x: f64) -> f64 {
+        scalbn(x * self.x_u, 3 * self.scale)
+    }
+}
+
+/// The exponent `k ≤ 0` that brings a tiny request to order `2^-8` of its
+/// limits (design §8, "Tiny requests"), or 0.
+///
+/// The solver works in units of the acceleration limit (`a/j`, `a²/j`,
+/// `a³/j²`), where its polynomials in the request's numbers reach degree
+/// six: a request whose scale `σ = max(|d|^(1/3), |v1|^(1/2), |v2|^(1/2),
+/// |a1|)` (normalised) is below ~1e-54 underflows there (a move of
+/// 1e-315 at limits of 2, or one of 1e-162 from a speed of its own scale,
+/// `(D²·jmax)^(1/3)`, was refused `OutOfRange`). Far below every limit only
+/// the jerk limit acts, and that problem is invariant under
+/// `t → λt, v → λ²v, a → λa, x → λ³x`: so such a request is solved under
+/// the tighter limits `λ·amax` and (normalised) `vmax = 1`, with `λ = 2^k`
+/// putting `σ/λ` in `[2^-8, 2^-7)` — the limits stay more than 2^7 times
+/// beyond anything the plan reaches, so they are not active and the plan
+/// is the same one (the time-optimal one for constant jerk), and it keeps
+/// the true limits. Powers of two scale every input exactly. A request with
+/// `σ ≥ 2^-64`, or one whose normalised speed limit is below `2^18·σ²`
+/// (the velocity limit may be active), keeps `k = 0`: every plan of order one is
+/// unchanged. Exponents by `ilogb` (to ±1), never by a quotient that could
+/// itself underflow (`5e-324/2` rounds to 0). `units` are the (usable)
+/// acceleration limit and the speed and distance units `a²/j`, `a³/j²`.
+fn tiny_scale(st: &State, p2: f64, v2: f64, v_max: f64, units: [f64; 3]) -> i32 {
+    let (d, v1, a1) = (p2 - st.p, st.v, st.a);
+    let [a_max, v_u, x_u] = units;
+    let log2 = |x: f64| {
+        if x != 0.0 && x.is_finite() {
+            Some(ilogb(fabs(x)))
+        } else {
+            None
+        }
+    };
+    let (Some(ev), Some(ea), Some(ex)) = (log2(v_u), log2(a_max), log2(x_u)) else {
+        return 0;
+    };
+    // floor(e / n), rounded up by one: σ's exponent from above.
+    let root = |e: i32, n: i32| e.div_euclid(n) + 1;
+    let parts = [
+        log2(d).map(|e| root(e - ex, 3)),
+        log2(v1).map(|e| root(e - ev, 2)),
+        log2(v2).map(|e| root(e - ev, 2)),
+        log2(a1).map(|e| e - ea + 1),
+    ];
+    let Some(sigma) = parts.iter().flatten().copied().max() else {
+        return 0;
+    };
+    let Some(vm) = log2(v_max).map(|e| (e - ev).div_euclid(2)) else {
+        return 0;
+    };
+    if sigma >= TINY_SCALE_EXPONENT || vm < sigma + TINY_HEADROOM_EXPONENT + 1 {
+        return 0;
+    }
+    sigma + TINY_HEADROOM_EXPONENT
 }
 
 /// A solver for [`plan_any_with`]: the normalised plan to build, and the
@@ -574,15 +643,24 @@ fn plan_any_inner(
     let t_u = a_max / j_max;
     let v_u = a_max * t_u;
     let x_u = v_u * t_u;
-    let request = |st: &State, variant_first: bool, variant_last: bool| anystate::Request {
-        v1: st.v / v_u,
-        a1: (st.a / a_max).clamp(-1.0, 1.0),
-        v2: v2 / v_u,
-        d: (p2 - st.p) / x_u,
-        d_round: ANYSTATE_DISTANCE_ULPS * fabs(p2).max(fabs(st.p)) / x_u,
-        v_max: v_max / v_u,
-        variant_first,
-        variant_last,
+    // The request in units `2^k` times those (`k` of `tiny_scale`, 0 but
+    // for tiny requests): each input scaled by its power of two first,
+    // exactly, then divided by the unit (the distance's round-off in ulps
+    // of the positions; a difference of subnormals is exact). A scaled
+    // request's speed limit is 1: tighter than the true one (`tiny_scale`
+    // checks), and never reached.
+    let request = |st: &State, variant_first: bool, variant_last: bool, k: i32| {
+        let pos = fabs(p2).max(fabs(st.p));
+        anystate::Request {
+            v1: scalbn(st.v, -2 * k) / v_u,
+            a1: (scalbn(st.a, -k) / a_max).clamp(-1.0, 1.0),
+            v2: scalbn(v2, -2 * k) / v_u,
+            d: scalbn(p2 - st.p, -3 * k) / x_u,
+            d_round: ANYSTATE_DISTANCE_ULPS * scalbn(pos, -3 * k) / x_u,
+            v_max: if k == 0 { v_max / v_u } else { 1.0 },
+            variant_first,
+            variant_last,
+        }
     };
     let finite = |r: &anystate::Request| {
         [r.v1, r.v2, r.d, r.v_max, t_u, x_u]
@@ -606,7 +684,7 @@ fn plan_any_inner(
         && fabs(st.v) <= v_lim
         && fabs(r_shape) <= v_lim
     {
-        let req = request(&st, true, true);
+        let req = request(&st, true, true, 0);
         if finite(&req) {
             anystate::top_cruise(&data, &req)
         } else {
@@ -665,6 +743,17 @@ fn plan_any_inner(
     let mut variant_first = shape == Shape::Sine && st.a != 0.0;
     let mut variant_mid = false;
     let mut variant_last = shape == Shape::Sine && fabs(v2) > v_max;
+    // A tiny request (design §8, "Tiny requests") is solved in units `2^k`
+    // times the limits' (under the tighter limits `2^k·amax` and that speed
+    // limit): nothing above braked it, and no Sine cruise plan applies
+    // (both need a speed at the limit). The units below are the scaled
+    // ones: the pieces are built from them, in the user's units.
+    let k = if unbraked.is_none() && unbraked_variant.is_none() {
+        tiny_scale(&st, p2, v2, v_max, [a_max, v_u, x_u])
+    } else {
+        0
+    };
+    let (a_max, t_u_scaled, v_u) = (scalbn(a_max, k), scalbn(t_u, k), scalbn(v_u, 2 * k));
     // The solver's plan for `req` from the (braked) start `b`, with the
     // shape's constants `data`.
     let mut solve_from = |b: &AnyBuilder, data: &ShapeData, req: anystate::Request| {
@@ -674,14 +763,16 @@ fn plan_any_inner(
                 request: req,
                 t_prefix: b.t,
                 p_start: b.state.p,
-                t_u,
+                t_u: t_u_scaled,
                 x_u,
+                scale: k,
             })
         } else {
             Err(Error::OutOfRange)
         }
     };
-    let mut regular = solve_from(&b, &data, request(&st, variant_first, variant_last));
+    let t_u = t_u_scaled;
+    let mut regular = solve_from(&b, &data, request(&st, variant_first, variant_last, k));
     if let Some(free) = unbraked_variant {
         let variant = ShapeData {
             k_up: anystate::VARIANT_K,
@@ -692,7 +783,7 @@ fn plan_any_inner(
         };
         let req = anystate::Request {
             v_max: v_lim / v_u,
-            ..request(&free.state, true, true)
+            ..request(&free.state, true, true, 0)
         };
         let plan = solve_from(&free, &variant, req);
         let faster = match (&plan, &regular) {
@@ -818,8 +909,12 @@ fn plan_any_inner(
     if let Some(e) = seg.points.get(seg.n_pieces) {
         v_scale = v_scale.max(fabs(e.v));
     }
+    // Positions below `MIN_POSITIVE` round to an absolute grid
+    // (`SUBNORMAL_STEP`, 4 a piece), where the relative bound is below one
+    // step (a tiny request's, design §8).
     let scale = p_scale + travel;
-    let joins = fabs(b.state.p - p2) <= ANYSTATE_END_RELATIVE * scale
+    let grid = 4.0 * SUBNORMAL_STEP * seg.n_pieces as f64;
+    let joins = fabs(b.state.p - p2) <= ANYSTATE_END_RELATIVE * scale + grid
         && fabs(b.state.v - v2) <= ANYSTATE_END_RELATIVE * v_scale
         && b.v_set <= ANYSTATE_END_RELATIVE * v_scale;
     if !joins {

@@ -161,6 +161,40 @@ pub const ANYSTATE_ACCEPT_RELATIVE: f64 = 1e-10;
 /// means f64 cannot represent the plan (refused as out of range).
 pub const ANYSTATE_END_RELATIVE: f64 = 1e-9;
 
+/// The spacing of the subnormals, `2^-1074` (5e-324): the absolute
+/// round-off of a position below `f64::MIN_POSITIVE`, where the relative
+/// tolerances above fall below one step. An any-state plan's accumulated
+/// end may miss `p2` by up to 4 of them per piece (each piece's end
+/// position rounds to that grid, 1/2 step, and its terms each round too),
+/// and a distance `p2 − p1` of such positions carries 4 ([`ANYSTATE_DISTANCE_ULPS`]
+/// of `MIN_POSITIVE`).
+pub const SUBNORMAL_STEP: f64 = f64::MIN_POSITIVE * f64::EPSILON;
+
+/// A quintic's position below `f64::MIN_POSITIVE`, evaluated (Horner's
+/// five products and sums each rounded to the grid of [`SUBNORMAL_STEP`],
+/// half a step each, at a root of its velocity that is itself rounded), is
+/// known to this absolute bound: a tube line's extreme positions past its
+/// ends are measured against its tolerance plus this (design §14; a line
+/// of 3e-323 with a tolerance of one step, 5e-324, reached 2 steps past its
+/// end in constant jerk, which does not overshoot). Below any tolerance of
+/// normal size it changes nothing (`δ + 4e-323 = δ` for `δ` above 1e-307).
+pub const POSITION_GRID_SLACK: f64 = 8.0 * SUBNORMAL_STEP;
+
+/// A request whose normalised scale `σ` (the largest of `|D|^(1/3)`,
+/// `|v|^(1/2)`, `|a1|`, in units of the acceleration limit) is below
+/// `2^TINY_SCALE_EXPONENT` is solved rescaled (design §8, "Tiny requests"):
+/// the solver's polynomials reach degree 6 in these numbers, and twice
+/// that in their products (discriminants), so `σ^12` stays above 1e-231 at
+/// `2^-64` (5e-20); it underflowed from `σ` ≈ 1e-54 (a move of 1e-162 from
+/// a speed of its own scale). Every request above it is solved as before.
+pub const TINY_SCALE_EXPONENT: i32 = -64;
+
+/// A tiny request is scaled to `σ ≈ 2^-TINY_HEADROOM_EXPONENT` of its
+/// (tightened) limits: 8 binary orders below them, so neither the scaled
+/// acceleration limit nor the speed limit is approached (a plan of scale
+/// `σ` reaches accelerations of a few `σ` and speeds of a few `σ²`).
+pub const TINY_HEADROOM_EXPONENT: i32 = 8;
+
 /// A regime (or the dip family) whose distance, enclosed in interval
 /// arithmetic over its parameter interval, misses `D` by more than this
 /// fraction of the motion's scale (`|D|`, the parts' distances, their

@@ -68,8 +68,8 @@ use crate::sampling::sample_count;
 use crate::shape::Shape;
 use crate::spline::{self, Span};
 use crate::tolerance::{
-    COLLINEAR_TOLERANCE, TUBE_COLLAPSE_SHARE, TUBE_COLLAPSE_STRAIGHT, TUBE_INTERPOLATION_RELATIVE,
-    TUBE_MIN_HALF_TURN,
+    COLLINEAR_TOLERANCE, POSITION_GRID_SLACK, TUBE_COLLAPSE_SHARE, TUBE_COLLAPSE_STRAIGHT,
+    TUBE_INTERPOLATION_RELATIVE, TUBE_MIN_HALF_TURN,
 };
 use core::f64::consts::FRAC_PI_2;
 use libm::{atan2, ceil, cos, fabs, sin, sqrt};
@@ -907,6 +907,13 @@ fn ladder(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], rungs: &[f64]) -> Re
             tolerance: plan.tolerance * r,
             ..*plan
         };
+        // A rung whose tolerance underflows to 0 (a tolerance of a few
+        // subnormals, 5e-324 each: a tube line of 6e-323 at a tenth of its
+        // length) has no tube to plan in; the last rung (`r = 1`) is the
+        // tolerance itself, positive (`check`).
+        if !(at.tolerance > 0.0) && rung + 1 != rungs.len() {
+            continue;
+        }
         let d = search_all(&at, &memo, pieces)?;
         if d < best {
             (best, best_rung) = (d, rung);
@@ -1774,9 +1781,11 @@ impl Planner<'_, '_> {
         // leaves the polyline by as much, which must stay within the tube.
         // Its extreme positions are exact (design §14): per quintic piece,
         // at the piece's ends and the roots of its velocity.
+        // Subnormal positions are known to the grid only
+        // (`POSITION_GRID_SLACK`).
         let (lo, hi) = line_range(m);
         let out = (-lo).max(hi - len).max(0.0);
-        if !(lo <= hi && out + fabs(off) <= self.tolerance) {
+        if !(lo <= hi && out + fabs(off) <= self.tolerance + POSITION_GRID_SLACK) {
             return Err(Error::OutOfRange);
         }
         piece.deviation = out + fabs(off);

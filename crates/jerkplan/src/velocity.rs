@@ -83,7 +83,7 @@ fn plan(
                 plan,
                 iterations: 0,
             },
-            pr.p_start + x * pr.x_u,
+            pr.p_start + pr.distance(x),
         ))
     })
 }

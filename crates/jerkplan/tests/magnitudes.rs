@@ -1,13 +1,19 @@
 //! Seeded random requests of every magnitude against their limits (design
-//! §7, §10, §14): moves from 1e-300 to 1e300 per axis, at rest or with
-//! start and end speeds of the move's own scale, under limits of order one.
+//! §7, §10, §14): moves from 5e-324 (the smallest subnormal) to 1e300 per
+//! axis, at rest or with start and end speeds of the move's own scale,
+//! under limits of order one.
 //! Each is planned by `plan_motion` (every sync, the same or per-axis
 //! limits), `plan_segment_from` (per axis) and as a tube path's line
 //! (`plan_tube` over two way points): exact ends, limits hard (every
 //! piece's analytic extrema), never refused. A move of 1e-30 at limits of
 //! 2 was refused by `plan_motion` (`OutOfRange`) before the reversal
 //! quartic's roots far below its interval were isolated in their own units
-//! (design §8).
+//! (design §8). Moves of 1e-315 and below (at rest), and of 1e-162 and
+//! below from speeds of their own scale, were refused by `plan_motion`,
+//! and the latter by `plan_segment_from` too, before tiny requests were
+//! solved rescaled (design §8, "Tiny requests"); the speeds were drawn as
+//! `(D²·jmax)^(1/3)`, whose `D²` underflowed below 1e-154, so no moving
+//! request below that was drawn.
 //!
 //! Count and seed from the environment: `JERKPLAN_CASES` (default 2,000
 //! in a release build, 200 in a debug build) and `JERKPLAN_SEED` (default
@@ -20,7 +26,7 @@
 
 use jerkplan::motion::{plan_motion, MotionLimits, MotionOptions, Sync, Target};
 use jerkplan::path::{AxisLimits, PathLimits};
-use jerkplan::tolerance::LIMIT_RELATIVE;
+use jerkplan::tolerance::{LIMIT_RELATIVE, POSITION_GRID_SLACK};
 use jerkplan::tube::{plan_tube, TubePiece};
 use jerkplan::{plan_segment_from, Limits, Segment, Shape, State};
 use proptest::prelude::*;
@@ -72,13 +78,13 @@ fn axis(u: &[f64; 8], exponent: f64, shape: Shape, moving: bool) -> Axis {
         10f64.powf(2.0 * u[2]),
     )
     .unwrap();
-    let scale = 10f64.powf(exponent - 3.0 * u[3]);
+    // At least the smallest subnormal (5e-324): the lowest exponents draw it.
+    let scale = 10f64.powf(exponent - 3.0 * u[3]).max(f64::from_bits(1));
     let d = if u[4] < 0.5 { -scale } else { scale };
     let p1 = scale * (2.0 * u[5] - 1.0);
     let speed = if moving {
-        (d * d * lim.max_jerk())
-            .cbrt()
-            .min(shape.usable_max_velocity(&lim))
+        // |D|^(2/3)·jmax^(1/3): `D²` underflows below 1e-154.
+        (d.abs().cbrt().powi(2) * lim.max_jerk().cbrt()).min(shape.usable_max_velocity(&lim))
     } else {
         0.0
     };
@@ -116,13 +122,29 @@ fn draws(n: usize) -> impl Strategy<Value = Vec<[f64; 8]>> {
 
 #[test]
 fn moves_of_every_magnitude_are_planned_per_axis_and_in_many_axes() {
+    let (smallest, largest) = requests_are_planned(0, -297.0..300.0);
+    assert!(smallest < 1e-250 && largest > 1e250);
+}
+
+/// Moves from 5e-324 to 1e-302 (the bottom of f64: subnormal moves, and
+/// speeds of their scale, ~1e-216 to 1e-201); about one draw in six is the
+/// smallest subnormal itself.
+#[test]
+fn subnormal_moves_are_planned_per_axis_and_in_many_axes() {
+    let (smallest, _) = requests_are_planned(2, -326.0..-302.0);
+    assert_eq!(smallest, f64::from_bits(1));
+}
+
+/// Random requests of exponent `exponents` (module docs) planned and
+/// checked; the smallest and largest move drawn.
+fn requests_are_planned(salt: u8, exponents: std::ops::Range<f64>) -> (f64, f64) {
     let planned = Cell::new(0u64);
     let (smallest, largest) = (Cell::new(f64::INFINITY), Cell::new(0.0f64));
-    runner(0)
+    runner(salt)
         .run(
             &(
                 draws(3),
-                -297.0..300.0f64,
+                exponents,
                 0usize..3,
                 0usize..3,
                 1usize..=3,
@@ -236,7 +258,7 @@ fn moves_of_every_magnitude_are_planned_per_axis_and_in_many_axes() {
         "{} requests planned, moves from {smallest:e} to {largest:e}",
         planned.get()
     );
-    assert!(smallest < 1e-250 && largest > 1e250);
+    (smallest, largest)
 }
 
 /// The longest tube lines drawn, 1e153: a tube path refuses a span whose
@@ -244,17 +266,18 @@ fn moves_of_every_magnitude_are_planned_per_axis_and_in_many_axes() {
 const TUBE_LONGEST_EXPONENT: f64 = 153.0;
 
 /// A tube path's line (two way points, design §14: planned by
-/// `plan_motion` along it), 1-D to 3-D, of every length from 1e-300 to
+/// `plan_motion` along it), 1-D to 3-D, of every length from 5e-324 to
 /// 1e153, norm or per-axis limits, tolerance a tenth of the length: the
 /// dense checks of `tests/tube.rs` (exact ends at rest, limits, the tube).
 #[test]
 fn a_tube_line_of_every_length_is_planned() {
     let planned = Cell::new(0u64);
+    let subnormal = Cell::new(0u64);
     runner(1)
         .run(
             &(
                 draws(1),
-                -297.0..TUBE_LONGEST_EXPONENT,
+                -326.0..TUBE_LONGEST_EXPONENT,
                 prop::array::uniform3(-1.0..1.0f64),
                 0usize..3,
                 1usize..=3,
@@ -271,6 +294,25 @@ fn a_tube_line_of_every_length_is_planned() {
                 let mut pts: Vec<f64> = w.iter().map(|x| a.p1 * x).collect();
                 pts.extend(w.iter().map(|x| a.p1 * x + len * x));
                 prop_assume!((0..dim).any(|k| pts[dim + k] != pts[k]));
+                // The line as f64 holds it: its direction and length from the
+                // points themselves (a subnormal `len·w` rounds each
+                // coordinate to the grid of 5e-324), scaled by a power of two
+                // so that squaring them does not underflow.
+                let diff: Vec<f64> = (0..dim).map(|k| pts[dim + k] - pts[k]).collect();
+                let e = diff
+                    .iter()
+                    .fold(0.0f64, |m, x| m.max(x.abs()))
+                    .log2()
+                    .floor() as i32;
+                let up = |x: f64| x * 2f64.powi(-e / 2) * 2f64.powi(-e + e / 2);
+                let n = diff.iter().map(|x| up(*x).powi(2)).sum::<f64>().sqrt();
+                let w: Vec<f64> = diff.iter().map(|x| up(*x) / n).collect();
+                // Below the normal range a position is on a grid of 5e-324:
+                // the profile's extremes are known to `POSITION_GRID_SLACK`
+                // (the planner's own bound, design §14), and a sample of
+                // the line is off it by up to half a step per axis more.
+                // Distances below in the scaled units of `up`.
+                let grid = up(POSITION_GRID_SLACK + dim as f64 * f64::from_bits(1));
                 let (vm, am, jm) = (
                     vec![a.lim.max_velocity(); dim],
                     vec![a.lim.max_acceleration(); dim],
@@ -281,11 +323,15 @@ fn a_tube_line_of_every_length_is_planned() {
                 } else {
                     PathLimits::PerAxis(AxisLimits::new(&vm, &am, &jm).unwrap())
                 };
-                let tol = 0.1 * len;
+                // At least one subnormal step (0.1 × 5e-324 rounds to 0).
+                let tol = (0.1 * len).max(f64::from_bits(1));
                 let mut storage = [TubePiece::default(); 3];
                 let path = plan_tube(&pts, dim, &lim, shape, tol, &mut storage)
                     .unwrap_or_else(|e| panic!("{e}: {pts:?} {lim:?} {shape:?}"));
                 assert_eq!(path.pieces().len(), 1);
+                if len < f64::MIN_POSITIVE {
+                    subnormal.set(subnormal.get() + 1);
+                }
                 // Exact ends at rest, limits by dense sampling, and the distance
                 // to the line in units of its length (the shared checks square
                 // coordinates, which underflow on a line of 1e-300).
@@ -306,7 +352,7 @@ fn a_tube_line_of_every_length_is_planned() {
                 for i in 0..=1024 {
                     let t = t_end * f64::from(i) / 1024.0;
                     path.at(t, &mut p, &mut v, &mut a3, &mut j);
-                    let off: Vec<f64> = (0..dim).map(|k| (p[k] - pts[k]) / len).collect();
+                    let off: Vec<f64> = (0..dim).map(|k| up(p[k] - pts[k])).collect();
                     let along: f64 = off.iter().zip(&w).map(|(x, y)| x * y).sum();
                     let across = off
                         .iter()
@@ -315,11 +361,14 @@ fn a_tube_line_of_every_length_is_planned() {
                         .sum::<f64>()
                         .sqrt();
                     assert!(
-                        across <= 0.1 * slack && (-0.1..=1.1).contains(&along),
+                        across <= up(tol) * slack + grid
+                            && (-up(tol) - grid..=n + up(tol) + grid).contains(&along),
                         "off the line at {t}: {across} across, {along} along: {pts:?}"
                     );
+                    // Each component over the limit first: a speed of 1e-216
+                    // squared underflows.
                     let rel =
-                        |x: &[f64], l: f64| x.iter().map(|y| y * y / (l * l)).sum::<f64>().sqrt();
+                        |x: &[f64], l: f64| x.iter().map(|y| (y / l).powi(2)).sum::<f64>().sqrt();
                     match &lim {
                         PathLimits::Norm(l) => {
                             assert!(rel(&v, l.max_velocity()) <= slack, "v at {t}");
@@ -340,5 +389,10 @@ fn a_tube_line_of_every_length_is_planned() {
             },
         )
         .unwrap();
-    println!("{} tube lines planned", planned.get());
+    println!(
+        "{} tube lines planned, {} of them subnormal",
+        planned.get(),
+        subnormal.get()
+    );
+    assert!(subnormal.get() > 0);
 }
