@@ -814,3 +814,157 @@ fn a_through_segment_below_the_resolution_of_its_start_time_is_refused() {
     // second way point).
     assert!(refusals > 0, "no planner refused the case");
 }
+
+/// The through path's case above, for the other planners (design §5, §12,
+/// §14, §15): a span of 3.7e25 then one of 3, at vmax 2, amax 0.001, jmax
+/// 0.1, every shape. Way point 1 (a stop: the turn is sharp) is reached at
+/// 1.8e25 s, whose ulp is 4e9 s, and the line after it (3.6 s for a path,
+/// 131 s for a tube) started and ended at that instant: `plan_path`,
+/// `plan_path_oriented` and `plan_tube` gave the end point at way point
+/// 1's time, and `Stream`, `ThroughStream` and `TubeStream` took the push
+/// and jumped from the approach to way point 1 to the end. Each now
+/// refuses it `OutOfRange` (a stream's push; nothing changes, and the
+/// stream stops at way point 1); the first span alone is planned, sampled
+/// in increasing time to its end.
+#[test]
+fn a_segment_below_the_resolution_of_its_start_time_is_refused_by_every_planner() {
+    use jerkplan::motion::MotionLimits;
+    use jerkplan::path::plan_path;
+    use jerkplan::stream::through::{ThroughLeg, ThroughStream};
+    use jerkplan::stream::tube::TubeStream;
+    use jerkplan::stream::{ArrayBuffers, Status};
+    use jerkplan::tube::{plan_tube, TubePiece};
+    use jerkplan::Error;
+    let pts = [
+        -0.16679534912109376,
+        -3.6604362774128266e25,
+        -0.17586669921875,
+        -3.0,
+        -4.0,
+        -1.0,
+    ];
+    let limits = Limits::new(2.0, 0.001, 0.1).unwrap();
+    let path_limits = PathLimits::Norm(limits);
+    let h = core::f64::consts::FRAC_1_SQRT_2;
+    let q = [1.0, 0.0, 0.0, 0.0, h, 0.0, 0.0, h, 0.0, 1.0, 0.0, 0.0];
+    let orientations = Orientations {
+        quaternions: &q,
+        limits: Limits::new(1.0, 5.0, 50.0).unwrap(),
+    };
+    // Sampled in increasing time, ending at the end.
+    let increasing = |mut times: Vec<f64>, end: f64, what: &str| {
+        assert!(times.windows(2).all(|w| w[0] < w[1]), "{what}");
+        assert_eq!(times.pop(), Some(end), "{what}");
+    };
+    for shape in Shape::ALL {
+        let options = PathOptions {
+            shape,
+            ..Default::default()
+        };
+        let mut slots = [WaypointPlan::default(); 3];
+        let r = plan_path(&pts, 2, &path_limits, &options, &mut slots).map(|p| p.duration());
+        assert_eq!(r, Err(Error::OutOfRange), "plan_path {shape:?}");
+        let (mut slots, mut rots) = ([WaypointPlan::default(); 3], [RotationPlan::default(); 3]);
+        let r = plan_path_oriented(
+            &pts,
+            2,
+            &path_limits,
+            &options,
+            &orientations,
+            &mut slots,
+            &mut rots,
+        )
+        .map(|p| p.duration());
+        assert_eq!(r, Err(Error::OutOfRange), "plan_path_oriented {shape:?}");
+        for tol in [0.01, 0.5] {
+            let mut storage = [TubePiece::default(); 3];
+            let r =
+                plan_tube(&pts, 2, &path_limits, shape, tol, &mut storage).map(|p| p.duration());
+            assert_eq!(r, Err(Error::OutOfRange), "plan_tube {shape:?} {tol}");
+        }
+        // The first span alone is planned and sampled to its end.
+        let mut slots = [WaypointPlan::default(); 2];
+        let path = plan_path(&pts[..4], 2, &path_limits, &options, &mut slots).unwrap();
+        let period = path.duration() / 1000.0;
+        let times = path.samples(period).unwrap().map(|s| s.t).collect();
+        increasing(times, path.duration(), "plan_path, first span");
+        let mut storage = [TubePiece::default(); 1];
+        let tube = plan_tube(&pts[..4], 2, &path_limits, shape, 0.01, &mut storage).unwrap();
+        let times = tube.samples(period).unwrap().map(|s| s.t).collect();
+        increasing(times, tube.duration(), "plan_tube, first span");
+
+        // The streams: the second push refused, nothing changed; the arm
+        // stops at way point 1, one set-point every 1e22 s.
+        let period = 1e22;
+        let (mut p, mut v, mut a, mut j) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+        let mut s = Stream::new(
+            ArrayBuffers::<2, 8>::new(),
+            StreamLimits::Norm(limits),
+            period,
+            shape,
+            0.0,
+            &pts[..2],
+        )
+        .unwrap();
+        s.push(&pts[2..4], None, None).unwrap();
+        let r = s.push(&pts[4..6], None, None);
+        assert_eq!(r, Err(Error::OutOfRange), "Stream {shape:?}");
+        let mut times = vec![];
+        while {
+            let sp = s.next(&mut p, &mut v, &mut a, &mut j);
+            times.push(sp.t);
+            sp.status != Status::Done
+        } {}
+        assert_eq!(p[..], pts[2..4], "Stream {shape:?}: the end");
+        let end = *times.last().unwrap();
+        increasing(times, end, "Stream");
+        let motion = MotionLimits::Same(limits);
+        let mut s = ThroughStream::new(
+            [ThroughLeg::default(); 8],
+            &motion,
+            period,
+            shape,
+            &pts[..2],
+        )
+        .unwrap();
+        s.push(&pts[2..4]).unwrap();
+        assert_eq!(
+            s.push(&pts[4..6]),
+            Err(Error::OutOfRange),
+            "ThroughStream {shape:?}"
+        );
+        let mut times = vec![];
+        while {
+            let sp = s.next(&mut p, &mut v, &mut a, &mut j);
+            times.push(sp.t);
+            sp.status != Status::Done
+        } {}
+        assert_eq!(p[..], pts[2..4], "ThroughStream {shape:?}: the end");
+        let end = *times.last().unwrap();
+        increasing(times, end, "ThroughStream");
+        let mut s = TubeStream::new(
+            [TubePiece::default(); 8],
+            &path_limits,
+            period,
+            shape,
+            0.01,
+            &pts[..2],
+        )
+        .unwrap();
+        s.push(&pts[2..4]).unwrap();
+        assert_eq!(
+            s.push(&pts[4..6]),
+            Err(Error::OutOfRange),
+            "TubeStream {shape:?}"
+        );
+        let mut times = vec![];
+        while {
+            let sp = s.next(&mut p, &mut v, &mut a, &mut j);
+            times.push(sp.t);
+            sp.status != Status::Done
+        } {}
+        assert_eq!(p[..], pts[2..4], "TubeStream {shape:?}: the end");
+        let end = *times.last().unwrap();
+        increasing(times, end, "TubeStream");
+    }
+}
