@@ -295,15 +295,7 @@ impl<B: StreamBuffers> Stream<B> {
         start_acceleration: &[f64],
     ) -> Result<Self, Error> {
         let mut s = Self::build(buffers, limits, None, period, shape, tightness, start)?;
-        let dim = s.buf.dim();
-        check_point(start_velocity, dim, Field::StartVelocity, Field::Dimension)?;
-        check_point(
-            start_acceleration,
-            dim,
-            Field::StartAcceleration,
-            Field::Dimension,
-        )?;
-        s.take_over(start_velocity, start_acceleration)?;
+        s.take_over_checked(start_velocity, start_acceleration)?;
         Ok(s)
     }
 
@@ -359,7 +351,20 @@ impl<B: StreamBuffers> Stream<B> {
             start,
             start_q,
         )?;
-        let dim = s.buf.dim();
+        s.take_over_checked(start_velocity, start_acceleration)?;
+        Ok(s)
+    }
+
+    /// Checks a take-over's start velocity and acceleration (their
+    /// lengths and numbers) and takes the arm over from them (design §11):
+    /// the one path of [`Stream::new_moving`] and
+    /// [`Stream::new_moving_oriented`].
+    fn take_over_checked(
+        &mut self,
+        start_velocity: &[f64],
+        start_acceleration: &[f64],
+    ) -> Result<(), Error> {
+        let dim = self.buf.dim();
         check_point(start_velocity, dim, Field::StartVelocity, Field::Dimension)?;
         check_point(
             start_acceleration,
@@ -367,8 +372,7 @@ impl<B: StreamBuffers> Stream<B> {
             Field::StartAcceleration,
             Field::Dimension,
         )?;
-        s.take_over(start_velocity, start_acceleration)?;
-        Ok(s)
+        self.take_over(start_velocity, start_acceleration)
     }
 
     fn build(
