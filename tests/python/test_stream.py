@@ -1052,8 +1052,6 @@ def test_take_over_with_orientations():
         h = 0.5**0.5
         s.push([0.5, 0.3, 0.0], orientation=[h, 0, 0, h])
         out = s.take(100_000, until_done=True)
-        check_orientation(
-            {"q": out.q, "w": out.w, "dw": out.dw, "ddw": out.ddw}, alim, 0.001
-        )
+        check_orientation({"q": out.q, "w": out.w, "dw": out.dw, "ddw": out.ddw}, alim, 0.001)
         assert np.array_equal(out.p[-1], [0.5, 0.3, 0.0])
         assert same_orientation(out.q[-1], [h, 0, 0, h]) and not out.w[-1].any()
