@@ -579,7 +579,7 @@ fn plan<'a>(
             break;
         }
     }
-    if !duration.is_finite() || !times_resolved(plans) {
+    if !duration.is_finite() {
         return Err(Error::OutOfRange);
     }
     let rotations = rotations.map(|r| {
@@ -1729,23 +1729,6 @@ pub(crate) fn write_chain(plans: &mut [WaypointPlan], a: usize, b: usize, seg: &
         }
         (offset, t_from) = (to, t_to);
     }
-}
-
-/// Whether f64 tells each blend's and line's end from its start (design
-/// §5, as through mode's way-point times, design §12): a way point is
-/// reached at its time only then. A line shorter than the resolution of
-/// its start time (a span of 3 after one of 3.7e25 at vmax 2, amax 0.001:
-/// way point 1 at 1.8e25 s, whose ulp is 4e9 s) would end at the instant
-/// it starts, so `at` there gave the end point, not way point 1 (the
-/// through path's fuzz finding, `tests/fuzz_regressions.rs`); such a
-/// plan is refused `OutOfRange` (its times overflow f64's resolution),
-/// never played. Pieces of no duration are resolved.
-fn times_resolved(plans: &[WaypointPlan]) -> bool {
-    let resolved = |t0: f64, d: f64| !(d > 0.0) || t0 + d > t0;
-    plans.iter().all(|w| {
-        resolved(w.t0, w.blend_duration)
-            && resolved(w.line_t0, w.line.map_or(0.0, |l| l.duration()))
-    })
 }
 
 /// Lays the blends and lines out in time; returns the total duration.

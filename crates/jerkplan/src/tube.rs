@@ -3623,17 +3623,6 @@ impl<'a> Tube<'a> {
                 actual: pieces.len(),
             });
         };
-        // f64 must tell each piece's end from its start, as a through
-        // path's way-point times (design §12, §14): a line of 131 s after
-        // one of 1.8e25 s (a span of 3 after one of 3.7e25, at vmax 2,
-        // amax 0.001) started and ended at the same instant, so `at` at
-        // the stop at way point 1 gave the end point. Refused, never played.
-        if !pieces
-            .iter()
-            .all(|p| !(p.duration() > 0.0) || p.start + p.duration() > p.start)
-        {
-            return Err(Error::OutOfRange);
-        }
         let duration = pieces.last().map_or(0.0, |p| p.start + p.duration());
         Ok(Tube {
             points,

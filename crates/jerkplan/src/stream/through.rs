@@ -576,9 +576,6 @@ impl<B: AsRef<[ThroughLeg]> + AsMut<[ThroughLeg]>> ThroughStream<B> {
             // At rest at `last`: one leg from there, starting now.
             let from = Origin::rest(q);
             let m = self.plan.leg(&from, point, &[])?;
-            if !resolved(now, m.duration()) {
-                return Err(Error::OutOfRange);
-            }
             self.append(ThroughLeg {
                 motion: Some(m),
                 start: now,
@@ -605,14 +602,6 @@ impl<B: AsRef<[ThroughLeg]> + AsMut<[ThroughLeg]>> ThroughStream<B> {
             },
             point,
         )?;
-        // Both legs this push writes must be resolved in time (design §13,
-        // as `Through::from_planned`), checked before anything changes.
-        let next_start = choice.pass.map_or(tail.end(), |m| t0 + m.duration());
-        if !(choice.pass.is_none_or(|m| resolved(t0, m.duration()))
-            && resolved(next_start, choice.next.duration()))
-        {
-            return Err(Error::OutOfRange);
-        }
         let outcome = match choice.pass {
             Some(into) => {
                 let i = self.ring.len() - 1;
@@ -818,14 +807,4 @@ pub fn plan_through_bounded<'a>(
     }
     let storage: &'a [ThroughPiece] = storage;
     Through::from_planned(points, dim, storage)
-}
-
-/// Whether f64 tells the end of a leg of duration `d` starting at `start`
-/// from its start (design §13): a way point is reached at its time only
-/// then. A leg of 3 after one of 1.8e25 s (spans of 3 and 3.7e25 at vmax
-/// 2, amax 0.001) started and ended at the same instant, so the stream
-/// jumped past way point 1 to the end; such a push is refused
-/// `OutOfRange`, as `Through::from_planned` refuses the offline plan.
-fn resolved(start: f64, d: f64) -> bool {
-    !(d > 0.0) || start + d > start
 }

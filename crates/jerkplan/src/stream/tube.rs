@@ -1476,16 +1476,6 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
 
     /// Appends a piece starting at `start` (the caller checked there is
     /// room).
-    /// Whether f64 tells the end of a piece of duration `d` starting at
-    /// `start` from its start (design §15, as `Tube::from_planned`): a
-    /// push whose pieces it cannot is refused `OutOfRange` before anything
-    /// changes (a line of 131 s at 1.8e25 s, after a span of 3.7e25,
-    /// started and ended at the same instant, so the stream jumped past
-    /// the stop at way point 1 to the end).
-    pub(super) fn resolved(start: f64, d: f64) -> bool {
-        !(d > 0.0) || start + d > start
-    }
-
     fn append(&mut self, mut piece: TubePiece, start: f64) {
         piece.start = start;
         self.ring.push(self.pieces.as_mut(), piece);
@@ -1525,9 +1515,6 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
             let mut buf = [0.0; 2 * MAX_AXES];
             fill(&mut buf, &[&self.last[d], point]);
             let piece = self.rule.rest_to_rest(buf.get(..2 * dim).unwrap_or(&[]))?;
-            if !Self::resolved(now, piece.duration()) {
-                return Err(Error::OutOfRange);
-            }
             self.append(piece, now);
             // From rest a dense segment starts a dense run at no cost: the
             // line is the run's first, along its segment.
@@ -1578,9 +1565,6 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
             fill(&mut buf, &[&self.last[d], point]);
             let piece = self.rule.rest_to_rest(buf.get(..2 * dim).unwrap_or(&[]))?;
             let t = self.last_piece().map_or(now, end);
-            if !Self::resolved(t, piece.duration()) {
-                return Err(Error::OutOfRange);
-            }
             let corner = TubePiece {
                 kind: TubePieceKind::Corner,
                 origin: self.last,
@@ -1612,27 +1596,12 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
             line: &line,
             from,
         })?;
-        // Every piece this push writes must be resolved in time (before
-        // anything changes): the re-planned line, the corner, the line out.
-        let line_start = match from {
-            Start::Planned => line.start,
-            Start::State { t, .. } => t,
-        };
-        let corner_start = choice
-            .line
-            .map_or(end(&line), |l| line_start + l.duration());
-        let out_start = corner_start + choice.corner.duration();
-        if !(choice
-            .line
-            .is_none_or(|l| Self::resolved(line_start, l.duration()))
-            && Self::resolved(corner_start, choice.corner.duration())
-            && Self::resolved(out_start, choice.out.duration()))
-        {
-            return Err(Error::OutOfRange);
-        }
         let outcome = match choice.line {
             Some(mut l) => {
-                l.start = line_start;
+                l.start = match from {
+                    Start::Planned => line.start,
+                    Start::State { t, .. } => t,
+                };
                 let i = self.ring.len() - 1;
                 if let Some(slot) = self.piece_mut(i) {
                     *slot = l;

@@ -264,12 +264,6 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
             // stop near `c_1` instead of at it, about as long), which the
             // spans of the next pushes then beat.
             let t = last.start + first.duration();
-            // Unresolved in time: no extension (the push then stops here,
-            // and that is refused too, `TubeStream::resolved`).
-            if !(Self::resolved(last.start, first.duration()) && Self::resolved(t, tail.duration()))
-            {
-                return None;
-            }
             let near = to_segment(&b, &ca, &c1, dim).min(to_segment(&b, &c1, w, dim));
             let corner = TubePiece::spline_waypoint(c1, dim, t, 0.0, near, near);
             return Some((
@@ -455,9 +449,6 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
         let b_n = knot(&run.tail[2], &c_n, w);
         let tail = self.off_line(&b_n, w, &b_n, (&c_n, w), on.duration())?;
         let end_at = re.start + duration;
-        if !(Self::resolved(re.start, duration) && Self::resolved(end_at, tail.duration())) {
-            return None;
-        }
         // The run's first span is set-up too (one span rest to rest, about
         // the line it replaces); from the second on, a push must reach `w`
         // sooner than stopping at `c_N` would.
