@@ -7,7 +7,9 @@
 //! of 24 seeded random paths (2-, 3-, 6- and 7-D, every shape, norm and
 //! per-axis limits). Two builds that plan the same print the same line; a
 //! change meant to leave the stops alone (a speed change of `Brake::plan`)
-//! is checked by running this before and after it.
+//! is checked by running this before and after it. The last three lines
+//! hash each shape's stops alone (`sine`, `smooth`, `constant-jerk`): a
+//! change meant for one shape leaves the other two lines as they were.
 //!
 //! ```text
 //! cargo run --release -p jerkplan --example blend_stop_hash
@@ -35,6 +37,11 @@ impl Rng {
 /// FNV-1a over the bits of every number, and counts.
 struct Hash {
     h: u64,
+    /// The same hash over each shape's stops alone (`Shape::ALL`'s order),
+    /// to tell which shape's stops changed.
+    per: [u64; 3],
+    /// The shape of the stops being hashed: an index into `per`.
+    cur: usize,
     stops: usize,
     ticks: u64,
     list: bool,
@@ -44,6 +51,10 @@ impl Hash {
     fn mix(&mut self, x: u64) {
         self.h ^= x;
         self.h = self.h.wrapping_mul(0x0100_0000_01b3);
+        if let Some(p) = self.per.get_mut(self.cur) {
+            *p ^= x;
+            *p = p.wrapping_mul(0x0100_0000_01b3);
+        }
     }
 }
 
@@ -62,6 +73,7 @@ fn blends<const D: usize>(
     every: u64,
     pick: Option<usize>,
 ) {
+    hash.cur = Shape::ALL.iter().position(|s| *s == shape).unwrap_or(0);
     let opts = PathOptions {
         tightness,
         shape,
@@ -184,6 +196,8 @@ fn random<const D: usize>(hash: &mut Hash, rng: &mut Rng, shape: Shape, per_axis
 fn main() {
     let mut hash = Hash {
         h: 0xcbf2_9ce4_8422_2325,
+        per: [0xcbf2_9ce4_8422_2325; 3],
+        cur: 0,
         stops: 0,
         ticks: 0,
         list: std::env::args().any(|a| a == "--list"),
@@ -258,4 +272,7 @@ fn main() {
         "§5.2 {:016x} ({} stops), arm {:016x} ({} stops), all {:016x} ({} stops, {} set-points)",
         section.0, section.1, arm.0, arm.1, hash.h, hash.stops, hash.ticks
     );
+    for (shape, h) in Shape::ALL.iter().zip(hash.per) {
+        println!("{} {h:016x}", shape.name());
+    }
 }
