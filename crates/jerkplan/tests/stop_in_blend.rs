@@ -433,16 +433,17 @@ const CEIL_ARM_SINE: [f64; 5] = [469.0, 408.0, 400.0, 387.0, 323.0];
 const CEIL_ARM_CONSTANT_JERK: [f64; 5] = [513.0, 414.0, 399.0, 387.0, 324.0];
 
 /// Design §5, "Stopping inside a blend", `smooth`: its re-timing is the
-/// 1-D stop of its own shape, checked with signs (the parameter's braking
-/// credited for cancelling the curve's jerk before the blend's middle).
-/// On the §5.2 path and the 7-joint blend its stops come to rest no later
-/// than measured (ms, rounded up; the three at σ ≈ 0.9 re-time the blend,
-/// 13–20 ms quicker than finishing it, which the unsigned check alone
-/// did), and the jerk stays continuous: from the stop's tick on, its step
-/// between 1 ms ticks stays below a tenth of jmax (measured: 3.0–4.4 % on
-/// the §5.2 path, the blend's own rate of change, the re-timed stops'
-/// 3.0–3.2 %; 7.8–8.5 % of the arm's smallest joint jmax), where a step
-/// of the jerk would be of the order of jmax.
+/// 1-D stop of its own shape checked with signs, or the staged stop of
+/// constant-snap pieces ("The staged stop", `smooth`), whichever is
+/// quicker. On the §5.2 path and the 7-joint blend its stops come to rest
+/// no later than measured (ms, rounded up; the staged stop takes 4–120 ms
+/// off 7 of the 20, at σ ≈ 0.3 and 0.5 and at σ ≈ 0.9 of corner 2, which
+/// finished the blend or re-timed it on main: those ceilings fail there),
+/// and the jerk stays continuous: from the stop's tick on, its step
+/// between 1 ms ticks stays below a tenth of jmax (measured: 3.0–5.9 % on
+/// the §5.2 path, the staged stops' 3.8–5.9 %; 7.3–8.5 % of the arm's
+/// smallest joint jmax), where a step of the jerk would be of the order
+/// of jmax.
 #[test]
 fn smooth_stops_in_blends_are_jerk_continuous_and_keep_their_gain() {
     for (stops, ceilings, lim) in [
@@ -467,7 +468,7 @@ fn smooth_stops_in_blends_are_jerk_continuous_and_keep_their_gain() {
 /// Time to rest (ms) of the `smooth` stops on the §5.2 path (corners 1–3,
 /// σ ≈ 0.1, 0.3, 0.5, 0.7, 0.9 each) and on the 7-joint blend.
 const CEIL_SMOOTH: [f64; 15] = [
-    462.0, 410.0, 358.0, 306.0, 241.0, 450.0, 404.0, 358.0, 312.0, 265.0, 466.0, 413.0, 359.0,
+    462.0, 290.0, 311.0, 306.0, 241.0, 450.0, 294.0, 358.0, 312.0, 261.0, 466.0, 290.0, 310.0,
     305.0, 233.0,
 ];
-const CEIL_ARM_SMOOTH: [f64; 5] = [649.0, 588.0, 527.0, 466.0, 385.0];
+const CEIL_ARM_SMOOTH: [f64; 5] = [649.0, 489.0, 527.0, 466.0, 385.0];

@@ -10,6 +10,7 @@
 
 use super::config::StreamLimits;
 use super::MAX_STREAM_AXES;
+use crate::anystate::start_snap;
 use crate::blend::BlendShape;
 use crate::limits::Limits;
 use crate::path::Path;
@@ -188,6 +189,67 @@ const RUNS: [Run; 21] = [
     },
 ];
 
+/// `smooth`'s greedy runs (design §5, "The staged stop", `smooth`): the
+/// 11 stage lengths of [`RUNS`]. Its finish is one ([`finish_smooth`]):
+/// `fade` and `reach` are not used (the snap bound is the shape's).
+const SMOOTH_RUNS: [Run; 11] = [
+    Run {
+        parts: 6.0,
+        fade: false,
+        reach: 1.0,
+    },
+    Run {
+        parts: 8.0,
+        fade: false,
+        reach: 1.0,
+    },
+    Run {
+        parts: 10.0,
+        fade: false,
+        reach: 1.0,
+    },
+    Run {
+        parts: 13.0,
+        fade: false,
+        reach: 1.0,
+    },
+    Run {
+        parts: 14.5,
+        fade: false,
+        reach: 1.0,
+    },
+    Run {
+        parts: 16.0,
+        fade: false,
+        reach: 1.0,
+    },
+    Run {
+        parts: 18.0,
+        fade: false,
+        reach: 1.0,
+    },
+    Run {
+        parts: 20.0,
+        fade: false,
+        reach: 1.0,
+    },
+    Run {
+        parts: 22.0,
+        fade: false,
+        reach: 1.0,
+    },
+    Run {
+        parts: 24.0,
+        fade: false,
+        reach: 1.0,
+    },
+    Run {
+        parts: 32.0,
+        fade: false,
+        reach: 1.0,
+    },
+];
+
 /// The stretches a piece of a staged stop is cut into on the blend, per
 /// unit of `σ`: each advances `σ` by at most `1/CUTS_PER_BLEND`.
 const CUTS_PER_BLEND: f64 = 16.0;
@@ -207,6 +269,12 @@ const SPLITS: u32 = 3;
 /// (safe: only the stop's quality depends on it). The most measured on the
 /// thesis §5.2 path's and the 7-joint arm's 40 stops is 29,263 (design §5).
 const FIRST_WORK: u32 = 32_000;
+
+/// The relative rounding allowed at the exact peaks of a 1-D `smooth`
+/// plan on the outgoing line ([`Room::signed_holds`]): the planner keeps
+/// its line's limits up to its rounding, far below the streams' hard-limit
+/// slack (`LIMIT_RELATIVE`, 1e-9).
+const PEAK_ROUND: f64 = 1e-12;
 
 /// Stretch bounds the signed check of the shaped re-timings
 /// ([`Room::signed_holds`]) may spend, all 48 together: a hard cap,
@@ -249,18 +317,38 @@ fn cubic(x: &State, t: f64) -> State {
     }
 }
 
-/// Pieces of constant `ẅ`: piece `i` runs for `dt[i]` from `x[i]` (`x[i].j`
-/// its `ẅ`), for `i < n` (the entries past `n` are scratch, never read).
+/// The state `t` after `x` with the constant snap `s` (`ẅ` linear from
+/// `x.j`: `q`, `w`, `ẇ` exact quartic, cubic and quadratic functions of
+/// time; design §5, "The staged stop", `smooth`'s pieces). With `s = 0`
+/// exactly [`cubic`], bit for bit.
+fn quartic(x: &State, s: f64, t: f64) -> State {
+    if s == 0.0 {
+        return cubic(x, t);
+    }
+    State {
+        p: x.p + t * (x.v + t * (0.5 * x.a + t * (x.j / 6.0 + t * s / 24.0))),
+        v: x.v + t * (x.a + t * (0.5 * x.j + t * s / 6.0)),
+        a: x.a + t * (x.j + 0.5 * t * s),
+        j: x.j + t * s,
+    }
+}
+
+/// Pieces of constant `ẅ` or constant snap: piece `i` runs for `dt[i]`
+/// from `x[i]` (`x[i].j` its `ẅ` at its start) with the snap `s[i]` (0 for
+/// the `sine` and `constant-jerk` stops'), for `i < n` (the entries past
+/// `n` are scratch, never read).
 #[derive(Clone, Copy, Debug)]
 struct Pieces {
     n: usize,
     x: [State; PIECES],
+    s: [f64; PIECES],
     dt: [f64; PIECES],
 }
 
 impl PartialEq for Pieces {
     fn eq(&self, other: &Pieces) -> bool {
         self.used() == other.used()
+            && self.s.get(..self.n.min(PIECES)) == other.s.get(..other.n.min(PIECES))
     }
 }
 
@@ -273,16 +361,30 @@ impl Pieces {
             a: 0.0,
             j: 0.0,
         }; PIECES],
+        s: [0.0; PIECES],
         dt: [0.0; PIECES],
     };
 
     /// Appends a piece from `x` (its `ẅ` in `x.j`) lasting `dt`; its end
     /// state. `None` when full.
     fn push(&mut self, x: State, dt: f64) -> Option<State> {
+        self.push_snap(x, 0.0, dt)
+    }
+
+    /// Appends a piece from `x` with the constant snap `s` lasting `dt`;
+    /// its end state. `None` when full.
+    fn push_snap(&mut self, x: State, s: f64, dt: f64) -> Option<State> {
         *self.x.get_mut(self.n)? = x;
+        *self.s.get_mut(self.n)? = s;
         *self.dt.get_mut(self.n)? = dt;
         self.n += 1;
-        Some(cubic(&x, dt))
+        Some(quartic(&x, s, dt))
+    }
+
+    /// The end state of the last piece (`None` when empty).
+    fn end(&self) -> Option<State> {
+        let i = self.n.checked_sub(1)?;
+        Some(quartic(self.x.get(i)?, *self.s.get(i)?, *self.dt.get(i)?))
     }
 
     fn duration(&self) -> f64 {
@@ -302,14 +404,24 @@ impl Pieces {
     fn iter(&self) -> impl Iterator<Item = (&State, &f64)> {
         self.x.iter().zip(&self.dt).take(self.n)
     }
+
+    /// As [`Pieces::iter`], with each piece's snap.
+    fn iter_snap(&self) -> impl Iterator<Item = ((&State, &f64), &f64)> {
+        self.x.iter().zip(&self.dt).zip(&self.s).take(self.n)
+    }
 }
 
 /// A staged re-timing `q(t)` (design §5, "The staged stop"): pieces of
-/// constant `ẅ` whose last ends with `w = ẇ = 0` together.
+/// constant `ẅ` whose last ends with `w = ẇ = 0` together; for `smooth`
+/// pieces of constant snap, then (`tail`) the `smooth` 1-D stop that ends
+/// with `w = ẇ = ẅ = 0` together.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Staged {
     pieces: Pieces,
-    /// Their sum: the instant of rest.
+    /// `smooth`'s ramp out to rest after the pieces (its time from their
+    /// end, its `p` the stop's `q`; [`finish_smooth`]).
+    tail: Option<Tail>,
+    /// The pieces' and the tail's durations: the instant of rest.
     total: f64,
     /// `q` at rest.
     rest: f64,
@@ -324,14 +436,15 @@ impl Staged {
         }
         let mut out = Pieces::EMPTY;
         let mut t0 = 0.0;
-        for (x, dt) in self.pieces.iter() {
+        for ((x, dt), s) in self.pieces.iter_snap() {
             if t < t0 + dt {
-                let e = out.push(*x, (t - t0).max(0.0))?;
+                let e = out.push_snap(*x, *s, (t - t0).max(0.0))?;
                 return Some((out, e));
             }
-            out.push(*x, *dt)?;
+            out.push_snap(*x, *s, *dt)?;
             t0 += dt;
         }
+        // In `smooth`'s tail: not cut (no re-search from there).
         None
     }
 
@@ -345,14 +458,17 @@ impl Staged {
         }
         let mut t0 = 0.0;
         let mut last = State::default();
-        for (x, dt) in self.pieces.iter() {
+        for ((x, dt), s) in self.pieces.iter_snap() {
             if t < t0 + dt {
-                return cubic(x, (t - t0).max(0.0));
+                return quartic(x, *s, (t - t0).max(0.0));
             }
             t0 += dt;
-            last = cubic(x, *dt);
+            last = quartic(x, *s, *dt);
         }
-        last
+        match &self.tail {
+            Some(q) => q.at((t - t0).clamp(0.0, q.duration())),
+            None => last,
+        }
     }
 }
 
@@ -432,7 +548,7 @@ fn finish(
             && out
                 .iter()
                 .skip(base_n)
-                .all(|(y, dt)| room.piece_holds(y, *dt)))
+                .all(|(y, dt)| room.piece_holds(y, 0.0, *dt)))
         .then_some(())
     };
     let left = on_blend - x.p;
@@ -474,6 +590,205 @@ fn finish(
     None
 }
 
+/// How the stages of a staged stop move the parameter's jerk `ẅ` (design
+/// §5, "The staged stop"): one algorithm, two piece kinds.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Order {
+    /// `ẅ` constant on a stage and stepping between stages (within ±jmax
+    /// by the certificate): `sine` and `constant-jerk`. A stage's choice is
+    /// its end deceleration `ẇ`; the finish is [`finish`].
+    Jerk,
+    /// `ẅ` linear on a stage, continuous between stages, its slope (the
+    /// snap) within the bound held here: `smooth`, whose promise is a
+    /// continuous jerk. A stage's choice is its end `ẅ`; the finish is
+    /// [`finish_smooth`].
+    Snap(f64),
+}
+
+/// The `smooth` template's ramp of the parameter's deceleration from `a0`
+/// to `a1` over `t` from `(q0, w0)`: `ẇ = a0 + (a1 − a0)·(3u² − 2u³)`, `u =
+/// τ/t` (design §3), a quintic in `q` starting and ending with `ẅ = 0`.
+fn template_ramp(q0: f64, w0: f64, a0: f64, a1: f64, t: f64) -> Quintic {
+    let h = a1 - a0;
+    Quintic::new(
+        0.0,
+        t,
+        [
+            q0,
+            w0,
+            0.5 * a0,
+            0.0,
+            h / (4.0 * t * t),
+            -h / (10.0 * t * t * t),
+        ],
+    )
+}
+
+/// The most pieces of `smooth`'s ramp out ([`finish_smooth`]): a ramp to
+/// the deepest deceleration, a hold there, a ramp to zero.
+const TAIL: usize = 3;
+
+/// `smooth`'s ramp out to rest ([`finish_smooth`]): template ramps
+/// ([`template_ramp`]) and a hold, in local time from the stage's pieces'
+/// end (`t0` of each the time from the first's start).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Tail {
+    n: usize,
+    q: [Quintic; TAIL],
+}
+
+impl Tail {
+    fn duration(&self) -> f64 {
+        self.q.iter().take(self.n).map(|q| q.duration).sum()
+    }
+
+    fn pieces(&self) -> &[Quintic] {
+        self.q.get(..self.n.min(TAIL)).unwrap_or(&[])
+    }
+
+    /// Appends `piece`, starting where the tail ends; its end state.
+    /// `None` when full.
+    fn add(&mut self, piece: Quintic) -> Option<State> {
+        let t0 = self.duration();
+        let slot = self.q.get_mut(self.n)?;
+        *slot = Quintic { t0, ..piece };
+        self.n += 1;
+        Some(piece.at_local(piece.duration))
+    }
+
+    /// The state `t` into the tail (clamped to it).
+    fn at(&self, t: f64) -> State {
+        let mut last = State::default();
+        for q in self.pieces() {
+            if t < q.t0 + q.duration {
+                return q.at_local((t - q.t0).max(0.0));
+            }
+            last = q.at_local(q.duration);
+        }
+        last
+    }
+}
+
+/// Halvings of the bisection on the deepest deceleration of `smooth`'s
+/// ramp out ([`finish_smooth`]): to `2⁻⁴⁰` of `amax`, a bounded count.
+const TAIL_HALVINGS: u32 = 40;
+
+/// `smooth`'s finish from `x`, a stage's end with the parameter jerk `x.j`
+/// (design §5, "The staged stop", `smooth`): `ẅ` released to 0 at the
+/// snap bound `snap` (a piece of constant snap), then a ramp out of
+/// `smooth` template ramps ([`template_ramp`]) from `ẇ = −D` to `−P`, a
+/// hold at `−P` where `P` reaches `amax`, and a ramp from `−P` to 0, which
+/// ends with `w = ẇ = ẅ = 0` together. A template ramp of height `h` over
+/// `T` has its jerk peak `1.5·h/T` and its snap peak `6·h/T²`: each ramp's
+/// `T = 1.5·√(h·amax)/jmax` makes that snap `snap` exactly (the shape's
+/// own full ramp's, `6·jmax²/(c²·amax)`) and its jerk `jmax·√(h/amax) ≤
+/// jmax`, so the stop's jerk changes no faster than in the shape's full
+/// ramp (a ramp of a small `h` at `jmax` would change it within a few
+/// ms). `P` is found by [`TAIL_HALVINGS`] halvings (the speed the ramps
+/// take grows with `P`). Where that does not pass, `ẇ = −D` is held (on
+/// the blend and past its end) until a ramp from `−D` to 0 alone ends at
+/// rest (`P = D`), as [`finish`]'s hold. The pieces are appended to `out`,
+/// the ramps into `tail`, each checked ([`Room::piece_holds`],
+/// [`Room::signed_holds`]); the rest within `room_len`. `None` if neither
+/// passes (`out` then as it was).
+#[allow(clippy::too_many_arguments)]
+fn finish_smooth(
+    room: &Room<'_>,
+    x: &State,
+    along: &Limits,
+    room_len: f64,
+    snap: f64,
+    out: &mut Pieces,
+    tail: &mut Option<Tail>,
+) -> Option<()> {
+    let (am, jm) = (along.max_acceleration(), along.max_jerk());
+    let base_n = out.n;
+    // The ramp time of a template ramp of height h at the snap bound.
+    let ramp_t = |h: f64| 1.5 * sqrt(h * am) / jm;
+    // The speed the ramps from −d through −p to 0 take.
+    let dw = |d: f64, p: f64| 0.5 * (d + p) * ramp_t(p - d) + 0.5 * p * ramp_t(p);
+    // The release of ẅ to 0, checked: its end state (ẅ exactly 0).
+    let mut y = State { j: 0.0, ..*x };
+    if x.j != 0.0 {
+        let tau = fabs(x.j) / snap;
+        let s = if x.j > 0.0 { -snap } else { snap };
+        let e = out.push_snap(*x, s, tau)?;
+        if !(e.v > 0.0 && fabs(e.a) <= am && room.piece_holds(x, s, tau)) {
+            out.n = base_n;
+            return None;
+        }
+        y = State { j: 0.0, ..e };
+    }
+    let d = -y.a;
+    if !(d >= 0.0 && d <= am && y.v > 0.0) {
+        out.n = base_n;
+        return None;
+    }
+    // The tail from (q, w, −d): ramp to −p, hold `hold`, ramp to 0.
+    let build = |q0: f64, w: f64, p: f64, hold: f64| -> Option<Tail> {
+        let mut t = Tail {
+            n: 0,
+            q: [Quintic::default(); TAIL],
+        };
+        let mut e = State {
+            p: q0,
+            v: w,
+            ..State::default()
+        };
+        if p > d {
+            e = t.add(template_ramp(e.p, e.v, -d, -p, ramp_t(p - d)))?;
+        }
+        if hold > 0.0 {
+            e = t.add(Quintic::new(0.0, hold, [e.p, e.v, -0.5 * p, 0.0, 0.0, 0.0]))?;
+        }
+        t.add(template_ramp(e.p, e.v, -p, 0.0, ramp_t(p)))?;
+        let rest = t.at(t.duration()).p;
+        (rest <= room_len && room.signed_holds(t.pieces(), true)).then_some(t)
+    };
+    // At once: the p whose ramps take the speed w (hold at amax if need be).
+    let w = y.v;
+    if dw(d, d) <= w {
+        let top = dw(d, am);
+        let found = if top <= w {
+            build(y.p, w, am, (w - top) / am)
+        } else {
+            let (mut lo, mut hi) = (d, am);
+            for _ in 0..TAIL_HALVINGS {
+                let mid = 0.5 * (lo + hi);
+                if dw(d, mid) <= w {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            // `lo` takes at most w: the rest is a (short) hold at −lo.
+            let p = lo;
+            let left = w - dw(d, p);
+            build(y.p, w, p, if p > 0.0 { left / p } else { 0.0 })
+        };
+        if let Some(t) = found {
+            *tail = Some(t);
+            return Some(());
+        }
+    }
+    // Hold −d until w = dw(d, d), then the ramp from −d to 0.
+    if d > 0.0 {
+        let hold = (w - dw(d, d)) / d;
+        if hold >= 0.0 {
+            if let Some(z) = out.push(y, hold) {
+                if room.piece_holds(&y, 0.0, hold) {
+                    if let Some(t) = build(z.p, dw(d, d), d, 0.0) {
+                        *tail = Some(t);
+                        return Some(());
+                    }
+                }
+            }
+        }
+    }
+    out.n = base_n;
+    None
+}
+
 /// The staged stop after the pieces `from`, `x` the state at their end
 /// (none and the blend's `(0, s, 0)`; or a staged stop's first pieces, for
 /// the re-search), design §5, "The staged stop": one greedy run. Each stage
@@ -492,6 +807,7 @@ fn finish(
 #[allow(clippy::too_many_arguments)]
 fn staged(
     room: &Room<'_>,
+    order: Order,
     from: &Pieces,
     x: State,
     along: &Limits,
@@ -506,71 +822,131 @@ fn staged(
     let (am, jm) = (along.max_acceleration(), along.max_jerk());
     let on_blend = 2.0 * room.eps * (1.0 - room.sigma0);
     let mut run = *from;
-    let mut x = State { j: 0.0, ..x };
-    let keep = |best: &mut Option<Staged>, done: &Pieces| {
-        let total = done.duration();
+    // `sine` and `constant-jerk` start a stage from any `ẅ` (a step);
+    // `smooth` from the one it has (continuous).
+    let mut x = match order {
+        Order::Jerk => State { j: 0.0, ..x },
+        Order::Snap(_) => x,
+    };
+    let keep = |best: &mut Option<Staged>, done: &Pieces, tail: &Option<Tail>| {
+        let total = done.duration() + tail.as_ref().map_or(0.0, Tail::duration);
         if best.is_none_or(|b| total < b.total) {
-            let rest = done.iter().last().map_or(0.0, |(y, dt)| cubic(y, *dt).p);
+            let rest = match tail {
+                Some(q) => q.at(q.duration()).p,
+                None => done.end().map_or(0.0, |e| e.p),
+            };
             *best = Some(Staged {
                 pieces: *done,
+                tail: *tail,
                 total,
                 rest,
             });
+        }
+    };
+    // The finish of the order from `x` after the pieces of `out`.
+    let finish_of = |x: &State, out: &mut Pieces, tail: &mut Option<Tail>| -> Option<()> {
+        match order {
+            Order::Jerk => finish(room, x, along, room_len, fade, out),
+            Order::Snap(snap) => finish_smooth(room, x, along, room_len, snap, out, tail),
         }
     };
     let mut best: Option<Staged> = None;
     // Two buffers whose first pieces are always `run`'s: a try is built
     // after them in `bufs[free]`, and the last that passed is the other
     // (no copy of the pieces per try; a piece past `n` is never read).
+    // `smooth`'s tails likewise (`sine`'s and `constant-jerk`'s none).
     let mut bufs = [run; 2];
+    let mut tails: [Option<Tail>; 2] = [None, None];
     let mut free = 0;
-    if finish(room, &x, along, room_len, fade, &mut bufs[0]).is_some() {
-        keep(&mut best, &bufs[0]);
+    let ([b0, _], [t0, _]) = (&mut bufs, &mut tails);
+    if finish_of(&x, b0, t0).is_some() {
+        keep(&mut best, b0, t0);
     }
     for _ in 0..STAGES {
-        // A stage from x to the end deceleration a1, and a finish after it,
-        // into `done` (after `run`'s pieces).
-        let tried = |a1: f64, done: &mut Pieces| -> Option<()> {
-            let y = State {
-                j: (a1 - x.a) / dt,
-                ..x
+        // The stage from x for the choice c: its start (`ẅ` in `.j`) and
+        // snap. `Jerk`: c is the end deceleration, `ẅ` constant. `Snap`:
+        // c is the end `ẅ`, reached linearly.
+        let stage = |c: f64| -> (State, f64) {
+            match order {
+                Order::Jerk => (
+                    State {
+                        j: (c - x.a) / dt,
+                        ..x
+                    },
+                    0.0,
+                ),
+                Order::Snap(_) => (x, (c - x.j) / dt),
+            }
+        };
+        // A stage from x for the choice c, and a finish after it, into
+        // `done` (after `run`'s pieces).
+        let tried = |c: f64, done: &mut Pieces, tail: &mut Option<Tail>| -> Option<()> {
+            let (y, s) = stage(c);
+            let e = quartic(&y, s, dt);
+            let ok = match order {
+                Order::Jerk => e.v >= 0.0 && 2.0 * jm * e.v >= e.a * e.a,
+                Order::Snap(_) => e.v >= 0.0 && fabs(e.a) <= am,
             };
-            let e = cubic(&y, dt);
-            if !(e.v >= 0.0 && 2.0 * jm * e.v >= e.a * e.a && room.piece_holds(&y, dt)) {
+            if !(ok && room.piece_holds(&y, s, dt)) {
                 return None;
             }
             done.n = run.n;
-            done.push(y, dt)?;
-            finish(room, &State { j: 0.0, ..e }, along, room_len, fade, done)
+            done.push_snap(y, s, dt)?;
+            let e = match order {
+                Order::Jerk => State { j: 0.0, ..e },
+                Order::Snap(_) => e,
+            };
+            finish_of(&e, done, tail)
         };
         // A try into the free buffer; where it passes, that buffer holds
         // the stop found and the other is free.
-        let try_into = |a1: f64, bufs: &mut [Pieces; 2], free: &mut usize| -> bool {
-            let passed = bufs.get_mut(*free).and_then(|d| tried(a1, d)).is_some();
+        let try_into = |c: f64,
+                        bufs: &mut [Pieces; 2],
+                        tails: &mut [Option<Tail>; 2],
+                        free: &mut usize|
+         -> bool {
+            let passed = match (bufs.get_mut(*free), tails.get_mut(*free)) {
+                (Some(d), Some(t)) => tried(c, d, t).is_some(),
+                _ => false,
+            };
             if passed {
                 *free = 1 - *free;
             }
             passed
         };
-        let reach = reach * jm * dt;
-        let (most, hold, least) = ((x.a - reach).max(-am).min(x.a), x.a, (x.a + reach).min(0.0));
+        // The choices: the most braking, holding, and braking less.
+        // `Snap`: `ẅ` moved at most the snap bound times the stage (no
+        // `reach`: the bound is the shape's), the most braking no further
+        // than an end deceleration of `amax`.
+        let (most, hold, least) = match order {
+            Order::Jerk => {
+                let reach = reach * jm * dt;
+                ((x.a - reach).max(-am).min(x.a), x.a, (x.a + reach).min(0.0))
+            }
+            Order::Snap(snap) => {
+                let r = snap * dt;
+                let floor = 2.0 * (-am - x.a) / dt - x.j;
+                ((x.j - r).max(floor).min(x.j), x.j, x.j + r)
+            }
+        };
         let (mut good, mut bad) = (hold, most);
-        let mut found = try_into(most, &mut bufs, &mut free);
+        let mut found = try_into(most, &mut bufs, &mut tails, &mut free);
         if found {
             good = most;
         } else {
-            found = try_into(hold, &mut bufs, &mut free);
-            if !found && fade {
+            found = try_into(hold, &mut bufs, &mut tails, &mut free);
+            if !found && (fade || matches!(order, Order::Snap(_))) {
                 // Holding fails: brake less (ẅ > 0, cancelling part of the
-                // curve's jerk), the least change that passes.
-                found = try_into(least, &mut bufs, &mut free);
+                // curve's jerk), the least change that passes. (`smooth`
+                // always: holding its `ẅ` keeps braking harder.)
+                found = try_into(least, &mut bufs, &mut tails, &mut free);
                 if found {
                     (good, bad) = (least, hold);
                 }
             }
             for _ in 0..STAGE_HALVINGS {
                 let mid = 0.5 * (good + bad);
-                if try_into(mid, &mut bufs, &mut free) {
+                if try_into(mid, &mut bufs, &mut tails, &mut free) {
                     good = mid;
                     found = true;
                 } else {
@@ -578,24 +954,24 @@ fn staged(
                 }
             }
         }
-        let done = bufs.get(1 - free);
-        let Some(done) = done.filter(|_| found) else {
+        let done = bufs.get(1 - free).zip(tails.get(1 - free));
+        let Some((done, tail)) = done.filter(|_| found) else {
             break;
         };
-        keep(&mut best, done);
-        let y = State {
-            j: (good - x.a) / dt,
-            ..x
-        };
-        let Some(e) = run.push(y, dt) else {
+        keep(&mut best, done, tail);
+        let (y, s) = stage(good);
+        let Some(e) = run.push_snap(y, s, dt) else {
             break;
         };
         // The buffers' first pieces follow `run`'s.
         for b in bufs.iter_mut() {
             b.n = run.n - 1;
-            b.push(y, dt);
+            b.push_snap(y, s, dt);
         }
-        x = State { j: 0.0, ..e };
+        x = match order {
+            Order::Jerk => State { j: 0.0, ..e },
+            Order::Snap(_) => e,
+        };
         if x.p >= on_blend {
             // On the line: the finish is the quickest 1-D stop from here.
             break;
@@ -907,7 +1283,10 @@ impl Room<'_> {
     /// ends' values and its value where `ẇ` vanishes inside, and `σ`
     /// between its ends' values (`q` is monotone where `w ≥ 0`: the pieces
     /// brake to rest and never turn back, up to rounding at rest).
-    fn piece_holds(&self, x: &State, dt: f64) -> bool {
+    ///
+    /// A piece of constant snap `s ≠ 0` (`smooth`'s, design §5) is bounded
+    /// likewise ([`Room::snap_holds`]).
+    fn piece_holds(&self, x: &State, s: f64, dt: f64) -> bool {
         if !(dt > 0.0) {
             return dt == 0.0;
         }
@@ -920,8 +1299,13 @@ impl Room<'_> {
                 (dq / a_end.v).min(dt - t)
             };
             let t_b = if h >= dt - t { dt } else { t + h };
-            let b_end = cubic(x, t_b);
-            if !self.split_holds(x, (t, &a_end), (t_b, &b_end), SPLITS) {
+            let b_end = quartic(x, s, t_b);
+            let holds = if s == 0.0 {
+                self.split_holds(x, (t, &a_end), (t_b, &b_end), SPLITS)
+            } else {
+                self.snap_holds(x, s, (t, &a_end), (t_b, &b_end), SPLITS)
+            };
+            if !holds {
                 return false;
             }
             if t_b >= dt {
@@ -964,6 +1348,66 @@ impl Room<'_> {
         let m_end = cubic(x, tm);
         self.split_holds(x, (ta, a_end), (tm, &m_end), depth - 1)
             && self.split_holds(x, (tm, &m_end), (tb, b_end), depth - 1)
+    }
+
+    /// [`Room::split_holds`] for a piece of constant snap `s ≠ 0` from `x`
+    /// (`smooth`'s staged stop, design §5): on the stretch `ẅ` (linear)
+    /// lies between its ends' values, `ẇ` (quadratic) between its ends'
+    /// and its vertex's (where `ẅ = 0`) inside, `w` (cubic) between its
+    /// ends' and its values at the roots of `ẇ` (a quadratic) inside, and
+    /// `σ` between its ends' (`q` monotone: a stretch where `w` could be
+    /// negative is refused, which is safe). The bound is the signed one
+    /// with ranges ([`Room::signed_stretch`], `smooth`'s copy); a failing
+    /// stretch halved `depth` times at most, each bound one unit of work.
+    fn snap_holds(
+        &self,
+        x: &State,
+        s: f64,
+        a: (f64, &State),
+        b: (f64, &State),
+        depth: u32,
+    ) -> bool {
+        let ((ta, a_end), (tb, b_end)) = (a, b);
+        let inside = |t: f64| t > ta && t < tb;
+        let (mut wd_lo, mut wd_hi) = (a_end.a.min(b_end.a), a_end.a.max(b_end.a));
+        // ẅ(t) = x.j + s·t: ẇ's vertex.
+        let tv = -x.j / s;
+        if inside(tv) {
+            let e = quartic(x, s, tv).a;
+            (wd_lo, wd_hi) = (wd_lo.min(e), wd_hi.max(e));
+        }
+        // ẇ(t) = x.a + x.j·t + s·t²/2 = 0: w's turning points.
+        let (mut w_lo, mut w_hi) = (a_end.v.min(b_end.v), a_end.v.max(b_end.v));
+        let disc = x.j * x.j - 2.0 * s * x.a;
+        if disc >= 0.0 {
+            let r = sqrt(disc);
+            for t in [(-x.j - r) / s, (-x.j + r) / s] {
+                if inside(t) {
+                    let e = quartic(x, s, t).v;
+                    (w_lo, w_hi) = (w_lo.min(e), w_hi.max(e));
+                }
+            }
+        }
+        if !(w_lo >= 0.0) {
+            return false;
+        }
+        let (lo, hi) = (self.sigma_at(a_end.p), self.sigma_at(b_end.p));
+        let jj = (a_end.j.min(b_end.j), a_end.j.max(b_end.j));
+        let left = self.work.get();
+        if left == 0 {
+            return false;
+        }
+        self.work.set(left - 1);
+        if self.signed_stretch::<true>((w_lo, w_hi), (wd_lo, wd_hi), jj, lo.min(hi), lo.max(hi)) {
+            return true;
+        }
+        if depth == 0 || lo >= 1.0 {
+            return false;
+        }
+        let tm = 0.5 * (ta + tb);
+        let m_end = quartic(x, s, tm);
+        self.snap_holds(x, s, (ta, a_end), (tm, &m_end), depth - 1)
+            && self.snap_holds(x, s, (tm, &m_end), (tb, b_end), depth - 1)
     }
 
     /// Whether the curve re-timed by `q` (from `σ0`; past `σ = 1` on the
@@ -1023,9 +1467,8 @@ impl Room<'_> {
     /// parameter's braking is credited for cancelling the curve's jerk
     /// before the blend's middle, which the unsigned check
     /// ([`Room::holds`]) is not.
-    fn signed_holds(&self, q: &Segment) -> bool {
-        let v_top = q
-            .pieces()
+    fn signed_holds(&self, pieces: &[Quintic], tail: bool) -> bool {
+        let v_top = pieces
             .iter()
             .map(Quintic::max_abs_velocity)
             .fold(0.0f64, f64::max);
@@ -1033,10 +1476,30 @@ impl Room<'_> {
             return false;
         }
         let dq = 2.0 * self.eps / CUTS_PER_BLEND;
-        for piece in q.pieces() {
+        for piece in pieces {
             let dt = piece.duration;
             if !(dt >= 0.0) {
                 return false;
+            }
+            if tail && self.sigma_at(piece.at_local(0.0).p) >= 1.0 {
+                // `smooth`'s ramp out on the outgoing line (its `q` does not
+                // turn back, so it stays there): the curve's terms vanish
+                // and the bound is `|ẇ·g|`, `|ẅ·g|`, taken at the piece's
+                // exact peaks (one bound, one unit of work), which a
+                // stretch's widened ends may fail. The peaks are within
+                // `PEAK_ROUND` of their values by their rounding.
+                let left = self.work.get();
+                if left == 0 {
+                    return false;
+                }
+                self.work.set(left - 1);
+                let at = piece.max_abs_acceleration() / (1.0 + PEAK_ROUND);
+                let jt = piece.max_abs_jerk() / (1.0 + PEAK_ROUND);
+                let vt = piece.max_abs_velocity();
+                if !self.signed_stretch::<true>((0.0, vt), (-at, at), (-jt, jt), 1.0, 1.0) {
+                    return false;
+                }
+                continue;
             }
             let mut t = 0.0;
             for cut in 1..=CUTS_MAX {
@@ -1199,7 +1662,8 @@ impl Brake {
                     // `constant-jerk` take the staged stop below, quicker at
                     // every point measured (design §5).
                     let passes = |q: &Segment| {
-                        room.holds(q) || shape == Shape::Smooth && room.signed_holds(q)
+                        room.holds(q)
+                            || shape == Shape::Smooth && room.signed_holds(q.pieces(), false)
                     };
                     match profile(cruise, a_w, x * along.max_jerk()).filter(passes) {
                         Some(q) => {
@@ -1220,17 +1684,31 @@ impl Brake {
             }
         }
         let mut best = best.map(Timing::Shaped);
-        // The staged stop (design §5): its jerk steps at every stage, so
-        // not for `Smooth`, whose promise is a continuous jerk.
-        if shape != Shape::Smooth {
+        // The staged stop (design §5): `sine` and `constant-jerk` with a
+        // jerk that steps at every stage; `smooth`, whose promise is a
+        // continuous jerk, with pieces of constant snap within its own
+        // 1-D ramp's peak snap (`anystate::start_snap`, the snap its
+        // start jerk is released with).
+        let order = if shape == Shape::Smooth {
+            Order::Snap(start_snap(along.max_acceleration(), along.max_jerk()))
+        } else {
+            Order::Jerk
+        };
+        {
             let t_ref = stop_distance_from(&along, Shape::ConstantJerk, s, 0.0).1;
             let room_len = on_blend + straight;
             if room.speed_holds(s) {
                 room.work.set(FIRST_WORK);
+                let list: &[Run] = match order {
+                    Order::Jerk => &RUNS,
+                    Order::Snap(_) => &SMOOTH_RUNS,
+                };
                 let runs = |best: &mut Option<Timing>, from: &Pieces, x: State| {
-                    for run in RUNS {
+                    for run in list {
                         let dt = t_ref / run.parts;
-                        let q = staged(&room, from, x, &along, room_len, dt, run.fade, run.reach);
+                        let q = staged(
+                            &room, order, from, x, &along, room_len, dt, run.fade, run.reach,
+                        );
                         if let Some(q) = q {
                             if best.is_none_or(|b| q.total < b.duration()) {
                                 *best = Some(Timing::Staged(q));
@@ -1345,6 +1823,7 @@ mod cut_tests {
         let end = pieces.push(State { j: 1000.0, ..y }, 0.1).unwrap();
         Staged {
             pieces,
+            tail: None,
             total: pieces.duration(),
             rest: end.p,
         }
@@ -1379,5 +1858,51 @@ mod cut_tests {
         }
         assert!(q.cut(q.total).is_none());
         assert!(q.cut(1.0).is_none());
+    }
+
+    /// `smooth`'s pieces (design §5, "The staged stop", `smooth`): a piece
+    /// of constant snap is the exact integral of its `ẅ` (its state at `t`
+    /// matches a fine numerical integration), one of snap 0 is the cubic
+    /// bit for bit, and the template ramp from `−D` to 0 over `T` from `w =
+    /// D·T/2` ends at rest with zero jerk, its snap peak `6·D/T²`.
+    #[test]
+    fn snap_pieces_and_the_ramp_out_are_exact() {
+        let x = State {
+            p: 1.0,
+            v: 50.0,
+            a: -200.0,
+            j: -3000.0,
+        };
+        for t in [0.0, 0.013, 0.05] {
+            assert_eq!(quartic(&x, 0.0, t), cubic(&x, t));
+        }
+        let (s, t) = (40_000.0, 0.05);
+        let n = 200_000;
+        let h = t / n as f64;
+        let mut z = x;
+        for i in 0..n {
+            // Midpoint in ẅ: exact for the linear jerk; the rest by sums.
+            let jm = x.j + s * (i as f64 + 0.5) * h;
+            let a0 = z.a;
+            z.a += jm * h;
+            let v0 = z.v;
+            z.v += 0.5 * (a0 + z.a) * h;
+            z.p += 0.5 * (v0 + z.v) * h;
+        }
+        let e = quartic(&x, s, t);
+        assert!((e.j - (x.j + s * t)).abs() < 1e-9);
+        assert!((e.a - z.a).abs() < 1e-6, "{} {}", e.a, z.a);
+        assert!((e.v - z.v).abs() < 1e-6, "{} {}", e.v, z.v);
+        assert!((e.p - z.p).abs() < 1e-6, "{} {}", e.p, z.p);
+        let (d, tr) = (300.0, 0.04);
+        let ramp = template_ramp(2.0, 0.5 * d * tr, -d, 0.0, tr);
+        let end = ramp.at_local(tr);
+        assert!(
+            end.v.abs() < 1e-12 && end.a.abs() < 1e-9 && end.j.abs() < 1e-6,
+            "{end:?}"
+        );
+        assert_eq!(ramp.at_local(0.0).j, 0.0);
+        let snap0 = 24.0 * ramp.coefficients[4];
+        assert!((snap0 - 6.0 * d / (tr * tr)).abs() < 1e-6 * snap0);
     }
 }
