@@ -468,7 +468,7 @@ fn smooth_stops_in_blends_are_jerk_continuous_and_keep_their_gain() {
 /// Time to rest (ms) of the `smooth` stops on the §5.2 path (corners 1–3,
 /// σ ≈ 0.1, 0.3, 0.5, 0.7, 0.9 each) and on the 7-joint blend.
 const CEIL_SMOOTH: [f64; 15] = [
-    462.0, 290.0, 311.0, 306.0, 241.0, 450.0, 294.0, 358.0, 312.0, 261.0, 466.0, 290.0, 310.0,
+    462.0, 290.0, 306.0, 306.0, 241.0, 450.0, 290.0, 310.0, 312.0, 261.0, 466.0, 290.0, 307.0,
     305.0, 233.0,
 ];
-const CEIL_ARM_SMOOTH: [f64; 5] = [649.0, 489.0, 527.0, 466.0, 385.0];
+const CEIL_ARM_SMOOTH: [f64; 5] = [649.0, 488.0, 505.0, 466.0, 385.0];

@@ -624,9 +624,9 @@ fn template_ramp(q0: f64, w0: f64, a0: f64, a1: f64, t: f64) -> Quintic {
     )
 }
 
-/// The most pieces of `smooth`'s ramp out ([`finish_smooth`]): a ramp to
-/// the deepest deceleration, a hold there, a ramp to zero.
-const TAIL: usize = 3;
+/// The most pieces of `smooth`'s ramp out ([`finish_smooth`]): a fade, a
+/// ramp to the deepest deceleration, a hold there, a ramp to zero.
+const TAIL: usize = 4;
 
 /// `smooth`'s ramp out to rest ([`finish_smooth`]): template ramps
 /// ([`template_ramp`]) and a hold, in local time from the stage's pieces'
@@ -724,11 +724,35 @@ fn finish_smooth(
         out.n = base_n;
         return None;
     }
-    // The tail from (q, w, −d): ramp to −p, hold `hold`, ramp to 0.
-    let build = |q0: f64, w: f64, p: f64, hold: f64| -> Option<Tail> {
-        let mut t = Tail {
-            n: 0,
-            q: [Quintic::default(); TAIL],
+    let empty = Tail {
+        n: 0,
+        q: [Quintic::default(); TAIL],
+    };
+    // After the tail's first pieces `t`, from (q0, w, −d): a ramp to −p,
+    // p the one whose ramps take the speed w (`TAIL_HALVINGS` halvings;
+    // the speed left, a short hold at −p), or amax and a hold; a ramp to 0.
+    let at_once = |mut t: Tail, q0: f64, w: f64, d: f64| -> Option<Tail> {
+        if !(dw(d, d) <= w) {
+            return None;
+        }
+        let p = if dw(d, am) <= w {
+            am
+        } else {
+            let (mut lo, mut hi) = (d, am);
+            for _ in 0..TAIL_HALVINGS {
+                let mid = 0.5 * (lo + hi);
+                if dw(d, mid) <= w {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            lo
+        };
+        let hold = if p > 0.0 {
+            ((w - dw(d, p)) / p).max(0.0)
+        } else {
+            0.0
         };
         let mut e = State {
             p: q0,
@@ -745,30 +769,28 @@ fn finish_smooth(
         let rest = t.at(t.duration()).p;
         (rest <= room_len && room.signed_holds(t.pieces(), true)).then_some(t)
     };
-    // At once: the p whose ramps take the speed w (hold at amax if need be).
     let w = y.v;
-    if dw(d, d) <= w {
-        let top = dw(d, am);
-        let found = if top <= w {
-            build(y.p, w, am, (w - top) / am)
-        } else {
-            let (mut lo, mut hi) = (d, am);
-            for _ in 0..TAIL_HALVINGS {
-                let mid = 0.5 * (lo + hi);
-                if dw(d, mid) <= w {
-                    lo = mid;
-                } else {
-                    hi = mid;
+    if let Some(t) = at_once(empty, y.p, w, d) {
+        *tail = Some(t);
+        return Some(());
+    }
+    // Fading, as [`finish`]'s: `ẇ` from −d to 0 by one template ramp that
+    // ends at the blend's end (`q(T) = w·T − 0.35·d·T²`), if its snap
+    // `6·d/T²` is within the bound; then at once on the line.
+    let left = 2.0 * room.eps * (1.0 - room.sigma0) - y.p;
+    let disc = w * w - 1.4 * d * left;
+    if left > 0.0 && d > 0.0 && disc >= 0.0 {
+        let t_f = (w - sqrt(disc)) / (0.7 * d);
+        if t_f > 0.0 && 6.0 * d <= snap * t_f * t_f {
+            let mut t = empty;
+            if let Some(e) = t.add(template_ramp(y.p, w, -d, 0.0, t_f)) {
+                if e.v > 0.0 {
+                    if let Some(t) = at_once(t, e.p, e.v, 0.0) {
+                        *tail = Some(t);
+                        return Some(());
+                    }
                 }
             }
-            // `lo` takes at most w: the rest is a (short) hold at −lo.
-            let p = lo;
-            let left = w - dw(d, p);
-            build(y.p, w, p, if p > 0.0 { left / p } else { 0.0 })
-        };
-        if let Some(t) = found {
-            *tail = Some(t);
-            return Some(());
         }
     }
     // Hold −d until w = dw(d, d), then the ramp from −d to 0.
@@ -777,7 +799,7 @@ fn finish_smooth(
         if hold >= 0.0 {
             if let Some(z) = out.push(y, hold) {
                 if room.piece_holds(&y, 0.0, hold) {
-                    if let Some(t) = build(z.p, dw(d, d), d, 0.0) {
+                    if let Some(t) = at_once(empty, z.p, dw(d, d), d) {
                         *tail = Some(t);
                         return Some(());
                     }
