@@ -436,12 +436,12 @@ const CEIL_ARM_CONSTANT_JERK: [f64; 5] = [513.0, 414.0, 399.0, 387.0, 324.0];
 /// 1-D stop of its own shape checked with signs, or the staged stop of
 /// constant-snap pieces ("The staged stop", `smooth`), whichever is
 /// quicker. On the §5.2 path and the 7-joint blend its stops come to rest
-/// no later than measured (ms, rounded up; the staged stop takes 4–120 ms
-/// off 7 of the 20, at σ ≈ 0.3 and 0.5 and at σ ≈ 0.9 of corner 2, which
+/// no later than measured (ms, rounded up; the staged stop takes 4–123 ms
+/// off 9 of the 20, at σ ≈ 0.3 and 0.5 and at σ ≈ 0.9 of corner 2, which
 /// finished the blend or re-timed it on main: those ceilings fail there),
 /// and the jerk stays continuous: from the stop's tick on, its step
 /// between 1 ms ticks stays below a tenth of jmax (measured: 3.0–5.9 % on
-/// the §5.2 path, the staged stops' 3.8–5.9 %; 7.3–8.5 % of the arm's
+/// the §5.2 path, the staged stops' 3.8–5.9 %; 6.0–8.5 % of the arm's
 /// smallest joint jmax), where a step of the jerk would be of the order
 /// of jmax.
 #[test]

@@ -4,7 +4,9 @@
 //! `q` a 1-D stop of the stream's shape from the blend's speed `s` to rest
 //! (`w = q̇` from `s` down to 0), under reduced limits `a_w`, `j_w` for
 //! which the chain-rule acceleration and jerk of `x(σ(t))` are checked to
-//! stay within the path's ([`Room::holds`]). Where the stop runs past the
+//! stay within the path's ([`Room::holds`]), or a staged one ([`staged`]:
+//! pieces of constant `ẅ` for `sine` and `constant-jerk`, of constant snap
+//! for `smooth`, whose jerk stays continuous). Where the stop runs past the
 //! blend's end (`σ = 1`, zero acceleration on the curve) it goes on along
 //! the outgoing line with the same 1-D profile.
 
@@ -1591,9 +1593,12 @@ impl Brake {
     /// fits before the end of the outgoing line and beats finishing the
     /// blend: its rest plus the quickest stop from `s`). Bounded work:
     /// [`CRUISES`] × [`SHARES`] × (1 + [`JERK_HALVINGS`]) = 48 segment plans,
-    /// each checked on [`CHECKS`] stretches; then (not for `Smooth`) the
-    /// staged stop's [`RUNS`] and their re-search, at most [`FIRST_WORK`] +
-    /// [`RESEARCH_WORK`] stretch bounds, counted.
+    /// each checked on [`CHECKS`] stretches (`Smooth`'s also with signs, at
+    /// most [`SHAPED_WORK`] bounds); then the staged stop's [`RUNS`] (for
+    /// `Smooth` [`SMOOTH_RUNS`], of constant-snap pieces, [`Order::Snap`])
+    /// and their re-search, at most [`FIRST_WORK`] + [`RESEARCH_WORK`]
+    /// stretch bounds, counted (each of `Smooth`'s finishes also at most
+    /// [`TAIL_HALVINGS`] evaluations of its ramps' speed).
     pub(super) fn plan(
         path: &Path<'_>,
         tau: f64,
