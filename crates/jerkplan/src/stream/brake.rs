@@ -751,11 +751,11 @@ fn finish_smooth(
             }
             lo
         };
-        let hold = if p > 0.0 {
-            ((w - dw(d, p)) / p).max(0.0)
-        } else {
-            0.0
-        };
+        // A ramp to rest needs p > 0 (a ramp of height 0 has no time).
+        if !(p > 0.0 && ramp_t(p) > 0.0) {
+            return None;
+        }
+        let hold = ((w - dw(d, p)) / p).max(0.0);
         let mut e = State {
             p: q0,
             v: w,
