@@ -1598,7 +1598,8 @@ impl Brake {
     /// `Smooth` [`SMOOTH_RUNS`], of constant-snap pieces, [`Order::Snap`])
     /// and their re-search, at most [`FIRST_WORK`] + [`RESEARCH_WORK`]
     /// stretch bounds, counted (each of `Smooth`'s finishes also at most
-    /// [`TAIL_HALVINGS`] evaluations of its ramps' speed).
+    /// 3 × [`TAIL_HALVINGS`] evaluations of its ramps' speed, one
+    /// bisection for each of its three forms).
     pub(super) fn plan(
         path: &Path<'_>,
         tau: f64,
