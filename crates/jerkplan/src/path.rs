@@ -385,7 +385,16 @@ pub fn plan_path<'a>(
     options: &PathOptions<'_>,
     storage: &'a mut [WaypointPlan],
 ) -> Result<Path<'a>, Error> {
-    plan(points, dim, limits, options, storage, None, 0.0, 0.0, None)
+    plan(
+        points,
+        dim,
+        limits,
+        options,
+        storage,
+        None,
+        (0.0, 0.0, 0.0),
+        None,
+    )
 }
 
 /// [`plan_path`] for a path that continues a motion (the stream's re-plan,
@@ -395,7 +404,9 @@ pub fn plan_path<'a>(
 /// first line (the line is the rest of a previous one, whose earlier blend
 /// is already behind). A non-zero `start_accel` (the stream's stop from the
 /// next tick) plans the first line with the any-state segment
-/// ([`crate::segment::plan_segment`]); it must not reverse. Fails with
+/// ([`crate::segment::plan_segment`]); it must not reverse. With
+/// `Smooth`, a non-zero `start_jerk` (the arm's, at a stream's tick) plans
+/// the first line again from it ([`continue_with_jerk`]). Fails with
 /// `Error::Infeasible` when the first line cannot bring the start state to
 /// the speed the rest of the path allows.
 pub(crate) fn plan_path_continuing<'a>(
@@ -403,29 +414,20 @@ pub(crate) fn plan_path_continuing<'a>(
     dim: usize,
     limits: &PathLimits<'_>,
     options: &PathOptions<'_>,
-    start_speed: f64,
-    start_accel: f64,
+    start: (f64, f64, f64),
     storage: &'a mut [WaypointPlan],
 ) -> Result<Path<'a>, Error> {
-    plan(
-        points,
-        dim,
-        limits,
-        options,
-        storage,
-        None,
-        start_speed,
-        start_accel,
-        None,
-    )
+    plan(points, dim, limits, options, storage, None, start, None)
 }
 
 /// [`plan_path_continuing`] with orientations. `carried`, if given, is the
 /// rotation already in progress on the first line (section 0), with its
-/// start time and stretch relative to this path: it is kept as it is
-/// (the caller pins the first line so that the arm still passes way point
-/// 1 when that rotation ends), and the sections after it are planned and
-/// synchronised as in [`plan_path_oriented`].
+/// start time and stretch relative to this path: it is kept as it is, and
+/// the sections after it are planned and synchronised as in
+/// [`plan_path_oriented`], but for section 1, which starts once the arm
+/// has passed way point 1 *and* the carried rotation is over (design §5,
+/// "Pushing with orientations": the first line re-planned from the arm's
+/// state need not pass way point 1 exactly when the running plan did).
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn plan_path_oriented_continuing<'a>(
     points: &'a [f64],
@@ -433,8 +435,7 @@ pub(crate) fn plan_path_oriented_continuing<'a>(
     limits: &PathLimits<'_>,
     options: &PathOptions<'_>,
     orientations: &Orientations<'_>,
-    start_speed: f64,
-    start_accel: f64,
+    start: (f64, f64, f64),
     carried: Option<RotationPlan>,
     storage: &'a mut [WaypointPlan],
     rotations: &'a mut [RotationPlan],
@@ -446,8 +447,7 @@ pub(crate) fn plan_path_oriented_continuing<'a>(
         options,
         storage,
         Some((orientations, rotations)),
-        start_speed,
-        start_accel,
+        start,
         carried,
     )
 }
@@ -490,8 +490,7 @@ pub fn plan_path_oriented<'a>(
         options,
         storage,
         Some((orientations, rotations)),
-        0.0,
-        0.0,
+        (0.0, 0.0, 0.0),
         None,
     )
 }
@@ -504,10 +503,10 @@ fn plan<'a>(
     options: &PathOptions<'_>,
     storage: &'a mut [WaypointPlan],
     orientation: Option<(&Orientations<'_>, &'a mut [RotationPlan])>,
-    start_speed: f64,
-    start_accel: f64,
+    start: (f64, f64, f64),
     carried: Option<RotationPlan>,
 ) -> Result<Path<'a>, Error> {
+    let (start_speed, start_accel, start_jerk) = start;
     let n = validate(points, dim, limits, options, storage.len())?;
     let plans = storage.get_mut(..n).ok_or(Error::WrongLength {
         field: Field::Storage,
@@ -562,6 +561,7 @@ fn plan<'a>(
     // Each round either finishes or forces at least one more stop, so at
     // most n rounds; in practice one or two (design §5 synchronisation).
     let mut duration = 0.0;
+    let first = usize::from(carried.is_some());
     for _ in 0..=n {
         duration = plan_fastest(
             points,
@@ -572,9 +572,17 @@ fn plan<'a>(
             start_accel,
             plans,
         )?;
+        // From a stream's tick, `Smooth` starts from the arm's jerk too
+        // (its promise of jerk continuity, design §7); the other shapes
+        // may step within ±jmax. Before the rotations are timed, so that
+        // they follow the line as it will run (design §5, "Pushing with
+        // orientations").
+        if shape == Shape::Smooth && start_jerk != 0.0 {
+            duration = continue_with_jerk(plans, shape, start_accel, start_jerk)?;
+        }
         let Some(r) = rotations.as_deref() else { break };
-        if !force_stops_for_rotations(plans, r, usize::from(carried.is_some())) {
-            stretch_lines_for_rotations(plans, r, usize::from(carried.is_some()));
+        if !force_stops_for_rotations(plans, r, first) {
+            stretch_lines_for_rotations(plans, r, first);
             duration = layout(plans);
             break;
         }
@@ -584,8 +592,8 @@ fn plan<'a>(
     }
     let rotations = rotations.map(|r| {
         // A carried section keeps its own timing.
-        for i in usize::from(carried.is_some())..n {
-            let (t0, t1) = (pass_time(plans, i), pass_time(plans, i + 1));
+        for i in first..n {
+            let (t0, t1) = (section_start(plans, r, i, first), pass_time(plans, i + 1));
             if let Some(rot) = r.get_mut(i) {
                 rot.t0 = t0;
                 let need = rot.min_duration();
@@ -834,6 +842,18 @@ fn pass_time(plans: &[WaypointPlan], i: usize) -> f64 {
         .map_or(f64::INFINITY, |w| w.t0 + 0.5 * w.blend_duration)
 }
 
+/// When section `i`'s rotation starts: when the translation passes way
+/// point `i`, and for the section after a carried rotation (`i == first
+/// == 1`) not before that rotation is over (design §5, "Pushing with
+/// orientations"). `r` holds the carried rotation's timing already.
+fn section_start(plans: &[WaypointPlan], r: &[RotationPlan], i: usize, first: usize) -> f64 {
+    let pass = pass_time(plans, i);
+    match (i == first && first == 1, r.first()) {
+        (true, Some(c)) => pass.max(c.t0 + c.stretch * c.min_duration()),
+        _ => pass,
+    }
+}
+
 /// Whether way point `i` is a stop (the ends always are).
 fn stops_at(plans: &[WaypointPlan], i: usize) -> bool {
     i == 0 || i + 1 >= plans.len() || plans.get(i).is_some_and(|w| w.speed == 0.0)
@@ -845,7 +865,7 @@ fn force_stops_for_rotations(plans: &mut [WaypointPlan], r: &[RotationPlan], fir
     let mut changed = false;
     for i in first..plans.len().saturating_sub(1) {
         let need = r.get(i).map_or(0.0, |x| x.min_duration());
-        if need <= pass_time(plans, i + 1) - pass_time(plans, i) {
+        if need <= pass_time(plans, i + 1) - section_start(plans, r, i, first) {
             continue;
         }
         for k in [i, i + 1] {
@@ -865,7 +885,10 @@ fn force_stops_for_rotations(plans: &mut [WaypointPlan], r: &[RotationPlan], fir
 /// rotation's duration.
 fn stretch_lines_for_rotations(plans: &mut [WaypointPlan], r: &[RotationPlan], first: usize) {
     for i in first..plans.len().saturating_sub(1) {
-        let need = r.get(i).map_or(0.0, |x| x.min_duration());
+        // The rotation's duration, and any wait for a carried rotation
+        // still running when the arm stops at way point 1.
+        let lag = section_start(plans, r, i, first) - pass_time(plans, i);
+        let need = r.get(i).map_or(0.0, |x| x.min_duration()) + lag.max(0.0);
         // Only a section that stops at both ends is its line alone; the
         // others already take at least `need` (force_stops_for_rotations).
         if !(stops_at(plans, i) && stops_at(plans, i + 1)) {

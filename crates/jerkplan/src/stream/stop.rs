@@ -4,7 +4,7 @@
 use super::brake::Brake;
 use super::config::{pair, put, quaternion_at, write_quaternion, Pair};
 use super::restart::{carried_rotation, planned_quaternion, query, rotation_at, Plan};
-use super::window::{plan_window, Orient, PlanError};
+use super::window::{plan_window, Orient};
 use super::{
     Braking, OrientationWindow, Status, Stream, StreamBuffers, StreamLimits, Window,
     MAX_STREAM_AXES,
@@ -500,11 +500,7 @@ impl<B: StreamBuffers> Stream<B> {
             }
             _ => None,
         };
-        let duration = plan_window(&limits, shape, dim, &mut w, orient.as_mut(), n, start)
-            .map_err(|e| match e {
-                PlanError::Core(e) => e,
-                PlanError::PinBroken => Error::OutOfRange,
-            })?;
+        let duration = plan_window(&limits, shape, dim, &mut w, orient.as_mut(), n, start)?;
         Ok(Some((n, duration)))
     }
 }
@@ -524,8 +520,7 @@ fn first_line_jerk_continuous(w: &Window<'_>) -> bool {
 
 /// Plans a stop's window `dst[..n]` from `start`, the restart's speed and
 /// acceleration and the start jerk `j1`; its duration (0 for a window of one way point: already at
-/// rest there). A broken pin is out of range: the numbers cannot reproduce
-/// the plan already running.
+/// rest there).
 fn plan_stop_window(
     limits: &StreamLimits,
     shape: Shape,
@@ -550,10 +545,6 @@ fn plan_stop_window(
         // that state too.
         start,
     )
-    .map_err(|e| match e {
-        PlanError::Core(e) => e,
-        PlanError::PinBroken => Error::OutOfRange,
-    })
 }
 
 /// Way points `first + 1..=stop.line` of `path` (the corners a stop passes

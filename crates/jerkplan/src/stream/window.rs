@@ -15,26 +15,12 @@ use crate::error::{Error, Field};
 use crate::limits::Limits;
 use crate::orientation::{Orientations, RotationPlan};
 use crate::path::{
-    continue_with_jerk, plan_path, plan_path_continuing, plan_path_oriented,
-    plan_path_oriented_continuing, Path, PathOptions, Restart,
+    plan_path, plan_path_continuing, plan_path_oriented, plan_path_oriented_continuing, Path,
+    PathOptions, Restart,
 };
 use crate::sampling::is_end;
 use crate::shape::Shape;
-use crate::tolerance::{PIN_RELATIVE, RESTART_POINT_ULPS};
-
-/// Why a window could not be planned.
-pub(super) enum PlanError {
-    Core(Error),
-    /// A carried rotation's section no longer ends when the arm passes way
-    /// point 1 (the first corner changed): the caller falls back to a stop.
-    PinBroken,
-}
-
-impl From<Error> for PlanError {
-    fn from(e: Error) -> Self {
-        PlanError::Core(e)
-    }
-}
+use crate::tolerance::RESTART_POINT_ULPS;
 
 /// Orientation context of a re-plan: the window's orientation storage,
 /// the angular limits and the rotation carried into section 0.
@@ -45,8 +31,12 @@ pub(super) struct Orient<'w, 'a> {
 }
 
 /// Plans `window[..n]` (requests in its tightness and speeds), starting at
-/// `start = (speed, acceleration)` along the first line; returns when the motion ends (translation, or a rotation
-/// outlasting it).
+/// `start = (speed, acceleration, jerk)` along the first line; returns
+/// when the motion ends (translation, or a rotation outlasting it). With
+/// or without orientations the first line is the same jerk-aware re-plan
+/// (design §1: `Smooth` starts from the arm's jerk too); with them the
+/// rotations are timed after it, the carried one kept as it runs (design
+/// §5, "Pushing with orientations").
 pub(super) fn plan_window(
     limits: &StreamLimits,
     shape: Shape,
@@ -55,8 +45,8 @@ pub(super) fn plan_window(
     orient: Option<&mut Orient<'_, '_>>,
     n: usize,
     start: (f64, f64, f64),
-) -> Result<f64, PlanError> {
-    let (start_speed, start_accel, start_jerk) = start;
+) -> Result<f64, Error> {
+    let (start_speed, start_accel, _) = start;
     let lim = limits.path_limits()?;
     let pts = w.points.get(..n * dim).ok_or(Error::OutOfRange)?;
     let opts = PathOptions {
@@ -66,20 +56,15 @@ pub(super) fn plan_window(
         shape,
     };
     let plans = w.plans.get_mut(..n).ok_or(Error::OutOfRange)?;
+    // A start at rest but accelerating (a take-over) continues too.
+    let moving = start_speed > 0.0 || start_accel != 0.0;
     let Some(o) = orient else {
-        // A start at rest but accelerating (a take-over) continues too.
-        let duration = if start_speed > 0.0 || start_accel != 0.0 {
-            plan_path_continuing(pts, dim, &lim, &opts, start_speed, start_accel, plans)?
+        let path = if moving {
+            plan_path_continuing(pts, dim, &lim, &opts, start, plans)?
         } else {
             plan_path(pts, dim, &lim, &opts, plans)?
-        }
-        .duration();
-        // From a tick, `Smooth` starts from the arm's jerk too (its promise
-        // of jerk continuity); the other shapes may step within ±jmax.
-        if shape == Shape::Smooth && start_jerk != 0.0 {
-            return Ok(continue_with_jerk(plans, shape, start_accel, start_jerk)?);
-        }
-        return Ok(duration);
+        };
+        return Ok(path.duration());
     };
     let q = o.window.quaternions.get(..4 * n).ok_or(Error::OutOfRange)?;
     let rots = o.window.rotations.get_mut(..n).ok_or(Error::OutOfRange)?;
@@ -87,16 +72,14 @@ pub(super) fn plan_window(
         quaternions: q,
         limits: o.limits,
     };
-    // A start at rest but accelerating (a take-over) continues too.
-    let path = if start_speed > 0.0 || start_accel != 0.0 || o.carried.is_some() {
+    let path = if moving || o.carried.is_some() {
         plan_path_oriented_continuing(
             pts,
             dim,
             &lim,
             &opts,
             &orientations,
-            start_speed,
-            start_accel,
+            start,
             o.carried,
             plans,
             rots,
@@ -104,28 +87,6 @@ pub(super) fn plan_window(
     } else {
         plan_path_oriented(pts, dim, &lim, &opts, &orientations, plans, rots)?
     };
-    if shape == Shape::Smooth && start_jerk != 0.0 && n == 2 {
-        // A stop from a tick (one line to rest): `Smooth` starts from the
-        // arm's jerk as without orientations, so the translation's stop is
-        // the unoriented one. Only the line's timing changes; the rotation
-        // carried into section 0 keeps its own, and the motion ends when
-        // both are over. (Not for longer windows: the first corner's pass
-        // time is pinned to a carried rotation's end.)
-        let _ = path;
-        continue_with_jerk(plans, shape, start_accel, start_jerk)?;
-        return Ok(Path::from_parts(pts, dim, plans, Some(rots))?.motion_end());
-    }
-    if let (Some(c), true) = (o.carried, n > 2) {
-        // The carried rotation ends when the arm was to pass way point 1;
-        // the pinned first corner must keep it so.
-        let end = c.t0 + c.stretch * c.min_duration();
-        let pass = path
-            .waypoint(1)
-            .map_or(f64::NAN, |w| w.t0 + 0.5 * w.blend_duration);
-        if !(libm::fabs(pass - end) <= PIN_RELATIVE * path.duration().max(f64::MIN_POSITIVE)) {
-            return Err(PlanError::PinBroken);
-        }
-    }
     Ok(path.motion_end())
 }
 
@@ -531,13 +492,6 @@ pub(super) fn plan_with_fallback(
     let first = match plan_window(limits, shape, dim, w, orient.as_deref_mut(), n, start) {
         Ok(d) => return Ok((d, previous_outcome(w, n))),
         Err(e) => e,
-    };
-    // Neither a core error nor a broken pin should survive the fallback; if
-    // one does, it is reported (a broken pin as out of range: it means the
-    // numbers cannot reproduce the plan already running).
-    let first = match first {
-        PlanError::Core(e) => e,
-        PlanError::PinBroken => Error::OutOfRange,
     };
     if n < 3 {
         return Err(first);
