@@ -504,6 +504,8 @@ class Stream:
         angular_limits: Limits | None = None,
         start_velocity: Sequence[float] | FloatArray | None = None,
         start_acceleration: Sequence[float] | FloatArray | None = None,
+        start_angular_velocity: Sequence[float] | FloatArray | None = None,
+        start_angular_acceleration: Sequence[float] | FloatArray | None = None,
     ) -> Stream:
         """With ``start_orientation`` ``(w, x, y, z)`` and ``angular_limits`` (radians)
         the stream also carries orientations.
@@ -513,8 +515,12 @@ class Stream:
         stop along the line of its velocity; with an acceleration across it (or a
         braking stop that would turn back) it first stops with the synchronised
         quickest stop, and pushes start from that rest point (design §11). With
-        ``start_orientation`` too, the orientation is at rest at the start (a
-        rotating arm cannot be taken over)."""
+        ``start_orientation`` too, the orientation is at rest at the start unless
+        ``start_angular_velocity`` / ``start_angular_acceleration`` (3 numbers each,
+        world frame) take over a rotating arm: rotation and translation are then
+        first brought to rest together (the quickest jerk-bounded stop of the
+        angular velocity under ``angular_limits``), and pushes start from that
+        rest point (design §11)."""
     def push(
         self,
         point: Sequence[float] | FloatArray,

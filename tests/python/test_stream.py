@@ -1055,3 +1055,68 @@ def test_take_over_with_orientations():
         check_orientation({"q": out.q, "w": out.w, "dw": out.dw, "ddw": out.ddw}, alim, 0.001)
         assert np.array_equal(out.p[-1], [0.5, 0.3, 0.0])
         assert same_orientation(out.q[-1], [h, 0, 0, h]) and not out.w[-1].any()
+
+
+def test_take_over_of_a_rotating_arm():
+    # Issue 8 (design §11, "A rotating arm"): angular velocity across the
+    # angular acceleration, the translation moving. The first set-point is
+    # the arm's state (q, w, dw too), the angular limits hold with q and w
+    # continuous, the arm is at rest before it follows the pushed way point,
+    # the end is its pose; stop() right after rests where the brake ends; a
+    # copy and a pickle resume bit for bit. Refused before (no such
+    # arguments).
+    lim = jp.Limits(1.0, 5.0, 50.0)
+    alim = jp.Limits(1.5, 6.0, 60.0)
+    w0, dw0 = [0.8, -0.6, 0.3], [-2.0, 3.5, 1.0]
+    h = 0.5**0.5
+    for shape in jp.SHAPES:
+        for stop in (False, True):
+            s = jp.Stream(
+                lim,
+                0.001,
+                start=[0.0, 0.0, 0.0],
+                shape=shape,
+                start_velocity=[0.4, 0.0, 0.0],
+                start_acceleration=[1.0, 0.0, 0.0],
+                start_orientation=[1, 0, 0, 0],
+                angular_limits=alim,
+                start_angular_velocity=w0,
+                start_angular_acceleration=dw0,
+            )
+            if stop:
+                assert s.stop() == 0
+            else:
+                assert s.push([0.5, 0.3, 0.0], orientation=[h, 0, 0, h]) == "from-rest"
+            twin = pickle.loads(pickle.dumps(s))
+            out = s.take(100_000, until_done=True)
+            again = twin.take(100_000, until_done=True)
+            np.testing.assert_array_equal(out.q, again.q)
+            assert np.allclose(out.v[0], [0.4, 0.0, 0.0]) and np.allclose(out.a[0], [1.0, 0.0, 0.0])
+            assert np.array_equal(out.q[0], [1.0, 0.0, 0.0, 0.0])
+            assert np.allclose(out.w[0], w0, atol=1e-12) and np.allclose(out.dw[0], dw0, atol=1e-9)
+            check_orientation({"q": out.q, "w": out.w, "dw": out.dw, "ddw": out.ddw}, alim, 0.001)
+            # w continuous: trapezoid-consistent with dw (|ddw| <= jmax).
+            rw = np.linalg.norm(
+                np.diff(out.w, axis=0) - 0.0005 * (out.dw[1:] + out.dw[:-1]), axis=1
+            )
+            assert (rw <= alim.jmax * 1e-6 / 4 * SLACK + 1e-12 * alim.vmax).all()
+            still = (
+                (np.linalg.norm(out.v, axis=1) == 0)
+                & (np.linalg.norm(out.a, axis=1) == 0)
+                & (np.linalg.norm(out.w, axis=1) == 0)
+            )
+            assert still[1:].any() and not out.w[-1].any() and not out.v[-1].any()
+            if not stop:
+                assert np.array_equal(out.p[-1], [0.5, 0.3, 0.0])
+                assert same_orientation(out.q[-1], [h, 0, 0, h])
+    with pytest.raises(ValueError, match="start_orientation"):
+        jp.Stream(lim, 0.001, start=[0.0, 0.0, 0.0], start_angular_velocity=w0)
+    with pytest.raises(ValueError, match="start_angular_velocity"):
+        jp.Stream(
+            lim,
+            0.001,
+            start=[0.0, 0.0, 0.0],
+            start_orientation=[1, 0, 0, 0],
+            angular_limits=alim,
+            start_angular_velocity=[1.0, 0.0],
+        )

@@ -863,14 +863,21 @@ enum jp_error jp_stream_new_oriented(size_t dim,
 
 // `jp_stream_new_moving` with orientations (issue 8): a take-over of an
 // arm whose translation is moving (`start_velocity`, `start_acceleration`,
-// `dim` doubles each, as `jp_stream_new_moving`) while its orientation
-// `start_orientation` (4 doubles, as `jp_stream_new_oriented`) is at
-// rest; it stays so until a pushed way point's rotation starts. A
-// rotating arm cannot be taken over. Refusals: those of both.
+// `dim` doubles each, as `jp_stream_new_moving`) and whose orientation
+// `start_orientation` (4 doubles, as `jp_stream_new_oriented`) may be
+// rotating (`start_angular_velocity`, `start_angular_acceleration`: 3
+// doubles each, world frame, as `jp_stream_orientation` gives them; zeros
+// for an orientation at rest, which then stays so until a pushed way
+// point's rotation starts). A rotating arm is first brought to rest,
+// rotation and translation together (design §11, "A rotating arm"), and
+// pushes meanwhile are planned from there. Refusals: those of both, and
+// `JP_NOT_FINITE` naming `start_angular_velocity` or
+// `start_angular_acceleration`.
 //
 // # Safety
 // As `jp_stream_new_oriented`; `start_velocity` and `start_acceleration`
-// are NULL or valid for reads of `dim` doubles.
+// are NULL or valid for reads of `dim` doubles, `start_angular_velocity`
+// and `start_angular_acceleration` NULL or valid for reads of 3.
 enum jp_error jp_stream_new_moving_oriented(size_t dim,
                                             size_t capacity,
                                             const struct jp_path_limits *limits,
@@ -882,6 +889,8 @@ enum jp_error jp_stream_new_moving_oriented(size_t dim,
                                             const double *start_orientation,
                                             const double *start_velocity,
                                             const double *start_acceleration,
+                                            const double *start_angular_velocity,
+                                            const double *start_angular_acceleration,
                                             struct jp_stream **out,
                                             char *msg,
                                             size_t msg_len);

@@ -312,14 +312,21 @@ pub unsafe extern "C" fn jp_stream_new_oriented(
 
 /// `jp_stream_new_moving` with orientations (issue 8): a take-over of an
 /// arm whose translation is moving (`start_velocity`, `start_acceleration`,
-/// `dim` doubles each, as `jp_stream_new_moving`) while its orientation
-/// `start_orientation` (4 doubles, as `jp_stream_new_oriented`) is at
-/// rest; it stays so until a pushed way point's rotation starts. A
-/// rotating arm cannot be taken over. Refusals: those of both.
+/// `dim` doubles each, as `jp_stream_new_moving`) and whose orientation
+/// `start_orientation` (4 doubles, as `jp_stream_new_oriented`) may be
+/// rotating (`start_angular_velocity`, `start_angular_acceleration`: 3
+/// doubles each, world frame, as `jp_stream_orientation` gives them; zeros
+/// for an orientation at rest, which then stays so until a pushed way
+/// point's rotation starts). A rotating arm is first brought to rest,
+/// rotation and translation together (design §11, "A rotating arm"), and
+/// pushes meanwhile are planned from there. Refusals: those of both, and
+/// `JP_NOT_FINITE` naming `start_angular_velocity` or
+/// `start_angular_acceleration`.
 ///
 /// # Safety
 /// As `jp_stream_new_oriented`; `start_velocity` and `start_acceleration`
-/// are NULL or valid for reads of `dim` doubles.
+/// are NULL or valid for reads of `dim` doubles, `start_angular_velocity`
+/// and `start_angular_acceleration` NULL or valid for reads of 3.
 #[no_mangle]
 #[allow(clippy::too_many_arguments)] // the C signature mirrors the core's
 pub unsafe extern "C" fn jp_stream_new_moving_oriented(
@@ -334,6 +341,8 @@ pub unsafe extern "C" fn jp_stream_new_moving_oriented(
     start_orientation: *const f64,
     start_velocity: *const f64,
     start_acceleration: *const f64,
+    start_angular_velocity: *const f64,
+    start_angular_acceleration: *const f64,
     out: *mut *mut jp_stream,
     msg: *mut c_char,
     msg_len: usize,
@@ -344,6 +353,15 @@ pub unsafe extern "C" fn jp_stream_new_moving_oriented(
         // The dimension is checked before anything of `dim` elements is
         // read (`new_stream` checks it again, with the allocation).
         StreamSizes::new(dim, capacity, true)?;
+        // SAFETY: forwarded contract: 3 elements each.
+        let w0 = unsafe { vector3(start_angular_velocity, "start_angular_velocity is NULL") }?;
+        // SAFETY: as above.
+        let dw0 = unsafe {
+            vector3(
+                start_angular_acceleration,
+                "start_angular_acceleration is NULL",
+            )
+        }?;
         // SAFETY: forwarded contract.
         let angular = unsafe { input_ref(angular_limits, "angular_limits is NULL") }?;
         // SAFETY: forwarded contract: `start_orientation` has 4 elements.
@@ -365,12 +383,24 @@ pub unsafe extern "C" fn jp_stream_new_moving_oriented(
                 out,
                 |b, l, shape, x| {
                     Stream::new_moving_oriented(
-                        b, l, angular, period, shape, tightness, x, &start_q, v, a,
+                        b, l, angular, period, shape, tightness, x, &start_q, v, a, &w0, &dw0,
                     )
                 },
             )
         }
     })
+}
+
+/// A caller's 3-vector, copied.
+///
+/// # Safety
+/// `x` is NULL or valid for reads of 3 doubles.
+unsafe fn vector3(x: *const f64, what: &'static str) -> Result<[f64; 3], Failure> {
+    // SAFETY: forwarded contract.
+    let x = unsafe { input(x, 3, what) }?;
+    let mut out = [0.0; 3];
+    out.copy_from_slice(x);
+    Ok(out)
 }
 
 /// A caller's quaternion `(w, x, y, z)`, copied.

@@ -74,8 +74,18 @@ enum OwnedLimits {
 ///         with) ``start_orientation``.
 ///     start_velocity, start_acceleration: take over an arm that is already
 ///         moving (``dim`` numbers each, default zeros; with
-///         ``start_orientation`` the orientation is at rest there and stays
-///         so until a pushed way point's rotation starts). The first
+///         ``start_orientation`` and without the two below the orientation
+///         is at rest there and stays so until a pushed way point's
+///         rotation starts).
+///     start_angular_velocity, start_angular_acceleration: with
+///         ``start_orientation``, take over a rotating arm (3 numbers each,
+///         default zeros: world-frame vectors in the units of
+///         ``angular_limits``, as set-points give ``w`` and ``dw``). The
+///         rotation and the translation are first brought to rest together
+///         (the quickest jerk-bounded stop of the angular velocity under
+///         ``angular_limits``, a start outside them brought inside first;
+///         the translation's stop first), and pushes meanwhile are planned
+///         from that rest point (``"from-rest"``, design §11). The first
 ///         set-point is this state and the
 ///         motion until a push is the quickest stop along the line of the
 ///         velocity (of the acceleration if the velocity is zero); its end is
@@ -135,6 +145,10 @@ pub struct Stream {
     /// The constructor's `start_velocity` and `start_acceleration` (a
     /// take-over), for pickling.
     start_state: Option<(Vec<f64>, Vec<f64>)>,
+    /// The constructor's `start_angular_velocity` and
+    /// `start_angular_acceleration` (a rotating arm's take-over), for
+    /// pickling.
+    start_angular: Option<([f64; 3], [f64; 3])>,
     history: Vec<Event>,
 }
 
@@ -253,8 +267,14 @@ fn _restore_stream(
     angular_limits: Option<&Bound<'_, PyAny>>,
     start_velocity: Option<&Bound<'_, PyAny>>,
     start_acceleration: Option<&Bound<'_, PyAny>>,
+    start_angular: Option<&Bound<'_, PyAny>>,
     history: &Bound<'_, PyAny>,
 ) -> PyResult<Stream> {
+    // `(start_angular_velocity, start_angular_acceleration)` or None.
+    let angular = match start_angular.filter(|x| !x.is_none()) {
+        Some(x) => Some((x.get_item(0)?, x.get_item(1)?)),
+        None => None,
+    };
     let mut s = Stream::new(
         py,
         limits,
@@ -267,6 +287,8 @@ fn _restore_stream(
         angular_limits,
         start_velocity,
         start_acceleration,
+        angular.as_ref().map(|(w, _)| w),
+        angular.as_ref().map(|(_, dw)| dw),
     )?;
     s.replay(py, history)?;
     Ok(s)
@@ -291,8 +313,8 @@ fn quaternion(py: Python<'_>, obj: &Bound<'_, PyAny>, name: &'static str) -> PyR
 stream_pymethods!(Stream {
     #[new]
     #[pyo3(
-        signature = (limits, period, *, start, shape = "sine", capacity = None, tightness = None, start_orientation = None, angular_limits = None, start_velocity = None, start_acceleration = None),
-        text_signature = "(limits, period, *, start, shape=\"sine\", capacity=16, tightness=0.0, start_orientation=None, angular_limits=None, start_velocity=None, start_acceleration=None)"
+        signature = (limits, period, *, start, shape = "sine", capacity = None, tightness = None, start_orientation = None, angular_limits = None, start_velocity = None, start_acceleration = None, start_angular_velocity = None, start_angular_acceleration = None),
+        text_signature = "(limits, period, *, start, shape=\"sine\", capacity=16, tightness=0.0, start_orientation=None, angular_limits=None, start_velocity=None, start_acceleration=None, start_angular_velocity=None, start_angular_acceleration=None)"
     )]
     #[allow(clippy::too_many_arguments)]
     fn new(
@@ -307,6 +329,8 @@ stream_pymethods!(Stream {
         angular_limits: Option<&Bound<'_, PyAny>>,
         start_velocity: Option<&Bound<'_, PyAny>>,
         start_acceleration: Option<&Bound<'_, PyAny>>,
+        start_angular_velocity: Option<&Bound<'_, PyAny>>,
+        start_angular_acceleration: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
         let period = number(py, period, "period")?;
         let capacity = match capacity.filter(|c| !c.is_none()) {
@@ -405,12 +429,63 @@ stream_pymethods!(Stream {
                 a.unwrap_or_else(|| vec![0.0; dim]),
             )),
         };
+        // A rotating arm's take-over (issue 8, design §11): either of the
+        // two given (3 numbers each, world frame); the other is 0.
+        let spin = [
+            (start_angular_velocity, "start_angular_velocity"),
+            (start_angular_acceleration, "start_angular_acceleration"),
+        ]
+        .map(|(x, name)| match x.filter(|x| !x.is_none()) {
+            Some(x) => {
+                let v = numbers(py, x, name, false)?;
+                <[f64; 3]>::try_from(v.as_slice()).map(Some).map_err(|_| {
+                    errors::value_error(
+                        py,
+                        name,
+                        format!("{name} must be 3 numbers (an angular vector), got {}", v.len()),
+                    )
+                })
+            }
+            None => Ok(None),
+        });
+        let [w0, dw0] = spin;
+        let start_angular = match (w0?, dw0?) {
+            (None, None) => None,
+            (w, dw) => Some((w.unwrap_or([0.0; 3]), dw.unwrap_or([0.0; 3]))),
+        };
+        if start_angular.is_some() && orientation.is_none() {
+            return Err(errors::value_error(
+                py,
+                "start_angular_velocity",
+                "start_angular_velocity and start_angular_acceleration need start_orientation"
+                    .into(),
+            ));
+        }
         let error = errors::core(py);
         let buffers = HeapBuffers::new(dim, capacity, orientation.is_some()).map_err(error)?;
-        let inner = match (&orientation, &moving) {
+        let zeros = vec![0.0; dim];
+        let inner = match (&orientation, &moving, &start_angular) {
             // A take-over with orientations: the translation moving, the
-            // orientation at rest (issue 8).
-            (Some((q, lim)), Some((v, a))) => CoreStream::new_moving_oriented(
+            // orientation at rest or rotating (issue 8).
+            (Some((q, lim)), m, w) if m.is_some() || w.is_some() => {
+                let (v, a) = m.as_ref().map_or((&zeros, &zeros), |(v, a)| (v, a));
+                let (w, dw) = w.unwrap_or(([0.0; 3], [0.0; 3]));
+                CoreStream::new_moving_oriented(
+                    buffers,
+                    core_limits,
+                    lim.inner,
+                    period,
+                    shape,
+                    tightness,
+                    &start,
+                    q,
+                    v,
+                    a,
+                    &w,
+                    &dw,
+                )
+            }
+            (Some((q, lim)), _, _) => CoreStream::new_oriented(
                 buffers,
                 core_limits,
                 lim.inner,
@@ -419,23 +494,11 @@ stream_pymethods!(Stream {
                 tightness,
                 &start,
                 q,
-                v,
-                a,
             ),
-            (Some((q, lim)), None) => CoreStream::new_oriented(
-                buffers,
-                core_limits,
-                lim.inner,
-                period,
-                shape,
-                tightness,
-                &start,
-                q,
-            ),
-            (None, Some((v, a))) => {
+            (None, Some((v, a)), _) => {
                 CoreStream::new_moving(buffers, core_limits, period, shape, tightness, &start, v, a)
             }
-            (None, None) => CoreStream::new(buffers, core_limits, period, shape, tightness, &start),
+            (None, None, _) => CoreStream::new(buffers, core_limits, period, shape, tightness, &start),
         };
         let inner = inner.map_err(errors::core(py))?;
         Ok(Stream {
@@ -448,6 +511,7 @@ stream_pymethods!(Stream {
             capacity,
             start,
             start_state: moving,
+            start_angular,
             history: Vec::new(),
         })
     }
@@ -645,6 +709,7 @@ stream_pymethods!(Stream {
             start: self.start.clone(),
             start_orientation: self.start_orientation,
             start_state: self.start_state.clone(),
+            start_angular: self.start_angular,
             history: self.history.clone(),
         }
     }
@@ -690,6 +755,7 @@ stream_pymethods!(Stream {
             self.angular_limits,
             self.start_state.as_ref().map(|(v, _)| v.clone()),
             self.start_state.as_ref().map(|(_, a)| a.clone()),
+            self.start_angular,
             history,
         )
             .into_pyobject(py)?;

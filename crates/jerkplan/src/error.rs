@@ -64,6 +64,10 @@ pub enum Field {
     Start,
     /// A stream's start orientation.
     StartOrientation,
+    /// A stream's start angular velocity (a take-over of a rotating arm).
+    StartAngularVelocity,
+    /// A stream's start angular acceleration.
+    StartAngularAcceleration,
     /// A stream's window size, in way points.
     Capacity,
     /// A prescribed duration (timed plans, design §9).
@@ -113,6 +117,8 @@ impl Field {
             Field::PointOrientation => "orientation",
             Field::Start => "start",
             Field::StartOrientation => "start_orientation",
+            Field::StartAngularVelocity => "start_angular_velocity",
+            Field::StartAngularAcceleration => "start_angular_acceleration",
             Field::Capacity => "capacity",
             Field::Duration => "duration",
             Field::Tolerance => "tolerance",

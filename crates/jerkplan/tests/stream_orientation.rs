@@ -458,6 +458,8 @@ fn a_take_over_with_orientations_keeps_every_promise() {
                 &q0,
                 &v0,
                 &a0,
+                &[0.0; 3],
+                &[0.0; 3],
             )
             .unwrap();
             let pts = [[0.6, 0.2, 0.3], [0.6, 0.6, 0.0], [0.0, 0.3, 0.1]];
@@ -519,6 +521,133 @@ fn a_take_over_with_orientations_keeps_every_promise() {
                 end.q
             );
             assert_eq!(norm(&end.w), 0.0, "{case}");
+        }
+    }
+}
+
+/// Issue 8: a take-over of a rotating arm (design §11, "A rotating arm"):
+/// angular velocity and acceleration along each other, across each other,
+/// alone, with the translation at rest, moving on its line and
+/// accelerating across it, every shape. The first set-point is the arm's
+/// state (p, v, a, q, ω, dω); every set-point keeps the translation and
+/// angular limits, p, v, a, q, ω continuous (the checker of
+/// `run_stream`); the arm is at rest before it follows the pushed way
+/// points, and ends at rest exactly at the last one in its orientation;
+/// `stop()` right after the take-over rests where the brake ends. Before,
+/// a rotating arm could not be taken over.
+#[test]
+fn a_rotating_arm_is_taken_over() {
+    let lim = Limits::new(1.0, 5.0, 50.0).unwrap();
+    let alim = Limits::new(1.5, 6.0, 60.0).unwrap();
+    let h = std::f64::consts::FRAC_1_SQRT_2;
+    let translations: [([f64; 3], [f64; 3]); 3] = [
+        ([0.0; 3], [0.0; 3]),
+        ([0.5, 0.0, 0.0], [1.0, 0.0, 0.0]),
+        ([0.3, 0.4, 0.0], [0.0, 0.0, 2.0]),
+    ];
+    let rotations: [([f64; 3], [f64; 3]); 5] = [
+        ([0.0, 0.0, 1.2], [0.0, 0.0, 3.0]),
+        ([0.8, -0.6, 0.3], [-2.0, 1.5, -0.75]),
+        ([1.0, 0.0, 0.0], [0.0, 4.0, 1.0]),
+        ([0.0; 3], [0.0, 5.0, 0.0]),
+        ([1.4, 0.2, 0.0], [0.0; 3]),
+    ];
+    let q0 = unit([0.9, 0.1, -0.3, 0.2]);
+    let tol = 1.0 + LIMIT_RELATIVE;
+    for shape in Shape::ALL {
+        for (v0, a0) in translations {
+            for (w0, dw0) in rotations {
+                for stop in [false, true] {
+                    let case =
+                        format!("{shape:?} v {v0:?} a {a0:?} ω {w0:?} dω {dw0:?} stop {stop}");
+                    let mut s = Stream::new_moving_oriented(
+                        OrientedArrayBuffers::<3, 8>::new(),
+                        StreamLimits::Norm(lim),
+                        alim,
+                        DT,
+                        shape,
+                        0.05,
+                        &[0.1, 0.2, 0.3],
+                        &q0,
+                        &v0,
+                        &a0,
+                        &w0,
+                        &dw0,
+                    )
+                    .unwrap();
+                    let pts = [[0.6, 0.2, 0.3], [0.6, 0.6, 0.0]];
+                    let qs = [[h, h, 0.0, 0.0], [0.5, 0.5, 0.5, 0.5]];
+                    if stop {
+                        s.stop().unwrap();
+                    } else {
+                        // Planned from the brake's rest point.
+                        let first = s.push_oriented(&pts[0], &qs[0], None, None);
+                        assert_eq!(first, Ok(PushOutcome::FromRest), "{case}");
+                        s.push_oriented(&pts[1], &qs[1], None, None).unwrap();
+                    }
+                    let (mut p, mut v, mut a, mut j) = ([0.0; 3], [0.0; 3], [0.0; 3], [0.0; 3]);
+                    let (mut pp, mut pv, mut pa) = ([0.0; 3], [0.0; 3], [0.0; 3]);
+                    let mut ang = Angular {
+                        lim: alim,
+                        prev: None,
+                    };
+                    let mut rested = false;
+                    for k in 0..100_000u64 {
+                        let sp = s.next(&mut p, &mut v, &mut a, &mut j);
+                        let o = s.orientation().unwrap();
+                        if k == 0 {
+                            assert_eq!(p, [0.1, 0.2, 0.3], "{case}");
+                            assert!(same_orientation(&o.q, &q0), "{case}: q {:?}", o.q);
+                            for d in 0..3 {
+                                assert!((v[d] - v0[d]).abs() <= 1e-12, "{case}: v {v:?}");
+                                assert!((a[d] - a0[d]).abs() <= 1e-9, "{case}: a {a:?}");
+                                assert!((o.w[d] - w0[d]).abs() <= 1e-12, "{case}: ω {:?}", o.w);
+                                assert!((o.dw[d] - dw0[d]).abs() <= 1e-9, "{case}: dω {:?}", o.dw);
+                            }
+                        }
+                        assert!(
+                            norm(&v) <= tol && norm(&a) <= 5.0 * tol && norm(&j) <= 50.0 * tol,
+                            "{case}: limits at {}",
+                            sp.t
+                        );
+                        if k > 0 {
+                            let rp =
+                                norm(&[0, 1, 2].map(|d| p[d] - pp[d] - 0.5 * DT * (v[d] + pv[d])));
+                            let rv =
+                                norm(&[0, 1, 2].map(|d| v[d] - pv[d] - 0.5 * DT * (a[d] + pa[d])));
+                            assert!(
+                                rp <= 50.0 * DT * DT * DT / 12.0 * tol + 1e-13,
+                                "{case}: p at {}",
+                                sp.t
+                            );
+                            assert!(
+                                rv <= 50.0 * DT * DT / 4.0 * tol + 1e-12,
+                                "{case}: v at {}",
+                                sp.t
+                            );
+                        }
+                        (pp, pv, pa) = (p, v, a);
+                        ang.check(&o, sp.t);
+                        // Rest between the brake and the path: both at once.
+                        let still = norm(&v) == 0.0 && norm(&a) == 0.0 && norm(&o.w) == 0.0;
+                        rested |= still && k > 0;
+                        if sp.status == Status::Done {
+                            break;
+                        }
+                    }
+                    assert!(rested, "{case}: never at rest");
+                    let end = s.orientation().unwrap();
+                    assert_eq!((norm(&end.w), norm(&v)), (0.0, 0.0), "{case}");
+                    if !stop {
+                        assert_eq!(p, pts[1], "{case}");
+                        assert!(
+                            same_orientation(&end.q, &unit(qs[1])),
+                            "{case}: {:?}",
+                            end.q
+                        );
+                    }
+                }
+            }
         }
     }
 }

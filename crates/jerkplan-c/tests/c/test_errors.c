@@ -1099,6 +1099,8 @@ static void stream_moving(void) {
  * first set-point is that state; every set-point keeps the translation and
  * angular limits; the motion ends at the pushed way point in its
  * orientation. */
+static const double ZERO3[3] = {0.0, 0.0, 0.0};
+
 static void stream_moving_oriented(void) {
   const jp_path_limits lim = norm_limits(1.0, 5.0, 50.0);
   const double start[3] = {0.0, 0.0, 0.0}, v0[3] = {0.4, 0.0, 0.0}, a0[3] = {0.0, 1.0, 0.0};
@@ -1110,15 +1112,22 @@ static void stream_moving_oriented(void) {
   jp_stream *s = NULL;
   jp_setpoint sp;
   CHECK_STATUS(jp_stream_new_moving_oriented(3, 8, &lim, NULL, 0.001, JP_SHAPE_SINE, 0.05, start,
-                                             TURNS[0], v0, a0, &s, msg, sizeof msg),
+                                             TURNS[0], v0, a0, ZERO3, ZERO3, &s, msg, sizeof msg),
                JP_NULL_POINTER);
   CHECK(s == NULL && contains(msg, "angular_limits"));
   CHECK_STATUS(jp_stream_new_moving_oriented(3, 8, &lim, &ANGULAR, 0.001, JP_SHAPE_SINE, 0.05,
-                                             start, TURNS[0], NULL, a0, &s, msg, sizeof msg),
+                                             start, TURNS[0], NULL, a0, ZERO3, ZERO3, &s, msg,
+                                             sizeof msg),
                JP_NULL_POINTER);
   CHECK(s == NULL && contains(msg, "start_velocity"));
   CHECK_STATUS(jp_stream_new_moving_oriented(3, 8, &lim, &ANGULAR, 0.001, JP_SHAPE_SINE, 0.05,
-                                             start, TURNS[0], v0, a0, &s, msg, sizeof msg),
+                                             start, TURNS[0], v0, a0, ZERO3, NULL, &s, msg,
+                                             sizeof msg),
+               JP_NULL_POINTER);
+  CHECK(s == NULL && contains(msg, "start_angular_acceleration"));
+  CHECK_STATUS(jp_stream_new_moving_oriented(3, 8, &lim, &ANGULAR, 0.001, JP_SHAPE_SINE, 0.05,
+                                             start, TURNS[0], v0, a0, ZERO3, ZERO3, &s, msg,
+                                             sizeof msg),
                JP_OK);
   CHECK(s != NULL);
   CHECK(jp_stream_next(s, p, v, a, j, 3, &sp) == JP_OK);
@@ -1144,6 +1153,91 @@ static void stream_moving_oriented(void) {
   jp_stream_free(s);
 }
 
+/* Issue 8: a take-over of a rotating arm (design §11, "A rotating arm"):
+ * ω across dω, the translation moving along x; the first set-point is that
+ * state (p, v, a, ω, dω), every set-point keeps the translation and angular
+ * limits with q and ω continuous, the arm is at rest before it follows the
+ * pushed way point, and the motion ends there in its orientation; stop()
+ * right after the take-over rests where the brake ends. */
+static void stream_rotating_take_over(void) {
+  const jp_path_limits lim = norm_limits(1.0, 5.0, 50.0);
+  const double start[3] = {0.0, 0.0, 0.0}, v0[3] = {0.4, 0.0, 0.0}, a0[3] = {1.0, 0.0, 0.0};
+  const double w0[3] = {0.8, -0.6, 0.3}, dw0[3] = {-2.0, 3.5, 1.0}, inf[3] = {INFINITY, 0, 0};
+  const double goal[3] = {0.5, 0.3, 0.0};
+  double p[3], v[3], a[3], j[3], q[4], w[3], dw[3], ddw[3], pq[4], pw[3], pdw[3];
+  int holds = 1, rested = 0, pass;
+  int32_t outcome = -1;
+  size_t k, discarded = 99;
+  jp_stream *s = NULL;
+  jp_setpoint sp;
+  CHECK_STATUS(jp_stream_new_moving_oriented(3, 8, &lim, &ANGULAR, 0.001, JP_SHAPE_SMOOTH, 0.05,
+                                             start, TURNS[0], v0, a0, inf, ZERO3, &s, msg,
+                                             sizeof msg),
+               JP_NOT_FINITE);
+  CHECK(s == NULL && contains(msg, "start_angular_velocity"));
+  for (pass = 0; pass < 2; ++pass) {
+    CHECK_STATUS(jp_stream_new_moving_oriented(3, 8, &lim, &ANGULAR, 0.001, JP_SHAPE_SMOOTH, 0.05,
+                                               start, TURNS[0], v0, a0, w0, dw0, &s, msg,
+                                               sizeof msg),
+                 JP_OK);
+    if (pass == 0) {
+      CHECK_STATUS(
+          jp_stream_push_oriented(s, goal, 3, TURNS[1], NAN, NAN, &outcome, msg, sizeof msg),
+          JP_OK);
+      CHECK(outcome == JP_PUSH_FROM_REST);
+    } else {
+      CHECK(jp_stream_stop(s, &discarded) == JP_OK && discarded == 0);
+    }
+    for (k = 0; k < 100000; ++k) {
+      if (jp_stream_next(s, p, v, a, j, 3, &sp) != JP_OK ||
+          jp_stream_orientation(s, q, w, dw, ddw) != JP_OK) {
+        holds = 0;
+        break;
+      }
+      if (k == 0) {
+        CHECK(p[0] == 0.0 && fabs(v[0] - 0.4) < 1e-12 && fabs(a[0] - 1.0) < 1e-9);
+        CHECK(fabs(w[0] - 0.8) < 1e-12 && fabs(w[1] + 0.6) < 1e-12 && fabs(dw[1] - 3.5) < 1e-9);
+        CHECK(q[0] == TURNS[0][0] && q[1] == TURNS[0][1]);
+      } else {
+        double dq = 0.0, rw = 0.0;
+        size_t d;
+        for (d = 0; d < 4; ++d) {
+          dq += (q[d] - pq[d]) * (q[d] - pq[d]);
+        }
+        for (d = 0; d < 3; ++d) {
+          double r = w[d] - pw[d] - 0.0005 * (dw[d] + pdw[d]);
+          rw += r * r;
+        }
+        if (sqrt(dq) > 0.5 * ANGULAR.max_velocity * 0.001 * (1 + 1e-9) + 1e-12 ||
+            sqrt(rw) > ANGULAR.max_jerk * 1e-6 / 4.0 * (1 + 1e-9) + 1e-12 * ANGULAR.max_velocity) {
+          holds = 0;
+        }
+      }
+      if (!within(norm3(v), 1.0) || !within(norm3(a), 5.0) || !within(norm3(j), 50.0) ||
+          !within(norm3(w), ANGULAR.max_velocity) ||
+          !within(norm3(dw), ANGULAR.max_acceleration) || !within(norm3(ddw), ANGULAR.max_jerk)) {
+        holds = 0;
+      }
+      if (k > 0 && norm3(v) == 0.0 && norm3(a) == 0.0 && norm3(w) == 0.0) {
+        rested = 1;
+      }
+      memcpy(pq, q, sizeof q);
+      memcpy(pw, w, sizeof w);
+      memcpy(pdw, dw, sizeof dw);
+      if (sp.status == JP_MOTION_DONE) {
+        break;
+      }
+    }
+    CHECK(holds && rested && norm3(v) == 0.0 && norm3(w) == 0.0);
+    if (pass == 0) {
+      CHECK(p[0] == goal[0] && p[1] == goal[1] && p[2] == goal[2]);
+      CHECK(fabs(q[0] - H_) < 1e-12 && fabs(q[3] - H_) < 1e-12);
+    }
+    jp_stream_free(s);
+    s = NULL;
+  }
+}
+
 int main(void) {
   error_names();
   segment_success();
@@ -1157,6 +1251,7 @@ int main(void) {
   stream_oriented_success();
   stream_oriented_errors();
   stream_moving_oriented();
+  stream_rotating_take_over();
   printf("jerkplan C ABI (%s): %d passed, %d failed\n", jp_version(), passed, failed);
   printf("%d passed, %d failed\n", passed, failed);
   return failed == 0 ? 0 : 1;

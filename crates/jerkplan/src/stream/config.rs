@@ -3,6 +3,7 @@
 //! constructors.
 
 use super::restart::Plan;
+use super::takeover::Spin;
 use super::Stream;
 use crate::error::{Error, Field};
 use crate::limits::{check_positive, Limits};
@@ -301,13 +302,21 @@ impl<B: StreamBuffers> Stream<B> {
 
     /// [`Stream::new_moving`] with orientations (issue 8): a take-over of
     /// an arm whose translation is moving (`start_velocity`,
-    /// `start_acceleration`) while its orientation `start_q` is at rest
-    /// (zero angular velocity and acceleration), under `angular_limits`.
-    /// The translation follows the take-over's rule; the orientation stays
-    /// `start_q` until a pushed way point's rotation starts (when the arm
-    /// passes the take-over's first way point, the end of its stop, as at
-    /// any way point: design §5, §11). A take-over of a rotating arm is
-    /// not offered.
+    /// `start_acceleration`) and whose orientation `start_q` may be
+    /// rotating (`start_angular_velocity`, `start_angular_acceleration`:
+    /// world-frame 3-vectors, as [`Stream::orientation`] gives ω and dω,
+    /// in the units of `angular_limits`). The first set-point is that
+    /// state. Without rotation the translation follows the take-over's
+    /// rule and the orientation stays `start_q` until a pushed way point's
+    /// rotation starts (when the arm passes the take-over's first way
+    /// point, the end of its stop, as at any way point: design §5, §11).
+    /// A rotating arm is first brought to rest, rotation and translation
+    /// together (design §11, "A rotating arm"): the angular velocity by
+    /// the quickest jerk-bounded stop under the angular limits (a start
+    /// outside them brought inside first), the translation by the stop
+    /// first; the path starts at rest where both have ended, in the
+    /// orientation the brake turned to, and pushes meanwhile are planned
+    /// from there (`from-rest`).
     ///
     /// ```
     /// use jerkplan::stream::{OrientedArrayBuffers, Status, Stream, StreamLimits};
@@ -317,10 +326,12 @@ impl<B: StreamBuffers> Stream<B> {
     /// let mut s = Stream::new_moving_oriented(
     ///     OrientedArrayBuffers::<2, 8>::new(), lim, alim, 0.001, Shape::Sine, 0.05,
     ///     &[0.0, 0.0], &[1.0, 0.0, 0.0, 0.0], &[0.5, 0.0], &[0.0, 0.0],
+    ///     &[0.0, 0.0, 1.0], &[0.0, 0.0, 0.0],
     /// ).unwrap();
     /// let (mut p, mut v, mut a, mut j) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
     /// s.next(&mut p, &mut v, &mut a, &mut j);
     /// assert!((v[0] - 0.5).abs() < 1e-12);
+    /// assert!((s.orientation().unwrap().w[2] - 1.0).abs() < 1e-12);
     /// let h = std::f64::consts::FRAC_1_SQRT_2;
     /// s.push_oriented(&[1.0, 1.0], &[h, 0.0, 0.0, h], None, None).unwrap();
     /// while s.next(&mut p, &mut v, &mut a, &mut j).status != Status::Done {}
@@ -340,6 +351,8 @@ impl<B: StreamBuffers> Stream<B> {
         start_q: &[f64; 4],
         start_velocity: &[f64],
         start_acceleration: &[f64],
+        start_angular_velocity: &[f64; 3],
+        start_angular_acceleration: &[f64; 3],
     ) -> Result<Self, Error> {
         let mut s = Self::new_oriented(
             buffers,
@@ -351,8 +364,40 @@ impl<B: StreamBuffers> Stream<B> {
             start,
             start_q,
         )?;
-        s.take_over_checked(start_velocity, start_acceleration)?;
+        let q0 = normalised(start_q);
+        let spin = Spin::plan(
+            &q0,
+            start_angular_velocity,
+            start_angular_acceleration,
+            &angular_limits,
+            shape,
+        )?;
+        match spin {
+            None => s.take_over_checked(start_velocity, start_acceleration)?,
+            Some(spin) => {
+                s.check_take_over(start_velocity, start_acceleration)?;
+                s.take_over_rotating(start_velocity, start_acceleration, spin)?;
+                s.orientation = Some(spin.at(0.0));
+            }
+        }
         Ok(s)
+    }
+
+    /// A take-over's start velocity and acceleration checked (their
+    /// lengths and numbers).
+    fn check_take_over(
+        &self,
+        start_velocity: &[f64],
+        start_acceleration: &[f64],
+    ) -> Result<(), Error> {
+        let dim = self.buf.dim();
+        check_point(start_velocity, dim, Field::StartVelocity, Field::Dimension)?;
+        check_point(
+            start_acceleration,
+            dim,
+            Field::StartAcceleration,
+            Field::Dimension,
+        )
     }
 
     /// Checks a take-over's start velocity and acceleration (their
@@ -364,14 +409,7 @@ impl<B: StreamBuffers> Stream<B> {
         start_velocity: &[f64],
         start_acceleration: &[f64],
     ) -> Result<(), Error> {
-        let dim = self.buf.dim();
-        check_point(start_velocity, dim, Field::StartVelocity, Field::Dimension)?;
-        check_point(
-            start_acceleration,
-            dim,
-            Field::StartAcceleration,
-            Field::Dimension,
-        )?;
+        self.check_take_over(start_velocity, start_acceleration)?;
         self.take_over(start_velocity, start_acceleration)
     }
 
@@ -441,6 +479,7 @@ impl<B: StreamBuffers> Stream<B> {
             piece: None,
             orientation: None,
             lead: None,
+            spin: None,
             brake: None,
         })
     }

@@ -204,6 +204,8 @@ pub struct Stream<B: StreamBuffers> {
     /// A take-over's stop first (design §11), played from tick 0 until its
     /// end, where the active path (at rest) starts.
     lead: Option<takeover::Lead>,
+    /// A rotating arm's brake (design §11), played with the stop first.
+    spin: Option<takeover::Spin>,
     /// A stop inside a blend (design §5, "Stopping inside a blend"), played
     /// from its start tick until its end, where the active path (at rest
     /// at its end) takes over.
@@ -331,8 +333,21 @@ impl<B: StreamBuffers> Stream<B> {
         let dim = self.buf.dim();
         if self.in_lead(k) {
             // The take-over's stop (design §11): not a piece of the path.
-            if let Some(m) = &self.lead {
-                m.at(t, dim, p, v, a, j);
+            match &self.lead {
+                Some(m) => m.at(t, dim, p, v, a, j),
+                None => {
+                    // Only the rotation brakes: the arm stays where it is.
+                    let [w0, _] = self.buf.windows();
+                    for (o, x) in p.iter_mut().zip(w0.points.iter()).take(dim) {
+                        *o = *x;
+                    }
+                    for s in [v, a, j] {
+                        s.iter_mut().take(dim).for_each(|x| *x = 0.0);
+                    }
+                }
+            }
+            if let Some(s) = &self.spin {
+                self.orientation = Some(s.at(t));
             }
             self.piece = None;
             return SetPoint {

@@ -12,11 +12,12 @@
 //! outside the velocity limit's reach) it plays the brake proven back
 //! inside soonest (design §11).
 
-use super::config::StreamLimits;
+use super::config::{normalised, write_quaternion, StreamLimits};
 use super::{Stream, StreamBuffers, MAX_STREAM_AXES};
 use crate::error::{Error, Field};
 use crate::limits::Limits;
 use crate::motion::{plan_motion, Motion, MotionLimits, MotionOptions, Sync, Target};
+use crate::orientation::AngularState;
 use crate::path::AxisLimits;
 use crate::tolerance::{COLLINEAR_TOLERANCE, LIMIT_RELATIVE};
 
@@ -592,7 +593,214 @@ pub(super) fn plan_stop_first(
     }))
 }
 
+/// Knots of a [`Spin`]'s orientation, evenly spaced over its brake.
+const SPIN_KNOTS: usize = 32;
+
+/// Magnus steps between two of a [`Spin`]'s knots (and at most from a knot
+/// to any instant before the next).
+const SPIN_STEPS: usize = 8;
+
+/// A take-over's brake of a rotating arm (design §11, "A rotating arm"):
+/// the angular velocity `ω(t)` (world frame) brought to rest from
+/// `(ω₀, α₀)` by the stop first of a translation ([`plan_stop_first`]
+/// under the angular limits as norm limits, `ω` in the place of `v`:
+/// `|ω|` proven within its limit by the same certificate, `|dω|`, `|ddω|`
+/// by the same split), and the orientation it turns through, `q̇ = ½·ω ⊗ q`
+/// from `q₀`, by fourth-order Magnus steps: [`SPIN_KNOTS`] knots stored
+/// (the last is the rest orientation), any instant integrated from the
+/// knot before it in at most [`SPIN_STEPS`] steps (bounded work).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct Spin {
+    omega: Lead,
+    knots: [[f64; 4]; SPIN_KNOTS + 1],
+}
+
+impl Spin {
+    /// The brake from orientation `q0` (normalised) with angular velocity
+    /// `w` and acceleration `dw`; `None` when both are zero.
+    pub(super) fn plan(
+        q0: &[f64; 4],
+        w: &[f64; 3],
+        dw: &[f64; 3],
+        limits: &Limits,
+        shape: crate::shape::Shape,
+    ) -> Result<Option<Spin>, Error> {
+        for (x, field) in [
+            (w, Field::StartAngularVelocity),
+            (dw, Field::StartAngularAcceleration),
+        ] {
+            if let Some(&value) = x.iter().find(|y| !y.is_finite()) {
+                return Err(Error::NotFinite { field, value });
+            }
+        }
+        let lim = StreamLimits::Norm(*limits);
+        let Some(omega) = plan_stop_first(&lim, shape, &[0.0; 3], w, dw).map_err(|e| match e {
+            // Named as the angular start, not the translation's.
+            Error::OutOfDomainAt {
+                field: Field::StartVelocity,
+                index,
+                value,
+            } => Error::OutOfDomainAt {
+                field: Field::StartAngularVelocity,
+                index,
+                value,
+            },
+            Error::OutOfDomainAt {
+                field: Field::StartAcceleration,
+                index,
+                value,
+            } => Error::OutOfDomainAt {
+                field: Field::StartAngularAcceleration,
+                index,
+                value,
+            },
+            other => other,
+        })?
+        else {
+            return Ok(None);
+        };
+        let mut spin = Spin {
+            omega,
+            knots: [*q0; SPIN_KNOTS + 1],
+        };
+        let h = spin.duration() / SPIN_KNOTS as f64;
+        for k in 0..SPIN_KNOTS {
+            let q = spin.knots.get(k).copied().unwrap_or(*q0);
+            let next = spin.integrate(q, k as f64 * h, h);
+            if let Some(slot) = spin.knots.get_mut(k + 1) {
+                *slot = next;
+            }
+        }
+        Ok(Some(spin))
+    }
+
+    /// Duration of the brake.
+    pub(super) fn duration(&self) -> f64 {
+        self.omega.duration()
+    }
+
+    /// Angular velocity, acceleration and jerk at `t` (clamped to the
+    /// brake: at rest after it).
+    fn omega_at(&self, t: f64) -> [[f64; 3]; 3] {
+        let mut x = [[0.0; MAX_STREAM_AXES]; 4];
+        let [p, v, a, j] = &mut x;
+        self.omega.at(t, 3, p, v, a, j);
+        let three = |y: &[f64; MAX_STREAM_AXES]| [y[0], y[1], y[2]];
+        [three(v), three(a), three(j)]
+    }
+
+    /// `q` at `t0` carried to `t0 + span` by [`SPIN_STEPS`] Magnus steps
+    /// of the fourth order (two Gauss points, one commutator:
+    /// `Ω = h/2·(ω₁ + ω₂) − √3/12·h²·(ω₁ × ω₂)`, `q ← exp(Ω/2) ⊗ q`,
+    /// renormalised): the quaternion stays unit, and about a fixed axis
+    /// (`ω₁ × ω₂ = 0`) each step is the rotation by the Gauss quadrature of
+    /// the angle.
+    fn integrate(&self, mut q: [f64; 4], t0: f64, span: f64) -> [f64; 4] {
+        let h = span / SPIN_STEPS as f64;
+        let c = libm::sqrt(3.0) / 6.0;
+        for i in 0..SPIN_STEPS {
+            let t = t0 + i as f64 * h;
+            let [w1, _, _] = self.omega_at(t + (0.5 - c) * h);
+            let [w2, _, _] = self.omega_at(t + (0.5 + c) * h);
+            let cross = [
+                w1[1] * w2[2] - w1[2] * w2[1],
+                w1[2] * w2[0] - w1[0] * w2[2],
+                w1[0] * w2[1] - w1[1] * w2[0],
+            ];
+            let k = 0.5 * c * h * h;
+            let om: [f64; 3] = core::array::from_fn(|d| 0.5 * h * (w1[d] + w2[d]) - k * cross[d]);
+            let angle = libm::sqrt(om[0] * om[0] + om[1] * om[1] + om[2] * om[2]);
+            if !(angle > 0.0) {
+                continue;
+            }
+            let s = libm::sin(0.5 * angle) / angle;
+            let r = [libm::cos(0.5 * angle), s * om[0], s * om[1], s * om[2]];
+            q = normalised(&crate::orientation::multiply(&r, &q));
+        }
+        q
+    }
+
+    /// The orientation, angular velocity, acceleration and jerk `t` after
+    /// the take-over's tick 0 (at rest in [`Spin::end`] from the brake's
+    /// end on).
+    pub(super) fn at(&self, t: f64) -> AngularState {
+        let duration = self.duration();
+        if !(t < duration) {
+            return AngularState {
+                q: self.end(),
+                ..AngularState::default()
+            };
+        }
+        let t = t.max(0.0);
+        let h = duration / SPIN_KNOTS as f64;
+        let k = (libm::floor(t / h) as usize).min(SPIN_KNOTS - 1);
+        let tk = k as f64 * h;
+        let q = self.knots.get(k).copied().unwrap_or_default();
+        let [w, dw, ddw] = self.omega_at(t);
+        AngularState {
+            q: self.integrate(q, tk, t - tk),
+            w,
+            dw,
+            ddw,
+        }
+    }
+
+    /// The orientation at rest after the brake.
+    pub(super) fn end(&self) -> [f64; 4] {
+        self.knots.last().copied().unwrap_or_default()
+    }
+}
+
 impl<B: StreamBuffers> Stream<B> {
+    /// A take-over of a rotating arm (design §11, "A rotating arm"): the
+    /// translation's stop first from `(v, a)` (none where both are zero)
+    /// and the rotation's brake `spin`, played together from tick 0; the
+    /// path starts at rest where both have ended, at the translation's
+    /// rest point in the spin's end orientation, so pushes meanwhile are
+    /// planned from there (`from-rest`), as during any stop first.
+    pub(super) fn take_over_rotating(
+        &mut self,
+        v: &[f64],
+        a: &[f64],
+        spin: Spin,
+    ) -> Result<(), Error> {
+        let dim = self.buf.dim();
+        let mut p0 = [0.0; MAX_STREAM_AXES];
+        {
+            let [w0, _] = self.buf.windows();
+            for (o, p) in p0.iter_mut().zip(w0.points.iter()).take(dim) {
+                *o = *p;
+            }
+        }
+        let lead = plan_stop_first(&self.limits, self.shape, p0.get(..dim).unwrap_or(&[]), v, a)?;
+        let t_end = lead
+            .as_ref()
+            .map_or(0.0, Lead::duration)
+            .max(spin.duration());
+        if let Some(lead) = &lead {
+            let mut rest = [[0.0; MAX_STREAM_AXES]; 4];
+            let [rp, rv, ra, rj] = &mut rest;
+            lead.at(t_end, dim, rp, rv, ra, rj);
+            let [w0, _] = self.buf.windows();
+            for (o, x) in w0.points.iter_mut().zip(rp.iter()).take(dim) {
+                *o = *x;
+            }
+        }
+        let (_, o) = self.buf.windows_oriented();
+        if let Some([o0, _]) = o {
+            write_quaternion(o0.quaternions, 0, &spin.end());
+        }
+        let whole = libm::floor(t_end / self.period);
+        let offset = (t_end - whole * self.period).clamp(0.0, self.period);
+        self.active.n = 1;
+        self.active.k0 = whole as u64;
+        self.active.offset = offset;
+        self.active.duration = 0.0;
+        self.lead = lead;
+        self.spin = Some(spin);
+        Ok(())
+    }
+
     /// The take-over's stop first (design §11): plans it from `(v, a)` at
     /// window 0's start point, makes its end (at rest) window 0's only way
     /// point, and starts the path there, at the stop's end `T`: pushes
@@ -662,9 +870,21 @@ impl<B: StreamBuffers> Stream<B> {
     /// Whether tick `k` is in the take-over's stop (before its end, by the
     /// sampling rule of [`crate::sampling::is_end`]).
     pub(super) fn in_lead(&self, k: u64) -> bool {
-        self.lead.as_ref().is_some_and(|m| {
-            !crate::sampling::is_end(k as f64 * self.period, m.duration(), self.period)
-        })
+        self.lead_duration()
+            .is_some_and(|d| !crate::sampling::is_end(k as f64 * self.period, d, self.period))
+    }
+
+    /// How long the take-over's stop first lasts: the translation's stop
+    /// and a rotating arm's brake ([`Spin`]), the later of the two.
+    pub(super) fn lead_duration(&self) -> Option<f64> {
+        match (&self.lead, &self.spin) {
+            (None, None) => None,
+            (l, s) => Some(
+                l.as_ref()
+                    .map_or(0.0, Lead::duration)
+                    .max(s.as_ref().map_or(0.0, Spin::duration)),
+            ),
+        }
     }
 }
 
@@ -770,6 +990,82 @@ mod certificate_tests {
             );
             let (ve, ae) = frame_state(&stop, 2, stop.duration());
             assert_eq!((ve, ae), ([0.0; 2], [0.0; 2]), "{shape:?}");
+        }
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod spin_tests {
+    extern crate std;
+    use super::*;
+    use crate::orientation::multiply;
+    use crate::shape::Shape;
+
+    /// `q̇ = ½·ω ⊗ q` by classical Runge–Kutta in `steps` steps (an
+    /// independent reference for the spin's Magnus steps).
+    fn reference(spin: &Spin, q0: [f64; 4], t: f64, steps: usize) -> [f64; 4] {
+        let h = t / steps as f64;
+        let f = |s: f64, q: [f64; 4]| {
+            let [w, _, _] = spin.omega_at(s);
+            multiply(&[0.0, 0.5 * w[0], 0.5 * w[1], 0.5 * w[2]], &q)
+        };
+        let add = |q: [f64; 4], k: [f64; 4], c: f64| core::array::from_fn(|d| q[d] + c * k[d]);
+        let mut q = q0;
+        for i in 0..steps {
+            let s = i as f64 * h;
+            let k1 = f(s, q);
+            let k2 = f(s + 0.5 * h, add(q, k1, 0.5 * h));
+            let k3 = f(s + 0.5 * h, add(q, k2, 0.5 * h));
+            let k4 = f(s + h, add(q, k3, h));
+            q = core::array::from_fn(|d| {
+                q[d] + h / 6.0 * (k1[d] + 2.0 * k2[d] + 2.0 * k3[d] + k4[d])
+            });
+        }
+        normalised(&q)
+    }
+
+    /// A rotating arm's brake (design §11, "A rotating arm"), ω across dω,
+    /// every shape: the orientation it gives at 8 instants and at rest is
+    /// the integral of its ω (against 20,000 Runge–Kutta steps, to 1e-10),
+    /// it starts at `(q₀, ω₀, dω₀)` and ends at rest, and |ω|, |dω|, |ddω|
+    /// keep the angular limits on 2,001 samples.
+    #[test]
+    fn the_spin_turns_through_the_integral_of_its_angular_velocity() {
+        let lim = Limits::new(1.5, 6.0, 60.0).unwrap();
+        let q0 = normalised(&[0.9, 0.1, -0.3, 0.2]);
+        let (w, dw) = ([0.8, -0.6, 0.3], [-2.0, 3.5, 1.0]);
+        for shape in Shape::ALL {
+            let spin = Spin::plan(&q0, &w, &dw, &lim, shape).unwrap().unwrap();
+            let d = spin.duration();
+            let s0 = spin.at(0.0);
+            assert_eq!(s0.q, q0, "{shape:?}");
+            for k in 0..3 {
+                assert!((s0.w[k] - w[k]).abs() <= 1e-12, "{shape:?}: {s0:?}");
+                assert!((s0.dw[k] - dw[k]).abs() <= 1e-9, "{shape:?}: {s0:?}");
+            }
+            let mut worst = 0.0f64;
+            for i in 1..=8 {
+                let t = d * i as f64 / 8.0;
+                let (q, r) = (spin.at(t).q, reference(&spin, q0, t, 20_000));
+                let gap = (0..4).map(|k| (q[k] - r[k]).abs()).fold(0.0, f64::max);
+                worst = worst.max(gap);
+                assert!(gap <= 1e-10, "{shape:?} t = {t}: {gap:e}");
+            }
+            std::println!("{shape:?}: brake {d:.4} s, |q − reference| ≤ {worst:.1e}");
+            let end = spin.at(d);
+            assert_eq!((end.q, end.w, end.dw), (spin.end(), [0.0; 3], [0.0; 3]));
+            let n = |x: [f64; 3]| libm::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+            let tol = 1.0 + LIMIT_RELATIVE;
+            for i in 0..=2000 {
+                let s = spin.at(d * i as f64 / 2000.0);
+                assert!(n(s.w) <= lim.max_velocity() * tol, "{shape:?}: ω {s:?}");
+                assert!(
+                    n(s.dw) <= lim.max_acceleration() * tol,
+                    "{shape:?}: dω {s:?}"
+                );
+                assert!(n(s.ddw) <= lim.max_jerk() * tol, "{shape:?}: ddω {s:?}");
+            }
         }
     }
 }
