@@ -91,14 +91,6 @@ pub const ROTATION_END_RELATIVE: f64 = 1e-12;
 /// so the same 1e-12.
 pub const LINE_END_RELATIVE: f64 = 1e-12;
 
-/// A re-plan that carries a rotation in progress must pass the first corner
-/// when that rotation ends; the two times may differ by this fraction of the
-/// path's duration. They come from the same speeds re-planned from a new
-/// start, so they agree to round-off amplified by the peak solve's
-/// sensitivity; 1e-9 is the hard-limit slack ([`LIMIT_RELATIVE`]): a timing
-/// error below it cannot show in any limit check.
-pub const PIN_RELATIVE: f64 = 1e-9;
-
 /// A stop's planned length is lengthened by this fraction so that the new
 /// line, whose end point is computed from it, is never shorter than the stop
 /// needs: the stop distance and the line length are computed along different
