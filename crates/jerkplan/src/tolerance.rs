@@ -91,6 +91,13 @@ pub const ROTATION_END_RELATIVE: f64 = 1e-12;
 /// so the same 1e-12.
 pub const LINE_END_RELATIVE: f64 = 1e-12;
 
+/// The relative rounding allowed at the exact peaks of a 1-D `smooth`
+/// plan on the outgoing line when a `smooth` staged stop in a blend is
+/// certified (design §5, the staged stop for `smooth`): the planner keeps
+/// its line's limits up to its rounding, far below the streams' hard-limit
+/// slack ([`LIMIT_RELATIVE`], 1e-9).
+pub const BRAKE_PEAK_ROUND: f64 = 1e-12;
+
 /// A stop's planned length is lengthened by this fraction so that the new
 /// line, whose end point is computed from it, is never shorter than the stop
 /// needs: the stop distance and the line length are computed along different

@@ -19,7 +19,7 @@ use crate::path::Path;
 use crate::quintic::{Quintic, State};
 use crate::segment::{plan_segment_from, stop_distance_from, Case, Segment};
 use crate::shape::Shape;
-use crate::tolerance::STOP_POINT_ULPS;
+use crate::tolerance::{BRAKE_PEAK_ROUND, STOP_POINT_ULPS};
 use core::cell::Cell;
 use libm::{fabs, sqrt};
 
@@ -271,12 +271,6 @@ const SPLITS: u32 = 3;
 /// (safe: only the stop's quality depends on it). The most measured on the
 /// thesis §5.2 path's and the 7-joint arm's 40 stops is 29,263 (design §5).
 const FIRST_WORK: u32 = 32_000;
-
-/// The relative rounding allowed at the exact peaks of a 1-D `smooth`
-/// plan on the outgoing line ([`Room::signed_holds`]): the planner keeps
-/// its line's limits up to its rounding, far below the streams' hard-limit
-/// slack (`LIMIT_RELATIVE`, 1e-9).
-const PEAK_ROUND: f64 = 1e-12;
 
 /// Stretch bounds the signed check of the shaped re-timings
 /// ([`Room::signed_holds`]) may spend, all 48 together: a hard cap,
@@ -1511,14 +1505,14 @@ impl Room<'_> {
                 // and the bound is `|ẇ·g|`, `|ẅ·g|`, taken at the piece's
                 // exact peaks (one bound, one unit of work), which a
                 // stretch's widened ends may fail. The peaks are within
-                // `PEAK_ROUND` of their values by their rounding.
+                // `BRAKE_PEAK_ROUND` of their values by their rounding.
                 let left = self.work.get();
                 if left == 0 {
                     return false;
                 }
                 self.work.set(left - 1);
-                let at = piece.max_abs_acceleration() / (1.0 + PEAK_ROUND);
-                let jt = piece.max_abs_jerk() / (1.0 + PEAK_ROUND);
+                let at = piece.max_abs_acceleration() / (1.0 + BRAKE_PEAK_ROUND);
+                let jt = piece.max_abs_jerk() / (1.0 + BRAKE_PEAK_ROUND);
                 let vt = piece.max_abs_velocity();
                 if !self.signed_stretch::<true>((0.0, vt), (-at, at), (-jt, jt), 1.0, 1.0) {
                     return false;
