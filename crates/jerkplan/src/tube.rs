@@ -766,6 +766,7 @@ pub fn plan_tube<'a>(
         limits,
         shape,
         tolerance,
+        detour: None,
         n,
     };
     let count = 2 * n - 3;
@@ -797,6 +798,21 @@ pub fn plan_tube<'a>(
     } else {
         None
     };
+    // Shortcuts across the tube (design §14): where two segments that are
+    // not neighbours pass within `2δ` of each other, the search on the
+    // polyline that jumps from one to the other (skipping the way points
+    // between) inside its own smaller tube, with the storage as scratch;
+    // kept only where it is strictly faster than every other plan.
+    let mut short: Option<(Collapsed, f64)> = None;
+    if n - 2 <= TUBE_SPLINE_SEARCH_CORNERS {
+        for c in shortcuts(&plan).into_iter().flatten() {
+            if let Some(d) = plan_collapsed(&plan, &c, pieces, &TUBE_LADDER) {
+                if d < stop && short.as_ref().is_none_or(|(_, b)| d < *b) {
+                    short = Some((c, d));
+                }
+            }
+        }
+    }
     for p in pieces.iter_mut() {
         *p = TubePiece::default();
     }
@@ -850,7 +866,9 @@ pub fn plan_tube<'a>(
     // which a run on the polyline cannot.
     let few = collapse(&plan, TUBE_COLLAPSE_STRAIGHT, 0)
         .or_else(|| collapse(&plan, TUBE_COLLAPSE_SHARE, TUBE_COLLAPSE_BACKOFF));
-    let collapsed = few.as_ref().and_then(|c| plan_collapsed(&plan, c, pieces));
+    let collapsed = few
+        .as_ref()
+        .and_then(|c| plan_collapsed(&plan, c, pieces, &TUBE_COLLAPSED_LADDER));
     // The corner search on every way point costs a fraction of a second
     // per corner: beside a spline or a collapsed plan it runs only on
     // short paths, and the fastest is kept.
@@ -865,6 +883,14 @@ pub fn plan_tube<'a>(
     let splined = spline.is_some_and(|d| d < other);
     let best = if splined { spline } else { searched };
     let faster = |d: f64| curve.as_ref().filter(|c| c.duration < d);
+    if let Some((c, d)) = short.as_ref() {
+        let others = [best, collapsed, curve.as_ref().map(|c| c.duration)];
+        if others.into_iter().flatten().all(|o| *d < o) {
+            // The same plan again (the others used the storage).
+            plan_collapsed(&plan, c, pieces, &TUBE_LADDER).ok_or(Error::OutOfRange)?;
+            return finish(&plan, points, storage, count, false);
+        }
+    }
     if let (Some(c), Some(d)) = (few.as_ref(), collapsed) {
         if best.is_none_or(|b| d < b) {
             if let Some(k) = faster(d) {
@@ -873,7 +899,8 @@ pub fn plan_tube<'a>(
             }
             if searched.is_some() {
                 // The same plan again (the search used the storage).
-                plan_collapsed(&plan, c, pieces).ok_or(Error::OutOfRange)?;
+                plan_collapsed(&plan, c, pieces, &TUBE_COLLAPSED_LADDER)
+                    .ok_or(Error::OutOfRange)?;
             }
             return finish(&plan, points, storage, count, false);
         }
@@ -958,11 +985,18 @@ pub const TUBE_COLLAPSE_BACKOFF: usize = 16;
 /// each (design §14, sharp corners as sparse corners): its way points, which
 /// of the path's way points they are, and how far the path's way points
 /// lie from the merged segments (the real polyline is within that of them).
+#[derive(Clone, Copy)]
 struct Collapsed {
     points: [f64; COLLAPSED_POINTS * MAX_AXES],
     index: [usize; COLLAPSED_POINTS],
     m: usize,
     eps: f64,
+    /// A shortcut across the tube ([`shortcut`]) from segment `s` to
+    /// segment `e` (`Some((s, e))`): its pieces are measured against the
+    /// path's own segments in order ([`Detour`]), its two new segments
+    /// within `eps` of segments `s` and `e`; `None` for merged straight
+    /// chains (every piece inside the tube shrunk by `eps`).
+    shortcut: Option<(usize, usize)>,
 }
 
 /// The distance from `x` to the segment from `a` to `b` (every axis: the
@@ -1068,6 +1102,7 @@ fn collapse(plan: &Planner<'_, '_>, share: f64, backoff: usize) -> Option<Collap
         index: [0; COLLAPSED_POINTS],
         m: 1,
         eps: 0.0,
+        shortcut: None,
     };
     let p0 = plan.point(0);
     for (slot, x) in c.points.iter_mut().zip(p0.iter().take(dim)) {
@@ -1110,6 +1145,234 @@ fn collapse(plan: &Planner<'_, '_>, share: f64, backoff: usize) -> Option<Collap
         a = good;
     }
     (c.m >= 3 && c.m < n).then_some(c)
+}
+
+/// The least share of the tolerance a shortcut leaves its lines (design
+/// §14, shortcuts across the tube, in order): a shortcut whose jump point
+/// is `m` from the segments it joins and skips is tried only where
+/// `δ − m` is at least this share of `δ`.
+pub const TUBE_SHORTCUT_MIN_SHARE: f64 = 0.25;
+
+/// Shortcuts tried at most per path, the smallest `m` first (design §14,
+/// shortcuts across the tube): each is one search with its ladder.
+pub const TUBE_SHORTCUTS: usize = 2;
+
+/// Golden-section steps to the closest pass of two segments (design §14,
+/// shortcuts across the tube): `0.618^100 ≈ 1e-21` of the segment.
+const TUBE_SHORTCUT_STEPS: usize = 100;
+
+/// Steps of the search for a shortcut's jump point (design §14, shortcuts
+/// across the tube, in order): the point nearest to the farthest of the
+/// segments it joins and skips, by a subgradient method.
+pub const TUBE_SHORTCUT_CENTRE_STEPS: usize = 4000;
+
+/// The point within the least largest distance `m` of segments `s ..= e`
+/// of `plan`'s polyline, from `x` on (design §14, shortcuts across the
+/// tube, in order): `f(y) = max_j dist(y, segment j)` is convex (each
+/// distance to a convex set is), and its subgradient at `y` is the unit
+/// vector from the farthest segment's nearest point `q` to `y`; the
+/// steps `y ← y + (q − y)/(t + 2)` are subgradient steps of length
+/// `f(y)/(t + 2)` (square-summable, not summable: they converge), the
+/// Bădoiu–Clarkson iteration for the centre of a set of convex sets.
+/// Bounded ([`TUBE_SHORTCUT_CENTRE_STEPS`]), the best point seen kept
+/// (a subgradient method is not monotone); what it returns is checked
+/// where it is used (its `m` measured there), so its accuracy only
+/// decides how much of the tube the shortcut leaves its lines.
+fn shortcut_centre(
+    plan: &Planner<'_, '_>,
+    s: usize,
+    e: usize,
+    mut x: [f64; MAX_AXES],
+) -> ([f64; MAX_AXES], f64) {
+    let dim = plan.dim.min(MAX_AXES);
+    let farthest = |y: &[f64; MAX_AXES]| {
+        let mut far = (0.0f64, s);
+        for j in s..=e {
+            let d = segment_distance_in(&plan.point(j), &plan.point(j + 1), y, dim);
+            if !(d <= far.0) {
+                far = (d, j);
+            }
+        }
+        far
+    };
+    let mut best = (x, farthest(&x).0);
+    for t in 0..TUBE_SHORTCUT_CENTRE_STEPS {
+        let (d, j) = farthest(&x);
+        if d < best.1 {
+            best = (x, d);
+        }
+        if !(d > 0.0) {
+            break;
+        }
+        // The farthest segment's nearest point to `x`.
+        let (a, b) = (plan.point(j), plan.point(j + 1));
+        let (mut ab, mut ax) = ([0.0; MAX_AXES], [0.0; MAX_AXES]);
+        for k in 0..dim {
+            ab[k] = b[k] - a[k];
+            ax[k] = x[k] - a[k];
+        }
+        let den = dot(&ab, &ab);
+        let u = if den > 0.0 {
+            (dot(&ax, &ab) / den).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let step = 1.0 / (t as f64 + 2.0);
+        for k in 0..dim {
+            let q = a[k] + u * ab[k];
+            x[k] += (q - x[k]) * step;
+        }
+    }
+    best
+}
+
+/// The shortcut across the tube from segment `s` to segment `e ≥ s + 2`
+/// of `plan`'s polyline, in order (design §14, shortcuts across the
+/// tube): where the two segments pass closer than `2δ`, the jump point
+/// `X` within the least largest distance `m` of every segment `s ..= e`
+/// ([`shortcut_centre`], from the midpoint of the two segments' closest
+/// pass), and the polyline `p_0 … p_s, X, p_{e+1} … p_{n−1}`. `[p_s, X]`
+/// has both ends within `m` of segment `s` (`p_s` on it) and
+/// `[X, p_{e+1}]` both within `m` of segment `e`, and a capsule is
+/// convex: so every point within `δ − m` of `[p_s, X]` is within `δ` of
+/// segment `s`, and likewise for `[X, p_{e+1}]` and segment `e`. `X`
+/// takes way point `s + 1`'s slot; way points `s + 2 … e` are passed on
+/// the way. `None` where `δ − m` is less than
+/// [`TUBE_SHORTCUT_MIN_SHARE`] of `δ` (so no point is within `δ` of every
+/// segment skipped: a loop is not cut), or a new segment is shorter than
+/// `δ` (a corner needs room).
+fn shortcut(plan: &Planner<'_, '_>, s: usize, e: usize) -> Option<Collapsed> {
+    let (n, dim) = (plan.n, plan.dim.min(MAX_AXES));
+    if !(e >= s + 2 && e + 1 < n && n - (e - s) <= COLLAPSED_POINTS) {
+        return None;
+    }
+    let (a, b) = (plan.point(s), plan.point(s + 1));
+    let (c, d) = (plan.point(e), plan.point(e + 1));
+    let at = |t: f64| {
+        let mut x = [0.0; MAX_AXES];
+        for k in 0..dim {
+            x[k] = a[k] + t * (b[k] - a[k]);
+        }
+        x
+    };
+    // The distance from a point moving along segment `s` to segment `e`
+    // (a convex set) is convex in its parameter: a golden-section search
+    // finds its least.
+    let gap = |t: f64| segment_distance_in(&c, &d, &at(t), dim);
+    let (mut lo, mut hi) = (0.0f64, 1.0f64);
+    for _ in 0..TUBE_SHORTCUT_STEPS {
+        let (m1, m2) = (hi - GOLDEN * (hi - lo), lo + GOLDEN * (hi - lo));
+        if gap(m1) < gap(m2) {
+            hi = m2;
+        } else {
+            lo = m1;
+        }
+    }
+    let x = at(0.5 * (lo + hi));
+    // Half the gap bounds `m` from below: a pair too far apart is left
+    // before the centre's search.
+    if !(plan.tolerance - 0.5 * gap(0.5 * (lo + hi)) >= TUBE_SHORTCUT_MIN_SHARE * plan.tolerance) {
+        return None;
+    }
+    // Its foot on segment `e`, then the midpoint.
+    let mut cd = [0.0; MAX_AXES];
+    let mut cx = [0.0; MAX_AXES];
+    for k in 0..dim {
+        cd[k] = d[k] - c[k];
+        cx[k] = x[k] - c[k];
+    }
+    let den = dot(&cd, &cd);
+    let t = if den > 0.0 {
+        (dot(&cx, &cd) / den).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let mut mid = [0.0; MAX_AXES];
+    for k in 0..dim {
+        mid[k] = 0.5 * (x[k] + c[k] + t * cd[k]);
+    }
+    let (m, _) = shortcut_centre(plan, s, e, mid);
+    // `m` measured at `X` itself (whatever the search's round-off), and
+    // raised by a relative 1e-12 for the round-off of the distances.
+    let eps = (s..=e).fold(0.0f64, |f, j| {
+        f.max(segment_distance_in(
+            &plan.point(j),
+            &plan.point(j + 1),
+            &m,
+            dim,
+        ))
+    });
+    let eps = eps * (1.0 + 1e-12) + f64::MIN_POSITIVE;
+    if !(plan.tolerance - eps >= TUBE_SHORTCUT_MIN_SHARE * plan.tolerance) {
+        return None;
+    }
+    let room = |p: &[f64; MAX_AXES]| {
+        let mut r = 0.0;
+        for k in 0..dim {
+            r += (p[k] - m[k]) * (p[k] - m[k]);
+        }
+        sqrt(r) >= plan.tolerance
+    };
+    if !(room(&plan.point(s)) && room(&d)) {
+        return None;
+    }
+    let mut out = Collapsed {
+        points: [0.0; COLLAPSED_POINTS * MAX_AXES],
+        index: [0; COLLAPSED_POINTS],
+        m: 0,
+        eps,
+        shortcut: Some((s, e)),
+    };
+    let ways = (0..=s).chain(core::iter::once(usize::MAX)).chain(e + 1..n);
+    for w in ways {
+        let (p, index) = if w == usize::MAX {
+            (m, s + 1)
+        } else {
+            (plan.point(w), w)
+        };
+        *out.index.get_mut(out.m)? = index;
+        for (slot, x) in out
+            .points
+            .iter_mut()
+            .skip(out.m * dim)
+            .zip(p.iter().take(dim))
+        {
+            *slot = *x;
+        }
+        out.m += 1;
+    }
+    Some(out)
+}
+
+/// Up to [`TUBE_SHORTCUTS`] shortcuts of `plan`'s polyline ([`shortcut`]),
+/// the smallest `m` first: bounded work, `O(n²)` pairs of segments, each
+/// one golden-section search, and the centre's search where their gap
+/// allows.
+fn shortcuts(plan: &Planner<'_, '_>) -> [Option<Collapsed>; TUBE_SHORTCUTS] {
+    let mut out: [Option<Collapsed>; TUBE_SHORTCUTS] = [None; TUBE_SHORTCUTS];
+    if plan.n > COLLAPSED_POINTS + 1 {
+        return out;
+    }
+    for s in 0..plan.n.saturating_sub(1) {
+        for e in s + 2..plan.n.saturating_sub(1) {
+            let Some(c) = shortcut(plan, s, e) else {
+                continue;
+            };
+            // Insert by `m`, the smallest first.
+            let mut item = Some(c);
+            for slot in out.iter_mut() {
+                let better = match (&item, &*slot) {
+                    (Some(a), Some(b)) => a.eps < b.eps,
+                    (Some(_), None) => true,
+                    _ => false,
+                };
+                if better {
+                    core::mem::swap(slot, &mut item);
+                }
+            }
+        }
+    }
+    out
 }
 
 /// The closest pass of `piece` (a line or a corner, in its own time) to
@@ -1168,9 +1431,31 @@ fn nearest_pass(piece: &TubePiece, x: &[f64; MAX_AXES]) -> Option<(f64, f64, [f6
 /// distance there to the merged segments of the piece that makes it, and
 /// that piece's bound). The path's duration; `None`
 /// where the search fails.
-fn plan_collapsed(plan: &Planner<'_, '_>, c: &Collapsed, pieces: &mut [TubePiece]) -> Option<f64> {
+fn plan_collapsed(
+    plan: &Planner<'_, '_>,
+    c: &Collapsed,
+    pieces: &mut [TubePiece],
+    rungs: &[f64],
+) -> Option<f64> {
     let (m, n, dim) = (c.m, plan.n, plan.dim);
-    let tolerance = plan.tolerance - c.eps;
+    // Merged chains: every piece inside the tube shrunk by `ε`, its figures
+    // raised by `ε` after. A shortcut: every piece measured against the
+    // path's own segments at `δ`, in order, the lines on its two new
+    // segments within `δ − m` of them (design §14, shortcuts across the
+    // tube, in order).
+    let (tolerance, detour, raise) = match c.shortcut {
+        Some((s, e)) => (
+            plan.tolerance,
+            Some(Detour {
+                path: plan.points,
+                s,
+                e,
+                inset: c.eps,
+            }),
+            0.0,
+        ),
+        None => (plan.tolerance - c.eps, None, c.eps),
+    };
     if !(tolerance > 0.0) {
         return None;
     }
@@ -1178,10 +1463,23 @@ fn plan_collapsed(plan: &Planner<'_, '_>, c: &Collapsed, pieces: &mut [TubePiece
         points: c.points.get(..m * dim)?,
         n: m,
         tolerance,
+        detour,
         ..*plan
     };
     let count = 2 * m - 3;
-    ladder(&at, pieces.get_mut(..count)?, &TUBE_COLLAPSED_LADDER).ok()?;
+    // A shortcut's lines need more than `m` of the tolerance: its rungs
+    // are those of `rungs` over what is left, `m + r·(δ − m)`.
+    let mut own = [1.0; TUBE_COLLAPSED_LADDER.len()];
+    let rungs = if c.shortcut.is_some() && plan.tolerance > 0.0 {
+        let share = c.eps / plan.tolerance;
+        for (slot, r) in own.iter_mut().zip(rungs) {
+            *slot = share + r * (1.0 - share);
+        }
+        own.get(..rungs.len().min(own.len()))?
+    } else {
+        rungs
+    };
+    ladder(&at, pieces.get_mut(..count)?, rungs).ok()?;
     // Each corner's reported deviation to round-off against its merged
     // segments (`finish` knows only the path's short chords), then raised,
     // with every bound, by how far the path's way points are from them.
@@ -1189,8 +1487,8 @@ fn plan_collapsed(plan: &Planner<'_, '_>, c: &Collapsed, pieces: &mut [TubePiece
         if k % 2 == 1 {
             at.refine_deviation(k.div_ceil(2), piece);
         }
-        piece.deviation += c.eps;
-        piece.deviation_bound += c.eps;
+        piece.deviation += raise;
+        piece.deviation_bound += raise;
     }
     let index = c.index.get(..m)?;
     let slot = |k: usize| {
@@ -1237,11 +1535,20 @@ fn plan_collapsed(plan: &Planner<'_, '_>, c: &Collapsed, pieces: &mut [TubePiece
             if let Some((d, speed, y)) = nearest_pass(piece, &x) {
                 if pass.is_none_or(|p| d < p.0) {
                     let (d1, d2) = at.distances(at_point, &y);
-                    let off = if is_line { d1 } else { d1.min(d2) };
+                    let off = if c.shortcut.is_some() {
+                        // The distance to the path's own polyline.
+                        (0..n - 1).fold(f64::INFINITY, |o, w| {
+                            o.min(segment_distance(&plan.point(w), &plan.point(w + 1), &y))
+                        })
+                    } else if is_line {
+                        d1
+                    } else {
+                        d1.min(d2)
+                    };
                     // Capped at the proven bound: they differ by round-off
                     // where the pass is at the piece's farthest.
                     let bound = piece.deviation_bound;
-                    pass = Some((d, speed, (off + c.eps).min(bound), bound));
+                    pass = Some((d, speed, (off + raise).min(bound), bound));
                 }
             }
         }
@@ -1496,6 +1803,53 @@ pub(crate) struct Planner<'p, 'l> {
     pub(crate) shape: Shape,
     pub(crate) tolerance: f64,
     pub(crate) n: usize,
+    /// Under a shortcut across the tube (design §14, shortcuts across the
+    /// tube, in order; `points` is then the shortcut's polyline): what its
+    /// pieces are measured against. `None` otherwise.
+    pub(crate) detour: Option<Detour<'p>>,
+}
+
+/// A shortcut across the tube, in order (design §14): the polyline
+/// `p_0 … p_s, X, p_{e+1} … p_{n−1}` planned in place of the path's
+/// `p_0 … p_{n−1}`. Its segment `j` stands for the path's segment
+/// [`Detour::segment`]`(j)`: its new segments `s` (`[p_s, X]`) and
+/// `s + 1` (`[X, p_{e+1}]`) for the path's `s` and `e`, within `inset`
+/// (`m`) of them; the corner at `X` must pass through the overlap of
+/// the capsules of segments `s ..= e` ([`Planner::measure_visit`]).
+#[derive(Clone, Copy)]
+pub(crate) struct Detour<'p> {
+    /// The path's own way points.
+    pub(crate) path: &'p [f64],
+    /// The segment the shortcut leaves.
+    pub(crate) s: usize,
+    /// The segment it joins.
+    pub(crate) e: usize,
+    /// `m`: how far `X` is from each of segments `s ..= e`, at most.
+    pub(crate) inset: f64,
+}
+
+impl Detour<'_> {
+    /// The path's segment that the shortcut's segment `j` stands for.
+    fn segment(&self, j: usize) -> usize {
+        if j <= self.s {
+            j
+        } else {
+            j + (self.e - self.s - 1)
+        }
+    }
+
+    /// The path's way point `w` (its `dim` axes, zeros beyond).
+    fn point(&self, w: usize, dim: usize) -> [f64; MAX_AXES] {
+        let mut p = [0.0; MAX_AXES];
+        let d = dim.min(MAX_AXES);
+        for (x, y) in p
+            .iter_mut()
+            .zip(self.path.get(w * d..(w + 1) * d).unwrap_or(&[]))
+        {
+            *x = *y;
+        }
+        p
+    }
 }
 
 /// Every piece's options: the shape, time-synchronised, no duration.
@@ -1649,7 +2003,14 @@ impl Planner<'_, '_> {
         let first = i == 0 && to.off_in != 0.0;
         let last = i + 2 == self.n && from.off_out != 0.0;
         let off = if first { to.off_in } else { from.off_out };
-        if !(first || last || to.off_in == off) || !(fabs(off) < self.tolerance) {
+        // Under a shortcut (design §14, in order) a line on one of its new
+        // segments is within `m` of the path's segment it stands for
+        // besides (the triangle inequality).
+        let inset = match self.detour {
+            Some(d) if i == d.s || i == d.s + 1 => d.inset,
+            _ => 0.0,
+        };
+        if !(first || last || to.off_in == off) || !(fabs(off) + inset < self.tolerance) {
             return Err(Error::OutOfRange);
         }
         let w = self.offset(i, off).ok_or(Error::OutOfRange)?;
@@ -1785,11 +2146,11 @@ impl Planner<'_, '_> {
         // (`POSITION_GRID_SLACK`).
         let (lo, hi) = line_range(m);
         let out = (-lo).max(hi - len).max(0.0);
-        if !(lo <= hi && out + fabs(off) <= self.tolerance + POSITION_GRID_SLACK) {
+        if !(lo <= hi && out + fabs(off) + inset <= self.tolerance + POSITION_GRID_SLACK) {
             return Err(Error::OutOfRange);
         }
-        piece.deviation = out + fabs(off);
-        piece.deviation_bound = out + fabs(off);
+        piece.deviation = out + fabs(off) + inset;
+        piece.deviation_bound = out + fabs(off) + inset;
         Ok(piece)
     }
 
@@ -1887,13 +2248,19 @@ impl Planner<'_, '_> {
     }
 
     pub(crate) fn stop_corner(&self, i: usize) -> TubePiece {
-        TubePiece {
+        let mut piece = TubePiece {
             kind: TubePieceKind::Corner,
             origin: self.point(i),
             dim: self.dim,
             corner: Corner::STOP,
             ..TubePiece::default()
+        };
+        if let Some(d) = self.visit(i) {
+            // Stopped at a shortcut's jump point (design §14): `m` from
+            // the segments it joins.
+            self.measure_visit(d, &mut piece, 0);
         }
+        piece
     }
 
     /// The frame under norm limits of a corner entered along `u1` and left
@@ -2589,20 +2956,192 @@ impl Planner<'_, '_> {
     /// summed. Every other axis is zero in the way points and in a piece's
     /// positions, so its terms are zeros and the sums are the same to the
     /// bit.
+    /// Under a shortcut (design §14, shortcuts across the tube, in
+    /// order), the distances are to the path's segments that the
+    /// shortcut's segments `i − 1` and `i` stand for ([`Detour::segment`]).
     fn distances_in(&self, i: usize) -> impl Fn(&[f64; MAX_AXES]) -> (f64, f64) {
-        let (p0, p1, p2) = (self.point(i - 1), self.point(i), self.point(i + 1));
+        let [p0, p1, q0, q1] = self.measured_segments(i);
         let d = self.dim.min(MAX_AXES);
         move |x| {
             (
                 segment_distance_in(&p0, &p1, x, d),
-                segment_distance_in(&p1, &p2, x, d),
+                segment_distance_in(&q0, &q1, x, d),
             )
         }
     }
 
+    /// The ends of the two segments corner `i` is measured against (design
+    /// §14): its own, `i − 1` and `i`; under a shortcut, for the corners
+    /// beside its new segments, the path's segments they stand for (every
+    /// other segment of the shortcut is the path's own, the same bits).
+    fn measured_segments(&self, i: usize) -> [[f64; MAX_AXES]; 4] {
+        match self.detour {
+            Some(d) if i >= d.s && i <= d.s + 2 && i > 0 => {
+                let (a, b) = (d.segment(i - 1), d.segment(i));
+                [
+                    d.point(a, self.dim),
+                    d.point(a + 1, self.dim),
+                    d.point(b, self.dim),
+                    d.point(b + 1, self.dim),
+                ]
+            }
+            _ => {
+                let (p0, p1, p2) = (
+                    self.point(i.wrapping_sub(1)),
+                    self.point(i),
+                    self.point(i + 1),
+                );
+                [p0, p1, p1, p2]
+            }
+        }
+    }
+
     pub(crate) fn distances(&self, i: usize, x: &[f64; MAX_AXES]) -> (f64, f64) {
-        let seg = |s: usize| segment_distance(&self.point(s), &self.point(s + 1), x);
-        (seg(i - 1), seg(i))
+        let [p0, p1, q0, q1] = self.measured_segments(i);
+        (segment_distance(&p0, &p1, x), segment_distance(&q0, &q1, x))
+    }
+
+    /// Whether corner `i` is a shortcut's corner at its jump point `X`
+    /// (design §14, shortcuts across the tube, in order).
+    fn visit(&self, i: usize) -> Option<Detour<'_>> {
+        self.detour.filter(|d| i == d.s + 1)
+    }
+
+    /// Measures the corner at a shortcut's jump point `X`, from segment `s`
+    /// to segment `e` of the path (design §14, shortcuts across the tube,
+    /// in order), so that it passes through the capsules of the segments
+    /// it skips in turn: an instant `t*` where the position is within the
+    /// tolerance of every segment `s ..= e` (the least over the dense
+    /// samples of the farthest of those distances, refined by `steps` of a
+    /// golden section between its neighbours; the figure checked is the
+    /// distance at `t*` itself, not a sample's), and the corner within the
+    /// tolerance of segment `s` before `t*` and of segment `e` after. That
+    /// bound is proven as for any corner (design §14, the deviation
+    /// bounded) with one distance on each side: `t*` is one more sample,
+    /// its value the farthest distance there (at least both), and along a
+    /// chord one distance to a segment is convex, so at most the larger of
+    /// its ends; plus `A·h²/8` (a chord split at `t*` is shorter than `h`).
+    /// So the motion is in capsule `s` until `t*`, in every capsule
+    /// `s ..= e` at `t*` (each skipped one entered there, in order), and
+    /// in capsule `e` after. Where no such instant is found, or a side
+    /// leaves its capsule, the bound is that distance, above the
+    /// tolerance, and the corner is not used. The reported deviation is
+    /// the largest distance to the side's segment (at least the distance
+    /// to the polyline).
+    fn measure_visit(&self, d: Detour<'_>, piece: &mut TubePiece, steps: usize) {
+        let dim = self.dim.min(MAX_AXES);
+        let mut ends = [[0.0; MAX_AXES]; COLLAPSED_POINTS + 1];
+        for (w, slot) in ends.iter_mut().enumerate().take(d.e + 2 - d.s) {
+            *slot = d.point(d.s + w, self.dim);
+        }
+        let to = |j: usize, x: &[f64; MAX_AXES]| match (ends.get(j), ends.get(j + 1)) {
+            (Some(a), Some(b)) => segment_distance_in(a, b, x, dim),
+            _ => f64::INFINITY,
+        };
+        let last = d.e - d.s;
+        let farthest = |x: &[f64; MAX_AXES]| (0..=last).fold(0.0f64, |f, j| f.max(to(j, x)));
+        let tolerance = self.tolerance;
+        let Some(_) = piece.motion.as_ref() else {
+            // Stopped at `X`: within `m` of every segment `s ..= e`.
+            let x = piece.origin;
+            let dev = to(0, &x).max(to(last, &x));
+            piece.deviation = dev;
+            piece.deviation_bound = dev.max(farthest(&x));
+            return;
+        };
+        let t_end = piece.duration();
+        let (mut x, mut scratch) = ([0.0; MAX_AXES], [[0.0; MAX_AXES]; 3]);
+        let mut at = |t: f64| {
+            let [v, a, j] = &mut scratch;
+            piece.eval(t, &mut x, v, a, j);
+            x
+        };
+        let refuse = |piece: &mut TubePiece, d: f64| {
+            piece.deviation = d;
+            piece.deviation_bound = d;
+        };
+        // The cheap refusals first, as for any corner: the nearer of the
+        // two segments it joins.
+        for k in 0..=TUBE_MIN_SAMPLES {
+            let y = at(t_end * k as f64 / TUBE_MIN_SAMPLES as f64);
+            let near = to(0, &y).min(to(last, &y));
+            if !(near <= tolerance) {
+                refuse(piece, near);
+                return;
+            }
+        }
+        let (m, h) = self.dense_step(t_end);
+        let big_a = self.acceleration_bound();
+        let time = |k: usize| (h * k as f64).min(t_end);
+        // The instant in every capsule `s ..= e`.
+        let (mut best, mut best_t) = (f64::INFINITY, 0.0);
+        for k in 0..=m {
+            let g = farthest(&at(time(k)));
+            if g < best {
+                (best, best_t) = (g, time(k));
+            }
+        }
+        let (mut lo, mut hi) = ((best_t - h).max(0.0), (best_t + h).min(t_end));
+        for _ in 0..steps {
+            let (m1, m2) = (hi - GOLDEN * (hi - lo), lo + GOLDEN * (hi - lo));
+            let (f1, f2) = (farthest(&at(m1)), farthest(&at(m2)));
+            for (f, t) in [(f1, m1), (f2, m2)] {
+                if f < best {
+                    (best, best_t) = (f, t);
+                }
+            }
+            if f1 < f2 {
+                hi = m2;
+            } else {
+                lo = m1;
+            }
+        }
+        // The figure at `t*` itself.
+        let star = at(best_t);
+        let g_star = farthest(&star);
+        if !(g_star <= tolerance) {
+            refuse(piece, g_star);
+            return;
+        }
+        // Segment `s` before `t*`, segment `e` after.
+        let side = |t: f64, y: &[f64; MAX_AXES]| {
+            if t < best_t {
+                to(0, y)
+            } else if t > best_t {
+                to(last, y)
+            } else {
+                to(0, y).max(to(last, y))
+            }
+        };
+        let mut worst = to(0, &star).max(to(last, &star));
+        let (mut bound, mut worst_t) = (g_star, best_t);
+        for k in 0..=m {
+            let t = time(k);
+            let v = side(t, &at(t));
+            if v > worst {
+                (worst, worst_t) = (v, t);
+            }
+            if !(worst <= tolerance) {
+                refuse(piece, worst);
+                return;
+            }
+            bound = bound.max(v);
+        }
+        // The reported figure: the largest sample refined between its
+        // neighbours (the bound above does not depend on it).
+        let (mut lo, mut hi) = ((worst_t - h).max(0.0), (worst_t + h).min(t_end));
+        for _ in 0..steps {
+            let (m1, m2) = (hi - GOLDEN * (hi - lo), lo + GOLDEN * (hi - lo));
+            let (f1, f2) = (side(m1, &at(m1)), side(m2, &at(m2)));
+            worst = worst.max(f1).max(f2);
+            if f1 < f2 {
+                lo = m1;
+            } else {
+                hi = m2;
+            }
+        }
+        piece.deviation = worst;
+        piece.deviation_bound = (bound + big_a * h * h / 8.0).max(worst);
     }
 
     /// Measures corner `piece`'s deviation (design §14): the largest
@@ -2611,6 +3150,10 @@ impl Planner<'_, '_> {
     /// distance, above the tolerance); a coarse pass of
     /// [`TUBE_MIN_SAMPLES`] first finds most of those cheaply.
     pub(crate) fn measure(&self, i: usize, piece: &mut TubePiece) {
+        if let Some(d) = self.visit(i) {
+            self.measure_visit(d, piece, TUBE_GOLDEN_STEPS);
+            return;
+        }
         if piece.motion.is_none() {
             // A stopped corner: it stays at its way point.
             piece.deviation = 0.0;
@@ -2678,7 +3221,15 @@ impl Planner<'_, '_> {
     /// [`Planner::measure`]. The bound is unchanged (it is not below the
     /// figure: both are of the same distance).
     pub(crate) fn refine_deviation(&self, i: usize, piece: &mut TubePiece) {
-        if piece.motion.is_none() || piece.kind != TubePieceKind::Corner {
+        if piece.kind != TubePieceKind::Corner {
+            return;
+        }
+        if let Some(d) = self.visit(i) {
+            // The same measure, its reported figure refined further.
+            self.measure_visit(d, piece, TUBE_FINAL_GOLDEN_STEPS);
+            return;
+        }
+        if piece.motion.is_none() {
             return;
         }
         let t_end = piece.duration();
@@ -3727,5 +4278,90 @@ impl ChainPath for Tube<'_> {
 
     fn state_at(&self, t: f64, p: &mut [f64], v: &mut [f64], a: &mut [f64], j: &mut [f64]) {
         self.at(t, p, v, a, j);
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod shortcut_tests {
+    use super::*;
+
+    /// The random 3-D path of `tests/tube.rs`.
+    const RANDOM_3D: [f64; 15] = [
+        0.933924, 0.8397, 0.271742, 0.505464, 0.030307, 0.651791, -0.103239, -0.322375, -0.444202,
+        -0.547334, 0.051634, -0.138176, 0.326361, -0.974319, -0.104596,
+    ];
+
+    /// A loop where the path crosses itself: segments 0 and 3 cross at
+    /// (1.5, 0), the loop's segments 1 and 2 are 1.5 away.
+    const LOOP: [f64; 10] = [0.0, 0.0, 3.0, 0.0, 3.0, 1.5, 1.5, 1.5, 1.5, -1.5];
+
+    fn planner<'a>(points: &'a [f64], dim: usize, limits: &'a PathLimits<'a>) -> Planner<'a, 'a> {
+        Planner {
+            points,
+            dim,
+            limits,
+            shape: Shape::ConstantJerk,
+            tolerance: 0.2,
+            n: points.len() / dim,
+            detour: None,
+        }
+    }
+
+    /// Design §14, shortcuts across the tube, in order: on the random 3-D
+    /// path the jump point from segment 1 to segment 3 is within `m` =
+    /// 0.1437 of segments 1, 2 and 3 (the midpoint of the closest pass of
+    /// 1 and 3, the shortcut that was not kept, is 0.234 from segment 2,
+    /// outside δ = 0.2), and it takes way point 2's slot; no other pair
+    /// has a point within `δ − TUBE_SHORTCUT_MIN_SHARE·δ` of all its
+    /// segments. On a crossing loop no shortcut is offered.
+    #[test]
+    fn the_jump_point_is_inside_every_capsule_it_skips() {
+        let limits = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+        let plan = planner(&RANDOM_3D, 3, &limits);
+        let c = shortcut(&plan, 1, 3).unwrap();
+        assert_eq!(c.shortcut, Some((1, 3)));
+        assert!(c.eps > 0.1437 && c.eps < 0.1440, "m = {}", c.eps);
+        assert_eq!((c.m, &c.index[..4]), (4, &[0, 1, 2, 4][..]));
+        let x: [f64; MAX_AXES] =
+            core::array::from_fn(|k| if k < 3 { c.points[6 + k] } else { 0.0 });
+        for j in 1..=3 {
+            let d = segment_distance(&plan.point(j), &plan.point(j + 1), &x);
+            assert!(d <= c.eps, "segment {j}: {d}");
+        }
+        for (s, e) in [(0, 2), (0, 3)] {
+            assert!(shortcut(&plan, s, e).is_none());
+        }
+        let found = shortcuts(&plan);
+        assert!(found[0].is_some_and(|c| c.shortcut == Some((1, 3))) && found[1].is_none());
+        let limits = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+        let plan = planner(&LOOP, 2, &limits);
+        assert!(shortcuts(&plan).iter().all(Option::is_none));
+        // The centre of segments 0 ..= 3 there is far from them all.
+        let (_, m) = shortcut_centre(&plan, 0, 3, [1.5; MAX_AXES]);
+        assert!(m > 0.5, "m = {m}");
+    }
+
+    /// A stop at the jump point reports its distance to the two segments
+    /// it joins, within `m` (design §14).
+    #[test]
+    fn a_stop_at_the_jump_point_is_measured() {
+        let limits = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+        let plan = planner(&RANDOM_3D, 3, &limits);
+        let c = shortcut(&plan, 1, 3).unwrap();
+        let at = Planner {
+            points: &c.points[..c.m * 3],
+            n: c.m,
+            detour: Some(Detour {
+                path: &RANDOM_3D,
+                s: 1,
+                e: 3,
+                inset: c.eps,
+            }),
+            ..plan
+        };
+        let stop = at.stop_corner(2);
+        assert!(stop.deviation > 0.14 && stop.deviation <= c.eps);
+        assert!(stop.deviation_bound <= c.eps);
     }
 }

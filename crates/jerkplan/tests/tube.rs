@@ -190,7 +190,10 @@ const RANDOM: [Random; 8] = [
         tol: 0.2,
         point: (3.8939, 4.6967),
         tube: (2.8222, 3.4102),
-        bound: (1.58, 1.54),
+        // The corners alone: 1.572, 1.528; with the shortcut across the
+        // tube from segment 1 to segment 3, in order (design §14): 1.132,
+        // 1.137.
+        bound: (1.14, 1.14),
     },
     Random {
         pts: RANDOM_4D,
@@ -312,6 +315,19 @@ fn random_paths_within_the_tube_and_near_the_optimum() {
                     .any(|p| p.kind() == TubePieceKind::Spline));
                 assert!(path.corners().all(|c| c.speeds().0 > 0.0));
             }
+            // Every plan passes through the segments' capsules in the
+            // polyline's order (design §14), the shortcut's too.
+            in_order(&path, pts, dim, tol);
+            if dim == 3 && tol == 0.2 {
+                // Segments 1 and 3 pass 0.252 apart, within 2δ, and a point
+                // is within 0.144 of segments 1, 2 and 3: the plan takes
+                // the shortcut across the tube between them through it
+                // (design §14), passing way point 3 (the excursion to it)
+                // on the way, at speed, with no corner there.
+                let third = path.corners().nth(2).unwrap();
+                assert!(third.reach() == 0.0 && third.speeds().0 > 0.0);
+                assert_eq!(third.duration(), 0.0);
+            }
             if dim == 6 && kind == "norm" && tol == 0.2 {
                 // A curved corner is what the plan uses here (design §14);
                 // the dense checks above hold with it.
@@ -331,6 +347,100 @@ fn random_paths_within_the_tube_and_near_the_optimum() {
             }
         }
     }
+}
+
+/// That the motion passes through the capsules of the segments (the
+/// points within `tol` of each) in the polyline's order (design §14), at
+/// [`tube_checks::SAMPLES`] samples: the segments it may be "on" after
+/// each sample, from segment 0 on. At a sample it stays on its segment if
+/// it is in that capsule, and moves on to each next one whose capsule it is
+/// in (several at once where they overlap); a sample outside its segment's
+/// capsule but inside the next one's moves on (it crossed between
+/// samples); it must end on the last. A motion that jumps from one segment
+/// to a later one without entering the capsules between fails.
+fn in_order(path: &Tube<'_>, pts: &[f64], dim: usize, tol: f64) {
+    let segments = pts.len() / dim - 1;
+    let inside = |x: &[f64], s: usize| {
+        let seg = &pts[s * dim..(s + 2) * dim];
+        tube_checks::distance_to_polyline(x, seg, dim) <= tol * (1.0 + tube_checks::SLACK)
+    };
+    let (mut p, mut v, mut a, mut j) = (
+        vec![0.0; dim],
+        vec![0.0; dim],
+        vec![0.0; dim],
+        vec![0.0; dim],
+    );
+    let mut on = vec![false; segments];
+    on[0] = true;
+    for k in 0..=tube_checks::SAMPLES {
+        let t = path.duration() * k as f64 / tube_checks::SAMPLES as f64;
+        path.at(t, &mut p, &mut v, &mut a, &mut j);
+        let mut next = vec![false; segments];
+        for s in (0..segments).filter(|&s| on[s]) {
+            // Stays, or crossed into the next capsule between samples.
+            let from = if inside(&p, s) {
+                s
+            } else if s + 1 < segments && inside(&p, s + 1) {
+                s + 1
+            } else {
+                continue;
+            };
+            let mut c = from;
+            while c < segments && inside(&p, c) {
+                next[c] = true;
+                c += 1;
+            }
+        }
+        assert!(next.iter().any(|&b| b), "out of order at t = {t}");
+        on = next;
+    }
+    assert!(on[segments - 1], "did not end on the last segment");
+}
+
+/// The shortcut across the tube (design §14) in another shape: on the
+/// random 3-D path at δ = 0.2, `sine` under norm limits jumps from segment
+/// 1 to segment 3 through the overlap of capsules 1, 2 and 3, passing way
+/// point 3 at speed with no corner there, in order, inside the tube,
+/// within its limits, with exact ends, and faster than the corner search
+/// on the polyline alone (constant-jerk 5.2108 s; `sine` is slower than
+/// constant-jerk).
+#[test]
+fn a_shortcut_across_the_tube_holds_in_another_shape() {
+    let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+    let mut storage = [TubePiece::default(); 7];
+    let path = plan_tube(RANDOM_3D, 3, &lim, Shape::Sine, 0.2, &mut storage).unwrap();
+    check(&path, RANDOM_3D, 3, &lim, 0.2);
+    in_order(&path, RANDOM_3D, 3, 0.2);
+    println!(
+        "random 3-D norm sine: {:.4} s, corners {}",
+        path.duration(),
+        corner_kinds(&path)
+    );
+    let third = path.corners().nth(2).unwrap();
+    assert!(third.reach() == 0.0 && third.speeds().0 > 0.0);
+    assert!(path.duration() < 5.2108);
+}
+
+/// A loop where the path crosses itself (design §14): segments 0 and 3
+/// cross at (1.5, 0), but no point is within δ = 0.2 of segments 0 to 3
+/// (the loop's segments 1 and 2 are 1.5 away), so the loop is not cut:
+/// the motion passes through every capsule in order (a shortcut through
+/// the crossing, which the tube alone allows, would jump from capsule 0
+/// to capsule 3 and fail `in_order`).
+#[test]
+fn a_crossing_loop_is_not_cut() {
+    const LOOP: [f64; 10] = [0.0, 0.0, 3.0, 0.0, 3.0, 1.5, 1.5, 1.5, 1.5, -1.5];
+    let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+    let mut storage = [TubePiece::default(); 7];
+    let path = plan_tube(&LOOP, 2, &lim, Shape::ConstantJerk, 0.2, &mut storage).unwrap();
+    check(&path, &LOOP, 2, &lim, 0.2);
+    in_order(&path, &LOOP, 2, 0.2);
+    println!(
+        "crossing loop: {:.4} s (stopping {:.4} s), corners {}",
+        path.duration(),
+        path.stop_duration(),
+        corner_kinds(&path)
+    );
 }
 
 #[test]

@@ -304,6 +304,7 @@ impl Rule {
                 shape: self.shape,
                 tolerance: self.tolerance,
                 n: points.len() / self.dim.max(1),
+                detour: None,
             })
         })
     }
@@ -920,6 +921,7 @@ impl Rule {
                         shape: self.shape,
                         tolerance: self.tolerance,
                         n: 0,
+                        detour: None,
                     }
                     .along(&u)
                 })

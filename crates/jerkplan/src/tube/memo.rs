@@ -322,6 +322,7 @@ mod tests {
                 shape: Shape::ConstantJerk,
                 tolerance: 3.3,
                 n: 5,
+                detour: None,
             };
             let memo = Memo::new();
             let i = 1;
