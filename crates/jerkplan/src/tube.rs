@@ -1834,7 +1834,7 @@ impl Detour<'_> {
         if j <= self.s {
             j
         } else {
-            j + (self.e - self.s - 1)
+            j + self.e.saturating_sub(self.s + 1)
         }
     }
 
@@ -2987,7 +2987,7 @@ impl Planner<'_, '_> {
             }
             _ => {
                 let (p0, p1, p2) = (
-                    self.point(i.wrapping_sub(1)),
+                    self.point(i.saturating_sub(1)),
                     self.point(i),
                     self.point(i + 1),
                 );
