@@ -5,9 +5,11 @@
 //! cargo run --release -p jerkplan --example tube_profile -- DIM axis|norm DELTA [STEP]
 //! ```
 //!
-//! `DIM` picks the random path of `tests/tube.rs` (2 to 7).
+//! `DIM` picks the random path of `tests/tube.rs` (2 to 7). Also prints
+//! the stream's plan pushed first (`plan_tube_bounded`).
 
 use jerkplan::path::{AxisLimits, PathLimits};
+use jerkplan::stream::tube::plan_tube_bounded;
 use jerkplan::tube::{plan_tube, TubePiece};
 use jerkplan::{Limits, Shape};
 
@@ -73,6 +75,16 @@ fn main() {
         path.stop_duration(),
         t0.elapsed().as_secs_f64()
     );
+    // The stream's plan, every way point pushed first (design §15: it
+    // takes no shortcut across the tube).
+    let mut bounded = [TubePiece::default(); 7];
+    if let Ok(b) = plan_tube_bounded(pts, dim, &lim, Shape::ConstantJerk, tol, &mut bounded) {
+        println!(
+            "pushed first (plan_tube_bounded): {:.4} s, {:.3}x plan_tube",
+            b.duration(),
+            b.duration() / path.duration()
+        );
+    }
     for (i, p) in path.pieces().iter().enumerate() {
         println!(
             "{i} {:?} start {:.4} dur {:.4} reach {:.3}/{:.3} speeds {:.3}/{:.3} dev {:.3} \

@@ -1451,6 +1451,7 @@ fn plan_collapsed(
                 s,
                 e,
                 inset: c.eps,
+                delta: plan.tolerance,
             }),
             0.0,
         ),
@@ -1826,6 +1827,9 @@ pub(crate) struct Detour<'p> {
     pub(crate) e: usize,
     /// `m`: how far `X` is from each of segments `s ..= e`, at most.
     pub(crate) inset: f64,
+    /// The path's tolerance `δ` (not a rung's): the corner at `X` is
+    /// sampled for it, so the search and the final plan measure it alike.
+    pub(crate) delta: f64,
 }
 
 impl Detour<'_> {
@@ -3012,8 +3016,10 @@ impl Planner<'_, '_> {
     /// in order), so that it passes through the capsules of the segments
     /// it skips in turn: an instant `t*` where the position is within the
     /// tolerance of every segment `s ..= e` (the least over the dense
-    /// samples of the farthest of those distances, refined by `steps` of a
-    /// golden section between its neighbours; the figure checked is the
+    /// samples of the farthest of those distances, refined by
+    /// [`TUBE_GOLDEN_STEPS`] of a golden section between its neighbours;
+    /// the samples those of the path's `δ`, so that the final plan's
+    /// measure finds the same `t*` and bound; the figure checked is the
     /// distance at `t*` itself, not a sample's), and the corner within the
     /// tolerance of segment `s` before `t*` and of segment `e` after. That
     /// bound is proven as for any corner (design §14, the deviation
@@ -3027,7 +3033,7 @@ impl Planner<'_, '_> {
     /// leaves its capsule, the bound is that distance, above the
     /// tolerance, and the corner is not used. The reported deviation is
     /// the largest distance to the side's segment (at least the distance
-    /// to the polyline).
+    /// to the polyline), its largest sample refined by `steps`.
     fn measure_visit(&self, d: Detour<'_>, piece: &mut TubePiece, steps: usize) {
         let dim = self.dim.min(MAX_AXES);
         let mut ends = [[0.0; MAX_AXES]; COLLAPSED_POINTS + 1];
@@ -3070,7 +3076,14 @@ impl Planner<'_, '_> {
                 return;
             }
         }
-        let (m, h) = self.dense_step(t_end);
+        // Sampled for the path's `δ`, not the rung's, and `t*` found by
+        // the same steps always: the search and the final plan's refined
+        // report (`steps`) get the same `t*` and the same bound.
+        let (m, h) = Self {
+            tolerance: d.delta,
+            ..*self
+        }
+        .dense_step(t_end);
         let big_a = self.acceleration_bound();
         let time = |k: usize| (h * k as f64).min(t_end);
         // The instant in every capsule `s ..= e`.
@@ -3082,7 +3095,7 @@ impl Planner<'_, '_> {
             }
         }
         let (mut lo, mut hi) = ((best_t - h).max(0.0), (best_t + h).min(t_end));
-        for _ in 0..steps {
+        for _ in 0..TUBE_GOLDEN_STEPS {
             let (m1, m2) = (hi - GOLDEN * (hi - lo), lo + GOLDEN * (hi - lo));
             let (f1, f2) = (farthest(&at(m1)), farthest(&at(m2)));
             for (f, t) in [(f1, m1), (f2, m2)] {
@@ -4357,6 +4370,7 @@ mod shortcut_tests {
                 s: 1,
                 e: 3,
                 inset: c.eps,
+                delta: 0.2,
             }),
             ..plan
         };
