@@ -275,7 +275,9 @@ pub enum Error {
         dim: usize,
     },
     /// The numbers are so far apart that a result would overflow or
-    /// underflow `f64` (e.g. a jerk limit of 1e-300 with a distance of 1e300).
+    /// underflow `f64` (e.g. a jerk limit of 1e-300 with a distance of 1e300),
+    /// or way points whose times f64 cannot tell apart lose more than the
+    /// resolution of their coordinates (design §1, "Time resolution").
     OutOfRange,
     /// A limit is outside the range the planner can plan with, given the
     /// limits checked before it (see [`crate::Limits::new`]).
@@ -485,7 +487,7 @@ impl fmt::Display for Error {
                 Num(distance),
                 Num(reachable_end_speed)
             ),
-            Error::OutOfRange => write!(f, "the request's numbers overflow f64"),
+            Error::OutOfRange => write!(f, "the request's numbers overflow f64's range or resolution"),
             Error::DurationBelowMinimum { value, minimum } => write!(
                 f,
                 "duration = {} is below the shortest duration the request can take, {}",

@@ -60,6 +60,7 @@ pub mod path;
 mod peak;
 pub mod quintic;
 mod ramp;
+mod resolution;
 pub mod sampling;
 pub mod segment;
 pub mod shape;

@@ -582,6 +582,7 @@ fn plan<'a>(
     if !duration.is_finite() {
         return Err(Error::OutOfRange);
     }
+    times_resolved(points, dim, plans)?;
     let rotations = rotations.map(|r| {
         // A carried section keeps its own timing.
         for i in usize::from(carried.is_some())..n {
@@ -601,6 +602,9 @@ fn plan<'a>(
         }
         &*r
     });
+    if let Some(r) = rotations {
+        rotations_resolved(r)?;
+    }
     let path = Path {
         points,
         dim,
@@ -1729,6 +1733,84 @@ pub(crate) fn write_chain(plans: &mut [WaypointPlan], a: usize, b: usize, seg: &
         }
         (offset, t_from) = (to, t_to);
     }
+}
+
+/// The time-resolution rule (design §1, §5): a blend or line that f64
+/// cannot tell from its start time (a line of 3.6 s after one of 1.8e25
+/// s, whose ulp is 4e9 s; a last blend of 1e-45 s after 1.2 s) is never
+/// evaluated, so its way points share one instant. Allowed while the
+/// positions lost there are within the resolution of each axis's
+/// coordinates ([`crate::resolution`]), else `OutOfRange`. Cheap when no
+/// piece collapses (one comparison per piece); a path of more than
+/// `MAX_AXES` axes is checked a block of axes at a time.
+fn times_resolved(points: &[f64], dim: usize, plans: &[WaypointPlan]) -> Result<(), Error> {
+    use crate::resolution::{collapses, TimeResolution};
+    let line = |w: &WaypointPlan| w.line.map_or(0.0, |l| l.duration());
+    let blend = |i: usize, w: &WaypointPlan| i > 0 && w.blend.is_some();
+    let lost = plans.iter().enumerate().any(|(i, w)| {
+        (blend(i, w) && collapses(w.t0, w.blend_duration))
+            || (w.line.is_some() && collapses(w.line_t0, line(w)))
+    });
+    if !lost {
+        return Ok(());
+    }
+    let m = crate::motion::MAX_AXES;
+    for first in (0..dim).step_by(m) {
+        let mut r = TimeResolution::of_points(points, dim, first, m);
+        for (i, w) in plans.iter().enumerate() {
+            if let (true, Some(b)) = (blend(i, w), w.blend) {
+                // x(1) − x(0) of the blend of `Path::at` (eqs. 20–23).
+                let df = b.eval(1.0)[0] - b.eval(0.0)[0];
+                let u1 = direction(points, dim, plans, i - 1);
+                let u2 = direction(points, dim, plans, i);
+                let (a1, b1) = (u1.skip(first), u2.skip(first));
+                let mut d = [0.0; crate::motion::MAX_AXES];
+                for ((x, a1), b1) in d.iter_mut().zip(a1).zip(b1) {
+                    *x = 2.0 * w.eps * a1 + 2.0 * w.eps * (b1 - a1) * df;
+                }
+                r.piece(w.t0, w.blend_duration, |k| {
+                    d.get(k.wrapping_sub(first)).copied().unwrap_or(0.0)
+                })?;
+            }
+            if let Some(seg) = w.line {
+                let dp = seg.at(seg.duration()).p - seg.at(0.0).p;
+                let u = direction(points, dim, plans, i).skip(first);
+                let mut d = [0.0; crate::motion::MAX_AXES];
+                for (x, uk) in d.iter_mut().zip(u) {
+                    *x = uk * dp;
+                }
+                r.piece(w.line_t0, seg.duration(), |k| {
+                    d.get(k.wrapping_sub(first)).copied().unwrap_or(0.0)
+                })?;
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The time-resolution rule (design §1, §5) on the rotations: section
+/// `i` plays from the instant the translation passes way point `i` until
+/// it passes `i + 1`, so where f64 cannot tell those instants apart its
+/// rotation is never evaluated. Allowed while the angles lost at one
+/// instant sum to at most `TIME_RESOLUTION_ULPS` (of the unit quaternions'
+/// magnitude 1), else `OutOfRange`.
+fn rotations_resolved(r: &[RotationPlan]) -> Result<(), Error> {
+    let (mut instant, mut lost) = (f64::NAN, 0.0);
+    for w in r.windows(2) {
+        let [a, b] = w else { continue };
+        if b.t0 > a.t0 {
+            instant = f64::NAN;
+            continue;
+        }
+        if a.t0 != instant {
+            (instant, lost) = (a.t0, 0.0);
+        }
+        lost += fabs(a.angle());
+        if !(lost <= crate::tolerance::TIME_RESOLUTION_ULPS) {
+            return Err(Error::OutOfRange);
+        }
+    }
+    Ok(())
 }
 
 /// Lays the blends and lines out in time; returns the total duration.

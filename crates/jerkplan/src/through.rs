@@ -339,8 +339,10 @@ pub struct Through<'a> {
 /// [`Error::WrongLength`] on the dimension), way points not a whole number
 /// of `dim` or fewer than two, a non-finite coordinate (naming the way
 /// point), a span whose length overflows `f64` ([`Error::OutOfDomainAt`]
-/// naming `points` and the span's second way point), storage too short, per-axis limits of the wrong length, or a
-/// rest-to-rest segment the motion planner refuses (its error).
+/// naming `points` and the span's second way point), storage too short, per-axis limits of the wrong length, a
+/// rest-to-rest segment the motion planner refuses (its error), or way
+/// points whose times f64 cannot tell apart losing more than the
+/// resolution of their coordinates ([`Error::OutOfRange`], design §1).
 ///
 /// ```
 /// use jerkplan::motion::MotionLimits;
@@ -495,9 +497,7 @@ fn plan<'a>(
         piece.start = t;
         t += piece.duration();
     }
-    if !times_resolved(pieces) {
-        return Err(Error::OutOfRange);
-    }
+    times_resolved(points, dim, pieces)?;
     Ok(Through {
         points,
         dim,
@@ -506,18 +506,16 @@ fn plan<'a>(
     })
 }
 
-/// Whether f64 tells each way point's time from the next one's. A way
-/// point is hit exactly at its time (design §12) only then: a segment
-/// shorter than the resolution of its start time (a span of 3 after one
-/// of 3.7e25 at vmax 2, amax 0.001: 1.8e25 s, whose ulp is 4e9 s) would
-/// start at the end's instant, so `at` there could give only one of the
-/// two way points; such a plan is refused `OutOfRange` (its times overflow
-/// f64's resolution), never played.
-fn times_resolved(pieces: &[ThroughPiece]) -> bool {
-    pieces.iter().all(|p| {
-        let d = p.duration();
-        !(d > 0.0) || p.start + d > p.start
-    })
+/// The time-resolution rule (design §1, §12): where f64 cannot tell a
+/// segment's end time from its start (a span of 3 after one of 3.7e25 at
+/// vmax 2, amax 0.001: 1.8e25 s, whose ulp is 4e9 s), its way points
+/// share one instant, so `at` there can give only one of them. Allowed
+/// while the positions lost there are within the resolution of each
+/// axis's coordinates ([`crate::resolution`]: a last segment of 1e-45 s
+/// moving y by 7.5e-134 where y's coordinates are of magnitude 1), else
+/// refused `OutOfRange` (the fuzz case: x moved 3.8 at magnitude 4).
+fn times_resolved(points: &[f64], dim: usize, pieces: &[ThroughPiece]) -> Result<(), Error> {
+    crate::resolution::check_links(points, dim, pieces.iter(), ThroughPiece::duration)
 }
 
 /// The summed duration of the pieces.
@@ -1637,8 +1635,9 @@ fn try_share(plan: &Planner<'_, '_>, pieces: &mut [ThroughPiece], i: usize, w: &
 impl<'a> Through<'a> {
     /// The view of a path [`plan_through`] planned into `pieces` from
     /// `points` and `dim` (a binding that owns the storage keeps those and
-    /// looks at them again). Checks the lengths only: pieces from another
-    /// plan give that plan's motions.
+    /// looks at them again). Checks the lengths and the time-resolution
+    /// rule (design §1; `OutOfRange`) only: pieces from another plan give
+    /// that plan's motions.
     ///
     /// ```
     /// use jerkplan::motion::MotionLimits;
@@ -1664,9 +1663,7 @@ impl<'a> Through<'a> {
                 actual: pieces.iter().filter(|p| p.motion.is_some()).count(),
             });
         }
-        if !times_resolved(pieces) {
-            return Err(Error::OutOfRange);
-        }
+        times_resolved(points, dim, pieces)?;
         let duration = pieces.last().map_or(0.0, |p| p.start + p.duration());
         Ok(Through {
             points,

@@ -132,6 +132,21 @@ pub const STOP_DIRECTION_RELATIVE: f64 = 1e-10;
 /// step back (1.4e-14 of the coordinates) is far below a visible jump.
 pub const RESTART_POINT_ULPS: f64 = 64.0 * f64::EPSILON;
 
+/// Where f64 cannot tell two way points' times apart (a piece of positive
+/// duration that does not advance its start time: design §1, "Time
+/// resolution"), the positions lost there may reach this many ulps of each
+/// axis's largest coordinate magnitude among the plan's way points before
+/// the plan is refused `OutOfRange`. A position on the path is computed
+/// as a way point plus a displacement (`c + u·(ε + q.p)`), rounding by up
+/// to an ulp of that magnitude at each of its two operations, and its
+/// coordinates are only held to half an ulp of it: 4 leaves room for both
+/// roundings and the way points' own, and is 16× below the restart step a
+/// stream already takes ([`RESTART_POINT_ULPS`]). A last blend of 1e-45 s
+/// moving y by 7.5e-134 where y's coordinates are of magnitude 1 is far
+/// below it (planned); a 3.6 s segment moving x by 3.8 where x's
+/// coordinates are of magnitude 4 far above it (refused).
+pub const TIME_RESOLUTION_ULPS: f64 = 4.0 * f64::EPSILON;
+
 /// The sampling rule's `ε` ([`crate::sampling`]): a tick `k·period` closer
 /// than `ε·period` to the end `T` is not sampled — `T` itself is, and the
 /// last interval is then at least `(1 − ε)·period`. Without it,

@@ -3595,7 +3595,8 @@ fn search(
 impl<'a> Tube<'a> {
     /// The view of a path [`plan_tube`] planned into `pieces` from `points`
     /// and `dim` (a binding that owns the storage keeps those and looks at
-    /// them again). Checks the lengths only.
+    /// them again). Checks the lengths and the time-resolution rule
+    /// (design §1; `OutOfRange`) only.
     ///
     /// ```
     /// use jerkplan::path::PathLimits;
@@ -3623,6 +3624,11 @@ impl<'a> Tube<'a> {
                 actual: pieces.len(),
             });
         };
+        // The time-resolution rule (design §1, §14): a line or corner f64
+        // cannot tell from its start time (131 s at 1.8e25 s) is never
+        // evaluated; allowed while the positions lost there are within the
+        // resolution of each axis's coordinates, else `OutOfRange`.
+        crate::resolution::check_links(points, dim, pieces.iter(), TubePiece::duration)?;
         let duration = pieces.last().map_or(0.0, |p| p.start + p.duration());
         Ok(Tube {
             points,

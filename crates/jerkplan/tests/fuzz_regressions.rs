@@ -689,7 +689,10 @@ fn a_stop_without_a_direction_at_an_axis_speed_limit_is_refused_out_of_range() {
     let e = stopped.stop().unwrap_err();
     assert_eq!(e, jerkplan::Error::OutOfRange);
     assert_eq!((e.name(), e.code(), e.field()), ("out-of-range", 6, None));
-    assert_eq!(e.to_string(), "the request's numbers overflow f64");
+    assert_eq!(
+        e.to_string(),
+        "the request's numbers overflow f64's range or resolution"
+    );
     assert_eq!(stopped.status(), jerkplan::stream::Status::Moving);
     assert_eq!(stopped.queued(), planned.queued());
     let mut ticks = 100;

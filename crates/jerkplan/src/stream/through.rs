@@ -89,7 +89,24 @@ impl Origin {
 
 impl ThroughLeg {
     fn end(&self) -> f64 {
-        self.start + self.motion.as_ref().map_or(0.0, Motion::duration)
+        self.start + self.duration()
+    }
+
+    fn duration(&self) -> f64 {
+        self.motion.as_ref().map_or(0.0, Motion::duration)
+    }
+}
+
+impl crate::chain::Link for ThroughLeg {
+    fn start(&self) -> f64 {
+        self.start
+    }
+
+    fn eval(&self, t: f64, p: &mut [f64], v: &mut [f64], a: &mut [f64], j: &mut [f64]) {
+        // As `ThroughStream::next` plays it.
+        if let Some(m) = &self.motion {
+            m.at(t, p, v, a, j);
+        }
     }
 }
 
@@ -412,6 +429,9 @@ pub struct ThroughStream<B> {
     /// Rest-to-rest duration from `prev` to `last` (design §12 step 2).
     before: f64,
     stopping: bool,
+    /// The largest `|coordinate|` per axis of the way points so far, the
+    /// start included: the time-resolution rule's magnitudes (design §1).
+    scale: [f64; MAX_AXES],
 }
 
 impl<B: AsRef<[ThroughLeg]> + AsMut<[ThroughLeg]>> ThroughStream<B> {
@@ -453,6 +473,7 @@ impl<B: AsRef<[ThroughLeg]> + AsMut<[ThroughLeg]>> ThroughStream<B> {
             last,
             before: 0.0,
             stopping: false,
+            scale: last.map(fabs),
         })
     }
 
@@ -553,7 +574,9 @@ impl<B: AsRef<[ThroughLeg]> + AsMut<[ThroughLeg]>> ThroughStream<B> {
     /// [`Field::Point`]), a full storage ([`Error::WindowFull`]: push
     /// again once the arm has passed a way point), while stopping
     /// ([`Error::Stopping`]), or a rest-to-rest motion the planner refuses
-    /// (its error). On an error nothing changes.
+    /// (its error), or a leg f64 cannot tell from its start time that loses
+    /// more than the resolution of the coordinates ([`Error::OutOfRange`],
+    /// design §1). On an error nothing changes.
     pub fn push(&mut self, point: &[f64]) -> Result<PushOutcome, Error> {
         let dim = self.plan.dim;
         check_point(point, dim, Field::Point, Field::Point)?;
@@ -572,15 +595,20 @@ impl<B: AsRef<[ThroughLeg]> + AsMut<[ThroughLeg]>> ThroughStream<B> {
         let d = ..dim;
         let last = self.last;
         let q = last.get(d).unwrap_or(&[]);
+        let mut scale = self.scale;
+        crate::resolution::grow_scale(&mut scale, point);
         let Some(tail) = self.last_leg().copied() else {
             // At rest at `last`: one leg from there, starting now.
             let from = Origin::rest(q);
             let m = self.plan.leg(&from, point, &[])?;
-            self.append(ThroughLeg {
+            let leg = ThroughLeg {
                 motion: Some(m),
                 start: now,
                 from,
-            });
+            };
+            self.resolved(&scale, self.ring.len(), &[leg])?;
+            self.append(leg);
+            self.scale = scale;
             self.advance(point, m.duration());
             return Ok(PushOutcome::FromRest);
         };
@@ -602,28 +630,54 @@ impl<B: AsRef<[ThroughLeg]> + AsMut<[ThroughLeg]>> ThroughStream<B> {
             },
             point,
         )?;
-        let outcome = match choice.pass {
-            Some(into) => {
-                let i = self.ring.len() - 1;
-                if let Some(l) = self.leg_mut(i) {
-                    *l = ThroughLeg {
-                        motion: Some(into),
-                        start: t0,
-                        from,
-                    };
+        let pass = choice.pass.map(|into| ThroughLeg {
+            motion: Some(into),
+            start: t0,
+            from,
+        });
+        let next = ThroughLeg {
+            motion: Some(choice.next),
+            start: pass.map_or(tail.end(), |l| l.end()),
+            from: choice.via,
+        };
+        // The time-resolution rule (design §1, §13) on the legs this push
+        // writes, before anything changes: a leg f64 cannot tell from its
+        // start time that loses more than the resolution is refused.
+        let len = self.ring.len();
+        match pass {
+            Some(l) => self.resolved(&scale, len - 1, &[l, next])?,
+            None => self.resolved(&scale, len, &[next])?,
+        }
+        let outcome = match pass {
+            Some(l) => {
+                if let Some(slot) = self.leg_mut(len - 1) {
+                    *slot = l;
                 }
                 PushOutcome::Blended
             }
             None => PushOutcome::Stops,
         };
-        let start = self.last_leg().map_or(now, ThroughLeg::end);
-        self.append(ThroughLeg {
-            motion: Some(choice.next),
-            start,
-            from: choice.via,
-        });
+        self.append(next);
+        self.scale = scale;
         self.advance(point, choice.rest_to_rest);
         Ok(outcome)
+    }
+
+    /// The time-resolution rule (design §1) on `new`, the legs a push
+    /// writes after the first `kept` legs of the ring, under the
+    /// magnitudes `scale`: `Err(OutOfRange)` where a leg f64 cannot tell
+    /// from its start time loses more than the resolution.
+    fn resolved(&self, scale: &[f64], kept: usize, new: &[ThroughLeg]) -> Result<(), Error> {
+        let legs = self.legs.as_ref();
+        let ring = &self.ring;
+        crate::resolution::check_push(
+            self.plan.dim,
+            scale,
+            |i| ring.get(legs, i),
+            kept,
+            new,
+            ThroughLeg::duration,
+        )
     }
 
     /// `point` is now the last way point, `before` the rest-to-rest

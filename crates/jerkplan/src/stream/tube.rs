@@ -1325,6 +1325,9 @@ pub struct TubeStream<B> {
     /// (or where a stop ends).
     last: [f64; MAX_AXES],
     stopping: bool,
+    /// The largest `|coordinate|` per axis of the way points so far, the
+    /// start included: the time-resolution rule's magnitudes (design §1).
+    scale: [f64; MAX_AXES],
 }
 
 impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
@@ -1374,6 +1377,7 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
             at_prev: Corner::STOP,
             last,
             stopping: false,
+            scale: last.map(libm::fabs),
         })
     }
 
@@ -1493,7 +1497,9 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
     /// ([`Error::RepeatsPrevious`]), a
     /// full storage ([`Error::WindowFull`]: push again once the arm has
     /// passed a way point), while stopping ([`Error::Stopping`]), or a line
-    /// the planner refuses (its error). On an error nothing changes.
+    /// the planner refuses (its error), or a piece f64 cannot tell from its
+    /// start time that loses more than the resolution of the coordinates
+    /// ([`Error::OutOfRange`], design §1). On an error nothing changes.
     pub fn push(&mut self, point: &[f64]) -> Result<PushOutcome, Error> {
         let dim = self.rule.dim;
         check_point(point, dim, Field::Point, Field::Point)?;
@@ -1510,11 +1516,22 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
             return Err(Error::RepeatsPrevious);
         }
         let room = self.capacity() - self.ring.len();
+        let mut scale = self.scale;
+        crate::resolution::grow_scale(&mut scale, point);
         let Some(line) = self.last_piece().copied() else {
             // At rest at `last`: one line from there, starting now.
             let mut buf = [0.0; 2 * MAX_AXES];
             fill(&mut buf, &[&self.last[d], point]);
             let piece = self.rule.rest_to_rest(buf.get(..2 * dim).unwrap_or(&[]))?;
+            self.resolved(
+                &scale,
+                self.ring.len(),
+                &[TubePiece {
+                    start: now,
+                    ..piece
+                }],
+            )?;
+            self.scale = scale;
             self.append(piece, now);
             // From rest a dense segment starts a dense run at no cost: the
             // line is the run's first, along its segment.
@@ -1546,7 +1563,14 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
         // off the segment into it, which a corner could not take over).
         let mut ended = false;
         if let Some(run) = self.dense.take() {
-            if let Some((next, x)) = self.extend_run(&run, &w, now) {
+            // An extension with a piece f64 cannot tell from its start time
+            // is not taken (design §1): the push stops at the run's last
+            // way point instead, and the rule decides that.
+            let extension = self
+                .extend_run(&run, &w, now)
+                .filter(|(_, x)| !x.collapses());
+            if let Some((next, x)) = extension {
+                self.scale = scale;
                 let outcome = self.apply(x);
                 self.dense = Some(next);
                 self.advance(point, Corner::STOP);
@@ -1572,6 +1596,12 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
                 corner: Corner::STOP,
                 ..TubePiece::default()
             };
+            let new = [
+                TubePiece { start: t, ..corner },
+                TubePiece { start: t, ..piece },
+            ];
+            self.resolved(&scale, self.ring.len(), &new)?;
+            self.scale = scale;
             self.append(corner, t);
             self.append(piece, t);
             if recent.is_some() {
@@ -1596,26 +1626,60 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
             line: &line,
             from,
         })?;
-        let outcome = match choice.line {
-            Some(mut l) => {
-                l.start = match from {
-                    Start::Planned => line.start,
-                    Start::State { t, .. } => t,
-                };
-                let i = self.ring.len() - 1;
-                if let Some(slot) = self.piece_mut(i) {
+        let replaced = choice.line.map(|l| TubePiece {
+            start: match from {
+                Start::Planned => line.start,
+                Start::State { t, .. } => t,
+            },
+            ..l
+        });
+        let t = replaced.as_ref().map_or(end(&line), end);
+        let corner = TubePiece {
+            start: t,
+            ..choice.corner
+        };
+        let out = TubePiece {
+            start: t + choice.corner.duration(),
+            ..choice.out
+        };
+        // The time-resolution rule (design §1, §15) on the pieces this push
+        // writes, before anything changes.
+        let len = self.ring.len();
+        match replaced {
+            Some(l) => self.resolved(&scale, len - 1, &[l, corner, out])?,
+            None => self.resolved(&scale, len, &[corner, out])?,
+        }
+        self.scale = scale;
+        let outcome = match replaced {
+            Some(l) => {
+                if let Some(slot) = self.piece_mut(len - 1) {
                     *slot = l;
                 }
                 PushOutcome::Blended
             }
             None => PushOutcome::Stops,
         };
-        let t = self.last_piece().map_or(now, end);
-        self.append(choice.corner, t);
-        let t = t + choice.corner.duration();
-        self.append(choice.out, t);
+        self.append(corner, corner.start);
+        self.append(out, out.start);
         self.advance(point, choice.corner.corner);
         Ok(outcome)
+    }
+
+    /// The time-resolution rule (design §1) on `new`, the pieces a push
+    /// writes after the first `kept` pieces of the ring, under the
+    /// magnitudes `scale`: `Err(OutOfRange)` where a piece f64 cannot tell
+    /// from its start time loses more than the resolution.
+    fn resolved(&self, scale: &[f64], kept: usize, new: &[TubePiece]) -> Result<(), Error> {
+        let pieces = self.pieces.as_ref();
+        let ring = &self.ring;
+        crate::resolution::check_push(
+            self.rule.dim,
+            scale,
+            |i| ring.get(pieces, i),
+            kept,
+            new,
+            TubePiece::duration,
+        )
     }
 
     /// `point` is now the last way point, `corner` the one chosen at the

@@ -628,3 +628,23 @@ pub(super) struct Extension {
     spans_before: usize,
     start: f64,
 }
+
+impl Extension {
+    /// Whether a piece it writes has a positive duration that does not
+    /// advance its start time (design §1): the run as one (its spans are
+    /// windows of one motion), its second way point's line, the corner and
+    /// the line after it.
+    pub(super) fn collapses(&self) -> bool {
+        use crate::resolution::collapses;
+        let (t, run) = match (&self.first, &self.motion) {
+            (Some(first), _) => (self.corner.start, collapses(first.start, first.duration())),
+            (None, Some(m)) => {
+                let t = self.start + m.duration();
+                (t, collapses(self.start, m.duration()))
+            }
+            (None, None) => (self.start, false),
+        };
+        run || collapses(t, self.corner.duration())
+            || collapses(t + self.corner.duration(), self.tail.duration())
+    }
+}

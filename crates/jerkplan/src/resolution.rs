@@ -1,0 +1,282 @@
+//! Way-point times f64 cannot tell apart (design §1, "Time resolution"):
+//! the one rule every planner and stream applies to its chain of pieces.
+//!
+//! A piece of positive duration `d` starting at `s` with `s + d == s` in
+//! f64 (a 3.6 s segment at 1.8e25 s, whose ulp is 4e9 s; a blend of
+//! 1e-45 s at 1.2 s) starts and ends at one instant: `at` never evaluates
+//! it, and the way points at its two ends share a time. What is lost there
+//! is the pieces' motion: at the instant the set-points go from the first
+//! such piece's start to the last one's end at once. The rule: a run of
+//! such pieces at one instant is allowed while, on every axis `k`, the sum
+//! of its pieces' displacements `|p_k(d) − p_k(0)|` stays within
+//! [`TIME_RESOLUTION_ULPS`] of `M_k`, the largest `|coordinate|` of axis
+//! `k` among the plan's way points; else the plan (or a stream's push) is
+//! refused [`Error::OutOfRange`]. Every way point is then at its time to
+//! within that resolution, and the set-points jump by no more than it.
+//! A skipped excursion inside such a piece (it leaves its chord and comes
+//! back) is not counted: the motion between way points is the planner's,
+//! not the caller's, and skipping it loses no way point and makes no jump.
+//!
+//! Per axis, because the two cases that made the rule differ only there
+//! (design §1): the through fuzz case moves x by 3.8 where x's coordinates
+//! are of magnitude 4 (refused), the tiny path moves y by 7.5e-134 where
+//! y's are of magnitude 1 (planned). No allocation: one block of up to
+//! [`MAX_AXES`] axes at a time (a path of more axes checks its axes block
+//! by block).
+
+use crate::error::Error;
+use crate::motion::MAX_AXES;
+use crate::tolerance::TIME_RESOLUTION_ULPS;
+use libm::fabs;
+
+/// Whether a piece of positive `duration` starting at `start` does not
+/// advance its start time in f64 (design §1): it is never evaluated, its
+/// two ends share an instant. A NaN counts as not advancing (its positions
+/// decide); a piece of no duration (a stop corner) does not move.
+pub(crate) fn collapses(start: f64, duration: f64) -> bool {
+    !(duration <= 0.0 || start + duration > start)
+}
+
+/// The check of one chain of pieces, fed in time order, for the axes
+/// `first..first + len` (at most [`MAX_AXES`]).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct TimeResolution {
+    first: usize,
+    len: usize,
+    /// `TIME_RESOLUTION_ULPS · M_k` per axis of the block.
+    tolerance: [f64; MAX_AXES],
+    /// The instant of the run of collapsed pieces being summed (NaN: none).
+    instant: f64,
+    /// Per axis, the displacements of that run so far.
+    lost: [f64; MAX_AXES],
+}
+
+impl TimeResolution {
+    /// The check for axes `first..first + len` (`len` is cut to
+    /// [`MAX_AXES`]), before any way point is included.
+    pub(crate) fn new(first: usize, len: usize) -> TimeResolution {
+        TimeResolution {
+            first,
+            len: len.min(MAX_AXES),
+            tolerance: [0.0; MAX_AXES],
+            instant: f64::NAN,
+            lost: [0.0; MAX_AXES],
+        }
+    }
+
+    /// The check of a whole plan's way points (`dim` coordinates each) for
+    /// axes `first..first + len`.
+    pub(crate) fn of_points(points: &[f64], dim: usize, first: usize, len: usize) -> Self {
+        let mut r = TimeResolution::new(first, len);
+        for p in points.chunks_exact(dim.max(1)) {
+            r.include(p);
+        }
+        r
+    }
+
+    /// Includes a way point (all `dim` coordinates; the block's are read)
+    /// in the axes' magnitudes `M_k`.
+    pub(crate) fn include(&mut self, point: &[f64]) {
+        let axes = point.iter().skip(self.first).take(self.len);
+        for (tol, x) in self.tolerance.iter_mut().zip(axes) {
+            let t = TIME_RESOLUTION_ULPS * fabs(*x);
+            // `max` ignores NaN; a non-finite way point is refused earlier.
+            *tol = tol.max(t);
+        }
+    }
+
+    /// The next piece in time order: it starts at `start`, lasts
+    /// `duration`, and `delta(k)` is its displacement on axis `k` (the
+    /// plan's axis index; only the block's are asked, and only when the
+    /// piece does not advance time). `Err(OutOfRange)` where its run's
+    /// positions lost exceed the resolution on some axis.
+    pub(crate) fn piece(
+        &mut self,
+        start: f64,
+        duration: f64,
+        delta: impl Fn(usize) -> f64,
+    ) -> Result<(), Error> {
+        if duration <= 0.0 {
+            // No time and no motion (a stop corner): neither ends a run nor
+            // adds to it.
+            return Ok(());
+        }
+        if !collapses(start, duration) {
+            // It is evaluated: a later run starts afresh.
+            self.instant = f64::NAN;
+            return Ok(());
+        }
+        if start != self.instant {
+            self.instant = start;
+            self.lost = [0.0; MAX_AXES];
+        }
+        let block = self.lost.iter_mut().zip(&self.tolerance).take(self.len);
+        for (k, (lost, tol)) in block.enumerate() {
+            *lost += fabs(delta(self.first + k));
+            if !(*lost <= *tol) {
+                return Err(Error::OutOfRange);
+            }
+        }
+        Ok(())
+    }
+
+    /// A piece given by its ends (`dim` coordinates each; the block's are
+    /// read), as [`TimeResolution::piece`].
+    pub(crate) fn piece_between(
+        &mut self,
+        start: f64,
+        duration: f64,
+        from: &[f64],
+        to: &[f64],
+    ) -> Result<(), Error> {
+        self.piece(start, duration, |k| match (from.get(k), to.get(k)) {
+            (Some(a), Some(b)) => b - a,
+            _ => 0.0,
+        })
+    }
+
+    /// A link of a chain ([`crate::chain`]), its ends evaluated.
+    pub(crate) fn link<L: crate::chain::Link>(
+        &mut self,
+        link: &L,
+        duration: f64,
+    ) -> Result<(), Error> {
+        if !collapses(link.start(), duration) {
+            // Nothing lost: no evaluation.
+            return self.piece(link.start(), duration, |_| 0.0);
+        }
+        let (from, to) = link_ends(link, duration);
+        self.piece_between(link.start(), duration, &from, &to)
+    }
+}
+
+/// A link's positions at its start and its end (up to [`MAX_AXES`] axes).
+pub(crate) fn link_ends<L: crate::chain::Link>(
+    link: &L,
+    duration: f64,
+) -> ([f64; MAX_AXES], [f64; MAX_AXES]) {
+    let mut ends = [[0.0; MAX_AXES]; 2];
+    let mut scratch = [[0.0; MAX_AXES]; 3];
+    for (p, t) in ends.iter_mut().zip([0.0, duration]) {
+        let [v, a, j] = &mut scratch;
+        link.eval(t, p, v, a, j);
+    }
+    let [from, to] = ends;
+    (from, to)
+}
+
+/// Checks a chain of links (through mode's segments, tube mode's lines and
+/// corners, a stream's ring) from way points `points` (`dim ≤ MAX_AXES`
+/// coordinates each) in time order, `duration` giving each link's. Cheap
+/// when no link collapses (one comparison each: nothing is evaluated).
+pub(crate) fn check_links<'l, L: crate::chain::Link + 'l>(
+    points: &[f64],
+    dim: usize,
+    links: impl Iterator<Item = &'l L> + Clone,
+    duration: impl Fn(&L) -> f64,
+) -> Result<(), Error> {
+    if !links.clone().any(|l| collapses(l.start(), duration(l))) {
+        return Ok(());
+    }
+    let mut r = TimeResolution::of_points(points, dim, 0, dim);
+    for l in links {
+        r.link(l, duration(l))?;
+    }
+    Ok(())
+}
+
+/// The largest `|coordinate|` per axis of a stream's way points so far
+/// (its start included): the `M_k` of a stream's pushes (design §1), which
+/// the offline plan of the same way points reaches at its last one.
+pub(crate) fn grow_scale(scale: &mut [f64; MAX_AXES], point: &[f64]) {
+    for (m, x) in scale.iter_mut().zip(point) {
+        // `max` ignores NaN; a non-finite point is refused earlier.
+        *m = m.max(fabs(*x));
+    }
+}
+
+/// Checks a stream's push before anything changes (design §1): the links
+/// it writes (`new`, in time order, the first starting where the kept
+/// ones end), after the run of kept links (`kept(i)`, `i < kept_len`, in
+/// time order) that share the first new one's instant, under the
+/// magnitudes `scale` of the way points so far and the new one. Cheap
+/// when no new link collapses (one comparison each).
+pub(crate) fn check_push<'l, L: crate::chain::Link + 'l>(
+    dim: usize,
+    scale: &[f64],
+    kept: impl Fn(usize) -> Option<&'l L>,
+    kept_len: usize,
+    new: &[L],
+    duration: impl Fn(&L) -> f64,
+) -> Result<(), Error> {
+    if !new.iter().any(|l| collapses(l.start(), duration(l))) {
+        return Ok(());
+    }
+    let mut r = TimeResolution::new(0, dim);
+    r.include(scale);
+    let s0 = new.first().map_or(f64::NAN, crate::chain::Link::start);
+    let mut i0 = kept_len;
+    while let Some(l) = i0.checked_sub(1).and_then(&kept) {
+        if !(l.start() == s0 && collapses(l.start(), duration(l))) {
+            break;
+        }
+        i0 -= 1;
+    }
+    for l in (i0..kept_len).filter_map(&kept) {
+        r.link(l, duration(l))?;
+    }
+    for l in new {
+        r.link(l, duration(l))?;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_run_is_summed_per_axis_and_reset_by_a_piece_that_advances() {
+        // y's magnitude 1: a tolerance of 4 ulps of 1; x's 0: nothing may
+        // be lost on x.
+        let mut r = TimeResolution::of_points(&[0.0, -1.0, 0.0, 0.0], 2, 0, 2);
+        let tol = TIME_RESOLUTION_ULPS;
+        // Advancing pieces are never checked, whatever they move.
+        assert!(r.piece(0.0, 1.0, |_| 1e300).is_ok());
+        // Collapsed at 1e20: 0.6 of the tolerance twice is refused, the
+        // second time only.
+        assert!(r.piece(1e20, 1.0, |k| [0.0, 0.6 * tol][k]).is_ok());
+        assert_eq!(
+            r.piece(1e20, 1.0, |k| [0.0, 0.6 * tol][k]),
+            Err(Error::OutOfRange)
+        );
+        // A new instant starts afresh; so does one after an advancing piece.
+        assert!(r.piece(2e20, 1.0, |k| [0.0, 0.6 * tol][k]).is_ok());
+        assert!(r.piece(2e20, 1e10, |_| 1.0).is_ok());
+        assert!(r.piece(2e20, 1.0, |k| [0.0, 0.6 * tol][k]).is_ok());
+        // Any motion on an axis whose coordinates are all 0 is lost.
+        assert_eq!(
+            r.piece(3e20, 1.0, |k| [f64::MIN_POSITIVE, 0.0][k]),
+            Err(Error::OutOfRange)
+        );
+        // A NaN displacement is refused.
+        assert_eq!(r.piece(4e20, 1.0, |_| f64::NAN), Err(Error::OutOfRange));
+        // A block reads its own axes only.
+        let mut b = TimeResolution::of_points(&[5.0, 0.0, 0.0, 1.0], 2, 1, 1);
+        assert_eq!(
+            b.piece(1e20, 1.0, |k| [0.0, 2.0 * tol][k]),
+            Err(Error::OutOfRange)
+        );
+        assert!(b.piece(2e20, 1.0, |k| [1.0, 0.5 * tol][k]).is_ok());
+    }
+
+    #[test]
+    fn collapses_at_the_resolution_of_the_start() {
+        assert!(collapses(1.8e25, 3.6));
+        assert!(!collapses(1.8e25, 4.3e9));
+        assert!(collapses(1.0, 1e-45));
+        assert!(!collapses(0.0, 1e-45));
+        assert!(!collapses(1.0, 0.0));
+        assert!(collapses(1.0, f64::NAN));
+    }
+}
