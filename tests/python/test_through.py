@@ -9,7 +9,7 @@ import warnings
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 import jerkplan as jp
@@ -183,3 +183,140 @@ def test_through_refuses_what_it_does_not_use():
 
 def test_default_is_unchanged():
     assert isinstance(jp.plan_path(THESIS, jp.Limits(259, 890, 8900)), jp.Path)
+
+
+# ------------------------------------ way-point times f64 cannot tell apart
+
+# The core's TIME_RESOLUTION_ULPS (design §1, "Time resolution"): where f64
+# cannot tell two way points' times apart, each is reached to within 4 ulps
+# of its axis's largest coordinate magnitude (summed over the pieces at that
+# instant), else the plan is refused.
+TIME_RESOLUTION_ULPS = 4 * np.finfo(float).eps
+
+
+def within_resolution(path: jp.ThroughPath) -> None:
+    """Each way point at its time: exactly where its time differs from every
+    other's, else to within the rule's resolution of it."""
+    times = path.waypoint_times
+    scale = np.abs(path.waypoints).max(axis=0)
+    for i, (t, w) in enumerate(zip(times, path.waypoints)):
+        p = path.at(t)[0]
+        if list(times).count(t) == 1:
+            assert p.tolist() == w.tolist(), (i, t)
+        else:
+            tol = TIME_RESOLUTION_ULPS * scale * len(times)
+            assert (np.abs(p - w) <= tol).all(), (i, t, p, w)
+
+
+@pytest.mark.parametrize("shape", jp.SHAPES)
+@pytest.mark.parametrize("norm", [False, True])
+def test_a_last_span_below_the_resolution_is_planned(shape, norm):
+    """Issue 10: the path hypothesis found (its last piece lasts ~1e-45 s at
+    ~1.2 s, and moves y by 7.5e-134 where y's coordinates are of magnitude
+    1) was refused through mode's ``ValueError: the request's numbers
+    overflow f64``; it is planned, its last two way points sharing a time."""
+    pts = [[0, -1], [0, 0], [0, -7.48946662e-134]]
+    if norm:
+        lim = jp.Limits(vmax=1.0, amax=10.0, jmax=200.0)
+    else:
+        lim = jp.AxisLimits(vmax=[1, 1], amax=[10, 10], jmax=[200, 200])
+    path = jp.plan_path(pts, lim, shape=shape, through=True)
+    assert path.waypoint_times[1] == path.waypoint_times[2]
+    within_resolution(path)
+    p, v, a, _ = path.at(path.duration)
+    assert p.tolist() == pts[-1] and not v.any() and not a.any()
+
+
+def test_a_lost_way_point_is_refused_with_the_cores_message():
+    """The modes fuzzer's case (a 3.6 s segment moving x by 3.8 at 1.8e25 s,
+    whose ulp is 4e9 s) is refused, in every mode and shape."""
+    pts = [[-0.16679534912109376, -3.6604362774128266e25], [-0.17586669921875, -3.0], [-4.0, -1.0]]
+    lim = jp.Limits(vmax=2.0, amax=0.001, jmax=0.1)
+    for shape in jp.SHAPES:
+        for kw in ({"through": True}, {"tolerance": 0.01}, {}):
+            with pytest.raises(ValueError, match="overflow f64's range or resolution"):
+                jp.plan_path(pts, lim, shape=shape, **kw)
+
+
+@st.composite
+def through_requests(draw):
+    """Random through requests whose coordinates mix magnitudes: 0, below
+    the resolution (1e-140 to 1e-20: from 0, a span whose piece may not
+    advance its start time), normal (1e-3 to 100) and large (1e3 to 1e8,
+    which make the times large); the first way point of magnitude 1 to 100
+    on every axis, so no axis's resolution is below that of 1."""
+    dim = draw(st.integers(1, 3))
+    n = draw(st.integers(2, 4))
+    sign = st.sampled_from([-1.0, 1.0])
+    coord = st.one_of(
+        st.just(0.0),
+        st.sampled_from([7.48946662e-134, 1e-140, 1e-20]),
+        st.floats(1e-3, 100.0),
+        st.floats(1e3, 1e8),
+    )
+    points = [[draw(sign) * draw(st.floats(1.0, 100.0)) for _ in range(dim)]]
+    for _ in range(n - 1):
+        points.append([draw(sign) * draw(coord) for _ in range(dim)])
+    if draw(st.booleans()):
+        # The hypothesis case's ending: to the origin, then a span below
+        # the resolution (its piece shorter than an ulp of its start time).
+        tiny = st.sampled_from([7.48946662e-134, 1e-140, 1e-20])
+        points += [[0.0] * dim, [draw(sign) * draw(tiny) for _ in range(dim)]]
+    if draw(st.booleans()):
+        lim = jp.Limits(
+            vmax=draw(st.floats(1.0, 500.0)),
+            amax=draw(st.floats(10.0, 5000.0)),
+            jmax=draw(st.floats(100.0, 1e5)),
+        )
+    else:
+        axis = st.lists(st.floats(1.0, 500.0), min_size=dim, max_size=dim)
+        lim = jp.AxisLimits(
+            vmax=draw(axis),
+            amax=[10 * x for x in draw(axis)],
+            jmax=[200 * x for x in draw(axis)],
+        )
+    return np.array(points), lim, draw(st.sampled_from(jp.SHAPES))
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(req=through_requests())
+def test_random_through_paths_hit_every_way_point_keep_limits_and_rest(req):
+    """Modelled on ``test_random_paths_keep_limits_rest_and_tightness``
+    (tests/python/test_paths.py), in through mode: every way point hit at
+    its time (to within the resolution where times coincide), the limits
+    at the samples (per axis, or the norms), at rest exactly at both ends."""
+    points, lim, shape = req
+
+    def segment_refused(a, b) -> bool:
+        try:
+            jp.plan_motion(a, b, limits=lim, shape=shape)
+        except ValueError:
+            return True
+        return False
+
+    # A tiny span on a large coordinate rounds to a repeat: merged.
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", jp.JerkplanWarning)
+        try:
+            path = jp.plan_path(points, lim, shape=shape, through=True)
+        except ValueError:
+            # The motion planner's known limit (README, "Many axes": the
+            # axes of one motion within ~100 decades of each other; a
+            # 7.5e-134 move over a 1e7 one's duration) refuses a segment
+            # rest to rest already: not this rule's.
+            assume(any(segment_refused(a, b) for a, b in zip(points, points[1:])) is False)
+            raise
+    if len(path.source_indices) == 1:
+        assert path.duration == 0.0
+        return
+    within_resolution(path)
+    s = path.sample(path.duration / 1500)
+    assert s.p[0].tolist() == points[0].tolist() and s.p[-1].tolist() == points[-1].tolist()
+    assert not s.v[0].any() and not s.v[-1].any() and not s.a[-1].any()
+    if isinstance(lim, jp.Limits):
+        norms_within(s, lim)
+    else:
+        tol = 1 + jp.LIMIT_RELATIVE
+        for x, bound in ((s.v, lim.vmax), (s.a, lim.amax), (s.j, lim.jmax)):
+            assert (np.abs(x) <= np.asarray(bound) * tol).all()
+    assert path.duration <= path.stop_duration

@@ -54,7 +54,9 @@ typedef enum jp_error {
   // The velocity change does not fit in the distance; the message gives
   // the needed distance and the reachable end speed.
   JP_INFEASIBLE = 5,
-  // The numbers would overflow or underflow a double.
+  // The numbers would overflow or underflow a double, or way points
+  // whose times a double cannot tell apart lose more than the
+  // resolution of their coordinates.
   JP_OUT_OF_RANGE = 6,
   // An element of an array (way point, per-axis limit, ...) is NaN or
   // infinite; the message names its index.

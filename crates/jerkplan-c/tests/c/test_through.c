@@ -320,11 +320,40 @@ static void streaming(void) {
   jp_through_stream_free(NULL);
 }
 
+/* Way-point times a double cannot tell apart (design §1, "Time
+   resolution"): a last span of 7.5e-134 where the coordinates are of
+   magnitude 1 is planned (its last two way points share a time); the fuzz
+   case, a 3.6 s segment moving x by 3.8 at 1.8e25 s, is refused
+   JP_OUT_OF_RANGE with the core's message. */
+static void time_resolution(void) {
+  static const double tiny[6] = {0.0, -1.0, 0.0, 0.0, 0.0, -7.48946662e-134};
+  static const double huge[6] = {-0.16679534912109376, -3.6604362774128266e25,
+                                 -0.17586669921875, -3.0, -4.0, -1.0};
+  static const double v[DIM] = {1.0, 1.0}, a[DIM] = {10.0, 10.0}, j[DIM] = {200.0, 200.0};
+  const jp_path_limits axes = {JP_LIMITS_PER_AXIS, {0.0, 0.0, 0.0}, v, a, j};
+  const jp_path_limits slow = {JP_LIMITS_NORM, {2.0, 0.001, 0.1}, NULL, NULL, NULL};
+  char msg[256];
+  jp_through *path = NULL;
+  CHECK(jp_through_plan(tiny, 3, DIM, &axes, JP_SHAPE_SINE, &path, msg, sizeof msg) == JP_OK);
+  double times[3], p[DIM];
+  size_t n = 0;
+  CHECK(jp_through_waypoint_times(path, times, 3, &n) == JP_OK && n == 3);
+  CHECK(times[1] == times[2]);
+  CHECK(jp_through_at(path, times[2], p, NULL, NULL, NULL, DIM) == JP_OK);
+  CHECK(p[0] == tiny[4] && p[1] == tiny[5]);
+  jp_through_free(path);
+  path = NULL;
+  CHECK(jp_through_plan(huge, 3, DIM, &slow, JP_SHAPE_SINE, &path, msg, sizeof msg) ==
+        JP_OUT_OF_RANGE);
+  CHECK(path == NULL && strstr(msg, "range or resolution") != NULL);
+}
+
 int main(void) {
   through_path();
   norm_limits();
   errors();
   streaming();
+  time_resolution();
   printf("%d passed, %d failed\n", passed, failed);
   return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
