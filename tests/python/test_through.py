@@ -320,3 +320,42 @@ def test_random_through_paths_hit_every_way_point_keep_limits_and_rest(req):
         for x, bound in ((s.v, lim.vmax), (s.a, lim.amax), (s.j, lim.jmax)):
             assert (np.abs(x) <= np.asarray(bound) * tol).all()
     assert path.duration <= path.stop_duration
+
+
+@pytest.mark.parametrize("shape", jp.SHAPES)
+def test_a_lost_push_is_refused_and_every_stream_goes_on_unchanged(shape):
+    """The fuzz case pushed into each stream: the second push raises the
+    core's ``OutOfRange`` (before: taken, and the stream jumped from way point
+    1's approach to the end); nothing changes, the stream rests at way point
+    1. The tiny path is taken by each stream and ends exactly at its end."""
+    huge = [[-0.16679534912109376, -3.6604362774128266e25], [-0.17586669921875, -3.0], [-4.0, -1.0]]
+    lim = jp.Limits(vmax=2.0, amax=0.001, jmax=0.1)
+    tiny = [[0.0, -1.0], [0.0, 0.0], [0.0, -7.48946662e-134]]
+    tiny_lim = jp.Limits(vmax=1.0, amax=10.0, jmax=200.0)
+    makers = (
+        lambda lim, pts, period: jp.Stream(lim, period, start=pts[0], shape=shape),
+        lambda lim, pts, period: jp.ThroughStream(lim, period, start=pts[0], shape=shape),
+        lambda lim, pts, period: jp.TubeStream(
+            lim, period, start=pts[0], tolerance=0.01, shape=shape
+        ),
+    )
+    for make in makers:
+        s = make(lim, huge, 1e22)
+        s.push(huge[1])
+        before = s.time_to_end
+        with pytest.raises(ValueError, match="overflow f64's range or resolution"):
+            s.push(huge[2])
+        assert s.time_to_end == before
+        while True:
+            sp = s.next()
+            if sp.status == "done":
+                break
+        assert sp.p.tolist() == huge[1]
+        s = make(tiny_lim, tiny, 1e-3)
+        s.push(tiny[1])
+        s.push(tiny[2])
+        while True:
+            sp = s.next()
+            if sp.status == "done":
+                break
+        assert sp.p.tolist() == tiny[2]

@@ -765,8 +765,12 @@ fn a_tube_span_whose_squared_length_underflows_is_planned_or_refused() {
 /// segment (3 long) follows one of 3.7e25 at vmax 2, amax 0.001: the
 /// second way point's time, 1.8e25 s, and the end's are the same f64, so
 /// `at` there gave the end, not the way point. Such a plan is refused
-/// `OutOfRange` (design §12, its times beyond f64's resolution); a plan
-/// that is returned hits every way point exactly at its time.
+/// `OutOfRange` (design §1, "Time resolution": the segment moves x by 3.8
+/// where x's coordinates are of magnitude 4, far above 4 ulps of them); a
+/// plan that is returned hits every way point exactly at its time (here
+/// the times differ wherever a plan is returned). The other planners and
+/// the streams, and the legal tiny path the rule plans, are pinned in
+/// `tests/time_resolution.rs`.
 #[test]
 fn a_through_segment_below_the_resolution_of_its_start_time_is_refused() {
     use jerkplan::motion::MotionLimits;
