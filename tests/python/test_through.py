@@ -233,9 +233,12 @@ def test_a_lost_way_point_is_refused_with_the_cores_message():
     pts = [[-0.16679534912109376, -3.6604362774128266e25], [-0.17586669921875, -3.0], [-4.0, -1.0]]
     lim = jp.Limits(vmax=2.0, amax=0.001, jmax=0.1)
     for shape in jp.SHAPES:
-        for kw in ({"through": True}, {"tolerance": 0.01}, {}):
-            with pytest.raises(ValueError, match="overflow f64's range or resolution"):
-                jp.plan_path(pts, lim, shape=shape, **kw)
+        with pytest.raises(ValueError, match="overflow f64's range or resolution"):
+            jp.plan_path(pts, lim, shape=shape, through=True)
+    # Tube and blended modes (every shape in tests/time_resolution.rs).
+    for kw in ({"tolerance": 0.01}, {}):
+        with pytest.raises(ValueError, match="overflow f64's range or resolution"):
+            jp.plan_path(pts, lim, **kw)
 
 
 @st.composite

@@ -5,8 +5,9 @@
 //! The core plans into one `TubePiece` per line and corner that the caller
 //! provides; here the library is the caller: the handle owns copies of the
 //! way points and the pieces (allocated once per plan), and every accessor
-//! takes its borrowing view with `Tube::from_planned` (O(1), checks the
-//! lengths only, no re-planning).
+//! takes its borrowing view with `Tube::from_planned` (checks the way
+//! points, the lengths and the time-resolution rule, one comparison per
+//! piece where no piece collapses; no re-planning).
 
 use core::ffi::c_char;
 

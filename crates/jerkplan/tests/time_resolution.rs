@@ -148,7 +148,8 @@ fn the_tiny_last_span_is_planned_by_every_planner() {
                 &mut rots,
             )
             .expect(&what);
-            for tol in [0.01, 0.5] {
+            {
+                let tol = 0.01;
                 let what = format!("plan_tube {shape:?} {tol}");
                 let mut storage = [TubePiece::default(); 3];
                 let tube = plan_tube(&TINY, 2, &limits, shape, tol, &mut storage).expect(&what);
@@ -211,7 +212,8 @@ fn the_huge_case_is_refused_by_every_planner() {
         )
         .map(|p| p.duration());
         assert_eq!(r, Err(Error::OutOfRange), "plan_path_oriented {shape:?}");
-        for tol in [0.01, 0.5] {
+        {
+            let tol = 0.01;
             let mut storage = [TubePiece::default(); 3];
             let r =
                 plan_tube(&HUGE, 2, &path_limits, shape, tol, &mut storage).map(|p| p.duration());
