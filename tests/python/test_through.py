@@ -189,7 +189,7 @@ def test_default_is_unchanged():
 
 # The core's TIME_RESOLUTION_ULPS (design §1, "Time resolution"): where f64
 # cannot tell two way points' times apart, each is reached to within 4 ulps
-# of its axis's largest coordinate magnitude (summed over the pieces at that
+# of the path's largest coordinate magnitude (summed over the pieces at that
 # instant), else the plan is refused.
 TIME_RESOLUTION_ULPS = 4 * np.finfo(float).eps
 
@@ -198,7 +198,7 @@ def within_resolution(path: jp.ThroughPath) -> None:
     """Each way point at its time: exactly where its time differs from every
     other's, else to within the rule's resolution of it."""
     times = path.waypoint_times
-    scale = np.abs(path.waypoints).max(axis=0)
+    scale = np.abs(path.waypoints).max()
     for i, (t, w) in enumerate(zip(times, path.waypoints)):
         p = path.at(t)[0]
         if list(times).count(t) == 1:
@@ -208,37 +208,52 @@ def within_resolution(path: jp.ThroughPath) -> None:
             assert (np.abs(p - w) <= tol).all(), (i, t, p, w)
 
 
+TINY_CASES = [
+    [[0, -1], [0, 0], [0, -7.48946662e-134]],
+    # A tiny move on an axis whose other coordinates are 0: last, in 3-D,
+    # and first (where f64 resolves its time).
+    [[0, 0], [0, 1], [1e-300, 1]],
+    [[0, 0, 0], [0, 1, 0], [1e-300, 1, 0]],
+    [[0, 0], [1e-300, 0], [1e-300, 1]],
+]
+
+
+@pytest.mark.parametrize("pts", TINY_CASES)
 @pytest.mark.parametrize("shape", jp.SHAPES)
 @pytest.mark.parametrize("norm", [False, True])
-def test_a_last_span_below_the_resolution_is_planned(shape, norm):
+def test_a_last_span_below_the_resolution_is_planned(pts, shape, norm):
     """Issue 10: the path hypothesis found (its last piece lasts ~1e-45 s at
     ~1.2 s, and moves y by 7.5e-134 where y's coordinates are of magnitude
     1) was refused through mode's ``ValueError: the request's numbers
     overflow f64``; it is planned, its last two way points sharing a time."""
-    pts = [[0, -1], [0, 0], [0, -7.48946662e-134]]
+    d = len(pts[0])
     if norm:
         lim = jp.Limits(vmax=1.0, amax=10.0, jmax=200.0)
     else:
-        lim = jp.AxisLimits(vmax=[1, 1], amax=[10, 10], jmax=[200, 200])
+        lim = jp.AxisLimits(vmax=[1] * d, amax=[10] * d, jmax=[200] * d)
     path = jp.plan_path(pts, lim, shape=shape, through=True)
-    assert path.waypoint_times[1] == path.waypoint_times[2]
+    if pts[1][0] == 0:
+        assert path.waypoint_times[1] == path.waypoint_times[2]
     within_resolution(path)
     p, v, a, _ = path.at(path.duration)
     assert p.tolist() == pts[-1] and not v.any() and not a.any()
+    for kw in ({"tolerance": 0.01}, {}):
+        other = jp.plan_path(pts, lim, shape=shape, **kw)
+        assert other.at(other.duration)[0].tolist() == pts[-1]
 
 
-def test_a_lost_way_point_is_refused_with_the_cores_message():
+def test_the_fuzz_case_is_planned_within_the_resolution():
     """The modes fuzzer's case (a 3.6 s segment moving x by 3.8 at 1.8e25 s,
-    whose ulp is 4e9 s) is refused, in every mode and shape."""
+    whose ulp is 4e9 s) loses 3.8 where the path's resolution is 4 ulps of
+    3.7e25: planned in through, tube and blended modes (through mode refused
+    it before), each way point at its time to within the resolution."""
     pts = [[-0.16679534912109376, -3.6604362774128266e25], [-0.17586669921875, -3.0], [-4.0, -1.0]]
     lim = jp.Limits(vmax=2.0, amax=0.001, jmax=0.1)
     for shape in jp.SHAPES:
-        with pytest.raises(ValueError, match="overflow f64's range or resolution"):
-            jp.plan_path(pts, lim, shape=shape, through=True)
-    # Tube and blended modes (every shape in tests/time_resolution.rs).
+        within_resolution(jp.plan_path(pts, lim, shape=shape, through=True))
     for kw in ({"tolerance": 0.01}, {}):
-        with pytest.raises(ValueError, match="overflow f64's range or resolution"):
-            jp.plan_path(pts, lim, **kw)
+        path = jp.plan_path(pts, lim, **kw)
+        assert path.at(path.duration)[0].tolist() == pts[-1]
 
 
 @st.composite
@@ -326,39 +341,44 @@ def test_random_through_paths_hit_every_way_point_keep_limits_and_rest(req):
 
 
 @pytest.mark.parametrize("shape", jp.SHAPES)
-def test_a_lost_push_is_refused_and_every_stream_goes_on_unchanged(shape):
-    """The fuzz case pushed into each stream: the second push raises the
-    core's ``OutOfRange`` (before: taken, and the stream jumped from way point
-    1's approach to the end); nothing changes, the stream rests at way point
-    1. The tiny path is taken by each stream and ends exactly at its end."""
+def test_a_push_beyond_the_clock_is_refused_and_every_stream_goes_on_unchanged(shape):
+    """The fuzz case pushed into a through or tube stream at 1 ms: the motion
+    would end at 1.8e25 s, where the clock (a tick count times the period)
+    cannot resolve the period: the push raises the core's ``OutOfRange`` and
+    nothing changes. At a period of 1e22 s it is taken and ends exactly at its
+    end. The tiny paths are taken by every stream and end exactly at their
+    ends."""
     huge = [[-0.16679534912109376, -3.6604362774128266e25], [-0.17586669921875, -3.0], [-4.0, -1.0]]
     lim = jp.Limits(vmax=2.0, amax=0.001, jmax=0.1)
-    tiny = [[0.0, -1.0], [0.0, 0.0], [0.0, -7.48946662e-134]]
     tiny_lim = jp.Limits(vmax=1.0, amax=10.0, jmax=200.0)
     makers = (
-        lambda lim, pts, period: jp.Stream(lim, period, start=pts[0], shape=shape),
         lambda lim, pts, period: jp.ThroughStream(lim, period, start=pts[0], shape=shape),
         lambda lim, pts, period: jp.TubeStream(
             lim, period, start=pts[0], tolerance=0.01, shape=shape
         ),
     )
+
+    def run(s):
+        while True:
+            sp = s.next()
+            if sp.status == "done":
+                return sp.p.tolist()
+
     for make in makers:
+        s = make(lim, huge, 1e-3)
+        with pytest.raises(ValueError, match="overflow f64's range or resolution"):
+            s.push(huge[1])
+        assert s.time_to_end == 0.0
         s = make(lim, huge, 1e22)
         s.push(huge[1])
-        before = s.time_to_end
-        with pytest.raises(ValueError, match="overflow f64's range or resolution"):
-            s.push(huge[2])
-        assert s.time_to_end == before
-        while True:
-            sp = s.next()
-            if sp.status == "done":
-                break
-        assert sp.p.tolist() == huge[1]
-        s = make(tiny_lim, tiny, 1e-3)
-        s.push(tiny[1])
-        s.push(tiny[2])
-        while True:
-            sp = s.next()
-            if sp.status == "done":
-                break
-        assert sp.p.tolist() == tiny[2]
+        s.push(huge[2])
+        assert run(s) == huge[2]
+    for make in (
+        *makers,
+        lambda lim, pts, period: jp.Stream(lim, period, start=pts[0], shape=shape),
+    ):
+        for tiny in TINY_CASES:
+            s = make(tiny_lim, tiny, 1e-3)
+            s.push(tiny[1])
+            s.push(tiny[2])
+            assert run(s) == tiny[2]

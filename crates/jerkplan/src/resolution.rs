@@ -1,5 +1,6 @@
 //! Way-point times f64 cannot tell apart (design §1, "Time resolution"):
-//! the one rule every planner and stream applies to its chain of pieces.
+//! the one rule every planner applies to its chain of pieces, and the
+//! streams' clock rule.
 //!
 //! A piece of positive duration `d` starting at `s` with `s + d == s` in
 //! f64 (a 3.6 s segment at 1.8e25 s, whose ulp is 4e9 s; a blend of
@@ -9,18 +10,20 @@
 //! such piece's start to the last one's end at once. The rule: a run of
 //! such pieces at one instant is allowed while, on every axis `k`, the sum
 //! of its pieces' displacements `|p_k(d) − p_k(0)|` stays within
-//! [`TIME_RESOLUTION_ULPS`] of `M_k`, the largest `|coordinate|` of axis
-//! `k` among the plan's way points; else the plan (or a stream's push) is
+//! [`TIME_RESOLUTION_ULPS`] of `M`, the largest `|coordinate|` over every
+//! axis of the plan's way points; else the plan (or a stream's push) is
 //! refused [`Error::OutOfRange`]. Every way point is then at its time to
 //! within that resolution, and the set-points jump by no more than it.
 //! A skipped excursion inside such a piece (it leaves its chord and comes
 //! back) is not counted: the motion between way points is the planner's,
 //! not the caller's, and skipping it loses no way point and makes no jump.
 //!
-//! Per axis, because the two cases that made the rule differ only there
-//! (design §1): the through fuzz case moves x by 3.8 where x's coordinates
-//! are of magnitude 4 (refused), the tiny path moves y by 7.5e-134 where
-//! y's are of magnitude 1 (planned). No allocation: one block of up to
+//! One magnitude for the whole path, not one per axis: per axis, a last
+//! move of 1e-300 on an axis whose coordinates are 0 and 1e-300 loses all
+//! of its axis's magnitude, as the fuzz case's 3.8 on an axis of magnitude
+//! 4 does, and only one of them may be refused; against the path's
+//! magnitude both are far below the resolution (design §1). A stream adds
+//! the clock rule ([`clock_resolves`]). No allocation: one block of up to
 //! [`MAX_AXES`] axes at a time (a path of more axes checks its axes block
 //! by block).
 
@@ -43,8 +46,9 @@ pub(crate) fn collapses(start: f64, duration: f64) -> bool {
 pub(crate) struct TimeResolution {
     first: usize,
     len: usize,
-    /// `TIME_RESOLUTION_ULPS · M_k` per axis of the block.
-    tolerance: [f64; MAX_AXES],
+    /// `TIME_RESOLUTION_ULPS · M`, `M` the largest `|coordinate|` over
+    /// every axis of the way points included.
+    tolerance: f64,
     /// The instant of the run of collapsed pieces being summed (NaN: none).
     instant: f64,
     /// Per axis, the displacements of that run so far.
@@ -58,7 +62,7 @@ impl TimeResolution {
         TimeResolution {
             first,
             len: len.min(MAX_AXES),
-            tolerance: [0.0; MAX_AXES],
+            tolerance: 0.0,
             instant: f64::NAN,
             lost: [0.0; MAX_AXES],
         }
@@ -74,14 +78,12 @@ impl TimeResolution {
         r
     }
 
-    /// Includes a way point (all `dim` coordinates; the block's are read)
-    /// in the axes' magnitudes `M_k`.
+    /// Includes a way point (all its coordinates, every axis) in the
+    /// path's magnitude `M`.
     pub(crate) fn include(&mut self, point: &[f64]) {
-        let axes = point.iter().skip(self.first).take(self.len);
-        for (tol, x) in self.tolerance.iter_mut().zip(axes) {
-            let t = TIME_RESOLUTION_ULPS * fabs(*x);
+        for x in point {
             // `max` ignores NaN; a non-finite way point is refused earlier.
-            *tol = tol.max(t);
+            self.tolerance = self.tolerance.max(TIME_RESOLUTION_ULPS * fabs(*x));
         }
     }
 
@@ -110,10 +112,10 @@ impl TimeResolution {
             self.instant = start;
             self.lost = [0.0; MAX_AXES];
         }
-        let block = self.lost.iter_mut().zip(&self.tolerance).take(self.len);
-        for (k, (lost, tol)) in block.enumerate() {
+        let tol = self.tolerance;
+        for (k, lost) in self.lost.iter_mut().take(self.len).enumerate() {
             *lost += fabs(delta(self.first + k));
-            if !(*lost <= *tol) {
+            if !(*lost <= tol) {
                 return Err(Error::OutOfRange);
             }
         }
@@ -186,8 +188,9 @@ pub(crate) fn check_links<'l, L: crate::chain::Link + 'l>(
 }
 
 /// The largest `|coordinate|` per axis of a stream's way points so far
-/// (its start included): the `M_k` of a stream's pushes (design §1), which
-/// the offline plan of the same way points reaches at its last one.
+/// (its start included): their largest is the `M` of a stream's pushes
+/// (design §1), which the offline plan of the same way points reaches at
+/// its last one.
 pub(crate) fn grow_scale(scale: &mut [f64; MAX_AXES], point: &[f64]) {
     for (m, x) in scale.iter_mut().zip(point) {
         // `max` ignores NaN; a non-finite point is refused earlier.
@@ -231,14 +234,31 @@ pub(crate) fn check_push<'l, L: crate::chain::Link + 'l>(
     Ok(())
 }
 
+/// The streams' clock rule (design §1): a stream's clock is a tick count
+/// times `period`, so a motion ending at `end` is played only where f64
+/// still resolves the period there, `ulp(end) ≤ period ·`
+/// [`STREAM_CLOCK_RESOLUTION`]; a piece that does not advance its start
+/// time is then shorter than a tick.
+///
+/// [`STREAM_CLOCK_RESOLUTION`]: crate::tolerance::STREAM_CLOCK_RESOLUTION
+pub(crate) fn clock_resolves(end: f64, period: f64) -> bool {
+    let end = fabs(end);
+    if !end.is_finite() {
+        return false;
+    }
+    // The next f64 above `end` (finite and non-negative: its bits + 1).
+    let ulp = f64::from_bits(end.to_bits() + 1) - end;
+    ulp <= period * crate::tolerance::STREAM_CLOCK_RESOLUTION
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
     fn a_run_is_summed_per_axis_and_reset_by_a_piece_that_advances() {
-        // y's magnitude 1: a tolerance of 4 ulps of 1; x's 0: nothing may
-        // be lost on x.
+        // The path's magnitude 1 (over every axis): a tolerance of 4 ulps
+        // of 1 on each axis.
         let mut r = TimeResolution::of_points(&[0.0, -1.0, 0.0, 0.0], 2, 0, 2);
         let tol = TIME_RESOLUTION_ULPS;
         // Advancing pieces are never checked, whatever they move.
@@ -254,20 +274,31 @@ mod tests {
         assert!(r.piece(2e20, 1.0, |k| [0.0, 0.6 * tol][k]).is_ok());
         assert!(r.piece(2e20, 1e10, |_| 1.0).is_ok());
         assert!(r.piece(2e20, 1.0, |k| [0.0, 0.6 * tol][k]).is_ok());
-        // Any motion on an axis whose coordinates are all 0 is lost.
+        // On x, whose coordinates are all 0, the path's resolution holds.
+        assert!(r.piece(3e20, 1.0, |k| [0.9 * tol, 0.0][k]).is_ok());
         assert_eq!(
-            r.piece(3e20, 1.0, |k| [f64::MIN_POSITIVE, 0.0][k]),
+            r.piece(4e20, 1.0, |k| [1.1 * tol, 0.0][k]),
             Err(Error::OutOfRange)
         );
         // A NaN displacement is refused.
-        assert_eq!(r.piece(4e20, 1.0, |_| f64::NAN), Err(Error::OutOfRange));
-        // A block reads its own axes only.
+        assert_eq!(r.piece(5e20, 1.0, |_| f64::NAN), Err(Error::OutOfRange));
+        // A block reads its own axes' losses, every axis's magnitude.
         let mut b = TimeResolution::of_points(&[5.0, 0.0, 0.0, 1.0], 2, 1, 1);
+        assert!(b.piece(1e20, 1.0, |k| [1.0, 4.0 * tol][k]).is_ok());
         assert_eq!(
-            b.piece(1e20, 1.0, |k| [0.0, 2.0 * tol][k]),
+            b.piece(2e20, 1.0, |k| [0.0, 21.0 * tol][k]),
             Err(Error::OutOfRange)
         );
-        assert!(b.piece(2e20, 1.0, |k| [1.0, 0.5 * tol][k]).is_ok());
+    }
+
+    #[test]
+    fn the_clock_resolves_the_period_up_to_2_to_the_42_periods() {
+        assert!(clock_resolves(1.0, 1e-3));
+        assert!(clock_resolves(4.0e9, 1e-3));
+        assert!(!clock_resolves(1.8e25, 1e-3));
+        assert!(clock_resolves(1.8e25, 1e22));
+        assert!(!clock_resolves(f64::INFINITY, 1.0));
+        assert!(!clock_resolves(f64::NAN, 1.0));
     }
 
     #[test]

@@ -134,18 +134,31 @@ pub const RESTART_POINT_ULPS: f64 = 64.0 * f64::EPSILON;
 
 /// Where f64 cannot tell two way points' times apart (a piece of positive
 /// duration that does not advance its start time: design §1, "Time
-/// resolution"), the positions lost there may reach this many ulps of each
-/// axis's largest coordinate magnitude among the plan's way points before
-/// the plan is refused `OutOfRange`. A position on the path is computed
+/// resolution"), the positions lost there may reach this many ulps of the
+/// path's largest coordinate magnitude (over every axis) on each axis
+/// before the plan is refused `OutOfRange`. A position on the path is computed
 /// as a way point plus a displacement (`c + u·(ε + q.p)`), rounding by up
 /// to an ulp of that magnitude at each of its two operations, and its
 /// coordinates are only held to half an ulp of it: 4 leaves room for both
 /// roundings and the way points' own, and is 16× below the restart step a
-/// stream already takes ([`RESTART_POINT_ULPS`]). A last blend of 1e-45 s
-/// moving y by 7.5e-134 where y's coordinates are of magnitude 1 is far
-/// below it (planned); a 3.6 s segment moving x by 3.8 where x's
-/// coordinates are of magnitude 4 far above it (refused).
+/// stream already takes ([`RESTART_POINT_ULPS`]). One magnitude for the
+/// path: a last piece moving x by 1e-300 where x's coordinates are 0 and
+/// 1e-300 (and y's 1) is as far below the path's resolution as a last
+/// blend moving y by 7.5e-134 (both planned), and the fuzz case's 3.8 on x
+/// in a path reaching 3.7e25 is below it too (planned, way point 1 within
+/// 3.8 of itself at its time).
 pub const TIME_RESOLUTION_ULPS: f64 = 4.0 * f64::EPSILON;
+
+/// A stream's clock is a tick count times the period (design §1): a push
+/// whose motion would end at a time `T` with `ulp(T)` above this fraction
+/// of the period is refused `OutOfRange` (nothing changes). Below it every
+/// tick's time is within 1/1024 of a period of `k·period` and consecutive
+/// ticks are distinct, so a piece f64 cannot tell from its start time
+/// (shorter than half an ulp) lasts under 1/2048 of a period: skipping it
+/// is what sampling does to any piece shorter than a tick. At 1 ms this
+/// allows motions up to 2^42 ms (139 years); the fuzz case's 1.8e25 s is
+/// refused at any period below 4.4e12 s.
+pub const STREAM_CLOCK_RESOLUTION: f64 = 1.0 / 1024.0;
 
 /// The sampling rule's `ε` ([`crate::sampling`]): a tick `k·period` closer
 /// than `ε·period` to the end `T` is not sampled — `T` itself is, and the

@@ -764,13 +764,12 @@ fn a_tube_span_whose_squared_length_underflows_is_planned_or_refused() {
 /// `fuzz/regressions/modes/crash-b7cafbcd…`: a through path whose second
 /// segment (3 long) follows one of 3.7e25 at vmax 2, amax 0.001: the
 /// second way point's time, 1.8e25 s, and the end's are the same f64, so
-/// `at` there gave the end, not the way point. Such a plan is refused
-/// `OutOfRange` (design §1, "Time resolution": the segment moves x by 3.8
-/// where x's coordinates are of magnitude 4, far above 4 ulps of them); a
-/// plan that is returned hits every way point exactly at its time (here
-/// the times differ wherever a plan is returned). The other planners and
-/// the streams, and the legal tiny path the rule plans, are pinned in
-/// `tests/time_resolution.rs`.
+/// `at` there gave the end, not the way point. Under the time-resolution
+/// rule (design §1) that loss, 3.8 on x, is far below the path's
+/// resolution (4 ulps of its magnitude 3.7e25): planned, each way point at
+/// its time to within it, the segments' ends exactly the way points. The
+/// other planners, the streams' clock rule and the tiny paths are pinned
+/// in `tests/time_resolution.rs`.
 #[test]
 fn a_through_segment_below_the_resolution_of_its_start_time_is_refused() {
     use jerkplan::motion::MotionLimits;
@@ -791,11 +790,29 @@ fn a_through_segment_below_the_resolution_of_its_start_time_is_refused() {
         let mut refused = false;
         match r {
             Ok(path) => {
+                // Each way point at its time: exactly where the times
+                // differ, else within the time-resolution rule's 4 ulps of
+                // the path's magnitude (design §1), summed over the
+                // segments at that instant; the segments' ends are the way
+                // points exactly.
                 let (mut p, mut v, mut a, mut j) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
-                for i in 0..3 {
-                    let t = path.waypoint_time(i).unwrap();
+                let scale = pts.iter().fold(0.0f64, |m, x| m.max(f64::abs(*x)));
+                let tol = 2.0 * jerkplan::tolerance::TIME_RESOLUTION_ULPS * scale;
+                let times: Vec<f64> = (0..3).map(|i| path.waypoint_time(i).unwrap()).collect();
+                for (i, &t) in times.iter().enumerate() {
                     path.at(t, &mut p, &mut v, &mut a, &mut j);
-                    assert_eq!(p[..], pts[2 * i..2 * i + 2], "{what}: way point {i} at {t}");
+                    let shared = times.iter().filter(|&&u| u == t).count() > 1;
+                    for k in 0..2 {
+                        let err = (p[k] - pts[2 * i + k]).abs();
+                        assert!(
+                            if shared { err <= tol } else { err == 0.0 },
+                            "{what}: way point {i} at {t}: {p:?}"
+                        );
+                    }
+                }
+                for (i, piece) in path.pieces().iter().enumerate() {
+                    piece.at(piece.duration(), &mut p, &mut v, &mut a, &mut j);
+                    assert_eq!(p[..], pts[2 * i + 2..2 * i + 4], "{what}: segment {i} end");
                 }
             }
             Err(e) => {
@@ -817,7 +834,8 @@ fn a_through_segment_below_the_resolution_of_its_start_time_is_refused() {
         let r = plan_through_bounded(&pts, 2, &motion, shape, &mut s);
         refusals += usize::from(check(r, &format!("plan_through_bounded {shape:?}")));
     }
-    // The case itself: refused (before the fix, planned and missing its
-    // second way point).
-    assert!(refusals > 0, "no planner refused the case");
+    // Under the rule (design §1) the 3.8 lost on x is far below the path's
+    // resolution (4 ulps of 3.7e25): planned by all (before: refused by
+    // every through planner, which refused any segment of no time).
+    assert_eq!(refusals, 0, "a planner refused the case");
 }

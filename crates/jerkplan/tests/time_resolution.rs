@@ -1,9 +1,10 @@
 //! The time-resolution rule (design §1, "Time resolution"; issue 10): a
 //! plan is refused `OutOfRange` only where f64 cannot tell two way points'
 //! times apart AND the positions lost there exceed
-//! `TIME_RESOLUTION_ULPS` of some axis's largest coordinate magnitude;
-//! every other plan is planned, each way point at its time to within that
-//! resolution. The same rule in every planner and stream.
+//! `TIME_RESOLUTION_ULPS` of the path's largest coordinate magnitude on
+//! some axis; every other plan is planned, each way point at its time to
+//! within that resolution. The same rule in every planner and stream; a
+//! stream's push is also refused where its clock cannot resolve the period.
 
 use jerkplan::motion::MotionLimits;
 use jerkplan::orientation::{Orientations, RotationPlan};
@@ -44,12 +45,7 @@ fn waypoints_within_resolution(
     what: &str,
 ) {
     let dim = pts.len() / times.len();
-    let mut scale = vec![0.0f64; dim];
-    for p in pts.chunks(dim) {
-        for (m, x) in scale.iter_mut().zip(p) {
-            *m = m.max(x.abs());
-        }
-    }
+    let scale = vec![pts.iter().fold(0.0f64, |m, x| m.max(x.abs())); dim];
     let mut p = vec![0.0; dim];
     for (i, t) in times.iter().enumerate() {
         at(*t, &mut p);
@@ -77,12 +73,16 @@ fn through_times(path: &Through<'_>) -> Vec<f64> {
         .collect()
 }
 
-fn check_through(path: Through<'_>, pts: &[f64], what: &str) {
+fn check_through(path: Through<'_>, pts: &[f64], dim: usize, what: &str) {
     let times = through_times(&path);
+    let mut x = [[0.0; 3]; 3];
     waypoints_within_resolution(
         pts,
         &times,
-        |t, p| path.at(t, p, &mut [0.0; 2], &mut [0.0; 2], &mut [0.0; 2]),
+        |t, p| {
+            let [v, a, j] = &mut x;
+            path.at(t, p, &mut v[..dim], &mut a[..dim], &mut j[..dim]);
+        },
         what,
     );
 }
@@ -92,7 +92,28 @@ fn check_through(path: Through<'_>, pts: &[f64], what: &str) {
 /// points are at their times to within the resolution.
 #[test]
 fn the_tiny_last_span_is_planned_by_every_planner() {
-    let (v, a, j) = ([1.0, 1.0], [10.0, 10.0], [200.0, 200.0]);
+    // The hypothesis case, and the lead's: a tiny move on an axis whose
+    // other coordinates are 0 (per axis it loses all of its axis's
+    // magnitude), last, in 3-D, and first.
+    let cases: [&[f64]; 4] = [
+        &TINY,
+        &[0.0, 0.0, 0.0, 1.0, 1e-300, 1.0],
+        &[0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 1e-300, 1.0, 0.0],
+        &[0.0, 0.0, 1e-300, 0.0, 1e-300, 1.0],
+    ];
+    for (c, pts) in cases.iter().enumerate() {
+        let collapsed = tiny_planned(pts, pts.len() / 3);
+        // The rule is met: the last two way points share a time (the
+        // tiny move first starts at 0, where f64 resolves it).
+        assert!(
+            c == 3 || collapsed > 0,
+            "case {c}: no shared way-point time"
+        );
+    }
+}
+
+fn tiny_planned(tiny: &[f64], dim: usize) -> usize {
+    let (v, a, j) = (vec![1.0; dim], vec![10.0; dim], vec![200.0; dim]);
     let axes = AxisLimits::new(&v, &a, &j).unwrap();
     let motion = MotionLimits::PerAxis(axes);
     let norm = Limits::new(1.0, 10.0, 200.0).unwrap();
@@ -106,17 +127,17 @@ fn the_tiny_last_span_is_planned_by_every_planner() {
     for shape in Shape::ALL {
         let what = format!("plan_through {shape:?}");
         let mut s = [ThroughPiece::default(); 2];
-        let path = plan_through(&TINY, 2, &motion, shape, &mut s).expect(&what);
+        let path = plan_through(tiny, dim, &motion, shape, &mut s).expect(&what);
         collapsed += usize::from(path.waypoint_time(1) == path.waypoint_time(2));
-        check_through(path, &TINY, &what);
+        check_through(path, tiny, dim, &what);
         let what = format!("plan_through_norm {shape:?}");
         let mut s = [ThroughPiece::default(); 2];
-        let path = plan_through_norm(&TINY, 2, &norm, shape, &mut s).expect(&what);
-        check_through(path, &TINY, &what);
+        let path = plan_through_norm(tiny, dim, &norm, shape, &mut s).expect(&what);
+        check_through(path, tiny, dim, &what);
         let what = format!("plan_through_bounded {shape:?}");
         let mut s = [ThroughPiece::default(); 2];
-        let path = plan_through_bounded(&TINY, 2, &motion, shape, &mut s).expect(&what);
-        check_through(path, &TINY, &what);
+        let path = plan_through_bounded(tiny, dim, &motion, shape, &mut s).expect(&what);
+        check_through(path, tiny, dim, &what);
         let options = PathOptions {
             shape,
             tightness: 1.0,
@@ -125,22 +146,18 @@ fn the_tiny_last_span_is_planned_by_every_planner() {
         for limits in [PathLimits::PerAxis(axes), PathLimits::Norm(norm)] {
             let what = format!("plan_path {shape:?}");
             let mut slots = [WaypointPlan::default(); 3];
-            let path = plan_path(&TINY, 2, &limits, &options, &mut slots).expect(&what);
-            let mut p = [0.0; 2];
-            path.at(
-                path.duration(),
-                &mut p,
-                &mut [0.0; 2],
-                &mut [0.0; 2],
-                &mut [0.0; 2],
-            );
-            assert_eq!(p[..], TINY[4..], "{what}");
+            let path = plan_path(tiny, dim, &limits, &options, &mut slots).expect(&what);
+            let mut p = [0.0; 3];
+            let mut x = [[0.0; 3]; 3];
+            let [xv, xa, xj] = &mut x;
+            path.at(path.duration(), &mut p[..dim], xv, xa, xj);
+            assert_eq!(p[..dim], tiny[2 * dim..], "{what}");
             let what = format!("plan_path_oriented {shape:?}");
             let (mut slots, mut rots) =
                 ([WaypointPlan::default(); 3], [RotationPlan::default(); 3]);
             plan_path_oriented(
-                &TINY,
-                2,
+                tiny,
+                dim,
                 &limits,
                 &options,
                 &orientations,
@@ -152,78 +169,69 @@ fn the_tiny_last_span_is_planned_by_every_planner() {
                 let tol = 0.01;
                 let what = format!("plan_tube {shape:?} {tol}");
                 let mut storage = [TubePiece::default(); 3];
-                let tube = plan_tube(&TINY, 2, &limits, shape, tol, &mut storage).expect(&what);
-                let mut p = [0.0; 2];
+                let tube = plan_tube(tiny, dim, &limits, shape, tol, &mut storage).expect(&what);
+                let mut p = [0.0; 3];
+                let mut x = [[0.0; 3]; 3];
+                let [xv, xa, xj] = &mut x;
                 tube.at(
                     tube.duration(),
-                    &mut p,
-                    &mut [0.0; 2],
-                    &mut [0.0; 2],
-                    &mut [0.0; 2],
+                    &mut p[..dim],
+                    &mut xv[..dim],
+                    &mut xa[..dim],
+                    &mut xj[..dim],
                 );
-                assert_eq!(p[..], TINY[4..], "{what}");
+                assert_eq!(p[..dim], tiny[2 * dim..], "{what}");
             }
         }
     }
-    // The case exercises the rule: its last two way points share a time.
-    assert!(collapsed > 0, "no through plan shares a way point time");
+    collapsed
 }
 
-/// The fuzz case is still refused by every through planner, and, under
-/// the one rule, by the path and tube planners too (before: planned, and
-/// way point 1's time gave the end point).
+/// The fuzz case, under the path's one magnitude (3.7e25: its
+/// resolution 3.3e10), loses 3.8 on x at 1.8e25 s far below it: planned by
+/// every planner, each way point at its time to within the resolution
+/// (before this rule through mode refused it; the others planned it with
+/// no promise). Its push into a stream at 1 ms is refused by the clock.
 #[test]
-fn the_huge_case_is_refused_by_every_planner() {
+fn the_huge_case_is_planned_within_the_resolution_by_every_planner() {
     let limits = Limits::new(2.0, 0.001, 0.1).unwrap();
     let motion = MotionLimits::Same(limits);
     let path_limits = PathLimits::Norm(limits);
-    let h = core::f64::consts::FRAC_1_SQRT_2;
-    let q = [1.0, 0.0, 0.0, 0.0, h, 0.0, 0.0, h, 0.0, 1.0, 0.0, 0.0];
-    let orientations = Orientations {
-        quaternions: &q,
-        limits: Limits::new(1.0, 5.0, 50.0).unwrap(),
-    };
     for shape in Shape::ALL {
         let mut s = [ThroughPiece::default(); 2];
-        let r = plan_through(&HUGE, 2, &motion, shape, &mut s).map(|p| p.duration());
-        assert_eq!(r, Err(Error::OutOfRange), "plan_through {shape:?}");
+        let path = plan_through(&HUGE, 2, &motion, shape, &mut s).unwrap();
+        check_through(path, &HUGE, 2, "plan_through");
         let mut s = [ThroughPiece::default(); 2];
-        let r = plan_through_norm(&HUGE, 2, &limits, shape, &mut s).map(|p| p.duration());
-        assert_eq!(r, Err(Error::OutOfRange), "plan_through_norm {shape:?}");
+        let path = plan_through_norm(&HUGE, 2, &limits, shape, &mut s).unwrap();
+        check_through(path, &HUGE, 2, "plan_through_norm");
         let mut s = [ThroughPiece::default(); 2];
-        let r = plan_through_bounded(&HUGE, 2, &motion, shape, &mut s).map(|p| p.duration());
-        assert_eq!(r, Err(Error::OutOfRange), "plan_through_bounded {shape:?}");
+        let path = plan_through_bounded(&HUGE, 2, &motion, shape, &mut s).unwrap();
+        check_through(path, &HUGE, 2, "plan_through_bounded");
         let options = PathOptions {
             shape,
             ..Default::default()
         };
         let mut slots = [WaypointPlan::default(); 3];
-        let r = plan_path(&HUGE, 2, &path_limits, &options, &mut slots).map(|p| p.duration());
-        assert_eq!(r, Err(Error::OutOfRange), "plan_path {shape:?}");
-        let (mut slots, mut rots) = ([WaypointPlan::default(); 3], [RotationPlan::default(); 3]);
-        let r = plan_path_oriented(
-            &HUGE,
-            2,
-            &path_limits,
-            &options,
-            &orientations,
-            &mut slots,
-            &mut rots,
-        )
-        .map(|p| p.duration());
-        assert_eq!(r, Err(Error::OutOfRange), "plan_path_oriented {shape:?}");
-        {
-            let tol = 0.01;
-            let mut storage = [TubePiece::default(); 3];
-            let r =
-                plan_tube(&HUGE, 2, &path_limits, shape, tol, &mut storage).map(|p| p.duration());
-            assert_eq!(r, Err(Error::OutOfRange), "plan_tube {shape:?} {tol}");
-        }
-        // The first span alone is planned.
-        let mut slots = [WaypointPlan::default(); 2];
-        assert!(plan_path(&HUGE[..4], 2, &path_limits, &options, &mut slots).is_ok());
-        let mut s = [ThroughPiece::default(); 1];
-        assert!(plan_through(&HUGE[..4], 2, &motion, shape, &mut s).is_ok());
+        let path = plan_path(&HUGE, 2, &path_limits, &options, &mut slots).unwrap();
+        let mut p = [0.0; 2];
+        path.at(
+            path.duration(),
+            &mut p,
+            &mut [0.0; 2],
+            &mut [0.0; 2],
+            &mut [0.0; 2],
+        );
+        assert_eq!(p[..], HUGE[4..], "plan_path {shape:?}");
+        let mut storage = [TubePiece::default(); 3];
+        let tube = plan_tube(&HUGE, 2, &path_limits, shape, 0.01, &mut storage).unwrap();
+        tube.at(
+            tube.duration(),
+            &mut p,
+            &mut [0.0; 2],
+            &mut [0.0; 2],
+            &mut [0.0; 2],
+        );
+        assert_eq!(p[..], HUGE[4..], "plan_tube {shape:?}");
     }
 }
 
@@ -240,11 +248,10 @@ fn run_to_end(mut next: impl FnMut(&mut [f64; 2]) -> (f64, Status)) -> (Vec<f64>
     }
 }
 
-/// The huge case pushed into every stream: the second push is refused
-/// `OutOfRange` and nothing changes (before the rule each took it and
-/// jumped from way point 1's approach to the end); the stream goes on to
-/// rest at way point 1, one set-point every 1e22 s, in increasing time.
-/// The tiny path is taken by every stream and ends exactly at its end.
+/// The huge case pushed into a stream at 1 ms: refused `OutOfRange` by the
+/// clock rule (`ThroughStream`, `TubeStream`), nothing changes; at a
+/// period of 1e22 s taken, ending exactly at its end. The tiny path is
+/// taken by every stream and ends exactly at its end.
 #[test]
 fn a_lost_push_is_refused_and_the_stream_goes_on_unchanged() {
     // The streams' storage (eight legs and pieces of 16 axes each) lives
@@ -262,82 +269,45 @@ fn lost_push() {
     let motion = MotionLimits::Same(limits);
     let path_limits = PathLimits::Norm(limits);
     let tiny = Limits::new(1.0, 10.0, 200.0).unwrap();
-    let increasing = |times: &[f64], what: &str| {
-        assert!(times.windows(2).all(|w| w[0] < w[1]), "{what}");
-    };
     for shape in Shape::ALL {
-        let period = 1e22;
-        let mut s = Stream::new(
-            ArrayBuffers::<2, 8>::new(),
-            StreamLimits::Norm(limits),
-            period,
-            shape,
-            0.0,
-            &HUGE[..2],
-        )
-        .unwrap();
-        s.push(&HUGE[2..4], None, None).unwrap();
-        let before = s.time_to_end();
-        let r = s.push(&HUGE[4..6], None, None);
-        assert_eq!(r, Err(Error::OutOfRange), "Stream {shape:?}");
-        assert_eq!(s.time_to_end(), before, "Stream {shape:?}: unchanged");
-        let (times, end) = run_to_end(|p| {
-            let sp = s.next(p, &mut [0.0; 2], &mut [0.0; 2], &mut [0.0; 2]);
-            (sp.t, sp.status)
-        });
-        assert_eq!(end[..], HUGE[2..4], "Stream {shape:?}: the end");
-        increasing(&times, "Stream");
-
-        let mut s = ThroughStream::new(
-            [ThroughLeg::default(); 8],
-            &motion,
-            period,
-            shape,
-            &HUGE[..2],
-        )
-        .unwrap();
-        s.push(&HUGE[2..4]).unwrap();
-        let before = s.time_to_end();
+        // At 1 ms the clock cannot resolve the period at 1.8e25 s: the
+        // push to way point 1 is refused and nothing changes.
+        let mut s =
+            ThroughStream::new([ThroughLeg::default(); 8], &motion, 1e-3, shape, &HUGE[..2])
+                .unwrap();
         assert_eq!(
-            s.push(&HUGE[4..6]),
+            s.push(&HUGE[2..4]),
             Err(Error::OutOfRange),
             "ThroughStream {shape:?}"
         );
-        assert_eq!(
-            s.time_to_end(),
-            before,
-            "ThroughStream {shape:?}: unchanged"
-        );
-        let (times, end) = run_to_end(|p| {
-            let sp = s.next(p, &mut [0.0; 2], &mut [0.0; 2], &mut [0.0; 2]);
-            (sp.t, sp.status)
-        });
-        assert_eq!(end[..], HUGE[2..4], "ThroughStream {shape:?}: the end");
-        increasing(&times, "ThroughStream");
-
+        assert_eq!(s.time_to_end(), 0.0, "ThroughStream {shape:?}: unchanged");
         let mut s = TubeStream::new(
             [TubePiece::default(); 8],
             &path_limits,
-            period,
+            1e-3,
             shape,
             0.01,
             &HUGE[..2],
         )
         .unwrap();
-        s.push(&HUGE[2..4]).unwrap();
-        let before = s.time_to_end();
         assert_eq!(
-            s.push(&HUGE[4..6]),
+            s.push(&HUGE[2..4]),
             Err(Error::OutOfRange),
             "TubeStream {shape:?}"
         );
-        assert_eq!(s.time_to_end(), before, "TubeStream {shape:?}: unchanged");
-        let (times, end) = run_to_end(|p| {
+        assert_eq!(s.time_to_end(), 0.0, "TubeStream {shape:?}: unchanged");
+        // At 1e22 s it can: both pushes taken, and the stream rests exactly
+        // at the end.
+        let mut s =
+            ThroughStream::new([ThroughLeg::default(); 8], &motion, 1e22, shape, &HUGE[..2])
+                .unwrap();
+        s.push(&HUGE[2..4]).unwrap();
+        s.push(&HUGE[4..6]).unwrap();
+        let (_, end) = run_to_end(|p| {
             let sp = s.next(p, &mut [0.0; 2], &mut [0.0; 2], &mut [0.0; 2]);
             (sp.t, sp.status)
         });
-        assert_eq!(end[..], HUGE[2..4], "TubeStream {shape:?}: the end");
-        increasing(&times, "TubeStream");
+        assert_eq!(end[..], HUGE[4..], "ThroughStream {shape:?}: the end");
 
         // The tiny path: taken, and exactly at its end at rest.
         let period = 1e-3;

@@ -322,9 +322,9 @@ static void streaming(void) {
 
 /* Way-point times a double cannot tell apart (design §1, "Time
    resolution"): a last span of 7.5e-134 where the coordinates are of
-   magnitude 1 is planned (its last two way points share a time); the fuzz
-   case, a 3.6 s segment moving x by 3.8 at 1.8e25 s, is refused
-   JP_OUT_OF_RANGE with the core's message. */
+   magnitude 1 is planned (its last two way points share a time); so is the
+   fuzz case, a 3.6 s segment moving x by 3.8 at 1.8e25 s, far below 4 ulps
+   of its magnitude 3.7e25 (before: JP_OUT_OF_RANGE). */
 static void time_resolution(void) {
   static const double tiny[6] = {0.0, -1.0, 0.0, 0.0, 0.0, -7.48946662e-134};
   static const double huge[6] = {-0.16679534912109376, -3.6604362774128266e25,
@@ -343,9 +343,12 @@ static void time_resolution(void) {
   CHECK(p[0] == tiny[4] && p[1] == tiny[5]);
   jp_through_free(path);
   path = NULL;
-  CHECK(jp_through_plan(huge, 3, DIM, &slow, JP_SHAPE_SINE, &path, msg, sizeof msg) ==
-        JP_OUT_OF_RANGE);
-  CHECK(path == NULL && strstr(msg, "range or resolution") != NULL);
+  CHECK(jp_through_plan(huge, 3, DIM, &slow, JP_SHAPE_SINE, &path, msg, sizeof msg) == JP_OK);
+  double duration = 0.0;
+  CHECK(jp_through_duration(path, &duration) == JP_OK);
+  CHECK(jp_through_at(path, duration, p, NULL, NULL, NULL, DIM) == JP_OK);
+  CHECK(p[0] == huge[4] && p[1] == huge[5]);
+  jp_through_free(path);
 }
 
 int main(void) {

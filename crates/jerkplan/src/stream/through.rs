@@ -574,9 +574,10 @@ impl<B: AsRef<[ThroughLeg]> + AsMut<[ThroughLeg]>> ThroughStream<B> {
     /// [`Field::Point`]), a full storage ([`Error::WindowFull`]: push
     /// again once the arm has passed a way point), while stopping
     /// ([`Error::Stopping`]), or a rest-to-rest motion the planner refuses
-    /// (its error), or a leg f64 cannot tell from its start time that loses
-    /// more than the resolution of the coordinates ([`Error::OutOfRange`],
-    /// design §1). On an error nothing changes.
+    /// (its error), or a motion that would end where the clock no longer
+    /// resolves the period, or a leg f64 cannot tell from its start time
+    /// that loses more than the resolution of the coordinates
+    /// ([`Error::OutOfRange`], design §1). On an error nothing changes.
     pub fn push(&mut self, point: &[f64]) -> Result<PushOutcome, Error> {
         let dim = self.plan.dim;
         check_point(point, dim, Field::Point, Field::Point)?;
@@ -665,8 +666,10 @@ impl<B: AsRef<[ThroughLeg]> + AsMut<[ThroughLeg]>> ThroughStream<B> {
 
     /// The time-resolution rule (design §1) on `new`, the legs a push
     /// writes after the first `kept` legs of the ring, under the
-    /// magnitudes `scale`: `Err(OutOfRange)` where a leg f64 cannot tell
-    /// from its start time loses more than the resolution.
+    /// magnitudes `scale`, and the clock rule on their end:
+    /// `Err(OutOfRange)` where a leg f64 cannot tell from its start time
+    /// loses more than the resolution, or where the motion would end beyond
+    /// the clock's resolution of the period.
     fn resolved(&self, scale: &[f64], kept: usize, new: &[ThroughLeg]) -> Result<(), Error> {
         let legs = self.legs.as_ref();
         let ring = &self.ring;
@@ -677,7 +680,15 @@ impl<B: AsRef<[ThroughLeg]> + AsMut<[ThroughLeg]>> ThroughStream<B> {
             kept,
             new,
             ThroughLeg::duration,
-        )
+        )?;
+        // The clock rule (design §1): the motion must end where f64 still
+        // resolves the period.
+        match new.last() {
+            Some(l) if !crate::resolution::clock_resolves(l.end(), self.period) => {
+                Err(Error::OutOfRange)
+            }
+            _ => Ok(()),
+        }
     }
 
     /// `point` is now the last way point, `before` the rest-to-rest

@@ -1497,9 +1497,11 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
     /// ([`Error::RepeatsPrevious`]), a
     /// full storage ([`Error::WindowFull`]: push again once the arm has
     /// passed a way point), while stopping ([`Error::Stopping`]), or a line
-    /// the planner refuses (its error), or a piece f64 cannot tell from its
-    /// start time that loses more than the resolution of the coordinates
-    /// ([`Error::OutOfRange`], design §1). On an error nothing changes.
+    /// the planner refuses (its error), or a motion that would end where the
+    /// clock no longer resolves the period, or a piece f64 cannot tell from
+    /// its start time that loses more than the resolution of the
+    /// coordinates ([`Error::OutOfRange`], design §1). On an error nothing
+    /// changes.
     pub fn push(&mut self, point: &[f64]) -> Result<PushOutcome, Error> {
         let dim = self.rule.dim;
         check_point(point, dim, Field::Point, Field::Point)?;
@@ -1566,9 +1568,10 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
             // An extension with a piece f64 cannot tell from its start time
             // is not taken (design §1): the push stops at the run's last
             // way point instead, and the rule decides that.
-            let extension = self
-                .extend_run(&run, &w, now)
-                .filter(|(_, x)| !x.collapses());
+            let period = self.period;
+            let extension = self.extend_run(&run, &w, now).filter(|(_, x)| {
+                !x.collapses() && crate::resolution::clock_resolves(x.end(), period)
+            });
             if let Some((next, x)) = extension {
                 self.scale = scale;
                 let outcome = self.apply(x);
@@ -1667,8 +1670,10 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
 
     /// The time-resolution rule (design §1) on `new`, the pieces a push
     /// writes after the first `kept` pieces of the ring, under the
-    /// magnitudes `scale`: `Err(OutOfRange)` where a piece f64 cannot tell
-    /// from its start time loses more than the resolution.
+    /// magnitudes `scale`, and the clock rule on their end:
+    /// `Err(OutOfRange)` where a piece f64 cannot tell from its start time
+    /// loses more than the resolution, or where the motion would end beyond
+    /// the clock's resolution of the period.
     fn resolved(&self, scale: &[f64], kept: usize, new: &[TubePiece]) -> Result<(), Error> {
         let pieces = self.pieces.as_ref();
         let ring = &self.ring;
@@ -1679,7 +1684,15 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
             kept,
             new,
             TubePiece::duration,
-        )
+        )?;
+        // The clock rule (design §1): the motion must end where f64 still
+        // resolves the period.
+        match new.last() {
+            Some(p) if !crate::resolution::clock_resolves(end(p), self.period) => {
+                Err(Error::OutOfRange)
+            }
+            _ => Ok(()),
+        }
     }
 
     /// `point` is now the last way point, `corner` the one chosen at the
