@@ -1739,9 +1739,9 @@ pub(crate) fn write_chain(plans: &mut [WaypointPlan], a: usize, b: usize, seg: &
 /// cannot tell from its start time (a line of 3.6 s after one of 1.8e25
 /// s, whose ulp is 4e9 s; a last blend of 1e-45 s after 1.2 s) is never
 /// evaluated, so its way points share one instant. Allowed while the
-/// positions lost there are within the resolution of each axis's
-/// coordinates ([`crate::resolution`]), else `OutOfRange`. Cheap when no
-/// piece collapses (one comparison per piece); a path of more than
+/// positions lost there are within the resolution of the path's
+/// coordinates on every axis ([`crate::resolution`]), else `OutOfRange`.
+/// Cheap when no piece collapses (one comparison per piece); a path of more than
 /// `MAX_AXES` axes is checked a block of axes at a time.
 fn times_resolved(points: &[f64], dim: usize, plans: &[WaypointPlan]) -> Result<(), Error> {
     use crate::resolution::{collapses, TimeResolution};

@@ -510,10 +510,10 @@ fn plan<'a>(
 /// segment's end time from its start (a span of 3 after one of 3.7e25 at
 /// vmax 2, amax 0.001: 1.8e25 s, whose ulp is 4e9 s), its way points
 /// share one instant, so `at` there can give only one of them. Allowed
-/// while the positions lost there are within the resolution of each
-/// axis's coordinates ([`crate::resolution`]: a last segment of 1e-45 s
-/// moving y by 7.5e-134 where y's coordinates are of magnitude 1), else
-/// refused `OutOfRange` (the fuzz case: x moved 3.8 at magnitude 4).
+/// while the positions lost there are within the resolution of the path's
+/// coordinates ([`crate::resolution`]: a last segment of 1e-45 s moving y
+/// by 7.5e-134 at magnitude 1; the fuzz case's 3.8 on x at magnitude
+/// 3.7e25), else refused `OutOfRange`.
 fn times_resolved(points: &[f64], dim: usize, pieces: &[ThroughPiece]) -> Result<(), Error> {
     crate::resolution::check_links(points, dim, pieces.iter(), ThroughPiece::duration)
 }

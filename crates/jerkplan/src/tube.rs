@@ -3627,7 +3627,7 @@ impl<'a> Tube<'a> {
         // The time-resolution rule (design §1, §14): a line or corner f64
         // cannot tell from its start time (131 s at 1.8e25 s) is never
         // evaluated; allowed while the positions lost there are within the
-        // resolution of each axis's coordinates, else `OutOfRange`.
+        // resolution of the path's coordinates, else `OutOfRange`.
         crate::resolution::check_links(points, dim, pieces.iter(), TubePiece::duration)?;
         let duration = pieces.last().map_or(0.0, |p| p.start + p.duration());
         Ok(Tube {
