@@ -522,3 +522,9 @@ pub const TUBE_COLLAPSE_SHARE: f64 = 0.25;
 /// is at most a few ulps below it (measured: never below it on the thesis
 /// and random paths of `examples/tube_hash.rs`).
 pub const TUBE_FLOOR_RELATIVE: f64 = 1e-9;
+
+/// A tube shortcut's jump point is offered with its largest distance `m`
+/// to the segments it joins and skips raised by this fraction (design §14,
+/// shortcuts across the tube, in order): the distances round by a few ulps,
+/// and the lines' room `δ − m` must not be overstated by that.
+pub const TUBE_SHORTCUT_DISTANCE_RELATIVE: f64 = 1e-12;

@@ -69,7 +69,7 @@ use crate::shape::Shape;
 use crate::spline::{self, Span};
 use crate::tolerance::{
     COLLINEAR_TOLERANCE, POSITION_GRID_SLACK, TUBE_COLLAPSE_SHARE, TUBE_COLLAPSE_STRAIGHT,
-    TUBE_INTERPOLATION_RELATIVE, TUBE_MIN_HALF_TURN,
+    TUBE_INTERPOLATION_RELATIVE, TUBE_MIN_HALF_TURN, TUBE_SHORTCUT_DISTANCE_RELATIVE,
 };
 use core::f64::consts::FRAC_PI_2;
 use libm::{atan2, ceil, cos, fabs, sin, sqrt};
@@ -1025,14 +1025,15 @@ pub(crate) fn segment_distance(
     sqrt(r)
 }
 
-/// [`segment_distance`] summed over the first `d` axes only (the others
-/// zero in all three points: the same to the bit).
-fn segment_distance_in(
+/// The parameter in `[0, 1]` of the point of the segment from `a` to `b`
+/// nearest `x`, over the first `d` axes (the others zero in all three
+/// points), with the segment's and `x`'s offsets from `a` on those axes.
+fn segment_foot_in(
     a: &[f64; MAX_AXES],
     b: &[f64; MAX_AXES],
     x: &[f64; MAX_AXES],
     d: usize,
-) -> f64 {
+) -> (f64, [f64; MAX_AXES], [f64; MAX_AXES]) {
     let (mut ab, mut ax) = ([0.0; MAX_AXES], [0.0; MAX_AXES]);
     let (mut den, mut along) = (0.0, 0.0);
     for k in 0..d.min(MAX_AXES) {
@@ -1046,6 +1047,18 @@ fn segment_distance_in(
     } else {
         0.0
     };
+    (t, ab, ax)
+}
+
+/// [`segment_distance`] summed over the first `d` axes only (the others
+/// zero in all three points: the same to the bit).
+fn segment_distance_in(
+    a: &[f64; MAX_AXES],
+    b: &[f64; MAX_AXES],
+    x: &[f64; MAX_AXES],
+    d: usize,
+) -> f64 {
+    let (t, ab, ax) = segment_foot_in(a, b, x, d);
     let mut r = 0.0;
     for k in 0..d.min(MAX_AXES) {
         let e = ax[k] - t * ab[k];
@@ -1206,17 +1219,7 @@ fn shortcut_centre(
         }
         // The farthest segment's nearest point to `x`.
         let (a, b) = (plan.point(j), plan.point(j + 1));
-        let (mut ab, mut ax) = ([0.0; MAX_AXES], [0.0; MAX_AXES]);
-        for k in 0..dim {
-            ab[k] = b[k] - a[k];
-            ax[k] = x[k] - a[k];
-        }
-        let den = dot(&ab, &ab);
-        let u = if den > 0.0 {
-            (dot(&ax, &ab) / den).clamp(0.0, 1.0)
-        } else {
-            0.0
-        };
+        let (u, ab, _) = segment_foot_in(&a, &b, &x, dim);
         let step = 1.0 / (t as f64 + 2.0);
         for k in 0..dim {
             let q = a[k] + u * ab[k];
@@ -1275,18 +1278,7 @@ fn shortcut(plan: &Planner<'_, '_>, s: usize, e: usize) -> Option<Collapsed> {
         return None;
     }
     // Its foot on segment `e`, then the midpoint.
-    let mut cd = [0.0; MAX_AXES];
-    let mut cx = [0.0; MAX_AXES];
-    for k in 0..dim {
-        cd[k] = d[k] - c[k];
-        cx[k] = x[k] - c[k];
-    }
-    let den = dot(&cd, &cd);
-    let t = if den > 0.0 {
-        (dot(&cx, &cd) / den).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
+    let (t, cd, _) = segment_foot_in(&c, &d, &x, dim);
     let mut mid = [0.0; MAX_AXES];
     for k in 0..dim {
         mid[k] = 0.5 * (x[k] + c[k] + t * cd[k]);
@@ -1302,7 +1294,7 @@ fn shortcut(plan: &Planner<'_, '_>, s: usize, e: usize) -> Option<Collapsed> {
             dim,
         ))
     });
-    let eps = eps * (1.0 + 1e-12) + f64::MIN_POSITIVE;
+    let eps = eps * (1.0 + TUBE_SHORTCUT_DISTANCE_RELATIVE) + f64::MIN_POSITIVE;
     if !(plan.tolerance - eps >= TUBE_SHORTCUT_MIN_SHARE * plan.tolerance) {
         return None;
     }
