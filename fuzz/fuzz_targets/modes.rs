@@ -27,7 +27,7 @@ use jerkplan::motion::MotionLimits;
 use jerkplan::path::{AxisLimits, PathLimits};
 use jerkplan::stream::through::plan_through_bounded;
 use jerkplan::through::{plan_through, plan_through_norm, Through, ThroughPiece};
-use jerkplan::tolerance::DISTANCE_RELATIVE;
+use jerkplan::tolerance::{DISTANCE_RELATIVE, TIME_RESOLUTION_ULPS};
 use jerkplan::tube::{plan_tube, Tube, TubePiece};
 use jerkplan::Limits;
 use jerkplan_fuzz::{check_error, shape, Bounds, Num, LIMIT_FACTOR};
@@ -202,16 +202,32 @@ fn check(
     );
 }
 
-/// A through path hits every way point exactly at its time (design §12).
+/// A through path hits every way point exactly at its time (design §12),
+/// but where f64 cannot tell that time from a neighbour's (design §1,
+/// "Time resolution"): there `at` gives the later piece, and the way point
+/// is within `TIME_RESOLUTION_ULPS` of the path's largest coordinate
+/// magnitude on every axis.
 fn check_waypoints(path: &Through<'_>, pts: &[f64], dim: usize) {
     let mut p = vec![0.0; dim];
     let (mut v, mut a, mut j) = (vec![0.0; dim], vec![0.0; dim], vec![0.0; dim]);
-    for i in 0..pts.len() / dim {
-        let t = path.waypoint_time(i).expect("a time per way point");
+    let n = pts.len() / dim;
+    let scale = pts.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let time = |i: usize| path.waypoint_time(i).expect("a time per way point");
+    for i in 0..n {
+        let t = time(i);
         path.at(t, &mut p, &mut v, &mut a, &mut j);
+        let shared = (i > 0 && time(i - 1) == t) || (i + 1 < n && time(i + 1) == t);
+        let want = &pts[i * dim..(i + 1) * dim];
+        let hit = if shared {
+            p.iter()
+                .zip(want)
+                .all(|(x, y)| (x - y).abs() <= TIME_RESOLUTION_ULPS * scale)
+        } else {
+            p[..] == want[..]
+        };
         assert!(
-            p[..] == pts[i * dim..(i + 1) * dim],
-            "way point {i} at t = {t}: {p:?}, points {pts:?}"
+            hit,
+            "way point {i} at t = {t} (shared with a neighbour: {shared}): {p:?}, points {pts:?}"
         );
     }
 }
