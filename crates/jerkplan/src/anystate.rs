@@ -823,13 +823,23 @@ impl Problem {
             p.duration = t;
             return x;
         }
+        let (x1, t1, x2, t2) = self.parts(p);
+        p.duration = t1 + p.t_cruise + t2;
+        x1 + p.v_p * p.t_cruise + x2
+    }
+
+    /// A plan's (not a dip's) two parts: distance and duration of part 1
+    /// and of part 2, from which [`Problem::evaluate`] sums the plan's
+    /// (so a cruise candidate in [`solve`] adds its cruise to them without
+    /// solving the parts again, with the same sums).
+    #[inline]
+    fn parts(&self, p: &Plan) -> (f64, f64, f64, f64) {
         let (x1, u, t1) = self.part1(p.s1, p.alpha1, Some(p.h1));
         let (x2, t2) = self.part2(p.s2, p.v_p, p.alpha2, Some(p.h2));
-        p.duration = t1 + p.t_cruise + t2;
         // v_p itself is kept as the root gave it (not u, which rounds
         // differently): the two differ by round-off.
         let _ = u;
-        x1 + p.v_p * p.t_cruise + x2
+        (x1, t1, x2, t2)
     }
 }
 
@@ -965,8 +975,9 @@ pub(crate) fn solve(data: &ShapeData, r: &Request) -> Option<Solution> {
     let pb = Problem::new(data, r);
     let mut best: Option<Plan> = None;
     let mut iterations = 0u32;
-    let consider = |mut p: Plan, best: &mut Option<Plan>| {
-        let x = pb.evaluate(&mut p);
+    // A plan whose distance `x` is known (its duration set, as
+    // `evaluate` sets it): kept if it meets `D` and is the fastest yet.
+    let accept = |p: Plan, x: f64, best: &mut Option<Plan>| {
         // The distance scale of round-off: D and every speed times the
         // duration (and the part of the distance the acceleration makes).
         let scale = fabs(pb.d)
@@ -977,6 +988,10 @@ pub(crate) fn solve(data: &ShapeData, r: &Request) -> Option<Solution> {
         if ok && best.is_none_or(|b| p.duration < b.duration) {
             *best = Some(p);
         }
+    };
+    let consider = |mut p: Plan, best: &mut Option<Plan>| {
+        let x = pb.evaluate(&mut p);
+        accept(p, x, best);
     };
     let vm = pb.v_max;
     // The regimes with a non-empty speed interval, each with a lower bound
@@ -1016,14 +1031,19 @@ pub(crate) fn solve(data: &ShapeData, r: &Request) -> Option<Solution> {
     }
     let plan_of = |v_p: f64| pb.plan_of(v_p);
     // Cruise candidates at ±vmax: both parts fixed by v_p, the cruise takes
-    // the rest of D if it is of the right sign.
+    // the rest of D if it is of the right sign. The parts are solved once:
+    // the plan's distance and duration are `evaluate`'s sums of them with
+    // the cruise (the second `evaluate` this replaces solved them again,
+    // ~100 instructions a plan, `docs/anystate.md` eighth round).
     for v_p in [vm, -vm] {
         let mut p = plan_of(v_p);
-        let x = pb.evaluate(&mut p);
+        let (x1, t1, x2, t2) = pb.parts(&p);
+        let x = x1 + v_p * p.t_cruise + x2;
         let tc = (pb.d - x) / v_p;
         if tc > 0.0 && tc.is_finite() {
             p.t_cruise = tc;
-            consider(p, &mut best);
+            p.duration = t1 + tc + t2;
+            accept(p, x1 + v_p * tc + x2, &mut best);
         }
     }
     // The breakpoints themselves (a root there, e.g. v_p = v2 within
@@ -1075,8 +1095,10 @@ pub(crate) fn solve(data: &ShapeData, r: &Request) -> Option<Solution> {
         iterations += it;
         for &tau in roots.iter().take(n) {
             let b = best.map(|b| b.duration);
-            if let Some(p) = polish(&pb, g, tau, b, &mut iterations) {
-                consider(p, &mut best);
+            // The polished plan comes with its distance: not evaluated
+            // again.
+            if let Some((p, x)) = polish(&pb, g, tau, b, &mut iterations) {
+                accept(p, x, &mut best);
             }
         }
     }
@@ -1281,7 +1303,7 @@ pub(crate) fn candidates(
         let (k, it) = regime_roots(&pb, g, a, b, &mut roots);
         iterations += it;
         for &tau in roots.iter().take(k) {
-            if let Some(p) = polish(&pb, g, tau, None, &mut iterations) {
+            if let Some((p, _)) = polish(&pb, g, tau, None, &mut iterations) {
                 consider(p, out, &mut n);
             }
         }
@@ -1344,20 +1366,22 @@ pub(crate) fn plan_at_speed(data: &ShapeData, r: &Request, v_p: f64) -> (Plan, f
 /// on the distance computed as the plan is (at most 8): the regime
 /// polynomials' coefficients lose relative precision on motions far smaller
 /// than the limits' scale (a start acceleration of 1e-5·amax from rest),
-/// the plan's own formulas do not.
+/// the plan's own formulas do not. Returns the plan with its distance
+/// (`evaluate`'s, so that [`solve`] need not evaluate it again).
 fn polish(
     pb: &Problem,
     g: &Regime,
     tau: f64,
     best: Option<f64>,
     iterations: &mut u32,
-) -> Option<Plan> {
-    let at = |t: f64| -> Option<(Plan, f64)> {
+) -> Option<(Plan, f64)> {
+    // The plan at `t`, its distance and its residual against `D`.
+    let at = |t: f64| -> Option<(Plan, f64, f64)> {
         let mut p = plan_at(pb, g.s1, g.s2, g.sat1, g.sat2, g.v_sat1, t)?;
         let x = pb.evaluate(&mut p);
-        Some((p, x - pb.d))
+        Some((p, x, x - pb.d))
     };
-    let (mut p, mut f) = at(tau)?;
+    let (mut p, mut x, mut f) = at(tau)?;
     // A root whose plan is already slower than the best found (`best`, the
     // minimum-time solve only) by more than the polish can change a
     // duration cannot become the best: not polished (rare, as the regimes
@@ -1373,14 +1397,14 @@ fn polish(
     let scale = fabs(pb.d)
         + p.duration * (fabs(pb.v1) + fabs(pb.v2) + fabs(p.v_p) + fabs(pb.a1) * p.duration);
     if fabs(f) <= ANYSTATE_SECANT_ULPS * scale {
-        return Some(p);
+        return Some((p, x));
     }
     let (mut t0, mut t1) = (
         tau,
         tau * (1.0 + ANYSTATE_SECANT_STEP) + ANYSTATE_SECANT_FLOOR,
     );
     let (_, mut f0) = (p, f);
-    let mut f1 = at(t1).map_or(f64::NAN, |(_, f)| f);
+    let mut f1 = at(t1).map_or(f64::NAN, |(_, _, f)| f);
     // A root this close to where the regime's plan stops existing (a
     // junction speed within the step of vmax, or the distance of part 2
     // changing sign: a reversal from -vmax back to -vmax whose parts nearly
@@ -1396,7 +1420,7 @@ fn polish(
             break;
         }
         t1 = tau * (1.0 + sign * step) + sign * ANYSTATE_SECANT_FLOOR;
-        f1 = at(t1).map_or(f64::NAN, |(_, f)| f);
+        f1 = at(t1).map_or(f64::NAN, |(_, _, f)| f);
     }
     for _ in 0..8 {
         if f == 0.0 || !(f1 != f0) || !f1.is_finite() {
@@ -1404,9 +1428,10 @@ fn polish(
         }
         *iterations += 1;
         let t2 = t1 - f1 * (t1 - t0) / (f1 - f0);
-        let Some((p2, f2)) = at(t2) else { break };
+        let Some((p2, x2, f2)) = at(t2) else { break };
         if fabs(f2) < fabs(f) {
             p = p2;
+            x = x2;
             f = f2;
         }
         (t0, f0, t1, f1) = (t1, f1, t2, f2);
@@ -1414,7 +1439,7 @@ fn polish(
             break;
         }
     }
-    Some(p)
+    Some((p, x))
 }
 
 /// A lower bound on the dip family's durations, `None` when it has no plan

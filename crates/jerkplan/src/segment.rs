@@ -243,10 +243,11 @@ pub fn plan_segment_from(
     }
     let j1 = if shape == Shape::Smooth { start.j } else { 0.0 };
     if start.a == 0.0 && j1 == 0.0 {
-        match plan_monotone(start.p, p2, start.v, v2, limits, shape) {
+        match monotone(start.p, p2, start.v, v2, limits, shape, false) {
             // What the monotone segment refuses, the any-state planner
             // plans (OutOfRange too: the monotone one gives up on some
-            // round-off-level ramps the other does not need).
+            // round-off-level ramps the other does not need); so its
+            // `Infeasible` needs no reachable speed.
             Err(
                 Error::SpeedAboveLimit { .. }
                 | Error::VelocityAwayFromTarget { .. }
@@ -270,6 +271,22 @@ pub(crate) fn plan_monotone(
     v2: f64,
     limits: &Limits,
     shape: Shape,
+) -> Result<Segment, Error> {
+    monotone(p1, p2, v1, v2, limits, shape, true)
+}
+
+/// [`plan_monotone`]; without `reach` an `Infeasible` refusal carries NaN
+/// for its `reachable_end_speed` instead of the 64-step bisection that
+/// finds it: [`plan_segment_from`] drops that refusal for the any-state
+/// plan (~45 instructions a plan, `docs/anystate.md` eighth round).
+fn monotone(
+    p1: f64,
+    p2: f64,
+    v1: f64,
+    v2: f64,
+    limits: &Limits,
+    shape: Shape,
+    reach: bool,
 ) -> Result<Segment, Error> {
     let v_usable = shape.usable_max_velocity(limits);
     for (value, field) in [(v1, Field::StartVelocity), (v2, Field::EndVelocity)] {
@@ -341,7 +358,11 @@ pub(crate) fn plan_monotone(
         return Err(Error::Infeasible {
             needed_distance: direct,
             distance: dist,
-            reachable_end_speed: sigma * reachable_end_speed(&k, u1, u2, dist),
+            reachable_end_speed: if reach {
+                sigma * reachable_end_speed(&k, u1, u2, dist)
+            } else {
+                f64::NAN
+            },
         });
     }
 
@@ -504,7 +525,20 @@ impl Prepared<'_> {
     /// (`2^3k·a³/j²` rounds to few bits or to 0 for the smallest moves)
     /// never enters the product.
     pub fn distance(&self, x: f64) -> f64 {
-        scalbn(x * self.x_u, 3 * self.scale)
+        scaled(x * self.x_u, 3 * self.scale)
+    }
+}
+
+/// `scalbn(x, k)`, without the call for `k = 0` (every request but a tiny
+/// one, design §8): `scalbn(x, 0)` is `x` exactly, and the libm call cost
+/// ~75 instructions a plan over its six uses (callgrind, `docs/anystate.md`
+/// eighth round).
+#[inline]
+fn scaled(x: f64, k: i32) -> f64 {
+    if k == 0 {
+        x
+    } else {
+        scalbn(x, k)
     }
 }
 
@@ -532,6 +566,24 @@ impl Prepared<'_> {
 fn tiny_scale(st: &State, p2: f64, v2: f64, v_max: f64, units: [f64; 3]) -> i32 {
     let (d, v1, a1) = (p2 - st.p, st.v, st.a);
     let [a_max, v_u, x_u] = units;
+    // Every request of order one leaves here, without the eight `ilogb`s
+    // below (~140 instructions a plan, `docs/anystate.md` eighth round),
+    // with the same answer: a part `|x| ≥ unit·2^(n·T)` (`T` =
+    // `TINY_SCALE_EXPONENT`, `n` its root) has `ilogb(x) − ilogb(unit) ≥
+    // n·T`, so its exponent below is at least `T` and so is `σ`'s: `k = 0`.
+    // The threshold is a power-of-two multiple of the unit, exact while it
+    // is normal (checked; a subnormal or NaN threshold takes the long way).
+    let order_one = |x: f64, unit: f64, n: i32| {
+        let threshold = unit * pow2(n * TINY_SCALE_EXPONENT);
+        threshold >= f64::MIN_POSITIVE && x.is_finite() && fabs(x) >= threshold
+    };
+    if order_one(d, x_u, 3)
+        || order_one(v1, v_u, 2)
+        || order_one(v2, v_u, 2)
+        || order_one(a1, a_max, 1)
+    {
+        return 0;
+    }
     let log2 = |x: f64| {
         if x != 0.0 && x.is_finite() {
             Some(ilogb(fabs(x)))
@@ -560,6 +612,18 @@ fn tiny_scale(st: &State, p2: f64, v2: f64, v_max: f64, units: [f64; 3]) -> i32 
         return 0;
     }
     sigma + TINY_HEADROOM_EXPONENT
+}
+
+/// `2^e` for a normal exponent (`−1022 ≤ e ≤ 1023`, the only ones
+/// [`tiny_scale`] forms), built from its bits; NaN otherwise, which fails
+/// every comparison that uses it.
+#[inline]
+fn pow2(e: i32) -> f64 {
+    if !(-1022..=1023).contains(&e) {
+        f64::NAN
+    } else {
+        f64::from_bits(((e + 1023) as u64) << 52)
+    }
 }
 
 /// A solver for [`plan_any_with`]: the normalised plan to build, and the
@@ -652,11 +716,11 @@ fn plan_any_inner(
     let request = |st: &State, variant_first: bool, variant_last: bool, k: i32| {
         let pos = fabs(p2).max(fabs(st.p));
         anystate::Request {
-            v1: scalbn(st.v, -2 * k) / v_u,
-            a1: (scalbn(st.a, -k) / a_max).clamp(-1.0, 1.0),
-            v2: scalbn(v2, -2 * k) / v_u,
-            d: scalbn(p2 - st.p, -3 * k) / x_u,
-            d_round: ANYSTATE_DISTANCE_ULPS * scalbn(pos, -3 * k) / x_u,
+            v1: scaled(st.v, -2 * k) / v_u,
+            a1: (scaled(st.a, -k) / a_max).clamp(-1.0, 1.0),
+            v2: scaled(v2, -2 * k) / v_u,
+            d: scaled(p2 - st.p, -3 * k) / x_u,
+            d_round: ANYSTATE_DISTANCE_ULPS * scaled(pos, -3 * k) / x_u,
             v_max: if k == 0 { v_max / v_u } else { 1.0 },
             variant_first,
             variant_last,
@@ -753,7 +817,7 @@ fn plan_any_inner(
     } else {
         0
     };
-    let (a_max, t_u_scaled, v_u) = (scalbn(a_max, k), scalbn(t_u, k), scalbn(v_u, 2 * k));
+    let (a_max, t_u_scaled, v_u) = (scaled(a_max, k), scaled(t_u, k), scaled(v_u, 2 * k));
     // The solver's plan for `req` from the (braked) start `b`, with the
     // shape's constants `data`.
     let mut solve_from = |b: &AnyBuilder, data: &ShapeData, req: anystate::Request| {
@@ -1021,17 +1085,14 @@ impl AnyBuilder {
         };
         *piece = q;
         *kind = phase;
-        let end = q.at_local(q.duration);
+        // The builder never reads the jerk: left out, its Horner sum is
+        // not formed (p, v, a are `at_local`'s, bit for bit).
+        let State { p, v, a, .. } = q.at_local(q.duration);
         self.t += q.duration;
-        self.state = end;
+        self.state = State { p, v, a, j: 0.0 };
         self.seg.n_pieces = i + 1;
         if let Some(pt) = self.seg.points.get_mut(i + 1) {
-            *pt = ControlPoint {
-                t: self.t,
-                p: end.p,
-                v: end.v,
-                a: end.a,
-            };
+            *pt = ControlPoint { t: self.t, p, v, a };
         }
     }
 
