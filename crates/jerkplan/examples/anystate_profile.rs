@@ -34,7 +34,11 @@
 //! done
 //! ```
 //!
-//! It prints the number of plans and the total solver iterations.
+//! It prints the number of plans and the total solver iterations. With
+//! `JERKPLAN_PROFILE_CLASSES=1` it prints instead how the random requests'
+//! plans end (their `Case`, whether they brake first, cruise, hold an
+//! acceleration limit), the shares a closed-form fast path per class would
+//! have to cover (`docs/anystate.md`, eighth round).
 
 #[path = "../tests/common/requests.rs"]
 mod requests;
@@ -123,6 +127,10 @@ fn main() {
         }
         return;
     }
+    if std::env::var("JERKPLAN_PROFILE_CLASSES").is_ok() {
+        classes(shape, n);
+        return;
+    }
     let mut rng = SplitMix(1);
     let (mut planned, mut iterations, mut worst) = (0, 0u64, 0u32);
     while planned < n {
@@ -140,4 +148,59 @@ fn main() {
         "{}: {planned} plans, {iterations} solver iterations (worst {worst})",
         shape.name()
     );
+}
+
+/// The shares of the `n` random requests' plans by class (see the module
+/// docs): not timed.
+fn classes(shape: Shape, n: usize) {
+    use jerkplan::Phase;
+    use std::collections::BTreeMap;
+    let mut rng = SplitMix(1);
+    let mut count: BTreeMap<String, (usize, u64)> = BTreeMap::new();
+    let mut planned = 0;
+    while planned < n {
+        let r = make_anystate_request(rng.raw(), false);
+        if !inside(&r) || r.p1 == r.p2 {
+            continue;
+        }
+        planned += 1;
+        let key = match plan_once(&r, shape) {
+            None => "refused".to_string(),
+            Some(s) => {
+                let has = |p: Phase| s.phases().contains(&p);
+                format!(
+                    "{:?}{}{}{}{}",
+                    s.case(),
+                    if r.a1 == 0.0 { ", a1 = 0" } else { "" },
+                    if has(Phase::Brake) { ", brakes" } else { "" },
+                    if has(Phase::VelocityCruise) {
+                        ", cruise"
+                    } else {
+                        ""
+                    },
+                    if has(Phase::AccelerationCruise) {
+                        ", holds amax"
+                    } else {
+                        ""
+                    },
+                )
+            }
+        };
+        let e = count.entry(key).or_insert((0, 0));
+        e.0 += 1;
+        e.1 += plan_once(&r, shape).map_or(0, |s| u64::from(s.solver_iterations()));
+    }
+    let mut rows: Vec<_> = count.into_iter().collect();
+    rows.sort_by_key(|(_, (c, _))| std::cmp::Reverse(*c));
+    println!(
+        "{}: {planned} plans by class (share, mean solver iterations)",
+        shape.name()
+    );
+    for (k, (c, it)) in rows {
+        println!(
+            "  {:5.1} %  {:5.2}  {k}",
+            100.0 * c as f64 / planned as f64,
+            it as f64 / c as f64
+        );
+    }
 }
