@@ -92,6 +92,10 @@ typedef enum jp_error {
   // A prescribed duration is below the shortest the request can take;
   // the message names `duration` and the minimum.
   JP_DURATION_BELOW_MINIMUM = 19,
+  // A stream's clock has run past its horizon (2^42 periods or more,
+  // where a double no longer resolves a tick to 1/1024 of the period):
+  // no push is taken (a stop still is); the message gives the horizon.
+  JP_CLOCK_HORIZON = 20,
   // A core error this version of the binding has no code for (the
   // message says what it is).
   JP_OTHER_CORE_ERROR = 99,

@@ -73,7 +73,7 @@ fn c_constants_are_the_core_names() {
 
 /// Every variant of the core's error (a new one must be added here, where
 /// the check above then asks for its C constant).
-pub(crate) fn core_errors() -> [Error; 19] {
+pub(crate) fn core_errors() -> [Error; 20] {
     let f = Field::MaxJerk;
     [
         Error::NotFinite {
@@ -144,6 +144,9 @@ pub(crate) fn core_errors() -> [Error; 19] {
         Error::DurationBelowMinimum {
             value: 1.0,
             minimum: 2.0,
+        },
+        Error::ClockHorizon {
+            horizon: 8_589_934_592.0,
         },
     ]
 }

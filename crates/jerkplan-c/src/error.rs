@@ -67,6 +67,10 @@ pub enum jp_error {
     /// A prescribed duration is below the shortest the request can take;
     /// the message names `duration` and the minimum.
     JP_DURATION_BELOW_MINIMUM = 19,
+    /// A stream's clock has run past its horizon (2^42 periods or more,
+    /// where a double no longer resolves a tick to 1/1024 of the period):
+    /// no push is taken (a stop still is); the message gives the horizon.
+    JP_CLOCK_HORIZON = 20,
     /// A core error this version of the binding has no code for (the
     /// message says what it is).
     JP_OTHER_CORE_ERROR = 99,
@@ -87,7 +91,7 @@ pub enum jp_error {
 
 impl jp_error {
     /// Every status, for iteration in tests.
-    pub(crate) const ALL: [jp_error; 26] = [
+    pub(crate) const ALL: [jp_error; 27] = [
         jp_error::JP_OK,
         jp_error::JP_NOT_FINITE,
         jp_error::JP_NOT_POSITIVE,
@@ -108,6 +112,7 @@ impl jp_error {
         jp_error::JP_TOO_MANY_SAMPLES,
         jp_error::JP_REPEATS_PREVIOUS,
         jp_error::JP_DURATION_BELOW_MINIMUM,
+        jp_error::JP_CLOCK_HORIZON,
         jp_error::JP_OTHER_CORE_ERROR,
         jp_error::JP_NULL_POINTER,
         jp_error::JP_BAD_HANDLE,
@@ -148,6 +153,7 @@ impl jp_error {
             jp_error::JP_TOO_MANY_SAMPLES => c"JP_TOO_MANY_SAMPLES",
             jp_error::JP_REPEATS_PREVIOUS => c"JP_REPEATS_PREVIOUS",
             jp_error::JP_DURATION_BELOW_MINIMUM => c"JP_DURATION_BELOW_MINIMUM",
+            jp_error::JP_CLOCK_HORIZON => c"JP_CLOCK_HORIZON",
             jp_error::JP_OTHER_CORE_ERROR => c"JP_OTHER_CORE_ERROR",
             jp_error::JP_NULL_POINTER => c"JP_NULL_POINTER",
             jp_error::JP_BAD_HANDLE => c"JP_BAD_HANDLE",

@@ -333,6 +333,15 @@ pub enum Error {
         /// The shortest duration reachable.
         minimum: f64,
     },
+    /// A stream's clock (a tick count times the period) has run past its
+    /// horizon, at least 2^42 periods, beyond which f64 no longer resolves a
+    /// tick to 1/1024 of the period (design §1, "The streams' clock"): no
+    /// push is taken there (a stop still is).
+    ClockHorizon {
+        /// The horizon in seconds at this period
+        /// ([`crate::resolution::clock_horizon`]).
+        horizon: f64,
+    },
 }
 
 impl Error {
@@ -358,6 +367,7 @@ impl Error {
             Error::TooManySamples { .. } => 17,
             Error::RepeatsPrevious => 18,
             Error::DurationBelowMinimum { .. } => 19,
+            Error::ClockHorizon { .. } => 20,
         }
     }
 
@@ -389,6 +399,7 @@ impl Error {
             Error::TooManySamples { .. } => "too-many-samples",
             Error::RepeatsPrevious => "repeats-previous",
             Error::DurationBelowMinimum { .. } => "duration-below-minimum",
+            Error::ClockHorizon { .. } => "clock-horizon",
         }
     }
 
@@ -413,7 +424,7 @@ impl Error {
             Error::Infeasible { .. } => Some(Field::EndVelocity),
             Error::RepeatedWaypoint { .. } | Error::TooFewWaypoints { .. } => Some(Field::Waypoint),
             Error::TooManySamples { .. } => Some(Field::Period),
-            Error::RepeatsPrevious => Some(Field::Point),
+            Error::RepeatsPrevious | Error::ClockHorizon { .. } => Some(Field::Point),
             Error::DurationBelowMinimum { .. } => Some(Field::Duration),
             // The storage asked for is sized by the window's (or path's)
             // way-point count: the caller's `capacity`.
@@ -499,6 +510,14 @@ impl fmt::Display for Error {
                 "duration = {} is below the shortest duration the request can take, {}",
                 Num(value),
                 Num(minimum)
+            ),
+            Error::ClockHorizon { horizon } => write!(
+                f,
+                "point cannot be pushed: the stream's clock has run past its horizon of \
+                 2^42 periods or more ({} s at this period), where f64 no longer resolves \
+                 a tick to 1/1024 of the period; stop() is still taken, start a new stream \
+                 to go on",
+                Num(horizon)
             ),
             Error::LimitOutOfRange {
                 field,
@@ -738,8 +757,8 @@ mod tests {
 
     #[test]
     fn messages_name_the_argument_and_quote_the_value() {
-        let mut buf = [0u8; 256];
-        let cases: [(Error, &str); 5] = [
+        let mut buf = [0u8; 512];
+        let cases: [(Error, &str); 6] = [
             (
                 Error::NotPositive {
                     field: Field::Period,
@@ -774,6 +793,15 @@ mod tests {
                 },
                 "period = 1e-9 gives 47500001 samples, more than the 27777777 one call may \
                  return: use a larger period",
+            ),
+            (
+                Error::ClockHorizon {
+                    horizon: 8589934592.0,
+                },
+                "point cannot be pushed: the stream's clock has run past its horizon of 2^42 \
+                 periods or more (8589934592.0 s at this period), where f64 no longer \
+                 resolves a tick to 1/1024 of the period; stop() is still taken, start a new \
+                 stream to go on",
             ),
         ];
         for (e, want) in cases {

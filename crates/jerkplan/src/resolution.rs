@@ -234,21 +234,58 @@ pub(crate) fn check_push<'l, L: crate::chain::Link + 'l>(
     Ok(())
 }
 
-/// The streams' clock rule (design §1): a stream's clock is a tick count
-/// times `period`, so a motion ending at `end` is played only where f64
-/// still resolves the period there, `ulp(end) ≤ period ·`
-/// [`STREAM_CLOCK_RESOLUTION`]; a piece that does not advance its start
-/// time is then shorter than a tick.
+/// The streams' clock rule (design §1, "The streams' clock"): a stream's
+/// clock is a tick count times `period`, so a time `t` is a tick's to
+/// within 1/2048 of a period, and consecutive ticks are distinct, where
+/// `ulp(t) ≤ period ·` [`STREAM_CLOCK_RESOLUTION`]: before
+/// [`clock_horizon`]`(period)` (at least 2^42 periods). A piece that does
+/// not advance its start time is then shorter than a tick.
 ///
 /// [`STREAM_CLOCK_RESOLUTION`]: crate::tolerance::STREAM_CLOCK_RESOLUTION
-pub(crate) fn clock_resolves(end: f64, period: f64) -> bool {
-    let end = fabs(end);
-    if !end.is_finite() {
+pub(crate) fn clock_resolves(t: f64, period: f64) -> bool {
+    let t = fabs(t);
+    if !t.is_finite() {
         return false;
     }
-    // The next f64 above `end` (finite and non-negative: its bits + 1).
-    let ulp = f64::from_bits(end.to_bits() + 1) - end;
+    // The next f64 above `t` (finite and non-negative: its bits + 1).
+    let ulp = f64::from_bits(t.to_bits() + 1) - t;
     ulp <= period * crate::tolerance::STREAM_CLOCK_RESOLUTION
+}
+
+/// The first time at which the clock no longer resolves `period`
+/// ([`clock_resolves`] holds exactly below it): `2^(f + 53)`, `2^f` the
+/// largest power of two at most `period ·` [`STREAM_CLOCK_RESOLUTION`]
+/// (times in `[2^e, 2^(e+1))` have ulp `2^(e − 52)`). Between 2^42 and
+/// 2^43 periods: 2^33 s (272 years) at 1 ms. Infinite where no finite time
+/// reaches it.
+///
+/// [`STREAM_CLOCK_RESOLUTION`]: crate::tolerance::STREAM_CLOCK_RESOLUTION
+pub(crate) fn clock_horizon(period: f64) -> f64 {
+    let q = period * crate::tolerance::STREAM_CLOCK_RESOLUTION;
+    if !(q > 0.0) || !q.is_finite() {
+        return if q > 0.0 { f64::INFINITY } else { 0.0 };
+    }
+    // q = m·2^x with m in [0.5, 1): the largest 2^f ≤ q is 2^(x − 1).
+    let (_, x) = libm::frexp(q);
+    libm::ldexp(1.0, x.saturating_add(52))
+}
+
+/// The streams' push rule (design §1, "The streams' clock"): a push's
+/// set-points start at the next tick, `now`; every decision after it (a
+/// push, a stop) starts from a later tick, so what the push alone decides
+/// is played from `now` on, and the clock resolves it wherever it is played
+/// before [`clock_horizon`]. A push is therefore refused only where `now`
+/// is at or past the horizon ([`Error::ClockHorizon`]), not where its
+/// motion would end: a far target is taken and played exactly for as long
+/// as the stream runs inside the horizon.
+pub(crate) fn check_clock(now: f64, period: f64) -> Result<(), Error> {
+    if clock_resolves(now, period) {
+        Ok(())
+    } else {
+        Err(Error::ClockHorizon {
+            horizon: clock_horizon(period),
+        })
+    }
 }
 
 #[cfg(test)]
@@ -293,6 +330,23 @@ mod tests {
 
     #[test]
     fn the_clock_resolves_the_period_up_to_2_to_the_42_periods() {
+        // The horizon is where `clock_resolves` turns false, and between
+        // 2^42 and 2^43 periods, for periods of every binade.
+        for period in [1e-3, 1.0 / 1024.0, 4e-3, 0.7, 1.0, 3.0, 1e22, 5e-300] {
+            let h = clock_horizon(period);
+            let below = f64::from_bits(h.to_bits() - 1);
+            assert!(clock_resolves(below, period), "{period}");
+            assert!(!clock_resolves(h, period), "{period}");
+            let periods = h / period;
+            assert!(periods > 4_398_046_511_104.0, "{period}: {periods}");
+            assert!(periods <= 8_796_093_022_208.0, "{period}: {periods}");
+            assert_eq!(check_clock(below, period), Ok(()));
+            assert_eq!(
+                check_clock(h, period),
+                Err(Error::ClockHorizon { horizon: h })
+            );
+        }
+        assert_eq!(clock_horizon(1e-3), 8_589_934_592.0);
         assert!(clock_resolves(1.0, 1e-3));
         assert!(clock_resolves(4.0e9, 1e-3));
         assert!(!clock_resolves(1.8e25, 1e-3));

@@ -148,15 +148,16 @@ pub const RESTART_POINT_ULPS: f64 = 64.0 * f64::EPSILON;
 /// 3.8 of itself at its time).
 pub const TIME_RESOLUTION_ULPS: f64 = 4.0 * f64::EPSILON;
 
-/// A stream's clock is a tick count times the period (design §1): a push
-/// whose motion would end at a time `T` with `ulp(T)` above this fraction
-/// of the period is refused `OutOfRange` (nothing changes). Below it every
-/// tick's time is within 1/1024 of a period of `k·period` and consecutive
-/// ticks are distinct, so a piece f64 cannot tell from its start time
-/// (shorter than half an ulp) lasts under 1/2048 of a period: skipping it
-/// is what sampling does to any piece shorter than a tick. At 1 ms this
-/// allows motions up to 2^42 ms (139 years); the fuzz case's 1.8e25 s is
-/// refused at any period below 4.4e12 s.
+/// A stream's clock is a tick count times the period (design §1, "The
+/// streams' clock"): while `ulp(t)` is at most this fraction of the period
+/// every tick's time is within 1/2048 of a period of `k·period` and
+/// consecutive ticks are distinct, so a piece f64 cannot tell from its
+/// start time (shorter than half an ulp) lasts under 1/2048 of a period:
+/// skipping it is what sampling does to any piece shorter than a tick. That
+/// holds below the clock's horizon, 2^42 to 2^43 periods (2^33 s, 272 years,
+/// at 1 ms); a push whose next tick is past it is refused
+/// [`crate::Error::ClockHorizon`] (nothing changes), however far a push's
+/// motion ends.
 pub const STREAM_CLOCK_RESOLUTION: f64 = 1.0 / 1024.0;
 
 /// The sampling rule's `ε` ([`crate::sampling`]): a tick `k·period` closer

@@ -4,7 +4,8 @@
 //! `TIME_RESOLUTION_ULPS` of the path's largest coordinate magnitude on
 //! some axis; every other plan is planned, each way point at its time to
 //! within that resolution. The same rule in every planner and stream; a
-//! stream's push is also refused where its clock cannot resolve the period.
+//! stream's push is also refused once its clock is past its horizon (2^42
+//! periods or more, `stream::clock_tests`), not where its motion ends.
 
 use jerkplan::motion::MotionLimits;
 use jerkplan::orientation::{Orientations, RotationPlan};
@@ -191,7 +192,8 @@ fn tiny_planned(tiny: &[f64], dim: usize) -> usize {
 /// resolution 3.3e10), loses 3.8 on x at 1.8e25 s far below it: planned by
 /// every planner, each way point at its time to within the resolution
 /// (before this rule through mode refused it; the others planned it with
-/// no promise). Its push into a stream at 1 ms is refused by the clock.
+/// no promise). Its push into a stream at 1 ms is taken (the clock's rule
+/// is on the push's first tick).
 #[test]
 fn the_huge_case_is_planned_within_the_resolution_by_every_planner() {
     let limits = Limits::new(2.0, 0.001, 0.1).unwrap();
@@ -248,12 +250,13 @@ fn run_to_end(mut next: impl FnMut(&mut [f64; 2]) -> (f64, Status)) -> (Vec<f64>
     }
 }
 
-/// The huge case pushed into a stream at 1 ms: refused `OutOfRange` by the
-/// clock rule (`ThroughStream`, `TubeStream`), nothing changes; at a
-/// period of 1e22 s taken, ending exactly at its end. The tiny path is
+/// The huge case pushed into a stream at 1 ms: taken (the clock rule is on
+/// the push's first tick, not on its motion's end at 1.8e25 s), and a stop
+/// reaches rest; at a period of 1e22 s taken, ending exactly at its end.
+/// (A push past the clock's horizon is refused: `stream::clock_tests`.) The tiny path is
 /// taken by every stream and ends exactly at its end.
 #[test]
-fn a_lost_push_is_refused_and_the_stream_goes_on_unchanged() {
+fn a_far_push_is_taken_by_every_stream_and_a_stop_reaches_rest() {
     // The streams' storage (eight legs and pieces of 16 axes each) lives
     // on the stack: a thread with room for it.
     std::thread::Builder::new()
@@ -270,17 +273,31 @@ fn lost_push() {
     let path_limits = PathLimits::Norm(limits);
     let tiny = Limits::new(1.0, 10.0, 200.0).unwrap();
     for shape in Shape::ALL {
-        // At 1 ms the clock cannot resolve the period at 1.8e25 s: the
-        // push to way point 1 is refused and nothing changes.
+        // At 1 ms the clock cannot resolve the period at 1.8e25 s, but the
+        // pushes' set-points start at the next tick, inside the clock's
+        // horizon (design §1, "The streams' clock"): both pushes taken
+        // (before, the first was refused `OutOfRange`), and a stop after
+        // a second of motion reaches rest within 5 s (amax 0.001, jmax 0.1).
         let mut s =
             ThroughStream::new([ThroughLeg::default(); 8], &motion, 1e-3, shape, &HUGE[..2])
                 .unwrap();
-        assert_eq!(
-            s.push(&HUGE[2..4]),
-            Err(Error::OutOfRange),
-            "ThroughStream {shape:?}"
+        s.push(&HUGE[2..4]).unwrap();
+        s.push(&HUGE[4..6]).unwrap();
+        assert!(s.time_to_end() > 1e25, "ThroughStream {shape:?}");
+        let mut p = [0.0; 2];
+        for _ in 0..1000 {
+            s.next(&mut p, &mut [0.0; 2], &mut [0.0; 2], &mut [0.0; 2]);
+        }
+        s.stop().unwrap();
+        let (times, _) = run_to_end(|p| {
+            let sp = s.next(p, &mut [0.0; 2], &mut [0.0; 2], &mut [0.0; 2]);
+            (sp.t, sp.status)
+        });
+        assert!(
+            times.len() < 5000,
+            "ThroughStream {shape:?}: {}",
+            times.len()
         );
-        assert_eq!(s.time_to_end(), 0.0, "ThroughStream {shape:?}: unchanged");
         let mut s = TubeStream::new(
             [TubePiece::default(); 8],
             &path_limits,
@@ -290,12 +307,18 @@ fn lost_push() {
             &HUGE[..2],
         )
         .unwrap();
-        assert_eq!(
-            s.push(&HUGE[2..4]),
-            Err(Error::OutOfRange),
-            "TubeStream {shape:?}"
-        );
-        assert_eq!(s.time_to_end(), 0.0, "TubeStream {shape:?}: unchanged");
+        s.push(&HUGE[2..4]).unwrap();
+        s.push(&HUGE[4..6]).unwrap();
+        assert!(s.time_to_end() > 1e25, "TubeStream {shape:?}");
+        for _ in 0..1000 {
+            s.next(&mut p, &mut [0.0; 2], &mut [0.0; 2], &mut [0.0; 2]);
+        }
+        s.stop().unwrap();
+        let (times, _) = run_to_end(|p| {
+            let sp = s.next(p, &mut [0.0; 2], &mut [0.0; 2], &mut [0.0; 2]);
+            (sp.t, sp.status)
+        });
+        assert!(times.len() < 5000, "TubeStream {shape:?}: {}", times.len());
         // At 1e22 s it can: both pushes taken, and the stream rests exactly
         // at the end.
         let mut s =

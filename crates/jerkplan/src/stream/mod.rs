@@ -35,6 +35,8 @@
 //! around the way points (design §15).
 
 mod brake;
+#[cfg(test)]
+mod clock_tests;
 mod config;
 mod restart;
 mod ring;

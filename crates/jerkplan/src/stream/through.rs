@@ -482,6 +482,13 @@ impl<B: AsRef<[ThroughLeg]> + AsMut<[ThroughLeg]>> ThroughStream<B> {
         self.tick as f64 * self.period
     }
 
+    /// Moves the clock to `tick` (tests only: a stream that has run that
+    /// long, design §1 "The streams' clock").
+    #[cfg(test)]
+    pub(crate) fn set_tick_for_tests(&mut self, tick: u64) {
+        self.tick = tick;
+    }
+
     /// The sampling period.
     pub fn period(&self) -> f64 {
         self.period
@@ -574,10 +581,11 @@ impl<B: AsRef<[ThroughLeg]> + AsMut<[ThroughLeg]>> ThroughStream<B> {
     /// [`Field::Point`]), a full storage ([`Error::WindowFull`]: push
     /// again once the arm has passed a way point), while stopping
     /// ([`Error::Stopping`]), or a rest-to-rest motion the planner refuses
-    /// (its error), or a motion that would end where the clock no longer
-    /// resolves the period, or a leg f64 cannot tell from its start time
-    /// that loses more than the resolution of the coordinates
-    /// ([`Error::OutOfRange`], design §1). On an error nothing changes.
+    /// (its error), or a push once the stream's clock has run past its
+    /// horizon of 2^42 periods or more ([`Error::ClockHorizon`]), or a leg
+    /// f64 cannot tell from its start time that loses more than the
+    /// resolution of the coordinates ([`Error::OutOfRange`], design §1). On
+    /// an error nothing changes.
     pub fn push(&mut self, point: &[f64]) -> Result<PushOutcome, Error> {
         let dim = self.plan.dim;
         check_point(point, dim, Field::Point, Field::Point)?;
@@ -593,6 +601,10 @@ impl<B: AsRef<[ThroughLeg]> + AsMut<[ThroughLeg]>> ThroughStream<B> {
                 capacity: self.capacity(),
             });
         }
+        // The clock rule (design §1): what this push decides is played from
+        // the next tick on, so only that tick must be inside the clock's
+        // horizon; a far target is taken however far its motion ends.
+        crate::resolution::check_clock(now, self.period)?;
         let d = ..dim;
         let last = self.last;
         let q = last.get(d).unwrap_or(&[]);
@@ -666,10 +678,10 @@ impl<B: AsRef<[ThroughLeg]> + AsMut<[ThroughLeg]>> ThroughStream<B> {
 
     /// The time-resolution rule (design §1) on `new`, the legs a push
     /// writes after the first `kept` legs of the ring, under the
-    /// magnitudes `scale`, and the clock rule on their end:
-    /// `Err(OutOfRange)` where a leg f64 cannot tell from its start time
-    /// loses more than the resolution, or where the motion would end beyond
-    /// the clock's resolution of the period.
+    /// magnitudes `scale`: `Err(OutOfRange)` where a leg f64 cannot tell
+    /// from its start time loses more than the resolution. Where the motion
+    /// ends is not the clock's concern (the push's clock rule is on its
+    /// first tick: [`crate::resolution::check_clock`]).
     fn resolved(&self, scale: &[f64], kept: usize, new: &[ThroughLeg]) -> Result<(), Error> {
         let legs = self.legs.as_ref();
         let ring = &self.ring;
@@ -681,14 +693,7 @@ impl<B: AsRef<[ThroughLeg]> + AsMut<[ThroughLeg]>> ThroughStream<B> {
             new,
             ThroughLeg::duration,
         )?;
-        // The clock rule (design §1): the motion must end where f64 still
-        // resolves the period.
-        match new.last() {
-            Some(l) if !crate::resolution::clock_resolves(l.end(), self.period) => {
-                Err(Error::OutOfRange)
-            }
-            _ => Ok(()),
-        }
+        Ok(())
     }
 
     /// `point` is now the last way point, `before` the rest-to-rest

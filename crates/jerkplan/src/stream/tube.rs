@@ -1388,6 +1388,13 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
         self.tick as f64 * self.period
     }
 
+    /// Moves the clock to `tick` (tests only: a stream that has run that
+    /// long, design §1 "The streams' clock").
+    #[cfg(test)]
+    pub(crate) fn set_tick_for_tests(&mut self, tick: u64) {
+        self.tick = tick;
+    }
+
     /// The sampling period.
     pub fn period(&self) -> f64 {
         self.period
@@ -1499,11 +1506,11 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
     /// ([`Error::RepeatsPrevious`]), a
     /// full storage ([`Error::WindowFull`]: push again once the arm has
     /// passed a way point), while stopping ([`Error::Stopping`]), or a line
-    /// the planner refuses (its error), or a motion that would end where the
-    /// clock no longer resolves the period, or a piece f64 cannot tell from
-    /// its start time that loses more than the resolution of the
-    /// coordinates ([`Error::OutOfRange`], design §1). On an error nothing
-    /// changes.
+    /// the planner refuses (its error), or a push once the stream's clock
+    /// has run past its horizon of 2^42 periods or more
+    /// ([`Error::ClockHorizon`]), or a piece f64 cannot tell from its start
+    /// time that loses more than the resolution of the coordinates
+    /// ([`Error::OutOfRange`], design §1). On an error nothing changes.
     pub fn push(&mut self, point: &[f64]) -> Result<PushOutcome, Error> {
         let dim = self.rule.dim;
         check_point(point, dim, Field::Point, Field::Point)?;
@@ -1519,6 +1526,10 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
             // A zero-length segment has no direction (as `Stream`).
             return Err(Error::RepeatsPrevious);
         }
+        // The clock rule (design §1): what this push decides is played from
+        // the next tick on, so only that tick must be inside the clock's
+        // horizon; a far target is taken however far its motion ends.
+        crate::resolution::check_clock(now, self.period)?;
         let room = self.capacity() - self.ring.len();
         let mut scale = self.scale;
         crate::resolution::grow_scale(&mut scale, point);
@@ -1569,11 +1580,11 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
         if let Some(run) = self.dense.take() {
             // An extension with a piece f64 cannot tell from its start time
             // is not taken (design §1): the push stops at the run's last
-            // way point instead, and the rule decides that.
-            let period = self.period;
-            let extension = self.extend_run(&run, &w, now).filter(|(_, x)| {
-                !x.collapses() && crate::resolution::clock_resolves(x.end(), period)
-            });
+            // way point instead, and the rule decides that. Where it ends
+            // is no concern of the clock's (checked at `now` above).
+            let extension = self
+                .extend_run(&run, &w, now)
+                .filter(|(_, x)| !x.collapses());
             if let Some((next, x)) = extension {
                 self.scale = scale;
                 let outcome = self.apply(x);
@@ -1672,10 +1683,10 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
 
     /// The time-resolution rule (design §1) on `new`, the pieces a push
     /// writes after the first `kept` pieces of the ring, under the
-    /// magnitudes `scale`, and the clock rule on their end:
-    /// `Err(OutOfRange)` where a piece f64 cannot tell from its start time
-    /// loses more than the resolution, or where the motion would end beyond
-    /// the clock's resolution of the period.
+    /// magnitudes `scale`: `Err(OutOfRange)` where a piece f64 cannot tell
+    /// from its start time loses more than the resolution. Where the motion
+    /// ends is not the clock's concern (the push's clock rule is on its
+    /// first tick: [`crate::resolution::check_clock`]).
     fn resolved(&self, scale: &[f64], kept: usize, new: &[TubePiece]) -> Result<(), Error> {
         let pieces = self.pieces.as_ref();
         let ring = &self.ring;
@@ -1687,14 +1698,7 @@ impl<B: AsRef<[TubePiece]> + AsMut<[TubePiece]>> TubeStream<B> {
             new,
             TubePiece::duration,
         )?;
-        // The clock rule (design §1): the motion must end where f64 still
-        // resolves the period.
-        match new.last() {
-            Some(p) if !crate::resolution::clock_resolves(end(p), self.period) => {
-                Err(Error::OutOfRange)
-            }
-            _ => Ok(()),
-        }
+        Ok(())
     }
 
     /// `point` is now the last way point, `corner` the one chosen at the

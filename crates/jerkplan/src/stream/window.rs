@@ -103,9 +103,11 @@ pub(super) struct Request<'p> {
 impl<B: StreamBuffers> Stream<B> {
     /// Adds a way point at the end of the motion (`speed`: requested speed
     /// through it, absolute; `tightness`: its blend distance, default the
-    /// stream's). Refused when the window is full ([`Error::WindowFull`]) or
-    /// while stopping ([`Error::Stopping`]); nothing is ever dropped or
-    /// reordered. A stream with orientations takes [`Stream::push_oriented`].
+    /// stream's). Refused when the window is full ([`Error::WindowFull`]),
+    /// while stopping ([`Error::Stopping`]) or once the stream's clock has
+    /// run past its horizon of 2^42 periods or more ([`Error::ClockHorizon`],
+    /// design §1; how far the motion ends is never refused by the clock);
+    /// nothing is ever dropped or reordered. A stream with orientations takes [`Stream::push_oriented`].
     pub fn push(
         &mut self,
         point: &[f64],
@@ -160,6 +162,10 @@ impl<B: StreamBuffers> Stream<B> {
         if self.stopping && self.status() != Status::Done {
             return Err(Error::Stopping);
         }
+        // The clock rule (design §1), as the other streams': what this push
+        // decides is played from the next tick on, so only that tick must
+        // be inside the clock's horizon.
+        crate::resolution::check_clock(self.time(), self.period)?;
         self.stopping = false;
         match self.pending {
             Some(pending) => self.extend_pending(pending, &req),

@@ -647,14 +647,4 @@ impl Extension {
         run || collapses(t, self.corner.duration())
             || collapses(t + self.corner.duration(), self.tail.duration())
     }
-
-    /// When the motion ends once it is written: its last line's end.
-    pub(super) fn end(&self) -> f64 {
-        let t = match (&self.first, &self.motion) {
-            (Some(_), _) => self.corner.start,
-            (None, Some(m)) => self.start + m.duration(),
-            (None, None) => self.start,
-        };
-        t + self.tail.duration()
-    }
 }
