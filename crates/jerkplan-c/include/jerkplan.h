@@ -1071,6 +1071,24 @@ enum jp_error jp_stream_take_over_proof(const struct jp_stream *s,
                                         double *t_in,
                                         double *peak);
 
+// What is proven of a rotating take-over's angular brake
+// (`jp_stream_new_moving_oriented` with a start angular velocity or
+// acceleration; design §11, "A rotating arm"), as
+// `jp_stream_take_over_proof` of the translation: `*proven` is 1, `|ω|`
+// is within the angular `vmax` from `*t_in` on (0: throughout) and at
+// most `*peak` over the brake; `|dω|` and `|ddω|` keep the angular `amax`
+// and `jmax` throughout. Every other stream: `*proven` is 0 and `*t_in`,
+// `*peak` are NaN. `t_in` and `peak` may be NULL (not wanted); `proven`
+// may not.
+//
+// # Safety
+// `s` is NULL or a live handle not being changed by another thread;
+// `proven` is NULL or writable; `t_in` and `peak` NULL or writable.
+enum jp_error jp_stream_take_over_angular_proof(const struct jp_stream *s,
+                                                int32_t *proven,
+                                                double *t_in,
+                                                double *peak);
+
 // Time of the next set-point, `k·period` after `k` calls of
 // `jp_stream_next`, in `*t`.
 //

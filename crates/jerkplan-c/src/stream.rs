@@ -870,6 +870,46 @@ pub unsafe extern "C" fn jp_stream_take_over_proof(
     })
 }
 
+/// What is proven of a rotating take-over's angular brake
+/// (`jp_stream_new_moving_oriented` with a start angular velocity or
+/// acceleration; design §11, "A rotating arm"), as
+/// `jp_stream_take_over_proof` of the translation: `*proven` is 1, `|ω|`
+/// is within the angular `vmax` from `*t_in` on (0: throughout) and at
+/// most `*peak` over the brake; `|dω|` and `|ddω|` keep the angular `amax`
+/// and `jmax` throughout. Every other stream: `*proven` is 0 and `*t_in`,
+/// `*peak` are NaN. `t_in` and `peak` may be NULL (not wanted); `proven`
+/// may not.
+///
+/// # Safety
+/// `s` is NULL or a live handle not being changed by another thread;
+/// `proven` is NULL or writable; `t_in` and `peak` NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn jp_stream_take_over_angular_proof(
+    s: *const jp_stream,
+    proven: *mut i32,
+    t_in: *mut f64,
+    peak: *mut f64,
+) -> jp_error {
+    guard_status(|| {
+        // Every pointer checked before anything is written.
+        let proven = output(proven, "proven is NULL")?;
+        let (t_in, peak) = (optional_out(t_in)?, optional_out(peak)?);
+        // SAFETY: forwarded contract.
+        let proof = unsafe { get(s) }?.take_over_angular_proof();
+        let (t, bound) = proof.map_or((f64::NAN, f64::NAN), |p| (p.t_in, p.peak));
+        // SAFETY: each non-NULL and aligned (checked), writable (contract).
+        unsafe {
+            proven.write(i32::from(proof.is_some()));
+            for (ptr, value) in [(t_in, t), (peak, bound)] {
+                if let Some(ptr) = ptr {
+                    ptr.write(value);
+                }
+            }
+        }
+        Ok(())
+    })
+}
+
 /// Time of the next set-point, `k·period` after `k` calls of
 /// `jp_stream_next`, in `*t`.
 ///

@@ -810,6 +810,30 @@ stream_pymethods!(Stream {
         self.inner.take_over_proof().map(|p| (p.t_in, p.peak))
     }
 
+    /// What is proven of a rotating take-over's angular brake (design §11,
+    /// "A rotating arm"): ``(t_in, peak)`` as :attr:`take_over_proof`, of
+    /// ``|ω|`` under ``angular_limits``: within its ``vmax`` from ``t_in``
+    /// on (0: throughout), at most ``peak`` over the brake; ``|dω|`` and
+    /// ``|ddω|`` within ``amax`` and ``jmax`` throughout. ``None`` without
+    /// a start angular velocity or acceleration. :attr:`take_over_proof`
+    /// is the translation's.
+    ///
+    /// >>> import jerkplan as jp
+    /// >>> s = jp.Stream(jp.Limits(1.0, 5.0, 50.0), 0.001, start=[0.0, 0.0],
+    /// ...               shape="constant-jerk", start_orientation=[1, 0, 0, 0],
+    /// ...               angular_limits=jp.Limits(0.1, 5.0, 50.0),
+    /// ...               start_angular_velocity=[0.0, 0.0, 0.1],
+    /// ...               start_angular_acceleration=[4.0, 0.0, 0.0])
+    /// >>> t_in, peak = s.take_over_angular_proof
+    /// >>> round(t_in, 3), round(peak, 3)
+    /// (0.156, 0.176)
+    /// >>> s.take_over_proof is None
+    /// True
+    #[getter]
+    fn take_over_angular_proof(&self) -> Option<(f64, f64)> {
+        self.inner.take_over_angular_proof().map(|p| (p.t_in, p.peak))
+    }
+
     /// The default tightness of way points pushed without one.
     #[getter]
     fn tightness(&self) -> f64 {

@@ -651,3 +651,106 @@ fn a_rotating_arm_is_taken_over() {
         }
     }
 }
+
+/// Design §11, "A rotating arm": the angular brake of a rotating take-over
+/// is certified as the translation's stop first is
+/// (`Stream::take_over_angular_proof`; before, `take_over_proof` reported
+/// only the translation's, `None` here, and nothing reported the brake's).
+/// Three starts under angular limits `wmax` / 5 / 50: spinning with a
+/// speed-up across (wmax 1; the start whose equal jerk split exceeds
+/// `|ω| = 1`: the certificate must pick another stop, proven throughout),
+/// at the limit 0.1 with 4 across it (`|ω|` grows at once: a brake back
+/// inside, `t_in > 0`), and slowing along its axis (wmax 1; a one-axis
+/// frame). At every tick `|ω| ≤ wmax` from `t_in` on and `≤ peak` before,
+/// `|dω| ≤ 5`, `|ddω| ≤ 50`; the brake ends at rest.
+#[test]
+fn the_angular_brake_is_certified_as_the_translation_is() {
+    let lim = Limits::new(1.0, 5.0, 50.0).unwrap();
+    let starts: [([f64; 3], [f64; 3], f64); 3] = [
+        (
+            [
+                -0.16882525782319618,
+                0.6061369502782382,
+                -0.7088870451164291,
+            ],
+            [
+                -3.0319667746430583,
+                -1.3253415518204157,
+                -2.5093589458632186,
+            ],
+            1.0,
+        ),
+        ([0.0, 0.0, 0.1], [4.0, 0.0, 0.0], 0.1),
+        ([0.0, 0.6, 0.0], [0.0, -2.0, 0.0], 1.0),
+    ];
+    let norm = |x: [f64; 3]| (x[0] * x[0] + x[1] * x[1] + x[2] * x[2]).sqrt();
+    let tol = 1.0 + LIMIT_RELATIVE;
+    for shape in Shape::ALL {
+        for (w0, dw0, wmax) in starts {
+            let what = format!("{shape:?} {w0:?} {dw0:?}");
+            let alim = Limits::new(wmax, 5.0, 50.0).unwrap();
+            let throughout = wmax == 1.0;
+            let mut s = Stream::new_moving_oriented(
+                OrientedArrayBuffers::<2, 8>::new(),
+                StreamLimits::Norm(lim),
+                alim,
+                DT,
+                shape,
+                0.05,
+                &[0.0, 0.0],
+                &[1.0, 0.0, 0.0, 0.0],
+                &[0.0, 0.0],
+                &[0.0, 0.0],
+                &w0,
+                &dw0,
+            )
+            .unwrap();
+            assert_eq!(
+                s.take_over_proof(),
+                None,
+                "{what}: the translation is at rest"
+            );
+            let proof = s.take_over_angular_proof().expect(&what);
+            assert_eq!(proof.t_in == 0.0, throughout, "{what}: {proof:?}");
+            if throughout {
+                assert!(proof.peak <= wmax * tol, "{what}: {proof:?}");
+            } else {
+                assert!(
+                    proof.peak > wmax && proof.peak < f64::INFINITY,
+                    "{what}: {proof:?}"
+                );
+            }
+            let (mut p, mut v, mut a, mut j) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 2]);
+            let mut before = 0.0f64;
+            let mut rest = false;
+            for _ in 0..20_000 {
+                let sp = s.next(&mut p, &mut v, &mut a, &mut j);
+                let o = s.orientation().unwrap();
+                let wn = norm(o.w);
+                if sp.t >= proof.t_in {
+                    assert!(wn <= wmax * tol, "{what} t {}: |w| {wn}", sp.t);
+                } else {
+                    before = before.max(wn);
+                    assert!(wn <= proof.peak, "{what} t {}: |w| {wn}", sp.t);
+                }
+                assert!(norm(o.dw) <= 5.0 * tol, "{what} t {}: dw {:?}", sp.t, o.dw);
+                assert!(
+                    norm(o.ddw) <= 50.0 * tol,
+                    "{what} t {}: ddw {:?}",
+                    sp.t,
+                    o.ddw
+                );
+                if sp.status == Status::Done {
+                    assert_eq!((o.w, o.dw), ([0.0; 3], [0.0; 3]), "{what}: at rest");
+                    rest = true;
+                    break;
+                }
+            }
+            assert!(rest, "{what}: not at rest");
+            if !throughout {
+                // Over the limit before `t_in`: a brake, not a stop within it.
+                assert!(before > 1.5 * wmax, "{what}: {before}");
+            }
+        }
+    }
+}

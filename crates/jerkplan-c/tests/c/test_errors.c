@@ -1130,6 +1130,14 @@ static void stream_moving_oriented(void) {
                                              sizeof msg),
                JP_OK);
   CHECK(s != NULL);
+  /* Not rotating: no angular brake, no certificate (NaN written). */
+  {
+    int32_t proven = -1;
+    double t_in = 0.0, peak = 0.0;
+    CHECK(jp_stream_take_over_angular_proof(s, &proven, &t_in, &peak) == JP_OK);
+    CHECK(proven == 0 && isnan(t_in) && isnan(peak));
+    CHECK(jp_stream_take_over_angular_proof(s, NULL, &t_in, NULL) == JP_NULL_POINTER);
+  }
   CHECK(jp_stream_next(s, p, v, a, j, 3, &sp) == JP_OK);
   CHECK(fabs(v[0] - 0.4) < 1e-12 && fabs(a[1] - 1.0) < 1e-9);
   CHECK(jp_stream_orientation(s, q, w, dw, ddw) == JP_OK);
@@ -1180,6 +1188,15 @@ static void stream_rotating_take_over(void) {
                                                start, TURNS[0], v0, a0, w0, dw0, &s, msg,
                                                sizeof msg),
                  JP_OK);
+    /* The angular brake is certified as the translation's stop is
+     * (|ω| = 1.04 under 2: within it throughout). */
+    {
+      int32_t proven = 0;
+      double t_in = -1.0, peak = 0.0;
+      CHECK(jp_stream_take_over_angular_proof(s, &proven, &t_in, &peak) == JP_OK);
+      CHECK(proven == 1 && t_in == 0.0 && peak >= norm3(w0) &&
+            within(peak, ANGULAR.max_velocity));
+    }
     if (pass == 0) {
       CHECK_STATUS(
           jp_stream_push_oriented(s, goal, 3, TURNS[1], NAN, NAN, &outcome, msg, sizeof msg),

@@ -749,6 +749,15 @@ impl Spin {
     pub(super) fn end(&self) -> [f64; 4] {
         self.knots.last().copied().unwrap_or_default()
     }
+
+    /// What is proven of `|ω|` over the brake: the certificate of the
+    /// translation's stop first ([`certify`], or [`line_proof`] where `ω₀`
+    /// and `α₀` are parallel) under the angular limits (design §11, "A
+    /// rotating arm"); `|dω|` and `|ddω|` hold by the same split. Always
+    /// `Some` for a planned brake (norm limits always carry one).
+    fn proof(&self) -> Option<TakeOverProof> {
+        self.omega.proof
+    }
 }
 
 impl<B: StreamBuffers> Stream<B> {
@@ -865,6 +874,38 @@ impl<B: StreamBuffers> Stream<B> {
     /// ```
     pub fn take_over_proof(&self) -> Option<TakeOverProof> {
         self.lead.as_ref().and_then(|l| l.proof)
+    }
+
+    /// What is proven of a rotating take-over's angular brake (design §11,
+    /// "A rotating arm"; [`Stream::new_moving_oriented`] with a start
+    /// angular velocity or acceleration): the brake is the translation's
+    /// stop first under the angular limits, `ω` in the place of `v`, and
+    /// is certified the same way ([`TakeOverProof`]): `|ω| ≤ vmax` of the
+    /// angular limits from `t_in` on (0: throughout), `|ω| ≤ peak` over
+    /// the whole brake, and `|dω|`, `|ddω|` within `amax`, `jmax` of the
+    /// angular limits throughout (the jerk split keeps both norms; for a
+    /// start outside the angular limits, inside them from the quickest
+    /// brake on). `None` for every stream without a rotating take-over.
+    /// [`Stream::take_over_proof`] is the translation's.
+    ///
+    /// ```
+    /// use jerkplan::stream::{OrientedArrayBuffers, Stream, StreamLimits};
+    /// use jerkplan::tolerance::LIMIT_RELATIVE;
+    /// use jerkplan::{Limits, Shape};
+    /// let lim = StreamLimits::Norm(Limits::new(1.0, 5.0, 50.0).unwrap());
+    /// let alim = Limits::new(2.0, 10.0, 100.0).unwrap();
+    /// let make = |w: &[f64; 3], dw: &[f64; 3]| Stream::new_moving_oriented(
+    ///     OrientedArrayBuffers::<2, 8>::new(), lim, alim, 0.001, Shape::Sine, 0.05,
+    ///     &[0.0, 0.0], &[1.0, 0.0, 0.0, 0.0], &[0.0, 0.0], &[0.0, 0.0], w, dw,
+    /// ).unwrap();
+    /// // Spinning about z and speeding up about x: proven throughout.
+    /// let proof = make(&[0.0, 0.0, 1.0], &[4.0, 0.0, 0.0]).take_over_angular_proof().unwrap();
+    /// assert!(proof.t_in == 0.0 && proof.peak <= 2.0 * (1.0 + LIMIT_RELATIVE));
+    /// // No rotation: no angular brake.
+    /// assert_eq!(make(&[0.0; 3], &[0.0; 3]).take_over_angular_proof(), None);
+    /// ```
+    pub fn take_over_angular_proof(&self) -> Option<TakeOverProof> {
+        self.spin.as_ref().and_then(Spin::proof)
     }
 
     /// Whether tick `k` is in the take-over's stop (before its end, by the
