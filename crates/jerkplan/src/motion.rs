@@ -152,11 +152,11 @@ pub struct MotionOptions {
 
 /// How the axes are represented.
 #[derive(Clone, Copy, Debug, PartialEq)]
-enum Form {
+enum Form<const N: usize = MAX_AXES> {
     /// Axis `k` follows `segments[k]`.
     PerAxis,
     /// Axis `k` is `p1[k] + u[k]·s(t)`, `s` = `segments[0]` (from 0).
-    Line([f64; MAX_AXES]),
+    Line([f64; N]),
 }
 
 /// A planned motion of `n` axes: evaluate it at any time, sample it at a
@@ -173,15 +173,20 @@ enum Form {
 /// m.at(m.duration(), &mut p, &mut v, &mut a, &mut j);
 /// assert_eq!((p, v), ([1.0, -0.5], [0.0, 0.0]));
 /// ```
+///
+/// `N` is its storage in axes ([`MAX_AXES`] unless said): the crate holds
+/// a motion of at most `N` axes in a `Motion<N>` where that saves memory,
+/// as a rotating take-over's angular brake holds its two-axis frame
+/// (design §11), evaluated exactly as the motion it was narrowed from.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Motion {
+pub struct Motion<const N: usize = MAX_AXES> {
     n: usize,
-    form: Form,
-    segments: [Option<Segment>; MAX_AXES],
-    p1: [f64; MAX_AXES],
+    form: Form<N>,
+    segments: [Option<Segment>; N],
+    p1: [f64; N],
     /// The exact end state per axis (the line's end is set exactly).
-    end: [(f64, f64); MAX_AXES],
-    axis_durations: [f64; MAX_AXES],
+    end: [(f64, f64); N],
+    axis_durations: [f64; N],
     duration: f64,
     sync: Sync,
     velocity_control: bool,
@@ -676,6 +681,35 @@ impl Motion {
         m
     }
 
+    /// The same motion held in `M` axes of storage: `None` where it has
+    /// more than `M` axes. Every evaluation ([`Motion::axis_at`],
+    /// [`Motion::at`], the durations) is the original's, bit for bit: they
+    /// read only the first [`Motion::axes`] axes, all copied.
+    pub(crate) fn narrowed<const M: usize>(&self) -> Option<Motion<M>> {
+        if self.n > M {
+            return None;
+        }
+        let first =
+            |x: &[f64]| -> [f64; M] { core::array::from_fn(|k| x.get(k).copied().unwrap_or(0.0)) };
+        Some(Motion {
+            n: self.n,
+            form: match &self.form {
+                Form::PerAxis => Form::PerAxis,
+                Form::Line(u) => Form::Line(first(u)),
+            },
+            segments: core::array::from_fn(|k| self.segments.get(k).copied().flatten()),
+            p1: first(&self.p1),
+            end: core::array::from_fn(|k| self.end.get(k).copied().unwrap_or((0.0, 0.0))),
+            axis_durations: first(&self.axis_durations),
+            duration: self.duration,
+            sync: self.sync,
+            velocity_control: self.velocity_control,
+            duration_moved: self.duration_moved,
+        })
+    }
+}
+
+impl<const N: usize> Motion<N> {
     /// Number of axes.
     pub fn axes(&self) -> usize {
         self.n
@@ -805,7 +839,9 @@ impl Motion {
             set(j, k, s.j);
         }
     }
+}
 
+impl Motion {
     /// Samples every `period` (finite, > 0): `t = k·period` below
     /// `T − ε·period`, then `T` (the rule of [`crate::sampling`]).
     ///

@@ -191,9 +191,13 @@ fn unit(x: &[f64]) -> Option<[f64; MAX_STREAM_AXES]> {
 
 /// A take-over's stop first: the motion, in the stream's axes or (norm
 /// limits) in the start's [`Frame`] from `p0`.
+///
+/// `N` is its motion's storage in axes: a rotating take-over's angular
+/// brake ([`Spin`]) holds its frame's two axes only (`Lead<2>`, design
+/// §11), the stream's translation the stream's axes.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(super) struct Lead {
-    motion: Motion,
+pub(super) struct Lead<const N: usize = MAX_STREAM_AXES> {
+    motion: Motion<N>,
     frame: Option<Frame>,
     p0: [f64; MAX_STREAM_AXES],
     /// What is proven of its velocity norm (norm limits only: per-axis
@@ -201,7 +205,7 @@ pub(super) struct Lead {
     proof: Option<TakeOverProof>,
 }
 
-impl Lead {
+impl<const N: usize> Lead<N> {
     /// Duration of the stop.
     pub(super) fn duration(&self) -> f64 {
         self.motion.duration()
@@ -611,7 +615,11 @@ const SPIN_STEPS: usize = 8;
 /// knot before it in at most [`SPIN_STEPS`] steps (bounded work).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(super) struct Spin {
-    omega: Lead,
+    /// Under norm limits (the angular limits) the brake is planned in its
+    /// start's frame of at most two axes ([`plan_in_frame`]): held in two
+    /// axes of storage, not the stream's sixteen (23.7 kB less by
+    /// `size_of`), evaluated bit for bit as planned ([`Motion::narrowed`]).
+    omega: Lead<2>,
     knots: [[f64; 4]; SPIN_KNOTS + 1],
 }
 
@@ -658,6 +666,14 @@ impl Spin {
         })?
         else {
             return Ok(None);
+        };
+        // Norm limits: a frame of at most two axes, so the narrowing always
+        // holds; a motion it could not hold would be refused, not cut.
+        let omega = Lead {
+            motion: omega.motion.narrowed::<2>().ok_or(Error::OutOfRange)?,
+            frame: omega.frame,
+            p0: omega.p0,
+            proof: omega.proof,
         };
         let mut spin = Spin {
             omega,
@@ -1040,6 +1056,23 @@ mod certificate_tests {
 mod spin_tests {
     extern crate std;
     use super::*;
+
+    /// The angular brake holds its frame's two axes (design §11): the
+    /// spin is under four segments' size and the stream 83,624 bytes
+    /// (103,000 when the brake held a sixteen-axis motion by value; pinned
+    /// below 90,000).
+    #[test]
+    fn the_spin_holds_a_two_axis_brake() {
+        use crate::stream::{ArrayBuffers, Stream};
+        let stream = core::mem::size_of::<Stream<ArrayBuffers<3, 16>>>();
+        let spin = core::mem::size_of::<Spin>();
+        std::println!("Stream<ArrayBuffers<3, 16>> {stream} bytes, Spin {spin} bytes");
+        assert!(
+            spin < 4 * core::mem::size_of::<crate::segment::Segment>(),
+            "{spin}"
+        );
+        assert!(stream < 90_000, "{stream}");
+    }
     use crate::orientation::multiply;
     use crate::shape::Shape;
 
