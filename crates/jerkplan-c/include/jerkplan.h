@@ -92,6 +92,10 @@ typedef enum jp_error {
   // A prescribed duration is below the shortest the request can take;
   // the message names `duration` and the minimum.
   JP_DURATION_BELOW_MINIMUM = 19,
+  // A stream's clock has run past its horizon (2^42 periods or more,
+  // where a double no longer resolves a tick to 1/1024 of the period):
+  // no push is taken (a stop still is); the message gives the horizon.
+  JP_CLOCK_HORIZON = 20,
   // A core error this version of the binding has no code for (the
   // message says what it is).
   JP_OTHER_CORE_ERROR = 99,
@@ -1066,6 +1070,24 @@ enum jp_error jp_stream_take_over_proof(const struct jp_stream *s,
                                         int32_t *proven,
                                         double *t_in,
                                         double *peak);
+
+// What is proven of a rotating take-over's angular brake
+// (`jp_stream_new_moving_oriented` with a start angular velocity or
+// acceleration; design §11, "A rotating arm"), as
+// `jp_stream_take_over_proof` of the translation: `*proven` is 1, `|ω|`
+// is within the angular `vmax` from `*t_in` on (0: throughout) and at
+// most `*peak` over the brake; `|dω|` and `|ddω|` keep the angular `amax`
+// and `jmax` throughout. Every other stream: `*proven` is 0 and `*t_in`,
+// `*peak` are NaN. `t_in` and `peak` may be NULL (not wanted); `proven`
+// may not.
+//
+// # Safety
+// `s` is NULL or a live handle not being changed by another thread;
+// `proven` is NULL or writable; `t_in` and `peak` NULL or writable.
+enum jp_error jp_stream_take_over_angular_proof(const struct jp_stream *s,
+                                                int32_t *proven,
+                                                double *t_in,
+                                                double *peak);
 
 // Time of the next set-point, `k·period` after `k` calls of
 // `jp_stream_next`, in `*t`.
