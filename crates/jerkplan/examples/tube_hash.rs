@@ -12,6 +12,9 @@
 //! `one`: the thesis path under norm limits at δ = 3.3 alone (for
 //! callgrind). `quick`: the thesis §5.2 path under norm limits at δ = 1, 3.3, 10 and
 //! the random 3-D path at δ = 0.2 (per axis), the profiling set.
+//! `JERKPLAN_TUBE_ONLY=TEXT` plans only the cases whose printed name and
+//! tolerance (`random 2-D per-axis δ 0.2`) contain `TEXT` (for `perf` and
+//! callgrind on one case; the last line's hash is then of those alone).
 
 use jerkplan::path::{AxisLimits, PathLimits};
 use jerkplan::tube::{plan_tube, TubePiece};
@@ -84,10 +87,16 @@ const RANDOM: [(&[f64], usize); 6] = [
 struct Run {
     all: DefaultHasher,
     seconds: f64,
+    only: Option<String>,
 }
 
 impl Run {
     fn plan(&mut self, name: &str, pts: &[f64], dim: usize, lim: &PathLimits<'_>, tol: f64) {
+        if let Some(only) = &self.only {
+            if !format!("{name} δ {tol}").contains(only.as_str()) {
+                return;
+            }
+        }
         let n = pts.len() / dim;
         let mut storage = vec![TubePiece::default(); 2 * n - 3];
         let clock = Instant::now();
@@ -116,6 +125,7 @@ fn main() {
         let mut run = Run {
             all: DefaultHasher::new(),
             seconds: 0.0,
+            only: None,
         };
         run.plan("thesis norm", &THESIS, 2, &norm, 3.3);
         return;
@@ -124,6 +134,7 @@ fn main() {
     let mut run = Run {
         all: DefaultHasher::new(),
         seconds: 0.0,
+        only: std::env::var("JERKPLAN_TUBE_ONLY").ok(),
     };
     let (v, a, j) = ([259.0; 2], [890.0; 2], [8900.0; 2]);
     let norm = PathLimits::Norm(Limits::new(259.0, 890.0, 8900.0).unwrap());

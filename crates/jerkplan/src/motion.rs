@@ -376,6 +376,50 @@ pub(crate) fn plan_motion_if(
     Err(Error::OutOfRange)
 }
 
+/// One axis of [`plan_motion`] to a position under [`Sync::Time`] with no
+/// prescribed duration, from `(0, v1, a1)` to `(p2, v2)` under `lim`: its
+/// profile and the motion's duration, bit for bit what [`plan_motion`]
+/// gives (the same reachable durations, the same common duration, the same
+/// timed plans, design §9), without a [`Motion`] (sixteen axes' segments,
+/// 22 kB to write and to copy; design §14, planning time: the spline's and
+/// the curve's searches plan hundreds of thousands of 1-D profiles).
+/// `keep(bound)` as for [`plan_motion_if`]: the bound is the axis's first
+/// reachable duration, from which the plan's only grows; `Ok(None)` where
+/// not kept. Errors as [`plan_motion`]'s (none named by axis).
+pub(crate) fn plan_one_axis(
+    v1: f64,
+    a1: f64,
+    p2: f64,
+    v2: f64,
+    lim: &Limits,
+    shape: Shape,
+    keep: impl FnOnce(f64) -> bool,
+) -> Result<Option<(Segment, f64)>, Error> {
+    // A start acceleration of 0 (of either sign) is `plan_motion`'s empty
+    // `a1`, read as +0: the same start state to the bit.
+    let acc = [a1];
+    let a1: &[f64] = if a1 == 0.0 { &[] } else { &acc };
+    let (p1, v1, p2, v2) = ([0.0], [v1], [p2], [v2]);
+    let req = check(&p1, &v1, a1, Some(&p2), &v2, &MotionLimits::Same(*lim))?;
+    let r = reachable(&req, 0, lim, shape).map_err(|e| at_axis(e, 0))?;
+    let mut t = common_duration(&[r], 0.0);
+    if !keep(t) {
+        return Ok(None);
+    }
+    // `plan_motion_if`'s rounds for one axis: an axis that cannot end at
+    // `T` after all moves it, `n + 1 = 2` rounds, then the error.
+    for _ in 0..2 {
+        let seg = plan_axis(&req, 0, lim, shape, t).map_err(|e| at_axis(e, 0))?;
+        if seg.duration() > t {
+            t = seg.duration();
+            continue;
+        }
+        let duration = 0.0_f64.max(seg.duration());
+        return Ok(Some((seg, duration)));
+    }
+    Err(Error::OutOfRange)
+}
+
 /// Every axis planned to end at `common` (or, without, each at its own
 /// next reachable duration); `Some(T')` when an axis could only end at a
 /// later `T'` (then the plan is not kept).

@@ -44,12 +44,16 @@
 //! slot.
 
 use crate::limits::Limits;
-use crate::motion::{plan_motion, Motion, MotionLimits, MotionOptions, Sync, Target, MAX_AXES};
+use crate::motion::{
+    plan_motion, plan_one_axis, Motion, MotionLimits, MotionOptions, Sync, Target, MAX_AXES,
+};
 use crate::path::PathLimits;
 use crate::quintic::State;
+use crate::segment::Segment;
 use crate::shape::Shape;
 use crate::tolerance::{
     SPLINE_DIP_MARGIN, SPLINE_JOIN_STRAIGHT, SPLINE_LIMIT_MARGIN, SPLINE_STRAIGHT,
+    TUBE_FLOOR_RELATIVE,
 };
 use crate::tube::{Corner, TubePiece, TUBE_CANDIDATES};
 use libm::sqrt;
@@ -1100,7 +1104,7 @@ fn run_time(
     for i in a..b {
         stop += stop_line(i)?.duration();
     }
-    Some(run(req, pieces, a, b).map_or(stop, |(m, ..)| m.duration().min(stop)))
+    Some(run(req, pieces, a, b).map_or(stop, |(t, ..)| t.min(stop)))
 }
 
 /// The span, in a run of more than one, whose own derivative bounds allow
@@ -1148,15 +1152,15 @@ fn is_stop(pieces: &[TubePiece], n: usize, k: usize) -> bool {
 }
 
 /// The run from way point `a` to `b` (at rest at both) as one spline
-/// played by one profile: that profile, its limits, the margin its bounds
-/// cover past its ends and its dip; `None` where it leaves the tube or no
-/// profile keeps the limits.
+/// played by one profile: that profile's duration, its limits, the margin
+/// its bounds cover past its ends and its dip; `None` where it leaves the
+/// tube or no profile keeps the limits.
 fn run(
     req: &Request<'_, '_>,
     pieces: &[TubePiece],
     a: usize,
     b: usize,
-) -> Option<(Motion, Limits, f64, f64)> {
+) -> Option<(f64, Limits, f64, f64)> {
     // The `sine` profile's retrograde dip at rest (design §3) takes the
     // spline parameter past the run's ends: the bounds cover
     // [`SPLINE_DIP_MARGIN`] times the dip of the profile planned without
@@ -1269,7 +1273,7 @@ fn plan_run(req: &Request<'_, '_>, pieces: &[TubePiece], a: usize, b: usize) -> 
             speeds: [0.0; SPLINE_STRETCHES + 1],
             accels: [0.0; SPLINE_STRETCHES + 1],
             limits,
-            duration: profile.duration(),
+            duration: profile,
             margin,
             dip,
             reaches: (0.0, 0.0),
@@ -1294,6 +1298,11 @@ fn plan_run(req: &Request<'_, '_>, pieces: &[TubePiece], a: usize, b: usize) -> 
                 || w.bounds.d[2][i] * v * v * v > SPLINE_STRAIGHT * jmax
         })
     });
+    // The kinds already timed: one whose stretches are those of a kind
+    // before (on a few way points the ramps' nearest way points often
+    // coincide) is the same plan, so it is not timed again (design §14,
+    // planning time).
+    let mut tried = [([b; SPLINE_STRETCHES + 1], 0usize); SPLINE_RAMP_STRETCHES as usize + 1];
     for k in 0..=SPLINE_RAMP_STRETCHES {
         let r = if k == 0 {
             0.0
@@ -1305,6 +1314,13 @@ fn plan_run(req: &Request<'_, '_>, pieces: &[TubePiece], a: usize, b: usize) -> 
         let mut ends = [b; SPLINE_STRETCHES + 1];
         let count = stretch_ends(req, pieces, a, b, &mut ends);
         let count = ramp_ends(req, a, b, r, &mut ends, count);
+        let seen = tried.get(..k as usize).unwrap_or(&[]);
+        if seen.contains(&(ends, count)) {
+            continue;
+        }
+        if let Some(slot) = tried.get_mut(k as usize) {
+            *slot = (ends, count);
+        }
         if let Some(p) = stretched(req, pieces, (a, b), &ends, count, margin, (start, end)) {
             if best.is_none_or(|q: RunPlan| p.duration < q.duration) {
                 best = Some(p);
@@ -1514,6 +1530,16 @@ fn join(req: &Request<'_, '_>, st: &[Stretch], (start, end): (End, End)) -> Opti
         }
         stretch_profile(req, st.get(s)?, x, y)
     };
+    // A lower bound on stretch `s`'s time between two states, whatever its
+    // limits ([`glide_floor`] at the stretch's cap and acceleration at
+    // rest, above every candidate's `V` and `A`): a pair that could not
+    // improve on the best so far even at its bound is not timed (design
+    // §14, planning time). Sums of floats are monotone in each term, so a
+    // skipped pair could not have been kept: the plan is as before.
+    let floor = |s: usize, x: (f64, f64), y: (f64, f64)| {
+        st.get(s)
+            .map_or(0.0, |t| glide_floor(t.length, x.0, y.0, t.top, t.accel))
+    };
     let mut cost = [[f64::INFINITY; G]; SPLINE_STRETCHES + 1];
     let mut from = [[0usize; G]; SPLINE_STRETCHES + 1];
     cost[0][0] = 0.0;
@@ -1524,7 +1550,11 @@ fn join(req: &Request<'_, '_>, st: &[Stretch], (start, end): (End, End)) -> Opti
                 if !before.is_finite() {
                     continue;
                 }
-                if let Some((t, _)) = time(j - 1, end(j - 1, h), end(j, g)) {
+                let (x, y) = (end(j - 1, h), end(j, g));
+                if !(before + floor(j - 1, x, y) < cost[j][g]) {
+                    continue;
+                }
+                if let Some((t, _)) = time(j - 1, x, y) {
                     if before + t < cost[j][g] {
                         cost[j][g] = before + t;
                         from[j][g] = h;
@@ -1560,11 +1590,23 @@ fn join(req: &Request<'_, '_>, st: &[Stretch], (start, end): (End, End)) -> Opti
                 if !(moved.0 > 0.0 && moved.0 < cap) {
                     continue;
                 }
-                let (Some(x), Some(y)) = (time(j - 1, at[j - 1], moved), time(j, moved, at[j + 1]))
-                else {
+                // Timed only where the floors could beat the two stretches'
+                // times (as in the programme above).
+                let now = times[j - 1].0 + times[j].0;
+                let fy = floor(j, moved, at[j + 1]);
+                if !(floor(j - 1, at[j - 1], moved) + fy < now) {
+                    continue;
+                }
+                let Some(x) = time(j - 1, at[j - 1], moved) else {
                     continue;
                 };
-                if x.0 + y.0 < times[j - 1].0 + times[j].0 {
+                if !(x.0 + fy < now) {
+                    continue;
+                }
+                let Some(y) = time(j, moved, at[j + 1]) else {
+                    continue;
+                };
+                if x.0 + y.0 < now {
                     at[j] = moved;
                     times[j - 1] = (x.0, Some(x.1));
                     times[j] = (y.0, Some(y.1));
@@ -1593,6 +1635,40 @@ fn join(req: &Request<'_, '_>, st: &[Stretch], (start, end): (End, End)) -> Opti
     Some(plan)
 }
 
+/// A lower bound on the duration of any motion along a stretch of
+/// `length` from speed `c0` to `c1` whose speed stays within `v` and
+/// acceleration within `a` (design §14, planning time): the double
+/// integrator's shortest time (a jerk limit, the acceleration at the ends
+/// and the shape only lengthen it), at least `length/v`; lowered for its
+/// round-off (an absolute `1e-12·v/a`, the scale of its cancellations, and
+/// a relative [`TUBE_FLOOR_RELATIVE`]). 0 where an input is out of its
+/// domain. A profile of design §8 under limits `V ≤ v`, `A ≤ a` keeps them
+/// (hard limits, design §7), so its duration is at least this.
+pub(crate) fn glide_floor(length: f64, c0: f64, c1: f64, v: f64, a: f64) -> f64 {
+    let ok = |x: f64| x.is_finite() && x >= 0.0;
+    if !(ok(length) && ok(c0) && ok(c1) && v.is_finite() && a.is_finite())
+        || !(v > 0.0 && a > 0.0 && c0 <= v && c1 <= v)
+    {
+        return 0.0;
+    }
+    let cruise = length / v;
+    let (q0, q1) = (c0 * c0, c1 * c1);
+    // Speeding up to a peak then braking at `a` reaches `(length, c1)`
+    // without passing it when the length allows the change of speed;
+    // otherwise the cruise bound alone.
+    let t = if 2.0 * a * length >= libm::fabs(q0 - q1) {
+        let peak2 = a * length + 0.5 * (q0 + q1);
+        if peak2 <= v * v {
+            (2.0 * sqrt(peak2) - c0 - c1) / a
+        } else {
+            (2.0 * v - c0 - c1) / a + (length - (2.0 * v * v - q0 - q1) / (2.0 * a)) / v
+        }
+    } else {
+        cruise
+    };
+    (t.max(cruise) - 1e-12 * v / a).max(0.0) * (1.0 - TUBE_FLOOR_RELATIVE)
+}
+
 /// The fastest profile over stretch `st` from `(speed, acceleration)`
 /// `x` to `y` along the path that its bounds allow, and its limits: `V`
 /// from the higher end speed up to the stretch's cap, a grid of
@@ -1609,11 +1685,27 @@ pub(crate) fn stretch_profile(
     if !(room >= 0.0 && st.top.is_finite()) {
         return None;
     }
-    let duration = |f: f64, lambda: f64| -> Option<(f64, Limits)> {
+    // A candidate is timed only where its first reachable duration, lowered
+    // by `TUBE_FLOOR_RELATIVE`, could beat the best so far (design §14,
+    // planning time): one that cannot win is not planned, so the best and
+    // the search's path are as before.
+    let duration = |f: f64, lambda: f64, best: Option<f64>| -> Option<(f64, Limits)> {
         if !(f > 0.0 && f <= 1.0 && lambda > 0.0 && lambda <= 1.0) {
             return None;
         }
         let lim = limits_with(req, &st.bounds, low + f * room, lambda)?;
+        // Nor where its limits' floor (speed and acceleration alone) could
+        // not beat it.
+        let floor = glide_floor(
+            st.length,
+            x.0,
+            y.0,
+            lim.max_velocity(),
+            lim.max_acceleration(),
+        );
+        if best.is_some_and(|b| !(floor < b)) {
+            return None;
+        }
         // An end speed above the shape's usable speed, or an end state
         // whose acceleration, taken to zero, would pass it (the speed grows
         // by at most `2·a²/jmax` while it is released, as for tube mode's
@@ -1628,8 +1720,9 @@ pub(crate) fn stretch_profile(
                 return None;
             }
         }
-        let m = stretch_motion(req, st.length, x, y, &lim)?.0;
-        Some((m.duration(), lim))
+        let could = |bound: f64| best.is_none_or(|b| bound * (1.0 - TUBE_FLOOR_RELATIVE) < b);
+        let t = stretch_duration(req, st.length, x, y, &lim, could)?;
+        Some((t, lim))
     };
     const G: usize = SPLINE_STRETCH_GRID;
     let mut best: Option<(f64, Limits, f64, f64)> = None;
@@ -1637,7 +1730,7 @@ pub(crate) fn stretch_profile(
         let f = 1.0 - k as f64 / G as f64;
         for s in 1..=G {
             let lambda = s as f64 / G as f64;
-            if let Some((t, lim)) = duration(f, lambda) {
+            if let Some((t, lim)) = duration(f, lambda, best.map(|b| b.0)) {
                 if best.is_none_or(|(b, ..)| t < b) {
                     best = Some((t, lim, f, lambda));
                 }
@@ -1647,7 +1740,7 @@ pub(crate) fn stretch_profile(
     for step in SPLINE_STRETCH_STEPS {
         let Some((_, _, f, lambda)) = best else { break };
         for (df, dl) in [(step, 0.0), (-step, 0.0), (0.0, step), (0.0, -step)] {
-            if let Some((t, lim)) = duration(f + df, lambda + dl) {
+            if let Some((t, lim)) = duration(f + df, lambda + dl, best.map(|b| b.0)) {
                 if best.is_none_or(|(b, ..)| t < b) {
                     best = Some((t, lim, f + df, lambda + dl));
                 }
@@ -1697,24 +1790,55 @@ pub(crate) fn stretch_motion(
         },
     )
     .ok()?;
-    if s0 > 0.0 || s1 > 0.0 {
-        // 0 ≤ v ≤ 2V on a piece exactly when |v − V| ≤ V there.
-        let v = lim.max_velocity();
-        for seg in m.profiles() {
-            let count = seg.pieces().len();
-            for (k, q) in seg.pieces().iter().enumerate() {
-                if (k == 0 && s0 == 0.0) || (k + 1 == count && s1 == 0.0) {
-                    continue;
-                }
-                let mut shifted = *q;
-                shifted.coefficients[1] -= v;
-                if !(shifted.max_abs_velocity() <= v) {
-                    return None;
-                }
-            }
-        }
+    if !m.profiles().all(|seg| forwards(seg, s0, s1, lim)) {
+        return None;
     }
     Some((m, reversed))
+}
+
+/// [`stretch_motion`]'s duration alone, the same profile to the bit
+/// ([`plan_one_axis`]: no [`Motion`] made; design §14, planning time),
+/// `None` where [`stretch_motion`] is `None` and where not `keep(bound)`
+/// (the profile's first reachable duration, design §9, from which its
+/// duration only grows: a profile that cannot win is not timed).
+fn stretch_duration(
+    req: &Request<'_, '_>,
+    length: f64,
+    x: (f64, f64),
+    y: (f64, f64),
+    lim: &Limits,
+    keep: impl FnOnce(f64) -> bool,
+) -> Option<f64> {
+    let (s0, a0, s1) = if y.1 != 0.0 {
+        (y.0, -y.1, x.0)
+    } else {
+        (x.0, x.1, y.0)
+    };
+    let (seg, duration) = plan_one_axis(s0, a0, length, s1, lim, req.shape, keep).ok()??;
+    forwards(&seg, s0, s1, lim).then_some(duration)
+}
+
+/// Whether a stretch's profile `seg` from speed `s0` to `s1` never moves
+/// backwards, checked exactly on each of its pieces but those at a rest end
+/// (design §14, bounds per stretch; the dip at rest is the run's margin).
+fn forwards(seg: &Segment, s0: f64, s1: f64, lim: &Limits) -> bool {
+    if !(s0 > 0.0 || s1 > 0.0) {
+        return true;
+    }
+    // 0 ≤ v ≤ 2V on a piece exactly when |v − V| ≤ V there.
+    let v = lim.max_velocity();
+    let count = seg.pieces().len();
+    for (k, q) in seg.pieces().iter().enumerate() {
+        if (k == 0 && s0 == 0.0) || (k + 1 == count && s1 == 0.0) {
+            continue;
+        }
+        let mut shifted = *q;
+        shifted.coefficients[1] -= v;
+        if !(shifted.max_abs_velocity() <= v) {
+            return false;
+        }
+    }
+    true
 }
 
 /// Writes run `a` to `b`'s spans and its interior way points, stretch by
@@ -2103,46 +2227,34 @@ fn limits_with(req: &Request<'_, '_>, b: &Bounds, v: f64, lambda: f64) -> Option
 
 /// The fastest rest-to-rest profile over `total` the bounds allow (a grid
 /// of speeds and shares, then a local search), with its limits.
-fn best_profile(req: &Request<'_, '_>, b: &Bounds, total: f64) -> Option<(Motion, Limits)> {
+fn best_profile(req: &Request<'_, '_>, b: &Bounds, total: f64) -> Option<(f64, Limits)> {
     let top = speed_cap(req, b);
     if !(top > 0.0 && top.is_finite()) {
         return None;
     }
-    let duration = |f: f64, lambda: f64| -> Option<(Motion, Limits)> {
+    // Timed only where the first reachable duration could beat the best so
+    // far (design §14, planning time; as [`stretch_profile`]).
+    let duration = |f: f64, lambda: f64, best: Option<f64>| -> Option<(f64, Limits)> {
         if !(f > 0.0 && f <= 1.0 && lambda > 0.0 && lambda <= 1.0) {
             return None;
         }
         let lim = limits_at(req, b, top, f, lambda)?;
-        let m = plan_motion(
-            &[0.0],
-            &[0.0],
-            &[],
-            &Target::Position {
-                p2: &[total],
-                v2: &[0.0],
-            },
-            &MotionLimits::Same(lim),
-            MotionOptions {
-                shape: req.shape,
-                sync: Sync::Time,
-                duration: None,
-            },
-        )
-        .ok()?;
-        Some((m, lim))
+        let floor = glide_floor(total, 0.0, 0.0, lim.max_velocity(), lim.max_acceleration());
+        if best.is_some_and(|b| !(floor < b)) {
+            return None;
+        }
+        let could = |bound: f64| best.is_none_or(|b| bound * (1.0 - TUBE_FLOOR_RELATIVE) < b);
+        let (_, t) = plan_one_axis(0.0, 0.0, total, 0.0, &lim, req.shape, could).ok()??;
+        Some((t, lim))
     };
-    let mut best: Option<(Motion, Limits, f64, f64)> = None;
-    let better = |best: &Option<(Motion, Limits, f64, f64)>, m: &Motion| {
-        best.as_ref()
-            .is_none_or(|(b, ..)| m.duration() < b.duration())
-    };
+    let mut best: Option<(f64, Limits, f64, f64)> = None;
     for k in 0..SPLINE_SPEEDS {
         let f = 1.0 - k as f64 / SPLINE_SPEEDS as f64;
         for s in 1..=SPLINE_SHARES {
             let lambda = s as f64 / SPLINE_SHARES as f64;
-            if let Some((m, lim)) = duration(f, lambda) {
-                if better(&best, &m) {
-                    best = Some((m, lim, f, lambda));
+            if let Some((t, lim)) = duration(f, lambda, best.map(|b| b.0)) {
+                if best.is_none_or(|(b, ..)| t < b) {
+                    best = Some((t, lim, f, lambda));
                 }
             }
         }
@@ -2150,14 +2262,14 @@ fn best_profile(req: &Request<'_, '_>, b: &Bounds, total: f64) -> Option<(Motion
     for step in SPLINE_SEARCH_STEPS {
         let Some((_, _, f, lambda)) = best else { break };
         for (df, dl) in [(step, 0.0), (-step, 0.0), (0.0, step), (0.0, -step)] {
-            if let Some((m, lim)) = duration(f + df, lambda + dl) {
-                if better(&best, &m) {
-                    best = Some((m, lim, f + df, lambda + dl));
+            if let Some((t, lim)) = duration(f + df, lambda + dl, best.map(|b| b.0)) {
+                if best.is_none_or(|(b, ..)| t < b) {
+                    best = Some((t, lim, f + df, lambda + dl));
                 }
             }
         }
     }
-    best.map(|(m, lim, ..)| (m, lim))
+    best.map(|(t, lim, ..)| (t, lim))
 }
 
 /// The entries of `limits` (one for norm limits, one per axis) `k`:
