@@ -78,7 +78,8 @@ mod memo;
 use memo::Memo;
 mod curve;
 pub use curve::{
-    TUBE_CURVE_CORNERS, TUBE_CURVE_PASSES, TUBE_CURVE_SHARES, TUBE_CURVE_SLIDE, TUBE_CURVE_STEPS,
+    TUBE_CURVE_CORNERS, TUBE_CURVE_PASSES, TUBE_CURVE_SEEN, TUBE_CURVE_SHARES, TUBE_CURVE_SLIDE,
+    TUBE_CURVE_STEPS,
 };
 
 /// The corner speeds of the start grid, as fractions of the largest speed

@@ -59,6 +59,17 @@ pub const TUBE_CURVE_PASSES: usize = 2;
 
 const POINTS: usize = TUBE_CURVE_CORNERS + 2;
 
+/// Curves the search remembers (their cuts, slides and durations), the
+/// latest kept where more are timed (design §14, planning time).
+pub const TUBE_CURVE_SEEN: usize = 64;
+
+/// The curves timed so far: cuts, slides and duration (`None`: outside
+/// the tube or no profile), in a ring of [`TUBE_CURVE_SEEN`].
+struct Seen {
+    cuts: [([f64; POINTS], [f64; POINTS], Option<f64>); TUBE_CURVE_SEEN],
+    count: usize,
+}
+
 /// The way points moved inside their corners, then the way points
 /// themselves (the `spline::Request` of a curve inside the corners).
 struct Knots {
@@ -181,9 +192,32 @@ fn request<'p, 'l>(plan: &'p Planner<'p, 'l>, k: &'p Knots) -> spline::Request<'
 pub(crate) fn search(plan: &Planner<'_, '_>, pieces: &mut [TubePiece], stop: f64) -> Option<Curve> {
     let mut k = knots(plan)?;
     let n = plan.n;
-    let time = |k: &mut Knots, c: &Curve, pieces: &mut [TubePiece]| {
+    // The curves already timed (design §14, planning time): a pass that
+    // keeps a move tries the opposite move next, often the curve it just
+    // left, bit for bit; planning is deterministic, so its duration is the
+    // one found then, and it is not planned again.
+    let mut seen = Seen {
+        cuts: [([0.0; POINTS], [0.0; POINTS], None); TUBE_CURVE_SEEN],
+        count: 0,
+    };
+    let mut time = |k: &mut Knots, c: &Curve, pieces: &mut [TubePiece]| {
+        let same = |x: &[f64; POINTS], y: &[f64; POINTS]| {
+            x.iter().zip(y).all(|(a, b)| a.to_bits() == b.to_bits())
+        };
+        let known = seen.cuts.iter().take(seen.count.min(TUBE_CURVE_SEEN));
+        if let Some((.., d)) = known
+            .into_iter()
+            .find(|(f, g, _)| same(f, &c.shares) && same(g, &c.slides))
+        {
+            return *d;
+        }
         k.cut(plan, &c.shares, &c.slides);
-        spline::plan_curve(&request(plan, k), pieces, false)
+        let d = spline::plan_curve(&request(plan, k), pieces, false);
+        if let Some(slot) = seen.cuts.get_mut(seen.count % TUBE_CURVE_SEEN) {
+            *slot = (c.shares, c.slides, d);
+        }
+        seen.count += 1;
+        d
     };
     let mut best: Option<Curve> = None;
     for s in TUBE_CURVE_SHARES {
