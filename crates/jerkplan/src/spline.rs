@@ -2290,3 +2290,91 @@ pub(crate) fn shrunk_limits(limits: &PathLimits<'_>, k: usize) -> [f64; 3] {
     };
     raw.map(|x| x * (1.0 - SPLINE_LIMIT_MARGIN))
 }
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+
+    /// A seeded sequence in `[0, 1)` (a 64-bit LCG's top bits).
+    struct Lcg(u64);
+
+    impl Lcg {
+        fn next(&mut self) -> f64 {
+            self.0 = self
+                .0
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (self.0 >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
+    /// The searches' 1-D profiles (design §14, planning time): without a
+    /// `Motion`, `plan_one_axis` gives `plan_motion`'s one axis to the bit
+    /// (its segment and duration), every shape, from rest and moving, with
+    /// an acceleration at the start; its bound is never above the duration
+    /// (less `TUBE_FLOOR_RELATIVE`), and neither is `glide_floor` at the
+    /// profile's own speed and acceleration.
+    #[test]
+    fn one_axis_profiles_are_plan_motions_and_their_floors_hold() {
+        let mut r = Lcg(0x5eed_0014);
+        let (mut planned, mut bounded) = (0, 0);
+        for k in 0..3000 {
+            let shape = [Shape::ConstantJerk, Shape::Sine, Shape::Smooth][k % 3];
+            let v = 0.2 + 2.0 * r.next();
+            let lim = Limits::new(v, 0.5 + 4.0 * r.next(), 2.0 + 40.0 * r.next()).unwrap();
+            let usable = shape.usable_max_velocity(&lim);
+            let (s0, s1) = if k % 4 == 0 {
+                (0.0, 0.0)
+            } else {
+                (usable * r.next() * 0.7, usable * r.next() * 0.7)
+            };
+            let a0 = if k % 5 < 2 {
+                0.0
+            } else {
+                (r.next() - 0.5) * 0.6 * shape.usable_max_acceleration(lim.max_acceleration())
+            };
+            let length = 0.01 + 3.0 * r.next();
+            let acc = [a0];
+            let m = plan_motion(
+                &[0.0],
+                &[s0],
+                if a0 == 0.0 { &[] } else { &acc },
+                &Target::Position {
+                    p2: &[length],
+                    v2: &[s1],
+                },
+                &MotionLimits::Same(lim),
+                MotionOptions {
+                    shape,
+                    sync: Sync::Time,
+                    duration: None,
+                },
+            );
+            let mut bound = f64::NAN;
+            let one = plan_one_axis(s0, a0, length, s1, &lim, shape, |b| {
+                bound = b;
+                true
+            });
+            match (m, one) {
+                (Ok(m), Ok(Some((seg, d)))) => {
+                    planned += 1;
+                    assert_eq!(m.duration().to_bits(), d.to_bits(), "case {k}");
+                    assert_eq!(m.profiles().next(), Some(&seg), "case {k}");
+                    assert!(
+                        bound * (1.0 - TUBE_FLOOR_RELATIVE) <= d,
+                        "case {k}: {bound} > {d}"
+                    );
+                    if a0 == 0.0 && s0 <= v && s1 <= v {
+                        let f = glide_floor(length, s0, s1, v, lim.max_acceleration());
+                        assert!(f <= d, "case {k}: floor {f} > {d}");
+                        bounded += 1;
+                    }
+                }
+                (Err(_), Err(_)) => {}
+                (m, one) => panic!("case {k}: {:?} against {:?}", m.is_ok(), one.is_ok()),
+            }
+        }
+        assert!(planned > 2500 && bounded > 1000, "{planned} {bounded}");
+    }
+}
