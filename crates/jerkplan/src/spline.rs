@@ -2371,8 +2371,12 @@ mod tests {
                         bounded += 1;
                     }
                 }
-                (Err(_), Err(_)) => {}
-                (m, one) => panic!("case {k}: {:?} against {:?}", m.is_ok(), one.is_ok()),
+                (m, one) => assert!(
+                    m.is_err() && one.is_err(),
+                    "case {k}: {:?} against {:?}",
+                    m.is_ok(),
+                    one.is_ok()
+                ),
             }
         }
         assert!(planned > 2500 && bounded > 1000, "{planned} {bounded}");
