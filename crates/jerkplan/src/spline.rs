@@ -53,7 +53,7 @@ use crate::segment::Segment;
 use crate::shape::Shape;
 use crate::tolerance::{
     SPLINE_DIP_MARGIN, SPLINE_JOIN_STRAIGHT, SPLINE_LIMIT_MARGIN, SPLINE_STRAIGHT,
-    TUBE_FLOOR_RELATIVE,
+    TUBE_FLOOR_ABSOLUTE, TUBE_FLOOR_RELATIVE,
 };
 use crate::tube::{Corner, TubePiece, TUBE_CANDIDATES};
 use libm::sqrt;
@@ -1640,7 +1640,7 @@ fn join(req: &Request<'_, '_>, st: &[Stretch], (start, end): (End, End)) -> Opti
 /// acceleration within `a` (design §14, planning time): the double
 /// integrator's shortest time (a jerk limit, the acceleration at the ends
 /// and the shape only lengthen it), at least `length/v`; lowered for its
-/// round-off (an absolute `1e-12·v/a`, the scale of its cancellations, and
+/// round-off (an absolute [`TUBE_FLOOR_ABSOLUTE`]`·v/a`, the scale of its cancellations, and
 /// a relative [`TUBE_FLOOR_RELATIVE`]). 0 where an input is out of its
 /// domain. A profile of design §8 under limits `V ≤ v`, `A ≤ a` keeps them
 /// (hard limits, design §7), so its duration is at least this.
@@ -1666,7 +1666,7 @@ pub(crate) fn glide_floor(length: f64, c0: f64, c1: f64, v: f64, a: f64) -> f64 
     } else {
         cruise
     };
-    (t.max(cruise) - 1e-12 * v / a).max(0.0) * (1.0 - TUBE_FLOOR_RELATIVE)
+    (t.max(cruise) - TUBE_FLOOR_ABSOLUTE * v / a).max(0.0) * (1.0 - TUBE_FLOOR_RELATIVE)
 }
 
 /// The fastest profile over stretch `st` from `(speed, acceleration)`

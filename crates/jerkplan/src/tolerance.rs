@@ -524,6 +524,13 @@ pub const TUBE_COLLAPSE_SHARE: f64 = 0.25;
 /// and random paths of `examples/tube_hash.rs`).
 pub const TUBE_FLOOR_RELATIVE: f64 = 1e-9;
 
+/// The absolute part of a stretch's double-integrator floor's lowering
+/// (design §14, planning time), in units of `v/a`, the time scale of the
+/// floor's cancellations (`2·sqrt(peak²) − c0 − c1` over `a`): with
+/// [`TUBE_FLOOR_RELATIVE`] it keeps `spline::glide_floor` below every
+/// profile's duration, so a skipped profile could not have won.
+pub const TUBE_FLOOR_ABSOLUTE: f64 = 1e-12;
+
 /// A tube shortcut's jump point is offered with its largest distance `m`
 /// to the segments it joins and skips raised by this fraction (design §14,
 /// shortcuts across the tube, in order): the distances round by a few ulps,

@@ -53,8 +53,12 @@ fn every_slack_is_named_in_tolerance_rs() {
         files += 1;
         let text = std::fs::read_to_string(&path).unwrap();
         for (n, line) in text.lines().enumerate() {
-            // Unit tests come last in every file and may use literals.
-            if line.trim_start().starts_with("#[cfg(test)]") {
+            // Unit tests come last in every file and may use literals; a
+            // unit-test file (`stream/clock_tests.rs`) says so on its
+            // first attribute, `#![cfg(test)]`.
+            if line.trim_start().starts_with("#[cfg(test)]")
+                || line.trim_start().starts_with("#![cfg(test)]")
+            {
                 break;
             }
             let code = line.split("//").next().unwrap_or("");

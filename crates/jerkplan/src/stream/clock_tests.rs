@@ -6,6 +6,7 @@
 //! 1e10 at vmax 1 and 1 ms (its motion ends at 1e10 s, past the horizon
 //! 2^33 s) with `OutOfRange`, while `Stream` took it.
 
+#![cfg(test)]
 #![allow(clippy::unwrap_used, clippy::panic)]
 
 extern crate std;
