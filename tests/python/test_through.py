@@ -341,13 +341,15 @@ def test_random_through_paths_hit_every_way_point_keep_limits_and_rest(req):
 
 
 @pytest.mark.parametrize("shape", jp.SHAPES)
-def test_a_push_beyond_the_clock_is_refused_and_every_stream_goes_on_unchanged(shape):
+def test_a_push_whose_motion_ends_beyond_the_clock_is_taken_and_stopped(shape):
     """The fuzz case pushed into a through or tube stream at 1 ms: the motion
     would end at 1.8e25 s, where the clock (a tick count times the period)
-    cannot resolve the period: the push raises the core's ``OutOfRange`` and
-    nothing changes. At a period of 1e22 s it is taken and ends exactly at its
-    end. The tiny paths are taken by every stream and end exactly at their
-    ends."""
+    cannot resolve the period, but the clock rule is on the push's first
+    set-point, the next tick (design §1, "The streams' clock"; before, the
+    push raised ``OutOfRange``): it is taken, played within the limits, and
+    ``stop()`` brings it to rest. At a period of 1e22 s it ends exactly at
+    its end. The tiny paths are taken by every stream and end exactly at
+    their ends."""
     huge = [[-0.16679534912109376, -3.6604362774128266e25], [-0.17586669921875, -3.0], [-4.0, -1.0]]
     lim = jp.Limits(vmax=2.0, amax=0.001, jmax=0.1)
     tiny_lim = jp.Limits(vmax=1.0, amax=10.0, jmax=200.0)
@@ -366,9 +368,17 @@ def test_a_push_beyond_the_clock_is_refused_and_every_stream_goes_on_unchanged(s
 
     for make in makers:
         s = make(lim, huge, 1e-3)
-        with pytest.raises(ValueError, match="overflow f64's range or resolution"):
-            s.push(huge[1])
-        assert s.time_to_end == 0.0
+        s.push(huge[1])
+        assert s.time_to_end > 1e25
+        out = s.take(20)
+        assert (out.status != "done").all()
+        tol = 1 + jp.LIMIT_RELATIVE
+        for x, bound in [(out.v, 2.0), (out.a, 0.001), (out.j, 0.1)]:
+            assert (np.abs(x) <= bound * tol).all()
+        s.stop()
+        rest = s.take(10_000, until_done=True)
+        assert rest.status[-1] == "done" and len(rest.t) < 10_000
+        assert (rest.v[-1] == 0.0).all() and (rest.a[-1] == 0.0).all()
         s = make(lim, huge, 1e22)
         s.push(huge[1])
         s.push(huge[2])
