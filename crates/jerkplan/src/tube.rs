@@ -813,6 +813,22 @@ pub fn plan_tube<'a>(
             }
         }
     }
+    // The corner search on the inset polyline (design §14): its way points
+    // moved inside their corners, in the tube that leaves; the fastest of
+    // its shares, kept only where strictly faster than every other plan.
+    let mut inner: Option<(Collapsed, f64)> = None;
+    if n > 2 && n - 2 <= TUBE_SPLINE_SEARCH_CORNERS {
+        for share in TUBE_INSET_SHARES {
+            let Some(c) = inset(&plan, share) else {
+                continue;
+            };
+            if let Some(d) = plan_collapsed(&plan, &c, pieces, &TUBE_LADDER) {
+                if d < stop && inner.as_ref().is_none_or(|(_, b)| d < *b) {
+                    inner = Some((c, d));
+                }
+            }
+        }
+    }
     for p in pieces.iter_mut() {
         *p = TubePiece::default();
     }
@@ -883,8 +899,26 @@ pub fn plan_tube<'a>(
     let splined = spline.is_some_and(|d| d < other);
     let best = if splined { spline } else { searched };
     let faster = |d: f64| curve.as_ref().filter(|c| c.duration < d);
+    if let Some((c, d)) = inner.as_ref() {
+        let others = [
+            best,
+            collapsed,
+            curve.as_ref().map(|c| c.duration),
+            short.as_ref().map(|s| s.1),
+        ];
+        if others.into_iter().flatten().all(|o| *d < o) {
+            // The same plan again (the others used the storage).
+            plan_collapsed(&plan, c, pieces, &TUBE_LADDER).ok_or(Error::OutOfRange)?;
+            return finish(&plan, points, storage, count, false);
+        }
+    }
     if let Some((c, d)) = short.as_ref() {
-        let others = [best, collapsed, curve.as_ref().map(|c| c.duration)];
+        let others = [
+            best,
+            collapsed,
+            curve.as_ref().map(|c| c.duration),
+            inner.as_ref().map(|s| s.1),
+        ];
         if others.into_iter().flatten().all(|o| *d < o) {
             // The same plan again (the others used the storage).
             plan_collapsed(&plan, c, pieces, &TUBE_LADDER).ok_or(Error::OutOfRange)?;
@@ -997,6 +1031,11 @@ struct Collapsed {
     /// within `eps` of segments `s` and `e`; `None` for merged straight
     /// chains (every piece inside the tube shrunk by `eps`).
     shortcut: Option<(usize, usize)>,
+    /// The inset polyline ([`inset`]): its way points moved inside their
+    /// corners, each of its segments within `eps` of the path's segment of
+    /// the same index; its corners are measured against the path's own
+    /// segments ([`Detour::every`]).
+    inset: bool,
 }
 
 /// The distance from `x` to the segment from `a` to `b` (every axis: the
@@ -1116,6 +1155,7 @@ fn collapse(plan: &Planner<'_, '_>, share: f64, backoff: usize) -> Option<Collap
         m: 1,
         eps: 0.0,
         shortcut: None,
+        inset: false,
     };
     let p0 = plan.point(0);
     for (slot, x) in c.points.iter_mut().zip(p0.iter().take(dim)) {
@@ -1314,6 +1354,7 @@ fn shortcut(plan: &Planner<'_, '_>, s: usize, e: usize) -> Option<Collapsed> {
         m: 0,
         eps,
         shortcut: Some((s, e)),
+        inset: false,
     };
     let ways = (0..=s).chain(core::iter::once(usize::MAX)).chain(e + 1..n);
     for w in ways {
@@ -1334,6 +1375,107 @@ fn shortcut(plan: &Planner<'_, '_>, s: usize, e: usize) -> Option<Collapsed> {
         out.m += 1;
     }
     Some(out)
+}
+
+/// The shares of each turn's largest cut by which [`inset`] moves the way
+/// points inside their corners (design §14, the corners on the inset
+/// polyline; measured on the random 4-D and 5-D paths at δ = 0.2: 0.75
+/// and 0.8 best, 0.5 and 0.95 worse on all four).
+pub const TUBE_INSET_SHARES: [f64; 1] = [0.8];
+
+/// The polyline of `plan`'s way points moved inside their corners (design
+/// §14, the corners on the inset polyline): interior way point `p_i`,
+/// turning between the unit directions `u_{i−1}` and `u_i`, moves to
+/// `q_i = p_i + share·c_i·l_i`, `l_i` the turn's inner lateral
+/// `(u_i − u_{i−1})/|u_i − u_{i−1}|` and `c_i = δ/cos(θ_i/2)` (at most the
+/// shorter of its segments) the depth at which `q_i` is `δ` from both
+/// segments' lines; the ends stay. Its segment `i`, `[q_i, q_{i+1}]`, has
+/// both ends within `ε` of the path's segment `i` (`ε` measured, the
+/// largest of those distances), and a capsule is convex, so a line within
+/// `δ − ε` of it is within `δ` of segment `i` (the triangle inequality);
+/// its corners are measured against the path's own two segments at `δ`
+/// ([`Detour::every`]). `None` where no way point moves, a moved segment
+/// has no length, or no tube is left for the lines.
+fn inset(plan: &Planner<'_, '_>, share: f64) -> Option<Collapsed> {
+    let (n, dim) = (plan.n, plan.dim.min(MAX_AXES));
+    if !(3..=COLLAPSED_POINTS).contains(&n) {
+        return None;
+    }
+    let mut out = Collapsed {
+        points: [0.0; COLLAPSED_POINTS * MAX_AXES],
+        index: [0; COLLAPSED_POINTS],
+        m: n,
+        eps: 0.0,
+        shortcut: None,
+        inset: true,
+    };
+    let mut moved = false;
+    for i in 0..n {
+        *out.index.get_mut(i)? = i;
+        let p = plan.point(i);
+        let mut q = p;
+        if i > 0 && i + 1 < n {
+            let (a, b) = (plan.point(i - 1), plan.point(i + 1));
+            let (mut u1, mut u2) = ([0.0; MAX_AXES], [0.0; MAX_AXES]);
+            for k in 0..dim {
+                u1[k] = p[k] - a[k];
+                u2[k] = b[k] - p[k];
+            }
+            let (l1, l2) = (sqrt(dot(&u1, &u1)), sqrt(dot(&u2, &u2)));
+            if !(l1 > 0.0 && l2 > 0.0) {
+                return None;
+            }
+            let (mut l, mut sum) = ([0.0; MAX_AXES], [0.0; MAX_AXES]);
+            for k in 0..dim {
+                l[k] = u2[k] / l2 - u1[k] / l1;
+                sum[k] = u2[k] / l2 + u1[k] / l1;
+            }
+            let d = sqrt(dot(&l, &l));
+            // `|u_1 + u_2|/2 = cos(θ/2)`; a collinear way point (or a
+            // reversal, which has no inside) stays.
+            let half = 0.5 * sqrt(dot(&sum, &sum));
+            if d > COLLINEAR_TOLERANCE && half > COLLINEAR_TOLERANCE {
+                let c = (plan.tolerance / half).min(l1).min(l2);
+                for k in 0..dim {
+                    q[k] = p[k] + share * c * l[k] / d;
+                }
+                moved = true;
+            }
+        }
+        for (slot, x) in out.points.iter_mut().skip(i * dim).zip(q.iter().take(dim)) {
+            *slot = *x;
+        }
+    }
+    if !moved {
+        return None;
+    }
+    let q = |i: usize| {
+        let mut x = [0.0; MAX_AXES];
+        for (k, v) in x.iter_mut().enumerate().take(dim) {
+            *v = out.points.get(i * dim + k).copied().unwrap_or(0.0);
+        }
+        x
+    };
+    // `ε` measured at the moved points themselves, raised by a relative
+    // 1e-12 for the round-off of the distances (as a shortcut's `m`).
+    let mut eps = 0.0f64;
+    for i in 0..n - 1 {
+        let (a, b) = (plan.point(i), plan.point(i + 1));
+        eps = eps
+            .max(segment_distance_in(&a, &b, &q(i), dim))
+            .max(segment_distance_in(&a, &b, &q(i + 1), dim));
+        // A moved segment too short for a corner at each end is left.
+        let (x, y) = (q(i), q(i + 1));
+        let mut len = 0.0;
+        for k in 0..dim {
+            len += (y[k] - x[k]) * (y[k] - x[k]);
+        }
+        if !(sqrt(len) > 0.0) {
+            return None;
+        }
+    }
+    out.eps = eps * (1.0 + TUBE_SHORTCUT_DISTANCE_RELATIVE) + f64::MIN_POSITIVE;
+    (plan.tolerance - out.eps > 0.0).then_some(out)
 }
 
 /// Up to [`TUBE_SHORTCUTS`] shortcuts of `plan`'s polyline ([`shortcut`]),
@@ -1436,6 +1578,21 @@ fn plan_collapsed(
     // segments within `δ − m` of them (design §14, shortcuts across the
     // tube, in order).
     let (tolerance, detour, raise) = match c.shortcut {
+        // The inset polyline: every corner measured against the path's own
+        // segments at `δ`, every line within `ε` of its segment besides
+        // (design §14, the corners on the inset polyline).
+        _ if c.inset => (
+            plan.tolerance,
+            Some(Detour {
+                path: plan.points,
+                s: 0,
+                e: 0,
+                inset: c.eps,
+                delta: plan.tolerance,
+                every: true,
+            }),
+            0.0,
+        ),
         Some((s, e)) => (
             plan.tolerance,
             Some(Detour {
@@ -1444,6 +1601,7 @@ fn plan_collapsed(
                 e,
                 inset: c.eps,
                 delta: plan.tolerance,
+                every: false,
             }),
             0.0,
         ),
@@ -1463,7 +1621,7 @@ fn plan_collapsed(
     // A shortcut's lines need more than `m` of the tolerance: its rungs
     // are those of `rungs` over what is left, `m + r·(δ − m)`.
     let mut own = [1.0; TUBE_COLLAPSED_LADDER.len()];
-    let rungs = if c.shortcut.is_some() && plan.tolerance > 0.0 {
+    let rungs = if (c.shortcut.is_some() || c.inset) && plan.tolerance > 0.0 {
         let share = c.eps / plan.tolerance;
         for (slot, r) in own.iter_mut().zip(rungs) {
             *slot = share + r * (1.0 - share);
@@ -1822,12 +1980,18 @@ pub(crate) struct Detour<'p> {
     /// The path's tolerance `δ` (not a rung's): the corner at `X` is
     /// sampled for it, so the search and the final plan measure it alike.
     pub(crate) delta: f64,
+    /// The inset polyline (design §14, the corners on the inset polyline)
+    /// rather than a shortcut: its segment `j` stands for the path's
+    /// segment `j`, every one within `inset` of it, and every corner is
+    /// measured against the path's own two segments beside it (`s`, `e`
+    /// unused, no jump point).
+    pub(crate) every: bool,
 }
 
 impl Detour<'_> {
     /// The path's segment that the shortcut's segment `j` stands for.
     fn segment(&self, j: usize) -> usize {
-        if j <= self.s {
+        if self.every || j <= self.s {
             j
         } else {
             j + self.e.saturating_sub(self.s + 1)
@@ -2003,7 +2167,7 @@ impl Planner<'_, '_> {
         // segments is within `m` of the path's segment it stands for
         // besides (the triangle inequality).
         let inset = match self.detour {
-            Some(d) if i == d.s || i == d.s + 1 => d.inset,
+            Some(d) if d.every || i == d.s || i == d.s + 1 => d.inset,
             _ => 0.0,
         };
         if !(first || last || to.off_in == off) || !(fabs(off) + inset < self.tolerance) {
@@ -2972,7 +3136,7 @@ impl Planner<'_, '_> {
     /// other segment of the shortcut is the path's own, the same bits).
     fn measured_segments(&self, i: usize) -> [[f64; MAX_AXES]; 4] {
         match self.detour {
-            Some(d) if i >= d.s && i <= d.s + 2 && i > 0 => {
+            Some(d) if (d.every || (i >= d.s && i <= d.s + 2)) && i > 0 => {
                 let (a, b) = (d.segment(i - 1), d.segment(i));
                 [
                     d.point(a, self.dim),
@@ -3000,7 +3164,7 @@ impl Planner<'_, '_> {
     /// Whether corner `i` is a shortcut's corner at its jump point `X`
     /// (design §14, shortcuts across the tube, in order).
     fn visit(&self, i: usize) -> Option<Detour<'_>> {
-        self.detour.filter(|d| i == d.s + 1)
+        self.detour.filter(|d| !d.every && i == d.s + 1)
     }
 
     /// Measures the corner at a shortcut's jump point `X`, from segment `s`
@@ -4369,6 +4533,7 @@ mod shortcut_tests {
                 e: 3,
                 inset: c.eps,
                 delta: 0.2,
+                every: false,
             }),
             ..plan
         };

@@ -201,7 +201,9 @@ const RANDOM: [Random; 8] = [
         tol: 0.2,
         point: (f64::NAN, f64::NAN),
         tube: (3.4382, 4.2621),
-        bound: (1.3, 1.27),
+        // On the corners of the inset polyline (design §14): 1.197, 1.158;
+        // the corners on the polyline alone 1.292, 1.264.
+        bound: (1.21, 1.17),
     },
     Random {
         pts: RANDOM_5D,
@@ -209,7 +211,9 @@ const RANDOM: [Random; 8] = [
         tol: 0.2,
         point: (f64::NAN, f64::NAN),
         tube: (3.6170, 4.7321),
-        bound: (1.22, 1.25),
+        // On the corners of the inset polyline (design §14): 1.149, 1.140;
+        // the corners on the polyline alone 1.215, 1.240.
+        bound: (1.16, 1.15),
     },
     Random {
         pts: RANDOM_6D,
