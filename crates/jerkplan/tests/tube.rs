@@ -332,9 +332,12 @@ fn random_paths_within_the_tube_and_near_the_optimum() {
                 assert!(third.reach() == 0.0 && third.speeds().0 > 0.0);
                 assert_eq!(third.duration(), 0.0);
             }
-            if dim == 6 && kind == "norm" && tol == 0.2 {
-                // A curved corner is what the plan uses here (design §14);
-                // the dense checks above hold with it.
+            if dim == 3 && kind == "norm" && tol == 0.2 {
+                // A curved corner is what the plan uses here, at way point
+                // 1 of the shortcut's polyline (design §14); the dense
+                // checks above hold with it. (The 6-D norm path at 0.2,
+                // which kept one before, is now faster with the box
+                // corners of the inset polyline.)
                 assert!(path.corners().any(|c| c.curved()));
             }
             if point.is_finite() && dim != 2 {
