@@ -2419,6 +2419,9 @@ impl Planner<'_, '_> {
             // Stopped at a shortcut's jump point (design §14): `m` from
             // the segments it joins.
             self.measure_visit(d, &mut piece, 0);
+        } else if self.detour.is_some_and(|d| d.every) {
+            // Stopped at a moved point of the inset polyline (design §14).
+            self.measure(i, &mut piece);
         }
         piece
     }
@@ -3324,9 +3327,18 @@ impl Planner<'_, '_> {
             return;
         }
         if piece.motion.is_none() {
-            // A stopped corner: it stays at its way point.
-            piece.deviation = 0.0;
-            piece.deviation_bound = 0.0;
+            // A stopped corner: it stays at its way point, on the polyline;
+            // on the inset polyline (design §14) at the moved point, as far
+            // from the path's segments as measured there.
+            let d = match self.detour {
+                Some(d) if d.every => {
+                    let (d1, d2) = self.distances(i, &self.point(i));
+                    d1.min(d2)
+                }
+                _ => 0.0,
+            };
+            piece.deviation = d;
+            piece.deviation_bound = d;
             return;
         }
         let t_end = piece.duration();
@@ -4519,6 +4531,45 @@ mod shortcut_tests {
 
     /// A stop at the jump point reports its distance to the two segments
     /// it joins, within `m` (design §14).
+    /// Design §14, the corners on the inset polyline: every interior way
+    /// point of the random 3-D path is moved inside its corner (to `0.8·δ`
+    /// from both of its segments' lines where its depth is not capped by a
+    /// segment's length), the inset segments' ends are within `ε < δ` of
+    /// the path's segments, and a stop at a moved point reports its
+    /// distance to the path's segments, not 0.
+    #[test]
+    fn the_inset_polyline_is_within_its_slack_and_a_stop_there_is_measured() {
+        let limits = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+        let plan = planner(&RANDOM_3D, 3, &limits);
+        let c = inset(&plan, 0.8).unwrap();
+        assert_eq!(c.m, 5);
+        assert!(c.eps > 0.1 && c.eps < 0.2, "{}", c.eps);
+        let at = Planner {
+            points: &c.points[..c.m * 3],
+            n: c.m,
+            detour: Some(Detour {
+                path: &RANDOM_3D,
+                s: 0,
+                e: 0,
+                inset: c.eps,
+                delta: 0.2,
+                every: true,
+            }),
+            ..plan
+        };
+        for i in 1..4 {
+            let stop = at.stop_corner(i);
+            assert!(
+                stop.deviation > 0.1 && stop.deviation <= c.eps,
+                "{}",
+                stop.deviation
+            );
+            assert_eq!(stop.deviation_bound, stop.deviation);
+        }
+        // No slack is left for the lines at the whole depth.
+        assert!(inset(&plan, 1.0).is_none());
+    }
+
     #[test]
     fn a_stop_at_the_jump_point_is_measured() {
         let limits = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
