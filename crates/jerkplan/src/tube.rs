@@ -729,7 +729,9 @@ pub struct Tube<'a> {
 /// [`TUBE_SPLINE_SEARCH_CORNERS`] interior way points left when each
 /// straight chain is merged into one segment, `O(n)`), the corner search
 /// above also runs on that collapsed polyline, inside the tube shrunk by
-/// how far the way points lie off it. Beside them the corner search above
+/// how far the way points lie off it, and on that polyline's inset
+/// polyline (its way points moved inside their corners) in the same
+/// shrunk tube. Beside them the corner search above
 /// runs on every way point only up to [`TUBE_SPLINE_SEARCH_CORNERS`]
 /// interior way points, and the fastest plan is kept.
 ///
@@ -806,7 +808,7 @@ pub fn plan_tube<'a>(
     let mut short: Option<(Collapsed, f64)> = None;
     if n - 2 <= TUBE_SPLINE_SEARCH_CORNERS {
         for c in shortcuts(&plan).into_iter().flatten() {
-            if let Some(d) = plan_collapsed(&plan, &c, pieces, &TUBE_LADDER) {
+            if let Some(d) = plan_collapsed(&plan, &c, None, pieces, &TUBE_LADDER) {
                 if d < stop && short.as_ref().is_none_or(|(_, b)| d < *b) {
                     short = Some((c, d));
                 }
@@ -816,15 +818,17 @@ pub fn plan_tube<'a>(
     // The corner search on the inset polyline (design §14): its way points
     // moved inside their corners, in the tube that leaves; the fastest of
     // its shares, kept only where strictly faster than every other plan.
-    let mut inner: Option<(Collapsed, f64)> = None;
+    // (`false`: the inset of the path's own polyline; `true`: of its
+    // collapsed polyline, below.)
+    let mut inner: Option<(Collapsed, f64, bool)> = None;
     if n > 2 && n - 2 <= TUBE_SPLINE_SEARCH_CORNERS {
         for share in TUBE_INSET_SHARES {
             let Some(c) = inset(&plan, share) else {
                 continue;
             };
-            if let Some(d) = plan_collapsed(&plan, &c, pieces, &TUBE_LADDER) {
-                if d < stop && inner.as_ref().is_none_or(|(_, b)| d < *b) {
-                    inner = Some((c, d));
+            if let Some(d) = plan_collapsed(&plan, &c, None, pieces, &TUBE_LADDER) {
+                if d < stop && inner.as_ref().is_none_or(|(_, b, _)| d < *b) {
+                    inner = Some((c, d, false));
                 }
             }
         }
@@ -884,7 +888,24 @@ pub fn plan_tube<'a>(
         .or_else(|| collapse(&plan, TUBE_COLLAPSE_SHARE, TUBE_COLLAPSE_BACKOFF));
     let collapsed = few
         .as_ref()
-        .and_then(|c| plan_collapsed(&plan, c, pieces, &TUBE_COLLAPSED_LADDER));
+        .and_then(|c| plan_collapsed(&plan, c, None, pieces, &TUBE_COLLAPSED_LADDER));
+    // The corner search on the inset of the collapsed polyline (design
+    // §14, the corners on the inset polyline, of a collapsed polyline):
+    // the collapsed polyline is the base path, inside the tube shrunk by
+    // its `ε_c`; kept as the path's own inset plan is, only where
+    // strictly faster than every other plan.
+    if let Some(b) = few.as_ref() {
+        for share in TUBE_INSET_SHARES {
+            let Some(c) = inset_collapsed(&plan, b, share) else {
+                continue;
+            };
+            if let Some(d) = plan_collapsed(&plan, &c, Some(b), pieces, &TUBE_LADDER) {
+                if d < stop && inner.as_ref().is_none_or(|(_, o, _)| d < *o) {
+                    inner = Some((c, d, true));
+                }
+            }
+        }
+    }
     // The corner search on every way point costs a fraction of a second
     // per corner: beside a spline or a collapsed plan it runs only on
     // short paths, and the fastest is kept.
@@ -899,7 +920,7 @@ pub fn plan_tube<'a>(
     let splined = spline.is_some_and(|d| d < other);
     let best = if splined { spline } else { searched };
     let faster = |d: f64| curve.as_ref().filter(|c| c.duration < d);
-    if let Some((c, d)) = inner.as_ref() {
+    if let Some((c, d, on_few)) = inner.as_ref() {
         let others = [
             best,
             collapsed,
@@ -908,7 +929,8 @@ pub fn plan_tube<'a>(
         ];
         if others.into_iter().flatten().all(|o| *d < o) {
             // The same plan again (the others used the storage).
-            plan_collapsed(&plan, c, pieces, &TUBE_LADDER).ok_or(Error::OutOfRange)?;
+            let base = few.as_ref().filter(|_| *on_few);
+            plan_collapsed(&plan, c, base, pieces, &TUBE_LADDER).ok_or(Error::OutOfRange)?;
             return finish(&plan, points, storage, count, false);
         }
     }
@@ -921,7 +943,7 @@ pub fn plan_tube<'a>(
         ];
         if others.into_iter().flatten().all(|o| *d < o) {
             // The same plan again (the others used the storage).
-            plan_collapsed(&plan, c, pieces, &TUBE_LADDER).ok_or(Error::OutOfRange)?;
+            plan_collapsed(&plan, c, None, pieces, &TUBE_LADDER).ok_or(Error::OutOfRange)?;
             return finish(&plan, points, storage, count, false);
         }
     }
@@ -933,7 +955,7 @@ pub fn plan_tube<'a>(
             }
             if searched.is_some() {
                 // The same plan again (the search used the storage).
-                plan_collapsed(&plan, c, pieces, &TUBE_COLLAPSED_LADDER)
+                plan_collapsed(&plan, c, None, pieces, &TUBE_COLLAPSED_LADDER)
                     .ok_or(Error::OutOfRange)?;
             }
             return finish(&plan, points, storage, count, false);
@@ -1478,6 +1500,35 @@ fn inset(plan: &Planner<'_, '_>, share: f64) -> Option<Collapsed> {
     (plan.tolerance - out.eps > 0.0).then_some(out)
 }
 
+/// The inset polyline ([`inset`]) of the collapsed polyline `b` of
+/// `plan`'s path (design §14, the corners on the inset polyline, of a
+/// collapsed polyline): `b`'s way points are the base path, its tube the
+/// path's shrunk by `b.eps` (`ε_c`: every point of a merged chain is
+/// within it of the chain's collapsed segment, and every point of that
+/// segment within it of the chain, so a motion within `δ − ε_c` of `b`'s
+/// polyline is within `δ` of the path's); its way points stand for the
+/// path's way points `b.index`. Planned by [`plan_collapsed`] with `b` as
+/// its base. `None` for a shortcut's or an inset polyline as `b`, where
+/// `ε_c` leaves no tube, or where [`inset`] moves nothing.
+fn inset_collapsed(plan: &Planner<'_, '_>, b: &Collapsed, share: f64) -> Option<Collapsed> {
+    if b.shortcut.is_some() || b.inset {
+        return None;
+    }
+    let base = Planner {
+        points: b.points.get(..b.m * plan.dim)?,
+        n: b.m,
+        tolerance: plan.tolerance - b.eps,
+        detour: None,
+        ..*plan
+    };
+    if !(base.tolerance > 0.0) {
+        return None;
+    }
+    let mut c = inset(&base, share)?;
+    c.index = b.index;
+    Some(c)
+}
+
 /// Up to [`TUBE_SHORTCUTS`] shortcuts of `plan`'s polyline ([`shortcut`]),
 /// the smallest `m` first: bounded work, `O(n²)` pairs of segments, each
 /// one golden-section search, and the centre's search where their gap
@@ -1564,10 +1615,15 @@ fn nearest_pass(piece: &TubePiece, x: &[f64; MAX_AXES]) -> Option<(f64, f64, [f6
 /// (reporting the speed of the closest pass to it, [`nearest_pass`], the
 /// distance there to the merged segments of the piece that makes it, and
 /// that piece's bound). The path's duration; `None`
-/// where the search fails.
+/// where the search fails. `base`: where `c` is the inset of a collapsed
+/// polyline ([`inset_collapsed`]), that collapsed polyline, against whose
+/// segments `c`'s pieces are measured at `δ − ε_c` and whose `ε_c` then
+/// raises their figures (design §14, the corners on the inset polyline,
+/// of a collapsed polyline); `None` otherwise.
 fn plan_collapsed(
     plan: &Planner<'_, '_>,
     c: &Collapsed,
+    base: Option<&Collapsed>,
     pieces: &mut [TubePiece],
     rungs: &[f64],
 ) -> Option<f64> {
@@ -1580,19 +1636,30 @@ fn plan_collapsed(
     let (tolerance, detour, raise) = match c.shortcut {
         // The inset polyline: every corner measured against the path's own
         // segments at `δ`, every line within `ε` of its segment besides
-        // (design §14, the corners on the inset polyline).
-        _ if c.inset => (
-            plan.tolerance,
-            Some(Detour {
-                path: plan.points,
-                s: 0,
-                e: 0,
-                inset: c.eps,
-                delta: plan.tolerance,
-                every: true,
-            }),
-            0.0,
-        ),
+        // (design §14, the corners on the inset polyline). The inset of a
+        // collapsed polyline `b` ([`inset_collapsed`]): the same against
+        // `b`'s segments at `δ − ε_c`, its figures raised by `ε_c` after
+        // (design §14, the corners on the inset polyline, of a collapsed
+        // polyline).
+        _ if c.inset => {
+            let (path, over) = match base {
+                Some(b) => (b.points.get(..b.m * dim)?, b.eps),
+                None => (plan.points, 0.0),
+            };
+            let delta = plan.tolerance - over;
+            (
+                delta,
+                Some(Detour {
+                    path,
+                    s: 0,
+                    e: 0,
+                    inset: c.eps,
+                    delta,
+                    every: true,
+                }),
+                over,
+            )
+        }
         Some((s, e)) => (
             plan.tolerance,
             Some(Detour {
@@ -1621,8 +1688,8 @@ fn plan_collapsed(
     // A shortcut's lines need more than `m` of the tolerance: its rungs
     // are those of `rungs` over what is left, `m + r·(δ − m)`.
     let mut own = [1.0; TUBE_COLLAPSED_LADDER.len()];
-    let rungs = if (c.shortcut.is_some() || c.inset) && plan.tolerance > 0.0 {
-        let share = c.eps / plan.tolerance;
+    let rungs = if c.shortcut.is_some() || c.inset {
+        let share = c.eps / tolerance;
         for (slot, r) in own.iter_mut().zip(rungs) {
             *slot = share + r * (1.0 - share);
         }
@@ -1673,7 +1740,9 @@ fn plan_collapsed(
         // Way point `w` is passed by line `j`, or by a corner at either
         // end of it (collapsed way points `j`, `j + 1`) whose reach covers
         // `w`; its deviation there is the distance to that piece's merged
-        // segments (raised by `ε`), within the piece's bound.
+        // segments (raised by `ε`), within the piece's bound (on the inset
+        // of a collapsed polyline, to the collapsed segments it is measured
+        // against, raised by `ε_c`).
         let x = plan.point(w);
         let mut pass: Option<(f64, f64, f64, f64)> = None;
         let line = (2 * first, (j + 1, true));
@@ -4529,8 +4598,6 @@ mod shortcut_tests {
         assert!(m > 0.5, "m = {m}");
     }
 
-    /// A stop at the jump point reports its distance to the two segments
-    /// it joins, within `m` (design §14).
     /// Design §14, the corners on the inset polyline: every interior way
     /// point of the random 3-D path is moved inside its corner (to `0.8·δ`
     /// from both of its segments' lines where its depth is not capped by a
@@ -4570,6 +4637,8 @@ mod shortcut_tests {
         assert!(inset(&plan, 1.0).is_none());
     }
 
+    /// A stop at the jump point reports its distance to the two segments
+    /// it joins, within `m` (design §14).
     #[test]
     fn a_stop_at_the_jump_point_is_measured() {
         let limits = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
