@@ -886,14 +886,13 @@ pub fn plan_tube<'a>(
     // which a run on the polyline cannot.
     let few = collapse(&plan, TUBE_COLLAPSE_STRAIGHT, 0)
         .or_else(|| collapse(&plan, TUBE_COLLAPSE_SHARE, TUBE_COLLAPSE_BACKOFF));
-    let collapsed = few
-        .as_ref()
-        .and_then(|c| plan_collapsed(&plan, c, None, pieces, &TUBE_COLLAPSED_LADDER));
     // The corner search on the inset of the collapsed polyline (design
     // §14, the corners on the inset polyline, of a collapsed polyline):
     // the collapsed polyline is the base path, inside the tube shrunk by
     // its `ε_c`; kept as the path's own inset plan is, only where
-    // strictly faster than every other plan.
+    // strictly faster than every other plan. Searched before the
+    // collapsed plan, which is then left in the storage (the choice below
+    // plans it again only where the search on every way point used it).
     if let Some(b) = few.as_ref() {
         for share in TUBE_INSET_SHARES {
             let Some(c) = inset_collapsed(&plan, b, share) else {
@@ -906,6 +905,9 @@ pub fn plan_tube<'a>(
             }
         }
     }
+    let collapsed = few
+        .as_ref()
+        .and_then(|c| plan_collapsed(&plan, c, None, pieces, &TUBE_COLLAPSED_LADDER));
     // The corner search on every way point costs a fraction of a second
     // per corner: beside a spline or a collapsed plan it runs only on
     // short paths, and the fastest is kept.

@@ -484,6 +484,50 @@ fn straight_chains_take_the_time_of_their_merged_segments() {
 }
 
 #[test]
+fn a_noisy_l_takes_the_inset_of_its_collapsed_polyline() {
+    // The L above in 200 and 100 chords, its chain points moved across
+    // their side by up to 2e-3 (ε_c of its collapsed polyline, the
+    // 4-point polyline; sides as long as the noisy square's, so that the
+    // loose collapse keeps them whole):
+    // the corner search on the inset of the collapsed polyline (design
+    // §14, the corners on the inset polyline, of a collapsed polyline)
+    // plans inside the tube shrunk by ε_c, inside the real one (`run`'s
+    // checks at 20,000 samples), near the exact polyline's time: measured
+    // 1.0098 / 1.0299 / 1.0602 of it (constant-jerk / sine / smooth),
+    // within `NOISY_L_BOUND`, which the collapsed polyline's own plan
+    // alone exceeds in every shape (1.2034 / 1.1993 / 1.2400 before).
+    const NOISY_L_BOUND: f64 = 1.08;
+    let lim = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+    let mut dense = Vec::new();
+    for k in 0..200 {
+        let noise = if k > 0 {
+            2e-3 * (1.7 * k as f64).sin()
+        } else {
+            0.0
+        };
+        dense.extend([k as f64 / 200.0, noise]);
+    }
+    for k in 0..100 {
+        let noise = if k > 0 {
+            2e-3 * (1.7 * (k + 200) as f64).sin()
+        } else {
+            0.0
+        };
+        dense.extend([1.0 + noise, k as f64 / 200.0]);
+    }
+    dense.extend([1.0, 0.5, 1.0, 0.2]);
+    let sparse = [0.0, 0.0, 1.0, 0.0, 1.0, 0.5, 1.0, 0.2];
+    for shape in SHAPES {
+        let (t, _, spline) = run("noisy L of 302 points", &dense, 2, &lim, shape, 0.05);
+        assert!(!spline);
+        let (corners, _, _) = run("  the exact 4 way points", &sparse, 2, &lim, shape, 0.05);
+        let ratio = t / corners;
+        println!("  ratio to the exact polyline's plan: {ratio:.4}");
+        assert!(ratio <= NOISY_L_BOUND, "{ratio}");
+    }
+}
+
+#[test]
 fn a_noisy_dense_square_is_its_collapsed_polyline() {
     // The square of 4 × 200 chords, every way point but the corners moved
     // across its side by up to 2e-3 (CAM or IK output is not exact): its
