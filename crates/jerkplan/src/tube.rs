@@ -4639,6 +4639,55 @@ mod shortcut_tests {
         assert!(inset(&plan, 1.0).is_none());
     }
 
+    /// Design §14, the corners on the inset polyline, of a collapsed
+    /// polyline: an L of 5 chords whose first chain is off its merged
+    /// segment by 1e-11 (`ε_c`) collapses to 4 way points; their inset
+    /// polyline keeps the collapsed polyline's way point numbers, its
+    /// moved points within `ε < δ − ε_c` of the collapsed segments; its
+    /// plan is inside the tube (every bound at most `δ`, at least `ε_c`,
+    /// which raises it) and passes the merged way points; an `ε_c` of the
+    /// whole tolerance leaves no inset polyline.
+    #[test]
+    fn the_inset_of_a_collapsed_polyline_is_inside_the_tube_shrunk_by_its_eps() {
+        let limits = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+        let pts = [
+            0.0, 0.0, 0.5, 1e-11, 1.0, 0.0, 1.0, 0.25, 1.0, 0.5, 1.0, 0.2,
+        ];
+        let plan = planner(&pts, 2, &limits);
+        let b = collapse(&plan, TUBE_COLLAPSE_STRAIGHT, 0).unwrap();
+        assert_eq!((b.m, &b.index[..4]), (4, &[0, 2, 4, 5][..]));
+        assert!(b.eps > 0.0 && b.eps < 2e-11, "{}", b.eps);
+        let c = inset_collapsed(&plan, &b, 0.8).unwrap();
+        assert!(c.inset && c.m == 4 && c.index == b.index);
+        assert!(c.eps > 0.1 && c.eps < 0.2 - b.eps, "{}", c.eps);
+        let q = |v: &[f64], i: usize| -> [f64; MAX_AXES] {
+            core::array::from_fn(|k| if k < 2 { v[2 * i + k] } else { 0.0 })
+        };
+        for i in 0..3 {
+            for j in [i, i + 1] {
+                let d = segment_distance(&q(&b.points, i), &q(&b.points, i + 1), &q(&c.points, j));
+                assert!(d <= c.eps, "segment {i}, point {j}: {d}");
+            }
+        }
+        let mut pieces = [TubePiece::default(); 9];
+        let d = plan_collapsed(&plan, &c, Some(&b), &mut pieces, &TUBE_LADDER).unwrap();
+        assert!(d > 0.0 && d.is_finite());
+        for (k, p) in pieces.iter().enumerate() {
+            if k % 2 == 1 {
+                assert!(p.deviation_bound <= 0.2, "piece {k}: {}", p.deviation_bound);
+                assert!(
+                    p.deviation_bound >= b.eps,
+                    "piece {k}: {}",
+                    p.deviation_bound
+                );
+            }
+        }
+        // Way points 1 and 3 are merged: passes of zero duration.
+        assert!(pieces[1].duration() == 0.0 && pieces[5].duration() == 0.0);
+        let whole = Collapsed { eps: 0.2, ..b };
+        assert!(inset_collapsed(&plan, &whole, 0.8).is_none());
+    }
+
     /// A stop at the jump point reports its distance to the two segments
     /// it joins, within `m` (design §14).
     #[test]
