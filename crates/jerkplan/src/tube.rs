@@ -730,7 +730,9 @@ pub struct Tube<'a> {
 /// [`TUBE_SPLINE_SEARCH_CORNERS`] interior way points left when each
 /// straight chain is merged into one segment, `O(n)`), the corner search
 /// above also runs on that collapsed polyline, inside the tube shrunk by
-/// how far the way points lie off it. Beside them the corner search above
+/// how far the way points lie off it, and on that polyline's inset
+/// polyline (its way points moved inside their corners) in the same
+/// shrunk tube. Beside them the corner search above
 /// runs on every way point only up to [`TUBE_SPLINE_SEARCH_CORNERS`]
 /// interior way points, and the fastest plan is kept.
 ///
@@ -807,9 +809,27 @@ pub fn plan_tube<'a>(
     let mut short: Option<(Collapsed, f64)> = None;
     if n - 2 <= TUBE_SPLINE_SEARCH_CORNERS {
         for c in shortcuts(&plan).into_iter().flatten() {
-            if let Some(d) = plan_collapsed(&plan, &c, pieces, &TUBE_LADDER) {
+            if let Some(d) = plan_collapsed(&plan, &c, None, pieces, &TUBE_LADDER) {
                 if d < stop && short.as_ref().is_none_or(|(_, b)| d < *b) {
                     short = Some((c, d));
+                }
+            }
+        }
+    }
+    // The corner search on the inset polyline (design §14): its way points
+    // moved inside their corners, in the tube that leaves; the fastest of
+    // its shares, kept only where strictly faster than every other plan.
+    // (`false`: the inset of the path's own polyline; `true`: of its
+    // collapsed polyline, below.)
+    let mut inner: Option<(Collapsed, f64, bool)> = None;
+    if n > 2 && n - 2 <= TUBE_SPLINE_SEARCH_CORNERS {
+        for share in TUBE_INSET_SHARES {
+            let Some(c) = inset(&plan, share) else {
+                continue;
+            };
+            if let Some(d) = plan_collapsed(&plan, &c, None, pieces, &TUBE_LADDER) {
+                if d < stop && inner.as_ref().is_none_or(|(_, b, _)| d < *b) {
+                    inner = Some((c, d, false));
                 }
             }
         }
@@ -867,9 +887,28 @@ pub fn plan_tube<'a>(
     // which a run on the polyline cannot.
     let few = collapse(&plan, TUBE_COLLAPSE_STRAIGHT, 0)
         .or_else(|| collapse(&plan, TUBE_COLLAPSE_SHARE, TUBE_COLLAPSE_BACKOFF));
+    // The corner search on the inset of the collapsed polyline (design
+    // §14, the corners on the inset polyline, of a collapsed polyline):
+    // the collapsed polyline is the base path, inside the tube shrunk by
+    // its `ε_c`; kept as the path's own inset plan is, only where
+    // strictly faster than every other plan. Searched before the
+    // collapsed plan, which is then left in the storage (the choice below
+    // plans it again only where the search on every way point used it).
+    if let Some(b) = few.as_ref() {
+        for share in TUBE_INSET_SHARES {
+            let Some(c) = inset_collapsed(&plan, b, share) else {
+                continue;
+            };
+            if let Some(d) = plan_collapsed(&plan, &c, Some(b), pieces, &TUBE_LADDER) {
+                if d < stop && inner.as_ref().is_none_or(|(_, o, _)| d < *o) {
+                    inner = Some((c, d, true));
+                }
+            }
+        }
+    }
     let collapsed = few
         .as_ref()
-        .and_then(|c| plan_collapsed(&plan, c, pieces, &TUBE_COLLAPSED_LADDER));
+        .and_then(|c| plan_collapsed(&plan, c, None, pieces, &TUBE_COLLAPSED_LADDER));
     // The corner search on every way point costs a fraction of a second
     // per corner: beside a spline or a collapsed plan it runs only on
     // short paths, and the fastest is kept.
@@ -884,11 +923,30 @@ pub fn plan_tube<'a>(
     let splined = spline.is_some_and(|d| d < other);
     let best = if splined { spline } else { searched };
     let faster = |d: f64| curve.as_ref().filter(|c| c.duration < d);
-    if let Some((c, d)) = short.as_ref() {
-        let others = [best, collapsed, curve.as_ref().map(|c| c.duration)];
+    if let Some((c, d, on_few)) = inner.as_ref() {
+        let others = [
+            best,
+            collapsed,
+            curve.as_ref().map(|c| c.duration),
+            short.as_ref().map(|s| s.1),
+        ];
         if others.into_iter().flatten().all(|o| *d < o) {
             // The same plan again (the others used the storage).
-            plan_collapsed(&plan, c, pieces, &TUBE_LADDER).ok_or(Error::OutOfRange)?;
+            let base = few.as_ref().filter(|_| *on_few);
+            plan_collapsed(&plan, c, base, pieces, &TUBE_LADDER).ok_or(Error::OutOfRange)?;
+            return finish(&plan, points, storage, count, false);
+        }
+    }
+    if let Some((c, d)) = short.as_ref() {
+        let others = [
+            best,
+            collapsed,
+            curve.as_ref().map(|c| c.duration),
+            inner.as_ref().map(|s| s.1),
+        ];
+        if others.into_iter().flatten().all(|o| *d < o) {
+            // The same plan again (the others used the storage).
+            plan_collapsed(&plan, c, None, pieces, &TUBE_LADDER).ok_or(Error::OutOfRange)?;
             return finish(&plan, points, storage, count, false);
         }
     }
@@ -900,7 +958,7 @@ pub fn plan_tube<'a>(
             }
             if searched.is_some() {
                 // The same plan again (the search used the storage).
-                plan_collapsed(&plan, c, pieces, &TUBE_COLLAPSED_LADDER)
+                plan_collapsed(&plan, c, None, pieces, &TUBE_COLLAPSED_LADDER)
                     .ok_or(Error::OutOfRange)?;
             }
             return finish(&plan, points, storage, count, false);
@@ -998,6 +1056,11 @@ struct Collapsed {
     /// within `eps` of segments `s` and `e`; `None` for merged straight
     /// chains (every piece inside the tube shrunk by `eps`).
     shortcut: Option<(usize, usize)>,
+    /// The inset polyline ([`inset`]): its way points moved inside their
+    /// corners, each of its segments within `eps` of the path's segment of
+    /// the same index; its corners are measured against the path's own
+    /// segments ([`Detour::every`]).
+    inset: bool,
 }
 
 /// The distance from `x` to the segment from `a` to `b` (every axis: the
@@ -1117,6 +1180,7 @@ fn collapse(plan: &Planner<'_, '_>, share: f64, backoff: usize) -> Option<Collap
         m: 1,
         eps: 0.0,
         shortcut: None,
+        inset: false,
     };
     let p0 = plan.point(0);
     for (slot, x) in c.points.iter_mut().zip(p0.iter().take(dim)) {
@@ -1315,6 +1379,7 @@ fn shortcut(plan: &Planner<'_, '_>, s: usize, e: usize) -> Option<Collapsed> {
         m: 0,
         eps,
         shortcut: Some((s, e)),
+        inset: false,
     };
     let ways = (0..=s).chain(core::iter::once(usize::MAX)).chain(e + 1..n);
     for w in ways {
@@ -1335,6 +1400,136 @@ fn shortcut(plan: &Planner<'_, '_>, s: usize, e: usize) -> Option<Collapsed> {
         out.m += 1;
     }
     Some(out)
+}
+
+/// The shares of each turn's largest cut by which [`inset`] moves the way
+/// points inside their corners (design §14, the corners on the inset
+/// polyline; measured on the random 4-D and 5-D paths at δ = 0.2: 0.75
+/// and 0.8 best, 0.5 and 0.95 worse on all four).
+pub const TUBE_INSET_SHARES: [f64; 1] = [0.8];
+
+/// The polyline of `plan`'s way points moved inside their corners (design
+/// §14, the corners on the inset polyline): interior way point `p_i`,
+/// turning between the unit directions `u_{i−1}` and `u_i`, moves to
+/// `q_i = p_i + share·c_i·l_i`, `l_i` the turn's inner lateral
+/// `(u_i − u_{i−1})/|u_i − u_{i−1}|` and `c_i = δ/cos(θ_i/2)` (at most the
+/// shorter of its segments) the depth at which `q_i` is `δ` from both
+/// segments' lines; the ends stay. Its segment `i`, `[q_i, q_{i+1}]`, has
+/// both ends within `ε` of the path's segment `i` (`ε` measured, the
+/// largest of those distances), and a capsule is convex, so a line within
+/// `δ − ε` of it is within `δ` of segment `i` (the triangle inequality);
+/// its corners are measured against the path's own two segments at `δ`
+/// ([`Detour::every`]). `None` where no way point moves, a moved segment
+/// has no length, or no tube is left for the lines.
+fn inset(plan: &Planner<'_, '_>, share: f64) -> Option<Collapsed> {
+    let (n, dim) = (plan.n, plan.dim.min(MAX_AXES));
+    if !(3..=COLLAPSED_POINTS).contains(&n) {
+        return None;
+    }
+    let mut out = Collapsed {
+        points: [0.0; COLLAPSED_POINTS * MAX_AXES],
+        index: [0; COLLAPSED_POINTS],
+        m: n,
+        eps: 0.0,
+        shortcut: None,
+        inset: true,
+    };
+    let mut moved = false;
+    for i in 0..n {
+        *out.index.get_mut(i)? = i;
+        let p = plan.point(i);
+        let mut q = p;
+        if i > 0 && i + 1 < n {
+            let (a, b) = (plan.point(i - 1), plan.point(i + 1));
+            let (mut u1, mut u2) = ([0.0; MAX_AXES], [0.0; MAX_AXES]);
+            for k in 0..dim {
+                u1[k] = p[k] - a[k];
+                u2[k] = b[k] - p[k];
+            }
+            let (l1, l2) = (sqrt(dot(&u1, &u1)), sqrt(dot(&u2, &u2)));
+            if !(l1 > 0.0 && l2 > 0.0) {
+                return None;
+            }
+            let (mut l, mut sum) = ([0.0; MAX_AXES], [0.0; MAX_AXES]);
+            for k in 0..dim {
+                l[k] = u2[k] / l2 - u1[k] / l1;
+                sum[k] = u2[k] / l2 + u1[k] / l1;
+            }
+            let d = sqrt(dot(&l, &l));
+            // `|u_1 + u_2|/2 = cos(θ/2)`; a collinear way point (or a
+            // reversal, which has no inside) stays.
+            let half = 0.5 * sqrt(dot(&sum, &sum));
+            if d > COLLINEAR_TOLERANCE && half > COLLINEAR_TOLERANCE {
+                let c = (plan.tolerance / half).min(l1).min(l2);
+                for k in 0..dim {
+                    q[k] = p[k] + share * c * l[k] / d;
+                }
+                moved = true;
+            }
+        }
+        for (slot, x) in out.points.iter_mut().skip(i * dim).zip(q.iter().take(dim)) {
+            *slot = *x;
+        }
+    }
+    if !moved {
+        return None;
+    }
+    let q = |i: usize| {
+        let mut x = [0.0; MAX_AXES];
+        for (k, v) in x.iter_mut().enumerate().take(dim) {
+            *v = out.points.get(i * dim + k).copied().unwrap_or(0.0);
+        }
+        x
+    };
+    // `ε` measured at the moved points themselves, raised by a relative
+    // 1e-12 for the round-off of the distances (as a shortcut's `m`).
+    let mut eps = 0.0f64;
+    for i in 0..n - 1 {
+        let (a, b) = (plan.point(i), plan.point(i + 1));
+        eps = eps
+            .max(segment_distance_in(&a, &b, &q(i), dim))
+            .max(segment_distance_in(&a, &b, &q(i + 1), dim));
+        // A moved segment too short for a corner at each end is left.
+        let (x, y) = (q(i), q(i + 1));
+        let mut len = 0.0;
+        for k in 0..dim {
+            len += (y[k] - x[k]) * (y[k] - x[k]);
+        }
+        if !(sqrt(len) > 0.0) {
+            return None;
+        }
+    }
+    out.eps = eps * (1.0 + TUBE_SHORTCUT_DISTANCE_RELATIVE) + f64::MIN_POSITIVE;
+    (plan.tolerance - out.eps > 0.0).then_some(out)
+}
+
+/// The inset polyline ([`inset`]) of the collapsed polyline `b` of
+/// `plan`'s path (design §14, the corners on the inset polyline, of a
+/// collapsed polyline): `b`'s way points are the base path, its tube the
+/// path's shrunk by `b.eps` (`ε_c`: every point of a merged chain is
+/// within it of the chain's collapsed segment, and every point of that
+/// segment within it of the chain, so a motion within `δ − ε_c` of `b`'s
+/// polyline is within `δ` of the path's); its way points stand for the
+/// path's way points `b.index`. Planned by [`plan_collapsed`] with `b` as
+/// its base. `None` for a shortcut's or an inset polyline as `b`, where
+/// `ε_c` leaves no tube, or where [`inset`] moves nothing.
+fn inset_collapsed(plan: &Planner<'_, '_>, b: &Collapsed, share: f64) -> Option<Collapsed> {
+    if b.shortcut.is_some() || b.inset {
+        return None;
+    }
+    let base = Planner {
+        points: b.points.get(..b.m * plan.dim)?,
+        n: b.m,
+        tolerance: plan.tolerance - b.eps,
+        detour: None,
+        ..*plan
+    };
+    if !(base.tolerance > 0.0) {
+        return None;
+    }
+    let mut c = inset(&base, share)?;
+    c.index = b.index;
+    Some(c)
 }
 
 /// Up to [`TUBE_SHORTCUTS`] shortcuts of `plan`'s polyline ([`shortcut`]),
@@ -1423,10 +1618,15 @@ fn nearest_pass(piece: &TubePiece, x: &[f64; MAX_AXES]) -> Option<(f64, f64, [f6
 /// (reporting the speed of the closest pass to it, [`nearest_pass`], the
 /// distance there to the merged segments of the piece that makes it, and
 /// that piece's bound). The path's duration; `None`
-/// where the search fails.
+/// where the search fails. `base`: where `c` is the inset of a collapsed
+/// polyline ([`inset_collapsed`]), that collapsed polyline, against whose
+/// segments `c`'s pieces are measured at `δ − ε_c` and whose `ε_c` then
+/// raises their figures (design §14, the corners on the inset polyline,
+/// of a collapsed polyline); `None` otherwise.
 fn plan_collapsed(
     plan: &Planner<'_, '_>,
     c: &Collapsed,
+    base: Option<&Collapsed>,
     pieces: &mut [TubePiece],
     rungs: &[f64],
 ) -> Option<f64> {
@@ -1437,6 +1637,32 @@ fn plan_collapsed(
     // segments within `δ − m` of them (design §14, shortcuts across the
     // tube, in order).
     let (tolerance, detour, raise) = match c.shortcut {
+        // The inset polyline: every corner measured against the path's own
+        // segments at `δ`, every line within `ε` of its segment besides
+        // (design §14, the corners on the inset polyline). The inset of a
+        // collapsed polyline `b` ([`inset_collapsed`]): the same against
+        // `b`'s segments at `δ − ε_c`, its figures raised by `ε_c` after
+        // (design §14, the corners on the inset polyline, of a collapsed
+        // polyline).
+        _ if c.inset => {
+            let (path, over) = match base {
+                Some(b) => (b.points.get(..b.m * dim)?, b.eps),
+                None => (plan.points, 0.0),
+            };
+            let delta = plan.tolerance - over;
+            (
+                delta,
+                Some(Detour {
+                    path,
+                    s: 0,
+                    e: 0,
+                    inset: c.eps,
+                    delta,
+                    every: true,
+                }),
+                over,
+            )
+        }
         Some((s, e)) => (
             plan.tolerance,
             Some(Detour {
@@ -1445,6 +1671,7 @@ fn plan_collapsed(
                 e,
                 inset: c.eps,
                 delta: plan.tolerance,
+                every: false,
             }),
             0.0,
         ),
@@ -1464,8 +1691,8 @@ fn plan_collapsed(
     // A shortcut's lines need more than `m` of the tolerance: its rungs
     // are those of `rungs` over what is left, `m + r·(δ − m)`.
     let mut own = [1.0; TUBE_COLLAPSED_LADDER.len()];
-    let rungs = if c.shortcut.is_some() && plan.tolerance > 0.0 {
-        let share = c.eps / plan.tolerance;
+    let rungs = if c.shortcut.is_some() || c.inset {
+        let share = c.eps / tolerance;
         for (slot, r) in own.iter_mut().zip(rungs) {
             *slot = share + r * (1.0 - share);
         }
@@ -1516,7 +1743,9 @@ fn plan_collapsed(
         // Way point `w` is passed by line `j`, or by a corner at either
         // end of it (collapsed way points `j`, `j + 1`) whose reach covers
         // `w`; its deviation there is the distance to that piece's merged
-        // segments (raised by `ε`), within the piece's bound.
+        // segments (raised by `ε`), within the piece's bound (on the inset
+        // of a collapsed polyline, to the collapsed segments it is measured
+        // against, raised by `ε_c`).
         let x = plan.point(w);
         let mut pass: Option<(f64, f64, f64, f64)> = None;
         let line = (2 * first, (j + 1, true));
@@ -1823,12 +2052,18 @@ pub(crate) struct Detour<'p> {
     /// The path's tolerance `δ` (not a rung's): the corner at `X` is
     /// sampled for it, so the search and the final plan measure it alike.
     pub(crate) delta: f64,
+    /// The inset polyline (design §14, the corners on the inset polyline)
+    /// rather than a shortcut: its segment `j` stands for the path's
+    /// segment `j`, every one within `inset` of it, and every corner is
+    /// measured against the path's own two segments beside it (`s`, `e`
+    /// unused, no jump point).
+    pub(crate) every: bool,
 }
 
 impl Detour<'_> {
     /// The path's segment that the shortcut's segment `j` stands for.
     fn segment(&self, j: usize) -> usize {
-        if j <= self.s {
+        if self.every || j <= self.s {
             j
         } else {
             j + self.e.saturating_sub(self.s + 1)
@@ -2004,7 +2239,7 @@ impl Planner<'_, '_> {
         // segments is within `m` of the path's segment it stands for
         // besides (the triangle inequality).
         let inset = match self.detour {
-            Some(d) if i == d.s || i == d.s + 1 => d.inset,
+            Some(d) if d.every || i == d.s || i == d.s + 1 => d.inset,
             _ => 0.0,
         };
         if !(first || last || to.off_in == off) || !(fabs(off) + inset < self.tolerance) {
@@ -2256,6 +2491,9 @@ impl Planner<'_, '_> {
             // Stopped at a shortcut's jump point (design §14): `m` from
             // the segments it joins.
             self.measure_visit(d, &mut piece, 0);
+        } else if self.detour.is_some_and(|d| d.every) {
+            // Stopped at a moved point of the inset polyline (design §14).
+            self.measure(i, &mut piece);
         }
         piece
     }
@@ -2973,7 +3211,7 @@ impl Planner<'_, '_> {
     /// other segment of the shortcut is the path's own, the same bits).
     fn measured_segments(&self, i: usize) -> [[f64; MAX_AXES]; 4] {
         match self.detour {
-            Some(d) if i >= d.s && i <= d.s + 2 && i > 0 => {
+            Some(d) if (d.every || (i >= d.s && i <= d.s + 2)) && i > 0 => {
                 let (a, b) = (d.segment(i - 1), d.segment(i));
                 [
                     d.point(a, self.dim),
@@ -3001,7 +3239,7 @@ impl Planner<'_, '_> {
     /// Whether corner `i` is a shortcut's corner at its jump point `X`
     /// (design §14, shortcuts across the tube, in order).
     fn visit(&self, i: usize) -> Option<Detour<'_>> {
-        self.detour.filter(|d| i == d.s + 1)
+        self.detour.filter(|d| !d.every && i == d.s + 1)
     }
 
     /// Measures the corner at a shortcut's jump point `X`, from segment `s`
@@ -3161,9 +3399,18 @@ impl Planner<'_, '_> {
             return;
         }
         if piece.motion.is_none() {
-            // A stopped corner: it stays at its way point.
-            piece.deviation = 0.0;
-            piece.deviation_bound = 0.0;
+            // A stopped corner: it stays at its way point, on the polyline;
+            // on the inset polyline (design §14) at the moved point, as far
+            // from the path's segments as measured there.
+            let d = match self.detour {
+                Some(d) if d.every => {
+                    let (d1, d2) = self.distances(i, &self.point(i));
+                    d1.min(d2)
+                }
+                _ => 0.0,
+            };
+            piece.deviation = d;
+            piece.deviation_bound = d;
             return;
         }
         let t_end = piece.duration();
@@ -4354,6 +4601,94 @@ mod shortcut_tests {
         assert!(m > 0.5, "m = {m}");
     }
 
+    /// Design §14, the corners on the inset polyline: every interior way
+    /// point of the random 3-D path is moved inside its corner (to `0.8·δ`
+    /// from both of its segments' lines where its depth is not capped by a
+    /// segment's length), the inset segments' ends are within `ε < δ` of
+    /// the path's segments, and a stop at a moved point reports its
+    /// distance to the path's segments, not 0.
+    #[test]
+    fn the_inset_polyline_is_within_its_slack_and_a_stop_there_is_measured() {
+        let limits = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+        let plan = planner(&RANDOM_3D, 3, &limits);
+        let c = inset(&plan, 0.8).unwrap();
+        assert_eq!(c.m, 5);
+        assert!(c.eps > 0.1 && c.eps < 0.2, "{}", c.eps);
+        let at = Planner {
+            points: &c.points[..c.m * 3],
+            n: c.m,
+            detour: Some(Detour {
+                path: &RANDOM_3D,
+                s: 0,
+                e: 0,
+                inset: c.eps,
+                delta: 0.2,
+                every: true,
+            }),
+            ..plan
+        };
+        for i in 1..4 {
+            let stop = at.stop_corner(i);
+            assert!(
+                stop.deviation > 0.1 && stop.deviation <= c.eps,
+                "{}",
+                stop.deviation
+            );
+            assert_eq!(stop.deviation_bound, stop.deviation);
+        }
+        // No slack is left for the lines at the whole depth.
+        assert!(inset(&plan, 1.0).is_none());
+    }
+
+    /// Design §14, the corners on the inset polyline, of a collapsed
+    /// polyline: an L of 5 chords whose first chain is off its merged
+    /// segment by 1e-11 (`ε_c`) collapses to 4 way points; their inset
+    /// polyline keeps the collapsed polyline's way point numbers, its
+    /// moved points within `ε < δ − ε_c` of the collapsed segments; its
+    /// plan is inside the tube (every bound at most `δ`, at least `ε_c`,
+    /// which raises it) and passes the merged way points; an `ε_c` of the
+    /// whole tolerance leaves no inset polyline.
+    #[test]
+    fn the_inset_of_a_collapsed_polyline_is_inside_the_tube_shrunk_by_its_eps() {
+        let limits = PathLimits::Norm(Limits::new(1.0, 2.0, 10.0).unwrap());
+        let pts = [
+            0.0, 0.0, 0.5, 1e-11, 1.0, 0.0, 1.0, 0.25, 1.0, 0.5, 1.0, 0.2,
+        ];
+        let plan = planner(&pts, 2, &limits);
+        let b = collapse(&plan, TUBE_COLLAPSE_STRAIGHT, 0).unwrap();
+        assert_eq!((b.m, &b.index[..4]), (4, &[0, 2, 4, 5][..]));
+        assert!(b.eps > 0.0 && b.eps < 2e-11, "{}", b.eps);
+        let c = inset_collapsed(&plan, &b, 0.8).unwrap();
+        assert!(c.inset && c.m == 4 && c.index == b.index);
+        assert!(c.eps > 0.1 && c.eps < 0.2 - b.eps, "{}", c.eps);
+        let q = |v: &[f64], i: usize| -> [f64; MAX_AXES] {
+            core::array::from_fn(|k| if k < 2 { v[2 * i + k] } else { 0.0 })
+        };
+        for i in 0..3 {
+            for j in [i, i + 1] {
+                let d = segment_distance(&q(&b.points, i), &q(&b.points, i + 1), &q(&c.points, j));
+                assert!(d <= c.eps, "segment {i}, point {j}: {d}");
+            }
+        }
+        let mut pieces = [TubePiece::default(); 9];
+        let d = plan_collapsed(&plan, &c, Some(&b), &mut pieces, &TUBE_LADDER).unwrap();
+        assert!(d > 0.0 && d.is_finite());
+        for (k, p) in pieces.iter().enumerate() {
+            if k % 2 == 1 {
+                assert!(p.deviation_bound <= 0.2, "piece {k}: {}", p.deviation_bound);
+                assert!(
+                    p.deviation_bound >= b.eps,
+                    "piece {k}: {}",
+                    p.deviation_bound
+                );
+            }
+        }
+        // Way points 1 and 3 are merged: passes of zero duration.
+        assert!(pieces[1].duration() == 0.0 && pieces[5].duration() == 0.0);
+        let whole = Collapsed { eps: 0.2, ..b };
+        assert!(inset_collapsed(&plan, &whole, 0.8).is_none());
+    }
+
     /// A stop at the jump point reports its distance to the two segments
     /// it joins, within `m` (design §14).
     #[test]
@@ -4370,6 +4705,7 @@ mod shortcut_tests {
                 e: 3,
                 inset: c.eps,
                 delta: 0.2,
+                every: false,
             }),
             ..plan
         };
